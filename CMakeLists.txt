@@ -1,0 +1,62 @@
+cmake_minimum_required(VERSION 3.25)
+project(radreg VERSION 0.1.0 LANGUAGES CXX
+        DESCRIPTION "Registration of 3-D radar networks: estimation and removal of systematic errors")
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(RADREG_BUILD_CLI "Build the radreg command-line tool" ON)
+option(RADREG_BUILD_TESTS "Build the tests" ON)
+option(RADREG_BUILD_BENCH "Build the benchmarks" ON)
+option(RADREG_INSTALLED_PATHS "The radreg tool looks for its data in the install prefix, not the source tree" OFF)
+
+include(GNUInstallDirs)
+include(cmake/RadregHelpers.cmake)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(Boost 1.74 REQUIRED)  # Boost.Math (header-only) for chi-square quantiles
+find_package(TBB REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(spdlog REQUIRED)
+
+# Headers are included as "radreg/<folder>/x.hpp" both in the tree and once installed: the
+# build tree gets an include/radreg/<folder> link to each source folder.
+set(RADREG_BUILD_INCLUDE_DIR ${PROJECT_BINARY_DIR}/include)
+file(MAKE_DIRECTORY ${RADREG_BUILD_INCLUDE_DIR}/radreg)
+foreach(folder engine sim)
+  if(NOT EXISTS ${RADREG_BUILD_INCLUDE_DIR}/radreg/${folder})
+    file(CREATE_LINK ${PROJECT_SOURCE_DIR}/${folder} ${RADREG_BUILD_INCLUDE_DIR}/radreg/${folder}
+         SYMBOLIC)
+  endif()
+endforeach()
+
+set(RADREG_SCENARIO_DIR ${PROJECT_SOURCE_DIR}/scenarios)
+
+add_subdirectory(engine)
+add_subdirectory(sim)
+if(RADREG_BUILD_CLI)
+  add_subdirectory(cli)
+endif()
+if(RADREG_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(RADREG_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()
+
+# Package: radreg::engine, radreg::sim, with a config file that finds their dependencies.
+include(CMakePackageConfigHelpers)
+install(EXPORT radregTargets NAMESPACE radreg:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/radreg)
+configure_package_config_file(cmake/radregConfig.cmake.in
+                              ${PROJECT_BINARY_DIR}/radregConfig.cmake
+                              INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/radreg)
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/radregConfigVersion.cmake
+                                 COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/radregConfig.cmake ${PROJECT_BINARY_DIR}/radregConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/radreg)
+install(DIRECTORY scenarios/ DESTINATION ${CMAKE_INSTALL_DATADIR}/radreg/scenarios)

@@ -1,0 +1,172 @@
+// radreg: the command-line client of the registration library.
+#include <CLI/CLI.hpp>
+#include <spdlog/sinks/stdout_color_sinks.h>
+#include <spdlog/spdlog.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <mutex>
+
+#include "paper.hpp"
+#include "radreg/engine/error.hpp"
+#include "radreg/sim/monte_carlo.hpp"
+#include "radreg/sim/scenario_io.hpp"
+#include "report.hpp"
+
+#ifndef RADREG_DEFAULT_SCENARIO_DIR
+#define RADREG_DEFAULT_SCENARIO_DIR "scenarios"
+#endif
+#ifndef RADREG_DEFAULT_PLOT_SCRIPT
+#define RADREG_DEFAULT_PLOT_SCRIPT "plot_paper.py"
+#endif
+
+namespace {
+
+constexpr int kExitOk = 0;
+constexpr int kExitInternal = 1;
+constexpr int kExitBadInput = 2;
+
+// A one-line progress counter on stderr, only when stderr is a terminal.
+radreg::sim::ProgressFn makeProgress(bool quiet, const std::string& label) {
+  if (quiet || !isatty(fileno(stderr))) return {};
+  auto mu = std::make_shared<std::mutex>();
+  return [mu, label](int done, int total) {
+    std::lock_guard<std::mutex> lock(*mu);
+    std::fprintf(stderr, "\r%s: run %d/%d", label.c_str(), done, total);
+    if (done == total) std::fprintf(stderr, "\r\033[K");
+    std::fflush(stderr);
+  };
+}
+
+void writeFile(const std::filesystem::path& path, const std::string& text) {
+  std::ofstream out(path);
+  if (!out) throw radreg::InputError("--out", "cannot write '" + path.string() + "'");
+  out << text;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"radreg: registration of 3-D radar networks (estimation and removal of range, "
+               "azimuth and elevation biases)"};
+  app.require_subcommand(1);
+  bool quiet = false, verbose = false;
+  app.add_flag("-q,--quiet", quiet, "No progress display");
+  app.add_flag("-v,--verbose", verbose, "Debug logging on stderr");
+
+  // run
+  auto* run = app.add_subcommand("run", "Monte Carlo registration study of a scenario");
+  std::string run_scenario, run_out, jacobian = "fused";
+  int runs = 100, threads = 0;
+  std::uint64_t seed = 0;
+  bool json = false;
+  run->add_option("scenario", run_scenario, "Scenario file (.yaml or .json)")->required();
+  run->add_option("--runs", runs, "Monte Carlo runs")->capture_default_str();
+  auto* seed_opt = run->add_option("--seed", seed, "Seed of the study (default: the scenario's)");
+  run->add_option("--threads", threads, "Worker threads (0: all cores, 1: serial)")
+      ->capture_default_str();
+  run->add_option("--jacobian", jacobian,
+                  "Where Jacobians are evaluated: fused (bias-corrected fused position, "
+                  "re-linearised) or measured (the seed's literal recipe)")
+      ->check(CLI::IsMember({"fused", "measured"}))
+      ->capture_default_str();
+  run->add_flag("--json", json, "Print the JSON report on stdout");
+  run->add_option("--out", run_out, "Directory to write report.json and timeseries.csv into");
+
+  // bound
+  auto* bound = app.add_subcommand("bound", "Static and dynamic Cramer-Rao bounds of a scenario");
+  std::string bound_scenario;
+  bool bound_json = false;
+  bound->add_option("scenario", bound_scenario, "Scenario file (.yaml or .json)")->required();
+  bound->add_flag("--json", bound_json, "Print JSON on stdout");
+
+  // paper
+  auto* paper = app.add_subcommand("paper", "Reproduce the seed paper's sections 4.2 and 4.3");
+  radreg::cli::PaperOptions po;
+  po.scenario_dir = RADREG_DEFAULT_SCENARIO_DIR;
+  po.plot_script = RADREG_DEFAULT_PLOT_SCRIPT;
+  paper->add_option("--runs", po.runs, "Monte Carlo runs per scenario")->capture_default_str();
+  paper->add_option("--threads", po.threads, "Worker threads (0: all cores)")->capture_default_str();
+  paper->add_option("--out", po.out_dir, "Output directory")->capture_default_str();
+  paper->add_option("--scenarios", po.scenario_dir, "Directory of the paper scenarios")
+      ->capture_default_str();
+  paper->add_option("--python", po.python, "Python interpreter with matplotlib")
+      ->capture_default_str();
+  bool no_plots = false;
+  paper->add_flag("--no-plots", no_plots, "Write the CSV files only");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int rc = app.exit(e);
+    return rc == 0 ? kExitOk : kExitBadInput;
+  }
+
+  auto logger = spdlog::stderr_color_mt("radreg");
+  spdlog::set_default_logger(logger);
+  spdlog::set_level(verbose ? spdlog::level::debug : spdlog::level::warn);
+
+  try {
+    if (*run) {
+      const radreg::sim::Scenario sc = radreg::sim::loadScenario(run_scenario);
+      radreg::sim::MonteCarloOptions mc;
+      mc.runs = runs;
+      mc.threads = threads;
+      if (*seed_opt) mc.seed = seed;
+      mc.estimator = jacobian == "fused" ? radreg::PairwiseOptions{}
+                                         : radreg::PairwiseOptions::seedLiteral();
+      mc.time_series = !run_out.empty();
+      spdlog::debug("running {} runs of {}", runs, sc.name);
+      const auto summary = radreg::sim::runMonteCarlo(sc, mc, makeProgress(quiet, sc.name));
+      spdlog::debug("{}", summary.briefReport());
+      const auto doc = radreg::cli::runJson(summary);
+      if (!run_out.empty()) {
+        std::filesystem::create_directories(run_out);
+        writeFile(std::filesystem::path(run_out) / "report.json", doc.dump(2) + "\n");
+        std::ostringstream csv;
+        csv << "time_s";
+        for (const auto& r : summary.radars)
+          for (int k = 0; k < radreg::kBiasDim; ++k)
+            csv << "," << r.id << "_" << radreg::biasComponentName(k) << "_rms_over_sigma";
+        csv << "\n";
+        for (int s = 0; s < summary.rms_over_sigma_series.rows(); ++s) {
+          csv << summary.scan_times_s[s];
+          for (int i = 0; i < summary.rms_over_sigma_series.cols(); ++i) {
+            const double v = summary.rms_over_sigma_series(s, i);
+            csv << ",";
+            if (std::isfinite(v)) csv << v;
+          }
+          csv << "\n";
+        }
+        writeFile(std::filesystem::path(run_out) / "timeseries.csv", csv.str());
+      }
+      if (json)
+        std::cout << doc.dump(2) << "\n";
+      else
+        std::cout << radreg::cli::runText(sc, summary);
+    } else if (*bound) {
+      const radreg::sim::Scenario sc = radreg::sim::loadScenario(bound_scenario);
+      const auto b = radreg::sim::computeBounds(sc, radreg::AdditivePolarBias{});
+      if (bound_json)
+        std::cout << radreg::cli::boundJson(sc, b).dump(2) << "\n";
+      else
+        std::cout << radreg::cli::boundText(sc, b);
+    } else if (*paper) {
+      po.plots = !no_plots;
+      po.quiet = quiet;
+      if (po.runs < 1) throw radreg::InputError("--runs", "must be >= 1, got " + std::to_string(po.runs));
+      std::cout << radreg::cli::runPaper(po, makeProgress(quiet, "paper"));
+    }
+  } catch (const radreg::InputError& e) {
+    std::cerr << "radreg: error: " << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const std::exception& e) {
+    std::cerr << "radreg: internal error: " << e.what() << "\n";
+    return kExitInternal;
+  }
+  return kExitOk;
+}

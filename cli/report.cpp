@@ -1,0 +1,180 @@
+#include "report.hpp"
+
+#include <cmath>
+#include <iomanip>
+#include <sstream>
+
+namespace radreg::cli {
+namespace {
+
+using nlohmann::ordered_json;
+
+// Bias values in file units: metres and degrees.
+double toFileUnits(int k, double v) { return k == kRange ? v : v * kRadToDeg; }
+
+ordered_json polarUnits(const std::array<double, kBiasDim>& v) {
+  return {{"range_m", toFileUnits(kRange, v[kRange])},
+          {"azimuth_deg", toFileUnits(kAzimuth, v[kAzimuth])},
+          {"elevation_deg", toFileUnits(kElevation, v[kElevation])}};
+}
+
+ordered_json ratios(const std::array<double, kBiasDim>& v) {
+  return {{"range", v[kRange]}, {"azimuth", v[kAzimuth]}, {"elevation", v[kElevation]}};
+}
+
+template <typename F>
+std::array<double, kBiasDim> pick(const sim::RadarStats& r, F f) {
+  std::array<double, kBiasDim> out{};
+  for (int k = 0; k < kBiasDim; ++k) out[k] = f(r.components[k]);
+  return out;
+}
+
+std::string fmt(double v, int precision = 3) {
+  if (!std::isfinite(v)) return std::isnan(v) ? "n/a" : "inf";
+  std::ostringstream os;
+  os << std::fixed << std::setprecision(precision) << v;
+  return os.str();
+}
+
+const char* unit(int k) { return k == kRange ? "m" : "deg"; }
+
+}  // namespace
+
+ordered_json runJson(const sim::MonteCarloSummary& s) {
+  ordered_json j;
+  j["scenario"] = s.scenario;
+  j["runs"] = s.runs;
+  j["seed"] = s.seed;
+  j["estimator"] = "pseudo";
+  j["jacobian"] = toString(s.estimator.jacobian);
+  j["relinearize"] = s.estimator.relinearize;
+  j["status"] = toString(s.status);
+  ordered_json radars = ordered_json::array();
+  for (const sim::RadarStats& r : s.radars) {
+    ordered_json jr;
+    jr["id"] = r.id;
+    jr["truth"] = polarUnits(pick(r, [](const auto& c) { return c.truth; }));
+    jr["mean_estimate"] = polarUnits(pick(r, [](const auto& c) { return c.mean_estimate; }));
+    jr["rms_error"] = polarUnits(pick(r, [](const auto& c) { return c.rms_error; }));
+    jr["rms_over_sigma"] = ratios(pick(r, [](const auto& c) { return c.rms_over_sigma; }));
+    jr["crlb_over_sigma"] = ratios(pick(r, [](const auto& c) { return c.crlb_over_sigma; }));
+    jr["crlb_dynamic_over_sigma"] =
+        ratios(pick(r, [](const auto& c) { return c.crlb_dynamic_over_sigma; }));
+    jr["reported_sigma_over_sigma"] =
+        ratios(pick(r, [](const auto& c) { return c.mean_sigma_over_sigma; }));
+    jr["applied_fraction"] = ratios(pick(r, [](const auto& c) { return c.applied_fraction; }));
+    jr["observable_runs"] = ratios(pick(r, [](const auto& c) { return double(c.observable_runs); }));
+    jr["position_rms_m"] = {{"raw", r.position_rms_raw_m},
+                            {"compensated", r.position_rms_compensated_m}};
+    radars.push_back(jr);
+  }
+  j["radars"] = radars;
+  j["nees"] = {{"mean", s.nees_runs > 0 ? s.nees_mean : NAN},
+               {"dof", s.nees_dof},
+               {"runs", s.nees_runs},
+               {"interval95", {s.nees_interval95.lo, s.nees_interval95.hi}}};
+  ordered_json st;
+  for (int i = 0; i < 4; ++i) st[toString(static_cast<SolveStatus>(i))] = s.final_status_counts[i];
+  j["final_status"] = st;
+  j["reports"] = {{"received", s.intake.received},
+                  {"used", s.intake.used},
+                  {"rejected_invalid", s.intake.rejected_invalid},
+                  {"rejected_unknown_radar", s.intake.rejected_unknown_radar},
+                  {"rejected_unpaired", s.intake.rejected_unpaired},
+                  {"rejected_duplicate", s.intake.rejected_duplicate},
+                  {"rejected_not_in_unit", s.intake.rejected_not_in_unit}};
+  return j;
+}
+
+ordered_json boundJson(const sim::Scenario& sc, const sim::Bounds& b) {
+  ordered_json j;
+  j["scenario"] = sc.name;
+  j["static_status"] = toString(b.static_status);
+  j["dynamic_status"] = toString(b.dynamic_status);
+  ordered_json radars = ordered_json::array();
+  for (std::size_t r = 0; r < sc.radars.size(); ++r) {
+    std::array<double, kBiasDim> st{}, dy{}, st_s{}, dy_s{};
+    for (int k = 0; k < kBiasDim; ++k) {
+      const int i = kBiasDim * static_cast<int>(r) + k;
+      st[k] = b.static_sigma[i];
+      dy[k] = b.dynamic_sigma[i];
+      st_s[k] = st[k] / sc.radars[r].sigma[k];
+      dy_s[k] = dy[k] / sc.radars[r].sigma[k];
+    }
+    radars.push_back({{"id", sc.radars[r].id},
+                      {"crlb_sigma", polarUnits(st)},
+                      {"crlb_dynamic_sigma", polarUnits(dy)},
+                      {"crlb_over_sigma", ratios(st_s)},
+                      {"crlb_dynamic_over_sigma", ratios(dy_s)}});
+  }
+  j["radars"] = radars;
+  return j;
+}
+
+std::string runText(const sim::Scenario& sc, const sim::MonteCarloSummary& s) {
+  std::ostringstream os;
+  os << "Scenario " << s.scenario << ": " << sc.radars.size() << " radars, " << sc.targets.size()
+     << " targets, " << sc.numScans() << " scans of " << sc.period_s << " s.\n";
+  os << "Estimated the range, azimuth and elevation biases of every radar from the targets both "
+        "see\n(pseudo-measurements z1 - z2, Jacobian at the "
+     << (s.estimator.jacobian == JacobianPoint::kFused ? "fused position" : "measured report")
+     << (s.estimator.relinearize ? ", re-linearised" : ", linearised at zero bias") << "), over "
+     << s.runs << " Monte Carlo runs with seed " << s.seed << ".\n\n";
+  os << "How good: the RMS error over runs, against the Cramer-Rao bound (the best any unbiased\n"
+        "estimator can do from the same data); 'x sigma' is in units of the radar's noise.\n";
+  for (const sim::RadarStats& r : s.radars) {
+    os << "  " << r.id << "\n";
+    for (int k = 0; k < kBiasDim; ++k) {
+      const sim::ComponentStats& c = r.components[k];
+      const double f = k == kRange ? 1.0 : kRadToDeg;
+      os << "    " << std::left << std::setw(10) << biasComponentName(k) << std::right
+         << " true " << std::setw(8) << fmt(c.truth * f) << " " << unit(k) << "   mean estimate "
+         << std::setw(8) << fmt(c.mean_estimate * f) << "   RMS error " << fmt(c.rms_over_sigma, 2)
+         << " sigma (bound " << fmt(c.crlb_over_sigma, 2) << ", with dynamics "
+         << fmt(c.crlb_dynamic_over_sigma, 2) << ")   applied in "
+         << fmt(100.0 * c.applied_fraction, 0) << "% of runs\n";
+    }
+    os << "    position error of its reports: " << fmt(r.position_rms_raw_m, 1) << " m raw, "
+       << fmt(r.position_rms_compensated_m, 1) << " m compensated\n";
+  }
+  os << "\nConsistency: ";
+  if (s.nees_runs > 0) {
+    os << "mean NEES " << fmt(s.nees_mean, 2) << " for " << s.nees_dof
+       << " degrees of freedom, 95% interval [" << fmt(s.nees_interval95.lo, 2) << ", "
+       << fmt(s.nees_interval95.hi, 2) << "]: "
+       << (s.nees_interval95.contains(s.nees_mean)
+               ? "the reported uncertainty matches the actual error."
+               : "the reported uncertainty does NOT match the actual error.")
+       << "\n";
+  } else {
+    os << "no run was fully observable, so no NEES.\n";
+  }
+  if (s.status != sim::MonteCarloStatus::kOk)
+    os << "Observability: " << toString(s.status)
+       << ": components that are not observable were neither reported nor applied.\n";
+  os << "Reports: " << s.intake.summary() << ".\n";
+  return os.str();
+}
+
+std::string boundText(const sim::Scenario& sc, const sim::Bounds& b) {
+  std::ostringstream os;
+  os << "Cramer-Rao bounds for " << sc.name << " (std of any unbiased estimate, in units of "
+     << "the radar's noise sigma)\n  static: target position free at every scan ("
+     << toString(b.static_status) << "); dynamic: constant-velocity targets ("
+     << toString(b.dynamic_status) << ")\n";
+  for (std::size_t r = 0; r < sc.radars.size(); ++r) {
+    os << "  " << sc.radars[r].id << "\n";
+    for (int k = 0; k < kBiasDim; ++k) {
+      const int i = kBiasDim * static_cast<int>(r) + k;
+      const double f = k == kRange ? 1.0 : kRadToDeg;
+      os << "    " << std::left << std::setw(10) << biasComponentName(k) << std::right
+         << " static " << fmt(b.static_sigma[i] / sc.radars[r].sigma[k]) << " ("
+         << fmt(b.static_sigma[i] * f, 4) << " " << unit(k) << ")   dynamic "
+         << fmt(b.dynamic_sigma[i] / sc.radars[r].sigma[k]) << " ("
+         << fmt(b.dynamic_sigma[i] * f, 4) << " " << unit(k) << ")\n";
+    }
+  }
+  return os.str();
+}
+
+}  // namespace radreg::cli

@@ -1,0 +1,21 @@
+// Rendering of library results for the radreg CLI: JSON documents and plain-words summaries.
+#pragma once
+
+#include <nlohmann/json.hpp>
+
+#include <string>
+
+#include "radreg/sim/monte_carlo.hpp"
+
+namespace radreg::cli {
+
+/// The `radreg run --json` document.
+nlohmann::ordered_json runJson(const sim::MonteCarloSummary& summary);
+/// The `radreg bound --json` document.
+nlohmann::ordered_json boundJson(const sim::Scenario& scenario, const sim::Bounds& bounds);
+
+/// What was estimated and how good it is, in plain words.
+std::string runText(const sim::Scenario& scenario, const sim::MonteCarloSummary& summary);
+std::string boundText(const sim::Scenario& scenario, const sim::Bounds& bounds);
+
+}  // namespace radreg::cli

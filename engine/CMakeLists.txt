@@ -1,0 +1,5 @@
+radreg_add_library(engine
+  SOURCES bias_model.cpp bounds.cpp compensation.cpp estimator.cpp geometry.cpp information.cpp
+          network.cpp pairwise_estimator.cpp solver.cpp statistics.cpp
+  PUBLIC_DEPS Eigen3::Eigen
+  PRIVATE_DEPS Boost::headers)

@@ -1,0 +1,36 @@
+#include "radreg/engine/bias_model.hpp"
+
+#include "radreg/engine/geometry.hpp"
+
+namespace radreg {
+
+Vec3 AdditivePolarBias::distort(const Vec3& polar_true, const BiasVec& b,
+                                Mat3B* J_measured_bias) const {
+  if (J_measured_bias) J_measured_bias->setIdentity();
+  Vec3 y = polar_true + b;
+  y[kAzimuth] = wrapAngle(y[kAzimuth]);
+  return y;
+}
+
+Vec3 AdditivePolarBias::correct(const Vec3& polar_measured, const BiasVec& b,
+                                Mat3B* J_corrected_bias) const {
+  if (J_corrected_bias) *J_corrected_bias = -Mat3B::Identity();
+  Vec3 c = polar_measured - b;
+  c[kAzimuth] = wrapAngle(c[kAzimuth]);
+  return c;
+}
+
+std::string_view biasComponentName(int k) {
+  switch (k) {
+    case kRange:
+      return "range";
+    case kAzimuth:
+      return "azimuth";
+    case kElevation:
+      return "elevation";
+    default:
+      return "unknown";
+  }
+}
+
+}  // namespace radreg

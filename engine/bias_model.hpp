@@ -1,0 +1,42 @@
+// Systematic-error models of a radar (docs/model.md, eq. 4).
+#pragma once
+
+#include <string>
+#include <string_view>
+
+#include "radreg/engine/types.hpp"
+
+namespace radreg {
+
+/// How a radar's constant bias terms enter its polar reports. The estimators only use this
+/// interface, so a model with other terms plugs in without changing them.
+class BiasModel {
+ public:
+  virtual ~BiasModel() = default;
+  virtual std::string_view name() const = 0;
+
+  /// The report a biased radar produces from the true polar point, before noise (eq. 4).
+  /// `J_measured_bias` receives d(measured)/d(b).
+  virtual Vec3 distort(const Vec3& polar_true, const BiasVec& b,
+                       Mat3B* J_measured_bias = nullptr) const = 0;
+
+  /// The report with the bias `b` removed; `J_corrected_bias` receives d(corrected)/d(b).
+  /// The noise of the corrected report is taken as the noise of the measured one.
+  virtual Vec3 correct(const Vec3& polar_measured, const BiasVec& b,
+                       Mat3B* J_corrected_bias = nullptr) const = 0;
+};
+
+/// Constant offsets in range (m), azimuth (rad) and elevation (rad): y = polar + b + w (eq. 4).
+class AdditivePolarBias final : public BiasModel {
+ public:
+  std::string_view name() const override { return "additive-polar"; }
+  Vec3 distort(const Vec3& polar_true, const BiasVec& b,
+               Mat3B* J_measured_bias = nullptr) const override;
+  Vec3 correct(const Vec3& polar_measured, const BiasVec& b,
+               Mat3B* J_corrected_bias = nullptr) const override;
+};
+
+/// Human-readable name of bias component k of the additive model ("range", ...).
+std::string_view biasComponentName(int k);
+
+}  // namespace radreg

@@ -1,0 +1,99 @@
+#include "radreg/engine/bounds.hpp"
+
+#include <Eigen/Cholesky>
+#include <algorithm>
+
+#include "radreg/engine/geometry.hpp"
+
+namespace radreg {
+namespace {
+
+// Polar-space Jacobians of one true observation: d(y)/d(p) and d(y)/d(b), with the inverse
+// noise covariance. Gaussian polar noise makes these give the exact Fisher information.
+struct ObsJacobians {
+  Mat3 J_y_p;
+  Mat3B J_y_b;
+  Mat3 Sinv;
+};
+
+ObsJacobians observationJacobians(const RadarSite& site, const TruthSample& s,
+                                  const BiasModel& model) {
+  ObsJacobians o;
+  Mat3 J_polar_p;
+  const Vec3 polar = polarFromEnu(s.position - site.position, &J_polar_p);
+  // For the models here d(measured)/d(true polar) is the identity; d(measured)/d(b) is the
+  // model's own Jacobian, evaluated at zero bias (the bound is local).
+  model.distort(polar, BiasVec::Zero(), &o.J_y_b);
+  o.J_y_p = J_polar_p;
+  o.Sinv = site.sigma.cwiseProduct(site.sigma).cwiseInverse().asDiagonal();
+  return o;
+}
+
+// Accumulates, for one group of observations, the joint information over [theta; b] with
+// theta of size P (3 for position, 6 for position and velocity), then adds the Schur
+// complement of theta into `info`.
+template <int P>
+void addSchurComplement(const std::vector<RadarSite>& sites, const std::vector<TruthSample>& group,
+                        double t_ref, const BiasModel& model, BiasInformation& info) {
+  using MatP = Eigen::Matrix<double, P, P>;
+  using Mat3P = Eigen::Matrix<double, 3, P>;
+  const int n = info.dim();
+  MatP F_tt = MatP::Zero();
+  MatX F_tb = MatX::Zero(P, n);
+  MatX F_bb = MatX::Zero(n, n);
+  for (const TruthSample& s : group) {
+    const ObsJacobians o = observationJacobians(sites[s.radar], s, model);
+    Mat3P G_t;
+    G_t.template leftCols<3>() = o.J_y_p;
+    if constexpr (P == 6) G_t.template rightCols<3>() = o.J_y_p * (s.time_s - t_ref);
+    const int off = biasOffset(s.radar);
+    F_tt += G_t.transpose() * o.Sinv * G_t;
+    F_tb.middleCols<kBiasDim>(off) += G_t.transpose() * o.Sinv * o.J_y_b;
+    F_bb.block<kBiasDim, kBiasDim>(off, off) += o.J_y_b.transpose() * o.Sinv * o.J_y_b;
+  }
+  Eigen::LDLT<MatP> ldlt(F_tt);
+  info.Y += F_bb - F_tb.transpose() * ldlt.solve(F_tb);
+  info.measurements += static_cast<std::int64_t>(group.size());
+}
+
+}  // namespace
+
+BiasInformation staticCrlbInformation(const std::vector<RadarSite>& sites,
+                                      const std::vector<TruthTrack>& tracks,
+                                      const BiasModel& model) {
+  BiasInformation info(static_cast<int>(sites.size()));
+  std::vector<TruthSample> group;
+  for (const TruthTrack& track : tracks) {
+    std::vector<TruthSample> samples = track.samples;
+    std::stable_sort(samples.begin(), samples.end(),
+                     [](const TruthSample& x, const TruthSample& y) { return x.time_s < y.time_s; });
+    for (std::size_t i = 0; i < samples.size();) {
+      std::size_t j = i;
+      while (j < samples.size() && samples[j].time_s == samples[i].time_s) ++j;
+      // A target-scan seen by one radar carries no information on the biases (eq. 10).
+      if (j - i >= 2) {
+        group.assign(samples.begin() + static_cast<std::ptrdiff_t>(i),
+                     samples.begin() + static_cast<std::ptrdiff_t>(j));
+        addSchurComplement<3>(sites, group, 0.0, model, info);
+      }
+      i = j;
+    }
+  }
+  return info;
+}
+
+BiasInformation dynamicCrlbInformation(const std::vector<RadarSite>& sites,
+                                       const std::vector<TruthTrack>& tracks,
+                                       const BiasModel& model) {
+  BiasInformation info(static_cast<int>(sites.size()));
+  for (const TruthTrack& track : tracks) {
+    if (track.samples.size() < 3) continue;  // fewer polar triples than motion parameters
+    double t_ref = 0.0;
+    for (const TruthSample& s : track.samples) t_ref += s.time_s;
+    t_ref /= static_cast<double>(track.samples.size());  // centred time: better conditioned
+    addSchurComplement<6>(sites, track.samples, t_ref, model, info);
+  }
+  return info;
+}
+
+}  // namespace radreg

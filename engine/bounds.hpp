@@ -1,0 +1,39 @@
+// Cramer-Rao lower bounds on the biases: static (target position free at every scan) and
+// dynamic (each target on a constant-velocity line) (docs/model.md, eqs. 10-11).
+#pragma once
+
+#include <vector>
+
+#include "radreg/engine/bias_model.hpp"
+#include "radreg/engine/information.hpp"
+#include "radreg/engine/network.hpp"
+
+namespace radreg {
+
+/// One true observation: radar `radar` sees the target at ENU `position` at `time_s`.
+struct TruthSample {
+  RadarIndex radar = 0;
+  double time_s = 0.0;
+  Vec3 position = Vec3::Zero();
+};
+
+/// Every true observation of one target. Samples sharing a time form one target-scan.
+struct TruthTrack {
+  std::vector<TruthSample> samples;
+};
+
+/// Fisher information on all radars' biases when each target-scan's position is a free
+/// parameter: per target-scan, the Schur complement of the position block (eq. 10). For two
+/// radars this equals the pseudo-measurement information, so the seed's method can reach it.
+BiasInformation staticCrlbInformation(const std::vector<RadarSite>& sites,
+                                      const std::vector<TruthTrack>& tracks,
+                                      const BiasModel& model);
+
+/// Fisher information on the biases when each target flies a straight line at constant
+/// velocity with unknown initial position and velocity: per target, the Schur complement of
+/// its 6 motion parameters (eq. 11).
+BiasInformation dynamicCrlbInformation(const std::vector<RadarSite>& sites,
+                                       const std::vector<TruthTrack>& tracks,
+                                       const BiasModel& model);
+
+}  // namespace radreg

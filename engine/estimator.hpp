@@ -1,0 +1,45 @@
+// The interface every registration estimator implements: a stream of scans in, mergeable
+// information and a bias estimate out, readable at any time.
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+#include "radreg/engine/information.hpp"
+#include "radreg/engine/network.hpp"
+#include "radreg/engine/solver.hpp"
+
+namespace radreg {
+
+/// What happened to every report an estimator received: each one is used or rejected with a
+/// reason, so nothing is lost silently.
+struct IntakeCounts {
+  std::int64_t received = 0;
+  std::int64_t used = 0;
+  std::int64_t rejected_invalid = 0;        ///< Non-finite values or range <= 0.
+  std::int64_t rejected_unknown_radar = 0;  ///< Radar index outside the network.
+  std::int64_t rejected_unpaired = 0;       ///< No report of another radar for that target.
+  std::int64_t rejected_duplicate = 0;      ///< Two reports of one radar for one target.
+  std::int64_t rejected_not_in_unit = 0;    ///< Radar not handled by this estimator.
+
+  std::int64_t rejected() const {
+    return rejected_invalid + rejected_unknown_radar + rejected_unpaired + rejected_duplicate +
+           rejected_not_in_unit;
+  }
+  std::string summary() const;
+};
+
+class RegistrationEstimator {
+ public:
+  virtual ~RegistrationEstimator() = default;
+  /// Feeds one scan. Scans should come in time order; each is linearised at the estimate
+  /// current when it arrives.
+  virtual void addScan(const Scan& scan) = 0;
+  /// Information accumulated so far, mergeable with other estimators' over the same radars.
+  virtual BiasInformation information() const = 0;
+  /// Current estimate with covariance and observability.
+  virtual BiasEstimate estimate() const = 0;
+  virtual const IntakeCounts& intake() const = 0;
+};
+
+}  // namespace radreg

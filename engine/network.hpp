@@ -1,0 +1,38 @@
+// Plain data the engine consumes: radar sites and scans of polar reports.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "radreg/engine/types.hpp"
+
+namespace radreg {
+
+/// A radar of the network: where it is and how noisy it is.
+struct RadarSite {
+  std::string id;
+  Vec3 position = Vec3::Zero();  ///< ENU, m, in the common frame.
+  Vec3 sigma = Vec3::Ones();     ///< Noise std: range m, azimuth rad, elevation rad.
+};
+
+/// One polar report of one radar. `target` is the network-wide association label: reports of
+/// one scan with the same label are the same aircraft (given by association, or by the
+/// simulator's truth labels when association is not under test).
+struct Report {
+  RadarIndex radar = 0;
+  std::uint64_t target = 0;
+  Vec3 polar = Vec3::Zero();  ///< range m, azimuth rad (North, clockwise), elevation rad.
+};
+
+/// The reports that share one time of validity.
+struct Scan {
+  double time_s = 0.0;
+  std::vector<Report> reports;
+};
+
+/// Checks a radar list: non-empty, unique non-empty ids, finite positions, positive finite
+/// sigmas. Throws InputError naming the field ("radars[1].sigma.range") and the value.
+void validateSites(const std::vector<RadarSite>& sites);
+
+}  // namespace radreg

@@ -1,0 +1,150 @@
+#include "radreg/engine/pairwise_estimator.hpp"
+
+#include <Eigen/Cholesky>
+#include <Eigen/LU>
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+
+#include "radreg/engine/error.hpp"
+#include "radreg/engine/geometry.hpp"
+
+namespace radreg {
+
+const char* toString(JacobianPoint p) {
+  return p == JacobianPoint::kFused ? "fused" : "measured";
+}
+
+PairwiseOptions PairwiseOptions::seedLiteral() {
+  PairwiseOptions o;
+  o.jacobian = JacobianPoint::kMeasured;
+  o.relinearize = false;
+  return o;
+}
+
+void PairwiseOptions::validate() const { observability.validate(); }
+
+PairwiseEstimator::PairwiseEstimator(std::vector<RadarSite> sites,
+                                     std::pair<RadarIndex, RadarIndex> pair,
+                                     std::shared_ptr<const BiasModel> model,
+                                     PairwiseOptions options)
+    : sites_(std::move(sites)),
+      a_(pair.first),
+      b_(pair.second),
+      model_(std::move(model)),
+      options_(options) {
+  validateSites(sites_);
+  options_.validate();
+  const auto n = static_cast<RadarIndex>(sites_.size());
+  if (a_ < 0 || a_ >= n || b_ < 0 || b_ >= n || a_ == b_)
+    throw InputError("pair", "radar indices (" + std::to_string(a_) + ", " + std::to_string(b_) +
+                                 ") must be two different radars of " + std::to_string(n));
+  if (!model_) throw InputError("model", "a bias model is required");
+}
+
+void PairwiseEstimator::addPair(const Vec3& polar_a, const Vec3& polar_b) {
+  const RadarSite& sa = sites_[a_];
+  const RadarSite& sb = sites_[b_];
+  // Eq. 4: converted, bias-corrected reports at the current linearisation point.
+  Mat3B J_ca_b, J_cb_b;
+  const Vec3 ca = model_->correct(polar_a, b_lin_.head<kBiasDim>(), &J_ca_b);
+  const Vec3 cb = model_->correct(polar_b, b_lin_.tail<kBiasDim>(), &J_cb_b);
+  Mat3 Ja, Jb;
+  const Vec3 pa = sa.position + enuFromPolar(ca, &Ja);
+  const Vec3 pb = sb.position + enuFromPolar(cb, &Jb);
+  Mat3 Ra = convertedCovariance(Ja, sa.sigma);
+  Mat3 Rb = convertedCovariance(Jb, sb.sigma);
+  if (options_.jacobian == JacobianPoint::kFused) {
+    // Eq. 7: the fused position's error is uncorrelated with z_a - z_b, so Jacobians taken
+    // there do not correlate H with the pseudo-measurement noise (Pitfall 1).
+    const Vec3 pf = pa + Ra * (Ra + Rb).ldlt().solve(pb - pa);
+    Ja = jacobianEnuPolarAt(pf - sa.position);
+    Jb = jacobianEnuPolarAt(pf - sb.position);
+    Ra = convertedCovariance(Ja, sa.sigma);
+    Rb = convertedCovariance(Jb, sb.sigma);
+  }
+  // Eq. 5: r = z_a - z_b = H (b - b_lin) + v, H = [-dz_a/db_a, dz_b/db_b], cov(v) = Ra + Rb.
+  Mat36 H;
+  H.leftCols<kBiasDim>().noalias() = -Ja * J_ca_b;
+  H.rightCols<kBiasDim>().noalias() = Jb * J_cb_b;
+  const Mat3 W = (Ra + Rb).inverse();
+  const Vec3 z = (pa - pb) + H * b_lin_;  // eq. 6, absolute form
+  const Mat63 HtW = H.transpose() * W;
+  Y_.noalias() += HtW * H;
+  y_.noalias() += HtW * z;
+  ++measurements_;
+}
+
+void PairwiseEstimator::addScan(const Scan& scan) {
+  const auto n = static_cast<RadarIndex>(sites_.size());
+  order_.clear();
+  for (std::size_t i = 0; i < scan.reports.size(); ++i) {
+    const Report& rep = scan.reports[i];
+    ++intake_.received;
+    if (rep.radar < 0 || rep.radar >= n) {
+      ++intake_.rejected_unknown_radar;
+    } else if (!rep.polar.allFinite() || !(rep.polar[kRange] > 0.0)) {
+      ++intake_.rejected_invalid;
+    } else if (rep.radar != a_ && rep.radar != b_) {
+      ++intake_.rejected_not_in_unit;
+    } else {
+      order_.emplace_back(rep.target, static_cast<std::int32_t>(i));
+    }
+  }
+  std::sort(order_.begin(), order_.end());
+  for (std::size_t g = 0; g < order_.size();) {
+    std::size_t end = g;
+    int count_a = 0, count_b = 0, ia = -1, ib = -1;
+    while (end < order_.size() && order_[end].first == order_[g].first) {
+      const int idx = order_[end].second;
+      if (scan.reports[idx].radar == a_) {
+        ++count_a;
+        ia = idx;
+      } else {
+        ++count_b;
+        ib = idx;
+      }
+      ++end;
+    }
+    const auto group = static_cast<std::int64_t>(end - g);
+    if (count_a > 1 || count_b > 1) {
+      intake_.rejected_duplicate += group;  // ambiguous: which report is the target?
+    } else if (count_a == 1 && count_b == 1) {
+      addPair(scan.reports[ia].polar, scan.reports[ib].polar);
+      intake_.used += 2;
+    } else {
+      intake_.rejected_unpaired += group;
+    }
+    g = end;
+  }
+  if (options_.relinearize) updateLinearizationPoint();
+}
+
+void PairwiseEstimator::updateLinearizationPoint() {
+  BiasInformation pair_info(2);
+  pair_info.Y = Y_;
+  pair_info.y = y_;
+  const BiasEstimate est = solveBias(pair_info, {sites_[a_], sites_[b_]}, options_.observability);
+  if (est.status == SolveStatus::kNoData) return;
+  b_lin_ = est.mean;  // minimum-norm where a direction is unobservable
+}
+
+BiasInformation PairwiseEstimator::information() const {
+  BiasInformation info(static_cast<int>(sites_.size()));
+  const int oa = biasOffset(a_), ob = biasOffset(b_);
+  constexpr int d = kBiasDim;
+  info.Y.block<d, d>(oa, oa) = Y_.topLeftCorner<d, d>();
+  info.Y.block<d, d>(oa, ob) = Y_.topRightCorner<d, d>();
+  info.Y.block<d, d>(ob, oa) = Y_.bottomLeftCorner<d, d>();
+  info.Y.block<d, d>(ob, ob) = Y_.bottomRightCorner<d, d>();
+  info.y.segment<d>(oa) = y_.head<d>();
+  info.y.segment<d>(ob) = y_.tail<d>();
+  info.measurements = measurements_;
+  return info;
+}
+
+BiasEstimate PairwiseEstimator::estimate() const {
+  return solveBias(information(), sites_, options_.observability);
+}
+
+}  // namespace radreg

@@ -1,0 +1,122 @@
+#include "radreg/engine/solver.hpp"
+
+#include <Eigen/Eigenvalues>
+#include <cassert>
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+#include "radreg/engine/error.hpp"
+
+namespace radreg {
+
+void ObservabilityOptions::validate() const {
+  auto bad = [](const char* field, double v, const char* what) {
+    std::ostringstream os;
+    os << what << ", got " << v;
+    throw InputError(std::string("observability.") + field, os.str());
+  };
+  if (!(rank_tolerance > 0.0 && rank_tolerance < 1.0))
+    bad("rank_tolerance", rank_tolerance, "must be in (0, 1)");
+  if (!(max_sigma_over_noise > 0.0)) bad("max_sigma_over_noise", max_sigma_over_noise, "must be > 0");
+  if (!(min_significance >= 0.0 && std::isfinite(min_significance)))
+    bad("min_significance", min_significance, "must be finite and >= 0");
+}
+
+const char* toString(SolveStatus s) {
+  switch (s) {
+    case SolveStatus::kNoData:
+      return "no-data";
+    case SolveStatus::kUnobservable:
+      return "unobservable";
+    case SolveStatus::kPartiallyObservable:
+      return "partially-observable";
+    case SolveStatus::kObservable:
+      return "observable";
+  }
+  return "unknown";
+}
+
+BiasVec BiasEstimate::radarBias(RadarIndex r) const {
+  return mean.segment<kBiasDim>(biasOffset(r));
+}
+
+BiasVec BiasEstimate::appliedBias(RadarIndex r) const {
+  BiasVec b = radarBias(r);
+  for (int k = 0; k < kBiasDim; ++k)
+    if (!applied[biasOffset(r) + k]) b[k] = 0.0;
+  return b;
+}
+
+std::string BiasEstimate::briefReport() const {
+  int n_applied = 0, n_observable = 0;
+  for (std::size_t i = 0; i < applied.size(); ++i) {
+    n_applied += applied[i] ? 1 : 0;
+    n_observable += observable[i] ? 1 : 0;
+  }
+  std::ostringstream os;
+  os << toString(status) << ", rank " << rank << "/" << mean.size() << ", condition ";
+  if (std::isfinite(condition))
+    os << condition;
+  else
+    os << "inf";
+  os << ", " << n_observable << " components observable, " << n_applied << " applied";
+  return os.str();
+}
+
+BiasEstimate solveBias(const BiasInformation& info, const std::vector<RadarSite>& sites,
+                       const ObservabilityOptions& options) {
+  const int n = info.dim();
+  assert(static_cast<int>(sites.size()) == info.numRadars());
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  BiasEstimate est;
+  est.mean = VecX::Zero(n);
+  est.covariance = MatX::Zero(n, n);
+  est.sigma = VecX::Constant(n, kInf);
+  est.observable.assign(n, false);
+  est.applied.assign(n, false);
+  est.condition = kInf;
+
+  // Eq. 8: normalise by the sensor sigmas, Yn = S Y S with S = diag(sigma).
+  VecX scale(n);
+  for (int r = 0; r < info.numRadars(); ++r) scale.segment<kBiasDim>(biasOffset(r)) = sites[r].sigma;
+  const MatX Yn = scale.asDiagonal() * info.Y * scale.asDiagonal();
+  const VecX yn = scale.cwiseProduct(info.y);
+
+  Eigen::SelfAdjointEigenSolver<MatX> eig(Yn);
+  const VecX& lambda = eig.eigenvalues();  // ascending
+  const double lmax = n > 0 ? lambda[n - 1] : 0.0;
+  if (!(lmax > 0.0) || !std::isfinite(lmax)) return est;
+
+  const double cutoff = options.rank_tolerance * lmax;
+  int first = 0;
+  while (first < n && lambda[first] <= cutoff) ++first;
+  est.rank = n - first;
+  const MatX V = eig.eigenvectors().rightCols(est.rank);
+  const MatX Pn = V * lambda.tail(est.rank).cwiseInverse().asDiagonal() * V.transpose();
+  const VecX bn = Pn * yn;
+  if (first == 0) est.condition = lmax / lambda[0];
+
+  est.mean = scale.cwiseProduct(bn);
+  est.covariance = scale.asDiagonal() * Pn * scale.asDiagonal();
+  // A component is observable when its unit vector has no projection on the null space.
+  const MatX Vnull = eig.eigenvectors().leftCols(first);
+  int n_obs = 0;
+  for (int i = 0; i < n; ++i) {
+    const double leak = first > 0 ? Vnull.row(i).squaredNorm() : 0.0;
+    if (leak > 1e-6) continue;
+    est.observable[i] = true;
+    ++n_obs;
+    est.sigma[i] = std::sqrt(est.covariance(i, i));
+    // Eq. 9: apply only a correction that is both precise and significant.
+    const bool precise = est.sigma[i] <= options.max_sigma_over_noise * scale[i];
+    const bool significant = std::abs(est.mean[i]) >= options.min_significance * est.sigma[i];
+    est.applied[i] = precise && significant;
+  }
+  est.status = n_obs == n   ? SolveStatus::kObservable
+               : n_obs == 0 ? SolveStatus::kUnobservable
+                            : SolveStatus::kPartiallyObservable;
+  return est;
+}
+
+}  // namespace radreg

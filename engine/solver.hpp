@@ -1,0 +1,62 @@
+// Solving merged bias information: estimate, covariance, observability and the decision what
+// to apply (docs/model.md, eqs. 8-9).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "radreg/engine/information.hpp"
+#include "radreg/engine/network.hpp"
+
+namespace radreg {
+
+/// When a component counts as observable and when its estimate is applied (Pitfall 3).
+struct ObservabilityOptions {
+  /// Eigenvalues of the noise-normalised information below this fraction of the largest one are
+  /// treated as zero (an unobservable direction). Default 1e-9.
+  double rank_tolerance = 1e-9;
+  /// A component is applied only if its posterior sigma is at most this multiple of the
+  /// sensor's noise sigma of that component: a correction less certain than one report
+  /// would add more error than it removes on unbiased radars. Default 1.0.
+  double max_sigma_over_noise = 1.0;
+  /// A component is applied only if |estimate| >= this many posterior sigmas: a bias that the
+  /// data cannot tell from zero is not applied, so an unbiased radar is not made worse.
+  /// Default 3.0 (0.27 % false applications on an unbiased component).
+  double min_significance = 3.0;
+
+  /// Throws InputError naming the bad option.
+  void validate() const;
+};
+
+enum class SolveStatus {
+  kNoData,               ///< No information at all.
+  kUnobservable,         ///< Information, but no single component is observable.
+  kPartiallyObservable,  ///< Some components observable, some not (gauge freedom).
+  kObservable,           ///< The information matrix has full rank.
+};
+const char* toString(SolveStatus s);
+
+/// Network-wide bias solution. Vectors are indexed like BiasInformation (radar-major).
+struct BiasEstimate {
+  SolveStatus status = SolveStatus::kNoData;
+  VecX mean;              ///< Minimum-norm estimate in the observable subspace.
+  MatX covariance;        ///< Pseudo-inverse of the information (finite only where observable).
+  VecX sigma;             ///< Posterior std per component; +inf where unobservable.
+  std::vector<bool> observable;
+  std::vector<bool> applied;  ///< Per-component decision of ObservabilityOptions.
+  int rank = 0;
+  double condition = 0.0;  ///< Of the noise-normalised information; +inf if rank-deficient.
+
+  BiasVec radarBias(RadarIndex r) const;
+  /// The estimate with components that are not applied set to zero: what compensation uses.
+  BiasVec appliedBias(RadarIndex r) const;
+  /// One line: status, rank, condition, components applied.
+  std::string briefReport() const;
+};
+
+/// Solves `info` with components normalised by the sensors' noise sigmas, so that rank and
+/// condition compare metres with radians fairly (eq. 8), and applies the decision rule (eq. 9).
+BiasEstimate solveBias(const BiasInformation& info, const std::vector<RadarSite>& sites,
+                       const ObservabilityOptions& options = {});
+
+}  // namespace radreg

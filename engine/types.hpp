@@ -1,0 +1,44 @@
+// Fixed-size Eigen aliases and named component indices used across radreg.
+#pragma once
+
+#include <Eigen/Core>
+
+#include <cstddef>
+#include <cstdint>
+
+namespace radreg {
+
+using Vec3 = Eigen::Matrix<double, 3, 1>;
+using Vec6 = Eigen::Matrix<double, 6, 1>;
+using Mat3 = Eigen::Matrix<double, 3, 3>;
+using Mat6 = Eigen::Matrix<double, 6, 6>;
+using Mat36 = Eigen::Matrix<double, 3, 6>;
+using Mat63 = Eigen::Matrix<double, 6, 3>;
+using VecX = Eigen::VectorXd;
+using MatX = Eigen::MatrixXd;
+
+/// Components of a polar report (range, azimuth, elevation) and of the additive bias.
+inline constexpr int kRange = 0;
+inline constexpr int kAzimuth = 1;
+inline constexpr int kElevation = 2;
+inline constexpr int kPolarDim = 3;
+
+/// Components of a position in the common East-North-Up frame.
+inline constexpr int kEast = 0;
+inline constexpr int kNorth = 1;
+inline constexpr int kUp = 2;
+
+/// Number of bias terms per radar. The estimators are written against BiasModel and this
+/// constant, so a model with more terms (range gain, time offset) changes this number, not them.
+inline constexpr int kBiasDim = 3;
+using BiasVec = Eigen::Matrix<double, kBiasDim, 1>;
+using Mat3B = Eigen::Matrix<double, 3, kBiasDim>;
+
+/// Index of a radar in the network (position in the radar list).
+using RadarIndex = std::int32_t;
+
+inline constexpr double kPi = 3.14159265358979323846;
+inline constexpr double kDegToRad = kPi / 180.0;
+inline constexpr double kRadToDeg = 180.0 / kPi;
+
+}  // namespace radreg

@@ -1,0 +1,253 @@
+#include "radreg/sim/monte_carlo.hpp"
+
+#include <oneapi/tbb/blocked_range.h>
+#include <oneapi/tbb/parallel_for.h>
+#include <oneapi/tbb/task_arena.h>
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <limits>
+#include <memory>
+#include <sstream>
+
+#include "radreg/engine/bounds.hpp"
+#include "radreg/engine/compensation.hpp"
+#include "radreg/engine/error.hpp"
+#include "radreg/engine/geometry.hpp"
+#include "radreg/engine/solver.hpp"
+#include "radreg/sim/simulator.hpp"
+
+namespace radreg::sim {
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+struct RunResult {
+  BiasEstimate final_estimate;
+  double nees = kNaN;
+  MatX series;  // scans x dim, error / sigma, NaN where unobservable
+  VecX raw_sq, comp_sq;  // per radar: sum of squared position errors
+  Eigen::VectorXi reports;  // per radar
+  IntakeCounts intake;
+};
+
+RunResult runOnce(const Scenario& scenario, const MonteCarloOptions& options,
+                  const std::shared_ptr<const BiasModel>& model, const VecX& truth,
+                  const VecX& noise_sigma, std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  const SimulatedRun data = simulateRun(scenario, *model, rng);
+  const auto sites = scenario.sites();
+  const int m = static_cast<int>(sites.size());
+  PairwiseEstimator est(sites, {0, 1}, model, options.estimator);
+  RunResult out;
+  const int dim = kBiasDim * m;
+  if (options.time_series) out.series = MatX::Constant(static_cast<int>(data.scans.size()), dim, kNaN);
+  for (std::size_t k = 0; k < data.scans.size(); ++k) {
+    est.addScan(data.scans[k]);
+    if (!options.time_series) continue;
+    const BiasEstimate e = est.estimate();
+    for (int i = 0; i < dim; ++i)
+      if (e.observable[i])
+        out.series(static_cast<int>(k), i) = (e.mean[i] - truth[i]) / noise_sigma[i];
+  }
+  out.final_estimate = est.estimate();
+  out.intake = est.intake();
+  if (out.final_estimate.status == SolveStatus::kObservable)
+    out.nees = nees(out.final_estimate.mean - truth, out.final_estimate.covariance);
+
+  // Position error of raw and compensated reports against truth, per radar.
+  out.raw_sq = VecX::Zero(m);
+  out.comp_sq = VecX::Zero(m);
+  out.reports = Eigen::VectorXi::Zero(m);
+  for (std::size_t k = 0; k < data.scans.size(); ++k) {
+    const Scan& scan = data.scans[k];
+    for (std::size_t i = 0; i < scan.reports.size(); ++i) {
+      const Report& rep = scan.reports[i];
+      const Vec3& p = data.truth[k].positions[i];
+      const Vec3& s = sites[rep.radar].position;
+      const Vec3 comp = compensateReport(*model, out.final_estimate, rep);
+      out.raw_sq[rep.radar] += (s + enuFromPolar(rep.polar) - p).squaredNorm();
+      out.comp_sq[rep.radar] += (s + enuFromPolar(comp) - p).squaredNorm();
+      ++out.reports[rep.radar];
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+Bounds computeBounds(const Scenario& scenario, const BiasModel& model) {
+  const auto sites = scenario.sites();
+  const auto tracks = scenario.truthTracks();
+  Bounds b;
+  const BiasEstimate s = solveBias(staticCrlbInformation(sites, tracks, model), sites);
+  const BiasEstimate d = solveBias(dynamicCrlbInformation(sites, tracks, model), sites);
+  b.static_sigma = s.sigma;
+  b.dynamic_sigma = d.sigma;
+  b.static_status = s.status;
+  b.dynamic_status = d.status;
+  return b;
+}
+
+void MonteCarloOptions::validate() const {
+  if (runs < 1) throw InputError("runs", "must be >= 1, got " + std::to_string(runs));
+  if (threads < 0) throw InputError("threads", "must be >= 0, got " + std::to_string(threads));
+  estimator.validate();
+}
+
+const char* toString(MonteCarloStatus s) {
+  switch (s) {
+    case MonteCarloStatus::kOk:
+      return "ok";
+    case MonteCarloStatus::kPartiallyObservable:
+      return "partially-observable";
+    case MonteCarloStatus::kUnobservable:
+      return "unobservable";
+  }
+  return "unknown";
+}
+
+std::string MonteCarloSummary::briefReport() const {
+  std::ostringstream os;
+  os << scenario << ": " << toString(status) << ", " << runs << " runs, seed " << seed
+     << ", jacobian " << toString(estimator.jacobian);
+  if (nees_runs > 0) {
+    os << ", NEES " << nees_mean << " (dof " << nees_dof << ", 95% [" << nees_interval95.lo << ", "
+       << nees_interval95.hi << "] over " << nees_runs << " runs"
+       << (nees_interval95.contains(nees_mean) ? ", consistent)" : ", INCONSISTENT)");
+  } else {
+    os << ", NEES n/a (no fully observable run)";
+  }
+  return os.str();
+}
+
+MonteCarloSummary runMonteCarlo(const Scenario& scenario, const MonteCarloOptions& options,
+                                const ProgressFn& progress) {
+  scenario.validate();
+  options.validate();
+  if (scenario.radars.size() != 2)
+    throw InputError("radars", "the pairwise estimator registers exactly 2 radars, got " +
+                                   std::to_string(scenario.radars.size()));
+  auto model = std::make_shared<const AdditivePolarBias>();
+  const auto sites = scenario.sites();
+  const int m = static_cast<int>(sites.size());
+  const int dim = kBiasDim * m;
+  const VecX truth = scenario.trueBias();
+  VecX noise_sigma(dim);
+  for (int r = 0; r < m; ++r) noise_sigma.segment<kBiasDim>(biasOffset(r)) = sites[r].sigma;
+  const std::uint64_t seed = options.seed.value_or(scenario.seed);
+
+  std::vector<RunResult> results(static_cast<std::size_t>(options.runs));
+  std::atomic<int> done{0};
+  auto one = [&](int k) {
+    results[static_cast<std::size_t>(k)] =
+        runOnce(scenario, options, model, truth, noise_sigma, runSeed(seed, static_cast<std::uint64_t>(k)));
+    const int n = ++done;
+    if (progress) progress(n, options.runs);
+  };
+  if (options.threads == 1) {
+    for (int k = 0; k < options.runs; ++k) one(k);  // serial path, no scheduler
+  } else {
+    tbb::task_arena arena(options.threads == 0 ? tbb::task_arena::automatic : options.threads);
+    arena.execute([&] {
+      tbb::parallel_for(tbb::blocked_range<int>(0, options.runs), [&](const tbb::blocked_range<int>& r) {
+        for (int k = r.begin(); k != r.end(); ++k) one(k);
+      });
+    });
+  }
+
+  // Reductions in run order: identical for any thread count.
+  MonteCarloSummary sum;
+  sum.scenario = scenario.name;
+  sum.runs = options.runs;
+  sum.seed = seed;
+  sum.estimator = options.estimator;
+  const Bounds bounds = computeBounds(scenario, *model);
+  VecX sum_est = VecX::Zero(dim), sum_sq = VecX::Zero(dim), sum_sig = VecX::Zero(dim);
+  Eigen::VectorXi n_obs = Eigen::VectorXi::Zero(dim), n_app = Eigen::VectorXi::Zero(dim);
+  VecX raw_sq = VecX::Zero(m), comp_sq = VecX::Zero(m);
+  Eigen::VectorXi reports = Eigen::VectorXi::Zero(m);
+  double nees_sum = 0.0;
+  for (const RunResult& r : results) {
+    const BiasEstimate& e = r.final_estimate;
+    ++sum.final_status_counts[static_cast<std::size_t>(e.status)];
+    for (int i = 0; i < dim; ++i) {
+      if (!e.observable[i]) continue;
+      ++n_obs[i];
+      sum_est[i] += e.mean[i];
+      sum_sq[i] += (e.mean[i] - truth[i]) * (e.mean[i] - truth[i]);
+      sum_sig[i] += e.sigma[i];
+      n_app[i] += e.applied[i] ? 1 : 0;
+    }
+    if (std::isfinite(r.nees)) {
+      nees_sum += r.nees;
+      ++sum.nees_runs;
+    }
+    raw_sq += r.raw_sq;
+    comp_sq += r.comp_sq;
+    reports += r.reports;
+    sum.intake.received += r.intake.received;
+    sum.intake.used += r.intake.used;
+    sum.intake.rejected_invalid += r.intake.rejected_invalid;
+    sum.intake.rejected_unknown_radar += r.intake.rejected_unknown_radar;
+    sum.intake.rejected_unpaired += r.intake.rejected_unpaired;
+    sum.intake.rejected_duplicate += r.intake.rejected_duplicate;
+    sum.intake.rejected_not_in_unit += r.intake.rejected_not_in_unit;
+  }
+  sum.nees_dof = dim;
+  if (sum.nees_runs > 0) {
+    sum.nees_mean = nees_sum / sum.nees_runs;
+    sum.nees_interval95 = meanNeesInterval(dim, sum.nees_runs);
+  }
+  for (int r = 0; r < m; ++r) {
+    RadarStats rs;
+    rs.id = sites[r].id;
+    for (int k = 0; k < kBiasDim; ++k) {
+      const int i = biasOffset(r) + k;
+      ComponentStats& c = rs.components[k];
+      c.truth = truth[i];
+      c.observable_runs = n_obs[i];
+      c.crlb_over_sigma = bounds.static_sigma[i] / noise_sigma[i];
+      c.crlb_dynamic_over_sigma = bounds.dynamic_sigma[i] / noise_sigma[i];
+      c.applied_fraction = static_cast<double>(n_app[i]) / options.runs;
+      if (n_obs[i] > 0) {
+        c.mean_estimate = sum_est[i] / n_obs[i];
+        c.rms_error = std::sqrt(sum_sq[i] / n_obs[i]);
+        c.rms_over_sigma = c.rms_error / noise_sigma[i];
+        c.mean_sigma_over_sigma = sum_sig[i] / n_obs[i] / noise_sigma[i];
+      } else {
+        c.mean_estimate = c.rms_error = c.rms_over_sigma = c.mean_sigma_over_sigma = kNaN;
+      }
+    }
+    rs.position_rms_raw_m = std::sqrt(raw_sq[r] / std::max(1, reports[r]));
+    rs.position_rms_compensated_m = std::sqrt(comp_sq[r] / std::max(1, reports[r]));
+    sum.radars.push_back(rs);
+  }
+  const int full = sum.final_status_counts[static_cast<std::size_t>(SolveStatus::kObservable)];
+  sum.status = full == options.runs ? MonteCarloStatus::kOk
+               : (n_obs.array() > 0).any() ? MonteCarloStatus::kPartiallyObservable
+                                           : MonteCarloStatus::kUnobservable;
+
+  if (options.time_series) {
+    const int scans = scenario.numScans();
+    for (int k = 0; k < scans; ++k) sum.scan_times_s.push_back(scenario.scanTime(k));
+    sum.rms_over_sigma_series = MatX::Constant(scans, dim, kNaN);
+    for (int k = 0; k < scans; ++k) {
+      for (int i = 0; i < dim; ++i) {
+        double s2 = 0.0;
+        int n = 0;
+        for (const RunResult& r : results) {
+          const double v = r.series(k, i);
+          if (std::isnan(v)) continue;
+          s2 += v * v;
+          ++n;
+        }
+        if (n > 0) sum.rms_over_sigma_series(k, i) = std::sqrt(s2 / n);
+      }
+    }
+  }
+  return sum;
+}
+
+}  // namespace radreg::sim

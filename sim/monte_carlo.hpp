@@ -1,0 +1,95 @@
+// Monte Carlo studies of the registration estimator on a scenario, on oneTBB.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "radreg/engine/bias_model.hpp"
+#include "radreg/engine/estimator.hpp"
+#include "radreg/engine/pairwise_estimator.hpp"
+#include "radreg/engine/statistics.hpp"
+#include "radreg/sim/scenario.hpp"
+
+namespace radreg::sim {
+
+/// Cramer-Rao bounds (posterior std per bias component, radar-major; +inf if unobservable).
+struct Bounds {
+  VecX static_sigma;
+  VecX dynamic_sigma;
+  SolveStatus static_status = SolveStatus::kNoData;
+  SolveStatus dynamic_status = SolveStatus::kNoData;
+};
+Bounds computeBounds(const Scenario& scenario, const BiasModel& model);
+
+struct MonteCarloOptions {
+  int runs = 100;                      ///< Number of runs, >= 1.
+  std::optional<std::uint64_t> seed;   ///< Default: the scenario's seed.
+  int threads = 0;                     ///< 0: all cores; 1: the serial path; else at most this many.
+  PairwiseOptions estimator;           ///< Default: Jacobian at the fused position, re-linearised.
+  bool time_series = true;             ///< Record the estimate after every scan (for figures).
+  /// Throws InputError naming the bad option.
+  void validate() const;
+};
+
+struct ComponentStats {
+  double truth = 0.0;            ///< True bias (m or rad).
+  double mean_estimate = 0.0;    ///< Over runs where the component was observable.
+  double rms_error = 0.0;        ///< RMS over those runs of (final estimate - truth).
+  double rms_over_sigma = 0.0;   ///< rms_error / sensor noise sigma.
+  double crlb_over_sigma = 0.0;  ///< Static CRLB std / sensor sigma.
+  double crlb_dynamic_over_sigma = 0.0;
+  double mean_sigma_over_sigma = 0.0;  ///< Reported posterior std / sensor sigma (mean).
+  double applied_fraction = 0.0;       ///< Runs whose decision rule applied the component.
+  int observable_runs = 0;
+};
+
+struct RadarStats {
+  std::string id;
+  std::array<ComponentStats, kBiasDim> components;
+  double position_rms_raw_m = 0.0;          ///< Reports against truth, uncompensated.
+  double position_rms_compensated_m = 0.0;  ///< With the applied final estimate removed.
+};
+
+enum class MonteCarloStatus {
+  kOk,                     ///< Every run ended fully observable.
+  kPartiallyObservable,    ///< Some runs or components were not observable.
+  kUnobservable,           ///< No run gave a usable estimate.
+};
+const char* toString(MonteCarloStatus s);
+
+struct MonteCarloSummary {
+  MonteCarloStatus status = MonteCarloStatus::kOk;
+  std::string scenario;
+  int runs = 0;
+  std::uint64_t seed = 0;
+  PairwiseOptions estimator;
+  std::vector<RadarStats> radars;
+  double nees_mean = 0.0;  ///< Over runs whose final estimate was fully observable.
+  int nees_dof = 0;
+  int nees_runs = 0;
+  Interval nees_interval95;
+  std::array<int, 4> final_status_counts{};  ///< Indexed by SolveStatus.
+  IntakeCounts intake;                       ///< Summed over runs.
+  std::vector<double> scan_times_s;
+  /// RMS over runs of (estimate after scan k - truth) / sigma; rows scans, columns components
+  /// (radar-major). NaN where no run was observable yet.
+  MatX rms_over_sigma_series;
+
+  /// One line: status, runs, NEES against its interval.
+  std::string briefReport() const;
+};
+
+/// Called after each finished run with the number finished so far; from worker threads.
+using ProgressFn = std::function<void(int done, int total)>;
+
+/// Runs `options.runs` independent simulations and estimations. Run k uses its own random
+/// stream runSeed(seed, k) and results are reduced in run order, so the summary is identical
+/// for any thread count.
+MonteCarloSummary runMonteCarlo(const Scenario& scenario, const MonteCarloOptions& options,
+                                const ProgressFn& progress = {});
+
+}  // namespace radreg::sim

@@ -1,0 +1,256 @@
+#include "radreg/sim/scenario_io.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <fstream>
+#include <initializer_list>
+#include <iomanip>
+#include <limits>
+#include <sstream>
+
+#include "radreg/engine/error.hpp"
+
+namespace radreg::sim {
+namespace {
+
+// Walks the YAML tree keeping the path of the current field, so that every error names it.
+class Reader {
+ public:
+  explicit Reader(std::string source) : source_(std::move(source)) {}
+
+  [[noreturn]] void error(const YAML::Node& node, const std::string& field,
+                          const std::string& what) const {
+    std::ostringstream os;
+    os << source_;
+    if (node.IsDefined() && !node.IsNull() && node.Mark().line >= 0)
+      os << ":" << node.Mark().line + 1;
+    os << ": " << field << ": " << what;
+    throw InputError(field, os.str(), InputError::Verbatim{});
+  }
+
+  static std::string show(const YAML::Node& node) {
+    if (!node.IsDefined()) return "(missing)";
+    if (node.IsNull()) return "null";
+    if (node.IsScalar()) return "'" + node.Scalar() + "'";
+    std::ostringstream os;
+    os << YAML::Dump(node);
+    std::string s = os.str();
+    for (char& c : s)
+      if (c == '\n') c = ' ';
+    return s;
+  }
+
+  void checkKeys(const YAML::Node& map, const std::string& field,
+                 std::initializer_list<const char*> allowed) const {
+    if (!map.IsMap()) error(map, field, "must be a mapping, got " + show(map));
+    for (const auto& kv : map) {
+      const std::string key = kv.first.as<std::string>();
+      bool ok = false;
+      for (const char* a : allowed) ok = ok || key == a;
+      if (!ok) {
+        std::string list;
+        for (const char* a : allowed) list += std::string(list.empty() ? "" : ", ") + a;
+        error(kv.first, join(field, key), "unknown key '" + key + "' (allowed: " + list + ")");
+      }
+    }
+  }
+
+  static std::string join(const std::string& field, const std::string& key) {
+    return field.empty() ? key : field + "." + key;
+  }
+
+  YAML::Node required(const YAML::Node& map, const std::string& field, const char* key) const {
+    YAML::Node n = map[key];
+    if (!n.IsDefined() || n.IsNull()) error(map, join(field, key), "is required");
+    return n;
+  }
+
+  double number(const YAML::Node& node, const std::string& field) const {
+    if (!node.IsScalar()) error(node, field, "must be a number, got " + show(node));
+    double v = 0.0;
+    if (!YAML::convert<double>::decode(node, v))
+      error(node, field, "must be a number, got " + show(node));
+    if (!std::isfinite(v)) error(node, field, "must be finite, got " + show(node));
+    return v;
+  }
+
+  double positive(const YAML::Node& node, const std::string& field) const {
+    const double v = number(node, field);
+    if (!(v > 0.0)) error(node, field, "must be > 0, got " + show(node));
+    return v;
+  }
+
+  std::string text(const YAML::Node& node, const std::string& field) const {
+    if (!node.IsScalar() || node.Scalar().empty())
+      error(node, field, "must be a non-empty string, got " + show(node));
+    return node.Scalar();
+  }
+
+  Vec3 vec3(const YAML::Node& node, const std::string& field) const {
+    if (!node.IsSequence() || node.size() != 3)
+      error(node, field, "must be a list of 3 numbers, got " + show(node));
+    Vec3 v;
+    for (int i = 0; i < 3; ++i)
+      v[i] = number(node[i], field + "[" + std::to_string(i) + "]");
+    return v;
+  }
+
+  std::uint64_t seed(const YAML::Node& node, const std::string& field) const {
+    const double v = number(node, field);
+    if (v < 0.0 || v != std::floor(v) || v > 9007199254740992.0)
+      error(node, field, "must be a whole number >= 0, got " + show(node));
+    return static_cast<std::uint64_t>(v);
+  }
+
+  const std::string& source() const { return source_; }
+
+ private:
+  std::string source_;
+};
+
+}  // namespace
+
+Scenario parseScenario(const std::string& text, const std::string& source) {
+  Reader rd(source);
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    throw InputError("(file)",
+                     source + ":" + std::to_string(e.mark.line + 1) + ": not valid YAML/JSON: " + e.msg,
+                     InputError::Verbatim{});
+  }
+  if (!root.IsDefined() || root.IsNull()) rd.error(root, "(file)", "is empty");
+  rd.checkKeys(root, "", {"name", "period_s", "duration_s", "seed", "radars", "targets"});
+
+  Scenario sc;
+  sc.name = rd.text(rd.required(root, "", "name"), "name");
+  sc.period_s = rd.positive(rd.required(root, "", "period_s"), "period_s");
+  sc.duration_s = rd.positive(rd.required(root, "", "duration_s"), "duration_s");
+  if (sc.duration_s < sc.period_s)
+    rd.error(root["duration_s"], "duration_s",
+             "must be >= period_s (" + rd.show(root["period_s"]) + "), got " +
+                 rd.show(root["duration_s"]));
+  if (root["seed"].IsDefined()) sc.seed = rd.seed(root["seed"], "seed");
+
+  const YAML::Node radars = rd.required(root, "", "radars");
+  if (!radars.IsSequence() || radars.size() == 0)
+    rd.error(radars, "radars", "must be a non-empty list, got " + rd.show(radars));
+  for (std::size_t i = 0; i < radars.size(); ++i) {
+    const std::string f = "radars[" + std::to_string(i) + "]";
+    const YAML::Node r = radars[i];
+    rd.checkKeys(r, f, {"id", "position_m", "sigma", "bias"});
+    RadarSpec spec;
+    spec.id = rd.text(rd.required(r, f, "id"), f + ".id");
+    for (const RadarSpec& other : sc.radars)
+      if (other.id == spec.id) rd.error(r["id"], f + ".id", "duplicate id '" + spec.id + "'");
+    spec.position = rd.vec3(rd.required(r, f, "position_m"), f + ".position_m");
+    const YAML::Node sg = rd.required(r, f, "sigma");
+    const std::string fs = f + ".sigma";
+    rd.checkKeys(sg, fs, {"range_m", "azimuth_deg", "elevation_deg"});
+    spec.sigma[kRange] = rd.positive(rd.required(sg, fs, "range_m"), fs + ".range_m");
+    spec.sigma[kAzimuth] =
+        rd.positive(rd.required(sg, fs, "azimuth_deg"), fs + ".azimuth_deg") * kDegToRad;
+    spec.sigma[kElevation] =
+        rd.positive(rd.required(sg, fs, "elevation_deg"), fs + ".elevation_deg") * kDegToRad;
+    if (r["bias"].IsDefined()) {
+      const YAML::Node b = r["bias"];
+      const std::string fb = f + ".bias";
+      rd.checkKeys(b, fb, {"range_m", "azimuth_deg", "elevation_deg"});
+      if (b["range_m"].IsDefined()) spec.bias[kRange] = rd.number(b["range_m"], fb + ".range_m");
+      if (b["azimuth_deg"].IsDefined())
+        spec.bias[kAzimuth] = rd.number(b["azimuth_deg"], fb + ".azimuth_deg") * kDegToRad;
+      if (b["elevation_deg"].IsDefined())
+        spec.bias[kElevation] = rd.number(b["elevation_deg"], fb + ".elevation_deg") * kDegToRad;
+    }
+    sc.radars.push_back(spec);
+  }
+
+  const YAML::Node targets = rd.required(root, "", "targets");
+  if (!targets.IsSequence() || targets.size() == 0)
+    rd.error(targets, "targets", "must be a non-empty list, got " + rd.show(targets));
+  for (std::size_t i = 0; i < targets.size(); ++i) {
+    const std::string f = "targets[" + std::to_string(i) + "]";
+    const YAML::Node t = targets[i];
+    rd.checkKeys(t, f, {"id", "position_m", "velocity_mps", "speed_kmh", "course_deg"});
+    TargetSpec spec;
+    spec.id = rd.text(rd.required(t, f, "id"), f + ".id");
+    for (const TargetSpec& other : sc.targets)
+      if (other.id == spec.id) rd.error(t["id"], f + ".id", "duplicate id '" + spec.id + "'");
+    spec.position = rd.vec3(rd.required(t, f, "position_m"), f + ".position_m");
+    const bool has_v = t["velocity_mps"].IsDefined();
+    const bool has_speed = t["speed_kmh"].IsDefined() || t["course_deg"].IsDefined();
+    if (has_v == has_speed)
+      rd.error(t, f, "give either velocity_mps or speed_kmh with course_deg, not both or none");
+    if (has_v) {
+      spec.velocity = rd.vec3(t["velocity_mps"], f + ".velocity_mps");
+    } else {
+      const double speed = rd.number(rd.required(t, f, "speed_kmh"), f + ".speed_kmh");
+      if (speed < 0.0) rd.error(t["speed_kmh"], f + ".speed_kmh", "must be >= 0, got " + rd.show(t["speed_kmh"]));
+      const double course = rd.number(rd.required(t, f, "course_deg"), f + ".course_deg");
+      // Course from North, clockwise, level flight.
+      const double v = speed / 3.6;
+      spec.velocity = Vec3(v * std::sin(course * kDegToRad), v * std::cos(course * kDegToRad), 0.0);
+    }
+    sc.targets.push_back(spec);
+  }
+  try {
+    sc.validate();  // cross-field rules shared with programmatic scenarios
+  } catch (const InputError& e) {
+    throw InputError(e.field(), source + ": " + e.what(), InputError::Verbatim{});
+  }
+  return sc;
+}
+
+Scenario loadScenario(const std::string& path) {
+  std::ifstream in(path);
+  if (!in)
+    throw InputError("(file)", path + ": cannot open the scenario file", InputError::Verbatim{});
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return parseScenario(ss.str(), path);
+}
+
+std::string toYaml(const Scenario& sc) {
+  YAML::Emitter out;
+  out.SetDoublePrecision(std::numeric_limits<double>::max_digits10);
+  out << YAML::BeginMap;
+  out << YAML::Key << "name" << YAML::Value << sc.name;
+  out << YAML::Key << "period_s" << YAML::Value << sc.period_s;
+  out << YAML::Key << "duration_s" << YAML::Value << sc.duration_s;
+  out << YAML::Key << "seed" << YAML::Value << sc.seed;
+  auto vec = [&](const Vec3& v) {
+    out << YAML::Flow << YAML::BeginSeq << v[0] << v[1] << v[2] << YAML::EndSeq;
+  };
+  auto polar = [&](const Vec3& v) {
+    out << YAML::Flow << YAML::BeginMap << YAML::Key << "range_m" << YAML::Value << v[kRange]
+        << YAML::Key << "azimuth_deg" << YAML::Value << v[kAzimuth] * kRadToDeg << YAML::Key
+        << "elevation_deg" << YAML::Value << v[kElevation] * kRadToDeg << YAML::EndMap;
+  };
+  out << YAML::Key << "radars" << YAML::Value << YAML::BeginSeq;
+  for (const RadarSpec& r : sc.radars) {
+    out << YAML::BeginMap << YAML::Key << "id" << YAML::Value << r.id;
+    out << YAML::Key << "position_m" << YAML::Value;
+    vec(r.position);
+    out << YAML::Key << "sigma" << YAML::Value;
+    polar(r.sigma);
+    out << YAML::Key << "bias" << YAML::Value;
+    polar(r.bias);
+    out << YAML::EndMap;
+  }
+  out << YAML::EndSeq;
+  out << YAML::Key << "targets" << YAML::Value << YAML::BeginSeq;
+  for (const TargetSpec& t : sc.targets) {
+    out << YAML::BeginMap << YAML::Key << "id" << YAML::Value << t.id;
+    out << YAML::Key << "position_m" << YAML::Value;
+    vec(t.position);
+    out << YAML::Key << "velocity_mps" << YAML::Value;
+    vec(t.velocity);
+    out << YAML::EndMap;
+  }
+  out << YAML::EndSeq << YAML::EndMap;
+  return std::string(out.c_str()) + "\n";
+}
+
+}  // namespace radreg::sim

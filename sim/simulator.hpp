@@ -1,0 +1,35 @@
+// Synthetic reports of a scenario: what a real network would produce, with the truth kept
+// beside the data for scoring only.
+#pragma once
+
+#include <cstdint>
+#include <random>
+#include <vector>
+
+#include "radreg/engine/bias_model.hpp"
+#include "radreg/engine/network.hpp"
+#include "radreg/sim/scenario.hpp"
+
+namespace radreg::sim {
+
+/// Seed of Monte Carlo run `run` of a study seeded with `seed`: a SplitMix64 mix, so that run
+/// k's data depend on (seed, k) only, never on the thread that runs it.
+std::uint64_t runSeed(std::uint64_t seed, std::uint64_t run);
+
+/// The truth beside one scan: the true ENU position for each report, in report order.
+struct ScanTruth {
+  std::vector<Vec3> positions;
+};
+
+/// One simulated run: the scans, and their truth.
+struct SimulatedRun {
+  std::vector<Scan> scans;
+  std::vector<ScanTruth> truth;
+};
+
+/// Simulates every scan of `scenario` with reports y = distort(h(p), b) + w, w ~ N(0, sigma^2)
+/// per component, drawn from `rng` in a fixed order (scan, radar, target, component).
+/// Report labels are target indices (truth association).
+SimulatedRun simulateRun(const Scenario& scenario, const BiasModel& model, std::mt19937_64& rng);
+
+}  // namespace radreg::sim

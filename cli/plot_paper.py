@@ -1,0 +1,63 @@
+#!/usr/bin/env python3
+"""Figures 3-8 of the seed paper from `radreg paper`'s paper_timeseries.csv.
+
+Usage: plot_paper.py OUT_DIR. Residual bias of radar R2 over its noise sigma against time,
+one solid curve per baseline (Jacobian at the fused position), the uncompensated level dashed.
+"""
+import csv
+import pathlib
+import sys
+from collections import defaultdict
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+FIGURES = [  # figure number, case, component, title
+    (3, "4.2", "range", "Sec. 4.2: residual range bias"),
+    (4, "4.2", "azimuth", "Sec. 4.2: residual azimuth bias"),
+    (5, "4.2", "elevation", "Sec. 4.2: residual elevation bias"),
+    (6, "4.3", "azimuth", "Sec. 4.3 (azimuth bias only): residual azimuth bias"),
+    (7, "4.3", "range", "Sec. 4.3 (azimuth bias only): spurious range bias"),
+    (8, "4.3", "elevation", "Sec. 4.3 (azimuth bias only): spurious elevation bias"),
+]
+
+
+def main(out_dir):
+    out = pathlib.Path(out_dir)
+    series = defaultdict(lambda: ([], []))
+    level = {}
+    with open(out / "paper_timeseries.csv", newline="") as f:
+        for row in csv.DictReader(f):
+            if row["jacobian"] != "fused" or row["rms_over_sigma"] == "":
+                continue
+            key = (row["case"], row["component"], int(row["baseline_km"]))
+            series[key][0].append(float(row["time_s"]))
+            series[key][1].append(float(row["rms_over_sigma"]))
+            level[(row["case"], row["component"])] = float(row["uncompensated_over_sigma"])
+    for number, case, comp, title in FIGURES:
+        fig, ax = plt.subplots(figsize=(7, 4.2))
+        baselines = sorted(b for (c, k, b) in series if c == case and k == comp)
+        for b in baselines:
+            t, v = series[(case, comp, b)]
+            ax.plot(t, v, label=f"L = {b} km, compensated")
+        unc = level.get((case, comp), 0.0)
+        ax.axhline(unc, color="k", linestyle="--", label="uncompensated")
+        ax.set_xlabel("time (s)")
+        ax.set_ylabel("RMS residual bias / sensor sigma")
+        ax.set_title(f"Fig. {number}. {title}, radar R2")
+        # Azimuth residuals stay below the uncompensated level; range and elevation on short
+        # baselines reach ~2 sigma (the static bound), so their axis goes to 2.5.
+        ax.set_ylim(0, 1.2 if comp == "azimuth" else 2.5)
+        ax.grid(True, alpha=0.3)
+        ax.legend(fontsize=8, ncol=2)
+        fig.tight_layout()
+        fig.savefig(out / f"fig{number}_{case}_{comp}.png", dpi=110)
+        plt.close(fig)
+
+
+if __name__ == "__main__":
+    if len(sys.argv) != 2:
+        sys.exit("usage: plot_paper.py OUT_DIR")
+    main(sys.argv[1])

@@ -22,7 +22,13 @@ PairwiseOptions PairwiseOptions::seedLiteral() {
   return o;
 }
 
-void PairwiseOptions::validate() const { observability.validate(); }
+void PairwiseOptions::validate() const {
+  if (max_iterations < 1)
+    throw InputError("max_iterations", "must be >= 1, got " + std::to_string(max_iterations));
+  if (!(iteration_step > 0.0))
+    throw InputError("iteration_step", "must be > 0, got " + std::to_string(iteration_step));
+  observability.validate();
+}
 
 PairwiseEstimator::PairwiseEstimator(std::vector<RadarSite> sites,
                                      std::pair<RadarIndex, RadarIndex> pair,
@@ -42,19 +48,19 @@ PairwiseEstimator::PairwiseEstimator(std::vector<RadarSite> sites,
   if (!model_) throw InputError("model", "a bias model is required");
 }
 
-void PairwiseEstimator::addPair(const Vec3& polar_a, const Vec3& polar_b) {
-  const RadarSite& sa = sites_[a_];
-  const RadarSite& sb = sites_[b_];
-  // Eq. 4: converted, bias-corrected reports at the current linearisation point.
+PairLinearization linearizePair(const RadarSite& sa, const RadarSite& sb, const BiasModel& model,
+                                const Vec3& polar_a, const Vec3& polar_b, const Vec6& b_lin,
+                                JacobianPoint point) {
+  // Eq. 4: converted, bias-corrected reports at the linearisation point.
   Mat3B J_ca_b, J_cb_b;
-  const Vec3 ca = model_->correct(polar_a, b_lin_.head<kBiasDim>(), &J_ca_b);
-  const Vec3 cb = model_->correct(polar_b, b_lin_.tail<kBiasDim>(), &J_cb_b);
+  const Vec3 ca = model.correct(polar_a, b_lin.head<kBiasDim>(), &J_ca_b);
+  const Vec3 cb = model.correct(polar_b, b_lin.tail<kBiasDim>(), &J_cb_b);
   Mat3 Ja, Jb;
   const Vec3 pa = sa.position + enuFromPolar(ca, &Ja);
   const Vec3 pb = sb.position + enuFromPolar(cb, &Jb);
   Mat3 Ra = convertedCovariance(Ja, sa.sigma);
   Mat3 Rb = convertedCovariance(Jb, sb.sigma);
-  if (options_.jacobian == JacobianPoint::kFused) {
+  if (point == JacobianPoint::kFused) {
     // Eq. 7: the fused position's error is uncorrelated with z_a - z_b, so Jacobians taken
     // there do not correlate H with the pseudo-measurement noise (Pitfall 1).
     const Vec3 pf = pa + Ra * (Ra + Rb).ldlt().solve(pb - pa);
@@ -63,16 +69,24 @@ void PairwiseEstimator::addPair(const Vec3& polar_a, const Vec3& polar_b) {
     Ra = convertedCovariance(Ja, sa.sigma);
     Rb = convertedCovariance(Jb, sb.sigma);
   }
-  // Eq. 5: r = z_a - z_b = H (b - b_lin) + v, H = [-dz_a/db_a, dz_b/db_b], cov(v) = Ra + Rb.
-  Mat36 H;
-  H.leftCols<kBiasDim>().noalias() = -Ja * J_ca_b;
-  H.rightCols<kBiasDim>().noalias() = Jb * J_cb_b;
-  const Mat3 W = (Ra + Rb).inverse();
-  const Vec3 z = (pa - pb) + H * b_lin_;  // eq. 6, absolute form
-  const Mat63 HtW = H.transpose() * W;
-  Y_.noalias() += HtW * H;
-  y_.noalias() += HtW * z;
-  ++measurements_;
+  // Eq. 5: H = [-dz_a/db_a, dz_b/db_b], which is [J_a, -J_b] for additive biases.
+  PairLinearization lin;
+  lin.residual = pa - pb;
+  lin.H.leftCols<kBiasDim>().noalias() = -Ja * J_ca_b;
+  lin.H.rightCols<kBiasDim>().noalias() = Jb * J_cb_b;
+  lin.R = Ra + Rb;
+  return lin;
+}
+
+void PairwiseEstimator::accumulate(const Vec3& polar_a, const Vec3& polar_b, Mat6& Y,
+                                   Vec6& y) const {
+  const PairLinearization lin =
+      linearizePair(sites_[a_], sites_[b_], *model_, polar_a, polar_b, b_lin_, options_.jacobian);
+  const Mat3 W = lin.R.inverse();
+  const Vec3 z = lin.residual + lin.H * b_lin_;  // eq. 6, absolute form
+  const Mat63 HtW = lin.H.transpose() * W;
+  Y.noalias() += HtW * lin.H;
+  y.noalias() += HtW * z;
 }
 
 void PairwiseEstimator::addScan(const Scan& scan) {
@@ -92,6 +106,7 @@ void PairwiseEstimator::addScan(const Scan& scan) {
     }
   }
   std::sort(order_.begin(), order_.end());
+  pairs_.clear();
   for (std::size_t g = 0; g < order_.size();) {
     std::size_t end = g;
     int count_a = 0, count_b = 0, ia = -1, ib = -1;
@@ -110,23 +125,49 @@ void PairwiseEstimator::addScan(const Scan& scan) {
     if (count_a > 1 || count_b > 1) {
       intake_.rejected_duplicate += group;  // ambiguous: which report is the target?
     } else if (count_a == 1 && count_b == 1) {
-      addPair(scan.reports[ia].polar, scan.reports[ib].polar);
+      pairs_.emplace_back(ia, ib);
       intake_.used += 2;
     } else {
       intake_.rejected_unpaired += group;
     }
     g = end;
   }
-  if (options_.relinearize) updateLinearizationPoint();
+  measurements_ += static_cast<std::int64_t>(pairs_.size());
+  if (pairs_.empty()) return;
+  if (!options_.relinearize) {
+    for (const auto& [ia, ib] : pairs_)
+      accumulate(scan.reports[ia].polar, scan.reports[ib].polar, Y_, y_);
+    return;
+  }
+  // Iterated update: linearise this scan at the estimate that includes it (Pitfall 2).
+  Vec6 sigma;
+  sigma << sites_[a_].sigma, sites_[b_].sigma;
+  for (int iter = 1;; ++iter) {
+    Mat6 Ys = Y_;
+    Vec6 ys = y_;
+    for (const auto& [ia, ib] : pairs_)
+      accumulate(scan.reports[ia].polar, scan.reports[ib].polar, Ys, ys);
+    Vec6 b_new;
+    const bool solved = solvePair(Ys, ys, b_new);
+    const double step = solved ? (b_new - b_lin_).cwiseQuotient(sigma).cwiseAbs().maxCoeff() : 0.0;
+    if (!solved || step <= options_.iteration_step || iter >= options_.max_iterations) {
+      Y_ = Ys;
+      y_ = ys;
+      if (solved) b_lin_ = b_new;
+      return;
+    }
+    b_lin_ = b_new;
+  }
 }
 
-void PairwiseEstimator::updateLinearizationPoint() {
+bool PairwiseEstimator::solvePair(const Mat6& Y, const Vec6& y, Vec6& b) const {
   BiasInformation pair_info(2);
-  pair_info.Y = Y_;
-  pair_info.y = y_;
+  pair_info.Y = Y;
+  pair_info.y = y;
   const BiasEstimate est = solveBias(pair_info, {sites_[a_], sites_[b_]}, options_.observability);
-  if (est.status == SolveStatus::kNoData) return;
-  b_lin_ = est.mean;  // minimum-norm where a direction is unobservable
+  if (est.status == SolveStatus::kNoData) return false;
+  b = est.mean;  // minimum-norm where a direction is unobservable
+  return true;
 }
 
 BiasInformation PairwiseEstimator::information() const {

@@ -18,12 +18,32 @@ enum class JacobianPoint {
 };
 const char* toString(JacobianPoint p);
 
+/// One pseudo-measurement linearised at `b_lin` (eq. 5): residual = z_a - z_b of the
+/// bias-corrected converted reports, residual = H (b - b_lin) + v with cov(v) = R.
+struct PairLinearization {
+  Vec3 residual;
+  Mat36 H;
+  Mat3 R;
+};
+
+/// Linearises the reports `polar_a`, `polar_b` of radars `a`, `b` for one target at one time
+/// around the biases `b_lin` = [b_a; b_b], with Jacobians at `point` (eqs. 4-7).
+PairLinearization linearizePair(const RadarSite& a, const RadarSite& b, const BiasModel& model,
+                                const Vec3& polar_a, const Vec3& polar_b, const Vec6& b_lin,
+                                JacobianPoint point);
+
 struct PairwiseOptions {
   /// Default kFused: the literal kMeasured form is biased on short baselines.
   JacobianPoint jacobian = JacobianPoint::kFused;
   /// Default true: correct each scan's reports by the current estimate before linearising
   /// (Pitfall 2). false linearises every scan at zero bias, as the seed does.
   bool relinearize = true;
+  /// With relinearize: a scan is re-linearised at the estimate that includes it (an iterated
+  /// update) while that moves the estimate by more than `iteration_step` sensor sigmas in
+  /// some component, at most `max_iterations` times. Only the first scans, or a scan after a
+  /// jump, iterate. Defaults 5 and 0.1.
+  int max_iterations = 5;
+  double iteration_step = 0.1;
   ObservabilityOptions observability;
 
   /// The seed's recipe: Jacobian at the raw report, linearised at zero bias.
@@ -45,14 +65,20 @@ class PairwiseEstimator final : public RegistrationEstimator {
   const IntakeCounts& intake() const override { return intake_; }
 
   /// Adds one pseudo-measurement from the reports `polar_a`, `polar_b` of the pair's radars
-  /// for the same target at the same time (the inner step of addScan, eqs. 5-7).
-  void addPair(const Vec3& polar_a, const Vec3& polar_b);
+  /// for the same target at the same time, at the current linearisation point (the inner step
+  /// of addScan, eqs. 5-7).
+  void addPair(const Vec3& polar_a, const Vec3& polar_b) {
+    accumulate(polar_a, polar_b, Y_, y_);
+    ++measurements_;
+  }
 
   /// The bias at which the next scan is linearised (both radars, 6-vector).
   const Vec6& linearizationPoint() const { return b_lin_; }
 
  private:
-  void updateLinearizationPoint();
+  void accumulate(const Vec3& polar_a, const Vec3& polar_b, Mat6& Y, Vec6& y) const;
+  /// Solves Y b = y over the pair; false if there is no information yet.
+  bool solvePair(const Mat6& Y, const Vec6& y, Vec6& b) const;
 
   std::vector<RadarSite> sites_;
   RadarIndex a_, b_;
@@ -64,6 +90,7 @@ class PairwiseEstimator final : public RegistrationEstimator {
   Vec6 b_lin_ = Vec6::Zero();
   IntakeCounts intake_;
   std::vector<std::pair<std::uint64_t, std::int32_t>> order_;  // reused grouping buffer
+  std::vector<std::pair<std::int32_t, std::int32_t>> pairs_;   // this scan's report pairs
 };
 
 }  // namespace radreg

@@ -1,0 +1,41 @@
+#include "radreg/engine/compensation.hpp"
+
+#include <gtest/gtest.h>
+
+namespace radreg {
+namespace {
+
+BiasEstimate estimateOf(const Vec6& mean, const std::vector<bool>& applied) {
+  BiasEstimate e;
+  e.status = SolveStatus::kObservable;
+  e.mean = mean;
+  e.sigma = VecX::Constant(6, 1e-6);
+  e.observable.assign(6, true);
+  e.applied = applied;
+  return e;
+}
+
+TEST(Compensation, RemovesOnlyAppliedComponents) {
+  const AdditivePolarBias model;
+  const Vec6 b = (Vec6() << 10.0, 0.01, 0.02, 50.0, -0.005, 0.005).finished();
+  const BiasEstimate e = estimateOf(b, {true, true, true, true, false, true});
+  const Report rep{1, 0, Vec3(70000.0, 1.0, 0.1)};
+  const Vec3 c = compensateReport(model, e, rep);
+  EXPECT_DOUBLE_EQ(c[kRange], 70000.0 - 50.0);
+  EXPECT_DOUBLE_EQ(c[kAzimuth], 1.0);  // not applied: left as measured
+  EXPECT_DOUBLE_EQ(c[kElevation], 0.1 - 0.005);
+}
+
+TEST(Compensation, BiasedReportBecomesTheTruth) {
+  const AdditivePolarBias model;
+  const Vec6 b = (Vec6() << 0, 0, 0, 50.0, -0.3 * kDegToRad, 0.3 * kDegToRad).finished();
+  const Vec3 truth(90000.0, -3.1, 0.05);
+  Scan scan;
+  scan.reports = {{1, 4, model.distort(truth, b.tail<3>())}, {5, 4, truth}};
+  const Scan out = compensateScan(model, estimateOf(b, std::vector<bool>(6, true)), scan);
+  EXPECT_LT((out.reports[0].polar - truth).norm(), 1e-9);
+  EXPECT_EQ(out.reports[1].polar, truth);  // radar outside the estimate: copied
+}
+
+}  // namespace
+}  // namespace radreg

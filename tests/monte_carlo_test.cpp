@@ -1,0 +1,90 @@
+#include "radreg/sim/monte_carlo.hpp"
+
+#include <gtest/gtest.h>
+
+#include "radreg/engine/error.hpp"
+#include "radreg/sim/scenario_io.hpp"
+#include "test_util.hpp"
+
+namespace radreg::sim {
+namespace {
+
+Scenario load(const std::string& name) { return loadScenario(test::scenarioPath(name)); }
+
+TEST(MonteCarlo, SameNumbersForOneAndTwoThreads) {
+  const Scenario sc = load("paper-4.2-L2km.yaml");
+  MonteCarloOptions o;
+  o.runs = 40;
+  o.threads = 1;
+  const MonteCarloSummary a = runMonteCarlo(sc, o);
+  o.threads = 2;
+  const MonteCarloSummary b = runMonteCarlo(sc, o);
+  EXPECT_EQ(a.nees_mean, b.nees_mean);
+  for (std::size_t r = 0; r < a.radars.size(); ++r)
+    for (int k = 0; k < kBiasDim; ++k) {
+      EXPECT_EQ(a.radars[r].components[k].mean_estimate, b.radars[r].components[k].mean_estimate);
+      EXPECT_EQ(a.radars[r].components[k].rms_error, b.radars[r].components[k].rms_error);
+    }
+  EXPECT_TRUE(a.rms_over_sigma_series.cwiseEqual(b.rms_over_sigma_series).count() +
+                  a.rms_over_sigma_series.array().isNaN().count() ==
+              a.rms_over_sigma_series.size());
+}
+
+TEST(MonteCarlo, NeesIsConsistentAtTheFixedSeed) {
+  // The mean NEES over 200 runs of a consistent estimator lies in its 95 % chi-square interval
+  // (eq. 12) with probability 0.95. Fixed seed, printed on failure.
+  const Scenario sc = load("paper-4.2-L5km.yaml");
+  MonteCarloOptions o;
+  o.runs = 200;
+  o.seed = 20261214;
+  o.time_series = false;
+  const MonteCarloSummary s = runMonteCarlo(sc, o);
+  ASSERT_EQ(s.nees_runs, 200);
+  EXPECT_TRUE(s.nees_interval95.contains(s.nees_mean))
+      << s.briefReport() << " (seed " << *o.seed << ")";
+}
+
+TEST(MonteCarlo, SeedLiteralRecipeIsOverconfidentOnShortBaselines) {
+  // Pitfall 1: with the Jacobian at the raw report the 1 km range bias is off by many bounds,
+  // and the NEES is far outside its interval.
+  const Scenario sc = load("paper-4.2-L1km.yaml");
+  MonteCarloOptions o;
+  o.runs = 100;
+  o.time_series = false;
+  o.estimator = PairwiseOptions::seedLiteral();
+  const MonteCarloSummary s = runMonteCarlo(sc, o);
+  EXPECT_GT(s.nees_mean, s.nees_interval95.hi) << s.briefReport();
+  EXPECT_GT(s.radars[1].components[kRange].rms_over_sigma,
+            3.0 * s.radars[1].components[kRange].crlb_over_sigma);
+}
+
+TEST(MonteCarlo, CoLocatedRadarsRunToAnUnobservableReport) {
+  Scenario sc = load("paper-4.2-L5km.yaml");
+  sc.radars[0].position = sc.radars[1].position;
+  MonteCarloOptions o;
+  o.runs = 5;
+  const MonteCarloSummary s = runMonteCarlo(sc, o);
+  EXPECT_EQ(s.status, MonteCarloStatus::kUnobservable);
+  EXPECT_EQ(s.nees_runs, 0);
+  for (const RadarStats& r : s.radars) {
+    for (const ComponentStats& c : r.components) EXPECT_EQ(c.applied_fraction, 0.0);
+    EXPECT_DOUBLE_EQ(r.position_rms_compensated_m, r.position_rms_raw_m);  // nothing applied
+  }
+}
+
+TEST(MonteCarlo, BadOptionsAreInputErrors) {
+  const Scenario sc = load("paper-4.2-L5km.yaml");
+  MonteCarloOptions o;
+  o.runs = 0;
+  EXPECT_THROW(runMonteCarlo(sc, o), InputError);
+  o.runs = 1;
+  o.threads = -2;
+  EXPECT_THROW(runMonteCarlo(sc, o), InputError);
+  Scenario three = sc;
+  three.radars.push_back(three.radars[0]);
+  three.radars.back().id = "R3";
+  EXPECT_THROW(runMonteCarlo(three, MonteCarloOptions{}), InputError);
+}
+
+}  // namespace
+}  // namespace radreg::sim

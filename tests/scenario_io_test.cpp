@@ -1,0 +1,191 @@
+#include "radreg/sim/scenario_io.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "radreg/engine/error.hpp"
+#include "test_util.hpp"
+
+namespace radreg::sim {
+namespace {
+
+const char* kGood = R"(name: t
+period_s: 4.0
+duration_s: 40
+seed: 3
+radars:
+  - id: R1
+    position_m: [-2500, 0, 0]
+    sigma: {range_m: 50, azimuth_deg: 0.3, elevation_deg: 0.3}
+  - id: R2
+    position_m: [2500, 0, 0]
+    sigma: {range_m: 50, azimuth_deg: 0.3, elevation_deg: 0.3}
+    bias:  {range_m: 50, azimuth_deg: -0.3, elevation_deg: 0.3}
+targets:
+  - id: T1
+    position_m: [80000, 40000, 11000]
+    speed_kmh: 936
+    course_deg: 281
+  - id: T2
+    position_m: [10000, 30000, 500]
+    velocity_mps: [0, -41.7, 0]
+)";
+
+std::string replaced(const std::string& from, const std::string& to) {
+  std::string s = kGood;
+  const auto at = s.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  return s.replace(at, from.size(), to);
+}
+
+// Parses `text` expecting an InputError; returns its message.
+std::string errorOf(const std::string& text) {
+  try {
+    parseScenario(text, "case.yaml");
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  ADD_FAILURE() << "no error for:\n" << text;
+  return "";
+}
+
+void expectMessage(const std::string& msg, std::initializer_list<const char*> parts) {
+  for (const char* p : parts) EXPECT_NE(msg.find(p), std::string::npos) << "'" << p << "' not in: " << msg;
+}
+
+TEST(ScenarioIo, ParsesTheSchema) {
+  const Scenario sc = parseScenario(kGood, "good.yaml");
+  EXPECT_EQ(sc.name, "t");
+  EXPECT_EQ(sc.numScans(), 10);
+  EXPECT_DOUBLE_EQ(sc.scanTime(0), 4.0);
+  EXPECT_EQ(sc.seed, 3u);
+  ASSERT_EQ(sc.radars.size(), 2u);
+  EXPECT_NEAR(sc.radars[1].bias[kAzimuth], -0.3 * kDegToRad, 1e-15);
+  EXPECT_NEAR(sc.radars[0].sigma[kElevation], 0.3 * kDegToRad, 1e-15);
+  EXPECT_EQ(sc.radars[0].bias, BiasVec::Zero());  // bias is optional
+  // 936 km/h on course 281 deg: the schema's example velocity.
+  EXPECT_NEAR(sc.targets[0].velocity[kEast], -255.2, 0.05);
+  EXPECT_NEAR(sc.targets[0].velocity[kNorth], 49.6, 0.05);
+  EXPECT_DOUBLE_EQ(sc.targets[1].velocity[kNorth], -41.7);
+}
+
+TEST(ScenarioIo, AcceptsJson) {
+  const char* json = R"({"name": "j", "period_s": 4, "duration_s": 8,
+    "radars": [{"id": "A", "position_m": [0, 0, 0],
+                "sigma": {"range_m": 10, "azimuth_deg": 0.1, "elevation_deg": 0.1}},
+               {"id": "B", "position_m": [1000, 0, 0],
+                "sigma": {"range_m": 10, "azimuth_deg": 0.1, "elevation_deg": 0.1},
+                "bias": {"range_m": 5, "azimuth_deg": 0, "elevation_deg": 0}}],
+    "targets": [{"id": "T", "position_m": [0, 50000, 3000], "velocity_mps": [100, 0, 0]}]})";
+  const Scenario sc = parseScenario(json, "j.json");
+  EXPECT_EQ(sc.radars[1].bias[kRange], 5.0);
+  EXPECT_EQ(sc.numScans(), 2);
+}
+
+TEST(ScenarioIo, RoundTripsThroughYaml) {
+  const Scenario a = parseScenario(kGood, "good.yaml");
+  const Scenario b = parseScenario(toYaml(a), "again.yaml");
+  EXPECT_EQ(b.name, a.name);
+  for (std::size_t i = 0; i < a.radars.size(); ++i) {
+    EXPECT_LT((a.radars[i].bias - b.radars[i].bias).norm(), 1e-15);
+    EXPECT_LT((a.radars[i].sigma - b.radars[i].sigma).norm(), 1e-15);
+  }
+  EXPECT_LT((a.targets[0].velocity - b.targets[0].velocity).norm(), 1e-12);
+}
+
+TEST(ScenarioIo, RejectsUnknownKey) {
+  expectMessage(errorOf(replaced("seed: 3", "seed: 3\nsead: 4")),
+                {"case.yaml:", "sead", "unknown key"});
+  expectMessage(errorOf(replaced("range_m: 50, azimuth_deg: -0.3", "range_m: 50, azimth_deg: -0.3")),
+                {"radars[1].bias.azimth_deg", "unknown key", "allowed: range_m"});
+}
+
+TEST(ScenarioIo, RejectsMissingOrBadSigma) {
+  expectMessage(
+      errorOf(replaced("    sigma: {range_m: 50, azimuth_deg: 0.3, elevation_deg: 0.3}\n  - id: R2",
+                       "  - id: R2")),
+      {"case.yaml", "radars[0].sigma", "is required"});
+  expectMessage(errorOf(replaced("{range_m: 50, azimuth_deg: 0.3, elevation_deg: 0.3}\n  - id: R2",
+                                 "{range_m: -50, azimuth_deg: 0.3, elevation_deg: 0.3}\n  - id: R2")),
+                {"case.yaml:8", "radars[0].sigma.range_m", "must be > 0", "'-50'"});
+  expectMessage(errorOf(replaced("{range_m: 50, azimuth_deg: 0.3, elevation_deg: 0.3}\n  - id: R2",
+                                 "{range_m: 50, elevation_deg: 0.3}\n  - id: R2")),
+                {"radars[0].sigma.azimuth_deg", "is required"});
+  expectMessage(errorOf(replaced("{range_m: 50, azimuth_deg: 0.3, elevation_deg: 0.3}\n  - id: R2",
+                                 "{range_m: 0, azimuth_deg: 0.3, elevation_deg: 0.3}\n  - id: R2")),
+                {"radars[0].sigma.range_m", "must be > 0", "'0'"});
+}
+
+TEST(ScenarioIo, RejectsDuplicateIds) {
+  expectMessage(errorOf(replaced("id: R2", "id: R1")), {"radars[1].id", "duplicate id 'R1'"});
+  expectMessage(errorOf(replaced("id: T2", "id: T1")), {"targets[1].id", "duplicate id 'T1'"});
+}
+
+TEST(ScenarioIo, RejectsNonPositivePeriod) {
+  expectMessage(errorOf(replaced("period_s: 4.0", "period_s: 0")), {"case.yaml:2", "period_s", "must be > 0", "'0'"});
+  expectMessage(errorOf(replaced("period_s: 4.0", "period_s: -4")), {"period_s", "'-4'"});
+}
+
+TEST(ScenarioIo, RejectsNanAndInf) {
+  expectMessage(errorOf(replaced("position_m: [-2500, 0, 0]", "position_m: [.nan, 0, 0]")),
+                {"radars[0].position_m[0]", "must be finite", "'.nan'"});
+  expectMessage(errorOf(replaced("azimuth_deg: -0.3", "azimuth_deg: .inf")),
+                {"radars[1].bias.azimuth_deg", "must be finite", "'.inf'"});
+  expectMessage(errorOf(replaced("duration_s: 40", "duration_s: .inf")), {"duration_s", "'.inf'"});
+}
+
+TEST(ScenarioIo, RejectsEmptyRadarList) {
+  std::string s = kGood;
+  const auto a = s.find("radars:");
+  const auto b = s.find("targets:");
+  s.replace(a, b - a, "radars: []\n");
+  expectMessage(errorOf(s), {"case.yaml", "radars", "must be a non-empty list"});
+}
+
+TEST(ScenarioIo, RejectsOtherBadValues) {
+  expectMessage(errorOf(replaced("position_m: [-2500, 0, 0]", "position_m: [-2500, 0]")),
+                {"radars[0].position_m", "list of 3 numbers"});
+  expectMessage(errorOf(replaced("speed_kmh: 936", "speed_kmh: fast")),
+                {"targets[0].speed_kmh", "must be a number", "'fast'"});
+  expectMessage(errorOf(replaced("    velocity_mps: [0, -41.7, 0]", "    velocity_mps: [0, -41.7, 0]\n    course_deg: 3")),
+                {"targets[1]", "either velocity_mps or speed_kmh"});
+  expectMessage(errorOf(replaced("duration_s: 40", "duration_s: 2")), {"duration_s", ">= period_s"});
+  expectMessage(errorOf(replaced("seed: 3", "seed: 1.5")), {"seed", "whole number"});
+  expectMessage(errorOf("name: [unclosed"), {"case.yaml:", "not valid YAML"});
+  expectMessage(errorOf(""), {"case.yaml", "is empty"});
+}
+
+TEST(ScenarioIo, MissingFileIsAnInputError) {
+  try {
+    loadScenario("/nonexistent/x.yaml");
+    FAIL();
+  } catch (const InputError& e) {
+    expectMessage(e.what(), {"/nonexistent/x.yaml", "cannot open"});
+  }
+}
+
+TEST(ScenarioIo, ShippedPaperScenariosMatchTheSeedTable) {
+  // docs/model.md, sec. 6: 11 targets, 150 scans of 4 s, sigma 50 m / 0.3 deg / 0.3 deg.
+  const double speeds_kmh[] = {936, 150, 150, 800, 1000, 700, 1000, 800, 800, 50, 900};
+  const double altitudes_km[] = {11, 0.5, 1.5, 11, 10, 3.5, 10, 4, 4, 2.5, 1};
+  for (int L : {1, 2, 3, 5, 10, 15}) {
+    for (const char* c : {"4.2", "4.3"}) {
+      const std::string name = std::string("paper-") + c + "-L" + std::to_string(L) + "km.yaml";
+      const Scenario sc = loadScenario(test::scenarioPath(name));
+      EXPECT_EQ(sc.numScans(), 150) << name;
+      ASSERT_EQ(sc.targets.size(), 11u);
+      EXPECT_NEAR((sc.radars[1].position - sc.radars[0].position).norm(), 1000.0 * L, 1e-9);
+      for (std::size_t t = 0; t < 11; ++t) {
+        EXPECT_NEAR(sc.targets[t].velocity.norm() * 3.6, speeds_kmh[t], 1e-9) << name << t;
+        EXPECT_NEAR(sc.targets[t].position[kUp], altitudes_km[t] * 1000.0, 1e-9);
+      }
+      EXPECT_EQ(sc.radars[0].bias, BiasVec::Zero());
+      EXPECT_NEAR(sc.radars[1].bias[kAzimuth], -0.3 * kDegToRad, 1e-15);
+      EXPECT_EQ(sc.radars[1].bias[kRange], std::string(c) == "4.2" ? 50.0 : 0.0);
+    }
+  }
+}
+
+}  // namespace
+}  // namespace radreg::sim

@@ -1,0 +1,140 @@
+#include "radreg/engine/solver.hpp"
+
+#include <gtest/gtest.h>
+
+#include <Eigen/LU>
+
+#include "radreg/engine/error.hpp"
+
+namespace radreg {
+namespace {
+
+std::vector<RadarSite> twoSites() {
+  const Vec3 sigma(50.0, 0.3 * kDegToRad, 0.3 * kDegToRad);
+  return {{"A", Vec3::Zero(), sigma}, {"B", Vec3(5000, 0, 0), sigma}};
+}
+
+// A random symmetric positive definite information in noise-normalised units.
+BiasInformation randomInformation(const std::vector<RadarSite>& sites, unsigned seed) {
+  std::srand(seed);
+  BiasInformation info(2);
+  const MatX A = MatX::Random(6, 6);
+  VecX s(6);
+  s << sites[0].sigma, sites[1].sigma;
+  info.Y = s.cwiseInverse().asDiagonal() * (A * A.transpose() + 6 * MatX::Identity(6, 6)) *
+           s.cwiseInverse().asDiagonal();
+  info.y = info.Y * (s.cwiseProduct(VecX::Random(6)) * 10.0);
+  return info;
+}
+
+TEST(Solver, FullRankIsTheInverse) {
+  const auto sites = twoSites();
+  const BiasInformation info = randomInformation(sites, 3);
+  const BiasEstimate e = solveBias(info, sites);
+  ASSERT_EQ(e.status, SolveStatus::kObservable);
+  EXPECT_EQ(e.rank, 6);
+  const MatX P = info.Y.inverse();
+  const VecX b = P * info.y;
+  for (int i = 0; i < 6; ++i) {
+    EXPECT_NEAR(e.mean[i], b[i], 1e-9 * std::abs(b[i]) + 1e-15);
+    EXPECT_NEAR(e.sigma[i], std::sqrt(P(i, i)), 1e-9 * std::sqrt(P(i, i)));
+    EXPECT_TRUE(e.observable[i]);
+  }
+  EXPECT_TRUE(std::isfinite(e.condition));
+  EXPECT_GE(e.condition, 1.0);
+}
+
+TEST(Solver, NoDataIsAStatusNotAThrow) {
+  const auto sites = twoSites();
+  const BiasEstimate e = solveBias(BiasInformation(2), sites);
+  EXPECT_EQ(e.status, SolveStatus::kNoData);
+  for (int i = 0; i < 6; ++i) EXPECT_FALSE(e.applied[i]);
+}
+
+TEST(Solver, OnlyTheDifferenceObservedIsUnobservable) {
+  // Two co-located radars: H = [J, -J], so Y = [M, -M; -M, M] and only b_A - b_B is seen.
+  const auto sites = twoSites();
+  BiasInformation info(2);
+  Mat3 M = Mat3::Random();
+  M = M * M.transpose() + Mat3::Identity();
+  info.Y << M, -M, -M, M;
+  info.y.setRandom();
+  info.y.tail<3>() = -info.y.head<3>();
+  const BiasEstimate e = solveBias(info, sites);
+  EXPECT_EQ(e.status, SolveStatus::kUnobservable);
+  EXPECT_EQ(e.rank, 3);
+  EXPECT_FALSE(std::isfinite(e.condition));
+  for (int i = 0; i < 6; ++i) {
+    EXPECT_FALSE(e.observable[i]);
+    EXPECT_FALSE(e.applied[i]);
+    EXPECT_TRUE(std::isinf(e.sigma[i]));
+    EXPECT_TRUE(std::isfinite(e.mean[i]));
+  }
+  EXPECT_NE(e.briefReport().find("unobservable"), std::string::npos);
+}
+
+TEST(Solver, OneRadarWithoutInformationIsPartiallyObservable) {
+  const auto sites = twoSites();
+  BiasInformation info(2);
+  info.Y.topLeftCorner<3, 3>() = sites[0].sigma.cwiseInverse().cwiseAbs2().asDiagonal();
+  info.y.head<3>() = info.Y.topLeftCorner<3, 3>() * sites[0].sigma * 5.0;  // 5 sigma biases
+  const BiasEstimate e = solveBias(info, sites);
+  EXPECT_EQ(e.status, SolveStatus::kPartiallyObservable);
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_TRUE(e.observable[i]);
+    EXPECT_TRUE(e.applied[i]);
+    EXPECT_NEAR(e.mean[i], 5.0 * sites[0].sigma[i], 1e-9 * sites[0].sigma[i]);
+  }
+  for (int i = 3; i < 6; ++i) EXPECT_FALSE(e.observable[i]);
+}
+
+TEST(Solver, DecisionRuleNeedsPrecisionAndSignificance) {
+  const auto sites = twoSites();
+  const Vec3 s = sites[0].sigma;
+  auto single = [&](double sigma_over_noise, double estimate_over_sigma) {
+    BiasInformation info(2);
+    VecX var(6);
+    var << (s * sigma_over_noise).cwiseAbs2(), s.cwiseAbs2();
+    info.Y = var.cwiseInverse().asDiagonal();
+    VecX mean = VecX::Zero(6);
+    mean.head<3>() = s * sigma_over_noise * estimate_over_sigma;
+    info.y = info.Y * mean;
+    return solveBias(info, sites);
+  };
+  EXPECT_TRUE(single(0.2, 3.1).applied[kRange]);    // precise and significant
+  EXPECT_FALSE(single(0.2, 2.9).applied[kRange]);   // not distinguishable from zero
+  EXPECT_FALSE(single(1.5, 10.0).applied[kRange]);  // less certain than one report
+  ObservabilityOptions lenient;
+  lenient.min_significance = 2.0;
+  lenient.max_sigma_over_noise = 2.0;
+  BiasInformation info(2);
+  VecX var(6);
+  var << (s * 1.5).cwiseAbs2(), s.cwiseAbs2();
+  info.Y = var.cwiseInverse().asDiagonal();
+  VecX mean = VecX::Zero(6);
+  mean.head<3>() = s * 1.5 * 2.5;
+  info.y = info.Y * mean;
+  EXPECT_TRUE(solveBias(info, sites, lenient).applied[kRange]);
+}
+
+TEST(Solver, OptionsValidationNamesTheField) {
+  ObservabilityOptions o;
+  o.rank_tolerance = 0.0;
+  try {
+    o.validate();
+    FAIL() << "expected InputError";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.field(), "observability.rank_tolerance");
+    EXPECT_NE(std::string(e.what()).find("got 0"), std::string::npos) << e.what();
+  }
+  o = {};
+  o.min_significance = -1.0;
+  EXPECT_THROW(o.validate(), InputError);
+  o = {};
+  o.max_sigma_over_noise = 0.0;
+  EXPECT_THROW(o.validate(), InputError);
+  EXPECT_NO_THROW(ObservabilityOptions{}.validate());
+}
+
+}  // namespace
+}  // namespace radreg

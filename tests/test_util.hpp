@@ -1,0 +1,28 @@
+// Helpers shared by the tests: central differences and the shipped scenarios.
+#pragma once
+
+#include <string>
+
+#include "radreg/engine/types.hpp"
+
+namespace radreg::test {
+
+/// Central-difference Jacobian of f: R^n -> R^m at x.
+template <int M, int N, typename F>
+Eigen::Matrix<double, M, N> numericJacobian(F f, const Eigen::Matrix<double, N, 1>& x,
+                                            const Eigen::Matrix<double, N, 1>& step) {
+  Eigen::Matrix<double, M, N> J;
+  for (int i = 0; i < N; ++i) {
+    Eigen::Matrix<double, N, 1> xp = x, xm = x;
+    xp[i] += step[i];
+    xm[i] -= step[i];
+    J.col(i) = (f(xp) - f(xm)) / (2.0 * step[i]);
+  }
+  return J;
+}
+
+inline std::string scenarioPath(const std::string& name) {
+  return std::string(RADREG_TEST_SCENARIO_DIR) + "/" + name;
+}
+
+}  // namespace radreg::test

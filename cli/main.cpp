@@ -54,6 +54,7 @@ int main(int argc, char** argv) {
   CLI::App app{"radreg: registration of 3-D radar networks (estimation and removal of range, "
                "azimuth and elevation biases)"};
   app.require_subcommand(1);
+  app.fallthrough();  // -q and -v work before or after the subcommand
   bool quiet = false, verbose = false;
   app.add_flag("-q,--quiet", quiet, "No progress display");
   app.add_flag("-v,--verbose", verbose, "Debug logging on stderr");

@@ -5,7 +5,14 @@
 namespace radreg {
 
 double wrapAngle(double angle_rad) {
-  double a = std::remainder(angle_rad, 2.0 * kPi);  // in [-pi, pi]
+  // Fast path for the usual case of an angle within one turn of the interval.
+  double a = angle_rad;
+  if (a > kPi) {
+    a -= 2.0 * kPi;
+  } else if (a <= -kPi) {
+    a += 2.0 * kPi;
+  }
+  if (a > kPi || a <= -kPi) a = std::remainder(angle_rad, 2.0 * kPi);  // in [-pi, pi]
   if (a <= -kPi) a += 2.0 * kPi;
   return a;
 }
@@ -62,8 +69,8 @@ Mat3 jacobianEnuPolarAt(const Vec3& r) {
 }
 
 Mat3 convertedCovariance(const Mat3& J_enu_polar, const Vec3& sigma) {
-  const Vec3 var = sigma.cwiseProduct(sigma);
-  return J_enu_polar * var.asDiagonal() * J_enu_polar.transpose();
+  const Mat3 JS = J_enu_polar * sigma.asDiagonal();
+  return JS * JS.transpose();
 }
 
 }  // namespace radreg

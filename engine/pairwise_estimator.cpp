@@ -63,7 +63,7 @@ PairLinearization linearizePair(const RadarSite& sa, const RadarSite& sb, const 
   if (point == JacobianPoint::kFused) {
     // Eq. 7: the fused position's error is uncorrelated with z_a - z_b, so Jacobians taken
     // there do not correlate H with the pseudo-measurement noise (Pitfall 1).
-    const Vec3 pf = pa + Ra * (Ra + Rb).ldlt().solve(pb - pa);
+    const Vec3 pf = pa + Ra * ((Ra + Rb).inverse() * (pb - pa));
     Ja = jacobianEnuPolarAt(pf - sa.position);
     Jb = jacobianEnuPolarAt(pf - sb.position);
     Ra = convertedCovariance(Ja, sa.sigma);

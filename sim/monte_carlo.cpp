@@ -3,6 +3,7 @@
 #include <oneapi/tbb/blocked_range.h>
 #include <oneapi/tbb/parallel_for.h>
 #include <oneapi/tbb/task_arena.h>
+#include <oneapi/tbb/task_group.h>
 
 #include <algorithm>
 #include <atomic>
@@ -146,14 +147,20 @@ MonteCarloSummary runMonteCarlo(const Scenario& scenario, const MonteCarloOption
     const int n = ++done;
     if (progress) progress(n, options.runs);
   };
+  Bounds bounds;
   if (options.threads == 1) {
     for (int k = 0; k < options.runs; ++k) one(k);  // serial path, no scheduler
+    bounds = computeBounds(scenario, *model);
   } else {
     tbb::task_arena arena(options.threads == 0 ? tbb::task_arena::automatic : options.threads);
     arena.execute([&] {
+      // The bounds depend on the truth only: computed beside the runs, not after them.
+      tbb::task_group group;
+      group.run([&] { bounds = computeBounds(scenario, *model); });
       tbb::parallel_for(tbb::blocked_range<int>(0, options.runs), [&](const tbb::blocked_range<int>& r) {
         for (int k = r.begin(); k != r.end(); ++k) one(k);
       });
+      group.wait();
     });
   }
 
@@ -163,7 +170,6 @@ MonteCarloSummary runMonteCarlo(const Scenario& scenario, const MonteCarloOption
   sum.runs = options.runs;
   sum.seed = seed;
   sum.estimator = options.estimator;
-  const Bounds bounds = computeBounds(scenario, *model);
   VecX sum_est = VecX::Zero(dim), sum_sq = VecX::Zero(dim), sum_sig = VecX::Zero(dim);
   Eigen::VectorXi n_obs = Eigen::VectorXi::Zero(dim), n_app = Eigen::VectorXi::Zero(dim);
   VecX raw_sq = VecX::Zero(m), comp_sq = VecX::Zero(m);

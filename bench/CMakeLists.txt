@@ -1,0 +1,6 @@
+find_package(benchmark REQUIRED)
+add_executable(registration_bench registration_bench.cpp)
+target_link_libraries(registration_bench PRIVATE radreg::sim benchmark::benchmark)
+target_compile_definitions(registration_bench PRIVATE
+  RADREG_BENCH_SCENARIO="${RADREG_SCENARIO_DIR}/paper-4.2-L5km.yaml")
+radreg_warnings(registration_bench)

@@ -1,0 +1,157 @@
+// The radreg tool as a user runs it: exit codes, messages, JSON, determinism across threads.
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "test_util.hpp"
+
+namespace {
+
+struct Result {
+  int status = -1;
+  std::string out;  // stdout and stderr together
+};
+
+Result runTool(const std::string& args, bool merge_stderr = true) {
+  const std::string cmd = std::string(RADREG_TOOL) + " " + args + (merge_stderr ? " 2>&1" : " 2>/dev/null");
+  Result r;
+  FILE* p = popen(cmd.c_str(), "r");
+  if (!p) return r;
+  char buf[4096];
+  std::size_t n;
+  while ((n = fread(buf, 1, sizeof buf, p)) > 0) r.out.append(buf, n);
+  const int st = pclose(p);
+  r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+  return r;
+}
+
+std::filesystem::path tempDir() {
+  auto d = std::filesystem::temp_directory_path() /
+           ("radreg_cli_test_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(d);
+  return d;
+}
+
+std::string writeScenario(const std::string& name, const std::string& text) {
+  const auto path = tempDir() / name;
+  std::ofstream(path) << text;
+  return path.string();
+}
+
+std::string paper(const char* name) { return radreg::test::scenarioPath(name); }
+
+TEST(Cli, HelpOnEverySubcommand) {
+  for (const char* sub : {"", "run ", "bound ", "paper "}) {
+    const Result r = runTool(std::string(sub) + "--help");
+    EXPECT_EQ(r.status, 0) << sub << r.out;
+    EXPECT_NE(r.out.find("--help"), std::string::npos) << r.out;
+  }
+  EXPECT_NE(runTool("run --help").out.find("--jacobian"), std::string::npos);
+}
+
+TEST(Cli, PlainWordsSayWhatWasEstimatedAndHowGood) {
+  const Result r = runTool("run " + paper("paper-4.2-L5km.yaml") + " --runs 20 --quiet");
+  ASSERT_EQ(r.status, 0) << r.out;
+  for (const char* s : {"Estimated the range, azimuth and elevation biases", "Cramer-Rao bound",
+                        "R2", "NEES", "position error"})
+    EXPECT_NE(r.out.find(s), std::string::npos) << s << "\n" << r.out;
+}
+
+TEST(Cli, JsonHasTheDocumentedFieldsAndIsIdenticalForOneAndTwoThreads) {
+  const std::string base = "run " + paper("paper-4.2-L3km.yaml") + " --runs 30 --json --quiet";
+  const Result a = runTool(base + " --threads 1", false);
+  const Result b = runTool(base + " --threads 2", false);
+  ASSERT_EQ(a.status, 0);
+  ASSERT_EQ(b.status, 0);
+  EXPECT_EQ(a.out, b.out);
+  const auto j = nlohmann::json::parse(a.out);
+  EXPECT_EQ(j["scenario"], "paper-4.2-L3km");
+  EXPECT_EQ(j["runs"], 30);
+  EXPECT_EQ(j["seed"], 7);
+  EXPECT_EQ(j["estimator"], "pseudo");
+  EXPECT_EQ(j["jacobian"], "fused");
+  ASSERT_EQ(j["radars"].size(), 2u);
+  const auto& r2 = j["radars"][1];
+  EXPECT_EQ(r2["id"], "R2");
+  EXPECT_DOUBLE_EQ(r2["truth"]["range_m"].get<double>(), 50.0);
+  EXPECT_NEAR(r2["truth"]["azimuth_deg"].get<double>(), -0.3, 1e-12);
+  for (const char* k : {"mean_estimate", "rms_error"})
+    for (const char* c : {"range_m", "azimuth_deg", "elevation_deg"}) EXPECT_TRUE(r2[k][c].is_number()) << k << c;
+  for (const char* k : {"rms_over_sigma", "crlb_over_sigma", "crlb_dynamic_over_sigma"})
+    for (const char* c : {"range", "azimuth", "elevation"}) EXPECT_TRUE(r2[k][c].is_number()) << k << c;
+  EXPECT_EQ(j["nees"]["dof"], 6);
+  EXPECT_TRUE(j["nees"]["mean"].is_number());
+  EXPECT_EQ(j["nees"]["interval95"].size(), 2u);
+}
+
+TEST(Cli, MeasuredJacobianIsSelectable) {
+  const Result r = runTool("run " + paper("paper-4.2-L5km.yaml") + " --runs 5 --json --jacobian measured", false);
+  ASSERT_EQ(r.status, 0);
+  EXPECT_EQ(nlohmann::json::parse(r.out)["jacobian"], "measured");
+}
+
+TEST(Cli, BadScenarioExitsTwoNamingFileFieldAndValue) {
+  std::ifstream in(paper("paper-4.2-L5km.yaml"));
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  text.replace(text.find("range_m: 50, azimuth_deg: 0.3"), 29, "range_m: -5, azimuth_deg: 0.3");
+  const std::string file = writeScenario("bad_sigma.yaml", text);
+  const Result r = runTool("run " + file + " --runs 2");
+  EXPECT_EQ(r.status, 2) << r.out;
+  for (const char* s : {"bad_sigma.yaml", "radars[0].sigma.range_m", "'-5'"})
+    EXPECT_NE(r.out.find(s), std::string::npos) << s << "\n" << r.out;
+}
+
+TEST(Cli, OtherBadInputExitsTwo) {
+  const Result missing = runTool("run /nonexistent/s.yaml");
+  EXPECT_EQ(missing.status, 2);
+  EXPECT_NE(missing.out.find("/nonexistent/s.yaml"), std::string::npos) << missing.out;
+  const Result bad_runs = runTool("run " + paper("paper-4.2-L5km.yaml") + " --runs 0");
+  EXPECT_EQ(bad_runs.status, 2);
+  EXPECT_NE(bad_runs.out.find("runs"), std::string::npos) << bad_runs.out;
+  EXPECT_EQ(runTool("run " + paper("paper-4.2-L5km.yaml") + " --jacobian sideways").status, 2);
+  EXPECT_EQ(runTool("frobnicate").status, 2);
+  EXPECT_EQ(runTool("").status, 2);
+}
+
+TEST(Cli, CoLocatedRadarsRunAndReportUnobservable) {
+  std::ifstream in(paper("paper-4.2-L5km.yaml"));
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  text.replace(text.find("position_m: [-2500, 0, 0]"), 25, "position_m: [2500, 0, 0] ");
+  const std::string file = writeScenario("colocated.yaml", text);
+  const Result r = runTool("run " + file + " --runs 3 --json", false);
+  ASSERT_EQ(r.status, 0) << r.out;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["status"], "unobservable");
+  EXPECT_TRUE(j["nees"]["mean"].is_null());
+  for (const auto& radar : j["radars"])
+    for (const char* c : {"range", "azimuth", "elevation"}) EXPECT_EQ(radar["applied_fraction"][c], 0.0);
+  const Result text_out = runTool("run " + file + " --runs 3");
+  EXPECT_NE(text_out.out.find("not observable"), std::string::npos) << text_out.out;
+}
+
+TEST(Cli, BoundPrintsBothBounds) {
+  const Result r = runTool("bound " + paper("paper-4.2-L1km.yaml") + " --json", false);
+  ASSERT_EQ(r.status, 0);
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_NEAR(j["radars"][0]["crlb_over_sigma"]["range"].get<double>(), 1.95, 0.01);
+  EXPECT_NEAR(j["radars"][0]["crlb_dynamic_over_sigma"]["range"].get<double>(), 0.110, 0.001);
+}
+
+TEST(Cli, PaperWritesTablesAndSeries) {
+  const auto out = tempDir() / "paper";
+  const Result r = runTool("paper --runs 3 --no-plots --quiet --out " + out.string());
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_TRUE(std::filesystem::exists(out / "paper_table.csv"));
+  EXPECT_TRUE(std::filesystem::exists(out / "paper_timeseries.csv"));
+  std::ifstream table(out / "paper_table.csv");
+  int lines = 0;
+  for (std::string line; std::getline(table, line);) ++lines;
+  EXPECT_EQ(lines, 1 + 2 * 6 * 3);  // header + case x baseline x component
+}
+
+}  // namespace

@@ -12,7 +12,6 @@ endif()
 option(RADREG_BUILD_CLI "Build the radreg command-line tool" ON)
 option(RADREG_BUILD_TESTS "Build the tests" ON)
 option(RADREG_BUILD_BENCH "Build the benchmarks" ON)
-option(RADREG_INSTALLED_PATHS "The radreg tool looks for its data in the install prefix, not the source tree" OFF)
 
 include(GNUInstallDirs)
 include(cmake/RadregHelpers.cmake)

@@ -17,12 +17,6 @@
 #include "radreg/sim/scenario_io.hpp"
 #include "report.hpp"
 
-#ifndef RADREG_DEFAULT_SCENARIO_DIR
-#define RADREG_DEFAULT_SCENARIO_DIR "scenarios"
-#endif
-#ifndef RADREG_DEFAULT_PLOT_SCRIPT
-#define RADREG_DEFAULT_PLOT_SCRIPT "plot_paper.py"
-#endif
 
 namespace {
 
@@ -40,6 +34,15 @@ radreg::sim::ProgressFn makeProgress(bool quiet, const std::string& label) {
     if (done == total) std::fprintf(stderr, "\r\033[K");
     std::fflush(stderr);
   };
+}
+
+// <prefix>/share/radreg when the tool runs installed as <prefix>/bin/radreg; empty otherwise.
+std::filesystem::path installedDataDir() {
+  std::error_code ec;
+  const auto exe = std::filesystem::read_symlink("/proc/self/exe", ec);
+  if (ec) return {};
+  const auto dir = exe.parent_path().parent_path() / RADREG_INSTALL_DATA_SUBDIR;
+  return std::filesystem::exists(dir / "scenarios", ec) ? dir : std::filesystem::path{};
 }
 
 void writeFile(const std::filesystem::path& path, const std::string& text) {
@@ -88,8 +91,9 @@ int main(int argc, char** argv) {
   // paper
   auto* paper = app.add_subcommand("paper", "Reproduce the seed paper's sections 4.2 and 4.3");
   radreg::cli::PaperOptions po;
-  po.scenario_dir = RADREG_DEFAULT_SCENARIO_DIR;
-  po.plot_script = RADREG_DEFAULT_PLOT_SCRIPT;
+  const auto data = installedDataDir();
+  po.scenario_dir = data.empty() ? RADREG_SOURCE_SCENARIO_DIR : (data / "scenarios").string();
+  po.plot_script = data.empty() ? RADREG_SOURCE_PLOT_SCRIPT : (data / "plot_paper.py").string();
   paper->add_option("--runs", po.runs, "Monte Carlo runs per scenario")->capture_default_str();
   paper->add_option("--threads", po.threads, "Worker threads (0: all cores)")->capture_default_str();
   paper->add_option("--out", po.out_dir, "Output directory")->capture_default_str();

@@ -120,23 +120,29 @@ std::string runText(const sim::Scenario& sc, const sim::MonteCarloSummary& s) {
      << (s.estimator.jacobian == JacobianPoint::kFused ? "fused position" : "measured report")
      << (s.estimator.relinearize ? ", re-linearised" : ", linearised at zero bias") << "), over "
      << s.runs << " Monte Carlo runs with seed " << s.seed << ".\n\n";
-  os << "How good: the RMS error over runs, against the Cramer-Rao bound (the best any unbiased\n"
-        "estimator can do from the same data); 'x sigma' is in units of the radar's noise.\n";
+  os << "How good: RMS error of the final estimate over the runs, in units of the radar's noise\n"
+        "sigma, beside the Cramer-Rao bound (the smallest error any unbiased estimator can reach\n"
+        "from the same reports; 'dynamic' if the targets' straight-line motion is also used).\n";
   for (const sim::RadarStats& r : s.radars) {
-    os << "  " << r.id << "\n";
+    os << "\n  " << std::left << std::setw(18) << r.id << std::right << std::setw(10) << "true"
+       << std::setw(11) << "estimate" << std::setw(11) << "RMS error" << std::setw(9) << "bound"
+       << std::setw(10) << "dynamic" << std::setw(10) << "applied\n";
     for (int k = 0; k < kBiasDim; ++k) {
       const sim::ComponentStats& c = r.components[k];
       const double f = k == kRange ? 1.0 : kRadToDeg;
-      os << "    " << std::left << std::setw(10) << biasComponentName(k) << std::right
-         << " true " << std::setw(8) << fmt(c.truth * f) << " " << unit(k) << "   mean estimate "
-         << std::setw(8) << fmt(c.mean_estimate * f) << "   RMS error " << fmt(c.rms_over_sigma, 2)
-         << " sigma (bound " << fmt(c.crlb_over_sigma, 2) << ", with dynamics "
-         << fmt(c.crlb_dynamic_over_sigma, 2) << ")   applied in "
-         << fmt(100.0 * c.applied_fraction, 0) << "% of runs\n";
+      const std::string label = std::string(biasComponentName(k)) + " (" + unit(k) + ")";
+      os << "    " << std::left << std::setw(16) << label << std::right << std::setw(10)
+         << fmt(c.truth * f, k == kRange ? 1 : 3) << std::setw(11)
+         << fmt(c.mean_estimate * f, k == kRange ? 1 : 3) << std::setw(11)
+         << fmt(c.rms_over_sigma, 2) << std::setw(9) << fmt(c.crlb_over_sigma, 2)
+         << std::setw(10) << fmt(c.crlb_dynamic_over_sigma, 2) << std::setw(8)
+         << fmt(100.0 * c.applied_fraction, 0) << "%\n";
     }
-    os << "    position error of its reports: " << fmt(r.position_rms_raw_m, 1) << " m raw, "
-       << fmt(r.position_rms_compensated_m, 1) << " m compensated\n";
+    os << "    position error of its reports against truth: " << fmt(r.position_rms_raw_m, 1)
+       << " m raw, " << fmt(r.position_rms_compensated_m, 1) << " m after compensation\n";
   }
+  os << "('applied': share of runs in which the estimate was precise and significant enough to\n"
+        "be removed from the reports; an estimate that could make them worse is not applied.)\n";
   os << "\nConsistency: ";
   if (s.nees_runs > 0) {
     os << "mean NEES " << fmt(s.nees_mean, 2) << " for " << s.nees_dof

@@ -28,3 +28,7 @@ if(TARGET radreg)
   target_compile_definitions(cli_test PRIVATE RADREG_TOOL="$<TARGET_FILE:radreg>")
   add_dependencies(cli_test radreg)
 endif()
+
+# Embedding: the installed package must be usable by another CMake project.
+add_test(NAME install_consumer COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.sh ${PROJECT_BINARY_DIR})
+set_tests_properties(install_consumer PROPERTIES LABELS install TIMEOUT 300)

@@ -1,0 +1,47 @@
+#!/usr/bin/env bash
+# Sets radreg up on a fresh Debian machine: installs the Debian packages it needs, builds it
+# with its tests and benchmarks, and (unless --no-run) runs the main job on the shipped
+# default scenario. Used by the README's first command and by .ci/run.
+set -euo pipefail
+
+here=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+build=${RADREG_BUILD_DIR:-$here/build}
+run=1
+for arg in "$@"; do
+  case $arg in
+    --no-run) run=0 ;;
+    -h|--help) echo "usage: scripts/setup.sh [--no-run]"; exit 0 ;;
+    *) echo "setup.sh: unknown argument '$arg'" >&2; exit 2 ;;
+  esac
+done
+
+packages=(
+  cmake g++ make pkg-config
+  libeigen3-dev libtbb-dev libboost-dev libboost-graph-dev libspdlog-dev libfmt-dev
+  libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libgeographiclib-dev
+  libgtest-dev libgmock-dev libbenchmark-dev
+  python3 python3-matplotlib
+)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  sudo=""
+  [ "$(id -u)" -eq 0 ] || sudo="sudo"
+  echo "setup: installing ${missing[*]}"
+  $sudo apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+fi
+
+echo "setup: building in $build"
+cmake -S "$here" -B "$build" -DCMAKE_BUILD_TYPE=Release >/dev/null
+cmake --build "$build" -j "$(nproc)" 2>&1 | grep -E "error|warning|Error" || true
+test -x "$build/cli/radreg" || { echo "setup: the build failed; rerun: cmake --build $build" >&2; exit 1; }
+
+if [ $run -eq 1 ]; then
+  scenario=$here/scenarios/paper-4.2-L5km.yaml
+  echo "setup: done. Running: $build/cli/radreg run $scenario --runs 200"
+  echo
+  "$build/cli/radreg" run "$scenario" --runs 200
+fi

@@ -1,0 +1,36 @@
+// Registers two radars through the installed headers and libraries; exits 0 if the biases
+// of a nearly noise-free simulation are recovered.
+#include <radreg/engine/pairwise_estimator.hpp>
+#include <radreg/sim/scenario.hpp>
+#include <radreg/sim/simulator.hpp>
+
+#include <cmath>
+#include <cstdio>
+#include <memory>
+
+int main() {
+  using namespace radreg;
+  sim::Scenario sc;
+  sc.name = "consumer";
+  sc.period_s = 4.0;
+  sc.duration_s = 200.0;
+  const Vec3 sigma(0.5, 0.003 * kDegToRad, 0.003 * kDegToRad);
+  sc.radars = {{"A", Vec3(-5000, 0, 0), sigma, BiasVec::Zero()},
+               {"B", Vec3(5000, 0, 0), sigma, BiasVec(40.0, -0.2 * kDegToRad, 0.1 * kDegToRad)}};
+  sc.targets = {{"T1", Vec3(60000, 40000, 9000), Vec3(-200, 30, 0)},
+                {"T2", Vec3(-50000, 70000, 4000), Vec3(150, -100, 0)},
+                {"T3", Vec3(20000, -80000, 7000), Vec3(0, 220, 0)}};
+  sc.validate();
+  auto model = std::make_shared<const AdditivePolarBias>();
+  std::mt19937_64 rng(sim::runSeed(1, 0));
+  const sim::SimulatedRun run = sim::simulateRun(sc, *model, rng);
+  PairwiseEstimator est(sc.sites(), {0, 1}, model);
+  for (const Scan& scan : run.scans) est.addScan(scan);
+  const BiasEstimate e = est.estimate();
+  std::printf("%s\n", e.briefReport().c_str());
+  const VecX err = e.mean - sc.trueBias();
+  bool ok = e.status == SolveStatus::kObservable;
+  for (int i = 0; i < err.size(); ++i) ok = ok && std::abs(err[i]) < 10.0 * e.sigma[i];
+  std::printf("range bias of B: %.2f m (true 40 m)\n", e.mean[3]);
+  return ok ? 0 : 1;
+}

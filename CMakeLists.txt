@@ -20,7 +20,6 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Boost 1.74 REQUIRED)  # Boost.Math (header-only) for chi-square quantiles
 find_package(TBB REQUIRED)
 find_package(yaml-cpp REQUIRED)
-find_package(spdlog REQUIRED)
 
 # Headers are included as "radreg/<folder>/x.hpp" both in the tree and once installed: the
 # build tree gets an include/radreg/<folder> link to each source folder.

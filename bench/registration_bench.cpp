@@ -32,7 +32,8 @@ const std::vector<std::pair<Vec3, Vec3>>& reportPairs() {
     std::vector<std::pair<Vec3, Vec3>> out;
     const std::size_t n = scenario().targets.size();
     for (const Scan& s : run.scans)
-      for (std::size_t t = 0; t < n; ++t) out.emplace_back(s.reports[t].polar, s.reports[n + t].polar);
+      for (std::size_t t = 0; t < n; ++t)
+        out.emplace_back(s.reports[t].polar, s.reports[n + t].polar);
     return out;
   }();
   return pairs;
@@ -50,7 +51,9 @@ void BM_RooflineKernel(benchmark::State& state) {
     Mat3 Ja, Jb;
     const Vec3 pa = sites[0].position + enuFromPolar(ya, &Ja);
     const Vec3 pb = sites[1].position + enuFromPolar(yb, &Jb);
-    const Mat3 W = (convertedCovariance(Ja, sites[0].sigma) + convertedCovariance(Jb, sites[1].sigma)).inverse();
+    const Mat3 W =
+        (convertedCovariance(Ja, sites[0].sigma) + convertedCovariance(Jb, sites[1].sigma))
+            .inverse();
     Mat36 H;
     H << Ja, -Jb;
     const Mat63 HtW = H.transpose() * W;
@@ -65,7 +68,8 @@ BENCHMARK(BM_RooflineKernel);
 
 void pairUpdate(benchmark::State& state, PairwiseOptions options) {
   const auto& pairs = reportPairs();
-  PairwiseEstimator est(scenario().sites(), {0, 1}, std::make_shared<const AdditivePolarBias>(), options);
+  PairwiseEstimator est(scenario().sites(), {0, 1}, std::make_shared<const AdditivePolarBias>(),
+                        options);
   std::size_t i = 0;
   for (auto _ : state) {
     const auto& [ya, yb] = pairs[i];
@@ -77,7 +81,9 @@ void pairUpdate(benchmark::State& state, PairwiseOptions options) {
 }
 
 void BM_PseudoUpdateFused(benchmark::State& state) { pairUpdate(state, PairwiseOptions{}); }
-void BM_PseudoUpdateMeasured(benchmark::State& state) { pairUpdate(state, PairwiseOptions::seedLiteral()); }
+void BM_PseudoUpdateMeasured(benchmark::State& state) {
+  pairUpdate(state, PairwiseOptions::seedLiteral());
+}
 BENCHMARK(BM_PseudoUpdateFused);
 BENCHMARK(BM_PseudoUpdateMeasured);
 
@@ -116,7 +122,8 @@ class RatioReporter : public benchmark::ConsoleReporter {
     for (const Run& r : runs) {
       const bool median = r.run_type == Run::RT_Aggregate && r.aggregate_name == "median";
       if (median || r.run_type == Run::RT_Iteration) {
-        std::string name = r.run_name.function_name + (r.run_name.args.empty() ? "" : "/" + r.run_name.args);
+        std::string name =
+            r.run_name.function_name + (r.run_name.args.empty() ? "" : "/" + r.run_name.args);
         if (median || !times_.count(name)) times_[name] = r.GetAdjustedRealTime();
       }
     }
@@ -137,7 +144,8 @@ int main(int argc, char** argv) {
   std::vector<char*> args(argv, argv + argc);
   std::string reps = "--benchmark_repetitions=5";
   bool has_reps = false;
-  for (int i = 1; i < argc; ++i) has_reps = has_reps || std::string(argv[i]).rfind("--benchmark_repetitions", 0) == 0;
+  for (int i = 1; i < argc; ++i)
+    has_reps = has_reps || std::string(argv[i]).rfind("--benchmark_repetitions", 0) == 0;
   if (!has_reps) args.push_back(reps.data());
   int n = static_cast<int>(args.size());
   benchmark::Initialize(&n, args.data());
@@ -150,11 +158,13 @@ int main(int argc, char** argv) {
   const double mc2 = reporter.time("BM_MonteCarlo/2");
   std::printf("\nRatios of medians (this run):\n");
   if (roof > 0 && fused > 0)
-    std::printf("  fused pseudo-measurement update / roofline kernel: %.2fx (target <= 2)\n", fused / roof);
+    std::printf("  fused pseudo-measurement update / roofline kernel: %.2fx (target <= 2)\n",
+                fused / roof);
   if (roof > 0 && measured > 0)
     std::printf("  measured (seed) update / roofline kernel:          %.2fx\n", measured / roof);
   if (mc1 > 0 && mc2 > 0)
-    std::printf("  Monte Carlo speed-up, 1 -> 2 threads:              %.2fx (target >= 1.8)\n", mc1 / mc2);
+    std::printf("  Monte Carlo speed-up, 1 -> 2 threads:              %.2fx (target >= 1.8)\n",
+                mc1 / mc2);
   benchmark::Shutdown();
   return 0;
 }

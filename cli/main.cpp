@@ -1,8 +1,8 @@
 // radreg: the command-line client of the registration library.
-#include <CLI/CLI.hpp>
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
 #include <unistd.h>
+#include <CLI/CLI.hpp>
 
 #include <atomic>
 #include <cstdio>
@@ -16,7 +16,6 @@
 #include "radreg/sim/monte_carlo.hpp"
 #include "radreg/sim/scenario_io.hpp"
 #include "report.hpp"
-
 
 namespace {
 
@@ -54,8 +53,9 @@ void writeFile(const std::filesystem::path& path, const std::string& text) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"radreg: registration of 3-D radar networks (estimation and removal of range, "
-               "azimuth and elevation biases)"};
+  CLI::App app{
+      "radreg: registration of 3-D radar networks (estimation and removal of range, "
+      "azimuth and elevation biases)"};
   app.require_subcommand(1);
   app.fallthrough();  // -q and -v work before or after the subcommand
   bool quiet = false, verbose = false;
@@ -95,7 +95,8 @@ int main(int argc, char** argv) {
   po.scenario_dir = data.empty() ? RADREG_SOURCE_SCENARIO_DIR : (data / "scenarios").string();
   po.plot_script = data.empty() ? RADREG_SOURCE_PLOT_SCRIPT : (data / "plot_paper.py").string();
   paper->add_option("--runs", po.runs, "Monte Carlo runs per scenario")->capture_default_str();
-  paper->add_option("--threads", po.threads, "Worker threads (0: all cores)")->capture_default_str();
+  paper->add_option("--threads", po.threads, "Worker threads (0: all cores)")
+      ->capture_default_str();
   paper->add_option("--out", po.out_dir, "Output directory")->capture_default_str();
   paper->add_option("--scenarios", po.scenario_dir, "Directory of the paper scenarios")
       ->capture_default_str();
@@ -122,8 +123,8 @@ int main(int argc, char** argv) {
       mc.runs = runs;
       mc.threads = threads;
       if (*seed_opt) mc.seed = seed;
-      mc.estimator = jacobian == "fused" ? radreg::PairwiseOptions{}
-                                         : radreg::PairwiseOptions::seedLiteral();
+      mc.estimator =
+          jacobian == "fused" ? radreg::PairwiseOptions{} : radreg::PairwiseOptions::seedLiteral();
       mc.time_series = !run_out.empty();
       spdlog::debug("running {} runs of {}", runs, sc.name);
       const auto summary = radreg::sim::runMonteCarlo(sc, mc, makeProgress(quiet, sc.name));
@@ -163,7 +164,8 @@ int main(int argc, char** argv) {
     } else if (*paper) {
       po.plots = !no_plots;
       po.quiet = quiet;
-      if (po.runs < 1) throw radreg::InputError("--runs", "must be >= 1, got " + std::to_string(po.runs));
+      if (po.runs < 1)
+        throw radreg::InputError("--runs", "must be >= 1, got " + std::to_string(po.runs));
       std::cout << radreg::cli::runPaper(po, makeProgress(quiet, "paper"));
     }
   } catch (const radreg::InputError& e) {

@@ -42,12 +42,13 @@ std::string runPaper(const PaperOptions& o, const sim::ProgressFn& progress) {
   std::ostringstream text;
   text << "Final residual of radar R2's biases, RMS over " << o.runs
        << " runs / noise sigma (seed's 'relative residual systematic error')\n"
-       << "case  L(km)  component   fused  measured  static-CRLB  dynamic-CRLB   NEES fused/measured\n";
+       << "case  L(km)  component   fused  measured  static-CRLB  dynamic-CRLB   NEES "
+          "fused/measured\n";
   for (const char* c : kCases) {
     for (int L : kBaselinesKm) {
-      const std::string file =
-          (fs::path(o.scenario_dir) / ("paper-" + std::string(c) + "-L" + std::to_string(L) + "km.yaml"))
-              .string();
+      const std::string file = (fs::path(o.scenario_dir) /
+                                ("paper-" + std::string(c) + "-L" + std::to_string(L) + "km.yaml"))
+                                   .string();
       const sim::Scenario sc = sim::loadScenario(file);
       sim::MonteCarloSummary res[2];
       for (int m = 0; m < 2; ++m) {
@@ -92,7 +93,8 @@ std::string runPaper(const PaperOptions& o, const sim::ProgressFn& progress) {
   text << "Wrote " << (fs::path(o.out_dir) / "paper_timeseries.csv").string() << " and "
        << (fs::path(o.out_dir) / "paper_table.csv").string() << "\n";
   if (o.plots) {
-    const std::string cmd = quoted(o.python) + " " + quoted(o.plot_script) + " " + quoted(o.out_dir);
+    const std::string cmd =
+        quoted(o.python) + " " + quoted(o.plot_script) + " " + quoted(o.out_dir);
     spdlog::debug("plotting: {}", cmd);
     const int rc = std::system(cmd.c_str());
     if (rc != 0)

@@ -51,7 +51,7 @@ def main(out_dir):
         # baselines reach ~2 sigma (the static bound), so their axis goes to 2.5.
         ax.set_ylim(0, 1.2 if comp == "azimuth" else 2.5)
         ax.grid(True, alpha=0.3)
-        ax.legend(fontsize=8, ncol=2)
+        ax.legend(fontsize=8, ncol=2, loc="best", framealpha=0.9)
         fig.tight_layout()
         fig.savefig(out / f"fig{number}_{case}_{comp}.png", dpi=110)
         plt.close(fig)

@@ -63,7 +63,8 @@ ordered_json runJson(const sim::MonteCarloSummary& s) {
     jr["reported_sigma_over_sigma"] =
         ratios(pick(r, [](const auto& c) { return c.mean_sigma_over_sigma; }));
     jr["applied_fraction"] = ratios(pick(r, [](const auto& c) { return c.applied_fraction; }));
-    jr["observable_runs"] = ratios(pick(r, [](const auto& c) { return double(c.observable_runs); }));
+    jr["observable_runs"] =
+        ratios(pick(r, [](const auto& c) { return double(c.observable_runs); }));
     jr["position_rms_m"] = {{"raw", r.position_rms_raw_m},
                             {"compensated", r.position_rms_compensated_m}};
     radars.push_back(jr);
@@ -134,9 +135,9 @@ std::string runText(const sim::Scenario& sc, const sim::MonteCarloSummary& s) {
       os << "    " << std::left << std::setw(16) << label << std::right << std::setw(10)
          << fmt(c.truth * f, k == kRange ? 1 : 3) << std::setw(11)
          << fmt(c.mean_estimate * f, k == kRange ? 1 : 3) << std::setw(11)
-         << fmt(c.rms_over_sigma, 2) << std::setw(9) << fmt(c.crlb_over_sigma, 2)
-         << std::setw(10) << fmt(c.crlb_dynamic_over_sigma, 2) << std::setw(8)
-         << fmt(100.0 * c.applied_fraction, 0) << "%\n";
+         << fmt(c.rms_over_sigma, 2) << std::setw(9) << fmt(c.crlb_over_sigma, 2) << std::setw(10)
+         << fmt(c.crlb_dynamic_over_sigma, 2) << std::setw(8) << fmt(100.0 * c.applied_fraction, 0)
+         << "%\n";
     }
     os << "    position error of its reports against truth: " << fmt(r.position_rms_raw_m, 1)
        << " m raw, " << fmt(r.position_rms_compensated_m, 1) << " m after compensation\n";
@@ -173,11 +174,10 @@ std::string boundText(const sim::Scenario& sc, const sim::Bounds& b) {
     for (int k = 0; k < kBiasDim; ++k) {
       const int i = kBiasDim * static_cast<int>(r) + k;
       const double f = k == kRange ? 1.0 : kRadToDeg;
-      os << "    " << std::left << std::setw(10) << biasComponentName(k) << std::right
-         << " static " << fmt(b.static_sigma[i] / sc.radars[r].sigma[k]) << " ("
-         << fmt(b.static_sigma[i] * f, 4) << " " << unit(k) << ")   dynamic "
-         << fmt(b.dynamic_sigma[i] / sc.radars[r].sigma[k]) << " ("
-         << fmt(b.dynamic_sigma[i] * f, 4) << " " << unit(k) << ")\n";
+      os << "    " << std::left << std::setw(10) << biasComponentName(k) << std::right << " static "
+         << fmt(b.static_sigma[i] / sc.radars[r].sigma[k]) << " (" << fmt(b.static_sigma[i] * f, 4)
+         << " " << unit(k) << ")   dynamic " << fmt(b.dynamic_sigma[i] / sc.radars[r].sigma[k])
+         << " (" << fmt(b.dynamic_sigma[i] * f, 4) << " " << unit(k) << ")\n";
     }
   }
   return os.str();

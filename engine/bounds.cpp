@@ -65,8 +65,9 @@ BiasInformation staticCrlbInformation(const std::vector<RadarSite>& sites,
   std::vector<TruthSample> group;
   for (const TruthTrack& track : tracks) {
     std::vector<TruthSample> samples = track.samples;
-    std::stable_sort(samples.begin(), samples.end(),
-                     [](const TruthSample& x, const TruthSample& y) { return x.time_s < y.time_s; });
+    std::stable_sort(
+        samples.begin(), samples.end(),
+        [](const TruthSample& x, const TruthSample& y) { return x.time_s < y.time_s; });
     for (std::size_t i = 0; i < samples.size();) {
       std::size_t j = i;
       while (j < samples.size() && samples[j].time_s == samples[i].time_s) ++j;

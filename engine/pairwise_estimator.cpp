@@ -11,9 +11,7 @@
 
 namespace radreg {
 
-const char* toString(JacobianPoint p) {
-  return p == JacobianPoint::kFused ? "fused" : "measured";
-}
+const char* toString(JacobianPoint p) { return p == JacobianPoint::kFused ? "fused" : "measured"; }
 
 PairwiseOptions PairwiseOptions::seedLiteral() {
   PairwiseOptions o;

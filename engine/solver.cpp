@@ -18,7 +18,8 @@ void ObservabilityOptions::validate() const {
   };
   if (!(rank_tolerance > 0.0 && rank_tolerance < 1.0))
     bad("rank_tolerance", rank_tolerance, "must be in (0, 1)");
-  if (!(max_sigma_over_noise > 0.0)) bad("max_sigma_over_noise", max_sigma_over_noise, "must be > 0");
+  if (!(max_sigma_over_noise > 0.0))
+    bad("max_sigma_over_noise", max_sigma_over_noise, "must be > 0");
   if (!(min_significance >= 0.0 && std::isfinite(min_significance)))
     bad("min_significance", min_significance, "must be finite and >= 0");
 }
@@ -79,7 +80,8 @@ BiasEstimate solveBias(const BiasInformation& info, const std::vector<RadarSite>
 
   // Eq. 8: normalise by the sensor sigmas, Yn = S Y S with S = diag(sigma).
   VecX scale(n);
-  for (int r = 0; r < info.numRadars(); ++r) scale.segment<kBiasDim>(biasOffset(r)) = sites[r].sigma;
+  for (int r = 0; r < info.numRadars(); ++r)
+    scale.segment<kBiasDim>(biasOffset(r)) = sites[r].sigma;
   const MatX Yn = scale.asDiagonal() * info.Y * scale.asDiagonal();
   const VecX yn = scale.cwiseProduct(info.y);
 

@@ -27,8 +27,8 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 struct RunResult {
   BiasEstimate final_estimate;
   double nees = kNaN;
-  MatX series;  // scans x dim, error / sigma, NaN where unobservable
-  VecX raw_sq, comp_sq;  // per radar: sum of squared position errors
+  MatX series;              // scans x dim, error / sigma, NaN where unobservable
+  VecX raw_sq, comp_sq;     // per radar: sum of squared position errors
   Eigen::VectorXi reports;  // per radar
   IntakeCounts intake;
 };
@@ -43,7 +43,8 @@ RunResult runOnce(const Scenario& scenario, const MonteCarloOptions& options,
   PairwiseEstimator est(sites, {0, 1}, model, options.estimator);
   RunResult out;
   const int dim = kBiasDim * m;
-  if (options.time_series) out.series = MatX::Constant(static_cast<int>(data.scans.size()), dim, kNaN);
+  if (options.time_series)
+    out.series = MatX::Constant(static_cast<int>(data.scans.size()), dim, kNaN);
   for (std::size_t k = 0; k < data.scans.size(); ++k) {
     est.addScan(data.scans[k]);
     if (!options.time_series) continue;
@@ -142,8 +143,8 @@ MonteCarloSummary runMonteCarlo(const Scenario& scenario, const MonteCarloOption
   std::vector<RunResult> results(static_cast<std::size_t>(options.runs));
   std::atomic<int> done{0};
   auto one = [&](int k) {
-    results[static_cast<std::size_t>(k)] =
-        runOnce(scenario, options, model, truth, noise_sigma, runSeed(seed, static_cast<std::uint64_t>(k)));
+    results[static_cast<std::size_t>(k)] = runOnce(scenario, options, model, truth, noise_sigma,
+                                                   runSeed(seed, static_cast<std::uint64_t>(k)));
     const int n = ++done;
     if (progress) progress(n, options.runs);
   };
@@ -157,9 +158,10 @@ MonteCarloSummary runMonteCarlo(const Scenario& scenario, const MonteCarloOption
       // The bounds depend on the truth only: computed beside the runs, not after them.
       tbb::task_group group;
       group.run([&] { bounds = computeBounds(scenario, *model); });
-      tbb::parallel_for(tbb::blocked_range<int>(0, options.runs), [&](const tbb::blocked_range<int>& r) {
-        for (int k = r.begin(); k != r.end(); ++k) one(k);
-      });
+      tbb::parallel_for(tbb::blocked_range<int>(0, options.runs),
+                        [&](const tbb::blocked_range<int>& r) {
+                          for (int k = r.begin(); k != r.end(); ++k) one(k);
+                        });
       group.wait();
     });
   }
@@ -231,7 +233,7 @@ MonteCarloSummary runMonteCarlo(const Scenario& scenario, const MonteCarloOption
     sum.radars.push_back(rs);
   }
   const int full = sum.final_status_counts[static_cast<std::size_t>(SolveStatus::kObservable)];
-  sum.status = full == options.runs ? MonteCarloStatus::kOk
+  sum.status = full == options.runs        ? MonteCarloStatus::kOk
                : (n_obs.array() > 0).any() ? MonteCarloStatus::kPartiallyObservable
                                            : MonteCarloStatus::kUnobservable;
 

@@ -26,11 +26,11 @@ struct Bounds {
 Bounds computeBounds(const Scenario& scenario, const BiasModel& model);
 
 struct MonteCarloOptions {
-  int runs = 100;                      ///< Number of runs, >= 1.
-  std::optional<std::uint64_t> seed;   ///< Default: the scenario's seed.
-  int threads = 0;                     ///< 0: all cores; 1: the serial path; else at most this many.
-  PairwiseOptions estimator;           ///< Default: Jacobian at the fused position, re-linearised.
-  bool time_series = true;             ///< Record the estimate after every scan (for figures).
+  int runs = 100;                     ///< Number of runs, >= 1.
+  std::optional<std::uint64_t> seed;  ///< Default: the scenario's seed.
+  int threads = 0;                    ///< 0: all cores; 1: the serial path; else at most this many.
+  PairwiseOptions estimator;          ///< Default: Jacobian at the fused position, re-linearised.
+  bool time_series = true;            ///< Record the estimate after every scan (for figures).
   /// Throws InputError naming the bad option.
   void validate() const;
 };
@@ -55,9 +55,9 @@ struct RadarStats {
 };
 
 enum class MonteCarloStatus {
-  kOk,                     ///< Every run ended fully observable.
-  kPartiallyObservable,    ///< Some runs or components were not observable.
-  kUnobservable,           ///< No run gave a usable estimate.
+  kOk,                   ///< Every run ended fully observable.
+  kPartiallyObservable,  ///< Some runs or components were not observable.
+  kUnobservable,         ///< No run gave a usable estimate.
 };
 const char* toString(MonteCarloStatus s);
 

@@ -66,7 +66,8 @@ void Scenario::validate() const {
     if (!ids.insert(targets[i].id).second)
       throw InputError(field + ".id", "duplicate id '" + targets[i].id + "'");
     if (!targets[i].position.allFinite()) throw InputError(field + ".position_m", "must be finite");
-    if (!targets[i].velocity.allFinite()) throw InputError(field + ".velocity_mps", "must be finite");
+    if (!targets[i].velocity.allFinite())
+      throw InputError(field + ".velocity_mps", "must be finite");
   }
 }
 

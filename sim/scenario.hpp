@@ -13,8 +13,8 @@ namespace radreg::sim {
 
 struct RadarSpec {
   std::string id;
-  Vec3 position = Vec3::Zero();  ///< ENU, m.
-  Vec3 sigma = Vec3::Ones();     ///< range m, azimuth rad, elevation rad.
+  Vec3 position = Vec3::Zero();    ///< ENU, m.
+  Vec3 sigma = Vec3::Ones();       ///< range m, azimuth rad, elevation rad.
   BiasVec bias = BiasVec::Zero();  ///< range m, azimuth rad, elevation rad.
 };
 

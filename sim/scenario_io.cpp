@@ -91,8 +91,7 @@ class Reader {
     if (!node.IsSequence() || node.size() != 3)
       error(node, field, "must be a list of 3 numbers, got " + show(node));
     Vec3 v;
-    for (int i = 0; i < 3; ++i)
-      v[i] = number(node[i], field + "[" + std::to_string(i) + "]");
+    for (int i = 0; i < 3; ++i) v[i] = number(node[i], field + "[" + std::to_string(i) + "]");
     return v;
   }
 
@@ -117,9 +116,10 @@ Scenario parseScenario(const std::string& text, const std::string& source) {
   try {
     root = YAML::Load(text);
   } catch (const YAML::Exception& e) {
-    throw InputError("(file)",
-                     source + ":" + std::to_string(e.mark.line + 1) + ": not valid YAML/JSON: " + e.msg,
-                     InputError::Verbatim{});
+    throw InputError(
+        "(file)",
+        source + ":" + std::to_string(e.mark.line + 1) + ": not valid YAML/JSON: " + e.msg,
+        InputError::Verbatim{});
   }
   if (!root.IsDefined() || root.IsNull()) rd.error(root, "(file)", "is empty");
   rd.checkKeys(root, "", {"name", "period_s", "duration_s", "seed", "radars", "targets"});
@@ -187,7 +187,8 @@ Scenario parseScenario(const std::string& text, const std::string& source) {
       spec.velocity = rd.vec3(t["velocity_mps"], f + ".velocity_mps");
     } else {
       const double speed = rd.number(rd.required(t, f, "speed_kmh"), f + ".speed_kmh");
-      if (speed < 0.0) rd.error(t["speed_kmh"], f + ".speed_kmh", "must be >= 0, got " + rd.show(t["speed_kmh"]));
+      if (speed < 0.0)
+        rd.error(t["speed_kmh"], f + ".speed_kmh", "must be >= 0, got " + rd.show(t["speed_kmh"]));
       const double course = rd.number(rd.required(t, f, "course_deg"), f + ".course_deg");
       // Course from North, clockwise, level flight.
       const double v = speed / 3.6;

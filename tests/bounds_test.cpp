@@ -4,8 +4,8 @@
 
 #include <Eigen/LU>
 
-#include "radreg/engine/pairwise_estimator.hpp"
 #include "radreg/engine/geometry.hpp"
+#include "radreg/engine/pairwise_estimator.hpp"
 #include "radreg/engine/solver.hpp"
 #include "radreg/sim/scenario_io.hpp"
 #include "test_util.hpp"
@@ -25,8 +25,8 @@ struct TableRow {
 // radar at (-L/2, 0, 0), which is R1 in the shipped files; the radar at +L/2 differs by up to
 // 3 % at 15 km, since the targets are not symmetric about the baseline.
 constexpr TableRow kTable[] = {
-    {1, {1.95, 0.47, 1.36}, {0.110, 0.47, 0.067}}, {2, {0.98, 0.24, 0.68}, {0.110, 0.24, 0.067}},
-    {3, {0.66, 0.16, 0.46}, {0.110, 0.16, 0.067}}, {5, {0.41, 0.10, 0.28}, {0.108, 0.10, 0.066}},
+    {1, {1.95, 0.47, 1.36}, {0.110, 0.47, 0.067}},  {2, {0.98, 0.24, 0.68}, {0.110, 0.24, 0.067}},
+    {3, {0.66, 0.16, 0.46}, {0.110, 0.16, 0.067}},  {5, {0.41, 0.10, 0.28}, {0.108, 0.10, 0.066}},
     {10, {0.22, 0.05, 0.14}, {0.102, 0.05, 0.062}}, {15, {0.15, 0.04, 0.10}, {0.094, 0.04, 0.058}},
 };
 
@@ -40,8 +40,8 @@ class BoundsTable : public ::testing::TestWithParam<TableRow> {};
 
 TEST_P(BoundsTable, MatchesTheNotes) {
   const TableRow row = GetParam();
-  const sim::Scenario sc =
-      sim::loadScenario(test::scenarioPath("paper-4.2-L" + std::to_string(row.baseline_km) + "km.yaml"));
+  const sim::Scenario sc = sim::loadScenario(
+      test::scenarioPath("paper-4.2-L" + std::to_string(row.baseline_km) + "km.yaml"));
   const auto sites = sc.sites();
   const auto tracks = sc.truthTracks();
   const BiasEstimate st = solveBias(staticCrlbInformation(sites, tracks, kModel), sites);
@@ -84,7 +84,8 @@ TEST(Bounds, StaticInformationEqualsPseudoMeasurementInformationForTwoRadars) {
 TEST(Bounds, TargetSeenByOneRadarCarriesNoStaticInformation) {
   const sim::Scenario sc = sim::loadScenario(test::scenarioPath("paper-4.2-L3km.yaml"));
   TruthTrack lonely;
-  for (int k = 0; k < 10; ++k) lonely.samples.push_back({0, 4.0 * k, Vec3(1000.0 * k, 50000, 3000)});
+  for (int k = 0; k < 10; ++k)
+    lonely.samples.push_back({0, 4.0 * k, Vec3(1000.0 * k, 50000, 3000)});
   const BiasInformation st = staticCrlbInformation(sc.sites(), {lonely}, kModel);
   EXPECT_EQ(st.Y.norm(), 0.0);
 }

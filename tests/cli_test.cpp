@@ -1,7 +1,7 @@
 // The radreg tool as a user runs it: exit codes, messages, JSON, determinism across threads.
 #include <gtest/gtest.h>
-#include <nlohmann/json.hpp>
 #include <sys/wait.h>
+#include <nlohmann/json.hpp>
 
 #include <cstdio>
 #include <filesystem>
@@ -18,7 +18,8 @@ struct Result {
 };
 
 Result runTool(const std::string& args, bool merge_stderr = true) {
-  const std::string cmd = std::string(RADREG_TOOL) + " " + args + (merge_stderr ? " 2>&1" : " 2>/dev/null");
+  const std::string cmd =
+      std::string(RADREG_TOOL) + " " + args + (merge_stderr ? " 2>&1" : " 2>/dev/null");
   Result r;
   FILE* p = popen(cmd.c_str(), "r");
   if (!p) return r;
@@ -31,8 +32,8 @@ Result runTool(const std::string& args, bool merge_stderr = true) {
 }
 
 std::filesystem::path tempDir() {
-  auto d = std::filesystem::temp_directory_path() /
-           ("radreg_cli_test_" + std::to_string(::getpid()));
+  auto d =
+      std::filesystem::temp_directory_path() / ("radreg_cli_test_" + std::to_string(::getpid()));
   std::filesystem::create_directories(d);
   return d;
 }
@@ -81,16 +82,19 @@ TEST(Cli, JsonHasTheDocumentedFieldsAndIsIdenticalForOneAndTwoThreads) {
   EXPECT_DOUBLE_EQ(r2["truth"]["range_m"].get<double>(), 50.0);
   EXPECT_NEAR(r2["truth"]["azimuth_deg"].get<double>(), -0.3, 1e-12);
   for (const char* k : {"mean_estimate", "rms_error"})
-    for (const char* c : {"range_m", "azimuth_deg", "elevation_deg"}) EXPECT_TRUE(r2[k][c].is_number()) << k << c;
+    for (const char* c : {"range_m", "azimuth_deg", "elevation_deg"})
+      EXPECT_TRUE(r2[k][c].is_number()) << k << c;
   for (const char* k : {"rms_over_sigma", "crlb_over_sigma", "crlb_dynamic_over_sigma"})
-    for (const char* c : {"range", "azimuth", "elevation"}) EXPECT_TRUE(r2[k][c].is_number()) << k << c;
+    for (const char* c : {"range", "azimuth", "elevation"})
+      EXPECT_TRUE(r2[k][c].is_number()) << k << c;
   EXPECT_EQ(j["nees"]["dof"], 6);
   EXPECT_TRUE(j["nees"]["mean"].is_number());
   EXPECT_EQ(j["nees"]["interval95"].size(), 2u);
 }
 
 TEST(Cli, MeasuredJacobianIsSelectable) {
-  const Result r = runTool("run " + paper("paper-4.2-L5km.yaml") + " --runs 5 --json --jacobian measured", false);
+  const Result r = runTool(
+      "run " + paper("paper-4.2-L5km.yaml") + " --runs 5 --json --jacobian measured", false);
   ASSERT_EQ(r.status, 0);
   EXPECT_EQ(nlohmann::json::parse(r.out)["jacobian"], "measured");
 }
@@ -129,7 +133,8 @@ TEST(Cli, CoLocatedRadarsRunAndReportUnobservable) {
   EXPECT_EQ(j["status"], "unobservable");
   EXPECT_TRUE(j["nees"]["mean"].is_null());
   for (const auto& radar : j["radars"])
-    for (const char* c : {"range", "azimuth", "elevation"}) EXPECT_EQ(radar["applied_fraction"][c], 0.0);
+    for (const char* c : {"range", "azimuth", "elevation"})
+      EXPECT_EQ(radar["applied_fraction"][c], 0.0);
   const Result text_out = runTool("run " + file + " --runs 3");
   EXPECT_NE(text_out.out.find("not observable"), std::string::npos) << text_out.out;
 }

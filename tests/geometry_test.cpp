@@ -14,18 +14,18 @@ constexpr double kJacTol = 1e-6;
 TEST(Geometry, WrapAngle) {
   EXPECT_NEAR(wrapAngle(0.0), 0.0, 1e-15);
   EXPECT_NEAR(wrapAngle(2.0 * kPi), 0.0, 1e-15);
-  EXPECT_DOUBLE_EQ(wrapAngle(kPi), kPi);    // (-pi, pi]: +pi stays
-  EXPECT_DOUBLE_EQ(wrapAngle(-kPi), kPi);   // -pi maps to +pi
+  EXPECT_DOUBLE_EQ(wrapAngle(kPi), kPi);   // (-pi, pi]: +pi stays
+  EXPECT_DOUBLE_EQ(wrapAngle(-kPi), kPi);  // -pi maps to +pi
   EXPECT_NEAR(wrapAngle(359.9 * kDegToRad), -0.1 * kDegToRad, 1e-12);
   EXPECT_NEAR(wrapAngle(-359.9 * kDegToRad), 0.1 * kDegToRad, 1e-12);
   EXPECT_NEAR(wrapAngle(7.0 * kPi + 0.25), -kPi + 0.25, 1e-12);
 }
 
 TEST(Geometry, AzimuthFromNorthClockwise) {
-  EXPECT_NEAR(polarFromEnu(Vec3(0, 1000, 0))[kAzimuth], 0.0, 1e-15);          // North
-  EXPECT_NEAR(polarFromEnu(Vec3(1000, 0, 0))[kAzimuth], kPi / 2, 1e-15);      // East
-  EXPECT_NEAR(polarFromEnu(Vec3(-1000, 0, 0))[kAzimuth], -kPi / 2, 1e-15);    // West
-  EXPECT_NEAR(polarFromEnu(Vec3(0, 0, 1000))[kElevation], kPi / 2, 1e-15);    // zenith
+  EXPECT_NEAR(polarFromEnu(Vec3(0, 1000, 0))[kAzimuth], 0.0, 1e-15);        // North
+  EXPECT_NEAR(polarFromEnu(Vec3(1000, 0, 0))[kAzimuth], kPi / 2, 1e-15);    // East
+  EXPECT_NEAR(polarFromEnu(Vec3(-1000, 0, 0))[kAzimuth], -kPi / 2, 1e-15);  // West
+  EXPECT_NEAR(polarFromEnu(Vec3(0, 0, 1000))[kElevation], kPi / 2, 1e-15);  // zenith
   const Vec3 p = polarFromEnu(Vec3(3000, 4000, 12000));
   EXPECT_NEAR(p[kRange], 13000.0, 1e-9);
   EXPECT_NEAR(p[kElevation], std::atan2(12000.0, 5000.0), 1e-15);
@@ -46,8 +46,8 @@ TEST_P(SphereTest, RoundTripAndJacobians) {
     EXPECT_NEAR(wrapAngle(back[kAzimuth] - polar[kAzimuth]), 0.0, 1e-9);
   }
 
-  const Mat3 num = test::numericJacobian<3, 3>(
-      [](const Vec3& p) { return enuFromPolar(p); }, polar, Vec3(1.0, 1e-6, 1e-6));
+  const Mat3 num = test::numericJacobian<3, 3>([](const Vec3& p) { return enuFromPolar(p); }, polar,
+                                               Vec3(1.0, 1e-6, 1e-6));
   EXPECT_LT((J_enu_polar - num).norm(), kJacTol * J_enu_polar.norm()) << J_enu_polar << "\n" << num;
   // The trig-free form at the same point is the same matrix.
   EXPECT_LT((jacobianEnuPolarAt(r) - J_enu_polar).norm(), 1e-9 * J_enu_polar.norm());

@@ -38,7 +38,9 @@ TEST(LinearizePair, HIsMinusTheJacobianOfTheResidual) {
     // At the corrected reports the Jacobian is exact; at the fused point (a few hundred metres
     // away here) it differs by the change of J over that distance.
     const double tol = point == JacobianPoint::kMeasured ? 1e-6 : 2e-2;
-    EXPECT_LT((lin.H + num).norm(), tol * lin.H.norm()) << toString(point) << "\n" << lin.H << "\n" << -num;
+    EXPECT_LT((lin.H + num).norm(), tol * lin.H.norm()) << toString(point) << "\n"
+                                                        << lin.H << "\n"
+                                                        << -num;
     EXPECT_LT((lin.R - lin.R.transpose()).norm(), 1e-9 * lin.R.norm());
   }
 }
@@ -189,13 +191,16 @@ TEST(PairwiseEstimator, EveryReportIsUsedOrRejectedWithAReason) {
   Scan scan;
   scan.time_s = 4.0;
   scan.reports = {
-      {0, 1, good}, {1, 1, good},                              // a pair: used
-      {0, 2, good},                                            // unpaired
-      {0, 3, good}, {0, 3, good}, {1, 3, good},                // radar 0 twice: duplicate
-      {1, 4, Vec3(-5.0, 0.1, 0.1)},                            // negative range: invalid
-      {1, 5, Vec3(5000.0, std::nan(""), 0.1)},                 // NaN: invalid
-      {7, 1, good},                                            // no radar 7
-      {2, 1, good},                                            // R3 is not in this pair
+      {0, 1, good},
+      {1, 1, good},  // a pair: used
+      {0, 2, good},  // unpaired
+      {0, 3, good},
+      {0, 3, good},
+      {1, 3, good},                             // radar 0 twice: duplicate
+      {1, 4, Vec3(-5.0, 0.1, 0.1)},             // negative range: invalid
+      {1, 5, Vec3(5000.0, std::nan(""), 0.1)},  // NaN: invalid
+      {7, 1, good},                             // no radar 7
+      {2, 1, good},                             // R3 is not in this pair
   };
   est.addScan(scan);
   const IntakeCounts& c = est.intake();
@@ -224,7 +229,8 @@ TEST(PairwiseEstimator, StreamEstimateIsReadableAtAnyTime) {
     if (e.status != SolveStatus::kObservable) continue;
     VecX s(6);
     s << sc.radars[0].sigma, sc.radars[1].sigma;
-    const double trace = (s.cwiseInverse().asDiagonal() * e.covariance * s.cwiseInverse().asDiagonal()).trace();
+    const double trace =
+        (s.cwiseInverse().asDiagonal() * e.covariance * s.cwiseInverse().asDiagonal()).trace();
     EXPECT_LE(trace, previous_trace * (1.0 + 1e-9)) << "scan " << k;  // information only grows
     previous_trace = trace;
   }

@@ -9,7 +9,6 @@
 namespace radreg::sim {
 namespace {
 
-
 class PaperAcceptance : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(PaperAcceptance, FusedReachesTheBoundAndIsConsistent) {
@@ -44,18 +43,19 @@ TEST_P(PaperAcceptance, FusedReachesTheBoundAndIsConsistent) {
   EXPECT_EQ(s.intake.used, s.intake.received);
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    Seed, PaperAcceptance,
-    ::testing::Values("paper-4.2-L1km.yaml", "paper-4.2-L2km.yaml", "paper-4.2-L3km.yaml",
-                      "paper-4.2-L5km.yaml", "paper-4.2-L10km.yaml", "paper-4.2-L15km.yaml",
-                      "paper-4.3-L1km.yaml", "paper-4.3-L2km.yaml", "paper-4.3-L3km.yaml",
-                      "paper-4.3-L5km.yaml", "paper-4.3-L10km.yaml", "paper-4.3-L15km.yaml"),
-    [](const auto& param_info) {
-      std::string n = param_info.param;
-      for (char& c : n)
-        if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
-      return n;
-    });
+INSTANTIATE_TEST_SUITE_P(Seed, PaperAcceptance,
+                         ::testing::Values("paper-4.2-L1km.yaml", "paper-4.2-L2km.yaml",
+                                           "paper-4.2-L3km.yaml", "paper-4.2-L5km.yaml",
+                                           "paper-4.2-L10km.yaml", "paper-4.2-L15km.yaml",
+                                           "paper-4.3-L1km.yaml", "paper-4.3-L2km.yaml",
+                                           "paper-4.3-L3km.yaml", "paper-4.3-L5km.yaml",
+                                           "paper-4.3-L10km.yaml", "paper-4.3-L15km.yaml"),
+                         [](const auto& param_info) {
+                           std::string n = param_info.param;
+                           for (char& c : n)
+                             if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+                           return n;
+                         });
 
 }  // namespace
 }  // namespace radreg::sim

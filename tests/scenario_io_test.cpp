@@ -51,7 +51,8 @@ std::string errorOf(const std::string& text) {
 }
 
 void expectMessage(const std::string& msg, std::initializer_list<const char*> parts) {
-  for (const char* p : parts) EXPECT_NE(msg.find(p), std::string::npos) << "'" << p << "' not in: " << msg;
+  for (const char* p : parts)
+    EXPECT_NE(msg.find(p), std::string::npos) << "'" << p << "' not in: " << msg;
 }
 
 TEST(ScenarioIo, ParsesTheSchema) {
@@ -97,8 +98,9 @@ TEST(ScenarioIo, RoundTripsThroughYaml) {
 TEST(ScenarioIo, RejectsUnknownKey) {
   expectMessage(errorOf(replaced("seed: 3", "seed: 3\nsead: 4")),
                 {"case.yaml:", "sead", "unknown key"});
-  expectMessage(errorOf(replaced("range_m: 50, azimuth_deg: -0.3", "range_m: 50, azimth_deg: -0.3")),
-                {"radars[1].bias.azimth_deg", "unknown key", "allowed: range_m"});
+  expectMessage(
+      errorOf(replaced("range_m: 50, azimuth_deg: -0.3", "range_m: 50, azimth_deg: -0.3")),
+      {"radars[1].bias.azimth_deg", "unknown key", "allowed: range_m"});
 }
 
 TEST(ScenarioIo, RejectsMissingOrBadSigma) {
@@ -106,9 +108,10 @@ TEST(ScenarioIo, RejectsMissingOrBadSigma) {
       errorOf(replaced("    sigma: {range_m: 50, azimuth_deg: 0.3, elevation_deg: 0.3}\n  - id: R2",
                        "  - id: R2")),
       {"case.yaml", "radars[0].sigma", "is required"});
-  expectMessage(errorOf(replaced("{range_m: 50, azimuth_deg: 0.3, elevation_deg: 0.3}\n  - id: R2",
-                                 "{range_m: -50, azimuth_deg: 0.3, elevation_deg: 0.3}\n  - id: R2")),
-                {"case.yaml:8", "radars[0].sigma.range_m", "must be > 0", "'-50'"});
+  expectMessage(
+      errorOf(replaced("{range_m: 50, azimuth_deg: 0.3, elevation_deg: 0.3}\n  - id: R2",
+                       "{range_m: -50, azimuth_deg: 0.3, elevation_deg: 0.3}\n  - id: R2")),
+      {"case.yaml:8", "radars[0].sigma.range_m", "must be > 0", "'-50'"});
   expectMessage(errorOf(replaced("{range_m: 50, azimuth_deg: 0.3, elevation_deg: 0.3}\n  - id: R2",
                                  "{range_m: 50, elevation_deg: 0.3}\n  - id: R2")),
                 {"radars[0].sigma.azimuth_deg", "is required"});
@@ -123,7 +126,8 @@ TEST(ScenarioIo, RejectsDuplicateIds) {
 }
 
 TEST(ScenarioIo, RejectsNonPositivePeriod) {
-  expectMessage(errorOf(replaced("period_s: 4.0", "period_s: 0")), {"case.yaml:2", "period_s", "must be > 0", "'0'"});
+  expectMessage(errorOf(replaced("period_s: 4.0", "period_s: 0")),
+                {"case.yaml:2", "period_s", "must be > 0", "'0'"});
   expectMessage(errorOf(replaced("period_s: 4.0", "period_s: -4")), {"period_s", "'-4'"});
 }
 
@@ -148,9 +152,11 @@ TEST(ScenarioIo, RejectsOtherBadValues) {
                 {"radars[0].position_m", "list of 3 numbers"});
   expectMessage(errorOf(replaced("speed_kmh: 936", "speed_kmh: fast")),
                 {"targets[0].speed_kmh", "must be a number", "'fast'"});
-  expectMessage(errorOf(replaced("    velocity_mps: [0, -41.7, 0]", "    velocity_mps: [0, -41.7, 0]\n    course_deg: 3")),
+  expectMessage(errorOf(replaced("    velocity_mps: [0, -41.7, 0]",
+                                 "    velocity_mps: [0, -41.7, 0]\n    course_deg: 3")),
                 {"targets[1]", "either velocity_mps or speed_kmh"});
-  expectMessage(errorOf(replaced("duration_s: 40", "duration_s: 2")), {"duration_s", ">= period_s"});
+  expectMessage(errorOf(replaced("duration_s: 40", "duration_s: 2")),
+                {"duration_s", ">= period_s"});
   expectMessage(errorOf(replaced("seed: 3", "seed: 1.5")), {"seed", "whole number"});
   expectMessage(errorOf("name: [unclosed"), {"case.yaml:", "not valid YAML"});
   expectMessage(errorOf(""), {"case.yaml", "is empty"});

@@ -36,7 +36,9 @@ TEST(Simulator, ReportsCarryBiasAndUnitNoise) {
     for (std::size_t i = 0; i < run.scans[k].reports.size(); ++i) {
       const Report& r = run.scans[k].reports[i];
       const RadarSpec& radar = sc.radars[r.radar];
-      EXPECT_LT((run.truth[k].positions[i] - sc.targets[r.target].positionAt(run.scans[k].time_s)).norm(), 1e-9);
+      EXPECT_LT(
+          (run.truth[k].positions[i] - sc.targets[r.target].positionAt(run.scans[k].time_s)).norm(),
+          1e-9);
       Vec3 d = r.polar - polarFromEnu(run.truth[k].positions[i] - radar.position) - radar.bias;
       d[kAzimuth] = wrapAngle(d[kAzimuth]);
       const Vec3 z = d.cwiseQuotient(radar.sigma);
@@ -49,8 +51,10 @@ TEST(Simulator, ReportsCarryBiasAndUnitNoise) {
     for (int c = 0; c < 3; ++c) {
       const double mean = sum(r, c) / n;
       const double var = sum2(r, c) / n - mean * mean;
-      EXPECT_NEAR(mean, 0.0, 4.0 / std::sqrt(n)) << "radar " << r << " comp " << c << " seed " << seed;
-      EXPECT_NEAR(var, 1.0, 4.0 * std::sqrt(2.0 / n)) << "radar " << r << " comp " << c << " seed " << seed;
+      EXPECT_NEAR(mean, 0.0, 4.0 / std::sqrt(n))
+          << "radar " << r << " comp " << c << " seed " << seed;
+      EXPECT_NEAR(var, 1.0, 4.0 * std::sqrt(2.0 / n))
+          << "radar " << r << " comp " << c << " seed " << seed;
     }
 }
 

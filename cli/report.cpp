@@ -77,6 +77,7 @@ ordered_json runJson(const sim::MonteCarloSummary& s) {
   ordered_json st;
   for (int i = 0; i < 4; ++i) st[toString(static_cast<SolveStatus>(i))] = s.final_status_counts[i];
   j["final_status"] = st;
+  j["observability"] = {{"condition_median", s.condition_median}, {"rank_min", s.rank_min}};
   j["reports"] = {{"received", s.intake.received},
                   {"used", s.intake.used},
                   {"rejected_invalid", s.intake.rejected_invalid},
@@ -156,8 +157,11 @@ std::string runText(const sim::Scenario& sc, const sim::MonteCarloSummary& s) {
   } else {
     os << "no run was fully observable, so no NEES.\n";
   }
+  os << "Observability: information rank " << s.rank_min << " of " << s.nees_dof
+     << " at worst, median condition " << fmt(s.condition_median, 0)
+     << " (noise-normalised; large means some combination of biases is weakly seen).\n";
   if (s.status != sim::MonteCarloStatus::kOk)
-    os << "Observability: " << toString(s.status)
+    os << "Status " << toString(s.status)
        << ": components that are not observable were neither reported nor applied.\n";
   os << "Reports: " << s.intake.summary() << ".\n";
   return os.str();

@@ -177,7 +177,12 @@ MonteCarloSummary runMonteCarlo(const Scenario& scenario, const MonteCarloOption
   VecX raw_sq = VecX::Zero(m), comp_sq = VecX::Zero(m);
   Eigen::VectorXi reports = Eigen::VectorXi::Zero(m);
   double nees_sum = 0.0;
+  std::vector<double> conditions;
+  conditions.reserve(results.size());
+  sum.rank_min = dim;
   for (const RunResult& r : results) {
+    conditions.push_back(r.final_estimate.condition);
+    sum.rank_min = std::min(sum.rank_min, r.final_estimate.rank);
     const BiasEstimate& e = r.final_estimate;
     ++sum.final_status_counts[static_cast<std::size_t>(e.status)];
     for (int i = 0; i < dim; ++i) {
@@ -203,6 +208,8 @@ MonteCarloSummary runMonteCarlo(const Scenario& scenario, const MonteCarloOption
     sum.intake.rejected_duplicate += r.intake.rejected_duplicate;
     sum.intake.rejected_not_in_unit += r.intake.rejected_not_in_unit;
   }
+  std::sort(conditions.begin(), conditions.end());
+  sum.condition_median = conditions[conditions.size() / 2];
   sum.nees_dof = dim;
   if (sum.nees_runs > 0) {
     sum.nees_mean = nees_sum / sum.nees_runs;

@@ -73,7 +73,9 @@ struct MonteCarloSummary {
   int nees_runs = 0;
   Interval nees_interval95;
   std::array<int, 4> final_status_counts{};  ///< Indexed by SolveStatus.
-  IntakeCounts intake;                       ///< Summed over runs.
+  double condition_median = 0.0;  ///< Of the final noise-normalised information; inf if singular.
+  int rank_min = 0;               ///< Smallest final information rank over the runs.
+  IntakeCounts intake;            ///< Summed over runs.
   std::vector<double> scan_times_s;
   /// RMS over runs of (estimate after scan k - truth) / sigma; rows scans, columns components
   /// (radar-major). NaN where no run was observable yet.

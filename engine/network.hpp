@@ -25,10 +25,19 @@ struct Report {
   Vec3 polar = Vec3::Zero();  ///< range m, azimuth rad (North, clockwise), elevation rad.
 };
 
+/// A cooperative target's own position report (ADS-B-like) at the scan time, labelled like
+/// the radar reports of the same aircraft.
+struct ReferenceReport {
+  std::uint64_t target = 0;
+  Vec3 position = Vec3::Zero();  ///< ENU, m.
+  double sigma_m = 1.0;          ///< Per-axis std, m.
+};
+
 /// The reports that share one time of validity.
 struct Scan {
   double time_s = 0.0;
   std::vector<Report> reports;
+  std::vector<ReferenceReport> references;
 };
 
 /// Checks a radar list: non-empty, unique non-empty ids, finite positions, positive finite

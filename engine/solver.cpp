@@ -65,10 +65,12 @@ std::string BiasEstimate::briefReport() const {
   return os.str();
 }
 
-BiasEstimate solveBias(const BiasInformation& info, const std::vector<RadarSite>& sites,
-                       const ObservabilityOptions& options) {
-  const int n = info.dim();
-  assert(static_cast<int>(sites.size()) == info.numRadars());
+namespace {
+
+// Eq. 8 on a system already reduced to its free components; `scale` holds their sensor sigmas.
+BiasEstimate solveScaled(const MatX& Y, const VecX& y, const VecX& scale,
+                         const ObservabilityOptions& options) {
+  const auto n = static_cast<int>(y.size());
   constexpr double kInf = std::numeric_limits<double>::infinity();
   BiasEstimate est;
   est.mean = VecX::Zero(n);
@@ -77,17 +79,16 @@ BiasEstimate solveBias(const BiasInformation& info, const std::vector<RadarSite>
   est.observable.assign(n, false);
   est.applied.assign(n, false);
   est.condition = kInf;
-
-  // Eq. 8: normalise by the sensor sigmas, Yn = S Y S with S = diag(sigma).
-  VecX scale(n);
-  for (int r = 0; r < info.numRadars(); ++r)
-    scale.segment<kBiasDim>(biasOffset(r)) = sites[r].sigma;
-  const MatX Yn = scale.asDiagonal() * info.Y * scale.asDiagonal();
-  const VecX yn = scale.cwiseProduct(info.y);
-
+  if (n == 0) {
+    est.status = SolveStatus::kObservable;
+    est.condition = 1.0;
+    return est;
+  }
+  const MatX Yn = scale.asDiagonal() * Y * scale.asDiagonal();
+  const VecX yn = scale.cwiseProduct(y);
   Eigen::SelfAdjointEigenSolver<MatX> eig(Yn);
   const VecX& lambda = eig.eigenvalues();  // ascending
-  const double lmax = n > 0 ? lambda[n - 1] : 0.0;
+  const double lmax = lambda[n - 1];
   if (!(lmax > 0.0) || !std::isfinite(lmax)) return est;
 
   const double cutoff = options.rank_tolerance * lmax;
@@ -96,10 +97,8 @@ BiasEstimate solveBias(const BiasInformation& info, const std::vector<RadarSite>
   est.rank = n - first;
   const MatX V = eig.eigenvectors().rightCols(est.rank);
   const MatX Pn = V * lambda.tail(est.rank).cwiseInverse().asDiagonal() * V.transpose();
-  const VecX bn = Pn * yn;
   if (first == 0) est.condition = lmax / lambda[0];
-
-  est.mean = scale.cwiseProduct(bn);
+  est.mean = scale.cwiseProduct(Pn * yn);
   est.covariance = scale.asDiagonal() * Pn * scale.asDiagonal();
   // A component is observable when its unit vector has no projection on the null space.
   const MatX Vnull = eig.eigenvectors().leftCols(first);
@@ -118,6 +117,65 @@ BiasEstimate solveBias(const BiasInformation& info, const std::vector<RadarSite>
   est.status = n_obs == n   ? SolveStatus::kObservable
                : n_obs == 0 ? SolveStatus::kUnobservable
                             : SolveStatus::kPartiallyObservable;
+  return est;
+}
+
+VecX noiseScale(const std::vector<RadarSite>& sites) {
+  VecX scale(kBiasDim * static_cast<int>(sites.size()));
+  for (std::size_t r = 0; r < sites.size(); ++r)
+    scale.segment<kBiasDim>(biasOffset(static_cast<RadarIndex>(r))) = sites[r].sigma;
+  return scale;
+}
+
+}  // namespace
+
+BiasEstimate solveBias(const BiasInformation& info, const std::vector<RadarSite>& sites,
+                       const ObservabilityOptions& options) {
+  assert(static_cast<int>(sites.size()) == info.numRadars());
+  BiasEstimate est = solveScaled(info.Y, info.y, noiseScale(sites), options);
+  if (info.dim() > 0 && est.rank == 0) est.status = SolveStatus::kNoData;
+  return est;
+}
+
+BiasEstimate solveBias(const BiasInformation& info, const std::vector<RadarSite>& sites,
+                       const std::vector<bool>& fixed, const ObservabilityOptions& options) {
+  const int n = info.dim();
+  assert(static_cast<int>(fixed.size()) == n);
+  std::vector<int> free;
+  for (int i = 0; i < n; ++i)
+    if (!fixed[i]) free.push_back(i);
+  const auto m = static_cast<int>(free.size());
+  const VecX scale = noiseScale(sites);
+  MatX Y(m, m);
+  VecX y(m), s(m);
+  for (int a = 0; a < m; ++a) {
+    y[a] = info.y[free[a]];  // fixed components are zero: no Y_fk * b_k term
+    s[a] = scale[free[a]];
+    for (int b = 0; b < m; ++b) Y(a, b) = info.Y(free[a], free[b]);
+  }
+  const BiasEstimate sub = solveScaled(Y, y, s, options);
+  BiasEstimate est;
+  est.mean = VecX::Zero(n);
+  est.covariance = MatX::Zero(n, n);
+  est.sigma = VecX::Zero(n);
+  est.observable.assign(n, true);
+  est.applied.assign(n, false);
+  est.rank = sub.rank + (n - m);
+  est.condition = sub.condition;
+  for (int a = 0; a < m; ++a) {
+    est.mean[free[a]] = sub.mean[a];
+    est.sigma[free[a]] = sub.sigma[a];
+    est.observable[free[a]] = sub.observable[a];
+    est.applied[free[a]] = sub.applied[a];
+    for (int b = 0; b < m; ++b) est.covariance(free[a], free[b]) = sub.covariance(a, b);
+  }
+  if (m > 0 && sub.rank == 0) {
+    est.status = SolveStatus::kNoData;
+  } else {
+    int n_obs = 0;
+    for (int i = 0; i < n; ++i) n_obs += est.observable[i] ? 1 : 0;
+    est.status = n_obs == n ? SolveStatus::kObservable : SolveStatus::kPartiallyObservable;
+  }
   return est;
 }
 

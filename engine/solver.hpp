@@ -59,4 +59,9 @@ struct BiasEstimate {
 BiasEstimate solveBias(const BiasInformation& info, const std::vector<RadarSite>& sites,
                        const ObservabilityOptions& options = {});
 
+/// As above, with the components where `fixed[i]` is true known to be zero (reference radars):
+/// they are removed from the system (estimate 0, sigma 0, observable, never applied).
+BiasEstimate solveBias(const BiasInformation& info, const std::vector<RadarSite>& sites,
+                       const std::vector<bool>& fixed, const ObservabilityOptions& options = {});
+
 }  // namespace radreg

@@ -1,0 +1,224 @@
+#include "radreg/engine/network_estimator.hpp"
+
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+#include <sstream>
+
+#include <Eigen/LU>
+
+#include "radreg/engine/error.hpp"
+#include "radreg/engine/information.hpp"
+
+namespace radreg {
+
+std::vector<TargetScan> groupTargetScans(const Scan& scan, std::size_t num_radars,
+                                         IntakeCounts& intake,
+                                         std::vector<std::pair<std::uint64_t, std::int32_t>>& order) {
+  order.clear();
+  for (std::size_t i = 0; i < scan.reports.size(); ++i) {
+    const Report& rep = scan.reports[i];
+    ++intake.received;
+    if (rep.radar < 0 || static_cast<std::size_t>(rep.radar) >= num_radars) {
+      ++intake.rejected_unknown_radar;
+    } else if (!rep.polar.allFinite() || !(rep.polar[kRange] > 0.0)) {
+      ++intake.rejected_invalid;
+    } else {
+      order.emplace_back(rep.target, static_cast<std::int32_t>(i));
+    }
+  }
+  std::sort(order.begin(), order.end(), [&](const auto& a, const auto& b) {
+    if (a.first != b.first) return a.first < b.first;
+    const RadarIndex ra = scan.reports[a.second].radar, rb = scan.reports[b.second].radar;
+    return ra != rb ? ra < rb : a.second < b.second;
+  });
+  auto reference_of = [&](std::uint64_t target) -> std::optional<ReferencePosition> {
+    for (const ReferenceReport& r : scan.references)
+      if (r.target == target && r.position.allFinite() && r.sigma_m > 0.0)
+        return ReferencePosition{r.position, r.sigma_m};
+    return std::nullopt;
+  };
+  std::vector<TargetScan> out;
+  for (std::size_t g = 0; g < order.size();) {
+    std::size_t end = g;
+    bool duplicate = false;
+    while (end < order.size() && order[end].first == order[g].first) {
+      if (end > g && scan.reports[order[end].second].radar == scan.reports[order[end - 1].second].radar)
+        duplicate = true;
+      ++end;
+    }
+    const auto size = static_cast<std::int64_t>(end - g);
+    if (duplicate) {
+      intake.rejected_duplicate += size;  // ambiguous: which report is the target?
+    } else {
+      TargetScan ts;
+      ts.target = order[g].first;
+      ts.reference = reference_of(ts.target);
+      if (size >= 2 || ts.reference) {
+        for (std::size_t i = g; i < end; ++i) ts.reports.push_back(&scan.reports[order[i].second]);
+        intake.used += size;
+        out.push_back(std::move(ts));
+      } else {
+        intake.rejected_unpaired += size;
+      }
+    }
+    g = end;
+  }
+  return out;
+}
+
+namespace {
+
+LocalInformation& unitFor(std::map<std::vector<RadarIndex>, LocalInformation>& units,
+                          std::vector<RadarIndex> radars) {
+  auto it = units.find(radars);
+  if (it == units.end()) {
+    LocalInformation li;
+    const auto n = static_cast<Eigen::Index>(kBiasDim * radars.size());
+    li.Y = MatX::Zero(n, n);
+    li.y = VecX::Zero(n);
+    li.radars = radars;
+    it = units.emplace(std::move(radars), std::move(li)).first;
+  }
+  return it->second;
+}
+
+std::vector<LocalInformation> values(std::map<std::vector<RadarIndex>, LocalInformation>& units) {
+  std::vector<LocalInformation> out;
+  out.reserve(units.size());
+  for (auto& [key, li] : units) out.push_back(std::move(li));
+  return out;
+}
+
+}  // namespace
+
+std::vector<LocalInformation> ExactFusion::evaluate(const std::vector<RadarSite>& sites,
+                                                    const BiasModel& model,
+                                                    const std::vector<TargetScan>& target_scans,
+                                                    const VecX& b_lin, JacobianPoint point) const {
+  std::map<std::vector<RadarIndex>, LocalInformation> units;
+  for (const TargetScan& ts : target_scans) {
+    std::vector<RadarIndex> radars;
+    for (const Report* r : ts.reports) radars.push_back(r->radar);
+    addTargetScanInformation(sites, model, ts.reports, ts.reference, b_lin, point,
+                             unitFor(units, std::move(radars)));
+  }
+  return values(units);
+}
+
+std::vector<LocalInformation> NaivePairsFusion::evaluate(
+    const std::vector<RadarSite>& sites, const BiasModel& model,
+    const std::vector<TargetScan>& target_scans, const VecX& b_lin, JacobianPoint point) const {
+  std::map<std::vector<RadarIndex>, LocalInformation> units;
+  for (const TargetScan& ts : target_scans) {
+    for (std::size_t i = 0; i < ts.reports.size(); ++i) {
+      for (std::size_t j = i + 1; j < ts.reports.size(); ++j) {
+        const Report& a = *ts.reports[i];
+        const Report& b = *ts.reports[j];
+        Vec6 bl;
+        bl << b_lin.segment<kBiasDim>(biasOffset(a.radar)), b_lin.segment<kBiasDim>(biasOffset(b.radar));
+        const PairLinearization lin =
+            linearizePair(sites[a.radar], sites[b.radar], model, a.polar, b.polar, bl, point);
+        const Mat63 HtW = lin.H.transpose() * lin.R.inverse();
+        LocalInformation& u = unitFor(units, {a.radar, b.radar});
+        u.Y.noalias() += HtW * lin.H;
+        u.y.noalias() += HtW * (lin.residual + lin.H * bl);  // eq. 6
+        ++u.measurements;
+      }
+    }
+  }
+  return values(units);
+}
+
+void NetworkOptions::validate(std::size_t num_radars) const {
+  if (max_iterations < 1)
+    throw InputError("max_iterations", "must be >= 1, got " + std::to_string(max_iterations));
+  if (!(iteration_step > 0.0))
+    throw InputError("iteration_step", "must be > 0, got " + std::to_string(iteration_step));
+  observability.validate();
+  if (!priors.empty() && priors.size() != num_radars)
+    throw InputError("priors", "must have one entry per radar (" + std::to_string(num_radars) +
+                                   "), got " + std::to_string(priors.size()));
+  for (std::size_t i = 0; i < priors.size(); ++i) {
+    const std::string field = "radars[" + std::to_string(i) + "]";
+    if (priors[i].reference && priors[i].sigma)
+      throw InputError(field, "a reference radar is known to be bias-free; it cannot also have "
+                              "prior_sigma (give one or the other)");
+    if (priors[i].sigma) {
+      for (int k = 0; k < kBiasDim; ++k) {
+        const double v = (*priors[i].sigma)[k];
+        if (!(std::isfinite(v) && v > 0.0)) {
+          std::ostringstream os;
+          os << "must be positive and finite, got " << v;
+          throw InputError(field + ".prior_sigma." + std::string(biasComponentName(k)), os.str());
+        }
+      }
+    }
+  }
+}
+
+NetworkEstimator::NetworkEstimator(std::vector<RadarSite> sites,
+                                   std::shared_ptr<const BiasModel> model,
+                                   std::shared_ptr<const ScanFusion> fusion, NetworkOptions options)
+    : sites_(std::move(sites)),
+      model_(std::move(model)),
+      fusion_(std::move(fusion)),
+      options_(std::move(options)) {
+  validateSites(sites_);
+  options_.validate(sites_.size());
+  if (!model_) throw InputError("model", "a bias model is required");
+  if (!fusion_) throw InputError("fusion", "a fusion strategy is required");
+  const int m = static_cast<int>(sites_.size());
+  info_ = BiasInformation(m);
+  b_lin_ = VecX::Zero(info_.dim());
+  fixed_.assign(info_.dim(), false);
+  for (std::size_t r = 0; r < options_.priors.size(); ++r)
+    if (options_.priors[r].reference)
+      for (int k = 0; k < kBiasDim; ++k) fixed_[biasOffset(static_cast<RadarIndex>(r)) + k] = true;
+}
+
+BiasInformation NetworkEstimator::withPriors(const BiasInformation& info) const {
+  BiasInformation out = info;
+  for (std::size_t r = 0; r < options_.priors.size(); ++r) {
+    if (!options_.priors[r].sigma) continue;
+    const int o = biasOffset(static_cast<RadarIndex>(r));
+    const Vec3& s = *options_.priors[r].sigma;
+    for (int k = 0; k < kBiasDim; ++k) out.Y(o + k, o + k) += 1.0 / (s[k] * s[k]);  // mean 0
+  }
+  return out;
+}
+
+BiasEstimate NetworkEstimator::estimate() const {
+  return solveBias(withPriors(info_), sites_, fixed_, options_.observability);
+}
+
+void NetworkEstimator::addScan(const Scan& scan) {
+  const std::vector<TargetScan> ts = groupTargetScans(scan, sites_.size(), intake_, order_);
+  if (ts.empty()) return;
+  VecX scale(info_.dim());
+  for (std::size_t r = 0; r < sites_.size(); ++r)
+    scale.segment<kBiasDim>(biasOffset(static_cast<RadarIndex>(r))) = sites_[r].sigma;
+  std::vector<LocalInformation> units;
+  for (int iter = 1;; ++iter) {
+    units = fusion_->evaluate(sites_, *model_, ts, b_lin_, options_.jacobian);
+    if (!options_.relinearize) break;
+    // Iterated update: re-linearise this scan at the estimate that includes it (Pitfall 2).
+    BiasInformation trial = info_;
+    for (const LocalInformation& u : units) mergeLocal(u, trial);
+    const BiasEstimate e = solveBias(withPriors(trial), sites_, fixed_, options_.observability);
+    if (e.status == SolveStatus::kNoData) break;
+    const double step = (e.mean - b_lin_).cwiseQuotient(scale).cwiseAbs().maxCoeff();
+    b_lin_ = e.mean;
+    if (step <= options_.iteration_step || iter >= options_.max_iterations) break;
+  }
+  // Merge in unit order (the fusion returns them sorted by radar set): deterministic.
+  for (LocalInformation& u : units) {
+    mergeLocal(u, info_);
+    LocalInformation& acc = unitFor(units_, u.radars);
+    acc.Y += u.Y;
+    acc.y += u.y;
+    acc.measurements += u.measurements;
+  }
+}
+
+}  // namespace radreg

@@ -1,0 +1,123 @@
+// Registration of a network of any number of radars: scans are grouped into target-scans,
+// turned into information by a fusion strategy, merged, and solved with the gauge fixed by
+// priors, reference radars or cooperative targets (docs/model.md, sec. 9).
+#pragma once
+
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "radreg/engine/bias_model.hpp"
+#include "radreg/engine/estimator.hpp"
+#include "radreg/engine/pairwise_estimator.hpp"
+#include "radreg/engine/target_scan.hpp"
+
+namespace radreg {
+
+/// One target at one time, as seen by several radars (reports sorted by radar).
+struct TargetScan {
+  std::uint64_t target = 0;
+  std::vector<const Report*> reports;
+  std::optional<ReferencePosition> reference;
+};
+
+/// Turns one scan's target-scans into information at the linearisation point. It returns one
+/// LocalInformation per work unit, in a deterministic order, so that results do not depend on
+/// how the work was scheduled.
+class ScanFusion {
+ public:
+  virtual ~ScanFusion() = default;
+  virtual const char* name() const = 0;
+  virtual std::vector<LocalInformation> evaluate(const std::vector<RadarSite>& sites,
+                                                 const BiasModel& model,
+                                                 const std::vector<TargetScan>& target_scans,
+                                                 const VecX& b_lin, JacobianPoint point) const = 0;
+};
+
+/// The exact reference: every target-scan's Schur complement of its position (eq. 13), in
+/// target-scan order; one unit per radar set, summed serially.
+class ExactFusion final : public ScanFusion {
+ public:
+  const char* name() const override { return "exact"; }
+  std::vector<LocalInformation> evaluate(const std::vector<RadarSite>& sites,
+                                         const BiasModel& model,
+                                         const std::vector<TargetScan>& target_scans,
+                                         const VecX& b_lin, JacobianPoint point) const override;
+};
+
+/// The naive baseline: every pair of radars of a target-scan as an independent
+/// pseudo-measurement. It over-counts by about k/2 for k radars (docs/model.md, sec. 9).
+/// Cooperative references are ignored.
+class NaivePairsFusion final : public ScanFusion {
+ public:
+  const char* name() const override { return "naive"; }
+  std::vector<LocalInformation> evaluate(const std::vector<RadarSite>& sites,
+                                         const BiasModel& model,
+                                         const std::vector<TargetScan>& target_scans,
+                                         const VecX& b_lin, JacobianPoint point) const override;
+};
+
+/// What is known about a radar's bias beforehand.
+struct RadarPrior {
+  bool reference = false;            ///< Known to be bias-free: its bias is fixed at zero.
+  std::optional<Vec3> sigma;         ///< Gaussian prior N(0, diag(sigma^2)): m, rad, rad.
+};
+
+struct NetworkOptions {
+  JacobianPoint jacobian = JacobianPoint::kFused;  ///< Default: fused position (eq. 7).
+  bool relinearize = true;  ///< Default: each scan linearised at the current estimate.
+  int max_iterations = 5;   ///< Iterated update, as in PairwiseOptions. Default 5.
+  double iteration_step = 0.1;  ///< In sensor sigmas. Default 0.1.
+  ObservabilityOptions observability;
+  /// Per radar, empty for none. Throws InputError if a radar is both a reference and given a
+  /// prior, or if a prior sigma is not positive.
+  std::vector<RadarPrior> priors;
+  void validate(std::size_t num_radars) const;
+};
+
+/// Network registration over all radars of `sites`, with `fusion` deciding how target-scans
+/// become information. Also keeps each work unit's accumulated information (by radar set),
+/// which the consistency checks use.
+class NetworkEstimator final : public RegistrationEstimator {
+ public:
+  NetworkEstimator(std::vector<RadarSite> sites, std::shared_ptr<const BiasModel> model,
+                   std::shared_ptr<const ScanFusion> fusion, NetworkOptions options = {});
+
+  void addScan(const Scan& scan) override;
+  /// Data information only (without priors), mergeable with other estimators'.
+  BiasInformation information() const override { return info_; }
+  /// Solution with the priors added and the reference radars fixed.
+  BiasEstimate estimate() const override;
+  const IntakeCounts& intake() const override { return intake_; }
+
+  /// Accumulated information of each work unit, keyed by its sorted radar set.
+  const std::map<std::vector<RadarIndex>, LocalInformation>& units() const { return units_; }
+  const std::vector<RadarSite>& sites() const { return sites_; }
+  const NetworkOptions& options() const { return options_; }
+  /// `info` with the priors added, and the reference mask.
+  BiasInformation withPriors(const BiasInformation& info) const;
+  const std::vector<bool>& fixed() const { return fixed_; }
+
+ private:
+  std::vector<RadarSite> sites_;
+  std::shared_ptr<const BiasModel> model_;
+  std::shared_ptr<const ScanFusion> fusion_;
+  NetworkOptions options_;
+  std::vector<bool> fixed_;
+  BiasInformation info_;
+  VecX b_lin_;
+  IntakeCounts intake_;
+  std::map<std::vector<RadarIndex>, LocalInformation> units_;
+  std::vector<std::pair<std::uint64_t, std::int32_t>> order_;
+};
+
+/// Groups a scan's reports into target-scans; counts every report in `intake` as used or
+/// rejected. Reports of a target with two reports of one radar are rejected as duplicates;
+/// a target seen by one radar without a cooperative reference is unpaired.
+std::vector<TargetScan> groupTargetScans(const Scan& scan, std::size_t num_radars,
+                                         IntakeCounts& intake,
+                                         std::vector<std::pair<std::uint64_t, std::int32_t>>& order);
+
+}  // namespace radreg

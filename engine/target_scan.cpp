@@ -1,0 +1,86 @@
+#include "radreg/engine/target_scan.hpp"
+
+#include <Eigen/Cholesky>
+#include <Eigen/LU>
+#include <algorithm>
+#include <cassert>
+
+#include "radreg/engine/geometry.hpp"
+#include "radreg/engine/information.hpp"
+
+namespace radreg {
+
+void addTargetScanInformation(const std::vector<RadarSite>& sites, const BiasModel& model,
+                              const std::vector<const Report*>& reports,
+                              const std::optional<ReferencePosition>& reference,
+                              const VecX& b_lin, JacobianPoint point, LocalInformation& out) {
+  const int k = static_cast<int>(reports.size());
+  assert(k >= 2 || (k >= 1 && reference));
+  assert(static_cast<int>(out.radars.size()) == k);
+  // Converted, bias-corrected reports z_i and their covariances at the raw point (eqs. 3-4).
+  std::vector<Vec3> z(k);
+  std::vector<Mat3> J(k), W(k);
+  std::vector<Mat3B> Jcb(k);
+  Mat3 info_p = Mat3::Zero();
+  Vec3 info_pz = Vec3::Zero();
+  for (int i = 0; i < k; ++i) {
+    const RadarSite& s = sites[reports[i]->radar];
+    const BiasVec b = b_lin.segment<kBiasDim>(biasOffset(reports[i]->radar));
+    const Vec3 c = model.correct(reports[i]->polar, b, &Jcb[i]);
+    z[i] = s.position + enuFromPolar(c, &J[i]);
+    W[i] = convertedCovariance(J[i], s.sigma).inverse();
+    info_p += W[i];
+    info_pz += W[i] * z[i];
+  }
+  if (reference) {
+    const double w = 1.0 / (reference->sigma_m * reference->sigma_m);
+    info_p += w * Mat3::Identity();
+    info_pz += w * reference->position;
+  }
+  if (point == JacobianPoint::kFused) {
+    // Eq. 7 generalised: the information-weighted fusion of all reports.
+    const Vec3 pf = info_p.ldlt().solve(info_pz);
+    info_p.setZero();
+    if (reference) info_p = Mat3::Identity() / (reference->sigma_m * reference->sigma_m);
+    for (int i = 0; i < k; ++i) {
+      const RadarSite& s = sites[reports[i]->radar];
+      J[i] = jacobianEnuPolarAt(pf - s.position);
+      W[i] = convertedCovariance(J[i], s.sigma).inverse();
+      info_p += W[i];
+    }
+  }
+  // Eq. 13: u_i = z_i + H_i b_lin_i = p + H_i b_i + v_i with H_i = -dz_i/db_i.
+  const int n = kBiasDim * k;
+  MatX L_bp(n, 3);   // Lambda_bp
+  VecX eta_b(n);
+  Vec3 eta_p = Vec3::Zero();
+  if (reference) eta_p = reference->position / (reference->sigma_m * reference->sigma_m);
+  for (int i = 0; i < k; ++i) {
+    const BiasVec b = b_lin.segment<kBiasDim>(biasOffset(reports[i]->radar));
+    const Mat3B H = -J[i] * Jcb[i];
+    const Vec3 u = z[i] + H * b;
+    const Eigen::Matrix<double, kBiasDim, 3> HtW = H.transpose() * W[i];
+    out.Y.block<kBiasDim, kBiasDim>(kBiasDim * i, kBiasDim * i) += HtW * H;
+    L_bp.middleRows<kBiasDim>(kBiasDim * i) = HtW;
+    eta_b.segment<kBiasDim>(kBiasDim * i) = HtW * u;
+    eta_p += W[i] * u;
+  }
+  const Eigen::LDLT<Mat3> Lpp(info_p);
+  out.Y.noalias() -= L_bp * Lpp.solve(L_bp.transpose());
+  out.y += eta_b - L_bp * Lpp.solve(eta_p);
+  out.measurements += 1;
+}
+
+void mergeLocal(const LocalInformation& local, BiasInformation& info) {
+  const int k = static_cast<int>(local.radars.size());
+  for (int i = 0; i < k; ++i) {
+    const int oi = biasOffset(local.radars[i]);
+    info.y.segment<kBiasDim>(oi) += local.y.segment<kBiasDim>(kBiasDim * i);
+    for (int j = 0; j < k; ++j)
+      info.Y.block<kBiasDim, kBiasDim>(oi, biasOffset(local.radars[j])) +=
+          local.Y.block<kBiasDim, kBiasDim>(kBiasDim * i, kBiasDim * j);
+  }
+  info.measurements += local.measurements;
+}
+
+}  // namespace radreg

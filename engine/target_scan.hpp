@@ -1,0 +1,42 @@
+// Exact information on the biases from one target-scan seen by any number of radars: the
+// Schur complement of the target position (docs/model.md, eq. 13).
+#pragma once
+
+#include <optional>
+#include <vector>
+
+#include "radreg/engine/bias_model.hpp"
+#include "radreg/engine/network.hpp"
+#include "radreg/engine/pairwise_estimator.hpp"
+
+namespace radreg {
+
+/// A cooperative target's own report of its position (ADS-B-like), with its own noise.
+struct ReferencePosition {
+  Vec3 position = Vec3::Zero();  ///< ENU, m.
+  double sigma_m = 1.0;          ///< Per-axis std, m.
+};
+
+/// Information over the biases of `radars` (sorted, distinct), block i for radars[i].
+struct LocalInformation {
+  std::vector<RadarIndex> radars;
+  MatX Y;
+  VecX y;
+  std::int64_t measurements = 0;
+};
+
+/// One target at one time: the reports of k radars and, for a cooperative target, its own
+/// position. Linearised at the network biases `b_lin` (radar-major, as BiasInformation), with
+/// Jacobians at the fused position of the bias-corrected reports (and the reference). Adds to
+/// `out` the information of the Schur complement of the position. Requires either k >= 2, or
+/// k >= 1 with a reference; for k = 2 without a reference the result equals the
+/// pseudo-measurement's H' (R_1 + R_2)^-1 H (eq. 6).
+void addTargetScanInformation(const std::vector<RadarSite>& sites, const BiasModel& model,
+                              const std::vector<const Report*>& reports,
+                              const std::optional<ReferencePosition>& reference,
+                              const VecX& b_lin, JacobianPoint point, LocalInformation& out);
+
+/// Adds `local` into the network-wide `info`.
+void mergeLocal(const LocalInformation& local, BiasInformation& info);
+
+}  // namespace radreg

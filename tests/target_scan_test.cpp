@@ -1,0 +1,120 @@
+#include "radreg/engine/target_scan.hpp"
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Eigenvalues>
+#include <Eigen/LU>
+
+#include "radreg/engine/geometry.hpp"
+#include "radreg/engine/information.hpp"
+
+namespace radreg {
+namespace {
+
+const AdditivePolarBias kModel;
+
+std::vector<RadarSite> threeSites() {
+  const Vec3 sigma(50.0, 0.3 * kDegToRad, 0.3 * kDegToRad);
+  return {{"A", Vec3(-20000, 0, 0), sigma},
+          {"B", Vec3(20000, 0, 0), sigma * 1.5},
+          {"C", Vec3(0, 30000, 100), sigma}};
+}
+
+std::vector<Report> reportsOf(const std::vector<RadarSite>& sites, const Vec3& p, const VecX& b) {
+  std::vector<Report> out;
+  for (std::size_t i = 0; i < sites.size(); ++i) {
+    const auto r = static_cast<RadarIndex>(i);
+    Vec3 y = kModel.distort(polarFromEnu(p - sites[i].position), b.segment<3>(biasOffset(r)));
+    y += Vec3(13.0, 0.0007, -0.0004) * (i % 2 ? 1.0 : -1.0);  // some "noise"
+    out.push_back({r, 7, y});
+  }
+  return out;
+}
+
+LocalInformation emptyLocal(std::vector<RadarIndex> radars) {
+  LocalInformation li;
+  li.radars = radars;
+  li.Y = MatX::Zero(3 * static_cast<int>(radars.size()), 3 * static_cast<int>(radars.size()));
+  li.y = VecX::Zero(li.Y.rows());
+  return li;
+}
+
+TEST(TargetScan, TwoRadarsEqualThePseudoMeasurement) {
+  const auto sites = threeSites();
+  VecX b = VecX::Zero(9);
+  b << 10, 0.001, -0.002, -30, 0.003, 0.001, 0, 0, 0;
+  const auto reps = reportsOf(sites, Vec3(30000, 80000, 8000), b);
+  const VecX b_lin = 0.5 * b;
+  for (JacobianPoint point : {JacobianPoint::kFused, JacobianPoint::kMeasured}) {
+    LocalInformation li = emptyLocal({0, 1});
+    addTargetScanInformation(sites, kModel, {&reps[0], &reps[1]}, std::nullopt, b_lin, point, li);
+    Vec6 bl;
+    bl << b_lin.head<3>(), b_lin.segment<3>(3);
+    const PairLinearization lin =
+        linearizePair(sites[0], sites[1], kModel, reps[0].polar, reps[1].polar, bl, point);
+    const Mat6 Y = lin.H.transpose() * lin.R.inverse() * lin.H;
+    const Vec6 y = lin.H.transpose() * lin.R.inverse() * (lin.residual + lin.H * bl);
+    EXPECT_LT((li.Y - MatX(Y)).norm(), 1e-9 * Y.norm()) << toString(point);
+    EXPECT_LT((li.y - VecX(y)).norm(), 1e-9 * y.norm()) << toString(point);
+  }
+}
+
+TEST(TargetScan, ThreeRadarsEqualTheJointSolutionWithPositionEliminated) {
+  // Eq. 13 against brute force: the information on [p; b] from three reports, inverted, must
+  // give the same bias covariance as the inverse of the Schur complement (with a prior on b to
+  // make the brute-force system invertible).
+  const auto sites = threeSites();
+  const VecX b = VecX::Zero(9);
+  const auto reps = reportsOf(sites, Vec3(10000, 60000, 5000), b);
+  LocalInformation li = emptyLocal({0, 1, 2});
+  addTargetScanInformation(sites, kModel, {&reps[0], &reps[1], &reps[2]}, std::nullopt, b,
+                           JacobianPoint::kMeasured, li);
+  MatX F = MatX::Zero(12, 12);
+  for (int i = 0; i < 3; ++i) {
+    Mat3 J;
+    const Vec3 c = reps[i].polar;
+    enuFromPolar(c, &J);
+    const Mat3 W = convertedCovariance(J, sites[i].sigma).inverse();
+    Eigen::Matrix<double, 3, 12> G = Eigen::Matrix<double, 3, 12>::Zero();
+    G.leftCols<3>() = Mat3::Identity();
+    G.block<3, 3>(0, 3 + 3 * i) = J;
+    F += G.transpose() * W * G;
+  }
+  MatX prior = MatX::Zero(12, 12);
+  prior.bottomRightCorner(9, 9) = 1e-6 * MatX::Identity(9, 9);
+  const MatX P = (F + prior).inverse().bottomRightCorner(9, 9);
+  const MatX P_schur = (li.Y + 1e-6 * MatX::Identity(9, 9)).inverse();
+  EXPECT_LT((P - P_schur).norm(), 1e-6 * P.norm());
+  // Rank: three reports (9 numbers) minus the position (3) leave 6 directions.
+  Eigen::SelfAdjointEigenSolver<MatX> eig(li.Y);
+  EXPECT_LT(eig.eigenvalues()[2], 1e-9 * eig.eigenvalues()[8]);
+  EXPECT_GT(eig.eigenvalues()[3], 1e-9 * eig.eigenvalues()[8]);
+}
+
+TEST(TargetScan, CooperativeReferenceMakesOneRadarObservable) {
+  const auto sites = threeSites();
+  const VecX b = VecX::Zero(9);
+  const Vec3 p(10000, 60000, 5000);
+  const auto reps = reportsOf(sites, p, b);
+  LocalInformation li = emptyLocal({0});
+  addTargetScanInformation(sites, kModel, {&reps[0]}, ReferencePosition{p, 30.0}, b,
+                           JacobianPoint::kFused, li);
+  Eigen::SelfAdjointEigenSolver<MatX> eig(li.Y);
+  EXPECT_GT(eig.eigenvalues()[0], 0.0);  // all three biases of radar A seen
+}
+
+TEST(TargetScan, MergeLocalAddsBlocksAtTheRadarsOffsets) {
+  LocalInformation li = emptyLocal({0, 2});
+  li.Y.setConstant(1.0);
+  li.y.setConstant(2.0);
+  li.measurements = 3;
+  BiasInformation info(3);
+  mergeLocal(li, info);
+  EXPECT_EQ((info.Y.block<3, 3>(0, 6).sum()), 9.0);
+  EXPECT_EQ((info.Y.block<3, 3>(3, 3).sum()), 0.0);
+  EXPECT_EQ(info.y.segment<3>(6).sum(), 6.0);
+  EXPECT_EQ(info.measurements, 3);
+}
+
+}  // namespace
+}  // namespace radreg

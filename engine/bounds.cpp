@@ -42,7 +42,15 @@ void addSchurComplement(const std::vector<RadarSite>& sites, const std::vector<T
   MatX F_tb = MatX::Zero(P, n);
   MatX F_bb = MatX::Zero(n, n);
   for (const TruthSample& s : group) {
-    const ObsJacobians o = observationJacobians(sites[s.radar], s, model);
+    if (s.radar == kReferenceSample) {  // position observed directly: no bias part
+      Mat3P G_t;
+      G_t.template leftCols<3>() = Mat3::Identity();
+      if constexpr (P == 6) G_t.template rightCols<3>() = Mat3::Identity() * (s.time_s - t_ref);
+      F_tt += s.weight / (s.sigma_m * s.sigma_m) * G_t.transpose() * G_t;
+      continue;
+    }
+    ObsJacobians o = observationJacobians(sites[s.radar], s, model);
+    o.Sinv *= s.weight;
     Mat3P G_t;
     G_t.template leftCols<3>() = o.J_y_p;
     if constexpr (P == 6) G_t.template rightCols<3>() = o.J_y_p * (s.time_s - t_ref);
@@ -71,7 +79,8 @@ BiasInformation staticCrlbInformation(const std::vector<RadarSite>& sites,
     for (std::size_t i = 0; i < samples.size();) {
       std::size_t j = i;
       while (j < samples.size() && samples[j].time_s == samples[i].time_s) ++j;
-      // A target-scan seen by one radar carries no information on the biases (eq. 10).
+      // A target-scan seen by one radar carries no information on the biases (eq. 10),
+      // unless the target also reports its own position.
       if (j - i >= 2) {
         group.assign(samples.begin() + static_cast<std::ptrdiff_t>(i),
                      samples.begin() + static_cast<std::ptrdiff_t>(j));

@@ -10,11 +10,18 @@
 
 namespace radreg {
 
-/// One true observation: radar `radar` sees the target at ENU `position` at `time_s`.
+/// Radar index of a sample that is a cooperative target's own position report.
+inline constexpr RadarIndex kReferenceSample = -1;
+
+/// One true observation: radar `radar` sees the target at ENU `position` at `time_s`, with
+/// probability `weight` (the expected information is weighted by it). A sample with radar
+/// kReferenceSample is the target's own position report with per-axis noise `sigma_m`.
 struct TruthSample {
   RadarIndex radar = 0;
   double time_s = 0.0;
   Vec3 position = Vec3::Zero();
+  double weight = 1.0;
+  double sigma_m = 0.0;
 };
 
 /// Every true observation of one target. Samples sharing a time form one target-scan.

@@ -12,9 +12,9 @@
 
 namespace radreg {
 
-std::vector<TargetScan> groupTargetScans(const Scan& scan, std::size_t num_radars,
-                                         IntakeCounts& intake,
-                                         std::vector<std::pair<std::uint64_t, std::int32_t>>& order) {
+std::vector<TargetScan> groupTargetScans(
+    const Scan& scan, std::size_t num_radars, IntakeCounts& intake,
+    std::vector<std::pair<std::uint64_t, std::int32_t>>& order) {
   order.clear();
   for (std::size_t i = 0; i < scan.reports.size(); ++i) {
     const Report& rep = scan.reports[i];
@@ -43,7 +43,8 @@ std::vector<TargetScan> groupTargetScans(const Scan& scan, std::size_t num_radar
     std::size_t end = g;
     bool duplicate = false;
     while (end < order.size() && order[end].first == order[g].first) {
-      if (end > g && scan.reports[order[end].second].radar == scan.reports[order[end - 1].second].radar)
+      if (end > g &&
+          scan.reports[order[end].second].radar == scan.reports[order[end - 1].second].radar)
         duplicate = true;
       ++end;
     }
@@ -116,7 +117,8 @@ std::vector<LocalInformation> NaivePairsFusion::evaluate(
         const Report& a = *ts.reports[i];
         const Report& b = *ts.reports[j];
         Vec6 bl;
-        bl << b_lin.segment<kBiasDim>(biasOffset(a.radar)), b_lin.segment<kBiasDim>(biasOffset(b.radar));
+        bl << b_lin.segment<kBiasDim>(biasOffset(a.radar)),
+            b_lin.segment<kBiasDim>(biasOffset(b.radar));
         const PairLinearization lin =
             linearizePair(sites[a.radar], sites[b.radar], model, a.polar, b.polar, bl, point);
         const Mat63 HtW = lin.H.transpose() * lin.R.inverse();
@@ -142,8 +144,9 @@ void NetworkOptions::validate(std::size_t num_radars) const {
   for (std::size_t i = 0; i < priors.size(); ++i) {
     const std::string field = "radars[" + std::to_string(i) + "]";
     if (priors[i].reference && priors[i].sigma)
-      throw InputError(field, "a reference radar is known to be bias-free; it cannot also have "
-                              "prior_sigma (give one or the other)");
+      throw InputError(field,
+                       "a reference radar is known to be bias-free; it cannot also have "
+                       "prior_sigma (give one or the other)");
     if (priors[i].sigma) {
       for (int k = 0; k < kBiasDim; ++k) {
         const double v = (*priors[i].sigma)[k];

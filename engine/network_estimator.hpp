@@ -61,14 +61,14 @@ class NaivePairsFusion final : public ScanFusion {
 
 /// What is known about a radar's bias beforehand.
 struct RadarPrior {
-  bool reference = false;            ///< Known to be bias-free: its bias is fixed at zero.
-  std::optional<Vec3> sigma;         ///< Gaussian prior N(0, diag(sigma^2)): m, rad, rad.
+  bool reference = false;     ///< Known to be bias-free: its bias is fixed at zero.
+  std::optional<Vec3> sigma;  ///< Gaussian prior N(0, diag(sigma^2)): m, rad, rad.
 };
 
 struct NetworkOptions {
   JacobianPoint jacobian = JacobianPoint::kFused;  ///< Default: fused position (eq. 7).
-  bool relinearize = true;  ///< Default: each scan linearised at the current estimate.
-  int max_iterations = 5;   ///< Iterated update, as in PairwiseOptions. Default 5.
+  bool relinearize = true;      ///< Default: each scan linearised at the current estimate.
+  int max_iterations = 5;       ///< Iterated update, as in PairwiseOptions. Default 5.
   double iteration_step = 0.1;  ///< In sensor sigmas. Default 0.1.
   ObservabilityOptions observability;
   /// Per radar, empty for none. Throws InputError if a radar is both a reference and given a
@@ -116,8 +116,8 @@ class NetworkEstimator final : public RegistrationEstimator {
 /// Groups a scan's reports into target-scans; counts every report in `intake` as used or
 /// rejected. Reports of a target with two reports of one radar are rejected as duplicates;
 /// a target seen by one radar without a cooperative reference is unpaired.
-std::vector<TargetScan> groupTargetScans(const Scan& scan, std::size_t num_radars,
-                                         IntakeCounts& intake,
-                                         std::vector<std::pair<std::uint64_t, std::int32_t>>& order);
+std::vector<TargetScan> groupTargetScans(
+    const Scan& scan, std::size_t num_radars, IntakeCounts& intake,
+    std::vector<std::pair<std::uint64_t, std::int32_t>>& order);
 
 }  // namespace radreg

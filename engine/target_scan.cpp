@@ -12,8 +12,8 @@ namespace radreg {
 
 void addTargetScanInformation(const std::vector<RadarSite>& sites, const BiasModel& model,
                               const std::vector<const Report*>& reports,
-                              const std::optional<ReferencePosition>& reference,
-                              const VecX& b_lin, JacobianPoint point, LocalInformation& out) {
+                              const std::optional<ReferencePosition>& reference, const VecX& b_lin,
+                              JacobianPoint point, LocalInformation& out) {
   const int k = static_cast<int>(reports.size());
   assert(k >= 2 || (k >= 1 && reference));
   assert(static_cast<int>(out.radars.size()) == k);
@@ -51,7 +51,7 @@ void addTargetScanInformation(const std::vector<RadarSite>& sites, const BiasMod
   }
   // Eq. 13: u_i = z_i + H_i b_lin_i = p + H_i b_i + v_i with H_i = -dz_i/db_i.
   const int n = kBiasDim * k;
-  MatX L_bp(n, 3);   // Lambda_bp
+  MatX L_bp(n, 3);  // Lambda_bp
   VecX eta_b(n);
   Vec3 eta_p = Vec3::Zero();
   if (reference) eta_p = reference->position / (reference->sigma_m * reference->sigma_m);

@@ -33,8 +33,8 @@ struct LocalInformation {
 /// pseudo-measurement's H' (R_1 + R_2)^-1 H (eq. 6).
 void addTargetScanInformation(const std::vector<RadarSite>& sites, const BiasModel& model,
                               const std::vector<const Report*>& reports,
-                              const std::optional<ReferencePosition>& reference,
-                              const VecX& b_lin, JacobianPoint point, LocalInformation& out);
+                              const std::optional<ReferencePosition>& reference, const VecX& b_lin,
+                              JacobianPoint point, LocalInformation& out);
 
 /// Adds `local` into the network-wide `info`.
 void mergeLocal(const LocalInformation& local, BiasInformation& info);

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "radreg/engine/error.hpp"
+#include "radreg/engine/geometry.hpp"
 #include "radreg/engine/information.hpp"
 
 namespace radreg::sim {
@@ -21,11 +22,34 @@ std::vector<RadarSite> Scenario::sites() const {
   return out;
 }
 
+bool RadarSpec::covers(const Vec3& p) const {
+  const Vec3 polar = polarFromEnu(p - truePosition());
+  return polar[kRange] <= max_range_m && polar[kElevation] >= min_elevation;
+}
+
 VecX Scenario::trueBias() const {
   VecX b(kBiasDim * static_cast<int>(radars.size()));
   for (std::size_t i = 0; i < radars.size(); ++i)
-    b.segment<kBiasDim>(biasOffset(static_cast<RadarIndex>(i))) = radars[i].bias;
+    b.segment<kBiasDim>(biasOffset(static_cast<RadarIndex>(i))) =
+        radars[i].biasAt(std::numeric_limits<double>::infinity());
   return b;
+}
+
+std::vector<RadarPrior> Scenario::priors() const {
+  std::vector<RadarPrior> out(radars.size());
+  for (std::size_t i = 0; i < radars.size(); ++i) {
+    out[i].reference = radars[i].reference;
+    out[i].sigma = radars[i].prior_sigma;
+  }
+  return out;
+}
+
+bool Scenario::hasGauge() const {
+  for (const RadarSpec& r : radars)
+    if (r.reference || r.prior_sigma) return true;
+  for (const TargetSpec& t : targets)
+    if (t.reference_sigma_m > 0.0) return true;
+  return false;
 }
 
 std::vector<TruthTrack> Scenario::truthTracks() const {
@@ -35,9 +59,15 @@ std::vector<TruthTrack> Scenario::truthTracks() const {
     tracks[t].samples.reserve(static_cast<std::size_t>(scans) * radars.size());
     for (int k = 0; k < scans; ++k) {
       const double time = scanTime(k);
+      const Vec3 p = targets[t].positionAt(time);
+      // The expected information: a radar that detects with probability Pd carries Pd times
+      // the information of one that always does.
       for (std::size_t r = 0; r < radars.size(); ++r)
-        tracks[t].samples.push_back(
-            {static_cast<RadarIndex>(r), time, targets[t].positionAt(time)});
+        if (radars[r].covers(p))
+          tracks[t].samples.push_back(
+              {static_cast<RadarIndex>(r), time, p, radars[r].detection_probability});
+      if (targets[t].reference_sigma_m > 0.0)
+        tracks[t].samples.push_back({kReferenceSample, time, p, 1.0, targets[t].reference_sigma_m});
     }
   }
   return tracks;
@@ -54,10 +84,21 @@ void Scenario::validate() const {
   if (!(std::isfinite(duration_s) && duration_s >= period_s))
     fail("duration_s", "must be finite and >= period_s", duration_s);
   validateSites(sites());
-  for (std::size_t i = 0; i < radars.size(); ++i)
+  for (std::size_t i = 0; i < radars.size(); ++i) {
+    const std::string f = "radars[" + std::to_string(i) + "]";
+    const RadarSpec& r = radars[i];
     for (int k = 0; k < kBiasDim; ++k)
-      if (!std::isfinite(radars[i].bias[k]))
-        fail("radars[" + std::to_string(i) + "].bias", "must be finite", radars[i].bias[k]);
+      if (!std::isfinite(r.bias[k])) fail(f + ".bias", "must be finite", r.bias[k]);
+    if (!(r.max_range_m > 0.0)) fail(f + ".max_range_m", "must be > 0", r.max_range_m);
+    if (!(r.min_elevation >= -kPi / 2 && r.min_elevation < kPi / 2))
+      fail(f + ".min_elevation_deg", "must be in [-90, 90)", r.min_elevation * kRadToDeg);
+    if (!(r.detection_probability > 0.0 && r.detection_probability <= 1.0))
+      fail(f + ".detection_probability", "must be in (0, 1]", r.detection_probability);
+    if (!r.survey_error.allFinite()) throw InputError(f + ".survey_error_m", "must be finite");
+  }
+  NetworkOptions gauge;
+  gauge.priors = priors();
+  gauge.validate(radars.size());
   if (targets.empty()) throw InputError("targets", "the target list is empty");
   std::set<std::string> ids;
   for (std::size_t i = 0; i < targets.size(); ++i) {

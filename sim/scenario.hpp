@@ -3,25 +3,49 @@
 #pragma once
 
 #include <cstdint>
+#include <limits>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "radreg/engine/bounds.hpp"
 #include "radreg/engine/network.hpp"
+#include "radreg/engine/network_estimator.hpp"
 
 namespace radreg::sim {
 
+/// A change of a radar's true bias at a time (a fault to be detected).
+struct BiasChange {
+  double time_s = 0.0;
+  BiasVec bias = BiasVec::Zero();  ///< The bias from time_s on.
+};
+
 struct RadarSpec {
   std::string id;
-  Vec3 position = Vec3::Zero();    ///< ENU, m.
+  Vec3 position = Vec3::Zero();    ///< Surveyed ENU position, m: what the engine is told.
   Vec3 sigma = Vec3::Ones();       ///< range m, azimuth rad, elevation rad.
   BiasVec bias = BiasVec::Zero();  ///< range m, azimuth rad, elevation rad.
+  double max_range_m = std::numeric_limits<double>::infinity();
+  double min_elevation = -kPi / 2;  ///< rad
+  double detection_probability = 1.0;
+  std::optional<Vec3> prior_sigma;   ///< Gaussian prior on the bias (m, rad, rad).
+  bool reference = false;            ///< Declared bias-free.
+  Vec3 survey_error = Vec3::Zero();  ///< True position = position + survey_error (a fault).
+  std::optional<BiasChange> bias_change;
+
+  Vec3 truePosition() const { return position + survey_error; }
+  BiasVec biasAt(double t_s) const {
+    return bias_change && t_s >= bias_change->time_s ? bias_change->bias : bias;
+  }
+  /// Whether a target at `p` is inside the coverage (true geometry).
+  bool covers(const Vec3& p) const;
 };
 
 struct TargetSpec {
   std::string id;
-  Vec3 position = Vec3::Zero();  ///< ENU at t = 0, m.
-  Vec3 velocity = Vec3::Zero();  ///< ENU, m/s.
+  Vec3 position = Vec3::Zero();    ///< ENU at t = 0, m.
+  Vec3 velocity = Vec3::Zero();    ///< ENU, m/s.
+  double reference_sigma_m = 0.0;  ///< > 0: a cooperative target reporting its own position.
   Vec3 positionAt(double t_s) const { return position + velocity * t_s; }
 };
 
@@ -36,8 +60,11 @@ struct Scenario {
   int numScans() const;
   double scanTime(int k) const { return (k + 1) * period_s; }  ///< k = 0 .. numScans() - 1
   std::vector<RadarSite> sites() const;
-  /// All radars' true biases, radar-major like BiasInformation.
+  /// All radars' true biases (at the end of the run), radar-major like BiasInformation.
   VecX trueBias() const;
+  /// Priors and references for the network estimator.
+  std::vector<RadarPrior> priors() const;
+  bool hasGauge() const;  ///< Any prior, reference radar or cooperative target.
   /// Every true observation, for the bounds.
   std::vector<TruthTrack> truthTracks() const;
   /// Throws InputError naming the field and the value.

@@ -140,7 +140,10 @@ Scenario parseScenario(const std::string& text, const std::string& source) {
   for (std::size_t i = 0; i < radars.size(); ++i) {
     const std::string f = "radars[" + std::to_string(i) + "]";
     const YAML::Node r = radars[i];
-    rd.checkKeys(r, f, {"id", "position_m", "sigma", "bias"});
+    rd.checkKeys(
+        r, f,
+        {"id", "position_m", "sigma", "bias", "max_range_m", "min_elevation_deg",
+         "detection_probability", "prior_sigma", "reference", "survey_error_m", "bias_change"});
     RadarSpec spec;
     spec.id = rd.text(rd.required(r, f, "id"), f + ".id");
     for (const RadarSpec& other : sc.radars)
@@ -164,6 +167,59 @@ Scenario parseScenario(const std::string& text, const std::string& source) {
       if (b["elevation_deg"].IsDefined())
         spec.bias[kElevation] = rd.number(b["elevation_deg"], fb + ".elevation_deg") * kDegToRad;
     }
+    if (r["max_range_m"].IsDefined())
+      spec.max_range_m = rd.positive(r["max_range_m"], f + ".max_range_m");
+    if (r["min_elevation_deg"].IsDefined()) {
+      const double v = rd.number(r["min_elevation_deg"], f + ".min_elevation_deg");
+      if (v < -90.0 || v >= 90.0)
+        rd.error(r["min_elevation_deg"], f + ".min_elevation_deg",
+                 "must be in [-90, 90), got " + rd.show(r["min_elevation_deg"]));
+      spec.min_elevation = v * kDegToRad;
+    }
+    if (r["detection_probability"].IsDefined()) {
+      const double v = rd.number(r["detection_probability"], f + ".detection_probability");
+      if (!(v > 0.0 && v <= 1.0))
+        rd.error(r["detection_probability"], f + ".detection_probability",
+                 "must be in (0, 1], got " + rd.show(r["detection_probability"]));
+      spec.detection_probability = v;
+    }
+    if (r["reference"].IsDefined()) {
+      const YAML::Node n = r["reference"];
+      bool v = false;
+      if (!n.IsScalar() || !YAML::convert<bool>::decode(n, v))
+        rd.error(n, f + ".reference", "must be true or false, got " + rd.show(n));
+      spec.reference = v;
+    }
+    if (r["prior_sigma"].IsDefined()) {
+      const YAML::Node p = r["prior_sigma"];
+      const std::string fp = f + ".prior_sigma";
+      if (spec.reference)
+        rd.error(p, fp,
+                 "radar '" + spec.id +
+                     "' is a reference (known to be bias-free) and cannot also have a "
+                     "prior_sigma: give one or the other");
+      rd.checkKeys(p, fp, {"range_m", "azimuth_deg", "elevation_deg"});
+      spec.prior_sigma =
+          Vec3(rd.positive(rd.required(p, fp, "range_m"), fp + ".range_m"),
+               rd.positive(rd.required(p, fp, "azimuth_deg"), fp + ".azimuth_deg") * kDegToRad,
+               rd.positive(rd.required(p, fp, "elevation_deg"), fp + ".elevation_deg") * kDegToRad);
+    }
+    if (r["survey_error_m"].IsDefined())
+      spec.survey_error = rd.vec3(r["survey_error_m"], f + ".survey_error_m");
+    if (r["bias_change"].IsDefined()) {
+      const YAML::Node c = r["bias_change"];
+      const std::string fc = f + ".bias_change";
+      rd.checkKeys(c, fc, {"time_s", "range_m", "azimuth_deg", "elevation_deg"});
+      BiasChange bc;
+      bc.time_s = rd.number(rd.required(c, fc, "time_s"), fc + ".time_s");
+      bc.bias = spec.bias;
+      if (c["range_m"].IsDefined()) bc.bias[kRange] = rd.number(c["range_m"], fc + ".range_m");
+      if (c["azimuth_deg"].IsDefined())
+        bc.bias[kAzimuth] = rd.number(c["azimuth_deg"], fc + ".azimuth_deg") * kDegToRad;
+      if (c["elevation_deg"].IsDefined())
+        bc.bias[kElevation] = rd.number(c["elevation_deg"], fc + ".elevation_deg") * kDegToRad;
+      spec.bias_change = bc;
+    }
     sc.radars.push_back(spec);
   }
 
@@ -173,7 +229,8 @@ Scenario parseScenario(const std::string& text, const std::string& source) {
   for (std::size_t i = 0; i < targets.size(); ++i) {
     const std::string f = "targets[" + std::to_string(i) + "]";
     const YAML::Node t = targets[i];
-    rd.checkKeys(t, f, {"id", "position_m", "velocity_mps", "speed_kmh", "course_deg"});
+    rd.checkKeys(t, f,
+                 {"id", "position_m", "velocity_mps", "speed_kmh", "course_deg", "reference"});
     TargetSpec spec;
     spec.id = rd.text(rd.required(t, f, "id"), f + ".id");
     for (const TargetSpec& other : sc.targets)
@@ -193,6 +250,12 @@ Scenario parseScenario(const std::string& text, const std::string& source) {
       // Course from North, clockwise, level flight.
       const double v = speed / 3.6;
       spec.velocity = Vec3(v * std::sin(course * kDegToRad), v * std::cos(course * kDegToRad), 0.0);
+    }
+    if (t["reference"].IsDefined()) {
+      const YAML::Node c = t["reference"];
+      rd.checkKeys(c, f + ".reference", {"sigma_m"});
+      spec.reference_sigma_m =
+          rd.positive(rd.required(c, f + ".reference", "sigma_m"), f + ".reference.sigma_m");
     }
     sc.targets.push_back(spec);
   }

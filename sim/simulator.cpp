@@ -20,6 +20,7 @@ SimulatedRun simulateRun(const Scenario& scenario, const BiasModel& model, std::
   run.scans.resize(static_cast<std::size_t>(scans));
   run.truth.resize(static_cast<std::size_t>(scans));
   std::normal_distribution<double> normal(0.0, 1.0);
+  std::uniform_real_distribution<double> uniform(0.0, 1.0);
   const std::size_t per_scan = scenario.radars.size() * scenario.targets.size();
   for (int k = 0; k < scans; ++k) {
     Scan& scan = run.scans[static_cast<std::size_t>(k)];
@@ -29,16 +30,30 @@ SimulatedRun simulateRun(const Scenario& scenario, const BiasModel& model, std::
     truth.positions.reserve(per_scan);
     for (std::size_t r = 0; r < scenario.radars.size(); ++r) {
       const RadarSpec& radar = scenario.radars[r];
+      const BiasVec bias = radar.biasAt(scan.time_s);
       for (std::size_t t = 0; t < scenario.targets.size(); ++t) {
         const Vec3 p = scenario.targets[t].positionAt(scan.time_s);
-        const Vec3 polar_true = polarFromEnu(p - radar.position);
+        // Draws are made for every (radar, target) in a fixed order, detected or not, so that
+        // the data of one radar do not depend on another's coverage. A radar that always
+        // detects draws no detection number, which keeps the stream of the scenarios that
+        // predate detection probabilities unchanged.
+        const double u = radar.detection_probability < 1.0 ? uniform(rng) : 0.0;
         Vec3 noise;
         for (int c = 0; c < kPolarDim; ++c) noise[c] = radar.sigma[c] * normal(rng);
-        Vec3 y = model.distort(polar_true, radar.bias) + noise;
+        if (!radar.covers(p) || u >= radar.detection_probability) continue;
+        const Vec3 polar_true = polarFromEnu(p - radar.truePosition());
+        Vec3 y = model.distort(polar_true, bias) + noise;
         y[kAzimuth] = wrapAngle(y[kAzimuth]);
         scan.reports.push_back({static_cast<RadarIndex>(r), static_cast<std::uint64_t>(t), y});
         truth.positions.push_back(p);
       }
+    }
+    for (std::size_t t = 0; t < scenario.targets.size(); ++t) {
+      const double s = scenario.targets[t].reference_sigma_m;
+      if (!(s > 0.0)) continue;
+      const Vec3 p = scenario.targets[t].positionAt(scan.time_s);
+      const Vec3 n(normal(rng), normal(rng), normal(rng));
+      scan.references.push_back({static_cast<std::uint64_t>(t), p + s * n, s});
     }
   }
   return run;

@@ -1,0 +1,79 @@
+#include "radreg/graph/graph_fusion.hpp"
+
+#include <oneapi/tbb/parallel_for.h>
+
+#include <Eigen/LU>
+#include <map>
+
+#include "radreg/engine/information.hpp"
+
+namespace radreg::graph {
+
+std::vector<LocalInformation> GraphFusion::evaluate(const std::vector<RadarSite>& sites,
+                                                    const BiasModel& model,
+                                                    const std::vector<TargetScan>& target_scans,
+                                                    const VecX& b_lin, JacobianPoint point) const {
+  // The schedule: target-scans grouped by radar set, units in radar-set order.
+  std::map<std::vector<RadarIndex>, std::vector<const TargetScan*>> groups;
+  for (const TargetScan& ts : target_scans) {
+    std::vector<RadarIndex> radars;
+    radars.reserve(ts.reports.size());
+    for (const Report* r : ts.reports) radars.push_back(r->radar);
+    groups[std::move(radars)].push_back(&ts);
+  }
+  std::vector<const std::vector<RadarIndex>*> keys;
+  std::vector<const std::vector<const TargetScan*>*> members;
+  for (const auto& [k, v] : groups) {
+    keys.push_back(&k);
+    members.push_back(&v);
+  }
+  std::vector<LocalInformation> out(keys.size());  // pre-sized, written by index
+
+  auto unit = [&](std::size_t u) {
+    LocalInformation& li = out[u];
+    li.radars = *keys[u];
+    const auto n = static_cast<Eigen::Index>(kBiasDim * li.radars.size());
+    li.Y = MatX::Zero(n, n);
+    li.y = VecX::Zero(n);
+    if (li.radars.size() == 2) {
+      Mat6 Y = Mat6::Zero();
+      Vec6 y = Vec6::Zero();
+      Vec6 bl;
+      bl << b_lin.segment<kBiasDim>(biasOffset(li.radars[0])),
+          b_lin.segment<kBiasDim>(biasOffset(li.radars[1]));
+      for (const TargetScan* ts : *members[u]) {
+        if (ts->reference) {  // a cooperative target adds absolute information
+          LocalInformation tmp;
+          tmp.radars = li.radars;
+          tmp.Y = MatX::Zero(n, n);
+          tmp.y = VecX::Zero(n);
+          addTargetScanInformation(sites, model, ts->reports, ts->reference, b_lin, point, tmp);
+          Y += tmp.Y;
+          y += tmp.y;
+          ++li.measurements;
+          continue;
+        }
+        const PairLinearization lin =
+            linearizePair(sites[li.radars[0]], sites[li.radars[1]], model, ts->reports[0]->polar,
+                          ts->reports[1]->polar, bl, point);
+        const Mat63 HtW = lin.H.transpose() * lin.R.inverse();
+        Y.noalias() += HtW * lin.H;
+        y.noalias() += HtW * (lin.residual + lin.H * bl);  // eq. 6
+        ++li.measurements;
+      }
+      li.Y = Y;
+      li.y = y;
+    } else {
+      for (const TargetScan* ts : *members[u])
+        addTargetScanInformation(sites, model, ts->reports, ts->reference, b_lin, point, li);
+    }
+  };
+  if (threads_ == 1 || keys.size() < 2) {
+    for (std::size_t u = 0; u < keys.size(); ++u) unit(u);
+  } else {
+    tbb::parallel_for(std::size_t{0}, keys.size(), unit);
+  }
+  return out;
+}
+
+}  // namespace radreg::graph

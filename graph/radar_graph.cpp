@@ -1,0 +1,49 @@
+#include "radreg/graph/radar_graph.hpp"
+
+#include <boost/graph/connected_components.hpp>
+
+#include <Eigen/Eigenvalues>
+
+namespace radreg::graph {
+
+RadarGraph buildRadarGraph(const std::vector<RadarSite>& sites,
+                           const std::map<std::vector<RadarIndex>, LocalInformation>& units) {
+  std::map<std::pair<RadarIndex, RadarIndex>, std::pair<std::int64_t, Mat6>> pairs;
+  for (const auto& [radars, li] : units) {
+    for (std::size_t i = 0; i < radars.size(); ++i) {
+      for (std::size_t j = i + 1; j < radars.size(); ++j) {
+        auto& [count, Y] = pairs.try_emplace({radars[i], radars[j]}, 0, Mat6::Zero()).first->second;
+        count += li.measurements;
+        const int oi = kBiasDim * static_cast<int>(i), oj = kBiasDim * static_cast<int>(j);
+        Y.topLeftCorner<3, 3>() += li.Y.block<3, 3>(oi, oi);
+        Y.topRightCorner<3, 3>() += li.Y.block<3, 3>(oi, oj);
+        Y.bottomLeftCorner<3, 3>() += li.Y.block<3, 3>(oj, oi);
+        Y.bottomRightCorner<3, 3>() += li.Y.block<3, 3>(oj, oj);
+      }
+    }
+  }
+  RadarGraph g(sites.size());
+  for (const auto& [ab, cy] : pairs) {
+    Vec6 s;
+    s << sites[ab.first].sigma, sites[ab.second].sigma;
+    const Mat6 Yn = s.asDiagonal() * cy.second * s.asDiagonal();
+    Eigen::SelfAdjointEigenSolver<Mat6> eig(Yn, Eigen::EigenvaluesOnly);
+    EdgeInfo e;
+    e.a = ab.first;
+    e.b = ab.second;
+    e.common_target_scans = cy.first;
+    e.min_eigenvalue = eig.eigenvalues()[0];
+    e.max_eigenvalue = eig.eigenvalues()[5];
+    boost::add_edge(static_cast<std::size_t>(ab.first), static_cast<std::size_t>(ab.second), e, g);
+  }
+  return g;
+}
+
+std::vector<int> connectedComponents(const RadarGraph& g, int* count) {
+  std::vector<int> comp(boost::num_vertices(g));
+  const int n = comp.empty() ? 0 : boost::connected_components(g, comp.data());
+  if (count) *count = n;
+  return comp;
+}
+
+}  // namespace radreg::graph

@@ -78,6 +78,13 @@ int main(int argc, char** argv) {
                   "re-linearised) or measured (the seed's literal recipe)")
       ->check(CLI::IsMember({"fused", "measured"}))
       ->capture_default_str();
+  std::string fusion = "auto";
+  run->add_option("--fusion", fusion,
+                  "How shared observations are fused: auto (pairwise for two radars, else graph), "
+                  "pairwise, exact (reference), graph (production), naive (all pairs as "
+                  "independent, over-confident)")
+      ->check(CLI::IsMember({"auto", "pairwise", "exact", "graph", "naive"}))
+      ->capture_default_str();
   run->add_flag("--json", json, "Print the JSON report on stdout");
   run->add_option("--out", run_out, "Directory to write report.json and timeseries.csv into");
 
@@ -126,6 +133,7 @@ int main(int argc, char** argv) {
       mc.estimator =
           jacobian == "fused" ? radreg::PairwiseOptions{} : radreg::PairwiseOptions::seedLiteral();
       mc.time_series = !run_out.empty();
+      mc.fusion = radreg::sim::parseFusion(fusion);
       spdlog::debug("running {} runs of {}", runs, sc.name);
       const auto summary = radreg::sim::runMonteCarlo(sc, mc, makeProgress(quiet, sc.name));
       spdlog::debug("{}", summary.briefReport());

@@ -47,6 +47,7 @@ ordered_json runJson(const sim::MonteCarloSummary& s) {
   j["seed"] = s.seed;
   j["estimator"] = "pseudo";
   j["jacobian"] = toString(s.estimator.jacobian);
+  j["fusion"] = toString(s.fusion);
   j["relinearize"] = s.estimator.relinearize;
   j["status"] = toString(s.status);
   ordered_json radars = ordered_json::array();
@@ -77,6 +78,19 @@ ordered_json runJson(const sim::MonteCarloSummary& s) {
   ordered_json st;
   for (int i = 0; i < 4; ++i) st[toString(static_cast<SolveStatus>(i))] = s.final_status_counts[i];
   j["final_status"] = st;
+  ordered_json comps = ordered_json::array();
+  for (const sim::ComponentReport& c : s.components) {
+    ordered_json ids = ordered_json::array();
+    for (RadarIndex r : c.radars) ids.push_back(s.radars[r].id);
+    comps.push_back({{"radars", ids}, {"observable", c.observable}});
+  }
+  j["components"] = comps;
+  ordered_json edges = ordered_json::array();
+  for (const sim::EdgeReport& e : s.edges)
+    edges.push_back({{"radars", {s.radars[e.a].id, s.radars[e.b].id}},
+                     {"common_target_scans", e.common_target_scans},
+                     {"min_eigenvalue", e.min_eigenvalue}});
+  j["edges"] = edges;
   j["observability"] = {{"condition_median", s.condition_median}, {"rank_min", s.rank_min}};
   j["reports"] = {{"received", s.intake.received},
                   {"used", s.intake.used},
@@ -117,8 +131,8 @@ std::string runText(const sim::Scenario& sc, const sim::MonteCarloSummary& s) {
   std::ostringstream os;
   os << "Scenario " << s.scenario << ": " << sc.radars.size() << " radars, " << sc.targets.size()
      << " targets, " << sc.numScans() << " scans of " << sc.period_s << " s.\n";
-  os << "Estimated the range, azimuth and elevation biases of every radar from the targets both "
-        "see\n(pseudo-measurements z1 - z2, Jacobian at the "
+  os << "Estimated the range, azimuth and elevation biases of every radar from the targets they "
+        "share\n(" << (s.fusion == sim::Fusion::kPairwise ? "pseudo-measurements z1 - z2" : "network fusion '" + std::string(toString(s.fusion)) + "'") << ", Jacobian at the "
      << (s.estimator.jacobian == JacobianPoint::kFused ? "fused position" : "measured report")
      << (s.estimator.relinearize ? ", re-linearised" : ", linearised at zero bias") << "), over "
      << s.runs << " Monte Carlo runs with seed " << s.seed << ".\n\n";
@@ -156,6 +170,17 @@ std::string runText(const sim::Scenario& sc, const sim::MonteCarloSummary& s) {
        << "\n";
   } else {
     os << "no run was fully observable, so no NEES.\n";
+  }
+  if (s.components.size() > 1) {
+    os << "The radars form " << s.components.size()
+       << " separate groups with no common targets (each its own problem):";
+    for (const sim::ComponentReport& c : s.components) {
+      os << " {";
+      for (std::size_t i = 0; i < c.radars.size(); ++i)
+        os << (i ? " " : "") << s.radars[c.radars[i]].id;
+      os << "}" << (c.observable ? "" : " not observable");
+    }
+    os << "\n";
   }
   os << "Observability: information rank " << s.rank_min << " of " << s.nees_dof
      << " at worst, median condition " << fmt(s.condition_median, 0)

@@ -16,6 +16,9 @@
 #include "radreg/engine/compensation.hpp"
 #include "radreg/engine/error.hpp"
 #include "radreg/engine/geometry.hpp"
+#include "radreg/engine/network_estimator.hpp"
+#include "radreg/graph/graph_fusion.hpp"
+#include "radreg/graph/radar_graph.hpp"
 #include "radreg/engine/solver.hpp"
 #include "radreg/sim/simulator.hpp"
 
@@ -31,7 +34,43 @@ struct RunResult {
   VecX raw_sq, comp_sq;     // per radar: sum of squared position errors
   Eigen::VectorXi reports;  // per radar
   IntakeCounts intake;
+  std::vector<EdgeReport> edges;       // run 0 only
+  std::vector<int> component_of;       // run 0 only
+  int components = 0;
 };
+
+Fusion resolve(Fusion f, const Scenario& sc) {
+  if (f != Fusion::kAuto) return f;
+  return sc.radars.size() == 2 && !sc.hasGauge() ? Fusion::kPairwise : Fusion::kGraph;
+}
+
+std::unique_ptr<RegistrationEstimator> makeEstimator(const Scenario& sc, Fusion fusion,
+                                                     const PairwiseOptions& po,
+                                                     const std::shared_ptr<const BiasModel>& model) {
+  if (fusion == Fusion::kPairwise) {
+    if (sc.radars.size() != 2)
+      throw InputError("fusion", "pairwise registers exactly 2 radars, the scenario has " +
+                                     std::to_string(sc.radars.size()) +
+                                     "; use exact, graph or naive");
+    if (sc.hasGauge())
+      throw InputError("fusion", "pairwise does not use priors, reference radars or cooperative "
+                                 "targets; use exact, graph or naive");
+    return std::make_unique<PairwiseEstimator>(sc.sites(), std::pair<RadarIndex, RadarIndex>{0, 1},
+                                               model, po);
+  }
+  std::shared_ptr<const ScanFusion> f;
+  if (fusion == Fusion::kExact) f = std::make_shared<const ExactFusion>();
+  if (fusion == Fusion::kGraph) f = std::make_shared<const graph::GraphFusion>();
+  if (fusion == Fusion::kNaive) f = std::make_shared<const NaivePairsFusion>();
+  NetworkOptions no;
+  no.jacobian = po.jacobian;
+  no.relinearize = po.relinearize;
+  no.max_iterations = po.max_iterations;
+  no.iteration_step = po.iteration_step;
+  no.observability = po.observability;
+  no.priors = sc.priors();
+  return std::make_unique<NetworkEstimator>(sc.sites(), model, f, no);
+}
 
 RunResult runOnce(const Scenario& scenario, const MonteCarloOptions& options,
                   const std::shared_ptr<const BiasModel>& model, const VecX& truth,
@@ -40,7 +79,10 @@ RunResult runOnce(const Scenario& scenario, const MonteCarloOptions& options,
   const SimulatedRun data = simulateRun(scenario, *model, rng);
   const auto sites = scenario.sites();
   const int m = static_cast<int>(sites.size());
-  PairwiseEstimator est(sites, {0, 1}, model, options.estimator);
+  const Fusion fusion = resolve(options.fusion, scenario);
+  const std::unique_ptr<RegistrationEstimator> est_ptr =
+      makeEstimator(scenario, fusion, options.estimator, model);
+  RegistrationEstimator& est = *est_ptr;
   RunResult out;
   const int dim = kBiasDim * m;
   if (options.time_series)
@@ -55,8 +97,32 @@ RunResult runOnce(const Scenario& scenario, const MonteCarloOptions& options,
   }
   out.final_estimate = est.estimate();
   out.intake = est.intake();
-  if (out.final_estimate.status == SolveStatus::kObservable)
-    out.nees = nees(out.final_estimate.mean - truth, out.final_estimate.covariance);
+  if (out.final_estimate.status == SolveStatus::kObservable) {
+    // Over the free components: a reference radar's bias is fixed, not estimated.
+    std::vector<int> idx;
+    for (int i = 0; i < dim; ++i)
+      if (out.final_estimate.sigma[i] > 0.0) idx.push_back(i);
+    VecX e(idx.size());
+    MatX P(idx.size(), idx.size());
+    for (std::size_t a = 0; a < idx.size(); ++a) {
+      e[a] = out.final_estimate.mean[idx[a]] - truth[idx[a]];
+      for (std::size_t b = 0; b < idx.size(); ++b) P(a, b) = out.final_estimate.covariance(idx[a], idx[b]);
+    }
+    out.nees = nees(e, P);
+  }
+  if (const auto* net = dynamic_cast<const NetworkEstimator*>(&est)) {
+    const graph::RadarGraph g = graph::buildRadarGraph(sites, net->units());
+    out.component_of = graph::connectedComponents(g, &out.components);
+    for (auto [it, end] = boost::edges(g); it != end; ++it) {
+      const graph::EdgeInfo& ei = g[*it];
+      out.edges.push_back({ei.a, ei.b, ei.common_target_scans, ei.min_eigenvalue});
+    }
+  } else {
+    const bool linked = est.information().measurements > 0;
+    out.component_of = {0, linked ? 0 : 1};
+    out.components = linked ? 1 : 2;
+    if (linked) out.edges.push_back({0, 1, est.information().measurements, 0.0});
+  }
 
   // Position error of raw and compensated reports against truth, per radar.
   out.raw_sq = VecX::Zero(m);
@@ -98,6 +164,28 @@ void MonteCarloOptions::validate() const {
   estimator.validate();
 }
 
+const char* toString(Fusion f) {
+  switch (f) {
+    case Fusion::kAuto:
+      return "auto";
+    case Fusion::kPairwise:
+      return "pairwise";
+    case Fusion::kExact:
+      return "exact";
+    case Fusion::kGraph:
+      return "graph";
+    case Fusion::kNaive:
+      return "naive";
+  }
+  return "unknown";
+}
+
+Fusion parseFusion(const std::string& name) {
+  for (Fusion f : {Fusion::kAuto, Fusion::kPairwise, Fusion::kExact, Fusion::kGraph, Fusion::kNaive})
+    if (name == toString(f)) return f;
+  throw InputError("--fusion", "must be auto, pairwise, exact, graph or naive, got '" + name + "'");
+}
+
 const char* toString(MonteCarloStatus s) {
   switch (s) {
     case MonteCarloStatus::kOk:
@@ -128,9 +216,12 @@ MonteCarloSummary runMonteCarlo(const Scenario& scenario, const MonteCarloOption
                                 const ProgressFn& progress) {
   scenario.validate();
   options.validate();
-  if (scenario.radars.size() != 2)
-    throw InputError("radars", "the pairwise estimator registers exactly 2 radars, got " +
+  if (scenario.radars.size() < 2)
+    throw InputError("radars", "registration needs at least 2 radars, got " +
                                    std::to_string(scenario.radars.size()));
+  // Bad combinations fail here, not inside the parallel runs.
+  (void)makeEstimator(scenario, resolve(options.fusion, scenario), options.estimator,
+                      std::make_shared<const AdditivePolarBias>());
   auto model = std::make_shared<const AdditivePolarBias>();
   const auto sites = scenario.sites();
   const int m = static_cast<int>(sites.size());
@@ -210,10 +301,12 @@ MonteCarloSummary runMonteCarlo(const Scenario& scenario, const MonteCarloOption
   }
   std::sort(conditions.begin(), conditions.end());
   sum.condition_median = conditions[conditions.size() / 2];
-  sum.nees_dof = dim;
+  sum.fusion = resolve(options.fusion, scenario);
+  sum.nees_dof = 0;
+  for (const RadarSpec& r : scenario.radars) sum.nees_dof += r.reference ? 0 : kBiasDim;
   if (sum.nees_runs > 0) {
     sum.nees_mean = nees_sum / sum.nees_runs;
-    sum.nees_interval95 = meanNeesInterval(dim, sum.nees_runs);
+    sum.nees_interval95 = meanNeesInterval(sum.nees_dof, sum.nees_runs);
   }
   for (int r = 0; r < m; ++r) {
     RadarStats rs;
@@ -239,6 +332,17 @@ MonteCarloSummary runMonteCarlo(const Scenario& scenario, const MonteCarloOption
     rs.position_rms_compensated_m = std::sqrt(comp_sq[r] / std::max(1, reports[r]));
     sum.radars.push_back(rs);
   }
+  // The graph of run 0: components and edges.
+  const RunResult& first = results.front();
+  sum.components.resize(static_cast<std::size_t>(first.components));
+  for (int r = 0; r < m; ++r) sum.components[first.component_of[r]].radars.push_back(r);
+  for (ComponentReport& c : sum.components) {
+    c.observable = true;
+    for (RadarIndex r : c.radars)
+      for (int k = 0; k < kBiasDim; ++k)
+        c.observable = c.observable && n_obs[biasOffset(r) + k] == options.runs;
+  }
+  sum.edges = first.edges;
   const int full = sum.final_status_counts[static_cast<std::size_t>(SolveStatus::kObservable)];
   sum.status = full == options.runs        ? MonteCarloStatus::kOk
                : (n_obs.array() > 0).any() ? MonteCarloStatus::kPartiallyObservable

@@ -25,11 +25,24 @@ struct Bounds {
 };
 Bounds computeBounds(const Scenario& scenario, const BiasModel& model);
 
+/// How the estimator turns shared observations into information.
+enum class Fusion {
+  kAuto,      ///< kPairwise for two radars without priors, references or cooperative targets; else kGraph.
+  kPairwise,  ///< The two-radar pseudo-measurement estimator (PairwiseEstimator).
+  kExact,     ///< Network estimator, exact Schur complement per target-scan (reference).
+  kGraph,     ///< Network estimator, graph-scheduled pair and clique units (production).
+  kNaive,     ///< Network estimator, all pairs as independent (over-confident baseline).
+};
+const char* toString(Fusion f);
+/// Parses "pairwise", "exact", "graph", "naive" or "auto"; throws InputError otherwise.
+Fusion parseFusion(const std::string& name);
+
 struct MonteCarloOptions {
   int runs = 100;                     ///< Number of runs, >= 1.
   std::optional<std::uint64_t> seed;  ///< Default: the scenario's seed.
   int threads = 0;                    ///< 0: all cores; 1: the serial path; else at most this many.
   PairwiseOptions estimator;          ///< Default: Jacobian at the fused position, re-linearised.
+  Fusion fusion = Fusion::kAuto;
   bool time_series = true;            ///< Record the estimate after every scan (for figures).
   /// Throws InputError naming the bad option.
   void validate() const;
@@ -61,8 +74,23 @@ enum class MonteCarloStatus {
 };
 const char* toString(MonteCarloStatus s);
 
+/// A connected component of the radar-pair graph: a separate registration problem.
+struct ComponentReport {
+  std::vector<RadarIndex> radars;
+  bool observable = false;  ///< Every bias component of its radars observable in every run.
+};
+
+struct EdgeReport {
+  RadarIndex a = 0, b = 0;
+  std::int64_t common_target_scans = 0;  ///< In run 0.
+  double min_eigenvalue = 0.0;           ///< Noise-normalised pair information, run 0.
+};
+
 struct MonteCarloSummary {
   MonteCarloStatus status = MonteCarloStatus::kOk;
+  Fusion fusion = Fusion::kPairwise;  ///< The one used (never kAuto).
+  std::vector<ComponentReport> components;
+  std::vector<EdgeReport> edges;
   std::string scenario;
   int runs = 0;
   std::uint64_t seed = 0;

@@ -83,7 +83,13 @@ TEST(MonteCarlo, BadOptionsAreInputErrors) {
   Scenario three = sc;
   three.radars.push_back(three.radars[0]);
   three.radars.back().id = "R3";
-  EXPECT_THROW(runMonteCarlo(three, MonteCarloOptions{}), InputError);
+  MonteCarloOptions pairwise;
+  pairwise.fusion = Fusion::kPairwise;
+  EXPECT_THROW(runMonteCarlo(three, pairwise), InputError);  // pairwise needs exactly 2
+  Scenario one = sc;
+  one.radars.resize(1);
+  EXPECT_THROW(runMonteCarlo(one, MonteCarloOptions{}), InputError);
+  EXPECT_THROW(parseFusion("sideways"), InputError);
 }
 
 }  // namespace

@@ -132,7 +132,11 @@ std::string runText(const sim::Scenario& sc, const sim::MonteCarloSummary& s) {
   os << "Scenario " << s.scenario << ": " << sc.radars.size() << " radars, " << sc.targets.size()
      << " targets, " << sc.numScans() << " scans of " << sc.period_s << " s.\n";
   os << "Estimated the range, azimuth and elevation biases of every radar from the targets they "
-        "share\n(" << (s.fusion == sim::Fusion::kPairwise ? "pseudo-measurements z1 - z2" : "network fusion '" + std::string(toString(s.fusion)) + "'") << ", Jacobian at the "
+        "share\n("
+     << (s.fusion == sim::Fusion::kPairwise
+             ? "pseudo-measurements z1 - z2"
+             : "network fusion '" + std::string(toString(s.fusion)) + "'")
+     << ", Jacobian at the "
      << (s.estimator.jacobian == JacobianPoint::kFused ? "fused position" : "measured report")
      << (s.estimator.relinearize ? ", re-linearised" : ", linearised at zero bias") << "), over "
      << s.runs << " Monte Carlo runs with seed " << s.seed << ".\n\n";

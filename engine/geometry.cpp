@@ -50,6 +50,14 @@ Vec3 enuFromPolar(const Vec3& polar, Mat3* J_enu_polar) {
   return Vec3(d * cb * sa, d * cb * ca, d * sb);
 }
 
+Vec3 unbiasedEnuFromPolar(const Vec3& polar, const Vec3& sigma, Mat3* J_enu_polar) {
+  const Vec3 r = enuFromPolar(polar, J_enu_polar);
+  // Eq. 2b: lambda = E[cos w] = exp(-s^2 / 2) for w ~ N(0, s^2).
+  const double inv_la = std::exp(0.5 * sigma[kAzimuth] * sigma[kAzimuth]);
+  const double inv_lb = std::exp(0.5 * sigma[kElevation] * sigma[kElevation]);
+  return Vec3(r[kEast] * inv_la * inv_lb, r[kNorth] * inv_la * inv_lb, r[kUp] * inv_lb);
+}
+
 Mat3 jacobianEnuPolarAt(const Vec3& r) {
   // With x = D cosB sinA, y = D cosB cosA, z = D sinB the columns of eq. 2 are r/D,
   // (y, -x, 0) and (-z sinA, -z cosA, rho).

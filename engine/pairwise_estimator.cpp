@@ -54,8 +54,8 @@ PairLinearization linearizePair(const RadarSite& sa, const RadarSite& sb, const 
   const Vec3 ca = model.correct(polar_a, b_lin.head<kBiasDim>(), &J_ca_b);
   const Vec3 cb = model.correct(polar_b, b_lin.tail<kBiasDim>(), &J_cb_b);
   Mat3 Ja, Jb;
-  const Vec3 pa = sa.position + enuFromPolar(ca, &Ja);
-  const Vec3 pb = sb.position + enuFromPolar(cb, &Jb);
+  const Vec3 pa = sa.position + unbiasedEnuFromPolar(ca, sa.sigma, &Ja);
+  const Vec3 pb = sb.position + unbiasedEnuFromPolar(cb, sb.sigma, &Jb);
   Mat3 Ra = convertedCovariance(Ja, sa.sigma);
   Mat3 Rb = convertedCovariance(Jb, sb.sigma);
   if (point == JacobianPoint::kFused) {

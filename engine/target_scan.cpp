@@ -27,7 +27,7 @@ void addTargetScanInformation(const std::vector<RadarSite>& sites, const BiasMod
     const RadarSite& s = sites[reports[i]->radar];
     const BiasVec b = b_lin.segment<kBiasDim>(biasOffset(reports[i]->radar));
     const Vec3 c = model.correct(reports[i]->polar, b, &Jcb[i]);
-    z[i] = s.position + enuFromPolar(c, &J[i]);
+    z[i] = s.position + unbiasedEnuFromPolar(c, s.sigma, &J[i]);
     W[i] = convertedCovariance(J[i], s.sigma).inverse();
     info_p += W[i];
     info_pz += W[i] * z[i];

@@ -17,9 +17,9 @@
 #include "radreg/engine/error.hpp"
 #include "radreg/engine/geometry.hpp"
 #include "radreg/engine/network_estimator.hpp"
+#include "radreg/engine/solver.hpp"
 #include "radreg/graph/graph_fusion.hpp"
 #include "radreg/graph/radar_graph.hpp"
-#include "radreg/engine/solver.hpp"
 #include "radreg/sim/simulator.hpp"
 
 namespace radreg::sim {
@@ -34,8 +34,8 @@ struct RunResult {
   VecX raw_sq, comp_sq;     // per radar: sum of squared position errors
   Eigen::VectorXi reports;  // per radar
   IntakeCounts intake;
-  std::vector<EdgeReport> edges;       // run 0 only
-  std::vector<int> component_of;       // run 0 only
+  std::vector<EdgeReport> edges;  // run 0 only
+  std::vector<int> component_of;  // run 0 only
   int components = 0;
 };
 
@@ -44,17 +44,18 @@ Fusion resolve(Fusion f, const Scenario& sc) {
   return sc.radars.size() == 2 && !sc.hasGauge() ? Fusion::kPairwise : Fusion::kGraph;
 }
 
-std::unique_ptr<RegistrationEstimator> makeEstimator(const Scenario& sc, Fusion fusion,
-                                                     const PairwiseOptions& po,
-                                                     const std::shared_ptr<const BiasModel>& model) {
+std::unique_ptr<RegistrationEstimator> makeEstimator(
+    const Scenario& sc, Fusion fusion, const PairwiseOptions& po,
+    const std::shared_ptr<const BiasModel>& model) {
   if (fusion == Fusion::kPairwise) {
     if (sc.radars.size() != 2)
       throw InputError("fusion", "pairwise registers exactly 2 radars, the scenario has " +
                                      std::to_string(sc.radars.size()) +
                                      "; use exact, graph or naive");
     if (sc.hasGauge())
-      throw InputError("fusion", "pairwise does not use priors, reference radars or cooperative "
-                                 "targets; use exact, graph or naive");
+      throw InputError("fusion",
+                       "pairwise does not use priors, reference radars or cooperative "
+                       "targets; use exact, graph or naive");
     return std::make_unique<PairwiseEstimator>(sc.sites(), std::pair<RadarIndex, RadarIndex>{0, 1},
                                                model, po);
   }
@@ -106,7 +107,8 @@ RunResult runOnce(const Scenario& scenario, const MonteCarloOptions& options,
     MatX P(idx.size(), idx.size());
     for (std::size_t a = 0; a < idx.size(); ++a) {
       e[a] = out.final_estimate.mean[idx[a]] - truth[idx[a]];
-      for (std::size_t b = 0; b < idx.size(); ++b) P(a, b) = out.final_estimate.covariance(idx[a], idx[b]);
+      for (std::size_t b = 0; b < idx.size(); ++b)
+        P(a, b) = out.final_estimate.covariance(idx[a], idx[b]);
     }
     out.nees = nees(e, P);
   }
@@ -181,7 +183,8 @@ const char* toString(Fusion f) {
 }
 
 Fusion parseFusion(const std::string& name) {
-  for (Fusion f : {Fusion::kAuto, Fusion::kPairwise, Fusion::kExact, Fusion::kGraph, Fusion::kNaive})
+  for (Fusion f :
+       {Fusion::kAuto, Fusion::kPairwise, Fusion::kExact, Fusion::kGraph, Fusion::kNaive})
     if (name == toString(f)) return f;
   throw InputError("--fusion", "must be auto, pairwise, exact, graph or naive, got '" + name + "'");
 }

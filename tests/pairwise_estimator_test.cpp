@@ -35,9 +35,11 @@ TEST(LinearizePair, HIsMinusTheJacobianOfTheResidual) {
           return linearizePair(sites[0], sites[1], *kModel, ya, yb, b, point).residual;
         },
         b_lin, (Vec6() << 0.01, 1e-7, 1e-7, 0.01, 1e-7, 1e-7).finished());
-    // At the corrected reports the Jacobian is exact; at the fused point (a few hundred metres
-    // away here) it differs by the change of J over that distance.
-    const double tol = point == JacobianPoint::kMeasured ? 1e-6 : 2e-2;
+    // At the corrected reports H is the Jacobian of the plain conversion (eq. 2); the residual
+    // also carries the unbiased-conversion factor exp(s^2/2) ~ 1 + 1.4e-5 per angle (eq. 2b),
+    // hence 1e-4. At the fused point (a few hundred metres away here) J differs by its change
+    // over that distance.
+    const double tol = point == JacobianPoint::kMeasured ? 1e-4 : 2e-2;
     EXPECT_LT((lin.H + num).norm(), tol * lin.H.norm()) << toString(point) << "\n"
                                                         << lin.H << "\n"
                                                         << -num;

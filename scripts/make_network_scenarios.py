@@ -20,10 +20,10 @@ TARGETS = [  # id, speed km/h, course deg, altitude km, start E km, start N km
 ]
 
 
-def write(name, title, reference_radar=False, cooperative=()):
+def write(name, title, reference_radar=False, cooperative=(), scale_km=1.0):
     lines = [f"# {title}", f"name: {name}", "period_s: 4.0", "duration_s: 600", "seed: 11", "radars:"]
     for rid, e, n, br, ba, be in RADARS:
-        lines += [f"  - id: {rid}", f"    position_m: [{e * 1000}, {n * 1000}, 0]",
+        lines += [f"  - id: {rid}", f"    position_m: [{e * 1000 * scale_km:g}, {n * 1000 * scale_km:g}, 0]",
                   "    sigma: {range_m: 50, azimuth_deg: 0.3, elevation_deg: 0.3}",
                   f"    bias:  {{range_m: {br}, azimuth_deg: {ba}, elevation_deg: {be}}}",
                   "    max_range_m: 200000", "    detection_probability: 0.9"]
@@ -43,3 +43,11 @@ write("network-4-reference", "network-4 with R1 declared bias-free (a reference 
       reference_radar=True)
 write("network-4-cooperative", "network-4 with three cooperative targets (ADS-B-like, 30 m).",
       cooperative=("T2", "T10", "T19"))
+# On a 2 km square the relative biases are well seen but the absolute ones hardly: the gauge
+# must come from a reference radar or from cooperative targets.
+write("network-4-short", "Four radars on a 2 km square: absolute biases weakly observable.",
+      scale_km=0.05)
+write("network-4-short-reference", "network-4-short with R1 declared bias-free.",
+      reference_radar=True, scale_km=0.05)
+write("network-4-short-cooperative", "network-4-short with three cooperative targets (30 m).",
+      cooperative=("T2", "T10", "T19"), scale_km=0.05)

@@ -151,8 +151,25 @@ Bounds computeBounds(const Scenario& scenario, const BiasModel& model) {
   const auto sites = scenario.sites();
   const auto tracks = scenario.truthTracks();
   Bounds b;
-  const BiasEstimate s = solveBias(staticCrlbInformation(sites, tracks, model), sites);
-  const BiasEstimate d = solveBias(dynamicCrlbInformation(sites, tracks, model), sites);
+  // The bounds see the same gauge as the estimator: priors added, references fixed.
+  NetworkOptions gauge;
+  gauge.priors = scenario.priors();
+  std::vector<bool> fixed(kBiasDim * sites.size(), false);
+  BiasInformation st = staticCrlbInformation(sites, tracks, model);
+  BiasInformation dy = dynamicCrlbInformation(sites, tracks, model);
+  for (std::size_t r = 0; r < sites.size(); ++r) {
+    const RadarPrior& p = gauge.priors[r];
+    const int o = biasOffset(static_cast<RadarIndex>(r));
+    for (int k = 0; k < kBiasDim; ++k) {
+      fixed[o + k] = p.reference;
+      if (p.sigma) {
+        st.Y(o + k, o + k) += 1.0 / ((*p.sigma)[k] * (*p.sigma)[k]);
+        dy.Y(o + k, o + k) += 1.0 / ((*p.sigma)[k] * (*p.sigma)[k]);
+      }
+    }
+  }
+  const BiasEstimate s = solveBias(st, sites, fixed);
+  const BiasEstimate d = solveBias(dy, sites, fixed);
   b.static_sigma = s.sigma;
   b.dynamic_sigma = d.sigma;
   b.static_status = s.status;

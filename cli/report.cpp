@@ -91,6 +91,27 @@ ordered_json runJson(const sim::MonteCarloSummary& s) {
                      {"common_target_scans", e.common_target_scans},
                      {"min_eigenvalue", e.min_eigenvalue}});
   j["edges"] = edges;
+  if (s.consistency.enabled) {
+    const auto& c = s.consistency;
+    ordered_json rates;
+    for (std::size_t r = 0; r < c.suspect_rate.size(); ++r)
+      rates[s.radars[r].id] = c.suspect_rate[r];
+    ordered_json tests = ordered_json::array();
+    for (const graph::EdgeTest& t : c.run0.tests)
+      tests.push_back({{"kind", graph::toString(t.kind)},
+                       {"radars", {s.radars[t.a].id, s.radars[t.b].id}},
+                       {"pairs", t.pairs},
+                       {"chi2", t.chi2},
+                       {"dof", t.dof},
+                       {"threshold", t.threshold},
+                       {"alarm", t.alarm}});
+    ordered_json suspects = ordered_json::array();
+    for (RadarIndex r : c.run0.suspects) suspects.push_back(s.radars[r].id);
+    j["consistency"] = {{"alpha_per_test", c.alpha},
+                        {"alarm_rate", c.alarm_rate},
+                        {"suspect_rate", rates},
+                        {"run0", {{"tests", tests}, {"suspects", suspects}}}};
+  }
   j["observability"] = {{"condition_median", s.condition_median}, {"rank_min", s.rank_min}};
   j["reports"] = {{"received", s.intake.received},
                   {"used", s.intake.used},
@@ -185,6 +206,16 @@ std::string runText(const sim::Scenario& sc, const sim::MonteCarloSummary& s) {
       os << "}" << (c.observable ? "" : " not observable");
     }
     os << "\n";
+  }
+  if (s.consistency.enabled) {
+    const auto& c = s.consistency;
+    os << "Consistency of the radar pairs with the network solution: an alarm in "
+       << fmt(100.0 * c.alarm_rate, 1) << "% of runs (tests at " << c.alpha << " each)";
+    for (std::size_t r = 0; r < c.suspect_rate.size(); ++r)
+      if (c.suspect_rate[r] > 0.0)
+        os << "; " << s.radars[r].id << " named suspect in " << fmt(100.0 * c.suspect_rate[r], 1)
+           << "%";
+    os << ".\n";
   }
   os << "Observability: information rank " << s.rank_min << " of " << s.nees_dof
      << " at worst, median condition " << fmt(s.condition_median, 0)

@@ -99,6 +99,8 @@ class NetworkEstimator final : public RegistrationEstimator {
   /// `info` with the priors added, and the reference mask.
   BiasInformation withPriors(const BiasInformation& info) const;
   const std::vector<bool>& fixed() const { return fixed_; }
+  /// The biases at which the next scan is linearised.
+  const VecX& linearizationPoint() const { return b_lin_; }
 
  private:
   std::vector<RadarSite> sites_;

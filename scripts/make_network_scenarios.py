@@ -20,7 +20,7 @@ TARGETS = [  # id, speed km/h, course deg, altitude km, start E km, start N km
 ]
 
 
-def write(name, title, reference_radar=False, cooperative=(), scale_km=1.0):
+def write(name, title, reference_radar=False, cooperative=(), scale_km=1.0, fault=None):
     lines = [f"# {title}", f"name: {name}", "period_s: 4.0", "duration_s: 600", "seed: 11", "radars:"]
     for rid, e, n, br, ba, be in RADARS:
         lines += [f"  - id: {rid}", f"    position_m: [{e * 1000 * scale_km:g}, {n * 1000 * scale_km:g}, 0]",
@@ -29,6 +29,8 @@ def write(name, title, reference_radar=False, cooperative=(), scale_km=1.0):
                   "    max_range_m: 200000", "    detection_probability: 0.9"]
         if reference_radar and rid == "R1":
             lines.append("    reference: true")
+        if fault and rid == "R3":
+            lines.append(f"    {fault}")
     lines.append("targets:")
     for tid, speed, course, alt, e, n in TARGETS:
         ref = ", reference: {sigma_m: 30}" if tid in cooperative else ""
@@ -43,6 +45,11 @@ write("network-4-reference", "network-4 with R1 declared bias-free (a reference 
       reference_radar=True)
 write("network-4-cooperative", "network-4 with three cooperative targets (ADS-B-like, 30 m).",
       cooperative=("T2", "T10", "T19"))
+# Faults for the consistency checks, both on R3.
+write("network-4-bias-jump", "network-4 with R3's azimuth bias jumping by +0.3 deg at 300 s.",
+      fault="bias_change: {time_s: 300, azimuth_deg: 0.5}")
+write("network-4-survey-error", "network-4 with R3's surveyed position 200 m off (east).",
+      fault="survey_error_m: [200, 0, 0]")
 # On a 2 km square the relative biases are well seen but the absolute ones hardly: the gauge
 # must come from a reference radar or from cooperative targets.
 write("network-4-short", "Four radars on a 2 km square: absolute biases weakly observable.",

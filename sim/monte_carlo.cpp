@@ -34,6 +34,7 @@ struct RunResult {
   VecX raw_sq, comp_sq;     // per radar: sum of squared position errors
   Eigen::VectorXi reports;  // per radar
   IntakeCounts intake;
+  graph::ConsistencyReport consistency;
   std::vector<EdgeReport> edges;  // run 0 only
   std::vector<int> component_of;  // run 0 only
   int components = 0;
@@ -88,8 +89,17 @@ RunResult runOnce(const Scenario& scenario, const MonteCarloOptions& options,
   const int dim = kBiasDim * m;
   if (options.time_series)
     out.series = MatX::Constant(static_cast<int>(data.scans.size()), dim, kNaN);
+  const auto* net = dynamic_cast<const NetworkEstimator*>(&est);
+  std::unique_ptr<graph::EdgeMonitor> monitor;
+  if (net && options.consistency) {
+    graph::ConsistencyOptions co;
+    co.alpha = options.consistency_alpha;
+    co.split_time_s = 0.5 * (scenario.scanTime(0) + scenario.scanTime(scenario.numScans() - 1));
+    monitor = std::make_unique<graph::EdgeMonitor>(sites, model, co);
+  }
   for (std::size_t k = 0; k < data.scans.size(); ++k) {
     est.addScan(data.scans[k]);
+    if (monitor) monitor->addScan(data.scans[k], net->linearizationPoint());
     if (!options.time_series) continue;
     const BiasEstimate e = est.estimate();
     for (int i = 0; i < dim; ++i)
@@ -112,7 +122,8 @@ RunResult runOnce(const Scenario& scenario, const MonteCarloOptions& options,
     }
     out.nees = nees(e, P);
   }
-  if (const auto* net = dynamic_cast<const NetworkEstimator*>(&est)) {
+  if (monitor) out.consistency = monitor->check(*net);
+  if (net) {
     const graph::RadarGraph g = graph::buildRadarGraph(sites, net->units());
     out.component_of = graph::connectedComponents(g, &out.components);
     for (auto [it, end] = boost::edges(g); it != end; ++it) {
@@ -363,6 +374,19 @@ MonteCarloSummary runMonteCarlo(const Scenario& scenario, const MonteCarloOption
         c.observable = c.observable && n_obs[biasOffset(r) + k] == options.runs;
   }
   sum.edges = first.edges;
+  sum.consistency.enabled = options.consistency && sum.fusion != Fusion::kPairwise;
+  if (sum.consistency.enabled) {
+    sum.consistency.alpha = options.consistency_alpha;
+    sum.consistency.suspect_rate.assign(static_cast<std::size_t>(m), 0.0);
+    for (const RunResult& r : results) {
+      sum.consistency.alarm_rate += r.consistency.alarm ? 1.0 : 0.0;
+      if (r.consistency.suspects.size() == 1)
+        sum.consistency.suspect_rate[r.consistency.suspects[0]] += 1.0;
+    }
+    sum.consistency.alarm_rate /= options.runs;
+    for (double& v : sum.consistency.suspect_rate) v /= options.runs;
+    sum.consistency.run0 = first.consistency;
+  }
   const int full = sum.final_status_counts[static_cast<std::size_t>(SolveStatus::kObservable)];
   sum.status = full == options.runs        ? MonteCarloStatus::kOk
                : (n_obs.array() > 0).any() ? MonteCarloStatus::kPartiallyObservable

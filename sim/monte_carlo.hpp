@@ -12,6 +12,7 @@
 #include "radreg/engine/estimator.hpp"
 #include "radreg/engine/pairwise_estimator.hpp"
 #include "radreg/engine/statistics.hpp"
+#include "radreg/graph/consistency.hpp"
 #include "radreg/sim/scenario.hpp"
 
 namespace radreg::sim {
@@ -44,6 +45,10 @@ struct MonteCarloOptions {
   PairwiseOptions estimator;          ///< Default: Jacobian at the fused position, re-linearised.
   Fusion fusion = Fusion::kAuto;
   bool time_series = true;            ///< Record the estimate after every scan (for figures).
+  /// Network fusion only: test every edge against the network solution and the two halves of
+  /// the run against each other (graph::EdgeMonitor), alpha per test. Default on, 1e-3.
+  bool consistency = true;
+  double consistency_alpha = 1e-3;
   /// Throws InputError naming the bad option.
   void validate() const;
 };
@@ -86,8 +91,17 @@ struct EdgeReport {
   double min_eigenvalue = 0.0;           ///< Noise-normalised pair information, run 0.
 };
 
+struct ConsistencySummary {
+  bool enabled = false;
+  double alpha = 0.0;
+  double alarm_rate = 0.0;             ///< Runs with at least one failing test.
+  std::vector<double> suspect_rate;    ///< Per radar: runs naming it as the only suspect.
+  graph::ConsistencyReport run0;       ///< The tests of run 0.
+};
+
 struct MonteCarloSummary {
   MonteCarloStatus status = MonteCarloStatus::kOk;
+  ConsistencySummary consistency;
   Fusion fusion = Fusion::kPairwise;  ///< The one used (never kAuto).
   std::vector<ComponentReport> components;
   std::vector<EdgeReport> edges;

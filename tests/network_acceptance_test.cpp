@@ -59,3 +59,23 @@ TEST(NetworkAcceptance, ReferenceOrCooperativeTargetsFixTheGauge) {
 
 }  // namespace
 }  // namespace radreg::sim
+
+namespace radreg::sim {
+namespace {
+
+TEST(NetworkAcceptance, ConsistencyChecksNameTheFaultyRadar) {
+  // 100 runs each. Fault-free: each of the 12 tests has a 1e-3 false-alarm rate, so a run
+  // alarms with probability <= 1.2 %: >= 95 % of runs without alarm is 4 sd of a
+  // Binomial(100, 0.012) inside the requirement. Faults on R3: named in >= 95 % of runs.
+  const MonteCarloSummary clean = study("network-4.yaml", Fusion::kGraph, 100);
+  ASSERT_TRUE(clean.consistency.enabled);
+  EXPECT_LE(clean.consistency.alarm_rate, 0.05);
+  for (const char* file : {"network-4-bias-jump.yaml", "network-4-survey-error.yaml"}) {
+    const MonteCarloSummary s = study(file, Fusion::kGraph, 100);
+    EXPECT_GE(s.consistency.suspect_rate[2], 0.95) << file;
+    for (int r : {0, 1, 3}) EXPECT_LE(s.consistency.suspect_rate[r], 0.05) << file << " " << r;
+  }
+}
+
+}  // namespace
+}  // namespace radreg::sim

@@ -1,0 +1,246 @@
+#include "radreg/graph/consistency.hpp"
+
+#include <boost/math/distributions/chi_squared.hpp>
+
+#include <Eigen/Eigenvalues>
+#include <Eigen/LU>
+#include <algorithm>
+#include <set>
+#include <sstream>
+
+#include "radreg/engine/error.hpp"
+#include "radreg/engine/information.hpp"
+
+namespace radreg::graph {
+namespace {
+
+// Relative bias b_a - b_b and its covariance from a pair's information.
+struct Relative {
+  Vec3 d = Vec3::Zero();
+  Mat3 P = Mat3::Zero();
+  bool ok = false;
+};
+
+Relative relativeOf(const Mat6& Y, const Vec6& y, const RadarSite& a, const RadarSite& b) {
+  BiasInformation info(2);
+  info.Y = Y;
+  info.y = y;
+  const BiasEstimate e = solveBias(info, {a, b});
+  Relative r;
+  if (e.status == SolveStatus::kNoData) return r;
+  Mat36 D;
+  D << Mat3::Identity(), -Mat3::Identity();
+  r.d = D * e.mean;
+  r.P = D * e.covariance * D.transpose();
+  r.ok = true;
+  return r;
+}
+
+// Chi-square of `delta` with covariance `C` on the directions where C is clearly positive.
+std::pair<double, int> chi2Of(const Vec3& delta, const Mat3& C, const Vec3& scale) {
+  const Mat3 Cn = scale.cwiseInverse().asDiagonal() * C * scale.cwiseInverse().asDiagonal();
+  const Vec3 dn = delta.cwiseQuotient(scale);
+  Eigen::SelfAdjointEigenSolver<Mat3> eig(Cn);
+  const double lmax = eig.eigenvalues().maxCoeff();
+  double chi2 = 0.0;
+  int dof = 0;
+  for (int i = 0; i < 3; ++i) {
+    const double l = eig.eigenvalues()[i];
+    if (!(l > 1e-9 * lmax)) continue;
+    const double p = eig.eigenvectors().col(i).dot(dn);
+    chi2 += p * p / l;
+    ++dof;
+  }
+  return {chi2, dof};
+}
+
+}  // namespace
+
+void ConsistencyOptions::validate() const {
+  if (!(alpha > 0.0 && alpha < 1.0))
+    throw InputError("consistency.alpha", "must be in (0, 1), got " + std::to_string(alpha));
+}
+
+const char* toString(EdgeTest::Kind k) {
+  return k == EdgeTest::Kind::kNetwork ? "network" : "stationarity";
+}
+
+std::string ConsistencyReport::briefReport(const std::vector<RadarSite>& sites) const {
+  int alarms = 0;
+  for (const EdgeTest& t : tests) alarms += t.alarm ? 1 : 0;
+  std::ostringstream os;
+  os << tests.size() << " edge tests, " << alarms << " alarms";
+  if (!suspects.empty()) {
+    os << ", suspect";
+    for (RadarIndex r : suspects) os << " " << sites[r].id;
+  }
+  return os.str();
+}
+
+EdgeMonitor::EdgeMonitor(std::vector<RadarSite> sites, std::shared_ptr<const BiasModel> model,
+                         ConsistencyOptions options)
+    : sites_(std::move(sites)), model_(std::move(model)), options_(options) {
+  validateSites(sites_);
+  options_.validate();
+  if (!model_) throw InputError("model", "a bias model is required");
+}
+
+void EdgeMonitor::addScan(const Scan& scan, const VecX& b_lin) {
+  const auto ts = groupTargetScans(scan, sites_.size(), intake_, order_);
+  const int half = options_.split_time_s > 0.0 && scan.time_s >= options_.split_time_s ? 1 : 0;
+  for (const TargetScan& t : ts) {
+    for (std::size_t i = 0; i < t.reports.size(); ++i) {
+      for (std::size_t j = i + 1; j < t.reports.size(); ++j) {
+        const Report& a = *t.reports[i];
+        const Report& b = *t.reports[j];
+        Vec6 bl;
+        bl << b_lin.segment<kBiasDim>(biasOffset(a.radar)),
+            b_lin.segment<kBiasDim>(biasOffset(b.radar));
+        const PairLinearization lin = linearizePair(sites_[a.radar], sites_[b.radar], *model_,
+                                                    a.polar, b.polar, bl, JacobianPoint::kFused);
+        const Mat63 HtW = lin.H.transpose() * lin.R.inverse();
+        Acc& acc = acc_[{a.radar, b.radar, half}];
+        acc.Y.noalias() += HtW * lin.H;
+        acc.y.noalias() += HtW * (lin.residual + lin.H * bl);
+        ++acc.n;
+      }
+    }
+  }
+}
+
+namespace {
+
+struct EdgeData {
+  Mat6 Y = Mat6::Zero();
+  Vec6 y = Vec6::Zero();
+  std::int64_t n = 0;
+};
+
+Mat6 pairBlock(const MatX& P, RadarIndex a, RadarIndex b) {
+  Mat6 out;
+  out << P.block<3, 3>(biasOffset(a), biasOffset(a)), P.block<3, 3>(biasOffset(a), biasOffset(b)),
+      P.block<3, 3>(biasOffset(b), biasOffset(a)), P.block<3, 3>(biasOffset(b), biasOffset(b));
+  return out;
+}
+
+Vec6 pairMean(const VecX& m, RadarIndex a, RadarIndex b) {
+  Vec6 out;
+  out << m.segment<kBiasDim>(biasOffset(a)), m.segment<kBiasDim>(biasOffset(b));
+  return out;
+}
+
+}  // namespace
+
+ConsistencyReport EdgeMonitor::check(const NetworkEstimator& net) const {
+  const BiasEstimate network = net.estimate();
+  ConsistencyReport rep;
+  std::map<std::pair<RadarIndex, RadarIndex>, std::pair<EdgeData, EdgeData>> edges;
+  for (const auto& [key, acc] : acc_) {
+    auto& e = edges[{std::get<0>(key), std::get<1>(key)}];
+    EdgeData& h = std::get<2>(key) == 0 ? e.first : e.second;
+    h.Y = acc.Y;
+    h.y = acc.y;
+    h.n = acc.n;
+  }
+  auto threshold = [&](int dof) {
+    return boost::math::quantile(
+        boost::math::complement(boost::math::chi_squared(dof), options_.alpha));
+  };
+  Mat36 D;
+  D << Mat3::Identity(), -Mat3::Identity();
+  std::map<std::pair<RadarIndex, RadarIndex>, Relative> whole;
+  for (const auto& [ab, halves] : edges) {
+    const auto [a, b] = ab;
+    const RadarSite& sa = sites_[a];
+    const RadarSite& sb = sites_[b];
+    const Relative edge =
+        relativeOf(halves.first.Y + halves.second.Y, halves.first.y + halves.second.y, sa, sb);
+    whole[ab] = edge;
+    if (edge.ok) {
+      // Hausman: for an efficient network estimate cov(edge - network) = cov(edge) - cov(network).
+      const Vec3 delta = edge.d - D * pairMean(network.mean, a, b);
+      const Mat3 C = edge.P - D * pairBlock(network.covariance, a, b) * D.transpose();
+      const auto [chi2, dof] = chi2Of(delta, C, sa.sigma);
+      if (dof > 0) {
+        EdgeTest t{EdgeTest::Kind::kNetwork, a,    b, halves.first.n + halves.second.n, chi2, dof,
+                   threshold(dof),           false};
+        t.alarm = chi2 > t.threshold;
+        rep.tests.push_back(t);
+      }
+    }
+    if (options_.split_time_s > 0.0 && halves.first.n > 0 && halves.second.n > 0) {
+      const Relative r0 = relativeOf(halves.first.Y, halves.first.y, sa, sb);
+      const Relative r1 = relativeOf(halves.second.Y, halves.second.y, sa, sb);
+      if (r0.ok && r1.ok) {
+        const auto [chi2, dof] = chi2Of(r1.d - r0.d, r0.P + r1.P, sa.sigma);  // independent
+        if (dof > 0) {
+          EdgeTest t{EdgeTest::Kind::kStationarity,
+                     a,
+                     b,
+                     halves.first.n + halves.second.n,
+                     chi2,
+                     dof,
+                     threshold(dof),
+                     false};
+          t.alarm = chi2 > t.threshold;
+          rep.tests.push_back(t);
+        }
+      }
+    }
+  }
+  for (const EdgeTest& t : rep.tests) rep.alarm = rep.alarm || t.alarm;
+  if (!rep.alarm) return rep;
+
+  // (1) A radar on two or more failing stationarity tests, more than any other.
+  const std::size_t m = sites_.size();
+  std::vector<std::set<RadarIndex>> partners(m);
+  for (const EdgeTest& t : rep.tests) {
+    if (!t.alarm || t.kind != EdgeTest::Kind::kStationarity) continue;
+    partners[t.a].insert(t.b);
+    partners[t.b].insert(t.a);
+  }
+  std::size_t most = 0, at_most = 0;
+  RadarIndex best = -1;
+  for (std::size_t r = 0; r < m; ++r) {
+    if (partners[r].size() > most) {
+      most = partners[r].size();
+      best = static_cast<RadarIndex>(r);
+      at_most = 1;
+    } else if (partners[r].size() == most) {
+      ++at_most;
+    }
+  }
+  if (most >= 2 && at_most == 1) {
+    rep.suspects.push_back(best);
+    return rep;
+  }
+  // (2) Leave one radar out. The edge estimates then hold data the reduced solution lacks, so
+  // the difference is tested with the sum of both covariances (conservative).
+  std::vector<RadarIndex> clean;
+  for (std::size_t r = 0; r < m; ++r) {
+    const auto out = static_cast<RadarIndex>(r);
+    BiasInformation reduced(static_cast<int>(m));
+    for (const auto& [radars, li] : net.units())
+      if (std::find(radars.begin(), radars.end(), out) == radars.end()) mergeLocal(li, reduced);
+    const BiasEstimate e = solveBias(net.withPriors(reduced), sites_, net.fixed());
+    if (e.status == SolveStatus::kNoData) continue;
+    bool consistent = true;
+    for (const auto& [ab, edge] : whole) {
+      if (ab.first == out || ab.second == out || !edge.ok) continue;
+      bool seen = true;
+      for (int k = 0; k < kBiasDim; ++k)
+        seen = seen && e.observable[biasOffset(ab.first) + k] &&
+               e.observable[biasOffset(ab.second) + k];
+      if (!seen) continue;
+      const Vec3 delta = edge.d - D * pairMean(e.mean, ab.first, ab.second);
+      const Mat3 C = edge.P + D * pairBlock(e.covariance, ab.first, ab.second) * D.transpose();
+      const auto [chi2, dof] = chi2Of(delta, C, sites_[ab.first].sigma);
+      if (dof > 0 && chi2 > threshold(dof)) consistent = false;
+    }
+    if (consistent) clean.push_back(out);
+  }
+  if (clean.size() == 1) rep.suspects = clean;
+  return rep;
+}
+
+}  // namespace radreg::graph

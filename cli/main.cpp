@@ -13,6 +13,7 @@
 
 #include "paper.hpp"
 #include "radreg/engine/error.hpp"
+#include "radreg/sim/generator.hpp"
 #include "radreg/sim/monte_carlo.hpp"
 #include "radreg/sim/scenario_io.hpp"
 #include "report.hpp"
@@ -112,6 +113,22 @@ int main(int argc, char** argv) {
   bool no_plots = false;
   paper->add_flag("--no-plots", no_plots, "Write the CSV files only");
 
+  // generate
+  auto* gen = app.add_subcommand("generate", "Write a synthetic network scenario");
+  auto* grid = gen->add_subcommand("grid", "A grid of radars with random targets");
+  gen->require_subcommand(1);
+  radreg::sim::GridOptions go;
+  std::string gen_out;
+  double spacing_km = 100.0, coverage_km = 150.0;
+  grid->add_option("--radars", go.radars, "Number of radars")->capture_default_str();
+  grid->add_option("--targets", go.targets, "Number of targets")->capture_default_str();
+  grid->add_option("--spacing-km", spacing_km, "Grid spacing")->capture_default_str();
+  grid->add_option("--coverage-km", coverage_km, "Radar coverage (max range)")
+      ->capture_default_str();
+  grid->add_option("--duration", go.duration_s, "Duration, s")->capture_default_str();
+  grid->add_option("--seed", go.seed, "Seed")->capture_default_str();
+  grid->add_option("--out", gen_out, "Output file (.yaml)")->required();
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -169,6 +186,13 @@ int main(int argc, char** argv) {
         std::cout << radreg::cli::boundJson(sc, b).dump(2) << "\n";
       else
         std::cout << radreg::cli::boundText(sc, b);
+    } else if (*gen) {
+      go.spacing_m = spacing_km * 1000.0;
+      go.coverage_m = coverage_km * 1000.0;
+      const auto sc = radreg::sim::gridScenario(go);
+      writeFile(gen_out, radreg::sim::toYaml(sc));
+      std::cout << "Wrote " << gen_out << ": " << sc.radars.size() << " radars, "
+                << sc.targets.size() << " targets\n";
     } else if (*paper) {
       po.plots = !no_plots;
       po.quiet = quiet;

@@ -91,6 +91,7 @@ ordered_json runJson(const sim::MonteCarloSummary& s) {
                      {"common_target_scans", e.common_target_scans},
                      {"min_eigenvalue", e.min_eigenvalue}});
   j["edges"] = edges;
+  j["warnings"] = s.warnings;
   if (s.consistency.enabled) {
     const auto& c = s.consistency;
     ordered_json rates;
@@ -107,7 +108,7 @@ ordered_json runJson(const sim::MonteCarloSummary& s) {
                        {"alarm", t.alarm}});
     ordered_json suspects = ordered_json::array();
     for (RadarIndex r : c.run0.suspects) suspects.push_back(s.radars[r].id);
-    j["consistency"] = {{"alpha_per_test", c.alpha},
+    j["consistency"] = {{"false_alarm_probability", c.alpha},
                         {"alarm_rate", c.alarm_rate},
                         {"suspect_rate", rates},
                         {"run0", {{"tests", tests}, {"suspects", suspects}}}};
@@ -210,13 +211,15 @@ std::string runText(const sim::Scenario& sc, const sim::MonteCarloSummary& s) {
   if (s.consistency.enabled) {
     const auto& c = s.consistency;
     os << "Consistency of the radar pairs with the network solution: an alarm in "
-       << fmt(100.0 * c.alarm_rate, 1) << "% of runs (tests at " << c.alpha << " each)";
+       << fmt(100.0 * c.alarm_rate, 1) << "% of runs (false-alarm probability " << c.alpha
+       << " per run)";
     for (std::size_t r = 0; r < c.suspect_rate.size(); ++r)
       if (c.suspect_rate[r] > 0.0)
         os << "; " << s.radars[r].id << " named suspect in " << fmt(100.0 * c.suspect_rate[r], 1)
            << "%";
     os << ".\n";
   }
+  for (const std::string& w : s.warnings) os << "Warning: " << w << ".\n";
   os << "Observability: information rank " << s.rank_min << " of " << s.nees_dof
      << " at worst, median condition " << fmt(s.condition_median, 0)
      << " (noise-normalised; large means some combination of biases is weakly seen).\n";

@@ -27,7 +27,9 @@ Relative relativeOf(const Mat6& Y, const Vec6& y, const RadarSite& a, const Rada
   info.y = y;
   const BiasEstimate e = solveBias(info, {a, b});
   Relative r;
-  if (e.status == SolveStatus::kNoData) return r;
+  // Only a pair that sees both radars' biases fully gives a testable relative bias: with a
+  // rank-deficient information b_a - b_b is in general not estimable.
+  if (e.status != SolveStatus::kObservable) return r;
   Mat36 D;
   D << Mat3::Identity(), -Mat3::Identity();
   r.d = D * e.mean;
@@ -142,9 +144,15 @@ ConsistencyReport EdgeMonitor::check(const NetworkEstimator& net) const {
     h.y = acc.y;
     h.n = acc.n;
   }
+  // Bonferroni: the number of tests is known before any is run.
+  std::size_t n_tests = 0;
+  for (const auto& [ab, halves] : edges)
+    n_tests +=
+        1 + (options_.split_time_s > 0.0 && halves.first.n > 0 && halves.second.n > 0 ? 1 : 0);
+  const double alpha_test = options_.alpha / static_cast<double>(std::max<std::size_t>(1, n_tests));
   auto threshold = [&](int dof) {
     return boost::math::quantile(
-        boost::math::complement(boost::math::chi_squared(dof), options_.alpha));
+        boost::math::complement(boost::math::chi_squared(dof), alpha_test));
   };
   Mat36 D;
   D << Mat3::Identity(), -Mat3::Identity();

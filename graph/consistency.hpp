@@ -14,9 +14,9 @@
 namespace radreg::graph {
 
 struct ConsistencyOptions {
-  /// False-alarm probability of each single test. Default 1e-3: a 4-radar network runs 12
-  /// tests, so a fault-free run raises an alarm with probability about 1.2 %.
-  double alpha = 1e-3;
+  /// False-alarm probability of the whole check on fault-free data: each of the n tests runs
+  /// at alpha / n (Bonferroni), so large networks do not alarm more often. Default 0.01.
+  double alpha = 0.01;
   /// Data before and after this time form the two halves of the stationarity test; <= 0
   /// disables it. Default 0.
   double split_time_s = 0.0;

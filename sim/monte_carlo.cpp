@@ -374,6 +374,17 @@ MonteCarloSummary runMonteCarlo(const Scenario& scenario, const MonteCarloOption
         c.observable = c.observable && n_obs[biasOffset(r) + k] == options.runs;
   }
   sum.edges = first.edges;
+  for (int a = 0; a < m; ++a)
+    for (int b = a + 1; b < m; ++b)
+      if ((sites[a].position - sites[b].position).norm() < 1.0)
+        sum.warnings.push_back(sites[a].id + " and " + sites[b].id +
+                               " are at the same site: from each other only the difference "
+                               "of their biases can be seen");
+  for (const ComponentReport& c : sum.components)
+    if (c.radars.size() == 1)
+      sum.warnings.push_back(sites[c.radars[0]].id +
+                             " shares no target with any other radar: its biases cannot be "
+                             "estimated and are not applied");
   sum.consistency.enabled = options.consistency && sum.fusion != Fusion::kPairwise;
   if (sum.consistency.enabled) {
     sum.consistency.alpha = options.consistency_alpha;

@@ -28,7 +28,8 @@ Bounds computeBounds(const Scenario& scenario, const BiasModel& model);
 
 /// How the estimator turns shared observations into information.
 enum class Fusion {
-  kAuto,      ///< kPairwise for two radars without priors, references or cooperative targets; else kGraph.
+  kAuto,      ///< kPairwise for two radars without priors, references or cooperative targets; else
+              ///< kGraph.
   kPairwise,  ///< The two-radar pseudo-measurement estimator (PairwiseEstimator).
   kExact,     ///< Network estimator, exact Schur complement per target-scan (reference).
   kGraph,     ///< Network estimator, graph-scheduled pair and clique units (production).
@@ -44,11 +45,12 @@ struct MonteCarloOptions {
   int threads = 0;                    ///< 0: all cores; 1: the serial path; else at most this many.
   PairwiseOptions estimator;          ///< Default: Jacobian at the fused position, re-linearised.
   Fusion fusion = Fusion::kAuto;
-  bool time_series = true;            ///< Record the estimate after every scan (for figures).
+  bool time_series = true;  ///< Record the estimate after every scan (for figures).
   /// Network fusion only: test every edge against the network solution and the two halves of
-  /// the run against each other (graph::EdgeMonitor), alpha per test. Default on, 1e-3.
+  /// the run against each other (graph::EdgeMonitor), at a family-wise false-alarm
+  /// probability. Default on, 0.01.
   bool consistency = true;
-  double consistency_alpha = 1e-3;
+  double consistency_alpha = 0.01;
   /// Throws InputError naming the bad option.
   void validate() const;
 };
@@ -94,14 +96,15 @@ struct EdgeReport {
 struct ConsistencySummary {
   bool enabled = false;
   double alpha = 0.0;
-  double alarm_rate = 0.0;             ///< Runs with at least one failing test.
-  std::vector<double> suspect_rate;    ///< Per radar: runs naming it as the only suspect.
-  graph::ConsistencyReport run0;       ///< The tests of run 0.
+  double alarm_rate = 0.0;           ///< Runs with at least one failing test.
+  std::vector<double> suspect_rate;  ///< Per radar: runs naming it as the only suspect.
+  graph::ConsistencyReport run0;     ///< The tests of run 0.
 };
 
 struct MonteCarloSummary {
   MonteCarloStatus status = MonteCarloStatus::kOk;
   ConsistencySummary consistency;
+  std::vector<std::string> warnings;  ///< Plain-words notes on the scenario's geometry.
   Fusion fusion = Fusion::kPairwise;  ///< The one used (never kAuto).
   std::vector<ComponentReport> components;
   std::vector<EdgeReport> edges;

@@ -301,6 +301,28 @@ std::string toYaml(const Scenario& sc) {
     polar(r.sigma);
     out << YAML::Key << "bias" << YAML::Value;
     polar(r.bias);
+    if (std::isfinite(r.max_range_m))
+      out << YAML::Key << "max_range_m" << YAML::Value << r.max_range_m;
+    if (r.min_elevation > -kPi / 2)
+      out << YAML::Key << "min_elevation_deg" << YAML::Value << r.min_elevation * kRadToDeg;
+    if (r.detection_probability < 1.0)
+      out << YAML::Key << "detection_probability" << YAML::Value << r.detection_probability;
+    if (r.prior_sigma) {
+      out << YAML::Key << "prior_sigma" << YAML::Value;
+      polar(*r.prior_sigma);
+    }
+    if (r.reference) out << YAML::Key << "reference" << YAML::Value << true;
+    if (r.survey_error != Vec3::Zero()) {
+      out << YAML::Key << "survey_error_m" << YAML::Value;
+      vec(r.survey_error);
+    }
+    if (r.bias_change) {
+      out << YAML::Key << "bias_change" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key
+          << "time_s" << YAML::Value << r.bias_change->time_s << YAML::Key << "range_m"
+          << YAML::Value << r.bias_change->bias[kRange] << YAML::Key << "azimuth_deg" << YAML::Value
+          << r.bias_change->bias[kAzimuth] * kRadToDeg << YAML::Key << "elevation_deg"
+          << YAML::Value << r.bias_change->bias[kElevation] * kRadToDeg << YAML::EndMap;
+    }
     out << YAML::EndMap;
   }
   out << YAML::EndSeq;
@@ -311,6 +333,9 @@ std::string toYaml(const Scenario& sc) {
     vec(t.position);
     out << YAML::Key << "velocity_mps" << YAML::Value;
     vec(t.velocity);
+    if (t.reference_sigma_m > 0.0)
+      out << YAML::Key << "reference" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key
+          << "sigma_m" << YAML::Value << t.reference_sigma_m << YAML::EndMap;
     out << YAML::EndMap;
   }
   out << YAML::EndSeq << YAML::EndMap;

@@ -160,3 +160,67 @@ TEST(Cli, PaperWritesTablesAndSeries) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(Cli, SixtyFourRadarNetworkGivesIdenticalJsonForOneAndTwoThreads) {
+  const auto file = (tempDir() / "grid64.yaml").string();
+  const Result g = runTool("generate grid --radars 64 --targets 300 --duration 40 --out " + file);
+  ASSERT_EQ(g.status, 0) << g.out;
+  const std::string base = "run " + file + " --runs 3 --json --quiet --fusion graph";
+  const Result a = runTool(base + " --threads 1", false);
+  const Result b = runTool(base + " --threads 2", false);
+  ASSERT_EQ(a.status, 0);
+  EXPECT_EQ(a.out, b.out);
+  const auto j = nlohmann::json::parse(a.out);
+  EXPECT_EQ(j["radars"].size(), 64u);
+  EXPECT_EQ(j["fusion"], "graph");
+  EXPECT_TRUE(j.contains("components"));
+  EXPECT_TRUE(j.contains("consistency"));
+}
+
+TEST(Cli, NetworkBadInputRunsToAClearReport) {
+  // A radar with no common targets: its own component, reported unobservable.
+  std::ifstream in(paper("network-4.yaml"));
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::string lonely = text;
+  lonely.replace(lonely.find("targets:"), 8,
+                 "  - id: R5\n    position_m: [900000, 900000, 0]\n"
+                 "    sigma: {range_m: 50, azimuth_deg: 0.3, elevation_deg: 0.3}\n"
+                 "    max_range_m: 100000\ntargets:");
+  const Result r =
+      runTool("run " + writeScenario("lonely.yaml", lonely) + " --runs 3 --json", false);
+  ASSERT_EQ(r.status, 0) << r.out;
+  const auto j = nlohmann::json::parse(r.out);
+  ASSERT_EQ(j["components"].size(), 2u);
+  EXPECT_EQ(j["components"][1]["radars"][0], "R5");
+  EXPECT_FALSE(j["components"][1]["observable"]);
+  EXPECT_TRUE(j["components"][0]["observable"]);
+  EXPECT_EQ(j["radars"][4]["applied_fraction"]["range"], 0.0);
+  EXPECT_NE(j["warnings"].dump().find("R5 shares no target"), std::string::npos) << j["warnings"];
+
+  // A reference radar that is also given a prior: exit 2, naming the radar.
+  std::string both = text;
+  both.replace(both.find("    detection_probability: 0.9"), 30,
+               "    detection_probability: 0.9\n    reference: true\n"
+               "    prior_sigma: {range_m: 10, azimuth_deg: 0.1, elevation_deg: 0.1}");
+  const Result b = runTool("run " + writeScenario("both.yaml", both) + " --runs 2");
+  EXPECT_EQ(b.status, 2) << b.out;
+  EXPECT_NE(b.out.find("radars[0].prior_sigma"), std::string::npos) << b.out;
+  EXPECT_NE(b.out.find("reference"), std::string::npos) << b.out;
+
+  // Two radars at the same site, and nothing observable: runs, says so.
+  std::string same = text;
+  same.replace(same.find("position_m: [20000, -20000, 0]"), 30, "position_m: [-20000, -20000, 0]");
+  const Result s = runTool("run " + writeScenario("same.yaml", same) + " --runs 2 --json", false);
+  EXPECT_EQ(s.status, 0) << s.out;
+  EXPECT_NE(s.out.find("R1 and R2 are at the same site"), std::string::npos) << s.out;
+  const Result c =
+      runTool("run " + paper("colocated.yaml") + " --runs 2 --fusion graph --json", false);
+  ASSERT_EQ(c.status, 0) << c.out;
+  const auto jc = nlohmann::json::parse(c.out);
+  EXPECT_EQ(jc["status"], "unobservable");
+  EXPECT_FALSE(jc["components"][0]["observable"]);
+}
+
+}  // namespace

@@ -64,9 +64,9 @@ namespace radreg::sim {
 namespace {
 
 TEST(NetworkAcceptance, ConsistencyChecksNameTheFaultyRadar) {
-  // 100 runs each. Fault-free: each of the 12 tests has a 1e-3 false-alarm rate, so a run
-  // alarms with probability <= 1.2 %: >= 95 % of runs without alarm is 4 sd of a
-  // Binomial(100, 0.012) inside the requirement. Faults on R3: named in >= 95 % of runs.
+  // 100 runs each. Fault-free: the check's family-wise false-alarm probability is 0.01, so
+  // >= 95 % of runs without alarm is 4 sd of a Binomial(100, 0.01) inside the requirement.
+  // Faults on R3: named in >= 95 % of runs.
   const MonteCarloSummary clean = study("network-4.yaml", Fusion::kGraph, 100);
   ASSERT_TRUE(clean.consistency.enabled);
   EXPECT_LE(clean.consistency.alarm_rate, 0.05);

@@ -4,3 +4,7 @@ target_link_libraries(registration_bench PRIVATE radreg::sim benchmark::benchmar
 target_compile_definitions(registration_bench PRIVATE
   RADREG_BENCH_SCENARIO="${RADREG_SCENARIO_DIR}/paper-4.2-L5km.yaml")
 radreg_warnings(registration_bench)
+
+add_executable(network_bench network_bench.cpp)
+target_link_libraries(network_bench PRIVATE radreg::sim TBB::tbb)
+radreg_warnings(network_bench)

@@ -6,15 +6,16 @@
 #include <sstream>
 
 #include <Eigen/LU>
+#include <Eigen/SparseCholesky>
+#include <Eigen/SparseCore>
 
 #include "radreg/engine/error.hpp"
 #include "radreg/engine/information.hpp"
 
 namespace radreg {
 
-std::vector<TargetScan> groupTargetScans(
-    const Scan& scan, std::size_t num_radars, IntakeCounts& intake,
-    std::vector<std::pair<std::uint64_t, std::int32_t>>& order) {
+std::vector<TargetScan> groupTargetScans(const Scan& scan, std::size_t num_radars,
+                                         IntakeCounts& intake, GroupingBuffer& order) {
   order.clear();
   for (std::size_t i = 0; i < scan.reports.size(); ++i) {
     const Report& rep = scan.reports[i];
@@ -24,14 +25,15 @@ std::vector<TargetScan> groupTargetScans(
     } else if (!rep.polar.allFinite() || !(rep.polar[kRange] > 0.0)) {
       ++intake.rejected_invalid;
     } else {
-      order.emplace_back(rep.target, static_cast<std::int32_t>(i));
+      // Packed so that the sort compares plain integers: by target, then radar, then index.
+      order.emplace_back(rep.target, (static_cast<std::uint64_t>(rep.radar) << 32) | i);
     }
   }
-  std::sort(order.begin(), order.end(), [&](const auto& a, const auto& b) {
-    if (a.first != b.first) return a.first < b.first;
-    const RadarIndex ra = scan.reports[a.second].radar, rb = scan.reports[b.second].radar;
-    return ra != rb ? ra < rb : a.second < b.second;
-  });
+  std::sort(order.begin(), order.end());
+  auto index = [](std::uint64_t packed) {
+    return static_cast<std::size_t>(packed & 0xffffffffULL);
+  };
+  auto radar = [](std::uint64_t packed) { return packed >> 32; };
   auto reference_of = [&](std::uint64_t target) -> std::optional<ReferencePosition> {
     for (const ReferenceReport& r : scan.references)
       if (r.target == target && r.position.allFinite() && r.sigma_m > 0.0)
@@ -43,9 +45,7 @@ std::vector<TargetScan> groupTargetScans(
     std::size_t end = g;
     bool duplicate = false;
     while (end < order.size() && order[end].first == order[g].first) {
-      if (end > g &&
-          scan.reports[order[end].second].radar == scan.reports[order[end - 1].second].radar)
-        duplicate = true;
+      if (end > g && radar(order[end].second) == radar(order[end - 1].second)) duplicate = true;
       ++end;
     }
     const auto size = static_cast<std::int64_t>(end - g);
@@ -54,9 +54,11 @@ std::vector<TargetScan> groupTargetScans(
     } else {
       TargetScan ts;
       ts.target = order[g].first;
-      ts.reference = reference_of(ts.target);
+      if (!scan.references.empty()) ts.reference = reference_of(ts.target);
       if (size >= 2 || ts.reference) {
-        for (std::size_t i = g; i < end; ++i) ts.reports.push_back(&scan.reports[order[i].second]);
+        ts.reports.reserve(end - g);
+        for (std::size_t i = g; i < end; ++i)
+          ts.reports.push_back(&scan.reports[index(order[i].second)]);
         intake.used += size;
         out.push_back(std::move(ts));
       } else {
@@ -195,6 +197,55 @@ BiasEstimate NetworkEstimator::estimate() const {
   return solveBias(withPriors(info_), sites_, fixed_, options_.observability);
 }
 
+bool NetworkEstimator::linearizationSolve(const BiasInformation& info, VecX& b) const {
+  const int n = info.dim();
+  std::vector<int> slot(n, -1);
+  int m = 0;
+  for (int i = 0; i < n; ++i)
+    if (!fixed_[i]) slot[i] = m++;
+  VecX s(n);
+  for (std::size_t r = 0; r < sites_.size(); ++r)
+    s.segment<kBiasDim>(biasOffset(static_cast<RadarIndex>(r))) = sites_[r].sigma;
+  const BiasInformation& with = info;
+  VecX prior = VecX::Zero(n);  // diagonal prior information, added below without a copy of Y
+  for (std::size_t r = 0; r < options_.priors.size(); ++r)
+    if (options_.priors[r].sigma)
+      prior.segment<kBiasDim>(biasOffset(static_cast<RadarIndex>(r))) =
+          options_.priors[r].sigma->cwiseAbs2().cwiseInverse();
+  double dmax = 0.0;
+  for (int i = 0; i < n; ++i)
+    if (slot[i] >= 0) dmax = std::max(dmax, (with.Y(i, i) + prior[i]) * s[i] * s[i]);
+  if (!(dmax > 0.0)) return false;
+  std::vector<Eigen::Triplet<double>> trip;
+  const int radars = static_cast<int>(sites_.size());
+  for (int ra = 0; ra < radars; ++ra) {
+    for (int rb = 0; rb < radars; ++rb) {
+      const auto blk = with.Y.block<kBiasDim, kBiasDim>(biasOffset(ra), biasOffset(rb));
+      if (ra != rb && blk.cwiseAbs().maxCoeff() == 0.0) continue;
+      for (int i = 0; i < kBiasDim; ++i)
+        for (int j = 0; j < kBiasDim; ++j) {
+          const int gi = biasOffset(ra) + i, gj = biasOffset(rb) + j;
+          if (slot[gi] < 0 || slot[gj] < 0) continue;
+          double v = blk(i, j) * s[gi] * s[gj];
+          if (gi == gj) v += prior[gi] * s[gi] * s[gi] + 1e-9 * dmax;
+          trip.emplace_back(slot[gi], slot[gj], v);
+        }
+    }
+  }
+  Eigen::SparseMatrix<double> A(m, m);
+  A.setFromTriplets(trip.begin(), trip.end());
+  VecX rhs(m);
+  for (int i = 0; i < n; ++i)
+    if (slot[i] >= 0) rhs[slot[i]] = s[i] * with.y[i];
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt(A);
+  if (ldlt.info() != Eigen::Success) return false;
+  const VecX x = ldlt.solve(rhs);
+  b = VecX::Zero(n);
+  for (int i = 0; i < n; ++i)
+    if (slot[i] >= 0) b[i] = s[i] * x[slot[i]];
+  return b.allFinite();
+}
+
 void NetworkEstimator::addScan(const Scan& scan) {
   const std::vector<TargetScan> ts = groupTargetScans(scan, sites_.size(), intake_, order_);
   if (ts.empty()) return;
@@ -204,23 +255,41 @@ void NetworkEstimator::addScan(const Scan& scan) {
   std::vector<LocalInformation> units;
   for (int iter = 1;; ++iter) {
     units = fusion_->evaluate(sites_, *model_, ts, b_lin_, options_.jacobian);
+    fusion_->merge(units, 1.0, info_);  // in unit order: deterministic
     if (!options_.relinearize) break;
     // Iterated update: re-linearise this scan at the estimate that includes it (Pitfall 2).
-    BiasInformation trial = info_;
-    for (const LocalInformation& u : units) mergeLocal(u, trial);
-    const BiasEstimate e = solveBias(withPriors(trial), sites_, fixed_, options_.observability);
-    if (e.status == SolveStatus::kNoData) break;
-    const double step = (e.mean - b_lin_).cwiseQuotient(scale).cwiseAbs().maxCoeff();
-    b_lin_ = e.mean;
+    VecX b_new;
+    if (!linearizationSolve(info_, b_new)) break;
+    const double step = (b_new - b_lin_).cwiseQuotient(scale).cwiseAbs().maxCoeff();
+    b_lin_ = b_new;
     if (step <= options_.iteration_step || iter >= options_.max_iterations) break;
+    fusion_->merge(units, -1.0, info_);  // undo; evaluate again at the new point
   }
-  // Merge in unit order (the fusion returns them sorted by radar set): deterministic.
+  // Per-unit totals: both sequences are sorted by radar set.
   for (LocalInformation& u : units) {
-    mergeLocal(u, info_);
-    LocalInformation& acc = unitFor(units_, u.radars);
-    acc.Y += u.Y;
-    acc.y += u.y;
-    acc.measurements += u.measurements;
+    auto it = units_.lower_bound(u.radars);
+    if (it == units_.end() || it->first != u.radars) {
+      units_.emplace_hint(it, u.radars, std::move(u));
+      continue;
+    }
+    it->second.Y += u.Y;
+    it->second.y += u.y;
+    it->second.measurements += u.measurements;
+  }
+}
+
+void ScanFusion::merge(const std::vector<LocalInformation>& units, double sign,
+                       BiasInformation& info) const {
+  for (const LocalInformation& u : units) {
+    const int k = static_cast<int>(u.radars.size());
+    for (int i = 0; i < k; ++i) {
+      const int oi = biasOffset(u.radars[i]);
+      info.y.segment<kBiasDim>(oi) += sign * u.y.segment<kBiasDim>(kBiasDim * i);
+      for (int j = 0; j < k; ++j)
+        info.Y.block<kBiasDim, kBiasDim>(oi, biasOffset(u.radars[j])) +=
+            sign * u.Y.block<kBiasDim, kBiasDim>(kBiasDim * i, kBiasDim * j);
+    }
+    info.measurements += sign > 0 ? u.measurements : -u.measurements;
   }
 }
 

@@ -23,6 +23,9 @@ struct TargetScan {
   std::optional<ReferencePosition> reference;
 };
 
+/// Scratch space of groupTargetScans: (target, radar << 32 | report index), reused.
+using GroupingBuffer = std::vector<std::pair<std::uint64_t, std::uint64_t>>;
+
 /// Turns one scan's target-scans into information at the linearisation point. It returns one
 /// LocalInformation per work unit, in a deterministic order, so that results do not depend on
 /// how the work was scheduled.
@@ -34,6 +37,10 @@ class ScanFusion {
                                                  const BiasModel& model,
                                                  const std::vector<TargetScan>& target_scans,
                                                  const VecX& b_lin, JacobianPoint point) const = 0;
+  /// Adds `sign` times the units into `info`, in unit order. The default is serial; a
+  /// parallel schedule must give the same bits (each entry summed in unit order).
+  virtual void merge(const std::vector<LocalInformation>& units, double sign,
+                     BiasInformation& info) const;
 };
 
 /// The exact reference: every target-scan's Schur complement of its position (eq. 13), in
@@ -102,6 +109,13 @@ class NetworkEstimator final : public RegistrationEstimator {
   /// The biases at which the next scan is linearised.
   const VecX& linearizationPoint() const { return b_lin_; }
 
+  /// A fast solve for the linearisation point: the noise-normalised information with the
+  /// priors, the reference radars removed and a tiny ridge (1e-9 of its largest diagonal, so
+  /// that gauge directions stay near zero), factored as a sparse LDL' over its non-zero 3x3
+  /// blocks. The full observability analysis is left to estimate(). Returns false without
+  /// information.
+  bool linearizationSolve(const BiasInformation& info, VecX& b) const;
+
  private:
   std::vector<RadarSite> sites_;
   std::shared_ptr<const BiasModel> model_;
@@ -112,14 +126,13 @@ class NetworkEstimator final : public RegistrationEstimator {
   VecX b_lin_;
   IntakeCounts intake_;
   std::map<std::vector<RadarIndex>, LocalInformation> units_;
-  std::vector<std::pair<std::uint64_t, std::int32_t>> order_;
+  GroupingBuffer order_;
 };
 
 /// Groups a scan's reports into target-scans; counts every report in `intake` as used or
 /// rejected. Reports of a target with two reports of one radar are rejected as duplicates;
 /// a target seen by one radar without a cooperative reference is unpaired.
-std::vector<TargetScan> groupTargetScans(
-    const Scan& scan, std::size_t num_radars, IntakeCounts& intake,
-    std::vector<std::pair<std::uint64_t, std::int32_t>>& order);
+std::vector<TargetScan> groupTargetScans(const Scan& scan, std::size_t num_radars,
+                                         IntakeCounts& intake, GroupingBuffer& order);
 
 }  // namespace radreg

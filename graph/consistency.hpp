@@ -69,7 +69,7 @@ class EdgeMonitor {
   ConsistencyOptions options_;
   std::map<std::tuple<RadarIndex, RadarIndex, int>, Acc> acc_;  // (a, b, half)
   IntakeCounts intake_;  // grouping bookkeeping; the estimator counts the reports
-  std::vector<std::pair<std::uint64_t, std::int32_t>> order_;
+  GroupingBuffer order_;
 };
 
 }  // namespace radreg::graph

@@ -76,4 +76,31 @@ std::vector<LocalInformation> GraphFusion::evaluate(const std::vector<RadarSite>
   return out;
 }
 
+void GraphFusion::merge(const std::vector<LocalInformation>& units, double sign,
+                        BiasInformation& info) const {
+  if (threads_ == 1) {
+    ScanFusion::merge(units, sign, info);
+    return;
+  }
+  // rows[r]: (unit, position of r in it), in unit order.
+  std::vector<std::vector<std::pair<std::int32_t, std::int32_t>>> rows(
+      static_cast<std::size_t>(info.numRadars()));
+  for (std::size_t u = 0; u < units.size(); ++u)
+    for (std::size_t i = 0; i < units[u].radars.size(); ++i)
+      rows[static_cast<std::size_t>(units[u].radars[i])].emplace_back(static_cast<std::int32_t>(u),
+                                                                      static_cast<std::int32_t>(i));
+  tbb::parallel_for(std::size_t{0}, rows.size(), [&](std::size_t r) {
+    const int oi = biasOffset(static_cast<RadarIndex>(r));
+    for (const auto& [u, i] : rows[r]) {
+      const LocalInformation& li = units[static_cast<std::size_t>(u)];
+      info.y.segment<kBiasDim>(oi) += sign * li.y.segment<kBiasDim>(kBiasDim * i);
+      for (std::size_t j = 0; j < li.radars.size(); ++j)
+        info.Y.block<kBiasDim, kBiasDim>(oi, biasOffset(li.radars[j])) +=
+            sign * li.Y.block<kBiasDim, kBiasDim>(kBiasDim * i, kBiasDim * static_cast<int>(j));
+    }
+  });
+  for (const LocalInformation& li : units)
+    info.measurements += sign > 0 ? li.measurements : -li.measurements;
+}
+
 }  // namespace radreg::graph

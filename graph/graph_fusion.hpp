@@ -18,6 +18,10 @@ class GraphFusion final : public ScanFusion {
                                          const BiasModel& model,
                                          const std::vector<TargetScan>& target_scans,
                                          const VecX& b_lin, JacobianPoint point) const override;
+  /// Parallel over the radars' rows of the network information: each row block is summed by
+  /// one task in unit order, so the bits equal the serial merge's.
+  void merge(const std::vector<LocalInformation>& units, double sign,
+             BiasInformation& info) const override;
 
  private:
   int threads_;

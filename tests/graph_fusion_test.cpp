@@ -21,7 +21,7 @@ TEST(GraphFusion, EqualsTheExactReferenceUnitByUnit) {
   const VecX b_lin = sc.trueBias() * 0.9;
   for (int k : {0, 75, 149}) {
     IntakeCounts c;
-    std::vector<std::pair<std::uint64_t, std::int32_t>> order;
+    GroupingBuffer order;
     const auto ts = groupTargetScans(run.scans[k], sites.size(), c, order);
     const auto exact = ExactFusion{}.evaluate(sites, *kModel, ts, b_lin, JacobianPoint::kFused);
     const auto graph = GraphFusion{}.evaluate(sites, *kModel, ts, b_lin, JacobianPoint::kFused);
@@ -41,7 +41,7 @@ TEST(GraphFusion, SameBitsForOneAndTwoThreads) {
   const sim::SimulatedRun run = sim::simulateRun(sc, *kModel, rng);
   const auto sites = sc.sites();
   IntakeCounts c;
-  std::vector<std::pair<std::uint64_t, std::int32_t>> order;
+  GroupingBuffer order;
   const auto ts = groupTargetScans(run.scans[10], sites.size(), c, order);
   const VecX b_lin = VecX::Zero(12);
   const auto serial = GraphFusion(1).evaluate(sites, *kModel, ts, b_lin, JacobianPoint::kFused);

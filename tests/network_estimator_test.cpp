@@ -88,7 +88,7 @@ TEST(NetworkEstimator, GroupingCountsEveryReport) {
                   {1, 6, Vec3(0, 0.1, 0.1)}};  // zero range: invalid
   scan.references = {{3, Vec3(30000, 50000, 4000), 30.0}};
   IntakeCounts c;
-  std::vector<std::pair<std::uint64_t, std::int32_t>> order;
+  GroupingBuffer order;
   const auto ts = groupTargetScans(scan, sites.size(), c, order);
   ASSERT_EQ(ts.size(), 2u);
   EXPECT_EQ(ts[0].reports.size(), 3u);

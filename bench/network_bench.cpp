@@ -1,0 +1,117 @@
+// Scalability of network registration: time per scan of the update and fusion (graph path) on
+// grids of M radars with T targets, on 1 and 2 threads; prints the table, the speed-up and the
+// log-log slope of cost against the number of (radar, target) observations, all measured in
+// this one run (medians of `--reps` repetitions).
+#include <oneapi/tbb/task_arena.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <random>
+#include <vector>
+
+#include "radreg/engine/network_estimator.hpp"
+#include "radreg/graph/graph_fusion.hpp"
+#include "radreg/sim/generator.hpp"
+#include "radreg/sim/simulator.hpp"
+
+namespace {
+
+using namespace radreg;
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v[v.size() / 2];
+}
+
+// Seconds per scan of feeding every scan of `run` to a fresh graph-fusion network estimator.
+double secondsPerScan(const sim::Scenario& sc, const sim::SimulatedRun& run, int threads,
+                      int reps) {
+  const auto model = std::make_shared<const AdditivePolarBias>();
+  const auto fusion = std::make_shared<const graph::GraphFusion>(threads == 1 ? 1 : 0);
+  std::vector<double> times;
+  for (int r = 0; r < reps; ++r) {
+    tbb::task_arena arena(threads);
+    double secs = 0.0;
+    arena.execute([&] {
+      NetworkEstimator est(sc.sites(), model, fusion);
+      // The first half converges the linearisation point (iterated updates); the second half
+      // is the steady state that is timed.
+      const std::size_t warm = run.scans.size() / 2;
+      for (std::size_t k = 0; k < warm; ++k) est.addScan(run.scans[k]);
+      const auto t0 = std::chrono::steady_clock::now();
+      for (std::size_t k = warm; k < run.scans.size(); ++k) est.addScan(run.scans[k]);
+      const auto t1 = std::chrono::steady_clock::now();
+      if (est.linearizationPoint().size() == 0) std::abort();
+      secs = std::chrono::duration<double>(t1 - t0).count() /
+             static_cast<double>(run.scans.size() - warm);
+    });
+    times.push_back(secs);
+  }
+  return median(times);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  int reps = 3, scans = 10;
+  std::vector<int> Ms = {16, 64, 256}, Ts = {500, 2000, 8000};
+  for (int i = 1; i < argc; ++i) {
+    if (!std::strcmp(argv[i], "--reps") && i + 1 < argc)
+      reps = std::atoi(argv[++i]);
+    else if (!std::strcmp(argv[i], "--scans") && i + 1 < argc)
+      scans = std::atoi(argv[++i]);
+    else if (!std::strcmp(argv[i], "--quick")) {
+      Ms = {16, 64};
+      Ts = {500, 2000};
+    } else {
+      std::fprintf(stderr, "usage: network_bench [--reps N] [--scans N] [--quick]\n");
+      return 2;
+    }
+  }
+  std::printf("%6s %6s %14s %14s %14s %9s\n", "M", "T", "obs/scan", "ms/scan 1thr", "ms/scan 2thr",
+              "speed-up");
+  std::vector<double> log_obs, log_cost, speedups;
+  for (int M : Ms) {
+    for (int T : Ts) {
+      sim::GridOptions g;
+      g.radars = M;
+      g.targets = T;
+      g.duration_s = scans * g.period_s;
+      g.seed = 17;
+      const sim::Scenario sc = sim::gridScenario(g);
+      std::mt19937_64 rng(sim::runSeed(g.seed, 0));
+      const sim::SimulatedRun run = sim::simulateRun(sc, AdditivePolarBias{}, rng);
+      double obs = 0.0;
+      for (const Scan& s : run.scans) obs += static_cast<double>(s.reports.size());
+      obs /= static_cast<double>(run.scans.size());
+      const double t1 = secondsPerScan(sc, run, 1, reps);
+      const double t2 = secondsPerScan(sc, run, 2, reps);
+      std::printf("%6d %6d %14.0f %14.2f %14.2f %8.2fx\n", M, T, obs, 1e3 * t1, 1e3 * t2, t1 / t2);
+      std::fflush(stdout);
+      log_obs.push_back(std::log(obs));
+      log_cost.push_back(std::log(t1));
+      speedups.push_back(t1 / t2);
+    }
+  }
+  // Least-squares slope of log(cost) against log(observations).
+  const double n = static_cast<double>(log_obs.size());
+  double mx = 0, my = 0;
+  for (std::size_t i = 0; i < log_obs.size(); ++i) {
+    mx += log_obs[i] / n;
+    my += log_cost[i] / n;
+  }
+  double sxy = 0, sxx = 0;
+  for (std::size_t i = 0; i < log_obs.size(); ++i) {
+    sxy += (log_obs[i] - mx) * (log_cost[i] - my);
+    sxx += (log_obs[i] - mx) * (log_obs[i] - mx);
+  }
+  std::printf(
+      "\nlog-log slope of cost per scan against observations per scan: %.3f (target <= 1.15)\n",
+      sxy / sxx);
+  std::printf("median speed-up 1 -> 2 threads: %.2fx (target >= 1.8)\n", median(speedups));
+  return 0;
+}

@@ -11,6 +11,7 @@ radreg_warnings(radreg)
 target_compile_definitions(radreg PRIVATE
   RADREG_SOURCE_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios"
   RADREG_SOURCE_PLOT_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/plot_paper.py"
+  RADREG_SOURCE_MAP_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/plot_map.py"
   RADREG_INSTALL_DATA_SUBDIR="${CMAKE_INSTALL_DATADIR}/radreg")
 install(TARGETS radreg RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-install(FILES plot_paper.py DESTINATION ${CMAKE_INSTALL_DATADIR}/radreg)
+install(FILES plot_paper.py plot_map.py DESTINATION ${CMAKE_INSTALL_DATADIR}/radreg)

@@ -6,10 +6,12 @@
 
 #include <atomic>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <mutex>
+#include <stdexcept>
 
 #include "paper.hpp"
 #include "radreg/engine/error.hpp"
@@ -87,7 +89,12 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"auto", "pairwise", "exact", "graph", "naive"}))
       ->capture_default_str();
   run->add_flag("--json", json, "Print the JSON report on stdout");
-  run->add_option("--out", run_out, "Directory to write report.json and timeseries.csv into");
+  run->add_option("--out", run_out,
+                  "Directory to write report.json, timeseries.csv, geometry.json and map.png into");
+  bool no_map = false;
+  run->add_flag("--no-map", no_map, "With --out: no map.png");
+  std::string python = "/usr/bin/python3";
+  run->add_option("--python", python, "Python interpreter with matplotlib")->capture_default_str();
 
   // bound
   auto* bound = app.add_subcommand("bound", "Static and dynamic Cramer-Rao bounds of a scenario");
@@ -102,6 +109,8 @@ int main(int argc, char** argv) {
   const auto data = installedDataDir();
   po.scenario_dir = data.empty() ? RADREG_SOURCE_SCENARIO_DIR : (data / "scenarios").string();
   po.plot_script = data.empty() ? RADREG_SOURCE_PLOT_SCRIPT : (data / "plot_paper.py").string();
+  const std::string map_script =
+      data.empty() ? RADREG_SOURCE_MAP_SCRIPT : (data / "plot_map.py").string();
   paper->add_option("--runs", po.runs, "Monte Carlo runs per scenario")->capture_default_str();
   paper->add_option("--threads", po.threads, "Worker threads (0: all cores)")
       ->capture_default_str();
@@ -174,6 +183,14 @@ int main(int argc, char** argv) {
           csv << "\n";
         }
         writeFile(std::filesystem::path(run_out) / "timeseries.csv", csv.str());
+        writeFile(std::filesystem::path(run_out) / "geometry.json",
+                  radreg::cli::geometryJson(sc).dump(1) + "\n");
+        if (!no_map) {
+          const std::string cmd = "'" + python + "' '" + map_script + "' '" + run_out + "'";
+          if (std::system(cmd.c_str()) != 0)
+            throw std::runtime_error("plotting the map failed: " + cmd +
+                                     " (the JSON and CSV files are written; --no-map skips it)");
+        }
       }
       if (json)
         std::cout << doc.dump(2) << "\n";

@@ -124,6 +124,31 @@ ordered_json runJson(const sim::MonteCarloSummary& s) {
   return j;
 }
 
+ordered_json geometryJson(const sim::Scenario& sc) {
+  ordered_json radars = ordered_json::array();
+  for (const sim::RadarSpec& r : sc.radars) {
+    ordered_json jr = {{"id", r.id},
+                       {"position_m", {r.position[0], r.position[1], r.position[2]}},
+                       {"reference", r.reference}};
+    if (std::isfinite(r.max_range_m)) jr["max_range_m"] = r.max_range_m;
+    radars.push_back(jr);
+  }
+  ordered_json targets = ordered_json::array();
+  const int scans = sc.numScans();
+  const int step = std::max(1, scans / 20);
+  for (const sim::TargetSpec& t : sc.targets) {
+    ordered_json track = ordered_json::array();
+    for (int k = 0; k < scans; k += step) {
+      const Vec3 p = t.positionAt(sc.scanTime(k));
+      track.push_back({p[0], p[1], p[2]});
+    }
+    const Vec3 p = t.positionAt(sc.scanTime(scans - 1));
+    track.push_back({p[0], p[1], p[2]});
+    targets.push_back({{"id", t.id}, {"track_m", track}});
+  }
+  return {{"scenario", sc.name}, {"radars", radars}, {"targets", targets}};
+}
+
 ordered_json boundJson(const sim::Scenario& sc, const sim::Bounds& b) {
   ordered_json j;
   j["scenario"] = sc.name;

@@ -14,6 +14,9 @@ nlohmann::ordered_json runJson(const sim::MonteCarloSummary& summary);
 /// The `radreg bound --json` document.
 nlohmann::ordered_json boundJson(const sim::Scenario& scenario, const sim::Bounds& bounds);
 
+/// The scenario's geometry for the map figure: radars, coverage, sampled target tracks.
+nlohmann::ordered_json geometryJson(const sim::Scenario& scenario);
+
 /// What was estimated and how good it is, in plain words.
 std::string runText(const sim::Scenario& scenario, const sim::MonteCarloSummary& summary);
 std::string boundText(const sim::Scenario& scenario, const sim::Bounds& bounds);

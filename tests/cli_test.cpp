@@ -224,3 +224,21 @@ TEST(Cli, NetworkBadInputRunsToAClearReport) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(Cli, OutWritesReportSeriesAndGeometry) {
+  const auto out = tempDir() / "run_out";
+  const Result r = runTool("run " + paper("network-4.yaml") + " --runs 2 --quiet --no-map --out " +
+                           out.string());
+  ASSERT_EQ(r.status, 0) << r.out;
+  for (const char* f : {"report.json", "timeseries.csv", "geometry.json"})
+    EXPECT_TRUE(std::filesystem::exists(out / f)) << f;
+  std::ifstream in(out / "geometry.json");
+  const auto g = nlohmann::json::parse(in);
+  EXPECT_EQ(g["radars"].size(), 4u);
+  EXPECT_EQ(g["targets"].size(), 20u);
+  EXPECT_DOUBLE_EQ(g["radars"][0]["max_range_m"].get<double>(), 200000.0);
+}
+
+}  // namespace

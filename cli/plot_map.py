@@ -1,0 +1,71 @@
+#!/usr/bin/env python3
+"""Map figure of a `radreg run ... --out DIR`: radars, coverage circles and target tracks, and
+each radar's estimated bias beside its truth.
+
+Usage: plot_map.py OUT_DIR   (reads geometry.json and report.json, writes map.png)
+"""
+import json
+import math
+import pathlib
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+COMPONENTS = [("range", "range_m", "m"), ("azimuth", "azimuth_deg", "deg"),
+              ("elevation", "elevation_deg", "deg")]
+
+
+def main(out_dir):
+    out = pathlib.Path(out_dir)
+    geo = json.loads((out / "geometry.json").read_text())
+    rep = json.loads((out / "report.json").read_text())
+    fig = plt.figure(figsize=(13, 6.5))
+    ax = fig.add_subplot(1, 2, 1)
+    for t in geo["targets"]:
+        xs = [p[0] / 1000 for p in t["track_m"]]
+        ys = [p[1] / 1000 for p in t["track_m"]]
+        ax.plot(xs, ys, color="0.6", lw=0.8)
+        ax.plot(xs[-1], ys[-1], marker=">", color="0.6", ms=3)
+    for r in geo["radars"]:
+        x, y = r["position_m"][0] / 1000, r["position_m"][1] / 1000
+        ax.plot(x, y, "^", ms=8, color="tab:red" if r.get("reference") else "tab:blue")
+        ax.annotate(r["id"], (x, y), textcoords="offset points", xytext=(4, 4), fontsize=8)
+        if r.get("max_range_m") and math.isfinite(r["max_range_m"]):
+            ax.add_patch(plt.Circle((x, y), r["max_range_m"] / 1000, fill=False, lw=0.6,
+                                    color="tab:blue", alpha=0.4))
+    ax.set_aspect("equal")
+    ax.set_xlabel("East (km)")
+    ax.set_ylabel("North (km)")
+    ax.set_title(f"{rep['scenario']}: radars (red: reference), coverage, target tracks")
+    ax.grid(True, alpha=0.3)
+
+    radars = rep["radars"]
+    for i, (comp, key, unit) in enumerate(COMPONENTS):
+        axb = fig.add_subplot(3, 2, 2 * (i + 1))
+        xs = range(len(radars))
+        truth = [r["truth"][key] for r in radars]
+        est = [r["mean_estimate"][key] for r in radars]
+        err = [r["rms_error"][key] for r in radars]
+        axb.bar([x - 0.2 for x in xs], truth, width=0.4, label="truth", color="0.7")
+        axb.bar([x + 0.2 for x in xs], [e if e is not None else 0 for e in est], width=0.4,
+                yerr=[e if e is not None else 0 for e in err], capsize=2, label="mean estimate +- RMS error",
+                color="tab:blue")
+        axb.set_ylabel(f"{comp} ({unit})")
+        axb.set_xticks(list(xs))
+        axb.set_xticklabels([r["id"] for r in radars], fontsize=7,
+                            rotation=90 if len(radars) > 12 else 0)
+        axb.axhline(0, color="k", lw=0.5)
+        if i == 0:
+            axb.set_title(f"bias per radar, {rep['runs']} runs, fusion {rep.get('fusion', '')}")
+            axb.legend(fontsize=7)
+    fig.tight_layout()
+    fig.savefig(out / "map.png", dpi=100)
+
+
+if __name__ == "__main__":
+    if len(sys.argv) != 2:
+        sys.exit("usage: plot_map.py OUT_DIR")
+    main(sys.argv[1])

@@ -98,14 +98,21 @@ ordered_json runJson(const sim::MonteCarloSummary& s) {
     for (std::size_t r = 0; r < c.suspect_rate.size(); ++r)
       rates[s.radars[r].id] = c.suspect_rate[r];
     ordered_json tests = ordered_json::array();
-    for (const graph::EdgeTest& t : c.run0.tests)
+    for (const graph::EdgeTest& t : c.run0.tests) {
+      ordered_json ids = ordered_json::array();
+      if (t.kind == graph::EdgeTest::Kind::kCycle) {
+        for (RadarIndex r : t.cycle) ids.push_back(s.radars[r].id);
+      } else {
+        ids = {s.radars[t.a].id, s.radars[t.b].id};
+      }
       tests.push_back({{"kind", graph::toString(t.kind)},
-                       {"radars", {s.radars[t.a].id, s.radars[t.b].id}},
+                       {"radars", ids},
                        {"pairs", t.pairs},
                        {"chi2", t.chi2},
                        {"dof", t.dof},
                        {"threshold", t.threshold},
                        {"alarm", t.alarm}});
+    }
     ordered_json suspects = ordered_json::array();
     for (RadarIndex r : c.run0.suspects) suspects.push_back(s.radars[r].id);
     j["consistency"] = {{"false_alarm_probability", c.alpha},

@@ -64,7 +64,15 @@ void ConsistencyOptions::validate() const {
 }
 
 const char* toString(EdgeTest::Kind k) {
-  return k == EdgeTest::Kind::kNetwork ? "network" : "stationarity";
+  switch (k) {
+    case EdgeTest::Kind::kNetwork:
+      return "network";
+    case EdgeTest::Kind::kStationarity:
+      return "stationarity";
+    case EdgeTest::Kind::kCycle:
+      return "cycle";
+  }
+  return "unknown";
 }
 
 std::string ConsistencyReport::briefReport(const std::vector<RadarSite>& sites) const {
@@ -101,10 +109,18 @@ void EdgeMonitor::addScan(const Scan& scan, const VecX& b_lin) {
         const PairLinearization lin = linearizePair(sites_[a.radar], sites_[b.radar], *model_,
                                                     a.polar, b.polar, bl, JacobianPoint::kFused);
         const Mat63 HtW = lin.H.transpose() * lin.R.inverse();
+        const Mat6 dY = HtW * lin.H;
+        const Vec6 dy = HtW * (lin.residual + lin.H * bl);
         Acc& acc = acc_[{a.radar, b.radar, half}];
-        acc.Y.noalias() += HtW * lin.H;
-        acc.y.noalias() += HtW * (lin.residual + lin.H * bl);
+        acc.Y += dY;
+        acc.y += dy;
         ++acc.n;
+        if (t.reports.size() == 2 && !t.reference) {
+          Acc& p = pair_only_[{a.radar, b.radar}];
+          p.Y += dY;
+          p.y += dy;
+          ++p.n;
+        }
       }
     }
   }
@@ -144,8 +160,59 @@ ConsistencyReport EdgeMonitor::check(const NetworkEstimator& net) const {
     h.y = acc.y;
     h.n = acc.n;
   }
+  // The cycle basis: a BFS spanning forest of the pair-only edges that give a testable
+  // relative bias; every other such edge closes one fundamental cycle.
+  std::map<std::pair<RadarIndex, RadarIndex>, Relative> pair_rel;
+  for (const auto& [ab, acc] : pair_only_) {
+    const Relative r = relativeOf(acc.Y, acc.y, sites_[ab.first], sites_[ab.second]);
+    if (r.ok) pair_rel[ab] = r;
+  }
+  const std::size_t m_radars = sites_.size();
+  std::vector<std::vector<RadarIndex>> adj(m_radars);
+  for (const auto& [ab, r] : pair_rel) {
+    adj[ab.first].push_back(ab.second);
+    adj[ab.second].push_back(ab.first);
+  }
+  std::vector<RadarIndex> parent(m_radars, -1), depth(m_radars, -1);
+  std::set<std::pair<RadarIndex, RadarIndex>> tree;
+  for (std::size_t root = 0; root < m_radars; ++root) {
+    if (depth[root] >= 0) continue;
+    depth[root] = 0;
+    std::vector<RadarIndex> queue = {static_cast<RadarIndex>(root)};
+    for (std::size_t q = 0; q < queue.size(); ++q) {
+      const RadarIndex u = queue[q];
+      for (RadarIndex v : adj[u]) {
+        if (depth[v] >= 0) continue;
+        depth[v] = depth[u] + 1;
+        parent[v] = u;
+        tree.insert({std::min(u, v), std::max(u, v)});
+        queue.push_back(v);
+      }
+    }
+  }
+  std::vector<std::vector<RadarIndex>> cycles;
+  for (const auto& [ab, r] : pair_rel) {
+    if (tree.count(ab)) continue;
+    // Walk both ends up to their lowest common ancestor.
+    std::vector<RadarIndex> up_a = {ab.first}, up_b = {ab.second};
+    RadarIndex x = ab.first, y = ab.second;
+    while (x != y) {
+      if (depth[x] >= depth[y]) {
+        x = parent[x];
+        up_a.push_back(x);
+      } else {
+        y = parent[y];
+        up_b.push_back(y);
+      }
+    }
+    up_b.pop_back();  // the common ancestor is already the last of up_a
+    std::vector<RadarIndex> cyc = up_a;
+    cyc.insert(cyc.end(), up_b.rbegin(), up_b.rend());
+    cycles.push_back(cyc);  // a -> ... -> lca -> ... -> b, closed by b -> a
+  }
+
   // Bonferroni: the number of tests is known before any is run.
-  std::size_t n_tests = 0;
+  std::size_t n_tests = cycles.size();
   for (const auto& [ab, halves] : edges)
     n_tests +=
         1 + (options_.split_time_s > 0.0 && halves.first.n > 0 && halves.second.n > 0 ? 1 : 0);
@@ -170,8 +237,8 @@ ConsistencyReport EdgeMonitor::check(const NetworkEstimator& net) const {
       const Mat3 C = edge.P - D * pairBlock(network.covariance, a, b) * D.transpose();
       const auto [chi2, dof] = chi2Of(delta, C, sa.sigma);
       if (dof > 0) {
-        EdgeTest t{EdgeTest::Kind::kNetwork, a,    b, halves.first.n + halves.second.n, chi2, dof,
-                   threshold(dof),           false};
+        EdgeTest t{EdgeTest::Kind::kNetwork, a,     b, halves.first.n + halves.second.n, chi2, dof,
+                   threshold(dof),           false, {}};
         t.alarm = chi2 > t.threshold;
         rep.tests.push_back(t);
       }
@@ -189,12 +256,32 @@ ConsistencyReport EdgeMonitor::check(const NetworkEstimator& net) const {
                      chi2,
                      dof,
                      threshold(dof),
-                     false};
+                     false,
+                     {}};
           t.alarm = chi2 > t.threshold;
           rep.tests.push_back(t);
         }
       }
     }
+  }
+  for (const std::vector<RadarIndex>& cyc : cycles) {
+    Vec3 sum = Vec3::Zero();
+    Mat3 cov = Mat3::Zero();
+    std::int64_t pairs = 0;
+    for (std::size_t i = 0; i < cyc.size(); ++i) {
+      const RadarIndex u = cyc[i], v = cyc[(i + 1) % cyc.size()];
+      const std::pair<RadarIndex, RadarIndex> key{std::min(u, v), std::max(u, v)};
+      const Relative& r = pair_rel.at(key);
+      sum += u < v ? r.d : Vec3(-r.d);  // b_u - b_v
+      cov += r.P;                       // disjoint data: independent
+      pairs += pair_only_.at(key).n;
+    }
+    const auto [chi2, dof] = chi2Of(sum, cov, sites_[cyc[0]].sigma);
+    if (dof == 0) continue;
+    EdgeTest t{EdgeTest::Kind::kCycle, cyc.front(), cyc.back(), pairs, chi2, dof,
+               threshold(dof),         false,       cyc};
+    t.alarm = chi2 > t.threshold;
+    rep.tests.push_back(t);
   }
   for (const EdgeTest& t : rep.tests) rep.alarm = rep.alarm || t.alarm;
   if (!rep.alarm) return rep;

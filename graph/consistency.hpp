@@ -1,6 +1,7 @@
 // Consistency of a network solution with each radar pair's own data: per edge, the pair's
-// pseudo-measurement estimate of the relative bias against the network's (a Hausman test),
-// and the pair's first-half against its second-half estimate (a stationarity test). The radar
+// pseudo-measurement estimate of the relative bias against the network's (a Hausman test) and
+// the pair's first-half against its second-half estimate (a stationarity test); around each
+// cycle of a cycle basis of the pair-only edges, the closure of the relative biases. The radar
 // whose edges fail is named as the suspect (docs/model.md, sec. 10).
 #pragma once
 
@@ -25,14 +26,15 @@ struct ConsistencyOptions {
 };
 
 struct EdgeTest {
-  enum class Kind { kNetwork, kStationarity };
+  enum class Kind { kNetwork, kStationarity, kCycle };
   Kind kind = Kind::kNetwork;
-  RadarIndex a = 0, b = 0;
-  std::int64_t pairs = 0;  ///< Pseudo-measurements behind the edge's estimate.
+  RadarIndex a = 0, b = 0;  ///< The edge; for a cycle, its closing (non-tree) edge.
+  std::int64_t pairs = 0;   ///< Pseudo-measurements behind the edge's estimate.
   double chi2 = 0.0;
   int dof = 0;
   double threshold = 0.0;  ///< chi2 quantile at 1 - alpha for dof.
   bool alarm = false;
+  std::vector<RadarIndex> cycle;  ///< kCycle: the radars around the cycle, in order.
 };
 const char* toString(EdgeTest::Kind k);
 
@@ -68,6 +70,9 @@ class EdgeMonitor {
   std::shared_ptr<const BiasModel> model_;
   ConsistencyOptions options_;
   std::map<std::tuple<RadarIndex, RadarIndex, int>, Acc> acc_;  // (a, b, half)
+  // Target-scans seen by exactly the two radars of the edge: disjoint between edges, so the
+  // edges' estimates from them are independent and their cycle sums have a known covariance.
+  std::map<std::pair<RadarIndex, RadarIndex>, Acc> pair_only_;
   IntakeCounts intake_;  // grouping bookkeeping; the estimator counts the reports
   GroupingBuffer order_;
 };

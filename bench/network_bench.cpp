@@ -38,9 +38,9 @@ double secondsPerScan(const sim::Scenario& sc, const sim::SimulatedRun& run, int
     double secs = 0.0;
     arena.execute([&] {
       NetworkEstimator est(sc.sites(), model, fusion);
-      // The first half converges the linearisation point (iterated updates); the second half
-      // is the steady state that is timed.
-      const std::size_t warm = run.scans.size() / 2;
+      // The first two thirds converge the linearisation point (iterated updates, frequent
+      // re-solves); the last third is the steady state that is timed.
+      const std::size_t warm = 2 * run.scans.size() / 3;
       for (std::size_t k = 0; k < warm; ++k) est.addScan(run.scans[k]);
       const auto t0 = std::chrono::steady_clock::now();
       for (std::size_t k = warm; k < run.scans.size(); ++k) est.addScan(run.scans[k]);
@@ -57,7 +57,7 @@ double secondsPerScan(const sim::Scenario& sc, const sim::SimulatedRun& run, int
 }  // namespace
 
 int main(int argc, char** argv) {
-  int reps = 3, scans = 10;
+  int reps = 3, scans = 30;
   std::vector<int> Ms = {16, 64, 256}, Ts = {500, 2000, 8000};
   for (int i = 1; i < argc; ++i) {
     if (!std::strcmp(argv[i], "--reps") && i + 1 < argc)

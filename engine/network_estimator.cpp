@@ -139,6 +139,9 @@ void NetworkOptions::validate(std::size_t num_radars) const {
     throw InputError("max_iterations", "must be >= 1, got " + std::to_string(max_iterations));
   if (!(iteration_step > 0.0))
     throw InputError("iteration_step", "must be > 0, got " + std::to_string(iteration_step));
+  if (!(relinearize_growth >= 0.0))
+    throw InputError("relinearize_growth",
+                     "must be >= 0, got " + std::to_string(relinearize_growth));
   observability.validate();
   if (!priors.empty() && priors.size() != num_radars)
     throw InputError("priors", "must have one entry per radar (" + std::to_string(num_radars) +
@@ -257,6 +260,12 @@ void NetworkEstimator::addScan(const Scan& scan) {
     units = fusion_->evaluate(sites_, *model_, ts, b_lin_, options_.jacobian);
     fusion_->merge(units, 1.0, info_);  // in unit order: deterministic
     if (!options_.relinearize) break;
+    double trace = 0.0;
+    for (int i = 0; i < info_.dim(); ++i) trace += info_.Y(i, i) * scale[i] * scale[i];
+    if (iter == 1 && trace_at_solve_ > 0.0 &&
+        trace <= (1.0 + options_.relinearize_growth) * trace_at_solve_)
+      break;
+    trace_at_solve_ = trace;
     // Iterated update: re-linearise this scan at the estimate that includes it (Pitfall 2).
     VecX b_new;
     if (!linearizationSolve(info_, b_new)) break;

@@ -77,6 +77,11 @@ struct NetworkOptions {
   bool relinearize = true;      ///< Default: each scan linearised at the current estimate.
   int max_iterations = 5;       ///< Iterated update, as in PairwiseOptions. Default 5.
   double iteration_step = 0.1;  ///< In sensor sigmas. Default 0.1.
+  /// The linearisation point is re-solved once the information (normalised trace) has grown
+  /// by this fraction since the last solve: a scan that adds little moves the estimate by
+  /// little, and the linearisation error is second order in that move. 0 re-solves after
+  /// every scan. Default 0.1.
+  double relinearize_growth = 0.1;
   ObservabilityOptions observability;
   /// Per radar, empty for none. Throws InputError if a radar is both a reference and given a
   /// prior, or if a prior sigma is not positive.
@@ -124,6 +129,7 @@ class NetworkEstimator final : public RegistrationEstimator {
   std::vector<bool> fixed_;
   BiasInformation info_;
   VecX b_lin_;
+  double trace_at_solve_ = 0.0;  // normalised information trace at the last solve
   IntakeCounts intake_;
   std::map<std::vector<RadarIndex>, LocalInformation> units_;
   GroupingBuffer order_;

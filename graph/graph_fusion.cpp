@@ -1,9 +1,10 @@
 #include "radreg/graph/graph_fusion.hpp"
 
 #include <oneapi/tbb/parallel_for.h>
+#include <oneapi/tbb/parallel_sort.h>
 
 #include <Eigen/LU>
-#include <map>
+#include <algorithm>
 
 #include "radreg/engine/information.hpp"
 
@@ -13,19 +14,47 @@ std::vector<LocalInformation> GraphFusion::evaluate(const std::vector<RadarSite>
                                                     const BiasModel& model,
                                                     const std::vector<TargetScan>& target_scans,
                                                     const VecX& b_lin, JacobianPoint point) const {
-  // The schedule: target-scans grouped by radar set, units in radar-set order.
-  std::map<std::vector<RadarIndex>, std::vector<const TargetScan*>> groups;
-  for (const TargetScan& ts : target_scans) {
-    std::vector<RadarIndex> radars;
-    radars.reserve(ts.reports.size());
-    for (const Report* r : ts.reports) radars.push_back(r->radar);
-    groups[std::move(radars)].push_back(&ts);
+  // The schedule: target-scans grouped by radar set, units in radar-set order, target-scans
+  // within a unit in target order (a parallel sort on a total order: deterministic).
+  auto less = [&](std::size_t i, std::size_t j) {
+    const auto& a = target_scans[i].reports;
+    const auto& b = target_scans[j].reports;
+    const std::size_t n = std::min(a.size(), b.size());
+    for (std::size_t k = 0; k < n; ++k)
+      if (a[k]->radar != b[k]->radar) return a[k]->radar < b[k]->radar;
+    return a.size() != b.size() ? a.size() < b.size() : i < j;
+  };
+  auto same = [&](std::size_t i, std::size_t j) {
+    const auto& a = target_scans[i].reports;
+    const auto& b = target_scans[j].reports;
+    if (a.size() != b.size()) return false;
+    for (std::size_t k = 0; k < a.size(); ++k)
+      if (a[k]->radar != b[k]->radar) return false;
+    return true;
+  };
+  std::vector<std::size_t> idx(target_scans.size());
+  for (std::size_t i = 0; i < idx.size(); ++i) idx[i] = i;
+  if (threads_ == 1)
+    std::sort(idx.begin(), idx.end(), less);
+  else
+    tbb::parallel_sort(idx.begin(), idx.end(), less);
+  std::vector<std::vector<RadarIndex>> key_store;
+  std::vector<std::vector<const TargetScan*>> member_store;
+  for (std::size_t i = 0; i < idx.size(); ++i) {
+    if (i == 0 || !same(idx[i - 1], idx[i])) {
+      std::vector<RadarIndex> radars;
+      radars.reserve(target_scans[idx[i]].reports.size());
+      for (const Report* r : target_scans[idx[i]].reports) radars.push_back(r->radar);
+      key_store.push_back(std::move(radars));
+      member_store.emplace_back();
+    }
+    member_store.back().push_back(&target_scans[idx[i]]);
   }
   std::vector<const std::vector<RadarIndex>*> keys;
   std::vector<const std::vector<const TargetScan*>*> members;
-  for (const auto& [k, v] : groups) {
-    keys.push_back(&k);
-    members.push_back(&v);
+  for (std::size_t u = 0; u < key_store.size(); ++u) {
+    keys.push_back(&key_store[u]);
+    members.push_back(&member_store[u]);
   }
   std::vector<LocalInformation> out(keys.size());  // pre-sized, written by index
 

@@ -19,7 +19,9 @@ TEST(NetworkEstimator, TwoRadarExactFusionEqualsThePairwiseEstimator) {
   std::mt19937_64 rng(4);
   const sim::SimulatedRun run = sim::simulateRun(sc, *kModel, rng);
   PairwiseEstimator pair(sc.sites(), {0, 1}, kModel);
-  NetworkEstimator net(sc.sites(), kModel, std::make_shared<const ExactFusion>());
+  NetworkOptions every_scan;  // the pairwise estimator re-solves after every scan too
+  every_scan.relinearize_growth = 0.0;
+  NetworkEstimator net(sc.sites(), kModel, std::make_shared<const ExactFusion>(), every_scan);
   for (const Scan& s : run.scans) {
     pair.addScan(s);
     net.addScan(s);

@@ -15,7 +15,8 @@
 namespace radreg {
 
 std::vector<TargetScan> groupTargetScans(const Scan& scan, std::size_t num_radars,
-                                         IntakeCounts& intake, GroupingBuffer& order) {
+                                         IntakeCounts& intake, GroupingBuffer& order,
+                                         const std::function<void(GroupingBuffer&)>& sort) {
   order.clear();
   for (std::size_t i = 0; i < scan.reports.size(); ++i) {
     const Report& rep = scan.reports[i];
@@ -29,7 +30,11 @@ std::vector<TargetScan> groupTargetScans(const Scan& scan, std::size_t num_radar
       order.emplace_back(rep.target, (static_cast<std::uint64_t>(rep.radar) << 32) | i);
     }
   }
-  std::sort(order.begin(), order.end());
+  if (sort) {
+    sort(order);
+  } else {
+    std::sort(order.begin(), order.end());
+  }
   auto index = [](std::uint64_t packed) {
     return static_cast<std::size_t>(packed & 0xffffffffULL);
   };
@@ -250,7 +255,7 @@ bool NetworkEstimator::linearizationSolve(const BiasInformation& info, VecX& b) 
 }
 
 void NetworkEstimator::addScan(const Scan& scan) {
-  const std::vector<TargetScan> ts = groupTargetScans(scan, sites_.size(), intake_, order_);
+  const std::vector<TargetScan> ts = fusion_->group(scan, sites_.size(), intake_, order_);
   if (ts.empty()) return;
   VecX scale(info_.dim());
   for (std::size_t r = 0; r < sites_.size(); ++r)
@@ -285,6 +290,11 @@ void NetworkEstimator::addScan(const Scan& scan) {
     it->second.y += u.y;
     it->second.measurements += u.measurements;
   }
+}
+
+std::vector<TargetScan> ScanFusion::group(const Scan& scan, std::size_t num_radars,
+                                          IntakeCounts& intake, GroupingBuffer& order) const {
+  return groupTargetScans(scan, num_radars, intake, order);
 }
 
 void ScanFusion::merge(const std::vector<LocalInformation>& units, double sign,

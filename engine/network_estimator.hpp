@@ -3,6 +3,7 @@
 // priors, reference radars or cooperative targets (docs/model.md, sec. 9).
 #pragma once
 
+#include <functional>
 #include <map>
 #include <memory>
 #include <optional>
@@ -41,6 +42,9 @@ class ScanFusion {
   /// parallel schedule must give the same bits (each entry summed in unit order).
   virtual void merge(const std::vector<LocalInformation>& units, double sign,
                      BiasInformation& info) const;
+  /// Groups a scan into target-scans (groupTargetScans); a parallel schedule may sort faster.
+  virtual std::vector<TargetScan> group(const Scan& scan, std::size_t num_radars,
+                                        IntakeCounts& intake, GroupingBuffer& order) const;
 };
 
 /// The exact reference: every target-scan's Schur complement of its position (eq. 13), in
@@ -139,6 +143,7 @@ class NetworkEstimator final : public RegistrationEstimator {
 /// rejected. Reports of a target with two reports of one radar are rejected as duplicates;
 /// a target seen by one radar without a cooperative reference is unpaired.
 std::vector<TargetScan> groupTargetScans(const Scan& scan, std::size_t num_radars,
-                                         IntakeCounts& intake, GroupingBuffer& order);
+                                         IntakeCounts& intake, GroupingBuffer& order,
+                                         const std::function<void(GroupingBuffer&)>& sort = {});
 
 }  // namespace radreg

@@ -105,6 +105,13 @@ std::vector<LocalInformation> GraphFusion::evaluate(const std::vector<RadarSite>
   return out;
 }
 
+std::vector<TargetScan> GraphFusion::group(const Scan& scan, std::size_t num_radars,
+                                           IntakeCounts& intake, GroupingBuffer& order) const {
+  if (threads_ == 1) return groupTargetScans(scan, num_radars, intake, order);
+  return groupTargetScans(scan, num_radars, intake, order,
+                          [](GroupingBuffer& o) { tbb::parallel_sort(o.begin(), o.end()); });
+}
+
 void GraphFusion::merge(const std::vector<LocalInformation>& units, double sign,
                         BiasInformation& info) const {
   if (threads_ == 1) {

@@ -22,6 +22,9 @@ class GraphFusion final : public ScanFusion {
   /// one task in unit order, so the bits equal the serial merge's.
   void merge(const std::vector<LocalInformation>& units, double sign,
              BiasInformation& info) const override;
+  /// groupTargetScans with a parallel sort (the keys are unique: deterministic).
+  std::vector<TargetScan> group(const Scan& scan, std::size_t num_radars, IntakeCounts& intake,
+                                GroupingBuffer& order) const override;
 
  private:
   int threads_;

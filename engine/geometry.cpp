@@ -52,9 +52,14 @@ Vec3 enuFromPolar(const Vec3& polar, Mat3* J_enu_polar) {
 
 Vec3 unbiasedEnuFromPolar(const Vec3& polar, const Vec3& sigma, Mat3* J_enu_polar) {
   const Vec3 r = enuFromPolar(polar, J_enu_polar);
-  // Eq. 2b: lambda = E[cos w] = exp(-s^2 / 2) for w ~ N(0, s^2).
-  const double inv_la = std::exp(0.5 * sigma[kAzimuth] * sigma[kAzimuth]);
-  const double inv_lb = std::exp(0.5 * sigma[kElevation] * sigma[kElevation]);
+  // Eq. 2b: lambda = E[cos w] = exp(-s^2 / 2) for w ~ N(0, s^2). For radar noise
+  // (x = s^2 / 2 < 2e-3) five terms of the series are exact to rounding and much cheaper
+  // than exp in this inner loop.
+  auto exp_small = [](double x) {
+    return x < 2e-3 ? 1.0 + x * (1.0 + x * (0.5 + x * (1.0 / 6.0 + x / 24.0))) : std::exp(x);
+  };
+  const double inv_la = exp_small(0.5 * sigma[kAzimuth] * sigma[kAzimuth]);
+  const double inv_lb = exp_small(0.5 * sigma[kElevation] * sigma[kElevation]);
   return Vec3(r[kEast] * inv_la * inv_lb, r[kNorth] * inv_la * inv_lb, r[kUp] * inv_lb);
 }
 

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <random>
+
 #include "test_util.hpp"
 
 namespace radreg {
@@ -96,6 +98,39 @@ TEST(Geometry, ZenithIsFinite) {
   EXPECT_TRUE(p.allFinite());
   EXPECT_TRUE(J.allFinite());
   EXPECT_TRUE(jacobianEnuPolarAt(Vec3(0, 0, 5000)).allFinite());
+}
+
+}  // namespace
+}  // namespace radreg
+
+namespace radreg {
+namespace {
+
+TEST(Geometry, UnbiasedConversionRemovesTheMeanPullTowardsTheRadar) {
+  // E[c(y)] for y = polar + w is pulled towards the radar by the angle noise; the unbiased
+  // conversion's sample mean over many draws must match the true point within its sampling
+  // error (4 sd), while the plain conversion's is off by ~D (sA^2 + sB^2) / 2 = 2.7 m.
+  const Vec3 polar(100000.0, 0.7, 0.05);
+  const Vec3 sigma(1e-9, 0.3 * kDegToRad, 0.3 * kDegToRad);
+  const Vec3 truth = enuFromPolar(polar);
+  std::mt19937_64 rng(99);
+  std::normal_distribution<double> n01;
+  const int n = 400000;
+  Vec3 mean_plain = Vec3::Zero(), mean_unbiased = Vec3::Zero();
+  for (int i = 0; i < n; ++i) {
+    const Vec3 y = polar + Vec3(0.0, sigma[kAzimuth] * n01(rng), sigma[kElevation] * n01(rng));
+    mean_plain += enuFromPolar(y) / n;
+    mean_unbiased += unbiasedEnuFromPolar(y, sigma) / n;
+  }
+  const double sd = 100000.0 * 0.3 * kDegToRad / std::sqrt(static_cast<double>(n));  // 0.83 m
+  const Vec3 los = truth.normalized();
+  EXPECT_NEAR(los.dot(mean_unbiased - truth), 0.0, 4 * sd) << "seed 99";
+  EXPECT_LT(los.dot(mean_plain - truth), -2.0);  // pulled by ~2.7 m
+  // The series for exp is exact to rounding at these sigmas.
+  const Vec3 u = unbiasedEnuFromPolar(polar, sigma);
+  const double f = std::exp(0.5 * sigma[kAzimuth] * sigma[kAzimuth]) *
+                   std::exp(0.5 * sigma[kElevation] * sigma[kElevation]);
+  EXPECT_NEAR(u[kEast], truth[kEast] * f, 1e-9);
 }
 
 }  // namespace

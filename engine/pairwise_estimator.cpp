@@ -17,6 +17,7 @@ PairwiseOptions PairwiseOptions::seedLiteral() {
   PairwiseOptions o;
   o.jacobian = JacobianPoint::kMeasured;
   o.relinearize = false;
+  o.unbiased_conversion = false;
   return o;
 }
 
@@ -48,14 +49,16 @@ PairwiseEstimator::PairwiseEstimator(std::vector<RadarSite> sites,
 
 PairLinearization linearizePair(const RadarSite& sa, const RadarSite& sb, const BiasModel& model,
                                 const Vec3& polar_a, const Vec3& polar_b, const Vec6& b_lin,
-                                JacobianPoint point) {
+                                JacobianPoint point, bool unbiased_conversion) {
   // Eq. 4: converted, bias-corrected reports at the linearisation point.
   Mat3B J_ca_b, J_cb_b;
   const Vec3 ca = model.correct(polar_a, b_lin.head<kBiasDim>(), &J_ca_b);
   const Vec3 cb = model.correct(polar_b, b_lin.tail<kBiasDim>(), &J_cb_b);
   Mat3 Ja, Jb;
-  const Vec3 pa = sa.position + unbiasedEnuFromPolar(ca, sa.sigma, &Ja);
-  const Vec3 pb = sb.position + unbiasedEnuFromPolar(cb, sb.sigma, &Jb);
+  const Vec3 pa = sa.position + (unbiased_conversion ? unbiasedEnuFromPolar(ca, sa.sigma, &Ja)
+                                                     : enuFromPolar(ca, &Ja));
+  const Vec3 pb = sb.position + (unbiased_conversion ? unbiasedEnuFromPolar(cb, sb.sigma, &Jb)
+                                                     : enuFromPolar(cb, &Jb));
   Mat3 Ra = convertedCovariance(Ja, sa.sigma);
   Mat3 Rb = convertedCovariance(Jb, sb.sigma);
   if (point == JacobianPoint::kFused) {
@@ -79,7 +82,8 @@ PairLinearization linearizePair(const RadarSite& sa, const RadarSite& sb, const 
 void PairwiseEstimator::accumulate(const Vec3& polar_a, const Vec3& polar_b, Mat6& Y,
                                    Vec6& y) const {
   const PairLinearization lin =
-      linearizePair(sites_[a_], sites_[b_], *model_, polar_a, polar_b, b_lin_, options_.jacobian);
+      linearizePair(sites_[a_], sites_[b_], *model_, polar_a, polar_b, b_lin_, options_.jacobian,
+                    options_.unbiased_conversion);
   const Mat3 W = lin.R.inverse();
   const Vec3 z = lin.residual + lin.H * b_lin_;  // eq. 6, absolute form
   const Mat63 HtW = lin.H.transpose() * W;

@@ -27,10 +27,11 @@ struct PairLinearization {
 };
 
 /// Linearises the reports `polar_a`, `polar_b` of radars `a`, `b` for one target at one time
-/// around the biases `b_lin` = [b_a; b_b], with Jacobians at `point` (eqs. 4-7).
+/// around the biases `b_lin` = [b_a; b_b], with Jacobians at `point` (eqs. 4-7), and the
+/// reports converted without the conversion bias (eq. 2b) unless `unbiased_conversion` is false.
 PairLinearization linearizePair(const RadarSite& a, const RadarSite& b, const BiasModel& model,
                                 const Vec3& polar_a, const Vec3& polar_b, const Vec6& b_lin,
-                                JacobianPoint point);
+                                JacobianPoint point, bool unbiased_conversion = true);
 
 struct PairwiseOptions {
   /// Default kFused: the literal kMeasured form is biased on short baselines.
@@ -44,9 +45,11 @@ struct PairwiseOptions {
   /// jump, iterate. Defaults 5 and 0.1.
   int max_iterations = 5;
   double iteration_step = 0.1;
+  /// Default true: reports converted without the bias of the nonlinear conversion (eq. 2b).
+  bool unbiased_conversion = true;
   ObservabilityOptions observability;
 
-  /// The seed's recipe: Jacobian at the raw report, linearised at zero bias.
+  /// The seed's recipe: Jacobian at the raw report, linearised at zero bias, plain conversion.
   static PairwiseOptions seedLiteral();
   /// Throws InputError naming the bad option.
   void validate() const;

@@ -66,7 +66,8 @@ TEST(PairwiseEstimator, RecursiveEqualsBatchLeastSquares) {
     for (std::size_t t = 0; t < n; ++t) {
       const PairLinearization lin =
           linearizePair(sites[0], sites[1], *kModel, scan.reports[t].polar,
-                        scan.reports[n + t].polar, Vec6::Zero(), JacobianPoint::kMeasured);
+                        scan.reports[n + t].polar, Vec6::Zero(), JacobianPoint::kMeasured,
+                        /*unbiased_conversion=*/false);
       Hs.push_back(lin.H);
       zs.push_back(lin.residual);
       Rs.push_back(lin.R);

@@ -10,6 +10,13 @@ namespace radreg {
 /// Offset of radar i's bias block in the network-wide bias vector.
 inline int biasOffset(RadarIndex radar) { return kBiasDim * radar; }
 
+/// The biases of radars `a` and `b` out of a network-wide bias vector, stacked [b_a; b_b].
+inline Vec6 pairBiases(const VecX& b, RadarIndex a, RadarIndex r) {
+  Vec6 out;
+  out << b.segment<kBiasDim>(biasOffset(a)), b.segment<kBiasDim>(biasOffset(r));
+  return out;
+}
+
 /// Information `Y` and information vector `y` over the biases of `numRadars()` radars, in the
 /// absolute form y = sum H' W (r + H b_lin), so that b = Y^-1 y (eq. 6). Contributions of
 /// independent data add exactly, in any grouping.

@@ -123,15 +123,11 @@ std::vector<LocalInformation> NaivePairsFusion::evaluate(
       for (std::size_t j = i + 1; j < ts.reports.size(); ++j) {
         const Report& a = *ts.reports[i];
         const Report& b = *ts.reports[j];
-        Vec6 bl;
-        bl << b_lin.segment<kBiasDim>(biasOffset(a.radar)),
-            b_lin.segment<kBiasDim>(biasOffset(b.radar));
+        const Vec6 bl = pairBiases(b_lin, a.radar, b.radar);
         const PairLinearization lin =
             linearizePair(sites[a.radar], sites[b.radar], model, a.polar, b.polar, bl, point);
-        const Mat63 HtW = lin.H.transpose() * lin.R.inverse();
         LocalInformation& u = unitFor(units, {a.radar, b.radar});
-        u.Y.noalias() += HtW * lin.H;
-        u.y.noalias() += HtW * (lin.residual + lin.H * bl);  // eq. 6
+        addPseudoMeasurement(lin, bl, u.Y, u.y);
         ++u.measurements;
       }
     }

@@ -84,11 +84,7 @@ void PairwiseEstimator::accumulate(const Vec3& polar_a, const Vec3& polar_b, Mat
   const PairLinearization lin =
       linearizePair(sites_[a_], sites_[b_], *model_, polar_a, polar_b, b_lin_, options_.jacobian,
                     options_.unbiased_conversion);
-  const Mat3 W = lin.R.inverse();
-  const Vec3 z = lin.residual + lin.H * b_lin_;  // eq. 6, absolute form
-  const Mat63 HtW = lin.H.transpose() * W;
-  Y.noalias() += HtW * lin.H;
-  y.noalias() += HtW * z;
+  addPseudoMeasurement(lin, b_lin_, Y, y);
 }
 
 void PairwiseEstimator::addScan(const Scan& scan) {

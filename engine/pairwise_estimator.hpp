@@ -2,6 +2,7 @@
 // Jacobian at the fused position and re-linearisation (docs/model.md, eqs. 5-7).
 #pragma once
 
+#include <Eigen/LU>
 #include <memory>
 #include <utility>
 #include <vector>
@@ -32,6 +33,16 @@ struct PairLinearization {
 PairLinearization linearizePair(const RadarSite& a, const RadarSite& b, const BiasModel& model,
                                 const Vec3& polar_a, const Vec3& polar_b, const Vec6& b_lin,
                                 JacobianPoint point, bool unbiased_conversion = true);
+
+/// Adds the pseudo-measurement `lin`, linearised at `b_lin`, to (Y, y) in the absolute form of
+/// eq. 6: Y += H' W H, y += H' W (r + H b_lin), W = R^-1.
+template <typename DerivedY, typename Derivedy>
+void addPseudoMeasurement(const PairLinearization& lin, const Vec6& b_lin,
+                          Eigen::MatrixBase<DerivedY>& Y, Eigen::MatrixBase<Derivedy>& y) {
+  const Mat63 HtW = lin.H.transpose() * lin.R.inverse();
+  Y.derived().noalias() += HtW * lin.H;
+  y.derived().noalias() += HtW * (lin.residual + lin.H * b_lin);
+}
 
 struct PairwiseOptions {
   /// Default kFused: the literal kMeasured form is biased on short baselines.

@@ -103,14 +103,12 @@ void EdgeMonitor::addScan(const Scan& scan, const VecX& b_lin) {
       for (std::size_t j = i + 1; j < t.reports.size(); ++j) {
         const Report& a = *t.reports[i];
         const Report& b = *t.reports[j];
-        Vec6 bl;
-        bl << b_lin.segment<kBiasDim>(biasOffset(a.radar)),
-            b_lin.segment<kBiasDim>(biasOffset(b.radar));
+        const Vec6 bl = pairBiases(b_lin, a.radar, b.radar);
         const PairLinearization lin = linearizePair(sites_[a.radar], sites_[b.radar], *model_,
                                                     a.polar, b.polar, bl, JacobianPoint::kFused);
-        const Mat63 HtW = lin.H.transpose() * lin.R.inverse();
-        const Mat6 dY = HtW * lin.H;
-        const Vec6 dy = HtW * (lin.residual + lin.H * bl);
+        Mat6 dY = Mat6::Zero();
+        Vec6 dy = Vec6::Zero();
+        addPseudoMeasurement(lin, bl, dY, dy);
         Acc& acc = acc_[{a.radar, b.radar, half}];
         acc.Y += dY;
         acc.y += dy;
@@ -138,12 +136,6 @@ Mat6 pairBlock(const MatX& P, RadarIndex a, RadarIndex b) {
   Mat6 out;
   out << P.block<3, 3>(biasOffset(a), biasOffset(a)), P.block<3, 3>(biasOffset(a), biasOffset(b)),
       P.block<3, 3>(biasOffset(b), biasOffset(a)), P.block<3, 3>(biasOffset(b), biasOffset(b));
-  return out;
-}
-
-Vec6 pairMean(const VecX& m, RadarIndex a, RadarIndex b) {
-  Vec6 out;
-  out << m.segment<kBiasDim>(biasOffset(a)), m.segment<kBiasDim>(biasOffset(b));
   return out;
 }
 
@@ -233,7 +225,7 @@ ConsistencyReport EdgeMonitor::check(const NetworkEstimator& net) const {
     whole[ab] = edge;
     if (edge.ok) {
       // Hausman: for an efficient network estimate cov(edge - network) = cov(edge) - cov(network).
-      const Vec3 delta = edge.d - D * pairMean(network.mean, a, b);
+      const Vec3 delta = edge.d - D * pairBiases(network.mean, a, b);
       const Mat3 C = edge.P - D * pairBlock(network.covariance, a, b) * D.transpose();
       const auto [chi2, dof] = chi2Of(delta, C, sa.sigma);
       if (dof > 0) {
@@ -327,7 +319,7 @@ ConsistencyReport EdgeMonitor::check(const NetworkEstimator& net) const {
         seen = seen && e.observable[biasOffset(ab.first) + k] &&
                e.observable[biasOffset(ab.second) + k];
       if (!seen) continue;
-      const Vec3 delta = edge.d - D * pairMean(e.mean, ab.first, ab.second);
+      const Vec3 delta = edge.d - D * pairBiases(e.mean, ab.first, ab.second);
       const Mat3 C = edge.P + D * pairBlock(e.covariance, ab.first, ab.second) * D.transpose();
       const auto [chi2, dof] = chi2Of(delta, C, sites_[ab.first].sigma);
       if (dof > 0 && chi2 > threshold(dof)) consistent = false;

@@ -67,9 +67,7 @@ std::vector<LocalInformation> GraphFusion::evaluate(const std::vector<RadarSite>
     if (li.radars.size() == 2) {
       Mat6 Y = Mat6::Zero();
       Vec6 y = Vec6::Zero();
-      Vec6 bl;
-      bl << b_lin.segment<kBiasDim>(biasOffset(li.radars[0])),
-          b_lin.segment<kBiasDim>(biasOffset(li.radars[1]));
+      const Vec6 bl = pairBiases(b_lin, li.radars[0], li.radars[1]);
       for (const TargetScan* ts : *members[u]) {
         if (ts->reference) {  // a cooperative target adds absolute information
           LocalInformation tmp;
@@ -85,9 +83,7 @@ std::vector<LocalInformation> GraphFusion::evaluate(const std::vector<RadarSite>
         const PairLinearization lin =
             linearizePair(sites[li.radars[0]], sites[li.radars[1]], model, ts->reports[0]->polar,
                           ts->reports[1]->polar, bl, point);
-        const Mat63 HtW = lin.H.transpose() * lin.R.inverse();
-        Y.noalias() += HtW * lin.H;
-        y.noalias() += HtW * (lin.residual + lin.H * bl);  // eq. 6
+        addPseudoMeasurement(lin, bl, Y, y);
         ++li.measurements;
       }
       li.Y = Y;

@@ -27,6 +27,16 @@ struct IntakeCounts {
            rejected_not_in_unit;
   }
   std::string summary() const;
+  IntakeCounts& operator+=(const IntakeCounts& o) {
+    received += o.received;
+    used += o.used;
+    rejected_invalid += o.rejected_invalid;
+    rejected_unknown_radar += o.rejected_unknown_radar;
+    rejected_unpaired += o.rejected_unpaired;
+    rejected_duplicate += o.rejected_duplicate;
+    rejected_not_in_unit += o.rejected_not_in_unit;
+    return *this;
+  }
 };
 
 class RegistrationEstimator {

@@ -180,20 +180,29 @@ NetworkEstimator::NetworkEstimator(std::vector<RadarSite> sites,
   const int m = static_cast<int>(sites_.size());
   info_ = BiasInformation(m);
   b_lin_ = VecX::Zero(info_.dim());
-  fixed_.assign(info_.dim(), false);
-  for (std::size_t r = 0; r < options_.priors.size(); ++r)
-    if (options_.priors[r].reference)
-      for (int k = 0; k < kBiasDim; ++k) fixed_[biasOffset(static_cast<RadarIndex>(r)) + k] = true;
+  fixed_ = referenceMask(options_.priors, info_.dim());
+}
+
+VecX priorInformation(const std::vector<RadarPrior>& priors, int dim) {
+  VecX out = VecX::Zero(dim);
+  for (std::size_t r = 0; r < priors.size(); ++r)
+    if (priors[r].sigma)
+      out.segment<kBiasDim>(biasOffset(static_cast<RadarIndex>(r))) =
+          priors[r].sigma->cwiseAbs2().cwiseInverse();
+  return out;
+}
+
+std::vector<bool> referenceMask(const std::vector<RadarPrior>& priors, int dim) {
+  std::vector<bool> out(static_cast<std::size_t>(dim), false);
+  for (std::size_t r = 0; r < priors.size(); ++r)
+    if (priors[r].reference)
+      for (int k = 0; k < kBiasDim; ++k) out[biasOffset(static_cast<RadarIndex>(r)) + k] = true;
+  return out;
 }
 
 BiasInformation NetworkEstimator::withPriors(const BiasInformation& info) const {
   BiasInformation out = info;
-  for (std::size_t r = 0; r < options_.priors.size(); ++r) {
-    if (!options_.priors[r].sigma) continue;
-    const int o = biasOffset(static_cast<RadarIndex>(r));
-    const Vec3& s = *options_.priors[r].sigma;
-    for (int k = 0; k < kBiasDim; ++k) out.Y(o + k, o + k) += 1.0 / (s[k] * s[k]);  // mean 0
-  }
+  out.Y.diagonal() += priorInformation(options_.priors, info.dim());  // prior mean 0
   return out;
 }
 
@@ -207,15 +216,10 @@ bool NetworkEstimator::linearizationSolve(const BiasInformation& info, VecX& b) 
   int m = 0;
   for (int i = 0; i < n; ++i)
     if (!fixed_[i]) slot[i] = m++;
-  VecX s(n);
-  for (std::size_t r = 0; r < sites_.size(); ++r)
-    s.segment<kBiasDim>(biasOffset(static_cast<RadarIndex>(r))) = sites_[r].sigma;
+  const VecX s = noiseScale(sites_);
   const BiasInformation& with = info;
-  VecX prior = VecX::Zero(n);  // diagonal prior information, added below without a copy of Y
-  for (std::size_t r = 0; r < options_.priors.size(); ++r)
-    if (options_.priors[r].sigma)
-      prior.segment<kBiasDim>(biasOffset(static_cast<RadarIndex>(r))) =
-          options_.priors[r].sigma->cwiseAbs2().cwiseInverse();
+  // Diagonal prior information, added below without a copy of Y.
+  const VecX prior = priorInformation(options_.priors, n);
   double dmax = 0.0;
   for (int i = 0; i < n; ++i)
     if (slot[i] >= 0) dmax = std::max(dmax, (with.Y(i, i) + prior[i]) * s[i] * s[i]);
@@ -253,9 +257,7 @@ bool NetworkEstimator::linearizationSolve(const BiasInformation& info, VecX& b) 
 void NetworkEstimator::addScan(const Scan& scan) {
   const std::vector<TargetScan> ts = fusion_->group(scan, sites_.size(), intake_, order_);
   if (ts.empty()) return;
-  VecX scale(info_.dim());
-  for (std::size_t r = 0; r < sites_.size(); ++r)
-    scale.segment<kBiasDim>(biasOffset(static_cast<RadarIndex>(r))) = sites_[r].sigma;
+  const VecX scale = noiseScale(sites_);
   std::vector<LocalInformation> units;
   for (int iter = 1;; ++iter) {
     units = fusion_->evaluate(sites_, *model_, ts, b_lin_, options_.jacobian);
@@ -295,17 +297,7 @@ std::vector<TargetScan> ScanFusion::group(const Scan& scan, std::size_t num_rada
 
 void ScanFusion::merge(const std::vector<LocalInformation>& units, double sign,
                        BiasInformation& info) const {
-  for (const LocalInformation& u : units) {
-    const int k = static_cast<int>(u.radars.size());
-    for (int i = 0; i < k; ++i) {
-      const int oi = biasOffset(u.radars[i]);
-      info.y.segment<kBiasDim>(oi) += sign * u.y.segment<kBiasDim>(kBiasDim * i);
-      for (int j = 0; j < k; ++j)
-        info.Y.block<kBiasDim, kBiasDim>(oi, biasOffset(u.radars[j])) +=
-            sign * u.Y.block<kBiasDim, kBiasDim>(kBiasDim * i, kBiasDim * j);
-    }
-    info.measurements += sign > 0 ? u.measurements : -u.measurements;
-  }
+  for (const LocalInformation& u : units) mergeLocal(u, info, sign);
 }
 
 }  // namespace radreg

@@ -76,6 +76,11 @@ struct RadarPrior {
   std::optional<Vec3> sigma;  ///< Gaussian prior N(0, diag(sigma^2)): m, rad, rad.
 };
 
+/// The diagonal information N(0, diag(sigma^2)) priors add, radar-major (zero without a prior).
+VecX priorInformation(const std::vector<RadarPrior>& priors, int dim);
+/// True for the bias components of reference radars (fixed at zero).
+std::vector<bool> referenceMask(const std::vector<RadarPrior>& priors, int dim);
+
 struct NetworkOptions {
   JacobianPoint jacobian = JacobianPoint::kFused;  ///< Default: fused position (eq. 7).
   bool relinearize = true;      ///< Default: each scan linearised at the current estimate.

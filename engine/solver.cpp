@@ -120,14 +120,14 @@ BiasEstimate solveScaled(const MatX& Y, const VecX& y, const VecX& scale,
   return est;
 }
 
+}  // namespace
+
 VecX noiseScale(const std::vector<RadarSite>& sites) {
   VecX scale(kBiasDim * static_cast<int>(sites.size()));
   for (std::size_t r = 0; r < sites.size(); ++r)
     scale.segment<kBiasDim>(biasOffset(static_cast<RadarIndex>(r))) = sites[r].sigma;
   return scale;
 }
-
-}  // namespace
 
 BiasEstimate solveBias(const BiasInformation& info, const std::vector<RadarSite>& sites,
                        const ObservabilityOptions& options) {

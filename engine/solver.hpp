@@ -54,6 +54,10 @@ struct BiasEstimate {
   std::string briefReport() const;
 };
 
+/// The sensor noise sigma of every bias component, radar-major (m, rad, rad per radar): the
+/// normalisation of eq. 8.
+VecX noiseScale(const std::vector<RadarSite>& sites);
+
 /// Solves `info` with components normalised by the sensors' noise sigmas, so that rank and
 /// condition compare metres with radians fairly (eq. 8), and applies the decision rule (eq. 9).
 BiasEstimate solveBias(const BiasInformation& info, const std::vector<RadarSite>& sites,

@@ -71,16 +71,16 @@ void addTargetScanInformation(const std::vector<RadarSite>& sites, const BiasMod
   out.measurements += 1;
 }
 
-void mergeLocal(const LocalInformation& local, BiasInformation& info) {
+void mergeLocal(const LocalInformation& local, BiasInformation& info, double sign) {
   const int k = static_cast<int>(local.radars.size());
   for (int i = 0; i < k; ++i) {
     const int oi = biasOffset(local.radars[i]);
-    info.y.segment<kBiasDim>(oi) += local.y.segment<kBiasDim>(kBiasDim * i);
+    info.y.segment<kBiasDim>(oi) += sign * local.y.segment<kBiasDim>(kBiasDim * i);
     for (int j = 0; j < k; ++j)
       info.Y.block<kBiasDim, kBiasDim>(oi, biasOffset(local.radars[j])) +=
-          local.Y.block<kBiasDim, kBiasDim>(kBiasDim * i, kBiasDim * j);
+          sign * local.Y.block<kBiasDim, kBiasDim>(kBiasDim * i, kBiasDim * j);
   }
-  info.measurements += local.measurements;
+  info.measurements += sign > 0 ? local.measurements : -local.measurements;
 }
 
 }  // namespace radreg

@@ -36,7 +36,7 @@ void addTargetScanInformation(const std::vector<RadarSite>& sites, const BiasMod
                               const std::optional<ReferencePosition>& reference, const VecX& b_lin,
                               JacobianPoint point, LocalInformation& out);
 
-/// Adds `local` into the network-wide `info`.
-void mergeLocal(const LocalInformation& local, BiasInformation& info);
+/// Adds `sign` times `local` into the network-wide `info` (-1 takes it out again).
+void mergeLocal(const LocalInformation& local, BiasInformation& info, double sign = 1.0);
 
 }  // namespace radreg

@@ -163,22 +163,13 @@ Bounds computeBounds(const Scenario& scenario, const BiasModel& model) {
   const auto tracks = scenario.truthTracks();
   Bounds b;
   // The bounds see the same gauge as the estimator: priors added, references fixed.
-  NetworkOptions gauge;
-  gauge.priors = scenario.priors();
-  std::vector<bool> fixed(kBiasDim * sites.size(), false);
+  const std::vector<RadarPrior> priors = scenario.priors();
   BiasInformation st = staticCrlbInformation(sites, tracks, model);
   BiasInformation dy = dynamicCrlbInformation(sites, tracks, model);
-  for (std::size_t r = 0; r < sites.size(); ++r) {
-    const RadarPrior& p = gauge.priors[r];
-    const int o = biasOffset(static_cast<RadarIndex>(r));
-    for (int k = 0; k < kBiasDim; ++k) {
-      fixed[o + k] = p.reference;
-      if (p.sigma) {
-        st.Y(o + k, o + k) += 1.0 / ((*p.sigma)[k] * (*p.sigma)[k]);
-        dy.Y(o + k, o + k) += 1.0 / ((*p.sigma)[k] * (*p.sigma)[k]);
-      }
-    }
-  }
+  const VecX prior = priorInformation(priors, st.dim());
+  st.Y.diagonal() += prior;
+  dy.Y.diagonal() += prior;
+  const std::vector<bool> fixed = referenceMask(priors, st.dim());
   const BiasEstimate s = solveBias(st, sites, fixed);
   const BiasEstimate d = solveBias(dy, sites, fixed);
   b.static_sigma = s.sigma;
@@ -258,8 +249,7 @@ MonteCarloSummary runMonteCarlo(const Scenario& scenario, const MonteCarloOption
   const int m = static_cast<int>(sites.size());
   const int dim = kBiasDim * m;
   const VecX truth = scenario.trueBias();
-  VecX noise_sigma(dim);
-  for (int r = 0; r < m; ++r) noise_sigma.segment<kBiasDim>(biasOffset(r)) = sites[r].sigma;
+  const VecX noise_sigma = noiseScale(sites);
   const std::uint64_t seed = options.seed.value_or(scenario.seed);
 
   std::vector<RunResult> results(static_cast<std::size_t>(options.runs));
@@ -322,13 +312,7 @@ MonteCarloSummary runMonteCarlo(const Scenario& scenario, const MonteCarloOption
     raw_sq += r.raw_sq;
     comp_sq += r.comp_sq;
     reports += r.reports;
-    sum.intake.received += r.intake.received;
-    sum.intake.used += r.intake.used;
-    sum.intake.rejected_invalid += r.intake.rejected_invalid;
-    sum.intake.rejected_unknown_radar += r.intake.rejected_unknown_radar;
-    sum.intake.rejected_unpaired += r.intake.rejected_unpaired;
-    sum.intake.rejected_duplicate += r.intake.rejected_duplicate;
-    sum.intake.rejected_not_in_unit += r.intake.rejected_not_in_unit;
+    sum.intake += r.intake;
   }
   std::sort(conditions.begin(), conditions.end());
   sum.condition_median = conditions[conditions.size() / 2];

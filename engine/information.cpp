@@ -1,5 +1,6 @@
 #include "radreg/engine/information.hpp"
 
+#include <algorithm>
 #include <cassert>
 
 namespace radreg {
@@ -13,6 +14,80 @@ void BiasInformation::merge(const BiasInformation& other) {
   Y += other.Y;
   y += other.y;
   measurements += other.measurements;
+}
+
+}  // namespace radreg
+
+namespace radreg {
+
+BlockInformation::BlockInformation(int num_radars)
+    : rows_(static_cast<std::size_t>(num_radars)), y_(VecX::Zero(kBiasDim * num_radars)) {}
+
+void BlockInformation::add(const std::vector<LocalInformation>& units, double sign,
+                           const Parallel& parallel) {
+  // (unit, position) entries bucketed by radar, in unit order within a radar (counting sort).
+  const std::size_t m = rows_.size();
+  entry_start_.assign(m + 1, 0);
+  for (const LocalInformation& u : units)
+    for (RadarIndex r : u.radars) ++entry_start_[static_cast<std::size_t>(r) + 1];
+  for (std::size_t r = 0; r < m; ++r) entry_start_[r + 1] += entry_start_[r];
+  entries_.resize(entry_start_[m]);
+  std::vector<std::uint32_t> next(entry_start_.begin(), entry_start_.end() - 1);
+  for (std::size_t u = 0; u < units.size(); ++u)
+    for (std::size_t i = 0; i < units[u].radars.size(); ++i)
+      entries_[next[static_cast<std::size_t>(units[u].radars[i])]++] = {
+          static_cast<std::uint32_t>(u), static_cast<std::uint32_t>(i)};
+  std::vector<char> created(m, 0);
+  parallel.forRange(m, 8, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t r = begin; r < end; ++r) {
+      Row& row = rows_[r];
+      const int oi = biasOffset(static_cast<RadarIndex>(r));
+      for (std::uint32_t e = entry_start_[r]; e < entry_start_[r + 1]; ++e) {
+        const LocalInformation& li = units[entries_[e].first];
+        const int i = static_cast<int>(entries_[e].second);
+        y_.segment<kBiasDim>(oi) += sign * li.y.segment<kBiasDim>(kBiasDim * i);
+        for (std::size_t j = 0; j < li.radars.size(); ++j) {
+          auto it = std::lower_bound(row.cols.begin(), row.cols.end(), li.radars[j]);
+          const auto pos = static_cast<std::size_t>(it - row.cols.begin());
+          if (it == row.cols.end() || *it != li.radars[j]) {
+            row.cols.insert(it, li.radars[j]);
+            row.blocks.insert(row.blocks.begin() + static_cast<std::ptrdiff_t>(pos),
+                              Mat3::Zero());
+            created[r] = 1;
+          }
+          row.blocks[pos] +=
+              sign * li.Y.block<kBiasDim, kBiasDim>(kBiasDim * i, kBiasDim * static_cast<int>(j));
+        }
+      }
+    }
+  });
+  if (std::find(created.begin(), created.end(), 1) != created.end()) ++pattern_version_;
+  for (const LocalInformation& u : units)
+    measurements_ += sign > 0 ? u.measurements : -u.measurements;
+}
+
+double BlockInformation::normalizedTrace(const VecX& scale) const {
+  double trace = 0.0;
+  for (std::size_t r = 0; r < rows_.size(); ++r) {
+    const Row& row = rows_[r];
+    const auto it = std::lower_bound(row.cols.begin(), row.cols.end(), static_cast<RadarIndex>(r));
+    if (it == row.cols.end() || *it != static_cast<RadarIndex>(r)) continue;
+    const Mat3& d = row.blocks[static_cast<std::size_t>(it - row.cols.begin())];
+    const int o = biasOffset(static_cast<RadarIndex>(r));
+    for (int k = 0; k < kBiasDim; ++k) trace += d(k, k) * scale[o + k] * scale[o + k];
+  }
+  return trace;
+}
+
+BiasInformation BlockInformation::dense() const {
+  BiasInformation out(numRadars());
+  for (std::size_t r = 0; r < rows_.size(); ++r)
+    for (std::size_t b = 0; b < rows_[r].cols.size(); ++b)
+      out.Y.block<kBiasDim, kBiasDim>(biasOffset(static_cast<RadarIndex>(r)),
+                                      biasOffset(rows_[r].cols[b])) = rows_[r].blocks[b];
+  out.y = y_;
+  out.measurements = measurements_;
+  return out;
 }
 
 }  // namespace radreg

@@ -2,7 +2,9 @@
 #pragma once
 
 #include <cstdint>
+#include <vector>
 
+#include "radreg/engine/parallel.hpp"
 #include "radreg/engine/types.hpp"
 
 namespace radreg {
@@ -33,6 +35,56 @@ struct BiasInformation {
 
   /// Adds `other`, which must cover the same radars.
   void merge(const BiasInformation& other);
+};
+
+/// Information over the biases of `radars` (sorted, distinct), block i for radars[i].
+struct LocalInformation {
+  std::vector<RadarIndex> radars;
+  MatX Y;
+  VecX y;
+  std::int64_t measurements = 0;
+};
+
+/// The same information as BiasInformation, kept as its non-zero 3x3 blocks row by row. A
+/// network's radars see few others, so the dense matrix is mostly zeros: adding a scan and
+/// building the sparse solve touch only the blocks that exist, and the dense form is made on
+/// demand.
+class BlockInformation {
+ public:
+  /// Row `r` of the block matrix: its non-zero block columns (sorted) and blocks.
+  struct Row {
+    std::vector<RadarIndex> cols;
+    std::vector<Mat3> blocks;
+  };
+
+  BlockInformation() = default;
+  explicit BlockInformation(int num_radars);
+
+  int numRadars() const { return static_cast<int>(rows_.size()); }
+  int dim() const { return kBiasDim * numRadars(); }
+  const Row& row(RadarIndex r) const { return rows_[static_cast<std::size_t>(r)]; }
+  const VecX& y() const { return y_; }
+  std::int64_t measurements() const { return measurements_; }
+  /// Bumped whenever a block is created: the sparsity pattern changed.
+  std::uint64_t patternVersion() const { return pattern_version_; }
+
+  /// Adds `sign` times `units` (-1 takes them out again). Rows are independent tasks on
+  /// `parallel`; each row sums its blocks in unit order, so the bits do not depend on the
+  /// schedule.
+  void add(const std::vector<LocalInformation>& units, double sign,
+           const Parallel& parallel = serialParallel());
+  /// sum_i Y_ii scale_i^2: the information's size in sensor units.
+  double normalizedTrace(const VecX& scale) const;
+  /// The dense form.
+  BiasInformation dense() const;
+
+ private:
+  std::vector<Row> rows_;
+  VecX y_;
+  std::int64_t measurements_ = 0;
+  std::uint64_t pattern_version_ = 0;
+  std::vector<std::uint32_t> entry_start_;                       // scratch of add()
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> entries_;  // (unit, position)
 };
 
 }  // namespace radreg

@@ -14,10 +14,19 @@
 
 namespace radreg {
 
-std::vector<TargetScan> groupTargetScans(const Scan& scan, std::size_t num_radars,
-                                         IntakeCounts& intake, GroupingBuffer& order,
-                                         const std::function<void(GroupingBuffer&)>& sort) {
+void TargetScans::clear() {
+  targets.clear();
+  offsets.assign(1, 0);
+  reports.clear();
+  radars.clear();
+  references.clear();
+}
+
+void groupTargetScans(const Scan& scan, std::size_t num_radars, IntakeCounts& intake,
+                      GroupingBuffer& order, TargetScans& out, const Parallel& parallel) {
+  out.clear();
   order.clear();
+  order.reserve(scan.reports.size());
   for (std::size_t i = 0; i < scan.reports.size(); ++i) {
     const Report& rep = scan.reports[i];
     ++intake.received;
@@ -30,22 +39,26 @@ std::vector<TargetScan> groupTargetScans(const Scan& scan, std::size_t num_radar
       order.emplace_back(rep.target, (static_cast<std::uint64_t>(rep.radar) << 32) | i);
     }
   }
-  if (sort) {
-    sort(order);
-  } else {
-    std::sort(order.begin(), order.end());
-  }
+  parallel.sort(order);
   auto index = [](std::uint64_t packed) {
     return static_cast<std::size_t>(packed & 0xffffffffULL);
   };
   auto radar = [](std::uint64_t packed) { return packed >> 32; };
+  // Valid cooperative references by (target, position in the scan): the first one counts.
+  std::vector<std::pair<std::uint64_t, std::size_t>> refs;
+  for (std::size_t i = 0; i < scan.references.size(); ++i) {
+    const ReferenceReport& r = scan.references[i];
+    if (r.position.allFinite() && r.sigma_m > 0.0) refs.emplace_back(r.target, i);
+  }
+  std::sort(refs.begin(), refs.end());
   auto reference_of = [&](std::uint64_t target) -> std::optional<ReferencePosition> {
-    for (const ReferenceReport& r : scan.references)
-      if (r.target == target && r.position.allFinite() && r.sigma_m > 0.0)
-        return ReferencePosition{r.position, r.sigma_m};
-    return std::nullopt;
+    const auto it = std::lower_bound(refs.begin(), refs.end(), std::make_pair(target, 0UL));
+    if (it == refs.end() || it->first != target) return std::nullopt;
+    const ReferenceReport& r = scan.references[it->second];
+    return ReferencePosition{r.position, r.sigma_m};
   };
-  std::vector<TargetScan> out;
+  out.reports.reserve(order.size());
+  out.radars.reserve(order.size());
   for (std::size_t g = 0; g < order.size();) {
     std::size_t end = g;
     bool duplicate = false;
@@ -57,21 +70,29 @@ std::vector<TargetScan> groupTargetScans(const Scan& scan, std::size_t num_radar
     if (duplicate) {
       intake.rejected_duplicate += size;  // ambiguous: which report is the target?
     } else {
-      TargetScan ts;
-      ts.target = order[g].first;
-      if (!scan.references.empty()) ts.reference = reference_of(ts.target);
-      if (size >= 2 || ts.reference) {
-        ts.reports.reserve(end - g);
-        for (std::size_t i = g; i < end; ++i)
-          ts.reports.push_back(&scan.reports[index(order[i].second)]);
+      std::optional<ReferencePosition> ref;
+      if (!refs.empty()) ref = reference_of(order[g].first);
+      if (size >= 2 || ref) {
+        out.targets.push_back(order[g].first);
+        out.references.push_back(ref);
+        for (std::size_t i = g; i < end; ++i) {
+          out.reports.push_back(&scan.reports[index(order[i].second)]);
+          out.radars.push_back(static_cast<RadarIndex>(radar(order[i].second)));
+        }
+        out.offsets.push_back(static_cast<std::uint32_t>(out.reports.size()));
         intake.used += size;
-        out.push_back(std::move(ts));
       } else {
         intake.rejected_unpaired += size;
       }
     }
     g = end;
   }
+}
+
+TargetScans groupTargetScans(const Scan& scan, std::size_t num_radars, IntakeCounts& intake,
+                             GroupingBuffer& order) {
+  TargetScans out;
+  groupTargetScans(scan, num_radars, intake, order, out);
   return out;
 }
 
@@ -102,27 +123,27 @@ std::vector<LocalInformation> values(std::map<std::vector<RadarIndex>, LocalInfo
 
 std::vector<LocalInformation> ExactFusion::evaluate(const std::vector<RadarSite>& sites,
                                                     const BiasModel& model,
-                                                    const std::vector<TargetScan>& target_scans,
+                                                    const TargetScans& target_scans,
                                                     const VecX& b_lin, JacobianPoint point) const {
   std::map<std::vector<RadarIndex>, LocalInformation> units;
-  for (const TargetScan& ts : target_scans) {
-    std::vector<RadarIndex> radars;
-    for (const Report* r : ts.reports) radars.push_back(r->radar);
-    addTargetScanInformation(sites, model, ts.reports, ts.reference, b_lin, point,
-                             unitFor(units, std::move(radars)));
+  for (std::size_t t = 0; t < target_scans.size(); ++t) {
+    const auto radars = target_scans.radarsOf(t);
+    addTargetScanInformation(sites, model, target_scans.reportsOf(t), target_scans.references[t],
+                             b_lin, point, unitFor(units, {radars.begin(), radars.end()}));
   }
   return values(units);
 }
 
 std::vector<LocalInformation> NaivePairsFusion::evaluate(
     const std::vector<RadarSite>& sites, const BiasModel& model,
-    const std::vector<TargetScan>& target_scans, const VecX& b_lin, JacobianPoint point) const {
+    const TargetScans& target_scans, const VecX& b_lin, JacobianPoint point) const {
   std::map<std::vector<RadarIndex>, LocalInformation> units;
-  for (const TargetScan& ts : target_scans) {
-    for (std::size_t i = 0; i < ts.reports.size(); ++i) {
-      for (std::size_t j = i + 1; j < ts.reports.size(); ++j) {
-        const Report& a = *ts.reports[i];
-        const Report& b = *ts.reports[j];
+  for (std::size_t t = 0; t < target_scans.size(); ++t) {
+    const auto reports = target_scans.reportsOf(t);
+    for (std::size_t i = 0; i < reports.size(); ++i) {
+      for (std::size_t j = i + 1; j < reports.size(); ++j) {
+        const Report& a = *reports[i];
+        const Report& b = *reports[j];
         const Vec6 bl = pairBiases(b_lin, a.radar, b.radar);
         const PairLinearization lin =
             linearizePair(sites[a.radar], sites[b.radar], model, a.polar, b.polar, bl, point);
@@ -178,7 +199,7 @@ NetworkEstimator::NetworkEstimator(std::vector<RadarSite> sites,
   if (!model_) throw InputError("model", "a bias model is required");
   if (!fusion_) throw InputError("fusion", "a fusion strategy is required");
   const int m = static_cast<int>(sites_.size());
-  info_ = BiasInformation(m);
+  info_ = BlockInformation(m);
   b_lin_ = VecX::Zero(info_.dim());
   fixed_ = referenceMask(options_.priors, info_.dim());
 }
@@ -207,97 +228,137 @@ BiasInformation NetworkEstimator::withPriors(const BiasInformation& info) const 
 }
 
 BiasEstimate NetworkEstimator::estimate() const {
-  return solveBias(withPriors(info_), sites_, fixed_, options_.observability);
+  return solveBias(withPriors(info_.dense()), sites_, fixed_, options_.observability);
 }
 
-bool NetworkEstimator::linearizationSolve(const BiasInformation& info, VecX& b) const {
-  const int n = info.dim();
-  std::vector<int> slot(n, -1);
-  int m = 0;
-  for (int i = 0; i < n; ++i)
-    if (!fixed_[i]) slot[i] = m++;
-  const VecX s = noiseScale(sites_);
-  const BiasInformation& with = info;
-  // Diagonal prior information, added below without a copy of Y.
-  const VecX prior = priorInformation(options_.priors, n);
+struct NetworkEstimator::SolveCache {
+  std::vector<int> slot;  // free component -> row of the reduced system, -1 if fixed
+  int size = 0;
+  VecX scale, prior;
+  std::vector<Eigen::Triplet<double>> triplets;
+  Eigen::SparseMatrix<double> A;
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt;
+  std::uint64_t analyzed_version = ~std::uint64_t{0};
+};
+
+NetworkEstimator::NetworkEstimator(NetworkEstimator&&) noexcept = default;
+NetworkEstimator& NetworkEstimator::operator=(NetworkEstimator&&) noexcept = default;
+NetworkEstimator::~NetworkEstimator() = default;
+
+bool NetworkEstimator::linearizationSolve(VecX& b) {
+  if (!solve_) {
+    solve_ = std::make_unique<SolveCache>();
+    const int n = info_.dim();
+    solve_->slot.assign(static_cast<std::size_t>(n), -1);
+    for (int i = 0; i < n; ++i)
+      if (!fixed_[i]) solve_->slot[i] = solve_->size++;
+    solve_->scale = noiseScale(sites_);
+    solve_->prior = priorInformation(options_.priors, n);
+  }
+  SolveCache& c = *solve_;
+  const VecX& s = c.scale;
+  const int radars = info_.numRadars();
+  // Largest normalised diagonal, for the ridge.
   double dmax = 0.0;
-  for (int i = 0; i < n; ++i)
-    if (slot[i] >= 0) dmax = std::max(dmax, (with.Y(i, i) + prior[i]) * s[i] * s[i]);
+  for (int r = 0; r < radars; ++r) {
+    const auto& row = info_.row(r);
+    const auto it = std::lower_bound(row.cols.begin(), row.cols.end(), r);
+    const bool has = it != row.cols.end() && *it == r;
+    for (int k = 0; k < kBiasDim; ++k) {
+      const int g = biasOffset(r) + k;
+      if (c.slot[g] < 0) continue;
+      const double d = has ? row.blocks[static_cast<std::size_t>(it - row.cols.begin())](k, k) : 0.0;
+      dmax = std::max(dmax, (d + c.prior[g]) * s[g] * s[g]);
+    }
+  }
   if (!(dmax > 0.0)) return false;
-  std::vector<Eigen::Triplet<double>> trip;
-  const int radars = static_cast<int>(sites_.size());
+  // The lower triangle (SimplicialLDLT reads only it), with every diagonal entry present so
+  // that the pattern depends on the blocks only.
+  c.triplets.clear();
+  for (int i = 0; i < info_.dim(); ++i)
+    if (c.slot[i] >= 0)
+      c.triplets.emplace_back(c.slot[i], c.slot[i], c.prior[i] * s[i] * s[i] + 1e-9 * dmax);
   for (int ra = 0; ra < radars; ++ra) {
-    for (int rb = 0; rb < radars; ++rb) {
-      const auto blk = with.Y.block<kBiasDim, kBiasDim>(biasOffset(ra), biasOffset(rb));
-      if (ra != rb && blk.cwiseAbs().maxCoeff() == 0.0) continue;
+    const auto& row = info_.row(ra);
+    for (std::size_t bi = 0; bi < row.cols.size() && row.cols[bi] <= ra; ++bi) {
+      const int rb = row.cols[bi];
+      const Mat3& blk = row.blocks[bi];
       for (int i = 0; i < kBiasDim; ++i)
         for (int j = 0; j < kBiasDim; ++j) {
           const int gi = biasOffset(ra) + i, gj = biasOffset(rb) + j;
-          if (slot[gi] < 0 || slot[gj] < 0) continue;
-          double v = blk(i, j) * s[gi] * s[gj];
-          if (gi == gj) v += prior[gi] * s[gi] * s[gi] + 1e-9 * dmax;
-          trip.emplace_back(slot[gi], slot[gj], v);
+          if (gj > gi || c.slot[gi] < 0 || c.slot[gj] < 0) continue;
+          c.triplets.emplace_back(c.slot[gi], c.slot[gj], blk(i, j) * s[gi] * s[gj]);
         }
     }
   }
-  Eigen::SparseMatrix<double> A(m, m);
-  A.setFromTriplets(trip.begin(), trip.end());
-  VecX rhs(m);
-  for (int i = 0; i < n; ++i)
-    if (slot[i] >= 0) rhs[slot[i]] = s[i] * with.y[i];
-  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt(A);
-  if (ldlt.info() != Eigen::Success) return false;
-  const VecX x = ldlt.solve(rhs);
-  b = VecX::Zero(n);
-  for (int i = 0; i < n; ++i)
-    if (slot[i] >= 0) b[i] = s[i] * x[slot[i]];
+  c.A.resize(c.size, c.size);
+  c.A.setFromTriplets(c.triplets.begin(), c.triplets.end());
+  if (c.analyzed_version != info_.patternVersion()) {
+    c.ldlt.analyzePattern(c.A);
+    c.analyzed_version = info_.patternVersion();
+  }
+  c.ldlt.factorize(c.A);
+  if (c.ldlt.info() != Eigen::Success) return false;
+  VecX rhs(c.size);
+  for (int i = 0; i < info_.dim(); ++i)
+    if (c.slot[i] >= 0) rhs[c.slot[i]] = s[i] * info_.y()[i];
+  const VecX x = c.ldlt.solve(rhs);
+  b = VecX::Zero(info_.dim());
+  for (int i = 0; i < info_.dim(); ++i)
+    if (c.slot[i] >= 0) b[i] = s[i] * x[c.slot[i]];
   return b.allFinite();
 }
 
 void NetworkEstimator::addScan(const Scan& scan) {
-  const std::vector<TargetScan> ts = fusion_->group(scan, sites_.size(), intake_, order_);
-  if (ts.empty()) return;
+  const Parallel& par = fusion_->parallel();
+  groupTargetScans(scan, sites_.size(), intake_, order_, scan_targets_, par);
+  if (scan_targets_.empty()) return;
   const VecX scale = noiseScale(sites_);
   std::vector<LocalInformation> units;
   for (int iter = 1;; ++iter) {
-    units = fusion_->evaluate(sites_, *model_, ts, b_lin_, options_.jacobian);
-    fusion_->merge(units, 1.0, info_);  // in unit order: deterministic
+    units = fusion_->evaluate(sites_, *model_, scan_targets_, b_lin_, options_.jacobian);
+    info_.add(units, 1.0, par);  // each row in unit order: deterministic
     if (!options_.relinearize) break;
-    double trace = 0.0;
-    for (int i = 0; i < info_.dim(); ++i) trace += info_.Y(i, i) * scale[i] * scale[i];
+    const double trace = info_.normalizedTrace(scale);
     if (iter == 1 && trace_at_solve_ > 0.0 &&
         trace <= (1.0 + options_.relinearize_growth) * trace_at_solve_)
       break;
     trace_at_solve_ = trace;
     // Iterated update: re-linearise this scan at the estimate that includes it (Pitfall 2).
     VecX b_new;
-    if (!linearizationSolve(info_, b_new)) break;
+    if (!linearizationSolve(b_new)) break;
     const double step = (b_new - b_lin_).cwiseQuotient(scale).cwiseAbs().maxCoeff();
     b_lin_ = b_new;
     if (step <= options_.iteration_step || iter >= options_.max_iterations) break;
-    fusion_->merge(units, -1.0, info_);  // undo; evaluate again at the new point
+    info_.add(units, -1.0, par);  // undo; evaluate again at the new point
   }
-  // Per-unit totals: both sequences are sorted by radar set.
-  for (LocalInformation& u : units) {
-    auto it = units_.lower_bound(u.radars);
-    if (it == units_.end() || it->first != u.radars) {
-      units_.emplace_hint(it, u.radars, std::move(u));
-      continue;
+  accumulateUnits(units);
+}
+
+void NetworkEstimator::accumulateUnits(std::vector<LocalInformation>& units) {
+  // Lookups in parallel (the map is only read), insertions of new radar sets serially, then
+  // each unit's sum in parallel: every total is written by one task.
+  const Parallel& par = fusion_->parallel();
+  std::vector<LocalInformation*> slot(units.size(), nullptr);
+  par.forRange(units.size(), 64, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t u = begin; u < end; ++u) {
+      const auto it = units_.find(units[u].radars);
+      if (it != units_.end()) slot[u] = &it->second;
     }
-    it->second.Y += u.Y;
-    it->second.y += u.y;
-    it->second.measurements += u.measurements;
-  }
-}
-
-std::vector<TargetScan> ScanFusion::group(const Scan& scan, std::size_t num_radars,
-                                          IntakeCounts& intake, GroupingBuffer& order) const {
-  return groupTargetScans(scan, num_radars, intake, order);
-}
-
-void ScanFusion::merge(const std::vector<LocalInformation>& units, double sign,
-                       BiasInformation& info) const {
-  for (const LocalInformation& u : units) mergeLocal(u, info, sign);
+  });
+  for (std::size_t u = 0; u < units.size(); ++u)
+    if (!slot[u]) {
+      std::vector<RadarIndex> key = units[u].radars;
+      units_.emplace(std::move(key), std::move(units[u]));
+    }
+  par.forRange(units.size(), 64, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t u = begin; u < end; ++u) {
+      if (!slot[u]) continue;
+      slot[u]->Y += units[u].Y;
+      slot[u]->y += units[u].y;
+      slot[u]->measurements += units[u].measurements;
+    }
+  });
 }
 
 }  // namespace radreg

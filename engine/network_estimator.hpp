@@ -7,44 +7,56 @@
 #include <map>
 #include <memory>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
 #include "radreg/engine/bias_model.hpp"
 #include "radreg/engine/estimator.hpp"
+#include "radreg/engine/information.hpp"
+#include "radreg/engine/parallel.hpp"
 #include "radreg/engine/pairwise_estimator.hpp"
 #include "radreg/engine/target_scan.hpp"
 
 namespace radreg {
 
-/// One target at one time, as seen by several radars (reports sorted by radar).
-struct TargetScan {
-  std::uint64_t target = 0;
+/// One scan's target-scans (one target at one time, seen by several radars), flat so that
+/// grouping allocates nothing per target: target-scan i's reports, sorted by radar, are
+/// reports[offsets[i] .. offsets[i + 1]), with their radars alongside in `radars`.
+struct TargetScans {
+  std::vector<std::uint64_t> targets;
+  std::vector<std::uint32_t> offsets{0};
   std::vector<const Report*> reports;
-  std::optional<ReferencePosition> reference;
+  std::vector<RadarIndex> radars;
+  std::vector<std::optional<ReferencePosition>> references;  ///< Cooperative targets' own.
+
+  std::size_t size() const { return targets.size(); }
+  bool empty() const { return targets.empty(); }
+  std::span<const Report* const> reportsOf(std::size_t i) const {
+    return {reports.data() + offsets[i], offsets[i + 1] - offsets[i]};
+  }
+  std::span<const RadarIndex> radarsOf(std::size_t i) const {
+    return {radars.data() + offsets[i], offsets[i + 1] - offsets[i]};
+  }
+  void clear();
 };
 
-/// Scratch space of groupTargetScans: (target, radar << 32 | report index), reused.
-using GroupingBuffer = std::vector<std::pair<std::uint64_t, std::uint64_t>>;
+/// Scratch space of groupTargetScans, reused.
+using GroupingBuffer = SortKeys;
 
 /// Turns one scan's target-scans into information at the linearisation point. It returns one
-/// LocalInformation per work unit, in a deterministic order, so that results do not depend on
-/// how the work was scheduled.
+/// LocalInformation per work unit, sorted by radar set, so that results do not depend on how
+/// the work was scheduled.
 class ScanFusion {
  public:
   virtual ~ScanFusion() = default;
   virtual const char* name() const = 0;
   virtual std::vector<LocalInformation> evaluate(const std::vector<RadarSite>& sites,
                                                  const BiasModel& model,
-                                                 const std::vector<TargetScan>& target_scans,
+                                                 const TargetScans& target_scans,
                                                  const VecX& b_lin, JacobianPoint point) const = 0;
-  /// Adds `sign` times the units into `info`, in unit order. The default is serial; a
-  /// parallel schedule must give the same bits (each entry summed in unit order).
-  virtual void merge(const std::vector<LocalInformation>& units, double sign,
-                     BiasInformation& info) const;
-  /// Groups a scan into target-scans (groupTargetScans); a parallel schedule may sort faster.
-  virtual std::vector<TargetScan> group(const Scan& scan, std::size_t num_radars,
-                                        IntakeCounts& intake, GroupingBuffer& order) const;
+  /// The schedule of the estimator's other per-scan loops (grouping, merging); serial here.
+  virtual const Parallel& parallel() const { return serialParallel(); }
 };
 
 /// The exact reference: every target-scan's Schur complement of its position (eq. 13), in
@@ -54,7 +66,7 @@ class ExactFusion final : public ScanFusion {
   const char* name() const override { return "exact"; }
   std::vector<LocalInformation> evaluate(const std::vector<RadarSite>& sites,
                                          const BiasModel& model,
-                                         const std::vector<TargetScan>& target_scans,
+                                         const TargetScans& target_scans,
                                          const VecX& b_lin, JacobianPoint point) const override;
 };
 
@@ -66,7 +78,7 @@ class NaivePairsFusion final : public ScanFusion {
   const char* name() const override { return "naive"; }
   std::vector<LocalInformation> evaluate(const std::vector<RadarSite>& sites,
                                          const BiasModel& model,
-                                         const std::vector<TargetScan>& target_scans,
+                                         const TargetScans& target_scans,
                                          const VecX& b_lin, JacobianPoint point) const override;
 };
 
@@ -108,7 +120,7 @@ class NetworkEstimator final : public RegistrationEstimator {
 
   void addScan(const Scan& scan) override;
   /// Data information only (without priors), mergeable with other estimators'.
-  BiasInformation information() const override { return info_; }
+  BiasInformation information() const override { return info_.dense(); }
   /// Solution with the priors added and the reference radars fixed.
   BiasEstimate estimate() const override;
   const IntakeCounts& intake() const override { return intake_; }
@@ -123,32 +135,45 @@ class NetworkEstimator final : public RegistrationEstimator {
   /// The biases at which the next scan is linearised.
   const VecX& linearizationPoint() const { return b_lin_; }
 
+  NetworkEstimator(NetworkEstimator&&) noexcept;
+  NetworkEstimator& operator=(NetworkEstimator&&) noexcept;
+  ~NetworkEstimator() override;
+
+ private:
+  struct SolveCache;
   /// A fast solve for the linearisation point: the noise-normalised information with the
   /// priors, the reference radars removed and a tiny ridge (1e-9 of its largest diagonal, so
   /// that gauge directions stay near zero), factored as a sparse LDL' over its non-zero 3x3
-  /// blocks. The full observability analysis is left to estimate(). Returns false without
-  /// information.
-  bool linearizationSolve(const BiasInformation& info, VecX& b) const;
+  /// blocks; the symbolic analysis is kept while the block pattern stays. The full
+  /// observability analysis is left to estimate(). Returns false without information.
+  bool linearizationSolve(VecX& b);
+  /// Adds a scan's units into the per-radar-set totals.
+  void accumulateUnits(std::vector<LocalInformation>& units);
 
- private:
   std::vector<RadarSite> sites_;
   std::shared_ptr<const BiasModel> model_;
   std::shared_ptr<const ScanFusion> fusion_;
   NetworkOptions options_;
   std::vector<bool> fixed_;
-  BiasInformation info_;
+  BlockInformation info_;
   VecX b_lin_;
   double trace_at_solve_ = 0.0;  // normalised information trace at the last solve
   IntakeCounts intake_;
   std::map<std::vector<RadarIndex>, LocalInformation> units_;
   GroupingBuffer order_;
+  TargetScans scan_targets_;
+  std::unique_ptr<SolveCache> solve_;
 };
 
 /// Groups a scan's reports into target-scans; counts every report in `intake` as used or
 /// rejected. Reports of a target with two reports of one radar are rejected as duplicates;
 /// a target seen by one radar without a cooperative reference is unpaired.
-std::vector<TargetScan> groupTargetScans(const Scan& scan, std::size_t num_radars,
-                                         IntakeCounts& intake, GroupingBuffer& order,
-                                         const std::function<void(GroupingBuffer&)>& sort = {});
+/// `out` and `order` are reused between scans; `parallel` sorts.
+void groupTargetScans(const Scan& scan, std::size_t num_radars, IntakeCounts& intake,
+                      GroupingBuffer& order, TargetScans& out,
+                      const Parallel& parallel = serialParallel());
+/// The same, into a fresh TargetScans.
+TargetScans groupTargetScans(const Scan& scan, std::size_t num_radars, IntakeCounts& intake,
+                             GroupingBuffer& order);
 
 }  // namespace radreg

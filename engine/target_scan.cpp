@@ -3,24 +3,30 @@
 #include <Eigen/Cholesky>
 #include <Eigen/LU>
 #include <algorithm>
+#include <boost/container/small_vector.hpp>
 #include <cassert>
 
 #include "radreg/engine/geometry.hpp"
 #include "radreg/engine/information.hpp"
 
 namespace radreg {
+namespace {
+template <class T>
+using SmallVec = boost::container::small_vector<T, 6>;
+}  // namespace
 
 void addTargetScanInformation(const std::vector<RadarSite>& sites, const BiasModel& model,
-                              const std::vector<const Report*>& reports,
+                              std::span<const Report* const> reports,
                               const std::optional<ReferencePosition>& reference, const VecX& b_lin,
                               JacobianPoint point, LocalInformation& out) {
   const int k = static_cast<int>(reports.size());
   assert(k >= 2 || (k >= 1 && reference));
   assert(static_cast<int>(out.radars.size()) == k);
   // Converted, bias-corrected reports z_i and their covariances at the raw point (eqs. 3-4).
-  std::vector<Vec3> z(k);
-  std::vector<Mat3> J(k), W(k);
-  std::vector<Mat3B> Jcb(k);
+  // Small per-radar arrays on the stack: this runs once per target-scan.
+  SmallVec<Vec3> z(k);
+  SmallVec<Mat3> J(k), W(k);
+  SmallVec<Mat3B> Jcb(k);
   Mat3 info_p = Mat3::Zero();
   Vec3 info_pz = Vec3::Zero();
   for (int i = 0; i < k; ++i) {
@@ -50,9 +56,7 @@ void addTargetScanInformation(const std::vector<RadarSite>& sites, const BiasMod
     }
   }
   // Eq. 13: u_i = z_i + H_i b_lin_i = p + H_i b_i + v_i with H_i = -dz_i/db_i.
-  const int n = kBiasDim * k;
-  MatX L_bp(n, 3);  // Lambda_bp
-  VecX eta_b(n);
+  SmallVec<Eigen::Matrix<double, kBiasDim, 3>> L_bp(k);  // Lambda_bp, block i
   Vec3 eta_p = Vec3::Zero();
   if (reference) eta_p = reference->position / (reference->sigma_m * reference->sigma_m);
   for (int i = 0; i < k; ++i) {
@@ -61,13 +65,19 @@ void addTargetScanInformation(const std::vector<RadarSite>& sites, const BiasMod
     const Vec3 u = z[i] + H * b;
     const Eigen::Matrix<double, kBiasDim, 3> HtW = H.transpose() * W[i];
     out.Y.block<kBiasDim, kBiasDim>(kBiasDim * i, kBiasDim * i) += HtW * H;
-    L_bp.middleRows<kBiasDim>(kBiasDim * i) = HtW;
-    eta_b.segment<kBiasDim>(kBiasDim * i) = HtW * u;
+    L_bp[i] = HtW;
+    out.y.segment<kBiasDim>(kBiasDim * i) += HtW * u;  // eta_b
     eta_p += W[i] * u;
   }
+  // Y -= L_bp Lpp^-1 L_bp', y -= L_bp Lpp^-1 eta_p, block by block.
   const Eigen::LDLT<Mat3> Lpp(info_p);
-  out.Y.noalias() -= L_bp * Lpp.solve(L_bp.transpose());
-  out.y += eta_b - L_bp * Lpp.solve(eta_p);
+  const Vec3 p_hat = Lpp.solve(eta_p);
+  for (int j = 0; j < k; ++j) {
+    const Eigen::Matrix<double, 3, kBiasDim> G = Lpp.solve(L_bp[j].transpose());
+    for (int i = 0; i < k; ++i)
+      out.Y.block<kBiasDim, kBiasDim>(kBiasDim * i, kBiasDim * j).noalias() -= L_bp[i] * G;
+    out.y.segment<kBiasDim>(kBiasDim * j) -= L_bp[j] * p_hat;
+  }
   out.measurements += 1;
 }
 

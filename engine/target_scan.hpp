@@ -3,9 +3,11 @@
 #pragma once
 
 #include <optional>
+#include <span>
 #include <vector>
 
 #include "radreg/engine/bias_model.hpp"
+#include "radreg/engine/information.hpp"
 #include "radreg/engine/network.hpp"
 #include "radreg/engine/pairwise_estimator.hpp"
 
@@ -17,14 +19,6 @@ struct ReferencePosition {
   double sigma_m = 1.0;          ///< Per-axis std, m.
 };
 
-/// Information over the biases of `radars` (sorted, distinct), block i for radars[i].
-struct LocalInformation {
-  std::vector<RadarIndex> radars;
-  MatX Y;
-  VecX y;
-  std::int64_t measurements = 0;
-};
-
 /// One target at one time: the reports of k radars and, for a cooperative target, its own
 /// position. Linearised at the network biases `b_lin` (radar-major, as BiasInformation), with
 /// Jacobians at the fused position of the bias-corrected reports (and the reference). Adds to
@@ -32,7 +26,7 @@ struct LocalInformation {
 /// k >= 1 with a reference; for k = 2 without a reference the result equals the
 /// pseudo-measurement's H' (R_1 + R_2)^-1 H (eq. 6).
 void addTargetScanInformation(const std::vector<RadarSite>& sites, const BiasModel& model,
-                              const std::vector<const Report*>& reports,
+                              std::span<const Report* const> reports,
                               const std::optional<ReferencePosition>& reference, const VecX& b_lin,
                               JacobianPoint point, LocalInformation& out);
 

@@ -96,13 +96,14 @@ EdgeMonitor::EdgeMonitor(std::vector<RadarSite> sites, std::shared_ptr<const Bia
 }
 
 void EdgeMonitor::addScan(const Scan& scan, const VecX& b_lin) {
-  const auto ts = groupTargetScans(scan, sites_.size(), intake_, order_);
+  groupTargetScans(scan, sites_.size(), intake_, order_, target_scans_);
   const int half = options_.split_time_s > 0.0 && scan.time_s >= options_.split_time_s ? 1 : 0;
-  for (const TargetScan& t : ts) {
-    for (std::size_t i = 0; i < t.reports.size(); ++i) {
-      for (std::size_t j = i + 1; j < t.reports.size(); ++j) {
-        const Report& a = *t.reports[i];
-        const Report& b = *t.reports[j];
+  for (std::size_t t = 0; t < target_scans_.size(); ++t) {
+    const auto reports = target_scans_.reportsOf(t);
+    for (std::size_t i = 0; i < reports.size(); ++i) {
+      for (std::size_t j = i + 1; j < reports.size(); ++j) {
+        const Report& a = *reports[i];
+        const Report& b = *reports[j];
         const Vec6 bl = pairBiases(b_lin, a.radar, b.radar);
         const PairLinearization lin = linearizePair(sites_[a.radar], sites_[b.radar], *model_,
                                                     a.polar, b.polar, bl, JacobianPoint::kFused);
@@ -113,7 +114,7 @@ void EdgeMonitor::addScan(const Scan& scan, const VecX& b_lin) {
         acc.Y += dY;
         acc.y += dy;
         ++acc.n;
-        if (t.reports.size() == 2 && !t.reference) {
+        if (reports.size() == 2 && !target_scans_.references[t]) {
           Acc& p = pair_only_[{a.radar, b.radar}];
           p.Y += dY;
           p.y += dy;

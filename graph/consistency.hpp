@@ -75,6 +75,7 @@ class EdgeMonitor {
   std::map<std::pair<RadarIndex, RadarIndex>, Acc> pair_only_;
   IntakeCounts intake_;  // grouping bookkeeping; the estimator counts the reports
   GroupingBuffer order_;
+  TargetScans target_scans_;
 };
 
 }  // namespace radreg::graph

@@ -7,27 +7,35 @@
 
 namespace radreg::graph {
 
+/// oneTBB's parallel_for and parallel_sort in the current task arena; `threads == 1` is the
+/// serial path.
+class TbbParallel final : public Parallel {
+ public:
+  explicit TbbParallel(int threads = 0) : threads_(threads) {}
+  void forRange(std::size_t n, std::size_t grain, const RangeBody& body) const override;
+  void sort(SortKeys& keys) const override;
+
+ private:
+  int threads_;
+};
+
 class GraphFusion final : public ScanFusion {
  public:
   /// `threads`: 0 uses the current task arena, 1 the serial path.
-  explicit GraphFusion(int threads = 0) : threads_(threads) {}
+  explicit GraphFusion(int threads = 0) : threads_(threads), parallel_(threads) {}
   const char* name() const override { return "graph"; }
   /// Pair units use the pseudo-measurement (eqs. 5-7); clique units and cooperative targets
   /// the Schur complement of the position (eq. 13), so that no target-scan is over-counted.
   std::vector<LocalInformation> evaluate(const std::vector<RadarSite>& sites,
                                          const BiasModel& model,
-                                         const std::vector<TargetScan>& target_scans,
+                                         const TargetScans& target_scans,
                                          const VecX& b_lin, JacobianPoint point) const override;
-  /// Parallel over the radars' rows of the network information: each row block is summed by
-  /// one task in unit order, so the bits equal the serial merge's.
-  void merge(const std::vector<LocalInformation>& units, double sign,
-             BiasInformation& info) const override;
-  /// groupTargetScans with a parallel sort (the keys are unique: deterministic).
-  std::vector<TargetScan> group(const Scan& scan, std::size_t num_radars, IntakeCounts& intake,
-                                GroupingBuffer& order) const override;
+  /// oneTBB loops and sorts for the estimator's grouping and merging (serial for 1 thread).
+  const Parallel& parallel() const override { return parallel_; }
 
  private:
   int threads_;
+  TbbParallel parallel_;
 };
 
 }  // namespace radreg::graph

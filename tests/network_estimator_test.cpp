@@ -93,8 +93,8 @@ TEST(NetworkEstimator, GroupingCountsEveryReport) {
   GroupingBuffer order;
   const auto ts = groupTargetScans(scan, sites.size(), c, order);
   ASSERT_EQ(ts.size(), 2u);
-  EXPECT_EQ(ts[0].reports.size(), 3u);
-  EXPECT_TRUE(ts[1].reference.has_value());
+  EXPECT_EQ(ts.reportsOf(0).size(), 3u);
+  EXPECT_TRUE(ts.references[1].has_value());
   EXPECT_EQ(c.used, 4);
   EXPECT_EQ(c.rejected_unpaired, 1);
   EXPECT_EQ(c.rejected_duplicate, 3);

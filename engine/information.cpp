@@ -51,8 +51,7 @@ void BlockInformation::add(const std::vector<LocalInformation>& units, double si
           const auto pos = static_cast<std::size_t>(it - row.cols.begin());
           if (it == row.cols.end() || *it != li.radars[j]) {
             row.cols.insert(it, li.radars[j]);
-            row.blocks.insert(row.blocks.begin() + static_cast<std::ptrdiff_t>(pos),
-                              Mat3::Zero());
+            row.blocks.insert(row.blocks.begin() + static_cast<std::ptrdiff_t>(pos), Mat3::Zero());
             created[r] = 1;
           }
           row.blocks[pos] +=

@@ -83,7 +83,7 @@ class BlockInformation {
   VecX y_;
   std::int64_t measurements_ = 0;
   std::uint64_t pattern_version_ = 0;
-  std::vector<std::uint32_t> entry_start_;                       // scratch of add()
+  std::vector<std::uint32_t> entry_start_;                        // scratch of add()
   std::vector<std::pair<std::uint32_t, std::uint32_t>> entries_;  // (unit, position)
 };
 

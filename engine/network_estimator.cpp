@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cassert>
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 #include <Eigen/LU>
@@ -23,10 +24,12 @@ void TargetScans::clear() {
 }
 
 void groupTargetScans(const Scan& scan, std::size_t num_radars, IntakeCounts& intake,
-                      GroupingBuffer& order, TargetScans& out, const Parallel& parallel) {
+                      GroupingBuffer& buf, TargetScans& out, const Parallel& parallel) {
   out.clear();
-  order.clear();
-  order.reserve(scan.reports.size());
+  auto& keys = buf.keys;
+  keys.clear();
+  keys.reserve(scan.reports.size());
+  std::uint64_t lo = std::numeric_limits<std::uint64_t>::max(), hi = 0;
   for (std::size_t i = 0; i < scan.reports.size(); ++i) {
     const Report& rep = scan.reports[i];
     ++intake.received;
@@ -36,10 +39,32 @@ void groupTargetScans(const Scan& scan, std::size_t num_radars, IntakeCounts& in
       ++intake.rejected_invalid;
     } else {
       // Packed so that the sort compares plain integers: by target, then radar, then index.
-      order.emplace_back(rep.target, (static_cast<std::uint64_t>(rep.radar) << 32) | i);
+      keys.emplace_back(rep.target, (static_cast<std::uint64_t>(rep.radar) << 32) | i);
+      lo = std::min(lo, rep.target);
+      hi = std::max(hi, rep.target);
     }
   }
-  parallel.sort(order);
+  const std::size_t nk = keys.size();
+  if (nk == 0) return;
+  // Buckets by target range: the bucket is non-decreasing in the target and a target never
+  // spans two buckets, so the sorted buckets concatenate to the sorted keys. Their number
+  // depends on the data only.
+  const std::size_t nb = std::clamp<std::size_t>(nk / 512, 1, 4096);
+  const double width = (static_cast<double>(hi - lo) + 1.0) / static_cast<double>(nb);
+  buf.bucket.resize(nk);
+  buf.bucket_start.assign(nb + 1, 0);
+  for (std::size_t k = 0; k < nk; ++k) {
+    const auto b =
+        std::min(nb - 1, static_cast<std::size_t>(static_cast<double>(keys[k].first - lo) / width));
+    buf.bucket[k] = static_cast<std::uint32_t>(b);
+    ++buf.bucket_start[b + 1];
+  }
+  for (std::size_t b = 0; b < nb; ++b) buf.bucket_start[b + 1] += buf.bucket_start[b];
+  buf.sorted.resize(nk);
+  {
+    std::vector<std::uint32_t> next(buf.bucket_start.begin(), buf.bucket_start.end() - 1);
+    for (std::size_t k = 0; k < nk; ++k) buf.sorted[next[buf.bucket[k]]++] = keys[k];
+  }
   auto index = [](std::uint64_t packed) {
     return static_cast<std::size_t>(packed & 0xffffffffULL);
   };
@@ -52,41 +77,84 @@ void groupTargetScans(const Scan& scan, std::size_t num_radars, IntakeCounts& in
   }
   std::sort(refs.begin(), refs.end());
   auto reference_of = [&](std::uint64_t target) -> std::optional<ReferencePosition> {
+    if (refs.empty()) return std::nullopt;
     const auto it = std::lower_bound(refs.begin(), refs.end(), std::make_pair(target, 0UL));
     if (it == refs.end() || it->first != target) return std::nullopt;
     const ReferenceReport& r = scan.references[it->second];
     return ReferencePosition{r.position, r.sigma_m};
   };
-  out.reports.reserve(order.size());
-  out.radars.reserve(order.size());
-  for (std::size_t g = 0; g < order.size();) {
-    std::size_t end = g;
-    bool duplicate = false;
-    while (end < order.size() && order[end].first == order[g].first) {
-      if (end > g && radar(order[end].second) == radar(order[end - 1].second)) duplicate = true;
-      ++end;
+  // Walks bucket b's groups of one target; counts them, and with `write` stores the kept
+  // target-scans from the bucket's first output positions on.
+  buf.counts.assign(nb, {});
+  auto walk = [&](std::size_t b, bool write) {
+    GroupingBuffer::BucketCount& c = buf.counts[b];
+    std::size_t si = 0, ri = 0;
+    if (write) {
+      si = c.scans;  // here: the bucket's first output target-scan and report
+      ri = c.reports;
     }
-    const auto size = static_cast<std::int64_t>(end - g);
-    if (duplicate) {
-      intake.rejected_duplicate += size;  // ambiguous: which report is the target?
-    } else {
-      std::optional<ReferencePosition> ref;
-      if (!refs.empty()) ref = reference_of(order[g].first);
-      if (size >= 2 || ref) {
-        out.targets.push_back(order[g].first);
-        out.references.push_back(ref);
-        for (std::size_t i = g; i < end; ++i) {
-          out.reports.push_back(&scan.reports[index(order[i].second)]);
-          out.radars.push_back(static_cast<RadarIndex>(radar(order[i].second)));
-        }
-        out.offsets.push_back(static_cast<std::uint32_t>(out.reports.size()));
-        intake.used += size;
-      } else {
-        intake.rejected_unpaired += size;
+    GroupingBuffer::BucketCount n;
+    const auto& v = buf.sorted;
+    for (std::size_t g = buf.bucket_start[b]; g < buf.bucket_start[b + 1];) {
+      std::size_t end = g;
+      bool duplicate = false;
+      while (end < buf.bucket_start[b + 1] && v[end].first == v[g].first) {
+        if (end > g && radar(v[end].second) == radar(v[end - 1].second)) duplicate = true;
+        ++end;
       }
+      const auto size = static_cast<std::int64_t>(end - g);
+      if (duplicate) {
+        n.duplicate += size;  // ambiguous: which report is the target?
+      } else {
+        std::optional<ReferencePosition> ref = reference_of(v[g].first);
+        if (size >= 2 || ref) {
+          if (write) {
+            out.targets[si] = v[g].first;
+            out.references[si] = ref;
+            for (std::size_t i = g; i < end; ++i, ++ri) {
+              out.reports[ri] = &scan.reports[index(v[i].second)];
+              out.radars[ri] = static_cast<RadarIndex>(radar(v[i].second));
+            }
+            out.offsets[++si] = static_cast<std::uint32_t>(ri);
+          }
+          ++n.scans;
+          n.reports += static_cast<std::uint32_t>(size);
+          n.used += size;
+        } else {
+          n.unpaired += size;
+        }
+      }
+      g = end;
     }
-    g = end;
+    if (!write) c = n;
+  };
+  parallel.forRange(nb, 1, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t b = begin; b < end; ++b) {
+      std::sort(buf.sorted.begin() + buf.bucket_start[b],
+                buf.sorted.begin() + buf.bucket_start[b + 1]);
+      walk(b, false);
+    }
+  });
+  // Output positions by bucket (exclusive prefix sums), then the counts into intake.
+  std::uint32_t scans = 0, reports = 0;
+  for (GroupingBuffer::BucketCount& c : buf.counts) {
+    intake.used += c.used;
+    intake.rejected_duplicate += c.duplicate;
+    intake.rejected_unpaired += c.unpaired;
+    const std::uint32_t s = c.scans, r = c.reports;
+    c.scans = scans;
+    c.reports = reports;
+    scans += s;
+    reports += r;
   }
+  out.targets.resize(scans);
+  out.references.resize(scans);
+  out.offsets.assign(scans + 1, 0);
+  out.reports.resize(reports);
+  out.radars.resize(reports);
+  parallel.forRange(nb, 1, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t b = begin; b < end; ++b) walk(b, true);
+  });
 }
 
 TargetScans groupTargetScans(const Scan& scan, std::size_t num_radars, IntakeCounts& intake,
@@ -134,9 +202,11 @@ std::vector<LocalInformation> ExactFusion::evaluate(const std::vector<RadarSite>
   return values(units);
 }
 
-std::vector<LocalInformation> NaivePairsFusion::evaluate(
-    const std::vector<RadarSite>& sites, const BiasModel& model,
-    const TargetScans& target_scans, const VecX& b_lin, JacobianPoint point) const {
+std::vector<LocalInformation> NaivePairsFusion::evaluate(const std::vector<RadarSite>& sites,
+                                                         const BiasModel& model,
+                                                         const TargetScans& target_scans,
+                                                         const VecX& b_lin,
+                                                         JacobianPoint point) const {
   std::map<std::vector<RadarIndex>, LocalInformation> units;
   for (std::size_t t = 0; t < target_scans.size(); ++t) {
     const auto reports = target_scans.reportsOf(t);
@@ -267,7 +337,8 @@ bool NetworkEstimator::linearizationSolve(VecX& b) {
     for (int k = 0; k < kBiasDim; ++k) {
       const int g = biasOffset(r) + k;
       if (c.slot[g] < 0) continue;
-      const double d = has ? row.blocks[static_cast<std::size_t>(it - row.cols.begin())](k, k) : 0.0;
+      const double d =
+          has ? row.blocks[static_cast<std::size_t>(it - row.cols.begin())](k, k) : 0.0;
       dmax = std::max(dmax, (d + c.prior[g]) * s[g] * s[g]);
     }
   }

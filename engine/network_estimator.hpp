@@ -14,8 +14,8 @@
 #include "radreg/engine/bias_model.hpp"
 #include "radreg/engine/estimator.hpp"
 #include "radreg/engine/information.hpp"
-#include "radreg/engine/parallel.hpp"
 #include "radreg/engine/pairwise_estimator.hpp"
+#include "radreg/engine/parallel.hpp"
 #include "radreg/engine/target_scan.hpp"
 
 namespace radreg {
@@ -41,8 +41,18 @@ struct TargetScans {
   void clear();
 };
 
-/// Scratch space of groupTargetScans, reused.
-using GroupingBuffer = SortKeys;
+/// Scratch space of groupTargetScans, reused between scans.
+struct GroupingBuffer {
+  /// (target, radar << 32 | report index): sorting them groups a target's reports by radar.
+  using Key = std::pair<std::uint64_t, std::uint64_t>;
+  struct BucketCount {
+    std::uint32_t scans = 0, reports = 0;
+    std::int64_t used = 0, duplicate = 0, unpaired = 0;
+  };
+  std::vector<Key> keys, sorted;
+  std::vector<std::uint32_t> bucket, bucket_start;
+  std::vector<BucketCount> counts;
+};
 
 /// Turns one scan's target-scans into information at the linearisation point. It returns one
 /// LocalInformation per work unit, sorted by radar set, so that results do not depend on how
@@ -53,8 +63,8 @@ class ScanFusion {
   virtual const char* name() const = 0;
   virtual std::vector<LocalInformation> evaluate(const std::vector<RadarSite>& sites,
                                                  const BiasModel& model,
-                                                 const TargetScans& target_scans,
-                                                 const VecX& b_lin, JacobianPoint point) const = 0;
+                                                 const TargetScans& target_scans, const VecX& b_lin,
+                                                 JacobianPoint point) const = 0;
   /// The schedule of the estimator's other per-scan loops (grouping, merging); serial here.
   virtual const Parallel& parallel() const { return serialParallel(); }
 };
@@ -65,8 +75,7 @@ class ExactFusion final : public ScanFusion {
  public:
   const char* name() const override { return "exact"; }
   std::vector<LocalInformation> evaluate(const std::vector<RadarSite>& sites,
-                                         const BiasModel& model,
-                                         const TargetScans& target_scans,
+                                         const BiasModel& model, const TargetScans& target_scans,
                                          const VecX& b_lin, JacobianPoint point) const override;
 };
 
@@ -77,8 +86,7 @@ class NaivePairsFusion final : public ScanFusion {
  public:
   const char* name() const override { return "naive"; }
   std::vector<LocalInformation> evaluate(const std::vector<RadarSite>& sites,
-                                         const BiasModel& model,
-                                         const TargetScans& target_scans,
+                                         const BiasModel& model, const TargetScans& target_scans,
                                          const VecX& b_lin, JacobianPoint point) const override;
 };
 
@@ -168,7 +176,9 @@ class NetworkEstimator final : public RegistrationEstimator {
 /// Groups a scan's reports into target-scans; counts every report in `intake` as used or
 /// rejected. Reports of a target with two reports of one radar are rejected as duplicates;
 /// a target seen by one radar without a cooperative reference is unpaired.
-/// `out` and `order` are reused between scans; `parallel` sorts.
+/// `out` and `order` are reused between scans. Reports are bucketed by target range, and the
+/// buckets are sorted and grouped as independent tasks on `parallel`; the result is in target
+/// order whatever the schedule.
 void groupTargetScans(const Scan& scan, std::size_t num_radars, IntakeCounts& intake,
                       GroupingBuffer& order, TargetScans& out,
                       const Parallel& parallel = serialParallel());

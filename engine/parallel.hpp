@@ -3,17 +3,10 @@
 // outputs and write them by index, so results do not depend on the schedule.
 #pragma once
 
-#include <algorithm>
 #include <cstddef>
-#include <cstdint>
 #include <functional>
-#include <utility>
-#include <vector>
 
 namespace radreg {
-
-/// Sort keys of the scan grouping: (target, radar << 32 | report index), all distinct.
-using SortKeys = std::vector<std::pair<std::uint64_t, std::uint64_t>>;
 
 class Parallel {
  public:
@@ -25,8 +18,6 @@ class Parallel {
     (void)grain;
     if (n > 0) body(0, n);
   }
-  /// Sorts distinct keys: any correct sort gives the same order.
-  virtual void sort(SortKeys& keys) const { std::sort(keys.begin(), keys.end()); }
 };
 
 /// The serial schedule.

@@ -12,7 +12,7 @@
 namespace radreg {
 namespace {
 template <class T>
-using SmallVec = boost::container::small_vector<T, 6>;
+using SmallVec = boost::container::small_vector<T, 12>;
 }  // namespace
 
 void addTargetScanInformation(const std::vector<RadarSite>& sites, const BiasModel& model,
@@ -69,11 +69,13 @@ void addTargetScanInformation(const std::vector<RadarSite>& sites, const BiasMod
     out.y.segment<kBiasDim>(kBiasDim * i) += HtW * u;  // eta_b
     eta_p += W[i] * u;
   }
-  // Y -= L_bp Lpp^-1 L_bp', y -= L_bp Lpp^-1 eta_p, block by block.
-  const Eigen::LDLT<Mat3> Lpp(info_p);
-  const Vec3 p_hat = Lpp.solve(eta_p);
+  // Y -= L_bp Lpp^-1 L_bp', y -= L_bp Lpp^-1 eta_p, block by block. Lpp is a well-conditioned
+  // 3x3 (the position information): its closed-form inverse avoids Eigen's general
+  // matrix-RHS triangular solves, which dominate at this size.
+  const Mat3 P = info_p.inverse();
+  const Vec3 p_hat = P * eta_p;
   for (int j = 0; j < k; ++j) {
-    const Eigen::Matrix<double, 3, kBiasDim> G = Lpp.solve(L_bp[j].transpose());
+    const Eigen::Matrix<double, 3, kBiasDim> G = P * L_bp[j].transpose();
     for (int i = 0; i < k; ++i)
       out.Y.block<kBiasDim, kBiasDim>(kBiasDim * i, kBiasDim * j).noalias() -= L_bp[i] * G;
     out.y.segment<kBiasDim>(kBiasDim * j) -= L_bp[j] * p_hat;

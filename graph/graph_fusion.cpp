@@ -21,85 +21,138 @@ void TbbParallel::forRange(std::size_t n, std::size_t grain, const RangeBody& bo
                     [&](const tbb::blocked_range<std::size_t>& r) { body(r.begin(), r.end()); });
 }
 
-void TbbParallel::sort(SortKeys& keys) const {
-  if (threads_ == 1)
-    std::sort(keys.begin(), keys.end());
-  else
-    tbb::parallel_sort(keys.begin(), keys.end());
+namespace {
+
+// A unit's target-scans are evaluated in chunks of at most this many, so that one busy radar
+// set does not hold up the schedule; the chunks depend on the data only, not on the threads.
+constexpr std::size_t kChunk = 128;
+
+// Information of target-scans idx[begin, end) of one radar set, summed in that order.
+LocalInformation evaluateChunk(const std::vector<RadarSite>& sites, const BiasModel& model,
+                               const TargetScans& ts, const std::uint32_t* idx, std::size_t count,
+                               const VecX& b_lin, JacobianPoint point) {
+  LocalInformation li;
+  const auto radars = ts.radarsOf(idx[0]);
+  li.radars.assign(radars.begin(), radars.end());
+  const auto n = static_cast<Eigen::Index>(kBiasDim * li.radars.size());
+  li.Y = MatX::Zero(n, n);
+  li.y = VecX::Zero(n);
+  if (li.radars.size() != 2) {
+    for (std::size_t m = 0; m < count; ++m)
+      addTargetScanInformation(sites, model, ts.reportsOf(idx[m]), ts.references[idx[m]], b_lin,
+                               point, li);
+    return li;
+  }
+  // Pairs: the pseudo-measurement (eq. 6) on fixed-size blocks.
+  Mat6 Y = Mat6::Zero();
+  Vec6 y = Vec6::Zero();
+  const Vec6 bl = pairBiases(b_lin, li.radars[0], li.radars[1]);
+  for (std::size_t m = 0; m < count; ++m) {
+    const std::size_t t = idx[m];
+    const auto reports = ts.reportsOf(t);
+    if (ts.references[t]) {  // a cooperative target adds absolute information
+      LocalInformation tmp;
+      tmp.radars = li.radars;
+      tmp.Y = MatX::Zero(n, n);
+      tmp.y = VecX::Zero(n);
+      addTargetScanInformation(sites, model, reports, ts.references[t], b_lin, point, tmp);
+      Y += tmp.Y;
+      y += tmp.y;
+      ++li.measurements;
+      continue;
+    }
+    const PairLinearization lin = linearizePair(sites[li.radars[0]], sites[li.radars[1]], model,
+                                                reports[0]->polar, reports[1]->polar, bl, point);
+    addPseudoMeasurement(lin, bl, Y, y);
+    ++li.measurements;
+  }
+  li.Y = Y;
+  li.y = y;
+  return li;
 }
+
+}  // namespace
 
 std::vector<LocalInformation> GraphFusion::evaluate(const std::vector<RadarSite>& sites,
                                                     const BiasModel& model,
                                                     const TargetScans& target_scans,
                                                     const VecX& b_lin, JacobianPoint point) const {
   // The schedule: target-scans grouped by radar set, units in radar-set order, target-scans
-  // within a unit in target-scan order (a sort on a total order: deterministic).
-  auto less = [&](std::uint32_t i, std::uint32_t j) {
-    const auto a = target_scans.radarsOf(i), b = target_scans.radarsOf(j);
-    if (std::lexicographical_compare(a.begin(), a.end(), b.begin(), b.end())) return true;
-    if (std::lexicographical_compare(b.begin(), b.end(), a.begin(), a.end())) return false;
-    return i < j;
-  };
-  auto same = [&](std::uint32_t i, std::uint32_t j) {
-    const auto a = target_scans.radarsOf(i), b = target_scans.radarsOf(j);
-    return std::equal(a.begin(), a.end(), b.begin(), b.end());
-  };
-  std::vector<std::uint32_t> idx(target_scans.size());
-  for (std::size_t i = 0; i < idx.size(); ++i) idx[i] = static_cast<std::uint32_t>(i);
-  if (threads_ == 1)
-    std::sort(idx.begin(), idx.end(), less);
-  else
-    tbb::parallel_sort(idx.begin(), idx.end(), less);
-  // Unit u holds idx[start[u] .. start[u + 1]).
-  std::vector<std::uint32_t> start;
-  for (std::size_t i = 0; i < idx.size(); ++i)
-    if (i == 0 || !same(idx[i - 1], idx[i])) start.push_back(static_cast<std::uint32_t>(i));
-  start.push_back(static_cast<std::uint32_t>(idx.size()));
-  const std::size_t num_units = start.size() - 1;
-  std::vector<LocalInformation> out(num_units);  // pre-sized, written by index
-
-  auto unit = [&](std::size_t u) {
-    LocalInformation& li = out[u];
-    const auto radars = target_scans.radarsOf(idx[start[u]]);
-    li.radars.assign(radars.begin(), radars.end());
-    const auto n = static_cast<Eigen::Index>(kBiasDim * li.radars.size());
-    li.Y = MatX::Zero(n, n);
-    li.y = VecX::Zero(n);
-    if (li.radars.size() == 2) {
-      Mat6 Y = Mat6::Zero();
-      Vec6 y = Vec6::Zero();
-      const Vec6 bl = pairBiases(b_lin, li.radars[0], li.radars[1]);
-      for (std::uint32_t m = start[u]; m < start[u + 1]; ++m) {
-        const std::size_t t = idx[m];
-        const auto reports = target_scans.reportsOf(t);
-        if (target_scans.references[t]) {  // a cooperative target adds absolute information
-          LocalInformation tmp;
-          tmp.radars = li.radars;
-          tmp.Y = MatX::Zero(n, n);
-          tmp.y = VecX::Zero(n);
-          addTargetScanInformation(sites, model, reports, target_scans.references[t], b_lin,
-                                   point, tmp);
-          Y += tmp.Y;
-          y += tmp.y;
-          ++li.measurements;
-          continue;
+  // within a unit in target-scan order (a sort on a total order: deterministic). A radar set
+  // of up to four radars, each below 65535, packs into one integer whose order is the
+  // lexicographic order of the sets (radar + 1 per 16 bits, 0 past the end).
+  const std::size_t g = target_scans.size();
+  bool packable = true;
+  for (std::size_t i = 0; i < g && packable; ++i) {
+    const auto r = target_scans.radarsOf(i);
+    packable = r.size() <= 4 && r.back() < 65535;
+  }
+  std::vector<std::uint32_t> idx(g);
+  if (packable) {
+    std::vector<std::pair<std::uint64_t, std::uint32_t>> keyed(g);
+    parallel_.forRange(g, 1024, [&](std::size_t begin, std::size_t end) {
+      for (std::size_t i = begin; i < end; ++i) {
+        std::uint64_t key = 0;
+        int shift = 48;
+        for (RadarIndex r : target_scans.radarsOf(i)) {
+          key |= static_cast<std::uint64_t>(r + 1) << shift;
+          shift -= 16;
         }
-        const PairLinearization lin =
-            linearizePair(sites[li.radars[0]], sites[li.radars[1]], model, reports[0]->polar,
-                          reports[1]->polar, bl, point);
-        addPseudoMeasurement(lin, bl, Y, y);
-        ++li.measurements;
+        keyed[i] = {key, static_cast<std::uint32_t>(i)};
       }
-      li.Y = Y;
-      li.y = y;
-    } else {
-      for (std::uint32_t m = start[u]; m < start[u + 1]; ++m)
-        addTargetScanInformation(sites, model, target_scans.reportsOf(idx[m]),
-                                 target_scans.references[idx[m]], b_lin, point, li);
+    });
+    if (threads_ == 1)
+      std::sort(keyed.begin(), keyed.end());
+    else
+      tbb::parallel_sort(keyed.begin(), keyed.end());
+    for (std::size_t i = 0; i < g; ++i) idx[i] = keyed[i].second;
+  } else {
+    auto less = [&](std::uint32_t i, std::uint32_t j) {
+      const auto a = target_scans.radarsOf(i), b = target_scans.radarsOf(j);
+      if (std::lexicographical_compare(a.begin(), a.end(), b.begin(), b.end())) return true;
+      if (std::lexicographical_compare(b.begin(), b.end(), a.begin(), a.end())) return false;
+      return i < j;
+    };
+    for (std::size_t i = 0; i < g; ++i) idx[i] = static_cast<std::uint32_t>(i);
+    if (threads_ == 1)
+      std::sort(idx.begin(), idx.end(), less);
+    else
+      tbb::parallel_sort(idx.begin(), idx.end(), less);
+  }
+  // Unit u holds idx[start[u] .. start[u + 1]); its chunks are chunk_unit[c] == u.
+  std::vector<std::uint32_t> start, chunk_begin, chunk_unit;
+  for (std::size_t i = 0; i < g; ++i) {
+    const bool new_unit = i == 0 || !std::ranges::equal(target_scans.radarsOf(idx[i - 1]),
+                                                        target_scans.radarsOf(idx[i]));
+    if (new_unit) start.push_back(static_cast<std::uint32_t>(i));
+    if (new_unit || i - chunk_begin.back() == kChunk) {
+      chunk_begin.push_back(static_cast<std::uint32_t>(i));
+      chunk_unit.push_back(static_cast<std::uint32_t>(start.size() - 1));
     }
-  };
-  parallel_.forRange(num_units, 1, [&](std::size_t begin, std::size_t end) {
-    for (std::size_t u = begin; u < end; ++u) unit(u);
+  }
+  start.push_back(static_cast<std::uint32_t>(g));
+  chunk_begin.push_back(static_cast<std::uint32_t>(g));
+  const std::size_t num_units = start.size() - 1, num_chunks = chunk_unit.size();
+  std::vector<LocalInformation> chunks(num_chunks);  // pre-sized, written by index
+  parallel_.forRange(num_chunks, 1, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t c = begin; c < end; ++c)
+      chunks[c] = evaluateChunk(sites, model, target_scans, idx.data() + chunk_begin[c],
+                                chunk_begin[c + 1] - chunk_begin[c], b_lin, point);
+  });
+  // Each unit sums its chunks in order. first_chunk[u]: the unit's first chunk.
+  std::vector<std::uint32_t> first_chunk(num_units + 1, static_cast<std::uint32_t>(num_chunks));
+  for (std::size_t c = num_chunks; c-- > 0;)
+    first_chunk[chunk_unit[c]] = static_cast<std::uint32_t>(c);
+  std::vector<LocalInformation> out(num_units);
+  parallel_.forRange(num_units, 16, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t u = begin; u < end; ++u) {
+      out[u] = std::move(chunks[first_chunk[u]]);
+      for (std::size_t c = first_chunk[u] + 1; c < first_chunk[u + 1]; ++c) {
+        out[u].Y += chunks[c].Y;
+        out[u].y += chunks[c].y;
+        out[u].measurements += chunks[c].measurements;
+      }
+    }
   });
   return out;
 }

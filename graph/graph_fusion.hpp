@@ -7,13 +7,11 @@
 
 namespace radreg::graph {
 
-/// oneTBB's parallel_for and parallel_sort in the current task arena; `threads == 1` is the
-/// serial path.
+/// oneTBB's parallel_for in the current task arena; `threads == 1` is the serial path.
 class TbbParallel final : public Parallel {
  public:
   explicit TbbParallel(int threads = 0) : threads_(threads) {}
   void forRange(std::size_t n, std::size_t grain, const RangeBody& body) const override;
-  void sort(SortKeys& keys) const override;
 
  private:
   int threads_;
@@ -27,8 +25,7 @@ class GraphFusion final : public ScanFusion {
   /// Pair units use the pseudo-measurement (eqs. 5-7); clique units and cooperative targets
   /// the Schur complement of the position (eq. 13), so that no target-scan is over-counted.
   std::vector<LocalInformation> evaluate(const std::vector<RadarSite>& sites,
-                                         const BiasModel& model,
-                                         const TargetScans& target_scans,
+                                         const BiasModel& model, const TargetScans& target_scans,
                                          const VecX& b_lin, JacobianPoint point) const override;
   /// oneTBB loops and sorts for the estimator's grouping and merging (serial for 1 thread).
   const Parallel& parallel() const override { return parallel_; }

@@ -47,7 +47,8 @@ TEST(TargetScan, TwoRadarsEqualThePseudoMeasurement) {
   const VecX b_lin = 0.5 * b;
   for (JacobianPoint point : {JacobianPoint::kFused, JacobianPoint::kMeasured}) {
     LocalInformation li = emptyLocal({0, 1});
-    addTargetScanInformation(sites, kModel, std::vector<const Report*>{&reps[0], &reps[1]}, std::nullopt, b_lin, point, li);
+    addTargetScanInformation(sites, kModel, std::vector<const Report*>{&reps[0], &reps[1]},
+                             std::nullopt, b_lin, point, li);
     Vec6 bl;
     bl << b_lin.head<3>(), b_lin.segment<3>(3);
     const PairLinearization lin =
@@ -68,8 +69,7 @@ TEST(TargetScan, ThreeRadarsEqualTheJointSolutionWithPositionEliminated) {
   const auto reps = reportsOf(sites, Vec3(10000, 60000, 5000), b);
   LocalInformation li = emptyLocal({0, 1, 2});
   addTargetScanInformation(sites, kModel, std::vector<const Report*>{&reps[0], &reps[1], &reps[2]},
-                           std::nullopt, b,
-                           JacobianPoint::kMeasured, li);
+                           std::nullopt, b, JacobianPoint::kMeasured, li);
   MatX F = MatX::Zero(12, 12);
   for (int i = 0; i < 3; ++i) {
     Mat3 J;
@@ -98,8 +98,8 @@ TEST(TargetScan, CooperativeReferenceMakesOneRadarObservable) {
   const Vec3 p(10000, 60000, 5000);
   const auto reps = reportsOf(sites, p, b);
   LocalInformation li = emptyLocal({0});
-  addTargetScanInformation(sites, kModel, std::vector<const Report*>{&reps[0]}, ReferencePosition{p, 30.0}, b,
-                           JacobianPoint::kFused, li);
+  addTargetScanInformation(sites, kModel, std::vector<const Report*>{&reps[0]},
+                           ReferencePosition{p, 30.0}, b, JacobianPoint::kFused, li);
   Eigen::SelfAdjointEigenSolver<MatX> eig(li.Y);
   EXPECT_GT(eig.eigenvalues()[0], 0.0);  // all three biases of radar A seen
 }

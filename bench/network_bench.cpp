@@ -1,7 +1,7 @@
 // Scalability of network registration: time per scan of the update and fusion (graph path) on
 // grids of M radars with T targets, on 1 and 2 threads; prints the table, the speed-up and the
 // log-log slope of cost against the number of (radar, target) observations, all measured in
-// this one run (medians of `--reps` repetitions).
+// this one run (medians of `--reps` repetitions, 1 and 2 threads alternating).
 #include <oneapi/tbb/task_arena.h>
 
 #include <algorithm>
@@ -28,36 +28,31 @@ double median(std::vector<double> v) {
 }
 
 // Seconds per scan of feeding every scan of `run` to a fresh graph-fusion network estimator.
-double secondsPerScan(const sim::Scenario& sc, const sim::SimulatedRun& run, int threads,
-                      int reps) {
+double secondsPerScan(const sim::Scenario& sc, const sim::SimulatedRun& run, int threads) {
   const auto model = std::make_shared<const AdditivePolarBias>();
   const auto fusion = std::make_shared<const graph::GraphFusion>(threads == 1 ? 1 : 0);
-  std::vector<double> times;
-  for (int r = 0; r < reps; ++r) {
-    tbb::task_arena arena(threads);
-    double secs = 0.0;
-    arena.execute([&] {
-      NetworkEstimator est(sc.sites(), model, fusion);
-      // The first two thirds converge the linearisation point (iterated updates, frequent
-      // re-solves); the last third is the steady state that is timed.
-      const std::size_t warm = 2 * run.scans.size() / 3;
-      for (std::size_t k = 0; k < warm; ++k) est.addScan(run.scans[k]);
-      const auto t0 = std::chrono::steady_clock::now();
-      for (std::size_t k = warm; k < run.scans.size(); ++k) est.addScan(run.scans[k]);
-      const auto t1 = std::chrono::steady_clock::now();
-      if (est.linearizationPoint().size() == 0) std::abort();
-      secs = std::chrono::duration<double>(t1 - t0).count() /
-             static_cast<double>(run.scans.size() - warm);
-    });
-    times.push_back(secs);
-  }
-  return median(times);
+  tbb::task_arena arena(threads);
+  double secs = 0.0;
+  arena.execute([&] {
+    NetworkEstimator est(sc.sites(), model, fusion);
+    // The first two thirds converge the linearisation point (iterated updates, frequent
+    // re-solves); the last third is the steady state that is timed.
+    const std::size_t warm = 2 * run.scans.size() / 3;
+    for (std::size_t k = 0; k < warm; ++k) est.addScan(run.scans[k]);
+    const auto t0 = std::chrono::steady_clock::now();
+    for (std::size_t k = warm; k < run.scans.size(); ++k) est.addScan(run.scans[k]);
+    const auto t1 = std::chrono::steady_clock::now();
+    if (est.linearizationPoint().size() == 0) std::abort();
+    secs = std::chrono::duration<double>(t1 - t0).count() /
+           static_cast<double>(run.scans.size() - warm);
+  });
+  return secs;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  int reps = 3, scans = 30;
+  int reps = 5, scans = 30;
   std::vector<int> Ms = {16, 64, 256}, Ts = {500, 2000, 8000};
   for (int i = 1; i < argc; ++i) {
     if (!std::strcmp(argv[i], "--reps") && i + 1 < argc)
@@ -88,8 +83,13 @@ int main(int argc, char** argv) {
       double obs = 0.0;
       for (const Scan& s : run.scans) obs += static_cast<double>(s.reports.size());
       obs /= static_cast<double>(run.scans.size());
-      const double t1 = secondsPerScan(sc, run, 1, reps);
-      const double t2 = secondsPerScan(sc, run, 2, reps);
+      // 1 and 2 threads alternate, so that a slow spell of the shared machine hits both.
+      std::vector<double> one, two;
+      for (int r = 0; r < reps; ++r) {
+        one.push_back(secondsPerScan(sc, run, 1));
+        two.push_back(secondsPerScan(sc, run, 2));
+      }
+      const double t1 = median(one), t2 = median(two);
       std::printf("%6d %6d %14.0f %14.2f %14.2f %8.2fx\n", M, T, obs, 1e3 * t1, 1e3 * t2, t1 / t2);
       std::fflush(stdout);
       log_obs.push_back(std::log(obs));

@@ -309,6 +309,9 @@ struct NetworkEstimator::SolveCache {
   Eigen::SparseMatrix<double> A;
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt;
   std::uint64_t analyzed_version = ~std::uint64_t{0};
+  bool factorized = false;  // ldlt holds a factorisation usable as a preconditioner
+  bool refresh = false;     // the last iterative solve was slow: factorise next time
+  VecX full_in, full_out;   // scratch of the product
 };
 
 NetworkEstimator::NetworkEstimator(NetworkEstimator&&) noexcept = default;
@@ -343,12 +346,25 @@ bool NetworkEstimator::linearizationSolve(VecX& b) {
     }
   }
   if (!(dmax > 0.0)) return false;
-  // The lower triangle (SimplicialLDLT reads only it), with every diagonal entry present so
-  // that the pattern depends on the blocks only.
+  const double ridge = 1e-9 * dmax;
+  const int n = info_.dim();
+  VecX rhs(c.size);
+  for (int i = 0; i < n; ++i)
+    if (c.slot[i] >= 0) rhs[c.slot[i]] = s[i] * info_.y()[i];
+  auto finish = [&](const VecX& x) {
+    b = VecX::Zero(n);
+    for (int i = 0; i < n; ++i)
+      if (c.slot[i] >= 0) b[i] = s[i] * x[c.slot[i]];
+    return b.allFinite();
+  };
+  VecX x;
+  if (c.factorized && !c.refresh && iterativeSolve(rhs, ridge, b_lin_, c, x)) return finish(x);
+  // Factorise: the lower triangle (SimplicialLDLT reads only it), with every diagonal entry
+  // present so that the pattern depends on the blocks only.
   c.triplets.clear();
-  for (int i = 0; i < info_.dim(); ++i)
+  for (int i = 0; i < n; ++i)
     if (c.slot[i] >= 0)
-      c.triplets.emplace_back(c.slot[i], c.slot[i], c.prior[i] * s[i] * s[i] + 1e-9 * dmax);
+      c.triplets.emplace_back(c.slot[i], c.slot[i], c.prior[i] * s[i] * s[i] + ridge);
   for (int ra = 0; ra < radars; ++ra) {
     const auto& row = info_.row(ra);
     for (std::size_t bi = 0; bi < row.cols.size() && row.cols[bi] <= ra; ++bi) {
@@ -369,15 +385,67 @@ bool NetworkEstimator::linearizationSolve(VecX& b) {
     c.analyzed_version = info_.patternVersion();
   }
   c.ldlt.factorize(c.A);
-  if (c.ldlt.info() != Eigen::Success) return false;
-  VecX rhs(c.size);
-  for (int i = 0; i < info_.dim(); ++i)
-    if (c.slot[i] >= 0) rhs[c.slot[i]] = s[i] * info_.y()[i];
-  const VecX x = c.ldlt.solve(rhs);
-  b = VecX::Zero(info_.dim());
-  for (int i = 0; i < info_.dim(); ++i)
-    if (c.slot[i] >= 0) b[i] = s[i] * x[c.slot[i]];
-  return b.allFinite();
+  c.factorized = c.ldlt.info() == Eigen::Success;
+  c.refresh = false;
+  if (!c.factorized) return false;
+  return finish(c.ldlt.solve(rhs));
+}
+
+bool NetworkEstimator::iterativeSolve(const VecX& rhs, double ridge, const VecX& start,
+                                      SolveCache& c, VecX& x) const {
+  // Preconditioned conjugate gradients on the normalised system, preconditioned by the last
+  // factorisation and started at the current linearisation point. Between solves the
+  // information grows by about relinearize_growth, so the old factor is a close inverse and a
+  // few iterations reach the direct solution; the product uses the blocks directly.
+  const int n = info_.dim(), m = c.size;
+  const VecX& s = c.scale;
+  auto product = [&](const VecX& v, VecX& out) {  // out = A v, reduced coordinates
+    c.full_in.setZero(n);
+    for (int i = 0; i < n; ++i)
+      if (c.slot[i] >= 0) c.full_in[i] = s[i] * v[c.slot[i]];
+    c.full_out.setZero(n);
+    for (int ra = 0; ra < info_.numRadars(); ++ra) {
+      const auto& row = info_.row(ra);
+      Vec3 acc = Vec3::Zero();
+      for (std::size_t bi = 0; bi < row.cols.size(); ++bi)
+        acc += row.blocks[bi] * c.full_in.segment<kBiasDim>(biasOffset(row.cols[bi]));
+      c.full_out.segment<kBiasDim>(biasOffset(ra)) = acc;
+    }
+    out.resize(m);
+    for (int i = 0; i < n; ++i)
+      if (c.slot[i] >= 0)
+        out[c.slot[i]] = s[i] * c.full_out[i] + (c.prior[i] * s[i] * s[i] + ridge) * v[c.slot[i]];
+  };
+  x.resize(m);
+  for (int i = 0; i < n; ++i)
+    if (c.slot[i] >= 0) x[c.slot[i]] = start[i] / s[i];
+  VecX r, Ap;
+  product(x, Ap);
+  r = rhs - Ap;
+  // Converged when the error's energy norm (r' P r, P ~ A^-1) is 1e-10 of the solution's
+  // (rhs' P rhs): that bounds the error along the weakest (gauge) directions as well.
+  const double target = 1e-20 * rhs.dot(c.ldlt.solve(rhs));
+  VecX z = c.ldlt.solve(r);
+  double rz = r.dot(z);
+  VecX p = z;
+  constexpr int kMaxIterations = 20, kSlow = 8;
+  int it = 0;
+  while (rz > target && it < kMaxIterations) {
+    ++it;
+    product(p, Ap);
+    const double pAp = p.dot(Ap);
+    if (!(pAp > 0.0)) return false;
+    const double alpha = rz / pAp;
+    x += alpha * p;
+    r -= alpha * Ap;
+    z = c.ldlt.solve(r);
+    const double rz_new = r.dot(z);
+    p = z + (rz_new / rz) * p;
+    rz = rz_new;
+  }
+  if (!(rz <= target)) return false;
+  c.refresh = it > kSlow;
+  return true;
 }
 
 void NetworkEstimator::addScan(const Scan& scan) {

@@ -155,6 +155,10 @@ class NetworkEstimator final : public RegistrationEstimator {
   /// blocks; the symbolic analysis is kept while the block pattern stays. The full
   /// observability analysis is left to estimate(). Returns false without information.
   bool linearizationSolve(VecX& b);
+  /// The same by conjugate gradients preconditioned with the last factorisation; false if it
+  /// does not converge (the caller then factorises).
+  bool iterativeSolve(const VecX& rhs, double ridge, const VecX& start, SolveCache& c,
+                      VecX& x) const;
   /// Adds a scan's units into the per-radar-set totals.
   void accumulateUnits(std::vector<LocalInformation>& units);
 

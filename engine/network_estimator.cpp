@@ -26,45 +26,87 @@ void TargetScans::clear() {
 void groupTargetScans(const Scan& scan, std::size_t num_radars, IntakeCounts& intake,
                       GroupingBuffer& buf, TargetScans& out, const Parallel& parallel) {
   out.clear();
-  auto& keys = buf.keys;
-  keys.clear();
-  keys.reserve(scan.reports.size());
-  std::uint64_t lo = std::numeric_limits<std::uint64_t>::max(), hi = 0;
-  for (std::size_t i = 0; i < scan.reports.size(); ++i) {
-    const Report& rep = scan.reports[i];
-    ++intake.received;
-    if (rep.radar < 0 || static_cast<std::size_t>(rep.radar) >= num_radars) {
-      ++intake.rejected_unknown_radar;
-    } else if (!rep.polar.allFinite() || !(rep.polar[kRange] > 0.0)) {
-      ++intake.rejected_invalid;
-    } else {
-      // Packed so that the sort compares plain integers: by target, then radar, then index.
-      keys.emplace_back(rep.target, (static_cast<std::uint64_t>(rep.radar) << 32) | i);
-      lo = std::min(lo, rep.target);
-      hi = std::max(hi, rep.target);
+  // Blocks of reports are the tasks of the first passes; like the buckets below, they depend
+  // on the data only.
+  constexpr std::size_t kBlock = 4096;
+  constexpr std::uint32_t kRejected = ~std::uint32_t{0};
+  const std::size_t nr = scan.reports.size();
+  const std::size_t nblk = (nr + kBlock - 1) / kBlock;
+  struct BlockStat {
+    std::int64_t unknown = 0, invalid = 0;
+    std::uint64_t lo = std::numeric_limits<std::uint64_t>::max(), hi = 0;
+  };
+  std::vector<BlockStat> stats(nblk);
+  buf.bucket.resize(nr);  // per report: its bucket, or kRejected
+  parallel.forRange(nblk, 1, [&](std::size_t b0, std::size_t b1) {
+    for (std::size_t blk = b0; blk < b1; ++blk) {
+      BlockStat& st = stats[blk];
+      for (std::size_t i = blk * kBlock; i < std::min(nr, (blk + 1) * kBlock); ++i) {
+        const Report& rep = scan.reports[i];
+        buf.bucket[i] = kRejected;
+        if (rep.radar < 0 || static_cast<std::size_t>(rep.radar) >= num_radars) {
+          ++st.unknown;
+        } else if (!rep.polar.allFinite() || !(rep.polar[kRange] > 0.0)) {
+          ++st.invalid;
+        } else {
+          buf.bucket[i] = 0;
+          st.lo = std::min(st.lo, rep.target);
+          st.hi = std::max(st.hi, rep.target);
+        }
+      }
     }
+  });
+  std::uint64_t lo = std::numeric_limits<std::uint64_t>::max(), hi = 0;
+  intake.received += static_cast<std::int64_t>(nr);
+  std::int64_t rejected = 0;
+  for (const BlockStat& st : stats) {
+    intake.rejected_unknown_radar += st.unknown;
+    intake.rejected_invalid += st.invalid;
+    rejected += st.unknown + st.invalid;
+    lo = std::min(lo, st.lo);
+    hi = std::max(hi, st.hi);
   }
-  const std::size_t nk = keys.size();
+  const std::size_t nk = nr - static_cast<std::size_t>(rejected);
   if (nk == 0) return;
   // Buckets by target range: the bucket is non-decreasing in the target and a target never
-  // spans two buckets, so the sorted buckets concatenate to the sorted keys. Their number
-  // depends on the data only.
+  // spans two buckets, so the sorted buckets concatenate to the sorted keys.
   const std::size_t nb = std::clamp<std::size_t>(nk / 512, 1, 4096);
   const double width = (static_cast<double>(hi - lo) + 1.0) / static_cast<double>(nb);
-  buf.bucket.resize(nk);
+  // Counts per (block, bucket), then positions in (bucket, block) order, so that each bucket
+  // keeps the scan order of its reports; then every block scatters its own keys.
+  std::vector<std::uint32_t> pos(nblk * nb, 0);
+  parallel.forRange(nblk, 1, [&](std::size_t b0, std::size_t b1) {
+    for (std::size_t blk = b0; blk < b1; ++blk)
+      for (std::size_t i = blk * kBlock; i < std::min(nr, (blk + 1) * kBlock); ++i) {
+        if (buf.bucket[i] == kRejected) continue;
+        const double x = static_cast<double>(scan.reports[i].target - lo) / width;
+        const auto b = std::min(nb - 1, static_cast<std::size_t>(x));
+        buf.bucket[i] = static_cast<std::uint32_t>(b);
+        ++pos[blk * nb + b];
+      }
+  });
   buf.bucket_start.assign(nb + 1, 0);
-  for (std::size_t k = 0; k < nk; ++k) {
-    const auto b =
-        std::min(nb - 1, static_cast<std::size_t>(static_cast<double>(keys[k].first - lo) / width));
-    buf.bucket[k] = static_cast<std::uint32_t>(b);
-    ++buf.bucket_start[b + 1];
+  std::uint32_t at = 0;
+  for (std::size_t b = 0; b < nb; ++b) {
+    buf.bucket_start[b] = at;
+    for (std::size_t blk = 0; blk < nblk; ++blk) {
+      const std::uint32_t count = pos[blk * nb + b];
+      pos[blk * nb + b] = at;
+      at += count;
+    }
   }
-  for (std::size_t b = 0; b < nb; ++b) buf.bucket_start[b + 1] += buf.bucket_start[b];
+  buf.bucket_start[nb] = at;
   buf.sorted.resize(nk);
-  {
-    std::vector<std::uint32_t> next(buf.bucket_start.begin(), buf.bucket_start.end() - 1);
-    for (std::size_t k = 0; k < nk; ++k) buf.sorted[next[buf.bucket[k]]++] = keys[k];
-  }
+  parallel.forRange(nblk, 1, [&](std::size_t b0, std::size_t b1) {
+    for (std::size_t blk = b0; blk < b1; ++blk)
+      for (std::size_t i = blk * kBlock; i < std::min(nr, (blk + 1) * kBlock); ++i) {
+        if (buf.bucket[i] == kRejected) continue;
+        const Report& rep = scan.reports[i];
+        // Packed so that the sort compares plain integers: by target, radar, then index.
+        buf.sorted[pos[blk * nb + buf.bucket[i]]++] = {
+            rep.target, (static_cast<std::uint64_t>(rep.radar) << 32) | i};
+      }
+  });
   auto index = [](std::uint64_t packed) {
     return static_cast<std::size_t>(packed & 0xffffffffULL);
   };

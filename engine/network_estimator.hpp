@@ -49,14 +49,14 @@ struct GroupingBuffer {
     std::uint32_t scans = 0, reports = 0;
     std::int64_t used = 0, duplicate = 0, unpaired = 0;
   };
-  std::vector<Key> keys, sorted;
+  std::vector<Key> sorted;
   std::vector<std::uint32_t> bucket, bucket_start;
   std::vector<BucketCount> counts;
 };
 
 /// Turns one scan's target-scans into information at the linearisation point. It returns one
-/// LocalInformation per work unit, sorted by radar set, so that results do not depend on how
-/// the work was scheduled.
+/// LocalInformation per work unit (radar set), in an order that depends on the data only, so
+/// that results do not depend on how the work was scheduled.
 class ScanFusion {
  public:
   virtual ~ScanFusion() = default;

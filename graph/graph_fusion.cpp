@@ -77,47 +77,59 @@ std::vector<LocalInformation> GraphFusion::evaluate(const std::vector<RadarSite>
                                                     const BiasModel& model,
                                                     const TargetScans& target_scans,
                                                     const VecX& b_lin, JacobianPoint point) const {
-  // The schedule: target-scans grouped by radar set, units in radar-set order, target-scans
-  // within a unit in target-scan order (a sort on a total order: deterministic). A radar set
-  // of up to four radars, each below 65535, packs into one integer whose order is the
-  // lexicographic order of the sets (radar + 1 per 16 bits, 0 past the end).
+  // The schedule: target-scans grouped by radar set, units in the order of their keys,
+  // target-scans within a unit in target-scan order (a sort on a total order that depends on
+  // the data only: deterministic).
   const std::size_t g = target_scans.size();
+  // One integer key per radar set. Sets of up to four radars, each below 65535, pack exactly
+  // (radar + 1 per 16 bits, 0 past the end: the key order is the sets' lexicographic order);
+  // larger sets are hashed, and a collision of two sets, caught below, falls back to
+  // comparing the sets themselves.
   bool packable = true;
   for (std::size_t i = 0; i < g && packable; ++i) {
     const auto r = target_scans.radarsOf(i);
     packable = r.size() <= 4 && r.back() < 65535;
   }
-  std::vector<std::uint32_t> idx(g);
-  if (packable) {
-    std::vector<std::pair<std::uint64_t, std::uint32_t>> keyed(g);
-    parallel_.forRange(g, 1024, [&](std::size_t begin, std::size_t end) {
-      for (std::size_t i = begin; i < end; ++i) {
-        std::uint64_t key = 0;
+  std::vector<std::pair<std::uint64_t, std::uint32_t>> keyed(g);
+  parallel_.forRange(g, 1024, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t i = begin; i < end; ++i) {
+      std::uint64_t key = 0;
+      if (packable) {
         int shift = 48;
         for (RadarIndex r : target_scans.radarsOf(i)) {
           key |= static_cast<std::uint64_t>(r + 1) << shift;
           shift -= 16;
         }
-        keyed[i] = {key, static_cast<std::uint32_t>(i)};
+      } else {
+        key = 0xcbf29ce484222325ULL;  // FNV-1a over the radar indices, then a final mix
+        for (RadarIndex r : target_scans.radarsOf(i))
+          key = (key ^ static_cast<std::uint32_t>(r)) * 0x100000001b3ULL;
+        key ^= key >> 33;
+        key *= 0xff51afd7ed558ccdULL;
+        key ^= key >> 33;
       }
-    });
-    if (threads_ == 1)
-      std::sort(keyed.begin(), keyed.end());
-    else
-      tbb::parallel_sort(keyed.begin(), keyed.end());
-    for (std::size_t i = 0; i < g; ++i) idx[i] = keyed[i].second;
-  } else {
+      keyed[i] = {key, static_cast<std::uint32_t>(i)};
+    }
+  });
+  if (threads_ == 1)
+    std::sort(keyed.begin(), keyed.end());
+  else
+    tbb::parallel_sort(keyed.begin(), keyed.end());
+  std::vector<std::uint32_t> idx(g);
+  for (std::size_t i = 0; i < g; ++i) idx[i] = keyed[i].second;
+  bool collision = false;
+  for (std::size_t i = 1; i < g && !collision; ++i)
+    collision =
+        keyed[i].first == keyed[i - 1].first &&
+        !std::ranges::equal(target_scans.radarsOf(idx[i - 1]), target_scans.radarsOf(idx[i]));
+  if (collision) {
     auto less = [&](std::uint32_t i, std::uint32_t j) {
       const auto a = target_scans.radarsOf(i), b = target_scans.radarsOf(j);
       if (std::lexicographical_compare(a.begin(), a.end(), b.begin(), b.end())) return true;
       if (std::lexicographical_compare(b.begin(), b.end(), a.begin(), a.end())) return false;
       return i < j;
     };
-    for (std::size_t i = 0; i < g; ++i) idx[i] = static_cast<std::uint32_t>(i);
-    if (threads_ == 1)
-      std::sort(idx.begin(), idx.end(), less);
-    else
-      tbb::parallel_sort(idx.begin(), idx.end(), less);
+    std::sort(idx.begin(), idx.end(), less);
   }
   // Unit u holds idx[start[u] .. start[u + 1]); its chunks are chunk_unit[c] == u.
   std::vector<std::uint32_t> start, chunk_begin, chunk_unit;

@@ -1,6 +1,7 @@
 // The production fusion path: one scan's target-scans are split into work units by the set of
 // radars that see them (an edge of the radar-pair graph, or a clique where three or more
-// radars see the target), evaluated in parallel on oneTBB, and returned in radar-set order.
+// radars see the target), evaluated in parallel on oneTBB, and returned in the order of their
+// radar-set keys.
 #pragma once
 
 #include "radreg/engine/network_estimator.hpp"

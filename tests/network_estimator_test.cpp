@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <map>
+#include <random>
+
 #include "radreg/engine/error.hpp"
 #include "radreg/sim/scenario_io.hpp"
 #include "radreg/sim/simulator.hpp"
@@ -100,6 +103,72 @@ TEST(NetworkEstimator, GroupingCountsEveryReport) {
   EXPECT_EQ(c.rejected_duplicate, 3);
   EXPECT_EQ(c.rejected_unknown_radar, 1);
   EXPECT_EQ(c.rejected_invalid, 1);
+  EXPECT_EQ(c.used + c.rejected(), c.received);
+}
+
+// A large scan (many buckets and blocks) grouped against a plain map-based reference.
+Scan largeScan(std::mt19937_64& rng, std::size_t n) {
+  Scan scan;
+  std::uniform_int_distribution<std::uint64_t> target(0, 4000);
+  std::uniform_int_distribution<int> radar(0, 9);
+  for (std::size_t i = 0; i < n; ++i) {
+    std::uint64_t t = target(rng);
+    if (t % 97 == 0) t += 1ULL << 40;                    // a wide, uneven target range
+    const double range = i % 501 == 0 ? -1.0 : 50000.0;  // some invalid
+    scan.reports.push_back({radar(rng), t, Vec3(range, 0.1, 0.05)});
+  }
+  scan.references.push_back({5ULL, Vec3(1000, 2000, 3000), 30.0});
+  return scan;
+}
+
+TEST(NetworkEstimator, GroupingMatchesAPlainReferenceOnALargeScan) {
+  std::mt19937_64 rng(11);
+  const Scan scan = largeScan(rng, 30000);
+  IntakeCounts c;
+  GroupingBuffer buf;
+  const TargetScans ts = groupTargetScans(scan, 10, c, buf);
+  // Reference: reports by target, then radar; a radar twice makes the target a duplicate.
+  std::map<std::uint64_t, std::vector<std::pair<RadarIndex, std::size_t>>> by_target;
+  std::int64_t invalid = 0;
+  for (std::size_t i = 0; i < scan.reports.size(); ++i) {
+    if (!(scan.reports[i].polar[kRange] > 0.0)) {
+      ++invalid;
+      continue;
+    }
+    by_target[scan.reports[i].target].emplace_back(scan.reports[i].radar, i);
+  }
+  std::size_t k = 0;
+  std::int64_t used = 0, duplicate = 0, unpaired = 0;
+  for (auto& [t, reps] : by_target) {
+    std::sort(reps.begin(), reps.end());
+    bool dup = false;
+    for (std::size_t i = 1; i < reps.size(); ++i) dup = dup || reps[i].first == reps[i - 1].first;
+    const auto size = static_cast<std::int64_t>(reps.size());
+    if (dup) {
+      duplicate += size;
+      continue;
+    }
+    if (reps.size() < 2 && t != 5) {
+      unpaired += size;
+      continue;
+    }
+    used += size;
+    ASSERT_LT(k, ts.size());
+    EXPECT_EQ(ts.targets[k], t);
+    EXPECT_EQ(ts.references[k].has_value(), t == 5);
+    const auto got = ts.reportsOf(k);
+    ASSERT_EQ(got.size(), reps.size()) << "target " << t;
+    for (std::size_t i = 0; i < reps.size(); ++i) {
+      EXPECT_EQ(got[i], &scan.reports[reps[i].second]);
+      EXPECT_EQ(ts.radarsOf(k)[i], reps[i].first);
+    }
+    ++k;
+  }
+  EXPECT_EQ(k, ts.size());
+  EXPECT_EQ(c.used, used);
+  EXPECT_EQ(c.rejected_duplicate, duplicate);
+  EXPECT_EQ(c.rejected_unpaired, unpaired);
+  EXPECT_EQ(c.rejected_invalid, invalid);
   EXPECT_EQ(c.used + c.rejected(), c.received);
 }
 

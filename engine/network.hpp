@@ -23,6 +23,9 @@ struct Report {
   RadarIndex radar = 0;
   std::uint64_t target = 0;
   Vec3 polar = Vec3::Zero();  ///< range m, azimuth rad (North, clockwise), elevation rad.
+  /// Noise beyond the sensor's own, isotropic in ENU (m): for a report moved to another time
+  /// of validity, the prediction's uncertainty. 0 for a raw report.
+  double extra_sigma_m = 0.0;
 };
 
 /// A cooperative target's own position report (ADS-B-like) at the scan time, labelled like

@@ -258,7 +258,8 @@ std::vector<LocalInformation> NaivePairsFusion::evaluate(const std::vector<Radar
         const Report& b = *reports[j];
         const Vec6 bl = pairBiases(b_lin, a.radar, b.radar);
         const PairLinearization lin =
-            linearizePair(sites[a.radar], sites[b.radar], model, a.polar, b.polar, bl, point);
+            linearizePair(sites[a.radar], sites[b.radar], model, a.polar, b.polar, bl, point, true,
+                          a.extra_sigma_m * a.extra_sigma_m, b.extra_sigma_m * b.extra_sigma_m);
         LocalInformation& u = unitFor(units, {a.radar, b.radar});
         addPseudoMeasurement(lin, bl, u.Y, u.y);
         ++u.measurements;

@@ -49,7 +49,8 @@ PairwiseEstimator::PairwiseEstimator(std::vector<RadarSite> sites,
 
 PairLinearization linearizePair(const RadarSite& sa, const RadarSite& sb, const BiasModel& model,
                                 const Vec3& polar_a, const Vec3& polar_b, const Vec6& b_lin,
-                                JacobianPoint point, bool unbiased_conversion) {
+                                JacobianPoint point, bool unbiased_conversion,
+                                double extra_var_a, double extra_var_b) {
   // Eq. 4: converted, bias-corrected reports at the linearisation point.
   Mat3B J_ca_b, J_cb_b;
   const Vec3 ca = model.correct(polar_a, b_lin.head<kBiasDim>(), &J_ca_b);
@@ -59,16 +60,17 @@ PairLinearization linearizePair(const RadarSite& sa, const RadarSite& sb, const 
                                                      : enuFromPolar(ca, &Ja));
   const Vec3 pb = sb.position + (unbiased_conversion ? unbiasedEnuFromPolar(cb, sb.sigma, &Jb)
                                                      : enuFromPolar(cb, &Jb));
-  Mat3 Ra = convertedCovariance(Ja, sa.sigma);
-  Mat3 Rb = convertedCovariance(Jb, sb.sigma);
+  const Mat3 Ea = extra_var_a * Mat3::Identity(), Eb = extra_var_b * Mat3::Identity();
+  Mat3 Ra = convertedCovariance(Ja, sa.sigma) + Ea;
+  Mat3 Rb = convertedCovariance(Jb, sb.sigma) + Eb;
   if (point == JacobianPoint::kFused) {
     // Eq. 7: the fused position's error is uncorrelated with z_a - z_b, so Jacobians taken
     // there do not correlate H with the pseudo-measurement noise (Pitfall 1).
     const Vec3 pf = pa + Ra * ((Ra + Rb).inverse() * (pb - pa));
     Ja = jacobianEnuPolarAt(pf - sa.position);
     Jb = jacobianEnuPolarAt(pf - sb.position);
-    Ra = convertedCovariance(Ja, sa.sigma);
-    Rb = convertedCovariance(Jb, sb.sigma);
+    Ra = convertedCovariance(Ja, sa.sigma) + Ea;
+    Rb = convertedCovariance(Jb, sb.sigma) + Eb;
   }
   // Eq. 5: H = [-dz_a/db_a, dz_b/db_b], which is [J_a, -J_b] for additive biases.
   PairLinearization lin;
@@ -79,11 +81,11 @@ PairLinearization linearizePair(const RadarSite& sa, const RadarSite& sb, const 
   return lin;
 }
 
-void PairwiseEstimator::accumulate(const Vec3& polar_a, const Vec3& polar_b, Mat6& Y,
-                                   Vec6& y) const {
-  const PairLinearization lin =
-      linearizePair(sites_[a_], sites_[b_], *model_, polar_a, polar_b, b_lin_, options_.jacobian,
-                    options_.unbiased_conversion);
+void PairwiseEstimator::accumulate(const Report& ra, const Report& rb, Mat6& Y, Vec6& y) const {
+  const PairLinearization lin = linearizePair(
+      sites_[a_], sites_[b_], *model_, ra.polar, rb.polar, b_lin_, options_.jacobian,
+      options_.unbiased_conversion, ra.extra_sigma_m * ra.extra_sigma_m,
+      rb.extra_sigma_m * rb.extra_sigma_m);
   addPseudoMeasurement(lin, b_lin_, Y, y);
 }
 
@@ -134,7 +136,7 @@ void PairwiseEstimator::addScan(const Scan& scan) {
   if (pairs_.empty()) return;
   if (!options_.relinearize) {
     for (const auto& [ia, ib] : pairs_)
-      accumulate(scan.reports[ia].polar, scan.reports[ib].polar, Y_, y_);
+      accumulate(scan.reports[ia], scan.reports[ib], Y_, y_);
     return;
   }
   // Iterated update: linearise this scan at the estimate that includes it (Pitfall 2).
@@ -144,7 +146,7 @@ void PairwiseEstimator::addScan(const Scan& scan) {
     Mat6 Ys = Y_;
     Vec6 ys = y_;
     for (const auto& [ia, ib] : pairs_)
-      accumulate(scan.reports[ia].polar, scan.reports[ib].polar, Ys, ys);
+      accumulate(scan.reports[ia], scan.reports[ib], Ys, ys);
     Vec6 b_new;
     const bool solved = solvePair(Ys, ys, b_new);
     const double step = solved ? (b_new - b_lin_).cwiseQuotient(sigma).cwiseAbs().maxCoeff() : 0.0;

@@ -30,9 +30,12 @@ struct PairLinearization {
 /// Linearises the reports `polar_a`, `polar_b` of radars `a`, `b` for one target at one time
 /// around the biases `b_lin` = [b_a; b_b], with Jacobians at `point` (eqs. 4-7), and the
 /// reports converted without the conversion bias (eq. 2b) unless `unbiased_conversion` is false.
+/// `extra_var_a`, `extra_var_b`: isotropic ENU variance (m^2) added to each report's converted
+/// covariance (Report::extra_sigma_m squared).
 PairLinearization linearizePair(const RadarSite& a, const RadarSite& b, const BiasModel& model,
                                 const Vec3& polar_a, const Vec3& polar_b, const Vec6& b_lin,
-                                JacobianPoint point, bool unbiased_conversion = true);
+                                JacobianPoint point, bool unbiased_conversion = true,
+                                double extra_var_a = 0.0, double extra_var_b = 0.0);
 
 /// Adds the pseudo-measurement `lin`, linearised at `b_lin`, to (Y, y) in the absolute form of
 /// eq. 6: Y += H' W H, y += H' W (r + H b_lin), W = R^-1.
@@ -82,7 +85,7 @@ class PairwiseEstimator final : public RegistrationEstimator {
   /// for the same target at the same time, at the current linearisation point (the inner step
   /// of addScan, eqs. 5-7).
   void addPair(const Vec3& polar_a, const Vec3& polar_b) {
-    accumulate(polar_a, polar_b, Y_, y_);
+    accumulate(Report{a_, 0, polar_a}, Report{b_, 0, polar_b}, Y_, y_);
     ++measurements_;
   }
 
@@ -90,7 +93,7 @@ class PairwiseEstimator final : public RegistrationEstimator {
   const Vec6& linearizationPoint() const { return b_lin_; }
 
  private:
-  void accumulate(const Vec3& polar_a, const Vec3& polar_b, Mat6& Y, Vec6& y) const;
+  void accumulate(const Report& ra, const Report& rb, Mat6& Y, Vec6& y) const;
   /// Solves Y b = y over the pair; false if there is no information yet.
   bool solvePair(const Mat6& Y, const Vec6& y, Vec6& b) const;
 

@@ -34,7 +34,8 @@ void addTargetScanInformation(const std::vector<RadarSite>& sites, const BiasMod
     const BiasVec b = b_lin.segment<kBiasDim>(biasOffset(reports[i]->radar));
     const Vec3 c = model.correct(reports[i]->polar, b, &Jcb[i]);
     z[i] = s.position + unbiasedEnuFromPolar(c, s.sigma, &J[i]);
-    W[i] = convertedCovariance(J[i], s.sigma).inverse();
+    const double e = reports[i]->extra_sigma_m;
+    W[i] = (convertedCovariance(J[i], s.sigma) + e * e * Mat3::Identity()).inverse();
     info_p += W[i];
     info_pz += W[i] * z[i];
   }
@@ -51,7 +52,8 @@ void addTargetScanInformation(const std::vector<RadarSite>& sites, const BiasMod
     for (int i = 0; i < k; ++i) {
       const RadarSite& s = sites[reports[i]->radar];
       J[i] = jacobianEnuPolarAt(pf - s.position);
-      W[i] = convertedCovariance(J[i], s.sigma).inverse();
+      const double e = reports[i]->extra_sigma_m;
+      W[i] = (convertedCovariance(J[i], s.sigma) + e * e * Mat3::Identity()).inverse();
       info_p += W[i];
     }
   }

@@ -105,8 +105,9 @@ void EdgeMonitor::addScan(const Scan& scan, const VecX& b_lin) {
         const Report& a = *reports[i];
         const Report& b = *reports[j];
         const Vec6 bl = pairBiases(b_lin, a.radar, b.radar);
-        const PairLinearization lin = linearizePair(sites_[a.radar], sites_[b.radar], *model_,
-                                                    a.polar, b.polar, bl, JacobianPoint::kFused);
+        const PairLinearization lin = linearizePair(
+            sites_[a.radar], sites_[b.radar], *model_, a.polar, b.polar, bl, JacobianPoint::kFused,
+            true, a.extra_sigma_m * a.extra_sigma_m, b.extra_sigma_m * b.extra_sigma_m);
         Mat6 dY = Mat6::Zero();
         Vec6 dy = Vec6::Zero();
         addPseudoMeasurement(lin, bl, dY, dy);

@@ -61,8 +61,10 @@ LocalInformation evaluateChunk(const std::vector<RadarSite>& sites, const BiasMo
       ++li.measurements;
       continue;
     }
-    const PairLinearization lin = linearizePair(sites[li.radars[0]], sites[li.radars[1]], model,
-                                                reports[0]->polar, reports[1]->polar, bl, point);
+    const PairLinearization lin = linearizePair(
+        sites[li.radars[0]], sites[li.radars[1]], model, reports[0]->polar, reports[1]->polar, bl,
+        point, true, reports[0]->extra_sigma_m * reports[0]->extra_sigma_m,
+        reports[1]->extra_sigma_m * reports[1]->extra_sigma_m);
     addPseudoMeasurement(lin, bl, Y, y);
     ++li.measurements;
   }

@@ -25,7 +25,7 @@ find_package(yaml-cpp REQUIRED)
 # build tree gets an include/radreg/<folder> link to each source folder.
 set(RADREG_BUILD_INCLUDE_DIR ${PROJECT_BINARY_DIR}/include)
 file(MAKE_DIRECTORY ${RADREG_BUILD_INCLUDE_DIR}/radreg)
-foreach(folder engine graph sim)
+foreach(folder engine association graph sim)
   if(NOT EXISTS ${RADREG_BUILD_INCLUDE_DIR}/radreg/${folder})
     file(CREATE_LINK ${PROJECT_SOURCE_DIR}/${folder} ${RADREG_BUILD_INCLUDE_DIR}/radreg/${folder}
          SYMBOLIC)
@@ -35,6 +35,7 @@ endforeach()
 set(RADREG_SCENARIO_DIR ${PROJECT_SOURCE_DIR}/scenarios)
 
 add_subdirectory(engine)
+add_subdirectory(association)
 add_subdirectory(graph)
 add_subdirectory(sim)
 if(RADREG_BUILD_CLI)

@@ -1,0 +1,4 @@
+radreg_add_library(association
+  SOURCES assignment.cpp front_end.cpp
+  PUBLIC_DEPS radreg::engine
+  PRIVATE_DEPS Boost::headers)

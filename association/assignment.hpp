@@ -1,0 +1,28 @@
+// Rectangular 2-D assignment with a no-match option, by shortest augmenting paths
+// (Jonker-Volgenant). Used by the local trackers (reports to tracks) and by track-to-track
+// association (tracks of one radar to tracks of another).
+#pragma once
+
+#include <limits>
+#include <vector>
+
+#include "radreg/engine/types.hpp"
+
+namespace radreg::association {
+
+/// Marks a pair that may not be assigned (outside the gate).
+inline constexpr double kForbidden = std::numeric_limits<double>::infinity();
+
+struct Assignment {
+  std::vector<int> row_to_col;  ///< Column of each row, -1 if the row is left unmatched.
+  std::vector<int> col_to_row;  ///< Row of each column, -1 if unmatched.
+  double cost = 0.0;            ///< Total: assigned costs plus miss_cost per unmatched item.
+};
+
+/// Minimises sum cost(i, j) over assigned pairs plus `miss_cost` for every row and every column
+/// left unmatched. Entries equal to kForbidden are never assigned. `miss_cost` must be finite
+/// and >= 0; costs must be finite or kForbidden. O((n + m)^3) on the (n + m)-square augmented
+/// problem: callers split large problems into the components of their gating graph.
+Assignment solveAssignment(const MatX& cost, double miss_cost);
+
+}  // namespace radreg::association

@@ -1,0 +1,592 @@
+#include "radreg/association/front_end.hpp"
+
+#include <Eigen/Cholesky>
+#include <Eigen/LU>
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <sstream>
+#include <set>
+#include <tuple>
+#include <unordered_map>
+
+#include "radreg/association/assignment.hpp"
+#include "radreg/engine/error.hpp"
+#include "radreg/engine/geometry.hpp"
+
+namespace radreg::association {
+
+const char* toString(AssociationMode m) {
+  switch (m) {
+    case AssociationMode::kEstimated:
+      return "estimated";
+    case AssociationMode::kTruth:
+      return "truth";
+    case AssociationMode::kNearest:
+      return "nearest";
+  }
+  return "?";
+}
+
+AssociationMode associationModeFromString(const std::string& name, const std::string& field) {
+  if (name == "estimated") return AssociationMode::kEstimated;
+  if (name == "truth") return AssociationMode::kTruth;
+  if (name == "nearest") return AssociationMode::kNearest;
+  throw InputError(field, "must be estimated, truth or nearest, got '" + name + "'");
+}
+
+void AssociationOptions::validate() const {
+  auto positive = [](const char* field, double v) {
+    if (!(std::isfinite(v) && v > 0.0)) {
+      std::ostringstream os;
+      os << "must be positive and finite, got " << v;
+      throw InputError(field, os.str());
+    }
+  };
+  positive("gate", gate);
+  positive("max_age_s", max_age_s);
+  positive("max_align_s", max_align_s);
+  if (!(std::isfinite(process_noise) && process_noise >= 0.0))
+    throw InputError("process_noise", "must be >= 0, got " + std::to_string(process_noise));
+  if (confirm_scans < 1)
+    throw InputError("confirm_scans", "must be >= 1, got " + std::to_string(confirm_scans));
+  if (release_scans < 1)
+    throw InputError("release_scans", "must be >= 1, got " + std::to_string(release_scans));
+  for (int k = 0; k < 3; ++k) positive("initial_bias_sigma", initial_bias_sigma[k]);
+}
+
+double PairScore::precision() const {
+  const auto n = true_links + false_links;
+  return n > 0 ? static_cast<double>(true_links) / static_cast<double>(n) : 1.0;
+}
+
+double PairScore::recall() const {
+  const auto n = true_links + missed_links;
+  return n > 0 ? static_cast<double>(true_links) / static_cast<double>(n) : 1.0;
+}
+
+namespace {
+
+// Index pairs (i, j), i in `a`, j in `b`, whose positions may lie within the gate: a uniform
+// grid on the horizontal plane with cells as large as the largest gate radius, so that the
+// cost grows with the number of tracks and not with its square.
+std::vector<std::pair<int, int>> candidatePairs(const std::vector<Vec3>& a,
+                                                const std::vector<Vec3>& b, double radius) {
+  std::vector<std::pair<int, int>> out;
+  if (a.empty() || b.empty() || !(radius > 0.0) || !std::isfinite(radius)) {
+    if (!std::isfinite(radius))  // unbounded gates: every pair is a candidate
+      for (int i = 0; i < static_cast<int>(a.size()); ++i)
+        for (int j = 0; j < static_cast<int>(b.size()); ++j) out.emplace_back(i, j);
+    return out;
+  }
+  auto cell = [&](const Vec3& p) {
+    return std::make_pair(static_cast<std::int64_t>(std::floor(p.x() / radius)),
+                          static_cast<std::int64_t>(std::floor(p.y() / radius)));
+  };
+  struct Hash {
+    std::size_t operator()(const std::pair<std::int64_t, std::int64_t>& c) const {
+      return std::hash<std::int64_t>()(c.first * 73856093LL ^ c.second * 19349663LL);
+    }
+  };
+  std::unordered_map<std::pair<std::int64_t, std::int64_t>, std::vector<int>, Hash> grid;
+  for (int i = 0; i < static_cast<int>(a.size()); ++i) grid[cell(a[i])].push_back(i);
+  for (int j = 0; j < static_cast<int>(b.size()); ++j) {
+    const auto [cx, cy] = cell(b[j]);
+    for (std::int64_t dx = -1; dx <= 1; ++dx)
+      for (std::int64_t dy = -1; dy <= 1; ++dy) {
+        const auto it = grid.find({cx + dx, cy + dy});
+        if (it == grid.end()) continue;
+        for (int i : it->second)
+          if ((a[i] - b[j]).head<2>().norm() <= radius) out.emplace_back(i, j);
+      }
+  }
+  std::sort(out.begin(), out.end());  // deterministic order, whatever the hashing
+  return out;
+}
+
+int findRoot(std::vector<int>& parent, int i) {
+  while (parent[i] != i) i = parent[i] = parent[parent[i]];
+  return i;
+}
+
+double largestEigenvalueBound(const Mat3& P) { return P.trace(); }  // P is SPD: trace >= max
+
+}  // namespace
+
+AssociationFrontEnd::AssociationFrontEnd(std::vector<RadarSite> sites,
+                                         std::shared_ptr<const BiasModel> model,
+                                         AssociationOptions options)
+    : sites_(std::move(sites)), model_(std::move(model)), options_(options) {
+  validateSites(sites_);
+  options_.validate();
+  if (!model_) throw InputError("model", "a bias model is required");
+  tracks_.resize(sites_.size());
+  const int n = kBiasDim * static_cast<int>(sites_.size());
+  b_hat_ = VecX::Zero(n);
+  P_b_ = MatX::Zero(n, n);
+  for (std::size_t r = 0; r < sites_.size(); ++r)
+    P_b_.block<3, 3>(3 * static_cast<int>(r), 3 * static_cast<int>(r)) =
+        options_.initial_bias_sigma.cwiseAbs2().asDiagonal();
+}
+
+void AssociationFrontEnd::updateBias(const BiasInformation& info) {
+  if (options_.mode == AssociationMode::kNearest) return;  // bias-unaware by definition
+  const int n = static_cast<int>(b_hat_.size());
+  if (info.dim() != n)
+    throw InputError("info", "information over " + std::to_string(info.numRadars()) +
+                                 " radars, the front end has " + std::to_string(sites_.size()));
+  // The initial uncertainty as a prior keeps the weak (gauge) directions at their wide prior
+  // instead of infinite: the gates stay finite, and tighten as the data arrive.
+  MatX Y = info.Y;
+  for (int i = 0; i < n; ++i)
+    Y(i, i) += 1.0 / (options_.initial_bias_sigma[i % 3] * options_.initial_bias_sigma[i % 3]);
+  const Eigen::LDLT<MatX> ldlt(Y);
+  if (ldlt.info() != Eigen::Success) return;
+  P_b_ = ldlt.solve(MatX::Identity(n, n));
+  b_hat_ = P_b_ * info.y;
+}
+
+void AssociationFrontEnd::predict(const Track& t, double time_s, bool registered, Vec3& p,
+                                  Mat3& P, Mat3& D) const {
+  const double dt = time_s - t.latest.time_s;
+  const Mat6& C = t.latest.covariance;
+  p = t.latest.state.head<3>() + dt * t.latest.state.tail<3>();
+  P = C.topLeftCorner<3, 3>() + dt * (C.topRightCorner<3, 3>() + C.bottomLeftCorner<3, 3>()) +
+      dt * dt * C.bottomRightCorner<3, 3>() +
+      options_.process_noise * std::abs(dt * dt * dt) / 3.0 * Mat3::Identity();
+  D.setZero();
+  if (!registered) return;
+  const RadarSite& s = sites_[t.latest.radar];
+  const Vec3 polar = polarFromEnu(p - s.position);
+  Mat3B J_c_b;
+  const Vec3 c = model_->correct(polar, b_hat_.segment<3>(3 * t.latest.radar), &J_c_b);
+  Mat3 J_enu_polar;
+  p = s.position + enuFromPolar(c, &J_enu_polar);
+  D = J_enu_polar * J_c_b;
+}
+
+void AssociationFrontEnd::retire(Track& t) {
+  if (t.used) return;
+  if (t.partner)
+    ++counts_.not_aligned;
+  else
+    ++counts_.unassociated;
+  t.used = true;  // decided
+}
+
+void AssociationFrontEnd::associatePair(RadarIndex a, RadarIndex b, double time_s,
+                                        const std::vector<std::uint64_t>& b_ids) {
+  // A side: every live track of radar a, predicted to time_s; B side: b's tracks of this batch.
+  std::vector<const Track*> ta, tb;
+  std::vector<std::uint64_t> ida;
+  for (const auto& [id, t] : tracks_[a]) {
+    ta.push_back(&t);
+    ida.push_back(id);
+  }
+  for (std::uint64_t id : b_ids) tb.push_back(&tracks_[b].at(id));
+  const bool registered = options_.mode == AssociationMode::kEstimated;
+  std::vector<std::pair<std::uint64_t, std::uint64_t>> assigned;  // (id in a, id in b)
+  if (options_.mode == AssociationMode::kTruth) {
+    std::map<std::uint64_t, std::uint64_t> by_label;
+    for (std::size_t i = 0; i < ta.size(); ++i)
+      if (ta[i]->truth != kNoTruth) by_label.emplace(ta[i]->truth, ida[i]);
+    for (std::size_t j = 0; j < tb.size(); ++j) {
+      const auto it = by_label.find(tb[j]->truth);
+      if (tb[j]->truth != kNoTruth && it != by_label.end()) assigned.emplace_back(it->second, b_ids[j]);
+    }
+  } else {
+    std::vector<Vec3> pa(ta.size()), pb(tb.size());
+    std::vector<Mat3> Pa(ta.size()), Pb(tb.size()), Da(ta.size()), Db(tb.size());
+    const Mat3 Paa = P_b_.block<3, 3>(3 * a, 3 * a), Pbb = P_b_.block<3, 3>(3 * b, 3 * b),
+               Pab = P_b_.block<3, 3>(3 * a, 3 * b);
+    double ra = 0.0, rb = 0.0;
+    for (std::size_t i = 0; i < ta.size(); ++i) {
+      predict(*ta[i], time_s, registered, pa[i], Pa[i], Da[i]);
+      ra = std::max(ra, largestEigenvalueBound(Pa[i] + Da[i] * Paa * Da[i].transpose()));
+    }
+    for (std::size_t j = 0; j < tb.size(); ++j) {
+      predict(*tb[j], time_s, registered, pb[j], Pb[j], Db[j]);
+      rb = std::max(rb, largestEigenvalueBound(Pb[j] + Db[j] * Pbb * Db[j].transpose()));
+    }
+    // |d|^2 <= gate * lambda_max(S), and sqrt(lambda_max(S)) <= sqrt(ra) + sqrt(rb).
+    const double radius = std::sqrt(options_.gate) * (std::sqrt(ra) + std::sqrt(rb));
+    struct Edge {
+      int i, j;
+      double d2;
+    };
+    std::vector<Edge> edges;
+    for (const auto& [i, j] : candidatePairs(pa, pb, radius)) {
+      const Vec3 d = pa[i] - pb[j];
+      Mat3 S = Pa[i] + Pb[j];
+      if (registered)  // the bias uncertainty mapped through both compensations
+        S += Da[i] * Paa * Da[i].transpose() + Db[j] * Pbb * Db[j].transpose() -
+             Da[i] * Pab * Db[j].transpose() - Db[j] * Pab.transpose() * Da[i].transpose();
+      const double d2 = d.dot(S.ldlt().solve(d));
+      if (d2 <= options_.gate) edges.push_back({i, j, d2});
+    }
+    if (options_.mode == AssociationMode::kNearest) {
+      std::stable_sort(edges.begin(), edges.end(),
+                       [](const Edge& x, const Edge& y) { return x.d2 < y.d2; });
+      std::vector<char> used_a(ta.size(), 0), used_b(tb.size(), 0);
+      for (const Edge& e : edges)
+        if (!used_a[e.i] && !used_b[e.j]) {
+          used_a[e.i] = used_b[e.j] = 1;
+          assigned.emplace_back(ida[e.i], b_ids[e.j]);
+        }
+    } else {
+      // Components of the gating graph, each a small 2-D assignment with a no-match option
+      // (two misses cost one full gate: a pair is taken only inside it).
+      const int na = static_cast<int>(ta.size());
+      std::vector<int> parent(ta.size() + tb.size());
+      std::iota(parent.begin(), parent.end(), 0);
+      for (const Edge& e : edges) parent[findRoot(parent, e.i)] = findRoot(parent, na + e.j);
+      std::map<int, std::vector<const Edge*>> comp;
+      for (const Edge& e : edges) comp[findRoot(parent, e.i)].push_back(&e);
+      for (const auto& [root, es] : comp) {
+        std::map<int, int> ri, cj;
+        for (const Edge* e : es) {
+          ri.emplace(e->i, 0);
+          cj.emplace(e->j, 0);
+        }
+        int k = 0;
+        for (auto& [i, pos] : ri) pos = k++;
+        k = 0;
+        for (auto& [j, pos] : cj) pos = k++;
+        MatX cost = MatX::Constant(static_cast<int>(ri.size()), static_cast<int>(cj.size()),
+                                   kForbidden);
+        for (const Edge* e : es) cost(ri[e->i], cj[e->j]) = e->d2;
+        const Assignment sol = solveAssignment(cost, 0.5 * options_.gate);
+        for (const auto& [i, pos] : ri) {
+          const int col = sol.row_to_col[static_cast<std::size_t>(pos)];
+          if (col < 0) continue;
+          const auto jt = std::find_if(cj.begin(), cj.end(),
+                                       [&](const auto& kv) { return kv.second == col; });
+          assigned.emplace_back(ida[i], b_ids[jt->first]);
+        }
+      }
+    }
+  }
+  // Multi-scan confirmation: a link counts consecutive agreeing cycles, and is released after
+  // release_scans cycles in which its B-side track reported but was not assigned to it.
+  auto key = [&](std::uint64_t ia, std::uint64_t ib) {
+    return a < b ? LinkKey{a, ia, b, ib} : LinkKey{b, ib, a, ia};
+  };
+  std::map<LinkKey, bool> agreed;
+  for (const auto& [ia, ib] : assigned) agreed[key(ia, ib)] = true;
+  for (const auto& [k, yes] : agreed) {
+    Link& l = links_[k];
+    ++l.hits;
+    l.misses = 0;
+    if (options_.mode == AssociationMode::kTruth || options_.mode == AssociationMode::kNearest ||
+        l.hits >= options_.confirm_scans)
+      l.confirmed = true;
+  }
+  const std::vector<std::uint64_t> sorted_b = [&] {
+    auto v = b_ids;
+    std::sort(v.begin(), v.end());
+    return v;
+  }();
+  const RadarIndex lo = std::min(a, b), hi = std::max(a, b);
+  for (auto it = links_.lower_bound(LinkKey{lo, 0, hi, 0});
+       it != links_.end() && it->first.ra == lo && it->first.rb == hi;) {
+    const std::uint64_t b_side = b == lo ? it->first.ia : it->first.ib;
+    if (!std::binary_search(sorted_b.begin(), sorted_b.end(), b_side) || agreed.count(it->first)) {
+      ++it;
+      continue;
+    }
+    Link& l = it->second;
+    l.hits = 0;
+    // The baselines hold a link only while it is assigned.
+    if (++l.misses >= options_.release_scans || options_.mode != AssociationMode::kEstimated)
+      it = links_.erase(it);
+    else
+      ++it;
+  }
+  // Scoring against truth labels.
+  if (time_s < options_.score_from_s) return;
+  PairScore& sc = scores_[{lo, hi}];
+  sc.a = lo;
+  sc.b = hi;
+  CycleScore& cyc = cycles_.back();
+  std::map<std::uint64_t, std::uint64_t> a_by_label;  // truth -> a track id
+  for (std::size_t i = 0; i < ta.size(); ++i)
+    if (ta[i]->truth != kNoTruth) a_by_label.emplace(ta[i]->truth, ida[i]);
+  for (std::size_t j = 0; j < tb.size(); ++j) {
+    bool correct = false;
+    for (std::size_t i = 0; i < ta.size(); ++i) {
+      const auto it = links_.find(key(ida[i], b_ids[j]));
+      if (it == links_.end() || !it->second.confirmed) continue;
+      if (tb[j]->truth != kNoTruth && tb[j]->truth == ta[i]->truth) {
+        correct = true;
+        ++sc.true_links;
+        ++cyc.true_links;
+      } else {
+        ++sc.false_links;
+        ++cyc.false_links;
+      }
+    }
+    if (!correct && tb[j]->truth != kNoTruth && a_by_label.count(tb[j]->truth)) {
+      ++sc.missed_links;
+      ++cyc.missed_links;
+    }
+  }
+}
+
+std::map<AssociationFrontEnd::TrackKey, std::uint64_t> AssociationFrontEnd::clusters() const {
+  // Confirmed links merged into clusters, strongest first; a link that would put two tracks of
+  // one radar into one cluster is left out (the conflict goes to the better-established link).
+  std::vector<std::pair<const LinkKey*, int>> order;
+  for (const auto& [k, l] : links_)
+    if (l.confirmed) order.emplace_back(&k, l.hits);
+  std::stable_sort(order.begin(), order.end(),
+                   [](const auto& x, const auto& y) { return x.second > y.second; });
+  std::map<TrackKey, int> index;
+  std::vector<int> parent;
+  std::vector<std::vector<RadarIndex>> radars;
+  auto node = [&](RadarIndex r, std::uint64_t id) {
+    const auto [it, fresh] = index.emplace(TrackKey{r, id}, static_cast<int>(parent.size()));
+    if (fresh) {
+      parent.push_back(it->second);
+      radars.push_back({r});
+    }
+    return it->second;
+  };
+  for (const auto& [k, hits] : order) {
+    const int x = findRoot(parent, node(k->ra, k->ia)), y = findRoot(parent, node(k->rb, k->ib));
+    if (x == y) continue;
+    std::vector<RadarIndex> both;
+    std::set_intersection(radars[x].begin(), radars[x].end(), radars[y].begin(), radars[y].end(),
+                          std::back_inserter(both));
+    if (!both.empty()) continue;  // conflict
+    std::vector<RadarIndex> merged;
+    std::merge(radars[x].begin(), radars[x].end(), radars[y].begin(), radars[y].end(),
+               std::back_inserter(merged));
+    parent[y] = x;
+    radars[x] = std::move(merged);
+  }
+  std::map<TrackKey, std::uint64_t> out;
+  for (const auto& [k, i] : index) out[k] = static_cast<std::uint64_t>(findRoot(parent, i));
+  return out;
+}
+
+Scan AssociationFrontEnd::process(std::span<const LocalTrackReport> batch,
+                                  std::span<const std::uint64_t> truth, const BiasInformation& info) {
+  Scan out;
+  if (batch.empty()) return out;
+  if (!truth.empty() && truth.size() != batch.size())
+    throw InputError("truth", "must be empty or one label per report (" +
+                                  std::to_string(batch.size()) + "), got " +
+                                  std::to_string(truth.size()));
+  const double t = batch[0].time_s;
+  for (const LocalTrackReport& r : batch)
+    if (r.time_s != t)
+      throw InputError("batch", "reports of one batch must share one time: " +
+                                    std::to_string(t) + " and " + std::to_string(r.time_s));
+  out.time_s = t;
+  counts_.received += static_cast<std::int64_t>(batch.size());
+  if (!std::isfinite(t) || t < last_time_) {
+    if (std::isfinite(t))
+      counts_.rejected_out_of_order += static_cast<std::int64_t>(batch.size());
+    else
+      counts_.rejected_invalid += static_cast<std::int64_t>(batch.size());
+    return out;
+  }
+  last_time_ = t;
+  updateBias(info);
+  cycles_.push_back({t, 0, 0, 0});
+  // Accept, then store as each track's latest report.
+  std::vector<TrackKey> accepted;
+  std::map<RadarIndex, std::vector<std::uint64_t>> by_radar;
+  std::set<TrackKey> seen;
+  for (std::size_t k = 0; k < batch.size(); ++k) {
+    const LocalTrackReport& r = batch[k];
+    if (r.radar < 0 || static_cast<std::size_t>(r.radar) >= sites_.size()) {
+      ++counts_.rejected_unknown_radar;
+      continue;
+    }
+    if (!r.state.allFinite() || !r.covariance.allFinite() || !r.polar.allFinite() ||
+        !(r.polar[kRange] > 0.0)) {
+      ++counts_.rejected_invalid;
+      continue;
+    }
+    auto& table = tracks_[r.radar];
+    const auto it = table.find(r.local_id);
+    if (!seen.insert({r.radar, r.local_id}).second ||
+        (it != table.end() && it->second.latest.time_s == t)) {
+      ++counts_.rejected_duplicate;
+      continue;
+    }
+    if (it != table.end()) retire(it->second);
+    Track& tr = table[r.local_id];
+    tr.latest = r;
+    tr.truth = truth.empty() ? kNoTruth : truth[k];
+    tr.used = false;
+    tr.partner = false;
+    accepted.push_back({r.radar, r.local_id});
+    by_radar[r.radar].push_back(r.local_id);
+  }
+  // Tracks that stopped reporting are dropped with their links.
+  for (RadarIndex r = 0; r < static_cast<RadarIndex>(tracks_.size()); ++r)
+    for (auto it = tracks_[r].begin(); it != tracks_[r].end();) {
+      if (t - it->second.latest.time_s <= options_.max_age_s) {
+        ++it;
+        continue;
+      }
+      retire(it->second);
+      for (auto l = links_.begin(); l != links_.end();) {
+        const bool mine = (l->first.ra == r && l->first.ia == it->first) ||
+                          (l->first.rb == r && l->first.ib == it->first);
+        l = mine ? links_.erase(l) : std::next(l);
+      }
+      it = tracks_[r].erase(it);
+    }
+  // One association cycle per radar pair with a reporting radar (pairs of two reporting
+  // radars once, with the higher index as the B side).
+  for (const auto& [b, ids] : by_radar)
+    for (RadarIndex a = 0; a < static_cast<RadarIndex>(tracks_.size()); ++a) {
+      if (a == b || tracks_[a].empty()) continue;
+      if (by_radar.count(a) && a > b) continue;
+      associatePair(a, b, t, ids);
+    }
+  // Time-aligned target-scans: each reporting track with a confirmed cluster takes, from every
+  // other member, its latest report if unused and recent, moved to this time along the
+  // member's velocity; every report goes into at most one target-scan.
+  const auto cl = clusters();
+  std::map<std::uint64_t, std::vector<TrackKey>> members;
+  for (const auto& [k, c] : cl) members[c].push_back(k);
+  for (const TrackKey& k : accepted) {
+    Track& me = tracks_[k.first].at(k.second);
+    const auto c = cl.find(k);
+    if (c == cl.end()) continue;
+    me.partner = true;
+    if (me.used) continue;
+    std::vector<Report> reps;
+    for (const TrackKey& m : members[c->second]) {
+      if (m == k) continue;
+      Track& other = tracks_[m.first].at(m.second);
+      const double dt = t - other.latest.time_s;
+      if (other.used || dt > options_.max_align_s) continue;
+      const RadarSite& s = sites_[m.first];
+      const Vec3 local = enuFromPolar(other.latest.polar) + dt * other.latest.state.tail<3>();
+      Report rep{m.first, c->second, polarFromEnu(local)};
+      rep.extra_sigma_m =
+          std::sqrt(dt * dt * other.latest.covariance.bottomRightCorner<3, 3>().trace() +
+                    options_.process_noise * std::abs(dt * dt * dt) / 3.0);
+      (void)s;
+      reps.push_back(rep);
+      other.used = true;
+      ++counts_.used;
+    }
+    if (reps.empty()) continue;
+    reps.push_back(Report{k.first, c->second, me.latest.polar});
+    me.used = true;
+    ++counts_.used;
+    for (const Report& r : reps) out.reports.push_back(r);
+  }
+  counts_.pending = counts_.received - counts_.used - counts_.unassociated -
+                    counts_.not_aligned - counts_.rejected();
+  return out;
+}
+
+void AssociationFrontEnd::finish() {
+  for (auto& table : tracks_)
+    for (auto& [id, t] : table) retire(t);
+  counts_.pending = counts_.received - counts_.used - counts_.unassociated -
+                    counts_.not_aligned - counts_.rejected();
+}
+
+std::vector<PairScore> AssociationFrontEnd::pairScores() const {
+  std::vector<PairScore> out;
+  for (const auto& [k, s] : scores_) out.push_back(s);
+  return out;
+}
+
+std::vector<FusedTrack> AssociationFrontEnd::picture(double time_s, bool registered) const {
+  struct Item {
+    TrackKey key;
+    Vec3 p;
+    Mat3 P;
+    std::uint64_t truth;
+  };
+  std::vector<Item> items;
+  for (RadarIndex r = 0; r < static_cast<RadarIndex>(tracks_.size()); ++r)
+    for (const auto& [id, t] : tracks_[r]) {
+      if (time_s - t.latest.time_s > options_.max_age_s || t.latest.time_s > time_s) continue;
+      Item it{{r, id}, Vec3::Zero(), Mat3::Identity(), t.truth};
+      Mat3 D;
+      predict(t, time_s, registered, it.p, it.P, D);
+      items.push_back(it);
+    }
+  std::vector<int> parent(items.size());
+  std::iota(parent.begin(), parent.end(), 0);
+  if (registered) {
+    const auto cl = clusters();
+    std::map<std::uint64_t, int> first;
+    for (std::size_t i = 0; i < items.size(); ++i) {
+      const auto c = cl.find(items[i].key);
+      if (c == cl.end()) continue;
+      const auto [f, fresh] = first.emplace(c->second, static_cast<int>(i));
+      if (!fresh) parent[i] = f->second;
+    }
+  } else {
+    // Bias-unaware gating on raw positions, closest pairs first, one track per radar.
+    std::vector<Vec3> pos;
+    double rmax = 0.0;
+    for (const Item& it : items) {
+      pos.push_back(it.p);
+      rmax = std::max(rmax, largestEigenvalueBound(it.P));
+    }
+    std::vector<std::tuple<double, int, int>> pairs;
+    for (const auto& [i, j] : candidatePairs(pos, pos, 2.0 * std::sqrt(options_.gate * rmax))) {
+      if (i >= j || items[i].key.first == items[j].key.first) continue;
+      const Vec3 d = items[i].p - items[j].p;
+      const double d2 = d.dot((items[i].P + items[j].P).ldlt().solve(d));
+      if (d2 <= options_.gate) pairs.emplace_back(d2, i, j);
+    }
+    std::sort(pairs.begin(), pairs.end());
+    std::vector<std::vector<RadarIndex>> radars(items.size());
+    for (std::size_t i = 0; i < items.size(); ++i) radars[i] = {items[i].key.first};
+    for (const auto& [d2, i, j] : pairs) {
+      const int x = findRoot(parent, i), y = findRoot(parent, j);
+      if (x == y) continue;
+      std::vector<RadarIndex> both;
+      std::set_intersection(radars[x].begin(), radars[x].end(), radars[y].begin(),
+                            radars[y].end(), std::back_inserter(both));
+      if (!both.empty()) continue;
+      std::vector<RadarIndex> merged;
+      std::merge(radars[x].begin(), radars[x].end(), radars[y].begin(), radars[y].end(),
+                 std::back_inserter(merged));
+      parent[y] = x;
+      radars[x] = std::move(merged);
+    }
+  }
+  // Information-weighted fusion of each group.
+  std::map<int, std::vector<int>> groups;
+  for (std::size_t i = 0; i < items.size(); ++i)
+    groups[findRoot(parent, static_cast<int>(i))].push_back(static_cast<int>(i));
+  std::vector<FusedTrack> out;
+  for (const auto& [root, idx] : groups) {
+    Mat3 info = Mat3::Zero();
+    Vec3 eta = Vec3::Zero();
+    FusedTrack f;
+    std::map<std::uint64_t, int> votes;
+    for (int i : idx) {
+      const Mat3 W = items[i].P.inverse();
+      info += W;
+      eta += W * items[i].p;
+      f.members.push_back(items[i].key);
+      ++votes[items[i].truth];
+    }
+    f.position = info.ldlt().solve(eta);
+    int best = 0;
+    for (const auto& [label, n] : votes)
+      if (n > best) {
+        best = n;
+        f.truth = label;
+      }
+    out.push_back(std::move(f));
+  }
+  return out;
+}
+
+}  // namespace radreg::association

@@ -1,0 +1,172 @@
+// Track-to-track association in front of the registration estimator: decides which local tracks
+// of different radars are the same aircraft while the biases are still being estimated, and
+// turns the associated tracks' reports into time-aligned target-scans (docs/model.md, sec. 11).
+#pragma once
+
+#include <cstdint>
+#include <limits>
+#include <map>
+#include <memory>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "radreg/engine/bias_model.hpp"
+#include "radreg/engine/information.hpp"
+#include "radreg/engine/network.hpp"
+
+namespace radreg::association {
+
+/// Truth label of a report or track that is no real target (clutter).
+inline constexpr std::uint64_t kNoTruth = ~std::uint64_t{0};
+
+/// One update of one local track, as a radar's own tracker reports it.
+struct LocalTrackReport {
+  double time_s = 0.0;
+  RadarIndex radar = 0;
+  std::uint64_t local_id = 0;  ///< Meaningful only within its radar.
+  /// ENU position (m, common frame, as the radar measures it: biased) and velocity (m/s).
+  Vec6 state = Vec6::Zero();
+  Mat6 covariance = Mat6::Identity();
+  Vec3 polar = Vec3::Zero();  ///< The report that updated the track: range m, az rad, el rad.
+};
+
+enum class AssociationMode {
+  kEstimated,  ///< Bias-compensated costs with the bias uncertainty, 2-D assignment, confirmation.
+  kTruth,      ///< The simulator's labels: the reference.
+  kNearest,    ///< Bias-unaware greedy nearest neighbour on raw positions: the naive baseline.
+};
+const char* toString(AssociationMode m);
+/// "estimated" | "truth" | "nearest"; throws InputError naming `field` otherwise.
+AssociationMode associationModeFromString(const std::string& name,
+                                          const std::string& field = "association");
+
+struct AssociationOptions {
+  AssociationMode mode = AssociationMode::kEstimated;
+  /// Chi-square gate on the 3-D track difference. Default 16.27 (3 dof, 0.999).
+  double gate = 16.27;
+  /// A pair must be assigned in this many consecutive cycles before it feeds the estimator.
+  /// Default 3.
+  int confirm_scans = 3;
+  /// ... and is released after this many consecutive cycles without agreeing. Default 3.
+  int release_scans = 3;
+  /// Bias uncertainty before any data (range m, azimuth rad, elevation rad): it sets the first,
+  /// wide gates. Default 1000 m, 2 deg, 1 deg.
+  Vec3 initial_bias_sigma = Vec3(1000.0, 2.0 * kPi / 180.0, 1.0 * kPi / 180.0);
+  /// White-acceleration intensity for predicting a track to another time, m/s^2. Default 1.
+  double process_noise = 1.0;
+  /// A track not updated for this long is dropped, s. Default 30.
+  double max_age_s = 30.0;
+  /// A partner report older than this is not aligned to a newer report, s. Default 15.
+  double max_align_s = 15.0;
+  /// Association cycles at or after this time are scored (precision, recall), s. Default 0.
+  double score_from_s = 0.0;
+  /// Throws InputError naming the option and the value.
+  void validate() const;
+};
+
+/// What became of every local track report received.
+struct FrontEndCounts {
+  std::int64_t received = 0;
+  std::int64_t used = 0;                ///< In a time-aligned target-scan.
+  std::int64_t unassociated = 0;        ///< Its track had no confirmed partner when it reported.
+  std::int64_t not_aligned = 0;         ///< Partners, but none with an unused, recent report.
+  std::int64_t rejected_invalid = 0;    ///< Non-finite or non-positive range.
+  std::int64_t rejected_unknown_radar = 0;
+  std::int64_t rejected_out_of_order = 0;  ///< Older than data already processed.
+  std::int64_t rejected_duplicate = 0;     ///< The same track twice at one time.
+  std::int64_t rejected() const {
+    return rejected_invalid + rejected_unknown_radar + rejected_out_of_order + rejected_duplicate;
+  }
+  std::int64_t pending = 0;  ///< Latest reports not yet decided (until finish()).
+};
+
+/// Association quality of one radar pair, scored against truth labels.
+struct PairScore {
+  RadarIndex a = 0, b = 0;
+  std::int64_t true_links = 0;    ///< Confirmed links of the same real target.
+  std::int64_t false_links = 0;   ///< Confirmed links of different targets (or clutter).
+  std::int64_t missed_links = 0;  ///< Same target in both radars, not confirmed.
+  double precision() const;
+  double recall() const;
+};
+
+/// One cycle's totals over all pairs, for the convergence time.
+struct CycleScore {
+  double time_s = 0.0;
+  std::int64_t true_links = 0, false_links = 0, missed_links = 0;
+};
+
+/// One entry of the fused air picture.
+struct FusedTrack {
+  Vec3 position = Vec3::Zero();
+  std::vector<std::pair<RadarIndex, std::uint64_t>> members;  ///< (radar, local id)
+  std::uint64_t truth = kNoTruth;  ///< Majority truth label of the members (scoring only).
+};
+
+class AssociationFrontEnd {
+ public:
+  AssociationFrontEnd(std::vector<RadarSite> sites, std::shared_ptr<const BiasModel> model,
+                      AssociationOptions options = {});
+
+  /// Processes all local track reports that share one time (one or several radars), with
+  /// `truth` (same length, or empty) the reports' truth labels, used for scoring and by the
+  /// truth mode only. `info` is the registration's data information so far. Returns the
+  /// time-aligned target-scans this batch completes, labelled by cluster, for the estimator.
+  Scan process(std::span<const LocalTrackReport> batch, std::span<const std::uint64_t> truth,
+               const BiasInformation& info);
+  /// Decides the reports still pending (counts them unassociated or not aligned).
+  void finish();
+
+  /// The fused picture at `time_s`: tracks predicted to it; with `registered`, positions are
+  /// bias-compensated and clusters are the confirmed associations, otherwise raw positions
+  /// grouped by bias-unaware gating (what the network shows without registration).
+  std::vector<FusedTrack> picture(double time_s, bool registered) const;
+
+  const FrontEndCounts& counts() const { return counts_; }
+  std::vector<PairScore> pairScores() const;
+  const std::vector<CycleScore>& cycles() const { return cycles_; }
+  const AssociationOptions& options() const { return options_; }
+
+ private:
+  struct Track {
+    LocalTrackReport latest;
+    std::uint64_t truth = kNoTruth;
+    bool used = false;     // the latest report went into a target-scan
+    bool partner = false;  // the latest report's track had a confirmed partner
+  };
+  struct LinkKey {
+    RadarIndex ra;
+    std::uint64_t ia;
+    RadarIndex rb;
+    std::uint64_t ib;
+    auto operator<=>(const LinkKey&) const = default;
+  };
+  struct Link {
+    int hits = 0, misses = 0;
+    bool confirmed = false;
+  };
+  using TrackKey = std::pair<RadarIndex, std::uint64_t>;
+
+  void updateBias(const BiasInformation& info);
+  void associatePair(RadarIndex a, RadarIndex b, double time_s, const std::vector<std::uint64_t>& b_ids);
+  /// Position (compensated if `registered`) and position covariance of a track at `time_s`,
+  /// and d(compensated position)/d(radar bias).
+  void predict(const Track& t, double time_s, bool registered, Vec3& p, Mat3& P, Mat3& D) const;
+  std::map<TrackKey, std::uint64_t> clusters() const;  // track -> cluster label
+  void retire(Track& t);  // count the latest report of t before it is replaced or dropped
+
+  std::vector<RadarSite> sites_;
+  std::shared_ptr<const BiasModel> model_;
+  AssociationOptions options_;
+  std::vector<std::map<std::uint64_t, Track>> tracks_;  // per radar, by local id
+  std::map<LinkKey, Link> links_;
+  VecX b_hat_;  // bias estimate with the initial uncertainty as prior
+  MatX P_b_;    // its covariance
+  double last_time_ = -std::numeric_limits<double>::infinity();
+  FrontEndCounts counts_;
+  std::map<std::pair<RadarIndex, RadarIndex>, PairScore> scores_;
+  std::vector<CycleScore> cycles_;
+};
+
+}  // namespace radreg::association

@@ -302,12 +302,9 @@ void AssociationFrontEnd::associatePair(RadarIndex a, RadarIndex b, double time_
     else
       ++it;
   }
-  // Scoring against truth labels.
-  if (time_s < options_.score_from_s) return;
-  PairScore& sc = scores_[{lo, hi}];
-  sc.a = lo;
-  sc.b = hi;
-  CycleScore& cyc = cycles_.back();
+  // Scoring against truth labels: every cycle for the convergence time, the pair's totals
+  // from score_from_s on.
+  std::int64_t tp = 0, fp = 0, fn = 0;
   std::map<std::uint64_t, std::uint64_t> a_by_label;  // truth -> a track id
   for (std::size_t i = 0; i < ta.size(); ++i)
     if (ta[i]->truth != kNoTruth) a_by_label.emplace(ta[i]->truth, ida[i]);
@@ -318,18 +315,24 @@ void AssociationFrontEnd::associatePair(RadarIndex a, RadarIndex b, double time_
       if (it == links_.end() || !it->second.confirmed) continue;
       if (tb[j]->truth != kNoTruth && tb[j]->truth == ta[i]->truth) {
         correct = true;
-        ++sc.true_links;
-        ++cyc.true_links;
+        ++tp;
       } else {
-        ++sc.false_links;
-        ++cyc.false_links;
+        ++fp;
       }
     }
-    if (!correct && tb[j]->truth != kNoTruth && a_by_label.count(tb[j]->truth)) {
-      ++sc.missed_links;
-      ++cyc.missed_links;
-    }
+    if (!correct && tb[j]->truth != kNoTruth && a_by_label.count(tb[j]->truth)) ++fn;
   }
+  CycleScore& cyc = cycles_.back();
+  cyc.true_links += tp;
+  cyc.false_links += fp;
+  cyc.missed_links += fn;
+  if (time_s < options_.score_from_s) return;
+  PairScore& sc = scores_[{lo, hi}];
+  sc.a = lo;
+  sc.b = hi;
+  sc.true_links += tp;
+  sc.false_links += fp;
+  sc.missed_links += fn;
 }
 
 std::map<AssociationFrontEnd::TrackKey, std::uint64_t> AssociationFrontEnd::clusters() const {

@@ -88,6 +88,12 @@ int main(int argc, char** argv) {
                   "independent, over-confident)")
       ->check(CLI::IsMember({"auto", "pairwise", "exact", "graph", "naive"}))
       ->capture_default_str();
+  std::string association_mode = "estimated";
+  run->add_option("--association", association_mode,
+                  "Which reports are the same aircraft: estimated (local trackers and "
+                  "track-to-track association), truth (simulator labels), nearest (bias-unaware "
+                  "nearest neighbour)")
+      ->capture_default_str();
   run->add_flag("--json", json, "Print the JSON report on stdout");
   run->add_option("--out", run_out,
                   "Directory to write report.json, timeseries.csv, geometry.json and map.png into");
@@ -160,6 +166,8 @@ int main(int argc, char** argv) {
           jacobian == "fused" ? radreg::PairwiseOptions{} : radreg::PairwiseOptions::seedLiteral();
       mc.time_series = !run_out.empty();
       mc.fusion = radreg::sim::parseFusion(fusion);
+      mc.association.mode =
+          radreg::association::associationModeFromString(association_mode, "--association");
       spdlog::debug("running {} runs of {}", runs, sc.name);
       const auto summary = radreg::sim::runMonteCarlo(sc, mc, makeProgress(quiet, sc.name));
       spdlog::debug("{}", summary.briefReport());
@@ -183,6 +191,19 @@ int main(int argc, char** argv) {
           csv << "\n";
         }
         writeFile(std::filesystem::path(run_out) / "timeseries.csv", csv.str());
+        if (summary.association.enabled) {
+          auto picture = [](const std::vector<std::array<double, 5>>& rows) {
+            std::ostringstream p;
+            p << "time_s,x_m,y_m,z_m,tracks_fused\n";
+            for (const auto& r : rows)
+              p << r[0] << "," << r[1] << "," << r[2] << "," << r[3] << "," << r[4] << "\n";
+            return p.str();
+          };
+          writeFile(std::filesystem::path(run_out) / "fused_picture.csv",
+                    picture(summary.association.picture_run0));
+          writeFile(std::filesystem::path(run_out) / "fused_picture_before.csv",
+                    picture(summary.association.picture_before_run0));
+        }
         writeFile(std::filesystem::path(run_out) / "geometry.json",
                   radreg::cli::geometryJson(sc).dump(1) + "\n");
         if (!no_map) {

@@ -120,6 +120,40 @@ ordered_json runJson(const sim::MonteCarloSummary& s) {
                         {"suspect_rate", rates},
                         {"run0", {{"tests", tests}, {"suspects", suspects}}}};
   }
+  {
+    const auto& a = s.association;
+    ordered_json pairs = ordered_json::array();
+    for (const auto& p : a.pairs)
+      pairs.push_back({{"radars", {s.radars[p.a].id, s.radars[p.b].id}},
+                       {"precision", p.precision()},
+                       {"recall", p.recall()},
+                       {"true_links", p.true_links},
+                       {"false_links", p.false_links},
+                       {"missed_links", p.missed_links}});
+    ordered_json conv = nullptr;
+    if (a.enabled && std::isfinite(a.convergence_scans)) conv = a.convergence_scans;
+    j["association"] = {{"mode", association::toString(a.enabled ? a.mode
+                                                                  : association::AssociationMode::kTruth)},
+                        {"front_end", a.enabled},
+                        {"scored_from_s", a.score_from_s},
+                        {"pairs", pairs},
+                        {"convergence_scans", conv}};
+    if (a.enabled) {
+      const auto& c = a.counts;
+      j["association"]["track_reports"] = {{"received", c.received},
+                                           {"used", c.used},
+                                           {"unassociated", c.unassociated},
+                                           {"not_aligned", c.not_aligned},
+                                           {"rejected_invalid", c.rejected_invalid},
+                                           {"rejected_unknown_radar", c.rejected_unknown_radar},
+                                           {"rejected_out_of_order", c.rejected_out_of_order},
+                                           {"rejected_duplicate", c.rejected_duplicate}};
+      j["fused_picture"] = {{"gospa_before", a.gospa_before},
+                            {"gospa_after", a.gospa_after},
+                            {"duplicates_before", a.duplicates_before},
+                            {"duplicates_after", a.duplicates_after}};
+    }
+  }
   j["observability"] = {{"condition_median", s.condition_median}, {"rank_min", s.rank_min}};
   j["reports"] = {{"received", s.intake.received},
                   {"used", s.intake.used},
@@ -250,6 +284,21 @@ std::string runText(const sim::Scenario& sc, const sim::MonteCarloSummary& s) {
         os << "; " << s.radars[r].id << " named suspect in " << fmt(100.0 * c.suspect_rate[r], 1)
            << "%";
     os << ".\n";
+  }
+  if (s.association.enabled) {
+    const auto& a = s.association;
+    os << "Association (" << association::toString(a.mode) << ", scored from "
+       << fmt(a.score_from_s, 0) << " s):";
+    for (const auto& p : a.pairs)
+      os << " " << s.radars[p.a].id << "-" << s.radars[p.b].id << " precision "
+         << fmt(100.0 * p.precision(), 2) << "% recall " << fmt(100.0 * p.recall(), 2) << "%;";
+    os << " converged after " << fmt(a.convergence_scans, 0) << " scans.\n";
+    os << "Fused picture: GOSPA " << fmt(a.gospa_before, 0) << " m before registration, "
+       << fmt(a.gospa_after, 0) << " m after; duplicate tracks " << fmt(a.duplicates_before, 1)
+       << " before, " << fmt(a.duplicates_after, 1) << " after (mean per scan).\n";
+    os << "Track reports: " << a.counts.received << " received, " << a.counts.used << " used, "
+       << a.counts.unassociated << " unassociated, " << a.counts.not_aligned
+       << " not aligned, " << a.counts.rejected() << " rejected.\n";
   }
   for (const std::string& w : s.warnings) os << "Warning: " << w << ".\n";
   os << "Observability: information rank " << s.rank_min << " of " << s.nees_dof

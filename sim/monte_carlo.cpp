@@ -21,6 +21,8 @@
 #include "radreg/graph/graph_fusion.hpp"
 #include "radreg/graph/radar_graph.hpp"
 #include "radreg/sim/simulator.hpp"
+#include "radreg/association/assignment.hpp"
+#include <map>
 
 namespace radreg::sim {
 namespace {
@@ -38,7 +40,36 @@ struct RunResult {
   std::vector<EdgeReport> edges;  // run 0 only
   std::vector<int> component_of;  // run 0 only
   int components = 0;
+  // Association pipeline only.
+  std::vector<association::PairScore> pairs;
+  association::FrontEndCounts fe_counts;
+  double convergence_scans = kNaN;
+  double gospa_before = 0.0, gospa_after = 0.0, dup_before = 0.0, dup_after = 0.0;
+  int pictures = 0;
+  std::vector<std::array<double, 5>> picture, picture_before;
 };
+
+// GOSPA (alpha = 2, p = 2, cut-off c) of `estimates` against `truths`: the optimal assignment
+// with cost d^2 inside the cut-off and c^2 / 2 per miss or false track.
+double gospa(const std::vector<Vec3>& estimates, const std::vector<Vec3>& truths, double c) {
+  MatX cost(static_cast<int>(estimates.size()), static_cast<int>(truths.size()));
+  for (std::size_t i = 0; i < estimates.size(); ++i)
+    for (std::size_t j = 0; j < truths.size(); ++j) {
+      const double d2 = (estimates[i] - truths[j]).squaredNorm();
+      cost(static_cast<int>(i), static_cast<int>(j)) = d2 < c * c ? d2 : association::kForbidden;
+    }
+  // Split by a spatial sort would be faster; the pictures are scored once per scan.
+  return std::sqrt(association::solveAssignment(cost, 0.5 * c * c).cost);
+}
+
+double duplicates(const std::vector<association::FusedTrack>& picture) {
+  std::map<std::uint64_t, int> per_target;
+  for (const auto& f : picture)
+    if (f.truth != association::kNoTruth) ++per_target[f.truth];
+  double n = 0.0;
+  for (const auto& [t, k] : per_target) n += k - 1;
+  return n;
+}
 
 Fusion resolve(Fusion f, const Scenario& sc) {
   if (f != Fusion::kAuto) return f;
@@ -74,9 +105,176 @@ std::unique_ptr<RegistrationEstimator> makeEstimator(
   return std::make_unique<NetworkEstimator>(sc.sites(), model, f, no);
 }
 
+bool usesAssociation(const Scenario& sc, const MonteCarloOptions& o) {
+  return o.association.mode != association::AssociationMode::kTruth || !sc.synchronous();
+}
+
+// The full chain a real network runs: each radar's own tracker, the track-to-track front end,
+// and the estimator fed with the front end's time-aligned target-scans; the front end sees the
+// estimator's information after every batch (joint association and registration).
+RunResult runAssociated(const Scenario& scenario, const MonteCarloOptions& options,
+                        const std::shared_ptr<const BiasModel>& model, const VecX& truth,
+                        const VecX& noise_sigma, std::uint64_t seed, bool keep_picture) {
+  const std::vector<RadarScan> scans = simulateRadarScans(scenario, *model, seed);
+  const auto sites = scenario.sites();
+  const int m = static_cast<int>(sites.size());
+  const int dim = kBiasDim * m;
+  const Fusion fusion = resolve(options.fusion, scenario);
+  const auto est_ptr = makeEstimator(scenario, fusion, options.estimator, model);
+  RegistrationEstimator& est = *est_ptr;
+  association::AssociationOptions ao = options.association;
+  const double half = 0.5 * scenario.duration_s;
+  if (ao.score_from_s < 0.0) ao.score_from_s = half;
+  association::AssociationFrontEnd fe(sites, model, ao);
+  std::vector<LocalTracker> trackers;
+  for (int r = 0; r < m; ++r)  // local numbers: a per-radar offset that means nothing
+    trackers.emplace_back(sites[static_cast<std::size_t>(r)], options.tracker,
+                          1 + runSeed(seed, 77 + static_cast<std::uint64_t>(r)) % 100000 * 1000);
+  RunResult out;
+  if (options.time_series)
+    out.series = MatX::Constant(scenario.numScans(), dim, kNaN);
+  out.raw_sq = VecX::Zero(m);
+  out.comp_sq = VecX::Zero(m);
+  out.reports = Eigen::VectorXi::Zero(m);
+  int next_picture = 0;
+  auto pictures_until = [&](double t) {
+    // Pictures and the time series at the scenario's scan times up to t.
+    while (next_picture < scenario.numScans() && scenario.scanTime(next_picture) <= t) {
+      const double tp = scenario.scanTime(next_picture);
+      if (options.time_series) {
+        const BiasEstimate e = est.estimate();
+        for (int i = 0; i < dim; ++i)
+          if (e.observable[i]) out.series(next_picture, i) = (e.mean[i] - truth[i]) / noise_sigma[i];
+      }
+      if (tp >= half) {
+        std::vector<Vec3> truths;
+        for (const TargetSpec& tg : scenario.targets) {
+          const Vec3 p = tg.positionAt(tp);
+          for (const RadarSpec& r : scenario.radars)
+            if (r.covers(p)) {
+              truths.push_back(p);
+              break;
+            }
+        }
+        const auto after = fe.picture(tp, true), before = fe.picture(tp, false);
+        std::vector<Vec3> pa, pb;
+        for (const auto& f : after) pa.push_back(f.position);
+        for (const auto& f : before) pb.push_back(f.position);
+        out.gospa_after += gospa(pa, truths, options.gospa_cutoff_m);
+        out.gospa_before += gospa(pb, truths, options.gospa_cutoff_m);
+        out.dup_after += duplicates(after);
+        out.dup_before += duplicates(before);
+        ++out.pictures;
+        if (keep_picture) {
+          for (const auto& f : after)
+            out.picture.push_back({tp, f.position.x(), f.position.y(), f.position.z(),
+                                   static_cast<double>(f.members.size())});
+          for (const auto& f : before)
+            out.picture_before.push_back({tp, f.position.x(), f.position.y(), f.position.z(),
+                                          static_cast<double>(f.members.size())});
+        }
+      }
+      ++next_picture;
+    }
+  };
+  std::vector<association::LocalTrackReport> batch;
+  std::vector<std::uint64_t> labels;
+  std::vector<std::size_t> idx;
+  for (std::size_t k = 0; k < scans.size();) {
+    const double t = scans[k].time_s;
+    pictures_until(t - 1e-9);
+    batch.clear();
+    labels.clear();
+    for (; k < scans.size() && scans[k].time_s == t; ++k) {
+      const RadarScan& s = scans[k];
+      const auto tr = trackers[static_cast<std::size_t>(s.radar)].scan(t, s.reports, &idx);
+      for (std::size_t i = 0; i < tr.size(); ++i) {
+        batch.push_back(tr[i]);
+        labels.push_back(s.truth[idx[i]]);
+      }
+      for (std::size_t i = 0; i < s.reports.size(); ++i) {
+        if (s.truth[i] == association::kNoTruth) continue;
+        const Vec3& site = sites[static_cast<std::size_t>(s.radar)].position;
+        out.raw_sq[s.radar] += (site + enuFromPolar(s.reports[i].polar) - s.positions[i]).squaredNorm();
+        ++out.reports[s.radar];
+      }
+    }
+    const Scan aligned = fe.process(batch, labels, est.information());
+    if (!aligned.reports.empty()) est.addScan(aligned);
+  }
+  pictures_until(scenario.duration_s + 1.0);
+  fe.finish();
+  out.final_estimate = est.estimate();
+  out.intake = est.intake();
+  out.fe_counts = fe.counts();
+  out.pairs = fe.pairScores();
+  // Convergence: windows of 5 scan periods; the first from which every window has >= 99 %
+  // precision and recall.
+  {
+    const double w = 5.0 * scenario.period_s;
+    const int nw = static_cast<int>(std::ceil(scenario.duration_s / w)) + 1;
+    std::vector<std::array<std::int64_t, 3>> win(static_cast<std::size_t>(nw), {0, 0, 0});
+    for (const auto& c : fe.cycles()) {
+      auto& x = win[static_cast<std::size_t>(std::min(nw - 1, static_cast<int>(c.time_s / w)))];
+      x[0] += c.true_links;
+      x[1] += c.false_links;
+      x[2] += c.missed_links;
+    }
+    auto good = [](const std::array<std::int64_t, 3>& x) {
+      const double p = x[0] + x[1] > 0 ? static_cast<double>(x[0]) / static_cast<double>(x[0] + x[1]) : 1.0;
+      const double r = x[0] + x[2] > 0 ? static_cast<double>(x[0]) / static_cast<double>(x[0] + x[2]) : 0.0;
+      return p >= 0.99 && r >= 0.99;
+    };
+    int first = nw;
+    for (int i = nw - 1; i >= 0 && (good(win[static_cast<std::size_t>(i)]) ||
+                                    win[static_cast<std::size_t>(i)][0] +
+                                            win[static_cast<std::size_t>(i)][2] ==
+                                        0);
+         --i)
+      first = i;
+    if (first < nw) out.convergence_scans = 5.0 * first;
+  }
+  // Compensated position error of the detections with the final estimate.
+  for (const RadarScan& s : scans)
+    for (std::size_t i = 0; i < s.reports.size(); ++i) {
+      if (s.truth[i] == association::kNoTruth) continue;
+      const Vec3& site = sites[static_cast<std::size_t>(s.radar)].position;
+      const Vec3 comp = compensateReport(*model, out.final_estimate, s.reports[i]);
+      out.comp_sq[s.radar] += (site + enuFromPolar(comp) - s.positions[i]).squaredNorm();
+    }
+  if (out.final_estimate.status == SolveStatus::kObservable) {
+    std::vector<int> free;
+    for (int i = 0; i < dim; ++i)
+      if (out.final_estimate.sigma[i] > 0.0) free.push_back(i);
+    VecX e(free.size());
+    MatX P(free.size(), free.size());
+    for (std::size_t a = 0; a < free.size(); ++a) {
+      e[a] = out.final_estimate.mean[free[a]] - truth[free[a]];
+      for (std::size_t b = 0; b < free.size(); ++b)
+        P(a, b) = out.final_estimate.covariance(free[a], free[b]);
+    }
+    out.nees = nees(e, P);
+  }
+  if (const auto* net = dynamic_cast<const NetworkEstimator*>(&est)) {
+    const graph::RadarGraph g = graph::buildRadarGraph(sites, net->units());
+    out.component_of = graph::connectedComponents(g, &out.components);
+    for (auto [it, end] = boost::edges(g); it != end; ++it) {
+      const graph::EdgeInfo& ei = g[*it];
+      out.edges.push_back({ei.a, ei.b, ei.common_target_scans, ei.min_eigenvalue});
+    }
+  } else {
+    const bool linked = est.information().measurements > 0;
+    out.component_of = {0, linked ? 0 : 1};
+    out.components = linked ? 1 : 2;
+  }
+  return out;
+}
+
 RunResult runOnce(const Scenario& scenario, const MonteCarloOptions& options,
                   const std::shared_ptr<const BiasModel>& model, const VecX& truth,
-                  const VecX& noise_sigma, std::uint64_t seed) {
+                  const VecX& noise_sigma, std::uint64_t seed, bool first_run) {
+  if (usesAssociation(scenario, options))
+    return runAssociated(scenario, options, model, truth, noise_sigma, seed, first_run);
   std::mt19937_64 rng(seed);
   const SimulatedRun data = simulateRun(scenario, *model, rng);
   const auto sites = scenario.sites();
@@ -183,6 +381,10 @@ void MonteCarloOptions::validate() const {
   if (runs < 1) throw InputError("runs", "must be >= 1, got " + std::to_string(runs));
   if (threads < 0) throw InputError("threads", "must be >= 0, got " + std::to_string(threads));
   estimator.validate();
+  association.validate();
+  tracker.validate();
+  if (!(gospa_cutoff_m > 0.0))
+    throw InputError("gospa_cutoff_m", "must be > 0, got " + std::to_string(gospa_cutoff_m));
 }
 
 const char* toString(Fusion f) {
@@ -255,8 +457,9 @@ MonteCarloSummary runMonteCarlo(const Scenario& scenario, const MonteCarloOption
   std::vector<RunResult> results(static_cast<std::size_t>(options.runs));
   std::atomic<int> done{0};
   auto one = [&](int k) {
-    results[static_cast<std::size_t>(k)] = runOnce(scenario, options, model, truth, noise_sigma,
-                                                   runSeed(seed, static_cast<std::uint64_t>(k)));
+    results[static_cast<std::size_t>(k)] =
+        runOnce(scenario, options, model, truth, noise_sigma,
+                runSeed(seed, static_cast<std::uint64_t>(k)), k == 0);
     const int n = ++done;
     if (progress) progress(n, options.runs);
   };
@@ -313,6 +516,54 @@ MonteCarloSummary runMonteCarlo(const Scenario& scenario, const MonteCarloOption
     comp_sq += r.comp_sq;
     reports += r.reports;
     sum.intake += r.intake;
+  }
+  if (usesAssociation(scenario, options)) {
+    AssociationSummary& as = sum.association;
+    as.enabled = true;
+    as.mode = options.association.mode;
+    as.score_from_s = options.association.score_from_s < 0.0 ? 0.5 * scenario.duration_s
+                                                              : options.association.score_from_s;
+    std::map<std::pair<RadarIndex, RadarIndex>, association::PairScore> pairs;
+    std::vector<double> conv;
+    int pictures = 0;
+    for (const RunResult& r : results) {
+      for (const auto& p : r.pairs) {
+        auto& q = pairs[{p.a, p.b}];
+        q.a = p.a;
+        q.b = p.b;
+        q.true_links += p.true_links;
+        q.false_links += p.false_links;
+        q.missed_links += p.missed_links;
+      }
+      conv.push_back(std::isfinite(r.convergence_scans) ? r.convergence_scans
+                                                        : std::numeric_limits<double>::infinity());
+      as.gospa_before += r.gospa_before;
+      as.gospa_after += r.gospa_after;
+      as.duplicates_before += r.dup_before;
+      as.duplicates_after += r.dup_after;
+      pictures += r.pictures;
+      const auto& c = r.fe_counts;
+      as.counts.received += c.received;
+      as.counts.used += c.used;
+      as.counts.unassociated += c.unassociated;
+      as.counts.not_aligned += c.not_aligned;
+      as.counts.rejected_invalid += c.rejected_invalid;
+      as.counts.rejected_unknown_radar += c.rejected_unknown_radar;
+      as.counts.rejected_out_of_order += c.rejected_out_of_order;
+      as.counts.rejected_duplicate += c.rejected_duplicate;
+      as.counts.pending += c.pending;
+    }
+    for (const auto& [k, p] : pairs) as.pairs.push_back(p);
+    std::sort(conv.begin(), conv.end());
+    as.convergence_scans = std::isfinite(conv[conv.size() / 2]) ? conv[conv.size() / 2] : kNaN;
+    if (pictures > 0) {
+      as.gospa_before /= pictures;
+      as.gospa_after /= pictures;
+      as.duplicates_before /= pictures;
+      as.duplicates_after /= pictures;
+    }
+    as.picture_run0 = results.front().picture;
+    as.picture_before_run0 = results.front().picture_before;
   }
   std::sort(conditions.begin(), conditions.end());
   sum.condition_median = conditions[conditions.size() / 2];

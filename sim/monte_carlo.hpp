@@ -8,12 +8,14 @@
 #include <string>
 #include <vector>
 
+#include "radreg/association/front_end.hpp"
 #include "radreg/engine/bias_model.hpp"
 #include "radreg/engine/estimator.hpp"
 #include "radreg/engine/pairwise_estimator.hpp"
 #include "radreg/engine/statistics.hpp"
 #include "radreg/graph/consistency.hpp"
 #include "radreg/sim/scenario.hpp"
+#include "radreg/sim/tracker.hpp"
 
 namespace radreg::sim {
 
@@ -51,6 +53,20 @@ struct MonteCarloOptions {
   /// probability. Default on, 0.01.
   bool consistency = true;
   double consistency_alpha = 0.01;
+  /// Who decides which reports are the same aircraft. kTruth on a synchronous scenario gives
+  /// the simulator's scans to the estimator directly; otherwise every radar's own tracker
+  /// feeds the track-to-track association front end (association/), which feeds the
+  /// estimator with time-aligned target-scans. The library default is kTruth; the CLI's is
+  /// estimated. association.score_from_s < 0 (default here) scores the second half of the run.
+  association::AssociationOptions association = [] {
+    association::AssociationOptions o;
+    o.mode = association::AssociationMode::kTruth;
+    o.score_from_s = -1.0;
+    return o;
+  }();
+  TrackerOptions tracker;
+  /// The fused-picture scores: GOSPA cut-off c (m), with alpha = 2 and p = 2. Default 1000 m.
+  double gospa_cutoff_m = 1000.0;
   /// Throws InputError naming the bad option.
   void validate() const;
 };
@@ -101,8 +117,28 @@ struct ConsistencySummary {
   graph::ConsistencyReport run0;     ///< The tests of run 0.
 };
 
+/// Track-to-track association, scored against the simulator's truth (summed over runs).
+struct AssociationSummary {
+  bool enabled = false;
+  association::AssociationMode mode = association::AssociationMode::kTruth;
+  std::vector<association::PairScore> pairs;  ///< Steady state: from score_from_s on.
+  double score_from_s = 0.0;
+  /// Median over runs of the scans (scenario periods) until association stays at >= 99 %
+  /// precision and recall, in windows of 5 scans; NaN if it never does.
+  double convergence_scans = 0.0;
+  /// Fused air picture in steady state, mean over picture times and runs: GOSPA (m) and the
+  /// number of tracks beyond one per real target, before registration (raw positions,
+  /// bias-unaware gating) and after (compensated, confirmed associations).
+  double gospa_before = 0.0, gospa_after = 0.0;
+  double duplicates_before = 0.0, duplicates_after = 0.0;
+  association::FrontEndCounts counts;
+  /// Run 0's fused pictures, for the CSV and figure: (time, x, y, z, tracks fused).
+  std::vector<std::array<double, 5>> picture_run0, picture_before_run0;
+};
+
 struct MonteCarloSummary {
   MonteCarloStatus status = MonteCarloStatus::kOk;
+  AssociationSummary association;
   ConsistencySummary consistency;
   std::vector<std::string> warnings;  ///< Plain-words notes on the scenario's geometry.
   Fusion fusion = Fusion::kPairwise;  ///< The one used (never kAuto).

@@ -92,6 +92,19 @@ void Scenario::validate() const {
     if (!(r.max_range_m > 0.0)) fail(f + ".max_range_m", "must be > 0", r.max_range_m);
     if (!(r.min_elevation >= -kPi / 2 && r.min_elevation < kPi / 2))
       fail(f + ".min_elevation_deg", "must be in [-90, 90)", r.min_elevation * kRadToDeg);
+    if (r.period_s && !(std::isfinite(*r.period_s) && *r.period_s > 0.0))
+      fail(f + ".period_s", "must be positive", *r.period_s);
+    if (r.phase_s && !(std::isfinite(*r.phase_s) && *r.phase_s >= 0.0))
+      fail(f + ".phase_s", "must be >= 0", *r.phase_s);
+    if (!(std::isfinite(r.clutter_per_scan) && r.clutter_per_scan >= 0.0))
+      fail(f + ".clutter_per_scan", "must be >= 0", r.clutter_per_scan);
+    if (!(r.clutter_per_scan == 0.0 || std::isfinite(r.max_range_m)))
+      fail(f + ".clutter_per_scan", "needs a finite max_range_m (the coverage)",
+           r.clutter_per_scan);
+    for (std::size_t w = 0; w < r.silent.size(); ++w)
+      if (!(r.silent[w].second > r.silent[w].first))
+        fail(f + ".silent[" + std::to_string(w) + "]", "must have to_s > from_s",
+             r.silent[w].second);
     if (!(r.detection_probability > 0.0 && r.detection_probability <= 1.0))
       fail(f + ".detection_probability", "must be in (0, 1]", r.detection_probability);
     if (!r.survey_error.allFinite()) throw InputError(f + ".survey_error_m", "must be finite");
@@ -110,6 +123,29 @@ void Scenario::validate() const {
     if (!targets[i].velocity.allFinite())
       throw InputError(field + ".velocity_mps", "must be finite");
   }
+}
+
+std::vector<double> Scenario::radarScanTimes(std::size_t r) const {
+  const RadarSpec& spec = radars[r];
+  std::vector<double> out;
+  if (!spec.period_s && !spec.phase_s) {
+    for (int k = 0; k < numScans(); ++k) out.push_back(scanTime(k));
+    return out;
+  }
+  const double period = spec.period_s.value_or(period_s);
+  const double phase = spec.phase_s.value_or(period);
+  for (int k = 0;; ++k) {
+    const double t = phase + k * period;
+    if (t > duration_s + 1e-9) break;
+    out.push_back(t);
+  }
+  return out;
+}
+
+bool Scenario::synchronous() const {
+  for (const RadarSpec& r : radars)
+    if (r.period_s || r.phase_s || r.clutter_per_scan > 0.0 || !r.silent.empty()) return false;
+  return true;
 }
 
 }  // namespace radreg::sim

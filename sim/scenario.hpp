@@ -32,6 +32,17 @@ struct RadarSpec {
   bool reference = false;            ///< Declared bias-free.
   Vec3 survey_error = Vec3::Zero();  ///< True position = position + survey_error (a fault).
   std::optional<BiasChange> bias_change;
+  /// Own scan period and phase, s: scans at phase_s + k * period_s (k = 0, 1, ...) inside the
+  /// run. Unset: the scenario's period, with scans at (k + 1) * period.
+  std::optional<double> period_s, phase_s;
+  double clutter_per_scan = 0.0;  ///< Poisson mean of false reports per scan, in coverage.
+  /// Windows [from, to) s in which the radar sends nothing (an outage).
+  std::vector<std::pair<double, double>> silent;
+  bool silentAt(double t_s) const {
+    for (const auto& [a, b] : silent)
+      if (t_s >= a && t_s < b) return true;
+    return false;
+  }
 
   Vec3 truePosition() const { return position + survey_error; }
   BiasVec biasAt(double t_s) const {
@@ -58,6 +69,11 @@ struct Scenario {
   std::vector<TargetSpec> targets;
 
   int numScans() const;
+  /// Radar r's scan times inside the run.
+  std::vector<double> radarScanTimes(std::size_t r) const;
+  /// Every radar scans at the common times without clutter or outages: the simulator's
+  /// scans carry truth association directly.
+  bool synchronous() const;
   double scanTime(int k) const { return (k + 1) * period_s; }  ///< k = 0 .. numScans() - 1
   std::vector<RadarSite> sites() const;
   /// All radars' true biases (at the end of the run), radar-major like BiasInformation.

@@ -143,7 +143,8 @@ Scenario parseScenario(const std::string& text, const std::string& source) {
     rd.checkKeys(
         r, f,
         {"id", "position_m", "sigma", "bias", "max_range_m", "min_elevation_deg",
-         "detection_probability", "prior_sigma", "reference", "survey_error_m", "bias_change"});
+         "detection_probability", "prior_sigma", "reference", "survey_error_m", "bias_change",
+         "period_s", "phase_s", "clutter_per_scan", "silent"});
     RadarSpec spec;
     spec.id = rd.text(rd.required(r, f, "id"), f + ".id");
     for (const RadarSpec& other : sc.radars)
@@ -182,6 +183,32 @@ Scenario parseScenario(const std::string& text, const std::string& source) {
         rd.error(r["detection_probability"], f + ".detection_probability",
                  "must be in (0, 1], got " + rd.show(r["detection_probability"]));
       spec.detection_probability = v;
+    }
+    if (r["period_s"].IsDefined()) spec.period_s = rd.positive(r["period_s"], f + ".period_s");
+    if (r["phase_s"].IsDefined()) {
+      const double v = rd.number(r["phase_s"], f + ".phase_s");
+      if (v < 0.0) rd.error(r["phase_s"], f + ".phase_s", "must be >= 0, got " + rd.show(r["phase_s"]));
+      spec.phase_s = v;
+    }
+    if (r["clutter_per_scan"].IsDefined()) {
+      const double v = rd.number(r["clutter_per_scan"], f + ".clutter_per_scan");
+      if (v < 0.0)
+        rd.error(r["clutter_per_scan"], f + ".clutter_per_scan",
+                 "must be >= 0, got " + rd.show(r["clutter_per_scan"]));
+      spec.clutter_per_scan = v;
+    }
+    if (r["silent"].IsDefined()) {
+      const YAML::Node w = r["silent"];
+      if (!w.IsSequence())
+        rd.error(w, f + ".silent", "must be a list of {from_s, to_s}, got " + rd.show(w));
+      for (std::size_t k = 0; k < w.size(); ++k) {
+        const std::string fw = f + ".silent[" + std::to_string(k) + "]";
+        rd.checkKeys(w[k], fw, {"from_s", "to_s"});
+        const double a = rd.number(rd.required(w[k], fw, "from_s"), fw + ".from_s");
+        const double b = rd.number(rd.required(w[k], fw, "to_s"), fw + ".to_s");
+        if (!(b > a)) rd.error(w[k], fw + ".to_s", "must be after from_s, got " + rd.show(w[k]["to_s"]));
+        spec.silent.emplace_back(a, b);
+      }
     }
     if (r["reference"].IsDefined()) {
       const YAML::Node n = r["reference"];
@@ -307,6 +334,17 @@ std::string toYaml(const Scenario& sc) {
       out << YAML::Key << "min_elevation_deg" << YAML::Value << r.min_elevation * kRadToDeg;
     if (r.detection_probability < 1.0)
       out << YAML::Key << "detection_probability" << YAML::Value << r.detection_probability;
+    if (r.period_s) out << YAML::Key << "period_s" << YAML::Value << *r.period_s;
+    if (r.phase_s) out << YAML::Key << "phase_s" << YAML::Value << *r.phase_s;
+    if (r.clutter_per_scan > 0.0)
+      out << YAML::Key << "clutter_per_scan" << YAML::Value << r.clutter_per_scan;
+    if (!r.silent.empty()) {
+      out << YAML::Key << "silent" << YAML::Value << YAML::BeginSeq;
+      for (const auto& [a, b] : r.silent)
+        out << YAML::BeginMap << YAML::Key << "from_s" << YAML::Value << a << YAML::Key << "to_s"
+            << YAML::Value << b << YAML::EndMap;
+      out << YAML::EndSeq;
+    }
     if (r.prior_sigma) {
       out << YAML::Key << "prior_sigma" << YAML::Value;
       polar(*r.prior_sigma);

@@ -1,5 +1,10 @@
 #include "radreg/sim/simulator.hpp"
 
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "radreg/association/front_end.hpp"
 #include "radreg/engine/geometry.hpp"
 
 namespace radreg::sim {
@@ -59,6 +64,56 @@ SimulatedRun simulateRun(const Scenario& scenario, const BiasModel& model, std::
     }
   }
   return run;
+}
+
+std::vector<RadarScan> simulateRadarScans(const Scenario& scenario, const BiasModel& model,
+                                          std::uint64_t seed) {
+  std::vector<RadarScan> out;
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  for (std::size_t r = 0; r < scenario.radars.size(); ++r) {
+    const RadarSpec& radar = scenario.radars[r];
+    std::mt19937_64 rng(runSeed(seed, 1000003ULL * (r + 1)));
+    std::normal_distribution<double> normal(0.0, 1.0);
+    std::uniform_real_distribution<double> uniform(0.0, 1.0);
+    std::poisson_distribution<int> clutter(radar.clutter_per_scan > 0.0 ? radar.clutter_per_scan
+                                                                         : 1.0);
+    for (double t : scenario.radarScanTimes(r)) {
+      RadarScan scan;
+      scan.time_s = t;
+      scan.radar = static_cast<RadarIndex>(r);
+      const BiasVec bias = radar.biasAt(t);
+      for (std::size_t k = 0; k < scenario.targets.size(); ++k) {
+        const Vec3 p = scenario.targets[k].positionAt(t);
+        const double u = uniform(rng);
+        Vec3 noise;
+        for (int c = 0; c < kPolarDim; ++c) noise[c] = radar.sigma[c] * normal(rng);
+        if (!radar.covers(p) || u >= radar.detection_probability) continue;
+        Vec3 y = model.distort(polarFromEnu(p - radar.truePosition()), bias) + noise;
+        y[kAzimuth] = wrapAngle(y[kAzimuth]);
+        scan.reports.push_back({static_cast<RadarIndex>(r), 0, y});
+        scan.truth.push_back(k);
+        scan.positions.push_back(p);
+      }
+      // Clutter: uniform over the coverage disc in ground range and azimuth, elevation
+      // uniform from the lowest angle up to 10 degrees above it.
+      const int n_false = radar.clutter_per_scan > 0.0 ? clutter(rng) : 0;
+      for (int i = 0; i < n_false; ++i) {
+        const double rho = radar.max_range_m * std::sqrt(uniform(rng));
+        const double az = 2.0 * kPi * uniform(rng) - kPi;
+        const double el0 = std::max(radar.min_elevation, 0.0);
+        const double el = el0 + (10.0 * kPi / 180.0) * uniform(rng);
+        scan.reports.push_back({static_cast<RadarIndex>(r), 0, Vec3(rho, az, el)});
+        scan.truth.push_back(association::kNoTruth);
+        scan.positions.push_back(Vec3::Constant(nan));
+      }
+      if (radar.silentAt(t)) continue;  // drawn anyway: the stream does not depend on outages
+      out.push_back(std::move(scan));
+    }
+  }
+  std::stable_sort(out.begin(), out.end(), [](const RadarScan& a, const RadarScan& b) {
+    return a.time_s != b.time_s ? a.time_s < b.time_s : a.radar < b.radar;
+  });
+  return out;
 }
 
 }  // namespace radreg::sim

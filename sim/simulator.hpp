@@ -32,4 +32,22 @@ struct SimulatedRun {
 /// Report labels are target indices (truth association).
 SimulatedRun simulateRun(const Scenario& scenario, const BiasModel& model, std::mt19937_64& rng);
 
+/// One scan of one radar at its own time: detections (Pd) and Poisson clutter uniform in its
+/// coverage. `truth[i]` is report i's target index, or association::kNoTruth for clutter;
+/// `positions[i]` its true position (NaN for clutter). Kept aside, for scoring only.
+struct RadarScan {
+  double time_s = 0.0;
+  RadarIndex radar = 0;
+  std::vector<Report> reports;
+  std::vector<std::uint64_t> truth;
+  std::vector<Vec3> positions;
+};
+
+/// Every radar's scans at its own period and phase (outages skipped), sorted by time, then
+/// radar. Each radar draws from its own stream seeded by (seed, radar), so that one radar's
+/// data do not depend on another's settings. Report labels are meaningless (0): association
+/// must find which reports are the same aircraft.
+std::vector<RadarScan> simulateRadarScans(const Scenario& scenario, const BiasModel& model,
+                                          std::uint64_t seed);
+
 }  // namespace radreg::sim

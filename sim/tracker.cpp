@@ -1,0 +1,188 @@
+#include "radreg/sim/tracker.hpp"
+
+#include <Eigen/Cholesky>
+#include <Eigen/LU>
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <numeric>
+
+#include "radreg/association/assignment.hpp"
+#include "radreg/engine/error.hpp"
+#include "radreg/engine/geometry.hpp"
+
+namespace radreg::sim {
+
+void TrackerOptions::validate() const {
+  if (!(std::isfinite(process_noise) && process_noise >= 0.0))
+    throw InputError("tracker.process_noise", "must be >= 0, got " + std::to_string(process_noise));
+  if (!(gate > 0.0)) throw InputError("tracker.gate", "must be > 0, got " + std::to_string(gate));
+  if (confirm_hits < 1 || confirm_window < confirm_hits)
+    throw InputError("tracker.confirm_hits",
+                     "need 1 <= confirm_hits <= confirm_window, got " +
+                         std::to_string(confirm_hits) + " of " + std::to_string(confirm_window));
+  if (delete_misses < 1)
+    throw InputError("tracker.delete_misses", "must be >= 1, got " + std::to_string(delete_misses));
+  if (!(initial_speed_sigma > 0.0))
+    throw InputError("tracker.initial_speed_sigma",
+                     "must be > 0, got " + std::to_string(initial_speed_sigma));
+}
+
+LocalTracker::LocalTracker(RadarSite site, TrackerOptions options, std::uint64_t first_id)
+    : site_(std::move(site)), options_(options), next_id_(first_id) {
+  options_.validate();
+}
+
+void LocalTracker::swapIds(std::uint64_t a, std::uint64_t b) {
+  for (LocalTrack& t : tracks_) {
+    if (t.id == a)
+      t.id = b;
+    else if (t.id == b)
+      t.id = a;
+  }
+}
+
+std::vector<association::LocalTrackReport> LocalTracker::scan(
+    double time_s, const std::vector<Report>& reports, std::vector<std::size_t>* report_index) {
+  // Predictor: constant velocity with white acceleration q.
+  const double q = options_.process_noise;
+  std::vector<Vec3> z(reports.size());
+  std::vector<Mat3> R(reports.size());
+  for (std::size_t j = 0; j < reports.size(); ++j) {
+    Mat3 J;
+    z[j] = site_.position + enuFromPolar(reports[j].polar, &J);
+    R[j] = convertedCovariance(J, site_.sigma);
+  }
+  for (LocalTrack& t : tracks_) {
+    const double dt = time_s - t.time_s;
+    Mat6 F = Mat6::Identity();
+    F.topRightCorner<3, 3>() = dt * Mat3::Identity();
+    Mat6 Q = Mat6::Zero();
+    Q.topLeftCorner<3, 3>() = q * dt * dt * dt / 3.0 * Mat3::Identity();
+    Q.topRightCorner<3, 3>() = Q.bottomLeftCorner<3, 3>() = q * dt * dt / 2.0 * Mat3::Identity();
+    Q.bottomRightCorner<3, 3>() = q * dt * Mat3::Identity();
+    t.x = F * t.x;
+    t.P = F * t.P * F.transpose() + Q;
+    t.time_s = time_s;
+  }
+  // Gater: chi-square on the position innovation; candidates found on a horizontal grid.
+  struct Edge {
+    int i, j;
+    double d2;
+  };
+  std::vector<Edge> edges;
+  double rmax = 0.0;
+  for (const LocalTrack& t : tracks_) rmax = std::max(rmax, t.P.topLeftCorner<3, 3>().trace());
+  double rz = 0.0;
+  for (const Mat3& r : R) rz = std::max(rz, r.trace());
+  const double cell = std::sqrt(options_.gate) * (std::sqrt(rmax) + std::sqrt(rz)) + 1.0;
+  std::map<std::pair<std::int64_t, std::int64_t>, std::vector<int>> grid;
+  auto key = [&](const Vec3& p) {
+    return std::make_pair(static_cast<std::int64_t>(std::floor(p.x() / cell)),
+                          static_cast<std::int64_t>(std::floor(p.y() / cell)));
+  };
+  for (std::size_t j = 0; j < z.size(); ++j) grid[key(z[j])].push_back(static_cast<int>(j));
+  for (std::size_t i = 0; i < tracks_.size(); ++i) {
+    const Vec3 p = tracks_[i].x.head<3>();
+    const auto [cx, cy] = key(p);
+    for (std::int64_t dx = -1; dx <= 1; ++dx)
+      for (std::int64_t dy = -1; dy <= 1; ++dy) {
+        const auto it = grid.find({cx + dx, cy + dy});
+        if (it == grid.end()) continue;
+        for (int j : it->second) {
+          const Vec3 d = z[j] - p;
+          const Mat3 S = tracks_[i].P.topLeftCorner<3, 3>() + R[j];
+          const double d2 = d.dot(S.ldlt().solve(d));
+          if (d2 <= options_.gate) edges.push_back({static_cast<int>(i), j, d2});
+        }
+      }
+  }
+  // Associator: 2-D assignment per component of the gating graph.
+  const int nt = static_cast<int>(tracks_.size());
+  std::vector<int> parent(tracks_.size() + z.size());
+  std::iota(parent.begin(), parent.end(), 0);
+  auto root = [&](int i) {
+    while (parent[i] != i) i = parent[i] = parent[parent[i]];
+    return i;
+  };
+  for (const Edge& e : edges) parent[root(e.i)] = root(nt + e.j);
+  std::map<int, std::vector<const Edge*>> comp;
+  for (const Edge& e : edges) comp[root(e.i)].push_back(&e);
+  std::vector<int> track_to_report(tracks_.size(), -1);
+  std::vector<char> report_used(z.size(), 0);
+  for (const auto& [r, es] : comp) {
+    std::map<int, int> ri, cj;
+    for (const Edge* e : es) {
+      ri.emplace(e->i, 0);
+      cj.emplace(e->j, 0);
+    }
+    int k = 0;
+    for (auto& [i, pos] : ri) pos = k++;
+    std::vector<int> col_report(cj.size());
+    k = 0;
+    for (auto& [j, pos] : cj) {
+      col_report[static_cast<std::size_t>(k)] = j;
+      pos = k++;
+    }
+    MatX cost = MatX::Constant(static_cast<int>(ri.size()), static_cast<int>(cj.size()),
+                               association::kForbidden);
+    for (const Edge* e : es) cost(ri[e->i], cj[e->j]) = e->d2;
+    const association::Assignment sol = association::solveAssignment(cost, 0.5 * options_.gate);
+    for (const auto& [i, pos] : ri) {
+      const int col = sol.row_to_col[static_cast<std::size_t>(pos)];
+      if (col < 0) continue;
+      track_to_report[static_cast<std::size_t>(i)] = col_report[static_cast<std::size_t>(col)];
+      report_used[static_cast<std::size_t>(col_report[static_cast<std::size_t>(col)])] = 1;
+    }
+  }
+  // Updater, initiator, deleter.
+  std::vector<association::LocalTrackReport> out;
+  if (report_index) report_index->clear();
+  std::vector<LocalTrack> kept;
+  for (std::size_t i = 0; i < tracks_.size(); ++i) {
+    LocalTrack& t = tracks_[i];
+    ++t.age;
+    const int j = track_to_report[i];
+    if (j >= 0) {
+      Eigen::Matrix<double, 3, 6> H = Eigen::Matrix<double, 3, 6>::Zero();
+      H.leftCols<3>().setIdentity();
+      const Mat3 S = H * t.P * H.transpose() + R[static_cast<std::size_t>(j)];
+      const Eigen::Matrix<double, 6, 3> K = t.P * H.transpose() * S.inverse();
+      t.x += K * (z[static_cast<std::size_t>(j)] - H * t.x);
+      const Mat6 IKH = Mat6::Identity() - K * H;
+      t.P = IKH * t.P * IKH.transpose() +
+            K * R[static_cast<std::size_t>(j)] * K.transpose();  // Joseph form
+      ++t.hits;
+      t.misses = 0;
+      if (!t.confirmed && t.hits >= options_.confirm_hits) t.confirmed = true;
+    } else {
+      ++t.misses;
+    }
+    const bool failed_initiation = !t.confirmed && t.age >= options_.confirm_window;
+    if (t.misses >= options_.delete_misses || failed_initiation) continue;
+    if (t.confirmed && j >= 0) {
+      out.push_back({time_s, reports[static_cast<std::size_t>(j)].radar, t.id, t.x, t.P,
+                     reports[static_cast<std::size_t>(j)].polar});
+      if (report_index) report_index->push_back(static_cast<std::size_t>(j));
+    }
+    kept.push_back(t);
+  }
+  for (std::size_t j = 0; j < z.size(); ++j) {
+    if (report_used[j]) continue;
+    LocalTrack t;
+    t.id = next_id_++;
+    t.time_s = time_s;
+    t.x.head<3>() = z[j];
+    t.P.setZero();
+    t.P.topLeftCorner<3, 3>() = R[j];
+    t.P.bottomRightCorner<3, 3>() =
+        options_.initial_speed_sigma * options_.initial_speed_sigma * Mat3::Identity();
+    t.hits = 1;
+    t.age = 1;
+    kept.push_back(t);
+  }
+  tracks_ = std::move(kept);
+  return out;
+}
+
+}  // namespace radreg::sim

@@ -46,6 +46,8 @@ void AssociationOptions::validate() const {
   positive("gate", gate);
   positive("max_age_s", max_age_s);
   positive("max_align_s", max_align_s);
+  if (!(std::isfinite(ambiguity_margin) && ambiguity_margin >= 0.0))
+    throw InputError("ambiguity_margin", "must be >= 0, got " + std::to_string(ambiguity_margin));
   if (!(std::isfinite(process_noise) && process_noise >= 0.0))
     throw InputError("process_noise", "must be >= 0, got " + std::to_string(process_noise));
   if (confirm_scans < 1)
@@ -186,6 +188,7 @@ void AssociationFrontEnd::associatePair(RadarIndex a, RadarIndex b, double time_
   for (std::uint64_t id : b_ids) tb.push_back(&tracks_[b].at(id));
   const bool registered = options_.mode == AssociationMode::kEstimated;
   std::vector<std::pair<std::uint64_t, std::uint64_t>> assigned;  // (id in a, id in b)
+  std::set<std::pair<std::uint64_t, std::uint64_t>> ambiguous;     // assigned, but not clearly
   if (options_.mode == AssociationMode::kTruth) {
     std::map<std::uint64_t, std::uint64_t> by_label;
     for (std::size_t i = 0; i < ta.size(); ++i)
@@ -261,7 +264,15 @@ void AssociationFrontEnd::associatePair(RadarIndex a, RadarIndex b, double time_
           if (col < 0) continue;
           const auto jt = std::find_if(cj.begin(), cj.end(),
                                        [&](const auto& kv) { return kv.second == col; });
-          assigned.emplace_back(ida[i], b_ids[jt->first]);
+          const int j = jt->first;
+          // The runner-up of either track within the gate.
+          double best = kForbidden, alt = kForbidden;
+          for (const Edge* e : es) {
+            if (e->i == i && e->j == j) best = e->d2;
+            if ((e->i == i) != (e->j == j)) alt = std::min(alt, e->d2);
+          }
+          assigned.emplace_back(ida[i], b_ids[j]);
+          if (alt - best < options_.ambiguity_margin) ambiguous.insert({ida[i], b_ids[j]});
         }
       }
     }
@@ -271,9 +282,10 @@ void AssociationFrontEnd::associatePair(RadarIndex a, RadarIndex b, double time_
   auto key = [&](std::uint64_t ia, std::uint64_t ib) {
     return a < b ? LinkKey{a, ia, b, ib} : LinkKey{b, ib, a, ia};
   };
-  std::map<LinkKey, bool> agreed;
-  for (const auto& [ia, ib] : assigned) agreed[key(ia, ib)] = true;
-  for (const auto& [k, yes] : agreed) {
+  std::map<LinkKey, bool> agreed;  // true: clearly agreed; false: assigned but ambiguous
+  for (const auto& [ia, ib] : assigned) agreed[key(ia, ib)] = !ambiguous.count({ia, ib});
+  for (const auto& [k, clear] : agreed) {
+    if (!clear) continue;  // holds the link as it is
     Link& l = links_[k];
     ++l.hits;
     l.misses = 0;

@@ -45,6 +45,10 @@ struct AssociationOptions {
   AssociationMode mode = AssociationMode::kEstimated;
   /// Chi-square gate on the 3-D track difference. Default 16.27 (3 dof, 0.999).
   double gate = 16.27;
+  /// An assigned pair agrees only if every other candidate of either track costs at least this
+  /// much more (chi-square units): in dense traffic, while the gates are still wide, an
+  /// ambiguous assignment neither confirms nor releases a link. Default 9.
+  double ambiguity_margin = 9.0;
   /// A pair must be assigned in this many consecutive cycles before it feeds the estimator.
   /// Default 3.
   int confirm_scans = 3;

@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <cassert>
 #include <cmath>
+#include <map>
+#include <numeric>
+#include <unordered_map>
 
 #include "radreg/engine/error.hpp"
 
@@ -98,6 +101,99 @@ Assignment solveAssignment(const MatX& cost, double miss_cost) {
     if (out.row_to_col[static_cast<std::size_t>(i)] < 0) out.cost += miss_cost;
   for (int j = 0; j < m; ++j)
     if (out.col_to_row[static_cast<std::size_t>(j)] < 0) out.cost += miss_cost;
+  return out;
+}
+
+Assignment solveSparseAssignment(int rows, int cols, const std::vector<GatedPair>& pairs,
+                                 double miss_cost) {
+  Assignment out;
+  out.row_to_col.assign(static_cast<std::size_t>(rows), -1);
+  out.col_to_row.assign(static_cast<std::size_t>(cols), -1);
+  std::vector<int> parent(static_cast<std::size_t>(rows + cols));
+  std::iota(parent.begin(), parent.end(), 0);
+  auto root = [&](int x) {
+    while (parent[static_cast<std::size_t>(x)] != x)
+      x = parent[static_cast<std::size_t>(x)] =
+          parent[static_cast<std::size_t>(parent[static_cast<std::size_t>(x)])];
+    return x;
+  };
+  for (const GatedPair& p : pairs) {
+    if (p.i < 0 || p.i >= rows || p.j < 0 || p.j >= cols)
+      throw InputError("pairs", "index (" + std::to_string(p.i) + ", " + std::to_string(p.j) +
+                                    ") outside " + std::to_string(rows) + " x " +
+                                    std::to_string(cols));
+    parent[static_cast<std::size_t>(root(p.i))] = root(rows + p.j);
+  }
+  std::map<int, std::vector<const GatedPair*>> comp;
+  for (const GatedPair& p : pairs) comp[root(p.i)].push_back(&p);
+  int matched = 0;
+  for (const auto& [r, ps] : comp) {
+    std::map<int, int> ri, cj;
+    for (const GatedPair* p : ps) {
+      ri.emplace(p->i, 0);
+      cj.emplace(p->j, 0);
+    }
+    std::vector<int> row_of, col_of;
+    for (auto& [i, pos] : ri) {
+      pos = static_cast<int>(row_of.size());
+      row_of.push_back(i);
+    }
+    for (auto& [j, pos] : cj) {
+      pos = static_cast<int>(col_of.size());
+      col_of.push_back(j);
+    }
+    MatX cost = MatX::Constant(static_cast<int>(ri.size()), static_cast<int>(cj.size()), kForbidden);
+    for (const GatedPair* p : ps) {
+      double& c = cost(ri[p->i], cj[p->j]);
+      c = std::min(c, p->cost);
+    }
+    const Assignment sol = solveAssignment(cost, miss_cost);
+    for (std::size_t k = 0; k < sol.row_to_col.size(); ++k) {
+      const int col = sol.row_to_col[k];
+      if (col < 0) continue;
+      const int i = row_of[k], j = col_of[static_cast<std::size_t>(col)];
+      out.row_to_col[static_cast<std::size_t>(i)] = j;
+      out.col_to_row[static_cast<std::size_t>(j)] = i;
+      out.cost += cost(static_cast<int>(k), col);
+      ++matched;
+    }
+  }
+  out.cost += miss_cost * (rows + cols - 2 * matched);
+  return out;
+}
+
+std::vector<std::pair<int, int>> nearbyPairs(const std::vector<Vec3>& a, const std::vector<Vec3>& b,
+                                             double radius) {
+  std::vector<std::pair<int, int>> out;
+  if (a.empty() || b.empty() || !(radius >= 0.0)) return out;
+  if (!std::isfinite(radius)) {
+    for (int i = 0; i < static_cast<int>(a.size()); ++i)
+      for (int j = 0; j < static_cast<int>(b.size()); ++j) out.emplace_back(i, j);
+    return out;
+  }
+  const double cell = std::max(radius, 1e-9);
+  auto key = [&](const Vec3& p) {
+    return std::make_pair(static_cast<std::int64_t>(std::floor(p.x() / cell)),
+                          static_cast<std::int64_t>(std::floor(p.y() / cell)));
+  };
+  struct Hash {
+    std::size_t operator()(const std::pair<std::int64_t, std::int64_t>& c) const {
+      return std::hash<std::int64_t>()(c.first * 73856093LL ^ c.second * 19349663LL);
+    }
+  };
+  std::unordered_map<std::pair<std::int64_t, std::int64_t>, std::vector<int>, Hash> grid;
+  for (int i = 0; i < static_cast<int>(a.size()); ++i) grid[key(a[i])].push_back(i);
+  for (int j = 0; j < static_cast<int>(b.size()); ++j) {
+    const auto [cx, cy] = key(b[j]);
+    for (std::int64_t dx = -1; dx <= 1; ++dx)
+      for (std::int64_t dy = -1; dy <= 1; ++dy) {
+        const auto it = grid.find({cx + dx, cy + dy});
+        if (it == grid.end()) continue;
+        for (int i : it->second)
+          if ((a[i] - b[j]).head<2>().norm() <= radius) out.emplace_back(i, j);
+      }
+  }
+  std::sort(out.begin(), out.end());  // deterministic, whatever the hashing
   return out;
 }
 

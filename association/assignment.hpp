@@ -25,4 +25,21 @@ struct Assignment {
 /// problem: callers split large problems into the components of their gating graph.
 Assignment solveAssignment(const MatX& cost, double miss_cost);
 
+/// A gated pair: row i, column j, cost.
+struct GatedPair {
+  int i = 0, j = 0;
+  double cost = 0.0;
+};
+
+/// The same problem given only its gated pairs over `rows` x `cols` items: solved as one small
+/// assignment per connected component of the gating graph, so that sparse problems cost about
+/// linearly in their size.
+Assignment solveSparseAssignment(int rows, int cols, const std::vector<GatedPair>& pairs,
+                                 double miss_cost);
+
+/// Index pairs (i, j) of points a[i], b[j] within `radius` of each other horizontally, found on
+/// a uniform grid of that cell size (not all pairs); sorted. An infinite radius gives all pairs.
+std::vector<std::pair<int, int>> nearbyPairs(const std::vector<Vec3>& a, const std::vector<Vec3>& b,
+                                             double radius);
+
 }  // namespace radreg::association

@@ -69,43 +69,6 @@ double PairScore::recall() const {
 
 namespace {
 
-// Index pairs (i, j), i in `a`, j in `b`, whose positions may lie within the gate: a uniform
-// grid on the horizontal plane with cells as large as the largest gate radius, so that the
-// cost grows with the number of tracks and not with its square.
-std::vector<std::pair<int, int>> candidatePairs(const std::vector<Vec3>& a,
-                                                const std::vector<Vec3>& b, double radius) {
-  std::vector<std::pair<int, int>> out;
-  if (a.empty() || b.empty() || !(radius > 0.0) || !std::isfinite(radius)) {
-    if (!std::isfinite(radius))  // unbounded gates: every pair is a candidate
-      for (int i = 0; i < static_cast<int>(a.size()); ++i)
-        for (int j = 0; j < static_cast<int>(b.size()); ++j) out.emplace_back(i, j);
-    return out;
-  }
-  auto cell = [&](const Vec3& p) {
-    return std::make_pair(static_cast<std::int64_t>(std::floor(p.x() / radius)),
-                          static_cast<std::int64_t>(std::floor(p.y() / radius)));
-  };
-  struct Hash {
-    std::size_t operator()(const std::pair<std::int64_t, std::int64_t>& c) const {
-      return std::hash<std::int64_t>()(c.first * 73856093LL ^ c.second * 19349663LL);
-    }
-  };
-  std::unordered_map<std::pair<std::int64_t, std::int64_t>, std::vector<int>, Hash> grid;
-  for (int i = 0; i < static_cast<int>(a.size()); ++i) grid[cell(a[i])].push_back(i);
-  for (int j = 0; j < static_cast<int>(b.size()); ++j) {
-    const auto [cx, cy] = cell(b[j]);
-    for (std::int64_t dx = -1; dx <= 1; ++dx)
-      for (std::int64_t dy = -1; dy <= 1; ++dy) {
-        const auto it = grid.find({cx + dx, cy + dy});
-        if (it == grid.end()) continue;
-        for (int i : it->second)
-          if ((a[i] - b[j]).head<2>().norm() <= radius) out.emplace_back(i, j);
-      }
-  }
-  std::sort(out.begin(), out.end());  // deterministic order, whatever the hashing
-  return out;
-}
-
 int findRoot(std::vector<int>& parent, int i) {
   while (parent[i] != i) i = parent[i] = parent[parent[i]];
   return i;
@@ -218,7 +181,7 @@ void AssociationFrontEnd::associatePair(RadarIndex a, RadarIndex b, double time_
       double d2;
     };
     std::vector<Edge> edges;
-    for (const auto& [i, j] : candidatePairs(pa, pb, radius)) {
+    for (const auto& [i, j] : nearbyPairs(pa, pb, radius)) {
       const Vec3 d = pa[i] - pb[j];
       Mat3 S = Pa[i] + Pb[j];
       if (registered)  // the bias uncertainty mapped through both compensations
@@ -237,43 +200,27 @@ void AssociationFrontEnd::associatePair(RadarIndex a, RadarIndex b, double time_
           assigned.emplace_back(ida[e.i], b_ids[e.j]);
         }
     } else {
-      // Components of the gating graph, each a small 2-D assignment with a no-match option
-      // (two misses cost one full gate: a pair is taken only inside it).
-      const int na = static_cast<int>(ta.size());
-      std::vector<int> parent(ta.size() + tb.size());
-      std::iota(parent.begin(), parent.end(), 0);
-      for (const Edge& e : edges) parent[findRoot(parent, e.i)] = findRoot(parent, na + e.j);
-      std::map<int, std::vector<const Edge*>> comp;
-      for (const Edge& e : edges) comp[findRoot(parent, e.i)].push_back(&e);
-      for (const auto& [root, es] : comp) {
-        std::map<int, int> ri, cj;
-        for (const Edge* e : es) {
-          ri.emplace(e->i, 0);
-          cj.emplace(e->j, 0);
-        }
-        int k = 0;
-        for (auto& [i, pos] : ri) pos = k++;
-        k = 0;
-        for (auto& [j, pos] : cj) pos = k++;
-        MatX cost = MatX::Constant(static_cast<int>(ri.size()), static_cast<int>(cj.size()),
-                                   kForbidden);
-        for (const Edge* e : es) cost(ri[e->i], cj[e->j]) = e->d2;
-        const Assignment sol = solveAssignment(cost, 0.5 * options_.gate);
-        for (const auto& [i, pos] : ri) {
-          const int col = sol.row_to_col[static_cast<std::size_t>(pos)];
-          if (col < 0) continue;
-          const auto jt = std::find_if(cj.begin(), cj.end(),
-                                       [&](const auto& kv) { return kv.second == col; });
-          const int j = jt->first;
-          // The runner-up of either track within the gate.
-          double best = kForbidden, alt = kForbidden;
-          for (const Edge* e : es) {
-            if (e->i == i && e->j == j) best = e->d2;
-            if ((e->i == i) != (e->j == j)) alt = std::min(alt, e->d2);
-          }
-          assigned.emplace_back(ida[i], b_ids[j]);
-          if (alt - best < options_.ambiguity_margin) ambiguous.insert({ida[i], b_ids[j]});
-        }
+      // A 2-D assignment with a no-match option (two misses cost one full gate: a pair is
+      // taken only inside it), solved per component of the gating graph.
+      std::vector<GatedPair> gp;
+      for (const Edge& e : edges) gp.push_back({e.i, e.j, e.d2});
+      const Assignment sol = solveSparseAssignment(static_cast<int>(ta.size()),
+                                                   static_cast<int>(tb.size()), gp,
+                                                   0.5 * options_.gate);
+      // The runner-up of either track within the gate decides whether the pair is clear.
+      std::vector<double> alt_a(ta.size(), kForbidden), alt_b(tb.size(), kForbidden);
+      for (const Edge& e : edges) {
+        if (sol.row_to_col[static_cast<std::size_t>(e.i)] != e.j)
+          alt_a[static_cast<std::size_t>(e.i)] = std::min(alt_a[static_cast<std::size_t>(e.i)], e.d2);
+        if (sol.col_to_row[static_cast<std::size_t>(e.j)] != e.i)
+          alt_b[static_cast<std::size_t>(e.j)] = std::min(alt_b[static_cast<std::size_t>(e.j)], e.d2);
+      }
+      for (const Edge& e : edges) {
+        if (sol.row_to_col[static_cast<std::size_t>(e.i)] != e.j) continue;
+        assigned.emplace_back(ida[e.i], b_ids[e.j]);
+        const double alt = std::min(alt_a[static_cast<std::size_t>(e.i)],
+                                    alt_b[static_cast<std::size_t>(e.j)]);
+        if (alt - e.d2 < options_.ambiguity_margin) ambiguous.insert({ida[e.i], b_ids[e.j]});
       }
     }
   }
@@ -552,7 +499,7 @@ std::vector<FusedTrack> AssociationFrontEnd::picture(double time_s, bool registe
       rmax = std::max(rmax, largestEigenvalueBound(it.P));
     }
     std::vector<std::tuple<double, int, int>> pairs;
-    for (const auto& [i, j] : candidatePairs(pos, pos, 2.0 * std::sqrt(options_.gate * rmax))) {
+    for (const auto& [i, j] : nearbyPairs(pos, pos, 2.0 * std::sqrt(options_.gate * rmax))) {
       if (i >= j || items[i].key.first == items[j].key.first) continue;
       const Vec3 d = items[i].p - items[j].p;
       const double d2 = d.dot((items[i].P + items[j].P).ldlt().solve(d));

@@ -52,14 +52,16 @@ struct RunResult {
 // GOSPA (alpha = 2, p = 2, cut-off c) of `estimates` against `truths`: the optimal assignment
 // with cost d^2 inside the cut-off and c^2 / 2 per miss or false track.
 double gospa(const std::vector<Vec3>& estimates, const std::vector<Vec3>& truths, double c) {
-  MatX cost(static_cast<int>(estimates.size()), static_cast<int>(truths.size()));
-  for (std::size_t i = 0; i < estimates.size(); ++i)
-    for (std::size_t j = 0; j < truths.size(); ++j) {
-      const double d2 = (estimates[i] - truths[j]).squaredNorm();
-      cost(static_cast<int>(i), static_cast<int>(j)) = d2 < c * c ? d2 : association::kForbidden;
-    }
-  // Split by a spatial sort would be faster; the pictures are scored once per scan.
-  return std::sqrt(association::solveAssignment(cost, 0.5 * c * c).cost);
+  std::vector<association::GatedPair> pairs;
+  for (const auto& [i, j] : association::nearbyPairs(estimates, truths, c)) {
+    const double d2 = (estimates[static_cast<std::size_t>(i)] - truths[static_cast<std::size_t>(j)])
+                          .squaredNorm();
+    if (d2 < c * c) pairs.push_back({i, j, d2});
+  }
+  return std::sqrt(association::solveSparseAssignment(static_cast<int>(estimates.size()),
+                                                      static_cast<int>(truths.size()), pairs,
+                                                      0.5 * c * c)
+                       .cost);
 }
 
 double duplicates(const std::vector<association::FusedTrack>& picture) {

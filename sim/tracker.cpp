@@ -5,7 +5,6 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
-#include <numeric>
 
 #include "radreg/association/assignment.hpp"
 #include "radreg/engine/error.hpp"
@@ -65,76 +64,29 @@ std::vector<association::LocalTrackReport> LocalTracker::scan(
     t.P = F * t.P * F.transpose() + Q;
     t.time_s = time_s;
   }
-  // Gater: chi-square on the position innovation; candidates found on a horizontal grid.
-  struct Edge {
-    int i, j;
-    double d2;
-  };
-  std::vector<Edge> edges;
-  double rmax = 0.0;
-  for (const LocalTrack& t : tracks_) rmax = std::max(rmax, t.P.topLeftCorner<3, 3>().trace());
-  double rz = 0.0;
+  // Gater: chi-square on the position innovation, candidates from a horizontal grid; then
+  // the associator: a 2-D assignment per component of the gating graph.
+  double rmax = 0.0, rz = 0.0;
+  std::vector<Vec3> predicted;
+  for (const LocalTrack& t : tracks_) {
+    rmax = std::max(rmax, t.P.topLeftCorner<3, 3>().trace());
+    predicted.push_back(t.x.head<3>());
+  }
   for (const Mat3& r : R) rz = std::max(rz, r.trace());
-  const double cell = std::sqrt(options_.gate) * (std::sqrt(rmax) + std::sqrt(rz)) + 1.0;
-  std::map<std::pair<std::int64_t, std::int64_t>, std::vector<int>> grid;
-  auto key = [&](const Vec3& p) {
-    return std::make_pair(static_cast<std::int64_t>(std::floor(p.x() / cell)),
-                          static_cast<std::int64_t>(std::floor(p.y() / cell)));
-  };
-  for (std::size_t j = 0; j < z.size(); ++j) grid[key(z[j])].push_back(static_cast<int>(j));
-  for (std::size_t i = 0; i < tracks_.size(); ++i) {
-    const Vec3 p = tracks_[i].x.head<3>();
-    const auto [cx, cy] = key(p);
-    for (std::int64_t dx = -1; dx <= 1; ++dx)
-      for (std::int64_t dy = -1; dy <= 1; ++dy) {
-        const auto it = grid.find({cx + dx, cy + dy});
-        if (it == grid.end()) continue;
-        for (int j : it->second) {
-          const Vec3 d = z[j] - p;
-          const Mat3 S = tracks_[i].P.topLeftCorner<3, 3>() + R[j];
-          const double d2 = d.dot(S.ldlt().solve(d));
-          if (d2 <= options_.gate) edges.push_back({static_cast<int>(i), j, d2});
-        }
-      }
+  const double radius = std::sqrt(options_.gate) * (std::sqrt(rmax) + std::sqrt(rz));
+  std::vector<association::GatedPair> gated;
+  for (const auto& [i, j] : association::nearbyPairs(predicted, z, radius)) {
+    const Vec3 d = z[static_cast<std::size_t>(j)] - predicted[static_cast<std::size_t>(i)];
+    const Mat3 S = tracks_[static_cast<std::size_t>(i)].P.topLeftCorner<3, 3>() +
+                   R[static_cast<std::size_t>(j)];
+    const double d2 = d.dot(S.ldlt().solve(d));
+    if (d2 <= options_.gate) gated.push_back({i, j, d2});
   }
-  // Associator: 2-D assignment per component of the gating graph.
-  const int nt = static_cast<int>(tracks_.size());
-  std::vector<int> parent(tracks_.size() + z.size());
-  std::iota(parent.begin(), parent.end(), 0);
-  auto root = [&](int i) {
-    while (parent[i] != i) i = parent[i] = parent[parent[i]];
-    return i;
-  };
-  for (const Edge& e : edges) parent[root(e.i)] = root(nt + e.j);
-  std::map<int, std::vector<const Edge*>> comp;
-  for (const Edge& e : edges) comp[root(e.i)].push_back(&e);
-  std::vector<int> track_to_report(tracks_.size(), -1);
+  const association::Assignment sol = association::solveSparseAssignment(
+      static_cast<int>(tracks_.size()), static_cast<int>(z.size()), gated, 0.5 * options_.gate);
+  const std::vector<int>& track_to_report = sol.row_to_col;
   std::vector<char> report_used(z.size(), 0);
-  for (const auto& [r, es] : comp) {
-    std::map<int, int> ri, cj;
-    for (const Edge* e : es) {
-      ri.emplace(e->i, 0);
-      cj.emplace(e->j, 0);
-    }
-    int k = 0;
-    for (auto& [i, pos] : ri) pos = k++;
-    std::vector<int> col_report(cj.size());
-    k = 0;
-    for (auto& [j, pos] : cj) {
-      col_report[static_cast<std::size_t>(k)] = j;
-      pos = k++;
-    }
-    MatX cost = MatX::Constant(static_cast<int>(ri.size()), static_cast<int>(cj.size()),
-                               association::kForbidden);
-    for (const Edge* e : es) cost(ri[e->i], cj[e->j]) = e->d2;
-    const association::Assignment sol = association::solveAssignment(cost, 0.5 * options_.gate);
-    for (const auto& [i, pos] : ri) {
-      const int col = sol.row_to_col[static_cast<std::size_t>(pos)];
-      if (col < 0) continue;
-      track_to_report[static_cast<std::size_t>(i)] = col_report[static_cast<std::size_t>(col)];
-      report_used[static_cast<std::size_t>(col_report[static_cast<std::size_t>(col)])] = 1;
-    }
-  }
+  for (std::size_t j = 0; j < z.size(); ++j) report_used[j] = sol.col_to_row[j] >= 0;
   // Updater, initiator, deleter.
   std::vector<association::LocalTrackReport> out;
   if (report_index) report_index->clear();

@@ -423,18 +423,50 @@ Scan AssociationFrontEnd::process(std::span<const LocalTrackReport> batch,
     me.partner = true;
     if (me.used) continue;
     std::vector<Report> reps;
+    // A report's compensated position, its covariance and d(position)/d(bias), to test each
+    // partner against this report before it reaches the estimator: least squares has no
+    // defence against a misassociated pair, so a gross disagreement is rejected here.
+    auto point = [&](const Report& rep, Vec3& p, Mat3& P, Mat3& D) {
+      const RadarSite& s = sites_[rep.radar];
+      Mat3B J_c_b;
+      const Vec3 corrected = model_->correct(rep.polar, b_hat_.segment<3>(3 * rep.radar), &J_c_b);
+      Mat3 J;
+      p = s.position + enuFromPolar(corrected, &J);
+      P = convertedCovariance(J, s.sigma) + rep.extra_sigma_m * rep.extra_sigma_m * Mat3::Identity();
+      D = J * J_c_b;
+    };
+    const Report mine{k.first, c->second, me.latest.polar};
+    Vec3 p0;
+    Mat3 P0, D0;
+    point(mine, p0, P0, D0);
     for (const TrackKey& m : members[c->second]) {
       if (m == k) continue;
       Track& other = tracks_[m.first].at(m.second);
       const double dt = t - other.latest.time_s;
       if (other.used || dt > options_.max_align_s) continue;
-      const RadarSite& s = sites_[m.first];
       const Vec3 local = enuFromPolar(other.latest.polar) + dt * other.latest.state.tail<3>();
       Report rep{m.first, c->second, polarFromEnu(local)};
       rep.extra_sigma_m =
           std::sqrt(dt * dt * other.latest.covariance.bottomRightCorner<3, 3>().trace() +
                     options_.process_noise * std::abs(dt * dt * dt) / 3.0);
-      (void)s;
+      if (options_.mode != AssociationMode::kTruth) {
+        Vec3 p1;
+        Mat3 P1, D1;
+        point(rep, p1, P1, D1);
+        const Mat3 Paa = P_b_.block<3, 3>(3 * k.first, 3 * k.first),
+                   Pbb = P_b_.block<3, 3>(3 * m.first, 3 * m.first),
+                   Pab = P_b_.block<3, 3>(3 * k.first, 3 * m.first);
+        Mat3 S = P0 + P1;
+        if (options_.mode == AssociationMode::kEstimated)
+          S += D0 * Paa * D0.transpose() + D1 * Pbb * D1.transpose() - D0 * Pab * D1.transpose() -
+               D1 * Pab.transpose() * D0.transpose();
+        const Vec3 d = p0 - p1;
+        if (d.dot(S.ldlt().solve(d)) > options_.gate) {
+          other.used = true;  // decided: this report is not the same aircraft's
+          ++counts_.rejected_inconsistent;
+          continue;
+        }
+      }
       reps.push_back(rep);
       other.used = true;
       ++counts_.used;

@@ -75,12 +75,16 @@ struct FrontEndCounts {
   std::int64_t used = 0;                ///< In a time-aligned target-scan.
   std::int64_t unassociated = 0;        ///< Its track had no confirmed partner when it reported.
   std::int64_t not_aligned = 0;         ///< Partners, but none with an unused, recent report.
+  /// Dropped from a target-scan: the reports disagree beyond the gate under the current bias
+  /// estimate (a misassociation the confirmation has not caught yet).
+  std::int64_t rejected_inconsistent = 0;
   std::int64_t rejected_invalid = 0;    ///< Non-finite or non-positive range.
   std::int64_t rejected_unknown_radar = 0;
   std::int64_t rejected_out_of_order = 0;  ///< Older than data already processed.
   std::int64_t rejected_duplicate = 0;     ///< The same track twice at one time.
   std::int64_t rejected() const {
-    return rejected_invalid + rejected_unknown_radar + rejected_out_of_order + rejected_duplicate;
+    return rejected_invalid + rejected_unknown_radar + rejected_out_of_order + rejected_duplicate +
+           rejected_inconsistent;
   }
   std::int64_t pending = 0;  ///< Latest reports not yet decided (until finish()).
 };

@@ -147,7 +147,8 @@ ordered_json runJson(const sim::MonteCarloSummary& s) {
                                            {"rejected_invalid", c.rejected_invalid},
                                            {"rejected_unknown_radar", c.rejected_unknown_radar},
                                            {"rejected_out_of_order", c.rejected_out_of_order},
-                                           {"rejected_duplicate", c.rejected_duplicate}};
+                                           {"rejected_duplicate", c.rejected_duplicate},
+                                           {"rejected_inconsistent", c.rejected_inconsistent}};
       j["fused_picture"] = {{"gospa_before", a.gospa_before},
                             {"gospa_after", a.gospa_after},
                             {"duplicates_before", a.duplicates_before},

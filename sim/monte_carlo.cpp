@@ -553,6 +553,7 @@ MonteCarloSummary runMonteCarlo(const Scenario& scenario, const MonteCarloOption
       as.counts.rejected_unknown_radar += c.rejected_unknown_radar;
       as.counts.rejected_out_of_order += c.rejected_out_of_order;
       as.counts.rejected_duplicate += c.rejected_duplicate;
+      as.counts.rejected_inconsistent += c.rejected_inconsistent;
       as.counts.pending += c.pending;
     }
     for (const auto& [k, p] : pairs) as.pairs.push_back(p);

@@ -98,7 +98,7 @@ TEST(FrontEnd, AssociatesAsynchronousBiasedRadarsAndBeatsNearestNeighbour) {
   EXPECT_LT(c.rejected_inconsistent, c.used / 1000);      // measured: 3 of 16000
   // The registration works from the estimated association: every component near truth.
   for (const auto& r : est.radars)
-    for (const auto& c : r.components) EXPECT_LT(c.rms_over_sigma, 0.5) << r.id;
+    for (const auto& comp : r.components) EXPECT_LT(comp.rms_over_sigma, 0.5) << r.id;
 }
 
 TEST(FrontEnd, CountsBadAndOutOfOrderReports) {

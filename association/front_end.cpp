@@ -227,7 +227,7 @@ void AssociationFrontEnd::associatePair(RadarIndex a, RadarIndex b, double time_
   // Multi-scan confirmation: a link counts consecutive agreeing cycles, and is released after
   // release_scans cycles in which its B-side track reported but was not assigned to it.
   auto key = [&](std::uint64_t ia, std::uint64_t ib) {
-    return a < b ? LinkKey{a, ia, b, ib} : LinkKey{b, ib, a, ia};
+    return a < b ? LinkKey{a, b, ia, ib} : LinkKey{b, a, ib, ia};
   };
   std::map<LinkKey, bool> agreed;  // true: clearly agreed; false: assigned but ambiguous
   for (const auto& [ia, ib] : assigned) agreed[key(ia, ib)] = !ambiguous.count({ia, ib});
@@ -246,7 +246,7 @@ void AssociationFrontEnd::associatePair(RadarIndex a, RadarIndex b, double time_
     return v;
   }();
   const RadarIndex lo = std::min(a, b), hi = std::max(a, b);
-  for (auto it = links_.lower_bound(LinkKey{lo, 0, hi, 0});
+  for (auto it = links_.lower_bound(LinkKey{lo, hi, 0, 0});
        it != links_.end() && it->first.ra == lo && it->first.rb == hi;) {
     const std::uint64_t b_side = b == lo ? it->first.ia : it->first.ib;
     if (!std::binary_search(sorted_b.begin(), sorted_b.end(), b_side) || agreed.count(it->first)) {

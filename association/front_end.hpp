@@ -143,10 +143,10 @@ class AssociationFrontEnd {
     bool used = false;     // the latest report went into a target-scan
     bool partner = false;  // the latest report's track had a confirmed partner
   };
-  struct LinkKey {
+  struct LinkKey {  // ordered by radar pair first, so that a pair's links are contiguous
     RadarIndex ra;
-    std::uint64_t ia;
     RadarIndex rb;
+    std::uint64_t ia;
     std::uint64_t ib;
     auto operator<=>(const LinkKey&) const = default;
   };

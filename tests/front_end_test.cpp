@@ -147,9 +147,7 @@ TEST(FrontEnd, RecoversFromARadarOutage) {
   expectBalanced(p.fe.counts());
 }
 
-// Known failure, left for the next change: after the swap, links of the swapped tracks keep
-// agreeing (precision 95-97 % from 50 s after the swap on seed 4) instead of being released.
-TEST(FrontEnd, DISABLED_ReleasesLinksAfterALocalTrackerSwapsTwoIds) {
+TEST(FrontEnd, ReleasesLinksAfterALocalTrackerSwapsTwoIds) {
   const sim::Scenario sc = sim::loadScenario(test::scenarioPath("association-small.yaml"));
   Pipeline p(sc, scoredFrom(170.0));
   bool swapped = false;

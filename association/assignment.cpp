@@ -3,8 +3,11 @@
 #include <algorithm>
 #include <cassert>
 #include <cmath>
+#include <functional>
+#include <limits>
 #include <map>
 #include <numeric>
+#include <queue>
 #include <unordered_map>
 
 #include "radreg/engine/error.hpp"
@@ -104,8 +107,121 @@ Assignment solveAssignment(const MatX& cost, double miss_cost) {
   return out;
 }
 
+namespace {
+
+// Successive shortest paths on one connected problem (see solveSparseAssignment).
+Assignment shortestPaths(int rows, int cols, const std::vector<GatedPair>& pairs,
+                         double miss_cost) {
+  Assignment out;
+  out.row_to_col.assign(static_cast<std::size_t>(rows), -1);
+  out.col_to_row.assign(static_cast<std::size_t>(cols), -1);
+  // Total = miss * (rows + cols) + sum over matched pairs of (c - 2 miss): a minimum-cost
+  // matching of any size on the edges with c < 2 miss (no other edge can be in an optimum).
+  // Successive shortest paths on the residual graph source -> rows -> columns -> sink, with
+  // Dijkstra on reduced costs, while the shortest path still lowers the cost: each
+  // augmentation costs O(E log V), so sparse problems stay near linear.
+  struct Arc {
+    int to, rev;
+    int cap;
+    double cost;
+  };
+  const int S = 0, T = rows + cols + 1, V = rows + cols + 2;
+  std::vector<std::vector<Arc>> g(static_cast<std::size_t>(V));
+  auto add = [&](int u, int v, double c) {
+    g[static_cast<std::size_t>(u)].push_back(
+        {v, static_cast<int>(g[static_cast<std::size_t>(v)].size()), 1, c});
+    g[static_cast<std::size_t>(v)].push_back(
+        {u, static_cast<int>(g[static_cast<std::size_t>(u)].size()) - 1, 0, -c});
+  };
+  for (int i = 0; i < rows; ++i) add(S, 1 + i, 0.0);
+  for (const GatedPair& p : pairs)
+    if (p.cost < 2.0 * miss_cost) add(1 + p.i, 1 + rows + p.j, p.cost - 2.0 * miss_cost);
+  for (int j = 0; j < cols; ++j) add(1 + rows + j, T, 0.0);
+  // Initial potentials: shortest distances in the initial DAG (arc costs may be negative).
+  const double inf = std::numeric_limits<double>::infinity();
+  std::vector<double> pot(static_cast<std::size_t>(V), 0.0);
+  for (int j = 0; j < cols; ++j) pot[static_cast<std::size_t>(1 + rows + j)] = 0.0;
+  for (int i = 0; i < rows; ++i)
+    for (const Arc& e : g[static_cast<std::size_t>(1 + i)])
+      if (e.cap > 0 && e.to > rows)
+        pot[static_cast<std::size_t>(e.to)] = std::min(pot[static_cast<std::size_t>(e.to)], e.cost);
+  for (int j = 0; j < cols; ++j)
+    pot[static_cast<std::size_t>(T)] =
+        std::min(pot[static_cast<std::size_t>(T)], pot[static_cast<std::size_t>(1 + rows + j)]);
+  std::vector<double> dist(static_cast<std::size_t>(V));
+  std::vector<int> prev_node(static_cast<std::size_t>(V)), prev_arc(static_cast<std::size_t>(V));
+  using Item = std::pair<double, int>;
+  for (;;) {
+    std::fill(dist.begin(), dist.end(), inf);
+    dist[S] = 0.0;
+    std::priority_queue<Item, std::vector<Item>, std::greater<Item>> pq;
+    pq.push({0.0, S});
+    while (!pq.empty()) {
+      const auto [d, u] = pq.top();
+      pq.pop();
+      if (d > dist[static_cast<std::size_t>(u)]) continue;
+      const auto& arcs = g[static_cast<std::size_t>(u)];
+      for (std::size_t k = 0; k < arcs.size(); ++k) {
+        const Arc& e = arcs[k];
+        if (e.cap <= 0) continue;
+        // Reduced costs are >= 0 up to rounding; clamp so that Dijkstra stays valid.
+        const double rc = std::max(
+            0.0, e.cost + pot[static_cast<std::size_t>(u)] - pot[static_cast<std::size_t>(e.to)]);
+        if (d + rc < dist[static_cast<std::size_t>(e.to)]) {
+          dist[static_cast<std::size_t>(e.to)] = d + rc;
+          prev_node[static_cast<std::size_t>(e.to)] = u;
+          prev_arc[static_cast<std::size_t>(e.to)] = static_cast<int>(k);
+          pq.push({d + rc, e.to});
+        }
+      }
+    }
+    if (!std::isfinite(dist[static_cast<std::size_t>(T)])) break;
+    for (int v = 0; v < V; ++v)
+      if (std::isfinite(dist[static_cast<std::size_t>(v)]))
+        pot[static_cast<std::size_t>(v)] += dist[static_cast<std::size_t>(v)];
+    // The path's true cost: it must lower the total, or matching more does not pay.
+    double path = 0.0;
+    for (int v = T; v != S; v = prev_node[static_cast<std::size_t>(v)])
+      path += g[static_cast<std::size_t>(prev_node[static_cast<std::size_t>(v)])]
+               [static_cast<std::size_t>(prev_arc[static_cast<std::size_t>(v)])]
+                   .cost;
+    if (!(path < 0.0)) break;
+    for (int v = T; v != S; v = prev_node[static_cast<std::size_t>(v)]) {
+      Arc& e = g[static_cast<std::size_t>(prev_node[static_cast<std::size_t>(v)])]
+                [static_cast<std::size_t>(prev_arc[static_cast<std::size_t>(v)])];
+      e.cap -= 1;
+      g[static_cast<std::size_t>(v)][static_cast<std::size_t>(e.rev)].cap += 1;
+    }
+  }
+  int matched = 0;
+  for (int i = 0; i < rows; ++i)
+    for (const Arc& e : g[static_cast<std::size_t>(1 + i)])
+      if (e.to > rows && e.to < T && e.cap == 0) {
+        const int j = e.to - 1 - rows;
+        out.row_to_col[static_cast<std::size_t>(i)] = j;
+        out.col_to_row[static_cast<std::size_t>(j)] = i;
+        out.cost += e.cost + 2.0 * miss_cost;
+        ++matched;
+      }
+  out.cost += miss_cost * (rows + cols - 2 * matched);
+  return out;
+}
+
+}  // namespace
+
 Assignment solveSparseAssignment(int rows, int cols, const std::vector<GatedPair>& pairs,
                                  double miss_cost) {
+  if (!(std::isfinite(miss_cost) && miss_cost >= 0.0))
+    throw InputError("miss_cost", "must be finite and >= 0, got " + std::to_string(miss_cost));
+  for (const GatedPair& p : pairs) {
+    if (p.i < 0 || p.i >= rows || p.j < 0 || p.j >= cols)
+      throw InputError("pairs", "index (" + std::to_string(p.i) + ", " + std::to_string(p.j) +
+                                    ") outside " + std::to_string(rows) + " x " +
+                                    std::to_string(cols));
+    if (!std::isfinite(p.cost))
+      throw InputError("pairs", "cost must be finite, got " + std::to_string(p.cost));
+  }
+  // Independent components of the gating graph, each solved on its own (local indices).
   Assignment out;
   out.row_to_col.assign(static_cast<std::size_t>(rows), -1);
   out.col_to_row.assign(static_cast<std::size_t>(cols), -1);
@@ -117,16 +233,11 @@ Assignment solveSparseAssignment(int rows, int cols, const std::vector<GatedPair
           parent[static_cast<std::size_t>(parent[static_cast<std::size_t>(x)])];
     return x;
   };
-  for (const GatedPair& p : pairs) {
-    if (p.i < 0 || p.i >= rows || p.j < 0 || p.j >= cols)
-      throw InputError("pairs", "index (" + std::to_string(p.i) + ", " + std::to_string(p.j) +
-                                    ") outside " + std::to_string(rows) + " x " +
-                                    std::to_string(cols));
-    parent[static_cast<std::size_t>(root(p.i))] = root(rows + p.j);
-  }
+  for (const GatedPair& p : pairs)
+    if (p.cost < 2.0 * miss_cost) parent[static_cast<std::size_t>(root(p.i))] = root(rows + p.j);
   std::map<int, std::vector<const GatedPair*>> comp;
-  for (const GatedPair& p : pairs) comp[root(p.i)].push_back(&p);
-  int matched = 0;
+  for (const GatedPair& p : pairs)
+    if (p.cost < 2.0 * miss_cost) comp[root(p.i)].push_back(&p);
   for (const auto& [r, ps] : comp) {
     std::map<int, int> ri, cj;
     for (const GatedPair* p : ps) {
@@ -142,23 +253,20 @@ Assignment solveSparseAssignment(int rows, int cols, const std::vector<GatedPair
       pos = static_cast<int>(col_of.size());
       col_of.push_back(j);
     }
-    MatX cost = MatX::Constant(static_cast<int>(ri.size()), static_cast<int>(cj.size()), kForbidden);
-    for (const GatedPair* p : ps) {
-      double& c = cost(ri[p->i], cj[p->j]);
-      c = std::min(c, p->cost);
-    }
-    const Assignment sol = solveAssignment(cost, miss_cost);
+    std::vector<GatedPair> local;
+    local.reserve(ps.size());
+    for (const GatedPair* p : ps) local.push_back({ri[p->i], cj[p->j], p->cost});
+    const Assignment sol = shortestPaths(static_cast<int>(row_of.size()),
+                                         static_cast<int>(col_of.size()), local, miss_cost);
     for (std::size_t k = 0; k < sol.row_to_col.size(); ++k) {
       const int col = sol.row_to_col[k];
       if (col < 0) continue;
-      const int i = row_of[k], j = col_of[static_cast<std::size_t>(col)];
-      out.row_to_col[static_cast<std::size_t>(i)] = j;
-      out.col_to_row[static_cast<std::size_t>(j)] = i;
-      out.cost += cost(static_cast<int>(k), col);
-      ++matched;
+      out.row_to_col[static_cast<std::size_t>(row_of[k])] = col_of[static_cast<std::size_t>(col)];
+      out.col_to_row[static_cast<std::size_t>(col_of[static_cast<std::size_t>(col)])] = row_of[k];
     }
+    out.cost += sol.cost - miss_cost * static_cast<double>(row_of.size() + col_of.size());
   }
-  out.cost += miss_cost * (rows + cols - 2 * matched);
+  out.cost += miss_cost * (rows + cols);
   return out;
 }
 

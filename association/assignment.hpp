@@ -22,7 +22,7 @@ struct Assignment {
 /// Minimises sum cost(i, j) over assigned pairs plus `miss_cost` for every row and every column
 /// left unmatched. Entries equal to kForbidden are never assigned. `miss_cost` must be finite
 /// and >= 0; costs must be finite or kForbidden. O((n + m)^3) on the (n + m)-square augmented
-/// problem: callers split large problems into the components of their gating graph.
+/// problem: for gated (sparse) problems use solveSparseAssignment.
 Assignment solveAssignment(const MatX& cost, double miss_cost);
 
 /// A gated pair: row i, column j, cost.
@@ -31,9 +31,9 @@ struct GatedPair {
   double cost = 0.0;
 };
 
-/// The same problem given only its gated pairs over `rows` x `cols` items: solved as one small
-/// assignment per connected component of the gating graph, so that sparse problems cost about
-/// linearly in their size.
+/// The same problem given only its gated pairs over `rows` x `cols` items, by successive
+/// shortest augmenting paths on the sparse graph (Dijkstra with potentials), so that sparse
+/// problems cost about linearly in their size. Duplicate pairs: the cheaper counts.
 Assignment solveSparseAssignment(int rows, int cols, const std::vector<GatedPair>& pairs,
                                  double miss_cost);
 

@@ -5,8 +5,8 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
-#include <sstream>
 #include <set>
+#include <sstream>
 #include <tuple>
 #include <unordered_map>
 
@@ -111,8 +111,8 @@ void AssociationFrontEnd::updateBias(const BiasInformation& info) {
   b_hat_ = P_b_ * info.y;
 }
 
-void AssociationFrontEnd::predict(const Track& t, double time_s, bool registered, Vec3& p,
-                                  Mat3& P, Mat3& D) const {
+void AssociationFrontEnd::predict(const Track& t, double time_s, bool registered, Vec3& p, Mat3& P,
+                                  Mat3& D) const {
   const double dt = time_s - t.latest.time_s;
   const Mat6& C = t.latest.covariance;
   p = t.latest.state.head<3>() + dt * t.latest.state.tail<3>();
@@ -151,37 +151,62 @@ void AssociationFrontEnd::associatePair(RadarIndex a, RadarIndex b, double time_
   for (std::uint64_t id : b_ids) tb.push_back(&tracks_[b].at(id));
   const bool registered = options_.mode == AssociationMode::kEstimated;
   std::vector<std::pair<std::uint64_t, std::uint64_t>> assigned;  // (id in a, id in b)
-  std::set<std::pair<std::uint64_t, std::uint64_t>> ambiguous;     // assigned, but not clearly
+  std::set<std::pair<std::uint64_t, std::uint64_t>> ambiguous;    // assigned, but not clearly
   if (options_.mode == AssociationMode::kTruth) {
     std::map<std::uint64_t, std::uint64_t> by_label;
     for (std::size_t i = 0; i < ta.size(); ++i)
       if (ta[i]->truth != kNoTruth) by_label.emplace(ta[i]->truth, ida[i]);
     for (std::size_t j = 0; j < tb.size(); ++j) {
       const auto it = by_label.find(tb[j]->truth);
-      if (tb[j]->truth != kNoTruth && it != by_label.end()) assigned.emplace_back(it->second, b_ids[j]);
+      if (tb[j]->truth != kNoTruth && it != by_label.end())
+        assigned.emplace_back(it->second, b_ids[j]);
     }
   } else {
     std::vector<Vec3> pa(ta.size()), pb(tb.size());
     std::vector<Mat3> Pa(ta.size()), Pb(tb.size()), Da(ta.size()), Db(tb.size());
     const Mat3 Paa = P_b_.block<3, 3>(3 * a, 3 * a), Pbb = P_b_.block<3, 3>(3 * b, 3 * b),
                Pab = P_b_.block<3, 3>(3 * a, 3 * b);
-    double ra = 0.0, rb = 0.0;
+    double rb = 0.0;
+    std::vector<double> ra_i(ta.size());
     for (std::size_t i = 0; i < ta.size(); ++i) {
       predict(*ta[i], time_s, registered, pa[i], Pa[i], Da[i]);
-      ra = std::max(ra, largestEigenvalueBound(Pa[i] + Da[i] * Paa * Da[i].transpose()));
+      ra_i[i] = largestEigenvalueBound(Pa[i] + Da[i] * Paa * Da[i].transpose());
     }
     for (std::size_t j = 0; j < tb.size(); ++j) {
       predict(*tb[j], time_s, registered, pb[j], Pb[j], Db[j]);
       rb = std::max(rb, largestEigenvalueBound(Pb[j] + Db[j] * Pbb * Db[j].transpose()));
     }
-    // |d|^2 <= gate * lambda_max(S), and sqrt(lambda_max(S)) <= sqrt(ra) + sqrt(rb).
+    // |d|^2 <= gate * lambda_max(S), and sqrt(lambda_max(S)) <= sqrt(ra) + sqrt(rb). A few
+    // A tracks with wide uncertainty (long coasts) are compared with every B track, so that
+    // they do not widen the grid for all the others.
+    std::vector<double> sorted_ra = ra_i;
+    std::sort(sorted_ra.begin(), sorted_ra.end());
+    const double wide = sorted_ra.empty() ? 0.0 : 9.0 * sorted_ra[sorted_ra.size() / 2];
+    std::vector<int> normal_idx, wide_idx;
+    std::vector<Vec3> pa_normal;
+    double ra = 0.0;
+    for (std::size_t i = 0; i < ta.size(); ++i) {
+      if (ra_i[i] > wide) {
+        wide_idx.push_back(static_cast<int>(i));
+        continue;
+      }
+      normal_idx.push_back(static_cast<int>(i));
+      pa_normal.push_back(pa[i]);
+      ra = std::max(ra, ra_i[i]);
+    }
     const double radius = std::sqrt(options_.gate) * (std::sqrt(ra) + std::sqrt(rb));
+    std::vector<std::pair<int, int>> candidates;
+    for (const auto& [k, j] : nearbyPairs(pa_normal, pb, radius))
+      candidates.emplace_back(normal_idx[static_cast<std::size_t>(k)], j);
+    for (int i : wide_idx)
+      for (int j = 0; j < static_cast<int>(tb.size()); ++j) candidates.emplace_back(i, j);
+    std::sort(candidates.begin(), candidates.end());
     struct Edge {
       int i, j;
       double d2;
     };
     std::vector<Edge> edges;
-    for (const auto& [i, j] : nearbyPairs(pa, pb, radius)) {
+    for (const auto& [i, j] : candidates) {
       const Vec3 d = pa[i] - pb[j];
       Mat3 S = Pa[i] + Pb[j];
       if (registered)  // the bias uncertainty mapped through both compensations
@@ -204,22 +229,23 @@ void AssociationFrontEnd::associatePair(RadarIndex a, RadarIndex b, double time_
       // taken only inside it), solved per component of the gating graph.
       std::vector<GatedPair> gp;
       for (const Edge& e : edges) gp.push_back({e.i, e.j, e.d2});
-      const Assignment sol = solveSparseAssignment(static_cast<int>(ta.size()),
-                                                   static_cast<int>(tb.size()), gp,
-                                                   0.5 * options_.gate);
+      const Assignment sol = solveSparseAssignment(
+          static_cast<int>(ta.size()), static_cast<int>(tb.size()), gp, 0.5 * options_.gate);
       // The runner-up of either track within the gate decides whether the pair is clear.
       std::vector<double> alt_a(ta.size(), kForbidden), alt_b(tb.size(), kForbidden);
       for (const Edge& e : edges) {
         if (sol.row_to_col[static_cast<std::size_t>(e.i)] != e.j)
-          alt_a[static_cast<std::size_t>(e.i)] = std::min(alt_a[static_cast<std::size_t>(e.i)], e.d2);
+          alt_a[static_cast<std::size_t>(e.i)] =
+              std::min(alt_a[static_cast<std::size_t>(e.i)], e.d2);
         if (sol.col_to_row[static_cast<std::size_t>(e.j)] != e.i)
-          alt_b[static_cast<std::size_t>(e.j)] = std::min(alt_b[static_cast<std::size_t>(e.j)], e.d2);
+          alt_b[static_cast<std::size_t>(e.j)] =
+              std::min(alt_b[static_cast<std::size_t>(e.j)], e.d2);
       }
       for (const Edge& e : edges) {
         if (sol.row_to_col[static_cast<std::size_t>(e.i)] != e.j) continue;
         assigned.emplace_back(ida[e.i], b_ids[e.j]);
-        const double alt = std::min(alt_a[static_cast<std::size_t>(e.i)],
-                                    alt_b[static_cast<std::size_t>(e.j)]);
+        const double alt =
+            std::min(alt_a[static_cast<std::size_t>(e.i)], alt_b[static_cast<std::size_t>(e.j)]);
         if (alt - e.d2 < options_.ambiguity_margin) ambiguous.insert({ida[e.i], b_ids[e.j]});
       }
     }
@@ -267,12 +293,24 @@ void AssociationFrontEnd::associatePair(RadarIndex a, RadarIndex b, double time_
   std::map<std::uint64_t, std::uint64_t> a_by_label;  // truth -> a track id
   for (std::size_t i = 0; i < ta.size(); ++i)
     if (ta[i]->truth != kNoTruth) a_by_label.emplace(ta[i]->truth, ida[i]);
+  // The pair's confirmed links by B-side track, in one pass over the pair's links.
+  std::map<std::uint64_t, std::vector<std::uint64_t>> confirmed_of_b;
+  for (auto it = links_.lower_bound(LinkKey{lo, hi, 0, 0});
+       it != links_.end() && it->first.ra == lo && it->first.rb == hi; ++it)
+    if (it->second.confirmed)
+      confirmed_of_b[b == lo ? it->first.ia : it->first.ib].push_back(b == lo ? it->first.ib
+                                                                              : it->first.ia);
   for (std::size_t j = 0; j < tb.size(); ++j) {
     bool correct = false;
-    for (std::size_t i = 0; i < ta.size(); ++i) {
-      const auto it = links_.find(key(ida[i], b_ids[j]));
-      if (it == links_.end() || !it->second.confirmed) continue;
-      if (tb[j]->truth != kNoTruth && tb[j]->truth == ta[i]->truth) {
+    const auto cb = confirmed_of_b.find(b_ids[j]);
+    if (cb == confirmed_of_b.end()) {
+      if (tb[j]->truth != kNoTruth && a_by_label.count(tb[j]->truth)) ++fn;
+      continue;
+    }
+    for (std::uint64_t id_a : cb->second) {
+      const auto at = tracks_[a].find(id_a);
+      if (at == tracks_[a].end()) continue;
+      if (tb[j]->truth != kNoTruth && tb[j]->truth == at->second.truth) {
         correct = true;
         ++tp;
       } else {
@@ -332,7 +370,8 @@ std::map<AssociationFrontEnd::TrackKey, std::uint64_t> AssociationFrontEnd::clus
 }
 
 Scan AssociationFrontEnd::process(std::span<const LocalTrackReport> batch,
-                                  std::span<const std::uint64_t> truth, const BiasInformation& info) {
+                                  std::span<const std::uint64_t> truth,
+                                  const BiasInformation& info) {
   Scan out;
   if (batch.empty()) return out;
   if (!truth.empty() && truth.size() != batch.size())
@@ -342,8 +381,8 @@ Scan AssociationFrontEnd::process(std::span<const LocalTrackReport> batch,
   const double t = batch[0].time_s;
   for (const LocalTrackReport& r : batch)
     if (r.time_s != t)
-      throw InputError("batch", "reports of one batch must share one time: " +
-                                    std::to_string(t) + " and " + std::to_string(r.time_s));
+      throw InputError("batch", "reports of one batch must share one time: " + std::to_string(t) +
+                                    " and " + std::to_string(r.time_s));
   out.time_s = t;
   counts_.received += static_cast<std::int64_t>(batch.size());
   if (!std::isfinite(t) || t < last_time_) {
@@ -432,7 +471,8 @@ Scan AssociationFrontEnd::process(std::span<const LocalTrackReport> batch,
       const Vec3 corrected = model_->correct(rep.polar, b_hat_.segment<3>(3 * rep.radar), &J_c_b);
       Mat3 J;
       p = s.position + enuFromPolar(corrected, &J);
-      P = convertedCovariance(J, s.sigma) + rep.extra_sigma_m * rep.extra_sigma_m * Mat3::Identity();
+      P = convertedCovariance(J, s.sigma) +
+          rep.extra_sigma_m * rep.extra_sigma_m * Mat3::Identity();
       D = J * J_c_b;
     };
     const Report mine{k.first, c->second, me.latest.polar};
@@ -477,16 +517,16 @@ Scan AssociationFrontEnd::process(std::span<const LocalTrackReport> batch,
     ++counts_.used;
     for (const Report& r : reps) out.reports.push_back(r);
   }
-  counts_.pending = counts_.received - counts_.used - counts_.unassociated -
-                    counts_.not_aligned - counts_.rejected();
+  counts_.pending = counts_.received - counts_.used - counts_.unassociated - counts_.not_aligned -
+                    counts_.rejected();
   return out;
 }
 
 void AssociationFrontEnd::finish() {
   for (auto& table : tracks_)
     for (auto& [id, t] : table) retire(t);
-  counts_.pending = counts_.received - counts_.used - counts_.unassociated -
-                    counts_.not_aligned - counts_.rejected();
+  counts_.pending = counts_.received - counts_.used - counts_.unassociated - counts_.not_aligned -
+                    counts_.rejected();
 }
 
 std::vector<PairScore> AssociationFrontEnd::pairScores() const {
@@ -544,8 +584,8 @@ std::vector<FusedTrack> AssociationFrontEnd::picture(double time_s, bool registe
       const int x = findRoot(parent, i), y = findRoot(parent, j);
       if (x == y) continue;
       std::vector<RadarIndex> both;
-      std::set_intersection(radars[x].begin(), radars[x].end(), radars[y].begin(),
-                            radars[y].end(), std::back_inserter(both));
+      std::set_intersection(radars[x].begin(), radars[x].end(), radars[y].begin(), radars[y].end(),
+                            std::back_inserter(both));
       if (!both.empty()) continue;
       std::vector<RadarIndex> merged;
       std::merge(radars[x].begin(), radars[x].end(), radars[y].begin(), radars[y].end(),

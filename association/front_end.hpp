@@ -72,13 +72,13 @@ struct AssociationOptions {
 /// What became of every local track report received.
 struct FrontEndCounts {
   std::int64_t received = 0;
-  std::int64_t used = 0;                ///< In a time-aligned target-scan.
-  std::int64_t unassociated = 0;        ///< Its track had no confirmed partner when it reported.
-  std::int64_t not_aligned = 0;         ///< Partners, but none with an unused, recent report.
+  std::int64_t used = 0;          ///< In a time-aligned target-scan.
+  std::int64_t unassociated = 0;  ///< Its track had no confirmed partner when it reported.
+  std::int64_t not_aligned = 0;   ///< Partners, but none with an unused, recent report.
   /// Dropped from a target-scan: the reports disagree beyond the gate under the current bias
   /// estimate (a misassociation the confirmation has not caught yet).
   std::int64_t rejected_inconsistent = 0;
-  std::int64_t rejected_invalid = 0;    ///< Non-finite or non-positive range.
+  std::int64_t rejected_invalid = 0;  ///< Non-finite or non-positive range.
   std::int64_t rejected_unknown_radar = 0;
   std::int64_t rejected_out_of_order = 0;  ///< Older than data already processed.
   std::int64_t rejected_duplicate = 0;     ///< The same track twice at one time.
@@ -157,7 +157,8 @@ class AssociationFrontEnd {
   using TrackKey = std::pair<RadarIndex, std::uint64_t>;
 
   void updateBias(const BiasInformation& info);
-  void associatePair(RadarIndex a, RadarIndex b, double time_s, const std::vector<std::uint64_t>& b_ids);
+  void associatePair(RadarIndex a, RadarIndex b, double time_s,
+                     const std::vector<std::uint64_t>& b_ids);
   /// Position (compensated if `registered`) and position covariance of a track at `time_s`,
   /// and d(compensated position)/d(radar bias).
   void predict(const Track& t, double time_s, bool registered, Vec3& p, Mat3& P, Mat3& D) const;

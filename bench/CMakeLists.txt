@@ -8,3 +8,7 @@ radreg_warnings(registration_bench)
 add_executable(network_bench network_bench.cpp)
 target_link_libraries(network_bench PRIVATE radreg::sim TBB::tbb)
 radreg_warnings(network_bench)
+
+add_executable(association_bench association_bench.cpp)
+target_link_libraries(association_bench PRIVATE radreg::sim TBB::tbb)
+radreg_warnings(association_bench)

@@ -132,12 +132,12 @@ ordered_json runJson(const sim::MonteCarloSummary& s) {
                        {"missed_links", p.missed_links}});
     ordered_json conv = nullptr;
     if (a.enabled && std::isfinite(a.convergence_scans)) conv = a.convergence_scans;
-    j["association"] = {{"mode", association::toString(a.enabled ? a.mode
-                                                                  : association::AssociationMode::kTruth)},
-                        {"front_end", a.enabled},
-                        {"scored_from_s", a.score_from_s},
-                        {"pairs", pairs},
-                        {"convergence_scans", conv}};
+    j["association"] = {
+        {"mode", association::toString(a.enabled ? a.mode : association::AssociationMode::kTruth)},
+        {"front_end", a.enabled},
+        {"scored_from_s", a.score_from_s},
+        {"pairs", pairs},
+        {"convergence_scans", conv}};
     if (a.enabled) {
       const auto& c = a.counts;
       j["association"]["track_reports"] = {{"received", c.received},
@@ -298,8 +298,8 @@ std::string runText(const sim::Scenario& sc, const sim::MonteCarloSummary& s) {
        << fmt(a.gospa_after, 0) << " m after; duplicate tracks " << fmt(a.duplicates_before, 1)
        << " before, " << fmt(a.duplicates_after, 1) << " after (mean per scan).\n";
     os << "Track reports: " << a.counts.received << " received, " << a.counts.used << " used, "
-       << a.counts.unassociated << " unassociated, " << a.counts.not_aligned
-       << " not aligned, " << a.counts.rejected() << " rejected.\n";
+       << a.counts.unassociated << " unassociated, " << a.counts.not_aligned << " not aligned, "
+       << a.counts.rejected() << " rejected.\n";
   }
   for (const std::string& w : s.warnings) os << "Warning: " << w << ".\n";
   os << "Observability: information rank " << s.rank_min << " of " << s.nees_dof

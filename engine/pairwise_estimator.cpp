@@ -49,8 +49,8 @@ PairwiseEstimator::PairwiseEstimator(std::vector<RadarSite> sites,
 
 PairLinearization linearizePair(const RadarSite& sa, const RadarSite& sb, const BiasModel& model,
                                 const Vec3& polar_a, const Vec3& polar_b, const Vec6& b_lin,
-                                JacobianPoint point, bool unbiased_conversion,
-                                double extra_var_a, double extra_var_b) {
+                                JacobianPoint point, bool unbiased_conversion, double extra_var_a,
+                                double extra_var_b) {
   // Eq. 4: converted, bias-corrected reports at the linearisation point.
   Mat3B J_ca_b, J_cb_b;
   const Vec3 ca = model.correct(polar_a, b_lin.head<kBiasDim>(), &J_ca_b);
@@ -82,10 +82,10 @@ PairLinearization linearizePair(const RadarSite& sa, const RadarSite& sb, const 
 }
 
 void PairwiseEstimator::accumulate(const Report& ra, const Report& rb, Mat6& Y, Vec6& y) const {
-  const PairLinearization lin = linearizePair(
-      sites_[a_], sites_[b_], *model_, ra.polar, rb.polar, b_lin_, options_.jacobian,
-      options_.unbiased_conversion, ra.extra_sigma_m * ra.extra_sigma_m,
-      rb.extra_sigma_m * rb.extra_sigma_m);
+  const PairLinearization lin =
+      linearizePair(sites_[a_], sites_[b_], *model_, ra.polar, rb.polar, b_lin_, options_.jacobian,
+                    options_.unbiased_conversion, ra.extra_sigma_m * ra.extra_sigma_m,
+                    rb.extra_sigma_m * rb.extra_sigma_m);
   addPseudoMeasurement(lin, b_lin_, Y, y);
 }
 
@@ -135,8 +135,7 @@ void PairwiseEstimator::addScan(const Scan& scan) {
   measurements_ += static_cast<std::int64_t>(pairs_.size());
   if (pairs_.empty()) return;
   if (!options_.relinearize) {
-    for (const auto& [ia, ib] : pairs_)
-      accumulate(scan.reports[ia], scan.reports[ib], Y_, y_);
+    for (const auto& [ia, ib] : pairs_) accumulate(scan.reports[ia], scan.reports[ib], Y_, y_);
     return;
   }
   // Iterated update: linearise this scan at the estimate that includes it (Pitfall 2).
@@ -145,8 +144,7 @@ void PairwiseEstimator::addScan(const Scan& scan) {
   for (int iter = 1;; ++iter) {
     Mat6 Ys = Y_;
     Vec6 ys = y_;
-    for (const auto& [ia, ib] : pairs_)
-      accumulate(scan.reports[ia], scan.reports[ib], Ys, ys);
+    for (const auto& [ia, ib] : pairs_) accumulate(scan.reports[ia], scan.reports[ib], Ys, ys);
     Vec6 b_new;
     const bool solved = solvePair(Ys, ys, b_new);
     const double step = solved ? (b_new - b_lin_).cwiseQuotient(sigma).cwiseAbs().maxCoeff() : 0.0;

@@ -12,6 +12,8 @@
 #include <memory>
 #include <sstream>
 
+#include <map>
+#include "radreg/association/assignment.hpp"
 #include "radreg/engine/bounds.hpp"
 #include "radreg/engine/compensation.hpp"
 #include "radreg/engine/error.hpp"
@@ -21,8 +23,6 @@
 #include "radreg/graph/graph_fusion.hpp"
 #include "radreg/graph/radar_graph.hpp"
 #include "radreg/sim/simulator.hpp"
-#include "radreg/association/assignment.hpp"
-#include <map>
 
 namespace radreg::sim {
 namespace {
@@ -133,8 +133,7 @@ RunResult runAssociated(const Scenario& scenario, const MonteCarloOptions& optio
     trackers.emplace_back(sites[static_cast<std::size_t>(r)], options.tracker,
                           1 + runSeed(seed, 77 + static_cast<std::uint64_t>(r)) % 100000 * 1000);
   RunResult out;
-  if (options.time_series)
-    out.series = MatX::Constant(scenario.numScans(), dim, kNaN);
+  if (options.time_series) out.series = MatX::Constant(scenario.numScans(), dim, kNaN);
   out.raw_sq = VecX::Zero(m);
   out.comp_sq = VecX::Zero(m);
   out.reports = Eigen::VectorXi::Zero(m);
@@ -146,7 +145,8 @@ RunResult runAssociated(const Scenario& scenario, const MonteCarloOptions& optio
       if (options.time_series) {
         const BiasEstimate e = est.estimate();
         for (int i = 0; i < dim; ++i)
-          if (e.observable[i]) out.series(next_picture, i) = (e.mean[i] - truth[i]) / noise_sigma[i];
+          if (e.observable[i])
+            out.series(next_picture, i) = (e.mean[i] - truth[i]) / noise_sigma[i];
       }
       if (tp >= half) {
         std::vector<Vec3> truths;
@@ -197,7 +197,8 @@ RunResult runAssociated(const Scenario& scenario, const MonteCarloOptions& optio
       for (std::size_t i = 0; i < s.reports.size(); ++i) {
         if (s.truth[i] == association::kNoTruth) continue;
         const Vec3& site = sites[static_cast<std::size_t>(s.radar)].position;
-        out.raw_sq[s.radar] += (site + enuFromPolar(s.reports[i].polar) - s.positions[i]).squaredNorm();
+        out.raw_sq[s.radar] +=
+            (site + enuFromPolar(s.reports[i].polar) - s.positions[i]).squaredNorm();
         ++out.reports[s.radar];
       }
     }
@@ -210,30 +211,32 @@ RunResult runAssociated(const Scenario& scenario, const MonteCarloOptions& optio
   out.intake = est.intake();
   out.fe_counts = fe.counts();
   out.pairs = fe.pairScores();
-  // Convergence: windows of 5 scan periods; the first from which every window has >= 99 %
-  // precision and recall.
+  // Convergence: windows of 5 scan periods; the first from which every window has precision
+  // >= 99 % and recall within 1 point of the steady state's (the second half's).
   {
     const double w = 5.0 * scenario.period_s;
     const int nw = static_cast<int>(std::ceil(scenario.duration_s / w)) + 1;
     std::vector<std::array<std::int64_t, 3>> win(static_cast<std::size_t>(nw), {0, 0, 0});
+    std::array<std::int64_t, 3> steady{0, 0, 0};
     for (const auto& c : fe.cycles()) {
       auto& x = win[static_cast<std::size_t>(std::min(nw - 1, static_cast<int>(c.time_s / w)))];
       x[0] += c.true_links;
       x[1] += c.false_links;
       x[2] += c.missed_links;
+      if (c.time_s >= half) {
+        steady[0] += c.true_links;
+        steady[2] += c.missed_links;
+      }
     }
-    auto good = [](const std::array<std::int64_t, 3>& x) {
-      const double p = x[0] + x[1] > 0 ? static_cast<double>(x[0]) / static_cast<double>(x[0] + x[1]) : 1.0;
-      const double r = x[0] + x[2] > 0 ? static_cast<double>(x[0]) / static_cast<double>(x[0] + x[2]) : 0.0;
-      return p >= 0.99 && r >= 0.99;
+    auto ratio = [](std::int64_t a, std::int64_t b, double none) {
+      return a + b > 0 ? static_cast<double>(a) / static_cast<double>(a + b) : none;
+    };
+    const double recall_steady = ratio(steady[0], steady[2], 1.0);
+    auto good = [&](const std::array<std::int64_t, 3>& x) {
+      return ratio(x[0], x[1], 1.0) >= 0.99 && ratio(x[0], x[2], 1.0) >= recall_steady - 0.01;
     };
     int first = nw;
-    for (int i = nw - 1; i >= 0 && (good(win[static_cast<std::size_t>(i)]) ||
-                                    win[static_cast<std::size_t>(i)][0] +
-                                            win[static_cast<std::size_t>(i)][2] ==
-                                        0);
-         --i)
-      first = i;
+    for (int i = nw - 1; i >= 0 && good(win[static_cast<std::size_t>(i)]); --i) first = i;
     if (first < nw) out.convergence_scans = 5.0 * first;
   }
   // Compensated position error of the detections with the final estimate.
@@ -524,7 +527,7 @@ MonteCarloSummary runMonteCarlo(const Scenario& scenario, const MonteCarloOption
     as.enabled = true;
     as.mode = options.association.mode;
     as.score_from_s = options.association.score_from_s < 0.0 ? 0.5 * scenario.duration_s
-                                                              : options.association.score_from_s;
+                                                             : options.association.score_from_s;
     std::map<std::pair<RadarIndex, RadarIndex>, association::PairScore> pairs;
     std::vector<double> conv;
     int pictures = 0;

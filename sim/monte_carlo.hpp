@@ -124,7 +124,8 @@ struct AssociationSummary {
   std::vector<association::PairScore> pairs;  ///< Steady state: from score_from_s on.
   double score_from_s = 0.0;
   /// Median over runs of the scans (scenario periods) until association stays at >= 99 %
-  /// precision and recall, in windows of 5 scans; NaN if it never does.
+  /// precision and within 1 point of its steady-state recall, in windows of 5 scans; NaN if
+  /// it never does.
   double convergence_scans = 0.0;
   /// Fused air picture in steady state, mean over picture times and runs: GOSPA (m) and the
   /// number of tracks beyond one per real target, before registration (raw positions,

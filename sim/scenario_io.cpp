@@ -140,11 +140,10 @@ Scenario parseScenario(const std::string& text, const std::string& source) {
   for (std::size_t i = 0; i < radars.size(); ++i) {
     const std::string f = "radars[" + std::to_string(i) + "]";
     const YAML::Node r = radars[i];
-    rd.checkKeys(
-        r, f,
-        {"id", "position_m", "sigma", "bias", "max_range_m", "min_elevation_deg",
-         "detection_probability", "prior_sigma", "reference", "survey_error_m", "bias_change",
-         "period_s", "phase_s", "clutter_per_scan", "silent"});
+    rd.checkKeys(r, f,
+                 {"id", "position_m", "sigma", "bias", "max_range_m", "min_elevation_deg",
+                  "detection_probability", "prior_sigma", "reference", "survey_error_m",
+                  "bias_change", "period_s", "phase_s", "clutter_per_scan", "silent"});
     RadarSpec spec;
     spec.id = rd.text(rd.required(r, f, "id"), f + ".id");
     for (const RadarSpec& other : sc.radars)
@@ -187,7 +186,8 @@ Scenario parseScenario(const std::string& text, const std::string& source) {
     if (r["period_s"].IsDefined()) spec.period_s = rd.positive(r["period_s"], f + ".period_s");
     if (r["phase_s"].IsDefined()) {
       const double v = rd.number(r["phase_s"], f + ".phase_s");
-      if (v < 0.0) rd.error(r["phase_s"], f + ".phase_s", "must be >= 0, got " + rd.show(r["phase_s"]));
+      if (v < 0.0)
+        rd.error(r["phase_s"], f + ".phase_s", "must be >= 0, got " + rd.show(r["phase_s"]));
       spec.phase_s = v;
     }
     if (r["clutter_per_scan"].IsDefined()) {
@@ -206,7 +206,8 @@ Scenario parseScenario(const std::string& text, const std::string& source) {
         rd.checkKeys(w[k], fw, {"from_s", "to_s"});
         const double a = rd.number(rd.required(w[k], fw, "from_s"), fw + ".from_s");
         const double b = rd.number(rd.required(w[k], fw, "to_s"), fw + ".to_s");
-        if (!(b > a)) rd.error(w[k], fw + ".to_s", "must be after from_s, got " + rd.show(w[k]["to_s"]));
+        if (!(b > a))
+          rd.error(w[k], fw + ".to_s", "must be after from_s, got " + rd.show(w[k]["to_s"]));
         spec.silent.emplace_back(a, b);
       }
     }

@@ -76,7 +76,7 @@ std::vector<RadarScan> simulateRadarScans(const Scenario& scenario, const BiasMo
     std::normal_distribution<double> normal(0.0, 1.0);
     std::uniform_real_distribution<double> uniform(0.0, 1.0);
     std::poisson_distribution<int> clutter(radar.clutter_per_scan > 0.0 ? radar.clutter_per_scan
-                                                                         : 1.0);
+                                                                        : 1.0);
     for (double t : scenario.radarScanTimes(r)) {
       RadarScan scan;
       scan.time_s = t;

@@ -17,9 +17,9 @@ void TrackerOptions::validate() const {
     throw InputError("tracker.process_noise", "must be >= 0, got " + std::to_string(process_noise));
   if (!(gate > 0.0)) throw InputError("tracker.gate", "must be > 0, got " + std::to_string(gate));
   if (confirm_hits < 1 || confirm_window < confirm_hits)
-    throw InputError("tracker.confirm_hits",
-                     "need 1 <= confirm_hits <= confirm_window, got " +
-                         std::to_string(confirm_hits) + " of " + std::to_string(confirm_window));
+    throw InputError("tracker.confirm_hits", "need 1 <= confirm_hits <= confirm_window, got " +
+                                                 std::to_string(confirm_hits) + " of " +
+                                                 std::to_string(confirm_window));
   if (delete_misses < 1)
     throw InputError("tracker.delete_misses", "must be >= 1, got " + std::to_string(delete_misses));
   if (!(initial_speed_sigma > 0.0))

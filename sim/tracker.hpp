@@ -14,10 +14,10 @@
 namespace radreg::sim {
 
 struct TrackerOptions {
-  double process_noise = 1.0;         ///< White acceleration, m/s^2. Default 1.
-  double gate = 16.27;                ///< Chi-square, 3 dof. Default 16.27 (0.999).
-  int confirm_hits = 2;               ///< M of ...
-  int confirm_window = 3;             ///< ... N scans to confirm a tentative track. Default 2 of 3.
+  double process_noise = 1.0;  ///< White acceleration, m/s^2. Default 1.
+  double gate = 16.27;         ///< Chi-square, 3 dof. Default 16.27 (0.999).
+  int confirm_hits = 2;        ///< M of ...
+  int confirm_window = 3;      ///< ... N scans to confirm a tentative track. Default 2 of 3.
   int delete_misses = 5;  ///< Consecutive misses that delete a track. Default 5 (0.2^5 at Pd 0.8).
   double initial_speed_sigma = 300.0;  ///< Velocity std of a new track, m/s. Default 300.
   void validate() const;

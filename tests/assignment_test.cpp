@@ -44,7 +44,14 @@ TEST(Assignment, MatchesExhaustiveSearchOnRandomRectangularProblems) {
       for (int j = 0; j < m; ++j) c(i, j) = u(rng) < 2.5 ? kForbidden : u(rng);
     const double miss = u(rng) * 0.6;
     const Assignment a = solveAssignment(c, miss);
-    EXPECT_NEAR(a.cost, bruteForce(c, miss), 1e-9) << "seed " << seed << " trial " << trial;
+    const double best = bruteForce(c, miss);
+    EXPECT_NEAR(a.cost, best, 1e-9) << "seed " << seed << " trial " << trial;
+    std::vector<GatedPair> gated;
+    for (int i = 0; i < n; ++i)
+      for (int j = 0; j < m; ++j)
+        if (c(i, j) != kForbidden) gated.push_back({i, j, c(i, j)});
+    EXPECT_NEAR(solveSparseAssignment(n, m, gated, miss).cost, best, 1e-9)
+        << "seed " << seed << " trial " << trial;
     for (int i = 0; i < n; ++i) {
       const int j = a.row_to_col[static_cast<std::size_t>(i)];
       if (j < 0) continue;

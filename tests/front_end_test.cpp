@@ -47,8 +47,8 @@ struct Pipeline {
       batch.clear();
       labels.clear();
       for (; k < scans.size() && scans[k].time_s == t; ++k) {
-        const auto tr = trackers[static_cast<std::size_t>(scans[k].radar)].scan(
-            t, scans[k].reports, &idx);
+        const auto tr =
+            trackers[static_cast<std::size_t>(scans[k].radar)].scan(t, scans[k].reports, &idx);
         for (std::size_t i = 0; i < tr.size(); ++i) {
           batch.push_back(tr[i]);
           labels.push_back(scans[k].truth[idx[i]]);
@@ -86,8 +86,8 @@ TEST(FrontEnd, AssociatesAsynchronousBiasedRadarsAndBeatsNearestNeighbour) {
     // Measured: precision 100 %, recall 94-98 % (new links wait for confirmation).
     EXPECT_GE(s.precision(), 0.99) << "pair " << p << ", seed 5";
     EXPECT_GE(s.recall(), 0.90) << "pair " << p << ", seed 5";
-    nn_worst = std::min(nn_worst, std::min(nn.association.pairs[p].precision(),
-                                           nn.association.pairs[p].recall()));
+    nn_worst = std::min(
+        nn_worst, std::min(nn.association.pairs[p].precision(), nn.association.pairs[p].recall()));
   }
   EXPECT_LT(nn_worst, 0.8) << "1.5 deg of bias should defeat bias-unaware association";
   EXPECT_LT(est.association.duplicates_after, 0.2 * est.association.duplicates_before);
@@ -95,7 +95,7 @@ TEST(FrontEnd, AssociatesAsynchronousBiasedRadarsAndBeatsNearestNeighbour) {
   expectBalanced(est.association.counts);
   const auto& c = est.association.counts;
   EXPECT_EQ(c.rejected() - c.rejected_inconsistent, 0);  // the simulator sends valid reports
-  EXPECT_LT(c.rejected_inconsistent, c.used / 1000);      // measured: 3 of 16000
+  EXPECT_LT(c.rejected_inconsistent, c.used / 1000);     // measured: 3 of 16000
   // The registration works from the estimated association: every component near truth.
   for (const auto& r : est.radars)
     for (const auto& comp : r.components) EXPECT_LT(comp.rms_over_sigma, 0.5) << r.id;

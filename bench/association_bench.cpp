@@ -1,0 +1,144 @@
+// Cost of track-to-track association against the number of targets: the front end's time per
+// batch (one radar's scan of local tracks), on the association-dense geometry with T targets
+// over the same area, 250 to 4000. Local tracks are made first and not timed. Prints the
+// table and the log-log slope of cost against T, measured in this one run (medians of
+// `--reps` repetitions).
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <random>
+#include <vector>
+
+#include "radreg/association/front_end.hpp"
+#include "radreg/engine/network_estimator.hpp"
+#include "radreg/graph/graph_fusion.hpp"
+#include "radreg/sim/simulator.hpp"
+#include "radreg/sim/tracker.hpp"
+
+namespace {
+
+using namespace radreg;
+
+sim::Scenario scenario(int targets) {
+  sim::Scenario sc;
+  sc.name = "association-bench";
+  sc.duration_s = 120.0;
+  const double pos[4][2] = {{-50e3, -50e3}, {50e3, -50e3}, {50e3, 50e3}, {-50e3, 50e3}};
+  const double bias[4][3] = {
+      {200, 0.5, 0.2}, {-500, -1.5, 0.5}, {350, 1.0, -0.3}, {-150, -0.8, -0.5}};
+  const double period[4] = {4, 5, 10, 12}, phase[4] = {0.7, 2.3, 4.1, 9.5};
+  for (int r = 0; r < 4; ++r) {
+    sim::RadarSpec s;
+    s.id = std::string(1, 'R') += std::to_string(r + 1);
+    s.position = Vec3(pos[r][0], pos[r][1], 0.0);
+    s.sigma = Vec3(50.0, 0.1 * kPi / 180, 0.1 * kPi / 180);
+    s.bias = Vec3(bias[r][0], bias[r][1] * kPi / 180, bias[r][2] * kPi / 180);
+    s.max_range_m = 200e3;
+    s.detection_probability = 0.8;
+    s.period_s = period[r];
+    s.phase_s = phase[r];
+    s.clutter_per_scan = 10.0;
+    sc.radars.push_back(s);
+  }
+  std::mt19937_64 rng(21);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  for (int t = 0; t < targets; ++t) {
+    sim::TargetSpec tg;
+    tg.id = std::string(1, 'T') += std::to_string(t + 1);
+    tg.position = Vec3(-110e3 + 220e3 * u(rng), -110e3 + 220e3 * u(rng), 2e3 + 10e3 * u(rng));
+    const double speed = 80.0 + 170.0 * u(rng), course = 2.0 * kPi * u(rng);
+    tg.velocity = Vec3(speed * std::sin(course), speed * std::cos(course), 0.0);
+    sc.targets.push_back(tg);
+  }
+  sc.validate();
+  return sc;
+}
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v[v.size() / 2];
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  int reps = 3;
+  std::vector<int> Ts = {250, 500, 1000, 2000, 4000};
+  for (int i = 1; i < argc; ++i) {
+    if (!std::strcmp(argv[i], "--reps") && i + 1 < argc) {
+      reps = std::atoi(argv[++i]);
+    } else if (!std::strcmp(argv[i], "--quick")) {
+      Ts = {250, 500, 1000};
+    } else {
+      std::fprintf(stderr, "usage: association_bench [--reps N] [--quick]\n");
+      return 2;
+    }
+  }
+  const auto model = std::make_shared<const AdditivePolarBias>();
+  std::printf("%7s %14s %16s %12s\n", "T", "tracks/batch", "ms per batch", "us per track");
+  std::vector<double> lx, ly;
+  for (int T : Ts) {
+    const sim::Scenario sc = scenario(T);
+    const auto scans = sim::simulateRadarScans(sc, *model, 5);
+    // Local tracks first (not timed), as batches of one time.
+    std::vector<std::vector<association::LocalTrackReport>> batches;
+    std::vector<sim::LocalTracker> trackers;
+    for (std::size_t r = 0; r < sc.radars.size(); ++r)
+      trackers.emplace_back(sc.sites()[r], sim::TrackerOptions{}, 1000 * (r + 1));
+    for (std::size_t k = 0; k < scans.size();) {
+      const double t = scans[k].time_s;
+      batches.emplace_back();
+      for (; k < scans.size() && scans[k].time_s == t; ++k) {
+        const auto tr =
+            trackers[static_cast<std::size_t>(scans[k].radar)].scan(t, scans[k].reports);
+        batches.back().insert(batches.back().end(), tr.begin(), tr.end());
+      }
+    }
+    // Steady state: the second half of the batches is timed; the registration is fed as in a
+    // real run, but only the front end's own time is counted.
+    std::vector<double> per_batch;
+    double tracks = 0.0;
+    std::size_t timed = 0;
+    for (int r = 0; r < reps; ++r) {
+      association::AssociationFrontEnd fe(sc.sites(), model);
+      NetworkEstimator est(sc.sites(), model, std::make_shared<const graph::GraphFusion>(1));
+      double secs = 0.0;
+      tracks = 0.0;
+      timed = 0;
+      for (std::size_t b = 0; b < batches.size(); ++b) {
+        const BiasInformation info = est.information();
+        const auto t0 = std::chrono::steady_clock::now();
+        const Scan aligned = fe.process(batches[b], {}, info);
+        const auto t1 = std::chrono::steady_clock::now();
+        if (b >= batches.size() / 2) {
+          secs += std::chrono::duration<double>(t1 - t0).count();
+          tracks += static_cast<double>(batches[b].size());
+          ++timed;
+        }
+        if (!aligned.reports.empty()) est.addScan(aligned);
+      }
+      per_batch.push_back(secs / static_cast<double>(timed));
+    }
+    const double ms = 1e3 * median(per_batch), per = tracks / static_cast<double>(timed);
+    std::printf("%7d %14.0f %16.3f %12.2f\n", T, per, ms, 1e3 * ms / per);
+    std::fflush(stdout);
+    lx.push_back(std::log(static_cast<double>(T)));
+    ly.push_back(std::log(ms));
+  }
+  const double n = static_cast<double>(lx.size());
+  double mx = 0, my = 0;
+  for (std::size_t i = 0; i < lx.size(); ++i) {
+    mx += lx[i] / n;
+    my += ly[i] / n;
+  }
+  double sxy = 0, sxx = 0;
+  for (std::size_t i = 0; i < lx.size(); ++i) {
+    sxy += (lx[i] - mx) * (ly[i] - my);
+    sxx += (lx[i] - mx) * (lx[i] - mx);
+  }
+  std::printf("\nlog-log slope of association cost per batch against targets: %.3f\n", sxy / sxx);
+  return 0;
+}

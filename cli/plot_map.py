@@ -2,6 +2,10 @@
 """Map figure of a `radreg run ... --out DIR`: radars, coverage circles and target tracks, and
 each radar's estimated bias beside its truth.
 
+With an association front end it also draws picture.png: the fused air picture of run 0 over
+its last minute, before registration (raw positions, bias-unaware grouping: offset duplicates)
+and after (compensated positions, confirmed associations: one track per aircraft).
+
 Usage: plot_map.py OUT_DIR   (reads geometry.json and report.json, writes map.png)
 """
 import json
@@ -65,7 +69,43 @@ def main(out_dir):
     fig.savefig(out / "map.png", dpi=100)
 
 
+def picture(out):
+    def read(name):
+        path = out / name
+        if not path.exists():
+            return None
+        rows = [line.split(",") for line in path.read_text().splitlines()[1:] if line]
+        return [(float(r[0]), float(r[1]), float(r[2]), int(float(r[4]))) for r in rows]
+
+    before, after = read("fused_picture_before.csv"), read("fused_picture.csv")
+    if not before or not after:
+        return
+    t_end = max(r[0] for r in after)
+    rep = json.loads((out / "report.json").read_text())
+    fp = rep.get("fused_picture", {})
+    fig, axes = plt.subplots(1, 2, figsize=(13, 6.5), sharex=True, sharey=True)
+    for ax, rows, title, key in ((axes[0], before, "before registration", "before"),
+                                 (axes[1], after, "after registration", "after")):
+        last = [r for r in rows if r[0] >= t_end - 60.0]
+        single = [r for r in last if r[3] == 1]
+        fused = [r for r in last if r[3] > 1]
+        ax.scatter([r[1] / 1000 for r in single], [r[2] / 1000 for r in single], s=3, c="tab:red",
+                   label="one radar's track")
+        ax.scatter([r[1] / 1000 for r in fused], [r[2] / 1000 for r in fused], s=3, c="tab:blue",
+                   label="fused track")
+        ax.set_title(f"{title}: GOSPA {fp.get('gospa_' + key, float('nan')):.0f} m, "
+                     f"{fp.get('duplicates_' + key, float('nan')):.1f} duplicates per scan")
+        ax.set_xlabel("east (km)")
+        ax.set_aspect("equal")
+        ax.legend(loc="upper right", markerscale=4)
+    axes[0].set_ylabel("north (km)")
+    fig.suptitle("Fused air picture, run 0, last 60 s")
+    fig.tight_layout()
+    fig.savefig(out / "picture.png", dpi=110)
+
+
 if __name__ == "__main__":
     if len(sys.argv) != 2:
         sys.exit("usage: plot_map.py OUT_DIR")
     main(sys.argv[1])
+    picture(pathlib.Path(sys.argv[1]))

@@ -153,16 +153,13 @@ TEST(FrontEnd, ReleasesLinksAfterALocalTrackerSwapsTwoIds) {
   bool swapped = false;
   p.run(4, [&](double t) {
     if (swapped || t < 120.0) return;
-    // Two confirmed tracks of R1, more than 20 km apart, exchange their numbers (a tracker
-    // fault). Close pairs are not used here: see the note on them in docs/model.md, sec. 11.
-    const auto& tracks = p.trackers[0].tracks();
-    for (const auto& x : tracks)
-      for (const auto& y : tracks)
-        if (!swapped && x.confirmed && y.confirmed && x.id < y.id &&
-            (x.x.head<3>() - y.x.head<3>()).norm() > 20000.0) {
-          p.trackers[0].swapIds(x.id, y.id);
-          swapped = true;
-        }
+    // Two confirmed tracks of R1 exchange their numbers (a tracker fault).
+    std::vector<std::uint64_t> ids;
+    for (const auto& tr : p.trackers[0].tracks())
+      if (tr.confirmed) ids.push_back(tr.id);
+    ASSERT_GE(ids.size(), 2u);
+    p.trackers[0].swapIds(ids[0], ids[1]);
+    swapped = true;
   });
   ASSERT_TRUE(swapped);
   // 50 s later every pair is clean again: the swapped links were released and re-formed.

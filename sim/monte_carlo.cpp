@@ -107,6 +107,40 @@ std::unique_ptr<RegistrationEstimator> makeEstimator(
   return std::make_unique<NetworkEstimator>(sc.sites(), model, f, no);
 }
 
+// The run's final NEES (over the free components: a reference radar's bias is fixed, not
+// estimated), and its radar graph: components and edges.
+void finishRun(const RegistrationEstimator& est, const std::vector<RadarSite>& sites,
+               const VecX& truth, RunResult& out) {
+  out.final_estimate = est.estimate();
+  out.intake = est.intake();
+  if (out.final_estimate.status == SolveStatus::kObservable) {
+    std::vector<int> free;
+    for (int i = 0; i < static_cast<int>(truth.size()); ++i)
+      if (out.final_estimate.sigma[i] > 0.0) free.push_back(i);
+    VecX e(free.size());
+    MatX P(free.size(), free.size());
+    for (std::size_t a = 0; a < free.size(); ++a) {
+      e[a] = out.final_estimate.mean[free[a]] - truth[free[a]];
+      for (std::size_t b = 0; b < free.size(); ++b)
+        P(a, b) = out.final_estimate.covariance(free[a], free[b]);
+    }
+    out.nees = nees(e, P);
+  }
+  if (const auto* net = dynamic_cast<const NetworkEstimator*>(&est)) {
+    const graph::RadarGraph g = graph::buildRadarGraph(sites, net->units());
+    out.component_of = graph::connectedComponents(g, &out.components);
+    for (auto [it, end] = boost::edges(g); it != end; ++it) {
+      const graph::EdgeInfo& ei = g[*it];
+      out.edges.push_back({ei.a, ei.b, ei.common_target_scans, ei.min_eigenvalue});
+    }
+  } else {
+    const bool linked = est.information().measurements > 0;
+    out.component_of = {0, linked ? 0 : 1};
+    out.components = linked ? 1 : 2;
+    if (linked) out.edges.push_back({0, 1, est.information().measurements, 0.0});
+  }
+}
+
 bool usesAssociation(const Scenario& sc, const MonteCarloOptions& o) {
   return o.association.mode != association::AssociationMode::kTruth || !sc.synchronous();
 }
@@ -207,8 +241,7 @@ RunResult runAssociated(const Scenario& scenario, const MonteCarloOptions& optio
   }
   pictures_until(scenario.duration_s + 1.0);
   fe.finish();
-  out.final_estimate = est.estimate();
-  out.intake = est.intake();
+  finishRun(est, sites, truth, out);
   out.fe_counts = fe.counts();
   out.pairs = fe.pairScores();
   // Convergence: windows of 5 scan periods; the first from which every window has precision
@@ -247,31 +280,6 @@ RunResult runAssociated(const Scenario& scenario, const MonteCarloOptions& optio
       const Vec3 comp = compensateReport(*model, out.final_estimate, s.reports[i]);
       out.comp_sq[s.radar] += (site + enuFromPolar(comp) - s.positions[i]).squaredNorm();
     }
-  if (out.final_estimate.status == SolveStatus::kObservable) {
-    std::vector<int> free;
-    for (int i = 0; i < dim; ++i)
-      if (out.final_estimate.sigma[i] > 0.0) free.push_back(i);
-    VecX e(free.size());
-    MatX P(free.size(), free.size());
-    for (std::size_t a = 0; a < free.size(); ++a) {
-      e[a] = out.final_estimate.mean[free[a]] - truth[free[a]];
-      for (std::size_t b = 0; b < free.size(); ++b)
-        P(a, b) = out.final_estimate.covariance(free[a], free[b]);
-    }
-    out.nees = nees(e, P);
-  }
-  if (const auto* net = dynamic_cast<const NetworkEstimator*>(&est)) {
-    const graph::RadarGraph g = graph::buildRadarGraph(sites, net->units());
-    out.component_of = graph::connectedComponents(g, &out.components);
-    for (auto [it, end] = boost::edges(g); it != end; ++it) {
-      const graph::EdgeInfo& ei = g[*it];
-      out.edges.push_back({ei.a, ei.b, ei.common_target_scans, ei.min_eigenvalue});
-    }
-  } else {
-    const bool linked = est.information().measurements > 0;
-    out.component_of = {0, linked ? 0 : 1};
-    out.components = linked ? 1 : 2;
-  }
   return out;
 }
 
@@ -309,37 +317,8 @@ RunResult runOnce(const Scenario& scenario, const MonteCarloOptions& options,
       if (e.observable[i])
         out.series(static_cast<int>(k), i) = (e.mean[i] - truth[i]) / noise_sigma[i];
   }
-  out.final_estimate = est.estimate();
-  out.intake = est.intake();
-  if (out.final_estimate.status == SolveStatus::kObservable) {
-    // Over the free components: a reference radar's bias is fixed, not estimated.
-    std::vector<int> idx;
-    for (int i = 0; i < dim; ++i)
-      if (out.final_estimate.sigma[i] > 0.0) idx.push_back(i);
-    VecX e(idx.size());
-    MatX P(idx.size(), idx.size());
-    for (std::size_t a = 0; a < idx.size(); ++a) {
-      e[a] = out.final_estimate.mean[idx[a]] - truth[idx[a]];
-      for (std::size_t b = 0; b < idx.size(); ++b)
-        P(a, b) = out.final_estimate.covariance(idx[a], idx[b]);
-    }
-    out.nees = nees(e, P);
-  }
+  finishRun(est, sites, truth, out);
   if (monitor) out.consistency = monitor->check(*net);
-  if (net) {
-    const graph::RadarGraph g = graph::buildRadarGraph(sites, net->units());
-    out.component_of = graph::connectedComponents(g, &out.components);
-    for (auto [it, end] = boost::edges(g); it != end; ++it) {
-      const graph::EdgeInfo& ei = g[*it];
-      out.edges.push_back({ei.a, ei.b, ei.common_target_scans, ei.min_eigenvalue});
-    }
-  } else {
-    const bool linked = est.information().measurements > 0;
-    out.component_of = {0, linked ? 0 : 1};
-    out.components = linked ? 1 : 2;
-    if (linked) out.edges.push_back({0, 1, est.information().measurements, 0.0});
-  }
-
   // Position error of raw and compensated reports against truth, per radar.
   out.raw_sq = VecX::Zero(m);
   out.comp_sq = VecX::Zero(m);

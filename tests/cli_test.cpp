@@ -99,6 +99,30 @@ TEST(Cli, MeasuredJacobianIsSelectable) {
   EXPECT_EQ(nlohmann::json::parse(r.out)["jacobian"], "measured");
 }
 
+TEST(Cli, AssociationReportAndModes) {
+  const std::string base = "run " + paper("association-small.yaml") + " --runs 2 --json --quiet";
+  const Result r = runTool(base, false);
+  ASSERT_EQ(r.status, 0) << r.out;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["association"]["mode"], "estimated");  // the default
+  ASSERT_EQ(j["association"]["pairs"].size(), 6u);
+  EXPECT_EQ(j["association"]["pairs"][0]["radars"], nlohmann::json::array({"R1", "R2"}));
+  for (const auto& p : j["association"]["pairs"]) {
+    EXPECT_GE(p["precision"].get<double>(), 0.0);
+    EXPECT_LE(p["recall"].get<double>(), 1.0);
+  }
+  EXPECT_TRUE(j["association"]["convergence_scans"].is_number());
+  for (const char* k : {"gospa_before", "gospa_after", "duplicates_before", "duplicates_after"})
+    EXPECT_TRUE(j["fused_picture"][k].is_number()) << k;
+  EXPECT_EQ(nlohmann::json::parse(
+                runTool(base + " --association nearest", false).out)["association"]["mode"],
+            "nearest");
+  const Result bad = runTool(base + " --association best");
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_NE(bad.out.find("--association"), std::string::npos) << bad.out;
+  EXPECT_NE(bad.out.find("best"), std::string::npos) << bad.out;
+}
+
 TEST(Cli, BadScenarioExitsTwoNamingFileFieldAndValue) {
   std::ifstream in(paper("paper-4.2-L5km.yaml"));
   std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());

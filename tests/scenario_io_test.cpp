@@ -162,6 +162,35 @@ TEST(ScenarioIo, RejectsOtherBadValues) {
   expectMessage(errorOf(""), {"case.yaml", "is empty"});
 }
 
+TEST(ScenarioIo, AsynchronousRadarKeys) {
+  const std::string radar1 =
+      "    sigma: {range_m: 50, azimuth_deg: 0.3, elevation_deg: 0.3}\n  - id: R2";
+  const std::string keys =
+      "    sigma: {range_m: 50, azimuth_deg: 0.3, elevation_deg: 0.3}\n"
+      "    max_range_m: 200000\n    period_s: 5\n    phase_s: 1.5\n    clutter_per_scan: 3\n"
+      "    silent: [{from_s: 10, to_s: 20}]\n  - id: R2";
+  const Scenario sc = parseScenario(replaced(radar1, keys), "case.yaml");
+  ASSERT_TRUE(sc.radars[0].period_s && sc.radars[0].phase_s);
+  EXPECT_EQ(*sc.radars[0].period_s, 5.0);
+  EXPECT_EQ(sc.radars[0].clutter_per_scan, 3.0);
+  EXPECT_TRUE(sc.radars[0].silentAt(15.0));
+  EXPECT_FALSE(sc.synchronous());
+  EXPECT_EQ(sc.radarScanTimes(0),
+            (std::vector<double>{1.5, 6.5, 11.5, 16.5, 21.5, 26.5, 31.5, 36.5}));
+  EXPECT_EQ(parseScenario(toYaml(sc), "again.yaml").radars[0].silent, sc.radars[0].silent);
+  auto with = [&](const std::string& extra) {
+    return replaced(radar1, "    sigma: {range_m: 50, azimuth_deg: 0.3, elevation_deg: 0.3}\n" +
+                                extra + "\n  - id: R2");
+  };
+  expectMessage(errorOf(with("    period_s: -4")), {"radars[0].period_s", "-4"});
+  expectMessage(errorOf(with("    phase_s: -1")), {"radars[0].phase_s", "-1"});
+  expectMessage(errorOf(with("    clutter_per_scan: -2")), {"radars[0].clutter_per_scan", "-2"});
+  expectMessage(errorOf(with("    clutter_per_scan: 2")),
+                {"radars[0].clutter_per_scan", "max_range_m"});
+  expectMessage(errorOf(with("    silent: [{from_s: 30, to_s: 20}]")),
+                {"radars[0].silent[0]", "after from_s"});
+}
+
 TEST(ScenarioIo, MissingFileIsAnInputError) {
   try {
     loadScenario("/nonexistent/x.yaml");

@@ -99,7 +99,7 @@ def picture(out):
         ax.set_aspect("equal")
         ax.legend(loc="upper right", markerscale=4)
     axes[0].set_ylabel("north (km)")
-    fig.suptitle("Fused air picture, run 0, last 60 s")
+    fig.suptitle("Fused air picture of run 0, last 60 s (GOSPA and duplicates: mean over all runs)")
     fig.tight_layout()
     fig.savefig(out / "picture.png", dpi=110)
 

@@ -76,6 +76,25 @@ int findRoot(std::vector<int>& parent, int i) {
 
 double largestEigenvalueBound(const Mat3& P) { return P.trace(); }  // P is SPD: trace >= max
 
+// Joins the groups of x and y unless that puts two tracks of one radar in a group; `radars[r]`
+// holds the sorted radars of the group rooted at r. Returns whether they are joined.
+bool joinWithoutConflict(std::vector<int>& parent, std::vector<std::vector<RadarIndex>>& radars,
+                         int x, int y) {
+  x = findRoot(parent, x);
+  y = findRoot(parent, y);
+  if (x == y) return true;
+  std::vector<RadarIndex> both;
+  std::set_intersection(radars[x].begin(), radars[x].end(), radars[y].begin(), radars[y].end(),
+                        std::back_inserter(both));
+  if (!both.empty()) return false;  // conflict
+  std::vector<RadarIndex> merged;
+  std::merge(radars[x].begin(), radars[x].end(), radars[y].begin(), radars[y].end(),
+             std::back_inserter(merged));
+  parent[y] = x;
+  radars[x] = std::move(merged);
+  return true;
+}
+
 }  // namespace
 
 AssociationFrontEnd::AssociationFrontEnd(std::vector<RadarSite> sites,
@@ -352,17 +371,8 @@ std::map<AssociationFrontEnd::TrackKey, std::uint64_t> AssociationFrontEnd::clus
     return it->second;
   };
   for (const auto& [k, hits] : order) {
-    const int x = findRoot(parent, node(k->ra, k->ia)), y = findRoot(parent, node(k->rb, k->ib));
-    if (x == y) continue;
-    std::vector<RadarIndex> both;
-    std::set_intersection(radars[x].begin(), radars[x].end(), radars[y].begin(), radars[y].end(),
-                          std::back_inserter(both));
-    if (!both.empty()) continue;  // conflict
-    std::vector<RadarIndex> merged;
-    std::merge(radars[x].begin(), radars[x].end(), radars[y].begin(), radars[y].end(),
-               std::back_inserter(merged));
-    parent[y] = x;
-    radars[x] = std::move(merged);
+    const int x = node(k->ra, k->ia), y = node(k->rb, k->ib);
+    joinWithoutConflict(parent, radars, x, y);
   }
   std::map<TrackKey, std::uint64_t> out;
   for (const auto& [k, i] : index) out[k] = static_cast<std::uint64_t>(findRoot(parent, i));
@@ -580,19 +590,7 @@ std::vector<FusedTrack> AssociationFrontEnd::picture(double time_s, bool registe
     std::sort(pairs.begin(), pairs.end());
     std::vector<std::vector<RadarIndex>> radars(items.size());
     for (std::size_t i = 0; i < items.size(); ++i) radars[i] = {items[i].key.first};
-    for (const auto& [d2, i, j] : pairs) {
-      const int x = findRoot(parent, i), y = findRoot(parent, j);
-      if (x == y) continue;
-      std::vector<RadarIndex> both;
-      std::set_intersection(radars[x].begin(), radars[x].end(), radars[y].begin(), radars[y].end(),
-                            std::back_inserter(both));
-      if (!both.empty()) continue;
-      std::vector<RadarIndex> merged;
-      std::merge(radars[x].begin(), radars[x].end(), radars[y].begin(), radars[y].end(),
-                 std::back_inserter(merged));
-      parent[y] = x;
-      radars[x] = std::move(merged);
-    }
+    for (const auto& [d2, i, j] : pairs) joinWithoutConflict(parent, radars, i, j);
   }
   // Information-weighted fusion of each group.
   std::map<int, std::vector<int>> groups;

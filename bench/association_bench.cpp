@@ -12,6 +12,7 @@
 #include <random>
 #include <vector>
 
+#include "bench_stats.hpp"
 #include "radreg/association/front_end.hpp"
 #include "radreg/engine/network_estimator.hpp"
 #include "radreg/graph/graph_fusion.hpp"
@@ -57,10 +58,7 @@ sim::Scenario scenario(int targets) {
   return sc;
 }
 
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v[v.size() / 2];
-}
+using bench::median;
 
 }  // namespace
 
@@ -128,17 +126,7 @@ int main(int argc, char** argv) {
     lx.push_back(std::log(static_cast<double>(T)));
     ly.push_back(std::log(ms));
   }
-  const double n = static_cast<double>(lx.size());
-  double mx = 0, my = 0;
-  for (std::size_t i = 0; i < lx.size(); ++i) {
-    mx += lx[i] / n;
-    my += ly[i] / n;
-  }
-  double sxy = 0, sxx = 0;
-  for (std::size_t i = 0; i < lx.size(); ++i) {
-    sxy += (lx[i] - mx) * (ly[i] - my);
-    sxx += (lx[i] - mx) * (lx[i] - mx);
-  }
-  std::printf("\nlog-log slope of association cost per batch against targets: %.3f\n", sxy / sxx);
+  std::printf("\nlog-log slope of association cost per batch against targets: %.3f\n",
+              bench::slope(lx, ly));
   return 0;
 }

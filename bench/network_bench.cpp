@@ -13,6 +13,7 @@
 #include <random>
 #include <vector>
 
+#include "bench_stats.hpp"
 #include "radreg/engine/network_estimator.hpp"
 #include "radreg/graph/graph_fusion.hpp"
 #include "radreg/sim/generator.hpp"
@@ -22,10 +23,7 @@ namespace {
 
 using namespace radreg;
 
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v[v.size() / 2];
-}
+using bench::median;
 
 // Seconds per scan of feeding every scan of `run` to a fresh graph-fusion network estimator.
 double secondsPerScan(const sim::Scenario& sc, const sim::SimulatedRun& run, int threads) {
@@ -97,21 +95,9 @@ int main(int argc, char** argv) {
       speedups.push_back(t1 / t2);
     }
   }
-  // Least-squares slope of log(cost) against log(observations).
-  const double n = static_cast<double>(log_obs.size());
-  double mx = 0, my = 0;
-  for (std::size_t i = 0; i < log_obs.size(); ++i) {
-    mx += log_obs[i] / n;
-    my += log_cost[i] / n;
-  }
-  double sxy = 0, sxx = 0;
-  for (std::size_t i = 0; i < log_obs.size(); ++i) {
-    sxy += (log_obs[i] - mx) * (log_cost[i] - my);
-    sxx += (log_obs[i] - mx) * (log_obs[i] - mx);
-  }
   std::printf(
       "\nlog-log slope of cost per scan against observations per scan: %.3f (target <= 1.15)\n",
-      sxy / sxx);
+      bench::slope(log_obs, log_cost));
   std::printf("median speed-up 1 -> 2 threads: %.2fx (target >= 1.8)\n", median(speedups));
   return 0;
 }

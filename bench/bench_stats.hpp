@@ -2,6 +2,9 @@
 #pragma once
 
 #include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <thread>
 #include <vector>
 
 namespace radreg::bench {
@@ -25,6 +28,32 @@ inline double slope(const std::vector<double>& x, const std::vector<double>& y) 
     sxx += (x[i] - mx) * (x[i] - mx);
   }
   return sxy / sxx;
+}
+
+/// The shared machine's own ceiling: the time of one compute-bound job on one thread over
+/// the time of two such jobs on two threads at once (1.0 when the two cores are free; a
+/// neighbour on either core lowers it). A speed-up cannot exceed twice this. Median of `reps`.
+inline double twoCoreEfficiency(int reps = 5) {
+  auto job = [] {
+    double s = 0.0, x = 1.0;
+    for (int i = 0; i < 4'000'000; ++i) {
+      x = x * 1.0000001 + 1e-9;  // a dependent chain: no memory, no shared state
+      s += std::sqrt(x);
+    }
+    return s;
+  };
+  auto seconds = [&](int threads) {
+    std::vector<double> sink(static_cast<std::size_t>(threads));
+    const auto t0 = std::chrono::steady_clock::now();
+    std::vector<std::thread> pool;
+    for (int k = 0; k < threads; ++k) pool.emplace_back([&, k] { sink[k] = job(); });
+    for (std::thread& t : pool) t.join();
+    const double dt = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    return sink[0] > 0.0 ? dt : 0.0;
+  };
+  std::vector<double> e;
+  for (int r = 0; r < reps; ++r) e.push_back(seconds(1) / seconds(2));
+  return median(e);
 }
 
 }  // namespace radreg::bench

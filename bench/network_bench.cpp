@@ -1,7 +1,8 @@
 // Scalability of network registration: time per scan of the update and fusion (graph path) on
 // grids of M radars with T targets, on 1 and 2 threads; prints the table, the speed-up and the
 // log-log slope of cost against the number of (radar, target) observations, all measured in
-// this one run (medians of `--reps` repetitions, 1 and 2 threads alternating).
+// this one run (medians of `--reps` repetitions, 1 and 2 threads alternating), and the
+// machine's own two-core efficiency before and after, since the machine is shared.
 #include <oneapi/tbb/task_arena.h>
 
 #include <algorithm>
@@ -50,7 +51,7 @@ double secondsPerScan(const sim::Scenario& sc, const sim::SimulatedRun& run, int
 }  // namespace
 
 int main(int argc, char** argv) {
-  int reps = 5, scans = 30;
+  int reps = 7, scans = 60;
   std::vector<int> Ms = {16, 64, 256}, Ts = {500, 2000, 8000};
   for (int i = 1; i < argc; ++i) {
     if (!std::strcmp(argv[i], "--reps") && i + 1 < argc)
@@ -65,6 +66,7 @@ int main(int argc, char** argv) {
       return 2;
     }
   }
+  const double ceiling_before = bench::twoCoreEfficiency();
   std::printf("%6s %6s %14s %14s %14s %9s\n", "M", "T", "obs/scan", "ms/scan 1thr", "ms/scan 2thr",
               "speed-up");
   std::vector<double> log_obs, log_cost, speedups;
@@ -82,22 +84,29 @@ int main(int argc, char** argv) {
       for (const Scan& s : run.scans) obs += static_cast<double>(s.reports.size());
       obs /= static_cast<double>(run.scans.size());
       // 1 and 2 threads alternate, so that a slow spell of the shared machine hits both.
-      std::vector<double> one, two;
+      // The speed-up is the median of the ratios of adjacent pairs: a spell that slows one
+      // pair (the other core taken by a neighbour of the shared machine) moves one ratio.
+      std::vector<double> one, two, ratio;
       for (int r = 0; r < reps; ++r) {
         one.push_back(secondsPerScan(sc, run, 1));
         two.push_back(secondsPerScan(sc, run, 2));
+        ratio.push_back(one.back() / two.back());
       }
-      const double t1 = median(one), t2 = median(two);
-      std::printf("%6d %6d %14.0f %14.2f %14.2f %8.2fx\n", M, T, obs, 1e3 * t1, 1e3 * t2, t1 / t2);
+      const double t1 = median(one), t2 = median(two), up = median(ratio);
+      std::printf("%6d %6d %14.0f %14.2f %14.2f %8.2fx\n", M, T, obs, 1e3 * t1, 1e3 * t2, up);
       std::fflush(stdout);
       log_obs.push_back(std::log(obs));
       log_cost.push_back(std::log(t1));
-      speedups.push_back(t1 / t2);
+      speedups.push_back(up);
     }
   }
   std::printf(
       "\nlog-log slope of cost per scan against observations per scan: %.3f (target <= 1.15)\n",
       bench::slope(log_obs, log_cost));
   std::printf("median speed-up 1 -> 2 threads: %.2fx (target >= 1.8)\n", median(speedups));
+  std::printf(
+      "machine: two compute-bound threads at once ran at %.2f / %.2f of one alone (before / "
+      "after the table)\n",
+      ceiling_before, bench::twoCoreEfficiency());
   return 0;
 }

@@ -4,6 +4,7 @@
 #include <Eigen/LU>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numeric>
 #include <set>
 #include <sstream>
@@ -44,7 +45,11 @@ void AssociationOptions::validate() const {
     }
   };
   positive("gate", gate);
-  positive("max_age_s", max_age_s);
+  if (picture_missed_scans < 0)
+    throw InputError("picture_missed_scans",
+                     "must be >= 0, got " + std::to_string(picture_missed_scans));
+  if (max_missed_scans < 1)
+    throw InputError("max_missed_scans", "must be >= 1, got " + std::to_string(max_missed_scans));
   positive("max_align_s", max_align_s);
   if (!(std::isfinite(ambiguity_margin) && ambiguity_margin >= 0.0))
     throw InputError("ambiguity_margin", "must be >= 0, got " + std::to_string(ambiguity_margin));
@@ -52,6 +57,9 @@ void AssociationOptions::validate() const {
     throw InputError("process_noise", "must be >= 0, got " + std::to_string(process_noise));
   if (confirm_scans < 1)
     throw InputError("confirm_scans", "must be >= 1, got " + std::to_string(confirm_scans));
+  if (confirm_isolated_scans < 1)
+    throw InputError("confirm_isolated_scans",
+                     "must be >= 1, got " + std::to_string(confirm_isolated_scans));
   if (release_scans < 1)
     throw InputError("release_scans", "must be >= 1, got " + std::to_string(release_scans));
   for (int k = 0; k < 3; ++k) positive("initial_bias_sigma", initial_bias_sigma[k]);
@@ -105,6 +113,9 @@ AssociationFrontEnd::AssociationFrontEnd(std::vector<RadarSite> sites,
   options_.validate();
   if (!model_) throw InputError("model", "a bias model is required");
   tracks_.resize(sites_.size());
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  last_batch_s_.assign(sites_.size(), -kInf);
+  period_s_.assign(sites_.size(), kInf);
   const int n = kBiasDim * static_cast<int>(sites_.size());
   b_hat_ = VecX::Zero(n);
   P_b_ = MatX::Zero(n, n);
@@ -149,6 +160,10 @@ void AssociationFrontEnd::predict(const Track& t, double time_s, bool registered
   D = J_enu_polar * J_c_b;
 }
 
+double AssociationFrontEnd::maxAge(RadarIndex r) const {
+  return (options_.max_missed_scans + 0.5) * period_s_[static_cast<std::size_t>(r)];
+}
+
 void AssociationFrontEnd::retire(Track& t) {
   if (t.used) return;
   if (t.partner)
@@ -171,6 +186,7 @@ void AssociationFrontEnd::associatePair(RadarIndex a, RadarIndex b, double time_
   const bool registered = options_.mode == AssociationMode::kEstimated;
   std::vector<std::pair<std::uint64_t, std::uint64_t>> assigned;  // (id in a, id in b)
   std::set<std::pair<std::uint64_t, std::uint64_t>> ambiguous;    // assigned, but not clearly
+  std::set<std::pair<std::uint64_t, std::uint64_t>> isolated;     // no other candidate at all
   if (options_.mode == AssociationMode::kTruth) {
     std::map<std::uint64_t, std::uint64_t> by_label;
     for (std::size_t i = 0; i < ta.size(); ++i)
@@ -266,6 +282,7 @@ void AssociationFrontEnd::associatePair(RadarIndex a, RadarIndex b, double time_
         const double alt =
             std::min(alt_a[static_cast<std::size_t>(e.i)], alt_b[static_cast<std::size_t>(e.j)]);
         if (alt - e.d2 < options_.ambiguity_margin) ambiguous.insert({ida[e.i], b_ids[e.j]});
+        if (alt == kForbidden) isolated.insert({ida[e.i], b_ids[e.j]});
       }
     }
   }
@@ -281,8 +298,10 @@ void AssociationFrontEnd::associatePair(RadarIndex a, RadarIndex b, double time_
     Link& l = links_[k];
     ++l.hits;
     l.misses = 0;
+    const bool alone = isolated.count(k.ra == a ? std::pair{k.ia, k.ib} : std::pair{k.ib, k.ia});
+    l.isolated_hits = alone ? l.isolated_hits + 1 : 0;
     if (options_.mode == AssociationMode::kTruth || options_.mode == AssociationMode::kNearest ||
-        l.hits >= options_.confirm_scans)
+        l.hits >= options_.confirm_scans || l.isolated_hits >= options_.confirm_isolated_scans)
       l.confirmed = true;
   }
   const std::vector<std::uint64_t> sorted_b = [&] {
@@ -300,6 +319,7 @@ void AssociationFrontEnd::associatePair(RadarIndex a, RadarIndex b, double time_
     }
     Link& l = it->second;
     l.hits = 0;
+    l.isolated_hits = 0;
     // The baselines hold a link only while it is assigned.
     if (++l.misses >= options_.release_scans || options_.mode != AssociationMode::kEstimated)
       it = links_.erase(it);
@@ -436,10 +456,16 @@ Scan AssociationFrontEnd::process(std::span<const LocalTrackReport> batch,
     accepted.push_back({r.radar, r.local_id});
     by_radar[r.radar].push_back(r.local_id);
   }
+  // Each reporting radar's scan period: the shortest interval between its batches.
+  for (const auto& [r, ids] : by_radar) {
+    const auto ri = static_cast<std::size_t>(r);
+    if (t > last_batch_s_[ri]) period_s_[ri] = std::min(period_s_[ri], t - last_batch_s_[ri]);
+    last_batch_s_[ri] = t;
+  }
   // Tracks that stopped reporting are dropped with their links.
   for (RadarIndex r = 0; r < static_cast<RadarIndex>(tracks_.size()); ++r)
     for (auto it = tracks_[r].begin(); it != tracks_[r].end();) {
-      if (t - it->second.latest.time_s <= options_.max_age_s) {
+      if (t - it->second.latest.time_s <= maxAge(r)) {
         ++it;
         continue;
       }
@@ -555,7 +581,12 @@ std::vector<FusedTrack> AssociationFrontEnd::picture(double time_s, bool registe
   std::vector<Item> items;
   for (RadarIndex r = 0; r < static_cast<RadarIndex>(tracks_.size()); ++r)
     for (const auto& [id, t] : tracks_[r]) {
-      if (time_s - t.latest.time_s > options_.max_age_s || t.latest.time_s > time_s) continue;
+      // Only tracks with a report in their radar's last scan or so: older ones are kept for
+      // association but are often already replaced by a new local track (a duplicate).
+      const double age = time_s - t.latest.time_s;
+      if (age > (options_.picture_missed_scans + 0.5) * period_s_[static_cast<std::size_t>(r)] ||
+          age < 0.0)
+        continue;
       Item it{{r, id}, Vec3::Zero(), Mat3::Identity(), t.truth};
       Mat3 D;
       predict(t, time_s, registered, it.p, it.P, D);

@@ -52,6 +52,9 @@ struct AssociationOptions {
   /// A pair must be assigned in this many consecutive cycles before it feeds the estimator.
   /// Default 3.
   int confirm_scans = 3;
+  /// ... or this many, if in each of them neither track had any other candidate inside the
+  /// gate: an isolated pair cannot be confused, and waiting only delays it. Default 2.
+  int confirm_isolated_scans = 2;
   /// ... and is released after this many consecutive cycles without agreeing. Default 3.
   int release_scans = 3;
   /// Bias uncertainty before any data (range m, azimuth rad, elevation rad): it sets the first,
@@ -59,8 +62,16 @@ struct AssociationOptions {
   Vec3 initial_bias_sigma = Vec3(1000.0, 2.0 * kPi / 180.0, 1.0 * kPi / 180.0);
   /// White-acceleration intensity for predicting a track to another time, m/s^2. Default 1.
   double process_noise = 1.0;
-  /// A track not updated for this long is dropped, s. Default 30.
-  double max_age_s = 30.0;
+  /// A track is dropped once this many of its radar's scan periods have passed without a
+  /// report, plus half a period (the period is learned: the shortest interval between the
+  /// radar's batches). A local tracker that keeps a track through a few missed detections
+  /// keeps its links here as well; at Pd 0.8, 5 periods lose a live track with probability
+  /// 0.2^5. Default 5.
+  int max_missed_scans = 5;
+  /// The fused picture shows a track while at most this many of its radar's scans (plus half
+  /// a period) have passed without a report. Default 1: on association-dense, 1 gives GOSPA
+  /// 2887 m and 6.7 duplicates per scan, 5 gives 4723 m and 26.5 (8 runs).
+  int picture_missed_scans = 1;
   /// A partner report older than this is not aligned to a newer report, s. Default 15.
   double max_align_s = 15.0;
   /// Association cycles at or after this time are scored (precision, recall), s. Default 0.
@@ -152,6 +163,7 @@ class AssociationFrontEnd {
   };
   struct Link {
     int hits = 0, misses = 0;
+    int isolated_hits = 0;  // consecutive agreeing cycles without any other candidate
     bool confirmed = false;
   };
   using TrackKey = std::pair<RadarIndex, std::uint64_t>;
@@ -169,6 +181,10 @@ class AssociationFrontEnd {
   std::shared_ptr<const BiasModel> model_;
   AssociationOptions options_;
   std::vector<std::map<std::uint64_t, Track>> tracks_;  // per radar, by local id
+  /// Per radar: the time of its last batch and its scan period (infinite until known).
+  std::vector<double> last_batch_s_, period_s_;
+  /// The age beyond which a track of radar r is stale (max_missed_scans).
+  double maxAge(RadarIndex r) const;
   std::map<LinkKey, Link> links_;
   VecX b_hat_;  // bias estimate with the initial uncertainty as prior
   MatX P_b_;    // its covariance

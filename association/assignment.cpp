@@ -118,8 +118,9 @@ Assignment shortestPaths(int rows, int cols, const std::vector<GatedPair>& pairs
   // Total = miss * (rows + cols) + sum over matched pairs of (c - 2 miss): a minimum-cost
   // matching of any size on the edges with c < 2 miss (no other edge can be in an optimum).
   // Successive shortest paths on the residual graph source -> rows -> columns -> sink, with
-  // Dijkstra on reduced costs, while the shortest path still lowers the cost: each
-  // augmentation costs O(E log V), so sparse problems stay near linear.
+  // Dijkstra on reduced costs, stopped once the sink is settled, while the shortest path
+  // still lowers the cost: an augmentation explores only the part of the component nearer
+  // than its path, so large sparse components stay near linear.
   struct Arc {
     int to, rev;
     int cap;
@@ -160,6 +161,7 @@ Assignment shortestPaths(int rows, int cols, const std::vector<GatedPair>& pairs
       const auto [d, u] = pq.top();
       pq.pop();
       if (d > dist[static_cast<std::size_t>(u)]) continue;
+      if (u == T) break;  // settled: the rest of the component is not needed for this path
       const auto& arcs = g[static_cast<std::size_t>(u)];
       for (std::size_t k = 0; k < arcs.size(); ++k) {
         const Arc& e = arcs[k];
@@ -175,10 +177,12 @@ Assignment shortestPaths(int rows, int cols, const std::vector<GatedPair>& pairs
         }
       }
     }
-    if (!std::isfinite(dist[static_cast<std::size_t>(T)])) break;
+    const double dT = dist[static_cast<std::size_t>(T)];
+    if (!std::isfinite(dT)) break;
+    // With the search stopped at T, nodes not settled move by dT: every node with a distance
+    // below dT was settled before T, so reduced costs stay >= 0 on every residual arc.
     for (int v = 0; v < V; ++v)
-      if (std::isfinite(dist[static_cast<std::size_t>(v)]))
-        pot[static_cast<std::size_t>(v)] += dist[static_cast<std::size_t>(v)];
+      pot[static_cast<std::size_t>(v)] += std::min(dist[static_cast<std::size_t>(v)], dT);
     // The path's true cost: it must lower the total, or matching more does not pay.
     double path = 0.0;
     for (int v = T; v != S; v = prev_node[static_cast<std::size_t>(v)])
@@ -300,6 +304,81 @@ std::vector<std::pair<int, int>> nearbyPairs(const std::vector<Vec3>& a, const s
         for (int i : it->second)
           if ((a[i] - b[j]).head<2>().norm() <= radius) out.emplace_back(i, j);
       }
+  }
+  std::sort(out.begin(), out.end());  // deterministic, whatever the hashing
+  return out;
+}
+
+std::vector<std::pair<int, int>> nearbyPairs(const std::vector<Vec3>& a,
+                                             const std::vector<double>& ra,
+                                             const std::vector<Vec3>& b,
+                                             const std::vector<double>& rb) {
+  if (ra.size() != a.size() || rb.size() != b.size())
+    throw InputError("reach", "one reach per point is needed: " + std::to_string(ra.size()) +
+                                  " for " + std::to_string(a.size()) + " and " +
+                                  std::to_string(rb.size()) + " for " + std::to_string(b.size()));
+  std::vector<std::pair<int, int>> out;
+  if (a.empty() || b.empty()) return out;
+  auto median = [](std::vector<double> v) {
+    std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2), v.end());
+    return v[v.size() / 2];
+  };
+  const double wide_b = 4.0 * median(rb);
+  std::vector<int> normal_b, wide;
+  double rb_max = 0.0;
+  for (int j = 0; j < static_cast<int>(b.size()); ++j) {
+    if (!(rb[static_cast<std::size_t>(j)] <= wide_b)) {
+      wide.push_back(j);
+      continue;
+    }
+    normal_b.push_back(j);
+    rb_max = std::max(rb_max, rb[static_cast<std::size_t>(j)]);
+  }
+  auto near = [&](int i, int j) {
+    return (a[static_cast<std::size_t>(i)] - b[static_cast<std::size_t>(j)]).head<2>().norm() <=
+           ra[static_cast<std::size_t>(i)] + rb[static_cast<std::size_t>(j)];
+  };
+  for (int j : wide)
+    for (int i = 0; i < static_cast<int>(a.size()); ++i)
+      if (near(i, j)) out.emplace_back(i, j);
+  if (!normal_b.empty()) {
+    const double cell = std::max(median(ra) + rb_max, 1e-9);
+    if (!std::isfinite(cell)) {
+      for (int i = 0; i < static_cast<int>(a.size()); ++i)
+        for (int j : normal_b)
+          if (near(i, j)) out.emplace_back(i, j);
+    } else {
+      auto coord = [&](double x) { return static_cast<std::int64_t>(std::floor(x / cell)); };
+      struct Hash {
+        std::size_t operator()(const std::pair<std::int64_t, std::int64_t>& c) const {
+          return std::hash<std::int64_t>()(c.first * 73856093LL ^ c.second * 19349663LL);
+        }
+      };
+      std::unordered_map<std::pair<std::int64_t, std::int64_t>, std::vector<int>, Hash> grid;
+      for (int j : normal_b)
+        grid[{coord(b[static_cast<std::size_t>(j)].x()), coord(b[static_cast<std::size_t>(j)].y())}]
+            .push_back(j);
+      for (int i = 0; i < static_cast<int>(a.size()); ++i) {
+        const double reach = ra[static_cast<std::size_t>(i)] + rb_max;
+        const double span = std::ceil(reach / cell);
+        // A reach wider than the occupied grid: every normal b point is a candidate.
+        if (!(span * span * 4.0 <= static_cast<double>(grid.size()))) {
+          for (int j : normal_b)
+            if (near(i, j)) out.emplace_back(i, j);
+          continue;
+        }
+        const auto k = static_cast<std::int64_t>(span);
+        const std::int64_t cx = coord(a[static_cast<std::size_t>(i)].x()),
+                           cy = coord(a[static_cast<std::size_t>(i)].y());
+        for (std::int64_t dx = -k; dx <= k; ++dx)
+          for (std::int64_t dy = -k; dy <= k; ++dy) {
+            const auto it = grid.find({cx + dx, cy + dy});
+            if (it == grid.end()) continue;
+            for (int j : it->second)
+              if (near(i, j)) out.emplace_back(i, j);
+          }
+      }
+    }
   }
   std::sort(out.begin(), out.end());  // deterministic, whatever the hashing
   return out;

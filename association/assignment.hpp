@@ -42,4 +42,14 @@ Assignment solveSparseAssignment(int rows, int cols, const std::vector<GatedPair
 std::vector<std::pair<int, int>> nearbyPairs(const std::vector<Vec3>& a, const std::vector<Vec3>& b,
                                              double radius);
 
+/// Index pairs (i, j) with |a[i] - b[j]| <= ra[i] + rb[j] horizontally: each point has its own
+/// reach, so a few wide ones do not widen the search for all (a fixed radius would have to be
+/// the largest, and the candidates would grow with it). A grid over b of the typical reach;
+/// b points of more than four times the median reach are checked against every a. Sorted.
+/// Throws InputError if the sizes differ.
+std::vector<std::pair<int, int>> nearbyPairs(const std::vector<Vec3>& a,
+                                             const std::vector<double>& ra,
+                                             const std::vector<Vec3>& b,
+                                             const std::vector<double>& rb);
+
 }  // namespace radreg::association

@@ -82,7 +82,10 @@ int findRoot(std::vector<int>& parent, int i) {
   return i;
 }
 
-double largestEigenvalueBound(const Mat3& P) { return P.trace(); }  // P is SPD: trace >= max
+// A bound on the largest eigenvalue of P's horizontal block (SPD: its trace). The search is
+// horizontal, and d' S^-1 d <= gate implies |d_xy|^2 <= gate * lambda_max(S_xy), since the
+// marginal of the horizontal components never costs more than the full distance.
+double largestEigenvalueBound(const Mat3& P) { return P(0, 0) + P(1, 1); }
 
 // Joins the groups of x and y unless that puts two tracks of one radar in a group; `radars[r]`
 // holds the sorted radars of the group rooted at r. Returns whether they are joined.
@@ -201,41 +204,19 @@ void AssociationFrontEnd::associatePair(RadarIndex a, RadarIndex b, double time_
     std::vector<Mat3> Pa(ta.size()), Pb(tb.size()), Da(ta.size()), Db(tb.size());
     const Mat3 Paa = P_b_.block<3, 3>(3 * a, 3 * a), Pbb = P_b_.block<3, 3>(3 * b, 3 * b),
                Pab = P_b_.block<3, 3>(3 * a, 3 * b);
-    double rb = 0.0;
-    std::vector<double> ra_i(ta.size());
+    // Each track's reach: |d_xy|^2 <= gate * lambda_max(S_xy), and sqrt(lambda_max(S_xy)) is
+    // at most the sum of the two sides' sqrt(lambda_max); each side's bound is its own reach.
+    std::vector<double> reach_a(ta.size()), reach_b(tb.size());
+    const double g = std::sqrt(options_.gate);
     for (std::size_t i = 0; i < ta.size(); ++i) {
       predict(*ta[i], time_s, registered, pa[i], Pa[i], Da[i]);
-      ra_i[i] = largestEigenvalueBound(Pa[i] + Da[i] * Paa * Da[i].transpose());
+      reach_a[i] = g * std::sqrt(largestEigenvalueBound(Pa[i] + Da[i] * Paa * Da[i].transpose()));
     }
     for (std::size_t j = 0; j < tb.size(); ++j) {
       predict(*tb[j], time_s, registered, pb[j], Pb[j], Db[j]);
-      rb = std::max(rb, largestEigenvalueBound(Pb[j] + Db[j] * Pbb * Db[j].transpose()));
+      reach_b[j] = g * std::sqrt(largestEigenvalueBound(Pb[j] + Db[j] * Pbb * Db[j].transpose()));
     }
-    // |d|^2 <= gate * lambda_max(S), and sqrt(lambda_max(S)) <= sqrt(ra) + sqrt(rb). A few
-    // A tracks with wide uncertainty (long coasts) are compared with every B track, so that
-    // they do not widen the grid for all the others.
-    std::vector<double> sorted_ra = ra_i;
-    std::sort(sorted_ra.begin(), sorted_ra.end());
-    const double wide = sorted_ra.empty() ? 0.0 : 9.0 * sorted_ra[sorted_ra.size() / 2];
-    std::vector<int> normal_idx, wide_idx;
-    std::vector<Vec3> pa_normal;
-    double ra = 0.0;
-    for (std::size_t i = 0; i < ta.size(); ++i) {
-      if (ra_i[i] > wide) {
-        wide_idx.push_back(static_cast<int>(i));
-        continue;
-      }
-      normal_idx.push_back(static_cast<int>(i));
-      pa_normal.push_back(pa[i]);
-      ra = std::max(ra, ra_i[i]);
-    }
-    const double radius = std::sqrt(options_.gate) * (std::sqrt(ra) + std::sqrt(rb));
-    std::vector<std::pair<int, int>> candidates;
-    for (const auto& [k, j] : nearbyPairs(pa_normal, pb, radius))
-      candidates.emplace_back(normal_idx[static_cast<std::size_t>(k)], j);
-    for (int i : wide_idx)
-      for (int j = 0; j < static_cast<int>(tb.size()); ++j) candidates.emplace_back(i, j);
-    std::sort(candidates.begin(), candidates.end());
+    std::vector<std::pair<int, int>> candidates = nearbyPairs(pa, reach_a, pb, reach_b);
     struct Edge {
       int i, j;
       double d2;

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <functional>
+#include <limits>
 #include <random>
 
 #include "radreg/engine/error.hpp"
@@ -97,6 +98,29 @@ TEST(Assignment, NearbyPairsFindsEveryPairWithinTheRadius) {
     for (int j = 0; j < 150; ++j)
       if ((a[i] - b[j]).head<2>().norm() <= r) brute.emplace_back(i, j);
   EXPECT_EQ(nearbyPairs(a, b, r), brute);
+}
+
+TEST(Assignment, PerPointReachSearchEqualsBruteForce) {
+  // Mostly small reaches, a few wide ones on either side (coasting tracks), one infinite.
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> u(-50e3, 50e3), small(200.0, 2000.0);
+  std::vector<Vec3> a(300), b(250);
+  std::vector<double> ra(a.size()), rb(b.size());
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    a[i] = Vec3(u(rng), u(rng), 0.0);
+    ra[i] = i % 37 == 0 ? 30e3 : small(rng);
+  }
+  for (std::size_t j = 0; j < b.size(); ++j) {
+    b[j] = Vec3(u(rng), u(rng), 0.0);
+    rb[j] = j % 41 == 0 ? 20e3 : small(rng);
+  }
+  ra[5] = std::numeric_limits<double>::infinity();
+  std::vector<std::pair<int, int>> brute;
+  for (int i = 0; i < static_cast<int>(a.size()); ++i)
+    for (int j = 0; j < static_cast<int>(b.size()); ++j)
+      if ((a[i] - b[j]).head<2>().norm() <= ra[i] + rb[j]) brute.emplace_back(i, j);
+  EXPECT_EQ(nearbyPairs(a, ra, b, rb), brute) << "seed 11";
+  EXPECT_THROW(nearbyPairs(a, {1.0}, b, rb), InputError);
 }
 
 }  // namespace

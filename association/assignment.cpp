@@ -276,37 +276,9 @@ Assignment solveSparseAssignment(int rows, int cols, const std::vector<GatedPair
 
 std::vector<std::pair<int, int>> nearbyPairs(const std::vector<Vec3>& a, const std::vector<Vec3>& b,
                                              double radius) {
-  std::vector<std::pair<int, int>> out;
-  if (a.empty() || b.empty() || !(radius >= 0.0)) return out;
-  if (!std::isfinite(radius)) {
-    for (int i = 0; i < static_cast<int>(a.size()); ++i)
-      for (int j = 0; j < static_cast<int>(b.size()); ++j) out.emplace_back(i, j);
-    return out;
-  }
-  const double cell = std::max(radius, 1e-9);
-  auto key = [&](const Vec3& p) {
-    return std::make_pair(static_cast<std::int64_t>(std::floor(p.x() / cell)),
-                          static_cast<std::int64_t>(std::floor(p.y() / cell)));
-  };
-  struct Hash {
-    std::size_t operator()(const std::pair<std::int64_t, std::int64_t>& c) const {
-      return std::hash<std::int64_t>()(c.first * 73856093LL ^ c.second * 19349663LL);
-    }
-  };
-  std::unordered_map<std::pair<std::int64_t, std::int64_t>, std::vector<int>, Hash> grid;
-  for (int i = 0; i < static_cast<int>(a.size()); ++i) grid[key(a[i])].push_back(i);
-  for (int j = 0; j < static_cast<int>(b.size()); ++j) {
-    const auto [cx, cy] = key(b[j]);
-    for (std::int64_t dx = -1; dx <= 1; ++dx)
-      for (std::int64_t dy = -1; dy <= 1; ++dy) {
-        const auto it = grid.find({cx + dx, cy + dy});
-        if (it == grid.end()) continue;
-        for (int i : it->second)
-          if ((a[i] - b[j]).head<2>().norm() <= radius) out.emplace_back(i, j);
-      }
-  }
-  std::sort(out.begin(), out.end());  // deterministic, whatever the hashing
-  return out;
+  if (!(radius >= 0.0)) return {};
+  return nearbyPairs(a, std::vector<double>(a.size(), radius), b,
+                     std::vector<double>(b.size(), 0.0));
 }
 
 std::vector<std::pair<int, int>> nearbyPairs(const std::vector<Vec3>& a,

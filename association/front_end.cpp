@@ -443,7 +443,9 @@ Scan AssociationFrontEnd::process(std::span<const LocalTrackReport> batch,
     if (t > last_batch_s_[ri]) period_s_[ri] = std::min(period_s_[ri], t - last_batch_s_[ri]);
     last_batch_s_[ri] = t;
   }
-  // Tracks that stopped reporting are dropped with their links.
+  // Tracks that stopped reporting are dropped, then their links in one pass (a pass per
+  // dropped track would grow with tracks times links).
+  std::set<TrackKey> dropped;
   for (RadarIndex r = 0; r < static_cast<RadarIndex>(tracks_.size()); ++r)
     for (auto it = tracks_[r].begin(); it != tracks_[r].end();) {
       if (t - it->second.latest.time_s <= maxAge(r)) {
@@ -451,12 +453,14 @@ Scan AssociationFrontEnd::process(std::span<const LocalTrackReport> batch,
         continue;
       }
       retire(it->second);
-      for (auto l = links_.begin(); l != links_.end();) {
-        const bool mine = (l->first.ra == r && l->first.ia == it->first) ||
-                          (l->first.rb == r && l->first.ib == it->first);
-        l = mine ? links_.erase(l) : std::next(l);
-      }
+      dropped.insert({r, it->first});
       it = tracks_[r].erase(it);
+    }
+  if (!dropped.empty())
+    for (auto l = links_.begin(); l != links_.end();) {
+      const bool gone =
+          dropped.count({l->first.ra, l->first.ia}) || dropped.count({l->first.rb, l->first.ib});
+      l = gone ? links_.erase(l) : std::next(l);
     }
   // One association cycle per radar pair with a reporting radar (pairs of two reporting
   // radars once, with the higher index as the B side).

@@ -70,8 +70,10 @@ int main(int argc, char** argv) {
       reps = std::atoi(argv[++i]);
     } else if (!std::strcmp(argv[i], "--quick")) {
       Ts = {250, 500, 1000};
+    } else if (!std::strcmp(argv[i], "--targets") && i + 1 < argc) {
+      Ts = {std::atoi(argv[++i])};
     } else {
-      std::fprintf(stderr, "usage: association_bench [--reps N] [--quick]\n");
+      std::fprintf(stderr, "usage: association_bench [--reps N] [--quick] [--targets T]\n");
       return 2;
     }
   }

@@ -78,7 +78,8 @@ int main(int argc, char** argv) {
     }
   }
   const auto model = std::make_shared<const AdditivePolarBias>();
-  std::printf("%7s %14s %16s %12s\n", "T", "tracks/batch", "ms per batch", "us per track");
+  std::printf("%7s %14s %16s %12s %14s\n", "T", "tracks/batch", "ms per batch", "us per track",
+              "multi-radar");
   std::vector<double> lx, ly;
   for (int T : Ts) {
     const sim::Scenario sc = scenario(T);
@@ -100,7 +101,7 @@ int main(int argc, char** argv) {
     // Steady state: the second half of the batches is timed; the registration is fed as in a
     // real run, but only the front end's own time is counted.
     std::vector<double> per_batch;
-    double tracks = 0.0;
+    double tracks = 0.0, joined = 0.0;
     std::size_t timed = 0;
     for (int r = 0; r < reps; ++r) {
       association::AssociationFrontEnd fe(sc.sites(), model);
@@ -121,9 +122,15 @@ int main(int argc, char** argv) {
         if (!aligned.reports.empty()) est.addScan(aligned);
       }
       per_batch.push_back(secs / static_cast<double>(timed));
+      // A check that the association works (the time is meaningless otherwise): the share of
+      // the fused picture's tracks that join two radars or more, at the last batch.
+      const auto pic = fe.picture(batches.back().front().time_s, true);
+      joined = 0.0;
+      for (const auto& f : pic) joined += f.members.size() >= 2 ? 1.0 : 0.0;
+      joined /= std::max<double>(1.0, static_cast<double>(pic.size()));
     }
     const double ms = 1e3 * median(per_batch), per = tracks / static_cast<double>(timed);
-    std::printf("%7d %14.0f %16.3f %12.2f\n", T, per, ms, 1e3 * ms / per);
+    std::printf("%7d %14.0f %16.3f %12.2f %13.1f%%\n", T, per, ms, 1e3 * ms / per, 100.0 * joined);
     std::fflush(stdout);
     lx.push_back(std::log(static_cast<double>(T)));
     ly.push_back(std::log(ms));

@@ -5,6 +5,7 @@
 #include <functional>
 
 #include "radreg/engine/error.hpp"
+#include "radreg/engine/geometry.hpp"
 #include "radreg/engine/network_estimator.hpp"
 #include "radreg/graph/graph_fusion.hpp"
 #include "radreg/sim/monte_carlo.hpp"
@@ -145,6 +146,41 @@ TEST(FrontEnd, RecoversFromARadarOutage) {
     EXPECT_GE(s.recall(), 0.85) << s.a << "-" << s.b;
   }
   expectBalanced(p.fe.counts());
+}
+
+TEST(FrontEnd, KeepsASlowRadarsLinkThroughTwoMissedDetections) {
+  // One aircraft, radar 0 every 4 s, radar 1 every 12 s; radar 1 misses it at 38 s and 50 s.
+  // A track lives for 5 of its radar's learned periods, so the confirmed link survives the
+  // 36 s gap (a fixed 30 s age would drop it, and the pair would be two tracks at 62 s).
+  const sim::Scenario sc = sim::loadScenario(test::scenarioPath("association-small.yaml"));
+  const auto sites = sc.sites();
+  AssociationFrontEnd fe(sites, kModel);
+  const BiasInformation info(static_cast<int>(sites.size()));
+  const Vec3 p0(10000.0, 20000.0, 8000.0), v(150.0, 50.0, 0.0);
+  auto report = [&](RadarIndex r, double t) {
+    LocalTrackReport rep;
+    rep.time_s = t;
+    rep.radar = r;
+    rep.local_id = 100 + static_cast<std::uint64_t>(r);
+    const Vec3 p = p0 + v * t;
+    rep.state << p, v;
+    rep.covariance = Vec6(100, 100, 100, 5, 5, 5).cwiseAbs2().asDiagonal();
+    rep.polar = polarFromEnu(p - sites[static_cast<std::size_t>(r)].position);
+    return rep;
+  };
+  for (double t = 0.0; t <= 62.0; t += 2.0) {
+    const bool r0 = static_cast<int>(t) % 4 == 0;
+    const bool r1 = static_cast<int>(t) % 12 == 2 && t != 38.0 && t != 50.0;
+    std::vector<LocalTrackReport> batch;
+    if (r0) batch.push_back(report(0, t));
+    if (r1) batch.push_back(report(1, t));
+    if (!batch.empty()) fe.process(batch, {}, info);
+  }
+  // At 62 s radar 1 reports again; the two tracks are one fused track (with
+  // max_missed_scans = 2, i.e. 30 s, this fails: measured, two single-radar tracks).
+  const auto picture = fe.picture(62.0, true);
+  ASSERT_EQ(picture.size(), 1u);
+  EXPECT_EQ(picture[0].members.size(), 2u);
 }
 
 TEST(FrontEnd, ReleasesLinksAfterALocalTrackerSwapsTwoIds) {

@@ -220,16 +220,18 @@ void AssociationFrontEnd::associatePair(RadarIndex a, RadarIndex b, double time_
     struct Edge {
       int i, j;
       double d2;
+      bool tight;  // the bias uncertainty adds no more to S than the tracks themselves
     };
     std::vector<Edge> edges;
     for (const auto& [i, j] : candidates) {
       const Vec3 d = pa[i] - pb[j];
-      Mat3 S = Pa[i] + Pb[j];
+      const Mat3 S_tracks = Pa[i] + Pb[j];
+      Mat3 S = S_tracks;
       if (registered)  // the bias uncertainty mapped through both compensations
         S += Da[i] * Paa * Da[i].transpose() + Db[j] * Pbb * Db[j].transpose() -
              Da[i] * Pab * Db[j].transpose() - Db[j] * Pab.transpose() * Da[i].transpose();
       const double d2 = d.dot(S.ldlt().solve(d));
-      if (d2 <= options_.gate) edges.push_back({i, j, d2});
+      if (d2 <= options_.gate) edges.push_back({i, j, d2, S.trace() <= 2.0 * S_tracks.trace()});
     }
     if (options_.mode == AssociationMode::kNearest) {
       std::stable_sort(edges.begin(), edges.end(),
@@ -263,7 +265,10 @@ void AssociationFrontEnd::associatePair(RadarIndex a, RadarIndex b, double time_
         const double alt =
             std::min(alt_a[static_cast<std::size_t>(e.i)], alt_b[static_cast<std::size_t>(e.j)]);
         if (alt - e.d2 < options_.ambiguity_margin) ambiguous.insert({ida[e.i], b_ids[e.j]});
-        if (alt == kForbidden) isolated.insert({ida[e.i], b_ids[e.j]});
+        // Isolation means something only once the gate is no longer inflated by the unknown
+        // biases: early on, a wrong pair is often alone in a wide gate because its true
+        // partner's local track is not confirmed yet.
+        if (alt == kForbidden && e.tight) isolated.insert({ida[e.i], b_ids[e.j]});
       }
     }
   }

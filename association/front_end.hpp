@@ -53,7 +53,8 @@ struct AssociationOptions {
   /// Default 3.
   int confirm_scans = 3;
   /// ... or this many, if in each of them neither track had any other candidate inside the
-  /// gate: an isolated pair cannot be confused, and waiting only delays it. Default 2.
+  /// gate, and the bias uncertainty added no more to the gate than the tracks' own: an
+  /// isolated pair in a tight gate cannot be confused, and waiting only delays it. Default 2.
   int confirm_isolated_scans = 2;
   /// ... and is released after this many consecutive cycles without agreeing. Default 3.
   int release_scans = 3;

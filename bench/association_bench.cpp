@@ -1,8 +1,8 @@
 // Cost of track-to-track association against the number of targets: the front end's time per
-// batch (one radar's scan of local tracks), on the association-dense geometry with T targets
-// over the same area, 250 to 4000. Local tracks are made first and not timed. Prints the
-// table and the log-log slope of cost against T, measured in this one run (medians of
-// `--reps` repetitions).
+// batch (one radar's scan of local tracks), on the association-dense radars with T targets,
+// 250 to 4000, over the same area (denser with T) or, with --constant-density, over an area
+// growing with T. Local tracks are made first and not timed. Prints the table and the log-log
+// slope of cost against T, measured in this one run (medians of `--reps` repetitions).
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -23,7 +23,8 @@ namespace {
 
 using namespace radreg;
 
-sim::Scenario scenario(int targets) {
+// `side_m`: the square the targets start in; `range_m`: every radar's coverage.
+sim::Scenario scenario(int targets, double side_m, double range_m) {
   sim::Scenario sc;
   sc.name = "association-bench";
   sc.duration_s = 120.0;
@@ -37,7 +38,7 @@ sim::Scenario scenario(int targets) {
     s.position = Vec3(pos[r][0], pos[r][1], 0.0);
     s.sigma = Vec3(50.0, 0.1 * kPi / 180, 0.1 * kPi / 180);
     s.bias = Vec3(bias[r][0], bias[r][1] * kPi / 180, bias[r][2] * kPi / 180);
-    s.max_range_m = 200e3;
+    s.max_range_m = range_m;
     s.detection_probability = 0.8;
     s.period_s = period[r];
     s.phase_s = phase[r];
@@ -49,7 +50,7 @@ sim::Scenario scenario(int targets) {
   for (int t = 0; t < targets; ++t) {
     sim::TargetSpec tg;
     tg.id = std::string(1, 'T') += std::to_string(t + 1);
-    tg.position = Vec3(-110e3 + 220e3 * u(rng), -110e3 + 220e3 * u(rng), 2e3 + 10e3 * u(rng));
+    tg.position = Vec3(side_m * (u(rng) - 0.5), side_m * (u(rng) - 0.5), 2e3 + 10e3 * u(rng));
     const double speed = 80.0 + 170.0 * u(rng), course = 2.0 * kPi * u(rng);
     tg.velocity = Vec3(speed * std::sin(course), speed * std::cos(course), 0.0);
     sc.targets.push_back(tg);
@@ -64,16 +65,21 @@ using bench::median;
 
 int main(int argc, char** argv) {
   int reps = 3;
+  bool constant_density = false;
   std::vector<int> Ts = {250, 500, 1000, 2000, 4000};
   for (int i = 1; i < argc; ++i) {
     if (!std::strcmp(argv[i], "--reps") && i + 1 < argc) {
       reps = std::atoi(argv[++i]);
     } else if (!std::strcmp(argv[i], "--quick")) {
       Ts = {250, 500, 1000};
+    } else if (!std::strcmp(argv[i], "--constant-density")) {
+      constant_density = true;
     } else if (!std::strcmp(argv[i], "--targets") && i + 1 < argc) {
       Ts = {std::atoi(argv[++i])};
     } else {
-      std::fprintf(stderr, "usage: association_bench [--reps N] [--quick] [--targets T]\n");
+      std::fprintf(
+          stderr,
+          "usage: association_bench [--reps N] [--quick] [--targets T] [--constant-density]\n");
       return 2;
     }
   }
@@ -82,7 +88,11 @@ int main(int argc, char** argv) {
               "multi-radar");
   std::vector<double> lx, ly;
   for (int T : Ts) {
-    const sim::Scenario sc = scenario(T);
+    // Fixed area: the 220 km square of association-dense, 200 km coverage, so the traffic gets
+    // denser with T. Constant density: 250 targets per 110 km square, the square growing with
+    // T (440 km at 4000), and 400 km coverage so that every radar still sees every target.
+    const double side = constant_density ? 110e3 * std::sqrt(T / 250.0) : 220e3;
+    const sim::Scenario sc = scenario(T, side, constant_density ? 400e3 : 200e3);
     const auto scans = sim::simulateRadarScans(sc, *model, 5);
     // Local tracks first (not timed), as batches of one time.
     std::vector<std::vector<association::LocalTrackReport>> batches;

@@ -163,8 +163,8 @@ void AssociationFrontEnd::predict(const Track& t, double time_s, bool registered
   D = J_enu_polar * J_c_b;
 }
 
-double AssociationFrontEnd::maxAge(RadarIndex r) const {
-  return (options_.max_missed_scans + 0.5) * period_s_[static_cast<std::size_t>(r)];
+double AssociationFrontEnd::ageLimit(RadarIndex r, int missed_scans) const {
+  return (missed_scans + 0.5) * period_s_[static_cast<std::size_t>(r)];
 }
 
 void AssociationFrontEnd::retire(Track& t) {
@@ -453,7 +453,7 @@ Scan AssociationFrontEnd::process(std::span<const LocalTrackReport> batch,
   std::set<TrackKey> dropped;
   for (RadarIndex r = 0; r < static_cast<RadarIndex>(tracks_.size()); ++r)
     for (auto it = tracks_[r].begin(); it != tracks_[r].end();) {
-      if (t - it->second.latest.time_s <= maxAge(r)) {
+      if (t - it->second.latest.time_s <= ageLimit(r, options_.max_missed_scans)) {
         ++it;
         continue;
       }
@@ -574,9 +574,7 @@ std::vector<FusedTrack> AssociationFrontEnd::picture(double time_s, bool registe
       // Only tracks with a report in their radar's last scan or so: older ones are kept for
       // association but are often already replaced by a new local track (a duplicate).
       const double age = time_s - t.latest.time_s;
-      if (age > (options_.picture_missed_scans + 0.5) * period_s_[static_cast<std::size_t>(r)] ||
-          age < 0.0)
-        continue;
+      if (age > ageLimit(r, options_.picture_missed_scans) || age < 0.0) continue;
       Item it{{r, id}, Vec3::Zero(), Mat3::Identity(), t.truth};
       Mat3 D;
       predict(t, time_s, registered, it.p, it.P, D);

@@ -184,8 +184,8 @@ class AssociationFrontEnd {
   std::vector<std::map<std::uint64_t, Track>> tracks_;  // per radar, by local id
   /// Per radar: the time of its last batch and its scan period (infinite until known).
   std::vector<double> last_batch_s_, period_s_;
-  /// The age beyond which a track of radar r is stale (max_missed_scans).
-  double maxAge(RadarIndex r) const;
+  /// The age of a track of radar r after `missed_scans` of its scan periods plus a half.
+  double ageLimit(RadarIndex r, int missed_scans) const;
   std::map<LinkKey, Link> links_;
   VecX b_hat_;  // bias estimate with the initial uncertainty as prior
   MatX P_b_;    // its covariance

@@ -88,6 +88,22 @@ int main(int argc, char** argv) {
                   "independent, over-confident)")
       ->check(CLI::IsMember({"auto", "pairwise", "exact", "graph", "naive"}))
       ->capture_default_str();
+  std::string estimator_kind = "pseudo";
+  run->add_option("--estimator", estimator_kind,
+                  "pseudo (the seed's pseudo-measurements), dynamic (per-target information "
+                  "filters with the constant-velocity motion model; needs --association truth), "
+                  "askf (augmented-state Kalman filter over all targets: the classical reference)")
+      ->check(CLI::IsMember({"pseudo", "dynamic", "askf"}))
+      ->capture_default_str();
+  double process_noise = 0.0, process_noise_scale = 1.0;
+  auto* process_noise_opt =
+      run->add_option("--process-noise", process_noise,
+                      "dynamic/askf: assumed horizontal white acceleration std, m/s^2, for every "
+                      "target (default: each target's true motion in the scenario)");
+  run->add_option("--process-noise-scale", process_noise_scale,
+                  "dynamic/askf: multiplies the scenario-matched process noise (0.1: ten times "
+                  "too small)")
+      ->capture_default_str();
   std::string association_mode = "estimated";
   run->add_option("--association", association_mode,
                   "Which reports are the same aircraft: estimated (local trackers and "
@@ -166,6 +182,9 @@ int main(int argc, char** argv) {
           jacobian == "fused" ? radreg::PairwiseOptions{} : radreg::PairwiseOptions::seedLiteral();
       mc.time_series = !run_out.empty();
       mc.fusion = radreg::sim::parseFusion(fusion);
+      mc.estimator_kind = radreg::sim::parseEstimatorKind(estimator_kind);
+      if (*process_noise_opt) mc.process_noise_mps2 = process_noise;
+      mc.process_noise_scale = process_noise_scale;
       mc.association.mode =
           radreg::association::associationModeFromString(association_mode, "--association");
       spdlog::debug("running {} runs of {}", runs, sc.name);

@@ -45,9 +45,13 @@ ordered_json runJson(const sim::MonteCarloSummary& s) {
   j["scenario"] = s.scenario;
   j["runs"] = s.runs;
   j["seed"] = s.seed;
-  j["estimator"] = "pseudo";
-  j["jacobian"] = toString(s.estimator.jacobian);
-  j["fusion"] = toString(s.fusion);
+  j["estimator"] = toString(s.estimator_kind);
+  if (s.estimator_kind == sim::EstimatorKind::kPseudo) {
+    j["jacobian"] = toString(s.estimator.jacobian);
+    j["fusion"] = toString(s.fusion);
+  } else {
+    j["process_noise"] = s.process_noise;
+  }
   j["relinearize"] = s.estimator.relinearize;
   j["status"] = toString(s.status);
   ordered_json radars = ordered_json::array();
@@ -155,6 +159,18 @@ ordered_json runJson(const sim::MonteCarloSummary& s) {
                             {"duplicates_after", a.duplicates_after}};
     }
   }
+  if (s.motion.enabled) {
+    const sim::MotionConsistencySummary& m = s.motion;
+    j["motion_consistency"] = {{"false_alarm_probability", m.alpha},
+                               {"rejected_rate", m.flagged_rate},
+                               {"mean_chi2_over_dof", m.mean_chi2_over_dof},
+                               {"targets_rejected_rate", m.targets_flagged_rate},
+                               {"run0",
+                                {{"chi2", m.run0.chi2},
+                                 {"dof", m.run0.dof},
+                                 {"p_value", m.run0.p_value},
+                                 {"rejected", m.run0.flagged}}}};
+  }
   j["observability"] = {{"condition_median", s.condition_median}, {"rank_min", s.rank_min}};
   j["reports"] = {{"received", s.intake.received},
                   {"used", s.intake.used},
@@ -216,19 +232,35 @@ ordered_json boundJson(const sim::Scenario& sc, const sim::Bounds& b) {
   return j;
 }
 
+namespace {
+std::string methodText(const sim::MonteCarloSummary& s) {
+  std::ostringstream os;
+  if (s.estimator_kind == sim::EstimatorKind::kDynamic) {
+    os << "dynamic: a constant-velocity information filter per target, process noise "
+       << s.process_noise;
+  } else if (s.estimator_kind == sim::EstimatorKind::kAskf) {
+    os << "augmented-state Kalman filter over all targets and biases, process noise "
+       << s.process_noise;
+  } else {
+    os << (s.fusion == sim::Fusion::kPairwise
+               ? "pseudo-measurements z1 - z2"
+               : "network fusion '" + std::string(toString(s.fusion)) + "'")
+       << ", Jacobian at the "
+       << (s.estimator.jacobian == JacobianPoint::kFused ? "fused position" : "measured report")
+       << (s.estimator.relinearize ? ", re-linearised" : ", linearised at zero bias");
+  }
+  return os.str();
+}
+}  // namespace
+
 std::string runText(const sim::Scenario& sc, const sim::MonteCarloSummary& s) {
   std::ostringstream os;
   os << "Scenario " << s.scenario << ": " << sc.radars.size() << " radars, " << sc.targets.size()
      << " targets, " << sc.numScans() << " scans of " << sc.period_s << " s.\n";
   os << "Estimated the range, azimuth and elevation biases of every radar from the targets they "
         "share\n("
-     << (s.fusion == sim::Fusion::kPairwise
-             ? "pseudo-measurements z1 - z2"
-             : "network fusion '" + std::string(toString(s.fusion)) + "'")
-     << ", Jacobian at the "
-     << (s.estimator.jacobian == JacobianPoint::kFused ? "fused position" : "measured report")
-     << (s.estimator.relinearize ? ", re-linearised" : ", linearised at zero bias") << "), over "
-     << s.runs << " Monte Carlo runs with seed " << s.seed << ".\n\n";
+     << methodText(s) << "), over " << s.runs << " Monte Carlo runs with seed " << s.seed
+     << ".\n\n";
   os << "How good: RMS error of the final estimate over the runs, in units of the radar's noise\n"
         "sigma, beside the Cramer-Rao bound (the smallest error any unbiased estimator can reach\n"
         "from the same reports; 'dynamic' if the targets' straight-line motion is also used).\n";
@@ -274,6 +306,15 @@ std::string runText(const sim::Scenario& sc, const sim::MonteCarloSummary& s) {
       os << "}" << (c.observable ? "" : " not observable");
     }
     os << "\n";
+  }
+  if (s.motion.enabled) {
+    const auto& m = s.motion;
+    os << "Motion model (targets' reports against the fitted tracks, chi-square test at "
+       << m.alpha << "): rejected in " << fmt(100.0 * m.flagged_rate, 1)
+       << "% of runs, mean chi2/dof " << fmt(m.mean_chi2_over_dof, 3)
+       << (m.flagged_rate > 2.0 * m.alpha + 0.05
+               ? ": the assumed process noise is too small for how the targets fly.\n"
+               : ".\n");
   }
   if (s.consistency.enabled) {
     const auto& c = s.consistency;

@@ -2,8 +2,11 @@
 
 #include <Eigen/Cholesky>
 #include <algorithm>
+#include <cmath>
 
+#include "radreg/engine/dynamic_estimator.hpp"
 #include "radreg/engine/geometry.hpp"
+#include "radreg/engine/target_scan.hpp"
 
 namespace radreg {
 namespace {
@@ -64,6 +67,28 @@ void addSchurComplement(const std::vector<RadarSite>& sites, const std::vector<T
   info.measurements += static_cast<std::int64_t>(group.size());
 }
 
+// The posterior bound of a manoeuvring target: the information filter over [x; b] run on the
+// true positions with the true process noise; its Schur complement of the final state is the
+// target's information on the biases (eqs. 14-17).
+void addPosteriorInformation(const std::vector<RadarSite>& sites, const TruthTrack& track,
+                             const BiasModel& model, BiasInformation& info) {
+  std::vector<TruthSample> samples = track.samples;
+  std::stable_sort(samples.begin(), samples.end(),
+                   [](const TruthSample& x, const TruthSample& y) { return x.time_s < y.time_s; });
+  TargetInformation f(samples.front().time_s);
+  for (const TruthSample& s : samples) {
+    f.predictTo(s.time_s, track.process_noise.over(f.time(), s.time_s));
+    if (s.radar == kReferenceSample) {
+      f.addPositionObservation(s.position, s.sigma_m / std::sqrt(s.weight));
+      continue;
+    }
+    ObsJacobians o = observationJacobians(sites[s.radar], s, model);
+    o.Sinv *= s.weight;
+    f.addRadarObservation(f.slot(s.radar), o.J_y_p, o.J_y_b, o.Sinv, Vec3::Zero());
+  }
+  mergeLocal(f.marginal(), info);
+}
+
 }  // namespace
 
 BiasInformation staticCrlbInformation(const std::vector<RadarSite>& sites,
@@ -98,6 +123,10 @@ BiasInformation dynamicCrlbInformation(const std::vector<RadarSite>& sites,
   BiasInformation info(static_cast<int>(sites.size()));
   for (const TruthTrack& track : tracks) {
     if (track.samples.size() < 3) continue;  // fewer polar triples than motion parameters
+    if (!track.process_noise.isZero()) {
+      addPosteriorInformation(sites, track, model, info);
+      continue;
+    }
     double t_ref = 0.0;
     for (const TruthSample& s : track.samples) t_ref += s.time_s;
     t_ref /= static_cast<double>(track.samples.size());  // centred time: better conditioned

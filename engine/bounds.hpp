@@ -6,6 +6,7 @@
 
 #include "radreg/engine/bias_model.hpp"
 #include "radreg/engine/information.hpp"
+#include "radreg/engine/motion.hpp"
 #include "radreg/engine/network.hpp"
 
 namespace radreg {
@@ -27,6 +28,9 @@ struct TruthSample {
 /// Every true observation of one target. Samples sharing a time form one target-scan.
 struct TruthTrack {
   std::vector<TruthSample> samples;
+  /// How the target really manoeuvres, as white horizontal acceleration: zero for a straight
+  /// line at constant speed.
+  ProcessNoiseProfile process_noise;
 };
 
 /// Fisher information on all radars' biases when each target-scan's position is a free
@@ -38,7 +42,9 @@ BiasInformation staticCrlbInformation(const std::vector<RadarSite>& sites,
 
 /// Fisher information on the biases when each target flies a straight line at constant
 /// velocity with unknown initial position and velocity: per target, the Schur complement of
-/// its 6 motion parameters (eq. 11).
+/// its 6 motion parameters (eq. 11). A track with process noise gives the posterior (Bayesian)
+/// bound instead: the information filter of eqs. 14-17 run at the true positions, which is the
+/// posterior CRLB recursion for linear-Gaussian motion, evaluated on the nominal path.
 BiasInformation dynamicCrlbInformation(const std::vector<RadarSite>& sites,
                                        const std::vector<TruthTrack>& tracks,
                                        const BiasModel& model);

@@ -269,15 +269,7 @@ std::vector<LocalInformation> NaivePairsFusion::evaluate(const std::vector<Radar
   return values(units);
 }
 
-void NetworkOptions::validate(std::size_t num_radars) const {
-  if (max_iterations < 1)
-    throw InputError("max_iterations", "must be >= 1, got " + std::to_string(max_iterations));
-  if (!(iteration_step > 0.0))
-    throw InputError("iteration_step", "must be > 0, got " + std::to_string(iteration_step));
-  if (!(relinearize_growth >= 0.0))
-    throw InputError("relinearize_growth",
-                     "must be >= 0, got " + std::to_string(relinearize_growth));
-  observability.validate();
+void validatePriors(const std::vector<RadarPrior>& priors, std::size_t num_radars) {
   if (!priors.empty() && priors.size() != num_radars)
     throw InputError("priors", "must have one entry per radar (" + std::to_string(num_radars) +
                                    "), got " + std::to_string(priors.size()));
@@ -298,6 +290,18 @@ void NetworkOptions::validate(std::size_t num_radars) const {
       }
     }
   }
+}
+
+void NetworkOptions::validate(std::size_t num_radars) const {
+  if (max_iterations < 1)
+    throw InputError("max_iterations", "must be >= 1, got " + std::to_string(max_iterations));
+  if (!(iteration_step > 0.0))
+    throw InputError("iteration_step", "must be > 0, got " + std::to_string(iteration_step));
+  if (!(relinearize_growth >= 0.0))
+    throw InputError("relinearize_growth",
+                     "must be >= 0, got " + std::to_string(relinearize_growth));
+  observability.validate();
+  validatePriors(priors, num_radars);
 }
 
 NetworkEstimator::NetworkEstimator(std::vector<RadarSite> sites,

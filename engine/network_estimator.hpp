@@ -98,6 +98,9 @@ struct RadarPrior {
 
 /// The diagonal information N(0, diag(sigma^2)) priors add, radar-major (zero without a prior).
 VecX priorInformation(const std::vector<RadarPrior>& priors, int dim);
+/// Checks priors: none, or one per radar; a reference has no prior_sigma; sigmas positive and
+/// finite. Throws InputError naming the radar and field.
+void validatePriors(const std::vector<RadarPrior>& priors, std::size_t num_radars);
 /// True for the bias components of reference radars (fixed at zero).
 std::vector<bool> referenceMask(const std::vector<RadarPrior>& priors, int dim);
 

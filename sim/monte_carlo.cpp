@@ -37,6 +37,7 @@ struct RunResult {
   Eigen::VectorXi reports;  // per radar
   IntakeCounts intake;
   graph::ConsistencyReport consistency;
+  std::optional<MotionConsistency> motion;  // dynamic estimator only
   std::vector<EdgeReport> edges;  // run 0 only
   std::vector<int> component_of;  // run 0 only
   int components = 0;
@@ -78,9 +79,35 @@ Fusion resolve(Fusion f, const Scenario& sc) {
   return sc.radars.size() == 2 && !sc.hasGauge() ? Fusion::kPairwise : Fusion::kGraph;
 }
 
+// The process noise the dynamics-aware estimators assume: one value for every target, or the
+// scenario's true motion (scaled).
+ProcessNoiseOptions assumedProcessNoise(const Scenario& sc, const MonteCarloOptions& o) {
+  if (o.process_noise_mps2) {
+    ProcessNoiseOptions p;
+    p.default_mps2 = *o.process_noise_mps2;
+    return p;
+  }
+  return sc.matchedProcessNoise(o.process_noise_scale);
+}
+
 std::unique_ptr<RegistrationEstimator> makeEstimator(
-    const Scenario& sc, Fusion fusion, const PairwiseOptions& po,
+    const Scenario& sc, Fusion fusion, const MonteCarloOptions& o,
     const std::shared_ptr<const BiasModel>& model) {
+  const PairwiseOptions& po = o.estimator;
+  if (o.estimator_kind == EstimatorKind::kDynamic) {
+    DynamicOptions d = o.dynamic;
+    d.process_noise = assumedProcessNoise(sc, o);
+    d.observability = po.observability;
+    d.priors = sc.priors();
+    return std::make_unique<DynamicEstimator>(sc.sites(), model, d);
+  }
+  if (o.estimator_kind == EstimatorKind::kAskf) {
+    AskfOptions a = o.askf;
+    a.process_noise = assumedProcessNoise(sc, o);
+    a.observability = po.observability;
+    a.priors = sc.priors();
+    return std::make_unique<AskfEstimator>(sc.sites(), model, a);
+  }
   if (fusion == Fusion::kPairwise) {
     if (sc.radars.size() != 2)
       throw InputError("fusion", "pairwise registers exactly 2 radars, the scenario has " +
@@ -152,11 +179,12 @@ RunResult runAssociated(const Scenario& scenario, const MonteCarloOptions& optio
                         const std::shared_ptr<const BiasModel>& model, const VecX& truth,
                         const VecX& noise_sigma, std::uint64_t seed, bool keep_picture) {
   const std::vector<RadarScan> scans = simulateRadarScans(scenario, *model, seed);
+  const std::vector<TargetPath> paths = radarScanPaths(scenario, seed);
   const auto sites = scenario.sites();
   const int m = static_cast<int>(sites.size());
   const int dim = kBiasDim * m;
   const Fusion fusion = resolve(options.fusion, scenario);
-  const auto est_ptr = makeEstimator(scenario, fusion, options.estimator, model);
+  const auto est_ptr = makeEstimator(scenario, fusion, options, model);
   RegistrationEstimator& est = *est_ptr;
   association::AssociationOptions ao = options.association;
   const double half = 0.5 * scenario.duration_s;
@@ -184,8 +212,8 @@ RunResult runAssociated(const Scenario& scenario, const MonteCarloOptions& optio
       }
       if (tp >= half) {
         std::vector<Vec3> truths;
-        for (const TargetSpec& tg : scenario.targets) {
-          const Vec3 p = tg.positionAt(tp);
+        for (const TargetPath& path : paths) {
+          const Vec3 p = path.positionAt(tp);
           for (const RadarSpec& r : scenario.radars)
             if (r.covers(p)) {
               truths.push_back(p);
@@ -294,7 +322,7 @@ RunResult runOnce(const Scenario& scenario, const MonteCarloOptions& options,
   const int m = static_cast<int>(sites.size());
   const Fusion fusion = resolve(options.fusion, scenario);
   const std::unique_ptr<RegistrationEstimator> est_ptr =
-      makeEstimator(scenario, fusion, options.estimator, model);
+      makeEstimator(scenario, fusion, options, model);
   RegistrationEstimator& est = *est_ptr;
   RunResult out;
   const int dim = kBiasDim * m;
@@ -319,6 +347,7 @@ RunResult runOnce(const Scenario& scenario, const MonteCarloOptions& options,
   }
   finishRun(est, sites, truth, out);
   if (monitor) out.consistency = monitor->check(*net);
+  if (const auto* dyn = dynamic_cast<const DynamicEstimator*>(&est)) out.motion = dyn->consistency();
   // Position error of raw and compensated reports against truth, per radar.
   out.raw_sq = VecX::Zero(m);
   out.comp_sq = VecX::Zero(m);
@@ -369,6 +398,16 @@ void MonteCarloOptions::validate() const {
   tracker.validate();
   if (!(gospa_cutoff_m > 0.0))
     throw InputError("gospa_cutoff_m", "must be > 0, got " + std::to_string(gospa_cutoff_m));
+  if (process_noise_mps2 && !(std::isfinite(*process_noise_mps2) && *process_noise_mps2 >= 0.0)) {
+    std::ostringstream os;
+    os << "must be finite and >= 0 (m/s^2), got " << *process_noise_mps2;
+    throw InputError("process_noise", os.str());
+  }
+  if (!(std::isfinite(process_noise_scale) && process_noise_scale >= 0.0)) {
+    std::ostringstream os;
+    os << "must be finite and >= 0, got " << process_noise_scale;
+    throw InputError("process_noise_scale", os.str());
+  }
 }
 
 const char* toString(Fusion f) {
@@ -392,6 +431,25 @@ Fusion parseFusion(const std::string& name) {
        {Fusion::kAuto, Fusion::kPairwise, Fusion::kExact, Fusion::kGraph, Fusion::kNaive})
     if (name == toString(f)) return f;
   throw InputError("--fusion", "must be auto, pairwise, exact, graph or naive, got '" + name + "'");
+}
+
+const char* toString(EstimatorKind k) {
+  switch (k) {
+    case EstimatorKind::kPseudo:
+      return "pseudo";
+    case EstimatorKind::kDynamic:
+      return "dynamic";
+    case EstimatorKind::kAskf:
+      return "askf";
+  }
+  return "?";
+}
+
+EstimatorKind parseEstimatorKind(const std::string& name) {
+  if (name == "pseudo") return EstimatorKind::kPseudo;
+  if (name == "dynamic") return EstimatorKind::kDynamic;
+  if (name == "askf") return EstimatorKind::kAskf;
+  throw InputError("estimator", "must be pseudo, dynamic or askf, got '" + name + "'");
 }
 
 const char* toString(MonteCarloStatus s) {
@@ -428,7 +486,14 @@ MonteCarloSummary runMonteCarlo(const Scenario& scenario, const MonteCarloOption
     throw InputError("radars", "registration needs at least 2 radars, got " +
                                    std::to_string(scenario.radars.size()));
   // Bad combinations fail here, not inside the parallel runs.
-  (void)makeEstimator(scenario, resolve(options.fusion, scenario), options.estimator,
+  if (options.estimator_kind != EstimatorKind::kPseudo && usesAssociation(scenario, options))
+    throw InputError("estimator",
+                     std::string(toString(options.estimator_kind)) +
+                         " needs the radars' own reports with truth labels on a synchronous "
+                         "scenario (--association truth): the association front end's "
+                         "time-aligned track reports are correlated in time, which the motion "
+                         "model does not represent");
+  (void)makeEstimator(scenario, resolve(options.fusion, scenario), options,
                       std::make_shared<const AdditivePolarBias>());
   auto model = std::make_shared<const AdditivePolarBias>();
   const auto sites = scenario.sites();
@@ -471,6 +536,32 @@ MonteCarloSummary runMonteCarlo(const Scenario& scenario, const MonteCarloOption
   sum.runs = options.runs;
   sum.seed = seed;
   sum.estimator = options.estimator;
+  sum.estimator_kind = options.estimator_kind;
+  if (options.estimator_kind != EstimatorKind::kPseudo) {
+    std::ostringstream pn;
+    if (options.process_noise_mps2)
+      pn << *options.process_noise_mps2 << " m/s^2 for every target";
+    else
+      pn << "matched to the scenario's motion x " << options.process_noise_scale;
+    sum.process_noise = pn.str();
+  }
+  for (const RunResult& r : results) {
+    if (!r.motion) continue;
+    MotionConsistencySummary& mc = sum.motion;
+    if (!mc.enabled) mc.run0 = *r.motion;
+    mc.enabled = true;
+    mc.alpha = r.motion->alpha;
+    mc.flagged_rate += r.motion->flagged ? 1.0 : 0.0;
+    mc.mean_chi2_over_dof += r.motion->dof > 0.0 ? r.motion->chi2 / r.motion->dof : 0.0;
+    mc.targets_flagged_rate += r.motion->targets > 0 ? static_cast<double>(r.motion->targets_flagged) /
+                                                           r.motion->targets
+                                                     : 0.0;
+  }
+  if (sum.motion.enabled) {
+    sum.motion.flagged_rate /= options.runs;
+    sum.motion.mean_chi2_over_dof /= options.runs;
+    sum.motion.targets_flagged_rate /= options.runs;
+  }
   VecX sum_est = VecX::Zero(dim), sum_sq = VecX::Zero(dim), sum_sig = VecX::Zero(dim);
   Eigen::VectorXi n_obs = Eigen::VectorXi::Zero(dim), n_app = Eigen::VectorXi::Zero(dim);
   VecX raw_sq = VecX::Zero(m), comp_sq = VecX::Zero(m);

@@ -10,6 +10,8 @@
 
 #include "radreg/association/front_end.hpp"
 #include "radreg/engine/bias_model.hpp"
+#include "radreg/engine/askf_estimator.hpp"
+#include "radreg/engine/dynamic_estimator.hpp"
 #include "radreg/engine/estimator.hpp"
 #include "radreg/engine/pairwise_estimator.hpp"
 #include "radreg/engine/statistics.hpp"
@@ -41,12 +43,32 @@ const char* toString(Fusion f);
 /// Parses "pairwise", "exact", "graph", "naive" or "auto"; throws InputError otherwise.
 Fusion parseFusion(const std::string& name);
 
+/// Which estimator turns the reports into biases.
+enum class EstimatorKind {
+  kPseudo,   ///< The seed's pseudo-measurements, pairwise or network (`fusion`).
+  kDynamic,  ///< Per-target information filters with the motion model (DynamicEstimator).
+  kAskf,     ///< The augmented-state Kalman filter over all targets (AskfEstimator).
+};
+const char* toString(EstimatorKind k);
+/// Parses "pseudo", "dynamic" or "askf"; throws InputError otherwise.
+EstimatorKind parseEstimatorKind(const std::string& name);
+
 struct MonteCarloOptions {
   int runs = 100;                     ///< Number of runs, >= 1.
   std::optional<std::uint64_t> seed;  ///< Default: the scenario's seed.
   int threads = 0;                    ///< 0: all cores; 1: the serial path; else at most this many.
   PairwiseOptions estimator;          ///< Default: Jacobian at the fused position, re-linearised.
   Fusion fusion = Fusion::kAuto;
+  EstimatorKind estimator_kind = EstimatorKind::kPseudo;  ///< Default: the seed's method.
+  /// kDynamic / kAskf: their options. The process noise and priors are set from the scenario
+  /// and the two fields below; observability from `estimator`.
+  DynamicOptions dynamic;
+  AskfOptions askf;
+  /// The process noise the dynamic estimators assume, m/s^2 for every target. Unset (default):
+  /// each target's true motion (Scenario::matchedProcessNoise) times `process_noise_scale`
+  /// (default 1; 0.1 is a model ten times too quiet).
+  std::optional<double> process_noise_mps2;
+  double process_noise_scale = 1.0;
   bool time_series = true;  ///< Record the estimate after every scan (for figures).
   /// Network fusion only: test every edge against the network solution and the two halves of
   /// the run against each other (graph::EdgeMonitor), at a family-wise false-alarm
@@ -117,6 +139,16 @@ struct ConsistencySummary {
   graph::ConsistencyReport run0;     ///< The tests of run 0.
 };
 
+/// The dynamic estimator's motion-model test (eq. 18), over runs.
+struct MotionConsistencySummary {
+  bool enabled = false;
+  double alpha = 0.0;
+  double flagged_rate = 0.0;       ///< Runs whose test rejects the motion model.
+  double mean_chi2_over_dof = 0.0;  ///< Mean over runs of chi2 / dof (1 when the model fits).
+  double targets_flagged_rate = 0.0;  ///< Share of (run, target) failing alone.
+  MotionConsistency run0;
+};
+
 /// Track-to-track association, scored against the simulator's truth (summed over runs).
 struct AssociationSummary {
   bool enabled = false;
@@ -141,6 +173,10 @@ struct MonteCarloSummary {
   MonteCarloStatus status = MonteCarloStatus::kOk;
   AssociationSummary association;
   ConsistencySummary consistency;
+  MotionConsistencySummary motion;
+  EstimatorKind estimator_kind = EstimatorKind::kPseudo;
+  /// The process noise assumed (dynamic estimators): "matched" (x scale) or one value.
+  std::string process_noise;
   std::vector<std::string> warnings;  ///< Plain-words notes on the scenario's geometry.
   Fusion fusion = Fusion::kPairwise;  ///< The one used (never kAuto).
   std::vector<ComponentReport> components;

@@ -69,8 +69,120 @@ std::vector<TruthTrack> Scenario::truthTracks() const {
       if (targets[t].reference_sigma_m > 0.0)
         tracks[t].samples.push_back({kReferenceSample, time, p, 1.0, targets[t].reference_sigma_m});
     }
+    tracks[t].process_noise = targets[t].processNoise();
   }
   return tracks;
+}
+
+bool Scenario::manoeuvres() const {
+  for (const TargetSpec& t : targets)
+    if (t.manoeuvres()) return true;
+  return false;
+}
+
+ProcessNoiseOptions Scenario::matchedProcessNoise(double scale) const {
+  ProcessNoiseOptions out;
+  for (std::size_t t = 0; t < targets.size(); ++t) {
+    if (!targets[t].manoeuvres()) continue;
+    ProcessNoiseProfile p = targets[t].processNoise();
+    p.base_mps2 *= scale;
+    for (NoiseWindow& w : p.windows) w.sigma_mps2 *= scale;
+    out.per_target.emplace(static_cast<std::uint64_t>(t), std::move(p));
+  }
+  return out;
+}
+
+std::vector<TargetPath> Scenario::drawPaths(std::mt19937_64& rng) const {
+  std::vector<TargetPath> out;
+  out.reserve(targets.size());
+  bool random = false;
+  for (const TargetSpec& t : targets) random = random || t.random_acceleration_mps2 > 0.0;
+  // A stream of its own, seeded by one draw, and only when needed: the report noise of
+  // scenarios without random accelerations is the same as before they existed.
+  std::mt19937_64 motion(random ? rng() : 0);
+  for (const TargetSpec& t : targets) {
+    if (t.random_acceleration_mps2 > 0.0)
+      out.emplace_back(t, period_s, duration_s, motion);
+    else
+      out.emplace_back(t);
+  }
+  return out;
+}
+
+void TargetSpec::nominalState(double t_s, Vec3& p, Vec3& v) const {
+  p = position;
+  v = velocity;
+  double now = 0.0;
+  auto straight = [&](double until) {
+    if (until <= now) return;
+    p += v * (until - now);
+    now = until;
+  };
+  // eq. 19: a horizontal turn at rate w turns the course angle; the position is the integral
+  // of the rotating velocity, in closed form.
+  auto turn = [&](double until, double w) {
+    if (until <= now) return;
+    const double tau = until - now;
+    const double s = std::hypot(v[kEast], v[kNorth]);
+    const double a0 = std::atan2(v[kNorth], v[kEast]);  // math angle from East
+    const double a1 = a0 - w * tau;                      // clockwise = course increases
+    if (std::abs(w * tau) < 1e-12 || s == 0.0) {
+      p += v * tau;
+    } else {
+      p[kEast] += s / w * (std::sin(a0) - std::sin(a1));
+      p[kNorth] += s / w * (std::cos(a1) - std::cos(a0));
+      p[kUp] += v[kUp] * tau;
+      v[kEast] = s * std::cos(a1);
+      v[kNorth] = s * std::sin(a1);
+    }
+    now = until;
+  };
+  for (const Turn& tr : turns) {
+    if (t_s <= tr.from_s) break;
+    straight(tr.from_s);
+    turn(std::min(t_s, tr.to_s), tr.rate);
+  }
+  straight(t_s);
+}
+
+ProcessNoiseProfile TargetSpec::processNoise() const {
+  ProcessNoiseProfile out;
+  out.base_mps2 = random_acceleration_mps2;
+  for (const Turn& tr : turns) {
+    Vec3 p, v;
+    nominalState(tr.from_s, p, v);
+    out.windows.push_back({tr.from_s, tr.to_s, std::abs(tr.rate) * std::hypot(v[kEast], v[kNorth])});
+  }
+  return out;
+}
+
+TargetPath::TargetPath(const TargetSpec& spec) : spec_(&spec) {}
+
+TargetPath::TargetPath(const TargetSpec& spec, double period_s, double duration_s,
+                       std::mt19937_64& rng)
+    : spec_(&spec), period_s_(period_s) {
+  // eq. 13: the acceleration is constant over each period, independent between periods.
+  std::normal_distribution<double> normal(0.0, spec.random_acceleration_mps2);
+  const int n = static_cast<int>(std::ceil(duration_s / period_s)) + 2;
+  Vec3 dp = Vec3::Zero(), dv = Vec3::Zero();
+  for (int k = 0; k < n; ++k) {
+    const double ax = normal(rng), ay = normal(rng);
+    const Vec3 a(ax, ay, 0.0);
+    dp_.push_back(dp);
+    dv_.push_back(dv);
+    a_.push_back(a);
+    dp += dv * period_s + 0.5 * a * period_s * period_s;
+    dv += a * period_s;
+  }
+}
+
+Vec3 TargetPath::positionAt(double t_s) const {
+  const Vec3 nominal = spec_->positionAt(t_s);
+  if (a_.empty()) return nominal;
+  const std::size_t k =
+      std::min(a_.size() - 1, static_cast<std::size_t>(std::max(0.0, std::floor(t_s / period_s_))));
+  const double tau = t_s - static_cast<double>(k) * period_s_;
+  return nominal + dp_[k] + dv_[k] * tau + 0.5 * a_[k] * tau * tau;
 }
 
 void Scenario::validate() const {
@@ -122,6 +234,20 @@ void Scenario::validate() const {
     if (!targets[i].position.allFinite()) throw InputError(field + ".position_m", "must be finite");
     if (!targets[i].velocity.allFinite())
       throw InputError(field + ".velocity_mps", "must be finite");
+    const double ra = targets[i].random_acceleration_mps2;
+    if (!(std::isfinite(ra) && ra >= 0.0))
+      fail(field + ".random_acceleration_mps2", "must be finite and >= 0", ra);
+    double last_end = 0.0;
+    for (std::size_t j = 0; j < targets[i].turns.size(); ++j) {
+      const Turn& tr = targets[i].turns[j];
+      const std::string tf = field + ".turns[" + std::to_string(j) + "]";
+      if (!std::isfinite(tr.rate)) fail(tf + ".rate_deg_s", "must be finite", tr.rate * kRadToDeg);
+      if (!(std::isfinite(tr.from_s) && tr.from_s >= last_end))
+        fail(tf + ".from_s", "must be >= 0 and after the previous turn's end", tr.from_s);
+      if (!(std::isfinite(tr.to_s) && tr.to_s > tr.from_s))
+        fail(tf + ".to_s", "must be after from_s", tr.to_s);
+      last_end = tr.to_s;
+    }
   }
 }
 

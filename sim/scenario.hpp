@@ -5,10 +5,12 @@
 #include <cstdint>
 #include <limits>
 #include <optional>
+#include <random>
 #include <string>
 #include <vector>
 
 #include "radreg/engine/bounds.hpp"
+#include "radreg/engine/motion.hpp"
 #include "radreg/engine/network.hpp"
 #include "radreg/engine/network_estimator.hpp"
 
@@ -52,12 +54,52 @@ struct RadarSpec {
   bool covers(const Vec3& p) const;
 };
 
+/// A coordinated horizontal turn: the course changes at `rate` (rad/s, > 0 to the right, i.e.
+/// clockwise seen from above) over [from_s, to_s); speed and climb rate are kept.
+struct Turn {
+  double from_s = 0.0;
+  double to_s = 0.0;
+  double rate = 0.0;
+};
+
 struct TargetSpec {
   std::string id;
   Vec3 position = Vec3::Zero();    ///< ENU at t = 0, m.
-  Vec3 velocity = Vec3::Zero();    ///< ENU, m/s.
+  Vec3 velocity = Vec3::Zero();    ///< ENU, m/s, at t = 0.
   double reference_sigma_m = 0.0;  ///< > 0: a cooperative target reporting its own position.
-  Vec3 positionAt(double t_s) const { return position + velocity * t_s; }
+  std::vector<Turn> turns;         ///< Sorted, not overlapping.
+  /// Horizontal random acceleration std, m/s^2 per axis, drawn afresh for every scenario period
+  /// (discrete white-noise acceleration, docs/model.md eq. 13), different in every run. 0: none.
+  double random_acceleration_mps2 = 0.0;
+
+  /// The nominal path (turns, no random acceleration) at t_s >= 0.
+  Vec3 positionAt(double t_s) const {
+    if (turns.empty()) return position + velocity * t_s;
+    Vec3 p, v;
+    nominalState(t_s, p, v);
+    return p;
+  }
+  void nominalState(double t_s, Vec3& p, Vec3& v) const;
+  bool manoeuvres() const { return !turns.empty() || random_acceleration_mps2 > 0.0; }
+  /// The process noise that matches this target's true motion: the random acceleration, and
+  /// during each turn its centripetal acceleration (rate x horizontal speed).
+  ProcessNoiseProfile processNoise() const;
+};
+
+/// One run's true path of a target: the nominal path plus the random-acceleration part, which
+/// is a discrete white-noise acceleration random walk on the scenario's period grid.
+class TargetPath {
+ public:
+  /// Nominal path (no random part).
+  explicit TargetPath(const TargetSpec& spec);
+  /// With the random part drawn from `rng` up to `duration_s` on a grid of `period_s`.
+  TargetPath(const TargetSpec& spec, double period_s, double duration_s, std::mt19937_64& rng);
+  Vec3 positionAt(double t_s) const;
+
+ private:
+  const TargetSpec* spec_;
+  double period_s_ = 0.0;
+  std::vector<Vec3> dp_, dv_, a_;  // random part's knots at k * period, and the acceleration after
 };
 
 struct Scenario {
@@ -81,8 +123,16 @@ struct Scenario {
   /// Priors and references for the network estimator.
   std::vector<RadarPrior> priors() const;
   bool hasGauge() const;  ///< Any prior, reference radar or cooperative target.
-  /// Every true observation, for the bounds.
+  /// Every true observation on the nominal paths, for the bounds, with each target's matched
+  /// process noise.
   std::vector<TruthTrack> truthTracks() const;
+  bool manoeuvres() const;  ///< Any target turns or accelerates at random.
+  /// The process noise that matches every target's true motion, by report label (target index),
+  /// times `scale`; targets flying straight lines are left out (zero).
+  ProcessNoiseOptions matchedProcessNoise(double scale = 1.0) const;
+  /// Each target's path in one run: random parts drawn from `rng` (nothing is drawn when no
+  /// target accelerates at random).
+  std::vector<TargetPath> drawPaths(std::mt19937_64& rng) const;
   /// Throws InputError naming the field and the value.
   void validate() const;
 };

@@ -27,6 +27,7 @@ SimulatedRun simulateRun(const Scenario& scenario, const BiasModel& model, std::
   std::normal_distribution<double> normal(0.0, 1.0);
   std::uniform_real_distribution<double> uniform(0.0, 1.0);
   const std::size_t per_scan = scenario.radars.size() * scenario.targets.size();
+  const std::vector<TargetPath> paths = scenario.drawPaths(rng);
   for (int k = 0; k < scans; ++k) {
     Scan& scan = run.scans[static_cast<std::size_t>(k)];
     ScanTruth& truth = run.truth[static_cast<std::size_t>(k)];
@@ -37,7 +38,7 @@ SimulatedRun simulateRun(const Scenario& scenario, const BiasModel& model, std::
       const RadarSpec& radar = scenario.radars[r];
       const BiasVec bias = radar.biasAt(scan.time_s);
       for (std::size_t t = 0; t < scenario.targets.size(); ++t) {
-        const Vec3 p = scenario.targets[t].positionAt(scan.time_s);
+        const Vec3 p = paths[t].positionAt(scan.time_s);
         // Draws are made for every (radar, target) in a fixed order, detected or not, so that
         // the data of one radar do not depend on another's coverage. A radar that always
         // detects draws no detection number, which keeps the stream of the scenarios that
@@ -58,7 +59,7 @@ SimulatedRun simulateRun(const Scenario& scenario, const BiasModel& model, std::
     for (std::size_t t = 0; t < scenario.targets.size(); ++t) {
       const double s = scenario.targets[t].reference_sigma_m;
       if (!(s > 0.0)) continue;
-      const Vec3 p = scenario.targets[t].positionAt(scan.time_s);
+      const Vec3 p = paths[t].positionAt(scan.time_s);
       const Vec3 n(normal(rng), normal(rng), normal(rng));
       scan.references.push_back({static_cast<std::uint64_t>(t), p + s * n, s});
     }
@@ -66,10 +67,16 @@ SimulatedRun simulateRun(const Scenario& scenario, const BiasModel& model, std::
   return run;
 }
 
+std::vector<TargetPath> radarScanPaths(const Scenario& scenario, std::uint64_t seed) {
+  std::mt19937_64 motion(runSeed(seed, 0x5EED0F9A7B5ULL));
+  return scenario.drawPaths(motion);
+}
+
 std::vector<RadarScan> simulateRadarScans(const Scenario& scenario, const BiasModel& model,
                                           std::uint64_t seed) {
   std::vector<RadarScan> out;
   const double nan = std::numeric_limits<double>::quiet_NaN();
+  const std::vector<TargetPath> paths = radarScanPaths(scenario, seed);
   for (std::size_t r = 0; r < scenario.radars.size(); ++r) {
     const RadarSpec& radar = scenario.radars[r];
     std::mt19937_64 rng(runSeed(seed, 1000003ULL * (r + 1)));
@@ -83,7 +90,7 @@ std::vector<RadarScan> simulateRadarScans(const Scenario& scenario, const BiasMo
       scan.radar = static_cast<RadarIndex>(r);
       const BiasVec bias = radar.biasAt(t);
       for (std::size_t k = 0; k < scenario.targets.size(); ++k) {
-        const Vec3 p = scenario.targets[k].positionAt(t);
+        const Vec3 p = paths[k].positionAt(t);
         const double u = uniform(rng);
         Vec3 noise;
         for (int c = 0; c < kPolarDim; ++c) noise[c] = radar.sigma[c] * normal(rng);

@@ -47,6 +47,8 @@ struct RadarScan {
 /// radar. Each radar draws from its own stream seeded by (seed, radar), so that one radar's
 /// data do not depend on another's settings. Report labels are meaningless (0): association
 /// must find which reports are the same aircraft.
+/// The targets' true paths behind simulateRadarScans(scenario, model, seed).
+std::vector<TargetPath> radarScanPaths(const Scenario& scenario, std::uint64_t seed);
 std::vector<RadarScan> simulateRadarScans(const Scenario& scenario, const BiasModel& model,
                                           std::uint64_t seed);
 

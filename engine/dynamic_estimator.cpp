@@ -1,0 +1,508 @@
+#include "radreg/engine/dynamic_estimator.hpp"
+
+#include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <boost/math/distributions/chi_squared.hpp>
+#include <cassert>
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+#include "radreg/engine/error.hpp"
+#include "radreg/engine/geometry.hpp"
+#include "radreg/engine/target_scan.hpp"
+
+namespace radreg {
+
+// ---------------------------------------------------------------------------------------------
+// TargetInformation
+
+TargetInformation::TargetInformation(double time_s)
+    : A_(MatX::Zero(kStateDim + 1, kStateDim + 1)), time_(time_s) {}
+
+int TargetInformation::slot(RadarIndex r) {
+  const auto it = std::lower_bound(radars_.begin(), radars_.end(), r);
+  const int pos = static_cast<int>(it - radars_.begin());
+  if (it != radars_.end() && *it == r) return pos;
+  // Insert three zero rows and columns at the radar's sorted place.
+  const int at = biasRow(pos);
+  const int n = static_cast<int>(A_.rows());
+  MatX B = MatX::Zero(n + kBiasDim, n + kBiasDim);
+  auto map = [&](int i) { return i < at ? i : i + kBiasDim; };
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) B(map(i), map(j)) = A_(i, j);
+  A_ = std::move(B);
+  radars_.insert(it, r);
+  return pos;
+}
+
+void TargetInformation::predictTo(double time_s, double sigma_mps2) {
+  assert(time_s >= time_);
+  if (time_s > time_) predictInformation(A_, time_s - time_, sigma_mps2);
+  time_ = time_s;
+}
+
+void addObservationBlocks(MatX& A, int p, int b, int r, const Mat3& J_y_p, const Mat3B& J_y_b,
+                          const Mat3& W, const Vec3& y) {
+  const Mat3 PtW = J_y_p.transpose() * W;
+  const Eigen::Matrix<double, kBiasDim, 3> BtW = J_y_b.transpose() * W;
+  A.block<3, 3>(p, p) += PtW * J_y_p;
+  const Mat3B pb = PtW * J_y_b;
+  A.block<3, kBiasDim>(p, b) += pb;
+  A.block<kBiasDim, 3>(b, p) += pb.transpose();
+  A.block<kBiasDim, kBiasDim>(b, b) += BtW * J_y_b;
+  const Vec3 py = PtW * y;
+  const BiasVec by = BtW * y;
+  A.block<3, 1>(p, r) += py;
+  A.block<1, 3>(r, p) += py.transpose();
+  A.block<kBiasDim, 1>(b, r) += by;
+  A.block<1, kBiasDim>(r, b) += by.transpose();
+  A(r, r) += y.dot(W * y);
+}
+
+void addPositionBlocks(MatX& A, int p, int r, const Mat3& W, const Vec3& position) {
+  A.block<3, 3>(p, p) += W;
+  const Vec3 wp = W * position;
+  A.block<3, 1>(p, r) += wp;
+  A.block<1, 3>(r, p) += wp.transpose();
+  A(r, r) += position.dot(wp);
+}
+
+void TargetInformation::addRadarObservation(int slot, const Mat3& J_y_p, const Mat3B& J_y_b,
+                                            const Mat3& W, const Vec3& y) {
+  addObservationBlocks(A_, kPos, biasRow(slot), residualRow(), J_y_p, J_y_b, W, y);
+  scalars_ += 3;
+}
+
+void TargetInformation::addPositionObservation(const Vec3& position, double sigma_m) {
+  addPositionBlocks(A_, kPos, residualRow(), Mat3::Identity() / (sigma_m * sigma_m), position);
+  scalars_ += 3;
+}
+
+Mat6 stateBlockInverse(const Mat6& Y, int* rank) {
+  // Scaled by the diagonal so that metres and metres per second compare fairly; eigenvalues
+  // below 1e-10 of the largest are the state directions the data do not fix.
+  Vec6 s;
+  for (int i = 0; i < kStateDim; ++i) s[i] = Y(i, i) > 0.0 ? 1.0 / std::sqrt(Y(i, i)) : 0.0;
+  const Mat6 B = s.asDiagonal() * Y * s.asDiagonal();
+  const Eigen::SelfAdjointEigenSolver<Mat6> eig(B);
+  const Vec6& lam = eig.eigenvalues();
+  const double top = lam.maxCoeff();
+  Vec6 inv = Vec6::Zero();
+  int k = 0;
+  for (int i = 0; i < kStateDim; ++i)
+    if (top > 0.0 && lam[i] > 1e-10 * top) {
+      inv[i] = 1.0 / lam[i];
+      ++k;
+    }
+  if (rank) *rank = k;
+  const Mat6 V = s.asDiagonal() * eig.eigenvectors();
+  return V * inv.asDiagonal() * V.transpose();
+}
+
+LocalInformation TargetInformation::marginal() const {
+  const int nb = kBiasDim * static_cast<int>(radars_.size());
+  const int r = residualRow();
+  const Mat6 Yxx = A_.topLeftCorner<kStateDim, kStateDim>();
+  const Mat6 inv = stateBlockInverse(Yxx, nullptr);
+  const MatX Ybx = A_.block(kStateDim, 0, nb, kStateDim);
+  const MatX G = Ybx * inv;  // nb x 6
+  LocalInformation out;
+  out.radars = radars_;
+  // Eq. 17: the Schur complement of the state.
+  out.Y = A_.block(kStateDim, kStateDim, nb, nb) - G * Ybx.transpose();
+  out.Y = 0.5 * (out.Y + out.Y.transpose()).eval();
+  out.y = A_.block(kStateDim, r, nb, 1) - G * A_.block<kStateDim, 1>(0, r);
+  out.measurements = scalars_ / 3;
+  return out;
+}
+
+bool TargetInformation::conditionalState(const VecX& b_local, Vec6& x) const {
+  int rank = 0;
+  const Mat6 inv = stateBlockInverse(A_.topLeftCorner<kStateDim, kStateDim>(), &rank);
+  if (rank < kStateDim) return false;
+  const int nb = kBiasDim * static_cast<int>(radars_.size());
+  x = inv * (A_.block<kStateDim, 1>(0, residualRow()) - A_.block(0, kStateDim, kStateDim, nb) * b_local);
+  return true;
+}
+
+double TargetInformation::conditionalCost(const VecX& b_local, int* state_rank) const {
+  const int nb = kBiasDim * static_cast<int>(radars_.size());
+  VecX u(nb + 1);
+  u << b_local, -1.0;
+  const Vec6 a = A_.block(0, kStateDim, kStateDim, nb + 1) * u;
+  const Mat6 inv = stateBlockInverse(A_.topLeftCorner<kStateDim, kStateDim>(), state_rank);
+  const double c = u.dot(A_.block(kStateDim, kStateDim, nb + 1, nb + 1) * u) - a.dot(inv * a);
+  return std::max(c, 0.0);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Options and consistency
+
+void DynamicOptions::validate(std::size_t num_radars) const {
+  auto bad = [](const std::string& field, double v, const char* what) {
+    std::ostringstream os;
+    os << what << ", got " << v;
+    throw InputError(field, os.str());
+  };
+  process_noise.validate();
+  if (!(relinearize_step > 0.0)) bad("relinearize_step", relinearize_step, "must be > 0");
+  if (max_iterations < 0) bad("max_iterations", max_iterations, "must be >= 0");
+  if (!(consistency_alpha > 0.0 && consistency_alpha < 1.0))
+    bad("consistency_alpha", consistency_alpha, "must be in (0, 1)");
+  observability.validate();
+  validatePriors(priors, num_radars);
+}
+
+std::string MotionConsistency::briefReport() const {
+  std::ostringstream os;
+  os << "motion model " << (flagged ? "REJECTED" : "consistent") << ": chi2 " << chi2 << " on "
+     << dof << " dof, p " << p_value << " (alpha " << alpha << "); " << targets_flagged << " of "
+     << targets << " targets fail alone";
+  return os.str();
+}
+
+// ---------------------------------------------------------------------------------------------
+// DynamicEstimator
+
+namespace {
+
+// One stored observation: a radar report, or (radar kOwnPosition) a cooperative target's own
+// position report, kept so that the target can be linearised again.
+constexpr RadarIndex kOwnPosition = -1;
+struct Entry {
+  RadarIndex radar = 0;
+  Vec3 value = Vec3::Zero();  // polar report, or ENU position
+  double var = 0.0;           // extra isotropic ENU variance, or the position's variance
+};
+
+// Information-weighted fusion of bias-corrected reports (eq. 7 for any number of radars).
+struct PositionFusion {
+  Mat3 W_sum = Mat3::Zero();
+  Vec3 Wz = Vec3::Zero();
+  void addRadar(const RadarSite& s, const BiasModel& model, const Vec3& polar, const BiasVec& b,
+                double extra_var) {
+    Mat3 J;
+    const Vec3 z = s.position + enuFromPolar(model.correct(polar, b), &J);
+    const Mat3 W = (convertedCovariance(J, s.sigma) + extra_var * Mat3::Identity()).inverse();
+    W_sum += W;
+    Wz += W * z;
+  }
+  void addPosition(const Vec3& p, double var) {
+    W_sum += Mat3::Identity() / var;
+    Wz += p / var;
+  }
+  Vec3 solve() const { return W_sum.ldlt().solve(Wz); }
+};
+
+}  // namespace
+
+std::vector<TargetObservations> groupByTarget(const Scan& scan, std::size_t num_radars,
+                                              IntakeCounts& intake) {
+  const std::size_t nr = scan.reports.size();
+  intake.received += static_cast<std::int64_t>(nr);
+  std::vector<const Report*> keep;
+  keep.reserve(nr);
+  for (const Report& r : scan.reports) {
+    if (r.radar < 0 || static_cast<std::size_t>(r.radar) >= num_radars) {
+      ++intake.rejected_unknown_radar;
+    } else if (!r.polar.allFinite() || !(r.polar[kRange] > 0.0) ||
+               !(std::isfinite(r.extra_sigma_m) && r.extra_sigma_m >= 0.0)) {
+      ++intake.rejected_invalid;
+    } else {
+      keep.push_back(&r);
+    }
+  }
+  std::stable_sort(keep.begin(), keep.end(), [](const Report* a, const Report* b) {
+    return a->target != b->target ? a->target < b->target : a->radar < b->radar;
+  });
+  std::vector<const ReferenceReport*> refs;
+  for (const ReferenceReport& r : scan.references)
+    if (r.position.allFinite() && r.sigma_m > 0.0) refs.push_back(&r);
+  std::stable_sort(refs.begin(), refs.end(), [](const ReferenceReport* a, const ReferenceReport* b) {
+    return a->target < b->target;
+  });
+  std::vector<TargetObservations> out;
+  constexpr std::uint64_t kEnd = std::numeric_limits<std::uint64_t>::max();
+  std::size_t i = 0, j = 0;
+  while (i < keep.size() || j < refs.size()) {
+    TargetObservations o;
+    o.target = std::min(i < keep.size() ? keep[i]->target : kEnd,
+                        j < refs.size() ? refs[j]->target : kEnd);
+    for (; i < keep.size() && keep[i]->target == o.target; ++i) {
+      if (!o.reports.empty() && o.reports.back()->radar == keep[i]->radar) {
+        ++intake.rejected_duplicate;  // a second report of one radar for one target
+        continue;
+      }
+      o.reports.push_back(keep[i]);
+      ++intake.used;
+    }
+    for (; j < refs.size() && refs[j]->target == o.target; ++j)
+      if (!o.reference) o.reference = refs[j];
+    out.push_back(std::move(o));
+  }
+  return out;
+}
+
+LinearizedReport linearizeReport(const RadarSite& s, const BiasModel& model, const Vec3& polar,
+                                 double extra_var, const Vec3& p0, const BiasVec& b0) {
+  LinearizedReport l;
+  const Vec3 polar0 = polarFromEnu(p0 - s.position, &l.J_y_p);
+  const Vec3 predicted = model.distort(polar0, b0, &l.J_y_b);
+  Vec3 res = polar - predicted;
+  res[kAzimuth] = wrapAngle(res[kAzimuth]);
+  // Absolute form (eq. 16): y~ = res + H_p p0 + H_b b0 = H_p p + H_b b + w.
+  l.y = res + l.J_y_p * p0 + l.J_y_b * b0;
+  l.W = s.sigma.cwiseAbs2().cwiseInverse().asDiagonal();
+  if (extra_var > 0.0) {
+    // A time-aligned track report's extra ENU noise, carried into polar.
+    Mat3 R = s.sigma.cwiseAbs2().asDiagonal();
+    R += extra_var * l.J_y_p * l.J_y_p.transpose();
+    l.W = R.inverse();
+  }
+  return l;
+}
+
+Vec3 fusedPosition(const std::vector<RadarSite>& sites, const BiasModel& model,
+                   const TargetObservations& obs, const VecX& b) {
+  PositionFusion f;
+  for (const Report* r : obs.reports)
+    f.addRadar(sites[static_cast<std::size_t>(r->radar)], model, r->polar,
+               b.segment<kBiasDim>(biasOffset(r->radar)), r->extra_sigma_m * r->extra_sigma_m);
+  if (obs.reference) f.addPosition(obs.reference->position, obs.reference->sigma_m * obs.reference->sigma_m);
+  return f.solve();
+}
+
+struct DynamicEstimator::Target {
+  std::uint64_t label = 0;
+  ProcessNoiseProfile profile;
+  std::vector<Entry> entries;
+  std::vector<double> times;             // per scan of this target
+  std::vector<std::uint32_t> starts;     // first entry of each scan; one past the end at back
+  TargetInformation info;
+  LocalInformation local;                // info.marginal(), refreshed after every change
+  std::vector<RadarIndex> lin_radars;    // biases at the last (re)linearisation
+  VecX lin_b;
+
+  VecX localBias(const VecX& b) const {
+    VecX out(kBiasDim * info.radars().size());
+    for (std::size_t i = 0; i < info.radars().size(); ++i)
+      out.segment<kBiasDim>(kBiasDim * static_cast<int>(i)) =
+          b.segment<kBiasDim>(biasOffset(info.radars()[i]));
+    return out;
+  }
+
+  void snapshot(const VecX& b) {
+    lin_radars = info.radars();
+    lin_b = localBias(b);
+  }
+
+  // Information-weighted fusion of scan g's bias-corrected reports: the linearisation point of
+  // a target whose state the data do not fix yet.
+  Vec3 fusedPosition(std::size_t g, const VecX& b, const std::vector<RadarSite>& sites,
+                     const BiasModel& model) const {
+    PositionFusion f;
+    for (std::uint32_t e = starts[g]; e < starts[g + 1]; ++e) {
+      const Entry& en = entries[e];
+      if (en.radar == kOwnPosition)
+        f.addPosition(en.value, en.var);
+      else
+        f.addRadar(sites[static_cast<std::size_t>(en.radar)], model, en.value,
+                   b.segment<kBiasDim>(biasOffset(en.radar)), en.var);
+    }
+    return f.solve();
+  }
+
+  // Predicts to scan g and adds its observations, each linearised at p0 (eq. 16): the state's
+  // position given `b` (or on `line`, the state a previous pass ended with), else the fused
+  // reports.
+  void addScanObservations(std::size_t g, const VecX& b, const std::vector<RadarSite>& sites,
+                           const BiasModel& model, const Vec6* line, double line_time) {
+    info.predictTo(times[g], profile.over(info.time(), times[g]));
+    for (std::uint32_t e = starts[g]; e < starts[g + 1]; ++e)
+      if (entries[e].radar != kOwnPosition) info.slot(entries[e].radar);
+    Vec3 p0;
+    Vec6 x;
+    if (line) {
+      p0 = line->segment<3>(kPos) + line->segment<3>(kVel) * (times[g] - line_time);
+    } else if (info.conditionalState(localBias(b), x)) {
+      p0 = x.segment<3>(kPos);
+    } else {
+      p0 = fusedPosition(g, b, sites, model);
+    }
+    for (std::uint32_t e = starts[g]; e < starts[g + 1]; ++e) {
+      const Entry& en = entries[e];
+      if (en.radar == kOwnPosition) {
+        info.addPositionObservation(en.value, std::sqrt(en.var));
+        continue;
+      }
+      const LinearizedReport l =
+          linearizeReport(sites[static_cast<std::size_t>(en.radar)], model, en.value, en.var, p0,
+                          b.segment<kBiasDim>(biasOffset(en.radar)));
+      info.addRadarObservation(info.slot(en.radar), l.J_y_p, l.J_y_b, l.W, l.y);
+    }
+  }
+
+  // Rebuilds the filter from the stored reports at `b`. On a straight-line target the
+  // linearisation points are the line the previous pass ends with (the smoothed positions);
+  // with process noise, each scan's predicted position.
+  void replay(const VecX& b, const std::vector<RadarSite>& sites, const BiasModel& model) {
+    Vec6 x;
+    const bool line = profile.isZero() && info.conditionalState(localBias(b), x);
+    const double line_time = info.time();
+    info = TargetInformation(times.front());
+    for (std::size_t g = 0; g < times.size(); ++g)
+      addScanObservations(g, b, sites, model, line ? &x : nullptr, line_time);
+    local = info.marginal();
+    snapshot(b);
+  }
+};
+
+DynamicEstimator::DynamicEstimator(std::vector<RadarSite> sites,
+                                   std::shared_ptr<const BiasModel> model, DynamicOptions options,
+                                   const Parallel& parallel)
+    : sites_(std::move(sites)),
+      model_(std::move(model)),
+      options_(std::move(options)),
+      parallel_(parallel) {
+  validateSites(sites_);
+  options_.validate(sites_.size());
+  const int dim = kBiasDim * static_cast<int>(sites_.size());
+  noise_ = noiseScale(sites_);
+  prior_ = priorInformation(options_.priors, dim);
+  fixed_ = referenceMask(options_.priors, dim);
+  total_ = BiasInformation(static_cast<int>(sites_.size()));
+  b_lin_ = VecX::Zero(dim);
+  solve();
+}
+
+DynamicEstimator::~DynamicEstimator() = default;
+
+std::size_t DynamicEstimator::numTargets() const { return targets_.size(); }
+
+BiasInformation DynamicEstimator::information() const { return total_; }
+
+void DynamicEstimator::solve() {
+  // The sum over targets in target order (eq. 17): the same bits for any schedule.
+  total_ = BiasInformation(static_cast<int>(sites_.size()));
+  for (const auto& t : targets_) mergeLocal(t->local, total_);
+  BiasInformation with_prior = total_;
+  with_prior.Y.diagonal() += prior_;
+  estimate_ = solveBias(with_prior, sites_, fixed_, options_.observability);
+  if (estimate_.status != SolveStatus::kNoData)
+    for (int i = 0; i < b_lin_.size(); ++i)
+      b_lin_[i] = std::isfinite(estimate_.mean[i]) ? estimate_.mean[i] : 0.0;
+}
+
+void DynamicEstimator::addScan(const Scan& scan) {
+  if (!std::isfinite(scan.time_s)) throw InputError("scan.time_s", "must be finite");
+  if (scan.time_s < last_time_) {
+    std::ostringstream os;
+    os << "scans must come in time order (the motion model runs forward): " << scan.time_s
+       << " s after " << last_time_ << " s";
+    throw InputError("scan.time_s", os.str());
+  }
+  last_time_ = scan.time_s;
+  // Intake: every report is used or counted as rejected with its reason. Each target's
+  // observations become one new scan of that target.
+  const std::vector<TargetObservations> groups = groupByTarget(scan, sites_.size(), intake_);
+  std::vector<std::size_t> touched;
+  touched.reserve(groups.size());
+  for (const TargetObservations& o : groups) {
+    auto [it, fresh] = index_.try_emplace(o.target, targets_.size());
+    if (fresh) {
+      auto t = std::make_unique<Target>();
+      t->label = o.target;
+      t->profile = options_.process_noise.of(o.target);
+      t->info = TargetInformation(scan.time_s);
+      t->starts.push_back(0);
+      targets_.push_back(std::move(t));
+    }
+    Target& t = *targets_[it->second];
+    for (const Report* r : o.reports)
+      t.entries.push_back({r->radar, r->polar, r->extra_sigma_m * r->extra_sigma_m});
+    if (o.reference)
+      t.entries.push_back(
+          {kOwnPosition, o.reference->position, o.reference->sigma_m * o.reference->sigma_m});
+    if (!t.times.empty() && t.times.back() == scan.time_s) {
+      t.starts.back() = static_cast<std::uint32_t>(t.entries.size());  // same time: one scan
+    } else {
+      t.times.push_back(scan.time_s);
+      t.starts.push_back(static_cast<std::uint32_t>(t.entries.size()));
+    }
+    touched.push_back(it->second);
+  }
+  // Each target's filter step is independent of the others: one task per target, each writing
+  // only its own filter (eqs. 14-17).
+  const VecX b = b_lin_;
+  parallel_.forRange(touched.size(), 4, [&](std::size_t b0, std::size_t b1) {
+    for (std::size_t k = b0; k < b1; ++k) {
+      Target& t = *targets_[touched[k]];
+      if (t.times.size() == 1 && t.lin_b.size() == 0) {
+        t.addScanObservations(0, b, sites_, *model_, nullptr, 0.0);
+        t.snapshot(b);
+      } else {
+        // A second report group at the same time was merged into the last scan: replay it.
+        if (t.info.time() == t.times.back() && t.info.observations() > 0) {
+          t.replay(b, sites_, *model_);
+          continue;
+        }
+        t.addScanObservations(t.times.size() - 1, b, sites_, *model_, nullptr, 0.0);
+      }
+      t.local = t.info.marginal();
+    }
+  });
+  solve();
+  if (!options_.relinearize) return;
+  // Re-linearisation: replay the targets whose biases have moved since they were linearised.
+  for (int it = 0; it < options_.max_iterations; ++it) {
+    std::vector<std::size_t> moved;
+    for (std::size_t k = 0; k < targets_.size(); ++k) {
+      const Target& t = *targets_[k];
+      double step = 0.0;
+      for (std::size_t r = 0; r < t.lin_radars.size(); ++r)
+        for (int c = 0; c < kBiasDim; ++c) {
+          const int gi = biasOffset(t.lin_radars[r]) + c;
+          step = std::max(step, std::abs(b_lin_[gi] - t.lin_b[kBiasDim * static_cast<int>(r) + c]) /
+                                    noise_[gi]);
+        }
+      if (step > options_.relinearize_step) moved.push_back(k);
+    }
+    if (moved.empty()) break;
+    const VecX bb = b_lin_;
+    parallel_.forRange(moved.size(), 4, [&](std::size_t b0, std::size_t b1) {
+      for (std::size_t k = b0; k < b1; ++k) targets_[moved[k]]->replay(bb, sites_, *model_);
+    });
+    replays_ += static_cast<std::int64_t>(moved.size());
+    solve();
+  }
+}
+
+MotionConsistency DynamicEstimator::consistency() const {
+  MotionConsistency out;
+  out.alpha = options_.consistency_alpha;
+  VecX b = b_lin_;
+  for (const auto& tp : targets_) {
+    const Target& t = *tp;
+    int rank = 0;
+    const double c = t.info.conditionalCost(t.localBias(b), &rank);
+    const double dof = static_cast<double>(t.info.observations() - rank);
+    if (dof <= 0.0) continue;
+    ++out.targets;
+    out.chi2 += c;
+    out.dof += dof;
+    const boost::math::chi_squared d(dof);
+    if (boost::math::cdf(boost::math::complement(d, c)) < out.alpha) ++out.targets_flagged;
+  }
+  // The biases are fitted to the same data: their observable components use up degrees of
+  // freedom too.
+  out.dof -= estimate_.rank;
+  if (out.dof > 0.0) {
+    const boost::math::chi_squared d(out.dof);
+    out.p_value = boost::math::cdf(boost::math::complement(d, out.chi2));
+  }
+  out.flagged = out.p_value < out.alpha;
+  return out;
+}
+
+}  // namespace radreg

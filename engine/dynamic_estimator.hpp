@@ -1,0 +1,176 @@
+// The dynamics-aware registration estimator: per target, an information filter over
+// [state; biases of the radars that see it], whose Schur complement of the state is that
+// target's information on the biases; targets are independent given the biases, so these add
+// exactly (docs/model.md, sec. 12, eqs. 13-18).
+#pragma once
+
+#include <cstdint>
+#include <limits>
+#include <memory>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+#include "radreg/engine/bias_model.hpp"
+#include "radreg/engine/estimator.hpp"
+#include "radreg/engine/motion.hpp"
+#include "radreg/engine/network_estimator.hpp"
+#include "radreg/engine/parallel.hpp"
+
+namespace radreg {
+
+/// Adds y = J_y_p p + J_y_b b + w, cov(w) = W^-1, to a joint augmented information `A` whose
+/// position block starts at row `pos_row`, bias block at `bias_row` and residual column at
+/// `res_row`: A += [H, y]' W [H, y] block by block (eq. 16).
+void addObservationBlocks(MatX& A, int pos_row, int bias_row, int res_row, const Mat3& J_y_p,
+                          const Mat3B& J_y_b, const Mat3& W, const Vec3& y);
+/// Adds a direct position report p + w, cov(w) = W^-1, likewise.
+void addPositionBlocks(MatX& A, int pos_row, int res_row, const Mat3& W, const Vec3& position);
+
+/// One target's joint information over z = [p; v; b of radars()], augmented with the residual
+/// column: A = [[Y, y], [y', c]], so that the data's cost is [z; -1]' A [z; -1] (eq. 16). Starts
+/// with zero information on everything (no prior on the state or the biases).
+class TargetInformation {
+ public:
+  TargetInformation() : TargetInformation(0.0) {}
+  explicit TargetInformation(double time_s);
+
+  double time() const { return time_; }
+  /// Radars with a bias block here, sorted.
+  const std::vector<RadarIndex>& radars() const { return radars_; }
+  /// Block index of radar `r`'s biases, added with zero information if new.
+  int slot(RadarIndex r);
+  /// Moves the state to `time_s` (>= time()) under the motion model (eqs. 14-15).
+  void predictTo(double time_s, double sigma_mps2);
+  /// Adds y = J_y_p p + J_y_b b_slot + w, cov(w) = W^-1, in absolute form (eq. 16).
+  void addRadarObservation(int slot, const Mat3& J_y_p, const Mat3B& J_y_b, const Mat3& W,
+                           const Vec3& y);
+  /// Adds a direct position report (a cooperative target's own), per-axis std `sigma_m`.
+  void addPositionObservation(const Vec3& position, double sigma_m);
+  /// This target's information on its radars' biases: the Schur complement of the state
+  /// (eq. 17), over a generalised inverse of the state block, so a target seen once gives
+  /// exactly the static information of that scan.
+  LocalInformation marginal() const;
+  /// The state at time() given the biases `b_local` (stacked as radars()); false while the
+  /// data do not determine all six state components.
+  bool conditionalState(const VecX& b_local, Vec6& x) const;
+  /// The data's cost at `b_local` with the state minimised (a chi-square, eq. 18), and the
+  /// rank of the state block (the degrees of freedom used by the state).
+  double conditionalCost(const VecX& b_local, int* state_rank = nullptr) const;
+  /// Scalar observations added.
+  std::int64_t observations() const { return scalars_; }
+
+ private:
+  int biasRow(int slot) const { return kStateDim + kBiasDim * slot; }
+  int residualRow() const { return static_cast<int>(A_.rows()) - 1; }
+  MatX A_;
+  std::vector<RadarIndex> radars_;
+  double time_ = 0.0;
+  std::int64_t scalars_ = 0;
+};
+
+/// One target's observations in one scan, after the intake checks.
+struct TargetObservations {
+  std::uint64_t target = 0;
+  std::vector<const Report*> reports;  ///< One per radar, sorted by radar.
+  const ReferenceReport* reference = nullptr;
+};
+/// Groups a scan's reports by target label, counting each one into `intake` as used or
+/// rejected (unknown radar, invalid values, a second report of one radar for one target).
+/// Cooperative reports: the first valid one per target counts. Sorted by target.
+std::vector<TargetObservations> groupByTarget(const Scan& scan, std::size_t num_radars,
+                                              IntakeCounts& intake);
+
+/// The information-weighted fusion of a target's reports corrected by the network biases `b`
+/// (and its own position report): where a target with no state yet is linearised.
+Vec3 fusedPosition(const std::vector<RadarSite>& sites, const BiasModel& model,
+                   const TargetObservations& obs, const VecX& b);
+
+/// One radar report linearised at the target position `p0` and the radar's biases `b0`, in
+/// absolute form: y = J_y_p p + J_y_b b + w, cov(w) = W^-1 (eq. 16). `extra_var`: isotropic
+/// ENU variance beyond the sensor's (Report::extra_sigma_m squared).
+struct LinearizedReport {
+  Mat3 J_y_p;
+  Mat3B J_y_b;
+  Mat3 W;
+  Vec3 y;
+};
+LinearizedReport linearizeReport(const RadarSite& site, const BiasModel& model, const Vec3& polar,
+                                 double extra_var, const Vec3& p0, const BiasVec& b0);
+
+/// A generalised inverse of the symmetric PSD state block `Y` (rank-revealing, on the
+/// diagonally scaled matrix), with its rank.
+Mat6 stateBlockInverse(const Mat6& Y, int* rank);
+
+struct DynamicOptions {
+  /// The assumed motion: default straight lines at constant speed (no process noise).
+  ProcessNoiseOptions process_noise;
+  /// Default true: a target's reports are linearised again (its filter replayed from its stored
+  /// reports) once the bias estimate has moved by more than `relinearize_step` sensor sigmas in
+  /// a component of its radars since it was last linearised, at most `max_iterations` rounds
+  /// per scan. Defaults 0.25 and 3.
+  bool relinearize = true;
+  double relinearize_step = 0.25;
+  int max_iterations = 3;
+  /// False-alarm probability of the motion-model consistency test (eq. 18). Default 0.01.
+  double consistency_alpha = 0.01;
+  ObservabilityOptions observability;
+  std::vector<RadarPrior> priors;  ///< Per radar, or empty: none.
+  /// Throws InputError naming the bad option.
+  void validate(std::size_t num_radars) const;
+};
+
+/// Goodness of fit of the motion model: the sum over targets of the data's cost at the bias
+/// estimate against chi-square(dof) (eq. 18). A process noise that is too small for how the
+/// targets really fly shows up here first.
+struct MotionConsistency {
+  double chi2 = 0.0;
+  double dof = 0.0;
+  double p_value = 1.0;  ///< P(chi-square(dof) >= chi2).
+  double alpha = 0.01;
+  bool flagged = false;  ///< p_value < alpha.
+  int targets = 0;
+  int targets_flagged = 0;  ///< Targets whose own test fails at alpha.
+  std::string briefReport() const;
+};
+
+class DynamicEstimator final : public RegistrationEstimator {
+ public:
+  /// `parallel` runs each scan's per-target work; it must outlive the estimator.
+  DynamicEstimator(std::vector<RadarSite> sites, std::shared_ptr<const BiasModel> model,
+                   DynamicOptions options = {}, const Parallel& parallel = serialParallel());
+  ~DynamicEstimator() override;
+
+  void addScan(const Scan& scan) override;
+  BiasInformation information() const override;
+  BiasEstimate estimate() const override { return estimate_; }
+  const IntakeCounts& intake() const override { return intake_; }
+
+  MotionConsistency consistency() const;
+  std::size_t numTargets() const;
+  /// The network biases the next scan is linearised at.
+  const VecX& linearizationPoint() const { return b_lin_; }
+  /// Filter replays done by re-linearisation, summed over targets.
+  std::int64_t replays() const { return replays_; }
+
+ private:
+  struct Target;
+  void solve();
+  std::vector<RadarSite> sites_;
+  std::shared_ptr<const BiasModel> model_;
+  DynamicOptions options_;
+  const Parallel& parallel_;
+  std::vector<std::unique_ptr<Target>> targets_;
+  std::unordered_map<std::uint64_t, std::size_t> index_;
+  VecX noise_;            // sensor sigma per bias component
+  VecX prior_;            // prior information diagonal
+  std::vector<bool> fixed_;
+  BiasInformation total_;
+  BiasEstimate estimate_;
+  VecX b_lin_;
+  IntakeCounts intake_;
+  std::int64_t replays_ = 0;
+  double last_time_ = -std::numeric_limits<double>::infinity();
+};
+
+}  // namespace radreg

@@ -12,3 +12,9 @@ radreg_warnings(network_bench)
 add_executable(association_bench association_bench.cpp)
 target_link_libraries(association_bench PRIVATE radreg::sim TBB::tbb)
 radreg_warnings(association_bench)
+
+add_executable(dynamic_bench dynamic_bench.cpp)
+target_link_libraries(dynamic_bench PRIVATE radreg::sim)
+target_compile_definitions(dynamic_bench PRIVATE
+  RADREG_BENCH_SCENARIO="${RADREG_SCENARIO_DIR}/paper-4.2-L5km.yaml")
+radreg_warnings(dynamic_bench)

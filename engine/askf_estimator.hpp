@@ -71,6 +71,7 @@ class AskfEstimator final : public RegistrationEstimator {
 
   /// Joint rebuilds done by re-linearisation.
   std::int64_t rebuilds() const { return rebuilds_; }
+  std::int64_t redone() const { return rebuilds_; }
   /// Size of the augmented state: 3 per radar and 6 per target seen so far.
   int stateDim() const { return static_cast<int>(x_.size()); }
   /// The joint estimate [biases; target states] after the last scan.

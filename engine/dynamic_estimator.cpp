@@ -85,6 +85,22 @@ Mat6 stateBlockInverse(const Mat6& Y, int* rank) {
   Vec6 s;
   for (int i = 0; i < kStateDim; ++i) s[i] = Y(i, i) > 0.0 ? 1.0 / std::sqrt(Y(i, i)) : 0.0;
   const Mat6 B = s.asDiagonal() * Y * s.asDiagonal();
+  // Fast path for a well-conditioned block (every target after its second scan): the Cholesky
+  // inverse, accepted when the 1-norm condition number it gives is below 1e10. A singular one
+  // (a target seen once: its velocity is unknown) fails it and takes the rank-revealing eigen
+  // path.
+  if (s.minCoeff() > 0.0) {
+    const Eigen::LLT<Mat6> llt(B);
+    if (llt.info() == Eigen::Success) {
+      const Mat6 Binv = llt.solve(Mat6::Identity());
+      const double cond = B.cwiseAbs().colwise().sum().maxCoeff() *
+                          Binv.cwiseAbs().colwise().sum().maxCoeff();
+      if (cond < 1e10) {
+        if (rank) *rank = kStateDim;
+        return s.asDiagonal() * Binv * s.asDiagonal();
+      }
+    }
+  }
   const Eigen::SelfAdjointEigenSolver<Mat6> eig(B);
   const Vec6& lam = eig.eigenvalues();
   const double top = lam.maxCoeff();
@@ -101,10 +117,21 @@ Mat6 stateBlockInverse(const Mat6& Y, int* rank) {
 }
 
 LocalInformation TargetInformation::marginal() const {
+  Vec6 x;
+  bool determined = false;
+  return marginal(VecX::Zero(kBiasDim * static_cast<int>(radars_.size())), x, determined);
+}
+
+LocalInformation TargetInformation::marginal(const VecX& b_local, Vec6& x,
+                                             bool& determined) const {
   const int nb = kBiasDim * static_cast<int>(radars_.size());
   const int r = residualRow();
   const Mat6 Yxx = A_.topLeftCorner<kStateDim, kStateDim>();
-  const Mat6 inv = stateBlockInverse(Yxx, nullptr);
+  int rank = 0;
+  const Mat6 inv = stateBlockInverse(Yxx, &rank);
+  determined = rank == kStateDim;
+  if (determined)
+    x = inv * (A_.block<kStateDim, 1>(0, r) - A_.block(0, kStateDim, kStateDim, nb) * b_local);
   const MatX Ybx = A_.block(kStateDim, 0, nb, kStateDim);
   const MatX G = Ybx * inv;  // nb x 6
   LocalInformation out;
@@ -122,7 +149,8 @@ bool TargetInformation::conditionalState(const VecX& b_local, Vec6& x) const {
   const Mat6 inv = stateBlockInverse(A_.topLeftCorner<kStateDim, kStateDim>(), &rank);
   if (rank < kStateDim) return false;
   const int nb = kBiasDim * static_cast<int>(radars_.size());
-  x = inv * (A_.block<kStateDim, 1>(0, residualRow()) - A_.block(0, kStateDim, kStateDim, nb) * b_local);
+  x = inv * (A_.block<kStateDim, 1>(0, residualRow()) -
+             A_.block(0, kStateDim, kStateDim, nb) * b_local);
   return true;
 }
 
@@ -283,6 +311,10 @@ struct DynamicEstimator::Target {
   LocalInformation local;                // info.marginal(), refreshed after every change
   std::vector<RadarIndex> lin_radars;    // biases at the last (re)linearisation
   VecX lin_b;
+  Vec6 state = Vec6::Zero();             // the state at info.time() given the biases then
+  bool has_state = false;
+
+  void refresh(const VecX& b) { local = info.marginal(localBias(b), state, has_state); }
 
   VecX localBias(const VecX& b) const {
     VecX out(kBiasDim * info.radars().size());
@@ -322,11 +354,11 @@ struct DynamicEstimator::Target {
     for (std::uint32_t e = starts[g]; e < starts[g + 1]; ++e)
       if (entries[e].radar != kOwnPosition) info.slot(entries[e].radar);
     Vec3 p0;
-    Vec6 x;
     if (line) {
       p0 = line->segment<3>(kPos) + line->segment<3>(kVel) * (times[g] - line_time);
-    } else if (info.conditionalState(localBias(b), x)) {
-      p0 = x.segment<3>(kPos);
+    } else if (has_state && g > 0) {
+      // The last scan's state, predicted (the mean moves with F whatever the process noise).
+      p0 = state.segment<3>(kPos) + state.segment<3>(kVel) * (times[g] - times[g - 1]);
     } else {
       p0 = fusedPosition(g, b, sites, model);
     }
@@ -351,9 +383,14 @@ struct DynamicEstimator::Target {
     const bool line = profile.isZero() && info.conditionalState(localBias(b), x);
     const double line_time = info.time();
     info = TargetInformation(times.front());
-    for (std::size_t g = 0; g < times.size(); ++g)
+    has_state = false;
+    for (std::size_t g = 0; g < times.size(); ++g) {
       addScanObservations(g, b, sites, model, line ? &x : nullptr, line_time);
-    local = info.marginal();
+      // Between scans only the state is needed (the next linearisation point); the marginal
+      // at the end.
+      if (!line && g + 1 < times.size()) has_state = info.conditionalState(localBias(b), state);
+    }
+    refresh(b);
     snapshot(b);
   }
 };
@@ -449,7 +486,7 @@ void DynamicEstimator::addScan(const Scan& scan) {
         }
         t.addScanObservations(t.times.size() - 1, b, sites_, *model_, nullptr, 0.0);
       }
-      t.local = t.info.marginal();
+      t.refresh(b);
     }
   });
   solve();

@@ -51,6 +51,9 @@ class TargetInformation {
   /// (eq. 17), over a generalised inverse of the state block, so a target seen once gives
   /// exactly the static information of that scan.
   LocalInformation marginal() const;
+  /// marginal(), and with the same inverse the state given `b_local` (as conditionalState;
+  /// `determined` false while the data do not fix it).
+  LocalInformation marginal(const VecX& b_local, Vec6& x, bool& determined) const;
   /// The state at time() given the biases `b_local` (stacked as radars()); false while the
   /// data do not determine all six state components.
   bool conditionalState(const VecX& b_local, Vec6& x) const;
@@ -110,8 +113,8 @@ struct DynamicOptions {
   /// a component of its radars since it was last linearised, at most `max_iterations` rounds
   /// per scan. Defaults 0.25 and 3.
   bool relinearize = true;
-  double relinearize_step = 0.25;
-  int max_iterations = 3;
+  double relinearize_step = 1.0;
+  int max_iterations = 1;
   /// False-alarm probability of the motion-model consistency test (eq. 18). Default 0.01.
   double consistency_alpha = 0.01;
   ObservabilityOptions observability;
@@ -152,6 +155,7 @@ class DynamicEstimator final : public RegistrationEstimator {
   const VecX& linearizationPoint() const { return b_lin_; }
   /// Filter replays done by re-linearisation, summed over targets.
   std::int64_t replays() const { return replays_; }
+  std::int64_t redone() const { return replays_; }
 
  private:
   struct Target;

@@ -38,6 +38,7 @@ struct RunResult {
   IntakeCounts intake;
   graph::ConsistencyReport consistency;
   std::optional<MotionConsistency> motion;  // dynamic estimator only
+  std::optional<Bounds> run_bounds;          // on this run's paths (random accelerations)
   std::vector<EdgeReport> edges;  // run 0 only
   std::vector<int> component_of;  // run 0 only
   int components = 0;
@@ -166,6 +167,12 @@ void finishRun(const RegistrationEstimator& est, const std::vector<RadarSite>& s
     out.components = linked ? 1 : 2;
     if (linked) out.edges.push_back({0, 1, est.information().measurements, 0.0});
   }
+}
+
+bool randomPaths(const Scenario& sc) {
+  for (const TargetSpec& t : sc.targets)
+    if (t.random_acceleration_mps2 > 0.0) return true;
+  return false;
 }
 
 bool usesAssociation(const Scenario& sc, const MonteCarloOptions& o) {
@@ -348,6 +355,9 @@ RunResult runOnce(const Scenario& scenario, const MonteCarloOptions& options,
   finishRun(est, sites, truth, out);
   if (monitor) out.consistency = monitor->check(*net);
   if (const auto* dyn = dynamic_cast<const DynamicEstimator*>(&est)) out.motion = dyn->consistency();
+  // Random accelerations make every run's geometry its own: the bound an efficient estimator
+  // reaches over the runs is the mean of the runs' own bounds (as variances).
+  if (randomPaths(scenario)) out.run_bounds = computeBounds(scenario, scenario.truthTracks(data.paths), *model);
   // Position error of raw and compensated reports against truth, per radar.
   out.raw_sq = VecX::Zero(m);
   out.comp_sq = VecX::Zero(m);
@@ -370,8 +380,12 @@ RunResult runOnce(const Scenario& scenario, const MonteCarloOptions& options,
 }  // namespace
 
 Bounds computeBounds(const Scenario& scenario, const BiasModel& model) {
+  return computeBounds(scenario, scenario.truthTracks(), model);
+}
+
+Bounds computeBounds(const Scenario& scenario, const std::vector<TruthTrack>& tracks,
+                     const BiasModel& model) {
   const auto sites = scenario.sites();
-  const auto tracks = scenario.truthTracks();
   Bounds b;
   // The bounds see the same gauge as the estimator: priors added, references fixed.
   const std::vector<RadarPrior> priors = scenario.priors();
@@ -649,6 +663,20 @@ MonteCarloSummary runMonteCarlo(const Scenario& scenario, const MonteCarloOption
   if (sum.nees_runs > 0) {
     sum.nees_mean = nees_sum / sum.nees_runs;
     sum.nees_interval95 = meanNeesInterval(sum.nees_dof, sum.nees_runs);
+  }
+  if (results.front().run_bounds) {
+    // sqrt of the mean over runs of each run's bound variance (reduced in run order).
+    VecX vs = VecX::Zero(dim), vd = VecX::Zero(dim);
+    for (const RunResult& r : results) {
+      vs += r.run_bounds->static_sigma.cwiseAbs2();
+      vd += r.run_bounds->dynamic_sigma.cwiseAbs2();
+      if (r.run_bounds->static_status != SolveStatus::kObservable)
+        bounds.static_status = r.run_bounds->static_status;
+      if (r.run_bounds->dynamic_status != SolveStatus::kObservable)
+        bounds.dynamic_status = r.run_bounds->dynamic_status;
+    }
+    bounds.static_sigma = (vs / options.runs).cwiseSqrt();
+    bounds.dynamic_sigma = (vd / options.runs).cwiseSqrt();
   }
   for (int r = 0; r < m; ++r) {
     RadarStats rs;

@@ -29,6 +29,9 @@ struct Bounds {
   SolveStatus dynamic_status = SolveStatus::kNoData;
 };
 Bounds computeBounds(const Scenario& scenario, const BiasModel& model);
+/// The bounds on given true tracks (one run's paths).
+Bounds computeBounds(const Scenario& scenario, const std::vector<TruthTrack>& tracks,
+                     const BiasModel& model);
 
 /// How the estimator turns shared observations into information.
 enum class Fusion {

@@ -53,13 +53,20 @@ bool Scenario::hasGauge() const {
 }
 
 std::vector<TruthTrack> Scenario::truthTracks() const {
+  std::vector<TargetPath> nominal;
+  nominal.reserve(targets.size());
+  for (const TargetSpec& t : targets) nominal.emplace_back(t);
+  return truthTracks(nominal);
+}
+
+std::vector<TruthTrack> Scenario::truthTracks(const std::vector<TargetPath>& paths) const {
   std::vector<TruthTrack> tracks(targets.size());
   const int scans = numScans();
   for (std::size_t t = 0; t < targets.size(); ++t) {
     tracks[t].samples.reserve(static_cast<std::size_t>(scans) * radars.size());
     for (int k = 0; k < scans; ++k) {
       const double time = scanTime(k);
-      const Vec3 p = targets[t].positionAt(time);
+      const Vec3 p = paths[t].positionAt(time);
       // The expected information: a radar that detects with probability Pd carries Pd times
       // the information of one that always does.
       for (std::size_t r = 0; r < radars.size(); ++r)

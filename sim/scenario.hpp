@@ -126,6 +126,8 @@ struct Scenario {
   /// Every true observation on the nominal paths, for the bounds, with each target's matched
   /// process noise.
   std::vector<TruthTrack> truthTracks() const;
+  /// The same on one run's true paths (one per target).
+  std::vector<TruthTrack> truthTracks(const std::vector<TargetPath>& paths) const;
   bool manoeuvres() const;  ///< Any target turns or accelerates at random.
   /// The process noise that matches every target's true motion, by report label (target index),
   /// times `scale`; targets flying straight lines are left out (zero).

@@ -258,7 +258,8 @@ Scenario parseScenario(const std::string& text, const std::string& source) {
     const std::string f = "targets[" + std::to_string(i) + "]";
     const YAML::Node t = targets[i];
     rd.checkKeys(t, f,
-                 {"id", "position_m", "velocity_mps", "speed_kmh", "course_deg", "reference"});
+                 {"id", "position_m", "velocity_mps", "speed_kmh", "course_deg", "reference",
+                  "turns", "random_acceleration_mps2"});
     TargetSpec spec;
     spec.id = rd.text(rd.required(t, f, "id"), f + ".id");
     for (const TargetSpec& other : sc.targets)
@@ -279,6 +280,23 @@ Scenario parseScenario(const std::string& text, const std::string& source) {
       const double v = speed / 3.6;
       spec.velocity = Vec3(v * std::sin(course * kDegToRad), v * std::cos(course * kDegToRad), 0.0);
     }
+    if (t["turns"].IsDefined()) {
+      const YAML::Node turns = t["turns"];
+      if (!turns.IsSequence())
+        rd.error(turns, f + ".turns", "must be a list, got " + rd.show(turns));
+      for (std::size_t j = 0; j < turns.size(); ++j) {
+        const std::string tf = f + ".turns[" + std::to_string(j) + "]";
+        rd.checkKeys(turns[j], tf, {"from_s", "to_s", "rate_deg_s"});
+        Turn tr;
+        tr.from_s = rd.number(rd.required(turns[j], tf, "from_s"), tf + ".from_s");
+        tr.to_s = rd.number(rd.required(turns[j], tf, "to_s"), tf + ".to_s");
+        tr.rate = rd.number(rd.required(turns[j], tf, "rate_deg_s"), tf + ".rate_deg_s") * kDegToRad;
+        spec.turns.push_back(tr);
+      }
+    }
+    if (t["random_acceleration_mps2"].IsDefined())
+      spec.random_acceleration_mps2 =
+          rd.number(t["random_acceleration_mps2"], f + ".random_acceleration_mps2");
     if (t["reference"].IsDefined()) {
       const YAML::Node c = t["reference"];
       rd.checkKeys(c, f + ".reference", {"sigma_m"});
@@ -375,6 +393,16 @@ std::string toYaml(const Scenario& sc) {
     if (t.reference_sigma_m > 0.0)
       out << YAML::Key << "reference" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key
           << "sigma_m" << YAML::Value << t.reference_sigma_m << YAML::EndMap;
+    if (!t.turns.empty()) {
+      out << YAML::Key << "turns" << YAML::Value << YAML::BeginSeq;
+      for (const Turn& tr : t.turns)
+        out << YAML::Flow << YAML::BeginMap << YAML::Key << "from_s" << YAML::Value << tr.from_s
+            << YAML::Key << "to_s" << YAML::Value << tr.to_s << YAML::Key << "rate_deg_s"
+            << YAML::Value << tr.rate * kRadToDeg << YAML::EndMap;
+      out << YAML::EndSeq;
+    }
+    if (t.random_acceleration_mps2 > 0.0)
+      out << YAML::Key << "random_acceleration_mps2" << YAML::Value << t.random_acceleration_mps2;
     out << YAML::EndMap;
   }
   out << YAML::EndSeq << YAML::EndMap;

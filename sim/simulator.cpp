@@ -27,7 +27,8 @@ SimulatedRun simulateRun(const Scenario& scenario, const BiasModel& model, std::
   std::normal_distribution<double> normal(0.0, 1.0);
   std::uniform_real_distribution<double> uniform(0.0, 1.0);
   const std::size_t per_scan = scenario.radars.size() * scenario.targets.size();
-  const std::vector<TargetPath> paths = scenario.drawPaths(rng);
+  run.paths = scenario.drawPaths(rng);
+  const std::vector<TargetPath>& paths = run.paths;
   for (int k = 0; k < scans; ++k) {
     Scan& scan = run.scans[static_cast<std::size_t>(k)];
     ScanTruth& truth = run.truth[static_cast<std::size_t>(k)];

@@ -25,6 +25,7 @@ struct ScanTruth {
 struct SimulatedRun {
   std::vector<Scan> scans;
   std::vector<ScanTruth> truth;
+  std::vector<TargetPath> paths;  ///< Each target's true path in this run.
 };
 
 /// Simulates every scan of `scenario` with reports y = distort(h(p), b) + w, w ~ N(0, sigma^2)

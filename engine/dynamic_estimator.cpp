@@ -154,6 +154,10 @@ bool TargetInformation::conditionalState(const VecX& b_local, Vec6& x) const {
   return true;
 }
 
+Mat6 TargetInformation::stateCovariance() const {
+  return stateBlockInverse(A_.topLeftCorner<kStateDim, kStateDim>(), nullptr);
+}
+
 double TargetInformation::conditionalCost(const VecX& b_local, int* state_rank) const {
   const int nb = kBiasDim * static_cast<int>(radars_.size());
   VecX u(nb + 1);
@@ -313,6 +317,7 @@ struct DynamicEstimator::Target {
   VecX lin_b;
   Vec6 state = Vec6::Zero();             // the state at info.time() given the biases then
   bool has_state = false;
+  std::vector<Vec3> smooth;              // with process noise: last smoothed positions
 
   void refresh(const VecX& b) { local = info.marginal(localBias(b), state, has_state); }
 
@@ -345,17 +350,16 @@ struct DynamicEstimator::Target {
     return f.solve();
   }
 
-  // Predicts to scan g and adds its observations, each linearised at p0 (eq. 16): the state's
-  // position given `b` (or on `line`, the state a previous pass ended with), else the fused
-  // reports.
+  // Predicts to scan g and adds its observations, each linearised at p0 (eq. 16): `given`
+  // if set, else the last scan's state predicted, else the fused reports.
   void addScanObservations(std::size_t g, const VecX& b, const std::vector<RadarSite>& sites,
-                           const BiasModel& model, const Vec6* line, double line_time) {
+                           const BiasModel& model, const Vec3* given) {
     info.predictTo(times[g], profile.over(info.time(), times[g]));
     for (std::uint32_t e = starts[g]; e < starts[g + 1]; ++e)
       if (entries[e].radar != kOwnPosition) info.slot(entries[e].radar);
     Vec3 p0;
-    if (line) {
-      p0 = line->segment<3>(kPos) + line->segment<3>(kVel) * (times[g] - line_time);
+    if (given) {
+      p0 = *given;
     } else if (has_state && g > 0) {
       // The last scan's state, predicted (the mean moves with F whatever the process noise).
       p0 = state.segment<3>(kPos) + state.segment<3>(kVel) * (times[g] - times[g - 1]);
@@ -375,21 +379,66 @@ struct DynamicEstimator::Target {
     }
   }
 
-  // Rebuilds the filter from the stored reports at `b`. On a straight-line target the
-  // linearisation points are the line the previous pass ends with (the smoothed positions);
-  // with process noise, each scan's predicted position.
-  void replay(const VecX& b, const std::vector<RadarSite>& sites, const BiasModel& model) {
-    Vec6 x;
-    const bool line = profile.isZero() && info.conditionalState(localBias(b), x);
-    const double line_time = info.time();
+  // One forward pass over the stored scans at `b`, linearised at `points` where given (NaN:
+  // not given). With `smoothed`, also the fixed-interval smoothed positions given `b`
+  // (Rauch-Tung-Striebel on the state conditional on the biases, eq. 17b), NaN where the
+  // state is not yet determined.
+  void forward(const VecX& b, const std::vector<RadarSite>& sites, const BiasModel& model,
+               const std::vector<Vec3>* points, std::vector<Vec3>* smoothed) {
     info = TargetInformation(times.front());
     has_state = false;
-    for (std::size_t g = 0; g < times.size(); ++g) {
-      addScanObservations(g, b, sites, model, line ? &x : nullptr, line_time);
-      // Between scans only the state is needed (the next linearisation point); the marginal
-      // at the end.
-      if (!line && g + 1 < times.size()) has_state = info.conditionalState(localBias(b), state);
+    const std::size_t n = times.size();
+    std::vector<Vec6> xf(smoothed ? n : 0);
+    std::vector<Mat6> Pf(smoothed ? n : 0);
+    std::vector<char> ok(smoothed ? n : 0, 0);
+    for (std::size_t g = 0; g < n; ++g) {
+      const Vec3* given = points && (*points)[g].allFinite() ? &(*points)[g] : nullptr;
+      addScanObservations(g, b, sites, model, given);
+      // The state is needed to smooth, or to predict the next scan's point when not given;
+      // the marginal at the end is the caller's.
+      const bool next_given = g + 1 < n && points && (*points)[g + 1].allFinite();
+      if (!smoothed && (g + 1 == n || next_given)) continue;
+      has_state = info.conditionalState(localBias(b), state);
+      if (smoothed && has_state) {
+        xf[g] = state;
+        Pf[g] = info.stateCovariance();
+        ok[g] = 1;
+      }
     }
+    if (!smoothed) return;
+    smoothed->assign(n, Vec3::Constant(std::numeric_limits<double>::quiet_NaN()));
+    if (!ok[n - 1]) return;
+    Vec6 xs = xf[n - 1];
+    smoothed->back() = xs.segment<3>(kPos);
+    for (std::size_t g = n - 1; g-- > 0;) {
+      if (!ok[g]) break;
+      const double dt = times[g + 1] - times[g];
+      Mat6 F = Mat6::Identity();
+      F.block<3, 3>(kPos, kVel) = dt * Mat3::Identity();
+      const auto G = processNoiseInput(dt);
+      const double q = profile.over(times[g], times[g + 1]);
+      const Mat6 Pp = F * Pf[g] * F.transpose() + q * q * G * G.transpose();
+      const Mat6 C = Pf[g] * F.transpose() * Pp.ldlt().solve(Mat6::Identity());
+      xs = xf[g] + C * (xs - F * xf[g]);
+      (*smoothed)[g] = xs.segment<3>(kPos);
+    }
+  }
+
+  // Rebuilds the filter from the stored reports at `b`, linearised at the target's smoothed
+  // positions given `b`: on a straight line, the line the filter ends with; with process
+  // noise, a forward pass and its RTS smoother, then the pass that is kept.
+  void replay(const VecX& b, const std::vector<RadarSite>& sites, const BiasModel& model) {
+    std::vector<Vec3> points;
+    Vec6 x;
+    if (profile.isZero() && info.conditionalState(localBias(b), x)) {
+      points.resize(times.size());
+      for (std::size_t g = 0; g < times.size(); ++g)
+        points[g] = x.segment<3>(kPos) + x.segment<3>(kVel) * (times[g] - info.time());
+    } else if (!profile.isZero()) {
+      forward(b, sites, model, smooth.size() == times.size() ? &smooth : nullptr, &points);
+      smooth = points;
+    }
+    forward(b, sites, model, points.empty() ? nullptr : &points, nullptr);
     refresh(b);
     snapshot(b);
   }
@@ -476,7 +525,7 @@ void DynamicEstimator::addScan(const Scan& scan) {
     for (std::size_t k = b0; k < b1; ++k) {
       Target& t = *targets_[touched[k]];
       if (t.times.size() == 1 && t.lin_b.size() == 0) {
-        t.addScanObservations(0, b, sites_, *model_, nullptr, 0.0);
+        t.addScanObservations(0, b, sites_, *model_, nullptr);
         t.snapshot(b);
       } else {
         // A second report group at the same time was merged into the last scan: replay it.
@@ -484,7 +533,7 @@ void DynamicEstimator::addScan(const Scan& scan) {
           t.replay(b, sites_, *model_);
           continue;
         }
-        t.addScanObservations(t.times.size() - 1, b, sites_, *model_, nullptr, 0.0);
+        t.addScanObservations(t.times.size() - 1, b, sites_, *model_, nullptr);
       }
       t.refresh(b);
     }

@@ -57,6 +57,8 @@ class TargetInformation {
   /// The state at time() given the biases `b_local` (stacked as radars()); false while the
   /// data do not determine all six state components.
   bool conditionalState(const VecX& b_local, Vec6& x) const;
+  /// The state's covariance given the biases (the inverse of its information block).
+  Mat6 stateCovariance() const;
   /// The data's cost at `b_local` with the state minimised (a chi-square, eq. 18), and the
   /// rank of the state block (the degrees of freedom used by the state).
   double conditionalCost(const VecX& b_local, int* state_rank = nullptr) const;

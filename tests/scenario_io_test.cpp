@@ -224,3 +224,51 @@ TEST(ScenarioIo, ShippedPaperScenariosMatchTheSeedTable) {
 
 }  // namespace
 }  // namespace radreg::sim
+
+namespace radreg::sim {
+namespace {
+
+TEST(ScenarioIo, ManoeuvresParseRoundTripAndNameBadFields) {
+  const Scenario sc = loadScenario(test::scenarioPath("paper-4.2-L1km-manoeuvring.yaml"));
+  ASSERT_EQ(sc.targets[0].turns.size(), 1u);
+  EXPECT_DOUBLE_EQ(sc.targets[0].turns[0].from_s, 100.0);
+  EXPECT_DOUBLE_EQ(sc.targets[0].turns[0].rate, 3.0 * kDegToRad);
+  EXPECT_DOUBLE_EQ(sc.targets[1].random_acceleration_mps2, 0.5);
+  const Scenario back = parseScenario(toYaml(sc), "round trip");
+  EXPECT_DOUBLE_EQ(back.targets[0].turns[0].to_s, 160.0);
+  EXPECT_NEAR(back.targets[0].turns[0].rate, 3.0 * kDegToRad, 1e-15);
+  EXPECT_DOUBLE_EQ(back.targets[1].random_acceleration_mps2, 0.5);
+  auto error = [](const std::string& target_line) {
+    const std::string text = R"(name: t
+period_s: 4
+duration_s: 100
+seed: 1
+radars:
+  - id: R1
+    position_m: [0, 0, 0]
+    sigma: {range_m: 50, azimuth_deg: 0.3, elevation_deg: 0.3}
+  - id: R2
+    position_m: [1000, 0, 0]
+    sigma: {range_m: 50, azimuth_deg: 0.3, elevation_deg: 0.3}
+targets:
+  - )" + target_line + "\n";
+    try {
+      parseScenario(text, "test.yaml");
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  const std::string base = "{id: T1, position_m: [5e4, 0, 1e3], speed_kmh: 500, course_deg: 0";
+  EXPECT_NE(error(base + ", turns: [{from_s: 50, to_s: 40, rate_deg_s: 3}]}").find(
+                "targets[0].turns[0].to_s"),
+            std::string::npos);
+  EXPECT_NE(error(base + ", random_acceleration_mps2: -1}").find(
+                "targets[0].random_acceleration_mps2"),
+            std::string::npos);
+  EXPECT_NE(error(base + ", turns: [{from_s: 0, to_s: 40, rate: 3}]}").find("rate"),
+            std::string::npos);
+}
+
+}  // namespace
+}  // namespace radreg::sim

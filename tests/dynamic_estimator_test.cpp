@@ -1,0 +1,245 @@
+#include "radreg/engine/dynamic_estimator.hpp"
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Eigenvalues>
+#include <random>
+
+#include "radreg/engine/bounds.hpp"
+#include "radreg/engine/error.hpp"
+#include "radreg/engine/geometry.hpp"
+#include "radreg/graph/graph_fusion.hpp"
+#include "radreg/sim/scenario_io.hpp"
+#include "radreg/sim/simulator.hpp"
+#include "test_util.hpp"
+
+namespace radreg {
+namespace {
+
+const auto kModel = std::make_shared<const AdditivePolarBias>();
+
+sim::Scenario paper(const char* name = "paper-4.2-L1km.yaml") {
+  return sim::loadScenario(test::scenarioPath(name));
+}
+
+// Reports without noise: exactly distort(h(p), b) at the true paths.
+std::vector<Scan> noiseFreeScans(const sim::Scenario& sc) {
+  std::vector<Scan> out;
+  for (int k = 0; k < sc.numScans(); ++k) {
+    Scan s;
+    s.time_s = sc.scanTime(k);
+    for (std::size_t r = 0; r < sc.radars.size(); ++r)
+      for (std::size_t t = 0; t < sc.targets.size(); ++t) {
+        const Vec3 p = sc.targets[t].positionAt(s.time_s);
+        Vec3 y = kModel->distort(polarFromEnu(p - sc.radars[r].truePosition()),
+                                 sc.radars[r].biasAt(s.time_s));
+        y[kAzimuth] = wrapAngle(y[kAzimuth]);
+        s.reports.push_back({static_cast<RadarIndex>(r), t, y});
+      }
+    out.push_back(std::move(s));
+  }
+  return out;
+}
+
+// Re-linearised until the estimate stops moving: the noise-free fixed point is the truth.
+DynamicOptions tight() {
+  DynamicOptions o;
+  o.relinearize_step = 1e-3;
+  o.max_iterations = 10;
+  return o;
+}
+
+bool loewnerGe(const MatX& A, const MatX& B, double tol) {
+  const Eigen::SelfAdjointEigenSolver<MatX> eig(A - B);
+  return eig.eigenvalues().minCoeff() >= -tol * B.norm();
+}
+
+TEST(StateBlockInverse, InverseWhenFullRankAndAGeneralisedInverseOtherwise) {
+  std::mt19937_64 rng(3);
+  std::normal_distribution<double> g;
+  Mat6 L;
+  for (int i = 0; i < 36; ++i) L.data()[i] = g(rng);
+  const Mat6 Y = L * L.transpose() + Mat6::Identity();
+  int rank = 0;
+  EXPECT_LT((stateBlockInverse(Y, &rank) * Y - Mat6::Identity()).norm(), 1e-9);
+  EXPECT_EQ(rank, 6);
+  // Position information only (a target seen once): rank 3, and Y G Y = Y.
+  Mat6 Z = Mat6::Zero();
+  Z.topLeftCorner<3, 3>() = Y.topLeftCorner<3, 3>() * 1e-4;  // m^-2 scale
+  const Mat6 G = stateBlockInverse(Z, &rank);
+  EXPECT_EQ(rank, 3);
+  EXPECT_LT((Z * G * Z - Z).norm(), 1e-9 * Z.norm());
+}
+
+TEST(TargetInformation, OneScanGivesTheStaticInformation) {
+  // Velocity free and unobserved: the Schur complement must equal the position-only one.
+  const sim::Scenario sc = paper("paper-4.2-L3km.yaml");
+  const auto sites = sc.sites();
+  const Vec3 p = sc.targets[0].positionAt(40.0);
+  TruthTrack track;
+  for (RadarIndex r = 0; r < 2; ++r) track.samples.push_back({r, 40.0, p});
+  const BiasInformation expected = staticCrlbInformation(sites, {track}, *kModel);
+  TargetInformation f(40.0);
+  BiasInformation got(2);
+  for (RadarIndex r = 0; r < 2; ++r) {
+    Mat3 J;
+    polarFromEnu(p - sites[r].position, &J);
+    Mat3B Jb;
+    kModel->distort(polarFromEnu(p - sites[r].position), BiasVec::Zero(), &Jb);
+    const Mat3 W = sites[r].sigma.cwiseAbs2().cwiseInverse().asDiagonal();
+    f.addRadarObservation(f.slot(r), J, Jb, W, Vec3::Zero());
+  }
+  const LocalInformation local = f.marginal();
+  EXPECT_LT((local.Y - expected.Y).norm(), 1e-9 * expected.Y.norm());
+}
+
+TEST(TargetInformation, ProcessNoiseBoundLiesBetweenTheStaticAndTheStraightLineBounds) {
+  const sim::Scenario sc = paper();
+  const auto sites = sc.sites();
+  std::vector<TruthTrack> tracks = sc.truthTracks();
+  const BiasInformation st = staticCrlbInformation(sites, tracks, *kModel);
+  const BiasInformation line = dynamicCrlbInformation(sites, tracks, *kModel);
+  // A vanishing process noise runs the filter path (eqs. 14-17) and must give the batch
+  // straight-line bound (eq. 11).
+  for (TruthTrack& t : tracks) t.process_noise.base_mps2 = 1e-7;
+  const BiasInformation tiny = dynamicCrlbInformation(sites, tracks, *kModel);
+  EXPECT_LT((tiny.Y - line.Y).norm(), 1e-5 * line.Y.norm());
+  for (TruthTrack& t : tracks) t.process_noise.base_mps2 = 0.5;
+  const BiasInformation noisy = dynamicCrlbInformation(sites, tracks, *kModel);
+  EXPECT_TRUE(loewnerGe(line.Y, noisy.Y, 1e-9));
+  EXPECT_TRUE(loewnerGe(noisy.Y, st.Y, 1e-9));
+  EXPECT_GT((line.Y - noisy.Y).norm(), 1e-3 * line.Y.norm());  // it does lose information
+}
+
+TEST(DynamicEstimator, NoiseFreeReportsGiveTheTrueBiasesAndTheBound) {
+  const sim::Scenario sc = paper();
+  DynamicEstimator est(sc.sites(), kModel, tight());
+  DynamicEstimator by_default(sc.sites(), kModel);
+  for (const Scan& s : noiseFreeScans(sc)) {
+    est.addScan(s);
+    by_default.addScan(s);
+  }
+  const BiasEstimate e = est.estimate();
+  ASSERT_EQ(e.status, SolveStatus::kObservable);
+  // The default re-linearises only on moves of a sensor sigma: its leftover linearisation
+  // error is a small fraction of the bound.
+  const BiasEstimate d = by_default.estimate();
+  for (int i = 0; i < 6; ++i) EXPECT_NEAR(d.mean[i], sc.trueBias()[i], 0.05 * d.sigma[i]) << i;
+  const VecX truth = sc.trueBias();
+  // Linearised at the truth in the end: the information is the dynamic bound's.
+  const BiasEstimate bound =
+      solveBias(dynamicCrlbInformation(sc.sites(), sc.truthTracks(), *kModel), sc.sites());
+  for (int i = 0; i < 6; ++i) {
+    EXPECT_NEAR(e.mean[i], truth[i], 1e-3 * e.sigma[i]) << i;
+    EXPECT_NEAR(e.sigma[i], bound.sigma[i], 1e-3 * bound.sigma[i]) << i;
+  }
+  const MotionConsistency c = est.consistency();
+  EXPECT_LT(c.chi2, 1e-3 * c.dof);
+  EXPECT_FALSE(c.flagged) << c.briefReport();
+  EXPECT_EQ(est.numTargets(), sc.targets.size());
+  EXPECT_GT(est.replays(), 0);  // the first scans were linearised at zero bias
+}
+
+TEST(DynamicEstimator, TargetsThatEnterAndLeaveAreExact) {
+  // Target 0 only in the first half, target 1 only in the second; one radar misses target 2
+  // at every other scan (a single-radar scan still carries motion information).
+  const sim::Scenario sc = paper();
+  std::vector<Scan> scans = noiseFreeScans(sc);
+  const std::size_t half = scans.size() / 2;
+  for (std::size_t k = 0; k < scans.size(); ++k) {
+    auto& reps = scans[k].reports;
+    std::erase_if(reps, [&](const Report& r) {
+      return (r.target == 0 && k >= half) || (r.target == 1 && k < half) ||
+             (r.target == 2 && r.radar == 1 && k % 2 == 1);
+    });
+  }
+  DynamicEstimator est(sc.sites(), kModel, tight());
+  for (const Scan& s : scans) est.addScan(s);
+  const BiasEstimate e = est.estimate();
+  const VecX truth = sc.trueBias();
+  for (int i = 0; i < 6; ++i) EXPECT_NEAR(e.mean[i], truth[i], 1e-3 * e.sigma[i]) << i;
+  EXPECT_EQ(est.intake().used, est.intake().received);
+}
+
+TEST(DynamicEstimator, SameNumbersOnOneAndTwoThreads) {
+  const sim::Scenario sc = paper("paper-4.2-L5km.yaml");
+  std::mt19937_64 rng(11);
+  const auto run = sim::simulateRun(sc, *kModel, rng);
+  const graph::TbbParallel two(2);
+  DynamicEstimator a(sc.sites(), kModel), b(sc.sites(), kModel, {}, two);
+  for (const Scan& s : run.scans) {
+    a.addScan(s);
+    b.addScan(s);
+  }
+  const BiasEstimate ea = a.estimate(), eb = b.estimate();
+  for (int i = 0; i < 6; ++i) {
+    EXPECT_EQ(ea.mean[i], eb.mean[i]) << i;
+    EXPECT_EQ(ea.sigma[i], eb.sigma[i]) << i;
+  }
+  EXPECT_EQ(a.consistency().chi2, b.consistency().chi2);
+}
+
+TEST(DynamicEstimator, EveryReportIsUsedOrCountedWithItsReason) {
+  const sim::Scenario sc = paper();
+  DynamicEstimator est(sc.sites(), kModel);
+  Scan s;
+  s.time_s = 4.0;
+  s.reports = {{0, 1, Vec3(50e3, 0.1, 0.05)},
+               {1, 1, Vec3(50e3, 0.1, 0.05)},
+               {1, 1, Vec3(50e3, 0.1, 0.05)},   // a second report of radar 1 for target 1
+               {5, 1, Vec3(50e3, 0.1, 0.05)},   // no such radar
+               {0, 2, Vec3(-3.0, 0.1, 0.05)},   // negative range
+               {0, 3, Vec3(60e3, 0.2, 0.05)}};  // one radar only: used (motion information)
+  est.addScan(s);
+  const IntakeCounts& c = est.intake();
+  EXPECT_EQ(c.received, 6);
+  EXPECT_EQ(c.used, 3);
+  EXPECT_EQ(c.rejected_duplicate, 1);
+  EXPECT_EQ(c.rejected_unknown_radar, 1);
+  EXPECT_EQ(c.rejected_invalid, 1);
+  EXPECT_EQ(c.used + c.rejected(), c.received);
+}
+
+TEST(DynamicEstimator, BadInputNamesTheField) {
+  const sim::Scenario sc = paper();
+  DynamicEstimator est(sc.sites(), kModel);
+  Scan s;
+  s.time_s = 8.0;
+  est.addScan(s);
+  s.time_s = 4.0;
+  try {
+    est.addScan(s);
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.field(), "scan.time_s");
+    EXPECT_NE(std::string(e.what()).find("time order"), std::string::npos) << e.what();
+  }
+  DynamicOptions o;
+  o.relinearize_step = 0.0;
+  EXPECT_THROW(DynamicEstimator(sc.sites(), kModel, o), InputError);
+}
+
+TEST(DynamicEstimator, ConsistencyTestFlagsATurnTheModelDoesNotKnow) {
+  // Noise-free data with one target turning at 3 deg/s: a straight-line model cannot fit it
+  // (the residuals are the turn's, far above the noise); told about the turn, it does.
+  sim::Scenario sc = paper();
+  sc.targets[0].turns = {{100.0, 160.0, 3.0 * kDegToRad}};
+  const std::vector<Scan> scans = noiseFreeScans(sc);
+  DynamicEstimator blind(sc.sites(), kModel);
+  DynamicOptions o = tight();
+  o.process_noise = sc.matchedProcessNoise();
+  DynamicEstimator told(sc.sites(), kModel, o);
+  for (const Scan& s : scans) {
+    blind.addScan(s);
+    told.addScan(s);
+  }
+  EXPECT_TRUE(blind.consistency().flagged) << blind.consistency().briefReport();
+  EXPECT_GE(blind.consistency().targets_flagged, 1);
+  EXPECT_FALSE(told.consistency().flagged) << told.consistency().briefReport();
+  const VecX truth = sc.trueBias();
+  const BiasEstimate e = told.estimate();
+  for (int i = 0; i < 6; ++i) EXPECT_NEAR(e.mean[i], truth[i], 1e-2 * e.sigma[i]) << i;
+}
+
+}  // namespace
+}  // namespace radreg

@@ -1,0 +1,106 @@
+// The dynamics-aware estimator on the seed's scenarios and their manoeuvring variant, at 200
+// Monte Carlo runs: it must reach the constant-velocity (posterior) Cramer-Rao bound, stay
+// consistent, agree with the augmented-state Kalman filter, and show a too-small process noise.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "radreg/sim/monte_carlo.hpp"
+#include "radreg/sim/scenario_io.hpp"
+#include "test_util.hpp"
+
+namespace radreg::sim {
+namespace {
+
+MonteCarloSummary run(const char* file, EstimatorKind kind, double scale = 1.0) {
+  const Scenario sc = loadScenario(test::scenarioPath(file));
+  MonteCarloOptions o;
+  o.runs = 200;
+  o.time_series = false;
+  o.estimator_kind = kind;
+  o.process_noise_scale = scale;
+  return runMonteCarlo(sc, o);
+}
+
+// A binomial rate's upper limit: alpha plus 3 standard errors over `runs`.
+double rateLimit(double alpha, int runs) { return alpha + 3.0 * std::sqrt(alpha * (1 - alpha) / runs); }
+
+class DynamicPaper : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(DynamicPaper, ReachesTheDynamicBoundAndIsConsistent) {
+  const MonteCarloSummary s = run(GetParam(), EstimatorKind::kDynamic);
+  ASSERT_EQ(s.status, MonteCarloStatus::kOk) << s.briefReport();
+  // As for the seed's estimator: an efficient RMS over 200 runs scatters about the bound with
+  // a relative sd of 1/sqrt(400) = 5 %; the 1.20 is 4 sd above.
+  for (const RadarStats& r : s.radars)
+    for (int k = 0; k < kBiasDim; ++k)
+      EXPECT_LE(r.components[k].rms_over_sigma, 1.20 * r.components[k].crlb_dynamic_over_sigma)
+          << r.id << " " << biasComponentName(k) << " seed " << s.seed;
+  EXPECT_TRUE(s.nees_interval95.contains(s.nees_mean)) << s.briefReport();
+  EXPECT_EQ(s.intake.used, s.intake.received);
+  ASSERT_TRUE(s.motion.enabled);
+  EXPECT_LE(s.motion.flagged_rate, rateLimit(s.motion.alpha, s.runs)) << "seed " << s.seed;
+  // On the 1 km baseline the motion model makes range and elevation nearly as well known as
+  // on a long one (the seed's method: about 2 and 1.4 sigma there, table in docs/model.md).
+  if (std::string(GetParam()).find("L1km") != std::string::npos)
+    for (const RadarStats& r : s.radars) {
+      EXPECT_LE(r.components[kRange].rms_over_sigma, 0.15) << r.id << " seed " << s.seed;
+      EXPECT_LE(r.components[kElevation].rms_over_sigma, 0.10) << r.id << " seed " << s.seed;
+    }
+}
+
+INSTANTIATE_TEST_SUITE_P(Seed, DynamicPaper,
+                         ::testing::Values("paper-4.2-L1km.yaml", "paper-4.2-L2km.yaml",
+                                           "paper-4.2-L3km.yaml", "paper-4.2-L5km.yaml",
+                                           "paper-4.2-L10km.yaml", "paper-4.2-L15km.yaml",
+                                           "paper-4.3-L1km.yaml", "paper-4.3-L2km.yaml",
+                                           "paper-4.3-L3km.yaml", "paper-4.3-L5km.yaml",
+                                           "paper-4.3-L10km.yaml", "paper-4.3-L15km.yaml"));
+
+TEST(DynamicAcceptance, AskfAgreesWithinMonteCarloNoise) {
+  // Same data (same seeds) through both: the mean estimates must agree within 3 standard
+  // errors of a difference of two means (sqrt(2) rms / sqrt(runs), a conservative unpaired
+  // bound), and the RMS within 3 sd of a difference of two RMS values (sqrt(2) * 5 %).
+  for (const char* file : {"paper-4.2-L1km.yaml", "paper-4.2-L5km.yaml"}) {
+    const MonteCarloSummary d = run(file, EstimatorKind::kDynamic);
+    const MonteCarloSummary a = run(file, EstimatorKind::kAskf);
+    EXPECT_TRUE(a.nees_interval95.contains(a.nees_mean)) << file << " " << a.briefReport();
+    for (std::size_t r = 0; r < d.radars.size(); ++r)
+      for (int k = 0; k < kBiasDim; ++k) {
+        const ComponentStats& cd = d.radars[r].components[k];
+        const ComponentStats& ca = a.radars[r].components[k];
+        const double se = std::sqrt(2.0) * cd.rms_error / std::sqrt(d.runs);
+        EXPECT_NEAR(ca.mean_estimate, cd.mean_estimate, 3.0 * se)
+            << file << " " << d.radars[r].id << " " << biasComponentName(k) << " seed " << d.seed;
+        EXPECT_NEAR(ca.rms_over_sigma / cd.rms_over_sigma, 1.0,
+                    3.0 * std::sqrt(2.0) / std::sqrt(2.0 * d.runs))
+            << file << " " << d.radars[r].id << " " << biasComponentName(k) << " seed " << d.seed;
+      }
+  }
+}
+
+TEST(DynamicAcceptance, ManoeuvringTargetsWithMatchedProcessNoise) {
+  const char* file = "paper-4.2-L1km-manoeuvring.yaml";
+  const MonteCarloSummary d = run(file, EstimatorKind::kDynamic);
+  const MonteCarloSummary p = run(file, EstimatorKind::kPseudo);
+  EXPECT_TRUE(d.nees_interval95.contains(d.nees_mean)) << d.briefReport();
+  EXPECT_LE(d.motion.flagged_rate, rateLimit(d.motion.alpha, d.runs)) << "seed " << d.seed;
+  for (std::size_t r = 0; r < d.radars.size(); ++r)
+    for (int k = 0; k < kBiasDim; ++k)
+      EXPECT_LE(d.radars[r].components[k].rms_over_sigma,
+                1.10 * p.radars[r].components[k].rms_over_sigma)
+          << d.radars[r].id << " " << biasComponentName(k) << " seed " << d.seed;
+}
+
+TEST(DynamicAcceptance, TooSmallProcessNoiseFailsAndIsFlagged) {
+  // Ten times too quiet a model: the filters trust straight lines the targets do not fly.
+  // The estimate is inconsistent, and the motion-model test says so in (nearly) every run.
+  const MonteCarloSummary d =
+      run("paper-4.2-L1km-manoeuvring.yaml", EstimatorKind::kDynamic, 0.1);
+  EXPECT_GT(d.nees_mean, d.nees_interval95.hi) << d.briefReport();
+  EXPECT_GE(d.motion.flagged_rate, 0.95) << "seed " << d.seed;
+  EXPECT_GT(d.motion.mean_chi2_over_dof, 1.5);
+}
+
+}  // namespace
+}  // namespace radreg::sim

@@ -2,7 +2,8 @@
 """Figures 3-8 of the seed paper from `radreg paper`'s paper_timeseries.csv.
 
 Usage: plot_paper.py OUT_DIR. Residual bias of radar R2 over its noise sigma against time,
-one solid curve per baseline (Jacobian at the fused position), the uncompensated level dashed.
+one solid curve per baseline (the seed's pseudo-measurements, Jacobian at the fused position), the
+dynamic estimator's curve dash-dotted in the same colour, the uncompensated level dashed.
 """
 import csv
 import pathlib
@@ -30,18 +31,22 @@ def main(out_dir):
     level = {}
     with open(out / "paper_timeseries.csv", newline="") as f:
         for row in csv.DictReader(f):
-            if row["jacobian"] != "fused" or row["rms_over_sigma"] == "":
+            if row["jacobian"] not in ("fused", "dynamic") or row["rms_over_sigma"] == "":
                 continue
-            key = (row["case"], row["component"], int(row["baseline_km"]))
+            key = (row["case"], row["component"], int(row["baseline_km"]), row["jacobian"])
             series[key][0].append(float(row["time_s"]))
             series[key][1].append(float(row["rms_over_sigma"]))
             level[(row["case"], row["component"])] = float(row["uncompensated_over_sigma"])
     for number, case, comp, title in FIGURES:
         fig, ax = plt.subplots(figsize=(7, 4.2))
-        baselines = sorted(b for (c, k, b) in series if c == case and k == comp)
-        for b in baselines:
-            t, v = series[(case, comp, b)]
-            ax.plot(t, v, label=f"L = {b} km, compensated")
+        baselines = sorted({b for (c, k, b, _) in series if c == case and k == comp})
+        for i, b in enumerate(baselines):
+            color = f"C{i}"
+            t, v = series[(case, comp, b, "fused")]
+            ax.plot(t, v, color=color, label=f"L = {b} km, pseudo")
+            if (case, comp, b, "dynamic") in series:
+                t, v = series[(case, comp, b, "dynamic")]
+                ax.plot(t, v, color=color, linestyle="-.", label=f"L = {b} km, dynamic")
         unc = level.get((case, comp), 0.0)
         ax.axhline(unc, color="k", linestyle="--", label="uncompensated")
         ax.set_xlabel("time (s)")

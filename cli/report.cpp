@@ -357,7 +357,10 @@ std::string boundText(const sim::Scenario& sc, const sim::Bounds& b) {
   std::ostringstream os;
   os << "Cramer-Rao bounds for " << sc.name << " (std of any unbiased estimate, in units of "
      << "the radar's noise sigma)\n  static: target position free at every scan ("
-     << toString(b.static_status) << "); dynamic: constant-velocity targets ("
+     << toString(b.static_status) << "); dynamic: "
+     << (sc.manoeuvres() ? "the targets' motion model with their true process noise, on their "
+                           "nominal paths (a posterior bound; "
+                         : "constant-velocity targets (")
      << toString(b.dynamic_status) << ")\n";
   for (std::size_t r = 0; r < sc.radars.size(); ++r) {
     os << "  " << sc.radars[r].id << "\n";

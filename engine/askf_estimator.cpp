@@ -77,7 +77,7 @@ void AskfEstimator::addPrior(const TargetState& t) {
 }
 
 void AskfEstimator::addObservations(const TargetState& t, const ScanRecord& s) {
-  // Linearised at s.p0 and the current biases (eq. 16), added to the joint information.
+  // Linearised at s.p0 and the current biases (eq. 19), added to the joint information.
   const int r = static_cast<int>(A_.rows()) - 1;
   for (const Report& rep : s.reports) {
     const int bo = biasOffset(rep.radar);

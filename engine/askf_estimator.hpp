@@ -102,7 +102,7 @@ class AskfEstimator final : public RegistrationEstimator {
   AskfOptions options_;
   VecX x_;  // [biases (3M); target states (6 each)]
   MatX P_;  // kCovariance: its covariance
-  MatX A_;  // kInformation: the augmented joint information [[Y, y], [y', c]] (eq. 16)
+  MatX A_;  // kInformation: the augmented joint information [[Y, y], [y', c]] (eq. 19)
   VecX start_info_;  // diffuse starting information on the biases (0 where fixed)
   std::vector<bool> fixed_;
   std::unordered_map<std::uint64_t, TargetState> targets_;

@@ -69,7 +69,7 @@ void addSchurComplement(const std::vector<RadarSite>& sites, const std::vector<T
 
 // The posterior bound of a manoeuvring target: the information filter over [x; b] run on the
 // true positions with the true process noise; its Schur complement of the final state is the
-// target's information on the biases (eqs. 14-17).
+// target's information on the biases (eqs. 17-20).
 void addPosteriorInformation(const std::vector<RadarSite>& sites, const TruthTrack& track,
                              const BiasModel& model, BiasInformation& info) {
   std::vector<TruthSample> samples = track.samples;

@@ -43,7 +43,7 @@ BiasInformation staticCrlbInformation(const std::vector<RadarSite>& sites,
 /// Fisher information on the biases when each target flies a straight line at constant
 /// velocity with unknown initial position and velocity: per target, the Schur complement of
 /// its 6 motion parameters (eq. 11). A track with process noise gives the posterior (Bayesian)
-/// bound instead: the information filter of eqs. 14-17 run at the true positions, which is the
+/// bound instead: the information filter of eqs. 17-20 run at the true positions, which is the
 /// posterior CRLB recursion for linear-Gaussian motion, evaluated on the nominal path.
 BiasInformation dynamicCrlbInformation(const std::vector<RadarSite>& sites,
                                        const std::vector<TruthTrack>& tracks,

@@ -283,7 +283,7 @@ LinearizedReport linearizeReport(const RadarSite& s, const BiasModel& model, con
   const Vec3 predicted = model.distort(polar0, b0, &l.J_y_b);
   Vec3 res = polar - predicted;
   res[kAzimuth] = wrapAngle(res[kAzimuth]);
-  // Absolute form (eq. 16): y~ = res + H_p p0 + H_b b0 = H_p p + H_b b + w.
+  // Absolute form (eq. 19): y~ = res + H_p p0 + H_b b0 = H_p p + H_b b + w.
   l.y = res + l.J_y_p * p0 + l.J_y_b * b0;
   l.W = s.sigma.cwiseAbs2().cwiseInverse().asDiagonal();
   if (extra_var > 0.0) {
@@ -350,7 +350,7 @@ struct DynamicEstimator::Target {
     return f.solve();
   }
 
-  // Predicts to scan g and adds its observations, each linearised at p0 (eq. 16): `given`
+  // Predicts to scan g and adds its observations, each linearised at p0 (eq. 19): `given`
   // if set, else the last scan's state predicted, else the fused reports.
   void addScanObservations(std::size_t g, const VecX& b, const std::vector<RadarSite>& sites,
                            const BiasModel& model, const Vec3* given) {
@@ -381,7 +381,7 @@ struct DynamicEstimator::Target {
 
   // One forward pass over the stored scans at `b`, linearised at `points` where given (NaN:
   // not given). With `smoothed`, also the fixed-interval smoothed positions given `b`
-  // (Rauch-Tung-Striebel on the state conditional on the biases, eq. 17b), NaN where the
+  // (Rauch-Tung-Striebel on the state conditional on the biases, eq. 21), NaN where the
   // state is not yet determined.
   void forward(const VecX& b, const std::vector<RadarSite>& sites, const BiasModel& model,
                const std::vector<Vec3>* points, std::vector<Vec3>* smoothed) {
@@ -469,7 +469,7 @@ std::size_t DynamicEstimator::numTargets() const { return targets_.size(); }
 BiasInformation DynamicEstimator::information() const { return total_; }
 
 void DynamicEstimator::solve() {
-  // The sum over targets in target order (eq. 17): the same bits for any schedule.
+  // The sum over targets in target order (eq. 20): the same bits for any schedule.
   total_ = BiasInformation(static_cast<int>(sites_.size()));
   for (const auto& t : targets_) mergeLocal(t->local, total_);
   BiasInformation with_prior = total_;
@@ -519,7 +519,7 @@ void DynamicEstimator::addScan(const Scan& scan) {
     touched.push_back(it->second);
   }
   // Each target's filter step is independent of the others: one task per target, each writing
-  // only its own filter (eqs. 14-17).
+  // only its own filter (eqs. 17-20).
   const VecX b = b_lin_;
   parallel_.forRange(touched.size(), 4, [&](std::size_t b0, std::size_t b1) {
     for (std::size_t k = b0; k < b1; ++k) {

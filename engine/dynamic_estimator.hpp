@@ -1,7 +1,7 @@
 // The dynamics-aware registration estimator: per target, an information filter over
 // [state; biases of the radars that see it], whose Schur complement of the state is that
 // target's information on the biases; targets are independent given the biases, so these add
-// exactly (docs/model.md, sec. 12, eqs. 13-18).
+// exactly (docs/model.md, sec. 12, eqs. 16-22).
 #pragma once
 
 #include <cstdint>
@@ -21,14 +21,14 @@ namespace radreg {
 
 /// Adds y = J_y_p p + J_y_b b + w, cov(w) = W^-1, to a joint augmented information `A` whose
 /// position block starts at row `pos_row`, bias block at `bias_row` and residual column at
-/// `res_row`: A += [H, y]' W [H, y] block by block (eq. 16).
+/// `res_row`: A += [H, y]' W [H, y] block by block (eq. 19).
 void addObservationBlocks(MatX& A, int pos_row, int bias_row, int res_row, const Mat3& J_y_p,
                           const Mat3B& J_y_b, const Mat3& W, const Vec3& y);
 /// Adds a direct position report p + w, cov(w) = W^-1, likewise.
 void addPositionBlocks(MatX& A, int pos_row, int res_row, const Mat3& W, const Vec3& position);
 
 /// One target's joint information over z = [p; v; b of radars()], augmented with the residual
-/// column: A = [[Y, y], [y', c]], so that the data's cost is [z; -1]' A [z; -1] (eq. 16). Starts
+/// column: A = [[Y, y], [y', c]], so that the data's cost is [z; -1]' A [z; -1] (eq. 19). Starts
 /// with zero information on everything (no prior on the state or the biases).
 class TargetInformation {
  public:
@@ -40,15 +40,15 @@ class TargetInformation {
   const std::vector<RadarIndex>& radars() const { return radars_; }
   /// Block index of radar `r`'s biases, added with zero information if new.
   int slot(RadarIndex r);
-  /// Moves the state to `time_s` (>= time()) under the motion model (eqs. 14-15).
+  /// Moves the state to `time_s` (>= time()) under the motion model (eqs. 17-18).
   void predictTo(double time_s, double sigma_mps2);
-  /// Adds y = J_y_p p + J_y_b b_slot + w, cov(w) = W^-1, in absolute form (eq. 16).
+  /// Adds y = J_y_p p + J_y_b b_slot + w, cov(w) = W^-1, in absolute form (eq. 19).
   void addRadarObservation(int slot, const Mat3& J_y_p, const Mat3B& J_y_b, const Mat3& W,
                            const Vec3& y);
   /// Adds a direct position report (a cooperative target's own), per-axis std `sigma_m`.
   void addPositionObservation(const Vec3& position, double sigma_m);
   /// This target's information on its radars' biases: the Schur complement of the state
-  /// (eq. 17), over a generalised inverse of the state block, so a target seen once gives
+  /// (eq. 20), over a generalised inverse of the state block, so a target seen once gives
   /// exactly the static information of that scan.
   LocalInformation marginal() const;
   /// marginal(), and with the same inverse the state given `b_local` (as conditionalState;
@@ -59,7 +59,7 @@ class TargetInformation {
   bool conditionalState(const VecX& b_local, Vec6& x) const;
   /// The state's covariance given the biases (the inverse of its information block).
   Mat6 stateCovariance() const;
-  /// The data's cost at `b_local` with the state minimised (a chi-square, eq. 18), and the
+  /// The data's cost at `b_local` with the state minimised (a chi-square, eq. 22), and the
   /// rank of the state block (the degrees of freedom used by the state).
   double conditionalCost(const VecX& b_local, int* state_rank = nullptr) const;
   /// Scalar observations added.
@@ -92,7 +92,7 @@ Vec3 fusedPosition(const std::vector<RadarSite>& sites, const BiasModel& model,
                    const TargetObservations& obs, const VecX& b);
 
 /// One radar report linearised at the target position `p0` and the radar's biases `b0`, in
-/// absolute form: y = J_y_p p + J_y_b b + w, cov(w) = W^-1 (eq. 16). `extra_var`: isotropic
+/// absolute form: y = J_y_p p + J_y_b b + w, cov(w) = W^-1 (eq. 19). `extra_var`: isotropic
 /// ENU variance beyond the sensor's (Report::extra_sigma_m squared).
 struct LinearizedReport {
   Mat3 J_y_p;
@@ -117,7 +117,7 @@ struct DynamicOptions {
   bool relinearize = true;
   double relinearize_step = 1.0;
   int max_iterations = 1;
-  /// False-alarm probability of the motion-model consistency test (eq. 18). Default 0.01.
+  /// False-alarm probability of the motion-model consistency test (eq. 22). Default 0.01.
   double consistency_alpha = 0.01;
   ObservabilityOptions observability;
   std::vector<RadarPrior> priors;  ///< Per radar, or empty: none.
@@ -126,7 +126,7 @@ struct DynamicOptions {
 };
 
 /// Goodness of fit of the motion model: the sum over targets of the data's cost at the bias
-/// estimate against chi-square(dof) (eq. 18). A process noise that is too small for how the
+/// estimate against chi-square(dof) (eq. 22). A process noise that is too small for how the
 /// targets really fly shows up here first.
 struct MotionConsistency {
   double chi2 = 0.0;

@@ -67,11 +67,11 @@ void predictInformation(MatX& A, double dt_s, double sigma_mps2) {
 
 void predictInformation(MatX& A, int o, double dt_s, double sigma_mps2) {
   assert(A.rows() == A.cols() && o >= 0 && A.rows() >= o + kStateDim);
-  // M = F^-T A F^-1 with F^-1 = [I, -dt I; 0, I] (eq. 14): a column then a row operation, O(n).
+  // M = F^-T A F^-1 with F^-1 = [I, -dt I; 0, I] (eq. 17): a column then a row operation, O(n).
   for (int i = 0; i < 3; ++i) A.col(o + kVel + i) -= dt_s * A.col(o + kPos + i);
   for (int i = 0; i < 3; ++i) A.row(o + kVel + i) -= dt_s * A.row(o + kPos + i);
   if (!(sigma_mps2 > 0.0) || dt_s == 0.0) return;
-  // Y' = M - M G (G' M G + Q^-1)^-1 G' M (eq. 15): the information form of F P F' + G Q G'
+  // Y' = M - M G (G' M G + Q^-1)^-1 G' M (eq. 18): the information form of F P F' + G Q G'
   // that needs no inverse of M, so a state with no information yet stays at zero.
   const Eigen::Matrix<double, kStateDim, 2> G = processNoiseInput(dt_s);
   const MatX MG = A.middleCols<kStateDim>(o) * G;  // n x 2

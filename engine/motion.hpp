@@ -1,6 +1,6 @@
 // Target motion for the dynamics-aware estimators: constant velocity with white horizontal
 // acceleration, and the information-form prediction of a joint [position; velocity; biases]
-// information (docs/model.md, sec. 12, eqs. 13-15).
+// information (docs/model.md, sec. 12, eqs. 16-18).
 #pragma once
 
 #include <cstdint>
@@ -24,7 +24,7 @@ struct NoiseWindow {
 };
 
 /// Horizontal white acceleration std of one target, m/s^2 per axis (East, North), constant over
-/// each interval between two reports (discrete white-noise acceleration, eq. 13). Vertical
+/// each interval between two reports (discrete white-noise acceleration, eq. 16). Vertical
 /// motion stays constant-velocity.
 struct ProcessNoiseProfile {
   double base_mps2 = 0.0;
@@ -49,8 +49,8 @@ struct ProcessNoiseOptions {
 
 /// Predicts, in place, an information matrix over [p; v; rest] (the leading 6 components are
 /// the state, any further ones static parameters, such as biases or the augmented residual
-/// column of eq. 16) forward by `dt_s` under constant velocity with horizontal white
-/// acceleration of std `sigma_mps2` (eqs. 14-15). `A` may be singular (zero information on the
+/// column of eq. 19) forward by `dt_s` under constant velocity with horizontal white
+/// acceleration of std `sigma_mps2` (eqs. 17-18). `A` may be singular (zero information on the
 /// state at the start is exact): the form used never inverts it.
 void predictInformation(MatX& A, double dt_s, double sigma_mps2);
 /// As above for the 6 state components at `offset` of a larger joint information (the
@@ -61,7 +61,7 @@ void predictInformation(MatX& A, int offset, double dt_s, double sigma_mps2);
 /// P <- F P F' + G sigma^2 G' on the 6 state components at `offset` of a larger covariance.
 void predictCovariance(MatX& P, int offset, double dt_s, double sigma_mps2);
 
-/// The noise input of eq. 13: d(state)/d(horizontal acceleration), 6x2.
+/// The noise input of eq. 16: d(state)/d(horizontal acceleration), 6x2.
 Eigen::Matrix<double, kStateDim, 2> processNoiseInput(double dt_s);
 
 }  // namespace radreg

@@ -142,7 +142,7 @@ struct ConsistencySummary {
   graph::ConsistencyReport run0;     ///< The tests of run 0.
 };
 
-/// The dynamic estimator's motion-model test (eq. 18), over runs.
+/// The dynamic estimator's motion-model test (eq. 22), over runs.
 struct MotionConsistencySummary {
   bool enabled = false;
   double alpha = 0.0;

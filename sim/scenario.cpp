@@ -125,7 +125,7 @@ void TargetSpec::nominalState(double t_s, Vec3& p, Vec3& v) const {
     p += v * (until - now);
     now = until;
   };
-  // eq. 19: a horizontal turn at rate w turns the course angle; the position is the integral
+  // eq. 23: a horizontal turn at rate w turns the course angle; the position is the integral
   // of the rotating velocity, in closed form.
   auto turn = [&](double until, double w) {
     if (until <= now) return;
@@ -168,7 +168,7 @@ TargetPath::TargetPath(const TargetSpec& spec) : spec_(&spec) {}
 TargetPath::TargetPath(const TargetSpec& spec, double period_s, double duration_s,
                        std::mt19937_64& rng)
     : spec_(&spec), period_s_(period_s) {
-  // eq. 13: the acceleration is constant over each period, independent between periods.
+  // eq. 16: the acceleration is constant over each period, independent between periods.
   std::normal_distribution<double> normal(0.0, spec.random_acceleration_mps2);
   const int n = static_cast<int>(std::ceil(duration_s / period_s)) + 2;
   Vec3 dp = Vec3::Zero(), dv = Vec3::Zero();

@@ -69,7 +69,7 @@ struct TargetSpec {
   double reference_sigma_m = 0.0;  ///< > 0: a cooperative target reporting its own position.
   std::vector<Turn> turns;         ///< Sorted, not overlapping.
   /// Horizontal random acceleration std, m/s^2 per axis, drawn afresh for every scenario period
-  /// (discrete white-noise acceleration, docs/model.md eq. 13), different in every run. 0: none.
+  /// (discrete white-noise acceleration, docs/model.md eq. 16), different in every run. 0: none.
   double random_acceleration_mps2 = 0.0;
 
   /// The nominal path (turns, no random acceleration) at t_s >= 0.

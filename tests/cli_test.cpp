@@ -99,6 +99,30 @@ TEST(Cli, MeasuredJacobianIsSelectable) {
   EXPECT_EQ(nlohmann::json::parse(r.out)["jacobian"], "measured");
 }
 
+TEST(Cli, DynamicAndAskfEstimators) {
+  const std::string base = "run " + paper("paper-4.2-L1km-manoeuvring.yaml") + " --runs 4 --json";
+  for (const char* e : {"dynamic", "askf"}) {
+    const Result r = runTool(base + " --association truth --estimator " + e, false);
+    ASSERT_EQ(r.status, 0) << e;
+    const auto j = nlohmann::json::parse(r.out);
+    EXPECT_EQ(j["estimator"], e);
+    EXPECT_NE(j["process_noise"].get<std::string>().find("matched"), std::string::npos);
+    EXPECT_EQ(j.contains("motion_consistency"), std::string(e) == "dynamic");
+  }
+  const Result q = runTool(base + " --association truth --estimator dynamic --process-noise 0.5",
+                           false);
+  ASSERT_EQ(q.status, 0);
+  EXPECT_NE(nlohmann::json::parse(q.out)["process_noise"].get<std::string>().find("0.5 m/s^2"),
+            std::string::npos);
+  // Track reports from the association front end are correlated in time: refused, with why.
+  const Result a = runTool(base + " --estimator dynamic");
+  EXPECT_EQ(a.status, 2);
+  EXPECT_NE(a.out.find("--association truth"), std::string::npos) << a.out;
+  const Result n = runTool(base + " --association truth --estimator dynamic --process-noise -1");
+  EXPECT_EQ(n.status, 2);
+  EXPECT_NE(n.out.find("process_noise"), std::string::npos) << n.out;
+}
+
 TEST(Cli, AssociationReportAndModes) {
   const std::string base = "run " + paper("association-small.yaml") + " --runs 2 --json --quiet";
   const Result r = runTool(base, false);

@@ -99,7 +99,7 @@ TEST(TargetInformation, ProcessNoiseBoundLiesBetweenTheStaticAndTheStraightLineB
   std::vector<TruthTrack> tracks = sc.truthTracks();
   const BiasInformation st = staticCrlbInformation(sites, tracks, *kModel);
   const BiasInformation line = dynamicCrlbInformation(sites, tracks, *kModel);
-  // A vanishing process noise runs the filter path (eqs. 14-17) and must give the batch
+  // A vanishing process noise runs the filter path (eqs. 17-20) and must give the batch
   // straight-line bound (eq. 11).
   for (TruthTrack& t : tracks) t.process_noise.base_mps2 = 1e-7;
   const BiasInformation tiny = dynamicCrlbInformation(sites, tracks, *kModel);

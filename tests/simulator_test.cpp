@@ -101,7 +101,7 @@ TEST(TargetPath, TurnKeepsSpeedAndTurnsTheCourse) {
 }
 
 TEST(TargetPath, RandomAccelerationsHaveTheModelsSpread) {
-  // Discrete white-noise acceleration (eq. 13): after n periods of length T the East offset
+  // Discrete white-noise acceleration (eq. 16): after n periods of length T the East offset
   // has variance sigma^2 T^4 sum_k (n - k - 1/2)^2 = sigma^2 T^4 (n^3 / 3 - n / 12). 2000
   // paths: the sample variance is within 3 standard errors (sqrt(2 / 2000) = 3.2 %) of it.
   TargetSpec t;

@@ -104,8 +104,11 @@ int main(int argc, char** argv) {
       lxa.push_back(std::log(T));
       la.push_back(std::log(ta));
     }
-    std::printf("%6d %14.2f %10.0f %14.2f %10.0f %9.1fx\n", T, 1e3 * td, replays, 1e3 * ta,
-                rebuilds, ta / td);
+    if (T <= askf_max)
+      std::printf("%6d %14.2f %10.0f %14.2f %10.0f %9.1fx\n", T, 1e3 * td, replays, 1e3 * ta,
+                  rebuilds, ta / td);
+    else
+      std::printf("%6d %14.2f %10.0f %14s %10s %10s\n", T, 1e3 * td, replays, "-", "-", "-");
   }
   std::printf("\nlog-log slope of time per run against T: dynamic %.2f (T %d..%d), askf %.2f "
               "(T %d..%d)\n",

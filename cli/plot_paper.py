@@ -48,15 +48,17 @@ def main(out_dir):
                 t, v = series[(case, comp, b, "dynamic")]
                 ax.plot(t, v, color=color, linestyle="-.", label=f"L = {b} km, dynamic")
         unc = level.get((case, comp), 0.0)
-        ax.axhline(unc, color="k", linestyle="--", label="uncompensated")
+        if unc > 0.0:  # an unbiased component (Sec. 4.3) has no uncompensated level to show
+            ax.axhline(unc, color="k", linestyle="--", label="uncompensated")
         ax.set_xlabel("time (s)")
         ax.set_ylabel("RMS residual bias / sensor sigma")
         ax.set_title(f"Fig. {number}. {title}, radar R2")
-        # Azimuth residuals stay below the uncompensated level; range and elevation on short
-        # baselines reach ~2 sigma (the static bound), so their axis goes to 2.5.
-        ax.set_ylim(0, 1.2 if comp == "azimuth" else 2.5)
+        # Logarithmic: the seed's method ends near 2 sigma on short baselines, the dynamic
+        # estimator near 0.07; both must be readable on one axis.
+        ax.set_yscale("log")
+        ax.set_ylim(0.02, 20.0)
         ax.grid(True, alpha=0.3)
-        ax.legend(fontsize=8, ncol=2, loc="best", framealpha=0.9)
+        ax.legend(fontsize=7, ncol=2, loc="upper right", framealpha=0.9)
         fig.tight_layout()
         fig.savefig(out / f"fig{number}_{case}_{comp}.png", dpi=110)
         plt.close(fig)

@@ -46,8 +46,9 @@ sim::Scenario benchScenario(const sim::Scenario& paper, int T) {
   return sc;
 }
 
-template <class Make>
-double secondsPerRun(const std::vector<Scan>& scans, Make make, int reps, double* extra) {
+template <class Make, class Count>
+double secondsPerRun(const std::vector<Scan>& scans, Make make, Count count, int reps,
+                     double* extra) {
   std::vector<double> t;
   for (int r = 0; r < reps; ++r) {
     const auto t0 = std::chrono::steady_clock::now();
@@ -56,7 +57,7 @@ double secondsPerRun(const std::vector<Scan>& scans, Make make, int reps, double
     const BiasEstimate e = est->estimate();
     t.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
     if (e.status == SolveStatus::kNoData) std::printf("no estimate\n");
-    if (extra) *extra = static_cast<double>(est->redone());
+    *extra = static_cast<double>(count(*est));
   }
   return bench::median(t);
 }
@@ -80,10 +81,12 @@ int main(int argc, char** argv) {
   }
   const sim::Scenario paper = sim::loadScenario(RADREG_BENCH_SCENARIO);
   auto model = std::make_shared<const AdditivePolarBias>();
-  std::printf("dynamic estimator vs augmented-state Kalman filter, 2 radars (5 km), 150 scans,\n"
-              "one thread, median of %d runs each\n\n", reps);
-  std::printf("%6s %14s %10s %14s %10s %10s\n", "T", "dynamic ms", "replays", "askf ms",
-              "rebuilds", "ratio");
+  std::printf(
+      "dynamic estimator vs augmented-state Kalman filter, 2 radars (5 km), 150 scans,\n"
+      "one thread, median of %d runs each\n\n",
+      reps);
+  std::printf("%6s %14s %10s %14s %10s %10s\n", "T", "dynamic ms", "replays", "askf ms", "rebuilds",
+              "ratio");
   std::vector<double> lx, ld, la, lxa;
   for (int T : Ts) {
     const sim::Scenario sc = benchScenario(paper, T);
@@ -91,13 +94,13 @@ int main(int argc, char** argv) {
     const std::vector<Scan> scans = sim::simulateRun(sc, *model, rng).scans;
     double replays = 0.0, rebuilds = 0.0;
     const double td = secondsPerRun(
-        scans, [&] { return std::make_unique<DynamicEstimator>(sc.sites(), model); }, reps,
-        &replays);
+        scans, [&] { return std::make_unique<DynamicEstimator>(sc.sites(), model); },
+        [](const DynamicEstimator& e) { return e.replays(); }, reps, &replays);
     double ta = std::nan("");
     if (T <= askf_max)
       ta = secondsPerRun(
-          scans, [&] { return std::make_unique<AskfEstimator>(sc.sites(), model); }, reps,
-          &rebuilds);
+          scans, [&] { return std::make_unique<AskfEstimator>(sc.sites(), model); },
+          [](const AskfEstimator& e) { return e.rebuilds(); }, reps, &rebuilds);
     lx.push_back(std::log(T));
     ld.push_back(std::log(td));
     if (T <= askf_max) {
@@ -110,9 +113,10 @@ int main(int argc, char** argv) {
     else
       std::printf("%6d %14.2f %10.0f %14s %10s %10s\n", T, 1e3 * td, replays, "-", "-", "-");
   }
-  std::printf("\nlog-log slope of time per run against T: dynamic %.2f (T %d..%d), askf %.2f "
-              "(T %d..%d)\n",
-              bench::slope(lx, ld), Ts.front(), Ts.back(), bench::slope(lxa, la), Ts.front(),
-              std::min(Ts.back(), askf_max));
+  std::printf(
+      "\nlog-log slope of time per run against T: dynamic %.2f (T %d..%d), askf %.2f "
+      "(T %d..%d)\n",
+      bench::slope(lx, ld), Ts.front(), Ts.back(), bench::slope(lxa, la), Ts.front(),
+      std::min(Ts.back(), askf_max));
   return 0;
 }

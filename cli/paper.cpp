@@ -70,9 +70,9 @@ std::string runPaper(const PaperOptions& o, const sim::ProgressFn& progress) {
         for (int m = 0; m < 3; ++m) {
           const int col = kBiasDim + k;  // radar R2
           for (int s = 0; s < res[m].rms_over_sigma_series.rows(); ++s)
-            series << c << "," << L << "," << kNames[m] << ","
-                   << biasComponentName(k) << "," << res[m].scan_times_s[s] << ","
-                   << num(res[m].rms_over_sigma_series(s, col)) << "," << unc << "\n";
+            series << c << "," << L << "," << kNames[m] << "," << biasComponentName(k) << ","
+                   << res[m].scan_times_s[s] << "," << num(res[m].rms_over_sigma_series(s, col))
+                   << "," << unc << "\n";
         }
         const auto& cf = r2f.components[k];
         table << c << "," << L << "," << biasComponentName(k) << "," << unc << ","
@@ -87,8 +87,7 @@ std::string runPaper(const PaperOptions& o, const sim::ProgressFn& progress) {
              << r2m.components[k].rms_over_sigma << std::setw(13) << cf.crlb_over_sigma
              << std::setw(10) << r2d.components[k].rms_over_sigma << std::setw(14)
              << cf.crlb_dynamic_over_sigma << std::setw(10) << std::setprecision(2)
-             << res[0].nees_mean << " / " << res[1].nees_mean << " / " << res[2].nees_mean
-             << "\n";
+             << res[0].nees_mean << " / " << res[1].nees_mean << " / " << res[2].nees_mean << "\n";
       }
     }
   }

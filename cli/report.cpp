@@ -309,9 +309,9 @@ std::string runText(const sim::Scenario& sc, const sim::MonteCarloSummary& s) {
   }
   if (s.motion.enabled) {
     const auto& m = s.motion;
-    os << "Motion model (targets' reports against the fitted tracks, chi-square test at "
-       << m.alpha << "): rejected in " << fmt(100.0 * m.flagged_rate, 1)
-       << "% of runs, mean chi2/dof " << fmt(m.mean_chi2_over_dof, 3)
+    os << "Motion model (targets' reports against the fitted tracks, chi-square test at " << m.alpha
+       << "): rejected in " << fmt(100.0 * m.flagged_rate, 1) << "% of runs, mean chi2/dof "
+       << fmt(m.mean_chi2_over_dof, 3)
        << (m.flagged_rate > 2.0 * m.alpha + 0.05
                ? ": the assumed process noise is too small for how the targets fly.\n"
                : ".\n");

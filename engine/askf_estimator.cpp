@@ -122,8 +122,7 @@ void AskfEstimator::rebuild() {
       if (g > 0)
         predictInformation(A_, t.offset, s.time_s - t.scans[g - 1].time_s,
                            t.profile.over(t.scans[g - 1].time_s, s.time_s));
-      if (straight)
-        s.p0 = line.segment<3>(kPos) + line.segment<3>(kVel) * (s.time_s - t.time_s);
+      if (straight) s.p0 = line.segment<3>(kPos) + line.segment<3>(kVel) * (s.time_s - t.time_s);
       addObservations(t, s);
     }
   }
@@ -167,14 +166,7 @@ void AskfEstimator::addTarget(const TargetObservations& obs, TargetState& t, dou
 }
 
 void AskfEstimator::addScan(const Scan& scan) {
-  if (!std::isfinite(scan.time_s)) throw InputError("scan.time_s", "must be finite");
-  if (scan.time_s < last_time_) {
-    std::ostringstream os;
-    os << "scans must come in time order (the motion model runs forward): " << scan.time_s
-       << " s after " << last_time_ << " s";
-    throw InputError("scan.time_s", os.str());
-  }
-  last_time_ = scan.time_s;
+  checkScanTime(scan.time_s, last_time_);
   const bool info = options_.form == AskfForm::kInformation;
   for (const TargetObservations& obs : groupByTarget(scan, sites_.size(), intake_)) {
     auto [it, fresh] = targets_.try_emplace(obs.target);
@@ -256,20 +248,19 @@ void AskfEstimator::updateCovariance(const TargetObservations& obs, const Target
   MatX S = R;
   for (int i = 0; i < k; ++i) {
     const int bo = biasOffset(obs.reports[static_cast<std::size_t>(i)]->radar);
-    S.middleRows<3>(3 * i) += Jp[i] * PHt.middleRows<3>(t.offset + kPos) +
-                              Jb[i] * PHt.middleRows<kBiasDim>(bo);
+    S.middleRows<3>(3 * i) +=
+        Jp[i] * PHt.middleRows<3>(t.offset + kPos) + Jb[i] * PHt.middleRows<kBiasDim>(bo);
   }
   if (obs.reference) S.middleRows<3>(3 * k) += PHt.middleRows<3>(t.offset + kPos);
   S = 0.5 * (S + S.transpose()).eval();
   const Eigen::LLT<MatX> llt(S);
-  if (llt.info() != Eigen::Success) return;  // cannot happen with R > 0; keep the state
+  if (llt.info() != Eigen::Success) return;    // cannot happen with R > 0; keep the state
   const MatX Kt = llt.solve(PHt.transpose());  // K' (m x n)
   x_.noalias() += Kt.transpose() * nu;
   P_.noalias() -= PHt * Kt;
   P_ = 0.5 * (P_ + P_.transpose()).eval();
   measurements_ += k;
 }
-
 
 BiasInformation AskfEstimator::information() const {
   const int nb = kBiasDim * static_cast<int>(sites_.size());

@@ -31,7 +31,7 @@ enum class AskfForm {
 
 struct AskfOptions {
   AskfForm form = AskfForm::kInformation;  ///< Default: the information form.
-  ProcessNoiseOptions process_noise;  ///< Default: straight lines at constant speed.
+  ProcessNoiseOptions process_noise;       ///< Default: straight lines at constant speed.
   /// A new target's state starts at its fused reports with these stds (diffuse, so that the
   /// filter approaches the zero-information start of the dynamic estimator). Defaults 10 km
   /// and 500 m/s.
@@ -71,7 +71,6 @@ class AskfEstimator final : public RegistrationEstimator {
 
   /// Joint rebuilds done by re-linearisation.
   std::int64_t rebuilds() const { return rebuilds_; }
-  std::int64_t redone() const { return rebuilds_; }
   /// Size of the augmented state: 3 per radar and 6 per target seen so far.
   int stateDim() const { return static_cast<int>(x_.size()); }
   /// The joint estimate [biases; target states] after the last scan.
@@ -88,7 +87,7 @@ class AskfEstimator final : public RegistrationEstimator {
     int offset = 0;
     double time_s = 0.0;
     ProcessNoiseProfile profile;
-    Vec6 x0 = Vec6::Zero();  // the diffuse prior's mean
+    Vec6 x0 = Vec6::Zero();         // the diffuse prior's mean
     std::vector<ScanRecord> scans;  // kInformation only
   };
   void addPrior(const TargetState& t);
@@ -100,9 +99,9 @@ class AskfEstimator final : public RegistrationEstimator {
   std::vector<RadarSite> sites_;
   std::shared_ptr<const BiasModel> model_;
   AskfOptions options_;
-  VecX x_;  // [biases (3M); target states (6 each)]
-  MatX P_;  // kCovariance: its covariance
-  MatX A_;  // kInformation: the augmented joint information [[Y, y], [y', c]] (eq. 19)
+  VecX x_;           // [biases (3M); target states (6 each)]
+  MatX P_;           // kCovariance: its covariance
+  MatX A_;           // kInformation: the augmented joint information [[Y, y], [y', c]] (eq. 19)
   VecX start_info_;  // diffuse starting information on the biases (0 where fixed)
   std::vector<bool> fixed_;
   std::unordered_map<std::uint64_t, TargetState> targets_;

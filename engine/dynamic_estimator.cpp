@@ -93,8 +93,8 @@ Mat6 stateBlockInverse(const Mat6& Y, int* rank) {
     const Eigen::LLT<Mat6> llt(B);
     if (llt.info() == Eigen::Success) {
       const Mat6 Binv = llt.solve(Mat6::Identity());
-      const double cond = B.cwiseAbs().colwise().sum().maxCoeff() *
-                          Binv.cwiseAbs().colwise().sum().maxCoeff();
+      const double cond =
+          B.cwiseAbs().colwise().sum().maxCoeff() * Binv.cwiseAbs().colwise().sum().maxCoeff();
       if (cond < 1e10) {
         if (rank) *rank = kStateDim;
         return s.asDiagonal() * Binv * s.asDiagonal();
@@ -122,8 +122,7 @@ LocalInformation TargetInformation::marginal() const {
   return marginal(VecX::Zero(kBiasDim * static_cast<int>(radars_.size())), x, determined);
 }
 
-LocalInformation TargetInformation::marginal(const VecX& b_local, Vec6& x,
-                                             bool& determined) const {
+LocalInformation TargetInformation::marginal(const VecX& b_local, Vec6& x, bool& determined) const {
   const int nb = kBiasDim * static_cast<int>(radars_.size());
   const int r = residualRow();
   const Mat6 Yxx = A_.topLeftCorner<kStateDim, kStateDim>();
@@ -149,8 +148,8 @@ bool TargetInformation::conditionalState(const VecX& b_local, Vec6& x) const {
   const Mat6 inv = stateBlockInverse(A_.topLeftCorner<kStateDim, kStateDim>(), &rank);
   if (rank < kStateDim) return false;
   const int nb = kBiasDim * static_cast<int>(radars_.size());
-  x = inv * (A_.block<kStateDim, 1>(0, residualRow()) -
-             A_.block(0, kStateDim, kStateDim, nb) * b_local);
+  x = inv *
+      (A_.block<kStateDim, 1>(0, residualRow()) - A_.block(0, kStateDim, kStateDim, nb) * b_local);
   return true;
 }
 
@@ -251,9 +250,9 @@ std::vector<TargetObservations> groupByTarget(const Scan& scan, std::size_t num_
   std::vector<const ReferenceReport*> refs;
   for (const ReferenceReport& r : scan.references)
     if (r.position.allFinite() && r.sigma_m > 0.0) refs.push_back(&r);
-  std::stable_sort(refs.begin(), refs.end(), [](const ReferenceReport* a, const ReferenceReport* b) {
-    return a->target < b->target;
-  });
+  std::stable_sort(
+      refs.begin(), refs.end(),
+      [](const ReferenceReport* a, const ReferenceReport* b) { return a->target < b->target; });
   std::vector<TargetObservations> out;
   constexpr std::uint64_t kEnd = std::numeric_limits<std::uint64_t>::max();
   std::size_t i = 0, j = 0;
@@ -295,13 +294,25 @@ LinearizedReport linearizeReport(const RadarSite& s, const BiasModel& model, con
   return l;
 }
 
+void checkScanTime(double time_s, double& last_time_s) {
+  if (!std::isfinite(time_s)) throw InputError("scan.time_s", "must be finite");
+  if (time_s < last_time_s) {
+    std::ostringstream os;
+    os << "scans must come in time order (the motion model runs forward): " << time_s << " s after "
+       << last_time_s << " s";
+    throw InputError("scan.time_s", os.str());
+  }
+  last_time_s = time_s;
+}
+
 Vec3 fusedPosition(const std::vector<RadarSite>& sites, const BiasModel& model,
                    const TargetObservations& obs, const VecX& b) {
   PositionFusion f;
   for (const Report* r : obs.reports)
     f.addRadar(sites[static_cast<std::size_t>(r->radar)], model, r->polar,
                b.segment<kBiasDim>(biasOffset(r->radar)), r->extra_sigma_m * r->extra_sigma_m);
-  if (obs.reference) f.addPosition(obs.reference->position, obs.reference->sigma_m * obs.reference->sigma_m);
+  if (obs.reference)
+    f.addPosition(obs.reference->position, obs.reference->sigma_m * obs.reference->sigma_m);
   return f.solve();
 }
 
@@ -309,15 +320,15 @@ struct DynamicEstimator::Target {
   std::uint64_t label = 0;
   ProcessNoiseProfile profile;
   std::vector<Entry> entries;
-  std::vector<double> times;             // per scan of this target
-  std::vector<std::uint32_t> starts;     // first entry of each scan; one past the end at back
+  std::vector<double> times;          // per scan of this target
+  std::vector<std::uint32_t> starts;  // first entry of each scan; one past the end at back
   TargetInformation info;
-  LocalInformation local;                // info.marginal(), refreshed after every change
-  std::vector<RadarIndex> lin_radars;    // biases at the last (re)linearisation
+  LocalInformation local;              // info.marginal(), refreshed after every change
+  std::vector<RadarIndex> lin_radars;  // biases at the last (re)linearisation
   VecX lin_b;
-  Vec6 state = Vec6::Zero();             // the state at info.time() given the biases then
+  Vec6 state = Vec6::Zero();  // the state at info.time() given the biases then
   bool has_state = false;
-  std::vector<Vec3> smooth;              // with process noise: last smoothed positions
+  std::vector<Vec3> smooth;  // with process noise: last smoothed positions
 
   void refresh(const VecX& b) { local = info.marginal(localBias(b), state, has_state); }
 
@@ -481,14 +492,7 @@ void DynamicEstimator::solve() {
 }
 
 void DynamicEstimator::addScan(const Scan& scan) {
-  if (!std::isfinite(scan.time_s)) throw InputError("scan.time_s", "must be finite");
-  if (scan.time_s < last_time_) {
-    std::ostringstream os;
-    os << "scans must come in time order (the motion model runs forward): " << scan.time_s
-       << " s after " << last_time_ << " s";
-    throw InputError("scan.time_s", os.str());
-  }
-  last_time_ = scan.time_s;
+  checkScanTime(scan.time_s, last_time_);
   // Intake: every report is used or counted as rejected with its reason. Each target's
   // observations become one new scan of that target.
   const std::vector<TargetObservations> groups = groupByTarget(scan, sites_.size(), intake_);

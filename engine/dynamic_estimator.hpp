@@ -86,6 +86,10 @@ struct TargetObservations {
 std::vector<TargetObservations> groupByTarget(const Scan& scan, std::size_t num_radars,
                                               IntakeCounts& intake);
 
+/// The motion models run forward: throws InputError ("scan.time_s") for a non-finite time or
+/// one before `last_time_s`, else moves `last_time_s` to it.
+void checkScanTime(double time_s, double& last_time_s);
+
 /// The information-weighted fusion of a target's reports corrected by the network biases `b`
 /// (and its own position report): where a target with no state yet is linearised.
 Vec3 fusedPosition(const std::vector<RadarSite>& sites, const BiasModel& model,
@@ -157,7 +161,6 @@ class DynamicEstimator final : public RegistrationEstimator {
   const VecX& linearizationPoint() const { return b_lin_; }
   /// Filter replays done by re-linearisation, summed over targets.
   std::int64_t replays() const { return replays_; }
-  std::int64_t redone() const { return replays_; }
 
  private:
   struct Target;
@@ -168,8 +171,8 @@ class DynamicEstimator final : public RegistrationEstimator {
   const Parallel& parallel_;
   std::vector<std::unique_ptr<Target>> targets_;
   std::unordered_map<std::uint64_t, std::size_t> index_;
-  VecX noise_;            // sensor sigma per bias component
-  VecX prior_;            // prior information diagonal
+  VecX noise_;  // sensor sigma per bias component
+  VecX prior_;  // prior information diagonal
   std::vector<bool> fixed_;
   BiasInformation total_;
   BiasEstimate estimate_;

@@ -38,9 +38,9 @@ struct RunResult {
   IntakeCounts intake;
   graph::ConsistencyReport consistency;
   std::optional<MotionConsistency> motion;  // dynamic estimator only
-  std::optional<Bounds> run_bounds;          // on this run's paths (random accelerations)
-  std::vector<EdgeReport> edges;  // run 0 only
-  std::vector<int> component_of;  // run 0 only
+  std::optional<Bounds> run_bounds;         // on this run's paths (random accelerations)
+  std::vector<EdgeReport> edges;            // run 0 only
+  std::vector<int> component_of;            // run 0 only
   int components = 0;
   // Association pipeline only.
   std::vector<association::PairScore> pairs;
@@ -354,10 +354,12 @@ RunResult runOnce(const Scenario& scenario, const MonteCarloOptions& options,
   }
   finishRun(est, sites, truth, out);
   if (monitor) out.consistency = monitor->check(*net);
-  if (const auto* dyn = dynamic_cast<const DynamicEstimator*>(&est)) out.motion = dyn->consistency();
+  if (const auto* dyn = dynamic_cast<const DynamicEstimator*>(&est))
+    out.motion = dyn->consistency();
   // Random accelerations make every run's geometry its own: the bound an efficient estimator
   // reaches over the runs is the mean of the runs' own bounds (as variances).
-  if (randomPaths(scenario)) out.run_bounds = computeBounds(scenario, scenario.truthTracks(data.paths), *model);
+  if (randomPaths(scenario))
+    out.run_bounds = computeBounds(scenario, scenario.truthTracks(data.paths), *model);
   // Position error of raw and compensated reports against truth, per radar.
   out.raw_sq = VecX::Zero(m);
   out.comp_sq = VecX::Zero(m);
@@ -567,9 +569,9 @@ MonteCarloSummary runMonteCarlo(const Scenario& scenario, const MonteCarloOption
     mc.alpha = r.motion->alpha;
     mc.flagged_rate += r.motion->flagged ? 1.0 : 0.0;
     mc.mean_chi2_over_dof += r.motion->dof > 0.0 ? r.motion->chi2 / r.motion->dof : 0.0;
-    mc.targets_flagged_rate += r.motion->targets > 0 ? static_cast<double>(r.motion->targets_flagged) /
-                                                           r.motion->targets
-                                                     : 0.0;
+    mc.targets_flagged_rate +=
+        r.motion->targets > 0 ? static_cast<double>(r.motion->targets_flagged) / r.motion->targets
+                              : 0.0;
   }
   if (sum.motion.enabled) {
     sum.motion.flagged_rate /= options.runs;

@@ -9,8 +9,8 @@
 #include <vector>
 
 #include "radreg/association/front_end.hpp"
-#include "radreg/engine/bias_model.hpp"
 #include "radreg/engine/askf_estimator.hpp"
+#include "radreg/engine/bias_model.hpp"
 #include "radreg/engine/dynamic_estimator.hpp"
 #include "radreg/engine/estimator.hpp"
 #include "radreg/engine/pairwise_estimator.hpp"
@@ -146,8 +146,8 @@ struct ConsistencySummary {
 struct MotionConsistencySummary {
   bool enabled = false;
   double alpha = 0.0;
-  double flagged_rate = 0.0;       ///< Runs whose test rejects the motion model.
-  double mean_chi2_over_dof = 0.0;  ///< Mean over runs of chi2 / dof (1 when the model fits).
+  double flagged_rate = 0.0;          ///< Runs whose test rejects the motion model.
+  double mean_chi2_over_dof = 0.0;    ///< Mean over runs of chi2 / dof (1 when the model fits).
   double targets_flagged_rate = 0.0;  ///< Share of (run, target) failing alone.
   MotionConsistency run0;
 };

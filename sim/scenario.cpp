@@ -132,7 +132,7 @@ void TargetSpec::nominalState(double t_s, Vec3& p, Vec3& v) const {
     const double tau = until - now;
     const double s = std::hypot(v[kEast], v[kNorth]);
     const double a0 = std::atan2(v[kNorth], v[kEast]);  // math angle from East
-    const double a1 = a0 - w * tau;                      // clockwise = course increases
+    const double a1 = a0 - w * tau;                     // clockwise = course increases
     if (std::abs(w * tau) < 1e-12 || s == 0.0) {
       p += v * tau;
     } else {
@@ -158,7 +158,8 @@ ProcessNoiseProfile TargetSpec::processNoise() const {
   for (const Turn& tr : turns) {
     Vec3 p, v;
     nominalState(tr.from_s, p, v);
-    out.windows.push_back({tr.from_s, tr.to_s, std::abs(tr.rate) * std::hypot(v[kEast], v[kNorth])});
+    out.windows.push_back(
+        {tr.from_s, tr.to_s, std::abs(tr.rate) * std::hypot(v[kEast], v[kNorth])});
   }
   return out;
 }

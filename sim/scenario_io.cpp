@@ -290,7 +290,8 @@ Scenario parseScenario(const std::string& text, const std::string& source) {
         Turn tr;
         tr.from_s = rd.number(rd.required(turns[j], tf, "from_s"), tf + ".from_s");
         tr.to_s = rd.number(rd.required(turns[j], tf, "to_s"), tf + ".to_s");
-        tr.rate = rd.number(rd.required(turns[j], tf, "rate_deg_s"), tf + ".rate_deg_s") * kDegToRad;
+        tr.rate =
+            rd.number(rd.required(turns[j], tf, "rate_deg_s"), tf + ".rate_deg_s") * kDegToRad;
         spec.turns.push_back(tr);
       }
     }

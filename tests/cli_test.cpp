@@ -109,8 +109,8 @@ TEST(Cli, DynamicAndAskfEstimators) {
     EXPECT_NE(j["process_noise"].get<std::string>().find("matched"), std::string::npos);
     EXPECT_EQ(j.contains("motion_consistency"), std::string(e) == "dynamic");
   }
-  const Result q = runTool(base + " --association truth --estimator dynamic --process-noise 0.5",
-                           false);
+  const Result q =
+      runTool(base + " --association truth --estimator dynamic --process-noise 0.5", false);
   ASSERT_EQ(q.status, 0);
   EXPECT_NE(nlohmann::json::parse(q.out)["process_noise"].get<std::string>().find("0.5 m/s^2"),
             std::string::npos);

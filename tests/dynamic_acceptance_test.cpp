@@ -23,7 +23,9 @@ MonteCarloSummary run(const char* file, EstimatorKind kind, double scale = 1.0) 
 }
 
 // A binomial rate's upper limit: alpha plus 3 standard errors over `runs`.
-double rateLimit(double alpha, int runs) { return alpha + 3.0 * std::sqrt(alpha * (1 - alpha) / runs); }
+double rateLimit(double alpha, int runs) {
+  return alpha + 3.0 * std::sqrt(alpha * (1 - alpha) / runs);
+}
 
 class DynamicPaper : public ::testing::TestWithParam<const char*> {};
 
@@ -95,8 +97,7 @@ TEST(DynamicAcceptance, ManoeuvringTargetsWithMatchedProcessNoise) {
 TEST(DynamicAcceptance, TooSmallProcessNoiseFailsAndIsFlagged) {
   // Ten times too quiet a model: the filters trust straight lines the targets do not fly.
   // The estimate is inconsistent, and the motion-model test says so in (nearly) every run.
-  const MonteCarloSummary d =
-      run("paper-4.2-L1km-manoeuvring.yaml", EstimatorKind::kDynamic, 0.1);
+  const MonteCarloSummary d = run("paper-4.2-L1km-manoeuvring.yaml", EstimatorKind::kDynamic, 0.1);
   EXPECT_GT(d.nees_mean, d.nees_interval95.hi) << d.briefReport();
   EXPECT_GE(d.motion.flagged_rate, 0.95) << "seed " << d.seed;
   EXPECT_GT(d.motion.mean_chi2_over_dof, 1.5);

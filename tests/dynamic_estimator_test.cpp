@@ -184,8 +184,7 @@ TEST(DynamicEstimator, EveryReportIsUsedOrCountedWithItsReason) {
   DynamicEstimator est(sc.sites(), kModel);
   Scan s;
   s.time_s = 4.0;
-  s.reports = {{0, 1, Vec3(50e3, 0.1, 0.05)},
-               {1, 1, Vec3(50e3, 0.1, 0.05)},
+  s.reports = {{0, 1, Vec3(50e3, 0.1, 0.05)}, {1, 1, Vec3(50e3, 0.1, 0.05)},
                {1, 1, Vec3(50e3, 0.1, 0.05)},   // a second report of radar 1 for target 1
                {5, 1, Vec3(50e3, 0.1, 0.05)},   // no such radar
                {0, 2, Vec3(-3.0, 0.1, 0.05)},   // negative range

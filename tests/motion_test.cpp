@@ -62,7 +62,7 @@ TEST(Motion, ProfileTakesTheLargestOverlappingWindow) {
   ProcessNoiseProfile p;
   p.base_mps2 = 0.5;
   p.windows = {{100.0, 160.0, 13.0}, {150.0, 200.0, 20.0}};
-  EXPECT_DOUBLE_EQ(p.over(96.0, 100.0), 0.5);   // ends where the window starts
+  EXPECT_DOUBLE_EQ(p.over(96.0, 100.0), 0.5);  // ends where the window starts
   EXPECT_DOUBLE_EQ(p.over(100.0, 104.0), 13.0);
   EXPECT_DOUBLE_EQ(p.over(148.0, 152.0), 20.0);
   EXPECT_DOUBLE_EQ(p.over(200.0, 204.0), 0.5);

@@ -260,12 +260,12 @@ targets:
     return std::string("no error");
   };
   const std::string base = "{id: T1, position_m: [5e4, 0, 1e3], speed_kmh: 500, course_deg: 0";
-  EXPECT_NE(error(base + ", turns: [{from_s: 50, to_s: 40, rate_deg_s: 3}]}").find(
-                "targets[0].turns[0].to_s"),
+  EXPECT_NE(error(base + ", turns: [{from_s: 50, to_s: 40, rate_deg_s: 3}]}")
+                .find("targets[0].turns[0].to_s"),
             std::string::npos);
-  EXPECT_NE(error(base + ", random_acceleration_mps2: -1}").find(
-                "targets[0].random_acceleration_mps2"),
-            std::string::npos);
+  EXPECT_NE(
+      error(base + ", random_acceleration_mps2: -1}").find("targets[0].random_acceleration_mps2"),
+      std::string::npos);
   EXPECT_NE(error(base + ", turns: [{from_s: 0, to_s: 40, rate: 3}]}").find("rate"),
             std::string::npos);
 }

@@ -76,7 +76,7 @@ namespace {
 TEST(TargetPath, TurnKeepsSpeedAndTurnsTheCourse) {
   TargetSpec t;
   t.position = Vec3(1e4, 2e4, 3e3);
-  t.velocity = Vec3(0.0, 250.0, 5.0);  // North, climbing
+  t.velocity = Vec3(0.0, 250.0, 5.0);         // North, climbing
   t.turns = {{10.0, 70.0, 3.0 * kDegToRad}};  // 180 deg to the right
   Vec3 p, v;
   t.nominalState(70.0, p, v);

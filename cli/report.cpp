@@ -263,7 +263,8 @@ std::string runText(const sim::Scenario& sc, const sim::MonteCarloSummary& s) {
      << ".\n\n";
   os << "How good: RMS error of the final estimate over the runs, in units of the radar's noise\n"
         "sigma, beside the Cramer-Rao bound (the smallest error any unbiased estimator can reach\n"
-        "from the same reports; 'dynamic' if the targets' straight-line motion is also used).\n";
+        "from the same reports; 'dynamic' if the targets' motion is also used, which\n"
+        "--estimator dynamic reaches).\n";
   for (const sim::RadarStats& r : s.radars) {
     os << "\n  " << std::left << std::setw(18) << r.id << std::right << std::setw(10) << "true"
        << std::setw(11) << "estimate" << std::setw(11) << "RMS error" << std::setw(9) << "bound"

@@ -1,6 +1,7 @@
 // Small statistics the bench binaries print: medians of repetitions and log-log slopes.
 #pragma once
 
+#include <Eigen/Core>
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -30,18 +31,12 @@ inline double slope(const std::vector<double>& x, const std::vector<double>& y) 
   return sxy / sxx;
 }
 
-/// The shared machine's own ceiling: the time of one compute-bound job on one thread over
-/// the time of two such jobs on two threads at once (1.0 when the two cores are free; a
-/// neighbour on either core lowers it). A speed-up cannot exceed twice this. Median of `reps`.
-inline double twoCoreEfficiency(int reps = 5) {
-  auto job = [] {
-    double s = 0.0, x = 1.0;
-    for (int i = 0; i < 4'000'000; ++i) {
-      x = x * 1.0000001 + 1e-9;  // a dependent chain: no memory, no shared state
-      s += std::sqrt(x);
-    }
-    return s;
-  };
+/// The shared machine's own ceiling for one kind of work: the time of one job on one thread
+/// over the time of two such jobs on two threads at once (1.0 when the two cores are
+/// independent; a neighbour, or cores that share floating-point units, lower it). A speed-up
+/// of that kind of work cannot exceed twice this. Median of `reps`.
+template <class Job>
+double twoCoreEfficiency(Job job, int reps) {
   auto seconds = [&](int threads) {
     std::vector<double> sink(static_cast<std::size_t>(threads));
     const auto t0 = std::chrono::steady_clock::now();
@@ -49,11 +44,43 @@ inline double twoCoreEfficiency(int reps = 5) {
     for (int k = 0; k < threads; ++k) pool.emplace_back([&, k] { sink[k] = job(); });
     for (std::thread& t : pool) t.join();
     const double dt = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    return sink[0] > 0.0 ? dt : 0.0;
+    return sink[0] != 0.0 ? dt : 0.0;
   };
   std::vector<double> e;
   for (int r = 0; r < reps; ++r) e.push_back(seconds(1) / seconds(2));
   return median(e);
+}
+
+/// A latency-bound job: one dependent chain, no memory, no shared state.
+inline double twoCoreEfficiency(int reps = 5) {
+  return twoCoreEfficiency(
+      [] {
+        double s = 0.0, x = 1.0;
+        for (int i = 0; i < 4'000'000; ++i) {
+          x = x * 1.0000001 + 1e-9;
+          s += std::sqrt(x);
+        }
+        return s;
+      },
+      reps);
+}
+
+/// A floating-point-throughput job like the engine's: small dense products in cache and the
+/// trigonometry of the polar conversions, the work the estimators do.
+inline double twoCoreEfficiencyFloatingPoint(int reps = 5) {
+  return twoCoreEfficiency(
+      [] {
+        Eigen::Matrix<double, 24, 24> A = Eigen::Matrix<double, 24, 24>::Identity() * 0.5, B = A, C;
+        for (int i = 0; i < 4000; ++i) {
+          C.noalias() = A * B;
+          B = C * 0.5 + A;
+        }
+        double s = B.sum();
+        for (int i = 0; i < 1'000'000; ++i)
+          s += std::atan2(std::sin(i * 1e-7), std::cos(i * 1e-7 + 0.3));
+        return s;
+      },
+      reps);
 }
 
 }  // namespace radreg::bench

@@ -67,6 +67,7 @@ int main(int argc, char** argv) {
     }
   }
   const double ceiling_before = bench::twoCoreEfficiency();
+  const double fp_before = bench::twoCoreEfficiencyFloatingPoint();
   std::printf("%6s %6s %14s %14s %14s %9s\n", "M", "T", "obs/scan", "ms/scan 1thr", "ms/scan 2thr",
               "speed-up");
   std::vector<double> log_obs, log_cost, speedups;
@@ -104,9 +105,12 @@ int main(int argc, char** argv) {
       "\nlog-log slope of cost per scan against observations per scan: %.3f (target <= 1.15)\n",
       bench::slope(log_obs, log_cost));
   std::printf("median speed-up 1 -> 2 threads: %.2fx (target >= 1.8)\n", median(speedups));
+  const double fp_after = bench::twoCoreEfficiencyFloatingPoint();
   std::printf(
-      "machine: two compute-bound threads at once ran at %.2f / %.2f of one alone (before / "
-      "after the table)\n",
-      ceiling_before, bench::twoCoreEfficiency());
+      "machine: two independent jobs at once ran at %.2f / %.2f of one alone when latency-bound,\n"
+      "         %.2f / %.2f when floating-point-bound like the engine (before / after the table):\n"
+      "         no parallel code of that kind can exceed %.2fx here\n",
+      ceiling_before, bench::twoCoreEfficiency(), fp_before, fp_after,
+      2.0 * std::max(fp_before, fp_after));
   return 0;
 }

@@ -119,8 +119,10 @@ std::vector<LocalInformation> GraphFusion::evaluate(const std::vector<RadarSite>
     tbb::parallel_sort(keyed.begin(), keyed.end());
   std::vector<std::uint32_t> idx(g);
   for (std::size_t i = 0; i < g; ++i) idx[i] = keyed[i].second;
+  // Packed keys are exact: equal keys are equal sets, so only hashed keys need the check, and
+  // unit boundaries are key changes.
   bool collision = false;
-  for (std::size_t i = 1; i < g && !collision; ++i)
+  for (std::size_t i = 1; i < g && !collision && !packable; ++i)
     collision =
         keyed[i].first == keyed[i - 1].first &&
         !std::ranges::equal(target_scans.radarsOf(idx[i - 1]), target_scans.radarsOf(idx[i]));
@@ -136,8 +138,10 @@ std::vector<LocalInformation> GraphFusion::evaluate(const std::vector<RadarSite>
   // Unit u holds idx[start[u] .. start[u + 1]); its chunks are chunk_unit[c] == u.
   std::vector<std::uint32_t> start, chunk_begin, chunk_unit;
   for (std::size_t i = 0; i < g; ++i) {
-    const bool new_unit = i == 0 || !std::ranges::equal(target_scans.radarsOf(idx[i - 1]),
-                                                        target_scans.radarsOf(idx[i]));
+    const bool new_unit =
+        i == 0 || (packable ? keyed[i].first != keyed[i - 1].first
+                            : !std::ranges::equal(target_scans.radarsOf(idx[i - 1]),
+                                                  target_scans.radarsOf(idx[i])));
     if (new_unit) start.push_back(static_cast<std::uint32_t>(i));
     if (new_unit || i - chunk_begin.back() == kChunk) {
       chunk_begin.push_back(static_cast<std::uint32_t>(i));

@@ -1,7 +1,6 @@
 // Small statistics the bench binaries print: medians of repetitions and log-log slopes.
 #pragma once
 
-#include <Eigen/Core>
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -60,24 +59,6 @@ inline double twoCoreEfficiency(int reps = 5) {
           x = x * 1.0000001 + 1e-9;
           s += std::sqrt(x);
         }
-        return s;
-      },
-      reps);
-}
-
-/// A floating-point-throughput job like the engine's: small dense products in cache and the
-/// trigonometry of the polar conversions, the work the estimators do.
-inline double twoCoreEfficiencyFloatingPoint(int reps = 5) {
-  return twoCoreEfficiency(
-      [] {
-        Eigen::Matrix<double, 24, 24> A = Eigen::Matrix<double, 24, 24>::Identity() * 0.5, B = A, C;
-        for (int i = 0; i < 4000; ++i) {
-          C.noalias() = A * B;
-          B = C * 0.5 + A;
-        }
-        double s = B.sum();
-        for (int i = 0; i < 1'000'000; ++i)
-          s += std::atan2(std::sin(i * 1e-7), std::cos(i * 1e-7 + 0.3));
         return s;
       },
       reps);

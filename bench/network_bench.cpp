@@ -48,6 +48,29 @@ double secondsPerScan(const sim::Scenario& sc, const sim::SimulatedRun& run, int
   return secs;
 }
 
+// The machine's ceiling for this very work: one scan's graph-fusion evaluation (serial) run as
+// two independent copies on two threads at once, against one copy alone. Whatever the schedule,
+// a 2-thread speed-up of this work cannot exceed twice this.
+double evaluationEfficiency(const sim::Scenario& sc, const sim::SimulatedRun& run, int reps) {
+  const AdditivePolarBias model;
+  IntakeCounts intake;
+  GroupingBuffer buf;
+  TargetScans ts;
+  groupTargetScans(run.scans[run.scans.size() / 2], sc.radars.size(), intake, buf, ts,
+                   serialParallel());
+  const graph::GraphFusion fusion(1);
+  const auto sites = sc.sites();
+  const VecX b = VecX::Zero(kBiasDim * static_cast<int>(sites.size()));
+  return bench::twoCoreEfficiency(
+      [&] {
+        double s = 0.0;
+        for (int i = 0; i < 40; ++i)
+          s += fusion.evaluate(sites, model, ts, b, JacobianPoint::kFused).front().Y(0, 0);
+        return s;
+      },
+      reps);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -67,10 +90,9 @@ int main(int argc, char** argv) {
     }
   }
   const double ceiling_before = bench::twoCoreEfficiency();
-  const double fp_before = bench::twoCoreEfficiencyFloatingPoint();
-  std::printf("%6s %6s %14s %14s %14s %9s\n", "M", "T", "obs/scan", "ms/scan 1thr", "ms/scan 2thr",
-              "speed-up");
-  std::vector<double> log_obs, log_cost, speedups;
+  std::printf("%6s %6s %14s %14s %14s %9s %9s\n", "M", "T", "obs/scan", "ms/scan 1thr",
+              "ms/scan 2thr", "speed-up", "ceiling");
+  std::vector<double> log_obs, log_cost, speedups, ceilings;
   for (int M : Ms) {
     for (int T : Ts) {
       sim::GridOptions g;
@@ -94,7 +116,9 @@ int main(int argc, char** argv) {
         ratio.push_back(one.back() / two.back());
       }
       const double t1 = median(one), t2 = median(two), up = median(ratio);
-      std::printf("%6d %6d %14.0f %14.2f %14.2f %8.2fx\n", M, T, obs, 1e3 * t1, 1e3 * t2, up);
+      ceilings.push_back(2.0 * evaluationEfficiency(sc, run, reps));
+      std::printf("%6d %6d %14.0f %14.2f %14.2f %8.2fx %8.2fx\n", M, T, obs, 1e3 * t1, 1e3 * t2, up,
+                  ceilings.back());
       std::fflush(stdout);
       log_obs.push_back(std::log(obs));
       log_cost.push_back(std::log(t1));
@@ -105,12 +129,13 @@ int main(int argc, char** argv) {
       "\nlog-log slope of cost per scan against observations per scan: %.3f (target <= 1.15)\n",
       bench::slope(log_obs, log_cost));
   std::printf("median speed-up 1 -> 2 threads: %.2fx (target >= 1.8)\n", median(speedups));
-  const double fp_after = bench::twoCoreEfficiencyFloatingPoint();
   std::printf(
-      "machine: two independent jobs at once ran at %.2f / %.2f of one alone when latency-bound,\n"
-      "         %.2f / %.2f when floating-point-bound like the engine (before / after the table):\n"
-      "         no parallel code of that kind can exceed %.2fx here\n",
-      ceiling_before, bench::twoCoreEfficiency(), fp_before, fp_after,
-      2.0 * std::max(fp_before, fp_after));
+      "median ceiling: %.2fx (two independent serial copies of the row's evaluation at once,\n"
+      "         against one alone: the most any 2-thread schedule of that work can reach here)\n",
+      median(ceilings));
+  std::printf(
+      "machine: two latency-bound jobs at once ran at %.2f / %.2f of one alone (before / after "
+      "the table)\n",
+      ceiling_before, bench::twoCoreEfficiency());
   return 0;
 }

@@ -38,7 +38,7 @@ AskfEstimator::AskfEstimator(std::vector<RadarSite> sites, std::shared_ptr<const
   x_ = VecX::Zero(nb);
   fixed_ = referenceMask(options_.priors, nb);
   const VecX declared = priorInformation(options_.priors, nb);
-  const VecX noise = noiseScale(sites_);
+  noise_ = noiseScale(sites_);
   // Starting information on the biases: the declared priors, a diffuse one elsewhere, and a
   // reference radar's bias known (infinite information: zero variance, or a row held at 0).
   start_info_ = VecX::Zero(nb);
@@ -48,7 +48,7 @@ AskfEstimator::AskfEstimator(std::vector<RadarSite> sites, std::shared_ptr<const
     if (declared[i] > 0.0) {
       info0[i] = declared[i];
     } else {
-      const double s = options_.initial_bias_sigma_over_noise * noise[i];
+      const double s = options_.initial_bias_sigma_over_noise * noise_[i];
       info0[i] = start_info_[i] = 1.0 / (s * s);
     }
   }
@@ -201,10 +201,9 @@ void AskfEstimator::addScan(const Scan& scan) {
   if (!info || targets_.empty()) return;
   solveJoint();
   if (!options_.relinearize) return;
-  const VecX noise = noiseScale(sites_);
   const int nb = kBiasDim * static_cast<int>(sites_.size());
   for (int it = 0; it < options_.max_iterations; ++it) {
-    const double moved = ((x_.head(nb) - b_lin_).cwiseAbs().cwiseQuotient(noise)).maxCoeff();
+    const double moved = ((x_.head(nb) - b_lin_).cwiseAbs().cwiseQuotient(noise_)).maxCoeff();
     if (!(moved > options_.relinearize_step)) break;
     rebuild();
   }

@@ -103,6 +103,7 @@ class AskfEstimator final : public RegistrationEstimator {
   MatX P_;           // kCovariance: its covariance
   MatX A_;           // kInformation: the augmented joint information [[Y, y], [y', c]] (eq. 19)
   VecX start_info_;  // diffuse starting information on the biases (0 where fixed)
+  VecX noise_;       // sensor sigma per bias component
   std::vector<bool> fixed_;
   std::unordered_map<std::uint64_t, TargetState> targets_;
   std::vector<std::uint64_t> order_;  // targets by offset

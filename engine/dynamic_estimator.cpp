@@ -571,7 +571,7 @@ void DynamicEstimator::addScan(const Scan& scan) {
 MotionConsistency DynamicEstimator::consistency() const {
   MotionConsistency out;
   out.alpha = options_.consistency_alpha;
-  VecX b = b_lin_;
+  const VecX& b = b_lin_;
   for (const auto& tp : targets_) {
     const Target& t = *tp;
     int rank = 0;

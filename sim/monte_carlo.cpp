@@ -169,12 +169,6 @@ void finishRun(const RegistrationEstimator& est, const std::vector<RadarSite>& s
   }
 }
 
-bool randomPaths(const Scenario& sc) {
-  for (const TargetSpec& t : sc.targets)
-    if (t.random_acceleration_mps2 > 0.0) return true;
-  return false;
-}
-
 bool usesAssociation(const Scenario& sc, const MonteCarloOptions& o) {
   return o.association.mode != association::AssociationMode::kTruth || !sc.synchronous();
 }
@@ -358,7 +352,7 @@ RunResult runOnce(const Scenario& scenario, const MonteCarloOptions& options,
     out.motion = dyn->consistency();
   // Random accelerations make every run's geometry its own: the bound an efficient estimator
   // reaches over the runs is the mean of the runs' own bounds (as variances).
-  if (randomPaths(scenario))
+  if (scenario.randomPaths())
     out.run_bounds = computeBounds(scenario, scenario.truthTracks(data.paths), *model);
   // Position error of raw and compensated reports against truth, per radar.
   out.raw_sq = VecX::Zero(m);

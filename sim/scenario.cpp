@@ -87,6 +87,12 @@ bool Scenario::manoeuvres() const {
   return false;
 }
 
+bool Scenario::randomPaths() const {
+  for (const TargetSpec& t : targets)
+    if (t.random_acceleration_mps2 > 0.0) return true;
+  return false;
+}
+
 ProcessNoiseOptions Scenario::matchedProcessNoise(double scale) const {
   ProcessNoiseOptions out;
   for (std::size_t t = 0; t < targets.size(); ++t) {
@@ -102,8 +108,7 @@ ProcessNoiseOptions Scenario::matchedProcessNoise(double scale) const {
 std::vector<TargetPath> Scenario::drawPaths(std::mt19937_64& rng) const {
   std::vector<TargetPath> out;
   out.reserve(targets.size());
-  bool random = false;
-  for (const TargetSpec& t : targets) random = random || t.random_acceleration_mps2 > 0.0;
+  const bool random = randomPaths();
   // A stream of its own, seeded by one draw, and only when needed: the report noise of
   // scenarios without random accelerations is the same as before they existed.
   std::mt19937_64 motion(random ? rng() : 0);

@@ -129,6 +129,8 @@ struct Scenario {
   /// The same on one run's true paths (one per target).
   std::vector<TruthTrack> truthTracks(const std::vector<TargetPath>& paths) const;
   bool manoeuvres() const;  ///< Any target turns or accelerates at random.
+  /// Any target accelerates at random: each run's paths, and so its bound, are its own.
+  bool randomPaths() const;
   /// The process noise that matches every target's true motion, by report label (target index),
   /// times `scale`; targets flying straight lines are left out (zero).
   ProcessNoiseOptions matchedProcessNoise(double scale = 1.0) const;

@@ -48,51 +48,39 @@ double secondsPerScan(const sim::Scenario& sc, const sim::SimulatedRun& run, int
   return secs;
 }
 
-// The machine's ceiling for this very work: one scan's graph-fusion evaluation (serial) run as
-// two independent copies on two threads at once, against one copy alone. Whatever the schedule,
-// a 2-thread speed-up of this work cannot exceed twice this.
-double evaluationEfficiency(const sim::Scenario& sc, const sim::SimulatedRun& run, int reps) {
-  const AdditivePolarBias model;
-  IntakeCounts intake;
-  GroupingBuffer buf;
-  TargetScans ts;
-  groupTargetScans(run.scans[run.scans.size() / 2], sc.radars.size(), intake, buf, ts,
-                   serialParallel());
-  const graph::GraphFusion fusion(1);
-  const auto sites = sc.sites();
-  const VecX b = VecX::Zero(kBiasDim * static_cast<int>(sites.size()));
-  return bench::twoCoreEfficiency(
-      [&] {
-        double s = 0.0;
-        for (int i = 0; i < 40; ++i)
-          s += fusion.evaluate(sites, model, ts, b, JacobianPoint::kFused).front().Y(0, 0);
-        return s;
-      },
-      reps);
+// The machine's ceiling for this very work: the whole serial update (the same run, one thread)
+// as two independent copies on two threads at once, against one copy alone. The copies share
+// nothing but the read-only scans, so no 2-thread schedule of one estimator can do better:
+// the speed-up over this is the scheduling's own efficiency.
+double pipelineEfficiency(const sim::Scenario& sc, const sim::SimulatedRun& run, int reps) {
+  return bench::twoCoreEfficiency([&] { return secondsPerScan(sc, run, 1); }, reps);
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  int reps = 7, scans = 60;
+  int reps = 7, scans = 60, ceiling_reps = 3;
   std::vector<int> Ms = {16, 64, 256}, Ts = {500, 2000, 8000};
   for (int i = 1; i < argc; ++i) {
     if (!std::strcmp(argv[i], "--reps") && i + 1 < argc)
       reps = std::atoi(argv[++i]);
+    else if (!std::strcmp(argv[i], "--ceiling-reps") && i + 1 < argc)
+      ceiling_reps = std::atoi(argv[++i]);
     else if (!std::strcmp(argv[i], "--scans") && i + 1 < argc)
       scans = std::atoi(argv[++i]);
     else if (!std::strcmp(argv[i], "--quick")) {
       Ms = {16, 64};
       Ts = {500, 2000};
     } else {
-      std::fprintf(stderr, "usage: network_bench [--reps N] [--scans N] [--quick]\n");
+      std::fprintf(stderr,
+                   "usage: network_bench [--reps N] [--ceiling-reps N] [--scans N] [--quick]\n");
       return 2;
     }
   }
   const double ceiling_before = bench::twoCoreEfficiency();
   std::printf("%6s %6s %14s %14s %14s %9s %9s\n", "M", "T", "obs/scan", "ms/scan 1thr",
               "ms/scan 2thr", "speed-up", "ceiling");
-  std::vector<double> log_obs, log_cost, speedups, ceilings;
+  std::vector<double> log_obs, log_cost, speedups, ceilings, efficiencies;
   for (int M : Ms) {
     for (int T : Ts) {
       sim::GridOptions g;
@@ -116,13 +104,14 @@ int main(int argc, char** argv) {
         ratio.push_back(one.back() / two.back());
       }
       const double t1 = median(one), t2 = median(two), up = median(ratio);
-      ceilings.push_back(2.0 * evaluationEfficiency(sc, run, reps));
+      ceilings.push_back(2.0 * pipelineEfficiency(sc, run, ceiling_reps));
       std::printf("%6d %6d %14.0f %14.2f %14.2f %8.2fx %8.2fx\n", M, T, obs, 1e3 * t1, 1e3 * t2, up,
                   ceilings.back());
       std::fflush(stdout);
       log_obs.push_back(std::log(obs));
       log_cost.push_back(std::log(t1));
       speedups.push_back(up);
+      efficiencies.push_back(up / ceilings.back());
     }
   }
   std::printf(
@@ -130,9 +119,10 @@ int main(int argc, char** argv) {
       bench::slope(log_obs, log_cost));
   std::printf("median speed-up 1 -> 2 threads: %.2fx (target >= 1.8)\n", median(speedups));
   std::printf(
-      "median ceiling: %.2fx (two independent serial copies of the row's evaluation at once,\n"
+      "median ceiling: %.2fx (two independent 1-thread estimators on the row's run at once,\n"
       "         against one alone: the most any 2-thread schedule of that work can reach here)\n",
       median(ceilings));
+  std::printf("median efficiency (speed-up over ceiling): %.2f\n", median(efficiencies));
   std::printf(
       "machine: two latency-bound jobs at once ran at %.2f / %.2f of one alone (before / after "
       "the table)\n",

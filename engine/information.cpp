@@ -25,17 +25,33 @@ BlockInformation::BlockInformation(int num_radars)
 
 void BlockInformation::add(const std::vector<LocalInformation>& units, double sign,
                            const Parallel& parallel) {
+  std::vector<const LocalInformation*> ptrs(units.size());
+  for (std::size_t u = 0; u < units.size(); ++u) ptrs[u] = &units[u];
+  add(ptrs, sign, parallel);
+}
+
+void BlockInformation::assign(const std::vector<const LocalInformation*>& units,
+                              const Parallel& parallel) {
+  for (Row& row : rows_)
+    for (Mat3& b : row.blocks) b.setZero();
+  y_.setZero();
+  measurements_ = 0;
+  add(units, 1.0, parallel);
+}
+
+void BlockInformation::add(const std::vector<const LocalInformation*>& units, double sign,
+                           const Parallel& parallel) {
   // (unit, position) entries bucketed by radar, in unit order within a radar (counting sort).
   const std::size_t m = rows_.size();
   entry_start_.assign(m + 1, 0);
-  for (const LocalInformation& u : units)
-    for (RadarIndex r : u.radars) ++entry_start_[static_cast<std::size_t>(r) + 1];
+  for (const LocalInformation* u : units)
+    for (RadarIndex r : u->radars) ++entry_start_[static_cast<std::size_t>(r) + 1];
   for (std::size_t r = 0; r < m; ++r) entry_start_[r + 1] += entry_start_[r];
   entries_.resize(entry_start_[m]);
   std::vector<std::uint32_t> next(entry_start_.begin(), entry_start_.end() - 1);
   for (std::size_t u = 0; u < units.size(); ++u)
-    for (std::size_t i = 0; i < units[u].radars.size(); ++i)
-      entries_[next[static_cast<std::size_t>(units[u].radars[i])]++] = {
+    for (std::size_t i = 0; i < units[u]->radars.size(); ++i)
+      entries_[next[static_cast<std::size_t>(units[u]->radars[i])]++] = {
           static_cast<std::uint32_t>(u), static_cast<std::uint32_t>(i)};
   std::vector<char> created(m, 0);
   parallel.forRange(m, 8, [&](std::size_t begin, std::size_t end) {
@@ -43,7 +59,7 @@ void BlockInformation::add(const std::vector<LocalInformation>& units, double si
       Row& row = rows_[r];
       const int oi = biasOffset(static_cast<RadarIndex>(r));
       for (std::uint32_t e = entry_start_[r]; e < entry_start_[r + 1]; ++e) {
-        const LocalInformation& li = units[entries_[e].first];
+        const LocalInformation& li = *units[entries_[e].first];
         const int i = static_cast<int>(entries_[e].second);
         y_.segment<kBiasDim>(oi) += sign * li.y.segment<kBiasDim>(kBiasDim * i);
         for (std::size_t j = 0; j < li.radars.size(); ++j) {
@@ -61,8 +77,8 @@ void BlockInformation::add(const std::vector<LocalInformation>& units, double si
     }
   });
   if (std::find(created.begin(), created.end(), 1) != created.end()) ++pattern_version_;
-  for (const LocalInformation& u : units)
-    measurements_ += sign > 0 ? u.measurements : -u.measurements;
+  for (const LocalInformation* u : units)
+    measurements_ += sign > 0 ? u->measurements : -u->measurements;
 }
 
 double BlockInformation::normalizedTrace(const VecX& scale) const {
@@ -87,6 +103,16 @@ BiasInformation BlockInformation::dense() const {
   out.y = y_;
   out.measurements = measurements_;
   return out;
+}
+
+double normalizedTrace(const std::vector<LocalInformation>& units, const VecX& scale) {
+  double trace = 0.0;
+  for (const LocalInformation& u : units)
+    for (std::size_t i = 0; i < u.radars.size(); ++i) {
+      const int o = biasOffset(u.radars[i]), l = kBiasDim * static_cast<int>(i);
+      for (int k = 0; k < kBiasDim; ++k) trace += u.Y(l + k, l + k) * scale[o + k] * scale[o + k];
+    }
+  return trace;
 }
 
 }  // namespace radreg

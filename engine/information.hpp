@@ -73,6 +73,13 @@ class BlockInformation {
   /// schedule.
   void add(const std::vector<LocalInformation>& units, double sign,
            const Parallel& parallel = serialParallel());
+  /// The same over pointers to the units.
+  void add(const std::vector<const LocalInformation*>& units, double sign,
+           const Parallel& parallel = serialParallel());
+  /// Sets the information to the sum of `units` (in that order), keeping the block pattern,
+  /// which only grows.
+  void assign(const std::vector<const LocalInformation*>& units,
+              const Parallel& parallel = serialParallel());
   /// sum_i Y_ii scale_i^2: the information's size in sensor units.
   double normalizedTrace(const VecX& scale) const;
   /// The dense form.
@@ -86,5 +93,9 @@ class BlockInformation {
   std::vector<std::uint32_t> entry_start_;                        // scratch of add()
   std::vector<std::pair<std::uint32_t, std::uint32_t>> entries_;  // (unit, position)
 };
+
+/// sum over `units` of sum_i Y_ii scale_i^2, as BlockInformation::normalizedTrace would read
+/// after adding them.
+double normalizedTrace(const std::vector<LocalInformation>& units, const VecX& scale);
 
 }  // namespace radreg

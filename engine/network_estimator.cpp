@@ -344,8 +344,26 @@ BiasInformation NetworkEstimator::withPriors(const BiasInformation& info) const 
   return out;
 }
 
+namespace {
+
+std::vector<const LocalInformation*> pointers(
+    const std::map<std::vector<RadarIndex>, LocalInformation>& units) {
+  std::vector<const LocalInformation*> out;
+  out.reserve(units.size());
+  for (const auto& [radars, li] : units) out.push_back(&li);
+  return out;
+}
+
+}  // namespace
+
+BiasInformation NetworkEstimator::information() const {
+  BiasInformation out(static_cast<int>(sites_.size()));
+  for (const auto& [radars, li] : units_) mergeLocal(li, out);
+  return out;
+}
+
 BiasEstimate NetworkEstimator::estimate() const {
-  return solveBias(withPriors(info_.dense()), sites_, fixed_, options_.observability);
+  return solveBias(withPriors(information()), sites_, fixed_, options_.observability);
 }
 
 struct NetworkEstimator::SolveCache {
@@ -503,21 +521,28 @@ void NetworkEstimator::addScan(const Scan& scan) {
   std::vector<LocalInformation> units;
   for (int iter = 1;; ++iter) {
     units = fusion_->evaluate(sites_, *model_, scan_targets_, b_lin_, options_.jacobian);
-    info_.add(units, 1.0, par);  // each row in unit order: deterministic
     if (!options_.relinearize) break;
-    const double trace = info_.normalizedTrace(scale);
+    const double trace = trace_ + normalizedTrace(units, scale);
     if (iter == 1 && trace_at_solve_ > 0.0 &&
         trace <= (1.0 + options_.relinearize_growth) * trace_at_solve_)
       break;
     trace_at_solve_ = trace;
     // Iterated update: re-linearise this scan at the estimate that includes it (Pitfall 2).
+    if (!info_current_) {
+      info_.assign(pointers(units_), par);  // each row in radar-set order: deterministic
+      info_current_ = true;
+    }
+    info_.add(units, 1.0, par);  // each row in unit order: deterministic
     VecX b_new;
-    if (!linearizationSolve(b_new)) break;
+    const bool solved = linearizationSolve(b_new);
+    info_.add(units, -1.0, par);  // info_ stays the sum of units_
+    if (!solved) break;
     const double step = (b_new - b_lin_).cwiseQuotient(scale).cwiseAbs().maxCoeff();
     b_lin_ = b_new;
     if (step <= options_.iteration_step || iter >= options_.max_iterations) break;
-    info_.add(units, -1.0, par);  // undo; evaluate again at the new point
   }
+  trace_ += normalizedTrace(units, scale);
+  info_current_ = false;
   accumulateUnits(units);
 }
 

@@ -131,7 +131,7 @@ class NetworkEstimator final : public RegistrationEstimator {
 
   void addScan(const Scan& scan) override;
   /// Data information only (without priors), mergeable with other estimators'.
-  BiasInformation information() const override { return info_.dense(); }
+  BiasInformation information() const override;
   /// Solution with the priors added and the reference radars fixed.
   BiasEstimate estimate() const override;
   const IntakeCounts& intake() const override { return intake_; }
@@ -170,7 +170,12 @@ class NetworkEstimator final : public RegistrationEstimator {
   std::shared_ptr<const ScanFusion> fusion_;
   NetworkOptions options_;
   std::vector<bool> fixed_;
+  // The per-radar-set totals (units_) are the state; info_, their sum as 3x3 blocks, is what
+  // the linearisation solve reads. A scan that needs no solve only adds to units_ (and to
+  // trace_), and info_ is brought up to date from units_ at the next solve.
   BlockInformation info_;
+  bool info_current_ = true;  // info_ == the sum of units_
+  double trace_ = 0.0;        // normalised trace of the sum of units_
   VecX b_lin_;
   double trace_at_solve_ = 0.0;  // normalised information trace at the last solve
   IntakeCounts intake_;

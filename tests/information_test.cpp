@@ -76,5 +76,38 @@ TEST(BlockInformation, NormalizedTraceIsTheScaledDiagonal) {
   EXPECT_NEAR(blocks.normalizedTrace(scale), expected, 1e-12 * expected);
 }
 
+TEST(BlockInformation, AssignKeepsThePatternAndSumsTheGivenUnits) {
+  std::mt19937_64 rng(5);
+  const std::vector<LocalInformation> old = {randomUnit({0, 1}, rng), randomUnit({1, 3}, rng)};
+  const std::vector<LocalInformation> now = {randomUnit({0, 2}, rng), randomUnit({0, 1}, rng)};
+  BlockInformation blocks(4);
+  blocks.add(old, 1.0);
+  const auto v1 = blocks.patternVersion();
+  blocks.assign({&now[1]});  // blocks (0, 1) exist: the pattern stays
+  EXPECT_EQ(blocks.patternVersion(), v1);
+  BiasInformation expected(4);
+  mergeLocal(now[1], expected);
+  BiasInformation got = blocks.dense();
+  EXPECT_EQ((got.Y - expected.Y).norm(), 0.0);  // the old blocks are zero, not just small
+  EXPECT_EQ((got.y - expected.y).norm(), 0.0);
+  EXPECT_EQ(got.measurements, now[1].measurements);
+  blocks.assign({&now[0], &now[1]});  // (0, 2) is new
+  EXPECT_NE(blocks.patternVersion(), v1);
+  mergeLocal(now[0], expected);
+  got = blocks.dense();
+  EXPECT_LT((got.Y - expected.Y).norm(), 1e-12 * expected.Y.norm());
+  EXPECT_EQ(got.measurements, 6);
+}
+
+TEST(LocalInformation, NormalizedTraceOfUnitsIsTheTraceOfTheirSum) {
+  std::mt19937_64 rng(6);
+  const std::vector<LocalInformation> units = {randomUnit({0, 2}, rng), randomUnit({1, 2}, rng)};
+  BlockInformation blocks(3);
+  blocks.add(units, 1.0);
+  const VecX scale = VecX::LinSpaced(9, 1.0, 9.0);
+  EXPECT_NEAR(normalizedTrace(units, scale), blocks.normalizedTrace(scale),
+              1e-12 * blocks.normalizedTrace(scale));
+}
+
 }  // namespace
 }  // namespace radreg

@@ -344,18 +344,6 @@ BiasInformation NetworkEstimator::withPriors(const BiasInformation& info) const 
   return out;
 }
 
-namespace {
-
-std::vector<const LocalInformation*> pointers(
-    const std::map<std::vector<RadarIndex>, LocalInformation>& units) {
-  std::vector<const LocalInformation*> out;
-  out.reserve(units.size());
-  for (const auto& [radars, li] : units) out.push_back(&li);
-  return out;
-}
-
-}  // namespace
-
 BiasInformation NetworkEstimator::information() const {
   BiasInformation out(static_cast<int>(sites_.size()));
   for (const auto& [radars, li] : units_) mergeLocal(li, out);
@@ -529,7 +517,7 @@ void NetworkEstimator::addScan(const Scan& scan) {
     trace_at_solve_ = trace;
     // Iterated update: re-linearise this scan at the estimate that includes it (Pitfall 2).
     if (!info_current_) {
-      info_.assign(pointers(units_), par);  // each row in radar-set order: deterministic
+      info_.assign(unit_list_, par);  // each row in radar-set order: deterministic
       info_current_ = true;
     }
     info_.add(units, 1.0, par);  // each row in unit order: deterministic
@@ -546,22 +534,36 @@ void NetworkEstimator::addScan(const Scan& scan) {
   accumulateUnits(units);
 }
 
+std::size_t NetworkEstimator::RadarSetHash::operator()(
+    const std::vector<RadarIndex>& radars) const {
+  std::uint64_t h = 0xcbf29ce484222325ULL;  // FNV-1a
+  for (RadarIndex r : radars) h = (h ^ static_cast<std::uint32_t>(r)) * 0x100000001b3ULL;
+  return static_cast<std::size_t>(h ^ (h >> 32));
+}
+
 void NetworkEstimator::accumulateUnits(std::vector<LocalInformation>& units) {
-  // Lookups in parallel (the map is only read), insertions of new radar sets serially, then
+  // Lookups in parallel (the index is only read), insertions of new radar sets serially, then
   // each unit's sum in parallel: every total is written by one task.
   const Parallel& par = fusion_->parallel();
   std::vector<LocalInformation*> slot(units.size(), nullptr);
   par.forRange(units.size(), 64, [&](std::size_t begin, std::size_t end) {
     for (std::size_t u = begin; u < end; ++u) {
-      const auto it = units_.find(units[u].radars);
-      if (it != units_.end()) slot[u] = &it->second;
+      const auto it = unit_index_.find(units[u].radars);
+      if (it != unit_index_.end()) slot[u] = it->second;
     }
   });
+  bool inserted = false;
   for (std::size_t u = 0; u < units.size(); ++u)
     if (!slot[u]) {
       std::vector<RadarIndex> key = units[u].radars;
-      units_.emplace(std::move(key), std::move(units[u]));
+      const auto it = units_.emplace(std::move(key), std::move(units[u])).first;
+      unit_index_.emplace(it->first, &it->second);
+      inserted = true;
     }
+  if (inserted) {
+    unit_list_.clear();
+    for (const auto& [radars, li] : units_) unit_list_.push_back(&li);
+  }
   par.forRange(units.size(), 64, [&](std::size_t begin, std::size_t end) {
     for (std::size_t u = begin; u < end; ++u) {
       if (!slot[u]) continue;

@@ -9,6 +9,7 @@
 #include <optional>
 #include <span>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 #include "radreg/engine/bias_model.hpp"
@@ -180,6 +181,13 @@ class NetworkEstimator final : public RegistrationEstimator {
   double trace_at_solve_ = 0.0;  // normalised information trace at the last solve
   IntakeCounts intake_;
   std::map<std::vector<RadarIndex>, LocalInformation> units_;
+  struct RadarSetHash {
+    std::size_t operator()(const std::vector<RadarIndex>& radars) const;
+  };
+  // units_ by hash (a scan's lookups are its work, and the map's are vector comparisons down a
+  // tree), and in map order (the order info_ sums them in), both pointing into units_.
+  std::unordered_map<std::vector<RadarIndex>, LocalInformation*, RadarSetHash> unit_index_;
+  std::vector<const LocalInformation*> unit_list_;
   GroupingBuffer order_;
   TargetScans scan_targets_;
   std::unique_ptr<SolveCache> solve_;

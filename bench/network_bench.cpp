@@ -12,6 +12,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <random>
+#include <span>
 #include <vector>
 
 #include "bench_stats.hpp"
@@ -26,8 +27,11 @@ using namespace radreg;
 
 using bench::median;
 
-// Seconds per scan of feeding every scan of `run` to a fresh graph-fusion network estimator.
-double secondsPerScan(const sim::Scenario& sc, const sim::SimulatedRun& run, int threads) {
+// Seconds per scan of feeding every scan of `run` to a fresh graph-fusion network estimator:
+// one scan at a time (addScan, the streaming intake) or, with `batch`, the timed scans at once
+// (addScans). `point`, if given, receives the final linearisation point.
+double secondsPerScan(const sim::Scenario& sc, const sim::SimulatedRun& run, int threads,
+                      bool batch = false, VecX* point = nullptr) {
   const auto model = std::make_shared<const AdditivePolarBias>();
   const auto fusion = std::make_shared<const graph::GraphFusion>(threads == 1 ? 1 : 0);
   tbb::task_arena arena(threads);
@@ -39,9 +43,13 @@ double secondsPerScan(const sim::Scenario& sc, const sim::SimulatedRun& run, int
     const std::size_t warm = 2 * run.scans.size() / 3;
     for (std::size_t k = 0; k < warm; ++k) est.addScan(run.scans[k]);
     const auto t0 = std::chrono::steady_clock::now();
-    for (std::size_t k = warm; k < run.scans.size(); ++k) est.addScan(run.scans[k]);
+    if (batch)
+      est.addScans(std::span<const Scan>(run.scans).subspan(warm));
+    else
+      for (std::size_t k = warm; k < run.scans.size(); ++k) est.addScan(run.scans[k]);
     const auto t1 = std::chrono::steady_clock::now();
     if (est.linearizationPoint().size() == 0) std::abort();
+    if (point) *point = est.linearizationPoint();
     secs = std::chrono::duration<double>(t1 - t0).count() /
            static_cast<double>(run.scans.size() - warm);
   });
@@ -78,9 +86,9 @@ int main(int argc, char** argv) {
     }
   }
   const double ceiling_before = bench::twoCoreEfficiency();
-  std::printf("%6s %6s %14s %14s %14s %9s %9s\n", "M", "T", "obs/scan", "ms/scan 1thr",
-              "ms/scan 2thr", "speed-up", "ceiling");
-  std::vector<double> log_obs, log_cost, speedups, ceilings, efficiencies;
+  std::printf("%6s %6s %10s %10s %10s %10s %9s %9s %9s\n", "M", "T", "obs/scan", "ms 1thr",
+              "ms 2thr", "ms batch", "speed-up", "batch", "ceiling");
+  std::vector<double> log_obs, log_cost, speedups, batch_speedups, ceilings, efficiencies;
   for (int M : Ms) {
     for (int T : Ts) {
       sim::GridOptions g;
@@ -97,27 +105,39 @@ int main(int argc, char** argv) {
       // 1 and 2 threads alternate, so that a slow spell of the shared machine hits both.
       // The speed-up is the median of the ratios of adjacent pairs: a spell that slows one
       // pair (the other core taken by a neighbour of the shared machine) moves one ratio.
-      std::vector<double> one, two, ratio;
+      std::vector<double> one, two, batch, ratio, batch_ratio;
       for (int r = 0; r < reps; ++r) {
-        one.push_back(secondsPerScan(sc, run, 1));
-        two.push_back(secondsPerScan(sc, run, 2));
+        VecX p1, p2, pb;
+        one.push_back(secondsPerScan(sc, run, 1, false, &p1));
+        two.push_back(secondsPerScan(sc, run, 2, false, &p2));
+        batch.push_back(secondsPerScan(sc, run, 2, true, &pb));
+        if (p1 != p2 || p1 != pb) {  // the same bits whatever the threads and the intake
+          std::fprintf(stderr, "network_bench: results differ at M = %d, T = %d\n", M, T);
+          return 1;
+        }
         ratio.push_back(one.back() / two.back());
+        batch_ratio.push_back(one.back() / batch.back());
       }
-      const double t1 = median(one), t2 = median(two), up = median(ratio);
+      const double t1 = median(one), t2 = median(two), tb = median(batch), up = median(ratio),
+                   up_batch = median(batch_ratio);
       ceilings.push_back(2.0 * pipelineEfficiency(sc, run, ceiling_reps));
-      std::printf("%6d %6d %14.0f %14.2f %14.2f %8.2fx %8.2fx\n", M, T, obs, 1e3 * t1, 1e3 * t2, up,
-                  ceilings.back());
+      std::printf("%6d %6d %10.0f %10.2f %10.2f %10.2f %8.2fx %8.2fx %8.2fx\n", M, T, obs, 1e3 * t1,
+                  1e3 * t2, 1e3 * tb, up, up_batch, ceilings.back());
       std::fflush(stdout);
       log_obs.push_back(std::log(obs));
       log_cost.push_back(std::log(t1));
       speedups.push_back(up);
+      batch_speedups.push_back(up_batch);
       efficiencies.push_back(up / ceilings.back());
     }
   }
   std::printf(
       "\nlog-log slope of cost per scan against observations per scan: %.3f (target <= 1.15)\n",
       bench::slope(log_obs, log_cost));
-  std::printf("median speed-up 1 -> 2 threads: %.2fx (target >= 1.8)\n", median(speedups));
+  std::printf(
+      "median speed-up 1 -> 2 threads: %.2fx one scan at a time (addScan), %.2fx batch\n"
+      "         (addScans) (target >= 1.8)\n",
+      median(speedups), median(batch_speedups));
   std::printf(
       "median ceiling: %.2fx (two independent 1-thread estimators on the row's run at once,\n"
       "         against one alone: the most any 2-thread schedule of that work can reach here)\n",

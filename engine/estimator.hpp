@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <span>
 #include <string>
 
 #include "radreg/engine/information.hpp"
@@ -45,6 +46,11 @@ class RegistrationEstimator {
   /// Feeds one scan. Scans should come in time order; each is linearised at the estimate
   /// current when it arrives.
   virtual void addScan(const Scan& scan) = 0;
+  /// Feeds scans in order: the same state as addScan on each in turn (an estimator may do
+  /// work for several at once).
+  virtual void addScans(std::span<const Scan> scans) {
+    for (const Scan& s : scans) addScan(s);
+  }
   /// Information accumulated so far, mergeable with other estimators' over the same radars.
   virtual BiasInformation information() const = 0;
   /// Current estimate with covariance and observability.

@@ -502,13 +502,62 @@ bool NetworkEstimator::iterativeSolve(const VecX& rhs, double ridge, const VecX&
 }
 
 void NetworkEstimator::addScan(const Scan& scan) {
+  groupTargetScans(scan, sites_.size(), intake_, order_, scan_targets_, fusion_->parallel());
+  update(scan_targets_, nullptr);
+}
+
+bool NetworkEstimator::solveExpected() const {
+  if (!options_.relinearize) return false;
+  return !(trace_at_solve_ > 0.0) ||
+         trace_ + last_trace_ > (1.0 + options_.relinearize_growth) * trace_at_solve_;
+}
+
+void NetworkEstimator::addScans(std::span<const Scan> scans) {
   const Parallel& par = fusion_->parallel();
-  groupTargetScans(scan, sites_.size(), intake_, order_, scan_targets_, par);
-  if (scan_targets_.empty()) return;
+  for (std::size_t k = 0; k < scans.size();) {
+    if (par.concurrency() < 2 || k + 1 == scans.size() || solveExpected()) {
+      addScan(scans[k++]);
+      continue;
+    }
+    // Scans k and k + 1 grouped and evaluated at once at the current point, each serially in
+    // its own task: its data stays on one core.
+    IntakeCounts counts[2];
+    GroupingBuffer* buffers[2] = {&order_, &order2_};
+    TargetScans* groups[2] = {&scan_targets_, &scan_targets2_};
+    std::vector<LocalInformation> units[2];
+    const VecX b_spec = b_lin_;
+    par.forRange(2, 1, [&](std::size_t begin, std::size_t end) {
+      for (std::size_t i = begin; i < end; ++i) {
+        groupTargetScans(scans[k + i], sites_.size(), counts[i], *buffers[i], *groups[i],
+                         serialParallel());
+        if (!groups[i]->empty())
+          units[i] = fusion_->evaluateOn(sites_, *model_, *groups[i], b_spec, options_.jacobian,
+                                         serialParallel());
+      }
+    });
+    intake_ += counts[0];
+    update(scan_targets_, &units[0]);
+    intake_ += counts[1];
+    // The second scan's information stands if the first left the point where it was.
+    const bool stands = b_lin_ == b_spec;
+    batch_.paired += 2;
+    if (!stands) ++batch_.re_evaluated;
+    update(scan_targets2_, stands ? &units[1] : nullptr);
+    k += 2;
+  }
+}
+
+void NetworkEstimator::update(const TargetScans& target_scans,
+                              std::vector<LocalInformation>* evaluated) {
+  if (target_scans.empty()) return;
+  const Parallel& par = fusion_->parallel();
   const VecX scale = noiseScale(sites_);
   std::vector<LocalInformation> units;
   for (int iter = 1;; ++iter) {
-    units = fusion_->evaluate(sites_, *model_, scan_targets_, b_lin_, options_.jacobian);
+    if (iter == 1 && evaluated)
+      units = std::move(*evaluated);
+    else
+      units = fusion_->evaluate(sites_, *model_, target_scans, b_lin_, options_.jacobian);
     if (!options_.relinearize) break;
     const double trace = trace_ + normalizedTrace(units, scale);
     if (iter == 1 && trace_at_solve_ > 0.0 &&
@@ -529,7 +578,8 @@ void NetworkEstimator::addScan(const Scan& scan) {
     b_lin_ = b_new;
     if (step <= options_.iteration_step || iter >= options_.max_iterations) break;
   }
-  trace_ += normalizedTrace(units, scale);
+  last_trace_ = normalizedTrace(units, scale);
+  trace_ += last_trace_;
   info_current_ = false;
   accumulateUnits(units);
 }

@@ -66,6 +66,16 @@ class ScanFusion {
                                                  const BiasModel& model,
                                                  const TargetScans& target_scans, const VecX& b_lin,
                                                  JacobianPoint point) const = 0;
+  /// The same with the fusion's own loops on `parallel`: serialParallel() for a task that
+  /// already has a thread to itself. Default: evaluate(), whose loops are the fusion's own.
+  virtual std::vector<LocalInformation> evaluateOn(const std::vector<RadarSite>& sites,
+                                                   const BiasModel& model,
+                                                   const TargetScans& target_scans,
+                                                   const VecX& b_lin, JacobianPoint point,
+                                                   const Parallel& parallel) const {
+    (void)parallel;
+    return evaluate(sites, model, target_scans, b_lin, point);
+  }
   /// The schedule of the estimator's other per-scan loops (grouping, merging); serial here.
   virtual const Parallel& parallel() const { return serialParallel(); }
 };
@@ -131,6 +141,19 @@ class NetworkEstimator final : public RegistrationEstimator {
                    std::shared_ptr<const ScanFusion> fusion, NetworkOptions options = {});
 
   void addScan(const Scan& scan) override;
+  /// The same state, bit for bit, as addScan on each scan in turn. With two threads or more,
+  /// two scans in a row that are not expected to re-solve the linearisation point are grouped
+  /// and evaluated at once, one per task (each scan's data then stays on one core, and the
+  /// per-scan parallel regions are not waited for); the second is evaluated again if the
+  /// first did re-solve after all (docs/model.md, sec. 9).
+  void addScans(std::span<const Scan> scans) override;
+  /// What addScans did: scans evaluated two at a time, and of those, second scans evaluated
+  /// again because the first re-solved after all.
+  struct BatchCounts {
+    std::int64_t paired = 0;
+    std::int64_t re_evaluated = 0;
+  };
+  const BatchCounts& batchCounts() const { return batch_; }
   /// Data information only (without priors), mergeable with other estimators'.
   BiasInformation information() const override;
   /// Solution with the priors added and the reference radars fixed.
@@ -165,6 +188,11 @@ class NetworkEstimator final : public RegistrationEstimator {
                       VecX& x) const;
   /// Adds a scan's units into the per-radar-set totals.
   void accumulateUnits(std::vector<LocalInformation>& units);
+  /// The update from a scan's target-scans: `evaluated`, if given, is their information at
+  /// the current linearisation point.
+  void update(const TargetScans& target_scans, std::vector<LocalInformation>* evaluated);
+  /// Whether the next scan will likely re-solve: its information trace taken as the last one's.
+  bool solveExpected() const;
 
   std::vector<RadarSite> sites_;
   std::shared_ptr<const BiasModel> model_;
@@ -177,6 +205,8 @@ class NetworkEstimator final : public RegistrationEstimator {
   BlockInformation info_;
   bool info_current_ = true;  // info_ == the sum of units_
   double trace_ = 0.0;        // normalised trace of the sum of units_
+  double last_trace_ = 0.0;   // normalised trace of the last scan's units
+  BatchCounts batch_;
   VecX b_lin_;
   double trace_at_solve_ = 0.0;  // normalised information trace at the last solve
   IntakeCounts intake_;
@@ -188,8 +218,8 @@ class NetworkEstimator final : public RegistrationEstimator {
   // tree), and in map order (the order info_ sums them in), both pointing into units_.
   std::unordered_map<std::vector<RadarIndex>, LocalInformation*, RadarSetHash> unit_index_;
   std::vector<const LocalInformation*> unit_list_;
-  GroupingBuffer order_;
-  TargetScans scan_targets_;
+  GroupingBuffer order_, order2_;
+  TargetScans scan_targets_, scan_targets2_;
   std::unique_ptr<SolveCache> solve_;
 };
 

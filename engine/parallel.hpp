@@ -18,6 +18,9 @@ class Parallel {
     (void)grain;
     if (n > 0) body(0, n);
   }
+  /// How many bodies may run at once (1: serial). Callers may choose what work to start on
+  /// it, never what results to produce.
+  virtual int concurrency() const { return 1; }
 };
 
 /// The serial schedule.

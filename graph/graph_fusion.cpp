@@ -3,6 +3,7 @@
 #include <oneapi/tbb/blocked_range.h>
 #include <oneapi/tbb/parallel_for.h>
 #include <oneapi/tbb/parallel_sort.h>
+#include <oneapi/tbb/task_arena.h>
 
 #include <Eigen/LU>
 #include <algorithm>
@@ -19,6 +20,10 @@ void TbbParallel::forRange(std::size_t n, std::size_t grain, const RangeBody& bo
   }
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, std::max<std::size_t>(grain, 1)),
                     [&](const tbb::blocked_range<std::size_t>& r) { body(r.begin(), r.end()); });
+}
+
+int TbbParallel::concurrency() const {
+  return threads_ == 1 ? 1 : tbb::this_task_arena::max_concurrency();
 }
 
 namespace {
@@ -79,6 +84,14 @@ std::vector<LocalInformation> GraphFusion::evaluate(const std::vector<RadarSite>
                                                     const BiasModel& model,
                                                     const TargetScans& target_scans,
                                                     const VecX& b_lin, JacobianPoint point) const {
+  return evaluateOn(sites, model, target_scans, b_lin, point, parallel_);
+}
+
+std::vector<LocalInformation> GraphFusion::evaluateOn(const std::vector<RadarSite>& sites,
+                                                      const BiasModel& model,
+                                                      const TargetScans& target_scans,
+                                                      const VecX& b_lin, JacobianPoint point,
+                                                      const Parallel& parallel) const {
   // The schedule: target-scans grouped by radar set, units in the order of their keys,
   // target-scans within a unit in target-scan order (a sort on a total order that depends on
   // the data only: deterministic).
@@ -93,7 +106,7 @@ std::vector<LocalInformation> GraphFusion::evaluate(const std::vector<RadarSite>
     packable = r.size() <= 4 && r.back() < 65535;
   }
   std::vector<std::pair<std::uint64_t, std::uint32_t>> keyed(g);
-  parallel_.forRange(g, 1024, [&](std::size_t begin, std::size_t end) {
+  parallel.forRange(g, 1024, [&](std::size_t begin, std::size_t end) {
     for (std::size_t i = begin; i < end; ++i) {
       std::uint64_t key = 0;
       if (packable) {
@@ -113,7 +126,7 @@ std::vector<LocalInformation> GraphFusion::evaluate(const std::vector<RadarSite>
       keyed[i] = {key, static_cast<std::uint32_t>(i)};
     }
   });
-  if (threads_ == 1)
+  if (parallel.concurrency() == 1)
     std::sort(keyed.begin(), keyed.end());
   else
     tbb::parallel_sort(keyed.begin(), keyed.end());
@@ -152,7 +165,7 @@ std::vector<LocalInformation> GraphFusion::evaluate(const std::vector<RadarSite>
   chunk_begin.push_back(static_cast<std::uint32_t>(g));
   const std::size_t num_units = start.size() - 1, num_chunks = chunk_unit.size();
   std::vector<LocalInformation> chunks(num_chunks);  // pre-sized, written by index
-  parallel_.forRange(num_chunks, 1, [&](std::size_t begin, std::size_t end) {
+  parallel.forRange(num_chunks, 1, [&](std::size_t begin, std::size_t end) {
     for (std::size_t c = begin; c < end; ++c)
       chunks[c] = evaluateChunk(sites, model, target_scans, idx.data() + chunk_begin[c],
                                 chunk_begin[c + 1] - chunk_begin[c], b_lin, point);
@@ -162,7 +175,7 @@ std::vector<LocalInformation> GraphFusion::evaluate(const std::vector<RadarSite>
   for (std::size_t c = num_chunks; c-- > 0;)
     first_chunk[chunk_unit[c]] = static_cast<std::uint32_t>(c);
   std::vector<LocalInformation> out(num_units);
-  parallel_.forRange(num_units, 16, [&](std::size_t begin, std::size_t end) {
+  parallel.forRange(num_units, 16, [&](std::size_t begin, std::size_t end) {
     for (std::size_t u = begin; u < end; ++u) {
       out[u] = std::move(chunks[first_chunk[u]]);
       for (std::size_t c = first_chunk[u] + 1; c < first_chunk[u + 1]; ++c) {

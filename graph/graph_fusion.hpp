@@ -13,6 +13,7 @@ class TbbParallel final : public Parallel {
  public:
   explicit TbbParallel(int threads = 0) : threads_(threads) {}
   void forRange(std::size_t n, std::size_t grain, const RangeBody& body) const override;
+  int concurrency() const override;
 
  private:
   int threads_;
@@ -21,18 +22,21 @@ class TbbParallel final : public Parallel {
 class GraphFusion final : public ScanFusion {
  public:
   /// `threads`: 0 uses the current task arena, 1 the serial path.
-  explicit GraphFusion(int threads = 0) : threads_(threads), parallel_(threads) {}
+  explicit GraphFusion(int threads = 0) : parallel_(threads) {}
   const char* name() const override { return "graph"; }
   /// Pair units use the pseudo-measurement (eqs. 5-7); clique units and cooperative targets
   /// the Schur complement of the position (eq. 13), so that no target-scan is over-counted.
   std::vector<LocalInformation> evaluate(const std::vector<RadarSite>& sites,
                                          const BiasModel& model, const TargetScans& target_scans,
                                          const VecX& b_lin, JacobianPoint point) const override;
+  std::vector<LocalInformation> evaluateOn(const std::vector<RadarSite>& sites,
+                                           const BiasModel& model, const TargetScans& target_scans,
+                                           const VecX& b_lin, JacobianPoint point,
+                                           const Parallel& parallel) const override;
   /// oneTBB loops and sorts for the estimator's grouping and merging (serial for 1 thread).
   const Parallel& parallel() const override { return parallel_; }
 
  private:
-  int threads_;
   TbbParallel parallel_;
 };
 

@@ -105,5 +105,70 @@ TEST(GraphFusion, BlockMergeSameBitsForOneAndTwoThreads) {
   EXPECT_TRUE(one.dense().y == two.dense().y);
 }
 
+// Every observable of two estimators, bit for bit.
+void expectSameState(const NetworkEstimator& a, const NetworkEstimator& b) {
+  EXPECT_TRUE(a.linearizationPoint() == b.linearizationPoint());
+  const BiasInformation ia = a.information(), ib = b.information();
+  EXPECT_TRUE(ia.Y == ib.Y);
+  EXPECT_TRUE(ia.y == ib.y);
+  EXPECT_EQ(ia.measurements, ib.measurements);
+  EXPECT_EQ(a.intake().received, b.intake().received);
+  EXPECT_EQ(a.intake().used, b.intake().used);
+  EXPECT_EQ(a.intake().rejected(), b.intake().rejected());
+  ASSERT_EQ(a.units().size(), b.units().size());
+  for (auto i = a.units().begin(), j = b.units().begin(); i != a.units().end(); ++i, ++j) {
+    EXPECT_EQ(i->first, j->first);
+    EXPECT_TRUE(i->second.Y == j->second.Y);
+  }
+}
+
+TEST(GraphFusion, BatchIntakeSameBitsAsOneScanAtATime) {
+  sim::GridOptions g;
+  g.radars = 16;
+  g.targets = 600;
+  g.duration_s = 40 * g.period_s;
+  const sim::Scenario sc = sim::gridScenario(g);
+  std::mt19937_64 rng(12);
+  sim::SimulatedRun run = sim::simulateRun(sc, *kModel, rng);
+  // Every third scan keeps a tenth of its reports: after such a scan the next one's
+  // re-solve is not foreseen, so some second scans of a pair must be evaluated again.
+  for (std::size_t k = 0; k < run.scans.size(); k += 3)
+    run.scans[k].reports.resize(run.scans[k].reports.size() / 10);
+  NetworkEstimator one(sc.sites(), kModel, std::make_shared<const GraphFusion>(1));
+  for (const Scan& s : run.scans) one.addScan(s);
+  NetworkEstimator batch_serial(sc.sites(), kModel, std::make_shared<const GraphFusion>(1));
+  batch_serial.addScans(run.scans);
+  EXPECT_EQ(batch_serial.batchCounts().paired, 0);  // one thread: nothing to pair
+  expectSameState(one, batch_serial);
+  NetworkEstimator two(sc.sites(), kModel, std::make_shared<const GraphFusion>(0));
+  tbb::task_arena(2).execute([&] { two.addScans(run.scans); });
+  EXPECT_GT(two.batchCounts().paired, 10);
+  EXPECT_GT(two.batchCounts().re_evaluated, 0);
+  expectSameState(one, two);
+}
+
+TEST(GraphFusion, EvaluateOnASerialScheduleGivesTheSameBits) {
+  const sim::Scenario sc = sim::loadScenario(test::scenarioPath("network-4.yaml"));
+  std::mt19937_64 rng(13);
+  const sim::SimulatedRun run = sim::simulateRun(sc, *kModel, rng);
+  IntakeCounts c;
+  GroupingBuffer order;
+  const auto ts = groupTargetScans(run.scans[4], 4, c, order);
+  const VecX b_lin = VecX::Constant(12, 1e-3);
+  std::vector<LocalInformation> own, serial;
+  tbb::task_arena(2).execute([&] {
+    const GraphFusion fusion(0);
+    own = fusion.evaluate(sc.sites(), *kModel, ts, b_lin, JacobianPoint::kFused);
+    serial =
+        fusion.evaluateOn(sc.sites(), *kModel, ts, b_lin, JacobianPoint::kFused, serialParallel());
+  });
+  ASSERT_EQ(own.size(), serial.size());
+  for (std::size_t u = 0; u < own.size(); ++u) {
+    EXPECT_EQ(own[u].radars, serial[u].radars);
+    EXPECT_TRUE(own[u].Y == serial[u].Y);
+    EXPECT_EQ(own[u].measurements, serial[u].measurements);
+  }
+}
+
 }  // namespace
 }  // namespace radreg::graph

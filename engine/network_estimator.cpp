@@ -300,6 +300,8 @@ void NetworkOptions::validate(std::size_t num_radars) const {
   if (!(relinearize_growth >= 0.0))
     throw InputError("relinearize_growth",
                      "must be >= 0, got " + std::to_string(relinearize_growth));
+  if (batch_window < 1)
+    throw InputError("batch_window", "must be >= 1, got " + std::to_string(batch_window));
   observability.validate();
   validatePriors(priors, num_radars);
 }
@@ -506,44 +508,53 @@ void NetworkEstimator::addScan(const Scan& scan) {
   update(scan_targets_, nullptr);
 }
 
-bool NetworkEstimator::solveExpected() const {
+bool NetworkEstimator::solveExpected(int ahead) const {
   if (!options_.relinearize) return false;
   return !(trace_at_solve_ > 0.0) ||
-         trace_ + last_trace_ > (1.0 + options_.relinearize_growth) * trace_at_solve_;
+         trace_ + ahead * last_trace_ > (1.0 + options_.relinearize_growth) * trace_at_solve_;
 }
 
 void NetworkEstimator::addScans(std::span<const Scan> scans) {
   const Parallel& par = fusion_->parallel();
   for (std::size_t k = 0; k < scans.size();) {
-    if (par.concurrency() < 2 || k + 1 == scans.size() || solveExpected()) {
+    // The window: scans k .. k + w - 1, none but the last expected to re-solve.
+    std::size_t w = 1;
+    if (par.concurrency() >= 2)
+      while (w < static_cast<std::size_t>(options_.batch_window) && k + w < scans.size() &&
+             !solveExpected(static_cast<int>(w)))
+        ++w;
+    // Whole rounds of tasks: a window of 3 on 2 threads takes as long as one of 4.
+    const auto threads = static_cast<std::size_t>(par.concurrency());
+    if (w > threads) w -= w % threads;
+    if (w == 1) {
       addScan(scans[k++]);
       continue;
     }
-    // Scans k and k + 1 grouped and evaluated at once at the current point, each serially in
-    // its own task: its data stays on one core.
-    IntakeCounts counts[2];
-    GroupingBuffer* buffers[2] = {&order_, &order2_};
-    TargetScans* groups[2] = {&scan_targets_, &scan_targets2_};
-    std::vector<LocalInformation> units[2];
+    // Grouped and evaluated at once at the current point, each scan serially in its own task:
+    // its data stays on one core.
+    if (slots_.size() < w) slots_.resize(w);
     const VecX b_spec = b_lin_;
-    par.forRange(2, 1, [&](std::size_t begin, std::size_t end) {
+    par.forRange(w, 1, [&](std::size_t begin, std::size_t end) {
       for (std::size_t i = begin; i < end; ++i) {
-        groupTargetScans(scans[k + i], sites_.size(), counts[i], *buffers[i], *groups[i],
+        BatchSlot& s = slots_[i];
+        s.counts = IntakeCounts{};
+        s.units.clear();
+        groupTargetScans(scans[k + i], sites_.size(), s.counts, s.order, s.target_scans,
                          serialParallel());
-        if (!groups[i]->empty())
-          units[i] = fusion_->evaluateOn(sites_, *model_, *groups[i], b_spec, options_.jacobian,
-                                         serialParallel());
+        if (!s.target_scans.empty())
+          s.units = fusion_->evaluateOn(sites_, *model_, s.target_scans, b_spec, options_.jacobian,
+                                        serialParallel());
       }
     });
-    intake_ += counts[0];
-    update(scan_targets_, &units[0]);
-    intake_ += counts[1];
-    // The second scan's information stands if the first left the point where it was.
-    const bool stands = b_lin_ == b_spec;
-    batch_.paired += 2;
-    if (!stands) ++batch_.re_evaluated;
-    update(scan_targets2_, stands ? &units[1] : nullptr);
-    k += 2;
+    batch_.paired += static_cast<std::int64_t>(w);
+    for (std::size_t i = 0; i < w; ++i) {
+      intake_ += slots_[i].counts;
+      // A scan's information stands if the ones before it left the point where it was.
+      const bool stands = b_lin_ == b_spec;
+      if (!stands) ++batch_.re_evaluated;
+      update(slots_[i].target_scans, stands ? &slots_[i].units : nullptr);
+    }
+    k += w;
   }
 }
 

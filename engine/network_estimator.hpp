@@ -125,6 +125,9 @@ struct NetworkOptions {
   /// little, and the linearisation error is second order in that move. 0 re-solves after
   /// every scan. Default 0.1.
   double relinearize_growth = 0.1;
+  /// addScans: at most this many scans grouped and evaluated at once (1: one at a time).
+  /// Default 2.
+  int batch_window = 2;
   ObservabilityOptions observability;
   /// Per radar, empty for none. Throws InputError if a radar is both a reference and given a
   /// prior, or if a prior sigma is not positive.
@@ -142,13 +145,14 @@ class NetworkEstimator final : public RegistrationEstimator {
 
   void addScan(const Scan& scan) override;
   /// The same state, bit for bit, as addScan on each scan in turn. With two threads or more,
-  /// two scans in a row that are not expected to re-solve the linearisation point are grouped
-  /// and evaluated at once, one per task (each scan's data then stays on one core, and the
-  /// per-scan parallel regions are not waited for); the second is evaluated again if the
-  /// first did re-solve after all (docs/model.md, sec. 9).
+  /// a window of scans in a row (up to options().batch_window) of which all but the last are not
+  /// expected to re-solve the linearisation point is grouped and evaluated at once, one serial task
+  /// per scan (each scan's data then stays on one core, and the per-scan parallel regions are not
+  /// waited for); the scans after one that did re-solve after all are evaluated again
+  /// (docs/model.md, sec. 9).
   void addScans(std::span<const Scan> scans) override;
-  /// What addScans did: scans evaluated two at a time, and of those, second scans evaluated
-  /// again because the first re-solved after all.
+  /// What addScans did: scans evaluated in windows of two or more, and of those, scans
+  /// evaluated again because an earlier one of their window re-solved after all.
   struct BatchCounts {
     std::int64_t paired = 0;
     std::int64_t re_evaluated = 0;
@@ -191,8 +195,9 @@ class NetworkEstimator final : public RegistrationEstimator {
   /// The update from a scan's target-scans: `evaluated`, if given, is their information at
   /// the current linearisation point.
   void update(const TargetScans& target_scans, std::vector<LocalInformation>* evaluated);
-  /// Whether the next scan will likely re-solve: its information trace taken as the last one's.
-  bool solveExpected() const;
+  /// Whether the scan `ahead` scans from now (1: the next) will likely re-solve, each scan's
+  /// information trace taken as the last one's.
+  bool solveExpected(int ahead = 1) const;
 
   std::vector<RadarSite> sites_;
   std::shared_ptr<const BiasModel> model_;
@@ -218,8 +223,15 @@ class NetworkEstimator final : public RegistrationEstimator {
   // tree), and in map order (the order info_ sums them in), both pointing into units_.
   std::unordered_map<std::vector<RadarIndex>, LocalInformation*, RadarSetHash> unit_index_;
   std::vector<const LocalInformation*> unit_list_;
-  GroupingBuffer order_, order2_;
-  TargetScans scan_targets_, scan_targets2_;
+  GroupingBuffer order_;
+  TargetScans scan_targets_;
+  struct BatchSlot {  // one scan of an addScans window
+    IntakeCounts counts;
+    GroupingBuffer order;
+    TargetScans target_scans;
+    std::vector<LocalInformation> units;
+  };
+  std::vector<BatchSlot> slots_;
   std::unique_ptr<SolveCache> solve_;
 };
 

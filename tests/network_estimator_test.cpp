@@ -172,6 +172,19 @@ TEST(NetworkEstimator, GroupingMatchesAPlainReferenceOnALargeScan) {
   EXPECT_EQ(c.used + c.rejected(), c.received);
 }
 
+TEST(NetworkEstimator, BatchWindowIsValidated) {
+  const sim::Scenario sc = sim::loadScenario(test::scenarioPath("network-4.yaml"));
+  NetworkOptions o;
+  o.batch_window = 0;
+  try {
+    NetworkEstimator(sc.sites(), kModel, std::make_shared<const ExactFusion>(), o);
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("batch_window"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("got 0"), std::string::npos) << e.what();
+  }
+}
+
 TEST(NetworkEstimator, NaiveFusionOverCountsCliques) {
   // Three radars seeing one target: all three pairs as independent carry more information
   // than the exact clique (eq. 13); the excess is what makes the naive path over-confident.

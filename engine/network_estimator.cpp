@@ -546,7 +546,7 @@ void NetworkEstimator::addScans(std::span<const Scan> scans) {
                                         serialParallel());
       }
     });
-    batch_.paired += static_cast<std::int64_t>(w);
+    batch_.windowed += static_cast<std::int64_t>(w);
     for (std::size_t i = 0; i < w; ++i) {
       intake_ += slots_[i].counts;
       // A scan's information stands if the ones before it left the point where it was.

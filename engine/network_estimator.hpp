@@ -154,7 +154,7 @@ class NetworkEstimator final : public RegistrationEstimator {
   /// What addScans did: scans evaluated in windows of two or more, and of those, scans
   /// evaluated again because an earlier one of their window re-solved after all.
   struct BatchCounts {
-    std::int64_t paired = 0;
+    std::int64_t windowed = 0;
     std::int64_t re_evaluated = 0;
   };
   const BatchCounts& batchCounts() const { return batch_; }

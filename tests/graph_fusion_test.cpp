@@ -138,11 +138,11 @@ TEST(GraphFusion, BatchIntakeSameBitsAsOneScanAtATime) {
   for (const Scan& s : run.scans) one.addScan(s);
   NetworkEstimator batch_serial(sc.sites(), kModel, std::make_shared<const GraphFusion>(1));
   batch_serial.addScans(run.scans);
-  EXPECT_EQ(batch_serial.batchCounts().paired, 0);  // one thread: nothing to pair
+  EXPECT_EQ(batch_serial.batchCounts().windowed, 0);  // one thread: no windows
   expectSameState(one, batch_serial);
   NetworkEstimator two(sc.sites(), kModel, std::make_shared<const GraphFusion>(0));
   tbb::task_arena(2).execute([&] { two.addScans(run.scans); });
-  EXPECT_GT(two.batchCounts().paired, 10);
+  EXPECT_GT(two.batchCounts().windowed, 10);
   EXPECT_GT(two.batchCounts().re_evaluated, 0);
   expectSameState(one, two);
 }

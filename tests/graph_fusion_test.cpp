@@ -16,6 +16,19 @@ namespace {
 
 const auto kModel = std::make_shared<const AdditivePolarBias>();
 
+// A grid of `radars` with `targets` over `scans` scans, and one simulated run of it.
+std::pair<sim::Scenario, sim::SimulatedRun> gridRun(int radars, int targets, int scans,
+                                                    std::uint64_t seed) {
+  sim::GridOptions g;
+  g.radars = radars;
+  g.targets = targets;
+  g.duration_s = scans * g.period_s;
+  sim::Scenario sc = sim::gridScenario(g);
+  std::mt19937_64 rng(seed);
+  sim::SimulatedRun run = sim::simulateRun(sc, *kModel, rng);
+  return {std::move(sc), std::move(run)};
+}
+
 TEST(GraphFusion, EqualsTheExactReferenceUnitByUnit) {
   const sim::Scenario sc = sim::loadScenario(test::scenarioPath("network-4-cooperative.yaml"));
   std::mt19937_64 rng(3);
@@ -64,13 +77,7 @@ TEST(GraphFusion, SameBitsForOneAndTwoThreads) {
 }
 
 TEST(GraphFusion, ParallelGroupingEqualsSerialGrouping) {
-  sim::GridOptions g;
-  g.radars = 16;
-  g.targets = 4000;
-  g.duration_s = 2 * g.period_s;
-  const sim::Scenario sc = sim::gridScenario(g);
-  std::mt19937_64 rng(9);
-  const sim::SimulatedRun run = sim::simulateRun(sc, *kModel, rng);
+  const auto [sc, run] = gridRun(16, 4000, 2, 9);
   IntakeCounts cs, cp;
   GroupingBuffer bs, bp;
   TargetScans serial, parallel;
@@ -123,13 +130,7 @@ void expectSameState(const NetworkEstimator& a, const NetworkEstimator& b) {
 }
 
 TEST(GraphFusion, BatchIntakeSameBitsAsOneScanAtATime) {
-  sim::GridOptions g;
-  g.radars = 16;
-  g.targets = 600;
-  g.duration_s = 40 * g.period_s;
-  const sim::Scenario sc = sim::gridScenario(g);
-  std::mt19937_64 rng(12);
-  sim::SimulatedRun run = sim::simulateRun(sc, *kModel, rng);
+  auto [sc, run] = gridRun(16, 600, 40, 12);
   // Every third scan keeps a tenth of its reports: after such a scan the next one's
   // re-solve is not foreseen, so some second scans of a pair must be evaluated again.
   for (std::size_t k = 0; k < run.scans.size(); k += 3)

@@ -564,13 +564,15 @@ void NetworkEstimator::update(const TargetScans& target_scans,
   const Parallel& par = fusion_->parallel();
   const VecX scale = noiseScale(sites_);
   std::vector<LocalInformation> units;
+  double units_trace = 0.0;
   for (int iter = 1;; ++iter) {
     if (iter == 1 && evaluated)
       units = std::move(*evaluated);
     else
       units = fusion_->evaluate(sites_, *model_, target_scans, b_lin_, options_.jacobian);
+    units_trace = normalizedTrace(units, scale);
     if (!options_.relinearize) break;
-    const double trace = trace_ + normalizedTrace(units, scale);
+    const double trace = trace_ + units_trace;
     if (iter == 1 && trace_at_solve_ > 0.0 &&
         trace <= (1.0 + options_.relinearize_growth) * trace_at_solve_)
       break;
@@ -589,7 +591,7 @@ void NetworkEstimator::update(const TargetScans& target_scans,
     b_lin_ = b_new;
     if (step <= options_.iteration_step || iter >= options_.max_iterations) break;
   }
-  last_trace_ = normalizedTrace(units, scale);
+  last_trace_ = units_trace;
   trace_ += last_trace_;
   info_current_ = false;
   accumulateUnits(units);

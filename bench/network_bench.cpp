@@ -3,6 +3,7 @@
 // log-log slope of cost against the number of (radar, target) observations, all measured in
 // this one run (medians of `--reps` repetitions, 1 and 2 threads alternating), and the
 // machine's own two-core efficiency before and after, since the machine is shared.
+#include <oneapi/tbb/parallel_for.h>
 #include <oneapi/tbb/task_arena.h>
 
 #include <algorithm>
@@ -41,10 +42,14 @@ double secondsPerScan(const sim::Scenario& sc, const sim::SimulatedRun& run, int
     // The first two thirds converge the linearisation point (iterated updates, frequent
     // re-solves); the last third is the steady state that is timed.
     const std::size_t warm = 2 * run.scans.size() / 3;
-    for (std::size_t k = 0; k < warm; ++k) est.addScan(run.scans[k]);
+    const auto scans = std::span<const Scan>(run.scans);
+    if (batch)
+      est.addScans(scans.first(warm));
+    else
+      for (std::size_t k = 0; k < warm; ++k) est.addScan(run.scans[k]);
     const auto t0 = std::chrono::steady_clock::now();
     if (batch)
-      est.addScans(std::span<const Scan>(run.scans).subspan(warm));
+      est.addScans(scans.subspan(warm));
     else
       for (std::size_t k = warm; k < run.scans.size(); ++k) est.addScan(run.scans[k]);
     const auto t1 = std::chrono::steady_clock::now();
@@ -62,6 +67,30 @@ double secondsPerScan(const sim::Scenario& sc, const sim::SimulatedRun& run, int
 // the speed-up over this is the scheduling's own efficiency.
 double pipelineEfficiency(const sim::Scenario& sc, const sim::SimulatedRun& run, int reps) {
   return bench::twoCoreEfficiency([&] { return secondsPerScan(sc, run, 1); }, reps);
+}
+
+// Microseconds of a fork-join of two halves of `half_us` each on two threads, `gap_us` of serial
+// work after the last one (median of 101): about half_us with the worker awake, up to
+// 2 * half_us when the caller does both, more when it waits for a worker that went to sleep
+// during the gap and takes that long to wake.
+double forkJoinMicros(double gap_us, double half_us = 20.0) {
+  using clock = std::chrono::steady_clock;
+  auto spin = [](double us) {
+    const auto t0 = clock::now();
+    while (std::chrono::duration<double, std::micro>(clock::now() - t0).count() < us) {
+    }
+  };
+  std::vector<double> us;
+  tbb::task_arena(2).execute([&] {
+    for (int r = 0; r < 101; ++r) {
+      spin(gap_us);
+      const auto t0 = clock::now();
+      tbb::parallel_for(
+          0, 2, [&](int) { spin(half_us); }, tbb::simple_partitioner());
+      us.push_back(std::chrono::duration<double, std::micro>(clock::now() - t0).count());
+    }
+  });
+  return median(us);
 }
 
 }  // namespace
@@ -147,5 +176,9 @@ int main(int argc, char** argv) {
       "machine: two latency-bound jobs at once ran at %.2f / %.2f of one alone (before / after "
       "the table)\n",
       ceiling_before, bench::twoCoreEfficiency());
+  std::printf(
+      "machine: a fork-join of two 20 us halves on 2 threads took %.0f us right after another, "
+      "%.0f us after 1 ms of serial work (the worker asleep)\n",
+      forkJoinMicros(0.0), forkJoinMicros(1000.0));
   return 0;
 }

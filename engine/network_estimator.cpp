@@ -300,8 +300,8 @@ void NetworkOptions::validate(std::size_t num_radars) const {
   if (!(relinearize_growth >= 0.0))
     throw InputError("relinearize_growth",
                      "must be >= 0, got " + std::to_string(relinearize_growth));
-  if (batch_window < 1)
-    throw InputError("batch_window", "must be >= 1, got " + std::to_string(batch_window));
+  if (lookahead < 1)
+    throw InputError("lookahead", "must be >= 1, got " + std::to_string(lookahead));
   observability.validate();
   validatePriors(priors, num_radars);
 }
@@ -516,45 +516,43 @@ bool NetworkEstimator::solveExpected(int ahead) const {
 
 void NetworkEstimator::addScans(std::span<const Scan> scans) {
   const Parallel& par = fusion_->parallel();
+  const auto depth = static_cast<std::size_t>(options_.lookahead);
+  if (slots_.size() < depth) slots_.resize(depth);
   for (std::size_t k = 0; k < scans.size();) {
-    // The window: scans k .. k + w - 1, none but the last expected to re-solve.
-    std::size_t w = 1;
-    if (par.concurrency() >= 2)
-      while (w < static_cast<std::size_t>(options_.batch_window) && k + w < scans.size() &&
-             !solveExpected(static_cast<int>(w)))
-        ++w;
-    // Whole rounds of tasks: a window of 3 on 2 threads takes as long as one of 4.
-    const auto threads = static_cast<std::size_t>(par.concurrency());
-    if (w > threads) w -= w % threads;
-    if (w == 1) {
+    // The run: scans k .. k + r - 1, up to and including the next one expected to re-solve.
+    std::size_t r = 1;
+    if (par.concurrency() >= 2 && depth >= 2)
+      while (k + r < scans.size() && !solveExpected(static_cast<int>(r))) ++r;
+    if (r == 1) {
       addScan(scans[k++]);
       continue;
     }
-    // Grouped and evaluated at once at the current point, each scan serially in its own task:
-    // its data stays on one core.
-    if (slots_.size() < w) slots_.resize(w);
+    // Each scan grouped and evaluated at the run's point, serially in one task (its data
+    // stays on one core), while the updates run in scan order as the evaluations come in.
     const VecX b_spec = b_lin_;
-    par.forRange(w, 1, [&](std::size_t begin, std::size_t end) {
-      for (std::size_t i = begin; i < end; ++i) {
-        BatchSlot& s = slots_[i];
-        s.counts = IntakeCounts{};
-        s.units.clear();
-        groupTargetScans(scans[k + i], sites_.size(), s.counts, s.order, s.target_scans,
-                         serialParallel());
-        if (!s.target_scans.empty())
-          s.units = fusion_->evaluateOn(sites_, *model_, s.target_scans, b_spec, options_.jacobian,
-                                        serialParallel());
-      }
-    });
-    batch_.windowed += static_cast<std::int64_t>(w);
-    for (std::size_t i = 0; i < w; ++i) {
-      intake_ += slots_[i].counts;
-      // A scan's information stands if the ones before it left the point where it was.
-      const bool stands = b_lin_ == b_spec;
-      if (!stands) ++batch_.re_evaluated;
-      update(slots_[i].target_scans, stands ? &slots_[i].units : nullptr);
-    }
-    k += w;
+    const std::span<const Scan> run = scans.subspan(k, r);
+    par.pipeline(
+        r, depth,
+        [&](std::size_t i) {
+          BatchSlot& s = slots_[i % depth];
+          s.counts = IntakeCounts{};
+          s.units.clear();
+          groupTargetScans(run[i], sites_.size(), s.counts, s.order, s.target_scans,
+                           serialParallel());
+          if (!s.target_scans.empty())
+            s.units = fusion_->evaluateOn(sites_, *model_, s.target_scans, b_spec,
+                                          options_.jacobian, serialParallel());
+        },
+        [&](std::size_t i) {
+          BatchSlot& s = slots_[i % depth];
+          intake_ += s.counts;
+          // A scan's information stands if the ones before it left the point where it was.
+          const bool stands = b_lin_ == b_spec;
+          if (!stands) ++batch_.re_evaluated;
+          update(s.target_scans, stands ? &s.units : nullptr);
+        });
+    batch_.pipelined += static_cast<std::int64_t>(r);
+    k += r;
   }
 }
 

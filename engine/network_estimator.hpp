@@ -125,9 +125,9 @@ struct NetworkOptions {
   /// little, and the linearisation error is second order in that move. 0 re-solves after
   /// every scan. Default 0.1.
   double relinearize_growth = 0.1;
-  /// addScans: at most this many scans grouped and evaluated at once (1: one at a time).
-  /// Default 2.
-  int batch_window = 2;
+  /// addScans: at most this many scans grouped and evaluated ahead of their update (1: one
+  /// at a time, as addScan). Default 4.
+  int lookahead = 4;
   ObservabilityOptions observability;
   /// Per radar, empty for none. Throws InputError if a radar is both a reference and given a
   /// prior, or if a prior sigma is not positive.
@@ -145,16 +145,16 @@ class NetworkEstimator final : public RegistrationEstimator {
 
   void addScan(const Scan& scan) override;
   /// The same state, bit for bit, as addScan on each scan in turn. With two threads or more,
-  /// a window of scans in a row (up to options().batch_window) of which all but the last are not
-  /// expected to re-solve the linearisation point is grouped and evaluated at once, one serial task
-  /// per scan (each scan's data then stays on one core, and the per-scan parallel regions are not
-  /// waited for); the scans after one that did re-solve after all are evaluated again
-  /// (docs/model.md, sec. 9).
+  /// the scans up to and including the next one expected to re-solve the linearisation point
+  /// are a run: each is grouped and evaluated at the run's point in a serial task of its own
+  /// (its data stays on one core), up to options().lookahead ahead, while the updates are
+  /// applied in scan order as the evaluations come in (a pipeline). A scan after one that
+  /// re-solved unexpectedly is evaluated again (docs/model.md, sec. 9).
   void addScans(std::span<const Scan> scans) override;
-  /// What addScans did: scans evaluated in windows of two or more, and of those, scans
-  /// evaluated again because an earlier one of their window re-solved after all.
+  /// What addScans did: scans evaluated ahead of their update in runs of two or more, and of
+  /// those, scans evaluated again because an earlier one of their run re-solved after all.
   struct BatchCounts {
-    std::int64_t windowed = 0;
+    std::int64_t pipelined = 0;
     std::int64_t re_evaluated = 0;
   };
   const BatchCounts& batchCounts() const { return batch_; }
@@ -225,7 +225,7 @@ class NetworkEstimator final : public RegistrationEstimator {
   std::vector<const LocalInformation*> unit_list_;
   GroupingBuffer order_;
   TargetScans scan_targets_;
-  struct BatchSlot {  // one scan of an addScans window
+  struct BatchSlot {  // one scan in flight in addScans
     IntakeCounts counts;
     GroupingBuffer order;
     TargetScans target_scans;

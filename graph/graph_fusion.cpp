@@ -2,6 +2,7 @@
 
 #include <oneapi/tbb/blocked_range.h>
 #include <oneapi/tbb/parallel_for.h>
+#include <oneapi/tbb/parallel_pipeline.h>
 #include <oneapi/tbb/parallel_sort.h>
 #include <oneapi/tbb/task_arena.h>
 
@@ -20,6 +21,31 @@ void TbbParallel::forRange(std::size_t n, std::size_t grain, const RangeBody& bo
   }
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, std::max<std::size_t>(grain, 1)),
                     [&](const tbb::blocked_range<std::size_t>& r) { body(r.begin(), r.end()); });
+}
+
+void TbbParallel::pipeline(std::size_t n, std::size_t in_flight, const ItemBody& produce,
+                           const ItemBody& consume) const {
+  if (threads_ == 1 || n <= 1 || in_flight <= 1) {
+    Parallel::pipeline(n, in_flight, produce, consume);
+    return;
+  }
+  using tbb::filter_mode;
+  std::size_t next = 0;
+  auto next_item = [&](tbb::flow_control& fc) -> std::size_t {
+    if (next == n) fc.stop();  // the value returned then is not used
+    return next++;
+  };
+  auto produce_item = [&](std::size_t i) {
+    produce(i);
+    return i;
+  };
+  auto consume_item = [&](std::size_t i) { consume(i); };
+  const auto items = tbb::make_filter<void, std::size_t>(filter_mode::serial_in_order, next_item);
+  const auto produced =
+      tbb::make_filter<std::size_t, std::size_t>(filter_mode::parallel, produce_item);
+  const auto consumed =
+      tbb::make_filter<std::size_t, void>(filter_mode::serial_in_order, consume_item);
+  tbb::parallel_pipeline(in_flight, items & produced & consumed);
 }
 
 int TbbParallel::concurrency() const {

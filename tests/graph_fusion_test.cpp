@@ -1,6 +1,7 @@
 #include "radreg/graph/graph_fusion.hpp"
 
 #include <gtest/gtest.h>
+#include <atomic>
 
 #include <oneapi/tbb/task_arena.h>
 
@@ -131,21 +132,58 @@ void expectSameState(const NetworkEstimator& a, const NetworkEstimator& b) {
 
 TEST(GraphFusion, BatchIntakeSameBitsAsOneScanAtATime) {
   auto [sc, run] = gridRun(16, 600, 40, 12);
-  // Every third scan keeps a tenth of its reports: after such a scan the next one's
-  // re-solve is not foreseen, so some second scans of a pair must be evaluated again.
+  // Every third scan keeps a tenth of its reports: after such a scan the re-solves that come
+  // are foreseen too late, so some scans of a run must be evaluated again.
   for (std::size_t k = 0; k < run.scans.size(); k += 3)
     run.scans[k].reports.resize(run.scans[k].reports.size() / 10);
   NetworkEstimator one(sc.sites(), kModel, std::make_shared<const GraphFusion>(1));
   for (const Scan& s : run.scans) one.addScan(s);
   NetworkEstimator batch_serial(sc.sites(), kModel, std::make_shared<const GraphFusion>(1));
   batch_serial.addScans(run.scans);
-  EXPECT_EQ(batch_serial.batchCounts().windowed, 0);  // one thread: no windows
+  EXPECT_EQ(batch_serial.batchCounts().pipelined, 0);  // one thread: no pipeline
   expectSameState(one, batch_serial);
   NetworkEstimator two(sc.sites(), kModel, std::make_shared<const GraphFusion>(0));
   tbb::task_arena(2).execute([&] { two.addScans(run.scans); });
-  EXPECT_GT(two.batchCounts().windowed, 10);
+  EXPECT_GT(two.batchCounts().pipelined, 10);
   EXPECT_GT(two.batchCounts().re_evaluated, 0);
   expectSameState(one, two);
+}
+
+// The contract addScans relies on: consume in order, each after its produce, and produce(i)
+// only once consume(i - in_flight) has returned (the items live in a ring of in_flight slots).
+TEST(TbbParallel, PipelineKeepsOrderAndItsSlots) {
+  constexpr std::size_t kItems = 400, kInFlight = 3;
+  std::vector<std::atomic<int>> produced(kItems);
+  std::atomic<std::size_t> consumed{0};
+  std::atomic<int> order_errors{0}, slot_errors{0};
+  std::vector<std::size_t> consume_order;
+  const TbbParallel tbb2;
+  tbb::task_arena(2).execute([&] {
+    tbb2.pipeline(
+        kItems, kInFlight,
+        [&](std::size_t i) {
+          if (i >= kInFlight && consumed.load() < i - kInFlight + 1) ++slot_errors;
+          volatile double x = 0;  // some work, so that produces overlap
+          for (int k = 0; k < 20000; ++k) x = x + 1e-9 * k;
+          produced[i] = 1;
+        },
+        [&](std::size_t i) {
+          if (produced[i].load() != 1 || i != consumed.load()) ++order_errors;
+          consume_order.push_back(i);
+          ++consumed;
+        });
+  });
+  EXPECT_EQ(consumed.load(), kItems);
+  EXPECT_EQ(order_errors.load(), 0);
+  EXPECT_EQ(slot_errors.load(), 0);
+  ASSERT_EQ(consume_order.size(), kItems);
+  for (std::size_t i = 0; i < kItems; ++i) EXPECT_EQ(consume_order[i], i);
+  // The serial schedule: produce then consume, item by item.
+  std::vector<std::size_t> serial;
+  TbbParallel(1).pipeline(
+      5, kInFlight, [&](std::size_t i) { serial.push_back(2 * i); },
+      [&](std::size_t i) { serial.push_back(2 * i + 1); });
+  EXPECT_EQ(serial, (std::vector<std::size_t>{0, 1, 2, 3, 4, 5, 6, 7, 8, 9}));
 }
 
 TEST(GraphFusion, EvaluateOnASerialScheduleGivesTheSameBits) {

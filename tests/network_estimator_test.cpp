@@ -172,15 +172,15 @@ TEST(NetworkEstimator, GroupingMatchesAPlainReferenceOnALargeScan) {
   EXPECT_EQ(c.used + c.rejected(), c.received);
 }
 
-TEST(NetworkEstimator, BatchWindowIsValidated) {
+TEST(NetworkEstimator, LookaheadIsValidated) {
   const sim::Scenario sc = sim::loadScenario(test::scenarioPath("network-4.yaml"));
   NetworkOptions o;
-  o.batch_window = 0;
+  o.lookahead = 0;
   try {
     NetworkEstimator(sc.sites(), kModel, std::make_shared<const ExactFusion>(), o);
     FAIL() << "no error";
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("batch_window"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("lookahead"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("got 0"), std::string::npos) << e.what();
   }
 }

@@ -517,11 +517,12 @@ bool NetworkEstimator::solveExpected(int ahead) const {
 void NetworkEstimator::addScans(std::span<const Scan> scans) {
   const Parallel& par = fusion_->parallel();
   const auto depth = static_cast<std::size_t>(options_.lookahead);
-  if (slots_.size() < depth) slots_.resize(depth);
+  const bool pipelined = par.concurrency() >= 2 && depth >= 2;
+  if (pipelined && slots_.size() < depth) slots_.resize(depth);
   for (std::size_t k = 0; k < scans.size();) {
     // The run: scans k .. k + r - 1, up to and including the next one expected to re-solve.
     std::size_t r = 1;
-    if (par.concurrency() >= 2 && depth >= 2)
+    if (pipelined)
       while (k + r < scans.size() && !solveExpected(static_cast<int>(r))) ++r;
     if (r == 1) {
       addScan(scans[k++]);

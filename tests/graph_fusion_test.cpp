@@ -1,10 +1,10 @@
 #include "radreg/graph/graph_fusion.hpp"
 
 #include <gtest/gtest.h>
-#include <atomic>
 
 #include <oneapi/tbb/task_arena.h>
 
+#include <atomic>
 #include <map>
 
 #include "radreg/sim/generator.hpp"

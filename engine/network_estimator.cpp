@@ -4,7 +4,10 @@
 #include <cassert>
 #include <cmath>
 #include <limits>
+#include <mutex>
 #include <sstream>
+#include <thread>
+#include <utility>
 
 #include <Eigen/LU>
 #include <Eigen/SparseCholesky>
@@ -519,6 +522,24 @@ void NetworkEstimator::addScans(std::span<const Scan> scans) {
   const auto depth = static_cast<std::size_t>(options_.lookahead);
   const bool pipelined = par.concurrency() >= 2 && depth >= 2;
   if (pipelined && slots_.size() < depth) slots_.resize(depth);
+  // Spent units go back to the thread that allocated them, to be freed there. Freed by the
+  // thread that ran the update, each block would take the allocating thread's malloc arena
+  // lock while that thread allocates the next scan's units under it: the two contend for
+  // as long as an evaluation (docs/model.md sec. 9).
+  std::mutex spent_mutex;
+  std::vector<std::pair<std::thread::id, std::vector<LocalInformation>>> spent;
+  auto freeOwnSpent = [&] {
+    std::vector<std::vector<LocalInformation>> own;
+    const std::thread::id me = std::this_thread::get_id();
+    {
+      const std::lock_guard lock(spent_mutex);
+      std::erase_if(spent, [&](auto& entry) {
+        if (entry.first != me) return false;
+        own.push_back(std::move(entry.second));
+        return true;
+      });
+    }
+  };  // `own` freed here, outside the lock
   for (std::size_t k = 0; k < scans.size();) {
     // The run: scans k .. k + r - 1, up to and including the next one expected to re-solve.
     std::size_t r = 1;
@@ -535,14 +556,18 @@ void NetworkEstimator::addScans(std::span<const Scan> scans) {
     par.pipeline(
         r, depth,
         [&](std::size_t i) {
+          freeOwnSpent();
           BatchSlot& s = slots_[i % depth];
           s.counts = IntakeCounts{};
           s.units.clear();
-          groupTargetScans(run[i], sites_.size(), s.counts, s.order, s.target_scans,
-                           serialParallel());
+          s.owner = std::this_thread::get_id();
+          // The last scan of a run is split across the threads: nothing follows it for
+          // the other thread to take up, so alone it would leave that thread waiting.
+          const Parallel& inner = i + 1 == r ? par : serialParallel();
+          groupTargetScans(run[i], sites_.size(), s.counts, s.order, s.target_scans, inner);
           if (!s.target_scans.empty())
             s.units = fusion_->evaluateOn(sites_, *model_, s.target_scans, b_spec,
-                                          options_.jacobian, serialParallel());
+                                          options_.jacobian, inner);
         },
         [&](std::size_t i) {
           BatchSlot& s = slots_[i % depth];
@@ -551,10 +576,24 @@ void NetworkEstimator::addScans(std::span<const Scan> scans) {
           const bool stands = b_lin_ == b_spec;
           if (!stands) ++batch_.re_evaluated;
           update(s.target_scans, stands ? &s.units : nullptr);
+          {
+            const std::lock_guard lock(spent_mutex);
+            spent.emplace_back(s.owner, std::move(s.units));
+          }
+          // The block sums the run's last scan will re-solve on, built while the other
+          // thread still evaluates that scan rather than after it, when nothing is left to
+          // overlap them (the same sums either way).
+          if (i + 2 == r) ensureBlockInformation();
         });
     batch_.pipelined += static_cast<std::int64_t>(r);
     k += r;
   }
+}
+
+void NetworkEstimator::ensureBlockInformation() {
+  if (info_current_) return;
+  info_.assign(unit_list_, fusion_->parallel());  // each row in radar-set order: deterministic
+  info_current_ = true;
 }
 
 void NetworkEstimator::update(const TargetScans& target_scans,
@@ -577,23 +616,21 @@ void NetworkEstimator::update(const TargetScans& target_scans,
       break;
     trace_at_solve_ = trace;
     // Iterated update: re-linearise this scan at the estimate that includes it (Pitfall 2).
-    if (!info_current_) {
-      info_.assign(unit_list_, par);  // each row in radar-set order: deterministic
-      info_current_ = true;
-    }
+    ensureBlockInformation();
     info_.add(units, 1.0, par);  // each row in unit order: deterministic
     VecX b_new;
     const bool solved = linearizationSolve(b_new);
-    info_.add(units, -1.0, par);  // info_ stays the sum of units_
     if (!solved) break;
     const double step = (b_new - b_lin_).cwiseQuotient(scale).cwiseAbs().maxCoeff();
     b_lin_ = b_new;
     if (step <= options_.iteration_step || iter >= options_.max_iterations) break;
+    info_.add(units, -1.0, par);  // info_ the sum of units_ again, for the next iteration
   }
   last_trace_ = units_trace;
   trace_ += last_trace_;
-  info_current_ = false;
+  info_current_ = false;  // units_ changes below (and info_ may still hold this scan's units)
   accumulateUnits(units);
+  if (evaluated) *evaluated = std::move(units);  // spent: the caller frees them
 }
 
 std::size_t NetworkEstimator::RadarSetHash::operator()(

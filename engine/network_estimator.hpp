@@ -9,6 +9,7 @@
 #include <optional>
 #include <span>
 #include <string>
+#include <thread>
 #include <unordered_map>
 #include <vector>
 
@@ -193,11 +194,13 @@ class NetworkEstimator final : public RegistrationEstimator {
   /// Adds a scan's units into the per-radar-set totals.
   void accumulateUnits(std::vector<LocalInformation>& units);
   /// The update from a scan's target-scans: `evaluated`, if given, is their information at
-  /// the current linearisation point.
+  /// the current linearisation point, and holds the spent units on return.
   void update(const TargetScans& target_scans, std::vector<LocalInformation>* evaluated);
   /// Whether the scan `ahead` scans from now (1: the next) will likely re-solve, each scan's
   /// information trace taken as the last one's.
   bool solveExpected(int ahead = 1) const;
+  /// Makes info_ the sum of units_, if it is not (the block sums a re-solve starts from).
+  void ensureBlockInformation();
 
   std::vector<RadarSite> sites_;
   std::shared_ptr<const BiasModel> model_;
@@ -230,6 +233,7 @@ class NetworkEstimator final : public RegistrationEstimator {
     GroupingBuffer order;
     TargetScans target_scans;
     std::vector<LocalInformation> units;
+    std::thread::id owner;  // the thread that evaluated `units`
   };
   std::vector<BatchSlot> slots_;
   std::unique_ptr<SolveCache> solve_;

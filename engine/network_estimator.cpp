@@ -540,15 +540,17 @@ void NetworkEstimator::addScans(std::span<const Scan> scans) {
       });
     }
   };  // `own` freed here, outside the lock
+  // Scan `grouped` (if < scans.size()) is already grouped in next_: during the re-solve that
+  // ends a run, which its evaluation has to wait for, the other thread groups it.
+  std::size_t grouped = scans.size();
   for (std::size_t k = 0; k < scans.size();) {
-    // The run: scans k .. k + r - 1, up to and including the next one expected to re-solve.
-    std::size_t r = 1;
-    if (pipelined)
-      while (k + r < scans.size() && !solveExpected(static_cast<int>(r))) ++r;
-    if (r == 1) {
+    if (!pipelined) {
       addScan(scans[k++]);
       continue;
     }
+    // The run: scans k .. k + r - 1, up to and including the next one expected to re-solve.
+    std::size_t r = 1;
+    while (k + r < scans.size() && !solveExpected(static_cast<int>(r))) ++r;
     // Each scan grouped and evaluated at the run's point, serially in one task (its data
     // stays on one core), while the updates run in scan order as the evaluations come in.
     const VecX b_spec = b_lin_;
@@ -564,7 +566,13 @@ void NetworkEstimator::addScans(std::span<const Scan> scans) {
           // The last scan of a run is split across the threads: nothing follows it for
           // the other thread to take up, so alone it would leave that thread waiting.
           const Parallel& inner = i + 1 == r ? par : serialParallel();
-          groupTargetScans(run[i], sites_.size(), s.counts, s.order, s.target_scans, inner);
+          if (k + i == grouped) {
+            std::swap(s.counts, next_.counts);
+            std::swap(s.order, next_.order);
+            std::swap(s.target_scans, next_.target_scans);
+          } else {
+            groupTargetScans(run[i], sites_.size(), s.counts, s.order, s.target_scans, inner);
+          }
           if (!s.target_scans.empty())
             s.units = fusion_->evaluateOn(sites_, *model_, s.target_scans, b_spec,
                                           options_.jacobian, inner);
@@ -575,7 +583,24 @@ void NetworkEstimator::addScans(std::span<const Scan> scans) {
           // A scan's information stands if the ones before it left the point where it was.
           const bool stands = b_lin_ == b_spec;
           if (!stands) ++batch_.re_evaluated;
-          update(s.target_scans, stands ? &s.units : nullptr);
+          if (k + i == grouped) ++batch_.grouped_ahead;
+          const std::size_t after = k + r;
+          if (i + 1 < r || after >= scans.size()) {
+            update(s.target_scans, stands ? &s.units : nullptr);
+          } else {
+            par.forRange(2, 1, [&](std::size_t begin, std::size_t end) {
+              for (std::size_t job = begin; job < end; ++job) {
+                if (job == 0) {
+                  update(s.target_scans, stands ? &s.units : nullptr);
+                } else {
+                  next_.counts = IntakeCounts{};
+                  groupTargetScans(scans[after], sites_.size(), next_.counts, next_.order,
+                                   next_.target_scans, serialParallel());
+                }
+              }
+            });
+            grouped = after;
+          }
           {
             const std::lock_guard lock(spent_mutex);
             spent.emplace_back(s.owner, std::move(s.units));

@@ -149,14 +149,18 @@ class NetworkEstimator final : public RegistrationEstimator {
   /// the scans up to and including the next one expected to re-solve the linearisation point
   /// are a run: each is grouped and evaluated at the run's point in a serial task of its own
   /// (its data stays on one core), up to options().lookahead ahead, while the updates are
-  /// applied in scan order as the evaluations come in (a pipeline). A scan after one that
-  /// re-solved unexpectedly is evaluated again (docs/model.md, sec. 9).
+  /// applied in scan order as the evaluations come in (a pipeline). A run's last scan is
+  /// evaluated on all threads, and while it re-solves, another thread groups the next run's
+  /// first scan. A scan after one that re-solved unexpectedly is evaluated again
+  /// (docs/model.md, sec. 9).
   void addScans(std::span<const Scan> scans) override;
-  /// What addScans did: scans evaluated ahead of their update in runs of two or more, and of
-  /// those, scans evaluated again because an earlier one of their run re-solved after all.
+  /// What addScans did: scans that went through its pipeline; of those, scans evaluated again
+  /// because an earlier one of their run re-solved after all, and scans grouped during the
+  /// re-solve before them.
   struct BatchCounts {
     std::int64_t pipelined = 0;
     std::int64_t re_evaluated = 0;
+    std::int64_t grouped_ahead = 0;
   };
   const BatchCounts& batchCounts() const { return batch_; }
   /// Data information only (without priors), mergeable with other estimators'.
@@ -236,6 +240,7 @@ class NetworkEstimator final : public RegistrationEstimator {
     std::thread::id owner;  // the thread that evaluated `units`
   };
   std::vector<BatchSlot> slots_;
+  BatchSlot next_;  // the next run's first scan, grouped during a re-solve
   std::unique_ptr<SolveCache> solve_;
 };
 

@@ -146,6 +146,7 @@ TEST(GraphFusion, BatchIntakeSameBitsAsOneScanAtATime) {
   tbb::task_arena(2).execute([&] { two.addScans(run.scans); });
   EXPECT_GT(two.batchCounts().pipelined, 10);
   EXPECT_GT(two.batchCounts().re_evaluated, 0);
+  EXPECT_GT(two.batchCounts().grouped_ahead, 0);
   expectSameState(one, two);
 }
 

@@ -5,7 +5,13 @@
 #include <chrono>
 #include <cmath>
 #include <thread>
+#include <utility>
 #include <vector>
+
+#ifdef __linux__
+#include <pthread.h>
+#include <sched.h>
+#endif
 
 namespace radreg::bench {
 
@@ -48,6 +54,60 @@ double twoCoreEfficiency(Job job, int reps) {
   std::vector<double> e;
   for (int r = 0; r < reps; ++r) e.push_back(seconds(1) / seconds(2));
   return median(e);
+}
+
+/// The first two CPUs this process may run on, or {-1, -1} where that cannot be told.
+inline std::pair<int, int> firstTwoCpus() {
+#ifdef __linux__
+  cpu_set_t set;
+  CPU_ZERO(&set);
+  if (sched_getaffinity(0, sizeof(set), &set) == 0) {
+    int found[2] = {-1, -1}, n = 0;
+    for (int c = 0; c < CPU_SETSIZE && n < 2; ++c)
+      if (CPU_ISSET(c, &set)) found[n++] = c;
+    if (n == 2) return {found[0], found[1]};
+  }
+#endif
+  return {-1, -1};
+}
+
+/// Pins the calling thread to `cpu` (no-op for -1 or off Linux).
+inline void pinTo(int cpu) {
+#ifdef __linux__
+  if (cpu < 0) return;
+  cpu_set_t set;
+  CPU_ZERO(&set);
+  CPU_SET(cpu, &set);
+  pthread_setaffinity_np(pthread_self(), sizeof(set), &set);
+#else
+  (void)cpu;
+#endif
+}
+
+/// Per core, the seconds `job` reports (its own timed part) with one copy pinned to each of
+/// the first two CPUs at once: medians of `reps`. A shared machine's cores need not be equally
+/// fast (a neighbour on one of them), and with time t0 and t1 for the same work, no 2-thread
+/// schedule of it gets more than 1 / t0 + 1 / t1 of it done per second.
+template <class Job>
+std::pair<double, double> pinnedPairSeconds(Job job, int reps) {
+  const auto [c0, c1] = firstTwoCpus();
+  std::vector<double> t0, t1;
+  for (int r = 0; r < reps; ++r) {
+    double a = 0.0, b = 0.0;
+    std::thread other([&, c = c1] {
+      pinTo(c);
+      b = job();
+    });
+    std::thread mine([&, c = c0] {
+      pinTo(c);
+      a = job();
+    });
+    mine.join();
+    other.join();
+    t0.push_back(a);
+    t1.push_back(b);
+  }
+  return {median(t0), median(t1)};
 }
 
 /// A latency-bound job: one dependent chain, no memory, no shared state.

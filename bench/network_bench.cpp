@@ -61,12 +61,14 @@ double secondsPerScan(const sim::Scenario& sc, const sim::SimulatedRun& run, int
   return secs;
 }
 
-// The machine's ceiling for this very work: the whole serial update (the same run, one thread)
-// as two independent copies on two threads at once, against one copy alone. The copies share
-// nothing but the read-only scans, so no 2-thread schedule of one estimator can do better:
-// the speed-up over this is the scheduling's own efficiency.
-double pipelineEfficiency(const sim::Scenario& sc, const sim::SimulatedRun& run, int reps) {
-  return bench::twoCoreEfficiency([&] { return secondsPerScan(sc, run, 1); }, reps);
+// The machine's ceiling for this very work: seconds per scan of the whole serial update (the
+// same run, one thread) as two independent copies at once, one pinned to each core. The copies
+// share nothing but the read-only scans, so no 2-thread schedule of one estimator gets more
+// than 1 / t0 + 1 / t1 scans per second done, and over the 1-thread time t1thr the speed-up
+// cannot exceed t1thr * (1 / t0 + 1 / t1): 2 for two equal cores, less when one is slower.
+std::pair<double, double> coreSeconds(const sim::Scenario& sc, const sim::SimulatedRun& run,
+                                      int reps) {
+  return bench::pinnedPairSeconds([&] { return secondsPerScan(sc, run, 1); }, reps);
 }
 
 // Microseconds of a fork-join of two halves of `half_us` each on two threads, `gap_us` of serial
@@ -115,9 +117,11 @@ int main(int argc, char** argv) {
     }
   }
   const double ceiling_before = bench::twoCoreEfficiency();
-  std::printf("%6s %6s %10s %10s %10s %10s %9s %9s %9s\n", "M", "T", "obs/scan", "ms 1thr",
-              "ms 2thr", "ms batch", "speed-up", "batch", "ceiling");
-  std::vector<double> log_obs, log_cost, speedups, batch_speedups, ceilings, efficiencies;
+  std::printf("%6s %6s %10s %10s %10s %10s %9s %9s %9s %9s %9s\n", "M", "T", "obs/scan",
+              "ms 1thr", "ms 2thr", "ms batch", "speed-up", "batch", "ms core0", "ms core1",
+              "ceiling");
+  std::vector<double> log_obs, log_cost, speedups, batch_speedups, ceilings, efficiencies,
+      core_ratios;
   for (int M : Ms) {
     for (int T : Ts) {
       sim::GridOptions g;
@@ -149,15 +153,18 @@ int main(int argc, char** argv) {
       }
       const double t1 = median(one), t2 = median(two), tb = median(batch), up = median(ratio),
                    up_batch = median(batch_ratio);
-      ceilings.push_back(2.0 * pipelineEfficiency(sc, run, ceiling_reps));
-      std::printf("%6d %6d %10.0f %10.2f %10.2f %10.2f %8.2fx %8.2fx %8.2fx\n", M, T, obs, 1e3 * t1,
-                  1e3 * t2, 1e3 * tb, up, up_batch, ceilings.back());
+      const auto [c0, c1] = coreSeconds(sc, run, ceiling_reps);
+      ceilings.push_back(t1 * (1.0 / c0 + 1.0 / c1));
+      core_ratios.push_back(std::max(c0, c1) / std::min(c0, c1));
+      std::printf("%6d %6d %10.0f %10.2f %10.2f %10.2f %8.2fx %8.2fx %9.2f %9.2f %8.2fx\n", M, T,
+                  obs, 1e3 * t1, 1e3 * t2, 1e3 * tb, up, up_batch, 1e3 * c0, 1e3 * c1,
+                  ceilings.back());
       std::fflush(stdout);
       log_obs.push_back(std::log(obs));
       log_cost.push_back(std::log(t1));
       speedups.push_back(up);
       batch_speedups.push_back(up_batch);
-      efficiencies.push_back(up / ceilings.back());
+      efficiencies.push_back(up_batch / ceilings.back());
     }
   }
   std::printf(
@@ -168,10 +175,13 @@ int main(int argc, char** argv) {
       "         (addScans) (target >= 1.8)\n",
       median(speedups), median(batch_speedups));
   std::printf(
-      "median ceiling: %.2fx (two independent 1-thread estimators on the row's run at once,\n"
-      "         against one alone: the most any 2-thread schedule of that work can reach here)\n",
+      "median ceiling: %.2fx (two independent 1-thread estimators on the row's run at once, one\n"
+      "         pinned to each core (ms core0 / core1): the most any 2-thread schedule of that\n"
+      "         work can reach here, ms 1thr * (1 / core0 + 1 / core1))\n",
       median(ceilings));
-  std::printf("median efficiency (speed-up over ceiling): %.2f\n", median(efficiencies));
+  std::printf("median slower core / faster core, the same work at once: %.2f\n",
+              median(core_ratios));
+  std::printf("median efficiency (batch speed-up over ceiling): %.2f\n", median(efficiencies));
   std::printf(
       "machine: two latency-bound jobs at once ran at %.2f / %.2f of one alone (before / after "
       "the table)\n",

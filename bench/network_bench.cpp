@@ -117,9 +117,8 @@ int main(int argc, char** argv) {
     }
   }
   const double ceiling_before = bench::twoCoreEfficiency();
-  std::printf("%6s %6s %10s %10s %10s %10s %9s %9s %9s %9s %9s\n", "M", "T", "obs/scan",
-              "ms 1thr", "ms 2thr", "ms batch", "speed-up", "batch", "ms core0", "ms core1",
-              "ceiling");
+  std::printf("%6s %6s %10s %10s %10s %10s %9s %9s %9s %9s %9s\n", "M", "T", "obs/scan", "ms 1thr",
+              "ms 2thr", "ms batch", "speed-up", "batch", "ms core0", "ms core1", "ceiling");
   std::vector<double> log_obs, log_cost, speedups, batch_speedups, ceilings, efficiencies,
       core_ratios;
   for (int M : Ms) {

@@ -588,6 +588,8 @@ void NetworkEstimator::addScans(std::span<const Scan> scans) {
           if (i + 1 < r || after >= scans.size()) {
             update(s.target_scans, stands ? &s.units : nullptr);
           } else {
+            // Two jobs side by side: the update (the re-solve) and the next run's first
+            // scan's grouping, for the thread that would otherwise wait for the re-solve.
             par.forRange(2, 1, [&](std::size_t begin, std::size_t end) {
               for (std::size_t job = begin; job < end; ++job) {
                 if (job == 0) {

@@ -584,16 +584,17 @@ void NetworkEstimator::addScans(std::span<const Scan> scans) {
           const bool stands = b_lin_ == b_spec;
           if (!stands) ++batch_.re_evaluated;
           if (k + i == grouped) ++batch_.grouped_ahead;
+          std::vector<LocalInformation>* const evaluated = stands ? &s.units : nullptr;
           const std::size_t after = k + r;
           if (i + 1 < r || after >= scans.size()) {
-            update(s.target_scans, stands ? &s.units : nullptr);
+            update(s.target_scans, evaluated);
           } else {
             // Two jobs side by side: the update (the re-solve) and the next run's first
             // scan's grouping, for the thread that would otherwise wait for the re-solve.
             par.forRange(2, 1, [&](std::size_t begin, std::size_t end) {
               for (std::size_t job = begin; job < end; ++job) {
                 if (job == 0) {
-                  update(s.target_scans, stands ? &s.units : nullptr);
+                  update(s.target_scans, evaluated);
                 } else {
                   next_.counts = IntakeCounts{};
                   groupTargetScans(scans[after], sites_.size(), next_.counts, next_.order,

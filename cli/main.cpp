@@ -11,9 +11,12 @@
 #include <fstream>
 #include <iostream>
 #include <mutex>
+#include <optional>
 #include <stdexcept>
 
+#include "output.hpp"
 #include "paper.hpp"
+#include "process.hpp"
 #include "radreg/engine/error.hpp"
 #include "radreg/sim/generator.hpp"
 #include "radreg/sim/monte_carlo.hpp"
@@ -25,6 +28,7 @@ namespace {
 constexpr int kExitOk = 0;
 constexpr int kExitInternal = 1;
 constexpr int kExitBadInput = 2;
+constexpr int kExitOutput = 3;
 
 // A one-line progress counter on stderr, only when stderr is a terminal.
 radreg::sim::ProgressFn makeProgress(bool quiet, const std::string& label) {
@@ -47,10 +51,29 @@ std::filesystem::path installedDataDir() {
   return std::filesystem::exists(dir / "scenarios", ec) ? dir : std::filesystem::path{};
 }
 
-void writeFile(const std::filesystem::path& path, const std::string& text) {
-  std::ofstream out(path);
-  if (!out) throw radreg::InputError("--out", "cannot write '" + path.string() + "'");
-  out << text;
+// A seed as typed: digits only (CLI11 would wrap "-5" to 2^64 - 5).
+std::uint64_t parseSeed(const std::string& text, const std::string& option) {
+  const auto bad = [&] {
+    return radreg::InputError(option,
+                              "must be a whole number in [0, 2^64 - 1], got '" + text + "'");
+  };
+  if (text.empty() || text.size() > 20) throw bad();
+  unsigned long long v = 0;
+  for (char c : text) {
+    if (c < '0' || c > '9') throw bad();
+    const auto d = static_cast<unsigned long long>(c - '0');
+    if (v > (~0ULL - d) / 10) throw bad();
+    v = v * 10 + d;
+  }
+  return v;
+}
+
+// "process_noise_scale" -> "--process-noise-scale": MonteCarloOptions' fields are the options.
+std::string optionName(const std::string& field) {
+  std::string out = "--" + field;
+  for (char& c : out)
+    if (c == '_') c = '-';
+  return out;
 }
 
 }  // namespace
@@ -69,11 +92,12 @@ int main(int argc, char** argv) {
   auto* run = app.add_subcommand("run", "Monte Carlo registration study of a scenario");
   std::string run_scenario, run_out, jacobian = "fused";
   int runs = 100, threads = 0;
-  std::uint64_t seed = 0;
+  std::string seed_text;
   bool json = false;
   run->add_option("scenario", run_scenario, "Scenario file (.yaml or .json)")->required();
   run->add_option("--runs", runs, "Monte Carlo runs")->capture_default_str();
-  auto* seed_opt = run->add_option("--seed", seed, "Seed of the study (default: the scenario's)");
+  auto* seed_opt =
+      run->add_option("--seed", seed_text, "Seed of the study, 0 .. 2^64-1 (default: the scenario's)");
   run->add_option("--threads", threads, "Worker threads (0: all cores, 1: serial)")
       ->capture_default_str();
   run->add_option("--jacobian", jacobian,
@@ -100,10 +124,11 @@ int main(int argc, char** argv) {
       run->add_option("--process-noise", process_noise,
                       "dynamic/askf: assumed horizontal white acceleration std, m/s^2, for every "
                       "target (default: each target's true motion in the scenario)");
-  run->add_option("--process-noise-scale", process_noise_scale,
-                  "dynamic/askf: multiplies the scenario-matched process noise (0.1: ten times "
-                  "too small)")
-      ->capture_default_str();
+  auto* process_noise_scale_opt =
+      run->add_option("--process-noise-scale", process_noise_scale,
+                      "dynamic/askf: multiplies the scenario-matched process noise (0.1: ten "
+                      "times too small)")
+          ->capture_default_str();
   std::string association_mode = "estimated";
   run->add_option("--association", association_mode,
                   "Which reports are the same aircraft: estimated (local trackers and "
@@ -167,6 +192,7 @@ int main(int argc, char** argv) {
     return rc == 0 ? kExitOk : kExitBadInput;
   }
 
+  radreg::cli::installSignalCleanup();
   auto logger = spdlog::stderr_color_mt("radreg");
   spdlog::set_default_logger(logger);
   spdlog::set_level(verbose ? spdlog::level::debug : spdlog::level::warn);
@@ -177,23 +203,38 @@ int main(int argc, char** argv) {
       radreg::sim::MonteCarloOptions mc;
       mc.runs = runs;
       mc.threads = threads;
-      if (*seed_opt) mc.seed = seed;
+      if (*seed_opt) mc.seed = parseSeed(seed_text, "--seed");
       mc.estimator =
           jacobian == "fused" ? radreg::PairwiseOptions{} : radreg::PairwiseOptions::seedLiteral();
       mc.time_series = !run_out.empty();
       mc.fusion = radreg::sim::parseFusion(fusion);
       mc.estimator_kind = radreg::sim::parseEstimatorKind(estimator_kind);
       if (*process_noise_opt) mc.process_noise_mps2 = process_noise;
-      mc.process_noise_scale = process_noise_scale;
+      if (*process_noise_scale_opt) mc.process_noise_scale = process_noise_scale;
       mc.association.mode =
           radreg::association::associationModeFromString(association_mode, "--association");
+      // The options are checked under the names the user typed, before any output is made.
+      try {
+        mc.validate();
+      } catch (const radreg::InputError& e) {
+        const std::string what = e.what(), prefix = e.field() + ": ";
+        throw radreg::InputError(optionName(e.field()), what.rfind(prefix, 0) == 0
+                                                            ? what.substr(prefix.size())
+                                                            : what);
+      }
+      // Checked before the runs, not after them.
+      std::optional<radreg::cli::OutputDir> out;
+      if (!run_out.empty())
+        out.emplace(run_out, "--out",
+                    std::vector<std::string>{"report.json", "timeseries.csv", "fused_picture.csv",
+                                             "fused_picture_before.csv", "geometry.json",
+                                             "map.png", "picture.png"});
       spdlog::debug("running {} runs of {}", runs, sc.name);
       const auto summary = radreg::sim::runMonteCarlo(sc, mc, makeProgress(quiet, sc.name));
       spdlog::debug("{}", summary.briefReport());
       const auto doc = radreg::cli::runJson(summary);
-      if (!run_out.empty()) {
-        std::filesystem::create_directories(run_out);
-        writeFile(std::filesystem::path(run_out) / "report.json", doc.dump(2) + "\n");
+      if (out) {
+        out->write("report.json", doc.dump(2) + "\n");
         std::ostringstream csv;
         csv << "time_s";
         for (const auto& r : summary.radars)
@@ -209,7 +250,7 @@ int main(int argc, char** argv) {
           }
           csv << "\n";
         }
-        writeFile(std::filesystem::path(run_out) / "timeseries.csv", csv.str());
+        out->write("timeseries.csv", csv.str());
         if (summary.association.enabled) {
           auto picture = [](const std::vector<std::array<double, 5>>& rows) {
             std::ostringstream p;
@@ -218,19 +259,17 @@ int main(int argc, char** argv) {
               p << r[0] << "," << r[1] << "," << r[2] << "," << r[3] << "," << r[4] << "\n";
             return p.str();
           };
-          writeFile(std::filesystem::path(run_out) / "fused_picture.csv",
-                    picture(summary.association.picture_run0));
-          writeFile(std::filesystem::path(run_out) / "fused_picture_before.csv",
-                    picture(summary.association.picture_before_run0));
+          out->write("fused_picture.csv", picture(summary.association.picture_run0));
+          out->write("fused_picture_before.csv", picture(summary.association.picture_before_run0));
         }
-        writeFile(std::filesystem::path(run_out) / "geometry.json",
-                  radreg::cli::geometryJson(sc).dump(1) + "\n");
-        if (!no_map) {
-          const std::string cmd = "'" + python + "' '" + map_script + "' '" + run_out + "'";
-          if (std::system(cmd.c_str()) != 0)
-            throw std::runtime_error("plotting the map failed: " + cmd +
-                                     " (the JSON and CSV files are written; --no-map skips it)");
-        }
+        out->write("geometry.json", radreg::cli::geometryJson(sc).dump(1) + "\n");
+        radreg::cli::ProcessResult plot;
+        if (!no_map) plot = radreg::cli::runProcess({python, map_script, out->staging().string()});
+        out->commit();
+        if (!no_map && !plot.ok())
+          throw std::runtime_error("plotting the map failed (" + plot.describe() + "): " + python +
+                                   " " + map_script +
+                                   " (the JSON and CSV files are written; --no-map skips it)");
       }
       if (json)
         std::cout << doc.dump(2) << "\n";
@@ -247,7 +286,7 @@ int main(int argc, char** argv) {
       go.spacing_m = spacing_km * 1000.0;
       go.coverage_m = coverage_km * 1000.0;
       const auto sc = radreg::sim::gridScenario(go);
-      writeFile(gen_out, radreg::sim::toYaml(sc));
+      radreg::cli::writeFileAtomic(gen_out, radreg::sim::toYaml(sc));
       std::cout << "Wrote " << gen_out << ": " << sc.radars.size() << " radars, "
                 << sc.targets.size() << " targets\n";
     } else if (*paper) {
@@ -257,9 +296,13 @@ int main(int argc, char** argv) {
         throw radreg::InputError("--runs", "must be >= 1, got " + std::to_string(po.runs));
       std::cout << radreg::cli::runPaper(po, makeProgress(quiet, "paper"));
     }
+    radreg::cli::flushStdout();
   } catch (const radreg::InputError& e) {
     std::cerr << "radreg: error: " << e.what() << "\n";
     return kExitBadInput;
+  } catch (const radreg::OutputError& e) {
+    std::cerr << "radreg: error: " << e.what() << "\n";
+    return kExitOutput;
   } catch (const std::exception& e) {
     std::cerr << "radreg: internal error: " << e.what() << "\n";
     return kExitInternal;

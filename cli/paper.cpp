@@ -9,6 +9,8 @@
 #include <iomanip>
 #include <sstream>
 
+#include "output.hpp"
+#include "process.hpp"
 #include "radreg/engine/error.hpp"
 #include "radreg/sim/scenario_io.hpp"
 
@@ -25,16 +27,31 @@ std::string num(double v) {
   return os.str();
 }
 
-std::string quoted(const std::string& s) { return "'" + s + "'"; }
-
 }  // namespace
+
+std::vector<std::string> paperOutputNames() {
+  std::vector<std::string> names = {"paper_timeseries.csv", "paper_table.csv"};
+  // The figures plot_paper.py draws (its FIGURES table).
+  for (const char* f : {"3_4.2_range", "4_4.2_azimuth", "5_4.2_elevation", "6_4.3_azimuth",
+                        "7_4.3_range", "8_4.3_elevation"})
+    names.push_back("fig" + std::string(f) + ".png");
+  return names;
+}
 
 std::string runPaper(const PaperOptions& o, const sim::ProgressFn& progress) {
   namespace fs = std::filesystem;
-  fs::create_directories(o.out_dir);
-  std::ofstream series(fs::path(o.out_dir) / "paper_timeseries.csv");
-  std::ofstream table(fs::path(o.out_dir) / "paper_table.csv");
-  if (!series || !table) throw InputError("--out", "cannot write into '" + o.out_dir + "'");
+  // Every scenario is read and checked before the first run.
+  std::vector<sim::Scenario> scenarios;
+  for (const char* c : kCases)
+    for (int L : kBaselinesKm)
+      scenarios.push_back(sim::loadScenario(
+          (fs::path(o.scenario_dir) /
+           ("paper-" + std::string(c) + "-L" + std::to_string(L) + "km.yaml"))
+              .string()));
+  // Checked before the runs; the files are staged and moved into place only when all are
+  // written, so a failed run leaves no partial CSV.
+  OutputDir out(o.out_dir, "--out", paperOutputNames());
+  std::ostringstream series, table;
   series << "case,baseline_km,jacobian,component,time_s,rms_over_sigma,uncompensated_over_sigma\n";
   table << "case,baseline_km,component,uncompensated_over_sigma,fused_rms_over_sigma,"
            "measured_rms_over_sigma,dynamic_rms_over_sigma,crlb_over_sigma,"
@@ -44,12 +61,10 @@ std::string runPaper(const PaperOptions& o, const sim::ProgressFn& progress) {
        << " runs / noise sigma (seed's 'relative residual systematic error')\n"
        << "case  L(km)  component   fused  measured  static-CRLB   dynamic  dynamic-CRLB   NEES "
           "fused/measured/dynamic\n";
+  std::size_t next = 0;
   for (const char* c : kCases) {
     for (int L : kBaselinesKm) {
-      const std::string file = (fs::path(o.scenario_dir) /
-                                ("paper-" + std::string(c) + "-L" + std::to_string(L) + "km.yaml"))
-                                   .string();
-      const sim::Scenario sc = sim::loadScenario(file);
+      const sim::Scenario& sc = scenarios[next++];
       // The seed's method (fused, and its literal recipe), and the dynamic estimator.
       sim::MonteCarloSummary res[3];
       for (int m = 0; m < 3; ++m) {
@@ -91,23 +106,23 @@ std::string runPaper(const PaperOptions& o, const sim::ProgressFn& progress) {
       }
     }
   }
-  series.close();
-  table.close();
+  out.write("paper_timeseries.csv", series.str());
+  out.write("paper_table.csv", table.str());
   text << "NEES: 6 degrees of freedom, 95% interval for the mean over " << o.runs << " runs ["
        << std::setprecision(2) << meanNeesInterval(6, o.runs).lo << ", "
        << meanNeesInterval(6, o.runs).hi << "].\n";
   text << "Wrote " << (fs::path(o.out_dir) / "paper_timeseries.csv").string() << " and "
        << (fs::path(o.out_dir) / "paper_table.csv").string() << "\n";
+  ProcessResult plot;
   if (o.plots) {
-    const std::string cmd =
-        quoted(o.python) + " " + quoted(o.plot_script) + " " + quoted(o.out_dir);
-    spdlog::debug("plotting: {}", cmd);
-    const int rc = std::system(cmd.c_str());
-    if (rc != 0)
-      throw Error("plotting failed (exit " + std::to_string(rc) + "): " + cmd +
-                  "; the CSV files are written; use --no-plots to skip the figures");
-    text << "Wrote figures fig3..fig8 (PNG) into " << o.out_dir << "\n";
+    spdlog::debug("plotting: {} {} {}", o.python, o.plot_script, out.staging().string());
+    plot = runProcess({o.python, o.plot_script, out.staging().string()});
+    if (plot.ok()) text << "Wrote figures fig3..fig8 (PNG) into " << o.out_dir << "\n";
   }
+  out.commit();
+  if (o.plots && !plot.ok())
+    throw Error("plotting failed (" + plot.describe() + "): " + o.python + " " + o.plot_script +
+                "; the CSV files are written; use --no-plots to skip the figures");
   return text.str();
 }
 

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "radreg/sim/monte_carlo.hpp"
 
@@ -18,6 +19,9 @@ struct PaperOptions {
   bool plots = true;
   bool quiet = false;
 };
+
+/// Every file `runPaper` may write into its output folder.
+std::vector<std::string> paperOutputNames();
 
 /// Runs the study and writes its files; returns the table as plain text.
 std::string runPaper(const PaperOptions& options, const sim::ProgressFn& progress);

@@ -30,4 +30,11 @@ class InputError : public Error {
   std::string field_;
 };
 
+/// An output that could not be written (a full disk, a lost permission): the tool exits 3 and
+/// leaves no partial file.
+class OutputError : public Error {
+ public:
+  using Error::Error;
+};
+
 }  // namespace radreg

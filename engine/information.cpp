@@ -1,7 +1,9 @@
 #include "radreg/engine/information.hpp"
 
 #include <algorithm>
-#include <cassert>
+#include <string>
+
+#include "radreg/engine/error.hpp"
 
 namespace radreg {
 
@@ -10,7 +12,10 @@ BiasInformation::BiasInformation(int num_radars)
       y(VecX::Zero(kBiasDim * num_radars)) {}
 
 void BiasInformation::merge(const BiasInformation& other) {
-  assert(other.dim() == dim());
+  if (other.dim() != dim())
+    throw InputError("information", "cannot merge information of dimension " +
+                                        std::to_string(other.dim()) + " into " +
+                                        std::to_string(dim()));
   Y += other.Y;
   y += other.y;
   measurements += other.measurements;

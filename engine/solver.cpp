@@ -1,7 +1,6 @@
 #include "radreg/engine/solver.hpp"
 
 #include <Eigen/Eigenvalues>
-#include <cassert>
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -131,7 +130,9 @@ VecX noiseScale(const std::vector<RadarSite>& sites) {
 
 BiasEstimate solveBias(const BiasInformation& info, const std::vector<RadarSite>& sites,
                        const ObservabilityOptions& options) {
-  assert(static_cast<int>(sites.size()) == info.numRadars());
+  if (static_cast<int>(sites.size()) != info.numRadars())
+    throw InputError("sites", "the information covers " + std::to_string(info.numRadars()) +
+                                  " radars, got " + std::to_string(sites.size()) + " sites");
   BiasEstimate est = solveScaled(info.Y, info.y, noiseScale(sites), options);
   if (info.dim() > 0 && est.rank == 0) est.status = SolveStatus::kNoData;
   return est;
@@ -140,7 +141,12 @@ BiasEstimate solveBias(const BiasInformation& info, const std::vector<RadarSite>
 BiasEstimate solveBias(const BiasInformation& info, const std::vector<RadarSite>& sites,
                        const std::vector<bool>& fixed, const ObservabilityOptions& options) {
   const int n = info.dim();
-  assert(static_cast<int>(fixed.size()) == n);
+  if (static_cast<int>(fixed.size()) != n)
+    throw InputError("fixed", "must have one flag per bias component (" + std::to_string(n) +
+                                  "), got " + std::to_string(fixed.size()));
+  if (static_cast<int>(sites.size()) != info.numRadars())
+    throw InputError("sites", "the information covers " + std::to_string(info.numRadars()) +
+                                  " radars, got " + std::to_string(sites.size()) + " sites");
   std::vector<int> free;
   for (int i = 0; i < n; ++i)
     if (!fixed[i]) free.push_back(i);

@@ -401,23 +401,34 @@ Bounds computeBounds(const Scenario& scenario, const std::vector<TruthTrack>& tr
 }
 
 void MonteCarloOptions::validate() const {
-  if (runs < 1) throw InputError("runs", "must be >= 1, got " + std::to_string(runs));
-  if (threads < 0) throw InputError("threads", "must be >= 0, got " + std::to_string(threads));
+  if (runs < 1 || runs > Limits::kMaxRuns)
+    throw InputError("runs", "must be in [1, " + std::to_string(Limits::kMaxRuns) + "], got " +
+                                 std::to_string(runs));
+  if (threads < 0 || threads > Limits::kMaxThreads)
+    throw InputError("threads", "must be in [0, " + std::to_string(Limits::kMaxThreads) +
+                                    "], got " + std::to_string(threads));
   estimator.validate();
   association.validate();
   tracker.validate();
   if (!(gospa_cutoff_m > 0.0))
     throw InputError("gospa_cutoff_m", "must be > 0, got " + std::to_string(gospa_cutoff_m));
-  if (process_noise_mps2 && !(std::isfinite(*process_noise_mps2) && *process_noise_mps2 >= 0.0)) {
+  if (process_noise_mps2 &&
+      !(*process_noise_mps2 >= 0.0 && *process_noise_mps2 <= Limits::kMaxAccelerationMps2)) {
     std::ostringstream os;
-    os << "must be finite and >= 0 (m/s^2), got " << *process_noise_mps2;
+    os << "must be in [0, " << Limits::kMaxAccelerationMps2
+       << "] m/s^2 (no aircraft accelerates harder), got " << *process_noise_mps2;
     throw InputError("process_noise", os.str());
   }
-  if (!(std::isfinite(process_noise_scale) && process_noise_scale >= 0.0)) {
+  if (!(process_noise_scale >= 0.0 && process_noise_scale <= kMaxProcessNoiseScale)) {
     std::ostringstream os;
-    os << "must be finite and >= 0, got " << process_noise_scale;
+    os << "must be in [0, " << kMaxProcessNoiseScale << "], got " << process_noise_scale;
     throw InputError("process_noise_scale", os.str());
   }
+  if (estimator_kind == EstimatorKind::kPseudo &&
+      (process_noise_mps2 || process_noise_scale != 1.0))
+    throw InputError(process_noise_mps2 ? "process_noise" : "process_noise_scale",
+                     "only the dynamic and askf estimators use a process noise; the pseudo "
+                     "estimator would ignore it");
 }
 
 const char* toString(Fusion f) {
@@ -492,6 +503,13 @@ MonteCarloSummary runMonteCarlo(const Scenario& scenario, const MonteCarloOption
                                 const ProgressFn& progress) {
   scenario.validate();
   options.validate();
+  const double run_scans = options.runs * scenario.maxScansPerRadar();
+  if (run_scans > Limits::kMaxRunScans) {
+    std::ostringstream os;
+    os << options.runs << " runs x " << scenario.maxScansPerRadar() << " scans = " << run_scans
+       << " is over the limit of " << Limits::kMaxRunScans << " run-scans";
+    throw InputError("runs", os.str());
+  }
   if (scenario.radars.size() < 2)
     throw InputError("radars", "registration needs at least 2 radars, got " +
                                    std::to_string(scenario.radars.size()));

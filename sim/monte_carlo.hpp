@@ -56,8 +56,11 @@ const char* toString(EstimatorKind k);
 /// Parses "pseudo", "dynamic" or "askf"; throws InputError otherwise.
 EstimatorKind parseEstimatorKind(const std::string& name);
 
+/// The largest `process_noise_scale`: a thousand times the scenario's true motion.
+inline constexpr double kMaxProcessNoiseScale = 1000.0;
+
 struct MonteCarloOptions {
-  int runs = 100;                     ///< Number of runs, >= 1.
+  int runs = 100;  ///< Number of runs, in [1, Limits::kMaxRuns]; runs x scans <= kMaxRunScans.
   std::optional<std::uint64_t> seed;  ///< Default: the scenario's seed.
   int threads = 0;                    ///< 0: all cores; 1: the serial path; else at most this many.
   PairwiseOptions estimator;          ///< Default: Jacobian at the fused position, re-linearised.

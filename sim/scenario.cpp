@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <set>
+#include <unordered_set>
 #include <sstream>
 
 #include "radreg/engine/error.hpp"
@@ -198,6 +199,25 @@ Vec3 TargetPath::positionAt(double t_s) const {
   return nominal + dp_[k] + dv_[k] * tau + 0.5 * a_[k] * tau * tau;
 }
 
+namespace {
+
+// Text shown to a terminal and written into reports: no control characters (escape sequences).
+void checkPrintable(const std::string& field, const std::string& text) {
+  for (unsigned char c : text)
+    if (c < 0x20 || c == 0x7f)
+      throw InputError(field, "must not contain control characters (code " + std::to_string(c) +
+                                  " in the text)");
+}
+
+}  // namespace
+
+double Scenario::maxScansPerRadar() const {
+  double most = duration_s / period_s;
+  for (const RadarSpec& r : radars)
+    if (r.period_s) most = std::max(most, duration_s / *r.period_s);
+  return most;
+}
+
 void Scenario::validate() const {
   auto fail = [](const std::string& field, const std::string& what, double v) {
     std::ostringstream os;
@@ -205,56 +225,150 @@ void Scenario::validate() const {
     throw InputError(field, os.str());
   };
   if (name.empty()) throw InputError("name", "must not be empty");
+  checkPrintable("name", name);
   if (!(std::isfinite(period_s) && period_s > 0.0)) fail("period_s", "must be > 0", period_s);
   if (!(std::isfinite(duration_s) && duration_s >= period_s))
     fail("duration_s", "must be finite and >= period_s", duration_s);
+  // Before anything counts scans: duration / period must fit (and a cast of it is defined).
+  if (duration_s / period_s > Limits::kMaxScansPerRadar) {
+    std::ostringstream os;
+    os << "asks for " << duration_s / period_s << " scans (duration_s / period_s); at most "
+       << Limits::kMaxScansPerRadar << " are allowed";
+    fail("duration_s", os.str(), duration_s);
+  }
+  if (radars.empty()) throw InputError("radars", "the radar list is empty");
+  if (targets.empty()) throw InputError("targets", "the target list is empty");
+  if (static_cast<double>(radars.size()) * static_cast<double>(targets.size()) >
+      Limits::kMaxRadarTargetPairs) {
+    std::ostringstream os;
+    os << radars.size() << " radars x " << targets.size() << " targets is over the limit of "
+       << Limits::kMaxRadarTargetPairs << " radar-target pairs";
+    throw InputError("targets", os.str());
+  }
+  auto coordinate = [&](const std::string& field, const Vec3& p) {
+    for (int k = 0; k < 3; ++k)
+      if (!(std::abs(p[k]) <= Limits::kMaxCoordinateM))
+        fail(field + "[" + std::to_string(k) + "]",
+             "must be finite and within +-" + std::to_string(int(Limits::kMaxCoordinateM)) + " m",
+             p[k]);
+  };
+  // Angles as a file gives them, in degrees, so that the message shows the value written.
+  auto biasAngles = [&](const std::string& field, const BiasVec& b) {
+    if (!std::isfinite(b[kRange])) fail(field + ".range_m", "must be finite", b[kRange]);
+    const double az = b[kAzimuth] * kRadToDeg, el = b[kElevation] * kRadToDeg;
+    if (!(az > -180.0 && az <= 180.0))
+      fail(field + ".azimuth_deg", "must be in (-180, 180] deg", az);
+    if (!(std::abs(el) < 90.0)) fail(field + ".elevation_deg", "must be in (-90, 90) deg", el);
+  };
+  auto angleSigmas = [&](const std::string& field, const Vec3& sg) {
+    const double az = sg[kAzimuth] * kRadToDeg, el = sg[kElevation] * kRadToDeg;
+    if (!(az > 0.0 && az < 180.0)) fail(field + ".azimuth_deg", "must be in (0, 180) deg", az);
+    if (!(el > 0.0 && el < 90.0)) fail(field + ".elevation_deg", "must be in (0, 90) deg", el);
+  };
   validateSites(sites());
+  bool all_reference = true;
   for (std::size_t i = 0; i < radars.size(); ++i) {
     const std::string f = "radars[" + std::to_string(i) + "]";
     const RadarSpec& r = radars[i];
-    for (int k = 0; k < kBiasDim; ++k)
-      if (!std::isfinite(r.bias[k])) fail(f + ".bias", "must be finite", r.bias[k]);
+    checkPrintable(f + ".id", r.id);
+    coordinate(f + ".position_m", r.position);
+    angleSigmas(f + ".sigma", r.sigma);
+    biasAngles(f + ".bias", r.bias);
     if (!(r.max_range_m > 0.0)) fail(f + ".max_range_m", "must be > 0", r.max_range_m);
     if (!(r.min_elevation >= -kPi / 2 && r.min_elevation < kPi / 2))
       fail(f + ".min_elevation_deg", "must be in [-90, 90)", r.min_elevation * kRadToDeg);
     if (r.period_s && !(std::isfinite(*r.period_s) && *r.period_s > 0.0))
       fail(f + ".period_s", "must be positive", *r.period_s);
+    if (r.period_s && duration_s / *r.period_s > Limits::kMaxScansPerRadar) {
+      std::ostringstream os;
+      os << "asks for " << duration_s / *r.period_s
+         << " scans (duration_s / period_s); at most " << Limits::kMaxScansPerRadar
+         << " are allowed";
+      fail(f + ".period_s", os.str(), *r.period_s);
+    }
     if (r.phase_s && !(std::isfinite(*r.phase_s) && *r.phase_s >= 0.0))
       fail(f + ".phase_s", "must be >= 0", *r.phase_s);
     if (!(std::isfinite(r.clutter_per_scan) && r.clutter_per_scan >= 0.0))
       fail(f + ".clutter_per_scan", "must be >= 0", r.clutter_per_scan);
+    if (r.clutter_per_scan > Limits::kMaxClutterPerScan)
+      fail(f + ".clutter_per_scan",
+           "must be at most " + std::to_string(int(Limits::kMaxClutterPerScan)),
+           r.clutter_per_scan);
+    if (static_cast<double>(targets.size()) + r.clutter_per_scan > Limits::kMaxReportsPerScan)
+      fail(f + ".clutter_per_scan",
+           "with " + std::to_string(targets.size()) + " targets is over the limit of " +
+               std::to_string(int(Limits::kMaxReportsPerScan)) + " reports per scan",
+           r.clutter_per_scan);
     if (!(r.clutter_per_scan == 0.0 || std::isfinite(r.max_range_m)))
       fail(f + ".clutter_per_scan", "needs a finite max_range_m (the coverage)",
            r.clutter_per_scan);
-    for (std::size_t w = 0; w < r.silent.size(); ++w)
-      if (!(r.silent[w].second > r.silent[w].first))
-        fail(f + ".silent[" + std::to_string(w) + "]", "must have to_s > from_s",
-             r.silent[w].second);
+    for (std::size_t w = 0; w < r.silent.size(); ++w) {
+      const std::string fw = f + ".silent[" + std::to_string(w) + "]";
+      if (!std::isfinite(r.silent[w].first)) fail(fw + ".from_s", "must be finite", r.silent[w].first);
+      if (!(std::isfinite(r.silent[w].second) && r.silent[w].second > r.silent[w].first))
+        fail(fw + ".to_s", "must be finite and > from_s", r.silent[w].second);
+    }
     if (!(r.detection_probability > 0.0 && r.detection_probability <= 1.0))
       fail(f + ".detection_probability", "must be in (0, 1]", r.detection_probability);
     if (!r.survey_error.allFinite()) throw InputError(f + ".survey_error_m", "must be finite");
+    coordinate(f + ".survey_error_m", r.survey_error);
+    if (r.prior_sigma) {
+      if (!(std::isfinite((*r.prior_sigma)[kRange]) && (*r.prior_sigma)[kRange] > 0.0))
+        fail(f + ".prior_sigma.range_m", "must be > 0", (*r.prior_sigma)[kRange]);
+      angleSigmas(f + ".prior_sigma", *r.prior_sigma);
+    }
+    if (r.bias_change) {
+      if (!std::isfinite(r.bias_change->time_s))
+        fail(f + ".bias_change.time_s", "must be finite", r.bias_change->time_s);
+      biasAngles(f + ".bias_change", r.bias_change->bias);
+    }
+    all_reference = all_reference && r.reference;
   }
+  if (all_reference)
+    throw InputError("radars", "every radar is declared a reference (known to be bias-free): "
+                               "nothing is left to estimate; leave `reference` off at least one");
   NetworkOptions gauge;
   gauge.priors = priors();
   gauge.validate(radars.size());
-  if (targets.empty()) throw InputError("targets", "the target list is empty");
-  std::set<std::string> ids;
+  std::unordered_set<std::string> ids;
+  ids.reserve(targets.size());
   for (std::size_t i = 0; i < targets.size(); ++i) {
     const std::string field = "targets[" + std::to_string(i) + "]";
-    if (targets[i].id.empty()) throw InputError(field + ".id", "must not be empty");
-    if (!ids.insert(targets[i].id).second)
-      throw InputError(field + ".id", "duplicate id '" + targets[i].id + "'");
-    if (!targets[i].position.allFinite()) throw InputError(field + ".position_m", "must be finite");
-    if (!targets[i].velocity.allFinite())
-      throw InputError(field + ".velocity_mps", "must be finite");
-    const double ra = targets[i].random_acceleration_mps2;
+    const TargetSpec& t = targets[i];
+    if (t.id.empty()) throw InputError(field + ".id", "must not be empty");
+    checkPrintable(field + ".id", t.id);
+    if (!ids.insert(t.id).second) throw InputError(field + ".id", "duplicate id '" + t.id + "'");
+    coordinate(field + ".position_m", t.position);
+    if (!t.velocity.allFinite()) throw InputError(field + ".velocity_mps", "must be finite");
+    const double speed = t.velocity.norm();
+    if (!(speed <= Limits::kMaxSpeedMps))
+      fail(field + ".velocity_mps",
+           "speed " + std::to_string(speed * 3.6) + " km/h is more than any aircraft flies (" +
+               std::to_string(int(Limits::kMaxSpeedMps)) + " m/s, " +
+               std::to_string(int(Limits::kMaxSpeedMps * 3.6)) + " km/h, at most); speed m/s",
+           speed);
+    const double ra = t.random_acceleration_mps2;
     if (!(std::isfinite(ra) && ra >= 0.0))
       fail(field + ".random_acceleration_mps2", "must be finite and >= 0", ra);
+    if (ra > Limits::kMaxAccelerationMps2)
+      fail(field + ".random_acceleration_mps2",
+           "is more than an aircraft can pull (at most " +
+               std::to_string(int(Limits::kMaxAccelerationMps2)) + " m/s^2, about 10 g)",
+           ra);
+    const double horizontal = std::hypot(t.velocity[kEast], t.velocity[kNorth]);
     double last_end = 0.0;
-    for (std::size_t j = 0; j < targets[i].turns.size(); ++j) {
-      const Turn& tr = targets[i].turns[j];
+    for (std::size_t j = 0; j < t.turns.size(); ++j) {
+      const Turn& tr = t.turns[j];
       const std::string tf = field + ".turns[" + std::to_string(j) + "]";
       if (!std::isfinite(tr.rate)) fail(tf + ".rate_deg_s", "must be finite", tr.rate * kRadToDeg);
+      // A turn keeps the speed, so its centripetal acceleration is rate x horizontal speed.
+      if (std::abs(tr.rate) * horizontal > Limits::kMaxAccelerationMps2)
+        fail(tf + ".rate_deg_s",
+             "at " + std::to_string(horizontal) + " m/s pulls " +
+                 std::to_string(std::abs(tr.rate) * horizontal) +
+                 " m/s^2, more than an aircraft can (at most " +
+                 std::to_string(int(Limits::kMaxAccelerationMps2)) + " m/s^2); rate deg/s",
+             tr.rate * kRadToDeg);
       if (!(std::isfinite(tr.from_s) && tr.from_s >= last_end))
         fail(tf + ".from_s", "must be >= 0 and after the previous turn's end", tr.from_s);
       if (!(std::isfinite(tr.to_s) && tr.to_s > tr.from_s))

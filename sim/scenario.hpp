@@ -16,6 +16,24 @@
 
 namespace radreg::sim {
 
+/// The sizes and values a scenario and a study may ask for (README, "Limits"). Beyond the
+/// sizes a run would allocate gigabytes or run for days; beyond the values no aircraft or
+/// radar is meant. Both are refused as bad input.
+struct Limits {
+  static constexpr std::size_t kMaxScenarioBytes = 64u << 20;  ///< A scenario file.
+  static constexpr double kMaxScansPerRadar = 1e5;   ///< duration_s / period_s, every radar.
+  static constexpr double kMaxClutterPerScan = 1e5;  ///< A radar's Poisson mean.
+  static constexpr double kMaxReportsPerScan = 1e6;  ///< Targets + clutter, one radar's scan.
+  static constexpr double kMaxRadarTargetPairs = 1e7;  ///< radars x targets.
+  static constexpr int kMaxRuns = 100000;            ///< Monte Carlo runs of one study.
+  static constexpr double kMaxRunScans = 1e7;        ///< runs x scans of the busiest radar.
+  static constexpr double kMaxSpeedMps = 3400.0;     ///< About Mach 10 (12,240 km/h).
+  static constexpr double kMaxAccelerationMps2 = 100.0;  ///< About 10 g, random or in a turn.
+  static constexpr double kMaxCoordinateM = 1e7;     ///< |x|, |y|, |z| of a position.
+  static constexpr int kMaxThreads = 1024;
+};
+inline constexpr std::size_t kMaxScenarioBytes = Limits::kMaxScenarioBytes;
+
 /// A change of a radar's true bias at a time (a fault to be detected).
 struct BiasChange {
   double time_s = 0.0;
@@ -137,8 +155,11 @@ struct Scenario {
   /// Each target's path in one run: random parts drawn from `rng` (nothing is drawn when no
   /// target accelerates at random).
   std::vector<TargetPath> drawPaths(std::mt19937_64& rng) const;
-  /// Throws InputError naming the field and the value.
+  /// Throws InputError naming the field and the value: sizes within Limits, physically
+  /// meaningful values, something left to estimate.
   void validate() const;
+  /// Scans of the radar that scans most often (what `runs x scans` is counted in).
+  double maxScansPerRadar() const;
 };
 
 }  // namespace radreg::sim

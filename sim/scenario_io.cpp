@@ -3,11 +3,13 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <initializer_list>
 #include <iomanip>
 #include <limits>
 #include <sstream>
+#include <unordered_set>
 
 #include "radreg/engine/error.hpp"
 
@@ -45,7 +47,7 @@ class Reader {
                  std::initializer_list<const char*> allowed) const {
     if (!map.IsMap()) error(map, field, "must be a mapping, got " + show(map));
     for (const auto& kv : map) {
-      const std::string key = kv.first.as<std::string>();
+      const std::string key = kv.first.Scalar();  // scalar: checkTree ran first
       bool ok = false;
       for (const char* a : allowed) ok = ok || key == a;
       if (!ok) {
@@ -102,6 +104,65 @@ class Reader {
     return static_cast<std::uint64_t>(v);
   }
 
+  // Every mapping key of the document is a plain scalar and unique (yaml-cpp keeps both
+  // entries of a duplicate key and returns the first). One pass, linear in the document.
+  void checkTree(const YAML::Node& node, const std::string& field) const {
+    if (node.IsMap()) {
+      std::unordered_set<std::string> keys;
+      for (const auto& kv : node) {
+        if (!kv.first.IsScalar())
+          error(kv.first, field.empty() ? "(key)" : field + ".(key)",
+                "a mapping key must be a plain name, got " + show(kv.first));
+        const std::string& key = kv.first.Scalar();
+        if (!keys.insert(key).second)
+          error(kv.first, join(field, key), "duplicate key '" + key + "'");
+        checkTree(kv.second, join(field, key));
+      }
+    } else if (node.IsSequence()) {
+      for (std::size_t i = 0; i < node.size(); ++i)
+        checkTree(node[i], field + "[" + std::to_string(i) + "]");
+    }
+  }
+
+  // The deepest node of `root` along a field path such as "radars[2].bias.azimuth_deg", for
+  // the line of an error found after parsing (Scenario::validate names fields, not lines).
+  static YAML::Node resolve(const YAML::Node& root, const std::string& field) {
+    YAML::Node cur = root;
+    std::size_t i = 0;
+    while (i < field.size()) {
+      if (field[i] == '.') {
+        ++i;
+        continue;
+      }
+      YAML::Node next;
+      if (field[i] == '[') {
+        const std::size_t end = field.find(']', i);
+        if (end == std::string::npos || !cur.IsSequence()) break;
+        const std::size_t k = std::stoul(field.substr(i + 1, end - i - 1));
+        if (k >= cur.size()) break;
+        next = cur[k];
+        i = end + 1;
+      } else {
+        const std::size_t end = field.find_first_of(".[", i);
+        const std::string key = field.substr(i, end == std::string::npos ? end : end - i);
+        if (!cur.IsMap()) break;
+        // The key itself, else the key with its unit ("sigma.range" is "sigma.range_m").
+        YAML::Node found, with_unit;
+        for (const auto& kv : cur) {
+          if (kv.first.Scalar() == key) found.reset(kv.second);
+          if (!with_unit.IsDefined() && kv.first.Scalar().rfind(key + "_", 0) == 0)
+            with_unit.reset(kv.second);
+        }
+        if (!found.IsDefined()) found.reset(with_unit);
+        if (!found.IsDefined()) break;
+        next = found;
+        i = end == std::string::npos ? field.size() : end;
+      }
+      cur.reset(next);
+    }
+    return cur;
+  }
+
   const std::string& source() const { return source_; }
 
  private:
@@ -112,9 +173,21 @@ class Reader {
 
 Scenario parseScenario(const std::string& text, const std::string& source) {
   Reader rd(source);
+  if (text.size() > kMaxScenarioBytes)
+    throw InputError("(file)",
+                     source + ": is " + std::to_string(text.size()) +
+                         " bytes; a scenario file may have at most " +
+                         std::to_string(kMaxScenarioBytes),
+                     InputError::Verbatim{});
   YAML::Node root;
   try {
-    root = YAML::Load(text);
+    // All documents: a second one (after `---`, or a second JSON value) would be dropped.
+    const std::vector<YAML::Node> docs = YAML::LoadAll(text);
+    if (docs.size() > 1)
+      rd.error(docs[1], "(file)",
+               "holds more than one document (a second YAML document or text after the JSON "
+               "value); a scenario is one document");
+    if (!docs.empty()) root = docs[0];
   } catch (const YAML::Exception& e) {
     throw InputError(
         "(file)",
@@ -122,6 +195,7 @@ Scenario parseScenario(const std::string& text, const std::string& source) {
         InputError::Verbatim{});
   }
   if (!root.IsDefined() || root.IsNull()) rd.error(root, "(file)", "is empty");
+  rd.checkTree(root, "");
   rd.checkKeys(root, "", {"name", "period_s", "duration_s", "seed", "radars", "targets"});
 
   Scenario sc;
@@ -134,6 +208,7 @@ Scenario parseScenario(const std::string& text, const std::string& source) {
                  rd.show(root["duration_s"]));
   if (root["seed"].IsDefined()) sc.seed = rd.seed(root["seed"], "seed");
 
+  std::unordered_set<std::string> radar_ids, target_ids;
   const YAML::Node radars = rd.required(root, "", "radars");
   if (!radars.IsSequence() || radars.size() == 0)
     rd.error(radars, "radars", "must be a non-empty list, got " + rd.show(radars));
@@ -146,8 +221,8 @@ Scenario parseScenario(const std::string& text, const std::string& source) {
                   "bias_change", "period_s", "phase_s", "clutter_per_scan", "silent"});
     RadarSpec spec;
     spec.id = rd.text(rd.required(r, f, "id"), f + ".id");
-    for (const RadarSpec& other : sc.radars)
-      if (other.id == spec.id) rd.error(r["id"], f + ".id", "duplicate id '" + spec.id + "'");
+    if (!radar_ids.insert(spec.id).second)
+      rd.error(r["id"], f + ".id", "duplicate id '" + spec.id + "'");
     spec.position = rd.vec3(rd.required(r, f, "position_m"), f + ".position_m");
     const YAML::Node sg = rd.required(r, f, "sigma");
     const std::string fs = f + ".sigma";
@@ -262,8 +337,8 @@ Scenario parseScenario(const std::string& text, const std::string& source) {
                   "turns", "random_acceleration_mps2"});
     TargetSpec spec;
     spec.id = rd.text(rd.required(t, f, "id"), f + ".id");
-    for (const TargetSpec& other : sc.targets)
-      if (other.id == spec.id) rd.error(t["id"], f + ".id", "duplicate id '" + spec.id + "'");
+    if (!target_ids.insert(spec.id).second)
+      rd.error(t["id"], f + ".id", "duplicate id '" + spec.id + "'");
     spec.position = rd.vec3(rd.required(t, f, "position_m"), f + ".position_m");
     const bool has_v = t["velocity_mps"].IsDefined();
     const bool has_speed = t["speed_kmh"].IsDefined() || t["course_deg"].IsDefined();
@@ -307,17 +382,32 @@ Scenario parseScenario(const std::string& text, const std::string& source) {
     sc.targets.push_back(spec);
   }
   try {
-    sc.validate();  // cross-field rules shared with programmatic scenarios
+    sc.validate();  // the value rules, shared with programmatic scenarios
   } catch (const InputError& e) {
-    throw InputError(e.field(), source + ": " + e.what(), InputError::Verbatim{});
+    const YAML::Node at = Reader::resolve(root, e.field());
+    std::string where = source;
+    if (at.IsDefined() && at.Mark().line >= 0) where += ":" + std::to_string(at.Mark().line + 1);
+    throw InputError(e.field(), where + ": " + e.what(), InputError::Verbatim{});
   }
   return sc;
 }
 
 Scenario loadScenario(const std::string& path) {
-  std::ifstream in(path);
+  std::error_code ec;
+  const auto st = std::filesystem::status(path, ec);
+  if (std::filesystem::is_directory(st))
+    throw InputError("(file)", path + ": is a folder, not a scenario file",
+                     InputError::Verbatim{});
+  if (std::filesystem::exists(st) && !std::filesystem::is_regular_file(st))
+    throw InputError("(file)", path + ": is not a regular file", InputError::Verbatim{});
+  std::ifstream in(path, std::ios::binary);
   if (!in)
     throw InputError("(file)", path + ": cannot open the scenario file", InputError::Verbatim{});
+  if (std::filesystem::file_size(path, ec) > kMaxScenarioBytes && !ec)
+    throw InputError("(file)",
+                     path + ": is larger than " + std::to_string(kMaxScenarioBytes) +
+                         " bytes, the most a scenario file may have",
+                     InputError::Verbatim{});
   std::stringstream ss;
   ss << in.rdbuf();
   return parseScenario(ss.str(), path);

@@ -120,7 +120,7 @@ TEST(Cli, DynamicAndAskfEstimators) {
   EXPECT_NE(a.out.find("--association truth"), std::string::npos) << a.out;
   const Result n = runTool(base + " --association truth --estimator dynamic --process-noise -1");
   EXPECT_EQ(n.status, 2);
-  EXPECT_NE(n.out.find("process_noise"), std::string::npos) << n.out;
+  EXPECT_NE(n.out.find("--process-noise"), std::string::npos) << n.out;
 }
 
 TEST(Cli, AssociationReportAndModes) {

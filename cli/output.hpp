@@ -1,0 +1,54 @@
+// Outputs written atomically: every file of a command is first written into a staging folder
+// inside the target folder, then renamed into place, so an error or a signal never leaves a
+// partial file, and a rerun never leaves files of an earlier run that it did not write over.
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace radreg::cli {
+
+/// The output folder of one command (`--out DIR`).
+class OutputDir {
+ public:
+  /// Checks at once, before any long work, that `dir` is or can be made a writable folder;
+  /// throws InputError naming `option` and the path otherwise. `names` are every file the
+  /// command may write there (those the figure scripts write too): the ones a run does not
+  /// write are removed from `dir` when it commits, and a signal removes their staged copies.
+  OutputDir(std::filesystem::path dir, std::string option, std::vector<std::string> names);
+  ~OutputDir();
+  OutputDir(const OutputDir&) = delete;
+  OutputDir& operator=(const OutputDir&) = delete;
+
+  const std::filesystem::path& dir() const { return dir_; }
+  /// The staging folder (made on first use); child processes write their files into it.
+  const std::filesystem::path& staging();
+  /// Writes `text` as `name` into the staging folder; throws OutputError when the write fails.
+  void write(const std::string& name, const std::string& text);
+  /// Renames every staged file into the folder, removes the names that this run did not
+  /// write, and removes the staging folder. Throws OutputError when a rename fails.
+  void commit();
+
+ private:
+  void discard() noexcept;
+
+  std::filesystem::path dir_, staging_;
+  std::string option_;
+  std::vector<std::string> names_;
+  bool created_dir_ = false, committed_ = false;
+};
+
+/// Writes one file atomically: a temporary file beside it, then a rename. OutputError on
+/// failure, with nothing left behind.
+void writeFileAtomic(const std::filesystem::path& path, const std::string& text);
+
+/// Installs the SIGINT, SIGTERM and SIGHUP handlers that end a running child and remove the
+/// staged files of the OutputDir (or the temporary file) being written, then end the process
+/// with that signal. Call once at start-up.
+void installSignalCleanup();
+
+/// Flushes standard output; OutputError when it could not be written (`--json > /dev/full`).
+void flushStdout();
+
+}  // namespace radreg::cli

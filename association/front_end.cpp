@@ -417,13 +417,19 @@ Scan AssociationFrontEnd::process(std::span<const LocalTrackReport> batch,
   std::set<TrackKey> seen;
   for (std::size_t k = 0; k < batch.size(); ++k) {
     const LocalTrackReport& r = batch[k];
-    if (r.radar < 0 || static_cast<std::size_t>(r.radar) >= sites_.size()) {
+    ReportFault fault = checkPolar(r.radar, r.polar, sites_);
+    if (fault == ReportFault::kNone && (!r.state.allFinite() || !r.covariance.allFinite()))
+      fault = ReportFault::kInvalid;
+    if (fault == ReportFault::kUnknownRadar) {
       ++counts_.rejected_unknown_radar;
       continue;
     }
-    if (!r.state.allFinite() || !r.covariance.allFinite() || !r.polar.allFinite() ||
-        !(r.polar[kRange] > 0.0)) {
+    if (fault == ReportFault::kInvalid) {
       ++counts_.rejected_invalid;
+      continue;
+    }
+    if (fault == ReportFault::kGeometry) {
+      ++counts_.rejected_geometry;
       continue;
     }
     auto& table = tracks_[r.radar];

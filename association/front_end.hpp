@@ -91,12 +91,13 @@ struct FrontEndCounts {
   /// estimate (a misassociation the confirmation has not caught yet).
   std::int64_t rejected_inconsistent = 0;
   std::int64_t rejected_invalid = 0;  ///< Non-finite or non-positive range.
+  std::int64_t rejected_geometry = 0;  ///< Near the radar's site, zenith or nadir (ReportFault).
   std::int64_t rejected_unknown_radar = 0;
   std::int64_t rejected_out_of_order = 0;  ///< Older than data already processed.
   std::int64_t rejected_duplicate = 0;     ///< The same track twice at one time.
   std::int64_t rejected() const {
-    return rejected_invalid + rejected_unknown_radar + rejected_out_of_order + rejected_duplicate +
-           rejected_inconsistent;
+    return rejected_invalid + rejected_geometry + rejected_unknown_radar + rejected_out_of_order +
+           rejected_duplicate + rejected_inconsistent;
   }
   std::int64_t pending = 0;  ///< Latest reports not yet decided (until finish()).
 };

@@ -168,7 +168,7 @@ void AskfEstimator::addTarget(const TargetObservations& obs, TargetState& t, dou
 void AskfEstimator::addScan(const Scan& scan) {
   checkScanTime(scan.time_s, last_time_);
   const bool info = options_.form == AskfForm::kInformation;
-  for (const TargetObservations& obs : groupByTarget(scan, sites_.size(), intake_)) {
+  for (const TargetObservations& obs : groupByTarget(scan, sites_, intake_)) {
     auto [it, fresh] = targets_.try_emplace(obs.target);
     TargetState& t = it->second;
     if (fresh) {

@@ -228,21 +228,18 @@ struct PositionFusion {
 
 }  // namespace
 
-std::vector<TargetObservations> groupByTarget(const Scan& scan, std::size_t num_radars,
+std::vector<TargetObservations> groupByTarget(const Scan& scan,
+                                              const std::vector<RadarSite>& sites,
                                               IntakeCounts& intake) {
   const std::size_t nr = scan.reports.size();
   intake.received += static_cast<std::int64_t>(nr);
   std::vector<const Report*> keep;
   keep.reserve(nr);
   for (const Report& r : scan.reports) {
-    if (r.radar < 0 || static_cast<std::size_t>(r.radar) >= num_radars) {
-      ++intake.rejected_unknown_radar;
-    } else if (!r.polar.allFinite() || !(r.polar[kRange] > 0.0) ||
-               !(std::isfinite(r.extra_sigma_m) && r.extra_sigma_m >= 0.0)) {
-      ++intake.rejected_invalid;
-    } else {
+    if (const ReportFault f = checkReport(r, sites); f != ReportFault::kNone)
+      intake.reject(f);
+    else
       keep.push_back(&r);
-    }
   }
   std::stable_sort(keep.begin(), keep.end(), [](const Report* a, const Report* b) {
     return a->target != b->target ? a->target < b->target : a->radar < b->radar;
@@ -495,7 +492,7 @@ void DynamicEstimator::addScan(const Scan& scan) {
   checkScanTime(scan.time_s, last_time_);
   // Intake: every report is used or counted as rejected with its reason. Each target's
   // observations become one new scan of that target.
-  const std::vector<TargetObservations> groups = groupByTarget(scan, sites_.size(), intake_);
+  const std::vector<TargetObservations> groups = groupByTarget(scan, sites_, intake_);
   std::vector<std::size_t> touched;
   touched.reserve(groups.size());
   for (const TargetObservations& o : groups) {

@@ -16,6 +16,7 @@ std::string IntakeCounts::summary() const {
       sep = ", ";
     };
     part(rejected_invalid, "invalid");
+    part(rejected_geometry, "outside the model's geometry");
     part(rejected_unknown_radar, "unknown radar");
     part(rejected_unpaired, "unpaired");
     part(rejected_duplicate, "duplicate");

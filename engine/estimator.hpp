@@ -18,20 +18,38 @@ struct IntakeCounts {
   std::int64_t received = 0;
   std::int64_t used = 0;
   std::int64_t rejected_invalid = 0;        ///< Non-finite values or range <= 0.
+  std::int64_t rejected_geometry = 0;       ///< Near the radar's site, zenith or nadir.
   std::int64_t rejected_unknown_radar = 0;  ///< Radar index outside the network.
   std::int64_t rejected_unpaired = 0;       ///< No report of another radar for that target.
   std::int64_t rejected_duplicate = 0;      ///< Two reports of one radar for one target.
   std::int64_t rejected_not_in_unit = 0;    ///< Radar not handled by this estimator.
 
   std::int64_t rejected() const {
-    return rejected_invalid + rejected_unknown_radar + rejected_unpaired + rejected_duplicate +
-           rejected_not_in_unit;
+    return rejected_invalid + rejected_geometry + rejected_unknown_radar + rejected_unpaired +
+           rejected_duplicate + rejected_not_in_unit;
   }
   std::string summary() const;
+  /// Counts one rejected report under its fault (not kNone).
+  void reject(ReportFault fault) {
+    switch (fault) {
+      case ReportFault::kUnknownRadar:
+        ++rejected_unknown_radar;
+        break;
+      case ReportFault::kInvalid:
+        ++rejected_invalid;
+        break;
+      case ReportFault::kGeometry:
+        ++rejected_geometry;
+        break;
+      case ReportFault::kNone:
+        break;
+    }
+  }
   IntakeCounts& operator+=(const IntakeCounts& o) {
     received += o.received;
     used += o.used;
     rejected_invalid += o.rejected_invalid;
+    rejected_geometry += o.rejected_geometry;
     rejected_unknown_radar += o.rejected_unknown_radar;
     rejected_unpaired += o.rejected_unpaired;
     rejected_duplicate += o.rejected_duplicate;

@@ -43,6 +43,29 @@ struct Scan {
   std::vector<ReferenceReport> references;
 };
 
+/// Why a report cannot be used. The one definition of a usable report, shared by every intake
+/// (pairwise, network, dynamic and ASKF estimators, the association front end).
+enum class ReportFault {
+  kNone,
+  kUnknownRadar,  ///< Radar index outside the network.
+  kInvalid,       ///< A non-finite value, range <= 0, or a negative extra sigma.
+  /// The linearised model (docs/model.md sec. 1b) does not hold: the report is within
+  /// kMinRangeSigmas range sigmas of the radar's site, or so near the radar's zenith or nadir
+  /// that its azimuth is set by the noise (cos(elevation) < kMinCosElevationSigmas elevation
+  /// sigmas; an elevation beyond +-90 deg fails this too).
+  kGeometry,
+};
+
+/// Thresholds of ReportFault::kGeometry, in units of the radar's own noise (docs/model.md,
+/// eq. 3b): at 20 sigma the second-order term of the conversion is 5 % of the first.
+inline constexpr double kMinRangeSigmas = 20.0;
+inline constexpr double kMinCosElevationSigmas = 20.0;
+
+/// The fault of a polar report of radar `radar` (kNone: usable).
+ReportFault checkPolar(RadarIndex radar, const Vec3& polar, const std::vector<RadarSite>& sites);
+/// The same for a report, with its extra sigma.
+ReportFault checkReport(const Report& report, const std::vector<RadarSite>& sites);
+
 /// Checks a radar list: non-empty, unique non-empty ids, finite positions, positive finite
 /// sigmas. Throws InputError naming the field ("radars[1].sigma.range") and the value.
 void validateSites(const std::vector<RadarSite>& sites);

@@ -26,8 +26,9 @@ void TargetScans::clear() {
   references.clear();
 }
 
-void groupTargetScans(const Scan& scan, std::size_t num_radars, IntakeCounts& intake,
-                      GroupingBuffer& buf, TargetScans& out, const Parallel& parallel) {
+void groupTargetScans(const Scan& scan, const std::vector<RadarSite>& sites,
+                      IntakeCounts& intake, GroupingBuffer& buf, TargetScans& out,
+                      const Parallel& parallel) {
   out.clear();
   // Blocks of reports are the tasks of the first passes; like the buckets below, they depend
   // on the data only.
@@ -36,7 +37,7 @@ void groupTargetScans(const Scan& scan, std::size_t num_radars, IntakeCounts& in
   const std::size_t nr = scan.reports.size();
   const std::size_t nblk = (nr + kBlock - 1) / kBlock;
   struct BlockStat {
-    std::int64_t unknown = 0, invalid = 0;
+    IntakeCounts rejected;
     std::uint64_t lo = std::numeric_limits<std::uint64_t>::max(), hi = 0;
   };
   std::vector<BlockStat> stats(nblk);
@@ -47,10 +48,8 @@ void groupTargetScans(const Scan& scan, std::size_t num_radars, IntakeCounts& in
       for (std::size_t i = blk * kBlock; i < std::min(nr, (blk + 1) * kBlock); ++i) {
         const Report& rep = scan.reports[i];
         buf.bucket[i] = kRejected;
-        if (rep.radar < 0 || static_cast<std::size_t>(rep.radar) >= num_radars) {
-          ++st.unknown;
-        } else if (!rep.polar.allFinite() || !(rep.polar[kRange] > 0.0)) {
-          ++st.invalid;
+        if (const ReportFault f = checkReport(rep, sites); f != ReportFault::kNone) {
+          st.rejected.reject(f);
         } else {
           buf.bucket[i] = 0;
           st.lo = std::min(st.lo, rep.target);
@@ -63,9 +62,8 @@ void groupTargetScans(const Scan& scan, std::size_t num_radars, IntakeCounts& in
   intake.received += static_cast<std::int64_t>(nr);
   std::int64_t rejected = 0;
   for (const BlockStat& st : stats) {
-    intake.rejected_unknown_radar += st.unknown;
-    intake.rejected_invalid += st.invalid;
-    rejected += st.unknown + st.invalid;
+    intake += st.rejected;
+    rejected += st.rejected.rejected();
     lo = std::min(lo, st.lo);
     hi = std::max(hi, st.hi);
   }
@@ -202,10 +200,11 @@ void groupTargetScans(const Scan& scan, std::size_t num_radars, IntakeCounts& in
   });
 }
 
-TargetScans groupTargetScans(const Scan& scan, std::size_t num_radars, IntakeCounts& intake,
+TargetScans groupTargetScans(const Scan& scan, const std::vector<RadarSite>& sites,
+                             IntakeCounts& intake,
                              GroupingBuffer& order) {
   TargetScans out;
-  groupTargetScans(scan, num_radars, intake, order, out);
+  groupTargetScans(scan, sites, intake, order, out);
   return out;
 }
 
@@ -507,7 +506,7 @@ bool NetworkEstimator::iterativeSolve(const VecX& rhs, double ridge, const VecX&
 }
 
 void NetworkEstimator::addScan(const Scan& scan) {
-  groupTargetScans(scan, sites_.size(), intake_, order_, scan_targets_, fusion_->parallel());
+  groupTargetScans(scan, sites_, intake_, order_, scan_targets_, fusion_->parallel());
   update(scan_targets_, nullptr);
 }
 
@@ -571,7 +570,7 @@ void NetworkEstimator::addScans(std::span<const Scan> scans) {
             std::swap(s.order, next_.order);
             std::swap(s.target_scans, next_.target_scans);
           } else {
-            groupTargetScans(run[i], sites_.size(), s.counts, s.order, s.target_scans, inner);
+            groupTargetScans(run[i], sites_, s.counts, s.order, s.target_scans, inner);
           }
           if (!s.target_scans.empty())
             s.units = fusion_->evaluateOn(sites_, *model_, s.target_scans, b_spec,
@@ -597,7 +596,7 @@ void NetworkEstimator::addScans(std::span<const Scan> scans) {
                   update(s.target_scans, evaluated);
                 } else {
                   next_.counts = IntakeCounts{};
-                  groupTargetScans(scans[after], sites_.size(), next_.counts, next_.order,
+                  groupTargetScans(scans[after], sites_, next_.counts, next_.order,
                                    next_.target_scans, serialParallel());
                 }
               }

@@ -90,15 +90,12 @@ void PairwiseEstimator::accumulate(const Report& ra, const Report& rb, Mat6& Y, 
 }
 
 void PairwiseEstimator::addScan(const Scan& scan) {
-  const auto n = static_cast<RadarIndex>(sites_.size());
   order_.clear();
   for (std::size_t i = 0; i < scan.reports.size(); ++i) {
     const Report& rep = scan.reports[i];
     ++intake_.received;
-    if (rep.radar < 0 || rep.radar >= n) {
-      ++intake_.rejected_unknown_radar;
-    } else if (!rep.polar.allFinite() || !(rep.polar[kRange] > 0.0)) {
-      ++intake_.rejected_invalid;
+    if (const ReportFault f = checkReport(rep, sites_); f != ReportFault::kNone) {
+      intake_.reject(f);
     } else if (rep.radar != a_ && rep.radar != b_) {
       ++intake_.rejected_not_in_unit;
     } else {

@@ -96,7 +96,7 @@ EdgeMonitor::EdgeMonitor(std::vector<RadarSite> sites, std::shared_ptr<const Bia
 }
 
 void EdgeMonitor::addScan(const Scan& scan, const VecX& b_lin) {
-  groupTargetScans(scan, sites_.size(), intake_, order_, target_scans_);
+  groupTargetScans(scan, sites_, intake_, order_, target_scans_);
   const int half = options_.split_time_s > 0.0 && scan.time_s >= options_.split_time_s ? 1 : 0;
   for (std::size_t t = 0; t < target_scans_.size(); ++t) {
     const auto reports = target_scans_.reportsOf(t);

@@ -651,6 +651,7 @@ MonteCarloSummary runMonteCarlo(const Scenario& scenario, const MonteCarloOption
       as.counts.unassociated += c.unassociated;
       as.counts.not_aligned += c.not_aligned;
       as.counts.rejected_invalid += c.rejected_invalid;
+      as.counts.rejected_geometry += c.rejected_geometry;
       as.counts.rejected_unknown_radar += c.rejected_unknown_radar;
       as.counts.rejected_out_of_order += c.rejected_out_of_order;
       as.counts.rejected_duplicate += c.rejected_duplicate;

@@ -62,6 +62,7 @@ std::vector<TruthTrack> Scenario::truthTracks() const {
 
 std::vector<TruthTrack> Scenario::truthTracks(const std::vector<TargetPath>& paths) const {
   std::vector<TruthTrack> tracks(targets.size());
+  const std::vector<RadarSite> site_list = sites();
   const int scans = numScans();
   for (std::size_t t = 0; t < targets.size(); ++t) {
     tracks[t].samples.reserve(static_cast<std::size_t>(scans) * radars.size());
@@ -71,7 +72,11 @@ std::vector<TruthTrack> Scenario::truthTracks(const std::vector<TargetPath>& pat
       // The expected information: a radar that detects with probability Pd carries Pd times
       // the information of one that always does.
       for (std::size_t r = 0; r < radars.size(); ++r)
-        if (radars[r].covers(p))
+        // The estimators reject reports outside the model's geometry (checkPolar); so does the
+        // bound, on the true position.
+        if (radars[r].covers(p) &&
+            checkPolar(static_cast<RadarIndex>(r), polarFromEnu(p - radars[r].truePosition()),
+                       site_list) == ReportFault::kNone)
           tracks[t].samples.push_back(
               {static_cast<RadarIndex>(r), time, p, radars[r].detection_probability});
       if (targets[t].reference_sigma_m > 0.0)

@@ -39,7 +39,7 @@ TEST(GraphFusion, EqualsTheExactReferenceUnitByUnit) {
   for (int k : {0, 75, 149}) {
     IntakeCounts c;
     GroupingBuffer order;
-    const auto ts = groupTargetScans(run.scans[k], sites.size(), c, order);
+    const auto ts = groupTargetScans(run.scans[k], sites, c, order);
     const auto exact = ExactFusion{}.evaluate(sites, *kModel, ts, b_lin, JacobianPoint::kFused);
     const auto graph = GraphFusion{}.evaluate(sites, *kModel, ts, b_lin, JacobianPoint::kFused);
     ASSERT_EQ(exact.size(), graph.size());
@@ -63,7 +63,7 @@ TEST(GraphFusion, SameBitsForOneAndTwoThreads) {
   const auto sites = sc.sites();
   IntakeCounts c;
   GroupingBuffer order;
-  const auto ts = groupTargetScans(run.scans[10], sites.size(), c, order);
+  const auto ts = groupTargetScans(run.scans[10], sites, c, order);
   const VecX b_lin = VecX::Zero(12);
   const auto serial = GraphFusion(1).evaluate(sites, *kModel, ts, b_lin, JacobianPoint::kFused);
   std::vector<LocalInformation> parallel;
@@ -82,10 +82,10 @@ TEST(GraphFusion, ParallelGroupingEqualsSerialGrouping) {
   IntakeCounts cs, cp;
   GroupingBuffer bs, bp;
   TargetScans serial, parallel;
-  groupTargetScans(run.scans[1], sc.sites().size(), cs, bs, serial);
+  groupTargetScans(run.scans[1], sc.sites(), cs, bs, serial);
   const TbbParallel tbb2;
   tbb::task_arena(2).execute(
-      [&] { groupTargetScans(run.scans[1], sc.sites().size(), cp, bp, parallel, tbb2); });
+      [&] { groupTargetScans(run.scans[1], sc.sites(), cp, bp, parallel, tbb2); });
   ASSERT_GT(serial.size(), 1000u);
   EXPECT_EQ(serial.targets, parallel.targets);
   EXPECT_EQ(serial.offsets, parallel.offsets);
@@ -102,7 +102,7 @@ TEST(GraphFusion, BlockMergeSameBitsForOneAndTwoThreads) {
   const auto sites = sc.sites();
   IntakeCounts c;
   GroupingBuffer order;
-  const auto ts = groupTargetScans(run.scans[3], sites.size(), c, order);
+  const auto ts = groupTargetScans(run.scans[3], sites, c, order);
   const auto units = GraphFusion(1).evaluate(sites, *kModel, ts, VecX::Zero(3 * sites.size()),
                                              JacobianPoint::kFused);
   BlockInformation one(static_cast<int>(sites.size())), two(static_cast<int>(sites.size()));
@@ -193,7 +193,7 @@ TEST(GraphFusion, EvaluateOnASerialScheduleGivesTheSameBits) {
   const sim::SimulatedRun run = sim::simulateRun(sc, *kModel, rng);
   IntakeCounts c;
   GroupingBuffer order;
-  const auto ts = groupTargetScans(run.scans[4], 4, c, order);
+  const auto ts = groupTargetScans(run.scans[4], sc.sites(), c, order);
   const VecX b_lin = VecX::Constant(12, 1e-3);
   std::vector<LocalInformation> own, serial;
   tbb::task_arena(2).execute([&] {

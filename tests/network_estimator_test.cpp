@@ -94,7 +94,7 @@ TEST(NetworkEstimator, GroupingCountsEveryReport) {
   scan.references = {{3, Vec3(30000, 50000, 4000), 30.0}};
   IntakeCounts c;
   GroupingBuffer order;
-  const auto ts = groupTargetScans(scan, sites.size(), c, order);
+  const auto ts = groupTargetScans(scan, sites, c, order);
   ASSERT_EQ(ts.size(), 2u);
   EXPECT_EQ(ts.reportsOf(0).size(), 3u);
   EXPECT_TRUE(ts.references[1].has_value());
@@ -126,7 +126,9 @@ TEST(NetworkEstimator, GroupingMatchesAPlainReferenceOnALargeScan) {
   const Scan scan = largeScan(rng, 30000);
   IntakeCounts c;
   GroupingBuffer buf;
-  const TargetScans ts = groupTargetScans(scan, 10, c, buf);
+  // Noise small enough that every report with a positive range is inside the model's geometry.
+  const std::vector<RadarSite> sites(10, RadarSite{"R", Vec3::Zero(), Vec3(1.0, 1e-3, 1e-3)});
+  const TargetScans ts = groupTargetScans(scan, sites, c, buf);
   // Reference: reports by target, then radar; a radar twice makes the target a duplicate.
   std::map<std::uint64_t, std::vector<std::pair<RadarIndex, std::size_t>>> by_target;
   std::int64_t invalid = 0;

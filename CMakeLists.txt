@@ -12,6 +12,33 @@ endif()
 option(RADREG_BUILD_CLI "Build the radreg command-line tool" ON)
 option(RADREG_BUILD_TESTS "Build the tests" ON)
 option(RADREG_BUILD_BENCH "Build the benchmarks" ON)
+option(RADREG_WERROR "Warnings are errors on radreg's own code" ON)
+set(RADREG_SANITIZE "" CACHE STRING
+    "Build everything with sanitizers: 'address,undefined' or 'thread' (default: none)")
+option(RADREG_FUZZ "Build the libFuzzer targets fuzz_* (needs clang)" OFF)
+
+# Sanitizers apply to every target, so that the libraries the tests link are checked too.
+# GCC's -fsanitize=undefined leaves out float-cast-overflow (a double too large for an int),
+# which is named here.
+if(RADREG_SANITIZE STREQUAL "address,undefined")
+  set(RADREG_SANITIZER_FLAGS -fsanitize=address,undefined,float-cast-overflow
+                             -fno-sanitize-recover=all)
+elseif(RADREG_SANITIZE STREQUAL "thread")
+  set(RADREG_SANITIZER_FLAGS -fsanitize=thread)
+elseif(NOT RADREG_SANITIZE STREQUAL "")
+  message(FATAL_ERROR "RADREG_SANITIZE must be 'address,undefined' or 'thread', got '${RADREG_SANITIZE}'")
+endif()
+if(RADREG_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "RADREG_FUZZ needs clang (libFuzzer): configure with CXX=clang++")
+  endif()
+  set(RADREG_SANITIZER_FLAGS -fsanitize=fuzzer-no-link,address,undefined,float-cast-overflow
+                             -fno-sanitize-recover=all)
+endif()
+if(RADREG_SANITIZER_FLAGS)
+  add_compile_options(${RADREG_SANITIZER_FLAGS} -fno-omit-frame-pointer -g)
+  add_link_options(${RADREG_SANITIZER_FLAGS})
+endif()
 
 include(GNUInstallDirs)
 include(cmake/RadregHelpers.cmake)

@@ -321,22 +321,41 @@ std::vector<std::pair<int, int>> nearbyPairs(const std::vector<Vec3>& a,
           if (near(i, j)) out.emplace_back(i, j);
     } else {
       auto coord = [&](double x) { return static_cast<std::int64_t>(std::floor(x / cell)); };
+      // Only cells that an int64 holds with room for the search offsets; a point beyond
+      // (non-finite, or absurdly far) is compared with every point instead.
+      constexpr double kMaxCell = 4.5e15;  // 2^52
+      auto gridable = [&](const Vec3& p) {
+        return std::abs(p.x() / cell) < kMaxCell && std::abs(p.y() / cell) < kMaxCell;
+      };
       struct Hash {
         std::size_t operator()(const std::pair<std::int64_t, std::int64_t>& c) const {
-          return std::hash<std::int64_t>()(c.first * 73856093LL ^ c.second * 19349663LL);
+          // Unsigned: the mixing may wrap, which signed arithmetic may not.
+          const auto x = static_cast<std::uint64_t>(c.first), y = static_cast<std::uint64_t>(c.second);
+          return std::hash<std::uint64_t>()(x * 73856093ULL ^ y * 19349663ULL);
         }
       };
       std::unordered_map<std::pair<std::int64_t, std::int64_t>, std::vector<int>, Hash> grid;
-      for (int j : normal_b)
-        grid[{coord(b[static_cast<std::size_t>(j)].x()), coord(b[static_cast<std::size_t>(j)].y())}]
-            .push_back(j);
+      std::vector<int> off_grid_b;
+      for (int j : normal_b) {
+        const Vec3& p = b[static_cast<std::size_t>(j)];
+        if (gridable(p))
+          grid[{coord(p.x()), coord(p.y())}].push_back(j);
+        else
+          off_grid_b.push_back(j);
+      }
+      for (int j : off_grid_b)
+        for (int i = 0; i < static_cast<int>(a.size()); ++i)
+          if (near(i, j)) out.emplace_back(i, j);
       for (int i = 0; i < static_cast<int>(a.size()); ++i) {
         const double reach = ra[static_cast<std::size_t>(i)] + rb_max;
         const double span = std::ceil(reach / cell);
-        // A reach wider than the occupied grid: every normal b point is a candidate.
-        if (!(span * span * 4.0 <= static_cast<double>(grid.size()))) {
-          for (int j : normal_b)
-            if (near(i, j)) out.emplace_back(i, j);
+        // A reach wider than the occupied grid, or a point off the grid: every gridded b point
+        // is a candidate.
+        if (!(span * span * 4.0 <= static_cast<double>(grid.size())) ||
+            !gridable(a[static_cast<std::size_t>(i)])) {
+          for (const auto& [key, cell_points] : grid)
+            for (int j : cell_points)
+              if (near(i, j)) out.emplace_back(i, j);
           continue;
         }
         const auto k = static_cast<std::int64_t>(span);

@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <map>
 #include <mutex>
 #include <optional>
 #include <stdexcept>
@@ -285,6 +286,19 @@ int main(int argc, char** argv) {
     } else if (*gen) {
       go.spacing_m = spacing_km * 1000.0;
       go.coverage_m = coverage_km * 1000.0;
+      try {
+        go.validate();
+      } catch (const radreg::InputError& e) {
+        const std::string what = e.what(), prefix = e.field() + ": ";
+        static const std::map<std::string, std::string> kOption = {
+            {"spacing_m", "--spacing-km"}, {"coverage_m", "--coverage-km"},
+            {"duration_s", "--duration"}};
+        const auto it = kOption.find(e.field());
+        throw radreg::InputError(it != kOption.end() ? it->second : optionName(e.field()),
+                                 what.rfind(prefix, 0) == 0 ? what.substr(prefix.size()) : what);
+      }
+      if (std::filesystem::is_directory(gen_out))
+        throw radreg::InputError("--out", "'" + gen_out + "' is a folder; give a file name");
       const auto sc = radreg::sim::gridScenario(go);
       radreg::cli::writeFileAtomic(gen_out, radreg::sim::toYaml(sc));
       std::cout << "Wrote " << gen_out << ": " << sc.radars.size() << " radars, "

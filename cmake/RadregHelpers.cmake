@@ -3,7 +3,10 @@
 # include/radreg/<folder>, warnings as errors on our own code only.
 function(radreg_warnings target)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
-                                           -Wno-sign-conversion -Werror)
+                                           -Wno-sign-conversion)
+  if(RADREG_WERROR)
+    target_compile_options(${target} PRIVATE -Werror)
+  endif()
 endfunction()
 
 function(radreg_add_library folder)

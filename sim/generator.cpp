@@ -10,10 +10,18 @@ namespace radreg::sim {
 void GridOptions::validate() const {
   if (radars < 2) throw InputError("radars", "must be >= 2, got " + std::to_string(radars));
   if (targets < 1) throw InputError("targets", "must be >= 1, got " + std::to_string(targets));
-  if (!(spacing_m > 0.0)) throw InputError("spacing_m", "must be > 0");
-  if (!(coverage_m > 0.0)) throw InputError("coverage_m", "must be > 0");
+  if (static_cast<double>(radars) * targets > Limits::kMaxRadarTargetPairs)
+    throw InputError("targets", std::to_string(radars) + " radars x " + std::to_string(targets) +
+                                    " targets is over the limit of 1e7 radar-target pairs");
+  if (!(spacing_m > 0.0 && spacing_m * std::sqrt(radars) <= Limits::kMaxCoordinateM))
+    throw InputError("spacing_m", "must be > 0 and keep the grid within +-1e7 m");
+  if (!(coverage_m > 0.0 && coverage_m <= Limits::kMaxCoordinateM))
+    throw InputError("coverage_m", "must be in (0, 1e7] m");
   if (!(period_s > 0.0 && duration_s >= period_s))
     throw InputError("duration_s", "must be >= period_s > 0");
+  if (duration_s / period_s > Limits::kMaxScansPerRadar)
+    throw InputError("duration_s", "asks for more than 1e5 scans of " + std::to_string(period_s) +
+                                       " s");
   if (!(bias_sigma_scale >= 0.0)) throw InputError("bias_sigma_scale", "must be >= 0");
 }
 

@@ -106,21 +106,34 @@ class Reader {
 
   // Every mapping key of the document is a plain scalar and unique (yaml-cpp keeps both
   // entries of a duplicate key and returns the first). One pass, linear in the document.
-  void checkTree(const YAML::Node& node, const std::string& field) const {
+  // Aliases make the tree a graph: a node may hold itself, and a few lines of aliases may
+  // expand a billion times. Depth and visits are bounded, so both are errors, not a hang.
+  static constexpr int kMaxDepth = 32;
+  static constexpr std::size_t kMaxVisits = 10'000'000;
+  void checkTree(const YAML::Node& node, const std::string& field, int depth = 0) const {
+    if (depth > kMaxDepth)
+      error(YAML::Node(), field,
+            "is nested deeper than " + std::to_string(kMaxDepth) +
+                " levels (or an alias refers to itself)");
+    if (++visits_ > kMaxVisits)
+      error(YAML::Node(), field,
+            "the document holds more than " + std::to_string(kMaxVisits) +
+                " values once its aliases are expanded");
     if (node.IsMap()) {
       std::unordered_set<std::string> keys;
       for (const auto& kv : node) {
         if (!kv.first.IsScalar())
           error(kv.first, field.empty() ? "(key)" : field + ".(key)",
-                "a mapping key must be a plain name, got " + show(kv.first));
+                std::string("a mapping key must be a plain name, got a ") +
+                    (kv.first.IsSequence() ? "list" : kv.first.IsMap() ? "mapping" : "null"));
         const std::string& key = kv.first.Scalar();
         if (!keys.insert(key).second)
           error(kv.first, join(field, key), "duplicate key '" + key + "'");
-        checkTree(kv.second, join(field, key));
+        checkTree(kv.second, join(field, key), depth + 1);
       }
     } else if (node.IsSequence()) {
       for (std::size_t i = 0; i < node.size(); ++i)
-        checkTree(node[i], field + "[" + std::to_string(i) + "]");
+        checkTree(node[i], field + "[" + std::to_string(i) + "]", depth + 1);
     }
   }
 
@@ -167,6 +180,7 @@ class Reader {
 
  private:
   std::string source_;
+  mutable std::size_t visits_ = 0;
 };
 
 }  // namespace

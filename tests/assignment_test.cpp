@@ -123,5 +123,22 @@ TEST(Assignment, PerPointReachSearchEqualsBruteForce) {
   EXPECT_THROW(nearbyPairs(a, {1.0}, b, rb), InputError);
 }
 
+TEST(Assignment, PointsOffTheGridAreComparedWithoutOverflow) {
+  // Infinite, NaN and absurdly far coordinates (a GOSPA of a diverged track): UBSan found a
+  // signed overflow in the grid hash here. Such points match nothing finite and nothing else.
+  const double inf = std::numeric_limits<double>::infinity();
+  std::vector<Vec3> a = {Vec3(0, 0, 0), Vec3(inf, 0, 0), Vec3(1e300, -1e300, 0),
+                         Vec3(std::nan(""), 0, 0), Vec3(500, 0, 0)};
+  std::vector<Vec3> b = {Vec3(100, 0, 0), Vec3(-inf, inf, 0), Vec3(1e300, -1e300, 0),
+                         Vec3(400, 0, 0)};
+  const std::vector<double> ra(a.size(), 200.0), rb(b.size(), 200.0);
+  std::vector<std::pair<int, int>> brute;
+  for (int i = 0; i < static_cast<int>(a.size()); ++i)
+    for (int j = 0; j < static_cast<int>(b.size()); ++j)
+      if ((a[i] - b[j]).head<2>().norm() <= ra[i] + rb[j]) brute.emplace_back(i, j);
+  EXPECT_EQ(nearbyPairs(a, ra, b, rb), brute);
+  EXPECT_EQ(brute, (std::vector<std::pair<int, int>>{{0, 0}, {0, 3}, {2, 2}, {4, 0}, {4, 3}}));
+}
+
 }  // namespace
 }  // namespace radreg::association

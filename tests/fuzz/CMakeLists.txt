@@ -1,0 +1,29 @@
+# Fuzz targets of every parser of untrusted input. In every build, each target runs over its
+# seed corpus and the inputs the fuzzers found (label unit). With RADREG_FUZZ (clang) the
+# targets are also built against libFuzzer as fuzz_<name>, with a 30 s run each (label fuzz).
+set(RADREG_FUZZ_TARGETS scenario)
+set(fuzz_seeds_scenario ${RADREG_SCENARIO_DIR})
+
+foreach(name ${RADREG_FUZZ_TARGETS})
+  set(corpus ${CMAKE_CURRENT_SOURCE_DIR}/regressions/${name} ${fuzz_seeds_${name}})
+  if(NOT RADREG_FUZZ)
+    add_executable(fuzz_${name}_regressions fuzz_${name}.cpp regression_main.cpp)
+    target_link_libraries(fuzz_${name}_regressions PRIVATE radreg::sim)
+    radreg_warnings(fuzz_${name}_regressions)
+    add_test(NAME fuzz_${name}_regressions COMMAND fuzz_${name}_regressions ${corpus})
+    set_tests_properties(fuzz_${name}_regressions PROPERTIES LABELS unit TIMEOUT 120)
+  else()
+    add_executable(fuzz_${name} fuzz_${name}.cpp)
+    target_link_libraries(fuzz_${name} PRIVATE radreg::sim)
+    target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)
+    radreg_warnings(fuzz_${name})
+    set(work ${CMAKE_CURRENT_BINARY_DIR}/corpus_${name})
+    add_test(NAME fuzz_${name}_30s
+             COMMAND ${CMAKE_COMMAND} -E env ASAN_OPTIONS=detect_leaks=1
+                     $<TARGET_FILE:fuzz_${name}> -max_total_time=30 -timeout=10 -rss_limit_mb=4096
+                     -dict=${CMAKE_CURRENT_SOURCE_DIR}/${name}.dict
+                     -artifact_prefix=${CMAKE_CURRENT_BINARY_DIR}/crash_${name}_ ${work} ${corpus})
+    set_tests_properties(fuzz_${name}_30s PROPERTIES LABELS fuzz TIMEOUT 120)
+    file(MAKE_DIRECTORY ${work})
+  endif()
+endforeach()

@@ -1,0 +1,372 @@
+// The tool against bad and hostile input: every case exits 2 within 5 s with a message that
+// names the field, before any long work. Then outputs: no shell, atomic files, write errors.
+#include <gtest/gtest.h>
+
+#include <csignal>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "test_util.hpp"
+#include "tool_runner.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using radreg::test::runArgv;
+using radreg::test::ToolResult;
+
+const char* kBase = R"(name: hostile-base
+period_s: 4
+duration_s: 40
+seed: 1
+radars:
+  - id: R1
+    position_m: [-2500, 0, 0]
+    sigma: {range_m: 50, azimuth_deg: 0.3, elevation_deg: 0.3}
+  - id: R2
+    position_m: [2500, 0, 0]
+    sigma: {range_m: 50, azimuth_deg: 0.3, elevation_deg: 0.3}
+    bias: {range_m: 50, azimuth_deg: -0.3, elevation_deg: 0.3}
+targets:
+  - {id: T1, position_m: [80000, 40000, 11000], speed_kmh: 900, course_deg: 100}
+  - {id: T2, position_m: [-30000, 60000, 5000], speed_kmh: 700, course_deg: 200}
+)";
+
+const char* kBaseJson =
+    R"({"name": "hostile-json", "period_s": 4, "duration_s": 40, "radars": [
+{"id": "R1", "position_m": [-2500, 0, 0], "sigma": {"range_m": 50, "azimuth_deg": 0.3, "elevation_deg": 0.3}},
+{"id": "R2", "position_m": [2500, 0, 0], "sigma": {"range_m": 50, "azimuth_deg": 0.3, "elevation_deg": 0.3}}],
+"targets": [{"id": "T1", "position_m": [80000, 40000, 11000], "velocity_mps": [-250, 50, 0]}]})";
+
+fs::path workDir() {
+  const fs::path d = fs::temp_directory_path() / ("radreg_hostile_" + std::to_string(::getpid()));
+  fs::create_directories(d);
+  return d;
+}
+
+std::string replaced(std::string text, const std::string& from, const std::string& to) {
+  const auto at = text.find(from);
+  if (at == std::string::npos) ADD_FAILURE() << "the base scenario has no '" << from << "'";
+  else text.replace(at, from.size(), to);
+  return text;
+}
+
+std::string writeText(const std::string& name, const std::string& text) {
+  const fs::path p = workDir() / name;
+  std::ofstream(p, std::ios::binary) << text;
+  return p.string();
+}
+
+struct Case {
+  std::string what;
+  std::string scenario;           // text of the scenario file; empty: `args` say it all
+  std::vector<std::string> args;  // after the tool; "@" is the scenario's path
+  std::string fragment;           // must appear in the message
+};
+
+std::vector<Case> cases() {
+  const std::string b = kBase;
+  auto edit = [&](const std::string& from, const std::string& to) { return replaced(b, from, to); };
+  const std::string r2 = "  - id: R2\n";
+  const std::string t1 = "  - {id: T1, position_m: [80000, 40000, 11000], speed_kmh: 900, course_deg: 100}";
+  std::vector<std::string> run1 = {"run", "@", "--runs", "1", "-q"};
+  auto withArgs = [&](std::vector<std::string> extra) {
+    std::vector<std::string> a = run1;
+    a.insert(a.end(), extra.begin(), extra.end());
+    return a;
+  };
+  std::vector<Case> c = {
+      // Sizes over the limits.
+      {"duration 1e12", edit("duration_s: 40", "duration_s: 1e12"), run1, "duration_s: asks for"},
+      {"duration 1e10", edit("duration_s: 40", "duration_s: 1e10"), run1, "duration_s: asks for"},
+      {"radar period 1e-6", edit(r2, r2 + "    period_s: 1e-6\n"), run1, "radars[1].period_s"},
+      {"clutter 1e6", edit(r2, r2 + "    clutter_per_scan: 1e6\n    max_range_m: 1e5\n"), run1,
+       "radars[1].clutter_per_scan: must be at most"},
+      {"runs 1e9", b, {"run", "@", "--runs", "1000000000"}, "--runs: must be in [1, 100000]"},
+      {"runs 0", b, {"run", "@", "--runs", "0"}, "--runs"},
+      {"runs x scans", edit("duration_s: 40", "duration_s: 4000"),
+       {"run", "@", "--runs", "100000"}, "run-scans"},
+      {"threads -1", b, withArgs({"--threads", "-1"}), "--threads"},
+      {"threads 1e5", b, withArgs({"--threads", "100000"}), "--threads"},
+      {"generate grid too large", "",
+       {"generate", "grid", "--radars", "10000", "--targets", "10000", "--out", "g.yaml"},
+       "--targets"},
+      {"generate grid too long", "",
+       {"generate", "grid", "--duration", "1e9", "--out", "g.yaml"}, "--duration"},
+      // YAML and JSON structure.
+      {"non-scalar key", "? [a, b]\n: 1\n" + b, run1, "mapping key must be a plain name"},
+      {"duplicate top key", b + "name: again\n", run1, "name: duplicate key 'name'"},
+      {"duplicate nested key",
+       edit("sigma: {range_m: 50, azimuth_deg: 0.3, elevation_deg: 0.3}\n  - id: R2",
+            "sigma: {range_m: 50, range_m: 60, azimuth_deg: 0.3, elevation_deg: 0.3}\n  - id: R2"),
+       run1, "duplicate key 'range_m'"},
+      {"second YAML document", b + "---\nname: second\n", run1, "more than one document"},
+      {"JSON trailing text", std::string(kBaseJson) + " trailing", run1, "more than one document"},
+      {"JSON second value", std::string(kBaseJson) + "\n" + kBaseJson, run1,
+       "more than one document"},
+      {"JSON duplicate key", replaced(kBaseJson, "\"period_s\": 4", "\"period_s\": 4, \"period_s\": 5"),
+       run1, "duplicate key 'period_s'"},
+      {"empty file", "", {"run", "@empty"}, "is empty"},
+      {"not YAML", "{[", run1, "not valid YAML"},
+      {"a list, not a mapping", "- 1\n- 2\n", run1, "must be a mapping"},
+      {"scalar document", "42\n", run1, "must be a mapping"},
+      {"unknown key", edit("seed: 1", "sead: 1"), run1, "unknown key 'sead'"},
+      {"alias of itself", "a: &x [*x]\n" + b, run1, "nested deeper than"},
+      {"alias of itself in a value", edit("name: hostile-base", "name: &x [*x]"), run1,
+       "nested deeper than"},
+      {"aliases that expand a billion times",
+       "a: &a [1, 1, 1, 1, 1, 1, 1, 1, 1, 1]\nb: &b [*a, *a, *a, *a, *a, *a, *a, *a, *a, *a]\n"
+       "c: &c [*b, *b, *b, *b, *b, *b, *b, *b, *b, *b]\nd: &d [*c, *c, *c, *c, *c, *c, *c, *c, *c, *c]\n"
+       "e: &e [*d, *d, *d, *d, *d, *d, *d, *d, *d, *d]\nf: &f [*e, *e, *e, *e, *e, *e, *e, *e, *e, *e]\n"
+       "g: &g [*f, *f, *f, *f, *f, *f, *f, *f, *f, *f]\nh: &h [*g, *g, *g, *g, *g, *g, *g, *g, *g, *g]\n"
+       "i: &i [*h, *h, *h, *h, *h, *h, *h, *h, *h, *h]\n" + b,
+       run1, "more than"},
+      {"deep nesting", std::string(100000, '[') + std::string(100000, ']'), run1, ""},
+      // Physically meaningless values.
+      {"bias azimuth 180.5", edit("azimuth_deg: -0.3", "azimuth_deg: 180.5"), run1,
+       "radars[1].bias.azimuth_deg: must be in (-180, 180] deg"},
+      {"bias azimuth -180", edit("azimuth_deg: -0.3", "azimuth_deg: -180"), run1,
+       "bias.azimuth_deg"},
+      {"bias elevation 90", edit("elevation_deg: 0.3}\ntargets", "elevation_deg: 90}\ntargets"),
+       run1, "bias.elevation_deg: must be in (-90, 90)"},
+      {"sigma elevation 90",
+       edit("sigma: {range_m: 50, azimuth_deg: 0.3, elevation_deg: 0.3}\n  - id: R2",
+            "sigma: {range_m: 50, azimuth_deg: 0.3, elevation_deg: 90}\n  - id: R2"),
+       run1, "radars[0].sigma.elevation_deg"},
+      {"sigma azimuth 200",
+       edit("sigma: {range_m: 50, azimuth_deg: 0.3, elevation_deg: 0.3}\n  - id: R2",
+            "sigma: {range_m: 50, azimuth_deg: 200, elevation_deg: 0.3}\n  - id: R2"),
+       run1, "radars[0].sigma.azimuth_deg"},
+      {"negative sigma", edit("range_m: 50, azimuth_deg: 0.3", "range_m: -50, azimuth_deg: 0.3"),
+       run1, "sigma.range_m: must be > 0"},
+      {"speed 20000 km/h", edit("speed_kmh: 900", "speed_kmh: 20000"), run1,
+       "targets[0].velocity_mps: speed"},
+      {"velocity 5 km/s", edit("speed_kmh: 900, course_deg: 100", "velocity_mps: [5000, 0, 0]"),
+       run1, "more than any aircraft flies"},
+      {"negative speed", edit("speed_kmh: 900", "speed_kmh: -1"), run1, "speed_kmh: must be >= 0"},
+      {"infinite speed", edit("speed_kmh: 900", "speed_kmh: .inf"), run1, "must be finite"},
+      {"random acceleration 500", edit(t1, t1.substr(0, t1.size() - 1) + ", random_acceleration_mps2: 500}"),
+       run1, "random_acceleration_mps2: is more than an aircraft can pull"},
+      {"turn too tight",
+       edit(t1, t1.substr(0, t1.size() - 1) + ", turns: [{from_s: 1, to_s: 5, rate_deg_s: 30}]}"),
+       run1, "turns[0].rate_deg_s"},
+      {"overlapping turns",
+       edit(t1, t1.substr(0, t1.size() - 1) +
+                    ", turns: [{from_s: 1, to_s: 9, rate_deg_s: 1}, {from_s: 5, to_s: 12, rate_deg_s: 1}]}"),
+       run1, "turns[1].from_s"},
+      {"control characters in name", edit("name: hostile-base", "name: \"evil\\e[31mred\""), run1,
+       "name: must not contain control characters"},
+      {"tab in radar id", edit("id: R1", "id: \"R\\t1\""), run1, "radars[0].id"},
+      {"NaN position", edit("[-2500, 0, 0]", "[.nan, 0, 0]"), run1, "must be finite"},
+      {"infinite bias", edit("range_m: 50, azimuth_deg: -0.3", "range_m: .inf, azimuth_deg: -0.3"),
+       run1, "must be finite"},
+      {"position 1e9 m", edit("[80000, 40000, 11000]", "[1e9, 40000, 11000]"), run1,
+       "targets[0].position_m[0]"},
+      {"survey error 1e8", edit(r2, r2 + "    survey_error_m: [1e8, 0, 0]\n"), run1,
+       "survey_error_m[0]"},
+      {"every radar a reference",
+       replaced(edit("  - id: R1\n", "  - id: R1\n    reference: true\n"), r2,
+                r2 + "    reference: true\n"),
+       run1, "nothing is left to estimate"},
+      {"reference with prior", edit(r2, r2 + "    reference: true\n    prior_sigma: {range_m: 1, azimuth_deg: 1, elevation_deg: 1}\n"),
+       run1, "cannot also have a prior_sigma"},
+      {"bias change azimuth 400",
+       edit(r2, r2 + "    bias_change: {time_s: 10, azimuth_deg: 400}\n"), run1,
+       "radars[1].bias_change.azimuth_deg"},
+      {"silent window backwards", edit(r2, r2 + "    silent: [{from_s: 20, to_s: 10}]\n"), run1,
+       "silent[0].to_s"},
+      {"clutter without coverage", edit(r2, r2 + "    clutter_per_scan: 3\n"), run1,
+       "needs a finite max_range_m"},
+      {"negative phase", edit(r2, r2 + "    phase_s: -1\n"), run1, "phase_s: must be >= 0"},
+      {"detection probability 1.5", edit(r2, r2 + "    detection_probability: 1.5\n"), run1,
+       "detection_probability: must be in (0, 1]"},
+      {"min elevation 95", edit(r2, r2 + "    min_elevation_deg: 95\n"), run1,
+       "min_elevation_deg: must be in [-90, 90)"},
+      {"period 0", edit("period_s: 4", "period_s: 0"), run1, "period_s: must be > 0"},
+      {"duration below period", edit("duration_s: 40", "duration_s: 1"), run1,
+       "duration_s: must be >= period_s"},
+      {"text for a number", edit("period_s: 4", "period_s: four"), run1,
+       "period_s: must be a number"},
+      {"seed -1 in file", edit("seed: 1", "seed: -1"), run1, "seed: must be a whole number"},
+      {"seed 1.5 in file", edit("seed: 1", "seed: 1.5"), run1, "seed: must be a whole number"},
+      {"missing sigma", edit("    sigma: {range_m: 50, azimuth_deg: 0.3, elevation_deg: 0.3}\n  - id: R2", "  - id: R2"),
+       run1, "radars[0].sigma: is required"},
+      {"radars not a list", edit("radars:\n", "radars: 3\nradarz:\n"), run1, "unknown key"},
+      {"duplicate radar id", edit("id: R2", "id: R1"), run1, "duplicate id 'R1'"},
+      {"duplicate target id", edit("id: T2", "id: T1"), run1, "duplicate id 'T1'"},
+      {"velocity and speed", edit("speed_kmh: 900, course_deg: 100", "speed_kmh: 900, course_deg: 100, velocity_mps: [1, 1, 0]"),
+       run1, "give either velocity_mps or speed_kmh"},
+      {"one radar", edit("  - id: R2\n    position_m: [2500, 0, 0]\n    sigma: {range_m: 50, azimuth_deg: 0.3, elevation_deg: 0.3}\n    bias: {range_m: 50, azimuth_deg: -0.3, elevation_deg: 0.3}\n", ""),
+       run1, "at least 2 radars"},
+      // Options.
+      {"seed -5", b, withArgs({"--seed", "-5"}), "--seed: must be a whole number"},
+      {"seed text", b, withArgs({"--seed", "abc"}), "--seed"},
+      {"seed over 2^64", b, withArgs({"--seed", "99999999999999999999999"}), "--seed"},
+      {"process noise 1e20", b,
+       withArgs({"--estimator", "dynamic", "--association", "truth", "--process-noise", "1e20"}),
+       "--process-noise: must be in [0, 100]"},
+      {"process noise 1e300", b,
+       withArgs({"--estimator", "askf", "--association", "truth", "--process-noise", "1e300"}),
+       "--process-noise"},
+      {"process noise with pseudo", b, withArgs({"--process-noise", "0.5"}),
+       "only the dynamic and askf estimators"},
+      {"process noise scale with pseudo", b, withArgs({"--process-noise-scale", "2"}),
+       "--process-noise-scale: only the dynamic"},
+      {"process noise scale 1e9", b,
+       withArgs({"--estimator", "dynamic", "--association", "truth", "--process-noise-scale", "1e9"}),
+       "--process-noise-scale: must be in [0, 1000]"},
+      {"dynamic on track reports", b, withArgs({"--estimator", "dynamic"}), "--association truth"},
+      {"bad fusion", b, withArgs({"--fusion", "bogus"}), "--fusion"},
+      {"bad association", b, withArgs({"--association", "bogus"}), "--association"},
+      {"unknown option", b, withArgs({"--bogus"}), "--bogus"},
+      {"out under /proc", b, withArgs({"--out", "/proc/radreg-x"}), "--out: cannot create"},
+      {"out is a file", b, withArgs({"--out", "@"}), "exists and is not a directory"},
+      {"out under a file", b, withArgs({"--out", "@/sub"}), "--out: cannot create"},
+      {"scenario is a folder", "", {"run", "/tmp"}, "is a folder, not a scenario file"},
+      {"scenario missing", "", {"run", "/nonexistent/radreg.yaml"}, "cannot open"},
+      {"scenario is a device", "", {"run", "/dev/null"}, "is not a regular file"},
+      {"bound of a bad scenario", edit("period_s: 4", "period_s: -4"), {"bound", "@"}, "period_s"},
+      {"paper runs 0", "", {"paper", "--runs", "0", "--no-plots", "--out", "paper-x"}, "--runs"},
+      {"generate into a folder", "", {"generate", "grid", "--out", "/tmp"}, "is a folder"},
+  };
+  return c;
+}
+
+TEST(HostileInput, EveryCaseExitsTwoQuicklyNamingTheField) {
+  const auto all = cases();
+  ASSERT_GE(all.size(), 60u);
+  int n = 0;
+  for (const Case& c : all) {
+    const std::string path = writeText("case" + std::to_string(n++) + ".yaml", c.scenario);
+    std::vector<std::string> argv = {RADREG_TOOL};
+    for (const std::string& a : c.args) {
+      if (a == "@" || a == "@empty") argv.push_back(path);
+      else if (a.rfind("@/", 0) == 0) argv.push_back(path + a.substr(1));
+      else if (a == "g.yaml" || a == "paper-x") argv.push_back((workDir() / a).string());
+      else argv.push_back(a);
+    }
+    const ToolResult r = runArgv(argv, 20.0);
+    EXPECT_EQ(r.status, 2) << c.what << "\n" << r.out;
+    EXPECT_LT(r.seconds, 5.0) << c.what;
+    EXPECT_NE(r.out.find(c.fragment), std::string::npos)
+        << c.what << ": expected '" << c.fragment << "' in\n" << r.out;
+    // One clear line, no internal error, nothing raw from the file reaching the terminal.
+    EXPECT_EQ(r.out.find("internal error"), std::string::npos) << c.what << "\n" << r.out;
+    EXPECT_EQ(r.out.find('\x1b'), std::string::npos) << c.what;
+  }
+}
+
+TEST(HostileInput, ScenarioErrorsCarryTheFileAndLine) {
+  const std::string path = writeText(
+      "line.yaml", replaced(kBase, "azimuth_deg: -0.3", "azimuth_deg: 181"));
+  const ToolResult r = runArgv({RADREG_TOOL, "run", path});
+  EXPECT_EQ(r.status, 2);
+  // validate() finds it after parsing; the line is the bias's.
+  EXPECT_NE(r.out.find(path + ":12: radars[1].bias.azimuth_deg"), std::string::npos) << r.out;
+}
+
+// The paths a shell would split or run: each must be a plain path.
+TEST(HostileOutput, NoTextReachesAShellAndOddPathsWork) {
+  const fs::path dir = workDir() / "shell";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const std::string scenario = radreg::test::scenarioPath("paper-4.2-L5km.yaml");
+  const std::string inject = (dir / "o/x'; touch PWNED; echo '").string();
+  ToolResult r = runArgv({RADREG_TOOL, "run", scenario, "--runs", "1", "-q", "--out", inject});
+  EXPECT_EQ(r.status, 0) << r.out;
+  EXPECT_FALSE(fs::exists("PWNED"));
+  EXPECT_FALSE(fs::exists(dir / "PWNED"));
+  EXPECT_TRUE(fs::exists(fs::path(inject) / "map.png")) << r.out;
+  for (const std::string name : {"sp ace", "quote\"d", "dol$lar", "back`tick`", "new\nline"}) {
+    const fs::path out = dir / name;
+    r = runArgv({RADREG_TOOL, "run", scenario, "--runs", "1", "-q", "--out", out.string()});
+    EXPECT_EQ(r.status, 0) << name << "\n" << r.out;
+    EXPECT_TRUE(fs::exists(out / "map.png")) << name << "\n" << r.out;
+    EXPECT_TRUE(fs::exists(out / "report.json")) << name;
+  }
+}
+
+std::vector<std::string> listing(const fs::path& dir) {
+  std::vector<std::string> names;
+  for (const auto& e : fs::directory_iterator(dir)) names.push_back(e.path().filename().string());
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+TEST(HostileOutput, WriteErrorsExitNonZeroAndLeaveNoPartialFile) {
+  const std::string scenario = radreg::test::scenarioPath("paper-4.2-L5km.yaml");
+  // Standard output on a full disk.
+  ToolResult r = runArgv({RADREG_TOOL, "run", scenario, "--runs", "1", "-q", "--json"}, 60.0,
+                         "/dev/full");
+  EXPECT_EQ(r.status, 3) << r.out;
+  EXPECT_NE(r.out.find("standard output"), std::string::npos) << r.out;
+  // A file-size limit makes report.json's write fail like a full disk: exit 3, nothing left.
+  const fs::path dir = workDir() / "full";
+  fs::remove_all(dir);
+  r = runArgv({"/usr/bin/prlimit", "--fsize=2000", RADREG_TOOL, "run", scenario, "--runs", "1",
+               "-q", "--no-map", "--out", dir.string()});
+  EXPECT_EQ(r.status, 3) << r.out;
+  EXPECT_NE(r.out.find("File too large"), std::string::npos) << r.out;
+  EXPECT_FALSE(fs::exists(dir)) << "the folder this run made is removed again";
+  // Into an existing folder: its earlier files stay whole and nothing is staged left over.
+  fs::create_directories(dir);
+  r = runArgv({RADREG_TOOL, "run", scenario, "--runs", "1", "-q", "--no-map", "--out",
+               dir.string()});
+  ASSERT_EQ(r.status, 0) << r.out;
+  const auto before = listing(dir);
+  const auto size = fs::file_size(dir / "report.json");
+  r = runArgv({"/usr/bin/prlimit", "--fsize=2000", RADREG_TOOL, "run", scenario, "--runs", "2",
+               "-q", "--no-map", "--out", dir.string()});
+  EXPECT_EQ(r.status, 3);
+  EXPECT_EQ(listing(dir), before);
+  EXPECT_EQ(fs::file_size(dir / "report.json"), size);
+}
+
+TEST(HostileOutput, ARerunLeavesNoFileOfTheEarlierRun) {
+  const std::string scenario = radreg::test::scenarioPath("association-small.yaml");
+  const fs::path dir = workDir() / "rerun";
+  fs::remove_all(dir);
+  ToolResult r = runArgv({RADREG_TOOL, "run", scenario, "--runs", "1", "-q", "--out", dir.string()});
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_TRUE(fs::exists(dir / "fused_picture.csv"));
+  EXPECT_TRUE(fs::exists(dir / "map.png"));
+  fs::path keep = dir / "notes.txt";  // not the tool's: left alone
+  std::ofstream(keep) << "mine";
+  // A synchronous scenario with the simulator's labels writes no fused picture, and no map.
+  r = runArgv({RADREG_TOOL, "run", radreg::test::scenarioPath("paper-4.2-L5km.yaml"), "--runs",
+               "1", "-q", "--association", "truth", "--no-map", "--out", dir.string()});
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_EQ(listing(dir), (std::vector<std::string>{"geometry.json", "notes.txt", "report.json",
+                                                     "timeseries.csv"}));
+}
+
+TEST(HostileOutput, InterruptLeavesNoPartialFile) {
+  // SIGINT at several moments of a run that writes its files: afterwards the folder holds
+  // either nothing of this run or all of it, and no staging folder.
+  const std::string scenario = radreg::test::scenarioPath("paper-4.2-L5km.yaml");
+  for (int delay_ms : {50, 300, 700, 1200}) {
+    const fs::path dir = workDir() / ("sigint" + std::to_string(delay_ms));
+    fs::remove_all(dir);
+    const ToolResult r = runArgv(
+        {RADREG_TOOL, "run", scenario, "--runs", "20", "-q", "--out", dir.string()}, 60.0, "",
+        [delay_ms](pid_t pid) {
+          std::this_thread::sleep_for(std::chrono::milliseconds(delay_ms));
+          kill(pid, SIGINT);
+        });
+    if (r.status == 0) continue;  // finished before the signal
+    EXPECT_EQ(r.signal, SIGINT) << delay_ms << " ms\n" << r.out;
+    if (!fs::exists(dir)) continue;
+    const auto names = listing(dir);
+    for (const std::string& n : names)
+      EXPECT_EQ(n.find(".radreg-"), std::string::npos) << delay_ms << " ms: " << n;
+    if (!names.empty()) {
+      EXPECT_TRUE(fs::exists(dir / "report.json")) << delay_ms;
+      EXPECT_TRUE(fs::exists(dir / "timeseries.csv")) << delay_ms;
+    }
+  }
+}
+
+}  // namespace

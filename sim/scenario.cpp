@@ -346,12 +346,13 @@ void Scenario::validate() const {
     coordinate(field + ".position_m", t.position);
     if (!t.velocity.allFinite()) throw InputError(field + ".velocity_mps", "must be finite");
     const double speed = t.velocity.norm();
-    if (!(speed <= Limits::kMaxSpeedMps))
-      fail(field + ".velocity_mps",
-           "speed " + std::to_string(speed * 3.6) + " km/h is more than any aircraft flies (" +
-               std::to_string(int(Limits::kMaxSpeedMps)) + " m/s, " +
-               std::to_string(int(Limits::kMaxSpeedMps * 3.6)) + " km/h, at most); speed m/s",
-           speed);
+    if (!(speed <= Limits::kMaxSpeedMps)) {
+      std::ostringstream os;
+      os << "a speed of " << speed << " m/s (" << speed * 3.6
+         << " km/h) is more than any aircraft flies: at most " << Limits::kMaxSpeedMps << " m/s ("
+         << Limits::kMaxSpeedMps * 3.6 << " km/h)";
+      throw InputError(field + ".velocity_mps", os.str());
+    }
     const double ra = t.random_acceleration_mps2;
     if (!(std::isfinite(ra) && ra >= 0.0))
       fail(field + ".random_acceleration_mps2", "must be finite and >= 0", ra);
@@ -367,13 +368,13 @@ void Scenario::validate() const {
       const std::string tf = field + ".turns[" + std::to_string(j) + "]";
       if (!std::isfinite(tr.rate)) fail(tf + ".rate_deg_s", "must be finite", tr.rate * kRadToDeg);
       // A turn keeps the speed, so its centripetal acceleration is rate x horizontal speed.
-      if (std::abs(tr.rate) * horizontal > Limits::kMaxAccelerationMps2)
-        fail(tf + ".rate_deg_s",
-             "at " + std::to_string(horizontal) + " m/s pulls " +
-                 std::to_string(std::abs(tr.rate) * horizontal) +
-                 " m/s^2, more than an aircraft can (at most " +
-                 std::to_string(int(Limits::kMaxAccelerationMps2)) + " m/s^2); rate deg/s",
-             tr.rate * kRadToDeg);
+      if (std::abs(tr.rate) * horizontal > Limits::kMaxAccelerationMps2) {
+        std::ostringstream os;
+        os << "a turn of " << tr.rate * kRadToDeg << " deg/s at " << horizontal << " m/s pulls "
+           << std::abs(tr.rate) * horizontal << " m/s^2, more than an aircraft can: at most "
+           << Limits::kMaxAccelerationMps2 << " m/s^2 (about 10 g)";
+        throw InputError(tf + ".rate_deg_s", os.str());
+      }
       if (!(std::isfinite(tr.from_s) && tr.from_s >= last_end))
         fail(tf + ".from_s", "must be >= 0 and after the previous turn's end", tr.from_s);
       if (!(std::isfinite(tr.to_s) && tr.to_s > tr.from_s))

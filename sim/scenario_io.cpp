@@ -153,22 +153,28 @@ class Reader {
         if (end == std::string::npos || !cur.IsSequence()) break;
         const std::size_t k = std::stoul(field.substr(i + 1, end - i - 1));
         if (k >= cur.size()) break;
-        next = cur[k];
+        next.reset(cur[k]);
         i = end + 1;
       } else {
         const std::size_t end = field.find_first_of(".[", i);
         const std::string key = field.substr(i, end == std::string::npos ? end : end - i);
         if (!cur.IsMap()) break;
         // The key itself, else the key with its unit ("sigma.range" is "sigma.range_m").
+        // (A default YAML::Node counts as defined, hence the flags.)
         YAML::Node found, with_unit;
+        bool has = false, has_unit = false;
         for (const auto& kv : cur) {
-          if (kv.first.Scalar() == key) found.reset(kv.second);
-          if (!with_unit.IsDefined() && kv.first.Scalar().rfind(key + "_", 0) == 0)
+          if (kv.first.Scalar() == key) {
+            found.reset(kv.second);
+            has = true;
+          }
+          if (!has_unit && kv.first.Scalar().rfind(key + "_", 0) == 0) {
             with_unit.reset(kv.second);
+            has_unit = true;
+          }
         }
-        if (!found.IsDefined()) found.reset(with_unit);
-        if (!found.IsDefined()) break;
-        next = found;
+        if (!has && !has_unit) break;
+        next.reset(has ? found : with_unit);
         i = end == std::string::npos ? field.size() : end;
       }
       cur.reset(next);
@@ -183,6 +189,72 @@ class Reader {
   mutable std::size_t visits_ = 0;
 };
 
+// yaml-cpp 0.7 loops forever on a ',' at flow level 0 that opens a document (",", "---\n,")
+// or that follows a document whose root is a flow collection or a quoted scalar ("{},": a JSON
+// value with a trailing comma; found by fuzz_scenario). Neither is valid YAML or JSON, so it
+// is refused before yaml-cpp sees it. Returns the 1-based line of such a comma, or 0. Quotes
+// count only where a scalar may start, so the apostrophe of a plain "it's" opens none.
+int strayTopLevelComma(const std::string& text) {
+  int line = 1, depth = 0;
+  bool doc_start = true;   // no token of this document yet
+  bool flow_root = false;  // this document's root is a flow collection or a quoted scalar
+  char prev = '\n';        // the last character that is not a space or a tab
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (c == '\n') {
+      ++line;
+      prev = '\n';
+      continue;
+    }
+    if (c == ' ' || c == '\t' || c == '\r') continue;
+    const bool line_start = i == 0 || text[i - 1] == '\n';
+    if (line_start && depth == 0 && (text.compare(i, 3, "---") == 0 || text.compare(i, 3, "...") == 0)) {
+      doc_start = true;
+      flow_root = false;
+      i += 2;
+      prev = '\n';
+      continue;
+    }
+    const bool after_space = i == 0 || text[i - 1] == ' ' || text[i - 1] == '\t' ||
+                             text[i - 1] == '\n';
+    if (c == '#' && after_space) {
+      while (i + 1 < text.size() && text[i + 1] != '\n') ++i;
+      continue;
+    }
+    if (depth == 0 && c == ',' && (doc_start || flow_root)) return line;
+    if (doc_start) {
+      doc_start = false;
+      flow_root = c == '[' || c == '{' || c == '"' || c == '\'';
+    }
+    const bool scalar_start = prev == '\n' || prev == ':' || prev == ',' || prev == '[' ||
+                              prev == '{' || prev == '-' || prev == '?';
+    if ((c == '"' || c == '\'') && scalar_start) {
+      std::size_t j = i + 1;
+      for (; j < text.size(); ++j) {
+        if (text[j] == '\n') ++line;
+        if (c == '"' && text[j] == '\\') {
+          ++j;
+          continue;
+        }
+        if (text[j] == c) {
+          if (c == '\'' && j + 1 < text.size() && text[j + 1] == '\'') {
+            ++j;
+            continue;
+          }
+          break;
+        }
+      }
+      i = j;
+      prev = c;
+      continue;
+    }
+    if (c == '[' || c == '{') ++depth;
+    if ((c == ']' || c == '}') && depth > 0) --depth;
+    prev = c;
+  }
+  return 0;
+}
+
 }  // namespace
 
 Scenario parseScenario(const std::string& text, const std::string& source) {
@@ -192,6 +264,12 @@ Scenario parseScenario(const std::string& text, const std::string& source) {
                      source + ": is " + std::to_string(text.size()) +
                          " bytes; a scenario file may have at most " +
                          std::to_string(kMaxScenarioBytes),
+                     InputError::Verbatim{});
+  if (const int line = strayTopLevelComma(text))
+    throw InputError("(file)",
+                     source + ":" + std::to_string(line) +
+                         ": not valid YAML/JSON: a ',' that opens the document or follows its closing "
+                         "bracket or quote (a trailing comma?)",
                      InputError::Verbatim{});
   YAML::Node root;
   try {

@@ -143,7 +143,7 @@ std::vector<Case> cases() {
       {"negative sigma", edit("range_m: 50, azimuth_deg: 0.3", "range_m: -50, azimuth_deg: 0.3"),
        run1, "sigma.range_m: must be > 0"},
       {"speed 20000 km/h", edit("speed_kmh: 900", "speed_kmh: 20000"), run1,
-       "targets[0].velocity_mps: speed"},
+       "targets[0].velocity_mps: a speed of"},
       {"velocity 5 km/s", edit("speed_kmh: 900, course_deg: 100", "velocity_mps: [5000, 0, 0]"),
        run1, "more than any aircraft flies"},
       {"negative speed", edit("speed_kmh: 900", "speed_kmh: -1"), run1, "speed_kmh: must be >= 0"},

@@ -270,5 +270,73 @@ targets:
             std::string::npos);
 }
 
+TEST(ScenarioIo, NothingIsDroppedSilently) {
+  // yaml-cpp keeps the first of two equal keys and loads documents one at a time.
+  expectMessage(errorOf(std::string(kGood) + "name: u\n"), {"case.yaml:", "duplicate key 'name'"});
+  expectMessage(errorOf(replaced("range_m: 50, azimuth_deg: 0.3, elevation_deg: 0.3}\n  - id: R2",
+                                 "range_m: 50, range_m: 5, azimuth_deg: 0.3, elevation_deg: 0.3}\n  - id: R2")),
+                {"radars[0].sigma.range_m", "duplicate key"});
+  expectMessage(errorOf(std::string(kGood) + "---\nname: u\n"), {"more than one document"});
+  expectMessage(errorOf("{\"name\": \"a\"} {\"name\": \"b\"}"), {"more than one document"});
+  expectMessage(errorOf("? [a, b]\n: 1\n"), {"(key)", "plain name"});
+}
+
+TEST(ScenarioIo, AliasLoopsBombsAndTrailingCommasAreErrors) {
+  expectMessage(errorOf("a: &x [*x]\n"), {"nested deeper than"});
+  std::string bomb = "a0: &a0 [1, 1, 1, 1, 1, 1, 1, 1, 1, 1]\n";
+  for (int i = 1; i < 9; ++i) {
+    bomb += "a" + std::to_string(i) + ": &a" + std::to_string(i) + " [";
+    for (int k = 0; k < 10; ++k) bomb += std::string(k ? ", " : "") + "*a" + std::to_string(i - 1);
+    bomb += "]\n";
+  }
+  expectMessage(errorOf(bomb), {"aliases are expanded"});
+  // yaml-cpp 0.7 never returns on these (found by fuzz_scenario).
+  for (const char* hang : {"{},", "[] ,", "{}\n,", "\"s\",", "[[a]], b", ",", ",s\"", " ,",
+                           "# c\n,", "---\n,", "a: 1\n---\n{} ,"})
+    expectMessage(errorOf(hang), {"case.yaml:", "a ',' that opens the document"});
+  // An apostrophe inside a plain scalar opens no quote; a comma inside quotes is text.
+  EXPECT_NO_THROW(parseScenario(replaced("name: t", "name: it's, a \"test\""), "x"));
+  EXPECT_NO_THROW(parseScenario(replaced("name: t", "name: 'a, b'  # c, d"), "x"));
+}
+
+TEST(ScenarioIo, ValueRulesNameTheLine) {
+  // Found by validate() after parsing: the line is still the field's.
+  expectMessage(errorOf(replaced("azimuth_deg: -0.3", "azimuth_deg: 190")),
+                {"case.yaml:12: radars[1].bias.azimuth_deg", "(-180, 180]", "190"});
+  expectMessage(errorOf(replaced("speed_kmh: 936", "speed_kmh: 15000")),
+                {"case.yaml:14: targets[0].velocity_mps", "km/h"});
+  expectMessage(errorOf(replaced("duration_s: 40", "duration_s: 1e12")),
+                {"case.yaml:3: duration_s", "scans"});
+}
+
+TEST(ScenarioIo, LimitsAreRefusedBeforeAnythingIsAllocated) {
+  Scenario sc = parseScenario(kGood, "x");
+  sc.duration_s = 1e12;
+  EXPECT_THROW(sc.validate(), InputError);
+  sc = parseScenario(kGood, "x");
+  sc.radars[1].period_s = 1e-6;
+  EXPECT_THROW(sc.validate(), InputError);
+  sc = parseScenario(kGood, "x");
+  sc.radars[1].clutter_per_scan = 1e6;
+  sc.radars[1].max_range_m = 1e5;
+  EXPECT_THROW(sc.validate(), InputError);
+  sc = parseScenario(kGood, "x");
+  sc.targets.resize(static_cast<std::size_t>(Limits::kMaxRadarTargetPairs / 2) + 1,
+                    sc.targets[0]);
+  EXPECT_THROW(sc.validate(), InputError);
+  sc = parseScenario(kGood, "x");
+  for (RadarSpec& r : sc.radars) r.reference = true;
+  EXPECT_THROW(sc.validate(), InputError);
+}
+
+TEST(ScenarioIo, AFolderIsNotAScenario) {
+  try {
+    loadScenario(RADREG_TEST_SCENARIO_DIR);
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    expectMessage(e.what(), {"is a folder"});
+  }
+}
+
 }  // namespace
 }  // namespace radreg::sim

@@ -5,6 +5,8 @@
 #include <CLI/CLI.hpp>
 
 #include <atomic>
+#include <csignal>
+#include <cstring>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -75,6 +77,30 @@ std::string optionName(const std::string& field) {
   for (char& c : out)
     if (c == '_') c = '-';
   return out;
+}
+
+// A scenario is parsed under a watchdog: the YAML library has had inputs it never returns
+// from, and a bad file must end in a clear exit 2, not a hang.
+constexpr unsigned kParseSeconds = 10;
+char g_parse_message[512];
+extern "C" void onParseTimeout(int) {
+  const ssize_t n = static_cast<ssize_t>(std::strlen(g_parse_message));
+  if (::write(STDERR_FILENO, g_parse_message, static_cast<std::size_t>(n)) < 0) {
+  }
+  ::_exit(kExitBadInput);
+}
+
+radreg::sim::Scenario loadWatched(const std::string& path) {
+  std::snprintf(g_parse_message, sizeof g_parse_message,
+                "radreg: error: %.400s: (file): the scenario was not parsed within %u s; "
+                "it is not a scenario file\n",
+                path.c_str(), kParseSeconds);
+  std::signal(SIGALRM, onParseTimeout);
+  struct Disarm {
+    ~Disarm() { ::alarm(0); }
+  } disarm;
+  ::alarm(kParseSeconds);
+  return radreg::sim::loadScenario(path);
 }
 
 }  // namespace
@@ -200,7 +226,7 @@ int main(int argc, char** argv) {
 
   try {
     if (*run) {
-      const radreg::sim::Scenario sc = radreg::sim::loadScenario(run_scenario);
+      const radreg::sim::Scenario sc = loadWatched(run_scenario);
       radreg::sim::MonteCarloOptions mc;
       mc.runs = runs;
       mc.threads = threads;
@@ -277,7 +303,7 @@ int main(int argc, char** argv) {
       else
         std::cout << radreg::cli::runText(sc, summary);
     } else if (*bound) {
-      const radreg::sim::Scenario sc = radreg::sim::loadScenario(bound_scenario);
+      const radreg::sim::Scenario sc = loadWatched(bound_scenario);
       const auto b = radreg::sim::computeBounds(sc, radreg::AdditivePolarBias{});
       if (bound_json)
         std::cout << radreg::cli::boundJson(sc, b).dump(2) << "\n";

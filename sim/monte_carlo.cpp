@@ -6,13 +6,14 @@
 #include <oneapi/tbb/task_group.h>
 
 #include <algorithm>
+#include <array>
 #include <atomic>
 #include <cmath>
 #include <limits>
+#include <map>
 #include <memory>
 #include <sstream>
 
-#include <map>
 #include "radreg/association/assignment.hpp"
 #include "radreg/engine/bounds.hpp"
 #include "radreg/engine/compensation.hpp"
@@ -728,12 +729,47 @@ MonteCarloSummary runMonteCarlo(const Scenario& scenario, const MonteCarloOption
         c.observable = c.observable && n_obs[biasOffset(r) + k] == options.runs;
   }
   sum.edges = first.edges;
-  for (int a = 0; a < m; ++a)
-    for (int b = a + 1; b < m; ++b)
-      if ((sites[a].position - sites[b].position).norm() < 1.0)
-        sum.warnings.push_back(sites[a].id + " and " + sites[b].id +
-                               " are at the same site: from each other only the difference "
-                               "of their biases can be seen");
+  // One warning per site: radars within 1 m of each other, grouped through a grid of 1 m
+  // cells (linear in the radars, so 300 radars at one site give one line, fast).
+  {
+    std::map<std::array<std::int64_t, 3>, std::vector<int>> cells;
+    for (int a = 0; a < m; ++a) {
+      std::array<std::int64_t, 3> key{};
+      for (int k = 0; k < 3; ++k)
+        key[static_cast<std::size_t>(k)] =
+            static_cast<std::int64_t>(std::floor(sites[a].position[k]));  // |x| <= 1e7 m
+      cells[key].push_back(a);
+    }
+    std::vector<int> site_of(static_cast<std::size_t>(m));
+    for (int a = 0; a < m; ++a) site_of[static_cast<std::size_t>(a)] = a;
+    auto root = [&](int a) {
+      while (site_of[static_cast<std::size_t>(a)] != a) a = site_of[static_cast<std::size_t>(a)];
+      return a;
+    };
+    for (const auto& [key, members] : cells)
+      for (int dx = -1; dx <= 1; ++dx)
+        for (int dy = -1; dy <= 1; ++dy)
+          for (int dz = -1; dz <= 1; ++dz) {
+            const auto it = cells.find({key[0] + dx, key[1] + dy, key[2] + dz});
+            if (it == cells.end()) continue;
+            for (int a : members)
+              for (int b : it->second)
+                if (a < b && (sites[a].position - sites[b].position).norm() < 1.0)
+                  site_of[static_cast<std::size_t>(std::max(root(a), root(b)))] =
+                      std::min(root(a), root(b));
+          }
+    std::map<int, std::vector<int>> groups;
+    for (int a = 0; a < m; ++a) groups[root(a)].push_back(a);
+    for (const auto& [site, members] : groups) {
+      if (members.size() < 2) continue;
+      std::string names;
+      for (std::size_t i = 0; i < members.size(); ++i)
+        names += (i == 0 ? "" : i + 1 == members.size() ? " and " : ", ") + sites[members[i]].id;
+      sum.warnings.push_back(names +
+                             " are at the same site: from each other only the difference "
+                             "of their biases can be seen");
+    }
+  }
   for (const ComponentReport& c : sum.components)
     if (c.radars.size() == 1)
       sum.warnings.push_back(sites[c.radars[0]].id +

@@ -9,6 +9,7 @@
 #include <iomanip>
 #include <limits>
 #include <sstream>
+#include <string_view>
 #include <unordered_set>
 
 #include "radreg/engine/error.hpp"
@@ -222,6 +223,15 @@ int strayTopLevelComma(const std::string& text) {
       continue;
     }
     if (depth == 0 && c == ',' && (doc_start || flow_root)) return line;
+    if (doc_start && (c == '&' || c == '!')) {
+      // A node property (anchor or tag) before the root: the root is still to come. Its name
+      // runs to a space or a flow indicator.
+      while (i + 1 < text.size() && std::string_view(" \t\r\n,[]{}").find(text[i + 1]) ==
+                                        std::string_view::npos)
+        ++i;
+      prev = ' ';
+      continue;
+    }
     if (doc_start) {
       doc_start = false;
       flow_root = c == '[' || c == '{' || c == '"' || c == '\'';

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "radreg/engine/error.hpp"
+#include "radreg/engine/statistics.hpp"
 #include "radreg/sim/scenario_io.hpp"
 #include "test_util.hpp"
 
@@ -90,6 +91,50 @@ TEST(MonteCarlo, BadOptionsAreInputErrors) {
   one.radars.resize(1);
   EXPECT_THROW(runMonteCarlo(one, MonteCarloOptions{}), InputError);
   EXPECT_THROW(parseFusion("sideways"), InputError);
+}
+
+TEST(MonteCarlo, DegenerateGeometryIsRejectedCountedAndNeverApplied) {
+  // Targets at R1's zenith, on R1's site and straight below R2: their reports of that radar
+  // are outside the model (checkReport) and the other radar's become unpaired. With them the
+  // estimate stays as it is without them: consistent, and no worse than raw for R1 (whose
+  // true bias is zero, so any correction applied to it would be wrong).
+  const Scenario sc = load("degenerate-geometry-L5km.yaml");
+  MonteCarloOptions o;
+  o.runs = 200;
+  const MonteCarloSummary s = runMonteCarlo(sc, o);
+  const std::int64_t per_radar = 3LL * sc.numScans() * o.runs;
+  EXPECT_EQ(s.intake.rejected_geometry + s.intake.rejected_invalid, per_radar) << "seed 7";
+  EXPECT_EQ(s.intake.rejected_unpaired, per_radar);
+  EXPECT_GT(s.intake.rejected_geometry, 0);
+  const Interval in95 = meanNeesInterval(s.nees_dof, s.nees_runs);
+  EXPECT_TRUE(in95.contains(s.nees_mean)) << s.nees_mean << " seed 7";
+  // R1: applied only when significant (false alarms at the rule's level), so within 1 % of raw.
+  EXPECT_LE(s.radars[0].position_rms_compensated_m, 1.01 * s.radars[0].position_rms_raw_m);
+  EXPECT_LT(s.radars[1].position_rms_compensated_m, s.radars[1].position_rms_raw_m);
+  for (const RadarStats& r : s.radars)
+    for (const ComponentStats& c : r.components)
+      EXPECT_LT(std::abs(c.mean_estimate - c.truth), 3.0 * c.rms_error + 1e-12);
+}
+
+TEST(MonteCarlo, OneWarningPerSite) {
+  Scenario sc = load("paper-4.2-L5km.yaml");
+  sc.duration_s = 8.0;
+  for (int i = 0; i < 4; ++i) {  // R1 and four more within a metre of it
+    RadarSpec r = sc.radars[0];
+    r.id = std::string("C").append(std::to_string(i));
+    r.position += Vec3(0.2 * i, 0.1, 0.0);
+    sc.radars.push_back(r);
+  }
+  MonteCarloOptions o;
+  o.runs = 1;
+  const MonteCarloSummary s = runMonteCarlo(sc, o);
+  int same_site = 0;
+  for (const std::string& w : s.warnings)
+    if (w.find("same site") != std::string::npos) {
+      ++same_site;
+      EXPECT_EQ(w.rfind("R1, C0, C1, C2 and C3 are at the same site", 0), 0u) << w;
+    }
+  EXPECT_EQ(same_site, 1);
 }
 
 }  // namespace

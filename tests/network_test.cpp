@@ -1,0 +1,117 @@
+// engine/network.*: the one definition of a usable report, and every intake applying it.
+#include "radreg/engine/network.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <memory>
+
+#include "radreg/association/front_end.hpp"
+#include "radreg/engine/askf_estimator.hpp"
+#include "radreg/engine/bias_model.hpp"
+#include "radreg/engine/dynamic_estimator.hpp"
+#include "radreg/engine/network_estimator.hpp"
+#include "radreg/engine/pairwise_estimator.hpp"
+#include "radreg/graph/graph_fusion.hpp"
+
+namespace radreg {
+namespace {
+
+const double kSigmaEl = 0.3 * kDegToRad;
+const std::vector<RadarSite> kSites = {
+    {"R1", Vec3(-2500, 0, 0), Vec3(50.0, 0.3 * kDegToRad, kSigmaEl)},
+    {"R2", Vec3(2500, 0, 0), Vec3(50.0, 0.3 * kDegToRad, kSigmaEl)}};
+
+TEST(CheckReport, TheModelsGeometryInUnitsOfTheRadarsNoise) {
+  auto fault = [](double range, double az_deg, double el_deg) {
+    return checkPolar(0, Vec3(range, az_deg * kDegToRad, el_deg * kDegToRad), kSites);
+  };
+  EXPECT_EQ(fault(50e3, 30, 10), ReportFault::kNone);
+  EXPECT_EQ(fault(50e3, 30, -10), ReportFault::kNone);
+  // Range: 20 range sigmas (1 km here) from the site.
+  EXPECT_EQ(fault(1001.0, 30, 10), ReportFault::kNone);
+  EXPECT_EQ(fault(999.0, 30, 10), ReportFault::kGeometry);
+  // Elevation: cos(el) >= 20 elevation sigmas, i.e. |el| <= 83.98 deg at 0.3 deg.
+  const double limit_deg = std::acos(kMinCosElevationSigmas * kSigmaEl) * kRadToDeg;
+  EXPECT_NEAR(limit_deg, 83.98, 0.01);
+  EXPECT_EQ(fault(50e3, 30, limit_deg - 0.01), ReportFault::kNone);
+  EXPECT_EQ(fault(50e3, 30, limit_deg + 0.01), ReportFault::kGeometry);
+  EXPECT_EQ(fault(50e3, 30, 90.0), ReportFault::kGeometry);   // zenith
+  EXPECT_EQ(fault(50e3, 30, 90.3), ReportFault::kGeometry);   // beyond it
+  EXPECT_EQ(fault(50e3, 30, -90.0), ReportFault::kGeometry);  // nadir
+  // Invalid values and radars.
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const double inf = std::numeric_limits<double>::infinity();
+  EXPECT_EQ(fault(0.0, 30, 10), ReportFault::kInvalid);
+  EXPECT_EQ(fault(-5.0, 30, 10), ReportFault::kInvalid);
+  EXPECT_EQ(fault(inf, 30, 10), ReportFault::kInvalid);
+  EXPECT_EQ(fault(50e3, nan, 10), ReportFault::kInvalid);
+  EXPECT_EQ(checkPolar(2, Vec3(50e3, 0.1, 0.1), kSites), ReportFault::kUnknownRadar);
+  EXPECT_EQ(checkPolar(-1, Vec3(50e3, 0.1, 0.1), kSites), ReportFault::kUnknownRadar);
+  Report r{0, 1, Vec3(50e3, 0.1, 0.1), nan};
+  EXPECT_EQ(checkReport(r, kSites), ReportFault::kInvalid);
+  r.extra_sigma_m = -1.0;
+  EXPECT_EQ(checkReport(r, kSites), ReportFault::kInvalid);
+  r.extra_sigma_m = 3.0;
+  EXPECT_EQ(checkReport(r, kSites), ReportFault::kNone);
+}
+
+// One scan: target 1 is good; target 2 has a NaN extra sigma on R1; target 3 is at R1's
+// zenith; target 4 has an unknown radar. The good partners of the bad reports are unpaired.
+Scan mixedScan() {
+  Scan s;
+  s.time_s = 4.0;
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  s.reports = {{0, 1, Vec3(60e3, 0.5, 0.1)},  {1, 1, Vec3(58e3, 0.55, 0.1)},
+               {0, 2, Vec3(40e3, 1.0, 0.1), nan}, {1, 2, Vec3(41e3, 1.1, 0.1)},
+               {0, 3, Vec3(10e3, 0.0, kPi / 2)}, {1, 3, Vec3(11.2e3, -0.46, 1.1)},
+               {7, 4, Vec3(30e3, 0.2, 0.1)}};
+  return s;
+}
+
+void expectSameIntake(const IntakeCounts& c, const char* who) {
+  EXPECT_EQ(c.received, 7) << who;
+  EXPECT_EQ(c.rejected_invalid, 1) << who;   // the NaN extra sigma
+  EXPECT_EQ(c.rejected_geometry, 1) << who;  // the zenith report
+  EXPECT_EQ(c.rejected_unknown_radar, 1) << who;
+  EXPECT_EQ(c.used + c.rejected(), c.received) << who;
+}
+
+TEST(CheckReport, EveryEstimatorRejectsTheSameReportsForTheSameReasons) {
+  const auto model = std::make_shared<const AdditivePolarBias>();
+  const Scan scan = mixedScan();
+  PairwiseEstimator pair(kSites, {0, 1}, model);
+  pair.addScan(scan);
+  expectSameIntake(pair.intake(), "pairwise");
+  NetworkEstimator net(kSites, model, std::make_shared<const graph::GraphFusion>());
+  net.addScan(scan);
+  expectSameIntake(net.intake(), "network");
+  // The NaN extra sigma must not reach the information.
+  EXPECT_TRUE(net.information().Y.allFinite());
+  DynamicEstimator dyn(kSites, model);
+  dyn.addScan(scan);
+  expectSameIntake(dyn.intake(), "dynamic");
+  AskfEstimator askf(kSites, model);
+  askf.addScan(scan);
+  expectSameIntake(askf.intake(), "askf");
+}
+
+TEST(CheckReport, TheFrontEndRejectsTrackReportsOutsideTheGeometry) {
+  association::AssociationFrontEnd fe(kSites, std::make_shared<const AdditivePolarBias>());
+  association::LocalTrackReport good, zenith, nan_state;
+  good.time_s = zenith.time_s = nan_state.time_s = 4.0;
+  good.polar = Vec3(60e3, 0.5, 0.1);
+  zenith.polar = Vec3(10e3, 0.0, kPi / 2);
+  zenith.local_id = 2;
+  nan_state.polar = Vec3(60e3, 0.5, 0.1);
+  nan_state.state[0] = std::numeric_limits<double>::quiet_NaN();
+  nan_state.local_id = 3;
+  const std::vector<association::LocalTrackReport> batch = {good, zenith, nan_state};
+  fe.process(batch, {}, BiasInformation(2));
+  EXPECT_EQ(fe.counts().rejected_geometry, 1);
+  EXPECT_EQ(fe.counts().rejected_invalid, 1);
+}
+
+}  // namespace
+}  // namespace radreg

@@ -42,4 +42,18 @@ inline const Parallel& serialParallel() {
   return serial;
 }
 
+/// Happens-before edges for ThreadSanitizer around oneTBB's tasks. Debian's libtbb is not
+/// instrumented, so TSan cannot see its fork-join: each task body acquires at its start what
+/// the spawning thread released before the loop, and releases at its end what the caller
+/// acquires after the loop returns. No code is generated without -fsanitize=thread.
+#if defined(__SANITIZE_THREAD__)
+extern "C" void __tsan_acquire(void* addr);
+extern "C" void __tsan_release(void* addr);
+inline void tsanAcquire(const void* token) { __tsan_acquire(const_cast<void*>(token)); }
+inline void tsanRelease(const void* token) { __tsan_release(const_cast<void*>(token)); }
+#else
+inline void tsanAcquire(const void*) {}
+inline void tsanRelease(const void*) {}
+#endif
+
 }  // namespace radreg

@@ -19,8 +19,15 @@ void TbbParallel::forRange(std::size_t n, std::size_t grain, const RangeBody& bo
     body(0, n);
     return;
   }
+  const char fork = 0, join = 0;
+  tsanRelease(&fork);
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, std::max<std::size_t>(grain, 1)),
-                    [&](const tbb::blocked_range<std::size_t>& r) { body(r.begin(), r.end()); });
+                    [&](const tbb::blocked_range<std::size_t>& r) {
+                      tsanAcquire(&fork);
+                      body(r.begin(), r.end());
+                      tsanRelease(&join);
+                    });
+  tsanAcquire(&join);
 }
 
 void TbbParallel::pipeline(std::size_t n, std::size_t in_flight, const ItemBody& produce,
@@ -31,21 +38,34 @@ void TbbParallel::pipeline(std::size_t n, std::size_t in_flight, const ItemBody&
   }
   using tbb::filter_mode;
   std::size_t next = 0;
+  // One token: every stage acquires what earlier stages released (TBB hands the items over
+  // inside its uninstrumented library).
+  const char token = 0;
+  tsanRelease(&token);
   auto next_item = [&](tbb::flow_control& fc) -> std::size_t {
+    tsanAcquire(&token);
     if (next == n) fc.stop();  // the value returned then is not used
+    tsanRelease(&token);
     return next++;
   };
   auto produce_item = [&](std::size_t i) {
+    tsanAcquire(&token);
     produce(i);
+    tsanRelease(&token);
     return i;
   };
-  auto consume_item = [&](std::size_t i) { consume(i); };
+  auto consume_item = [&](std::size_t i) {
+    tsanAcquire(&token);
+    consume(i);
+    tsanRelease(&token);
+  };
   const auto items = tbb::make_filter<void, std::size_t>(filter_mode::serial_in_order, next_item);
   const auto produced =
       tbb::make_filter<std::size_t, std::size_t>(filter_mode::parallel, produce_item);
   const auto consumed =
       tbb::make_filter<std::size_t, void>(filter_mode::serial_in_order, consume_item);
   tbb::parallel_pipeline(in_flight, items & produced & consumed);
+  tsanAcquire(&token);
 }
 
 int TbbParallel::concurrency() const {

@@ -21,6 +21,7 @@ packages=(
   libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libgeographiclib-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   python3 python3-matplotlib
+  clang libclang-rt-14-dev  # scripts/check.sh: libFuzzer targets and clang's sanitizer runtimes
 )
 missing=()
 for p in "${packages[@]}"; do

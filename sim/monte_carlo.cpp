@@ -20,6 +20,7 @@
 #include "radreg/engine/error.hpp"
 #include "radreg/engine/geometry.hpp"
 #include "radreg/engine/network_estimator.hpp"
+#include "radreg/engine/parallel.hpp"
 #include "radreg/engine/solver.hpp"
 #include "radreg/graph/graph_fusion.hpp"
 #include "radreg/graph/radar_graph.hpp"
@@ -549,13 +550,22 @@ MonteCarloSummary runMonteCarlo(const Scenario& scenario, const MonteCarloOption
     tbb::task_arena arena(options.threads == 0 ? tbb::task_arena::automatic : options.threads);
     arena.execute([&] {
       // The bounds depend on the truth only: computed beside the runs, not after them.
+      const char fork = 0, join = 0;
+      tsanRelease(&fork);
       tbb::task_group group;
-      group.run([&] { bounds = computeBounds(scenario, *model); });
+      group.run([&] {
+        tsanAcquire(&fork);
+        bounds = computeBounds(scenario, *model);
+        tsanRelease(&join);
+      });
       tbb::parallel_for(tbb::blocked_range<int>(0, options.runs),
                         [&](const tbb::blocked_range<int>& r) {
+                          tsanAcquire(&fork);
                           for (int k = r.begin(); k != r.end(); ++k) one(k);
+                          tsanRelease(&join);
                         });
       group.wait();
+      tsanAcquire(&join);
     });
   }
 

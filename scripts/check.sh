@@ -1,0 +1,50 @@
+#!/usr/bin/env bash
+# The checks beyond the default tests, each in a build folder of its own:
+#   scripts/check.sh asan   the unit and CLI tests under AddressSanitizer + UndefinedBehaviorSanitizer
+#   scripts/check.sh tsan   the tests that run on several threads under ThreadSanitizer
+#   scripts/check.sh fuzz   every fuzz target for FUZZ_SECONDS (default 30) with clang's libFuzzer
+# Run scripts/setup.sh first (it installs the compilers and libraries). Exit status: 0 when clean.
+set -euo pipefail
+
+here=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+what=${1:-}
+jobs=$(nproc)
+common=(-DCMAKE_BUILD_TYPE=RelWithDebInfo -DRADREG_WERROR=OFF -DRADREG_BUILD_BENCH=OFF)
+
+configure() {  # folder, extra cmake arguments...
+  local dir=$1
+  shift
+  cmake -S "$here" -B "$dir" "${common[@]}" "$@" >/dev/null
+}
+
+case $what in
+  asan)
+    dir=$here/build-asan
+    configure "$dir" -DRADREG_SANITIZE=address,undefined
+    cmake --build "$dir" -j "$jobs" 2>&1 | grep -E "error|Error" || true
+    # halt_on_error: a report fails the test instead of scrolling past.
+    ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 \
+      UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+      ctest --test-dir "$dir" -L "unit|cli" -j "$jobs" --output-on-failure
+    ;;
+  tsan)
+    dir=$here/build-tsan
+    configure "$dir" -DRADREG_SANITIZE=thread
+    cmake --build "$dir" -j "$jobs" --target graph_fusion_test monte_carlo_test radreg cli_test \
+      2>&1 | grep -E "error|Error" || true
+    # oneTBB's library is not instrumented; its suppressions file names what TSan cannot see.
+    TSAN_OPTIONS="halt_on_error=1 second_deadlock_stack=1 suppressions=$here/tests/tsan.supp" \
+      ctest --test-dir "$dir" -j "$jobs" --output-on-failure \
+      -R "GraphFusion|TbbParallel|OneAndTwoThreads"
+    ;;
+  fuzz)
+    dir=$here/build-fuzz
+    CC=clang CXX=clang++ configure "$dir" -DRADREG_FUZZ=ON -DRADREG_BUILD_CLI=OFF
+    cmake --build "$dir" -j "$jobs" 2>&1 | grep -E " error|Error" || true
+    ctest --test-dir "$dir" -L fuzz --output-on-failure
+    ;;
+  *)
+    echo "usage: scripts/check.sh asan|tsan|fuzz" >&2
+    exit 2
+    ;;
+esac

@@ -2,6 +2,7 @@
 
 #include <Eigen/Cholesky>
 #include <Eigen/LU>
+#include <boost/math/distributions/chi_squared.hpp>
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -51,6 +52,9 @@ void AssociationOptions::validate() const {
   if (max_missed_scans < 1)
     throw InputError("max_missed_scans", "must be >= 1, got " + std::to_string(max_missed_scans));
   positive("max_align_s", max_align_s);
+  if (!(divergence_alpha >= 0.0 && divergence_alpha < 1.0))
+    throw InputError("divergence_alpha",
+                     "must be in [0, 1), got " + std::to_string(divergence_alpha));
   if (!(std::isfinite(ambiguity_margin) && ambiguity_margin >= 0.0))
     throw InputError("ambiguity_margin", "must be >= 0, got " + std::to_string(ambiguity_margin));
   if (!(std::isfinite(process_noise) && process_noise >= 0.0))
@@ -120,7 +124,17 @@ AssociationFrontEnd::AssociationFrontEnd(std::vector<RadarSite> sites,
   last_batch_s_.assign(sites_.size(), -kInf);
   period_s_.assign(sites_.size(), kInf);
   const int n = kBiasDim * static_cast<int>(sites_.size());
-  b_hat_ = VecX::Zero(n);
+  if (options_.prior_mean.size() != 0 && options_.prior_mean.size() != n)
+    throw InputError("prior_mean", "must have 3 values per radar (" + std::to_string(n) +
+                                       "), got " + std::to_string(options_.prior_mean.size()));
+  if (!options_.prior_mean.allFinite()) throw InputError("prior_mean", "must be finite");
+  b0_ = options_.prior_mean.size() == n ? options_.prior_mean : VecX::Zero(n);
+  restartFromPrior();
+}
+
+void AssociationFrontEnd::restartFromPrior() {
+  const int n = static_cast<int>(b0_.size());
+  b_hat_ = b0_;
   P_b_ = MatX::Zero(n, n);
   for (std::size_t r = 0; r < sites_.size(); ++r)
     P_b_.block<3, 3>(3 * static_cast<int>(r), 3 * static_cast<int>(r)) =
@@ -133,15 +147,36 @@ void AssociationFrontEnd::updateBias(const BiasInformation& info) {
   if (info.dim() != n)
     throw InputError("info", "information over " + std::to_string(info.numRadars()) +
                                  " radars, the front end has " + std::to_string(sites_.size()));
+  if (restart_pending_) return;  // the diverged information must not come back
   // The initial uncertainty as a prior keeps the weak (gauge) directions at their wide prior
   // instead of infinite: the gates stay finite, and tighten as the data arrive.
   MatX Y = info.Y;
-  for (int i = 0; i < n; ++i)
-    Y(i, i) += 1.0 / (options_.initial_bias_sigma[i % 3] * options_.initial_bias_sigma[i % 3]);
+  VecX y = info.y;
+  for (int i = 0; i < n; ++i) {
+    const double w = 1.0 / (options_.initial_bias_sigma[i % 3] * options_.initial_bias_sigma[i % 3]);
+    Y(i, i) += w;
+    y[i] += w * b0_[i];
+  }
   const Eigen::LDLT<MatX> ldlt(Y);
   if (ldlt.info() != Eigen::Success) return;
   P_b_ = ldlt.solve(MatX::Identity(n, n));
-  b_hat_ = P_b_ * info.y;
+  b_hat_ = P_b_ * y;
+  if (!(options_.divergence_alpha > 0.0)) return;
+  // eq. 21b: with a right prior and right associations the solution's departure from the
+  // prior has a covariance below the prior's, so this statistic stays below chi-square(3).
+  const double threshold = boost::math::quantile(
+      boost::math::complement(boost::math::chi_squared(3.0), options_.divergence_alpha));
+  Divergence worst;
+  for (std::size_t r = 0; r < sites_.size(); ++r) {
+    const Vec3 d = b_hat_.segment<3>(3 * static_cast<int>(r)) - b0_.segment<3>(3 * static_cast<int>(r));
+    const double q = d.cwiseQuotient(options_.initial_bias_sigma).squaredNorm();
+    if (!(q <= worst.statistic)) worst = {last_time_, static_cast<RadarIndex>(r), q, threshold};
+  }
+  if (!(worst.statistic > threshold)) return;
+  divergences_.push_back(worst);
+  links_.clear();
+  restartFromPrior();
+  restart_pending_ = true;
 }
 
 void AssociationFrontEnd::predict(const Track& t, double time_s, bool registered, Vec3& p, Mat3& P,

@@ -65,6 +65,15 @@ struct AssociationOptions {
   /// Bias uncertainty before any data (range m, azimuth rad, elevation rad): it sets the first,
   /// wide gates. Default 1000 m, 2 deg, 1 deg.
   Vec3 initial_bias_sigma = Vec3(1000.0, 2.0 * kPi / 180.0, 1.0 * kPi / 180.0);
+  /// Prior mean of the biases, radar-major (range m, azimuth rad, elevation rad per radar);
+  /// empty (default): zero. With initial_bias_sigma it is the prior the loop starts from.
+  VecX prior_mean;
+  /// Divergence test of the joint loop (docs/model.md sec. 11b): a radar whose bias solution
+  /// lies farther from the prior than the chi-square quantile (3 dof) at 1 - divergence_alpha,
+  /// in the prior's own metric, is a divergence. It is counted and reported, the links are
+  /// dropped, and the loop restarts from the prior. Default 1e-6 per radar and cycle (the test
+  /// runs every cycle); 0 turns it off.
+  double divergence_alpha = 1e-6;
   /// White-acceleration intensity for predicting a track to another time, m/s^2. Default 1.
   double process_noise = 1.0;
   /// A track is dropped once this many of its radar's scan periods have passed without a
@@ -104,6 +113,14 @@ struct FrontEndCounts {
            rejected_duplicate + rejected_inconsistent;
   }
   std::int64_t pending = 0;  ///< Latest reports not yet decided (until finish()).
+};
+
+/// A divergence of the joint association-registration loop (see divergence_alpha).
+struct Divergence {
+  double time_s = 0.0;
+  RadarIndex radar = 0;     ///< The radar whose solution left the prior by the most.
+  double statistic = 0.0;   ///< (b - b0)' P0^-1 (b - b0) of that radar.
+  double threshold = 0.0;   ///< The chi-square quantile it exceeded.
 };
 
 /// Association quality of one radar pair, scored against truth labels.
@@ -147,6 +164,14 @@ class AssociationFrontEnd {
   /// bias-compensated and clusters are the confirmed associations, otherwise raw positions
   /// grouped by bias-unaware gating (what the network shows without registration).
   std::vector<FusedTrack> picture(double time_s, bool registered) const;
+
+  /// Every divergence noticed so far, in time order.
+  const std::vector<Divergence>& divergences() const { return divergences_; }
+  /// After a divergence the front end works from the prior alone and ignores the information
+  /// it is given until the caller has restarted its estimator (with no data) and said so with
+  /// restarted(): information from the diverged solution must not come back.
+  bool restartPending() const { return restart_pending_; }
+  void restarted() { restart_pending_ = false; }
 
   const FrontEndCounts& counts() const { return counts_; }
   std::vector<PairScore> pairScores() const;
@@ -194,6 +219,10 @@ class AssociationFrontEnd {
   std::map<LinkKey, Link> links_;
   VecX b_hat_;  // bias estimate with the initial uncertainty as prior
   MatX P_b_;    // its covariance
+  VecX b0_;     // the prior mean
+  std::vector<Divergence> divergences_;
+  bool restart_pending_ = false;
+  void restartFromPrior();
   double last_time_ = -std::numeric_limits<double>::infinity();
   FrontEndCounts counts_;
   std::map<std::pair<RadarIndex, RadarIndex>, PairScore> scores_;

@@ -154,6 +154,15 @@ ordered_json runJson(const sim::MonteCarloSummary& s) {
                                            {"rejected_out_of_order", c.rejected_out_of_order},
                                            {"rejected_duplicate", c.rejected_duplicate},
                                            {"rejected_inconsistent", c.rejected_inconsistent}};
+      ordered_json div0 = ordered_json::array();
+      for (const auto& d : a.divergences_run0)
+        div0.push_back({{"time_s", d.time_s},
+                        {"radar", s.radars[static_cast<std::size_t>(d.radar)].id},
+                        {"statistic", d.statistic},
+                        {"threshold", d.threshold}});
+      j["association"]["divergences"] = {{"mean_per_run", a.divergences},
+                                         {"runs_diverged", a.runs_diverged},
+                                         {"run0", div0}};
       j["fused_picture"] = {{"gospa_before", a.gospa_before},
                             {"gospa_after", a.gospa_after},
                             {"duplicates_before", a.duplicates_before},
@@ -344,6 +353,17 @@ std::string runText(const sim::Scenario& sc, const sim::MonteCarloSummary& s) {
     os << "Track reports: " << a.counts.received << " received, " << a.counts.used << " used, "
        << a.counts.unassociated << " unassociated, " << a.counts.not_aligned << " not aligned, "
        << a.counts.rejected() << " rejected.\n";
+    if (a.runs_diverged > 0) {
+      os << "Divergence: in " << a.runs_diverged << " of " << s.runs
+         << " runs the bias solution left its prior (" << fmt(a.divergences, 2)
+         << " times per run); the loop restarted from the prior each time.";
+      if (!a.divergences_run0.empty())
+        os << " Run 0: first at " << fmt(a.divergences_run0.front().time_s, 0) << " s, "
+           << s.radars[static_cast<std::size_t>(a.divergences_run0.front().radar)].id
+           << " at " << fmt(a.divergences_run0.front().statistic, 1) << " (threshold "
+           << fmt(a.divergences_run0.front().threshold, 1) << ").";
+      os << "\n";
+    }
   }
   for (const std::string& w : s.warnings) os << "Warning: " << w << ".\n";
   os << "Observability: information rank " << s.rank_min << " of " << s.nees_dof

@@ -45,8 +45,9 @@ void TbbParallel::pipeline(std::size_t n, std::size_t in_flight, const ItemBody&
   auto next_item = [&](tbb::flow_control& fc) -> std::size_t {
     tsanAcquire(&token);
     if (next == n) fc.stop();  // the value returned then is not used
+    const std::size_t item = next++;
     tsanRelease(&token);
-    return next++;
+    return item;
   };
   auto produce_item = [&](std::size_t i) {
     tsanAcquire(&token);

@@ -47,6 +47,7 @@ struct RunResult {
   // Association pipeline only.
   std::vector<association::PairScore> pairs;
   association::FrontEndCounts fe_counts;
+  std::vector<association::Divergence> divergences;
   double convergence_scans = kNaN;
   double gospa_before = 0.0, gospa_after = 0.0, dup_before = 0.0, dup_after = 0.0;
   int pictures = 0;
@@ -187,8 +188,7 @@ RunResult runAssociated(const Scenario& scenario, const MonteCarloOptions& optio
   const int m = static_cast<int>(sites.size());
   const int dim = kBiasDim * m;
   const Fusion fusion = resolve(options.fusion, scenario);
-  const auto est_ptr = makeEstimator(scenario, fusion, options, model);
-  RegistrationEstimator& est = *est_ptr;
+  std::unique_ptr<RegistrationEstimator> est = makeEstimator(scenario, fusion, options, model);
   association::AssociationOptions ao = options.association;
   const double half = 0.5 * scenario.duration_s;
   if (ao.score_from_s < 0.0) ao.score_from_s = half;
@@ -208,7 +208,7 @@ RunResult runAssociated(const Scenario& scenario, const MonteCarloOptions& optio
     while (next_picture < scenario.numScans() && scenario.scanTime(next_picture) <= t) {
       const double tp = scenario.scanTime(next_picture);
       if (options.time_series) {
-        const BiasEstimate e = est.estimate();
+        const BiasEstimate e = est->estimate();
         for (int i = 0; i < dim; ++i)
           if (e.observable[i])
             out.series(next_picture, i) = (e.mean[i] - truth[i]) / noise_sigma[i];
@@ -267,13 +267,20 @@ RunResult runAssociated(const Scenario& scenario, const MonteCarloOptions& optio
         ++out.reports[s.radar];
       }
     }
-    const Scan aligned = fe.process(batch, labels, est.information());
-    if (!aligned.reports.empty()) est.addScan(aligned);
+    const Scan aligned = fe.process(batch, labels, est->information());
+    if (fe.restartPending()) {
+      // The loop diverged: the estimator restarts with no data, as the front end did.
+      est = makeEstimator(scenario, fusion, options, model);
+      fe.restarted();
+    } else if (!aligned.reports.empty()) {
+      est->addScan(aligned);
+    }
   }
   pictures_until(scenario.duration_s + 1.0);
   fe.finish();
-  finishRun(est, sites, truth, out);
+  finishRun(*est, sites, truth, out);
   out.fe_counts = fe.counts();
+  out.divergences = fe.divergences();
   out.pairs = fe.pairScores();
   // Convergence: windows of 5 scan periods; the first from which every window has precision
   // >= 99 % and recall within 1 point of the steady state's (the second half's).
@@ -678,6 +685,12 @@ MonteCarloSummary runMonteCarlo(const Scenario& scenario, const MonteCarloOption
       as.duplicates_before /= pictures;
       as.duplicates_after /= pictures;
     }
+    for (const RunResult& r : results) {
+      as.divergences += static_cast<double>(r.divergences.size());
+      as.runs_diverged += r.divergences.empty() ? 0 : 1;
+    }
+    as.divergences /= options.runs;
+    as.divergences_run0 = results.front().divergences;
     as.picture_run0 = results.front().picture;
     as.picture_before_run0 = results.front().picture_before;
   }

@@ -171,6 +171,11 @@ struct AssociationSummary {
   double gospa_before = 0.0, gospa_after = 0.0;
   double duplicates_before = 0.0, duplicates_after = 0.0;
   association::FrontEndCounts counts;
+  /// Divergences of the joint loop (AssociationOptions::divergence_alpha): mean per run, the
+  /// runs with at least one, and run 0's.
+  double divergences = 0.0;
+  int runs_diverged = 0;
+  std::vector<association::Divergence> divergences_run0;
   /// Run 0's fused pictures, for the CSV and figure: (time, x, y, z, tracks fused).
   std::vector<std::array<double, 5>> picture_run0, picture_before_run0;
 };

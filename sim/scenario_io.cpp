@@ -190,10 +190,11 @@ class Reader {
   mutable std::size_t visits_ = 0;
 };
 
-// yaml-cpp 0.7 loops forever on a ',' at flow level 0 that opens a document (",", "---\n,")
-// or that follows a document whose root is a flow collection or a quoted scalar ("{},": a JSON
-// value with a trailing comma; found by fuzz_scenario). Neither is valid YAML or JSON, so it
-// is refused before yaml-cpp sees it. Returns the 1-based line of such a comma, or 0. Quotes
+// yaml-cpp 0.7 loops forever on a ',' at flow level 0 that opens a document (",", "---\n,"),
+// that follows a document whose root is a flow collection or a quoted scalar ("{},": a JSON
+// value with a trailing comma), or that opens a line after a block sequence ("- a\n,"); all
+// found by fuzz_scenario. None is valid YAML or JSON (or, for the last, anything a scenario
+// holds: a ',' first on a line), so each is refused before yaml-cpp sees it. Returns the 1-based line of such a comma, or 0. Quotes
 // count only where a scalar may start, so the apostrophe of a plain "it's" opens none.
 int strayTopLevelComma(const std::string& text) {
   int line = 1, depth = 0;
@@ -222,7 +223,8 @@ int strayTopLevelComma(const std::string& text) {
       while (i + 1 < text.size() && text[i + 1] != '\n') ++i;
       continue;
     }
-    if (depth == 0 && c == ',' && (doc_start || flow_root)) return line;
+    const bool first_on_line = line_start || prev == '\n';
+    if (depth == 0 && c == ',' && (doc_start || flow_root || first_on_line)) return line;
     if (doc_start && (c == '&' || c == '!')) {
       // A node property (anchor or tag) before the root: the root is still to come. Its name
       // runs to a space or a flow indicator.

@@ -214,5 +214,72 @@ TEST(FrontEnd, OptionsAreValidated) {
   EXPECT_EQ(associationModeFromString("nearest"), AssociationMode::kNearest);
 }
 
+TEST(FrontEnd, NoticesASolutionFarOutsideItsPriorAndRestartsFromIt) {
+  // Precise information that puts R1's three biases 5 prior sigmas from the prior mean (a
+  // diverged or locked solution): the statistic is 3 x 25 = 75, over the 1 - 1e-6 quantile of
+  // chi-square(3), 30.66. One sigma on each (3) passes.
+  const sim::Scenario sc = sim::loadScenario(test::scenarioPath("association-small.yaml"));
+  const auto sites = sc.sites();
+  const AssociationOptions o;
+  auto infoAt = [&](double sigmas) {
+    BiasInformation info(static_cast<int>(sites.size()));
+    for (int i = 0; i < info.dim(); ++i) info.Y(i, i) = 1e6 / (o.initial_bias_sigma[i % 3] * o.initial_bias_sigma[i % 3]);
+    VecX b = VecX::Zero(info.dim());
+    b.head<3>() = sigmas * o.initial_bias_sigma;
+    info.y = info.Y * b;
+    return info;
+  };
+  LocalTrackReport r;
+  r.time_s = 10.0;
+  r.polar = Vec3(60e3, 0.5, 0.1);
+  r.state.head<3>() = sites[0].position + enuFromPolar(r.polar);
+  const std::vector<LocalTrackReport> batch = {r};
+  AssociationFrontEnd calm(sites, kModel, o);
+  calm.process(batch, {}, infoAt(1.0));
+  EXPECT_TRUE(calm.divergences().empty());
+  EXPECT_FALSE(calm.restartPending());
+
+  AssociationFrontEnd fe(sites, kModel, o);
+  fe.process(batch, {}, infoAt(5.0));
+  ASSERT_EQ(fe.divergences().size(), 1u);
+  EXPECT_EQ(fe.divergences()[0].radar, 0);
+  EXPECT_NEAR(fe.divergences()[0].statistic, 75.0, 0.1);
+  EXPECT_NEAR(fe.divergences()[0].threshold, 30.66, 0.01);
+  EXPECT_DOUBLE_EQ(fe.divergences()[0].time_s, 10.0);
+  EXPECT_TRUE(fe.restartPending());
+  // Until the caller restarts its estimator the diverged information is ignored: no second
+  // alarm, the gates stay at the prior.
+  r.time_s = 14.0;
+  fe.process(std::vector<LocalTrackReport>{r}, {}, infoAt(5.0));
+  EXPECT_EQ(fe.divergences().size(), 1u);
+  fe.restarted();
+  r.time_s = 18.0;
+  fe.process(std::vector<LocalTrackReport>{r}, {}, infoAt(0.5));
+  EXPECT_EQ(fe.divergences().size(), 1u);
+  EXPECT_FALSE(fe.restartPending());
+}
+
+TEST(FrontEnd, AForcedLockIsCaughtAndTheLoopRestarts) {
+  // The joint loop started from a prior centred 5 sigma away from the true biases: the data
+  // pull the solution back towards the truth and out of that prior, which the divergence test
+  // notices; each run restarts (from the same prior, so it may diverge again: it is reported,
+  // never applied silently).
+  const sim::Scenario sc = sim::loadScenario(test::scenarioPath("association-small.yaml"));
+  sim::MonteCarloOptions o;
+  o.runs = 2;
+  o.time_series = false;
+  o.association.mode = AssociationMode::kEstimated;
+  o.association.prior_mean = sc.trueBias();
+  for (int i = 0; i < o.association.prior_mean.size(); ++i)
+    o.association.prior_mean[i] += (i % 2 ? -5.0 : 5.0) * o.association.initial_bias_sigma[i % 3];
+  const sim::MonteCarloSummary s = sim::runMonteCarlo(sc, o);
+  EXPECT_EQ(s.association.runs_diverged, 2) << "seed " << sc.seed;
+  ASSERT_FALSE(s.association.divergences_run0.empty());
+  EXPECT_GT(s.association.divergences_run0[0].statistic, s.association.divergences_run0[0].threshold);
+  // The same scenario from the right prior never alarms.
+  o.association.prior_mean = VecX();
+  EXPECT_EQ(sim::runMonteCarlo(sc, o).association.runs_diverged, 0);
+}
+
 }  // namespace
 }  // namespace radreg::association

@@ -292,7 +292,8 @@ TEST(ScenarioIo, AliasLoopsBombsAndTrailingCommasAreErrors) {
   expectMessage(errorOf(bomb), {"aliases are expanded"});
   // yaml-cpp 0.7 never returns on these (found by fuzz_scenario).
   for (const char* hang : {"{},", "[] ,", "{}\n,", "\"s\",", "[[a]], b", ",", ",s\"", " ,",
-                           "# c\n,", "---\n,", "a: 1\n---\n{} ,", "&s\",", "!t ,", "&a !t [1] ,"})
+                           "# c\n,", "---\n,", "a: 1\n---\n{} ,", "&s\",", "!t ,", "&a !t [1] ,", "- a\n,",
+                           "  - {a: 1}\n , b: 2"})
     expectMessage(errorOf(hang), {"case.yaml:", "a ',' that opens the document"});
   // An apostrophe inside a plain scalar opens no quote; a comma inside quotes is text.
   EXPECT_NO_THROW(parseScenario(replaced("name: t", "name: it's, a \"test\""), "x"));

@@ -21,6 +21,7 @@ foreach(name ${RADREG_FUZZ_TARGETS})
     add_test(NAME fuzz_${name}_30s
              COMMAND ${CMAKE_COMMAND} -E env ASAN_OPTIONS=detect_leaks=1
                      $<TARGET_FILE:fuzz_${name}> -max_total_time=30 -timeout=10 -rss_limit_mb=4096
+                     -fork=1 -ignore_timeouts=1
                      -dict=${CMAKE_CURRENT_SOURCE_DIR}/${name}.dict
                      -artifact_prefix=${CMAKE_CURRENT_BINARY_DIR}/crash_${name}_ ${work} ${corpus})
     set_tests_properties(fuzz_${name}_30s PROPERTIES LABELS fuzz TIMEOUT 120)

@@ -162,7 +162,7 @@ void AssociationFrontEnd::updateBias(const BiasInformation& info) {
   P_b_ = ldlt.solve(MatX::Identity(n, n));
   b_hat_ = P_b_ * y;
   if (!(options_.divergence_alpha > 0.0)) return;
-  // eq. 21b: with a right prior and right associations the solution's departure from the
+  // docs/model.md eq. 21b: with a right prior and right associations the solution's departure from the
   // prior has a covariance below the prior's, so this statistic stays below chi-square(3).
   const double threshold = boost::math::quantile(
       boost::math::complement(boost::math::chi_squared(3.0), options_.divergence_alpha));

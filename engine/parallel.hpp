@@ -5,6 +5,7 @@
 
 #include <cstddef>
 #include <functional>
+#include <utility>
 
 namespace radreg {
 
@@ -55,5 +56,25 @@ inline void tsanRelease(const void* token) { __tsan_release(const_cast<void*>(to
 inline void tsanAcquire(const void*) {}
 inline void tsanRelease(const void*) {}
 #endif
+/// The tokens of those edges. Global, so that a task can acquire before it reads anything of
+/// its own body object (which TBB copied where TSan could not see).
+inline char kTsanFork = 0, kTsanJoin = 0;
+
+/// A oneTBB body that carries the edges: every copy (TBB copies and splits bodies inside its
+/// library) releases, every call acquires first and releases when done; after the loop the
+/// caller acquires kTsanJoin.
+template <typename F>
+struct TsanTask {
+  F f;
+  explicit TsanTask(F fn) : f(std::move(fn)) { tsanRelease(&kTsanFork); }
+  // A split copy is made on a worker: it acquires before it reads the body it copies.
+  TsanTask(const TsanTask& o) : f((tsanAcquire(&kTsanFork), o.f)) { tsanRelease(&kTsanFork); }
+  template <typename... Args>
+  void operator()(Args&&... args) const {
+    tsanAcquire(&kTsanFork);
+    f(std::forward<Args>(args)...);
+    tsanRelease(&kTsanJoin);
+  }
+};
 
 }  // namespace radreg

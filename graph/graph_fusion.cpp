@@ -19,15 +19,10 @@ void TbbParallel::forRange(std::size_t n, std::size_t grain, const RangeBody& bo
     body(0, n);
     return;
   }
-  const char fork = 0, join = 0;
-  tsanRelease(&fork);
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, std::max<std::size_t>(grain, 1)),
-                    [&](const tbb::blocked_range<std::size_t>& r) {
-                      tsanAcquire(&fork);
-                      body(r.begin(), r.end());
-                      tsanRelease(&join);
-                    });
-  tsanAcquire(&join);
+  tbb::parallel_for(
+      tbb::blocked_range<std::size_t>(0, n, std::max<std::size_t>(grain, 1)),
+      TsanTask([&](const tbb::blocked_range<std::size_t>& r) { body(r.begin(), r.end()); }));
+  tsanAcquire(&kTsanJoin);
 }
 
 void TbbParallel::pipeline(std::size_t n, std::size_t in_flight, const ItemBody& produce,
@@ -38,35 +33,41 @@ void TbbParallel::pipeline(std::size_t n, std::size_t in_flight, const ItemBody&
   }
   using tbb::filter_mode;
   std::size_t next = 0;
-  // One token: every stage acquires what earlier stages released (TBB hands the items over
-  // inside its uninstrumented library).
-  const char token = 0;
-  tsanRelease(&token);
+  // Every stage acquires what earlier stages released: TBB hands the items over inside its
+  // uninstrumented library.
   auto next_item = [&](tbb::flow_control& fc) -> std::size_t {
-    tsanAcquire(&token);
     if (next == n) fc.stop();  // the value returned then is not used
-    const std::size_t item = next++;
-    tsanRelease(&token);
-    return item;
+    return next++;
   };
   auto produce_item = [&](std::size_t i) {
-    tsanAcquire(&token);
     produce(i);
-    tsanRelease(&token);
     return i;
   };
-  auto consume_item = [&](std::size_t i) {
-    tsanAcquire(&token);
-    consume(i);
-    tsanRelease(&token);
+  auto consume_item = [&](std::size_t i) { consume(i); };
+  auto staged = [](auto f) {
+    return [f](auto&&... args) {
+      tsanAcquire(&kTsanFork);
+      auto&& out = f(std::forward<decltype(args)>(args)...);
+      tsanRelease(&kTsanFork);
+      return out;
+    };
   };
-  const auto items = tbb::make_filter<void, std::size_t>(filter_mode::serial_in_order, next_item);
+  auto staged_void = [](auto f) {
+    return [f](auto&&... args) {
+      tsanAcquire(&kTsanFork);
+      f(std::forward<decltype(args)>(args)...);
+      tsanRelease(&kTsanFork);
+    };
+  };
+  const auto items =
+      tbb::make_filter<void, std::size_t>(filter_mode::serial_in_order, staged(next_item));
   const auto produced =
-      tbb::make_filter<std::size_t, std::size_t>(filter_mode::parallel, produce_item);
+      tbb::make_filter<std::size_t, std::size_t>(filter_mode::parallel, staged(produce_item));
   const auto consumed =
-      tbb::make_filter<std::size_t, void>(filter_mode::serial_in_order, consume_item);
+      tbb::make_filter<std::size_t, void>(filter_mode::serial_in_order, staged_void(consume_item));
+  tsanRelease(&kTsanFork);  // after the filters hold their copies of the stages
   tbb::parallel_pipeline(in_flight, items & produced & consumed);
-  tsanAcquire(&token);
+  tsanAcquire(&kTsanFork);
 }
 
 int TbbParallel::concurrency() const {

@@ -557,22 +557,14 @@ MonteCarloSummary runMonteCarlo(const Scenario& scenario, const MonteCarloOption
     tbb::task_arena arena(options.threads == 0 ? tbb::task_arena::automatic : options.threads);
     arena.execute([&] {
       // The bounds depend on the truth only: computed beside the runs, not after them.
-      const char fork = 0, join = 0;
-      tsanRelease(&fork);
       tbb::task_group group;
-      group.run([&] {
-        tsanAcquire(&fork);
-        bounds = computeBounds(scenario, *model);
-        tsanRelease(&join);
-      });
+      group.run(TsanTask([&] { bounds = computeBounds(scenario, *model); }));
       tbb::parallel_for(tbb::blocked_range<int>(0, options.runs),
-                        [&](const tbb::blocked_range<int>& r) {
-                          tsanAcquire(&fork);
+                        TsanTask([&](const tbb::blocked_range<int>& r) {
                           for (int k = r.begin(); k != r.end(); ++k) one(k);
-                          tsanRelease(&join);
-                        });
+                        }));
       group.wait();
-      tsanAcquire(&join);
+      tsanAcquire(&kTsanJoin);
     });
   }
 

@@ -277,6 +277,42 @@ Scenario parseScenario(const std::string& text, const std::string& source) {
                          " bytes; a scenario file may have at most " +
                          std::to_string(kMaxScenarioBytes),
                      InputError::Verbatim{});
+  // YAML is UTF-8 text with no control characters but tab and line breaks, and a scenario needs
+  // no directives; yaml-cpp has looped forever on all three (fuzz_scenario): refused here.
+  {
+    int line = 1;
+    for (std::size_t i = 0; i < text.size(); ++i) {
+      const auto c = static_cast<unsigned char>(text[i]);
+      if (c == '\n') ++line;
+      if ((c < 0x20 && c != '\t' && c != '\n' && c != '\r') || c == 0x7f)
+        throw InputError("(file)",
+                         source + ":" + std::to_string(line) +
+                             ": not valid YAML/JSON: a control character (code " +
+                             std::to_string(c) + ")",
+                         InputError::Verbatim{});
+      if (c >= 0x80) {  // a UTF-8 sequence: lead byte, then 1-3 continuation bytes
+        const int more = c >= 0xc2 && c <= 0xdf ? 1 : c >= 0xe0 && c <= 0xef ? 2
+                         : c >= 0xf0 && c <= 0xf4 ? 3 : -1;
+        bool ok = more > 0 && i + static_cast<std::size_t>(more) < text.size() + 1;
+        for (int k = 1; ok && k <= more; ++k)
+          ok = i + static_cast<std::size_t>(k) < text.size() &&
+               (static_cast<unsigned char>(text[i + static_cast<std::size_t>(k)]) & 0xc0) == 0x80;
+        if (!ok)
+          throw InputError("(file)",
+                           source + ":" + std::to_string(line) +
+                               ": not valid YAML/JSON: not UTF-8 text (byte " + std::to_string(c) +
+                               ")",
+                           InputError::Verbatim{});
+        i += static_cast<std::size_t>(more);
+        continue;
+      }
+      if (c == '%' && (i == 0 || text[i - 1] == '\n'))
+        throw InputError("(file)",
+                         source + ":" + std::to_string(line) +
+                             ": a YAML directive ('%' at the start of a line); a scenario has none",
+                         InputError::Verbatim{});
+    }
+  }
   if (const int line = strayTopLevelComma(text))
     throw InputError("(file)",
                      source + ":" + std::to_string(line) +

@@ -295,6 +295,10 @@ TEST(ScenarioIo, AliasLoopsBombsAndTrailingCommasAreErrors) {
                            "# c\n,", "---\n,", "a: 1\n---\n{} ,", "&s\",", "!t ,", "&a !t [1] ,", "- a\n,",
                            "  - {a: 1}\n , b: 2"})
     expectMessage(errorOf(hang), {"case.yaml:", "a ',' that opens the document"});
+  expectMessage(errorOf(std::string("a: 1\n\0,\x01", 9)), {"case.yaml:2:", "control character (code 0)"});
+  expectMessage(errorOf("%YAML 1.2\n---\nname: x\n"), {"case.yaml:1:", "directive"});
+  expectMessage(errorOf("name: a\xff\xfe\n"), {"case.yaml:1:", "not UTF-8"});
+  EXPECT_NO_THROW(parseScenario(replaced("name: t", "name: Zürich-Ost"), "x"));
   // An apostrophe inside a plain scalar opens no quote; a comma inside quotes is text.
   EXPECT_NO_THROW(parseScenario(replaced("name: t", "name: it's, a \"test\""), "x"));
   EXPECT_NO_THROW(parseScenario(replaced("name: t", "name: 'a, b'  # c, d"), "x"));

@@ -330,7 +330,8 @@ std::vector<std::pair<int, int>> nearbyPairs(const std::vector<Vec3>& a,
       struct Hash {
         std::size_t operator()(const std::pair<std::int64_t, std::int64_t>& c) const {
           // Unsigned: the mixing may wrap, which signed arithmetic may not.
-          const auto x = static_cast<std::uint64_t>(c.first), y = static_cast<std::uint64_t>(c.second);
+          const auto x = static_cast<std::uint64_t>(c.first),
+                     y = static_cast<std::uint64_t>(c.second);
           return std::hash<std::uint64_t>()(x * 73856093ULL ^ y * 19349663ULL);
         }
       };

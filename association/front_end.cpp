@@ -2,8 +2,8 @@
 
 #include <Eigen/Cholesky>
 #include <Eigen/LU>
-#include <boost/math/distributions/chi_squared.hpp>
 #include <algorithm>
+#include <boost/math/distributions/chi_squared.hpp>
 #include <cmath>
 #include <limits>
 #include <numeric>
@@ -153,7 +153,8 @@ void AssociationFrontEnd::updateBias(const BiasInformation& info) {
   MatX Y = info.Y;
   VecX y = info.y;
   for (int i = 0; i < n; ++i) {
-    const double w = 1.0 / (options_.initial_bias_sigma[i % 3] * options_.initial_bias_sigma[i % 3]);
+    const double w =
+        1.0 / (options_.initial_bias_sigma[i % 3] * options_.initial_bias_sigma[i % 3]);
     Y(i, i) += w;
     y[i] += w * b0_[i];
   }
@@ -162,13 +163,14 @@ void AssociationFrontEnd::updateBias(const BiasInformation& info) {
   P_b_ = ldlt.solve(MatX::Identity(n, n));
   b_hat_ = P_b_ * y;
   if (!(options_.divergence_alpha > 0.0)) return;
-  // docs/model.md eq. 21b: with a right prior and right associations the solution's departure from the
-  // prior has a covariance below the prior's, so this statistic stays below chi-square(3).
+  // docs/model.md eq. 21b: with a right prior and right associations the solution's departure from
+  // the prior has a covariance below the prior's, so this statistic stays below chi-square(3).
   const double threshold = boost::math::quantile(
       boost::math::complement(boost::math::chi_squared(3.0), options_.divergence_alpha));
   Divergence worst;
   for (std::size_t r = 0; r < sites_.size(); ++r) {
-    const Vec3 d = b_hat_.segment<3>(3 * static_cast<int>(r)) - b0_.segment<3>(3 * static_cast<int>(r));
+    const Vec3 d =
+        b_hat_.segment<3>(3 * static_cast<int>(r)) - b0_.segment<3>(3 * static_cast<int>(r));
     const double q = d.cwiseQuotient(options_.initial_bias_sigma).squaredNorm();
     if (!(q <= worst.statistic)) worst = {last_time_, static_cast<RadarIndex>(r), q, threshold};
   }

@@ -103,7 +103,7 @@ struct FrontEndCounts {
   /// Dropped from a target-scan: the reports disagree beyond the gate under the current bias
   /// estimate (a misassociation the confirmation has not caught yet).
   std::int64_t rejected_inconsistent = 0;
-  std::int64_t rejected_invalid = 0;  ///< Non-finite or non-positive range.
+  std::int64_t rejected_invalid = 0;   ///< Non-finite or non-positive range.
   std::int64_t rejected_geometry = 0;  ///< Near the radar's site, zenith or nadir (ReportFault).
   std::int64_t rejected_unknown_radar = 0;
   std::int64_t rejected_out_of_order = 0;  ///< Older than data already processed.
@@ -118,9 +118,9 @@ struct FrontEndCounts {
 /// A divergence of the joint association-registration loop (see divergence_alpha).
 struct Divergence {
   double time_s = 0.0;
-  RadarIndex radar = 0;     ///< The radar whose solution left the prior by the most.
-  double statistic = 0.0;   ///< (b - b0)' P0^-1 (b - b0) of that radar.
-  double threshold = 0.0;   ///< The chi-square quantile it exceeded.
+  RadarIndex radar = 0;    ///< The radar whose solution left the prior by the most.
+  double statistic = 0.0;  ///< (b - b0)' P0^-1 (b - b0) of that radar.
+  double threshold = 0.0;  ///< The chi-square quantile it exceeded.
 };
 
 /// Association quality of one radar pair, scored against truth labels.

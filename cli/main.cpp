@@ -6,9 +6,9 @@
 
 #include <atomic>
 #include <csignal>
-#include <cstring>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -123,8 +123,8 @@ int main(int argc, char** argv) {
   bool json = false;
   run->add_option("scenario", run_scenario, "Scenario file (.yaml or .json)")->required();
   run->add_option("--runs", runs, "Monte Carlo runs")->capture_default_str();
-  auto* seed_opt =
-      run->add_option("--seed", seed_text, "Seed of the study, 0 .. 2^64-1 (default: the scenario's)");
+  auto* seed_opt = run->add_option("--seed", seed_text,
+                                   "Seed of the study, 0 .. 2^64-1 (default: the scenario's)");
   run->add_option("--threads", threads, "Worker threads (0: all cores, 1: serial)")
       ->capture_default_str();
   run->add_option("--jacobian", jacobian,
@@ -245,17 +245,16 @@ int main(int argc, char** argv) {
         mc.validate();
       } catch (const radreg::InputError& e) {
         const std::string what = e.what(), prefix = e.field() + ": ";
-        throw radreg::InputError(optionName(e.field()), what.rfind(prefix, 0) == 0
-                                                            ? what.substr(prefix.size())
-                                                            : what);
+        throw radreg::InputError(optionName(e.field()),
+                                 what.rfind(prefix, 0) == 0 ? what.substr(prefix.size()) : what);
       }
       // Checked before the runs, not after them.
       std::optional<radreg::cli::OutputDir> out;
       if (!run_out.empty())
         out.emplace(run_out, "--out",
                     std::vector<std::string>{"report.json", "timeseries.csv", "fused_picture.csv",
-                                             "fused_picture_before.csv", "geometry.json",
-                                             "map.png", "picture.png"});
+                                             "fused_picture_before.csv", "geometry.json", "map.png",
+                                             "picture.png"});
       spdlog::debug("running {} runs of {}", runs, sc.name);
       const auto summary = radreg::sim::runMonteCarlo(sc, mc, makeProgress(quiet, sc.name));
       spdlog::debug("{}", summary.briefReport());
@@ -316,9 +315,9 @@ int main(int argc, char** argv) {
         go.validate();
       } catch (const radreg::InputError& e) {
         const std::string what = e.what(), prefix = e.field() + ": ";
-        static const std::map<std::string, std::string> kOption = {
-            {"spacing_m", "--spacing-km"}, {"coverage_m", "--coverage-km"},
-            {"duration_s", "--duration"}};
+        static const std::map<std::string, std::string> kOption = {{"spacing_m", "--spacing-km"},
+                                                                   {"coverage_m", "--coverage-km"},
+                                                                   {"duration_s", "--duration"}};
         const auto it = kOption.find(e.field());
         throw radreg::InputError(it != kOption.end() ? it->second : optionName(e.field()),
                                  what.rfind(prefix, 0) == 0 ? what.substr(prefix.size()) : what);

@@ -185,8 +185,8 @@ void OutputDir::discard() noexcept {
 
 void writeFileAtomic(const fs::path& path, const std::string& text) {
   const fs::path parent = path.has_parent_path() ? path.parent_path() : fs::path(".");
-  std::string tmpl = (parent / std::string(".").append(path.filename().string()).append(".tmp-XXXXXX"))
-                         .string();
+  std::string tmpl =
+      (parent / std::string(".").append(path.filename().string()).append(".tmp-XXXXXX")).string();
   const int fd = ::mkostemp(tmpl.data(), O_CLOEXEC);
   if (fd < 0) throw OutputError("cannot write '" + path.string() + "': " + errnoText());
   ::fchmod(fd, 0644);
@@ -207,7 +207,7 @@ void writeFileAtomic(const fs::path& path, const std::string& text) {
 }
 
 void installSignalCleanup() {
-  struct sigaction sa{};
+  struct sigaction sa {};
   sa.sa_handler = onSignal;
   sigemptyset(&sa.sa_mask);
   for (int s : {SIGINT, SIGTERM, SIGHUP}) sigaction(s, &sa, nullptr);

@@ -44,10 +44,10 @@ std::string runPaper(const PaperOptions& o, const sim::ProgressFn& progress) {
   std::vector<sim::Scenario> scenarios;
   for (const char* c : kCases)
     for (int L : kBaselinesKm)
-      scenarios.push_back(sim::loadScenario(
-          (fs::path(o.scenario_dir) /
-           ("paper-" + std::string(c) + "-L" + std::to_string(L) + "km.yaml"))
-              .string()));
+      scenarios.push_back(
+          sim::loadScenario((fs::path(o.scenario_dir) /
+                             ("paper-" + std::string(c) + "-L" + std::to_string(L) + "km.yaml"))
+                                .string()));
   // Checked before the runs; the files are staged and moved into place only when all are
   // written, so a failed run leaves no partial CSV.
   OutputDir out(o.out_dir, "--out", paperOutputNames());

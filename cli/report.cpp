@@ -160,9 +160,8 @@ ordered_json runJson(const sim::MonteCarloSummary& s) {
                         {"radar", s.radars[static_cast<std::size_t>(d.radar)].id},
                         {"statistic", d.statistic},
                         {"threshold", d.threshold}});
-      j["association"]["divergences"] = {{"mean_per_run", a.divergences},
-                                         {"runs_diverged", a.runs_diverged},
-                                         {"run0", div0}};
+      j["association"]["divergences"] = {
+          {"mean_per_run", a.divergences}, {"runs_diverged", a.runs_diverged}, {"run0", div0}};
       j["fused_picture"] = {{"gospa_before", a.gospa_before},
                             {"gospa_after", a.gospa_after},
                             {"duplicates_before", a.duplicates_before},
@@ -359,8 +358,8 @@ std::string runText(const sim::Scenario& sc, const sim::MonteCarloSummary& s) {
          << " times per run); the loop restarted from the prior each time.";
       if (!a.divergences_run0.empty())
         os << " Run 0: first at " << fmt(a.divergences_run0.front().time_s, 0) << " s, "
-           << s.radars[static_cast<std::size_t>(a.divergences_run0.front().radar)].id
-           << " at " << fmt(a.divergences_run0.front().statistic, 1) << " (threshold "
+           << s.radars[static_cast<std::size_t>(a.divergences_run0.front().radar)].id << " at "
+           << fmt(a.divergences_run0.front().statistic, 1) << " (threshold "
            << fmt(a.divergences_run0.front().threshold, 1) << ").";
       os << "\n";
     }

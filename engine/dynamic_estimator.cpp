@@ -228,8 +228,7 @@ struct PositionFusion {
 
 }  // namespace
 
-std::vector<TargetObservations> groupByTarget(const Scan& scan,
-                                              const std::vector<RadarSite>& sites,
+std::vector<TargetObservations> groupByTarget(const Scan& scan, const std::vector<RadarSite>& sites,
                                               IntakeCounts& intake) {
   const std::size_t nr = scan.reports.size();
   intake.received += static_cast<std::int64_t>(nr);

@@ -83,8 +83,7 @@ struct TargetObservations {
 /// Groups a scan's reports by target label, counting each one into `intake` as used or
 /// rejected (checkReport's faults, a second report of one radar for one target).
 /// Cooperative reports: the first valid one per target counts. Sorted by target.
-std::vector<TargetObservations> groupByTarget(const Scan& scan,
-                                              const std::vector<RadarSite>& sites,
+std::vector<TargetObservations> groupByTarget(const Scan& scan, const std::vector<RadarSite>& sites,
                                               IntakeCounts& intake);
 
 /// The motion models run forward: throws InputError ("scan.time_s") for a non-finite time or

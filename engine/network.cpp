@@ -10,7 +10,8 @@
 namespace radreg {
 
 ReportFault checkPolar(RadarIndex radar, const Vec3& polar, const std::vector<RadarSite>& sites) {
-  if (radar < 0 || static_cast<std::size_t>(radar) >= sites.size()) return ReportFault::kUnknownRadar;
+  if (radar < 0 || static_cast<std::size_t>(radar) >= sites.size())
+    return ReportFault::kUnknownRadar;
   if (!polar.allFinite() || !(polar[kRange] > 0.0)) return ReportFault::kInvalid;
   const Vec3& sigma = sites[static_cast<std::size_t>(radar)].sigma;
   // eq. 3b: the conversion is linear in range and its angle terms scale with D cos(el); below

@@ -26,9 +26,8 @@ void TargetScans::clear() {
   references.clear();
 }
 
-void groupTargetScans(const Scan& scan, const std::vector<RadarSite>& sites,
-                      IntakeCounts& intake, GroupingBuffer& buf, TargetScans& out,
-                      const Parallel& parallel) {
+void groupTargetScans(const Scan& scan, const std::vector<RadarSite>& sites, IntakeCounts& intake,
+                      GroupingBuffer& buf, TargetScans& out, const Parallel& parallel) {
   out.clear();
   // Blocks of reports are the tasks of the first passes; like the buckets below, they depend
   // on the data only.
@@ -201,8 +200,7 @@ void groupTargetScans(const Scan& scan, const std::vector<RadarSite>& sites,
 }
 
 TargetScans groupTargetScans(const Scan& scan, const std::vector<RadarSite>& sites,
-                             IntakeCounts& intake,
-                             GroupingBuffer& order) {
+                             IntakeCounts& intake, GroupingBuffer& order) {
   TargetScans out;
   groupTargetScans(scan, sites, intake, order, out);
   return out;

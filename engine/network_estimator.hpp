@@ -250,8 +250,8 @@ class NetworkEstimator final : public RegistrationEstimator {
 /// `out` and `order` are reused between scans. Reports are bucketed by target range, and the
 /// buckets are sorted and grouped as independent tasks on `parallel`; the result is in target
 /// order whatever the schedule.
-void groupTargetScans(const Scan& scan, const std::vector<RadarSite>& sites,
-                      IntakeCounts& intake, GroupingBuffer& order, TargetScans& out,
+void groupTargetScans(const Scan& scan, const std::vector<RadarSite>& sites, IntakeCounts& intake,
+                      GroupingBuffer& order, TargetScans& out,
                       const Parallel& parallel = serialParallel());
 /// The same, into a fresh TargetScans.
 TargetScans groupTargetScans(const Scan& scan, const std::vector<RadarSite>& sites,

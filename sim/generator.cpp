@@ -20,8 +20,8 @@ void GridOptions::validate() const {
   if (!(period_s > 0.0 && duration_s >= period_s))
     throw InputError("duration_s", "must be >= period_s > 0");
   if (duration_s / period_s > Limits::kMaxScansPerRadar)
-    throw InputError("duration_s", "asks for more than 1e5 scans of " + std::to_string(period_s) +
-                                       " s");
+    throw InputError("duration_s",
+                     "asks for more than 1e5 scans of " + std::to_string(period_s) + " s");
   if (!(bias_sigma_scale >= 0.0)) throw InputError("bias_sigma_scale", "must be >= 0");
 }
 

@@ -2,8 +2,8 @@
 
 #include <cmath>
 #include <set>
-#include <unordered_set>
 #include <sstream>
+#include <unordered_set>
 
 #include "radreg/engine/error.hpp"
 #include "radreg/engine/geometry.hpp"
@@ -286,9 +286,8 @@ void Scenario::validate() const {
       fail(f + ".period_s", "must be positive", *r.period_s);
     if (r.period_s && duration_s / *r.period_s > Limits::kMaxScansPerRadar) {
       std::ostringstream os;
-      os << "asks for " << duration_s / *r.period_s
-         << " scans (duration_s / period_s); at most " << Limits::kMaxScansPerRadar
-         << " are allowed";
+      os << "asks for " << duration_s / *r.period_s << " scans (duration_s / period_s); at most "
+         << Limits::kMaxScansPerRadar << " are allowed";
       fail(f + ".period_s", os.str(), *r.period_s);
     }
     if (r.phase_s && !(std::isfinite(*r.phase_s) && *r.phase_s >= 0.0))
@@ -309,7 +308,8 @@ void Scenario::validate() const {
            r.clutter_per_scan);
     for (std::size_t w = 0; w < r.silent.size(); ++w) {
       const std::string fw = f + ".silent[" + std::to_string(w) + "]";
-      if (!std::isfinite(r.silent[w].first)) fail(fw + ".from_s", "must be finite", r.silent[w].first);
+      if (!std::isfinite(r.silent[w].first))
+        fail(fw + ".from_s", "must be finite", r.silent[w].first);
       if (!(std::isfinite(r.silent[w].second) && r.silent[w].second > r.silent[w].first))
         fail(fw + ".to_s", "must be finite and > from_s", r.silent[w].second);
     }
@@ -330,8 +330,9 @@ void Scenario::validate() const {
     all_reference = all_reference && r.reference;
   }
   if (all_reference)
-    throw InputError("radars", "every radar is declared a reference (known to be bias-free): "
-                               "nothing is left to estimate; leave `reference` off at least one");
+    throw InputError("radars",
+                     "every radar is declared a reference (known to be bias-free): "
+                     "nothing is left to estimate; leave `reference` off at least one");
   NetworkOptions gauge;
   gauge.priors = priors();
   gauge.validate(radars.size());

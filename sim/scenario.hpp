@@ -21,15 +21,15 @@ namespace radreg::sim {
 /// radar is meant. Both are refused as bad input.
 struct Limits {
   static constexpr std::size_t kMaxScenarioBytes = 64u << 20;  ///< A scenario file.
-  static constexpr double kMaxScansPerRadar = 1e5;   ///< duration_s / period_s, every radar.
-  static constexpr double kMaxClutterPerScan = 1e5;  ///< A radar's Poisson mean.
-  static constexpr double kMaxReportsPerScan = 1e6;  ///< Targets + clutter, one radar's scan.
-  static constexpr double kMaxRadarTargetPairs = 1e7;  ///< radars x targets.
-  static constexpr int kMaxRuns = 100000;            ///< Monte Carlo runs of one study.
-  static constexpr double kMaxRunScans = 1e7;        ///< runs x scans of the busiest radar.
-  static constexpr double kMaxSpeedMps = 3400.0;     ///< About Mach 10 (12,240 km/h).
+  static constexpr double kMaxScansPerRadar = 1e5;       ///< duration_s / period_s, every radar.
+  static constexpr double kMaxClutterPerScan = 1e5;      ///< A radar's Poisson mean.
+  static constexpr double kMaxReportsPerScan = 1e6;      ///< Targets + clutter, one radar's scan.
+  static constexpr double kMaxRadarTargetPairs = 1e7;    ///< radars x targets.
+  static constexpr int kMaxRuns = 100000;                ///< Monte Carlo runs of one study.
+  static constexpr double kMaxRunScans = 1e7;            ///< runs x scans of the busiest radar.
+  static constexpr double kMaxSpeedMps = 3400.0;         ///< About Mach 10 (12,240 km/h).
   static constexpr double kMaxAccelerationMps2 = 100.0;  ///< About 10 g, random or in a turn.
-  static constexpr double kMaxCoordinateM = 1e7;     ///< |x|, |y|, |z| of a position.
+  static constexpr double kMaxCoordinateM = 1e7;         ///< |x|, |y|, |z| of a position.
   static constexpr int kMaxThreads = 1024;
 };
 inline constexpr std::size_t kMaxScenarioBytes = Limits::kMaxScenarioBytes;

@@ -126,7 +126,9 @@ class Reader {
         if (!kv.first.IsScalar())
           error(kv.first, field.empty() ? "(key)" : field + ".(key)",
                 std::string("a mapping key must be a plain name, got a ") +
-                    (kv.first.IsSequence() ? "list" : kv.first.IsMap() ? "mapping" : "null"));
+                    (kv.first.IsSequence() ? "list"
+                     : kv.first.IsMap()    ? "mapping"
+                                           : "null"));
         const std::string& key = kv.first.Scalar();
         if (!keys.insert(key).second)
           error(kv.first, join(field, key), "duplicate key '" + key + "'");
@@ -194,8 +196,9 @@ class Reader {
 // that follows a document whose root is a flow collection or a quoted scalar ("{},": a JSON
 // value with a trailing comma), or that opens a line after a block sequence ("- a\n,"); all
 // found by fuzz_scenario. None is valid YAML or JSON (or, for the last, anything a scenario
-// holds: a ',' first on a line), so each is refused before yaml-cpp sees it. Returns the 1-based line of such a comma, or 0. Quotes
-// count only where a scalar may start, so the apostrophe of a plain "it's" opens none.
+// holds: a ',' first on a line), so each is refused before yaml-cpp sees it. Returns the 1-based
+// line of such a comma, or 0. Quotes count only where a scalar may start, so the apostrophe of a
+// plain "it's" opens none.
 int strayTopLevelComma(const std::string& text) {
   int line = 1, depth = 0;
   bool doc_start = true;   // no token of this document yet
@@ -210,15 +213,16 @@ int strayTopLevelComma(const std::string& text) {
     }
     if (c == ' ' || c == '\t' || c == '\r') continue;
     const bool line_start = i == 0 || text[i - 1] == '\n';
-    if (line_start && depth == 0 && (text.compare(i, 3, "---") == 0 || text.compare(i, 3, "...") == 0)) {
+    if (line_start && depth == 0 &&
+        (text.compare(i, 3, "---") == 0 || text.compare(i, 3, "...") == 0)) {
       doc_start = true;
       flow_root = false;
       i += 2;
       prev = '\n';
       continue;
     }
-    const bool after_space = i == 0 || text[i - 1] == ' ' || text[i - 1] == '\t' ||
-                             text[i - 1] == '\n';
+    const bool after_space =
+        i == 0 || text[i - 1] == ' ' || text[i - 1] == '\t' || text[i - 1] == '\n';
     if (c == '#' && after_space) {
       while (i + 1 < text.size() && text[i + 1] != '\n') ++i;
       continue;
@@ -228,8 +232,8 @@ int strayTopLevelComma(const std::string& text) {
     if (doc_start && (c == '&' || c == '!')) {
       // A node property (anchor or tag) before the root: the root is still to come. Its name
       // runs to a space or a flow indicator.
-      while (i + 1 < text.size() && std::string_view(" \t\r\n,[]{}").find(text[i + 1]) ==
-                                        std::string_view::npos)
+      while (i + 1 < text.size() &&
+             std::string_view(" \t\r\n,[]{}").find(text[i + 1]) == std::string_view::npos)
         ++i;
       prev = ' ';
       continue;
@@ -291,8 +295,10 @@ Scenario parseScenario(const std::string& text, const std::string& source) {
                              std::to_string(c) + ")",
                          InputError::Verbatim{});
       if (c >= 0x80) {  // a UTF-8 sequence: lead byte, then 1-3 continuation bytes
-        const int more = c >= 0xc2 && c <= 0xdf ? 1 : c >= 0xe0 && c <= 0xef ? 2
-                         : c >= 0xf0 && c <= 0xf4 ? 3 : -1;
+        const int more = c >= 0xc2 && c <= 0xdf   ? 1
+                         : c >= 0xe0 && c <= 0xef ? 2
+                         : c >= 0xf0 && c <= 0xf4 ? 3
+                                                  : -1;
         bool ok = more > 0 && i + static_cast<std::size_t>(more) < text.size() + 1;
         for (int k = 1; ok && k <= more; ++k)
           ok = i + static_cast<std::size_t>(k) < text.size() &&
@@ -314,11 +320,12 @@ Scenario parseScenario(const std::string& text, const std::string& source) {
     }
   }
   if (const int line = strayTopLevelComma(text))
-    throw InputError("(file)",
-                     source + ":" + std::to_string(line) +
-                         ": not valid YAML/JSON: a ',' that opens the document or follows its closing "
-                         "bracket or quote (a trailing comma?)",
-                     InputError::Verbatim{});
+    throw InputError(
+        "(file)",
+        source + ":" + std::to_string(line) +
+            ": not valid YAML/JSON: a ',' that opens the document or follows its closing "
+            "bracket or quote (a trailing comma?)",
+        InputError::Verbatim{});
   YAML::Node root;
   try {
     // All documents: a second one (after `---`, or a second JSON value) would be dropped.
@@ -536,8 +543,7 @@ Scenario loadScenario(const std::string& path) {
   std::error_code ec;
   const auto st = std::filesystem::status(path, ec);
   if (std::filesystem::is_directory(st))
-    throw InputError("(file)", path + ": is a folder, not a scenario file",
-                     InputError::Verbatim{});
+    throw InputError("(file)", path + ": is a folder, not a scenario file", InputError::Verbatim{});
   if (std::filesystem::exists(st) && !std::filesystem::is_regular_file(st))
     throw InputError("(file)", path + ": is not a regular file", InputError::Verbatim{});
   std::ifstream in(path, std::ios::binary);

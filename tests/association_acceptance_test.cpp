@@ -35,7 +35,8 @@ TEST_P(DenseAssociation, EveryPairAtLeast99PercentPrecisionAndRecall) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Scenarios, DenseAssociation,
-                         ::testing::Values("association-dense.yaml", "association-dense-clutter.yaml",
+                         ::testing::Values("association-dense.yaml",
+                                           "association-dense-clutter.yaml",
                                            "association-dense-line.yaml",
                                            "association-dense-triangle.yaml"));
 

@@ -223,7 +223,8 @@ TEST(FrontEnd, NoticesASolutionFarOutsideItsPriorAndRestartsFromIt) {
   const AssociationOptions o;
   auto infoAt = [&](double sigmas) {
     BiasInformation info(static_cast<int>(sites.size()));
-    for (int i = 0; i < info.dim(); ++i) info.Y(i, i) = 1e6 / (o.initial_bias_sigma[i % 3] * o.initial_bias_sigma[i % 3]);
+    for (int i = 0; i < info.dim(); ++i)
+      info.Y(i, i) = 1e6 / (o.initial_bias_sigma[i % 3] * o.initial_bias_sigma[i % 3]);
     VecX b = VecX::Zero(info.dim());
     b.head<3>() = sigmas * o.initial_bias_sigma;
     info.y = info.Y * b;
@@ -275,7 +276,8 @@ TEST(FrontEnd, AForcedLockIsCaughtAndTheLoopRestarts) {
   const sim::MonteCarloSummary s = sim::runMonteCarlo(sc, o);
   EXPECT_EQ(s.association.runs_diverged, 2) << "seed " << sc.seed;
   ASSERT_FALSE(s.association.divergences_run0.empty());
-  EXPECT_GT(s.association.divergences_run0[0].statistic, s.association.divergences_run0[0].threshold);
+  EXPECT_GT(s.association.divergences_run0[0].statistic,
+            s.association.divergences_run0[0].threshold);
   // The same scenario from the right prior never alarms.
   o.association.prior_mean = VecX();
   EXPECT_EQ(sim::runMonteCarlo(sc, o).association.runs_diverged, 0);

@@ -49,8 +49,10 @@ fs::path workDir() {
 
 std::string replaced(std::string text, const std::string& from, const std::string& to) {
   const auto at = text.find(from);
-  if (at == std::string::npos) ADD_FAILURE() << "the base scenario has no '" << from << "'";
-  else text.replace(at, from.size(), to);
+  if (at == std::string::npos)
+    ADD_FAILURE() << "the base scenario has no '" << from << "'";
+  else
+    text.replace(at, from.size(), to);
   return text;
 }
 
@@ -71,7 +73,8 @@ std::vector<Case> cases() {
   const std::string b = kBase;
   auto edit = [&](const std::string& from, const std::string& to) { return replaced(b, from, to); };
   const std::string r2 = "  - id: R2\n";
-  const std::string t1 = "  - {id: T1, position_m: [80000, 40000, 11000], speed_kmh: 900, course_deg: 100}";
+  const std::string t1 =
+      "  - {id: T1, position_m: [80000, 40000, 11000], speed_kmh: 900, course_deg: 100}";
   std::vector<std::string> run1 = {"run", "@", "--runs", "1", "-q"};
   auto withArgs = [&](std::vector<std::string> extra) {
     std::vector<std::string> a = run1;
@@ -87,15 +90,20 @@ std::vector<Case> cases() {
        "radars[1].clutter_per_scan: must be at most"},
       {"runs 1e9", b, {"run", "@", "--runs", "1000000000"}, "--runs: must be in [1, 100000]"},
       {"runs 0", b, {"run", "@", "--runs", "0"}, "--runs"},
-      {"runs x scans", edit("duration_s: 40", "duration_s: 4000"),
-       {"run", "@", "--runs", "100000"}, "run-scans"},
+      {"runs x scans",
+       edit("duration_s: 40", "duration_s: 4000"),
+       {"run", "@", "--runs", "100000"},
+       "run-scans"},
       {"threads -1", b, withArgs({"--threads", "-1"}), "--threads"},
       {"threads 1e5", b, withArgs({"--threads", "100000"}), "--threads"},
-      {"generate grid too large", "",
+      {"generate grid too large",
+       "",
        {"generate", "grid", "--radars", "10000", "--targets", "10000", "--out", "g.yaml"},
        "--targets"},
-      {"generate grid too long", "",
-       {"generate", "grid", "--duration", "1e9", "--out", "g.yaml"}, "--duration"},
+      {"generate grid too long",
+       "",
+       {"generate", "grid", "--duration", "1e9", "--out", "g.yaml"},
+       "--duration"},
       // YAML and JSON structure.
       {"non-scalar key", "? [a, b]\n: 1\n" + b, run1, "mapping key must be a plain name"},
       {"duplicate top key", b + "name: again\n", run1, "name: duplicate key 'name'"},
@@ -107,8 +115,9 @@ std::vector<Case> cases() {
       {"JSON trailing text", std::string(kBaseJson) + " trailing", run1, "more than one document"},
       {"JSON second value", std::string(kBaseJson) + "\n" + kBaseJson, run1,
        "more than one document"},
-      {"JSON duplicate key", replaced(kBaseJson, "\"period_s\": 4", "\"period_s\": 4, \"period_s\": 5"),
-       run1, "duplicate key 'period_s'"},
+      {"JSON duplicate key",
+       replaced(kBaseJson, "\"period_s\": 4", "\"period_s\": 4, \"period_s\": 5"), run1,
+       "duplicate key 'period_s'"},
       {"empty file", "", {"run", "@empty"}, "is empty"},
       {"not YAML", "{[", run1, "not valid YAML"},
       {"a list, not a mapping", "- 1\n- 2\n", run1, "must be a mapping"},
@@ -119,10 +128,14 @@ std::vector<Case> cases() {
        "nested deeper than"},
       {"aliases that expand a billion times",
        "a: &a [1, 1, 1, 1, 1, 1, 1, 1, 1, 1]\nb: &b [*a, *a, *a, *a, *a, *a, *a, *a, *a, *a]\n"
-       "c: &c [*b, *b, *b, *b, *b, *b, *b, *b, *b, *b]\nd: &d [*c, *c, *c, *c, *c, *c, *c, *c, *c, *c]\n"
-       "e: &e [*d, *d, *d, *d, *d, *d, *d, *d, *d, *d]\nf: &f [*e, *e, *e, *e, *e, *e, *e, *e, *e, *e]\n"
-       "g: &g [*f, *f, *f, *f, *f, *f, *f, *f, *f, *f]\nh: &h [*g, *g, *g, *g, *g, *g, *g, *g, *g, *g]\n"
-       "i: &i [*h, *h, *h, *h, *h, *h, *h, *h, *h, *h]\n" + b,
+       "c: &c [*b, *b, *b, *b, *b, *b, *b, *b, *b, *b]\nd: &d [*c, *c, *c, *c, *c, *c, *c, *c, *c, "
+       "*c]\n"
+       "e: &e [*d, *d, *d, *d, *d, *d, *d, *d, *d, *d]\nf: &f [*e, *e, *e, *e, *e, *e, *e, *e, *e, "
+       "*e]\n"
+       "g: &g [*f, *f, *f, *f, *f, *f, *f, *f, *f, *f]\nh: &h [*g, *g, *g, *g, *g, *g, *g, *g, *g, "
+       "*g]\n"
+       "i: &i [*h, *h, *h, *h, *h, *h, *h, *h, *h, *h]\n" +
+           b,
        run1, "more than"},
       {"deep nesting", std::string(100000, '[') + std::string(100000, ']'), run1, ""},
       // Physically meaningless values.
@@ -148,14 +161,15 @@ std::vector<Case> cases() {
        run1, "more than any aircraft flies"},
       {"negative speed", edit("speed_kmh: 900", "speed_kmh: -1"), run1, "speed_kmh: must be >= 0"},
       {"infinite speed", edit("speed_kmh: 900", "speed_kmh: .inf"), run1, "must be finite"},
-      {"random acceleration 500", edit(t1, t1.substr(0, t1.size() - 1) + ", random_acceleration_mps2: 500}"),
-       run1, "random_acceleration_mps2: is more than an aircraft can pull"},
+      {"random acceleration 500",
+       edit(t1, t1.substr(0, t1.size() - 1) + ", random_acceleration_mps2: 500}"), run1,
+       "random_acceleration_mps2: is more than an aircraft can pull"},
       {"turn too tight",
        edit(t1, t1.substr(0, t1.size() - 1) + ", turns: [{from_s: 1, to_s: 5, rate_deg_s: 30}]}"),
        run1, "turns[0].rate_deg_s"},
       {"overlapping turns",
-       edit(t1, t1.substr(0, t1.size() - 1) +
-                    ", turns: [{from_s: 1, to_s: 9, rate_deg_s: 1}, {from_s: 5, to_s: 12, rate_deg_s: 1}]}"),
+       edit(t1, t1.substr(0, t1.size() - 1) + ", turns: [{from_s: 1, to_s: 9, rate_deg_s: 1}, "
+                                              "{from_s: 5, to_s: 12, rate_deg_s: 1}]}"),
        run1, "turns[1].from_s"},
       {"control characters in name", edit("name: hostile-base", "name: \"evil\\e[31mred\""), run1,
        "name: must not contain control characters"},
@@ -171,7 +185,9 @@ std::vector<Case> cases() {
        replaced(edit("  - id: R1\n", "  - id: R1\n    reference: true\n"), r2,
                 r2 + "    reference: true\n"),
        run1, "nothing is left to estimate"},
-      {"reference with prior", edit(r2, r2 + "    reference: true\n    prior_sigma: {range_m: 1, azimuth_deg: 1, elevation_deg: 1}\n"),
+      {"reference with prior",
+       edit(r2, r2 + "    reference: true\n    prior_sigma: {range_m: 1, azimuth_deg: 1, "
+                     "elevation_deg: 1}\n"),
        run1, "cannot also have a prior_sigma"},
       {"bias change azimuth 400",
        edit(r2, r2 + "    bias_change: {time_s: 10, azimuth_deg: 400}\n"), run1,
@@ -192,14 +208,21 @@ std::vector<Case> cases() {
        "period_s: must be a number"},
       {"seed -1 in file", edit("seed: 1", "seed: -1"), run1, "seed: must be a whole number"},
       {"seed 1.5 in file", edit("seed: 1", "seed: 1.5"), run1, "seed: must be a whole number"},
-      {"missing sigma", edit("    sigma: {range_m: 50, azimuth_deg: 0.3, elevation_deg: 0.3}\n  - id: R2", "  - id: R2"),
+      {"missing sigma",
+       edit("    sigma: {range_m: 50, azimuth_deg: 0.3, elevation_deg: 0.3}\n  - id: R2",
+            "  - id: R2"),
        run1, "radars[0].sigma: is required"},
       {"radars not a list", edit("radars:\n", "radars: 3\nradarz:\n"), run1, "unknown key"},
       {"duplicate radar id", edit("id: R2", "id: R1"), run1, "duplicate id 'R1'"},
       {"duplicate target id", edit("id: T2", "id: T1"), run1, "duplicate id 'T1'"},
-      {"velocity and speed", edit("speed_kmh: 900, course_deg: 100", "speed_kmh: 900, course_deg: 100, velocity_mps: [1, 1, 0]"),
+      {"velocity and speed",
+       edit("speed_kmh: 900, course_deg: 100",
+            "speed_kmh: 900, course_deg: 100, velocity_mps: [1, 1, 0]"),
        run1, "give either velocity_mps or speed_kmh"},
-      {"one radar", edit("  - id: R2\n    position_m: [2500, 0, 0]\n    sigma: {range_m: 50, azimuth_deg: 0.3, elevation_deg: 0.3}\n    bias: {range_m: 50, azimuth_deg: -0.3, elevation_deg: 0.3}\n", ""),
+      {"one radar",
+       edit("  - id: R2\n    position_m: [2500, 0, 0]\n    sigma: {range_m: 50, azimuth_deg: 0.3, "
+            "elevation_deg: 0.3}\n    bias: {range_m: 50, azimuth_deg: -0.3, elevation_deg: 0.3}\n",
+            ""),
        run1, "at least 2 radars"},
       // Options.
       {"seed -5", b, withArgs({"--seed", "-5"}), "--seed: must be a whole number"},
@@ -216,7 +239,8 @@ std::vector<Case> cases() {
       {"process noise scale with pseudo", b, withArgs({"--process-noise-scale", "2"}),
        "--process-noise-scale: only the dynamic"},
       {"process noise scale 1e9", b,
-       withArgs({"--estimator", "dynamic", "--association", "truth", "--process-noise-scale", "1e9"}),
+       withArgs(
+           {"--estimator", "dynamic", "--association", "truth", "--process-noise-scale", "1e9"}),
        "--process-noise-scale: must be in [0, 1000]"},
       {"dynamic on track reports", b, withArgs({"--estimator", "dynamic"}), "--association truth"},
       {"bad fusion", b, withArgs({"--fusion", "bogus"}), "--fusion"},
@@ -243,16 +267,21 @@ TEST(HostileInput, EveryCaseExitsTwoQuicklyNamingTheField) {
     const std::string path = writeText("case" + std::to_string(n++) + ".yaml", c.scenario);
     std::vector<std::string> argv = {RADREG_TOOL};
     for (const std::string& a : c.args) {
-      if (a == "@" || a == "@empty") argv.push_back(path);
-      else if (a.rfind("@/", 0) == 0) argv.push_back(path + a.substr(1));
-      else if (a == "g.yaml" || a == "paper-x") argv.push_back((workDir() / a).string());
-      else argv.push_back(a);
+      if (a == "@" || a == "@empty")
+        argv.push_back(path);
+      else if (a.rfind("@/", 0) == 0)
+        argv.push_back(path + a.substr(1));
+      else if (a == "g.yaml" || a == "paper-x")
+        argv.push_back((workDir() / a).string());
+      else
+        argv.push_back(a);
     }
     const ToolResult r = runArgv(argv, 20.0);
     EXPECT_EQ(r.status, 2) << c.what << "\n" << r.out;
     EXPECT_LT(r.seconds, 5.0) << c.what;
     EXPECT_NE(r.out.find(c.fragment), std::string::npos)
-        << c.what << ": expected '" << c.fragment << "' in\n" << r.out;
+        << c.what << ": expected '" << c.fragment << "' in\n"
+        << r.out;
     // One clear line, no internal error, nothing raw from the file reaching the terminal.
     EXPECT_EQ(r.out.find("internal error"), std::string::npos) << c.what << "\n" << r.out;
     EXPECT_EQ(r.out.find('\x1b'), std::string::npos) << c.what;
@@ -260,8 +289,8 @@ TEST(HostileInput, EveryCaseExitsTwoQuicklyNamingTheField) {
 }
 
 TEST(HostileInput, ScenarioErrorsCarryTheFileAndLine) {
-  const std::string path = writeText(
-      "line.yaml", replaced(kBase, "azimuth_deg: -0.3", "azimuth_deg: 181"));
+  const std::string path =
+      writeText("line.yaml", replaced(kBase, "azimuth_deg: -0.3", "azimuth_deg: 181"));
   const ToolResult r = runArgv({RADREG_TOOL, "run", path});
   EXPECT_EQ(r.status, 2);
   // validate() finds it after parsing; the line is the bias's.
@@ -299,8 +328,8 @@ std::vector<std::string> listing(const fs::path& dir) {
 TEST(HostileOutput, WriteErrorsExitNonZeroAndLeaveNoPartialFile) {
   const std::string scenario = radreg::test::scenarioPath("paper-4.2-L5km.yaml");
   // Standard output on a full disk.
-  ToolResult r = runArgv({RADREG_TOOL, "run", scenario, "--runs", "1", "-q", "--json"}, 60.0,
-                         "/dev/full");
+  ToolResult r =
+      runArgv({RADREG_TOOL, "run", scenario, "--runs", "1", "-q", "--json"}, 60.0, "/dev/full");
   EXPECT_EQ(r.status, 3) << r.out;
   EXPECT_NE(r.out.find("standard output"), std::string::npos) << r.out;
   // A file-size limit makes report.json's write fail like a full disk: exit 3, nothing left.
@@ -313,8 +342,8 @@ TEST(HostileOutput, WriteErrorsExitNonZeroAndLeaveNoPartialFile) {
   EXPECT_FALSE(fs::exists(dir)) << "the folder this run made is removed again";
   // Into an existing folder: its earlier files stay whole and nothing is staged left over.
   fs::create_directories(dir);
-  r = runArgv({RADREG_TOOL, "run", scenario, "--runs", "1", "-q", "--no-map", "--out",
-               dir.string()});
+  r = runArgv(
+      {RADREG_TOOL, "run", scenario, "--runs", "1", "-q", "--no-map", "--out", dir.string()});
   ASSERT_EQ(r.status, 0) << r.out;
   const auto before = listing(dir);
   const auto size = fs::file_size(dir / "report.json");
@@ -329,18 +358,19 @@ TEST(HostileOutput, ARerunLeavesNoFileOfTheEarlierRun) {
   const std::string scenario = radreg::test::scenarioPath("association-small.yaml");
   const fs::path dir = workDir() / "rerun";
   fs::remove_all(dir);
-  ToolResult r = runArgv({RADREG_TOOL, "run", scenario, "--runs", "1", "-q", "--out", dir.string()});
+  ToolResult r =
+      runArgv({RADREG_TOOL, "run", scenario, "--runs", "1", "-q", "--out", dir.string()});
   ASSERT_EQ(r.status, 0) << r.out;
   EXPECT_TRUE(fs::exists(dir / "fused_picture.csv"));
   EXPECT_TRUE(fs::exists(dir / "map.png"));
   fs::path keep = dir / "notes.txt";  // not the tool's: left alone
   std::ofstream(keep) << "mine";
   // A synchronous scenario with the simulator's labels writes no fused picture, and no map.
-  r = runArgv({RADREG_TOOL, "run", radreg::test::scenarioPath("paper-4.2-L5km.yaml"), "--runs",
-               "1", "-q", "--association", "truth", "--no-map", "--out", dir.string()});
+  r = runArgv({RADREG_TOOL, "run", radreg::test::scenarioPath("paper-4.2-L5km.yaml"), "--runs", "1",
+               "-q", "--association", "truth", "--no-map", "--out", dir.string()});
   ASSERT_EQ(r.status, 0) << r.out;
   EXPECT_EQ(listing(dir), (std::vector<std::string>{"geometry.json", "notes.txt", "report.json",
-                                                     "timeseries.csv"}));
+                                                    "timeseries.csv"}));
 }
 
 TEST(HostileOutput, InterruptLeavesNoPartialFile) {
@@ -350,12 +380,12 @@ TEST(HostileOutput, InterruptLeavesNoPartialFile) {
   for (int delay_ms : {50, 300, 700, 1200}) {
     const fs::path dir = workDir() / ("sigint" + std::to_string(delay_ms));
     fs::remove_all(dir);
-    const ToolResult r = runArgv(
-        {RADREG_TOOL, "run", scenario, "--runs", "20", "-q", "--out", dir.string()}, 60.0, "",
-        [delay_ms](pid_t pid) {
-          std::this_thread::sleep_for(std::chrono::milliseconds(delay_ms));
-          kill(pid, SIGINT);
-        });
+    const ToolResult r =
+        runArgv({RADREG_TOOL, "run", scenario, "--runs", "20", "-q", "--out", dir.string()}, 60.0,
+                "", [delay_ms](pid_t pid) {
+                  std::this_thread::sleep_for(std::chrono::milliseconds(delay_ms));
+                  kill(pid, SIGINT);
+                });
     if (r.status == 0) continue;  // finished before the signal
     EXPECT_EQ(r.signal, SIGINT) << delay_ms << " ms\n" << r.out;
     if (!fs::exists(dir)) continue;

@@ -63,9 +63,9 @@ Scan mixedScan() {
   Scan s;
   s.time_s = 4.0;
   const double nan = std::numeric_limits<double>::quiet_NaN();
-  s.reports = {{0, 1, Vec3(60e3, 0.5, 0.1)},  {1, 1, Vec3(58e3, 0.55, 0.1)},
+  s.reports = {{0, 1, Vec3(60e3, 0.5, 0.1)},      {1, 1, Vec3(58e3, 0.55, 0.1)},
                {0, 2, Vec3(40e3, 1.0, 0.1), nan}, {1, 2, Vec3(41e3, 1.1, 0.1)},
-               {0, 3, Vec3(10e3, 0.0, kPi / 2)}, {1, 3, Vec3(11.2e3, -0.46, 1.1)},
+               {0, 3, Vec3(10e3, 0.0, kPi / 2)},  {1, 3, Vec3(11.2e3, -0.46, 1.1)},
                {7, 4, Vec3(30e3, 0.2, 0.1)}};
   return s;
 }

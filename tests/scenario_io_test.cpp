@@ -273,8 +273,9 @@ targets:
 TEST(ScenarioIo, NothingIsDroppedSilently) {
   // yaml-cpp keeps the first of two equal keys and loads documents one at a time.
   expectMessage(errorOf(std::string(kGood) + "name: u\n"), {"case.yaml:", "duplicate key 'name'"});
-  expectMessage(errorOf(replaced("range_m: 50, azimuth_deg: 0.3, elevation_deg: 0.3}\n  - id: R2",
-                                 "range_m: 50, range_m: 5, azimuth_deg: 0.3, elevation_deg: 0.3}\n  - id: R2")),
+  expectMessage(errorOf(replaced(
+                    "range_m: 50, azimuth_deg: 0.3, elevation_deg: 0.3}\n  - id: R2",
+                    "range_m: 50, range_m: 5, azimuth_deg: 0.3, elevation_deg: 0.3}\n  - id: R2")),
                 {"radars[0].sigma.range_m", "duplicate key"});
   expectMessage(errorOf(std::string(kGood) + "---\nname: u\n"), {"more than one document"});
   expectMessage(errorOf("{\"name\": \"a\"} {\"name\": \"b\"}"), {"more than one document"});
@@ -291,11 +292,12 @@ TEST(ScenarioIo, AliasLoopsBombsAndTrailingCommasAreErrors) {
   }
   expectMessage(errorOf(bomb), {"aliases are expanded"});
   // yaml-cpp 0.7 never returns on these (found by fuzz_scenario).
-  for (const char* hang : {"{},", "[] ,", "{}\n,", "\"s\",", "[[a]], b", ",", ",s\"", " ,",
-                           "# c\n,", "---\n,", "a: 1\n---\n{} ,", "&s\",", "!t ,", "&a !t [1] ,", "- a\n,",
-                           "  - {a: 1}\n , b: 2"})
+  for (const char* hang :
+       {"{},", "[] ,", "{}\n,", "\"s\",", "[[a]], b", ",", ",s\"", " ,", "# c\n,", "---\n,",
+        "a: 1\n---\n{} ,", "&s\",", "!t ,", "&a !t [1] ,", "- a\n,", "  - {a: 1}\n , b: 2"})
     expectMessage(errorOf(hang), {"case.yaml:", "a ',' that opens the document"});
-  expectMessage(errorOf(std::string("a: 1\n\0,\x01", 9)), {"case.yaml:2:", "control character (code 0)"});
+  expectMessage(errorOf(std::string("a: 1\n\0,\x01", 9)),
+                {"case.yaml:2:", "control character (code 0)"});
   expectMessage(errorOf("%YAML 1.2\n---\nname: x\n"), {"case.yaml:1:", "directive"});
   expectMessage(errorOf("name: a\xff\xfe\n"), {"case.yaml:1:", "not UTF-8"});
   EXPECT_NO_THROW(parseScenario(replaced("name: t", "name: Zürich-Ost"), "x"));
@@ -326,8 +328,7 @@ TEST(ScenarioIo, LimitsAreRefusedBeforeAnythingIsAllocated) {
   sc.radars[1].max_range_m = 1e5;
   EXPECT_THROW(sc.validate(), InputError);
   sc = parseScenario(kGood, "x");
-  sc.targets.resize(static_cast<std::size_t>(Limits::kMaxRadarTargetPairs / 2) + 1,
-                    sc.targets[0]);
+  sc.targets.resize(static_cast<std::size_t>(Limits::kMaxRadarTargetPairs / 2) + 1, sc.targets[0]);
   EXPECT_THROW(sc.validate(), InputError);
   sc = parseScenario(kGood, "x");
   for (RadarSpec& r : sc.radars) r.reference = true;

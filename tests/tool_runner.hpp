@@ -29,8 +29,9 @@ struct ToolResult {
 /// (optional) sends stdout to that file instead, e.g. /dev/full. `on_started` is called with the
 /// child's pid once it runs (to send it a signal).
 template <typename OnStarted = void (*)(pid_t)>
-ToolResult runArgv(const std::vector<std::string>& argv, double limit_s = 60.0,
-                   const std::string& stdout_path = "", OnStarted on_started = [](pid_t) {}) {
+ToolResult runArgv(
+    const std::vector<std::string>& argv, double limit_s = 60.0,
+    const std::string& stdout_path = "", OnStarted on_started = [](pid_t) {}) {
   ToolResult r;
   int fds[2];
   if (pipe(fds) != 0) return r;

@@ -3,8 +3,8 @@
 // that is accepted again.
 #include <cstddef>
 #include <cstdint>
-#include <cstdlib>
 #include <cstdio>
+#include <cstdlib>
 #include <string>
 
 #include "radreg/engine/error.hpp"

@@ -2,6 +2,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -110,15 +111,16 @@ class Reader {
   // Aliases make the tree a graph: a node may hold itself, and a few lines of aliases may
   // expand a billion times. Depth and visits are bounded, so both are errors, not a hang.
   static constexpr int kMaxDepth = 32;
-  static constexpr std::size_t kMaxVisits = 10'000'000;
+  // Without aliases a document has fewer values than bytes; 1e6 covers any small file.
+  std::size_t max_visits_ = 1'000'000;
   void checkTree(const YAML::Node& node, const std::string& field, int depth = 0) const {
     if (depth > kMaxDepth)
       error(YAML::Node(), field,
             "is nested deeper than " + std::to_string(kMaxDepth) +
                 " levels (or an alias refers to itself)");
-    if (++visits_ > kMaxVisits)
+    if (++visits_ > max_visits_)
       error(YAML::Node(), field,
-            "the document holds more than " + std::to_string(kMaxVisits) +
+            "the document holds more than " + std::to_string(max_visits_) +
                 " values once its aliases are expanded");
     if (node.IsMap()) {
       std::unordered_set<std::string> keys;
@@ -186,6 +188,11 @@ class Reader {
   }
 
   const std::string& source() const { return source_; }
+
+ public:
+  void limitVisits(std::size_t text_bytes) {
+    max_visits_ = std::max<std::size_t>(1'000'000, text_bytes);
+  }
 
  private:
   std::string source_;
@@ -342,6 +349,7 @@ Scenario parseScenario(const std::string& text, const std::string& source) {
         InputError::Verbatim{});
   }
   if (!root.IsDefined() || root.IsNull()) rd.error(root, "(file)", "is empty");
+  rd.limitVisits(text.size());
   rd.checkTree(root, "");
   rd.checkKeys(root, "", {"name", "period_s", "duration_s", "seed", "radars", "targets"});
 

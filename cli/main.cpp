@@ -103,6 +103,12 @@ radreg::sim::Scenario loadWatched(const std::string& path) {
   return radreg::sim::loadScenario(path);
 }
 
+// The same error under the name of the option the user typed.
+radreg::InputError underOption(const radreg::InputError& e, const std::string& option) {
+  const std::string what = e.what(), prefix = e.field() + ": ";
+  return radreg::InputError(option, what.rfind(prefix, 0) == 0 ? what.substr(prefix.size()) : what);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -244,9 +250,7 @@ int main(int argc, char** argv) {
       try {
         mc.validate();
       } catch (const radreg::InputError& e) {
-        const std::string what = e.what(), prefix = e.field() + ": ";
-        throw radreg::InputError(optionName(e.field()),
-                                 what.rfind(prefix, 0) == 0 ? what.substr(prefix.size()) : what);
+        throw underOption(e, optionName(e.field()));
       }
       // Checked before the runs, not after them.
       std::optional<radreg::cli::OutputDir> out;
@@ -314,13 +318,11 @@ int main(int argc, char** argv) {
       try {
         go.validate();
       } catch (const radreg::InputError& e) {
-        const std::string what = e.what(), prefix = e.field() + ": ";
         static const std::map<std::string, std::string> kOption = {{"spacing_m", "--spacing-km"},
                                                                    {"coverage_m", "--coverage-km"},
                                                                    {"duration_s", "--duration"}};
         const auto it = kOption.find(e.field());
-        throw radreg::InputError(it != kOption.end() ? it->second : optionName(e.field()),
-                                 what.rfind(prefix, 0) == 0 ? what.substr(prefix.size()) : what);
+        throw underOption(e, it != kOption.end() ? it->second : optionName(e.field()));
       }
       if (std::filesystem::is_directory(gen_out))
         throw radreg::InputError("--out", "'" + gen_out + "' is a folder; give a file name");

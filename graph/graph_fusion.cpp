@@ -45,18 +45,12 @@ void TbbParallel::pipeline(std::size_t n, std::size_t in_flight, const ItemBody&
   };
   auto consume_item = [&](std::size_t i) { consume(i); };
   auto staged = [](auto f) {
-    return [f](auto&&... args) {
+    return [f](auto&&... args) -> decltype(auto) {
       tsanAcquire(&kTsanFork);
-      auto&& out = f(std::forward<decltype(args)>(args)...);
-      tsanRelease(&kTsanFork);
-      return out;
-    };
-  };
-  auto staged_void = [](auto f) {
-    return [f](auto&&... args) {
-      tsanAcquire(&kTsanFork);
-      f(std::forward<decltype(args)>(args)...);
-      tsanRelease(&kTsanFork);
+      struct Release {
+        ~Release() { tsanRelease(&kTsanFork); }
+      } release;
+      return f(std::forward<decltype(args)>(args)...);
     };
   };
   const auto items =
@@ -64,7 +58,7 @@ void TbbParallel::pipeline(std::size_t n, std::size_t in_flight, const ItemBody&
   const auto produced =
       tbb::make_filter<std::size_t, std::size_t>(filter_mode::parallel, staged(produce_item));
   const auto consumed =
-      tbb::make_filter<std::size_t, void>(filter_mode::serial_in_order, staged_void(consume_item));
+      tbb::make_filter<std::size_t, void>(filter_mode::serial_in_order, staged(consume_item));
   tsanRelease(&kTsanFork);  // after the filters hold their copies of the stages
   tbb::parallel_pipeline(in_flight, items & produced & consumed);
   tsanAcquire(&kTsanFork);

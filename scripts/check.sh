@@ -41,9 +41,10 @@ case $what in
     dir=$here/build-fuzz
     CC=clang CXX=clang++ configure "$dir" -DRADREG_FUZZ=ON -DRADREG_BUILD_CLI=OFF
     cmake --build "$dir" -j "$jobs" 2>&1 | grep -E " error|Error" || true
-    ctest --test-dir "$dir" -L fuzz --output-on-failure
-    # Inputs that timed out (exit 70, a skipped test) are listed, to be kept as regressions.
+    status=0
+    ctest --test-dir "$dir" -L fuzz --output-on-failure || status=$?
     find "$dir/tests/fuzz" -maxdepth 1 -name 'crash_*' -print | sed 's/^/check: found /'
+    exit $status
     ;;
   *)
     echo "usage: scripts/check.sh asan|tsan|fuzz" >&2

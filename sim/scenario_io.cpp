@@ -1,5 +1,6 @@
 #include "radreg/sim/scenario_io.hpp"
 
+#include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
@@ -199,83 +200,41 @@ class Reader {
   mutable std::size_t visits_ = 0;
 };
 
-// yaml-cpp 0.7 loops forever on a ',' at flow level 0 that opens a document (",", "---\n,"),
-// that follows a document whose root is a flow collection or a quoted scalar ("{},": a JSON
-// value with a trailing comma), or that opens a line after a block sequence ("- a\n,"); all
-// found by fuzz_scenario. None is valid YAML or JSON (or, for the last, anything a scenario
-// holds: a ',' first on a line), so each is refused before yaml-cpp sees it. Returns the 1-based
-// line of such a comma, or 0. Quotes count only where a scalar may start, so the apostrophe of a
-// plain "it's" opens none.
-int strayTopLevelComma(const std::string& text) {
-  int line = 1, depth = 0;
-  bool doc_start = true;   // no token of this document yet
-  bool flow_root = false;  // this document's root is a flow collection or a quoted scalar
-  char prev = '\n';        // the last character that is not a space or a tab
-  for (std::size_t i = 0; i < text.size(); ++i) {
-    const char c = text[i];
-    if (c == '\n') {
-      ++line;
-      prev = '\n';
-      continue;
-    }
-    if (c == ' ' || c == '\t' || c == '\r') continue;
-    const bool line_start = i == 0 || text[i - 1] == '\n';
-    if (line_start && depth == 0 &&
-        (text.compare(i, 3, "---") == 0 || text.compare(i, 3, "...") == 0)) {
-      doc_start = true;
-      flow_root = false;
-      i += 2;
-      prev = '\n';
-      continue;
-    }
-    const bool after_space =
-        i == 0 || text[i - 1] == ' ' || text[i - 1] == '\t' || text[i - 1] == '\n';
-    if (c == '#' && after_space) {
-      while (i + 1 < text.size() && text[i + 1] != '\n') ++i;
-      continue;
-    }
-    const bool first_on_line = line_start || prev == '\n';
-    if (depth == 0 && c == ',' && (doc_start || flow_root || first_on_line)) return line;
-    if (doc_start && (c == '&' || c == '!')) {
-      // A node property (anchor or tag) before the root: the root is still to come. Its name
-      // runs to a space or a flow indicator.
-      while (i + 1 < text.size() &&
-             std::string_view(" \t\r\n,[]{}").find(text[i + 1]) == std::string_view::npos)
-        ++i;
-      prev = ' ';
-      continue;
-    }
-    if (doc_start) {
-      doc_start = false;
-      flow_root = c == '[' || c == '{' || c == '"' || c == '\'';
-    }
-    const bool scalar_start = prev == '\n' || prev == ':' || prev == ',' || prev == '[' ||
-                              prev == '{' || prev == '-' || prev == '?';
-    if ((c == '"' || c == '\'') && scalar_start) {
-      std::size_t j = i + 1;
-      for (; j < text.size(); ++j) {
-        if (text[j] == '\n') ++line;
-        if (c == '"' && text[j] == '\\') {
-          ++j;
-          continue;
-        }
-        if (text[j] == c) {
-          if (c == '\'' && j + 1 < text.size() && text[j + 1] == '\'') {
-            ++j;
-            continue;
-          }
-          break;
-        }
-      }
-      i = j;
-      prev = c;
-      continue;
-    }
-    if (c == '[' || c == '{') ++depth;
-    if ((c == ']' || c == '}') && depth > 0) --depth;
-    prev = c;
+// Counts a stream's documents and notes where the second one starts; builds nothing.
+class DocumentCounter : public YAML::EventHandler {
+ public:
+  int documents = 0;
+  int second_line = 0;  // 1-based
+  void OnDocumentStart(const YAML::Mark& mark) override {
+    if (++documents == 2) second_line = mark.line + 1;
   }
-  return 0;
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnAlias(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                const std::string&) override {}
+  void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                       YAML::EmitterStyle::value) override {}
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                  YAML::EmitterStyle::value) override {}
+  void OnMapEnd() override {}
+};
+
+// The number of documents in `text`, counting no further than 2. yaml-cpp 0.7's LoadAll loops
+// forever (allocating a null document per turn) when a token it cannot place, such as a ','
+// at flow level 0, follows a document: the parser reports a new document on every call
+// without consuming anything (jbeder/yaml-cpp#1040, fixed upstream by #1319; every hang
+// fuzz_scenario found). Asking for at most two documents bounds that loop, and a stray
+// token then shows as the second document it is.
+int countDocuments(const std::string& text, int& second_line) {
+  std::istringstream in(text);
+  YAML::Parser parser(in);
+  DocumentCounter counter;
+  while (counter.documents < 2 && parser.HandleNextDocument(counter)) {
+  }
+  second_line = counter.second_line;
+  return counter.documents;
 }
 
 }  // namespace
@@ -326,22 +285,16 @@ Scenario parseScenario(const std::string& text, const std::string& source) {
                          InputError::Verbatim{});
     }
   }
-  if (const int line = strayTopLevelComma(text))
-    throw InputError(
-        "(file)",
-        source + ":" + std::to_string(line) +
-            ": not valid YAML/JSON: a ',' that opens the document or follows its closing "
-            "bracket or quote (a trailing comma?)",
-        InputError::Verbatim{});
   YAML::Node root;
   try {
-    // All documents: a second one (after `---`, or a second JSON value) would be dropped.
-    const std::vector<YAML::Node> docs = YAML::LoadAll(text);
-    if (docs.size() > 1)
-      rd.error(docs[1], "(file)",
-               "holds more than one document (a second YAML document or text after the JSON "
-               "value); a scenario is one document");
-    if (!docs.empty()) root = docs[0];
+    int second_line = 0;
+    if (countDocuments(text, second_line) > 1)
+      throw InputError("(file)",
+                       source + ":" + std::to_string(second_line) +
+                           ": holds more than one document (a second YAML document, text after "
+                           "the JSON value, or a stray ','); a scenario is one document",
+                       InputError::Verbatim{});
+    root = YAML::Load(text);
   } catch (const YAML::Exception& e) {
     throw InputError(
         "(file)",

@@ -291,11 +291,12 @@ TEST(ScenarioIo, AliasLoopsBombsAndTrailingCommasAreErrors) {
     bomb += "]\n";
   }
   expectMessage(errorOf(bomb), {"aliases are expanded"});
-  // yaml-cpp 0.7 never returns on these (found by fuzz_scenario).
+  // yaml-cpp 0.7's LoadAll never returns on these (found by fuzz_scenario): a ',' it cannot
+  // place shows as a second document.
   for (const char* hang :
        {"{},", "[] ,", "{}\n,", "\"s\",", "[[a]], b", ",", ",s\"", " ,", "# c\n,", "---\n,",
         "a: 1\n---\n{} ,", "&s\",", "!t ,", "&a !t [1] ,", "- a\n,", "  - {a: 1}\n , b: 2"})
-    expectMessage(errorOf(hang), {"case.yaml:", "a ',' that opens the document"});
+    expectMessage(errorOf(hang), {"case.yaml:", "more than one document"});
   expectMessage(errorOf(std::string("a: 1\n\0,\x01", 9)),
                 {"case.yaml:2:", "control character (code 0)"});
   expectMessage(errorOf("%YAML 1.2\n---\nname: x\n"), {"case.yaml:1:", "directive"});

@@ -21,13 +21,11 @@ foreach(name ${RADREG_FUZZ_TARGETS})
     add_test(NAME fuzz_${name}_30s
              COMMAND ${CMAKE_COMMAND} -E env ASAN_OPTIONS=detect_leaks=1
                      $<TARGET_FILE:fuzz_${name}> -max_total_time=30 -timeout=10 -rss_limit_mb=4096
-                     -fork=1 -ignore_timeouts=1
                      -dict=${CMAKE_CURRENT_SOURCE_DIR}/${name}.dict
                      -artifact_prefix=${CMAKE_CURRENT_BINARY_DIR}/crash_${name}_ ${work} ${corpus})
-    # Exit 70 is libFuzzer's timeout: so far always a yaml-cpp endless loop (the CLI bounds
-    # them with its parse watchdog). Shown as skipped with the input kept, not as a pass; a
-    # crash, leak or sanitizer report fails.
-    set_tests_properties(fuzz_${name}_30s PROPERTIES LABELS fuzz TIMEOUT 120 SKIP_RETURN_CODE 70)
+    # A crash, a leak, a sanitizer report or an input that takes over 10 s fails; the input is
+    # kept as crash_<name>_* (or timeout-*) to become a regression.
+    set_tests_properties(fuzz_${name}_30s PROPERTIES LABELS fuzz TIMEOUT 120)
     file(MAKE_DIRECTORY ${work})
   endif()
 endforeach()

@@ -17,7 +17,7 @@
 #include "radreg/engine/network_estimator.hpp"
 #include "radreg/graph/graph_fusion.hpp"
 #include "radreg/sim/simulator.hpp"
-#include "radreg/sim/tracker.hpp"
+#include "radreg/association/tracker.hpp"
 
 namespace {
 
@@ -96,9 +96,9 @@ int main(int argc, char** argv) {
     const auto scans = sim::simulateRadarScans(sc, *model, 5);
     // Local tracks first (not timed), as batches of one time.
     std::vector<std::vector<association::LocalTrackReport>> batches;
-    std::vector<sim::LocalTracker> trackers;
+    std::vector<association::LocalTracker> trackers;
     for (std::size_t r = 0; r < sc.radars.size(); ++r)
-      trackers.emplace_back(sc.sites()[r], sim::TrackerOptions{}, 1000 * (r + 1));
+      trackers.emplace_back(sc.sites()[r], association::TrackerOptions{}, 1000 * (r + 1));
     for (std::size_t k = 0; k < scans.size();) {
       const double t = scans[k].time_s;
       batches.emplace_back();

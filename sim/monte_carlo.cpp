@@ -78,11 +78,6 @@ double duplicates(const std::vector<association::FusedTrack>& picture) {
   return n;
 }
 
-Fusion resolve(Fusion f, const Scenario& sc) {
-  if (f != Fusion::kAuto) return f;
-  return sc.radars.size() == 2 && !sc.hasGauge() ? Fusion::kPairwise : Fusion::kGraph;
-}
-
 // The process noise the dynamics-aware estimators assume: one value for every target, or the
 // scenario's true motion (scaled).
 ProcessNoiseOptions assumedProcessNoise(const Scenario& sc, const MonteCarloOptions& o) {
@@ -92,50 +87,6 @@ ProcessNoiseOptions assumedProcessNoise(const Scenario& sc, const MonteCarloOpti
     return p;
   }
   return sc.matchedProcessNoise(o.process_noise_scale);
-}
-
-std::unique_ptr<RegistrationEstimator> makeEstimator(
-    const Scenario& sc, Fusion fusion, const MonteCarloOptions& o,
-    const std::shared_ptr<const BiasModel>& model) {
-  const PairwiseOptions& po = o.estimator;
-  if (o.estimator_kind == EstimatorKind::kDynamic) {
-    DynamicOptions d = o.dynamic;
-    d.process_noise = assumedProcessNoise(sc, o);
-    d.observability = po.observability;
-    d.priors = sc.priors();
-    return std::make_unique<DynamicEstimator>(sc.sites(), model, d);
-  }
-  if (o.estimator_kind == EstimatorKind::kAskf) {
-    AskfOptions a = o.askf;
-    a.process_noise = assumedProcessNoise(sc, o);
-    a.observability = po.observability;
-    a.priors = sc.priors();
-    return std::make_unique<AskfEstimator>(sc.sites(), model, a);
-  }
-  if (fusion == Fusion::kPairwise) {
-    if (sc.radars.size() != 2)
-      throw InputError("fusion", "pairwise registers exactly 2 radars, the scenario has " +
-                                     std::to_string(sc.radars.size()) +
-                                     "; use exact, graph or naive");
-    if (sc.hasGauge())
-      throw InputError("fusion",
-                       "pairwise does not use priors, reference radars or cooperative "
-                       "targets; use exact, graph or naive");
-    return std::make_unique<PairwiseEstimator>(sc.sites(), std::pair<RadarIndex, RadarIndex>{0, 1},
-                                               model, po);
-  }
-  std::shared_ptr<const ScanFusion> f;
-  if (fusion == Fusion::kExact) f = std::make_shared<const ExactFusion>();
-  if (fusion == Fusion::kGraph) f = std::make_shared<const graph::GraphFusion>();
-  if (fusion == Fusion::kNaive) f = std::make_shared<const NaivePairsFusion>();
-  NetworkOptions no;
-  no.jacobian = po.jacobian;
-  no.relinearize = po.relinearize;
-  no.max_iterations = po.max_iterations;
-  no.iteration_step = po.iteration_step;
-  no.observability = po.observability;
-  no.priors = sc.priors();
-  return std::make_unique<NetworkEstimator>(sc.sites(), model, f, no);
 }
 
 // The run's final NEES (over the free components: a reference radar's bias is fixed, not
@@ -172,9 +123,70 @@ void finishRun(const RegistrationEstimator& est, const std::vector<RadarSite>& s
   }
 }
 
+
+}  // namespace
+
 bool usesAssociation(const Scenario& sc, const MonteCarloOptions& o) {
   return o.association.mode != association::AssociationMode::kTruth || !sc.synchronous();
 }
+
+pipeline::Network scenarioNetwork(const Scenario& sc, const MonteCarloOptions& o) {
+  pipeline::Network n;
+  n.sites = sc.sites();
+  n.priors = sc.priors();
+  n.process_noise = assumedProcessNoise(sc, o);
+  for (const TargetSpec& t : sc.targets)
+    if (t.reference_sigma_m > 0.0) n.has_references = true;
+  return n;
+}
+
+pipeline::EstimatorChoice estimatorChoice(const MonteCarloOptions& o) {
+  pipeline::EstimatorChoice c;
+  c.kind = o.estimator_kind;
+  c.fusion = o.fusion;
+  c.pseudo = o.estimator;
+  c.dynamic = o.dynamic;
+  c.askf = o.askf;
+  return c;
+}
+
+pipeline::PipelineOptions pipelineOptions(const Scenario& sc, const MonteCarloOptions& o,
+                                          std::uint64_t seed) {
+  pipeline::PipelineOptions p;
+  p.estimator = estimatorChoice(o);
+  p.association = o.association;
+  if (p.association.score_from_s < 0.0) p.association.score_from_s = 0.5 * sc.duration_s;
+  p.direct_labels = !usesAssociation(sc, o);
+  p.tracker = o.tracker;
+  for (std::size_t r = 0; r < sc.radars.size(); ++r)  // local numbers that mean nothing
+    p.first_track_id.push_back(1 + runSeed(seed, 77 + r) % 100000 * 1000);
+  return p;
+}
+
+std::vector<pipeline::RadarScan> radarScansOf(const Scan& scan) {
+  std::vector<pipeline::RadarScan> out;
+  for (const Report& r : scan.reports) {
+    if (out.empty() || out.back().radar != r.radar) {
+      out.emplace_back();
+      out.back().time_s = scan.time_s;
+      out.back().radar = r.radar;
+    }
+    out.back().reports.push_back(r);
+    out.back().labels.push_back(r.target);
+  }
+  return out;
+}
+
+pipeline::RadarScan radarScanOf(const RadarScan& s) {
+  pipeline::RadarScan out;
+  out.time_s = s.time_s;
+  out.radar = s.radar;
+  out.reports = s.reports;
+  out.labels = s.truth;
+  return out;
+}
+
+namespace {
 
 // The full chain a real network runs: each radar's own tracker, the track-to-track front end,
 // and the estimator fed with the front end's time-aligned target-scans; the front end sees the
@@ -187,16 +199,10 @@ RunResult runAssociated(const Scenario& scenario, const MonteCarloOptions& optio
   const auto sites = scenario.sites();
   const int m = static_cast<int>(sites.size());
   const int dim = kBiasDim * m;
-  const Fusion fusion = resolve(options.fusion, scenario);
-  std::unique_ptr<RegistrationEstimator> est = makeEstimator(scenario, fusion, options, model);
-  association::AssociationOptions ao = options.association;
   const double half = 0.5 * scenario.duration_s;
-  if (ao.score_from_s < 0.0) ao.score_from_s = half;
-  association::AssociationFrontEnd fe(sites, model, ao);
-  std::vector<LocalTracker> trackers;
-  for (int r = 0; r < m; ++r)  // local numbers: a per-radar offset that means nothing
-    trackers.emplace_back(sites[static_cast<std::size_t>(r)], options.tracker,
-                          1 + runSeed(seed, 77 + static_cast<std::uint64_t>(r)) % 100000 * 1000);
+  pipeline::Pipeline pl(scenarioNetwork(scenario, options), model,
+                        pipelineOptions(scenario, options, seed));
+  const association::AssociationFrontEnd& fe = *pl.frontEnd();
   RunResult out;
   if (options.time_series) out.series = MatX::Constant(scenario.numScans(), dim, kNaN);
   out.raw_sq = VecX::Zero(m);
@@ -208,7 +214,7 @@ RunResult runAssociated(const Scenario& scenario, const MonteCarloOptions& optio
     while (next_picture < scenario.numScans() && scenario.scanTime(next_picture) <= t) {
       const double tp = scenario.scanTime(next_picture);
       if (options.time_series) {
-        const BiasEstimate e = est->estimate();
+        const BiasEstimate e = pl.estimate();
         for (int i = 0; i < dim; ++i)
           if (e.observable[i])
             out.series(next_picture, i) = (e.mean[i] - truth[i]) / noise_sigma[i];
@@ -244,21 +250,12 @@ RunResult runAssociated(const Scenario& scenario, const MonteCarloOptions& optio
       ++next_picture;
     }
   };
-  std::vector<association::LocalTrackReport> batch;
-  std::vector<std::uint64_t> labels;
-  std::vector<std::size_t> idx;
   for (std::size_t k = 0; k < scans.size();) {
     const double t = scans[k].time_s;
     pictures_until(t - 1e-9);
-    batch.clear();
-    labels.clear();
     for (; k < scans.size() && scans[k].time_s == t; ++k) {
       const RadarScan& s = scans[k];
-      const auto tr = trackers[static_cast<std::size_t>(s.radar)].scan(t, s.reports, &idx);
-      for (std::size_t i = 0; i < tr.size(); ++i) {
-        batch.push_back(tr[i]);
-        labels.push_back(s.truth[idx[i]]);
-      }
+      pl.addRadarScan(radarScanOf(s));
       for (std::size_t i = 0; i < s.reports.size(); ++i) {
         if (s.truth[i] == association::kNoTruth) continue;
         const Vec3& site = sites[static_cast<std::size_t>(s.radar)].position;
@@ -267,18 +264,11 @@ RunResult runAssociated(const Scenario& scenario, const MonteCarloOptions& optio
         ++out.reports[s.radar];
       }
     }
-    const Scan aligned = fe.process(batch, labels, est->information());
-    if (fe.restartPending()) {
-      // The loop diverged: the estimator restarts with no data, as the front end did.
-      est = makeEstimator(scenario, fusion, options, model);
-      fe.restarted();
-    } else if (!aligned.reports.empty()) {
-      est->addScan(aligned);
-    }
+    pl.flush();
   }
   pictures_until(scenario.duration_s + 1.0);
-  fe.finish();
-  finishRun(*est, sites, truth, out);
+  pl.finish();
+  finishRun(pl.estimator(), sites, truth, out);
   out.fe_counts = fe.counts();
   out.divergences = fe.divergences();
   out.pairs = fe.pairScores();
@@ -330,10 +320,9 @@ RunResult runOnce(const Scenario& scenario, const MonteCarloOptions& options,
   const SimulatedRun data = simulateRun(scenario, *model, rng);
   const auto sites = scenario.sites();
   const int m = static_cast<int>(sites.size());
-  const Fusion fusion = resolve(options.fusion, scenario);
-  const std::unique_ptr<RegistrationEstimator> est_ptr =
-      makeEstimator(scenario, fusion, options, model);
-  RegistrationEstimator& est = *est_ptr;
+  pipeline::Pipeline pl(scenarioNetwork(scenario, options), model,
+                        pipelineOptions(scenario, options, seed));
+  const RegistrationEstimator& est = pl.estimator();  // the direct path never restarts it
   RunResult out;
   const int dim = kBiasDim * m;
   if (options.time_series)
@@ -347,7 +336,9 @@ RunResult runOnce(const Scenario& scenario, const MonteCarloOptions& options,
     monitor = std::make_unique<graph::EdgeMonitor>(sites, model, co);
   }
   for (std::size_t k = 0; k < data.scans.size(); ++k) {
-    est.addScan(data.scans[k]);
+    for (const pipeline::RadarScan& rs : radarScansOf(data.scans[k])) pl.addRadarScan(rs);
+    pl.addReferences(data.scans[k].time_s, data.scans[k].references);
+    pl.flush();
     if (monitor) monitor->addScan(data.scans[k], net->linearizationPoint());
     if (!options.time_series) continue;
     const BiasEstimate e = est.estimate();
@@ -440,47 +431,6 @@ void MonteCarloOptions::validate() const {
                      "estimator would ignore it");
 }
 
-const char* toString(Fusion f) {
-  switch (f) {
-    case Fusion::kAuto:
-      return "auto";
-    case Fusion::kPairwise:
-      return "pairwise";
-    case Fusion::kExact:
-      return "exact";
-    case Fusion::kGraph:
-      return "graph";
-    case Fusion::kNaive:
-      return "naive";
-  }
-  return "unknown";
-}
-
-Fusion parseFusion(const std::string& name) {
-  for (Fusion f :
-       {Fusion::kAuto, Fusion::kPairwise, Fusion::kExact, Fusion::kGraph, Fusion::kNaive})
-    if (name == toString(f)) return f;
-  throw InputError("--fusion", "must be auto, pairwise, exact, graph or naive, got '" + name + "'");
-}
-
-const char* toString(EstimatorKind k) {
-  switch (k) {
-    case EstimatorKind::kPseudo:
-      return "pseudo";
-    case EstimatorKind::kDynamic:
-      return "dynamic";
-    case EstimatorKind::kAskf:
-      return "askf";
-  }
-  return "?";
-}
-
-EstimatorKind parseEstimatorKind(const std::string& name) {
-  if (name == "pseudo") return EstimatorKind::kPseudo;
-  if (name == "dynamic") return EstimatorKind::kDynamic;
-  if (name == "askf") return EstimatorKind::kAskf;
-  throw InputError("estimator", "must be pseudo, dynamic or askf, got '" + name + "'");
-}
 
 const char* toString(MonteCarloStatus s) {
   switch (s) {
@@ -530,8 +480,9 @@ MonteCarloSummary runMonteCarlo(const Scenario& scenario, const MonteCarloOption
                          "scenario (--association truth): the association front end's "
                          "time-aligned track reports are correlated in time, which the motion "
                          "model does not represent");
-  (void)makeEstimator(scenario, resolve(options.fusion, scenario), options,
-                      std::make_shared<const AdditivePolarBias>());
+  (void)pipeline::makeEstimator(scenarioNetwork(scenario, options),
+                                std::make_shared<const AdditivePolarBias>(),
+                                estimatorChoice(options));
   auto model = std::make_shared<const AdditivePolarBias>();
   const auto sites = scenario.sites();
   const int m = static_cast<int>(sites.size());
@@ -688,7 +639,7 @@ MonteCarloSummary runMonteCarlo(const Scenario& scenario, const MonteCarloOption
   }
   std::sort(conditions.begin(), conditions.end());
   sum.condition_median = conditions[conditions.size() / 2];
-  sum.fusion = resolve(options.fusion, scenario);
+  sum.fusion = pipeline::resolveFusion(options.fusion, scenarioNetwork(scenario, options));
   sum.nees_dof = 0;
   for (const RadarSpec& r : scenario.radars) sum.nees_dof += r.reference ? 0 : kBiasDim;
   if (sum.nees_runs > 0) {

@@ -16,8 +16,9 @@
 #include "radreg/engine/pairwise_estimator.hpp"
 #include "radreg/engine/statistics.hpp"
 #include "radreg/graph/consistency.hpp"
+#include "radreg/pipeline/pipeline.hpp"
 #include "radreg/sim/scenario.hpp"
-#include "radreg/sim/tracker.hpp"
+#include "radreg/sim/simulator.hpp"
 
 namespace radreg::sim {
 
@@ -33,28 +34,12 @@ Bounds computeBounds(const Scenario& scenario, const BiasModel& model);
 Bounds computeBounds(const Scenario& scenario, const std::vector<TruthTrack>& tracks,
                      const BiasModel& model);
 
-/// How the estimator turns shared observations into information.
-enum class Fusion {
-  kAuto,      ///< kPairwise for two radars without priors, references or cooperative targets; else
-              ///< kGraph.
-  kPairwise,  ///< The two-radar pseudo-measurement estimator (PairwiseEstimator).
-  kExact,     ///< Network estimator, exact Schur complement per target-scan (reference).
-  kGraph,     ///< Network estimator, graph-scheduled pair and clique units (production).
-  kNaive,     ///< Network estimator, all pairs as independent (over-confident baseline).
-};
-const char* toString(Fusion f);
-/// Parses "pairwise", "exact", "graph", "naive" or "auto"; throws InputError otherwise.
-Fusion parseFusion(const std::string& name);
-
-/// Which estimator turns the reports into biases.
-enum class EstimatorKind {
-  kPseudo,   ///< The seed's pseudo-measurements, pairwise or network (`fusion`).
-  kDynamic,  ///< Per-target information filters with the motion model (DynamicEstimator).
-  kAskf,     ///< The augmented-state Kalman filter over all targets (AskfEstimator).
-};
-const char* toString(EstimatorKind k);
-/// Parses "pseudo", "dynamic" or "askf"; throws InputError otherwise.
-EstimatorKind parseEstimatorKind(const std::string& name);
+// The estimator choices are the pipeline's (one definition), named here as well.
+using pipeline::EstimatorKind;
+using pipeline::Fusion;
+using pipeline::parseEstimatorKind;
+using pipeline::parseFusion;
+using pipeline::toString;
 
 /// The largest `process_noise_scale`: a thousand times the scenario's true motion.
 inline constexpr double kMaxProcessNoiseScale = 1000.0;
@@ -92,7 +77,7 @@ struct MonteCarloOptions {
     o.score_from_s = -1.0;
     return o;
   }();
-  TrackerOptions tracker;
+  association::TrackerOptions tracker;
   /// The fused-picture scores: GOSPA cut-off c (m), with alpha = 2 and p = 2. Default 1000 m.
   double gospa_cutoff_m = 1000.0;
   /// Throws InputError naming the bad option.
@@ -215,6 +200,21 @@ struct MonteCarloSummary {
 };
 
 /// Called after each finished run with the number finished so far; from worker threads.
+/// The pipeline a run of `scenario` feeds (the one data path from reports to estimates): its
+/// network (sites, priors, the process noise the options assume, cooperative targets), its
+/// estimator, and its options for the run seeded `seed` (the direct path when the scenario is
+/// synchronous and the association is the truth labels).
+pipeline::Network scenarioNetwork(const Scenario& scenario, const MonteCarloOptions& options);
+pipeline::EstimatorChoice estimatorChoice(const MonteCarloOptions& options);
+pipeline::PipelineOptions pipelineOptions(const Scenario& scenario,
+                                          const MonteCarloOptions& options, std::uint64_t seed);
+/// True when the run goes through the local trackers and the front end (not the direct path).
+bool usesAssociation(const Scenario& scenario, const MonteCarloOptions& options);
+/// The pipeline's input from the simulator's data: one per radar of a synchronous scan
+/// (labels the reports' targets), or one radar's own scan (labels its truth).
+std::vector<pipeline::RadarScan> radarScansOf(const Scan& scan);
+pipeline::RadarScan radarScanOf(const RadarScan& scan);
+
 using ProgressFn = std::function<void(int done, int total)>;
 
 /// Runs `options.runs` independent simulations and estimations. Run k uses its own random

@@ -11,7 +11,7 @@
 #include "radreg/sim/monte_carlo.hpp"
 #include "radreg/sim/scenario_io.hpp"
 #include "radreg/sim/simulator.hpp"
-#include "radreg/sim/tracker.hpp"
+#include "radreg/association/tracker.hpp"
 #include "test_util.hpp"
 
 namespace radreg::association {
@@ -29,13 +29,13 @@ struct Pipeline {
   sim::Scenario sc;
   AssociationFrontEnd fe;
   NetworkEstimator est;
-  std::vector<sim::LocalTracker> trackers;
+  std::vector<association::LocalTracker> trackers;
   Pipeline(const sim::Scenario& s, AssociationOptions o)
       : sc(s),
         fe(s.sites(), kModel, o),
         est(s.sites(), kModel, std::make_shared<const graph::GraphFusion>()) {
     for (std::size_t r = 0; r < s.radars.size(); ++r)
-      trackers.emplace_back(s.sites()[r], sim::TrackerOptions{}, 1000 * (r + 7));
+      trackers.emplace_back(s.sites()[r], association::TrackerOptions{}, 1000 * (r + 7));
   }
   void run(std::uint64_t seed, const std::function<void(double)>& before_batch = {}) {
     const auto scans = sim::simulateRadarScans(sc, *kModel, seed);

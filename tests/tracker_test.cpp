@@ -1,4 +1,4 @@
-#include "radreg/sim/tracker.hpp"
+#include "radreg/association/tracker.hpp"
 
 #include <gtest/gtest.h>
 
@@ -7,7 +7,7 @@
 #include "radreg/engine/error.hpp"
 #include "radreg/engine/geometry.hpp"
 
-namespace radreg::sim {
+namespace radreg::association {
 namespace {
 
 RadarSite site() { return {"R1", Vec3::Zero(), Vec3(50.0, 0.1 * kPi / 180, 0.1 * kPi / 180)}; }
@@ -83,4 +83,4 @@ TEST(LocalTracker, ClutterRarelyMakesConfirmedTracks) {
 }
 
 }  // namespace
-}  // namespace radreg::sim
+}  // namespace radreg::association

@@ -11,7 +11,7 @@
 #include "radreg/association/front_end.hpp"
 #include "radreg/engine/network.hpp"
 
-namespace radreg::sim {
+namespace radreg::association {
 
 struct TrackerOptions {
   double process_noise = 1.0;  ///< White acceleration, m/s^2. Default 1.
@@ -40,7 +40,7 @@ class LocalTracker {
   /// One scan of this radar's reports at `time_s`. Returns the confirmed tracks updated by a
   /// report, with that report; `report_index[i]` is the index in `reports` that updated
   /// output i (for scoring against the simulator's truth).
-  std::vector<association::LocalTrackReport> scan(double time_s, const std::vector<Report>& reports,
+  std::vector<LocalTrackReport> scan(double time_s, const std::vector<Report>& reports,
                                                   std::vector<std::size_t>* report_index = nullptr);
   const std::vector<LocalTrack>& tracks() const { return tracks_; }
   /// Exchanges the numbers of two tracks (a tracker fault, for robustness tests).
@@ -53,4 +53,4 @@ class LocalTracker {
   std::vector<LocalTrack> tracks_;
 };
 
-}  // namespace radreg::sim
+}  // namespace radreg::association

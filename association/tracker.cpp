@@ -1,4 +1,4 @@
-#include "radreg/sim/tracker.hpp"
+#include "radreg/association/tracker.hpp"
 
 #include <Eigen/Cholesky>
 #include <Eigen/LU>
@@ -10,7 +10,7 @@
 #include "radreg/engine/error.hpp"
 #include "radreg/engine/geometry.hpp"
 
-namespace radreg::sim {
+namespace radreg::association {
 
 void TrackerOptions::validate() const {
   if (!(std::isfinite(process_noise) && process_noise >= 0.0))
@@ -41,7 +41,7 @@ void LocalTracker::swapIds(std::uint64_t a, std::uint64_t b) {
   }
 }
 
-std::vector<association::LocalTrackReport> LocalTracker::scan(
+std::vector<LocalTrackReport> LocalTracker::scan(
     double time_s, const std::vector<Report>& reports, std::vector<std::size_t>* report_index) {
   // Predictor: constant velocity with white acceleration q.
   const double q = options_.process_noise;
@@ -74,21 +74,21 @@ std::vector<association::LocalTrackReport> LocalTracker::scan(
   }
   for (const Mat3& r : R) rz = std::max(rz, r.trace());
   const double radius = std::sqrt(options_.gate) * (std::sqrt(rmax) + std::sqrt(rz));
-  std::vector<association::GatedPair> gated;
-  for (const auto& [i, j] : association::nearbyPairs(predicted, z, radius)) {
+  std::vector<GatedPair> gated;
+  for (const auto& [i, j] : nearbyPairs(predicted, z, radius)) {
     const Vec3 d = z[static_cast<std::size_t>(j)] - predicted[static_cast<std::size_t>(i)];
     const Mat3 S = tracks_[static_cast<std::size_t>(i)].P.topLeftCorner<3, 3>() +
                    R[static_cast<std::size_t>(j)];
     const double d2 = d.dot(S.ldlt().solve(d));
     if (d2 <= options_.gate) gated.push_back({i, j, d2});
   }
-  const association::Assignment sol = association::solveSparseAssignment(
+  const Assignment sol = solveSparseAssignment(
       static_cast<int>(tracks_.size()), static_cast<int>(z.size()), gated, 0.5 * options_.gate);
   const std::vector<int>& track_to_report = sol.row_to_col;
   std::vector<char> report_used(z.size(), 0);
   for (std::size_t j = 0; j < z.size(); ++j) report_used[j] = sol.col_to_row[j] >= 0;
   // Updater, initiator, deleter.
-  std::vector<association::LocalTrackReport> out;
+  std::vector<LocalTrackReport> out;
   if (report_index) report_index->clear();
   std::vector<LocalTrack> kept;
   for (std::size_t i = 0; i < tracks_.size(); ++i) {
@@ -137,4 +137,4 @@ std::vector<association::LocalTrackReport> LocalTracker::scan(
   return out;
 }
 
-}  // namespace radreg::sim
+}  // namespace radreg::association

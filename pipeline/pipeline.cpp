@@ -1,0 +1,276 @@
+#include "radreg/pipeline/pipeline.hpp"
+
+#include <cmath>
+#include <limits>
+#include <set>
+#include <sstream>
+#include <utility>
+
+#include "radreg/engine/compensation.hpp"
+#include "radreg/engine/error.hpp"
+#include "radreg/graph/graph_fusion.hpp"
+
+namespace radreg::pipeline {
+
+const char* toString(Fusion f) {
+  switch (f) {
+    case Fusion::kAuto:
+      return "auto";
+    case Fusion::kPairwise:
+      return "pairwise";
+    case Fusion::kExact:
+      return "exact";
+    case Fusion::kGraph:
+      return "graph";
+    case Fusion::kNaive:
+      return "naive";
+  }
+  return "?";
+}
+
+Fusion parseFusion(const std::string& name) {
+  for (Fusion f :
+       {Fusion::kAuto, Fusion::kPairwise, Fusion::kExact, Fusion::kGraph, Fusion::kNaive})
+    if (name == toString(f)) return f;
+  throw InputError("fusion", "must be auto, pairwise, exact, graph or naive, got '" + name + "'");
+}
+
+const char* toString(EstimatorKind k) {
+  switch (k) {
+    case EstimatorKind::kPseudo:
+      return "pseudo";
+    case EstimatorKind::kDynamic:
+      return "dynamic";
+    case EstimatorKind::kAskf:
+      return "askf";
+  }
+  return "?";
+}
+
+EstimatorKind parseEstimatorKind(const std::string& name) {
+  if (name == "pseudo") return EstimatorKind::kPseudo;
+  if (name == "dynamic") return EstimatorKind::kDynamic;
+  if (name == "askf") return EstimatorKind::kAskf;
+  throw InputError("estimator", "must be pseudo, dynamic or askf, got '" + name + "'");
+}
+
+bool Network::hasGauge() const {
+  if (has_references) return true;
+  for (const RadarPrior& p : priors)
+    if (p.reference || p.sigma) return true;
+  return false;
+}
+
+void Network::validate() const {
+  if (sites.empty()) throw InputError("radars", "the network has no radars");
+  std::set<std::string> ids;
+  for (std::size_t r = 0; r < sites.size(); ++r) {
+    const RadarSite& s = sites[r];
+    const std::string f = "radars[" + std::to_string(r) + "]";
+    if (!ids.insert(s.id).second) throw InputError(f + ".id", "duplicate id '" + s.id + "'");
+    if (!s.position.allFinite()) throw InputError(f + ".position_m", "must be finite");
+    if (!(s.sigma.array() > 0.0).all() || !s.sigma.allFinite())
+      throw InputError(f + ".sigma", "every sigma must be finite and > 0");
+  }
+  validatePriors(priors, sites.size());
+  process_noise.validate();
+}
+
+void EstimatorChoice::validate() const { pseudo.validate(); }
+
+void PipelineOptions::validate() const {
+  estimator.validate();
+  association.validate();
+  tracker.validate();
+  if (direct_labels && association.mode != association::AssociationMode::kTruth)
+    throw InputError("direct_labels",
+                     std::string("needs the labels as the association (truth), got ") +
+                         association::toString(association.mode));
+}
+
+Fusion resolveFusion(Fusion fusion, const Network& network) {
+  if (fusion != Fusion::kAuto) return fusion;
+  return network.sites.size() == 2 && !network.hasGauge() ? Fusion::kPairwise : Fusion::kGraph;
+}
+
+std::unique_ptr<RegistrationEstimator> makeEstimator(const Network& network,
+                                                     const std::shared_ptr<const BiasModel>& model,
+                                                     const EstimatorChoice& choice) {
+  const PairwiseOptions& po = choice.pseudo;
+  if (choice.kind == EstimatorKind::kDynamic) {
+    DynamicOptions d = choice.dynamic;
+    d.process_noise = network.process_noise;
+    d.observability = po.observability;
+    d.priors = network.priors;
+    return std::make_unique<DynamicEstimator>(network.sites, model, d);
+  }
+  if (choice.kind == EstimatorKind::kAskf) {
+    AskfOptions a = choice.askf;
+    a.process_noise = network.process_noise;
+    a.observability = po.observability;
+    a.priors = network.priors;
+    return std::make_unique<AskfEstimator>(network.sites, model, a);
+  }
+  const Fusion fusion = resolveFusion(choice.fusion, network);
+  if (fusion == Fusion::kPairwise) {
+    if (network.sites.size() != 2)
+      throw InputError("fusion", "pairwise registers exactly 2 radars, the network has " +
+                                     std::to_string(network.sites.size()) +
+                                     "; use exact, graph or naive");
+    if (network.hasGauge())
+      throw InputError("fusion",
+                       "pairwise does not use priors, reference radars or cooperative "
+                       "targets; use exact, graph or naive");
+    return std::make_unique<PairwiseEstimator>(
+        network.sites, std::pair<RadarIndex, RadarIndex>{0, 1}, model, po);
+  }
+  std::shared_ptr<const ScanFusion> f;
+  if (fusion == Fusion::kExact) f = std::make_shared<const ExactFusion>();
+  if (fusion == Fusion::kGraph) f = std::make_shared<const graph::GraphFusion>();
+  if (fusion == Fusion::kNaive) f = std::make_shared<const NaivePairsFusion>();
+  NetworkOptions no;
+  no.jacobian = po.jacobian;
+  no.relinearize = po.relinearize;
+  no.max_iterations = po.max_iterations;
+  no.iteration_step = po.iteration_step;
+  no.observability = po.observability;
+  no.priors = network.priors;
+  return std::make_unique<NetworkEstimator>(network.sites, model, f, no);
+}
+
+Pipeline::Pipeline(Network network, std::shared_ptr<const BiasModel> model,
+                   PipelineOptions options)
+    : network_(std::move(network)),
+      model_(std::move(model)),
+      options_(std::move(options)),
+      pending_time_(-std::numeric_limits<double>::infinity()),
+      last_time_(-std::numeric_limits<double>::infinity()) {
+  if (!model_) throw InputError("model", "a bias model is required");
+  network_.validate();
+  options_.validate();
+  const std::size_t m = network_.sites.size();
+  if (!options_.first_track_id.empty() && options_.first_track_id.size() != m)
+    throw InputError("first_track_id", "must have one entry per radar (" + std::to_string(m) +
+                                           "), got " +
+                                           std::to_string(options_.first_track_id.size()));
+  fusion_ = options_.estimator.kind == EstimatorKind::kPseudo
+                ? resolveFusion(options_.estimator.fusion, network_)
+                : Fusion::kAuto;
+  estimator_ = makeEstimator(network_, model_, options_.estimator);
+  if (!options_.direct_labels) {
+    front_end_ = std::make_unique<association::AssociationFrontEnd>(network_.sites, model_,
+                                                                   options_.association);
+    for (std::size_t r = 0; r < m; ++r)
+      trackers_.emplace_back(network_.sites[r], options_.tracker,
+                             options_.first_track_id.empty() ? 1000 * (r + 1)
+                                                             : options_.first_track_id[r]);
+  }
+}
+
+void Pipeline::addRadarScan(const RadarScan& scan) {
+  counts_.received += static_cast<std::int64_t>(scan.reports.size());
+  if (!scan.labels.empty() && scan.labels.size() != scan.reports.size())
+    throw InputError("labels", "a scan of radar " + std::to_string(scan.radar) + " has " +
+                                   std::to_string(scan.reports.size()) + " reports and " +
+                                   std::to_string(scan.labels.size()) + " labels");
+  if (scan.radar < 0 || static_cast<std::size_t>(scan.radar) >= network_.sites.size())
+    throw InputError("radar", "radar index " + std::to_string(scan.radar) +
+                                  " is outside the network (" +
+                                  std::to_string(network_.sites.size()) + " radars)");
+  if (!std::isfinite(scan.time_s)) {
+    std::ostringstream os;
+    os << "must be finite, got " << scan.time_s;
+    throw InputError("time_s", os.str());
+  }
+  if (scan.time_s <= last_time_ || scan.time_s < pending_time_) {
+    counts_.rejected_out_of_order += static_cast<std::int64_t>(scan.reports.size());
+    return;
+  }
+  if (scan.time_s > pending_time_) flush();
+  pending_time_ = scan.time_s;
+  pending_batch_ = true;
+  pending_.push_back(scan);
+}
+
+void Pipeline::addReferences(double time_s, std::vector<ReferenceReport> references) {
+  if (!std::isfinite(time_s)) {
+    std::ostringstream os;
+    os << "must be finite, got " << time_s;
+    throw InputError("time_s", os.str());
+  }
+  if (time_s <= last_time_ || time_s < pending_time_) {
+    counts_.rejected_out_of_order_references += static_cast<std::int64_t>(references.size());
+    return;
+  }
+  if (time_s > pending_time_) flush();
+  pending_time_ = time_s;
+  pending_batch_ = true;  // a scan at this time, even without reports, reaches the estimator
+  for (ReferenceReport& r : references) pending_references_.push_back(std::move(r));
+}
+
+void Pipeline::flush() {
+  if (!pending_batch_) return;
+  process();
+  pending_.clear();
+  pending_references_.clear();
+  pending_batch_ = false;
+  last_time_ = pending_time_;
+}
+
+void Pipeline::finish() {
+  flush();
+  if (front_end_) front_end_->finish();
+}
+
+void Pipeline::process() {
+  const double t = pending_time_;
+  if (options_.direct_labels) {
+    // The reports of this time in arrival order, labelled: one Scan, grouped by the estimator.
+    Scan scan;
+    scan.time_s = t;
+    for (const RadarScan& s : pending_) {
+      for (std::size_t i = 0; i < s.reports.size(); ++i) {
+        Report r = s.reports[i];
+        r.radar = s.radar;
+        if (!s.labels.empty()) r.target = s.labels[i];
+        scan.reports.push_back(r);
+      }
+      counts_.direct += static_cast<std::int64_t>(s.reports.size());
+    }
+    scan.references = pending_references_;
+    estimator_->addScan(scan);
+    return;
+  }
+  batch_.clear();
+  batch_labels_.clear();
+  bool any_labels = false;
+  for (const RadarScan& s : pending_) {
+    any_labels = any_labels || !s.labels.empty();
+    const auto tracks = trackers_[static_cast<std::size_t>(s.radar)].scan(t, s.reports, &index_);
+    for (std::size_t i = 0; i < tracks.size(); ++i) {
+      batch_.push_back(tracks[i]);
+      batch_labels_.push_back(s.labels.empty() ? association::kNoTruth : s.labels[index_[i]]);
+    }
+    counts_.tracked += static_cast<std::int64_t>(tracks.size());
+    counts_.untracked += static_cast<std::int64_t>(s.reports.size() - tracks.size());
+  }
+  // Labels are the association in truth mode and scores otherwise; none given, none passed.
+  const Scan aligned =
+      front_end_->process(batch_, any_labels ? std::span<const std::uint64_t>(batch_labels_)
+                                             : std::span<const std::uint64_t>(),
+                          estimator_->information());
+  if (front_end_->restartPending()) {
+    // The joint loop diverged: the estimator restarts with no data, as the front end did.
+    estimator_ = makeEstimator(network_, model_, options_.estimator);
+    front_end_->restarted();
+    ++counts_.restarts;
+  } else if (!aligned.reports.empty()) {
+    estimator_->addScan(aligned);
+  }
+}
+
+Vec3 Pipeline::compensate(const Report& report, const BiasEstimate& estimate) const {
+  return compensateReport(*model_, estimate, report);
+}
+
+}  // namespace radreg::pipeline

@@ -1,0 +1,195 @@
+// The public pipeline: each radar's time-stamped reports in, the network's bias estimate and
+// compensated reports out. The CLI (`radreg run`, `radreg register`), the Monte Carlo runner
+// and an embedder all go through it: one data path from reports to estimates.
+//
+// Two paths, chosen by the options:
+// - direct: the reports carry target labels and every radar scans at the same times, so the
+//   reports of one time with one label are one target-scan, given to the estimator as they are;
+// - tracked: every radar's own tracker (association::LocalTracker) turns its reports into local
+//   tracks, and the track-to-track front end (association::AssociationFrontEnd) decides which
+//   are the same aircraft (from the labels in its truth mode), feeding the estimator with
+//   time-aligned target-scans and reading its information back (joint association and
+//   registration, docs/model.md sec. 11).
+//
+// Threading: a Pipeline is not safe for concurrent calls; const calls may run concurrently with
+// each other. Different Pipelines share nothing. The estimator may use oneTBB inside a call.
+// Cost: addRadarScan() only buffers; the work is done when a later time arrives or at flush():
+// the trackers and front end are O(reports log tracks) per batch, the estimator's update is
+// linear in the target-scans. estimate() solves the 3M x 3M information of M radars
+// (O(M^3) dense; call it when needed, not per report).
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "radreg/association/front_end.hpp"
+#include "radreg/association/tracker.hpp"
+#include "radreg/engine/askf_estimator.hpp"
+#include "radreg/engine/bias_model.hpp"
+#include "radreg/engine/dynamic_estimator.hpp"
+#include "radreg/engine/estimator.hpp"
+#include "radreg/engine/network_estimator.hpp"
+#include "radreg/engine/pairwise_estimator.hpp"
+
+namespace radreg::pipeline {
+
+/// How the estimator turns shared observations into information.
+enum class Fusion {
+  kAuto,      ///< kPairwise for two radars without priors, references or cooperative targets; else
+              ///< kGraph.
+  kPairwise,  ///< The two-radar pseudo-measurement estimator (PairwiseEstimator).
+  kExact,     ///< Network estimator, exact Schur complement per target-scan (reference).
+  kGraph,     ///< Network estimator, graph-scheduled pair and clique units (production).
+  kNaive,     ///< Network estimator, all pairs as independent (over-confident baseline).
+};
+const char* toString(Fusion f);
+/// Parses "pairwise", "exact", "graph", "naive" or "auto"; throws InputError otherwise.
+Fusion parseFusion(const std::string& name);
+
+/// Which estimator turns the reports into biases.
+enum class EstimatorKind {
+  kPseudo,   ///< The seed's pseudo-measurements, pairwise or network (`fusion`).
+  kDynamic,  ///< Per-target information filters with the motion model (DynamicEstimator).
+  kAskf,     ///< The augmented-state Kalman filter over all targets (AskfEstimator).
+};
+const char* toString(EstimatorKind k);
+/// Parses "pseudo", "dynamic" or "askf"; throws InputError otherwise.
+EstimatorKind parseEstimatorKind(const std::string& name);
+
+/// The radars being registered and what is known about them beforehand.
+struct Network {
+  std::vector<RadarSite> sites;
+  std::vector<RadarPrior> priors;  ///< Empty, or one per radar.
+  /// The process noise the dynamics-aware estimators assume. Default: 1 m/s^2 for every target
+  /// (a scenario gives each target its own true motion instead).
+  ProcessNoiseOptions process_noise = [] {
+    ProcessNoiseOptions p;
+    p.default_mps2 = 1.0;
+    return p;
+  }();
+  /// Cooperative targets report their own positions (ReferenceReport). Default false.
+  bool has_references = false;
+  /// Any prior, reference radar or cooperative target: something fixes the absolute frame.
+  bool hasGauge() const;
+  /// Throws InputError naming the bad field: no radars, duplicate ids, bad sigmas or priors.
+  void validate() const;
+};
+
+/// The estimator and its settings.
+struct EstimatorChoice {
+  EstimatorKind kind = EstimatorKind::kPseudo;  ///< Default: the seed's method.
+  Fusion fusion = Fusion::kAuto;                ///< kPseudo only.
+  PairwiseOptions pseudo;  ///< Default: Jacobian at the fused position, re-linearised.
+  /// kDynamic / kAskf: their options; the process noise and priors come from the Network, the
+  /// observability rule from `pseudo`.
+  DynamicOptions dynamic;
+  AskfOptions askf;
+  void validate() const;
+};
+
+/// The fusion actually used on `network` (kAuto resolved).
+Fusion resolveFusion(Fusion fusion, const Network& network);
+/// A new estimator with no data. Throws InputError when the choice does not fit the network
+/// (pairwise on more than two radars, or with a gauge).
+std::unique_ptr<RegistrationEstimator> makeEstimator(const Network& network,
+                                                     const std::shared_ptr<const BiasModel>& model,
+                                                     const EstimatorChoice& choice);
+
+struct PipelineOptions {
+  EstimatorChoice estimator;
+  /// Who decides which reports are the same aircraft: kTruth uses the reports' labels;
+  /// kEstimated (default) the front end's bias-aware association; kNearest the naive baseline.
+  association::AssociationOptions association;
+  /// With labels (kTruth): the radars scan at the same times, so the reports of one time with
+  /// one label go to the estimator directly as one target-scan (no local tracking). Default
+  /// false: labelled reports go through the trackers and the front end's truth mode.
+  bool direct_labels = false;
+  association::TrackerOptions tracker;
+  /// Where each radar's local track numbers start (one per radar); empty (default): radar r
+  /// numbers from 1000 * (r + 1). Numbers mean nothing beyond their radar.
+  std::vector<std::uint64_t> first_track_id;
+  void validate() const;
+};
+
+/// One radar's reports of one scan. `labels` (empty, or one per report) are target labels:
+/// used as the association with kTruth, for scoring only otherwise; association::kNoTruth
+/// marks a report known to be clutter.
+struct RadarScan {
+  double time_s = 0.0;
+  RadarIndex radar = 0;
+  std::vector<Report> reports;
+  std::vector<std::uint64_t> labels;
+};
+
+/// What became of every report the pipeline received.
+struct PipelineCounts {
+  std::int64_t received = 0;  ///< Radar reports given to addRadarScan().
+  std::int64_t rejected_out_of_order = 0;  ///< Older than a time already processed.
+  std::int64_t rejected_out_of_order_references = 0;  ///< Reference reports, the same.
+  /// Not part of a confirmed local track (tracked path): clutter, or a track still forming.
+  std::int64_t untracked = 0;
+  std::int64_t tracked = 0;  ///< Updated a confirmed local track, given to the front end.
+  std::int64_t direct = 0;   ///< Given to the estimator in a target-scan (direct path).
+  std::int64_t restarts = 0;  ///< Estimator restarts after a divergence of the joint loop.
+};
+
+class Pipeline {
+ public:
+  /// Throws InputError naming the bad field of `network` or `options`.
+  Pipeline(Network network, std::shared_ptr<const BiasModel> model, PipelineOptions options);
+
+  /// Buffers one radar's scan. Times must not decrease across calls; the reports of one time
+  /// are processed together once a later time arrives, or at flush(). A scan older than what
+  /// was processed is counted (rejected_out_of_order), not used.
+  void addRadarScan(const RadarScan& scan);
+  /// Cooperative targets' own positions at `time_s` (used on the direct path). Also marks a
+  /// batch at `time_s`: on the direct path the estimator then sees a scan at that time even if
+  /// no radar reported.
+  void addReferences(double time_s, std::vector<ReferenceReport> references);
+  /// Processes the buffered reports.
+  void flush();
+  /// Processes the buffered reports and decides the front end's pending ones.
+  void finish();
+
+  /// The current estimate (see the cost note above).
+  BiasEstimate estimate() const { return estimator_->estimate(); }
+  /// `report` of `radar` with the applied components of `estimate` removed.
+  Vec3 compensate(const Report& report, const BiasEstimate& estimate) const;
+
+  const RegistrationEstimator& estimator() const { return *estimator_; }
+  /// The front end on the tracked path, else null.
+  const association::AssociationFrontEnd* frontEnd() const { return front_end_.get(); }
+  const Network& network() const { return network_; }
+  const PipelineOptions& options() const { return options_; }
+  const BiasModel& model() const { return *model_; }
+  Fusion fusion() const { return fusion_; }
+  const PipelineCounts& counts() const { return counts_; }
+  /// Time of the last batch processed (-inf before the first).
+  double time() const { return last_time_; }
+
+ private:
+  void process();
+
+  Network network_;
+  std::shared_ptr<const BiasModel> model_;
+  PipelineOptions options_;
+  Fusion fusion_;
+  std::unique_ptr<RegistrationEstimator> estimator_;
+  std::unique_ptr<association::AssociationFrontEnd> front_end_;
+  std::vector<association::LocalTracker> trackers_;
+  std::vector<RadarScan> pending_;
+  std::vector<ReferenceReport> pending_references_;
+  bool pending_batch_ = false;
+  double pending_time_;
+  double last_time_;
+  PipelineCounts counts_;
+  // Scratch reused between batches.
+  std::vector<association::LocalTrackReport> batch_;
+  std::vector<std::uint64_t> batch_labels_;
+  std::vector<std::size_t> index_;
+};
+
+}  // namespace radreg::pipeline

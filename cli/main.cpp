@@ -15,12 +15,15 @@
 #include <map>
 #include <mutex>
 #include <optional>
+#include <random>
 #include <stdexcept>
 
 #include "output.hpp"
 #include "paper.hpp"
 #include "process.hpp"
 #include "radreg/engine/error.hpp"
+#include "radreg/engine/geometry.hpp"
+#include "radreg/pipeline/reports_csv.hpp"
 #include "radreg/sim/generator.hpp"
 #include "radreg/sim/monte_carlo.hpp"
 #include "radreg/sim/scenario_io.hpp"
@@ -90,17 +93,25 @@ extern "C" void onParseTimeout(int) {
   ::_exit(kExitBadInput);
 }
 
-radreg::sim::Scenario loadWatched(const std::string& path) {
+// Parses `path` with `load` under the watchdog; `what` names the kind of file.
+template <typename Load>
+radreg::sim::Scenario loadWatched(const std::string& path, const char* what, Load load) {
   std::snprintf(g_parse_message, sizeof g_parse_message,
-                "radreg: error: %.400s: (file): the scenario was not parsed within %u s; "
-                "it is not a scenario file\n",
-                path.c_str(), kParseSeconds);
+                "radreg: error: %.400s: (file): the %s was not parsed within %u s; it is not a "
+                "%s\n",
+                path.c_str(), what, kParseSeconds, what);
   std::signal(SIGALRM, onParseTimeout);
   struct Disarm {
     ~Disarm() { ::alarm(0); }
   } disarm;
   ::alarm(kParseSeconds);
-  return radreg::sim::loadScenario(path);
+  return load(path);
+}
+radreg::sim::Scenario loadWatched(const std::string& path) {
+  return loadWatched(path, "scenario file", radreg::sim::loadScenario);
+}
+radreg::sim::Scenario loadSitesWatched(const std::string& path) {
+  return loadWatched(path, "sites file", radreg::sim::loadSites);
 }
 
 // The same error under the name of the option the user typed.
@@ -175,6 +186,60 @@ int main(int argc, char** argv) {
   run->add_flag("--no-map", no_map, "With --out: no map.png");
   std::string python = "/usr/bin/python3";
   run->add_option("--python", python, "Python interpreter with matplotlib")->capture_default_str();
+
+  // simulate
+  auto* simulate = app.add_subcommand(
+      "simulate", "Write one run of a scenario's radar reports as CSV (the format register reads)");
+  std::string sim_scenario, sim_reports, sim_seed_text;
+  bool sim_labels = false;
+  simulate->add_option("scenario", sim_scenario, "Scenario file (.yaml or .json)")->required();
+  simulate->add_option("--reports", sim_reports, "Output CSV file, or - for standard output")
+      ->required();
+  simulate->add_flag("--labels", sim_labels,
+                     "Add a target column (the scenario target's index; empty for clutter): the "
+                     "data `run --association truth` uses; without it, the data of `run "
+                     "--association estimated`");
+  auto* sim_seed_opt = simulate->add_option(
+      "--seed", sim_seed_text, "Seed of the study, 0 .. 2^64-1 (default: the scenario's); the "
+                               "reports are those of its run 0");
+
+  // register
+  auto* reg = app.add_subcommand(
+      "register", "Estimate the radars' biases from a reports file or a live feed");
+  std::string reg_sites, reg_reports, reg_out, reg_estimator = "pseudo", reg_association,
+                                               reg_fusion = "auto";
+  double reg_process_noise = 1.0, reg_follow = 0.0;
+  bool reg_json = false;
+  reg->add_option("--sites", reg_sites,
+                  "Sites file (YAML or JSON): a radars list with a scenario's radar keys; a "
+                  "scenario file is one")
+      ->required();
+  reg->add_option("reports", reg_reports,
+                  "Reports CSV (time_s,radar,range_m,azimuth_deg,elevation_deg[,target]), or - "
+                  "for standard input")
+      ->required();
+  reg->add_option("--estimator", reg_estimator,
+                  "pseudo (pseudo-measurements), dynamic (with the motion model; needs labels "
+                  "from radars that scan together)")
+      ->check(CLI::IsMember({"pseudo", "dynamic"}))
+      ->capture_default_str();
+  reg->add_option("--association", reg_association,
+                  "labels (the target column), estimated (local trackers and track-to-track "
+                  "association), nearest (the naive baseline); default labels if the file has a "
+                  "target column, else estimated")
+      ->check(CLI::IsMember({"labels", "estimated", "nearest"}));
+  reg->add_option("--fusion", reg_fusion, "pseudo: auto, pairwise, exact, graph or naive")
+      ->check(CLI::IsMember({"auto", "pairwise", "exact", "graph", "naive"}))
+      ->capture_default_str();
+  auto* reg_process_noise_opt = reg->add_option(
+      "--process-noise", reg_process_noise,
+      "dynamic: assumed horizontal white acceleration std of every target, m/s^2");
+  reg_process_noise_opt->capture_default_str();
+  reg->add_option("--follow", reg_follow,
+                  "Print the estimate every this many seconds of report time as the reports "
+                  "stream in (a live feed; a line of JSON each with --json)");
+  reg->add_flag("--json", reg_json, "Print the JSON report on stdout");
+  reg->add_option("--out", reg_out, "Directory to write report.json and timeseries.csv into");
 
   // bound
   auto* bound = app.add_subcommand("bound", "Static and dynamic Cramer-Rao bounds of a scenario");
@@ -305,6 +370,173 @@ int main(int argc, char** argv) {
         std::cout << doc.dump(2) << "\n";
       else
         std::cout << radreg::cli::runText(sc, summary);
+    } else if (*simulate) {
+      const radreg::sim::Scenario sc = loadWatched(sim_scenario);
+      const std::uint64_t seed =
+          *sim_seed_opt ? parseSeed(sim_seed_text, "--seed") : sc.seed;
+      const std::uint64_t run_seed = radreg::sim::runSeed(seed, 0);
+      const radreg::AdditivePolarBias model;
+      std::vector<radreg::pipeline::RadarScan> scans;
+      if (sim_labels && sc.synchronous()) {  // what the direct path of `run` reads
+        std::mt19937_64 rng(run_seed);
+        for (const radreg::Scan& s : radreg::sim::simulateRun(sc, model, rng).scans)
+          for (auto& rs : radreg::sim::radarScansOf(s)) scans.push_back(std::move(rs));
+      } else {  // each radar at its own times, with clutter: what the trackers of `run` read
+        for (const auto& s : radreg::sim::simulateRadarScans(sc, model, run_seed))
+          scans.push_back(radreg::sim::radarScanOf(s));
+      }
+      bool cooperative = false;
+      for (const auto& t : sc.targets) cooperative = cooperative || t.reference_sigma_m > 0.0;
+      if (cooperative)
+        spdlog::warn("the cooperative targets' own position reports are not written (the CSV "
+                     "holds radar reports only)");
+      std::ostringstream csv;
+      radreg::pipeline::writeReportsCsv(csv, scans, sc.sites(), sim_labels);
+      std::size_t n = 0;
+      for (const auto& s : scans) n += s.reports.size();
+      if (sim_reports == "-") {
+        std::cout << csv.str();
+      } else {
+        if (std::filesystem::is_directory(sim_reports))
+          throw radreg::InputError("--reports", "'" + sim_reports + "' is a folder; give a file name");
+        radreg::cli::writeFileAtomic(sim_reports, csv.str());
+        std::cerr << "Wrote " << sim_reports << ": " << n << " reports of " << sc.radars.size()
+                  << " radars (run 0 of seed " << seed << ")\n";
+      }
+    } else if (*reg) {
+      const radreg::sim::Scenario sites = loadSitesWatched(reg_sites);
+      if (sites.radars.size() < 2)
+        throw radreg::InputError("--sites", "registration needs at least 2 radars, the sites "
+                                            "file has " + std::to_string(sites.radars.size()));
+      if (!(reg_follow >= 0.0 && std::isfinite(reg_follow)))
+        throw radreg::InputError("--follow", "must be a number of seconds >= 0, got " +
+                                                 std::to_string(reg_follow));
+      radreg::pipeline::Network net;
+      net.sites = sites.sites();
+      net.priors = sites.priors();
+      net.process_noise = radreg::ProcessNoiseOptions{};
+      net.process_noise.default_mps2 = reg_process_noise;
+      radreg::pipeline::PipelineOptions popt;
+      popt.estimator.kind = radreg::pipeline::parseEstimatorKind(reg_estimator);
+      popt.estimator.fusion = radreg::pipeline::parseFusion(reg_fusion);
+      if (*reg_process_noise_opt && popt.estimator.kind == radreg::pipeline::EstimatorKind::kPseudo)
+        throw radreg::InputError("--process-noise", "only the dynamic estimator uses a process "
+                                                     "noise; the pseudo estimator would ignore it");
+      if (!(reg_process_noise >= 0.0 && reg_process_noise <= radreg::sim::Limits::kMaxAccelerationMps2))
+        throw radreg::InputError("--process-noise", "must be in [0, " +
+                                     std::to_string(int(radreg::sim::Limits::kMaxAccelerationMps2)) +
+                                     "] m/s^2, got " + std::to_string(reg_process_noise));
+      std::optional<radreg::cli::OutputDir> out;
+      if (!reg_out.empty())
+        out.emplace(reg_out, "--out", std::vector<std::string>{"report.json", "timeseries.csv"});
+      std::ifstream file;
+      std::istream* in = &std::cin;
+      if (reg_reports != "-") {
+        if (std::filesystem::is_directory(reg_reports))
+          throw radreg::InputError("(file)", reg_reports + ": is a folder, not a reports file");
+        file.open(reg_reports, std::ios::binary);
+        if (!file) throw radreg::InputError("(file)", reg_reports + ": cannot open the reports file");
+        in = &file;
+      }
+      const std::string source = reg_reports == "-" ? std::string("(stdin)") : reg_reports;
+      const auto model = std::make_shared<const radreg::AdditivePolarBias>();
+      std::ostringstream series;
+      series << "time_s";
+      for (const auto& r : net.sites)
+        for (int k = 0; k < radreg::kBiasDim; ++k)
+          series << "," << r.id << "_" << radreg::biasComponentName(k);
+      series << "\n";
+      auto record = [&](const radreg::pipeline::Pipeline& p) {
+        if (!out) return;
+        const radreg::BiasEstimate e = p.estimate();
+        series << p.time();
+        for (int i = 0; i < static_cast<int>(e.mean.size()); ++i) {
+          series << ",";
+          if (e.observable[i]) series << (i % 3 == radreg::kRange ? e.mean[i] : radreg::wrapAngle(e.mean[i]) * radreg::kRadToDeg);
+        }
+        series << "\n";
+      };
+      std::unique_ptr<radreg::pipeline::Pipeline> pl;
+      auto choose = [&](bool labelled, bool together) {
+        const std::string mode = !reg_association.empty() ? reg_association
+                                 : labelled                ? std::string("labels")
+                                                           : std::string("estimated");
+        if (mode == "labels" && !labelled)
+          throw radreg::InputError("--association", "labels needs a target column in the reports");
+        popt.association.mode = radreg::association::associationModeFromString(
+            mode == "labels" ? std::string("truth") : mode, "--association");
+        popt.direct_labels = mode == "labels" && together;
+        try {
+          pl = std::make_unique<radreg::pipeline::Pipeline>(net, model, popt);
+        } catch (const radreg::InputError& e) {
+          throw underOption(e, optionName(e.field()));
+        }
+      };
+      if (reg_follow > 0.0) {
+        // A live feed: rows as they come, each radar's scan handed on when a later time arrives.
+        radreg::pipeline::ReportsCsvReader reader(*in, source, net.sites);
+        choose(reader.labelled(), false);
+        radreg::pipeline::ReportRow row;
+        double next_print = -std::numeric_limits<double>::infinity();
+        while (reader.next(row)) {
+          radreg::pipeline::RadarScan s;
+          s.time_s = row.time_s;
+          s.radar = row.radar;
+          radreg::Report rep;
+          rep.radar = row.radar;
+          rep.polar = row.polar;
+          s.reports.push_back(rep);
+          if (reader.labelled()) s.labels.push_back(row.label);
+          const double before = pl->time();
+          pl->addRadarScan(s);
+          if (pl->time() > before) {
+            record(*pl);
+            if (!std::isfinite(next_print)) next_print = pl->time() + reg_follow;
+            if (pl->time() >= next_print) {
+              const radreg::BiasEstimate e = pl->estimate();
+              if (reg_json) {
+                auto j = radreg::cli::registerJson(*pl, e);
+                j["time_s"] = pl->time();
+                std::cout << j.dump() << "\n";
+              } else {
+                std::cout << "t = " << pl->time() << " s\n" << radreg::cli::registerText(*pl, e) << "\n";
+              }
+              std::cout.flush();
+              next_print += reg_follow * std::max(1.0, std::floor((pl->time() - next_print) / reg_follow) + 1.0);
+            }
+          }
+        }
+        pl->finish();
+        record(*pl);
+      } else {
+        bool labelled = false;
+        const auto scans = radreg::pipeline::readReportsCsv(*in, source, net.sites, &labelled);
+        choose(labelled, radreg::pipeline::scansTogether(scans));
+        double last = -std::numeric_limits<double>::infinity();
+        for (const auto& s : scans) {
+          if (s.time_s > last && std::isfinite(last)) {
+            pl->flush();
+            record(*pl);
+          }
+          last = s.time_s;
+          pl->addRadarScan(s);
+        }
+        pl->finish();
+        record(*pl);
+      }
+      const radreg::BiasEstimate e = pl->estimate();
+      const auto doc = radreg::cli::registerJson(*pl, e);
+      if (out) {
+        out->write("report.json", doc.dump(2) + "\n");
+        out->write("timeseries.csv", series.str());
+        out->commit();
+      }
+      if (reg_follow > 0.0 && reg_json)
+        std::cout << doc.dump() << "\n";
+      else if (reg_json)
+        std::cout << doc.dump(2) << "\n";
+      else
+        std::cout << radreg::cli::registerText(*pl, e);
     } else if (*bound) {
       const radreg::sim::Scenario sc = loadWatched(bound_scenario);
       const auto b = radreg::sim::computeBounds(sc, radreg::AdditivePolarBias{});

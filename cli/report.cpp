@@ -4,6 +4,8 @@
 #include <iomanip>
 #include <sstream>
 
+#include "radreg/engine/geometry.hpp"
+
 namespace radreg::cli {
 namespace {
 
@@ -37,6 +39,24 @@ std::string fmt(double v, int precision = 3) {
 }
 
 const char* unit(int k) { return k == kRange ? "m" : "deg"; }
+
+}  // namespace
+
+namespace {
+
+ordered_json intakeJson(const IntakeCounts& c) {
+  return {{"received", c.received},
+          {"used", c.used},
+          {"rejected_invalid", c.rejected_invalid},
+          {"rejected_geometry", c.rejected_geometry},
+          {"rejected_unknown_radar", c.rejected_unknown_radar},
+          {"rejected_unpaired", c.rejected_unpaired},
+          {"rejected_duplicate", c.rejected_duplicate},
+          {"rejected_not_in_unit", c.rejected_not_in_unit}};
+}
+
+// A bias component as reported: angles wrapped to (-180, 180] deg.
+double reported(int k, double v) { return k == kRange ? v : wrapAngle(v) * kRadToDeg; }
 
 }  // namespace
 
@@ -181,15 +201,108 @@ ordered_json runJson(const sim::MonteCarloSummary& s) {
                                  {"rejected", m.run0.flagged}}}};
   }
   j["observability"] = {{"condition_median", s.condition_median}, {"rank_min", s.rank_min}};
-  j["reports"] = {{"received", s.intake.received},
-                  {"used", s.intake.used},
-                  {"rejected_invalid", s.intake.rejected_invalid},
-                  {"rejected_geometry", s.intake.rejected_geometry},
-                  {"rejected_unknown_radar", s.intake.rejected_unknown_radar},
-                  {"rejected_unpaired", s.intake.rejected_unpaired},
-                  {"rejected_duplicate", s.intake.rejected_duplicate},
-                  {"rejected_not_in_unit", s.intake.rejected_not_in_unit}};
+  j["reports"] = intakeJson(s.intake);
   return j;
+}
+
+
+ordered_json registerJson(const pipeline::Pipeline& p, const BiasEstimate& e) {
+  ordered_json j;
+  j["estimator"] = toString(p.options().estimator.kind);
+  if (p.options().estimator.kind == pipeline::EstimatorKind::kPseudo)
+    j["fusion"] = toString(p.fusion());
+  j["association"] = p.options().direct_labels ? std::string("labels (direct)")
+                                               : std::string(association::toString(
+                                                     p.options().association.mode));
+  j["status"] = toString(e.status);
+  ordered_json radars = ordered_json::array();
+  const auto& sites = p.network().sites;
+  for (std::size_t r = 0; r < sites.size(); ++r) {
+    ordered_json est, sig, applied, observable;
+    for (int k = 0; k < kBiasDim; ++k) {
+      const int i = kBiasDim * static_cast<int>(r) + k;
+      const bool obs = e.observable.size() > static_cast<std::size_t>(i) && e.observable[i];
+      const std::string key = k == kRange ? "range_m" : k == kAzimuth ? "azimuth_deg"
+                                                                      : "elevation_deg";
+      const std::string name(biasComponentName(k));
+      // A component that is not observable has no estimate to report (null).
+      est[key] = obs ? ordered_json(reported(k, e.mean[i])) : ordered_json(nullptr);
+      sig[key] = obs && std::isfinite(e.sigma[i]) ? ordered_json(toFileUnits(k, e.sigma[i]))
+                                                  : ordered_json(nullptr);
+      applied[name] = obs && e.applied[i];
+      observable[name] = obs;
+    }
+    radars.push_back({{"id", sites[r].id},
+                      {"estimate", est},
+                      {"sigma", sig},
+                      {"applied", applied},
+                      {"observable", observable}});
+  }
+  j["radars"] = radars;
+  const pipeline::PipelineCounts& c = p.counts();
+  ordered_json intake = {{"received", c.received},
+                         {"rejected_out_of_order", c.rejected_out_of_order}};
+  if (p.frontEnd()) {
+    const association::FrontEndCounts& f = p.frontEnd()->counts();
+    intake["untracked"] = c.untracked;
+    intake["tracked"] = c.tracked;
+    intake["track_reports"] = {{"received", f.received},
+                               {"used", f.used},
+                               {"unassociated", f.unassociated},
+                               {"not_aligned", f.not_aligned},
+                               {"rejected_inconsistent", f.rejected_inconsistent},
+                               {"rejected_invalid", f.rejected_invalid},
+                               {"rejected_geometry", f.rejected_geometry},
+                               {"rejected_unknown_radar", f.rejected_unknown_radar},
+                               {"rejected_out_of_order", f.rejected_out_of_order},
+                               {"rejected_duplicate", f.rejected_duplicate},
+                               {"pending", f.pending}};
+    intake["divergences"] = p.frontEnd()->divergences().size();
+  }
+  intake["estimator"] = intakeJson(p.estimator().intake());
+  j["intake"] = intake;
+  return j;
+}
+
+std::string registerText(const pipeline::Pipeline& p, const BiasEstimate& e) {
+  std::ostringstream os;
+  const auto& sites = p.network().sites;
+  os << "Registered " << sites.size() << " radars: estimator " << toString(p.options().estimator.kind);
+  if (p.options().estimator.kind == pipeline::EstimatorKind::kPseudo)
+    os << " (" << toString(p.fusion()) << ")";
+  os << ", association "
+     << (p.options().direct_labels ? "labels (reports of one time and label are one target)"
+                                   : association::toString(p.options().association.mode))
+     << "; status " << toString(e.status) << ".\n\n";
+  for (std::size_t r = 0; r < sites.size(); ++r) {
+    os << "  " << std::left << std::setw(22) << sites[r].id << std::right << std::setw(11)
+       << "estimate" << std::setw(10) << "sigma" << "  applied\n";
+    for (int k = 0; k < kBiasDim; ++k) {
+      const int i = kBiasDim * static_cast<int>(r) + k;
+      const bool obs = e.observable.size() > static_cast<std::size_t>(i) && e.observable[i];
+      const int prec = k == kRange ? 1 : 4;
+      os << "    " << std::left << std::setw(18)
+         << (std::string(biasComponentName(k)) + " (" + unit(k) + ")") << std::right
+         << std::setw(11) << (obs ? fmt(reported(k, e.mean[i]), prec) : "unobservable")
+         << std::setw(10) << (obs ? fmt(toFileUnits(k, e.sigma[i]), prec) : "-")
+         << std::setw(9) << (obs && e.applied[i] ? "yes" : "no") << "\n";
+    }
+  }
+  const pipeline::PipelineCounts& c = p.counts();
+  os << "\nReports: " << c.received << " received";
+  if (c.rejected_out_of_order) os << ", " << c.rejected_out_of_order << " out of time order";
+  if (p.frontEnd()) {
+    const association::FrontEndCounts& f = p.frontEnd()->counts();
+    os << "; " << c.tracked << " in confirmed local tracks, " << c.untracked
+       << " not (clutter, or tracks still forming).\nTrack reports: " << f.received
+       << " received, " << f.used << " used, " << f.unassociated << " unassociated, "
+       << f.not_aligned << " not aligned, " << f.rejected() << " rejected";
+    if (!p.frontEnd()->divergences().empty())
+      os << "; the joint loop diverged " << p.frontEnd()->divergences().size()
+         << " times and restarted from the prior";
+  }
+  os << ".\nEstimator: " << p.estimator().intake().summary() << ".\n";
+  return os.str();
 }
 
 ordered_json geometryJson(const sim::Scenario& sc) {

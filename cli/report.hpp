@@ -5,6 +5,7 @@
 
 #include <string>
 
+#include "radreg/pipeline/pipeline.hpp"
 #include "radreg/sim/monte_carlo.hpp"
 
 namespace radreg::cli {
@@ -16,6 +17,12 @@ nlohmann::ordered_json boundJson(const sim::Scenario& scenario, const sim::Bound
 
 /// The scenario's geometry for the map figure: radars, coverage, sampled target tracks.
 nlohmann::ordered_json geometryJson(const sim::Scenario& scenario);
+
+/// The `radreg register --json` document: each radar's estimate, sigma, applied and observable
+/// components (file units), and what became of every report.
+nlohmann::ordered_json registerJson(const pipeline::Pipeline& pipeline, const BiasEstimate& e);
+/// The same in plain words.
+std::string registerText(const pipeline::Pipeline& pipeline, const BiasEstimate& e);
 
 /// What was estimated and how good it is, in plain words.
 std::string runText(const sim::Scenario& scenario, const sim::MonteCarloSummary& summary);

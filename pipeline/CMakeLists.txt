@@ -1,3 +1,3 @@
 radreg_add_library(pipeline
-  SOURCES pipeline.cpp
+  SOURCES pipeline.cpp reports_csv.cpp
   PUBLIC_DEPS radreg::engine radreg::association radreg::graph)

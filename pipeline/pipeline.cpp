@@ -82,6 +82,13 @@ void PipelineOptions::validate() const {
   estimator.validate();
   association.validate();
   tracker.validate();
+  if (estimator.kind != EstimatorKind::kPseudo && !direct_labels)
+    throw InputError("estimator",
+                     std::string(toString(estimator.kind)) +
+                         " needs the radars' own reports with labels from radars that scan "
+                         "together (--association truth, or labels): the association front "
+                         "end's time-aligned track reports are correlated in time, which the "
+                         "motion model does not represent");
   if (direct_labels && association.mode != association::AssociationMode::kTruth)
     throw InputError("direct_labels",
                      std::string("needs the labels as the association (truth), got ") +
@@ -189,6 +196,19 @@ void Pipeline::addRadarScan(const RadarScan& scan) {
   if (scan.time_s > pending_time_) flush();
   pending_time_ = scan.time_s;
   pending_batch_ = true;
+  // A radar's reports of one time are one scan, however they arrive; a part without labels
+  // has unknown ones.
+  for (RadarScan& p : pending_) {
+    if (p.radar != scan.radar) continue;
+    const bool labels = !p.labels.empty() || !scan.labels.empty();
+    if (labels) p.labels.resize(p.reports.size(), association::kNoTruth);
+    p.reports.insert(p.reports.end(), scan.reports.begin(), scan.reports.end());
+    if (labels) {
+      p.labels.insert(p.labels.end(), scan.labels.begin(), scan.labels.end());
+      p.labels.resize(p.reports.size(), association::kNoTruth);
+    }
+    return;
+  }
   pending_.push_back(scan);
 }
 

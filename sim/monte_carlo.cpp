@@ -472,17 +472,11 @@ MonteCarloSummary runMonteCarlo(const Scenario& scenario, const MonteCarloOption
   if (scenario.radars.size() < 2)
     throw InputError("radars", "registration needs at least 2 radars, got " +
                                    std::to_string(scenario.radars.size()));
-  // Bad combinations fail here, not inside the parallel runs.
-  if (options.estimator_kind != EstimatorKind::kPseudo && usesAssociation(scenario, options))
-    throw InputError("estimator",
-                     std::string(toString(options.estimator_kind)) +
-                         " needs the radars' own reports with truth labels on a synchronous "
-                         "scenario (--association truth): the association front end's "
-                         "time-aligned track reports are correlated in time, which the motion "
-                         "model does not represent");
-  (void)pipeline::makeEstimator(scenarioNetwork(scenario, options),
-                                std::make_shared<const AdditivePolarBias>(),
-                                estimatorChoice(options));
+  // Bad combinations fail here, not inside the parallel runs: the pipeline of run 0 is made
+  // once with no data.
+  (void)pipeline::Pipeline(scenarioNetwork(scenario, options),
+                           std::make_shared<const AdditivePolarBias>(),
+                           pipelineOptions(scenario, options, 0));
   auto model = std::make_shared<const AdditivePolarBias>();
   const auto sites = scenario.sites();
   const int m = static_cast<int>(sites.size());

@@ -223,7 +223,7 @@ double Scenario::maxScansPerRadar() const {
   return most;
 }
 
-void Scenario::validate() const {
+void Scenario::validate(bool require_targets) const {
   auto fail = [](const std::string& field, const std::string& what, double v) {
     std::ostringstream os;
     os << what << ", got " << v;
@@ -242,7 +242,8 @@ void Scenario::validate() const {
     fail("duration_s", os.str(), duration_s);
   }
   if (radars.empty()) throw InputError("radars", "the radar list is empty");
-  if (targets.empty()) throw InputError("targets", "the target list is empty");
+  if (require_targets && targets.empty())
+    throw InputError("targets", "the target list is empty");
   if (static_cast<double>(radars.size()) * static_cast<double>(targets.size()) >
       Limits::kMaxRadarTargetPairs) {
     std::ostringstream os;

@@ -157,7 +157,7 @@ struct Scenario {
   std::vector<TargetPath> drawPaths(std::mt19937_64& rng) const;
   /// Throws InputError naming the field and the value: sizes within Limits, physically
   /// meaningful values, something left to estimate.
-  void validate() const;
+  void validate(bool require_targets = true) const;
   /// Scans of the radar that scans most often (what `runs x scans` is counted in).
   double maxScansPerRadar() const;
 };

@@ -239,7 +239,11 @@ int countDocuments(const std::string& text, int& second_line) {
 
 }  // namespace
 
-Scenario parseScenario(const std::string& text, const std::string& source) {
+namespace {
+
+// A scenario, or with `sites` a sites file: the radars alone (a scenario is one as well; its
+// name, times and targets are then optional and its biases unused).
+Scenario parseDocument(const std::string& text, const std::string& source, bool sites) {
   Reader rd(source);
   if (text.size() > kMaxScenarioBytes)
     throw InputError("(file)",
@@ -307,9 +311,16 @@ Scenario parseScenario(const std::string& text, const std::string& source) {
   rd.checkKeys(root, "", {"name", "period_s", "duration_s", "seed", "radars", "targets"});
 
   Scenario sc;
-  sc.name = rd.text(rd.required(root, "", "name"), "name");
-  sc.period_s = rd.positive(rd.required(root, "", "period_s"), "period_s");
-  sc.duration_s = rd.positive(rd.required(root, "", "duration_s"), "duration_s");
+  if (sites && !root.IsMap()) rd.error(root, "(file)", "must be a mapping with a radars list");
+  const bool timed = !sites || root["period_s"].IsDefined() || root["duration_s"].IsDefined();
+  sc.name = sites && !root["name"].IsDefined() ? std::string("sites")
+                                               : rd.text(rd.required(root, "", "name"), "name");
+  if (timed) {
+    sc.period_s = rd.positive(rd.required(root, "", "period_s"), "period_s");
+    sc.duration_s = rd.positive(rd.required(root, "", "duration_s"), "duration_s");
+  } else {
+    sc.period_s = sc.duration_s = 1.0;
+  }
   if (sc.duration_s < sc.period_s)
     rd.error(root["duration_s"], "duration_s",
              "must be >= period_s (" + rd.show(root["period_s"]) + "), got " +
@@ -434,8 +445,10 @@ Scenario parseScenario(const std::string& text, const std::string& source) {
     sc.radars.push_back(spec);
   }
 
-  const YAML::Node targets = rd.required(root, "", "targets");
-  if (!targets.IsSequence() || targets.size() == 0)
+  const YAML::Node targets =
+      sites && !root["targets"].IsDefined() ? YAML::Node(YAML::NodeType::Sequence)
+                                            : rd.required(root, "", "targets");
+  if (!targets.IsSequence() || (targets.size() == 0 && !(sites && !root["targets"].IsDefined())))
     rd.error(targets, "targets", "must be a non-empty list, got " + rd.show(targets));
   for (std::size_t i = 0; i < targets.size(); ++i) {
     const std::string f = "targets[" + std::to_string(i) + "]";
@@ -490,7 +503,7 @@ Scenario parseScenario(const std::string& text, const std::string& source) {
     sc.targets.push_back(spec);
   }
   try {
-    sc.validate();  // the value rules, shared with programmatic scenarios
+    sc.validate(/*require_targets=*/!sites);  // the value rules, shared with programmatic ones
   } catch (const InputError& e) {
     const YAML::Node at = Reader::resolve(root, e.field());
     std::string where = source;
@@ -500,25 +513,47 @@ Scenario parseScenario(const std::string& text, const std::string& source) {
   return sc;
 }
 
-Scenario loadScenario(const std::string& path) {
+}  // namespace
+
+Scenario parseScenario(const std::string& text, const std::string& source) {
+  return parseDocument(text, source, false);
+}
+
+Scenario parseSites(const std::string& text, const std::string& source) {
+  return parseDocument(text, source, true);
+}
+
+namespace {
+
+std::string readInputFile(const std::string& path, const char* what) {
   std::error_code ec;
   const auto st = std::filesystem::status(path, ec);
   if (std::filesystem::is_directory(st))
-    throw InputError("(file)", path + ": is a folder, not a scenario file", InputError::Verbatim{});
+    throw InputError("(file)", path + ": is a folder, not a " + what + " file",
+                     InputError::Verbatim{});
   if (std::filesystem::exists(st) && !std::filesystem::is_regular_file(st))
     throw InputError("(file)", path + ": is not a regular file", InputError::Verbatim{});
   std::ifstream in(path, std::ios::binary);
   if (!in)
-    throw InputError("(file)", path + ": cannot open the scenario file", InputError::Verbatim{});
+    throw InputError("(file)", path + ": cannot open the " + std::string(what) + " file",
+                     InputError::Verbatim{});
   if (std::filesystem::file_size(path, ec) > kMaxScenarioBytes && !ec)
     throw InputError("(file)",
                      path + ": is larger than " + std::to_string(kMaxScenarioBytes) +
-                         " bytes, the most a scenario file may have",
+                         " bytes, the most a " + what + " file may have",
                      InputError::Verbatim{});
   std::stringstream ss;
   ss << in.rdbuf();
-  return parseScenario(ss.str(), path);
+  return ss.str();
 }
+
+}  // namespace
+
+Scenario loadScenario(const std::string& path) {
+  return parseScenario(readInputFile(path, "scenario"), path);
+}
+
+Scenario loadSites(const std::string& path) { return parseSites(readInputFile(path, "sites"), path); }
 
 std::string toYaml(const Scenario& sc) {
   YAML::Emitter out;

@@ -1,0 +1,263 @@
+#include "radreg/pipeline/reports_csv.hpp"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <istream>
+#include <limits>
+#include <ostream>
+#include <set>
+#include <sstream>
+
+#include "radreg/engine/error.hpp"
+#include "radreg/engine/geometry.hpp"
+
+namespace radreg::pipeline {
+namespace {
+
+constexpr const char* kColumns[] = {"time_s", "radar", "range_m", "azimuth_deg", "elevation_deg"};
+constexpr std::uint64_t kTextLabelBase = std::uint64_t{1} << 63;
+
+// A value as it can be shown in a message: printable ASCII, cut short.
+std::string shown(const std::string& text) {
+  std::string out;
+  for (char c : text.substr(0, 80)) {
+    const auto u = static_cast<unsigned char>(c);
+    if (u >= 0x20 && u < 0x7f) {
+      out += c;
+    } else {
+      char hex[8];
+      std::snprintf(hex, sizeof hex, "\\x%02x", u);
+      out += hex;
+    }
+  }
+  if (text.size() > 80) out += "...";
+  return out;
+}
+
+void split(const std::string& line, std::vector<std::string>& fields) {
+  fields.clear();
+  std::size_t start = 0;
+  for (;;) {
+    const std::size_t comma = line.find(',', start);
+    fields.push_back(line.substr(start, comma == std::string::npos ? comma : comma - start));
+    if (comma == std::string::npos) break;
+    start = comma + 1;
+  }
+  for (std::string& f : fields) {  // spaces around a value are not part of it
+    const auto b = f.find_first_not_of(" \t");
+    const auto e = f.find_last_not_of(" \t");
+    f = b == std::string::npos ? std::string() : f.substr(b, e - b + 1);
+  }
+}
+
+}  // namespace
+
+ReportsCsvReader::ReportsCsvReader(std::istream& in, std::string source,
+                                   const std::vector<RadarSite>& sites)
+    : in_(in), source_(std::move(source)), last_time_(sites.size(), -std::numeric_limits<double>::infinity()) {
+  for (std::size_t r = 0; r < sites.size(); ++r) {
+    radar_index_.emplace(sites[r].id, static_cast<RadarIndex>(r));
+    radar_ids_.push_back(sites[r].id);
+  }
+  // The header: the five columns and an optional `target`, in any order.
+  for (;;) {
+    if (!std::getline(in_, buffer_)) {
+      line_ = std::max<std::int64_t>(line_, 1);
+      fail("(header)", "the input is empty; the first line must be the header", "");
+    }
+    ++line_;
+    if (!buffer_.empty() && buffer_.back() == '\r') buffer_.pop_back();
+    if (line_ == 1 && buffer_.rfind("\xef\xbb\xbf", 0) == 0) buffer_.erase(0, 3);  // a BOM
+    if (buffer_.find_first_not_of(" \t") != std::string::npos) break;
+  }
+  if (buffer_.size() > kMaxCsvLineChars)
+    fail("(header)", "is longer than " + std::to_string(kMaxCsvLineChars) + " characters", "");
+  split(buffer_, fields_);
+  columns_ = fields_.size();
+  column_of_.assign(std::size(kColumns), -1);
+  for (std::size_t c = 0; c < fields_.size(); ++c) {
+    bool known = false;
+    for (std::size_t k = 0; k < std::size(kColumns); ++k)
+      if (fields_[c] == kColumns[k]) {
+        if (column_of_[k] >= 0) fail("(header)", "names a column twice", fields_[c]);
+        column_of_[k] = static_cast<int>(c);
+        known = true;
+      }
+    if (fields_[c] == "target") {
+      if (target_column_ >= 0) fail("(header)", "names a column twice", fields_[c]);
+      target_column_ = static_cast<int>(c);
+      known = true;
+    }
+    if (!known)
+      fail("(header)",
+           "unknown column (the columns are time_s, radar, range_m, azimuth_deg, "
+           "elevation_deg and an optional target)",
+           fields_[c]);
+  }
+  for (std::size_t k = 0; k < std::size(kColumns); ++k)
+    if (column_of_[k] < 0) fail("(header)", std::string("has no ") + kColumns[k] + " column", "");
+}
+
+void ReportsCsvReader::fail(const std::string& column, const std::string& what,
+                            const std::string& value) const {
+  std::string msg = source_ + ":" + std::to_string(line_) + ": " + column + ": " + what;
+  if (!value.empty()) msg += ", got '" + shown(value) + "'";
+  throw InputError(column, msg, InputError::Verbatim{});
+}
+
+double ReportsCsvReader::number(const std::string& column, const std::string& text) const {
+  double v = 0.0;
+  const char* end = text.data() + text.size();
+  const auto [ptr, ec] = std::from_chars(text.data(), end, v);
+  if (text.empty()) fail(column, "is empty; a number is required", "");
+  if (ec != std::errc() || ptr != end) fail(column, "is not a number", text);
+  if (!std::isfinite(v)) fail(column, "must be finite", text);
+  return v;
+}
+
+bool ReportsCsvReader::next(ReportRow& row) {
+  for (;;) {
+    if (!std::getline(in_, buffer_)) return false;
+    ++line_;
+    if (!buffer_.empty() && buffer_.back() == '\r') buffer_.pop_back();
+    if (buffer_.size() > kMaxCsvLineChars)
+      fail("(row)", "is longer than " + std::to_string(kMaxCsvLineChars) + " characters", "");
+    if (buffer_.find_first_not_of(" \t") != std::string::npos) break;  // blank lines are skipped
+  }
+  split(buffer_, fields_);
+  if (fields_.size() != columns_)
+    fail("(row)",
+         "has " + std::to_string(fields_.size()) + " fields, the header " +
+             std::to_string(columns_),
+         buffer_);
+  for (const std::string& f : fields_)
+    if (f.find('"') != std::string::npos) fail("(row)", "quoted fields are not supported", f);
+  const std::string& radar = fields_[static_cast<std::size_t>(column_of_[1])];
+  const auto it = radar_index_.find(radar);
+  if (it == radar_index_.end()) {
+    std::string ids;
+    for (std::size_t r = 0; r < radar_ids_.size() && r < 8; ++r)
+      ids += (r ? ", " : "") + radar_ids_[r];
+    if (radar_ids_.size() > 8) ids += ", ...";
+    fail("radar", "is not a radar of the sites file (" + ids + ")", radar.empty() ? "''" : radar);
+  }
+  row.radar = it->second;
+  row.time_s = number("time_s", fields_[static_cast<std::size_t>(column_of_[0])]);
+  double& last = last_time_[static_cast<std::size_t>(row.radar)];
+  if (row.time_s < last) {
+    std::ostringstream os;
+    os << "is before radar " << radar << "'s previous report (" << last
+       << "); rows must be in time order per radar";
+    fail("time_s", os.str(), fields_[static_cast<std::size_t>(column_of_[0])]);
+  }
+  last = row.time_s;
+  const double range = number("range_m", fields_[static_cast<std::size_t>(column_of_[2])]);
+  const double az = number("azimuth_deg", fields_[static_cast<std::size_t>(column_of_[3])]);
+  const double el = number("elevation_deg", fields_[static_cast<std::size_t>(column_of_[4])]);
+  if (!(std::abs(az) <= 360.0))
+    fail("azimuth_deg", "must be within +-360 deg", fields_[static_cast<std::size_t>(column_of_[3])]);
+  if (!(std::abs(el) <= 90.0))
+    fail("elevation_deg", "must be within +-90 deg",
+         fields_[static_cast<std::size_t>(column_of_[4])]);
+  row.polar = Vec3(range, wrapAngle(az * kDegToRad), el * kDegToRad);
+  row.label = association::kNoTruth;
+  if (target_column_ >= 0) {
+    const std::string& label = fields_[static_cast<std::size_t>(target_column_)];
+    if (label.size() > kMaxLabelChars)
+      fail("target", "is longer than " + std::to_string(kMaxLabelChars) + " characters", label);
+    for (char c : label)
+      if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f)
+        fail("target", "holds a control character", label);
+    if (!label.empty()) {
+      std::uint64_t v = 0;
+      const auto [ptr, ec] = std::from_chars(label.data(), label.data() + label.size(), v);
+      if (ec == std::errc() && ptr == label.data() + label.size() && v < kTextLabelBase) {
+        row.label = v;
+      } else {
+        const auto [t, fresh] = text_labels_.emplace(label, kTextLabelBase + text_labels_.size());
+        if (fresh) label_texts_.emplace(t->second, label);
+        row.label = t->second;
+      }
+    }
+  }
+  row.line = line_;
+  ++rows_;
+  return true;
+}
+
+std::string ReportsCsvReader::labelText(std::uint64_t label) const {
+  if (label == association::kNoTruth) return "";
+  const auto it = label_texts_.find(label);
+  return it != label_texts_.end() ? it->second : std::to_string(label);
+}
+
+std::vector<RadarScan> readReportsCsv(std::istream& in, const std::string& source,
+                                      const std::vector<RadarSite>& sites, bool* labelled) {
+  ReportsCsvReader reader(in, source, sites);
+  std::vector<ReportRow> rows;
+  ReportRow row;
+  while (reader.next(row)) {
+    if (static_cast<std::int64_t>(rows.size()) >= kMaxCsvRowsInMemory)
+      throw InputError("(file)",
+                       source + ": has more than " + std::to_string(kMaxCsvRowsInMemory) +
+                           " rows, the most read at once; stream it (--follow)",
+                       InputError::Verbatim{});
+    rows.push_back(row);
+  }
+  if (labelled) *labelled = reader.labelled();
+  std::stable_sort(rows.begin(), rows.end(), [](const ReportRow& a, const ReportRow& b) {
+    return a.time_s < b.time_s || (a.time_s == b.time_s && a.radar < b.radar);
+  });
+  std::vector<RadarScan> scans;
+  for (const ReportRow& r : rows) {
+    if (scans.empty() || scans.back().time_s != r.time_s || scans.back().radar != r.radar) {
+      scans.emplace_back();
+      scans.back().time_s = r.time_s;
+      scans.back().radar = r.radar;
+    }
+    Report rep;
+    rep.radar = r.radar;
+    rep.polar = r.polar;
+    scans.back().reports.push_back(rep);
+    if (reader.labelled()) scans.back().labels.push_back(r.label);
+  }
+  return scans;
+}
+
+void writeReportsCsv(std::ostream& out, const std::vector<RadarScan>& scans,
+                     const std::vector<RadarSite>& sites, bool labels) {
+  out << "time_s,radar,range_m,azimuth_deg,elevation_deg" << (labels ? ",target" : "") << "\n";
+  char buf[64];
+  auto num = [&](double v) {
+    std::snprintf(buf, sizeof buf, "%.17g", v);
+    return std::string(buf);
+  };
+  for (const RadarScan& s : scans)
+    for (std::size_t i = 0; i < s.reports.size(); ++i) {
+      const Vec3& p = s.reports[i].polar;
+      out << num(s.time_s) << "," << sites[static_cast<std::size_t>(s.radar)].id << ","
+          << num(p[kRange]) << "," << num(p[kAzimuth] * kRadToDeg) << ","
+          << num(p[kElevation] * kRadToDeg);
+      if (labels) {
+        out << ",";
+        if (!s.labels.empty() && s.labels[i] != association::kNoTruth) out << s.labels[i];
+      }
+      out << "\n";
+    }
+}
+
+bool scansTogether(const std::vector<RadarScan>& scans) {
+  std::set<double> all;
+  std::map<RadarIndex, std::set<double>> per_radar;
+  for (const RadarScan& s : scans) {
+    all.insert(s.time_s);
+    per_radar[s.radar].insert(s.time_s);
+  }
+  std::size_t most = 0;
+  for (const auto& [r, times] : per_radar) most = std::max(most, times.size());
+  return per_radar.size() >= 2 && all.size() == most;
+}
+
+}  // namespace radreg::pipeline

@@ -1,0 +1,92 @@
+// Radar reports as CSV: the exchange format between radreg and other trackers, and between
+// `radreg simulate` and `radreg register`.
+//
+//   time_s,radar,range_m,azimuth_deg,elevation_deg[,target]
+//
+// One row per report. `radar` is a radar id of the sites file; azimuth is from North,
+// clockwise, elevation from the horizontal, both in degrees; `target` (optional) labels the
+// aircraft (reports of one time with one label are the same aircraft), empty when unknown.
+// Rows are in time order per radar; radars may be interleaved in any order. Every bad row is an
+// error naming its line, column and value; a valid report that cannot be used (range 0, at a
+// radar's zenith) goes on to be counted by the estimator with its reason.
+#pragma once
+
+#include <cstdint>
+#include <iosfwd>
+#include <map>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+#include "radreg/pipeline/pipeline.hpp"
+
+namespace radreg::pipeline {
+
+/// The most characters a line may have, and the longest target label.
+inline constexpr std::size_t kMaxCsvLineChars = 4096;
+inline constexpr std::size_t kMaxLabelChars = 64;
+/// The most rows readReportsCsv() keeps in memory (a longer feed is streamed row by row).
+inline constexpr std::int64_t kMaxCsvRowsInMemory = 20'000'000;
+
+/// One report row.
+struct ReportRow {
+  double time_s = 0.0;
+  RadarIndex radar = 0;
+  Vec3 polar = Vec3::Zero();  ///< range m, azimuth rad in (-pi, pi], elevation rad.
+  /// The target label: a label that is a whole number below 2^63 is that number, any other
+  /// text a number from 2^63 up in order of first appearance; association::kNoTruth if empty.
+  std::uint64_t label = association::kNoTruth;
+  std::int64_t line = 0;  ///< 1-based line in the input.
+};
+
+/// Reads rows one at a time (a file or a live feed).
+class ReportsCsvReader {
+ public:
+  /// Reads the header. Throws InputError ("<source>:1: ...") if it is not the format's.
+  ReportsCsvReader(std::istream& in, std::string source, const std::vector<RadarSite>& sites);
+  /// The next row; false at the end of the input. Throws InputError "<source>:<line>: <column>:
+  /// <what>, got '<value>'" for a bad row.
+  bool next(ReportRow& row);
+  /// The input has a `target` column.
+  bool labelled() const { return target_column_ >= 0; }
+  std::int64_t rows() const { return rows_; }
+  /// The label text behind a label number (for messages and output).
+  std::string labelText(std::uint64_t label) const;
+
+ private:
+  [[noreturn]] void fail(const std::string& column, const std::string& what,
+                         const std::string& value) const;
+  double number(const std::string& column, const std::string& text) const;
+
+  std::istream& in_;
+  std::string source_;
+  std::unordered_map<std::string, RadarIndex> radar_index_;
+  std::vector<std::string> radar_ids_;
+  std::vector<int> column_of_;  // time_s, radar, range_m, azimuth_deg, elevation_deg
+  int target_column_ = -1;
+  std::size_t columns_ = 0;
+  std::int64_t line_ = 0;
+  std::int64_t rows_ = 0;
+  std::vector<double> last_time_;  // per radar
+  std::unordered_map<std::string, std::uint64_t> text_labels_;
+  std::map<std::uint64_t, std::string> label_texts_;
+  std::string buffer_;
+  std::vector<std::string> fields_;
+};
+
+/// The reports of a whole input, ordered by time, then radar (keeping each radar's row order),
+/// and grouped into one RadarScan per radar and time. `labelled` tells if it had labels.
+/// Throws InputError for a bad row, or past kMaxCsvRowsInMemory rows.
+std::vector<RadarScan> readReportsCsv(std::istream& in, const std::string& source,
+                                      const std::vector<RadarSite>& sites, bool* labelled);
+
+/// Writes `scans` in the format, with a `target` column if `labels` (empty for
+/// association::kNoTruth). Numbers are written with 17 significant digits.
+void writeReportsCsv(std::ostream& out, const std::vector<RadarScan>& scans,
+                     const std::vector<RadarSite>& sites, bool labels);
+
+/// True when every time of `scans` is a scan time of the radar with the most scan times:
+/// the radars scan together (reports labelled this way can go to the estimator directly).
+bool scansTogether(const std::vector<RadarScan>& scans);
+
+}  // namespace radreg::pipeline

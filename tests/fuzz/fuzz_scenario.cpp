@@ -1,4 +1,4 @@
-// libFuzzer target: the scenario parser (YAML and JSON) and the validation behind it. Bad input
+// libFuzzer target: the scenario and sites parser (YAML and JSON) and the validation behind it. Bad input
 // must end in InputError and nothing else; a scenario that is accepted must write out as YAML
 // that is accepted again.
 #include <cstddef>
@@ -12,6 +12,10 @@
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);
+  try {  // the same text as a sites file (name, times and targets optional)
+    (void)radreg::sim::parseSites(text, "fuzz");
+  } catch (const radreg::InputError&) {
+  }
   radreg::sim::Scenario sc;
   try {
     sc = radreg::sim::parseScenario(text, "fuzz");

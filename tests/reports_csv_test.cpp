@@ -1,0 +1,130 @@
+// The reports CSV format (pipeline/reports_csv.*): every bad row an error that names its line,
+// column and value; labels; ordering and grouping; writing and reading back.
+#include "radreg/pipeline/reports_csv.hpp"
+
+#include <gtest/gtest.h>
+
+#include <sstream>
+
+#include "radreg/engine/error.hpp"
+
+namespace radreg::pipeline {
+namespace {
+
+std::vector<RadarSite> twoSites() {
+  return {{"R1", Vec3(-2500, 0, 0), Vec3(50, 0.1 * kDegToRad, 0.1 * kDegToRad)},
+          {"R2", Vec3(2500, 0, 0), Vec3(50, 0.1 * kDegToRad, 0.1 * kDegToRad)}};
+}
+
+std::vector<RadarScan> read(const std::string& text, bool* labelled = nullptr) {
+  std::istringstream in(text);
+  return readReportsCsv(in, "r.csv", twoSites(), labelled);
+}
+
+std::string errorOf(const std::string& text) {
+  try {
+    (void)read(text);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
+const char* kHeader = "time_s,radar,range_m,azimuth_deg,elevation_deg\n";
+
+TEST(ReportsCsv, ReadsRowsOrdersThemByTimeAndGroupsThemPerRadar) {
+  bool labelled = true;
+  const auto scans = read(std::string(kHeader) +
+                              "4,R2,40100,190,2.5\n"  // azimuth wrapped to -170
+                              "4,R1,40000,-170,2\n"
+                              "8,R2,50000,10,1\n"
+                              "8,R1,51000,11,1\n"
+                              "\n"
+                              "8,R1,52000,12,1\n",
+                          &labelled);
+  EXPECT_FALSE(labelled);
+  ASSERT_EQ(scans.size(), 4u);  // (4, R1), (4, R2), (8, R1) with 2 reports, (8, R2)
+  EXPECT_EQ(scans[0].radar, 0);
+  EXPECT_DOUBLE_EQ(scans[0].time_s, 4.0);
+  EXPECT_NEAR(scans[1].reports[0].polar[kAzimuth], -170.0 * kDegToRad, 1e-12);
+  EXPECT_EQ(scans[2].radar, 0);
+  ASSERT_EQ(scans[2].reports.size(), 2u);
+  EXPECT_DOUBLE_EQ(scans[2].reports[1].polar[kRange], 52000.0);  // each radar's order kept
+  EXPECT_TRUE(scans[0].labels.empty());
+  EXPECT_TRUE(scansTogether(scans));
+  EXPECT_FALSE(scansTogether(read(std::string(kHeader) + "4,R1,1,1,1\n5,R2,1,1,1\n")));
+}
+
+TEST(ReportsCsv, LabelsAreNumbersOrTextAndEmptyIsUnknown) {
+  bool labelled = false;
+  const auto scans = read(
+      "radar,target,time_s,elevation_deg,azimuth_deg,range_m\n"  // any column order
+      "R1,7,1,1,1,1000\nR1,AF123,1,1,1,1000\nR1,,1,1,1,1000\nR2,AF123,1,1,1,1000\n"
+      "R2,18446744073709551615,1,1,1,1000\n",
+      &labelled);
+  EXPECT_TRUE(labelled);
+  ASSERT_EQ(scans.size(), 2u);
+  EXPECT_EQ(scans[0].labels[0], 7u);
+  EXPECT_GE(scans[0].labels[1], std::uint64_t{1} << 63);
+  EXPECT_EQ(scans[0].labels[2], association::kNoTruth);
+  EXPECT_EQ(scans[1].labels[0], scans[0].labels[1]);  // the same text, the same label
+  EXPECT_NE(scans[1].labels[1], association::kNoTruth);  // a number too large is text
+}
+
+TEST(ReportsCsv, BadInputNamesLineColumnAndValue) {
+  const std::string h = kHeader;
+  const std::vector<std::pair<std::string, std::vector<std::string>>> cases = {
+      {"", {"r.csv:1:", "empty"}},
+      {"time,radar,range_m,azimuth_deg,elevation_deg\n", {"r.csv:1:", "unknown column", "time"}},
+      {"time_s,radar,range_m,azimuth_deg\n", {"r.csv:1:", "no elevation_deg column"}},
+      {"time_s,time_s,radar,range_m,azimuth_deg,elevation_deg\n", {"twice"}},
+      {h + "1,R1,1000,1\n", {"r.csv:2:", "4 fields, the header 5"}},
+      {h + "1,R9,1000,1,1\n", {"r.csv:2:", "radar", "not a radar of the sites file", "R9"}},
+      {h + "1,R1,10O0,1,1\n", {"r.csv:2:", "range_m", "not a number", "10O0"}},
+      {h + "1,R1,,1,1\n", {"r.csv:2:", "range_m", "empty"}},
+      {h + "nan,R1,1000,1,1\n", {"time_s", "must be finite", "nan"}},
+      {h + "1,R1,inf,1,1\n", {"range_m", "must be finite"}},
+      {h + "1,R1,1000,1,95\n", {"elevation_deg", "+-90", "95"}},
+      {h + "1,R1,1000,400,1\n", {"azimuth_deg", "+-360", "400"}},
+      {h + "5,R1,1000,1,1\n4,R1,1000,1,1\n", {"r.csv:3:", "time_s", "before", "time order"}},
+      {h + "1,R1,\"1000\",1,1\n", {"quoted"}},
+      {h + "1,R1,1000,1,1" + std::string(5000, ' ') + "\n", {"r.csv:2:", "longer than"}},
+      {"time_s,radar,range_m,azimuth_deg,elevation_deg,target\n1,R1,1000,1,1,a\x01" "b\n",
+       {"target", "control character", "\\x01"}},
+  };
+  for (const auto& [text, parts] : cases) {
+    const std::string msg = errorOf(text);
+    for (const std::string& p : parts)
+      EXPECT_NE(msg.find(p), std::string::npos) << "input: " << text << "\nmessage: " << msg;
+  }
+}
+
+TEST(ReportsCsv, WritesWhatItReadsBack) {
+  std::vector<RadarScan> scans(2);
+  scans[0].time_s = 0.1;
+  scans[0].radar = 1;
+  scans[0].reports.push_back({1, 0, Vec3(12345.678901234567, -3.0, 0.2)});
+  scans[0].labels = {42};
+  scans[1].time_s = 4.2;
+  scans[1].radar = 0;
+  scans[1].reports.push_back({0, 0, Vec3(99999.5, 3.1, -0.01)});
+  scans[1].labels = {association::kNoTruth};
+  std::ostringstream out;
+  writeReportsCsv(out, scans, twoSites(), true);
+  bool labelled = false;
+  const auto back = read(out.str(), &labelled);
+  EXPECT_TRUE(labelled);
+  ASSERT_EQ(back.size(), 2u);
+  EXPECT_EQ(back[0].radar, 1);
+  EXPECT_EQ(back[0].labels[0], 42u);
+  EXPECT_EQ(back[1].labels[0], association::kNoTruth);
+  for (int k = 0; k < 3; ++k) {  // 17 digits; degrees to radians costs at most an ulp or two
+    EXPECT_NEAR(back[0].reports[0].polar[k], scans[0].reports[0].polar[k],
+                4e-16 * std::abs(scans[0].reports[0].polar[k]));
+    EXPECT_NEAR(back[1].reports[0].polar[k], scans[1].reports[0].polar[k],
+                4e-16 * std::abs(scans[1].reports[0].polar[k]));
+  }
+}
+
+}  // namespace
+}  // namespace radreg::pipeline

@@ -38,6 +38,7 @@ radreg_test(paper_acceptance_test montecarlo)
 radreg_test(network_acceptance_test montecarlo)
 radreg_test(dynamic_acceptance_test montecarlo)
 radreg_test(association_acceptance_test montecarlo)
+radreg_test(pipeline_acceptance_test montecarlo)
 
 if(TARGET radreg)
   find_package(nlohmann_json 3 REQUIRED)

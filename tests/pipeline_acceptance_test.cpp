@@ -1,0 +1,263 @@
+// The pipeline on reports from a generator written apart from sim/ (its own geometry, motion,
+// noise and Cramer-Rao bound, with central-difference Jacobians): an error shared by radreg's
+// simulator and its estimators would cancel out in radreg's own Monte Carlo, not here.
+//
+// Over kRuns runs, with fixed seeds (printed on failure):
+// - consistency: the sum over runs of each run's NEES is chi-square with kRuns x 6 degrees of
+//   freedom if the reported covariance is right; it must lie in the two-sided 1 - 1e-3 interval;
+// - efficiency: with an efficient estimator, the sum over runs of (error / the run's bound)^2 of
+//   one component is chi-square with kRuns degrees of freedom; each of the 6 components must
+//   lie within its two-sided 1 - 1e-3 / 6 interval (below it, the bound itself would be wrong).
+#include <gtest/gtest.h>
+
+#include <boost/math/distributions/chi_squared.hpp>
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <memory>
+#include <random>
+
+#include <Eigen/Cholesky>
+#include <Eigen/LU>
+
+#include "radreg/engine/statistics.hpp"
+#include "radreg/pipeline/pipeline.hpp"
+
+namespace radreg::pipeline {
+namespace {
+
+constexpr int kRuns = 100;
+constexpr std::uint64_t kSeed = 20261217;
+constexpr double kDeg = 3.14159265358979323846 / 180.0;
+
+// ---- The independent generator -----------------------------------------------------------
+
+struct Radar {
+  Eigen::Vector3d site;
+  Eigen::Vector3d sigma;  // m, rad, rad
+  Eigen::Vector3d bias;   // m, rad, rad
+  double phase_s;         // first scan time
+};
+
+struct Target {
+  Eigen::Vector3d p0, v;
+};
+
+const std::vector<Radar> kRadars = {
+    {{-2500.0, 0.0, 0.0}, {50.0, 0.1 * kDeg, 0.1 * kDeg}, {-30.0, 0.1 * kDeg, -0.05 * kDeg}, 4.0},
+    {{2500.0, 0.0, 0.0}, {40.0, 0.12 * kDeg, 0.08 * kDeg}, {50.0, -0.3 * kDeg, 0.3 * kDeg}, 4.0}};
+constexpr double kPeriod = 4.0;
+constexpr int kScans = 150;
+
+// Range, azimuth from North clockwise, elevation from the horizontal: written out here, not
+// taken from engine/geometry.
+Eigen::Vector3d polar(const Eigen::Vector3d& d) {
+  const double horizontal = std::sqrt(d.x() * d.x() + d.y() * d.y());
+  return {d.norm(), std::atan2(d.x(), d.y()), std::atan2(d.z(), horizontal)};
+}
+
+std::vector<Target> drawTargets(std::mt19937_64& rng) {
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  std::vector<Target> out(12);
+  for (Target& t : out) {
+    const double r = 20000.0 + 80000.0 * u(rng), a = 2.0 * 3.14159265358979 * u(rng);
+    t.p0 = {r * std::sin(a), r * std::cos(a), 2000.0 + 9000.0 * u(rng)};
+    const double speed = 100.0 + 150.0 * u(rng), course = 2.0 * 3.14159265358979 * u(rng);
+    t.v = {speed * std::sin(course), speed * std::cos(course), 0.0};
+  }
+  return out;
+}
+
+double wrap(double a) {
+  while (a > 3.14159265358979323846) a -= 2.0 * 3.14159265358979323846;
+  while (a <= -3.14159265358979323846) a += 2.0 * 3.14159265358979323846;
+  return a;
+}
+
+// One run's radar scans, time-ordered; `phase2` moves radar 2's scans (asynchronous radars).
+std::vector<RadarScan> generate(const std::vector<Target>& targets, double phase2,
+                                std::mt19937_64& rng, bool labels) {
+  std::normal_distribution<double> g(0.0, 1.0);
+  std::vector<RadarScan> out;
+  for (int k = 0; k < kScans; ++k)
+    for (int r = 0; r < 2; ++r) {
+      const Radar& rad = kRadars[static_cast<std::size_t>(r)];
+      RadarScan s;
+      s.time_s = rad.phase_s + (r == 1 ? phase2 : 0.0) + kPeriod * k;
+      s.radar = r;
+      for (std::size_t t = 0; t < targets.size(); ++t) {
+        const Eigen::Vector3d p = targets[t].p0 + s.time_s * targets[t].v;
+        Eigen::Vector3d z = polar(p - rad.site) + rad.bias;
+        for (int c = 0; c < 3; ++c) z[c] += rad.sigma[c] * g(rng);
+        z[1] = wrap(z[1]);
+        Report rep;
+        rep.radar = r;
+        rep.polar = z;
+        s.reports.push_back(rep);
+        if (labels) s.labels.push_back(t);
+      }
+      out.push_back(s);
+    }
+  std::stable_sort(out.begin(), out.end(),
+                   [](const RadarScan& a, const RadarScan& b) { return a.time_s < b.time_s; });
+  return out;
+}
+
+// ---- Its own Cramer-Rao bounds ------------------------------------------------------------
+
+Eigen::Matrix3d jacobian(const Eigen::Vector3d& d) {  // d polar / d position, central differences
+  Eigen::Matrix3d J;
+  for (int i = 0; i < 3; ++i) {
+    Eigen::Vector3d a = d, b = d;
+    const double h = 1e-3;
+    a[i] += h;
+    b[i] -= h;
+    Eigen::Vector3d diff = polar(a) - polar(b);
+    diff[1] = wrap(diff[1]);
+    J.col(i) = diff / (2.0 * h);
+  }
+  return J;
+}
+
+// Static: each synchronous scan's target position unknown; dynamic: each target's (p0, v)
+// unknown. The biases' information is what is left once the nuisance parameters are taken out
+// (Schur complement); the bound is the square root of the inverse's diagonal.
+Eigen::VectorXd bound(const std::vector<Target>& targets, bool dynamic) {
+  const int nb = 6;
+  Eigen::MatrixXd info = Eigen::MatrixXd::Zero(nb, nb);
+  for (const Target& t : targets) {
+    const int nx = dynamic ? 6 : 3;
+    Eigen::MatrixXd A = Eigen::MatrixXd::Zero(nx + nb, nx + nb);
+    for (int k = 0; k < kScans; ++k) {
+      const double time = kRadars[0].phase_s + kPeriod * k;
+      if (!dynamic) A.setZero();
+      for (int r = 0; r < 2; ++r) {
+        const Radar& rad = kRadars[static_cast<std::size_t>(r)];
+        const Eigen::Matrix3d J = jacobian(t.p0 + time * t.v - rad.site);
+        Eigen::MatrixXd G = Eigen::MatrixXd::Zero(3, nx + nb);
+        G.leftCols(3) = J;
+        if (dynamic) G.middleCols(3, 3) = time * J;
+        G.block(0, nx + 3 * r, 3, 3) = Eigen::Matrix3d::Identity();
+        const Eigen::Matrix3d W = rad.sigma.cwiseAbs2().cwiseInverse().asDiagonal();
+        A += G.transpose() * W * G;
+      }
+      if (!dynamic) {
+        info += A.bottomRightCorner(nb, nb) -
+                A.bottomLeftCorner(nb, 3) * A.topLeftCorner(3, 3).inverse() *
+                    A.topRightCorner(3, nb);
+      }
+    }
+    if (dynamic)
+      info += A.bottomRightCorner(nb, nb) -
+              A.bottomLeftCorner(nb, nx) *
+                  A.topLeftCorner(nx, nx).ldlt().solve(A.topRightCorner(nx, nb));
+  }
+  return info.inverse().diagonal().cwiseSqrt();
+}
+
+// ---- The study ----------------------------------------------------------------------------
+
+struct Study {
+  double nees_sum = 0.0;
+  int nees_runs = 0;
+  // Sum over runs of (error / that run's bound)^2: chi-square with kRuns degrees of freedom
+  // for an efficient estimator, whatever each run's geometry.
+  Eigen::VectorXd sq_normalised = Eigen::VectorXd::Zero(6);
+};
+
+Study run(EstimatorKind kind, association::AssociationMode mode, bool direct, double phase2,
+          bool dynamic_bound) {
+  Network net;
+  net.sites = {{"A", kRadars[0].site, kRadars[0].sigma}, {"B", kRadars[1].site, kRadars[1].sigma}};
+  net.process_noise.default_mps2 = 0.0;  // the targets fly straight lines
+  PipelineOptions o;
+  o.estimator.kind = kind;
+  o.association.mode = mode;
+  o.direct_labels = direct;
+  const auto model = std::make_shared<const AdditivePolarBias>();
+  Eigen::VectorXd truth(6);
+  truth << kRadars[0].bias, kRadars[1].bias;
+  Study st;
+  for (int k = 0; k < kRuns; ++k) {
+    std::mt19937_64 rng(kSeed + static_cast<std::uint64_t>(k));
+    const auto targets = drawTargets(rng);
+    Pipeline p(net, model, o);
+    for (const RadarScan& s : generate(targets, phase2, rng, mode == association::AssociationMode::kTruth))
+      p.addRadarScan(s);
+    p.finish();
+    const BiasEstimate e = p.estimate();
+    EXPECT_EQ(e.status, SolveStatus::kObservable) << "run " << k << " seed " << kSeed + k;
+    if (e.status != SolveStatus::kObservable) continue;
+    Eigen::VectorXd err = e.mean - truth;
+    err[1] = wrap(err[1]);
+    err[4] = wrap(err[4]);
+    st.nees_sum += nees(err, e.covariance);
+    ++st.nees_runs;
+    st.sq_normalised += err.cwiseQuotient(bound(targets, dynamic_bound)).cwiseAbs2();
+  }
+  return st;
+}
+
+void expectConsistentAndEfficient(const Study& st, const char* what) {
+  SCOPED_TRACE(std::string(what) + ", seeds " + std::to_string(kSeed) + "..+" +
+               std::to_string(kRuns - 1));
+  ASSERT_EQ(st.nees_runs, kRuns);
+  const double dof = 6.0 * kRuns;
+  const boost::math::chi_squared nees_dist(dof);
+  const double lo = boost::math::quantile(nees_dist, 5e-4);
+  const double hi = boost::math::quantile(boost::math::complement(nees_dist, 5e-4));
+  EXPECT_GT(st.nees_sum, lo) << "mean NEES " << st.nees_sum / kRuns;
+  EXPECT_LT(st.nees_sum, hi) << "mean NEES " << st.nees_sum / kRuns;
+  const boost::math::chi_squared rms_dist(kRuns);
+  const double q = boost::math::quantile(boost::math::complement(rms_dist, 1e-3 / 12.0));
+  const double q_lo = boost::math::quantile(rms_dist, 1e-3 / 12.0);
+  const double limit = std::sqrt(q / kRuns);
+  const double floor = std::sqrt(q_lo / kRuns);
+  std::printf("%s: mean NEES %.3f (interval [%.3f, %.3f]); RMS / bound", what,
+              st.nees_sum / kRuns, lo / kRuns, hi / kRuns);
+  for (int i = 0; i < 6; ++i) std::printf(" %.3f", std::sqrt(st.sq_normalised[i] / kRuns));
+  std::printf(" (limits %.3f, %.3f)\n", floor, limit);
+  for (int i = 0; i < 6; ++i) {
+    const double ratio = std::sqrt(st.sq_normalised[i] / kRuns);
+    EXPECT_LT(ratio, limit) << "component " << i << ": RMS / bound " << ratio;
+    // An estimator below the bound is unbiased only if the bound is wrong: a check of the bound.
+    EXPECT_GT(ratio, floor) << "component " << i << ": RMS / bound " << ratio;
+  }
+}
+
+TEST(PipelineAcceptance, LabelledReportsReachTheStaticBound) {
+  expectConsistentAndEfficient(
+      run(EstimatorKind::kPseudo, association::AssociationMode::kTruth, true, 0.0, false),
+      "pseudo, labels, direct");
+}
+
+TEST(PipelineAcceptance, UnlabelledReportsAssociatedByTheFrontEndReachTheStaticBound) {
+  // Local trackers and the front end decide the association; they miss a track's first
+  // cycles (a few percent of the reports), which the bound's tolerance has room for.
+  expectConsistentAndEfficient(
+      run(EstimatorKind::kPseudo, association::AssociationMode::kEstimated, false, 0.0, false),
+      "pseudo, estimated association");
+}
+
+TEST(PipelineAcceptance, AsynchronousUnlabelledRadarsGiveAnHonestSigma) {
+  // Radar B scans 2 s after A: the front end aligns each pair of reports by predicting the
+  // older one, whose uncertainty the estimator must carry. No bound of this generator's applies
+  // to that (its static bound needs reports at one time), so only the sigma is checked.
+  const Study st =
+      run(EstimatorKind::kPseudo, association::AssociationMode::kEstimated, false, 2.0, false);
+  SCOPED_TRACE("seeds " + std::to_string(kSeed) + "..+" + std::to_string(kRuns - 1));
+  ASSERT_EQ(st.nees_runs, kRuns);
+  const boost::math::chi_squared nees_dist(6.0 * kRuns);
+  std::printf("pseudo, estimated association, asynchronous: mean NEES %.3f\n", st.nees_sum / kRuns);
+  EXPECT_GT(st.nees_sum, boost::math::quantile(nees_dist, 5e-4));
+  EXPECT_LT(st.nees_sum, boost::math::quantile(boost::math::complement(nees_dist, 5e-4)));
+}
+
+TEST(PipelineAcceptance, DynamicEstimatorOnLabelledReportsReachesTheDynamicBound) {
+  expectConsistentAndEfficient(
+      run(EstimatorKind::kDynamic, association::AssociationMode::kTruth, true, 0.0, true),
+      "dynamic, labels, direct");
+}
+
+}  // namespace
+}  // namespace radreg::pipeline

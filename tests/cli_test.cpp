@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <string>
 
 #include "test_util.hpp"
@@ -290,3 +291,74 @@ TEST(Cli, OutWritesReportSeriesAndGeometry) {
 }
 
 }  // namespace
+
+// `radreg simulate` writes the reports a run uses, `radreg register` reads them through the same
+// pipeline: on the shipped scenarios the estimates equal `radreg run --runs 1` (labels, and
+// estimated association), up to the round-off of writing angles in degrees with 17 digits.
+TEST(Cli, SimulateThenRegisterGivesTheEstimatesOfOneRun) {
+  const auto dir = tempDir();
+  for (const char* name : {"paper-4.2-L5km.yaml", "network-4-short.yaml", "association-small.yaml",
+                           "network-4-short-reference.yaml"})
+    for (const bool labels : {true, false}) {
+      SCOPED_TRACE(std::string(name) + (labels ? " with labels" : " without labels"));
+      const std::string csv = (dir / "reports.csv").string();
+      const Result sim = runTool("simulate " + paper(name) + " --reports " + csv +
+                                 (labels ? " --labels" : ""));
+      ASSERT_EQ(sim.status, 0) << sim.out;
+      const Result reg = runTool("register --sites " + paper(name) + " " + csv + " --json", false);
+      ASSERT_EQ(reg.status, 0) << reg.out;
+      const Result run = runTool("run " + paper(name) + " --runs 1 -q --json --association " +
+                                     (labels ? "truth" : "estimated"),
+                                 false);
+      ASSERT_EQ(run.status, 0) << run.out;
+      const auto r = nlohmann::json::parse(reg.out), m = nlohmann::json::parse(run.out);
+      ASSERT_EQ(r["radars"].size(), m["radars"].size());
+      for (std::size_t i = 0; i < r["radars"].size(); ++i)
+        for (const char* k : {"range_m", "azimuth_deg", "elevation_deg"}) {
+          const auto& e = r["radars"][i]["estimate"][k];
+          const auto& t = m["radars"][i]["mean_estimate"][k];
+          ASSERT_EQ(e.is_null(), t.is_null()) << i << " " << k;
+          if (e.is_null()) continue;
+          const double sigma = r["radars"][i]["sigma"][k].get<double>();
+          EXPECT_LE(std::abs(e.get<double>() - t.get<double>()), 1e-8 * std::max(sigma, 1e-300))
+              << i << " " << k;
+        }
+      std::ifstream rows(csv);
+      std::string row;
+      long n = -1;  // the header
+      while (std::getline(rows, row)) ++n;
+      EXPECT_EQ(r["intake"]["received"].get<long>(), n);
+    }
+}
+
+TEST(Cli, RegisterFollowsALiveFeed) {
+  const auto dir = tempDir();
+  const std::string csv = (dir / "feed.csv").string();
+  ASSERT_EQ(runTool("simulate " + paper("paper-4.2-L5km.yaml") + " --reports " + csv).status, 0);
+  // Standard input, an estimate every 100 s of report time: one JSON line each, then the last.
+  const Result r = runTool("register --sites " + paper("paper-4.2-L5km.yaml") +
+                               " - --follow 100 --json < " + csv,
+                           false);
+  ASSERT_EQ(r.status, 0) << r.out;
+  std::istringstream lines(r.out);
+  std::string line;
+  int n = 0;
+  double last_t = 0.0;
+  nlohmann::json j;
+  while (std::getline(lines, line)) {
+    j = nlohmann::json::parse(line);
+    ASSERT_TRUE(j.contains("radars"));
+    if (j.contains("time_s")) {
+      EXPECT_GT(j["time_s"].get<double>(), last_t);
+      last_t = j["time_s"].get<double>();
+    }
+    ++n;
+  }
+  EXPECT_GE(n, 6);  // 600 s of reports
+  EXPECT_GE(last_t, 500.0);
+  // Row by row, the final estimate is that of the whole file read at once.
+  const Result whole =
+      runTool("register --sites " + paper("paper-4.2-L5km.yaml") + " " + csv + " --json", false);
+  ASSERT_EQ(whole.status, 0) << whole.out;
+  EXPECT_EQ(j["radars"], nlohmann::json::parse(whole.out)["radars"]);
+}

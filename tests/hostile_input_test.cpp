@@ -67,7 +67,10 @@ struct Case {
   std::string scenario;           // text of the scenario file; empty: `args` say it all
   std::vector<std::string> args;  // after the tool; "@" is the scenario's path
   std::string fragment;           // must appear in the message
+  std::string reports = {};       // text of the reports file "@csv" (register)
 };
+
+const std::string kCsvHeader = "time_s,radar,range_m,azimuth_deg,elevation_deg\n";
 
 std::vector<Case> cases() {
   const std::string b = kBase;
@@ -255,6 +258,42 @@ std::vector<Case> cases() {
       {"bound of a bad scenario", edit("period_s: 4", "period_s: -4"), {"bound", "@"}, "period_s"},
       {"paper runs 0", "", {"paper", "--runs", "0", "--no-plots", "--out", "paper-x"}, "--runs"},
       {"generate into a folder", "", {"generate", "grid", "--out", "/tmp"}, "is a folder"},
+      // register: a sites file (the scenario) and a reports file.
+      {"reports: text for a number", b, {"register", "--sites", "@", "@csv"},
+       "csv:2: range_m: is not a number, got '9OOO'", kCsvHeader + "4,R1,9OOO,10,1\n"},
+      {"reports: unknown radar", b, {"register", "--sites", "@", "@csv"},
+       "radar: is not a radar of the sites file (R1, R2), got 'R7'", kCsvHeader + "4,R7,9000,10,1\n"},
+      {"reports: out of time order", b, {"register", "--sites", "@", "@csv"},
+       "csv:3: time_s: is before radar R1's previous report",
+       kCsvHeader + "8,R1,9000,10,1\n4,R1,9000,10,1\n"},
+      {"reports: unknown column", b, {"register", "--sites", "@", "@csv"}, "unknown column",
+       "time_s,radar,range,azimuth_deg,elevation_deg\n"},
+      {"reports: too few fields", b, {"register", "--sites", "@", "@csv"},
+       "has 4 fields, the header 5", kCsvHeader + "4,R1,9000,10\n"},
+      {"reports: elevation 120", b, {"register", "--sites", "@", "@csv"},
+       "elevation_deg: must be within +-90 deg, got '120'", kCsvHeader + "4,R1,9000,10,120\n"},
+      {"reports: NaN time", b, {"register", "--sites", "@", "@csv"}, "time_s: must be finite",
+       kCsvHeader + "nan,R1,9000,10,1\n"},
+      {"reports: empty file", b, {"register", "--sites", "@", "@csv"}, "the input is empty", ""},
+      {"reports: missing", b, {"register", "--sites", "@", "/nonexistent/r.csv"}, "cannot open"},
+      {"reports: a folder", b, {"register", "--sites", "@", "/tmp"}, "is a folder"},
+      {"sites: one radar",
+       "radars:\n  - {id: R1, position_m: [0, 0, 0], sigma: {range_m: 50, azimuth_deg: 0.1, "
+       "elevation_deg: 0.1}}\n",
+       {"register", "--sites", "@", "@csv"}, "at least 2 radars", kCsvHeader},
+      {"sites: unknown key", edit("seed: 1", "sead: 1"), {"register", "--sites", "@", "@csv"},
+       "unknown key 'sead'", kCsvHeader},
+      {"register: labels without a target column", b,
+       {"register", "--sites", "@", "@csv", "--association", "labels"}, "needs a target column",
+       kCsvHeader + "4,R1,9000,10,1\n"},
+      {"register: dynamic on unlabelled reports", b,
+       {"register", "--sites", "@", "@csv", "--estimator", "dynamic"}, "--estimator: dynamic needs",
+       kCsvHeader + "4,R1,9000,10,1\n"},
+      {"register: follow -1", b, {"register", "--sites", "@", "@csv", "--follow", "-1"},
+       "--follow", kCsvHeader},
+      {"register: process noise with pseudo", b,
+       {"register", "--sites", "@", "@csv", "--process-noise", "2"},
+       "--process-noise: only the dynamic", kCsvHeader},
   };
   return c;
 }
@@ -264,10 +303,13 @@ TEST(HostileInput, EveryCaseExitsTwoQuicklyNamingTheField) {
   ASSERT_GE(all.size(), 60u);
   int n = 0;
   for (const Case& c : all) {
+    const std::string csv = writeText("case" + std::to_string(n) + ".csv", c.reports);
     const std::string path = writeText("case" + std::to_string(n++) + ".yaml", c.scenario);
     std::vector<std::string> argv = {RADREG_TOOL};
     for (const std::string& a : c.args) {
-      if (a == "@" || a == "@empty")
+      if (a == "@csv")
+        argv.push_back(csv);
+      else if (a == "@" || a == "@empty")
         argv.push_back(path);
       else if (a.rfind("@/", 0) == 0)
         argv.push_back(path + a.substr(1));

@@ -1,6 +1,7 @@
 // Registers two radars through the installed headers and libraries; exits 0 if the biases
 // of a nearly noise-free simulation are recovered.
 #include <radreg/engine/pairwise_estimator.hpp>
+#include <radreg/pipeline/pipeline.hpp>
 #include <radreg/sim/scenario.hpp>
 #include <radreg/sim/simulator.hpp>
 
@@ -32,5 +33,26 @@ int main() {
   bool ok = e.status == SolveStatus::kObservable;
   for (int i = 0; i < err.size(); ++i) ok = ok && std::abs(err[i]) < 10.0 * e.sigma[i];
   std::printf("range bias of B: %.2f m (true 40 m)\n", e.mean[3]);
+  // The same reports through the public pipeline, one radar's scan at a time, labelled.
+  pipeline::Network net;
+  net.sites = sc.sites();
+  pipeline::PipelineOptions options;
+  options.association.mode = association::AssociationMode::kTruth;
+  options.direct_labels = true;
+  pipeline::Pipeline p(net, model, options);
+  for (const Scan& scan : run.scans)
+    for (RadarIndex r = 0; r < 2; ++r) {
+      pipeline::RadarScan rs{scan.time_s, r, {}, {}};
+      for (const Report& rep : scan.reports)
+        if (rep.radar == r) {
+          rs.reports.push_back(rep);
+          rs.labels.push_back(rep.target);
+        }
+      p.addRadarScan(rs);
+    }
+  p.finish();
+  const BiasEstimate pe = p.estimate();
+  for (int i = 0; i < err.size(); ++i) ok = ok && pe.mean[i] == e.mean[i];
+  std::printf("through the pipeline: %s\n", pe.briefReport().c_str());
   return ok ? 0 : 1;
 }

@@ -482,9 +482,10 @@ void DynamicEstimator::solve() {
   BiasInformation with_prior = total_;
   with_prior.Y.diagonal() += prior_;
   estimate_ = solveBias(with_prior, sites_, fixed_, options_.observability);
-  if (estimate_.status != SolveStatus::kNoData)
-    for (int i = 0; i < b_lin_.size(); ++i)
-      b_lin_[i] = std::isfinite(estimate_.mean[i]) ? estimate_.mean[i] : 0.0;
+  // Linearised only at components that passed the observability test: a minimum-norm value of
+  // one that did not is no estimate (docs/model.md sec. 5).
+  for (int i = 0; i < b_lin_.size(); ++i)
+    if (estimate_.observable[i] && std::isfinite(estimate_.mean[i])) b_lin_[i] = estimate_.mean[i];
 }
 
 void DynamicEstimator::addScan(const Scan& scan) {

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "radreg/engine/error.hpp"
+#include "radreg/engine/geometry.hpp"
 
 namespace radreg {
 
@@ -17,6 +18,8 @@ void ObservabilityOptions::validate() const {
   };
   if (!(rank_tolerance > 0.0 && rank_tolerance < 1.0))
     bad("rank_tolerance", rank_tolerance, "must be in (0, 1)");
+  if (!(min_information >= 0.0 && std::isfinite(min_information)))
+    bad("min_information", min_information, "must be finite and >= 0");
   if (!(max_sigma_over_noise > 0.0))
     bad("max_sigma_over_noise", max_sigma_over_noise, "must be > 0");
   if (!(min_significance >= 0.0 && std::isfinite(min_significance)))
@@ -88,9 +91,9 @@ BiasEstimate solveScaled(const MatX& Y, const VecX& y, const VecX& scale,
   Eigen::SelfAdjointEigenSolver<MatX> eig(Yn);
   const VecX& lambda = eig.eigenvalues();  // ascending
   const double lmax = lambda[n - 1];
-  if (!(lmax > 0.0) || !std::isfinite(lmax)) return est;
+  if (!(lmax > options.min_information) || !std::isfinite(lmax)) return est;
 
-  const double cutoff = options.rank_tolerance * lmax;
+  const double cutoff = std::max(options.rank_tolerance * lmax, options.min_information);
   int first = 0;
   while (first < n && lambda[first] <= cutoff) ++first;
   est.rank = n - first;
@@ -119,6 +122,12 @@ BiasEstimate solveScaled(const MatX& Y, const VecX& y, const VecX& scale,
   return est;
 }
 
+// An azimuth bias and the same plus 2 pi describe one radar (eq. 1 wraps the azimuth): each is
+// reported, compared and applied in (-pi, pi].
+void wrapAzimuths(VecX& b) {
+  for (int i = kAzimuth; i < b.size(); i += kBiasDim) b[i] = wrapAngle(b[i]);
+}
+
 }  // namespace
 
 VecX noiseScale(const std::vector<RadarSite>& sites) {
@@ -135,6 +144,7 @@ BiasEstimate solveBias(const BiasInformation& info, const std::vector<RadarSite>
                                   " radars, got " + std::to_string(sites.size()) + " sites");
   BiasEstimate est = solveScaled(info.Y, info.y, noiseScale(sites), options);
   if (info.dim() > 0 && est.rank == 0) est.status = SolveStatus::kNoData;
+  wrapAzimuths(est.mean);
   return est;
 }
 
@@ -175,6 +185,7 @@ BiasEstimate solveBias(const BiasInformation& info, const std::vector<RadarSite>
     est.applied[free[a]] = sub.applied[a];
     for (int b = 0; b < m; ++b) est.covariance(free[a], free[b]) = sub.covariance(a, b);
   }
+  wrapAzimuths(est.mean);
   if (m > 0 && sub.rank == 0) {
     est.status = SolveStatus::kNoData;
   } else {

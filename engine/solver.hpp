@@ -15,6 +15,11 @@ struct ObservabilityOptions {
   /// Eigenvalues of the noise-normalised information below this fraction of the largest one are
   /// treated as zero (an unobservable direction). Default 1e-9.
   double rank_tolerance = 1e-9;
+  /// ... and below this absolute value (docs/model.md eq. 8): a direction along which the
+  /// posterior sigma would exceed 1 / sqrt(min_information) sensor sigmas (100 by default) is
+  /// no information. Round-off in an information that has none (a radar's first scans, seen
+  /// alone) is then never mistaken for it. Default 1e-4.
+  double min_information = 1e-4;
   /// A component is applied only if its posterior sigma is at most this multiple of the
   /// sensor's noise sigma of that component: a correction less certain than one report
   /// would add more error than it removes on unbiased radars. Default 1.0.
@@ -39,7 +44,7 @@ const char* toString(SolveStatus s);
 /// Network-wide bias solution. Vectors are indexed like BiasInformation (radar-major).
 struct BiasEstimate {
   SolveStatus status = SolveStatus::kNoData;
-  VecX mean;        ///< Minimum-norm estimate in the observable subspace.
+  VecX mean;  ///< Minimum-norm estimate in the observable subspace; azimuths in (-pi, pi].
   MatX covariance;  ///< Pseudo-inverse of the information (finite only where observable).
   VecX sigma;       ///< Posterior std per component; +inf where unobservable.
   std::vector<bool> observable;

@@ -253,6 +253,53 @@ TEST(PipelineAcceptance, AsynchronousUnlabelledRadarsGiveAnHonestSigma) {
   EXPECT_LT(st.nees_sum, boost::math::quantile(boost::math::complement(nees_dist, 5e-4)));
 }
 
+// Each radar's scan alone at its own time, two radars, no prior: the dynamic estimator starts
+// from information that is round-off in some directions. From the first scan on, every
+// component it reports must lie within 4 sigma of the truth, angles wrapped, and nothing may be
+// applied that is not observable.
+TEST(PipelineAcceptance, DynamicEstimatorOnAsynchronousScansReportsOnlyWhatItKnows) {
+  Network net;
+  net.sites = {{"A", kRadars[0].site, kRadars[0].sigma}, {"B", kRadars[1].site, kRadars[1].sigma}};
+  net.process_noise.default_mps2 = 0.0;
+  PipelineOptions o;
+  o.estimator.kind = EstimatorKind::kDynamic;
+  o.association.mode = association::AssociationMode::kTruth;
+  o.direct_labels = true;  // labels; each radar's scan its own batch
+  Eigen::VectorXd truth(6);
+  truth << kRadars[0].bias, kRadars[1].bias;
+  int checked = 0, worst_run = -1;
+  double worst = 0.0;
+  for (int k = 0; k < 20; ++k) {
+    std::mt19937_64 rng(kSeed + 1000 + static_cast<std::uint64_t>(k));
+    const auto targets = drawTargets(rng);
+    Pipeline p(net, std::make_shared<const AdditivePolarBias>(), o);
+    for (const RadarScan& s : generate(targets, 2.0, rng, true)) {
+      p.addRadarScan(s);
+      p.flush();
+      const BiasEstimate e = p.estimate();
+      for (int i = 0; i < 6; ++i) {
+        if (!e.observable[i]) {
+          EXPECT_FALSE(e.applied[i]) << "run " << k << " t " << s.time_s << " component " << i;
+          continue;
+        }
+        if (i % 3 == kAzimuth) {
+          EXPECT_TRUE(e.mean[i] > -kPi && e.mean[i] <= kPi) << "run " << k << " " << e.mean[i];
+        }
+        const double z = std::abs(wrap(e.mean[i] - truth[i])) / e.sigma[i];
+        if (z > worst) {
+          worst = z;
+          worst_run = k;
+        }
+        ++checked;
+      }
+    }
+  }
+  // 20 runs x 300 batches x 6 components, strongly correlated in time: a 4-sigma excursion of a
+  // consistent estimate has probability 6e-5 per check.
+  EXPECT_LT(worst, 4.0) << "run " << worst_run << " (seed " << kSeed + 1000 + worst_run << ")";
+  EXPECT_GT(checked, 20 * 250 * 6);
+}
+
 TEST(PipelineAcceptance, DynamicEstimatorOnLabelledReportsReachesTheDynamicBound) {
   expectConsistentAndEfficient(
       run(EstimatorKind::kDynamic, association::AssociationMode::kTruth, true, 0.0, true),

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/Eigenvalues>
+
 #include <Eigen/LU>
 
 #include "radreg/engine/error.hpp"
@@ -56,7 +58,9 @@ TEST(Solver, OnlyTheDifferenceObservedIsUnobservable) {
   const auto sites = twoSites();
   BiasInformation info(2);
   Mat3 M = Mat3::Random();
-  M = M * M.transpose() + Mat3::Identity();
+  // In noise-normalised units of order one: some reports' worth (both radars have one sigma).
+  const Mat3 Ni = sites[0].sigma.cwiseInverse().asDiagonal();
+  M = Ni * (M * M.transpose() + Mat3::Identity()) * Ni;
   info.Y << M, -M, -M, M;
   info.y.setRandom();
   info.y.tail<3>() = -info.y.head<3>();
@@ -71,6 +75,39 @@ TEST(Solver, OnlyTheDifferenceObservedIsUnobservable) {
     EXPECT_TRUE(std::isfinite(e.mean[i]));
   }
   EXPECT_NE(e.briefReport().find("unobservable"), std::string::npos);
+}
+
+TEST(Solver, RoundOffIsNoInformationAndAzimuthsAreWrapped) {
+  const auto sites = twoSites();
+  const VecX scale = noiseScale(sites);
+  // Full rank, but along one direction only 1e-6 of a report's worth: that direction is
+  // unobservable however small the others are (the relative cut-off alone would keep it).
+  BiasInformation info = randomInformation(sites, 5);
+  Eigen::SelfAdjointEigenSolver<MatX> eig(scale.asDiagonal() * info.Y * scale.asDiagonal());
+  VecX lambda = eig.eigenvalues();
+  lambda[0] = 1e-6;
+  ASSERT_GT(lambda[0], ObservabilityOptions{}.rank_tolerance * lambda[5]);
+  const MatX Yn = eig.eigenvectors() * lambda.asDiagonal() * eig.eigenvectors().transpose();
+  info.Y = scale.cwiseInverse().asDiagonal() * Yn * scale.cwiseInverse().asDiagonal();
+  const BiasEstimate e = solveBias(info, sites);
+  EXPECT_EQ(e.rank, 5);
+  EXPECT_NE(e.status, SolveStatus::kObservable);
+  // All of it round-off: no data.
+  BiasInformation tiny(2);
+  tiny.Y = 1e-12 * scale.cwiseInverse().cwiseAbs2().asDiagonal();
+  tiny.y.setConstant(1e-12);
+  EXPECT_EQ(solveBias(tiny, sites).status, SolveStatus::kNoData);
+  // An azimuth bias 2 pi away from 0.05 rad is 0.05 rad.
+  BiasInformation az(2);
+  az.Y = 1e4 * scale.cwiseInverse().cwiseAbs2().asDiagonal();
+  VecX b = VecX::Zero(6);
+  b[kAzimuth] = 2.0 * kPi + 0.05;
+  b[kBiasDim + kAzimuth] = -2.0 * kPi - 0.05;
+  az.y = az.Y * b;
+  const BiasEstimate w = solveBias(az, sites);
+  EXPECT_NEAR(w.mean[kAzimuth], 0.05, 1e-12);
+  EXPECT_NEAR(w.mean[kBiasDim + kAzimuth], -0.05, 1e-12);
+  EXPECT_NEAR(solveBias(az, sites, std::vector<bool>(6, false)).mean[kAzimuth], 0.05, 1e-12);
 }
 
 TEST(Solver, OneRadarWithoutInformationIsPartiallyObservable) {

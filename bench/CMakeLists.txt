@@ -18,3 +18,7 @@ target_link_libraries(dynamic_bench PRIVATE radreg::sim)
 target_compile_definitions(dynamic_bench PRIVATE
   RADREG_BENCH_SCENARIO="${RADREG_SCENARIO_DIR}/paper-4.2-L5km.yaml")
 radreg_warnings(dynamic_bench)
+
+add_executable(soak_bench soak_bench.cpp)
+target_link_libraries(soak_bench PRIVATE radreg::pipeline)
+radreg_warnings(soak_bench)

@@ -181,6 +181,7 @@ void DynamicOptions::validate(std::size_t num_radars) const {
   if (max_iterations < 0) bad("max_iterations", max_iterations, "must be >= 0");
   if (!(consistency_alpha > 0.0 && consistency_alpha < 1.0))
     bad("consistency_alpha", consistency_alpha, "must be in (0, 1)");
+  if (!(retire_after_s > 0.0)) bad("retire_after_s", retire_after_s, "must be > 0");
   observability.validate();
   validatePriors(priors, num_radars);
 }
@@ -465,8 +466,44 @@ DynamicEstimator::DynamicEstimator(std::vector<RadarSite> sites,
   prior_ = priorInformation(options_.priors, dim);
   fixed_ = referenceMask(options_.priors, dim);
   total_ = BiasInformation(static_cast<int>(sites_.size()));
+  retired_ = total_;
   b_lin_ = VecX::Zero(dim);
   solve();
+}
+
+void DynamicEstimator::retire(double now_s) {
+  // Targets in index order; each retired one's information joins retired_ in that order, so
+  // the sums do not depend on the schedule.
+  std::size_t kept = 0;
+  bool any = false;
+  for (std::size_t k = 0; k < targets_.size(); ++k) {
+    Target& t = *targets_[k];
+    if (now_s - t.times.back() > options_.retire_after_s) {
+      mergeLocal(t.local, retired_);
+      int rank = 0;
+      const double c = t.info.conditionalCost(t.localBias(b_lin_), &rank);
+      const double dof = static_cast<double>(t.info.observations() - rank);
+      if (dof > 0.0) {
+        retired_chi2_ += c;
+        retired_dof_ += dof;
+        ++retired_tested_;
+        const boost::math::chi_squared d(dof);
+        if (boost::math::cdf(boost::math::complement(d, c)) < options_.consistency_alpha)
+          ++retired_flagged_;
+      }
+      index_.erase(t.label);
+      ++retired_targets_;
+      any = true;
+      continue;
+    }
+    if (kept != k) {
+      targets_[kept] = std::move(targets_[k]);
+      index_[targets_[kept]->label] = kept;
+    }
+    ++kept;
+  }
+  targets_.resize(kept);
+  if (any) targets_.shrink_to_fit();
 }
 
 DynamicEstimator::~DynamicEstimator() = default;
@@ -477,7 +514,7 @@ BiasInformation DynamicEstimator::information() const { return total_; }
 
 void DynamicEstimator::solve() {
   // The sum over targets in target order (eq. 20): the same bits for any schedule.
-  total_ = BiasInformation(static_cast<int>(sites_.size()));
+  total_ = retired_;
   for (const auto& t : targets_) mergeLocal(t->local, total_);
   BiasInformation with_prior = total_;
   with_prior.Y.diagonal() += prior_;
@@ -490,6 +527,7 @@ void DynamicEstimator::solve() {
 
 void DynamicEstimator::addScan(const Scan& scan) {
   checkScanTime(scan.time_s, last_time_);
+  if (std::isfinite(options_.retire_after_s)) retire(scan.time_s);
   // Intake: every report is used or counted as rejected with its reason. Each target's
   // observations become one new scan of that target.
   const std::vector<TargetObservations> groups = groupByTarget(scan, sites_, intake_);
@@ -568,6 +606,10 @@ void DynamicEstimator::addScan(const Scan& scan) {
 MotionConsistency DynamicEstimator::consistency() const {
   MotionConsistency out;
   out.alpha = options_.consistency_alpha;
+  out.chi2 = retired_chi2_;
+  out.dof = retired_dof_;
+  out.targets = retired_tested_;
+  out.targets_flagged = retired_flagged_;
   const VecX& b = b_lin_;
   for (const auto& tp : targets_) {
     const Target& t = *tp;

@@ -121,6 +121,12 @@ struct DynamicOptions {
   bool relinearize = true;
   double relinearize_step = 1.0;
   int max_iterations = 1;
+  /// A target whose label has had no report for this long (s, of report time) is retired: its
+  /// information on the biases is kept as it was last linearised, its filter and stored reports
+  /// are freed, and a report with its label later starts a new target (trackers reuse track
+  /// numbers). Memory then follows the targets in the air, not all there ever were. Default
+  /// 120 s; +inf keeps every target.
+  double retire_after_s = 120.0;
   /// False-alarm probability of the motion-model consistency test (eq. 22). Default 0.01.
   double consistency_alpha = 0.01;
   ObservabilityOptions observability;
@@ -156,7 +162,10 @@ class DynamicEstimator final : public RegistrationEstimator {
   const IntakeCounts& intake() const override { return intake_; }
 
   MotionConsistency consistency() const;
+  /// Targets with a filter (not retired).
   std::size_t numTargets() const;
+  /// Targets retired so far (see DynamicOptions::retire_after_s).
+  std::int64_t retiredTargets() const { return retired_targets_; }
   /// The network biases the next scan is linearised at.
   const VecX& linearizationPoint() const { return b_lin_; }
   /// Filter replays done by re-linearisation, summed over targets.
@@ -169,8 +178,13 @@ class DynamicEstimator final : public RegistrationEstimator {
   std::shared_ptr<const BiasModel> model_;
   DynamicOptions options_;
   const Parallel& parallel_;
+  void retire(double now_s);
   std::vector<std::unique_ptr<Target>> targets_;
   std::unordered_map<std::uint64_t, std::size_t> index_;
+  BiasInformation retired_;  // the retired targets' information, in retirement order
+  std::int64_t retired_targets_ = 0;
+  double retired_chi2_ = 0.0, retired_dof_ = 0.0;  // their motion-model fit when retired
+  int retired_tested_ = 0, retired_flagged_ = 0;
   VecX noise_;  // sensor sigma per bias component
   VecX prior_;  // prior information diagonal
   std::vector<bool> fixed_;

@@ -161,6 +161,36 @@ TEST(DynamicEstimator, TargetsThatEnterAndLeaveAreExact) {
   EXPECT_EQ(est.intake().used, est.intake().received);
 }
 
+TEST(DynamicEstimator, AReusedLabelAfterASilenceIsANewTarget) {
+  // Target 0 flies until 200 s; from 400 s on, target 5 reports under label 0 (a tracker that
+  // reuses its track numbers). Joined into one straight line, the two would be nonsense.
+  const sim::Scenario sc = paper();
+  std::vector<Scan> scans = noiseFreeScans(sc);
+  for (Scan& s : scans) {
+    std::erase_if(s.reports, [&](const Report& r) {
+      return (r.target == 0 && s.time_s > 200.0) || (r.target == 5 && s.time_s < 400.0);
+    });
+    for (Report& r : s.reports)
+      if (r.target == 5) r.target = 0;
+  }
+  DynamicOptions keep_all = tight();
+  keep_all.retire_after_s = std::numeric_limits<double>::infinity();
+  DynamicEstimator est(sc.sites(), kModel, tight()), joined(sc.sites(), kModel, keep_all);
+  for (const Scan& s : scans) {
+    est.addScan(s);
+    joined.addScan(s);
+  }
+  EXPECT_EQ(est.retiredTargets(), 1);
+  EXPECT_EQ(est.numTargets(), sc.targets.size() - 1);
+  const BiasEstimate e = est.estimate();
+  const VecX truth = sc.trueBias();
+  for (int i = 0; i < 6; ++i) EXPECT_NEAR(e.mean[i], truth[i], 1e-2 * e.sigma[i]) << i;
+  EXPECT_FALSE(est.consistency().flagged) << est.consistency().briefReport();
+  // Kept as one target, the label's two aircraft do not fit one motion.
+  EXPECT_EQ(joined.retiredTargets(), 0);
+  EXPECT_TRUE(joined.consistency().flagged) << joined.consistency().briefReport();
+}
+
 TEST(DynamicEstimator, SameNumbersOnOneAndTwoThreads) {
   const sim::Scenario sc = paper("paper-4.2-L5km.yaml");
   std::mt19937_64 rng(11);

@@ -58,6 +58,10 @@ foreach(folder engine association graph pipeline sim)
          SYMBOLIC)
   endif()
 endforeach()
+if(NOT EXISTS ${RADREG_BUILD_INCLUDE_DIR}/radreg/radreg.hpp)  # the umbrella header
+  file(CREATE_LINK ${PROJECT_SOURCE_DIR}/include/radreg/radreg.hpp
+       ${RADREG_BUILD_INCLUDE_DIR}/radreg/radreg.hpp SYMBOLIC)
+endif()
 
 set(RADREG_SCENARIO_DIR ${PROJECT_SOURCE_DIR}/scenarios)
 
@@ -81,9 +85,9 @@ if(RADREG_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
 
-# Package: radreg::engine, radreg::sim, with a config file that finds their dependencies.
+# Package: components engine, association, graph, pipeline, sim (radreg::<component>), with a
+# config file that loads the components asked for and finds only their dependencies.
 include(CMakePackageConfigHelpers)
-install(EXPORT radregTargets NAMESPACE radreg:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/radreg)
 configure_package_config_file(cmake/radregConfig.cmake.in
                               ${PROJECT_BINARY_DIR}/radregConfig.cmake
                               INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/radreg)
@@ -92,3 +96,4 @@ write_basic_package_version_file(${PROJECT_BINARY_DIR}/radregConfigVersion.cmake
 install(FILES ${PROJECT_BINARY_DIR}/radregConfig.cmake ${PROJECT_BINARY_DIR}/radregConfigVersion.cmake
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/radreg)
 install(DIRECTORY scenarios/ DESTINATION ${CMAKE_INSTALL_DATADIR}/radreg/scenarios)
+install(FILES include/radreg/radreg.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/radreg)

@@ -1,6 +1,7 @@
 # radreg_add_library(<folder> SOURCES ... PUBLIC_DEPS ... PRIVATE_DEPS ...)
-# One library per source folder, exported as radreg::<folder>, headers installed under
-# include/radreg/<folder>, warnings as errors on our own code only.
+# One library per source folder, exported as radreg::<folder> (the package component <folder>),
+# headers installed under include/radreg/<folder>, warnings as errors on our own code only.
+# Static by default; -DBUILD_SHARED_LIBS=ON builds shared libraries.
 function(radreg_warnings target)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
                                            -Wno-sign-conversion)
@@ -23,8 +24,12 @@ function(radreg_add_library folder)
   radreg_warnings(${target})
   file(GLOB headers ${CMAKE_CURRENT_SOURCE_DIR}/*.hpp)
   install(FILES ${headers} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/radreg/${folder})
-  install(TARGETS ${target} EXPORT radregTargets
+  # One export set per library: the package's components (radregConfig.cmake loads those asked
+  # for, with their own dependencies only).
+  install(TARGETS ${target} EXPORT radreg-${folder}-targets
           ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
           LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
           RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+  install(EXPORT radreg-${folder}-targets NAMESPACE radreg::
+          DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/radreg)
 endfunction()

@@ -1,11 +1,17 @@
 #!/usr/bin/env bash
-# Installs the build tree into a scratch prefix and builds and runs tests/consumer against it.
+# Installs the build tree into a scratch prefix, then builds and runs against it: tests/consumer
+# (every component) and tests/consumer_engine (the engine component alone, configured with
+# oneTBB and yaml-cpp unfindable).
 set -euo pipefail
 build=$1
-src=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
+here=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 prefix=$build/_install
-rm -rf "$prefix" "$build/_consumer"
+rm -rf "$prefix" "$build/_consumer" "$build/_consumer_engine"
 cmake --install "$build" --prefix "$prefix" >/dev/null
-cmake -S "$src" -B "$build/_consumer" -DCMAKE_PREFIX_PATH="$prefix" >/dev/null
+cmake -S "$here/consumer" -B "$build/_consumer" -DCMAKE_PREFIX_PATH="$prefix" >/dev/null
 cmake --build "$build/_consumer" -j 2 >/dev/null
 "$build/_consumer/consumer"
+cmake -S "$here/consumer_engine" -B "$build/_consumer_engine" -DCMAKE_PREFIX_PATH="$prefix" \
+  -DCMAKE_DISABLE_FIND_PACKAGE_TBB=ON -DCMAKE_DISABLE_FIND_PACKAGE_yaml-cpp=ON >/dev/null
+cmake --build "$build/_consumer_engine" -j 2 >/dev/null
+"$build/_consumer_engine/engine_consumer"

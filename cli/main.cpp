@@ -179,6 +179,11 @@ int main(int argc, char** argv) {
                   "track-to-track association), truth (simulator labels), nearest (bias-unaware "
                   "nearest neighbour)")
       ->capture_default_str();
+  double run_window = 0.0;
+  run->add_option("--window-s", run_window,
+                  "Information older than about this many seconds stops counting (drifting "
+                  "biases); 0: all counts")
+      ->capture_default_str();
   run->add_flag("--json", json, "Print the JSON report on stdout");
   run->add_option("--out", run_out,
                   "Directory to write report.json, timeseries.csv, geometry.json and map.png into");
@@ -238,6 +243,11 @@ int main(int argc, char** argv) {
   reg->add_option("--follow", reg_follow,
                   "Print the estimate every this many seconds of report time as the reports "
                   "stream in (a live feed; a line of JSON each with --json)");
+  double reg_window = 0.0;
+  reg->add_option("--window-s", reg_window,
+                  "Information older than about this many seconds stops counting (drifting "
+                  "biases); 0: all counts")
+      ->capture_default_str();
   reg->add_flag("--json", reg_json, "Print the JSON report on stdout");
   reg->add_option("--out", reg_out, "Directory to write report.json and timeseries.csv into");
 
@@ -309,6 +319,7 @@ int main(int argc, char** argv) {
       mc.estimator_kind = radreg::sim::parseEstimatorKind(estimator_kind);
       if (*process_noise_opt) mc.process_noise_mps2 = process_noise;
       if (*process_noise_scale_opt) mc.process_noise_scale = process_noise_scale;
+      mc.window_s = run_window;
       mc.association.mode =
           radreg::association::associationModeFromString(association_mode, "--association");
       // The options are checked under the names the user typed, before any output is made.
@@ -419,6 +430,7 @@ int main(int argc, char** argv) {
       radreg::pipeline::PipelineOptions popt;
       popt.estimator.kind = radreg::pipeline::parseEstimatorKind(reg_estimator);
       popt.estimator.fusion = radreg::pipeline::parseFusion(reg_fusion);
+      popt.window_s = reg_window;
       if (*reg_process_noise_opt && popt.estimator.kind == radreg::pipeline::EstimatorKind::kPseudo)
         throw radreg::InputError("--process-noise", "only the dynamic estimator uses a process "
                                                      "noise; the pseudo estimator would ignore it");

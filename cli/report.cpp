@@ -259,7 +259,11 @@ ordered_json registerJson(const pipeline::Pipeline& p, const BiasEstimate& e) {
                                {"pending", f.pending}};
     intake["divergences"] = p.frontEnd()->divergences().size();
   }
-  intake["estimator"] = intakeJson(p.estimator().intake());
+  intake["estimator"] = intakeJson(p.intake());
+  if (p.options().window_s > 0.0) {
+    j["window_s"] = p.options().window_s;
+    intake["window_replacements"] = c.window_replacements;
+  }
   j["intake"] = intake;
   return j;
 }
@@ -301,7 +305,7 @@ std::string registerText(const pipeline::Pipeline& p, const BiasEstimate& e) {
       os << "; the joint loop diverged " << p.frontEnd()->divergences().size()
          << " times and restarted from the prior";
   }
-  os << ".\nEstimator: " << p.estimator().intake().summary() << ".\n";
+  os << ".\nEstimator: " << p.intake().summary() << ".\n";
   return os.str();
 }
 

@@ -80,6 +80,11 @@ void EstimatorChoice::validate() const { pseudo.validate(); }
 
 void PipelineOptions::validate() const {
   estimator.validate();
+  if (!(window_s >= 0.0 && std::isfinite(window_s))) {
+    std::ostringstream os;
+    os << "must be a finite number of seconds >= 0 (0: no window), got " << window_s;
+    throw InputError("window_s", os.str());
+  }
   association.validate();
   tracker.validate();
   if (estimator.kind != EstimatorKind::kPseudo && !direct_labels)
@@ -258,7 +263,7 @@ void Pipeline::process() {
       counts_.direct += static_cast<std::int64_t>(s.reports.size());
     }
     scan.references = pending_references_;
-    estimator_->addScan(scan);
+    feed(scan);
     return;
   }
   batch_.clear();
@@ -280,13 +285,49 @@ void Pipeline::process() {
                                              : std::span<const std::uint64_t>(),
                           estimator_->information());
   if (front_end_->restartPending()) {
-    // The joint loop diverged: the estimator restarts with no data, as the front end did.
+    // The joint loop diverged: the estimators restart with no data, as the front end did.
+    intake_replaced_ = intake();
+    intake_before_younger_ = IntakeCounts{};
     estimator_ = makeEstimator(network_, model_, options_.estimator);
+    younger_.reset();
+    started_ = false;
     front_end_->restarted();
     ++counts_.restarts;
   } else if (!aligned.reports.empty()) {
-    estimator_->addScan(aligned);
+    feed(aligned);
   }
+}
+
+void Pipeline::feed(const Scan& scan) {
+  const double w = options_.window_s;
+  if (w > 0.0) {
+    if (!started_) {
+      started_ = true;
+      started_s_ = scan.time_s;
+    }
+    if (younger_ && scan.time_s - started_s_ >= w) {
+      // The older estimator's data reach the window: the younger, with half of it, takes over.
+      intake_replaced_ += intake_before_younger_;
+      estimator_ = std::move(younger_);
+      started_s_ = younger_started_s_;
+      ++counts_.window_replacements;
+    }
+    if (!younger_ && scan.time_s - started_s_ >= 0.5 * w) {
+      younger_ = makeEstimator(network_, model_, options_.estimator);
+      younger_started_s_ = scan.time_s;
+      intake_before_younger_ = estimator_->intake();
+    }
+  }
+  estimator_->addScan(scan);
+  if (younger_) younger_->addScan(scan);
+}
+
+IntakeCounts Pipeline::intake() const {
+  // Each report once: the replaced estimators' share before their successor started, then the
+  // current one's.
+  IntakeCounts c = intake_replaced_;
+  c += estimator_->intake();
+  return c;
 }
 
 Vec3 Pipeline::compensate(const Report& report, const BiasEstimate& estimate) const {

@@ -111,6 +111,12 @@ struct PipelineOptions {
   /// Where each radar's local track numbers start (one per radar); empty (default): radar r
   /// numbers from 1000 * (r + 1). Numbers mean nothing beyond their radar.
   std::vector<std::uint64_t> first_track_id;
+  /// Biases drift (heat, maintenance): information older than about `window_s` seconds of
+  /// report time stops counting. Two estimators run staggered by window_s / 2; the estimate
+  /// is the older one's, which holds the last window_s / 2 to window_s of data, and it is
+  /// replaced by the younger when its data reach window_s (docs/model.md sec. 13). The
+  /// reported sigma is that of the data it holds. 0 (default): everything counts.
+  double window_s = 0.0;
   void validate() const;
 };
 
@@ -134,6 +140,7 @@ struct PipelineCounts {
   std::int64_t tracked = 0;  ///< Updated a confirmed local track, given to the front end.
   std::int64_t direct = 0;   ///< Given to the estimator in a target-scan (direct path).
   std::int64_t restarts = 0;  ///< Estimator restarts after a divergence of the joint loop.
+  std::int64_t window_replacements = 0;  ///< The window's older estimator replaced.
 };
 
 class Pipeline {
@@ -159,7 +166,11 @@ class Pipeline {
   /// `report` of `radar` with the applied components of `estimate` removed.
   Vec3 compensate(const Report& report, const BiasEstimate& estimate) const;
 
+  /// The estimator whose estimate is reported (with a window, the older of the two).
   const RegistrationEstimator& estimator() const { return *estimator_; }
+  /// What became of every target-scan report given to the estimators: each counted once, also
+  /// across the window's estimator replacements.
+  IntakeCounts intake() const;
   /// The front end on the tracked path, else null.
   const association::AssociationFrontEnd* frontEnd() const { return front_end_.get(); }
   const Network& network() const { return network_; }
@@ -172,12 +183,19 @@ class Pipeline {
 
  private:
   void process();
+  void feed(const Scan& scan);
 
   Network network_;
   std::shared_ptr<const BiasModel> model_;
   PipelineOptions options_;
   Fusion fusion_;
   std::unique_ptr<RegistrationEstimator> estimator_;
+  // The window: the younger estimator, the report times both started at, the older one's
+  // intake when the younger started, and the intake of the estimators replaced.
+  std::unique_ptr<RegistrationEstimator> younger_;
+  double started_s_ = 0.0, younger_started_s_ = 0.0;
+  bool started_ = false;
+  IntakeCounts intake_before_younger_, intake_replaced_;
   std::unique_ptr<association::AssociationFrontEnd> front_end_;
   std::vector<association::LocalTracker> trackers_;
   std::vector<RadarScan> pending_;

@@ -158,6 +158,7 @@ pipeline::PipelineOptions pipelineOptions(const Scenario& sc, const MonteCarloOp
   if (p.association.score_from_s < 0.0) p.association.score_from_s = 0.5 * sc.duration_s;
   p.direct_labels = !usesAssociation(sc, o);
   p.tracker = o.tracker;
+  p.window_s = o.window_s;
   for (std::size_t r = 0; r < sc.radars.size(); ++r)  // local numbers that mean nothing
     p.first_track_id.push_back(1 + runSeed(seed, 77 + r) % 100000 * 1000);
   return p;
@@ -269,6 +270,7 @@ RunResult runAssociated(const Scenario& scenario, const MonteCarloOptions& optio
   pictures_until(scenario.duration_s + 1.0);
   pl.finish();
   finishRun(pl.estimator(), sites, truth, out);
+  out.intake = pl.intake();
   out.fe_counts = fe.counts();
   out.divergences = fe.divergences();
   out.pairs = fe.pairScores();
@@ -322,14 +324,15 @@ RunResult runOnce(const Scenario& scenario, const MonteCarloOptions& options,
   const int m = static_cast<int>(sites.size());
   pipeline::Pipeline pl(scenarioNetwork(scenario, options), model,
                         pipelineOptions(scenario, options, seed));
-  const RegistrationEstimator& est = pl.estimator();  // the direct path never restarts it
   RunResult out;
   const int dim = kBiasDim * m;
   if (options.time_series)
     out.series = MatX::Constant(static_cast<int>(data.scans.size()), dim, kNaN);
-  const auto* net = dynamic_cast<const NetworkEstimator*>(&est);
+  // The consistency checks follow one estimator over the run: not with a window, whose
+  // estimator is replaced as it goes.
+  auto network = [&] { return dynamic_cast<const NetworkEstimator*>(&pl.estimator()); };
   std::unique_ptr<graph::EdgeMonitor> monitor;
-  if (net && options.consistency) {
+  if (network() && options.consistency && options.window_s == 0.0) {
     graph::ConsistencyOptions co;
     co.alpha = options.consistency_alpha;
     co.split_time_s = 0.5 * (scenario.scanTime(0) + scenario.scanTime(scenario.numScans() - 1));
@@ -339,15 +342,17 @@ RunResult runOnce(const Scenario& scenario, const MonteCarloOptions& options,
     for (const pipeline::RadarScan& rs : radarScansOf(data.scans[k])) pl.addRadarScan(rs);
     pl.addReferences(data.scans[k].time_s, data.scans[k].references);
     pl.flush();
-    if (monitor) monitor->addScan(data.scans[k], net->linearizationPoint());
+    if (monitor) monitor->addScan(data.scans[k], network()->linearizationPoint());
     if (!options.time_series) continue;
-    const BiasEstimate e = est.estimate();
+    const BiasEstimate e = pl.estimate();
     for (int i = 0; i < dim; ++i)
       if (e.observable[i])
         out.series(static_cast<int>(k), i) = (e.mean[i] - truth[i]) / noise_sigma[i];
   }
+  const RegistrationEstimator& est = pl.estimator();
   finishRun(est, sites, truth, out);
-  if (monitor) out.consistency = monitor->check(*net);
+  out.intake = pl.intake();
+  if (monitor) out.consistency = monitor->check(*network());
   if (const auto* dyn = dynamic_cast<const DynamicEstimator*>(&est))
     out.motion = dyn->consistency();
   // Random accelerations make every run's geometry its own: the bound an efficient estimator
@@ -410,6 +415,9 @@ void MonteCarloOptions::validate() const {
   estimator.validate();
   association.validate();
   tracker.validate();
+  if (!(window_s >= 0.0 && std::isfinite(window_s)))
+    throw InputError("window_s", "must be a finite number of seconds >= 0 (0: no window), got " +
+                                     std::to_string(window_s));
   if (!(gospa_cutoff_m > 0.0))
     throw InputError("gospa_cutoff_m", "must be > 0, got " + std::to_string(gospa_cutoff_m));
   if (process_noise_mps2 &&
@@ -735,7 +743,8 @@ MonteCarloSummary runMonteCarlo(const Scenario& scenario, const MonteCarloOption
       sum.warnings.push_back(sites[c.radars[0]].id +
                              " shares no target with any other radar: its biases cannot be "
                              "estimated and are not applied");
-  sum.consistency.enabled = options.consistency && sum.fusion != Fusion::kPairwise;
+  sum.consistency.enabled =
+      options.consistency && sum.fusion != Fusion::kPairwise && options.window_s == 0.0;
   if (sum.consistency.enabled) {
     sum.consistency.alpha = options.consistency_alpha;
     sum.consistency.suspect_rate.assign(static_cast<std::size_t>(m), 0.0);

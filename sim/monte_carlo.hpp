@@ -61,6 +61,9 @@ struct MonteCarloOptions {
   std::optional<double> process_noise_mps2;
   double process_noise_scale = 1.0;
   bool time_series = true;  ///< Record the estimate after every scan (for figures).
+  /// Information older than about this many seconds stops counting (PipelineOptions::window_s;
+  /// drifting biases). Default 0: everything counts.
+  double window_s = 0.0;
   /// Network fusion only: test every edge against the network solution and the two halves of
   /// the run against each other (graph::EdgeMonitor), at a family-wise false-alarm
   /// probability. Default on, 0.01.

@@ -32,7 +32,8 @@ VecX Scenario::trueBias() const {
   VecX b(kBiasDim * static_cast<int>(radars.size()));
   for (std::size_t i = 0; i < radars.size(); ++i)
     b.segment<kBiasDim>(biasOffset(static_cast<RadarIndex>(i))) =
-        radars[i].biasAt(std::numeric_limits<double>::infinity());
+        (radars[i].bias_change ? radars[i].bias_change->bias : radars[i].bias) +
+        duration_s * radars[i].bias_drift;
   return b;
 }
 
@@ -323,6 +324,9 @@ void Scenario::validate(bool require_targets) const {
         fail(f + ".prior_sigma.range_m", "must be > 0", (*r.prior_sigma)[kRange]);
       angleSigmas(f + ".prior_sigma", *r.prior_sigma);
     }
+    if (!r.bias_drift.allFinite())
+      throw InputError(f + ".bias_drift", "must be finite");
+    if (r.bias_drift != BiasVec::Zero()) biasAngles(f + ".bias_drift (at the end)", r.biasAt(duration_s));
     if (r.bias_change) {
       if (!std::isfinite(r.bias_change->time_s))
         fail(f + ".bias_change.time_s", "must be finite", r.bias_change->time_s);

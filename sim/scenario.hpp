@@ -52,6 +52,8 @@ struct RadarSpec {
   bool reference = false;            ///< Declared bias-free.
   Vec3 survey_error = Vec3::Zero();  ///< True position = position + survey_error (a fault).
   std::optional<BiasChange> bias_change;
+  /// A bias that drifts: added at this rate (m/s, rad/s, rad/s) from t = 0 on.
+  BiasVec bias_drift = BiasVec::Zero();
   /// Own scan period and phase, s: scans at phase_s + k * period_s (k = 0, 1, ...) inside the
   /// run. Unset: the scenario's period, with scans at (k + 1) * period.
   std::optional<double> period_s, phase_s;
@@ -66,7 +68,8 @@ struct RadarSpec {
 
   Vec3 truePosition() const { return position + survey_error; }
   BiasVec biasAt(double t_s) const {
-    return bias_change && t_s >= bias_change->time_s ? bias_change->bias : bias;
+    const BiasVec base = bias_change && t_s >= bias_change->time_s ? bias_change->bias : bias;
+    return bias_drift == BiasVec::Zero() ? base : BiasVec(base + t_s * bias_drift);
   }
   /// Whether a target at `p` is inside the coverage (true geometry).
   bool covers(const Vec3& p) const;
@@ -137,6 +140,8 @@ struct Scenario {
   double scanTime(int k) const { return (k + 1) * period_s; }  ///< k = 0 .. numScans() - 1
   std::vector<RadarSite> sites() const;
   /// All radars' true biases (at the end of the run), radar-major like BiasInformation.
+  /// The biases at the end of the run (after any bias_change), what a run's estimate is
+  /// scored against.
   VecX trueBias() const;
   /// Priors and references for the network estimator.
   std::vector<RadarPrior> priors() const;

@@ -337,7 +337,8 @@ Scenario parseDocument(const std::string& text, const std::string& source, bool 
     rd.checkKeys(r, f,
                  {"id", "position_m", "sigma", "bias", "max_range_m", "min_elevation_deg",
                   "detection_probability", "prior_sigma", "reference", "survey_error_m",
-                  "bias_change", "period_s", "phase_s", "clutter_per_scan", "silent"});
+                  "bias_change", "bias_drift", "period_s", "phase_s", "clutter_per_scan",
+                  "silent"});
     RadarSpec spec;
     spec.id = rd.text(rd.required(r, f, "id"), f + ".id");
     if (!radar_ids.insert(spec.id).second)
@@ -428,6 +429,19 @@ Scenario parseDocument(const std::string& text, const std::string& source, bool 
     }
     if (r["survey_error_m"].IsDefined())
       spec.survey_error = rd.vec3(r["survey_error_m"], f + ".survey_error_m");
+    if (r["bias_drift"].IsDefined()) {  // per hour in the file, per second inside
+      const YAML::Node d = r["bias_drift"];
+      const std::string fd = f + ".bias_drift";
+      rd.checkKeys(d, fd, {"range_m_per_h", "azimuth_deg_per_h", "elevation_deg_per_h"});
+      if (d["range_m_per_h"].IsDefined())
+        spec.bias_drift[kRange] = rd.number(d["range_m_per_h"], fd + ".range_m_per_h") / 3600.0;
+      if (d["azimuth_deg_per_h"].IsDefined())
+        spec.bias_drift[kAzimuth] =
+            rd.number(d["azimuth_deg_per_h"], fd + ".azimuth_deg_per_h") * kDegToRad / 3600.0;
+      if (d["elevation_deg_per_h"].IsDefined())
+        spec.bias_drift[kElevation] =
+            rd.number(d["elevation_deg_per_h"], fd + ".elevation_deg_per_h") * kDegToRad / 3600.0;
+    }
     if (r["bias_change"].IsDefined()) {
       const YAML::Node c = r["bias_change"];
       const std::string fc = f + ".bias_change";
@@ -606,6 +620,12 @@ std::string toYaml(const Scenario& sc) {
       out << YAML::Key << "survey_error_m" << YAML::Value;
       vec(r.survey_error);
     }
+    if (r.bias_drift != BiasVec::Zero())
+      out << YAML::Key << "bias_drift" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key
+          << "range_m_per_h" << YAML::Value << r.bias_drift[kRange] * 3600.0 << YAML::Key
+          << "azimuth_deg_per_h" << YAML::Value << r.bias_drift[kAzimuth] * kRadToDeg * 3600.0
+          << YAML::Key << "elevation_deg_per_h" << YAML::Value
+          << r.bias_drift[kElevation] * kRadToDeg * 3600.0 << YAML::EndMap;
     if (r.bias_change) {
       out << YAML::Key << "bias_change" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key
           << "time_s" << YAML::Value << r.bias_change->time_s << YAML::Key << "range_m"

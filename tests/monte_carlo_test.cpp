@@ -139,3 +139,36 @@ TEST(MonteCarlo, OneWarningPerSite) {
 
 }  // namespace
 }  // namespace radreg::sim
+
+namespace radreg::sim {
+namespace {
+
+TEST(MonteCarlo, AWindowFollowsADriftingBiasAndEverythingElseCannot) {
+  // R2's azimuth bias ramps by 0.5 deg/h for an hour. Everything counting, the estimate is
+  // the hour's average, a quarter of a degree behind, and its NEES says it cannot follow.
+  // With --window-s 600 the estimate holds the last 5-10 minutes: its error is within 3 of its
+  // own sigmas (mean over the runs) plus the lag of data up to 600 s old, rate x 300 s.
+  const Scenario sc = load("paper-4.2-L5km-drift.yaml");
+  MonteCarloOptions o;
+  o.runs = 20;
+  o.seed = 20261217;
+  o.time_series = false;
+  const MonteCarloSummary all = runMonteCarlo(sc, o);
+  o.window_s = 600.0;
+  const MonteCarloSummary win = runMonteCarlo(sc, o);
+  const double sigma = sc.radars[1].sigma[kAzimuth];
+  const double lag = sc.radars[1].bias_drift[kAzimuth] * 300.0;
+  const ComponentStats& a = all.radars[1].components[kAzimuth];
+  const ComponentStats& w = win.radars[1].components[kAzimuth];
+  SCOPED_TRACE("seed " + std::to_string(*o.seed));
+  EXPECT_GT(all.nees_mean, all.nees_interval95.hi) << all.briefReport();
+  EXPECT_GT(a.rms_error, 3.0 * a.mean_sigma_over_sigma * sigma + lag);
+  EXPECT_LT(w.rms_error, 3.0 * w.mean_sigma_over_sigma * sigma + lag)
+      << "RMS " << w.rms_error * kRadToDeg << " deg, sigma "
+      << w.mean_sigma_over_sigma * sigma * kRadToDeg << " deg, lag " << lag * kRadToDeg;
+  // The shorter memory shows in the sigma.
+  EXPECT_GT(w.mean_sigma_over_sigma, a.mean_sigma_over_sigma);
+}
+
+}  // namespace
+}  // namespace radreg::sim

@@ -153,3 +153,31 @@ TEST(Pipeline, RefusesWhatCannotWork) {
 
 }  // namespace
 }  // namespace radreg::pipeline
+
+namespace radreg::pipeline {
+namespace {
+
+TEST(Pipeline, AWindowReplacesItsEstimatorAndCountsEveryReportOnce) {
+  const auto model = std::make_shared<const AdditivePolarBias>();
+  PipelineOptions o = direct();
+  o.window_s = 40.0;  // scans every 4 s: a younger estimator every 20 s
+  Pipeline win(twoRadars(), model, o), all(twoRadars(), model, direct());
+  for (const Scan& s : scans(100, 13))
+    for (const RadarScan& rs : perRadar(s)) {
+      win.addRadarScan(rs);
+      all.addRadarScan(rs);
+    }
+  win.finish();
+  all.finish();
+  EXPECT_GE(win.counts().window_replacements, 15);
+  EXPECT_EQ(win.intake().received, 100 * 12);
+  EXPECT_EQ(win.intake().used, 100 * 12);
+  EXPECT_LT(win.estimator().intake().received, 11 * 12);  // at most 40 s of scans
+  // Less data, a larger sigma, and still an estimate of the same biases.
+  for (int i = 0; i < 6; ++i) EXPECT_GT(win.estimate().sigma[i], all.estimate().sigma[i]) << i;
+  o.window_s = -1.0;
+  EXPECT_THROW(Pipeline(twoRadars(), model, o), InputError);
+}
+
+}  // namespace
+}  // namespace radreg::pipeline

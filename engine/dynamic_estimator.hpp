@@ -14,7 +14,8 @@
 #include "radreg/engine/bias_model.hpp"
 #include "radreg/engine/estimator.hpp"
 #include "radreg/engine/motion.hpp"
-#include "radreg/engine/network_estimator.hpp"
+#include "radreg/engine/network.hpp"
+#include "radreg/engine/prior.hpp"
 #include "radreg/engine/parallel.hpp"
 
 namespace radreg {

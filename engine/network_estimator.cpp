@@ -269,29 +269,6 @@ std::vector<LocalInformation> NaivePairsFusion::evaluate(const std::vector<Radar
   return values(units);
 }
 
-void validatePriors(const std::vector<RadarPrior>& priors, std::size_t num_radars) {
-  if (!priors.empty() && priors.size() != num_radars)
-    throw InputError("priors", "must have one entry per radar (" + std::to_string(num_radars) +
-                                   "), got " + std::to_string(priors.size()));
-  for (std::size_t i = 0; i < priors.size(); ++i) {
-    const std::string field = "radars[" + std::to_string(i) + "]";
-    if (priors[i].reference && priors[i].sigma)
-      throw InputError(field,
-                       "a reference radar is known to be bias-free; it cannot also have "
-                       "prior_sigma (give one or the other)");
-    if (priors[i].sigma) {
-      for (int k = 0; k < kBiasDim; ++k) {
-        const double v = (*priors[i].sigma)[k];
-        if (!(std::isfinite(v) && v > 0.0)) {
-          std::ostringstream os;
-          os << "must be positive and finite, got " << v;
-          throw InputError(field + ".prior_sigma." + std::string(biasComponentName(k)), os.str());
-        }
-      }
-    }
-  }
-}
-
 void NetworkOptions::validate(std::size_t num_radars) const {
   if (max_iterations < 1)
     throw InputError("max_iterations", "must be >= 1, got " + std::to_string(max_iterations));
@@ -321,23 +298,6 @@ NetworkEstimator::NetworkEstimator(std::vector<RadarSite> sites,
   info_ = BlockInformation(m);
   b_lin_ = VecX::Zero(info_.dim());
   fixed_ = referenceMask(options_.priors, info_.dim());
-}
-
-VecX priorInformation(const std::vector<RadarPrior>& priors, int dim) {
-  VecX out = VecX::Zero(dim);
-  for (std::size_t r = 0; r < priors.size(); ++r)
-    if (priors[r].sigma)
-      out.segment<kBiasDim>(biasOffset(static_cast<RadarIndex>(r))) =
-          priors[r].sigma->cwiseAbs2().cwiseInverse();
-  return out;
-}
-
-std::vector<bool> referenceMask(const std::vector<RadarPrior>& priors, int dim) {
-  std::vector<bool> out(static_cast<std::size_t>(dim), false);
-  for (std::size_t r = 0; r < priors.size(); ++r)
-    if (priors[r].reference)
-      for (int k = 0; k < kBiasDim; ++k) out[biasOffset(static_cast<RadarIndex>(r)) + k] = true;
-  return out;
 }
 
 BiasInformation NetworkEstimator::withPriors(const BiasInformation& info) const {

@@ -17,6 +17,7 @@
 #include "radreg/engine/estimator.hpp"
 #include "radreg/engine/information.hpp"
 #include "radreg/engine/pairwise_estimator.hpp"
+#include "radreg/engine/prior.hpp"
 #include "radreg/engine/parallel.hpp"
 #include "radreg/engine/target_scan.hpp"
 
@@ -101,20 +102,6 @@ class NaivePairsFusion final : public ScanFusion {
                                          const BiasModel& model, const TargetScans& target_scans,
                                          const VecX& b_lin, JacobianPoint point) const override;
 };
-
-/// What is known about a radar's bias beforehand.
-struct RadarPrior {
-  bool reference = false;     ///< Known to be bias-free: its bias is fixed at zero.
-  std::optional<Vec3> sigma;  ///< Gaussian prior N(0, diag(sigma^2)): m, rad, rad.
-};
-
-/// The diagonal information N(0, diag(sigma^2)) priors add, radar-major (zero without a prior).
-VecX priorInformation(const std::vector<RadarPrior>& priors, int dim);
-/// Checks priors: none, or one per radar; a reference has no prior_sigma; sigmas positive and
-/// finite. Throws InputError naming the radar and field.
-void validatePriors(const std::vector<RadarPrior>& priors, std::size_t num_radars);
-/// True for the bias components of reference radars (fixed at zero).
-std::vector<bool> referenceMask(const std::vector<RadarPrior>& priors, int dim);
 
 struct NetworkOptions {
   JacobianPoint jacobian = JacobianPoint::kFused;  ///< Default: fused position (eq. 7).

@@ -13,61 +13,6 @@
 
 namespace radreg::graph {
 
-void TbbParallel::forRange(std::size_t n, std::size_t grain, const RangeBody& body) const {
-  if (n == 0) return;
-  if (threads_ == 1 || n <= grain) {
-    body(0, n);
-    return;
-  }
-  tbb::parallel_for(
-      tbb::blocked_range<std::size_t>(0, n, std::max<std::size_t>(grain, 1)),
-      TsanTask([&](const tbb::blocked_range<std::size_t>& r) { body(r.begin(), r.end()); }));
-  tsanAcquire(&kTsanJoin);
-}
-
-void TbbParallel::pipeline(std::size_t n, std::size_t in_flight, const ItemBody& produce,
-                           const ItemBody& consume) const {
-  if (threads_ == 1 || n <= 1 || in_flight <= 1) {
-    Parallel::pipeline(n, in_flight, produce, consume);
-    return;
-  }
-  using tbb::filter_mode;
-  std::size_t next = 0;
-  // Every stage acquires what earlier stages released: TBB hands the items over inside its
-  // uninstrumented library.
-  auto next_item = [&](tbb::flow_control& fc) -> std::size_t {
-    if (next == n) fc.stop();  // the value returned then is not used
-    return next++;
-  };
-  auto produce_item = [&](std::size_t i) {
-    produce(i);
-    return i;
-  };
-  auto consume_item = [&](std::size_t i) { consume(i); };
-  auto staged = [](auto f) {
-    return [f](auto&&... args) -> decltype(auto) {
-      tsanAcquire(&kTsanFork);
-      struct Release {
-        ~Release() { tsanRelease(&kTsanFork); }
-      } release;
-      return f(std::forward<decltype(args)>(args)...);
-    };
-  };
-  const auto items =
-      tbb::make_filter<void, std::size_t>(filter_mode::serial_in_order, staged(next_item));
-  const auto produced =
-      tbb::make_filter<std::size_t, std::size_t>(filter_mode::parallel, staged(produce_item));
-  const auto consumed =
-      tbb::make_filter<std::size_t, void>(filter_mode::serial_in_order, staged(consume_item));
-  tsanRelease(&kTsanFork);  // after the filters hold their copies of the stages
-  tbb::parallel_pipeline(in_flight, items & produced & consumed);
-  tsanAcquire(&kTsanFork);
-}
-
-int TbbParallel::concurrency() const {
-  return threads_ == 1 ? 1 : tbb::this_task_arena::max_concurrency();
-}
-
 namespace {
 
 // A unit's target-scans are evaluated in chunks of at most this many, so that one busy radar

@@ -5,24 +5,9 @@
 #pragma once
 
 #include "radreg/engine/network_estimator.hpp"
+#include "radreg/graph/tbb_parallel.hpp"
 
 namespace radreg::graph {
-
-/// oneTBB's parallel_for and parallel_pipeline in the current task arena; `threads == 1` is
-/// the serial path.
-class TbbParallel final : public Parallel {
- public:
-  explicit TbbParallel(int threads = 0) : threads_(threads) {}
-  void forRange(std::size_t n, std::size_t grain, const RangeBody& body) const override;
-  /// parallel_pipeline with `in_flight` tokens: an in-order input, a parallel produce stage
-  /// and an in-order consume stage.
-  void pipeline(std::size_t n, std::size_t in_flight, const ItemBody& produce,
-                const ItemBody& consume) const override;
-  int concurrency() const override;
-
- private:
-  int threads_;
-};
 
 class GraphFusion final : public ScanFusion {
  public:

@@ -338,9 +338,7 @@ void Scenario::validate(bool require_targets) const {
     throw InputError("radars",
                      "every radar is declared a reference (known to be bias-free): "
                      "nothing is left to estimate; leave `reference` off at least one");
-  NetworkOptions gauge;
-  gauge.priors = priors();
-  gauge.validate(radars.size());
+  validatePriors(priors(), radars.size());
   std::unordered_set<std::string> ids;
   ids.reserve(targets.size());
   for (std::size_t i = 0; i < targets.size(); ++i) {

@@ -12,7 +12,7 @@
 #include "radreg/engine/bounds.hpp"
 #include "radreg/engine/motion.hpp"
 #include "radreg/engine/network.hpp"
-#include "radreg/engine/network_estimator.hpp"
+#include "radreg/engine/prior.hpp"
 
 namespace radreg::sim {
 

@@ -28,8 +28,10 @@ inline constexpr int kEast = 0;
 inline constexpr int kNorth = 1;
 inline constexpr int kUp = 2;
 
-/// Number of bias terms per radar. The estimators are written against BiasModel and this
-/// constant, so a model with more terms (range gain, time offset) changes this number, not them.
+/// Number of bias terms per radar: range, azimuth, elevation (kRange, kAzimuth, kElevation).
+/// Not a free parameter: the association front end, the consistency checks and the 3x3 block
+/// information assume these three; a model with more terms (range gain, time offset) needs
+/// them reworked, not just this number changed.
 inline constexpr int kBiasDim = 3;
 using BiasVec = Eigen::Matrix<double, kBiasDim, 1>;
 using Mat3B = Eigen::Matrix<double, 3, kBiasDim>;

@@ -362,3 +362,21 @@ TEST(Cli, RegisterFollowsALiveFeed) {
   ASSERT_EQ(whole.status, 0) << whole.out;
   EXPECT_EQ(j["radars"], nlohmann::json::parse(whole.out)["radars"]);
 }
+
+TEST(Cli, RegisterWritesItsReportAndTimeSeries) {
+  const auto dir = tempDir();
+  const std::string csv = (dir / "reg.csv").string(), out = (dir / "reg-out").string();
+  ASSERT_EQ(runTool("simulate " + paper("paper-4.2-L5km.yaml") + " --reports " + csv).status, 0);
+  const Result r = runTool("register --sites " + paper("paper-4.2-L5km.yaml") + " " + csv +
+                           " --window-s 200 --out " + out + " -q");
+  ASSERT_EQ(r.status, 0) << r.out;
+  std::ifstream series(out + "/timeseries.csv");
+  std::string line;
+  int rows = 0;
+  while (std::getline(series, line)) ++rows;
+  EXPECT_EQ(rows, 1 + 150);  // the header, then one row per scan time
+  std::ifstream report(out + "/report.json");
+  const auto j = nlohmann::json::parse(report);
+  EXPECT_EQ(j["window_s"], 200.0);
+  EXPECT_GE(j["intake"]["window_replacements"].get<int>(), 3);
+}

@@ -294,6 +294,8 @@ TEST(PipelineAcceptance, DynamicEstimatorOnAsynchronousScansReportsOnlyWhatItKno
       }
     }
   }
+  std::printf("dynamic, labels, each radar's scan alone: %d checks, worst |error| / sigma %.2f\n",
+              checked, worst);
   // 20 runs x 300 batches x 6 components, strongly correlated in time: a 4-sigma excursion of a
   // consistent estimate has probability 6e-5 per check.
   EXPECT_LT(worst, 4.0) << "run " << worst_run << " (seed " << kSeed + 1000 + worst_run << ")";

@@ -41,8 +41,8 @@ void LocalTracker::swapIds(std::uint64_t a, std::uint64_t b) {
   }
 }
 
-std::vector<LocalTrackReport> LocalTracker::scan(
-    double time_s, const std::vector<Report>& reports, std::vector<std::size_t>* report_index) {
+std::vector<LocalTrackReport> LocalTracker::scan(double time_s, const std::vector<Report>& reports,
+                                                 std::vector<std::size_t>* report_index) {
   // Predictor: constant velocity with white acceleration q.
   const double q = options_.process_noise;
   std::vector<Vec3> z(reports.size());

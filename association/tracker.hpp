@@ -41,7 +41,7 @@ class LocalTracker {
   /// report, with that report; `report_index[i]` is the index in `reports` that updated
   /// output i (for scoring against the simulator's truth).
   std::vector<LocalTrackReport> scan(double time_s, const std::vector<Report>& reports,
-                                                  std::vector<std::size_t>* report_index = nullptr);
+                                     std::vector<std::size_t>* report_index = nullptr);
   const std::vector<LocalTrack>& tracks() const { return tracks_; }
   /// Exchanges the numbers of two tracks (a tracker fault, for robustness tests).
   void swapIds(std::uint64_t a, std::uint64_t b);

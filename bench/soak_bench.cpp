@@ -58,13 +58,18 @@ int main(int argc, char** argv) {
   int targets = 20;
   std::string estimator = "dynamic";
   for (int i = 1; i + 1 < argc; i += 2) {
-    if (!std::strcmp(argv[i], "--scans")) scans = std::atol(argv[i + 1]);
-    else if (!std::strcmp(argv[i], "--every")) every = std::atol(argv[i + 1]);
-    else if (!std::strcmp(argv[i], "--targets")) targets = std::atoi(argv[i + 1]);
-    else if (!std::strcmp(argv[i], "--estimator")) estimator = argv[i + 1];
+    if (!std::strcmp(argv[i], "--scans"))
+      scans = std::atol(argv[i + 1]);
+    else if (!std::strcmp(argv[i], "--every"))
+      every = std::atol(argv[i + 1]);
+    else if (!std::strcmp(argv[i], "--targets"))
+      targets = std::atoi(argv[i + 1]);
+    else if (!std::strcmp(argv[i], "--estimator"))
+      estimator = argv[i + 1];
     else {
-      std::fprintf(stderr, "usage: soak_bench [--scans N] [--every K] [--targets T] "
-                           "[--estimator pseudo|dynamic]\n");
+      std::fprintf(stderr,
+                   "usage: soak_bench [--scans N] [--every K] [--targets T] "
+                   "[--estimator pseudo|dynamic]\n");
       return 2;
     }
   }

@@ -204,13 +204,14 @@ int main(int argc, char** argv) {
                      "Add a target column (the scenario target's index; empty for clutter): the "
                      "data `run --association truth` uses; without it, the data of `run "
                      "--association estimated`");
-  auto* sim_seed_opt = simulate->add_option(
-      "--seed", sim_seed_text, "Seed of the study, 0 .. 2^64-1 (default: the scenario's); the "
-                               "reports are those of its run 0");
+  auto* sim_seed_opt =
+      simulate->add_option("--seed", sim_seed_text,
+                           "Seed of the study, 0 .. 2^64-1 (default: the scenario's); the "
+                           "reports are those of its run 0");
 
   // register
-  auto* reg = app.add_subcommand(
-      "register", "Estimate the radars' biases from a reports file or a live feed");
+  auto* reg = app.add_subcommand("register",
+                                 "Estimate the radars' biases from a reports file or a live feed");
   std::string reg_sites, reg_reports, reg_out, reg_estimator = "pseudo", reg_association,
                                                reg_fusion = "auto";
   double reg_process_noise = 1.0, reg_follow = 0.0;
@@ -236,9 +237,9 @@ int main(int argc, char** argv) {
   reg->add_option("--fusion", reg_fusion, "pseudo: auto, pairwise, exact, graph or naive")
       ->check(CLI::IsMember({"auto", "pairwise", "exact", "graph", "naive"}))
       ->capture_default_str();
-  auto* reg_process_noise_opt = reg->add_option(
-      "--process-noise", reg_process_noise,
-      "dynamic: assumed horizontal white acceleration std of every target, m/s^2");
+  auto* reg_process_noise_opt =
+      reg->add_option("--process-noise", reg_process_noise,
+                      "dynamic: assumed horizontal white acceleration std of every target, m/s^2");
   reg_process_noise_opt->capture_default_str();
   reg->add_option("--follow", reg_follow,
                   "Print the estimate every this many seconds of report time as the reports "
@@ -383,8 +384,7 @@ int main(int argc, char** argv) {
         std::cout << radreg::cli::runText(sc, summary);
     } else if (*simulate) {
       const radreg::sim::Scenario sc = loadWatched(sim_scenario);
-      const std::uint64_t seed =
-          *sim_seed_opt ? parseSeed(sim_seed_text, "--seed") : sc.seed;
+      const std::uint64_t seed = *sim_seed_opt ? parseSeed(sim_seed_text, "--seed") : sc.seed;
       const std::uint64_t run_seed = radreg::sim::runSeed(seed, 0);
       const radreg::AdditivePolarBias model;
       std::vector<radreg::pipeline::RadarScan> scans;
@@ -399,8 +399,9 @@ int main(int argc, char** argv) {
       bool cooperative = false;
       for (const auto& t : sc.targets) cooperative = cooperative || t.reference_sigma_m > 0.0;
       if (cooperative)
-        spdlog::warn("the cooperative targets' own position reports are not written (the CSV "
-                     "holds radar reports only)");
+        spdlog::warn(
+            "the cooperative targets' own position reports are not written (the CSV "
+            "holds radar reports only)");
       std::ostringstream csv;
       radreg::pipeline::writeReportsCsv(csv, scans, sc.sites(), sim_labels);
       std::size_t n = 0;
@@ -409,7 +410,8 @@ int main(int argc, char** argv) {
         std::cout << csv.str();
       } else {
         if (std::filesystem::is_directory(sim_reports))
-          throw radreg::InputError("--reports", "'" + sim_reports + "' is a folder; give a file name");
+          throw radreg::InputError("--reports",
+                                   "'" + sim_reports + "' is a folder; give a file name");
         radreg::cli::writeFileAtomic(sim_reports, csv.str());
         std::cerr << "Wrote " << sim_reports << ": " << n << " reports of " << sc.radars.size()
                   << " radars (run 0 of seed " << seed << ")\n";
@@ -417,11 +419,13 @@ int main(int argc, char** argv) {
     } else if (*reg) {
       const radreg::sim::Scenario sites = loadSitesWatched(reg_sites);
       if (sites.radars.size() < 2)
-        throw radreg::InputError("--sites", "registration needs at least 2 radars, the sites "
-                                            "file has " + std::to_string(sites.radars.size()));
+        throw radreg::InputError("--sites",
+                                 "registration needs at least 2 radars, the sites "
+                                 "file has " +
+                                     std::to_string(sites.radars.size()));
       if (!(reg_follow >= 0.0 && std::isfinite(reg_follow)))
-        throw radreg::InputError("--follow", "must be a number of seconds >= 0, got " +
-                                                 std::to_string(reg_follow));
+        throw radreg::InputError(
+            "--follow", "must be a number of seconds >= 0, got " + std::to_string(reg_follow));
       radreg::pipeline::Network net;
       net.sites = sites.sites();
       net.priors = sites.priors();
@@ -432,12 +436,15 @@ int main(int argc, char** argv) {
       popt.estimator.fusion = radreg::pipeline::parseFusion(reg_fusion);
       popt.window_s = reg_window;
       if (*reg_process_noise_opt && popt.estimator.kind == radreg::pipeline::EstimatorKind::kPseudo)
-        throw radreg::InputError("--process-noise", "only the dynamic estimator uses a process "
-                                                     "noise; the pseudo estimator would ignore it");
-      if (!(reg_process_noise >= 0.0 && reg_process_noise <= radreg::sim::Limits::kMaxAccelerationMps2))
-        throw radreg::InputError("--process-noise", "must be in [0, " +
-                                     std::to_string(int(radreg::sim::Limits::kMaxAccelerationMps2)) +
-                                     "] m/s^2, got " + std::to_string(reg_process_noise));
+        throw radreg::InputError("--process-noise",
+                                 "only the dynamic estimator uses a process "
+                                 "noise; the pseudo estimator would ignore it");
+      if (!(reg_process_noise >= 0.0 &&
+            reg_process_noise <= radreg::sim::Limits::kMaxAccelerationMps2))
+        throw radreg::InputError(
+            "--process-noise", "must be in [0, " +
+                                   std::to_string(int(radreg::sim::Limits::kMaxAccelerationMps2)) +
+                                   "] m/s^2, got " + std::to_string(reg_process_noise));
       std::optional<radreg::cli::OutputDir> out;
       if (!reg_out.empty())
         out.emplace(reg_out, "--out", std::vector<std::string>{"report.json", "timeseries.csv"});
@@ -447,7 +454,8 @@ int main(int argc, char** argv) {
         if (std::filesystem::is_directory(reg_reports))
           throw radreg::InputError("(file)", reg_reports + ": is a folder, not a reports file");
         file.open(reg_reports, std::ios::binary);
-        if (!file) throw radreg::InputError("(file)", reg_reports + ": cannot open the reports file");
+        if (!file)
+          throw radreg::InputError("(file)", reg_reports + ": cannot open the reports file");
         in = &file;
       }
       const std::string source = reg_reports == "-" ? std::string("(stdin)") : reg_reports;
@@ -464,15 +472,17 @@ int main(int argc, char** argv) {
         series << p.time();
         for (int i = 0; i < static_cast<int>(e.mean.size()); ++i) {
           series << ",";
-          if (e.observable[i]) series << (i % 3 == radreg::kRange ? e.mean[i] : radreg::wrapAngle(e.mean[i]) * radreg::kRadToDeg);
+          if (e.observable[i])
+            series << (i % 3 == radreg::kRange ? e.mean[i]
+                                               : radreg::wrapAngle(e.mean[i]) * radreg::kRadToDeg);
         }
         series << "\n";
       };
       std::unique_ptr<radreg::pipeline::Pipeline> pl;
       auto choose = [&](bool labelled, bool together) {
         const std::string mode = !reg_association.empty() ? reg_association
-                                 : labelled                ? std::string("labels")
-                                                           : std::string("estimated");
+                                 : labelled               ? std::string("labels")
+                                                          : std::string("estimated");
         if (mode == "labels" && !labelled)
           throw radreg::InputError("--association", "labels needs a target column in the reports");
         popt.association.mode = radreg::association::associationModeFromString(
@@ -511,10 +521,12 @@ int main(int argc, char** argv) {
                 j["time_s"] = pl->time();
                 std::cout << j.dump() << "\n";
               } else {
-                std::cout << "t = " << pl->time() << " s\n" << radreg::cli::registerText(*pl, e) << "\n";
+                std::cout << "t = " << pl->time() << " s\n"
+                          << radreg::cli::registerText(*pl, e) << "\n";
               }
               std::cout.flush();
-              next_print += reg_follow * std::max(1.0, std::floor((pl->time() - next_print) / reg_follow) + 1.0);
+              next_print += reg_follow *
+                            std::max(1.0, std::floor((pl->time() - next_print) / reg_follow) + 1.0);
             }
           }
         }

@@ -205,15 +205,14 @@ ordered_json runJson(const sim::MonteCarloSummary& s) {
   return j;
 }
 
-
 ordered_json registerJson(const pipeline::Pipeline& p, const BiasEstimate& e) {
   ordered_json j;
   j["estimator"] = toString(p.options().estimator.kind);
   if (p.options().estimator.kind == pipeline::EstimatorKind::kPseudo)
     j["fusion"] = toString(p.fusion());
-  j["association"] = p.options().direct_labels ? std::string("labels (direct)")
-                                               : std::string(association::toString(
-                                                     p.options().association.mode));
+  j["association"] = p.options().direct_labels
+                         ? std::string("labels (direct)")
+                         : std::string(association::toString(p.options().association.mode));
   j["status"] = toString(e.status);
   ordered_json radars = ordered_json::array();
   const auto& sites = p.network().sites;
@@ -222,8 +221,9 @@ ordered_json registerJson(const pipeline::Pipeline& p, const BiasEstimate& e) {
     for (int k = 0; k < kBiasDim; ++k) {
       const int i = kBiasDim * static_cast<int>(r) + k;
       const bool obs = e.observable.size() > static_cast<std::size_t>(i) && e.observable[i];
-      const std::string key = k == kRange ? "range_m" : k == kAzimuth ? "azimuth_deg"
-                                                                      : "elevation_deg";
+      const std::string key = k == kRange     ? "range_m"
+                              : k == kAzimuth ? "azimuth_deg"
+                                              : "elevation_deg";
       const std::string name(biasComponentName(k));
       // A component that is not observable has no estimate to report (null).
       est[key] = obs ? ordered_json(reported(k, e.mean[i])) : ordered_json(nullptr);
@@ -271,7 +271,8 @@ ordered_json registerJson(const pipeline::Pipeline& p, const BiasEstimate& e) {
 std::string registerText(const pipeline::Pipeline& p, const BiasEstimate& e) {
   std::ostringstream os;
   const auto& sites = p.network().sites;
-  os << "Registered " << sites.size() << " radars: estimator " << toString(p.options().estimator.kind);
+  os << "Registered " << sites.size() << " radars: estimator "
+     << toString(p.options().estimator.kind);
   if (p.options().estimator.kind == pipeline::EstimatorKind::kPseudo)
     os << " (" << toString(p.fusion()) << ")";
   os << ", association "
@@ -280,7 +281,8 @@ std::string registerText(const pipeline::Pipeline& p, const BiasEstimate& e) {
      << "; status " << toString(e.status) << ".\n\n";
   for (std::size_t r = 0; r < sites.size(); ++r) {
     os << "  " << std::left << std::setw(22) << sites[r].id << std::right << std::setw(11)
-       << "estimate" << std::setw(10) << "sigma" << "  applied\n";
+       << "estimate" << std::setw(10) << "sigma"
+       << "  applied\n";
     for (int k = 0; k < kBiasDim; ++k) {
       const int i = kBiasDim * static_cast<int>(r) + k;
       const bool obs = e.observable.size() > static_cast<std::size_t>(i) && e.observable[i];
@@ -288,8 +290,8 @@ std::string registerText(const pipeline::Pipeline& p, const BiasEstimate& e) {
       os << "    " << std::left << std::setw(18)
          << (std::string(biasComponentName(k)) + " (" + unit(k) + ")") << std::right
          << std::setw(11) << (obs ? fmt(reported(k, e.mean[i]), prec) : "unobservable")
-         << std::setw(10) << (obs ? fmt(toFileUnits(k, e.sigma[i]), prec) : "-")
-         << std::setw(9) << (obs && e.applied[i] ? "yes" : "no") << "\n";
+         << std::setw(10) << (obs ? fmt(toFileUnits(k, e.sigma[i]), prec) : "-") << std::setw(9)
+         << (obs && e.applied[i] ? "yes" : "no") << "\n";
     }
   }
   const pipeline::PipelineCounts& c = p.counts();
@@ -298,9 +300,9 @@ std::string registerText(const pipeline::Pipeline& p, const BiasEstimate& e) {
   if (p.frontEnd()) {
     const association::FrontEndCounts& f = p.frontEnd()->counts();
     os << "; " << c.tracked << " in confirmed local tracks, " << c.untracked
-       << " not (clutter, or tracks still forming).\nTrack reports: " << f.received
-       << " received, " << f.used << " used, " << f.unassociated << " unassociated, "
-       << f.not_aligned << " not aligned, " << f.rejected() << " rejected";
+       << " not (clutter, or tracks still forming).\nTrack reports: " << f.received << " received, "
+       << f.used << " used, " << f.unassociated << " unassociated, " << f.not_aligned
+       << " not aligned, " << f.rejected() << " rejected";
     if (!p.frontEnd()->divergences().empty())
       os << "; the joint loop diverged " << p.frontEnd()->divergences().size()
          << " times and restarted from the prior";

@@ -15,8 +15,8 @@
 #include "radreg/engine/estimator.hpp"
 #include "radreg/engine/motion.hpp"
 #include "radreg/engine/network.hpp"
-#include "radreg/engine/prior.hpp"
 #include "radreg/engine/parallel.hpp"
+#include "radreg/engine/prior.hpp"
 
 namespace radreg {
 

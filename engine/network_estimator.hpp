@@ -17,8 +17,8 @@
 #include "radreg/engine/estimator.hpp"
 #include "radreg/engine/information.hpp"
 #include "radreg/engine/pairwise_estimator.hpp"
-#include "radreg/engine/prior.hpp"
 #include "radreg/engine/parallel.hpp"
+#include "radreg/engine/prior.hpp"
 #include "radreg/engine/target_scan.hpp"
 
 namespace radreg {

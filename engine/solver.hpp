@@ -44,7 +44,7 @@ const char* toString(SolveStatus s);
 /// Network-wide bias solution. Vectors are indexed like BiasInformation (radar-major).
 struct BiasEstimate {
   SolveStatus status = SolveStatus::kNoData;
-  VecX mean;  ///< Minimum-norm estimate in the observable subspace; azimuths in (-pi, pi].
+  VecX mean;        ///< Minimum-norm estimate in the observable subspace; azimuths in (-pi, pi].
   MatX covariance;  ///< Pseudo-inverse of the information (finite only where observable).
   VecX sigma;       ///< Posterior std per component; +inf where unobservable.
   std::vector<bool> observable;

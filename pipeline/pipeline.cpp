@@ -133,8 +133,8 @@ std::unique_ptr<RegistrationEstimator> makeEstimator(const Network& network,
       throw InputError("fusion",
                        "pairwise does not use priors, reference radars or cooperative "
                        "targets; use exact, graph or naive");
-    return std::make_unique<PairwiseEstimator>(
-        network.sites, std::pair<RadarIndex, RadarIndex>{0, 1}, model, po);
+    return std::make_unique<PairwiseEstimator>(network.sites,
+                                               std::pair<RadarIndex, RadarIndex>{0, 1}, model, po);
   }
   std::shared_ptr<const ScanFusion> f;
   if (fusion == Fusion::kExact) f = std::make_shared<const ExactFusion>();
@@ -150,8 +150,7 @@ std::unique_ptr<RegistrationEstimator> makeEstimator(const Network& network,
   return std::make_unique<NetworkEstimator>(network.sites, model, f, no);
 }
 
-Pipeline::Pipeline(Network network, std::shared_ptr<const BiasModel> model,
-                   PipelineOptions options)
+Pipeline::Pipeline(Network network, std::shared_ptr<const BiasModel> model, PipelineOptions options)
     : network_(std::move(network)),
       model_(std::move(model)),
       options_(std::move(options)),
@@ -171,11 +170,11 @@ Pipeline::Pipeline(Network network, std::shared_ptr<const BiasModel> model,
   estimator_ = makeEstimator(network_, model_, options_.estimator);
   if (!options_.direct_labels) {
     front_end_ = std::make_unique<association::AssociationFrontEnd>(network_.sites, model_,
-                                                                   options_.association);
+                                                                    options_.association);
     for (std::size_t r = 0; r < m; ++r)
-      trackers_.emplace_back(network_.sites[r], options_.tracker,
-                             options_.first_track_id.empty() ? 1000 * (r + 1)
-                                                             : options_.first_track_id[r]);
+      trackers_.emplace_back(
+          network_.sites[r], options_.tracker,
+          options_.first_track_id.empty() ? 1000 * (r + 1) : options_.first_track_id[r]);
   }
 }
 
@@ -280,10 +279,10 @@ void Pipeline::process() {
     counts_.untracked += static_cast<std::int64_t>(s.reports.size() - tracks.size());
   }
   // Labels are the association in truth mode and scores otherwise; none given, none passed.
-  const Scan aligned =
-      front_end_->process(batch_, any_labels ? std::span<const std::uint64_t>(batch_labels_)
-                                             : std::span<const std::uint64_t>(),
-                          estimator_->information());
+  const Scan aligned = front_end_->process(
+      batch_,
+      any_labels ? std::span<const std::uint64_t>(batch_labels_) : std::span<const std::uint64_t>(),
+      estimator_->information());
   if (front_end_->restartPending()) {
     // The joint loop diverged: the estimators restart with no data, as the front end did.
     intake_replaced_ = intake();

@@ -132,13 +132,13 @@ struct RadarScan {
 
 /// What became of every report the pipeline received.
 struct PipelineCounts {
-  std::int64_t received = 0;  ///< Radar reports given to addRadarScan().
-  std::int64_t rejected_out_of_order = 0;  ///< Older than a time already processed.
+  std::int64_t received = 0;                          ///< Radar reports given to addRadarScan().
+  std::int64_t rejected_out_of_order = 0;             ///< Older than a time already processed.
   std::int64_t rejected_out_of_order_references = 0;  ///< Reference reports, the same.
   /// Not part of a confirmed local track (tracked path): clutter, or a track still forming.
   std::int64_t untracked = 0;
-  std::int64_t tracked = 0;  ///< Updated a confirmed local track, given to the front end.
-  std::int64_t direct = 0;   ///< Given to the estimator in a target-scan (direct path).
+  std::int64_t tracked = 0;   ///< Updated a confirmed local track, given to the front end.
+  std::int64_t direct = 0;    ///< Given to the estimator in a target-scan (direct path).
   std::int64_t restarts = 0;  ///< Estimator restarts after a divergence of the joint loop.
   std::int64_t window_replacements = 0;  ///< The window's older estimator replaced.
 };

@@ -56,7 +56,9 @@ void split(const std::string& line, std::vector<std::string>& fields) {
 
 ReportsCsvReader::ReportsCsvReader(std::istream& in, std::string source,
                                    const std::vector<RadarSite>& sites)
-    : in_(in), source_(std::move(source)), last_time_(sites.size(), -std::numeric_limits<double>::infinity()) {
+    : in_(in),
+      source_(std::move(source)),
+      last_time_(sites.size(), -std::numeric_limits<double>::infinity()) {
   for (std::size_t r = 0; r < sites.size(); ++r) {
     radar_index_.emplace(sites[r].id, static_cast<RadarIndex>(r));
     radar_ids_.push_back(sites[r].id);
@@ -128,10 +130,10 @@ bool ReportsCsvReader::next(ReportRow& row) {
   }
   split(buffer_, fields_);
   if (fields_.size() != columns_)
-    fail("(row)",
-         "has " + std::to_string(fields_.size()) + " fields, the header " +
-             std::to_string(columns_),
-         buffer_);
+    fail(
+        "(row)",
+        "has " + std::to_string(fields_.size()) + " fields, the header " + std::to_string(columns_),
+        buffer_);
   for (const std::string& f : fields_)
     if (f.find('"') != std::string::npos) fail("(row)", "quoted fields are not supported", f);
   const std::string& radar = fields_[static_cast<std::size_t>(column_of_[1])];
@@ -157,7 +159,8 @@ bool ReportsCsvReader::next(ReportRow& row) {
   const double az = number("azimuth_deg", fields_[static_cast<std::size_t>(column_of_[3])]);
   const double el = number("elevation_deg", fields_[static_cast<std::size_t>(column_of_[4])]);
   if (!(std::abs(az) <= 360.0))
-    fail("azimuth_deg", "must be within +-360 deg", fields_[static_cast<std::size_t>(column_of_[3])]);
+    fail("azimuth_deg", "must be within +-360 deg",
+         fields_[static_cast<std::size_t>(column_of_[3])]);
   if (!(std::abs(el) <= 90.0))
     fail("elevation_deg", "must be within +-90 deg",
          fields_[static_cast<std::size_t>(column_of_[4])]);

@@ -123,7 +123,6 @@ void finishRun(const RegistrationEstimator& est, const std::vector<RadarSite>& s
   }
 }
 
-
 }  // namespace
 
 bool usesAssociation(const Scenario& sc, const MonteCarloOptions& o) {
@@ -438,7 +437,6 @@ void MonteCarloOptions::validate() const {
                      "only the dynamic and askf estimators use a process noise; the pseudo "
                      "estimator would ignore it");
 }
-
 
 const char* toString(MonteCarloStatus s) {
   switch (s) {

@@ -243,8 +243,7 @@ void Scenario::validate(bool require_targets) const {
     fail("duration_s", os.str(), duration_s);
   }
   if (radars.empty()) throw InputError("radars", "the radar list is empty");
-  if (require_targets && targets.empty())
-    throw InputError("targets", "the target list is empty");
+  if (require_targets && targets.empty()) throw InputError("targets", "the target list is empty");
   if (static_cast<double>(radars.size()) * static_cast<double>(targets.size()) >
       Limits::kMaxRadarTargetPairs) {
     std::ostringstream os;
@@ -324,9 +323,9 @@ void Scenario::validate(bool require_targets) const {
         fail(f + ".prior_sigma.range_m", "must be > 0", (*r.prior_sigma)[kRange]);
       angleSigmas(f + ".prior_sigma", *r.prior_sigma);
     }
-    if (!r.bias_drift.allFinite())
-      throw InputError(f + ".bias_drift", "must be finite");
-    if (r.bias_drift != BiasVec::Zero()) biasAngles(f + ".bias_drift (at the end)", r.biasAt(duration_s));
+    if (!r.bias_drift.allFinite()) throw InputError(f + ".bias_drift", "must be finite");
+    if (r.bias_drift != BiasVec::Zero())
+      biasAngles(f + ".bias_drift (at the end)", r.biasAt(duration_s));
     if (r.bias_change) {
       if (!std::isfinite(r.bias_change->time_s))
         fail(f + ".bias_change.time_s", "must be finite", r.bias_change->time_s);

@@ -334,11 +334,11 @@ Scenario parseDocument(const std::string& text, const std::string& source, bool 
   for (std::size_t i = 0; i < radars.size(); ++i) {
     const std::string f = "radars[" + std::to_string(i) + "]";
     const YAML::Node r = radars[i];
-    rd.checkKeys(r, f,
-                 {"id", "position_m", "sigma", "bias", "max_range_m", "min_elevation_deg",
-                  "detection_probability", "prior_sigma", "reference", "survey_error_m",
-                  "bias_change", "bias_drift", "period_s", "phase_s", "clutter_per_scan",
-                  "silent"});
+    rd.checkKeys(
+        r, f,
+        {"id", "position_m", "sigma", "bias", "max_range_m", "min_elevation_deg",
+         "detection_probability", "prior_sigma", "reference", "survey_error_m", "bias_change",
+         "bias_drift", "period_s", "phase_s", "clutter_per_scan", "silent"});
     RadarSpec spec;
     spec.id = rd.text(rd.required(r, f, "id"), f + ".id");
     if (!radar_ids.insert(spec.id).second)
@@ -459,9 +459,9 @@ Scenario parseDocument(const std::string& text, const std::string& source, bool 
     sc.radars.push_back(spec);
   }
 
-  const YAML::Node targets =
-      sites && !root["targets"].IsDefined() ? YAML::Node(YAML::NodeType::Sequence)
-                                            : rd.required(root, "", "targets");
+  const YAML::Node targets = sites && !root["targets"].IsDefined()
+                                 ? YAML::Node(YAML::NodeType::Sequence)
+                                 : rd.required(root, "", "targets");
   if (!targets.IsSequence() || (targets.size() == 0 && !(sites && !root["targets"].IsDefined())))
     rd.error(targets, "targets", "must be a non-empty list, got " + rd.show(targets));
   for (std::size_t i = 0; i < targets.size(); ++i) {
@@ -567,7 +567,9 @@ Scenario loadScenario(const std::string& path) {
   return parseScenario(readInputFile(path, "scenario"), path);
 }
 
-Scenario loadSites(const std::string& path) { return parseSites(readInputFile(path, "sites"), path); }
+Scenario loadSites(const std::string& path) {
+  return parseSites(readInputFile(path, "sites"), path);
+}
 
 std::string toYaml(const Scenario& sc) {
   YAML::Emitter out;

@@ -302,8 +302,8 @@ TEST(Cli, SimulateThenRegisterGivesTheEstimatesOfOneRun) {
     for (const bool labels : {true, false}) {
       SCOPED_TRACE(std::string(name) + (labels ? " with labels" : " without labels"));
       const std::string csv = (dir / "reports.csv").string();
-      const Result sim = runTool("simulate " + paper(name) + " --reports " + csv +
-                                 (labels ? " --labels" : ""));
+      const Result sim =
+          runTool("simulate " + paper(name) + " --reports " + csv + (labels ? " --labels" : ""));
       ASSERT_EQ(sim.status, 0) << sim.out;
       const Result reg = runTool("register --sites " + paper(name) + " " + csv + " --json", false);
       ASSERT_EQ(reg.status, 0) << reg.out;
@@ -336,9 +336,9 @@ TEST(Cli, RegisterFollowsALiveFeed) {
   const std::string csv = (dir / "feed.csv").string();
   ASSERT_EQ(runTool("simulate " + paper("paper-4.2-L5km.yaml") + " --reports " + csv).status, 0);
   // Standard input, an estimate every 100 s of report time: one JSON line each, then the last.
-  const Result r = runTool("register --sites " + paper("paper-4.2-L5km.yaml") +
-                               " - --follow 100 --json < " + csv,
-                           false);
+  const Result r = runTool(
+      "register --sites " + paper("paper-4.2-L5km.yaml") + " - --follow 100 --json < " + csv,
+      false);
   ASSERT_EQ(r.status, 0) << r.out;
   std::istringstream lines(r.out);
   std::string line;

@@ -13,9 +13,9 @@
 #include <boost/math/distributions/chi_squared.hpp>
 #include <cmath>
 #include <cstdio>
-#include <string>
 #include <memory>
 #include <random>
+#include <string>
 
 #include <Eigen/Cholesky>
 #include <Eigen/LU>
@@ -142,9 +142,9 @@ Eigen::VectorXd bound(const std::vector<Target>& targets, bool dynamic) {
         A += G.transpose() * W * G;
       }
       if (!dynamic) {
-        info += A.bottomRightCorner(nb, nb) -
-                A.bottomLeftCorner(nb, 3) * A.topLeftCorner(3, 3).inverse() *
-                    A.topRightCorner(3, nb);
+        info += A.bottomRightCorner(nb, nb) - A.bottomLeftCorner(nb, 3) *
+                                                  A.topLeftCorner(3, 3).inverse() *
+                                                  A.topRightCorner(3, nb);
       }
     }
     if (dynamic)
@@ -182,7 +182,8 @@ Study run(EstimatorKind kind, association::AssociationMode mode, bool direct, do
     std::mt19937_64 rng(kSeed + static_cast<std::uint64_t>(k));
     const auto targets = drawTargets(rng);
     Pipeline p(net, model, o);
-    for (const RadarScan& s : generate(targets, phase2, rng, mode == association::AssociationMode::kTruth))
+    for (const RadarScan& s :
+         generate(targets, phase2, rng, mode == association::AssociationMode::kTruth))
       p.addRadarScan(s);
     p.finish();
     const BiasEstimate e = p.estimate();
@@ -213,8 +214,8 @@ void expectConsistentAndEfficient(const Study& st, const char* what) {
   const double q_lo = boost::math::quantile(rms_dist, 1e-3 / 12.0);
   const double limit = std::sqrt(q / kRuns);
   const double floor = std::sqrt(q_lo / kRuns);
-  std::printf("%s: mean NEES %.3f (interval [%.3f, %.3f]); RMS / bound", what,
-              st.nees_sum / kRuns, lo / kRuns, hi / kRuns);
+  std::printf("%s: mean NEES %.3f (interval [%.3f, %.3f]); RMS / bound", what, st.nees_sum / kRuns,
+              lo / kRuns, hi / kRuns);
   for (int i = 0; i < 6; ++i) std::printf(" %.3f", std::sqrt(st.sq_normalised[i] / kRuns));
   std::printf(" (limits %.3f, %.3f)\n", floor, limit);
   for (int i = 0; i < 6; ++i) {

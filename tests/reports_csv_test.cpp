@@ -67,7 +67,7 @@ TEST(ReportsCsv, LabelsAreNumbersOrTextAndEmptyIsUnknown) {
   EXPECT_EQ(scans[0].labels[0], 7u);
   EXPECT_GE(scans[0].labels[1], std::uint64_t{1} << 63);
   EXPECT_EQ(scans[0].labels[2], association::kNoTruth);
-  EXPECT_EQ(scans[1].labels[0], scans[0].labels[1]);  // the same text, the same label
+  EXPECT_EQ(scans[1].labels[0], scans[0].labels[1]);     // the same text, the same label
   EXPECT_NE(scans[1].labels[1], association::kNoTruth);  // a number too large is text
 }
 
@@ -89,7 +89,8 @@ TEST(ReportsCsv, BadInputNamesLineColumnAndValue) {
       {h + "5,R1,1000,1,1\n4,R1,1000,1,1\n", {"r.csv:3:", "time_s", "before", "time order"}},
       {h + "1,R1,\"1000\",1,1\n", {"quoted"}},
       {h + "1,R1,1000,1,1" + std::string(5000, ' ') + "\n", {"r.csv:2:", "longer than"}},
-      {"time_s,radar,range_m,azimuth_deg,elevation_deg,target\n1,R1,1000,1,1,a\x01" "b\n",
+      {"time_s,radar,range_m,azimuth_deg,elevation_deg,target\n1,R1,1000,1,1,a\x01"
+       "b\n",
        {"target", "control character", "\\x01"}},
   };
   for (const auto& [text, parts] : cases) {

@@ -5,6 +5,8 @@
 // alone, radreg::pipeline for the pipeline).
 #pragma once
 
+#include "radreg/association/front_end.hpp"
+#include "radreg/association/tracker.hpp"
 #include "radreg/engine/askf_estimator.hpp"
 #include "radreg/engine/bias_model.hpp"
 #include "radreg/engine/bounds.hpp"
@@ -21,7 +23,5 @@
 #include "radreg/engine/solver.hpp"
 #include "radreg/engine/statistics.hpp"
 #include "radreg/engine/types.hpp"
-#include "radreg/association/front_end.hpp"
-#include "radreg/association/tracker.hpp"
 #include "radreg/pipeline/pipeline.hpp"
 #include "radreg/pipeline/reports_csv.hpp"

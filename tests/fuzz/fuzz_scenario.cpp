@@ -1,5 +1,5 @@
-// libFuzzer target: the scenario and sites parser (YAML and JSON) and the validation behind it. Bad input
-// must end in InputError and nothing else; a scenario that is accepted must write out as YAML
+// libFuzzer target: the scenario and sites parser (YAML and JSON) and the validation behind it. Bad
+// input must end in InputError and nothing else; a scenario that is accepted must write out as YAML
 // that is accepted again.
 #include <cstddef>
 #include <cstdint>

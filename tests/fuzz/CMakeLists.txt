@@ -21,10 +21,11 @@ foreach(name ${RADREG_FUZZ_TARGETS})
     set(work ${CMAKE_CURRENT_BINARY_DIR}/corpus_${name})
     add_test(NAME fuzz_${name}_30s
              COMMAND ${CMAKE_COMMAND} -E env ASAN_OPTIONS=detect_leaks=1
-                     $<TARGET_FILE:fuzz_${name}> -max_total_time=30 -timeout=10 -rss_limit_mb=4096
+                     $<TARGET_FILE:fuzz_${name}> -max_total_time=30 -timeout=30 -rss_limit_mb=4096
                      -dict=${CMAKE_CURRENT_SOURCE_DIR}/${name}.dict
                      -artifact_prefix=${CMAKE_CURRENT_BINARY_DIR}/crash_${name}_ ${work} ${corpus})
-    # A crash, a leak, a sanitizer report or an input that takes over 10 s fails; the input is
+    # A crash, a leak, a sanitizer report or an input that takes over 30 s fails (inputs take
+    # under a second; a starved shared machine has taken 10 s over one); the input is
     # kept as crash_<name>_* (or timeout-*) to become a regression.
     set_tests_properties(fuzz_${name}_30s PROPERTIES LABELS fuzz TIMEOUT 120)
     file(MAKE_DIRECTORY ${work})

@@ -14,10 +14,10 @@
 
 #include "bench_stats.hpp"
 #include "radreg/association/front_end.hpp"
+#include "radreg/association/tracker.hpp"
 #include "radreg/engine/network_estimator.hpp"
 #include "radreg/graph/graph_fusion.hpp"
 #include "radreg/sim/simulator.hpp"
-#include "radreg/association/tracker.hpp"
 
 namespace {
 

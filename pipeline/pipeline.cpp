@@ -2,7 +2,6 @@
 
 #include <cmath>
 #include <limits>
-#include <set>
 #include <sstream>
 #include <utility>
 
@@ -62,16 +61,7 @@ bool Network::hasGauge() const {
 }
 
 void Network::validate() const {
-  if (sites.empty()) throw InputError("radars", "the network has no radars");
-  std::set<std::string> ids;
-  for (std::size_t r = 0; r < sites.size(); ++r) {
-    const RadarSite& s = sites[r];
-    const std::string f = "radars[" + std::to_string(r) + "]";
-    if (!ids.insert(s.id).second) throw InputError(f + ".id", "duplicate id '" + s.id + "'");
-    if (!s.position.allFinite()) throw InputError(f + ".position_m", "must be finite");
-    if (!(s.sigma.array() > 0.0).all() || !s.sigma.allFinite())
-      throw InputError(f + ".sigma", "every sigma must be finite and > 0");
-  }
+  validateSites(sites);
   validatePriors(priors, sites.size());
   process_noise.validate();
 }

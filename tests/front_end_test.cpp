@@ -4,6 +4,7 @@
 
 #include <functional>
 
+#include "radreg/association/tracker.hpp"
 #include "radreg/engine/error.hpp"
 #include "radreg/engine/geometry.hpp"
 #include "radreg/engine/network_estimator.hpp"
@@ -11,7 +12,6 @@
 #include "radreg/sim/monte_carlo.hpp"
 #include "radreg/sim/scenario_io.hpp"
 #include "radreg/sim/simulator.hpp"
-#include "radreg/association/tracker.hpp"
 #include "test_util.hpp"
 
 namespace radreg::association {

@@ -24,6 +24,7 @@
 #include "radreg/engine/error.hpp"
 #include "radreg/engine/geometry.hpp"
 #include "radreg/pipeline/reports_csv.hpp"
+#include "radreg/pipeline/state_io.hpp"
 #include "radreg/sim/generator.hpp"
 #include "radreg/sim/monte_carlo.hpp"
 #include "radreg/sim/scenario_io.hpp"
@@ -249,6 +250,16 @@ int main(int argc, char** argv) {
                   "Information older than about this many seconds stops counting (drifting "
                   "biases); 0: all counts")
       ->capture_default_str();
+  std::string reg_state_in, reg_state_out, reg_prior_from;
+  reg->add_option("--state-in", reg_state_in,
+                  "Resume from a state file written by --state-out (same sites, estimator, "
+                  "fusion, window and association)");
+  reg->add_option("--state-out", reg_state_out,
+                  "Write the estimator's state to this file at the end (JSON), to resume from or "
+                  "to seed another run with --prior-from");
+  reg->add_option("--prior-from", reg_prior_from,
+                  "Start from a saved state's estimate as the prior (its information and mean, "
+                  "which already hold the sites file's prior_sigma: those are not added again)");
   reg->add_flag("--json", reg_json, "Print the JSON report on stdout");
   reg->add_option("--out", reg_out, "Directory to write report.json and timeseries.csv into");
 
@@ -445,6 +456,57 @@ int main(int argc, char** argv) {
             "--process-noise", "must be in [0, " +
                                    std::to_string(int(radreg::sim::Limits::kMaxAccelerationMps2)) +
                                    "] m/s^2, got " + std::to_string(reg_process_noise));
+      if (!reg_state_in.empty() && !reg_prior_from.empty())
+        throw radreg::InputError("--prior-from",
+                                 "give --state-in (continue a run) or --prior-from (a new run "
+                                 "seeded by an old estimate), not both");
+      auto loadState = [&](const std::string& path, const char* option) {
+        if (std::filesystem::is_directory(path))
+          throw radreg::InputError(option, "'" + path + "' is a folder, not a state file");
+        std::ifstream f(path, std::ios::binary);
+        if (!f) throw radreg::InputError(option, "'" + path + "': cannot open the state file");
+        try {
+          return radreg::pipeline::readState(f, path);
+        } catch (const radreg::InputError& e) {
+          throw radreg::InputError(option, std::string(option) + ": " + e.what(),
+                                   radreg::InputError::Verbatim{});
+        }
+      };
+      const auto model = std::make_shared<const radreg::AdditivePolarBias>();
+      if (!reg_prior_from.empty()) {
+        // The old run's pipeline, restored, says what it knew; the new run starts from that.
+        const radreg::pipeline::PipelineState old = loadState(reg_prior_from, "--prior-from");
+        radreg::pipeline::PipelineOptions o = popt;
+        o.estimator.kind = old.kind;
+        o.estimator.fusion = old.fusion;
+        o.window_s = old.window_s;
+        o.direct_labels = old.direct_labels;
+        o.association.mode = old.direct_labels ? radreg::association::AssociationMode::kTruth
+                                               : radreg::association::AssociationMode::kEstimated;
+        try {
+          radreg::pipeline::Pipeline before(net, model, o);
+          before.restore(old);
+          net.prior = radreg::pipeline::posteriorPrior(before);
+        } catch (const radreg::InputError& e) {
+          throw radreg::InputError("--prior-from", std::string("--prior-from: ") + e.what(),
+                                   radreg::InputError::Verbatim{});
+        }
+        for (radreg::RadarPrior& p : net.priors) {
+          radreg::RadarPrior kept;
+          kept.reference = p.reference;
+          p = kept;
+        }
+      }
+      std::optional<radreg::pipeline::PipelineState> resume;
+      if (!reg_state_in.empty()) resume = loadState(reg_state_in, "--state-in");
+      if (!reg_state_out.empty()) {
+        const std::filesystem::path p(reg_state_out);
+        const std::filesystem::path dir = p.has_parent_path() ? p.parent_path() : ".";
+        if (std::filesystem::is_directory(p) || !std::filesystem::is_directory(dir))
+          throw radreg::InputError("--state-out", "'" + reg_state_out +
+                                                      "' cannot be written: give a file in an "
+                                                      "existing folder");
+      }
       std::optional<radreg::cli::OutputDir> out;
       if (!reg_out.empty())
         out.emplace(reg_out, "--out", std::vector<std::string>{"report.json", "timeseries.csv"});
@@ -459,7 +521,6 @@ int main(int argc, char** argv) {
         in = &file;
       }
       const std::string source = reg_reports == "-" ? std::string("(stdin)") : reg_reports;
-      const auto model = std::make_shared<const radreg::AdditivePolarBias>();
       std::ostringstream series;
       series << "time_s";
       for (const auto& r : net.sites)
@@ -492,6 +553,14 @@ int main(int argc, char** argv) {
           pl = std::make_unique<radreg::pipeline::Pipeline>(net, model, popt);
         } catch (const radreg::InputError& e) {
           throw underOption(e, optionName(e.field()));
+        }
+        if (resume) {
+          try {
+            pl->restore(*resume);
+          } catch (const radreg::InputError& e) {
+            throw radreg::InputError("--state-in", std::string("--state-in: ") + e.what(),
+                                     radreg::InputError::Verbatim{});
+          }
         }
       };
       if (reg_follow > 0.0) {
@@ -550,6 +619,9 @@ int main(int argc, char** argv) {
       }
       const radreg::BiasEstimate e = pl->estimate();
       const auto doc = radreg::cli::registerJson(*pl, e);
+      if (!reg_state_out.empty())
+        radreg::cli::writeFileAtomic(reg_state_out,
+                                     radreg::pipeline::stateToJson(pl->state()));
       if (out) {
         out->write("report.json", doc.dump(2) + "\n");
         out->write("timeseries.csv", series.str());

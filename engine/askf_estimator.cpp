@@ -27,6 +27,8 @@ void AskfOptions::validate(std::size_t num_radars) const {
     throw InputError("max_iterations", "must be >= 0, got " + std::to_string(max_iterations));
   observability.validate();
   validatePriors(priors, num_radars);
+  if (hasGeneralPrior(priors, BiasPrior{}))
+    throw InputError("priors", "the ASKF takes zero-mean priors only (prior_mean given)");
 }
 
 AskfEstimator::AskfEstimator(std::vector<RadarSite> sites, std::shared_ptr<const BiasModel> model,

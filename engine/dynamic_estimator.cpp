@@ -36,6 +36,32 @@ int TargetInformation::slot(RadarIndex r) {
   return pos;
 }
 
+TargetInformation TargetInformation::fromParts(Parts parts, int num_radars,
+                                                const std::string& field) {
+  for (std::size_t i = 0; i < parts.radars.size(); ++i) {
+    const RadarIndex r = parts.radars[i];
+    if (r < 0 || r >= num_radars)
+      throw InputError(field + ".radars", "radar index " + std::to_string(r) +
+                                              " is outside the network (" +
+                                              std::to_string(num_radars) + " radars)");
+    if (i > 0 && r <= parts.radars[i - 1])
+      throw InputError(field + ".radars", "must be sorted and distinct");
+  }
+  const int n = kStateDim + kBiasDim * static_cast<int>(parts.radars.size()) + 1;
+  checkMatrix(field + ".A", parts.A, n, n);
+  if (!parts.A.isApprox(parts.A.transpose(), 1e-9) && !parts.A.isZero(0.0))
+    throw InputError(field + ".A", "must be symmetric");
+  if (!std::isfinite(parts.time_s)) throw InputError(field + ".time_s", "must be finite");
+  if (parts.observations < 0)
+    throw InputError(field + ".observations",
+                     "must be >= 0, got " + std::to_string(parts.observations));
+  TargetInformation t(parts.time_s);
+  t.A_ = std::move(parts.A);
+  t.radars_ = std::move(parts.radars);
+  t.scalars_ = parts.observations;
+  return t;
+}
+
 void TargetInformation::predictTo(double time_s, double sigma_mps2) {
   assert(time_s >= time_);
   if (time_s > time_) predictInformation(A_, time_s - time_, sigma_mps2);
@@ -184,6 +210,7 @@ void DynamicOptions::validate(std::size_t num_radars) const {
   if (!(retire_after_s > 0.0)) bad("retire_after_s", retire_after_s, "must be > 0");
   observability.validate();
   validatePriors(priors, num_radars);
+  prior.validate(kBiasDim * static_cast<int>(num_radars));
 }
 
 std::string MotionConsistency::briefReport() const {
@@ -463,7 +490,7 @@ DynamicEstimator::DynamicEstimator(std::vector<RadarSite> sites,
   options_.validate(sites_.size());
   const int dim = kBiasDim * static_cast<int>(sites_.size());
   noise_ = noiseScale(sites_);
-  prior_ = priorInformation(options_.priors, dim);
+  prior_ = priorTerm(options_.priors, options_.prior, dim);
   fixed_ = referenceMask(options_.priors, dim);
   total_ = BiasInformation(static_cast<int>(sites_.size()));
   retired_ = total_;
@@ -517,7 +544,8 @@ void DynamicEstimator::solve() {
   total_ = retired_;
   for (const auto& t : targets_) mergeLocal(t->local, total_);
   BiasInformation with_prior = total_;
-  with_prior.Y.diagonal() += prior_;
+  with_prior.Y += prior_.Y;
+  with_prior.y += prior_.y;
   estimate_ = solveBias(with_prior, sites_, fixed_, options_.observability);
   // Linearised only at components that passed the observability test: a minimum-norm value of
   // one that did not is no estimate (docs/model.md sec. 5).
@@ -601,6 +629,123 @@ void DynamicEstimator::addScan(const Scan& scan) {
     replays_ += static_cast<std::int64_t>(moved.size());
     solve();
   }
+}
+
+DynamicEstimator::State DynamicEstimator::state() const {
+  State s;
+  for (const auto& tp : targets_) {
+    const Target& t = *tp;
+    TargetState ts;
+    ts.label = t.label;
+    for (const Entry& e : t.entries) ts.observations.push_back({e.radar, e.value, e.var});
+    ts.times = t.times;
+    ts.starts = t.starts;
+    ts.filter = t.info.parts();
+    ts.local = t.local;
+    ts.lin_radars = t.lin_radars;
+    ts.lin_b = t.lin_b;
+    ts.state = t.state;
+    ts.has_state = t.has_state;
+    ts.smooth = t.smooth;
+    s.targets.push_back(std::move(ts));
+  }
+  s.retired = retired_;
+  s.retired_targets = retired_targets_;
+  s.retired_chi2 = retired_chi2_;
+  s.retired_dof = retired_dof_;
+  s.retired_tested = retired_tested_;
+  s.retired_flagged = retired_flagged_;
+  s.linearization_point = b_lin_;
+  s.intake = intake_;
+  s.replays = replays_;
+  s.last_time_s = last_time_;
+  return s;
+}
+
+void DynamicEstimator::restore(const State& s) {
+  const int m = static_cast<int>(sites_.size());
+  checkBiasInformation("retired", s.retired, m);
+  checkVector("linearization_point", s.linearization_point, kBiasDim * m);
+  s.intake.validate("intake");
+  if (!(std::isfinite(s.last_time_s) ||
+        (s.last_time_s < 0 && std::isinf(s.last_time_s) && s.targets.empty())))
+    throw InputError("last_time_s", "must be finite (or -inf before the first scan)");
+  for (const std::int64_t n : {s.retired_targets, s.replays, std::int64_t{s.retired_tested},
+                               std::int64_t{s.retired_flagged}})
+    if (n < 0) throw InputError("retired_targets", "counts must be >= 0");
+  if (!(std::isfinite(s.retired_chi2) && s.retired_chi2 >= 0.0 && std::isfinite(s.retired_dof) &&
+        s.retired_dof >= 0.0))
+    throw InputError("retired_chi2", "must be finite and >= 0");
+  std::vector<std::unique_ptr<Target>> targets;
+  std::unordered_map<std::uint64_t, std::size_t> index;
+  for (std::size_t k = 0; k < s.targets.size(); ++k) {
+    const TargetState& ts = s.targets[k];
+    const std::string f = "targets[" + std::to_string(k) + "]";
+    if (!index.emplace(ts.label, k).second)
+      throw InputError(f + ".label", "label " + std::to_string(ts.label) + " given twice");
+    auto t = std::make_unique<Target>();
+    t->label = ts.label;
+    t->profile = options_.process_noise.of(ts.label);
+    for (const auto& o : ts.observations) {
+      if (o.radar < kOwnPosition || o.radar >= m)
+        throw InputError(f + ".observations.radar",
+                         "radar index " + std::to_string(o.radar) + " is outside the network");
+      if (!(o.value.allFinite() && std::isfinite(o.var) && o.var >= 0.0))
+        throw InputError(f + ".observations", "values must be finite, variances >= 0");
+      t->entries.push_back({o.radar, o.value, o.var});
+    }
+    if (ts.times.empty()) throw InputError(f + ".times", "a target has at least one scan");
+    for (std::size_t g = 0; g < ts.times.size(); ++g)
+      if (!std::isfinite(ts.times[g]) || (g > 0 && ts.times[g] <= ts.times[g - 1]) ||
+          ts.times[g] > s.last_time_s)
+        throw InputError(f + ".times", "must be finite, increasing and not after last_time_s");
+    if (ts.starts.size() != ts.times.size() + 1 || ts.starts.front() != 0 ||
+        ts.starts.back() != ts.observations.size() ||
+        !std::is_sorted(ts.starts.begin(), ts.starts.end()))
+      throw InputError(f + ".starts",
+                       "must rise from 0 to the number of observations, one per scan and the end");
+    t->times = ts.times;
+    t->starts = ts.starts;
+    t->info = TargetInformation::fromParts(ts.filter, m, f + ".filter");
+    checkLocalInformation(f + ".local", ts.local, m);
+    if (ts.local.radars != t->info.radars())
+      throw InputError(f + ".local.radars", "must be the filter's radars");
+    for (const auto& o : ts.observations)
+      if (o.radar != kOwnPosition &&
+          !std::binary_search(t->info.radars().begin(), t->info.radars().end(), o.radar))
+        throw InputError(f + ".observations.radar",
+                         "radar " + std::to_string(o.radar) + " has no block in the filter");
+    for (std::size_t i = 0; i < ts.lin_radars.size(); ++i)
+      if (ts.lin_radars[i] < 0 || ts.lin_radars[i] >= m ||
+          (i > 0 && ts.lin_radars[i] <= ts.lin_radars[i - 1]))
+        throw InputError(f + ".lin_radars", "must be sorted, distinct radars of the network");
+    checkVector(f + ".lin_b", ts.lin_b, kBiasDim * static_cast<int>(ts.lin_radars.size()));
+    if (!ts.state.allFinite()) throw InputError(f + ".state", "must be finite");
+    if (!ts.smooth.empty() && ts.smooth.size() != ts.times.size())
+      throw InputError(f + ".smooth", "must be empty or one position per scan");
+    for (const Vec3& p : ts.smooth)
+      if (!p.allFinite()) throw InputError(f + ".smooth", "must be finite");
+    t->local = ts.local;
+    t->lin_radars = ts.lin_radars;
+    t->lin_b = ts.lin_b;
+    t->state = ts.state;
+    t->has_state = ts.has_state;
+    t->smooth = ts.smooth;
+    targets.push_back(std::move(t));
+  }
+  targets_ = std::move(targets);
+  index_ = std::move(index);
+  retired_ = s.retired;
+  retired_targets_ = s.retired_targets;
+  retired_chi2_ = s.retired_chi2;
+  retired_dof_ = s.retired_dof;
+  retired_tested_ = s.retired_tested;
+  retired_flagged_ = s.retired_flagged;
+  b_lin_ = s.linearization_point;
+  intake_ = s.intake;
+  replays_ = s.replays;
+  last_time_ = s.last_time_s;
+  solve();
 }
 
 MotionConsistency DynamicEstimator::consistency() const {

@@ -66,6 +66,18 @@ class TargetInformation {
   /// Scalar observations added.
   std::int64_t observations() const { return scalars_; }
 
+  /// The filter as plain data (a saved state): A over [p; v; b of radars; residual].
+  struct Parts {
+    MatX A;
+    std::vector<RadarIndex> radars;
+    double time_s = 0.0;
+    std::int64_t observations = 0;
+  };
+  Parts parts() const { return {A_, radars_, time_, scalars_}; }
+  /// Throws InputError naming the field when `parts` is not a filter over radars of a network
+  /// of `num_radars` (sizes, order, finite and symmetric values).
+  static TargetInformation fromParts(Parts parts, int num_radars, const std::string& field);
+
  private:
   int biasRow(int slot) const { return kStateDim + kBiasDim * slot; }
   int residualRow() const { return static_cast<int>(A_.rows()) - 1; }
@@ -132,6 +144,7 @@ struct DynamicOptions {
   double consistency_alpha = 0.01;
   ObservabilityOptions observability;
   std::vector<RadarPrior> priors;  ///< Per radar, or empty: none.
+  BiasPrior prior;  ///< Over all radars at once (any mean, full information). Default: none.
   /// Throws InputError naming the bad option.
   void validate(std::size_t num_radars) const;
 };
@@ -172,6 +185,45 @@ class DynamicEstimator final : public RegistrationEstimator {
   /// Filter replays done by re-linearisation, summed over targets.
   std::int64_t replays() const { return replays_; }
 
+  /// A target still open (not retired): its filter, and the reports kept to linearise it again.
+  struct TargetState {
+    /// A stored report (radar >= 0: polar, with the extra ENU variance), or radar -1: the
+    /// target's own position report (ENU, with its variance).
+    struct Observation {
+      RadarIndex radar = 0;
+      Vec3 value = Vec3::Zero();
+      double var = 0.0;
+    };
+    std::uint64_t label = 0;
+    std::vector<Observation> observations;
+    std::vector<double> times;          ///< Per scan of this target.
+    std::vector<std::uint32_t> starts;  ///< First observation of each scan, and the end.
+    TargetInformation::Parts filter;
+    LocalInformation local;              ///< Its information on the biases now.
+    std::vector<RadarIndex> lin_radars;  ///< The biases it was last linearised at.
+    VecX lin_b;
+    Vec6 state = Vec6::Zero();
+    bool has_state = false;
+    std::vector<Vec3> smooth;  ///< With process noise: the last smoothed positions.
+  };
+  /// Everything the estimator has learnt, as plain data: restore() on a new estimator over the
+  /// same sites and options continues as this one would.
+  struct State {
+    std::vector<TargetState> targets;
+    BiasInformation retired;  ///< The retired targets' information.
+    std::int64_t retired_targets = 0;
+    double retired_chi2 = 0.0, retired_dof = 0.0;
+    int retired_tested = 0, retired_flagged = 0;
+    VecX linearization_point;
+    IntakeCounts intake;
+    std::int64_t replays = 0;
+    double last_time_s = -std::numeric_limits<double>::infinity();  ///< Of the last scan.
+  };
+  State state() const;
+  /// Replaces what this estimator has learnt by `state`. Throws InputError naming the field
+  /// when it does not fit the network (sizes, radar indices, order, non-finite values).
+  void restore(const State& state);
+
  private:
   struct Target;
   void solve();
@@ -187,7 +239,7 @@ class DynamicEstimator final : public RegistrationEstimator {
   double retired_chi2_ = 0.0, retired_dof_ = 0.0;  // their motion-model fit when retired
   int retired_tested_ = 0, retired_flagged_ = 0;
   VecX noise_;  // sensor sigma per bias component
-  VecX prior_;  // prior information diagonal
+  BiasInformation prior_;  // the priors' information (eq. 6 form)
   std::vector<bool> fixed_;
   BiasInformation total_;
   BiasEstimate estimate_;

@@ -2,6 +2,8 @@
 
 #include <sstream>
 
+#include "radreg/engine/error.hpp"
+
 namespace radreg {
 
 std::string IntakeCounts::summary() const {
@@ -24,6 +26,17 @@ std::string IntakeCounts::summary() const {
     os << ")";
   }
   return os.str();
+}
+
+void IntakeCounts::validate(const std::string& field) const {
+  for (const std::int64_t n : {received, used, rejected_invalid, rejected_geometry,
+                               rejected_unknown_radar, rejected_unpaired, rejected_duplicate,
+                               rejected_not_in_unit})
+    if (n < 0) throw InputError(field, "counts must be >= 0, got " + std::to_string(n));
+  if (used + rejected() != received)
+    throw InputError(field, "used and rejected reports (" + std::to_string(used) + " + " +
+                                std::to_string(rejected()) + ") must add up to the received (" +
+                                std::to_string(received) + ")");
 }
 
 }  // namespace radreg

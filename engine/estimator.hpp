@@ -29,6 +29,9 @@ struct IntakeCounts {
            rejected_duplicate + rejected_not_in_unit;
   }
   std::string summary() const;
+  /// Throws InputError naming the count when one is negative or used and rejected do not add up to
+  /// `received` (counts restored from a saved state).
+  void validate(const std::string& field) const;
   /// Counts one rejected report under its fault (not kNone).
   void reject(ReportFault fault) {
     switch (fault) {

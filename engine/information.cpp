@@ -21,6 +21,60 @@ void BiasInformation::merge(const BiasInformation& other) {
   measurements += other.measurements;
 }
 
+void checkVector(const std::string& field, const VecX& v, int size) {
+  if (v.size() != size)
+    throw InputError(field, "must have " + std::to_string(size) + " values, got " +
+                                std::to_string(v.size()));
+  if (!v.allFinite()) throw InputError(field, "must be finite");
+}
+
+void checkMatrix(const std::string& field, const MatX& m, int rows, int cols) {
+  if (m.rows() != rows || m.cols() != cols)
+    throw InputError(field, "must be " + std::to_string(rows) + " x " + std::to_string(cols) +
+                                ", got " + std::to_string(m.rows()) + " x " +
+                                std::to_string(m.cols()));
+  if (!m.allFinite()) throw InputError(field, "must be finite");
+}
+
+namespace {
+void checkSymmetric(const std::string& field, const MatX& Y) {
+  const double scale = Y.cwiseAbs().maxCoeff();
+  if (Y.size() > 0 && (Y - Y.transpose()).cwiseAbs().maxCoeff() > 1e-9 * scale)
+    throw InputError(field, "must be symmetric");
+}
+}  // namespace
+
+void checkLocalInformation(const std::string& field, const LocalInformation& li,
+                           int num_radars) {
+  if (li.radars.empty()) throw InputError(field + ".radars", "must name at least one radar");
+  for (std::size_t i = 0; i < li.radars.size(); ++i) {
+    const RadarIndex r = li.radars[i];
+    if (r < 0 || r >= num_radars)
+      throw InputError(field + ".radars", "radar index " + std::to_string(r) +
+                                              " is outside the network (" +
+                                              std::to_string(num_radars) + " radars)");
+    if (i > 0 && r <= li.radars[i - 1])
+      throw InputError(field + ".radars", "must be sorted and distinct");
+  }
+  const int d = kBiasDim * static_cast<int>(li.radars.size());
+  checkMatrix(field + ".Y", li.Y, d, d);
+  checkSymmetric(field + ".Y", li.Y);
+  checkVector(field + ".y", li.y, d);
+  if (li.measurements < 0)
+    throw InputError(field + ".measurements", "must be >= 0, got " + std::to_string(li.measurements));
+}
+
+void checkBiasInformation(const std::string& field, const BiasInformation& info,
+                          int num_radars) {
+  const int d = kBiasDim * num_radars;
+  checkMatrix(field + ".Y", info.Y, d, d);
+  checkSymmetric(field + ".Y", info.Y);
+  checkVector(field + ".y", info.y, d);
+  if (info.measurements < 0)
+    throw InputError(field + ".measurements",
+                     "must be >= 0, got " + std::to_string(info.measurements));
+}
+
 }  // namespace radreg
 
 namespace radreg {

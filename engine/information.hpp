@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "radreg/engine/parallel.hpp"
@@ -93,6 +94,15 @@ class BlockInformation {
   std::vector<std::uint32_t> entry_start_;                        // scratch of add()
   std::vector<std::pair<std::uint32_t, std::uint32_t>> entries_;  // (unit, position)
 };
+
+/// Checks of data that come from outside (a saved state): each throws InputError naming
+/// `field` when the sizes are not as given, an entry is not finite, a radar index is outside
+/// [0, num_radars) or radars are not sorted and distinct, or an information matrix is not
+/// symmetric.
+void checkVector(const std::string& field, const VecX& v, int size);
+void checkMatrix(const std::string& field, const MatX& m, int rows, int cols);
+void checkLocalInformation(const std::string& field, const LocalInformation& li, int num_radars);
+void checkBiasInformation(const std::string& field, const BiasInformation& info, int num_radars);
 
 /// sum over `units` of sum_i Y_ii scale_i^2, as BlockInformation::normalizedTrace would read
 /// after adding them.

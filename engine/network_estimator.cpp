@@ -281,6 +281,7 @@ void NetworkOptions::validate(std::size_t num_radars) const {
     throw InputError("lookahead", "must be >= 1, got " + std::to_string(lookahead));
   observability.validate();
   validatePriors(priors, num_radars);
+  prior.validate(kBiasDim * static_cast<int>(num_radars));
 }
 
 NetworkEstimator::NetworkEstimator(std::vector<RadarSite> sites,
@@ -302,7 +303,9 @@ NetworkEstimator::NetworkEstimator(std::vector<RadarSite> sites,
 
 BiasInformation NetworkEstimator::withPriors(const BiasInformation& info) const {
   BiasInformation out = info;
-  out.Y.diagonal() += priorInformation(options_.priors, info.dim());  // prior mean 0
+  const BiasInformation p = priorTerm(options_.priors, options_.prior, info.dim());
+  out.Y += p.Y;
+  out.y += p.y;
   return out;
 }
 
@@ -319,7 +322,11 @@ BiasEstimate NetworkEstimator::estimate() const {
 struct NetworkEstimator::SolveCache {
   std::vector<int> slot;  // free component -> row of the reduced system, -1 if fixed
   int size = 0;
-  VecX scale, prior;
+  VecX scale;
+  // The priors' information, noise-normalised over the reduced system's rows (lower triangle
+  // for the factorisation, full for the product), and their information vector.
+  Eigen::SparseMatrix<double> prior_lower, prior_full;
+  VecX prior_y;
   std::vector<Eigen::Triplet<double>> triplets;
   Eigen::SparseMatrix<double> A;
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt;
@@ -341,7 +348,21 @@ bool NetworkEstimator::linearizationSolve(VecX& b) {
     for (int i = 0; i < n; ++i)
       if (!fixed_[i]) solve_->slot[i] = solve_->size++;
     solve_->scale = noiseScale(sites_);
-    solve_->prior = priorInformation(options_.priors, n);
+    const BiasInformation p = priorTerm(options_.priors, options_.prior, n);
+    solve_->prior_y = p.y;
+    std::vector<Eigen::Triplet<double>> lower, full;
+    const VecX& s = solve_->scale;
+    for (int j = 0; j < n; ++j)
+      for (int i = 0; i < n; ++i) {
+        const int si = solve_->slot[i], sj = solve_->slot[j];
+        if (p.Y(i, j) == 0.0 || si < 0 || sj < 0) continue;
+        full.emplace_back(si, sj, p.Y(i, j) * s[i] * s[j]);
+        if (si >= sj) lower.emplace_back(si, sj, p.Y(i, j) * s[i] * s[j]);
+      }
+    solve_->prior_lower.resize(solve_->size, solve_->size);
+    solve_->prior_lower.setFromTriplets(lower.begin(), lower.end());
+    solve_->prior_full.resize(solve_->size, solve_->size);
+    solve_->prior_full.setFromTriplets(full.begin(), full.end());
   }
   SolveCache& c = *solve_;
   const VecX& s = c.scale;
@@ -357,7 +378,7 @@ bool NetworkEstimator::linearizationSolve(VecX& b) {
       if (c.slot[g] < 0) continue;
       const double d =
           has ? row.blocks[static_cast<std::size_t>(it - row.cols.begin())](k, k) : 0.0;
-      dmax = std::max(dmax, (d + c.prior[g]) * s[g] * s[g]);
+      dmax = std::max(dmax, d * s[g] * s[g] + c.prior_full.coeff(c.slot[g], c.slot[g]));
     }
   }
   if (!(dmax > 0.0)) return false;
@@ -365,7 +386,7 @@ bool NetworkEstimator::linearizationSolve(VecX& b) {
   const int n = info_.dim();
   VecX rhs(c.size);
   for (int i = 0; i < n; ++i)
-    if (c.slot[i] >= 0) rhs[c.slot[i]] = s[i] * info_.y()[i];
+    if (c.slot[i] >= 0) rhs[c.slot[i]] = s[i] * (info_.y()[i] + c.prior_y[i]);
   auto finish = [&](const VecX& x) {
     b = VecX::Zero(n);
     for (int i = 0; i < n; ++i)
@@ -378,8 +399,10 @@ bool NetworkEstimator::linearizationSolve(VecX& b) {
   // present so that the pattern depends on the blocks only.
   c.triplets.clear();
   for (int i = 0; i < n; ++i)
-    if (c.slot[i] >= 0)
-      c.triplets.emplace_back(c.slot[i], c.slot[i], c.prior[i] * s[i] * s[i] + ridge);
+    if (c.slot[i] >= 0) c.triplets.emplace_back(c.slot[i], c.slot[i], ridge);
+  for (int k = 0; k < c.prior_lower.outerSize(); ++k)
+    for (Eigen::SparseMatrix<double>::InnerIterator it(c.prior_lower, k); it; ++it)
+      c.triplets.emplace_back(static_cast<int>(it.row()), static_cast<int>(it.col()), it.value());
   for (int ra = 0; ra < radars; ++ra) {
     const auto& row = info_.row(ra);
     for (std::size_t bi = 0; bi < row.cols.size() && row.cols[bi] <= ra; ++bi) {
@@ -426,10 +449,9 @@ bool NetworkEstimator::iterativeSolve(const VecX& rhs, double ridge, const VecX&
         acc += row.blocks[bi] * c.full_in.segment<kBiasDim>(biasOffset(row.cols[bi]));
       c.full_out.segment<kBiasDim>(biasOffset(ra)) = acc;
     }
-    out.resize(m);
+    out = c.prior_full * v + ridge * v;
     for (int i = 0; i < n; ++i)
-      if (c.slot[i] >= 0)
-        out[c.slot[i]] = s[i] * c.full_out[i] + (c.prior[i] * s[i] * s[i] + ridge) * v[c.slot[i]];
+      if (c.slot[i] >= 0) out[c.slot[i]] += s[i] * c.full_out[i];
   };
   x.resize(m);
   for (int i = 0; i < n; ++i)
@@ -623,6 +645,51 @@ std::size_t NetworkEstimator::RadarSetHash::operator()(
   std::uint64_t h = 0xcbf29ce484222325ULL;  // FNV-1a
   for (RadarIndex r : radars) h = (h ^ static_cast<std::uint32_t>(r)) * 0x100000001b3ULL;
   return static_cast<std::size_t>(h ^ (h >> 32));
+}
+
+NetworkEstimator::State NetworkEstimator::state() const {
+  State s;
+  for (const auto& [radars, li] : units_) s.units.push_back(li);
+  s.linearization_point = b_lin_;
+  s.trace = trace_;
+  s.last_trace = last_trace_;
+  s.trace_at_solve = trace_at_solve_;
+  s.intake = intake_;
+  s.batch = batch_;
+  return s;
+}
+
+void NetworkEstimator::restore(const State& state) {
+  const int m = static_cast<int>(sites_.size());
+  checkVector("linearization_point", state.linearization_point, kBiasDim * m);
+  std::map<std::vector<RadarIndex>, LocalInformation> units;
+  for (std::size_t u = 0; u < state.units.size(); ++u) {
+    const LocalInformation& li = state.units[u];
+    checkLocalInformation("units[" + std::to_string(u) + "]", li, m);
+    if (!units.emplace(li.radars, li).second)
+      throw InputError("units[" + std::to_string(u) + "].radars", "a radar set given twice");
+  }
+  for (const double t : {state.trace, state.last_trace, state.trace_at_solve})
+    if (!(std::isfinite(t) && t >= 0.0))
+      throw InputError("trace", "must be finite and >= 0, got " + std::to_string(t));
+  state.intake.validate("intake");
+  units_ = std::move(units);
+  unit_index_.clear();
+  unit_list_.clear();
+  for (auto& [radars, li] : units_) {
+    unit_index_.emplace(radars, &li);
+    unit_list_.push_back(&li);
+  }
+  info_ = BlockInformation(m);
+  info_current_ = false;
+  ensureBlockInformation();
+  b_lin_ = state.linearization_point;
+  trace_ = state.trace;
+  last_trace_ = state.last_trace;
+  trace_at_solve_ = state.trace_at_solve;
+  intake_ = state.intake;
+  batch_ = state.batch;
+  solve_.reset();
 }
 
 void NetworkEstimator::accumulateUnits(std::vector<LocalInformation>& units) {

@@ -120,6 +120,9 @@ struct NetworkOptions {
   /// Per radar, empty for none. Throws InputError if a radar is both a reference and given a
   /// prior, or if a prior sigma is not positive.
   std::vector<RadarPrior> priors;
+  /// A prior over all radars at once (any mean, full information), added to `priors`.
+  /// Default: none.
+  BiasPrior prior;
   void validate(std::size_t num_radars) const;
 };
 
@@ -165,6 +168,23 @@ class NetworkEstimator final : public RegistrationEstimator {
   const std::vector<bool>& fixed() const { return fixed_; }
   /// The biases at which the next scan is linearised.
   const VecX& linearizationPoint() const { return b_lin_; }
+
+  /// Everything the estimator has learnt, as plain data: restore() on a new estimator over the
+  /// same sites and options continues as this one would, to round-off (the solver's caches
+  /// are rebuilt, not saved).
+  struct State {
+    std::vector<LocalInformation> units;  ///< Per radar set, in radar-set order.
+    VecX linearization_point;
+    double trace = 0.0;           ///< Normalised information trace of all units.
+    double last_trace = 0.0;      ///< ... of the last scan's units.
+    double trace_at_solve = 0.0;  ///< ... at the last linearisation solve.
+    IntakeCounts intake;
+    BatchCounts batch;
+  };
+  State state() const;
+  /// Replaces what this estimator has learnt by `state`. Throws InputError naming the field
+  /// when it does not fit the network (sizes, radar indices, non-finite values).
+  void restore(const State& state);
 
   NetworkEstimator(NetworkEstimator&&) noexcept;
   NetworkEstimator& operator=(NetworkEstimator&&) noexcept;

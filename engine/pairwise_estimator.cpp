@@ -155,6 +155,22 @@ void PairwiseEstimator::addScan(const Scan& scan) {
   }
 }
 
+void PairwiseEstimator::restore(const State& state) {
+  checkMatrix("Y", state.Y, 6, 6);
+  if (!state.Y.isApprox(state.Y.transpose(), 1e-9) && !state.Y.isZero(0.0))
+    throw InputError("Y", "must be symmetric");
+  checkVector("y", state.y, 6);
+  checkVector("linearization_point", state.linearization_point, 6);
+  if (state.measurements < 0)
+    throw InputError("measurements", "must be >= 0, got " + std::to_string(state.measurements));
+  state.intake.validate("intake");
+  Y_ = state.Y;
+  y_ = state.y;
+  measurements_ = state.measurements;
+  b_lin_ = state.linearization_point;
+  intake_ = state.intake;
+}
+
 bool PairwiseEstimator::solvePair(const Mat6& Y, const Vec6& y, Vec6& b) const {
   BiasInformation pair_info(2);
   pair_info.Y = Y;

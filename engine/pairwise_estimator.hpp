@@ -92,6 +92,19 @@ class PairwiseEstimator final : public RegistrationEstimator {
   /// The bias at which the next scan is linearised (both radars, 6-vector).
   const Vec6& linearizationPoint() const { return b_lin_; }
 
+  /// Everything the estimator has learnt, as plain data (see NetworkEstimator::State).
+  struct State {
+    Mat6 Y = Mat6::Zero();  ///< The pair's information, [b_a; b_b].
+    Vec6 y = Vec6::Zero();
+    std::int64_t measurements = 0;
+    Vec6 linearization_point = Vec6::Zero();
+    IntakeCounts intake;
+  };
+  State state() const { return {Y_, y_, measurements_, b_lin_, intake_}; }
+  /// Replaces what this estimator has learnt by `state`; throws InputError naming the field
+  /// for non-finite values, an asymmetric information or inconsistent counts.
+  void restore(const State& state);
+
  private:
   void accumulate(const Report& ra, const Report& rb, Mat6& Y, Vec6& y) const;
   /// Solves Y b = y over the pair; false if there is no information yet.

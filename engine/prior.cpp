@@ -1,14 +1,35 @@
 #include "radreg/engine/prior.hpp"
 
+#include <Eigen/Eigenvalues>
 #include <cmath>
 #include <sstream>
 #include <string>
 
 #include "radreg/engine/bias_model.hpp"
 #include "radreg/engine/error.hpp"
-#include "radreg/engine/information.hpp"
 
 namespace radreg {
+namespace {
+
+std::string show(double v) {
+  std::ostringstream os;
+  os.precision(17);
+  os << v;
+  return os.str();
+}
+
+// A bias mean must be a bias: finite, angles as reported (azimuth in (-pi, pi], elevation
+// inside (-pi/2, pi/2)).
+void checkMean(const std::string& field, int component, double v) {
+  const std::string f = field + "." + std::string(biasComponentName(component));
+  if (!std::isfinite(v)) throw InputError(f, "must be finite, got " + show(v));
+  if (component == kAzimuth && !(v > -kPi && v <= kPi))
+    throw InputError(f, "must be an angle in (-pi, pi] rad, got " + show(v));
+  if (component == kElevation && !(std::abs(v) < kPi / 2))
+    throw InputError(f, "must be inside (-pi/2, pi/2) rad, got " + show(v));
+}
+
+}  // namespace
 
 void validatePriors(const std::vector<RadarPrior>& priors, std::size_t num_radars) {
   if (!priors.empty() && priors.size() != num_radars)
@@ -20,17 +41,63 @@ void validatePriors(const std::vector<RadarPrior>& priors, std::size_t num_radar
       throw InputError(field,
                        "a reference radar is known to be bias-free; it cannot also have "
                        "prior_sigma (give one or the other)");
+    if (!priors[i].sigma && !priors[i].mean.isZero(0.0))
+      throw InputError(field + ".prior_mean", "needs prior_sigma (how well the mean is known)");
     if (priors[i].sigma) {
       for (int k = 0; k < kBiasDim; ++k) {
         const double v = (*priors[i].sigma)[k];
-        if (!(std::isfinite(v) && v > 0.0)) {
-          std::ostringstream os;
-          os << "must be positive and finite, got " << v;
-          throw InputError(field + ".prior_sigma." + std::string(biasComponentName(k)), os.str());
-        }
+        if (!(std::isfinite(v) && v > 0.0))
+          throw InputError(field + ".prior_sigma." + std::string(biasComponentName(k)),
+                           "must be positive and finite, got " + show(v));
+        checkMean(field + ".prior_mean", k, priors[i].mean[k]);
       }
     }
   }
+}
+
+void BiasPrior::validate(int dim) const {
+  if (empty()) {
+    if (information.size() != 0)
+      throw InputError("prior.mean", "is empty but the prior has an information matrix");
+    return;
+  }
+  if (mean.size() != dim)
+    throw InputError("prior.mean", "must have " + std::to_string(dim) + " values (3 per radar), got " +
+                                       std::to_string(mean.size()));
+  if (information.rows() != dim || information.cols() != dim)
+    throw InputError("prior.information", "must be " + std::to_string(dim) + " x " +
+                                              std::to_string(dim) + ", got " +
+                                              std::to_string(information.rows()) + " x " +
+                                              std::to_string(information.cols()));
+  for (int i = 0; i < dim; ++i)
+    checkMean("prior.mean[" + std::to_string(i / kBiasDim) + "]", i % kBiasDim, mean[i]);
+  if (!information.allFinite()) throw InputError("prior.information", "must be finite");
+  const double scale = information.cwiseAbs().maxCoeff();
+  if ((information - information.transpose()).cwiseAbs().maxCoeff() > 1e-9 * scale)
+    throw InputError("prior.information", "must be symmetric");
+  if (scale > 0.0) {
+    const Eigen::SelfAdjointEigenSolver<MatX> es(information, Eigen::EigenvaluesOnly);
+    if (es.eigenvalues().minCoeff() < -1e-9 * es.eigenvalues().cwiseAbs().maxCoeff())
+      throw InputError("prior.information", "must be positive semi-definite, has eigenvalue " +
+                                                show(es.eigenvalues().minCoeff()));
+  }
+}
+
+BiasPrior BiasPrior::fromCovariance(const VecX& mean, const MatX& covariance) {
+  if (covariance.rows() != mean.size() || covariance.cols() != mean.size())
+    throw InputError("prior.covariance", "must be " + std::to_string(mean.size()) + " x " +
+                                             std::to_string(mean.size()));
+  if (!covariance.allFinite()) throw InputError("prior.covariance", "must be finite");
+  const Eigen::LLT<MatX> llt(covariance);
+  if (llt.info() != Eigen::Success ||
+      (covariance - covariance.transpose()).cwiseAbs().maxCoeff() >
+          1e-9 * covariance.cwiseAbs().maxCoeff())
+    throw InputError("prior.covariance", "must be symmetric positive definite");
+  BiasPrior p;
+  p.mean = mean;
+  p.information = llt.solve(MatX::Identity(mean.size(), mean.size()));
+  p.information = 0.5 * (p.information + p.information.transpose()).eval();
+  return p;
 }
 
 VecX priorInformation(const std::vector<RadarPrior>& priors, int dim) {
@@ -40,6 +107,29 @@ VecX priorInformation(const std::vector<RadarPrior>& priors, int dim) {
       out.segment<kBiasDim>(biasOffset(static_cast<RadarIndex>(r))) =
           priors[r].sigma->cwiseAbs2().cwiseInverse();
   return out;
+}
+
+BiasInformation priorTerm(const std::vector<RadarPrior>& priors, const BiasPrior& network,
+                          int dim) {
+  BiasInformation out(dim / kBiasDim);
+  out.Y.diagonal() = priorInformation(priors, dim);
+  for (std::size_t r = 0; r < priors.size(); ++r)
+    if (priors[r].sigma) {
+      const int o = biasOffset(static_cast<RadarIndex>(r));
+      out.y.segment<kBiasDim>(o) = out.Y.diagonal().segment<kBiasDim>(o).cwiseProduct(priors[r].mean);
+    }
+  if (!network.empty()) {
+    out.Y += network.information;
+    out.y += network.information * network.mean;
+  }
+  return out;
+}
+
+bool hasGeneralPrior(const std::vector<RadarPrior>& priors, const BiasPrior& network) {
+  if (!network.empty()) return true;
+  for (const RadarPrior& p : priors)
+    if (!p.mean.isZero(0.0)) return true;
+  return false;
 }
 
 std::vector<bool> referenceMask(const std::vector<RadarPrior>& priors, int dim) {

@@ -6,6 +6,7 @@
 #include <optional>
 #include <vector>
 
+#include "radreg/engine/information.hpp"
 #include "radreg/engine/types.hpp"
 
 namespace radreg {
@@ -13,13 +14,39 @@ namespace radreg {
 /// What is known about a radar's bias beforehand.
 struct RadarPrior {
   bool reference = false;     ///< Known to be bias-free: its bias is fixed at zero.
-  std::optional<Vec3> sigma;  ///< Gaussian prior N(0, diag(sigma^2)): m, rad, rad.
+  std::optional<Vec3> sigma;  ///< Gaussian prior N(mean, diag(sigma^2)): m, rad, rad.
+  /// The prior's mean (m, rad, rad); only with `sigma`. Default zero.
+  Vec3 mean = Vec3::Zero();
 };
 
-/// The diagonal information N(0, diag(sigma^2)) priors add, radar-major (zero without a prior).
+/// A prior on all radars' biases at once, with any mean and a full information matrix: the
+/// cost (b - mean)' information (b - mean) (docs/model.md sec. 7b). The information may be
+/// singular (nothing is known along its null space) and couple radars: a saved estimate's
+/// information and mean seed a new run this way. Empty (default): none.
+struct BiasPrior {
+  VecX mean;         ///< Radar-major (m, rad, rad per radar).
+  MatX information;  ///< Symmetric positive semi-definite, dim x dim.
+
+  bool empty() const { return mean.size() == 0; }
+  /// The prior N(mean, covariance); throws InputError unless `covariance` is symmetric
+  /// positive definite.
+  static BiasPrior fromCovariance(const VecX& mean, const MatX& covariance);
+  /// Throws InputError naming the bad field: sizes other than `dim`, non-finite entries, an
+  /// information that is not symmetric positive semi-definite, angles outside (-pi, pi].
+  void validate(int dim) const;
+};
+
+/// The diagonal information the radar priors add, radar-major (zero without a prior).
 VecX priorInformation(const std::vector<RadarPrior>& priors, int dim);
+/// Everything known beforehand as information in the absolute form of eq. 6 (Y, y = Y mean):
+/// the radar priors and `network` added.
+BiasInformation priorTerm(const std::vector<RadarPrior>& priors, const BiasPrior& network,
+                          int dim);
+/// True when some prior has a non-zero mean or couples components (estimators that take only
+/// zero-mean diagonal priors refuse these).
+bool hasGeneralPrior(const std::vector<RadarPrior>& priors, const BiasPrior& network);
 /// Checks priors: none, or one per radar; a reference has no prior_sigma; sigmas positive and
-/// finite. Throws InputError naming the radar and field.
+/// finite; means finite with angles in (-pi, pi]. Throws InputError naming the radar and field.
 void validatePriors(const std::vector<RadarPrior>& priors, std::size_t num_radars);
 /// True for the bias components of reference radars (fixed at zero).
 std::vector<bool> referenceMask(const std::vector<RadarPrior>& priors, int dim);

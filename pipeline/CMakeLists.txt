@@ -1,3 +1,7 @@
+find_package(nlohmann_json 3 REQUIRED)
+# nlohmann-json is header-only and used by state_io.cpp alone: a build-time dependency that the
+# installed package does not carry.
 radreg_add_library(pipeline
-  SOURCES pipeline.cpp reports_csv.cpp
-  PUBLIC_DEPS radreg::engine radreg::association radreg::graph)
+  SOURCES pipeline.cpp reports_csv.cpp state_io.cpp
+  PUBLIC_DEPS radreg::engine radreg::association radreg::graph
+  PRIVATE_DEPS $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)

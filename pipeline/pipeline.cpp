@@ -1,5 +1,6 @@
 #include "radreg/pipeline/pipeline.hpp"
 
+#include <Eigen/QR>
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -53,8 +54,22 @@ EstimatorKind parseEstimatorKind(const std::string& name) {
   throw InputError("estimator", "must be pseudo, dynamic or askf, got '" + name + "'");
 }
 
+namespace {
+
+// The priors' combined mean: where their information is, the minimiser of their cost; zero
+// where they say nothing.
+VecX priorMean(const Network& n) {
+  const int dim = kBiasDim * static_cast<int>(n.sites.size());
+  const BiasInformation p = priorTerm(n.priors, n.prior, dim);
+  const Eigen::CompleteOrthogonalDecomposition<MatX> cod(p.Y);
+  VecX mean = cod.solve(p.y);
+  return mean.allFinite() ? mean : VecX::Zero(dim);
+}
+
+}  // namespace
+
 bool Network::hasGauge() const {
-  if (has_references) return true;
+  if (has_references || !prior.empty()) return true;
   for (const RadarPrior& p : priors)
     if (p.reference || p.sigma) return true;
   return false;
@@ -63,6 +78,7 @@ bool Network::hasGauge() const {
 void Network::validate() const {
   validateSites(sites);
   validatePriors(priors, sites.size());
+  prior.validate(kBiasDim * static_cast<int>(sites.size()));
   process_noise.validate();
 }
 
@@ -104,6 +120,7 @@ std::unique_ptr<RegistrationEstimator> makeEstimator(const Network& network,
     d.process_noise = network.process_noise;
     d.observability = po.observability;
     d.priors = network.priors;
+    d.prior = network.prior;
     return std::make_unique<DynamicEstimator>(network.sites, model, d);
   }
   if (choice.kind == EstimatorKind::kAskf) {
@@ -111,6 +128,8 @@ std::unique_ptr<RegistrationEstimator> makeEstimator(const Network& network,
     a.process_noise = network.process_noise;
     a.observability = po.observability;
     a.priors = network.priors;
+    if (!network.prior.empty())
+      throw InputError("prior", "the ASKF takes per-radar zero-mean priors only");
     return std::make_unique<AskfEstimator>(network.sites, model, a);
   }
   const Fusion fusion = resolveFusion(choice.fusion, network);
@@ -137,6 +156,7 @@ std::unique_ptr<RegistrationEstimator> makeEstimator(const Network& network,
   no.iteration_step = po.iteration_step;
   no.observability = po.observability;
   no.priors = network.priors;
+  no.prior = network.prior;
   return std::make_unique<NetworkEstimator>(network.sites, model, f, no);
 }
 
@@ -159,6 +179,10 @@ Pipeline::Pipeline(Network network, std::shared_ptr<const BiasModel> model, Pipe
                 : Fusion::kAuto;
   estimator_ = makeEstimator(network_, model_, options_.estimator);
   if (!options_.direct_labels) {
+    // The joint loop starts from the priors' mean, unless told otherwise.
+    if (options_.association.prior_mean.size() == 0 &&
+        hasGeneralPrior(network_.priors, network_.prior))
+      options_.association.prior_mean = priorMean(network_);
     front_end_ = std::make_unique<association::AssociationFrontEnd>(network_.sites, model_,
                                                                     options_.association);
     for (std::size_t r = 0; r < m; ++r)
@@ -317,6 +341,134 @@ IntakeCounts Pipeline::intake() const {
   IntakeCounts c = intake_replaced_;
   c += estimator_->intake();
   return c;
+}
+
+namespace {
+
+template <class E>
+PipelineState::EstimatorState stateOf(const RegistrationEstimator& e) {
+  return dynamic_cast<const E&>(e).state();
+}
+
+PipelineState::EstimatorState estimatorState(const RegistrationEstimator& e) {
+  if (dynamic_cast<const PairwiseEstimator*>(&e)) return stateOf<PairwiseEstimator>(e);
+  if (dynamic_cast<const NetworkEstimator*>(&e)) return stateOf<NetworkEstimator>(e);
+  if (dynamic_cast<const DynamicEstimator*>(&e)) return stateOf<DynamicEstimator>(e);
+  throw InputError("estimator", "the ASKF's state cannot be saved; use pseudo or dynamic");
+}
+
+const char* stateKind(const PipelineState::EstimatorState& s) {
+  switch (s.index()) {
+    case 0:
+      return "pairwise";
+    case 1:
+      return "network";
+    default:
+      return "dynamic";
+  }
+}
+
+void restoreEstimator(RegistrationEstimator& e, const PipelineState::EstimatorState& s,
+                      const std::string& field) {
+  const PipelineState::EstimatorState kind = estimatorState(e);
+  if (kind.index() != s.index())
+    throw InputError(field, std::string("holds a ") + stateKind(s) +
+                                " estimator's state, this pipeline runs a " + stateKind(kind));
+  try {
+    if (auto* p = std::get_if<PairwiseEstimator::State>(&s))
+      dynamic_cast<PairwiseEstimator&>(e).restore(*p);
+    if (auto* p = std::get_if<NetworkEstimator::State>(&s))
+      dynamic_cast<NetworkEstimator&>(e).restore(*p);
+    if (auto* p = std::get_if<DynamicEstimator::State>(&s))
+      dynamic_cast<DynamicEstimator&>(e).restore(*p);
+  } catch (const InputError& err) {
+    throw InputError(field + "." + err.field(), err.what(), InputError::Verbatim{});
+  }
+}
+
+}  // namespace
+
+PipelineState Pipeline::state() {
+  flush();
+  PipelineState s;
+  s.sites = network_.sites;
+  s.kind = options_.estimator.kind;
+  s.fusion = fusion_;
+  s.window_s = options_.window_s;
+  s.direct_labels = options_.direct_labels;
+  s.estimator = estimatorState(*estimator_);
+  if (younger_) s.younger = estimatorState(*younger_);
+  s.started = started_;
+  s.started_s = started_s_;
+  s.younger_started_s = younger_started_s_;
+  s.intake_before_younger = intake_before_younger_;
+  s.intake_replaced = intake_replaced_;
+  s.counts = counts_;
+  s.last_time_s = last_time_;
+  return s;
+}
+
+void Pipeline::restore(const PipelineState& s) {
+  if (pending_batch_ || std::isfinite(last_time_))
+    throw InputError("state", "can only be restored into a pipeline that has processed nothing");
+  if (s.sites.size() != network_.sites.size())
+    throw InputError("state.sites", "the state has " + std::to_string(s.sites.size()) +
+                                        " radars, the network " +
+                                        std::to_string(network_.sites.size()));
+  for (std::size_t r = 0; r < s.sites.size(); ++r) {
+    const RadarSite &a = s.sites[r], &b = network_.sites[r];
+    const std::string f = "state.sites[" + std::to_string(r) + "]";
+    if (a.id != b.id)
+      throw InputError(f + ".id", "the state was made with radar '" + a.id + "' here, the network has '" + b.id + "'");
+    if (a.position != b.position || a.sigma != b.sigma)
+      throw InputError(f, "radar '" + a.id +
+                              "': the state was made with another position or sigma than the "
+                              "network gives");
+  }
+  if (s.kind != options_.estimator.kind)
+    throw InputError("state.estimator", std::string("the state is of the ") + toString(s.kind) +
+                                            " estimator, the options ask for " +
+                                            toString(options_.estimator.kind));
+  if (s.fusion != fusion_)
+    throw InputError("state.fusion", std::string("the state was made with fusion ") +
+                                         toString(s.fusion) + ", this pipeline uses " +
+                                         toString(fusion_));
+  if (s.window_s != options_.window_s) {
+    std::ostringstream os;
+    os << "the state was made with a window of " << s.window_s << " s, the options give "
+       << options_.window_s << " s";
+    throw InputError("state.window_s", os.str());
+  }
+  if (s.direct_labels != options_.direct_labels)
+    throw InputError("state.direct_labels",
+                     std::string("the state was made on the ") +
+                         (s.direct_labels ? "direct" : "tracked") + " path, this pipeline runs the " +
+                         (options_.direct_labels ? "direct" : "tracked") + " path");
+  if (s.younger && !(options_.window_s > 0.0))
+    throw InputError("state.younger", "a younger estimator needs a window");
+  if (!std::isfinite(s.last_time_s) && !(s.last_time_s < 0.0))
+    throw InputError("state.last_time_s", "must be finite (or -inf before the first batch)");
+  auto est = makeEstimator(network_, model_, options_.estimator);
+  restoreEstimator(*est, s.estimator, "state.estimator");
+  std::unique_ptr<RegistrationEstimator> younger;
+  if (s.younger) {
+    younger = makeEstimator(network_, model_, options_.estimator);
+    restoreEstimator(*younger, *s.younger, "state.younger");
+  }
+  for (const double t : {s.started_s, s.younger_started_s})
+    if (!std::isfinite(t)) throw InputError("state.started_s", "must be finite");
+  s.intake_before_younger.validate("state.intake_before_younger");
+  s.intake_replaced.validate("state.intake_replaced");
+  estimator_ = std::move(est);
+  younger_ = std::move(younger);
+  started_ = s.started;
+  started_s_ = s.started_s;
+  younger_started_s_ = s.younger_started_s;
+  intake_before_younger_ = s.intake_before_younger;
+  intake_replaced_ = s.intake_replaced;
+  counts_ = s.counts;
+  last_time_ = s.last_time_s;
+  pending_time_ = s.last_time_s;
 }
 
 Vec3 Pipeline::compensate(const Report& report, const BiasEstimate& estimate) const {

@@ -20,9 +20,11 @@
 #pragma once
 
 #include <cstdint>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <string>
+#include <variant>
 #include <vector>
 
 #include "radreg/association/front_end.hpp"
@@ -63,6 +65,9 @@ EstimatorKind parseEstimatorKind(const std::string& name);
 struct Network {
   std::vector<RadarSite> sites;
   std::vector<RadarPrior> priors;  ///< Empty, or one per radar.
+  /// A prior over all radars at once (any mean, full information), for example a saved
+  /// estimate (priorFromState, pipeline/state_io.hpp). Default: none.
+  BiasPrior prior;
   /// The process noise the dynamics-aware estimators assume. Default: 1 m/s^2 for every target
   /// (a scenario gives each target its own true motion instead).
   ProcessNoiseOptions process_noise = [] {
@@ -143,6 +148,26 @@ struct PipelineCounts {
   std::int64_t window_replacements = 0;  ///< The window's older estimator replaced.
 };
 
+/// Everything a Pipeline has learnt, as plain data (written and read by pipeline/state_io.hpp).
+struct PipelineState {
+  using EstimatorState =
+      std::variant<PairwiseEstimator::State, NetworkEstimator::State, DynamicEstimator::State>;
+  /// What it was made with, checked on restore.
+  std::vector<RadarSite> sites;
+  EstimatorKind kind = EstimatorKind::kPseudo;
+  Fusion fusion = Fusion::kAuto;  ///< Resolved (kAuto for the dynamic estimator).
+  double window_s = 0.0;
+  bool direct_labels = false;
+  /// The estimator whose estimate is reported and, with a window, the younger one.
+  EstimatorState estimator;
+  std::optional<EstimatorState> younger;
+  bool started = false;
+  double started_s = 0.0, younger_started_s = 0.0;
+  IntakeCounts intake_before_younger, intake_replaced;
+  PipelineCounts counts;
+  double last_time_s = -std::numeric_limits<double>::infinity();
+};
+
 class Pipeline {
  public:
   /// Throws InputError naming the bad field of `network` or `options`.
@@ -180,6 +205,19 @@ class Pipeline {
   const PipelineCounts& counts() const { return counts_; }
   /// Time of the last batch processed (-inf before the first).
   double time() const { return last_time_; }
+
+  /// Processes what is buffered (flush()) and returns the estimators' state. Cost: a copy of
+  /// the estimators' information (and, for the dynamic estimator, of the open targets'
+  /// filters and stored reports).
+  PipelineState state();
+  /// Continues from `state` as the pipeline that saved it would have: on the direct path the
+  /// estimates then equal an uninterrupted run's to round-off. On the tracked path the local
+  /// trackers and the front end are not part of the state: they start again (their tracks
+  /// re-form in a few scans) with the restored estimator's information. Only on a pipeline
+  /// that has processed nothing yet. Throws InputError naming the field when `state` was made
+  /// on another network (sites), with another estimator, fusion, window or path, or does not
+  /// fit them.
+  void restore(const PipelineState& state);
 
  private:
   void process();

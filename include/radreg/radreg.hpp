@@ -25,3 +25,4 @@
 #include "radreg/engine/types.hpp"
 #include "radreg/pipeline/pipeline.hpp"
 #include "radreg/pipeline/reports_csv.hpp"
+#include "radreg/pipeline/state_io.hpp"

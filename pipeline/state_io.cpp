@@ -1,0 +1,528 @@
+#include "radreg/pipeline/state_io.hpp"
+
+#include <cmath>
+#include <istream>
+#include <limits>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <sstream>
+#include <vector>
+
+#include "radreg/engine/error.hpp"
+
+namespace radreg::pipeline {
+namespace {
+
+using json = nlohmann::json;
+
+constexpr const char* kFormat = "radreg-state";
+constexpr int kVersion = 1;
+
+// ---------------------------------------------------------------------------------------------
+// Writing
+
+json vec(const VecX& v) {
+  json a = json::array();
+  for (int i = 0; i < v.size(); ++i) a.push_back(v[i]);
+  return a;
+}
+
+json mat(const MatX& m) {
+  json a = json::array();
+  for (int i = 0; i < m.rows(); ++i) {
+    json row = json::array();
+    for (int j = 0; j < m.cols(); ++j) row.push_back(m(i, j));
+    a.push_back(std::move(row));
+  }
+  return a;
+}
+
+json time(double t) { return std::isfinite(t) ? json(t) : json(nullptr); }
+
+json intake(const IntakeCounts& c) {
+  return {{"received", c.received},
+          {"used", c.used},
+          {"rejected_invalid", c.rejected_invalid},
+          {"rejected_geometry", c.rejected_geometry},
+          {"rejected_unknown_radar", c.rejected_unknown_radar},
+          {"rejected_unpaired", c.rejected_unpaired},
+          {"rejected_duplicate", c.rejected_duplicate},
+          {"rejected_not_in_unit", c.rejected_not_in_unit}};
+}
+
+json local(const LocalInformation& li) {
+  return {{"radars", li.radars}, {"Y", mat(li.Y)}, {"y", vec(li.y)}, {"measurements", li.measurements}};
+}
+
+json estimatorJson(const PipelineState::EstimatorState& s) {
+  if (const auto* p = std::get_if<PairwiseEstimator::State>(&s))
+    return {{"type", "pairwise"},
+            {"Y", mat(p->Y)},
+            {"y", vec(p->y)},
+            {"measurements", p->measurements},
+            {"linearization_point", vec(p->linearization_point)},
+            {"intake", intake(p->intake)}};
+  if (const auto* p = std::get_if<NetworkEstimator::State>(&s)) {
+    json units = json::array();
+    for (const LocalInformation& li : p->units) units.push_back(local(li));
+    return {{"type", "network"},
+            {"units", std::move(units)},
+            {"linearization_point", vec(p->linearization_point)},
+            {"trace", p->trace},
+            {"last_trace", p->last_trace},
+            {"trace_at_solve", p->trace_at_solve},
+            {"intake", intake(p->intake)},
+            {"batch",
+             {{"pipelined", p->batch.pipelined},
+              {"re_evaluated", p->batch.re_evaluated},
+              {"grouped_ahead", p->batch.grouped_ahead}}}};
+  }
+  const auto& d = std::get<DynamicEstimator::State>(s);
+  json targets = json::array();
+  for (const auto& t : d.targets) {
+    json obs = json::array();
+    for (const auto& o : t.observations)
+      obs.push_back({o.radar, o.value[0], o.value[1], o.value[2], o.var});
+    json smooth = json::array();
+    for (const Vec3& p : t.smooth) smooth.push_back(vec(p));
+    targets.push_back({{"label", t.label},
+                       {"observations", std::move(obs)},
+                       {"times", t.times},
+                       {"starts", t.starts},
+                       {"filter",
+                        {{"A", mat(t.filter.A)},
+                         {"radars", t.filter.radars},
+                         {"time_s", t.filter.time_s},
+                         {"observations", t.filter.observations}}},
+                       {"local", local(t.local)},
+                       {"lin_radars", t.lin_radars},
+                       {"lin_b", vec(t.lin_b)},
+                       {"state", vec(t.state)},
+                       {"has_state", t.has_state},
+                       {"smooth", std::move(smooth)}});
+  }
+  return {{"type", "dynamic"},
+          {"targets", std::move(targets)},
+          {"retired",
+           {{"Y", mat(d.retired.Y)}, {"y", vec(d.retired.y)}, {"measurements", d.retired.measurements}}},
+          {"retired_targets", d.retired_targets},
+          {"retired_chi2", d.retired_chi2},
+          {"retired_dof", d.retired_dof},
+          {"retired_tested", d.retired_tested},
+          {"retired_flagged", d.retired_flagged},
+          {"linearization_point", vec(d.linearization_point)},
+          {"intake", intake(d.intake)},
+          {"replays", d.replays},
+          {"last_time_s", time(d.last_time_s)}};
+}
+
+// ---------------------------------------------------------------------------------------------
+// Reading: every access names its field path, every object's keys are checked.
+
+class Reader {
+ public:
+  Reader(const json& j, std::string path, const std::string& source)
+      : j_(j), path_(std::move(path)), source_(source) {}
+
+  [[noreturn]] void fail(const std::string& field, const std::string& what) const {
+    const std::string f = field.empty() ? path_ : (path_.empty() ? field : path_ + "." + field);
+    throw InputError(f, source_ + ": " + f + ": " + what, InputError::Verbatim{});
+  }
+  [[noreturn]] void fail(const std::string& what) const { fail("", what); }
+
+  /// This value is an object with exactly `keys`.
+  void object(std::initializer_list<const char*> keys) const {
+    if (!j_.is_object()) fail("must be an object, got " + brief(j_));
+    std::set<std::string> want(keys.begin(), keys.end());
+    for (const auto& [k, v] : j_.items())
+      if (!want.count(k)) fail(k, "is not a field here");
+    for (const std::string& k : want)
+      if (!j_.contains(k)) fail(k, "is missing");
+  }
+  Reader at(const std::string& key) const {
+    return Reader(j_.at(key), path_.empty() ? key : path_ + "." + key, source_);
+  }
+  Reader at(std::size_t i) const {
+    return Reader(j_.at(i), path_ + "[" + std::to_string(i) + "]", source_);
+  }
+  const json& raw() const { return j_; }
+  std::size_t size() const {
+    if (!j_.is_array()) fail("must be an array, got " + brief(j_));
+    return j_.size();
+  }
+
+  double number() const {
+    if (!j_.is_number()) fail("must be a number, got " + brief(j_));
+    const double v = j_.get<double>();
+    if (!std::isfinite(v)) fail("must be finite");
+    return v;
+  }
+  /// A time that is null before the first one.
+  double time() const {
+    if (j_.is_null()) return -std::numeric_limits<double>::infinity();
+    return number();
+  }
+  std::int64_t integer() const {
+    if (!j_.is_number_integer() || (j_.is_number_unsigned() && j_.get<std::uint64_t>() >
+                                                                  static_cast<std::uint64_t>(
+                                                                      std::numeric_limits<std::int64_t>::max())))
+      fail("must be an integer, got " + brief(j_));
+    return j_.get<std::int64_t>();
+  }
+  std::uint64_t unsignedInteger() const {
+    if (!j_.is_number_unsigned()) fail("must be a whole number >= 0, got " + brief(j_));
+    return j_.get<std::uint64_t>();
+  }
+  int smallInt(std::int64_t lo, std::int64_t hi) const {
+    const std::int64_t v = integer();
+    if (v < lo || v > hi)
+      fail("must be in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], got " +
+           std::to_string(v));
+    return static_cast<int>(v);
+  }
+  bool boolean() const {
+    if (!j_.is_boolean()) fail("must be true or false, got " + brief(j_));
+    return j_.get<bool>();
+  }
+  std::string string() const {
+    if (!j_.is_string()) fail("must be a string, got " + brief(j_));
+    return j_.get<std::string>();
+  }
+  VecX vector() const {
+    VecX v(static_cast<Eigen::Index>(size()));
+    for (std::size_t i = 0; i < j_.size(); ++i) v[static_cast<Eigen::Index>(i)] = at(i).number();
+    return v;
+  }
+  template <int N>
+  Eigen::Matrix<double, N, 1> fixed() const {
+    const VecX v = vector();
+    if (v.size() != N) fail("must have " + std::to_string(N) + " values, got " + std::to_string(v.size()));
+    return v;
+  }
+  MatX matrix() const {
+    const std::size_t rows = size();
+    MatX m;
+    for (std::size_t i = 0; i < rows; ++i) {
+      const VecX r = at(i).vector();
+      if (i == 0) m.resize(static_cast<Eigen::Index>(rows), r.size());
+      if (r.size() != m.cols())
+        at(i).fail("must have " + std::to_string(m.cols()) + " values like the first row, got " +
+                   std::to_string(r.size()));
+      m.row(static_cast<Eigen::Index>(i)) = r.transpose();
+    }
+    return m;
+  }
+  template <class T>
+  std::vector<T> list(T (Reader::*get)() const) const {
+    std::vector<T> out;
+    const std::size_t n = size();
+    out.reserve(n);
+    for (std::size_t i = 0; i < n; ++i) out.push_back((at(i).*get)());
+    return out;
+  }
+  std::vector<RadarIndex> radars() const {
+    std::vector<RadarIndex> out;
+    for (std::size_t i = 0, n = size(); i < n; ++i)
+      out.push_back(static_cast<RadarIndex>(at(i).smallInt(-1, std::numeric_limits<RadarIndex>::max())));
+    return out;
+  }
+
+ private:
+  static std::string brief(const json& j) {
+    std::string s = j.dump();
+    if (s.size() > 40) s = s.substr(0, 37) + "...";
+    return "'" + s + "'";
+  }
+  const json& j_;
+  std::string path_;
+  const std::string& source_;
+};
+
+IntakeCounts readIntake(const Reader& r) {
+  r.object({"received", "used", "rejected_invalid", "rejected_geometry", "rejected_unknown_radar",
+            "rejected_unpaired", "rejected_duplicate", "rejected_not_in_unit"});
+  IntakeCounts c;
+  c.received = r.at("received").integer();
+  c.used = r.at("used").integer();
+  c.rejected_invalid = r.at("rejected_invalid").integer();
+  c.rejected_geometry = r.at("rejected_geometry").integer();
+  c.rejected_unknown_radar = r.at("rejected_unknown_radar").integer();
+  c.rejected_unpaired = r.at("rejected_unpaired").integer();
+  c.rejected_duplicate = r.at("rejected_duplicate").integer();
+  c.rejected_not_in_unit = r.at("rejected_not_in_unit").integer();
+  return c;
+}
+
+LocalInformation readLocal(const Reader& r) {
+  r.object({"radars", "Y", "y", "measurements"});
+  LocalInformation li;
+  li.radars = r.at("radars").radars();
+  li.Y = r.at("Y").matrix();
+  li.y = r.at("y").vector();
+  li.measurements = r.at("measurements").integer();
+  return li;
+}
+
+std::vector<std::uint32_t> readStarts(const Reader& r) {
+  std::vector<std::uint32_t> out;
+  for (std::size_t i = 0, n = r.size(); i < n; ++i)
+    out.push_back(static_cast<std::uint32_t>(r.at(i).smallInt(0, std::numeric_limits<std::int32_t>::max())));
+  return out;
+}
+
+PipelineState::EstimatorState readEstimator(const Reader& r) {
+  if (!r.raw().is_object() || !r.raw().contains("type")) r.fail("must be an object with a type");
+  const std::string type = r.at("type").string();
+  if (type == "pairwise") {
+    r.object({"type", "Y", "y", "measurements", "linearization_point", "intake"});
+    PairwiseEstimator::State s;
+    const MatX Y = r.at("Y").matrix();
+    if (Y.rows() != 6 || Y.cols() != 6)
+      r.at("Y").fail("must be 6 x 6, got " + std::to_string(Y.rows()) + " x " + std::to_string(Y.cols()));
+    s.Y = Y;
+    s.y = r.at("y").fixed<6>();
+    s.measurements = r.at("measurements").integer();
+    s.linearization_point = r.at("linearization_point").fixed<6>();
+    s.intake = readIntake(r.at("intake"));
+    return s;
+  }
+  if (type == "network") {
+    r.object({"type", "units", "linearization_point", "trace", "last_trace", "trace_at_solve",
+              "intake", "batch"});
+    NetworkEstimator::State s;
+    const Reader units = r.at("units");
+    for (std::size_t i = 0, n = units.size(); i < n; ++i) s.units.push_back(readLocal(units.at(i)));
+    s.linearization_point = r.at("linearization_point").vector();
+    s.trace = r.at("trace").number();
+    s.last_trace = r.at("last_trace").number();
+    s.trace_at_solve = r.at("trace_at_solve").number();
+    s.intake = readIntake(r.at("intake"));
+    const Reader b = r.at("batch");
+    b.object({"pipelined", "re_evaluated", "grouped_ahead"});
+    s.batch.pipelined = b.at("pipelined").integer();
+    s.batch.re_evaluated = b.at("re_evaluated").integer();
+    s.batch.grouped_ahead = b.at("grouped_ahead").integer();
+    return s;
+  }
+  if (type != "dynamic") r.at("type").fail("must be pairwise, network or dynamic, got '" + type + "'");
+  r.object({"type", "targets", "retired", "retired_targets", "retired_chi2", "retired_dof",
+            "retired_tested", "retired_flagged", "linearization_point", "intake", "replays",
+            "last_time_s"});
+  DynamicEstimator::State s;
+  const Reader targets = r.at("targets");
+  for (std::size_t i = 0, n = targets.size(); i < n; ++i) {
+    const Reader t = targets.at(i);
+    t.object({"label", "observations", "times", "starts", "filter", "local", "lin_radars", "lin_b",
+              "state", "has_state", "smooth"});
+    DynamicEstimator::TargetState ts;
+    ts.label = t.at("label").unsignedInteger();
+    const Reader obs = t.at("observations");
+    for (std::size_t k = 0, m = obs.size(); k < m; ++k) {
+      const Reader o = obs.at(k);
+      if (o.size() != 5) o.fail("must be [radar, value0, value1, value2, variance]");
+      DynamicEstimator::TargetState::Observation ob;
+      ob.radar = static_cast<RadarIndex>(o.at(std::size_t{0}).smallInt(-1, std::numeric_limits<RadarIndex>::max()));
+      ob.value = Vec3(o.at(1).number(), o.at(2).number(), o.at(3).number());
+      ob.var = o.at(4).number();
+      ts.observations.push_back(ob);
+    }
+    ts.times = t.at("times").list<double>(&Reader::number);
+    ts.starts = readStarts(t.at("starts"));
+    const Reader f = t.at("filter");
+    f.object({"A", "radars", "time_s", "observations"});
+    ts.filter.A = f.at("A").matrix();
+    ts.filter.radars = f.at("radars").radars();
+    ts.filter.time_s = f.at("time_s").number();
+    ts.filter.observations = f.at("observations").integer();
+    ts.local = readLocal(t.at("local"));
+    ts.lin_radars = t.at("lin_radars").radars();
+    ts.lin_b = t.at("lin_b").vector();
+    ts.state = t.at("state").fixed<6>();
+    ts.has_state = t.at("has_state").boolean();
+    const Reader sm = t.at("smooth");
+    for (std::size_t k = 0, m = sm.size(); k < m; ++k) ts.smooth.push_back(sm.at(k).fixed<3>());
+    s.targets.push_back(std::move(ts));
+  }
+  const Reader ret = r.at("retired");
+  ret.object({"Y", "y", "measurements"});
+  s.retired.Y = ret.at("Y").matrix();
+  s.retired.y = ret.at("y").vector();
+  s.retired.measurements = ret.at("measurements").integer();
+  s.retired_targets = r.at("retired_targets").integer();
+  s.retired_chi2 = r.at("retired_chi2").number();
+  s.retired_dof = r.at("retired_dof").number();
+  s.retired_tested = r.at("retired_tested").smallInt(0, std::numeric_limits<int>::max());
+  s.retired_flagged = r.at("retired_flagged").smallInt(0, std::numeric_limits<int>::max());
+  s.linearization_point = r.at("linearization_point").vector();
+  s.intake = readIntake(r.at("intake"));
+  s.replays = r.at("replays").integer();
+  s.last_time_s = r.at("last_time_s").time();
+  return s;
+}
+
+// nlohmann recurses per level: bound the nesting before it parses.
+void checkDepth(const std::string& text, const std::string& source) {
+  int depth = 0;
+  bool in_string = false, escaped = false;
+  for (const char c : text) {
+    if (in_string) {
+      if (escaped)
+        escaped = false;
+      else if (c == '\\')
+        escaped = true;
+      else if (c == '"')
+        in_string = false;
+      continue;
+    }
+    if (c == '"') in_string = true;
+    if (c == '[' || c == '{') {
+      if (++depth > kMaxStateDepth)
+        throw InputError("(file)", source + ": nested deeper than " + std::to_string(kMaxStateDepth) +
+                                       " levels; not a radreg state",
+                         InputError::Verbatim{});
+    }
+    if (c == ']' || c == '}') --depth;
+  }
+}
+
+}  // namespace
+
+std::string stateToJson(const PipelineState& s) {
+  json sites = json::array();
+  for (const RadarSite& r : s.sites)
+    sites.push_back({{"id", r.id}, {"position_m", vec(r.position)}, {"sigma", vec(r.sigma)}});
+  json doc = {{"format", kFormat},
+              {"version", kVersion},
+              {"sites", std::move(sites)},
+              {"estimator_kind", toString(s.kind)},
+              {"fusion", toString(s.fusion)},
+              {"window_s", s.window_s},
+              {"direct_labels", s.direct_labels},
+              {"estimator", estimatorJson(s.estimator)},
+              {"younger", s.younger ? estimatorJson(*s.younger) : json(nullptr)},
+              {"started", s.started},
+              {"started_s", s.started_s},
+              {"younger_started_s", s.younger_started_s},
+              {"intake_before_younger", intake(s.intake_before_younger)},
+              {"intake_replaced", intake(s.intake_replaced)},
+              {"counts",
+               {{"received", s.counts.received},
+                {"rejected_out_of_order", s.counts.rejected_out_of_order},
+                {"rejected_out_of_order_references", s.counts.rejected_out_of_order_references},
+                {"untracked", s.counts.untracked},
+                {"tracked", s.counts.tracked},
+                {"direct", s.counts.direct},
+                {"restarts", s.counts.restarts},
+                {"window_replacements", s.counts.window_replacements}}},
+              {"last_time_s", time(s.last_time_s)}};
+  return doc.dump(1) + "\n";
+}
+
+PipelineState stateFromJson(const std::string& text, const std::string& source) {
+  if (static_cast<std::int64_t>(text.size()) > kMaxStateBytes)
+    throw InputError("(file)", source + ": larger than the " + std::to_string(kMaxStateBytes) +
+                                   " bytes a state may have",
+                     InputError::Verbatim{});
+  checkDepth(text, source);
+  // Duplicate keys are an error, not a silent choice of one value.
+  std::vector<std::set<std::string>> keys;
+  const json::parser_callback_t dup = [&](int, json::parse_event_t event, json& parsed) {
+    if (event == json::parse_event_t::object_start) keys.emplace_back();
+    if (event == json::parse_event_t::object_end && !keys.empty()) keys.pop_back();
+    if (event == json::parse_event_t::key && !keys.empty() &&
+        !keys.back().insert(parsed.get<std::string>()).second)
+      throw InputError("(file)", source + ": key '" + parsed.get<std::string>() + "' given twice",
+                       InputError::Verbatim{});
+    return true;
+  };
+  json doc;
+  try {
+    doc = json::parse(text, dup);
+  } catch (const json::exception& e) {
+    throw InputError("(file)", source + ": not a radreg state (JSON): " + e.what(),
+                     InputError::Verbatim{});
+  }
+  const Reader r(doc, "", source);
+  if (!doc.is_object() || !doc.contains("format") || !doc["format"].is_string() ||
+      doc["format"] != kFormat)
+    r.fail("format", std::string("must be \"") + kFormat + "\": not a radreg state file");
+  if (r.at("version").integer() != kVersion)
+    r.fail("version", "must be " + std::to_string(kVersion) + " (this radreg reads version " +
+                          std::to_string(kVersion) + "), got " + doc["version"].dump());
+  r.object({"format", "version", "sites", "estimator_kind", "fusion", "window_s", "direct_labels",
+            "estimator", "younger", "started", "started_s", "younger_started_s",
+            "intake_before_younger", "intake_replaced", "counts", "last_time_s"});
+  PipelineState s;
+  const Reader sites = r.at("sites");
+  for (std::size_t i = 0, n = sites.size(); i < n; ++i) {
+    const Reader site = sites.at(i);
+    site.object({"id", "position_m", "sigma"});
+    RadarSite rs;
+    rs.id = site.at("id").string();
+    rs.position = site.at("position_m").fixed<3>();
+    rs.sigma = site.at("sigma").fixed<3>();
+    s.sites.push_back(rs);
+  }
+  try {
+    s.kind = parseEstimatorKind(r.at("estimator_kind").string());
+    s.fusion = parseFusion(r.at("fusion").string());
+  } catch (const InputError& e) {
+    r.fail(e.what());
+  }
+  s.window_s = r.at("window_s").number();
+  s.direct_labels = r.at("direct_labels").boolean();
+  s.estimator = readEstimator(r.at("estimator"));
+  if (!doc["younger"].is_null()) s.younger = readEstimator(r.at("younger"));
+  s.started = r.at("started").boolean();
+  s.started_s = r.at("started_s").number();
+  s.younger_started_s = r.at("younger_started_s").number();
+  s.intake_before_younger = readIntake(r.at("intake_before_younger"));
+  s.intake_replaced = readIntake(r.at("intake_replaced"));
+  const Reader c = r.at("counts");
+  c.object({"received", "rejected_out_of_order", "rejected_out_of_order_references", "untracked",
+            "tracked", "direct", "restarts", "window_replacements"});
+  s.counts.received = c.at("received").integer();
+  s.counts.rejected_out_of_order = c.at("rejected_out_of_order").integer();
+  s.counts.rejected_out_of_order_references = c.at("rejected_out_of_order_references").integer();
+  s.counts.untracked = c.at("untracked").integer();
+  s.counts.tracked = c.at("tracked").integer();
+  s.counts.direct = c.at("direct").integer();
+  s.counts.restarts = c.at("restarts").integer();
+  s.counts.window_replacements = c.at("window_replacements").integer();
+  s.last_time_s = r.at("last_time_s").time();
+  return s;
+}
+
+PipelineState readState(std::istream& in, const std::string& source) {
+  std::string text;
+  char buf[1 << 16];
+  while (in.read(buf, sizeof buf) || in.gcount() > 0) {
+    text.append(buf, static_cast<std::size_t>(in.gcount()));
+    if (static_cast<std::int64_t>(text.size()) > kMaxStateBytes)
+      throw InputError("(file)", source + ": larger than the " + std::to_string(kMaxStateBytes) +
+                                     " bytes a state may have",
+                       InputError::Verbatim{});
+  }
+  return stateFromJson(text, source);
+}
+
+BiasPrior posteriorPrior(const Pipeline& pipeline) {
+  const Network& n = pipeline.network();
+  const int dim = kBiasDim * static_cast<int>(n.sites.size());
+  BiasInformation info = pipeline.estimator().information();
+  const BiasInformation p = priorTerm(n.priors, n.prior, dim);
+  info.Y += p.Y;
+  const BiasEstimate e = pipeline.estimate();
+  BiasPrior out;
+  out.information = 0.5 * (info.Y + info.Y.transpose());
+  out.mean = VecX::Zero(dim);
+  // The estimate's minimum-norm mean: along its null space the information says nothing, so
+  // the values there do not count (and a combination such as b1 - b2 that is observable while
+  // b1 and b2 are not keeps its value).
+  if (e.status != SolveStatus::kNoData)
+    for (int i = 0; i < dim; ++i)
+      if (std::isfinite(e.mean[i])) out.mean[i] = e.mean[i];
+  return out;
+}
+
+}  // namespace radreg::pipeline

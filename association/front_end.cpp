@@ -598,6 +598,96 @@ void AssociationFrontEnd::finish() {
                     counts_.rejected();
 }
 
+AssociationFrontEnd::State AssociationFrontEnd::state() const {
+  State s;
+  for (const auto& table : tracks_)
+    for (const auto& [id, t] : table) s.tracks.push_back({t.latest, t.truth, t.used, t.partner});
+  s.last_batch_s = last_batch_s_;
+  s.period_s = period_s_;
+  for (const auto& [k, l] : links_)
+    s.links.push_back({k.ra, k.rb, k.ia, k.ib, l.hits, l.misses, l.isolated_hits, l.confirmed});
+  s.b_hat = b_hat_;
+  s.b0 = b0_;
+  s.P_b = P_b_;
+  s.divergences = divergences_;
+  s.restart_pending = restart_pending_;
+  s.last_time_s = last_time_;
+  s.counts = counts_;
+  for (const auto& [k, sc] : scores_) s.scores.push_back(sc);
+  s.cycles = cycles_;
+  return s;
+}
+
+void AssociationFrontEnd::restore(const State& s) {
+  const int m = static_cast<int>(sites_.size());
+  const int n = kBiasDim * m;
+  auto radar = [&](const std::string& f, RadarIndex r) {
+    if (r < 0 || r >= m)
+      throw InputError(f, "radar index " + std::to_string(r) + " is outside the network (" +
+                              std::to_string(m) + " radars)");
+  };
+  std::vector<std::map<std::uint64_t, Track>> tracks(sites_.size());
+  for (std::size_t i = 0; i < s.tracks.size(); ++i) {
+    const auto& e = s.tracks[i];
+    const std::string f = "tracks[" + std::to_string(i) + "]";
+    radar(f + ".radar", e.latest.radar);
+    if (!(std::isfinite(e.latest.time_s) && e.latest.state.allFinite() &&
+          e.latest.covariance.allFinite() && e.latest.polar.allFinite()))
+      throw InputError(f, "time, state, covariance and report must be finite");
+    Track t;
+    t.latest = e.latest;
+    t.truth = e.truth;
+    t.used = e.used;
+    t.partner = e.partner;
+    if (!tracks[static_cast<std::size_t>(e.latest.radar)].emplace(e.latest.local_id, t).second)
+      throw InputError(f + ".local_id", "a track given twice");
+  }
+  if (s.last_batch_s.size() != sites_.size() || s.period_s.size() != sites_.size())
+    throw InputError("last_batch_s", "must have one time and one period per radar");
+  for (std::size_t r = 0; r < sites_.size(); ++r)
+    if (std::isnan(s.last_batch_s[r]) || s.last_batch_s[r] == std::numeric_limits<double>::infinity() ||
+        !(s.period_s[r] > 0.0))
+      throw InputError("period_s", "times must be numbers (-inf before the first), periods > 0");
+  std::map<LinkKey, Link> links;
+  for (std::size_t i = 0; i < s.links.size(); ++i) {
+    const auto& e = s.links[i];
+    const std::string f = "links[" + std::to_string(i) + "]";
+    radar(f + ".ra", e.ra);
+    radar(f + ".rb", e.rb);
+    if (e.hits < 0 || e.misses < 0 || e.isolated_hits < 0)
+      throw InputError(f, "counts must be >= 0");
+    if (!links.emplace(LinkKey{e.ra, e.rb, e.ia, e.ib},
+                       Link{e.hits, e.misses, e.isolated_hits, e.confirmed})
+             .second)
+      throw InputError(f, "a link given twice");
+  }
+  checkVector("b_hat", s.b_hat, n);
+  checkVector("b0", s.b0, n);
+  checkMatrix("P_b", s.P_b, n, n);
+  for (const Divergence& d : s.divergences) radar("divergences.radar", d.radar);
+  std::map<std::pair<RadarIndex, RadarIndex>, PairScore> scores;
+  for (const PairScore& sc : s.scores) {
+    radar("scores.a", sc.a);
+    radar("scores.b", sc.b);
+    scores[{sc.a, sc.b}] = sc;
+  }
+  if (std::isnan(s.last_time_s) || s.last_time_s == std::numeric_limits<double>::infinity())
+    throw InputError("last_time_s", "must be a number (-inf before the first batch)");
+  tracks_ = std::move(tracks);
+  last_batch_s_ = s.last_batch_s;
+  period_s_ = s.period_s;
+  links_ = std::move(links);
+  b_hat_ = s.b_hat;
+  b0_ = s.b0;
+  P_b_ = s.P_b;
+  divergences_ = s.divergences;
+  restart_pending_ = s.restart_pending;
+  last_time_ = s.last_time_s;
+  counts_ = s.counts;
+  scores_ = std::move(scores);
+  cycles_ = s.cycles;
+}
+
 std::vector<PairScore> AssociationFrontEnd::pairScores() const {
   std::vector<PairScore> out;
   for (const auto& [k, s] : scores_) out.push_back(s);

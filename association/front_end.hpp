@@ -173,6 +173,37 @@ class AssociationFrontEnd {
   bool restartPending() const { return restart_pending_; }
   void restarted() { restart_pending_ = false; }
 
+  /// Everything the front end holds, as plain data (a saved state). Times and periods not yet
+  /// known are -inf and +inf.
+  struct State {
+    struct TrackEntry {
+      LocalTrackReport latest;
+      std::uint64_t truth = kNoTruth;
+      bool used = false, partner = false;
+    };
+    struct LinkEntry {
+      RadarIndex ra = 0, rb = 0;
+      std::uint64_t ia = 0, ib = 0;
+      int hits = 0, misses = 0, isolated_hits = 0;
+      bool confirmed = false;
+    };
+    std::vector<TrackEntry> tracks;  ///< By radar, then local id.
+    std::vector<double> last_batch_s, period_s;
+    std::vector<LinkEntry> links;
+    VecX b_hat, b0;
+    MatX P_b;
+    std::vector<Divergence> divergences;
+    bool restart_pending = false;
+    double last_time_s = -std::numeric_limits<double>::infinity();
+    FrontEndCounts counts;
+    std::vector<PairScore> scores;
+    std::vector<CycleScore> cycles;
+  };
+  State state() const;
+  /// Replaces what the front end holds by `state`; throws InputError naming the field when it
+  /// does not fit the network (sizes, radar indices, non-finite values).
+  void restore(const State& state);
+
   const FrontEndCounts& counts() const { return counts_; }
   std::vector<PairScore> pairScores() const;
   const std::vector<CycleScore>& cycles() const { return cycles_; }

@@ -32,6 +32,27 @@ LocalTracker::LocalTracker(RadarSite site, TrackerOptions options, std::uint64_t
   options_.validate();
 }
 
+void LocalTracker::restore(const State& state) {
+  std::vector<std::uint64_t> ids;
+  for (std::size_t i = 0; i < state.tracks.size(); ++i) {
+    const LocalTrack& t = state.tracks[i];
+    const std::string f = "tracks[" + std::to_string(i) + "]";
+    if (!(std::isfinite(t.time_s) && t.x.allFinite() && t.P.allFinite()))
+      throw InputError(f, "time, state and covariance must be finite");
+    if (t.hits < 0 || t.misses < 0 || t.age < 0)
+      throw InputError(f, "hits, misses and age must be >= 0");
+    if (t.id >= state.next_id)
+      throw InputError(f + ".id", "must be below next_id (" + std::to_string(state.next_id) +
+                                      "), got " + std::to_string(t.id));
+    ids.push_back(t.id);
+  }
+  std::sort(ids.begin(), ids.end());
+  if (std::adjacent_find(ids.begin(), ids.end()) != ids.end())
+    throw InputError("tracks", "a track number is given twice");
+  next_id_ = state.next_id;
+  tracks_ = state.tracks;
+}
+
 void LocalTracker::swapIds(std::uint64_t a, std::uint64_t b) {
   for (LocalTrack& t : tracks_) {
     if (t.id == a)

@@ -46,6 +46,16 @@ class LocalTracker {
   /// Exchanges the numbers of two tracks (a tracker fault, for robustness tests).
   void swapIds(std::uint64_t a, std::uint64_t b);
 
+  /// The tracker's tracks and its next track number, as plain data (a saved state).
+  struct State {
+    std::uint64_t next_id = 0;
+    std::vector<LocalTrack> tracks;
+  };
+  State state() const { return {next_id_, tracks_}; }
+  /// Throws InputError naming the field for non-finite values, numbers given twice or not
+  /// below next_id, or negative counts.
+  void restore(const State& state);
+
  private:
   RadarSite site_;
   TrackerOptions options_;

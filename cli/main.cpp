@@ -540,6 +540,7 @@ int main(int argc, char** argv) {
         series << "\n";
       };
       std::unique_ptr<radreg::pipeline::Pipeline> pl;
+      std::string state_text;  // taken before finish(), which decides pending reports
       auto choose = [&](bool labelled, bool together) {
         const std::string mode = !reg_association.empty() ? reg_association
                                  : labelled               ? std::string("labels")
@@ -599,6 +600,7 @@ int main(int argc, char** argv) {
             }
           }
         }
+        if (!reg_state_out.empty()) state_text = radreg::pipeline::stateToJson(pl->state());
         pl->finish();
         record(*pl);
       } else {
@@ -614,14 +616,14 @@ int main(int argc, char** argv) {
           last = s.time_s;
           pl->addRadarScan(s);
         }
+        if (!reg_state_out.empty()) state_text = radreg::pipeline::stateToJson(pl->state());
         pl->finish();
         record(*pl);
       }
+      // Before the report's outputs: a state that cannot be written is an error of this run.
+      if (!reg_state_out.empty()) radreg::cli::writeFileAtomic(reg_state_out, state_text);
       const radreg::BiasEstimate e = pl->estimate();
       const auto doc = radreg::cli::registerJson(*pl, e);
-      if (!reg_state_out.empty())
-        radreg::cli::writeFileAtomic(reg_state_out,
-                                     radreg::pipeline::stateToJson(pl->state()));
       if (out) {
         out->write("report.json", doc.dump(2) + "\n");
         out->write("timeseries.csv", series.str());

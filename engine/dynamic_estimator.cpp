@@ -720,11 +720,13 @@ void DynamicEstimator::restore(const State& s) {
           (i > 0 && ts.lin_radars[i] <= ts.lin_radars[i - 1]))
         throw InputError(f + ".lin_radars", "must be sorted, distinct radars of the network");
     checkVector(f + ".lin_b", ts.lin_b, kBiasDim * static_cast<int>(ts.lin_radars.size()));
-    if (!ts.state.allFinite()) throw InputError(f + ".state", "must be finite");
-    if (!ts.smooth.empty() && ts.smooth.size() != ts.times.size())
-      throw InputError(f + ".smooth", "must be empty or one position per scan");
-    for (const Vec3& p : ts.smooth)
-      if (!p.allFinite()) throw InputError(f + ".smooth", "must be finite");
+    if (ts.has_state && !ts.state.allFinite())
+      throw InputError(f + ".state", "must be finite when has_state");
+    if (ts.smooth.size() > ts.times.size())  // of the scans at the last replay
+      throw InputError(f + ".smooth", "must have at most one position per scan");
+    for (const Vec3& p : ts.smooth)  // NaN: not determined yet (all three)
+      if (!p.allFinite() && !p.array().isNaN().all())
+        throw InputError(f + ".smooth", "a position is finite, or not determined (all NaN)");
     t->local = ts.local;
     t->lin_radars = ts.lin_radars;
     t->lin_b = ts.lin_b;

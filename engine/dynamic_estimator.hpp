@@ -202,9 +202,11 @@ class DynamicEstimator final : public RegistrationEstimator {
     LocalInformation local;              ///< Its information on the biases now.
     std::vector<RadarIndex> lin_radars;  ///< The biases it was last linearised at.
     VecX lin_b;
-    Vec6 state = Vec6::Zero();
+    Vec6 state = Vec6::Zero();  ///< Meaningful only with has_state.
     bool has_state = false;
-    std::vector<Vec3> smooth;  ///< With process noise: the last smoothed positions.
+    /// With process noise: the smoothed positions of the scans at the last replay, all NaN
+    /// where not yet determined.
+    std::vector<Vec3> smooth;
   };
   /// Everything the estimator has learnt, as plain data: restore() on a new estimator over the
   /// same sites and options continues as this one would.

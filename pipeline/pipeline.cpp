@@ -403,6 +403,8 @@ PipelineState Pipeline::state() {
   s.younger_started_s = younger_started_s_;
   s.intake_before_younger = intake_before_younger_;
   s.intake_replaced = intake_replaced_;
+  for (const auto& t : trackers_) s.trackers.push_back(t.state());
+  if (front_end_) s.front_end = front_end_->state();
   s.counts = counts_;
   s.last_time_s = last_time_;
   return s;
@@ -459,6 +461,32 @@ void Pipeline::restore(const PipelineState& s) {
     if (!std::isfinite(t)) throw InputError("state.started_s", "must be finite");
   s.intake_before_younger.validate("state.intake_before_younger");
   s.intake_replaced.validate("state.intake_replaced");
+  // Everything is restored into new objects first, so that a bad state changes nothing.
+  std::vector<association::LocalTracker> trackers = trackers_;
+  std::unique_ptr<association::AssociationFrontEnd> front_end;
+  if (front_end_) {
+    if (!s.front_end || s.trackers.size() != trackers.size())
+      throw InputError("state.trackers", "the tracked path needs one tracker per radar and the "
+                                         "front end's state");
+    std::string field = "front_end";
+    try {
+      for (std::size_t r = 0; r < trackers.size(); ++r) {
+        field = "trackers[" + std::to_string(r) + "]";
+        trackers[r].restore(s.trackers[r]);
+      }
+      field = "front_end";
+      front_end = std::make_unique<association::AssociationFrontEnd>(network_.sites, model_,
+                                                                     options_.association);
+      front_end->restore(*s.front_end);
+    } catch (const InputError& e) {
+      throw InputError("state." + field + "." + e.field(), "state." + field + "." + e.what(),
+                       InputError::Verbatim{});
+    }
+  } else if (s.front_end || !s.trackers.empty()) {
+    throw InputError("state.front_end", "the direct path has no trackers or front end");
+  }
+  trackers_ = std::move(trackers);
+  if (front_end) front_end_ = std::move(front_end);
   estimator_ = std::move(est);
   younger_ = std::move(younger);
   started_ = s.started;

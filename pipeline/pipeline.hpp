@@ -164,6 +164,9 @@ struct PipelineState {
   bool started = false;
   double started_s = 0.0, younger_started_s = 0.0;
   IntakeCounts intake_before_younger, intake_replaced;
+  /// The tracked path's local trackers (one per radar) and front end.
+  std::vector<association::LocalTracker::State> trackers;
+  std::optional<association::AssociationFrontEnd::State> front_end;
   PipelineCounts counts;
   double last_time_s = -std::numeric_limits<double>::infinity();
 };
@@ -206,17 +209,15 @@ class Pipeline {
   /// Time of the last batch processed (-inf before the first).
   double time() const { return last_time_; }
 
-  /// Processes what is buffered (flush()) and returns the estimators' state. Cost: a copy of
-  /// the estimators' information (and, for the dynamic estimator, of the open targets'
-  /// filters and stored reports).
+  /// Processes what is buffered (flush()) and returns the state: the estimators', and on the
+  /// tracked path the local trackers' and the front end's. Take it before finish(), which
+  /// decides the front end's pending reports. Cost: a copy of the estimators' information
+  /// (and, for the dynamic estimator, of the open targets' filters and stored reports).
   PipelineState state();
-  /// Continues from `state` as the pipeline that saved it would have: on the direct path the
-  /// estimates then equal an uninterrupted run's to round-off. On the tracked path the local
-  /// trackers and the front end are not part of the state: they start again (their tracks
-  /// re-form in a few scans) with the restored estimator's information. Only on a pipeline
-  /// that has processed nothing yet. Throws InputError naming the field when `state` was made
-  /// on another network (sites), with another estimator, fusion, window or path, or does not
-  /// fit them.
+  /// Continues from `state` as the pipeline that saved it would have: the estimates then
+  /// equal an uninterrupted run's to round-off. Only on a pipeline that has processed nothing
+  /// yet. Throws InputError naming the field when `state` was made on another network
+  /// (sites), with another estimator, fusion, window or path, or does not fit them.
   void restore(const PipelineState& state);
 
  private:

@@ -161,8 +161,10 @@ bool ReportsCsvReader::next(ReportRow& row) {
   if (!(std::abs(az) <= 360.0))
     fail("azimuth_deg", "must be within +-360 deg",
          fields_[static_cast<std::size_t>(column_of_[3])]);
-  if (!(std::abs(el) <= 90.0))
-    fail("elevation_deg", "must be within +-90 deg",
+  // Noise takes a report of a target near the zenith past 90 deg; such a report is valid input
+  // that the engine counts as outside its geometry (docs/model.md eq. 3b), not a bad row.
+  if (!(std::abs(el) <= 180.0))
+    fail("elevation_deg", "must be within +-180 deg",
          fields_[static_cast<std::size_t>(column_of_[4])]);
   row.polar = Vec3(range, wrapAngle(az * kDegToRad), el * kDegToRad);
   row.label = association::kNoTruth;

@@ -39,6 +39,80 @@ json mat(const MatX& m) {
 
 json time(double t) { return std::isfinite(t) ? json(t) : json(nullptr); }
 
+// A number that may be infinite (a time or period not known yet): "inf" and "-inf" as text.
+json extended(double v) {
+  if (std::isfinite(v)) return v;
+  return std::isnan(v) ? "nan" : (v > 0 ? "inf" : "-inf");
+}
+
+json trackReport(const association::LocalTrackReport& r) {
+  return {{"time_s", r.time_s},        {"radar", r.radar},
+          {"local_id", r.local_id},    {"state", vec(r.state)},
+          {"covariance", mat(r.covariance)}, {"polar", vec(r.polar)}};
+}
+
+json trackerJson(const association::LocalTracker::State& t) {
+  json tracks = json::array();
+  for (const auto& k : t.tracks)
+    tracks.push_back({{"id", k.id},
+                      {"time_s", k.time_s},
+                      {"x", vec(k.x)},
+                      {"P", mat(k.P)},
+                      {"hits", k.hits},
+                      {"misses", k.misses},
+                      {"age", k.age},
+                      {"confirmed", k.confirmed}});
+  return {{"next_id", t.next_id}, {"tracks", std::move(tracks)}};
+}
+
+json frontEndJson(const association::AssociationFrontEnd::State& f) {
+  json tracks = json::array(), links = json::array(), divs = json::array(), scores = json::array(),
+       cycles = json::array(), last = json::array(), period = json::array();
+  for (const auto& t : f.tracks)
+    tracks.push_back({{"latest", trackReport(t.latest)},
+                      {"truth", t.truth},
+                      {"used", t.used},
+                      {"partner", t.partner}});
+  for (const auto& l : f.links)
+    links.push_back({l.ra, l.rb, l.ia, l.ib, l.hits, l.misses, l.isolated_hits, l.confirmed});
+  for (const auto& d : f.divergences)
+    divs.push_back({{"time_s", d.time_s},
+                    {"radar", d.radar},
+                    {"statistic", d.statistic},
+                    {"threshold", d.threshold}});
+  for (const auto& p : f.scores)
+    scores.push_back({p.a, p.b, p.true_links, p.false_links, p.missed_links});
+  for (const auto& c : f.cycles)
+    cycles.push_back({c.time_s, c.true_links, c.false_links, c.missed_links});
+  for (const double t : f.last_batch_s) last.push_back(extended(t));
+  for (const double t : f.period_s) period.push_back(extended(t));
+  const auto& c = f.counts;
+  return {{"tracks", std::move(tracks)},
+          {"last_batch_s", std::move(last)},
+          {"period_s", std::move(period)},
+          {"links", std::move(links)},
+          {"b_hat", vec(f.b_hat)},
+          {"b0", vec(f.b0)},
+          {"P_b", mat(f.P_b)},
+          {"divergences", std::move(divs)},
+          {"restart_pending", f.restart_pending},
+          {"last_time_s", extended(f.last_time_s)},
+          {"counts",
+           {{"received", c.received},
+            {"used", c.used},
+            {"unassociated", c.unassociated},
+            {"not_aligned", c.not_aligned},
+            {"rejected_inconsistent", c.rejected_inconsistent},
+            {"rejected_invalid", c.rejected_invalid},
+            {"rejected_geometry", c.rejected_geometry},
+            {"rejected_unknown_radar", c.rejected_unknown_radar},
+            {"rejected_out_of_order", c.rejected_out_of_order},
+            {"rejected_duplicate", c.rejected_duplicate},
+            {"pending", c.pending}}},
+          {"scores", std::move(scores)},
+          {"cycles", std::move(cycles)}};
+}
+
 json intake(const IntakeCounts& c) {
   return {{"received", c.received},
           {"used", c.used},
@@ -83,8 +157,9 @@ json estimatorJson(const PipelineState::EstimatorState& s) {
     json obs = json::array();
     for (const auto& o : t.observations)
       obs.push_back({o.radar, o.value[0], o.value[1], o.value[2], o.var});
+    // A smoothed position not yet determined is NaN (JSON null), as is the state then.
     json smooth = json::array();
-    for (const Vec3& p : t.smooth) smooth.push_back(vec(p));
+    for (const Vec3& p : t.smooth) smooth.push_back(p.allFinite() ? vec(p) : json(nullptr));
     targets.push_back({{"label", t.label},
                        {"observations", std::move(obs)},
                        {"times", t.times},
@@ -97,7 +172,7 @@ json estimatorJson(const PipelineState::EstimatorState& s) {
                        {"local", local(t.local)},
                        {"lin_radars", t.lin_radars},
                        {"lin_b", vec(t.lin_b)},
-                       {"state", vec(t.state)},
+                       {"state", t.state.allFinite() ? vec(t.state) : json(nullptr)},
                        {"has_state", t.has_state},
                        {"smooth", std::move(smooth)}});
   }
@@ -156,6 +231,16 @@ class Reader {
     const double v = j_.get<double>();
     if (!std::isfinite(v)) fail("must be finite");
     return v;
+  }
+  /// A number, or "inf", "-inf" for one not known yet.
+  double extendedNumber() const {
+    if (j_.is_string()) {
+      const std::string v = j_.get<std::string>();
+      if (v == "inf") return std::numeric_limits<double>::infinity();
+      if (v == "-inf") return -std::numeric_limits<double>::infinity();
+      fail("must be a number, \"inf\" or \"-inf\", got '" + v + "'");
+    }
+    return number();
   }
   /// A time that is null before the first one.
   double time() const {
@@ -270,6 +355,135 @@ std::vector<std::uint32_t> readStarts(const Reader& r) {
   return out;
 }
 
+template <int R, int C>
+Eigen::Matrix<double, R, C> fixedMatrix(const Reader& r) {
+  const MatX m = r.matrix();
+  if (m.rows() != R || m.cols() != C)
+    r.fail("must be " + std::to_string(R) + " x " + std::to_string(C) + ", got " +
+           std::to_string(m.rows()) + " x " + std::to_string(m.cols()));
+  return m;
+}
+
+association::LocalTracker::State readTracker(const Reader& r) {
+  r.object({"next_id", "tracks"});
+  association::LocalTracker::State s;
+  s.next_id = r.at("next_id").unsignedInteger();
+  const Reader tracks = r.at("tracks");
+  for (std::size_t i = 0, n = tracks.size(); i < n; ++i) {
+    const Reader t = tracks.at(i);
+    t.object({"id", "time_s", "x", "P", "hits", "misses", "age", "confirmed"});
+    association::LocalTrack k;
+    k.id = t.at("id").unsignedInteger();
+    k.time_s = t.at("time_s").number();
+    k.x = t.at("x").fixed<6>();
+    k.P = fixedMatrix<6, 6>(t.at("P"));
+    k.hits = t.at("hits").smallInt(0, std::numeric_limits<int>::max());
+    k.misses = t.at("misses").smallInt(0, std::numeric_limits<int>::max());
+    k.age = t.at("age").smallInt(0, std::numeric_limits<int>::max());
+    k.confirmed = t.at("confirmed").boolean();
+    s.tracks.push_back(k);
+  }
+  return s;
+}
+
+association::AssociationFrontEnd::State readFrontEnd(const Reader& r) {
+  r.object({"tracks", "last_batch_s", "period_s", "links", "b_hat", "b0", "P_b", "divergences",
+            "restart_pending", "last_time_s", "counts", "scores", "cycles"});
+  association::AssociationFrontEnd::State s;
+  constexpr std::int64_t kIntMax = std::numeric_limits<int>::max();
+  constexpr std::int64_t kRadarMax = std::numeric_limits<RadarIndex>::max();
+  const Reader tracks = r.at("tracks");
+  for (std::size_t i = 0, n = tracks.size(); i < n; ++i) {
+    const Reader t = tracks.at(i);
+    t.object({"latest", "truth", "used", "partner"});
+    association::AssociationFrontEnd::State::TrackEntry e;
+    const Reader l = t.at("latest");
+    l.object({"time_s", "radar", "local_id", "state", "covariance", "polar"});
+    e.latest.time_s = l.at("time_s").number();
+    e.latest.radar = static_cast<RadarIndex>(l.at("radar").smallInt(0, kRadarMax));
+    e.latest.local_id = l.at("local_id").unsignedInteger();
+    e.latest.state = l.at("state").fixed<6>();
+    e.latest.covariance = fixedMatrix<6, 6>(l.at("covariance"));
+    e.latest.polar = l.at("polar").fixed<3>();
+    e.truth = t.at("truth").unsignedInteger();
+    e.used = t.at("used").boolean();
+    e.partner = t.at("partner").boolean();
+    s.tracks.push_back(e);
+  }
+  s.last_batch_s = r.at("last_batch_s").list<double>(&Reader::extendedNumber);
+  s.period_s = r.at("period_s").list<double>(&Reader::extendedNumber);
+  const Reader links = r.at("links");
+  for (std::size_t i = 0, n = links.size(); i < n; ++i) {
+    const Reader l = links.at(i);
+    if (l.size() != 8) l.fail("must be [ra, rb, ia, ib, hits, misses, isolated_hits, confirmed]");
+    association::AssociationFrontEnd::State::LinkEntry e;
+    e.ra = static_cast<RadarIndex>(l.at(std::size_t{0}).smallInt(0, kRadarMax));
+    e.rb = static_cast<RadarIndex>(l.at(1).smallInt(0, kRadarMax));
+    e.ia = l.at(2).unsignedInteger();
+    e.ib = l.at(3).unsignedInteger();
+    e.hits = l.at(4).smallInt(0, kIntMax);
+    e.misses = l.at(5).smallInt(0, kIntMax);
+    e.isolated_hits = l.at(6).smallInt(0, kIntMax);
+    e.confirmed = l.at(7).boolean();
+    s.links.push_back(e);
+  }
+  s.b_hat = r.at("b_hat").vector();
+  s.b0 = r.at("b0").vector();
+  s.P_b = r.at("P_b").matrix();
+  const Reader divs = r.at("divergences");
+  for (std::size_t i = 0, n = divs.size(); i < n; ++i) {
+    const Reader d = divs.at(i);
+    d.object({"time_s", "radar", "statistic", "threshold"});
+    association::Divergence v;
+    v.time_s = d.at("time_s").number();
+    v.radar = static_cast<RadarIndex>(d.at("radar").smallInt(0, kRadarMax));
+    v.statistic = d.at("statistic").number();
+    v.threshold = d.at("threshold").number();
+    s.divergences.push_back(v);
+  }
+  s.restart_pending = r.at("restart_pending").boolean();
+  s.last_time_s = r.at("last_time_s").extendedNumber();
+  const Reader c = r.at("counts");
+  c.object({"received", "used", "unassociated", "not_aligned", "rejected_inconsistent",
+            "rejected_invalid", "rejected_geometry", "rejected_unknown_radar",
+            "rejected_out_of_order", "rejected_duplicate", "pending"});
+  s.counts.received = c.at("received").integer();
+  s.counts.used = c.at("used").integer();
+  s.counts.unassociated = c.at("unassociated").integer();
+  s.counts.not_aligned = c.at("not_aligned").integer();
+  s.counts.rejected_inconsistent = c.at("rejected_inconsistent").integer();
+  s.counts.rejected_invalid = c.at("rejected_invalid").integer();
+  s.counts.rejected_geometry = c.at("rejected_geometry").integer();
+  s.counts.rejected_unknown_radar = c.at("rejected_unknown_radar").integer();
+  s.counts.rejected_out_of_order = c.at("rejected_out_of_order").integer();
+  s.counts.rejected_duplicate = c.at("rejected_duplicate").integer();
+  s.counts.pending = c.at("pending").integer();
+  const Reader scores = r.at("scores");
+  for (std::size_t i = 0, n = scores.size(); i < n; ++i) {
+    const Reader p = scores.at(i);
+    if (p.size() != 5) p.fail("must be [a, b, true_links, false_links, missed_links]");
+    association::PairScore v;
+    v.a = static_cast<RadarIndex>(p.at(std::size_t{0}).smallInt(0, kRadarMax));
+    v.b = static_cast<RadarIndex>(p.at(1).smallInt(0, kRadarMax));
+    v.true_links = p.at(2).integer();
+    v.false_links = p.at(3).integer();
+    v.missed_links = p.at(4).integer();
+    s.scores.push_back(v);
+  }
+  const Reader cycles = r.at("cycles");
+  for (std::size_t i = 0, n = cycles.size(); i < n; ++i) {
+    const Reader p = cycles.at(i);
+    if (p.size() != 4) p.fail("must be [time_s, true_links, false_links, missed_links]");
+    association::CycleScore v;
+    v.time_s = p.at(std::size_t{0}).number();
+    v.true_links = p.at(1).integer();
+    v.false_links = p.at(2).integer();
+    v.missed_links = p.at(3).integer();
+    s.cycles.push_back(v);
+  }
+  return s;
+}
+
 PipelineState::EstimatorState readEstimator(const Reader& r) {
   if (!r.raw().is_object() || !r.raw().contains("type")) r.fail("must be an object with a type");
   const std::string type = r.at("type").string();
@@ -337,10 +551,13 @@ PipelineState::EstimatorState readEstimator(const Reader& r) {
     ts.local = readLocal(t.at("local"));
     ts.lin_radars = t.at("lin_radars").radars();
     ts.lin_b = t.at("lin_b").vector();
-    ts.state = t.at("state").fixed<6>();
     ts.has_state = t.at("has_state").boolean();
+    constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+    ts.state = t.at("state").raw().is_null() && !ts.has_state ? Vec6::Constant(kNaN)
+                                                               : t.at("state").fixed<6>();
     const Reader sm = t.at("smooth");
-    for (std::size_t k = 0, m = sm.size(); k < m; ++k) ts.smooth.push_back(sm.at(k).fixed<3>());
+    for (std::size_t k = 0, m = sm.size(); k < m; ++k)
+      ts.smooth.push_back(sm.at(k).raw().is_null() ? Vec3::Constant(kNaN) : sm.at(k).fixed<3>());
     s.targets.push_back(std::move(ts));
   }
   const Reader ret = r.at("retired");
@@ -391,6 +608,8 @@ std::string stateToJson(const PipelineState& s) {
   json sites = json::array();
   for (const RadarSite& r : s.sites)
     sites.push_back({{"id", r.id}, {"position_m", vec(r.position)}, {"sigma", vec(r.sigma)}});
+  json trackers = json::array();
+  for (const auto& t : s.trackers) trackers.push_back(trackerJson(t));
   json doc = {{"format", kFormat},
               {"version", kVersion},
               {"sites", std::move(sites)},
@@ -405,6 +624,8 @@ std::string stateToJson(const PipelineState& s) {
               {"younger_started_s", s.younger_started_s},
               {"intake_before_younger", intake(s.intake_before_younger)},
               {"intake_replaced", intake(s.intake_replaced)},
+              {"trackers", trackers},
+              {"front_end", s.front_end ? frontEndJson(*s.front_end) : json(nullptr)},
               {"counts",
                {{"received", s.counts.received},
                 {"rejected_out_of_order", s.counts.rejected_out_of_order},
@@ -451,7 +672,8 @@ PipelineState stateFromJson(const std::string& text, const std::string& source) 
                           std::to_string(kVersion) + "), got " + doc["version"].dump());
   r.object({"format", "version", "sites", "estimator_kind", "fusion", "window_s", "direct_labels",
             "estimator", "younger", "started", "started_s", "younger_started_s",
-            "intake_before_younger", "intake_replaced", "counts", "last_time_s"});
+            "intake_before_younger", "intake_replaced", "trackers", "front_end", "counts",
+            "last_time_s"});
   PipelineState s;
   const Reader sites = r.at("sites");
   for (std::size_t i = 0, n = sites.size(); i < n; ++i) {
@@ -478,6 +700,10 @@ PipelineState stateFromJson(const std::string& text, const std::string& source) 
   s.younger_started_s = r.at("younger_started_s").number();
   s.intake_before_younger = readIntake(r.at("intake_before_younger"));
   s.intake_replaced = readIntake(r.at("intake_replaced"));
+  const Reader trackers = r.at("trackers");
+  for (std::size_t i = 0, n = trackers.size(); i < n; ++i)
+    s.trackers.push_back(readTracker(trackers.at(i)));
+  if (!doc["front_end"].is_null()) s.front_end = readFrontEnd(r.at("front_end"));
   const Reader c = r.at("counts");
   c.object({"received", "rejected_out_of_order", "rejected_out_of_order_references", "untracked",
             "tracked", "direct", "restarts", "window_replacements"});

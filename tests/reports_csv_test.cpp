@@ -84,7 +84,7 @@ TEST(ReportsCsv, BadInputNamesLineColumnAndValue) {
       {h + "1,R1,,1,1\n", {"r.csv:2:", "range_m", "empty"}},
       {h + "nan,R1,1000,1,1\n", {"time_s", "must be finite", "nan"}},
       {h + "1,R1,inf,1,1\n", {"range_m", "must be finite"}},
-      {h + "1,R1,1000,1,95\n", {"elevation_deg", "+-90", "95"}},
+      {h + "1,R1,1000,1,195\n", {"elevation_deg", "+-180", "195"}},
       {h + "1,R1,1000,400,1\n", {"azimuth_deg", "+-360", "400"}},
       {h + "5,R1,1000,1,1\n4,R1,1000,1,1\n", {"r.csv:3:", "time_s", "before", "time order"}},
       {h + "1,R1,\"1000\",1,1\n", {"quoted"}},

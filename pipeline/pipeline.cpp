@@ -382,7 +382,7 @@ void restoreEstimator(RegistrationEstimator& e, const PipelineState::EstimatorSt
     if (auto* p = std::get_if<DynamicEstimator::State>(&s))
       dynamic_cast<DynamicEstimator&>(e).restore(*p);
   } catch (const InputError& err) {
-    throw InputError(field + "." + err.field(), err.what(), InputError::Verbatim{});
+    throw InputError(field + "." + err.field(), field + "." + err.what(), InputError::Verbatim{});
   }
 }
 

@@ -498,7 +498,15 @@ int main(int argc, char** argv) {
         }
       }
       std::optional<radreg::pipeline::PipelineState> resume;
-      if (!reg_state_in.empty()) resume = loadState(reg_state_in, "--state-in");
+      if (!reg_state_in.empty()) {
+        resume = loadState(reg_state_in, "--state-in");
+        try {
+          radreg::pipeline::checkStateNetwork(*resume, net);
+        } catch (const radreg::InputError& e) {
+          throw radreg::InputError("--state-in", std::string("--state-in: ") + e.what(),
+                                   radreg::InputError::Verbatim{});
+        }
+      }
       if (!reg_state_out.empty()) {
         const std::filesystem::path p(reg_state_out);
         const std::filesystem::path dir = p.has_parent_path() ? p.parent_path() : ".";

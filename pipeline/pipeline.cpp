@@ -388,6 +388,23 @@ void restoreEstimator(RegistrationEstimator& e, const PipelineState::EstimatorSt
 
 }  // namespace
 
+void checkStateNetwork(const PipelineState& s, const Network& network) {
+  if (s.sites.size() != network.sites.size())
+    throw InputError("state.sites", "the state has " + std::to_string(s.sites.size()) +
+                                        " radars, the network " +
+                                        std::to_string(network.sites.size()));
+  for (std::size_t r = 0; r < s.sites.size(); ++r) {
+    const RadarSite &a = s.sites[r], &b = network.sites[r];
+    const std::string f = "state.sites[" + std::to_string(r) + "]";
+    if (a.id != b.id)
+      throw InputError(f + ".id", "the state was made with radar '" + a.id + "' here, the network has '" + b.id + "'");
+    if (a.position != b.position || a.sigma != b.sigma)
+      throw InputError(f, "radar '" + a.id +
+                              "': the state was made with another position or sigma than the "
+                              "network gives");
+  }
+}
+
 PipelineState Pipeline::state() {
   flush();
   PipelineState s;
@@ -413,20 +430,7 @@ PipelineState Pipeline::state() {
 void Pipeline::restore(const PipelineState& s) {
   if (pending_batch_ || std::isfinite(last_time_))
     throw InputError("state", "can only be restored into a pipeline that has processed nothing");
-  if (s.sites.size() != network_.sites.size())
-    throw InputError("state.sites", "the state has " + std::to_string(s.sites.size()) +
-                                        " radars, the network " +
-                                        std::to_string(network_.sites.size()));
-  for (std::size_t r = 0; r < s.sites.size(); ++r) {
-    const RadarSite &a = s.sites[r], &b = network_.sites[r];
-    const std::string f = "state.sites[" + std::to_string(r) + "]";
-    if (a.id != b.id)
-      throw InputError(f + ".id", "the state was made with radar '" + a.id + "' here, the network has '" + b.id + "'");
-    if (a.position != b.position || a.sigma != b.sigma)
-      throw InputError(f, "radar '" + a.id +
-                              "': the state was made with another position or sigma than the "
-                              "network gives");
-  }
+  checkStateNetwork(s, network_);
   if (s.kind != options_.estimator.kind)
     throw InputError("state.estimator", std::string("the state is of the ") + toString(s.kind) +
                                             " estimator, the options ask for " +

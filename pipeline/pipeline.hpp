@@ -171,6 +171,10 @@ struct PipelineState {
   double last_time_s = -std::numeric_limits<double>::infinity();
 };
 
+/// Throws InputError ("state.sites...") unless `state` was made on `network`'s radars (ids,
+/// positions and sigmas, in order): a check that needs no pipeline, made before reading data.
+void checkStateNetwork(const PipelineState& state, const Network& network);
+
 class Pipeline {
  public:
   /// Throws InputError naming the bad field of `network` or `options`.

@@ -42,6 +42,7 @@ std::vector<RadarPrior> Scenario::priors() const {
   for (std::size_t i = 0; i < radars.size(); ++i) {
     out[i].reference = radars[i].reference;
     out[i].sigma = radars[i].prior_sigma;
+    out[i].mean = radars[i].prior_mean;
   }
   return out;
 }
@@ -322,6 +323,10 @@ void Scenario::validate(bool require_targets) const {
       if (!(std::isfinite((*r.prior_sigma)[kRange]) && (*r.prior_sigma)[kRange] > 0.0))
         fail(f + ".prior_sigma.range_m", "must be > 0", (*r.prior_sigma)[kRange]);
       angleSigmas(f + ".prior_sigma", *r.prior_sigma);
+    }
+    if (r.prior_mean != Vec3::Zero()) {
+      if (!r.prior_sigma) throw InputError(f + ".prior_mean", "needs prior_sigma");
+      biasAngles(f + ".prior_mean", r.prior_mean);
     }
     if (!r.bias_drift.allFinite()) throw InputError(f + ".bias_drift", "must be finite");
     if (r.bias_drift != BiasVec::Zero())

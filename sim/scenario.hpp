@@ -49,6 +49,7 @@ struct RadarSpec {
   double min_elevation = -kPi / 2;  ///< rad
   double detection_probability = 1.0;
   std::optional<Vec3> prior_sigma;   ///< Gaussian prior on the bias (m, rad, rad).
+  Vec3 prior_mean = Vec3::Zero();    ///< ... and its mean (with prior_sigma only).
   bool reference = false;            ///< Declared bias-free.
   Vec3 survey_error = Vec3::Zero();  ///< True position = position + survey_error (a fault).
   std::optional<BiasChange> bias_change;

@@ -337,7 +337,8 @@ Scenario parseDocument(const std::string& text, const std::string& source, bool 
     rd.checkKeys(
         r, f,
         {"id", "position_m", "sigma", "bias", "max_range_m", "min_elevation_deg",
-         "detection_probability", "prior_sigma", "reference", "survey_error_m", "bias_change",
+         "detection_probability", "prior_sigma", "prior_mean", "reference", "survey_error_m",
+         "bias_change",
          "bias_drift", "period_s", "phase_s", "clutter_per_scan", "silent"});
     RadarSpec spec;
     spec.id = rd.text(rd.required(r, f, "id"), f + ".id");
@@ -426,6 +427,19 @@ Scenario parseDocument(const std::string& text, const std::string& source, bool 
           Vec3(rd.positive(rd.required(p, fp, "range_m"), fp + ".range_m"),
                rd.positive(rd.required(p, fp, "azimuth_deg"), fp + ".azimuth_deg") * kDegToRad,
                rd.positive(rd.required(p, fp, "elevation_deg"), fp + ".elevation_deg") * kDegToRad);
+    }
+    if (r["prior_mean"].IsDefined()) {
+      const YAML::Node m = r["prior_mean"];
+      const std::string fm = f + ".prior_mean";
+      if (!spec.prior_sigma)
+        rd.error(m, fm, "needs prior_sigma (how well the mean is known)");
+      rd.checkKeys(m, fm, {"range_m", "azimuth_deg", "elevation_deg"});
+      if (m["range_m"].IsDefined()) spec.prior_mean[kRange] = rd.number(m["range_m"], fm + ".range_m");
+      if (m["azimuth_deg"].IsDefined())
+        spec.prior_mean[kAzimuth] = rd.number(m["azimuth_deg"], fm + ".azimuth_deg") * kDegToRad;
+      if (m["elevation_deg"].IsDefined())
+        spec.prior_mean[kElevation] =
+            rd.number(m["elevation_deg"], fm + ".elevation_deg") * kDegToRad;
     }
     if (r["survey_error_m"].IsDefined())
       spec.survey_error = rd.vec3(r["survey_error_m"], f + ".survey_error_m");
@@ -616,6 +630,10 @@ std::string toYaml(const Scenario& sc) {
     if (r.prior_sigma) {
       out << YAML::Key << "prior_sigma" << YAML::Value;
       polar(*r.prior_sigma);
+    }
+    if (r.prior_mean != Vec3::Zero()) {
+      out << YAML::Key << "prior_mean" << YAML::Value;
+      polar(r.prior_mean);
     }
     if (r.reference) out << YAML::Key << "reference" << YAML::Value << true;
     if (r.survey_error != Vec3::Zero()) {

@@ -290,6 +290,75 @@ TEST(Cli, OutWritesReportSeriesAndGeometry) {
   EXPECT_DOUBLE_EQ(g["radars"][0]["max_range_m"].get<double>(), 200000.0);
 }
 
+
+// Splits a reports CSV at `t_s` (rows at or before it, and after it), each with the header.
+void splitCsv(const std::string& csv, double t_s, const std::string& a, const std::string& b) {
+  std::ifstream in(csv);
+  std::ofstream first(a), second(b);
+  std::string line;
+  std::getline(in, line);
+  first << line << "\n";
+  second << line << "\n";
+  while (std::getline(in, line)) (std::stod(line) <= t_s ? first : second) << line << "\n";
+}
+
+TEST(Cli, RegisterSavesItsStateAndAResumedRunEqualsTheWholeRun) {
+  const auto dir = tempDir();
+  const std::string csv = (dir / "all.csv").string(), a = (dir / "a.csv").string(),
+                    b = (dir / "b.csv").string(), state = (dir / "state.json").string();
+  for (const char* name : {"network-4-short-reference.yaml", "association-small.yaml"})
+    for (const std::string extra : {"", " --estimator dynamic"}) {
+      const bool labels = extra.empty() || std::string(name).find("network") == 0;
+      if (!extra.empty() && !labels) continue;  // dynamic needs labels
+      SCOPED_TRACE(std::string(name) + extra + (labels ? " labels" : " estimated"));
+      ASSERT_EQ(runTool("simulate " + paper(name) + " --reports " + csv +
+                        (labels ? " --labels" : ""))
+                    .status,
+                0);
+      splitCsv(csv, 60.0, a, b);
+      const std::string reg = "register --sites " + paper(name) + extra + " --json ";
+      const Result whole = runTool(reg + csv, false);
+      ASSERT_EQ(whole.status, 0) << whole.out;
+      ASSERT_EQ(runTool(reg + a + " --state-out " + state, false).status, 0);
+      const Result resumed = runTool(reg + b + " --state-in " + state, false);
+      ASSERT_EQ(resumed.status, 0) << resumed.out;
+      const auto w = nlohmann::json::parse(whole.out), r = nlohmann::json::parse(resumed.out);
+      EXPECT_EQ(w["intake"], r["intake"]);
+      for (std::size_t i = 0; i < w["radars"].size(); ++i) {
+        EXPECT_EQ(w["radars"][i]["applied"], r["radars"][i]["applied"]);
+        for (const char* k : {"range_m", "azimuth_deg", "elevation_deg"}) {
+          const auto &e = w["radars"][i]["estimate"][k], &f = r["radars"][i]["estimate"][k];
+          ASSERT_EQ(e.is_null(), f.is_null());
+          if (e.is_null()) continue;
+          const double sigma = w["radars"][i]["sigma"][k].get<double>();
+          EXPECT_LE(std::abs(e.get<double>() - f.get<double>()), 1e-9 * std::max(sigma, 1e-300))
+              << i << " " << k;
+        }
+      }
+    }
+  // A saved estimate seeds a new run; a state of another network, or a state with the other
+  // option, is refused before any work.
+  const std::string sites = paper("network-4-short-reference.yaml");
+  ASSERT_EQ(runTool("simulate " + sites + " --reports " + csv + " --labels").status, 0);
+  splitCsv(csv, 60.0, a, b);
+  ASSERT_EQ(runTool("register --sites " + sites + " " + a + " --state-out " + state).status, 0);
+  const Result seeded = runTool("register --sites " + sites + " " + b + " --prior-from " + state);
+  EXPECT_EQ(seeded.status, 0) << seeded.out;
+  const Result both =
+      runTool("register --sites " + sites + " " + b + " --prior-from " + state + " --state-in " + state);
+  EXPECT_EQ(both.status, 2);
+  EXPECT_NE(both.out.find("not both"), std::string::npos) << both.out;
+  const Result other =
+      runTool("register --sites " + paper("paper-4.2-L5km.yaml") + " " + b + " --state-in " + state);
+  EXPECT_EQ(other.status, 2);
+  EXPECT_NE(other.out.find("--state-in: state.sites: the state has 4 radars"), std::string::npos)
+      << other.out;
+  const Result nowhere = runTool("register --sites " + sites + " " + a + " --state-out " +
+                                 (dir / "no" / "such" / "s.json").string());
+  EXPECT_EQ(nowhere.status, 2);
+  EXPECT_NE(nowhere.out.find("--state-out"), std::string::npos) << nowhere.out;
+}
+
 }  // namespace
 
 // `radreg simulate` writes the reports a run uses, `radreg register` reads them through the same

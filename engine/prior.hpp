@@ -20,7 +20,7 @@ struct RadarPrior {
 };
 
 /// A prior on all radars' biases at once, with any mean and a full information matrix: the
-/// cost (b - mean)' information (b - mean) (docs/model.md sec. 7b). The information may be
+/// cost (b - mean)' information (b - mean) (docs/model.md sec. 14, eq. 24). The information may be
 /// singular (nothing is known along its null space) and couple radars: a saved estimate's
 /// information and mean seed a new run this way. Empty (default): none.
 struct BiasPrior {

@@ -426,6 +426,7 @@ Scan AssociationFrontEnd::process(std::span<const LocalTrackReport> batch,
                                   std::span<const std::uint64_t> truth,
                                   const BiasInformation& info) {
   Scan out;
+  batch_labels_.assign(batch.size(), kNoTruth);
   if (batch.empty()) return out;
   if (!truth.empty() && truth.size() != batch.size())
     throw InputError("truth", "must be empty or one label per report (" +
@@ -450,6 +451,7 @@ Scan AssociationFrontEnd::process(std::span<const LocalTrackReport> batch,
   cycles_.push_back({t, 0, 0, 0});
   // Accept, then store as each track's latest report.
   std::vector<TrackKey> accepted;
+  std::vector<std::size_t> accepted_index;  // into batch
   std::map<RadarIndex, std::vector<std::uint64_t>> by_radar;
   std::set<TrackKey> seen;
   for (std::size_t k = 0; k < batch.size(); ++k) {
@@ -483,6 +485,7 @@ Scan AssociationFrontEnd::process(std::span<const LocalTrackReport> batch,
     tr.used = false;
     tr.partner = false;
     accepted.push_back({r.radar, r.local_id});
+    accepted_index.push_back(k);
     by_radar[r.radar].push_back(r.local_id);
   }
   // Each reporting radar's scan period: the shortest interval between its batches.
@@ -502,6 +505,7 @@ Scan AssociationFrontEnd::process(std::span<const LocalTrackReport> batch,
       }
       retire(it->second);
       dropped.insert({r, it->first});
+      label_.erase({r, it->first});
       it = tracks_[r].erase(it);
     }
   if (!dropped.empty())
@@ -522,6 +526,9 @@ Scan AssociationFrontEnd::process(std::span<const LocalTrackReport> batch,
   // other member, its latest report if unused and recent, moved to this time along the
   // member's velocity; every report goes into at most one target-scan.
   const auto cl = clusters();
+  relabel(cl);
+  for (std::size_t i = 0; i < accepted.size(); ++i)
+    batch_labels_[accepted_index[i]] = label_.at(accepted[i]);
   std::map<std::uint64_t, std::vector<TrackKey>> members;
   for (const auto& [k, c] : cl) members[c].push_back(k);
   for (const TrackKey& k : accepted) {
@@ -591,6 +598,42 @@ Scan AssociationFrontEnd::process(std::span<const LocalTrackReport> batch,
   return out;
 }
 
+void AssociationFrontEnd::relabel(const std::map<TrackKey, std::uint64_t>& clusters) {
+  // Groups: the clusters, and every other track alone. The larger groups choose first (ties
+  // by their first track), each the label most of its members carry (ties: the smallest)
+  // among those no group has taken yet, or a new one; every member then carries it. A label
+  // thus follows the majority of its aircraft's tracks: when one radar's tracker swaps two
+  // tracks, each cluster keeps its label and the swapped tracks change theirs.
+  std::map<std::uint64_t, std::vector<TrackKey>> by_cluster;
+  for (const auto& [k, c] : clusters) by_cluster[c].push_back(k);
+  std::vector<std::vector<TrackKey>> groups;
+  for (auto& [c, m] : by_cluster) groups.push_back(std::move(m));
+  for (RadarIndex r = 0; r < static_cast<RadarIndex>(tracks_.size()); ++r)
+    for (const auto& [id, t] : tracks_[r])
+      if (!clusters.count({r, id})) groups.push_back({{r, id}});
+  std::stable_sort(groups.begin(), groups.end(), [](const auto& a, const auto& b) {
+    return a.size() != b.size() ? a.size() > b.size() : a.front() < b.front();
+  });
+  std::set<std::uint64_t> taken;
+  for (const auto& g : groups) {
+    std::map<std::uint64_t, int> votes;
+    for (const TrackKey& k : g) {
+      const auto it = label_.find(k);
+      if (it != label_.end() && !taken.count(it->second)) ++votes[it->second];
+    }
+    std::uint64_t chosen = kNoTruth;
+    int most = 0;
+    for (const auto& [label, n] : votes)  // ascending labels: the smallest wins a tie
+      if (n > most) {
+        most = n;
+        chosen = label;
+      }
+    if (chosen == kNoTruth) chosen = next_label_++;
+    taken.insert(chosen);
+    for (const TrackKey& k : g) label_[k] = chosen;
+  }
+}
+
 void AssociationFrontEnd::finish() {
   for (auto& table : tracks_)
     for (auto& [id, t] : table) retire(t);
@@ -615,6 +658,8 @@ AssociationFrontEnd::State AssociationFrontEnd::state() const {
   s.counts = counts_;
   for (const auto& [k, sc] : scores_) s.scores.push_back(sc);
   s.cycles = cycles_;
+  for (const auto& [k, l] : label_) s.labels.push_back({k, l});
+  s.next_label = next_label_;
   return s;
 }
 
@@ -673,6 +718,14 @@ void AssociationFrontEnd::restore(const State& s) {
   }
   if (std::isnan(s.last_time_s) || s.last_time_s == std::numeric_limits<double>::infinity())
     throw InputError("last_time_s", "must be a number (-inf before the first batch)");
+  std::map<TrackKey, std::uint64_t> labels;
+  for (const auto& [k, l] : s.labels) {
+    radar("labels.radar", k.first);
+    if (l >= s.next_label || l == kNoTruth)
+      throw InputError("labels", "a label must be below next_label (" +
+                                     std::to_string(s.next_label) + "), got " + std::to_string(l));
+    if (!labels.emplace(k, l).second) throw InputError("labels", "a track labelled twice");
+  }
   tracks_ = std::move(tracks);
   last_batch_s_ = s.last_batch_s;
   period_s_ = s.period_s;
@@ -686,6 +739,8 @@ void AssociationFrontEnd::restore(const State& s) {
   counts_ = s.counts;
   scores_ = std::move(scores);
   cycles_ = s.cycles;
+  label_ = std::move(labels);
+  next_label_ = s.next_label;
 }
 
 std::vector<PairScore> AssociationFrontEnd::pairScores() const {

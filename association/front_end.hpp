@@ -160,6 +160,14 @@ class AssociationFrontEnd {
   /// Decides the reports still pending (counts them unassociated or not aligned).
   void finish();
 
+  /// The aircraft label of each report of the last batch given to process(), kNoTruth for a
+  /// report it refused: the radars' own plots labelled this way are what the dynamic estimator
+  /// takes. Labels are stable: a track keeps its label while its cluster lasts; when clusters
+  /// merge, the merged one keeps the label of its most-populated part, and when one splits,
+  /// the larger part keeps it and the others take new ones, so that one label is never two
+  /// aircraft at once. A track seen by no other radar has a label of its own.
+  const std::vector<std::uint64_t>& batchLabels() const { return batch_labels_; }
+
   /// The fused picture at `time_s`: tracks predicted to it; with `registered`, positions are
   /// bias-compensated and clusters are the confirmed associations, otherwise raw positions
   /// grouped by bias-unaware gating (what the network shows without registration).
@@ -188,6 +196,9 @@ class AssociationFrontEnd {
       bool confirmed = false;
     };
     std::vector<TrackEntry> tracks;  ///< By radar, then local id.
+    /// Each track's aircraft label (batchLabels()), by radar and local id, and the next new one.
+    std::vector<std::pair<std::pair<RadarIndex, std::uint64_t>, std::uint64_t>> labels;
+    std::uint64_t next_label = 0;
     std::vector<double> last_batch_s, period_s;
     std::vector<LinkEntry> links;
     VecX b_hat, b0;
@@ -258,6 +269,11 @@ class AssociationFrontEnd {
   FrontEndCounts counts_;
   std::map<std::pair<RadarIndex, RadarIndex>, PairScore> scores_;
   std::vector<CycleScore> cycles_;
+  // Stable aircraft labels (batchLabels()).
+  void relabel(const std::map<TrackKey, std::uint64_t>& clusters);
+  std::map<TrackKey, std::uint64_t> label_;
+  std::uint64_t next_label_ = 0;
+  std::vector<std::uint64_t> batch_labels_;
 };
 
 }  // namespace radreg::association

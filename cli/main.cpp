@@ -160,7 +160,8 @@ int main(int argc, char** argv) {
   std::string estimator_kind = "pseudo";
   run->add_option("--estimator", estimator_kind,
                   "pseudo (the seed's pseudo-measurements), dynamic (per-target information "
-                  "filters with the constant-velocity motion model; needs --association truth), "
+                  "filters with the constant-velocity motion model; with estimated association "
+                  "it takes the radars' plots labelled by the front end), "
                   "askf (augmented-state Kalman filter over all targets: the classical reference)")
       ->check(CLI::IsMember({"pseudo", "dynamic", "askf"}))
       ->capture_default_str();
@@ -226,8 +227,8 @@ int main(int argc, char** argv) {
                   "for standard input")
       ->required();
   reg->add_option("--estimator", reg_estimator,
-                  "pseudo (pseudo-measurements), dynamic (with the motion model; needs labels "
-                  "from radars that scan together)")
+                  "pseudo (pseudo-measurements), dynamic (with the motion model; without labels "
+                  "it takes the radars' plots labelled by the front end)")
       ->check(CLI::IsMember({"pseudo", "dynamic"}))
       ->capture_default_str();
   reg->add_option("--association", reg_association,
@@ -557,7 +558,11 @@ int main(int argc, char** argv) {
           throw radreg::InputError("--association", "labels needs a target column in the reports");
         popt.association.mode = radreg::association::associationModeFromString(
             mode == "labels" ? std::string("truth") : mode, "--association");
-        popt.direct_labels = mode == "labels" && together;
+        // Labels reach the motion-model estimator as they are, whatever the scan times; the
+        // pseudo-measurements need the radars' reports at one time.
+        popt.direct_labels =
+            mode == "labels" &&
+            (together || popt.estimator.kind == radreg::pipeline::EstimatorKind::kDynamic);
         try {
           pl = std::make_unique<radreg::pipeline::Pipeline>(net, model, popt);
         } catch (const radreg::InputError& e) {

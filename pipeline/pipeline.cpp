@@ -93,13 +93,10 @@ void PipelineOptions::validate() const {
   }
   association.validate();
   tracker.validate();
-  if (estimator.kind != EstimatorKind::kPseudo && !direct_labels)
+  if (estimator.kind == EstimatorKind::kAskf && !direct_labels)
     throw InputError("estimator",
-                     std::string(toString(estimator.kind)) +
-                         " needs the radars' own reports with labels from radars that scan "
-                         "together (--association truth, or labels): the association front "
-                         "end's time-aligned track reports are correlated in time, which the "
-                         "motion model does not represent");
+                     "askf needs the radars' own reports with labels (--association truth, or "
+                     "labels); use dynamic, which also takes the front end's labels");
   if (direct_labels && association.mode != association::AssociationMode::kTruth)
     throw InputError("direct_labels",
                      std::string("needs the labels as the association (truth), got ") +
@@ -177,6 +174,17 @@ Pipeline::Pipeline(Network network, std::shared_ptr<const BiasModel> model, Pipe
   fusion_ = options_.estimator.kind == EstimatorKind::kPseudo
                 ? resolveFusion(options_.estimator.fusion, network_)
                 : Fusion::kAuto;
+  if (!options_.direct_labels && !network_.process_noise.per_target.empty()) {
+    // Per-target profiles are keyed by the reports' labels; the front end's aircraft labels
+    // are others, so every target is assumed to move as the most agile profile does.
+    ProcessNoiseOptions& p = network_.process_noise;
+    for (const auto& [label, profile] : p.per_target) {
+      p.default_mps2 = std::max(p.default_mps2, profile.base_mps2);
+      for (const NoiseWindow& w : profile.windows)
+        p.default_mps2 = std::max(p.default_mps2, w.sigma_mps2);
+    }
+    p.per_target.clear();
+  }
   estimator_ = makeEstimator(network_, model_, options_.estimator);
   if (!options_.direct_labels) {
     // The joint loop starts from the priors' mean, unless told otherwise.
@@ -306,6 +314,16 @@ void Pipeline::process() {
     started_ = false;
     front_end_->restarted();
     ++counts_.restarts;
+  } else if (options_.estimator.kind == EstimatorKind::kDynamic) {
+    // The motion model takes the radars' own plots (their errors are independent in time,
+    // unlike the time-aligned track reports), labelled by the front end's aircraft labels.
+    Scan plots;
+    plots.time_s = t;
+    const std::vector<std::uint64_t>& labels = front_end_->batchLabels();
+    for (std::size_t k = 0; k < batch_.size(); ++k)
+      if (labels[k] != association::kNoTruth)
+        plots.reports.push_back({batch_[k].radar, labels[k], batch_[k].polar});
+    if (!plots.reports.empty()) feed(plots);
   } else if (!aligned.reports.empty()) {
     feed(aligned);
   }

@@ -7,9 +7,10 @@
 //   reports of one time with one label are one target-scan, given to the estimator as they are;
 // - tracked: every radar's own tracker (association::LocalTracker) turns its reports into local
 //   tracks, and the track-to-track front end (association::AssociationFrontEnd) decides which
-//   are the same aircraft (from the labels in its truth mode), feeding the estimator with
-//   time-aligned target-scans and reading its information back (joint association and
-//   registration, docs/model.md sec. 11).
+//   are the same aircraft (from the labels in its truth mode), feeding the estimator and
+//   reading its information back (joint association and registration, docs/model.md sec. 11):
+//   the pseudo estimator takes time-aligned target-scans, the dynamic estimator the radars'
+//   own plots labelled with the front end's aircraft labels (sec. 12.8).
 //
 // Threading: a Pipeline is not safe for concurrent calls; const calls may run concurrently with
 // each other. Different Pipelines share nothing. The estimator may use oneTBB inside a call.
@@ -69,7 +70,9 @@ struct Network {
   /// estimate (priorFromState, pipeline/state_io.hpp). Default: none.
   BiasPrior prior;
   /// The process noise the dynamics-aware estimators assume. Default: 1 m/s^2 for every target
-  /// (a scenario gives each target its own true motion instead).
+  /// (a scenario gives each target its own true motion instead). Per-target profiles are keyed
+  /// by report labels: on the tracked path, whose labels are the front end's, every target is
+  /// given the most agile profile's largest value.
   ProcessNoiseOptions process_noise = [] {
     ProcessNoiseOptions p;
     p.default_mps2 = 1.0;

@@ -84,6 +84,8 @@ json frontEndJson(const association::AssociationFrontEnd::State& f) {
     scores.push_back({p.a, p.b, p.true_links, p.false_links, p.missed_links});
   for (const auto& c : f.cycles)
     cycles.push_back({c.time_s, c.true_links, c.false_links, c.missed_links});
+  json labels = json::array();
+  for (const auto& [k, l] : f.labels) labels.push_back({k.first, k.second, l});
   for (const double t : f.last_batch_s) last.push_back(extended(t));
   for (const double t : f.period_s) period.push_back(extended(t));
   const auto& c = f.counts;
@@ -110,7 +112,9 @@ json frontEndJson(const association::AssociationFrontEnd::State& f) {
             {"rejected_duplicate", c.rejected_duplicate},
             {"pending", c.pending}}},
           {"scores", std::move(scores)},
-          {"cycles", std::move(cycles)}};
+          {"cycles", std::move(cycles)},
+          {"labels", std::move(labels)},
+          {"next_label", f.next_label}};
 }
 
 json intake(const IntakeCounts& c) {
@@ -215,10 +219,13 @@ class Reader {
       if (!j_.contains(k)) fail(k, "is missing");
   }
   Reader at(const std::string& key) const {
-    return Reader(j_.at(key), path_.empty() ? key : path_ + "." + key, source_);
+    if (!j_.is_object()) fail("must be an object, got " + brief(j_));
+    if (!j_.contains(key)) fail(key, "is missing");
+    return Reader(j_[key], path_.empty() ? key : path_ + "." + key, source_);
   }
   Reader at(std::size_t i) const {
-    return Reader(j_.at(i), path_ + "[" + std::to_string(i) + "]", source_);
+    if (i >= size()) fail("has no entry " + std::to_string(i));
+    return Reader(j_[i], path_ + "[" + std::to_string(i) + "]", source_);
   }
   const json& raw() const { return j_; }
   std::size_t size() const {
@@ -388,7 +395,8 @@ association::LocalTracker::State readTracker(const Reader& r) {
 
 association::AssociationFrontEnd::State readFrontEnd(const Reader& r) {
   r.object({"tracks", "last_batch_s", "period_s", "links", "b_hat", "b0", "P_b", "divergences",
-            "restart_pending", "last_time_s", "counts", "scores", "cycles"});
+            "restart_pending", "last_time_s", "counts", "scores", "cycles", "labels",
+            "next_label"});
   association::AssociationFrontEnd::State s;
   constexpr std::int64_t kIntMax = std::numeric_limits<int>::max();
   constexpr std::int64_t kRadarMax = std::numeric_limits<RadarIndex>::max();
@@ -481,6 +489,15 @@ association::AssociationFrontEnd::State readFrontEnd(const Reader& r) {
     v.missed_links = p.at(3).integer();
     s.cycles.push_back(v);
   }
+  const Reader labels = r.at("labels");
+  for (std::size_t i = 0, n = labels.size(); i < n; ++i) {
+    const Reader l = labels.at(i);
+    if (l.size() != 3) l.fail("must be [radar, local_id, label]");
+    s.labels.push_back({{static_cast<RadarIndex>(l.at(std::size_t{0}).smallInt(0, kRadarMax)),
+                         l.at(1).unsignedInteger()},
+                        l.at(2).unsignedInteger()});
+  }
+  s.next_label = r.at("next_label").unsignedInteger();
   return s;
 }
 

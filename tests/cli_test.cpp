@@ -115,10 +115,14 @@ TEST(Cli, DynamicAndAskfEstimators) {
   ASSERT_EQ(q.status, 0);
   EXPECT_NE(nlohmann::json::parse(q.out)["process_noise"].get<std::string>().find("0.5 m/s^2"),
             std::string::npos);
-  // Track reports from the association front end are correlated in time: refused, with why.
-  const Result a = runTool(base + " --estimator dynamic");
-  EXPECT_EQ(a.status, 2);
-  EXPECT_NE(a.out.find("--association truth"), std::string::npos) << a.out;
+  // Without labels the dynamic estimator takes the radars' plots with the front end's labels;
+  // the ASKF takes labelled reports only, and says so.
+  const Result a = runTool(base + " --estimator dynamic --json", false);
+  ASSERT_EQ(a.status, 0) << a.out;
+  EXPECT_EQ(nlohmann::json::parse(a.out)["estimator"], "dynamic");
+  const Result k = runTool(base + " --estimator askf");
+  EXPECT_EQ(k.status, 2);
+  EXPECT_NE(k.out.find("--association truth"), std::string::npos) << k.out;
   const Result n = runTool(base + " --association truth --estimator dynamic --process-noise -1");
   EXPECT_EQ(n.status, 2);
   EXPECT_NE(n.out.find("--process-noise"), std::string::npos) << n.out;

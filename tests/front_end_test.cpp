@@ -2,6 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
+#include <map>
+#include <set>
+
 #include <functional>
 
 #include "radreg/association/tracker.hpp"
@@ -37,7 +41,11 @@ struct Pipeline {
     for (std::size_t r = 0; r < s.radars.size(); ++r)
       trackers.emplace_back(s.sites()[r], association::TrackerOptions{}, 1000 * (r + 7));
   }
-  void run(std::uint64_t seed, const std::function<void(double)>& before_batch = {}) {
+  /// `after_batch` sees each batch and its reports' truth labels once the front end has it.
+  using AfterBatch = std::function<void(const std::vector<LocalTrackReport>&,
+                                        const std::vector<std::uint64_t>&)>;
+  void run(std::uint64_t seed, const std::function<void(double)>& before_batch = {},
+           const AfterBatch& after_batch = {}) {
     const auto scans = sim::simulateRadarScans(sc, *kModel, seed);
     std::vector<LocalTrackReport> batch;
     std::vector<std::uint64_t> labels;
@@ -56,6 +64,7 @@ struct Pipeline {
         }
       }
       const Scan aligned = fe.process(batch, labels, est.information());
+      if (after_batch) after_batch(batch, labels);
       if (!aligned.reports.empty()) est.addScan(aligned);
     }
     fe.finish();
@@ -201,6 +210,66 @@ TEST(FrontEnd, ReleasesLinksAfterALocalTrackerSwapsTwoIds) {
   // 50 s later every pair is clean again: the swapped links were released and re-formed.
   for (const PairScore& s : p.fe.pairScores()) EXPECT_GE(s.precision(), 0.99) << s.a << "-" << s.b;
   expectBalanced(p.fe.counts());
+}
+
+// The aircraft labels the dynamic estimator takes: one label is never two tracks of one radar
+// in a batch, and never two aircraft (each label's reports are one aircraft's, but for the
+// few a misassociation gives before it is caught), also through a tracker fault that splits
+// and re-forms clusters; and they persist: a handful of labels per aircraft, not one per cycle.
+TEST(FrontEnd, AircraftLabelsAreStableAndNeverNameTwoAircraftAtOnce) {
+  const sim::Scenario sc = sim::loadScenario(test::scenarioPath("association-small.yaml"));
+  Pipeline p(sc, scoredFrom(0.0));
+  bool swapped = false;
+  std::map<std::uint64_t, std::map<std::uint64_t, int>> truths;  // label -> truth -> reports
+  std::int64_t labelled = 0, duplicates = 0;
+  p.run(
+      4,
+      [&](double t) {
+        if (swapped || t < 120.0) return;
+        std::vector<std::uint64_t> ids;
+        for (const auto& tr : p.trackers[0].tracks())
+          if (tr.confirmed) ids.push_back(tr.id);
+        ASSERT_GE(ids.size(), 2u);
+        p.trackers[0].swapIds(ids[0], ids[1]);
+        swapped = true;
+      },
+      [&](const std::vector<LocalTrackReport>& batch, const std::vector<std::uint64_t>& truth) {
+        const std::vector<std::uint64_t>& labels = p.fe.batchLabels();
+        ASSERT_EQ(labels.size(), batch.size());
+        std::set<std::pair<RadarIndex, std::uint64_t>> seen;
+        for (std::size_t k = 0; k < batch.size(); ++k) {
+          if (labels[k] == kNoTruth) continue;
+          ++labelled;
+          if (!seen.insert({batch[k].radar, labels[k]}).second) ++duplicates;
+          ++truths[labels[k]][truth[k]];
+        }
+      });
+  ASSERT_TRUE(swapped);
+  EXPECT_EQ(duplicates, 0);
+  std::int64_t majority = 0;
+  for (const auto& [label, by_truth] : truths) {
+    int best = 0;
+    for (const auto& [t, n] : by_truth) best = std::max(best, n);
+    majority += best;
+  }
+  // Persistence: a track's first confirmed scans, before its cluster forms, carry a label of
+  // their own; the labels that carry an aircraft for long are few per aircraft.
+  std::set<std::uint64_t> aircraft;
+  std::size_t long_lived = 0;
+  for (const auto& [label, by_truth] : truths) {
+    int n_label = 0;
+    for (const auto& [t, n] : by_truth) {
+      aircraft.insert(t);
+      n_label += n;
+    }
+    if (n_label >= 20) ++long_lived;
+  }
+  std::printf("%zu labels (%zu with 20 reports or more) for %zu aircraft (and clutter); %.4f of "
+              "%lld labelled reports are their label's aircraft\n",
+              truths.size(), long_lived, aircraft.size(), double(majority) / double(labelled),
+              static_cast<long long>(labelled));
+  EXPECT_GE(double(majority) / double(labelled), 0.999);
+  EXPECT_LE(long_lived, 2 * aircraft.size());
 }
 
 TEST(FrontEnd, OptionsAreValidated) {

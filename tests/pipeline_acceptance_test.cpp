@@ -122,17 +122,19 @@ Eigen::Matrix3d jacobian(const Eigen::Vector3d& d) {  // d polar / d position, c
 // Static: each synchronous scan's target position unknown; dynamic: each target's (p0, v)
 // unknown. The biases' information is what is left once the nuisance parameters are taken out
 // (Schur complement); the bound is the square root of the inverse's diagonal.
-Eigen::VectorXd bound(const std::vector<Target>& targets, bool dynamic) {
+// `phase2` moves radar 2's scans as in generate() (dynamic only: the static bound needs the
+// radars' reports at one time).
+Eigen::VectorXd bound(const std::vector<Target>& targets, bool dynamic, double phase2 = 0.0) {
   const int nb = 6;
   Eigen::MatrixXd info = Eigen::MatrixXd::Zero(nb, nb);
   for (const Target& t : targets) {
     const int nx = dynamic ? 6 : 3;
     Eigen::MatrixXd A = Eigen::MatrixXd::Zero(nx + nb, nx + nb);
     for (int k = 0; k < kScans; ++k) {
-      const double time = kRadars[0].phase_s + kPeriod * k;
       if (!dynamic) A.setZero();
       for (int r = 0; r < 2; ++r) {
         const Radar& rad = kRadars[static_cast<std::size_t>(r)];
+        const double time = rad.phase_s + (r == 1 ? phase2 : 0.0) + kPeriod * k;
         const Eigen::Matrix3d J = jacobian(t.p0 + time * t.v - rad.site);
         Eigen::MatrixXd G = Eigen::MatrixXd::Zero(3, nx + nb);
         G.leftCols(3) = J;
@@ -194,7 +196,8 @@ Study run(EstimatorKind kind, association::AssociationMode mode, bool direct, do
     err[4] = wrap(err[4]);
     st.nees_sum += nees(err, e.covariance);
     ++st.nees_runs;
-    st.sq_normalised += err.cwiseQuotient(bound(targets, dynamic_bound)).cwiseAbs2();
+    st.sq_normalised +=
+        err.cwiseQuotient(bound(targets, dynamic_bound, dynamic_bound ? phase2 : 0.0)).cwiseAbs2();
   }
   return st;
 }
@@ -307,6 +310,20 @@ TEST(PipelineAcceptance, DynamicEstimatorOnLabelledReportsReachesTheDynamicBound
   expectConsistentAndEfficient(
       run(EstimatorKind::kDynamic, association::AssociationMode::kTruth, true, 0.0, true),
       "dynamic, labels, direct");
+}
+
+// Without labels: the front end's aircraft labels on the radars' own plots (docs/model.md sec.
+// 12.8). The local trackers miss each track's first scans, which the tolerance has room for.
+TEST(PipelineAcceptance, DynamicEstimatorOnUnlabelledReportsReachesTheDynamicBound) {
+  expectConsistentAndEfficient(
+      run(EstimatorKind::kDynamic, association::AssociationMode::kEstimated, false, 0.0, true),
+      "dynamic, estimated association");
+}
+
+TEST(PipelineAcceptance, DynamicEstimatorOnUnlabelledAsynchronousRadarsReachesTheDynamicBound) {
+  expectConsistentAndEfficient(
+      run(EstimatorKind::kDynamic, association::AssociationMode::kEstimated, false, 2.0, true),
+      "dynamic, estimated association, asynchronous");
 }
 
 }  // namespace

@@ -130,9 +130,9 @@ TEST(Pipeline, TrackedPathOwnsTrackersAndFrontEndAndCountsEveryReport) {
 
 TEST(Pipeline, RefusesWhatCannotWork) {
   const auto model = std::make_shared<const AdditivePolarBias>();
-  PipelineOptions dyn;
-  dyn.estimator.kind = EstimatorKind::kDynamic;  // on the front end's aligned tracks
-  EXPECT_THROW(Pipeline(twoRadars(), model, dyn), InputError);
+  PipelineOptions askf;
+  askf.estimator.kind = EstimatorKind::kAskf;  // takes labelled reports only
+  EXPECT_THROW(Pipeline(twoRadars(), model, askf), InputError);
   PipelineOptions bad = direct();
   bad.association.mode = association::AssociationMode::kEstimated;
   EXPECT_THROW(Pipeline(twoRadars(), model, bad), InputError);

@@ -136,7 +136,8 @@ INSTANTIATE_TEST_SUITE_P(
                     Case{"dynamic_async", 3, true, true, true, EstimatorKind::kDynamic, 0.0},
                     Case{"window", 2, false, true, false, EstimatorKind::kPseudo, 100.0},
                     Case{"tracked", 2, false, false, false, EstimatorKind::kPseudo, 0.0},
-                    Case{"tracked_network", 4, true, false, true, EstimatorKind::kPseudo, 0.0}),
+                    Case{"tracked_network", 4, true, false, true, EstimatorKind::kPseudo, 0.0},
+                    Case{"tracked_dynamic", 3, true, false, true, EstimatorKind::kDynamic, 0.0}),
     [](const testing::TestParamInfo<Case>& i) { return std::string(i.param.name); });
 
 // A state of the two-radar direct run after 20 scans, as JSON.

@@ -33,7 +33,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     std::fprintf(stderr, "an accepted state was refused once written back: %s\n", e.what());
     std::abort();
   }
-  // The pipeline the state says it came from, restored, then a few more scans.
+  // The pipeline the state says it came from, restored, then a few more scans. The tool takes
+  // its radars from the sites file and refuses a state of others; here they come from the
+  // state, so a size bound keeps the dense 3M x 3M matrices within the fuzzer's memory.
+  if (state.sites.size() > 64) return 0;
   std::unique_ptr<Pipeline> p;
   try {
     Network net;

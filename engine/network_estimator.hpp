@@ -19,89 +19,11 @@
 #include "radreg/engine/pairwise_estimator.hpp"
 #include "radreg/engine/parallel.hpp"
 #include "radreg/engine/prior.hpp"
+#include "radreg/engine/scan_fusion.hpp"
+#include "radreg/engine/target_grouping.hpp"
 #include "radreg/engine/target_scan.hpp"
 
 namespace radreg {
-
-/// One scan's target-scans (one target at one time, seen by several radars), flat so that
-/// grouping allocates nothing per target: target-scan i's reports, sorted by radar, are
-/// reports[offsets[i] .. offsets[i + 1]), with their radars alongside in `radars`.
-struct TargetScans {
-  std::vector<std::uint64_t> targets;
-  std::vector<std::uint32_t> offsets{0};
-  std::vector<const Report*> reports;
-  std::vector<RadarIndex> radars;
-  std::vector<std::optional<ReferencePosition>> references;  ///< Cooperative targets' own.
-
-  std::size_t size() const { return targets.size(); }
-  bool empty() const { return targets.empty(); }
-  std::span<const Report* const> reportsOf(std::size_t i) const {
-    return {reports.data() + offsets[i], offsets[i + 1] - offsets[i]};
-  }
-  std::span<const RadarIndex> radarsOf(std::size_t i) const {
-    return {radars.data() + offsets[i], offsets[i + 1] - offsets[i]};
-  }
-  void clear();
-};
-
-/// Scratch space of groupTargetScans, reused between scans.
-struct GroupingBuffer {
-  /// (target, radar << 32 | report index): sorting them groups a target's reports by radar.
-  using Key = std::pair<std::uint64_t, std::uint64_t>;
-  struct BucketCount {
-    std::uint32_t scans = 0, reports = 0;
-    std::int64_t used = 0, duplicate = 0, unpaired = 0;
-  };
-  std::vector<Key> sorted;
-  std::vector<std::uint32_t> bucket, bucket_start;
-  std::vector<BucketCount> counts;
-};
-
-/// Turns one scan's target-scans into information at the linearisation point. It returns one
-/// LocalInformation per work unit (radar set), in an order that depends on the data only, so
-/// that results do not depend on how the work was scheduled.
-class ScanFusion {
- public:
-  virtual ~ScanFusion() = default;
-  virtual const char* name() const = 0;
-  virtual std::vector<LocalInformation> evaluate(const std::vector<RadarSite>& sites,
-                                                 const BiasModel& model,
-                                                 const TargetScans& target_scans, const VecX& b_lin,
-                                                 JacobianPoint point) const = 0;
-  /// The same with the fusion's own loops on `parallel`: serialParallel() for a task that
-  /// already has a thread to itself. Default: evaluate(), whose loops are the fusion's own.
-  virtual std::vector<LocalInformation> evaluateOn(const std::vector<RadarSite>& sites,
-                                                   const BiasModel& model,
-                                                   const TargetScans& target_scans,
-                                                   const VecX& b_lin, JacobianPoint point,
-                                                   const Parallel& parallel) const {
-    (void)parallel;
-    return evaluate(sites, model, target_scans, b_lin, point);
-  }
-  /// The schedule of the estimator's other per-scan loops (grouping, merging); serial here.
-  virtual const Parallel& parallel() const { return serialParallel(); }
-};
-
-/// The exact reference: every target-scan's Schur complement of its position (eq. 13), in
-/// target-scan order; one unit per radar set, summed serially.
-class ExactFusion final : public ScanFusion {
- public:
-  const char* name() const override { return "exact"; }
-  std::vector<LocalInformation> evaluate(const std::vector<RadarSite>& sites,
-                                         const BiasModel& model, const TargetScans& target_scans,
-                                         const VecX& b_lin, JacobianPoint point) const override;
-};
-
-/// The naive baseline: every pair of radars of a target-scan as an independent
-/// pseudo-measurement. It over-counts by about k/2 for k radars (docs/model.md, sec. 9).
-/// Cooperative references are ignored.
-class NaivePairsFusion final : public ScanFusion {
- public:
-  const char* name() const override { return "naive"; }
-  std::vector<LocalInformation> evaluate(const std::vector<RadarSite>& sites,
-                                         const BiasModel& model, const TargetScans& target_scans,
-                                         const VecX& b_lin, JacobianPoint point) const override;
-};
 
 struct NetworkOptions {
   JacobianPoint jacobian = JacobianPoint::kFused;  ///< Default: fused position (eq. 7).
@@ -250,18 +172,5 @@ class NetworkEstimator final : public RegistrationEstimator {
   BatchSlot next_;  // the next run's first scan, grouped during a re-solve
   std::unique_ptr<SolveCache> solve_;
 };
-
-/// Groups a scan's reports into target-scans; counts every report in `intake` as used or
-/// rejected. Reports of a target with two reports of one radar are rejected as duplicates;
-/// a target seen by one radar without a cooperative reference is unpaired.
-/// `out` and `order` are reused between scans. Reports are bucketed by target range, and the
-/// buckets are sorted and grouped as independent tasks on `parallel`; the result is in target
-/// order whatever the schedule.
-void groupTargetScans(const Scan& scan, const std::vector<RadarSite>& sites, IntakeCounts& intake,
-                      GroupingBuffer& order, TargetScans& out,
-                      const Parallel& parallel = serialParallel());
-/// The same, into a fresh TargetScans.
-TargetScans groupTargetScans(const Scan& scan, const std::vector<RadarSite>& sites,
-                             IntakeCounts& intake, GroupingBuffer& order);
 
 }  // namespace radreg

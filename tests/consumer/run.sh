@@ -1,12 +1,12 @@
 #!/usr/bin/env bash
 # Installs the build tree into a scratch prefix, then builds and runs against it: tests/consumer
-# (every component) and tests/consumer_engine (the engine component alone, configured with
-# oneTBB and yaml-cpp unfindable).
+# (every component), tests/consumer_engine (the engine component alone, configured with
+# oneTBB and yaml-cpp unfindable) and the embedding example, examples/embed.
 set -euo pipefail
 build=$1
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 prefix=$build/_install
-rm -rf "$prefix" "$build/_consumer" "$build/_consumer_engine"
+rm -rf "$prefix" "$build/_consumer" "$build/_consumer_engine" "$build/_embed"
 cmake --install "$build" --prefix "$prefix" >/dev/null
 cmake -S "$here/consumer" -B "$build/_consumer" -DCMAKE_PREFIX_PATH="$prefix" >/dev/null
 cmake --build "$build/_consumer" -j 2 >/dev/null
@@ -15,3 +15,6 @@ cmake -S "$here/consumer_engine" -B "$build/_consumer_engine" -DCMAKE_PREFIX_PAT
   -DCMAKE_DISABLE_FIND_PACKAGE_TBB=ON -DCMAKE_DISABLE_FIND_PACKAGE_yaml-cpp=ON >/dev/null
 cmake --build "$build/_consumer_engine" -j 2 >/dev/null
 "$build/_consumer_engine/engine_consumer"
+cmake -S "$here/../examples/embed" -B "$build/_embed" -DCMAKE_PREFIX_PATH="$prefix" >/dev/null
+cmake --build "$build/_embed" -j 2 >/dev/null
+"$build/_embed/embed"

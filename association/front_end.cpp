@@ -690,8 +690,8 @@ void AssociationFrontEnd::restore(const State& s) {
   if (s.last_batch_s.size() != sites_.size() || s.period_s.size() != sites_.size())
     throw InputError("last_batch_s", "must have one time and one period per radar");
   for (std::size_t r = 0; r < sites_.size(); ++r)
-    if (std::isnan(s.last_batch_s[r]) || s.last_batch_s[r] == std::numeric_limits<double>::infinity() ||
-        !(s.period_s[r] > 0.0))
+    if (std::isnan(s.last_batch_s[r]) ||
+        s.last_batch_s[r] == std::numeric_limits<double>::infinity() || !(s.period_s[r] > 0.0))
       throw InputError("period_s", "times must be numbers (-inf before the first), periods > 0");
   std::map<LinkKey, Link> links;
   for (std::size_t i = 0; i < s.links.size(); ++i) {
@@ -701,8 +701,9 @@ void AssociationFrontEnd::restore(const State& s) {
     radar(f + ".rb", e.rb);
     if (e.hits < 0 || e.misses < 0 || e.isolated_hits < 0)
       throw InputError(f, "counts must be >= 0");
-    if (!links.emplace(LinkKey{e.ra, e.rb, e.ia, e.ib},
-                       Link{e.hits, e.misses, e.isolated_hits, e.confirmed})
+    if (!links
+             .emplace(LinkKey{e.ra, e.rb, e.ia, e.ib},
+                      Link{e.hits, e.misses, e.isolated_hits, e.confirmed})
              .second)
       throw InputError(f, "a link given twice");
   }

@@ -37,7 +37,7 @@ int TargetInformation::slot(RadarIndex r) {
 }
 
 TargetInformation TargetInformation::fromParts(Parts parts, int num_radars,
-                                                const std::string& field) {
+                                               const std::string& field) {
   for (std::size_t i = 0; i < parts.radars.size(); ++i) {
     const RadarIndex r = parts.radars[i];
     if (r < 0 || r >= num_radars)

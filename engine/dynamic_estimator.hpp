@@ -240,7 +240,7 @@ class DynamicEstimator final : public RegistrationEstimator {
   std::int64_t retired_targets_ = 0;
   double retired_chi2_ = 0.0, retired_dof_ = 0.0;  // their motion-model fit when retired
   int retired_tested_ = 0, retired_flagged_ = 0;
-  VecX noise_;  // sensor sigma per bias component
+  VecX noise_;             // sensor sigma per bias component
   BiasInformation prior_;  // the priors' information (eq. 6 form)
   std::vector<bool> fixed_;
   BiasInformation total_;

@@ -29,9 +29,9 @@ std::string IntakeCounts::summary() const {
 }
 
 void IntakeCounts::validate(const std::string& field) const {
-  for (const std::int64_t n : {received, used, rejected_invalid, rejected_geometry,
-                               rejected_unknown_radar, rejected_unpaired, rejected_duplicate,
-                               rejected_not_in_unit})
+  for (const std::int64_t n :
+       {received, used, rejected_invalid, rejected_geometry, rejected_unknown_radar,
+        rejected_unpaired, rejected_duplicate, rejected_not_in_unit})
     if (n < 0) throw InputError(field, "counts must be >= 0, got " + std::to_string(n));
   if (used + rejected() != received)
     throw InputError(field, "used and rejected reports (" + std::to_string(used) + " + " +

@@ -23,8 +23,8 @@ void BiasInformation::merge(const BiasInformation& other) {
 
 void checkVector(const std::string& field, const VecX& v, int size) {
   if (v.size() != size)
-    throw InputError(field, "must have " + std::to_string(size) + " values, got " +
-                                std::to_string(v.size()));
+    throw InputError(
+        field, "must have " + std::to_string(size) + " values, got " + std::to_string(v.size()));
   if (!v.allFinite()) throw InputError(field, "must be finite");
 }
 
@@ -44,8 +44,7 @@ void checkSymmetric(const std::string& field, const MatX& Y) {
 }
 }  // namespace
 
-void checkLocalInformation(const std::string& field, const LocalInformation& li,
-                           int num_radars) {
+void checkLocalInformation(const std::string& field, const LocalInformation& li, int num_radars) {
   if (li.radars.empty()) throw InputError(field + ".radars", "must name at least one radar");
   for (std::size_t i = 0; i < li.radars.size(); ++i) {
     const RadarIndex r = li.radars[i];
@@ -61,11 +60,11 @@ void checkLocalInformation(const std::string& field, const LocalInformation& li,
   checkSymmetric(field + ".Y", li.Y);
   checkVector(field + ".y", li.y, d);
   if (li.measurements < 0)
-    throw InputError(field + ".measurements", "must be >= 0, got " + std::to_string(li.measurements));
+    throw InputError(field + ".measurements",
+                     "must be >= 0, got " + std::to_string(li.measurements));
 }
 
-void checkBiasInformation(const std::string& field, const BiasInformation& info,
-                          int num_radars) {
+void checkBiasInformation(const std::string& field, const BiasInformation& info, int num_radars) {
   const int d = kBiasDim * num_radars;
   checkMatrix(field + ".Y", info.Y, d, d);
   checkSymmetric(field + ".Y", info.Y);

@@ -118,5 +118,4 @@ void NetworkEstimator::addScans(std::span<const Scan> scans) {
   }
 }
 
-
 }  // namespace radreg

@@ -154,5 +154,4 @@ bool NetworkEstimator::iterativeSolve(const VecX& rhs, double ridge, const VecX&
   return true;
 }
 
-
 }  // namespace radreg

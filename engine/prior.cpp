@@ -62,8 +62,8 @@ void BiasPrior::validate(int dim) const {
     return;
   }
   if (mean.size() != dim)
-    throw InputError("prior.mean", "must have " + std::to_string(dim) + " values (3 per radar), got " +
-                                       std::to_string(mean.size()));
+    throw InputError("prior.mean", "must have " + std::to_string(dim) +
+                                       " values (3 per radar), got " + std::to_string(mean.size()));
   if (information.rows() != dim || information.cols() != dim)
     throw InputError("prior.information", "must be " + std::to_string(dim) + " x " +
                                               std::to_string(dim) + ", got " +
@@ -89,9 +89,8 @@ BiasPrior BiasPrior::fromCovariance(const VecX& mean, const MatX& covariance) {
                                              std::to_string(mean.size()));
   if (!covariance.allFinite()) throw InputError("prior.covariance", "must be finite");
   const Eigen::LLT<MatX> llt(covariance);
-  if (llt.info() != Eigen::Success ||
-      (covariance - covariance.transpose()).cwiseAbs().maxCoeff() >
-          1e-9 * covariance.cwiseAbs().maxCoeff())
+  if (llt.info() != Eigen::Success || (covariance - covariance.transpose()).cwiseAbs().maxCoeff() >
+                                          1e-9 * covariance.cwiseAbs().maxCoeff())
     throw InputError("prior.covariance", "must be symmetric positive definite");
   BiasPrior p;
   p.mean = mean;
@@ -116,7 +115,8 @@ BiasInformation priorTerm(const std::vector<RadarPrior>& priors, const BiasPrior
   for (std::size_t r = 0; r < priors.size(); ++r)
     if (priors[r].sigma) {
       const int o = biasOffset(static_cast<RadarIndex>(r));
-      out.y.segment<kBiasDim>(o) = out.Y.diagonal().segment<kBiasDim>(o).cwiseProduct(priors[r].mean);
+      out.y.segment<kBiasDim>(o) =
+          out.Y.diagonal().segment<kBiasDim>(o).cwiseProduct(priors[r].mean);
     }
   if (!network.empty()) {
     out.Y += network.information;

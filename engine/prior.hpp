@@ -40,8 +40,7 @@ struct BiasPrior {
 VecX priorInformation(const std::vector<RadarPrior>& priors, int dim);
 /// Everything known beforehand as information in the absolute form of eq. 6 (Y, y = Y mean):
 /// the radar priors and `network` added.
-BiasInformation priorTerm(const std::vector<RadarPrior>& priors, const BiasPrior& network,
-                          int dim);
+BiasInformation priorTerm(const std::vector<RadarPrior>& priors, const BiasPrior& network, int dim);
 /// True when some prior has a non-zero mean or couples components (estimators that take only
 /// zero-mean diagonal priors refuse these).
 bool hasGeneralPrior(const std::vector<RadarPrior>& priors, const BiasPrior& network);

@@ -415,7 +415,8 @@ void checkStateNetwork(const PipelineState& s, const Network& network) {
     const RadarSite &a = s.sites[r], &b = network.sites[r];
     const std::string f = "state.sites[" + std::to_string(r) + "]";
     if (a.id != b.id)
-      throw InputError(f + ".id", "the state was made with radar '" + a.id + "' here, the network has '" + b.id + "'");
+      throw InputError(f + ".id", "the state was made with radar '" + a.id +
+                                      "' here, the network has '" + b.id + "'");
     if (a.position != b.position || a.sigma != b.sigma)
       throw InputError(f, "radar '" + a.id +
                               "': the state was made with another position or sigma than the "
@@ -464,10 +465,11 @@ void Pipeline::restore(const PipelineState& s) {
     throw InputError("state.window_s", os.str());
   }
   if (s.direct_labels != options_.direct_labels)
-    throw InputError("state.direct_labels",
-                     std::string("the state was made on the ") +
-                         (s.direct_labels ? "direct" : "tracked") + " path, this pipeline runs the " +
-                         (options_.direct_labels ? "direct" : "tracked") + " path");
+    throw InputError("state.direct_labels", std::string("the state was made on the ") +
+                                                (s.direct_labels ? "direct" : "tracked") +
+                                                " path, this pipeline runs the " +
+                                                (options_.direct_labels ? "direct" : "tracked") +
+                                                " path");
   if (s.younger && !(options_.window_s > 0.0))
     throw InputError("state.younger", "a younger estimator needs a window");
   if (!std::isfinite(s.last_time_s) && !(s.last_time_s < 0.0))
@@ -488,8 +490,9 @@ void Pipeline::restore(const PipelineState& s) {
   std::unique_ptr<association::AssociationFrontEnd> front_end;
   if (front_end_) {
     if (!s.front_end || s.trackers.size() != trackers.size())
-      throw InputError("state.trackers", "the tracked path needs one tracker per radar and the "
-                                         "front end's state");
+      throw InputError("state.trackers",
+                       "the tracked path needs one tracker per radar and the "
+                       "front end's state");
     std::string field = "front_end";
     try {
       for (std::size_t r = 0; r < trackers.size(); ++r) {

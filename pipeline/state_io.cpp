@@ -46,9 +46,12 @@ json extended(double v) {
 }
 
 json trackReport(const association::LocalTrackReport& r) {
-  return {{"time_s", r.time_s},        {"radar", r.radar},
-          {"local_id", r.local_id},    {"state", vec(r.state)},
-          {"covariance", mat(r.covariance)}, {"polar", vec(r.polar)}};
+  return {{"time_s", r.time_s},
+          {"radar", r.radar},
+          {"local_id", r.local_id},
+          {"state", vec(r.state)},
+          {"covariance", mat(r.covariance)},
+          {"polar", vec(r.polar)}};
 }
 
 json trackerJson(const association::LocalTracker::State& t) {
@@ -129,7 +132,8 @@ json intake(const IntakeCounts& c) {
 }
 
 json local(const LocalInformation& li) {
-  return {{"radars", li.radars}, {"Y", mat(li.Y)}, {"y", vec(li.y)}, {"measurements", li.measurements}};
+  return {
+      {"radars", li.radars}, {"Y", mat(li.Y)}, {"y", vec(li.y)}, {"measurements", li.measurements}};
 }
 
 json estimatorJson(const PipelineState::EstimatorState& s) {
@@ -183,7 +187,9 @@ json estimatorJson(const PipelineState::EstimatorState& s) {
   return {{"type", "dynamic"},
           {"targets", std::move(targets)},
           {"retired",
-           {{"Y", mat(d.retired.Y)}, {"y", vec(d.retired.y)}, {"measurements", d.retired.measurements}}},
+           {{"Y", mat(d.retired.Y)},
+            {"y", vec(d.retired.y)},
+            {"measurements", d.retired.measurements}}},
           {"retired_targets", d.retired_targets},
           {"retired_chi2", d.retired_chi2},
           {"retired_dof", d.retired_dof},
@@ -255,9 +261,10 @@ class Reader {
     return number();
   }
   std::int64_t integer() const {
-    if (!j_.is_number_integer() || (j_.is_number_unsigned() && j_.get<std::uint64_t>() >
-                                                                  static_cast<std::uint64_t>(
-                                                                      std::numeric_limits<std::int64_t>::max())))
+    if (!j_.is_number_integer() ||
+        (j_.is_number_unsigned() &&
+         j_.get<std::uint64_t>() >
+             static_cast<std::uint64_t>(std::numeric_limits<std::int64_t>::max())))
       fail("must be an integer, got " + brief(j_));
     return j_.get<std::int64_t>();
   }
@@ -288,7 +295,8 @@ class Reader {
   template <int N>
   Eigen::Matrix<double, N, 1> fixed() const {
     const VecX v = vector();
-    if (v.size() != N) fail("must have " + std::to_string(N) + " values, got " + std::to_string(v.size()));
+    if (v.size() != N)
+      fail("must have " + std::to_string(N) + " values, got " + std::to_string(v.size()));
     return v;
   }
   MatX matrix() const {
@@ -315,7 +323,8 @@ class Reader {
   std::vector<RadarIndex> radars() const {
     std::vector<RadarIndex> out;
     for (std::size_t i = 0, n = size(); i < n; ++i)
-      out.push_back(static_cast<RadarIndex>(at(i).smallInt(-1, std::numeric_limits<RadarIndex>::max())));
+      out.push_back(
+          static_cast<RadarIndex>(at(i).smallInt(-1, std::numeric_limits<RadarIndex>::max())));
     return out;
   }
 
@@ -358,7 +367,8 @@ LocalInformation readLocal(const Reader& r) {
 std::vector<std::uint32_t> readStarts(const Reader& r) {
   std::vector<std::uint32_t> out;
   for (std::size_t i = 0, n = r.size(); i < n; ++i)
-    out.push_back(static_cast<std::uint32_t>(r.at(i).smallInt(0, std::numeric_limits<std::int32_t>::max())));
+    out.push_back(
+        static_cast<std::uint32_t>(r.at(i).smallInt(0, std::numeric_limits<std::int32_t>::max())));
   return out;
 }
 
@@ -509,7 +519,8 @@ PipelineState::EstimatorState readEstimator(const Reader& r) {
     PairwiseEstimator::State s;
     const MatX Y = r.at("Y").matrix();
     if (Y.rows() != 6 || Y.cols() != 6)
-      r.at("Y").fail("must be 6 x 6, got " + std::to_string(Y.rows()) + " x " + std::to_string(Y.cols()));
+      r.at("Y").fail("must be 6 x 6, got " + std::to_string(Y.rows()) + " x " +
+                     std::to_string(Y.cols()));
     s.Y = Y;
     s.y = r.at("y").fixed<6>();
     s.measurements = r.at("measurements").integer();
@@ -535,7 +546,8 @@ PipelineState::EstimatorState readEstimator(const Reader& r) {
     s.batch.grouped_ahead = b.at("grouped_ahead").integer();
     return s;
   }
-  if (type != "dynamic") r.at("type").fail("must be pairwise, network or dynamic, got '" + type + "'");
+  if (type != "dynamic")
+    r.at("type").fail("must be pairwise, network or dynamic, got '" + type + "'");
   r.object({"type", "targets", "retired", "retired_targets", "retired_chi2", "retired_dof",
             "retired_tested", "retired_flagged", "linearization_point", "intake", "replays",
             "last_time_s"});
@@ -552,7 +564,8 @@ PipelineState::EstimatorState readEstimator(const Reader& r) {
       const Reader o = obs.at(k);
       if (o.size() != 5) o.fail("must be [radar, value0, value1, value2, variance]");
       DynamicEstimator::TargetState::Observation ob;
-      ob.radar = static_cast<RadarIndex>(o.at(std::size_t{0}).smallInt(-1, std::numeric_limits<RadarIndex>::max()));
+      ob.radar = static_cast<RadarIndex>(
+          o.at(std::size_t{0}).smallInt(-1, std::numeric_limits<RadarIndex>::max()));
       ob.value = Vec3(o.at(1).number(), o.at(2).number(), o.at(3).number());
       ob.var = o.at(4).number();
       ts.observations.push_back(ob);
@@ -571,7 +584,7 @@ PipelineState::EstimatorState readEstimator(const Reader& r) {
     ts.has_state = t.at("has_state").boolean();
     constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
     ts.state = t.at("state").raw().is_null() && !ts.has_state ? Vec6::Constant(kNaN)
-                                                               : t.at("state").fixed<6>();
+                                                              : t.at("state").fixed<6>();
     const Reader sm = t.at("smooth");
     for (std::size_t k = 0, m = sm.size(); k < m; ++k)
       ts.smooth.push_back(sm.at(k).raw().is_null() ? Vec3::Constant(kNaN) : sm.at(k).fixed<3>());
@@ -611,8 +624,9 @@ void checkDepth(const std::string& text, const std::string& source) {
     if (c == '"') in_string = true;
     if (c == '[' || c == '{') {
       if (++depth > kMaxStateDepth)
-        throw InputError("(file)", source + ": nested deeper than " + std::to_string(kMaxStateDepth) +
-                                       " levels; not a radreg state",
+        throw InputError("(file)",
+                         source + ": nested deeper than " + std::to_string(kMaxStateDepth) +
+                             " levels; not a radreg state",
                          InputError::Verbatim{});
     }
     if (c == ']' || c == '}') --depth;
@@ -658,9 +672,10 @@ std::string stateToJson(const PipelineState& s) {
 
 PipelineState stateFromJson(const std::string& text, const std::string& source) {
   if (static_cast<std::int64_t>(text.size()) > kMaxStateBytes)
-    throw InputError("(file)", source + ": larger than the " + std::to_string(kMaxStateBytes) +
-                                   " bytes a state may have",
-                     InputError::Verbatim{});
+    throw InputError(
+        "(file)",
+        source + ": larger than the " + std::to_string(kMaxStateBytes) + " bytes a state may have",
+        InputError::Verbatim{});
   checkDepth(text, source);
   // Duplicate keys are an error, not a silent choice of one value.
   std::vector<std::set<std::string>> keys;
@@ -742,8 +757,9 @@ PipelineState readState(std::istream& in, const std::string& source) {
   while (in.read(buf, sizeof buf) || in.gcount() > 0) {
     text.append(buf, static_cast<std::size_t>(in.gcount()));
     if (static_cast<std::int64_t>(text.size()) > kMaxStateBytes)
-      throw InputError("(file)", source + ": larger than the " + std::to_string(kMaxStateBytes) +
-                                     " bytes a state may have",
+      throw InputError("(file)",
+                       source + ": larger than the " + std::to_string(kMaxStateBytes) +
+                           " bytes a state may have",
                        InputError::Verbatim{});
   }
   return stateFromJson(text, source);

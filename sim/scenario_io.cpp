@@ -338,8 +338,7 @@ Scenario parseDocument(const std::string& text, const std::string& source, bool 
         r, f,
         {"id", "position_m", "sigma", "bias", "max_range_m", "min_elevation_deg",
          "detection_probability", "prior_sigma", "prior_mean", "reference", "survey_error_m",
-         "bias_change",
-         "bias_drift", "period_s", "phase_s", "clutter_per_scan", "silent"});
+         "bias_change", "bias_drift", "period_s", "phase_s", "clutter_per_scan", "silent"});
     RadarSpec spec;
     spec.id = rd.text(rd.required(r, f, "id"), f + ".id");
     if (!radar_ids.insert(spec.id).second)
@@ -431,10 +430,10 @@ Scenario parseDocument(const std::string& text, const std::string& source, bool 
     if (r["prior_mean"].IsDefined()) {
       const YAML::Node m = r["prior_mean"];
       const std::string fm = f + ".prior_mean";
-      if (!spec.prior_sigma)
-        rd.error(m, fm, "needs prior_sigma (how well the mean is known)");
+      if (!spec.prior_sigma) rd.error(m, fm, "needs prior_sigma (how well the mean is known)");
       rd.checkKeys(m, fm, {"range_m", "azimuth_deg", "elevation_deg"});
-      if (m["range_m"].IsDefined()) spec.prior_mean[kRange] = rd.number(m["range_m"], fm + ".range_m");
+      if (m["range_m"].IsDefined())
+        spec.prior_mean[kRange] = rd.number(m["range_m"], fm + ".range_m");
       if (m["azimuth_deg"].IsDefined())
         spec.prior_mean[kAzimuth] = rd.number(m["azimuth_deg"], fm + ".azimuth_deg") * kDegToRad;
       if (m["elevation_deg"].IsDefined())

@@ -294,7 +294,6 @@ TEST(Cli, OutWritesReportSeriesAndGeometry) {
   EXPECT_DOUBLE_EQ(g["radars"][0]["max_range_m"].get<double>(), 200000.0);
 }
 
-
 // Splits a reports CSV at `t_s` (rows at or before it, and after it), each with the header.
 void splitCsv(const std::string& csv, double t_s, const std::string& a, const std::string& b) {
   std::ifstream in(csv);
@@ -315,10 +314,10 @@ TEST(Cli, RegisterSavesItsStateAndAResumedRunEqualsTheWholeRun) {
       const bool labels = extra.empty() || std::string(name).find("network") == 0;
       if (!extra.empty() && !labels) continue;  // dynamic needs labels
       SCOPED_TRACE(std::string(name) + extra + (labels ? " labels" : " estimated"));
-      ASSERT_EQ(runTool("simulate " + paper(name) + " --reports " + csv +
-                        (labels ? " --labels" : ""))
-                    .status,
-                0);
+      ASSERT_EQ(
+          runTool("simulate " + paper(name) + " --reports " + csv + (labels ? " --labels" : ""))
+              .status,
+          0);
       splitCsv(csv, 60.0, a, b);
       const std::string reg = "register --sites " + paper(name) + extra + " --json ";
       const Result whole = runTool(reg + csv, false);
@@ -348,12 +347,12 @@ TEST(Cli, RegisterSavesItsStateAndAResumedRunEqualsTheWholeRun) {
   ASSERT_EQ(runTool("register --sites " + sites + " " + a + " --state-out " + state).status, 0);
   const Result seeded = runTool("register --sites " + sites + " " + b + " --prior-from " + state);
   EXPECT_EQ(seeded.status, 0) << seeded.out;
-  const Result both =
-      runTool("register --sites " + sites + " " + b + " --prior-from " + state + " --state-in " + state);
+  const Result both = runTool("register --sites " + sites + " " + b + " --prior-from " + state +
+                              " --state-in " + state);
   EXPECT_EQ(both.status, 2);
   EXPECT_NE(both.out.find("not both"), std::string::npos) << both.out;
-  const Result other =
-      runTool("register --sites " + paper("paper-4.2-L5km.yaml") + " " + b + " --state-in " + state);
+  const Result other = runTool("register --sites " + paper("paper-4.2-L5km.yaml") + " " + b +
+                               " --state-in " + state);
   EXPECT_EQ(other.status, 2);
   EXPECT_NE(other.out.find("--state-in: state.sites: the state has 4 radars"), std::string::npos)
       << other.out;

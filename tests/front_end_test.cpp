@@ -42,8 +42,8 @@ struct Pipeline {
       trackers.emplace_back(s.sites()[r], association::TrackerOptions{}, 1000 * (r + 7));
   }
   /// `after_batch` sees each batch and its reports' truth labels once the front end has it.
-  using AfterBatch = std::function<void(const std::vector<LocalTrackReport>&,
-                                        const std::vector<std::uint64_t>&)>;
+  using AfterBatch =
+      std::function<void(const std::vector<LocalTrackReport>&, const std::vector<std::uint64_t>&)>;
   void run(std::uint64_t seed, const std::function<void(double)>& before_batch = {},
            const AfterBatch& after_batch = {}) {
     const auto scans = sim::simulateRadarScans(sc, *kModel, seed);
@@ -264,10 +264,11 @@ TEST(FrontEnd, AircraftLabelsAreStableAndNeverNameTwoAircraftAtOnce) {
     }
     if (n_label >= 20) ++long_lived;
   }
-  std::printf("%zu labels (%zu with 20 reports or more) for %zu aircraft (and clutter); %.4f of "
-              "%lld labelled reports are their label's aircraft\n",
-              truths.size(), long_lived, aircraft.size(), double(majority) / double(labelled),
-              static_cast<long long>(labelled));
+  std::printf(
+      "%zu labels (%zu with 20 reports or more) for %zu aircraft (and clutter); %.4f of "
+      "%lld labelled reports are their label's aircraft\n",
+      truths.size(), long_lived, aircraft.size(), double(majority) / double(labelled),
+      static_cast<long long>(labelled));
   EXPECT_GE(double(majority) / double(labelled), 0.999);
   EXPECT_LE(long_lived, 2 * aircraft.size());
 }

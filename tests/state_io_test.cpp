@@ -20,8 +20,7 @@ Network network(int radars, bool reference) {
   Network n;
   const char* ids[] = {"R1", "R2", "R3", "R4"};
   for (int r = 0; r < radars; ++r)
-    n.sites.push_back({ids[r],
-                       Vec3(-2500.0 + 5000.0 * (r % 2), 4000.0 * (r / 2), 10.0 * r),
+    n.sites.push_back({ids[r], Vec3(-2500.0 + 5000.0 * (r % 2), 4000.0 * (r / 2), 10.0 * r),
                        Vec3(50, 0.1 * kDegToRad, 0.1 * kDegToRad)});
   if (reference) {
     n.priors.resize(static_cast<std::size_t>(radars));
@@ -41,7 +40,8 @@ std::vector<RadarScan> radarScans(const Network& n, int scans, bool stagger, std
       RadarScan s;
       s.time_s = 4.0 * (k + 1) + (stagger ? 0.7 * r : 0.0);
       s.radar = r;
-      const Vec3 bias = r == 0 ? Vec3::Zero() : Vec3(30.0 + 10 * r, -0.2 * kDegToRad, 0.2 * kDegToRad);
+      const Vec3 bias =
+          r == 0 ? Vec3::Zero() : Vec3(30.0 + 10 * r, -0.2 * kDegToRad, 0.2 * kDegToRad);
       for (int t = 0; t < 6; ++t) {
         const Vec3 p(-40000.0 + 15000.0 * t + 200.0 * s.time_s, 30000.0 + 8000.0 * t,
                      3000.0 + 1500.0 * t);
@@ -182,7 +182,9 @@ TEST(StateIo, WhatIsNotAStateIsRefusedNamingTheField) {
   expectRefused(with([](auto& j) { j["estimator"]["Y"][1] = {1, 2}; }), {"estimator.Y[1]"});
   expectRefused(with([](auto& j) { j["estimator"]["measurements"] = 1.5; }),
                 {"estimator.measurements", "integer"});
-  expectRefused(with([](auto& j) { j["sites"][0]["position_m"] = {1, 2}; }),
+  expectRefused(with([](auto& j) {
+                  j["sites"][0]["position_m"] = {1, 2};
+                }),
                 {"sites[0].position_m", "3 values"});
   // A duplicate key and a bomb of nesting.
   const std::string body = good.dump();

@@ -29,5 +29,4 @@ struct NetworkEstimator::SolveCache {
   VecX full_in, full_out;   // scratch of the product
 };
 
-
 }  // namespace radreg

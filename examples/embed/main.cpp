@@ -38,8 +38,14 @@ int main() {
   // and calibrated: a reference, known to be bias-free, which fixes the absolute frame.
   const std::vector<Truth> radars = {
       {{"R1", {-20000, 0, 30}, {40, 0.08 * kDeg, 0.08 * kDeg}}, {0, 0, 0}, 4.0, 0.0},
-      {{"R2", {15000, 5000, 10}, {50, 0.1 * kDeg, 0.1 * kDeg}}, {60, -0.25 * kDeg, 0.2 * kDeg}, 5.0, 1.3},
-      {{"R3", {0, 30000, 50}, {60, 0.12 * kDeg, 0.1 * kDeg}}, {-40, 0.3 * kDeg, -0.15 * kDeg}, 6.0, 2.9}};
+      {{"R2", {15000, 5000, 10}, {50, 0.1 * kDeg, 0.1 * kDeg}},
+       {60, -0.25 * kDeg, 0.2 * kDeg},
+       5.0,
+       1.3},
+      {{"R3", {0, 30000, 50}, {60, 0.12 * kDeg, 0.1 * kDeg}},
+       {-40, 0.3 * kDeg, -0.15 * kDeg},
+       6.0,
+       2.9}};
   std::mt19937_64 rng(2026);
   std::uniform_real_distribution<double> u(0.0, 1.0);
   std::normal_distribution<double> g(0.0, 1.0);
@@ -93,9 +99,9 @@ int main() {
       const int i = 3 * static_cast<int>(r) + k;
       const double unit = k == radreg::kRange ? 1.0 : 1.0 / kDeg;
       const double err = radreg::wrapAngle(e.mean[i] - radars[r].bias[k]);
-      const double z = e.sigma[i] > 0 ? std::abs(k == 0 ? e.mean[i] - radars[r].bias[k] : err) /
-                                            e.sigma[i]
-                                      : 0.0;
+      const double z = e.sigma[i] > 0
+                           ? std::abs(k == 0 ? e.mean[i] - radars[r].bias[k] : err) / e.sigma[i]
+                           : 0.0;
       std::printf("  %-16s true %9.4f  estimate %9.4f +- %.4f  %s\n", names[k],
                   radars[r].bias[k] * unit, e.mean[i] * unit, e.sigma[i] * unit,
                   e.applied[static_cast<std::size_t>(i)] ? "applied" : "not applied");

@@ -63,7 +63,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         const radreg::Vec3 target(-20000.0 + 20000.0 * t + 200.0 * 4.0 * k, 30000.0, 3000.0);
         radreg::Report rep;
         rep.radar = r;
-        rep.polar = radreg::polarFromEnu(target - state.sites[static_cast<std::size_t>(r)].position);
+        rep.polar =
+            radreg::polarFromEnu(target - state.sites[static_cast<std::size_t>(r)].position);
         s.reports.push_back(rep);
         s.labels.push_back(static_cast<std::uint64_t>(t));
       }

@@ -11,6 +11,7 @@
 #include <sstream>
 #include <tuple>
 #include <unordered_map>
+#include <unordered_set>
 
 #include "radreg/association/assignment.hpp"
 #include "radreg/engine/error.hpp"
@@ -606,18 +607,18 @@ void AssociationFrontEnd::relabel(const std::map<TrackKey, std::uint64_t>& clust
   // tracks, each cluster keeps its label and the swapped tracks change theirs.
   std::map<std::uint64_t, std::vector<TrackKey>> by_cluster;
   for (const auto& [k, c] : clusters) by_cluster[c].push_back(k);
-  std::vector<std::vector<TrackKey>> groups;
-  for (auto& [c, m] : by_cluster) groups.push_back(std::move(m));
-  for (RadarIndex r = 0; r < static_cast<RadarIndex>(tracks_.size()); ++r)
-    for (const auto& [id, t] : tracks_[r])
-      if (!clusters.count({r, id})) groups.push_back({{r, id}});
-  std::stable_sort(groups.begin(), groups.end(), [](const auto& a, const auto& b) {
-    return a.size() != b.size() ? a.size() > b.size() : a.front() < b.front();
+  std::vector<std::vector<TrackKey>*> groups;
+  groups.reserve(by_cluster.size());
+  for (auto& [c, m] : by_cluster) groups.push_back(&m);
+  std::stable_sort(groups.begin(), groups.end(), [](const auto* a, const auto* b) {
+    return a->size() != b->size() ? a->size() > b->size() : a->front() < b->front();
   });
-  std::set<std::uint64_t> taken;
-  for (const auto& g : groups) {
-    std::map<std::uint64_t, int> votes;
-    for (const TrackKey& k : g) {
+  std::unordered_set<std::uint64_t> taken;
+  taken.reserve(2 * label_.size() + 16);
+  std::map<std::uint64_t, int> votes;
+  for (const auto* g : groups) {
+    votes.clear();
+    for (const TrackKey& k : *g) {
       const auto it = label_.find(k);
       if (it != label_.end() && !taken.count(it->second)) ++votes[it->second];
     }
@@ -630,8 +631,17 @@ void AssociationFrontEnd::relabel(const std::map<TrackKey, std::uint64_t>& clust
       }
     if (chosen == kNoTruth) chosen = next_label_++;
     taken.insert(chosen);
-    for (const TrackKey& k : g) label_[k] = chosen;
+    for (const TrackKey& k : *g) label_[k] = chosen;
   }
+  // The tracks in no cluster, each alone (groups of one, after the clusters, in track order).
+  for (RadarIndex r = 0; r < static_cast<RadarIndex>(tracks_.size()); ++r)
+    for (const auto& [id, t] : tracks_[r]) {
+      const TrackKey k{r, id};
+      if (clusters.count(k)) continue;
+      auto [it, fresh] = label_.try_emplace(k, kNoTruth);
+      if (fresh || taken.count(it->second)) it->second = next_label_++;
+      taken.insert(it->second);
+    }
 }
 
 void AssociationFrontEnd::finish() {

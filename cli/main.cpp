@@ -262,7 +262,11 @@ int main(int argc, char** argv) {
                   "Start from a saved state's estimate as the prior (its information and mean, "
                   "which already hold the sites file's prior_sigma: those are not added again)");
   reg->add_flag("--json", reg_json, "Print the JSON report on stdout");
-  reg->add_option("--out", reg_out, "Directory to write report.json and timeseries.csv into");
+  reg->add_option("--out", reg_out,
+                  "Directory to write report.json, timeseries.csv, geometry.json and map.png into");
+  bool reg_no_map = false;
+  reg->add_flag("--no-map", reg_no_map, "With --out: no map.png");
+  reg->add_option("--python", python, "Python interpreter with matplotlib")->capture_default_str();
 
   // bound
   auto* bound = app.add_subcommand("bound", "Static and dynamic Cramer-Rao bounds of a scenario");
@@ -518,7 +522,9 @@ int main(int argc, char** argv) {
       }
       std::optional<radreg::cli::OutputDir> out;
       if (!reg_out.empty())
-        out.emplace(reg_out, "--out", std::vector<std::string>{"report.json", "timeseries.csv"});
+        out.emplace(
+            reg_out, "--out",
+            std::vector<std::string>{"report.json", "timeseries.csv", "geometry.json", "map.png"});
       std::ifstream file;
       std::istream* in = &std::cin;
       if (reg_reports != "-") {
@@ -550,6 +556,20 @@ int main(int argc, char** argv) {
       };
       std::unique_ptr<radreg::pipeline::Pipeline> pl;
       std::string state_text;  // taken before finish(), which decides pending reports
+      // The map's plots: every `stride`-th report, the stride doubling whenever the sample
+      // exceeds its size, so that it spans the whole feed.
+      constexpr std::size_t kMapPlots = 4000;
+      std::vector<radreg::Report> sample;
+      std::size_t stride = 1, seen = 0;
+      auto keep = [&](const radreg::Report& r) {
+        if (!out || seen++ % stride != 0) return;
+        sample.push_back(r);
+        if (sample.size() < 2 * kMapPlots) return;
+        std::vector<radreg::Report> half;
+        for (std::size_t i = 0; i < sample.size(); i += 2) half.push_back(sample[i]);
+        sample = std::move(half);
+        stride *= 2;
+      };
       auto choose = [&](bool labelled, bool together) {
         const std::string mode = !reg_association.empty() ? reg_association
                                  : labelled               ? std::string("labels")
@@ -591,6 +611,7 @@ int main(int argc, char** argv) {
           rep.radar = row.radar;
           rep.polar = row.polar;
           s.reports.push_back(rep);
+          keep(rep);
           if (reader.labelled()) s.labels.push_back(row.label);
           const double before = pl->time();
           pl->addRadarScan(s);
@@ -628,6 +649,10 @@ int main(int argc, char** argv) {
           }
           last = s.time_s;
           pl->addRadarScan(s);
+          for (radreg::Report r : s.reports) {
+            r.radar = s.radar;
+            keep(r);
+          }
         }
         if (!reg_state_out.empty()) state_text = radreg::pipeline::stateToJson(pl->state());
         pl->finish();
@@ -640,7 +665,16 @@ int main(int argc, char** argv) {
       if (out) {
         out->write("report.json", doc.dump(2) + "\n");
         out->write("timeseries.csv", series.str());
+        out->write("geometry.json",
+                   radreg::cli::registerGeometryJson(*pl, e, sample).dump(1) + "\n");
+        radreg::cli::ProcessResult plot;
+        if (!reg_no_map)
+          plot = radreg::cli::runProcess({python, map_script, out->staging().string()});
         out->commit();
+        if (!reg_no_map && !plot.ok())
+          throw std::runtime_error("plotting the map failed (" + plot.describe() + "): " + python +
+                                   " " + map_script +
+                                   " (the JSON and CSV files are written; --no-map skips it)");
       }
       if (reg_follow > 0.0 && reg_json)
         std::cout << doc.dump() << "\n";

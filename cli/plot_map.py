@@ -1,6 +1,7 @@
 #!/usr/bin/env python3
 """Map figure of a `radreg run ... --out DIR`: radars, coverage circles and target tracks, and
-each radar's estimated bias beside its truth.
+each radar's estimated bias beside its truth; of a `radreg register ... --out DIR`: radars, the
+reports at their compensated positions, and each radar's estimated bias with its sigma.
 
 With an association front end it also draws picture.png: the fused air picture of run 0 over
 its last minute, before registration (raw positions, bias-unaware grouping: offset duplicates)
@@ -28,7 +29,11 @@ def main(out_dir):
     rep = json.loads((out / "report.json").read_text())
     fig = plt.figure(figsize=(13, 6.5))
     ax = fig.add_subplot(1, 2, 1)
-    for t in geo["targets"]:
+    plots = geo.get("plots_m", [])
+    if plots:
+        ax.scatter([p[0] / 1000 for p in plots], [p[1] / 1000 for p in plots], s=1, c="0.6",
+                   label="reports, compensated")
+    for t in geo.get("targets", []):
         xs = [p[0] / 1000 for p in t["track_m"]]
         ys = [p[1] / 1000 for p in t["track_m"]]
         ax.plot(xs, ys, color="0.6", lw=0.8)
@@ -43,19 +48,26 @@ def main(out_dir):
     ax.set_aspect("equal")
     ax.set_xlabel("East (km)")
     ax.set_ylabel("North (km)")
-    ax.set_title(f"{rep['scenario']}: radars (red: reference), coverage, target tracks")
+    what = "target tracks" if geo.get("targets") else "reports (compensated)"
+    ax.set_title(f"{rep.get('scenario', 'register')}: radars (red: reference), {what}")
     ax.grid(True, alpha=0.3)
 
     radars = rep["radars"]
     for i, (comp, key, unit) in enumerate(COMPONENTS):
         axb = fig.add_subplot(3, 2, 2 * (i + 1))
         xs = range(len(radars))
-        truth = [r["truth"][key] for r in radars]
-        est = [r["mean_estimate"][key] for r in radars]
-        err = [r["rms_error"][key] for r in radars]
-        axb.bar([x - 0.2 for x in xs], truth, width=0.4, label="truth", color="0.7")
+        if "truth" in radars[0]:  # run: the mean over the runs beside the truth
+            truth = [r["truth"][key] for r in radars]
+            est = [r["mean_estimate"][key] for r in radars]
+            err = [r["rms_error"][key] for r in radars]
+            axb.bar([x - 0.2 for x in xs], truth, width=0.4, label="truth", color="0.7")
+            label = "mean estimate +- RMS error"
+        else:  # register: the estimate and its sigma (null: not observable)
+            est = [r["estimate"][key] for r in radars]
+            err = [r["sigma"][key] for r in radars]
+            label = "estimate +- sigma"
         axb.bar([x + 0.2 for x in xs], [e if e is not None else 0 for e in est], width=0.4,
-                yerr=[e if e is not None else 0 for e in err], capsize=2, label="mean estimate +- RMS error",
+                yerr=[e if e is not None else 0 for e in err], capsize=2, label=label,
                 color="tab:blue")
         axb.set_ylabel(f"{comp} ({unit})")
         axb.set_xticks(list(xs))
@@ -63,7 +75,8 @@ def main(out_dir):
                             rotation=90 if len(radars) > 12 else 0)
         axb.axhline(0, color="k", lw=0.5)
         if i == 0:
-            axb.set_title(f"bias per radar, {rep['runs']} runs, fusion {rep.get('fusion', '')}")
+            runs = f"{rep['runs']} runs" if "runs" in rep else "registered from reports"
+            axb.set_title(f"bias per radar, {runs}, fusion {rep.get('fusion', '')}")
             axb.legend(fontsize=7)
     fig.tight_layout()
     fig.savefig(out / "map.png", dpi=100)

@@ -336,6 +336,24 @@ ordered_json geometryJson(const sim::Scenario& sc) {
   return {{"scenario", sc.name}, {"radars", radars}, {"targets", targets}};
 }
 
+ordered_json registerGeometryJson(const pipeline::Pipeline& p, const BiasEstimate& e,
+                                  const std::vector<Report>& plots) {
+  ordered_json radars = ordered_json::array();
+  const auto& sites = p.network().sites;
+  for (std::size_t r = 0; r < sites.size(); ++r)
+    radars.push_back(
+        {{"id", sites[r].id},
+         {"position_m", {sites[r].position[0], sites[r].position[1], sites[r].position[2]}},
+         {"reference", r < p.network().priors.size() && p.network().priors[r].reference}});
+  ordered_json points = ordered_json::array();
+  for (const Report& rep : plots) {
+    const Vec3 q =
+        sites[static_cast<std::size_t>(rep.radar)].position + enuFromPolar(p.compensate(rep, e));
+    if (q.allFinite()) points.push_back({q[0], q[1]});
+  }
+  return {{"radars", radars}, {"plots_m", points}};
+}
+
 ordered_json boundJson(const sim::Scenario& sc, const sim::Bounds& b) {
   ordered_json j;
   j["scenario"] = sc.name;

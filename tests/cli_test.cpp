@@ -451,4 +451,11 @@ TEST(Cli, RegisterWritesItsReportAndTimeSeries) {
   const auto j = nlohmann::json::parse(report);
   EXPECT_EQ(j["window_s"], 200.0);
   EXPECT_GE(j["intake"]["window_replacements"].get<int>(), 3);
+  // The map: the sites and a sample of the reports at their compensated positions.
+  std::ifstream geometry(out + "/geometry.json");
+  const auto g = nlohmann::json::parse(geometry);
+  EXPECT_EQ(g["radars"].size(), 2u);
+  EXPECT_GT(g["plots_m"].size(), 1000u);
+  EXPECT_LE(g["plots_m"].size(), 8000u);
+  EXPECT_TRUE(std::filesystem::exists(out + "/map.png"));
 }

@@ -1,5 +1,8 @@
 #include "radreg/graph/consistency.hpp"
 
+#include <boost/graph/breadth_first_search.hpp>
+#include <boost/property_map/property_map.hpp>
+
 #include <boost/math/distributions/chi_squared.hpp>
 
 #include <Eigen/Eigenvalues>
@@ -10,6 +13,7 @@
 
 #include "radreg/engine/error.hpp"
 #include "radreg/engine/information.hpp"
+#include "radreg/graph/radar_graph.hpp"
 
 namespace radreg::graph {
 namespace {
@@ -161,28 +165,41 @@ ConsistencyReport EdgeMonitor::check(const NetworkEstimator& net) const {
     const Relative r = relativeOf(acc.Y, acc.y, sites_[ab.first], sites_[ab.second]);
     if (r.ok) pair_rel[ab] = r;
   }
+  // The spanning forest by breadth-first search over the radar-pair graph of these edges
+  // (Boost.Graph; out-edges in insertion order, so the forest depends on the data only).
   const std::size_t m_radars = sites_.size();
-  std::vector<std::vector<RadarIndex>> adj(m_radars);
+  RadarGraph g(m_radars);
   for (const auto& [ab, r] : pair_rel) {
-    adj[ab.first].push_back(ab.second);
-    adj[ab.second].push_back(ab.first);
+    EdgeInfo e;
+    e.a = ab.first;
+    e.b = ab.second;
+    boost::add_edge(static_cast<std::size_t>(ab.first), static_cast<std::size_t>(ab.second), e, g);
   }
   std::vector<RadarIndex> parent(m_radars, -1), depth(m_radars, -1);
   std::set<std::pair<RadarIndex, RadarIndex>> tree;
-  for (std::size_t root = 0; root < m_radars; ++root) {
-    if (depth[root] >= 0) continue;
-    depth[root] = 0;
-    std::vector<RadarIndex> queue = {static_cast<RadarIndex>(root)};
-    for (std::size_t q = 0; q < queue.size(); ++q) {
-      const RadarIndex u = queue[q];
-      for (RadarIndex v : adj[u]) {
-        if (depth[v] >= 0) continue;
-        depth[v] = depth[u] + 1;
-        parent[v] = u;
-        tree.insert({std::min(u, v), std::max(u, v)});
-        queue.push_back(v);
-      }
+  struct Forest : boost::default_bfs_visitor {
+    std::vector<RadarIndex>* parent;
+    std::vector<RadarIndex>* depth;
+    std::set<std::pair<RadarIndex, RadarIndex>>* tree;
+    void tree_edge(RadarGraph::edge_descriptor e, const RadarGraph& gr) const {
+      const auto u = static_cast<RadarIndex>(boost::source(e, gr));
+      const auto v = static_cast<RadarIndex>(boost::target(e, gr));
+      (*depth)[v] = (*depth)[u] + 1;
+      (*parent)[v] = u;
+      tree->insert({std::min(u, v), std::max(u, v)});
     }
+  };
+  Forest visitor;
+  visitor.parent = &parent;
+  visitor.depth = &depth;
+  visitor.tree = &tree;
+  std::vector<boost::default_color_type> color(m_radars, boost::white_color);
+  const auto color_map =
+      boost::make_iterator_property_map(color.begin(), boost::get(boost::vertex_index, g));
+  for (std::size_t root = 0; root < m_radars; ++root) {
+    if (color[root] != boost::white_color) continue;
+    depth[root] = 0;
+    boost::breadth_first_visit(g, root, boost::visitor(visitor).color_map(color_map));
   }
   std::vector<std::vector<RadarIndex>> cycles;
   for (const auto& [ab, r] : pair_rel) {

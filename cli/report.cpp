@@ -52,7 +52,13 @@ ordered_json intakeJson(const IntakeCounts& c) {
           {"rejected_unknown_radar", c.rejected_unknown_radar},
           {"rejected_unpaired", c.rejected_unpaired},
           {"rejected_duplicate", c.rejected_duplicate},
-          {"rejected_not_in_unit", c.rejected_not_in_unit}};
+          {"rejected_not_in_unit", c.rejected_not_in_unit},
+          {"references",
+           {{"received", c.references_received},
+            {"used", c.references_used},
+            {"rejected_invalid", c.references_rejected_invalid},
+            {"rejected_duplicate", c.references_rejected_duplicate},
+            {"rejected_unpaired", c.references_rejected_unpaired}}}};
 }
 
 // A bias component as reported: angles wrapped to (-180, 180] deg.
@@ -260,6 +266,7 @@ ordered_json registerJson(const pipeline::Pipeline& p, const BiasEstimate& e) {
     intake["divergences"] = p.frontEnd()->divergences().size();
   }
   intake["estimator"] = intakeJson(p.intake());
+  if (c.references_not_used > 0) intake["references_not_used"] = c.references_not_used;
   if (p.options().window_s > 0.0) {
     j["window_s"] = p.options().window_s;
     intake["window_replacements"] = c.window_replacements;

@@ -272,8 +272,13 @@ std::vector<TargetObservations> groupByTarget(const Scan& scan, const std::vecto
     return a->target != b->target ? a->target < b->target : a->radar < b->radar;
   });
   std::vector<const ReferenceReport*> refs;
-  for (const ReferenceReport& r : scan.references)
-    if (r.position.allFinite() && r.sigma_m > 0.0) refs.push_back(&r);
+  intake.references_received += static_cast<std::int64_t>(scan.references.size());
+  for (const ReferenceReport& r : scan.references) {
+    if (r.position.allFinite() && r.sigma_m > 0.0)
+      refs.push_back(&r);
+    else
+      ++intake.references_rejected_invalid;
+  }
   std::stable_sort(
       refs.begin(), refs.end(),
       [](const ReferenceReport* a, const ReferenceReport* b) { return a->target < b->target; });
@@ -292,8 +297,14 @@ std::vector<TargetObservations> groupByTarget(const Scan& scan, const std::vecto
       o.reports.push_back(keep[i]);
       ++intake.used;
     }
-    for (; j < refs.size() && refs[j]->target == o.target; ++j)
-      if (!o.reference) o.reference = refs[j];
+    for (; j < refs.size() && refs[j]->target == o.target; ++j) {
+      if (o.reference) {
+        ++intake.references_rejected_duplicate;
+        continue;
+      }
+      o.reference = refs[j];
+      ++intake.references_used;
+    }
     out.push_back(std::move(o));
   }
   return out;

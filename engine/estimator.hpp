@@ -23,6 +23,15 @@ struct IntakeCounts {
   std::int64_t rejected_unpaired = 0;       ///< No report of another radar for that target.
   std::int64_t rejected_duplicate = 0;      ///< Two reports of one radar for one target.
   std::int64_t rejected_not_in_unit = 0;    ///< Radar not handled by this estimator.
+  /// Cooperative targets' own position reports, counted apart from the radars' (the above
+  /// count radar reports only): each used, or rejected as invalid (non-finite, sigma <= 0),
+  /// as a second one for its target at one time, or as unpaired (no radar saw the target
+  /// then: the pseudo-measurement estimators need a radar report beside it).
+  std::int64_t references_received = 0;
+  std::int64_t references_used = 0;
+  std::int64_t references_rejected_invalid = 0;
+  std::int64_t references_rejected_duplicate = 0;
+  std::int64_t references_rejected_unpaired = 0;
 
   std::int64_t rejected() const {
     return rejected_invalid + rejected_geometry + rejected_unknown_radar + rejected_unpaired +
@@ -57,6 +66,11 @@ struct IntakeCounts {
     rejected_unpaired += o.rejected_unpaired;
     rejected_duplicate += o.rejected_duplicate;
     rejected_not_in_unit += o.rejected_not_in_unit;
+    references_received += o.references_received;
+    references_used += o.references_used;
+    references_rejected_invalid += o.references_rejected_invalid;
+    references_rejected_duplicate += o.references_rejected_duplicate;
+    references_rejected_unpaired += o.references_rejected_unpaired;
     return *this;
   }
 };

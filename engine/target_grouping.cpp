@@ -54,8 +54,30 @@ void groupTargetScans(const Scan& scan, const std::vector<RadarSite>& sites, Int
     lo = std::min(lo, st.lo);
     hi = std::max(hi, st.hi);
   }
+  // Valid cooperative references by (target, position in the scan): the first one counts.
+  std::vector<std::pair<std::uint64_t, std::size_t>> refs;
+  intake.references_received += static_cast<std::int64_t>(scan.references.size());
+  for (std::size_t i = 0; i < scan.references.size(); ++i) {
+    const ReferenceReport& r = scan.references[i];
+    if (r.position.allFinite() && r.sigma_m > 0.0)
+      refs.emplace_back(r.target, i);
+    else
+      ++intake.references_rejected_invalid;
+  }
+  std::sort(refs.begin(), refs.end());
+  // The first of a target's references counts; the others are duplicates, and the used ones are
+  // those whose target made a target-scan (counted once the scan is grouped).
+  std::int64_t unique_refs = 0;
+  for (std::size_t i = 0; i < refs.size(); ++i)
+    if (i == 0 || refs[i].first != refs[i - 1].first)
+      ++unique_refs;
+    else
+      ++intake.references_rejected_duplicate;
   const std::size_t nk = nr - static_cast<std::size_t>(rejected);
-  if (nk == 0) return;
+  if (nk == 0) {
+    intake.references_rejected_unpaired += unique_refs;  // no radar report beside them
+    return;
+  }
   // Buckets by target range: the bucket is non-decreasing in the target and a target never
   // spans two buckets, so the sorted buckets concatenate to the sorted keys.
   const std::size_t nb = std::clamp<std::size_t>(nk / 512, 1, 4096);
@@ -99,13 +121,6 @@ void groupTargetScans(const Scan& scan, const std::vector<RadarSite>& sites, Int
     return static_cast<std::size_t>(packed & 0xffffffffULL);
   };
   auto radar = [](std::uint64_t packed) { return packed >> 32; };
-  // Valid cooperative references by (target, position in the scan): the first one counts.
-  std::vector<std::pair<std::uint64_t, std::size_t>> refs;
-  for (std::size_t i = 0; i < scan.references.size(); ++i) {
-    const ReferenceReport& r = scan.references[i];
-    if (r.position.allFinite() && r.sigma_m > 0.0) refs.emplace_back(r.target, i);
-  }
-  std::sort(refs.begin(), refs.end());
   auto reference_of = [&](std::uint64_t target) -> std::optional<ReferencePosition> {
     if (refs.empty()) return std::nullopt;
     const auto it = std::lower_bound(refs.begin(), refs.end(), std::make_pair(target, 0UL));
@@ -185,6 +200,10 @@ void groupTargetScans(const Scan& scan, const std::vector<RadarSite>& sites, Int
   parallel.forRange(nb, 1, [&](std::size_t begin, std::size_t end) {
     for (std::size_t b = begin; b < end; ++b) walk(b, true);
   });
+  std::int64_t used_refs = 0;
+  for (const auto& r : out.references) used_refs += r ? 1 : 0;
+  intake.references_used += used_refs;
+  intake.references_rejected_unpaired += unique_refs - used_refs;
 }
 
 TargetScans groupTargetScans(const Scan& scan, const std::vector<RadarSite>& sites,

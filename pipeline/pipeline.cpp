@@ -287,6 +287,7 @@ void Pipeline::process() {
     feed(scan);
     return;
   }
+  counts_.references_not_used += static_cast<std::int64_t>(pending_references_.size());
   batch_.clear();
   batch_labels_.clear();
   bool any_labels = false;

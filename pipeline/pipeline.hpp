@@ -149,6 +149,9 @@ struct PipelineCounts {
   std::int64_t direct = 0;    ///< Given to the estimator in a target-scan (direct path).
   std::int64_t restarts = 0;  ///< Estimator restarts after a divergence of the joint loop.
   std::int64_t window_replacements = 0;  ///< The window's older estimator replaced.
+  /// Reference reports given on the tracked path, which does not use them (the front end
+  /// associates radar tracks only): counted here, not lost.
+  std::int64_t references_not_used = 0;
 };
 
 /// Everything a Pipeline has learnt, as plain data (written and read by pipeline/state_io.hpp).

@@ -128,7 +128,10 @@ json intake(const IntakeCounts& c) {
           {"rejected_unknown_radar", c.rejected_unknown_radar},
           {"rejected_unpaired", c.rejected_unpaired},
           {"rejected_duplicate", c.rejected_duplicate},
-          {"rejected_not_in_unit", c.rejected_not_in_unit}};
+          {"rejected_not_in_unit", c.rejected_not_in_unit},
+          {"references",
+           {c.references_received, c.references_used, c.references_rejected_invalid,
+            c.references_rejected_duplicate, c.references_rejected_unpaired}}};
 }
 
 json local(const LocalInformation& li) {
@@ -341,7 +344,7 @@ class Reader {
 
 IntakeCounts readIntake(const Reader& r) {
   r.object({"received", "used", "rejected_invalid", "rejected_geometry", "rejected_unknown_radar",
-            "rejected_unpaired", "rejected_duplicate", "rejected_not_in_unit"});
+            "rejected_unpaired", "rejected_duplicate", "rejected_not_in_unit", "references"});
   IntakeCounts c;
   c.received = r.at("received").integer();
   c.used = r.at("used").integer();
@@ -351,6 +354,14 @@ IntakeCounts readIntake(const Reader& r) {
   c.rejected_unpaired = r.at("rejected_unpaired").integer();
   c.rejected_duplicate = r.at("rejected_duplicate").integer();
   c.rejected_not_in_unit = r.at("rejected_not_in_unit").integer();
+  const Reader refs = r.at("references");
+  if (refs.size() != 5)
+    refs.fail("must be [received, used, rejected_invalid, rejected_duplicate, rejected_unpaired]");
+  c.references_received = refs.at(std::size_t{0}).integer();
+  c.references_used = refs.at(1).integer();
+  c.references_rejected_invalid = refs.at(2).integer();
+  c.references_rejected_duplicate = refs.at(3).integer();
+  c.references_rejected_unpaired = refs.at(4).integer();
   return c;
 }
 
@@ -665,7 +676,8 @@ std::string stateToJson(const PipelineState& s) {
                 {"tracked", s.counts.tracked},
                 {"direct", s.counts.direct},
                 {"restarts", s.counts.restarts},
-                {"window_replacements", s.counts.window_replacements}}},
+                {"window_replacements", s.counts.window_replacements},
+                {"references_not_used", s.counts.references_not_used}}},
               {"last_time_s", time(s.last_time_s)}};
   return doc.dump(1) + "\n";
 }
@@ -738,7 +750,7 @@ PipelineState stateFromJson(const std::string& text, const std::string& source) 
   if (!doc["front_end"].is_null()) s.front_end = readFrontEnd(r.at("front_end"));
   const Reader c = r.at("counts");
   c.object({"received", "rejected_out_of_order", "rejected_out_of_order_references", "untracked",
-            "tracked", "direct", "restarts", "window_replacements"});
+            "tracked", "direct", "restarts", "window_replacements", "references_not_used"});
   s.counts.received = c.at("received").integer();
   s.counts.rejected_out_of_order = c.at("rejected_out_of_order").integer();
   s.counts.rejected_out_of_order_references = c.at("rejected_out_of_order_references").integer();
@@ -747,6 +759,7 @@ PipelineState stateFromJson(const std::string& text, const std::string& source) 
   s.counts.direct = c.at("direct").integer();
   s.counts.restarts = c.at("restarts").integer();
   s.counts.window_replacements = c.at("window_replacements").integer();
+  s.counts.references_not_used = c.at("references_not_used").integer();
   s.last_time_s = r.at("last_time_s").time();
   return s;
 }

@@ -219,8 +219,17 @@ TEST(DynamicEstimator, EveryReportIsUsedOrCountedWithItsReason) {
                {5, 1, Vec3(50e3, 0.1, 0.05)},   // no such radar
                {0, 2, Vec3(-3.0, 0.1, 0.05)},   // negative range
                {0, 3, Vec3(60e3, 0.2, 0.05)}};  // one radar only: used (motion information)
+  s.references = {{1, Vec3(5000, 49000, 2500), 20.0},
+                  {1, Vec3(5000, 49000, 2500), 20.0},  // a second for target 1: duplicate
+                  {7, Vec3(1000, 2000, 3000), 20.0},   // alone: a target of its own, used
+                  {3, Vec3(0, 0, 0), -1.0}};           // invalid sigma
   est.addScan(s);
   const IntakeCounts& c = est.intake();
+  EXPECT_EQ(c.references_received, 4);
+  EXPECT_EQ(c.references_used, 2);
+  EXPECT_EQ(c.references_rejected_duplicate, 1);
+  EXPECT_EQ(c.references_rejected_invalid, 1);
+  EXPECT_NO_THROW(c.validate("intake"));
   EXPECT_EQ(c.received, 6);
   EXPECT_EQ(c.used, 3);
   EXPECT_EQ(c.rejected_duplicate, 1);

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <limits>
+
 #include <map>
 #include <random>
 
@@ -91,10 +93,21 @@ TEST(NetworkEstimator, GroupingCountsEveryReport) {
                   {2, 4, y},                   // radar A twice: duplicate
                   {5, 1, y},                   // unknown radar
                   {1, 6, Vec3(0, 0.1, 0.1)}};  // zero range: invalid
-  scan.references = {{3, Vec3(30000, 50000, 4000), 30.0}};
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  scan.references = {{3, Vec3(30000, 50000, 4000), 30.0},
+                     {3, Vec3(30010, 50000, 4000), 30.0},  // a second for target 3: duplicate
+                     {9, Vec3(1000, 2000, 3000), 30.0},    // no radar saw target 9: unpaired
+                     {1, Vec3(nan, 0, 0), 30.0},           // invalid
+                     {1, Vec3(0, 0, 0), 0.0}};             // invalid (sigma 0)
   IntakeCounts c;
   GroupingBuffer order;
   const auto ts = groupTargetScans(scan, sites, c, order);
+  EXPECT_EQ(c.references_received, 5);
+  EXPECT_EQ(c.references_used, 1);
+  EXPECT_EQ(c.references_rejected_duplicate, 1);
+  EXPECT_EQ(c.references_rejected_unpaired, 1);
+  EXPECT_EQ(c.references_rejected_invalid, 2);
+  EXPECT_NO_THROW(c.validate("intake"));
   ASSERT_EQ(ts.size(), 2u);
   EXPECT_EQ(ts.reportsOf(0).size(), 3u);
   EXPECT_TRUE(ts.references[1].has_value());

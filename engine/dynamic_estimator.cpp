@@ -38,19 +38,10 @@ int TargetInformation::slot(RadarIndex r) {
 
 TargetInformation TargetInformation::fromParts(Parts parts, int num_radars,
                                                const std::string& field) {
-  for (std::size_t i = 0; i < parts.radars.size(); ++i) {
-    const RadarIndex r = parts.radars[i];
-    if (r < 0 || r >= num_radars)
-      throw InputError(field + ".radars", "radar index " + std::to_string(r) +
-                                              " is outside the network (" +
-                                              std::to_string(num_radars) + " radars)");
-    if (i > 0 && r <= parts.radars[i - 1])
-      throw InputError(field + ".radars", "must be sorted and distinct");
-  }
+  checkRadarList(field + ".radars", parts.radars, num_radars);
   const int n = kStateDim + kBiasDim * static_cast<int>(parts.radars.size()) + 1;
   checkMatrix(field + ".A", parts.A, n, n);
-  if (!parts.A.isApprox(parts.A.transpose(), 1e-9) && !parts.A.isZero(0.0))
-    throw InputError(field + ".A", "must be symmetric");
+  checkSymmetric(field + ".A", parts.A);
   if (!std::isfinite(parts.time_s)) throw InputError(field + ".time_s", "must be finite");
   if (parts.observations < 0)
     throw InputError(field + ".observations",
@@ -726,10 +717,7 @@ void DynamicEstimator::restore(const State& s) {
           !std::binary_search(t->info.radars().begin(), t->info.radars().end(), o.radar))
         throw InputError(f + ".observations.radar",
                          "radar " + std::to_string(o.radar) + " has no block in the filter");
-    for (std::size_t i = 0; i < ts.lin_radars.size(); ++i)
-      if (ts.lin_radars[i] < 0 || ts.lin_radars[i] >= m ||
-          (i > 0 && ts.lin_radars[i] <= ts.lin_radars[i - 1]))
-        throw InputError(f + ".lin_radars", "must be sorted, distinct radars of the network");
+    checkRadarList(f + ".lin_radars", ts.lin_radars, m);
     checkVector(f + ".lin_b", ts.lin_b, kBiasDim * static_cast<int>(ts.lin_radars.size()));
     if (ts.has_state && !ts.state.allFinite())
       throw InputError(f + ".state", "must be finite when has_state");

@@ -36,25 +36,26 @@ void checkMatrix(const std::string& field, const MatX& m, int rows, int cols) {
   if (!m.allFinite()) throw InputError(field, "must be finite");
 }
 
-namespace {
 void checkSymmetric(const std::string& field, const MatX& Y) {
   const double scale = Y.cwiseAbs().maxCoeff();
   if (Y.size() > 0 && (Y - Y.transpose()).cwiseAbs().maxCoeff() > 1e-9 * scale)
     throw InputError(field, "must be symmetric");
 }
-}  // namespace
+
+void checkRadarList(const std::string& field, const std::vector<RadarIndex>& radars,
+                    int num_radars) {
+  for (std::size_t i = 0; i < radars.size(); ++i) {
+    const RadarIndex r = radars[i];
+    if (r < 0 || r >= num_radars)
+      throw InputError(field, "radar index " + std::to_string(r) + " is outside the network (" +
+                                  std::to_string(num_radars) + " radars)");
+    if (i > 0 && r <= radars[i - 1]) throw InputError(field, "must be sorted and distinct");
+  }
+}
 
 void checkLocalInformation(const std::string& field, const LocalInformation& li, int num_radars) {
   if (li.radars.empty()) throw InputError(field + ".radars", "must name at least one radar");
-  for (std::size_t i = 0; i < li.radars.size(); ++i) {
-    const RadarIndex r = li.radars[i];
-    if (r < 0 || r >= num_radars)
-      throw InputError(field + ".radars", "radar index " + std::to_string(r) +
-                                              " is outside the network (" +
-                                              std::to_string(num_radars) + " radars)");
-    if (i > 0 && r <= li.radars[i - 1])
-      throw InputError(field + ".radars", "must be sorted and distinct");
-  }
+  checkRadarList(field + ".radars", li.radars, num_radars);
   const int d = kBiasDim * static_cast<int>(li.radars.size());
   checkMatrix(field + ".Y", li.Y, d, d);
   checkSymmetric(field + ".Y", li.Y);

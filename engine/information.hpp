@@ -101,6 +101,11 @@ class BlockInformation {
 /// symmetric.
 void checkVector(const std::string& field, const VecX& v, int size);
 void checkMatrix(const std::string& field, const MatX& m, int rows, int cols);
+/// Symmetric to round-off (1e-9 of its largest entry).
+void checkSymmetric(const std::string& field, const MatX& m);
+/// Radar indices of a network of `num_radars`, sorted and distinct.
+void checkRadarList(const std::string& field, const std::vector<RadarIndex>& radars,
+                    int num_radars);
 void checkLocalInformation(const std::string& field, const LocalInformation& li, int num_radars);
 void checkBiasInformation(const std::string& field, const BiasInformation& info, int num_radars);
 

@@ -157,8 +157,7 @@ void PairwiseEstimator::addScan(const Scan& scan) {
 
 void PairwiseEstimator::restore(const State& state) {
   checkMatrix("Y", state.Y, 6, 6);
-  if (!state.Y.isApprox(state.Y.transpose(), 1e-9) && !state.Y.isZero(0.0))
-    throw InputError("Y", "must be symmetric");
+  checkSymmetric("Y", state.Y);
   checkVector("y", state.y, 6);
   checkVector("linearization_point", state.linearization_point, 6);
   if (state.measurements < 0)

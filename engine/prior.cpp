@@ -72,10 +72,8 @@ void BiasPrior::validate(int dim) const {
   for (int i = 0; i < dim; ++i)
     checkMean("prior.mean[" + std::to_string(i / kBiasDim) + "]", i % kBiasDim, mean[i]);
   if (!information.allFinite()) throw InputError("prior.information", "must be finite");
-  const double scale = information.cwiseAbs().maxCoeff();
-  if ((information - information.transpose()).cwiseAbs().maxCoeff() > 1e-9 * scale)
-    throw InputError("prior.information", "must be symmetric");
-  if (scale > 0.0) {
+  checkSymmetric("prior.information", information);
+  if (information.cwiseAbs().maxCoeff() > 0.0) {
     const Eigen::SelfAdjointEigenSolver<MatX> es(information, Eigen::EigenvaluesOnly);
     if (es.eigenvalues().minCoeff() < -1e-9 * es.eigenvalues().cwiseAbs().maxCoeff())
       throw InputError("prior.information", "must be positive semi-definite, has eigenvalue " +

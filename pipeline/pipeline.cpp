@@ -364,20 +364,23 @@ IntakeCounts Pipeline::intake() const {
 
 namespace {
 
-template <class E>
-PipelineState::EstimatorState stateOf(const RegistrationEstimator& e) {
-  return dynamic_cast<const E&>(e).state();
-}
-
 PipelineState::EstimatorState estimatorState(const RegistrationEstimator& e) {
-  if (dynamic_cast<const PairwiseEstimator*>(&e)) return stateOf<PairwiseEstimator>(e);
-  if (dynamic_cast<const NetworkEstimator*>(&e)) return stateOf<NetworkEstimator>(e);
-  if (dynamic_cast<const DynamicEstimator*>(&e)) return stateOf<DynamicEstimator>(e);
+  if (const auto* p = dynamic_cast<const PairwiseEstimator*>(&e)) return p->state();
+  if (const auto* p = dynamic_cast<const NetworkEstimator*>(&e)) return p->state();
+  if (const auto* p = dynamic_cast<const DynamicEstimator*>(&e)) return p->state();
   throw InputError("estimator", "the ASKF's state cannot be saved; use pseudo or dynamic");
 }
 
-const char* stateKind(const PipelineState::EstimatorState& s) {
-  switch (s.index()) {
+// The alternative of PipelineState::EstimatorState that `e` saves and restores.
+std::size_t stateIndex(const RegistrationEstimator& e) {
+  if (dynamic_cast<const PairwiseEstimator*>(&e)) return 0;
+  if (dynamic_cast<const NetworkEstimator*>(&e)) return 1;
+  if (dynamic_cast<const DynamicEstimator*>(&e)) return 2;
+  throw InputError("estimator", "the ASKF's state cannot be restored; use pseudo or dynamic");
+}
+
+const char* stateKind(std::size_t index) {
+  switch (index) {
     case 0:
       return "pairwise";
     case 1:
@@ -389,9 +392,9 @@ const char* stateKind(const PipelineState::EstimatorState& s) {
 
 void restoreEstimator(RegistrationEstimator& e, const PipelineState::EstimatorState& s,
                       const std::string& field) {
-  const PipelineState::EstimatorState kind = estimatorState(e);
-  if (kind.index() != s.index())
-    throw InputError(field, std::string("holds a ") + stateKind(s) +
+  const std::size_t kind = stateIndex(e);
+  if (kind != s.index())
+    throw InputError(field, std::string("holds a ") + stateKind(s.index()) +
                                 " estimator's state, this pipeline runs a " + stateKind(kind));
   try {
     if (auto* p = std::get_if<PairwiseEstimator::State>(&s))

@@ -70,16 +70,6 @@ void AssociationOptions::validate() const {
   for (int k = 0; k < 3; ++k) positive("initial_bias_sigma", initial_bias_sigma[k]);
 }
 
-double PairScore::precision() const {
-  const auto n = true_links + false_links;
-  return n > 0 ? static_cast<double>(true_links) / static_cast<double>(n) : 1.0;
-}
-
-double PairScore::recall() const {
-  const auto n = true_links + missed_links;
-  return n > 0 ? static_cast<double>(true_links) / static_cast<double>(n) : 1.0;
-}
-
 namespace {
 
 int findRoot(std::vector<int>& parent, int i) {
@@ -115,11 +105,17 @@ bool joinWithoutConflict(std::vector<int>& parent, std::vector<std::vector<Radar
 
 AssociationFrontEnd::AssociationFrontEnd(std::vector<RadarSite> sites,
                                          std::shared_ptr<const BiasModel> model,
-                                         AssociationOptions options)
-    : sites_(std::move(sites)), model_(std::move(model)), options_(options) {
+                                         AssociationOptions options,
+                                         std::shared_ptr<const TrackIdentity> identity)
+    : sites_(std::move(sites)),
+      model_(std::move(model)),
+      options_(options),
+      identity_(std::move(identity)) {
   validateSites(sites_);
   options_.validate();
   if (!model_) throw InputError("model", "a bias model is required");
+  if (options_.mode == AssociationMode::kTruth && !identity_)
+    throw InputError("association", "truth needs the tracks' labels (a TrackIdentity)");
   tracks_.resize(sites_.size());
   constexpr double kInf = std::numeric_limits<double>::infinity();
   last_batch_s_.assign(sites_.size(), -kInf);
@@ -231,11 +227,11 @@ void AssociationFrontEnd::associatePair(RadarIndex a, RadarIndex b, double time_
   if (options_.mode == AssociationMode::kTruth) {
     std::map<std::uint64_t, std::uint64_t> by_label;
     for (std::size_t i = 0; i < ta.size(); ++i)
-      if (ta[i]->truth != kNoTruth) by_label.emplace(ta[i]->truth, ida[i]);
+      if (const std::uint64_t l = labelOf(a, ida[i]); l != kNoLabel) by_label.emplace(l, ida[i]);
     for (std::size_t j = 0; j < tb.size(); ++j) {
-      const auto it = by_label.find(tb[j]->truth);
-      if (tb[j]->truth != kNoTruth && it != by_label.end())
-        assigned.emplace_back(it->second, b_ids[j]);
+      const std::uint64_t l = labelOf(b, b_ids[j]);
+      const auto it = by_label.find(l);
+      if (l != kNoLabel && it != by_label.end()) assigned.emplace_back(it->second, b_ids[j]);
     }
   } else {
     std::vector<Vec3> pa(ta.size()), pb(tb.size());
@@ -350,49 +346,6 @@ void AssociationFrontEnd::associatePair(RadarIndex a, RadarIndex b, double time_
     else
       ++it;
   }
-  // Scoring against truth labels: every cycle for the convergence time, the pair's totals
-  // from score_from_s on.
-  std::int64_t tp = 0, fp = 0, fn = 0;
-  std::map<std::uint64_t, std::uint64_t> a_by_label;  // truth -> a track id
-  for (std::size_t i = 0; i < ta.size(); ++i)
-    if (ta[i]->truth != kNoTruth) a_by_label.emplace(ta[i]->truth, ida[i]);
-  // The pair's confirmed links by B-side track, in one pass over the pair's links.
-  std::map<std::uint64_t, std::vector<std::uint64_t>> confirmed_of_b;
-  for (auto it = links_.lower_bound(LinkKey{lo, hi, 0, 0});
-       it != links_.end() && it->first.ra == lo && it->first.rb == hi; ++it)
-    if (it->second.confirmed)
-      confirmed_of_b[b == lo ? it->first.ia : it->first.ib].push_back(b == lo ? it->first.ib
-                                                                              : it->first.ia);
-  for (std::size_t j = 0; j < tb.size(); ++j) {
-    bool correct = false;
-    const auto cb = confirmed_of_b.find(b_ids[j]);
-    if (cb == confirmed_of_b.end()) {
-      if (tb[j]->truth != kNoTruth && a_by_label.count(tb[j]->truth)) ++fn;
-      continue;
-    }
-    for (std::uint64_t id_a : cb->second) {
-      const auto at = tracks_[a].find(id_a);
-      if (at == tracks_[a].end()) continue;
-      if (tb[j]->truth != kNoTruth && tb[j]->truth == at->second.truth) {
-        correct = true;
-        ++tp;
-      } else {
-        ++fp;
-      }
-    }
-    if (!correct && tb[j]->truth != kNoTruth && a_by_label.count(tb[j]->truth)) ++fn;
-  }
-  CycleScore& cyc = cycles_.back();
-  cyc.true_links += tp;
-  cyc.false_links += fp;
-  cyc.missed_links += fn;
-  if (time_s < options_.score_from_s) return;
-  PairScore& sc = scores_[{lo, hi}];
-  sc.a = lo;
-  sc.b = hi;
-  sc.true_links += tp;
-  sc.false_links += fp;
-  sc.missed_links += fn;
 }
 
 std::map<AssociationFrontEnd::TrackKey, std::uint64_t> AssociationFrontEnd::clusters() const {
@@ -423,16 +376,15 @@ std::map<AssociationFrontEnd::TrackKey, std::uint64_t> AssociationFrontEnd::clus
   return out;
 }
 
+std::uint64_t AssociationFrontEnd::labelOf(RadarIndex r, std::uint64_t id) const {
+  return identity_->labelOf(r, id);
+}
+
 Scan AssociationFrontEnd::process(std::span<const LocalTrackReport> batch,
-                                  std::span<const std::uint64_t> truth,
                                   const BiasInformation& info) {
   Scan out;
-  batch_labels_.assign(batch.size(), kNoTruth);
+  batch_labels_.assign(batch.size(), kNoLabel);
   if (batch.empty()) return out;
-  if (!truth.empty() && truth.size() != batch.size())
-    throw InputError("truth", "must be empty or one label per report (" +
-                                  std::to_string(batch.size()) + "), got " +
-                                  std::to_string(truth.size()));
   const double t = batch[0].time_s;
   for (const LocalTrackReport& r : batch)
     if (r.time_s != t)
@@ -449,7 +401,6 @@ Scan AssociationFrontEnd::process(std::span<const LocalTrackReport> batch,
   }
   last_time_ = t;
   updateBias(info);
-  cycles_.push_back({t, 0, 0, 0});
   // Accept, then store as each track's latest report.
   std::vector<TrackKey> accepted;
   std::vector<std::size_t> accepted_index;  // into batch
@@ -482,7 +433,6 @@ Scan AssociationFrontEnd::process(std::span<const LocalTrackReport> batch,
     if (it != table.end()) retire(it->second);
     Track& tr = table[r.local_id];
     tr.latest = r;
-    tr.truth = truth.empty() ? kNoTruth : truth[k];
     tr.used = false;
     tr.partner = false;
     accepted.push_back({r.radar, r.local_id});
@@ -622,14 +572,14 @@ void AssociationFrontEnd::relabel(const std::map<TrackKey, std::uint64_t>& clust
       const auto it = label_.find(k);
       if (it != label_.end() && !taken.count(it->second)) ++votes[it->second];
     }
-    std::uint64_t chosen = kNoTruth;
+    std::uint64_t chosen = kNoLabel;
     int most = 0;
     for (const auto& [label, n] : votes)  // ascending labels: the smallest wins a tie
       if (n > most) {
         most = n;
         chosen = label;
       }
-    if (chosen == kNoTruth) chosen = next_label_++;
+    if (chosen == kNoLabel) chosen = next_label_++;
     taken.insert(chosen);
     for (const TrackKey& k : *g) label_[k] = chosen;
   }
@@ -638,7 +588,7 @@ void AssociationFrontEnd::relabel(const std::map<TrackKey, std::uint64_t>& clust
     for (const auto& [id, t] : tracks_[r]) {
       const TrackKey k{r, id};
       if (clusters.count(k)) continue;
-      auto [it, fresh] = label_.try_emplace(k, kNoTruth);
+      auto [it, fresh] = label_.try_emplace(k, kNoLabel);
       if (fresh || taken.count(it->second)) it->second = next_label_++;
       taken.insert(it->second);
     }
@@ -654,7 +604,7 @@ void AssociationFrontEnd::finish() {
 AssociationFrontEnd::State AssociationFrontEnd::state() const {
   State s;
   for (const auto& table : tracks_)
-    for (const auto& [id, t] : table) s.tracks.push_back({t.latest, t.truth, t.used, t.partner});
+    for (const auto& [id, t] : table) s.tracks.push_back({t.latest, t.used, t.partner});
   s.last_batch_s = last_batch_s_;
   s.period_s = period_s_;
   for (const auto& [k, l] : links_)
@@ -666,8 +616,6 @@ AssociationFrontEnd::State AssociationFrontEnd::state() const {
   s.restart_pending = restart_pending_;
   s.last_time_s = last_time_;
   s.counts = counts_;
-  for (const auto& [k, sc] : scores_) s.scores.push_back(sc);
-  s.cycles = cycles_;
   for (const auto& [k, l] : label_) s.labels.push_back({k, l});
   s.next_label = next_label_;
   return s;
@@ -691,7 +639,6 @@ void AssociationFrontEnd::restore(const State& s) {
       throw InputError(f, "time, state, covariance and report must be finite");
     Track t;
     t.latest = e.latest;
-    t.truth = e.truth;
     t.used = e.used;
     t.partner = e.partner;
     if (!tracks[static_cast<std::size_t>(e.latest.radar)].emplace(e.latest.local_id, t).second)
@@ -721,18 +668,12 @@ void AssociationFrontEnd::restore(const State& s) {
   checkVector("b0", s.b0, n);
   checkMatrix("P_b", s.P_b, n, n);
   for (const Divergence& d : s.divergences) radar("divergences.radar", d.radar);
-  std::map<std::pair<RadarIndex, RadarIndex>, PairScore> scores;
-  for (const PairScore& sc : s.scores) {
-    radar("scores.a", sc.a);
-    radar("scores.b", sc.b);
-    scores[{sc.a, sc.b}] = sc;
-  }
   if (std::isnan(s.last_time_s) || s.last_time_s == std::numeric_limits<double>::infinity())
     throw InputError("last_time_s", "must be a number (-inf before the first batch)");
   std::map<TrackKey, std::uint64_t> labels;
   for (const auto& [k, l] : s.labels) {
     radar("labels.radar", k.first);
-    if (l >= s.next_label || l == kNoTruth)
+    if (l >= s.next_label || l == kNoLabel)
       throw InputError("labels", "a label must be below next_label (" +
                                      std::to_string(s.next_label) + "), got " + std::to_string(l));
     if (!labels.emplace(k, l).second) throw InputError("labels", "a track labelled twice");
@@ -748,15 +689,32 @@ void AssociationFrontEnd::restore(const State& s) {
   restart_pending_ = s.restart_pending;
   last_time_ = s.last_time_s;
   counts_ = s.counts;
-  scores_ = std::move(scores);
-  cycles_ = s.cycles;
   label_ = std::move(labels);
   next_label_ = s.next_label;
 }
 
-std::vector<PairScore> AssociationFrontEnd::pairScores() const {
-  std::vector<PairScore> out;
-  for (const auto& [k, s] : scores_) out.push_back(s);
+bool AssociationFrontEnd::hasTrack(RadarIndex radar, std::uint64_t local_id) const {
+  return radar >= 0 && radar < numRadars() &&
+         tracks_[static_cast<std::size_t>(radar)].count(local_id) > 0;
+}
+
+std::vector<std::uint64_t> AssociationFrontEnd::trackIds(RadarIndex radar) const {
+  std::vector<std::uint64_t> out;
+  if (radar < 0 || radar >= numRadars()) return out;
+  out.reserve(tracks_[static_cast<std::size_t>(radar)].size());
+  for (const auto& [id, t] : tracks_[static_cast<std::size_t>(radar)]) out.push_back(id);
+  return out;
+}
+
+std::vector<std::pair<std::uint64_t, std::uint64_t>> AssociationFrontEnd::confirmedLinks(
+    RadarIndex a, RadarIndex b) const {
+  std::vector<std::pair<std::uint64_t, std::uint64_t>> out;
+  const RadarIndex lo = std::min(a, b), hi = std::max(a, b);
+  for (auto it = links_.lower_bound(LinkKey{lo, hi, 0, 0});
+       it != links_.end() && it->first.ra == lo && it->first.rb == hi; ++it)
+    if (it->second.confirmed)
+      out.emplace_back(a == lo ? it->first.ia : it->first.ib, a == lo ? it->first.ib : it->first.ia);
+  std::sort(out.begin(), out.end());
   return out;
 }
 
@@ -765,7 +723,6 @@ std::vector<FusedTrack> AssociationFrontEnd::picture(double time_s, bool registe
     TrackKey key;
     Vec3 p;
     Mat3 P;
-    std::uint64_t truth;
   };
   std::vector<Item> items;
   for (RadarIndex r = 0; r < static_cast<RadarIndex>(tracks_.size()); ++r)
@@ -774,7 +731,7 @@ std::vector<FusedTrack> AssociationFrontEnd::picture(double time_s, bool registe
       // association but are often already replaced by a new local track (a duplicate).
       const double age = time_s - t.latest.time_s;
       if (age > ageLimit(r, options_.picture_missed_scans) || age < 0.0) continue;
-      Item it{{r, id}, Vec3::Zero(), Mat3::Identity(), t.truth};
+      Item it{{r, id}, Vec3::Zero(), Mat3::Identity()};
       Mat3 D;
       predict(t, time_s, registered, it.p, it.P, D);
       items.push_back(it);
@@ -819,21 +776,13 @@ std::vector<FusedTrack> AssociationFrontEnd::picture(double time_s, bool registe
     Mat3 info = Mat3::Zero();
     Vec3 eta = Vec3::Zero();
     FusedTrack f;
-    std::map<std::uint64_t, int> votes;
     for (int i : idx) {
       const Mat3 W = items[i].P.inverse();
       info += W;
       eta += W * items[i].p;
       f.members.push_back(items[i].key);
-      ++votes[items[i].truth];
     }
     f.position = info.ldlt().solve(eta);
-    int best = 0;
-    for (const auto& [label, n] : votes)
-      if (n > best) {
-        best = n;
-        f.truth = label;
-      }
     out.push_back(std::move(f));
   }
   return out;

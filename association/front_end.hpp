@@ -11,29 +11,16 @@
 #include <string>
 #include <vector>
 
+#include "radreg/association/local_track.hpp"
 #include "radreg/engine/bias_model.hpp"
 #include "radreg/engine/information.hpp"
 #include "radreg/engine/network.hpp"
 
 namespace radreg::association {
 
-/// Truth label of a report or track that is no real target (clutter).
-inline constexpr std::uint64_t kNoTruth = ~std::uint64_t{0};
-
-/// One update of one local track, as a radar's own tracker reports it.
-struct LocalTrackReport {
-  double time_s = 0.0;
-  RadarIndex radar = 0;
-  std::uint64_t local_id = 0;  ///< Meaningful only within its radar.
-  /// ENU position (m, common frame, as the radar measures it: biased) and velocity (m/s).
-  Vec6 state = Vec6::Zero();
-  Mat6 covariance = Mat6::Identity();
-  Vec3 polar = Vec3::Zero();  ///< The report that updated the track: range m, az rad, el rad.
-};
-
 enum class AssociationMode {
   kEstimated,  ///< Bias-compensated costs with the bias uncertainty, 2-D assignment, confirmation.
-  kTruth,      ///< The simulator's labels: the reference.
+  kTruth,      ///< By the labels of a TrackIdentity (a simulator's truth): the reference.
   kNearest,    ///< Bias-unaware greedy nearest neighbour on raw positions: the naive baseline.
 };
 const char* toString(AssociationMode m);
@@ -88,8 +75,6 @@ struct AssociationOptions {
   int picture_missed_scans = 1;
   /// A partner report older than this is not aligned to a newer report, s. Default 15.
   double max_align_s = 15.0;
-  /// Association cycles at or after this time are scored (precision, recall), s. Default 0.
-  double score_from_s = 0.0;
   /// Throws InputError naming the option and the value.
   void validate() const;
 };
@@ -123,45 +108,29 @@ struct Divergence {
   double threshold = 0.0;  ///< The chi-square quantile it exceeded.
 };
 
-/// Association quality of one radar pair, scored against truth labels.
-struct PairScore {
-  RadarIndex a = 0, b = 0;
-  std::int64_t true_links = 0;    ///< Confirmed links of the same real target.
-  std::int64_t false_links = 0;   ///< Confirmed links of different targets (or clutter).
-  std::int64_t missed_links = 0;  ///< Same target in both radars, not confirmed.
-  double precision() const;
-  double recall() const;
-};
-
-/// One cycle's totals over all pairs, for the convergence time.
-struct CycleScore {
-  double time_s = 0.0;
-  std::int64_t true_links = 0, false_links = 0, missed_links = 0;
-};
-
 /// One entry of the fused air picture.
 struct FusedTrack {
   Vec3 position = Vec3::Zero();
   std::vector<std::pair<RadarIndex, std::uint64_t>> members;  ///< (radar, local id)
-  std::uint64_t truth = kNoTruth;  ///< Majority truth label of the members (scoring only).
 };
 
 class AssociationFrontEnd {
  public:
+  /// `identity` is what the kTruth mode associates by (required for it, unused otherwise);
+  /// the caller keeps it up to date before each process().
   AssociationFrontEnd(std::vector<RadarSite> sites, std::shared_ptr<const BiasModel> model,
-                      AssociationOptions options = {});
+                      AssociationOptions options = {},
+                      std::shared_ptr<const TrackIdentity> identity = nullptr);
 
-  /// Processes all local track reports that share one time (one or several radars), with
-  /// `truth` (same length, or empty) the reports' truth labels, used for scoring and by the
-  /// truth mode only. `info` is the registration's data information so far. Returns the
-  /// time-aligned target-scans this batch completes, labelled by cluster, for the estimator.
-  Scan process(std::span<const LocalTrackReport> batch, std::span<const std::uint64_t> truth,
-               const BiasInformation& info);
+  /// Processes all local track reports that share one time (one or several radars). `info` is
+  /// the registration's data information so far. Returns the time-aligned target-scans this
+  /// batch completes, labelled by cluster, for the estimator.
+  Scan process(std::span<const LocalTrackReport> batch, const BiasInformation& info);
   /// Decides the reports still pending (counts them unassociated or not aligned).
   void finish();
 
-  /// The aircraft label of each report of the last batch given to process(), kNoTruth for a
-  /// report it refused: the radars' own plots labelled this way are what the dynamic estimator
+  /// The aircraft label of each report of the last batch given to process(), kNoLabel for a
+  /// report it refused (so a report was accepted exactly when its label is not kNoLabel): the radars' own plots labelled this way are what the dynamic estimator
   /// takes. Labels are stable: a track keeps its label while its cluster lasts; when clusters
   /// merge, the merged one keeps the label of its most-populated part, and when one splits,
   /// the larger part keeps it and the others take new ones, so that one label is never two
@@ -172,6 +141,15 @@ class AssociationFrontEnd {
   /// bias-compensated and clusters are the confirmed associations, otherwise raw positions
   /// grouped by bias-unaware gating (what the network shows without registration).
   std::vector<FusedTrack> picture(double time_s, bool registered) const;
+
+  /// What the front end has decided, for a scorer: whether `radar`'s track `local_id` is live,
+  /// the live tracks of `radar` (ascending local ids), and the confirmed links between radars
+  /// `a` and `b` as (local id in a, local id in b), ascending.
+  bool hasTrack(RadarIndex radar, std::uint64_t local_id) const;
+  std::vector<std::uint64_t> trackIds(RadarIndex radar) const;
+  std::vector<std::pair<std::uint64_t, std::uint64_t>> confirmedLinks(RadarIndex a,
+                                                                      RadarIndex b) const;
+  int numRadars() const { return static_cast<int>(sites_.size()); }
 
   /// Every divergence noticed so far, in time order.
   const std::vector<Divergence>& divergences() const { return divergences_; }
@@ -186,7 +164,6 @@ class AssociationFrontEnd {
   struct State {
     struct TrackEntry {
       LocalTrackReport latest;
-      std::uint64_t truth = kNoTruth;
       bool used = false, partner = false;
     };
     struct LinkEntry {
@@ -207,8 +184,6 @@ class AssociationFrontEnd {
     bool restart_pending = false;
     double last_time_s = -std::numeric_limits<double>::infinity();
     FrontEndCounts counts;
-    std::vector<PairScore> scores;
-    std::vector<CycleScore> cycles;
   };
   State state() const;
   /// Replaces what the front end holds by `state`; throws InputError naming the field when it
@@ -216,14 +191,11 @@ class AssociationFrontEnd {
   void restore(const State& state);
 
   const FrontEndCounts& counts() const { return counts_; }
-  std::vector<PairScore> pairScores() const;
-  const std::vector<CycleScore>& cycles() const { return cycles_; }
   const AssociationOptions& options() const { return options_; }
 
  private:
   struct Track {
     LocalTrackReport latest;
-    std::uint64_t truth = kNoTruth;
     bool used = false;     // the latest report went into a target-scan
     bool partner = false;  // the latest report's track had a confirmed partner
   };
@@ -244,6 +216,7 @@ class AssociationFrontEnd {
   void updateBias(const BiasInformation& info);
   void associatePair(RadarIndex a, RadarIndex b, double time_s,
                      const std::vector<std::uint64_t>& b_ids);
+  std::uint64_t labelOf(RadarIndex r, std::uint64_t id) const;  // kTruth mode
   /// Position (compensated if `registered`) and position covariance of a track at `time_s`,
   /// and d(compensated position)/d(radar bias).
   void predict(const Track& t, double time_s, bool registered, Vec3& p, Mat3& P, Mat3& D) const;
@@ -253,6 +226,7 @@ class AssociationFrontEnd {
   std::vector<RadarSite> sites_;
   std::shared_ptr<const BiasModel> model_;
   AssociationOptions options_;
+  std::shared_ptr<const TrackIdentity> identity_;
   std::vector<std::map<std::uint64_t, Track>> tracks_;  // per radar, by local id
   /// Per radar: the time of its last batch and its scan period (infinite until known).
   std::vector<double> last_batch_s_, period_s_;
@@ -267,8 +241,6 @@ class AssociationFrontEnd {
   void restartFromPrior();
   double last_time_ = -std::numeric_limits<double>::infinity();
   FrontEndCounts counts_;
-  std::map<std::pair<RadarIndex, RadarIndex>, PairScore> scores_;
-  std::vector<CycleScore> cycles_;
   // Stable aircraft labels (batchLabels()).
   void relabel(const std::map<TrackKey, std::uint64_t>& clusters);
   std::map<TrackKey, std::uint64_t> label_;

@@ -8,7 +8,7 @@
 #include <random>
 #include <vector>
 
-#include "radreg/association/front_end.hpp"
+#include "radreg/association/local_track.hpp"
 #include "radreg/engine/network.hpp"
 
 namespace radreg::association {

@@ -122,7 +122,7 @@ int main(int argc, char** argv) {
       for (std::size_t b = 0; b < batches.size(); ++b) {
         const BiasInformation info = est.information();
         const auto t0 = std::chrono::steady_clock::now();
-        const Scan aligned = fe.process(batches[b], {}, info);
+        const Scan aligned = fe.process(batches[b], info);
         const auto t1 = std::chrono::steady_clock::now();
         if (b >= batches.size() / 2) {
           secs += std::chrono::duration<double>(t1 - t0).count();

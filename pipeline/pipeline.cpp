@@ -164,6 +164,7 @@ Pipeline::Pipeline(Network network, std::shared_ptr<const BiasModel> model, Pipe
       pending_time_(-std::numeric_limits<double>::infinity()),
       last_time_(-std::numeric_limits<double>::infinity()) {
   if (!model_) throw InputError("model", "a bias model is required");
+  track_labels_ = std::make_shared<association::TrackLabels>();
   network_.validate();
   options_.validate();
   const std::size_t m = network_.sites.size();
@@ -191,8 +192,8 @@ Pipeline::Pipeline(Network network, std::shared_ptr<const BiasModel> model, Pipe
     if (options_.association.prior_mean.size() == 0 &&
         hasGeneralPrior(network_.priors, network_.prior))
       options_.association.prior_mean = priorMean(network_);
-    front_end_ = std::make_unique<association::AssociationFrontEnd>(network_.sites, model_,
-                                                                    options_.association);
+    front_end_ = std::make_unique<association::AssociationFrontEnd>(
+        network_.sites, model_, options_.association, track_labels_);
     for (std::size_t r = 0; r < m; ++r)
       trackers_.emplace_back(
           network_.sites[r], options_.tracker,
@@ -227,11 +228,11 @@ void Pipeline::addRadarScan(const RadarScan& scan) {
   for (RadarScan& p : pending_) {
     if (p.radar != scan.radar) continue;
     const bool labels = !p.labels.empty() || !scan.labels.empty();
-    if (labels) p.labels.resize(p.reports.size(), association::kNoTruth);
+    if (labels) p.labels.resize(p.reports.size(), association::kNoLabel);
     p.reports.insert(p.reports.end(), scan.reports.begin(), scan.reports.end());
     if (labels) {
       p.labels.insert(p.labels.end(), scan.labels.begin(), scan.labels.end());
-      p.labels.resize(p.reports.size(), association::kNoTruth);
+      p.labels.resize(p.reports.size(), association::kNoLabel);
     }
     return;
   }
@@ -296,16 +297,15 @@ void Pipeline::process() {
     const auto tracks = trackers_[static_cast<std::size_t>(s.radar)].scan(t, s.reports, &index_);
     for (std::size_t i = 0; i < tracks.size(); ++i) {
       batch_.push_back(tracks[i]);
-      batch_labels_.push_back(s.labels.empty() ? association::kNoTruth : s.labels[index_[i]]);
+      batch_labels_.push_back(s.labels.empty() ? association::kNoLabel : s.labels[index_[i]]);
     }
     counts_.tracked += static_cast<std::int64_t>(tracks.size());
     counts_.untracked += static_cast<std::int64_t>(s.reports.size() - tracks.size());
   }
-  // Labels are the association in truth mode and scores otherwise; none given, none passed.
-  const Scan aligned = front_end_->process(
-      batch_,
-      any_labels ? std::span<const std::uint64_t>(batch_labels_) : std::span<const std::uint64_t>(),
-      estimator_->information());
+  if (any_labels) track_labels_->update(batch_, batch_labels_);
+  const Scan aligned = front_end_->process(batch_, estimator_->information());
+  if (any_labels || track_labels_->size() > 0)  // only the live tracks' labels are kept
+    track_labels_->retain([&](RadarIndex r, std::uint64_t id) { return front_end_->hasTrack(r, id); });
   if (front_end_->restartPending()) {
     // The joint loop diverged: the estimators restart with no data, as the front end did.
     intake_replaced_ = intake();
@@ -322,7 +322,7 @@ void Pipeline::process() {
     plots.time_s = t;
     const std::vector<std::uint64_t>& labels = front_end_->batchLabels();
     for (std::size_t k = 0; k < batch_.size(); ++k)
-      if (labels[k] != association::kNoTruth)
+      if (labels[k] != association::kNoLabel)
         plots.reports.push_back({batch_[k].radar, labels[k], batch_[k].polar});
     if (!plots.reports.empty()) feed(plots);
   } else if (!aligned.reports.empty()) {
@@ -445,6 +445,7 @@ PipelineState Pipeline::state() {
   s.intake_replaced = intake_replaced_;
   for (const auto& t : trackers_) s.trackers.push_back(t.state());
   if (front_end_) s.front_end = front_end_->state();
+  s.track_labels = track_labels_->entries();
   s.counts = counts_;
   s.last_time_s = last_time_;
   return s;
@@ -492,6 +493,7 @@ void Pipeline::restore(const PipelineState& s) {
   // Everything is restored into new objects first, so that a bad state changes nothing.
   std::vector<association::LocalTracker> trackers = trackers_;
   std::unique_ptr<association::AssociationFrontEnd> front_end;
+  association::TrackLabels labels;
   if (front_end_) {
     if (!s.front_end || s.trackers.size() != trackers.size())
       throw InputError("state.trackers",
@@ -504,17 +506,24 @@ void Pipeline::restore(const PipelineState& s) {
         trackers[r].restore(s.trackers[r]);
       }
       field = "front_end";
-      front_end = std::make_unique<association::AssociationFrontEnd>(network_.sites, model_,
-                                                                     options_.association);
+      front_end = std::make_unique<association::AssociationFrontEnd>(
+          network_.sites, model_, options_.association, track_labels_);
       front_end->restore(*s.front_end);
+      field = "track_labels";
+      labels.restore(s.track_labels);
+      for (const auto& [k, l] : s.track_labels)
+        if (!front_end->hasTrack(k.first, k.second))
+          throw InputError("track_labels", "radar " + std::to_string(k.first) + "'s track " +
+                                               std::to_string(k.second) + " is not a live track");
     } catch (const InputError& e) {
       throw InputError("state." + field + "." + e.field(), "state." + field + "." + e.what(),
                        InputError::Verbatim{});
     }
-  } else if (s.front_end || !s.trackers.empty()) {
+  } else if (s.front_end || !s.trackers.empty() || !s.track_labels.empty()) {
     throw InputError("state.front_end", "the direct path has no trackers or front end");
   }
   trackers_ = std::move(trackers);
+  *track_labels_ = std::move(labels);
   if (front_end) front_end_ = std::move(front_end);
   estimator_ = std::move(est);
   younger_ = std::move(younger);

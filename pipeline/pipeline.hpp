@@ -128,9 +128,10 @@ struct PipelineOptions {
   void validate() const;
 };
 
-/// One radar's reports of one scan. `labels` (empty, or one per report) are target labels:
-/// used as the association with kTruth, for scoring only otherwise; association::kNoTruth
-/// marks a report known to be clutter.
+/// One radar's reports of one scan. `labels` (empty, or one per report) are target labels: on
+/// the direct path the estimator's targets; on the tracked path they label the local tracks
+/// (trackLabels()), which the kTruth association uses; association::kNoLabel marks a report
+/// of no known target (clutter).
 struct RadarScan {
   double time_s = 0.0;
   RadarIndex radar = 0;
@@ -173,6 +174,8 @@ struct PipelineState {
   /// The tracked path's local trackers (one per radar) and front end.
   std::vector<association::LocalTracker::State> trackers;
   std::optional<association::AssociationFrontEnd::State> front_end;
+  /// The tracked path's labelled tracks (TrackLabels::entries()).
+  std::vector<std::pair<association::TrackLabels::Key, std::uint64_t>> track_labels;
   PipelineCounts counts;
   double last_time_s = -std::numeric_limits<double>::infinity();
 };
@@ -211,6 +214,10 @@ class Pipeline {
   IntakeCounts intake() const;
   /// The front end on the tracked path, else null.
   const association::AssociationFrontEnd* frontEnd() const { return front_end_.get(); }
+  /// On the tracked path: the local track reports of the last batch given to the front end,
+  /// and the live tracks' labels (from the labels of their reports; those of the truth mode).
+  const std::vector<association::LocalTrackReport>& lastTrackBatch() const { return batch_; }
+  const association::TrackLabels& trackLabels() const { return *track_labels_; }
   const Network& network() const { return network_; }
   const PipelineOptions& options() const { return options_; }
   const BiasModel& model() const { return *model_; }
@@ -247,6 +254,7 @@ class Pipeline {
   IntakeCounts intake_before_younger_, intake_replaced_;
   std::unique_ptr<association::AssociationFrontEnd> front_end_;
   std::vector<association::LocalTracker> trackers_;
+  std::shared_ptr<association::TrackLabels> track_labels_;  // shared with the front end
   std::vector<RadarScan> pending_;
   std::vector<ReferenceReport> pending_references_;
   bool pending_batch_ = false;

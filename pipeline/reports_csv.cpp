@@ -167,7 +167,7 @@ bool ReportsCsvReader::next(ReportRow& row) {
     fail("elevation_deg", "must be within +-180 deg",
          fields_[static_cast<std::size_t>(column_of_[4])]);
   row.polar = Vec3(range, wrapAngle(az * kDegToRad), el * kDegToRad);
-  row.label = association::kNoTruth;
+  row.label = association::kNoLabel;
   if (target_column_ >= 0) {
     const std::string& label = fields_[static_cast<std::size_t>(target_column_)];
     if (label.size() > kMaxLabelChars)
@@ -193,7 +193,7 @@ bool ReportsCsvReader::next(ReportRow& row) {
 }
 
 std::string ReportsCsvReader::labelText(std::uint64_t label) const {
-  if (label == association::kNoTruth) return "";
+  if (label == association::kNoLabel) return "";
   const auto it = label_texts_.find(label);
   return it != label_texts_.end() ? it->second : std::to_string(label);
 }
@@ -247,7 +247,7 @@ void writeReportsCsv(std::ostream& out, const std::vector<RadarScan>& scans,
           << num(p[kElevation] * kRadToDeg);
       if (labels) {
         out << ",";
-        if (!s.labels.empty() && s.labels[i] != association::kNoTruth) out << s.labels[i];
+        if (!s.labels.empty() && s.labels[i] != association::kNoLabel) out << s.labels[i];
       }
       out << "\n";
     }

@@ -34,8 +34,8 @@ struct ReportRow {
   RadarIndex radar = 0;
   Vec3 polar = Vec3::Zero();  ///< range m, azimuth rad in (-pi, pi], elevation rad.
   /// The target label: a label that is a whole number below 2^63 is that number, any other
-  /// text a number from 2^63 up in order of first appearance; association::kNoTruth if empty.
-  std::uint64_t label = association::kNoTruth;
+  /// text a number from 2^63 up in order of first appearance; association::kNoLabel if empty.
+  std::uint64_t label = association::kNoLabel;
   std::int64_t line = 0;  ///< 1-based line in the input.
 };
 
@@ -81,7 +81,7 @@ std::vector<RadarScan> readReportsCsv(std::istream& in, const std::string& sourc
                                       const std::vector<RadarSite>& sites, bool* labelled);
 
 /// Writes `scans` in the format, with a `target` column if `labels` (empty for
-/// association::kNoTruth). Numbers are written with 17 significant digits.
+/// association::kNoLabel). Numbers are written with 17 significant digits.
 void writeReportsCsv(std::ostream& out, const std::vector<RadarScan>& scans,
                      const std::vector<RadarSite>& sites, bool labels);
 

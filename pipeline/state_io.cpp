@@ -16,7 +16,7 @@ namespace {
 using json = nlohmann::json;
 
 constexpr const char* kFormat = "radreg-state";
-constexpr int kVersion = 1;
+constexpr int kVersion = 2;
 
 // ---------------------------------------------------------------------------------------------
 // Writing
@@ -69,11 +69,10 @@ json trackerJson(const association::LocalTracker::State& t) {
 }
 
 json frontEndJson(const association::AssociationFrontEnd::State& f) {
-  json tracks = json::array(), links = json::array(), divs = json::array(), scores = json::array(),
-       cycles = json::array(), last = json::array(), period = json::array();
+  json tracks = json::array(), links = json::array(), divs = json::array(), last = json::array(),
+       period = json::array();
   for (const auto& t : f.tracks)
     tracks.push_back({{"latest", trackReport(t.latest)},
-                      {"truth", t.truth},
                       {"used", t.used},
                       {"partner", t.partner}});
   for (const auto& l : f.links)
@@ -83,10 +82,6 @@ json frontEndJson(const association::AssociationFrontEnd::State& f) {
                     {"radar", d.radar},
                     {"statistic", d.statistic},
                     {"threshold", d.threshold}});
-  for (const auto& p : f.scores)
-    scores.push_back({p.a, p.b, p.true_links, p.false_links, p.missed_links});
-  for (const auto& c : f.cycles)
-    cycles.push_back({c.time_s, c.true_links, c.false_links, c.missed_links});
   json labels = json::array();
   for (const auto& [k, l] : f.labels) labels.push_back({k.first, k.second, l});
   for (const double t : f.last_batch_s) last.push_back(extended(t));
@@ -114,8 +109,6 @@ json frontEndJson(const association::AssociationFrontEnd::State& f) {
             {"rejected_out_of_order", c.rejected_out_of_order},
             {"rejected_duplicate", c.rejected_duplicate},
             {"pending", c.pending}}},
-          {"scores", std::move(scores)},
-          {"cycles", std::move(cycles)},
           {"labels", std::move(labels)},
           {"next_label", f.next_label}};
 }
@@ -416,15 +409,14 @@ association::LocalTracker::State readTracker(const Reader& r) {
 
 association::AssociationFrontEnd::State readFrontEnd(const Reader& r) {
   r.object({"tracks", "last_batch_s", "period_s", "links", "b_hat", "b0", "P_b", "divergences",
-            "restart_pending", "last_time_s", "counts", "scores", "cycles", "labels",
-            "next_label"});
+            "restart_pending", "last_time_s", "counts", "labels", "next_label"});
   association::AssociationFrontEnd::State s;
   constexpr std::int64_t kIntMax = std::numeric_limits<int>::max();
   constexpr std::int64_t kRadarMax = std::numeric_limits<RadarIndex>::max();
   const Reader tracks = r.at("tracks");
   for (std::size_t i = 0, n = tracks.size(); i < n; ++i) {
     const Reader t = tracks.at(i);
-    t.object({"latest", "truth", "used", "partner"});
+    t.object({"latest", "used", "partner"});
     association::AssociationFrontEnd::State::TrackEntry e;
     const Reader l = t.at("latest");
     l.object({"time_s", "radar", "local_id", "state", "covariance", "polar"});
@@ -434,7 +426,6 @@ association::AssociationFrontEnd::State readFrontEnd(const Reader& r) {
     e.latest.state = l.at("state").fixed<6>();
     e.latest.covariance = fixedMatrix<6, 6>(l.at("covariance"));
     e.latest.polar = l.at("polar").fixed<3>();
-    e.truth = t.at("truth").unsignedInteger();
     e.used = t.at("used").boolean();
     e.partner = t.at("partner").boolean();
     s.tracks.push_back(e);
@@ -487,29 +478,6 @@ association::AssociationFrontEnd::State readFrontEnd(const Reader& r) {
   s.counts.rejected_out_of_order = c.at("rejected_out_of_order").integer();
   s.counts.rejected_duplicate = c.at("rejected_duplicate").integer();
   s.counts.pending = c.at("pending").integer();
-  const Reader scores = r.at("scores");
-  for (std::size_t i = 0, n = scores.size(); i < n; ++i) {
-    const Reader p = scores.at(i);
-    if (p.size() != 5) p.fail("must be [a, b, true_links, false_links, missed_links]");
-    association::PairScore v;
-    v.a = static_cast<RadarIndex>(p.at(std::size_t{0}).smallInt(0, kRadarMax));
-    v.b = static_cast<RadarIndex>(p.at(1).smallInt(0, kRadarMax));
-    v.true_links = p.at(2).integer();
-    v.false_links = p.at(3).integer();
-    v.missed_links = p.at(4).integer();
-    s.scores.push_back(v);
-  }
-  const Reader cycles = r.at("cycles");
-  for (std::size_t i = 0, n = cycles.size(); i < n; ++i) {
-    const Reader p = cycles.at(i);
-    if (p.size() != 4) p.fail("must be [time_s, true_links, false_links, missed_links]");
-    association::CycleScore v;
-    v.time_s = p.at(std::size_t{0}).number();
-    v.true_links = p.at(1).integer();
-    v.false_links = p.at(2).integer();
-    v.missed_links = p.at(3).integer();
-    s.cycles.push_back(v);
-  }
   const Reader labels = r.at("labels");
   for (std::size_t i = 0, n = labels.size(); i < n; ++i) {
     const Reader l = labels.at(i);
@@ -652,6 +620,8 @@ std::string stateToJson(const PipelineState& s) {
     sites.push_back({{"id", r.id}, {"position_m", vec(r.position)}, {"sigma", vec(r.sigma)}});
   json trackers = json::array();
   for (const auto& t : s.trackers) trackers.push_back(trackerJson(t));
+  json trackLabels = json::array();
+  for (const auto& [k, l] : s.track_labels) trackLabels.push_back({k.first, k.second, l});
   json doc = {{"format", kFormat},
               {"version", kVersion},
               {"sites", std::move(sites)},
@@ -668,6 +638,7 @@ std::string stateToJson(const PipelineState& s) {
               {"intake_replaced", intake(s.intake_replaced)},
               {"trackers", trackers},
               {"front_end", s.front_end ? frontEndJson(*s.front_end) : json(nullptr)},
+              {"track_labels", trackLabels},
               {"counts",
                {{"received", s.counts.received},
                 {"rejected_out_of_order", s.counts.rejected_out_of_order},
@@ -716,8 +687,8 @@ PipelineState stateFromJson(const std::string& text, const std::string& source) 
                           std::to_string(kVersion) + "), got " + doc["version"].dump());
   r.object({"format", "version", "sites", "estimator_kind", "fusion", "window_s", "direct_labels",
             "estimator", "younger", "started", "started_s", "younger_started_s",
-            "intake_before_younger", "intake_replaced", "trackers", "front_end", "counts",
-            "last_time_s"});
+            "intake_before_younger", "intake_replaced", "trackers", "front_end", "track_labels",
+            "counts", "last_time_s"});
   PipelineState s;
   const Reader sites = r.at("sites");
   for (std::size_t i = 0, n = sites.size(); i < n; ++i) {
@@ -748,6 +719,16 @@ PipelineState stateFromJson(const std::string& text, const std::string& source) 
   for (std::size_t i = 0, n = trackers.size(); i < n; ++i)
     s.trackers.push_back(readTracker(trackers.at(i)));
   if (!doc["front_end"].is_null()) s.front_end = readFrontEnd(r.at("front_end"));
+  const Reader labels = r.at("track_labels");
+  for (std::size_t i = 0, n = labels.size(); i < n; ++i) {
+    const Reader l = labels.at(i);
+    if (l.size() != 3) l.fail("must be [radar, local_id, label]");
+    s.track_labels.push_back(
+        {{static_cast<RadarIndex>(
+              l.at(std::size_t{0}).smallInt(0, std::numeric_limits<RadarIndex>::max())),
+          l.at(1).unsignedInteger()},
+         l.at(2).unsignedInteger()});
+  }
   const Reader c = r.at("counts");
   c.object({"received", "rejected_out_of_order", "rejected_out_of_order_references", "untracked",
             "tracked", "direct", "restarts", "window_replacements", "references_not_used"});

@@ -45,7 +45,7 @@ struct RunResult {
   std::vector<int> component_of;            // run 0 only
   int components = 0;
   // Association pipeline only.
-  std::vector<association::PairScore> pairs;
+  std::vector<PairScore> pairs;
   association::FrontEndCounts fe_counts;
   std::vector<association::Divergence> divergences;
   double convergence_scans = kNaN;
@@ -69,10 +69,12 @@ double gospa(const std::vector<Vec3>& estimates, const std::vector<Vec3>& truths
                        .cost);
 }
 
-double duplicates(const std::vector<association::FusedTrack>& picture) {
+double duplicates(const std::vector<association::FusedTrack>& picture,
+                  const association::TrackIdentity& truth) {
   std::map<std::uint64_t, int> per_target;
   for (const auto& f : picture)
-    if (f.truth != association::kNoTruth) ++per_target[f.truth];
+    if (const std::uint64_t t = AssociationScorer::majority(f, truth); t != association::kNoLabel)
+      ++per_target[t];
   double n = 0.0;
   for (const auto& [t, k] : per_target) n += k - 1;
   return n;
@@ -154,7 +156,6 @@ pipeline::PipelineOptions pipelineOptions(const Scenario& sc, const MonteCarloOp
   pipeline::PipelineOptions p;
   p.estimator = estimatorChoice(o);
   p.association = o.association;
-  if (p.association.score_from_s < 0.0) p.association.score_from_s = 0.5 * sc.duration_s;
   p.direct_labels = !usesAssociation(sc, o);
   p.tracker = o.tracker;
   p.window_s = o.window_s;
@@ -203,6 +204,7 @@ RunResult runAssociated(const Scenario& scenario, const MonteCarloOptions& optio
   pipeline::Pipeline pl(scenarioNetwork(scenario, options), model,
                         pipelineOptions(scenario, options, seed));
   const association::AssociationFrontEnd& fe = *pl.frontEnd();
+  AssociationScorer scorer(options.score_from_s < 0.0 ? half : options.score_from_s);
   RunResult out;
   if (options.time_series) out.series = MatX::Constant(scenario.numScans(), dim, kNaN);
   out.raw_sq = VecX::Zero(m);
@@ -235,8 +237,8 @@ RunResult runAssociated(const Scenario& scenario, const MonteCarloOptions& optio
         for (const auto& f : before) pb.push_back(f.position);
         out.gospa_after += gospa(pa, truths, options.gospa_cutoff_m);
         out.gospa_before += gospa(pb, truths, options.gospa_cutoff_m);
-        out.dup_after += duplicates(after);
-        out.dup_before += duplicates(before);
+        out.dup_after += duplicates(after, pl.trackLabels());
+        out.dup_before += duplicates(before, pl.trackLabels());
         ++out.pictures;
         if (keep_picture) {
           for (const auto& f : after)
@@ -257,7 +259,7 @@ RunResult runAssociated(const Scenario& scenario, const MonteCarloOptions& optio
       const RadarScan& s = scans[k];
       pl.addRadarScan(radarScanOf(s));
       for (std::size_t i = 0; i < s.reports.size(); ++i) {
-        if (s.truth[i] == association::kNoTruth) continue;
+        if (s.truth[i] == association::kNoLabel) continue;
         const Vec3& site = sites[static_cast<std::size_t>(s.radar)].position;
         out.raw_sq[s.radar] +=
             (site + enuFromPolar(s.reports[i].polar) - s.positions[i]).squaredNorm();
@@ -265,6 +267,7 @@ RunResult runAssociated(const Scenario& scenario, const MonteCarloOptions& optio
       }
     }
     pl.flush();
+    scorer.observe(fe, pl.lastTrackBatch(), pl.trackLabels());
   }
   pictures_until(scenario.duration_s + 1.0);
   pl.finish();
@@ -272,7 +275,7 @@ RunResult runAssociated(const Scenario& scenario, const MonteCarloOptions& optio
   out.intake = pl.intake();
   out.fe_counts = fe.counts();
   out.divergences = fe.divergences();
-  out.pairs = fe.pairScores();
+  out.pairs = scorer.pairScores();
   // Convergence: windows of 5 scan periods; the first from which every window has precision
   // >= 99 % and recall within 1 point of the steady state's (the second half's).
   {
@@ -280,7 +283,7 @@ RunResult runAssociated(const Scenario& scenario, const MonteCarloOptions& optio
     const int nw = static_cast<int>(std::ceil(scenario.duration_s / w)) + 1;
     std::vector<std::array<std::int64_t, 3>> win(static_cast<std::size_t>(nw), {0, 0, 0});
     std::array<std::int64_t, 3> steady{0, 0, 0};
-    for (const auto& c : fe.cycles()) {
+    for (const auto& c : scorer.cycles()) {
       auto& x = win[static_cast<std::size_t>(std::min(nw - 1, static_cast<int>(c.time_s / w)))];
       x[0] += c.true_links;
       x[1] += c.false_links;
@@ -304,7 +307,7 @@ RunResult runAssociated(const Scenario& scenario, const MonteCarloOptions& optio
   // Compensated position error of the detections with the final estimate.
   for (const RadarScan& s : scans)
     for (std::size_t i = 0; i < s.reports.size(); ++i) {
-      if (s.truth[i] == association::kNoTruth) continue;
+      if (s.truth[i] == association::kNoLabel) continue;
       const Vec3& site = sites[static_cast<std::size_t>(s.radar)].position;
       const Vec3 comp = compensateReport(*model, out.final_estimate, s.reports[i]);
       out.comp_sq[s.radar] += (site + enuFromPolar(comp) - s.positions[i]).squaredNorm();
@@ -495,9 +498,8 @@ AssociationSummary reduceAssociation(const std::vector<RunResult>& results,
   AssociationSummary as;
   as.enabled = true;
   as.mode = options.association.mode;
-  as.score_from_s = options.association.score_from_s < 0.0 ? 0.5 * scenario.duration_s
-                                                           : options.association.score_from_s;
-  std::map<std::pair<RadarIndex, RadarIndex>, association::PairScore> pairs;
+  as.score_from_s = options.score_from_s < 0.0 ? 0.5 * scenario.duration_s : options.score_from_s;
+  std::map<std::pair<RadarIndex, RadarIndex>, PairScore> pairs;
   std::vector<double> conv;
   int pictures = 0;
   for (const RunResult& r : results) {

@@ -10,6 +10,7 @@
 
 #include "radreg/association/front_end.hpp"
 #include "radreg/engine/askf_estimator.hpp"
+#include "radreg/sim/association_score.hpp"
 #include "radreg/engine/bias_model.hpp"
 #include "radreg/engine/dynamic_estimator.hpp"
 #include "radreg/engine/estimator.hpp"
@@ -17,6 +18,7 @@
 #include "radreg/engine/statistics.hpp"
 #include "radreg/graph/consistency.hpp"
 #include "radreg/pipeline/pipeline.hpp"
+#include "radreg/sim/association_score.hpp"
 #include "radreg/sim/scenario.hpp"
 #include "radreg/sim/simulator.hpp"
 
@@ -73,13 +75,15 @@ struct MonteCarloOptions {
   /// the simulator's scans to the estimator directly; otherwise every radar's own tracker
   /// feeds the track-to-track association front end (association/), which feeds the
   /// estimator with time-aligned target-scans. The library default is kTruth; the CLI's is
-  /// estimated. association.score_from_s < 0 (default here) scores the second half of the run.
+  /// estimated.
   association::AssociationOptions association = [] {
     association::AssociationOptions o;
     o.mode = association::AssociationMode::kTruth;
-    o.score_from_s = -1.0;
     return o;
   }();
+  /// Association cycles at or after this time are scored against the truth (precision,
+  /// recall), s; < 0 (default): the second half of the run.
+  double score_from_s = -1.0;
   association::TrackerOptions tracker;
   /// The fused-picture scores: GOSPA cut-off c (m), with alpha = 2 and p = 2. Default 1000 m.
   double gospa_cutoff_m = 1000.0;
@@ -147,7 +151,7 @@ struct MotionConsistencySummary {
 struct AssociationSummary {
   bool enabled = false;
   association::AssociationMode mode = association::AssociationMode::kTruth;
-  std::vector<association::PairScore> pairs;  ///< Steady state: from score_from_s on.
+  std::vector<PairScore> pairs;  ///< Steady state: from score_from_s on.
   double score_from_s = 0.0;
   /// Median over runs of the scans (scenario periods) until association stays at >= 99 %
   /// precision and within 1 point of its steady-state recall, in windows of 5 scans; NaN if

@@ -111,7 +111,7 @@ std::vector<RadarScan> simulateRadarScans(const Scenario& scenario, const BiasMo
         const double el0 = std::max(radar.min_elevation, 0.0);
         const double el = el0 + (10.0 * kPi / 180.0) * uniform(rng);
         scan.reports.push_back({static_cast<RadarIndex>(r), 0, Vec3(rho, az, el)});
-        scan.truth.push_back(association::kNoTruth);
+        scan.truth.push_back(association::kNoLabel);
         scan.positions.push_back(Vec3::Constant(nan));
       }
       if (radar.silentAt(t)) continue;  // drawn anyway: the stream does not depend on outages

@@ -34,7 +34,7 @@ struct SimulatedRun {
 SimulatedRun simulateRun(const Scenario& scenario, const BiasModel& model, std::mt19937_64& rng);
 
 /// One scan of one radar at its own time: detections (Pd) and Poisson clutter uniform in its
-/// coverage. `truth[i]` is report i's target index, or association::kNoTruth for clutter;
+/// coverage. `truth[i]` is report i's target index, or association::kNoLabel for clutter;
 /// `positions[i]` its true position (NaN for clutter). Kept aside, for scoring only.
 struct RadarScan {
   double time_s = 0.0;

@@ -23,7 +23,7 @@ TEST_P(DenseAssociation, EveryPairAtLeast99PercentPrecisionAndRecall) {
   const MonteCarloSummary s = runMonteCarlo(sc, o);
   ASSERT_TRUE(s.association.enabled);
   ASSERT_EQ(s.association.pairs.size(), 6u);
-  for (const association::PairScore& p : s.association.pairs) {
+  for (const sim::PairScore& p : s.association.pairs) {
     const std::string pair = sc.radars[p.a].id + "-" + sc.radars[p.b].id;
     EXPECT_GT(p.true_links, 10000) << pair;
     EXPECT_GE(p.precision(), 0.99) << GetParam() << " " << pair << " seed " << sc.seed;

@@ -13,6 +13,7 @@
 #include "radreg/engine/geometry.hpp"
 #include "radreg/engine/network_estimator.hpp"
 #include "radreg/graph/graph_fusion.hpp"
+#include "radreg/sim/association_score.hpp"
 #include "radreg/sim/monte_carlo.hpp"
 #include "radreg/sim/scenario_io.hpp"
 #include "radreg/sim/simulator.hpp"
@@ -31,13 +32,16 @@ void expectBalanced(const FrontEndCounts& c) {
 // The chain of sim::runMonteCarlo's association path, with a hook before each batch.
 struct Pipeline {
   sim::Scenario sc;
+  std::shared_ptr<TrackLabels> truth = std::make_shared<TrackLabels>();
   AssociationFrontEnd fe;
   NetworkEstimator est;
   std::vector<association::LocalTracker> trackers;
-  Pipeline(const sim::Scenario& s, AssociationOptions o)
+  sim::AssociationScorer scorer;
+  Pipeline(const sim::Scenario& s, AssociationOptions o, double score_from_s = 0.0)
       : sc(s),
-        fe(s.sites(), kModel, o),
-        est(s.sites(), kModel, std::make_shared<const graph::GraphFusion>()) {
+        fe(s.sites(), kModel, o, truth),
+        est(s.sites(), kModel, std::make_shared<const graph::GraphFusion>()),
+        scorer(score_from_s) {
     for (std::size_t r = 0; r < s.radars.size(); ++r)
       trackers.emplace_back(s.sites()[r], association::TrackerOptions{}, 1000 * (r + 7));
   }
@@ -63,19 +67,15 @@ struct Pipeline {
           labels.push_back(scans[k].truth[idx[i]]);
         }
       }
-      const Scan aligned = fe.process(batch, labels, est.information());
+      truth->update(batch, labels);
+      const Scan aligned = fe.process(batch, est.information());
+      scorer.observe(fe, batch, *truth);
       if (after_batch) after_batch(batch, labels);
       if (!aligned.reports.empty()) est.addScan(aligned);
     }
     fe.finish();
   }
 };
-
-AssociationOptions scoredFrom(double t) {
-  AssociationOptions o;
-  o.score_from_s = t;
-  return o;
-}
 
 TEST(FrontEnd, AssociatesAsynchronousBiasedRadarsAndBeatsNearestNeighbour) {
   const sim::Scenario sc = sim::loadScenario(test::scenarioPath("association-small.yaml"));
@@ -92,7 +92,7 @@ TEST(FrontEnd, AssociatesAsynchronousBiasedRadarsAndBeatsNearestNeighbour) {
   ASSERT_EQ(est.association.pairs.size(), 6u);
   double nn_worst = 1.0;
   for (std::size_t p = 0; p < est.association.pairs.size(); ++p) {
-    const PairScore& s = est.association.pairs[p];
+    const sim::PairScore& s = est.association.pairs[p];
     // Measured: precision 100 %, recall 94-98 % (new links wait for confirmation).
     EXPECT_GE(s.precision(), 0.99) << "pair " << p << ", seed 5";
     EXPECT_GE(s.recall(), 0.90) << "pair " << p << ", seed 5";
@@ -127,13 +127,13 @@ TEST(FrontEnd, CountsBadAndOutOfOrderReports) {
   batch.push_back(good);
   batch.back().local_id = 2;
   batch.back().polar[kRange] = -1.0;  // invalid
-  fe.process(batch, {}, info);
+  fe.process(batch, info);
   std::vector<LocalTrackReport> late = {good};
   late[0].time_s = 5.0;  // older than what was processed
-  fe.process(late, {}, info);
+  fe.process(late, info);
   std::vector<LocalTrackReport> mixed = {good, good};
   mixed[1].time_s = 11.0;
-  EXPECT_THROW(fe.process(mixed, {}, info), InputError);
+  EXPECT_THROW(fe.process(mixed, info), InputError);
   fe.finish();
   const FrontEndCounts& c = fe.counts();
   EXPECT_EQ(c.received, 5);
@@ -143,14 +143,17 @@ TEST(FrontEnd, CountsBadAndOutOfOrderReports) {
   EXPECT_EQ(c.rejected_out_of_order, 1);
   EXPECT_EQ(c.unassociated, 1);  // the one good report: a track seen by one radar only
   expectBalanced(c);
-  EXPECT_THROW(fe.process(batch, std::vector<std::uint64_t>{1}, info), InputError);
+  AssociationOptions truth_mode;
+  truth_mode.mode = AssociationMode::kTruth;
+  EXPECT_THROW(AssociationFrontEnd(sc.sites(), kModel, truth_mode), InputError);  // no labels
 }
 
 TEST(FrontEnd, RecoversFromARadarOutage) {
   const sim::Scenario sc = sim::loadScenario(test::scenarioPath("association-silent.yaml"));
-  Pipeline p(sc, scoredFrom(200.0));  // R2 silent from 100 s to 160 s
+  Pipeline p(sc, {}, 200.0);  // R2 silent from 100 s to 160 s
   p.run(3);
-  for (const PairScore& s : p.fe.pairScores()) {
+  ASSERT_FALSE(p.scorer.pairScores().empty());
+  for (const sim::PairScore& s : p.scorer.pairScores()) {
     EXPECT_GE(s.precision(), 0.99) << s.a << "-" << s.b;
     EXPECT_GE(s.recall(), 0.85) << s.a << "-" << s.b;
   }
@@ -183,7 +186,7 @@ TEST(FrontEnd, KeepsASlowRadarsLinkThroughTwoMissedDetections) {
     std::vector<LocalTrackReport> batch;
     if (r0) batch.push_back(report(0, t));
     if (r1) batch.push_back(report(1, t));
-    if (!batch.empty()) fe.process(batch, {}, info);
+    if (!batch.empty()) fe.process(batch, info);
   }
   // At 62 s radar 1 reports again; the two tracks are one fused track (with
   // max_missed_scans = 2, i.e. 30 s, this fails: measured, two single-radar tracks).
@@ -194,7 +197,7 @@ TEST(FrontEnd, KeepsASlowRadarsLinkThroughTwoMissedDetections) {
 
 TEST(FrontEnd, ReleasesLinksAfterALocalTrackerSwapsTwoIds) {
   const sim::Scenario sc = sim::loadScenario(test::scenarioPath("association-small.yaml"));
-  Pipeline p(sc, scoredFrom(170.0));
+  Pipeline p(sc, {}, 170.0);
   bool swapped = false;
   p.run(4, [&](double t) {
     if (swapped || t < 120.0) return;
@@ -208,7 +211,9 @@ TEST(FrontEnd, ReleasesLinksAfterALocalTrackerSwapsTwoIds) {
   });
   ASSERT_TRUE(swapped);
   // 50 s later every pair is clean again: the swapped links were released and re-formed.
-  for (const PairScore& s : p.fe.pairScores()) EXPECT_GE(s.precision(), 0.99) << s.a << "-" << s.b;
+  ASSERT_FALSE(p.scorer.pairScores().empty());
+  for (const sim::PairScore& s : p.scorer.pairScores())
+    EXPECT_GE(s.precision(), 0.99) << s.a << "-" << s.b;
   expectBalanced(p.fe.counts());
 }
 
@@ -218,7 +223,7 @@ TEST(FrontEnd, ReleasesLinksAfterALocalTrackerSwapsTwoIds) {
 // and re-forms clusters; and they persist: a handful of labels per aircraft, not one per cycle.
 TEST(FrontEnd, AircraftLabelsAreStableAndNeverNameTwoAircraftAtOnce) {
   const sim::Scenario sc = sim::loadScenario(test::scenarioPath("association-small.yaml"));
-  Pipeline p(sc, scoredFrom(0.0));
+  Pipeline p(sc, {});
   bool swapped = false;
   std::map<std::uint64_t, std::map<std::uint64_t, int>> truths;  // label -> truth -> reports
   std::int64_t labelled = 0, duplicates = 0;
@@ -238,7 +243,7 @@ TEST(FrontEnd, AircraftLabelsAreStableAndNeverNameTwoAircraftAtOnce) {
         ASSERT_EQ(labels.size(), batch.size());
         std::set<std::pair<RadarIndex, std::uint64_t>> seen;
         for (std::size_t k = 0; k < batch.size(); ++k) {
-          if (labels[k] == kNoTruth) continue;
+          if (labels[k] == kNoLabel) continue;
           ++labelled;
           if (!seen.insert({batch[k].radar, labels[k]}).second) ++duplicates;
           ++truths[labels[k]][truth[k]];
@@ -306,12 +311,12 @@ TEST(FrontEnd, NoticesASolutionFarOutsideItsPriorAndRestartsFromIt) {
   r.state.head<3>() = sites[0].position + enuFromPolar(r.polar);
   const std::vector<LocalTrackReport> batch = {r};
   AssociationFrontEnd calm(sites, kModel, o);
-  calm.process(batch, {}, infoAt(1.0));
+  calm.process(batch, infoAt(1.0));
   EXPECT_TRUE(calm.divergences().empty());
   EXPECT_FALSE(calm.restartPending());
 
   AssociationFrontEnd fe(sites, kModel, o);
-  fe.process(batch, {}, infoAt(5.0));
+  fe.process(batch, infoAt(5.0));
   ASSERT_EQ(fe.divergences().size(), 1u);
   EXPECT_EQ(fe.divergences()[0].radar, 0);
   EXPECT_NEAR(fe.divergences()[0].statistic, 75.0, 0.1);
@@ -321,11 +326,11 @@ TEST(FrontEnd, NoticesASolutionFarOutsideItsPriorAndRestartsFromIt) {
   // Until the caller restarts its estimator the diverged information is ignored: no second
   // alarm, the gates stay at the prior.
   r.time_s = 14.0;
-  fe.process(std::vector<LocalTrackReport>{r}, {}, infoAt(5.0));
+  fe.process(std::vector<LocalTrackReport>{r}, infoAt(5.0));
   EXPECT_EQ(fe.divergences().size(), 1u);
   fe.restarted();
   r.time_s = 18.0;
-  fe.process(std::vector<LocalTrackReport>{r}, {}, infoAt(0.5));
+  fe.process(std::vector<LocalTrackReport>{r}, infoAt(0.5));
   EXPECT_EQ(fe.divergences().size(), 1u);
   EXPECT_FALSE(fe.restartPending());
 }

@@ -108,7 +108,7 @@ TEST(CheckReport, TheFrontEndRejectsTrackReportsOutsideTheGeometry) {
   nan_state.state[0] = std::numeric_limits<double>::quiet_NaN();
   nan_state.local_id = 3;
   const std::vector<association::LocalTrackReport> batch = {good, zenith, nan_state};
-  fe.process(batch, {}, BiasInformation(2));
+  fe.process(batch, BiasInformation(2));
   EXPECT_EQ(fe.counts().rejected_geometry, 1);
   EXPECT_EQ(fe.counts().rejected_invalid, 1);
 }

@@ -66,9 +66,9 @@ TEST(ReportsCsv, LabelsAreNumbersOrTextAndEmptyIsUnknown) {
   ASSERT_EQ(scans.size(), 2u);
   EXPECT_EQ(scans[0].labels[0], 7u);
   EXPECT_GE(scans[0].labels[1], std::uint64_t{1} << 63);
-  EXPECT_EQ(scans[0].labels[2], association::kNoTruth);
+  EXPECT_EQ(scans[0].labels[2], association::kNoLabel);
   EXPECT_EQ(scans[1].labels[0], scans[0].labels[1]);     // the same text, the same label
-  EXPECT_NE(scans[1].labels[1], association::kNoTruth);  // a number too large is text
+  EXPECT_NE(scans[1].labels[1], association::kNoLabel);  // a number too large is text
 }
 
 TEST(ReportsCsv, BadInputNamesLineColumnAndValue) {
@@ -109,7 +109,7 @@ TEST(ReportsCsv, WritesWhatItReadsBack) {
   scans[1].time_s = 4.2;
   scans[1].radar = 0;
   scans[1].reports.push_back({0, 0, Vec3(99999.5, 3.1, -0.01)});
-  scans[1].labels = {association::kNoTruth};
+  scans[1].labels = {association::kNoLabel};
   std::ostringstream out;
   writeReportsCsv(out, scans, twoSites(), true);
   bool labelled = false;
@@ -118,7 +118,7 @@ TEST(ReportsCsv, WritesWhatItReadsBack) {
   ASSERT_EQ(back.size(), 2u);
   EXPECT_EQ(back[0].radar, 1);
   EXPECT_EQ(back[0].labels[0], 42u);
-  EXPECT_EQ(back[1].labels[0], association::kNoTruth);
+  EXPECT_EQ(back[1].labels[0], association::kNoLabel);
   for (int k = 0; k < 3; ++k) {  // 17 digits; degrees to radians costs at most an ulp or two
     EXPECT_NEAR(back[0].reports[0].polar[k], scans[0].reports[0].polar[k],
                 4e-16 * std::abs(scans[0].reports[0].polar[k]));

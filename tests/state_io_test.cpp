@@ -61,14 +61,15 @@ struct Case {
   bool reference, direct, stagger;
   EstimatorKind kind;
   double window_s;
+  bool labelled_tracks = false;  ///< The tracked path given labels, associating by them.
 };
 
 PipelineOptions optionsOf(const Case& c) {
   PipelineOptions o;
   o.estimator.kind = c.kind;
   o.direct_labels = c.direct;
-  o.association.mode =
-      c.direct ? association::AssociationMode::kTruth : association::AssociationMode::kEstimated;
+  o.association.mode = c.direct || c.labelled_tracks ? association::AssociationMode::kTruth
+                                                     : association::AssociationMode::kEstimated;
   o.window_s = c.window_s;
   return o;
 }
@@ -92,17 +93,19 @@ TEST_P(Resume, AResumedRunGivesTheUninterruptedRunsEstimate) {
   const std::size_t half = scans.size() / 2;
 
   Pipeline whole(n, model, optionsOf(c));
-  feed(whole, scans, 0, scans.size(), c.direct);
+  const bool labels = c.direct || c.labelled_tracks;
+  feed(whole, scans, 0, scans.size(), labels);
   whole.finish();
 
   Pipeline first(n, model, optionsOf(c));
-  feed(first, scans, 0, half, c.direct);
+  feed(first, scans, 0, half, labels);
   const std::string text = stateToJson(first.state());
   const PipelineState read = stateFromJson(text, "state.json");
+  EXPECT_EQ(read.track_labels.empty(), !c.labelled_tracks);
   EXPECT_EQ(stateToJson(read), text) << "the file must read back bit for bit";
   Pipeline second(n, model, optionsOf(c));
   second.restore(read);
-  feed(second, scans, half, scans.size(), c.direct);
+  feed(second, scans, half, scans.size(), labels);
   second.finish();
 
   const BiasEstimate a = whole.estimate(), b = second.estimate();
@@ -125,6 +128,7 @@ TEST_P(Resume, AResumedRunGivesTheUninterruptedRunsEstimate) {
   if (!c.direct) {
     EXPECT_GT(whole.counts().tracked, 0);
     EXPECT_EQ(whole.frontEnd()->counts().used, second.frontEnd()->counts().used);
+    if (c.labelled_tracks) EXPECT_GT(whole.frontEnd()->counts().used, 0);
   }
 }
 
@@ -137,7 +141,9 @@ INSTANTIATE_TEST_SUITE_P(
                     Case{"window", 2, false, true, false, EstimatorKind::kPseudo, 100.0},
                     Case{"tracked", 2, false, false, false, EstimatorKind::kPseudo, 0.0},
                     Case{"tracked_network", 4, true, false, true, EstimatorKind::kPseudo, 0.0},
-                    Case{"tracked_dynamic", 3, true, false, true, EstimatorKind::kDynamic, 0.0}),
+                    Case{"tracked_dynamic", 3, true, false, true, EstimatorKind::kDynamic, 0.0},
+                    Case{"tracked_labels", 3, false, false, true, EstimatorKind::kPseudo, 0.0,
+                         true}),
     [](const testing::TestParamInfo<Case>& i) { return std::string(i.param.name); });
 
 // A state of the two-radar direct run after 20 scans, as JSON.
@@ -172,7 +178,7 @@ TEST(StateIo, WhatIsNotAStateIsRefusedNamingTheField) {
     return j.dump();
   };
   expectRefused(with([](auto& j) { j["format"] = "other"; }), {"format"});
-  expectRefused(with([](auto& j) { j["version"] = 2; }), {"version", "2"});
+  expectRefused(with([](auto& j) { j["version"] = 1; }), {"version", "1"});
   expectRefused(with([](auto& j) { j["extra"] = 1; }), {"extra", "not a field"});
   expectRefused(with([](auto& j) { j.erase("counts"); }), {"counts", "missing"});
   expectRefused(with([](auto& j) { j["estimator"]["type"] = "kalman"; }),

@@ -42,6 +42,10 @@ endif()
 
 include(GNUInstallDirs)
 include(cmake/RadregHelpers.cmake)
+# With -DBUILD_SHARED_LIBS=ON the installed radreg finds its libraries next to it in the prefix.
+if(BUILD_SHARED_LIBS AND NOT DEFINED CMAKE_INSTALL_RPATH)
+  set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
+endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Boost 1.74 REQUIRED)  # Boost.Math (header-only) for chi-square quantiles

@@ -189,12 +189,12 @@ void AssociationFrontEnd::predict(const Track& t, double time_s, bool registered
   D.setZero();
   if (!registered) return;
   const RadarSite& s = sites_[t.latest.radar];
-  const Vec3 polar = polarFromEnu(p - s.position);
+  const Vec3 polar = polarFromCommon(s, p);
   Mat3B J_c_b;
   const Vec3 c = model_->correct(polar, b_hat_.segment<3>(3 * t.latest.radar), &J_c_b);
-  Mat3 J_enu_polar;
-  p = s.position + enuFromPolar(c, &J_enu_polar);
-  D = J_enu_polar * J_c_b;
+  Mat3 J_p_polar;
+  p = commonFromPolar(s, c, &J_p_polar);
+  D = J_p_polar * J_c_b;
 }
 
 double AssociationFrontEnd::ageLimit(RadarIndex r, int missed_scans) const {
@@ -497,7 +497,7 @@ Scan AssociationFrontEnd::process(std::span<const LocalTrackReport> batch,
       Mat3B J_c_b;
       const Vec3 corrected = model_->correct(rep.polar, b_hat_.segment<3>(3 * rep.radar), &J_c_b);
       Mat3 J;
-      p = s.position + enuFromPolar(corrected, &J);
+      p = commonFromPolar(s, corrected, &J);
       P = convertedCovariance(J, s.sigma) +
           rep.extra_sigma_m * rep.extra_sigma_m * Mat3::Identity();
       D = J * J_c_b;
@@ -511,7 +511,9 @@ Scan AssociationFrontEnd::process(std::span<const LocalTrackReport> batch,
       Track& other = tracks_[m.first].at(m.second);
       const double dt = t - other.latest.time_s;
       if (other.used || dt > options_.max_align_s) continue;
-      const Vec3 local = enuFromPolar(other.latest.polar) + dt * other.latest.state.tail<3>();
+      // Moved in the partner radar's own axes, in which its report is polar.
+      const Vec3 local = enuFromPolar(other.latest.polar) +
+                         dt * (sites_[m.first].axes.transpose() * other.latest.state.tail<3>());
       Report rep{m.first, c->second, polarFromEnu(local)};
       rep.extra_sigma_m =
           std::sqrt(dt * dt * other.latest.covariance.bottomRightCorner<3, 3>().trace() +

@@ -70,7 +70,7 @@ std::vector<LocalTrackReport> LocalTracker::scan(double time_s, const std::vecto
   std::vector<Mat3> R(reports.size());
   for (std::size_t j = 0; j < reports.size(); ++j) {
     Mat3 J;
-    z[j] = site_.position + enuFromPolar(reports[j].polar, &J);
+    z[j] = commonFromPolar(site_, reports[j].polar, &J);
     R[j] = convertedCovariance(J, site_.sigma);
   }
   for (LocalTrack& t : tracks_) {

@@ -227,7 +227,7 @@ void AskfEstimator::updateCovariance(const TargetObservations& obs, const Target
     const Report& rep = *obs.reports[static_cast<std::size_t>(i)];
     const RadarSite& s = sites_[static_cast<std::size_t>(rep.radar)];
     const int bo = biasOffset(rep.radar);
-    const Vec3 polar = polarFromEnu(p - s.position, &Jp[i]);
+    const Vec3 polar = polarFromCommon(s, p, &Jp[i]);
     const Vec3 predicted = model_->distort(polar, x_.segment<kBiasDim>(bo), &Jb[i]);
     Vec3 res = rep.polar - predicted;
     res[kAzimuth] = wrapAngle(res[kAzimuth]);

@@ -23,7 +23,7 @@ ObsJacobians observationJacobians(const RadarSite& site, const TruthSample& s,
                                   const BiasModel& model) {
   ObsJacobians o;
   Mat3 J_polar_p;
-  const Vec3 polar = polarFromEnu(s.position - site.position, &J_polar_p);
+  const Vec3 polar = polarFromCommon(site, s.position, &J_polar_p);
   // For the models here d(measured)/d(true polar) is the identity; d(measured)/d(b) is the
   // model's own Jacobian, evaluated at zero bias (the bound is local).
   model.distort(polar, BiasVec::Zero(), &o.J_y_b);

@@ -233,7 +233,7 @@ struct PositionFusion {
   void addRadar(const RadarSite& s, const BiasModel& model, const Vec3& polar, const BiasVec& b,
                 double extra_var) {
     Mat3 J;
-    const Vec3 z = s.position + enuFromPolar(model.correct(polar, b), &J);
+    const Vec3 z = commonFromPolar(s, model.correct(polar, b), &J);
     const Mat3 W = (convertedCovariance(J, s.sigma) + extra_var * Mat3::Identity()).inverse();
     W_sum += W;
     Wz += W * z;
@@ -304,7 +304,7 @@ std::vector<TargetObservations> groupByTarget(const Scan& scan, const std::vecto
 LinearizedReport linearizeReport(const RadarSite& s, const BiasModel& model, const Vec3& polar,
                                  double extra_var, const Vec3& p0, const BiasVec& b0) {
   LinearizedReport l;
-  const Vec3 polar0 = polarFromEnu(p0 - s.position, &l.J_y_p);
+  const Vec3 polar0 = polarFromCommon(s, p0, &l.J_y_p);
   const Vec3 predicted = model.distort(polar0, b0, &l.J_y_b);
   Vec3 res = polar - predicted;
   res[kAzimuth] = wrapAngle(res[kAzimuth]);

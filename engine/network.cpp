@@ -1,11 +1,13 @@
 #include "radreg/engine/network.hpp"
 
+#include <Eigen/LU>
 #include <cmath>
 #include <set>
 #include <sstream>
 
 #include "radreg/engine/bias_model.hpp"
 #include "radreg/engine/error.hpp"
+#include "radreg/engine/geometry.hpp"
 
 namespace radreg {
 
@@ -30,6 +32,28 @@ ReportFault checkReport(const Report& report, const std::vector<RadarSite>& site
   return ReportFault::kNone;
 }
 
+Vec3 commonFromPolar(const RadarSite& site, const Vec3& polar, Mat3* J_common_polar) {
+  const Vec3 r = enuFromPolar(polar, J_common_polar);
+  if (J_common_polar) *J_common_polar = site.axes * *J_common_polar;
+  return commonFromLocal(site, r);
+}
+
+Vec3 unbiasedCommonFromPolar(const RadarSite& site, const Vec3& polar, Mat3* J_common_polar) {
+  const Vec3 r = unbiasedEnuFromPolar(polar, site.sigma, J_common_polar);
+  if (J_common_polar) *J_common_polar = site.axes * *J_common_polar;
+  return commonFromLocal(site, r);
+}
+
+Vec3 polarFromCommon(const RadarSite& site, const Vec3& p, Mat3* J_polar_common) {
+  const Vec3 polar = polarFromEnu(localFromCommon(site, p), J_polar_common);
+  if (J_polar_common) *J_polar_common = *J_polar_common * site.axes.transpose();
+  return polar;
+}
+
+Mat3 jacobianCommonPolarAt(const RadarSite& site, const Vec3& p) {
+  return site.axes * jacobianEnuPolarAt(localFromCommon(site, p));
+}
+
 void validateSites(const std::vector<RadarSite>& sites) {
   if (sites.empty()) throw InputError("radars", "the radar list is empty");
   std::set<std::string> ids;
@@ -39,6 +63,11 @@ void validateSites(const std::vector<RadarSite>& sites) {
     if (s.id.empty()) throw InputError(field + ".id", "must not be empty");
     if (!ids.insert(s.id).second) throw InputError(field + ".id", "duplicate id '" + s.id + "'");
     if (!s.position.allFinite()) throw InputError(field + ".position", "must be finite");
+    // A rotation: orthonormal columns, right-handed (to round-off of a geodetic conversion).
+    if (!s.axes.allFinite() ||
+        (s.axes.transpose() * s.axes - Mat3::Identity()).cwiseAbs().maxCoeff() > 1e-9 ||
+        !(s.axes.determinant() > 0.0))
+      throw InputError(field + ".axes", "must be a rotation (orthonormal, right-handed)");
     for (int k = 0; k < kPolarDim; ++k) {
       if (!(std::isfinite(s.sigma[k]) && s.sigma[k] > 0.0)) {
         std::ostringstream os;

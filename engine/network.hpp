@@ -14,7 +14,31 @@ struct RadarSite {
   std::string id;
   Vec3 position = Vec3::Zero();  ///< ENU, m, in the common frame.
   Vec3 sigma = Vec3::Ones();     ///< Noise std: range m, azimuth rad, elevation rad.
+  /// The radar's own east, north and up axes (the tangent plane at its site, in which it
+  /// measures azimuth and elevation) as columns in the common frame: a rotation. Identity
+  /// (default) when the network is one flat frame (docs/model.md sec. 15).
+  Mat3 axes = Mat3::Identity();
 };
+
+/// The vector from `site` to the common-frame point `p`, in the radar's own ENU axes.
+inline Vec3 localFromCommon(const RadarSite& site, const Vec3& p) {
+  return site.axes.transpose() * (p - site.position);
+}
+/// The common-frame point of the radar's own ENU vector `r`, and d(point)/d(r) = axes.
+inline Vec3 commonFromLocal(const RadarSite& site, const Vec3& r) {
+  return site.position + site.axes * r;
+}
+/// A polar report of `site` in the common frame (eq. 1 in the site's axes, sec. 15), and
+/// d(point)/d(polar).
+Vec3 commonFromPolar(const RadarSite& site, const Vec3& polar, Mat3* J_common_polar = nullptr);
+/// ... with the unbiased conversion (eq. 2b).
+Vec3 unbiasedCommonFromPolar(const RadarSite& site, const Vec3& polar,
+                             Mat3* J_common_polar = nullptr);
+/// Where `site` sees the common-frame point `p` (range, azimuth from its north, elevation from
+/// its horizontal), and d(polar)/d(p).
+Vec3 polarFromCommon(const RadarSite& site, const Vec3& p, Mat3* J_polar_common = nullptr);
+/// d(point)/d(polar) at the polar point where `site` sees `p`, without trigonometry (eq. 2).
+Mat3 jacobianCommonPolarAt(const RadarSite& site, const Vec3& p);
 
 /// One polar report of one radar. `target` is the network-wide association label: reports of
 /// one scan with the same label are the same aircraft (given by association, or by the

@@ -56,10 +56,10 @@ PairLinearization linearizePair(const RadarSite& sa, const RadarSite& sb, const 
   const Vec3 ca = model.correct(polar_a, b_lin.head<kBiasDim>(), &J_ca_b);
   const Vec3 cb = model.correct(polar_b, b_lin.tail<kBiasDim>(), &J_cb_b);
   Mat3 Ja, Jb;
-  const Vec3 pa = sa.position + (unbiased_conversion ? unbiasedEnuFromPolar(ca, sa.sigma, &Ja)
-                                                     : enuFromPolar(ca, &Ja));
-  const Vec3 pb = sb.position + (unbiased_conversion ? unbiasedEnuFromPolar(cb, sb.sigma, &Jb)
-                                                     : enuFromPolar(cb, &Jb));
+  const Vec3 pa =
+      unbiased_conversion ? unbiasedCommonFromPolar(sa, ca, &Ja) : commonFromPolar(sa, ca, &Ja);
+  const Vec3 pb =
+      unbiased_conversion ? unbiasedCommonFromPolar(sb, cb, &Jb) : commonFromPolar(sb, cb, &Jb);
   const Mat3 Ea = extra_var_a * Mat3::Identity(), Eb = extra_var_b * Mat3::Identity();
   Mat3 Ra = convertedCovariance(Ja, sa.sigma) + Ea;
   Mat3 Rb = convertedCovariance(Jb, sb.sigma) + Eb;
@@ -67,8 +67,8 @@ PairLinearization linearizePair(const RadarSite& sa, const RadarSite& sb, const 
     // Eq. 7: the fused position's error is uncorrelated with z_a - z_b, so Jacobians taken
     // there do not correlate H with the pseudo-measurement noise (Pitfall 1).
     const Vec3 pf = pa + Ra * ((Ra + Rb).inverse() * (pb - pa));
-    Ja = jacobianEnuPolarAt(pf - sa.position);
-    Jb = jacobianEnuPolarAt(pf - sb.position);
+    Ja = jacobianCommonPolarAt(sa, pf);
+    Jb = jacobianCommonPolarAt(sb, pf);
     Ra = convertedCovariance(Ja, sa.sigma) + Ea;
     Rb = convertedCovariance(Jb, sb.sigma) + Eb;
   }

@@ -33,7 +33,7 @@ void addTargetScanInformation(const std::vector<RadarSite>& sites, const BiasMod
     const RadarSite& s = sites[reports[i]->radar];
     const BiasVec b = b_lin.segment<kBiasDim>(biasOffset(reports[i]->radar));
     const Vec3 c = model.correct(reports[i]->polar, b, &Jcb[i]);
-    z[i] = s.position + unbiasedEnuFromPolar(c, s.sigma, &J[i]);
+    z[i] = unbiasedCommonFromPolar(s, c, &J[i]);
     const double e = reports[i]->extra_sigma_m;
     W[i] = (convertedCovariance(J[i], s.sigma) + e * e * Mat3::Identity()).inverse();
     info_p += W[i];
@@ -51,7 +51,7 @@ void addTargetScanInformation(const std::vector<RadarSite>& sites, const BiasMod
     if (reference) info_p = Mat3::Identity() / (reference->sigma_m * reference->sigma_m);
     for (int i = 0; i < k; ++i) {
       const RadarSite& s = sites[reports[i]->radar];
-      J[i] = jacobianEnuPolarAt(pf - s.position);
+      J[i] = jacobianCommonPolarAt(s, pf);
       const double e = reports[i]->extra_sigma_m;
       W[i] = (convertedCovariance(J[i], s.sigma) + e * e * Mat3::Identity()).inverse();
       info_p += W[i];

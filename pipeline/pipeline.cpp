@@ -421,10 +421,10 @@ void checkStateNetwork(const PipelineState& s, const Network& network) {
     if (a.id != b.id)
       throw InputError(f + ".id", "the state was made with radar '" + a.id +
                                       "' here, the network has '" + b.id + "'");
-    if (a.position != b.position || a.sigma != b.sigma)
+    if (a.position != b.position || a.sigma != b.sigma || a.axes != b.axes)
       throw InputError(f, "radar '" + a.id +
-                              "': the state was made with another position or sigma than the "
-                              "network gives");
+                              "': the state was made with another position, axes or sigma than "
+                              "the network gives");
   }
 }
 

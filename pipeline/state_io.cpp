@@ -617,7 +617,10 @@ void checkDepth(const std::string& text, const std::string& source) {
 std::string stateToJson(const PipelineState& s) {
   json sites = json::array();
   for (const RadarSite& r : s.sites)
-    sites.push_back({{"id", r.id}, {"position_m", vec(r.position)}, {"sigma", vec(r.sigma)}});
+    sites.push_back({{"id", r.id},
+                     {"position_m", vec(r.position)},
+                     {"axes", mat(r.axes)},
+                     {"sigma", vec(r.sigma)}});
   json trackers = json::array();
   for (const auto& t : s.trackers) trackers.push_back(trackerJson(t));
   json trackLabels = json::array();
@@ -693,11 +696,12 @@ PipelineState stateFromJson(const std::string& text, const std::string& source) 
   const Reader sites = r.at("sites");
   for (std::size_t i = 0, n = sites.size(); i < n; ++i) {
     const Reader site = sites.at(i);
-    site.object({"id", "position_m", "sigma"});
+    site.object({"id", "position_m", "axes", "sigma"});
     RadarSite rs;
     rs.id = site.at("id").string();
     rs.position = site.at("position_m").fixed<3>();
     rs.sigma = site.at("sigma").fixed<3>();
+    rs.axes = fixedMatrix<3, 3>(site.at("axes"));
     s.sites.push_back(rs);
   }
   try {

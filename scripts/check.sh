@@ -3,6 +3,8 @@
 #   scripts/check.sh asan   the unit and CLI tests under AddressSanitizer + UndefinedBehaviorSanitizer
 #   scripts/check.sh tsan   the tests that run on several threads under ThreadSanitizer
 #   scripts/check.sh fuzz   every fuzz target for FUZZ_SECONDS (default 30) with clang's libFuzzer
+#   scripts/check.sh shared the unit, CLI and install tests with shared libraries (-DBUILD_SHARED_LIBS=ON):
+#                           the installed shared package with its consumers and its radreg
 # Run scripts/setup.sh first (it installs the compilers and libraries). Exit status: 0 when clean.
 set -euo pipefail
 
@@ -46,8 +48,14 @@ case $what in
     find "$dir/tests/fuzz" -maxdepth 1 -name 'crash_*' -print | sed 's/^/check: found /'
     exit $status
     ;;
+  shared)
+    dir=$here/build-shared
+    configure "$dir" -DBUILD_SHARED_LIBS=ON
+    cmake --build "$dir" -j "$jobs" 2>&1 | grep -E "error|Error" || true
+    ctest --test-dir "$dir" -L "unit|cli|install" -j "$jobs" --output-on-failure
+    ;;
   *)
-    echo "usage: scripts/check.sh asan|tsan|fuzz" >&2
+    echo "usage: scripts/check.sh asan|tsan|fuzz|shared" >&2
     exit 2
     ;;
 esac

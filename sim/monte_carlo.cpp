@@ -260,9 +260,9 @@ RunResult runAssociated(const Scenario& scenario, const MonteCarloOptions& optio
       pl.addRadarScan(radarScanOf(s));
       for (std::size_t i = 0; i < s.reports.size(); ++i) {
         if (s.truth[i] == association::kNoLabel) continue;
-        const Vec3& site = sites[static_cast<std::size_t>(s.radar)].position;
+        const RadarSite& site = sites[static_cast<std::size_t>(s.radar)];
         out.raw_sq[s.radar] +=
-            (site + enuFromPolar(s.reports[i].polar) - s.positions[i]).squaredNorm();
+            (commonFromPolar(site, s.reports[i].polar) - s.positions[i]).squaredNorm();
         ++out.reports[s.radar];
       }
     }
@@ -308,9 +308,9 @@ RunResult runAssociated(const Scenario& scenario, const MonteCarloOptions& optio
   for (const RadarScan& s : scans)
     for (std::size_t i = 0; i < s.reports.size(); ++i) {
       if (s.truth[i] == association::kNoLabel) continue;
-      const Vec3& site = sites[static_cast<std::size_t>(s.radar)].position;
+      const RadarSite& site = sites[static_cast<std::size_t>(s.radar)];
       const Vec3 comp = compensateReport(*model, out.final_estimate, s.reports[i]);
-      out.comp_sq[s.radar] += (site + enuFromPolar(comp) - s.positions[i]).squaredNorm();
+      out.comp_sq[s.radar] += (commonFromPolar(site, comp) - s.positions[i]).squaredNorm();
     }
   return out;
 }
@@ -370,10 +370,10 @@ RunResult runOnce(const Scenario& scenario, const MonteCarloOptions& options,
     for (std::size_t i = 0; i < scan.reports.size(); ++i) {
       const Report& rep = scan.reports[i];
       const Vec3& p = data.truth[k].positions[i];
-      const Vec3& s = sites[rep.radar].position;
+      const RadarSite& s = sites[rep.radar];
       const Vec3 comp = compensateReport(*model, out.final_estimate, rep);
-      out.raw_sq[rep.radar] += (s + enuFromPolar(rep.polar) - p).squaredNorm();
-      out.comp_sq[rep.radar] += (s + enuFromPolar(comp) - p).squaredNorm();
+      out.raw_sq[rep.radar] += (commonFromPolar(s, rep.polar) - p).squaredNorm();
+      out.comp_sq[rep.radar] += (commonFromPolar(s, comp) - p).squaredNorm();
       ++out.reports[rep.radar];
     }
   }

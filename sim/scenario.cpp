@@ -19,12 +19,16 @@ int Scenario::numScans() const {
 std::vector<RadarSite> Scenario::sites() const {
   std::vector<RadarSite> out;
   out.reserve(radars.size());
-  for (const RadarSpec& r : radars) out.push_back({r.id, r.position, r.sigma});
+  for (const RadarSpec& r : radars) out.push_back({r.id, r.position, r.sigma, r.axes});
   return out;
 }
 
+Vec3 RadarSpec::truePolar(const Vec3& p) const {
+  return polarFromEnu(axes.transpose() * (p - truePosition()));
+}
+
 bool RadarSpec::covers(const Vec3& p) const {
-  const Vec3 polar = polarFromEnu(p - truePosition());
+  const Vec3 polar = truePolar(p);
   return polar[kRange] <= max_range_m && polar[kElevation] >= min_elevation;
 }
 
@@ -77,7 +81,7 @@ std::vector<TruthTrack> Scenario::truthTracks(const std::vector<TargetPath>& pat
         // The estimators reject reports outside the model's geometry (checkPolar); so does the
         // bound, on the true position.
         if (radars[r].covers(p) &&
-            checkPolar(static_cast<RadarIndex>(r), polarFromEnu(p - radars[r].truePosition()),
+            checkPolar(static_cast<RadarIndex>(r), radars[r].truePolar(p),
                        site_list) == ReportFault::kNone)
           tracks[t].samples.push_back(
               {static_cast<RadarIndex>(r), time, p, radars[r].detection_probability});

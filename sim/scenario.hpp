@@ -67,7 +67,15 @@ struct RadarSpec {
     return false;
   }
 
+  /// Its own east, north, up axes in the common frame (RadarSite::axes). Identity in a flat
+  /// (position_m) network.
+  Mat3 axes = Mat3::Identity();
+  /// Where it stands on the WGS-84 ellipsoid, when it was given so (position_wgs84).
+  std::optional<Vec3> wgs84;  ///< lat deg, lon deg, ellipsoidal height m
+
   Vec3 truePosition() const { return position + survey_error; }
+  /// Where the radar truly sees the common-frame point `p` (range, azimuth, elevation).
+  Vec3 truePolar(const Vec3& p) const;
   BiasVec biasAt(double t_s) const {
     const BiasVec base = bias_change && t_s >= bias_change->time_s ? bias_change->bias : bias;
     return bias_drift == BiasVec::Zero() ? base : BiasVec(base + t_s * bias_drift);

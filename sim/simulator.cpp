@@ -47,7 +47,7 @@ SimulatedRun simulateRun(const Scenario& scenario, const BiasModel& model, std::
         const double u = radar.detection_probability < 1.0 ? uniform(rng) : 0.0;
         Vec3 noise;
         for (int c = 0; c < kPolarDim; ++c) noise[c] = radar.sigma[c] * normal(rng);
-        const Vec3 polar_true = polarFromEnu(p - radar.truePosition());
+        const Vec3 polar_true = radar.truePolar(p);
         const bool covered = polar_true[kRange] <= radar.max_range_m &&
                              polar_true[kElevation] >= radar.min_elevation;  // as covers()
         if (!covered || u >= radar.detection_probability) continue;
@@ -96,7 +96,7 @@ std::vector<RadarScan> simulateRadarScans(const Scenario& scenario, const BiasMo
         Vec3 noise;
         for (int c = 0; c < kPolarDim; ++c) noise[c] = radar.sigma[c] * normal(rng);
         if (!radar.covers(p) || u >= radar.detection_probability) continue;
-        Vec3 y = model.distort(polarFromEnu(p - radar.truePosition()), bias) + noise;
+        Vec3 y = model.distort(radar.truePolar(p), bias) + noise;
         y[kAzimuth] = wrapAngle(y[kAzimuth]);
         scan.reports.push_back({static_cast<RadarIndex>(r), 0, y});
         scan.truth.push_back(k);

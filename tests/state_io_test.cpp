@@ -128,7 +128,9 @@ TEST_P(Resume, AResumedRunGivesTheUninterruptedRunsEstimate) {
   if (!c.direct) {
     EXPECT_GT(whole.counts().tracked, 0);
     EXPECT_EQ(whole.frontEnd()->counts().used, second.frontEnd()->counts().used);
-    if (c.labelled_tracks) EXPECT_GT(whole.frontEnd()->counts().used, 0);
+    if (c.labelled_tracks) {
+      EXPECT_GT(whole.frontEnd()->counts().used, 0);
+    }
   }
 }
 

@@ -113,9 +113,8 @@ int main() {
   radreg::Report plot;
   plot.radar = 1;
   plot.polar = polar(p - radars[1].site.position) + radars[1].bias;
-  const radreg::Vec3 raw = radars[1].site.position + radreg::enuFromPolar(plot.polar);
-  const radreg::Vec3 fixed =
-      radars[1].site.position + radreg::enuFromPolar(pipeline.compensate(plot, e));
+  const radreg::Vec3 raw = radreg::commonFromPolar(radars[1].site, plot.polar);
+  const radreg::Vec3 fixed = radreg::commonFromPolar(radars[1].site, pipeline.compensate(plot, e));
   std::printf("R2's noise-free plot of aircraft 0 at 300 s: %.1f m off raw, %.1f m compensated\n",
               (raw - p).norm(), (fixed - p).norm());
   const radreg::IntakeCounts in = pipeline.intake();

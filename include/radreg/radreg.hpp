@@ -6,6 +6,7 @@
 #pragma once
 
 #include "radreg/association/front_end.hpp"
+#include "radreg/association/local_track.hpp"
 #include "radreg/association/tracker.hpp"
 #include "radreg/engine/askf_estimator.hpp"
 #include "radreg/engine/bias_model.hpp"

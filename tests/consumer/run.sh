@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Installs the build tree into a scratch prefix, then builds and runs against it: tests/consumer
 # (every component), tests/consumer_engine (the engine component alone, configured with
-# oneTBB and yaml-cpp unfindable) and the embedding example, examples/embed.
+# oneTBB and yaml-cpp unfindable) and the embedding example, examples/embed; then the installed
+# radreg on an installed scenario.
 set -euo pipefail
 build=$1
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
@@ -18,3 +19,7 @@ cmake --build "$build/_consumer_engine" -j 2 >/dev/null
 cmake -S "$here/../examples/embed" -B "$build/_embed" -DCMAKE_PREFIX_PATH="$prefix" >/dev/null
 cmake --build "$build/_embed" -j 2 >/dev/null
 "$build/_embed/embed"
+if [[ -x $prefix/bin/radreg ]]; then
+  "$prefix/bin/radreg" run "$prefix/share/radreg/scenarios/paper-4.2-L1km.yaml" --runs 2 >/dev/null
+  echo "installed radreg: ran paper-4.2-L1km"
+fi

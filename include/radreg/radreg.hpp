@@ -24,6 +24,7 @@
 #include "radreg/engine/solver.hpp"
 #include "radreg/engine/statistics.hpp"
 #include "radreg/engine/types.hpp"
+#include "radreg/pipeline/geodesy.hpp"
 #include "radreg/pipeline/pipeline.hpp"
 #include "radreg/pipeline/reports_csv.hpp"
 #include "radreg/pipeline/state_io.hpp"

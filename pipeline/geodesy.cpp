@@ -1,0 +1,72 @@
+#include "radreg/pipeline/geodesy.hpp"
+
+#include <GeographicLib/LocalCartesian.hpp>
+#include <cmath>
+#include <sstream>
+#include <vector>
+
+#include "radreg/engine/error.hpp"
+
+namespace radreg::pipeline {
+
+void Geodetic::validate(const std::string& field) const {
+  auto check = [&](const char* key, double v, double lo, double hi, const char* range) {
+    if (!(std::isfinite(v) && v >= lo && v < hi)) {
+      std::ostringstream os;
+      os << "must be " << range << ", got " << v;
+      throw InputError(field + "." + key, os.str());
+    }
+  };
+  check("lat_deg", lat_deg, -90.0, std::nextafter(90.0, 91.0), "in [-90, 90]");
+  check("lon_deg", lon_deg, -180.0, 360.0, "in [-180, 360)");
+  // From the Dead Sea shore to well above any aircraft: a height outside is a unit mistake.
+  check("height_m", height_m, -1000.0, 100000.0, "in [-1000, 100000) m");
+}
+
+struct GeodeticFrame::Impl {
+  GeographicLib::LocalCartesian lc;
+};
+
+GeodeticFrame::GeodeticFrame(const Geodetic& origin) : origin_(origin) {
+  origin.validate("origin_wgs84");
+  auto impl = std::make_shared<Impl>();
+  impl->lc = GeographicLib::LocalCartesian(origin.lat_deg, origin.lon_deg, origin.height_m,
+                                           GeographicLib::Geocentric::WGS84());
+  impl_ = std::move(impl);
+}
+
+Vec3 GeodeticFrame::position(const Geodetic& g) const {
+  Vec3 p;
+  impl_->lc.Forward(g.lat_deg, g.lon_deg, g.height_m, p[0], p[1], p[2]);
+  return p;
+}
+
+Mat3 GeodeticFrame::axes(const Geodetic& g) const {
+  // GeographicLib's M turns a vector's east-north-up components at g into this frame's:
+  // v_frame = M v_local, row-major. Its columns are g's east, north and up axes.
+  std::vector<double> M(9);
+  double x, y, z;
+  impl_->lc.Forward(g.lat_deg, g.lon_deg, g.height_m, x, y, z, M);
+  Mat3 R;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) R(i, j) = M[static_cast<std::size_t>(3 * i + j)];
+  return R;
+}
+
+Geodetic GeodeticFrame::geodetic(const Vec3& p) const {
+  Geodetic g;
+  impl_->lc.Reverse(p[0], p[1], p[2], g.lat_deg, g.lon_deg, g.height_m);
+  return g;
+}
+
+RadarSite GeodeticFrame::site(std::string id, const Geodetic& g, const Vec3& sigma) const {
+  g.validate("position_wgs84");
+  RadarSite s;
+  s.id = std::move(id);
+  s.position = position(g);
+  s.axes = axes(g);
+  s.sigma = sigma;
+  return s;
+}
+
+}  // namespace radreg::pipeline

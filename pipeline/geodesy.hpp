@@ -1,0 +1,45 @@
+// Radars on the WGS-84 ellipsoid: the network's common frame is the east-north-up frame tangent
+// to the ellipsoid at an origin, and each radar's site and own axes are given in it exactly
+// (through earth-centred coordinates, not a map projection), so that nothing assumes one flat
+// plane (docs/model.md sec. 15).
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include "radreg/engine/network.hpp"
+#include "radreg/engine/types.hpp"
+
+namespace radreg::pipeline {
+
+/// A point given by latitude and longitude (WGS-84, degrees) and height above the ellipsoid.
+struct Geodetic {
+  double lat_deg = 0.0;  ///< [-90, 90]
+  double lon_deg = 0.0;  ///< [-180, 360); east positive
+  double height_m = 0.0;
+  /// Throws InputError naming `field`.lat_deg (and so on) and the value.
+  void validate(const std::string& field) const;
+};
+
+class GeodeticFrame {
+ public:
+  /// The frame tangent at `origin` (validated; its axes are east, north and up there).
+  explicit GeodeticFrame(const Geodetic& origin);
+  const Geodetic& origin() const { return origin_; }
+  /// `g` in this frame, m.
+  Vec3 position(const Geodetic& g) const;
+  /// The east, north and up axes at `g` (the radar's own tangent plane) as columns in this
+  /// frame: what RadarSite::axes holds for a radar there.
+  Mat3 axes(const Geodetic& g) const;
+  /// The point of this frame as latitude, longitude and ellipsoidal height.
+  Geodetic geodetic(const Vec3& p) const;
+  /// A radar at `g`: its position and axes in this frame.
+  RadarSite site(std::string id, const Geodetic& g, const Vec3& sigma) const;
+
+ private:
+  struct Impl;
+  Geodetic origin_;
+  std::shared_ptr<const Impl> impl_;
+};
+
+}  // namespace radreg::pipeline

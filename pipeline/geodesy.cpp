@@ -1,5 +1,6 @@
 #include "radreg/pipeline/geodesy.hpp"
 
+#include <GeographicLib/Geodesic.hpp>
 #include <GeographicLib/LocalCartesian.hpp>
 #include <cmath>
 #include <sstream>
@@ -21,6 +22,16 @@ void Geodetic::validate(const std::string& field) const {
   check("lon_deg", lon_deg, -180.0, 360.0, "in [-180, 360)");
   // From the Dead Sea shore to well above any aircraft: a height outside is a unit mistake.
   check("height_m", height_m, -1000.0, 100000.0, "in [-1000, 100000) m");
+}
+
+Geodetic travel(const Geodetic& start, double course_deg, double distance_m,
+                double* course_end_deg) {
+  Geodetic g = start;
+  double azi2 = 0.0;
+  GeographicLib::Geodesic::WGS84().Direct(start.lat_deg, start.lon_deg, course_deg, distance_m,
+                                          g.lat_deg, g.lon_deg, azi2);
+  if (course_end_deg) *course_end_deg = azi2;
+  return g;
 }
 
 struct GeodeticFrame::Impl {

@@ -21,6 +21,12 @@ struct Geodetic {
   void validate(const std::string& field) const;
 };
 
+/// Where a flight from `start` along the geodesic (the ellipsoid's great circle) at initial
+/// course `course_deg` (from north, clockwise) is after `distance_m`, at the start's height;
+/// `course_end_deg`, if given, gets the course there.
+Geodetic travel(const Geodetic& start, double course_deg, double distance_m,
+                double* course_end_deg = nullptr);
+
 class GeodeticFrame {
  public:
   /// The frame tangent at `origin` (validated; its axes are east, north and up there).

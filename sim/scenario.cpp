@@ -134,6 +134,20 @@ std::vector<TargetPath> Scenario::drawPaths(std::mt19937_64& rng) const {
 }
 
 void TargetSpec::nominalState(double t_s, Vec3& p, Vec3& v) const {
+  if (great_circle) {
+    const GreatCircle& gc = *great_circle;
+    // The speed is the aircraft's own at its height; the geodesic runs on the ellipsoid, shorter
+    // by R / (R + h) (mean radius: the ellipsoid's own curvature changes this by < 1e-5).
+    constexpr double kEarthRadius = 6371e3;
+    double course = 0.0;
+    const pipeline::Geodetic g = pipeline::travel(
+        gc.start, gc.course_deg,
+        gc.speed_mps * t_s * kEarthRadius / (kEarthRadius + gc.start.height_m), &course);
+    p = gc.frame->position(g);
+    v = gc.frame->axes(g) * Vec3(gc.speed_mps * std::sin(course * kDegToRad),
+                                 gc.speed_mps * std::cos(course * kDegToRad), 0.0);
+    return;
+  }
   p = position;
   v = velocity;
   double now = 0.0;
@@ -172,6 +186,11 @@ void TargetSpec::nominalState(double t_s, Vec3& p, Vec3& v) const {
 ProcessNoiseProfile TargetSpec::processNoise() const {
   ProcessNoiseProfile out;
   out.base_mps2 = random_acceleration_mps2;
+  // Level flight over the curved earth accelerates towards its centre by v^2 / R in the
+  // common frame: a constant-velocity model drifts 1.8 km off in 600 s at 250 m/s.
+  if (great_circle)
+    out.base_mps2 = std::max(out.base_mps2, great_circle->speed_mps * great_circle->speed_mps /
+                                                (6371e3 + great_circle->start.height_m));
   for (const Turn& tr : turns) {
     Vec3 p, v;
     nominalState(tr.from_s, p, v);

@@ -4,11 +4,13 @@
 
 #include <cstdint>
 #include <limits>
+#include <memory>
 #include <optional>
 #include <random>
 #include <string>
 #include <vector>
 
+#include "radreg/pipeline/geodesy.hpp"
 #include "radreg/engine/bounds.hpp"
 #include "radreg/engine/motion.hpp"
 #include "radreg/engine/network.hpp"
@@ -70,8 +72,9 @@ struct RadarSpec {
   /// Its own east, north, up axes in the common frame (RadarSite::axes). Identity in a flat
   /// (position_m) network.
   Mat3 axes = Mat3::Identity();
-  /// Where it stands on the WGS-84 ellipsoid, when it was given so (position_wgs84).
-  std::optional<Vec3> wgs84;  ///< lat deg, lon deg, ellipsoidal height m
+  /// Where it stands on the WGS-84 ellipsoid, when it was given so (position_wgs84); then
+  /// `position` and `axes` are its site in the scenario's GeodeticFrame.
+  std::optional<pipeline::Geodetic> wgs84;
 
   Vec3 truePosition() const { return position + survey_error; }
   /// Where the radar truly sees the common-frame point `p` (range, azimuth, elevation).
@@ -92,6 +95,15 @@ struct Turn {
   double rate = 0.0;
 };
 
+/// Level flight along a geodesic of the WGS-84 ellipsoid (a great circle) at constant speed
+/// and ellipsoidal height.
+struct GreatCircle {
+  pipeline::Geodetic start;
+  double course_deg = 0.0;  ///< Initial course, from north, clockwise.
+  double speed_mps = 0.0;   ///< The aircraft's own speed, at its height.
+  std::shared_ptr<const pipeline::GeodeticFrame> frame;  ///< The scenario's common frame.
+};
+
 struct TargetSpec {
   std::string id;
   Vec3 position = Vec3::Zero();    ///< ENU at t = 0, m.
@@ -101,10 +113,13 @@ struct TargetSpec {
   /// Horizontal random acceleration std, m/s^2 per axis, drawn afresh for every scenario period
   /// (discrete white-noise acceleration, docs/model.md eq. 16), different in every run. 0: none.
   double random_acceleration_mps2 = 0.0;
+  /// Given by position_wgs84: the flight, which then sets `position` and `velocity` at t = 0
+  /// (no turns, no random acceleration).
+  std::optional<GreatCircle> great_circle;
 
   /// The nominal path (turns, no random acceleration) at t_s >= 0.
   Vec3 positionAt(double t_s) const {
-    if (turns.empty()) return position + velocity * t_s;
+    if (turns.empty() && !great_circle) return position + velocity * t_s;
     Vec3 p, v;
     nominalState(t_s, p, v);
     return p;
@@ -139,6 +154,9 @@ struct Scenario {
   std::uint64_t seed = 1;
   std::vector<RadarSpec> radars;
   std::vector<TargetSpec> targets;
+  /// With radars on WGS-84 sites: the origin of the common frame (the tangent frame there;
+  /// default the first radar's site). Targets' position_m are in that frame.
+  std::optional<pipeline::Geodetic> origin_wgs84;
 
   int numScans() const;
   /// Radar r's scan times inside the run.

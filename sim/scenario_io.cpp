@@ -100,6 +100,22 @@ class Reader {
     return v;
   }
 
+  /// {lat_deg, lon_deg, height_m}, each in its range (Geodetic::validate).
+  pipeline::Geodetic geodetic(const YAML::Node& node, const std::string& field) const {
+    checkKeys(node, field, {"lat_deg", "lon_deg", "height_m"});
+    pipeline::Geodetic g;
+    g.lat_deg = number(required(node, field, "lat_deg"), field + ".lat_deg");
+    g.lon_deg = number(required(node, field, "lon_deg"), field + ".lon_deg");
+    g.height_m = number(required(node, field, "height_m"), field + ".height_m");
+    try {
+      g.validate(field);
+    } catch (const InputError& e) {
+      const std::string key = e.field().substr(field.size() + 1);
+      error(node[key], e.field(), std::string(e.what()).substr(e.field().size() + 2));
+    }
+    return g;
+  }
+
   std::uint64_t seed(const YAML::Node& node, const std::string& field) const {
     const double v = number(node, field);
     if (v < 0.0 || v != std::floor(v) || v > 9007199254740992.0)
@@ -308,7 +324,8 @@ Scenario parseDocument(const std::string& text, const std::string& source, bool 
   if (!root.IsDefined() || root.IsNull()) rd.error(root, "(file)", "is empty");
   rd.limitVisits(text.size());
   rd.checkTree(root, "");
-  rd.checkKeys(root, "", {"name", "period_s", "duration_s", "seed", "radars", "targets"});
+  rd.checkKeys(root, "",
+               {"name", "period_s", "duration_s", "seed", "origin_wgs84", "radars", "targets"});
 
   Scenario sc;
   if (sites && !root.IsMap()) rd.error(root, "(file)", "must be a mapping with a radars list");
@@ -336,14 +353,24 @@ Scenario parseDocument(const std::string& text, const std::string& source, bool 
     const YAML::Node r = radars[i];
     rd.checkKeys(
         r, f,
-        {"id", "position_m", "sigma", "bias", "max_range_m", "min_elevation_deg",
+        {"id", "position_m", "position_wgs84", "sigma", "bias", "max_range_m", "min_elevation_deg",
          "detection_probability", "prior_sigma", "prior_mean", "reference", "survey_error_m",
          "bias_change", "bias_drift", "period_s", "phase_s", "clutter_per_scan", "silent"});
     RadarSpec spec;
     spec.id = rd.text(rd.required(r, f, "id"), f + ".id");
     if (!radar_ids.insert(spec.id).second)
       rd.error(r["id"], f + ".id", "duplicate id '" + spec.id + "'");
-    spec.position = rd.vec3(rd.required(r, f, "position_m"), f + ".position_m");
+    if (r["position_m"].IsDefined() == r["position_wgs84"].IsDefined())
+      rd.error(r, f, "needs one of position_m and position_wgs84");
+    if (r["position_m"].IsDefined())
+      spec.position = rd.vec3(r["position_m"], f + ".position_m");
+    else
+      spec.wgs84 = rd.geodetic(r["position_wgs84"], f + ".position_wgs84");
+    if (i > 0 && spec.wgs84.has_value() != sc.radars[0].wgs84.has_value())
+      rd.error(r, f,
+               "every radar is given by position_wgs84, or every one by position_m (radars[0] "
+               "is given by " +
+                   std::string(sc.radars[0].wgs84 ? "position_wgs84" : "position_m") + ")");
     const YAML::Node sg = rd.required(r, f, "sigma");
     const std::string fs = f + ".sigma";
     rd.checkKeys(sg, fs, {"range_m", "azimuth_deg", "elevation_deg"});
@@ -471,6 +498,20 @@ Scenario parseDocument(const std::string& text, const std::string& source, bool 
     }
     sc.radars.push_back(spec);
   }
+  if (root["origin_wgs84"].IsDefined()) {
+    if (!sc.radars[0].wgs84)
+      rd.error(root["origin_wgs84"], "origin_wgs84", "needs radars given by position_wgs84");
+    sc.origin_wgs84 = rd.geodetic(root["origin_wgs84"], "origin_wgs84");
+  }
+  std::shared_ptr<const pipeline::GeodeticFrame> frame;
+  if (sc.radars[0].wgs84) {  // the sites in the frame tangent at the origin
+    frame = std::make_shared<const pipeline::GeodeticFrame>(sc.origin_wgs84 ? *sc.origin_wgs84
+                                                                            : *sc.radars[0].wgs84);
+    for (RadarSpec& r : sc.radars) {
+      r.position = frame->position(*r.wgs84);
+      r.axes = frame->axes(*r.wgs84);
+    }
+  }
 
   const YAML::Node targets = sites && !root["targets"].IsDefined()
                                  ? YAML::Node(YAML::NodeType::Sequence)
@@ -481,13 +522,25 @@ Scenario parseDocument(const std::string& text, const std::string& source, bool 
     const std::string f = "targets[" + std::to_string(i) + "]";
     const YAML::Node t = targets[i];
     rd.checkKeys(t, f,
-                 {"id", "position_m", "velocity_mps", "speed_kmh", "course_deg", "reference",
-                  "turns", "random_acceleration_mps2"});
+                 {"id", "position_m", "position_wgs84", "velocity_mps", "speed_kmh", "course_deg",
+                  "reference", "turns", "random_acceleration_mps2"});
     TargetSpec spec;
     spec.id = rd.text(rd.required(t, f, "id"), f + ".id");
     if (!target_ids.insert(spec.id).second)
       rd.error(t["id"], f + ".id", "duplicate id '" + spec.id + "'");
-    spec.position = rd.vec3(rd.required(t, f, "position_m"), f + ".position_m");
+    if (t["position_m"].IsDefined() == t["position_wgs84"].IsDefined())
+      rd.error(t, f, "needs one of position_m and position_wgs84");
+    if (t["position_wgs84"].IsDefined()) {
+      // A level flight along a great circle: a start, a speed and a course.
+      if (!frame)
+        rd.error(t["position_wgs84"], f + ".position_wgs84",
+                 "needs radars given by position_wgs84 (the common frame is theirs)");
+      for (const char* k : {"velocity_mps", "turns", "random_acceleration_mps2"})
+        if (t[k].IsDefined())
+          rd.error(t[k], f + "." + k, "not with position_wgs84 (give speed_kmh and course_deg)");
+    } else {
+      spec.position = rd.vec3(t["position_m"], f + ".position_m");
+    }
     const bool has_v = t["velocity_mps"].IsDefined();
     const bool has_speed = t["speed_kmh"].IsDefined() || t["course_deg"].IsDefined();
     if (has_v == has_speed)
@@ -502,6 +555,15 @@ Scenario parseDocument(const std::string& text, const std::string& source, bool 
       // Course from North, clockwise, level flight.
       const double v = speed / 3.6;
       spec.velocity = Vec3(v * std::sin(course * kDegToRad), v * std::cos(course * kDegToRad), 0.0);
+      if (t["position_wgs84"].IsDefined()) {
+        GreatCircle gc;
+        gc.start = rd.geodetic(t["position_wgs84"], f + ".position_wgs84");
+        gc.course_deg = course;
+        gc.speed_mps = v;
+        gc.frame = frame;
+        spec.great_circle = gc;
+        spec.nominalState(0.0, spec.position, spec.velocity);
+      }
     }
     if (t["turns"].IsDefined()) {
       const YAML::Node turns = t["turns"];
@@ -600,11 +662,25 @@ std::string toYaml(const Scenario& sc) {
         << YAML::Key << "azimuth_deg" << YAML::Value << v[kAzimuth] * kRadToDeg << YAML::Key
         << "elevation_deg" << YAML::Value << v[kElevation] * kRadToDeg << YAML::EndMap;
   };
+  auto geodetic = [&](const pipeline::Geodetic& g) {
+    out << YAML::Flow << YAML::BeginMap << YAML::Key << "lat_deg" << YAML::Value << g.lat_deg
+        << YAML::Key << "lon_deg" << YAML::Value << g.lon_deg << YAML::Key << "height_m"
+        << YAML::Value << g.height_m << YAML::EndMap;
+  };
+  if (sc.origin_wgs84) {
+    out << YAML::Key << "origin_wgs84" << YAML::Value;
+    geodetic(*sc.origin_wgs84);
+  }
   out << YAML::Key << "radars" << YAML::Value << YAML::BeginSeq;
   for (const RadarSpec& r : sc.radars) {
     out << YAML::BeginMap << YAML::Key << "id" << YAML::Value << r.id;
-    out << YAML::Key << "position_m" << YAML::Value;
-    vec(r.position);
+    if (r.wgs84) {
+      out << YAML::Key << "position_wgs84" << YAML::Value;
+      geodetic(*r.wgs84);
+    } else {
+      out << YAML::Key << "position_m" << YAML::Value;
+      vec(r.position);
+    }
     out << YAML::Key << "sigma" << YAML::Value;
     polar(r.sigma);
     out << YAML::Key << "bias" << YAML::Value;
@@ -658,10 +734,17 @@ std::string toYaml(const Scenario& sc) {
   out << YAML::Key << "targets" << YAML::Value << YAML::BeginSeq;
   for (const TargetSpec& t : sc.targets) {
     out << YAML::BeginMap << YAML::Key << "id" << YAML::Value << t.id;
-    out << YAML::Key << "position_m" << YAML::Value;
-    vec(t.position);
-    out << YAML::Key << "velocity_mps" << YAML::Value;
-    vec(t.velocity);
+    if (t.great_circle) {
+      out << YAML::Key << "position_wgs84" << YAML::Value;
+      geodetic(t.great_circle->start);
+      out << YAML::Key << "speed_kmh" << YAML::Value << t.great_circle->speed_mps * 3.6;
+      out << YAML::Key << "course_deg" << YAML::Value << t.great_circle->course_deg;
+    } else {
+      out << YAML::Key << "position_m" << YAML::Value;
+      vec(t.position);
+      out << YAML::Key << "velocity_mps" << YAML::Value;
+      vec(t.velocity);
+    }
     if (t.reference_sigma_m > 0.0)
       out << YAML::Key << "reference" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key
           << "sigma_m" << YAML::Value << t.reference_sigma_m << YAML::EndMap;

@@ -46,6 +46,7 @@ radreg_test(network_acceptance_test montecarlo)
 radreg_test(dynamic_acceptance_test montecarlo)
 radreg_test(association_acceptance_test montecarlo)
 radreg_test(pipeline_acceptance_test montecarlo)
+radreg_test(geodesy_acceptance_test montecarlo)
 
 if(TARGET radreg)
   radreg_test(cli_test cli)

@@ -347,3 +347,80 @@ TEST(ScenarioIo, AFolderIsNotAScenario) {
 
 }  // namespace
 }  // namespace radreg::sim
+
+namespace radreg::sim {
+namespace {
+
+const char* kWgs84 = R"(name: w
+period_s: 5
+duration_s: 100
+radars:
+  - id: R1
+    position_wgs84: {lat_deg: 48.354, lon_deg: 11.786, height_m: 520}
+    sigma: {range_m: 40, azimuth_deg: 0.06, elevation_deg: 0.08}
+  - id: R2
+    position_wgs84: {lat_deg: 50.033, lon_deg: 8.571, height_m: 140}
+    sigma: {range_m: 40, azimuth_deg: 0.06, elevation_deg: 0.08}
+targets:
+  - {id: T1, position_wgs84: {lat_deg: 49.0, lon_deg: 10.0, height_m: 10000}, speed_kmh: 900, course_deg: 90}
+)";
+
+std::string wgs84With(const std::string& from, const std::string& to) {
+  std::string s = kWgs84;
+  const auto at = s.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  return s.replace(at, from.size(), to);
+}
+
+TEST(ScenarioIo, Wgs84SitesAndGreatCircleTargets) {
+  const Scenario sc = parseScenario(kWgs84, "w.yaml");
+  const pipeline::GeodeticFrame frame({48.354, 11.786, 520.0});  // the first radar's site
+  const auto sites = sc.sites();
+  EXPECT_LT(sites[0].position.norm(), 1e-6);
+  EXPECT_LT((sites[1].position - frame.position({50.033, 8.571, 140.0})).norm(), 1e-6);
+  EXPECT_LT((sites[1].axes - frame.axes({50.033, 8.571, 140.0})).cwiseAbs().maxCoeff(), 1e-12);
+  // The target keeps its ellipsoidal height and speed along its great circle.
+  const TargetSpec& t = sc.targets[0];
+  for (double time : {0.0, 50.0, 100.0}) {
+    const pipeline::Geodetic g = frame.geodetic(t.positionAt(time));
+    EXPECT_NEAR(g.height_m, 10000.0, 1e-4) << time;
+  }
+  EXPECT_NEAR((t.positionAt(100.0) - t.positionAt(0.0)).norm(), 25000.0, 1.0);
+  EXPECT_NEAR(t.velocity.norm(), 250.0, 1e-9);
+  // Round trip: the file keeps the geodetic form, and gives the same frame back.
+  const std::string text = toYaml(sc);
+  EXPECT_NE(text.find("position_wgs84"), std::string::npos);
+  const Scenario back = parseScenario(text, "again.yaml");
+  EXPECT_LT((back.sites()[1].position - sites[1].position).norm(), 1e-6);
+  EXPECT_LT((back.targets[0].positionAt(60.0) - t.positionAt(60.0)).norm(), 1e-6);
+  // An origin of its own moves the frame.
+  const Scenario moved = parseScenario(
+      wgs84With("radars:", "origin_wgs84: {lat_deg: 49, lon_deg: 10, height_m: 0}\nradars:"),
+      "o.yaml");
+  EXPECT_GT(moved.sites()[0].position.norm(), 100e3);
+  EXPECT_NE(toYaml(moved).find("origin_wgs84"), std::string::npos);
+}
+
+TEST(ScenarioIo, Wgs84MistakesNameTheFieldAndLine) {
+  expectMessage(errorOf(wgs84With("lat_deg: 50.033", "lat_deg: 95")),
+                {"case.yaml:9", "radars[1].position_wgs84.lat_deg", "[-90, 90]", "95"});
+  expectMessage(errorOf(wgs84With("lon_deg: 8.571, height_m: 140}",
+                                  "lon_deg: 8.571, height_m: 140}\n    position_m: [0, 0, 0]")),
+                {"radars[1]", "one of position_m and position_wgs84"});
+  expectMessage(errorOf(wgs84With("position_wgs84: {lat_deg: 50.033, lon_deg: 8.571, height_m: 140}",
+                                  "position_m: [0, 0, 0]")),
+                {"radars[1]", "every radar is given by position_wgs84"});
+  expectMessage(errorOf(wgs84With("height_m: 520}", "height_m: 520, alt: 3}")),
+                {"radars[0].position_wgs84.alt", "unknown key"});
+  expectMessage(errorOf(wgs84With("course_deg: 90}", "course_deg: 90, velocity_mps: [1, 0, 0]}")),
+                {"targets[0].velocity_mps", "not with position_wgs84"});
+  expectMessage(errorOf(wgs84With("height_m: 10000}", "height_m: 1e7}")),
+                {"targets[0].position_wgs84.height_m"});
+  // A flat network has no frame on the ellipsoid for a target to fly in.
+  expectMessage(errorOf(replaced("position_m: [10000, 30000, 500]",
+                                 "position_wgs84: {lat_deg: 1, lon_deg: 2, height_m: 3}")),
+                {"targets[1].position_wgs84", "needs radars given by position_wgs84"});
+}
+
+}  // namespace
+}  // namespace radreg::sim

@@ -24,6 +24,8 @@
 #include "radreg/engine/solver.hpp"
 #include "radreg/engine/statistics.hpp"
 #include "radreg/engine/types.hpp"
+#include "radreg/pipeline/asterix.hpp"
+#include "radreg/pipeline/asterix_recording.hpp"
 #include "radreg/pipeline/geodesy.hpp"
 #include "radreg/pipeline/pipeline.hpp"
 #include "radreg/pipeline/reports_csv.hpp"

@@ -1,0 +1,526 @@
+#include "radreg/pipeline/asterix.hpp"
+
+#include <array>
+#include <cmath>
+#include <sstream>
+
+#include "radreg/engine/error.hpp"
+
+namespace radreg::pipeline::asterix {
+namespace {
+
+constexpr double kNmToM = 1852.0, kFtToM = 0.3048, kPi = 3.14159265358979323846;
+
+// ---- The UAPs (docs/asterix.md) ------------------------------------------------------------
+
+enum class Kind : std::uint8_t {
+  kAbsent,      // no item at this FRN: its FSPEC bit must not be set
+  kFixed,       // `size` octets
+  kExtended,    // octets of `size` while the last one's low bit (FX) is set
+  kRepetitive,  // a repetition count, then that many elements of `size` octets
+  kCompound,    // a primary subfield (7 presence bits + FX per octet), then the subfields
+  kExplicit,    // a length octet that counts itself
+};
+
+struct Sub {
+  Kind kind;
+  std::uint8_t size;
+};
+
+struct Item {
+  const char* name;
+  Kind kind;
+  std::uint8_t size;
+  std::span<const Sub> subs = {};  // compound items
+};
+
+constexpr Sub kF1{Kind::kFixed, 1}, kF2{Kind::kFixed, 2}, kE1{Kind::kExtended, 1};
+constexpr std::array<Sub, 7> k048_130{kF1, kF1, kF1, kF1, kF1, kF1, kF1};
+constexpr std::array<Sub, 2> k048_120{kF2, Sub{Kind::kRepetitive, 6}};
+constexpr std::array<Sub, 4> k021_220{kF2, kF2, kF2, kF1};
+constexpr std::array<Sub, 2> k021_110{kE1, Sub{Kind::kRepetitive, 15}};
+constexpr std::array<Sub, 23> k021_295{kF1, kF1, kF1, kF1, kF1, kF1, kF1, kF1, kF1, kF1, kF1, kF1,
+                                       kF1, kF1, kF1, kF1, kF1, kF1, kF1, kF1, kF1, kF1, kF1};
+
+constexpr Item F(const char* n, int size) {
+  return {n, Kind::kFixed, static_cast<std::uint8_t>(size)};
+}
+constexpr Item E(const char* n) { return {n, Kind::kExtended, 1}; }
+constexpr Item R(const char* n, int size) {
+  return {n, Kind::kRepetitive, static_cast<std::uint8_t>(size)};
+}
+constexpr Item C(const char* n, std::span<const Sub> subs) { return {n, Kind::kCompound, 0, subs}; }
+constexpr Item X(const char* n) { return {n, Kind::kExplicit, 0}; }
+constexpr Item kNone{"(none)", Kind::kAbsent, 0};
+
+// CAT048 ed. 1.21 - 1.31, FRN 1 .. 28.
+const std::array<Item, 28> kUap048 = {
+    F("I048/010", 2), F("I048/140", 3), E("I048/020"),        F("I048/040", 4),
+    F("I048/070", 2), F("I048/090", 2), C("I048/130", k048_130),  //
+    F("I048/220", 3), F("I048/240", 6), R("I048/250", 8),     F("I048/161", 2),
+    F("I048/042", 4), F("I048/200", 4), E("I048/170"),  //
+    F("I048/210", 4), E("I048/030"),    F("I048/080", 2),     F("I048/100", 4),
+    F("I048/110", 2), C("I048/120", k048_120), F("I048/230", 2),  //
+    F("I048/260", 7), F("I048/055", 1), F("I048/050", 2),     F("I048/065", 1),
+    F("I048/060", 2), X("SP"),          X("RE")};
+
+// CAT021 ed. 2.1 - 2.5, FRN 1 .. 49.
+const std::array<Item, 49> kUap021 = {
+    F("I021/010", 2), E("I021/040"),    F("I021/161", 2), F("I021/015", 1),
+    F("I021/071", 3), F("I021/130", 6), F("I021/131", 8),  //
+    F("I021/072", 3), F("I021/150", 2), F("I021/151", 2), F("I021/080", 3),
+    F("I021/073", 3), F("I021/074", 4), F("I021/075", 3),  //
+    F("I021/076", 4), F("I021/140", 2), E("I021/090"),    F("I021/210", 1),
+    F("I021/070", 2), F("I021/230", 2), F("I021/145", 2),  //
+    F("I021/152", 2), F("I021/200", 1), F("I021/155", 2), F("I021/157", 2),
+    F("I021/160", 4), F("I021/165", 2), F("I021/077", 3),  //
+    F("I021/170", 6), F("I021/020", 1), C("I021/220", k021_220), F("I021/146", 2),
+    F("I021/148", 2), C("I021/110", k021_110), F("I021/016", 1),  //
+    F("I021/008", 1), E("I021/271"),    F("I021/132", 1), R("I021/250", 8),
+    F("I021/260", 7), F("I021/400", 1), C("I021/295", k021_295),  //
+    kNone,            kNone,            kNone,            kNone,
+    kNone,            X("RE"),          X("SP")};
+
+// ---- Reading -------------------------------------------------------------------------------
+
+// Reads inside [begin, end) of the buffer; every failure names where it is.
+class Cursor {
+ public:
+  Cursor(std::span<const std::uint8_t> bytes, std::size_t begin, std::size_t end,
+         const std::string& source, int category)
+      : bytes_(bytes), pos_(begin), end_(end), source_(source), category_(category) {}
+  std::size_t pos() const { return pos_; }
+  bool done() const { return pos_ >= end_; }
+  std::uint8_t byte(const char* what) {
+    need(1, what);
+    return bytes_[pos_++];
+  }
+  void skip(std::size_t n, const char* what) {
+    need(n, what);
+    pos_ += n;
+  }
+  std::span<const std::uint8_t> take(std::size_t n, const char* what) {
+    need(n, what);
+    const auto s = bytes_.subspan(pos_, n);
+    pos_ += n;
+    return s;
+  }
+  std::span<const std::uint8_t> since(std::size_t start) const {
+    return bytes_.subspan(start, pos_ - start);
+  }
+  [[noreturn]] void fail(const std::string& what) const {
+    std::ostringstream os;
+    os << source_ << ": byte " << pos_ << ": CAT" << (category_ < 100 ? "0" : "")
+       << (category_ < 10 ? "0" : "") << category_ << " record " << record_ << ": " << what;
+    throw InputError("asterix", os.str(), InputError::Verbatim{});
+  }
+  int record_ = 0;
+
+ private:
+  void need(std::size_t n, const char* what) const {
+    if (n > end_ - pos_)
+      fail(std::string(what) + " needs " + std::to_string(n) + " octet(s), the block has " +
+           std::to_string(end_ - pos_) + " left");
+  }
+  std::span<const std::uint8_t> bytes_;
+  std::size_t pos_, end_;
+  const std::string& source_;
+  int category_;
+};
+
+// The octets of one present item, found by walking its structure.
+std::span<const std::uint8_t> readItem(Cursor& c, const Item& item) {
+  const std::size_t start = c.pos();
+  switch (item.kind) {
+    case Kind::kAbsent:
+      c.fail("its FSPEC announces an item this category's UAP does not have");
+    case Kind::kFixed:
+      return c.take(item.size, item.name);
+    case Kind::kExtended: {
+      std::size_t n = 0;
+      while (c.byte(item.name) & 0x01) {
+        if (++n > 64) c.fail(std::string(item.name) + ": more than 64 extension octets");
+      }
+      break;
+    }
+    case Kind::kRepetitive: {
+      const std::uint8_t rep = c.byte(item.name);
+      c.skip(static_cast<std::size_t>(rep) * item.size, item.name);
+      break;
+    }
+    case Kind::kCompound: {
+      std::vector<bool> present;
+      for (std::uint8_t o = 0x01; o & 0x01;) {
+        o = c.byte(item.name);
+        for (int b = 7; b >= 1; --b) present.push_back((o >> b) & 0x01);
+        if (present.size() > 7 * 8) c.fail(std::string(item.name) + ": primary subfield too long");
+      }
+      for (std::size_t k = 0; k < present.size(); ++k) {
+        if (!present[k]) continue;
+        if (k >= item.subs.size())
+          c.fail(std::string(item.name) + ": subfield " + std::to_string(k + 1) +
+                 " is announced, the item has " + std::to_string(item.subs.size()));
+        const Sub& s = item.subs[k];
+        if (s.kind == Kind::kFixed) {
+          c.skip(s.size, item.name);
+        } else if (s.kind == Kind::kRepetitive) {
+          c.skip(static_cast<std::size_t>(c.byte(item.name)) * s.size, item.name);
+        } else {
+          while (c.byte(item.name) & 0x01) {
+          }
+        }
+      }
+      break;
+    }
+    case Kind::kExplicit: {
+      const std::uint8_t len = c.byte(item.name);
+      if (len < 1) c.fail(std::string(item.name) + ": length 0 (it counts itself, so >= 1)");
+      c.skip(len - 1u, item.name);
+      break;
+    }
+  }
+  return c.since(start);
+}
+
+std::uint32_t u(std::span<const std::uint8_t> b, std::size_t at, int n) {
+  std::uint32_t v = 0;
+  for (int i = 0; i < n; ++i) v = (v << 8) | b[at + static_cast<std::size_t>(i)];
+  return v;
+}
+// The low `bits` of v as a two's complement number.
+std::int64_t signedField(std::uint32_t v, int bits) {
+  const std::uint32_t mask = bits == 32 ? 0xFFFFFFFFu : ((1u << bits) - 1u);
+  v &= mask;
+  const std::uint32_t sign = 1u << (bits - 1);
+  return (v & sign) ? static_cast<std::int64_t>(v) - (static_cast<std::int64_t>(1) << bits)
+                    : static_cast<std::int64_t>(v);
+}
+
+// Walks one record: its FSPEC, then every present item in FRN order; `use(frn, octets)` gets
+// each item's octets.
+template <std::size_t N, class Use>
+void readRecord(Cursor& c, const std::array<Item, N>& uap, Use use) {
+  std::vector<int> frns;
+  for (std::uint8_t o = 0x01; o & 0x01;) {
+    o = c.byte("FSPEC");
+    for (int b = 7; b >= 1; --b) frns.push_back((o >> b) & 0x01);
+    if (frns.size() > N + 7) c.fail("FSPEC longer than the UAP");
+  }
+  bool any = false;
+  for (std::size_t k = 0; k < frns.size(); ++k) {
+    if (!frns[k]) continue;
+    any = true;
+    if (k >= N)
+      c.fail("FSPEC announces FRN " + std::to_string(k + 1) + ", the UAP has " +
+             std::to_string(N));
+    use(static_cast<int>(k + 1), readItem(c, uap[k]));
+  }
+  if (!any) c.fail("an FSPEC with no item");
+}
+
+Cat048Plot plotOf(Cursor& c) {
+  Cat048Plot p;
+  bool source = false, time = false;
+  readRecord(c, kUap048, [&](int frn, std::span<const std::uint8_t> b) {
+    switch (frn) {
+      case 1:
+        p.sac = b[0];
+        p.sic = b[1];
+        source = true;
+        break;
+      case 2:
+        p.time_of_day_s = u(b, 0, 3) / 128.0;
+        time = true;
+        break;
+      case 3:
+        p.type = static_cast<std::uint8_t>(b[0] >> 5);
+        p.simulated = (b[0] & 0x10) != 0;
+        break;
+      case 4:
+        p.range_m = u(b, 0, 2) / 256.0 * kNmToM;
+        p.azimuth_rad = u(b, 2, 2) * (2.0 * kPi / 65536.0);
+        break;
+      case 6:
+        p.flight_level = static_cast<double>(signedField(u(b, 0, 2), 14)) / 4.0;
+        break;
+      case 11:
+        p.track_number = static_cast<std::uint16_t>(u(b, 0, 2) & 0x0FFF);
+        break;
+      case 8:
+        p.aircraft_address = u(b, 0, 3);
+        break;
+      case 19:
+        p.height_m = static_cast<double>(signedField(u(b, 0, 2), 14)) * 25.0 * kFtToM;
+        break;
+      default:
+        break;
+    }
+  });
+  if (!source) c.fail("no I048/010 (data source)");
+  if (!time) c.fail("no I048/140 (time of day)");
+  return p;
+}
+
+}  // namespace
+
+Decoded decode(std::span<const std::uint8_t> bytes, const std::string& source) {
+  Decoded out;
+  std::size_t pos = 0;
+  while (pos < bytes.size()) {
+    if (bytes.size() - pos < 3) {
+      std::ostringstream os;
+      os << source << ": byte " << pos << ": a data block header needs 3 octets, the file has "
+         << bytes.size() - pos << " left";
+      throw InputError("asterix", os.str(), InputError::Verbatim{});
+    }
+    const int cat = bytes[pos];
+    const std::size_t len = (static_cast<std::size_t>(bytes[pos + 1]) << 8) | bytes[pos + 2];
+    if (len < 4 || len > bytes.size() - pos) {
+      std::ostringstream os;
+      os << source << ": byte " << pos << ": CAT" << cat << " data block of length " << len
+         << (len < 4 ? " (a block has a 3-octet header and at least one record)"
+                     : " runs past the end of the file (" + std::to_string(bytes.size() - pos) +
+                           " octets left)");
+      throw InputError("asterix", os.str(), InputError::Verbatim{});
+    }
+    ++out.blocks;
+    if (cat != 48 && cat != 21) {
+      ++out.other_blocks;
+      pos += len;
+      continue;
+    }
+    Cursor c(bytes, pos + 3, pos + len, source, cat);
+    while (!c.done()) {
+      ++c.record_;
+      ++out.records;
+      if (cat == 48) {
+        out.plots.push_back(plotOf(c));
+      } else {
+        Cat021Report r;
+        bool source_id = false;
+        std::optional<double> t071, t073, lat130, lon130;
+        readRecord(c, kUap021, [&](int frn, std::span<const std::uint8_t> b) {
+          switch (frn) {
+            case 1:
+              r.sac = b[0];
+              r.sic = b[1];
+              source_id = true;
+              break;
+            case 5:
+              t071 = u(b, 0, 3) / 128.0;
+              break;
+            case 12:
+              t073 = u(b, 0, 3) / 128.0;
+              break;
+            case 6:
+              lat130 = static_cast<double>(signedField(u(b, 0, 3), 24)) * 180.0 / 8388608.0;
+              lon130 = static_cast<double>(signedField(u(b, 3, 3), 24)) * 180.0 / 8388608.0;
+              break;
+            case 7:
+              r.lat_deg = static_cast<double>(signedField(u(b, 0, 4), 32)) * 180.0 / 1073741824.0;
+              r.lon_deg = static_cast<double>(signedField(u(b, 4, 4), 32)) * 180.0 / 1073741824.0;
+              break;
+            case 11:
+              r.target_address = u(b, 0, 3);
+              break;
+            case 17:  // NACp: the second octet's bits 5..2, if the first extends
+              if (b.size() >= 2) r.nacp = (b[1] >> 1) & 0x0F;
+              break;
+            case 16:
+              r.geometric_height_m = static_cast<double>(signedField(u(b, 0, 2), 16)) * 6.25 * kFtToM;
+              break;
+            default:
+              break;
+          }
+        });
+        if (!source_id) c.fail("no I021/010 (data source)");
+        r.time_of_day_s = t071 ? t071 : t073;
+        if (!r.lat_deg && lat130) {
+          r.lat_deg = lat130;
+          r.lon_deg = lon130;
+        }
+        out.adsb.push_back(r);
+      }
+    }
+    pos += len;
+  }
+  return out;
+}
+
+
+// ---- Writing -------------------------------------------------------------------------------
+
+namespace {
+
+using Octets = std::vector<std::uint8_t>;
+
+// A value rounded to `lsb` units that must fit [lo, hi]; throws naming the field otherwise.
+std::int64_t quantise(const char* field, double value, double lsb, std::int64_t lo,
+                      std::int64_t hi) {
+  const double q = std::round(value / lsb);
+  if (!(std::isfinite(value) && q >= static_cast<double>(lo) && q <= static_cast<double>(hi))) {
+    std::ostringstream os;
+    os << "cannot be written in ASTERIX (" << static_cast<double>(lo) * lsb << " .. "
+       << static_cast<double>(hi) * lsb << "), got "
+       << value;
+    throw InputError(field, os.str());
+  }
+  return static_cast<std::int64_t>(q);
+}
+
+void put(Octets& o, std::uint64_t v, int n) {
+  for (int i = n - 1; i >= 0; --i) o.push_back(static_cast<std::uint8_t>((v >> (8 * i)) & 0xFF));
+}
+
+// One record from its items, in FRN order: the FSPEC (7 bits per octet, FX on all but the
+// last), then the items.
+Octets record(const std::vector<std::pair<int, Octets>>& items) {
+  const int last = items.back().first;
+  Octets fspec(static_cast<std::size_t>((last - 1) / 7 + 1), 0);
+  for (const auto& [frn, data] : items)
+    fspec[static_cast<std::size_t>((frn - 1) / 7)] |= static_cast<std::uint8_t>(0x80 >> ((frn - 1) % 7));
+  for (std::size_t i = 0; i + 1 < fspec.size(); ++i) fspec[i] |= 0x01;
+  Octets out = fspec;
+  for (const auto& [frn, data] : items) out.insert(out.end(), data.begin(), data.end());
+  return out;
+}
+
+// Records into data blocks of category `cat`, each at most 65535 octets.
+Octets blocks(int cat, const std::vector<Octets>& records) {
+  Octets out;
+  std::size_t header = 0;
+  auto open = [&] {
+    header = out.size();
+    out.push_back(static_cast<std::uint8_t>(cat));
+    out.push_back(0);
+    out.push_back(0);
+  };
+  auto close = [&] {
+    const std::size_t len = out.size() - header;
+    out[header + 1] = static_cast<std::uint8_t>(len >> 8);
+    out[header + 2] = static_cast<std::uint8_t>(len & 0xFF);
+  };
+  for (const Octets& r : records) {
+    if (out.empty() || out.size() - header + r.size() > 65535) {
+      if (!out.empty()) close();
+      open();
+    }
+    out.insert(out.end(), r.begin(), r.end());
+  }
+  if (!out.empty()) close();
+  return out;
+}
+
+std::uint64_t twos(std::int64_t v, int bits) {
+  return static_cast<std::uint64_t>(v) & ((std::uint64_t{1} << bits) - 1);
+}
+
+Octets timeOfDay(const char* field, double t) {
+  Octets o;
+  put(o, static_cast<std::uint64_t>(quantise(field, t, 1.0 / 128.0, 0, (1 << 24) - 1)), 3);
+  return o;
+}
+
+}  // namespace
+
+std::vector<std::uint8_t> encodeCat048(std::span<const Cat048Plot> plots) {
+  std::vector<Octets> records;
+  for (const Cat048Plot& p : plots) {
+    std::vector<std::pair<int, Octets>> items;
+    items.push_back({1, {p.sac, p.sic}});
+    items.push_back({2, timeOfDay("time_of_day_s", p.time_of_day_s)});
+    if (p.type > 7) throw InputError("type", "must be 0 .. 7, got " + std::to_string(p.type));
+    items.push_back({3, {static_cast<std::uint8_t>((p.type << 5) | (p.simulated ? 0x10 : 0))}});
+    if (p.range_m && p.azimuth_rad) {
+      Octets o;
+      put(o, static_cast<std::uint64_t>(quantise("range_m", *p.range_m, kNmToM / 256.0, 0, 65535)), 2);
+      const double turn = *p.azimuth_rad / (2.0 * kPi);
+      const double a = (turn - std::floor(turn)) * 65536.0;
+      if (!std::isfinite(a)) throw InputError("azimuth_rad", "must be finite");
+      put(o, static_cast<std::uint64_t>(std::llround(a)) % 65536, 2);
+      items.push_back({4, o});
+    }
+    if (p.flight_level) {
+      Octets o;
+      put(o, twos(quantise("flight_level", *p.flight_level, 0.25, -8192, 8191), 14), 2);
+      items.push_back({6, o});
+    }
+    if (p.aircraft_address) {
+      if (*p.aircraft_address > 0xFFFFFF)
+        throw InputError("aircraft_address", "must fit 24 bits, got " +
+                                                 std::to_string(*p.aircraft_address));
+      Octets o;
+      put(o, *p.aircraft_address, 3);
+      items.push_back({8, o});
+    }
+    if (p.track_number) {
+      if (*p.track_number > 0x0FFF)
+        throw InputError("track_number",
+                         "must fit 12 bits, got " + std::to_string(*p.track_number));
+      Octets o;
+      put(o, *p.track_number, 2);
+      items.push_back({11, o});
+    }
+    if (p.height_m) {
+      Octets o;
+      put(o, twos(quantise("height_m", *p.height_m, 25.0 * kFtToM, -8192, 8191), 14), 2);
+      items.push_back({19, o});
+    }
+    records.push_back(record(items));
+  }
+  return blocks(48, records);
+}
+
+std::vector<std::uint8_t> encodeCat021(std::span<const Cat021Report> reports) {
+  std::vector<Octets> records;
+  for (const Cat021Report& r : reports) {
+    std::vector<std::pair<int, Octets>> items;
+    items.push_back({1, {r.sac, r.sic}});
+    items.push_back({2, {0x00}});  // ATP 0: a 24-bit ICAO address; ARC 0: 25 ft altitude
+    if (r.time_of_day_s) items.push_back({5, timeOfDay("time_of_day_s", *r.time_of_day_s)});
+    if (r.lat_deg && r.lon_deg) {
+      Octets o;
+      const double lsb = 180.0 / 1073741824.0;
+      const double lon = *r.lon_deg >= 180.0 ? *r.lon_deg - 360.0 : *r.lon_deg;
+      put(o, twos(quantise("lat_deg", *r.lat_deg, lsb, -(std::int64_t{1} << 29), std::int64_t{1} << 29), 32), 4);
+      put(o, twos(quantise("lon_deg", lon, lsb, -(std::int64_t{1} << 30), (std::int64_t{1} << 30) - 1), 32), 4);
+      items.push_back({7, o});
+    }
+    if (r.target_address) {
+      if (*r.target_address > 0xFFFFFF)
+        throw InputError("target_address",
+                         "must fit 24 bits, got " + std::to_string(*r.target_address));
+      Octets o;
+      put(o, *r.target_address, 3);
+      items.push_back({11, o});
+    }
+    if (r.geometric_height_m) {
+      Octets o;
+      put(o, twos(quantise("geometric_height_m", *r.geometric_height_m, 6.25 * kFtToM, -32768, 32767), 16), 2);
+      items.push_back({16, o});
+    }
+    if (r.nacp) {
+      if (*r.nacp < 0 || *r.nacp > 15)
+        throw InputError("nacp", "must be 0 .. 15, got " + std::to_string(*r.nacp));
+      items.push_back({17, {0x01, static_cast<std::uint8_t>(*r.nacp << 1)}});
+    }
+    records.push_back(record(items));
+  }
+  return blocks(21, records);
+}
+
+// DO-260B / ED-102A: NACp's estimated position uncertainty, a 95 % horizontal bound.
+double nacpBound95(int nacp) {
+  static constexpr std::array<double, 12> kBound = {
+      0.0, 10 * kNmToM, 4 * kNmToM, 2 * kNmToM, 1 * kNmToM, 0.5 * kNmToM, 0.3 * kNmToM,
+      0.1 * kNmToM, 0.05 * kNmToM, 30.0, 10.0, 3.0};
+  return nacp >= 1 && nacp <= 11 ? kBound[static_cast<std::size_t>(nacp)] : 0.0;
+}
+
+int nacpOf(double bound95_m) {
+  for (int n = 11; n >= 1; --n)
+    if (bound95_m <= nacpBound95(n)) return n;
+  return 0;
+}
+
+}  // namespace radreg::pipeline::asterix

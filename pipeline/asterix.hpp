@@ -1,0 +1,70 @@
+// ASTERIX (Eurocontrol surveillance data exchange) recordings: category 048 (monoradar target
+// reports, ed. 1.21+) and category 021 (ADS-B target reports, ed. 2.1+), read and written.
+//
+// A recording is a raw concatenation of data blocks: CAT (1 octet), LEN (2 octets, big-endian,
+// the whole block), then records. A record is an FSPEC (octets of 7 presence bits, FRN 1 first,
+// and an FX bit that says another octet follows) and the data items it announces, in FRN order.
+// Every item of the two UAPs is skipped correctly when it is not used (fixed, extended,
+// repetitive, compound and explicit items, docs/asterix.md). The decoder reads only inside the
+// buffer and names the byte offset, category, record and item of anything malformed.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
+
+namespace radreg::pipeline::asterix {
+
+/// One CAT048 target report (SI units; optional items are empty when absent).
+struct Cat048Plot {
+  std::uint8_t sac = 0, sic = 0;                  ///< I048/010
+  double time_of_day_s = 0.0;                     ///< I048/140, since midnight UTC, 1/128 s
+  std::uint8_t type = 0;                          ///< I048/020 TYP (0 .. 7)
+  bool simulated = false;                         ///< I048/020 SIM
+  std::optional<double> range_m, azimuth_rad;     ///< I048/040 RHO (1/256 NM), THETA (2^-16 turn)
+  std::optional<double> flight_level;             ///< I048/090, in flight levels (1/4 FL)
+  std::optional<double> height_m;                 ///< I048/110, 3-D radar height, 25 ft
+  std::optional<std::uint16_t> track_number;      ///< I048/161 (12 bits)
+  std::optional<std::uint32_t> aircraft_address;  ///< I048/220 (24 bits)
+};
+
+/// One CAT021 ADS-B report.
+struct Cat021Report {
+  std::uint8_t sac = 0, sic = 0;                  ///< I021/010
+  std::optional<double> time_of_day_s;            ///< I021/071, or I021/073 without it
+  std::optional<double> lat_deg, lon_deg;         ///< I021/131 (180 / 2^30 deg), or I021/130
+  std::optional<double> geometric_height_m;       ///< I021/140, 6.25 ft
+  std::optional<std::uint32_t> target_address;    ///< I021/080
+  std::optional<int> nacp;                        ///< I021/090 NACp (0 .. 15)
+};
+
+/// What a recording held.
+struct Decoded {
+  std::vector<Cat048Plot> plots;
+  std::vector<Cat021Report> adsb;
+  std::int64_t blocks = 0;
+  std::int64_t records = 0;
+  /// Blocks of other categories, skipped whole (their records are not counted as reports).
+  std::int64_t other_blocks = 0;
+};
+
+/// Decodes a raw concatenation of data blocks. Throws InputError naming `source`, the byte
+/// offset, the category and the item of the first malformed block or record (a length that
+/// runs past the block, an FSPEC bit for an item the UAP does not have, a truncated file).
+Decoded decode(std::span<const std::uint8_t> bytes, const std::string& source);
+
+/// Data blocks holding `plots` (and `reports`): each block at most 65535 octets. The values are
+/// rounded to the format's resolution; a value outside what the format can carry (range past
+/// 256 NM, a height past the 14-bit field) throws InputError naming the field and the value.
+std::vector<std::uint8_t> encodeCat048(std::span<const Cat048Plot> plots);
+std::vector<std::uint8_t> encodeCat021(std::span<const Cat021Report> reports);
+
+/// The horizontal position accuracy NACp stands for: the 95 % bound on the error (m), 0 for
+/// NACp 0 (unknown) or a reserved value. And the NACp of a 95 % bound (the best category that
+/// still contains it).
+double nacpBound95(int nacp);
+int nacpOf(double bound95_m);
+
+}  // namespace radreg::pipeline::asterix

@@ -1,0 +1,83 @@
+// An ASTERIX recording as radreg's reports: CAT048 plots of the sites' radars (matched by
+// SAC/SIC), their elevation recovered from the 3-D radar's height (I048/110), labelled by the
+// Mode S aircraft address (I048/220) where present; CAT021 ADS-B reports as cooperative
+// reference positions (the `reference` gauge), labelled by their target address, with the
+// sigma their NACp stands for. And the way back, for `radreg simulate --asterix`.
+#pragma once
+
+#include <cstdint>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "radreg/engine/network.hpp"
+#include "radreg/pipeline/asterix.hpp"
+#include "radreg/pipeline/geodesy.hpp"
+#include "radreg/pipeline/pipeline.hpp"
+
+namespace radreg::pipeline {
+
+/// A radar's ASTERIX data source identifier (I048/010).
+struct AsterixSource {
+  std::uint8_t sac = 0, sic = 0;
+};
+
+/// A cooperative reference position at its own time.
+struct TimedReference {
+  double time_s = 0.0;
+  ReferenceReport reference;
+};
+
+/// What became of every record: each plot and each ADS-B report is used or counted with its
+/// reason.
+struct RecordingCounts {
+  std::int64_t plots = 0;
+  std::int64_t plots_used = 0;
+  std::int64_t plots_unknown_source = 0;  ///< SAC/SIC of no radar of the sites
+  std::int64_t plots_no_position = 0;     ///< no I048/040
+  /// No 3-D height (I048/110): a 2-D radar's plot, whose flight level (I048/090) is the
+  /// aircraft's barometric altitude, not a measurement of the radar's.
+  std::int64_t plots_no_height = 0;
+  std::int64_t plots_height_unreachable = 0;  ///< no elevation gives that height at that range
+  std::int64_t adsb = 0;
+  std::int64_t references_used = 0;
+  std::int64_t adsb_no_address = 0;   ///< no I021/080: cannot be linked to radar plots
+  std::int64_t adsb_no_position = 0;  ///< no time, position or geometric height
+  std::int64_t adsb_no_accuracy = 0;  ///< no I021/090 NACp, or NACp 0 (unknown)
+  std::int64_t adsb_flat_sites = 0;   ///< the sites are not on WGS-84: no frame for lat/lon
+  std::int64_t other_blocks = 0;      ///< data blocks of other categories
+  std::int64_t plotsRejected() const {
+    return plots_unknown_source + plots_no_position + plots_no_height + plots_height_unreachable;
+  }
+  std::int64_t adsbRejected() const {
+    return adsb_no_address + adsb_no_position + adsb_no_accuracy + adsb_flat_sites;
+  }
+};
+
+struct Recording {
+  /// One RadarScan per radar and time, in time order (then radar), labelled by aircraft
+  /// address (association::kNoLabel without one).
+  std::vector<RadarScan> scans;
+  std::vector<TimedReference> references;  ///< In time order.
+  bool labelled = false;  ///< Every plot used has an aircraft address.
+  RecordingCounts counts;
+};
+
+/// `sources[r]` is radar r's SAC/SIC; `frame` the sites' GeodeticFrame, or null for sites in
+/// a flat position_m frame (heights are then z in it, and ADS-B cannot be used). Times of day
+/// become a continuous time (a wrap past midnight adds a day). Throws InputError naming the
+/// field for two radars with one SAC/SIC.
+Recording recordingFromAsterix(const asterix::Decoded& decoded,
+                               const std::vector<RadarSite>& sites,
+                               const std::vector<AsterixSource>& sources,
+                               const GeodeticFrame* frame);
+
+/// The elevation at which `site` sees a point at `range_m` and `azimuth_rad` whose height is
+/// `height_m` (above the ellipsoid with `frame`, else z in the flat frame), or NaN if none
+/// does. With straight rays, as radreg's model has them.
+double elevationForHeight(const RadarSite& site, const GeodeticFrame* frame, double range_m,
+                          double azimuth_rad, double height_m);
+/// The height of `site`'s report `polar` (the inverse of elevationForHeight).
+double heightOfReport(const RadarSite& site, const GeodeticFrame* frame, const Vec3& polar);
+
+}  // namespace radreg::pipeline

@@ -1,0 +1,228 @@
+#include "radreg/pipeline/asterix.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "radreg/engine/error.hpp"
+
+namespace radreg::pipeline::asterix {
+namespace {
+
+using Bytes = std::vector<std::uint8_t>;
+constexpr double kPi = 3.14159265358979323846;
+
+// Worked out by hand from the CAT048 specification (ed. 1.21, UAP and item layouts):
+// SAC 25 SIC 201; time of day 33502.75 s = 4288352 / 128 -> 41 6F 60; I048/020 TYP 5 (Mode S
+// roll-call), not simulated -> A0; RHO 50 NM = 12800 / 256 -> 32 00, THETA 90 deg = 16384 x
+// 360 / 2^16 -> 40 00; aircraft address 3C 65 86; track number 0x123; 3-D height 30000 ft =
+// 1200 x 25 ft -> 04 B0.
+// FSPEC: FRN 1-4 (F0) + FX -> F1; FRN 8 (80), FRN 11 (10) + FX -> 91; FRN 19 (08) -> 08.
+const Bytes kPlotRecord = {0xF1, 0x91, 0x08, 0x19, 0xC9, 0x41, 0x6F, 0x60, 0xA0, 0x32,
+                           0x00, 0x40, 0x00, 0x3C, 0x65, 0x86, 0x01, 0x23, 0x04, 0xB0};
+
+Bytes block(int cat, const Bytes& records) {
+  const std::size_t len = records.size() + 3;
+  Bytes b(len);
+  b[0] = static_cast<std::uint8_t>(cat);
+  b[1] = static_cast<std::uint8_t>(len >> 8);
+  b[2] = static_cast<std::uint8_t>(len & 0xFF);
+  std::copy(records.begin(), records.end(), b.begin() + 3);
+  return b;
+}
+
+void expectThePlot(const Cat048Plot& p) {
+  EXPECT_EQ(p.sac, 25);
+  EXPECT_EQ(p.sic, 201);
+  EXPECT_DOUBLE_EQ(p.time_of_day_s, 33502.75);
+  EXPECT_EQ(p.type, 5);
+  EXPECT_FALSE(p.simulated);
+  ASSERT_TRUE(p.range_m && p.azimuth_rad && p.height_m && p.track_number && p.aircraft_address);
+  EXPECT_DOUBLE_EQ(*p.range_m, 50.0 * 1852.0);
+  EXPECT_DOUBLE_EQ(*p.azimuth_rad, kPi / 2);
+  EXPECT_DOUBLE_EQ(*p.height_m, 30000.0 * 0.3048);
+  EXPECT_EQ(*p.track_number, 0x123);
+  EXPECT_EQ(*p.aircraft_address, 0x3C6586u);
+  EXPECT_FALSE(p.flight_level);
+}
+
+TEST(Asterix, DecodesACat048RecordWorkedOutByHand) {
+  const Decoded d = decode(block(48, kPlotRecord), "hand");
+  ASSERT_EQ(d.plots.size(), 1u);
+  EXPECT_EQ(d.blocks, 1);
+  EXPECT_EQ(d.records, 1);
+  expectThePlot(d.plots[0]);
+}
+
+TEST(Asterix, EncodesTheSameBytes) {
+  Cat048Plot p;
+  p.sac = 25;
+  p.sic = 201;
+  p.time_of_day_s = 33502.75;
+  p.type = 5;
+  p.range_m = 50.0 * 1852.0;
+  p.azimuth_rad = kPi / 2;
+  p.height_m = 30000.0 * 0.3048;
+  p.track_number = 0x123;
+  p.aircraft_address = 0x3C6586;
+  EXPECT_EQ(encodeCat048(std::vector<Cat048Plot>{p}), block(48, kPlotRecord));
+}
+
+TEST(Asterix, SkipsEveryKindOfItemItDoesNotUse) {
+  // The plot above with, by hand: I048/130 compound (primary A0: SRL and SAM, then 10 C8);
+  // I048/250 repetitive (REP 1, 8 octets); I048/030 extended (03 40: FX set, then clear);
+  // I048/120 compound (primary 40: RDS, repetitive REP 2 x 6 octets); SP (length 3 counts
+  // itself: 03 AA BB). FSPEC: F0 + FRN 7 (02) + FX -> F3; FRN 8, 10, 11 (80 20 10) + FX ->
+  // B1; FRN 16, 19, 20 (40 08 04) + FX -> 4D; FRN 27 (04) -> 04.
+  const Bytes r = {0xF3, 0xB1, 0x4D, 0x04,                                       // FSPEC
+                   0x19, 0xC9, 0x41, 0x6F, 0x60, 0xA0, 0x32, 0x00, 0x40, 0x00,  // 010 140 020 040
+                   0xA0, 0x10, 0xC8,                                             // 130
+                   0x3C, 0x65, 0x86,                                             // 220
+                   0x01, 1, 2, 3, 4, 5, 6, 7, 8,                                 // 250
+                   0x01, 0x23,                                                   // 161
+                   0x03, 0x40,                                                   // 030
+                   0x04, 0xB0,                                                   // 110
+                   0x40, 0x02, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12,            // 120
+                   0x03, 0xAA, 0xBB};                                            // SP
+  Bytes two = r;
+  two.insert(two.end(), kPlotRecord.begin(), kPlotRecord.end());  // a second record after it
+  const Decoded d = decode(block(48, two), "hand");
+  ASSERT_EQ(d.plots.size(), 2u);
+  expectThePlot(d.plots[0]);
+  expectThePlot(d.plots[1]);
+}
+
+// CAT021 ed. 2.4 by hand: SAC 25 SIC 202; I021/040 00; I021/071 33502.75 s -> 41 6F 60;
+// I021/131 latitude 48.354 deg = 288442845 x 180 / 2^30 -> 11 31 49 DD, longitude -11.786 deg
+// = -70306229 -> FB CF 36 4B; I021/080 3C 65 86; I021/140 10000 m = 5249 x 6.25 ft -> 14 81;
+// I021/090 first octet 01 (FX), second NACp 9 -> 12.
+// FSPEC: FRN 1, 2, 5, 7 (80 40 08 02) + FX -> CB; FRN 11 (10) + FX -> 11; FRN 16, 17 (40 20)
+// -> 60.
+const Bytes kAdsbRecord = {0xCB, 0x11, 0x60, 0x19, 0xCA, 0x00, 0x41, 0x6F, 0x60, 0x11, 0x31, 0x49,
+                           0xDD, 0xFB, 0xCF, 0x36, 0x4B, 0x3C, 0x65, 0x86, 0x14, 0x81, 0x01, 0x12};
+
+TEST(Asterix, DecodesAndEncodesACat021RecordWorkedOutByHand) {
+  const Decoded d = decode(block(21, kAdsbRecord), "hand");
+  ASSERT_EQ(d.adsb.size(), 1u);
+  const Cat021Report& a = d.adsb[0];
+  EXPECT_EQ(a.sac, 25);
+  EXPECT_EQ(a.sic, 202);
+  ASSERT_TRUE(a.time_of_day_s && a.lat_deg && a.lon_deg && a.geometric_height_m &&
+              a.target_address && a.nacp);
+  EXPECT_DOUBLE_EQ(*a.time_of_day_s, 33502.75);
+  EXPECT_NEAR(*a.lat_deg, 48.354, 180.0 / (1 << 30));
+  EXPECT_NEAR(*a.lon_deg, -11.786, 180.0 / (1 << 30));
+  EXPECT_NEAR(*a.geometric_height_m, 10000.0, 6.25 * 0.3048 / 2);
+  EXPECT_EQ(*a.target_address, 0x3C6586u);
+  EXPECT_EQ(*a.nacp, 9);
+  Cat021Report w;
+  w.sac = 25;
+  w.sic = 202;
+  w.time_of_day_s = 33502.75;
+  w.lat_deg = 48.354;
+  w.lon_deg = -11.786;
+  w.geometric_height_m = 10000.0;
+  w.target_address = 0x3C6586;
+  w.nacp = 9;
+  EXPECT_EQ(encodeCat021(std::vector<Cat021Report>{w}), block(21, kAdsbRecord));
+  // The low-resolution position (I021/130, 180 / 2^23 deg) when the high one is absent:
+  // FRN 1, 5, 6 (80 08 04) -> FSPEC 8C; latitude 22 62 94, longitude FB CF 36.
+  const Bytes low = {0x8C, 0x19, 0xCA, 0x41, 0x6F, 0x60, 0x22, 0x62, 0x94, 0xFB, 0xCF, 0x36};
+  const Decoded l = decode(block(21, low), "hand");
+  ASSERT_TRUE(l.adsb[0].lat_deg);
+  EXPECT_NEAR(*l.adsb[0].lat_deg, 0x226294 * 180.0 / (1 << 23), 1e-12);
+  EXPECT_NEAR(*l.adsb[0].lon_deg, (0xFBCF36 - (1 << 24)) * 180.0 / (1 << 23), 1e-12);
+}
+
+TEST(Asterix, OtherCategoriesAreSkippedWholeAndCounted) {
+  Bytes file = block(34, {0x80, 0x19, 0xC9});  // a CAT034 service message
+  const Bytes plot = block(48, kPlotRecord);
+  file.insert(file.end(), plot.begin(), plot.end());
+  const Decoded d = decode(file, "f");
+  EXPECT_EQ(d.blocks, 2);
+  EXPECT_EQ(d.other_blocks, 1);
+  ASSERT_EQ(d.plots.size(), 1u);
+}
+
+TEST(Asterix, MalformedDataIsAnErrorNamingWhereAndWhat) {
+  auto error = [](const Bytes& b) {
+    try {
+      (void)decode(b, "rec.ast");
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  auto has = [](const std::string& m, std::initializer_list<const char*> parts) {
+    for (const char* p : parts) EXPECT_NE(m.find(p), std::string::npos) << p << " in: " << m;
+  };
+  has(error({48, 0, 2}), {"rec.ast", "byte 0", "length 2"});
+  has(error({48, 0, 40, 0xF1}), {"byte 0", "runs past the end"});
+  has(error({48, 0}), {"header needs 3 octets"});
+  Bytes cut = block(48, Bytes(kPlotRecord.begin(), kPlotRecord.begin() + 10));
+  has(error(cut), {"CAT048 record 1", "I048/040 needs 4 octet(s)"});
+  // CAT021 FRN 43 is not used by the UAP: FSPEC 01 01 01 01 01 01 02 -> FRN 43 (7th octet,
+  // first bit) would be 80; use FX chains to reach it.
+  has(error(block(21, {0x01, 0x01, 0x01, 0x01, 0x01, 0x01, 0x80})),
+      {"CAT021 record 1", "UAP does not have"});
+  // I048/120 announcing its third subfield (spare in the UAP).
+  has(error(block(48, {0xF1, 0x01, 0x04, 0x19, 0xC9, 0x41, 0x6F, 0x60, 0xA0, 0x32, 0x00, 0x40,
+                       0x00, 0x20})),
+      {"I048/120", "subfield 3"});
+  has(error(block(48, {0x00})), {"no item"});
+  has(error(block(48, {0x40, 0x41, 0x6F, 0x60})), {"no I048/010"});
+}
+
+TEST(Asterix, RoundTripsToTheFormatsResolution) {
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  std::vector<Cat048Plot> plots(5000);  // more than one data block of 65535 octets
+  for (Cat048Plot& p : plots) {
+    p.sac = 1;
+    p.sic = 2;
+    p.time_of_day_s = 86399.0 * u(rng);
+    p.range_m = 250.0 * 1852.0 * u(rng);
+    p.azimuth_rad = 2.0 * kPi * u(rng) - kPi;
+    p.height_m = 20000.0 * u(rng) - 1000.0;
+    p.flight_level = 400.0 * u(rng);
+    p.aircraft_address = static_cast<std::uint32_t>(0xFFFFFF * u(rng));
+  }
+  const Bytes bytes = encodeCat048(plots);
+  const Decoded d = decode(bytes, "rt");
+  EXPECT_GT(d.blocks, 1);
+  ASSERT_EQ(d.plots.size(), plots.size());
+  for (std::size_t i = 0; i < plots.size(); ++i) {
+    const Cat048Plot &a = plots[i], &b = d.plots[i];
+    EXPECT_NEAR(b.time_of_day_s, a.time_of_day_s, 0.5 / 128 + 1e-9);
+    EXPECT_NEAR(*b.range_m, *a.range_m, 0.5 * 1852.0 / 256 + 1e-6);
+    double da = std::remainder(*b.azimuth_rad - *a.azimuth_rad, 2.0 * kPi);
+    EXPECT_LE(std::abs(da), 0.5 * 2.0 * kPi / 65536 + 1e-12);
+    EXPECT_NEAR(*b.height_m, *a.height_m, 0.5 * 25 * 0.3048 + 1e-6);
+    EXPECT_NEAR(*b.flight_level, *a.flight_level, 0.125 + 1e-9);
+    EXPECT_EQ(*b.aircraft_address, *a.aircraft_address);
+  }
+  Cat048Plot far = plots[0];
+  far.range_m = 300.0 * 1852.0;  // past the 16-bit field's 256 NM
+  try {
+    (void)encodeCat048(std::vector<Cat048Plot>{far});
+    ADD_FAILURE() << "a range past 256 NM was written";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.field(), "range_m");
+  }
+}
+
+TEST(Asterix, NacpStandsForItsBound) {
+  EXPECT_DOUBLE_EQ(nacpBound95(9), 30.0);
+  EXPECT_DOUBLE_EQ(nacpBound95(8), 92.6);
+  EXPECT_DOUBLE_EQ(nacpBound95(0), 0.0);
+  EXPECT_DOUBLE_EQ(nacpBound95(13), 0.0);
+  EXPECT_EQ(nacpOf(25.0), 9);
+  EXPECT_EQ(nacpOf(30.0), 9);
+  EXPECT_EQ(nacpOf(31.0), 8);
+  EXPECT_EQ(nacpOf(2.0), 11);
+  EXPECT_EQ(nacpOf(1e6), 0);
+}
+
+}  // namespace
+}  // namespace radreg::pipeline::asterix

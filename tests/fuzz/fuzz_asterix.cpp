@@ -1,0 +1,80 @@
+// libFuzzer target: the ASTERIX decoder (pipeline/asterix) and the conversion of what it reads
+// into radreg's reports (pipeline/asterix_recording). Bad input must end in InputError and
+// nothing else, with no read outside the buffer; what it accepts must write back and read back
+// to the same values, and convert for sites in a flat and in a WGS-84 frame.
+#include <cstddef>
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <span>
+#include <vector>
+
+#include "radreg/engine/error.hpp"
+#include "radreg/pipeline/asterix.hpp"
+#include "radreg/pipeline/asterix_recording.hpp"
+
+namespace {
+
+bool same(const radreg::pipeline::asterix::Decoded& a, const radreg::pipeline::asterix::Decoded& b) {
+  if (a.plots.size() != b.plots.size() || a.adsb.size() != b.adsb.size()) return false;
+  for (std::size_t i = 0; i < a.plots.size(); ++i) {
+    const auto &p = a.plots[i], &q = b.plots[i];
+    if (p.sac != q.sac || p.sic != q.sic || p.time_of_day_s != q.time_of_day_s ||
+        p.range_m != q.range_m || p.azimuth_rad != q.azimuth_rad || p.height_m != q.height_m ||
+        p.flight_level != q.flight_level || p.aircraft_address != q.aircraft_address ||
+        p.track_number != q.track_number || p.type != q.type || p.simulated != q.simulated)
+      return false;
+  }
+  for (std::size_t i = 0; i < a.adsb.size(); ++i) {
+    const auto &p = a.adsb[i], &q = b.adsb[i];
+    if (p.sac != q.sac || p.sic != q.sic || p.time_of_day_s != q.time_of_day_s ||
+        p.target_address != q.target_address || p.geometric_height_m != q.geometric_height_m ||
+        p.nacp != q.nacp || p.lat_deg.has_value() != q.lat_deg.has_value())
+      return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  using namespace radreg::pipeline;
+  asterix::Decoded d;
+  try {
+    d = asterix::decode(std::span<const std::uint8_t>(data, size), "fuzz");
+  } catch (const radreg::InputError&) {
+    return 0;
+  }
+  // Written back, what was read reads back the same (the low-resolution I021/130 position is
+  // written as I021/131, so only its presence is compared).
+  try {
+    std::vector<std::uint8_t> bytes = asterix::encodeCat048(d.plots);
+    const std::vector<std::uint8_t> adsb = asterix::encodeCat021(d.adsb);
+    bytes.insert(bytes.end(), adsb.begin(), adsb.end());
+    if (!same(d, asterix::decode(bytes, "fuzz (written back)"))) {
+      std::fprintf(stderr, "a recording does not read back to what was written\n");
+      std::abort();
+    }
+  } catch (const radreg::InputError& e) {
+    std::fprintf(stderr, "what was read could not be written back: %s\n", e.what());
+    std::abort();
+  }
+  std::vector<radreg::RadarSite> flat = {
+      {"A", radreg::Vec3(0, 0, 100), radreg::Vec3(50, 1e-3, 1e-3)},
+      {"B", radreg::Vec3(30000, 0, 0), radreg::Vec3(50, 1e-3, 1e-3)}};
+  std::vector<AsterixSource> sources = {{0, 1}, {25, 201}};
+  const GeodeticFrame frame({48.0, 11.0, 500.0});
+  const std::vector<radreg::RadarSite> wgs84 = {
+      frame.site("A", {48.0, 11.0, 500.0}, radreg::Vec3(50, 1e-3, 1e-3)),
+      frame.site("B", {49.0, 9.0, 100.0}, radreg::Vec3(50, 1e-3, 1e-3))};
+  for (const GeodeticFrame* f : {static_cast<const GeodeticFrame*>(nullptr), &frame}) {
+    const Recording r = recordingFromAsterix(d, f ? wgs84 : flat, sources, f);
+    const RecordingCounts& c = r.counts;
+    if (c.plots != c.plots_used + c.plotsRejected() ||
+        c.adsb != c.references_used + c.adsbRejected()) {
+      std::fprintf(stderr, "a record was neither used nor counted\n");
+      std::abort();
+    }
+  }
+  return 0;
+}

@@ -23,11 +23,15 @@
 #include "process.hpp"
 #include "radreg/engine/error.hpp"
 #include "radreg/engine/geometry.hpp"
+#include "radreg/pipeline/asterix.hpp"
+#include "radreg/pipeline/asterix_recording.hpp"
 #include "radreg/pipeline/reports_csv.hpp"
 #include "radreg/pipeline/state_io.hpp"
+#include "radreg/sim/asterix_writer.hpp"
 #include "radreg/sim/generator.hpp"
 #include "radreg/sim/monte_carlo.hpp"
 #include "radreg/sim/scenario_io.hpp"
+#include "asterix_input.hpp"
 #include "report.hpp"
 
 namespace {
@@ -196,12 +200,16 @@ int main(int argc, char** argv) {
 
   // simulate
   auto* simulate = app.add_subcommand(
-      "simulate", "Write one run of a scenario's radar reports as CSV (the format register reads)");
-  std::string sim_scenario, sim_reports, sim_seed_text;
+      "simulate",
+      "Write one run of a scenario's radar reports as CSV or ASTERIX (what register reads)");
+  std::string sim_scenario, sim_reports, sim_seed_text, sim_asterix;
   bool sim_labels = false;
   simulate->add_option("scenario", sim_scenario, "Scenario file (.yaml or .json)")->required();
-  simulate->add_option("--reports", sim_reports, "Output CSV file, or - for standard output")
-      ->required();
+  simulate->add_option("--reports", sim_reports, "Output CSV file, or - for standard output");
+  simulate->add_option("--asterix", sim_asterix,
+                       "Output ASTERIX recording: CAT048 plots (every radar needs sac_sic), "
+                       "with Mode S addresses for real targets, and CAT021 ADS-B reports of "
+                       "the cooperative targets");
   simulate->add_flag("--labels", sim_labels,
                      "Add a target column (the scenario target's index; empty for clutter): the "
                      "data `run --association truth` uses; without it, the data of `run "
@@ -224,8 +232,11 @@ int main(int argc, char** argv) {
       ->required();
   reg->add_option("reports", reg_reports,
                   "Reports CSV (time_s,radar,range_m,azimuth_deg,elevation_deg[,target]), or - "
-                  "for standard input")
-      ->required();
+                  "for standard input");
+  std::string reg_asterix;
+  reg->add_option("--asterix", reg_asterix,
+                  "An ASTERIX recording instead (CAT048 plots matched to the sites' sac_sic, "
+                  "CAT021 ADS-B as reference positions; a raw concatenation of data blocks)");
   reg->add_option("--estimator", reg_estimator,
                   "pseudo (pseudo-measurements), dynamic (with the motion model; without labels "
                   "it takes the radars' plots labelled by the front end)")
@@ -399,6 +410,8 @@ int main(int argc, char** argv) {
       else
         std::cout << radreg::cli::runText(sc, summary);
     } else if (*simulate) {
+      if (sim_reports.empty() && sim_asterix.empty())
+        throw radreg::InputError("--reports", "give --reports FILE.csv, --asterix FILE, or both");
       const radreg::sim::Scenario sc = loadWatched(sim_scenario);
       const std::uint64_t seed = *sim_seed_opt ? parseSeed(sim_seed_text, "--seed") : sc.seed;
       const std::uint64_t run_seed = radreg::sim::runSeed(seed, 0);
@@ -414,6 +427,23 @@ int main(int argc, char** argv) {
       }
       bool cooperative = false;
       for (const auto& t : sc.targets) cooperative = cooperative || t.reference_sigma_m > 0.0;
+      if (!sim_asterix.empty()) {
+        // Real targets carry their Mode S address whatever --labels says (the scans hold the
+        // truth labels either way): a recording has them.
+        const auto rec = radreg::sim::asterixRecording(
+            sc, scans, radreg::sim::simulatedReferences(sc, model, run_seed));
+        if (std::filesystem::is_directory(sim_asterix))
+          throw radreg::InputError("--asterix", "'" + sim_asterix + "' is a folder; give a file name");
+        radreg::cli::writeFileAtomic(
+            sim_asterix, std::string(rec.bytes.begin(), rec.bytes.end()));
+        std::cerr << "Wrote " << sim_asterix << ": " << rec.plots << " CAT048 plots of "
+                  << sc.radars.size() << " radars and " << rec.adsb
+                  << " CAT021 ADS-B reports (run 0 of seed " << seed << ")\n";
+      }
+      if (sim_reports.empty()) {
+        radreg::cli::flushStdout();
+        return kExitOk;
+      }
       if (cooperative)
         spdlog::warn(
             "the cooperative targets' own position reports are not written (the CSV "
@@ -442,6 +472,11 @@ int main(int argc, char** argv) {
       if (!(reg_follow >= 0.0 && std::isfinite(reg_follow)))
         throw radreg::InputError(
             "--follow", "must be a number of seconds >= 0, got " + std::to_string(reg_follow));
+      if (reg_reports.empty() == reg_asterix.empty())
+        throw radreg::InputError("reports", "give a reports CSV file (or -) or --asterix FILE");
+      if (!reg_asterix.empty() && reg_follow > 0.0)
+        throw radreg::InputError("--follow",
+                                 "reads a CSV feed on standard input, not an ASTERIX recording");
       radreg::pipeline::Network net;
       net.sites = sites.sites();
       net.priors = sites.priors();
@@ -527,15 +562,16 @@ int main(int argc, char** argv) {
             std::vector<std::string>{"report.json", "timeseries.csv", "geometry.json", "map.png"});
       std::ifstream file;
       std::istream* in = &std::cin;
-      if (reg_reports != "-") {
-        if (std::filesystem::is_directory(reg_reports))
-          throw radreg::InputError("(file)", reg_reports + ": is a folder, not a reports file");
-        file.open(reg_reports, std::ios::binary);
-        if (!file)
-          throw radreg::InputError("(file)", reg_reports + ": cannot open the reports file");
+      const std::string input = reg_asterix.empty() ? reg_reports : reg_asterix;
+      if (input != "-") {
+        if (std::filesystem::is_directory(input))
+          throw radreg::InputError("(file)", input + ": is a folder, not a reports file");
+        file.open(input, std::ios::binary);
+        if (!file) throw radreg::InputError("(file)", input + ": cannot open the reports file");
         in = &file;
       }
-      const std::string source = reg_reports == "-" ? std::string("(stdin)") : reg_reports;
+      const std::string source = input == "-" ? std::string("(stdin)") : input;
+      std::optional<radreg::pipeline::RecordingCounts> asterix_counts;
       std::ostringstream series;
       series << "time_s";
       for (const auto& r : net.sites)
@@ -639,21 +675,55 @@ int main(int argc, char** argv) {
         record(*pl);
       } else {
         bool labelled = false;
-        const auto scans = radreg::pipeline::readReportsCsv(*in, source, net.sites, &labelled);
-        choose(labelled, radreg::pipeline::scansTogether(scans));
+        std::vector<radreg::pipeline::RadarScan> scans;
+        std::vector<radreg::pipeline::TimedReference> references;
+        if (!reg_asterix.empty()) {
+          const radreg::pipeline::Recording rec = radreg::cli::readAsterix(*in, source, sites);
+          asterix_counts = rec.counts;
+          scans = rec.scans;
+          references = rec.references;
+          labelled = rec.labelled;
+        } else {
+          scans = radreg::pipeline::readReportsCsv(*in, source, net.sites, &labelled);
+        }
+        const bool together = radreg::pipeline::scansTogether(scans);
+        choose(labelled, together);
+        if (!reg_asterix.empty() && !popt.direct_labels && !together)
+          throw radreg::InputError(
+              "--asterix",
+              "the plots carry each its own time (not in scans), which the local trackers of "
+              "estimated association cannot take: register them by their Mode S addresses "
+              "with --estimator dynamic");
+        // Scans and reference positions in time order; the pipeline batches each time.
         double last = -std::numeric_limits<double>::infinity();
-        for (const auto& s : scans) {
-          if (s.time_s > last && std::isfinite(last)) {
+        std::size_t j = 0;
+        auto at = [&](double t) {
+          if (t > last && std::isfinite(last)) {
             pl->flush();
             record(*pl);
           }
-          last = s.time_s;
+          last = t;
+        };
+        auto referencesUntil = [&](double t) {
+          while (j < references.size() && references[j].time_s <= t) {
+            const double tr = references[j].time_s;
+            std::vector<radreg::ReferenceReport> batch;
+            for (; j < references.size() && references[j].time_s == tr; ++j)
+              batch.push_back(references[j].reference);
+            at(tr);
+            pl->addReferences(tr, std::move(batch));
+          }
+        };
+        for (const auto& s : scans) {
+          referencesUntil(s.time_s);
+          at(s.time_s);
           pl->addRadarScan(s);
           for (radreg::Report r : s.reports) {
             r.radar = s.radar;
             keep(r);
           }
         }
+        referencesUntil(std::numeric_limits<double>::infinity());
         if (!reg_state_out.empty()) state_text = radreg::pipeline::stateToJson(pl->state());
         pl->finish();
         record(*pl);
@@ -661,7 +731,8 @@ int main(int argc, char** argv) {
       // Before the report's outputs: a state that cannot be written is an error of this run.
       if (!reg_state_out.empty()) radreg::cli::writeFileAtomic(reg_state_out, state_text);
       const radreg::BiasEstimate e = pl->estimate();
-      const auto doc = radreg::cli::registerJson(*pl, e);
+      auto doc = radreg::cli::registerJson(*pl, e);
+      if (asterix_counts) doc["intake"]["asterix"] = radreg::cli::asterixCountsJson(*asterix_counts);
       if (out) {
         out->write("report.json", doc.dump(2) + "\n");
         out->write("timeseries.csv", series.str());
@@ -681,7 +752,8 @@ int main(int argc, char** argv) {
       else if (reg_json)
         std::cout << doc.dump(2) << "\n";
       else
-        std::cout << radreg::cli::registerText(*pl, e);
+        std::cout << radreg::cli::registerText(*pl, e)
+                  << (asterix_counts ? radreg::cli::asterixCountsText(*asterix_counts) : "");
     } else if (*bound) {
       const radreg::sim::Scenario sc = loadWatched(bound_scenario);
       const auto b = radreg::sim::computeBounds(sc, radreg::AdditivePolarBias{});

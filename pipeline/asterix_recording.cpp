@@ -57,7 +57,7 @@ double elevationForHeight(const RadarSite& site, const GeodeticFrame* frame, dou
   double el = std::asin(std::clamp(s, -1.0, 1.0));
   for (int it = 0; it < 60; ++it) {
     const double f = height(el);
-    if (std::abs(f) < 1e-4) return el;
+    if (std::abs(f) < 1e-6) return el;  // 1e-6 m: an elevation to 1e-11 rad
     if (f > 0.0)
       hi = std::min(hi, el);
     else

@@ -1,5 +1,6 @@
 # Four radars on WGS-84 sites 150-250 km apart in southern Germany, each measuring in its own
-# tangent plane; fourteen airliners on great circles at constant altitude. A flat frame through
+# tangent plane; fifteen airliners on great circles at constant altitude, one reporting its
+# ADS-B position. Each radar has an ASTERIX SAC/SIC. A flat frame through
 # R1 would put R2's site 4.4 km too high and tilt its vertical by 2 deg.
 name: network-wgs84
 period_s: 5.0
@@ -7,6 +8,7 @@ duration_s: 600
 seed: 84
 radars:
   - id: R1
+    sac_sic: [25, 201]
     position_wgs84: {lat_deg: 48.354, lon_deg: 11.786, height_m: 520}
     sigma: {range_m: 40, azimuth_deg: 0.06, elevation_deg: 0.08}
     bias:  {range_m: 0, azimuth_deg: 0, elevation_deg: 0}
@@ -14,18 +16,21 @@ radars:
     max_range_m: 300000
     detection_probability: 0.9
   - id: R2
+    sac_sic: [25, 202]
     position_wgs84: {lat_deg: 50.033, lon_deg: 8.571, height_m: 140}
     sigma: {range_m: 40, azimuth_deg: 0.06, elevation_deg: 0.08}
     bias:  {range_m: 60, azimuth_deg: 0.15, elevation_deg: -0.05}
     max_range_m: 300000
     detection_probability: 0.9
   - id: R3
+    sac_sic: [25, 203]
     position_wgs84: {lat_deg: 49.499, lon_deg: 11.078, height_m: 380}
     sigma: {range_m: 40, azimuth_deg: 0.06, elevation_deg: 0.08}
     bias:  {range_m: -45, azimuth_deg: -0.2, elevation_deg: 0.07}
     max_range_m: 300000
     detection_probability: 0.9
   - id: R4
+    sac_sic: [25, 204]
     position_wgs84: {lat_deg: 48.690, lon_deg: 9.222, height_m: 420}
     sigma: {range_m: 40, azimuth_deg: 0.06, elevation_deg: 0.08}
     bias:  {range_m: 30, azimuth_deg: 0.1, elevation_deg: 0.04}
@@ -46,3 +51,5 @@ targets:
   - {id: T12, position_wgs84: {lat_deg: 48.6, lon_deg: 12.3, height_m: 5000}, speed_kmh: 550, course_deg: 300}
   - {id: T13, position_wgs84: {lat_deg: 49.9, lon_deg: 11.4, height_m: 10200}, speed_kmh: 830, course_deg: 200}
   - {id: T14, position_wgs84: {lat_deg: 48.2, lon_deg: 11.0, height_m: 4000}, speed_kmh: 500, course_deg: 80}
+  # An ADS-B equipped aircraft whose own position reports (10 m) are an absolute reference.
+  - {id: T15, position_wgs84: {lat_deg: 49.3, lon_deg: 9.5, height_m: 10600}, speed_kmh: 830, course_deg: 75, reference: {sigma_m: 10}}

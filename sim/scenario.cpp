@@ -27,6 +27,11 @@ Vec3 RadarSpec::truePolar(const Vec3& p) const {
   return polarFromEnu(axes.transpose() * (p - truePosition()));
 }
 
+std::optional<pipeline::GeodeticFrame> Scenario::frame() const {
+  if (radars.empty() || !radars[0].wgs84) return std::nullopt;
+  return pipeline::GeodeticFrame(origin_wgs84 ? *origin_wgs84 : *radars[0].wgs84);
+}
+
 bool RadarSpec::covers(const Vec3& p) const {
   const Vec3 polar = truePolar(p);
   return polar[kRange] <= max_range_m && polar[kElevation] >= min_elevation;

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "radreg/pipeline/asterix_recording.hpp"
 #include "radreg/pipeline/geodesy.hpp"
 #include "radreg/engine/bounds.hpp"
 #include "radreg/engine/motion.hpp"
@@ -75,6 +76,8 @@ struct RadarSpec {
   /// Where it stands on the WGS-84 ellipsoid, when it was given so (position_wgs84); then
   /// `position` and `axes` are its site in the scenario's GeodeticFrame.
   std::optional<pipeline::Geodetic> wgs84;
+  /// Its ASTERIX data source identifier (I048/010), for recordings in and out.
+  std::optional<pipeline::AsterixSource> sac_sic;
 
   Vec3 truePosition() const { return position + survey_error; }
   /// Where the radar truly sees the common-frame point `p` (range, azimuth, elevation).
@@ -166,6 +169,9 @@ struct Scenario {
   bool synchronous() const;
   double scanTime(int k) const { return (k + 1) * period_s; }  ///< k = 0 .. numScans() - 1
   std::vector<RadarSite> sites() const;
+  /// The common frame when the radars are on WGS-84 (origin_wgs84, or the first radar's
+  /// site), else empty (one flat frame).
+  std::optional<pipeline::GeodeticFrame> frame() const;
   /// All radars' true biases (at the end of the run), radar-major like BiasInformation.
   /// The biases at the end of the run (after any bias_change), what a run's estimate is
   /// scored against.

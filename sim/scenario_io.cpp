@@ -354,7 +354,7 @@ Scenario parseDocument(const std::string& text, const std::string& source, bool 
     rd.checkKeys(
         r, f,
         {"id", "position_m", "position_wgs84", "sigma", "bias", "max_range_m", "min_elevation_deg",
-         "detection_probability", "prior_sigma", "prior_mean", "reference", "survey_error_m",
+         "detection_probability", "prior_sigma", "prior_mean", "reference", "survey_error_m", "sac_sic",
          "bias_change", "bias_drift", "period_s", "phase_s", "clutter_per_scan", "silent"});
     RadarSpec spec;
     spec.id = rd.text(rd.required(r, f, "id"), f + ".id");
@@ -466,6 +466,25 @@ Scenario parseDocument(const std::string& text, const std::string& source, bool 
       if (m["elevation_deg"].IsDefined())
         spec.prior_mean[kElevation] =
             rd.number(m["elevation_deg"], fm + ".elevation_deg") * kDegToRad;
+    }
+    if (r["sac_sic"].IsDefined()) {
+      const YAML::Node n = r["sac_sic"];
+      if (!n.IsSequence() || n.size() != 2)
+        rd.error(n, f + ".sac_sic", "must be [SAC, SIC], got " + rd.show(n));
+      int v[2];
+      for (int k = 0; k < 2; ++k) {
+        const std::string fk = f + ".sac_sic[" + std::to_string(k) + "]";
+        const double x = rd.number(n[k], fk);
+        if (!(x >= 0.0 && x <= 255.0 && x == std::floor(x)))
+          rd.error(n[k], fk, "must be a whole number 0 .. 255, got " + rd.show(n[k]));
+        v[k] = static_cast<int>(x);
+      }
+      for (std::size_t j = 0; j < sc.radars.size(); ++j)
+        if (sc.radars[j].sac_sic && sc.radars[j].sac_sic->sac == v[0] &&
+            sc.radars[j].sac_sic->sic == v[1])
+          rd.error(n, f + ".sac_sic", "radars[" + std::to_string(j) + "] has it too");
+      spec.sac_sic = pipeline::AsterixSource{static_cast<std::uint8_t>(v[0]),
+                                             static_cast<std::uint8_t>(v[1])};
     }
     if (r["survey_error_m"].IsDefined())
       spec.survey_error = rd.vec3(r["survey_error_m"], f + ".survey_error_m");
@@ -711,6 +730,9 @@ std::string toYaml(const Scenario& sc) {
       polar(r.prior_mean);
     }
     if (r.reference) out << YAML::Key << "reference" << YAML::Value << true;
+    if (r.sac_sic)
+      out << YAML::Key << "sac_sic" << YAML::Value << YAML::Flow << YAML::BeginSeq
+          << static_cast<int>(r.sac_sic->sac) << static_cast<int>(r.sac_sic->sic) << YAML::EndSeq;
     if (r.survey_error != Vec3::Zero()) {
       out << YAML::Key << "survey_error_m" << YAML::Value;
       vec(r.survey_error);

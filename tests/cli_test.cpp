@@ -403,6 +403,35 @@ TEST(Cli, SimulateThenRegisterGivesTheEstimatesOfOneRun) {
     }
 }
 
+// The same through an ASTERIX recording of the WGS-84 network: CAT048 plots (their elevation
+// recovered from the 3-D height), CAT021 ADS-B of the cooperative target. The format's
+// resolution (1/256 NM, 2^-16 turn, 25 ft, 1/128 s) adds a few percent of the noise's variance,
+// so the estimates agree to a fraction of a sigma, not to round-off.
+TEST(Cli, SimulateThenRegisterAnAsterixRecordingGivesTheEstimatesOfOneRun) {
+  const auto dir = tempDir();
+  const std::string sc = paper("network-wgs84.yaml"), ast = (dir / "rec.ast").string();
+  const Result sim = runTool("simulate " + sc + " --asterix " + ast + " --labels");
+  ASSERT_EQ(sim.status, 0) << sim.out;
+  const Result reg = runTool("register --sites " + sc + " --asterix " + ast + " --json", false);
+  ASSERT_EQ(reg.status, 0) << reg.out;
+  const Result run = runTool("run " + sc + " --runs 1 -q --json --association truth", false);
+  ASSERT_EQ(run.status, 0) << run.out;
+  const auto r = nlohmann::json::parse(reg.out), m = nlohmann::json::parse(run.out);
+  const auto& a = r["intake"]["asterix"];
+  EXPECT_GT(a["plots"].get<long>(), 5000);
+  EXPECT_EQ(a["plots_used"], a["plots"]);
+  EXPECT_GT(a["references_used"].get<long>(), 100);
+  EXPECT_EQ(a["references_used"], a["adsb"]);
+  EXPECT_EQ(r["intake"]["received"], a["plots"]);
+  for (std::size_t i = 1; i < r["radars"].size(); ++i)
+    for (const char* k : {"range_m", "azimuth_deg", "elevation_deg"}) {
+      const double e = r["radars"][i]["estimate"][k].get<double>();
+      const double t = m["radars"][i]["mean_estimate"][k].get<double>();
+      const double sigma = r["radars"][i]["sigma"][k].get<double>();
+      EXPECT_LE(std::abs(e - t), 0.5 * sigma) << i << " " << k;
+    }
+}
+
 TEST(Cli, RegisterFollowsALiveFeed) {
   const auto dir = tempDir();
   const std::string csv = (dir / "feed.csv").string();

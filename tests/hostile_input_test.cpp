@@ -72,6 +72,12 @@ struct Case {
 
 const std::string kCsvHeader = "time_s,radar,range_m,azimuth_deg,elevation_deg\n";
 
+// `base` with SAC/SIC `a` for R1 and `b` for R2.
+std::string withSacSic(const std::string& base, const std::string& a, const std::string& b) {
+  std::string s = replaced(base, "  - id: R1\n", "  - id: R1\n    sac_sic: " + a + "\n");
+  return replaced(s, "  - id: R2\n", "  - id: R2\n    sac_sic: " + b + "\n");
+}
+
 std::vector<Case> cases() {
   const std::string b = kBase;
   auto edit = [&](const std::string& from, const std::string& to) { return replaced(b, from, to); };
@@ -300,6 +306,65 @@ std::vector<Case> cases() {
        {"register", "--sites", "@", "@csv", "--state-out", "/tmp"},
        "--state-out: '/tmp' cannot be written",
        kCsvHeader},
+      // ASTERIX in and out: the sites' SAC/SIC, malformed recordings, options that do not go.
+      {"sac_sic out of range", edit(r2, r2 + "    sac_sic: [1, 300]\n"), run1,
+       "radars[1].sac_sic[1]: must be a whole number 0 .. 255"},
+      {"sac_sic given twice", withSacSic(b, "[1, 2]", "[1, 2]"), run1,
+       "radars[1].sac_sic: radars[0] has it too"},
+      {"asterix: sites without sac_sic",
+       b,
+       {"register", "--sites", "@", "--asterix", "@csv"},
+       "radars[0].sac_sic: --asterix needs every radar's sac_sic",
+       std::string("\x30\x00\x04\x00", 4)},
+      {"asterix: a block shorter than its header",
+       withSacSic(b, "[1, 1]", "[1, 2]"),
+       {"register", "--sites", "@", "--asterix", "@csv"},
+       "byte 0: CAT48 data block of length 2",
+       std::string("\x30\x00\x02", 3)},
+      {"asterix: a record cut inside an item",
+       withSacSic(b, "[1, 1]", "[1, 2]"),
+       {"register", "--sites", "@", "--asterix", "@csv"},
+       "CAT048 record 1: I048/140 needs 3 octet(s)",
+       std::string("\x30\x00\x07\xc0\x01\x01\x41", 7)},
+      {"asterix: an FSPEC past the UAP",
+       withSacSic(b, "[1, 1]", "[1, 2]"),
+       {"register", "--sites", "@", "--asterix", "@csv"},
+       "UAP does not have",
+       std::string("\x15\x00\x0a\x01\x01\x01\x01\x01\x01\x80", 10)},
+      {"asterix: empty file",
+       withSacSic(b, "[1, 1]", "[1, 2]"),
+       {"register", "--sites", "@", "--asterix", "@csv"},
+       "is empty",
+       ""},
+      {"asterix and a reports file",
+       withSacSic(b, "[1, 1]", "[1, 2]"),
+       {"register", "--sites", "@", "@csv", "--asterix", "@csv"},
+       "give a reports CSV file (or -) or --asterix FILE",
+       kCsvHeader},
+      {"asterix with --follow",
+       withSacSic(b, "[1, 1]", "[1, 2]"),
+       {"register", "--sites", "@", "--asterix", "@csv", "--follow", "10"},
+       "--follow: reads a CSV feed",
+       kCsvHeader},
+      {"simulate --asterix without sac_sic",
+       b,
+       {"simulate", "@", "--asterix", "out.ast"},
+       "radars[0].sac_sic: an ASTERIX recording needs every radar's sac_sic"},
+      {"simulate --asterix of cooperative targets on a flat frame",
+       withSacSic(replaced(b, "course_deg: 100}", "course_deg: 100, reference: {sigma_m: 10}}"),
+                  "[1, 1]", "[1, 2]"),
+       {"simulate", "@", "--asterix", "out.ast"},
+       "references: ADS-B positions are WGS-84"},
+      {"simulate with no output",
+       b,
+       {"simulate", "@"},
+       "--reports: give --reports FILE.csv, --asterix FILE, or both"},
+      // WGS-84 sites.
+      {"position_wgs84 latitude 91",
+       replaced(b, "position_m: [-2500, 0, 0]",
+                "position_wgs84: {lat_deg: 91, lon_deg: 0, height_m: 0}"),
+       run1,
+       "radars[0].position_wgs84.lat_deg: must be in [-90, 90], got 91"},
       // register: a sites file (the scenario) and a reports file.
       {"reports: text for a number",
        b,

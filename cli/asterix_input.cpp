@@ -1,0 +1,72 @@
+#include "asterix_input.hpp"
+
+#include <istream>
+#include <sstream>
+#include <vector>
+
+#include "radreg/engine/error.hpp"
+#include "radreg/pipeline/asterix.hpp"
+
+namespace radreg::cli {
+
+pipeline::Recording readAsterix(std::istream& in, const std::string& source,
+                                const sim::Scenario& sites) {
+  std::vector<pipeline::AsterixSource> sources;
+  for (std::size_t r = 0; r < sites.radars.size(); ++r) {
+    if (!sites.radars[r].sac_sic)
+      throw InputError("radars[" + std::to_string(r) + "].sac_sic",
+                       "--asterix needs every radar's sac_sic: [SAC, SIC] in the sites file "
+                       "(radar '" + sites.radars[r].id + "' has none)");
+    sources.push_back(*sites.radars[r].sac_sic);
+  }
+  std::vector<std::uint8_t> bytes;
+  char buf[1 << 16];
+  while (in.read(buf, sizeof buf) || in.gcount() > 0) {
+    if (bytes.size() + static_cast<std::size_t>(in.gcount()) > kMaxAsterixBytes)
+      throw InputError("(file)", source + ": more than 1 GiB of ASTERIX (the limit of one run)",
+                       InputError::Verbatim{});
+    bytes.insert(bytes.end(), buf, buf + in.gcount());
+  }
+  if (bytes.empty()) throw InputError("(file)", source + ": is empty", InputError::Verbatim{});
+  const auto frame = sites.frame();
+  return pipeline::recordingFromAsterix(pipeline::asterix::decode(bytes, source), sites.sites(),
+                                        sources, frame ? &*frame : nullptr);
+}
+
+nlohmann::ordered_json asterixCountsJson(const pipeline::RecordingCounts& c) {
+  return {{"plots", c.plots},
+          {"plots_used", c.plots_used},
+          {"plots_rejected",
+           {{"unknown_source", c.plots_unknown_source},
+            {"no_position", c.plots_no_position},
+            {"no_height", c.plots_no_height},
+            {"height_unreachable", c.plots_height_unreachable}}},
+          {"adsb", c.adsb},
+          {"references_used", c.references_used},
+          {"adsb_rejected",
+           {{"no_address", c.adsb_no_address},
+            {"no_position", c.adsb_no_position},
+            {"no_accuracy", c.adsb_no_accuracy},
+            {"flat_sites", c.adsb_flat_sites}}},
+          {"other_blocks", c.other_blocks}};
+}
+
+std::string asterixCountsText(const pipeline::RecordingCounts& c) {
+  std::ostringstream os;
+  os << "ASTERIX: " << c.plots << " CAT048 plots: " << c.plots_used << " used";
+  if (c.plotsRejected() > 0)
+    os << ", " << c.plotsRejected() << " rejected (" << c.plots_unknown_source
+       << " of no radar of the sites, " << c.plots_no_position << " without a position, "
+       << c.plots_no_height << " without a 3-D height, " << c.plots_height_unreachable
+       << " with a height no elevation gives)";
+  os << "; " << c.adsb << " CAT021 ADS-B reports: " << c.references_used << " used as references";
+  if (c.adsbRejected() > 0)
+    os << ", " << c.adsbRejected() << " rejected (" << c.adsb_no_address << " without an address, "
+       << c.adsb_no_position << " without time, position or height, " << c.adsb_no_accuracy
+       << " without NACp, " << c.adsb_flat_sites << " for sites in a flat frame)";
+  if (c.other_blocks > 0) os << "; " << c.other_blocks << " blocks of other categories skipped";
+  os << ".\n";
+  return os.str();
+}
+
+}  // namespace radreg::cli

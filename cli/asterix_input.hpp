@@ -1,0 +1,25 @@
+// `radreg register --asterix`: a recording read into radreg's reports, and its counts shown.
+#pragma once
+
+#include <iosfwd>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "radreg/pipeline/asterix_recording.hpp"
+#include "radreg/sim/scenario.hpp"
+
+namespace radreg::cli {
+
+/// The most octets a recording may have.
+inline constexpr std::size_t kMaxAsterixBytes = std::size_t{1} << 30;
+
+/// Reads and converts the recording `in` for the radars of `sites` (each needs sac_sic).
+/// Throws InputError naming the radar without one, the file past kMaxAsterixBytes, or what
+/// the decoder found malformed.
+pipeline::Recording readAsterix(std::istream& in, const std::string& source,
+                                const sim::Scenario& sites);
+
+nlohmann::ordered_json asterixCountsJson(const pipeline::RecordingCounts& c);
+std::string asterixCountsText(const pipeline::RecordingCounts& c);
+
+}  // namespace radreg::cli

@@ -196,6 +196,17 @@ std::int64_t signedField(std::uint32_t v, int bits) {
                     : static_cast<std::int64_t>(v);
 }
 
+// A time of day (24 bits, 1/128 s): since midnight, so below 86400 s.
+double timeOfDayOf(const Cursor& c, std::span<const std::uint8_t> b, const char* item) {
+  const double t = u(b, 0, 3) / 128.0;
+  if (t >= 86400.0) {
+    std::ostringstream os;
+    os << item << ": a time of day must be below 86400 s, got " << t;
+    c.fail(os.str());
+  }
+  return t;
+}
+
 // Walks one record: its FSPEC, then every present item in FRN order; `use(frn, octets)` gets
 // each item's octets.
 template <std::size_t N, class Use>
@@ -229,7 +240,7 @@ Cat048Plot plotOf(Cursor& c) {
         source = true;
         break;
       case 2:
-        p.time_of_day_s = u(b, 0, 3) / 128.0;
+        p.time_of_day_s = timeOfDayOf(c, b, "I048/140");
         time = true;
         break;
       case 3:
@@ -307,10 +318,10 @@ Decoded decode(std::span<const std::uint8_t> bytes, const std::string& source) {
               source_id = true;
               break;
             case 5:
-              t071 = u(b, 0, 3) / 128.0;
+              t071 = timeOfDayOf(c, b, "I021/071");
               break;
             case 12:
-              t073 = u(b, 0, 3) / 128.0;
+              t073 = timeOfDayOf(c, b, "I021/073");
               break;
             case 6:
               lat130 = static_cast<double>(signedField(u(b, 0, 3), 24)) * 180.0 / 8388608.0;
@@ -334,6 +345,19 @@ Decoded decode(std::span<const std::uint8_t> bytes, const std::string& source) {
           }
         });
         if (!source_id) c.fail("no I021/010 (data source)");
+        auto latitude = [&](const std::optional<double>& lat, const char* item) {
+          if (!lat || std::abs(*lat) <= 90.0) return;
+          std::ostringstream os;
+          os << item << ": latitude must be in [-90, 90], got " << *lat;
+          c.fail(os.str());
+        };
+        latitude(r.lat_deg, "I021/131");
+        latitude(lat130, "I021/130");
+        if (r.lon_deg && std::abs(*r.lon_deg) > 180.0) {
+          std::ostringstream os;
+          os << "I021/131: longitude must be in [-180, 180], got " << *r.lon_deg;
+          c.fail(os.str());
+        }
         r.time_of_day_s = t071 ? t071 : t073;
         if (!r.lat_deg && lat130) {
           r.lat_deg = lat130;
@@ -417,7 +441,9 @@ std::uint64_t twos(std::int64_t v, int bits) {
 
 Octets timeOfDay(const char* field, double t) {
   Octets o;
-  put(o, static_cast<std::uint64_t>(quantise(field, t, 1.0 / 128.0, 0, (1 << 24) - 1)), 3);
+  // A time that rounds up to midnight is midnight of the next day.
+  const std::int64_t q = quantise(field, t, 1.0 / 128.0, 0, 86400 * 128);
+  put(o, static_cast<std::uint64_t>(q % (86400 * 128)), 3);
   return o;
 }
 

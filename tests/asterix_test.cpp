@@ -171,6 +171,12 @@ TEST(Asterix, MalformedDataIsAnErrorNamingWhereAndWhat) {
                        0x00, 0x20})),
       {"I048/120", "subfield 3"});
   has(error(block(48, {0x00})), {"no item"});
+  // A time of day of 100000 s (0xC35000 / 128): past midnight.
+  has(error(block(48, {0xC0, 0x19, 0xC9, 0xC3, 0x50, 0x00})),
+      {"I048/140: a time of day must be below 86400 s, got 100000"});
+  // A latitude of 138.6 deg in I021/131 (31 4A 00 00 x 180 / 2^30).
+  has(error(block(21, {0x82, 0x19, 0xCA, 0x31, 0x4A, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00})),
+      {"I021/131: latitude must be in [-90, 90], got 138.6"});
   has(error(block(48, {0x40, 0x41, 0x6F, 0x60})), {"no I048/010"});
 }
 

@@ -167,6 +167,7 @@ struct Study {
   double nees_sum = 0.0;
   int runs = 0;
   Eigen::VectorXd sq_normalised = Eigen::VectorXd::Zero(kBiases);
+  Eigen::VectorXd error_sum = Eigen::VectorXd::Zero(kBiases);  // m, rad, rad
   double worst_error_sigmas = 0.0;
 };
 
@@ -201,6 +202,7 @@ Study run(bool flat) {
     for (int i = 1; i < kBiases; i += 3) err[i] = wrap(err[i]);
     st.nees_sum += nees(err, e.covariance.bottomRightCorner(kBiases, kBiases));
     ++st.runs;
+    st.error_sum += err;
     const Eigen::VectorXd b = bound(aircraft);
     st.sq_normalised += err.cwiseQuotient(b).cwiseAbs2();
     st.worst_error_sigmas = std::max(st.worst_error_sigmas, err.cwiseQuotient(b).cwiseAbs().maxCoeff());
@@ -237,6 +239,14 @@ TEST(GeodesyAcceptance, OneFlatFrameForTheSameReportsIsFarOff) {
   ASSERT_GT(st.runs, 0);
   std::printf("the same reports in one flat frame: mean NEES %.0f, worst error %.0f bounds\n",
               st.nees_sum / st.runs, st.worst_error_sigmas);
+  std::printf("mean error of the flat frame (truth in brackets):\n");
+  for (int r = 0; r < 3; ++r) {
+    const Eigen::Vector3d e = st.error_sum.segment<3>(3 * r) / st.runs;
+    const Eigen::Vector3d t = kRadars[static_cast<std::size_t>(r + 1)].bias;
+    std::printf("  %s  range %8.1f m (%5.1f)  azimuth %7.3f deg (%6.3f)  elevation %7.3f deg (%6.3f)\n",
+                kRadars[static_cast<std::size_t>(r + 1)].id, e[0], t[0], e[1] / kDeg, t[1] / kDeg,
+                e[2] / kDeg, t[2] / kDeg);
+  }
   EXPECT_GT(st.nees_sum / st.runs, 100.0 * kBiases);
 }
 

@@ -99,6 +99,7 @@ double forkJoinMicros(double gap_us, double half_us = 20.0) {
 
 int main(int argc, char** argv) {
   int reps = 7, scans = 60, ceiling_reps = 3;
+  bool wgs84 = false;  // the grid on the ellipsoid (48 N, 10 E), each radar in its own plane
   std::vector<int> Ms = {16, 64, 256}, Ts = {500, 2000, 8000};
   for (int i = 1; i < argc; ++i) {
     if (!std::strcmp(argv[i], "--reps") && i + 1 < argc)
@@ -107,12 +108,15 @@ int main(int argc, char** argv) {
       ceiling_reps = std::atoi(argv[++i]);
     else if (!std::strcmp(argv[i], "--scans") && i + 1 < argc)
       scans = std::atoi(argv[++i]);
+    else if (!std::strcmp(argv[i], "--wgs84"))
+      wgs84 = true;
     else if (!std::strcmp(argv[i], "--quick")) {
       Ms = {16, 64};
       Ts = {500, 2000};
     } else {
       std::fprintf(stderr,
-                   "usage: network_bench [--reps N] [--ceiling-reps N] [--scans N] [--quick]\n");
+                   "usage: network_bench [--reps N] [--ceiling-reps N] [--scans N] [--quick] "
+                   "[--wgs84]\n");
       return 2;
     }
   }
@@ -128,6 +132,7 @@ int main(int argc, char** argv) {
       g.targets = T;
       g.duration_s = scans * g.period_s;
       g.seed = 17;
+      if (wgs84) g.wgs84_origin = pipeline::Geodetic{48.0, 10.0, 0.0};
       const sim::Scenario sc = sim::gridScenario(g);
       std::mt19937_64 rng(sim::runSeed(g.seed, 0));
       const sim::SimulatedRun run = sim::simulateRun(sc, AdditivePolarBias{}, rng);

@@ -320,6 +320,11 @@ int main(int argc, char** argv) {
   grid->add_option("--duration", go.duration_s, "Duration, s")->capture_default_str();
   grid->add_option("--seed", go.seed, "Seed")->capture_default_str();
   grid->add_option("--out", gen_out, "Output file (.yaml)")->required();
+  std::vector<double> gen_wgs84;
+  grid->add_option("--wgs84", gen_wgs84,
+                   "LAT LON: the grid on the WGS-84 ellipsoid, its first radar at (LAT, LON) deg, "
+                   "every radar in its own tangent plane, targets on great circles")
+      ->expected(2);
 
   try {
     app.parse(argc, argv);
@@ -764,6 +769,14 @@ int main(int argc, char** argv) {
     } else if (*gen) {
       go.spacing_m = spacing_km * 1000.0;
       go.coverage_m = coverage_km * 1000.0;
+      if (!gen_wgs84.empty()) {
+        go.wgs84_origin = radreg::pipeline::Geodetic{gen_wgs84[0], gen_wgs84[1], 0.0};
+        try {
+          go.wgs84_origin->validate("--wgs84");
+        } catch (const radreg::InputError& e) {
+          throw radreg::InputError("--wgs84", e.what(), radreg::InputError::Verbatim{});
+        }
+      }
       try {
         go.validate();
       } catch (const radreg::InputError& e) {

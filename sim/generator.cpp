@@ -42,6 +42,11 @@ Scenario gridScenario(const GridOptions& o) {
   const int cols = static_cast<int>(std::ceil(std::sqrt(static_cast<double>(o.radars))));
   const int rows = (o.radars + cols - 1) / cols;
   const Vec3 sigma(50.0, 0.3 * kDegToRad, 0.3 * kDegToRad);
+  std::shared_ptr<const pipeline::GeodeticFrame> frame;
+  if (o.wgs84_origin) {
+    frame = std::make_shared<const pipeline::GeodeticFrame>(*o.wgs84_origin);
+    sc.origin_wgs84 = *o.wgs84_origin;
+  }
   for (int i = 0; i < o.radars; ++i) {
     RadarSpec r;
     r.id = "G";
@@ -50,6 +55,13 @@ Scenario gridScenario(const GridOptions& o) {
     r.sigma = sigma;
     for (int k = 0; k < kBiasDim; ++k) r.bias[k] = o.bias_sigma_scale * sigma[k] * normal(rng);
     r.max_range_m = o.coverage_m;
+    if (frame) {  // the grid point on the ellipsoid, below the flat grid's
+      pipeline::Geodetic g = frame->geodetic(r.position);
+      g.height_m = 0.0;
+      r.wgs84 = g;
+      r.position = frame->position(g);
+      r.axes = frame->axes(g);
+    }
     sc.radars.push_back(r);
   }
   const double margin = 0.5 * o.spacing_m;
@@ -62,6 +74,16 @@ Scenario gridScenario(const GridOptions& o) {
                        1000.0 + 11000.0 * uniform(rng));
     const double speed = 100.0 + 200.0 * uniform(rng), course = 2.0 * kPi * uniform(rng);
     tg.velocity = Vec3(speed * std::sin(course), speed * std::cos(course), 0.0);
+    if (frame) {  // level flight at its altitude above the ellipsoid
+      GreatCircle gc;
+      gc.start = frame->geodetic(Vec3(tg.position[kEast], tg.position[kNorth], 0.0));
+      gc.start.height_m = tg.position[kUp];
+      gc.course_deg = course / kDegToRad;
+      gc.speed_mps = speed;
+      gc.frame = frame;
+      tg.great_circle = gc;
+      tg.nominalState(0.0, tg.position, tg.velocity);
+    }
     sc.targets.push_back(tg);
   }
   sc.validate();

@@ -1,8 +1,11 @@
 // Synthetic large networks for benchmarks and scaling studies.
 #pragma once
 
+#include <optional>
+
 #include <cstdint>
 
+#include "radreg/pipeline/geodesy.hpp"
 #include "radreg/sim/scenario.hpp"
 
 namespace radreg::sim {
@@ -16,6 +19,10 @@ struct GridOptions {
   double duration_s = 40.0;
   double bias_sigma_scale = 1.0;  ///< True biases ~ N(0, (scale * noise sigma)^2).
   std::uint64_t seed = 1;
+  /// Set: the same layout on the WGS-84 ellipsoid, the grid's first radar at this point (at
+  /// height 0), every radar in its own tangent plane, targets on great circles at their
+  /// height. Unset (default): one flat frame.
+  std::optional<pipeline::Geodetic> wgs84_origin;
   /// Throws InputError naming the bad option.
   void validate() const;
 };

@@ -715,7 +715,8 @@ std::vector<std::pair<std::uint64_t, std::uint64_t>> AssociationFrontEnd::confir
   for (auto it = links_.lower_bound(LinkKey{lo, hi, 0, 0});
        it != links_.end() && it->first.ra == lo && it->first.rb == hi; ++it)
     if (it->second.confirmed)
-      out.emplace_back(a == lo ? it->first.ia : it->first.ib, a == lo ? it->first.ib : it->first.ia);
+      out.emplace_back(a == lo ? it->first.ia : it->first.ib,
+                       a == lo ? it->first.ib : it->first.ia);
   std::sort(out.begin(), out.end());
   return out;
 }

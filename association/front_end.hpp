@@ -130,11 +130,12 @@ class AssociationFrontEnd {
   void finish();
 
   /// The aircraft label of each report of the last batch given to process(), kNoLabel for a
-  /// report it refused (so a report was accepted exactly when its label is not kNoLabel): the radars' own plots labelled this way are what the dynamic estimator
-  /// takes. Labels are stable: a track keeps its label while its cluster lasts; when clusters
-  /// merge, the merged one keeps the label of its most-populated part, and when one splits,
-  /// the larger part keeps it and the others take new ones, so that one label is never two
-  /// aircraft at once. A track seen by no other radar has a label of its own.
+  /// report it refused (so a report was accepted exactly when its label is not kNoLabel): the
+  /// radars' own plots labelled this way are what the dynamic estimator takes. Labels are stable: a
+  /// track keeps its label while its cluster lasts; when clusters merge, the merged one keeps the
+  /// label of its most-populated part, and when one splits, the larger part keeps it and the others
+  /// take new ones, so that one label is never two aircraft at once. A track seen by no other radar
+  /// has a label of its own.
   const std::vector<std::uint64_t>& batchLabels() const { return batch_labels_; }
 
   /// The fused picture at `time_s`: tracks predicted to it; with `registered`, positions are

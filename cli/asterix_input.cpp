@@ -16,7 +16,8 @@ pipeline::Recording readAsterix(std::istream& in, const std::string& source,
     if (!sites.radars[r].sac_sic)
       throw InputError("radars[" + std::to_string(r) + "].sac_sic",
                        "--asterix needs every radar's sac_sic: [SAC, SIC] in the sites file "
-                       "(radar '" + sites.radars[r].id + "' has none)");
+                       "(radar '" +
+                           sites.radars[r].id + "' has none)");
     sources.push_back(*sites.radars[r].sac_sic);
   }
   std::vector<std::uint8_t> bytes;

@@ -18,6 +18,7 @@
 #include <random>
 #include <stdexcept>
 
+#include "asterix_input.hpp"
 #include "output.hpp"
 #include "paper.hpp"
 #include "process.hpp"
@@ -31,7 +32,6 @@
 #include "radreg/sim/generator.hpp"
 #include "radreg/sim/monte_carlo.hpp"
 #include "radreg/sim/scenario_io.hpp"
-#include "asterix_input.hpp"
 #include "report.hpp"
 
 namespace {
@@ -438,9 +438,9 @@ int main(int argc, char** argv) {
         const auto rec = radreg::sim::asterixRecording(
             sc, scans, radreg::sim::simulatedReferences(sc, model, run_seed));
         if (std::filesystem::is_directory(sim_asterix))
-          throw radreg::InputError("--asterix", "'" + sim_asterix + "' is a folder; give a file name");
-        radreg::cli::writeFileAtomic(
-            sim_asterix, std::string(rec.bytes.begin(), rec.bytes.end()));
+          throw radreg::InputError("--asterix",
+                                   "'" + sim_asterix + "' is a folder; give a file name");
+        radreg::cli::writeFileAtomic(sim_asterix, std::string(rec.bytes.begin(), rec.bytes.end()));
         std::cerr << "Wrote " << sim_asterix << ": " << rec.plots << " CAT048 plots of "
                   << sc.radars.size() << " radars and " << rec.adsb
                   << " CAT021 ADS-B reports (run 0 of seed " << seed << ")\n";
@@ -737,7 +737,8 @@ int main(int argc, char** argv) {
       if (!reg_state_out.empty()) radreg::cli::writeFileAtomic(reg_state_out, state_text);
       const radreg::BiasEstimate e = pl->estimate();
       auto doc = radreg::cli::registerJson(*pl, e);
-      if (asterix_counts) doc["intake"]["asterix"] = radreg::cli::asterixCountsJson(*asterix_counts);
+      if (asterix_counts)
+        doc["intake"]["asterix"] = radreg::cli::asterixCountsJson(*asterix_counts);
       if (out) {
         out->write("report.json", doc.dump(2) + "\n");
         out->write("timeseries.csv", series.str());

@@ -354,7 +354,8 @@ ordered_json registerGeometryJson(const pipeline::Pipeline& p, const BiasEstimat
          {"reference", r < p.network().priors.size() && p.network().priors[r].reference}});
   ordered_json points = ordered_json::array();
   for (const Report& rep : plots) {
-    const Vec3 q = commonFromPolar(sites[static_cast<std::size_t>(rep.radar)], p.compensate(rep, e));
+    const Vec3 q =
+        commonFromPolar(sites[static_cast<std::size_t>(rep.radar)], p.compensate(rep, e));
     if (q.allFinite()) points.push_back({q[0], q[1]});
   }
   return {{"radars", radars}, {"plots_m", points}};

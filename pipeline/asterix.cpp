@@ -54,32 +54,85 @@ constexpr Item X(const char* n) { return {n, Kind::kExplicit, 0}; }
 constexpr Item kNone{"(none)", Kind::kAbsent, 0};
 
 // CAT048 ed. 1.21 - 1.31, FRN 1 .. 28.
-const std::array<Item, 28> kUap048 = {
-    F("I048/010", 2), F("I048/140", 3), E("I048/020"),        F("I048/040", 4),
-    F("I048/070", 2), F("I048/090", 2), C("I048/130", k048_130),  //
-    F("I048/220", 3), F("I048/240", 6), R("I048/250", 8),     F("I048/161", 2),
-    F("I048/042", 4), F("I048/200", 4), E("I048/170"),  //
-    F("I048/210", 4), E("I048/030"),    F("I048/080", 2),     F("I048/100", 4),
-    F("I048/110", 2), C("I048/120", k048_120), F("I048/230", 2),  //
-    F("I048/260", 7), F("I048/055", 1), F("I048/050", 2),     F("I048/065", 1),
-    F("I048/060", 2), X("SP"),          X("RE")};
+const std::array<Item, 28> kUap048 = {F("I048/010", 2),
+                                      F("I048/140", 3),
+                                      E("I048/020"),
+                                      F("I048/040", 4),
+                                      F("I048/070", 2),
+                                      F("I048/090", 2),
+                                      C("I048/130", k048_130),  //
+                                      F("I048/220", 3),
+                                      F("I048/240", 6),
+                                      R("I048/250", 8),
+                                      F("I048/161", 2),
+                                      F("I048/042", 4),
+                                      F("I048/200", 4),
+                                      E("I048/170"),  //
+                                      F("I048/210", 4),
+                                      E("I048/030"),
+                                      F("I048/080", 2),
+                                      F("I048/100", 4),
+                                      F("I048/110", 2),
+                                      C("I048/120", k048_120),
+                                      F("I048/230", 2),  //
+                                      F("I048/260", 7),
+                                      F("I048/055", 1),
+                                      F("I048/050", 2),
+                                      F("I048/065", 1),
+                                      F("I048/060", 2),
+                                      X("SP"),
+                                      X("RE")};
 
 // CAT021 ed. 2.1 - 2.5, FRN 1 .. 49.
-const std::array<Item, 49> kUap021 = {
-    F("I021/010", 2), E("I021/040"),    F("I021/161", 2), F("I021/015", 1),
-    F("I021/071", 3), F("I021/130", 6), F("I021/131", 8),  //
-    F("I021/072", 3), F("I021/150", 2), F("I021/151", 2), F("I021/080", 3),
-    F("I021/073", 3), F("I021/074", 4), F("I021/075", 3),  //
-    F("I021/076", 4), F("I021/140", 2), E("I021/090"),    F("I021/210", 1),
-    F("I021/070", 2), F("I021/230", 2), F("I021/145", 2),  //
-    F("I021/152", 2), F("I021/200", 1), F("I021/155", 2), F("I021/157", 2),
-    F("I021/160", 4), F("I021/165", 2), F("I021/077", 3),  //
-    F("I021/170", 6), F("I021/020", 1), C("I021/220", k021_220), F("I021/146", 2),
-    F("I021/148", 2), C("I021/110", k021_110), F("I021/016", 1),  //
-    F("I021/008", 1), E("I021/271"),    F("I021/132", 1), R("I021/250", 8),
-    F("I021/260", 7), F("I021/400", 1), C("I021/295", k021_295),  //
-    kNone,            kNone,            kNone,            kNone,
-    kNone,            X("RE"),          X("SP")};
+const std::array<Item, 49> kUap021 = {F("I021/010", 2),
+                                      E("I021/040"),
+                                      F("I021/161", 2),
+                                      F("I021/015", 1),
+                                      F("I021/071", 3),
+                                      F("I021/130", 6),
+                                      F("I021/131", 8),  //
+                                      F("I021/072", 3),
+                                      F("I021/150", 2),
+                                      F("I021/151", 2),
+                                      F("I021/080", 3),
+                                      F("I021/073", 3),
+                                      F("I021/074", 4),
+                                      F("I021/075", 3),  //
+                                      F("I021/076", 4),
+                                      F("I021/140", 2),
+                                      E("I021/090"),
+                                      F("I021/210", 1),
+                                      F("I021/070", 2),
+                                      F("I021/230", 2),
+                                      F("I021/145", 2),  //
+                                      F("I021/152", 2),
+                                      F("I021/200", 1),
+                                      F("I021/155", 2),
+                                      F("I021/157", 2),
+                                      F("I021/160", 4),
+                                      F("I021/165", 2),
+                                      F("I021/077", 3),  //
+                                      F("I021/170", 6),
+                                      F("I021/020", 1),
+                                      C("I021/220", k021_220),
+                                      F("I021/146", 2),
+                                      F("I021/148", 2),
+                                      C("I021/110", k021_110),
+                                      F("I021/016", 1),  //
+                                      F("I021/008", 1),
+                                      E("I021/271"),
+                                      F("I021/132", 1),
+                                      R("I021/250", 8),
+                                      F("I021/260", 7),
+                                      F("I021/400", 1),
+                                      C("I021/295", k021_295),  //
+                                      kNone,
+                                      kNone,
+                                      kNone,
+                                      kNone,
+                                      kNone,
+                                      X("RE"),
+                                      X("SP")};
 
 // ---- Reading -------------------------------------------------------------------------------
 
@@ -108,13 +161,13 @@ class Cursor {
   std::span<const std::uint8_t> since(std::size_t start) const {
     return bytes_.subspan(start, pos_ - start);
   }
+  void nextRecord() { ++record_; }
   [[noreturn]] void fail(const std::string& what) const {
     std::ostringstream os;
     os << source_ << ": byte " << pos_ << ": CAT" << (category_ < 100 ? "0" : "")
        << (category_ < 10 ? "0" : "") << category_ << " record " << record_ << ": " << what;
     throw InputError("asterix", os.str(), InputError::Verbatim{});
   }
-  int record_ = 0;
 
  private:
   void need(std::size_t n, const char* what) const {
@@ -126,6 +179,7 @@ class Cursor {
   std::size_t pos_, end_;
   const std::string& source_;
   int category_;
+  int record_ = 0;
 };
 
 // The octets of one present item, found by walking its structure.
@@ -222,8 +276,7 @@ void readRecord(Cursor& c, const std::array<Item, N>& uap, Use use) {
     if (!frns[k]) continue;
     any = true;
     if (k >= N)
-      c.fail("FSPEC announces FRN " + std::to_string(k + 1) + ", the UAP has " +
-             std::to_string(N));
+      c.fail("FSPEC announces FRN " + std::to_string(k + 1) + ", the UAP has " + std::to_string(N));
     use(static_cast<int>(k + 1), readItem(c, uap[k]));
   }
   if (!any) c.fail("an FSPEC with no item");
@@ -302,7 +355,7 @@ Decoded decode(std::span<const std::uint8_t> bytes, const std::string& source) {
     }
     Cursor c(bytes, pos + 3, pos + len, source, cat);
     while (!c.done()) {
-      ++c.record_;
+      c.nextRecord();
       ++out.records;
       if (cat == 48) {
         out.plots.push_back(plotOf(c));
@@ -338,7 +391,8 @@ Decoded decode(std::span<const std::uint8_t> bytes, const std::string& source) {
               if (b.size() >= 2) r.nacp = (b[1] >> 1) & 0x0F;
               break;
             case 16:
-              r.geometric_height_m = static_cast<double>(signedField(u(b, 0, 2), 16)) * 6.25 * kFtToM;
+              r.geometric_height_m =
+                  static_cast<double>(signedField(u(b, 0, 2), 16)) * 6.25 * kFtToM;
               break;
             default:
               break;
@@ -371,7 +425,6 @@ Decoded decode(std::span<const std::uint8_t> bytes, const std::string& source) {
   return out;
 }
 
-
 // ---- Writing -------------------------------------------------------------------------------
 
 namespace {
@@ -385,8 +438,7 @@ std::int64_t quantise(const char* field, double value, double lsb, std::int64_t 
   if (!(std::isfinite(value) && q >= static_cast<double>(lo) && q <= static_cast<double>(hi))) {
     std::ostringstream os;
     os << "cannot be written in ASTERIX (" << static_cast<double>(lo) * lsb << " .. "
-       << static_cast<double>(hi) * lsb << "), got "
-       << value;
+       << static_cast<double>(hi) * lsb << "), got " << value;
     throw InputError(field, os.str());
   }
   return static_cast<std::int64_t>(q);
@@ -402,7 +454,8 @@ Octets record(const std::vector<std::pair<int, Octets>>& items) {
   const int last = items.back().first;
   Octets fspec(static_cast<std::size_t>((last - 1) / 7 + 1), 0);
   for (const auto& [frn, data] : items)
-    fspec[static_cast<std::size_t>((frn - 1) / 7)] |= static_cast<std::uint8_t>(0x80 >> ((frn - 1) % 7));
+    fspec[static_cast<std::size_t>((frn - 1) / 7)] |=
+        static_cast<std::uint8_t>(0x80 >> ((frn - 1) % 7));
   for (std::size_t i = 0; i + 1 < fspec.size(); ++i) fspec[i] |= 0x01;
   Octets out = fspec;
   for (const auto& [frn, data] : items) out.insert(out.end(), data.begin(), data.end());
@@ -439,6 +492,23 @@ std::uint64_t twos(std::int64_t v, int bits) {
   return static_cast<std::uint64_t>(v) & ((std::uint64_t{1} << bits) - 1);
 }
 
+// `v` as `octets` big-endian octets; throws naming `field` unless it fits `bits`.
+Octets unsignedItem(const char* field, std::uint64_t v, int bits, int octets) {
+  if (v >> bits)
+    throw InputError(field, "must fit " + std::to_string(bits) + " bits, got " + std::to_string(v));
+  Octets o;
+  put(o, v, octets);
+  return o;
+}
+
+// `value` in `lsb` units as a `bits`-bit two's complement field of `octets` octets.
+Octets signedItem(const char* field, double value, double lsb, int bits, int octets) {
+  const std::int64_t half = std::int64_t{1} << (bits - 1);
+  Octets o;
+  put(o, twos(quantise(field, value, lsb, -half, half - 1), bits), octets);
+  return o;
+}
+
 Octets timeOfDay(const char* field, double t) {
   Octets o;
   // A time that rounds up to midnight is midnight of the next day.
@@ -459,39 +529,21 @@ std::vector<std::uint8_t> encodeCat048(std::span<const Cat048Plot> plots) {
     items.push_back({3, {static_cast<std::uint8_t>((p.type << 5) | (p.simulated ? 0x10 : 0))}});
     if (p.range_m && p.azimuth_rad) {
       Octets o;
-      put(o, static_cast<std::uint64_t>(quantise("range_m", *p.range_m, kNmToM / 256.0, 0, 65535)), 2);
+      put(o, static_cast<std::uint64_t>(quantise("range_m", *p.range_m, kNmToM / 256.0, 0, 65535)),
+          2);
       const double turn = *p.azimuth_rad / (2.0 * kPi);
       const double a = (turn - std::floor(turn)) * 65536.0;
       if (!std::isfinite(a)) throw InputError("azimuth_rad", "must be finite");
       put(o, static_cast<std::uint64_t>(std::llround(a)) % 65536, 2);
       items.push_back({4, o});
     }
-    if (p.flight_level) {
-      Octets o;
-      put(o, twos(quantise("flight_level", *p.flight_level, 0.25, -8192, 8191), 14), 2);
-      items.push_back({6, o});
-    }
-    if (p.aircraft_address) {
-      if (*p.aircraft_address > 0xFFFFFF)
-        throw InputError("aircraft_address", "must fit 24 bits, got " +
-                                                 std::to_string(*p.aircraft_address));
-      Octets o;
-      put(o, *p.aircraft_address, 3);
-      items.push_back({8, o});
-    }
-    if (p.track_number) {
-      if (*p.track_number > 0x0FFF)
-        throw InputError("track_number",
-                         "must fit 12 bits, got " + std::to_string(*p.track_number));
-      Octets o;
-      put(o, *p.track_number, 2);
-      items.push_back({11, o});
-    }
-    if (p.height_m) {
-      Octets o;
-      put(o, twos(quantise("height_m", *p.height_m, 25.0 * kFtToM, -8192, 8191), 14), 2);
-      items.push_back({19, o});
-    }
+    if (p.flight_level)
+      items.push_back({6, signedItem("flight_level", *p.flight_level, 0.25, 14, 2)});
+    if (p.aircraft_address)
+      items.push_back({8, unsignedItem("aircraft_address", *p.aircraft_address, 24, 3)});
+    if (p.track_number) items.push_back({11, unsignedItem("track_number", *p.track_number, 12, 2)});
+    if (p.height_m)
+      items.push_back({19, signedItem("height_m", *p.height_m, 25.0 * kFtToM, 14, 2)});
     records.push_back(record(items));
   }
   return blocks(48, records);
@@ -508,23 +560,22 @@ std::vector<std::uint8_t> encodeCat021(std::span<const Cat021Report> reports) {
       Octets o;
       const double lsb = 180.0 / 1073741824.0;
       const double lon = *r.lon_deg >= 180.0 ? *r.lon_deg - 360.0 : *r.lon_deg;
-      put(o, twos(quantise("lat_deg", *r.lat_deg, lsb, -(std::int64_t{1} << 29), std::int64_t{1} << 29), 32), 4);
-      put(o, twos(quantise("lon_deg", lon, lsb, -(std::int64_t{1} << 30), (std::int64_t{1} << 30) - 1), 32), 4);
+      put(o,
+          twos(
+              quantise("lat_deg", *r.lat_deg, lsb, -(std::int64_t{1} << 29), std::int64_t{1} << 29),
+              32),
+          4);
+      put(o,
+          twos(quantise("lon_deg", lon, lsb, -(std::int64_t{1} << 30), (std::int64_t{1} << 30) - 1),
+               32),
+          4);
       items.push_back({7, o});
     }
-    if (r.target_address) {
-      if (*r.target_address > 0xFFFFFF)
-        throw InputError("target_address",
-                         "must fit 24 bits, got " + std::to_string(*r.target_address));
-      Octets o;
-      put(o, *r.target_address, 3);
-      items.push_back({11, o});
-    }
-    if (r.geometric_height_m) {
-      Octets o;
-      put(o, twos(quantise("geometric_height_m", *r.geometric_height_m, 6.25 * kFtToM, -32768, 32767), 16), 2);
-      items.push_back({16, o});
-    }
+    if (r.target_address)
+      items.push_back({11, unsignedItem("target_address", *r.target_address, 24, 3)});
+    if (r.geometric_height_m)
+      items.push_back(
+          {16, signedItem("geometric_height_m", *r.geometric_height_m, 6.25 * kFtToM, 16, 2)});
     if (r.nacp) {
       if (*r.nacp < 0 || *r.nacp > 15)
         throw InputError("nacp", "must be 0 .. 15, got " + std::to_string(*r.nacp));
@@ -538,8 +589,8 @@ std::vector<std::uint8_t> encodeCat021(std::span<const Cat021Report> reports) {
 // DO-260B / ED-102A: NACp's estimated position uncertainty, a 95 % horizontal bound.
 double nacpBound95(int nacp) {
   static constexpr std::array<double, 12> kBound = {
-      0.0, 10 * kNmToM, 4 * kNmToM, 2 * kNmToM, 1 * kNmToM, 0.5 * kNmToM, 0.3 * kNmToM,
-      0.1 * kNmToM, 0.05 * kNmToM, 30.0, 10.0, 3.0};
+      0.0,          10 * kNmToM,  4 * kNmToM,    2 * kNmToM, 1 * kNmToM, 0.5 * kNmToM,
+      0.3 * kNmToM, 0.1 * kNmToM, 0.05 * kNmToM, 30.0,       10.0,       3.0};
   return nacp >= 1 && nacp <= 11 ? kBound[static_cast<std::size_t>(nacp)] : 0.0;
 }
 

@@ -32,12 +32,12 @@ struct Cat048Plot {
 
 /// One CAT021 ADS-B report.
 struct Cat021Report {
-  std::uint8_t sac = 0, sic = 0;                  ///< I021/010
-  std::optional<double> time_of_day_s;            ///< I021/071, or I021/073 without it
-  std::optional<double> lat_deg, lon_deg;         ///< I021/131 (180 / 2^30 deg), or I021/130
-  std::optional<double> geometric_height_m;       ///< I021/140, 6.25 ft
-  std::optional<std::uint32_t> target_address;    ///< I021/080
-  std::optional<int> nacp;                        ///< I021/090 NACp (0 .. 15)
+  std::uint8_t sac = 0, sic = 0;                ///< I021/010
+  std::optional<double> time_of_day_s;          ///< I021/071, or I021/073 without it
+  std::optional<double> lat_deg, lon_deg;       ///< I021/131 (180 / 2^30 deg), or I021/130
+  std::optional<double> geometric_height_m;     ///< I021/140, 6.25 ft
+  std::optional<std::uint32_t> target_address;  ///< I021/080
+  std::optional<int> nacp;                      ///< I021/090 NACp (0 .. 15)
 };
 
 /// What a recording held.

@@ -71,8 +71,7 @@ double elevationForHeight(const RadarSite& site, const GeodeticFrame* frame, dou
   return el;
 }
 
-Recording recordingFromAsterix(const asterix::Decoded& decoded,
-                               const std::vector<RadarSite>& sites,
+Recording recordingFromAsterix(const asterix::Decoded& decoded, const std::vector<RadarSite>& sites,
                                const std::vector<AsterixSource>& sources,
                                const GeodeticFrame* frame) {
   if (sources.size() != sites.size())
@@ -80,8 +79,9 @@ Recording recordingFromAsterix(const asterix::Decoded& decoded,
                                     "), got " + std::to_string(sources.size()));
   std::map<std::pair<int, int>, RadarIndex> radar_of;
   for (std::size_t r = 0; r < sources.size(); ++r)
-    if (!radar_of.emplace(std::pair{int{sources[r].sac}, int{sources[r].sic}},
-                          static_cast<RadarIndex>(r))
+    if (!radar_of
+             .emplace(std::pair{int{sources[r].sac}, int{sources[r].sic}},
+                      static_cast<RadarIndex>(r))
              .second)
       throw InputError("radars[" + std::to_string(r) + "].sac_sic",
                        "SAC " + std::to_string(sources[r].sac) + " SIC " +
@@ -175,10 +175,9 @@ Recording recordingFromAsterix(const asterix::Decoded& decoded,
     out.references.push_back(ref);
     ++c.references_used;
   }
-  std::stable_sort(out.references.begin(), out.references.end(),
-                   [](const TimedReference& a, const TimedReference& b) {
-                     return a.time_s < b.time_s;
-                   });
+  std::stable_sort(
+      out.references.begin(), out.references.end(),
+      [](const TimedReference& a, const TimedReference& b) { return a.time_s < b.time_s; });
   return out;
 }
 

@@ -59,7 +59,7 @@ struct Recording {
   /// address (association::kNoLabel without one).
   std::vector<RadarScan> scans;
   std::vector<TimedReference> references;  ///< In time order.
-  bool labelled = false;  ///< Every plot used has an aircraft address.
+  bool labelled = false;                   ///< Every plot used has an aircraft address.
   RecordingCounts counts;
 };
 
@@ -67,8 +67,7 @@ struct Recording {
 /// a flat position_m frame (heights are then z in it, and ADS-B cannot be used). Times of day
 /// become a continuous time (a wrap past midnight adds a day). Throws InputError naming the
 /// field for two radars with one SAC/SIC.
-Recording recordingFromAsterix(const asterix::Decoded& decoded,
-                               const std::vector<RadarSite>& sites,
+Recording recordingFromAsterix(const asterix::Decoded& decoded, const std::vector<RadarSite>& sites,
                                const std::vector<AsterixSource>& sources,
                                const GeodeticFrame* frame);
 

@@ -305,7 +305,8 @@ void Pipeline::process() {
   if (any_labels) track_labels_->update(batch_, batch_labels_);
   const Scan aligned = front_end_->process(batch_, estimator_->information());
   if (any_labels || track_labels_->size() > 0)  // only the live tracks' labels are kept
-    track_labels_->retain([&](RadarIndex r, std::uint64_t id) { return front_end_->hasTrack(r, id); });
+    track_labels_->retain(
+        [&](RadarIndex r, std::uint64_t id) { return front_end_->hasTrack(r, id); });
   if (front_end_->restartPending()) {
     // The joint loop diverged: the estimators restart with no data, as the front end did.
     intake_replaced_ = intake();

@@ -72,9 +72,7 @@ json frontEndJson(const association::AssociationFrontEnd::State& f) {
   json tracks = json::array(), links = json::array(), divs = json::array(), last = json::array(),
        period = json::array();
   for (const auto& t : f.tracks)
-    tracks.push_back({{"latest", trackReport(t.latest)},
-                      {"used", t.used},
-                      {"partner", t.partner}});
+    tracks.push_back({{"latest", trackReport(t.latest)}, {"used", t.used}, {"partner", t.partner}});
   for (const auto& l : f.links)
     links.push_back({l.ra, l.rb, l.ia, l.ib, l.hits, l.misses, l.isolated_hits, l.confirmed});
   for (const auto& d : f.divergences)

@@ -23,8 +23,7 @@ struct AsterixRun {
 /// `scans` are the radars' reports (labels: target indices, or none), `references` the
 /// cooperative targets' positions at their times. Throws InputError naming the radar without
 /// sac_sic, or ("references") for ADS-B of a scenario not on WGS-84.
-AsterixRun asterixRecording(const Scenario& scenario,
-                            const std::vector<pipeline::RadarScan>& scans,
+AsterixRun asterixRecording(const Scenario& scenario, const std::vector<pipeline::RadarScan>& scans,
                             const std::vector<pipeline::TimedReference>& references);
 
 /// The cooperative targets' own position reports of run `seed`, at the scenario's scan times.

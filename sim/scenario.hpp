@@ -10,12 +10,12 @@
 #include <string>
 #include <vector>
 
-#include "radreg/pipeline/asterix_recording.hpp"
-#include "radreg/pipeline/geodesy.hpp"
 #include "radreg/engine/bounds.hpp"
 #include "radreg/engine/motion.hpp"
 #include "radreg/engine/network.hpp"
 #include "radreg/engine/prior.hpp"
+#include "radreg/pipeline/asterix_recording.hpp"
+#include "radreg/pipeline/geodesy.hpp"
 
 namespace radreg::sim {
 

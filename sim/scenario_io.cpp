@@ -351,11 +351,11 @@ Scenario parseDocument(const std::string& text, const std::string& source, bool 
   for (std::size_t i = 0; i < radars.size(); ++i) {
     const std::string f = "radars[" + std::to_string(i) + "]";
     const YAML::Node r = radars[i];
-    rd.checkKeys(
-        r, f,
-        {"id", "position_m", "position_wgs84", "sigma", "bias", "max_range_m", "min_elevation_deg",
-         "detection_probability", "prior_sigma", "prior_mean", "reference", "survey_error_m", "sac_sic",
-         "bias_change", "bias_drift", "period_s", "phase_s", "clutter_per_scan", "silent"});
+    rd.checkKeys(r, f,
+                 {"id", "position_m", "position_wgs84", "sigma", "bias", "max_range_m",
+                  "min_elevation_deg", "detection_probability", "prior_sigma", "prior_mean",
+                  "reference", "survey_error_m", "sac_sic", "bias_change", "bias_drift", "period_s",
+                  "phase_s", "clutter_per_scan", "silent"});
     RadarSpec spec;
     spec.id = rd.text(rd.required(r, f, "id"), f + ".id");
     if (!radar_ids.insert(spec.id).second)
@@ -483,8 +483,8 @@ Scenario parseDocument(const std::string& text, const std::string& source, bool 
         if (sc.radars[j].sac_sic && sc.radars[j].sac_sic->sac == v[0] &&
             sc.radars[j].sac_sic->sic == v[1])
           rd.error(n, f + ".sac_sic", "radars[" + std::to_string(j) + "] has it too");
-      spec.sac_sic = pipeline::AsterixSource{static_cast<std::uint8_t>(v[0]),
-                                             static_cast<std::uint8_t>(v[1])};
+      spec.sac_sic =
+          pipeline::AsterixSource{static_cast<std::uint8_t>(v[0]), static_cast<std::uint8_t>(v[1])};
     }
     if (r["survey_error_m"].IsDefined())
       spec.survey_error = rd.vec3(r["survey_error_m"], f + ".survey_error_m");

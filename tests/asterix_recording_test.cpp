@@ -21,8 +21,7 @@ TEST(AsterixRecording, ElevationForHeightInvertsTheHeightOfAReport) {
     EXPECT_NEAR(elevationForHeight(far, &frame, z[kRange], z[kAzimuth], h), z[kElevation], 1e-9);
     const double hf = heightOfReport(flat, nullptr, z);
     EXPECT_NEAR(hf, 80.0 + z[kRange] * std::sin(z[kElevation]), 1e-6);
-    EXPECT_NEAR(elevationForHeight(flat, nullptr, z[kRange], z[kAzimuth], hf), z[kElevation],
-                1e-9);
+    EXPECT_NEAR(elevationForHeight(flat, nullptr, z[kRange], z[kAzimuth], hf), z[kElevation], 1e-9);
   }
   // On the curved earth a level ray ends higher than the site: 250 km out, about 4.9 km.
   EXPECT_NEAR(heightOfReport(far, &frame, Vec3(250e3, 0.0, 0.0)) - 120.0, 4.9e3, 0.1e3);

@@ -75,16 +75,17 @@ TEST(Asterix, SkipsEveryKindOfItemItDoesNotUse) {
   // I048/120 compound (primary 40: RDS, repetitive REP 2 x 6 octets); SP (length 3 counts
   // itself: 03 AA BB). FSPEC: F0 + FRN 7 (02) + FX -> F3; FRN 8, 10, 11 (80 20 10) + FX ->
   // B1; FRN 16, 19, 20 (40 08 04) + FX -> 4D; FRN 27 (04) -> 04.
-  const Bytes r = {0xF3, 0xB1, 0x4D, 0x04,                                       // FSPEC
+  const Bytes r = {0xF3, 0xB1, 0x4D, 0x04,                                      // FSPEC
                    0x19, 0xC9, 0x41, 0x6F, 0x60, 0xA0, 0x32, 0x00, 0x40, 0x00,  // 010 140 020 040
-                   0xA0, 0x10, 0xC8,                                             // 130
-                   0x3C, 0x65, 0x86,                                             // 220
-                   0x01, 1, 2, 3, 4, 5, 6, 7, 8,                                 // 250
-                   0x01, 0x23,                                                   // 161
-                   0x03, 0x40,                                                   // 030
-                   0x04, 0xB0,                                                   // 110
-                   0x40, 0x02, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12,            // 120
-                   0x03, 0xAA, 0xBB};                                            // SP
+                   0xA0, 0x10, 0xC8,                                            // 130
+                   0x3C, 0x65, 0x86,                                            // 220
+                   0x01, 1,    2,    3,    4,    5,    6,    7,    8,           // 250
+                   0x01, 0x23,                                                  // 161
+                   0x03, 0x40,                                                  // 030
+                   0x04, 0xB0,                                                  // 110
+                   0x40, 0x02, 1,    2,    3,    4,    5,    6,    7,    8,
+                   9,    10,   11,   12,  // 120
+                   0x03, 0xAA, 0xBB};     // SP
   Bytes two = r;
   two.insert(two.end(), kPlotRecord.begin(), kPlotRecord.end());  // a second record after it
   const Decoded d = decode(block(48, two), "hand");
@@ -167,8 +168,8 @@ TEST(Asterix, MalformedDataIsAnErrorNamingWhereAndWhat) {
   has(error(block(21, {0x01, 0x01, 0x01, 0x01, 0x01, 0x01, 0x80})),
       {"CAT021 record 1", "UAP does not have"});
   // I048/120 announcing its third subfield (spare in the UAP).
-  has(error(block(48, {0xF1, 0x01, 0x04, 0x19, 0xC9, 0x41, 0x6F, 0x60, 0xA0, 0x32, 0x00, 0x40,
-                       0x00, 0x20})),
+  has(error(block(48, {0xF1, 0x01, 0x04, 0x19, 0xC9, 0x41, 0x6F, 0x60, 0xA0, 0x32, 0x00, 0x40, 0x00,
+                       0x20})),
       {"I048/120", "subfield 3"});
   has(error(block(48, {0x00})), {"no item"});
   // A time of day of 100000 s (0xC35000 / 128): past midnight.

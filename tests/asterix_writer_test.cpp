@@ -3,9 +3,9 @@
 #include <gtest/gtest.h>
 
 #include "radreg/engine/error.hpp"
+#include "radreg/engine/geometry.hpp"
 #include "radreg/pipeline/asterix.hpp"
 #include "radreg/pipeline/asterix_recording.hpp"
-#include "radreg/engine/geometry.hpp"
 #include "radreg/sim/monte_carlo.hpp"
 #include "radreg/sim/scenario_io.hpp"
 #include "radreg/sim/simulator.hpp"

@@ -63,9 +63,24 @@ struct Radar {
 
 const std::vector<Radar> kRadars = {
     {"R1", 48.354, 11.786, 520.0, {40.0, 0.06 * kDeg, 0.08 * kDeg}, {0.0, 0.0, 0.0}},
-    {"R2", 50.033, 8.571, 140.0, {40.0, 0.06 * kDeg, 0.08 * kDeg}, {60.0, 0.15 * kDeg, -0.05 * kDeg}},
-    {"R3", 49.499, 11.078, 380.0, {40.0, 0.06 * kDeg, 0.08 * kDeg}, {-45.0, -0.2 * kDeg, 0.07 * kDeg}},
-    {"R4", 48.690, 9.222, 420.0, {40.0, 0.06 * kDeg, 0.08 * kDeg}, {30.0, 0.1 * kDeg, 0.04 * kDeg}}};
+    {"R2",
+     50.033,
+     8.571,
+     140.0,
+     {40.0, 0.06 * kDeg, 0.08 * kDeg},
+     {60.0, 0.15 * kDeg, -0.05 * kDeg}},
+    {"R3",
+     49.499,
+     11.078,
+     380.0,
+     {40.0, 0.06 * kDeg, 0.08 * kDeg},
+     {-45.0, -0.2 * kDeg, 0.07 * kDeg}},
+    {"R4",
+     48.690,
+     9.222,
+     420.0,
+     {40.0, 0.06 * kDeg, 0.08 * kDeg},
+     {30.0, 0.1 * kDeg, 0.04 * kDeg}}};
 
 // What radar r measures of an aircraft at earth-centred x (noise-free, unbiased), and whether
 // it sees it (inside 300 km, above 0.5 deg).
@@ -205,7 +220,8 @@ Study run(bool flat) {
     st.error_sum += err;
     const Eigen::VectorXd b = bound(aircraft);
     st.sq_normalised += err.cwiseQuotient(b).cwiseAbs2();
-    st.worst_error_sigmas = std::max(st.worst_error_sigmas, err.cwiseQuotient(b).cwiseAbs().maxCoeff());
+    st.worst_error_sigmas =
+        std::max(st.worst_error_sigmas, err.cwiseQuotient(b).cwiseAbs().maxCoeff());
   }
   return st;
 }
@@ -221,8 +237,8 @@ TEST(GeodesyAcceptance, RadarsOnACurvedEarthReachTheBoundFromAnIndependentGenera
   const double limit =
       std::sqrt(boost::math::quantile(boost::math::complement(rms_dist, 1e-3 / 18.0)) / kRuns);
   const double floor = std::sqrt(boost::math::quantile(rms_dist, 1e-3 / 18.0) / kRuns);
-  std::printf("WGS-84 network: mean NEES %.3f (interval [%.3f, %.3f]); RMS / bound", st.nees_sum / kRuns,
-              lo / kRuns, hi / kRuns);
+  std::printf("WGS-84 network: mean NEES %.3f (interval [%.3f, %.3f]); RMS / bound",
+              st.nees_sum / kRuns, lo / kRuns, hi / kRuns);
   for (int i = 0; i < kBiases; ++i) std::printf(" %.3f", std::sqrt(st.sq_normalised[i] / kRuns));
   std::printf(" (limits %.3f, %.3f)\n", floor, limit);
   EXPECT_GT(st.nees_sum, lo);
@@ -243,9 +259,10 @@ TEST(GeodesyAcceptance, OneFlatFrameForTheSameReportsIsFarOff) {
   for (int r = 0; r < 3; ++r) {
     const Eigen::Vector3d e = st.error_sum.segment<3>(3 * r) / st.runs;
     const Eigen::Vector3d t = kRadars[static_cast<std::size_t>(r + 1)].bias;
-    std::printf("  %s  range %8.1f m (%5.1f)  azimuth %7.3f deg (%6.3f)  elevation %7.3f deg (%6.3f)\n",
-                kRadars[static_cast<std::size_t>(r + 1)].id, e[0], t[0], e[1] / kDeg, t[1] / kDeg,
-                e[2] / kDeg, t[2] / kDeg);
+    std::printf(
+        "  %s  range %8.1f m (%5.1f)  azimuth %7.3f deg (%6.3f)  elevation %7.3f deg (%6.3f)\n",
+        kRadars[static_cast<std::size_t>(r + 1)].id, e[0], t[0], e[1] / kDeg, t[1] / kDeg,
+        e[2] / kDeg, t[2] / kDeg);
   }
   EXPECT_GT(st.nees_sum / st.runs, 100.0 * kBiases);
 }

@@ -67,8 +67,8 @@ TEST(GeodeticFrame, AFarRadarMeasuresInItsOwnTangentPlane) {
   // (computed here by hand through earth-centred coordinates) it is lower by the 2.7 deg the
   // two verticals differ by; a flat frame would get the elevation wrong by that much.
   const GeodeticFrame frame(kOrigin);
-  const Geodetic site_g{kOrigin.lat_deg, kOrigin.lon_deg + 300e3 / (6371e3 * std::cos(0.838)) /
-                                                             kDegToRad,
+  const Geodetic site_g{kOrigin.lat_deg,
+                        kOrigin.lon_deg + 300e3 / (6371e3 * std::cos(0.838)) / kDegToRad,
                         kOrigin.height_m};
   const RadarSite site = frame.site("R", site_g, Vec3(50.0, 1e-3, 1e-3));
   const Geodetic aircraft{kOrigin.lat_deg, kOrigin.lon_deg, kOrigin.height_m + 10e3};

@@ -15,7 +15,8 @@
 
 namespace {
 
-bool same(const radreg::pipeline::asterix::Decoded& a, const radreg::pipeline::asterix::Decoded& b) {
+bool same(const radreg::pipeline::asterix::Decoded& a,
+          const radreg::pipeline::asterix::Decoded& b) {
   if (a.plots.size() != b.plots.size() || a.adsb.size() != b.adsb.size()) return false;
   for (std::size_t i = 0; i < a.plots.size(); ++i) {
     const auto &p = a.plots[i], &q = b.plots[i];

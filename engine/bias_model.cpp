@@ -20,6 +20,12 @@ Vec3 AdditivePolarBias::correct(const Vec3& polar_measured, const BiasVec& b,
   return c;
 }
 
+ComponentUnits componentUnits(Measures m, int k) {
+  if (k == kRange) return {"range_m", "m", 1.0, 1.0};
+  if (k == kElevation && m == Measures::kRangeAzimuthHeight) return {"height_m", "m", 1.0, 1.0};
+  return {k == kAzimuth ? "azimuth_deg" : "elevation_deg", "deg", kRadToDeg, kDegToRad};
+}
+
 std::string_view biasComponentName(int k) {
   switch (k) {
     case kRange:
@@ -31,6 +37,11 @@ std::string_view biasComponentName(int k) {
     default:
       return "unknown";
   }
+}
+
+std::string_view biasComponentName(const RadarSite& site, int k) {
+  if (k == kElevation && site.measures == Measures::kRangeAzimuthHeight) return "height";
+  return biasComponentName(k);
 }
 
 }  // namespace radreg

@@ -4,6 +4,7 @@
 #include <string>
 #include <string_view>
 
+#include "radreg/engine/network.hpp"
 #include "radreg/engine/types.hpp"
 
 namespace radreg {
@@ -36,7 +37,20 @@ class AdditivePolarBias final : public BiasModel {
                Mat3B* J_corrected_bias = nullptr) const override;
 };
 
+/// How component k (of a report, a sigma or a bias) of a radar that measures `m` is written in
+/// files and reports: its key ("range_m", "azimuth_deg", "elevation_deg" or "height_m"), its
+/// unit ("m" or "deg"), and the factors between the engine's units (m, rad) and it.
+struct ComponentUnits {
+  std::string key;
+  const char* unit = "m";
+  double from_engine = 1.0;  ///< file value = engine value * from_engine
+  double to_engine = 1.0;    ///< engine value = file value * to_engine
+};
+ComponentUnits componentUnits(Measures m, int k);
+
 /// Human-readable name of bias component k of the additive model ("range", ...).
 std::string_view biasComponentName(int k);
+/// ... of `site`'s: "height" for the third of a radar that measures height.
+std::string_view biasComponentName(const RadarSite& site, int k);
 
 }  // namespace radreg

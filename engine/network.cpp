@@ -11,16 +11,110 @@
 
 namespace radreg {
 
+namespace {
+
+// sin(elevation) at which range `d` in azimuth `a` reaches height `h` (eq. 28), and its
+// derivatives by d, a and h.
+double sinElevationForHeight(const RadarSite& site, double d, double a, double h,
+                             Vec3* ds = nullptr) {
+  const HeightDatum& dt = site.datum;
+  if (dt.flat()) {
+    const double dh = h - site.position[kUp];
+    const double s = dh / d;
+    if (ds) *ds << -s / d, 0.0, 1.0 / d;
+    return s;
+  }
+  double dR = 0.0;
+  const double R = dt.radiusAt(a, ds ? &dR : nullptr);
+  const double hs = dt.site_height_m, q = R + hs;
+  // ((h + R)^2 - (R + hs)^2 - d^2) / (2 d (R + hs)), arranged to keep its digits.
+  const double s = ((h - hs) * (h + hs + 2.0 * R) - d * d) / (2.0 * d * q);
+  if (ds) *ds << -1.0 / q - s / d, ((h - hs) / d - s) / q * dR, (h + R) / (d * q);
+  return s;
+}
+
+}  // namespace
+
+const char* toString(Measures m) { return m == Measures::kRangeAzimuthHeight ? "height" : "elevation"; }
+
+double HeightDatum::radiusAt(double azimuth_rad, double* d_radius_d_azimuth) const {
+  const double c = std::cos(azimuth_rad), s = std::sin(azimuth_rad);
+  const double k = c * c / meridian_radius_m + s * s / normal_radius_m;  // curvature
+  const double R = 1.0 / k;
+  if (d_radius_d_azimuth)
+    *d_radius_d_azimuth = -R * R * 2.0 * s * c * (1.0 / normal_radius_m - 1.0 / meridian_radius_m);
+  return R;
+}
+
+double heightOfLocal(const RadarSite& site, const Vec3& r,
+                     Eigen::Matrix<double, 1, 3>* J_height_local) {
+  const HeightDatum& dt = site.datum;
+  if (dt.flat()) {
+    if (J_height_local) *J_height_local << 0.0, 0.0, 1.0;
+    return site.position[kUp] + r[kUp];
+  }
+  // Eq. 27: the distance from the normal section's centre, (R + hs) below the site, less R.
+  const double rho2 = r[kEast] * r[kEast] + r[kNorth] * r[kNorth];
+  const double a = std::atan2(r[kEast], r[kNorth]);
+  double dR = 0.0;
+  const double R = dt.radiusAt(a, &dR);
+  const double zq = r[kUp] + R + dt.site_height_m;
+  const double D = std::sqrt(rho2 + zq * zq);
+  if (J_height_local) {
+    *J_height_local << r[kEast] / D, r[kNorth] / D, zq / D;
+    if (rho2 > 0.0) {  // the radius turns with the azimuth
+      const double dh_dR = zq / D - 1.0;
+      *J_height_local += dh_dR * dR * Eigen::RowVector3d(r[kNorth] / rho2, -r[kEast] / rho2, 0.0);
+    }
+  }
+  return D - R;
+}
+
+Vec3 localFromPolar(const RadarSite& site, const Vec3& polar, Mat3* J_local_polar) {
+  if (site.measures == Measures::kRangeAzimuthElevation) return enuFromPolar(polar, J_local_polar);
+  Vec3 ds;
+  const double s =
+      sinElevationForHeight(site, polar[kRange], polar[kAzimuth], polar[kHeight], &ds);
+  const double el = std::asin(s);
+  const Vec3 r = enuFromPolar(Vec3(polar[kRange], polar[kAzimuth], el), J_local_polar);
+  if (J_local_polar) {
+    // d(range, azimuth, elevation)/d(range, azimuth, height): identity but for the elevation.
+    Mat3 J_rae_rah = Mat3::Identity();
+    J_rae_rah.row(kElevation) = ds.transpose() / std::sqrt(1.0 - s * s);
+    *J_local_polar = *J_local_polar * J_rae_rah;
+  }
+  return r;
+}
+
+Vec3 polarFromLocal(const RadarSite& site, const Vec3& r, Mat3* J_polar_local) {
+  Vec3 polar = polarFromEnu(r, J_polar_local);
+  if (site.measures == Measures::kRangeAzimuthHeight) {
+    Eigen::Matrix<double, 1, 3> J_h;
+    polar[kHeight] = heightOfLocal(site, r, J_polar_local ? &J_h : nullptr);
+    if (J_polar_local) J_polar_local->row(kHeight) = J_h;
+  }
+  return polar;
+}
+
 ReportFault checkPolar(RadarIndex radar, const Vec3& polar, const std::vector<RadarSite>& sites) {
   if (radar < 0 || static_cast<std::size_t>(radar) >= sites.size())
     return ReportFault::kUnknownRadar;
   if (!polar.allFinite() || !(polar[kRange] > 0.0)) return ReportFault::kInvalid;
-  const Vec3& sigma = sites[static_cast<std::size_t>(radar)].sigma;
+  const RadarSite& site = sites[static_cast<std::size_t>(radar)];
+  const Vec3& sigma = site.sigma;
+  if (polar[kRange] < kMinRangeSigmas * sigma[kRange]) return ReportFault::kGeometry;
   // eq. 3b: the conversion is linear in range and its angle terms scale with D cos(el); below
   // these the noise, not the model, decides where the report lands.
-  if (polar[kRange] < kMinRangeSigmas * sigma[kRange] ||
-      std::cos(polar[kElevation]) < kMinCosElevationSigmas * sigma[kElevation])
-    return ReportFault::kGeometry;
+  if (site.measures == Measures::kRangeAzimuthElevation) {
+    if (std::cos(polar[kElevation]) < kMinCosElevationSigmas * sigma[kElevation])
+      return ReportFault::kGeometry;
+    return ReportFault::kNone;
+  }
+  const double s = sinElevationForHeight(site, polar[kRange], polar[kAzimuth], polar[kHeight]);
+  if (!(std::abs(s) < 1.0)) return ReportFault::kGeometry;
+  // The implied elevation's sigma is sigma_h / (D cos(el)) (eq. 28).
+  const double c2 = 1.0 - s * s;
+  if (polar[kRange] * c2 < kMinCosElevationSigmas * sigma[kHeight]) return ReportFault::kGeometry;
   return ReportFault::kNone;
 }
 
@@ -33,25 +127,47 @@ ReportFault checkReport(const Report& report, const std::vector<RadarSite>& site
 }
 
 Vec3 commonFromPolar(const RadarSite& site, const Vec3& polar, Mat3* J_common_polar) {
-  const Vec3 r = enuFromPolar(polar, J_common_polar);
+  const Vec3 r = localFromPolar(site, polar, J_common_polar);
   if (J_common_polar) *J_common_polar = site.axes * *J_common_polar;
   return commonFromLocal(site, r);
 }
 
 Vec3 unbiasedCommonFromPolar(const RadarSite& site, const Vec3& polar, Mat3* J_common_polar) {
-  const Vec3 r = unbiasedEnuFromPolar(polar, site.sigma, J_common_polar);
+  Vec3 r;
+  if (site.measures == Measures::kRangeAzimuthElevation) {
+    r = unbiasedEnuFromPolar(polar, site.sigma, J_common_polar);
+  } else {
+    // A measured height needs no correction; the azimuth's does, on the horizontal (eq. 2b).
+    r = localFromPolar(site, polar, J_common_polar);
+    const Vec3 only_azimuth(1.0, site.sigma[kAzimuth], 0.0);
+    const double inv_la = unbiasedEnuFromPolar(Vec3(1.0, 0.0, 0.0), only_azimuth)[kNorth];
+    r[kEast] *= inv_la;
+    r[kNorth] *= inv_la;
+  }
   if (J_common_polar) *J_common_polar = site.axes * *J_common_polar;
   return commonFromLocal(site, r);
 }
 
 Vec3 polarFromCommon(const RadarSite& site, const Vec3& p, Mat3* J_polar_common) {
-  const Vec3 polar = polarFromEnu(localFromCommon(site, p), J_polar_common);
+  const Vec3 polar = polarFromLocal(site, localFromCommon(site, p), J_polar_common);
   if (J_polar_common) *J_polar_common = *J_polar_common * site.axes.transpose();
   return polar;
 }
 
 Mat3 jacobianCommonPolarAt(const RadarSite& site, const Vec3& p) {
-  return site.axes * jacobianEnuPolarAt(localFromCommon(site, p));
+  const Vec3 r = localFromCommon(site, p);
+  Mat3 J = jacobianEnuPolarAt(r);
+  if (site.measures == Measures::kRangeAzimuthHeight) {
+    // Chain the elevation that range and height imply (eq. 28), at the point's own polar.
+    const double d = r.norm();
+    Vec3 ds;
+    const double s = sinElevationForHeight(site, d, std::atan2(r[kEast], r[kNorth]),
+                                           heightOfLocal(site, r), &ds);
+    Mat3 J_rae_rah = Mat3::Identity();
+    J_rae_rah.row(kElevation) = ds.transpose() / std::sqrt(1.0 - s * s);
+    J = J * J_rae_rah;
+  }
+  return site.axes * J;
 }
 
 void validateSites(const std::vector<RadarSite>& sites) {
@@ -72,7 +188,29 @@ void validateSites(const std::vector<RadarSite>& sites) {
       if (!(std::isfinite(s.sigma[k]) && s.sigma[k] > 0.0)) {
         std::ostringstream os;
         os << "must be positive and finite, got " << s.sigma[k];
-        throw InputError(field + ".sigma." + std::string(biasComponentName(k)), os.str());
+        throw InputError(field + ".sigma." + std::string(biasComponentName(s, k)), os.str());
+      }
+    }
+    if (s.measures == Measures::kRangeAzimuthHeight) {
+      const HeightDatum& d = s.datum;
+      if (d.flat()) {
+        if (d.normal_radius_m != d.meridian_radius_m)
+          throw InputError(field + ".datum", "radii must be both finite or both infinite (flat)");
+        // Heights are common-frame z: the radar's up must be the frame's.
+        if (!(s.axes(kUp, kUp) > 1.0 - 1e-9))
+          throw InputError(field + ".axes",
+                           "a radar that measures height in a flat frame must have the frame's "
+                           "up as its own");
+      } else {
+        if (!(std::isfinite(d.meridian_radius_m) && d.meridian_radius_m > 0.0 &&
+              std::isfinite(d.normal_radius_m) && d.normal_radius_m > 0.0)) {
+          std::ostringstream os;
+          os << "radii must be positive and finite (or both infinite: flat), got "
+             << d.meridian_radius_m << " and " << d.normal_radius_m;
+          throw InputError(field + ".datum", os.str());
+        }
+        if (!std::isfinite(d.site_height_m))
+          throw InputError(field + ".datum.site_height_m", "must be finite");
       }
     }
   }

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cstdint>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -9,15 +10,41 @@
 
 namespace radreg {
 
+/// What a radar's third measured component is (docs/model.md sec. 17).
+enum class Measures : std::uint8_t {
+  kRangeAzimuthElevation,  ///< A 3-D radar's own elevation angle.
+  kRangeAzimuthHeight,     ///< The target's height above the frame's zero (datum).
+};
+const char* toString(Measures m);
+
+/// The surface that reported heights are measured from, as seen from one radar (docs/model.md
+/// eq. 27). Flat (default, infinite radii): the plane z = 0 of the common frame, and the site's
+/// height is its position's z. Curved: the ellipsoid, approximated near the site by its normal
+/// sections, whose radius in azimuth a is 1 / (cos^2 a / M + sin^2 a / N) (Euler).
+struct HeightDatum {
+  double site_height_m = 0.0;  ///< The site's height above the surface (curved only).
+  double meridian_radius_m = std::numeric_limits<double>::infinity();  ///< M at the site.
+  double normal_radius_m = std::numeric_limits<double>::infinity();    ///< N at the site.
+
+  bool flat() const { return meridian_radius_m == std::numeric_limits<double>::infinity(); }
+  /// The normal section's radius in azimuth `azimuth_rad`, and its derivative.
+  double radiusAt(double azimuth_rad, double* d_radius_d_azimuth = nullptr) const;
+};
+
 /// A radar of the network: where it is and how noisy it is.
 struct RadarSite {
   std::string id;
   Vec3 position = Vec3::Zero();  ///< ENU, m, in the common frame.
-  Vec3 sigma = Vec3::Ones();     ///< Noise std: range m, azimuth rad, elevation rad.
+  /// Noise std of the measured components: range m, azimuth rad, and elevation rad or, for a
+  /// radar that measures height, height m.
+  Vec3 sigma = Vec3::Ones();
   /// The radar's own east, north and up axes (the tangent plane at its site, in which it
   /// measures azimuth and elevation) as columns in the common frame: a rotation. Identity
   /// (default) when the network is one flat frame (docs/model.md sec. 15).
   Mat3 axes = Mat3::Identity();
+  Measures measures = Measures::kRangeAzimuthElevation;
+  /// Where heights are measured from (with Measures::kRangeAzimuthHeight only).
+  HeightDatum datum = {};
 };
 
 /// The vector from `site` to the common-frame point `p`, in the radar's own ENU axes.
@@ -28,6 +55,20 @@ inline Vec3 localFromCommon(const RadarSite& site, const Vec3& p) {
 inline Vec3 commonFromLocal(const RadarSite& site, const Vec3& r) {
   return site.position + site.axes * r;
 }
+/// A radar's report is its "polar" vector: (range, azimuth, elevation), or (range, azimuth,
+/// height) for a radar that measures height. The functions below convert it and take its
+/// Jacobians for either kind (docs/model.md eqs. 25, 27-28).
+
+/// The site-relative vector, in the radar's own axes, of its report `polar`, and
+/// d(vector)/d(polar). For a height, the elevation is the one at which the report's range
+/// reaches that height (eq. 28); `polar` must be usable (checkPolar).
+Vec3 localFromPolar(const RadarSite& site, const Vec3& polar, Mat3* J_local_polar = nullptr);
+/// The report of `site` for the site-relative vector `r` (its own axes), and d(polar)/d(r).
+Vec3 polarFromLocal(const RadarSite& site, const Vec3& r, Mat3* J_polar_local = nullptr);
+/// The height above `site`'s datum of the site-relative vector `r` (eq. 27), and d(h)/d(r).
+double heightOfLocal(const RadarSite& site, const Vec3& r,
+                     Eigen::Matrix<double, 1, 3>* J_height_local = nullptr);
+
 /// A polar report of `site` in the common frame (eq. 1 in the site's axes, sec. 15), and
 /// d(point)/d(polar).
 Vec3 commonFromPolar(const RadarSite& site, const Vec3& polar, Mat3* J_common_polar = nullptr);
@@ -46,7 +87,8 @@ Mat3 jacobianCommonPolarAt(const RadarSite& site, const Vec3& p);
 struct Report {
   RadarIndex radar = 0;
   std::uint64_t target = 0;
-  Vec3 polar = Vec3::Zero();  ///< range m, azimuth rad (North, clockwise), elevation rad.
+  /// range m, azimuth rad (North, clockwise), elevation rad (or height m: Measures::kRangeAzimuthHeight).
+  Vec3 polar = Vec3::Zero();
   /// Noise beyond the sensor's own, isotropic in ENU (m): for a report moved to another time
   /// of validity, the prediction's uncertainty. 0 for a raw report.
   double extra_sigma_m = 0.0;
@@ -76,7 +118,9 @@ enum class ReportFault {
   /// The linearised model (docs/model.md sec. 1b) does not hold: the report is within
   /// kMinRangeSigmas range sigmas of the radar's site, or so near the radar's zenith or nadir
   /// that its azimuth is set by the noise (cos(elevation) < kMinCosElevationSigmas elevation
-  /// sigmas; an elevation beyond +-90 deg fails this too).
+  /// sigmas; an elevation beyond +-90 deg fails this too). For a radar that measures height,
+  /// the elevation is the one its range and height imply, with sigma height sigma /
+  /// (range cos(elevation)); a height that its range cannot reach fails as well.
   kGeometry,
 };
 
@@ -91,7 +135,8 @@ ReportFault checkPolar(RadarIndex radar, const Vec3& polar, const std::vector<Ra
 ReportFault checkReport(const Report& report, const std::vector<RadarSite>& sites);
 
 /// Checks a radar list: non-empty, unique non-empty ids, finite positions, positive finite
-/// sigmas. Throws InputError naming the field ("radars[1].sigma.range") and the value.
+/// sigmas, rotations for axes; for a radar that measures height, a datum with positive radii
+/// (or flat, with the radar's up the common frame's) and a finite site height. Throws InputError naming the field ("radars[1].sigma.range") and the value.
 void validateSites(const std::vector<RadarSite>& sites);
 
 }  // namespace radreg

@@ -20,18 +20,22 @@ std::string show(double v) {
 
 // A bias mean must be a bias: finite, angles as reported (azimuth in (-pi, pi], elevation
 // inside (-pi/2, pi/2)).
-void checkMean(const std::string& field, int component, double v) {
-  const std::string f = field + "." + std::string(biasComponentName(component));
+// `elevation`: the third component is an elevation (false: a height, or not known).
+void checkMean(const std::string& field, int component, double v, bool elevation = true,
+               std::string_view name = {}) {
+  const std::string f =
+      field + "." + std::string(name.empty() ? biasComponentName(component) : name);
   if (!std::isfinite(v)) throw InputError(f, "must be finite, got " + show(v));
   if (component == kAzimuth && !(v > -kPi && v <= kPi))
     throw InputError(f, "must be an angle in (-pi, pi] rad, got " + show(v));
-  if (component == kElevation && !(std::abs(v) < kPi / 2))
+  if (component == kElevation && elevation && !(std::abs(v) < kPi / 2))
     throw InputError(f, "must be inside (-pi/2, pi/2) rad, got " + show(v));
 }
 
 }  // namespace
 
-void validatePriors(const std::vector<RadarPrior>& priors, std::size_t num_radars) {
+void validatePriors(const std::vector<RadarPrior>& priors, std::size_t num_radars,
+                    const std::vector<RadarSite>* sites) {
   if (!priors.empty() && priors.size() != num_radars)
     throw InputError("priors", "must have one entry per radar (" + std::to_string(num_radars) +
                                    "), got " + std::to_string(priors.size()));
@@ -43,15 +47,23 @@ void validatePriors(const std::vector<RadarPrior>& priors, std::size_t num_radar
                        "prior_sigma (give one or the other)");
     if (!priors[i].sigma && !priors[i].mean.isZero(0.0))
       throw InputError(field + ".prior_mean", "needs prior_sigma (how well the mean is known)");
+    const RadarSite* site = sites && i < sites->size() ? &(*sites)[i] : nullptr;
+    const bool elevation = !site || site->measures == Measures::kRangeAzimuthElevation;
+    auto name = [&](int k) { return site ? biasComponentName(*site, k) : biasComponentName(k); };
     if (priors[i].sigma) {
       for (int k = 0; k < kBiasDim; ++k) {
         const double v = (*priors[i].sigma)[k];
         if (!(std::isfinite(v) && v > 0.0))
-          throw InputError(field + ".prior_sigma." + std::string(biasComponentName(k)),
+          throw InputError(field + ".prior_sigma." + std::string(name(k)),
                            "must be positive and finite, got " + show(v));
-        checkMean(field + ".prior_mean", k, priors[i].mean[k]);
+        checkMean(field + ".prior_mean", k, priors[i].mean[k], elevation, name(k));
       }
     }
+    for (int k = 0; k < kBiasDim; ++k)
+      if (!priors[i].estimate[static_cast<std::size_t>(k)] && priors[i].mean[k] != 0.0)
+        throw InputError(field + ".prior_mean." + std::string(name(k)),
+                         "is " + show(priors[i].mean[k]) +
+                             " but the component is not estimated (known to be zero)");
   }
 }
 
@@ -133,8 +145,9 @@ bool hasGeneralPrior(const std::vector<RadarPrior>& priors, const BiasPrior& net
 std::vector<bool> referenceMask(const std::vector<RadarPrior>& priors, int dim) {
   std::vector<bool> out(static_cast<std::size_t>(dim), false);
   for (std::size_t r = 0; r < priors.size(); ++r)
-    if (priors[r].reference)
-      for (int k = 0; k < kBiasDim; ++k) out[biasOffset(static_cast<RadarIndex>(r)) + k] = true;
+    for (int k = 0; k < kBiasDim; ++k)
+      if (priors[r].reference || !priors[r].estimate[static_cast<std::size_t>(k)])
+        out[biasOffset(static_cast<RadarIndex>(r)) + k] = true;
   return out;
 }
 

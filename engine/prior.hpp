@@ -2,11 +2,13 @@
 // that fixes the absolute frame, docs/model.md sec. 7).
 #pragma once
 
+#include <array>
 #include <cstddef>
 #include <optional>
 #include <vector>
 
 #include "radreg/engine/information.hpp"
+#include "radreg/engine/network.hpp"
 #include "radreg/engine/types.hpp"
 
 namespace radreg {
@@ -14,6 +16,9 @@ namespace radreg {
 /// What is known about a radar's bias beforehand.
 struct RadarPrior {
   bool reference = false;     ///< Known to be bias-free: its bias is fixed at zero.
+  /// Which components are estimated (range, azimuth, elevation or height); one that is not is
+  /// known to be zero, like a reference radar's. Default all.
+  std::array<bool, kBiasDim> estimate{true, true, true};
   std::optional<Vec3> sigma;  ///< Gaussian prior N(mean, diag(sigma^2)): m, rad, rad.
   /// The prior's mean (m, rad, rad); only with `sigma`. Default zero.
   Vec3 mean = Vec3::Zero();
@@ -45,9 +50,13 @@ BiasInformation priorTerm(const std::vector<RadarPrior>& priors, const BiasPrior
 /// zero-mean diagonal priors refuse these).
 bool hasGeneralPrior(const std::vector<RadarPrior>& priors, const BiasPrior& network);
 /// Checks priors: none, or one per radar; a reference has no prior_sigma; sigmas positive and
-/// finite; means finite with angles in (-pi, pi]. Throws InputError naming the radar and field.
-void validatePriors(const std::vector<RadarPrior>& priors, std::size_t num_radars);
-/// True for the bias components of reference radars (fixed at zero).
+/// finite; means finite with angles in (-pi, pi] (elevations inside (-pi/2, pi/2) when `sites`
+/// tell which radars measure elevation), and zero for a component that is not estimated.
+/// Throws InputError naming the radar and field.
+void validatePriors(const std::vector<RadarPrior>& priors, std::size_t num_radars,
+                    const std::vector<RadarSite>* sites = nullptr);
+/// True for the bias components known to be zero: all of a reference radar's, and those that
+/// are not estimated.
 std::vector<bool> referenceMask(const std::vector<RadarPrior>& priors, int dim);
 
 }  // namespace radreg

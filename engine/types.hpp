@@ -22,6 +22,8 @@ inline constexpr int kRange = 0;
 inline constexpr int kAzimuth = 1;
 inline constexpr int kElevation = 2;
 inline constexpr int kPolarDim = 3;
+/// The third component of a radar that measures height instead of elevation (m).
+inline constexpr int kHeight = 2;
 
 /// Components of a position in the common East-North-Up frame.
 inline constexpr int kEast = 0;

@@ -70,12 +70,26 @@ Geodetic GeodeticFrame::geodetic(const Vec3& p) const {
   return g;
 }
 
+HeightDatum heightDatum(const Geodetic& g) {
+  const GeographicLib::Geodesic& wgs = GeographicLib::Geodesic::WGS84();
+  const double a = wgs.EquatorialRadius(), f = wgs.Flattening();
+  const double e2 = f * (2.0 - f);
+  const double sl = std::sin(g.lat_deg * kDegToRad);
+  const double w2 = 1.0 - e2 * sl * sl;
+  HeightDatum d;
+  d.site_height_m = g.height_m;
+  d.normal_radius_m = a / std::sqrt(w2);
+  d.meridian_radius_m = a * (1.0 - e2) / (w2 * std::sqrt(w2));
+  return d;
+}
+
 RadarSite GeodeticFrame::site(std::string id, const Geodetic& g, const Vec3& sigma) const {
   g.validate("position_wgs84");
   RadarSite s;
   s.id = std::move(id);
   s.position = position(g);
   s.axes = axes(g);
+  s.datum = heightDatum(g);
   s.sigma = sigma;
   return s;
 }

@@ -27,6 +27,10 @@ struct Geodetic {
 Geodetic travel(const Geodetic& start, double course_deg, double distance_m,
                 double* course_end_deg = nullptr);
 
+/// The datum of heights reported by a radar at `g`: the ellipsoid's radii of curvature there
+/// (meridian M and prime vertical N) and the site's ellipsoidal height (docs/model.md eq. 27).
+HeightDatum heightDatum(const Geodetic& g);
+
 class GeodeticFrame {
  public:
   /// The frame tangent at `origin` (validated; its axes are east, north and up there).
@@ -39,7 +43,7 @@ class GeodeticFrame {
   Mat3 axes(const Geodetic& g) const;
   /// The point of this frame as latitude, longitude and ellipsoidal height.
   Geodetic geodetic(const Vec3& p) const;
-  /// A radar at `g`: its position and axes in this frame.
+  /// A radar at `g`: its position, axes and height datum in this frame.
   RadarSite site(std::string id, const Geodetic& g, const Vec3& sigma) const;
 
  private:

@@ -77,7 +77,7 @@ bool Network::hasGauge() const {
 
 void Network::validate() const {
   validateSites(sites);
-  validatePriors(priors, sites.size());
+  validatePriors(priors, sites.size(), &sites);
   prior.validate(kBiasDim * static_cast<int>(sites.size()));
   process_noise.validate();
 }

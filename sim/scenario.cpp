@@ -19,12 +19,20 @@ int Scenario::numScans() const {
 std::vector<RadarSite> Scenario::sites() const {
   std::vector<RadarSite> out;
   out.reserve(radars.size());
-  for (const RadarSpec& r : radars) out.push_back({r.id, r.position, r.sigma, r.axes});
+  for (const RadarSpec& r : radars)
+    out.push_back({r.id, r.position, r.sigma, r.axes, r.measures, r.datum});
   return out;
 }
 
 Vec3 RadarSpec::truePolar(const Vec3& p) const {
   return polarFromEnu(axes.transpose() * (p - truePosition()));
+}
+
+Vec3 RadarSpec::trueMeasurement(const Vec3& p, const pipeline::GeodeticFrame* frame) const {
+  Vec3 m = truePolar(p);
+  if (measures == Measures::kRangeAzimuthHeight)
+    m[kHeight] = frame ? frame->geodetic(p).height_m : p[kUp];
+  return m;
 }
 
 std::optional<pipeline::GeodeticFrame> Scenario::frame() const {
@@ -50,6 +58,7 @@ std::vector<RadarPrior> Scenario::priors() const {
   std::vector<RadarPrior> out(radars.size());
   for (std::size_t i = 0; i < radars.size(); ++i) {
     out[i].reference = radars[i].reference;
+    out[i].estimate = radars[i].estimate;
     out[i].sigma = radars[i].prior_sigma;
     out[i].mean = radars[i].prior_mean;
   }
@@ -85,8 +94,12 @@ std::vector<TruthTrack> Scenario::truthTracks(const std::vector<TargetPath>& pat
       for (std::size_t r = 0; r < radars.size(); ++r)
         // The estimators reject reports outside the model's geometry (checkPolar); so does the
         // bound, on the true position.
-        if (radars[r].covers(p) && checkPolar(static_cast<RadarIndex>(r), radars[r].truePolar(p),
-                                              site_list) == ReportFault::kNone)
+        if (radars[r].covers(p) &&
+            checkPolar(static_cast<RadarIndex>(r),
+                       radars[r].measures == Measures::kRangeAzimuthElevation
+                           ? radars[r].truePolar(p)
+                           : polarFromCommon(site_list[r], p),
+                       site_list) == ReportFault::kNone)
           tracks[t].samples.push_back(
               {static_cast<RadarIndex>(r), time, p, radars[r].detection_probability});
       if (targets[t].reference_sigma_m > 0.0)
@@ -287,23 +300,36 @@ void Scenario::validate(bool require_targets) const {
              p[k]);
   };
   // Angles as a file gives them, in degrees, so that the message shows the value written.
+  // The third component is a height (m) for a radar that measures height.
+  bool height = false;
   auto biasAngles = [&](const std::string& field, const BiasVec& b) {
     if (!std::isfinite(b[kRange])) fail(field + ".range_m", "must be finite", b[kRange]);
     const double az = b[kAzimuth] * kRadToDeg, el = b[kElevation] * kRadToDeg;
     if (!(az > -180.0 && az <= 180.0))
       fail(field + ".azimuth_deg", "must be in (-180, 180] deg", az);
-    if (!(std::abs(el) < 90.0)) fail(field + ".elevation_deg", "must be in (-90, 90) deg", el);
+    if (height) {
+      if (!(std::abs(b[kHeight]) <= Limits::kMaxCoordinateM))
+        fail(field + ".height_m", "must be finite and within the coordinate limit", b[kHeight]);
+    } else if (!(std::abs(el) < 90.0)) {
+      fail(field + ".elevation_deg", "must be in (-90, 90) deg", el);
+    }
   };
   auto angleSigmas = [&](const std::string& field, const Vec3& sg) {
     const double az = sg[kAzimuth] * kRadToDeg, el = sg[kElevation] * kRadToDeg;
     if (!(az > 0.0 && az < 180.0)) fail(field + ".azimuth_deg", "must be in (0, 180) deg", az);
-    if (!(el > 0.0 && el < 90.0)) fail(field + ".elevation_deg", "must be in (0, 90) deg", el);
+    if (height) {
+      if (!(sg[kHeight] > 0.0 && sg[kHeight] <= Limits::kMaxCoordinateM))
+        fail(field + ".height_m", "must be positive and within the coordinate limit", sg[kHeight]);
+    } else if (!(el > 0.0 && el < 90.0)) {
+      fail(field + ".elevation_deg", "must be in (0, 90) deg", el);
+    }
   };
   validateSites(sites());
   bool all_reference = true;
   for (std::size_t i = 0; i < radars.size(); ++i) {
     const std::string f = "radars[" + std::to_string(i) + "]";
     const RadarSpec& r = radars[i];
+    height = r.measures == Measures::kRangeAzimuthHeight;
     checkPrintable(f + ".id", r.id);
     coordinate(f + ".position_m", r.position);
     angleSigmas(f + ".sigma", r.sigma);
@@ -363,13 +389,18 @@ void Scenario::validate(bool require_targets) const {
         fail(f + ".bias_change.time_s", "must be finite", r.bias_change->time_s);
       biasAngles(f + ".bias_change", r.bias_change->bias);
     }
-    all_reference = all_reference && r.reference;
+    bool any_estimated = false;
+    for (bool e : r.estimate) any_estimated = any_estimated || e;
+    all_reference = all_reference && (r.reference || !any_estimated);
   }
   if (all_reference)
     throw InputError("radars",
-                     "every radar is declared a reference (known to be bias-free): "
-                     "nothing is left to estimate; leave `reference` off at least one");
-  validatePriors(priors(), radars.size());
+                     "every radar is declared a reference (known to be bias-free) or estimates "
+                     "nothing: nothing is left to estimate; leave `reference` off at least one");
+  {
+    const std::vector<RadarSite> s = sites();
+    validatePriors(priors(), radars.size(), &s);
+  }
   std::unordered_set<std::string> ids;
   ids.reserve(targets.size());
   for (std::size_t i = 0; i < targets.size(); ++i) {

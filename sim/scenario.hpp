@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <array>
 #include <limits>
 #include <memory>
 #include <optional>
@@ -46,8 +47,17 @@ struct BiasChange {
 struct RadarSpec {
   std::string id;
   Vec3 position = Vec3::Zero();    ///< Surveyed ENU position, m: what the engine is told.
-  Vec3 sigma = Vec3::Ones();       ///< range m, azimuth rad, elevation rad.
-  BiasVec bias = BiasVec::Zero();  ///< range m, azimuth rad, elevation rad.
+  /// range m, azimuth rad, elevation rad (height m for a radar that measures height).
+  Vec3 sigma = Vec3::Ones();
+  BiasVec bias = BiasVec::Zero();  ///< The same components and units.
+  /// What it measures: elevation (a 3-D radar) or the target's height (RadarSite::measures).
+  Measures measures = Measures::kRangeAzimuthElevation;
+  /// Which bias components are estimated (RadarPrior::estimate). Default all for a radar that
+  /// measures elevation, range and azimuth for one that measures height (a height bias is
+  /// seen only against references).
+  std::array<bool, kBiasDim> estimate{true, true, true};
+  /// Where its heights are measured from: the ellipsoid at its site (WGS-84), or flat.
+  HeightDatum datum;
   double max_range_m = std::numeric_limits<double>::infinity();
   double min_elevation = -kPi / 2;  ///< rad
   double detection_probability = 1.0;
@@ -82,6 +92,10 @@ struct RadarSpec {
   Vec3 truePosition() const { return position + survey_error; }
   /// Where the radar truly sees the common-frame point `p` (range, azimuth, elevation).
   Vec3 truePolar(const Vec3& p) const;
+  /// What it measures of `p` without bias or noise: truePolar, with the height in place of the
+  /// elevation for a radar that measures height (the point's ellipsoidal height in `frame`,
+  /// exactly; its z without a frame).
+  Vec3 trueMeasurement(const Vec3& p, const pipeline::GeodeticFrame* frame) const;
   BiasVec biasAt(double t_s) const {
     const BiasVec base = bias_change && t_s >= bias_change->time_s ? bias_change->bias : bias;
     return bias_drift == BiasVec::Zero() ? base : BiasVec(base + t_s * bias_drift);

@@ -14,6 +14,7 @@
 #include <string_view>
 #include <unordered_set>
 
+#include "radreg/engine/bias_model.hpp"
 #include "radreg/engine/error.hpp"
 
 namespace radreg::sim {
@@ -59,6 +60,37 @@ class Reader {
         error(kv.first, join(field, key), "unknown key '" + key + "' (allowed: " + list + ")");
       }
     }
+  }
+
+  void checkKeys(const YAML::Node& map, const std::string& field,
+                 const std::vector<std::string>& allowed) const {
+    if (!map.IsMap()) error(map, field, "must be a mapping, got " + show(map));
+    for (const auto& kv : map) {
+      const std::string key = kv.first.Scalar();
+      if (std::find(allowed.begin(), allowed.end(), key) != allowed.end()) continue;
+      std::string list;
+      for (const std::string& a : allowed) list += (list.empty() ? "" : ", ") + a;
+      error(kv.first, join(field, key), "unknown key '" + key + "' (allowed: " + list + ")");
+    }
+  }
+
+  /// The three components of a radar that measures `m` under their keys (with `suffix`), in
+  /// the engine's units divided by `per`; missing ones are `base`'s, or an error if `required`.
+  Vec3 components(const YAML::Node& map, const std::string& field, Measures m, bool required,
+                  bool positive_only, const Vec3& base = Vec3::Zero(), const std::string& suffix = "",
+                  double per = 1.0) const {
+    std::vector<std::string> keys;
+    for (int k = 0; k < kPolarDim; ++k) keys.push_back(componentUnits(m, k).key + suffix);
+    checkKeys(map, field, keys);
+    Vec3 v = base;
+    for (int k = 0; k < kPolarDim; ++k) {
+      const std::string fk = join(field, keys[static_cast<std::size_t>(k)]);
+      const YAML::Node n = required ? this->required(map, field, keys[static_cast<std::size_t>(k)].c_str())
+                                    : map[keys[static_cast<std::size_t>(k)]];
+      if (!n.IsDefined()) continue;
+      v[k] = (positive_only ? positive(n, fk) : number(n, fk)) * componentUnits(m, k).to_engine / per;
+    }
+    return v;
   }
 
   static std::string join(const std::string& field, const std::string& key) {
@@ -352,7 +384,8 @@ Scenario parseDocument(const std::string& text, const std::string& source, bool 
     const std::string f = "radars[" + std::to_string(i) + "]";
     const YAML::Node r = radars[i];
     rd.checkKeys(r, f,
-                 {"id", "position_m", "position_wgs84", "sigma", "bias", "max_range_m",
+                 {"id", "position_m", "position_wgs84", "measures", "estimate", "sigma", "bias",
+                  "max_range_m",
                   "min_elevation_deg", "detection_probability", "prior_sigma", "prior_mean",
                   "reference", "survey_error_m", "sac_sic", "bias_change", "bias_drift", "period_s",
                   "phase_s", "clutter_per_scan", "silent"});
@@ -371,23 +404,47 @@ Scenario parseDocument(const std::string& text, const std::string& source, bool 
                "every radar is given by position_wgs84, or every one by position_m (radars[0] "
                "is given by " +
                    std::string(sc.radars[0].wgs84 ? "position_wgs84" : "position_m") + ")");
-    const YAML::Node sg = rd.required(r, f, "sigma");
-    const std::string fs = f + ".sigma";
-    rd.checkKeys(sg, fs, {"range_m", "azimuth_deg", "elevation_deg"});
-    spec.sigma[kRange] = rd.positive(rd.required(sg, fs, "range_m"), fs + ".range_m");
-    spec.sigma[kAzimuth] =
-        rd.positive(rd.required(sg, fs, "azimuth_deg"), fs + ".azimuth_deg") * kDegToRad;
-    spec.sigma[kElevation] =
-        rd.positive(rd.required(sg, fs, "elevation_deg"), fs + ".elevation_deg") * kDegToRad;
-    if (r["bias"].IsDefined()) {
-      const YAML::Node b = r["bias"];
-      const std::string fb = f + ".bias";
-      rd.checkKeys(b, fb, {"range_m", "azimuth_deg", "elevation_deg"});
-      if (b["range_m"].IsDefined()) spec.bias[kRange] = rd.number(b["range_m"], fb + ".range_m");
-      if (b["azimuth_deg"].IsDefined())
-        spec.bias[kAzimuth] = rd.number(b["azimuth_deg"], fb + ".azimuth_deg") * kDegToRad;
-      if (b["elevation_deg"].IsDefined())
-        spec.bias[kElevation] = rd.number(b["elevation_deg"], fb + ".elevation_deg") * kDegToRad;
+    if (r["measures"].IsDefined()) {
+      const YAML::Node n = r["measures"];
+      const std::string fm = f + ".measures";
+      auto is = [&](const char* a, const char* b, const char* c) {
+        return n.IsSequence() && n.size() == 3 && n[0].IsScalar() && n[0].Scalar() == a &&
+               n[1].IsScalar() && n[1].Scalar() == b && n[2].IsScalar() && n[2].Scalar() == c;
+      };
+      if (is("range", "azimuth", "height"))
+        spec.measures = Measures::kRangeAzimuthHeight;
+      else if (!is("range", "azimuth", "elevation"))
+        rd.error(n, fm,
+                 "must be [range, azimuth, elevation] or [range, azimuth, height], got " +
+                     rd.show(n));
+    }
+    const Measures ms = spec.measures;
+    spec.sigma = rd.components(rd.required(r, f, "sigma"), f + ".sigma", ms, true, true);
+    if (r["bias"].IsDefined()) spec.bias = rd.components(r["bias"], f + ".bias", ms, false, false);
+    // A radar that measures height estimates no height bias unless asked: without references
+    // only the differences of heights are seen (docs/model.md sec. 17).
+    if (ms == Measures::kRangeAzimuthHeight) spec.estimate = {true, true, false};
+    if (r["estimate"].IsDefined()) {
+      const YAML::Node n = r["estimate"];
+      const std::string fe = f + ".estimate";
+      if (!n.IsSequence()) rd.error(n, fe, "must be a list of bias components, got " + rd.show(n));
+      spec.estimate = {false, false, false};
+      for (std::size_t k = 0; k < n.size(); ++k) {
+        const std::string fk = fe + "[" + std::to_string(k) + "]";
+        const std::string key = rd.text(n[k], fk);
+        int c = -1;
+        for (int j = 0; j < kBiasDim; ++j)
+          if (key == componentUnits(ms, j).key) c = j;
+        if (c < 0) {
+          std::string hint = "must be one of range_m, azimuth_deg, " + componentUnits(ms, kElevation).key;
+          if (key == "range_gain" || key == "time_offset_s")
+            hint += "; " + key + " is not estimated by this version of radreg";
+          rd.error(n[k], fk, hint + ", got '" + key + "'");
+        }
+        if (spec.estimate[static_cast<std::size_t>(c)])
+          rd.error(n[k], fk, "lists '" + key + "' twice");
+        spec.estimate[static_cast<std::size_t>(c)] = true;
+      }
     }
     if (r["max_range_m"].IsDefined())
       spec.max_range_m = rd.positive(r["max_range_m"], f + ".max_range_m");
@@ -448,24 +505,13 @@ Scenario parseDocument(const std::string& text, const std::string& source, bool 
                  "radar '" + spec.id +
                      "' is a reference (known to be bias-free) and cannot also have a "
                      "prior_sigma: give one or the other");
-      rd.checkKeys(p, fp, {"range_m", "azimuth_deg", "elevation_deg"});
-      spec.prior_sigma =
-          Vec3(rd.positive(rd.required(p, fp, "range_m"), fp + ".range_m"),
-               rd.positive(rd.required(p, fp, "azimuth_deg"), fp + ".azimuth_deg") * kDegToRad,
-               rd.positive(rd.required(p, fp, "elevation_deg"), fp + ".elevation_deg") * kDegToRad);
+      spec.prior_sigma = rd.components(p, fp, ms, true, true);
     }
     if (r["prior_mean"].IsDefined()) {
       const YAML::Node m = r["prior_mean"];
       const std::string fm = f + ".prior_mean";
       if (!spec.prior_sigma) rd.error(m, fm, "needs prior_sigma (how well the mean is known)");
-      rd.checkKeys(m, fm, {"range_m", "azimuth_deg", "elevation_deg"});
-      if (m["range_m"].IsDefined())
-        spec.prior_mean[kRange] = rd.number(m["range_m"], fm + ".range_m");
-      if (m["azimuth_deg"].IsDefined())
-        spec.prior_mean[kAzimuth] = rd.number(m["azimuth_deg"], fm + ".azimuth_deg") * kDegToRad;
-      if (m["elevation_deg"].IsDefined())
-        spec.prior_mean[kElevation] =
-            rd.number(m["elevation_deg"], fm + ".elevation_deg") * kDegToRad;
+      spec.prior_mean = rd.components(m, fm, ms, false, false);
     }
     if (r["sac_sic"].IsDefined()) {
       const YAML::Node n = r["sac_sic"];
@@ -491,28 +537,17 @@ Scenario parseDocument(const std::string& text, const std::string& source, bool 
     if (r["bias_drift"].IsDefined()) {  // per hour in the file, per second inside
       const YAML::Node d = r["bias_drift"];
       const std::string fd = f + ".bias_drift";
-      rd.checkKeys(d, fd, {"range_m_per_h", "azimuth_deg_per_h", "elevation_deg_per_h"});
-      if (d["range_m_per_h"].IsDefined())
-        spec.bias_drift[kRange] = rd.number(d["range_m_per_h"], fd + ".range_m_per_h") / 3600.0;
-      if (d["azimuth_deg_per_h"].IsDefined())
-        spec.bias_drift[kAzimuth] =
-            rd.number(d["azimuth_deg_per_h"], fd + ".azimuth_deg_per_h") * kDegToRad / 3600.0;
-      if (d["elevation_deg_per_h"].IsDefined())
-        spec.bias_drift[kElevation] =
-            rd.number(d["elevation_deg_per_h"], fd + ".elevation_deg_per_h") * kDegToRad / 3600.0;
+      spec.bias_drift = rd.components(d, fd, ms, false, false, Vec3::Zero(), "_per_h", 3600.0);
     }
     if (r["bias_change"].IsDefined()) {
       const YAML::Node c = r["bias_change"];
       const std::string fc = f + ".bias_change";
-      rd.checkKeys(c, fc, {"time_s", "range_m", "azimuth_deg", "elevation_deg"});
       BiasChange bc;
       bc.time_s = rd.number(rd.required(c, fc, "time_s"), fc + ".time_s");
-      bc.bias = spec.bias;
-      if (c["range_m"].IsDefined()) bc.bias[kRange] = rd.number(c["range_m"], fc + ".range_m");
-      if (c["azimuth_deg"].IsDefined())
-        bc.bias[kAzimuth] = rd.number(c["azimuth_deg"], fc + ".azimuth_deg") * kDegToRad;
-      if (c["elevation_deg"].IsDefined())
-        bc.bias[kElevation] = rd.number(c["elevation_deg"], fc + ".elevation_deg") * kDegToRad;
+      YAML::Node bias_keys(YAML::NodeType::Map);  // the components, without time_s
+      for (const auto& kv : c)
+        if (kv.first.Scalar() != "time_s") bias_keys[kv.first] = kv.second;
+      bc.bias = rd.components(bias_keys, fc, ms, false, false, spec.bias);
       spec.bias_change = bc;
     }
     sc.radars.push_back(spec);
@@ -529,6 +564,7 @@ Scenario parseDocument(const std::string& text, const std::string& source, bool 
     for (RadarSpec& r : sc.radars) {
       r.position = frame->position(*r.wgs84);
       r.axes = frame->axes(*r.wgs84);
+      r.datum = pipeline::heightDatum(*r.wgs84);
     }
   }
 
@@ -676,10 +712,14 @@ std::string toYaml(const Scenario& sc) {
   auto vec = [&](const Vec3& v) {
     out << YAML::Flow << YAML::BeginSeq << v[0] << v[1] << v[2] << YAML::EndSeq;
   };
-  auto polar = [&](const Vec3& v) {
-    out << YAML::Flow << YAML::BeginMap << YAML::Key << "range_m" << YAML::Value << v[kRange]
-        << YAML::Key << "azimuth_deg" << YAML::Value << v[kAzimuth] * kRadToDeg << YAML::Key
-        << "elevation_deg" << YAML::Value << v[kElevation] * kRadToDeg << YAML::EndMap;
+  Measures ms = Measures::kRangeAzimuthElevation;  // of the radar being written
+  auto polar = [&](const Vec3& v, const std::string& suffix = "", double per = 1.0) {
+    out << YAML::Flow << YAML::BeginMap;
+    for (int k = 0; k < kPolarDim; ++k) {
+      const ComponentUnits u = componentUnits(ms, k);
+      out << YAML::Key << u.key + suffix << YAML::Value << v[k] * u.from_engine * per;
+    }
+    out << YAML::EndMap;
   };
   auto geodetic = [&](const pipeline::Geodetic& g) {
     out << YAML::Flow << YAML::BeginMap << YAML::Key << "lat_deg" << YAML::Value << g.lat_deg
@@ -699,6 +739,19 @@ std::string toYaml(const Scenario& sc) {
     } else {
       out << YAML::Key << "position_m" << YAML::Value;
       vec(r.position);
+    }
+    ms = r.measures;
+    if (ms == Measures::kRangeAzimuthHeight)
+      out << YAML::Key << "measures" << YAML::Value << YAML::Flow << YAML::BeginSeq << "range"
+          << "azimuth" << "height" << YAML::EndSeq;
+    const std::array<bool, kBiasDim> default_estimate =
+        ms == Measures::kRangeAzimuthHeight ? std::array<bool, kBiasDim>{true, true, false}
+                                            : std::array<bool, kBiasDim>{true, true, true};
+    if (r.estimate != default_estimate) {
+      out << YAML::Key << "estimate" << YAML::Value << YAML::Flow << YAML::BeginSeq;
+      for (int k = 0; k < kBiasDim; ++k)
+        if (r.estimate[static_cast<std::size_t>(k)]) out << componentUnits(ms, k).key;
+      out << YAML::EndSeq;
     }
     out << YAML::Key << "sigma" << YAML::Value;
     polar(r.sigma);
@@ -737,18 +790,18 @@ std::string toYaml(const Scenario& sc) {
       out << YAML::Key << "survey_error_m" << YAML::Value;
       vec(r.survey_error);
     }
-    if (r.bias_drift != BiasVec::Zero())
-      out << YAML::Key << "bias_drift" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key
-          << "range_m_per_h" << YAML::Value << r.bias_drift[kRange] * 3600.0 << YAML::Key
-          << "azimuth_deg_per_h" << YAML::Value << r.bias_drift[kAzimuth] * kRadToDeg * 3600.0
-          << YAML::Key << "elevation_deg_per_h" << YAML::Value
-          << r.bias_drift[kElevation] * kRadToDeg * 3600.0 << YAML::EndMap;
+    if (r.bias_drift != BiasVec::Zero()) {
+      out << YAML::Key << "bias_drift" << YAML::Value;
+      polar(r.bias_drift, "_per_h", 3600.0);
+    }
     if (r.bias_change) {
       out << YAML::Key << "bias_change" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key
-          << "time_s" << YAML::Value << r.bias_change->time_s << YAML::Key << "range_m"
-          << YAML::Value << r.bias_change->bias[kRange] << YAML::Key << "azimuth_deg" << YAML::Value
-          << r.bias_change->bias[kAzimuth] * kRadToDeg << YAML::Key << "elevation_deg"
-          << YAML::Value << r.bias_change->bias[kElevation] * kRadToDeg << YAML::EndMap;
+          << "time_s" << YAML::Value << r.bias_change->time_s;
+      for (int k = 0; k < kPolarDim; ++k) {
+        const ComponentUnits u = componentUnits(ms, k);
+        out << YAML::Key << u.key << YAML::Value << r.bias_change->bias[k] * u.from_engine;
+      }
+      out << YAML::EndMap;
     }
     out << YAML::EndMap;
   }

@@ -29,6 +29,7 @@ SimulatedRun simulateRun(const Scenario& scenario, const BiasModel& model, std::
   const std::size_t per_scan = scenario.radars.size() * scenario.targets.size();
   run.paths = scenario.drawPaths(rng);
   const std::vector<TargetPath>& paths = run.paths;
+  const std::optional<pipeline::GeodeticFrame> frame = scenario.frame();
   for (int k = 0; k < scans; ++k) {
     Scan& scan = run.scans[static_cast<std::size_t>(k)];
     ScanTruth& truth = run.truth[static_cast<std::size_t>(k)];
@@ -51,7 +52,10 @@ SimulatedRun simulateRun(const Scenario& scenario, const BiasModel& model, std::
         const bool covered = polar_true[kRange] <= radar.max_range_m &&
                              polar_true[kElevation] >= radar.min_elevation;  // as covers()
         if (!covered || u >= radar.detection_probability) continue;
-        Vec3 y = model.distort(polar_true, bias) + noise;
+        const Vec3 m = radar.measures == Measures::kRangeAzimuthElevation
+                           ? polar_true
+                           : radar.trueMeasurement(p, frame ? &*frame : nullptr);
+        Vec3 y = model.distort(m, bias) + noise;
         y[kAzimuth] = wrapAngle(y[kAzimuth]);
         scan.reports.push_back({static_cast<RadarIndex>(r), static_cast<std::uint64_t>(t), y});
         truth.positions.push_back(p);
@@ -78,6 +82,8 @@ std::vector<RadarScan> simulateRadarScans(const Scenario& scenario, const BiasMo
   std::vector<RadarScan> out;
   const double nan = std::numeric_limits<double>::quiet_NaN();
   const std::vector<TargetPath> paths = radarScanPaths(scenario, seed);
+  const std::optional<pipeline::GeodeticFrame> frame = scenario.frame();
+  const std::vector<RadarSite> sites = scenario.sites();
   for (std::size_t r = 0; r < scenario.radars.size(); ++r) {
     const RadarSpec& radar = scenario.radars[r];
     std::mt19937_64 rng(runSeed(seed, 1000003ULL * (r + 1)));
@@ -96,7 +102,7 @@ std::vector<RadarScan> simulateRadarScans(const Scenario& scenario, const BiasMo
         Vec3 noise;
         for (int c = 0; c < kPolarDim; ++c) noise[c] = radar.sigma[c] * normal(rng);
         if (!radar.covers(p) || u >= radar.detection_probability) continue;
-        Vec3 y = model.distort(radar.truePolar(p), bias) + noise;
+        Vec3 y = model.distort(radar.trueMeasurement(p, frame ? &*frame : nullptr), bias) + noise;
         y[kAzimuth] = wrapAngle(y[kAzimuth]);
         scan.reports.push_back({static_cast<RadarIndex>(r), 0, y});
         scan.truth.push_back(k);
@@ -110,7 +116,10 @@ std::vector<RadarScan> simulateRadarScans(const Scenario& scenario, const BiasMo
         const double az = 2.0 * kPi * uniform(rng) - kPi;
         const double el0 = std::max(radar.min_elevation, 0.0);
         const double el = el0 + (10.0 * kPi / 180.0) * uniform(rng);
-        scan.reports.push_back({static_cast<RadarIndex>(r), 0, Vec3(rho, az, el)});
+        Vec3 m(rho, az, el);
+        if (radar.measures == Measures::kRangeAzimuthHeight)
+          m = polarFromLocal(sites[r], enuFromPolar(m));
+        scan.reports.push_back({static_cast<RadarIndex>(r), 0, m});
         scan.truth.push_back(association::kNoLabel);
         scan.positions.push_back(Vec3::Constant(nan));
       }

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <iostream>
 
 #include "radreg/engine/error.hpp"
 #include "radreg/engine/geometry.hpp"
@@ -96,6 +97,30 @@ TEST(GeodeticFrame, AFarRadarMeasuresInItsOwnTangentPlane) {
     EXPECT_LT((d - J.col(c)).cwiseAbs().maxCoeff(), 1e-9) << c;
   }
   EXPECT_LT((jacobianCommonPolarAt(site, p) - J_back).cwiseAbs().maxCoeff(), 1e-6);
+}
+
+TEST(GeodeticFrame, ASitesHeightDatumGivesEllipsoidalHeightsToMetres) {
+  // The normal sections at the site (docs/model.md eq. 27) against GeographicLib's exact
+  // heights, out to 300 km in every direction and 15 km up.
+  const GeodeticFrame frame(kOrigin);
+  const Geodetic site_g{49.2, 10.4, 420.0};
+  RadarSite site = frame.site("R", site_g, Vec3(50.0, 1e-3, 100.0));
+  site.measures = Measures::kRangeAzimuthHeight;
+  double worst = 0.0, worst_at_150km = 0.0;
+  for (double d : {50e3, 150e3, 300e3})
+    for (double course = 0.0; course < 360.0; course += 15.0)
+      for (double h : {500.0, 5e3, 15e3}) {
+        Geodetic g = travel(site_g, course, d);
+        g.height_m = h;
+        const Vec3 local = site.axes.transpose() * (frame.position(g) - site.position);
+        const double err = std::abs(heightOfLocal(site, local) - h);
+        worst = std::max(worst, err);
+        if (d <= 150e3) worst_at_150km = std::max(worst_at_150km, err);
+      }
+  std::cout << "[ datum ] worst height error " << worst_at_150km << " m to 150 km, " << worst
+            << " m to 300 km\n";
+  EXPECT_LT(worst_at_150km, 0.25);
+  EXPECT_LT(worst, 2.0);
 }
 
 TEST(GeodeticFrame, BadCoordinatesAreRefusedNamingTheField) {

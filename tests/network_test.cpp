@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
+
 #include <cmath>
 #include <limits>
 #include <memory>
@@ -11,9 +13,11 @@
 #include "radreg/engine/askf_estimator.hpp"
 #include "radreg/engine/bias_model.hpp"
 #include "radreg/engine/dynamic_estimator.hpp"
+#include "radreg/engine/error.hpp"
 #include "radreg/engine/network_estimator.hpp"
 #include "radreg/engine/pairwise_estimator.hpp"
 #include "radreg/graph/graph_fusion.hpp"
+#include "test_util.hpp"
 
 namespace radreg {
 namespace {
@@ -111,6 +115,89 @@ TEST(CheckReport, TheFrontEndRejectsTrackReportsOutsideTheGeometry) {
   fe.process(batch, BiasInformation(2));
   EXPECT_EQ(fe.counts().rejected_geometry, 1);
   EXPECT_EQ(fe.counts().rejected_invalid, 1);
+}
+
+
+// A radar that measures height (docs/model.md sec. 17): flat (heights are the frame's z) and on a
+// curved datum with the radii of latitude 50 deg.
+RadarSite heightRadar(bool curved) {
+  RadarSite s{"H", Vec3(1000, -2000, 120), Vec3(50.0, 0.2 * kDegToRad, 150.0)};
+  s.measures = Measures::kRangeAzimuthHeight;
+  if (curved) {
+    s.datum.site_height_m = 120.0;
+    s.datum.meridian_radius_m = 6373293.0;
+    s.datum.normal_radius_m = 6390702.0;
+  }
+  return s;
+}
+
+TEST(HeightRadar, ConversionsInvertEachOtherAndTheirJacobiansAreCentralDifferences) {
+  for (bool curved : {false, true}) {
+    SCOPED_TRACE(curved ? "curved" : "flat");
+    const RadarSite s = heightRadar(curved);
+    for (const Vec3& local : {Vec3(150e3, 80e3, 9e3), Vec3(-20e3, 30e3, 3e3),
+                             Vec3(5e3, -240e3, 2e3), Vec3(-60e3, -1e3, -4e3)}) {
+      Mat3 J_polar_local, J_local_polar;
+      const Vec3 polar = polarFromLocal(s, local, &J_polar_local);
+      const Vec3 back = localFromPolar(s, polar, &J_local_polar);
+      EXPECT_LT((back - local).norm(), 1e-6);
+      EXPECT_LT((J_polar_local * J_local_polar - Mat3::Identity()).cwiseAbs().maxCoeff(), 1e-9);
+      const Mat3 num_pl = test::numericJacobian<3, 3>(
+          [&](const Vec3& r) { return polarFromLocal(s, r); }, local, Vec3(1.0, 1.0, 1.0));
+      EXPECT_LT((num_pl - J_polar_local).cwiseAbs().maxCoeff(), 1e-8) << num_pl << "\n"
+                                                                      << J_polar_local;
+      const Mat3 num_lp = test::numericJacobian<3, 3>(
+          [&](const Vec3& m) { return localFromPolar(s, m); }, polar, Vec3(1.0, 1e-6, 1.0));
+      EXPECT_LT((num_lp - J_local_polar).cwiseAbs().maxCoeff(), 1e-4 * J_local_polar.norm());
+      // The common-frame functions agree with them.
+      const Vec3 p = commonFromLocal(s, local);
+      Mat3 J_common_polar;
+      EXPECT_LT((commonFromPolar(s, polar, &J_common_polar) - p).norm(), 1e-6);
+      EXPECT_LT((jacobianCommonPolarAt(s, p) - J_common_polar).cwiseAbs().maxCoeff(),
+                1e-9 * J_common_polar.norm());
+      EXPECT_LT((polarFromCommon(s, p) - polar).cwiseAbs().maxCoeff(), 1e-6);
+    }
+  }
+}
+
+TEST(HeightRadar, AFlatHeightIsTheFramesZAndACurvedOneDropsWithDistance) {
+  const RadarSite flat = heightRadar(false), curved = heightRadar(true);
+  const Vec3 local(200e3, 0.0, 5e3);
+  EXPECT_DOUBLE_EQ(heightOfLocal(flat, local), 120.0 + 5e3);
+  // 200 km east (the prime vertical, radius N): the surface drops by d^2 / 2N = 3130 m below
+  // the tangent plane, so the point is that much higher above it.
+  EXPECT_NEAR(heightOfLocal(curved, local) - (120.0 + 5e3), 200e3 * 200e3 / (2 * 6390702.0), 5.0);
+}
+
+TEST(HeightRadar, UsableReportsInUnitsOfItsNoise) {
+  const std::vector<RadarSite> sites = {heightRadar(false)};
+  auto fault = [&](double range, double height) {
+    return checkPolar(0, Vec3(range, 0.3, height), sites);
+  };
+  EXPECT_EQ(fault(100e3, 8e3), ReportFault::kNone);
+  EXPECT_EQ(fault(100e3, -8e3), ReportFault::kNone);
+  EXPECT_EQ(fault(5e3, 120.0 + 6e3), ReportFault::kGeometry);  // higher than the range reaches
+  // D cos^2(el) < 20 sigma_h: the implied elevation is set by the noise.
+  EXPECT_EQ(fault(3e3, 120.0 + 1e3), ReportFault::kGeometry);
+  EXPECT_EQ(fault(100e3, std::nan("")), ReportFault::kInvalid);
+}
+
+TEST(HeightRadar, ASiteIsCheckedNamingTheField) {
+  std::vector<RadarSite> sites = {heightRadar(true)};
+  EXPECT_NO_THROW(validateSites(sites));
+  sites[0].datum.normal_radius_m = -1.0;
+  EXPECT_THROW(validateSites(sites), InputError);
+  sites = {heightRadar(false)};
+  sites[0].sigma[kHeight] = 0.0;
+  try {
+    validateSites(sites);
+    ADD_FAILURE();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("radars[0].sigma.height"), std::string::npos) << e.what();
+  }
+  sites = {heightRadar(false)};
+  sites[0].axes = Eigen::AngleAxisd(0.1, Vec3::UnitX()).toRotationMatrix();
+  EXPECT_THROW(validateSites(sites), InputError);
 }
 
 }  // namespace

@@ -512,9 +512,10 @@ Scan AssociationFrontEnd::process(std::span<const LocalTrackReport> batch,
       const double dt = t - other.latest.time_s;
       if (other.used || dt > options_.max_align_s) continue;
       // Moved in the partner radar's own axes, in which its report is polar.
-      const Vec3 local = enuFromPolar(other.latest.polar) +
-                         dt * (sites_[m.first].axes.transpose() * other.latest.state.tail<3>());
-      Report rep{m.first, c->second, polarFromEnu(local)};
+      const RadarSite& partner = sites_[m.first];
+      const Vec3 local = localFromPolar(partner, other.latest.polar) +
+                         dt * (partner.axes.transpose() * other.latest.state.tail<3>());
+      Report rep{m.first, c->second, polarFromLocal(partner, local)};
       rep.extra_sigma_m =
           std::sqrt(dt * dt * other.latest.covariance.bottomRightCorner<3, 3>().trace() +
                     options_.process_noise * std::abs(dt * dt * dt) / 3.0);

@@ -377,8 +377,11 @@ int main(int argc, char** argv) {
         std::ostringstream csv;
         csv << "time_s";
         for (const auto& r : summary.radars)
-          for (int k = 0; k < radreg::kBiasDim; ++k)
-            csv << "," << r.id << "_" << radreg::biasComponentName(k) << "_rms_over_sigma";
+          for (int k = 0; k < radreg::kBiasDim; ++k) {
+            radreg::RadarSite site;
+            site.measures = r.measures;
+            csv << "," << r.id << "_" << radreg::biasComponentName(site, k) << "_rms_over_sigma";
+          }
         csv << "\n";
         for (int s = 0; s < summary.rms_over_sigma_series.rows(); ++s) {
           csv << summary.scan_times_s[s];
@@ -581,7 +584,7 @@ int main(int argc, char** argv) {
       series << "time_s";
       for (const auto& r : net.sites)
         for (int k = 0; k < radreg::kBiasDim; ++k)
-          series << "," << r.id << "_" << radreg::biasComponentName(k);
+          series << "," << r.id << "_" << radreg::biasComponentName(r, k);
       series << "\n";
       auto record = [&](const radreg::pipeline::Pipeline& p) {
         if (!out) return;

@@ -12,16 +12,34 @@ namespace {
 using nlohmann::ordered_json;
 
 // Bias values in file units: metres and degrees.
-double toFileUnits(int k, double v) { return k == kRange ? v : v * kRadToDeg; }
+double toFileUnits(Measures m, int k, double v) { return v * componentUnits(m, k).from_engine; }
 
-ordered_json polarUnits(const std::array<double, kBiasDim>& v) {
-  return {{"range_m", toFileUnits(kRange, v[kRange])},
-          {"azimuth_deg", toFileUnits(kAzimuth, v[kAzimuth])},
-          {"elevation_deg", toFileUnits(kElevation, v[kElevation])}};
+ordered_json polarUnits(Measures m, const std::array<double, kBiasDim>& v) {
+  ordered_json j;
+  for (int k = 0; k < kBiasDim; ++k) j[componentUnits(m, k).key] = toFileUnits(m, k, v[k]);
+  return j;
 }
 
-ordered_json ratios(const std::array<double, kBiasDim>& v) {
-  return {{"range", v[kRange]}, {"azimuth", v[kAzimuth]}, {"elevation", v[kElevation]}};
+ordered_json ratios(Measures m, const std::array<double, kBiasDim>& v) {
+  RadarSite site;
+  site.measures = m;
+  ordered_json j;
+  for (int k = 0; k < kBiasDim; ++k) j[std::string(biasComponentName(site, k))] = v[k];
+  return j;
+}
+
+// The file keys of the components in `estimated`.
+ordered_json estimatedKeys(Measures m, const std::array<bool, kBiasDim>& estimated) {
+  ordered_json j = ordered_json::array();
+  for (int k = 0; k < kBiasDim; ++k)
+    if (estimated[static_cast<std::size_t>(k)]) j.push_back(componentUnits(m, k).key);
+  return j;
+}
+
+std::string componentLabel(Measures m, int k) {
+  RadarSite site;
+  site.measures = m;
+  return std::string(biasComponentName(site, k)) + " (" + componentUnits(m, k).unit + ")";
 }
 
 template <typename F>
@@ -38,7 +56,6 @@ std::string fmt(double v, int precision = 3) {
   return os.str();
 }
 
-const char* unit(int k) { return k == kRange ? "m" : "deg"; }
 
 }  // namespace
 
@@ -62,7 +79,10 @@ ordered_json intakeJson(const IntakeCounts& c) {
 }
 
 // A bias component as reported: angles wrapped to (-180, 180] deg.
-double reported(int k, double v) { return k == kRange ? v : wrapAngle(v) * kRadToDeg; }
+double reported(Measures m, int k, double v) {
+  const ComponentUnits u = componentUnits(m, k);
+  return u.from_engine == 1.0 ? v : wrapAngle(v) * u.from_engine;
+}
 
 }  // namespace
 
@@ -84,18 +104,23 @@ ordered_json runJson(const sim::MonteCarloSummary& s) {
   for (const sim::RadarStats& r : s.radars) {
     ordered_json jr;
     jr["id"] = r.id;
-    jr["truth"] = polarUnits(pick(r, [](const auto& c) { return c.truth; }));
-    jr["mean_estimate"] = polarUnits(pick(r, [](const auto& c) { return c.mean_estimate; }));
-    jr["rms_error"] = polarUnits(pick(r, [](const auto& c) { return c.rms_error; }));
-    jr["rms_over_sigma"] = ratios(pick(r, [](const auto& c) { return c.rms_over_sigma; }));
-    jr["crlb_over_sigma"] = ratios(pick(r, [](const auto& c) { return c.crlb_over_sigma; }));
+    const Measures m = r.measures;
+    if (m != Measures::kRangeAzimuthElevation) jr["measures"] = toString(m);
+    if (r.estimated != std::array<bool, kBiasDim>{true, true, true})
+      jr["estimated"] = estimatedKeys(m, r.estimated);
+    jr["truth"] = polarUnits(m, pick(r, [](const auto& c) { return c.truth; }));
+    jr["mean_estimate"] = polarUnits(m, pick(r, [](const auto& c) { return c.mean_estimate; }));
+    jr["rms_error"] = polarUnits(m, pick(r, [](const auto& c) { return c.rms_error; }));
+    jr["rms_over_sigma"] = ratios(m, pick(r, [](const auto& c) { return c.rms_over_sigma; }));
+    jr["crlb_over_sigma"] = ratios(m, pick(r, [](const auto& c) { return c.crlb_over_sigma; }));
     jr["crlb_dynamic_over_sigma"] =
-        ratios(pick(r, [](const auto& c) { return c.crlb_dynamic_over_sigma; }));
+        ratios(m, pick(r, [](const auto& c) { return c.crlb_dynamic_over_sigma; }));
     jr["reported_sigma_over_sigma"] =
-        ratios(pick(r, [](const auto& c) { return c.mean_sigma_over_sigma; }));
-    jr["applied_fraction"] = ratios(pick(r, [](const auto& c) { return c.applied_fraction; }));
+        ratios(m, pick(r, [](const auto& c) { return c.mean_sigma_over_sigma; }));
+    jr["applied_fraction"] =
+        ratios(m, pick(r, [](const auto& c) { return c.applied_fraction; }));
     jr["observable_runs"] =
-        ratios(pick(r, [](const auto& c) { return double(c.observable_runs); }));
+        ratios(m, pick(r, [](const auto& c) { return double(c.observable_runs); }));
     jr["position_rms_m"] = {{"raw", r.position_rms_raw_m},
                             {"compensated", r.position_rms_compensated_m}};
     radars.push_back(jr);
@@ -227,22 +252,31 @@ ordered_json registerJson(const pipeline::Pipeline& p, const BiasEstimate& e) {
     for (int k = 0; k < kBiasDim; ++k) {
       const int i = kBiasDim * static_cast<int>(r) + k;
       const bool obs = e.observable.size() > static_cast<std::size_t>(i) && e.observable[i];
-      const std::string key = k == kRange     ? "range_m"
-                              : k == kAzimuth ? "azimuth_deg"
-                                              : "elevation_deg";
-      const std::string name(biasComponentName(k));
+      const Measures m = sites[r].measures;
+      const std::string key = componentUnits(m, k).key;
+      const std::string name(biasComponentName(sites[r], k));
       // A component that is not observable has no estimate to report (null).
-      est[key] = obs ? ordered_json(reported(k, e.mean[i])) : ordered_json(nullptr);
-      sig[key] = obs && std::isfinite(e.sigma[i]) ? ordered_json(toFileUnits(k, e.sigma[i]))
+      est[key] = obs ? ordered_json(reported(m, k, e.mean[i])) : ordered_json(nullptr);
+      sig[key] = obs && std::isfinite(e.sigma[i]) ? ordered_json(toFileUnits(m, k, e.sigma[i]))
                                                   : ordered_json(nullptr);
       applied[name] = obs && e.applied[i];
       observable[name] = obs;
     }
-    radars.push_back({{"id", sites[r].id},
-                      {"estimate", est},
-                      {"sigma", sig},
-                      {"applied", applied},
-                      {"observable", observable}});
+    ordered_json jr = {{"id", sites[r].id}};
+    if (sites[r].measures != Measures::kRangeAzimuthElevation)
+      jr["measures"] = toString(sites[r].measures);
+    const auto& priors = p.network().priors;
+    if (r < priors.size() && (priors[r].reference || priors[r].estimate !=
+                                                         std::array<bool, kBiasDim>{true, true, true})) {
+      std::array<bool, kBiasDim> estimated = priors[r].estimate;
+      if (priors[r].reference) estimated = {false, false, false};
+      jr["estimated"] = estimatedKeys(sites[r].measures, estimated);
+    }
+    jr["estimate"] = est;
+    jr["sigma"] = sig;
+    jr["applied"] = applied;
+    jr["observable"] = observable;
+    radars.push_back(jr);
   }
   j["radars"] = radars;
   const pipeline::PipelineCounts& c = p.counts();
@@ -293,11 +327,11 @@ std::string registerText(const pipeline::Pipeline& p, const BiasEstimate& e) {
     for (int k = 0; k < kBiasDim; ++k) {
       const int i = kBiasDim * static_cast<int>(r) + k;
       const bool obs = e.observable.size() > static_cast<std::size_t>(i) && e.observable[i];
-      const int prec = k == kRange ? 1 : 4;
-      os << "    " << std::left << std::setw(18)
-         << (std::string(biasComponentName(k)) + " (" + unit(k) + ")") << std::right
-         << std::setw(11) << (obs ? fmt(reported(k, e.mean[i]), prec) : "unobservable")
-         << std::setw(10) << (obs ? fmt(toFileUnits(k, e.sigma[i]), prec) : "-") << std::setw(9)
+      const Measures m = sites[r].measures;
+      const int prec = componentUnits(m, k).from_engine == 1.0 ? 1 : 4;
+      os << "    " << std::left << std::setw(18) << componentLabel(m, k) << std::right
+         << std::setw(11) << (obs ? fmt(reported(m, k, e.mean[i]), prec) : "unobservable")
+         << std::setw(10) << (obs ? fmt(toFileUnits(m, k, e.sigma[i]), prec) : "-") << std::setw(9)
          << (obs && e.applied[i] ? "yes" : "no") << "\n";
     }
   }
@@ -376,11 +410,12 @@ ordered_json boundJson(const sim::Scenario& sc, const sim::Bounds& b) {
       st_s[k] = st[k] / sc.radars[r].sigma[k];
       dy_s[k] = dy[k] / sc.radars[r].sigma[k];
     }
+    const Measures m = sc.radars[r].measures;
     radars.push_back({{"id", sc.radars[r].id},
-                      {"crlb_sigma", polarUnits(st)},
-                      {"crlb_dynamic_sigma", polarUnits(dy)},
-                      {"crlb_over_sigma", ratios(st_s)},
-                      {"crlb_dynamic_over_sigma", ratios(dy_s)}});
+                      {"crlb_sigma", polarUnits(m, st)},
+                      {"crlb_dynamic_sigma", polarUnits(m, dy)},
+                      {"crlb_over_sigma", ratios(m, st_s)},
+                      {"crlb_dynamic_over_sigma", ratios(m, dy_s)}});
   }
   j["radars"] = radars;
   return j;
@@ -411,7 +446,11 @@ std::string runText(const sim::Scenario& sc, const sim::MonteCarloSummary& s) {
   std::ostringstream os;
   os << "Scenario " << s.scenario << ": " << sc.radars.size() << " radars, " << sc.targets.size()
      << " targets, " << sc.numScans() << " scans of " << sc.period_s << " s.\n";
-  os << "Estimated the range, azimuth and elevation biases of every radar from the targets they "
+  bool heights = false;
+  for (const sim::RadarSpec& r : sc.radars)
+    heights = heights || r.measures == Measures::kRangeAzimuthHeight;
+  os << "Estimated the range, azimuth and " << (heights ? "elevation or height" : "elevation")
+     << " biases of every radar from the targets they "
         "share\n("
      << methodText(s) << "), over " << s.runs << " Monte Carlo runs with seed " << s.seed
      << ".\n\n";
@@ -425,11 +464,17 @@ std::string runText(const sim::Scenario& sc, const sim::MonteCarloSummary& s) {
        << std::setw(10) << "dynamic" << std::setw(10) << "applied\n";
     for (int k = 0; k < kBiasDim; ++k) {
       const sim::ComponentStats& c = r.components[k];
-      const double f = k == kRange ? 1.0 : kRadToDeg;
-      const std::string label = std::string(biasComponentName(k)) + " (" + unit(k) + ")";
+      const double f = componentUnits(r.measures, k).from_engine;
+      const int prec = f == 1.0 ? 1 : 3;
+      const std::string label = componentLabel(r.measures, k);
+      if (!r.estimated[static_cast<std::size_t>(k)]) {
+        os << "    " << std::left << std::setw(16) << label << std::right << std::setw(10)
+           << fmt(c.truth * f, prec) << "   not estimated (known to be zero)\n";
+        continue;
+      }
       os << "    " << std::left << std::setw(16) << label << std::right << std::setw(10)
-         << fmt(c.truth * f, k == kRange ? 1 : 3) << std::setw(11)
-         << fmt(c.mean_estimate * f, k == kRange ? 1 : 3) << std::setw(11)
+         << fmt(c.truth * f, prec) << std::setw(11) << fmt(c.mean_estimate * f, prec)
+         << std::setw(11)
          << fmt(c.rms_over_sigma, 2) << std::setw(9) << fmt(c.crlb_over_sigma, 2) << std::setw(10)
          << fmt(c.crlb_dynamic_over_sigma, 2) << std::setw(8) << fmt(100.0 * c.applied_fraction, 0)
          << "%\n";
@@ -532,11 +577,15 @@ std::string boundText(const sim::Scenario& sc, const sim::Bounds& b) {
     os << "  " << sc.radars[r].id << "\n";
     for (int k = 0; k < kBiasDim; ++k) {
       const int i = kBiasDim * static_cast<int>(r) + k;
-      const double f = k == kRange ? 1.0 : kRadToDeg;
-      os << "    " << std::left << std::setw(10) << biasComponentName(k) << std::right << " static "
-         << fmt(b.static_sigma[i] / sc.radars[r].sigma[k]) << " (" << fmt(b.static_sigma[i] * f, 4)
-         << " " << unit(k) << ")   dynamic " << fmt(b.dynamic_sigma[i] / sc.radars[r].sigma[k])
-         << " (" << fmt(b.dynamic_sigma[i] * f, 4) << " " << unit(k) << ")\n";
+      const ComponentUnits u = componentUnits(sc.radars[r].measures, k);
+      const double f = u.from_engine;
+      RadarSite site;
+      site.measures = sc.radars[r].measures;
+      os << "    " << std::left << std::setw(10) << biasComponentName(site, k) << std::right
+         << " static " << fmt(b.static_sigma[i] / sc.radars[r].sigma[k]) << " ("
+         << fmt(b.static_sigma[i] * f, 4) << " " << u.unit << ")   dynamic "
+         << fmt(b.dynamic_sigma[i] / sc.radars[r].sigma[k]) << " ("
+         << fmt(b.dynamic_sigma[i] * f, 4) << " " << u.unit << ")\n";
     }
   }
   return os.str();

@@ -70,8 +70,11 @@ VecX priorMean(const Network& n) {
 
 bool Network::hasGauge() const {
   if (has_references || !prior.empty()) return true;
-  for (const RadarPrior& p : priors)
+  for (const RadarPrior& p : priors) {
     if (p.reference || p.sigma) return true;
+    for (bool e : p.estimate)
+      if (!e) return true;  // a component known to be zero
+  }
   return false;
 }
 
@@ -137,8 +140,8 @@ std::unique_ptr<RegistrationEstimator> makeEstimator(const Network& network,
                                      "; use exact, graph or naive");
     if (network.hasGauge())
       throw InputError("fusion",
-                       "pairwise does not use priors, reference radars or cooperative "
-                       "targets; use exact, graph or naive");
+                       "pairwise does not use priors, reference radars, cooperative targets "
+                       "or components left out of estimate; use exact, graph or naive");
     return std::make_unique<PairwiseEstimator>(network.sites,
                                                std::pair<RadarIndex, RadarIndex>{0, 1}, model, po);
   }

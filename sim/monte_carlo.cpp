@@ -730,10 +730,14 @@ MonteCarloSummary runMonteCarlo(const Scenario& scenario, const MonteCarloOption
   double nees_sum = 0.0;
   std::vector<double> conditions;
   conditions.reserve(results.size());
-  sum.rank_min = dim;
+  // The rank over the estimated components: the solver counts the fixed ones as known.
+  int fixed = 0;
+  for (const RadarSpec& r : scenario.radars)
+    for (bool e : r.estimate) fixed += r.reference || !e ? 1 : 0;
+  sum.rank_min = dim - fixed;
   for (const RunResult& r : results) {
     conditions.push_back(r.final_estimate.condition);
-    sum.rank_min = std::min(sum.rank_min, r.final_estimate.rank);
+    sum.rank_min = std::min(sum.rank_min, std::max(0, r.final_estimate.rank - fixed));
     const BiasEstimate& e = r.final_estimate;
     ++sum.final_status_counts[static_cast<std::size_t>(e.status)];
     for (int i = 0; i < dim; ++i) {
@@ -759,7 +763,8 @@ MonteCarloSummary runMonteCarlo(const Scenario& scenario, const MonteCarloOption
   sum.condition_median = conditions[conditions.size() / 2];
   sum.fusion = pipeline::resolveFusion(options.fusion, scenarioNetwork(scenario, options));
   sum.nees_dof = 0;
-  for (const RadarSpec& r : scenario.radars) sum.nees_dof += r.reference ? 0 : kBiasDim;
+  for (const RadarSpec& r : scenario.radars)
+    for (bool e : r.estimate) sum.nees_dof += r.reference || !e ? 0 : 1;
   if (sum.nees_runs > 0) {
     sum.nees_mean = nees_sum / sum.nees_runs;
     sum.nees_interval95 = meanNeesInterval(sum.nees_dof, sum.nees_runs);
@@ -768,6 +773,10 @@ MonteCarloSummary runMonteCarlo(const Scenario& scenario, const MonteCarloOption
   for (int r = 0; r < m; ++r) {
     RadarStats rs;
     rs.id = sites[r].id;
+    rs.measures = sites[r].measures;
+    for (int k = 0; k < kBiasDim; ++k)
+      rs.estimated[static_cast<std::size_t>(k)] =
+          !scenario.radars[r].reference && scenario.radars[r].estimate[static_cast<std::size_t>(k)];
     for (int k = 0; k < kBiasDim; ++k) {
       const int i = biasOffset(r) + k;
       ComponentStats& c = rs.components[k];

@@ -105,6 +105,9 @@ struct ComponentStats {
 
 struct RadarStats {
   std::string id;
+  Measures measures = Measures::kRangeAzimuthElevation;  ///< Its third component's kind.
+  /// Which components were estimated (not a reference's, nor one left out of `estimate`).
+  std::array<bool, kBiasDim> estimated{true, true, true};
   std::array<ComponentStats, kBiasDim> components;
   double position_rms_raw_m = 0.0;          ///< Reports against truth, uncompensated.
   double position_rms_compensated_m = 0.0;  ///< With the applied final estimate removed.
@@ -195,7 +198,7 @@ struct MonteCarloSummary {
   Interval nees_interval95;
   std::array<int, 4> final_status_counts{};  ///< Indexed by SolveStatus.
   double condition_median = 0.0;  ///< Of the final noise-normalised information; inf if singular.
-  int rank_min = 0;               ///< Smallest final information rank over the runs.
+  int rank_min = 0;  ///< Smallest final information rank over the runs (estimated components).
   IntakeCounts intake;            ///< Summed over runs.
   std::vector<double> scan_times_s;
   /// RMS over runs of (estimate after scan k - truth) / sigma; rows scans, columns components

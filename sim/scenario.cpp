@@ -66,8 +66,11 @@ std::vector<RadarPrior> Scenario::priors() const {
 }
 
 bool Scenario::hasGauge() const {
-  for (const RadarSpec& r : radars)
+  for (const RadarSpec& r : radars) {
     if (r.reference || r.prior_sigma) return true;
+    for (bool e : r.estimate)
+      if (!e) return true;
+  }
   for (const TargetSpec& t : targets)
     if (t.reference_sigma_m > 0.0) return true;
   return false;

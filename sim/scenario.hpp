@@ -192,7 +192,8 @@ struct Scenario {
   VecX trueBias() const;
   /// Priors and references for the network estimator.
   std::vector<RadarPrior> priors() const;
-  bool hasGauge() const;  ///< Any prior, reference radar or cooperative target.
+  /// Any prior, reference radar, cooperative target or component that is not estimated.
+  bool hasGauge() const;
   /// Every true observation on the nominal paths, for the bounds, with each target's matched
   /// process noise.
   std::vector<TruthTrack> truthTracks() const;

@@ -9,7 +9,10 @@
 //   1 - 1e-3 interval;
 // - efficiency: the sum over runs of (error / the run's bound)^2 of one component is
 //   chi-square with kRuns degrees of freedom, inside its two-sided 1 - 1e-3 / 9 interval;
-// - the same reports with the sites in one flat frame (no earth curvature) are far off.
+// - the same reports with the sites in one flat frame (no earth curvature) are far off;
+// - the same network with radars that report the aircraft's ellipsoidal height instead of
+//   elevation (computed here by its own iteration, not GeographicLib's): the range and azimuth
+//   biases (6 free), consistent and at their bound (docs/model.md sec. 17).
 #include <gtest/gtest.h>
 
 #include <boost/math/distributions/chi_squared.hpp>
@@ -32,7 +35,8 @@ constexpr std::uint64_t kSeed = 20261218;
 constexpr double kPi = 3.14159265358979323846, kDeg = kPi / 180.0;
 constexpr int kScans = 100;
 constexpr double kPeriod = 5.0;
-constexpr int kBiases = 9;  // R2..R4
+constexpr int kBiases = 9;        // R2..R4
+constexpr double kSigmaH = 120.0;  // m, of the radars that report height
 
 // ---- The independent generator -----------------------------------------------------------
 
@@ -82,12 +86,31 @@ const std::vector<Radar> kRadars = {
      {40.0, 0.06 * kDeg, 0.08 * kDeg},
      {30.0, 0.1 * kDeg, 0.04 * kDeg}}};
 
-// What radar r measures of an aircraft at earth-centred x (noise-free, unbiased), and whether
-// it sees it (inside 300 km, above 0.5 deg).
-Eigen::Vector3d measure(const Radar& r, const Eigen::Vector3d& x) {
-  const Eigen::Vector3d d = toLocal(r.lat, r.lon) * (x - ecef(r.lat, r.lon, r.h));
-  return {d.norm(), std::atan2(d.x(), d.y()), std::asin(d.z() / d.norm())};
+// The ellipsoidal height of earth-centred x, by the fixed-point iteration on latitude.
+double heightOf(const Eigen::Vector3d& x) {
+  const double p = std::hypot(x.x(), x.y());
+  double lat = std::atan2(x.z(), p * (1.0 - kE2)), h = 0.0;
+  for (int i = 0; i < 20; ++i) {
+    const double n = kA / std::sqrt(1.0 - kE2 * std::sin(lat) * std::sin(lat));
+    h = p / std::cos(lat) - n;
+    lat = std::atan2(x.z(), p * (1.0 - kE2 * n / (n + h)));
+  }
+  return h;
 }
+
+// What radar r measures of an aircraft at earth-centred x (noise-free, unbiased): range,
+// azimuth and elevation, or its height with `heights`; and whether it sees it (inside 300 km,
+// above 0.5 deg).
+Eigen::Vector3d measure(const Radar& r, const Eigen::Vector3d& x, bool heights = false) {
+  const Eigen::Vector3d d = toLocal(r.lat, r.lon) * (x - ecef(r.lat, r.lon, r.h));
+  return {d.norm(), std::atan2(d.x(), d.y()),
+          heights ? heightOf(x) : std::asin(d.z() / d.norm())};
+}
+Eigen::Vector3d sigmaOf(const Radar& r, bool heights) {
+  return heights ? Eigen::Vector3d(r.sigma[0], r.sigma[1], kSigmaH) : r.sigma;
+}
+// The free biases: 3 per radar R2..R4, or range and azimuth only when heights are reported.
+int perRadar(bool heights) { return heights ? 2 : 3; }
 bool sees(const Radar& r, const Eigen::Vector3d& x) {
   const Eigen::Vector3d z = measure(r, x);
   return z[0] < 300e3 && z[2] > 0.5 * kDeg;
@@ -118,7 +141,8 @@ double wrap(double a) {
   return a;
 }
 
-std::vector<RadarScan> generate(const std::vector<Aircraft>& aircraft, std::mt19937_64& rng) {
+std::vector<RadarScan> generate(const std::vector<Aircraft>& aircraft, std::mt19937_64& rng,
+                                bool heights) {
   std::normal_distribution<double> g(0.0, 1.0);
   std::vector<RadarScan> out;
   for (int k = 0; k < kScans; ++k)
@@ -130,9 +154,12 @@ std::vector<RadarScan> generate(const std::vector<Aircraft>& aircraft, std::mt19
       for (std::size_t a = 0; a < aircraft.size(); ++a) {
         const Eigen::Vector3d x = aircraft[a].at(s.time_s);
         Eigen::Vector3d noise;
-        for (int c = 0; c < 3; ++c) noise[c] = rad.sigma[c] * g(rng);
+        const Eigen::Vector3d sigma = sigmaOf(rad, heights);
+        for (int c = 0; c < 3; ++c) noise[c] = sigma[c] * g(rng);
         if (!sees(rad, x)) continue;
-        Eigen::Vector3d z = measure(rad, x) + rad.bias + noise;
+        Eigen::Vector3d bias = rad.bias;
+        if (heights) bias[2] = 0.0;
+        Eigen::Vector3d z = measure(rad, x, heights) + bias + noise;
         z[1] = wrap(z[1]);
         s.reports.push_back({r, 0, z});
         s.labels.push_back(a);
@@ -144,12 +171,13 @@ std::vector<RadarScan> generate(const std::vector<Aircraft>& aircraft, std::mt19
 
 // The static bound: per scan, each aircraft's position unknown (3 parameters, earth-centred),
 // the biases of R2..R4 (R1 is the reference); Jacobians by central differences of measure().
-Eigen::VectorXd bound(const std::vector<Aircraft>& aircraft) {
-  Eigen::MatrixXd info = Eigen::MatrixXd::Zero(kBiases, kBiases);
+Eigen::VectorXd bound(const std::vector<Aircraft>& aircraft, bool heights) {
+  const int nr = perRadar(heights), nb = 3 * nr;
+  Eigen::MatrixXd info = Eigen::MatrixXd::Zero(nb, nb);
   for (const Aircraft& a : aircraft)
     for (int k = 0; k < kScans; ++k) {
       const Eigen::Vector3d x = a.at(kPeriod * (k + 1));
-      Eigen::MatrixXd A = Eigen::MatrixXd::Zero(3 + kBiases, 3 + kBiases);
+      Eigen::MatrixXd A = Eigen::MatrixXd::Zero(3 + nb, 3 + nb);
       for (int r = 0; r < 4; ++r) {
         const Radar& rad = kRadars[static_cast<std::size_t>(r)];
         if (!sees(rad, x)) continue;
@@ -158,20 +186,19 @@ Eigen::VectorXd bound(const std::vector<Aircraft>& aircraft) {
           Eigen::Vector3d p = x, m = x;
           p[i] += 1.0;
           m[i] -= 1.0;
-          Eigen::Vector3d d = measure(rad, p) - measure(rad, m);
+          Eigen::Vector3d d = measure(rad, p, heights) - measure(rad, m, heights);
           d[1] = wrap(d[1]);
           J.col(i) = d / 2.0;
         }
-        Eigen::MatrixXd G = Eigen::MatrixXd::Zero(3, 3 + kBiases);
+        Eigen::MatrixXd G = Eigen::MatrixXd::Zero(3, 3 + nb);
         G.leftCols(3) = J;
-        if (r > 0) G.block(0, 3 + 3 * (r - 1), 3, 3) = Eigen::Matrix3d::Identity();
-        const Eigen::Matrix3d W = rad.sigma.cwiseAbs2().cwiseInverse().asDiagonal();
+        if (r > 0) G.block(0, 3 + nr * (r - 1), nr, nr).setIdentity();
+        const Eigen::Matrix3d W = sigmaOf(rad, heights).cwiseAbs2().cwiseInverse().asDiagonal();
         A += G.transpose() * W * G;
       }
       if (A.topLeftCorner(3, 3).determinant() <= 0.0) continue;  // seen by no radar
-      info += A.bottomRightCorner(kBiases, kBiases) - A.bottomLeftCorner(kBiases, 3) *
-                                                          A.topLeftCorner(3, 3).inverse() *
-                                                          A.topRightCorner(3, kBiases);
+      info += A.bottomRightCorner(nb, nb) -
+              A.bottomLeftCorner(nb, 3) * A.topLeftCorner(3, 3).inverse() * A.topRightCorner(3, nb);
     }
   return info.inverse().diagonal().cwiseSqrt();
 }
@@ -187,38 +214,57 @@ struct Study {
 };
 
 // `flat`: the sites where the frame puts them, but with the origin's axes (one flat frame).
-Study run(bool flat) {
+// `heights`: the radars report height; their free biases are range and azimuth.
+Study run(bool flat, bool heights = false) {
+  const int nr = perRadar(heights), nb = 3 * nr;
   const GeodeticFrame frame({kRadars[0].lat, kRadars[0].lon, kRadars[0].h});
   Network net;
   for (const Radar& r : kRadars) {
-    RadarSite s = frame.site(r.id, {r.lat, r.lon, r.h}, r.sigma);
+    RadarSite s = frame.site(r.id, {r.lat, r.lon, r.h}, sigmaOf(r, heights));
     if (flat) s.axes = Mat3::Identity();
+    if (heights) s.measures = Measures::kRangeAzimuthHeight;
     net.sites.push_back(s);
   }
   net.priors.resize(4);
   net.priors[0].reference = true;
+  if (heights)
+    for (RadarPrior& pr : net.priors) pr.estimate = {true, true, false};
   PipelineOptions o;
   o.direct_labels = true;
   o.association.mode = association::AssociationMode::kTruth;
   const auto model = std::make_shared<const AdditivePolarBias>();
-  Eigen::VectorXd truth(kBiases);
-  truth << kRadars[1].bias, kRadars[2].bias, kRadars[3].bias;
+  // The free components' indices in the network's bias vector, and their truth.
+  std::vector<int> free;
+  Eigen::VectorXd truth(nb);
+  for (int r = 1; r < 4; ++r)
+    for (int c = 0; c < nr; ++c) {
+      truth[static_cast<int>(free.size())] = kRadars[static_cast<std::size_t>(r)].bias[c];
+      free.push_back(3 * r + c);
+    }
   Study st;
+  st.sq_normalised = Eigen::VectorXd::Zero(nb);
+  st.error_sum = Eigen::VectorXd::Zero(nb);
   for (int k = 0; k < kRuns; ++k) {
     std::mt19937_64 rng(kSeed + static_cast<std::uint64_t>(k));
     const auto aircraft = drawAircraft(rng);
     Pipeline p(net, model, o);
-    for (const RadarScan& s : generate(aircraft, rng)) p.addRadarScan(s);
+    for (const RadarScan& s : generate(aircraft, rng, heights)) p.addRadarScan(s);
     p.finish();
     const BiasEstimate e = p.estimate();
     EXPECT_EQ(e.status, SolveStatus::kObservable) << "run " << k << " seed " << kSeed + k;
     if (e.status != SolveStatus::kObservable) continue;
-    Eigen::VectorXd err = e.mean.tail(kBiases) - truth;
-    for (int i = 1; i < kBiases; i += 3) err[i] = wrap(err[i]);
-    st.nees_sum += nees(err, e.covariance.bottomRightCorner(kBiases, kBiases));
+    Eigen::VectorXd err(nb);
+    Eigen::MatrixXd P(nb, nb);
+    for (int a = 0; a < nb; ++a) {
+      err[a] = e.mean[free[static_cast<std::size_t>(a)]] - truth[a];
+      if (free[static_cast<std::size_t>(a)] % 3 == 1) err[a] = wrap(err[a]);
+      for (int b = 0; b < nb; ++b)
+        P(a, b) = e.covariance(free[static_cast<std::size_t>(a)], free[static_cast<std::size_t>(b)]);
+    }
+    st.nees_sum += nees(err, P);
     ++st.runs;
     st.error_sum += err;
-    const Eigen::VectorXd b = bound(aircraft);
+    const Eigen::VectorXd b = bound(aircraft, heights);
     st.sq_normalised += err.cwiseQuotient(b).cwiseAbs2();
     st.worst_error_sigmas =
         std::max(st.worst_error_sigmas, err.cwiseQuotient(b).cwiseAbs().maxCoeff());
@@ -226,28 +272,39 @@ Study run(bool flat) {
   return st;
 }
 
-TEST(GeodesyAcceptance, RadarsOnACurvedEarthReachTheBoundFromAnIndependentGenerator) {
-  SCOPED_TRACE("seeds " + std::to_string(kSeed) + "..+" + std::to_string(kRuns - 1));
-  const Study st = run(false);
+// Consistency (NEES) and efficiency (RMS / bound per component) of a study of kRuns runs with
+// nb free biases, each tested at 1e-3 overall.
+void expectAtTheBound(const Study& st, int nb, const char* what) {
   ASSERT_EQ(st.runs, kRuns);
-  const boost::math::chi_squared nees_dist(static_cast<double>(kBiases * kRuns));
+  const boost::math::chi_squared nees_dist(static_cast<double>(nb * kRuns));
   const double lo = boost::math::quantile(nees_dist, 5e-4);
   const double hi = boost::math::quantile(boost::math::complement(nees_dist, 5e-4));
   const boost::math::chi_squared rms_dist(kRuns);
+  const double tail = 1e-3 / (2.0 * nb);
   const double limit =
-      std::sqrt(boost::math::quantile(boost::math::complement(rms_dist, 1e-3 / 18.0)) / kRuns);
-  const double floor = std::sqrt(boost::math::quantile(rms_dist, 1e-3 / 18.0) / kRuns);
-  std::printf("WGS-84 network: mean NEES %.3f (interval [%.3f, %.3f]); RMS / bound",
-              st.nees_sum / kRuns, lo / kRuns, hi / kRuns);
-  for (int i = 0; i < kBiases; ++i) std::printf(" %.3f", std::sqrt(st.sq_normalised[i] / kRuns));
+      std::sqrt(boost::math::quantile(boost::math::complement(rms_dist, tail)) / kRuns);
+  const double floor = std::sqrt(boost::math::quantile(rms_dist, tail) / kRuns);
+  std::printf("%s: mean NEES %.3f for %d dof (interval [%.3f, %.3f]); RMS / bound", what,
+              st.nees_sum / kRuns, nb, lo / kRuns, hi / kRuns);
+  for (int i = 0; i < nb; ++i) std::printf(" %.3f", std::sqrt(st.sq_normalised[i] / kRuns));
   std::printf(" (limits %.3f, %.3f)\n", floor, limit);
   EXPECT_GT(st.nees_sum, lo);
   EXPECT_LT(st.nees_sum, hi);
-  for (int i = 0; i < kBiases; ++i) {
+  for (int i = 0; i < nb; ++i) {
     const double ratio = std::sqrt(st.sq_normalised[i] / kRuns);
     EXPECT_LT(ratio, limit) << "component " << i;
     EXPECT_GT(ratio, floor) << "component " << i;
   }
+}
+
+TEST(GeodesyAcceptance, RadarsOnACurvedEarthReachTheBoundFromAnIndependentGenerator) {
+  SCOPED_TRACE("seeds " + std::to_string(kSeed) + "..+" + std::to_string(kRuns - 1));
+  expectAtTheBound(run(false), kBiases, "WGS-84 network");
+}
+
+TEST(GeodesyAcceptance, RadarsThatReportHeightReachTheBoundFromAnIndependentGenerator) {
+  SCOPED_TRACE("seeds " + std::to_string(kSeed) + "..+" + std::to_string(kRuns - 1));
+  expectAtTheBound(run(false, true), 3 * perRadar(true), "WGS-84 network reporting height");
 }
 
 TEST(GeodesyAcceptance, OneFlatFrameForTheSameReportsIsFarOff) {

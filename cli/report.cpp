@@ -329,6 +329,13 @@ std::string registerText(const pipeline::Pipeline& p, const BiasEstimate& e) {
       const bool obs = e.observable.size() > static_cast<std::size_t>(i) && e.observable[i];
       const Measures m = sites[r].measures;
       const int prec = componentUnits(m, k).from_engine == 1.0 ? 1 : 4;
+      const auto& priors = p.network().priors;
+      if (r < priors.size() &&
+          (priors[r].reference || !priors[r].estimate[static_cast<std::size_t>(k)])) {
+        os << "    " << std::left << std::setw(18) << componentLabel(m, k) << std::right
+           << std::setw(11) << "not estimated (known to be zero)\n";
+        continue;
+      }
       os << "    " << std::left << std::setw(18) << componentLabel(m, k) << std::right
          << std::setw(11) << (obs ? fmt(reported(m, k, e.mean[i]), prec) : "unobservable")
          << std::setw(10) << (obs ? fmt(toFileUnits(m, k, e.sigma[i]), prec) : "-") << std::setw(9)

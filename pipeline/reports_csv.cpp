@@ -16,7 +16,10 @@
 namespace radreg::pipeline {
 namespace {
 
-constexpr const char* kColumns[] = {"time_s", "radar", "range_m", "azimuth_deg", "elevation_deg"};
+// The last two are alternatives: a radar's third value is its elevation or its height.
+constexpr const char* kColumns[] = {"time_s",      "radar",         "range_m",
+                                    "azimuth_deg", "elevation_deg", "height_m"};
+constexpr std::size_t kElevationColumn = 4, kHeightColumn = 5;
 constexpr std::uint64_t kTextLabelBase = std::uint64_t{1} << 63;
 
 // A value as it can be shown in a message: printable ASCII, cut short.
@@ -62,6 +65,7 @@ ReportsCsvReader::ReportsCsvReader(std::istream& in, std::string source,
   for (std::size_t r = 0; r < sites.size(); ++r) {
     radar_index_.emplace(sites[r].id, static_cast<RadarIndex>(r));
     radar_ids_.push_back(sites[r].id);
+    heights_.push_back(sites[r].measures == Measures::kRangeAzimuthHeight);
   }
   // The header: the five columns and an optional `target`, in any order.
   for (;;) {
@@ -95,11 +99,13 @@ ReportsCsvReader::ReportsCsvReader(std::istream& in, std::string source,
     if (!known)
       fail("(header)",
            "unknown column (the columns are time_s, radar, range_m, azimuth_deg, "
-           "elevation_deg and an optional target)",
+           "elevation_deg or height_m or both, and an optional target)",
            fields_[c]);
   }
-  for (std::size_t k = 0; k < std::size(kColumns); ++k)
+  for (std::size_t k = 0; k < kElevationColumn; ++k)
     if (column_of_[k] < 0) fail("(header)", std::string("has no ") + kColumns[k] + " column", "");
+  if (column_of_[kElevationColumn] < 0 && column_of_[kHeightColumn] < 0)
+    fail("(header)", "has no elevation_deg column (nor height_m)", "");
 }
 
 void ReportsCsvReader::fail(const std::string& column, const std::string& what,
@@ -157,16 +163,33 @@ bool ReportsCsvReader::next(ReportRow& row) {
   last = row.time_s;
   const double range = number("range_m", fields_[static_cast<std::size_t>(column_of_[2])]);
   const double az = number("azimuth_deg", fields_[static_cast<std::size_t>(column_of_[3])]);
-  const double el = number("elevation_deg", fields_[static_cast<std::size_t>(column_of_[4])]);
   if (!(std::abs(az) <= 360.0))
     fail("azimuth_deg", "must be within +-360 deg",
          fields_[static_cast<std::size_t>(column_of_[3])]);
-  // Noise takes a report of a target near the zenith past 90 deg; such a report is valid input
-  // that the engine counts as outside its geometry (docs/model.md eq. 3b), not a bad row.
-  if (!(std::abs(el) <= 180.0))
-    fail("elevation_deg", "must be within +-180 deg",
-         fields_[static_cast<std::size_t>(column_of_[4])]);
-  row.polar = Vec3(range, wrapAngle(az * kDegToRad), el * kDegToRad);
+  // The radar's own third value; the other column, if the file has it, must be empty.
+  const bool height = heights_[static_cast<std::size_t>(row.radar)];
+  const std::size_t mine = height ? kHeightColumn : kElevationColumn;
+  const std::size_t other = height ? kElevationColumn : kHeightColumn;
+  if (column_of_[mine] < 0)
+    fail("(row)",
+         "radar " + radar + " measures " + (height ? "height" : "elevation") +
+             " but the file has no " + kColumns[mine] + " column",
+         buffer_);
+  if (column_of_[other] >= 0 && !fields_[static_cast<std::size_t>(column_of_[other])].empty())
+    fail(kColumns[other],
+         "must be empty: radar " + radar + " measures " + (height ? "height" : "elevation"),
+         fields_[static_cast<std::size_t>(column_of_[other])]);
+  const std::string& third = fields_[static_cast<std::size_t>(column_of_[mine])];
+  const double value = number(kColumns[mine], third);
+  if (height) {
+    if (!(std::abs(value) <= 1e6)) fail("height_m", "must be within +-1000 km", third);
+    row.polar = Vec3(range, wrapAngle(az * kDegToRad), value);
+  } else {
+    // Noise takes a report of a target near the zenith past 90 deg; such a report is valid
+    // input that the engine counts as outside its geometry (docs/model.md eq. 3b), not a bad row.
+    if (!(std::abs(value) <= 180.0)) fail("elevation_deg", "must be within +-180 deg", third);
+    row.polar = Vec3(range, wrapAngle(az * kDegToRad), value * kDegToRad);
+  }
   row.label = association::kNoLabel;
   if (target_column_ >= 0) {
     const std::string& label = fields_[static_cast<std::size_t>(target_column_)];
@@ -233,7 +256,11 @@ std::vector<RadarScan> readReportsCsv(std::istream& in, const std::string& sourc
 
 void writeReportsCsv(std::ostream& out, const std::vector<RadarScan>& scans,
                      const std::vector<RadarSite>& sites, bool labels) {
-  out << "time_s,radar,range_m,azimuth_deg,elevation_deg" << (labels ? ",target" : "") << "\n";
+  bool elevations = false, heights = false;
+  for (const RadarSite& site : sites)
+    (site.measures == Measures::kRangeAzimuthHeight ? heights : elevations) = true;
+  out << "time_s,radar,range_m,azimuth_deg" << (elevations ? ",elevation_deg" : "")
+      << (heights ? ",height_m" : "") << (labels ? ",target" : "") << "\n";
   char buf[64];
   auto num = [&](double v) {
     std::snprintf(buf, sizeof buf, "%.17g", v);
@@ -242,9 +269,12 @@ void writeReportsCsv(std::ostream& out, const std::vector<RadarScan>& scans,
   for (const RadarScan& s : scans)
     for (std::size_t i = 0; i < s.reports.size(); ++i) {
       const Vec3& p = s.reports[i].polar;
-      out << num(s.time_s) << "," << sites[static_cast<std::size_t>(s.radar)].id << ","
-          << num(p[kRange]) << "," << num(p[kAzimuth] * kRadToDeg) << ","
-          << num(p[kElevation] * kRadToDeg);
+      const RadarSite& site = sites[static_cast<std::size_t>(s.radar)];
+      const bool height = site.measures == Measures::kRangeAzimuthHeight;
+      out << num(s.time_s) << "," << site.id << "," << num(p[kRange]) << ","
+          << num(p[kAzimuth] * kRadToDeg);
+      if (elevations) out << "," << (height ? std::string() : num(p[kElevation] * kRadToDeg));
+      if (heights) out << "," << (height ? num(p[kHeight]) : std::string());
       if (labels) {
         out << ",";
         if (!s.labels.empty() && s.labels[i] != association::kNoLabel) out << s.labels[i];

@@ -2,9 +2,13 @@
 // `radreg simulate` and `radreg register`.
 //
 //   time_s,radar,range_m,azimuth_deg,elevation_deg[,target]
+//   time_s,radar,range_m,azimuth_deg,height_m[,target]      (radars that measure height)
 //
 // One row per report. `radar` is a radar id of the sites file; azimuth is from North,
-// clockwise, elevation from the horizontal, both in degrees; `target` (optional) labels the
+// clockwise, elevation from the horizontal, both in degrees; a radar that measures height
+// (`measures: [range, azimuth, height]`) gives height_m instead, above the frame's zero. A
+// network of both kinds has both columns, each row filling its radar's and leaving the other
+// empty. `target` (optional) labels the
 // aircraft (reports of one time with one label are the same aircraft), empty when unknown.
 // Rows are in time order per radar; radars may be interleaved in any order. Every bad row is an
 // error naming its line, column and value; a valid report that cannot be used (range 0, at a
@@ -62,7 +66,8 @@ class ReportsCsvReader {
   std::string source_;
   std::unordered_map<std::string, RadarIndex> radar_index_;
   std::vector<std::string> radar_ids_;
-  std::vector<int> column_of_;  // time_s, radar, range_m, azimuth_deg, elevation_deg
+  std::vector<bool> heights_;   // per radar: measures height
+  std::vector<int> column_of_;  // time_s, radar, range_m, azimuth_deg, elevation_deg, height_m
   int target_column_ = -1;
   std::size_t columns_ = 0;
   std::int64_t line_ = 0;

@@ -218,6 +218,17 @@ class Reader {
     for (const std::string& k : want)
       if (!j_.contains(k)) fail(k, "is missing");
   }
+  /// ... with `optional` keys that may be left out.
+  void object(std::initializer_list<const char*> keys,
+              std::initializer_list<const char*> optional) const {
+    if (!j_.is_object()) fail("must be an object, got " + brief(j_));
+    std::set<std::string> want(keys.begin(), keys.end()), may(optional.begin(), optional.end());
+    for (const auto& [k, v] : j_.items())
+      if (!want.count(k) && !may.count(k)) fail(k, "is not a field here");
+    for (const std::string& k : want)
+      if (!j_.contains(k)) fail(k, "is missing");
+  }
+  bool has(const std::string& key) const { return j_.is_object() && j_.contains(key); }
   Reader at(const std::string& key) const {
     if (!j_.is_object()) fail("must be an object, got " + brief(j_));
     if (!j_.contains(key)) fail(key, "is missing");
@@ -614,11 +625,17 @@ void checkDepth(const std::string& text, const std::string& source) {
 
 std::string stateToJson(const PipelineState& s) {
   json sites = json::array();
-  for (const RadarSite& r : s.sites)
-    sites.push_back({{"id", r.id},
-                     {"position_m", vec(r.position)},
-                     {"axes", mat(r.axes)},
-                     {"sigma", vec(r.sigma)}});
+  for (const RadarSite& r : s.sites) {
+    json site = {{"id", r.id},
+                 {"position_m", vec(r.position)},
+                 {"axes", mat(r.axes)},
+                 {"sigma", vec(r.sigma)}};
+    // Written only when not the default: states of elevation radars read as before.
+    if (r.measures == Measures::kRangeAzimuthHeight) site["measures"] = toString(r.measures);
+    if (!r.datum.flat())
+      site["datum"] = {r.datum.site_height_m, r.datum.meridian_radius_m, r.datum.normal_radius_m};
+    sites.push_back(site);
+  }
   json trackers = json::array();
   for (const auto& t : s.trackers) trackers.push_back(trackerJson(t));
   json trackLabels = json::array();
@@ -694,12 +711,21 @@ PipelineState stateFromJson(const std::string& text, const std::string& source) 
   const Reader sites = r.at("sites");
   for (std::size_t i = 0, n = sites.size(); i < n; ++i) {
     const Reader site = sites.at(i);
-    site.object({"id", "position_m", "axes", "sigma"});
+    site.object({"id", "position_m", "axes", "sigma"}, {"measures", "datum"});
     RadarSite rs;
     rs.id = site.at("id").string();
     rs.position = site.at("position_m").fixed<3>();
     rs.sigma = site.at("sigma").fixed<3>();
     rs.axes = fixedMatrix<3, 3>(site.at("axes"));
+    if (site.has("measures")) {
+      const std::string m = site.at("measures").string();
+      if (m != "height") site.at("measures").fail("must be \"height\" (or left out), got \"" + m + "\"");
+      rs.measures = Measures::kRangeAzimuthHeight;
+    }
+    if (site.has("datum")) {
+      const Vec3 d = site.at("datum").fixed<3>();
+      rs.datum = {d[0], d[1], d[2]};
+    }
     s.sites.push_back(rs);
   }
   try {

@@ -100,6 +100,58 @@ TEST(ReportsCsv, BadInputNamesLineColumnAndValue) {
   }
 }
 
+// R2 measures height (metres in the height_m column), R1 elevation.
+std::vector<RadarSite> mixedSites() {
+  std::vector<RadarSite> s = twoSites();
+  s[1].measures = Measures::kRangeAzimuthHeight;
+  s[1].sigma[kHeight] = 150.0;
+  return s;
+}
+
+std::string mixedError(const std::string& text) {
+  try {
+    std::istringstream in(text);
+    (void)readReportsCsv(in, "r.csv", mixedSites(), nullptr);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
+TEST(ReportsCsv, ARadarThatMeasuresHeightGivesHeightM) {
+  std::istringstream in(
+      "time_s,radar,range_m,azimuth_deg,elevation_deg,height_m\n"
+      "4,R1,40000,10,2,\n"
+      "4,R2,40100,12,,5300.5\n");
+  const auto scans = readReportsCsv(in, "r.csv", mixedSites(), nullptr);
+  ASSERT_EQ(scans.size(), 2u);
+  EXPECT_NEAR(scans[0].reports[0].polar[kElevation], 2 * kDegToRad, 1e-15);
+  EXPECT_DOUBLE_EQ(scans[1].reports[0].polar[kHeight], 5300.5);
+  // Written and read back: the same rows, each radar's own column filled.
+  std::ostringstream out;
+  writeReportsCsv(out, scans, mixedSites(), false);
+  EXPECT_EQ(out.str().substr(0, out.str().find('\n')),
+            "time_s,radar,range_m,azimuth_deg,elevation_deg,height_m");
+  std::istringstream back(out.str());
+  const auto again = readReportsCsv(back, "r.csv", mixedSites(), nullptr);
+  EXPECT_LT((again[1].reports[0].polar - scans[1].reports[0].polar).norm(), 1e-9);
+  EXPECT_DOUBLE_EQ(again[1].reports[0].polar[kHeight], 5300.5);
+  // A missing column, a value in the other radar's column, a height out of bounds.
+  EXPECT_NE(mixedError("time_s,radar,range_m,azimuth_deg,elevation_deg\n4,R2,40100,12,3\n")
+                .find("r.csv:2: (row): radar R2 measures height but the file has no height_m"),
+            std::string::npos);
+  EXPECT_NE(mixedError("time_s,radar,range_m,azimuth_deg,elevation_deg,height_m\n"
+                       "4,R2,40100,12,3,5000\n")
+                .find("r.csv:2: elevation_deg: must be empty: radar R2 measures height, got '3'"),
+            std::string::npos);
+  EXPECT_NE(mixedError("time_s,radar,range_m,azimuth_deg,height_m\n4,R2,40100,12,2e6\n")
+                .find("height_m: must be within +-1000 km, got '2e6'"),
+            std::string::npos);
+  EXPECT_NE(mixedError("time_s,radar,range_m,azimuth_deg\n")
+                .find("has no elevation_deg column (nor height_m)"),
+            std::string::npos);
+}
+
 TEST(ReportsCsv, WritesWhatItReadsBack) {
   std::vector<RadarScan> scans(2);
   scans[0].time_s = 0.1;

@@ -167,6 +167,37 @@ void expectRefused(const std::string& text, std::initializer_list<const char*> p
   }
 }
 
+TEST(StateIo, ARadarThatMeasuresHeightKeepsItsKindAndDatum) {
+  Network n = network(2, false);
+  n.sites[1].measures = Measures::kRangeAzimuthHeight;
+  n.sites[1].sigma[kHeight] = 150.0;
+  n.sites[1].datum = {120.0, 6373293.0, 6390702.0};
+  n.priors.resize(2);
+  n.priors[1].estimate = {true, true, false};
+  const auto model = std::make_shared<const AdditivePolarBias>();
+  PipelineOptions o;
+  o.direct_labels = true;
+  o.association.mode = association::AssociationMode::kTruth;
+  Pipeline p(n, model, o);
+  const std::string text = stateToJson(p.state());
+  const PipelineState read = stateFromJson(text, "s.json");
+  ASSERT_EQ(read.sites.size(), 2u);
+  EXPECT_EQ(read.sites[0].measures, Measures::kRangeAzimuthElevation);
+  EXPECT_TRUE(read.sites[0].datum.flat());
+  EXPECT_EQ(read.sites[1].measures, Measures::kRangeAzimuthHeight);
+  EXPECT_EQ(read.sites[1].datum.normal_radius_m, 6390702.0);
+  EXPECT_EQ(stateToJson(read), text);
+  Pipeline q(n, model, o);
+  EXPECT_NO_THROW(q.restore(read));
+  // The same radar measuring elevation is another network.
+  Network other = n;
+  other.sites[1].measures = Measures::kRangeAzimuthElevation;
+  other.sites[1].datum = {};
+  other.priors.clear();
+  Pipeline r(other, model, o);
+  EXPECT_THROW(r.restore(read), InputError);
+}
+
 TEST(StateIo, WhatIsNotAStateIsRefusedNamingTheField) {
   const Case c{"pairwise", 2, false, true, false, EstimatorKind::kPseudo, 0.0};
   const nlohmann::json good = savedState(c);

@@ -333,7 +333,7 @@ std::string registerText(const pipeline::Pipeline& p, const BiasEstimate& e) {
       if (r < priors.size() &&
           (priors[r].reference || !priors[r].estimate[static_cast<std::size_t>(k)])) {
         os << "    " << std::left << std::setw(18) << componentLabel(m, k) << std::right
-           << std::setw(11) << "not estimated (known to be zero)\n";
+           << (priors[r].reference ? "  reference (bias-free)\n" : "  not estimated (zero)\n");
         continue;
       }
       os << "    " << std::left << std::setw(18) << componentLabel(m, k) << std::right
@@ -465,7 +465,9 @@ std::string runText(const sim::Scenario& sc, const sim::MonteCarloSummary& s) {
         "sigma, beside the Cramer-Rao bound (the smallest error any unbiased estimator can reach\n"
         "from the same reports; 'dynamic' if the targets' motion is also used, which\n"
         "--estimator dynamic reaches).\n";
-  for (const sim::RadarStats& r : s.radars) {
+  for (std::size_t ri = 0; ri < s.radars.size(); ++ri) {
+    const sim::RadarStats& r = s.radars[ri];
+    const bool reference = ri < sc.radars.size() && sc.radars[ri].reference;
     os << "\n  " << std::left << std::setw(18) << r.id << std::right << std::setw(10) << "true"
        << std::setw(11) << "estimate" << std::setw(11) << "RMS error" << std::setw(9) << "bound"
        << std::setw(10) << "dynamic" << std::setw(10) << "applied\n";
@@ -476,7 +478,8 @@ std::string runText(const sim::Scenario& sc, const sim::MonteCarloSummary& s) {
       const std::string label = componentLabel(r.measures, k);
       if (!r.estimated[static_cast<std::size_t>(k)]) {
         os << "    " << std::left << std::setw(16) << label << std::right << std::setw(10)
-           << fmt(c.truth * f, prec) << "   not estimated (known to be zero)\n";
+           << fmt(c.truth * f, prec)
+           << (reference ? "   reference (bias-free)\n" : "   not estimated (zero)\n");
         continue;
       }
       os << "    " << std::left << std::setw(16) << label << std::right << std::setw(10)

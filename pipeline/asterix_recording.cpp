@@ -38,6 +38,7 @@ class Clock {
 }  // namespace
 
 double heightOfReport(const RadarSite& site, const GeodeticFrame* frame, const Vec3& polar) {
+  if (site.measures == Measures::kRangeAzimuthHeight) return polar[kHeight];
   const Vec3 p = commonFromPolar(site, polar);
   return frame ? frame->geodetic(p).height_m : p[kUp];
 }
@@ -116,14 +117,19 @@ Recording recordingFromAsterix(const asterix::Decoded& decoded, const std::vecto
     }
     const RadarSite& site = sites[static_cast<std::size_t>(it->second)];
     const double az = wrapAngle(*p.azimuth_rad);
-    const double el = elevationForHeight(site, frame, *p.range_m, az, *p.height_m);
-    if (!std::isfinite(el)) {
-      ++c.plots_height_unreachable;
-      continue;
-    }
     Report rep;
     rep.radar = it->second;
-    rep.polar = Vec3(*p.range_m, az, el);
+    if (site.measures == Measures::kRangeAzimuthHeight) {
+      // The height is the measurement itself, with the radar's own height sigma.
+      rep.polar = Vec3(*p.range_m, az, *p.height_m);
+    } else {
+      const double el = elevationForHeight(site, frame, *p.range_m, az, *p.height_m);
+      if (!std::isfinite(el)) {
+        ++c.plots_height_unreachable;
+        continue;
+      }
+      rep.polar = Vec3(*p.range_m, az, el);
+    }
     const std::uint64_t label =
         p.aircraft_address ? std::uint64_t{*p.aircraft_address} : association::kNoLabel;
     all_addressed = all_addressed && p.aircraft_address.has_value();

@@ -76,7 +76,8 @@ Recording recordingFromAsterix(const asterix::Decoded& decoded, const std::vecto
 /// does. With straight rays, as radreg's model has them.
 double elevationForHeight(const RadarSite& site, const GeodeticFrame* frame, double range_m,
                           double azimuth_rad, double height_m);
-/// The height of `site`'s report `polar` (the inverse of elevationForHeight).
+/// The height of `site`'s report `polar` (the inverse of elevationForHeight); a radar that
+/// measures height reports it.
 double heightOfReport(const RadarSite& site, const GeodeticFrame* frame, const Vec3& polar);
 
 }  // namespace radreg::pipeline

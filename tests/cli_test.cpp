@@ -407,9 +407,12 @@ TEST(Cli, SimulateThenRegisterGivesTheEstimatesOfOneRun) {
 // recovered from the 3-D height), CAT021 ADS-B of the cooperative target. The format's
 // resolution (1/256 NM, 2^-16 turn, 25 ft, 1/128 s) adds a few percent of the noise's variance,
 // so the estimates agree to a fraction of a sigma, not to round-off.
-TEST(Cli, SimulateThenRegisterAnAsterixRecordingGivesTheEstimatesOfOneRun) {
+// The estimates registered from a recording of `scenario` are those of its first run, within
+// half a sigma: the format's quantisation (1/256 NM, 2^-16 turn, 25 ft) is far below the noise.
+void expectAsterixRoundTrip(const char* scenario,
+                            std::initializer_list<const char*> components) {
   const auto dir = tempDir();
-  const std::string sc = paper("network-wgs84.yaml"), ast = (dir / "rec.ast").string();
+  const std::string sc = paper(scenario), ast = (dir / "rec.ast").string();
   const Result sim = runTool("simulate " + sc + " --asterix " + ast + " --labels");
   ASSERT_EQ(sim.status, 0) << sim.out;
   const Result reg = runTool("register --sites " + sc + " --asterix " + ast + " --json", false);
@@ -424,12 +427,28 @@ TEST(Cli, SimulateThenRegisterAnAsterixRecordingGivesTheEstimatesOfOneRun) {
   EXPECT_EQ(a["references_used"], a["adsb"]);
   EXPECT_EQ(r["intake"]["received"], a["plots"]);
   for (std::size_t i = 1; i < r["radars"].size(); ++i)
-    for (const char* k : {"range_m", "azimuth_deg", "elevation_deg"}) {
+    for (const char* k : components) {
       const double e = r["radars"][i]["estimate"][k].get<double>();
       const double t = m["radars"][i]["mean_estimate"][k].get<double>();
       const double sigma = r["radars"][i]["sigma"][k].get<double>();
-      EXPECT_LE(std::abs(e - t), 0.5 * sigma) << i << " " << k;
+      EXPECT_LE(std::abs(e - t), 0.5 * sigma) << scenario << " " << i << " " << k;
     }
+}
+
+TEST(Cli, SimulateThenRegisterAnAsterixRecordingGivesTheEstimatesOfOneRun) {
+  expectAsterixRoundTrip("network-wgs84.yaml", {"range_m", "azimuth_deg", "elevation_deg"});
+}
+
+TEST(Cli, RadarsThatReportHeightRegisterFromTheirAsterixHeights) {
+  // R2-R4 report I048/110 as their measurement; their height bias is not estimated.
+  expectAsterixRoundTrip("network-wgs84-height.yaml", {"range_m", "azimuth_deg"});
+  const Result run =
+      runTool("run " + paper("network-wgs84-height.yaml") + " --runs 1 -q --json", false);
+  ASSERT_EQ(run.status, 0) << run.out;
+  const auto m = nlohmann::json::parse(run.out);
+  EXPECT_EQ(m["radars"][1]["measures"], "height");
+  EXPECT_EQ(m["radars"][1]["estimated"], nlohmann::json::parse(R"(["range_m", "azimuth_deg"])"));
+  EXPECT_TRUE(m["radars"][1]["truth"].contains("height_m"));
 }
 
 TEST(Cli, RegisterFollowsALiveFeed) {

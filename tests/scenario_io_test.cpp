@@ -103,6 +103,51 @@ TEST(ScenarioIo, RejectsUnknownKey) {
       {"radars[1].bias.azimth_deg", "unknown key", "allowed: range_m"});
 }
 
+TEST(ScenarioIo, ARadarThatMeasuresHeightAndItsEstimateList) {
+  const std::string h = replaced(
+      "    sigma: {range_m: 50, azimuth_deg: 0.3, elevation_deg: 0.3}\n"
+      "    bias:  {range_m: 50, azimuth_deg: -0.3, elevation_deg: 0.3}",
+      "    measures: [range, azimuth, height]\n"
+      "    sigma: {range_m: 50, azimuth_deg: 0.3, height_m: 150}\n"
+      "    bias:  {range_m: 50, azimuth_deg: -0.3, height_m: 20}");
+  const Scenario sc = parseScenario(h, "h.yaml");
+  EXPECT_EQ(sc.radars[1].measures, Measures::kRangeAzimuthHeight);
+  EXPECT_EQ(sc.radars[1].sigma[kHeight], 150.0);
+  EXPECT_EQ(sc.radars[1].bias[kHeight], 20.0);
+  // A height bias is not estimated unless listed.
+  EXPECT_EQ(sc.radars[1].estimate, (std::array<bool, kBiasDim>{true, true, false}));
+  EXPECT_EQ(sc.radars[0].estimate, (std::array<bool, kBiasDim>{true, true, true}));
+  EXPECT_FALSE(sc.priors()[1].estimate[kHeight]);
+  const Scenario back = parseScenario(toYaml(sc), "again.yaml");
+  EXPECT_EQ(back.radars[1].measures, Measures::kRangeAzimuthHeight);
+  EXPECT_EQ(back.radars[1].estimate, sc.radars[1].estimate);
+  EXPECT_EQ(back.radars[1].bias, sc.radars[1].bias);
+  const std::string with_list =
+      replaced("    sigma: {range_m: 50, azimuth_deg: 0.3, elevation_deg: 0.3}\n  - id: R2",
+               "    sigma: {range_m: 50, azimuth_deg: 0.3, elevation_deg: 0.3}\n"
+               "    estimate: [azimuth_deg]\n  - id: R2");
+  const Scenario e = parseScenario(with_list, "e.yaml");
+  EXPECT_EQ(e.radars[0].estimate, (std::array<bool, kBiasDim>{false, true, false}));
+  EXPECT_EQ(parseScenario(toYaml(e), "again.yaml").radars[0].estimate, e.radars[0].estimate);
+  // Bad entries name the field and the value.
+  auto estimate = [&](const char* list) {
+    return errorOf(replaced("    sigma: {range_m: 50, azimuth_deg: 0.3, elevation_deg: 0.3}\n  - id: R2",
+                            std::string("    sigma: {range_m: 50, azimuth_deg: 0.3, elevation_deg: 0.3}\n"
+                                        "    estimate: ") + list + "\n  - id: R2"));
+  };
+  expectMessage(estimate("[range_m, range_gain]"),
+                {"radars[0].estimate[1]", "range_gain is not estimated by this version", "'range_gain'"});
+  expectMessage(estimate("[height_m]"), {"radars[0].estimate[0]", "range_m, azimuth_deg, elevation_deg"});
+  expectMessage(estimate("[range_m, range_m]"), {"radars[0].estimate[1]", "twice"});
+  expectMessage(errorOf(replaced("    position_m: [2500, 0, 0]",
+                                 "    position_m: [2500, 0, 0]\n    measures: [range, height]")),
+                {"radars[1].measures", "[range, azimuth, height]"});
+  // An elevation key for a radar that measures height.
+  expectMessage(errorOf(replaced("    position_m: [2500, 0, 0]",
+                                 "    position_m: [2500, 0, 0]\n    measures: [range, azimuth, height]")),
+                {"radars[1].sigma.elevation_deg", "allowed: range_m, azimuth_deg, height_m"});
+}
+
 TEST(ScenarioIo, RejectsMissingOrBadSigma) {
   expectMessage(
       errorOf(replaced("    sigma: {range_m: 50, azimuth_deg: 0.3, elevation_deg: 0.3}\n  - id: R2",

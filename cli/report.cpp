@@ -56,7 +56,6 @@ std::string fmt(double v, int precision = 3) {
   return os.str();
 }
 
-
 }  // namespace
 
 namespace {
@@ -117,8 +116,7 @@ ordered_json runJson(const sim::MonteCarloSummary& s) {
         ratios(m, pick(r, [](const auto& c) { return c.crlb_dynamic_over_sigma; }));
     jr["reported_sigma_over_sigma"] =
         ratios(m, pick(r, [](const auto& c) { return c.mean_sigma_over_sigma; }));
-    jr["applied_fraction"] =
-        ratios(m, pick(r, [](const auto& c) { return c.applied_fraction; }));
+    jr["applied_fraction"] = ratios(m, pick(r, [](const auto& c) { return c.applied_fraction; }));
     jr["observable_runs"] =
         ratios(m, pick(r, [](const auto& c) { return double(c.observable_runs); }));
     jr["position_rms_m"] = {{"raw", r.position_rms_raw_m},
@@ -266,8 +264,8 @@ ordered_json registerJson(const pipeline::Pipeline& p, const BiasEstimate& e) {
     if (sites[r].measures != Measures::kRangeAzimuthElevation)
       jr["measures"] = toString(sites[r].measures);
     const auto& priors = p.network().priors;
-    if (r < priors.size() && (priors[r].reference || priors[r].estimate !=
-                                                         std::array<bool, kBiasDim>{true, true, true})) {
+    if (r < priors.size() && (priors[r].reference ||
+                              priors[r].estimate != std::array<bool, kBiasDim>{true, true, true})) {
       std::array<bool, kBiasDim> estimated = priors[r].estimate;
       if (priors[r].reference) estimated = {false, false, false};
       jr["estimated"] = estimatedKeys(sites[r].measures, estimated);
@@ -484,10 +482,9 @@ std::string runText(const sim::Scenario& sc, const sim::MonteCarloSummary& s) {
       }
       os << "    " << std::left << std::setw(16) << label << std::right << std::setw(10)
          << fmt(c.truth * f, prec) << std::setw(11) << fmt(c.mean_estimate * f, prec)
-         << std::setw(11)
-         << fmt(c.rms_over_sigma, 2) << std::setw(9) << fmt(c.crlb_over_sigma, 2) << std::setw(10)
-         << fmt(c.crlb_dynamic_over_sigma, 2) << std::setw(8) << fmt(100.0 * c.applied_fraction, 0)
-         << "%\n";
+         << std::setw(11) << fmt(c.rms_over_sigma, 2) << std::setw(9) << fmt(c.crlb_over_sigma, 2)
+         << std::setw(10) << fmt(c.crlb_dynamic_over_sigma, 2) << std::setw(8)
+         << fmt(100.0 * c.applied_fraction, 0) << "%\n";
     }
     os << "    position error of its reports against truth: " << fmt(r.position_rms_raw_m, 1)
        << " m raw, " << fmt(r.position_rms_compensated_m, 1) << " m after compensation\n";

@@ -35,7 +35,9 @@ double sinElevationForHeight(const RadarSite& site, double d, double a, double h
 
 }  // namespace
 
-const char* toString(Measures m) { return m == Measures::kRangeAzimuthHeight ? "height" : "elevation"; }
+const char* toString(Measures m) {
+  return m == Measures::kRangeAzimuthHeight ? "height" : "elevation";
+}
 
 double HeightDatum::radiusAt(double azimuth_rad, double* d_radius_d_azimuth) const {
   const double c = std::cos(azimuth_rad), s = std::sin(azimuth_rad);
@@ -73,8 +75,7 @@ double heightOfLocal(const RadarSite& site, const Vec3& r,
 Vec3 localFromPolar(const RadarSite& site, const Vec3& polar, Mat3* J_local_polar) {
   if (site.measures == Measures::kRangeAzimuthElevation) return enuFromPolar(polar, J_local_polar);
   Vec3 ds;
-  const double s =
-      sinElevationForHeight(site, polar[kRange], polar[kAzimuth], polar[kHeight], &ds);
+  const double s = sinElevationForHeight(site, polar[kRange], polar[kAzimuth], polar[kHeight], &ds);
   const double el = std::asin(s);
   const Vec3 r = enuFromPolar(Vec3(polar[kRange], polar[kAzimuth], el), J_local_polar);
   if (J_local_polar) {

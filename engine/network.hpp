@@ -87,7 +87,8 @@ Mat3 jacobianCommonPolarAt(const RadarSite& site, const Vec3& p);
 struct Report {
   RadarIndex radar = 0;
   std::uint64_t target = 0;
-  /// range m, azimuth rad (North, clockwise), elevation rad (or height m: Measures::kRangeAzimuthHeight).
+  /// range m, azimuth rad (North, clockwise), elevation rad (or height m:
+  /// Measures::kRangeAzimuthHeight).
   Vec3 polar = Vec3::Zero();
   /// Noise beyond the sensor's own, isotropic in ENU (m): for a report moved to another time
   /// of validity, the prediction's uncertainty. 0 for a raw report.
@@ -136,7 +137,8 @@ ReportFault checkReport(const Report& report, const std::vector<RadarSite>& site
 
 /// Checks a radar list: non-empty, unique non-empty ids, finite positions, positive finite
 /// sigmas, rotations for axes; for a radar that measures height, a datum with positive radii
-/// (or flat, with the radar's up the common frame's) and a finite site height. Throws InputError naming the field ("radars[1].sigma.range") and the value.
+/// (or flat, with the radar's up the common frame's) and a finite site height. Throws InputError
+/// naming the field ("radars[1].sigma.range") and the value.
 void validateSites(const std::vector<RadarSite>& sites);
 
 }  // namespace radreg

@@ -15,7 +15,7 @@ namespace radreg {
 
 /// What is known about a radar's bias beforehand.
 struct RadarPrior {
-  bool reference = false;     ///< Known to be bias-free: its bias is fixed at zero.
+  bool reference = false;  ///< Known to be bias-free: its bias is fixed at zero.
   /// Which components are estimated (range, azimuth, elevation or height); one that is not is
   /// known to be zero, like a reference radar's. Default all.
   std::array<bool, kBiasDim> estimate{true, true, true};

@@ -719,7 +719,8 @@ PipelineState stateFromJson(const std::string& text, const std::string& source) 
     rs.axes = fixedMatrix<3, 3>(site.at("axes"));
     if (site.has("measures")) {
       const std::string m = site.at("measures").string();
-      if (m != "height") site.at("measures").fail("must be \"height\" (or left out), got \"" + m + "\"");
+      if (m != "height")
+        site.at("measures").fail("must be \"height\" (or left out), got \"" + m + "\"");
       rs.measures = Measures::kRangeAzimuthHeight;
     }
     if (site.has("datum")) {

@@ -10,7 +10,6 @@
 
 #include "radreg/association/front_end.hpp"
 #include "radreg/engine/askf_estimator.hpp"
-#include "radreg/sim/association_score.hpp"
 #include "radreg/engine/bias_model.hpp"
 #include "radreg/engine/dynamic_estimator.hpp"
 #include "radreg/engine/estimator.hpp"
@@ -198,8 +197,8 @@ struct MonteCarloSummary {
   Interval nees_interval95;
   std::array<int, 4> final_status_counts{};  ///< Indexed by SolveStatus.
   double condition_median = 0.0;  ///< Of the final noise-normalised information; inf if singular.
-  int rank_min = 0;  ///< Smallest final information rank over the runs (estimated components).
-  IntakeCounts intake;            ///< Summed over runs.
+  int rank_min = 0;     ///< Smallest final information rank over the runs (estimated components).
+  IntakeCounts intake;  ///< Summed over runs.
   std::vector<double> scan_times_s;
   /// RMS over runs of (estimate after scan k - truth) / sigma; rows scans, columns components
   /// (radar-major). NaN where no run was observable yet.

@@ -97,12 +97,11 @@ std::vector<TruthTrack> Scenario::truthTracks(const std::vector<TargetPath>& pat
       for (std::size_t r = 0; r < radars.size(); ++r)
         // The estimators reject reports outside the model's geometry (checkPolar); so does the
         // bound, on the true position.
-        if (radars[r].covers(p) &&
-            checkPolar(static_cast<RadarIndex>(r),
-                       radars[r].measures == Measures::kRangeAzimuthElevation
-                           ? radars[r].truePolar(p)
-                           : polarFromCommon(site_list[r], p),
-                       site_list) == ReportFault::kNone)
+        if (radars[r].covers(p) && checkPolar(static_cast<RadarIndex>(r),
+                                              radars[r].measures == Measures::kRangeAzimuthElevation
+                                                  ? radars[r].truePolar(p)
+                                                  : polarFromCommon(site_list[r], p),
+                                              site_list) == ReportFault::kNone)
           tracks[t].samples.push_back(
               {static_cast<RadarIndex>(r), time, p, radars[r].detection_probability});
       if (targets[t].reference_sigma_m > 0.0)

@@ -2,8 +2,8 @@
 // velocity. Angles are held in radians; files give them in degrees (see scenario_io.hpp).
 #pragma once
 
-#include <cstdint>
 #include <array>
+#include <cstdint>
 #include <limits>
 #include <memory>
 #include <optional>
@@ -46,7 +46,7 @@ struct BiasChange {
 
 struct RadarSpec {
   std::string id;
-  Vec3 position = Vec3::Zero();    ///< Surveyed ENU position, m: what the engine is told.
+  Vec3 position = Vec3::Zero();  ///< Surveyed ENU position, m: what the engine is told.
   /// range m, azimuth rad, elevation rad (height m for a radar that measures height).
   Vec3 sigma = Vec3::Ones();
   BiasVec bias = BiasVec::Zero();  ///< The same components and units.

@@ -77,18 +77,20 @@ class Reader {
   /// The three components of a radar that measures `m` under their keys (with `suffix`), in
   /// the engine's units divided by `per`; missing ones are `base`'s, or an error if `required`.
   Vec3 components(const YAML::Node& map, const std::string& field, Measures m, bool required,
-                  bool positive_only, const Vec3& base = Vec3::Zero(), const std::string& suffix = "",
-                  double per = 1.0) const {
+                  bool positive_only, const Vec3& base = Vec3::Zero(),
+                  const std::string& suffix = "", double per = 1.0) const {
     std::vector<std::string> keys;
     for (int k = 0; k < kPolarDim; ++k) keys.push_back(componentUnits(m, k).key + suffix);
     checkKeys(map, field, keys);
     Vec3 v = base;
     for (int k = 0; k < kPolarDim; ++k) {
       const std::string fk = join(field, keys[static_cast<std::size_t>(k)]);
-      const YAML::Node n = required ? this->required(map, field, keys[static_cast<std::size_t>(k)].c_str())
-                                    : map[keys[static_cast<std::size_t>(k)]];
+      const YAML::Node n =
+          required ? this->required(map, field, keys[static_cast<std::size_t>(k)].c_str())
+                   : map[keys[static_cast<std::size_t>(k)]];
       if (!n.IsDefined()) continue;
-      v[k] = (positive_only ? positive(n, fk) : number(n, fk)) * componentUnits(m, k).to_engine / per;
+      v[k] =
+          (positive_only ? positive(n, fk) : number(n, fk)) * componentUnits(m, k).to_engine / per;
     }
     return v;
   }
@@ -383,12 +385,27 @@ Scenario parseDocument(const std::string& text, const std::string& source, bool 
   for (std::size_t i = 0; i < radars.size(); ++i) {
     const std::string f = "radars[" + std::to_string(i) + "]";
     const YAML::Node r = radars[i];
-    rd.checkKeys(r, f,
-                 {"id", "position_m", "position_wgs84", "measures", "estimate", "sigma", "bias",
-                  "max_range_m",
-                  "min_elevation_deg", "detection_probability", "prior_sigma", "prior_mean",
-                  "reference", "survey_error_m", "sac_sic", "bias_change", "bias_drift", "period_s",
-                  "phase_s", "clutter_per_scan", "silent"});
+    rd.checkKeys(r, f, {"id",
+                        "position_m",
+                        "position_wgs84",
+                        "measures",
+                        "estimate",
+                        "sigma",
+                        "bias",
+                        "max_range_m",
+                        "min_elevation_deg",
+                        "detection_probability",
+                        "prior_sigma",
+                        "prior_mean",
+                        "reference",
+                        "survey_error_m",
+                        "sac_sic",
+                        "bias_change",
+                        "bias_drift",
+                        "period_s",
+                        "phase_s",
+                        "clutter_per_scan",
+                        "silent"});
     RadarSpec spec;
     spec.id = rd.text(rd.required(r, f, "id"), f + ".id");
     if (!radar_ids.insert(spec.id).second)
@@ -414,9 +431,9 @@ Scenario parseDocument(const std::string& text, const std::string& source, bool 
       if (is("range", "azimuth", "height"))
         spec.measures = Measures::kRangeAzimuthHeight;
       else if (!is("range", "azimuth", "elevation"))
-        rd.error(n, fm,
-                 "must be [range, azimuth, elevation] or [range, azimuth, height], got " +
-                     rd.show(n));
+        rd.error(
+            n, fm,
+            "must be [range, azimuth, elevation] or [range, azimuth, height], got " + rd.show(n));
     }
     const Measures ms = spec.measures;
     spec.sigma = rd.components(rd.required(r, f, "sigma"), f + ".sigma", ms, true, true);
@@ -436,7 +453,8 @@ Scenario parseDocument(const std::string& text, const std::string& source, bool 
         for (int j = 0; j < kBiasDim; ++j)
           if (key == componentUnits(ms, j).key) c = j;
         if (c < 0) {
-          std::string hint = "must be one of range_m, azimuth_deg, " + componentUnits(ms, kElevation).key;
+          std::string hint =
+              "must be one of range_m, azimuth_deg, " + componentUnits(ms, kElevation).key;
           if (key == "range_gain" || key == "time_offset_s")
             hint += "; " + key + " is not estimated by this version of radreg";
           rd.error(n[k], fk, hint + ", got '" + key + "'");
@@ -743,7 +761,8 @@ std::string toYaml(const Scenario& sc) {
     ms = r.measures;
     if (ms == Measures::kRangeAzimuthHeight)
       out << YAML::Key << "measures" << YAML::Value << YAML::Flow << YAML::BeginSeq << "range"
-          << "azimuth" << "height" << YAML::EndSeq;
+          << "azimuth"
+          << "height" << YAML::EndSeq;
     const std::array<bool, kBiasDim> default_estimate =
         ms == Measures::kRangeAzimuthHeight ? std::array<bool, kBiasDim>{true, true, false}
                                             : std::array<bool, kBiasDim>{true, true, true};

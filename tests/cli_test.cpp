@@ -409,8 +409,7 @@ TEST(Cli, SimulateThenRegisterGivesTheEstimatesOfOneRun) {
 // so the estimates agree to a fraction of a sigma, not to round-off.
 // The estimates registered from a recording of `scenario` are those of its first run, within
 // half a sigma: the format's quantisation (1/256 NM, 2^-16 turn, 25 ft) is far below the noise.
-void expectAsterixRoundTrip(const char* scenario,
-                            std::initializer_list<const char*> components) {
+void expectAsterixRoundTrip(const char* scenario, std::initializer_list<const char*> components) {
   const auto dir = tempDir();
   const std::string sc = paper(scenario), ast = (dir / "rec.ast").string();
   const Result sim = runTool("simulate " + sc + " --asterix " + ast + " --labels");

@@ -35,7 +35,7 @@ constexpr std::uint64_t kSeed = 20261218;
 constexpr double kPi = 3.14159265358979323846, kDeg = kPi / 180.0;
 constexpr int kScans = 100;
 constexpr double kPeriod = 5.0;
-constexpr int kBiases = 9;        // R2..R4
+constexpr int kBiases = 9;         // R2..R4
 constexpr double kSigmaH = 120.0;  // m, of the radars that report height
 
 // ---- The independent generator -----------------------------------------------------------
@@ -103,8 +103,7 @@ double heightOf(const Eigen::Vector3d& x) {
 // above 0.5 deg).
 Eigen::Vector3d measure(const Radar& r, const Eigen::Vector3d& x, bool heights = false) {
   const Eigen::Vector3d d = toLocal(r.lat, r.lon) * (x - ecef(r.lat, r.lon, r.h));
-  return {d.norm(), std::atan2(d.x(), d.y()),
-          heights ? heightOf(x) : std::asin(d.z() / d.norm())};
+  return {d.norm(), std::atan2(d.x(), d.y()), heights ? heightOf(x) : std::asin(d.z() / d.norm())};
 }
 Eigen::Vector3d sigmaOf(const Radar& r, bool heights) {
   return heights ? Eigen::Vector3d(r.sigma[0], r.sigma[1], kSigmaH) : r.sigma;
@@ -259,7 +258,8 @@ Study run(bool flat, bool heights = false) {
       err[a] = e.mean[free[static_cast<std::size_t>(a)]] - truth[a];
       if (free[static_cast<std::size_t>(a)] % 3 == 1) err[a] = wrap(err[a]);
       for (int b = 0; b < nb; ++b)
-        P(a, b) = e.covariance(free[static_cast<std::size_t>(a)], free[static_cast<std::size_t>(b)]);
+        P(a, b) =
+            e.covariance(free[static_cast<std::size_t>(a)], free[static_cast<std::size_t>(b)]);
     }
     st.nees_sum += nees(err, P);
     ++st.runs;

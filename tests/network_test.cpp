@@ -117,7 +117,6 @@ TEST(CheckReport, TheFrontEndRejectsTrackReportsOutsideTheGeometry) {
   EXPECT_EQ(fe.counts().rejected_invalid, 1);
 }
 
-
 // A radar that measures height (docs/model.md sec. 17): flat (heights are the frame's z) and on a
 // curved datum with the radii of latitude 50 deg.
 RadarSite heightRadar(bool curved) {
@@ -136,7 +135,7 @@ TEST(HeightRadar, ConversionsInvertEachOtherAndTheirJacobiansAreCentralDifferenc
     SCOPED_TRACE(curved ? "curved" : "flat");
     const RadarSite s = heightRadar(curved);
     for (const Vec3& local : {Vec3(150e3, 80e3, 9e3), Vec3(-20e3, 30e3, 3e3),
-                             Vec3(5e3, -240e3, 2e3), Vec3(-60e3, -1e3, -4e3)}) {
+                              Vec3(5e3, -240e3, 2e3), Vec3(-60e3, -1e3, -4e3)}) {
       Mat3 J_polar_local, J_local_polar;
       const Vec3 polar = polarFromLocal(s, local, &J_polar_local);
       const Vec3 back = localFromPolar(s, polar, &J_local_polar);

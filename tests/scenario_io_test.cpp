@@ -131,21 +131,26 @@ TEST(ScenarioIo, ARadarThatMeasuresHeightAndItsEstimateList) {
   EXPECT_EQ(parseScenario(toYaml(e), "again.yaml").radars[0].estimate, e.radars[0].estimate);
   // Bad entries name the field and the value.
   auto estimate = [&](const char* list) {
-    return errorOf(replaced("    sigma: {range_m: 50, azimuth_deg: 0.3, elevation_deg: 0.3}\n  - id: R2",
-                            std::string("    sigma: {range_m: 50, azimuth_deg: 0.3, elevation_deg: 0.3}\n"
-                                        "    estimate: ") + list + "\n  - id: R2"));
+    return errorOf(
+        replaced("    sigma: {range_m: 50, azimuth_deg: 0.3, elevation_deg: 0.3}\n  - id: R2",
+                 std::string("    sigma: {range_m: 50, azimuth_deg: 0.3, elevation_deg: 0.3}\n"
+                             "    estimate: ") +
+                     list + "\n  - id: R2"));
   };
-  expectMessage(estimate("[range_m, range_gain]"),
-                {"radars[0].estimate[1]", "range_gain is not estimated by this version", "'range_gain'"});
-  expectMessage(estimate("[height_m]"), {"radars[0].estimate[0]", "range_m, azimuth_deg, elevation_deg"});
+  expectMessage(
+      estimate("[range_m, range_gain]"),
+      {"radars[0].estimate[1]", "range_gain is not estimated by this version", "'range_gain'"});
+  expectMessage(estimate("[height_m]"),
+                {"radars[0].estimate[0]", "range_m, azimuth_deg, elevation_deg"});
   expectMessage(estimate("[range_m, range_m]"), {"radars[0].estimate[1]", "twice"});
   expectMessage(errorOf(replaced("    position_m: [2500, 0, 0]",
                                  "    position_m: [2500, 0, 0]\n    measures: [range, height]")),
                 {"radars[1].measures", "[range, azimuth, height]"});
   // An elevation key for a radar that measures height.
-  expectMessage(errorOf(replaced("    position_m: [2500, 0, 0]",
-                                 "    position_m: [2500, 0, 0]\n    measures: [range, azimuth, height]")),
-                {"radars[1].sigma.elevation_deg", "allowed: range_m, azimuth_deg, height_m"});
+  expectMessage(
+      errorOf(replaced("    position_m: [2500, 0, 0]",
+                       "    position_m: [2500, 0, 0]\n    measures: [range, azimuth, height]")),
+      {"radars[1].sigma.elevation_deg", "allowed: range_m, azimuth_deg, height_m"});
 }
 
 TEST(ScenarioIo, RejectsMissingOrBadSigma) {
@@ -452,9 +457,10 @@ TEST(ScenarioIo, Wgs84MistakesNameTheFieldAndLine) {
   expectMessage(errorOf(wgs84With("lon_deg: 8.571, height_m: 140}",
                                   "lon_deg: 8.571, height_m: 140}\n    position_m: [0, 0, 0]")),
                 {"radars[1]", "one of position_m and position_wgs84"});
-  expectMessage(errorOf(wgs84With("position_wgs84: {lat_deg: 50.033, lon_deg: 8.571, height_m: 140}",
-                                  "position_m: [0, 0, 0]")),
-                {"radars[1]", "every radar is given by position_wgs84"});
+  expectMessage(
+      errorOf(wgs84With("position_wgs84: {lat_deg: 50.033, lon_deg: 8.571, height_m: 140}",
+                        "position_m: [0, 0, 0]")),
+      {"radars[1]", "every radar is given by position_wgs84"});
   expectMessage(errorOf(wgs84With("height_m: 520}", "height_m: 520, alt: 3}")),
                 {"radars[0].position_wgs84.alt", "unknown key"});
   expectMessage(errorOf(wgs84With("course_deg: 90}", "course_deg: 90, velocity_mps: [1, 0, 0]}")),

@@ -20,7 +20,9 @@ std::vector<radreg::RadarSite> sites() {
   const double deg = radreg::kDegToRad;
   s[0] = {"R1", radreg::Vec3(-2500, 0, 0), radreg::Vec3(50, 0.1 * deg, 0.1 * deg)};
   s[1] = {"R2", radreg::Vec3(2500, 0, 0), radreg::Vec3(50, 0.1 * deg, 0.1 * deg)};
-  s[2] = {"R3", radreg::Vec3(0, 40000, 0), radreg::Vec3(80, 0.2 * deg, 0.2 * deg)};
+  // R3 reports height (a height_m column), so that path is fuzzed too.
+  s[2] = {"R3", radreg::Vec3(0, 40000, 0), radreg::Vec3(80, 0.2 * deg, 150.0)};
+  s[2].measures = radreg::Measures::kRangeAzimuthHeight;
   return s;
 }
 

@@ -1,5 +1,6 @@
-// The seed's scenarios (sections 4.2 and 4.3, all six baselines) at 200 Monte Carlo runs: the
-// fused, re-linearised pseudo-measurement estimator must reach the static Cramer-Rao bound.
+// The seed's scenarios (sections 4.2 and 4.3, all six baselines, and 4.2 at 5 km with radars
+// that report height) at 200 Monte Carlo runs: the fused, re-linearised pseudo-measurement
+// estimator must reach the static Cramer-Rao bound.
 #include <gtest/gtest.h>
 
 #include "radreg/sim/monte_carlo.hpp"
@@ -49,7 +50,9 @@ INSTANTIATE_TEST_SUITE_P(Seed, PaperAcceptance,
                                            "paper-4.2-L10km.yaml", "paper-4.2-L15km.yaml",
                                            "paper-4.3-L1km.yaml", "paper-4.3-L2km.yaml",
                                            "paper-4.3-L3km.yaml", "paper-4.3-L5km.yaml",
-                                           "paper-4.3-L10km.yaml", "paper-4.3-L15km.yaml"),
+                                           "paper-4.3-L10km.yaml", "paper-4.3-L15km.yaml",
+                                           // both radars reporting height (docs/model.md sec. 17)
+                                           "paper-4.2-L5km-height.yaml"),
                          [](const auto& param_info) {
                            std::string n = param_info.param;
                            for (char& c : n)

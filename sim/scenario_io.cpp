@@ -560,6 +560,7 @@ Scenario parseDocument(const std::string& text, const std::string& source, bool 
     if (r["bias_change"].IsDefined()) {
       const YAML::Node c = r["bias_change"];
       const std::string fc = f + ".bias_change";
+      if (!c.IsMap()) rd.error(c, fc, "must be a mapping, got " + rd.show(c));
       BiasChange bc;
       bc.time_s = rd.number(rd.required(c, fc, "time_s"), fc + ".time_s");
       YAML::Node bias_keys(YAML::NodeType::Map);  // the components, without time_s

@@ -146,6 +146,10 @@ TEST(ScenarioIo, ARadarThatMeasuresHeightAndItsEstimateList) {
   expectMessage(errorOf(replaced("    position_m: [2500, 0, 0]",
                                  "    position_m: [2500, 0, 0]\n    measures: [range, height]")),
                 {"radars[1].measures", "[range, azimuth, height]"});
+  // Found by fuzz_scenario: a bias change that is not a mapping.
+  expectMessage(errorOf(replaced("    position_m: [2500, 0, 0]",
+                                 "    position_m: [2500, 0, 0]\n    bias_change: 200000")),
+                {"radars[1].bias_change", "must be a mapping, got '200000'"});
   // An elevation key for a radar that measures height.
   expectMessage(
       errorOf(replaced("    position_m: [2500, 0, 0]",

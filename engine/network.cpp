@@ -13,8 +13,13 @@ namespace radreg {
 
 namespace {
 
+bool refracted(const RadarSite& site) {
+  return site.refraction_k != 1.0 && !site.datum.flat();
+}
+
 // sin(elevation) at which range `d` in azimuth `a` reaches height `h` (eq. 28), and its
-// derivatives by d, a and h.
+// derivatives by d, a and h. With refraction, over the effective earth (eq. 29), where the ray
+// is straight.
 double sinElevationForHeight(const RadarSite& site, double d, double a, double h,
                              Vec3* ds = nullptr) {
   const HeightDatum& dt = site.datum;
@@ -25,12 +30,104 @@ double sinElevationForHeight(const RadarSite& site, double d, double a, double h
     return s;
   }
   double dR = 0.0;
-  const double R = dt.radiusAt(a, ds ? &dR : nullptr);
+  double R = dt.radiusAt(a, ds ? &dR : nullptr);
+  if (refracted(site)) {
+    R *= site.refraction_k;
+    dR *= site.refraction_k;
+  }
   const double hs = dt.site_height_m, q = R + hs;
   // ((h + R)^2 - (R + hs)^2 - d^2) / (2 d (R + hs)), arranged to keep its digits.
   const double s = ((h - hs) * (h + hs + 2.0 * R) - d * d) / (2.0 * d * q);
   if (ds) *ds << -1.0 / q - s / d, ((h - hs) / d - s) / q * dR, (h + R) / (d * q);
   return s;
+}
+
+// Eq. 29: the point at horizontal distance `rho` and height `z` (in the azimuth plane, from
+// the site) over a sphere of radius a R, moved to the same height over a sphere of radius b R
+// and the same arc length from the site's foot; both spheres touch the datum's surface below
+// the site. J: d(rho', z')/d(rho, z, R).
+Eigen::Vector2d moveBetweenSpheres(double rho, double z, double R, double a, double b, double hs,
+                                   Eigen::Matrix<double, 2, 3>* J) {
+  const double Rf = a * R, Rt = b * R, c = a / b;
+  const double A = z + Rf + hs;
+  const double D2 = rho * rho + A * A, D = std::sqrt(D2);
+  const double h = D - Rf;
+  const double tf = std::atan2(rho, A), tt = c * tf;
+  const double st = std::sin(tt), ct = std::cos(tt), L = Rt + h;
+  if (J) {
+    // Columns rho, z, R: d(D), d(h), d(theta_t), d(Rt).
+    const Eigen::RowVector3d dD(rho / D, A / D, a * A / D);
+    const Eigen::RowVector3d dh = dD - Eigen::RowVector3d(0.0, 0.0, a);
+    const Eigen::RowVector3d dt = c * Eigen::RowVector3d(A / D2, -rho / D2, -a * rho / D2);
+    const Eigen::RowVector3d dRt(0.0, 0.0, b);
+    J->row(0) = (dRt + dh) * st + L * ct * dt;
+    J->row(1) = (dRt + dh) * ct - L * st * dt - dRt;
+  }
+  return {L * st, L * ct - Rt - hs};
+}
+
+// A site-relative vector moved from one sphere to the other (eq. 29) in its azimuth plane, and
+// d(out)/d(in): the effective earth's straight ray to the true earth (to_true), or back.
+Vec3 refract(const RadarSite& site, const Vec3& v, bool to_true, Mat3* J_out_in) {
+  const double x = v[kEast], y = v[kNorth];
+  const double rho2 = x * x + y * y, rho = std::sqrt(rho2);
+  const double az = std::atan2(x, y);
+  double dR = 0.0;
+  const double R = site.datum.radiusAt(az, &dR);
+  const double k = site.refraction_k;
+  Eigen::Matrix<double, 2, 3> J;
+  const Eigen::Vector2d out = moveBetweenSpheres(rho, v[kUp], R, to_true ? k : 1.0,
+                                                 to_true ? 1.0 : k, site.datum.site_height_m,
+                                                 J_out_in ? &J : nullptr);
+  const double sa = rho > 0.0 ? x / rho : 0.0, ca = rho > 0.0 ? y / rho : 1.0;
+  if (J_out_in) {
+    // d(rho, azimuth, z)/d(v); at the zenith the azimuth is undefined and its row zero.
+    Mat3 J_raz_v;
+    J_raz_v.row(0) << sa, ca, 0.0;
+    if (rho > 0.0)
+      J_raz_v.row(1) << y / rho2, -x / rho2, 0.0;
+    else
+      J_raz_v.row(1).setZero();
+    J_raz_v.row(2) << 0.0, 0.0, 1.0;
+    // d(rho', z')/d(rho, azimuth, z): the radius turns with the azimuth.
+    Eigen::Matrix<double, 2, 3> J_out_raz;
+    J_out_raz << J(0, 0), J(0, 2) * dR, J(0, 1), J(1, 0), J(1, 2) * dR, J(1, 1);
+    // out vector = (rho' sin az, rho' cos az, z').
+    Mat3 J_vec_raz;
+    J_vec_raz.row(0) << sa * J_out_raz(0, 0), sa * J_out_raz(0, 1) + out[0] * ca,
+        sa * J_out_raz(0, 2);
+    J_vec_raz.row(1) << ca * J_out_raz(0, 0), ca * J_out_raz(0, 1) - out[0] * sa,
+        ca * J_out_raz(0, 2);
+    J_vec_raz.row(2) = J_out_raz.row(1);
+    *J_out_in = J_vec_raz * J_raz_v;
+  }
+  return Vec3(out[0] * sa, out[0] * ca, out[1]);
+}
+
+// The straight-ray vector of a report (over the effective earth with refraction), optionally
+// with the unbiased conversion's factors (eq. 2b).
+Vec3 rayFromPolar(const RadarSite& site, const Vec3& polar, Mat3* J_ray_polar, bool unbiased) {
+  if (site.measures == Measures::kRangeAzimuthElevation)
+    return unbiased ? unbiasedEnuFromPolar(polar, site.sigma, J_ray_polar)
+                    : enuFromPolar(polar, J_ray_polar);
+  Vec3 ds;
+  const double s = sinElevationForHeight(site, polar[kRange], polar[kAzimuth], polar[kHeight], &ds);
+  const double el = std::asin(s);
+  Vec3 r = enuFromPolar(Vec3(polar[kRange], polar[kAzimuth], el), J_ray_polar);
+  if (J_ray_polar) {
+    // d(range, azimuth, elevation)/d(range, azimuth, height): identity but for the elevation.
+    Mat3 J_rae_rah = Mat3::Identity();
+    J_rae_rah.row(kElevation) = ds.transpose() / std::sqrt(1.0 - s * s);
+    *J_ray_polar = *J_ray_polar * J_rae_rah;
+  }
+  if (unbiased) {
+    // A measured height needs no correction; the azimuth's does, on the horizontal (eq. 2b).
+    const Vec3 only_azimuth(1.0, site.sigma[kAzimuth], 0.0);
+    const double inv_la = unbiasedEnuFromPolar(Vec3(1.0, 0.0, 0.0), only_azimuth)[kNorth];
+    r[kEast] *= inv_la;
+    r[kNorth] *= inv_la;
+  }
+  return r;
 }
 
 }  // namespace
@@ -73,22 +170,23 @@ double heightOfLocal(const RadarSite& site, const Vec3& r,
 }
 
 Vec3 localFromPolar(const RadarSite& site, const Vec3& polar, Mat3* J_local_polar) {
-  if (site.measures == Measures::kRangeAzimuthElevation) return enuFromPolar(polar, J_local_polar);
-  Vec3 ds;
-  const double s = sinElevationForHeight(site, polar[kRange], polar[kAzimuth], polar[kHeight], &ds);
-  const double el = std::asin(s);
-  const Vec3 r = enuFromPolar(Vec3(polar[kRange], polar[kAzimuth], el), J_local_polar);
-  if (J_local_polar) {
-    // d(range, azimuth, elevation)/d(range, azimuth, height): identity but for the elevation.
-    Mat3 J_rae_rah = Mat3::Identity();
-    J_rae_rah.row(kElevation) = ds.transpose() / std::sqrt(1.0 - s * s);
-    *J_local_polar = *J_local_polar * J_rae_rah;
-  }
+  const Vec3 ray = rayFromPolar(site, polar, J_local_polar, false);
+  if (!refracted(site)) return ray;
+  Mat3 J;
+  const Vec3 r = refract(site, ray, true, J_local_polar ? &J : nullptr);
+  if (J_local_polar) *J_local_polar = J * *J_local_polar;
   return r;
 }
 
 Vec3 polarFromLocal(const RadarSite& site, const Vec3& r, Mat3* J_polar_local) {
-  Vec3 polar = polarFromEnu(r, J_polar_local);
+  Vec3 polar;
+  if (refracted(site)) {
+    Mat3 J;
+    polar = polarFromEnu(refract(site, r, false, J_polar_local ? &J : nullptr), J_polar_local);
+    if (J_polar_local) *J_polar_local = *J_polar_local * J;
+  } else {
+    polar = polarFromEnu(r, J_polar_local);
+  }
   if (site.measures == Measures::kRangeAzimuthHeight) {
     Eigen::Matrix<double, 1, 3> J_h;
     polar[kHeight] = heightOfLocal(site, r, J_polar_local ? &J_h : nullptr);
@@ -134,16 +232,11 @@ Vec3 commonFromPolar(const RadarSite& site, const Vec3& polar, Mat3* J_common_po
 }
 
 Vec3 unbiasedCommonFromPolar(const RadarSite& site, const Vec3& polar, Mat3* J_common_polar) {
-  Vec3 r;
-  if (site.measures == Measures::kRangeAzimuthElevation) {
-    r = unbiasedEnuFromPolar(polar, site.sigma, J_common_polar);
-  } else {
-    // A measured height needs no correction; the azimuth's does, on the horizontal (eq. 2b).
-    r = localFromPolar(site, polar, J_common_polar);
-    const Vec3 only_azimuth(1.0, site.sigma[kAzimuth], 0.0);
-    const double inv_la = unbiasedEnuFromPolar(Vec3(1.0, 0.0, 0.0), only_azimuth)[kNorth];
-    r[kEast] *= inv_la;
-    r[kNorth] *= inv_la;
+  Vec3 r = rayFromPolar(site, polar, J_common_polar, true);
+  if (refracted(site)) {
+    Mat3 J;
+    r = refract(site, r, true, J_common_polar ? &J : nullptr);
+    if (J_common_polar) *J_common_polar = J * *J_common_polar;
   }
   if (J_common_polar) *J_common_polar = site.axes * *J_common_polar;
   return commonFromLocal(site, r);
@@ -157,6 +250,11 @@ Vec3 polarFromCommon(const RadarSite& site, const Vec3& p, Mat3* J_polar_common)
 
 Mat3 jacobianCommonPolarAt(const RadarSite& site, const Vec3& p) {
   const Vec3 r = localFromCommon(site, p);
+  if (refracted(site)) {  // through the report the point gives
+    Mat3 J;
+    (void)localFromPolar(site, polarFromLocal(site, r), &J);
+    return site.axes * J;
+  }
   Mat3 J = jacobianEnuPolarAt(r);
   if (site.measures == Measures::kRangeAzimuthHeight) {
     // Chain the elevation that range and height imply (eq. 28), at the point's own polar.
@@ -192,7 +290,17 @@ void validateSites(const std::vector<RadarSite>& sites) {
         throw InputError(field + ".sigma." + std::string(biasComponentName(s, k)), os.str());
       }
     }
-    if (s.measures == Measures::kRangeAzimuthHeight) {
+    if (!(std::isfinite(s.refraction_k) && s.refraction_k > 0.0 && s.refraction_k <= 100.0)) {
+      std::ostringstream os;
+      os << "must be in (0, 100] (4/3 in a standard atmosphere; 1: straight rays), got "
+         << s.refraction_k;
+      throw InputError(field + ".refraction_k", os.str());
+    }
+    if (s.refraction_k != 1.0 && s.datum.flat())
+      throw InputError(field + ".refraction_k",
+                       "needs a curved earth (a radar given by position_wgs84); a flat frame has "
+                       "no earth to bend rays around");
+    if (s.measures == Measures::kRangeAzimuthHeight || !s.datum.flat()) {
       const HeightDatum& d = s.datum;
       if (d.flat()) {
         if (d.normal_radius_m != d.meridian_radius_m)

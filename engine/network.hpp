@@ -45,6 +45,10 @@ struct RadarSite {
   Measures measures = Measures::kRangeAzimuthElevation;
   /// Where heights are measured from (with Measures::kRangeAzimuthHeight only).
   HeightDatum datum = {};
+  /// Refraction as an effective earth radius: the radar's rays are straight over a sphere of
+  /// `refraction_k` times the datum's radius (4/3 in a standard atmosphere; docs/model.md
+  /// eq. 29). 1 (default): straight rays. Needs a curved datum.
+  double refraction_k = 1.0;
 };
 
 /// The vector from `site` to the common-frame point `p`, in the radar's own ENU axes.
@@ -137,7 +141,8 @@ ReportFault checkReport(const Report& report, const std::vector<RadarSite>& site
 
 /// Checks a radar list: non-empty, unique non-empty ids, finite positions, positive finite
 /// sigmas, rotations for axes; for a radar that measures height, a datum with positive radii
-/// (or flat, with the radar's up the common frame's) and a finite site height. Throws InputError
+/// (or flat, with the radar's up the common frame's) and a finite site height; a refraction_k
+/// in (0, 100], other than 1 only with a curved datum. Throws InputError
 /// naming the field ("radars[1].sigma.range") and the value.
 void validateSites(const std::vector<RadarSite>& sites);
 

@@ -426,12 +426,13 @@ void checkStateNetwork(const PipelineState& s, const Network& network) {
       throw InputError(f + ".id", "the state was made with radar '" + a.id +
                                       "' here, the network has '" + b.id + "'");
     if (a.position != b.position || a.sigma != b.sigma || a.axes != b.axes ||
-        a.measures != b.measures || a.datum.site_height_m != b.datum.site_height_m ||
+        a.measures != b.measures || a.refraction_k != b.refraction_k ||
+        a.datum.site_height_m != b.datum.site_height_m ||
         a.datum.meridian_radius_m != b.datum.meridian_radius_m ||
         a.datum.normal_radius_m != b.datum.normal_radius_m)
       throw InputError(f, "radar '" + a.id +
                               "': the state was made with another position, axes, sigma, "
-                              "measures or height datum than the network gives");
+                              "measures, refraction or height datum than the network gives");
   }
 }
 

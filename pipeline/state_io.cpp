@@ -632,6 +632,7 @@ std::string stateToJson(const PipelineState& s) {
                  {"sigma", vec(r.sigma)}};
     // Written only when not the default: states of elevation radars read as before.
     if (r.measures == Measures::kRangeAzimuthHeight) site["measures"] = toString(r.measures);
+    if (r.refraction_k != 1.0) site["refraction_k"] = r.refraction_k;
     if (!r.datum.flat())
       site["datum"] = {r.datum.site_height_m, r.datum.meridian_radius_m, r.datum.normal_radius_m};
     sites.push_back(site);
@@ -711,7 +712,7 @@ PipelineState stateFromJson(const std::string& text, const std::string& source) 
   const Reader sites = r.at("sites");
   for (std::size_t i = 0, n = sites.size(); i < n; ++i) {
     const Reader site = sites.at(i);
-    site.object({"id", "position_m", "axes", "sigma"}, {"measures", "datum"});
+    site.object({"id", "position_m", "axes", "sigma"}, {"measures", "datum", "refraction_k"});
     RadarSite rs;
     rs.id = site.at("id").string();
     rs.position = site.at("position_m").fixed<3>();
@@ -723,6 +724,7 @@ PipelineState stateFromJson(const std::string& text, const std::string& source) 
         site.at("measures").fail("must be \"height\" (or left out), got \"" + m + "\"");
       rs.measures = Measures::kRangeAzimuthHeight;
     }
+    if (site.has("refraction_k")) rs.refraction_k = site.at("refraction_k").number();
     if (site.has("datum")) {
       const Vec3 d = site.at("datum").fixed<3>();
       rs.datum = {d[0], d[1], d[2]};

@@ -20,12 +20,17 @@ std::vector<RadarSite> Scenario::sites() const {
   std::vector<RadarSite> out;
   out.reserve(radars.size());
   for (const RadarSpec& r : radars)
-    out.push_back({r.id, r.position, r.sigma, r.axes, r.measures, r.datum});
+    out.push_back({r.id, r.position, r.sigma, r.axes, r.measures, r.datum, r.refraction_k});
   return out;
 }
 
 Vec3 RadarSpec::truePolar(const Vec3& p) const {
-  return polarFromEnu(axes.transpose() * (p - truePosition()));
+  const Vec3 local = axes.transpose() * (p - truePosition());
+  if (refraction_k == 1.0) return polarFromEnu(local);
+  RadarSite bent;  // its rays over the effective earth (docs/model.md eq. 29)
+  bent.datum = datum;
+  bent.refraction_k = refraction_k;
+  return polarFromLocal(bent, local);
 }
 
 Vec3 RadarSpec::trueMeasurement(const Vec3& p, const pipeline::GeodeticFrame* frame) const {

@@ -58,6 +58,8 @@ struct RadarSpec {
   std::array<bool, kBiasDim> estimate{true, true, true};
   /// Where its heights are measured from: the ellipsoid at its site (WGS-84), or flat.
   HeightDatum datum;
+  /// Effective earth radius factor of its rays (RadarSite::refraction_k): 1 for straight rays.
+  double refraction_k = 1.0;
   double max_range_m = std::numeric_limits<double>::infinity();
   double min_elevation = -kPi / 2;  ///< rad
   double detection_probability = 1.0;

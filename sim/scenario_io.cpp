@@ -390,6 +390,7 @@ Scenario parseDocument(const std::string& text, const std::string& source, bool 
                         "position_wgs84",
                         "measures",
                         "estimate",
+                        "refraction_k",
                         "sigma",
                         "bias",
                         "max_range_m",
@@ -434,6 +435,12 @@ Scenario parseDocument(const std::string& text, const std::string& source, bool 
         rd.error(
             n, fm,
             "must be [range, azimuth, elevation] or [range, azimuth, height], got " + rd.show(n));
+    }
+    if (r["refraction_k"].IsDefined()) {
+      spec.refraction_k = rd.positive(r["refraction_k"], f + ".refraction_k");
+      if (!spec.wgs84)
+        rd.error(r["refraction_k"], f + ".refraction_k",
+                 "needs a curved earth: a radar given by position_wgs84");
     }
     const Measures ms = spec.measures;
     spec.sigma = rd.components(rd.required(r, f, "sigma"), f + ".sigma", ms, true, true);
@@ -773,6 +780,7 @@ std::string toYaml(const Scenario& sc) {
         if (r.estimate[static_cast<std::size_t>(k)]) out << componentUnits(ms, k).key;
       out << YAML::EndSeq;
     }
+    if (r.refraction_k != 1.0) out << YAML::Key << "refraction_k" << YAML::Value << r.refraction_k;
     out << YAML::Key << "sigma" << YAML::Value;
     polar(r.sigma);
     out << YAML::Key << "bias" << YAML::Value;

@@ -101,9 +101,22 @@ double heightOf(const Eigen::Vector3d& x) {
 // What radar r measures of an aircraft at earth-centred x (noise-free, unbiased): range,
 // azimuth and elevation, or its height with `heights`; and whether it sees it (inside 300 km,
 // above 0.5 deg).
-Eigen::Vector3d measure(const Radar& r, const Eigen::Vector3d& x, bool heights = false) {
+// With `k` != 1 the rays bend as over an earth k times as large: the aircraft, at its central
+// angle t and height H over the sphere of mean radius sqrt(M N) at the site, is seen along the
+// straight ray to the point at angle t / k and the same height over the sphere k times larger.
+Eigen::Vector3d measure(const Radar& r, const Eigen::Vector3d& x, bool heights = false,
+                        double k = 1.0) {
   const Eigen::Vector3d d = toLocal(r.lat, r.lon) * (x - ecef(r.lat, r.lon, r.h));
-  return {d.norm(), std::atan2(d.x(), d.y()), heights ? heightOf(x) : std::asin(d.z() / d.norm())};
+  const double az = std::atan2(d.x(), d.y());
+  const double third = heights ? heightOf(x) : std::asin(d.z() / d.norm());
+  if (k == 1.0) return {d.norm(), az, third};
+  const double sl = std::sin(r.lat * kDeg), w2 = 1.0 - kE2 * sl * sl;
+  const double R = std::sqrt(kA * (1.0 - kE2) / (w2 * std::sqrt(w2)) * kA / std::sqrt(w2));
+  const Eigen::Vector2d c(std::hypot(d.x(), d.y()), d.z() + R + r.h);  // from the centre
+  const double t = std::atan2(c.x(), c.y()), H = c.norm() - R;
+  const double Re = k * R;
+  const Eigen::Vector2d e((Re + H) * std::sin(t / k), (Re + H) * std::cos(t / k) - Re - r.h);
+  return {e.norm(), az, heights ? third : std::atan2(e.y(), e.x())};
 }
 Eigen::Vector3d sigmaOf(const Radar& r, bool heights) {
   return heights ? Eigen::Vector3d(r.sigma[0], r.sigma[1], kSigmaH) : r.sigma;
@@ -141,7 +154,7 @@ double wrap(double a) {
 }
 
 std::vector<RadarScan> generate(const std::vector<Aircraft>& aircraft, std::mt19937_64& rng,
-                                bool heights) {
+                                bool heights, double bend) {
   std::normal_distribution<double> g(0.0, 1.0);
   std::vector<RadarScan> out;
   for (int k = 0; k < kScans; ++k)
@@ -158,7 +171,7 @@ std::vector<RadarScan> generate(const std::vector<Aircraft>& aircraft, std::mt19
         if (!sees(rad, x)) continue;
         Eigen::Vector3d bias = rad.bias;
         if (heights) bias[2] = 0.0;
-        Eigen::Vector3d z = measure(rad, x, heights) + bias + noise;
+        Eigen::Vector3d z = measure(rad, x, heights, bend) + bias + noise;
         z[1] = wrap(z[1]);
         s.reports.push_back({r, 0, z});
         s.labels.push_back(a);
@@ -170,7 +183,7 @@ std::vector<RadarScan> generate(const std::vector<Aircraft>& aircraft, std::mt19
 
 // The static bound: per scan, each aircraft's position unknown (3 parameters, earth-centred),
 // the biases of R2..R4 (R1 is the reference); Jacobians by central differences of measure().
-Eigen::VectorXd bound(const std::vector<Aircraft>& aircraft, bool heights) {
+Eigen::VectorXd bound(const std::vector<Aircraft>& aircraft, bool heights, double bend) {
   const int nr = perRadar(heights), nb = 3 * nr;
   Eigen::MatrixXd info = Eigen::MatrixXd::Zero(nb, nb);
   for (const Aircraft& a : aircraft)
@@ -185,7 +198,7 @@ Eigen::VectorXd bound(const std::vector<Aircraft>& aircraft, bool heights) {
           Eigen::Vector3d p = x, m = x;
           p[i] += 1.0;
           m[i] -= 1.0;
-          Eigen::Vector3d d = measure(rad, p, heights) - measure(rad, m, heights);
+          Eigen::Vector3d d = measure(rad, p, heights, bend) - measure(rad, m, heights, bend);
           d[1] = wrap(d[1]);
           J.col(i) = d / 2.0;
         }
@@ -214,7 +227,8 @@ struct Study {
 
 // `flat`: the sites where the frame puts them, but with the origin's axes (one flat frame).
 // `heights`: the radars report height; their free biases are range and azimuth.
-Study run(bool flat, bool heights = false) {
+// `bend`: the rays bend as over a `bend` times larger earth; the library is told `told_k`.
+Study run(bool flat, bool heights = false, double bend = 1.0, double told_k = 1.0) {
   const int nr = perRadar(heights), nb = 3 * nr;
   const GeodeticFrame frame({kRadars[0].lat, kRadars[0].lon, kRadars[0].h});
   Network net;
@@ -222,6 +236,7 @@ Study run(bool flat, bool heights = false) {
     RadarSite s = frame.site(r.id, {r.lat, r.lon, r.h}, sigmaOf(r, heights));
     if (flat) s.axes = Mat3::Identity();
     if (heights) s.measures = Measures::kRangeAzimuthHeight;
+    s.refraction_k = told_k;
     net.sites.push_back(s);
   }
   net.priors.resize(4);
@@ -247,7 +262,7 @@ Study run(bool flat, bool heights = false) {
     std::mt19937_64 rng(kSeed + static_cast<std::uint64_t>(k));
     const auto aircraft = drawAircraft(rng);
     Pipeline p(net, model, o);
-    for (const RadarScan& s : generate(aircraft, rng, heights)) p.addRadarScan(s);
+    for (const RadarScan& s : generate(aircraft, rng, heights, bend)) p.addRadarScan(s);
     p.finish();
     const BiasEstimate e = p.estimate();
     EXPECT_EQ(e.status, SolveStatus::kObservable) << "run " << k << " seed " << kSeed + k;
@@ -264,7 +279,7 @@ Study run(bool flat, bool heights = false) {
     st.nees_sum += nees(err, P);
     ++st.runs;
     st.error_sum += err;
-    const Eigen::VectorXd b = bound(aircraft, heights);
+    const Eigen::VectorXd b = bound(aircraft, heights, bend);
     st.sq_normalised += err.cwiseQuotient(b).cwiseAbs2();
     st.worst_error_sigmas =
         std::max(st.worst_error_sigmas, err.cwiseQuotient(b).cwiseAbs().maxCoeff());
@@ -305,6 +320,31 @@ TEST(GeodesyAcceptance, RadarsOnACurvedEarthReachTheBoundFromAnIndependentGenera
 TEST(GeodesyAcceptance, RadarsThatReportHeightReachTheBoundFromAnIndependentGenerator) {
   SCOPED_TRACE("seeds " + std::to_string(kSeed) + "..+" + std::to_string(kRuns - 1));
   expectAtTheBound(run(false, true), 3 * perRadar(true), "WGS-84 network reporting height");
+}
+
+TEST(GeodesyAcceptance, RaysBentAsOverAFourThirdsEarthReachTheBoundWhenModelled) {
+  SCOPED_TRACE("seeds " + std::to_string(kSeed) + "..+" + std::to_string(kRuns - 1));
+  expectAtTheBound(run(false, false, 4.0 / 3.0, 4.0 / 3.0), kBiases,
+                   "WGS-84 network, 4/3 earth refraction");
+}
+
+TEST(GeodesyAcceptance, RefractionIgnoredBiasesTheElevations) {
+  // The same bent rays registered as straight: the elevation biases absorb the bending (about
+  // d / 8R, 0.1 deg at 200 km) and the estimate is far from its bound.
+  const Study st = run(false, false, 4.0 / 3.0, 1.0);
+  ASSERT_GT(st.runs, 0);
+  std::printf("4/3-earth reports registered with straight rays: mean NEES %.0f, worst error %.0f "
+              "bounds\nmean estimate (truth in brackets):\n",
+              st.nees_sum / st.runs, st.worst_error_sigmas);
+  for (int r = 0; r < 3; ++r) {
+    const Eigen::Vector3d e = st.error_sum.segment<3>(3 * r) / st.runs;
+    const Eigen::Vector3d t = kRadars[static_cast<std::size_t>(r + 1)].bias;
+    std::printf(
+        "  %s  range %8.1f m (%5.1f)  azimuth %7.3f deg (%6.3f)  elevation %7.3f deg (%6.3f)\n",
+        kRadars[static_cast<std::size_t>(r + 1)].id, e[0] + t[0], t[0], (e[1] + t[1]) / kDeg,
+        t[1] / kDeg, (e[2] + t[2]) / kDeg, t[2] / kDeg);
+  }
+  EXPECT_GT(st.nees_sum / st.runs, 10.0 * kBiases);
 }
 
 TEST(GeodesyAcceptance, OneFlatFrameForTheSameReportsIsFarOff) {

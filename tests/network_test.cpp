@@ -199,5 +199,74 @@ TEST(HeightRadar, ASiteIsCheckedNamingTheField) {
   EXPECT_THROW(validateSites(sites), InputError);
 }
 
+
+// A radar on the curved datum of heightRadar(true) whose rays bend as over a 4/3 earth.
+RadarSite refractedRadar(Measures m) {
+  RadarSite s = heightRadar(true);
+  s.measures = m;
+  if (m == Measures::kRangeAzimuthElevation) s.sigma[kElevation] = 0.1 * kDegToRad;
+  s.refraction_k = 4.0 / 3.0;
+  return s;
+}
+
+TEST(Refraction, ConversionsInvertEachOtherAndTheirJacobiansAreCentralDifferences) {
+  for (Measures m : {Measures::kRangeAzimuthElevation, Measures::kRangeAzimuthHeight}) {
+    SCOPED_TRACE(toString(m));
+    const RadarSite s = refractedRadar(m);
+    for (const Vec3& local : {Vec3(150e3, 80e3, 9e3), Vec3(-20e3, 30e3, 3e3),
+                              Vec3(5e3, -240e3, 2e3), Vec3(-60e3, -1e3, -4e3)}) {
+      Mat3 J_polar_local, J_local_polar;
+      const Vec3 polar = polarFromLocal(s, local, &J_polar_local);
+      EXPECT_LT((localFromPolar(s, polar, &J_local_polar) - local).norm(), 1e-6);
+      EXPECT_LT((J_polar_local * J_local_polar - Mat3::Identity()).cwiseAbs().maxCoeff(), 1e-8);
+      const Mat3 num_pl = test::numericJacobian<3, 3>(
+          [&](const Vec3& r) { return polarFromLocal(s, r); }, local, Vec3(1.0, 1.0, 1.0));
+      EXPECT_LT((num_pl - J_polar_local).cwiseAbs().maxCoeff(), 1e-8) << num_pl << "\n"
+                                                                      << J_polar_local;
+      const Vec3 step(1.0, 1e-6, m == Measures::kRangeAzimuthHeight ? 1.0 : 1e-6);
+      const Mat3 num_lp = test::numericJacobian<3, 3>(
+          [&](const Vec3& z) { return localFromPolar(s, z); }, polar, step);
+      EXPECT_LT((num_lp - J_local_polar).cwiseAbs().maxCoeff(), 1e-4 * J_local_polar.norm());
+      const Vec3 p = commonFromLocal(s, local);
+      Mat3 J_common_polar;
+      EXPECT_LT((commonFromPolar(s, polar, &J_common_polar) - p).norm(), 1e-6);
+      EXPECT_LT((jacobianCommonPolarAt(s, p) - J_common_polar).cwiseAbs().maxCoeff(),
+                1e-9 * J_common_polar.norm());
+    }
+  }
+}
+
+TEST(Refraction, ABentRaySeesATargetHigherByTheClassicalAmount) {
+  // Over ground distance d the 4/3 earth lifts a low target's elevation by about
+  // d (1 - 1/k) / (2 R) (the ray's curvature, integrated): 0.22 deg at 200 km.
+  RadarSite straight = refractedRadar(Measures::kRangeAzimuthElevation);
+  const RadarSite bent = straight;
+  straight.refraction_k = 1.0;
+  const Vec3 local(0.0, 200e3, 0.0);  // north, on the site's horizontal plane
+  const double lift = polarFromLocal(bent, local)[kElevation] -
+                      polarFromLocal(straight, local)[kElevation];
+  const double R = straight.datum.radiusAt(0.0);
+  EXPECT_NEAR(lift, 200e3 * (1.0 - 0.75) / (2.0 * R), 0.02 * 200e3 * 0.25 / (2.0 * R));
+  // A height report is unchanged by refraction; its implied ray is what bends.
+  const RadarSite h = refractedRadar(Measures::kRangeAzimuthHeight);
+  EXPECT_DOUBLE_EQ(polarFromLocal(h, local)[kHeight], heightOfLocal(h, local));
+}
+
+TEST(Refraction, NeedsACurvedEarthAndASensibleFactor) {
+  std::vector<RadarSite> sites = {refractedRadar(Measures::kRangeAzimuthElevation)};
+  EXPECT_NO_THROW(validateSites(sites));
+  sites[0].refraction_k = 0.0;
+  EXPECT_THROW(validateSites(sites), InputError);
+  sites = {kSites[0]};
+  sites[0].refraction_k = 4.0 / 3.0;
+  try {
+    validateSites(sites);
+    ADD_FAILURE();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("radars[0].refraction_k"), std::string::npos);
+    EXPECT_NE(std::string(e.what()).find("curved earth"), std::string::npos);
+  }
+}
+
 }  // namespace
 }  // namespace radreg

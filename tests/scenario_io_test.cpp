@@ -157,6 +157,22 @@ TEST(ScenarioIo, ARadarThatMeasuresHeightAndItsEstimateList) {
       {"radars[1].sigma.elevation_deg", "allowed: range_m, azimuth_deg, height_m"});
 }
 
+TEST(ScenarioIo, RefractionNeedsACurvedEarth) {
+  expectMessage(errorOf(replaced("    position_m: [2500, 0, 0]",
+                                 "    position_m: [2500, 0, 0]\n    refraction_k: 1.333")),
+                {"radars[1].refraction_k", "needs a curved earth"});
+  const Scenario sc = loadScenario(test::scenarioPath("network-wgs84-refraction.yaml"));
+  for (const RadarSpec& r : sc.radars) EXPECT_NEAR(r.refraction_k, 4.0 / 3.0, 1e-15);
+  EXPECT_EQ(sc.sites()[1].refraction_k, sc.radars[1].refraction_k);
+  EXPECT_EQ(parseScenario(toYaml(sc), "again.yaml").radars[2].refraction_k,
+            sc.radars[2].refraction_k);
+  // A bent ray sees a point higher than a straight one would.
+  const Vec3 p = sc.radars[0].position + Vec3(0.0, 200e3, 0.0);
+  RadarSpec straight = sc.radars[0];
+  straight.refraction_k = 1.0;
+  EXPECT_GT(sc.radars[0].truePolar(p)[kElevation], straight.truePolar(p)[kElevation]);
+}
+
 TEST(ScenarioIo, RejectsMissingOrBadSigma) {
   expectMessage(
       errorOf(replaced("    sigma: {range_m: 50, azimuth_deg: 0.3, elevation_deg: 0.3}\n  - id: R2",

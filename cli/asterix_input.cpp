@@ -9,8 +9,16 @@
 
 namespace radreg::cli {
 
+std::optional<pipeline::asterix::Framing> parseFraming(const std::string& text) {
+  if (text == "auto") return std::nullopt;
+  if (text == "raw") return pipeline::asterix::Framing::kRaw;
+  if (text == "final") return pipeline::asterix::Framing::kFinal;
+  throw InputError("--asterix-framing", "must be auto, raw or final, got '" + text + "'");
+}
+
 pipeline::Recording readAsterix(std::istream& in, const std::string& source,
-                                const sim::Scenario& sites) {
+                                const sim::Scenario& sites,
+                                std::optional<pipeline::asterix::Framing> framing) {
   std::vector<pipeline::AsterixSource> sources;
   for (std::size_t r = 0; r < sites.radars.size(); ++r) {
     if (!sites.radars[r].sac_sic)
@@ -29,13 +37,22 @@ pipeline::Recording readAsterix(std::istream& in, const std::string& source,
     bytes.insert(bytes.end(), buf, buf + in.gcount());
   }
   if (bytes.empty()) throw InputError("(file)", source + ": is empty", InputError::Verbatim{});
+  const pipeline::asterix::Framing f = framing ? *framing : pipeline::asterix::detectFraming(bytes);
+  std::int64_t envelopes = 0;
+  if (f == pipeline::asterix::Framing::kFinal)
+    bytes = pipeline::asterix::unwrapFinal(bytes, source, &envelopes);
   const auto frame = sites.frame();
-  return pipeline::recordingFromAsterix(pipeline::asterix::decode(bytes, source), sites.sites(),
-                                        sources, frame ? &*frame : nullptr);
+  pipeline::Recording rec = pipeline::recordingFromAsterix(
+      pipeline::asterix::decode(bytes, source), sites.sites(), sources, frame ? &*frame : nullptr);
+  rec.counts.framing = f;
+  rec.counts.envelopes = envelopes;
+  return rec;
 }
 
 nlohmann::ordered_json asterixCountsJson(const pipeline::RecordingCounts& c) {
-  return {{"plots", c.plots},
+  return {{"framing", pipeline::asterix::toString(c.framing)},
+          {"envelopes", c.envelopes},
+          {"plots", c.plots},
           {"plots_used", c.plots_used},
           {"plots_rejected",
            {{"unknown_source", c.plots_unknown_source},
@@ -54,7 +71,10 @@ nlohmann::ordered_json asterixCountsJson(const pipeline::RecordingCounts& c) {
 
 std::string asterixCountsText(const pipeline::RecordingCounts& c) {
   std::ostringstream os;
-  os << "ASTERIX: " << c.plots << " CAT048 plots: " << c.plots_used << " used";
+  os << "ASTERIX";
+  if (c.framing == pipeline::asterix::Framing::kFinal)
+    os << " (final framing, " << c.envelopes << " envelopes)";
+  os << ": " << c.plots << " CAT048 plots: " << c.plots_used << " used";
   if (c.plotsRejected() > 0)
     os << ", " << c.plotsRejected() << " rejected (" << c.plots_unknown_source
        << " of no radar of the sites, " << c.plots_no_position << " without a position, "

@@ -3,8 +3,10 @@
 
 #include <iosfwd>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 
+#include "radreg/pipeline/asterix.hpp"
 #include "radreg/pipeline/asterix_recording.hpp"
 #include "radreg/sim/scenario.hpp"
 
@@ -13,11 +15,15 @@ namespace radreg::cli {
 /// The most octets a recording may have.
 inline constexpr std::size_t kMaxAsterixBytes = std::size_t{1} << 30;
 
-/// Reads and converts the recording `in` for the radars of `sites` (each needs sac_sic).
-/// Throws InputError naming the radar without one, the file past kMaxAsterixBytes, or what
-/// the decoder found malformed.
+/// `--asterix-framing`: "auto" (detect), "raw" or "final".
+std::optional<pipeline::asterix::Framing> parseFraming(const std::string& text);
+
+/// Reads and converts the recording `in` for the radars of `sites` (each needs sac_sic), in
+/// `framing` (nullopt: detected). Throws InputError naming the radar without one, the file past
+/// kMaxAsterixBytes, or what the decoder found malformed.
 pipeline::Recording readAsterix(std::istream& in, const std::string& source,
-                                const sim::Scenario& sites);
+                                const sim::Scenario& sites,
+                                std::optional<pipeline::asterix::Framing> framing = std::nullopt);
 
 nlohmann::ordered_json asterixCountsJson(const pipeline::RecordingCounts& c);
 std::string asterixCountsText(const pipeline::RecordingCounts& c);

@@ -202,7 +202,7 @@ int main(int argc, char** argv) {
   auto* simulate = app.add_subcommand(
       "simulate",
       "Write one run of a scenario's radar reports as CSV or ASTERIX (what register reads)");
-  std::string sim_scenario, sim_reports, sim_seed_text, sim_asterix;
+  std::string sim_scenario, sim_reports, sim_seed_text, sim_asterix, sim_framing = "raw";
   bool sim_labels = false;
   simulate->add_option("scenario", sim_scenario, "Scenario file (.yaml or .json)")->required();
   simulate->add_option("--reports", sim_reports, "Output CSV file, or - for standard output");
@@ -210,6 +210,12 @@ int main(int argc, char** argv) {
                        "Output ASTERIX recording: CAT048 plots (every radar needs sac_sic), "
                        "with Mode S addresses for real targets, and CAT021 ADS-B reports of "
                        "the cooperative targets");
+  simulate
+      ->add_option("--asterix-framing", sim_framing,
+                   "raw (a concatenation of data blocks) or final (each block in an "
+                   "envelope with its time, as recorders write)")
+      ->check(CLI::IsMember({"raw", "final"}))
+      ->capture_default_str();
   simulate->add_flag("--labels", sim_labels,
                      "Add a target column (the scenario target's index; empty for clutter): the "
                      "data `run --association truth` uses; without it, the data of `run "
@@ -233,10 +239,14 @@ int main(int argc, char** argv) {
   reg->add_option("reports", reg_reports,
                   "Reports CSV (time_s,radar,range_m,azimuth_deg,elevation_deg[,target]), or - "
                   "for standard input");
-  std::string reg_asterix;
+  std::string reg_asterix, reg_framing = "auto";
   reg->add_option("--asterix", reg_asterix,
                   "An ASTERIX recording instead (CAT048 plots matched to the sites' sac_sic, "
-                  "CAT021 ADS-B as reference positions; a raw concatenation of data blocks)");
+                  "CAT021 ADS-B as reference positions; raw data blocks or final framing)");
+  reg->add_option("--asterix-framing", reg_framing,
+                  "auto (detected from the first octets), raw or final")
+      ->check(CLI::IsMember({"auto", "raw", "final"}))
+      ->capture_default_str();
   reg->add_option("--estimator", reg_estimator,
                   "pseudo (pseudo-measurements), dynamic (with the motion model; without labels "
                   "it takes the radars' plots labelled by the front end)")
@@ -443,7 +453,9 @@ int main(int argc, char** argv) {
         if (std::filesystem::is_directory(sim_asterix))
           throw radreg::InputError("--asterix",
                                    "'" + sim_asterix + "' is a folder; give a file name");
-        radreg::cli::writeFileAtomic(sim_asterix, std::string(rec.bytes.begin(), rec.bytes.end()));
+        const std::vector<std::uint8_t> out =
+            sim_framing == "final" ? radreg::pipeline::asterix::wrapFinal(rec.bytes) : rec.bytes;
+        radreg::cli::writeFileAtomic(sim_asterix, std::string(out.begin(), out.end()));
         std::cerr << "Wrote " << sim_asterix << ": " << rec.plots << " CAT048 plots of "
                   << sc.radars.size() << " radars and " << rec.adsb
                   << " CAT021 ADS-B reports (run 0 of seed " << seed << ")\n";
@@ -686,7 +698,8 @@ int main(int argc, char** argv) {
         std::vector<radreg::pipeline::RadarScan> scans;
         std::vector<radreg::pipeline::TimedReference> references;
         if (!reg_asterix.empty()) {
-          const radreg::pipeline::Recording rec = radreg::cli::readAsterix(*in, source, sites);
+          const radreg::pipeline::Recording rec =
+              radreg::cli::readAsterix(*in, source, sites, radreg::cli::parseFraming(reg_framing));
           asterix_counts = rec.counts;
           scans = rec.scans;
           references = rec.references;

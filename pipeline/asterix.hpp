@@ -55,11 +55,33 @@ struct Decoded {
 /// runs past the block, an FSPEC bit for an item the UAP does not have, a truncated file).
 Decoded decode(std::span<const std::uint8_t> bytes, const std::string& source);
 
-/// Data blocks holding `plots` (and `reports`): each block at most 65535 octets. The values are
+/// Data blocks holding `plots` (and `reports`): each block at most 65523 octets (so that it
+/// fits a final envelope). The values are
 /// rounded to the format's resolution; a value outside what the format can carry (range past
 /// 256 NM, a height past the 14-bit field) throws InputError naming the field and the value.
 std::vector<std::uint8_t> encodeCat048(std::span<const Cat048Plot> plots);
 std::vector<std::uint8_t> encodeCat021(std::span<const Cat021Report> reports);
+
+/// How a recording's data blocks are stored: a raw concatenation, or the common "final"
+/// framing of recorders and replay tools (docs/asterix.md): envelopes of an 8-octet header
+/// (length of the whole envelope, MSB first; board, line and recording day, unused; time of
+/// day in hundredths of a second, 3 octets) with data blocks inside and the footer A5 A5 A5 A5.
+enum class Framing { kRaw, kFinal };
+const char* toString(Framing f);
+
+/// kFinal when `bytes` open with a final envelope (a length of at least 12 octets within the
+/// file, ending in the footer), else kRaw.
+Framing detectFraming(std::span<const std::uint8_t> bytes);
+
+/// The data blocks inside the final envelopes of `bytes`, concatenated; `envelopes` gets their
+/// count. Throws InputError naming `source`, the byte offset and the envelope of the first bad
+/// one (a length under 12 or past the end, a footer other than A5 A5 A5 A5).
+std::vector<std::uint8_t> unwrapFinal(std::span<const std::uint8_t> bytes,
+                                      const std::string& source, std::int64_t* envelopes = nullptr);
+
+/// Each data block of the raw recording `raw` in its own final envelope, stamped with the time
+/// of day of the block's first record (0 for a block of another category).
+std::vector<std::uint8_t> wrapFinal(std::span<const std::uint8_t> raw);
 
 /// The horizontal position accuracy NACp stands for: the 95 % bound on the error (m), 0 for
 /// NACp 0 (unknown) or a reserved value. And the NACp of a 95 % bound (the best category that

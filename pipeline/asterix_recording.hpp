@@ -31,6 +31,8 @@ struct TimedReference {
 /// What became of every record: each plot and each ADS-B report is used or counted with its
 /// reason.
 struct RecordingCounts {
+  asterix::Framing framing = asterix::Framing::kRaw;  ///< How the file was stored.
+  std::int64_t envelopes = 0;                         ///< Final envelopes (kFinal only).
   std::int64_t plots = 0;
   std::int64_t plots_used = 0;
   std::int64_t plots_unknown_source = 0;  ///< SAC/SIC of no radar of the sites

@@ -69,6 +69,55 @@ TEST(Asterix, EncodesTheSameBytes) {
   EXPECT_EQ(encodeCat048(std::vector<Cat048Plot>{p}), block(48, kPlotRecord));
 }
 
+// The plot's block in a final envelope, worked out by hand: length 8 + 23 + 4 = 35 -> 00 23;
+// board, line, day 00 00 00; time of day 33502.75 s = 3350275 hundredths -> 33 1F 03; then the
+// block and the footer A5 A5 A5 A5.
+TEST(Asterix, FinalFramingWorkedOutByHand) {
+  const Bytes raw = block(48, kPlotRecord);
+  Bytes final = {0x00, 0x23, 0x00, 0x00, 0x00, 0x33, 0x1F, 0x03};
+  final.insert(final.end(), raw.begin(), raw.end());
+  final.insert(final.end(), {0xA5, 0xA5, 0xA5, 0xA5});
+  EXPECT_EQ(wrapFinal(raw), final);
+  EXPECT_EQ(detectFraming(final), Framing::kFinal);
+  EXPECT_EQ(detectFraming(raw), Framing::kRaw);
+  std::int64_t envelopes = 0;
+  EXPECT_EQ(unwrapFinal(final, "f", &envelopes), raw);
+  EXPECT_EQ(envelopes, 1);
+  // Two envelopes read back to the two blocks.
+  Bytes two = final;
+  two.insert(two.end(), final.begin(), final.end());
+  const Decoded d = decode(unwrapFinal(two, "f", &envelopes), "f");
+  EXPECT_EQ(envelopes, 2);
+  ASSERT_EQ(d.plots.size(), 2u);
+  expectThePlot(d.plots[1]);
+}
+
+TEST(Asterix, AMalformedEnvelopeIsAnErrorNamingWhere) {
+  const Bytes raw = block(48, kPlotRecord);
+  const Bytes good = wrapFinal(raw);
+  auto error = [](const Bytes& b) {
+    try {
+      (void)unwrapFinal(b, "rec.ast");
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("(no error)");
+  };
+  Bytes bad_footer = good;
+  bad_footer.back() = 0x00;
+  EXPECT_NE(error(bad_footer).find("rec.ast: byte 0: final envelope 0: does not end in the footer"),
+            std::string::npos);
+  Bytes two = good;
+  two.insert(two.end(), good.begin(), good.end() - 1);  // the second one truncated
+  EXPECT_NE(error(two).find("byte 35: final envelope 1: length 35 runs past the end"),
+            std::string::npos)
+      << error(two);
+  Bytes short_len = good;
+  short_len[1] = 0x05;
+  EXPECT_NE(error(short_len).find("length 5 is under the 12 octets"), std::string::npos);
+  EXPECT_NE(error(Bytes{0x00, 0x0C}).find("needs a 12-octet header and footer"), std::string::npos);
+}
+
 TEST(Asterix, SkipsEveryKindOfItemItDoesNotUse) {
   // The plot above with, by hand: I048/130 compound (primary A0: SRL and SAM, then 10 C8);
   // I048/250 repetitive (REP 1, 8 octets); I048/030 extended (03 40: FX set, then clear);

@@ -450,6 +450,29 @@ TEST(Cli, RadarsThatReportHeightRegisterFromTheirAsterixHeights) {
   EXPECT_TRUE(m["radars"][1]["truth"].contains("height_m"));
 }
 
+TEST(Cli, AFinalFramedRecordingReadsLikeTheRawOne) {
+  const auto dir = tempDir();
+  const std::string sc = paper("network-wgs84.yaml");
+  const std::string raw = (dir / "rec.ast").string(), fin = (dir / "rec.astfin").string();
+  ASSERT_EQ(runTool("simulate " + sc + " --asterix " + raw).status, 0);
+  ASSERT_EQ(runTool("simulate " + sc + " --asterix " + fin + " --asterix-framing final").status, 0);
+  EXPECT_GT(std::filesystem::file_size(fin), std::filesystem::file_size(raw));
+  const Result a = runTool("register --sites " + sc + " --asterix " + raw + " --json", false);
+  const Result b = runTool("register --sites " + sc + " --asterix " + fin + " --json", false);
+  ASSERT_EQ(a.status, 0) << a.out;
+  ASSERT_EQ(b.status, 0) << b.out;
+  auto ja = nlohmann::json::parse(a.out), jb = nlohmann::json::parse(b.out);
+  EXPECT_EQ(ja["intake"]["asterix"]["framing"], "raw");
+  EXPECT_EQ(jb["intake"]["asterix"]["framing"], "final");
+  EXPECT_GT(jb["intake"]["asterix"]["envelopes"].get<long>(), 0);
+  EXPECT_EQ(ja["radars"], jb["radars"]);  // the same data, to the bit
+  // Told the wrong framing, the reader names the envelope.
+  const Result c =
+      runTool("register --sites " + sc + " --asterix " + raw + " --asterix-framing final");
+  EXPECT_NE(c.status, 0);
+  EXPECT_NE(c.out.find("final envelope 0"), std::string::npos) << c.out;
+}
+
 TEST(Cli, RegisterFollowsALiveFeed) {
   const auto dir = tempDir();
   const std::string csv = (dir / "feed.csv").string();

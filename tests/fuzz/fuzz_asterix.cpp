@@ -1,5 +1,6 @@
 // libFuzzer target: the ASTERIX decoder (pipeline/asterix) and the conversion of what it reads
-// into radreg's reports (pipeline/asterix_recording). Bad input must end in InputError and
+// into radreg's reports (pipeline/asterix_recording), raw or in final framing, for radars that
+// measure elevation (one with refraction) and height. Bad input must end in InputError and
 // nothing else, with no read outside the buffer; what it accepts must write back and read back
 // to the same values, and convert for sites in a flat and in a WGS-84 frame.
 #include <cstddef>
@@ -41,8 +42,14 @@ bool same(const radreg::pipeline::asterix::Decoded& a,
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace radreg::pipeline;
   asterix::Decoded d;
+  std::span<const std::uint8_t> in(data, size);
+  std::vector<std::uint8_t> unwrapped;
   try {
-    d = asterix::decode(std::span<const std::uint8_t>(data, size), "fuzz");
+    if (asterix::detectFraming(in) == asterix::Framing::kFinal) {
+      unwrapped = asterix::unwrapFinal(in, "fuzz");
+      in = unwrapped;
+    }
+    d = asterix::decode(in, "fuzz");
   } catch (const radreg::InputError&) {
     return 0;
   }
@@ -56,6 +63,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       std::fprintf(stderr, "a recording does not read back to what was written\n");
       std::abort();
     }
+    if (asterix::unwrapFinal(asterix::wrapFinal(bytes), "fuzz (framed)") != bytes) {
+      std::fprintf(stderr, "a final-framed recording does not unwrap to its blocks\n");
+      std::abort();
+    }
   } catch (const radreg::InputError& e) {
     std::fprintf(stderr, "what was read could not be written back: %s\n", e.what());
     std::abort();
@@ -63,11 +74,14 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   std::vector<radreg::RadarSite> flat = {
       {"A", radreg::Vec3(0, 0, 100), radreg::Vec3(50, 1e-3, 1e-3)},
       {"B", radreg::Vec3(30000, 0, 0), radreg::Vec3(50, 1e-3, 1e-3)}};
+  flat[1].measures = radreg::Measures::kRangeAzimuthHeight;  // both kinds of radar
   std::vector<AsterixSource> sources = {{0, 1}, {25, 201}};
   const GeodeticFrame frame({48.0, 11.0, 500.0});
-  const std::vector<radreg::RadarSite> wgs84 = {
+  std::vector<radreg::RadarSite> wgs84 = {
       frame.site("A", {48.0, 11.0, 500.0}, radreg::Vec3(50, 1e-3, 1e-3)),
-      frame.site("B", {49.0, 9.0, 100.0}, radreg::Vec3(50, 1e-3, 1e-3))};
+      frame.site("B", {49.0, 9.0, 100.0}, radreg::Vec3(50, 1e-3, 100.0))};
+  wgs84[0].refraction_k = 4.0 / 3.0;
+  wgs84[1].measures = radreg::Measures::kRangeAzimuthHeight;
   for (const GeodeticFrame* f : {static_cast<const GeodeticFrame*>(nullptr), &frame}) {
     const Recording r = recordingFromAsterix(d, f ? wgs84 : flat, sources, f);
     const RecordingCounts& c = r.counts;

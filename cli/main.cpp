@@ -500,6 +500,7 @@ int main(int argc, char** argv) {
       radreg::pipeline::Network net;
       net.sites = sites.sites();
       net.priors = sites.priors();
+      if (const auto frame = sites.frame()) net.earth_centre_m = frame->earthCentre();
       net.process_noise = radreg::ProcessNoiseOptions{};
       net.process_noise.default_mps2 = reg_process_noise;
       radreg::pipeline::PipelineOptions popt;

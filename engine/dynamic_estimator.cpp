@@ -53,9 +53,12 @@ TargetInformation TargetInformation::fromParts(Parts parts, int num_radars,
   return t;
 }
 
-void TargetInformation::predictTo(double time_s, double sigma_mps2) {
+void TargetInformation::predictTo(double time_s, double sigma_mps2, const Vec6& shift) {
   assert(time_s >= time_);
-  if (time_s > time_) predictInformation(A_, time_s - time_, sigma_mps2);
+  if (time_s > time_) {
+    predictInformation(A_, time_s - time_, sigma_mps2);
+    if (shift != Vec6::Zero()) shiftInformation(A_, kPos, residualRow(), shift);
+  }
   time_ = time_s;
 }
 
@@ -202,6 +205,8 @@ void DynamicOptions::validate(std::size_t num_radars) const {
   observability.validate();
   validatePriors(priors, num_radars);
   prior.validate(kBiasDim * static_cast<int>(num_radars));
+  if (earth_centre_m && !earth_centre_m->allFinite())
+    throw InputError("earth_centre_m", "must be finite");
 }
 
 std::string MotionConsistency::briefReport() const {
@@ -354,7 +359,15 @@ struct DynamicEstimator::Target {
   VecX lin_b;
   Vec6 state = Vec6::Zero();  // the state at info.time() given the biases then
   bool has_state = false;
-  std::vector<Vec3> smooth;  // with process noise: last smoothed positions
+  std::vector<Vec3> smooth;    // with process noise: last smoothed positions
+  std::optional<Vec3> centre;  // of a curved earth: the targets fly level (eq. 16b)
+  std::vector<Vec6> shifts;    // the known state change into each scan, at its last prediction
+
+  // The known state change from the state at info.time() to `t` (level flight), or zero.
+  Vec6 shiftTo(double t) const {
+    if (!centre || !has_state) return Vec6::Zero();
+    return accelerationShift(levelFlightAcceleration(state, *centre), t - info.time());
+  }
 
   void refresh(const VecX& b) { local = info.marginal(localBias(b), state, has_state); }
 
@@ -391,7 +404,10 @@ struct DynamicEstimator::Target {
   // if set, else the last scan's state predicted, else the fused reports.
   void addScanObservations(std::size_t g, const VecX& b, const std::vector<RadarSite>& sites,
                            const BiasModel& model, const Vec3* given) {
-    info.predictTo(times[g], profile.over(info.time(), times[g]));
+    const Vec6 shift = g > 0 ? shiftTo(times[g]) : Vec6::Zero();
+    if (shifts.size() < times.size()) shifts.resize(times.size(), Vec6::Zero());
+    shifts[g] = shift;
+    info.predictTo(times[g], profile.over(info.time(), times[g]), shift);
     for (std::uint32_t e = starts[g]; e < starts[g + 1]; ++e)
       if (entries[e].radar != kOwnPosition) info.slot(entries[e].radar);
     Vec3 p0;
@@ -399,7 +415,8 @@ struct DynamicEstimator::Target {
       p0 = *given;
     } else if (has_state && g > 0) {
       // The last scan's state, predicted (the mean moves with F whatever the process noise).
-      p0 = state.segment<3>(kPos) + state.segment<3>(kVel) * (times[g] - times[g - 1]);
+      p0 = state.segment<3>(kPos) + state.segment<3>(kVel) * (times[g] - times[g - 1]) +
+           shift.segment<3>(kPos);
     } else {
       p0 = fusedPosition(g, b, sites, model);
     }
@@ -434,7 +451,8 @@ struct DynamicEstimator::Target {
       // The state is needed to smooth, or to predict the next scan's point when not given;
       // the marginal at the end is the caller's.
       const bool next_given = g + 1 < n && points && (*points)[g + 1].allFinite();
-      if (!smoothed && (g + 1 == n || next_given)) continue;
+      // Level flight needs the state at every scan for the next one's known acceleration.
+      if (!smoothed && (g + 1 == n || (next_given && !centre))) continue;
       has_state = info.conditionalState(localBias(b), state);
       if (smoothed && has_state) {
         xf[g] = state;
@@ -456,7 +474,7 @@ struct DynamicEstimator::Target {
       const double q = profile.over(times[g], times[g + 1]);
       const Mat6 Pp = F * Pf[g] * F.transpose() + q * q * G * G.transpose();
       const Mat6 C = Pf[g] * F.transpose() * Pp.ldlt().solve(Mat6::Identity());
-      xs = xf[g] + C * (xs - F * xf[g]);
+      xs = xf[g] + C * (xs - (F * xf[g] + shifts[g + 1]));
       (*smoothed)[g] = xs.segment<3>(kPos);
     }
   }
@@ -468,9 +486,13 @@ struct DynamicEstimator::Target {
     std::vector<Vec3> points;
     Vec6 x;
     if (profile.isZero() && info.conditionalState(localBias(b), x)) {
+      // The line (or, in level flight, the parabola) the filter ends with.
+      const Vec3 a = centre ? levelFlightAcceleration(x, *centre) : Vec3::Zero();
       points.resize(times.size());
-      for (std::size_t g = 0; g < times.size(); ++g)
-        points[g] = x.segment<3>(kPos) + x.segment<3>(kVel) * (times[g] - info.time());
+      for (std::size_t g = 0; g < times.size(); ++g) {
+        const double dt = times[g] - info.time();
+        points[g] = x.segment<3>(kPos) + x.segment<3>(kVel) * dt + 0.5 * dt * dt * a;
+      }
     } else if (!profile.isZero()) {
       forward(b, sites, model, smooth.size() == times.size() ? &smooth : nullptr, &points);
       smooth = points;
@@ -569,6 +591,7 @@ void DynamicEstimator::addScan(const Scan& scan) {
       auto t = std::make_unique<Target>();
       t->label = o.target;
       t->profile = options_.process_noise.of(o.target);
+      t->centre = options_.earth_centre_m;
       t->info = TargetInformation(scan.time_s);
       t->starts.push_back(0);
       targets_.push_back(std::move(t));
@@ -688,6 +711,7 @@ void DynamicEstimator::restore(const State& s) {
     auto t = std::make_unique<Target>();
     t->label = ts.label;
     t->profile = options_.process_noise.of(ts.label);
+    t->centre = options_.earth_centre_m;
     for (const auto& o : ts.observations) {
       if (o.radar < kOwnPosition || o.radar >= m)
         throw InputError(f + ".observations.radar",

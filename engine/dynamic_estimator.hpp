@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <limits>
 #include <memory>
+#include <optional>
 #include <string>
 #include <unordered_map>
 #include <vector>
@@ -41,8 +42,9 @@ class TargetInformation {
   const std::vector<RadarIndex>& radars() const { return radars_; }
   /// Block index of radar `r`'s biases, added with zero information if new.
   int slot(RadarIndex r);
-  /// Moves the state to `time_s` (>= time()) under the motion model (eqs. 17-18).
-  void predictTo(double time_s, double sigma_mps2);
+  /// Moves the state to `time_s` (>= time()) under the motion model (eqs. 17-18), with the
+  /// known state change `shift` of a known acceleration over the interval (eq. 16b).
+  void predictTo(double time_s, double sigma_mps2, const Vec6& shift = Vec6::Zero());
   /// Adds y = J_y_p p + J_y_b b_slot + w, cov(w) = W^-1, in absolute form (eq. 19).
   void addRadarObservation(int slot, const Mat3& J_y_p, const Mat3B& J_y_b, const Mat3& W,
                            const Vec3& y);
@@ -145,6 +147,11 @@ struct DynamicOptions {
   ObservabilityOptions observability;
   std::vector<RadarPrior> priors;  ///< Per radar, or empty: none.
   BiasPrior prior;  ///< Over all radars at once (any mean, full information). Default: none.
+  /// The centre of the earth in the common frame, when the network is on a curved earth: the
+  /// targets then fly level (constant height) and their paths curve down by the known
+  /// |v_h|^2 / distance, which the motion model carries as a known acceleration (docs/model.md
+  /// eq. 16b). Default none: straight lines (a flat frame).
+  std::optional<Vec3> earth_centre_m;
   /// Throws InputError naming the bad option.
   void validate(std::size_t num_radars) const;
 };

@@ -82,6 +82,29 @@ void predictInformation(MatX& A, int o, double dt_s, double sigma_mps2) {
   A = 0.5 * (A + A.transpose()).eval();  // keep it exactly symmetric
 }
 
+void shiftInformation(MatX& A, int o, int res, const Vec6& shift) {
+  assert(A.rows() == A.cols() && o >= 0 && A.rows() >= o + kStateDim && res < A.rows());
+  // [x_old; ..; -1] = S [x_new; ..; -1], x_old = x_new + shift * (-1): a column, then a row.
+  A.col(res) += A.middleCols<kStateDim>(o) * shift;
+  A.row(res) += shift.transpose() * A.middleRows<kStateDim>(o);
+}
+
+Vec3 levelFlightAcceleration(const Vec6& state, const Vec3& centre) {
+  const Vec3 r = state.segment<3>(kPos) - centre;
+  const double d = r.norm();
+  if (!(d > 0.0)) return Vec3::Zero();
+  const Vec3 n = r / d;
+  const Vec3 v = state.segment<3>(kVel);
+  const Vec3 v_h = v - v.dot(n) * n;
+  return -(v_h.squaredNorm() / d) * n;
+}
+
+Vec6 accelerationShift(const Vec3& a, double dt_s) {
+  Vec6 g;
+  g << 0.5 * dt_s * dt_s * a, dt_s * a;
+  return g;
+}
+
 void predictCovariance(MatX& P, int offset, double dt_s, double sigma_mps2) {
   assert(offset >= 0 && offset + kStateDim <= P.rows());
   // F P F' with F = [I, dt I; 0, I]: a row then a column operation.

@@ -57,6 +57,17 @@ void predictInformation(MatX& A, double dt_s, double sigma_mps2);
 /// augmented-state filter): only their rows and columns change.
 void predictInformation(MatX& A, int offset, double dt_s, double sigma_mps2);
 
+/// A known move of the state, x' = x + shift (a known acceleration's effect over the
+/// interval, eq. 16b), in an augmented information over [.., x at `offset`, .., residual at
+/// `res`]: A <- S' A S with S the identity but for S(state, res) = shift. O(n), exact.
+void shiftInformation(MatX& A, int offset, int res, const Vec6& shift);
+
+/// The acceleration of level flight over a sphere centred at `centre` (the common frame's
+/// earth, docs/model.md sec. 15): towards the centre, |v_horizontal|^2 / distance.
+Vec3 levelFlightAcceleration(const Vec6& state, const Vec3& centre);
+/// The state change over `dt_s` of a constant acceleration `a`: [a dt^2 / 2; a dt].
+Vec6 accelerationShift(const Vec3& a, double dt_s);
+
 /// The covariance-form counterpart, for the augmented-state Kalman filter and the tests:
 /// P <- F P F' + G sigma^2 G' on the 6 state components at `offset` of a larger covariance.
 void predictCovariance(MatX& P, int offset, double dt_s, double sigma_mps2);

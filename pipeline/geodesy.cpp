@@ -83,6 +83,11 @@ HeightDatum heightDatum(const Geodetic& g) {
   return d;
 }
 
+Vec3 GeodeticFrame::earthCentre() const {
+  const HeightDatum d = heightDatum(origin_);
+  return Vec3(0.0, 0.0, -(std::sqrt(d.meridian_radius_m * d.normal_radius_m) + origin_.height_m));
+}
+
 RadarSite GeodeticFrame::site(std::string id, const Geodetic& g, const Vec3& sigma) const {
   g.validate("position_wgs84");
   RadarSite s;

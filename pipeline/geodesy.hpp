@@ -43,6 +43,10 @@ class GeodeticFrame {
   Mat3 axes(const Geodetic& g) const;
   /// The point of this frame as latitude, longitude and ellipsoidal height.
   Geodetic geodetic(const Vec3& p) const;
+  /// The centre of the sphere that osculates the ellipsoid at the origin (mean radius
+  /// sqrt(M N), along the origin's vertical), in this frame: the centre that level flight
+  /// curves around (docs/model.md eq. 16b).
+  Vec3 earthCentre() const;
   /// A radar at `g`: its position, axes and height datum in this frame.
   RadarSite site(std::string id, const Geodetic& g, const Vec3& sigma) const;
 

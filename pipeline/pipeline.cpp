@@ -121,6 +121,7 @@ std::unique_ptr<RegistrationEstimator> makeEstimator(const Network& network,
     d.observability = po.observability;
     d.priors = network.priors;
     d.prior = network.prior;
+    d.earth_centre_m = network.earth_centre_m;
     return std::make_unique<DynamicEstimator>(network.sites, model, d);
   }
   if (choice.kind == EstimatorKind::kAskf) {

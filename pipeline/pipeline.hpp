@@ -80,6 +80,10 @@ struct Network {
   }();
   /// Cooperative targets report their own positions (ReferenceReport). Default false.
   bool has_references = false;
+  /// The earth's centre in the common frame for a network on WGS-84 sites
+  /// (GeodeticFrame::earthCentre): the dynamic estimator's targets then fly level over it.
+  /// Default none: a flat frame.
+  std::optional<Vec3> earth_centre_m;
   /// Any prior, reference radar or cooperative target: something fixes the absolute frame.
   bool hasGauge() const;
   /// Throws InputError naming the bad field: no radars, duplicate ids, bad sigmas or priors.

@@ -138,6 +138,7 @@ pipeline::Network scenarioNetwork(const Scenario& sc, const MonteCarloOptions& o
   n.process_noise = assumedProcessNoise(sc, o);
   for (const TargetSpec& t : sc.targets)
     if (t.reference_sigma_m > 0.0) n.has_references = true;
+  if (const auto frame = sc.frame()) n.earth_centre_m = frame->earthCentre();
   return n;
 }
 

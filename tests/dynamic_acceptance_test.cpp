@@ -1,12 +1,20 @@
 // The dynamics-aware estimator on the seed's scenarios and their manoeuvring variant, at 200
 // Monte Carlo runs: it must reach the constant-velocity (posterior) Cramer-Rao bound, stay
-// consistent, agree with the augmented-state Kalman filter, and show a too-small process noise.
+// consistent, agree with the augmented-state Kalman filter, and show a too-small process noise;
+// and on the WGS-84 network, where the targets fly level over a curved earth.
 #include <gtest/gtest.h>
 
 #include <cmath>
 
+#include <boost/math/distributions/chi_squared.hpp>
+#include <cstdio>
+#include <optional>
+
+#include "radreg/engine/dynamic_estimator.hpp"
+#include "radreg/engine/statistics.hpp"
 #include "radreg/sim/monte_carlo.hpp"
 #include "radreg/sim/scenario_io.hpp"
+#include "radreg/sim/simulator.hpp"
 #include "test_util.hpp"
 
 namespace radreg::sim {
@@ -58,6 +66,72 @@ INSTANTIATE_TEST_SUITE_P(Seed, DynamicPaper,
                                            "paper-4.3-L1km.yaml", "paper-4.3-L2km.yaml",
                                            "paper-4.3-L3km.yaml", "paper-4.3-L5km.yaml",
                                            "paper-4.3-L10km.yaml", "paper-4.3-L15km.yaml"));
+
+TEST(DynamicAcceptance, LevelFlightOverTheEllipsoidReachesTheBound) {
+  // Great circles at constant height curve down by |v|^2 / R in the common frame (440 m over
+  // 600 s); the motion model carries that as a known acceleration (docs/model.md eq. 16b).
+  const MonteCarloSummary s = run("network-wgs84.yaml", EstimatorKind::kDynamic);
+  ASSERT_EQ(s.status, MonteCarloStatus::kOk) << s.briefReport();
+  for (const RadarStats& r : s.radars)
+    for (int k = 0; k < kBiasDim; ++k) {
+      if (!r.estimated[static_cast<std::size_t>(k)]) continue;  // the reference
+      EXPECT_LE(r.components[k].rms_over_sigma, 1.20 * r.components[k].crlb_dynamic_over_sigma)
+          << r.id << " " << biasComponentName(k) << " seed " << s.seed;
+    }
+  EXPECT_TRUE(s.nees_interval95.contains(s.nees_mean)) << s.briefReport();
+  ASSERT_TRUE(s.motion.enabled);
+  EXPECT_LE(s.motion.flagged_rate, rateLimit(s.motion.alpha, s.runs)) << "seed " << s.seed;
+}
+
+TEST(DynamicAcceptance, StraightLinesOnACurvedEarthAreInconsistent) {
+  // The same estimator without the earth's centre fits straight lines to curved paths.
+  const Scenario sc = loadScenario(test::scenarioPath("network-wgs84.yaml"));
+  const auto model = std::make_shared<const AdditivePolarBias>();
+  const VecX truth = sc.trueBias();
+  constexpr int kRuns = 20;
+  auto meanNees = [&](std::optional<Vec3> centre) {
+    double sum = 0.0;
+    int dof = 0;
+    for (int k = 0; k < kRuns; ++k) {
+      std::mt19937_64 rng(runSeed(sc.seed, static_cast<std::uint64_t>(k)));
+      const SimulatedRun run = simulateRun(sc, *model, rng);
+      DynamicOptions o;
+      o.process_noise.default_mps2 = 0.0;
+      o.priors = sc.priors();
+      o.earth_centre_m = centre;
+      DynamicEstimator est(sc.sites(), model, o);
+      for (const Scan& scan : run.scans) est.addScan(scan);
+      const BiasEstimate e = est.estimate();
+      EXPECT_EQ(e.status, SolveStatus::kObservable) << "run " << k << " seed " << sc.seed;
+      std::vector<int> free;
+      for (int i = 0; i < static_cast<int>(truth.size()); ++i)
+        if (e.sigma[i] > 0.0) free.push_back(i);
+      VecX err(static_cast<int>(free.size()));
+      MatX P(err.size(), err.size());
+      for (std::size_t a = 0; a < free.size(); ++a) {
+        err[static_cast<int>(a)] = e.mean[free[a]] - truth[free[a]];
+        for (std::size_t b = 0; b < free.size(); ++b)
+          P(static_cast<int>(a), static_cast<int>(b)) = e.covariance(free[a], free[b]);
+      }
+      sum += nees(err, P);
+      dof = static_cast<int>(free.size());
+    }
+    return std::pair<double, int>(sum / kRuns, dof);
+  };
+  const auto [level, dof] = meanNees(sc.frame()->earthCentre());
+  const auto [straight, dof2] = meanNees(std::nullopt);
+  ASSERT_EQ(dof, dof2);
+  const boost::math::chi_squared chi(static_cast<double>(dof * kRuns));
+  const double hi = boost::math::quantile(boost::math::complement(chi, 5e-4)) / kRuns;
+  const double lo = boost::math::quantile(chi, 5e-4) / kRuns;
+  std::printf(
+      "WGS-84 network, dynamic estimator, %d runs: mean NEES %.2f in level flight, %.2f "
+      "with straight lines (%d dof; interval [%.2f, %.2f])\n",
+      kRuns, level, straight, dof, lo, hi);
+  EXPECT_GT(level, lo);
+  EXPECT_LT(level, hi);
+  EXPECT_GT(straight, hi);
+}
 
 TEST(DynamicAcceptance, AskfAgreesWithinMonteCarloNoise) {
   // Same data (same seeds) through both: the mean estimates must agree within 3 standard

@@ -90,5 +90,41 @@ TEST(Motion, OptionsNameTheBadField) {
   }
 }
 
+TEST(Motion, AKnownShiftMovesTheMeanAndKeepsTheInformation) {
+  // The augmented information of x ~ N(m, P): [[Y, Y m], [m' Y, m' Y m]], Y = P^-1.
+  Mat6 L = Mat6::Random();
+  const Mat6 P = L * L.transpose() + Mat6::Identity();
+  Vec6 m;
+  m << 1e3, -2e3, 5e3, 100.0, -50.0, 3.0;
+  const Mat6 Y = P.inverse();
+  MatX A = MatX::Zero(7, 7);
+  A.topLeftCorner<6, 6>() = Y;
+  A.block<6, 1>(0, 6) = Y * m;
+  A.block<1, 6>(6, 0) = (Y * m).transpose();
+  A(6, 6) = m.dot(Y * m);
+  const Vec6 g = accelerationShift(Vec3(0.0, 0.0, -0.01), 4.0);
+  EXPECT_DOUBLE_EQ(g[kPos + 2], -0.08);
+  EXPECT_DOUBLE_EQ(g[kVel + 2], -0.04);
+  shiftInformation(A, 0, 6, g);
+  EXPECT_LT((A.topLeftCorner<6, 6>() - Y).cwiseAbs().maxCoeff(), 1e-15);
+  const Vec6 mean = A.topLeftCorner<6, 6>().ldlt().solve(Vec6(A.block<6, 1>(0, 6)));
+  EXPECT_LT((mean - (m + g)).cwiseAbs().maxCoeff(), 1e-9);
+  // The cost at the new mean is zero, as at the old one.
+  Eigen::Matrix<double, 7, 1> u;
+  u << m + g, -1.0;
+  EXPECT_NEAR(u.dot(A * u), 0.0, 1e-6);
+}
+
+TEST(Motion, LevelFlightCurvesTowardsTheCentre) {
+  // 250 m/s horizontally, 6381 km from the centre: 9.8 mm/s^2 down; a climb adds nothing.
+  Vec6 x;
+  x << 0.0, 0.0, 10e3, 250.0, 0.0, 20.0;
+  const Vec3 c(0.0, 0.0, -6371e3);
+  const Vec3 a = levelFlightAcceleration(x, c);
+  EXPECT_NEAR(a[kUp], -250.0 * 250.0 / 6381e3, 1e-12);
+  EXPECT_EQ(a[kEast], 0.0);
+  EXPECT_EQ(a[kNorth], 0.0);
+}
+
 }  // namespace
 }  // namespace radreg

@@ -388,9 +388,8 @@ int main(int argc, char** argv) {
         csv << "time_s";
         for (const auto& r : summary.radars)
           for (int k = 0; k < radreg::kBiasDim; ++k) {
-            radreg::RadarSite site;
-            site.measures = r.measures;
-            csv << "," << r.id << "_" << radreg::biasComponentName(site, k) << "_rms_over_sigma";
+            csv << "," << r.id << "_" << radreg::biasComponentName(r.measures, k)
+                << "_rms_over_sigma";
           }
         csv << "\n";
         for (int s = 0; s < summary.rms_over_sigma_series.rows(); ++s) {

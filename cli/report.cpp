@@ -21,10 +21,8 @@ ordered_json polarUnits(Measures m, const std::array<double, kBiasDim>& v) {
 }
 
 ordered_json ratios(Measures m, const std::array<double, kBiasDim>& v) {
-  RadarSite site;
-  site.measures = m;
   ordered_json j;
-  for (int k = 0; k < kBiasDim; ++k) j[std::string(biasComponentName(site, k))] = v[k];
+  for (int k = 0; k < kBiasDim; ++k) j[std::string(biasComponentName(m, k))] = v[k];
   return j;
 }
 
@@ -37,9 +35,7 @@ ordered_json estimatedKeys(Measures m, const std::array<bool, kBiasDim>& estimat
 }
 
 std::string componentLabel(Measures m, int k) {
-  RadarSite site;
-  site.measures = m;
-  return std::string(biasComponentName(site, k)) + " (" + componentUnits(m, k).unit + ")";
+  return std::string(biasComponentName(m, k)) + " (" + componentUnits(m, k).unit + ")";
 }
 
 template <typename F>
@@ -586,10 +582,8 @@ std::string boundText(const sim::Scenario& sc, const sim::Bounds& b) {
       const int i = kBiasDim * static_cast<int>(r) + k;
       const ComponentUnits u = componentUnits(sc.radars[r].measures, k);
       const double f = u.from_engine;
-      RadarSite site;
-      site.measures = sc.radars[r].measures;
-      os << "    " << std::left << std::setw(10) << biasComponentName(site, k) << std::right
-         << " static " << fmt(b.static_sigma[i] / sc.radars[r].sigma[k]) << " ("
+      os << "    " << std::left << std::setw(10) << biasComponentName(sc.radars[r].measures, k)
+         << std::right << " static " << fmt(b.static_sigma[i] / sc.radars[r].sigma[k]) << " ("
          << fmt(b.static_sigma[i] * f, 4) << " " << u.unit << ")   dynamic "
          << fmt(b.dynamic_sigma[i] / sc.radars[r].sigma[k]) << " ("
          << fmt(b.dynamic_sigma[i] * f, 4) << " " << u.unit << ")\n";

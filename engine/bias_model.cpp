@@ -39,8 +39,8 @@ std::string_view biasComponentName(int k) {
   }
 }
 
-std::string_view biasComponentName(const RadarSite& site, int k) {
-  if (k == kElevation && site.measures == Measures::kRangeAzimuthHeight) return "height";
+std::string_view biasComponentName(Measures m, int k) {
+  if (k == kElevation && m == Measures::kRangeAzimuthHeight) return "height";
   return biasComponentName(k);
 }
 

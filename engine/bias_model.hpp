@@ -50,7 +50,11 @@ ComponentUnits componentUnits(Measures m, int k);
 
 /// Human-readable name of bias component k of the additive model ("range", ...).
 std::string_view biasComponentName(int k);
-/// ... of `site`'s: "height" for the third of a radar that measures height.
-std::string_view biasComponentName(const RadarSite& site, int k);
+/// ... of a radar that measures `m`: "height" for the third of one that measures height.
+std::string_view biasComponentName(Measures m, int k);
+/// ... of `site`'s.
+inline std::string_view biasComponentName(const RadarSite& site, int k) {
+  return biasComponentName(site.measures, k);
+}
 
 }  // namespace radreg

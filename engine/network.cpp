@@ -13,9 +13,7 @@ namespace radreg {
 
 namespace {
 
-bool refracted(const RadarSite& site) {
-  return site.refraction_k != 1.0 && !site.datum.flat();
-}
+bool refracted(const RadarSite& site) { return site.refraction_k != 1.0 && !site.datum.flat(); }
 
 // sin(elevation) at which range `d` in azimuth `a` reaches height `h` (eq. 28), and its
 // derivatives by d, a and h. With refraction, over the effective earth (eq. 29), where the ray
@@ -76,9 +74,9 @@ Vec3 refract(const RadarSite& site, const Vec3& v, bool to_true, Mat3* J_out_in)
   const double R = site.datum.radiusAt(az, &dR);
   const double k = site.refraction_k;
   Eigen::Matrix<double, 2, 3> J;
-  const Eigen::Vector2d out = moveBetweenSpheres(rho, v[kUp], R, to_true ? k : 1.0,
-                                                 to_true ? 1.0 : k, site.datum.site_height_m,
-                                                 J_out_in ? &J : nullptr);
+  const Eigen::Vector2d out =
+      moveBetweenSpheres(rho, v[kUp], R, to_true ? k : 1.0, to_true ? 1.0 : k,
+                         site.datum.site_height_m, J_out_in ? &J : nullptr);
   const double sa = rho > 0.0 ? x / rho : 0.0, ca = rho > 0.0 ? y / rho : 1.0;
   if (J_out_in) {
     // d(rho, azimuth, z)/d(v); at the zenith the azimuth is undefined and its row zero.

@@ -734,7 +734,7 @@ MonteCarloSummary runMonteCarlo(const Scenario& scenario, const MonteCarloOption
   // The rank over the estimated components: the solver counts the fixed ones as known.
   int fixed = 0;
   for (const RadarSpec& r : scenario.radars)
-    for (bool e : r.estimate) fixed += r.reference || !e ? 1 : 0;
+    for (int k = 0; k < kBiasDim; ++k) fixed += r.estimated(k) ? 0 : 1;
   sum.rank_min = dim - fixed;
   for (const RunResult& r : results) {
     conditions.push_back(r.final_estimate.condition);
@@ -765,7 +765,7 @@ MonteCarloSummary runMonteCarlo(const Scenario& scenario, const MonteCarloOption
   sum.fusion = pipeline::resolveFusion(options.fusion, scenarioNetwork(scenario, options));
   sum.nees_dof = 0;
   for (const RadarSpec& r : scenario.radars)
-    for (bool e : r.estimate) sum.nees_dof += r.reference || !e ? 0 : 1;
+    for (int k = 0; k < kBiasDim; ++k) sum.nees_dof += r.estimated(k) ? 1 : 0;
   if (sum.nees_runs > 0) {
     sum.nees_mean = nees_sum / sum.nees_runs;
     sum.nees_interval95 = meanNeesInterval(sum.nees_dof, sum.nees_runs);
@@ -776,8 +776,7 @@ MonteCarloSummary runMonteCarlo(const Scenario& scenario, const MonteCarloOption
     rs.id = sites[r].id;
     rs.measures = sites[r].measures;
     for (int k = 0; k < kBiasDim; ++k)
-      rs.estimated[static_cast<std::size_t>(k)] =
-          !scenario.radars[r].reference && scenario.radars[r].estimate[static_cast<std::size_t>(k)];
+      rs.estimated[static_cast<std::size_t>(k)] = scenario.radars[r].estimated(k);
     for (int k = 0; k < kBiasDim; ++k) {
       const int i = biasOffset(r) + k;
       ComponentStats& c = rs.components[k];

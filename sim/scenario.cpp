@@ -397,8 +397,8 @@ void Scenario::validate(bool require_targets) const {
       biasAngles(f + ".bias_change", r.bias_change->bias);
     }
     bool any_estimated = false;
-    for (bool e : r.estimate) any_estimated = any_estimated || e;
-    all_reference = all_reference && (r.reference || !any_estimated);
+    for (int k = 0; k < kBiasDim; ++k) any_estimated = any_estimated || r.estimated(k);
+    all_reference = all_reference && !any_estimated;
   }
   if (all_reference)
     throw InputError("radars",

@@ -56,6 +56,8 @@ struct RadarSpec {
   /// measures elevation, range and azimuth for one that measures height (a height bias is
   /// seen only against references).
   std::array<bool, kBiasDim> estimate{true, true, true};
+  /// Whether bias component k is estimated: listed in `estimate`, and not a reference's.
+  bool estimated(int k) const { return !reference && estimate[static_cast<std::size_t>(k)]; }
   /// Where its heights are measured from: the ellipsoid at its site (WGS-84), or flat.
   HeightDatum datum;
   /// Effective earth radius factor of its rays (RadarSite::refraction_k): 1 for straight rays.

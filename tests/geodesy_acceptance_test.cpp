@@ -333,9 +333,10 @@ TEST(GeodesyAcceptance, RefractionIgnoredBiasesTheElevations) {
   // d / 8R, 0.1 deg at 200 km) and the estimate is far from its bound.
   const Study st = run(false, false, 4.0 / 3.0, 1.0);
   ASSERT_GT(st.runs, 0);
-  std::printf("4/3-earth reports registered with straight rays: mean NEES %.0f, worst error %.0f "
-              "bounds\nmean estimate (truth in brackets):\n",
-              st.nees_sum / st.runs, st.worst_error_sigmas);
+  std::printf(
+      "4/3-earth reports registered with straight rays: mean NEES %.0f, worst error %.0f "
+      "bounds\nmean estimate (truth in brackets):\n",
+      st.nees_sum / st.runs, st.worst_error_sigmas);
   for (int r = 0; r < 3; ++r) {
     const Eigen::Vector3d e = st.error_sum.segment<3>(3 * r) / st.runs;
     const Eigen::Vector3d t = kRadars[static_cast<std::size_t>(r + 1)].bias;

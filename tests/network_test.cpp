@@ -130,32 +130,41 @@ RadarSite heightRadar(bool curved) {
   return s;
 }
 
+// For each of a few site-relative points: polarFromLocal and localFromPolar invert each other
+// (their Jacobians to `inverse_tol`), both Jacobians are central differences (polar steps
+// `step`), and the common-frame functions agree with them (`polar_from_common`: also
+// polarFromCommon).
+void expectConversionsAgree(const RadarSite& s, const Vec3& step, double inverse_tol,
+                            bool polar_from_common) {
+  for (const Vec3& local : {Vec3(150e3, 80e3, 9e3), Vec3(-20e3, 30e3, 3e3), Vec3(5e3, -240e3, 2e3),
+                            Vec3(-60e3, -1e3, -4e3)}) {
+    Mat3 J_polar_local, J_local_polar;
+    const Vec3 polar = polarFromLocal(s, local, &J_polar_local);
+    EXPECT_LT((localFromPolar(s, polar, &J_local_polar) - local).norm(), 1e-6);
+    EXPECT_LT((J_polar_local * J_local_polar - Mat3::Identity()).cwiseAbs().maxCoeff(),
+              inverse_tol);
+    const Mat3 num_pl = test::numericJacobian<3, 3>(
+        [&](const Vec3& r) { return polarFromLocal(s, r); }, local, Vec3(1.0, 1.0, 1.0));
+    EXPECT_LT((num_pl - J_polar_local).cwiseAbs().maxCoeff(), 1e-8) << num_pl << "\n"
+                                                                    << J_polar_local;
+    const Mat3 num_lp = test::numericJacobian<3, 3>(
+        [&](const Vec3& z) { return localFromPolar(s, z); }, polar, step);
+    EXPECT_LT((num_lp - J_local_polar).cwiseAbs().maxCoeff(), 1e-4 * J_local_polar.norm());
+    const Vec3 p = commonFromLocal(s, local);
+    Mat3 J_common_polar;
+    EXPECT_LT((commonFromPolar(s, polar, &J_common_polar) - p).norm(), 1e-6);
+    EXPECT_LT((jacobianCommonPolarAt(s, p) - J_common_polar).cwiseAbs().maxCoeff(),
+              1e-9 * J_common_polar.norm());
+    if (polar_from_common) {
+      EXPECT_LT((polarFromCommon(s, p) - polar).cwiseAbs().maxCoeff(), 1e-6);
+    }
+  }
+}
+
 TEST(HeightRadar, ConversionsInvertEachOtherAndTheirJacobiansAreCentralDifferences) {
   for (bool curved : {false, true}) {
     SCOPED_TRACE(curved ? "curved" : "flat");
-    const RadarSite s = heightRadar(curved);
-    for (const Vec3& local : {Vec3(150e3, 80e3, 9e3), Vec3(-20e3, 30e3, 3e3),
-                              Vec3(5e3, -240e3, 2e3), Vec3(-60e3, -1e3, -4e3)}) {
-      Mat3 J_polar_local, J_local_polar;
-      const Vec3 polar = polarFromLocal(s, local, &J_polar_local);
-      const Vec3 back = localFromPolar(s, polar, &J_local_polar);
-      EXPECT_LT((back - local).norm(), 1e-6);
-      EXPECT_LT((J_polar_local * J_local_polar - Mat3::Identity()).cwiseAbs().maxCoeff(), 1e-9);
-      const Mat3 num_pl = test::numericJacobian<3, 3>(
-          [&](const Vec3& r) { return polarFromLocal(s, r); }, local, Vec3(1.0, 1.0, 1.0));
-      EXPECT_LT((num_pl - J_polar_local).cwiseAbs().maxCoeff(), 1e-8) << num_pl << "\n"
-                                                                      << J_polar_local;
-      const Mat3 num_lp = test::numericJacobian<3, 3>(
-          [&](const Vec3& m) { return localFromPolar(s, m); }, polar, Vec3(1.0, 1e-6, 1.0));
-      EXPECT_LT((num_lp - J_local_polar).cwiseAbs().maxCoeff(), 1e-4 * J_local_polar.norm());
-      // The common-frame functions agree with them.
-      const Vec3 p = commonFromLocal(s, local);
-      Mat3 J_common_polar;
-      EXPECT_LT((commonFromPolar(s, polar, &J_common_polar) - p).norm(), 1e-6);
-      EXPECT_LT((jacobianCommonPolarAt(s, p) - J_common_polar).cwiseAbs().maxCoeff(),
-                1e-9 * J_common_polar.norm());
-      EXPECT_LT((polarFromCommon(s, p) - polar).cwiseAbs().maxCoeff(), 1e-6);
-    }
+    expectConversionsAgree(heightRadar(curved), Vec3(1.0, 1e-6, 1.0), 1e-9, true);
   }
 }
 
@@ -199,7 +208,6 @@ TEST(HeightRadar, ASiteIsCheckedNamingTheField) {
   EXPECT_THROW(validateSites(sites), InputError);
 }
 
-
 // A radar on the curved datum of heightRadar(true) whose rays bend as over a 4/3 earth.
 RadarSite refractedRadar(Measures m) {
   RadarSite s = heightRadar(true);
@@ -212,27 +220,8 @@ RadarSite refractedRadar(Measures m) {
 TEST(Refraction, ConversionsInvertEachOtherAndTheirJacobiansAreCentralDifferences) {
   for (Measures m : {Measures::kRangeAzimuthElevation, Measures::kRangeAzimuthHeight}) {
     SCOPED_TRACE(toString(m));
-    const RadarSite s = refractedRadar(m);
-    for (const Vec3& local : {Vec3(150e3, 80e3, 9e3), Vec3(-20e3, 30e3, 3e3),
-                              Vec3(5e3, -240e3, 2e3), Vec3(-60e3, -1e3, -4e3)}) {
-      Mat3 J_polar_local, J_local_polar;
-      const Vec3 polar = polarFromLocal(s, local, &J_polar_local);
-      EXPECT_LT((localFromPolar(s, polar, &J_local_polar) - local).norm(), 1e-6);
-      EXPECT_LT((J_polar_local * J_local_polar - Mat3::Identity()).cwiseAbs().maxCoeff(), 1e-8);
-      const Mat3 num_pl = test::numericJacobian<3, 3>(
-          [&](const Vec3& r) { return polarFromLocal(s, r); }, local, Vec3(1.0, 1.0, 1.0));
-      EXPECT_LT((num_pl - J_polar_local).cwiseAbs().maxCoeff(), 1e-8) << num_pl << "\n"
-                                                                      << J_polar_local;
-      const Vec3 step(1.0, 1e-6, m == Measures::kRangeAzimuthHeight ? 1.0 : 1e-6);
-      const Mat3 num_lp = test::numericJacobian<3, 3>(
-          [&](const Vec3& z) { return localFromPolar(s, z); }, polar, step);
-      EXPECT_LT((num_lp - J_local_polar).cwiseAbs().maxCoeff(), 1e-4 * J_local_polar.norm());
-      const Vec3 p = commonFromLocal(s, local);
-      Mat3 J_common_polar;
-      EXPECT_LT((commonFromPolar(s, polar, &J_common_polar) - p).norm(), 1e-6);
-      EXPECT_LT((jacobianCommonPolarAt(s, p) - J_common_polar).cwiseAbs().maxCoeff(),
-                1e-9 * J_common_polar.norm());
-    }
+    const Vec3 step(1.0, 1e-6, m == Measures::kRangeAzimuthHeight ? 1.0 : 1e-6);
+    expectConversionsAgree(refractedRadar(m), step, 1e-8, false);
   }
 }
 
@@ -243,8 +232,8 @@ TEST(Refraction, ABentRaySeesATargetHigherByTheClassicalAmount) {
   const RadarSite bent = straight;
   straight.refraction_k = 1.0;
   const Vec3 local(0.0, 200e3, 0.0);  // north, on the site's horizontal plane
-  const double lift = polarFromLocal(bent, local)[kElevation] -
-                      polarFromLocal(straight, local)[kElevation];
+  const double lift =
+      polarFromLocal(bent, local)[kElevation] - polarFromLocal(straight, local)[kElevation];
   const double R = straight.datum.radiusAt(0.0);
   EXPECT_NEAR(lift, 200e3 * (1.0 - 0.75) / (2.0 * R), 0.02 * 200e3 * 0.25 / (2.0 * R));
   // A height report is unchanged by refraction; its implied ray is what bends.

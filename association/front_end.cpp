@@ -16,6 +16,7 @@
 #include "radreg/association/assignment.hpp"
 #include "radreg/engine/error.hpp"
 #include "radreg/engine/geometry.hpp"
+#include "radreg/engine/prior.hpp"
 
 namespace radreg::association {
 
@@ -67,7 +68,7 @@ void AssociationOptions::validate() const {
                      "must be >= 1, got " + std::to_string(confirm_isolated_scans));
   if (release_scans < 1)
     throw InputError("release_scans", "must be >= 1, got " + std::to_string(release_scans));
-  for (int k = 0; k < 3; ++k) positive("initial_bias_sigma", initial_bias_sigma[k]);
+  for (int k = 0; k < kBiasDim; ++k) positive("initial_bias_sigma", initial_bias_sigma[k]);
 }
 
 namespace {
@@ -122,10 +123,17 @@ AssociationFrontEnd::AssociationFrontEnd(std::vector<RadarSite> sites,
   period_s_.assign(sites_.size(), kInf);
   const int n = kBiasDim * static_cast<int>(sites_.size());
   if (options_.prior_mean.size() != 0 && options_.prior_mean.size() != n)
-    throw InputError("prior_mean", "must have 3 values per radar (" + std::to_string(n) +
-                                       "), got " + std::to_string(options_.prior_mean.size()));
+    throw InputError("prior_mean", "must have " + std::to_string(kBiasDim) + " values per radar (" +
+                                       std::to_string(n) + "), got " +
+                                       std::to_string(options_.prior_mean.size()));
   if (!options_.prior_mean.allFinite()) throw InputError("prior_mean", "must be finite");
   b0_ = options_.prior_mean.size() == n ? options_.prior_mean : VecX::Zero(n);
+  if (options_.fixed.empty()) options_.fixed = unestimatedMask({}, n);
+  if (static_cast<int>(options_.fixed.size()) != n)
+    throw InputError("fixed", "must have one flag per bias component (" + std::to_string(n) +
+                                  "), got " + std::to_string(options_.fixed.size()));
+  for (int i = 0; i < n; ++i)
+    if (options_.fixed[static_cast<std::size_t>(i)]) b0_[i] = 0.0;
   restartFromPrior();
 }
 
@@ -133,9 +141,10 @@ void AssociationFrontEnd::restartFromPrior() {
   const int n = static_cast<int>(b0_.size());
   b_hat_ = b0_;
   P_b_ = MatX::Zero(n, n);
-  for (std::size_t r = 0; r < sites_.size(); ++r)
-    P_b_.block<3, 3>(3 * static_cast<int>(r), 3 * static_cast<int>(r)) =
-        options_.initial_bias_sigma.cwiseAbs2().asDiagonal();
+  for (int i = 0; i < n; ++i)
+    if (!options_.fixed[static_cast<std::size_t>(i)])
+      P_b_(i, i) =
+          options_.initial_bias_sigma[i % kBiasDim] * options_.initial_bias_sigma[i % kBiasDim];
 }
 
 void AssociationFrontEnd::updateBias(const BiasInformation& info) {
@@ -150,28 +159,44 @@ void AssociationFrontEnd::updateBias(const BiasInformation& info) {
   MatX Y = info.Y;
   VecX y = info.y;
   for (int i = 0; i < n; ++i) {
-    const double w =
-        1.0 / (options_.initial_bias_sigma[i % 3] * options_.initial_bias_sigma[i % 3]);
+    if (options_.fixed[static_cast<std::size_t>(i)]) {  // known to be zero: decoupled, no spread
+      Y.row(i).setZero();
+      Y.col(i).setZero();
+      Y(i, i) = 1.0;
+      y[i] = 0.0;
+      continue;
+    }
+    const double w = 1.0 / (options_.initial_bias_sigma[i % kBiasDim] *
+                            options_.initial_bias_sigma[i % kBiasDim]);
     Y(i, i) += w;
     y[i] += w * b0_[i];
   }
   const Eigen::LDLT<MatX> ldlt(Y);
   if (ldlt.info() != Eigen::Success) return;
   P_b_ = ldlt.solve(MatX::Identity(n, n));
+  for (int i = 0; i < n; ++i)
+    if (options_.fixed[static_cast<std::size_t>(i)]) P_b_(i, i) = 0.0;
   b_hat_ = P_b_ * y;
   if (!(options_.divergence_alpha > 0.0)) return;
   // docs/model.md eq. 21b: with a right prior and right associations the solution's departure from
-  // the prior has a covariance below the prior's, so this statistic stays below chi-square(3).
-  const double threshold = boost::math::quantile(
-      boost::math::complement(boost::math::chi_squared(3.0), options_.divergence_alpha));
+  // the prior has a covariance below the prior's, so this statistic stays below chi-square.
+  // Its degrees of freedom are the radar's estimated components (a fixed one stays at zero).
   Divergence worst;
   for (std::size_t r = 0; r < sites_.size(); ++r) {
-    const Vec3 d =
-        b_hat_.segment<3>(3 * static_cast<int>(r)) - b0_.segment<3>(3 * static_cast<int>(r));
+    const int o = biasOffset(static_cast<RadarIndex>(r));
+    int dof = 0;
+    for (int k = 0; k < kBiasDim; ++k)
+      dof += options_.fixed[static_cast<std::size_t>(o + k)] ? 0 : 1;
+    if (dof == 0) continue;
+    const double threshold = boost::math::quantile(
+        boost::math::complement(boost::math::chi_squared(dof), options_.divergence_alpha));
+    const BiasVec d = b_hat_.segment<kBiasDim>(o) - b0_.segment<kBiasDim>(o);
     const double q = d.cwiseQuotient(options_.initial_bias_sigma).squaredNorm();
-    if (!(q <= worst.statistic)) worst = {last_time_, static_cast<RadarIndex>(r), q, threshold};
+    // The worst radar relative to its own threshold.
+    if (!(q / threshold <= worst.statistic / worst.threshold))
+      worst = {last_time_, static_cast<RadarIndex>(r), q, threshold};
   }
-  if (!(worst.statistic > threshold)) return;
+  if (!(worst.statistic > worst.threshold)) return;
   divergences_.push_back(worst);
   links_.clear();
   restartFromPrior();
@@ -179,7 +204,7 @@ void AssociationFrontEnd::updateBias(const BiasInformation& info) {
 }
 
 void AssociationFrontEnd::predict(const Track& t, double time_s, bool registered, Vec3& p, Mat3& P,
-                                  Mat3& D) const {
+                                  Mat3B& D) const {
   const double dt = time_s - t.latest.time_s;
   const Mat6& C = t.latest.covariance;
   p = t.latest.state.head<3>() + dt * t.latest.state.tail<3>();
@@ -191,7 +216,8 @@ void AssociationFrontEnd::predict(const Track& t, double time_s, bool registered
   const RadarSite& s = sites_[t.latest.radar];
   const Vec3 polar = polarFromCommon(s, p);
   Mat3B J_c_b;
-  const Vec3 c = model_->correct(polar, b_hat_.segment<3>(3 * t.latest.radar), &J_c_b);
+  const Vec3 c =
+      model_->correct(polar, b_hat_.segment<kBiasDim>(biasOffset(t.latest.radar)), &J_c_b);
   Mat3 J_p_polar;
   p = commonFromPolar(s, c, &J_p_polar);
   D = J_p_polar * J_c_b;
@@ -235,9 +261,11 @@ void AssociationFrontEnd::associatePair(RadarIndex a, RadarIndex b, double time_
     }
   } else {
     std::vector<Vec3> pa(ta.size()), pb(tb.size());
-    std::vector<Mat3> Pa(ta.size()), Pb(tb.size()), Da(ta.size()), Db(tb.size());
-    const Mat3 Paa = P_b_.block<3, 3>(3 * a, 3 * a), Pbb = P_b_.block<3, 3>(3 * b, 3 * b),
-               Pab = P_b_.block<3, 3>(3 * a, 3 * b);
+    std::vector<Mat3> Pa(ta.size()), Pb(tb.size());
+    std::vector<Mat3B> Da(ta.size()), Db(tb.size());
+    const MatB Paa = P_b_.block<kBiasDim, kBiasDim>(biasOffset(a), biasOffset(a)),
+               Pbb = P_b_.block<kBiasDim, kBiasDim>(biasOffset(b), biasOffset(b)),
+               Pab = P_b_.block<kBiasDim, kBiasDim>(biasOffset(a), biasOffset(b));
     // Each track's reach: |d_xy|^2 <= gate * lambda_max(S_xy), and sqrt(lambda_max(S_xy)) is
     // at most the sum of the two sides' sqrt(lambda_max); each side's bound is its own reach.
     std::vector<double> reach_a(ta.size()), reach_b(tb.size());
@@ -492,10 +520,11 @@ Scan AssociationFrontEnd::process(std::span<const LocalTrackReport> batch,
     // A report's compensated position, its covariance and d(position)/d(bias), to test each
     // partner against this report before it reaches the estimator: least squares has no
     // defence against a misassociated pair, so a gross disagreement is rejected here.
-    auto point = [&](const Report& rep, Vec3& p, Mat3& P, Mat3& D) {
+    auto point = [&](const Report& rep, Vec3& p, Mat3& P, Mat3B& D) {
       const RadarSite& s = sites_[rep.radar];
       Mat3B J_c_b;
-      const Vec3 corrected = model_->correct(rep.polar, b_hat_.segment<3>(3 * rep.radar), &J_c_b);
+      const Vec3 corrected =
+          model_->correct(rep.polar, b_hat_.segment<kBiasDim>(biasOffset(rep.radar)), &J_c_b);
       Mat3 J;
       p = commonFromPolar(s, corrected, &J);
       P = convertedCovariance(J, s.sigma) +
@@ -504,7 +533,8 @@ Scan AssociationFrontEnd::process(std::span<const LocalTrackReport> batch,
     };
     const Report mine{k.first, c->second, me.latest.polar};
     Vec3 p0;
-    Mat3 P0, D0;
+    Mat3 P0;
+    Mat3B D0;
     point(mine, p0, P0, D0);
     for (const TrackKey& m : members[c->second]) {
       if (m == k) continue;
@@ -521,11 +551,12 @@ Scan AssociationFrontEnd::process(std::span<const LocalTrackReport> batch,
                     options_.process_noise * std::abs(dt * dt * dt) / 3.0);
       if (options_.mode != AssociationMode::kTruth) {
         Vec3 p1;
-        Mat3 P1, D1;
+        Mat3 P1;
+        Mat3B D1;
         point(rep, p1, P1, D1);
-        const Mat3 Paa = P_b_.block<3, 3>(3 * k.first, 3 * k.first),
-                   Pbb = P_b_.block<3, 3>(3 * m.first, 3 * m.first),
-                   Pab = P_b_.block<3, 3>(3 * k.first, 3 * m.first);
+        const MatB Paa = P_b_.block<kBiasDim, kBiasDim>(biasOffset(k.first), biasOffset(k.first)),
+                   Pbb = P_b_.block<kBiasDim, kBiasDim>(biasOffset(m.first), biasOffset(m.first)),
+                   Pab = P_b_.block<kBiasDim, kBiasDim>(biasOffset(k.first), biasOffset(m.first));
         Mat3 S = P0 + P1;
         if (options_.mode == AssociationMode::kEstimated)
           S += D0 * Paa * D0.transpose() + D1 * Pbb * D1.transpose() - D0 * Pab * D1.transpose() -
@@ -736,7 +767,7 @@ std::vector<FusedTrack> AssociationFrontEnd::picture(double time_s, bool registe
       const double age = time_s - t.latest.time_s;
       if (age > ageLimit(r, options_.picture_missed_scans) || age < 0.0) continue;
       Item it{{r, id}, Vec3::Zero(), Mat3::Identity()};
-      Mat3 D;
+      Mat3B D;
       predict(t, time_s, registered, it.p, it.P, D);
       items.push_back(it);
     }

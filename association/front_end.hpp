@@ -49,12 +49,16 @@ struct AssociationOptions {
   int confirm_isolated_scans = 1;
   /// ... and is released after this many consecutive cycles without agreeing. Default 3.
   int release_scans = 3;
-  /// Bias uncertainty before any data (range m, azimuth rad, elevation rad): it sets the first,
-  /// wide gates. Default 1000 m, 2 deg, 1 deg.
-  Vec3 initial_bias_sigma = Vec3(1000.0, 2.0 * kPi / 180.0, 1.0 * kPi / 180.0);
-  /// Prior mean of the biases, radar-major (range m, azimuth rad, elevation rad per radar);
-  /// empty (default): zero. With initial_bias_sigma it is the prior the loop starts from.
+  /// Bias uncertainty before any data (range m, azimuth rad, elevation rad or height m, range
+  /// gain): it sets the first, wide gates. Default 1000 m, 2 deg, 1 deg, 1e-3.
+  BiasVec initial_bias_sigma =
+      (BiasVec() << 1000.0, 2.0 * kPi / 180.0, 1.0 * kPi / 180.0, 1e-3).finished();
+  /// Prior mean of the biases, radar-major (range m, azimuth rad, elevation rad, gain per
+  /// radar); empty (default): zero. With initial_bias_sigma it is the prior the loop starts from.
   VecX prior_mean;
+  /// The bias components that are not estimated (unestimatedMask), radar-major: kept at zero
+  /// with no uncertainty. Empty (default): unestimatedMask({}, ...), the range gains.
+  std::vector<bool> fixed;
   /// Divergence test of the joint loop (docs/model.md sec. 11b): a radar whose bias solution
   /// lies farther from the prior than the chi-square quantile (3 dof) at 1 - divergence_alpha,
   /// in the prior's own metric, is a divergence. It is counted and reported, the links are
@@ -220,7 +224,7 @@ class AssociationFrontEnd {
   std::uint64_t labelOf(RadarIndex r, std::uint64_t id) const;  // kTruth mode
   /// Position (compensated if `registered`) and position covariance of a track at `time_s`,
   /// and d(compensated position)/d(radar bias).
-  void predict(const Track& t, double time_s, bool registered, Vec3& p, Mat3& P, Mat3& D) const;
+  void predict(const Track& t, double time_s, bool registered, Vec3& p, Mat3& P, Mat3B& D) const;
   std::map<TrackKey, std::uint64_t> clusters() const;  // track -> cluster label
   void retire(Track& t);  // count the latest report of t before it is replaced or dropped
 

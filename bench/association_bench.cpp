@@ -37,7 +37,7 @@ sim::Scenario scenario(int targets, double side_m, double range_m) {
     s.id = std::string(1, 'R') += std::to_string(r + 1);
     s.position = Vec3(pos[r][0], pos[r][1], 0.0);
     s.sigma = Vec3(50.0, 0.1 * kPi / 180, 0.1 * kPi / 180);
-    s.bias = Vec3(bias[r][0], bias[r][1] * kPi / 180, bias[r][2] * kPi / 180);
+    s.bias << bias[r][0], bias[r][1] * kPi / 180, bias[r][2] * kPi / 180, 0.0;
     s.max_range_m = range_m;
     s.detection_probability = 0.8;
     s.period_s = period[r];

@@ -82,8 +82,8 @@ int main(int argc, char** argv) {
   o.association.mode = association::AssociationMode::kTruth;
   o.direct_labels = true;
   pipeline::Pipeline p(net, std::make_shared<const AdditivePolarBias>(), o);
-  VecX truth(6);
-  truth << 0.0, 0.0, 0.0, 50.0, -0.3 * kDegToRad, 0.3 * kDegToRad;
+  VecX truth = VecX::Zero(2 * kBiasDim);
+  truth.segment<3>(kBiasDim) << 50.0, -0.3 * kDegToRad, 0.3 * kDegToRad;
   std::mt19937_64 rng(20261217);
   std::normal_distribution<double> g(0.0, 1.0);
   std::vector<Aircraft> air;
@@ -99,7 +99,7 @@ int main(int argc, char** argv) {
       for (std::size_t i = 0; i < air.size(); ++i) {
         if (t > air[i].end_s) continue;  // landed; its label is silent
         Vec3 z = polarFromEnu(air[i].p0 + t * air[i].v - net.sites[r].position) +
-                 truth.segment<3>(3 * r);
+                 truth.segment<3>(kBiasDim * r);
         for (int c = 0; c < 3; ++c) z[c] += sigma[c] * g(rng);
         z[kAzimuth] = wrapAngle(z[kAzimuth]);
         s.reports.push_back({r, i, z});

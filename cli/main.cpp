@@ -604,9 +604,13 @@ int main(int argc, char** argv) {
         series << p.time();
         for (int i = 0; i < static_cast<int>(e.mean.size()); ++i) {
           series << ",";
-          if (e.observable[i])
-            series << (i % 3 == radreg::kRange ? e.mean[i]
-                                               : radreg::wrapAngle(e.mean[i]) * radreg::kRadToDeg);
+          if (e.observable[i]) {
+            const int k = i % radreg::kBiasDim;
+            const radreg::ComponentUnits u =
+                radreg::componentUnits(net.sites[i / radreg::kBiasDim].measures, k);
+            series << (u.from_engine == 1.0 ? e.mean[i]
+                                            : radreg::wrapAngle(e.mean[i]) * u.from_engine);
+          }
         }
         series << "\n";
       };

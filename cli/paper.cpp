@@ -80,7 +80,7 @@ std::string runPaper(const PaperOptions& o, const sim::ProgressFn& progress) {
       const sim::RadarStats& r2m = res[1].radars[1];
       const sim::RadarStats& r2d = res[2].radars[1];
       const char* kNames[3] = {"fused", "measured", "dynamic"};
-      for (int k = 0; k < kBiasDim; ++k) {
+      for (int k = 0; k < kPolarDim; ++k) {  // the seed's scenarios have no range gain
         const double unc = std::abs(r2f.components[k].truth) / sc.radars[1].sigma[k];
         for (int m = 0; m < 3; ++m) {
           const int col = kBiasDim + k;  // radar R2

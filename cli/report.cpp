@@ -14,15 +14,23 @@ using nlohmann::ordered_json;
 // Bias values in file units: metres and degrees.
 double toFileUnits(Measures m, int k, double v) { return v * componentUnits(m, k).from_engine; }
 
-ordered_json polarUnits(Measures m, const std::array<double, kBiasDim>& v) {
+// Whether a report shows bias component k: the three of every radar, the range gain only where
+// it is estimated or, in a simulation, not zero (most radars have none).
+bool shown(const BiasMask& estimated, int k, double truth = 0.0) {
+  return k != kRangeGain || estimated[static_cast<std::size_t>(k)] || truth != 0.0;
+}
+
+ordered_json polarUnits(Measures m, const std::array<double, kBiasDim>& v, const BiasMask& show) {
   ordered_json j;
-  for (int k = 0; k < kBiasDim; ++k) j[componentUnits(m, k).key] = toFileUnits(m, k, v[k]);
+  for (int k = 0; k < kBiasDim; ++k)
+    if (show[static_cast<std::size_t>(k)]) j[componentUnits(m, k).key] = toFileUnits(m, k, v[k]);
   return j;
 }
 
-ordered_json ratios(Measures m, const std::array<double, kBiasDim>& v) {
+ordered_json ratios(Measures m, const std::array<double, kBiasDim>& v, const BiasMask& show) {
   ordered_json j;
-  for (int k = 0; k < kBiasDim; ++k) j[std::string(biasComponentName(m, k))] = v[k];
+  for (int k = 0; k < kBiasDim; ++k)
+    if (show[static_cast<std::size_t>(k)]) j[std::string(biasComponentName(m, k))] = v[k];
   return j;
 }
 
@@ -34,8 +42,17 @@ ordered_json estimatedKeys(Measures m, const std::array<bool, kBiasDim>& estimat
   return j;
 }
 
+// Text shows a range gain in parts per million (1 ppm: 0.1 m at 100 km).
 std::string componentLabel(Measures m, int k) {
+  if (k == kRangeGain) return "range gain (ppm)";
   return std::string(biasComponentName(m, k)) + " (" + componentUnits(m, k).unit + ")";
+}
+double textUnits(Measures m, int k, double v) {
+  return k == kRangeGain ? v * 1e6 : toFileUnits(m, k, v);
+}
+// Decimals of a component in text: metres and ppm to 0.1, angles to `angle_decimals`.
+int textPrecision(Measures m, int k, int angle_decimals) {
+  return k == kRangeGain || componentUnits(m, k).from_engine == 1.0 ? 1 : angle_decimals;
 }
 
 template <typename F>
@@ -101,20 +118,26 @@ ordered_json runJson(const sim::MonteCarloSummary& s) {
     jr["id"] = r.id;
     const Measures m = r.measures;
     if (m != Measures::kRangeAzimuthElevation) jr["measures"] = toString(m);
-    if (r.estimated != std::array<bool, kBiasDim>{true, true, true})
+    if (r.estimated != defaultEstimate(Measures::kRangeAzimuthElevation))
       jr["estimated"] = estimatedKeys(m, r.estimated);
-    jr["truth"] = polarUnits(m, pick(r, [](const auto& c) { return c.truth; }));
-    jr["mean_estimate"] = polarUnits(m, pick(r, [](const auto& c) { return c.mean_estimate; }));
-    jr["rms_error"] = polarUnits(m, pick(r, [](const auto& c) { return c.rms_error; }));
-    jr["rms_over_sigma"] = ratios(m, pick(r, [](const auto& c) { return c.rms_over_sigma; }));
-    jr["crlb_over_sigma"] = ratios(m, pick(r, [](const auto& c) { return c.crlb_over_sigma; }));
+    BiasMask show{};
+    for (int k = 0; k < kBiasDim; ++k)
+      show[static_cast<std::size_t>(k)] = shown(r.estimated, k, r.components[k].truth);
+    jr["truth"] = polarUnits(m, pick(r, [](const auto& c) { return c.truth; }), show);
+    jr["mean_estimate"] =
+        polarUnits(m, pick(r, [](const auto& c) { return c.mean_estimate; }), show);
+    jr["rms_error"] = polarUnits(m, pick(r, [](const auto& c) { return c.rms_error; }), show);
+    jr["rms_over_sigma"] = ratios(m, pick(r, [](const auto& c) { return c.rms_over_sigma; }), show);
+    jr["crlb_over_sigma"] =
+        ratios(m, pick(r, [](const auto& c) { return c.crlb_over_sigma; }), show);
     jr["crlb_dynamic_over_sigma"] =
-        ratios(m, pick(r, [](const auto& c) { return c.crlb_dynamic_over_sigma; }));
+        ratios(m, pick(r, [](const auto& c) { return c.crlb_dynamic_over_sigma; }), show);
     jr["reported_sigma_over_sigma"] =
-        ratios(m, pick(r, [](const auto& c) { return c.mean_sigma_over_sigma; }));
-    jr["applied_fraction"] = ratios(m, pick(r, [](const auto& c) { return c.applied_fraction; }));
+        ratios(m, pick(r, [](const auto& c) { return c.mean_sigma_over_sigma; }), show);
+    jr["applied_fraction"] =
+        ratios(m, pick(r, [](const auto& c) { return c.applied_fraction; }), show);
     jr["observable_runs"] =
-        ratios(m, pick(r, [](const auto& c) { return double(c.observable_runs); }));
+        ratios(m, pick(r, [](const auto& c) { return double(c.observable_runs); }), show);
     jr["position_rms_m"] = {{"raw", r.position_rms_raw_m},
                             {"compensated", r.position_rms_compensated_m}};
     radars.push_back(jr);
@@ -241,9 +264,12 @@ ordered_json registerJson(const pipeline::Pipeline& p, const BiasEstimate& e) {
   j["status"] = toString(e.status);
   ordered_json radars = ordered_json::array();
   const auto& sites = p.network().sites;
+  const auto& priors = p.network().priors;
   for (std::size_t r = 0; r < sites.size(); ++r) {
     ordered_json est, sig, applied, observable;
+    const BiasMask estimates = r < priors.size() ? priors[r].estimate : RadarPrior{}.estimate;
     for (int k = 0; k < kBiasDim; ++k) {
+      if (!shown(estimates, k)) continue;
       const int i = kBiasDim * static_cast<int>(r) + k;
       const bool obs = e.observable.size() > static_cast<std::size_t>(i) && e.observable[i];
       const Measures m = sites[r].measures;
@@ -259,11 +285,9 @@ ordered_json registerJson(const pipeline::Pipeline& p, const BiasEstimate& e) {
     ordered_json jr = {{"id", sites[r].id}};
     if (sites[r].measures != Measures::kRangeAzimuthElevation)
       jr["measures"] = toString(sites[r].measures);
-    const auto& priors = p.network().priors;
-    if (r < priors.size() && (priors[r].reference ||
-                              priors[r].estimate != std::array<bool, kBiasDim>{true, true, true})) {
-      std::array<bool, kBiasDim> estimated = priors[r].estimate;
-      if (priors[r].reference) estimated = {false, false, false};
+    if (r < priors.size() && (priors[r].reference || priors[r].estimate != RadarPrior{}.estimate)) {
+      BiasMask estimated = priors[r].estimate;
+      if (priors[r].reference) estimated = {};
       jr["estimated"] = estimatedKeys(sites[r].measures, estimated);
     }
     jr["estimate"] = est;
@@ -318,12 +342,14 @@ std::string registerText(const pipeline::Pipeline& p, const BiasEstimate& e) {
     os << "  " << std::left << std::setw(22) << sites[r].id << std::right << std::setw(11)
        << "estimate" << std::setw(10) << "sigma"
        << "  applied\n";
+    const auto& priors = p.network().priors;
+    const BiasMask estimates = r < priors.size() ? priors[r].estimate : RadarPrior{}.estimate;
     for (int k = 0; k < kBiasDim; ++k) {
+      if (!shown(estimates, k)) continue;
       const int i = kBiasDim * static_cast<int>(r) + k;
       const bool obs = e.observable.size() > static_cast<std::size_t>(i) && e.observable[i];
       const Measures m = sites[r].measures;
-      const int prec = componentUnits(m, k).from_engine == 1.0 ? 1 : 4;
-      const auto& priors = p.network().priors;
+      const int prec = textPrecision(m, k, 4);
       if (r < priors.size() &&
           (priors[r].reference || !priors[r].estimate[static_cast<std::size_t>(k)])) {
         os << "    " << std::left << std::setw(18) << componentLabel(m, k) << std::right
@@ -331,8 +357,11 @@ std::string registerText(const pipeline::Pipeline& p, const BiasEstimate& e) {
         continue;
       }
       os << "    " << std::left << std::setw(18) << componentLabel(m, k) << std::right
-         << std::setw(11) << (obs ? fmt(reported(m, k, e.mean[i]), prec) : "unobservable")
-         << std::setw(10) << (obs ? fmt(toFileUnits(m, k, e.sigma[i]), prec) : "-") << std::setw(9)
+         << std::setw(11)
+         << (obs ? fmt(k == kRangeGain ? textUnits(m, k, e.mean[i]) : reported(m, k, e.mean[i]),
+                       prec)
+                 : "unobservable")
+         << std::setw(10) << (obs ? fmt(textUnits(m, k, e.sigma[i]), prec) : "-") << std::setw(9)
          << (obs && e.applied[i] ? "yes" : "no") << "\n";
     }
   }
@@ -404,19 +433,22 @@ ordered_json boundJson(const sim::Scenario& sc, const sim::Bounds& b) {
   ordered_json radars = ordered_json::array();
   for (std::size_t r = 0; r < sc.radars.size(); ++r) {
     std::array<double, kBiasDim> st{}, dy{}, st_s{}, dy_s{};
+    const BiasVec scale = biasScale(sc.radars[r].sigma);
+    BiasMask show{};
     for (int k = 0; k < kBiasDim; ++k) {
       const int i = kBiasDim * static_cast<int>(r) + k;
       st[k] = b.static_sigma[i];
       dy[k] = b.dynamic_sigma[i];
-      st_s[k] = st[k] / sc.radars[r].sigma[k];
-      dy_s[k] = dy[k] / sc.radars[r].sigma[k];
+      st_s[k] = st[k] / scale[k];
+      dy_s[k] = dy[k] / scale[k];
+      show[static_cast<std::size_t>(k)] = shown(sc.radars[r].estimate, k, sc.radars[r].bias[k]);
     }
     const Measures m = sc.radars[r].measures;
     radars.push_back({{"id", sc.radars[r].id},
-                      {"crlb_sigma", polarUnits(m, st)},
-                      {"crlb_dynamic_sigma", polarUnits(m, dy)},
-                      {"crlb_over_sigma", ratios(m, st_s)},
-                      {"crlb_dynamic_over_sigma", ratios(m, dy_s)}});
+                      {"crlb_sigma", polarUnits(m, st, show)},
+                      {"crlb_dynamic_sigma", polarUnits(m, dy, show)},
+                      {"crlb_over_sigma", ratios(m, st_s, show)},
+                      {"crlb_dynamic_over_sigma", ratios(m, dy_s, show)}});
   }
   j["radars"] = radars;
   return j;
@@ -467,8 +499,9 @@ std::string runText(const sim::Scenario& sc, const sim::MonteCarloSummary& s) {
        << std::setw(10) << "dynamic" << std::setw(10) << "applied\n";
     for (int k = 0; k < kBiasDim; ++k) {
       const sim::ComponentStats& c = r.components[k];
-      const double f = componentUnits(r.measures, k).from_engine;
-      const int prec = f == 1.0 ? 1 : 3;
+      if (!shown(r.estimated, k, c.truth)) continue;
+      const double f = textUnits(r.measures, k, 1.0);
+      const int prec = textPrecision(r.measures, k, 3);
       const std::string label = componentLabel(r.measures, k);
       if (!r.estimated[static_cast<std::size_t>(k)]) {
         os << "    " << std::left << std::setw(16) << label << std::right << std::setw(10)
@@ -578,15 +611,17 @@ std::string boundText(const sim::Scenario& sc, const sim::Bounds& b) {
      << toString(b.dynamic_status) << ")\n";
   for (std::size_t r = 0; r < sc.radars.size(); ++r) {
     os << "  " << sc.radars[r].id << "\n";
+    const BiasVec scale = biasScale(sc.radars[r].sigma);
     for (int k = 0; k < kBiasDim; ++k) {
+      if (!shown(sc.radars[r].estimate, k, sc.radars[r].bias[k])) continue;
       const int i = kBiasDim * static_cast<int>(r) + k;
-      const ComponentUnits u = componentUnits(sc.radars[r].measures, k);
-      const double f = u.from_engine;
-      os << "    " << std::left << std::setw(10) << biasComponentName(sc.radars[r].measures, k)
-         << std::right << " static " << fmt(b.static_sigma[i] / sc.radars[r].sigma[k]) << " ("
-         << fmt(b.static_sigma[i] * f, 4) << " " << u.unit << ")   dynamic "
-         << fmt(b.dynamic_sigma[i] / sc.radars[r].sigma[k]) << " ("
-         << fmt(b.dynamic_sigma[i] * f, 4) << " " << u.unit << ")\n";
+      const Measures m = sc.radars[r].measures;
+      const std::string unit = k == kRangeGain ? "ppm" : componentUnits(m, k).unit;
+      os << "    " << std::left << std::setw(10) << biasComponentName(m, k) << std::right
+         << " static " << fmt(b.static_sigma[i] / scale[k]) << " ("
+         << fmt(textUnits(m, k, b.static_sigma[i]), 4) << " " << unit << ")   dynamic "
+         << fmt(b.dynamic_sigma[i] / scale[k]) << " ("
+         << fmt(textUnits(m, k, b.dynamic_sigma[i]), 4) << " " << unit << ")\n";
     }
   }
   return os.str();

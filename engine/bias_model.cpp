@@ -6,22 +6,35 @@ namespace radreg {
 
 Vec3 AdditivePolarBias::distort(const Vec3& polar_true, const BiasVec& b,
                                 Mat3B* J_measured_bias) const {
-  if (J_measured_bias) J_measured_bias->setIdentity();
-  Vec3 y = polar_true + b;
+  // Eq. 4b: the gain scales the true range; its column of the Jacobian is that range.
+  if (J_measured_bias) {
+    J_measured_bias->setIdentity();
+    (*J_measured_bias)(kRange, kRangeGain) = polar_true[kRange];
+  }
+  Vec3 y = polar_true + b.head<kPolarDim>();
+  y[kRange] += b[kRangeGain] * polar_true[kRange];
   y[kAzimuth] = wrapAngle(y[kAzimuth]);
   return y;
 }
 
 Vec3 AdditivePolarBias::correct(const Vec3& polar_measured, const BiasVec& b,
                                 Mat3B* J_corrected_bias) const {
-  if (J_corrected_bias) *J_corrected_bias = -Mat3B::Identity();
-  Vec3 c = polar_measured - b;
+  // Eq. 4b inverted: range = (y_range - b_range) / (1 + g).
+  const double scale = 1.0 / (1.0 + b[kRangeGain]);
+  Vec3 c = polar_measured - b.head<kPolarDim>();
+  c[kRange] *= scale;
   c[kAzimuth] = wrapAngle(c[kAzimuth]);
+  if (J_corrected_bias) {
+    *J_corrected_bias = -Mat3B::Identity();
+    (*J_corrected_bias)(kRange, kRange) = -scale;
+    (*J_corrected_bias)(kRange, kRangeGain) = -c[kRange] * scale;
+  }
   return c;
 }
 
 ComponentUnits componentUnits(Measures m, int k) {
   if (k == kRange) return {"range_m", "m", 1.0, 1.0};
+  if (k == kRangeGain) return {"range_gain", "", 1.0, 1.0};
   if (k == kElevation && m == Measures::kRangeAzimuthHeight) return {"height_m", "m", 1.0, 1.0};
   return {k == kAzimuth ? "azimuth_deg" : "elevation_deg", "deg", kRadToDeg, kDegToRad};
 }
@@ -34,6 +47,8 @@ std::string_view biasComponentName(int k) {
       return "azimuth";
     case kElevation:
       return "elevation";
+    case kRangeGain:
+      return "range_gain";
     default:
       return "unknown";
   }

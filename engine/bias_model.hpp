@@ -27,7 +27,8 @@ class BiasModel {
                        Mat3B* J_corrected_bias = nullptr) const = 0;
 };
 
-/// Constant offsets in range (m), azimuth (rad) and elevation (rad): y = polar + b + w (eq. 4).
+/// Constant offsets in range (m), azimuth (rad) and elevation (rad or height m), and a range
+/// gain g: y = polar + b + w with y_range = (1 + g) range + b_range + w_range (eq. 4, 4b).
 class AdditivePolarBias final : public BiasModel {
  public:
   std::string_view name() const override { return "additive-polar"; }
@@ -38,11 +39,12 @@ class AdditivePolarBias final : public BiasModel {
 };
 
 /// How component k (of a report, a sigma or a bias) of a radar that measures `m` is written in
-/// files and reports: its key ("range_m", "azimuth_deg", "elevation_deg" or "height_m"), its
-/// unit ("m" or "deg"), and the factors between the engine's units (m, rad) and it.
+/// files and reports: its key ("range_m", "azimuth_deg", "elevation_deg", "height_m" or, for a
+/// bias, "range_gain"), its unit ("m", "deg" or "" for the gain), and the factors between the
+/// engine's units (m, rad) and it.
 struct ComponentUnits {
   std::string key;
-  const char* unit = "m";
+  const char* unit = "m";    ///< "" for a dimensionless component
   double from_engine = 1.0;  ///< file value = engine value * from_engine
   double to_engine = 1.0;    ///< engine value = file value * to_engine
 };

@@ -92,7 +92,7 @@ void BlockInformation::add(const std::vector<LocalInformation>& units, double si
 void BlockInformation::assign(const std::vector<const LocalInformation*>& units,
                               const Parallel& parallel) {
   for (Row& row : rows_)
-    for (Mat3& b : row.blocks) b.setZero();
+    for (MatB& b : row.blocks) b.setZero();
   y_.setZero();
   measurements_ = 0;
   add(units, 1.0, parallel);
@@ -126,7 +126,7 @@ void BlockInformation::add(const std::vector<const LocalInformation*>& units, do
           const auto pos = static_cast<std::size_t>(it - row.cols.begin());
           if (it == row.cols.end() || *it != li.radars[j]) {
             row.cols.insert(it, li.radars[j]);
-            row.blocks.insert(row.blocks.begin() + static_cast<std::ptrdiff_t>(pos), Mat3::Zero());
+            row.blocks.insert(row.blocks.begin() + static_cast<std::ptrdiff_t>(pos), MatB::Zero());
             created[r] = 1;
           }
           row.blocks[pos] +=
@@ -146,7 +146,7 @@ double BlockInformation::normalizedTrace(const VecX& scale) const {
     const Row& row = rows_[r];
     const auto it = std::lower_bound(row.cols.begin(), row.cols.end(), static_cast<RadarIndex>(r));
     if (it == row.cols.end() || *it != static_cast<RadarIndex>(r)) continue;
-    const Mat3& d = row.blocks[static_cast<std::size_t>(it - row.cols.begin())];
+    const MatB& d = row.blocks[static_cast<std::size_t>(it - row.cols.begin())];
     const int o = biasOffset(static_cast<RadarIndex>(r));
     for (int k = 0; k < kBiasDim; ++k) trace += d(k, k) * scale[o + k] * scale[o + k];
   }

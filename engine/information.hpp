@@ -14,8 +14,8 @@ namespace radreg {
 inline int biasOffset(RadarIndex radar) { return kBiasDim * radar; }
 
 /// The biases of radars `a` and `b` out of a network-wide bias vector, stacked [b_a; b_b].
-inline Vec6 pairBiases(const VecX& b, RadarIndex a, RadarIndex r) {
-  Vec6 out;
+inline PairVec pairBiases(const VecX& b, RadarIndex a, RadarIndex r) {
+  PairVec out;
   out << b.segment<kBiasDim>(biasOffset(a)), b.segment<kBiasDim>(biasOffset(r));
   return out;
 }
@@ -46,8 +46,8 @@ struct LocalInformation {
   std::int64_t measurements = 0;
 };
 
-/// The same information as BiasInformation, kept as its non-zero 3x3 blocks row by row. A
-/// network's radars see few others, so the dense matrix is mostly zeros: adding a scan and
+/// The same information as BiasInformation, kept as its non-zero kBiasDim x kBiasDim blocks row by
+/// row. A network's radars see few others, so the dense matrix is mostly zeros: adding a scan and
 /// building the sparse solve touch only the blocks that exist, and the dense form is made on
 /// demand.
 class BlockInformation {
@@ -55,7 +55,7 @@ class BlockInformation {
   /// Row `r` of the block matrix: its non-zero block columns (sorted) and blocks.
   struct Row {
     std::vector<RadarIndex> cols;
-    std::vector<Mat3> blocks;
+    std::vector<MatB> blocks;
   };
 
   BlockInformation() = default;

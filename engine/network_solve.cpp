@@ -76,7 +76,7 @@ bool NetworkEstimator::linearizationSolve(VecX& b) {
     const auto& row = info_.row(ra);
     for (std::size_t bi = 0; bi < row.cols.size() && row.cols[bi] <= ra; ++bi) {
       const int rb = row.cols[bi];
-      const Mat3& blk = row.blocks[bi];
+      const MatB& blk = row.blocks[bi];
       for (int i = 0; i < kBiasDim; ++i)
         for (int j = 0; j < kBiasDim; ++j) {
           const int gi = biasOffset(ra) + i, gj = biasOffset(rb) + j;
@@ -113,7 +113,7 @@ bool NetworkEstimator::iterativeSolve(const VecX& rhs, double ridge, const VecX&
     c.full_out.setZero(n);
     for (int ra = 0; ra < info_.numRadars(); ++ra) {
       const auto& row = info_.row(ra);
-      Vec3 acc = Vec3::Zero();
+      BiasVec acc = BiasVec::Zero();
       for (std::size_t bi = 0; bi < row.cols.size(); ++bi)
         acc += row.blocks[bi] * c.full_in.segment<kBiasDim>(biasOffset(row.cols[bi]));
       c.full_out.segment<kBiasDim>(biasOffset(ra)) = acc;

@@ -48,7 +48,7 @@ PairwiseEstimator::PairwiseEstimator(std::vector<RadarSite> sites,
 }
 
 PairLinearization linearizePair(const RadarSite& sa, const RadarSite& sb, const BiasModel& model,
-                                const Vec3& polar_a, const Vec3& polar_b, const Vec6& b_lin,
+                                const Vec3& polar_a, const Vec3& polar_b, const PairVec& b_lin,
                                 JacobianPoint point, bool unbiased_conversion, double extra_var_a,
                                 double extra_var_b) {
   // Eq. 4: converted, bias-corrected reports at the linearisation point.
@@ -81,7 +81,8 @@ PairLinearization linearizePair(const RadarSite& sa, const RadarSite& sb, const 
   return lin;
 }
 
-void PairwiseEstimator::accumulate(const Report& ra, const Report& rb, Mat6& Y, Vec6& y) const {
+void PairwiseEstimator::accumulate(const Report& ra, const Report& rb, PairMat& Y,
+                                   PairVec& y) const {
   const PairLinearization lin =
       linearizePair(sites_[a_], sites_[b_], *model_, ra.polar, rb.polar, b_lin_, options_.jacobian,
                     options_.unbiased_conversion, ra.extra_sigma_m * ra.extra_sigma_m,
@@ -136,13 +137,13 @@ void PairwiseEstimator::addScan(const Scan& scan) {
     return;
   }
   // Iterated update: linearise this scan at the estimate that includes it (Pitfall 2).
-  Vec6 sigma;
-  sigma << sites_[a_].sigma, sites_[b_].sigma;
+  PairVec sigma;
+  sigma << biasScale(sites_[a_]), biasScale(sites_[b_]);
   for (int iter = 1;; ++iter) {
-    Mat6 Ys = Y_;
-    Vec6 ys = y_;
+    PairMat Ys = Y_;
+    PairVec ys = y_;
     for (const auto& [ia, ib] : pairs_) accumulate(scan.reports[ia], scan.reports[ib], Ys, ys);
-    Vec6 b_new;
+    PairVec b_new;
     const bool solved = solvePair(Ys, ys, b_new);
     const double step = solved ? (b_new - b_lin_).cwiseQuotient(sigma).cwiseAbs().maxCoeff() : 0.0;
     if (!solved || step <= options_.iteration_step || iter >= options_.max_iterations) {
@@ -156,10 +157,11 @@ void PairwiseEstimator::addScan(const Scan& scan) {
 }
 
 void PairwiseEstimator::restore(const State& state) {
-  checkMatrix("Y", state.Y, 6, 6);
+  constexpr int d = 2 * kBiasDim;
+  checkMatrix("Y", state.Y, d, d);
   checkSymmetric("Y", state.Y);
-  checkVector("y", state.y, 6);
-  checkVector("linearization_point", state.linearization_point, 6);
+  checkVector("y", state.y, d);
+  checkVector("linearization_point", state.linearization_point, d);
   if (state.measurements < 0)
     throw InputError("measurements", "must be >= 0, got " + std::to_string(state.measurements));
   state.intake.validate("intake");
@@ -170,7 +172,7 @@ void PairwiseEstimator::restore(const State& state) {
   intake_ = state.intake;
 }
 
-bool PairwiseEstimator::solvePair(const Mat6& Y, const Vec6& y, Vec6& b) const {
+bool PairwiseEstimator::solvePair(const PairMat& Y, const PairVec& y, PairVec& b) const {
   BiasInformation pair_info(2);
   pair_info.Y = Y;
   pair_info.y = y;

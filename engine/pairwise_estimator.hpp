@@ -23,7 +23,7 @@ const char* toString(JacobianPoint p);
 /// bias-corrected converted reports, residual = H (b - b_lin) + v with cov(v) = R.
 struct PairLinearization {
   Vec3 residual;
-  Mat36 H;
+  Mat3P H;
   Mat3 R;
 };
 
@@ -33,16 +33,16 @@ struct PairLinearization {
 /// `extra_var_a`, `extra_var_b`: isotropic ENU variance (m^2) added to each report's converted
 /// covariance (Report::extra_sigma_m squared).
 PairLinearization linearizePair(const RadarSite& a, const RadarSite& b, const BiasModel& model,
-                                const Vec3& polar_a, const Vec3& polar_b, const Vec6& b_lin,
+                                const Vec3& polar_a, const Vec3& polar_b, const PairVec& b_lin,
                                 JacobianPoint point, bool unbiased_conversion = true,
                                 double extra_var_a = 0.0, double extra_var_b = 0.0);
 
 /// Adds the pseudo-measurement `lin`, linearised at `b_lin`, to (Y, y) in the absolute form of
 /// eq. 6: Y += H' W H, y += H' W (r + H b_lin), W = R^-1.
 template <typename DerivedY, typename Derivedy>
-void addPseudoMeasurement(const PairLinearization& lin, const Vec6& b_lin,
+void addPseudoMeasurement(const PairLinearization& lin, const PairVec& b_lin,
                           Eigen::MatrixBase<DerivedY>& Y, Eigen::MatrixBase<Derivedy>& y) {
-  const Mat63 HtW = lin.H.transpose() * lin.R.inverse();
+  const MatP3 HtW = lin.H.transpose() * lin.R.inverse();
   Y.derived().noalias() += HtW * lin.H;
   y.derived().noalias() += HtW * (lin.residual + lin.H * b_lin);
 }
@@ -90,14 +90,14 @@ class PairwiseEstimator final : public RegistrationEstimator {
   }
 
   /// The bias at which the next scan is linearised (both radars, 6-vector).
-  const Vec6& linearizationPoint() const { return b_lin_; }
+  const PairVec& linearizationPoint() const { return b_lin_; }
 
   /// Everything the estimator has learnt, as plain data (see NetworkEstimator::State).
   struct State {
-    Mat6 Y = Mat6::Zero();  ///< The pair's information, [b_a; b_b].
-    Vec6 y = Vec6::Zero();
+    PairMat Y = PairMat::Zero();  ///< The pair's information, [b_a; b_b].
+    PairVec y = PairVec::Zero();
     std::int64_t measurements = 0;
-    Vec6 linearization_point = Vec6::Zero();
+    PairVec linearization_point = PairVec::Zero();
     IntakeCounts intake;
   };
   State state() const { return {Y_, y_, measurements_, b_lin_, intake_}; }
@@ -106,18 +106,18 @@ class PairwiseEstimator final : public RegistrationEstimator {
   void restore(const State& state);
 
  private:
-  void accumulate(const Report& ra, const Report& rb, Mat6& Y, Vec6& y) const;
+  void accumulate(const Report& ra, const Report& rb, PairMat& Y, PairVec& y) const;
   /// Solves Y b = y over the pair; false if there is no information yet.
-  bool solvePair(const Mat6& Y, const Vec6& y, Vec6& b) const;
+  bool solvePair(const PairMat& Y, const PairVec& y, PairVec& b) const;
 
   std::vector<RadarSite> sites_;
   RadarIndex a_, b_;
   std::shared_ptr<const BiasModel> model_;
   PairwiseOptions options_;
-  Mat6 Y_ = Mat6::Zero();
-  Vec6 y_ = Vec6::Zero();
+  PairMat Y_ = PairMat::Zero();
+  PairVec y_ = PairVec::Zero();
   std::int64_t measurements_ = 0;
-  Vec6 b_lin_ = Vec6::Zero();
+  PairVec b_lin_ = PairVec::Zero();
   IntakeCounts intake_;
   std::vector<std::pair<std::uint64_t, std::int32_t>> order_;  // reused grouping buffer
   std::vector<std::pair<std::int32_t, std::int32_t>> pairs_;   // this scan's report pairs

@@ -67,8 +67,13 @@ template <typename F>
 struct TsanTask {
   F f;
   explicit TsanTask(F fn) : f(std::move(fn)) { tsanRelease(&kTsanFork); }
-  // A split copy is made on a worker: it acquires before it reads the body it copies.
-  TsanTask(const TsanTask& o) : f((tsanAcquire(&kTsanFork), o.f)) { tsanRelease(&kTsanFork); }
+  // A split copy is made on a worker: it acquires before it reads the body it copies. It is
+  // written into memory from TBB's small-object pool, which may have held a task body that
+  // another thread ran and freed, the hand-back unseen: it also acquires what finished bodies
+  // released (kTsanJoin) before it writes.
+  TsanTask(const TsanTask& o) : f((tsanAcquire(&kTsanFork), tsanAcquire(&kTsanJoin), o.f)) {
+    tsanRelease(&kTsanFork);
+  }
   template <typename... Args>
   void operator()(Args&&... args) const {
     tsanAcquire(&kTsanFork);

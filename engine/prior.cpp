@@ -30,6 +30,8 @@ void checkMean(const std::string& field, int component, double v, bool elevation
     throw InputError(f, "must be an angle in (-pi, pi] rad, got " + show(v));
   if (component == kElevation && elevation && !(std::abs(v) < kPi / 2))
     throw InputError(f, "must be inside (-pi/2, pi/2) rad, got " + show(v));
+  if (component == kRangeGain && !(std::abs(v) < kMaxRangeGain))
+    throw InputError(f, "must be a range gain inside (-0.1, 0.1), got " + show(v));
 }
 
 }  // namespace
@@ -53,9 +55,9 @@ void validatePriors(const std::vector<RadarPrior>& priors, std::size_t num_radar
     if (priors[i].sigma) {
       for (int k = 0; k < kBiasDim; ++k) {
         const double v = (*priors[i].sigma)[k];
-        if (!(std::isfinite(v) && v > 0.0))
+        if (!(v > 0.0))  // infinity: no prior on this component
           throw InputError(field + ".prior_sigma." + std::string(name(k)),
-                           "must be positive and finite, got " + show(v));
+                           "must be positive, got " + show(v));
         checkMean(field + ".prior_mean", k, priors[i].mean[k], elevation, name(k));
       }
     }
@@ -74,8 +76,9 @@ void BiasPrior::validate(int dim) const {
     return;
   }
   if (mean.size() != dim)
-    throw InputError("prior.mean", "must have " + std::to_string(dim) +
-                                       " values (3 per radar), got " + std::to_string(mean.size()));
+    throw InputError("prior.mean", "must have " + std::to_string(dim) + " values (" +
+                                       std::to_string(kBiasDim) + " per radar), got " +
+                                       std::to_string(mean.size()));
   if (information.rows() != dim || information.cols() != dim)
     throw InputError("prior.information", "must be " + std::to_string(dim) + " x " +
                                               std::to_string(dim) + ", got " +
@@ -142,13 +145,28 @@ bool hasGeneralPrior(const std::vector<RadarPrior>& priors, const BiasPrior& net
   return false;
 }
 
-std::vector<bool> referenceMask(const std::vector<RadarPrior>& priors, int dim) {
+namespace {
+
+std::vector<bool> maskOf(const std::vector<RadarPrior>& priors, int dim, bool with_references) {
   std::vector<bool> out(static_cast<std::size_t>(dim), false);
-  for (std::size_t r = 0; r < priors.size(); ++r)
+  const RadarPrior none;
+  for (int r = 0; r < dim / kBiasDim; ++r) {
+    const RadarPrior& p = static_cast<std::size_t>(r) < priors.size() ? priors[r] : none;
     for (int k = 0; k < kBiasDim; ++k)
-      if (priors[r].reference || !priors[r].estimate[static_cast<std::size_t>(k)])
-        out[biasOffset(static_cast<RadarIndex>(r)) + k] = true;
+      if ((with_references && p.reference) || !p.estimate[static_cast<std::size_t>(k)])
+        out[biasOffset(r) + k] = true;
+  }
   return out;
+}
+
+}  // namespace
+
+std::vector<bool> referenceMask(const std::vector<RadarPrior>& priors, int dim) {
+  return maskOf(priors, dim, true);
+}
+
+std::vector<bool> unestimatedMask(const std::vector<RadarPrior>& priors, int dim) {
+  return maskOf(priors, dim, false);
 }
 
 }  // namespace radreg

@@ -55,7 +55,7 @@ std::vector<LocalInformation> NaivePairsFusion::evaluate(const std::vector<Radar
       for (std::size_t j = i + 1; j < reports.size(); ++j) {
         const Report& a = *reports[i];
         const Report& b = *reports[j];
-        const Vec6 bl = pairBiases(b_lin, a.radar, b.radar);
+        const PairVec bl = pairBiases(b_lin, a.radar, b.radar);
         const PairLinearization lin =
             linearizePair(sites[a.radar], sites[b.radar], model, a.polar, b.polar, bl, point, true,
                           a.extra_sigma_m * a.extra_sigma_m, b.extra_sigma_m * b.extra_sigma_m);

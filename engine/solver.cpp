@@ -1,12 +1,14 @@
 #include "radreg/engine/solver.hpp"
 
 #include <Eigen/Eigenvalues>
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <sstream>
 
 #include "radreg/engine/error.hpp"
 #include "radreg/engine/geometry.hpp"
+#include "radreg/engine/prior.hpp"
 
 namespace radreg {
 
@@ -130,22 +132,22 @@ void wrapAzimuths(VecX& b) {
 
 }  // namespace
 
+BiasVec biasScale(const Vec3& noise_sigma) {
+  BiasVec s;
+  s << noise_sigma, noise_sigma[kRange] / kRangeGainScaleM;
+  return s;
+}
+
 VecX noiseScale(const std::vector<RadarSite>& sites) {
   VecX scale(kBiasDim * static_cast<int>(sites.size()));
   for (std::size_t r = 0; r < sites.size(); ++r)
-    scale.segment<kBiasDim>(biasOffset(static_cast<RadarIndex>(r))) = sites[r].sigma;
+    scale.segment<kBiasDim>(biasOffset(static_cast<RadarIndex>(r))) = biasScale(sites[r]);
   return scale;
 }
 
 BiasEstimate solveBias(const BiasInformation& info, const std::vector<RadarSite>& sites,
                        const ObservabilityOptions& options) {
-  if (static_cast<int>(sites.size()) != info.numRadars())
-    throw InputError("sites", "the information covers " + std::to_string(info.numRadars()) +
-                                  " radars, got " + std::to_string(sites.size()) + " sites");
-  BiasEstimate est = solveScaled(info.Y, info.y, noiseScale(sites), options);
-  if (info.dim() > 0 && est.rank == 0) est.status = SolveStatus::kNoData;
-  wrapAzimuths(est.mean);
-  return est;
+  return solveBias(info, sites, referenceMask({}, info.dim()), options);
 }
 
 BiasEstimate solveBias(const BiasInformation& info, const std::vector<RadarSite>& sites,
@@ -189,9 +191,13 @@ BiasEstimate solveBias(const BiasInformation& info, const std::vector<RadarSite>
   if (m > 0 && sub.rank == 0) {
     est.status = SolveStatus::kNoData;
   } else {
-    int n_obs = 0;
-    for (int i = 0; i < n; ++i) n_obs += est.observable[i] ? 1 : 0;
-    est.status = n_obs == n ? SolveStatus::kObservable : SolveStatus::kPartiallyObservable;
+    // Over the free components: a fixed one is known, not observed.
+    const int n_obs =
+        m > 0 ? static_cast<int>(std::count(sub.observable.begin(), sub.observable.end(), true))
+              : 0;
+    est.status = n_obs == m   ? SolveStatus::kObservable
+                 : n_obs == 0 ? SolveStatus::kUnobservable
+                              : SolveStatus::kPartiallyObservable;
   }
   return est;
 }

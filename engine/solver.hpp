@@ -59,12 +59,20 @@ struct BiasEstimate {
   std::string briefReport() const;
 };
 
-/// The sensor noise sigma of every bias component, radar-major (m, rad, rad per radar): the
-/// normalisation of eq. 8.
+/// The range whose change by one range sigma sets a range gain's scale: a gain of
+/// sigma_range / kRangeGainScaleM moves a target there by one range sigma.
+inline constexpr double kRangeGainScaleM = 100e3;
+/// The scale of `site`'s bias components: its noise sigmas (m, rad, rad or m), and for the range
+/// gain sigma_range / kRangeGainScaleM (eq. 8).
+BiasVec biasScale(const Vec3& noise_sigma);
+inline BiasVec biasScale(const RadarSite& site) { return biasScale(site.sigma); }
+/// biasScale of every radar, radar-major: the normalisation of eq. 8.
 VecX noiseScale(const std::vector<RadarSite>& sites);
 
 /// Solves `info` with components normalised by the sensors' noise sigmas, so that rank and
 /// condition compare metres with radians fairly (eq. 8), and applies the decision rule (eq. 9).
+/// The components that no radar estimates by default (the range gains) are fixed at zero, as
+/// by the overload below with referenceMask({}, info.dim()).
 BiasEstimate solveBias(const BiasInformation& info, const std::vector<RadarSite>& sites,
                        const ObservabilityOptions& options = {});
 

@@ -26,7 +26,7 @@ void addTargetScanInformation(const std::vector<RadarSite>& sites, const BiasMod
   // Small per-radar arrays on the stack: this runs once per target-scan.
   SmallVec<Vec3> z(k);
   SmallVec<Mat3> J(k), W(k);
-  SmallVec<Mat3B> Jcb(k);
+  SmallVec<Mat3B> Jcb(k, Mat3B::Zero());  // filled below; zero to keep GCC from warning
   Mat3 info_p = Mat3::Zero();
   Vec3 info_pz = Vec3::Zero();
   for (int i = 0; i < k; ++i) {

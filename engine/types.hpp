@@ -30,13 +30,23 @@ inline constexpr int kEast = 0;
 inline constexpr int kNorth = 1;
 inline constexpr int kUp = 2;
 
-/// Number of bias terms per radar: range, azimuth, elevation (kRange, kAzimuth, kElevation).
-/// Not a free parameter: the association front end, the consistency checks and the 3x3 block
-/// information assume these three; a model with more terms (range gain, time offset) needs
-/// them reworked, not just this number changed.
-inline constexpr int kBiasDim = 3;
+/// The fourth bias term: the range gain g, reported range = (1 + g) true range + range bias
+/// (dimensionless; a clock-frequency or propagation error, 2e-4 is 20 m at 100 km).
+inline constexpr int kRangeGain = 3;
+
+/// Number of bias terms per radar: range, azimuth, elevation (or height) and range gain.
+/// Components that a radar does not estimate (the range gain by default) are known to be zero
+/// and removed from every solve (RadarPrior::estimate, referenceMask).
+inline constexpr int kBiasDim = 4;
 using BiasVec = Eigen::Matrix<double, kBiasDim, 1>;
 using Mat3B = Eigen::Matrix<double, 3, kBiasDim>;
+using MatB = Eigen::Matrix<double, kBiasDim, kBiasDim>;
+using MatBP = Eigen::Matrix<double, kBiasDim, 2 * kBiasDim>;
+/// The bias components of a pair of radars (a pairwise estimator's state).
+using PairVec = Eigen::Matrix<double, 2 * kBiasDim, 1>;
+using PairMat = Eigen::Matrix<double, 2 * kBiasDim, 2 * kBiasDim>;
+using Mat3P = Eigen::Matrix<double, 3, 2 * kBiasDim>;
+using MatP3 = Eigen::Matrix<double, 2 * kBiasDim, 3>;
 
 /// Index of a radar in the network (position in the radar list).
 using RadarIndex = std::int32_t;

@@ -13,6 +13,8 @@
 
 #include "radreg/engine/error.hpp"
 #include "radreg/engine/information.hpp"
+#include "radreg/engine/prior.hpp"
+#include "radreg/engine/solver.hpp"
 #include "radreg/graph/radar_graph.hpp"
 
 namespace radreg::graph {
@@ -20,22 +22,24 @@ namespace {
 
 // Relative bias b_a - b_b and its covariance from a pair's information.
 struct Relative {
-  Vec3 d = Vec3::Zero();
-  Mat3 P = Mat3::Zero();
+  BiasVec d = BiasVec::Zero();
+  MatB P = MatB::Zero();
   bool ok = false;
 };
 
-Relative relativeOf(const Mat6& Y, const Vec6& y, const RadarSite& a, const RadarSite& b) {
+// `fixed`: the pair's components that are not estimated (2 kBiasDim flags).
+Relative relativeOf(const PairMat& Y, const PairVec& y, const RadarSite& a, const RadarSite& b,
+                    const std::vector<bool>& fixed) {
   BiasInformation info(2);
   info.Y = Y;
   info.y = y;
-  const BiasEstimate e = solveBias(info, {a, b});
+  const BiasEstimate e = solveBias(info, {a, b}, fixed);
   Relative r;
   // Only a pair that sees both radars' biases fully gives a testable relative bias: with a
   // rank-deficient information b_a - b_b is in general not estimable.
   if (e.status != SolveStatus::kObservable) return r;
-  Mat36 D;
-  D << Mat3::Identity(), -Mat3::Identity();
+  MatBP D;
+  D << MatB::Identity(), -MatB::Identity();
   r.d = D * e.mean;
   r.P = D * e.covariance * D.transpose();
   r.ok = true;
@@ -43,14 +47,14 @@ Relative relativeOf(const Mat6& Y, const Vec6& y, const RadarSite& a, const Rada
 }
 
 // Chi-square of `delta` with covariance `C` on the directions where C is clearly positive.
-std::pair<double, int> chi2Of(const Vec3& delta, const Mat3& C, const Vec3& scale) {
-  const Mat3 Cn = scale.cwiseInverse().asDiagonal() * C * scale.cwiseInverse().asDiagonal();
-  const Vec3 dn = delta.cwiseQuotient(scale);
-  Eigen::SelfAdjointEigenSolver<Mat3> eig(Cn);
+std::pair<double, int> chi2Of(const BiasVec& delta, const MatB& C, const BiasVec& scale) {
+  const MatB Cn = scale.cwiseInverse().asDiagonal() * C * scale.cwiseInverse().asDiagonal();
+  const BiasVec dn = delta.cwiseQuotient(scale);
+  Eigen::SelfAdjointEigenSolver<MatB> eig(Cn);
   const double lmax = eig.eigenvalues().maxCoeff();
   double chi2 = 0.0;
   int dof = 0;
-  for (int i = 0; i < 3; ++i) {
+  for (int i = 0; i < kBiasDim; ++i) {
     const double l = eig.eigenvalues()[i];
     if (!(l > 1e-9 * lmax)) continue;
     const double p = eig.eigenvectors().col(i).dot(dn);
@@ -108,12 +112,12 @@ void EdgeMonitor::addScan(const Scan& scan, const VecX& b_lin) {
       for (std::size_t j = i + 1; j < reports.size(); ++j) {
         const Report& a = *reports[i];
         const Report& b = *reports[j];
-        const Vec6 bl = pairBiases(b_lin, a.radar, b.radar);
+        const PairVec bl = pairBiases(b_lin, a.radar, b.radar);
         const PairLinearization lin = linearizePair(
             sites_[a.radar], sites_[b.radar], *model_, a.polar, b.polar, bl, JacobianPoint::kFused,
             true, a.extra_sigma_m * a.extra_sigma_m, b.extra_sigma_m * b.extra_sigma_m);
-        Mat6 dY = Mat6::Zero();
-        Vec6 dy = Vec6::Zero();
+        PairMat dY = PairMat::Zero();
+        PairVec dy = PairVec::Zero();
         addPseudoMeasurement(lin, bl, dY, dy);
         Acc& acc = acc_[{a.radar, b.radar, half}];
         acc.Y += dY;
@@ -133,15 +137,16 @@ void EdgeMonitor::addScan(const Scan& scan, const VecX& b_lin) {
 namespace {
 
 struct EdgeData {
-  Mat6 Y = Mat6::Zero();
-  Vec6 y = Vec6::Zero();
+  PairMat Y = PairMat::Zero();
+  PairVec y = PairVec::Zero();
   std::int64_t n = 0;
 };
 
-Mat6 pairBlock(const MatX& P, RadarIndex a, RadarIndex b) {
-  Mat6 out;
-  out << P.block<3, 3>(biasOffset(a), biasOffset(a)), P.block<3, 3>(biasOffset(a), biasOffset(b)),
-      P.block<3, 3>(biasOffset(b), biasOffset(a)), P.block<3, 3>(biasOffset(b), biasOffset(b));
+PairMat pairBlock(const MatX& P, RadarIndex a, RadarIndex b) {
+  constexpr int d = kBiasDim;
+  PairMat out;
+  out << P.block<d, d>(biasOffset(a), biasOffset(a)), P.block<d, d>(biasOffset(a), biasOffset(b)),
+      P.block<d, d>(biasOffset(b), biasOffset(a)), P.block<d, d>(biasOffset(b), biasOffset(b));
   return out;
 }
 
@@ -150,6 +155,18 @@ Mat6 pairBlock(const MatX& P, RadarIndex a, RadarIndex b) {
 ConsistencyReport EdgeMonitor::check(const NetworkEstimator& net) const {
   const BiasEstimate network = net.estimate();
   ConsistencyReport rep;
+  // What a pair's own solution leaves out: the components that are not estimated.
+  const std::vector<bool> unestimated =
+      unestimatedMask(net.options().priors, kBiasDim * static_cast<int>(sites_.size()));
+  auto fixedOf = [&](RadarIndex a, RadarIndex b) {
+    std::vector<bool> f(2 * kBiasDim);
+    for (int k = 0; k < kBiasDim; ++k) {
+      f[static_cast<std::size_t>(k)] = unestimated[static_cast<std::size_t>(biasOffset(a) + k)];
+      f[static_cast<std::size_t>(kBiasDim + k)] =
+          unestimated[static_cast<std::size_t>(biasOffset(b) + k)];
+    }
+    return f;
+  };
   std::map<std::pair<RadarIndex, RadarIndex>, std::pair<EdgeData, EdgeData>> edges;
   for (const auto& [key, acc] : acc_) {
     auto& e = edges[{std::get<0>(key), std::get<1>(key)}];
@@ -162,7 +179,8 @@ ConsistencyReport EdgeMonitor::check(const NetworkEstimator& net) const {
   // relative bias; every other such edge closes one fundamental cycle.
   std::map<std::pair<RadarIndex, RadarIndex>, Relative> pair_rel;
   for (const auto& [ab, acc] : pair_only_) {
-    const Relative r = relativeOf(acc.Y, acc.y, sites_[ab.first], sites_[ab.second]);
+    const Relative r =
+        relativeOf(acc.Y, acc.y, sites_[ab.first], sites_[ab.second], fixedOf(ab.first, ab.second));
     if (r.ok) pair_rel[ab] = r;
   }
   // The spanning forest by breadth-first search over the radar-pair graph of these edges
@@ -232,21 +250,21 @@ ConsistencyReport EdgeMonitor::check(const NetworkEstimator& net) const {
     return boost::math::quantile(
         boost::math::complement(boost::math::chi_squared(dof), alpha_test));
   };
-  Mat36 D;
-  D << Mat3::Identity(), -Mat3::Identity();
+  MatBP D;
+  D << MatB::Identity(), -MatB::Identity();
   std::map<std::pair<RadarIndex, RadarIndex>, Relative> whole;
   for (const auto& [ab, halves] : edges) {
     const auto [a, b] = ab;
     const RadarSite& sa = sites_[a];
     const RadarSite& sb = sites_[b];
-    const Relative edge =
-        relativeOf(halves.first.Y + halves.second.Y, halves.first.y + halves.second.y, sa, sb);
+    const Relative edge = relativeOf(halves.first.Y + halves.second.Y,
+                                     halves.first.y + halves.second.y, sa, sb, fixedOf(a, b));
     whole[ab] = edge;
     if (edge.ok) {
       // Hausman: for an efficient network estimate cov(edge - network) = cov(edge) - cov(network).
-      const Vec3 delta = edge.d - D * pairBiases(network.mean, a, b);
-      const Mat3 C = edge.P - D * pairBlock(network.covariance, a, b) * D.transpose();
-      const auto [chi2, dof] = chi2Of(delta, C, sa.sigma);
+      const BiasVec delta = edge.d - D * pairBiases(network.mean, a, b);
+      const MatB C = edge.P - D * pairBlock(network.covariance, a, b) * D.transpose();
+      const auto [chi2, dof] = chi2Of(delta, C, biasScale(sa));
       if (dof > 0) {
         EdgeTest t{EdgeTest::Kind::kNetwork, a,     b, halves.first.n + halves.second.n, chi2, dof,
                    threshold(dof),           false, {}};
@@ -255,10 +273,10 @@ ConsistencyReport EdgeMonitor::check(const NetworkEstimator& net) const {
       }
     }
     if (options_.split_time_s > 0.0 && halves.first.n > 0 && halves.second.n > 0) {
-      const Relative r0 = relativeOf(halves.first.Y, halves.first.y, sa, sb);
-      const Relative r1 = relativeOf(halves.second.Y, halves.second.y, sa, sb);
+      const Relative r0 = relativeOf(halves.first.Y, halves.first.y, sa, sb, fixedOf(a, b));
+      const Relative r1 = relativeOf(halves.second.Y, halves.second.y, sa, sb, fixedOf(a, b));
       if (r0.ok && r1.ok) {
-        const auto [chi2, dof] = chi2Of(r1.d - r0.d, r0.P + r1.P, sa.sigma);  // independent
+        const auto [chi2, dof] = chi2Of(r1.d - r0.d, r0.P + r1.P, biasScale(sa));  // independent
         if (dof > 0) {
           EdgeTest t{EdgeTest::Kind::kStationarity,
                      a,
@@ -276,18 +294,18 @@ ConsistencyReport EdgeMonitor::check(const NetworkEstimator& net) const {
     }
   }
   for (const std::vector<RadarIndex>& cyc : cycles) {
-    Vec3 sum = Vec3::Zero();
-    Mat3 cov = Mat3::Zero();
+    BiasVec sum = BiasVec::Zero();
+    MatB cov = MatB::Zero();
     std::int64_t pairs = 0;
     for (std::size_t i = 0; i < cyc.size(); ++i) {
       const RadarIndex u = cyc[i], v = cyc[(i + 1) % cyc.size()];
       const std::pair<RadarIndex, RadarIndex> key{std::min(u, v), std::max(u, v)};
       const Relative& r = pair_rel.at(key);
-      sum += u < v ? r.d : Vec3(-r.d);  // b_u - b_v
-      cov += r.P;                       // disjoint data: independent
+      sum += u < v ? r.d : BiasVec(-r.d);  // b_u - b_v
+      cov += r.P;                          // disjoint data: independent
       pairs += pair_only_.at(key).n;
     }
-    const auto [chi2, dof] = chi2Of(sum, cov, sites_[cyc[0]].sigma);
+    const auto [chi2, dof] = chi2Of(sum, cov, biasScale(sites_[cyc[0]]));
     if (dof == 0) continue;
     EdgeTest t{EdgeTest::Kind::kCycle, cyc.front(), cyc.back(), pairs, chi2, dof,
                threshold(dof),         false,       cyc};
@@ -338,9 +356,9 @@ ConsistencyReport EdgeMonitor::check(const NetworkEstimator& net) const {
         seen = seen && e.observable[biasOffset(ab.first) + k] &&
                e.observable[biasOffset(ab.second) + k];
       if (!seen) continue;
-      const Vec3 delta = edge.d - D * pairBiases(e.mean, ab.first, ab.second);
-      const Mat3 C = edge.P + D * pairBlock(e.covariance, ab.first, ab.second) * D.transpose();
-      const auto [chi2, dof] = chi2Of(delta, C, sites_[ab.first].sigma);
+      const BiasVec delta = edge.d - D * pairBiases(e.mean, ab.first, ab.second);
+      const MatB C = edge.P + D * pairBlock(e.covariance, ab.first, ab.second) * D.transpose();
+      const auto [chi2, dof] = chi2Of(delta, C, biasScale(sites_[ab.first]));
       if (dof > 0 && chi2 > threshold(dof)) consistent = false;
     }
     if (consistent) clean.push_back(out);

@@ -62,8 +62,8 @@ class EdgeMonitor {
 
  private:
   struct Acc {
-    Mat6 Y = Mat6::Zero();
-    Vec6 y = Vec6::Zero();
+    PairMat Y = PairMat::Zero();
+    PairVec y = PairVec::Zero();
     std::int64_t n = 0;
   };
   std::vector<RadarSite> sites_;

@@ -36,9 +36,9 @@ LocalInformation evaluateChunk(const std::vector<RadarSite>& sites, const BiasMo
     return li;
   }
   // Pairs: the pseudo-measurement (eq. 6) on fixed-size blocks.
-  Mat6 Y = Mat6::Zero();
-  Vec6 y = Vec6::Zero();
-  const Vec6 bl = pairBiases(b_lin, li.radars[0], li.radars[1]);
+  PairMat Y = PairMat::Zero();
+  PairVec y = PairVec::Zero();
+  const PairVec bl = pairBiases(b_lin, li.radars[0], li.radars[1]);
   for (std::size_t m = 0; m < count; ++m) {
     const std::size_t t = idx[m];
     const auto reports = ts.reportsOf(t);

@@ -8,6 +8,7 @@ namespace radreg::graph {
 
 RadarGraph buildRadarGraph(const std::vector<RadarSite>& sites,
                            const std::map<std::vector<RadarIndex>, LocalInformation>& units) {
+  // Over the offsets (range, azimuth, elevation) of each pair, whatever else is estimated.
   std::map<std::pair<RadarIndex, RadarIndex>, std::pair<std::int64_t, Mat6>> pairs;
   for (const auto& [radars, li] : units) {
     for (std::size_t i = 0; i < radars.size(); ++i) {

@@ -72,8 +72,8 @@ bool Network::hasGauge() const {
   if (has_references || !prior.empty()) return true;
   for (const RadarPrior& p : priors) {
     if (p.reference || p.sigma) return true;
-    for (bool e : p.estimate)
-      if (!e) return true;  // a component known to be zero
+    for (int k = 0; k < kPolarDim; ++k)  // an offset known to be zero (a gain fixes no frame)
+      if (!p.estimate[static_cast<std::size_t>(k)]) return true;
   }
   return false;
 }

@@ -16,7 +16,8 @@ namespace {
 using json = nlohmann::json;
 
 constexpr const char* kFormat = "radreg-state";
-constexpr int kVersion = 2;
+// Version 3: four bias components per radar (the range gain added).
+constexpr int kVersion = 3;
 
 // ---------------------------------------------------------------------------------------------
 // Writing
@@ -505,14 +506,15 @@ PipelineState::EstimatorState readEstimator(const Reader& r) {
   if (type == "pairwise") {
     r.object({"type", "Y", "y", "measurements", "linearization_point", "intake"});
     PairwiseEstimator::State s;
+    constexpr int d = 2 * kBiasDim;
     const MatX Y = r.at("Y").matrix();
-    if (Y.rows() != 6 || Y.cols() != 6)
-      r.at("Y").fail("must be 6 x 6, got " + std::to_string(Y.rows()) + " x " +
-                     std::to_string(Y.cols()));
+    if (Y.rows() != d || Y.cols() != d)
+      r.at("Y").fail("must be " + std::to_string(d) + " x " + std::to_string(d) + ", got " +
+                     std::to_string(Y.rows()) + " x " + std::to_string(Y.cols()));
     s.Y = Y;
-    s.y = r.at("y").fixed<6>();
+    s.y = r.at("y").fixed<d>();
     s.measurements = r.at("measurements").integer();
-    s.linearization_point = r.at("linearization_point").fixed<6>();
+    s.linearization_point = r.at("linearization_point").fixed<d>();
     s.intake = readIntake(r.at("intake"));
     return s;
   }

@@ -53,7 +53,7 @@ Scenario gridScenario(const GridOptions& o) {
     r.id += std::to_string(i + 1);
     r.position = Vec3((i % cols) * o.spacing_m, (i / cols) * o.spacing_m, 0.0);
     r.sigma = sigma;
-    for (int k = 0; k < kBiasDim; ++k) r.bias[k] = o.bias_sigma_scale * sigma[k] * normal(rng);
+    for (int k = 0; k < kPolarDim; ++k) r.bias[k] = o.bias_sigma_scale * sigma[k] * normal(rng);
     r.max_range_m = o.coverage_m;
     if (frame) {  // the grid point on the ellipsoid, below the flat grid's
       pipeline::Geodetic g = frame->geodetic(r.position);

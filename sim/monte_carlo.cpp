@@ -818,9 +818,13 @@ MonteCarloSummary runMonteCarlo(const Scenario& scenario, const MonteCarloOption
   if (options.consistency && sum.fusion != Fusion::kPairwise && options.window_s == 0.0)
     sum.consistency = reduceConsistency(results, options.consistency_alpha, m);
   const int full = sum.final_status_counts[static_cast<std::size_t>(SolveStatus::kObservable)];
-  sum.status = full == options.runs        ? MonteCarloStatus::kOk
-               : (n_obs.array() > 0).any() ? MonteCarloStatus::kPartiallyObservable
-                                           : MonteCarloStatus::kUnobservable;
+  // Partly observable if some estimated component was seen in some run (a fixed one is known).
+  bool any_seen = false;
+  for (int i = 0; i < dim; ++i)
+    any_seen = any_seen || (n_obs[i] > 0 && scenario.radars[i / kBiasDim].estimated(i % kBiasDim));
+  sum.status = full == options.runs ? MonteCarloStatus::kOk
+               : any_seen           ? MonteCarloStatus::kPartiallyObservable
+                                    : MonteCarloStatus::kUnobservable;
 
   if (options.time_series) reduceTimeSeries(results, scenario, dim, sum);
   return sum;

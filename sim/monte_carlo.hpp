@@ -106,7 +106,7 @@ struct RadarStats {
   std::string id;
   Measures measures = Measures::kRangeAzimuthElevation;  ///< Its third component's kind.
   /// Which components were estimated (not a reference's, nor one left out of `estimate`).
-  std::array<bool, kBiasDim> estimated{true, true, true};
+  BiasMask estimated = defaultEstimate(Measures::kRangeAzimuthElevation);
   std::array<ComponentStats, kBiasDim> components;
   double position_rms_raw_m = 0.0;          ///< Reports against truth, uncompensated.
   double position_rms_compensated_m = 0.0;  ///< With the applied final estimate removed.

@@ -73,8 +73,8 @@ std::vector<RadarPrior> Scenario::priors() const {
 bool Scenario::hasGauge() const {
   for (const RadarSpec& r : radars) {
     if (r.reference || r.prior_sigma) return true;
-    for (bool e : r.estimate)
-      if (!e) return true;
+    for (int k = 0; k < kPolarDim; ++k)  // an offset known to be zero (a gain fixes no frame)
+      if (!r.estimate[static_cast<std::size_t>(k)]) return true;
   }
   for (const TargetSpec& t : targets)
     if (t.reference_sigma_m > 0.0) return true;
@@ -320,6 +320,8 @@ void Scenario::validate(bool require_targets) const {
     } else if (!(std::abs(el) < 90.0)) {
       fail(field + ".elevation_deg", "must be in (-90, 90) deg", el);
     }
+    if (!(std::abs(b[kRangeGain]) < kMaxRangeGain))
+      fail(field + ".range_gain", "must be inside (-0.1, 0.1)", b[kRangeGain]);
   };
   auto angleSigmas = [&](const std::string& field, const Vec3& sg) {
     const double az = sg[kAzimuth] * kRadToDeg, el = sg[kElevation] * kRadToDeg;
@@ -382,9 +384,11 @@ void Scenario::validate(bool require_targets) const {
     if (r.prior_sigma) {
       if (!(std::isfinite((*r.prior_sigma)[kRange]) && (*r.prior_sigma)[kRange] > 0.0))
         fail(f + ".prior_sigma.range_m", "must be > 0", (*r.prior_sigma)[kRange]);
-      angleSigmas(f + ".prior_sigma", *r.prior_sigma);
+      angleSigmas(f + ".prior_sigma", r.prior_sigma->head<kPolarDim>());
+      if (!((*r.prior_sigma)[kRangeGain] > 0.0))  // infinite: nothing known beforehand
+        fail(f + ".prior_sigma.range_gain", "must be > 0", (*r.prior_sigma)[kRangeGain]);
     }
-    if (r.prior_mean != Vec3::Zero()) {
+    if (r.prior_mean != BiasVec::Zero()) {
       if (!r.prior_sigma) throw InputError(f + ".prior_mean", "needs prior_sigma");
       biasAngles(f + ".prior_mean", r.prior_mean);
     }

@@ -52,10 +52,8 @@ struct RadarSpec {
   BiasVec bias = BiasVec::Zero();  ///< The same components and units.
   /// What it measures: elevation (a 3-D radar) or the target's height (RadarSite::measures).
   Measures measures = Measures::kRangeAzimuthElevation;
-  /// Which bias components are estimated (RadarPrior::estimate). Default all for a radar that
-  /// measures elevation, range and azimuth for one that measures height (a height bias is
-  /// seen only against references).
-  std::array<bool, kBiasDim> estimate{true, true, true};
+  /// Which bias components are estimated (RadarPrior::estimate); default defaultEstimate().
+  BiasMask estimate = defaultEstimate(Measures::kRangeAzimuthElevation);
   /// Whether bias component k is estimated: listed in `estimate`, and not a reference's.
   bool estimated(int k) const { return !reference && estimate[static_cast<std::size_t>(k)]; }
   /// Where its heights are measured from: the ellipsoid at its site (WGS-84), or flat.
@@ -65,10 +63,11 @@ struct RadarSpec {
   double max_range_m = std::numeric_limits<double>::infinity();
   double min_elevation = -kPi / 2;  ///< rad
   double detection_probability = 1.0;
-  std::optional<Vec3> prior_sigma;   ///< Gaussian prior on the bias (m, rad, rad).
-  Vec3 prior_mean = Vec3::Zero();    ///< ... and its mean (with prior_sigma only).
-  bool reference = false;            ///< Declared bias-free.
-  Vec3 survey_error = Vec3::Zero();  ///< True position = position + survey_error (a fault).
+  /// Gaussian prior on the bias (m, rad, rad, gain; an infinite one: nothing known).
+  std::optional<BiasVec> prior_sigma;
+  BiasVec prior_mean = BiasVec::Zero();  ///< ... and its mean (with prior_sigma only).
+  bool reference = false;                ///< Declared bias-free.
+  Vec3 survey_error = Vec3::Zero();      ///< True position = position + survey_error (a fault).
   std::optional<BiasChange> bias_change;
   /// A bias that drifts: added at this rate (m/s, rad/s, rad/s) from t = 0 on.
   BiasVec bias_drift = BiasVec::Zero();

@@ -74,24 +74,50 @@ class Reader {
     }
   }
 
-  /// The three components of a radar that measures `m` under their keys (with `suffix`), in
-  /// the engine's units divided by `per`; missing ones are `base`'s, or an error if `required`.
-  Vec3 components(const YAML::Node& map, const std::string& field, Measures m, bool required,
-                  bool positive_only, const Vec3& base = Vec3::Zero(),
-                  const std::string& suffix = "", double per = 1.0) const {
+  /// The first N components (report or bias, kPolarDim or kBiasDim) of a radar that measures
+  /// `m` under their keys (with `suffix`), in the engine's units divided by `per`; missing ones
+  /// are `base`'s, or an error where `required`.
+  template <int N>
+  Eigen::Matrix<double, N, 1> componentsOf(const YAML::Node& map, const std::string& field,
+                                           Measures m, const std::array<bool, N>& required,
+                                           bool positive_only,
+                                           const Eigen::Matrix<double, N, 1>& base,
+                                           const std::string& suffix, double per) const {
     std::vector<std::string> keys;
-    for (int k = 0; k < kPolarDim; ++k) keys.push_back(componentUnits(m, k).key + suffix);
+    for (int k = 0; k < N; ++k) keys.push_back(componentUnits(m, k).key + suffix);
     checkKeys(map, field, keys);
-    Vec3 v = base;
-    for (int k = 0; k < kPolarDim; ++k) {
-      const std::string fk = join(field, keys[static_cast<std::size_t>(k)]);
-      const YAML::Node n =
-          required ? this->required(map, field, keys[static_cast<std::size_t>(k)].c_str())
-                   : map[keys[static_cast<std::size_t>(k)]];
+    Eigen::Matrix<double, N, 1> v = base;
+    for (int k = 0; k < N; ++k) {
+      const auto i = static_cast<std::size_t>(k);
+      const std::string fk = join(field, keys[i]);
+      const YAML::Node n = required[i] ? this->required(map, field, keys[i].c_str()) : map[keys[i]];
       if (!n.IsDefined()) continue;
       v[k] =
           (positive_only ? positive(n, fk) : number(n, fk)) * componentUnits(m, k).to_engine / per;
     }
+    return v;
+  }
+
+  /// A report's three components (a sigma), each required or none.
+  Vec3 components(const YAML::Node& map, const std::string& field, Measures m, bool required,
+                  bool positive_only) const {
+    return componentsOf<kPolarDim>(map, field, m, {required, required, required}, positive_only,
+                                   Vec3::Zero(), "", 1.0);
+  }
+
+  /// A bias's components (with range_gain); a range gain is checked to be inside
+  /// (-kMaxRangeGain, kMaxRangeGain) unless it is a rate (`suffix`) or a sigma.
+  BiasVec biasComponents(const YAML::Node& map, const std::string& field, Measures m,
+                         const BiasMask& required, bool positive_only,
+                         const BiasVec& base = BiasVec::Zero(), const std::string& suffix = "",
+                         double per = 1.0) const {
+    const BiasVec v =
+        componentsOf<kBiasDim>(map, field, m, required, positive_only, base, suffix, per);
+    const std::string key = componentUnits(m, kRangeGain).key;
+    if (suffix.empty() && !positive_only && map[key].IsDefined() &&
+        !(std::abs(v[kRangeGain]) < kMaxRangeGain))
+      error(map[key], join(field, key),
+            "must be a range gain inside (-0.1, 0.1), got " + show(map[key]));
     return v;
   }
 
@@ -445,15 +471,15 @@ Scenario parseDocument(const std::string& text, const std::string& source, bool 
     }
     const Measures ms = spec.measures;
     spec.sigma = rd.components(rd.required(r, f, "sigma"), f + ".sigma", ms, true, true);
-    if (r["bias"].IsDefined()) spec.bias = rd.components(r["bias"], f + ".bias", ms, false, false);
+    if (r["bias"].IsDefined()) spec.bias = rd.biasComponents(r["bias"], f + ".bias", ms, {}, false);
     // A radar that measures height estimates no height bias unless asked: without references
     // only the differences of heights are seen (docs/model.md sec. 17).
-    if (ms == Measures::kRangeAzimuthHeight) spec.estimate = {true, true, false};
+    spec.estimate = defaultEstimate(ms);
     if (r["estimate"].IsDefined()) {
       const YAML::Node n = r["estimate"];
       const std::string fe = f + ".estimate";
       if (!n.IsSequence()) rd.error(n, fe, "must be a list of bias components, got " + rd.show(n));
-      spec.estimate = {false, false, false};
+      spec.estimate = {};
       for (std::size_t k = 0; k < n.size(); ++k) {
         const std::string fk = fe + "[" + std::to_string(k) + "]";
         const std::string key = rd.text(n[k], fk);
@@ -461,9 +487,9 @@ Scenario parseDocument(const std::string& text, const std::string& source, bool 
         for (int j = 0; j < kBiasDim; ++j)
           if (key == componentUnits(ms, j).key) c = j;
         if (c < 0) {
-          std::string hint =
-              "must be one of range_m, azimuth_deg, " + componentUnits(ms, kElevation).key;
-          if (key == "range_gain" || key == "time_offset_s")
+          std::string hint = "must be one of range_m, azimuth_deg, " +
+                             componentUnits(ms, kElevation).key + ", range_gain";
+          if (key == "time_offset_s")
             hint += "; " + key + " is not estimated by this version of radreg";
           rd.error(n[k], fk, hint + ", got '" + key + "'");
         }
@@ -531,13 +557,18 @@ Scenario parseDocument(const std::string& text, const std::string& source, bool 
                  "radar '" + spec.id +
                      "' is a reference (known to be bias-free) and cannot also have a "
                      "prior_sigma: give one or the other");
-      spec.prior_sigma = rd.components(p, fp, ms, true, true);
+      // Every estimated component needs its prior; a range gain that is not estimated may go
+      // without (nothing known of it: an infinite sigma).
+      BiasMask need{true, true, true, spec.estimate[kRangeGain]};
+      BiasVec none = BiasVec::Zero();
+      none[kRangeGain] = std::numeric_limits<double>::infinity();
+      spec.prior_sigma = rd.biasComponents(p, fp, ms, need, true, none);
     }
     if (r["prior_mean"].IsDefined()) {
       const YAML::Node m = r["prior_mean"];
       const std::string fm = f + ".prior_mean";
       if (!spec.prior_sigma) rd.error(m, fm, "needs prior_sigma (how well the mean is known)");
-      spec.prior_mean = rd.components(m, fm, ms, false, false);
+      spec.prior_mean = rd.biasComponents(m, fm, ms, {}, false);
     }
     if (r["sac_sic"].IsDefined()) {
       const YAML::Node n = r["sac_sic"];
@@ -563,7 +594,7 @@ Scenario parseDocument(const std::string& text, const std::string& source, bool 
     if (r["bias_drift"].IsDefined()) {  // per hour in the file, per second inside
       const YAML::Node d = r["bias_drift"];
       const std::string fd = f + ".bias_drift";
-      spec.bias_drift = rd.components(d, fd, ms, false, false, Vec3::Zero(), "_per_h", 3600.0);
+      spec.bias_drift = rd.biasComponents(d, fd, ms, {}, false, BiasVec::Zero(), "_per_h", 3600.0);
     }
     if (r["bias_change"].IsDefined()) {
       const YAML::Node c = r["bias_change"];
@@ -574,7 +605,7 @@ Scenario parseDocument(const std::string& text, const std::string& source, bool 
       YAML::Node bias_keys(YAML::NodeType::Map);  // the components, without time_s
       for (const auto& kv : c)
         if (kv.first.Scalar() != "time_s") bias_keys[kv.first] = kv.second;
-      bc.bias = rd.components(bias_keys, fc, ms, false, false, spec.bias);
+      bc.bias = rd.biasComponents(bias_keys, fc, ms, {}, false, spec.bias);
       spec.bias_change = bc;
     }
     sc.radars.push_back(spec);
@@ -748,6 +779,18 @@ std::string toYaml(const Scenario& sc) {
     }
     out << YAML::EndMap;
   };
+  // A bias: its three components and its range gain unless that is `unset` (what reading the
+  // file back gives without the key).
+  auto bias = [&](const BiasVec& v, double unset = 0.0, const std::string& suffix = "",
+                  double per = 1.0) {
+    out << YAML::Flow << YAML::BeginMap;
+    for (int k = 0; k < kBiasDim; ++k) {
+      if (k == kRangeGain && v[k] == unset) continue;
+      const ComponentUnits u = componentUnits(ms, k);
+      out << YAML::Key << u.key + suffix << YAML::Value << v[k] * u.from_engine * per;
+    }
+    out << YAML::EndMap;
+  };
   auto geodetic = [&](const pipeline::Geodetic& g) {
     out << YAML::Flow << YAML::BeginMap << YAML::Key << "lat_deg" << YAML::Value << g.lat_deg
         << YAML::Key << "lon_deg" << YAML::Value << g.lon_deg << YAML::Key << "height_m"
@@ -772,10 +815,7 @@ std::string toYaml(const Scenario& sc) {
       out << YAML::Key << "measures" << YAML::Value << YAML::Flow << YAML::BeginSeq << "range"
           << "azimuth"
           << "height" << YAML::EndSeq;
-    const std::array<bool, kBiasDim> default_estimate =
-        ms == Measures::kRangeAzimuthHeight ? std::array<bool, kBiasDim>{true, true, false}
-                                            : std::array<bool, kBiasDim>{true, true, true};
-    if (r.estimate != default_estimate) {
+    if (r.estimate != defaultEstimate(ms)) {
       out << YAML::Key << "estimate" << YAML::Value << YAML::Flow << YAML::BeginSeq;
       for (int k = 0; k < kBiasDim; ++k)
         if (r.estimate[static_cast<std::size_t>(k)]) out << componentUnits(ms, k).key;
@@ -785,7 +825,7 @@ std::string toYaml(const Scenario& sc) {
     out << YAML::Key << "sigma" << YAML::Value;
     polar(r.sigma);
     out << YAML::Key << "bias" << YAML::Value;
-    polar(r.bias);
+    bias(r.bias);
     if (std::isfinite(r.max_range_m))
       out << YAML::Key << "max_range_m" << YAML::Value << r.max_range_m;
     if (r.min_elevation > -kPi / 2)
@@ -805,11 +845,11 @@ std::string toYaml(const Scenario& sc) {
     }
     if (r.prior_sigma) {
       out << YAML::Key << "prior_sigma" << YAML::Value;
-      polar(*r.prior_sigma);
+      bias(*r.prior_sigma, std::numeric_limits<double>::infinity());
     }
-    if (r.prior_mean != Vec3::Zero()) {
+    if (r.prior_mean != BiasVec::Zero()) {
       out << YAML::Key << "prior_mean" << YAML::Value;
-      polar(r.prior_mean);
+      bias(r.prior_mean);
     }
     if (r.reference) out << YAML::Key << "reference" << YAML::Value << true;
     if (r.sac_sic)
@@ -821,12 +861,13 @@ std::string toYaml(const Scenario& sc) {
     }
     if (r.bias_drift != BiasVec::Zero()) {
       out << YAML::Key << "bias_drift" << YAML::Value;
-      polar(r.bias_drift, "_per_h", 3600.0);
+      bias(r.bias_drift, 0.0, "_per_h", 3600.0);
     }
     if (r.bias_change) {
       out << YAML::Key << "bias_change" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key
           << "time_s" << YAML::Value << r.bias_change->time_s;
-      for (int k = 0; k < kPolarDim; ++k) {
+      for (int k = 0; k < kBiasDim; ++k) {
+        if (k == kRangeGain && r.bias_change->bias[k] == 0.0) continue;
         const ComponentUnits u = componentUnits(ms, k);
         out << YAML::Key << u.key << YAML::Value << r.bias_change->bias[k] * u.from_engine;
       }

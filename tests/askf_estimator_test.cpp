@@ -30,11 +30,11 @@ TEST(AskfEstimator, AgreesWithTheDynamicEstimatorOnTheSameData) {
     }
     const BiasEstimate a = askf.estimate(), d = dyn.estimate();
     ASSERT_EQ(a.status, SolveStatus::kObservable);
-    for (int i = 0; i < 6; ++i) {
+    for (int i = 0; i < 2 * kBiasDim; ++i) {
       EXPECT_NEAR(a.mean[i], d.mean[i], 0.05 * d.sigma[i]) << i << " seed " << seed;
       EXPECT_NEAR(a.sigma[i], d.sigma[i], 0.01 * d.sigma[i]) << i << " seed " << seed;
     }
-    EXPECT_EQ(askf.stateDim(), 6 + 6 * static_cast<int>(sc.targets.size()));
+    EXPECT_EQ(askf.stateDim(), 2 * kBiasDim + 6 * static_cast<int>(sc.targets.size()));
     EXPECT_EQ(askf.intake().used, dyn.intake().used);
   }
 }
@@ -48,12 +48,12 @@ TEST(AskfEstimator, ReferenceRadarStaysAtZero) {
   std::mt19937_64 rng(5);
   for (const Scan& s : sim::simulateRun(sc, *kModel, rng).scans) askf.addScan(s);
   const BiasEstimate e = askf.estimate();
-  for (int k = 0; k < 3; ++k) {
+  for (int k = 0; k < kPolarDim; ++k) {
     EXPECT_EQ(e.mean[k], 0.0);
     EXPECT_EQ(e.sigma[k], 0.0);
-    EXPECT_TRUE(std::isfinite(e.sigma[3 + k]));
+    EXPECT_TRUE(std::isfinite(e.sigma[kBiasDim + k]));
   }
-  o.priors[0].sigma = Vec3(1.0, 0.01, 0.01);
+  o.priors[0].sigma = test::bias(1.0, 0.01, 0.01, 1e-3);
   EXPECT_THROW(AskfEstimator(sc.sites(), kModel, o), InputError);
 }
 
@@ -69,7 +69,7 @@ TEST(AskfEstimator, CovarianceFormRunsAndCountsReports) {
   EXPECT_EQ(askf.intake().used, askf.intake().received);
   // Its range estimate is off by the linearisation over the diffuse common rotation
   // (docs/model.md, sec. 12.5), but within a few bound-sized errors of the truth.
-  EXPECT_NEAR(e.mean[3], 50.0, 10.0 * e.sigma[3]);
+  EXPECT_NEAR(e.mean[kBiasDim], 50.0, 10.0 * e.sigma[kBiasDim]);
 }
 
 }  // namespace

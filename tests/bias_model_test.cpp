@@ -10,7 +10,7 @@ namespace {
 
 TEST(AdditivePolarBias, CorrectUndoesDistortAcrossAzimuthWrap) {
   const AdditivePolarBias model;
-  const BiasVec b(50.0, 0.4 * kDegToRad, -0.3 * kDegToRad);
+  const BiasVec b = test::bias(50.0, 0.4 * kDegToRad, -0.3 * kDegToRad, 2e-4);
   const Vec3 truth(80000.0, 179.8 * kDegToRad, 0.1);  // distorting crosses +-180 deg
   const Vec3 y = model.distort(truth, b);
   EXPECT_LT(y[kAzimuth], 0.0);  // wrapped into (-pi, pi]
@@ -23,23 +23,39 @@ TEST(AdditivePolarBias, CorrectUndoesDistortAcrossAzimuthWrap) {
 TEST(AdditivePolarBias, JacobiansMatchCentralDifferences) {
   const AdditivePolarBias model;
   const Vec3 y(60000.0, 0.7, 0.05);
-  const BiasVec b(20.0, 0.01, -0.004);
+  const BiasVec b = test::bias(20.0, 0.01, -0.004, -3e-4);
   Mat3B J_c, J_d;
   model.correct(y, b, &J_c);
   model.distort(y, b, &J_d);
-  const BiasVec step(1e-2, 1e-7, 1e-7);
+  const BiasVec step = test::bias(1e-2, 1e-7, 1e-7, 1e-6);
   const Mat3B num_c = test::numericJacobian<3, kBiasDim>(
       [&](const BiasVec& x) { return model.correct(y, x); }, b, step);
   const Mat3B num_d = test::numericJacobian<3, kBiasDim>(
       [&](const BiasVec& x) { return model.distort(y, x); }, b, step);
-  EXPECT_LT((J_c - num_c).norm(), 1e-7);
-  EXPECT_LT((J_d - num_d).norm(), 1e-7);
+  // Column by column, relative to the column: the range gain's is the range (6e4 m).
+  for (int k = 0; k < kBiasDim; ++k) {
+    EXPECT_LT((J_c - num_c).col(k).norm(), 1e-7 * (1.0 + J_c.col(k).norm())) << k;
+    EXPECT_LT((J_d - num_d).col(k).norm(), 1e-7 * (1.0 + J_d.col(k).norm())) << k;
+  }
+}
+
+TEST(AdditivePolarBias, RangeGainScalesTheTrueRange) {
+  // Eq. 4b by hand: 2e-4 of 100 km is 20 m, on top of the 50 m offset; angles untouched.
+  const AdditivePolarBias model;
+  const Vec3 truth(100000.0, 0.5, 0.02);
+  const Vec3 y = model.distort(truth, test::bias(50.0, 0.0, 0.0, 2e-4));
+  EXPECT_NEAR(y[kRange], 100070.0, 1e-9);
+  EXPECT_EQ(y[kAzimuth], truth[kAzimuth]);
+  EXPECT_EQ(y[kElevation], truth[kElevation]);
+  EXPECT_NEAR(model.correct(y, test::bias(50.0, 0.0, 0.0, 2e-4))[kRange], 100000.0, 1e-9);
 }
 
 TEST(AdditivePolarBias, ComponentNames) {
   EXPECT_EQ(biasComponentName(kRange), "range");
   EXPECT_EQ(biasComponentName(kAzimuth), "azimuth");
   EXPECT_EQ(biasComponentName(kElevation), "elevation");
+  EXPECT_EQ(biasComponentName(kRangeGain), "range_gain");
+  EXPECT_EQ(componentUnits(Measures::kRangeAzimuthElevation, kRangeGain).key, "range_gain");
 }
 
 }  // namespace

@@ -67,14 +67,14 @@ TEST(Bounds, StaticInformationEqualsPseudoMeasurementInformationForTwoRadars) {
   const auto sites = sc.sites();
   const auto tracks = sc.truthTracks();
   const BiasInformation st = staticCrlbInformation(sites, tracks, kModel);
-  Mat6 Y = Mat6::Zero();
+  PairMat Y = PairMat::Zero();
   for (int k = 0; k < sc.numScans(); ++k) {
     for (const auto& t : sc.targets) {
       const Vec3 p = t.positionAt(sc.scanTime(k));
       const Vec3 ya = polarFromEnu(p - sites[0].position);
       const Vec3 yb = polarFromEnu(p - sites[1].position);
-      const PairLinearization lin =
-          linearizePair(sites[0], sites[1], kModel, ya, yb, Vec6::Zero(), JacobianPoint::kMeasured);
+      const PairLinearization lin = linearizePair(sites[0], sites[1], kModel, ya, yb,
+                                                  PairVec::Zero(), JacobianPoint::kMeasured);
       Y += lin.H.transpose() * lin.R.inverse() * lin.H;
     }
   }

@@ -2,23 +2,26 @@
 
 #include <gtest/gtest.h>
 
+#include "test_util.hpp"
+
 namespace radreg {
 namespace {
 
-BiasEstimate estimateOf(const Vec6& mean, const std::vector<bool>& applied) {
+BiasEstimate estimateOf(const PairVec& mean, const std::vector<bool>& applied) {
   BiasEstimate e;
   e.status = SolveStatus::kObservable;
   e.mean = mean;
-  e.sigma = VecX::Constant(6, 1e-6);
-  e.observable.assign(6, true);
+  e.sigma = VecX::Constant(2 * kBiasDim, 1e-6);
+  e.observable.assign(2 * kBiasDim, true);
   e.applied = applied;
   return e;
 }
 
 TEST(Compensation, RemovesOnlyAppliedComponents) {
   const AdditivePolarBias model;
-  const Vec6 b = (Vec6() << 10.0, 0.01, 0.02, 50.0, -0.005, 0.005).finished();
-  const BiasEstimate e = estimateOf(b, {true, true, true, true, false, true});
+  PairVec b;
+  b << test::bias(10.0, 0.01, 0.02), test::bias(50.0, -0.005, 0.005);
+  const BiasEstimate e = estimateOf(b, {true, true, true, false, true, false, true, false});
   const Report rep{1, 0, Vec3(70000.0, 1.0, 0.1)};
   const Vec3 c = compensateReport(model, e, rep);
   EXPECT_DOUBLE_EQ(c[kRange], 70000.0 - 50.0);
@@ -28,11 +31,13 @@ TEST(Compensation, RemovesOnlyAppliedComponents) {
 
 TEST(Compensation, BiasedReportBecomesTheTruth) {
   const AdditivePolarBias model;
-  const Vec6 b = (Vec6() << 0, 0, 0, 50.0, -0.3 * kDegToRad, 0.3 * kDegToRad).finished();
+  PairVec b;
+  b << BiasVec::Zero(), test::bias(50.0, -0.3 * kDegToRad, 0.3 * kDegToRad, 2e-4);
   const Vec3 truth(90000.0, -3.1, 0.05);
   Scan scan;
-  scan.reports = {{1, 4, model.distort(truth, b.tail<3>())}, {5, 4, truth}};
-  const Scan out = compensateScan(model, estimateOf(b, std::vector<bool>(6, true)), scan);
+  scan.reports = {{1, 4, model.distort(truth, b.tail<kBiasDim>())}, {5, 4, truth}};
+  const Scan out =
+      compensateScan(model, estimateOf(b, std::vector<bool>(2 * kBiasDim, true)), scan);
   EXPECT_LT((out.reports[0].polar - truth).norm(), 1e-9);
   EXPECT_EQ(out.reports[1].polar, truth);  // radar outside the estimate: copied
 }

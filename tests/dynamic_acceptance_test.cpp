@@ -143,6 +143,7 @@ TEST(DynamicAcceptance, AskfAgreesWithinMonteCarloNoise) {
     EXPECT_TRUE(a.nees_interval95.contains(a.nees_mean)) << file << " " << a.briefReport();
     for (std::size_t r = 0; r < d.radars.size(); ++r)
       for (int k = 0; k < kBiasDim; ++k) {
+        if (!d.radars[r].estimated[static_cast<std::size_t>(k)]) continue;
         const ComponentStats& cd = d.radars[r].components[k];
         const ComponentStats& ca = a.radars[r].components[k];
         const double se = std::sqrt(2.0) * cd.rms_error / std::sqrt(d.runs);

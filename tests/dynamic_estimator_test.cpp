@@ -108,7 +108,18 @@ TEST(TargetInformation, ProcessNoiseBoundLiesBetweenTheStaticAndTheStraightLineB
   const BiasInformation noisy = dynamicCrlbInformation(sites, tracks, *kModel);
   EXPECT_TRUE(loewnerGe(line.Y, noisy.Y, 1e-9));
   EXPECT_TRUE(loewnerGe(noisy.Y, st.Y, 1e-9));
-  EXPECT_GT((line.Y - noisy.Y).norm(), 1e-3 * line.Y.norm());  // it does lose information
+  // It does lose information, on the offsets (the range gains' rows, of order range^2, would
+  // hide them in the norm).
+  auto offsets = [](const MatX& Y) {
+    std::vector<int> o;
+    for (int i = 0; i < Y.rows(); ++i)
+      if (i % kBiasDim != kRangeGain) o.push_back(i);
+    MatX out(o.size(), o.size());
+    for (std::size_t a = 0; a < o.size(); ++a)
+      for (std::size_t b = 0; b < o.size(); ++b) out(a, b) = Y(o[a], o[b]);
+    return out;
+  };
+  EXPECT_GT((offsets(line.Y) - offsets(noisy.Y)).norm(), 1e-3 * offsets(line.Y).norm());
 }
 
 TEST(DynamicEstimator, NoiseFreeReportsGiveTheTrueBiasesAndTheBound) {

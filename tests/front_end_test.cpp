@@ -299,9 +299,10 @@ TEST(FrontEnd, NoticesASolutionFarOutsideItsPriorAndRestartsFromIt) {
   auto infoAt = [&](double sigmas) {
     BiasInformation info(static_cast<int>(sites.size()));
     for (int i = 0; i < info.dim(); ++i)
-      info.Y(i, i) = 1e6 / (o.initial_bias_sigma[i % 3] * o.initial_bias_sigma[i % 3]);
+      info.Y(i, i) =
+          1e6 / (o.initial_bias_sigma[i % kBiasDim] * o.initial_bias_sigma[i % kBiasDim]);
     VecX b = VecX::Zero(info.dim());
-    b.head<3>() = sigmas * o.initial_bias_sigma;
+    b.head<kPolarDim>() = sigmas * o.initial_bias_sigma.head<kPolarDim>();
     info.y = info.Y * b;
     return info;
   };
@@ -346,8 +347,12 @@ TEST(FrontEnd, AForcedLockIsCaughtAndTheLoopRestarts) {
   o.time_series = false;
   o.association.mode = AssociationMode::kEstimated;
   o.association.prior_mean = sc.trueBias();
-  for (int i = 0; i < o.association.prior_mean.size(); ++i)
-    o.association.prior_mean[i] += (i % 2 ? -5.0 : 5.0) * o.association.initial_bias_sigma[i % 3];
+  for (int i = 0; i < o.association.prior_mean.size(); ++i) {
+    const int r = i / kBiasDim, k = i % kBiasDim;
+    if (k == kRangeGain) continue;  // not estimated
+    o.association.prior_mean[i] +=
+        ((3 * r + k) % 2 ? -5.0 : 5.0) * o.association.initial_bias_sigma[k];
+  }
   const sim::MonteCarloSummary s = sim::runMonteCarlo(sc, o);
   EXPECT_EQ(s.association.runs_diverged, 2) << "seed " << sc.seed;
   ASSERT_FALSE(s.association.divergences_run0.empty());

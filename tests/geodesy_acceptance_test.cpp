@@ -253,7 +253,7 @@ Study run(bool flat, bool heights = false, double bend = 1.0, double told_k = 1.
   for (int r = 1; r < 4; ++r)
     for (int c = 0; c < nr; ++c) {
       truth[static_cast<int>(free.size())] = kRadars[static_cast<std::size_t>(r)].bias[c];
-      free.push_back(3 * r + c);
+      free.push_back(kBiasDim * r + c);
     }
   Study st;
   st.sq_normalised = Eigen::VectorXd::Zero(nb);

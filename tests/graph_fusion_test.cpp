@@ -64,7 +64,7 @@ TEST(GraphFusion, SameBitsForOneAndTwoThreads) {
   IntakeCounts c;
   GroupingBuffer order;
   const auto ts = groupTargetScans(run.scans[10], sites, c, order);
-  const VecX b_lin = VecX::Zero(12);
+  const VecX b_lin = VecX::Zero(4 * kBiasDim);
   const auto serial = GraphFusion(1).evaluate(sites, *kModel, ts, b_lin, JacobianPoint::kFused);
   std::vector<LocalInformation> parallel;
   tbb::task_arena(2).execute([&] {
@@ -103,8 +103,8 @@ TEST(GraphFusion, BlockMergeSameBitsForOneAndTwoThreads) {
   IntakeCounts c;
   GroupingBuffer order;
   const auto ts = groupTargetScans(run.scans[3], sites, c, order);
-  const auto units = GraphFusion(1).evaluate(sites, *kModel, ts, VecX::Zero(3 * sites.size()),
-                                             JacobianPoint::kFused);
+  const auto units = GraphFusion(1).evaluate(
+      sites, *kModel, ts, VecX::Zero(kBiasDim * sites.size()), JacobianPoint::kFused);
   BlockInformation one(static_cast<int>(sites.size())), two(static_cast<int>(sites.size()));
   one.add(units, 1.0);
   const TbbParallel tbb2;

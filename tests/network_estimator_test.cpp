@@ -50,18 +50,18 @@ TEST(NetworkEstimator, ReferenceRadarIsFixedAndPriorsAreValidated) {
   for (const Scan& s : run.scans) net.addScan(s);
   const BiasEstimate e = net.estimate();
   EXPECT_EQ(e.status, SolveStatus::kObservable);
-  for (int k = 0; k < 3; ++k) {
+  for (int k = 0; k < kPolarDim; ++k) {
     EXPECT_EQ(e.mean[k], 0.0);
     EXPECT_EQ(e.sigma[k], 0.0);
     EXPECT_FALSE(e.applied[k]);
     // With the gauge fixed the others' absolute biases are seen to a small part of sigma.
-    for (int r = 1; r < 4; ++r) EXPECT_LT(e.sigma[3 * r + k], 0.1 * sc.radars[r].sigma[k]);
+    for (int r = 1; r < 4; ++r) EXPECT_LT(e.sigma[kBiasDim * r + k], 0.1 * sc.radars[r].sigma[k]);
   }
 
   NetworkOptions both;
   both.priors.resize(4);
   both.priors[2].reference = true;
-  both.priors[2].sigma = Vec3(10, 0.001, 0.001);
+  both.priors[2].sigma = test::bias(10, 0.001, 0.001, 1e-3);
   try {
     NetworkEstimator bad(sc.sites(), kModel, std::make_shared<const ExactFusion>(), both);
     FAIL();
@@ -71,7 +71,7 @@ TEST(NetworkEstimator, ReferenceRadarIsFixedAndPriorsAreValidated) {
   }
   NetworkOptions negative;
   negative.priors.resize(4);
-  negative.priors[1].sigma = Vec3(10, -0.001, 0.001);
+  negative.priors[1].sigma = test::bias(10, -0.001, 0.001, 1e-3);
   EXPECT_THROW(
       NetworkEstimator(sc.sites(), kModel, std::make_shared<const ExactFusion>(), negative),
       InputError);
@@ -213,7 +213,10 @@ TEST(NetworkEstimator, NaiveFusionOverCountsCliques) {
     naive.addScan(s);
   }
   const BiasEstimate e = exact.estimate(), n = naive.estimate();
-  for (int i = 0; i < 12; ++i) EXPECT_LT(n.sigma[i], e.sigma[i]) << i;
+  for (int i = 0; i < 4 * kBiasDim; ++i) {
+    if (i % kBiasDim == kRangeGain) continue;  // not estimated
+    EXPECT_LT(n.sigma[i], e.sigma[i]) << i;
+  }
 }
 
 }  // namespace

@@ -19,22 +19,34 @@ const auto kModel = std::make_shared<const AdditivePolarBias>();
 
 sim::Scenario paper5km() { return sim::loadScenario(test::scenarioPath("paper-4.2-L5km.yaml")); }
 
-Vec6 stackedTruth(const sim::Scenario& sc) { return sc.trueBias(); }
+PairVec stackedTruth(const sim::Scenario& sc) { return sc.trueBias(); }
+
+// The pair's additive components (range, azimuth, elevation of each radar), by index into the
+// pair's biases: the range gains are not estimated by default.
+constexpr int kAdd[6] = {0, 1, 2, kBiasDim, kBiasDim + 1, kBiasDim + 2};
+Mat36 additiveColumns(const Mat3P& H) {
+  Mat36 out;
+  for (int i = 0; i < 6; ++i) out.col(i) = H.col(kAdd[i]);
+  return out;
+}
 
 TEST(LinearizePair, HIsMinusTheJacobianOfTheResidual) {
   const sim::Scenario sc = paper5km();
   const auto sites = sc.sites();
   const Vec3 p(40000.0, 70000.0, 9000.0);
-  const Vec6 b_lin = (Vec6() << 30.0, 0.002, -0.003, -20.0, 0.004, 0.001).finished();
+  PairVec b_lin;
+  b_lin << test::bias(30.0, 0.002, -0.003, 1e-4), test::bias(-20.0, 0.004, 0.001, -2e-4);
   const Vec3 ya = polarFromEnu(p - sites[0].position) + Vec3(10.0, 0.001, -0.002);
   const Vec3 yb = polarFromEnu(p - sites[1].position) + Vec3(-25.0, -0.003, 0.004);
   for (JacobianPoint point : {JacobianPoint::kMeasured, JacobianPoint::kFused}) {
     const PairLinearization lin = linearizePair(sites[0], sites[1], *kModel, ya, yb, b_lin, point);
-    const Mat36 num = test::numericJacobian<3, 6>(
-        [&](const Vec6& b) {
+    PairVec step;
+    step << test::bias(0.01, 1e-7, 1e-7, 1e-9), test::bias(0.01, 1e-7, 1e-7, 1e-9);
+    const Mat3P num = test::numericJacobian<3, 2 * kBiasDim>(
+        [&](const PairVec& b) {
           return linearizePair(sites[0], sites[1], *kModel, ya, yb, b, point).residual;
         },
-        b_lin, (Vec6() << 0.01, 1e-7, 1e-7, 0.01, 1e-7, 1e-7).finished());
+        b_lin, step);
     // At the corrected reports H is the Jacobian of the plain conversion (eq. 2); the residual
     // also carries the unbiased-conversion factor exp(s^2/2) ~ 1 + 1.4e-5 per angle (eq. 2b),
     // hence 1e-4. At the fused point (a few hundred metres away here) J differs by its change
@@ -66,9 +78,9 @@ TEST(PairwiseEstimator, RecursiveEqualsBatchLeastSquares) {
     for (std::size_t t = 0; t < n; ++t) {
       const PairLinearization lin =
           linearizePair(sites[0], sites[1], *kModel, scan.reports[t].polar,
-                        scan.reports[n + t].polar, Vec6::Zero(), JacobianPoint::kMeasured,
+                        scan.reports[n + t].polar, PairVec::Zero(), JacobianPoint::kMeasured,
                         /*unbiased_conversion=*/false);
-      Hs.push_back(lin.H);
+      Hs.push_back(additiveColumns(lin.H));
       zs.push_back(lin.residual);
       Rs.push_back(lin.R);
     }
@@ -90,9 +102,11 @@ TEST(PairwiseEstimator, RecursiveEqualsBatchLeastSquares) {
 
   for (int i = 0; i < 6; ++i) {
     const double sd = std::sqrt(P_batch(i, i));
-    EXPECT_NEAR(e.mean[i], b_batch[i], 1e-6 * sd) << "component " << i;
-    EXPECT_NEAR(e.sigma[i], sd, 1e-6 * sd);
+    EXPECT_NEAR(e.mean[kAdd[i]], b_batch[i], 1e-6 * sd) << "component " << i;
+    EXPECT_NEAR(e.sigma[kAdd[i]], sd, 1e-6 * sd);
   }
+  EXPECT_EQ(e.mean[kRangeGain], 0.0);  // not estimated
+  EXPECT_EQ(e.sigma[kBiasDim + kRangeGain], 0.0);
 
   // The seed's covariance-form recursion needs a prior: P0 = (100 sigma)^2 per component. It
   // must equal batch least squares with that prior as extra rows (Joseph form for stability).
@@ -126,7 +140,7 @@ TEST(PairwiseEstimator, NearNoiseFreeRecoversTheBiases) {
   // re-linearised estimator removes; the error must be below 1e-3 of the nominal sigma.
   sim::Scenario sc = paper5km();
   const Vec3 nominal = sc.radars[0].sigma;
-  sc.radars[0].bias = BiasVec(-30.0, 0.2 * kDegToRad, -0.1 * kDegToRad);
+  sc.radars[0].bias = test::bias(-30.0, 0.2 * kDegToRad, -0.1 * kDegToRad);
   for (auto& r : sc.radars) r.sigma = nominal * 1e-6;
   std::mt19937_64 rng(5);
   const sim::SimulatedRun run = sim::simulateRun(sc, *kModel, rng);
@@ -134,17 +148,17 @@ TEST(PairwiseEstimator, NearNoiseFreeRecoversTheBiases) {
   for (const Scan& scan : run.scans) est.addScan(scan);
   const BiasEstimate e = est.estimate();
   ASSERT_EQ(e.status, SolveStatus::kObservable);
-  const Vec6 truth = stackedTruth(sc);
-  for (int i = 0; i < 6; ++i)
-    EXPECT_LT(std::abs(e.mean[i] - truth[i]), 1e-3 * nominal[i % 3]) << "component " << i;
-  for (int i = 0; i < 6; ++i) EXPECT_TRUE(e.applied[i]) << i;
+  const PairVec truth = stackedTruth(sc);
+  for (int i : kAdd)
+    EXPECT_LT(std::abs(e.mean[i] - truth[i]), 1e-3 * nominal[i % kBiasDim]) << "component " << i;
+  for (int i : kAdd) EXPECT_TRUE(e.applied[i]) << i;
 }
 
 TEST(PairwiseEstimator, LargeBiasesNeedRelinearisation) {
   // Pitfall 2: 500 m, 1.5 deg, 0.5 deg. Noise-free, so any error is linearisation error.
   sim::Scenario sc = paper5km();
   const Vec3 nominal = sc.radars[0].sigma;
-  sc.radars[1].bias = BiasVec(500.0, 1.5 * kDegToRad, 0.5 * kDegToRad);
+  sc.radars[1].bias = test::bias(500.0, 1.5 * kDegToRad, 0.5 * kDegToRad);
   for (auto& r : sc.radars) r.sigma = nominal * 1e-6;
   std::mt19937_64 rng(5);
   const sim::SimulatedRun run = sim::simulateRun(sc, *kModel, rng);
@@ -156,15 +170,15 @@ TEST(PairwiseEstimator, LargeBiasesNeedRelinearisation) {
     relin.addScan(scan);
     once.addScan(scan);
   }
-  const Vec6 truth = stackedTruth(sc);
+  const PairVec truth = stackedTruth(sc);
   const VecX err_relin = relin.estimate().mean - truth;
   const VecX err_once = once.estimate().mean - truth;
-  for (int i = 0; i < 6; ++i) {
-    EXPECT_LT(std::abs(err_relin[i]), 1e-3 * nominal[i % 3]) << "component " << i;
+  for (int i : kAdd) {
+    EXPECT_LT(std::abs(err_relin[i]), 1e-3 * nominal[i % kBiasDim]) << "component " << i;
   }
   // Linearised at zero only, the 1.5 deg rotation leaves an error far above that.
   double worst = 0.0;
-  for (int i = 0; i < 6; ++i) worst = std::max(worst, std::abs(err_once[i]) / nominal[i % 3]);
+  for (int i : kAdd) worst = std::max(worst, std::abs(err_once[i]) / nominal[i % kBiasDim]);
   EXPECT_GT(worst, 1e-2);
 }
 
@@ -178,11 +192,11 @@ TEST(PairwiseEstimator, CoLocatedRadarsAreUnobservableAndNotApplied) {
   const BiasEstimate e = est.estimate();
   EXPECT_EQ(e.status, SolveStatus::kUnobservable) << e.briefReport();
   EXPECT_TRUE(e.mean.allFinite());
-  for (int i = 0; i < 6; ++i) {
+  for (int i : kAdd) {
     EXPECT_FALSE(e.observable[i]);
     EXPECT_FALSE(e.applied[i]);
   }
-  EXPECT_EQ(e.rank, 3);  // the difference of the biases is still seen
+  EXPECT_EQ(e.rank, 3 + 2);  // the difference of the biases is still seen; the gains are fixed
 }
 
 TEST(PairwiseEstimator, EveryReportIsUsedOrRejectedWithAReason) {
@@ -230,8 +244,8 @@ TEST(PairwiseEstimator, StreamEstimateIsReadableAtAnyTime) {
     est.addScan(run.scans[k]);
     const BiasEstimate e = est.estimate();
     if (e.status != SolveStatus::kObservable) continue;
-    VecX s(6);
-    s << sc.radars[0].sigma, sc.radars[1].sigma;
+    VecX s(2 * kBiasDim);
+    s << biasScale(sc.radars[0].sigma), biasScale(sc.radars[1].sigma);
     const double trace =
         (s.cwiseInverse().asDiagonal() * e.covariance * s.cwiseInverse().asDiagonal()).trace();
     EXPECT_LE(trace, previous_trace * (1.0 + 1e-9)) << "scan " << k;  // information only grows

@@ -159,6 +159,26 @@ Eigen::VectorXd bound(const std::vector<Target>& targets, bool dynamic, double p
 
 // ---- The study ----------------------------------------------------------------------------
 
+// The estimate's offsets in this generator's layout (range, azimuth, elevation of A, then of
+// B): the range gains radreg also carries are not estimated here.
+BiasEstimate offsetsOf(const BiasEstimate& e) {
+  const int idx[6] = {0, 1, 2, kBiasDim, kBiasDim + 1, kBiasDim + 2};
+  BiasEstimate out = e;
+  out.mean.resize(6);
+  out.sigma.resize(6);
+  out.covariance.resize(6, 6);
+  out.observable.resize(6);
+  out.applied.resize(6);
+  for (int a = 0; a < 6; ++a) {
+    out.mean[a] = e.mean[idx[a]];
+    out.sigma[a] = e.sigma[idx[a]];
+    out.observable[a] = e.observable[idx[a]];
+    out.applied[a] = e.applied[idx[a]];
+    for (int b = 0; b < 6; ++b) out.covariance(a, b) = e.covariance(idx[a], idx[b]);
+  }
+  return out;
+}
+
 struct Study {
   double nees_sum = 0.0;
   int nees_runs = 0;
@@ -188,7 +208,7 @@ Study run(EstimatorKind kind, association::AssociationMode mode, bool direct, do
          generate(targets, phase2, rng, mode == association::AssociationMode::kTruth))
       p.addRadarScan(s);
     p.finish();
-    const BiasEstimate e = p.estimate();
+    const BiasEstimate e = offsetsOf(p.estimate());
     EXPECT_EQ(e.status, SolveStatus::kObservable) << "run " << k << " seed " << kSeed + k;
     if (e.status != SolveStatus::kObservable) continue;
     Eigen::VectorXd err = e.mean - truth;
@@ -280,7 +300,7 @@ TEST(PipelineAcceptance, DynamicEstimatorOnAsynchronousScansReportsOnlyWhatItKno
     for (const RadarScan& s : generate(targets, 2.0, rng, true)) {
       p.addRadarScan(s);
       p.flush();
-      const BiasEstimate e = p.estimate();
+      const BiasEstimate e = offsetsOf(p.estimate());
       for (int i = 0; i < 6; ++i) {
         if (!e.observable[i]) {
           EXPECT_FALSE(e.applied[i]) << "run " << k << " t " << s.time_s << " component " << i;

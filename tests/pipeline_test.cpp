@@ -174,7 +174,10 @@ TEST(Pipeline, AWindowReplacesItsEstimatorAndCountsEveryReportOnce) {
   EXPECT_EQ(win.intake().used, 100 * 12);
   EXPECT_LT(win.estimator().intake().received, 11 * 12);  // at most 40 s of scans
   // Less data, a larger sigma, and still an estimate of the same biases.
-  for (int i = 0; i < 6; ++i) EXPECT_GT(win.estimate().sigma[i], all.estimate().sigma[i]) << i;
+  for (int i = 0; i < 2 * kBiasDim; ++i) {
+    if (i % kBiasDim == kRangeGain) continue;  // not estimated: zero
+    EXPECT_GT(win.estimate().sigma[i], all.estimate().sigma[i]) << i;
+  }
   o.window_s = -1.0;
   EXPECT_THROW(Pipeline(twoRadars(), model, o), InputError);
 }

@@ -8,7 +8,7 @@ namespace {
 LocalInformation unit(std::vector<RadarIndex> radars, std::int64_t n) {
   LocalInformation li;
   li.radars = radars;
-  const auto d = static_cast<Eigen::Index>(3 * radars.size());
+  const auto d = static_cast<Eigen::Index>(kBiasDim * radars.size());
   li.Y = MatX::Identity(d, d) * static_cast<double>(n);
   li.y = VecX::Zero(d);
   li.measurements = n;

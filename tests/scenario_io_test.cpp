@@ -137,9 +137,18 @@ TEST(ScenarioIo, ARadarThatMeasuresHeightAndItsEstimateList) {
                              "    estimate: ") +
                      list + "\n  - id: R2"));
   };
-  expectMessage(
-      estimate("[range_m, range_gain]"),
-      {"radars[0].estimate[1]", "range_gain is not estimated by this version", "'range_gain'"});
+  expectMessage(estimate("[range_m, time_offset_s]"),
+                {"radars[0].estimate[1]", "time_offset_s is not estimated by this version",
+                 "'time_offset_s'"});
+  EXPECT_EQ(
+      parseScenario(replaced("    sigma: {range_m: 50, azimuth_deg: 0.3, elevation_deg: 0.3}\n"
+                             "  - id: R2",
+                             "    sigma: {range_m: 50, azimuth_deg: 0.3, elevation_deg: 0.3}\n"
+                             "    estimate: [range_m, range_gain]\n  - id: R2"),
+                    "g.yaml")
+          .radars[0]
+          .estimate,
+      (std::array<bool, kBiasDim>{true, false, false, true}));
   expectMessage(estimate("[height_m]"),
                 {"radars[0].estimate[0]", "range_m, azimuth_deg, elevation_deg"});
   expectMessage(estimate("[range_m, range_m]"), {"radars[0].estimate[1]", "twice"});
@@ -356,8 +365,17 @@ TEST(ScenarioIo, AliasLoopsBombsAndTrailingCommasAreErrors) {
   expectMessage(errorOf("a: &x [*x]\n"), {"nested deeper than"});
   std::string bomb = "a0: &a0 [1, 1, 1, 1, 1, 1, 1, 1, 1, 1]\n";
   for (int i = 1; i < 9; ++i) {
-    bomb += "a" + std::to_string(i) + ": &a" + std::to_string(i) + " [";
-    for (int k = 0; k < 10; ++k) bomb += std::string(k ? ", " : "") + "*a" + std::to_string(i - 1);
+    const std::string n = std::to_string(i);
+    bomb += "a";
+    bomb += n;
+    bomb += ": &a";
+    bomb += n;
+    bomb += " [";
+    for (int k = 0; k < 10; ++k) {
+      if (k) bomb += ", ";
+      bomb += "*a";
+      bomb += std::to_string(i - 1);
+    }
     bomb += "]\n";
   }
   expectMessage(errorOf(bomb), {"aliases are expanded"});

@@ -39,7 +39,8 @@ TEST(Simulator, ReportsCarryBiasAndUnitNoise) {
       EXPECT_LT(
           (run.truth[k].positions[i] - sc.targets[r.target].positionAt(run.scans[k].time_s)).norm(),
           1e-9);
-      Vec3 d = r.polar - polarFromEnu(run.truth[k].positions[i] - radar.position) - radar.bias;
+      Vec3 d = r.polar - polarFromEnu(run.truth[k].positions[i] - radar.position) -
+               radar.bias.head<kPolarDim>();
       d[kAzimuth] = wrapAngle(d[kAzimuth]);
       const Vec3 z = d.cwiseQuotient(radar.sigma);
       sum.row(r.radar) += z.transpose();

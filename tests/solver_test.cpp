@@ -11,33 +11,41 @@
 namespace radreg {
 namespace {
 
+constexpr int kN = 2 * kBiasDim;  // two radars' components, range gains included
+
 std::vector<RadarSite> twoSites() {
   const Vec3 sigma(50.0, 0.3 * kDegToRad, 0.3 * kDegToRad);
   return {{"A", Vec3::Zero(), sigma}, {"B", Vec3(5000, 0, 0), sigma}};
+}
+
+// The solver on every component (the default leaves the range gains out).
+BiasEstimate solveAll(const BiasInformation& info, const std::vector<RadarSite>& sites,
+                      const ObservabilityOptions& options = {}) {
+  return solveBias(info, sites, std::vector<bool>(static_cast<std::size_t>(info.dim()), false),
+                   options);
 }
 
 // A random symmetric positive definite information in noise-normalised units.
 BiasInformation randomInformation(const std::vector<RadarSite>& sites, unsigned seed) {
   std::srand(seed);
   BiasInformation info(2);
-  const MatX A = MatX::Random(6, 6);
-  VecX s(6);
-  s << sites[0].sigma, sites[1].sigma;
-  info.Y = s.cwiseInverse().asDiagonal() * (A * A.transpose() + 6 * MatX::Identity(6, 6)) *
+  const MatX A = MatX::Random(kN, kN);
+  const VecX s = noiseScale(sites);
+  info.Y = s.cwiseInverse().asDiagonal() * (A * A.transpose() + kN * MatX::Identity(kN, kN)) *
            s.cwiseInverse().asDiagonal();
-  info.y = info.Y * (s.cwiseProduct(VecX::Random(6)) * 10.0);
+  info.y = info.Y * (s.cwiseProduct(VecX::Random(kN)) * 10.0);
   return info;
 }
 
 TEST(Solver, FullRankIsTheInverse) {
   const auto sites = twoSites();
   const BiasInformation info = randomInformation(sites, 3);
-  const BiasEstimate e = solveBias(info, sites);
+  const BiasEstimate e = solveAll(info, sites);
   ASSERT_EQ(e.status, SolveStatus::kObservable);
-  EXPECT_EQ(e.rank, 6);
+  EXPECT_EQ(e.rank, kN);
   const MatX P = info.Y.inverse();
   const VecX b = P * info.y;
-  for (int i = 0; i < 6; ++i) {
+  for (int i = 0; i < kN; ++i) {
     EXPECT_NEAR(e.mean[i], b[i], 1e-9 * std::abs(b[i]) + 1e-15);
     EXPECT_NEAR(e.sigma[i], std::sqrt(P(i, i)), 1e-9 * std::sqrt(P(i, i)));
     EXPECT_TRUE(e.observable[i]);
@@ -46,29 +54,55 @@ TEST(Solver, FullRankIsTheInverse) {
   EXPECT_GE(e.condition, 1.0);
 }
 
+TEST(Solver, TheDefaultFixesTheRangeGains) {
+  // Not asked for, a range gain is known to be zero (RadarPrior's default): the offsets are the
+  // solution with the gains' rows and columns removed.
+  const auto sites = twoSites();
+  const BiasInformation info = randomInformation(sites, 3);
+  const BiasEstimate e = solveBias(info, sites);
+  ASSERT_EQ(e.status, SolveStatus::kObservable);
+  std::vector<int> free;
+  for (int i = 0; i < kN; ++i)
+    if (i % kBiasDim != kRangeGain) free.push_back(i);
+  MatX Yf(free.size(), free.size());
+  VecX yf(free.size());
+  for (std::size_t a = 0; a < free.size(); ++a) {
+    yf[a] = info.y[free[a]];
+    for (std::size_t c = 0; c < free.size(); ++c) Yf(a, c) = info.Y(free[a], free[c]);
+  }
+  const VecX b = Yf.inverse() * yf;
+  for (std::size_t a = 0; a < free.size(); ++a)
+    EXPECT_NEAR(e.mean[free[a]], b[a], 1e-9 * std::abs(b[a]) + 1e-15);
+  for (int r = 0; r < 2; ++r) {
+    EXPECT_EQ(e.mean[kBiasDim * r + kRangeGain], 0.0);
+    EXPECT_EQ(e.sigma[kBiasDim * r + kRangeGain], 0.0);
+    EXPECT_FALSE(e.applied[kBiasDim * r + kRangeGain]);
+  }
+}
+
 TEST(Solver, NoDataIsAStatusNotAThrow) {
   const auto sites = twoSites();
   const BiasEstimate e = solveBias(BiasInformation(2), sites);
   EXPECT_EQ(e.status, SolveStatus::kNoData);
-  for (int i = 0; i < 6; ++i) EXPECT_FALSE(e.applied[i]);
+  for (int i = 0; i < kN; ++i) EXPECT_FALSE(e.applied[i]);
 }
 
 TEST(Solver, OnlyTheDifferenceObservedIsUnobservable) {
   // Two co-located radars: H = [J, -J], so Y = [M, -M; -M, M] and only b_A - b_B is seen.
   const auto sites = twoSites();
   BiasInformation info(2);
-  Mat3 M = Mat3::Random();
+  MatB M = MatB::Random();
   // In noise-normalised units of order one: some reports' worth (both radars have one sigma).
-  const Mat3 Ni = sites[0].sigma.cwiseInverse().asDiagonal();
-  M = Ni * (M * M.transpose() + Mat3::Identity()) * Ni;
+  const MatB Ni = biasScale(sites[0]).cwiseInverse().asDiagonal();
+  M = Ni * (M * M.transpose() + MatB::Identity()) * Ni;
   info.Y << M, -M, -M, M;
   info.y.setRandom();
-  info.y.tail<3>() = -info.y.head<3>();
-  const BiasEstimate e = solveBias(info, sites);
+  info.y.tail<kBiasDim>() = -info.y.head<kBiasDim>();
+  const BiasEstimate e = solveAll(info, sites);
   EXPECT_EQ(e.status, SolveStatus::kUnobservable);
-  EXPECT_EQ(e.rank, 3);
+  EXPECT_EQ(e.rank, kBiasDim);
   EXPECT_FALSE(std::isfinite(e.condition));
-  for (int i = 0; i < 6; ++i) {
+  for (int i = 0; i < kN; ++i) {
     EXPECT_FALSE(e.observable[i]);
     EXPECT_FALSE(e.applied[i]);
     EXPECT_TRUE(std::isinf(e.sigma[i]));
@@ -86,43 +120,44 @@ TEST(Solver, RoundOffIsNoInformationAndAzimuthsAreWrapped) {
   Eigen::SelfAdjointEigenSolver<MatX> eig(scale.asDiagonal() * info.Y * scale.asDiagonal());
   VecX lambda = eig.eigenvalues();
   lambda[0] = 1e-6;
-  ASSERT_GT(lambda[0], ObservabilityOptions{}.rank_tolerance * lambda[5]);
+  ASSERT_GT(lambda[0], ObservabilityOptions{}.rank_tolerance * lambda[kN - 1]);
   const MatX Yn = eig.eigenvectors() * lambda.asDiagonal() * eig.eigenvectors().transpose();
   info.Y = scale.cwiseInverse().asDiagonal() * Yn * scale.cwiseInverse().asDiagonal();
-  const BiasEstimate e = solveBias(info, sites);
-  EXPECT_EQ(e.rank, 5);
+  const BiasEstimate e = solveAll(info, sites);
+  EXPECT_EQ(e.rank, kN - 1);
   EXPECT_NE(e.status, SolveStatus::kObservable);
   // All of it round-off: no data.
   BiasInformation tiny(2);
   tiny.Y = 1e-12 * scale.cwiseInverse().cwiseAbs2().asDiagonal();
   tiny.y.setConstant(1e-12);
-  EXPECT_EQ(solveBias(tiny, sites).status, SolveStatus::kNoData);
+  EXPECT_EQ(solveAll(tiny, sites).status, SolveStatus::kNoData);
   // An azimuth bias 2 pi away from 0.05 rad is 0.05 rad.
   BiasInformation az(2);
   az.Y = 1e4 * scale.cwiseInverse().cwiseAbs2().asDiagonal();
-  VecX b = VecX::Zero(6);
+  VecX b = VecX::Zero(kN);
   b[kAzimuth] = 2.0 * kPi + 0.05;
   b[kBiasDim + kAzimuth] = -2.0 * kPi - 0.05;
   az.y = az.Y * b;
-  const BiasEstimate w = solveBias(az, sites);
+  const BiasEstimate w = solveAll(az, sites);
   EXPECT_NEAR(w.mean[kAzimuth], 0.05, 1e-12);
   EXPECT_NEAR(w.mean[kBiasDim + kAzimuth], -0.05, 1e-12);
-  EXPECT_NEAR(solveBias(az, sites, std::vector<bool>(6, false)).mean[kAzimuth], 0.05, 1e-12);
+  EXPECT_NEAR(solveBias(az, sites).mean[kAzimuth], 0.05, 1e-12);
 }
 
 TEST(Solver, OneRadarWithoutInformationIsPartiallyObservable) {
   const auto sites = twoSites();
   BiasInformation info(2);
-  info.Y.topLeftCorner<3, 3>() = sites[0].sigma.cwiseInverse().cwiseAbs2().asDiagonal();
-  info.y.head<3>() = info.Y.topLeftCorner<3, 3>() * sites[0].sigma * 5.0;  // 5 sigma biases
-  const BiasEstimate e = solveBias(info, sites);
+  const BiasVec s0 = biasScale(sites[0]);
+  info.Y.topLeftCorner<kBiasDim, kBiasDim>() = s0.cwiseInverse().cwiseAbs2().asDiagonal();
+  info.y.head<kBiasDim>() = info.Y.topLeftCorner<kBiasDim, kBiasDim>() * s0 * 5.0;  // 5 sigma
+  const BiasEstimate e = solveAll(info, sites);
   EXPECT_EQ(e.status, SolveStatus::kPartiallyObservable);
-  for (int i = 0; i < 3; ++i) {
+  for (int i = 0; i < kBiasDim; ++i) {
     EXPECT_TRUE(e.observable[i]);
     EXPECT_TRUE(e.applied[i]);
-    EXPECT_NEAR(e.mean[i], 5.0 * sites[0].sigma[i], 1e-9 * sites[0].sigma[i]);
+    EXPECT_NEAR(e.mean[i], 5.0 * s0[i], 1e-9 * s0[i]);
   }
-  for (int i = 3; i < 6; ++i) EXPECT_FALSE(e.observable[i]);
+  for (int i = kBiasDim; i < kN; ++i) EXPECT_FALSE(e.observable[i]);
 }
 
 TEST(Solver, DecisionRuleNeedsPrecisionAndSignificance) {
@@ -130,10 +165,10 @@ TEST(Solver, DecisionRuleNeedsPrecisionAndSignificance) {
   const Vec3 s = sites[0].sigma;
   auto single = [&](double sigma_over_noise, double estimate_over_sigma) {
     BiasInformation info(2);
-    VecX var(6);
-    var << (s * sigma_over_noise).cwiseAbs2(), s.cwiseAbs2();
+    VecX var(kN);
+    var << (biasScale(s) * sigma_over_noise).cwiseAbs2(), biasScale(s).cwiseAbs2();
     info.Y = var.cwiseInverse().asDiagonal();
-    VecX mean = VecX::Zero(6);
+    VecX mean = VecX::Zero(kN);
     mean.head<3>() = s * sigma_over_noise * estimate_over_sigma;
     info.y = info.Y * mean;
     return solveBias(info, sites);
@@ -145,10 +180,10 @@ TEST(Solver, DecisionRuleNeedsPrecisionAndSignificance) {
   lenient.min_significance = 2.0;
   lenient.max_sigma_over_noise = 2.0;
   BiasInformation info(2);
-  VecX var(6);
-  var << (s * 1.5).cwiseAbs2(), s.cwiseAbs2();
+  VecX var(kN);
+  var << (biasScale(s) * 1.5).cwiseAbs2(), biasScale(s).cwiseAbs2();
   info.Y = var.cwiseInverse().asDiagonal();
-  VecX mean = VecX::Zero(6);
+  VecX mean = VecX::Zero(kN);
   mean.head<3>() = s * 1.5 * 2.5;
   info.y = info.Y * mean;
   EXPECT_TRUE(solveBias(info, sites, lenient).applied[kRange]);

@@ -304,7 +304,7 @@ TEST(StateIo, ASavedEstimateSeedsANewRunAsItsPrior) {
   first.finish();
   Network seeded = n;
   seeded.prior = posteriorPrior(first);
-  EXPECT_NO_THROW(seeded.prior.validate(12));
+  EXPECT_NO_THROW(seeded.prior.validate(4 * kBiasDim));
   Pipeline second(seeded, model, optionsOf(c));
   feed(second, scans, half, scans.size(), true);
   second.finish();

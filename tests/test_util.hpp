@@ -21,6 +21,11 @@ Eigen::Matrix<double, M, N> numericJacobian(F f, const Eigen::Matrix<double, N, 
   return J;
 }
 
+/// A bias of range (m), azimuth, elevation (rad) and range gain.
+inline BiasVec bias(double range, double azimuth, double elevation, double gain = 0.0) {
+  return (BiasVec() << range, azimuth, elevation, gain).finished();
+}
+
 inline std::string scenarioPath(const std::string& name) {
   return std::string(RADREG_TEST_SCENARIO_DIR) + "/" + name;
 }

@@ -96,7 +96,7 @@ int main() {
   for (std::size_t r = 0; r < radars.size(); ++r) {
     std::printf("%s\n", radars[r].site.id.c_str());
     for (int k = 0; k < 3; ++k) {
-      const int i = 3 * static_cast<int>(r) + k;
+      const int i = radreg::kBiasDim * static_cast<int>(r) + k;  // radar-major, kBiasDim each
       const double unit = k == radreg::kRange ? 1.0 : 1.0 / kDeg;
       const double err = radreg::wrapAngle(e.mean[i] - radars[r].bias[k]);
       const double z = e.sigma[i] > 0

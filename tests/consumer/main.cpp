@@ -17,7 +17,8 @@ int main() {
   sc.duration_s = 200.0;
   const Vec3 sigma(0.5, 0.003 * kDegToRad, 0.003 * kDegToRad);
   sc.radars = {{"A", Vec3(-5000, 0, 0), sigma, BiasVec::Zero()},
-               {"B", Vec3(5000, 0, 0), sigma, BiasVec(40.0, -0.2 * kDegToRad, 0.1 * kDegToRad)}};
+               {"B", Vec3(5000, 0, 0), sigma,
+                (BiasVec() << 40.0, -0.2 * kDegToRad, 0.1 * kDegToRad, 0.0).finished()}};
   sc.targets = {{"T1", Vec3(60000, 40000, 9000), Vec3(-200, 30, 0)},
                 {"T2", Vec3(-50000, 70000, 4000), Vec3(150, -100, 0)},
                 {"T3", Vec3(20000, -80000, 7000), Vec3(0, 220, 0)}};
@@ -31,8 +32,9 @@ int main() {
   std::printf("%s\n", e.briefReport().c_str());
   const VecX err = e.mean - sc.trueBias();
   bool ok = e.status == SolveStatus::kObservable;
-  for (int i = 0; i < err.size(); ++i) ok = ok && std::abs(err[i]) < 10.0 * e.sigma[i];
-  std::printf("range bias of B: %.2f m (true 40 m)\n", e.mean[3]);
+  for (int i = 0; i < err.size(); ++i)
+    ok = ok && std::abs(err[i]) <= 10.0 * e.sigma[i];  // 0 if fixed
+  std::printf("range bias of B: %.2f m (true 40 m)\n", e.radarBias(1)[kRange]);
   // The same reports through the public pipeline, one radar's scan at a time, labelled.
   pipeline::Network net;
   net.sites = sc.sites();

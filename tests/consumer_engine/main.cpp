@@ -11,7 +11,7 @@ int main() {
   const Vec3 sigma(1.0, 0.01 * kDegToRad, 0.01 * kDegToRad);
   const std::vector<RadarSite> sites = {{"A", Vec3(-5000, 0, 0), sigma},
                                         {"B", Vec3(5000, 0, 0), sigma}};
-  const BiasVec bias_b(40.0, -0.2 * kDegToRad, 0.1 * kDegToRad);
+  const Vec3 bias_b(40.0, -0.2 * kDegToRad, 0.1 * kDegToRad);  // range, azimuth, elevation
   const Vec3 p0[3] = {{60000, 40000, 9000}, {-50000, 70000, 4000}, {20000, -80000, 7000}};
   const Vec3 v[3] = {{-200, 30, 0}, {150, -100, 0}, {0, 220, 0}};
   PairwiseEstimator est(sites, {0, 1}, std::make_shared<const AdditivePolarBias>());
@@ -27,9 +27,10 @@ int main() {
     est.addScan(scan);
   }
   const BiasEstimate e = est.estimate();
-  std::printf("%s; range bias of B %.3f m (true 40)\n", e.briefReport().c_str(), e.mean[3]);
+  const BiasVec a = e.radarBias(0), b = e.radarBias(1);
+  std::printf("%s; range bias of B %.3f m (true 40)\n", e.briefReport().c_str(), b[kRange]);
   bool ok = e.status == SolveStatus::kObservable;
   for (int i = 0; i < 3; ++i)
-    ok = ok && std::abs(e.mean[3 + i] - e.mean[i] - bias_b[i]) < 1e-3 * (i ? 1e-3 : 1.0);
+    ok = ok && std::abs(b[i] - a[i] - bias_b[i]) < 1e-3 * (i ? 1e-3 : 1.0);
   return ok ? 0 : 1;
 }

@@ -479,11 +479,14 @@ std::string runText(const sim::Scenario& sc, const sim::MonteCarloSummary& s) {
   std::ostringstream os;
   os << "Scenario " << s.scenario << ": " << sc.radars.size() << " radars, " << sc.targets.size()
      << " targets, " << sc.numScans() << " scans of " << sc.period_s << " s.\n";
-  bool heights = false;
-  for (const sim::RadarSpec& r : sc.radars)
+  bool heights = false, gains = false;
+  for (const sim::RadarSpec& r : sc.radars) {
     heights = heights || r.measures == Measures::kRangeAzimuthHeight;
+    gains = gains || r.estimated(kRangeGain);
+  }
   os << "Estimated the range, azimuth and " << (heights ? "elevation or height" : "elevation")
-     << " biases of every radar from the targets they "
+     << " biases" << (gains ? " (and range gains where listed)" : "")
+     << " of every radar from the targets they "
         "share\n("
      << methodText(s) << "), over " << s.runs << " Monte Carlo runs with seed " << s.seed
      << ".\n\n";

@@ -106,9 +106,18 @@ void PipelineOptions::validate() const {
                          association::toString(association.mode));
 }
 
+// The pairwise estimator takes two radars and nothing known beforehand, with the default
+// components (it has no priors, so no estimate list either).
+bool pairwiseFits(const Network& network) {
+  if (network.sites.size() != 2 || network.hasGauge()) return false;
+  for (const RadarPrior& p : network.priors)
+    if (p.estimate != RadarPrior{}.estimate) return false;
+  return true;
+}
+
 Fusion resolveFusion(Fusion fusion, const Network& network) {
   if (fusion != Fusion::kAuto) return fusion;
-  return network.sites.size() == 2 && !network.hasGauge() ? Fusion::kPairwise : Fusion::kGraph;
+  return pairwiseFits(network) ? Fusion::kPairwise : Fusion::kGraph;
 }
 
 std::unique_ptr<RegistrationEstimator> makeEstimator(const Network& network,
@@ -139,10 +148,10 @@ std::unique_ptr<RegistrationEstimator> makeEstimator(const Network& network,
       throw InputError("fusion", "pairwise registers exactly 2 radars, the network has " +
                                      std::to_string(network.sites.size()) +
                                      "; use exact, graph or naive");
-    if (network.hasGauge())
+    if (!pairwiseFits(network))
       throw InputError("fusion",
                        "pairwise does not use priors, reference radars, cooperative targets "
-                       "or components left out of estimate; use exact, graph or naive");
+                       "or estimate lists other than the default; use exact, graph or naive");
     return std::make_unique<PairwiseEstimator>(network.sites,
                                                std::pair<RadarIndex, RadarIndex>{0, 1}, model, po);
   }

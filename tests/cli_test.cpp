@@ -427,6 +427,7 @@ void expectAsterixRoundTrip(const char* scenario, std::initializer_list<const ch
   EXPECT_EQ(r["intake"]["received"], a["plots"]);
   for (std::size_t i = 1; i < r["radars"].size(); ++i)
     for (const char* k : components) {
+      if (!m["radars"][i]["mean_estimate"].contains(k)) continue;  // a gain it does not estimate
       const double e = r["radars"][i]["estimate"][k].get<double>();
       const double t = m["radars"][i]["mean_estimate"][k].get<double>();
       const double sigma = r["radars"][i]["sigma"][k].get<double>();
@@ -448,6 +449,26 @@ TEST(Cli, RadarsThatReportHeightRegisterFromTheirAsterixHeights) {
   EXPECT_EQ(m["radars"][1]["measures"], "height");
   EXPECT_EQ(m["radars"][1]["estimated"], nlohmann::json::parse(R"(["range_m", "azimuth_deg"])"));
   EXPECT_TRUE(m["radars"][1]["truth"].contains("height_m"));
+}
+
+TEST(Cli, RangeGainsAreEstimatedAndReportedUnderTheirKey) {
+  // R2 and R4 list range_gain in `estimate:`; R3 does not, and reports none.
+  expectAsterixRoundTrip("network-wgs84-range-gain.yaml",
+                         {"range_m", "azimuth_deg", "elevation_deg", "range_gain"});
+  const Result run = runTool(
+      "run " + paper("network-wgs84-range-gain.yaml") + " --runs 2 -q --json --association truth",
+      false);
+  ASSERT_EQ(run.status, 0) << run.out;
+  const auto m = nlohmann::json::parse(run.out);
+  EXPECT_EQ(m["radars"][1]["estimated"],
+            nlohmann::json::parse(R"(["range_m", "azimuth_deg", "elevation_deg", "range_gain"])"));
+  EXPECT_DOUBLE_EQ(m["radars"][1]["truth"]["range_gain"].get<double>(), 2e-4);
+  EXPECT_TRUE(m["radars"][1]["crlb_over_sigma"].contains("range_gain"));
+  EXPECT_FALSE(m["radars"][2]["truth"].contains("range_gain"));
+  EXPECT_EQ(m["nees"]["dof"], 11);
+  const Result text =
+      runTool("run " + paper("network-wgs84-range-gain.yaml") + " --runs 2 -q --association truth");
+  EXPECT_NE(text.out.find("range gain (ppm)     200.0"), std::string::npos) << text.out;
 }
 
 TEST(Cli, AFinalFramedRecordingReadsLikeTheRawOne) {

@@ -4,10 +4,11 @@
 //
 // Over kRuns runs, with fixed seeds (printed on failure):
 // - consistency: the sum over runs of each run's NEES is chi-square with kRuns x 6 degrees of
-//   freedom if the reported covariance is right; it must lie in the two-sided 1 - 1e-3 interval;
+//   freedom if the reported covariance is right (kRuns x 7 with a range gain); it must lie in
+//   the two-sided 1 - 1e-3 interval;
 // - efficiency: with an efficient estimator, the sum over runs of (error / the run's bound)^2 of
-//   one component is chi-square with kRuns degrees of freedom; each of the 6 components must
-//   lie within its two-sided 1 - 1e-3 / 6 interval (below it, the bound itself would be wrong).
+//   one component is chi-square with kRuns degrees of freedom; each of the n components must
+//   lie within its two-sided 1 - 1e-3 / n interval (below it, the bound itself would be wrong).
 #include <gtest/gtest.h>
 
 #include <boost/math/distributions/chi_squared.hpp>
@@ -48,6 +49,8 @@ const std::vector<Radar> kRadars = {
     {{2500.0, 0.0, 0.0}, {40.0, 0.12 * kDeg, 0.08 * kDeg}, {50.0, -0.3 * kDeg, 0.3 * kDeg}, 4.0}};
 constexpr double kPeriod = 4.0;
 constexpr int kScans = 150;
+// Radar B's range gain in the studies that have one: its ranges 3e-4 too long (30 m at 100 km).
+constexpr double kGainB = 3e-4;
 
 // Range, azimuth from North clockwise, elevation from the horizontal: written out here, not
 // taken from engine/geometry.
@@ -75,8 +78,9 @@ double wrap(double a) {
 }
 
 // One run's radar scans, time-ordered; `phase2` moves radar 2's scans (asynchronous radars).
+// `gain_b`: radar B's range gain (reported range = (1 + gain) range + bias).
 std::vector<RadarScan> generate(const std::vector<Target>& targets, double phase2,
-                                std::mt19937_64& rng, bool labels) {
+                                std::mt19937_64& rng, bool labels, double gain_b = 0.0) {
   std::normal_distribution<double> g(0.0, 1.0);
   std::vector<RadarScan> out;
   for (int k = 0; k < kScans; ++k)
@@ -87,7 +91,9 @@ std::vector<RadarScan> generate(const std::vector<Target>& targets, double phase
       s.radar = r;
       for (std::size_t t = 0; t < targets.size(); ++t) {
         const Eigen::Vector3d p = targets[t].p0 + s.time_s * targets[t].v;
-        Eigen::Vector3d z = polar(p - rad.site) + rad.bias;
+        const Eigen::Vector3d truth = polar(p - rad.site);
+        Eigen::Vector3d z = truth + rad.bias;
+        if (r == 1) z[0] += gain_b * truth[0];
         for (int c = 0; c < 3; ++c) z[c] += rad.sigma[c] * g(rng);
         z[1] = wrap(z[1]);
         Report rep;
@@ -124,8 +130,10 @@ Eigen::Matrix3d jacobian(const Eigen::Vector3d& d) {  // d polar / d position, c
 // (Schur complement); the bound is the square root of the inverse's diagonal.
 // `phase2` moves radar 2's scans as in generate() (dynamic only: the static bound needs the
 // radars' reports at one time).
-Eigen::VectorXd bound(const std::vector<Target>& targets, bool dynamic, double phase2 = 0.0) {
-  const int nb = 6;
+// `gain`: radar B's range gain is a seventh unknown, d(range)/d(gain) = the true range.
+Eigen::VectorXd bound(const std::vector<Target>& targets, bool dynamic, double phase2 = 0.0,
+                      bool gain = false) {
+  const int nb = gain ? 7 : 6;
   Eigen::MatrixXd info = Eigen::MatrixXd::Zero(nb, nb);
   for (const Target& t : targets) {
     const int nx = dynamic ? 6 : 3;
@@ -135,11 +143,13 @@ Eigen::VectorXd bound(const std::vector<Target>& targets, bool dynamic, double p
       for (int r = 0; r < 2; ++r) {
         const Radar& rad = kRadars[static_cast<std::size_t>(r)];
         const double time = rad.phase_s + (r == 1 ? phase2 : 0.0) + kPeriod * k;
-        const Eigen::Matrix3d J = jacobian(t.p0 + time * t.v - rad.site);
+        const Eigen::Vector3d d = t.p0 + time * t.v - rad.site;
+        const Eigen::Matrix3d J = jacobian(d);
         Eigen::MatrixXd G = Eigen::MatrixXd::Zero(3, nx + nb);
         G.leftCols(3) = J;
         if (dynamic) G.middleCols(3, 3) = time * J;
         G.block(0, nx + 3 * r, 3, 3) = Eigen::Matrix3d::Identity();
+        if (gain && r == 1) G(0, nx + 6) = d.norm();
         const Eigen::Matrix3d W = rad.sigma.cwiseAbs2().cwiseInverse().asDiagonal();
         A += G.transpose() * W * G;
       }
@@ -159,22 +169,23 @@ Eigen::VectorXd bound(const std::vector<Target>& targets, bool dynamic, double p
 
 // ---- The study ----------------------------------------------------------------------------
 
-// The estimate's offsets in this generator's layout (range, azimuth, elevation of A, then of
-// B): the range gains radreg also carries are not estimated here.
-BiasEstimate offsetsOf(const BiasEstimate& e) {
-  const int idx[6] = {0, 1, 2, kBiasDim, kBiasDim + 1, kBiasDim + 2};
+// The estimate in this generator's layout: range, azimuth, elevation of A, then of B, then (with
+// `gain`) B's range gain. radreg's other range gain, A's, is not estimated.
+BiasEstimate offsetsOf(const BiasEstimate& e, bool gain = false) {
+  const int idx[7] = {0, 1, 2, kBiasDim, kBiasDim + 1, kBiasDim + 2, kBiasDim + kRangeGain};
+  const int n = gain ? 7 : 6;
   BiasEstimate out = e;
-  out.mean.resize(6);
-  out.sigma.resize(6);
-  out.covariance.resize(6, 6);
-  out.observable.resize(6);
-  out.applied.resize(6);
-  for (int a = 0; a < 6; ++a) {
+  out.mean.resize(n);
+  out.sigma.resize(n);
+  out.covariance.resize(n, n);
+  out.observable.resize(static_cast<std::size_t>(n));
+  out.applied.resize(static_cast<std::size_t>(n));
+  for (int a = 0; a < n; ++a) {
     out.mean[a] = e.mean[idx[a]];
     out.sigma[a] = e.sigma[idx[a]];
     out.observable[a] = e.observable[idx[a]];
     out.applied[a] = e.applied[idx[a]];
-    for (int b = 0; b < 6; ++b) out.covariance(a, b) = e.covariance(idx[a], idx[b]);
+    for (int b = 0; b < n; ++b) out.covariance(a, b) = e.covariance(idx[a], idx[b]);
   }
   return out;
 }
@@ -184,31 +195,40 @@ struct Study {
   int nees_runs = 0;
   // Sum over runs of (error / that run's bound)^2: chi-square with kRuns degrees of freedom
   // for an efficient estimator, whatever each run's geometry.
-  Eigen::VectorXd sq_normalised = Eigen::VectorXd::Zero(6);
+  Eigen::VectorXd sq_normalised;
 };
 
+// `gain`: radar B's ranges carry kGainB, and B estimates its range gain.
 Study run(EstimatorKind kind, association::AssociationMode mode, bool direct, double phase2,
-          bool dynamic_bound) {
+          bool dynamic_bound, bool gain = false) {
   Network net;
   net.sites = {{"A", kRadars[0].site, kRadars[0].sigma}, {"B", kRadars[1].site, kRadars[1].sigma}};
+  if (gain) {
+    net.priors.resize(2);
+    net.priors[1].estimate[kRangeGain] = true;
+  }
   net.process_noise.default_mps2 = 0.0;  // the targets fly straight lines
   PipelineOptions o;
   o.estimator.kind = kind;
   o.association.mode = mode;
   o.direct_labels = direct;
   const auto model = std::make_shared<const AdditivePolarBias>();
-  Eigen::VectorXd truth(6);
-  truth << kRadars[0].bias, kRadars[1].bias;
+  const int n = gain ? 7 : 6;
+  Eigen::VectorXd truth(n);
+  truth.head<6>() << kRadars[0].bias, kRadars[1].bias;
+  if (gain) truth[6] = kGainB;
   Study st;
+  st.sq_normalised = Eigen::VectorXd::Zero(n);
   for (int k = 0; k < kRuns; ++k) {
     std::mt19937_64 rng(kSeed + static_cast<std::uint64_t>(k));
     const auto targets = drawTargets(rng);
     Pipeline p(net, model, o);
     for (const RadarScan& s :
-         generate(targets, phase2, rng, mode == association::AssociationMode::kTruth))
+         generate(targets, phase2, rng, mode == association::AssociationMode::kTruth,
+                  gain ? kGainB : 0.0))
       p.addRadarScan(s);
     p.finish();
-    const BiasEstimate e = offsetsOf(p.estimate());
+    const BiasEstimate e = offsetsOf(p.estimate(), gain);
     EXPECT_EQ(e.status, SolveStatus::kObservable) << "run " << k << " seed " << kSeed + k;
     if (e.status != SolveStatus::kObservable) continue;
     Eigen::VectorXd err = e.mean - truth;
@@ -217,7 +237,8 @@ Study run(EstimatorKind kind, association::AssociationMode mode, bool direct, do
     st.nees_sum += nees(err, e.covariance);
     ++st.nees_runs;
     st.sq_normalised +=
-        err.cwiseQuotient(bound(targets, dynamic_bound, dynamic_bound ? phase2 : 0.0)).cwiseAbs2();
+        err.cwiseQuotient(bound(targets, dynamic_bound, dynamic_bound ? phase2 : 0.0, gain))
+            .cwiseAbs2();
   }
   return st;
 }
@@ -226,27 +247,44 @@ void expectConsistentAndEfficient(const Study& st, const char* what) {
   SCOPED_TRACE(std::string(what) + ", seeds " + std::to_string(kSeed) + "..+" +
                std::to_string(kRuns - 1));
   ASSERT_EQ(st.nees_runs, kRuns);
-  const double dof = 6.0 * kRuns;
+  const int n = static_cast<int>(st.sq_normalised.size());
+  const double dof = static_cast<double>(n) * kRuns;
   const boost::math::chi_squared nees_dist(dof);
   const double lo = boost::math::quantile(nees_dist, 5e-4);
   const double hi = boost::math::quantile(boost::math::complement(nees_dist, 5e-4));
   EXPECT_GT(st.nees_sum, lo) << "mean NEES " << st.nees_sum / kRuns;
   EXPECT_LT(st.nees_sum, hi) << "mean NEES " << st.nees_sum / kRuns;
   const boost::math::chi_squared rms_dist(kRuns);
-  const double q = boost::math::quantile(boost::math::complement(rms_dist, 1e-3 / 12.0));
-  const double q_lo = boost::math::quantile(rms_dist, 1e-3 / 12.0);
+  // Two-sided 1 - 1e-3 / n for each of the n components.
+  const double tail = 1e-3 / (2.0 * n);
+  const double q = boost::math::quantile(boost::math::complement(rms_dist, tail));
+  const double q_lo = boost::math::quantile(rms_dist, tail);
   const double limit = std::sqrt(q / kRuns);
   const double floor = std::sqrt(q_lo / kRuns);
   std::printf("%s: mean NEES %.3f (interval [%.3f, %.3f]); RMS / bound", what, st.nees_sum / kRuns,
               lo / kRuns, hi / kRuns);
-  for (int i = 0; i < 6; ++i) std::printf(" %.3f", std::sqrt(st.sq_normalised[i] / kRuns));
+  for (int i = 0; i < n; ++i) std::printf(" %.3f", std::sqrt(st.sq_normalised[i] / kRuns));
   std::printf(" (limits %.3f, %.3f)\n", floor, limit);
-  for (int i = 0; i < 6; ++i) {
+  for (int i = 0; i < n; ++i) {
     const double ratio = std::sqrt(st.sq_normalised[i] / kRuns);
     EXPECT_LT(ratio, limit) << "component " << i << ": RMS / bound " << ratio;
     // An estimator below the bound is unbiased only if the bound is wrong: a check of the bound.
     EXPECT_GT(ratio, floor) << "component " << i << ": RMS / bound " << ratio;
   }
+}
+
+// Radar B's ranges 3e-4 too long as well as offset: its gain is told from its offset by the
+// targets' spread in range (20 to 100 km), and both reach the generator's own bound.
+TEST(PipelineAcceptance, ARangeGainReachesTheStaticBound) {
+  expectConsistentAndEfficient(
+      run(EstimatorKind::kPseudo, association::AssociationMode::kTruth, true, 0.0, false, true),
+      "pseudo, labels, direct, range gain");
+}
+
+TEST(PipelineAcceptance, ARangeGainReachesTheDynamicBound) {
+  expectConsistentAndEfficient(
+      run(EstimatorKind::kDynamic, association::AssociationMode::kTruth, true, 0.0, true, true),
+      "dynamic, labels, direct, range gain");
 }
 
 TEST(PipelineAcceptance, LabelledReportsReachTheStaticBound) {

@@ -117,6 +117,18 @@ TEST(TargetScan, CooperativeReferenceMakesOneRadarObservable) {
   // All three offsets of radar A seen (its range gain only with targets at other ranges).
   Eigen::SelfAdjointEigenSolver<Mat3> eig(li.Y.topLeftCorner<3, 3>());
   EXPECT_GT(eig.eigenvalues()[0], 0.0);
+  // With its range gain estimated as well, one report cannot tell the gain from the offset:
+  // both are unobservable, the angles still seen.
+  BiasInformation info(3);
+  mergeLocal(li, info);
+  std::vector<bool> fixed(3 * kBiasDim, true);
+  for (int k = 0; k < kBiasDim; ++k) fixed[static_cast<std::size_t>(k)] = false;
+  const BiasEstimate e = solveBias(info, sites, fixed);
+  EXPECT_EQ(e.status, SolveStatus::kPartiallyObservable);
+  EXPECT_FALSE(e.observable[kRange]);
+  EXPECT_FALSE(e.observable[kRangeGain]);
+  EXPECT_TRUE(e.observable[kAzimuth]);
+  EXPECT_TRUE(e.observable[kElevation]);
 }
 
 TEST(TargetScan, MergeLocalAddsBlocksAtTheRadarsOffsets) {

@@ -194,7 +194,7 @@ TEST(GraphFusion, EvaluateOnASerialScheduleGivesTheSameBits) {
   IntakeCounts c;
   GroupingBuffer order;
   const auto ts = groupTargetScans(run.scans[4], sc.sites(), c, order);
-  const VecX b_lin = VecX::Constant(12, 1e-3);
+  const VecX b_lin = VecX::Constant(4 * kBiasDim, 1e-3);
   std::vector<LocalInformation> own, serial;
   tbb::task_arena(2).execute([&] {
     const GraphFusion fusion(0);

@@ -16,9 +16,7 @@ std::optional<pipeline::asterix::Framing> parseFraming(const std::string& text) 
   throw InputError("--asterix-framing", "must be auto, raw or final, got '" + text + "'");
 }
 
-pipeline::Recording readAsterix(std::istream& in, const std::string& source,
-                                const sim::Scenario& sites,
-                                std::optional<pipeline::asterix::Framing> framing) {
+std::vector<pipeline::AsterixSource> asterixSources(const sim::Scenario& sites) {
   std::vector<pipeline::AsterixSource> sources;
   for (std::size_t r = 0; r < sites.radars.size(); ++r) {
     if (!sites.radars[r].sac_sic)
@@ -28,6 +26,13 @@ pipeline::Recording readAsterix(std::istream& in, const std::string& source,
                            sites.radars[r].id + "' has none)");
     sources.push_back(*sites.radars[r].sac_sic);
   }
+  return sources;
+}
+
+pipeline::Recording readAsterix(std::istream& in, const std::string& source,
+                                const sim::Scenario& sites,
+                                std::optional<pipeline::asterix::Framing> framing) {
+  const std::vector<pipeline::AsterixSource> sources = asterixSources(sites);
   std::vector<std::uint8_t> bytes;
   char buf[1 << 16];
   while (in.read(buf, sizeof buf) || in.gcount() > 0) {

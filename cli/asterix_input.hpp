@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "radreg/pipeline/asterix.hpp"
 #include "radreg/pipeline/asterix_recording.hpp"
@@ -17,6 +18,9 @@ inline constexpr std::size_t kMaxAsterixBytes = std::size_t{1} << 30;
 
 /// `--asterix-framing`: "auto" (detect), "raw" or "final".
 std::optional<pipeline::asterix::Framing> parseFraming(const std::string& text);
+
+/// Every radar's SAC/SIC; throws InputError naming the radar without one.
+std::vector<pipeline::AsterixSource> asterixSources(const sim::Scenario& sites);
 
 /// Reads and converts the recording `in` for the radars of `sites` (each needs sac_sic), in
 /// `framing` (nullopt: detected). Throws InputError naming the radar without one, the file past

@@ -493,9 +493,6 @@ int main(int argc, char** argv) {
             "--follow", "must be a number of seconds >= 0, got " + std::to_string(reg_follow));
       if (reg_reports.empty() == reg_asterix.empty())
         throw radreg::InputError("reports", "give a reports CSV file (or -) or --asterix FILE");
-      if (!reg_asterix.empty() && reg_follow > 0.0)
-        throw radreg::InputError("--follow",
-                                 "reads a CSV feed on standard input, not an ASTERIX recording");
       radreg::pipeline::Network net;
       net.sites = sites.sites();
       net.priors = sites.priors();
@@ -657,12 +654,86 @@ int main(int argc, char** argv) {
           }
         }
       };
-      if (reg_follow > 0.0) {
-        // A live feed: rows as they come, each radar's scan handed on when a later time arrives.
+      // A live feed: the estimate printed every reg_follow seconds of report time, as soon as
+      // a report past that time has come (the pipeline has then decided everything before it).
+      double next_print = -std::numeric_limits<double>::infinity();
+      auto followed = [&](double before) {
+        if (!(pl->time() > before)) return;
+        record(*pl);
+        if (!std::isfinite(next_print)) next_print = pl->time() + reg_follow;
+        if (pl->time() < next_print) return;
+        const radreg::BiasEstimate e = pl->estimate();
+        if (reg_json) {
+          auto j = radreg::cli::registerJson(*pl, e);
+          j["time_s"] = pl->time();
+          if (asterix_counts)
+            j["intake"]["asterix"] = radreg::cli::asterixCountsJson(*asterix_counts);
+          std::cout << j.dump() << "\n";
+        } else {
+          std::cout << "t = " << pl->time() << " s\n" << radreg::cli::registerText(*pl, e) << "\n";
+        }
+        std::cout.flush();
+        next_print +=
+            reg_follow * std::max(1.0, std::floor((pl->time() - next_print) / reg_follow) + 1.0);
+      };
+      if (reg_follow > 0.0 && !reg_asterix.empty()) {
+        // A live ASTERIX feed: each data block (or envelope) registered as it arrives. Its
+        // plots are registered by their Mode S addresses with the motion model, which takes
+        // plots each at its own time.
+        const auto framing = radreg::cli::parseFraming(reg_framing);
+        if (!framing)
+          throw radreg::InputError("--asterix-framing",
+                                   "a live feed (--follow) cannot be detected before it has come: "
+                                   "give raw or final");
+        if (popt.estimator.kind != radreg::pipeline::EstimatorKind::kDynamic ||
+            (!reg_association.empty() && reg_association != "labels"))
+          throw radreg::InputError(
+              "--follow",
+              "a live ASTERIX feed is registered by the plots' Mode S addresses with "
+              "--estimator dynamic (and --association labels, the default)");
+        const auto frame = sites.frame();
+        radreg::pipeline::AsterixFeed feed(*in, source, net.sites,
+                                           radreg::cli::asterixSources(sites),
+                                           frame ? &*frame : nullptr, *framing);
+        choose(true, false);
+        radreg::pipeline::Recording rec;
+        while (feed.next(rec)) {
+          asterix_counts = rec.counts;
+          // The unit's references and scans in time order (each list is).
+          std::size_t j = 0;
+          for (const auto& s : rec.scans) {
+            for (; j < rec.references.size() && rec.references[j].time_s <= s.time_s; ++j) {
+              const double before = pl->time();
+              pl->addReferences(rec.references[j].time_s, {rec.references[j].reference});
+              followed(before);
+            }
+            const double before = pl->time();
+            pl->addRadarScan(s);
+            for (radreg::Report r : s.reports) {
+              r.radar = s.radar;
+              keep(r);
+            }
+            followed(before);
+          }
+          for (; j < rec.references.size(); ++j) {
+            const double before = pl->time();
+            pl->addReferences(rec.references[j].time_s, {rec.references[j].reference});
+            followed(before);
+          }
+        }
+        asterix_counts = rec.counts;
+        if (asterix_counts->plots == 0 && asterix_counts->adsb == 0)
+          throw radreg::InputError("(file)", source + ": no ASTERIX record came",
+                                   radreg::InputError::Verbatim{});
+        if (!reg_state_out.empty()) state_text = radreg::pipeline::stateToJson(pl->state());
+        pl->finish();
+        record(*pl);
+      } else if (reg_follow > 0.0) {
+        // A live CSV feed: rows as they come, each radar's scan handed on when a later time
+        // arrives.
         radreg::pipeline::ReportsCsvReader reader(*in, source, net.sites);
         choose(reader.labelled(), false);
         radreg::pipeline::ReportRow row;
-        double next_print = -std::numeric_limits<double>::infinity();
         while (reader.next(row)) {
           radreg::pipeline::RadarScan s;
           s.time_s = row.time_s;
@@ -675,24 +746,7 @@ int main(int argc, char** argv) {
           if (reader.labelled()) s.labels.push_back(row.label);
           const double before = pl->time();
           pl->addRadarScan(s);
-          if (pl->time() > before) {
-            record(*pl);
-            if (!std::isfinite(next_print)) next_print = pl->time() + reg_follow;
-            if (pl->time() >= next_print) {
-              const radreg::BiasEstimate e = pl->estimate();
-              if (reg_json) {
-                auto j = radreg::cli::registerJson(*pl, e);
-                j["time_s"] = pl->time();
-                std::cout << j.dump() << "\n";
-              } else {
-                std::cout << "t = " << pl->time() << " s\n"
-                          << radreg::cli::registerText(*pl, e) << "\n";
-              }
-              std::cout.flush();
-              next_print += reg_follow *
-                            std::max(1.0, std::floor((pl->time() - next_print) / reg_follow) + 1.0);
-            }
-          }
+          followed(before);
         }
         if (!reg_state_out.empty()) state_text = radreg::pipeline::stateToJson(pl->state());
         pl->finish();

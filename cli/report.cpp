@@ -319,6 +319,8 @@ ordered_json registerJson(const pipeline::Pipeline& p, const BiasEstimate& e) {
   }
   intake["estimator"] = intakeJson(p.intake());
   if (c.references_not_used > 0) intake["references_not_used"] = c.references_not_used;
+  if (c.rejected_out_of_order_references > 0)
+    intake["rejected_out_of_order_references"] = c.rejected_out_of_order_references;
   if (p.options().window_s > 0.0) {
     j["window_s"] = p.options().window_s;
     intake["window_replacements"] = c.window_replacements;
@@ -368,6 +370,8 @@ std::string registerText(const pipeline::Pipeline& p, const BiasEstimate& e) {
   const pipeline::PipelineCounts& c = p.counts();
   os << "\nReports: " << c.received << " received";
   if (c.rejected_out_of_order) os << ", " << c.rejected_out_of_order << " out of time order";
+  if (c.rejected_out_of_order_references)
+    os << ", " << c.rejected_out_of_order_references << " reference positions out of time order";
   if (p.frontEnd()) {
     const association::FrontEndCounts& f = p.frontEnd()->counts();
     os << "; " << c.tracked << " in confirmed local tracks, " << c.untracked

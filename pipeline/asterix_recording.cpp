@@ -2,8 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <istream>
 #include <limits>
 #include <map>
+#include <sstream>
 
 #include "radreg/engine/error.hpp"
 #include "radreg/engine/geometry.hpp"
@@ -15,25 +17,6 @@ constexpr double kDay = 86400.0;
 // A NACp bound is a 95 % circle: for an isotropic Gaussian error in the plane it is 2.4477
 // sigma (the chi-square(2) 0.95 quantile's square root).
 constexpr double kCircle95 = 2.4477;
-
-// Times of day, in file order, as one continuous time: each is put within half a day of the
-// one before (a recording that crosses midnight goes on the next day).
-class Clock {
- public:
-  explicit Clock(double start = std::numeric_limits<double>::quiet_NaN()) : last_(start) {}
-  double operator()(double tod) {
-    if (!std::isfinite(last_)) {
-      last_ = tod;
-      return tod;
-    }
-    double t = tod + kDay * std::round((last_ - tod) / kDay);
-    last_ = t;
-    return t;
-  }
-
- private:
-  double last_;
-};
 
 }  // namespace
 
@@ -72,24 +55,45 @@ double elevationForHeight(const RadarSite& site, const GeodeticFrame* frame, dou
   return el;
 }
 
-Recording recordingFromAsterix(const asterix::Decoded& decoded, const std::vector<RadarSite>& sites,
-                               const std::vector<AsterixSource>& sources,
-                               const GeodeticFrame* frame) {
-  if (sources.size() != sites.size())
-    throw InputError("sac_sic", "one SAC/SIC per radar (" + std::to_string(sites.size()) +
+RecordingConverter::RecordingConverter(std::vector<RadarSite> sites,
+                                       const std::vector<AsterixSource>& sources,
+                                       const GeodeticFrame* frame)
+    : sites_(std::move(sites)), frame_(frame) {
+  if (sources.size() != sites_.size())
+    throw InputError("sac_sic", "one SAC/SIC per radar (" + std::to_string(sites_.size()) +
                                     "), got " + std::to_string(sources.size()));
-  std::map<std::pair<int, int>, RadarIndex> radar_of;
   for (std::size_t r = 0; r < sources.size(); ++r)
-    if (!radar_of
+    if (!radar_of_
              .emplace(std::pair{int{sources[r].sac}, int{sources[r].sic}},
                       static_cast<RadarIndex>(r))
              .second)
       throw InputError("radars[" + std::to_string(r) + "].sac_sic",
                        "SAC " + std::to_string(sources[r].sac) + " SIC " +
                            std::to_string(sources[r].sic) + " is another radar's too");
-  Recording out;
-  RecordingCounts& c = out.counts;
-  c.other_blocks = decoded.other_blocks;
+}
+
+double RecordingConverter::plotTime(double tod) {
+  if (!std::isfinite(last_plot_)) {
+    if (!std::isfinite(last_adsb_)) last_adsb_ = tod;  // the ADS-B clock starts with the plots
+    last_plot_ = tod;
+    return tod;
+  }
+  last_plot_ = tod + kDay * std::round((last_plot_ - tod) / kDay);
+  return last_plot_;
+}
+
+double RecordingConverter::adsbTime(double tod) {
+  if (!std::isfinite(last_adsb_)) {
+    last_adsb_ = tod;
+    return tod;
+  }
+  last_adsb_ = tod + kDay * std::round((last_adsb_ - tod) / kDay);
+  return last_adsb_;
+}
+
+void RecordingConverter::add(const asterix::Decoded& decoded, Recording& out) {
+  RecordingCounts& c = counts_;
+  c.other_blocks += decoded.other_blocks;
   struct Plot {
     double time_s;
     RadarIndex radar;
@@ -97,13 +101,11 @@ Recording recordingFromAsterix(const asterix::Decoded& decoded, const std::vecto
     std::uint64_t label;
   };
   std::vector<Plot> plots;
-  Clock clock;
-  bool all_addressed = true;
   for (const asterix::Cat048Plot& p : decoded.plots) {
     ++c.plots;
-    const double t = clock(p.time_of_day_s);
-    const auto it = radar_of.find({p.sac, p.sic});
-    if (it == radar_of.end()) {
+    const double t = plotTime(p.time_of_day_s);
+    const auto it = radar_of_.find({p.sac, p.sic});
+    if (it == radar_of_.end()) {
       ++c.plots_unknown_source;
       continue;
     }
@@ -115,7 +117,7 @@ Recording recordingFromAsterix(const asterix::Decoded& decoded, const std::vecto
       ++c.plots_no_height;
       continue;
     }
-    const RadarSite& site = sites[static_cast<std::size_t>(it->second)];
+    const RadarSite& site = sites_[static_cast<std::size_t>(it->second)];
     const double az = wrapAngle(*p.azimuth_rad);
     Report rep;
     rep.radar = it->second;
@@ -123,7 +125,7 @@ Recording recordingFromAsterix(const asterix::Decoded& decoded, const std::vecto
       // The height is the measurement itself, with the radar's own height sigma.
       rep.polar = Vec3(*p.range_m, az, *p.height_m);
     } else {
-      const double el = elevationForHeight(site, frame, *p.range_m, az, *p.height_m);
+      const double el = elevationForHeight(site, frame_, *p.range_m, az, *p.height_m);
       if (!std::isfinite(el)) {
         ++c.plots_height_unreachable;
         continue;
@@ -132,17 +134,17 @@ Recording recordingFromAsterix(const asterix::Decoded& decoded, const std::vecto
     }
     const std::uint64_t label =
         p.aircraft_address ? std::uint64_t{*p.aircraft_address} : association::kNoLabel;
-    all_addressed = all_addressed && p.aircraft_address.has_value();
+    all_addressed_ = all_addressed_ && p.aircraft_address.has_value();
     rep.target = label;
     plots.push_back({t, it->second, rep, label});
     ++c.plots_used;
   }
-  out.labelled = all_addressed && !plots.empty();
   std::stable_sort(plots.begin(), plots.end(), [](const Plot& a, const Plot& b) {
     return a.time_s != b.time_s ? a.time_s < b.time_s : a.radar < b.radar;
   });
+  const std::size_t first_scan = out.scans.size();
   for (const Plot& p : plots) {
-    if (out.scans.empty() || out.scans.back().time_s != p.time_s ||
+    if (out.scans.size() == first_scan || out.scans.back().time_s != p.time_s ||
         out.scans.back().radar != p.radar) {
       out.scans.emplace_back();
       out.scans.back().time_s = p.time_s;
@@ -151,9 +153,7 @@ Recording recordingFromAsterix(const asterix::Decoded& decoded, const std::vecto
     out.scans.back().reports.push_back(p.report);
     out.scans.back().labels.push_back(p.label);
   }
-  // The ADS-B reports' day is that of the plots around them: one clock, started where the
-  // plots' started.
-  Clock adsb_clock(decoded.plots.empty() ? std::nan("") : decoded.plots.front().time_of_day_s);
+  const std::size_t first_reference = out.references.size();
   for (const asterix::Cat021Report& a : decoded.adsb) {
     ++c.adsb;
     if (!a.target_address) {
@@ -169,22 +169,105 @@ Recording recordingFromAsterix(const asterix::Decoded& decoded, const std::vecto
       ++c.adsb_no_accuracy;
       continue;
     }
-    if (!frame) {
+    if (!frame_) {
       ++c.adsb_flat_sites;
       continue;
     }
     TimedReference ref;
-    ref.time_s = adsb_clock(*a.time_of_day_s);
+    ref.time_s = adsbTime(*a.time_of_day_s);
     ref.reference.target = *a.target_address;
-    ref.reference.position = frame->position({*a.lat_deg, *a.lon_deg, *a.geometric_height_m});
+    ref.reference.position = frame_->position({*a.lat_deg, *a.lon_deg, *a.geometric_height_m});
     ref.reference.sigma_m = bound / kCircle95;
     out.references.push_back(ref);
     ++c.references_used;
   }
   std::stable_sort(
-      out.references.begin(), out.references.end(),
+      out.references.begin() + static_cast<std::ptrdiff_t>(first_reference), out.references.end(),
       [](const TimedReference& a, const TimedReference& b) { return a.time_s < b.time_s; });
+  out.labelled = all_addressed_ && c.plots_used > 0;
+  out.counts = counts_;
+}
+
+Recording recordingFromAsterix(const asterix::Decoded& decoded, const std::vector<RadarSite>& sites,
+                               const std::vector<AsterixSource>& sources,
+                               const GeodeticFrame* frame) {
+  // The ADS-B clock starts where the plots' does (their day is that of the plots around them).
+  RecordingConverter convert(sites, sources, frame);
+  Recording out;
+  if (!decoded.plots.empty()) convert.startAt(decoded.plots.front().time_of_day_s);
+  convert.add(decoded, out);
   return out;
+}
+
+AsterixFeed::AsterixFeed(std::istream& in, std::string source, std::vector<RadarSite> sites,
+                         const std::vector<AsterixSource>& sources, const GeodeticFrame* frame,
+                         asterix::Framing framing)
+    : in_(in),
+      source_(std::move(source)),
+      framing_(framing),
+      convert_(std::move(sites), sources, frame) {}
+
+bool AsterixFeed::readExactly(std::uint8_t* into, std::size_t n, bool may_end, std::size_t done,
+                              std::size_t whole) {
+  std::size_t got = 0;
+  while (got < n) {
+    in_.read(reinterpret_cast<char*>(into + got), static_cast<std::streamsize>(n - got));
+    const auto k = static_cast<std::size_t>(in_.gcount());
+    got += k;
+    if (k == 0) break;
+  }
+  if (got == n) return true;
+  if (got == 0 && may_end) return false;
+  std::ostringstream os;
+  os << source_ << ": byte " << offset_ + done + got << ": the feed ended inside a "
+     << (framing_ == asterix::Framing::kFinal ? "final envelope" : "data block")
+     << " that began at byte " << offset_ << " (" << done + got << " of its ";
+  if (whole > 0)
+    os << whole << " octets)";
+  else
+    os << "header's " << n << " octets)";
+  throw InputError("asterix", os.str(), InputError::Verbatim{});
+}
+
+bool AsterixFeed::next(Recording& out) {
+  out.scans.clear();
+  out.references.clear();
+  const bool final_framing = framing_ == asterix::Framing::kFinal;
+  // A data block's header (CAT, LEN) or an envelope's (LEN, board, line, day, time): the
+  // length is in octets 1-2 of a block and 0-1 of an envelope, and counts the header.
+  const std::size_t header = final_framing ? 8 : 3;
+  std::vector<std::uint8_t> unit(header);
+  if (!readExactly(unit.data(), header, true, 0, 0)) {
+    out.counts = convert_.counts();
+    return false;
+  }
+  const std::size_t len = final_framing ? (static_cast<std::size_t>(unit[0]) << 8) | unit[1]
+                                        : (static_cast<std::size_t>(unit[1]) << 8) | unit[2];
+  if (len < header + (final_framing ? 4 : 1)) {
+    std::ostringstream os;
+    os << source_ << ": byte " << offset_ << ": "
+       << (final_framing ? "a final envelope" : "a CAT" + std::to_string(unit[0]) + " data block")
+       << " of length " << len << " (shorter than its header and "
+       << (final_framing ? "footer" : "one record") << ")";
+    throw InputError("asterix", os.str(), InputError::Verbatim{});
+  }
+  unit.resize(len);
+  readExactly(unit.data() + header, len - header, false, header, len);
+  // Decoded on its own, its errors naming the feed and the unit's first byte.
+  const std::string where = source_ + " (the unit at byte " + std::to_string(offset_) + ")";
+  std::vector<std::uint8_t> blocks;
+  if (final_framing) {
+    std::int64_t envelopes = 0;
+    blocks = asterix::unwrapFinal(unit, where, &envelopes);
+    envelopes_ += envelopes;
+  } else {
+    blocks = std::move(unit);
+  }
+  offset_ += len;
+  convert_.add(asterix::decode(blocks, where), out);
+  out.counts.framing = framing_;
+  out.counts.envelopes = envelopes_;
+  return true;
 }
 
 }  // namespace radreg::pipeline

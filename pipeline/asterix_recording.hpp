@@ -6,6 +6,9 @@
 #pragma once
 
 #include <cstdint>
+#include <iosfwd>
+#include <limits>
+#include <map>
 #include <span>
 #include <string>
 #include <vector>
@@ -63,6 +66,63 @@ struct Recording {
   std::vector<TimedReference> references;  ///< In time order.
   bool labelled = false;                   ///< Every plot used has an aircraft address.
   RecordingCounts counts;
+};
+
+/// Converts decoded ASTERIX into radreg's reports piece by piece: the blocks of a live feed as
+/// they arrive. Times of day become one continuous time across the pieces: each is put within
+/// half a day of the one before (a feed that crosses midnight goes on the next day); the
+/// ADS-B reports' day is that of the plots around them (their clock starts with the plots').
+class RecordingConverter {
+ public:
+  /// As recordingFromAsterix. Throws InputError naming the field for two radars with one
+  /// SAC/SIC, or a SAC/SIC list of another length than the sites'.
+  RecordingConverter(std::vector<RadarSite> sites, const std::vector<AsterixSource>& sources,
+                     const GeodeticFrame* frame);
+  /// Appends `decoded`'s plots to `out.scans` and its ADS-B reports to `out.references`, each
+  /// piece in time order, and sets `out.counts` and `out.labelled` to the totals so far.
+  void add(const asterix::Decoded& decoded, Recording& out);
+  /// Starts both clocks at this time of day (a recording whose first records are ADS-B).
+  void startAt(double tod) { last_plot_ = last_adsb_ = tod; }
+  const RecordingCounts& counts() const { return counts_; }
+
+ private:
+  double plotTime(double tod);
+  double adsbTime(double tod);
+
+  std::vector<RadarSite> sites_;
+  const GeodeticFrame* frame_;
+  std::map<std::pair<int, int>, RadarIndex> radar_of_;
+  double last_plot_ = std::numeric_limits<double>::quiet_NaN();
+  double last_adsb_ = std::numeric_limits<double>::quiet_NaN();
+  bool all_addressed_ = true;
+  RecordingCounts counts_;
+};
+
+/// A live ASTERIX feed (`radreg register --asterix - --follow`): data blocks, or final
+/// envelopes, read one at a time from a stream as they arrive and converted at once, so that a
+/// block is registered before the next has come.
+class AsterixFeed {
+ public:
+  /// `framing` cannot be detected on a stream before its first unit has arrived: give it.
+  AsterixFeed(std::istream& in, std::string source, std::vector<RadarSite> sites,
+              const std::vector<AsterixSource>& sources, const GeodeticFrame* frame,
+              asterix::Framing framing);
+  /// The next unit's scans and references (none if it held no plot of the sites' radars), and
+  /// the counts so far; false once the stream ends cleanly between units. Throws InputError
+  /// naming the source and the byte of a unit that is malformed or cut short.
+  bool next(Recording& out);
+
+ private:
+  // Reads n octets of the unit at offset_ (`done` of its `whole` already read; 0: its header).
+  bool readExactly(std::uint8_t* into, std::size_t n, bool may_end, std::size_t done,
+                   std::size_t whole);
+
+  std::istream& in_;
+  std::string source_;
+  asterix::Framing framing_;
+  RecordingConverter convert_;
+  std::size_t offset_ = 0;
+  std::int64_t envelopes_ = 0;
 };
 
 /// `sources[r]` is radar r's SAC/SIC; `frame` the sites' GeodeticFrame, or null for sites in

@@ -1,6 +1,7 @@
 #include "radreg/sim/asterix_writer.hpp"
 
 #include <cmath>
+#include <limits>
 #include <random>
 
 #include "radreg/engine/error.hpp"
@@ -19,8 +20,12 @@ AsterixRun asterixRecording(const Scenario& sc, const std::vector<pipeline::Rada
                            sc.radars[r].id + "' has none)");
   const std::optional<pipeline::GeodeticFrame> frame = sc.frame();
   const auto sites = sc.sites();
-  std::vector<pipeline::asterix::Cat048Plot> plots;
-  for (const pipeline::RadarScan& s : scans)
+  if (!references.empty() && !frame)
+    throw InputError("references",
+                     "ADS-B positions are WGS-84: the scenario's radars must be given by "
+                     "position_wgs84 to write its cooperative targets");
+  auto plotsOf = [&](const pipeline::RadarScan& s) {
+    std::vector<pipeline::asterix::Cat048Plot> plots;
     for (std::size_t i = 0; i < s.reports.size(); ++i) {
       const std::size_t r = static_cast<std::size_t>(s.radar);
       const Vec3& z = s.reports[i].polar;
@@ -38,32 +43,46 @@ AsterixRun asterixRecording(const Scenario& sc, const std::vector<pipeline::Rada
       if (target) p.aircraft_address = kFirstAddress + static_cast<std::uint32_t>(s.labels[i]);
       plots.push_back(p);
     }
+    return plots;
+  };
+  auto adsbOf = [&](const pipeline::TimedReference& t) {
+    const pipeline::Geodetic g = frame->geodetic(t.reference.position);
+    pipeline::asterix::Cat021Report a;
+    a.sac = sc.radars[0].sac_sic->sac;
+    a.sic = 0xF0;  // the ADS-B ground station
+    a.time_of_day_s = std::fmod(t.time_s, 86400.0);
+    a.lat_deg = g.lat_deg;
+    a.lon_deg = g.lon_deg;
+    a.geometric_height_m = g.height_m;
+    a.target_address = kFirstAddress + static_cast<std::uint32_t>(t.reference.target);
+    a.nacp = pipeline::asterix::nacpOf(2.4477 * t.reference.sigma_m);
+    return a;
+  };
+  // In time order, as a recorder writes what it receives: each radar scan's plots in their own
+  // CAT048 block(s), the ADS-B reports of a time in a CAT021 block before the plots of that time.
   AsterixRun out;
-  out.bytes = pipeline::asterix::encodeCat048(plots);
-  out.plots = static_cast<std::int64_t>(plots.size());
-  if (!references.empty()) {
-    if (!frame)
-      throw InputError("references",
-                       "ADS-B positions are WGS-84: the scenario's radars must be given by "
-                       "position_wgs84 to write its cooperative targets");
-    std::vector<pipeline::asterix::Cat021Report> adsb;
-    for (const pipeline::TimedReference& t : references) {
-      const pipeline::Geodetic g = frame->geodetic(t.reference.position);
-      pipeline::asterix::Cat021Report a;
-      a.sac = sc.radars[0].sac_sic->sac;
-      a.sic = 0xF0;  // the ADS-B ground station
-      a.time_of_day_s = std::fmod(t.time_s, 86400.0);
-      a.lat_deg = g.lat_deg;
-      a.lon_deg = g.lon_deg;
-      a.geometric_height_m = g.height_m;
-      a.target_address = kFirstAddress + static_cast<std::uint32_t>(t.reference.target);
-      a.nacp = pipeline::asterix::nacpOf(2.4477 * t.reference.sigma_m);
-      adsb.push_back(a);
-    }
-    const auto bytes = pipeline::asterix::encodeCat021(adsb);
+  auto append = [&](const std::vector<std::uint8_t>& bytes) {
     out.bytes.insert(out.bytes.end(), bytes.begin(), bytes.end());
-    out.adsb = static_cast<std::int64_t>(adsb.size());
+  };
+  std::size_t j = 0;
+  auto adsbUntil = [&](double t) {
+    while (j < references.size() && references[j].time_s <= t) {
+      std::vector<pipeline::asterix::Cat021Report> adsb;
+      const double tr = references[j].time_s;
+      for (; j < references.size() && references[j].time_s == tr; ++j)
+        adsb.push_back(adsbOf(references[j]));
+      append(pipeline::asterix::encodeCat021(adsb));
+      out.adsb += static_cast<std::int64_t>(adsb.size());
+    }
+  };
+  for (const pipeline::RadarScan& s : scans) {
+    adsbUntil(s.time_s);
+    const auto plots = plotsOf(s);
+    if (plots.empty()) continue;
+    append(pipeline::asterix::encodeCat048(plots));
+    out.plots += static_cast<std::int64_t>(plots.size());
   }
+  adsbUntil(std::numeric_limits<double>::infinity());
   return out;
 }
 

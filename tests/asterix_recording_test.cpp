@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <sstream>
 
 #include "radreg/engine/error.hpp"
 #include "radreg/engine/geometry.hpp"
@@ -101,6 +102,85 @@ TEST(AsterixRecording, EveryRecordIsUsedOrCountedWithItsReason) {
                                        {"B", Vec3(30e3, 0, 0), kSigma}};
   EXPECT_EQ(recordingFromAsterix(d, flat, sources, nullptr).counts.adsb_flat_sites, 1);
   EXPECT_THROW(recordingFromAsterix(d, sites, {{25, 1}, {25, 1}}, &frame), InputError);
+}
+
+TEST(AsterixFeed, BlockByBlockIsTheRecordingReadAtOnce) {
+  // Plots across midnight in two CAT048 blocks and an ADS-B block, read from a stream one
+  // block at a time: the same scans, references and counts as the whole recording decoded.
+  const GeodeticFrame frame({48.0, 11.0, 500.0});
+  const std::vector<RadarSite> sites = {frame.site("A", {48.0, 11.0, 500.0}, kSigma),
+                                        frame.site("B", {48.5, 10.0, 300.0}, kSigma)};
+  const std::vector<AsterixSource> sources = {{25, 1}, {25, 2}};
+  std::vector<asterix::Cat048Plot> first, second;
+  for (int k = 0; k < 6; ++k) {
+    asterix::Cat048Plot p;
+    p.sac = 25;
+    p.sic = static_cast<std::uint8_t>(1 + k % 2);
+    p.time_of_day_s = std::fmod(86390.0 + 4.0 * k, 86400.0);
+    p.range_m = 60e3 + 1e3 * k;
+    p.azimuth_rad = 0.3 * k;
+    p.height_m = 9000.0;
+    p.aircraft_address = 0x100 + k;
+    (k < 3 ? first : second).push_back(p);
+  }
+  asterix::Cat021Report a;
+  a.time_of_day_s = 86399.0;
+  a.lat_deg = 48.3;
+  a.lon_deg = 10.5;
+  a.geometric_height_m = 9100.0;
+  a.target_address = 0x101;
+  a.nacp = 9;
+  std::vector<std::uint8_t> bytes = asterix::encodeCat048(first);
+  const auto b2 = asterix::encodeCat021(std::vector<asterix::Cat021Report>{a});
+  const auto b3 = asterix::encodeCat048(second);
+  bytes.insert(bytes.end(), b2.begin(), b2.end());
+  bytes.insert(bytes.end(), b3.begin(), b3.end());
+  const Recording whole =
+      recordingFromAsterix(asterix::decode(bytes, "rec"), sites, sources, &frame);
+  for (asterix::Framing framing : {asterix::Framing::kRaw, asterix::Framing::kFinal}) {
+    const std::vector<std::uint8_t> stream =
+        framing == asterix::Framing::kFinal ? asterix::wrapFinal(bytes) : bytes;
+    std::istringstream in(std::string(stream.begin(), stream.end()));
+    AsterixFeed feed(in, "feed", sites, sources, &frame, framing);
+    Recording unit, all;
+    int units = 0;
+    while (feed.next(unit)) {
+      ++units;
+      all.scans.insert(all.scans.end(), unit.scans.begin(), unit.scans.end());
+      all.references.insert(all.references.end(), unit.references.begin(), unit.references.end());
+      all.counts = unit.counts;
+    }
+    EXPECT_EQ(units, 3);
+    ASSERT_EQ(all.scans.size(), whole.scans.size());
+    for (std::size_t i = 0; i < all.scans.size(); ++i) {
+      EXPECT_EQ(all.scans[i].time_s, whole.scans[i].time_s) << i;  // 86402, not 2, past midnight
+      EXPECT_EQ(all.scans[i].radar, whole.scans[i].radar);
+      EXPECT_EQ(all.scans[i].labels, whole.scans[i].labels);
+      EXPECT_EQ(all.scans[i].reports[0].polar, whole.scans[i].reports[0].polar);
+    }
+    ASSERT_EQ(all.references.size(), 1u);
+    EXPECT_EQ(all.references[0].time_s, whole.references[0].time_s);
+    EXPECT_EQ(all.counts.plots_used, whole.counts.plots_used);
+    EXPECT_EQ(all.counts.references_used, 1);
+    EXPECT_EQ(all.counts.envelopes, framing == asterix::Framing::kFinal ? 3 : 0);
+  }
+  // A stream cut inside its last block names the byte where that block began.
+  std::istringstream cut(std::string(bytes.begin(), bytes.end() - 2));
+  AsterixFeed feed(cut, "feed", sites, sources, &frame, asterix::Framing::kRaw);
+  Recording unit;
+  EXPECT_TRUE(feed.next(unit));
+  EXPECT_TRUE(feed.next(unit));
+  try {
+    feed.next(unit);
+    ADD_FAILURE() << "a cut block was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(
+        std::string(e.what()).find("began at byte " + std::to_string(bytes.size() - b3.size()) +
+                                   " (" + std::to_string(b3.size() - 2) + " of its " +
+                                   std::to_string(b3.size()) + " octets)"),
+        std::string::npos)
+        << e.what();
+  }
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <sstream>
 #include <string>
 
@@ -524,6 +525,60 @@ TEST(Cli, RegisterFollowsALiveFeed) {
       runTool("register --sites " + paper("paper-4.2-L5km.yaml") + " " + csv + " --json", false);
   ASSERT_EQ(whole.status, 0) << whole.out;
   EXPECT_EQ(j["radars"], nlohmann::json::parse(whole.out)["radars"]);
+}
+
+TEST(Cli, RegisterFollowsALiveAsterixFeed) {
+  // A recording on standard input, block by block, raw and in final envelopes: an estimate
+  // every 120 s of report time, and at the end that of the whole recording read at once.
+  const auto dir = tempDir();
+  const std::string sc = paper("network-wgs84.yaml");
+  for (const char* framing : {"raw", "final"}) {
+    SCOPED_TRACE(framing);
+    const std::string ast = (dir / (std::string(framing) + ".ast")).string();
+    ASSERT_EQ(
+        runTool("simulate " + sc + " --asterix " + ast + " --asterix-framing " + framing).status,
+        0);
+    const std::string common = "register --sites " + sc + " --estimator dynamic --json";
+    const Result r = runTool(
+        common + " --asterix - --follow 120 --asterix-framing " + framing + " < " + ast, false);
+    ASSERT_EQ(r.status, 0) << r.out;
+    std::istringstream lines(r.out);
+    std::string line;
+    int n = 0;
+    nlohmann::json j;
+    while (std::getline(lines, line)) {
+      j = nlohmann::json::parse(line);
+      ++n;
+    }
+    EXPECT_GE(n, 5) << r.out;  // 600 s of plots
+    const Result whole = runTool(common + " --asterix " + ast, false);
+    ASSERT_EQ(whole.status, 0) << whole.out;
+    const auto w = nlohmann::json::parse(whole.out);
+    EXPECT_EQ(j["radars"], w["radars"]);
+    EXPECT_EQ(j["intake"]["asterix"]["plots_used"], w["intake"]["asterix"]["plots_used"]);
+    EXPECT_EQ(j["intake"]["asterix"]["references_used"], w["intake"]["asterix"]["references_used"]);
+  }
+  // Cut short inside a block: an error naming the byte, not a silent end.
+  const std::string ast = (dir / "raw.ast").string(), cut = (dir / "cut.ast").string();
+  {
+    std::ifstream in(ast, std::ios::binary);
+    std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    std::ofstream(cut, std::ios::binary) << bytes.substr(0, bytes.size() - 5);
+  }
+  const Result c =
+      runTool("register --sites " + sc +
+              " --estimator dynamic --asterix - --follow 120 --asterix-framing raw < " + cut);
+  EXPECT_NE(c.status, 0);
+  EXPECT_NE(c.out.find("the feed ended inside a data block"), std::string::npos) << c.out;
+  // Framing cannot be detected on a live feed; estimated association is refused.
+  EXPECT_NE(
+      runTool("register --sites " + sc + " --estimator dynamic --asterix - --follow 120 < " + ast)
+          .out.find("give raw or final"),
+      std::string::npos);
+  EXPECT_NE(
+      runTool("register --sites " + sc + " --asterix - --follow 120 --asterix-framing raw < " + ast)
+          .out.find("--estimator dynamic"),
+      std::string::npos);
 }
 
 TEST(Cli, RegisterWritesItsReportAndTimeSeries) {

@@ -1,13 +1,17 @@
 // libFuzzer target: the ASTERIX decoder (pipeline/asterix) and the conversion of what it reads
 // into radreg's reports (pipeline/asterix_recording), raw or in final framing, for radars that
-// measure elevation (one with refraction) and height. Bad input must end in InputError and
-// nothing else, with no read outside the buffer; what it accepts must write back and read back
-// to the same values, and convert for sites in a flat and in a WGS-84 frame.
+// measure elevation (one with refraction) and height; and the live reader of a feed
+// (AsterixFeed), which must read the same plots as the decoder, or refuse what it refuses. Bad
+// input must end in InputError and nothing else, with no read outside the buffer; what it accepts
+// must write back and read back to the same values, and convert for sites in a flat and in a WGS-84
+// frame.
 #include <cstddef>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <span>
+#include <sstream>
+#include <string>
 #include <vector>
 
 #include "radreg/engine/error.hpp"
@@ -37,10 +41,48 @@ bool same(const radreg::pipeline::asterix::Decoded& a,
   return true;
 }
 
+// The live reader on the same octets, as a stream in each framing: it may refuse them (only with
+// InputError), and what it reads of them is what the whole-file decoder read.
+void feed(const std::uint8_t* data, std::size_t size) {
+  using namespace radreg::pipeline;
+  const std::vector<radreg::RadarSite> sites = {
+      {"A", radreg::Vec3(0, 0, 100), radreg::Vec3(50, 1e-3, 1e-3)},
+      {"B", radreg::Vec3(30000, 0, 0), radreg::Vec3(50, 1e-3, 1e-3)}};
+  const std::vector<AsterixSource> sources = {{0, 1}, {25, 201}};
+  for (asterix::Framing framing : {asterix::Framing::kRaw, asterix::Framing::kFinal}) {
+    std::istringstream in(std::string(reinterpret_cast<const char*>(data), size));
+    std::int64_t plots = 0;
+    try {
+      AsterixFeed f(in, "fuzz feed", sites, sources, nullptr, framing);
+      Recording unit;
+      while (f.next(unit)) plots = unit.counts.plots;
+    } catch (const radreg::InputError&) {
+      continue;
+    }
+    // Read whole, the same octets give the same plots.
+    try {
+      std::span<const std::uint8_t> bytes(data, size);
+      std::vector<std::uint8_t> unwrapped;
+      if (framing == asterix::Framing::kFinal) {
+        unwrapped = asterix::unwrapFinal(bytes, "fuzz");
+        bytes = unwrapped;
+      }
+      if (static_cast<std::int64_t>(asterix::decode(bytes, "fuzz").plots.size()) != plots) {
+        std::fprintf(stderr, "the live reader and the decoder read different plots\n");
+        std::abort();
+      }
+    } catch (const radreg::InputError& e) {
+      std::fprintf(stderr, "the live reader took what the decoder refused: %s\n", e.what());
+      std::abort();
+    }
+  }
+}
+
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace radreg::pipeline;
+  feed(data, size);
   asterix::Decoded d;
   std::span<const std::uint8_t> in(data, size);
   std::vector<std::uint8_t> unwrapped;

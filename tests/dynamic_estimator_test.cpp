@@ -135,12 +135,13 @@ TEST(DynamicEstimator, NoiseFreeReportsGiveTheTrueBiasesAndTheBound) {
   // The default re-linearises only on moves of a sensor sigma: its leftover linearisation
   // error is a small fraction of the bound.
   const BiasEstimate d = by_default.estimate();
-  for (int i = 0; i < 6; ++i) EXPECT_NEAR(d.mean[i], sc.trueBias()[i], 0.05 * d.sigma[i]) << i;
+  for (int i = 0; i < 2 * kBiasDim; ++i)
+    EXPECT_NEAR(d.mean[i], sc.trueBias()[i], 0.05 * d.sigma[i]) << i;
   const VecX truth = sc.trueBias();
   // Linearised at the truth in the end: the information is the dynamic bound's.
   const BiasEstimate bound =
       solveBias(dynamicCrlbInformation(sc.sites(), sc.truthTracks(), *kModel), sc.sites());
-  for (int i = 0; i < 6; ++i) {
+  for (int i = 0; i < 2 * kBiasDim; ++i) {
     EXPECT_NEAR(e.mean[i], truth[i], 1e-3 * e.sigma[i]) << i;
     EXPECT_NEAR(e.sigma[i], bound.sigma[i], 1e-3 * bound.sigma[i]) << i;
   }
@@ -168,7 +169,7 @@ TEST(DynamicEstimator, TargetsThatEnterAndLeaveAreExact) {
   for (const Scan& s : scans) est.addScan(s);
   const BiasEstimate e = est.estimate();
   const VecX truth = sc.trueBias();
-  for (int i = 0; i < 6; ++i) EXPECT_NEAR(e.mean[i], truth[i], 1e-3 * e.sigma[i]) << i;
+  for (int i = 0; i < 2 * kBiasDim; ++i) EXPECT_NEAR(e.mean[i], truth[i], 1e-3 * e.sigma[i]) << i;
   EXPECT_EQ(est.intake().used, est.intake().received);
 }
 
@@ -195,7 +196,7 @@ TEST(DynamicEstimator, AReusedLabelAfterASilenceIsANewTarget) {
   EXPECT_EQ(est.numTargets(), sc.targets.size() - 1);
   const BiasEstimate e = est.estimate();
   const VecX truth = sc.trueBias();
-  for (int i = 0; i < 6; ++i) EXPECT_NEAR(e.mean[i], truth[i], 1e-2 * e.sigma[i]) << i;
+  for (int i = 0; i < 2 * kBiasDim; ++i) EXPECT_NEAR(e.mean[i], truth[i], 1e-2 * e.sigma[i]) << i;
   EXPECT_FALSE(est.consistency().flagged) << est.consistency().briefReport();
   // Kept as one target, the label's two aircraft do not fit one motion.
   EXPECT_EQ(joined.retiredTargets(), 0);
@@ -213,7 +214,7 @@ TEST(DynamicEstimator, SameNumbersOnOneAndTwoThreads) {
     b.addScan(s);
   }
   const BiasEstimate ea = a.estimate(), eb = b.estimate();
-  for (int i = 0; i < 6; ++i) {
+  for (int i = 0; i < 2 * kBiasDim; ++i) {
     EXPECT_EQ(ea.mean[i], eb.mean[i]) << i;
     EXPECT_EQ(ea.sigma[i], eb.sigma[i]) << i;
   }
@@ -287,7 +288,7 @@ TEST(DynamicEstimator, ConsistencyTestFlagsATurnTheModelDoesNotKnow) {
   EXPECT_FALSE(told.consistency().flagged) << told.consistency().briefReport();
   const VecX truth = sc.trueBias();
   const BiasEstimate e = told.estimate();
-  for (int i = 0; i < 6; ++i) EXPECT_NEAR(e.mean[i], truth[i], 1e-2 * e.sigma[i]) << i;
+  for (int i = 0; i < 2 * kBiasDim; ++i) EXPECT_NEAR(e.mean[i], truth[i], 1e-2 * e.sigma[i]) << i;
 }
 
 }  // namespace

@@ -69,10 +69,10 @@ TEST(BlockInformation, NormalizedTraceIsTheScaledDiagonal) {
   std::mt19937_64 rng(4);
   BlockInformation blocks(3);
   blocks.add({randomUnit({0, 2}, rng)}, 1.0);
-  const VecX scale = VecX::LinSpaced(9, 1.0, 9.0);
+  const VecX scale = VecX::LinSpaced(3 * kBiasDim, 1.0, 3.0 * kBiasDim);
   const BiasInformation d = blocks.dense();
   double expected = 0.0;
-  for (int i = 0; i < 9; ++i) expected += d.Y(i, i) * scale[i] * scale[i];
+  for (int i = 0; i < 3 * kBiasDim; ++i) expected += d.Y(i, i) * scale[i] * scale[i];
   EXPECT_NEAR(blocks.normalizedTrace(scale), expected, 1e-12 * expected);
 }
 
@@ -104,7 +104,7 @@ TEST(LocalInformation, NormalizedTraceOfUnitsIsTheTraceOfTheirSum) {
   const std::vector<LocalInformation> units = {randomUnit({0, 2}, rng), randomUnit({1, 2}, rng)};
   BlockInformation blocks(3);
   blocks.add(units, 1.0);
-  const VecX scale = VecX::LinSpaced(9, 1.0, 9.0);
+  const VecX scale = VecX::LinSpaced(3 * kBiasDim, 1.0, 3.0 * kBiasDim);
   EXPECT_NEAR(normalizedTrace(units, scale), blocks.normalizedTrace(scale),
               1e-12 * blocks.normalizedTrace(scale));
 }

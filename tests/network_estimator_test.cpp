@@ -32,7 +32,7 @@ TEST(NetworkEstimator, TwoRadarExactFusionEqualsThePairwiseEstimator) {
     net.addScan(s);
   }
   const BiasEstimate a = pair.estimate(), b = net.estimate();
-  for (int i = 0; i < 6; ++i) {
+  for (int i = 0; i < 2 * kBiasDim; ++i) {
     EXPECT_NEAR(a.mean[i], b.mean[i], 1e-6 * a.sigma[i]) << i;
     EXPECT_NEAR(a.sigma[i], b.sigma[i], 1e-6 * a.sigma[i]) << i;
   }

@@ -75,7 +75,7 @@ TEST(Pipeline, DirectPathGivesTheEstimatorTheScansItWouldGetByHand) {
   p.finish();
   const BiasEstimate a = p.estimate(), b = by_hand->estimate();
   ASSERT_EQ(a.status, SolveStatus::kObservable);
-  for (int i = 0; i < 6; ++i) EXPECT_EQ(a.mean[i], b.mean[i]) << i;
+  for (int i = 0; i < 2 * kBiasDim; ++i) EXPECT_EQ(a.mean[i], b.mean[i]) << i;
   EXPECT_EQ(p.counts().received, 40 * 12);
   EXPECT_EQ(p.counts().direct, 40 * 12);
   EXPECT_EQ(p.estimator().intake().used, 40 * 12);
@@ -93,7 +93,8 @@ TEST(Pipeline, ARadarsReportsOfOneTimeAreOneScanHoweverTheyArrive) {
   }
   whole.finish();
   split.finish();
-  for (int i = 0; i < 6; ++i) EXPECT_EQ(whole.estimate().mean[i], split.estimate().mean[i]);
+  for (int i = 0; i < 2 * kBiasDim; ++i)
+    EXPECT_EQ(whole.estimate().mean[i], split.estimate().mean[i]);
 }
 
 TEST(Pipeline, OldReportsAreCountedNotUsed) {

@@ -42,6 +42,11 @@ ordered_json estimatedKeys(Measures m, const std::array<bool, kBiasDim>& estimat
   return j;
 }
 
+// What radar r estimates: its prior's list, or RadarPrior's default without one.
+BiasMask estimatesOf(const std::vector<RadarPrior>& priors, std::size_t r) {
+  return r < priors.size() ? priors[r].estimate : RadarPrior{}.estimate;
+}
+
 // Text shows a range gain in parts per million (1 ppm: 0.1 m at 100 km).
 std::string componentLabel(Measures m, int k) {
   if (k == kRangeGain) return "range gain (ppm)";
@@ -267,7 +272,7 @@ ordered_json registerJson(const pipeline::Pipeline& p, const BiasEstimate& e) {
   const auto& priors = p.network().priors;
   for (std::size_t r = 0; r < sites.size(); ++r) {
     ordered_json est, sig, applied, observable;
-    const BiasMask estimates = r < priors.size() ? priors[r].estimate : RadarPrior{}.estimate;
+    const BiasMask estimates = estimatesOf(priors, r);
     for (int k = 0; k < kBiasDim; ++k) {
       if (!shown(estimates, k)) continue;
       const int i = kBiasDim * static_cast<int>(r) + k;
@@ -345,7 +350,7 @@ std::string registerText(const pipeline::Pipeline& p, const BiasEstimate& e) {
        << "estimate" << std::setw(10) << "sigma"
        << "  applied\n";
     const auto& priors = p.network().priors;
-    const BiasMask estimates = r < priors.size() ? priors[r].estimate : RadarPrior{}.estimate;
+    const BiasMask estimates = estimatesOf(priors, r);
     for (int k = 0; k < kBiasDim; ++k) {
       if (!shown(estimates, k)) continue;
       const int i = kBiasDim * static_cast<int>(r) + k;

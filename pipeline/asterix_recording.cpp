@@ -18,6 +18,13 @@ constexpr double kDay = 86400.0;
 // sigma (the chi-square(2) 0.95 quantile's square root).
 constexpr double kCircle95 = 2.4477;
 
+// The time of day `tod` as a continuous time: within half a day of `last` (a recording that
+// crosses midnight goes on the next day), which it then becomes; the first is taken as it is.
+double continued(double& last, double tod) {
+  last = std::isfinite(last) ? tod + kDay * std::round((last - tod) / kDay) : tod;
+  return last;
+}
+
 }  // namespace
 
 double heightOfReport(const RadarSite& site, const GeodeticFrame* frame, const Vec3& polar) {
@@ -72,25 +79,6 @@ RecordingConverter::RecordingConverter(std::vector<RadarSite> sites,
                            std::to_string(sources[r].sic) + " is another radar's too");
 }
 
-double RecordingConverter::plotTime(double tod) {
-  if (!std::isfinite(last_plot_)) {
-    if (!std::isfinite(last_adsb_)) last_adsb_ = tod;  // the ADS-B clock starts with the plots
-    last_plot_ = tod;
-    return tod;
-  }
-  last_plot_ = tod + kDay * std::round((last_plot_ - tod) / kDay);
-  return last_plot_;
-}
-
-double RecordingConverter::adsbTime(double tod) {
-  if (!std::isfinite(last_adsb_)) {
-    last_adsb_ = tod;
-    return tod;
-  }
-  last_adsb_ = tod + kDay * std::round((last_adsb_ - tod) / kDay);
-  return last_adsb_;
-}
-
 void RecordingConverter::add(const asterix::Decoded& decoded, Recording& out) {
   RecordingCounts& c = counts_;
   c.other_blocks += decoded.other_blocks;
@@ -103,7 +91,9 @@ void RecordingConverter::add(const asterix::Decoded& decoded, Recording& out) {
   std::vector<Plot> plots;
   for (const asterix::Cat048Plot& p : decoded.plots) {
     ++c.plots;
-    const double t = plotTime(p.time_of_day_s);
+    if (!std::isfinite(last_adsb_) && !std::isfinite(last_plot_))
+      last_adsb_ = p.time_of_day_s;  // the ADS-B clock starts with the plots
+    const double t = continued(last_plot_, p.time_of_day_s);
     const auto it = radar_of_.find({p.sac, p.sic});
     if (it == radar_of_.end()) {
       ++c.plots_unknown_source;
@@ -174,7 +164,7 @@ void RecordingConverter::add(const asterix::Decoded& decoded, Recording& out) {
       continue;
     }
     TimedReference ref;
-    ref.time_s = adsbTime(*a.time_of_day_s);
+    ref.time_s = continued(last_adsb_, *a.time_of_day_s);
     ref.reference.target = *a.target_address;
     ref.reference.position = frame_->position({*a.lat_deg, *a.lon_deg, *a.geometric_height_m});
     ref.reference.sigma_m = bound / kCircle95;
@@ -191,10 +181,8 @@ void RecordingConverter::add(const asterix::Decoded& decoded, Recording& out) {
 Recording recordingFromAsterix(const asterix::Decoded& decoded, const std::vector<RadarSite>& sites,
                                const std::vector<AsterixSource>& sources,
                                const GeodeticFrame* frame) {
-  // The ADS-B clock starts where the plots' does (their day is that of the plots around them).
   RecordingConverter convert(sites, sources, frame);
   Recording out;
-  if (!decoded.plots.empty()) convert.startAt(decoded.plots.front().time_of_day_s);
   convert.add(decoded, out);
   return out;
 }

@@ -81,14 +81,9 @@ class RecordingConverter {
   /// Appends `decoded`'s plots to `out.scans` and its ADS-B reports to `out.references`, each
   /// piece in time order, and sets `out.counts` and `out.labelled` to the totals so far.
   void add(const asterix::Decoded& decoded, Recording& out);
-  /// Starts both clocks at this time of day (a recording whose first records are ADS-B).
-  void startAt(double tod) { last_plot_ = last_adsb_ = tod; }
   const RecordingCounts& counts() const { return counts_; }
 
  private:
-  double plotTime(double tod);
-  double adsbTime(double tod);
-
   std::vector<RadarSite> sites_;
   const GeodeticFrame* frame_;
   std::map<std::pair<int, int>, RadarIndex> radar_of_;

@@ -50,14 +50,17 @@ struct AssociationOptions {
   /// ... and is released after this many consecutive cycles without agreeing. Default 3.
   int release_scans = 3;
   /// Bias uncertainty before any data (range m, azimuth rad, elevation rad or height m, range
-  /// gain): it sets the first, wide gates. Default 1000 m, 2 deg, 1 deg, 1e-3.
+  /// gain, time offset s): it sets the first, wide gates. Default 1000 m, 2 deg, 1 deg, 1e-3,
+  /// 1 s.
   BiasVec initial_bias_sigma =
-      (BiasVec() << 1000.0, 2.0 * kPi / 180.0, 1.0 * kPi / 180.0, 1e-3).finished();
-  /// Prior mean of the biases, radar-major (range m, azimuth rad, elevation rad, gain per
+      (BiasVec() << 1000.0, 2.0 * kPi / 180.0, 1.0 * kPi / 180.0, 1e-3, 1.0).finished();
+  /// Prior mean of the biases, radar-major (range m, azimuth rad, elevation rad, gain, s per
   /// radar); empty (default): zero. With initial_bias_sigma it is the prior the loop starts from.
   VecX prior_mean;
   /// The bias components that are not estimated (unestimatedMask), radar-major: kept at zero
-  /// with no uncertainty. Empty (default): unestimatedMask({}, ...), the range gains.
+  /// with no uncertainty. Empty (default): unestimatedMask({}, ...), the range gains and the
+  /// time offsets (the front end predicts tracks, but its registration has no velocity term:
+  /// the time offsets are the dynamic estimator's).
   std::vector<bool> fixed;
   /// Divergence test of the joint loop (docs/model.md sec. 11b): a radar whose bias solution
   /// lies farther from the prior than the chi-square quantile (3 dof) at 1 - divergence_alpha,

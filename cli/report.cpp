@@ -14,10 +14,10 @@ using nlohmann::ordered_json;
 // Bias values in file units: metres and degrees.
 double toFileUnits(Measures m, int k, double v) { return v * componentUnits(m, k).from_engine; }
 
-// Whether a report shows bias component k: the three of every radar, the range gain only where
-// it is estimated or, in a simulation, not zero (most radars have none).
+// Whether a report shows bias component k: the three of every radar, the range gain and the
+// time offset only where estimated or, in a simulation, not zero (most radars have none).
 bool shown(const BiasMask& estimated, int k, double truth = 0.0) {
-  return k != kRangeGain || estimated[static_cast<std::size_t>(k)] || truth != 0.0;
+  return !isOptionalComponent(k) || estimated[static_cast<std::size_t>(k)] || truth != 0.0;
 }
 
 ordered_json polarUnits(Measures m, const std::array<double, kBiasDim>& v, const BiasMask& show) {
@@ -47,17 +47,26 @@ BiasMask estimatesOf(const std::vector<RadarPrior>& priors, std::size_t r) {
   return r < priors.size() ? priors[r].estimate : RadarPrior{}.estimate;
 }
 
-// Text shows a range gain in parts per million (1 ppm: 0.1 m at 100 km).
+// Text shows a range gain in parts per million (1 ppm: 0.1 m at 100 km) and a time offset in
+// milliseconds.
+const char* textUnit(Measures m, int k) {
+  if (k == kRangeGain) return "ppm";
+  if (k == kTimeOffset) return "ms";
+  return componentUnits(m, k).unit;
+}
 std::string componentLabel(Measures m, int k) {
   if (k == kRangeGain) return "range gain (ppm)";
+  if (k == kTimeOffset) return "time offset (ms)";
   return std::string(biasComponentName(m, k)) + " (" + componentUnits(m, k).unit + ")";
 }
 double textUnits(Measures m, int k, double v) {
-  return k == kRangeGain ? v * 1e6 : toFileUnits(m, k, v);
+  if (k == kRangeGain) return v * 1e6;
+  if (k == kTimeOffset) return v * 1e3;
+  return toFileUnits(m, k, v);
 }
-// Decimals of a component in text: metres and ppm to 0.1, angles to `angle_decimals`.
+// Decimals of a component in text: metres, ppm and ms to 0.1, angles to `angle_decimals`.
 int textPrecision(Measures m, int k, int angle_decimals) {
-  return k == kRangeGain || componentUnits(m, k).from_engine == 1.0 ? 1 : angle_decimals;
+  return isOptionalComponent(k) || componentUnits(m, k).from_engine == 1.0 ? 1 : angle_decimals;
 }
 
 template <typename F>
@@ -365,7 +374,8 @@ std::string registerText(const pipeline::Pipeline& p, const BiasEstimate& e) {
       }
       os << "    " << std::left << std::setw(18) << componentLabel(m, k) << std::right
          << std::setw(11)
-         << (obs ? fmt(k == kRangeGain ? textUnits(m, k, e.mean[i]) : reported(m, k, e.mean[i]),
+         << (obs ? fmt(isOptionalComponent(k) ? textUnits(m, k, e.mean[i])
+                                              : reported(m, k, e.mean[i]),
                        prec)
                  : "unobservable")
          << std::setw(10) << (obs ? fmt(textUnits(m, k, e.sigma[i]), prec) : "-") << std::setw(9)
@@ -488,13 +498,18 @@ std::string runText(const sim::Scenario& sc, const sim::MonteCarloSummary& s) {
   std::ostringstream os;
   os << "Scenario " << s.scenario << ": " << sc.radars.size() << " radars, " << sc.targets.size()
      << " targets, " << sc.numScans() << " scans of " << sc.period_s << " s.\n";
-  bool heights = false, gains = false;
+  bool heights = false, gains = false, offsets = false;
   for (const sim::RadarSpec& r : sc.radars) {
     heights = heights || r.measures == Measures::kRangeAzimuthHeight;
     gains = gains || r.estimated(kRangeGain);
+    offsets = offsets || r.estimated(kTimeOffset);
   }
+  const char* extra = gains && offsets ? " (and range gains and time offsets where listed)"
+                      : gains          ? " (and range gains where listed)"
+                      : offsets        ? " (and time offsets where listed)"
+                                       : "";
   os << "Estimated the range, azimuth and " << (heights ? "elevation or height" : "elevation")
-     << " biases" << (gains ? " (and range gains where listed)" : "")
+     << " biases" << extra
      << " of every radar from the targets they "
         "share\n("
      << methodText(s) << "), over " << s.runs << " Monte Carlo runs with seed " << s.seed
@@ -628,7 +643,7 @@ std::string boundText(const sim::Scenario& sc, const sim::Bounds& b) {
       if (!shown(sc.radars[r].estimate, k, sc.radars[r].bias[k])) continue;
       const int i = kBiasDim * static_cast<int>(r) + k;
       const Measures m = sc.radars[r].measures;
-      const std::string unit = k == kRangeGain ? "ppm" : componentUnits(m, k).unit;
+      const std::string unit = textUnit(m, k);
       os << "    " << std::left << std::setw(10) << biasComponentName(m, k) << std::right
          << " static " << fmt(b.static_sigma[i] / scale[k]) << " ("
          << fmt(textUnits(m, k, b.static_sigma[i]), 4) << " " << unit << ")   dynamic "

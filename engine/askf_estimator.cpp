@@ -29,6 +29,11 @@ void AskfOptions::validate(std::size_t num_radars) const {
   validatePriors(priors, num_radars);
   if (hasGeneralPrior(priors, BiasPrior{}))
     throw InputError("priors", "the ASKF takes zero-mean priors only (prior_mean given)");
+  for (std::size_t r = 0; r < priors.size(); ++r)
+    if (priors[r].estimate[kTimeOffset] && !priors[r].reference)
+      throw InputError("priors[" + std::to_string(r) + "].estimate",
+                       "lists time_offset_s, which the ASKF baseline does not model; use the "
+                       "dynamic estimator");
 }
 
 AskfEstimator::AskfEstimator(std::vector<RadarSite> sites, std::shared_ptr<const BiasModel> model,
@@ -83,9 +88,12 @@ void AskfEstimator::addObservations(const TargetState& t, const ScanRecord& s) {
   const int r = static_cast<int>(A_.rows()) - 1;
   for (const Report& rep : s.reports) {
     const int bo = biasOffset(rep.radar);
+    // At rest: the ASKF has no time offsets (validate), so the velocity does not enter.
+    Vec6 x0 = Vec6::Zero();
+    x0.segment<3>(kPos) = s.p0;
     const LinearizedReport l =
         linearizeReport(sites_[static_cast<std::size_t>(rep.radar)], *model_, rep.polar,
-                        rep.extra_sigma_m * rep.extra_sigma_m, s.p0, x_.segment<kBiasDim>(bo));
+                        rep.extra_sigma_m * rep.extra_sigma_m, x0, x_.segment<kBiasDim>(bo));
     addObservationBlocks(A_, t.offset + kPos, bo, r, l.J_y_p, l.J_y_b, l.W, l.y);
   }
   if (s.reference)

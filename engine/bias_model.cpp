@@ -6,9 +6,11 @@ namespace radreg {
 
 Vec3 AdditivePolarBias::distort(const Vec3& polar_true, const BiasVec& b,
                                 Mat3B* J_measured_bias) const {
-  // Eq. 4b: the gain scales the true range; its column of the Jacobian is that range.
+  // Eq. 4b: the gain scales the true range; its column of the Jacobian is that range. The time
+  // offset's column is zero: it moves the target, not the report (eq. 4c, timeShift).
   if (J_measured_bias) {
-    J_measured_bias->setIdentity();
+    J_measured_bias->setZero();
+    J_measured_bias->leftCols<kPolarDim>().setIdentity();
     (*J_measured_bias)(kRange, kRangeGain) = polar_true[kRange];
   }
   Vec3 y = polar_true + b.head<kPolarDim>();
@@ -25,7 +27,8 @@ Vec3 AdditivePolarBias::correct(const Vec3& polar_measured, const BiasVec& b,
   c[kRange] *= scale;
   c[kAzimuth] = wrapAngle(c[kAzimuth]);
   if (J_corrected_bias) {
-    *J_corrected_bias = -Mat3B::Identity();
+    J_corrected_bias->setZero();
+    J_corrected_bias->leftCols<kPolarDim>() = -Mat3::Identity();
     (*J_corrected_bias)(kRange, kRange) = -scale;
     (*J_corrected_bias)(kRange, kRangeGain) = -c[kRange] * scale;
   }
@@ -35,6 +38,7 @@ Vec3 AdditivePolarBias::correct(const Vec3& polar_measured, const BiasVec& b,
 ComponentUnits componentUnits(Measures m, int k) {
   if (k == kRange) return {"range_m", "m", 1.0, 1.0};
   if (k == kRangeGain) return {"range_gain", "", 1.0, 1.0};
+  if (k == kTimeOffset) return {"time_offset_s", "s", 1.0, 1.0};
   if (k == kElevation && m == Measures::kRangeAzimuthHeight) return {"height_m", "m", 1.0, 1.0};
   return {k == kAzimuth ? "azimuth_deg" : "elevation_deg", "deg", kRadToDeg, kDegToRad};
 }
@@ -49,6 +53,8 @@ std::string_view biasComponentName(int k) {
       return "elevation";
     case kRangeGain:
       return "range_gain";
+    case kTimeOffset:
+      return "time_offset";
     default:
       return "unknown";
   }

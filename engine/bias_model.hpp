@@ -28,7 +28,8 @@ class BiasModel {
 };
 
 /// Constant offsets in range (m), azimuth (rad) and elevation (rad or height m), and a range
-/// gain g: y = polar + b + w with y_range = (1 + g) range + b_range + w_range (eq. 4, 4b).
+/// gain g: y = polar + b + w with y_range = (1 + g) range + b_range + w_range (eq. 4, 4b). The
+/// time offset has a zero column here: it moves the target (measuredPosition, eq. 4c).
 class AdditivePolarBias final : public BiasModel {
  public:
   std::string_view name() const override { return "additive-polar"; }
@@ -37,6 +38,13 @@ class AdditivePolarBias final : public BiasModel {
   Vec3 correct(const Vec3& polar_measured, const BiasVec& b,
                Mat3B* J_corrected_bias = nullptr) const override;
 };
+
+/// Eq. 4c: where a target that is at `position`, moving at `velocity`, at a report's stamp was
+/// when a radar with time offset `time_offset_s` measured it. d/d(tau) = -velocity,
+/// d/d(velocity) = -tau I.
+inline Vec3 measuredPosition(const Vec3& position, const Vec3& velocity, double time_offset_s) {
+  return position - time_offset_s * velocity;
+}
 
 /// How component k (of a report, a sigma or a bias) of a radar that measures `m` is written in
 /// files and reports: its key ("range_m", "azimuth_deg", "elevation_deg", "height_m" or, for a

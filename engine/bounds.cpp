@@ -19,14 +19,18 @@ struct ObsJacobians {
   Mat3 Sinv;
 };
 
+// `moving`: the target's velocity is a parameter (the dynamic bound), so a time offset is seen.
 ObsJacobians observationJacobians(const RadarSite& site, const TruthSample& s,
-                                  const BiasModel& model) {
+                                  const BiasModel& model, bool moving) {
   ObsJacobians o;
   Mat3 J_polar_p;
-  const Vec3 polar = polarFromCommon(site, s.position, &J_polar_p);
+  const Vec3 polar =
+      polarFromCommon(site, measuredPosition(s.position, s.velocity, s.time_offset_s), &J_polar_p);
   // For the models here d(measured)/d(true polar) is the identity; d(measured)/d(b) is the
-  // model's own Jacobian, evaluated at zero bias (the bound is local).
+  // model's own Jacobian, evaluated at zero polar bias (the bound is local; the columns do
+  // not depend on it), and the time offset's column -J v (eq. 4c).
   model.distort(polar, BiasVec::Zero(), &o.J_y_b);
+  if (moving) o.J_y_b.col(kTimeOffset) = -J_polar_p * s.velocity;
   o.J_y_p = J_polar_p;
   o.Sinv = site.sigma.cwiseProduct(site.sigma).cwiseInverse().asDiagonal();
   return o;
@@ -52,11 +56,13 @@ void addSchurComplement(const std::vector<RadarSite>& sites, const std::vector<T
       F_tt += s.weight / (s.sigma_m * s.sigma_m) * G_t.transpose() * G_t;
       continue;
     }
-    ObsJacobians o = observationJacobians(sites[s.radar], s, model);
+    ObsJacobians o = observationJacobians(sites[s.radar], s, model, P == 6);
     o.Sinv *= s.weight;
     Mat3P G_t;
     G_t.template leftCols<3>() = o.J_y_p;
-    if constexpr (P == 6) G_t.template rightCols<3>() = o.J_y_p * (s.time_s - t_ref);
+    // Measured time_offset_s before the stamp (eq. 4c).
+    if constexpr (P == 6)
+      G_t.template rightCols<3>() = o.J_y_p * (s.time_s - s.time_offset_s - t_ref);
     const int off = biasOffset(s.radar);
     F_tt += G_t.transpose() * o.Sinv * G_t;
     F_tb.middleCols<kBiasDim>(off) += G_t.transpose() * o.Sinv * o.J_y_b;
@@ -82,9 +88,9 @@ void addPosteriorInformation(const std::vector<RadarSite>& sites, const TruthTra
       f.addPositionObservation(s.position, s.sigma_m / std::sqrt(s.weight));
       continue;
     }
-    ObsJacobians o = observationJacobians(sites[s.radar], s, model);
+    ObsJacobians o = observationJacobians(sites[s.radar], s, model, true);
     o.Sinv *= s.weight;
-    f.addRadarObservation(f.slot(s.radar), o.J_y_p, o.J_y_b, o.Sinv, Vec3::Zero());
+    f.addRadarObservation(f.slot(s.radar), o.J_y_p, o.J_y_b, o.Sinv, Vec3::Zero(), s.time_offset_s);
   }
   mergeLocal(f.marginal(), info);
 }

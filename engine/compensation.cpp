@@ -10,6 +10,11 @@ Vec3 compensateReport(const BiasModel& model, const BiasEstimate& estimate, cons
   return model.correct(report.polar, estimate.appliedBias(report.radar));
 }
 
+double compensatedTime(const BiasEstimate& estimate, RadarIndex radar, double stamp_s) {
+  if (radar < 0 || biasOffset(radar) + kBiasDim > estimate.mean.size()) return stamp_s;
+  return stamp_s - estimate.appliedBias(radar)[kTimeOffset];
+}
+
 Scan compensateScan(const BiasModel& model, const BiasEstimate& estimate, const Scan& scan) {
   Scan out = scan;
   for (Report& r : out.reports) r.polar = compensateReport(model, estimate, r);

@@ -62,22 +62,41 @@ void TargetInformation::predictTo(double time_s, double sigma_mps2, const Vec6& 
   time_ = time_s;
 }
 
-void addObservationBlocks(MatX& A, int p, int b, int r, const Mat3& J_y_p, const Mat3B& J_y_b,
-                          const Mat3& W, const Vec3& y) {
-  const Mat3 PtW = J_y_p.transpose() * W;
+namespace {
+
+// A += [H, y]' W [H, y] with H = [J_y_s at the N state rows from p, J_y_b at b].
+template <int N>
+void addBlocks(MatX& A, int p, int b, int r, const Eigen::Matrix<double, 3, N>& J_y_s,
+               const Mat3B& J_y_b, const Mat3& W, const Vec3& y) {
+  const Eigen::Matrix<double, N, 3> StW = J_y_s.transpose() * W;
   const Eigen::Matrix<double, kBiasDim, 3> BtW = J_y_b.transpose() * W;
-  A.block<3, 3>(p, p) += PtW * J_y_p;
-  const Mat3B pb = PtW * J_y_b;
-  A.block<3, kBiasDim>(p, b) += pb;
-  A.block<kBiasDim, 3>(b, p) += pb.transpose();
+  A.block<N, N>(p, p) += StW * J_y_s;
+  const Eigen::Matrix<double, N, kBiasDim> sb = StW * J_y_b;
+  A.block<N, kBiasDim>(p, b) += sb;
+  A.block<kBiasDim, N>(b, p) += sb.transpose();
   A.block<kBiasDim, kBiasDim>(b, b) += BtW * J_y_b;
-  const Vec3 py = PtW * y;
+  const Eigen::Matrix<double, N, 1> sy = StW * y;
   const BiasVec by = BtW * y;
-  A.block<3, 1>(p, r) += py;
-  A.block<1, 3>(r, p) += py.transpose();
+  A.block<N, 1>(p, r) += sy;
+  A.block<1, N>(r, p) += sy.transpose();
   A.block<kBiasDim, 1>(b, r) += by;
   A.block<1, kBiasDim>(r, b) += by.transpose();
   A(r, r) += y.dot(W * y);
+}
+
+}  // namespace
+
+void addObservationBlocks(MatX& A, int p, int b, int r, const Mat3& J_y_p, const Mat3B& J_y_b,
+                          const Mat3& W, const Vec3& y, double tau) {
+  static_assert(kVel == kPos + 3, "the velocity follows the position");
+  if (tau == 0.0) {
+    addBlocks<3>(A, p, b, r, J_y_p, J_y_b, W, y);
+    return;
+  }
+  // Eq. 4c: the report saw the target tau earlier, at p - tau v.
+  Mat36 J_y_x;
+  J_y_x << J_y_p, -tau * J_y_p;
+  addBlocks<6>(A, p, b, r, J_y_x, J_y_b, W, y);
 }
 
 void addPositionBlocks(MatX& A, int p, int r, const Mat3& W, const Vec3& position) {
@@ -89,8 +108,8 @@ void addPositionBlocks(MatX& A, int p, int r, const Mat3& W, const Vec3& positio
 }
 
 void TargetInformation::addRadarObservation(int slot, const Mat3& J_y_p, const Mat3B& J_y_b,
-                                            const Mat3& W, const Vec3& y) {
-  addObservationBlocks(A_, kPos, biasRow(slot), residualRow(), J_y_p, J_y_b, W, y);
+                                            const Mat3& W, const Vec3& y, double tau) {
+  addObservationBlocks(A_, kPos, biasRow(slot), residualRow(), J_y_p, J_y_b, W, y, tau);
   scalars_ += 3;
 }
 
@@ -307,14 +326,19 @@ std::vector<TargetObservations> groupByTarget(const Scan& scan, const std::vecto
 }
 
 LinearizedReport linearizeReport(const RadarSite& s, const BiasModel& model, const Vec3& polar,
-                                 double extra_var, const Vec3& p0, const BiasVec& b0) {
+                                 double extra_var, const Vec6& x0, const BiasVec& b0) {
   LinearizedReport l;
-  const Vec3 polar0 = polarFromCommon(s, p0, &l.J_y_p);
+  const Vec3 p0 = x0.segment<3>(kPos), v0 = x0.segment<3>(kVel);
+  l.tau = b0[kTimeOffset];
+  // Eq. 4c: the radar measured the target where it was tau before the stamp.
+  const Vec3 polar0 = polarFromCommon(s, measuredPosition(p0, v0, l.tau), &l.J_y_p);
   const Vec3 predicted = model.distort(polar0, b0, &l.J_y_b);
+  l.J_y_b.col(kTimeOffset) = -l.J_y_p * v0;
   Vec3 res = polar - predicted;
   res[kAzimuth] = wrapAngle(res[kAzimuth]);
-  // Absolute form (eq. 19): y~ = res + H_p p0 + H_b b0 = H_p p + H_b b + w.
-  l.y = res + l.J_y_p * p0 + l.J_y_b * b0;
+  // Absolute form (eq. 19): y~ = res + H_x x0 + H_b b0 = H_x x + H_b b + w, with
+  // H_x x = J_y_p (p - tau v).
+  l.y = res + l.J_y_p * measuredPosition(p0, v0, l.tau) + l.J_y_b * b0;
   l.W = s.sigma.cwiseAbs2().cwiseInverse().asDiagonal();
   if (extra_var > 0.0) {
     // A time-aligned track report's extra ENU noise, carried into polar.
@@ -359,7 +383,7 @@ struct DynamicEstimator::Target {
   VecX lin_b;
   Vec6 state = Vec6::Zero();  // the state at info.time() given the biases then
   bool has_state = false;
-  std::vector<Vec3> smooth;    // with process noise: last smoothed positions
+  std::vector<Vec6> smooth;    // with process noise: last smoothed states
   std::optional<Vec3> centre;  // of a curved earth: the targets fly level (eq. 16b)
   std::vector<Vec6> shifts;    // the known state change into each scan, at its last prediction
 
@@ -400,25 +424,28 @@ struct DynamicEstimator::Target {
     return f.solve();
   }
 
-  // Predicts to scan g and adds its observations, each linearised at p0 (eq. 19): `given`
-  // if set, else the last scan's state predicted, else the fused reports.
+  // Predicts to scan g and adds its observations, each linearised at x0 (eq. 19): `given`
+  // if set, else the last scan's state predicted, else the fused reports at rest (the velocity
+  // is not known yet: the time offsets go unseen until the target is linearised again).
   void addScanObservations(std::size_t g, const VecX& b, const std::vector<RadarSite>& sites,
-                           const BiasModel& model, const Vec3* given) {
+                           const BiasModel& model, const Vec6* given) {
     const Vec6 shift = g > 0 ? shiftTo(times[g]) : Vec6::Zero();
     if (shifts.size() < times.size()) shifts.resize(times.size(), Vec6::Zero());
     shifts[g] = shift;
     info.predictTo(times[g], profile.over(info.time(), times[g]), shift);
     for (std::uint32_t e = starts[g]; e < starts[g + 1]; ++e)
       if (entries[e].radar != kOwnPosition) info.slot(entries[e].radar);
-    Vec3 p0;
+    Vec6 x0 = Vec6::Zero();
     if (given) {
-      p0 = *given;
+      x0 = *given;
     } else if (has_state && g > 0) {
       // The last scan's state, predicted (the mean moves with F whatever the process noise).
-      p0 = state.segment<3>(kPos) + state.segment<3>(kVel) * (times[g] - times[g - 1]) +
-           shift.segment<3>(kPos);
+      x0.segment<3>(kPos) = state.segment<3>(kPos) +
+                            state.segment<3>(kVel) * (times[g] - times[g - 1]) +
+                            shift.segment<3>(kPos);
+      x0.segment<3>(kVel) = state.segment<3>(kVel) + shift.segment<3>(kVel);
     } else {
-      p0 = fusedPosition(g, b, sites, model);
+      x0.segment<3>(kPos) = fusedPosition(g, b, sites, model);
     }
     for (std::uint32_t e = starts[g]; e < starts[g + 1]; ++e) {
       const Entry& en = entries[e];
@@ -427,18 +454,18 @@ struct DynamicEstimator::Target {
         continue;
       }
       const LinearizedReport l =
-          linearizeReport(sites[static_cast<std::size_t>(en.radar)], model, en.value, en.var, p0,
+          linearizeReport(sites[static_cast<std::size_t>(en.radar)], model, en.value, en.var, x0,
                           b.segment<kBiasDim>(biasOffset(en.radar)));
-      info.addRadarObservation(info.slot(en.radar), l.J_y_p, l.J_y_b, l.W, l.y);
+      info.addRadarObservation(info.slot(en.radar), l.J_y_p, l.J_y_b, l.W, l.y, l.tau);
     }
   }
 
-  // One forward pass over the stored scans at `b`, linearised at `points` where given (NaN:
-  // not given). With `smoothed`, also the fixed-interval smoothed positions given `b`
+  // One forward pass over the stored scans at `b`, linearised at the states `points` where
+  // given (NaN: not given). With `smoothed`, also the fixed-interval smoothed states given `b`
   // (Rauch-Tung-Striebel on the state conditional on the biases, eq. 21), NaN where the
   // state is not yet determined.
   void forward(const VecX& b, const std::vector<RadarSite>& sites, const BiasModel& model,
-               const std::vector<Vec3>* points, std::vector<Vec3>* smoothed) {
+               const std::vector<Vec6>* points, std::vector<Vec6>* smoothed) {
     info = TargetInformation(times.front());
     has_state = false;
     const std::size_t n = times.size();
@@ -446,7 +473,7 @@ struct DynamicEstimator::Target {
     std::vector<Mat6> Pf(smoothed ? n : 0);
     std::vector<char> ok(smoothed ? n : 0, 0);
     for (std::size_t g = 0; g < n; ++g) {
-      const Vec3* given = points && (*points)[g].allFinite() ? &(*points)[g] : nullptr;
+      const Vec6* given = points && (*points)[g].allFinite() ? &(*points)[g] : nullptr;
       addScanObservations(g, b, sites, model, given);
       // The state is needed to smooth, or to predict the next scan's point when not given;
       // the marginal at the end is the caller's.
@@ -461,10 +488,10 @@ struct DynamicEstimator::Target {
       }
     }
     if (!smoothed) return;
-    smoothed->assign(n, Vec3::Constant(std::numeric_limits<double>::quiet_NaN()));
+    smoothed->assign(n, Vec6::Constant(std::numeric_limits<double>::quiet_NaN()));
     if (!ok[n - 1]) return;
     Vec6 xs = xf[n - 1];
-    smoothed->back() = xs.segment<3>(kPos);
+    smoothed->back() = xs;
     for (std::size_t g = n - 1; g-- > 0;) {
       if (!ok[g]) break;
       const double dt = times[g + 1] - times[g];
@@ -475,15 +502,15 @@ struct DynamicEstimator::Target {
       const Mat6 Pp = F * Pf[g] * F.transpose() + q * q * G * G.transpose();
       const Mat6 C = Pf[g] * F.transpose() * Pp.ldlt().solve(Mat6::Identity());
       xs = xf[g] + C * (xs - (F * xf[g] + shifts[g + 1]));
-      (*smoothed)[g] = xs.segment<3>(kPos);
+      (*smoothed)[g] = xs;
     }
   }
 
   // Rebuilds the filter from the stored reports at `b`, linearised at the target's smoothed
-  // positions given `b`: on a straight line, the line the filter ends with; with process
-  // noise, a forward pass and its RTS smoother, then the pass that is kept.
+  // states given `b`: on a straight line, the line the filter ends with; with process noise,
+  // a forward pass and its RTS smoother, then the pass that is kept.
   void replay(const VecX& b, const std::vector<RadarSite>& sites, const BiasModel& model) {
-    std::vector<Vec3> points;
+    std::vector<Vec6> points;
     Vec6 x;
     if (profile.isZero() && info.conditionalState(localBias(b), x)) {
       // The line (or, in level flight, the parabola) the filter ends with.
@@ -491,7 +518,8 @@ struct DynamicEstimator::Target {
       points.resize(times.size());
       for (std::size_t g = 0; g < times.size(); ++g) {
         const double dt = times[g] - info.time();
-        points[g] = x.segment<3>(kPos) + x.segment<3>(kVel) * dt + 0.5 * dt * dt * a;
+        points[g] << x.segment<3>(kPos) + x.segment<3>(kVel) * dt + 0.5 * dt * dt * a,
+            x.segment<3>(kVel) + dt * a;
       }
     } else if (!profile.isZero()) {
       forward(b, sites, model, smooth.size() == times.size() ? &smooth : nullptr, &points);
@@ -747,9 +775,9 @@ void DynamicEstimator::restore(const State& s) {
       throw InputError(f + ".state", "must be finite when has_state");
     if (ts.smooth.size() > ts.times.size())  // of the scans at the last replay
       throw InputError(f + ".smooth", "must have at most one position per scan");
-    for (const Vec3& p : ts.smooth)  // NaN: not determined yet (all three)
+    for (const Vec6& p : ts.smooth)  // NaN: not determined yet (all six)
       if (!p.allFinite() && !p.array().isNaN().all())
-        throw InputError(f + ".smooth", "a position is finite, or not determined (all NaN)");
+        throw InputError(f + ".smooth", "a state is finite, or not determined (all NaN)");
     t->local = ts.local;
     t->lin_radars = ts.lin_radars;
     t->lin_b = ts.lin_b;

@@ -21,11 +21,12 @@
 
 namespace radreg {
 
-/// Adds y = J_y_p p + J_y_b b + w, cov(w) = W^-1, to a joint augmented information `A` whose
-/// position block starts at row `pos_row`, bias block at `bias_row` and residual column at
-/// `res_row`: A += [H, y]' W [H, y] block by block (eq. 19).
+/// Adds y = J_y_p p - tau J_y_p v + J_y_b b + w, cov(w) = W^-1, to a joint augmented
+/// information `A` whose state block [p; v] starts at row `pos_row`, bias block at `bias_row`
+/// and residual column at `res_row`: A += [H, y]' W [H, y] block by block (eq. 19). `tau`: the
+/// radar's time offset at the linearisation (eq. 4c); with zero the velocity is not touched.
 void addObservationBlocks(MatX& A, int pos_row, int bias_row, int res_row, const Mat3& J_y_p,
-                          const Mat3B& J_y_b, const Mat3& W, const Vec3& y);
+                          const Mat3B& J_y_b, const Mat3& W, const Vec3& y, double tau = 0.0);
 /// Adds a direct position report p + w, cov(w) = W^-1, likewise.
 void addPositionBlocks(MatX& A, int pos_row, int res_row, const Mat3& W, const Vec3& position);
 
@@ -45,9 +46,10 @@ class TargetInformation {
   /// Moves the state to `time_s` (>= time()) under the motion model (eqs. 17-18), with the
   /// known state change `shift` of a known acceleration over the interval (eq. 16b).
   void predictTo(double time_s, double sigma_mps2, const Vec6& shift = Vec6::Zero());
-  /// Adds y = J_y_p p + J_y_b b_slot + w, cov(w) = W^-1, in absolute form (eq. 19).
+  /// Adds y = J_y_p (p - tau v) + J_y_b b_slot + w, cov(w) = W^-1, in absolute form (eq. 19,
+  /// with eq. 4c's time offset `tau`).
   void addRadarObservation(int slot, const Mat3& J_y_p, const Mat3B& J_y_b, const Mat3& W,
-                           const Vec3& y);
+                           const Vec3& y, double tau = 0.0);
   /// Adds a direct position report (a cooperative target's own), per-axis std `sigma_m`.
   void addPositionObservation(const Vec3& position, double sigma_m);
   /// This target's information on its radars' biases: the Schur complement of the state
@@ -110,17 +112,20 @@ void checkScanTime(double time_s, double& last_time_s);
 Vec3 fusedPosition(const std::vector<RadarSite>& sites, const BiasModel& model,
                    const TargetObservations& obs, const VecX& b);
 
-/// One radar report linearised at the target position `p0` and the radar's biases `b0`, in
-/// absolute form: y = J_y_p p + J_y_b b + w, cov(w) = W^-1 (eq. 19). `extra_var`: isotropic
-/// ENU variance beyond the sensor's (Report::extra_sigma_m squared).
+/// One radar report linearised at the target state `x0` = [p0; v0] at its stamp and the radar's
+/// biases `b0`, in absolute form: y = J_y_p (p - tau v) + J_y_b b + w, cov(w) = W^-1 (eq. 19),
+/// tau = b0's time offset; the time offset's column of J_y_b is -J_y_p v0 (eq. 4c). A zero
+/// v0 (velocity not known yet) leaves the time offset unseen by this report. `extra_var`:
+/// isotropic ENU variance beyond the sensor's (Report::extra_sigma_m squared).
 struct LinearizedReport {
   Mat3 J_y_p;
   Mat3B J_y_b;
   Mat3 W;
   Vec3 y;
+  double tau = 0.0;  ///< d(y)/d(v) = -tau J_y_p
 };
 LinearizedReport linearizeReport(const RadarSite& site, const BiasModel& model, const Vec3& polar,
-                                 double extra_var, const Vec3& p0, const BiasVec& b0);
+                                 double extra_var, const Vec6& x0, const BiasVec& b0);
 
 /// A generalised inverse of the symmetric PSD state block `Y` (rank-revealing, on the
 /// diagonally scaled matrix), with its rank.
@@ -211,9 +216,9 @@ class DynamicEstimator final : public RegistrationEstimator {
     VecX lin_b;
     Vec6 state = Vec6::Zero();  ///< Meaningful only with has_state.
     bool has_state = false;
-    /// With process noise: the smoothed positions of the scans at the last replay, all NaN
-    /// where not yet determined.
-    std::vector<Vec3> smooth;
+    /// With process noise: the smoothed states (position, velocity) of the scans at the last
+    /// replay, all NaN where not yet determined.
+    std::vector<Vec6> smooth;
   };
   /// Everything the estimator has learnt, as plain data: restore() on a new estimator over the
   /// same sites and options continues as this one would.

@@ -32,6 +32,8 @@ void checkMean(const std::string& field, int component, double v, bool elevation
     throw InputError(f, "must be inside (-pi/2, pi/2) rad, got " + show(v));
   if (component == kRangeGain && !(std::abs(v) < kMaxRangeGain))
     throw InputError(f, "must be a range gain inside (-0.1, 0.1), got " + show(v));
+  if (component == kTimeOffset && !(std::abs(v) < kMaxTimeOffsetS))
+    throw InputError(f, "must be a time offset inside (-10, 10) s, got " + show(v));
 }
 
 }  // namespace

@@ -13,30 +13,39 @@
 
 namespace radreg {
 
-/// Which bias components a radar estimates, by index (kRange ... kRangeGain).
+/// Which bias components a radar estimates, by index (kRange ... kTimeOffset).
 using BiasMask = std::array<bool, kBiasDim>;
 /// What a radar estimates unless told: range, azimuth and elevation; range and azimuth for one
 /// that measures height (a height bias is seen only against references, docs/model.md
-/// sec. 17). The range gain only when asked: most radars have none worth the extra unknown.
+/// sec. 17). The range gain and the time offset only when asked: most radars have none worth
+/// the extra unknown.
 inline BiasMask defaultEstimate(Measures m) {
-  return m == Measures::kRangeAzimuthHeight ? BiasMask{true, true, false, false}
-                                            : BiasMask{true, true, true, false};
+  return m == Measures::kRangeAzimuthHeight ? BiasMask{true, true, false, false, false}
+                                            : BiasMask{true, true, true, false, false};
 }
+
+/// True for the components beyond the three polar offsets (range gain, time offset): those
+/// that are estimated only when asked, and shown only where estimated or set.
+inline constexpr bool isOptionalComponent(int k) { return k >= kPolarDim; }
 
 /// The largest range gain taken as one (|g| below it): 10 % is 10 km at 100 km, far beyond
 /// any radar's; the model's linearisation assumes a small one.
 inline constexpr double kMaxRangeGain = 0.1;
+/// The largest time offset taken as one (|tau| below it, s): the estimators predict a target
+/// along a straight line over it (eq. 4c).
+inline constexpr double kMaxTimeOffsetS = 10.0;
 
 /// What is known about a radar's bias beforehand.
 struct RadarPrior {
   bool reference = false;  ///< Known to be bias-free: its bias is fixed at zero.
-  /// Which components are estimated (range, azimuth, elevation or height, range gain); one
+  /// Which components are estimated (range, azimuth, elevation or height, range gain, time
+  /// offset); one
   /// that is not is known to be zero, like a reference radar's. Default defaultEstimate().
   BiasMask estimate = defaultEstimate(Measures::kRangeAzimuthElevation);
-  /// Gaussian prior N(mean, diag(sigma^2)): m, rad, rad, dimensionless. A component's sigma
+  /// Gaussian prior N(mean, diag(sigma^2)): m, rad, rad, dimensionless, s. A component's sigma
   /// may be infinite: nothing is known of it beforehand.
   std::optional<BiasVec> sigma;
-  /// The prior's mean (m, rad, rad, dimensionless); only with `sigma`. Default zero.
+  /// The prior's mean (m, rad, rad, dimensionless, s); only with `sigma`. Default zero.
   BiasVec mean = BiasVec::Zero();
 };
 
@@ -45,7 +54,7 @@ struct RadarPrior {
 /// singular (nothing is known along its null space) and couple radars: a saved estimate's
 /// information and mean seed a new run this way. Empty (default): none.
 struct BiasPrior {
-  VecX mean;         ///< Radar-major (m, rad, rad, gain per radar).
+  VecX mean;         ///< Radar-major (m, rad, rad, gain, s per radar).
   MatX information;  ///< Symmetric positive semi-definite, dim x dim.
 
   bool empty() const { return mean.size() == 0; }
@@ -73,7 +82,7 @@ void validatePriors(const std::vector<RadarPrior>& priors, std::size_t num_radar
                     const std::vector<RadarSite>* sites = nullptr);
 /// True for the bias components known to be zero: all of a reference radar's, and those that
 /// are not estimated. A radar without a prior (beyond `priors`' end, or with `priors` empty)
-/// has RadarPrior's defaults: its range gain is fixed.
+/// has RadarPrior's defaults: its range gain and time offset are fixed.
 std::vector<bool> referenceMask(const std::vector<RadarPrior>& priors, int dim);
 /// True for the components that are not estimated (RadarPrior::estimate, with the same
 /// defaults), whether or not the radar is a reference.

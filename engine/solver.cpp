@@ -134,7 +134,8 @@ void wrapAzimuths(VecX& b) {
 
 BiasVec biasScale(const Vec3& noise_sigma) {
   BiasVec s;
-  s << noise_sigma, noise_sigma[kRange] / kRangeGainScaleM;
+  s << noise_sigma, noise_sigma[kRange] / kRangeGainScaleM,
+      noise_sigma[kRange] / kTimeOffsetScaleMps;
   return s;
 }
 

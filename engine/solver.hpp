@@ -62,8 +62,12 @@ struct BiasEstimate {
 /// The range whose change by one range sigma sets a range gain's scale: a gain of
 /// sigma_range / kRangeGainScaleM moves a target there by one range sigma.
 inline constexpr double kRangeGainScaleM = 100e3;
-/// The scale of `site`'s bias components: its noise sigmas (m, rad, rad or m), and for the range
-/// gain sigma_range / kRangeGainScaleM (eq. 8).
+/// The speed that sets a time offset's scale: an offset of sigma_range / kTimeOffsetScaleMps
+/// moves a target at that speed by one range sigma.
+inline constexpr double kTimeOffsetScaleMps = 100.0;
+/// The scale of `site`'s bias components: its noise sigmas (m, rad, rad or m), for the range
+/// gain sigma_range / kRangeGainScaleM and for the time offset sigma_range / kTimeOffsetScaleMps
+/// (eq. 8).
 BiasVec biasScale(const Vec3& noise_sigma);
 inline BiasVec biasScale(const RadarSite& site) { return biasScale(site.sigma); }
 /// biasScale of every radar, radar-major: the normalisation of eq. 8.

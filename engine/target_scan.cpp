@@ -25,8 +25,9 @@ void addTargetScanInformation(const std::vector<RadarSite>& sites, const BiasMod
   // Converted, bias-corrected reports z_i and their covariances at the raw point (eqs. 3-4).
   // Small per-radar arrays on the stack: this runs once per target-scan.
   SmallVec<Vec3> z(k);
-  SmallVec<Mat3> J(k), W(k);
-  SmallVec<Mat3B> Jcb(k, Mat3B::Zero());  // filled below; zero to keep GCC from warning
+  // Filled below; zero to keep GCC's maybe-uninitialized from firing.
+  SmallVec<Mat3> J(k, Mat3::Zero()), W(k, Mat3::Zero());
+  SmallVec<Mat3B> Jcb(k, Mat3B::Zero());
   Mat3 info_p = Mat3::Zero();
   Vec3 info_pz = Vec3::Zero();
   for (int i = 0; i < k; ++i) {

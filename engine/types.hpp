@@ -34,10 +34,16 @@ inline constexpr int kUp = 2;
 /// (dimensionless; a clock-frequency or propagation error, 2e-4 is 20 m at 100 km).
 inline constexpr int kRangeGain = 3;
 
-/// Number of bias terms per radar: range, azimuth, elevation (or height) and range gain.
-/// Components that a radar does not estimate (the range gain by default) are known to be zero
-/// and removed from every solve (RadarPrior::estimate, referenceMask).
-inline constexpr int kBiasDim = 4;
+/// The fifth: the time offset tau (s), a report stamped t was measured at t - tau. It is not a
+/// polar distortion but a shift of the target along its motion, so only the estimators that
+/// carry the targets' velocity see it (docs/model.md eq. 4c).
+inline constexpr int kTimeOffset = 4;
+
+/// Number of bias terms per radar: range, azimuth, elevation (or height), range gain and time
+/// offset. Components that a radar does not estimate (the range gain and the time offset by
+/// default) are known to be zero and removed from every solve (RadarPrior::estimate,
+/// referenceMask).
+inline constexpr int kBiasDim = 5;
 using BiasVec = Eigen::Matrix<double, kBiasDim, 1>;
 using Mat3B = Eigen::Matrix<double, 3, kBiasDim>;
 using MatB = Eigen::Matrix<double, kBiasDim, kBiasDim>;

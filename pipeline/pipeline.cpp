@@ -124,6 +124,15 @@ std::unique_ptr<RegistrationEstimator> makeEstimator(const Network& network,
                                                      const std::shared_ptr<const BiasModel>& model,
                                                      const EstimatorChoice& choice) {
   const PairwiseOptions& po = choice.pseudo;
+  // A time offset moves a target along its velocity (eq. 4c): only the dynamic estimator
+  // carries the velocities.
+  if (choice.kind != EstimatorKind::kDynamic)
+    for (std::size_t r = 0; r < network.priors.size(); ++r)
+      if (network.priors[r].estimate[kTimeOffset] && !network.priors[r].reference)
+        throw InputError("radars[" + std::to_string(r) + "].estimate",
+                         std::string("lists time_offset_s, which needs the targets' velocity: "
+                                     "use the dynamic estimator (--estimator dynamic), got ") +
+                             toString(choice.kind));
   if (choice.kind == EstimatorKind::kDynamic) {
     DynamicOptions d = choice.dynamic;
     d.process_noise = network.process_noise;

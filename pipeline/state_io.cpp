@@ -16,8 +16,9 @@ namespace {
 using json = nlohmann::json;
 
 constexpr const char* kFormat = "radreg-state";
-// Version 3: four bias components per radar (the range gain added).
-constexpr int kVersion = 3;
+// Version 4: five bias components per radar (range gain and time offset), smoothed states of
+// six values.
+constexpr int kVersion = 4;
 
 // ---------------------------------------------------------------------------------------------
 // Writing
@@ -160,9 +161,9 @@ json estimatorJson(const PipelineState::EstimatorState& s) {
     json obs = json::array();
     for (const auto& o : t.observations)
       obs.push_back({o.radar, o.value[0], o.value[1], o.value[2], o.var});
-    // A smoothed position not yet determined is NaN (JSON null), as is the state then.
+    // A smoothed state not yet determined is NaN (JSON null), as is the state then.
     json smooth = json::array();
-    for (const Vec3& p : t.smooth) smooth.push_back(p.allFinite() ? vec(p) : json(nullptr));
+    for (const Vec6& p : t.smooth) smooth.push_back(p.allFinite() ? vec(p) : json(nullptr));
     targets.push_back({{"label", t.label},
                        {"observations", std::move(obs)},
                        {"times", t.times},
@@ -577,7 +578,7 @@ PipelineState::EstimatorState readEstimator(const Reader& r) {
                                                               : t.at("state").fixed<6>();
     const Reader sm = t.at("smooth");
     for (std::size_t k = 0, m = sm.size(); k < m; ++k)
-      ts.smooth.push_back(sm.at(k).raw().is_null() ? Vec3::Constant(kNaN) : sm.at(k).fixed<3>());
+      ts.smooth.push_back(sm.at(k).raw().is_null() ? Vec6::Constant(kNaN) : sm.at(k).fixed<6>());
     s.targets.push_back(std::move(ts));
   }
   const Reader ret = r.at("retired");

@@ -97,6 +97,7 @@ std::vector<TruthTrack> Scenario::truthTracks(const std::vector<TargetPath>& pat
     for (int k = 0; k < scans; ++k) {
       const double time = scanTime(k);
       const Vec3 p = paths[t].positionAt(time);
+      const Vec3 v = paths[t].velocityAt(time);
       // The expected information: a radar that detects with probability Pd carries Pd times
       // the information of one that always does.
       for (std::size_t r = 0; r < radars.size(); ++r)
@@ -107,8 +108,9 @@ std::vector<TruthTrack> Scenario::truthTracks(const std::vector<TargetPath>& pat
                                                   ? radars[r].truePolar(p)
                                                   : polarFromCommon(site_list[r], p),
                                               site_list) == ReportFault::kNone)
-          tracks[t].samples.push_back(
-              {static_cast<RadarIndex>(r), time, p, radars[r].detection_probability});
+          tracks[t].samples.push_back({static_cast<RadarIndex>(r), time, p,
+                                       radars[r].detection_probability, 0.0, v,
+                                       radars[r].biasAt(time)[kTimeOffset]});
       if (targets[t].reference_sigma_m > 0.0)
         tracks[t].samples.push_back({kReferenceSample, time, p, 1.0, targets[t].reference_sigma_m});
     }
@@ -253,6 +255,15 @@ Vec3 TargetPath::positionAt(double t_s) const {
   return nominal + dp_[k] + dv_[k] * tau + 0.5 * a_[k] * tau * tau;
 }
 
+Vec3 TargetPath::velocityAt(double t_s) const {
+  const Vec3 nominal = spec_->velocityAt(t_s);
+  if (a_.empty()) return nominal;
+  const std::size_t k =
+      std::min(a_.size() - 1, static_cast<std::size_t>(std::max(0.0, std::floor(t_s / period_s_))));
+  const double tau = t_s - static_cast<double>(k) * period_s_;
+  return nominal + dv_[k] + a_[k] * tau;
+}
+
 namespace {
 
 // Text shown to a terminal and written into reports: no control characters (escape sequences).
@@ -322,6 +333,8 @@ void Scenario::validate(bool require_targets) const {
     }
     if (!(std::abs(b[kRangeGain]) < kMaxRangeGain))
       fail(field + ".range_gain", "must be inside (-0.1, 0.1)", b[kRangeGain]);
+    if (!(std::abs(b[kTimeOffset]) < kMaxTimeOffsetS))
+      fail(field + ".time_offset_s", "must be inside (-10, 10) s", b[kTimeOffset]);
   };
   auto angleSigmas = [&](const std::string& field, const Vec3& sg) {
     const double az = sg[kAzimuth] * kRadToDeg, el = sg[kElevation] * kRadToDeg;
@@ -387,6 +400,8 @@ void Scenario::validate(bool require_targets) const {
       angleSigmas(f + ".prior_sigma", r.prior_sigma->head<kPolarDim>());
       if (!((*r.prior_sigma)[kRangeGain] > 0.0))  // infinite: nothing known beforehand
         fail(f + ".prior_sigma.range_gain", "must be > 0", (*r.prior_sigma)[kRangeGain]);
+      if (!((*r.prior_sigma)[kTimeOffset] > 0.0))
+        fail(f + ".prior_sigma.time_offset_s", "must be > 0", (*r.prior_sigma)[kTimeOffset]);
     }
     if (r.prior_mean != BiasVec::Zero()) {
       if (!r.prior_sigma) throw InputError(f + ".prior_mean", "needs prior_sigma");

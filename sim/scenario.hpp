@@ -144,6 +144,13 @@ struct TargetSpec {
     nominalState(t_s, p, v);
     return p;
   }
+  /// ... its velocity.
+  Vec3 velocityAt(double t_s) const {
+    if (turns.empty() && !great_circle) return velocity;
+    Vec3 p, v;
+    nominalState(t_s, p, v);
+    return v;
+  }
   void nominalState(double t_s, Vec3& p, Vec3& v) const;
   bool manoeuvres() const { return !turns.empty() || random_acceleration_mps2 > 0.0; }
   /// The process noise that matches this target's true motion: the random acceleration, and
@@ -160,6 +167,7 @@ class TargetPath {
   /// With the random part drawn from `rng` up to `duration_s` on a grid of `period_s`.
   TargetPath(const TargetSpec& spec, double period_s, double duration_s, std::mt19937_64& rng);
   Vec3 positionAt(double t_s) const;
+  Vec3 velocityAt(double t_s) const;
 
  private:
   const TargetSpec* spec_;

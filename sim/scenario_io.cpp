@@ -105,8 +105,9 @@ class Reader {
                                    Vec3::Zero(), "", 1.0);
   }
 
-  /// A bias's components (with range_gain); a range gain is checked to be inside
-  /// (-kMaxRangeGain, kMaxRangeGain) unless it is a rate (`suffix`) or a sigma.
+  /// A bias's components (with range_gain and time_offset_s); a range gain is checked to be
+  /// inside (-kMaxRangeGain, kMaxRangeGain) and a time offset inside (-kMaxTimeOffsetS,
+  /// kMaxTimeOffsetS) unless it is a rate (`suffix`) or a sigma.
   BiasVec biasComponents(const YAML::Node& map, const std::string& field, Measures m,
                          const BiasMask& required, bool positive_only,
                          const BiasVec& base = BiasVec::Zero(), const std::string& suffix = "",
@@ -118,6 +119,11 @@ class Reader {
         !(std::abs(v[kRangeGain]) < kMaxRangeGain))
       error(map[key], join(field, key),
             "must be a range gain inside (-0.1, 0.1), got " + show(map[key]));
+    const std::string tkey = componentUnits(m, kTimeOffset).key;
+    if (suffix.empty() && !positive_only && map[tkey].IsDefined() &&
+        !(std::abs(v[kTimeOffset]) < kMaxTimeOffsetS))
+      error(map[tkey], join(field, tkey),
+            "must be a time offset inside (-10, 10) s, got " + show(map[tkey]));
     return v;
   }
 
@@ -487,11 +493,9 @@ Scenario parseDocument(const std::string& text, const std::string& source, bool 
         for (int j = 0; j < kBiasDim; ++j)
           if (key == componentUnits(ms, j).key) c = j;
         if (c < 0) {
-          std::string hint = "must be one of range_m, azimuth_deg, " +
-                             componentUnits(ms, kElevation).key + ", range_gain";
-          if (key == "time_offset_s")
-            hint += "; " + key + " is not estimated by this version of radreg";
-          rd.error(n[k], fk, hint + ", got '" + key + "'");
+          rd.error(n[k], fk,
+                   "must be one of range_m, azimuth_deg, " + componentUnits(ms, kElevation).key +
+                       ", range_gain, time_offset_s, got '" + key + "'");
         }
         if (spec.estimate[static_cast<std::size_t>(c)])
           rd.error(n[k], fk, "lists '" + key + "' twice");
@@ -557,11 +561,11 @@ Scenario parseDocument(const std::string& text, const std::string& source, bool 
                  "radar '" + spec.id +
                      "' is a reference (known to be bias-free) and cannot also have a "
                      "prior_sigma: give one or the other");
-      // Every estimated component needs its prior; a range gain that is not estimated may go
-      // without (nothing known of it: an infinite sigma).
-      BiasMask need{true, true, true, spec.estimate[kRangeGain]};
+      // Every estimated component needs its prior; a range gain or time offset that is not
+      // estimated may go without (nothing known of it: an infinite sigma).
+      BiasMask need{true, true, true, spec.estimate[kRangeGain], spec.estimate[kTimeOffset]};
       BiasVec none = BiasVec::Zero();
-      none[kRangeGain] = std::numeric_limits<double>::infinity();
+      none[kRangeGain] = none[kTimeOffset] = std::numeric_limits<double>::infinity();
       spec.prior_sigma = rd.biasComponents(p, fp, ms, need, true, none);
     }
     if (r["prior_mean"].IsDefined()) {
@@ -779,13 +783,13 @@ std::string toYaml(const Scenario& sc) {
     }
     out << YAML::EndMap;
   };
-  // A bias: its three components and its range gain unless that is `unset` (what reading the
-  // file back gives without the key).
+  // A bias: its three components, and its range gain and time offset unless `unset` (what
+  // reading the file back gives without the key).
   auto bias = [&](const BiasVec& v, double unset = 0.0, const std::string& suffix = "",
                   double per = 1.0) {
     out << YAML::Flow << YAML::BeginMap;
     for (int k = 0; k < kBiasDim; ++k) {
-      if (k == kRangeGain && v[k] == unset) continue;
+      if (isOptionalComponent(k) && v[k] == unset) continue;
       const ComponentUnits u = componentUnits(ms, k);
       out << YAML::Key << u.key + suffix << YAML::Value << v[k] * u.from_engine * per;
     }
@@ -867,7 +871,7 @@ std::string toYaml(const Scenario& sc) {
       out << YAML::Key << "bias_change" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key
           << "time_s" << YAML::Value << r.bias_change->time_s;
       for (int k = 0; k < kBiasDim; ++k) {
-        if (k == kRangeGain && r.bias_change->bias[k] == 0.0) continue;
+        if (isOptionalComponent(k) && r.bias_change->bias[k] == 0.0) continue;
         const ComponentUnits u = componentUnits(ms, k);
         out << YAML::Key << u.key << YAML::Value << r.bias_change->bias[k] * u.from_engine;
       }

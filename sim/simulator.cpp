@@ -40,7 +40,8 @@ SimulatedRun simulateRun(const Scenario& scenario, const BiasModel& model, std::
       const RadarSpec& radar = scenario.radars[r];
       const BiasVec bias = radar.biasAt(scan.time_s);
       for (std::size_t t = 0; t < scenario.targets.size(); ++t) {
-        const Vec3 p = paths[t].positionAt(scan.time_s);
+        // Stamped scan.time_s, measured time_offset_s before (eq. 4c).
+        const Vec3 p = paths[t].positionAt(scan.time_s - bias[kTimeOffset]);
         // Draws are made for every (radar, target) in a fixed order, detected or not, so that
         // the data of one radar do not depend on another's coverage. A radar that always
         // detects draws no detection number, which keeps the stream of the scenarios that
@@ -97,7 +98,7 @@ std::vector<RadarScan> simulateRadarScans(const Scenario& scenario, const BiasMo
       scan.radar = static_cast<RadarIndex>(r);
       const BiasVec bias = radar.biasAt(t);
       for (std::size_t k = 0; k < scenario.targets.size(); ++k) {
-        const Vec3 p = paths[k].positionAt(t);
+        const Vec3 p = paths[k].positionAt(t - bias[kTimeOffset]);  // eq. 4c
         const double u = uniform(rng);
         Vec3 noise;
         for (int c = 0; c < kPolarDim; ++c) noise[c] = radar.sigma[c] * normal(rng);

@@ -23,16 +23,17 @@ TEST(AdditivePolarBias, CorrectUndoesDistortAcrossAzimuthWrap) {
 TEST(AdditivePolarBias, JacobiansMatchCentralDifferences) {
   const AdditivePolarBias model;
   const Vec3 y(60000.0, 0.7, 0.05);
-  const BiasVec b = test::bias(20.0, 0.01, -0.004, -3e-4);
+  const BiasVec b = test::bias(20.0, 0.01, -0.004, -3e-4, 0.4);
   Mat3B J_c, J_d;
   model.correct(y, b, &J_c);
   model.distort(y, b, &J_d);
-  const BiasVec step = test::bias(1e-2, 1e-7, 1e-7, 1e-6);
+  const BiasVec step = test::bias(1e-2, 1e-7, 1e-7, 1e-6, 1e-3);
   const Mat3B num_c = test::numericJacobian<3, kBiasDim>(
       [&](const BiasVec& x) { return model.correct(y, x); }, b, step);
   const Mat3B num_d = test::numericJacobian<3, kBiasDim>(
       [&](const BiasVec& x) { return model.distort(y, x); }, b, step);
-  // Column by column, relative to the column: the range gain's is the range (6e4 m).
+  // Column by column, relative to the column: the range gain's is the range (6e4 m); the time
+  // offset's is zero (it moves the target, eq. 4c).
   for (int k = 0; k < kBiasDim; ++k) {
     EXPECT_LT((J_c - num_c).col(k).norm(), 1e-7 * (1.0 + J_c.col(k).norm())) << k;
     EXPECT_LT((J_d - num_d).col(k).norm(), 1e-7 * (1.0 + J_d.col(k).norm())) << k;

@@ -21,7 +21,10 @@ TEST(Compensation, RemovesOnlyAppliedComponents) {
   const AdditivePolarBias model;
   PairVec b;
   b << test::bias(10.0, 0.01, 0.02), test::bias(50.0, -0.005, 0.005);
-  const BiasEstimate e = estimateOf(b, {true, true, true, false, true, false, true, false});
+  // Every component applied except the second radar's azimuth.
+  std::vector<bool> applied(2 * kBiasDim, true);
+  applied[kBiasDim + kAzimuth] = false;
+  const BiasEstimate e = estimateOf(b, applied);
   const Report rep{1, 0, Vec3(70000.0, 1.0, 0.1)};
   const Vec3 c = compensateReport(model, e, rep);
   EXPECT_DOUBLE_EQ(c[kRange], 70000.0 - 50.0);
@@ -40,6 +43,21 @@ TEST(Compensation, BiasedReportBecomesTheTruth) {
       compensateScan(model, estimateOf(b, std::vector<bool>(2 * kBiasDim, true)), scan);
   EXPECT_LT((out.reports[0].polar - truth).norm(), 1e-9);
   EXPECT_EQ(out.reports[1].polar, truth);  // radar outside the estimate: copied
+}
+
+TEST(Compensation, ATimeOffsetMovesTheTimeNotTheReport) {
+  // Eq. 4c: a report stamped t was measured at t - tau; its polar values stay as measured.
+  const AdditivePolarBias model;
+  PairVec b;
+  b << BiasVec::Zero(), test::bias(0.0, 0.0, 0.0, 0.0, 0.5);
+  std::vector<bool> applied(2 * kBiasDim, true);
+  const Report rep{1, 0, Vec3(70000.0, 1.0, 0.1)};
+  EXPECT_EQ(compensateReport(model, estimateOf(b, applied), rep), rep.polar);
+  EXPECT_DOUBLE_EQ(compensatedTime(estimateOf(b, applied), 1, 100.0), 99.5);
+  EXPECT_DOUBLE_EQ(compensatedTime(estimateOf(b, applied), 0, 100.0), 100.0);
+  applied[kBiasDim + kTimeOffset] = false;  // not applied: the stamp stands
+  EXPECT_DOUBLE_EQ(compensatedTime(estimateOf(b, applied), 1, 100.0), 100.0);
+  EXPECT_DOUBLE_EQ(compensatedTime(estimateOf(b, applied), 7, 100.0), 100.0);  // outside
 }
 
 }  // namespace

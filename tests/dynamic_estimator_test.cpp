@@ -106,19 +106,23 @@ TEST(TargetInformation, ProcessNoiseBoundLiesBetweenTheStaticAndTheStraightLineB
   EXPECT_LT((tiny.Y - line.Y).norm(), 1e-5 * line.Y.norm());
   for (TruthTrack& t : tracks) t.process_noise.base_mps2 = 0.5;
   const BiasInformation noisy = dynamicCrlbInformation(sites, tracks, *kModel);
-  EXPECT_TRUE(loewnerGe(line.Y, noisy.Y, 1e-9));
-  EXPECT_TRUE(loewnerGe(noisy.Y, st.Y, 1e-9));
-  // It does lose information, on the offsets (the range gains' rows, of order range^2, would
-  // hide them in the norm).
-  auto offsets = [](const MatX& Y) {
+  // The rows of the components for which `keep` holds.
+  auto rows = [](const MatX& Y, bool (*keep)(int)) {
     std::vector<int> o;
     for (int i = 0; i < Y.rows(); ++i)
-      if (i % kBiasDim != kRangeGain) o.push_back(i);
+      if (keep(i % kBiasDim)) o.push_back(i);
     MatX out(o.size(), o.size());
     for (std::size_t a = 0; a < o.size(); ++a)
       for (std::size_t b = 0; b < o.size(); ++b) out(a, b) = Y(o[a], o[b]);
     return out;
   };
+  EXPECT_TRUE(loewnerGe(line.Y, noisy.Y, 1e-9));
+  // The static bound sees no time offset (eq. 4c): compared with the time offsets known.
+  auto no_offset = [](int k) { return k != kTimeOffset; };
+  EXPECT_TRUE(loewnerGe(rows(noisy.Y, no_offset), rows(st.Y, no_offset), 1e-9));
+  // It does lose information, on the offsets (the range gains' rows, of order range^2, and
+  // the time offsets', of order speed^2, would hide them in the norm).
+  auto offsets = [&](const MatX& Y) { return rows(Y, [](int k) { return k < kPolarDim; }); };
   EXPECT_GT((offsets(line.Y) - offsets(noisy.Y)).norm(), 1e-3 * offsets(line.Y).norm());
 }
 

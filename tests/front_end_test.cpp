@@ -349,7 +349,7 @@ TEST(FrontEnd, AForcedLockIsCaughtAndTheLoopRestarts) {
   o.association.prior_mean = sc.trueBias();
   for (int i = 0; i < o.association.prior_mean.size(); ++i) {
     const int r = i / kBiasDim, k = i % kBiasDim;
-    if (k == kRangeGain) continue;  // not estimated
+    if (isOptionalComponent(k)) continue;  // not estimated
     o.association.prior_mean[i] +=
         ((3 * r + k) % 2 ? -5.0 : 5.0) * o.association.initial_bias_sigma[k];
   }

@@ -214,7 +214,7 @@ TEST(NetworkEstimator, NaiveFusionOverCountsCliques) {
   }
   const BiasEstimate e = exact.estimate(), n = naive.estimate();
   for (int i = 0; i < 4 * kBiasDim; ++i) {
-    if (i % kBiasDim == kRangeGain) continue;  // not estimated
+    if (isOptionalComponent(i % kBiasDim)) continue;  // not estimated
     EXPECT_LT(n.sigma[i], e.sigma[i]) << i;
   }
 }

@@ -41,7 +41,7 @@ TEST(LinearizePair, HIsMinusTheJacobianOfTheResidual) {
   for (JacobianPoint point : {JacobianPoint::kMeasured, JacobianPoint::kFused}) {
     const PairLinearization lin = linearizePair(sites[0], sites[1], *kModel, ya, yb, b_lin, point);
     PairVec step;
-    step << test::bias(0.01, 1e-7, 1e-7, 1e-9), test::bias(0.01, 1e-7, 1e-7, 1e-9);
+    step << test::bias(0.01, 1e-7, 1e-7, 1e-9, 1e-3), test::bias(0.01, 1e-7, 1e-7, 1e-9, 1e-3);
     const Mat3P num = test::numericJacobian<3, 2 * kBiasDim>(
         [&](const PairVec& b) {
           return linearizePair(sites[0], sites[1], *kModel, ya, yb, b, point).residual;
@@ -196,7 +196,9 @@ TEST(PairwiseEstimator, CoLocatedRadarsAreUnobservableAndNotApplied) {
     EXPECT_FALSE(e.observable[i]);
     EXPECT_FALSE(e.applied[i]);
   }
-  EXPECT_EQ(e.rank, 3 + 2);  // the difference of the biases is still seen; the gains are fixed
+  // The difference of the biases is still seen, and the two radars' gains and time offsets
+  // are fixed (known).
+  EXPECT_EQ(e.rank, 3 + 2 * 2);
 }
 
 TEST(PairwiseEstimator, EveryReportIsUsedOrRejectedWithAReason) {

@@ -176,7 +176,7 @@ TEST(Pipeline, AWindowReplacesItsEstimatorAndCountsEveryReportOnce) {
   EXPECT_LT(win.estimator().intake().received, 11 * 12);  // at most 40 s of scans
   // Less data, a larger sigma, and still an estimate of the same biases.
   for (int i = 0; i < 2 * kBiasDim; ++i) {
-    if (i % kBiasDim == kRangeGain) continue;  // not estimated: zero
+    if (isOptionalComponent(i % kBiasDim)) continue;  // not estimated: zero
     EXPECT_GT(win.estimate().sigma[i], all.estimate().sigma[i]) << i;
   }
   o.window_s = -1.0;

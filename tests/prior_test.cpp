@@ -109,14 +109,18 @@ TEST(Prior, BadPriorsAreRefusedNamingTheField) {
   std::vector<RadarPrior> p(3);
   p[0].mean = test::bias(1, 0, 0);
   refused([&] { validatePriors(p, 3); }, "radars[0].prior_mean");
-  p[0].sigma = test::bias(1, 1, 1, 1e-3);
+  p[0].sigma = test::bias(1, 1, 1, 1e-3, 1.0);
   p[0].mean = test::bias(0, 4.0, 0);
   refused([&] { validatePriors(p, 3); }, "radars[0].prior_mean.azimuth");
   p[0].mean = test::bias(0, 0, 0, 0.2);
   refused([&] { validatePriors(p, 3); }, "radars[0].prior_mean.range_gain");
+  p[0].mean = test::bias(0, 0, 0, 0.0, 12.0);
+  refused([&] { validatePriors(p, 3); }, "radars[0].prior_mean.time_offset");
   p[0].mean = test::bias(0, 0, 0);
-  p[0].sigma = test::bias(1, 1, 1, 0.0);
+  p[0].sigma = test::bias(1, 1, 1, 0.0, 1.0);
   refused([&] { validatePriors(p, 3); }, "radars[0].prior_sigma.range_gain");
+  p[0].sigma = test::bias(1, 1, 1, 1e-3, 0.0);
+  refused([&] { validatePriors(p, 3); }, "radars[0].prior_sigma.time_offset");
   BiasPrior b = BiasPrior::fromCovariance(someMean(), coupledCovariance());
   EXPECT_NO_THROW(b.validate(kDim));
   refused([&] { b.validate(6); }, "prior.mean");
@@ -133,9 +137,12 @@ TEST(Prior, BadPriorsAreRefusedNamingTheField) {
   refused([&] { (void)BiasPrior::fromCovariance(someMean(), singular); }, "positive definite");
   AskfOptions askf;
   askf.priors.resize(3);
-  askf.priors[1].sigma = test::bias(1, 1e-3, 1e-3, 1e-3);
+  askf.priors[1].sigma = test::bias(1, 1e-3, 1e-3, 1e-3, 1.0);
   askf.priors[1].mean = test::bias(1, 0, 0);
   refused([&] { askf.validate(3); }, "zero-mean");
+  askf.priors[1].mean.setZero();
+  askf.priors[1].estimate[kTimeOffset] = true;
+  refused([&] { askf.validate(3); }, "priors[1].estimate");
 }
 
 // With no data the estimate is the prior: its mean and its covariance, for every estimator.

@@ -137,9 +137,8 @@ TEST(ScenarioIo, ARadarThatMeasuresHeightAndItsEstimateList) {
                              "    estimate: ") +
                      list + "\n  - id: R2"));
   };
-  expectMessage(estimate("[range_m, time_offset_s]"),
-                {"radars[0].estimate[1]", "time_offset_s is not estimated by this version",
-                 "'time_offset_s'"});
+  expectMessage(estimate("[range_m, clock_s]"),
+                {"radars[0].estimate[1]", "range_gain, time_offset_s", "'clock_s'"});
   EXPECT_EQ(
       parseScenario(replaced("    sigma: {range_m: 50, azimuth_deg: 0.3, elevation_deg: 0.3}\n"
                              "  - id: R2",

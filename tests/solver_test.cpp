@@ -1,4 +1,5 @@
 #include "radreg/engine/solver.hpp"
+#include "radreg/engine/prior.hpp"
 
 #include <gtest/gtest.h>
 
@@ -54,16 +55,16 @@ TEST(Solver, FullRankIsTheInverse) {
   EXPECT_GE(e.condition, 1.0);
 }
 
-TEST(Solver, TheDefaultFixesTheRangeGains) {
-  // Not asked for, a range gain is known to be zero (RadarPrior's default): the offsets are the
-  // solution with the gains' rows and columns removed.
+TEST(Solver, TheDefaultFixesTheRangeGainsAndTimeOffsets) {
+  // Not asked for, a range gain or time offset is known to be zero (RadarPrior's default): the
+  // offsets are the solution with their rows and columns removed.
   const auto sites = twoSites();
   const BiasInformation info = randomInformation(sites, 3);
   const BiasEstimate e = solveBias(info, sites);
   ASSERT_EQ(e.status, SolveStatus::kObservable);
   std::vector<int> free;
   for (int i = 0; i < kN; ++i)
-    if (i % kBiasDim != kRangeGain) free.push_back(i);
+    if (!isOptionalComponent(i % kBiasDim)) free.push_back(i);
   MatX Yf(free.size(), free.size());
   VecX yf(free.size());
   for (std::size_t a = 0; a < free.size(); ++a) {
@@ -73,11 +74,12 @@ TEST(Solver, TheDefaultFixesTheRangeGains) {
   const VecX b = Yf.inverse() * yf;
   for (std::size_t a = 0; a < free.size(); ++a)
     EXPECT_NEAR(e.mean[free[a]], b[a], 1e-9 * std::abs(b[a]) + 1e-15);
-  for (int r = 0; r < 2; ++r) {
-    EXPECT_EQ(e.mean[kBiasDim * r + kRangeGain], 0.0);
-    EXPECT_EQ(e.sigma[kBiasDim * r + kRangeGain], 0.0);
-    EXPECT_FALSE(e.applied[kBiasDim * r + kRangeGain]);
-  }
+  for (int r = 0; r < 2; ++r)
+    for (const int k : {kRangeGain, kTimeOffset}) {
+      EXPECT_EQ(e.mean[kBiasDim * r + k], 0.0);
+      EXPECT_EQ(e.sigma[kBiasDim * r + k], 0.0);
+      EXPECT_FALSE(e.applied[kBiasDim * r + k]);
+    }
 }
 
 TEST(Solver, NoDataIsAStatusNotAThrow) {

@@ -21,9 +21,10 @@ Eigen::Matrix<double, M, N> numericJacobian(F f, const Eigen::Matrix<double, N, 
   return J;
 }
 
-/// A bias of range (m), azimuth, elevation (rad) and range gain.
-inline BiasVec bias(double range, double azimuth, double elevation, double gain = 0.0) {
-  return (BiasVec() << range, azimuth, elevation, gain).finished();
+/// A bias of range (m), azimuth, elevation (rad), range gain and time offset (s).
+inline BiasVec bias(double range, double azimuth, double elevation, double gain = 0.0,
+                    double time_offset_s = 0.0) {
+  return (BiasVec() << range, azimuth, elevation, gain, time_offset_s).finished();
 }
 
 inline std::string scenarioPath(const std::string& name) {

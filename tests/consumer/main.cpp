@@ -18,7 +18,7 @@ int main() {
   const Vec3 sigma(0.5, 0.003 * kDegToRad, 0.003 * kDegToRad);
   sc.radars = {{"A", Vec3(-5000, 0, 0), sigma, BiasVec::Zero()},
                {"B", Vec3(5000, 0, 0), sigma,
-                (BiasVec() << 40.0, -0.2 * kDegToRad, 0.1 * kDegToRad, 0.0).finished()}};
+                (BiasVec() << 40.0, -0.2 * kDegToRad, 0.1 * kDegToRad, 0.0, 0.0).finished()}};
   sc.targets = {{"T1", Vec3(60000, 40000, 9000), Vec3(-200, 30, 0)},
                 {"T2", Vec3(-50000, 70000, 4000), Vec3(150, -100, 0)},
                 {"T3", Vec3(20000, -80000, 7000), Vec3(0, 220, 0)}};

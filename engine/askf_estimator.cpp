@@ -235,8 +235,10 @@ void AskfEstimator::updateCovariance(const TargetObservations& obs, const Target
     const Report& rep = *obs.reports[static_cast<std::size_t>(i)];
     const RadarSite& s = sites_[static_cast<std::size_t>(rep.radar)];
     const int bo = biasOffset(rep.radar);
-    const Vec3 polar = polarFromCommon(s, p, &Jp[i]);
-    const Vec3 predicted = model_->distort(polar, x_.segment<kBiasDim>(bo), &Jb[i]);
+    Mat3 J_polar_p, J_y_polar;
+    const Vec3 polar = polarFromCommon(s, p, &J_polar_p);
+    const Vec3 predicted = model_->distort(polar, x_.segment<kBiasDim>(bo), &Jb[i], &J_y_polar);
+    Jp[i] = J_y_polar * J_polar_p;
     Vec3 res = rep.polar - predicted;
     res[kAzimuth] = wrapAngle(res[kAzimuth]);
     nu.segment<3>(3 * i) = res;

@@ -4,14 +4,18 @@
 
 namespace radreg {
 
-Vec3 AdditivePolarBias::distort(const Vec3& polar_true, const BiasVec& b,
-                                Mat3B* J_measured_bias) const {
+Vec3 AdditivePolarBias::distort(const Vec3& polar_true, const BiasVec& b, Mat3B* J_measured_bias,
+                                Mat3* J_measured_true) const {
   // Eq. 4b: the gain scales the true range; its column of the Jacobian is that range. The time
   // offset's column is zero: it moves the target, not the report (eq. 4c, timeShift).
   if (J_measured_bias) {
     J_measured_bias->setZero();
     J_measured_bias->leftCols<kPolarDim>().setIdentity();
     (*J_measured_bias)(kRange, kRangeGain) = polar_true[kRange];
+  }
+  if (J_measured_true) {
+    J_measured_true->setIdentity();
+    (*J_measured_true)(kRange, kRange) = 1.0 + b[kRangeGain];
   }
   Vec3 y = polar_true + b.head<kPolarDim>();
   y[kRange] += b[kRangeGain] * polar_true[kRange];

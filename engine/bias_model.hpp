@@ -17,9 +17,9 @@ class BiasModel {
   virtual std::string_view name() const = 0;
 
   /// The report a biased radar produces from the true polar point, before noise (eq. 4).
-  /// `J_measured_bias` receives d(measured)/d(b).
-  virtual Vec3 distort(const Vec3& polar_true, const BiasVec& b,
-                       Mat3B* J_measured_bias = nullptr) const = 0;
+  /// `J_measured_bias` receives d(measured)/d(b), `J_measured_true` d(measured)/d(polar_true).
+  virtual Vec3 distort(const Vec3& polar_true, const BiasVec& b, Mat3B* J_measured_bias = nullptr,
+                       Mat3* J_measured_true = nullptr) const = 0;
 
   /// The report with the bias `b` removed; `J_corrected_bias` receives d(corrected)/d(b).
   /// The noise of the corrected report is taken as the noise of the measured one.
@@ -33,8 +33,8 @@ class BiasModel {
 class AdditivePolarBias final : public BiasModel {
  public:
   std::string_view name() const override { return "additive-polar"; }
-  Vec3 distort(const Vec3& polar_true, const BiasVec& b,
-               Mat3B* J_measured_bias = nullptr) const override;
+  Vec3 distort(const Vec3& polar_true, const BiasVec& b, Mat3B* J_measured_bias = nullptr,
+               Mat3* J_measured_true = nullptr) const override;
   Vec3 correct(const Vec3& polar_measured, const BiasVec& b,
                Mat3B* J_corrected_bias = nullptr) const override;
 };

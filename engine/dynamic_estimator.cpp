@@ -331,8 +331,10 @@ LinearizedReport linearizeReport(const RadarSite& s, const BiasModel& model, con
   const Vec3 p0 = x0.segment<3>(kPos), v0 = x0.segment<3>(kVel);
   l.tau = b0[kTimeOffset];
   // Eq. 4c: the radar measured the target where it was tau before the stamp.
-  const Vec3 polar0 = polarFromCommon(s, measuredPosition(p0, v0, l.tau), &l.J_y_p);
-  const Vec3 predicted = model.distort(polar0, b0, &l.J_y_b);
+  Mat3 J_polar_p, J_y_polar;
+  const Vec3 polar0 = polarFromCommon(s, measuredPosition(p0, v0, l.tau), &J_polar_p);
+  const Vec3 predicted = model.distort(polar0, b0, &l.J_y_b, &J_y_polar);
+  l.J_y_p = J_y_polar * J_polar_p;
   l.J_y_b.col(kTimeOffset) = -l.J_y_p * v0;
   Vec3 res = polar - predicted;
   res[kAzimuth] = wrapAngle(res[kAzimuth]);
@@ -386,6 +388,24 @@ struct DynamicEstimator::Target {
   std::vector<Vec6> smooth;    // with process noise: last smoothed states
   std::optional<Vec3> centre;  // of a curved earth: the targets fly level (eq. 16b)
   std::vector<Vec6> shifts;    // the known state change into each scan, at its last prediction
+  // Some radar estimates its time offset: the velocity enters the linearisation only once it
+  // is significant (moving), else a target at rest would show the offsets its velocity noise
+  // makes up (eq. 4c).
+  bool gate = false;
+  bool moving = true;
+
+  // Whether the velocity of the state x at info.time() differs from zero beyond its noise:
+  // v' P_vv^-1 v above the chi-square 3-dof quantile at 1e-3.
+  void noteMotion(const Vec6& x, bool determined) {
+    if (!gate) return;
+    moving = false;
+    if (!determined) return;
+    const Mat3 P = info.stateCovariance().block<3, 3>(kVel, kVel);
+    const Eigen::LDLT<Mat3> ldlt(P);
+    const Vec3 v = x.segment<3>(kVel);
+    moving = ldlt.info() == Eigen::Success && v.dot(ldlt.solve(v)) > kMovingChi2;
+  }
+  static constexpr double kMovingChi2 = 16.27;
 
   // The known state change from the state at info.time() to `t` (level flight), or zero.
   Vec6 shiftTo(double t) const {
@@ -393,7 +413,10 @@ struct DynamicEstimator::Target {
     return accelerationShift(levelFlightAcceleration(state, *centre), t - info.time());
   }
 
-  void refresh(const VecX& b) { local = info.marginal(localBias(b), state, has_state); }
+  void refresh(const VecX& b) {
+    local = info.marginal(localBias(b), state, has_state);
+    noteMotion(state, has_state);
+  }
 
   VecX localBias(const VecX& b) const {
     VecX out(kBiasDim * info.radars().size());
@@ -447,6 +470,7 @@ struct DynamicEstimator::Target {
     } else {
       x0.segment<3>(kPos) = fusedPosition(g, b, sites, model);
     }
+    if (!moving) x0.segment<3>(kVel).setZero();
     for (std::uint32_t e = starts[g]; e < starts[g + 1]; ++e) {
       const Entry& en = entries[e];
       if (en.radar == kOwnPosition) {
@@ -513,6 +537,7 @@ struct DynamicEstimator::Target {
     std::vector<Vec6> points;
     Vec6 x;
     if (profile.isZero() && info.conditionalState(localBias(b), x)) {
+      noteMotion(x, true);
       // The line (or, in level flight, the parabola) the filter ends with.
       const Vec3 a = centre ? levelFlightAcceleration(x, *centre) : Vec3::Zero();
       points.resize(times.size());
@@ -544,6 +569,7 @@ DynamicEstimator::DynamicEstimator(std::vector<RadarSite> sites,
   noise_ = noiseScale(sites_);
   prior_ = priorTerm(options_.priors, options_.prior, dim);
   fixed_ = referenceMask(options_.priors, dim);
+  for (int i = kTimeOffset; i < dim; i += kBiasDim) time_offsets_ = time_offsets_ || !fixed_[i];
   total_ = BiasInformation(static_cast<int>(sites_.size()));
   retired_ = total_;
   b_lin_ = VecX::Zero(dim);
@@ -620,6 +646,7 @@ void DynamicEstimator::addScan(const Scan& scan) {
       t->label = o.target;
       t->profile = options_.process_noise.of(o.target);
       t->centre = options_.earth_centre_m;
+      t->gate = time_offsets_;
       t->info = TargetInformation(scan.time_s);
       t->starts.push_back(0);
       targets_.push_back(std::move(t));
@@ -740,6 +767,7 @@ void DynamicEstimator::restore(const State& s) {
     t->label = ts.label;
     t->profile = options_.process_noise.of(ts.label);
     t->centre = options_.earth_centre_m;
+    t->gate = time_offsets_;
     for (const auto& o : ts.observations) {
       if (o.radar < kOwnPosition || o.radar >= m)
         throw InputError(f + ".observations.radar",
@@ -784,6 +812,7 @@ void DynamicEstimator::restore(const State& s) {
     t->state = ts.state;
     t->has_state = ts.has_state;
     t->smooth = ts.smooth;
+    t->noteMotion(t->state, t->has_state);
     targets.push_back(std::move(t));
   }
   targets_ = std::move(targets);

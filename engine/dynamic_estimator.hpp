@@ -255,6 +255,7 @@ class DynamicEstimator final : public RegistrationEstimator {
   VecX noise_;             // sensor sigma per bias component
   BiasInformation prior_;  // the priors' information (eq. 6 form)
   std::vector<bool> fixed_;
+  bool time_offsets_ = false;  // some radar estimates its time offset
   BiasInformation total_;
   BiasEstimate estimate_;
   VecX b_lin_;

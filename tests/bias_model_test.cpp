@@ -38,6 +38,13 @@ TEST(AdditivePolarBias, JacobiansMatchCentralDifferences) {
     EXPECT_LT((J_c - num_c).col(k).norm(), 1e-7 * (1.0 + J_c.col(k).norm())) << k;
     EXPECT_LT((J_d - num_d).col(k).norm(), 1e-7 * (1.0 + J_d.col(k).norm())) << k;
   }
+  // d(measured)/d(true polar): the gain scales the range.
+  Mat3 J_t;
+  model.distort(y, b, nullptr, &J_t);
+  const Mat3 num_t = test::numericJacobian<3, 3>([&](const Vec3& x) { return model.distort(x, b); },
+                                                 y, Vec3(1.0, 1e-6, 1e-6));
+  EXPECT_LT((J_t - num_t).norm(), 1e-9);
+  EXPECT_DOUBLE_EQ(J_t(kRange, kRange), 1.0 - 3e-4);
 }
 
 TEST(AdditivePolarBias, RangeGainScalesTheTrueRange) {

@@ -30,9 +30,10 @@ std::vector<Scan> noiseFreeScans(const sim::Scenario& sc) {
     s.time_s = sc.scanTime(k);
     for (std::size_t r = 0; r < sc.radars.size(); ++r)
       for (std::size_t t = 0; t < sc.targets.size(); ++t) {
-        const Vec3 p = sc.targets[t].positionAt(s.time_s);
-        Vec3 y = kModel->distort(polarFromEnu(p - sc.radars[r].truePosition()),
-                                 sc.radars[r].biasAt(s.time_s));
+        // Measured time_offset_s before the stamp (eq. 4c).
+        const BiasVec b = sc.radars[r].biasAt(s.time_s);
+        const Vec3 p = sc.targets[t].positionAt(s.time_s - b[kTimeOffset]);
+        Vec3 y = kModel->distort(polarFromEnu(p - sc.radars[r].truePosition()), b);
         y[kAzimuth] = wrapAngle(y[kAzimuth]);
         s.reports.push_back({static_cast<RadarIndex>(r), t, y});
       }
@@ -154,6 +155,80 @@ TEST(DynamicEstimator, NoiseFreeReportsGiveTheTrueBiasesAndTheBound) {
   EXPECT_FALSE(c.flagged) << c.briefReport();
   EXPECT_EQ(est.numTargets(), sc.targets.size());
   EXPECT_GT(est.replays(), 0);  // the first scans were linearised at zero bias
+}
+
+TEST(LinearizeReport, JacobiansMatchCentralDifferencesWithATimeOffset) {
+  // Eq. 4c: the prediction distort(h(p - tau v), b); its derivatives in p, v and b.
+  const RadarSite site{"R", Vec3(1000.0, -2000.0, 30.0), Vec3(50.0, 1e-3, 1e-3)};
+  Vec6 x0;
+  x0 << 40000.0, 60000.0, 9000.0, -180.0, 120.0, 5.0;
+  const BiasVec b0 = test::bias(20.0, 2e-3, -1e-3, 2e-4, 0.4);
+  const Vec3 measured(72000.0, 0.6, 0.12);
+  const LinearizedReport l = linearizeReport(site, *kModel, measured, 0.0, x0, b0);
+  auto predicted = [&](const Vec6& x, const BiasVec& b) {
+    return kModel->distort(
+        polarFromCommon(site, x.segment<3>(kPos) - b[kTimeOffset] * x.segment<3>(kVel)), b);
+  };
+  const Vec6 xs = (Vec6() << 1.0, 1.0, 1.0, 0.01, 0.01, 0.01).finished();
+  const Mat36 num_x =
+      test::numericJacobian<3, 6>([&](const Vec6& x) { return predicted(x, b0); }, x0, xs);
+  const Mat3B num_b =
+      test::numericJacobian<3, kBiasDim>([&](const BiasVec& b) { return predicted(x0, b); }, b0,
+                                         test::bias(0.01, 1e-7, 1e-7, 1e-9, 1e-4));
+  EXPECT_DOUBLE_EQ(l.tau, 0.4);
+  EXPECT_LT((l.J_y_p - num_x.leftCols<3>()).norm(), 1e-6 * l.J_y_p.norm());
+  EXPECT_LT((-l.tau * l.J_y_p - num_x.rightCols<3>()).norm(), 1e-6 * l.J_y_p.norm());
+  for (int k = 0; k < kBiasDim; ++k)
+    EXPECT_LT((l.J_y_b - num_b).col(k).norm(), 1e-6 * (1.0 + l.J_y_b.col(k).norm())) << k;
+  // Absolute form (eq. 19): y~ - H x0 - H_b b0 is the residual at the linearisation point.
+  const Vec3 res =
+      l.y - l.J_y_p * (x0.segment<3>(kPos) - l.tau * x0.segment<3>(kVel)) - l.J_y_b * b0;
+  Vec3 expected = measured - predicted(x0, b0);
+  expected[kAzimuth] = wrapAngle(expected[kAzimuth]);
+  EXPECT_LT((res - expected).norm(), 1e-9 * (1.0 + l.y.norm()));
+}
+
+TEST(DynamicEstimator, NoiseFreeReportsGiveTheTrueTimeOffsetAndItsBound) {
+  // Radar 1's clock 0.5 s behind, with a range gain: noise-free reports pin both, and the
+  // information at the truth is the dynamic bound's (eq. 4c in the estimator and the bound).
+  sim::Scenario sc = paper();
+  sc.radars[1].bias[kTimeOffset] = 0.5;
+  sc.radars[1].bias[kRangeGain] = 2e-4;
+  sc.radars[1].estimate[kTimeOffset] = sc.radars[1].estimate[kRangeGain] = true;
+  DynamicOptions o = tight();
+  o.priors = sc.priors();
+  DynamicEstimator est(sc.sites(), kModel, o);
+  for (const Scan& s : noiseFreeScans(sc)) est.addScan(s);
+  const BiasEstimate e = est.estimate();
+  ASSERT_EQ(e.status, SolveStatus::kObservable) << e.briefReport();
+  const VecX truth = sc.trueBias();
+  const BiasEstimate bound =
+      solveBias(dynamicCrlbInformation(sc.sites(), sc.truthTracks(), *kModel), sc.sites(),
+                referenceMask(o.priors, 2 * kBiasDim));
+  for (int i = 0; i < 2 * kBiasDim; ++i) {
+    EXPECT_NEAR(e.mean[i], truth[i], 1e-3 * e.sigma[i] + 1e-12) << i;
+    EXPECT_NEAR(e.sigma[i], bound.sigma[i], 1e-3 * bound.sigma[i]) << i;
+  }
+  EXPECT_TRUE(e.applied[kBiasDim + kTimeOffset]);
+  EXPECT_GT(e.sigma[kBiasDim + kTimeOffset], 0.0);
+}
+
+TEST(DynamicEstimator, ATimeOffsetIsUnobservableOnStationaryTargets) {
+  // A target at rest is where it was tau ago (eq. 4c: -J v = 0): the offset is reported
+  // unobservable and not applied, the other components as before.
+  sim::Scenario sc = paper();
+  for (sim::TargetSpec& t : sc.targets) t.velocity.setZero();
+  sc.radars[1].estimate[kTimeOffset] = true;
+  DynamicOptions o = tight();
+  o.priors = sc.priors();
+  DynamicEstimator est(sc.sites(), kModel, o);
+  for (const Scan& s : noiseFreeScans(sc)) est.addScan(s);
+  const BiasEstimate e = est.estimate();
+  EXPECT_EQ(e.status, SolveStatus::kPartiallyObservable) << e.briefReport();
+  EXPECT_FALSE(e.observable[kBiasDim + kTimeOffset]);
+  EXPECT_FALSE(e.applied[kBiasDim + kTimeOffset]);
+  for (const int i : {0, 1, 2, kBiasDim, kBiasDim + 1, kBiasDim + 2})
+    EXPECT_TRUE(e.observable[i]) << i;
 }
 
 TEST(DynamicEstimator, TargetsThatEnterAndLeaveAreExact) {

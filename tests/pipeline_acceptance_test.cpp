@@ -4,8 +4,8 @@
 //
 // Over kRuns runs, with fixed seeds (printed on failure):
 // - consistency: the sum over runs of each run's NEES is chi-square with kRuns x 6 degrees of
-//   freedom if the reported covariance is right (kRuns x 7 with a range gain); it must lie in
-//   the two-sided 1 - 1e-3 interval;
+//   freedom if the reported covariance is right (kRuns x n with n components: 7 with a range
+//   gain, 8 with a time offset too); it must lie in the two-sided 1 - 1e-3 interval;
 // - efficiency: with an efficient estimator, the sum over runs of (error / the run's bound)^2 of
 //   one component is chi-square with kRuns degrees of freedom; each of the n components must
 //   lie within its two-sided 1 - 1e-3 / n interval (below it, the bound itself would be wrong).
@@ -51,6 +51,16 @@ constexpr double kPeriod = 4.0;
 constexpr int kScans = 150;
 // Radar B's range gain in the studies that have one: its ranges 3e-4 too long (30 m at 100 km).
 constexpr double kGainB = 3e-4;
+// Radar B's time offset in the studies that have one: a report stamped t was measured 0.5 s
+// earlier (A's clock is the reference: a common offset of both would move only the targets).
+constexpr double kOffsetB = 0.5;
+
+// What radar B has beyond the three offsets, in the data and in the estimate.
+struct Extras {
+  bool gain = false;    // range gain kGainB
+  bool offset = false;  // time offset kOffsetB
+  int count() const { return (gain ? 1 : 0) + (offset ? 1 : 0); }
+};
 
 // Range, azimuth from North clockwise, elevation from the horizontal: written out here, not
 // taken from engine/geometry.
@@ -78,9 +88,10 @@ double wrap(double a) {
 }
 
 // One run's radar scans, time-ordered; `phase2` moves radar 2's scans (asynchronous radars).
-// `gain_b`: radar B's range gain (reported range = (1 + gain) range + bias).
+// `extras`: radar B's range gain (reported range = (1 + gain) range + bias) and time offset
+// (it saw the target where it was kOffsetB before the stamp).
 std::vector<RadarScan> generate(const std::vector<Target>& targets, double phase2,
-                                std::mt19937_64& rng, bool labels, double gain_b = 0.0) {
+                                std::mt19937_64& rng, bool labels, Extras extras = {}) {
   std::normal_distribution<double> g(0.0, 1.0);
   std::vector<RadarScan> out;
   for (int k = 0; k < kScans; ++k)
@@ -90,10 +101,11 @@ std::vector<RadarScan> generate(const std::vector<Target>& targets, double phase
       s.time_s = rad.phase_s + (r == 1 ? phase2 : 0.0) + kPeriod * k;
       s.radar = r;
       for (std::size_t t = 0; t < targets.size(); ++t) {
-        const Eigen::Vector3d p = targets[t].p0 + s.time_s * targets[t].v;
+        const double seen = s.time_s - (r == 1 && extras.offset ? kOffsetB : 0.0);
+        const Eigen::Vector3d p = targets[t].p0 + seen * targets[t].v;
         const Eigen::Vector3d truth = polar(p - rad.site);
         Eigen::Vector3d z = truth + rad.bias;
-        if (r == 1) z[0] += gain_b * truth[0];
+        if (r == 1 && extras.gain) z[0] += kGainB * truth[0];
         for (int c = 0; c < 3; ++c) z[c] += rad.sigma[c] * g(rng);
         z[1] = wrap(z[1]);
         Report rep;
@@ -130,10 +142,11 @@ Eigen::Matrix3d jacobian(const Eigen::Vector3d& d) {  // d polar / d position, c
 // (Schur complement); the bound is the square root of the inverse's diagonal.
 // `phase2` moves radar 2's scans as in generate() (dynamic only: the static bound needs the
 // radars' reports at one time).
-// `gain`: radar B's range gain is a seventh unknown, d(range)/d(gain) = the true range.
+// `extras`: radar B's range gain is a further unknown, d(range)/d(gain) = the true range, and
+// its time offset, d(polar)/d(offset) = -J v, seen only with the motion (dynamic).
 Eigen::VectorXd bound(const std::vector<Target>& targets, bool dynamic, double phase2 = 0.0,
-                      bool gain = false) {
-  const int nb = gain ? 7 : 6;
+                      Extras extras = {}) {
+  const int nb = 6 + extras.count();
   Eigen::MatrixXd info = Eigen::MatrixXd::Zero(nb, nb);
   for (const Target& t : targets) {
     const int nx = dynamic ? 6 : 3;
@@ -142,14 +155,16 @@ Eigen::VectorXd bound(const std::vector<Target>& targets, bool dynamic, double p
       if (!dynamic) A.setZero();
       for (int r = 0; r < 2; ++r) {
         const Radar& rad = kRadars[static_cast<std::size_t>(r)];
-        const double time = rad.phase_s + (r == 1 ? phase2 : 0.0) + kPeriod * k;
+        const double stamp = rad.phase_s + (r == 1 ? phase2 : 0.0) + kPeriod * k;
+        const double time = stamp - (r == 1 && extras.offset ? kOffsetB : 0.0);
         const Eigen::Vector3d d = t.p0 + time * t.v - rad.site;
         const Eigen::Matrix3d J = jacobian(d);
         Eigen::MatrixXd G = Eigen::MatrixXd::Zero(3, nx + nb);
         G.leftCols(3) = J;
         if (dynamic) G.middleCols(3, 3) = time * J;
         G.block(0, nx + 3 * r, 3, 3) = Eigen::Matrix3d::Identity();
-        if (gain && r == 1) G(0, nx + 6) = d.norm();
+        if (extras.gain && r == 1) G(0, nx + 6) = d.norm();
+        if (extras.offset && r == 1 && dynamic) G.col(nx + nb - 1) = -J * t.v;
         const Eigen::Matrix3d W = rad.sigma.cwiseAbs2().cwiseInverse().asDiagonal();
         A += G.transpose() * W * G;
       }
@@ -169,11 +184,13 @@ Eigen::VectorXd bound(const std::vector<Target>& targets, bool dynamic, double p
 
 // ---- The study ----------------------------------------------------------------------------
 
-// The estimate in this generator's layout: range, azimuth, elevation of A, then of B, then (with
-// `gain`) B's range gain. radreg's other range gain, A's, is not estimated.
-BiasEstimate offsetsOf(const BiasEstimate& e, bool gain = false) {
-  const int idx[7] = {0, 1, 2, kBiasDim, kBiasDim + 1, kBiasDim + 2, kBiasDim + kRangeGain};
-  const int n = gain ? 7 : 6;
+// The estimate in this generator's layout: range, azimuth, elevation of A, then of B, then B's
+// range gain and time offset where `extras` has them. A's are not estimated.
+BiasEstimate offsetsOf(const BiasEstimate& e, Extras extras = {}) {
+  std::vector<int> idx = {0, 1, 2, kBiasDim, kBiasDim + 1, kBiasDim + 2};
+  if (extras.gain) idx.push_back(kBiasDim + kRangeGain);
+  if (extras.offset) idx.push_back(kBiasDim + kTimeOffset);
+  const int n = static_cast<int>(idx.size());
   BiasEstimate out = e;
   out.mean.resize(n);
   out.sigma.resize(n);
@@ -198,14 +215,15 @@ struct Study {
   Eigen::VectorXd sq_normalised;
 };
 
-// `gain`: radar B's ranges carry kGainB, and B estimates its range gain.
+// `extras`: radar B's reports carry kGainB and kOffsetB, and B estimates them.
 Study run(EstimatorKind kind, association::AssociationMode mode, bool direct, double phase2,
-          bool dynamic_bound, bool gain = false) {
+          bool dynamic_bound, Extras extras = {}) {
   Network net;
   net.sites = {{"A", kRadars[0].site, kRadars[0].sigma}, {"B", kRadars[1].site, kRadars[1].sigma}};
-  if (gain) {
+  if (extras.count() > 0) {
     net.priors.resize(2);
-    net.priors[1].estimate[kRangeGain] = true;
+    net.priors[1].estimate[kRangeGain] = extras.gain;
+    net.priors[1].estimate[kTimeOffset] = extras.offset;
   }
   net.process_noise.default_mps2 = 0.0;  // the targets fly straight lines
   PipelineOptions o;
@@ -213,10 +231,11 @@ Study run(EstimatorKind kind, association::AssociationMode mode, bool direct, do
   o.association.mode = mode;
   o.direct_labels = direct;
   const auto model = std::make_shared<const AdditivePolarBias>();
-  const int n = gain ? 7 : 6;
+  const int n = 6 + extras.count();
   Eigen::VectorXd truth(n);
   truth.head<6>() << kRadars[0].bias, kRadars[1].bias;
-  if (gain) truth[6] = kGainB;
+  if (extras.gain) truth[6] = kGainB;
+  if (extras.offset) truth[n - 1] = kOffsetB;
   Study st;
   st.sq_normalised = Eigen::VectorXd::Zero(n);
   for (int k = 0; k < kRuns; ++k) {
@@ -224,11 +243,10 @@ Study run(EstimatorKind kind, association::AssociationMode mode, bool direct, do
     const auto targets = drawTargets(rng);
     Pipeline p(net, model, o);
     for (const RadarScan& s :
-         generate(targets, phase2, rng, mode == association::AssociationMode::kTruth,
-                  gain ? kGainB : 0.0))
+         generate(targets, phase2, rng, mode == association::AssociationMode::kTruth, extras))
       p.addRadarScan(s);
     p.finish();
-    const BiasEstimate e = offsetsOf(p.estimate(), gain);
+    const BiasEstimate e = offsetsOf(p.estimate(), extras);
     EXPECT_EQ(e.status, SolveStatus::kObservable) << "run " << k << " seed " << kSeed + k;
     if (e.status != SolveStatus::kObservable) continue;
     Eigen::VectorXd err = e.mean - truth;
@@ -237,7 +255,7 @@ Study run(EstimatorKind kind, association::AssociationMode mode, bool direct, do
     st.nees_sum += nees(err, e.covariance);
     ++st.nees_runs;
     st.sq_normalised +=
-        err.cwiseQuotient(bound(targets, dynamic_bound, dynamic_bound ? phase2 : 0.0, gain))
+        err.cwiseQuotient(bound(targets, dynamic_bound, dynamic_bound ? phase2 : 0.0, extras))
             .cwiseAbs2();
   }
   return st;
@@ -276,15 +294,31 @@ void expectConsistentAndEfficient(const Study& st, const char* what) {
 // Radar B's ranges 3e-4 too long as well as offset: its gain is told from its offset by the
 // targets' spread in range (20 to 100 km), and both reach the generator's own bound.
 TEST(PipelineAcceptance, ARangeGainReachesTheStaticBound) {
-  expectConsistentAndEfficient(
-      run(EstimatorKind::kPseudo, association::AssociationMode::kTruth, true, 0.0, false, true),
-      "pseudo, labels, direct, range gain");
+  expectConsistentAndEfficient(run(EstimatorKind::kPseudo, association::AssociationMode::kTruth,
+                                   true, 0.0, false, {true, false}),
+                               "pseudo, labels, direct, range gain");
 }
 
 TEST(PipelineAcceptance, ARangeGainReachesTheDynamicBound) {
-  expectConsistentAndEfficient(
-      run(EstimatorKind::kDynamic, association::AssociationMode::kTruth, true, 0.0, true, true),
-      "dynamic, labels, direct, range gain");
+  expectConsistentAndEfficient(run(EstimatorKind::kDynamic, association::AssociationMode::kTruth,
+                                   true, 0.0, true, {true, false}),
+                               "dynamic, labels, direct, range gain");
+}
+
+// Radar B's clock 0.5 s behind as well: the time offset is seen through the targets' motion
+// (-J v, eq. 4c), which only the dynamic estimator carries; with the gain and the offsets it
+// reaches the generator's own dynamic bound.
+TEST(PipelineAcceptance, ATimeOffsetAndARangeGainReachTheDynamicBound) {
+  expectConsistentAndEfficient(run(EstimatorKind::kDynamic, association::AssociationMode::kTruth,
+                                   true, 0.0, true, {true, true}),
+                               "dynamic, labels, direct, range gain, time offset");
+}
+
+// The same with B's scans 2 s after A's (asynchronous radars): no two reports share a time.
+TEST(PipelineAcceptance, ATimeOffsetOfAsynchronousRadarsReachesTheDynamicBound) {
+  expectConsistentAndEfficient(run(EstimatorKind::kDynamic, association::AssociationMode::kTruth,
+                                   true, 2.0, true, {false, true}),
+                               "dynamic, labels, direct, asynchronous, time offset");
 }
 
 TEST(PipelineAcceptance, LabelledReportsReachTheStaticBound) {

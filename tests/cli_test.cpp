@@ -472,6 +472,41 @@ TEST(Cli, RangeGainsAreEstimatedAndReportedUnderTheirKey) {
   EXPECT_NE(text.out.find("range gain (ppm)     200.0"), std::string::npos) << text.out;
 }
 
+TEST(Cli, TimeOffsetsAreEstimatedByTheDynamicEstimatorAndReportedUnderTheirKey) {
+  // R2 and R3 list time_offset_s; R2 also range_gain; R4 only range_gain.
+  const std::string sc = paper("network-wgs84-clock.yaml");
+  const Result run =
+      runTool("run " + sc + " --runs 2 -q --json --association truth --estimator dynamic", false);
+  ASSERT_EQ(run.status, 0) << run.out;
+  const auto m = nlohmann::json::parse(run.out);
+  EXPECT_EQ(m["radars"][1]["estimated"],
+            nlohmann::json::parse(R"(["range_m", "azimuth_deg", "elevation_deg", "range_gain",
+                                      "time_offset_s"])"));
+  EXPECT_DOUBLE_EQ(m["radars"][1]["truth"]["time_offset_s"].get<double>(), 0.5);
+  EXPECT_DOUBLE_EQ(m["radars"][2]["truth"]["time_offset_s"].get<double>(), -0.5);
+  EXPECT_TRUE(m["radars"][2]["crlb_dynamic_over_sigma"]["time_offset"].is_number());
+  EXPECT_TRUE(m["radars"][2]["crlb_over_sigma"]["time_offset"].is_null());  // static: unseen
+  EXPECT_FALSE(m["radars"][3]["truth"].contains("time_offset_s"));
+  EXPECT_EQ(m["nees"]["dof"], 13);
+  const Result text =
+      runTool("run " + sc + " --runs 2 -q --association truth --estimator dynamic");
+  EXPECT_NE(text.out.find("time offset (ms)     500.0"), std::string::npos) << text.out;
+  // The pseudo-measurements have no velocity: refused, naming the radar and what to use.
+  const Result pseudo = runTool("run " + sc + " --runs 2");
+  EXPECT_EQ(pseudo.status, 2);
+  EXPECT_NE(pseudo.out.find("radars[1].estimate: lists time_offset_s"), std::string::npos)
+      << pseudo.out;
+  EXPECT_NE(pseudo.out.find("--estimator dynamic"), std::string::npos) << pseudo.out;
+  // Targets at rest: the offset is reported unobservable in every run, the rest estimated.
+  const Result still = runTool(
+      "run " + paper("clock-stationary.yaml") + " --runs 2 -q --json --estimator dynamic", false);
+  ASSERT_EQ(still.status, 0) << still.out;
+  const auto j = nlohmann::json::parse(still.out);
+  EXPECT_EQ(j["radars"][1]["observable_runs"]["time_offset"], 0.0);
+  EXPECT_EQ(j["radars"][1]["observable_runs"]["range"], 2.0);
+  EXPECT_EQ(j["final_status"]["partially-observable"], 2);
+}
+
 TEST(Cli, AFinalFramedRecordingReadsLikeTheRawOne) {
   const auto dir = tempDir();
   const std::string sc = paper("network-wgs84.yaml");

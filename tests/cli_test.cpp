@@ -410,14 +410,18 @@ TEST(Cli, SimulateThenRegisterGivesTheEstimatesOfOneRun) {
 // so the estimates agree to a fraction of a sigma, not to round-off.
 // The estimates registered from a recording of `scenario` are those of its first run, within
 // half a sigma: the format's quantisation (1/256 NM, 2^-16 turn, 25 ft) is far below the noise.
-void expectAsterixRoundTrip(const char* scenario, std::initializer_list<const char*> components) {
+// `options`: given to both register and run (the estimator).
+void expectAsterixRoundTrip(const char* scenario, std::initializer_list<const char*> components,
+                            const std::string& options = "") {
   const auto dir = tempDir();
   const std::string sc = paper(scenario), ast = (dir / "rec.ast").string();
   const Result sim = runTool("simulate " + sc + " --asterix " + ast + " --labels");
   ASSERT_EQ(sim.status, 0) << sim.out;
-  const Result reg = runTool("register --sites " + sc + " --asterix " + ast + " --json", false);
+  const Result reg =
+      runTool("register --sites " + sc + " --asterix " + ast + " --json" + options, false);
   ASSERT_EQ(reg.status, 0) << reg.out;
-  const Result run = runTool("run " + sc + " --runs 1 -q --json --association truth", false);
+  const Result run =
+      runTool("run " + sc + " --runs 1 -q --json --association truth" + options, false);
   ASSERT_EQ(run.status, 0) << run.out;
   const auto r = nlohmann::json::parse(reg.out), m = nlohmann::json::parse(run.out);
   const auto& a = r["intake"]["asterix"];
@@ -428,7 +432,8 @@ void expectAsterixRoundTrip(const char* scenario, std::initializer_list<const ch
   EXPECT_EQ(r["intake"]["received"], a["plots"]);
   for (std::size_t i = 1; i < r["radars"].size(); ++i)
     for (const char* k : components) {
-      if (!m["radars"][i]["mean_estimate"].contains(k)) continue;  // a gain it does not estimate
+      // A gain or offset it does not estimate.
+      if (!m["radars"][i]["mean_estimate"].contains(k)) continue;
       const double e = r["radars"][i]["estimate"][k].get<double>();
       const double t = m["radars"][i]["mean_estimate"][k].get<double>();
       const double sigma = r["radars"][i]["sigma"][k].get<double>();
@@ -473,7 +478,11 @@ TEST(Cli, RangeGainsAreEstimatedAndReportedUnderTheirKey) {
 }
 
 TEST(Cli, TimeOffsetsAreEstimatedByTheDynamicEstimatorAndReportedUnderTheirKey) {
-  // R2 and R3 list time_offset_s; R2 also range_gain; R4 only range_gain.
+  // R2 and R3 list time_offset_s; R2 also range_gain; R4 only range_gain. A recording stamps
+  // the plots with the radars' clocks, and registers like the run.
+  expectAsterixRoundTrip("network-wgs84-clock.yaml",
+                         {"range_m", "azimuth_deg", "elevation_deg", "range_gain", "time_offset_s"},
+                         " --estimator dynamic");
   const std::string sc = paper("network-wgs84-clock.yaml");
   const Result run =
       runTool("run " + sc + " --runs 2 -q --json --association truth --estimator dynamic", false);
@@ -488,8 +497,7 @@ TEST(Cli, TimeOffsetsAreEstimatedByTheDynamicEstimatorAndReportedUnderTheirKey) 
   EXPECT_TRUE(m["radars"][2]["crlb_over_sigma"]["time_offset"].is_null());  // static: unseen
   EXPECT_FALSE(m["radars"][3]["truth"].contains("time_offset_s"));
   EXPECT_EQ(m["nees"]["dof"], 13);
-  const Result text =
-      runTool("run " + sc + " --runs 2 -q --association truth --estimator dynamic");
+  const Result text = runTool("run " + sc + " --runs 2 -q --association truth --estimator dynamic");
   EXPECT_NE(text.out.find("time offset (ms)     500.0"), std::string::npos) << text.out;
   // The pseudo-measurements have no velocity: refused, naming the radar and what to use.
   const Result pseudo = runTool("run " + sc + " --runs 2");

@@ -148,6 +148,21 @@ TEST(ScenarioIo, ARadarThatMeasuresHeightAndItsEstimateList) {
           .radars[0]
           .estimate,
       (std::array<bool, kBiasDim>{true, false, false, true}));
+  // A time offset: in the list, under bias (checked against kMaxTimeOffsetS), back again.
+  const Scenario clock = parseScenario(
+      replaced("    bias:  {range_m: 50, azimuth_deg: -0.3, elevation_deg: 0.3}",
+               "    bias:  {range_m: 50, azimuth_deg: -0.3, elevation_deg: 0.3, "
+               "time_offset_s: 0.5}\n    estimate: [range_m, azimuth_deg, time_offset_s]"),
+      "c.yaml");
+  EXPECT_EQ(clock.radars[1].estimate, (std::array<bool, kBiasDim>{true, true, false, false, true}));
+  EXPECT_EQ(clock.radars[1].bias[kTimeOffset], 0.5);
+  const Scenario clock_back = parseScenario(toYaml(clock), "again.yaml");
+  EXPECT_EQ(clock_back.radars[1].bias, clock.radars[1].bias);
+  EXPECT_EQ(clock_back.radars[1].estimate, clock.radars[1].estimate);
+  expectMessage(errorOf(replaced("    bias:  {range_m: 50, azimuth_deg: -0.3, elevation_deg: 0.3}",
+                                 "    bias:  {range_m: 50, azimuth_deg: -0.3, elevation_deg: 0.3, "
+                                 "time_offset_s: 12}")),
+                {"radars[1].bias.time_offset_s", "inside (-10, 10) s", "12"});
   expectMessage(estimate("[height_m]"),
                 {"radars[0].estimate[0]", "range_m, azimuth_deg, elevation_deg"});
   expectMessage(estimate("[range_m, range_m]"), {"radars[0].estimate[1]", "twice"});

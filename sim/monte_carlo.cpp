@@ -117,11 +117,37 @@ void finishRun(const RegistrationEstimator& est, const std::vector<RadarSite>& s
       const graph::EdgeInfo& ei = g[*it];
       out.edges.push_back({ei.a, ei.b, ei.common_target_scans, ei.min_eigenvalue});
     }
-  } else {
+  } else if (sites.size() == 2) {
     const bool linked = est.information().measurements > 0;
     out.component_of = {0, linked ? 0 : 1};
     out.components = linked ? 1 : 2;
     if (linked) out.edges.push_back({0, 1, est.information().measurements, 0.0});
+  } else {
+    // An estimator without pair units: two radars are linked where their information couples
+    // them (targets they share); it does not count the shared target-scans.
+    const BiasInformation info = est.information();
+    const int m = static_cast<int>(sites.size());
+    std::vector<int> root(static_cast<std::size_t>(m));
+    for (int r = 0; r < m; ++r) root[static_cast<std::size_t>(r)] = r;
+    auto find = [&](int r) {
+      while (root[static_cast<std::size_t>(r)] != r) r = root[static_cast<std::size_t>(r)];
+      return r;
+    };
+    for (int a = 0; a < m; ++a)
+      for (int b = a + 1; b < m; ++b)
+        if (info.Y.block<kBiasDim, kBiasDim>(biasOffset(a), biasOffset(b)).cwiseAbs().maxCoeff() >
+            0.0) {
+          root[static_cast<std::size_t>(find(b))] = find(a);
+          out.edges.push_back({a, b, 0, 0.0});
+        }
+    std::vector<int> id(static_cast<std::size_t>(m), -1);
+    out.component_of.assign(static_cast<std::size_t>(m), 0);
+    out.components = 0;
+    for (int r = 0; r < m; ++r) {
+      int& c = id[static_cast<std::size_t>(find(r))];
+      if (c < 0) c = out.components++;
+      out.component_of[static_cast<std::size_t>(r)] = c;
+    }
   }
 }
 

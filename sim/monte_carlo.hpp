@@ -127,8 +127,10 @@ struct ComponentReport {
 
 struct EdgeReport {
   RadarIndex a = 0, b = 0;
-  std::int64_t common_target_scans = 0;  ///< In run 0.
-  double min_eigenvalue = 0.0;           ///< Noise-normalised pair information, run 0.
+  /// In run 0. The estimators without pair units (dynamic, ASKF) give the number of
+  /// measurements for two radars and 0 (not counted) for more, and no eigenvalue.
+  std::int64_t common_target_scans = 0;
+  double min_eigenvalue = 0.0;  ///< Noise-normalised pair information, run 0.
 };
 
 struct ConsistencySummary {

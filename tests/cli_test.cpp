@@ -497,6 +497,11 @@ TEST(Cli, TimeOffsetsAreEstimatedByTheDynamicEstimatorAndReportedUnderTheirKey) 
   EXPECT_TRUE(m["radars"][2]["crlb_over_sigma"]["time_offset"].is_null());  // static: unseen
   EXPECT_FALSE(m["radars"][3]["truth"].contains("time_offset_s"));
   EXPECT_EQ(m["nees"]["dof"], 13);
+  // The dynamic estimator has no pair units: the radars it couples are one component (ASan
+  // found the component list sized for two radars).
+  ASSERT_EQ(m["components"].size(), 1u);
+  EXPECT_EQ(m["components"][0]["radars"].size(), 4u);
+  EXPECT_EQ(m["edges"].size(), 6u);
   const Result text = runTool("run " + sc + " --runs 2 -q --association truth --estimator dynamic");
   EXPECT_NE(text.out.find("time offset (ms)     500.0"), std::string::npos) << text.out;
   // The pseudo-measurements have no velocity: refused, naming the radar and what to use.

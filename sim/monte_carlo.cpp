@@ -127,27 +127,15 @@ void finishRun(const RegistrationEstimator& est, const std::vector<RadarSite>& s
     // them (targets they share); it does not count the shared target-scans.
     const BiasInformation info = est.information();
     const int m = static_cast<int>(sites.size());
-    std::vector<int> root(static_cast<std::size_t>(m));
-    for (int r = 0; r < m; ++r) root[static_cast<std::size_t>(r)] = r;
-    auto find = [&](int r) {
-      while (root[static_cast<std::size_t>(r)] != r) r = root[static_cast<std::size_t>(r)];
-      return r;
-    };
+    graph::RadarGraph g(static_cast<std::size_t>(m));
     for (int a = 0; a < m; ++a)
       for (int b = a + 1; b < m; ++b)
         if (info.Y.block<kBiasDim, kBiasDim>(biasOffset(a), biasOffset(b)).cwiseAbs().maxCoeff() >
             0.0) {
-          root[static_cast<std::size_t>(find(b))] = find(a);
+          boost::add_edge(static_cast<std::size_t>(a), static_cast<std::size_t>(b), g);
           out.edges.push_back({a, b, 0, 0.0});
         }
-    std::vector<int> id(static_cast<std::size_t>(m), -1);
-    out.component_of.assign(static_cast<std::size_t>(m), 0);
-    out.components = 0;
-    for (int r = 0; r < m; ++r) {
-      int& c = id[static_cast<std::size_t>(find(r))];
-      if (c < 0) c = out.components++;
-      out.component_of[static_cast<std::size_t>(r)] = c;
-    }
+    out.component_of = graph::connectedComponents(g, &out.components);
   }
 }
 

@@ -246,21 +246,26 @@ TargetPath::TargetPath(const TargetSpec& spec, double period_s, double duration_
   }
 }
 
+std::size_t TargetPath::knot(double t_s, double& since_s) const {
+  const std::size_t k =
+      std::min(a_.size() - 1, static_cast<std::size_t>(std::max(0.0, std::floor(t_s / period_s_))));
+  since_s = t_s - static_cast<double>(k) * period_s_;
+  return k;
+}
+
 Vec3 TargetPath::positionAt(double t_s) const {
   const Vec3 nominal = spec_->positionAt(t_s);
   if (a_.empty()) return nominal;
-  const std::size_t k =
-      std::min(a_.size() - 1, static_cast<std::size_t>(std::max(0.0, std::floor(t_s / period_s_))));
-  const double tau = t_s - static_cast<double>(k) * period_s_;
+  double tau = 0.0;
+  const std::size_t k = knot(t_s, tau);
   return nominal + dp_[k] + dv_[k] * tau + 0.5 * a_[k] * tau * tau;
 }
 
 Vec3 TargetPath::velocityAt(double t_s) const {
   const Vec3 nominal = spec_->velocityAt(t_s);
   if (a_.empty()) return nominal;
-  const std::size_t k =
-      std::min(a_.size() - 1, static_cast<std::size_t>(std::max(0.0, std::floor(t_s / period_s_))));
-  const double tau = t_s - static_cast<double>(k) * period_s_;
+  double tau = 0.0;
+  const std::size_t k = knot(t_s, tau);
   return nominal + dv_[k] + a_[k] * tau;
 }
 

@@ -173,6 +173,8 @@ class TargetPath {
   const TargetSpec* spec_;
   double period_s_ = 0.0;
   std::vector<Vec3> dp_, dv_, a_;  // random part's knots at k * period, and the acceleration after
+  // The knot at or before t_s, and the time since it.
+  std::size_t knot(double t_s, double& since_s) const;
 };
 
 struct Scenario {

@@ -16,6 +16,7 @@ option(RADREG_WERROR "Warnings are errors on radreg's own code" ON)
 set(RADREG_SANITIZE "" CACHE STRING
     "Build everything with sanitizers: 'address,undefined' or 'thread' (default: none)")
 option(RADREG_FUZZ "Build the libFuzzer targets fuzz_* (needs clang)" OFF)
+option(RADREG_MPI "Campaigns over MPI (mpirun -np P radreg campaign), when MPI is found" ON)
 
 # Sanitizers apply to every target, so that the libraries the tests link are checked too.
 # GCC's -fsanitize=undefined leaves out float-cast-overflow (a double too large for an int),
@@ -51,6 +52,15 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Boost 1.74 REQUIRED)  # Boost.Math (header-only) for chi-square quantiles
 find_package(TBB REQUIRED)
 find_package(yaml-cpp REQUIRED)
+set(RADREG_HAVE_MPI OFF)
+if(RADREG_MPI AND NOT RADREG_FUZZ)
+  find_package(MPI COMPONENTS CXX)
+  if(MPI_CXX_FOUND)
+    set(RADREG_HAVE_MPI ON)
+  else()
+    message(STATUS "radreg: MPI not found; radreg campaign runs in one process")
+  endif()
+endif()
 
 # Headers are included as "radreg/<folder>/x.hpp" both in the tree and once installed: the
 # build tree gets an include/radreg/<folder> link to each source folder.
@@ -89,7 +99,8 @@ if(RADREG_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
 
-# Package: components engine, association, graph, pipeline, sim (radreg::<component>), with a
+# Package: components engine, association, graph, pipeline, sim and, built with MPI, sim_mpi
+# (radreg::<component>), with a
 # config file that loads the components asked for and finds only their dependencies.
 include(CMakePackageConfigHelpers)
 configure_package_config_file(cmake/radregConfig.cmake.in

@@ -5,6 +5,7 @@
 #include <CLI/CLI.hpp>
 
 #include <atomic>
+#include <chrono>
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
@@ -19,6 +20,7 @@
 #include <stdexcept>
 
 #include "asterix_input.hpp"
+#include "campaign.hpp"
 #include "output.hpp"
 #include "paper.hpp"
 #include "process.hpp"
@@ -29,6 +31,7 @@
 #include "radreg/pipeline/reports_csv.hpp"
 #include "radreg/pipeline/state_io.hpp"
 #include "radreg/sim/asterix_writer.hpp"
+#include "radreg/sim/campaign.hpp"
 #include "radreg/sim/generator.hpp"
 #include "radreg/sim/monte_carlo.hpp"
 #include "radreg/sim/scenario_io.hpp"
@@ -48,6 +51,24 @@ radreg::sim::ProgressFn makeProgress(bool quiet, const std::string& label) {
   return [mu, label](int done, int total) {
     std::lock_guard<std::mutex> lock(*mu);
     std::fprintf(stderr, "\r%s: run %d/%d", label.c_str(), done, total);
+    if (done == total) std::fprintf(stderr, "\r\033[K");
+    std::fflush(stderr);
+  };
+}
+
+// The campaign's progress on stderr, only when stderr is a terminal: runs done of the total
+// and the time left at the rate so far.
+radreg::sim::CampaignProgressFn makeCampaignProgress(bool quiet, const std::string& label) {
+  if (quiet || !isatty(fileno(stderr))) return {};
+  const auto start = std::chrono::steady_clock::now();
+  return [start, label](std::int64_t done, std::int64_t total) {
+    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    std::fprintf(stderr, "\r\033[K%s: run %lld/%lld", label.c_str(),
+                 static_cast<long long>(done), static_cast<long long>(total));
+    if (done > 0 && done < total) {
+      const long left = std::lround(s * static_cast<double>(total - done) / static_cast<double>(done));
+      std::fprintf(stderr, ", %ld:%02ld left", left / 60, left % 60);
+    }
     if (done == total) std::fprintf(stderr, "\r\033[K");
     std::fflush(stderr);
   };
@@ -125,6 +146,83 @@ radreg::InputError underOption(const radreg::InputError& e, const std::string& o
   return radreg::InputError(option, what.rfind(prefix, 0) == 0 ? what.substr(prefix.size()) : what);
 }
 
+// The options of a Monte Carlo study, shared by `run` and `campaign` (one list, one meaning).
+struct StudyArgs {
+  int runs = 100, threads = 0;
+  std::string seed_text, jacobian = "fused", fusion = "auto", estimator = "pseudo",
+                         association = "estimated";
+  double process_noise = 0.0, process_noise_scale = 1.0, window_s = 0.0;
+  CLI::Option *seed = nullptr, *process_noise_opt = nullptr, *process_noise_scale_opt = nullptr;
+};
+
+void addStudyOptions(CLI::App* cmd, StudyArgs& a) {
+  cmd->add_option("--runs", a.runs, "Monte Carlo runs")->capture_default_str();
+  a.seed = cmd->add_option("--seed", a.seed_text,
+                           "Seed of the study, 0 .. 2^64-1 (default: the scenario's)");
+  cmd->add_option("--threads", a.threads, "Worker threads (0: all cores, 1: serial)")
+      ->capture_default_str();
+  cmd->add_option("--jacobian", a.jacobian,
+                  "Where Jacobians are evaluated: fused (bias-corrected fused position, "
+                  "re-linearised) or measured (the seed's literal recipe)")
+      ->check(CLI::IsMember({"fused", "measured"}))
+      ->capture_default_str();
+  cmd->add_option("--fusion", a.fusion,
+                  "How shared observations are fused: auto (pairwise for two radars, else graph), "
+                  "pairwise, exact (reference), graph (production), naive (all pairs as "
+                  "independent, over-confident)")
+      ->check(CLI::IsMember({"auto", "pairwise", "exact", "graph", "naive"}))
+      ->capture_default_str();
+  cmd->add_option("--estimator", a.estimator,
+                  "pseudo (the seed's pseudo-measurements), dynamic (per-target information "
+                  "filters with the constant-velocity motion model; with estimated association "
+                  "it takes the radars' plots labelled by the front end), "
+                  "askf (augmented-state Kalman filter over all targets: the classical reference)")
+      ->check(CLI::IsMember({"pseudo", "dynamic", "askf"}))
+      ->capture_default_str();
+  a.process_noise_opt =
+      cmd->add_option("--process-noise", a.process_noise,
+                      "dynamic/askf: assumed horizontal white acceleration std, m/s^2, for every "
+                      "target (default: each target's true motion in the scenario)");
+  a.process_noise_scale_opt =
+      cmd->add_option("--process-noise-scale", a.process_noise_scale,
+                      "dynamic/askf: multiplies the scenario-matched process noise (0.1: ten "
+                      "times too small)")
+          ->capture_default_str();
+  cmd->add_option("--association", a.association,
+                  "Which reports are the same aircraft: estimated (local trackers and "
+                  "track-to-track association), truth (simulator labels), nearest (bias-unaware "
+                  "nearest neighbour)")
+      ->capture_default_str();
+  cmd->add_option("--window-s", a.window_s,
+                  "Information older than about this many seconds stops counting (drifting "
+                  "biases); 0: all counts")
+      ->capture_default_str();
+}
+
+// The study's options as typed, checked under the names the user typed.
+radreg::sim::MonteCarloOptions studyOptions(const StudyArgs& a, bool time_series) {
+  radreg::sim::MonteCarloOptions mc;
+  mc.runs = a.runs;
+  mc.threads = a.threads;
+  if (*a.seed) mc.seed = parseSeed(a.seed_text, "--seed");
+  mc.estimator =
+      a.jacobian == "fused" ? radreg::PairwiseOptions{} : radreg::PairwiseOptions::seedLiteral();
+  mc.time_series = time_series;
+  mc.fusion = radreg::sim::parseFusion(a.fusion);
+  mc.estimator_kind = radreg::sim::parseEstimatorKind(a.estimator);
+  if (*a.process_noise_opt) mc.process_noise_mps2 = a.process_noise;
+  if (*a.process_noise_scale_opt) mc.process_noise_scale = a.process_noise_scale;
+  mc.window_s = a.window_s;
+  mc.association.mode =
+      radreg::association::associationModeFromString(a.association, "--association");
+  try {
+    mc.validate();
+  } catch (const radreg::InputError& e) {
+    throw underOption(e, optionName(e.field()));
+  }
+  return mc;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -139,57 +237,11 @@ int main(int argc, char** argv) {
 
   // run
   auto* run = app.add_subcommand("run", "Monte Carlo registration study of a scenario");
-  std::string run_scenario, run_out, jacobian = "fused";
-  int runs = 100, threads = 0;
-  std::string seed_text;
-  bool json = false;
+  std::string run_scenario, run_out;
   run->add_option("scenario", run_scenario, "Scenario file (.yaml or .json)")->required();
-  run->add_option("--runs", runs, "Monte Carlo runs")->capture_default_str();
-  auto* seed_opt = run->add_option("--seed", seed_text,
-                                   "Seed of the study, 0 .. 2^64-1 (default: the scenario's)");
-  run->add_option("--threads", threads, "Worker threads (0: all cores, 1: serial)")
-      ->capture_default_str();
-  run->add_option("--jacobian", jacobian,
-                  "Where Jacobians are evaluated: fused (bias-corrected fused position, "
-                  "re-linearised) or measured (the seed's literal recipe)")
-      ->check(CLI::IsMember({"fused", "measured"}))
-      ->capture_default_str();
-  std::string fusion = "auto";
-  run->add_option("--fusion", fusion,
-                  "How shared observations are fused: auto (pairwise for two radars, else graph), "
-                  "pairwise, exact (reference), graph (production), naive (all pairs as "
-                  "independent, over-confident)")
-      ->check(CLI::IsMember({"auto", "pairwise", "exact", "graph", "naive"}))
-      ->capture_default_str();
-  std::string estimator_kind = "pseudo";
-  run->add_option("--estimator", estimator_kind,
-                  "pseudo (the seed's pseudo-measurements), dynamic (per-target information "
-                  "filters with the constant-velocity motion model; with estimated association "
-                  "it takes the radars' plots labelled by the front end), "
-                  "askf (augmented-state Kalman filter over all targets: the classical reference)")
-      ->check(CLI::IsMember({"pseudo", "dynamic", "askf"}))
-      ->capture_default_str();
-  double process_noise = 0.0, process_noise_scale = 1.0;
-  auto* process_noise_opt =
-      run->add_option("--process-noise", process_noise,
-                      "dynamic/askf: assumed horizontal white acceleration std, m/s^2, for every "
-                      "target (default: each target's true motion in the scenario)");
-  auto* process_noise_scale_opt =
-      run->add_option("--process-noise-scale", process_noise_scale,
-                      "dynamic/askf: multiplies the scenario-matched process noise (0.1: ten "
-                      "times too small)")
-          ->capture_default_str();
-  std::string association_mode = "estimated";
-  run->add_option("--association", association_mode,
-                  "Which reports are the same aircraft: estimated (local trackers and "
-                  "track-to-track association), truth (simulator labels), nearest (bias-unaware "
-                  "nearest neighbour)")
-      ->capture_default_str();
-  double run_window = 0.0;
-  run->add_option("--window-s", run_window,
-                  "Information older than about this many seconds stops counting (drifting "
-                  "biases); 0: all counts")
-      ->capture_default_str();
+  StudyArgs run_args;
+  addStudyOptions(run, run_args);
+  bool json = false;
   run->add_flag("--json", json, "Print the JSON report on stdout");
   run->add_option("--out", run_out,
                   "Directory to write report.json, timeseries.csv, geometry.json and map.png into");
@@ -197,6 +249,27 @@ int main(int argc, char** argv) {
   run->add_flag("--no-map", no_map, "With --out: no map.png");
   std::string python = "/usr/bin/python3";
   run->add_option("--python", python, "Python interpreter with matplotlib")->capture_default_str();
+
+  // campaign
+  auto* campaign = app.add_subcommand(
+      "campaign",
+      "Monte Carlo studies of many scenarios at once, in one process or over the processes of "
+      "an MPI job (mpirun -np P radreg campaign ...); each scenario's report is that of run");
+  std::vector<std::string> campaign_scenarios;
+  std::string campaign_out;
+  campaign->add_option("scenarios", campaign_scenarios, "Scenario files (.yaml or .json)")
+      ->required();
+  StudyArgs campaign_args;
+  addStudyOptions(campaign, campaign_args);
+  bool campaign_json = false, campaign_no_plot = false;
+  campaign->add_flag("--json", campaign_json,
+                     "Print {\"scenarios\": [report, ...]} on stdout, in the order given");
+  campaign->add_option("--out", campaign_out,
+                       "Directory to write a folder per scenario (report.json, timeseries.csv, "
+                       "geometry.json), summary.csv and summary.png into");
+  campaign->add_flag("--no-plot", campaign_no_plot, "With --out: no summary.png");
+  campaign->add_option("--python", python, "Python interpreter with matplotlib")
+      ->capture_default_str();
 
   // simulate
   auto* simulate = app.add_subcommand(
@@ -304,6 +377,8 @@ int main(int argc, char** argv) {
   po.plot_script = data.empty() ? RADREG_SOURCE_PLOT_SCRIPT : (data / "plot_paper.py").string();
   const std::string map_script =
       data.empty() ? RADREG_SOURCE_MAP_SCRIPT : (data / "plot_map.py").string();
+  const std::string campaign_plot_script =
+      data.empty() ? RADREG_SOURCE_CAMPAIGN_SCRIPT : (data / "plot_campaign.py").string();
   paper->add_option("--runs", po.runs, "Monte Carlo runs per scenario")->capture_default_str();
   paper->add_option("--threads", po.threads, "Worker threads (0: all cores)")
       ->capture_default_str();
@@ -348,29 +423,19 @@ int main(int argc, char** argv) {
   spdlog::set_default_logger(logger);
   spdlog::set_level(verbose ? spdlog::level::debug : spdlog::level::warn);
 
+  // A campaign's processes: they outlive the try block, so that a failure on one rank can end
+  // the others (MPI_Abort) before this process leaves.
+  std::unique_ptr<radreg::cli::CampaignRunner> runner;
+  bool setup_failed = false;  // every process knows: each ends with exit 2, none aborts
+  auto fail = [&](int code) {
+    if (runner && !setup_failed) runner->abortJob(code);
+    return code;
+  };
   try {
     if (*run) {
       const radreg::sim::Scenario sc = loadWatched(run_scenario);
-      radreg::sim::MonteCarloOptions mc;
-      mc.runs = runs;
-      mc.threads = threads;
-      if (*seed_opt) mc.seed = parseSeed(seed_text, "--seed");
-      mc.estimator =
-          jacobian == "fused" ? radreg::PairwiseOptions{} : radreg::PairwiseOptions::seedLiteral();
-      mc.time_series = !run_out.empty();
-      mc.fusion = radreg::sim::parseFusion(fusion);
-      mc.estimator_kind = radreg::sim::parseEstimatorKind(estimator_kind);
-      if (*process_noise_opt) mc.process_noise_mps2 = process_noise;
-      if (*process_noise_scale_opt) mc.process_noise_scale = process_noise_scale;
-      mc.window_s = run_window;
-      mc.association.mode =
-          radreg::association::associationModeFromString(association_mode, "--association");
       // The options are checked under the names the user typed, before any output is made.
-      try {
-        mc.validate();
-      } catch (const radreg::InputError& e) {
-        throw underOption(e, optionName(e.field()));
-      }
+      const radreg::sim::MonteCarloOptions mc = studyOptions(run_args, !run_out.empty());
       // Checked before the runs, not after them.
       std::optional<radreg::cli::OutputDir> out;
       if (!run_out.empty())
@@ -378,30 +443,13 @@ int main(int argc, char** argv) {
                     std::vector<std::string>{"report.json", "timeseries.csv", "fused_picture.csv",
                                              "fused_picture_before.csv", "geometry.json", "map.png",
                                              "picture.png"});
-      spdlog::debug("running {} runs of {}", runs, sc.name);
+      spdlog::debug("running {} runs of {}", mc.runs, sc.name);
       const auto summary = radreg::sim::runMonteCarlo(sc, mc, makeProgress(quiet, sc.name));
       spdlog::debug("{}", summary.briefReport());
       const auto doc = radreg::cli::runJson(summary);
       if (out) {
         out->write("report.json", doc.dump(2) + "\n");
-        std::ostringstream csv;
-        csv << "time_s";
-        for (const auto& r : summary.radars)
-          for (int k = 0; k < radreg::kBiasDim; ++k) {
-            csv << "," << r.id << "_" << radreg::biasComponentName(r.measures, k)
-                << "_rms_over_sigma";
-          }
-        csv << "\n";
-        for (int s = 0; s < summary.rms_over_sigma_series.rows(); ++s) {
-          csv << summary.scan_times_s[s];
-          for (int i = 0; i < summary.rms_over_sigma_series.cols(); ++i) {
-            const double v = summary.rms_over_sigma_series(s, i);
-            csv << ",";
-            if (std::isfinite(v)) csv << v;
-          }
-          csv << "\n";
-        }
-        out->write("timeseries.csv", csv.str());
+        out->write("timeseries.csv", radreg::cli::timeSeriesCsv(summary));
         if (summary.association.enabled) {
           auto picture = [](const std::vector<std::array<double, 5>>& rows) {
             std::ostringstream p;
@@ -426,6 +474,76 @@ int main(int argc, char** argv) {
         std::cout << doc.dump(2) << "\n";
       else
         std::cout << radreg::cli::runText(sc, summary);
+    } else if (*campaign) {
+      runner = std::make_unique<radreg::cli::CampaignRunner>(&argc, &argv);
+      const std::vector<std::string> folders = radreg::cli::campaignFolders(campaign_scenarios);
+      std::vector<radreg::sim::Scenario> scenarios;
+      std::vector<radreg::sim::MonteCarloStudy> studies;
+      std::optional<radreg::cli::OutputDir> summary_out;
+      std::vector<std::unique_ptr<radreg::cli::OutputDir>> outs;
+      // Every file and option is checked on every process before any run starts; one failure
+      // anywhere ends the job on all of them.
+      std::exception_ptr setup;
+      try {
+        const radreg::sim::MonteCarloOptions mc =
+            studyOptions(campaign_args, !campaign_out.empty());
+        for (const std::string& file : campaign_scenarios) {
+          radreg::sim::Scenario sc = loadWatched(file);
+          try {
+            studies.emplace_back(sc, mc);
+          } catch (const radreg::InputError& e) {
+            throw radreg::InputError(e.field(), file + ": " + e.what(),
+                                     radreg::InputError::Verbatim{});
+          }
+          scenarios.push_back(std::move(sc));
+        }
+        if (runner->root() && !campaign_out.empty()) {
+          summary_out.emplace(campaign_out, "--out",
+                              std::vector<std::string>{"summary.csv", "summary.png"});
+          for (const std::string& f : folders)
+            outs.push_back(std::make_unique<radreg::cli::OutputDir>(
+                std::filesystem::path(campaign_out) / f, "--out",
+                std::vector<std::string>{"report.json", "timeseries.csv", "geometry.json"}));
+        }
+      } catch (...) {
+        setup = std::current_exception();
+      }
+      try {
+        runner->agree(setup);
+      } catch (...) {
+        setup_failed = true;
+        throw;
+      }
+      radreg::sim::Campaign c(std::move(studies));
+      const auto summaries =
+          runner->run(c, campaign_args.threads, makeCampaignProgress(quiet, "campaign"));
+      if (!summaries) return kExitOk;  // another rank reports
+      nlohmann::ordered_json doc;
+      doc["scenarios"] = nlohmann::ordered_json::array();
+      for (std::size_t i = 0; i < summaries->size(); ++i) {
+        doc["scenarios"].push_back(radreg::cli::runJson((*summaries)[i]));
+        if (outs.empty()) continue;
+        outs[i]->write("report.json", doc["scenarios"].back().dump(2) + "\n");
+        outs[i]->write("timeseries.csv", radreg::cli::timeSeriesCsv((*summaries)[i]));
+        outs[i]->write("geometry.json", radreg::cli::geometryJson(scenarios[i]).dump(1) + "\n");
+        outs[i]->commit();
+      }
+      if (summary_out) {
+        summary_out->write("summary.csv", radreg::cli::campaignCsv(folders, *summaries));
+        radreg::cli::ProcessResult plot;
+        if (!campaign_no_plot)
+          plot = radreg::cli::runProcess(
+              {python, campaign_plot_script, summary_out->staging().string()});
+        summary_out->commit();
+        if (!campaign_no_plot && !plot.ok())
+          throw std::runtime_error("plotting the summary failed (" + plot.describe() +
+                                   "): " + python + " " + campaign_plot_script +
+                                   " (the JSON and CSV files are written; --no-plot skips it)");
+      }
+      if (campaign_json)
+        std::cout << doc.dump(2) << "\n";
+      else
+        std::cout << radreg::cli::campaignText(folders, *summaries);
     } else if (*simulate) {
       if (sim_reports.empty() && sim_asterix.empty())
         throw radreg::InputError("--reports", "give --reports FILE.csv, --asterix FILE, or both");
@@ -870,20 +988,41 @@ int main(int argc, char** argv) {
     } else if (*paper) {
       po.plots = !no_plots;
       po.quiet = quiet;
-      if (po.runs < 1)
-        throw radreg::InputError("--runs", "must be >= 1, got " + std::to_string(po.runs));
-      std::cout << radreg::cli::runPaper(po, makeProgress(quiet, "paper"));
+      runner = std::make_unique<radreg::cli::CampaignRunner>(&argc, &argv);
+      std::vector<radreg::sim::MonteCarloStudy> studies;
+      std::optional<radreg::cli::OutputDir> out;
+      std::exception_ptr setup;
+      try {
+        if (po.runs < 1)
+          throw radreg::InputError("--runs", "must be >= 1, got " + std::to_string(po.runs));
+        studies = radreg::cli::paperStudies(po);
+        if (runner->root()) out.emplace(po.out_dir, "--out", radreg::cli::paperOutputNames());
+      } catch (...) {
+        setup = std::current_exception();
+      }
+      try {
+        runner->agree(setup);
+      } catch (...) {
+        setup_failed = true;
+        throw;
+      }
+      radreg::sim::Campaign c(std::move(studies));
+      const auto summaries = runner->run(c, po.threads, makeCampaignProgress(quiet, "paper"));
+      if (!summaries) return kExitOk;
+      std::cout << radreg::cli::writePaper(po, *out, c, *summaries);
     }
     radreg::cli::flushStdout();
+  } catch (const radreg::cli::SetupFailedElsewhere&) {
+    return kExitBadInput;
   } catch (const radreg::InputError& e) {
     std::cerr << "radreg: error: " << e.what() << "\n";
-    return kExitBadInput;
+    return fail(kExitBadInput);
   } catch (const radreg::OutputError& e) {
     std::cerr << "radreg: error: " << e.what() << "\n";
-    return kExitOutput;
+    return fail(kExitOutput);
   } catch (const std::exception& e) {
     std::cerr << "radreg: internal error: " << e.what() << "\n";
-    return kExitInternal;
+    return fail(kExitInternal);
   }
   return kExitOk;
 }

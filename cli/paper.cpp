@@ -38,19 +38,31 @@ std::vector<std::string> paperOutputNames() {
   return names;
 }
 
-std::string runPaper(const PaperOptions& o, const sim::ProgressFn& progress) {
+std::vector<sim::MonteCarloStudy> paperStudies(const PaperOptions& o) {
   namespace fs = std::filesystem;
-  // Every scenario is read and checked before the first run.
-  std::vector<sim::Scenario> scenarios;
+  std::vector<sim::MonteCarloStudy> studies;
   for (const char* c : kCases)
-    for (int L : kBaselinesKm)
-      scenarios.push_back(
-          sim::loadScenario((fs::path(o.scenario_dir) /
-                             ("paper-" + std::string(c) + "-L" + std::to_string(L) + "km.yaml"))
-                                .string()));
-  // Checked before the runs; the files are staged and moved into place only when all are
-  // written, so a failed run leaves no partial CSV.
-  OutputDir out(o.out_dir, "--out", paperOutputNames());
+    for (int L : kBaselinesKm) {
+      const sim::Scenario sc = sim::loadScenario(
+          (fs::path(o.scenario_dir) /
+           ("paper-" + std::string(c) + "-L" + std::to_string(L) + "km.yaml"))
+              .string());
+      // The seed's method (fused, and its literal recipe), and the dynamic estimator.
+      for (int m = 0; m < 3; ++m) {
+        sim::MonteCarloOptions mc;
+        mc.runs = o.runs;
+        mc.threads = o.threads;
+        mc.estimator = m == 1 ? PairwiseOptions::seedLiteral() : PairwiseOptions{};
+        if (m == 2) mc.estimator_kind = sim::EstimatorKind::kDynamic;
+        studies.emplace_back(sc, mc);
+      }
+    }
+  return studies;
+}
+
+std::string writePaper(const PaperOptions& o, OutputDir& out, const sim::Campaign& campaign,
+                       const std::vector<sim::MonteCarloSummary>& summaries) {
+  namespace fs = std::filesystem;
   std::ostringstream series, table;
   series << "case,baseline_km,jacobian,component,time_s,rms_over_sigma,uncompensated_over_sigma\n";
   table << "case,baseline_km,component,uncompensated_over_sigma,fused_rms_over_sigma,"
@@ -64,18 +76,8 @@ std::string runPaper(const PaperOptions& o, const sim::ProgressFn& progress) {
   std::size_t next = 0;
   for (const char* c : kCases) {
     for (int L : kBaselinesKm) {
-      const sim::Scenario& sc = scenarios[next++];
-      // The seed's method (fused, and its literal recipe), and the dynamic estimator.
-      sim::MonteCarloSummary res[3];
-      for (int m = 0; m < 3; ++m) {
-        sim::MonteCarloOptions mc;
-        mc.runs = o.runs;
-        mc.threads = o.threads;
-        mc.estimator = m == 1 ? PairwiseOptions::seedLiteral() : PairwiseOptions{};
-        if (m == 2) mc.estimator_kind = sim::EstimatorKind::kDynamic;
-        res[m] = sim::runMonteCarlo(sc, mc, progress);
-        spdlog::debug("{}", res[m].briefReport());
-      }
+      const sim::Scenario& sc = campaign.study(static_cast<int>(3 * next)).scenario();
+      const sim::MonteCarloSummary* res = &summaries[3 * next++];
       const sim::RadarStats& r2f = res[0].radars[1];
       const sim::RadarStats& r2m = res[1].radars[1];
       const sim::RadarStats& r2d = res[2].radars[1];

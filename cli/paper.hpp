@@ -1,10 +1,13 @@
 // `radreg paper`: the seed's sections 4.2 and 4.3 over all baselines, with CSV, figures and a
-// table of final residuals beside the bounds.
+// table of final residuals beside the bounds. A campaign (cli/campaign.hpp): it runs under
+// mpirun as well.
 #pragma once
 
 #include <string>
 #include <vector>
 
+#include "output.hpp"
+#include "radreg/sim/campaign.hpp"
 #include "radreg/sim/monte_carlo.hpp"
 
 namespace radreg::cli {
@@ -23,7 +26,13 @@ struct PaperOptions {
 /// Every file `runPaper` may write into its output folder.
 std::vector<std::string> paperOutputNames();
 
-/// Runs the study and writes its files; returns the table as plain text.
-std::string runPaper(const PaperOptions& options, const sim::ProgressFn& progress);
+/// The study's 36 Monte Carlo studies, checked: each of the twelve scenarios with the seed's
+/// method (Jacobian at the fused position), its literal recipe and the dynamic estimator.
+std::vector<sim::MonteCarloStudy> paperStudies(const PaperOptions& options);
+
+/// Writes the files from the summaries of `campaign` (made of paperStudies, in their order)
+/// into `out` and commits it; returns the table as plain text.
+std::string writePaper(const PaperOptions& options, OutputDir& out, const sim::Campaign& campaign,
+                       const std::vector<sim::MonteCarloSummary>& summaries);
 
 }  // namespace radreg::cli

@@ -654,4 +654,23 @@ std::string boundText(const sim::Scenario& sc, const sim::Bounds& b) {
   return os.str();
 }
 
+std::string timeSeriesCsv(const sim::MonteCarloSummary& summary) {
+  std::ostringstream csv;
+  csv << "time_s";
+  for (const auto& r : summary.radars)
+    for (int k = 0; k < kBiasDim; ++k)
+      csv << "," << r.id << "_" << biasComponentName(r.measures, k) << "_rms_over_sigma";
+  csv << "\n";
+  for (int s = 0; s < summary.rms_over_sigma_series.rows(); ++s) {
+    csv << summary.scan_times_s[s];
+    for (int i = 0; i < summary.rms_over_sigma_series.cols(); ++i) {
+      const double v = summary.rms_over_sigma_series(s, i);
+      csv << ",";
+      if (std::isfinite(v)) csv << v;
+    }
+    csv << "\n";
+  }
+  return csv.str();
+}
+
 }  // namespace radreg::cli

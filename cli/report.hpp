@@ -30,6 +30,9 @@ nlohmann::ordered_json registerGeometryJson(const pipeline::Pipeline& pipeline,
 std::string registerText(const pipeline::Pipeline& pipeline, const BiasEstimate& e);
 
 /// What was estimated and how good it is, in plain words.
+/// The RMS over runs of each bias component's error / noise sigma after every scan (a row per
+/// scan, empty where no run was observable yet): run's and campaign's timeseries.csv.
+std::string timeSeriesCsv(const sim::MonteCarloSummary& summary);
 std::string runText(const sim::Scenario& scenario, const sim::MonteCarloSummary& summary);
 std::string boundText(const sim::Scenario& scenario, const sim::Bounds& bounds);
 

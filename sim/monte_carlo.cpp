@@ -8,11 +8,14 @@
 #include <algorithm>
 #include <array>
 #include <atomic>
+#include <cassert>
 #include <cmath>
 #include <limits>
 #include <map>
 #include <memory>
+#include <optional>
 #include <sstream>
+#include <string_view>
 
 #include "radreg/association/assignment.hpp"
 #include "radreg/engine/bounds.hpp"
@@ -24,6 +27,7 @@
 #include "radreg/engine/solver.hpp"
 #include "radreg/graph/graph_fusion.hpp"
 #include "radreg/graph/radar_graph.hpp"
+#include "radreg/sim/detail/run_result.hpp"
 #include "radreg/sim/simulator.hpp"
 
 namespace radreg::sim {
@@ -31,28 +35,7 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-struct RunResult {
-  BiasEstimate final_estimate;
-  double nees = kNaN;
-  MatX series;              // scans x dim, error / sigma, NaN where unobservable
-  VecX raw_sq, comp_sq;     // per radar: sum of squared position errors
-  Eigen::VectorXi reports;  // per radar
-  IntakeCounts intake;
-  graph::ConsistencyReport consistency;
-  std::optional<MotionConsistency> motion;  // dynamic estimator only
-  std::optional<Bounds> run_bounds;         // on this run's paths (random accelerations)
-  std::vector<EdgeReport> edges;            // run 0 only
-  std::vector<int> component_of;            // run 0 only
-  int components = 0;
-  // Association pipeline only.
-  std::vector<PairScore> pairs;
-  association::FrontEndCounts fe_counts;
-  std::vector<association::Divergence> divergences;
-  double convergence_scans = kNaN;
-  double gospa_before = 0.0, gospa_after = 0.0, dup_before = 0.0, dup_after = 0.0;
-  int pictures = 0;
-  std::vector<std::array<double, 5>> picture, picture_before;
-};
+using detail::RunResult;
 
 // GOSPA (alpha = 2, p = 2, cut-off c) of `estimates` against `truths`: the optimal assignment
 // with cost d^2 inside the cut-off and c^2 / 2 per miss or false track.
@@ -668,8 +651,19 @@ void reduceTimeSeries(const std::vector<RunResult>& results, const Scenario& sce
 
 }  // namespace
 
-MonteCarloSummary runMonteCarlo(const Scenario& scenario, const MonteCarloOptions& options,
-                                const ProgressFn& progress) {
+struct MonteCarloStudy::Impl {
+  Scenario scenario;
+  MonteCarloOptions options;
+  std::shared_ptr<const AdditivePolarBias> model = std::make_shared<const AdditivePolarBias>();
+  VecX truth, noise_sigma;
+  std::uint64_t seed = 0;
+  std::vector<RunResult> results;
+  std::vector<std::uint8_t> done;  // not vector<bool>: runs in parallel write their own flags
+  std::optional<Bounds> bounds;
+};
+
+MonteCarloStudy::MonteCarloStudy(Scenario scenario, MonteCarloOptions options)
+    : impl_(std::make_unique<Impl>()) {
   scenario.validate();
   options.validate();
   const double run_scans = options.runs * scenario.maxScansPerRadar();
@@ -687,33 +681,78 @@ MonteCarloSummary runMonteCarlo(const Scenario& scenario, const MonteCarloOption
   (void)pipeline::Pipeline(scenarioNetwork(scenario, options),
                            std::make_shared<const AdditivePolarBias>(),
                            pipelineOptions(scenario, options, 0));
-  auto model = std::make_shared<const AdditivePolarBias>();
-  const auto sites = scenario.sites();
-  const int m = static_cast<int>(sites.size());
-  const int dim = kBiasDim * m;
-  const VecX truth = scenario.trueBias();
-  const VecX noise_sigma = noiseScale(sites);
-  const std::uint64_t seed = options.seed.value_or(scenario.seed);
+  Impl& s = *impl_;
+  s.truth = scenario.trueBias();
+  s.noise_sigma = noiseScale(scenario.sites());
+  s.seed = options.seed.value_or(scenario.seed);
+  s.results.resize(static_cast<std::size_t>(options.runs));
+  s.done.assign(static_cast<std::size_t>(options.runs), 0);
+  s.scenario = std::move(scenario);
+  s.options = std::move(options);
+}
 
-  std::vector<RunResult> results(static_cast<std::size_t>(options.runs));
+MonteCarloStudy::~MonteCarloStudy() = default;
+MonteCarloStudy::MonteCarloStudy(MonteCarloStudy&&) noexcept = default;
+MonteCarloStudy& MonteCarloStudy::operator=(MonteCarloStudy&&) noexcept = default;
+
+const Scenario& MonteCarloStudy::scenario() const { return impl_->scenario; }
+const MonteCarloOptions& MonteCarloStudy::options() const { return impl_->options; }
+int MonteCarloStudy::runs() const { return impl_->options.runs; }
+std::uint64_t MonteCarloStudy::seed() const { return impl_->seed; }
+
+void MonteCarloStudy::run(int k) {
+  Impl& s = *impl_;
+  assert(k >= 0 && k < runs());
+  RunResult r = runOnce(s.scenario, s.options, s.model, s.truth, s.noise_sigma,
+                        runSeed(s.seed, static_cast<std::uint64_t>(k)), k == 0);
+  r.final_estimate.covariance = MatX();  // as unpack() gives it (run_result.hpp)
+  s.results[static_cast<std::size_t>(k)] = std::move(r);
+  s.done[static_cast<std::size_t>(k)] = 1;
+}
+
+bool MonteCarloStudy::done(int k) const { return impl_->done.at(static_cast<std::size_t>(k)) != 0; }
+
+std::string MonteCarloStudy::pack(const std::vector<int>& ks) const {
+  std::string out;
+  for (int k : ks) {
+    assert(done(k));
+    detail::appendRun(out, k, impl_->results[static_cast<std::size_t>(k)]);
+  }
+  return out;
+}
+
+void MonteCarloStudy::unpack(std::string_view bytes) {
+  Impl& s = *impl_;
+  const detail::RunShape shape{runs(), static_cast<int>(s.scenario.radars.size()),
+                               s.options.time_series ? s.scenario.numScans() : 0};
+  for (auto& [k, r] : detail::readRuns(bytes, shape)) {
+    s.results[static_cast<std::size_t>(k)] = std::move(r);
+    s.done[static_cast<std::size_t>(k)] = 1;
+  }
+}
+
+void MonteCarloStudy::computeBounds() {
+  if (!impl_->bounds) impl_->bounds = sim::computeBounds(impl_->scenario, *impl_->model);
+}
+
+MonteCarloSummary runMonteCarlo(const Scenario& scenario, const MonteCarloOptions& options,
+                                const ProgressFn& progress) {
+  MonteCarloStudy study(scenario, options);
   std::atomic<int> done{0};
   auto one = [&](int k) {
-    results[static_cast<std::size_t>(k)] =
-        runOnce(scenario, options, model, truth, noise_sigma,
-                runSeed(seed, static_cast<std::uint64_t>(k)), k == 0);
+    study.run(k);
     const int n = ++done;
     if (progress) progress(n, options.runs);
   };
-  Bounds bounds;
   if (options.threads == 1) {
     for (int k = 0; k < options.runs; ++k) one(k);  // serial path, no scheduler
-    bounds = computeBounds(scenario, *model);
+    study.computeBounds();
   } else {
     tbb::task_arena arena(options.threads == 0 ? tbb::task_arena::automatic : options.threads);
     arena.execute([&] {
       // The bounds depend on the truth only: computed beside the runs, not after them.
       tbb::task_group group;
-      group.run(TsanTask([&] { bounds = computeBounds(scenario, *model); }));
+      group.run(TsanTask([&] { study.computeBounds(); }));
       tbb::parallel_for(tbb::blocked_range<int>(0, options.runs),
                         TsanTask([&](const tbb::blocked_range<int>& r) {
                           for (int k = r.begin(); k != r.end(); ++k) one(k);
@@ -722,6 +761,23 @@ MonteCarloSummary runMonteCarlo(const Scenario& scenario, const MonteCarloOption
       tsanAcquire(&kTsanJoin);
     });
   }
+  return study.summary();
+}
+
+MonteCarloSummary MonteCarloStudy::summary() const {
+  const Impl& st = *impl_;
+  for (int k = 0; k < runs(); ++k)
+    if (!done(k)) throw Error("Monte Carlo summary: run " + std::to_string(k) + " was not run");
+  const Scenario& scenario = st.scenario;
+  const MonteCarloOptions& options = st.options;
+  const std::vector<RunResult>& results = st.results;
+  Bounds bounds = st.bounds ? *st.bounds : sim::computeBounds(scenario, *st.model);
+  const auto sites = scenario.sites();
+  const int m = static_cast<int>(sites.size());
+  const int dim = kBiasDim * m;
+  const VecX& truth = st.truth;
+  const VecX& noise_sigma = st.noise_sigma;
+  const std::uint64_t seed = st.seed;
 
   MonteCarloSummary sum;
   sum.scenario = scenario.name;

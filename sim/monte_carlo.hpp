@@ -4,8 +4,10 @@
 #include <array>
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "radreg/association/front_end.hpp"
@@ -227,6 +229,43 @@ std::vector<pipeline::RadarScan> radarScansOf(const Scan& scan);
 pipeline::RadarScan radarScanOf(const RadarScan& scan);
 
 using ProgressFn = std::function<void(int done, int total)>;
+
+/// A Monte Carlo study taken apart into its runs, for runners that spread them over threads or
+/// processes (`runMonteCarlo`, the campaign runner): run k is the same wherever it is made (its
+/// own random stream runSeed(seed, k)), and the summary reduces the runs in run order, so it is
+/// the same however the runs were shared out.
+class MonteCarloStudy {
+ public:
+  /// Checks the scenario, the options and their combination (throws InputError naming the
+  /// field): everything that must fail before a run starts.
+  MonteCarloStudy(Scenario scenario, MonteCarloOptions options);
+  ~MonteCarloStudy();
+  MonteCarloStudy(MonteCarloStudy&&) noexcept;
+  MonteCarloStudy& operator=(MonteCarloStudy&&) noexcept;
+
+  const Scenario& scenario() const;
+  const MonteCarloOptions& options() const;
+  int runs() const;
+  std::uint64_t seed() const;  ///< The options' seed, else the scenario's.
+
+  /// Makes run k and keeps its result. Different runs may be made at once on different
+  /// threads (each writes only its own slot).
+  void run(int k);
+  bool done(int k) const;
+  /// The results of runs `ks` (all done) as bytes, for `unpack` in another process's study of
+  /// the same scenario and options.
+  std::string pack(const std::vector<int>& ks) const;
+  /// Takes results written by `pack`. Throws Error if the bytes are not such results.
+  void unpack(std::string_view bytes);
+  /// The study's static and dynamic bounds (from the truth; once). May run beside run().
+  void computeBounds();
+  /// The reduction of every run (all done; throws Error otherwise).
+  MonteCarloSummary summary() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
 
 /// Runs `options.runs` independent simulations and estimations. Run k uses its own random
 /// stream runSeed(seed, k) and results are reduced in run order, so the summary is identical

@@ -1,0 +1,198 @@
+#include "campaign.hpp"
+
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <iomanip>
+#include <iostream>
+#include <map>
+#include <sstream>
+
+#include "radreg/engine/error.hpp"
+#if RADREG_HAVE_MPI
+#include "radreg/sim/mpi_campaign.hpp"
+#endif
+
+namespace radreg::cli {
+namespace {
+
+std::string num(double v) {
+  if (!std::isfinite(v)) return "";
+  std::ostringstream os;
+  os << std::setprecision(6) << v;
+  return os.str();
+}
+
+// The bound the study's estimator is measured against: the dynamic one for the estimators that
+// use the targets' motion.
+double boundOver(const sim::MonteCarloSummary& s, const sim::ComponentStats& c) {
+  return s.estimator_kind == sim::EstimatorKind::kPseudo ? c.crlb_over_sigma
+                                                         : c.crlb_dynamic_over_sigma;
+}
+
+// The number of processes an MPI launcher says it started, 1 when it says nothing.
+[[maybe_unused]] int launchedSize() {
+  for (const char* v : {"OMPI_COMM_WORLD_SIZE", "PMI_SIZE"})
+    if (const char* s = std::getenv(v)) return std::max(1, std::atoi(s));
+  return 1;
+}
+
+}  // namespace
+
+#if RADREG_HAVE_MPI
+struct CampaignRunner::Job {
+  Job(int* argc, char*** argv) : job(argc, argv) {}
+  sim::mpi::Job job;
+};
+#else
+struct CampaignRunner::Job {};
+#endif
+
+CampaignRunner::CampaignRunner(int* argc, char*** argv) {
+#if RADREG_HAVE_MPI
+  if (sim::mpi::launched()) job_ = std::make_unique<Job>(argc, argv);
+#else
+  (void)argc;
+  (void)argv;
+  if (launchedSize() > 1)
+    throw InputError("campaign",
+                     "this radreg was built without MPI, so each of the " +
+                         std::to_string(launchedSize()) +
+                         " processes mpirun started would make the whole campaign: install "
+                         "libopenmpi-dev and rebuild, or run it without mpirun");
+#endif
+}
+
+CampaignRunner::~CampaignRunner() = default;
+
+bool CampaignRunner::distributed() const { return job_ != nullptr; }
+
+bool CampaignRunner::root() const {
+#if RADREG_HAVE_MPI
+  return !job_ || job_->job.rank() == 0;
+#else
+  return true;
+#endif
+}
+
+void CampaignRunner::agree(std::exception_ptr error) const {
+#if RADREG_HAVE_MPI
+  if (job_) {
+    const std::vector<bool> ok = job_->job.gather(error == nullptr);
+    int first = -1;
+    for (std::size_t r = 0; r < ok.size() && first < 0; ++r)
+      if (!ok[r]) first = static_cast<int>(r);
+    if (first < 0) return;
+    if (first != job_->job.rank()) throw SetupFailedElsewhere{};
+    if (first > 0) {
+      char host[256] = {};
+      ::gethostname(host, sizeof host - 1);
+      std::cerr << "radreg: on rank " << first << " of " << ok.size() << " (host " << host
+                << "):\n";
+    }
+  }
+#endif
+  if (error) std::rethrow_exception(error);
+}
+
+std::optional<std::vector<sim::MonteCarloSummary>> CampaignRunner::run(
+    sim::Campaign& campaign, int threads, const sim::CampaignProgressFn& progress) const {
+#if RADREG_HAVE_MPI
+  if (job_) return job_->job.run(campaign, threads, progress);
+#endif
+  campaign.runAll(threads, progress);
+  return campaign.summaries(threads);
+}
+
+void CampaignRunner::abortJob(int code) const {
+#if RADREG_HAVE_MPI
+  if (job_) job_->job.abort(code);
+#endif
+  (void)code;
+}
+
+std::vector<std::string> campaignFolders(const std::vector<std::string>& files) {
+  std::vector<std::string> out;
+  std::map<std::string, int> seen;
+  for (const std::string& f : files) {
+    std::string stem = std::filesystem::path(f).stem().string();
+    if (stem.empty() || stem[0] == '.') stem = "scenario" + stem;
+    const int n = ++seen[stem];
+    out.push_back(n == 1 ? stem : stem + "-" + std::to_string(n));
+  }
+  return out;
+}
+
+std::string campaignCsv(const std::vector<std::string>& folders,
+                        const std::vector<sim::MonteCarloSummary>& summaries) {
+  std::ostringstream os;
+  os << "folder,scenario,estimator,runs,status,nees_mean,nees_dof,nees_lo,nees_hi,radar,"
+        "component,rms_over_sigma,crlb_over_sigma,crlb_dynamic_over_sigma,rms_over_bound\n";
+  for (std::size_t i = 0; i < summaries.size(); ++i) {
+    const sim::MonteCarloSummary& s = summaries[i];
+    for (const sim::RadarStats& r : s.radars)
+      for (int k = 0; k < kBiasDim; ++k) {
+        if (!r.estimated[static_cast<std::size_t>(k)]) continue;
+        const sim::ComponentStats& c = r.components[k];
+        os << folders[i] << "," << s.scenario << "," << sim::toString(s.estimator_kind) << ","
+           << s.runs << "," << sim::toString(s.status) << ","
+           << (s.nees_runs > 0 ? num(s.nees_mean) : "") << "," << s.nees_dof << ","
+           << (s.nees_runs > 0 ? num(s.nees_interval95.lo) : "") << ","
+           << (s.nees_runs > 0 ? num(s.nees_interval95.hi) : "") << "," << r.id << ","
+           << biasComponentName(r.measures, k) << "," << num(c.rms_over_sigma) << ","
+           << num(c.crlb_over_sigma) << "," << num(c.crlb_dynamic_over_sigma) << ","
+           << num(c.rms_over_sigma / boundOver(s, c)) << "\n";
+      }
+  }
+  return os.str();
+}
+
+std::string campaignText(const std::vector<std::string>& folders,
+                         const std::vector<sim::MonteCarloSummary>& summaries) {
+  std::size_t w = 8;
+  for (const std::string& f : folders) w = std::max(w, f.size());
+  std::ostringstream os;
+  os << std::left << std::setw(static_cast<int>(w)) << "scenario" << std::right << std::setw(6)
+     << "runs" << "  " << std::left << std::setw(22) << "status" << std::right << std::setw(9)
+     << "NEES" << std::setw(5) << "dof" << "  " << std::left << std::setw(16) << "95% interval"
+     << "worst RMS / bound\n";
+  for (std::size_t i = 0; i < summaries.size(); ++i) {
+    const sim::MonteCarloSummary& s = summaries[i];
+    double worst = -1.0;
+    std::string where;
+    for (const sim::RadarStats& r : s.radars)
+      for (int k = 0; k < kBiasDim; ++k) {
+        if (!r.estimated[static_cast<std::size_t>(k)]) continue;
+        const double q = r.components[k].rms_over_sigma / boundOver(s, r.components[k]);
+        if (std::isfinite(q) && q > worst) {
+          worst = q;
+          where = r.id + " " + std::string(biasComponentName(r.measures, k));
+        }
+      }
+    std::ostringstream nees, interval;
+    nees << std::fixed << std::setprecision(2);
+    interval << std::fixed << std::setprecision(2);
+    if (s.nees_runs > 0) {
+      nees << s.nees_mean;
+      interval << "[" << s.nees_interval95.lo << ", " << s.nees_interval95.hi << "]";
+    } else {
+      nees << "n/a";
+    }
+    os << std::left << std::setw(static_cast<int>(w)) << folders[i] << std::right << std::setw(6)
+       << s.runs << "  " << std::left << std::setw(22) << sim::toString(s.status) << std::right
+       << std::setw(9) << nees.str() << std::setw(5) << s.nees_dof << "  " << std::left
+       << std::setw(16) << interval.str();
+    if (worst >= 0.0)
+      os << std::fixed << std::setprecision(2) << worst << " (" << where << ")";
+    else
+      os << "n/a";
+    os << "\n";
+  }
+  os << "(RMS error over the runs against the Cramer-Rao bound: the static one for the "
+        "pseudo-measurements, the dynamic one for the estimators with a motion model.)\n";
+  return os.str();
+}
+
+}  // namespace radreg::cli

@@ -1,0 +1,60 @@
+// `radreg campaign` and `radreg paper`: how this process takes part in a campaign (alone, or as
+// one rank of an MPI job), and the campaign's summary table.
+#pragma once
+
+#include <exception>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "radreg/sim/campaign.hpp"
+
+namespace radreg::cli {
+
+/// Thrown on the processes that did not report a failure of the campaign's set-up that another
+/// process reported: they end with exit 2, silently (the message is printed once).
+struct SetupFailedElsewhere : std::exception {
+  const char* what() const noexcept override { return "the campaign's set-up failed"; }
+};
+
+class CampaignRunner {
+ public:
+  /// Joins the MPI job when an MPI launcher started this process and radreg was built with
+  /// MPI; otherwise the campaign runs in this process alone. Throws InputError when launched
+  /// with several processes by a radreg built without MPI (each would run the whole campaign).
+  CampaignRunner(int* argc, char*** argv);
+  ~CampaignRunner();
+
+  bool distributed() const;
+  /// Rank 0, or the only process: the one that writes the outputs.
+  bool root() const;
+  /// After every process has read and checked the inputs (`error`: what that threw, or null):
+  /// returns when all succeeded; else throws on every process, the lowest failing rank its own
+  /// error, the others SetupFailedElsewhere. A collective under MPI.
+  void agree(std::exception_ptr error) const;
+  /// Every study's summary on the root, nothing elsewhere.
+  std::optional<std::vector<sim::MonteCarloSummary>> run(
+      sim::Campaign& campaign, int threads, const sim::CampaignProgressFn& progress) const;
+  /// Under MPI, ends every process with `code` (a failure on one rank after the set-up); else
+  /// returns.
+  void abortJob(int code) const;
+
+ private:
+  struct Job;
+  std::unique_ptr<Job> job_;
+};
+
+/// Folder names for the scenarios' outputs: each file's stem, made unique by "-2", "-3", ...
+std::vector<std::string> campaignFolders(const std::vector<std::string>& files);
+
+/// One row per scenario and estimated bias component: its RMS error and bounds over the noise
+/// sigma, and the scenario's NEES with its 95 % interval (summary.csv).
+std::string campaignCsv(const std::vector<std::string>& folders,
+                        const std::vector<sim::MonteCarloSummary>& summaries);
+/// A line per scenario: status, NEES against its interval, the component furthest from its
+/// bound.
+std::string campaignText(const std::vector<std::string>& folders,
+                         const std::vector<sim::MonteCarloSummary>& summaries);
+
+}  // namespace radreg::cli

@@ -155,8 +155,10 @@ std::string campaignText(const std::vector<std::string>& folders,
   for (const std::string& f : folders) w = std::max(w, f.size());
   std::ostringstream os;
   os << std::left << std::setw(static_cast<int>(w)) << "scenario" << std::right << std::setw(6)
-     << "runs" << "  " << std::left << std::setw(22) << "status" << std::right << std::setw(9)
-     << "NEES" << std::setw(5) << "dof" << "  " << std::left << std::setw(16) << "95% interval"
+     << "runs"
+     << "  " << std::left << std::setw(22) << "status" << std::right << std::setw(9) << "NEES"
+     << std::setw(5) << "dof"
+     << "  " << std::left << std::setw(16) << "95% interval"
      << "worst RMS / bound\n";
   for (std::size_t i = 0; i < summaries.size(); ++i) {
     const sim::MonteCarloSummary& s = summaries[i];

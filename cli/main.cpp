@@ -62,11 +62,13 @@ radreg::sim::CampaignProgressFn makeCampaignProgress(bool quiet, const std::stri
   if (quiet || !isatty(fileno(stderr))) return {};
   const auto start = std::chrono::steady_clock::now();
   return [start, label](std::int64_t done, std::int64_t total) {
-    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    std::fprintf(stderr, "\r\033[K%s: run %lld/%lld", label.c_str(),
-                 static_cast<long long>(done), static_cast<long long>(total));
+    const double s =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    std::fprintf(stderr, "\r\033[K%s: run %lld/%lld", label.c_str(), static_cast<long long>(done),
+                 static_cast<long long>(total));
     if (done > 0 && done < total) {
-      const long left = std::lround(s * static_cast<double>(total - done) / static_cast<double>(done));
+      const long left =
+          std::lround(s * static_cast<double>(total - done) / static_cast<double>(done));
       std::fprintf(stderr, ", %ld:%02ld left", left / 60, left % 60);
     }
     if (done == total) std::fprintf(stderr, "\r\033[K");

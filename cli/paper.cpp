@@ -43,10 +43,10 @@ std::vector<sim::MonteCarloStudy> paperStudies(const PaperOptions& o) {
   std::vector<sim::MonteCarloStudy> studies;
   for (const char* c : kCases)
     for (int L : kBaselinesKm) {
-      const sim::Scenario sc = sim::loadScenario(
-          (fs::path(o.scenario_dir) /
-           ("paper-" + std::string(c) + "-L" + std::to_string(L) + "km.yaml"))
-              .string());
+      const sim::Scenario sc =
+          sim::loadScenario((fs::path(o.scenario_dir) /
+                             ("paper-" + std::string(c) + "-L" + std::to_string(L) + "km.yaml"))
+                                .string());
       // The seed's method (fused, and its literal recipe), and the dynamic estimator.
       for (int m = 0; m < 3; ++m) {
         sim::MonteCarloOptions mc;

@@ -20,6 +20,7 @@ packages=(
   libeigen3-dev libtbb-dev libboost-dev libboost-graph-dev libspdlog-dev libfmt-dev
   libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libgeographiclib-dev
   libgtest-dev libgmock-dev libbenchmark-dev
+  libopenmpi-dev openmpi-bin  # radreg campaign over MPI (mpirun -np P); built without it otherwise
   python3 python3-matplotlib
   clang libclang-rt-14-dev  # scripts/check.sh: libFuzzer targets and clang's sanitizer runtimes
 )

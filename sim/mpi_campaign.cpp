@@ -42,9 +42,7 @@ void check(int rc, const char* what) {
   if (rc != MPI_SUCCESS) throw Error(std::string("MPI: ") + what + " failed");
 }
 
-int threadsOf(int threads) {
-  return threads == 0 ? tbb::info::default_concurrency() : threads;
-}
+int threadsOf(int threads) { return threads == 0 ? tbb::info::default_concurrency() : threads; }
 
 // Test hook: the rank named by RADREG_CAMPAIGN_KILL_RANK dies (SIGKILL) when its first chunk
 // comes, as a process lost with its node would; the job must then end, not hang.
@@ -98,9 +96,9 @@ std::optional<std::vector<MonteCarloSummary>> Job::run(Campaign& campaign, int t
     for (;;) {
       if (msg.size() > static_cast<std::size_t>(INT_MAX))
         throw Error("MPI: a chunk's results are over 2 GiB; make the runs fewer per scenario");
-      check(MPI_Send(msg.data(), static_cast<int>(msg.size()), MPI_BYTE, 0, kTagAsk,
-                     MPI_COMM_WORLD),
-            "MPI_Send");
+      check(
+          MPI_Send(msg.data(), static_cast<int>(msg.size()), MPI_BYTE, 0, kTagAsk, MPI_COMM_WORLD),
+          "MPI_Send");
       std::int64_t work[2] = {0, 0};
       check(MPI_Recv(work, 2, MPI_INT64_T, 0, kTagWork, MPI_COMM_WORLD, MPI_STATUS_IGNORE),
             "MPI_Recv");
@@ -162,8 +160,7 @@ std::optional<std::vector<MonteCarloSummary>> Job::run(Campaign& campaign, int t
         remote_done += ask.end - ask.begin;
         const auto [b, e] = take(static_cast<int>(std::clamp<std::int64_t>(ask.threads, 1, 4096)));
         std::int64_t work[2] = {b, e};
-        check(MPI_Send(work, 2, MPI_INT64_T, st.MPI_SOURCE, kTagWork, MPI_COMM_WORLD),
-              "MPI_Send");
+        check(MPI_Send(work, 2, MPI_INT64_T, st.MPI_SOURCE, kTagWork, MPI_COMM_WORLD), "MPI_Send");
         if (b == e) --active;
       } else {
         std::this_thread::sleep_for(kPoll);

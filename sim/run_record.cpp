@@ -32,9 +32,9 @@ void fields(Ar& ar, IntakeCounts& c) {
 }
 template <typename Ar>
 void fields(Ar& ar, association::FrontEndCounts& c) {
-  ar(c.received, c.used, c.unassociated, c.not_aligned, c.rejected_inconsistent,
-     c.rejected_invalid, c.rejected_geometry, c.rejected_unknown_radar, c.rejected_out_of_order,
-     c.rejected_duplicate, c.pending);
+  ar(c.received, c.used, c.unassociated, c.not_aligned, c.rejected_inconsistent, c.rejected_invalid,
+     c.rejected_geometry, c.rejected_unknown_radar, c.rejected_out_of_order, c.rejected_duplicate,
+     c.pending);
 }
 template <typename Ar>
 void fields(Ar& ar, graph::EdgeTest& t) {
@@ -92,10 +92,8 @@ class Writer {
   void put(int v) { raw(static_cast<std::int64_t>(v)); }
   void put(std::int64_t v) { raw(v); }
   template <typename E>
-    requires std::is_enum_v<E>
-  void put(E v) {
-    raw(static_cast<std::int64_t>(v));
-  }
+  requires std::is_enum_v<E>
+  void put(E v) { raw(static_cast<std::int64_t>(v)); }
   template <typename T, int R, int C>
   void put(const Eigen::Matrix<T, R, C>& m) {
     raw(static_cast<std::int64_t>(m.rows()));
@@ -120,7 +118,7 @@ class Writer {
     for (double x : a) put(x);
   }
   template <typename S>
-    requires std::is_class_v<S>
+  requires std::is_class_v<S>
   void put(const S& s) {
     fields(*this, const_cast<S&>(s));  // the writer only reads
   }
@@ -147,8 +145,8 @@ class Reader {
   template <typename T>
   T raw() {
     if (in_.size() - pos_ < sizeof(T))
-      throw Error("run results: the message ends early, at byte " + std::to_string(pos_) +
-                  " of " + std::to_string(in_.size()));
+      throw Error("run results: the message ends early, at byte " + std::to_string(pos_) + " of " +
+                  std::to_string(in_.size()));
     T v;
     std::memcpy(&v, in_.data() + pos_, sizeof(T));
     pos_ += sizeof(T);
@@ -166,10 +164,8 @@ class Reader {
   }
   void get(std::int64_t& v) { v = raw<std::int64_t>(); }
   template <typename E>
-    requires std::is_enum_v<E>
-  void get(E& v) {
-    v = static_cast<E>(raw<std::int64_t>());
-  }
+  requires std::is_enum_v<E>
+  void get(E& v) { v = static_cast<E>(raw<std::int64_t>()); }
   template <typename T, int R, int C>
   void get(Eigen::Matrix<T, R, C>& m) {
     const auto rows = size(), cols = size();
@@ -207,10 +203,8 @@ class Reader {
     for (double& x : a) get(x);
   }
   template <typename S>
-    requires std::is_class_v<S>
-  void get(S& s) {
-    fields(*this, s);
-  }
+  requires std::is_class_v<S>
+  void get(S& s) { fields(*this, s); }
 
   std::string_view in_;
   std::size_t pos_ = 0;
@@ -233,8 +227,7 @@ void checkShape(const RunResult& r, int index, const RunShape& s) {
         index, "estimate size");
   check(r.series.size() == 0 || (r.series.rows() == s.scans && r.series.cols() == dim), index,
         "time series size");
-  check(r.raw_sq.size() == s.radars && r.comp_sq.size() == s.radars &&
-            r.reports.size() == s.radars,
+  check(r.raw_sq.size() == s.radars && r.comp_sq.size() == s.radars && r.reports.size() == s.radars,
         index, "per-radar sizes");
   check(r.component_of.empty() || static_cast<int>(r.component_of.size()) == s.radars, index,
         "component list size");

@@ -49,7 +49,7 @@ std::string writeScenario(const std::string& name, const std::string& text) {
 std::string paper(const char* name) { return radreg::test::scenarioPath(name); }
 
 TEST(Cli, HelpOnEverySubcommand) {
-  for (const char* sub : {"", "run ", "bound ", "paper "}) {
+  for (const char* sub : {"", "run ", "bound ", "paper ", "campaign "}) {
     const Result r = runTool(std::string(sub) + "--help");
     EXPECT_EQ(r.status, 0) << sub << r.out;
     EXPECT_NE(r.out.find("--help"), std::string::npos) << r.out;
@@ -199,6 +199,73 @@ TEST(Cli, BoundPrintsBothBounds) {
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_NEAR(j["radars"][0]["crlb_over_sigma"]["range"].get<double>(), 1.95, 0.01);
   EXPECT_NEAR(j["radars"][0]["crlb_dynamic_over_sigma"]["range"].get<double>(), 0.110, 0.001);
+}
+
+// Each scenario's report in a campaign is byte for byte the report `run` gives for it.
+TEST(Cli, ACampaignsReportsAreThoseOfRunInTheOrderGiven) {
+  const std::vector<std::string> files = {
+      paper("paper-4.3-L2km.yaml"), paper("association-small.yaml"), paper("paper-4.2-L1km.yaml")};
+  std::string list;
+  for (const auto& f : files) list += " " + f;
+  const Result c = runTool("campaign" + list + " --runs 3 --threads 2 --json --quiet", false);
+  ASSERT_EQ(c.status, 0) << c.out;
+  const auto j = nlohmann::ordered_json::parse(c.out);
+  ASSERT_EQ(j["scenarios"].size(), files.size());
+  for (std::size_t i = 0; i < files.size(); ++i) {
+    const Result r = runTool("run " + files[i] + " --runs 3 --threads 1 --json --quiet", false);
+    ASSERT_EQ(r.status, 0) << r.out;
+    EXPECT_EQ(j["scenarios"][i].dump(2) + "\n", r.out) << files[i];
+  }
+  // The text: a line per scenario.
+  const Result t = runTool("campaign" + list + " --runs 3 --quiet");
+  ASSERT_EQ(t.status, 0) << t.out;
+  EXPECT_NE(t.out.find("paper-4.3-L2km"), std::string::npos) << t.out;
+  EXPECT_NE(t.out.find("association-small"), std::string::npos) << t.out;
+  EXPECT_NE(t.out.find("worst RMS / bound"), std::string::npos) << t.out;
+}
+
+TEST(Cli, ABadScenarioAmongACampaignsFilesStopsItBeforeAnyRun) {
+  const std::string bad = writeScenario("bad-campaign.yaml", "name: x\nradars: [1, 2\n");
+  const auto out = tempDir() / "campaign-bad";
+  std::filesystem::remove_all(out);
+  const Result r = runTool("campaign " + paper("paper-4.2-L1km.yaml") + " " + bad +
+                           " --runs 2000 --quiet --out " + out.string());
+  EXPECT_EQ(r.status, 2) << r.out;
+  EXPECT_NE(r.out.find(bad), std::string::npos) << r.out;  // names the file
+  EXPECT_FALSE(std::filesystem::exists(out)) << "nothing written";
+  // A scenario that parses but cannot be run with these options, named with its file.
+  const Result t = runTool("campaign " + paper("paper-4.2-L1km.yaml") + " " +
+                           paper("clock-stationary.yaml") + " --runs 2 --quiet");
+  EXPECT_EQ(t.status, 2) << t.out;
+  EXPECT_NE(t.out.find("clock-stationary.yaml"), std::string::npos) << t.out;
+  EXPECT_NE(t.out.find("time_offset_s"), std::string::npos) << t.out;
+}
+
+TEST(Cli, ACampaignsOutHoldsAFolderPerScenarioAndTheSummary) {
+  const auto out = tempDir() / "campaign-out";
+  std::filesystem::remove_all(out);
+  // The same file twice: two folders.
+  const std::string f = paper("paper-4.2-L2km.yaml");
+  const Result r = runTool("campaign " + f + " " + f + " " + paper("network-4-short.yaml") +
+                           " --runs 3 --association truth --quiet --out " + out.string());
+  ASSERT_EQ(r.status, 0) << r.out;
+  for (const char* folder : {"paper-4.2-L2km", "paper-4.2-L2km-2", "network-4-short"})
+    for (const char* file : {"report.json", "timeseries.csv", "geometry.json"})
+      EXPECT_TRUE(std::filesystem::exists(out / folder / file)) << folder << "/" << file;
+  EXPECT_TRUE(std::filesystem::exists(out / "summary.png"));
+  std::ifstream csv(out / "summary.csv");
+  std::string header, line;
+  std::getline(csv, header);
+  EXPECT_EQ(header.rfind("folder,scenario,estimator,runs,status,nees_mean", 0), 0u) << header;
+  int rows = 0, network_rows = 0;
+  while (std::getline(csv, line)) {
+    ++rows;
+    network_rows += line.rfind("network-4-short,", 0) == 0 ? 1 : 0;
+  }
+  // Two radars x 3 components twice, and the network's estimated components.
+  const auto j = nlohmann::json::parse(std::ifstream(out / "network-4-short" / "report.json"));
+  EXPECT_EQ(network_rows, j["nees"]["dof"].get<int>()) << j["nees"].dump();
+  EXPECT_EQ(rows, 12 + network_rows);
 }
 
 TEST(Cli, PaperWritesTablesAndSeries) {

@@ -35,6 +35,7 @@
 #include "radreg/sim/generator.hpp"
 #include "radreg/sim/monte_carlo.hpp"
 #include "radreg/sim/scenario_io.hpp"
+#include "radreg/sim/sweep.hpp"
 #include "report.hpp"
 
 namespace {
@@ -407,6 +408,21 @@ int main(int argc, char** argv) {
   grid->add_option("--duration", go.duration_s, "Duration, s")->capture_default_str();
   grid->add_option("--seed", go.seed, "Seed")->capture_default_str();
   grid->add_option("--out", gen_out, "Output file (.yaml)")->required();
+  auto* sweep = gen->add_subcommand(
+      "sweep", "A family of scenario files from a base scenario and a grid of parameters");
+  std::string sweep_base, sweep_out;
+  std::vector<std::string> sweep_params;
+  sweep->add_option("base", sweep_base, "Base scenario file (.yaml or .json)")->required();
+  sweep
+      ->add_option("--param", sweep_params,
+                   "NAME=V1,V2,... or NAME=FROM:TO:STEP, repeatable (every combination): "
+                   "baseline_km, duration_s, period_s, seed, sigma_range_m, sigma_azimuth_deg, "
+                   "sigma_elevation_deg, sigma_height_m, bias_range_m, bias_azimuth_deg, "
+                   "bias_elevation_deg, bias_height_m, bias_range_gain, bias_time_offset_s, "
+                   "clutter_per_scan, detection_probability; a radar's on every radar, or on one "
+                   "as ID.NAME (R2.bias_azimuth_deg=0.1,0.3)")
+      ->required();
+  sweep->add_option("--out", sweep_out, "Folder to write the scenario files into")->required();
   std::vector<double> gen_wgs84;
   grid->add_option("--wgs84", gen_wgs84,
                    "LAT LON: the grid on the WGS-84 ellipsoid, its first radar at (LAT, LON) deg, "
@@ -961,6 +977,35 @@ int main(int argc, char** argv) {
         std::cout << radreg::cli::boundJson(sc, b).dump(2) << "\n";
       else
         std::cout << radreg::cli::boundText(sc, b);
+    } else if (*gen && *sweep) {
+      const radreg::sim::Scenario base = loadWatched(sweep_base);
+      std::vector<radreg::sim::SweepAxis> axes;
+      for (const std::string& p : sweep_params)
+        axes.push_back(radreg::sim::parseSweepAxis(p, "--param"));
+      std::vector<radreg::sim::SweepPoint> points;
+      try {
+        points = radreg::sim::sweepScenarios(base, axes);
+      } catch (const radreg::InputError& e) {
+        throw radreg::InputError("--param", std::string("--param: ") + e.what(),
+                                 radreg::InputError::Verbatim{});
+      }
+      const std::filesystem::path dir(sweep_out);
+      std::error_code ec;
+      if (std::filesystem::exists(dir) && !std::filesystem::is_directory(dir))
+        throw radreg::InputError("--out", "'" + sweep_out + "' exists and is not a folder");
+      std::filesystem::create_directories(dir, ec);
+      if (ec)
+        throw radreg::InputError("--out", "cannot create '" + sweep_out + "': " + ec.message());
+      for (const auto& p : points) {
+        std::string file = p.name;
+        for (char& c : file)
+          if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' || c == '.'))
+            c = '_';
+        const auto path = dir / (file + ".yaml");
+        radreg::cli::writeFileAtomic(path, radreg::sim::toYaml(p.scenario));
+        std::cout << path.string() << "\n";
+      }
+      std::cerr << "Wrote " << points.size() << " scenarios into " << sweep_out << "\n";
     } else if (*gen) {
       go.spacing_m = spacing_km * 1000.0;
       go.coverage_m = coverage_km * 1000.0;

@@ -1,7 +1,7 @@
 radreg_add_library(sim
   SOURCES asterix_writer.cpp association_score.cpp campaign.cpp generator.cpp monte_carlo.cpp
           run_record.cpp
-          scenario.cpp scenario_io.cpp simulator.cpp
+          scenario.cpp scenario_io.cpp simulator.cpp sweep.cpp
   PUBLIC_DEPS radreg::engine radreg::association radreg::graph radreg::pipeline
   PRIVATE_DEPS TBB::tbb yaml-cpp)
 

@@ -268,6 +268,31 @@ TEST(Cli, ACampaignsOutHoldsAFolderPerScenarioAndTheSummary) {
   EXPECT_EQ(rows, 12 + network_rows);
 }
 
+// The sweep helper's files are scenarios a campaign takes, in the grid's order.
+TEST(Cli, ASweepWritesAScenarioPerPointForACampaign) {
+  const auto dir = tempDir() / "sweep";
+  std::filesystem::remove_all(dir);
+  const Result g = runTool("generate sweep " + paper("paper-4.2-L5km.yaml") +
+                               " --param baseline_km=1:15:7 --out " + dir.string(),
+                           false);
+  ASSERT_EQ(g.status, 0) << g.out;
+  std::istringstream files(g.out);
+  std::vector<std::string> list;
+  for (std::string line; std::getline(files, line);) list.push_back(line);
+  ASSERT_EQ(list.size(), 3u) << g.out;
+  EXPECT_EQ(list[1], (dir / "paper-4.2-L5km-baseline_km8.yaml").string());
+  const Result c = runTool("campaign " + list[0] + " " + list[1] + " " + list[2] +
+                               " --runs 2 --association truth --json --quiet",
+                           false);
+  ASSERT_EQ(c.status, 0) << c.out;
+  const auto j = nlohmann::json::parse(c.out);
+  EXPECT_EQ(j["scenarios"][2]["scenario"], "paper-4.2-L5km-baseline_km15");
+  const Result bad = runTool("generate sweep " + paper("paper-4.2-L5km.yaml") +
+                             " --param R7.bias_range_m=1 --out " + dir.string());
+  EXPECT_EQ(bad.status, 2) << bad.out;
+  EXPECT_NE(bad.out.find("R7"), std::string::npos) << bad.out;
+}
+
 TEST(Cli, PaperWritesTablesAndSeries) {
   const auto out = tempDir() / "paper";
   const Result r = runTool("paper --runs 3 --no-plots --quiet --out " + out.string());

@@ -1,11 +1,12 @@
 # Fuzz targets of every parser of untrusted input. In every build, each target runs over its
 # seed corpus and the inputs the fuzzers found (label unit). With RADREG_FUZZ (clang) the
 # targets are also built against libFuzzer as fuzz_<name>, with a 30 s run each (label fuzz).
-set(RADREG_FUZZ_TARGETS scenario reports state asterix)
+set(RADREG_FUZZ_TARGETS scenario reports state asterix runs)
 set(fuzz_seeds_scenario ${RADREG_SCENARIO_DIR})
 set(fuzz_seeds_reports ${CMAKE_CURRENT_SOURCE_DIR}/seeds/reports)
 set(fuzz_seeds_state ${CMAKE_CURRENT_SOURCE_DIR}/seeds/state)
 set(fuzz_seeds_asterix ${CMAKE_CURRENT_SOURCE_DIR}/seeds/asterix)
+set(fuzz_seeds_runs ${CMAKE_CURRENT_SOURCE_DIR}/seeds/runs)
 
 foreach(name ${RADREG_FUZZ_TARGETS})
   set(corpus ${CMAKE_CURRENT_SOURCE_DIR}/regressions/${name} ${fuzz_seeds_${name}})

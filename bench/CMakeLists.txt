@@ -22,3 +22,8 @@ radreg_warnings(dynamic_bench)
 add_executable(soak_bench soak_bench.cpp)
 target_link_libraries(soak_bench PRIVATE radreg::pipeline)
 radreg_warnings(soak_bench)
+
+add_executable(campaign_bench campaign_bench.cpp)
+target_link_libraries(campaign_bench PRIVATE radreg::sim TBB::tbb)
+target_compile_definitions(campaign_bench PRIVATE RADREG_BENCH_SCENARIO_DIR="${RADREG_SCENARIO_DIR}")
+radreg_warnings(campaign_bench)

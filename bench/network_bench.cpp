@@ -32,7 +32,8 @@ using bench::median;
 // one scan at a time (addScan, the streaming intake) or, with `batch`, the timed scans at once
 // (addScans). `point`, if given, receives the final linearisation point.
 double secondsPerScan(const sim::Scenario& sc, const sim::SimulatedRun& run, int threads,
-                      bool batch = false, VecX* point = nullptr) {
+                      bool batch = false, VecX* point = nullptr,
+                      NetworkEstimator::SolveCounts* solves = nullptr) {
   const auto model = std::make_shared<const AdditivePolarBias>();
   const auto fusion = std::make_shared<const graph::GraphFusion>(threads == 1 ? 1 : 0);
   tbb::task_arena arena(threads);
@@ -47,12 +48,21 @@ double secondsPerScan(const sim::Scenario& sc, const sim::SimulatedRun& run, int
       est.addScans(scans.first(warm));
     else
       for (std::size_t k = 0; k < warm; ++k) est.addScan(run.scans[k]);
+    const NetworkEstimator::SolveCounts before = est.solveCounts();
     const auto t0 = std::chrono::steady_clock::now();
     if (batch)
       est.addScans(scans.subspan(warm));
     else
       for (std::size_t k = warm; k < run.scans.size(); ++k) est.addScan(run.scans[k]);
     const auto t1 = std::chrono::steady_clock::now();
+    if (solves) {  // the timed scans' solves
+      const NetworkEstimator::SolveCounts& after = est.solveCounts();
+      solves->solves = after.solves - before.solves;
+      solves->factorizations = after.factorizations - before.factorizations;
+      solves->iterations = after.iterations - before.iterations;
+      solves->seconds = after.seconds - before.seconds;
+      solves->factorization_seconds = after.factorization_seconds - before.factorization_seconds;
+    }
     if (est.linearizationPoint().size() == 0) std::abort();
     if (point) *point = est.linearizationPoint();
     secs = std::chrono::duration<double>(t1 - t0).count() /
@@ -110,19 +120,24 @@ int main(int argc, char** argv) {
       scans = std::atoi(argv[++i]);
     else if (!std::strcmp(argv[i], "--wgs84"))
       wgs84 = true;
-    else if (!std::strcmp(argv[i], "--quick")) {
+    else if (!std::strcmp(argv[i], "--row") && i + 2 < argc) {  // one row: M T
+      Ms = {std::atoi(argv[i + 1])};
+      Ts = {std::atoi(argv[i + 2])};
+      i += 2;
+    } else if (!std::strcmp(argv[i], "--quick")) {
       Ms = {16, 64};
       Ts = {500, 2000};
     } else {
       std::fprintf(stderr,
                    "usage: network_bench [--reps N] [--ceiling-reps N] [--scans N] [--quick] "
-                   "[--wgs84]\n");
+                   "[--row M T] [--wgs84]\n");
       return 2;
     }
   }
   const double ceiling_before = bench::twoCoreEfficiency();
-  std::printf("%6s %6s %10s %10s %10s %10s %9s %9s %9s %9s %9s\n", "M", "T", "obs/scan", "ms 1thr",
-              "ms 2thr", "ms batch", "speed-up", "batch", "ms core0", "ms core1", "ceiling");
+  std::printf("%6s %6s %10s %10s %10s %10s %9s %9s %9s %9s %9s %7s %9s %8s\n", "M", "T", "obs/scan",
+              "ms 1thr", "ms 2thr", "ms batch", "speed-up", "batch", "ms core0", "ms core1",
+              "ceiling", "solve", "fact/sol", "ms/fact");
   std::vector<double> log_obs, log_cost, speedups, batch_speedups, ceilings, efficiencies,
       core_ratios;
   for (int M : Ms) {
@@ -142,10 +157,15 @@ int main(int argc, char** argv) {
       // 1 and 2 threads alternate, so that a slow spell of the shared machine hits both.
       // The speed-up is the median of the ratios of adjacent pairs: a spell that slows one
       // pair (the other core taken by a neighbour of the shared machine) moves one ratio.
-      std::vector<double> one, two, batch, ratio, batch_ratio;
+      std::vector<double> one, two, batch, ratio, batch_ratio, solve_share;
+      NetworkEstimator::SolveCounts solves;
       for (int r = 0; r < reps; ++r) {
         VecX p1, p2, pb;
-        one.push_back(secondsPerScan(sc, run, 1, false, &p1));
+        one.push_back(secondsPerScan(sc, run, 1, false, &p1, &solves));
+        // The solves' share of the 1-thread scan's work: the serial part of the update.
+        solve_share.push_back(
+            solves.seconds /
+            (one.back() * static_cast<double>(run.scans.size() - 2 * run.scans.size() / 3)));
         two.push_back(secondsPerScan(sc, run, 2, false, &p2));
         batch.push_back(secondsPerScan(sc, run, 2, true, &pb));
         if (p1 != p2 || p1 != pb) {  // the same bits whatever the threads and the intake
@@ -160,9 +180,15 @@ int main(int argc, char** argv) {
       const auto [c0, c1] = coreSeconds(sc, run, ceiling_reps);
       ceilings.push_back(t1 * (1.0 / c0 + 1.0 / c1));
       core_ratios.push_back(std::max(c0, c1) / std::min(c0, c1));
-      std::printf("%6d %6d %10.0f %10.2f %10.2f %10.2f %8.2fx %8.2fx %9.2f %9.2f %8.2fx\n", M, T,
-                  obs, 1e3 * t1, 1e3 * t2, 1e3 * tb, up, up_batch, 1e3 * c0, 1e3 * c1,
-                  ceilings.back());
+      std::printf(
+          "%6d %6d %10.0f %10.2f %10.2f %10.2f %8.2fx %8.2fx %9.2f %9.2f %8.2fx %6.1f%% "
+          "%4lld/%-4lld %8.2f\n",
+          M, T, obs, 1e3 * t1, 1e3 * t2, 1e3 * tb, up, up_batch, 1e3 * c0, 1e3 * c1,
+          ceilings.back(), 100.0 * median(solve_share),
+          static_cast<long long>(solves.factorizations), static_cast<long long>(solves.solves),
+          solves.factorizations > 0
+              ? 1e3 * solves.factorization_seconds / static_cast<double>(solves.factorizations)
+              : 0.0);
       std::fflush(stdout);
       log_obs.push_back(std::log(obs));
       log_cost.push_back(std::log(t1));

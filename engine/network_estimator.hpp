@@ -75,6 +75,18 @@ class NetworkEstimator final : public RegistrationEstimator {
     std::int64_t grouped_ahead = 0;
   };
   const BatchCounts& batchCounts() const { return batch_; }
+  /// The linearisation solves so far, the serial part of an update: how many, how many of
+  /// them factorised the system (the others were conjugate gradients on the last factor), the
+  /// iterations of those, their wall time and that of the factorisations in it. Diagnostics,
+  /// not state (restore() keeps them).
+  struct SolveCounts {
+    std::int64_t solves = 0;
+    std::int64_t factorizations = 0;
+    std::int64_t iterations = 0;
+    double seconds = 0.0;
+    double factorization_seconds = 0.0;  ///< Assembly, analysis and numeric factorisation.
+  };
+  const SolveCounts& solveCounts() const { return solve_counts_; }
   /// Data information only (without priors), mergeable with other estimators'.
   BiasInformation information() const override;
   /// Solution with the priors added and the reference radars fixed.
@@ -148,6 +160,7 @@ class NetworkEstimator final : public RegistrationEstimator {
   double trace_ = 0.0;        // normalised trace of the sum of units_
   double last_trace_ = 0.0;   // normalised trace of the last scan's units
   BatchCounts batch_;
+  SolveCounts solve_counts_;
   VecX b_lin_;
   double trace_at_solve_ = 0.0;  // normalised information trace at the last solve
   IntakeCounts intake_;

@@ -1,6 +1,7 @@
 // The network estimator's linearisation solve: a sparse LDL' over the 3x3 blocks, and
 // conjugate gradients preconditioned by the last factorisation (docs/model.md, sec. 9).
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 
 #include "radreg/engine/detail/network_solve.hpp"
@@ -10,6 +11,15 @@
 namespace radreg {
 
 bool NetworkEstimator::linearizationSolve(VecX& b) {
+  struct Timed {  // the solve's wall time, however it returns
+    SolveCounts& counts;
+    std::chrono::steady_clock::time_point t0 = std::chrono::steady_clock::now();
+    ~Timed() {
+      ++counts.solves;
+      counts.seconds +=
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    }
+  } timed{solve_counts_};
   if (!solve_) {
     solve_ = std::make_unique<SolveCache>();
     const int n = info_.dim();
@@ -17,6 +27,19 @@ bool NetworkEstimator::linearizationSolve(VecX& b) {
     for (int i = 0; i < n; ++i)
       if (!fixed_[i]) solve_->slot[i] = solve_->size++;
     solve_->scale = noiseScale(sites_);
+    // Per radar, its solved components if they are its first f (else kBiasDim: all its block),
+    // and the f all radars share, if they do (kBiasDim otherwise).
+    solve_->radar_free.assign(static_cast<std::size_t>(info_.numRadars()), 0);
+    int uniform = 0;
+    for (int r = 0; r < info_.numRadars(); ++r) {
+      int f = 0;
+      while (f < kBiasDim && !fixed_[biasOffset(r) + f]) ++f;
+      for (int k = f; k < kBiasDim; ++k)
+        if (!fixed_[biasOffset(r) + k]) f = kBiasDim;  // not a prefix: the whole block
+      solve_->radar_free[static_cast<std::size_t>(r)] = f;
+      if (f > 0) uniform = uniform == 0 || uniform == f ? f : kBiasDim;
+    }
+    solve_->uniform_free = uniform == 0 ? kBiasDim : uniform;
     const BiasInformation p = priorTerm(options_.priors, options_.prior, n);
     solve_->prior_y = p.y;
     std::vector<Eigen::Triplet<double>> lower, full;
@@ -63,9 +86,14 @@ bool NetworkEstimator::linearizationSolve(VecX& b) {
     return b.allFinite();
   };
   VecX x;
-  if (c.factorized && !c.refresh && iterativeSolve(rhs, ridge, b_lin_, c, x)) return finish(x);
+  if (c.factorized && !c.refresh) {
+    const bool converged = iterativeSolve(rhs, ridge, b_lin_, c, x);
+    solve_counts_.iterations += c.iterations;
+    if (converged) return finish(x);
+  }
   // Factorise: the lower triangle (SimplicialLDLT reads only it), with every diagonal entry
   // present so that the pattern depends on the blocks only.
+  const auto t_factor = std::chrono::steady_clock::now();
   c.triplets.clear();
   for (int i = 0; i < n; ++i)
     if (c.slot[i] >= 0) c.triplets.emplace_back(c.slot[i], c.slot[i], ridge);
@@ -92,6 +120,9 @@ bool NetworkEstimator::linearizationSolve(VecX& b) {
     c.analyzed_version = info_.patternVersion();
   }
   c.ldlt.factorize(c.A);
+  ++solve_counts_.factorizations;
+  solve_counts_.factorization_seconds +=
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t_factor).count();
   c.factorized = c.ldlt.info() == Eigen::Success;
   c.refresh = false;
   if (!c.factorized) return false;
@@ -106,17 +137,44 @@ bool NetworkEstimator::iterativeSolve(const VecX& rhs, double ridge, const VecX&
   // few iterations reach the direct solution; the product uses the blocks directly.
   const int n = info_.dim(), m = c.size;
   const VecX& s = c.scale;
+  // The blocks' product over the components that are solved for: when every radar solves for
+  // its first f components or none (the common case: f = 3, no gain or offset estimated, the
+  // references none), f x f blocks of the radars that have them; otherwise the whole blocks.
+  auto blockProduct = [&]<int F>() {
+    for (int ra = 0; ra < info_.numRadars(); ++ra) {
+      if (c.radar_free[ra] == 0) continue;
+      const auto& row = info_.row(ra);
+      Eigen::Matrix<double, F, 1> acc = Eigen::Matrix<double, F, 1>::Zero();
+      for (std::size_t bi = 0; bi < row.cols.size(); ++bi) {
+        const int rb = row.cols[bi];
+        if (c.radar_free[rb] == 0) continue;
+        acc += row.blocks[bi].template topLeftCorner<F, F>() *
+               c.full_in.template segment<F>(biasOffset(rb));
+      }
+      c.full_out.template segment<F>(biasOffset(ra)) = acc;
+    }
+  };
   auto product = [&](const VecX& v, VecX& out) {  // out = A v, reduced coordinates
     c.full_in.setZero(n);
     for (int i = 0; i < n; ++i)
       if (c.slot[i] >= 0) c.full_in[i] = s[i] * v[c.slot[i]];
     c.full_out.setZero(n);
-    for (int ra = 0; ra < info_.numRadars(); ++ra) {
-      const auto& row = info_.row(ra);
-      BiasVec acc = BiasVec::Zero();
-      for (std::size_t bi = 0; bi < row.cols.size(); ++bi)
-        acc += row.blocks[bi] * c.full_in.segment<kBiasDim>(biasOffset(row.cols[bi]));
-      c.full_out.segment<kBiasDim>(biasOffset(ra)) = acc;
+    switch (c.uniform_free) {
+      case 1:
+        blockProduct.template operator()<1>();
+        break;
+      case 2:
+        blockProduct.template operator()<2>();
+        break;
+      case 3:
+        blockProduct.template operator()<3>();
+        break;
+      case 4:
+        blockProduct.template operator()<4>();
+        break;
+      default:
+        blockProduct.template operator()<kBiasDim>();
+        break;
     }
     out = c.prior_full * v + ridge * v;
     for (int i = 0; i < n; ++i)
@@ -135,7 +193,8 @@ bool NetworkEstimator::iterativeSolve(const VecX& rhs, double ridge, const VecX&
   double rz = r.dot(z);
   VecX p = z;
   constexpr int kMaxIterations = 20, kSlow = 8;
-  int it = 0;
+  int& it = c.iterations;
+  it = 0;
   while (rz > target && it < kMaxIterations) {
     ++it;
     product(p, Ap);

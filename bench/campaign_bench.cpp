@@ -58,7 +58,7 @@ int main(int argc, char** argv) {
       return 2;
     }
   }
-  std::vector<double> run_s, unpack_s, pack_s, reduce_s, bytes;
+  std::vector<double> run_s, unpack_s, pack_s, bounds_s, reduce_s, bytes;
   for (int r = 0; r < reps; ++r) {
     sim::Campaign made = paperCampaign(runs), received = paperCampaign(runs);
     const double n = static_cast<double>(made.tasks());
@@ -72,46 +72,47 @@ int main(int argc, char** argv) {
     t0 = clock_type::now();
     received.unpack(wire);
     unpack_s.push_back(since(t0) / n);
+    // What rank 0 does as each study completes (Campaign::reduceCompleted): its bounds, once
+    // per study, then the reduction of its runs.
     t0 = clock_type::now();
-    const auto summaries = received.summaries(1);
+    for (int i = 0; i < made.studies(); ++i) received.study(i).computeBounds();
+    bounds_s.push_back(since(t0) / made.studies());
+    t0 = clock_type::now();
+    received.reduceCompleted();
     reduce_s.push_back(since(t0) / n);
-    if (summaries.size() != 12) return 1;
+    if (received.summaries(1).size() != 12) return 1;
   }
   const double t_run = bench::median(run_s), t_pack = bench::median(pack_s),
-               t_unpack = bench::median(unpack_s), t_reduce = bench::median(reduce_s),
-               b = bench::median(bytes);
+               t_unpack = bench::median(unpack_s), t_bounds = bench::median(bounds_s),
+               t_reduce = bench::median(reduce_s), b = bench::median(bytes);
   std::printf("paper campaign, 12 scenarios x %d runs, 1 thread, medians of %d:\n", runs, reps);
   std::printf("  run (simulate + associate + estimate):  %10.3f ms per run\n", 1e3 * t_run);
   std::printf("  result on the wire:                      %10.0f bytes per run\n", b);
   std::printf("  pack (worker):                           %10.2f us per run\n", 1e6 * t_pack);
   std::printf("  unpack (rank 0):                         %10.2f us per run\n", 1e6 * t_unpack);
-  std::printf("  reduce into the summary, with bounds:    %10.2f us per run\n", 1e6 * t_reduce);
-  std::printf("  rank 0's serial share per run: %.2e of a run's work\n",
-              (t_unpack + t_reduce) / t_run);
+  std::printf("  reduce into the summary (rank 0):        %10.2f us per run\n", 1e6 * t_reduce);
+  std::printf("  bounds (rank 0):                         %10.2f ms per scenario\n",
+              1e3 * t_bounds);
 
-  // The model: the runs spread over P = nodes x cores workers (rank 0 works too), rank 0's
-  // main thread unpacking every result as it comes (beside the runs, until it is the
-  // bottleneck), then the reduction of the last studies. Scenarios like the paper's.
+  // The model: the runs spread over nodes x cores workers (one rank per core, rank 0 working
+  // too); rank 0's main thread unpacks every result and reduces every study as it completes,
+  // beside the runs, and is the bottleneck once that is more than the runs' time.
   const double S = 1e3, R = 1e3, total = S * R;
-  std::printf(
-      "\nmodel: %.0e scenarios x %.0e runs = %.0e runs like these, %d cores per node, one rank "
-      "per core:\n",
-      S, R, total, cores);
-  std::printf("%7s %9s %14s %14s %16s %12s\n", "nodes", "workers", "runs (h)", "rank 0 (h)",
-              "reduction (s)", "campaign (h)");
+  const double rank0 = total * (t_unpack + t_reduce) + S * t_bounds;
+  std::printf("\nmodel: %.0e scenarios x %.0e runs = %.0e runs like these, %d cores per node:\n", S,
+              R, total, cores);
+  std::printf("%7s %9s %12s %14s %14s\n", "nodes", "workers", "runs (h)", "rank 0 (h)",
+              "campaign (h)");
   for (int nodes : {1, 8, 64}) {
     const double workers = static_cast<double>(nodes) * cores;
     const double compute = total * t_run / workers;
-    const double ingest = total * t_unpack;     // rank 0's main thread, overlapped
-    const double reduction = total * t_reduce;  // at the end (summaries), on rank 0's cores
-    const double campaign = std::max(compute, ingest) + reduction / cores;
-    std::printf("%7d %9.0f %14.2f %14.3f %16.1f %12.2f\n", nodes, workers, compute / 3600.0,
-                ingest / 3600.0, reduction / cores, campaign / 3600.0);
+    std::printf("%7d %9.0f %12.3f %14.3f %14.3f\n", nodes, workers, compute / 3600.0,
+                rank0 / 3600.0, std::max(compute, rank0) / 3600.0);
   }
   std::printf(
-      "(runs: the work over the workers; rank 0: its main thread's unpacking, beside the runs; "
-      "reduction: every study's summary at the end on rank 0's cores. Memory on rank 0: %.1f GB "
-      "of results held until the end.)\n",
-      total * b / 1e9);
+      "(rank 0: its main thread's unpacking, reductions and bounds, beside the runs; it bounds "
+      "the\n"
+      " campaign at %.0f workers. Each study's results are freed once it is reduced.)\n",
+      total * t_run / rank0);
   return 0;
 }

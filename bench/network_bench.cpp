@@ -33,7 +33,8 @@ using bench::median;
 // (addScans). `point`, if given, receives the final linearisation point.
 double secondsPerScan(const sim::Scenario& sc, const sim::SimulatedRun& run, int threads,
                       bool batch = false, VecX* point = nullptr,
-                      NetworkEstimator::SolveCounts* solves = nullptr) {
+                      NetworkEstimator::SolveCounts* solves = nullptr,
+                      double* whole_run_share = nullptr) {
   const auto model = std::make_shared<const AdditivePolarBias>();
   const auto fusion = std::make_shared<const graph::GraphFusion>(threads == 1 ? 1 : 0);
   tbb::task_arena arena(threads);
@@ -44,6 +45,7 @@ double secondsPerScan(const sim::Scenario& sc, const sim::SimulatedRun& run, int
     // re-solves); the last third is the steady state that is timed.
     const std::size_t warm = 2 * run.scans.size() / 3;
     const auto scans = std::span<const Scan>(run.scans);
+    const auto t_start = std::chrono::steady_clock::now();
     if (batch)
       est.addScans(scans.first(warm));
     else
@@ -55,6 +57,9 @@ double secondsPerScan(const sim::Scenario& sc, const sim::SimulatedRun& run, int
     else
       for (std::size_t k = warm; k < run.scans.size(); ++k) est.addScan(run.scans[k]);
     const auto t1 = std::chrono::steady_clock::now();
+    if (whole_run_share)  // the solves' share of every scan's work, the converging ones too
+      *whole_run_share =
+          est.solveCounts().seconds / std::chrono::duration<double>(t1 - t_start).count();
     if (solves) {  // the timed scans' solves
       const NetworkEstimator::SolveCounts& after = est.solveCounts();
       solves->solves = after.solves - before.solves;
@@ -135,9 +140,9 @@ int main(int argc, char** argv) {
     }
   }
   const double ceiling_before = bench::twoCoreEfficiency();
-  std::printf("%6s %6s %10s %10s %10s %10s %9s %9s %9s %9s %9s %7s %9s %8s\n", "M", "T", "obs/scan",
-              "ms 1thr", "ms 2thr", "ms batch", "speed-up", "batch", "ms core0", "ms core1",
-              "ceiling", "solve", "fact/sol", "ms/fact");
+  std::printf("%6s %6s %10s %10s %10s %10s %9s %9s %9s %9s %9s %7s %9s %8s %9s\n", "M", "T",
+              "obs/scan", "ms 1thr", "ms 2thr", "ms batch", "speed-up", "batch", "ms core0",
+              "ms core1", "ceiling", "solve", "fact/sol", "ms/fact", "solve/run");
   std::vector<double> log_obs, log_cost, speedups, batch_speedups, ceilings, efficiencies,
       core_ratios;
   for (int M : Ms) {
@@ -157,11 +162,13 @@ int main(int argc, char** argv) {
       // 1 and 2 threads alternate, so that a slow spell of the shared machine hits both.
       // The speed-up is the median of the ratios of adjacent pairs: a spell that slows one
       // pair (the other core taken by a neighbour of the shared machine) moves one ratio.
-      std::vector<double> one, two, batch, ratio, batch_ratio, solve_share;
+      std::vector<double> one, two, batch, ratio, batch_ratio, solve_share, run_share;
       NetworkEstimator::SolveCounts solves;
       for (int r = 0; r < reps; ++r) {
         VecX p1, p2, pb;
-        one.push_back(secondsPerScan(sc, run, 1, false, &p1, &solves));
+        double whole = 0.0;
+        one.push_back(secondsPerScan(sc, run, 1, false, &p1, &solves, &whole));
+        run_share.push_back(whole);
         // The solves' share of the 1-thread scan's work: the serial part of the update.
         solve_share.push_back(
             solves.seconds /
@@ -182,13 +189,14 @@ int main(int argc, char** argv) {
       core_ratios.push_back(std::max(c0, c1) / std::min(c0, c1));
       std::printf(
           "%6d %6d %10.0f %10.2f %10.2f %10.2f %8.2fx %8.2fx %9.2f %9.2f %8.2fx %6.1f%% "
-          "%4lld/%-4lld %8.2f\n",
+          "%4lld/%-4lld %8.2f %8.1f%%\n",
           M, T, obs, 1e3 * t1, 1e3 * t2, 1e3 * tb, up, up_batch, 1e3 * c0, 1e3 * c1,
           ceilings.back(), 100.0 * median(solve_share),
           static_cast<long long>(solves.factorizations), static_cast<long long>(solves.solves),
           solves.factorizations > 0
               ? 1e3 * solves.factorization_seconds / static_cast<double>(solves.factorizations)
-              : 0.0);
+              : 0.0,
+          100.0 * median(run_share));
       std::fflush(stdout);
       log_obs.push_back(std::log(obs));
       log_cost.push_back(std::log(t1));

@@ -50,7 +50,8 @@ std::int64_t getInt(std::string_view in, std::size_t& pos) {
 
 }  // namespace
 
-Campaign::Campaign(std::vector<MonteCarloStudy> studies) : studies_(std::move(studies)) {
+Campaign::Campaign(std::vector<MonteCarloStudy> studies)
+    : studies_(std::move(studies)), reduced_(studies_.size()) {
   first_task_.push_back(0);
   for (const MonteCarloStudy& s : studies_) first_task_.push_back(first_task_.back() + s.runs());
 }
@@ -117,12 +118,30 @@ void Campaign::unpack(std::string_view bytes) {
   }
 }
 
+void Campaign::reduceCompleted() {
+  // In study order, stopping at the first one under way: chunks are handed out in task
+  // order, so the studies complete about in that order.
+  while (next_to_reduce_ < studies_.size()) {
+    MonteCarloStudy& s = studies_[next_to_reduce_];
+    if (s.completed() != s.runs()) return;
+    s.computeBounds();
+    reduced_[next_to_reduce_] = s.summary();
+    s.release();
+    ++next_to_reduce_;
+  }
+}
+
 std::vector<MonteCarloSummary> Campaign::summaries(int threads) {
   std::vector<MonteCarloSummary> out(studies_.size());
   forEach(0, studies(), threads, [&](std::int64_t i) {
-    MonteCarloStudy& s = studies_[static_cast<std::size_t>(i)];
+    const auto u = static_cast<std::size_t>(i);
+    if (reduced_[u]) {
+      out[u] = *reduced_[u];
+      return;
+    }
+    MonteCarloStudy& s = studies_[u];
     s.computeBounds();
-    out[static_cast<std::size_t>(i)] = s.summary();
+    out[u] = s.summary();
   });
   return out;
 }

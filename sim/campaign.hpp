@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <utility>
@@ -25,6 +26,7 @@ class Campaign {
 
   int studies() const { return static_cast<int>(studies_.size()); }
   const MonteCarloStudy& study(int i) const { return studies_[static_cast<std::size_t>(i)]; }
+  MonteCarloStudy& study(int i) { return studies_[static_cast<std::size_t>(i)]; }
   std::int64_t tasks() const { return first_task_.back(); }
   /// (study, run) of task t.
   std::pair<int, int> task(std::int64_t t) const;
@@ -43,12 +45,18 @@ class Campaign {
   /// Takes results written by `pack`; throws Error if the bytes are not such results.
   void unpack(std::string_view bytes);
 
-  /// Every study's summary, in study order (every task made). The studies' bounds are computed
-  /// here, on `threads` threads, one study per task.
+  /// Takes the summary of every study whose runs are all made and frees its results, in study
+  /// order (a campaign over MPI does it as results come, so that rank 0 holds only the
+  /// studies under way). From one thread at a time; others may make runs meanwhile.
+  void reduceCompleted();
+  /// Every study's summary, in study order (every task made): those reduceCompleted took, and
+  /// the others' now, with their bounds, on `threads` threads, one study per task.
   std::vector<MonteCarloSummary> summaries(int threads);
 
  private:
   std::vector<MonteCarloStudy> studies_;
+  std::vector<std::optional<MonteCarloSummary>> reduced_;
+  std::size_t next_to_reduce_ = 0;        // reduceCompleted goes in study order from here
   std::vector<std::int64_t> first_task_;  // studies + 1 entries: study i's tasks start here
 };
 

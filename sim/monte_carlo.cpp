@@ -659,6 +659,10 @@ struct MonteCarloStudy::Impl {
   std::uint64_t seed = 0;
   std::vector<RunResult> results;
   std::vector<std::uint8_t> done;  // not vector<bool>: runs in parallel write their own flags
+  // Runs done: each counted once, after its result and flag are written (release), so that a
+  // thread that reads it (acquire) sees them.
+  std::atomic<int> completed{0};
+  bool released = false;
   std::optional<Bounds> bounds;
 };
 
@@ -702,12 +706,22 @@ std::uint64_t MonteCarloStudy::seed() const { return impl_->seed; }
 
 void MonteCarloStudy::run(int k) {
   Impl& s = *impl_;
-  assert(k >= 0 && k < runs());
+  assert(k >= 0 && k < runs() && !s.released);
   RunResult r = runOnce(s.scenario, s.options, s.model, s.truth, s.noise_sigma,
                         runSeed(s.seed, static_cast<std::uint64_t>(k)), k == 0);
   r.final_estimate.covariance = MatX();  // as unpack() gives it (run_result.hpp)
   s.results[static_cast<std::size_t>(k)] = std::move(r);
-  s.done[static_cast<std::size_t>(k)] = 1;
+  if (s.done[static_cast<std::size_t>(k)] == 0) {
+    s.done[static_cast<std::size_t>(k)] = 1;
+    s.completed.fetch_add(1, std::memory_order_release);
+  }
+}
+
+int MonteCarloStudy::completed() const { return impl_->completed.load(std::memory_order_acquire); }
+
+void MonteCarloStudy::release() {
+  impl_->results = std::vector<RunResult>();
+  impl_->released = true;
 }
 
 bool MonteCarloStudy::done(int k) const { return impl_->done.at(static_cast<std::size_t>(k)) != 0; }
@@ -725,9 +739,13 @@ void MonteCarloStudy::unpack(std::string_view bytes) {
   Impl& s = *impl_;
   const detail::RunShape shape{runs(), static_cast<int>(s.scenario.radars.size()),
                                s.options.time_series ? s.scenario.numScans() : 0};
+  if (s.released) throw Error("Monte Carlo study: results came after it was reduced");
   for (auto& [k, r] : detail::readRuns(bytes, shape)) {
     s.results[static_cast<std::size_t>(k)] = std::move(r);
-    s.done[static_cast<std::size_t>(k)] = 1;
+    if (s.done[static_cast<std::size_t>(k)] == 0) {
+      s.done[static_cast<std::size_t>(k)] = 1;
+      s.completed.fetch_add(1, std::memory_order_release);
+    }
   }
 }
 
@@ -766,6 +784,7 @@ MonteCarloSummary runMonteCarlo(const Scenario& scenario, const MonteCarloOption
 
 MonteCarloSummary MonteCarloStudy::summary() const {
   const Impl& st = *impl_;
+  if (st.released) throw Error("Monte Carlo summary: the study's results were released");
   for (int k = 0; k < runs(); ++k)
     if (!done(k)) throw Error("Monte Carlo summary: run " + std::to_string(k) + " was not run");
   const Scenario& scenario = st.scenario;

@@ -252,6 +252,9 @@ class MonteCarloStudy {
   /// threads (each writes only its own slot).
   void run(int k);
   bool done(int k) const;
+  /// Runs done so far (made here or unpacked); when it equals runs(), every run's result is
+  /// visible to the thread that read it.
+  int completed() const;
   /// The results of runs `ks` (all done) as bytes, for `unpack` in another process's study of
   /// the same scenario and options.
   std::string pack(const std::vector<int>& ks) const;
@@ -261,6 +264,9 @@ class MonteCarloStudy {
   void computeBounds();
   /// The reduction of every run (all done; throws Error otherwise).
   MonteCarloSummary summary() const;
+  /// Frees the runs' results (once the summary is taken): a long campaign keeps only the
+  /// studies still under way. summary() and unpack() then throw Error.
+  void release();
 
  private:
   struct Impl;

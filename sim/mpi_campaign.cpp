@@ -25,7 +25,7 @@ constexpr int kTagWork = 2;  // rank 0 -> worker: the next chunk [begin, end); e
 
 // Rank 0 polls for requests between sleeps instead of blocking in MPI_Recv, whose busy wait
 // would take a core from the runs; a chunk is many runs, so the wait is small beside it.
-constexpr auto kPoll = std::chrono::microseconds(500);
+constexpr auto kPoll = std::chrono::milliseconds(2);
 
 // The header of an ask: the chunk [begin, end) whose results follow, and the asker's threads.
 struct Ask {
@@ -165,6 +165,7 @@ std::optional<std::vector<MonteCarloSummary>> Job::run(Campaign& campaign, int t
       } else {
         std::this_thread::sleep_for(kPoll);
       }
+      campaign.reduceCompleted();  // rank 0 keeps only the studies under way
       const std::int64_t now = local_done + remote_done;
       if (progress && now != shown) progress(shown = now, total);
       if (local_finished && local_error) break;

@@ -224,5 +224,35 @@ TEST(Campaign, ChunksMadeInTwoCampaignsGiveEachStudysSummary) {
   for (std::size_t i = 0; i < files.size(); ++i) expectSameSummary(all[i], got[i]);
 }
 
+// Rank 0 reduces each study as soon as its runs are in and frees them; the summaries are the
+// same as reducing all at the end.
+TEST(Campaign, StudiesReducedAsTheyCompleteGiveTheSameSummaries) {
+  auto studies = [] {
+    std::vector<MonteCarloStudy> out;
+    for (const char* f : {"paper-4.2-L2km.yaml", "paper-4.3-L5km.yaml"}) {
+      MonteCarloOptions o;
+      o.runs = 4;
+      o.threads = 1;
+      out.emplace_back(load(f), o);
+    }
+    return out;
+  };
+  Campaign eager(studies()), late(studies());
+  late.runAll(1);
+  eager.run(0, 6, 1);  // study 0 and half of study 1
+  EXPECT_EQ(eager.study(0).completed(), 4);
+  EXPECT_EQ(eager.study(1).completed(), 2);
+  eager.reduceCompleted();
+  EXPECT_THROW((void)eager.study(0).summary(), Error);  // released
+  EXPECT_THROW(eager.unpack(late.pack(0, 1)), Error);
+  eager.reduceCompleted();  // study 1 is still under way: nothing
+  eager.unpack(late.pack(6, 8));
+  EXPECT_EQ(eager.study(1).completed(), 4);
+  eager.unpack(late.pack(6, 8));  // twice: counted once
+  EXPECT_EQ(eager.study(1).completed(), 4);
+  const auto a = eager.summaries(2), b = late.summaries(1);
+  for (std::size_t i = 0; i < a.size(); ++i) expectSameSummary(a[i], b[i]);
+}
+
 }  // namespace
 }  // namespace radreg::sim

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The checks beyond the default tests, each in a build folder of its own:
 #   scripts/check.sh asan   the unit and CLI tests under AddressSanitizer + UndefinedBehaviorSanitizer
-#   scripts/check.sh tsan   the tests that run on several threads under ThreadSanitizer
+#   scripts/check.sh tsan   the tests that run on several threads under ThreadSanitizer (the
+#                           campaign's runs on two threads among them)
 #   scripts/check.sh fuzz   every fuzz target for FUZZ_SECONDS (default 30) with clang's libFuzzer
 #   scripts/check.sh shared the unit, CLI and install tests with shared libraries (-DBUILD_SHARED_LIBS=ON):
 #                           the installed shared package with its consumers and its radreg
@@ -32,12 +33,12 @@ case $what in
   tsan)
     dir=$here/build-tsan
     configure "$dir" -DRADREG_SANITIZE=thread
-    cmake --build "$dir" -j "$jobs" --target graph_fusion_test monte_carlo_test radreg cli_test \
-      2>&1 | grep -E "error|Error" || true
+    cmake --build "$dir" -j "$jobs" --target graph_fusion_test monte_carlo_test campaign_test radreg \
+      cli_test 2>&1 | grep -E "error|Error" || true
     # oneTBB's library is not instrumented; its suppressions file names what TSan cannot see.
     TSAN_OPTIONS="halt_on_error=1 second_deadlock_stack=1 suppressions=$here/tests/tsan.supp" \
       ctest --test-dir "$dir" -j "$jobs" --output-on-failure \
-      -R "GraphFusion|TbbParallel|OneAndTwoThreads"
+      -R "GraphFusion|TbbParallel|OneAndTwoThreads|Campaign\.Chunks"
     ;;
   fuzz)
     dir=$here/build-fuzz

@@ -169,6 +169,10 @@ class Reader {
   template <typename T, int R, int C>
   void get(Eigen::Matrix<T, R, C>& m) {
     const auto rows = size(), cols = size();
+    if ((R != Eigen::Dynamic && rows != R) || (C != Eigen::Dynamic && cols != C))
+      throw Error("run results: a " + std::to_string(rows) + " x " + std::to_string(cols) +
+                  " matrix where a " + std::to_string(R) + " x " + std::to_string(C) +
+                  " one belongs (-1: any)");
     if (cols > 0 && rows > static_cast<std::int64_t>(in_.size()) / cols)
       throw Error("run results: a " + std::to_string(rows) + " x " + std::to_string(cols) +
                   " matrix is larger than the message");

@@ -114,8 +114,10 @@ std::optional<std::vector<MonteCarloSummary>> Job::run(Campaign& campaign, int t
   // Rank 0: the task cursor is shared by its own runner thread and the requests it serves.
   std::mutex mu;
   std::int64_t next = 0;
+  std::atomic<bool> failed{false};  // a fault on this rank: hand out nothing more
   auto take = [&](int asker_threads) {
     std::lock_guard<std::mutex> lock(mu);
+    if (failed) return std::pair<std::int64_t, std::int64_t>{next, next};
     const std::int64_t n = chunkSize(total - next, size_, asker_threads);
     const std::int64_t b = next;
     next += n;
@@ -171,6 +173,7 @@ std::optional<std::vector<MonteCarloSummary>> Job::run(Campaign& campaign, int t
       if (local_finished && local_error) break;
     }
   } catch (...) {
+    failed = true;  // the runner thread stops after its current chunk, not at the end
     local.join();
     throw;
   }

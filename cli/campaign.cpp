@@ -77,7 +77,13 @@ bool CampaignRunner::root() const {
 #endif
 }
 
-void CampaignRunner::agree(std::exception_ptr error) const {
+void CampaignRunner::setUp(const std::function<void()>& prepare) {
+  std::exception_ptr error;
+  try {
+    prepare();
+  } catch (...) {
+    error = std::current_exception();
+  }
 #if RADREG_HAVE_MPI
   if (job_) {
     const std::vector<bool> ok = job_->job.gather(error == nullptr);
@@ -85,6 +91,7 @@ void CampaignRunner::agree(std::exception_ptr error) const {
     for (std::size_t r = 0; r < ok.size() && first < 0; ++r)
       if (!ok[r]) first = static_cast<int>(r);
     if (first < 0) return;
+    setup_failed_ = true;  // every process knows: each ends with exit 2, none aborts the job
     if (first != job_->job.rank()) throw SetupFailedElsewhere{};
     if (first > 0) {
       char host[256] = {};
@@ -94,7 +101,10 @@ void CampaignRunner::agree(std::exception_ptr error) const {
     }
   }
 #endif
-  if (error) std::rethrow_exception(error);
+  if (error) {
+    setup_failed_ = true;
+    std::rethrow_exception(error);
+  }
 }
 
 std::optional<std::vector<sim::MonteCarloSummary>> CampaignRunner::run(
@@ -108,7 +118,7 @@ std::optional<std::vector<sim::MonteCarloSummary>> CampaignRunner::run(
 
 void CampaignRunner::abortJob(int code) const {
 #if RADREG_HAVE_MPI
-  if (job_) job_->job.abort(code);
+  if (job_ && !setup_failed_) job_->job.abort(code);
 #endif
   (void)code;
 }

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <exception>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -29,20 +30,21 @@ class CampaignRunner {
   bool distributed() const;
   /// Rank 0, or the only process: the one that writes the outputs.
   bool root() const;
-  /// After every process has read and checked the inputs (`error`: what that threw, or null):
-  /// returns when all succeeded; else throws on every process, the lowest failing rank its own
+  /// Runs `prepare` (reading and checking the inputs) on every process, then returns when it
+  /// succeeded on all of them; else throws on every process, the lowest failing rank its own
   /// error, the others SetupFailedElsewhere. A collective under MPI.
-  void agree(std::exception_ptr error) const;
+  void setUp(const std::function<void()>& prepare);
   /// Every study's summary on the root, nothing elsewhere.
   std::optional<std::vector<sim::MonteCarloSummary>> run(
       sim::Campaign& campaign, int threads, const sim::CampaignProgressFn& progress) const;
-  /// Under MPI, ends every process with `code` (a failure on one rank after the set-up); else
-  /// returns.
+  /// Under MPI, ends every process with `code` (a failure on one rank after the set-up); else,
+  /// or when the set-up failed (every process knows, and each ends with exit 2), returns.
   void abortJob(int code) const;
 
  private:
   struct Job;
   std::unique_ptr<Job> job_;
+  bool setup_failed_ = false;
 };
 
 /// Folder names for the scenarios' outputs: each file's stem, made unique by "-2", "-3", ...

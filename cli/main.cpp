@@ -444,9 +444,8 @@ int main(int argc, char** argv) {
   // A campaign's processes: they outlive the try block, so that a failure on one rank can end
   // the others (MPI_Abort) before this process leaves.
   std::unique_ptr<radreg::cli::CampaignRunner> runner;
-  bool setup_failed = false;  // every process knows: each ends with exit 2, none aborts
   auto fail = [&](int code) {
-    if (runner && !setup_failed) runner->abortJob(code);
+    if (runner) runner->abortJob(code);
     return code;
   };
   try {
@@ -501,8 +500,7 @@ int main(int argc, char** argv) {
       std::vector<std::unique_ptr<radreg::cli::OutputDir>> outs;
       // Every file and option is checked on every process before any run starts; one failure
       // anywhere ends the job on all of them.
-      std::exception_ptr setup;
-      try {
+      runner->setUp([&] {
         const radreg::sim::MonteCarloOptions mc =
             studyOptions(campaign_args, !campaign_out.empty());
         for (const std::string& file : campaign_scenarios) {
@@ -523,15 +521,7 @@ int main(int argc, char** argv) {
                 std::filesystem::path(campaign_out) / f, "--out",
                 std::vector<std::string>{"report.json", "timeseries.csv", "geometry.json"}));
         }
-      } catch (...) {
-        setup = std::current_exception();
-      }
-      try {
-        runner->agree(setup);
-      } catch (...) {
-        setup_failed = true;
-        throw;
-      }
+      });
       radreg::sim::Campaign c(std::move(studies));
       const auto summaries =
           runner->run(c, campaign_args.threads, makeCampaignProgress(quiet, "campaign"));
@@ -1038,21 +1028,12 @@ int main(int argc, char** argv) {
       runner = std::make_unique<radreg::cli::CampaignRunner>(&argc, &argv);
       std::vector<radreg::sim::MonteCarloStudy> studies;
       std::optional<radreg::cli::OutputDir> out;
-      std::exception_ptr setup;
-      try {
+      runner->setUp([&] {
         if (po.runs < 1)
           throw radreg::InputError("--runs", "must be >= 1, got " + std::to_string(po.runs));
         studies = radreg::cli::paperStudies(po);
         if (runner->root()) out.emplace(po.out_dir, "--out", radreg::cli::paperOutputNames());
-      } catch (...) {
-        setup = std::current_exception();
-      }
-      try {
-        runner->agree(setup);
-      } catch (...) {
-        setup_failed = true;
-        throw;
-      }
+      });
       radreg::sim::Campaign c(std::move(studies));
       const auto summaries = runner->run(c, po.threads, makeCampaignProgress(quiet, "paper"));
       if (!summaries) return kExitOk;

@@ -17,6 +17,18 @@ namespace {
 
 Scenario load(const std::string& name) { return loadScenario(test::scenarioPath(name)); }
 
+// One study per shipped scenario file, `runs` runs each on the serial path.
+std::vector<MonteCarloStudy> studiesOf(const std::vector<std::string>& files, int runs) {
+  std::vector<MonteCarloStudy> out;
+  for (const std::string& f : files) {
+    MonteCarloOptions o;
+    o.runs = runs;
+    o.threads = 1;
+    out.emplace_back(load(f), o);
+  }
+  return out;
+}
+
 // Bitwise equal (NaN equals NaN): a summary reduced from unpacked runs is the same numbers.
 void expectSame(double a, double b, const std::string& what) {
   EXPECT_EQ(std::memcmp(&a, &b, sizeof a), 0) << what << ": " << a << " vs " << b;
@@ -187,17 +199,7 @@ TEST(Campaign, ChunksCoverTheTasksShrinkAndKeepEveryThreadBusy) {
 TEST(Campaign, ChunksMadeInTwoCampaignsGiveEachStudysSummary) {
   const std::vector<std::string> files = {"paper-4.2-L2km.yaml", "network-4-short.yaml",
                                           "paper-4.3-L5km.yaml"};
-  auto studies = [&] {
-    std::vector<MonteCarloStudy> out;
-    for (const std::string& f : files) {
-      MonteCarloOptions o;
-      o.runs = 5;
-      o.threads = 1;
-      out.emplace_back(load(f), o);
-    }
-    return out;
-  };
-  Campaign first(studies()), second(studies());
+  Campaign first(studiesOf(files, 5)), second(studiesOf(files, 5));
   std::int64_t t = 0;
   for (int chunk = 0; t < first.tasks(); ++chunk) {
     const std::int64_t n = chunkSize(first.tasks() - t, 2, 1);
@@ -218,7 +220,7 @@ TEST(Campaign, ChunksMadeInTwoCampaignsGiveEachStudysSummary) {
     SCOPED_TRACE(files[i]);
     expectSameSummary(got[i], runMonteCarlo(load(files[i]), o));
   }
-  Campaign alone(studies());
+  Campaign alone(studiesOf(files, 5));
   alone.runAll(2);
   const std::vector<MonteCarloSummary> all = alone.summaries(1);
   for (std::size_t i = 0; i < files.size(); ++i) expectSameSummary(all[i], got[i]);
@@ -227,17 +229,8 @@ TEST(Campaign, ChunksMadeInTwoCampaignsGiveEachStudysSummary) {
 // Rank 0 reduces each study as soon as its runs are in and frees them; the summaries are the
 // same as reducing all at the end.
 TEST(Campaign, StudiesReducedAsTheyCompleteGiveTheSameSummaries) {
-  auto studies = [] {
-    std::vector<MonteCarloStudy> out;
-    for (const char* f : {"paper-4.2-L2km.yaml", "paper-4.3-L5km.yaml"}) {
-      MonteCarloOptions o;
-      o.runs = 4;
-      o.threads = 1;
-      out.emplace_back(load(f), o);
-    }
-    return out;
-  };
-  Campaign eager(studies()), late(studies());
+  const std::vector<std::string> files = {"paper-4.2-L2km.yaml", "paper-4.3-L5km.yaml"};
+  Campaign eager(studiesOf(files, 4)), late(studiesOf(files, 4));
   late.runAll(1);
   eager.run(0, 6, 1);  // study 0 and half of study 1
   EXPECT_EQ(eager.study(0).completed(), 4);

@@ -128,14 +128,14 @@ class NetworkEstimator final : public RegistrationEstimator {
   struct SolveCache;
   /// A fast solve for the linearisation point: the noise-normalised information with the
   /// priors, the reference radars removed and a tiny ridge (1e-9 of its largest diagonal, so
-  /// that gauge directions stay near zero), factored as a sparse LDL' over its non-zero 3x3
-  /// blocks; the symbolic analysis is kept while the block pattern stays. The full
+  /// that gauge directions stay near zero). It is factored as a sparse Cholesky over its
+  /// non-zero blocks (one per radar), or solved by conjugate gradients preconditioned with the
+  /// last factorisation; the symbolic analysis is kept while the block pattern stays. The full
   /// observability analysis is left to estimate(). Returns false without information.
   bool linearizationSolve(VecX& b);
-  /// The same by conjugate gradients preconditioned with the last factorisation; false if it
-  /// does not converge (the caller then factorises).
-  bool iterativeSolve(const VecX& rhs, double ridge, const VecX& start, SolveCache& c,
-                      VecX& x) const;
+  /// linearizationSolve over blocks of F components (SolveCache::width).
+  template <int F>
+  bool blockSolve(VecX& b);
   /// Adds a scan's units into the per-radar-set totals.
   void accumulateUnits(std::vector<LocalInformation>& units);
   /// The update from a scan's target-scans: `evaluated`, if given, is their information at

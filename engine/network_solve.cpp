@@ -1,14 +1,147 @@
-// The network estimator's linearisation solve: a sparse LDL' over the 3x3 blocks, and
+// The network estimator's linearisation solve: a sparse Cholesky over the radars' blocks, and
 // conjugate gradients preconditioned by the last factorisation (docs/model.md, sec. 9).
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <map>
 
 #include "radreg/engine/detail/network_solve.hpp"
 #include "radreg/engine/prior.hpp"
 #include "radreg/engine/solver.hpp"
 
 namespace radreg {
+
+template <int F>
+bool NetworkEstimator::blockSolve(VecX& b) {
+  using Block = Eigen::Matrix<double, F, F>;
+  using BlockVec = Eigen::Matrix<double, F, 1>;
+  using Factor = detail::BlockCholesky<F>;
+  SolveCache& c = *solve_;
+  if (!std::holds_alternative<Factor>(c.factor)) c.factor.template emplace<Factor>();
+  Factor& factor = std::get<Factor>(c.factor);
+  const int nb = static_cast<int>(c.radar.size()), m = nb * F, n = info_.dim();
+  const VecX& s = c.scale;
+  // Largest normalised diagonal, for the ridge.
+  double dmax = 0.0;
+  for (int a = 0; a < nb; ++a) {
+    const auto& row = info_.row(c.radar[a]);
+    const auto it = std::lower_bound(row.cols.begin(), row.cols.end(), c.radar[a]);
+    const bool has = it != row.cols.end() && *it == c.radar[a];
+    for (int k = 0; k < F; ++k) {
+      const int i = a * F + k;
+      if (c.pad[i] != 0.0) continue;
+      const double d =
+          has ? row.blocks[static_cast<std::size_t>(it - row.cols.begin())](k, k) : 0.0;
+      dmax = std::max(dmax, d * s[i] * s[i] + c.prior.coeff(i, i));
+    }
+  }
+  if (!(dmax > 0.0)) return false;
+  const double ridge = 1e-9 * dmax;
+  const VecX diag = ridge * (VecX::Ones(m) - c.pad) + c.pad;  // ridge; 1 where padded
+  auto full = [&](int i) { return biasOffset(c.radar[i / F]) + i % F; };
+  VecX rhs(m);
+  for (int i = 0; i < m; ++i)
+    rhs[i] = c.pad[i] != 0.0 ? 0.0 : s[i] * (info_.y()[full(i)] + c.prior_y[full(i)]);
+  auto finish = [&](const VecX& x) {
+    b = VecX::Zero(n);
+    for (int i = 0; i < m; ++i)
+      if (c.pad[i] == 0.0) b[full(i)] = s[i] * x[i];
+    return b.allFinite();
+  };
+
+  if (c.factorized && !c.refresh) {
+    // Preconditioned conjugate gradients on the normalised system, preconditioned by the last
+    // factorisation and started at the current linearisation point. Between solves the
+    // information grows by about relinearize_growth, so the old factor is a close inverse and
+    // a few iterations reach the direct solution; the product uses the blocks directly.
+    auto product = [&](const VecX& v, VecX& out) {  // out = A v
+      c.w = s.cwiseProduct(v);
+      out.resize(m);
+      for (int a = 0; a < nb; ++a) {
+        const auto& row = info_.row(c.radar[a]);
+        BlockVec acc = BlockVec::Zero();
+        for (std::size_t bi = 0; bi < row.cols.size(); ++bi) {
+          const int bb = c.block[static_cast<std::size_t>(row.cols[bi])];
+          if (bb < 0) continue;
+          acc.noalias() +=
+              row.blocks[bi].template topLeftCorner<F, F>() * c.w.template segment<F>(bb * F);
+        }
+        out.template segment<F>(a * F) =
+            s.template segment<F>(a * F).cwiseProduct(acc) +
+            diag.template segment<F>(a * F).cwiseProduct(v.template segment<F>(a * F));
+      }
+      out.noalias() += c.prior * v;
+    };
+    VecX x(m);
+    for (int i = 0; i < m; ++i) x[i] = c.pad[i] != 0.0 ? 0.0 : b_lin_[full(i)] / s[i];
+    product(x, c.Ap);
+    c.r = rhs - c.Ap;
+    // Converged when the error's energy norm (r' P r, P ~ A^-1) is 1e-10 of the solution's
+    // (rhs' P rhs): that bounds the error along the weakest (gauge) directions as well.
+    factor.solve(rhs, c.z);
+    const double target = 1e-20 * rhs.dot(c.z);
+    factor.solve(c.r, c.z);
+    double rz = c.r.dot(c.z);
+    c.p = c.z;
+    constexpr int kMaxIterations = 20, kSlow = 8;
+    int& it = c.iterations;
+    it = 0;
+    bool failed = false;
+    while (rz > target && it < kMaxIterations) {
+      ++it;
+      product(c.p, c.Ap);
+      const double pAp = c.p.dot(c.Ap);
+      if (!(pAp > 0.0)) {
+        failed = true;
+        break;
+      }
+      const double alpha = rz / pAp;
+      x += alpha * c.p;
+      c.r -= alpha * c.Ap;
+      factor.solve(c.r, c.z);
+      const double rz_new = c.r.dot(c.z);
+      c.p = c.z + (rz_new / rz) * c.p;
+      rz = rz_new;
+    }
+    solve_counts_.iterations += it;
+    if (!failed && rz <= target) {
+      c.refresh = it > kSlow;
+      return finish(x);
+    }
+  }
+
+  // Factorise. Block row a of the normalised system: the information's blocks scaled to noise
+  // units, the priors', and the ridge (the identity where padded) on the diagonal, which is
+  // always present so that the pattern depends on the information's blocks only.
+  const auto t_factor = std::chrono::steady_clock::now();
+  auto rowBlocks = [&](int a, auto&& add) {
+    const auto& row = info_.row(c.radar[a]);
+    const auto sa = s.template segment<F>(a * F).asDiagonal();
+    for (std::size_t bi = 0; bi < row.cols.size(); ++bi) {
+      const int bb = c.block[static_cast<std::size_t>(row.cols[bi])];
+      if (bb < 0) continue;
+      const Block blk = sa * row.blocks[bi].template topLeftCorner<F, F>() *
+                        s.template segment<F>(bb * F).asDiagonal();
+      add(bb, blk);
+    }
+    for (const auto& [bb, pblk] : c.prior_rows[static_cast<std::size_t>(a)])
+      add(bb, Block(pblk.template topLeftCorner<F, F>()));
+    add(a, Block(diag.template segment<F>(a * F).asDiagonal()));
+  };
+  if (c.analyzed_version != info_.patternVersion()) {
+    factor.analyze(nb, rowBlocks);
+    c.analyzed_version = info_.patternVersion();
+  }
+  c.factorized = factor.factorize(rowBlocks);
+  ++solve_counts_.factorizations;
+  solve_counts_.factorization_seconds +=
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t_factor).count();
+  c.refresh = false;
+  if (!c.factorized) return false;
+  VecX x;
+  factor.solve(rhs, x);
+  return finish(x);
+}
 
 bool NetworkEstimator::linearizationSolve(VecX& b) {
   struct Timed {  // the solve's wall time, however it returns
@@ -21,196 +154,74 @@ bool NetworkEstimator::linearizationSolve(VecX& b) {
     }
   } timed{solve_counts_};
   if (!solve_) {
-    solve_ = std::make_unique<SolveCache>();
-    const int n = info_.dim();
-    solve_->slot.assign(static_cast<std::size_t>(n), -1);
-    for (int i = 0; i < n; ++i)
-      if (!fixed_[i]) solve_->slot[i] = solve_->size++;
-    solve_->scale = noiseScale(sites_);
-    // Per radar, its solved components if they are its first f (else kBiasDim: all its block),
-    // and the f all radars share, if they do (kBiasDim otherwise).
-    solve_->radar_free.assign(static_cast<std::size_t>(info_.numRadars()), 0);
+    auto c = std::make_unique<SolveCache>();
+    const int n = info_.dim(), radars = info_.numRadars();
+    // Per radar, its solved components if they are its first f (else kBiasDim: all its
+    // block); the width is the f all radars with any share, if they do (kBiasDim otherwise).
+    std::vector<int> solved(static_cast<std::size_t>(radars), 0);
     int uniform = 0;
-    for (int r = 0; r < info_.numRadars(); ++r) {
+    for (int r = 0; r < radars; ++r) {
       int f = 0;
       while (f < kBiasDim && !fixed_[biasOffset(r) + f]) ++f;
       for (int k = f; k < kBiasDim; ++k)
         if (!fixed_[biasOffset(r) + k]) f = kBiasDim;  // not a prefix: the whole block
-      solve_->radar_free[static_cast<std::size_t>(r)] = f;
+      solved[static_cast<std::size_t>(r)] = f;
       if (f > 0) uniform = uniform == 0 || uniform == f ? f : kBiasDim;
     }
-    solve_->uniform_free = uniform == 0 ? kBiasDim : uniform;
+    const int F = uniform == 0 ? kBiasDim : uniform;
+    c->width = F;
+    c->block.assign(static_cast<std::size_t>(radars), -1);
+    for (int r = 0; r < radars; ++r)
+      if (solved[static_cast<std::size_t>(r)] > 0) {
+        c->block[static_cast<std::size_t>(r)] = static_cast<int>(c->radar.size());
+        c->radar.push_back(r);
+      }
+    const int m = static_cast<int>(c->radar.size()) * F;
+    const VecX s_full = noiseScale(sites_);
+    std::vector<int> index(static_cast<std::size_t>(n), -1);  // component -> block component
+    c->scale.resize(m);
+    c->pad.resize(m);
+    for (int a = 0; a * F < m; ++a)
+      for (int k = 0; k < F; ++k) {
+        const int g = biasOffset(c->radar[static_cast<std::size_t>(a)]) + k;
+        const bool padded = fixed_[g];
+        c->scale[a * F + k] = padded ? 0.0 : s_full[g];
+        c->pad[a * F + k] = padded ? 1.0 : 0.0;
+        if (!padded) index[static_cast<std::size_t>(g)] = a * F + k;
+      }
     const BiasInformation p = priorTerm(options_.priors, options_.prior, n);
-    solve_->prior_y = p.y;
-    std::vector<Eigen::Triplet<double>> lower, full;
-    const VecX& s = solve_->scale;
+    c->prior_y = p.y;
+    std::vector<Eigen::Triplet<double>> entries;
+    std::vector<std::map<int, MatB>> rows(c->radar.size());
     for (int j = 0; j < n; ++j)
       for (int i = 0; i < n; ++i) {
-        const int si = solve_->slot[i], sj = solve_->slot[j];
-        if (p.Y(i, j) == 0.0 || si < 0 || sj < 0) continue;
-        full.emplace_back(si, sj, p.Y(i, j) * s[i] * s[j]);
-        if (si >= sj) lower.emplace_back(si, sj, p.Y(i, j) * s[i] * s[j]);
+        const int bi = index[static_cast<std::size_t>(i)], bj = index[static_cast<std::size_t>(j)];
+        if (p.Y(i, j) == 0.0 || bi < 0 || bj < 0) continue;
+        const double v = p.Y(i, j) * s_full[i] * s_full[j];
+        entries.emplace_back(bi, bj, v);
+        auto [pos, fresh] =
+            rows[static_cast<std::size_t>(bi / F)].try_emplace(bj / F, MatB::Zero());
+        pos->second(bi % F, bj % F) = v;
       }
-    solve_->prior_lower.resize(solve_->size, solve_->size);
-    solve_->prior_lower.setFromTriplets(lower.begin(), lower.end());
-    solve_->prior_full.resize(solve_->size, solve_->size);
-    solve_->prior_full.setFromTriplets(full.begin(), full.end());
+    c->prior.resize(m, m);
+    c->prior.setFromTriplets(entries.begin(), entries.end());
+    c->prior_rows.resize(rows.size());
+    for (std::size_t a = 0; a < rows.size(); ++a)
+      c->prior_rows[a].assign(rows[a].begin(), rows[a].end());
+    solve_ = std::move(c);
   }
-  SolveCache& c = *solve_;
-  const VecX& s = c.scale;
-  const int radars = info_.numRadars();
-  // Largest normalised diagonal, for the ridge.
-  double dmax = 0.0;
-  for (int r = 0; r < radars; ++r) {
-    const auto& row = info_.row(r);
-    const auto it = std::lower_bound(row.cols.begin(), row.cols.end(), r);
-    const bool has = it != row.cols.end() && *it == r;
-    for (int k = 0; k < kBiasDim; ++k) {
-      const int g = biasOffset(r) + k;
-      if (c.slot[g] < 0) continue;
-      const double d =
-          has ? row.blocks[static_cast<std::size_t>(it - row.cols.begin())](k, k) : 0.0;
-      dmax = std::max(dmax, d * s[g] * s[g] + c.prior_full.coeff(c.slot[g], c.slot[g]));
-    }
+  switch (solve_->width) {
+    case 1:
+      return blockSolve<1>(b);
+    case 2:
+      return blockSolve<2>(b);
+    case 3:
+      return blockSolve<3>(b);
+    case 4:
+      return blockSolve<4>(b);
+    default:
+      return blockSolve<kBiasDim>(b);
   }
-  if (!(dmax > 0.0)) return false;
-  const double ridge = 1e-9 * dmax;
-  const int n = info_.dim();
-  VecX rhs(c.size);
-  for (int i = 0; i < n; ++i)
-    if (c.slot[i] >= 0) rhs[c.slot[i]] = s[i] * (info_.y()[i] + c.prior_y[i]);
-  auto finish = [&](const VecX& x) {
-    b = VecX::Zero(n);
-    for (int i = 0; i < n; ++i)
-      if (c.slot[i] >= 0) b[i] = s[i] * x[c.slot[i]];
-    return b.allFinite();
-  };
-  VecX x;
-  if (c.factorized && !c.refresh) {
-    const bool converged = iterativeSolve(rhs, ridge, b_lin_, c, x);
-    solve_counts_.iterations += c.iterations;
-    if (converged) return finish(x);
-  }
-  // Factorise: the lower triangle (SimplicialLDLT reads only it), with every diagonal entry
-  // present so that the pattern depends on the blocks only.
-  const auto t_factor = std::chrono::steady_clock::now();
-  c.triplets.clear();
-  for (int i = 0; i < n; ++i)
-    if (c.slot[i] >= 0) c.triplets.emplace_back(c.slot[i], c.slot[i], ridge);
-  for (int k = 0; k < c.prior_lower.outerSize(); ++k)
-    for (Eigen::SparseMatrix<double>::InnerIterator it(c.prior_lower, k); it; ++it)
-      c.triplets.emplace_back(static_cast<int>(it.row()), static_cast<int>(it.col()), it.value());
-  for (int ra = 0; ra < radars; ++ra) {
-    const auto& row = info_.row(ra);
-    for (std::size_t bi = 0; bi < row.cols.size() && row.cols[bi] <= ra; ++bi) {
-      const int rb = row.cols[bi];
-      const MatB& blk = row.blocks[bi];
-      for (int i = 0; i < kBiasDim; ++i)
-        for (int j = 0; j < kBiasDim; ++j) {
-          const int gi = biasOffset(ra) + i, gj = biasOffset(rb) + j;
-          if (gj > gi || c.slot[gi] < 0 || c.slot[gj] < 0) continue;
-          c.triplets.emplace_back(c.slot[gi], c.slot[gj], blk(i, j) * s[gi] * s[gj]);
-        }
-    }
-  }
-  c.A.resize(c.size, c.size);
-  c.A.setFromTriplets(c.triplets.begin(), c.triplets.end());
-  if (c.analyzed_version != info_.patternVersion()) {
-    c.ldlt.analyzePattern(c.A);
-    c.analyzed_version = info_.patternVersion();
-  }
-  c.ldlt.factorize(c.A);
-  ++solve_counts_.factorizations;
-  solve_counts_.factorization_seconds +=
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - t_factor).count();
-  c.factorized = c.ldlt.info() == Eigen::Success;
-  c.refresh = false;
-  if (!c.factorized) return false;
-  return finish(c.ldlt.solve(rhs));
-}
-
-bool NetworkEstimator::iterativeSolve(const VecX& rhs, double ridge, const VecX& start,
-                                      SolveCache& c, VecX& x) const {
-  // Preconditioned conjugate gradients on the normalised system, preconditioned by the last
-  // factorisation and started at the current linearisation point. Between solves the
-  // information grows by about relinearize_growth, so the old factor is a close inverse and a
-  // few iterations reach the direct solution; the product uses the blocks directly.
-  const int n = info_.dim(), m = c.size;
-  const VecX& s = c.scale;
-  // The blocks' product over the components that are solved for: when every radar solves for
-  // its first f components or none (the common case: f = 3, no gain or offset estimated, the
-  // references none), f x f blocks of the radars that have them; otherwise the whole blocks.
-  auto blockProduct = [&]<int F>() {
-    for (int ra = 0; ra < info_.numRadars(); ++ra) {
-      if (c.radar_free[ra] == 0) continue;
-      const auto& row = info_.row(ra);
-      Eigen::Matrix<double, F, 1> acc = Eigen::Matrix<double, F, 1>::Zero();
-      for (std::size_t bi = 0; bi < row.cols.size(); ++bi) {
-        const int rb = row.cols[bi];
-        if (c.radar_free[rb] == 0) continue;
-        acc += row.blocks[bi].template topLeftCorner<F, F>() *
-               c.full_in.template segment<F>(biasOffset(rb));
-      }
-      c.full_out.template segment<F>(biasOffset(ra)) = acc;
-    }
-  };
-  auto product = [&](const VecX& v, VecX& out) {  // out = A v, reduced coordinates
-    c.full_in.setZero(n);
-    for (int i = 0; i < n; ++i)
-      if (c.slot[i] >= 0) c.full_in[i] = s[i] * v[c.slot[i]];
-    c.full_out.setZero(n);
-    switch (c.uniform_free) {
-      case 1:
-        blockProduct.template operator()<1>();
-        break;
-      case 2:
-        blockProduct.template operator()<2>();
-        break;
-      case 3:
-        blockProduct.template operator()<3>();
-        break;
-      case 4:
-        blockProduct.template operator()<4>();
-        break;
-      default:
-        blockProduct.template operator()<kBiasDim>();
-        break;
-    }
-    out = c.prior_full * v + ridge * v;
-    for (int i = 0; i < n; ++i)
-      if (c.slot[i] >= 0) out[c.slot[i]] += s[i] * c.full_out[i];
-  };
-  x.resize(m);
-  for (int i = 0; i < n; ++i)
-    if (c.slot[i] >= 0) x[c.slot[i]] = start[i] / s[i];
-  VecX r, Ap;
-  product(x, Ap);
-  r = rhs - Ap;
-  // Converged when the error's energy norm (r' P r, P ~ A^-1) is 1e-10 of the solution's
-  // (rhs' P rhs): that bounds the error along the weakest (gauge) directions as well.
-  const double target = 1e-20 * rhs.dot(c.ldlt.solve(rhs));
-  VecX z = c.ldlt.solve(r);
-  double rz = r.dot(z);
-  VecX p = z;
-  constexpr int kMaxIterations = 20, kSlow = 8;
-  int& it = c.iterations;
-  it = 0;
-  while (rz > target && it < kMaxIterations) {
-    ++it;
-    product(p, Ap);
-    const double pAp = p.dot(Ap);
-    if (!(pAp > 0.0)) return false;
-    const double alpha = rz / pAp;
-    x += alpha * p;
-    r -= alpha * Ap;
-    z = c.ldlt.solve(r);
-    const double rz_new = r.dot(z);
-    p = z + (rz_new / rz) * p;
-    rz = rz_new;
-  }
-  if (!(rz <= target)) return false;
-  c.refresh = it > kSlow;
-  return true;
 }
 
 }  // namespace radreg

@@ -2,33 +2,42 @@
 // the files that implement NetworkEstimator. Not installed.
 #pragma once
 
-#include <cstdint>
-#include <vector>
-
-#include <Eigen/SparseCholesky>
 #include <Eigen/SparseCore>
 
+#include <cstdint>
+#include <utility>
+#include <variant>
+#include <vector>
+
+#include "radreg/engine/detail/block_cholesky.hpp"
 #include "radreg/engine/network_estimator.hpp"
 
 namespace radreg {
 
 struct NetworkEstimator::SolveCache {
-  std::vector<int> slot;  // free component -> row of the reduced system, -1 if fixed
-  int size = 0;
-  VecX scale;
-  std::vector<int> radar_free;  // per radar: its first radar_free components are solved for
-  int uniform_free = kBiasDim;  // the count all radars with any share; kBiasDim if they differ
-  // The priors' information, noise-normalised over the reduced system's rows (lower triangle
-  // for the factorisation, full for the product), and their information vector.
-  Eigen::SparseMatrix<double> prior_lower, prior_full;
+  // The system is solved over blocks of `width` components, one per radar with a component
+  // to solve for: its first `width` components when all such radars solve for the same first
+  // few (the common case: range, azimuth and elevation), else all kBiasDim of them, the fixed
+  // ones padded (scale 0, so they leave the system, and an identity diagonal, so it stays
+  // positive definite; their solution is 0).
+  int width = kBiasDim;
+  std::vector<int> block;         // radar -> its block, -1 if it has none
+  std::vector<RadarIndex> radar;  // block -> radar
+  VecX scale;                     // noise scale per block component, 0 where padded
+  VecX pad;                       // 1 where padded, else 0
+  // The priors' information, noise-normalised over the block components: a sparse matrix for
+  // the product, and by block rows (block, kBiasDim block whose top-left width x width part is
+  // used) for the factorisation; and their information vector, over all components.
+  Eigen::SparseMatrix<double> prior;
+  std::vector<std::vector<std::pair<int, MatB>>> prior_rows;
   VecX prior_y;
-  std::vector<Eigen::Triplet<double>> triplets;
-  Eigen::SparseMatrix<double> A;
-  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt;
+  std::variant<detail::BlockCholesky<1>, detail::BlockCholesky<2>, detail::BlockCholesky<3>,
+               detail::BlockCholesky<4>, detail::BlockCholesky<5>>
+      factor;
   std::uint64_t analyzed_version = ~std::uint64_t{0};
-  bool factorized = false;  // ldlt holds a factorisation usable as a preconditioner
+  bool factorized = false;  // factor holds a factorisation usable as a preconditioner
   bool refresh = false;     // the last iterative solve was slow: factorise next time
-  VecX full_in, full_out;   // scratch of the product
+  VecX w, Ap, r, z, p;      // scratch of the conjugate gradients
   int iterations = 0;       // of the last iterative solve
 };
 

@@ -39,6 +39,26 @@ bool NetworkEstimator::blockSolve(VecX& b) {
   const double ridge = 1e-9 * dmax;
   const VecX diag = ridge * (VecX::Ones(m) - c.pad) + c.pad;  // ridge; 1 where padded
   auto full = [&](int i) { return biasOffset(c.radar[i / F]) + i % F; };
+  // The information's blocks in noise units, packed: the iterations and the factorisation
+  // read them many times over, and the stored blocks are kBiasDim wide and unscaled.
+  c.packed_start.assign(1, 0);
+  c.packed_col.clear();
+  c.packed.clear();
+  for (int a = 0; a < nb; ++a) {
+    const auto& row = info_.row(c.radar[a]);
+    const auto sa = s.template segment<F>(a * F).asDiagonal();
+    for (std::size_t bi = 0; bi < row.cols.size(); ++bi) {
+      const int bb = c.block[static_cast<std::size_t>(row.cols[bi])];
+      if (bb < 0) continue;
+      c.packed_col.push_back(bb);
+      c.packed.resize(c.packed.size() + F * F);
+      Eigen::Map<Block>(c.packed.data() + c.packed.size() - F * F) =
+          sa * row.blocks[bi].template topLeftCorner<F, F>() *
+          s.template segment<F>(bb * F).asDiagonal();
+    }
+    c.packed_start.push_back(static_cast<int>(c.packed_col.size()));
+  }
+  auto packedBlock = [&](int t) { return Eigen::Map<const Block>(c.packed.data() + t * F * F); };
   VecX rhs(m);
   for (int i = 0; i < m; ++i)
     rhs[i] = c.pad[i] != 0.0 ? 0.0 : s[i] * (info_.y()[full(i)] + c.prior_y[full(i)]);
@@ -55,20 +75,12 @@ bool NetworkEstimator::blockSolve(VecX& b) {
     // information grows by about relinearize_growth, so the old factor is a close inverse and
     // a few iterations reach the direct solution; the product uses the blocks directly.
     auto product = [&](const VecX& v, VecX& out) {  // out = A v
-      c.w = s.cwiseProduct(v);
       out.resize(m);
       for (int a = 0; a < nb; ++a) {
-        const auto& row = info_.row(c.radar[a]);
-        BlockVec acc = BlockVec::Zero();
-        for (std::size_t bi = 0; bi < row.cols.size(); ++bi) {
-          const int bb = c.block[static_cast<std::size_t>(row.cols[bi])];
-          if (bb < 0) continue;
-          acc.noalias() +=
-              row.blocks[bi].template topLeftCorner<F, F>() * c.w.template segment<F>(bb * F);
-        }
-        out.template segment<F>(a * F) =
-            s.template segment<F>(a * F).cwiseProduct(acc) +
-            diag.template segment<F>(a * F).cwiseProduct(v.template segment<F>(a * F));
+        BlockVec acc = diag.template segment<F>(a * F).cwiseProduct(v.template segment<F>(a * F));
+        for (int t = c.packed_start[a]; t < c.packed_start[a + 1]; ++t)
+          acc.noalias() += packedBlock(t) * v.template segment<F>(c.packed_col[t] * F);
+        out.template segment<F>(a * F) = acc;
       }
       out.noalias() += c.prior * v;
     };
@@ -76,10 +88,10 @@ bool NetworkEstimator::blockSolve(VecX& b) {
     for (int i = 0; i < m; ++i) x[i] = c.pad[i] != 0.0 ? 0.0 : b_lin_[full(i)] / s[i];
     product(x, c.Ap);
     c.r = rhs - c.Ap;
-    // Converged when the error's energy norm (r' P r, P ~ A^-1) is 1e-10 of the solution's
-    // (rhs' P rhs): that bounds the error along the weakest (gauge) directions as well.
-    factor.solve(rhs, c.z);
-    const double target = 1e-20 * rhs.dot(c.z);
+    // Converged when the error's energy norm (r' P r, P ~ A^-1) is 1e-10 of the solution's,
+    // taken as the iterate's (x' A x = x' (rhs - r), which tends to it): that bounds the error
+    // along the weakest (gauge) directions as well.
+    const double kTolerance = 1e-20;
     factor.solve(c.r, c.z);
     double rz = c.r.dot(c.z);
     c.p = c.z;
@@ -87,7 +99,8 @@ bool NetworkEstimator::blockSolve(VecX& b) {
     int& it = c.iterations;
     it = 0;
     bool failed = false;
-    while (rz > target && it < kMaxIterations) {
+    auto converged = [&] { return rz <= kTolerance * x.dot(rhs - c.r); };
+    while (!converged() && it < kMaxIterations) {
       ++it;
       product(c.p, c.Ap);
       const double pAp = c.p.dot(c.Ap);
@@ -104,7 +117,7 @@ bool NetworkEstimator::blockSolve(VecX& b) {
       rz = rz_new;
     }
     solve_counts_.iterations += it;
-    if (!failed && rz <= target) {
+    if (!failed && converged()) {
       c.refresh = it > kSlow;
       return finish(x);
     }
@@ -115,15 +128,8 @@ bool NetworkEstimator::blockSolve(VecX& b) {
   // always present so that the pattern depends on the information's blocks only.
   const auto t_factor = std::chrono::steady_clock::now();
   auto rowBlocks = [&](int a, auto&& add) {
-    const auto& row = info_.row(c.radar[a]);
-    const auto sa = s.template segment<F>(a * F).asDiagonal();
-    for (std::size_t bi = 0; bi < row.cols.size(); ++bi) {
-      const int bb = c.block[static_cast<std::size_t>(row.cols[bi])];
-      if (bb < 0) continue;
-      const Block blk = sa * row.blocks[bi].template topLeftCorner<F, F>() *
-                        s.template segment<F>(bb * F).asDiagonal();
-      add(bb, blk);
-    }
+    for (int t = c.packed_start[a]; t < c.packed_start[a + 1]; ++t)
+      add(c.packed_col[t], Block(packedBlock(t)));
     for (const auto& [bb, pblk] : c.prior_rows[static_cast<std::size_t>(a)])
       add(bb, Block(pblk.template topLeftCorner<F, F>()));
     add(a, Block(diag.template segment<F>(a * F).asDiagonal()));
@@ -189,20 +195,19 @@ bool NetworkEstimator::linearizationSolve(VecX& b) {
         c->pad[a * F + k] = padded ? 1.0 : 0.0;
         if (!padded) index[static_cast<std::size_t>(g)] = a * F + k;
       }
-    const BiasInformation p = priorTerm(options_.priors, options_.prior, n);
+    const SparsePriorTerm p = sparsePriorTerm(options_.priors, options_.prior, n);
     c->prior_y = p.y;
     std::vector<Eigen::Triplet<double>> entries;
     std::vector<std::map<int, MatB>> rows(c->radar.size());
-    for (int j = 0; j < n; ++j)
-      for (int i = 0; i < n; ++i) {
-        const int bi = index[static_cast<std::size_t>(i)], bj = index[static_cast<std::size_t>(j)];
-        if (p.Y(i, j) == 0.0 || bi < 0 || bj < 0) continue;
-        const double v = p.Y(i, j) * s_full[i] * s_full[j];
-        entries.emplace_back(bi, bj, v);
-        auto [pos, fresh] =
-            rows[static_cast<std::size_t>(bi / F)].try_emplace(bj / F, MatB::Zero());
-        pos->second(bi % F, bj % F) = v;
-      }
+    for (const auto& t : p.Y) {
+      const int bi = index[static_cast<std::size_t>(t.row())],
+                bj = index[static_cast<std::size_t>(t.col())];
+      if (bi < 0 || bj < 0) continue;
+      const double v = t.value() * s_full[t.row()] * s_full[t.col()];
+      entries.emplace_back(bi, bj, v);
+      auto [pos, fresh] = rows[static_cast<std::size_t>(bi / F)].try_emplace(bj / F, MatB::Zero());
+      pos->second(bi % F, bj % F) += v;
+    }
     c->prior.resize(m, m);
     c->prior.setFromTriplets(entries.begin(), entries.end());
     c->prior_rows.resize(rows.size());

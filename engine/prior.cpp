@@ -4,6 +4,7 @@
 #include <cmath>
 #include <sstream>
 #include <string>
+#include <utility>
 
 #include "radreg/engine/bias_model.hpp"
 #include "radreg/engine/error.hpp"
@@ -125,16 +126,29 @@ VecX priorInformation(const std::vector<RadarPrior>& priors, int dim) {
 
 BiasInformation priorTerm(const std::vector<RadarPrior>& priors, const BiasPrior& network,
                           int dim) {
+  SparsePriorTerm sparse = sparsePriorTerm(priors, network, dim);
   BiasInformation out(dim / kBiasDim);
-  out.Y.diagonal() = priorInformation(priors, dim);
+  for (const auto& t : sparse.Y) out.Y(t.row(), t.col()) += t.value();
+  out.y = std::move(sparse.y);
+  return out;
+}
+
+SparsePriorTerm sparsePriorTerm(const std::vector<RadarPrior>& priors, const BiasPrior& network,
+                                int dim) {
+  SparsePriorTerm out;
+  const VecX d = priorInformation(priors, dim);
+  for (int i = 0; i < dim; ++i)
+    if (d[i] != 0.0) out.Y.emplace_back(i, i, d[i]);
+  out.y = VecX::Zero(dim);
   for (std::size_t r = 0; r < priors.size(); ++r)
     if (priors[r].sigma) {
       const int o = biasOffset(static_cast<RadarIndex>(r));
-      out.y.segment<kBiasDim>(o) =
-          out.Y.diagonal().segment<kBiasDim>(o).cwiseProduct(priors[r].mean);
+      out.y.segment<kBiasDim>(o) = d.segment<kBiasDim>(o).cwiseProduct(priors[r].mean);
     }
   if (!network.empty()) {
-    out.Y += network.information;
+    for (int j = 0; j < dim; ++j)
+      for (int i = 0; i < dim; ++i)
+        if (network.information(i, j) != 0.0) out.Y.emplace_back(i, j, network.information(i, j));
     out.y += network.information * network.mean;
   }
   return out;

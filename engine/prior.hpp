@@ -2,6 +2,8 @@
 // that fixes the absolute frame, docs/model.md sec. 7).
 #pragma once
 
+#include <Eigen/SparseCore>
+
 #include <array>
 #include <cstddef>
 #include <optional>
@@ -71,6 +73,15 @@ VecX priorInformation(const std::vector<RadarPrior>& priors, int dim);
 /// Everything known beforehand as information in the absolute form of eq. 6 (Y, y = Y mean):
 /// the radar priors and `network` added.
 BiasInformation priorTerm(const std::vector<RadarPrior>& priors, const BiasPrior& network, int dim);
+/// The same term with Y as its non-zero entries (duplicates add up), without the dense
+/// dim x dim matrix: a network of hundreds of radars has a diagonal prior, and its dense form
+/// is megabytes of zeros.
+struct SparsePriorTerm {
+  std::vector<Eigen::Triplet<double>> Y;
+  VecX y;
+};
+SparsePriorTerm sparsePriorTerm(const std::vector<RadarPrior>& priors, const BiasPrior& network,
+                                int dim);
 /// True when some prior has a non-zero mean or couples components (estimators that take only
 /// zero-mean diagonal priors refuse these).
 bool hasGeneralPrior(const std::vector<RadarPrior>& priors, const BiasPrior& network);

@@ -37,8 +37,13 @@ struct NetworkEstimator::SolveCache {
   std::uint64_t analyzed_version = ~std::uint64_t{0};
   bool factorized = false;  // factor holds a factorisation usable as a preconditioner
   bool refresh = false;     // the last iterative solve was slow: factorise next time
-  VecX w, Ap, r, z, p;      // scratch of the conjugate gradients
-  int iterations = 0;       // of the last iterative solve
+  // The normalised information of one solve, by block rows of `width` x `width` blocks
+  // (column-major, packed): row a's blocks are [packed_start[a], packed_start[a + 1]), with
+  // their block columns in packed_col.
+  std::vector<int> packed_start, packed_col;
+  std::vector<double> packed;
+  VecX Ap, r, z, p;    // scratch of the conjugate gradients
+  int iterations = 0;  // of the last iterative solve
 };
 
 }  // namespace radreg

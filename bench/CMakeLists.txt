@@ -27,3 +27,7 @@ add_executable(campaign_bench campaign_bench.cpp)
 target_link_libraries(campaign_bench PRIVATE radreg::sim TBB::tbb)
 target_compile_definitions(campaign_bench PRIVATE RADREG_BENCH_SCENARIO_DIR="${RADREG_SCENARIO_DIR}")
 radreg_warnings(campaign_bench)
+
+add_executable(solve_bench solve_bench.cpp)
+target_link_libraries(solve_bench PRIVATE radreg::sim benchmark::benchmark)
+radreg_warnings(solve_bench)

@@ -10,7 +10,6 @@
 #include <utility>
 
 #include <Eigen/LU>
-#include <Eigen/SparseCholesky>
 #include <Eigen/SparseCore>
 
 #include "radreg/engine/error.hpp"

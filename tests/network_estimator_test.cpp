@@ -2,12 +2,15 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/Cholesky>
+
 #include <limits>
 
 #include <map>
 #include <random>
 
 #include "radreg/engine/error.hpp"
+#include "radreg/engine/solver.hpp"
 #include "radreg/sim/scenario_io.hpp"
 #include "radreg/sim/simulator.hpp"
 #include "test_util.hpp"
@@ -75,6 +78,86 @@ TEST(NetworkEstimator, ReferenceRadarIsFixedAndPriorsAreValidated) {
   EXPECT_THROW(
       NetworkEstimator(sc.sites(), kModel, std::make_shared<const ExactFusion>(), negative),
       InputError);
+}
+
+// The linearisation point a solve gives: the normalised information with the priors over the
+// estimated components, with the 1e-9 ridge, solved densely (docs/model.md sec. 9).
+VecX denseLinearizationPoint(const NetworkEstimator& net) {
+  const BiasInformation info = net.withPriors(net.information());
+  const VecX s = noiseScale(net.sites());
+  std::vector<int> free;
+  for (int i = 0; i < info.dim(); ++i)
+    if (!net.fixed()[i]) free.push_back(i);
+  const int m = static_cast<int>(free.size());
+  MatX A(m, m);
+  VecX rhs(m);
+  double dmax = 0.0;
+  for (int a = 0; a < m; ++a) {
+    rhs[a] = s[free[a]] * info.y[free[a]];
+    for (int b = 0; b < m; ++b) A(a, b) = s[free[a]] * info.Y(free[a], free[b]) * s[free[b]];
+    dmax = std::max(dmax, A(a, a));
+  }
+  A.diagonal().array() += 1e-9 * dmax;
+  const VecX x = A.ldlt().solve(rhs);
+  VecX b = VecX::Zero(info.dim());
+  for (int a = 0; a < m; ++a) b[free[a]] = s[free[a]] * x[a];
+  return b;
+}
+
+TEST(NetworkEstimator, LinearizationSolveMatchesADenseSolveForEveryBlockWidth) {
+  // The solve runs over blocks of the components every radar estimates (3: polar; 4: with the
+  // range gain) or, when radars differ, over all five with the rest padded; a network prior
+  // couples radars' blocks. Each scan re-solves (growth 0), so after the last one the point is
+  // the solve of the final information: the block factorisation or the conjugate gradients
+  // on it must give the dense solution.
+  const sim::Scenario sc = sim::loadScenario(test::scenarioPath("network-4-short-reference.yaml"));
+  std::mt19937_64 rng(8);
+  const sim::SimulatedRun run = sim::simulateRun(sc, *kModel, rng);
+  const int dim = kBiasDim * static_cast<int>(sc.radars.size());
+  struct Case {
+    const char* name;
+    std::vector<RadarPrior> priors;
+    BiasPrior network;
+  };
+  std::vector<Case> cases(4, Case{"", sc.priors(), {}});
+  cases[0].name = "polar";
+  cases[1].name = "all gains";
+  for (std::size_t r = 1; r < cases[1].priors.size(); ++r)
+    cases[1].priors[r].estimate[kRangeGain] = true;
+  cases[2].name = "one gain (padded)";
+  cases[2].priors[2].estimate[kRangeGain] = true;
+  cases[3].name = "coupling network prior";
+  {
+    // Rank one over the polar components of radars 1 and 2.
+    VecX u = noiseScale(sc.sites()).cwiseInverse().cwiseProduct(VecX::LinSpaced(dim, 1, 2));
+    for (int i = 0; i < dim; ++i)
+      if (i / kBiasDim == 0 || i / kBiasDim == 3 || i % kBiasDim >= kPolarDim) u[i] = 0.0;
+    cases[3].network.mean = VecX::Zero(dim);
+    cases[3].network.information = 1e3 * u * u.transpose();  // enough to move the solution
+  }
+  for (const Case& c : cases) {
+    NetworkOptions o;
+    o.relinearize_growth = 0.0;
+    o.priors = c.priors;
+    o.prior = c.network;
+    NetworkEstimator net(sc.sites(), kModel, std::make_shared<const ExactFusion>(), o);
+    for (const Scan& scan : run.scans) net.addScan(scan);
+    const VecX expected = denseLinearizationPoint(net);
+    const VecX s = noiseScale(sc.sites());
+    const VecX& got = net.linearizationPoint();
+    ASSERT_EQ(got.size(), dim) << c.name;
+    for (int i = 0; i < dim; ++i) {
+      if (net.fixed()[i]) {
+        EXPECT_EQ(got[i], 0.0) << c.name << ", component " << i;
+        continue;
+      }
+      // In noise units; the iterations stop at 1e-10 of the solution's energy norm.
+      EXPECT_NEAR(got[i] / s[i], expected[i] / s[i], 1e-6 * (1.0 + std::abs(expected[i] / s[i])))
+          << c.name << ", component " << i;
+    }
+    EXPECT_GT(net.solveCounts().factorizations, 0) << c.name;
+    EXPECT_GT(net.solveCounts().solves, net.solveCounts().factorizations) << c.name;
+  }
 }
 
 TEST(NetworkEstimator, GroupingCountsEveryReport) {

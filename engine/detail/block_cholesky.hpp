@@ -1,11 +1,11 @@
 // A sparse Cholesky factorisation over fixed-size blocks, for the network estimator's
-// linearisation solve (docs/model.md sec. 9). Not installed.
+// linearisation solve (docs/model.md sec. 9, eq. 13b). Not installed.
 //
 // The network's information is a matrix of F x F blocks, one block row per radar, coupled to the
 // few dozen radars it shares targets with. A scalar sparse LDL' (Eigen's SimplicialLDLT) spends
 // an index lookup on every entry; over blocks one lookup serves F^2 entries and the arithmetic
-// is fixed-size Eigen, so the factorisation and the two triangular solves run several times
-// faster on the same fill (measured in network_bench; docs/performance.md).
+// is fixed-size Eigen: on the same fill, the factorisation runs 3.5x and the two triangular
+// solves 3.1x faster than SimplicialLDLT's (bench/solve_bench.cpp; docs/performance.md).
 //
 // The blocks are ordered by AMD on the block pattern; the factor is up-looking (row k of L from
 // a sparse triangular solve with rows 0..k-1, as in Davis' cs_chol), stored by block columns.
@@ -18,7 +18,6 @@
 
 #include <algorithm>
 #include <cassert>
-#include <cstdint>
 #include <vector>
 
 namespace radreg::detail {

@@ -73,7 +73,7 @@ bool NetworkEstimator::blockSolve(VecX& b) {
     // Preconditioned conjugate gradients on the normalised system, preconditioned by the last
     // factorisation and started at the current linearisation point. Between solves the
     // information grows by about relinearize_growth, so the old factor is a close inverse and
-    // a few iterations reach the direct solution; the product uses the blocks directly.
+    // a few iterations reach the direct solution; the product reads the packed blocks.
     auto product = [&](const VecX& v, VecX& out) {  // out = A v
       out.resize(m);
       for (int a = 0; a < nb; ++a) {

@@ -114,7 +114,8 @@ class BlockCholesky {
   }
 
   /// The numeric step on a matrix of the analysed pattern, given as `analyze` takes it (now
-  /// with its blocks). False if the matrix is not numerically positive definite.
+  /// with its blocks; a block outside that pattern needs a new analyze first). False if the
+  /// matrix is not numerically positive definite.
   template <class RowBlocks>
   bool factorize(RowBlocks&& rowBlocks) {
     factorized_ = false;
@@ -153,6 +154,7 @@ class BlockCholesky {
   std::size_t offDiagonalBlocks() const { return L_.size(); }
 
   /// x = A^-1 b, both of n blocks in the caller's order (block a at rows a F .. a F + F - 1).
+  /// Solves share one scratch vector: not for concurrent calls on one factor.
   void solve(const Eigen::VectorXd& b, Eigen::VectorXd& x) const {
     assert(factorized_ && b.size() == static_cast<Eigen::Index>(n_) * F);
     y_.resize(b.size());

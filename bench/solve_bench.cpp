@@ -33,7 +33,7 @@ struct System {
   Eigen::VectorXd rhs;
 };
 
-const System& system() {
+const System& linearSystem() {
   static const System sys = [] {
     sim::GridOptions g;
     g.radars = 256;
@@ -96,7 +96,7 @@ const System& system() {
 
 auto rowBlocks() {
   return [](int a, auto&& add) {
-    for (const auto& [b, blk] : system().blocks[static_cast<std::size_t>(a)]) add(b, blk);
+    for (const auto& [b, blk] : linearSystem().blocks[static_cast<std::size_t>(a)]) add(b, blk);
   };
 }
 
@@ -104,9 +104,9 @@ using Scalar = Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>>;
 
 void BM_ScalarFactorize(benchmark::State& state) {
   Scalar ldlt;
-  ldlt.analyzePattern(system().lower);
+  ldlt.analyzePattern(linearSystem().lower);
   for (auto _ : state) {
-    ldlt.factorize(system().lower);
+    ldlt.factorize(linearSystem().lower);
     benchmark::DoNotOptimize(ldlt.info());
   }
   state.counters["L entries"] = static_cast<double>(ldlt.matrixL().nestedExpression().nonZeros());
@@ -114,36 +114,36 @@ void BM_ScalarFactorize(benchmark::State& state) {
 
 void BM_BlockFactorize(benchmark::State& state) {
   detail::BlockCholesky<F> factor;
-  factor.analyze(static_cast<int>(system().blocks.size()), rowBlocks());
+  factor.analyze(static_cast<int>(linearSystem().blocks.size()), rowBlocks());
   for (auto _ : state) benchmark::DoNotOptimize(factor.factorize(rowBlocks()));
   // Scalar entries of L: the blocks below the diagonal and the diagonal blocks' lower halves.
   state.counters["L entries"] = static_cast<double>(factor.offDiagonalBlocks() * F * F +
-                                                    system().blocks.size() * F * (F + 1) / 2);
+                                                    linearSystem().blocks.size() * F * (F + 1) / 2);
 }
 
 void BM_ScalarSolve(benchmark::State& state) {
-  Scalar ldlt(system().lower);
+  Scalar ldlt(linearSystem().lower);
   Eigen::VectorXd x;
   for (auto _ : state) {
-    x = ldlt.solve(system().rhs);
+    x = ldlt.solve(linearSystem().rhs);
     benchmark::DoNotOptimize(x.data());
   }
 }
 
 void BM_BlockSolve(benchmark::State& state) {
   detail::BlockCholesky<F> factor;
-  factor.analyze(static_cast<int>(system().blocks.size()), rowBlocks());
+  factor.analyze(static_cast<int>(linearSystem().blocks.size()), rowBlocks());
   if (!factor.factorize(rowBlocks())) std::abort();
   Eigen::VectorXd x;
   // The two factorisations solve the same system.
-  const Eigen::VectorXd expected = Scalar(system().lower).solve(system().rhs);
-  factor.solve(system().rhs, x);
+  const Eigen::VectorXd expected = Scalar(linearSystem().lower).solve(linearSystem().rhs);
+  factor.solve(linearSystem().rhs, x);
   if (!((x - expected).norm() <= 1e-8 * expected.norm())) {
     std::fprintf(stderr, "solve_bench: the block and scalar solutions differ\n");
     std::abort();
   }
   for (auto _ : state) {
-    factor.solve(system().rhs, x);
+    factor.solve(linearSystem().rhs, x);
     benchmark::DoNotOptimize(x.data());
   }
 }

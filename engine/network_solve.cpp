@@ -21,24 +21,6 @@ bool NetworkEstimator::blockSolve(VecX& b) {
   Factor& factor = std::get<Factor>(c.factor);
   const int nb = static_cast<int>(c.radar.size()), m = nb * F, n = info_.dim();
   const VecX& s = c.scale;
-  // Largest normalised diagonal, for the ridge.
-  double dmax = 0.0;
-  for (int a = 0; a < nb; ++a) {
-    const auto& row = info_.row(c.radar[a]);
-    const auto it = std::lower_bound(row.cols.begin(), row.cols.end(), c.radar[a]);
-    const bool has = it != row.cols.end() && *it == c.radar[a];
-    for (int k = 0; k < F; ++k) {
-      const int i = a * F + k;
-      if (c.pad[i] != 0.0) continue;
-      const double d =
-          has ? row.blocks[static_cast<std::size_t>(it - row.cols.begin())](k, k) : 0.0;
-      dmax = std::max(dmax, d * s[i] * s[i] + c.prior.coeff(i, i));
-    }
-  }
-  if (!(dmax > 0.0)) return false;
-  const double ridge = 1e-9 * dmax;
-  const VecX diag = ridge * (VecX::Ones(m) - c.pad) + c.pad;  // ridge; 1 where padded
-  auto full = [&](int i) { return biasOffset(c.radar[i / F]) + i % F; };
   // The information's blocks in noise units, packed: the iterations and the factorisation
   // read them many times over, and the stored blocks are kBiasDim wide and unscaled.
   c.packed_start.assign(1, 0);
@@ -59,6 +41,21 @@ bool NetworkEstimator::blockSolve(VecX& b) {
     c.packed_start.push_back(static_cast<int>(c.packed_col.size()));
   }
   auto packedBlock = [&](int t) { return Eigen::Map<const Block>(c.packed.data() + t * F * F); };
+  // Largest normalised diagonal, for the ridge.
+  double dmax = 0.0;
+  for (int a = 0; a < nb; ++a) {
+    BlockVec d = BlockVec::Zero();
+    for (int t = c.packed_start[a]; t < c.packed_start[a + 1]; ++t)
+      if (c.packed_col[t] == a) d = packedBlock(t).diagonal();
+    for (int k = 0; k < F; ++k) {
+      const int i = a * F + k;
+      if (c.pad[i] == 0.0) dmax = std::max(dmax, d[k] + c.prior.coeff(i, i));
+    }
+  }
+  if (!(dmax > 0.0)) return false;
+  const double ridge = 1e-9 * dmax;
+  const VecX diag = ridge * (VecX::Ones(m) - c.pad) + c.pad;  // ridge; 1 where padded
+  auto full = [&](int i) { return biasOffset(c.radar[i / F]) + i % F; };
   VecX rhs(m);
   for (int i = 0; i < m; ++i)
     rhs[i] = c.pad[i] != 0.0 ? 0.0 : s[i] * (info_.y()[full(i)] + c.prior_y[full(i)]);

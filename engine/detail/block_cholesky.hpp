@@ -149,7 +149,6 @@ class BlockCholesky {
   }
 
   bool factorized() const { return factorized_; }
-  int blockRows() const { return n_; }
   /// Blocks of L below the diagonal (the fill).
   std::size_t offDiagonalBlocks() const { return L_.size(); }
 

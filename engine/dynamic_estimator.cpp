@@ -222,6 +222,7 @@ void DynamicOptions::validate(std::size_t num_radars) const {
     bad("consistency_alpha", consistency_alpha, "must be in (0, 1)");
   if (!(retire_after_s > 0.0)) bad("retire_after_s", retire_after_s, "must be > 0");
   observability.validate();
+  divergence.validate();
   validatePriors(priors, num_radars);
   prior.validate(kBiasDim * static_cast<int>(num_radars));
   if (earth_centre_m && !earth_centre_m->allFinite())
@@ -562,7 +563,8 @@ DynamicEstimator::DynamicEstimator(std::vector<RadarSite> sites,
     : sites_(std::move(sites)),
       model_(std::move(model)),
       options_(std::move(options)),
-      parallel_(parallel) {
+      parallel_(parallel),
+      guard_(options_.divergence) {
   validateSites(sites_);
   options_.validate(sites_.size());
   const int dim = kBiasDim * static_cast<int>(sites_.size());
@@ -617,10 +619,72 @@ std::size_t DynamicEstimator::numTargets() const { return targets_.size(); }
 
 BiasInformation DynamicEstimator::information() const { return total_; }
 
+namespace {
+
+// Eq. 4d: where every radar of a connected group estimates its clock and nothing else tells
+// time (no reference clock, no cooperative target's own report), moving all of their clocks by
+// one delta and every target's path by delta in time changes no report: that direction u is
+// a gauge freedom. Linearising each report at slightly different states leaves round-off and
+// second-order terms along u that the solver would take for information, and the estimate then
+// wanders along u (tens of seconds) dragging the other components with it. The data's
+// information is projected orthogonally to u in the normalised coordinates of eq. 8:
+// Y <- Q' Y Q, y <- Q' y with Q = I - u a', a = S^-2 u / (u' S^-2 u), S the sensor scales.
+// Returns, per component, whether it lies in such a group (its clock is relative only), and
+// in `anchors` the clock of each group's first radar.
+std::vector<bool> removeClockGauge(BiasInformation& info, const std::vector<bool>& fixed,
+                                   const VecX& scale, std::vector<bool>& anchors) {
+  const int m = info.numRadars();
+  std::vector<bool> relative(static_cast<std::size_t>(info.dim()), false);
+  anchors = relative;
+  std::vector<int> parent(static_cast<std::size_t>(m));
+  for (int r = 0; r < m; ++r) parent[static_cast<std::size_t>(r)] = r;
+  const auto find = [&](int r) {
+    while (parent[static_cast<std::size_t>(r)] != r)
+      r = parent[static_cast<std::size_t>(r)] = parent[static_cast<std::size_t>(parent[static_cast<std::size_t>(r)])];
+    return r;
+  };
+  for (int i = 0; i < m; ++i)
+    for (int j = i + 1; j < m; ++j)
+      if (info.Y.block<kBiasDim, kBiasDim>(biasOffset(i), biasOffset(j)).cwiseAbs().maxCoeff() > 0.0)
+        parent[static_cast<std::size_t>(find(j))] = find(i);
+  for (int root = 0; root < m; ++root) {
+    bool gauge = false, all_clocks = true;
+    for (int r = 0; r < m; ++r) {
+      if (find(r) != root) continue;
+      gauge = true;
+      all_clocks = all_clocks && !fixed[static_cast<std::size_t>(biasOffset(r) + kTimeOffset)];
+    }
+    if (!gauge || !all_clocks) continue;
+    VecX u = VecX::Zero(info.dim());
+    anchors[static_cast<std::size_t>(biasOffset(root) + kTimeOffset)] = true;
+    for (int r = 0; r < m; ++r)
+      if (find(r) == root) {
+        u[biasOffset(r) + kTimeOffset] = 1.0;
+        relative[static_cast<std::size_t>(biasOffset(r) + kTimeOffset)] = true;
+      }
+    VecX a = u.cwiseQuotient(scale.cwiseAbs2());
+    a /= u.dot(a);
+    const VecX Yu = info.Y * u;
+    const double uYu = u.dot(Yu);
+    info.Y -= a * Yu.transpose() + Yu * a.transpose();
+    info.Y += uYu * a * a.transpose();
+    info.y -= u.dot(info.y) * a;
+  }
+  return relative;
+}
+
+}  // namespace
+
 void DynamicEstimator::solve() {
   // The sum over targets in target order (eq. 20): the same bits for any schedule.
   total_ = retired_;
   for (const auto& t : targets_) mergeLocal(t->local, total_);
+  // Cooperative targets' own reports carry the network's time: no gauge then.
+  std::vector<bool> anchors;
+  const std::vector<bool> relative =
+      time_offsets_ && intake_.references_used == 0
+          ? removeClockGauge(total_, fixed_, noise_, anchors)
+          : std::vector<bool>(static_cast<std::size_t>(total_.dim()), false);
   BiasInformation with_prior = total_;
   with_prior.Y += prior_.Y;
   with_prior.y += prior_.y;
@@ -629,6 +693,21 @@ void DynamicEstimator::solve() {
   // one that did not is no estimate (docs/model.md sec. 5).
   for (int i = 0; i < b_lin_.size(); ++i)
     if (estimate_.observable[i] && std::isfinite(estimate_.mean[i])) b_lin_[i] = estimate_.mean[i];
+  // The relative clocks (eq. 4d) are linearised in the gauge where each group's first clock
+  // stays at zero, where the difference to it is observable: every point along the gauge is
+  // the same network, and this one keeps the clocks' differences, which the data fix (left at
+  // zero, the targets' states and the residual test of sec. 21 would carry a misfit of those
+  // differences times the targets' speeds). The other components are the same in either gauge.
+  if (std::find(relative.begin(), relative.end(), true) != relative.end()) {
+    std::vector<bool> anchored = fixed_;
+    for (std::size_t i = 0; i < anchored.size(); ++i) anchored[i] = anchored[i] || anchors[i];
+    const BiasEstimate rel = solveBias(with_prior, sites_, anchored, options_.observability);
+    for (std::size_t i = 0; i < relative.size(); ++i)
+      if (relative[i] && !anchors[i]) {
+        const auto k = static_cast<Eigen::Index>(i);
+        b_lin_[k] = rel.observable[i] && std::isfinite(rel.mean[k]) ? rel.mean[k] : b_lin_[k];
+      }
+  }
 }
 
 void DynamicEstimator::addScan(const Scan& scan) {
@@ -686,7 +765,10 @@ void DynamicEstimator::addScan(const Scan& scan) {
     }
   });
   solve();
-  if (!options_.relinearize) return;
+  if (!options_.relinearize) {
+    checkDivergence();
+    return;
+  }
   // Re-linearisation: replay the targets whose biases have moved since they were linearised.
   for (int it = 0; it < options_.max_iterations; ++it) {
     std::vector<std::size_t> moved;
@@ -709,6 +791,14 @@ void DynamicEstimator::addScan(const Scan& scan) {
     replays_ += static_cast<std::int64_t>(moved.size());
     solve();
   }
+  checkDivergence();
+}
+
+void DynamicEstimator::checkDivergence() {
+  // Once per scan, after the last re-linearisation: the step from the last scan's estimate
+  // and the data's cost at this one (eqs. 22, 33).
+  const MotionConsistency c = consistency();
+  guard_.check(estimate_, c.chi2, c.dof);
 }
 
 DynamicEstimator::State DynamicEstimator::state() const {
@@ -739,6 +829,7 @@ DynamicEstimator::State DynamicEstimator::state() const {
   s.intake = intake_;
   s.replays = replays_;
   s.last_time_s = last_time_;
+  s.divergence = guard_.state();
   return s;
 }
 
@@ -827,7 +918,9 @@ void DynamicEstimator::restore(const State& s) {
   intake_ = s.intake;
   replays_ = s.replays;
   last_time_ = s.last_time_s;
+  guard_.restore(s.divergence, kBiasDim * m);
   solve();
+  if (!guard_.state().reason.empty()) markDiverged(estimate_);
 }
 
 MotionConsistency DynamicEstimator::consistency() const {

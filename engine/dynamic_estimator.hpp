@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "radreg/engine/bias_model.hpp"
+#include "radreg/engine/divergence.hpp"
 #include "radreg/engine/estimator.hpp"
 #include "radreg/engine/motion.hpp"
 #include "radreg/engine/network.hpp"
@@ -150,6 +151,9 @@ struct DynamicOptions {
   /// False-alarm probability of the motion-model consistency test (eq. 22). Default 0.01.
   double consistency_alpha = 0.01;
   ObservabilityOptions observability;
+  /// When an estimate is reported diverged and not applied (docs/model.md sec. 21): checked
+  /// after every scan, on the step from the last scan and on eq. 22's residual test.
+  DivergenceOptions divergence;
   std::vector<RadarPrior> priors;  ///< Per radar, or empty: none.
   BiasPrior prior;  ///< Over all radars at once (any mean, full information). Default: none.
   /// The centre of the earth in the common frame, when the network is on a curved earth: the
@@ -196,6 +200,8 @@ class DynamicEstimator final : public RegistrationEstimator {
   const VecX& linearizationPoint() const { return b_lin_; }
   /// Filter replays done by re-linearisation, summed over targets.
   std::int64_t replays() const { return replays_; }
+  /// The divergence guard's alarms and, when the estimate is diverged, why.
+  const DivergenceState& divergence() const { return guard_.state(); }
 
   /// A target still open (not retired): its filter, and the reports kept to linearise it again.
   struct TargetState {
@@ -232,6 +238,7 @@ class DynamicEstimator final : public RegistrationEstimator {
     IntakeCounts intake;
     std::int64_t replays = 0;
     double last_time_s = -std::numeric_limits<double>::infinity();  ///< Of the last scan.
+    DivergenceState divergence;
   };
   State state() const;
   /// Replaces what this estimator has learnt by `state`. Throws InputError naming the field
@@ -241,6 +248,7 @@ class DynamicEstimator final : public RegistrationEstimator {
  private:
   struct Target;
   void solve();
+  void checkDivergence();
   std::vector<RadarSite> sites_;
   std::shared_ptr<const BiasModel> model_;
   DynamicOptions options_;
@@ -258,6 +266,7 @@ class DynamicEstimator final : public RegistrationEstimator {
   bool time_offsets_ = false;  // some radar estimates its time offset
   BiasInformation total_;
   BiasEstimate estimate_;
+  DivergenceGuard guard_;
   VecX b_lin_;
   IntakeCounts intake_;
   std::int64_t replays_ = 0;

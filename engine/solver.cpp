@@ -38,6 +38,8 @@ const char* toString(SolveStatus s) {
       return "partially-observable";
     case SolveStatus::kObservable:
       return "observable";
+    case SolveStatus::kDiverged:
+      return "diverged";
   }
   return "unknown";
 }

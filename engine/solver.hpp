@@ -38,7 +38,12 @@ enum class SolveStatus {
   kUnobservable,         ///< Information, but no single component is observable.
   kPartiallyObservable,  ///< Some components observable, some not (gauge freedom).
   kObservable,           ///< The information matrix has full rank.
+  /// The estimate is not consistent with its own residuals or moved further between updates
+  /// than its covariance allows (docs/model.md sec. 21): reported, never applied.
+  kDiverged,
 };
+/// The number of SolveStatus values (for tables indexed by status).
+inline constexpr int kSolveStatusCount = 5;
 const char* toString(SolveStatus s);
 
 /// Network-wide bias solution. Vectors are indexed like BiasInformation (radar-major).

@@ -194,7 +194,14 @@ json estimatorJson(const PipelineState::EstimatorState& s) {
           {"linearization_point", vec(d.linearization_point)},
           {"intake", intake(d.intake)},
           {"replays", d.replays},
-          {"last_time_s", time(d.last_time_s)}};
+          {"last_time_s", time(d.last_time_s)},
+          {"divergence",
+           {{"step_alarms", d.divergence.step_alarms},
+            {"residual_alarms", d.divergence.residual_alarms},
+            {"hold_sigma", vec(d.divergence.hold_sigma)},
+            {"last_mean", vec(d.divergence.last_mean)},
+            {"last_sigma", vec(d.divergence.last_sigma)},
+            {"reason", d.divergence.reason}}}};
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -541,7 +548,8 @@ PipelineState::EstimatorState readEstimator(const Reader& r) {
     r.at("type").fail("must be pairwise, network or dynamic, got '" + type + "'");
   r.object({"type", "targets", "retired", "retired_targets", "retired_chi2", "retired_dof",
             "retired_tested", "retired_flagged", "linearization_point", "intake", "replays",
-            "last_time_s"});
+            "last_time_s"},
+           {"divergence"});
   DynamicEstimator::State s;
   const Reader targets = r.at("targets");
   for (std::size_t i = 0, n = targets.size(); i < n; ++i) {
@@ -595,6 +603,16 @@ PipelineState::EstimatorState readEstimator(const Reader& r) {
   s.intake = readIntake(r.at("intake"));
   s.replays = r.at("replays").integer();
   s.last_time_s = r.at("last_time_s").time();
+  if (r.has("divergence")) {  // states written before the guard have none
+    const Reader g = r.at("divergence");
+    g.object({"step_alarms", "residual_alarms", "hold_sigma", "last_mean", "last_sigma", "reason"});
+    s.divergence.step_alarms = g.at("step_alarms").integer();
+    s.divergence.residual_alarms = g.at("residual_alarms").integer();
+    s.divergence.hold_sigma = g.at("hold_sigma").vector();
+    s.divergence.last_mean = g.at("last_mean").vector();
+    s.divergence.last_sigma = g.at("last_sigma").vector();
+    s.divergence.reason = g.at("reason").string();
+  }
   return s;
 }
 

@@ -199,7 +199,7 @@ struct MonteCarloSummary {
   int nees_dof = 0;
   int nees_runs = 0;
   Interval nees_interval95;
-  std::array<int, 4> final_status_counts{};  ///< Indexed by SolveStatus.
+  std::array<int, kSolveStatusCount> final_status_counts{};  ///< Indexed by SolveStatus.
   double condition_median = 0.0;  ///< Of the final noise-normalised information; inf if singular.
   int rank_min = 0;     ///< Smallest final information rank over the runs (estimated components).
   IntakeCounts intake;  ///< Summed over runs.

@@ -52,6 +52,7 @@ radreg_test(network_acceptance_test montecarlo)
 radreg_test(dynamic_acceptance_test montecarlo)
 radreg_test(association_acceptance_test montecarlo)
 radreg_test(pipeline_acceptance_test montecarlo)
+radreg_test(clock_acceptance_test montecarlo)
 radreg_test(geodesy_acceptance_test montecarlo)
 
 if(TARGET radreg)

@@ -1,0 +1,117 @@
+#include "radreg/engine/divergence.hpp"
+
+#include <boost/math/distributions/chi_squared.hpp>
+#include <cmath>
+#include <sstream>
+
+#include "radreg/engine/error.hpp"
+#include "radreg/engine/geometry.hpp"
+
+namespace radreg {
+
+void DivergenceOptions::validate() const {
+  const auto bad = [](const char* field, double v, const char* rule) {
+    std::ostringstream os;
+    os << "must be " << rule << ", got " << v;
+    throw InputError(std::string("divergence.") + field, os.str());
+  };
+  if (!(max_step_sigmas > 0.0)) bad("max_step_sigmas", max_step_sigmas, "> 0");
+  if (!(residual_alpha >= 0.0 && residual_alpha < 1.0))
+    bad("residual_alpha", residual_alpha, "in [0, 1)");
+  if (!(recovery_factor >= 1.0 && std::isfinite(recovery_factor)))
+    bad("recovery_factor", recovery_factor, "finite and >= 1");
+}
+
+DivergenceGuard::DivergenceGuard(DivergenceOptions options) : options_(options) {
+  options_.validate();
+}
+
+void markDiverged(BiasEstimate& estimate) {
+  estimate.status = SolveStatus::kDiverged;
+  estimate.applied.assign(estimate.applied.size(), false);
+}
+
+bool DivergenceGuard::check(BiasEstimate& e, double chi2, double dof) {
+  const int n = static_cast<int>(e.mean.size());
+  state_.reason.clear();
+  std::ostringstream why;
+  // Eq. 33a: the step from the last estimate, in the last estimate's sigmas.
+  if (state_.last_mean.size() == n) {
+    double worst = 0.0;
+    int at = -1;
+    for (int i = 0; i < n; ++i) {
+      const double s0 = state_.last_sigma[i];
+      if (!e.observable[static_cast<std::size_t>(i)] || !(s0 > 0.0)) continue;
+      double d = e.mean[i] - state_.last_mean[i];
+      if (i % kBiasDim == kAzimuth) d = wrapAngle(d);
+      const double z = std::abs(d) / s0;
+      if (z > worst) {
+        worst = z;
+        at = i;
+      }
+    }
+    if (worst > options_.max_step_sigmas) {
+      ++state_.step_alarms;
+      state_.hold_sigma = state_.last_sigma;
+      why << "radar " << at / kBiasDim << " component " << at % kBiasDim << " moved " << worst
+          << " of its sigmas in one update";
+    }
+  }
+  state_.last_mean = e.mean;
+  state_.last_sigma = e.sigma;
+  for (int i = 0; i < n; ++i)
+    if (!e.observable[static_cast<std::size_t>(i)] || !std::isfinite(e.sigma[i]))
+      state_.last_sigma[i] = 0.0;
+  // The hold after a jump ends once every component known at the alarm is known
+  // recovery_factor times better.
+  if (state_.hold_sigma.size() == n) {
+    bool recovered = true;
+    for (int i = 0; i < n && recovered; ++i) {
+      if (!(state_.hold_sigma[i] > 0.0)) continue;
+      recovered = e.observable[static_cast<std::size_t>(i)] &&
+                  e.sigma[i] * std::sqrt(options_.recovery_factor) <= state_.hold_sigma[i];
+    }
+    if (recovered) {
+      state_.hold_sigma.resize(0);
+    } else if (why.tellp() == 0) {
+      why << "held after a jump until its information has grown " << options_.recovery_factor
+          << " times";
+    }
+  }
+  // Eq. 33b: the residuals at the estimate.
+  if (dof > 0.0 && options_.residual_alpha > 0.0 && std::isfinite(chi2)) {
+    const boost::math::chi_squared d(dof);
+    const double limit = boost::math::quantile(boost::math::complement(d, options_.residual_alpha));
+    if (chi2 > limit) {
+      ++state_.residual_alarms;
+      if (why.tellp() != 0) why << "; ";
+      why << "residual chi-square " << chi2 << " for " << dof << " dof (limit " << limit << ")";
+    }
+  } else if (dof > 0.0 && !std::isfinite(chi2)) {
+    ++state_.residual_alarms;
+    why << "residual chi-square not finite";
+  }
+  state_.reason = why.str();
+  if (state_.reason.empty()) return false;
+  markDiverged(e);
+  return true;
+}
+
+void DivergenceGuard::restore(const DivergenceState& s, int dim) {
+  if (s.step_alarms < 0 || s.residual_alarms < 0)
+    throw InputError("divergence.step_alarms", "counts must be >= 0");
+  const auto sized = [dim](const VecX& v) { return v.size() == 0 || v.size() == dim; };
+  if (!sized(s.hold_sigma) || !sized(s.last_mean) || !sized(s.last_sigma) ||
+      s.last_mean.size() != s.last_sigma.size())
+    throw InputError("divergence", "vectors must be empty or have " + std::to_string(dim) +
+                                       " components");
+  if (!s.last_mean.allFinite())
+    throw InputError("divergence.last_mean", "must be finite");
+  for (const VecX* v : {&s.hold_sigma, &s.last_sigma})
+    for (int i = 0; i < v->size(); ++i)
+      if (!(std::isfinite((*v)[i]) && (*v)[i] >= 0.0))
+        throw InputError("divergence.last_sigma", "sigmas must be finite and >= 0");
+  state_ = s;
+}
+
+}  // namespace radreg

@@ -17,6 +17,7 @@
 #include <mutex>
 #include <optional>
 #include <random>
+#include <set>
 #include <stdexcept>
 
 #include "asterix_input.hpp"
@@ -555,6 +556,9 @@ int main(int argc, char** argv) {
     } else if (*simulate) {
       if (sim_reports.empty() && sim_asterix.empty())
         throw radreg::InputError("--reports", "give --reports FILE.csv, --asterix FILE, or both");
+      if (!sim_reports.empty() && sim_reports != "-")
+        radreg::cli::checkOutputFile(sim_reports, "--reports");
+      if (!sim_asterix.empty()) radreg::cli::checkOutputFile(sim_asterix, "--asterix");
       const radreg::sim::Scenario sc = loadWatched(sim_scenario);
       const std::uint64_t seed = *sim_seed_opt ? parseSeed(sim_seed_text, "--seed") : sc.seed;
       const std::uint64_t run_seed = radreg::sim::runSeed(seed, 0);
@@ -575,9 +579,7 @@ int main(int argc, char** argv) {
         // truth labels either way): a recording has them.
         const auto rec = radreg::sim::asterixRecording(
             sc, scans, radreg::sim::simulatedReferences(sc, model, run_seed));
-        if (std::filesystem::is_directory(sim_asterix))
-          throw radreg::InputError("--asterix",
-                                   "'" + sim_asterix + "' is a folder; give a file name");
+
         const std::vector<std::uint8_t> out =
             sim_framing == "final" ? radreg::pipeline::asterix::wrapFinal(rec.bytes) : rec.bytes;
         radreg::cli::writeFileAtomic(sim_asterix, std::string(out.begin(), out.end()));
@@ -600,9 +602,6 @@ int main(int argc, char** argv) {
       if (sim_reports == "-") {
         std::cout << csv.str();
       } else {
-        if (std::filesystem::is_directory(sim_reports))
-          throw radreg::InputError("--reports",
-                                   "'" + sim_reports + "' is a folder; give a file name");
         radreg::cli::writeFileAtomic(sim_reports, csv.str());
         std::cerr << "Wrote " << sim_reports << ": " << n << " reports of " << sc.radars.size()
                   << " radars (run 0 of seed " << seed << ")\n";
@@ -690,14 +689,7 @@ int main(int argc, char** argv) {
                                    radreg::InputError::Verbatim{});
         }
       }
-      if (!reg_state_out.empty()) {
-        const std::filesystem::path p(reg_state_out);
-        const std::filesystem::path dir = p.has_parent_path() ? p.parent_path() : ".";
-        if (std::filesystem::is_directory(p) || !std::filesystem::is_directory(dir))
-          throw radreg::InputError("--state-out", "'" + reg_state_out +
-                                                      "' cannot be written: give a file in an "
-                                                      "existing folder");
-      }
+      if (!reg_state_out.empty()) radreg::cli::checkOutputFile(reg_state_out, "--state-out");
       std::optional<radreg::cli::OutputDir> out;
       if (!reg_out.empty())
         out.emplace(
@@ -986,14 +978,23 @@ int main(int argc, char** argv) {
       std::filesystem::create_directories(dir, ec);
       if (ec)
         throw radreg::InputError("--out", "cannot create '" + sweep_out + "': " + ec.message());
+      // Every file is named and checked before the first is written: two points of one name
+      // (a value given twice) would write one file and count two.
+      std::vector<std::filesystem::path> paths;
+      std::set<std::string> seen;
       for (const auto& p : points) {
         std::string file = p.name;
         for (char& c : file)
           if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' || c == '.'))
             c = '_';
-        const auto path = dir / (file + ".yaml");
-        radreg::cli::writeFileAtomic(path, radreg::sim::toYaml(p.scenario));
-        std::cout << path.string() << "\n";
+        if (!seen.insert(file).second)
+          throw radreg::InputError("--param", "two scenarios of the sweep would both be named '" +
+                                                  file + ".yaml' (a value given twice?)");
+        paths.push_back(radreg::cli::checkOutputFile(dir / (file + ".yaml"), "--out"));
+      }
+      for (std::size_t i = 0; i < points.size(); ++i) {
+        radreg::cli::writeFileAtomic(paths[i], radreg::sim::toYaml(points[i].scenario));
+        std::cout << paths[i].string() << "\n";
       }
       std::cerr << "Wrote " << points.size() << " scenarios into " << sweep_out << "\n";
     } else if (*gen) {
@@ -1016,8 +1017,7 @@ int main(int argc, char** argv) {
         const auto it = kOption.find(e.field());
         throw underOption(e, it != kOption.end() ? it->second : optionName(e.field()));
       }
-      if (std::filesystem::is_directory(gen_out))
-        throw radreg::InputError("--out", "'" + gen_out + "' is a folder; give a file name");
+      radreg::cli::checkOutputFile(gen_out, "--out");
       const auto sc = radreg::sim::gridScenario(go);
       radreg::cli::writeFileAtomic(gen_out, radreg::sim::toYaml(sc));
       std::cout << "Wrote " << gen_out << ": " << sc.radars.size() << " radars, "

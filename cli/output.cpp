@@ -103,7 +103,62 @@ void writeNew(const fs::path& path, const std::string& text, int fd = -1) {
   }
 }
 
+// Follows symbolic links from `path` to the node they lead to; "" and `why` when that exists
+// and is not a regular file, or its folder does not exist.
+fs::path resolveOutputFile(const fs::path& path, std::string& why) {
+  fs::path at = path;
+  for (int hops = 0;; ++hops) {
+    struct stat st {};
+    if (::lstat(at.c_str(), &st) != 0) {
+      if (errno != ENOENT) {
+        why = "cannot be examined: " + errnoText();
+        return {};
+      }
+      break;  // a new file
+    }
+    if (S_ISLNK(st.st_mode)) {
+      if (hops >= 40) {
+        why = "is a chain of more than 40 symbolic links";
+        return {};
+      }
+      std::error_code ec;
+      const fs::path target = fs::read_symlink(at, ec);
+      if (ec) {
+        why = "is a symbolic link that cannot be read: " + ec.message();
+        return {};
+      }
+      at = target.is_absolute() ? target : (at.has_parent_path() ? at.parent_path() : fs::path(".")) / target;
+      continue;
+    }
+    if (S_ISREG(st.st_mode)) return at;
+    why = std::string("exists and is not a regular file (") +
+          (S_ISDIR(st.st_mode)    ? "a folder"
+           : S_ISCHR(st.st_mode)  ? "a character device"
+           : S_ISBLK(st.st_mode)  ? "a block device"
+           : S_ISFIFO(st.st_mode) ? "a FIFO"
+           : S_ISSOCK(st.st_mode) ? "a socket"
+                                  : "not a file") +
+          "): it is left as it is; give a file name";
+    return {};
+  }
+  const fs::path parent = at.has_parent_path() ? at.parent_path() : fs::path(".");
+  std::error_code ec;
+  if (!fs::is_directory(parent, ec)) {
+    why = "cannot be written: its folder '" + parent.string() + "' does not exist";
+    return {};
+  }
+  return at;
+}
+
 }  // namespace
+
+fs::path checkOutputFile(const fs::path& path, const std::string& option) {
+  if (path.empty()) throw InputError(option, "must not be empty");
+  std::string why;
+  fs::path at = resolveOutputFile(path, why);
+  if (at.empty()) throw InputError(option, quoted(path.string()) + " " + why);
+  return at;
+}
 
 OutputDir::OutputDir(fs::path dir, std::string option, std::vector<std::string> names)
     : dir_(std::move(dir)), option_(std::move(option)), names_(std::move(names)) {
@@ -117,6 +172,9 @@ OutputDir::OutputDir(fs::path dir, std::string option, std::vector<std::string> 
     created_dir_ = fs::create_directories(dir_, ec);
     if (ec) throw InputError(option_, "cannot create the folder " + shown + ": " + ec.message());
   }
+  // A name that is a folder, a device or a link would be replaced by the rename: refused
+  // before any work, so that the commit is all or nothing.
+  checkNames();
   // A probe, so that a folder that cannot be written is found before the long work.
   std::string probe = (dir_ / ".radreg-probe-XXXXXX").string();
   if (::mkdtemp(probe.data()) == nullptr) {
@@ -148,7 +206,23 @@ void OutputDir::write(const std::string& name, const std::string& text) {
   writeNew(staging() / name, text);
 }
 
+void OutputDir::checkNames() const {
+  for (const std::string& n : names_) {
+    struct stat st {};
+    if (::lstat((dir_ / n).c_str(), &st) != 0) continue;
+    if (!S_ISREG(st.st_mode))
+      throw InputError(option_, quoted((dir_ / n).string()) +
+                                    " exists and is not a regular file: it is left as it is; "
+                                    "give another folder or remove it");
+  }
+}
+
 void OutputDir::commit() {
+  try {
+    checkNames();
+  } catch (const InputError& e) {
+    throw OutputError(e.what());
+  }
   std::vector<std::string> written;
   if (!staging_.empty()) {
     for (const std::string& n : names_) {
@@ -183,7 +257,10 @@ void OutputDir::discard() noexcept {
   }
 }
 
-void writeFileAtomic(const fs::path& path, const std::string& text) {
+void writeFileAtomic(const fs::path& requested, const std::string& text) {
+  std::string why;
+  const fs::path path = resolveOutputFile(requested, why);
+  if (path.empty()) throw OutputError(quoted(requested.string()) + " " + why);
   const fs::path parent = path.has_parent_path() ? path.parent_path() : fs::path(".");
   std::string tmpl =
       (parent / std::string(".").append(path.filename().string()).append(".tmp-XXXXXX")).string();

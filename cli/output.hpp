@@ -32,6 +32,7 @@ class OutputDir {
 
  private:
   void discard() noexcept;
+  void checkNames() const;
 
   std::filesystem::path dir_, staging_;
   std::string option_;
@@ -39,8 +40,16 @@ class OutputDir {
   bool created_dir_ = false, committed_ = false;
 };
 
-/// Writes one file atomically: a temporary file beside it, then a rename. OutputError on
-/// failure, with nothing left behind.
+/// The file an output path names: `path` itself when it does not exist yet or is a regular
+/// file, or what a symbolic link at `path` leads to (followed, never replaced). Throws
+/// InputError naming `option` when that exists and is not a regular file (a device, a FIFO, a
+/// socket, a folder) or its folder does not exist: such a node is left as it was. Checked
+/// before the work starts, and again by writeFileAtomic.
+std::filesystem::path checkOutputFile(const std::filesystem::path& path, const std::string& option);
+
+/// Writes one file atomically: a temporary file beside it, then a rename (onto the file a
+/// symbolic link leads to, see checkOutputFile). OutputError on failure, and when the path is
+/// not a regular file, with nothing left behind and nothing replaced.
 void writeFileAtomic(const std::filesystem::path& path, const std::string& text);
 
 /// Installs the SIGINT, SIGTERM and SIGHUP handlers that end a running child and remove the

@@ -620,7 +620,12 @@ std::string runText(const sim::Scenario& sc, const sim::MonteCarloSummary& s) {
   os << "Observability: information rank " << s.rank_min << " of " << s.nees_dof
      << " at worst, median condition " << fmt(s.condition_median, 0)
      << " (noise-normalised; large means some combination of biases is weakly seen).\n";
-  if (s.status != sim::MonteCarloStatus::kOk)
+  if (s.status == sim::MonteCarloStatus::kDiverged)
+    os << "Status diverged: in "
+       << s.final_status_counts[static_cast<std::size_t>(SolveStatus::kDiverged)]
+       << " runs the final estimate failed the divergence guard (docs/model.md sec. 21) and "
+          "nothing was applied.\n";
+  else if (s.status != sim::MonteCarloStatus::kOk)
     os << "Status " << toString(s.status)
        << ": components that are not observable were neither reported nor applied.\n";
   os << "Reports: " << s.intake.summary() << ".\n";

@@ -1,6 +1,8 @@
 #include "radreg/engine/information.hpp"
 
+#include <Eigen/Cholesky>
 #include <algorithm>
+#include <cmath>
 #include <string>
 
 #include "radreg/engine/error.hpp"
@@ -53,12 +55,37 @@ void checkRadarList(const std::string& field, const std::vector<RadarIndex>& rad
   }
 }
 
+void checkSemiDefinite(const std::string& field, const MatX& Y) {
+  // An information is positive semi-definite: a negative diagonal or eigenvalue is no
+  // information any data could give (a saved state edited or corrupted). Checked on the
+  // matrix scaled to a unit diagonal, so that metres and radians weigh alike.
+  const auto n = Y.rows();
+  VecX s = VecX::Zero(n);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    if (Y(i, i) < 0.0)
+      throw InputError(field, "is not an information: its diagonal entry " + std::to_string(i) +
+                                  " is negative (" + std::to_string(Y(i, i)) + ")");
+    if (Y(i, i) > 0.0) s[i] = 1.0 / std::sqrt(Y(i, i));
+  }
+  for (Eigen::Index i = 0; i < n; ++i)
+    if (s[i] == 0.0 && Y.row(i).cwiseAbs().maxCoeff() > 0.0)
+      throw InputError(field, "is not an information: row " + std::to_string(i) +
+                                  " has a zero diagonal but not zero off it");
+  const MatX S = s.asDiagonal() * Y * s.asDiagonal();
+  const Eigen::LDLT<MatX> ldlt(S);
+  const double lowest = ldlt.vectorD().size() ? ldlt.vectorD().minCoeff() : 0.0;
+  if (ldlt.info() != Eigen::Success || lowest < -1e-8)
+    throw InputError(field, "is not an information: it is indefinite (a pivot of " +
+                                std::to_string(lowest) + " on the unit-diagonal scale)");
+}
+
 void checkLocalInformation(const std::string& field, const LocalInformation& li, int num_radars) {
   if (li.radars.empty()) throw InputError(field + ".radars", "must name at least one radar");
   checkRadarList(field + ".radars", li.radars, num_radars);
   const int d = kBiasDim * static_cast<int>(li.radars.size());
   checkMatrix(field + ".Y", li.Y, d, d);
   checkSymmetric(field + ".Y", li.Y);
+  checkSemiDefinite(field + ".Y", li.Y);
   checkVector(field + ".y", li.y, d);
   if (li.measurements < 0)
     throw InputError(field + ".measurements",
@@ -69,6 +96,7 @@ void checkBiasInformation(const std::string& field, const BiasInformation& info,
   const int d = kBiasDim * num_radars;
   checkMatrix(field + ".Y", info.Y, d, d);
   checkSymmetric(field + ".Y", info.Y);
+  checkSemiDefinite(field + ".Y", info.Y);
   checkVector(field + ".y", info.y, d);
   if (info.measurements < 0)
     throw InputError(field + ".measurements",

@@ -108,6 +108,9 @@ void checkRadarList(const std::string& field, const std::vector<RadarIndex>& rad
                     int num_radars);
 void checkLocalInformation(const std::string& field, const LocalInformation& li, int num_radars);
 void checkBiasInformation(const std::string& field, const BiasInformation& info, int num_radars);
+/// Throws InputError naming `field` unless the symmetric `Y` is positive semi-definite (a negative
+/// diagonal, or a negative pivot of its unit-diagonal scaling beyond round-off).
+void checkSemiDefinite(const std::string& field, const MatX& Y);
 
 /// sum over `units` of sum_i Y_ii scale_i^2, as BlockInformation::normalizedTrace would read
 /// after adding them.

@@ -549,6 +549,27 @@ void Pipeline::restore(const PipelineState& s) {
   } else if (s.front_end || !s.trackers.empty() || !s.track_labels.empty()) {
     throw InputError("state.front_end", "the direct path has no trackers or front end");
   }
+  const PipelineCounts& c = s.counts;
+  const std::pair<const char*, std::int64_t> counts[] = {
+      {"received", c.received},
+      {"rejected_out_of_order", c.rejected_out_of_order},
+      {"rejected_out_of_order_references", c.rejected_out_of_order_references},
+      {"untracked", c.untracked},
+      {"tracked", c.tracked},
+      {"direct", c.direct},
+      {"restarts", c.restarts},
+      {"window_replacements", c.window_replacements},
+      {"references_not_used", c.references_not_used}};
+  for (const auto& [name, value] : counts)
+    if (value < 0)
+      throw InputError(std::string("state.counts.") + name,
+                       "must be >= 0, got " + std::to_string(value));
+  if (c.rejected_out_of_order + c.untracked + c.tracked + c.direct > c.received)
+    throw InputError("state.counts.received",
+                     "is less than the reports it counts as used or rejected (" +
+                         std::to_string(c.received) + ")");
+  s.intake_before_younger.validate("state.intake_before_younger");
+  s.intake_replaced.validate("state.intake_replaced");
   trackers_ = std::move(trackers);
   *track_labels_ = std::move(labels);
   if (front_end) front_end_ = std::move(front_end);

@@ -447,6 +447,8 @@ const char* toString(MonteCarloStatus s) {
       return "partially-observable";
     case MonteCarloStatus::kUnobservable:
       return "unobservable";
+    case MonteCarloStatus::kDiverged:
+      return "diverged";
   }
   return "unknown";
 }
@@ -911,9 +913,11 @@ MonteCarloSummary MonteCarloStudy::summary() const {
   bool any_seen = false;
   for (int i = 0; i < dim; ++i)
     any_seen = any_seen || (n_obs[i] > 0 && scenario.radars[i / kBiasDim].estimated(i % kBiasDim));
-  sum.status = full == options.runs ? MonteCarloStatus::kOk
-               : any_seen           ? MonteCarloStatus::kPartiallyObservable
-                                    : MonteCarloStatus::kUnobservable;
+  const int diverged = sum.final_status_counts[static_cast<std::size_t>(SolveStatus::kDiverged)];
+  sum.status = diverged > 0           ? MonteCarloStatus::kDiverged
+               : full == options.runs ? MonteCarloStatus::kOk
+               : any_seen             ? MonteCarloStatus::kPartiallyObservable
+                                      : MonteCarloStatus::kUnobservable;
 
   if (options.time_series) reduceTimeSeries(results, scenario, dim, sum);
   return sum;

@@ -118,6 +118,8 @@ enum class MonteCarloStatus {
   kOk,                   ///< Every run ended fully observable.
   kPartiallyObservable,  ///< Some runs or components were not observable.
   kUnobservable,         ///< No run gave a usable estimate.
+  /// Some run's final estimate was diverged (SolveStatus::kDiverged): not applied there.
+  kDiverged,
 };
 const char* toString(MonteCarloStatus s);
 

@@ -102,7 +102,13 @@ TEST(DynamicAcceptance, StraightLinesOnACurvedEarthAreInconsistent) {
       DynamicEstimator est(sc.sites(), model, o);
       for (const Scan& scan : run.scans) est.addScan(scan);
       const BiasEstimate e = est.estimate();
-      EXPECT_EQ(e.status, SolveStatus::kObservable) << "run " << k << " seed " << sc.seed;
+      // Straight lines leave residuals the motion model cannot absorb: the divergence guard's
+      // residual test (docs/model.md eq. 33b) reports those estimates, and applies none.
+      EXPECT_EQ(e.status, centre ? SolveStatus::kObservable : SolveStatus::kDiverged)
+          << "run " << k << " seed " << sc.seed;
+      if (!centre) {
+        for (bool a : e.applied) EXPECT_FALSE(a) << "run " << k;
+      }
       std::vector<int> free;
       for (int i = 0; i < static_cast<int>(truth.size()); ++i)
         if (e.sigma[i] > 0.0) free.push_back(i);
@@ -171,11 +177,16 @@ TEST(DynamicAcceptance, ManoeuvringTargetsWithMatchedProcessNoise) {
 
 TEST(DynamicAcceptance, TooSmallProcessNoiseFailsAndIsFlagged) {
   // Ten times too quiet a model: the filters trust straight lines the targets do not fly.
-  // The estimate is inconsistent, and the motion-model test says so in (nearly) every run.
+  // The motion-model test says so in (nearly) every run, and the divergence guard's residual
+  // test (docs/model.md eq. 33b) reports those estimates diverged: none is applied.
   const MonteCarloSummary d = run("paper-4.2-L1km-manoeuvring.yaml", EstimatorKind::kDynamic, 0.1);
-  EXPECT_GT(d.nees_mean, d.nees_interval95.hi) << d.briefReport();
   EXPECT_GE(d.motion.flagged_rate, 0.95) << "seed " << d.seed;
   EXPECT_GT(d.motion.mean_chi2_over_dof, 1.5);
+  const int diverged = d.final_status_counts[static_cast<std::size_t>(SolveStatus::kDiverged)];
+  EXPECT_GE(diverged, 0.95 * d.runs) << d.briefReport();
+  for (const auto& r : d.radars)
+    for (const auto& c : r.components)
+      EXPECT_LE(c.applied_fraction, 1.0 - static_cast<double>(diverged) / d.runs) << r.id;
 }
 
 }  // namespace

@@ -643,8 +643,7 @@ int main(int argc, char** argv) {
                                  "give --state-in (continue a run) or --prior-from (a new run "
                                  "seeded by an old estimate), not both");
       auto loadState = [&](const std::string& path, const char* option) {
-        if (std::filesystem::is_directory(path))
-          throw radreg::InputError(option, "'" + path + "' is a folder, not a state file");
+        radreg::cli::checkInputFile(path, option, "state");
         std::ifstream f(path, std::ios::binary);
         if (!f) throw radreg::InputError(option, "'" + path + "': cannot open the state file");
         try {
@@ -698,9 +697,9 @@ int main(int argc, char** argv) {
       std::ifstream file;
       std::istream* in = &std::cin;
       const std::string input = reg_asterix.empty() ? reg_reports : reg_asterix;
+      radreg::cli::checkInputFile(input, reg_asterix.empty() ? "REPORTS" : "--asterix",
+                                  reg_asterix.empty() ? "reports" : "recording");
       if (input != "-") {
-        if (std::filesystem::is_directory(input))
-          throw radreg::InputError("(file)", input + ": is a folder, not a reports file");
         file.open(input, std::ios::binary);
         if (!file) throw radreg::InputError("(file)", input + ": cannot open the reports file");
         in = &file;

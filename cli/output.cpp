@@ -152,6 +152,24 @@ fs::path resolveOutputFile(const fs::path& path, std::string& why) {
 
 }  // namespace
 
+void checkInputFile(const std::string& path, const std::string& option, const std::string& what) {
+  struct stat st {};
+  const bool stdin_ = path == "-";
+  if (stdin_ ? ::fstat(STDIN_FILENO, &st) != 0 : ::stat(path.c_str(), &st) != 0)
+    throw InputError(option, (stdin_ ? std::string("the standard input") : quoted(path)) +
+                                 ": cannot open the " + what + ": " + errnoText());
+  if (S_ISREG(st.st_mode)) return;
+  if (stdin_ && (S_ISFIFO(st.st_mode) || S_ISSOCK(st.st_mode) || ::isatty(STDIN_FILENO))) return;
+  const char* kind = S_ISDIR(st.st_mode)    ? "a folder"
+                     : S_ISCHR(st.st_mode)  ? "a character device"
+                     : S_ISBLK(st.st_mode)  ? "a block device"
+                     : S_ISFIFO(st.st_mode) ? "a FIFO (give - and pipe it to the standard input)"
+                     : S_ISSOCK(st.st_mode) ? "a socket"
+                                            : "not a file";
+  throw InputError(option, (stdin_ ? std::string("the standard input") : quoted(path)) + " is " +
+                               kind + ", not a " + what + " file");
+}
+
 fs::path checkOutputFile(const fs::path& path, const std::string& option) {
   if (path.empty()) throw InputError(option, "must not be empty");
   std::string why;
@@ -258,9 +276,9 @@ void OutputDir::discard() noexcept {
 }
 
 void writeFileAtomic(const fs::path& requested, const std::string& text) {
-  std::string why;
-  const fs::path path = resolveOutputFile(requested, why);
-  if (path.empty()) throw OutputError(quoted(requested.string()) + " " + why);
+  std::string refused;
+  const fs::path path = resolveOutputFile(requested, refused);
+  if (path.empty()) throw OutputError(quoted(requested.string()) + " " + refused);
   const fs::path parent = path.has_parent_path() ? path.parent_path() : fs::path(".");
   std::string tmpl =
       (parent / std::string(".").append(path.filename().string()).append(".tmp-XXXXXX")).string();

@@ -47,6 +47,12 @@ class OutputDir {
 /// before the work starts, and again by writeFileAtomic.
 std::filesystem::path checkOutputFile(const std::filesystem::path& path, const std::string& option);
 
+/// Checks an input path before it is opened: it must lead to a regular file. A FIFO (which
+/// would wait for a writer forever), a device (/dev/zero, /dev/urandom: endless), a socket or a
+/// folder is refused with InputError naming `option` and what the path is. "-" is standard
+/// input, which may also be a pipe, a socket or a terminal, but not a device or a folder.
+void checkInputFile(const std::string& path, const std::string& option, const std::string& what);
+
 /// Writes one file atomically: a temporary file beside it, then a rename (onto the file a
 /// symbolic link leads to, see checkOutputFile). OutputError on failure, and when the path is
 /// not a regular file, with nothing left behind and nothing replaced.

@@ -313,7 +313,8 @@ ordered_json registerJson(const pipeline::Pipeline& p, const BiasEstimate& e) {
   j["radars"] = radars;
   const pipeline::PipelineCounts& c = p.counts();
   ordered_json intake = {{"received", c.received},
-                         {"rejected_out_of_order", c.rejected_out_of_order}};
+                         {"rejected_out_of_order", c.rejected_out_of_order},
+                         {"rejected_implausible", c.rejected_implausible}};
   if (p.frontEnd()) {
     const association::FrontEndCounts& f = p.frontEnd()->counts();
     intake["untracked"] = c.untracked;
@@ -385,6 +386,10 @@ std::string registerText(const pipeline::Pipeline& p, const BiasEstimate& e) {
   const pipeline::PipelineCounts& c = p.counts();
   os << "\nReports: " << c.received << " received";
   if (c.rejected_out_of_order) os << ", " << c.rejected_out_of_order << " out of time order";
+  if (c.rejected_implausible)
+    os << ", " << c.rejected_implausible
+       << " rejected as no measurement (beyond the radar's max_range_m, or an angle or height no "
+          "radar reports)";
   if (c.rejected_out_of_order_references)
     os << ", " << c.rejected_out_of_order_references << " reference positions out of time order";
   if (p.frontEnd()) {

@@ -193,6 +193,15 @@ Vec3 polarFromLocal(const RadarSite& site, const Vec3& r, Mat3* J_polar_local) {
   return polar;
 }
 
+bool plausiblePolar(const RadarSite& site, const Vec3& polar) {
+  if (!polar.allFinite()) return false;
+  if (!(polar[kRange] > 0.0 && polar[kRange] <= site.max_range_m)) return false;
+  if (std::abs(polar[kAzimuth]) > 4.0 * kPi) return false;
+  if (site.measures == Measures::kRangeAzimuthElevation)
+    return std::abs(polar[kElevation]) <= 0.5 * kPi;
+  return std::abs(polar[kHeight]) <= kMaxHeightM;
+}
+
 ReportFault checkPolar(RadarIndex radar, const Vec3& polar, const std::vector<RadarSite>& sites) {
   if (radar < 0 || static_cast<std::size_t>(radar) >= sites.size())
     return ReportFault::kUnknownRadar;
@@ -287,6 +296,21 @@ void validateSites(const std::vector<RadarSite>& sites) {
         os << "must be positive and finite, got " << s.sigma[k];
         throw InputError(field + ".sigma." + std::string(biasComponentName(s, k)), os.str());
       }
+      // No radar measures that well or that badly: a sigma outside these is a unit mistake,
+      // and would make every report worthless or every estimate overconfident.
+      const bool metres = k == kRange || s.measures == Measures::kRangeAzimuthHeight;
+      const double lo = metres ? kMinSigmaM : kMinSigmaRad, hi = metres ? kMaxSigmaM : kMaxSigmaRad;
+      if (s.sigma[k] < lo || s.sigma[k] > hi) {
+        std::ostringstream os;
+        os << "must be in [" << lo << ", " << hi << "] " << (metres ? "m" : "rad") << ", got "
+           << s.sigma[k];
+        throw InputError(field + ".sigma." + std::string(biasComponentName(s, k)), os.str());
+      }
+    }
+    if (!(s.max_range_m > 0.0 && s.max_range_m <= kMaxRangeM)) {
+      std::ostringstream os;
+      os << "must be in (0, " << kMaxRangeM << "] m, got " << s.max_range_m;
+      throw InputError(field + ".max_range_m", os.str());
     }
     if (!(std::isfinite(s.refraction_k) && s.refraction_k > 0.0 && s.refraction_k <= 100.0)) {
       std::ostringstream os;

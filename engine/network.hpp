@@ -32,6 +32,17 @@ struct HeightDatum {
 };
 
 /// A radar of the network: where it is and how noisy it is.
+/// The farthest range any radar a registration network holds reports (m): 5,000 km, beyond
+/// the horizon of any surveillance radar at any altitude an aircraft flies.
+inline constexpr double kMaxRangeM = 5.0e6;
+/// The largest height a height-reporting radar may give (m): 100 km.
+inline constexpr double kMaxHeightM = 1.0e5;
+
+/// The plausible noise sigmas of a radar (validateSites): 1 mm to 10 km in range or height,
+/// 1e-7 rad (0.02 arcsec) to 0.2 rad (11 deg) in angle.
+inline constexpr double kMinSigmaM = 1e-3, kMaxSigmaM = 1e4;
+inline constexpr double kMinSigmaRad = 1e-7, kMaxSigmaRad = 0.2;
+
 struct RadarSite {
   std::string id;
   Vec3 position = Vec3::Zero();  ///< ENU, m, in the common frame.
@@ -49,6 +60,9 @@ struct RadarSite {
   /// `refraction_k` times the datum's radius (4/3 in a standard atmosphere; docs/model.md
   /// eq. 29). 1 (default): straight rays. Needs a curved datum.
   double refraction_k = 1.0;
+  /// The radar's instrumented range (m): it reports nothing beyond, so a report there is not a
+  /// measurement (a corrupt value, another unit). Default kMaxRangeM.
+  double max_range_m = kMaxRangeM;
 };
 
 /// The vector from `site` to the common-frame point `p`, in the radar's own ENU axes.
@@ -133,6 +147,11 @@ enum class ReportFault {
 /// eq. 3b): at 20 sigma the second-order term of the conversion is 5 % of the first.
 inline constexpr double kMinRangeSigmas = 20.0;
 inline constexpr double kMinCosElevationSigmas = 20.0;
+
+/// Whether `polar` is a value `site` can have measured (docs/model.md sec. 21): finite, a
+/// range in (0, max_range_m], an azimuth within +-720 deg, an elevation within +-90 deg or a
+/// height within +-kMaxHeightM. A report that is not is no measurement, and is counted apart.
+bool plausiblePolar(const RadarSite& site, const Vec3& polar);
 
 /// The fault of a polar report of radar `radar` (kNone: usable).
 ReportFault checkPolar(RadarIndex radar, const Vec3& polar, const std::vector<RadarSite>& sites);

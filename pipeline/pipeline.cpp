@@ -245,6 +245,30 @@ void Pipeline::addRadarScan(const RadarScan& scan) {
   if (scan.time_s > pending_time_) flush();
   pending_time_ = scan.time_s;
   pending_batch_ = true;
+  // A value no radar can have measured is counted and dropped here, before it can move a
+  // track or an estimate (docs/model.md sec. 21).
+  const RadarSite& site = network_.sites[static_cast<std::size_t>(scan.radar)];
+  bool all_plausible = true;
+  for (const Report& r : scan.reports) all_plausible = all_plausible && plausiblePolar(site, r.polar);
+  if (!all_plausible) {
+    RadarScan kept;
+    kept.time_s = scan.time_s;
+    kept.radar = scan.radar;
+    for (std::size_t i = 0; i < scan.reports.size(); ++i) {
+      if (!plausiblePolar(site, scan.reports[i].polar)) {
+        ++counts_.rejected_implausible;
+        continue;
+      }
+      kept.reports.push_back(scan.reports[i]);
+      if (!scan.labels.empty()) kept.labels.push_back(scan.labels[i]);
+    }
+    addPlausible(kept);
+    return;
+  }
+  addPlausible(scan);
+}
+
+void Pipeline::addPlausible(const RadarScan& scan) {
   // A radar's reports of one time are one scan, however they arrive; a part without labels
   // has unknown ones.
   for (RadarScan& p : pending_) {
@@ -554,6 +578,7 @@ void Pipeline::restore(const PipelineState& s) {
       {"received", c.received},
       {"rejected_out_of_order", c.rejected_out_of_order},
       {"rejected_out_of_order_references", c.rejected_out_of_order_references},
+      {"rejected_implausible", c.rejected_implausible},
       {"untracked", c.untracked},
       {"tracked", c.tracked},
       {"direct", c.direct},
@@ -564,7 +589,8 @@ void Pipeline::restore(const PipelineState& s) {
     if (value < 0)
       throw InputError(std::string("state.counts.") + name,
                        "must be >= 0, got " + std::to_string(value));
-  if (c.rejected_out_of_order + c.untracked + c.tracked + c.direct > c.received)
+  if (c.rejected_out_of_order + c.rejected_implausible + c.untracked + c.tracked + c.direct >
+      c.received)
     throw InputError("state.counts.received",
                      "is less than the reports it counts as used or rejected (" +
                          std::to_string(c.received) + ")");

@@ -148,6 +148,10 @@ struct PipelineCounts {
   std::int64_t received = 0;                          ///< Radar reports given to addRadarScan().
   std::int64_t rejected_out_of_order = 0;             ///< Older than a time already processed.
   std::int64_t rejected_out_of_order_references = 0;  ///< Reference reports, the same.
+  /// Values no radar of the network can have measured (plausiblePolar): beyond the radar's
+  /// instrumented range (max_range_m), |azimuth| > 720 deg, |elevation| > 90 deg, |height| >
+  /// 100 km. Refused before any tracker or estimator sees them.
+  std::int64_t rejected_implausible = 0;
   /// Not part of a confirmed local track (tracked path): clutter, or a track still forming.
   std::int64_t untracked = 0;
   std::int64_t tracked = 0;   ///< Updated a confirmed local track, given to the front end.
@@ -244,6 +248,7 @@ class Pipeline {
  private:
   void process();
   void feed(const Scan& scan);
+  void addPlausible(const RadarScan& scan);
 
   Network network_;
   std::shared_ptr<const BiasModel> model_;

@@ -55,6 +55,37 @@ void split(const std::string& line, std::vector<std::string>& fields) {
   }
 }
 
+// Reads one line into `out` (without its '\n'), never holding more than `limit` characters:
+// an endless line is refused as it arrives, not after it was read whole. Returns false at the
+// end of the input with nothing read; `too_long` when the line passed `limit`. A read error of
+// the stream (not its end) throws.
+bool readBoundedLine(std::istream& in, std::string& out, std::size_t limit, bool& too_long,
+                     const std::string& source) {
+  out.clear();
+  too_long = false;
+  std::streambuf* sb = in.rdbuf();
+  bool any = false;
+  for (;;) {
+    int c = 0;
+    try {
+      c = sb->sbumpc();
+    } catch (...) {
+      throw InputError("(file)", source + ": reading the input failed", InputError::Verbatim{});
+    }
+    if (c == std::char_traits<char>::eof()) {
+      if (in.bad()) throw InputError("(file)", source + ": reading the input failed", InputError::Verbatim{});
+      return any;
+    }
+    any = true;
+    if (c == '\n') return true;
+    if (out.size() >= limit) {
+      too_long = true;
+      return true;
+    }
+    out.push_back(static_cast<char>(c));
+  }
+}
+
 }  // namespace
 
 ReportsCsvReader::ReportsCsvReader(std::istream& in, std::string source,
@@ -69,17 +100,18 @@ ReportsCsvReader::ReportsCsvReader(std::istream& in, std::string source,
   }
   // The header: the five columns and an optional `target`, in any order.
   for (;;) {
-    if (!std::getline(in_, buffer_)) {
+    bool too_long = false;
+    if (!readBoundedLine(in_, buffer_, kMaxCsvLineChars + 1, too_long, source_)) {
       line_ = std::max<std::int64_t>(line_, 1);
       fail("(header)", "the input is empty; the first line must be the header", "");
     }
     ++line_;
     if (!buffer_.empty() && buffer_.back() == '\r') buffer_.pop_back();
+    if (too_long || buffer_.size() > kMaxCsvLineChars)
+      fail("(header)", "is longer than " + std::to_string(kMaxCsvLineChars) + " characters", "");
     if (line_ == 1 && buffer_.rfind("\xef\xbb\xbf", 0) == 0) buffer_.erase(0, 3);  // a BOM
     if (buffer_.find_first_not_of(" \t") != std::string::npos) break;
   }
-  if (buffer_.size() > kMaxCsvLineChars)
-    fail("(header)", "is longer than " + std::to_string(kMaxCsvLineChars) + " characters", "");
   split(buffer_, fields_);
   columns_ = fields_.size();
   column_of_.assign(std::size(kColumns), -1);
@@ -127,10 +159,11 @@ double ReportsCsvReader::number(const std::string& column, const std::string& te
 
 bool ReportsCsvReader::next(ReportRow& row) {
   for (;;) {
-    if (!std::getline(in_, buffer_)) return false;
+    bool too_long = false;
+    if (!readBoundedLine(in_, buffer_, kMaxCsvLineChars + 1, too_long, source_)) return false;
     ++line_;
     if (!buffer_.empty() && buffer_.back() == '\r') buffer_.pop_back();
-    if (buffer_.size() > kMaxCsvLineChars)
+    if (too_long || buffer_.size() > kMaxCsvLineChars)
       fail("(row)", "is longer than " + std::to_string(kMaxCsvLineChars) + " characters", "");
     if (buffer_.find_first_not_of(" \t") != std::string::npos) break;  // blank lines are skipped
   }

@@ -683,6 +683,7 @@ std::string stateToJson(const PipelineState& s) {
                {{"received", s.counts.received},
                 {"rejected_out_of_order", s.counts.rejected_out_of_order},
                 {"rejected_out_of_order_references", s.counts.rejected_out_of_order_references},
+                {"rejected_implausible", s.counts.rejected_implausible},
                 {"untracked", s.counts.untracked},
                 {"tracked", s.counts.tracked},
                 {"direct", s.counts.direct},
@@ -702,7 +703,17 @@ PipelineState stateFromJson(const std::string& text, const std::string& source) 
   checkDepth(text, source);
   // Duplicate keys are an error, not a silent choice of one value.
   std::vector<std::set<std::string>> keys;
+  std::int64_t values = 0;
   const json::parser_callback_t dup = [&](int, json::parse_event_t event, json& parsed) {
+    // The parsed document costs memory per value, whatever the bytes: a short token ("0,")
+    // takes 2 bytes of text and tens in the tree. Bounded by count, not only by size.
+    if ((event == json::parse_event_t::value || event == json::parse_event_t::array_start ||
+         event == json::parse_event_t::object_start) &&
+        ++values > kMaxStateValues)
+      throw InputError("(file)",
+                       source + ": has more than " + std::to_string(kMaxStateValues) +
+                           " values, more than any radreg state of a network within the limits",
+                       InputError::Verbatim{});
     if (event == json::parse_event_t::object_start) keys.emplace_back();
     if (event == json::parse_event_t::object_end && !keys.empty()) keys.pop_back();
     if (event == json::parse_event_t::key && !keys.empty() &&
@@ -783,7 +794,8 @@ PipelineState stateFromJson(const std::string& text, const std::string& source) 
   }
   const Reader c = r.at("counts");
   c.object({"received", "rejected_out_of_order", "rejected_out_of_order_references", "untracked",
-            "tracked", "direct", "restarts", "window_replacements", "references_not_used"});
+            "tracked", "direct", "restarts", "window_replacements", "references_not_used"},
+           {"rejected_implausible"});
   s.counts.received = c.at("received").integer();
   s.counts.rejected_out_of_order = c.at("rejected_out_of_order").integer();
   s.counts.rejected_out_of_order_references = c.at("rejected_out_of_order_references").integer();
@@ -793,6 +805,8 @@ PipelineState stateFromJson(const std::string& text, const std::string& source) 
   s.counts.restarts = c.at("restarts").integer();
   s.counts.window_replacements = c.at("window_replacements").integer();
   s.counts.references_not_used = c.at("references_not_used").integer();
+  if (c.has("rejected_implausible"))  // states written before the check have none
+    s.counts.rejected_implausible = c.at("rejected_implausible").integer();
   s.last_time_s = r.at("last_time_s").time();
   return s;
 }

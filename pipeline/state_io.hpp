@@ -20,6 +20,10 @@ namespace radreg::pipeline {
 /// The largest state file read (bytes) and the deepest nesting of its arrays and objects.
 inline constexpr std::int64_t kMaxStateBytes = std::int64_t{1} << 30;
 inline constexpr int kMaxStateDepth = 16;
+/// The most values (numbers, strings, arrays, objects) a state may hold: parsing costs about
+/// 60 bytes of memory per value beside the text, so this bounds it near 600 MB. A state of 256
+/// radars holds about 2 million (its retired information alone is 1280 x 1280).
+inline constexpr std::int64_t kMaxStateValues = 10'000'000;
 
 /// The state as the JSON text described above.
 std::string stateToJson(const PipelineState& state);

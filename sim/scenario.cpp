@@ -20,7 +20,8 @@ std::vector<RadarSite> Scenario::sites() const {
   std::vector<RadarSite> out;
   out.reserve(radars.size());
   for (const RadarSpec& r : radars)
-    out.push_back({r.id, r.position, r.sigma, r.axes, r.measures, r.datum, r.refraction_k});
+    out.push_back({r.id, r.position, r.sigma, r.axes, r.measures, r.datum, r.refraction_k,
+                   std::min(r.max_range_m, kMaxRangeM)});
   return out;
 }
 

@@ -58,6 +58,8 @@ SimulatedRun simulateRun(const Scenario& scenario, const BiasModel& model, std::
                            : radar.trueMeasurement(p, frame ? &*frame : nullptr);
         Vec3 y = model.distort(m, bias) + noise;
         y[kAzimuth] = wrapAngle(y[kAzimuth]);
+        // A radar reports nothing beyond its instrumented range (RadarSite::max_range_m).
+        if (y[kRange] > radar.max_range_m) continue;
         scan.reports.push_back({static_cast<RadarIndex>(r), static_cast<std::uint64_t>(t), y});
         truth.positions.push_back(p);
       }
@@ -105,6 +107,7 @@ std::vector<RadarScan> simulateRadarScans(const Scenario& scenario, const BiasMo
         if (!radar.covers(p) || u >= radar.detection_probability) continue;
         Vec3 y = model.distort(radar.trueMeasurement(p, frame ? &*frame : nullptr), bias) + noise;
         y[kAzimuth] = wrapAngle(y[kAzimuth]);
+        if (y[kRange] > radar.max_range_m) continue;  // beyond its instrumented range
         scan.reports.push_back({static_cast<RadarIndex>(r), 0, y});
         scan.truth.push_back(k);
         scan.positions.push_back(p);

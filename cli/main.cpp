@@ -450,6 +450,10 @@ int main(int argc, char** argv) {
     return code;
   };
   try {
+    // An interpreter that cannot run is found now, not after the whole run.
+    for (auto* sub : {run, campaign, reg})
+      if (*sub && sub->count("--python") > 0) radreg::cli::checkExecutable(python, "--python");
+    if (*paper && paper->count("--python") > 0) radreg::cli::checkExecutable(po.python, "--python");
     if (*run) {
       const radreg::sim::Scenario sc = loadWatched(run_scenario);
       // The options are checked under the names the user typed, before any output is made.
@@ -944,6 +948,9 @@ int main(int argc, char** argv) {
                                    " " + map_script +
                                    " (the JSON and CSV files are written; --no-map skips it)");
       }
+      if (pl->counts().received == 0)
+        std::cerr << "radreg: warning: " << source
+                  << " holds no report (a header and no rows): nothing was registered\n";
       if (reg_follow > 0.0 && reg_json)
         std::cout << doc.dump() << "\n";
       else if (reg_json)

@@ -9,6 +9,7 @@
 #include <cerrno>
 #include <csignal>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <iostream>
 #include <memory>
@@ -157,9 +158,13 @@ void checkInputFile(const std::string& path, const std::string& option, const st
   const bool stdin_ = path == "-";
   if (stdin_ ? ::fstat(STDIN_FILENO, &st) != 0 : ::stat(path.c_str(), &st) != 0)
     throw InputError(option, (stdin_ ? std::string("the standard input") : quoted(path)) +
-                                 ": cannot open the " + what + ": " + errnoText());
+                                 ": cannot open the " + what + " file: " + errnoText());
   if (S_ISREG(st.st_mode)) return;
   if (stdin_ && (S_ISFIFO(st.st_mode) || S_ISSOCK(st.st_mode) || ::isatty(STDIN_FILENO))) return;
+  // /dev/null on standard input is an empty input, not an endless one.
+  struct stat null {};
+  if (stdin_ && S_ISCHR(st.st_mode) && ::stat("/dev/null", &null) == 0 && st.st_rdev == null.st_rdev)
+    return;
   const char* kind = S_ISDIR(st.st_mode)    ? "a folder"
                      : S_ISCHR(st.st_mode)  ? "a character device"
                      : S_ISBLK(st.st_mode)  ? "a block device"
@@ -168,6 +173,25 @@ void checkInputFile(const std::string& path, const std::string& option, const st
                                             : "not a file";
   throw InputError(option, (stdin_ ? std::string("the standard input") : quoted(path)) + " is " +
                                kind + ", not a " + what + " file");
+}
+
+void checkExecutable(const std::string& program, const std::string& option) {
+  const auto runnable = [](const fs::path& p) {
+    struct stat st {};
+    return ::stat(p.c_str(), &st) == 0 && S_ISREG(st.st_mode) && ::access(p.c_str(), X_OK) == 0;
+  };
+  if (program.find('/') != std::string::npos) {
+    if (runnable(program)) return;
+  } else if (const char* path = std::getenv("PATH")) {
+    std::string dirs = path;
+    for (std::size_t at = 0; at <= dirs.size();) {
+      const std::size_t end = std::min(dirs.find(':', at), dirs.size());
+      const fs::path dir = end > at ? fs::path(dirs.substr(at, end - at)) : fs::path(".");
+      if (!program.empty() && runnable(dir / program)) return;
+      at = end + 1;
+    }
+  }
+  throw InputError(option, quoted(program) + " is not a program that can be run");
 }
 
 fs::path checkOutputFile(const fs::path& path, const std::string& option) {

@@ -53,6 +53,10 @@ std::filesystem::path checkOutputFile(const std::filesystem::path& path, const s
 /// input, which may also be a pipe, a socket or a terminal, but not a device or a folder.
 void checkInputFile(const std::string& path, const std::string& option, const std::string& what);
 
+/// Throws InputError naming `option` unless `program` (a path, or a name looked up on PATH)
+/// is an executable regular file.
+void checkExecutable(const std::string& program, const std::string& option);
+
 /// Writes one file atomically: a temporary file beside it, then a rename (onto the file a
 /// symbolic link leads to, see checkOutputFile). OutputError on failure, and when the path is
 /// not a regular file, with nothing left behind and nothing replaced.

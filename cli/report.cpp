@@ -388,7 +388,7 @@ std::string registerText(const pipeline::Pipeline& p, const BiasEstimate& e) {
   if (c.rejected_out_of_order) os << ", " << c.rejected_out_of_order << " out of time order";
   if (c.rejected_implausible)
     os << ", " << c.rejected_implausible
-       << " rejected as no measurement (beyond the radar's max_range_m, or an angle or height no "
+       << " rejected as no measurement (beyond the radar's max_range_m, or an azimuth or height no "
           "radar reports)";
   if (c.rejected_out_of_order_references)
     os << ", " << c.rejected_out_of_order_references << " reference positions out of time order";

@@ -835,7 +835,7 @@ DynamicEstimator::State DynamicEstimator::state() const {
 
 void DynamicEstimator::restore(const State& s) {
   const int m = static_cast<int>(sites_.size());
-  checkBiasInformation("retired", s.retired, m);
+  checkBiasInformation("retired", s.retired, m, noise_);
   checkVector("linearization_point", s.linearization_point, kBiasDim * m);
   s.intake.validate("intake");
   if (!(std::isfinite(s.last_time_s) ||
@@ -880,7 +880,7 @@ void DynamicEstimator::restore(const State& s) {
     t->times = ts.times;
     t->starts = ts.starts;
     t->info = TargetInformation::fromParts(ts.filter, m, f + ".filter");
-    checkLocalInformation(f + ".local", ts.local, m);
+    checkLocalInformation(f + ".local", ts.local, m, noise_);
     if (ts.local.radars != t->info.radars())
       throw InputError(f + ".local.radars", "must be the filter's radars");
     for (const auto& o : ts.observations)

@@ -1,6 +1,6 @@
 #include "radreg/engine/information.hpp"
 
-#include <Eigen/Cholesky>
+#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
 #include <string>
@@ -55,48 +55,50 @@ void checkRadarList(const std::string& field, const std::vector<RadarIndex>& rad
   }
 }
 
-void checkSemiDefinite(const std::string& field, const MatX& Y) {
+void checkSemiDefinite(const std::string& field, const MatX& Y, const VecX& scale) {
   // An information is positive semi-definite: a negative diagonal or eigenvalue is no
   // information any data could give (a saved state edited or corrupted). Checked on the
-  // matrix scaled to a unit diagonal, so that metres and radians weigh alike.
-  const auto n = Y.rows();
-  VecX s = VecX::Zero(n);
-  for (Eigen::Index i = 0; i < n; ++i) {
-    if (Y(i, i) < 0.0)
+  // noise-normalised matrix (eq. 8), where the solver's own threshold (min_information,
+  // 1e-4) tells information from round-off: what is negative beyond 1e-6 there, or beyond
+  // 1e-9 of the largest eigenvalue, is refused.
+  const MatX Yn = scale.asDiagonal() * Y * scale.asDiagonal();
+  for (Eigen::Index i = 0; i < Yn.rows(); ++i)
+    if (Yn(i, i) < -1e-6)
       throw InputError(field, "is not an information: its diagonal entry " + std::to_string(i) +
                                   " is negative (" + std::to_string(Y(i, i)) + ")");
-    if (Y(i, i) > 0.0) s[i] = 1.0 / std::sqrt(Y(i, i));
-  }
-  for (Eigen::Index i = 0; i < n; ++i)
-    if (s[i] == 0.0 && Y.row(i).cwiseAbs().maxCoeff() > 0.0)
-      throw InputError(field, "is not an information: row " + std::to_string(i) +
-                                  " has a zero diagonal but not zero off it");
-  const MatX S = s.asDiagonal() * Y * s.asDiagonal();
-  const Eigen::LDLT<MatX> ldlt(S);
-  const double lowest = ldlt.vectorD().size() ? ldlt.vectorD().minCoeff() : 0.0;
-  if (ldlt.info() != Eigen::Success || lowest < -1e-8)
-    throw InputError(field, "is not an information: it is indefinite (a pivot of " +
-                                std::to_string(lowest) + " on the unit-diagonal scale)");
+  if (Yn.rows() == 0 || Yn.cwiseAbs().maxCoeff() == 0.0) return;
+  const Eigen::SelfAdjointEigenSolver<MatX> es(Yn, Eigen::EigenvaluesOnly);
+  const double lo = es.eigenvalues().minCoeff(), hi = es.eigenvalues().maxCoeff();
+  if (es.info() != Eigen::Success || lo < -std::max(1e-6, 1e-9 * hi))
+    throw InputError(field, "is not an information: it is indefinite (eigenvalue " +
+                                std::to_string(lo) + " on the sensors' scale, largest " +
+                                std::to_string(hi) + ")");
 }
 
-void checkLocalInformation(const std::string& field, const LocalInformation& li, int num_radars) {
+void checkLocalInformation(const std::string& field, const LocalInformation& li, int num_radars,
+                           const VecX& scale) {
   if (li.radars.empty()) throw InputError(field + ".radars", "must name at least one radar");
   checkRadarList(field + ".radars", li.radars, num_radars);
   const int d = kBiasDim * static_cast<int>(li.radars.size());
   checkMatrix(field + ".Y", li.Y, d, d);
   checkSymmetric(field + ".Y", li.Y);
-  checkSemiDefinite(field + ".Y", li.Y);
+  VecX local(d);
+  for (std::size_t k = 0; k < li.radars.size(); ++k)
+    local.segment<kBiasDim>(kBiasDim * static_cast<int>(k)) =
+        scale.segment<kBiasDim>(biasOffset(li.radars[k]));
+  checkSemiDefinite(field + ".Y", li.Y, local);
   checkVector(field + ".y", li.y, d);
   if (li.measurements < 0)
     throw InputError(field + ".measurements",
                      "must be >= 0, got " + std::to_string(li.measurements));
 }
 
-void checkBiasInformation(const std::string& field, const BiasInformation& info, int num_radars) {
+void checkBiasInformation(const std::string& field, const BiasInformation& info, int num_radars,
+                          const VecX& scale) {
   const int d = kBiasDim * num_radars;
   checkMatrix(field + ".Y", info.Y, d, d);
   checkSymmetric(field + ".Y", info.Y);
-  checkSemiDefinite(field + ".Y", info.Y);
+  checkSemiDefinite(field + ".Y", info.Y, scale);
   checkVector(field + ".y", info.y, d);
   if (info.measurements < 0)
     throw InputError(field + ".measurements",

@@ -106,11 +106,16 @@ void checkSymmetric(const std::string& field, const MatX& m);
 /// Radar indices of a network of `num_radars`, sorted and distinct.
 void checkRadarList(const std::string& field, const std::vector<RadarIndex>& radars,
                     int num_radars);
-void checkLocalInformation(const std::string& field, const LocalInformation& li, int num_radars);
-void checkBiasInformation(const std::string& field, const BiasInformation& info, int num_radars);
-/// Throws InputError naming `field` unless the symmetric `Y` is positive semi-definite (a negative
-/// diagonal, or a negative pivot of its unit-diagonal scaling beyond round-off).
-void checkSemiDefinite(const std::string& field, const MatX& Y);
+/// The checks of a restored information (sizes, finite, symmetric, positive semi-definite on
+/// the scale `scale`: the network's noiseScale, radar-major).
+void checkLocalInformation(const std::string& field, const LocalInformation& li, int num_radars,
+                           const VecX& scale);
+void checkBiasInformation(const std::string& field, const BiasInformation& info, int num_radars,
+                          const VecX& scale);
+/// Throws InputError naming `field` unless the symmetric `Y`, normalised by `scale` (eq. 8), is
+/// positive semi-definite beyond round-off: a diagonal below -1e-6, or an eigenvalue below
+/// -max(1e-6, 1e-9 x the largest).
+void checkSemiDefinite(const std::string& field, const MatX& Y, const VecX& scale);
 
 /// sum over `units` of sum_i Y_ii scale_i^2, as BlockInformation::normalizedTrace would read
 /// after adding them.

@@ -194,12 +194,12 @@ Vec3 polarFromLocal(const RadarSite& site, const Vec3& r, Mat3* J_polar_local) {
 }
 
 bool plausiblePolar(const RadarSite& site, const Vec3& polar) {
-  if (!polar.allFinite()) return false;
-  if (!(polar[kRange] > 0.0 && polar[kRange] <= site.max_range_m)) return false;
+  // Non-finite values and ranges <= 0 are checkReport's (ReportFault::kInvalid), an elevation
+  // past the zenith its geometry fault: noise takes a report of a target overhead there.
+  if (polar[kRange] > site.max_range_m) return false;
   if (std::abs(polar[kAzimuth]) > 4.0 * kPi) return false;
-  if (site.measures == Measures::kRangeAzimuthElevation)
-    return std::abs(polar[kElevation]) <= 0.5 * kPi;
-  return std::abs(polar[kHeight]) <= kMaxHeightM;
+  return site.measures == Measures::kRangeAzimuthElevation ||
+         !(std::abs(polar[kHeight]) > kMaxHeightM);
 }
 
 ReportFault checkPolar(RadarIndex radar, const Vec3& polar, const std::vector<RadarSite>& sites) {
@@ -298,7 +298,8 @@ void validateSites(const std::vector<RadarSite>& sites) {
       }
       // No radar measures that well or that badly: a sigma outside these is a unit mistake,
       // and would make every report worthless or every estimate overconfident.
-      const bool metres = k == kRange || s.measures == Measures::kRangeAzimuthHeight;
+      const bool metres =
+          k == kRange || (k == kElevation && s.measures == Measures::kRangeAzimuthHeight);
       const double lo = metres ? kMinSigmaM : kMinSigmaRad, hi = metres ? kMaxSigmaM : kMaxSigmaRad;
       if (s.sigma[k] < lo || s.sigma[k] > hi) {
         std::ostringstream os;

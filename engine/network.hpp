@@ -38,10 +38,11 @@ inline constexpr double kMaxRangeM = 5.0e6;
 /// The largest height a height-reporting radar may give (m): 100 km.
 inline constexpr double kMaxHeightM = 1.0e5;
 
-/// The plausible noise sigmas of a radar (validateSites): 1 mm to 10 km in range or height,
-/// 1e-7 rad (0.02 arcsec) to 0.2 rad (11 deg) in angle.
-inline constexpr double kMinSigmaM = 1e-3, kMaxSigmaM = 1e4;
-inline constexpr double kMinSigmaRad = 1e-7, kMaxSigmaRad = 0.2;
+/// The plausible noise sigmas of a radar (validateSites): 1 um to 10 km in range or height,
+/// 1e-10 rad to 0.2 rad (11 deg) in angle. The low ends leave room for near noise-free
+/// studies; what they refuse is a sigma whose information overflows (1e-300) or is nil (1e300).
+inline constexpr double kMinSigmaM = 1e-6, kMaxSigmaM = 1e4;
+inline constexpr double kMinSigmaRad = 1e-10, kMaxSigmaRad = 0.2;
 
 struct RadarSite {
   std::string id;
@@ -148,9 +149,10 @@ enum class ReportFault {
 inline constexpr double kMinRangeSigmas = 20.0;
 inline constexpr double kMinCosElevationSigmas = 20.0;
 
-/// Whether `polar` is a value `site` can have measured (docs/model.md sec. 21): finite, a
-/// range in (0, max_range_m], an azimuth within +-720 deg, an elevation within +-90 deg or a
-/// height within +-kMaxHeightM. A report that is not is no measurement, and is counted apart.
+/// Whether `polar` is a value `site` can have measured (docs/model.md sec. 21): a range up to
+/// max_range_m, an azimuth within +-720 deg, a height within +-kMaxHeightM. A report that is
+/// not is no measurement, and is counted apart. (Non-finite values and ranges <= 0 are
+/// checkReport's kInvalid.)
 bool plausiblePolar(const RadarSite& site, const Vec3& polar);
 
 /// The fault of a polar report of radar `radar` (kNone: usable).

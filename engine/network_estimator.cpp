@@ -145,9 +145,10 @@ void NetworkEstimator::restore(const State& state) {
   const int m = static_cast<int>(sites_.size());
   checkVector("linearization_point", state.linearization_point, kBiasDim * m);
   std::map<std::vector<RadarIndex>, LocalInformation> units;
+  const VecX scale = noiseScale(sites_);
   for (std::size_t u = 0; u < state.units.size(); ++u) {
     const LocalInformation& li = state.units[u];
-    checkLocalInformation("units[" + std::to_string(u) + "]", li, m);
+    checkLocalInformation("units[" + std::to_string(u) + "]", li, m, scale);
     if (!units.emplace(li.radars, li).second)
       throw InputError("units[" + std::to_string(u) + "].radars", "a radar set given twice");
   }

@@ -160,6 +160,7 @@ void PairwiseEstimator::restore(const State& state) {
   constexpr int d = 2 * kBiasDim;
   checkMatrix("Y", state.Y, d, d);
   checkSymmetric("Y", state.Y);
+  checkSemiDefinite("Y", state.Y, noiseScale({sites_[a_], sites_[b_]}));
   checkVector("y", state.y, d);
   checkVector("linearization_point", state.linearization_point, d);
   if (state.measurements < 0)

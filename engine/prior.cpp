@@ -8,6 +8,7 @@
 
 #include "radreg/engine/bias_model.hpp"
 #include "radreg/engine/error.hpp"
+#include "radreg/engine/solver.hpp"
 
 namespace radreg {
 namespace {
@@ -61,6 +62,14 @@ void validatePriors(const std::vector<RadarPrior>& priors, std::size_t num_radar
         if (!(v > 0.0))  // infinity: no prior on this component
           throw InputError(field + ".prior_sigma." + std::string(name(k)),
                            "must be positive, got " + show(v));
+        // Far below the sensor's own scale (eq. 8) a prior is no longer a prior but a fixed
+        // value, and its information swamps the data's beyond what the solver can resolve.
+        if (site && v < kMinPriorSigmaOverScale * biasScale(*site)[k])
+          throw InputError(field + ".prior_sigma." + std::string(name(k)),
+                           "is " + show(v) + ", below " + show(kMinPriorSigmaOverScale) +
+                               " of the radar's own scale (" + show(biasScale(*site)[k]) +
+                               "): a component known that well is not estimated (leave it out "
+                               "of `estimate`, or make the radar a reference)");
         checkMean(field + ".prior_mean", k, priors[i].mean[k], elevation, name(k));
       }
     }

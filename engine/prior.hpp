@@ -38,6 +38,10 @@ inline constexpr double kMaxRangeGain = 0.1;
 inline constexpr double kMaxTimeOffsetS = 10.0;
 
 /// What is known about a radar's bias beforehand.
+/// The smallest prior sigma accepted, as a fraction of the component's scale (its sensor
+/// sigma, eq. 8): 1e-3.
+inline constexpr double kMinPriorSigmaOverScale = 1e-3;
+
 struct RadarPrior {
   bool reference = false;  ///< Known to be bias-free: its bias is fixed at zero.
   /// Which components are estimated (range, azimuth, elevation or height, range gain, time

@@ -149,8 +149,8 @@ struct PipelineCounts {
   std::int64_t rejected_out_of_order = 0;             ///< Older than a time already processed.
   std::int64_t rejected_out_of_order_references = 0;  ///< Reference reports, the same.
   /// Values no radar of the network can have measured (plausiblePolar): beyond the radar's
-  /// instrumented range (max_range_m), |azimuth| > 720 deg, |elevation| > 90 deg, |height| >
-  /// 100 km. Refused before any tracker or estimator sees them.
+  /// instrumented range (max_range_m), |azimuth| > 720 deg, |height| > 100 km. Refused before
+  /// any tracker or estimator sees them.
   std::int64_t rejected_implausible = 0;
   /// Not part of a confirmed local track (tracked path): clutter, or a track still forming.
   std::int64_t untracked = 0;

@@ -4,8 +4,9 @@
 #   scripts/check.sh tsan   the tests that run on several threads under ThreadSanitizer (the
 #                           campaign's runs on two threads among them)
 #   scripts/check.sh fuzz   every fuzz target for FUZZ_SECONDS (default 30) with clang's libFuzzer
-#   scripts/check.sh shared the unit, CLI and install tests with shared libraries (-DBUILD_SHARED_LIBS=ON):
-#                           the installed shared package with its consumers and its radreg
+#   scripts/check.sh shared the libraries and the tool built shared (-DBUILD_SHARED_LIBS=ON), installed,
+#                           and the install tests: the consumers and the installed radreg against
+#                           them (the unit tests run in the default and asan builds)
 # Run scripts/setup.sh first (it installs the compilers and libraries). Exit status: 0 when clean.
 set -euo pipefail
 
@@ -52,8 +53,10 @@ case $what in
   shared)
     dir=$here/build-shared
     configure "$dir" -DBUILD_SHARED_LIBS=ON
-    cmake --build "$dir" -j "$jobs" 2>&1 | grep -E "error|Error" || true
-    ctest --test-dir "$dir" -L "unit|cli|install" -j "$jobs" --output-on-failure
+    # The tool depends on every installed library: what the install step needs, without the
+    # tests' build (the unit tests of the same sources run in the default and asan builds).
+    cmake --build "$dir" -j "$jobs" --target radreg 2>&1 | grep -E "error|Error" || true
+    ctest --test-dir "$dir" -L install --output-on-failure
     ;;
   *)
     echo "usage: scripts/check.sh asan|tsan|fuzz|shared" >&2

@@ -352,6 +352,22 @@ void Scenario::validate(bool require_targets) const {
       fail(field + ".elevation_deg", "must be in (0, 90) deg", el);
     }
   };
+  // The sigmas in the file's own units first (validateSites would name them in radians).
+  for (std::size_t i = 0; i < radars.size(); ++i) {
+    const std::string f = "radars[" + std::to_string(i) + "].sigma";
+    height = radars[i].measures == Measures::kRangeAzimuthHeight;
+    angleSigmas(f, radars[i].sigma);
+    const Vec3& sg = radars[i].sigma;
+    if (!(sg[kRange] >= kMinSigmaM && sg[kRange] <= kMaxSigmaM))
+      fail(f + ".range_m", "must be in [1e-6, 1e4] m", sg[kRange]);
+    if (!(sg[kAzimuth] >= kMinSigmaRad && sg[kAzimuth] <= kMaxSigmaRad))
+      fail(f + ".azimuth_deg", "must be in [5.7e-9, 11.46] deg", sg[kAzimuth] * kRadToDeg);
+    if (height ? !(sg[kHeight] >= kMinSigmaM && sg[kHeight] <= kMaxSigmaM)
+               : !(sg[kElevation] >= kMinSigmaRad && sg[kElevation] <= kMaxSigmaRad))
+      fail(f + (height ? ".height_m" : ".elevation_deg"),
+           height ? "must be in [1e-6, 1e4] m" : "must be in [5.7e-9, 11.46] deg",
+           height ? sg[kHeight] : sg[kElevation] * kRadToDeg);
+  }
   validateSites(sites());
   bool all_reference = true;
   for (std::size_t i = 0; i < radars.size(); ++i) {

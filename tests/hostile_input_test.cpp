@@ -2,9 +2,12 @@
 // names the field, before any long work. Then outputs: no shell, atomic files, write errors.
 #include <gtest/gtest.h>
 
+#include <sys/stat.h>
+
 #include <csignal>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <string>
 #include <thread>
 #include <vector>
@@ -253,6 +256,8 @@ std::vector<Case> cases() {
        "--process-noise-scale: must be in [0, 1000]"},
       {"askf on track reports", b, withArgs({"--estimator", "askf"}), "--association truth"},
       {"bad fusion", b, withArgs({"--fusion", "bogus"}), "--fusion"},
+      {"python that is not there", b, withArgs({"--python", "/nonexistent/python3"}),
+       "--python: '/nonexistent/python3' is not a program that can be run"},
       {"bad association", b, withArgs({"--association", "bogus"}), "--association"},
       {"unknown option", b, withArgs({"--bogus"}), "--bogus"},
       {"out under /proc", b, withArgs({"--out", "/proc/radreg-x"}), "--out: cannot create"},
@@ -263,7 +268,7 @@ std::vector<Case> cases() {
       {"scenario is a device", "", {"run", "/dev/null"}, "is not a regular file"},
       {"bound of a bad scenario", edit("period_s: 4", "period_s: -4"), {"bound", "@"}, "period_s"},
       {"paper runs 0", "", {"paper", "--runs", "0", "--no-plots", "--out", "paper-x"}, "--runs"},
-      {"generate into a folder", "", {"generate", "grid", "--out", "/tmp"}, "is a folder"},
+      {"generate into a folder", "", {"generate", "grid", "--out", "/tmp"}, "(a folder)"},
       {"prior_mean without prior_sigma", edit(r2, r2 + "    prior_mean: {range_m: 5}\n"), run1,
        "prior_mean: needs prior_sigma"},
       {"prior_mean azimuth out of range",
@@ -304,7 +309,7 @@ std::vector<Case> cases() {
       {"state-out a folder",
        b,
        {"register", "--sites", "@", "@csv", "--state-out", "/tmp"},
-       "--state-out: '/tmp' cannot be written",
+       "--state-out: '/tmp' exists and is not a regular file (a folder)",
        kCsvHeader},
       // ASTERIX in and out: the sites' SAC/SIC, malformed recordings, options that do not go.
       {"sac_sic out of range", edit(r2, r2 + "    sac_sic: [1, 300]\n"), run1,
@@ -440,6 +445,53 @@ std::vector<Case> cases() {
        {"register", "--sites", "@", "@csv", "--process-noise", "2"},
        "--process-noise: only the dynamic",
        kCsvHeader},
+      // Values no radar has: refused before they can make every report worthless.
+      {"sigma range 1e300", edit("sigma: {range_m: 50, azimuth_deg: 0.3", "sigma: {range_m: 1e300, azimuth_deg: 0.3"),
+       run1, "radars[0].sigma.range_m: must be in [1e-6, 1e4] m"},
+      {"sigma azimuth 30 deg", edit("range_m: 50, azimuth_deg: 0.3", "range_m: 50, azimuth_deg: 30"),
+       run1, "radars[0].sigma.azimuth_deg: must be in [5.7e-9, 11.46] deg"},
+      {"prior_sigma 1e-300",
+       edit(r2, r2 + "    prior_sigma: {range_m: 1e-300, azimuth_deg: 1, elevation_deg: 1}\n"),
+       run1, "radars[1].prior_sigma.range: is 1e-300, below 0.001 of the radar's own scale"},
+      {"register: sigma 1e300",
+       edit("sigma: {range_m: 50, azimuth_deg: 0.3", "sigma: {range_m: 1e300, azimuth_deg: 0.3"),
+       {"register", "--sites", "@", "@csv"},
+       "radars[0].sigma.range_m: must be in",
+       kCsvHeader},
+      // Inputs that are not files: a FIFO with no writer would wait forever, a device is endless.
+      {"reports: /dev/zero", b, {"register", "--sites", "@", "/dev/zero"},
+       "'/dev/zero' is a character device, not a reports file"},
+      {"asterix: /dev/urandom", withSacSic(b, "[1, 1]", "[1, 2]"),
+       {"register", "--sites", "@", "--asterix", "/dev/urandom"},
+       "'/dev/urandom' is a character device, not a recording file"},
+      {"state-in: /dev/zero",
+       b,
+       {"register", "--sites", "@", "@csv", "--state-in", "/dev/zero"},
+       "--state-in: '/dev/zero' is a character device, not a state file",
+       kCsvHeader},
+      {"reports: an endless line",
+       b,
+       {"register", "--sites", "@", "@csv"},
+       "(header): is longer than 4096 characters",
+       std::string(8u << 20, 'x')},
+      {"reports: a row longer than the limit",
+       b,
+       {"register", "--sites", "@", "@csv"},
+       "csv:2: (row): is longer than 4096 characters",
+       kCsvHeader + std::string(5000, '1') + "\n"},
+      // Outputs onto what is not a file: refused, and left as it was.
+      {"state-out onto /dev/full",
+       b,
+       {"register", "--sites", "@", "@csv", "--state-out", "/dev/full"},
+       "--state-out: '/dev/full' exists and is not a regular file (a character device)",
+       kCsvHeader},
+      {"simulate --reports onto /dev/null", b, {"simulate", "@", "--reports", "/dev/null"},
+       "--reports: '/dev/null' exists and is not a regular file (a character device)"},
+      {"generate onto /dev/null", "", {"generate", "grid", "--out", "/dev/null"},
+       "--out: '/dev/null' exists and is not a regular file"},
+      {"sweep: a value given twice", b,
+       {"generate", "sweep", "@", "--param", "seed=1,1", "--out", "g.yaml"},
+       "--param: two scenarios of the sweep would both be named"},
   };
   return c;
 }
@@ -474,6 +526,114 @@ TEST(HostileInput, EveryCaseExitsTwoQuicklyNamingTheField) {
     EXPECT_EQ(r.out.find("internal error"), std::string::npos) << c.what << "\n" << r.out;
     EXPECT_EQ(r.out.find('\x1b'), std::string::npos) << c.what;
   }
+}
+
+// What the mode bits say a node is (a file, a link, a FIFO, a device, a folder).
+mode_t nodeType(const fs::path& p) {
+  struct stat st {};
+  return ::lstat(p.c_str(), &st) == 0 ? (st.st_mode & S_IFMT) : 0;
+}
+
+// Every output option onto a FIFO, a link to a device, a folder and a link to a folder: exit 2
+// before any work, and the node is still what it was (a rename would have replaced it).
+TEST(HostileOutput, OutputsOntoNodesThatAreNotFilesAreRefusedAndLeftAsTheyWere) {
+  const fs::path dir = workDir() / "nodes";
+  fs::remove_all(dir);
+  fs::create_directories(dir / "folder");
+  ASSERT_EQ(::mkfifo((dir / "fifo").c_str(), 0600), 0);
+  fs::create_symlink("/dev/null", dir / "to-null");
+  fs::create_symlink(dir / "folder", dir / "to-folder");
+  const std::string sc = writeText("nodes.yaml", kBase);
+  const std::string csv = writeText("nodes.csv", kCsvHeader);
+  for (const char* node : {"fifo", "to-null", "folder", "to-folder"}) {
+    const fs::path at = dir / node;
+    const mode_t before = nodeType(at);
+    ASSERT_NE(before, 0u) << node;
+    const std::vector<std::vector<std::string>> commands = {
+        {RADREG_TOOL, "register", "--sites", sc, csv, "--state-out", at.string()},
+        {RADREG_TOOL, "simulate", sc, "--reports", at.string()},
+        {RADREG_TOOL, "simulate", sc, "--asterix", at.string()},
+        {RADREG_TOOL, "generate", "grid", "--radars", "3", "--targets", "4", "--out", at.string()}};
+    for (const auto& argv : commands) {
+      const ToolResult r = runArgv(argv, 20.0);
+      EXPECT_EQ(r.status, 2) << node << " " << argv[1] << "\n" << r.out;
+      EXPECT_LT(r.seconds, 5.0) << node << " " << argv[1];
+      EXPECT_EQ(nodeType(at), before) << node << " changed type under " << argv[1];
+    }
+  }
+  EXPECT_TRUE(fs::is_empty(dir / "folder"));
+  // A link to a regular file is followed: the file gets the output, the link stays a link.
+  std::ofstream(dir / "real.yaml") << "old";
+  fs::create_symlink(dir / "real.yaml", dir / "to-real.yaml");
+  const ToolResult r = runArgv({RADREG_TOOL, "generate", "grid", "--radars", "3", "--targets", "4",
+                                "--out", (dir / "to-real.yaml").string()});
+  EXPECT_EQ(r.status, 0) << r.out;
+  EXPECT_EQ(nodeType(dir / "to-real.yaml"), static_cast<mode_t>(S_IFLNK));
+  EXPECT_GT(fs::file_size(dir / "real.yaml"), 100u);
+  // An --out folder whose file names are taken by a folder: refused before the runs, nothing
+  // of the run written.
+  const fs::path out = dir / "out";
+  fs::create_directories(out / "geometry.json");
+  const ToolResult o = runArgv({RADREG_TOOL, "run", sc, "--runs", "2", "--out", out.string()}, 20.0);
+  EXPECT_EQ(o.status, 2) << o.out;
+  EXPECT_NE(o.out.find("geometry.json' exists and is not a regular file"), std::string::npos)
+      << o.out;
+  EXPECT_FALSE(fs::exists(out / "report.json"));
+}
+
+// A FIFO given as an input path has no writer: it must be refused at once, not waited on.
+TEST(HostileInput, AFifoInputIsRefusedAtOnce) {
+  const fs::path fifo = workDir() / "in.fifo";
+  fs::remove(fifo);
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  const std::string sc = writeText("fifo.yaml", kBase);
+  const std::string csv = writeText("fifo.csv", kCsvHeader);
+  for (const std::vector<std::string>& argv :
+       {std::vector<std::string>{RADREG_TOOL, "register", "--sites", sc, fifo.string()},
+        std::vector<std::string>{RADREG_TOOL, "register", "--sites", sc, csv, "--state-in",
+                                 fifo.string()}}) {
+    const ToolResult r = runArgv(argv, 10.0);
+    EXPECT_EQ(r.status, 2) << r.out;
+    EXPECT_FALSE(r.timed_out);
+    EXPECT_NE(r.out.find("is a FIFO"), std::string::npos) << r.out;
+  }
+}
+
+// Values no radar measures (a range of 1e100 m, 1e12 m, beyond the radar's instrumented range)
+// are counted apart and never reach the estimator: the estimate is that of the file without them.
+TEST(HostileInput, ImplausibleReportsAreCountedAndDoNotMoveTheEstimate) {
+  const std::string scenario = radreg::test::scenarioPath("paper-4.2-L5km.yaml");
+  const fs::path clean = workDir() / "clean.csv";
+  ToolResult r = runArgv({RADREG_TOOL, "simulate", scenario, "--labels", "--reports", clean.string()});
+  ASSERT_EQ(r.status, 0) << r.out;
+  std::ifstream in(clean);
+  std::string header, first;
+  std::getline(in, header);
+  std::getline(in, first);
+  std::stringstream rest;
+  rest << in.rdbuf();
+  // Three rows of the first report's time and radar, with absurd ranges.
+  const auto comma = [&](int k) {
+    std::size_t at = 0;
+    for (int i = 0; i < k; ++i) at = first.find(',', at) + 1;
+    return at;
+  };
+  const std::string lead = first.substr(0, comma(2)), tail = first.substr(comma(3));
+  const std::string dirty_text = header + "\n" + first + "\n" + lead + "1e100," + tail + "\n" +
+                                 lead + "1e12," + tail + "\n" + lead + "6e6," + tail + "\n" +
+                                 rest.str();
+  const std::string dirty = writeText("dirty.csv", dirty_text);
+  const ToolResult a = runArgv({RADREG_TOOL, "register", "--sites", scenario, clean.string(), "--json"});
+  const ToolResult b = runArgv({RADREG_TOOL, "register", "--sites", scenario, dirty, "--json"});
+  ASSERT_EQ(a.status, 0) << a.out;
+  ASSERT_EQ(b.status, 0) << b.out;
+  EXPECT_NE(b.out.find("\"rejected_implausible\": 3"), std::string::npos) << b.out;
+  // The estimates are the same numbers: the first "radars" block onward, up to the intake.
+  const auto radars = [](const std::string& s) {
+    const auto from = s.find("\"radars\"");
+    return s.substr(from, s.find("\"intake\"") - from);
+  };
+  EXPECT_EQ(radars(a.out), radars(b.out));
 }
 
 TEST(HostileInput, ScenarioErrorsCarryTheFileAndLine) {

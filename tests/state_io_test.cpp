@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include <functional>
 #include <nlohmann/json.hpp>
 #include <random>
@@ -192,6 +194,7 @@ TEST(StateIo, ARadarThatMeasuresHeightKeepsItsKindAndDatum) {
   // The same radar measuring elevation is another network.
   Network other = n;
   other.sites[1].measures = Measures::kRangeAzimuthElevation;
+  other.sites[1].sigma[kElevation] = 0.1 * kDegToRad;  // an elevation's sigma, in radians
   other.sites[1].datum = {};
   other.priors.clear();
   Pipeline r(other, model, o);
@@ -229,6 +232,47 @@ TEST(StateIo, WhatIsNotAStateIsRefusedNamingTheField) {
   const std::string body = good.dump();
   expectRefused("{\"window_s\": 5, " + body.substr(1), {"window_s", "twice"});
   expectRefused(std::string(100000, '[') + std::string(100000, ']'), {"nested deeper"});
+}
+
+// An information no data could give (a negative diagonal, an indefinite matrix) or a negative
+// count: an edited or corrupted state, refused on restore by every estimator, naming the field.
+TEST(StateIo, AnInformationThatIsNotOneOrANegativeCountIsRefused) {
+  const auto model = std::make_shared<const AdditivePolarBias>();
+  auto refusedOn = [&](const Case& c, const std::function<void(nlohmann::json&)>& edit,
+                       const char* part) {
+    nlohmann::json j = savedState(c);
+    edit(j);
+    Pipeline p(network(c.radars, c.reference), model, optionsOf(c));
+    try {
+      p.restore(stateFromJson(j.dump(), "s.json"));
+      ADD_FAILURE() << c.name << ": accepted, expected " << part;
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(part), std::string::npos) << c.name << ": " << e.what();
+    }
+  };
+  const Case pair{"pairwise", 2, false, true, false, EstimatorKind::kPseudo, 0.0};
+  const Case net{"network", 4, true, true, false, EstimatorKind::kPseudo, 0.0};
+  const Case dyn{"dynamic", 3, true, true, false, EstimatorKind::kDynamic, 0.0};
+  // R2's range (component 5 of the pair) with a negative information.
+  refusedOn(pair, [](nlohmann::json& j) { j["estimator"]["Y"][5][5] = -1.0; }, "estimator.Y: is not an information");
+  // A symmetric pair of off-diagonal entries far beyond what its diagonal allows: indefinite.
+  refusedOn(pair, [](nlohmann::json& j) {
+    const double v = 100.0 * std::sqrt(j["estimator"]["Y"][5][5].get<double>() *
+                                       j["estimator"]["Y"][6][6].get<double>());
+    j["estimator"]["Y"][5][6] = v;
+    j["estimator"]["Y"][6][5] = v;
+  }, "indefinite");
+  refusedOn(net, [](nlohmann::json& j) {
+    auto& Y = j["estimator"]["units"][0]["Y"];
+    Y[0][0] = -Y[0][0].get<double>();
+  }, "is not an information");
+  refusedOn(dyn, [](nlohmann::json& j) {
+    auto& Y = j["estimator"]["targets"][0]["local"]["Y"];
+    Y[0][0] = -1.0;
+  }, "is not an information");
+  refusedOn(pair, [](nlohmann::json& j) { j["counts"]["received"] = -7; }, "state.counts.received: must be >= 0");
+  refusedOn(pair, [](nlohmann::json& j) { j["counts"]["direct"] = j["counts"]["received"].get<int>() + 1; },
+            "state.counts.received: is less than");
 }
 
 TEST(StateIo, AStateOfAnotherNetworkOrSetupIsRefusedAndChangesNothing) {

@@ -8,6 +8,7 @@
 #include <iomanip>
 #include <iostream>
 #include <map>
+#include <set>
 #include <sstream>
 
 #include "radreg/engine/error.hpp"
@@ -125,15 +126,32 @@ void CampaignRunner::abortJob(int code) const {
 
 std::vector<std::string> campaignFolders(const std::vector<std::string>& files) {
   std::vector<std::string> out;
-  std::map<std::string, int> seen;
+  // Every folder distinct from every other and from the campaign's own files, whatever the
+  // stems (x/a.yaml, y/a.yaml and a-2.yaml give a, a-2 and a-2-2).
+  std::set<std::string> taken = {"summary.csv", "summary.png"};
   for (const std::string& f : files) {
     std::string stem = std::filesystem::path(f).stem().string();
     if (stem.empty() || stem[0] == '.') stem = "scenario" + stem;
-    const int n = ++seen[stem];
-    out.push_back(n == 1 ? stem : stem + "-" + std::to_string(n));
+    std::string name = stem;
+    for (int n = 2; taken.count(name) > 0; ++n) name = stem + "-" + std::to_string(n);
+    taken.insert(name);
+    out.push_back(name);
   }
   return out;
 }
+
+namespace {
+// A CSV field (RFC 4180): quoted when it holds a comma, a quote or a line break.
+std::string csvField(const std::string& s) {
+  if (s.find_first_of(",\"\r\n") == std::string::npos) return s;
+  std::string out = "\"";
+  for (const char c : s) {
+    if (c == '"') out += '"';
+    out += c;
+  }
+  return out + "\"";
+}
+}  // namespace
 
 std::string campaignCsv(const std::vector<std::string>& folders,
                         const std::vector<sim::MonteCarloSummary>& summaries) {
@@ -146,11 +164,12 @@ std::string campaignCsv(const std::vector<std::string>& folders,
       for (int k = 0; k < kBiasDim; ++k) {
         if (!r.estimated[static_cast<std::size_t>(k)]) continue;
         const sim::ComponentStats& c = r.components[k];
-        os << folders[i] << "," << s.scenario << "," << sim::toString(s.estimator_kind) << ","
+        os << csvField(folders[i]) << "," << csvField(s.scenario) << ","
+           << sim::toString(s.estimator_kind) << ","
            << s.runs << "," << sim::toString(s.status) << ","
            << (s.nees_runs > 0 ? num(s.nees_mean) : "") << "," << s.nees_dof << ","
            << (s.nees_runs > 0 ? num(s.nees_interval95.lo) : "") << ","
-           << (s.nees_runs > 0 ? num(s.nees_interval95.hi) : "") << "," << r.id << ","
+           << (s.nees_runs > 0 ? num(s.nees_interval95.hi) : "") << "," << csvField(r.id) << ","
            << biasComponentName(r.measures, k) << "," << num(c.rms_over_sigma) << ","
            << num(c.crlb_over_sigma) << "," << num(c.crlb_dynamic_over_sigma) << ","
            << num(c.rms_over_sigma / boundOver(s, c)) << "\n";

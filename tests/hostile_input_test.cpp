@@ -581,6 +581,33 @@ TEST(HostileOutput, OutputsOntoNodesThatAreNotFilesAreRefusedAndLeftAsTheyWere) 
   EXPECT_FALSE(fs::exists(out / "report.json"));
 }
 
+// Scenarios whose names would share a folder of a campaign's --out (two files a.yaml, and an
+// a-2.yaml; one named like the campaign's own summary.csv) each get their own, and summary.csv
+// quotes a name with a comma.
+TEST(HostileOutput, CampaignFoldersAreDistinctAndItsSummaryIsValidCsv) {
+  const fs::path dir = workDir() / "campaign-names";
+  fs::remove_all(dir);
+  for (const char* sub : {"x", "y", "z"}) fs::create_directories(dir / sub);
+  const std::string named = replaced(kBase, "name: hostile-base", "name: \"odd, name\"");
+  std::vector<std::string> files = {(dir / "x" / "a.yaml").string(), (dir / "y" / "a.yaml").string(),
+                                    (dir / "z" / "a-2.yaml").string(),
+                                    (dir / "z" / "summary.csv.yaml").string()};
+  for (const std::string& f : files) std::ofstream(f) << named;
+  std::vector<std::string> argv = {RADREG_TOOL, "campaign"};
+  argv.insert(argv.end(), files.begin(), files.end());
+  for (const char* a : {"--runs", "1", "--no-plot", "--out"}) argv.push_back(a);
+  argv.push_back((dir / "out").string());
+  const ToolResult r = runArgv(argv, 60.0);
+  ASSERT_EQ(r.status, 0) << r.out;
+  for (const char* f : {"a", "a-2", "a-2-2", "summary.csv-2"})
+    EXPECT_TRUE(fs::exists(dir / "out" / f / "report.json")) << f << "\n" << r.out;
+  std::ifstream csv(dir / "out" / "summary.csv");
+  std::string header, row;
+  std::getline(csv, header);
+  std::getline(csv, row);
+  EXPECT_NE(row.find(",\"odd, name\","), std::string::npos) << row;
+}
+
 // A FIFO given as an input path has no writer: it must be refused at once, not waited on.
 TEST(HostileInput, AFifoInputIsRefusedAtOnce) {
   const fs::path fifo = workDir() / "in.fifo";

@@ -276,6 +276,7 @@ ordered_json registerJson(const pipeline::Pipeline& p, const BiasEstimate& e) {
                          ? std::string("labels (direct)")
                          : std::string(association::toString(p.options().association.mode));
   j["status"] = toString(e.status);
+  if (e.status == SolveStatus::kDiverged) j["diverged"] = p.estimator().divergenceReason();
   ordered_json radars = ordered_json::array();
   const auto& sites = p.network().sites;
   const auto& priors = p.network().priors;
@@ -354,7 +355,11 @@ std::string registerText(const pipeline::Pipeline& p, const BiasEstimate& e) {
   os << ", association "
      << (p.options().direct_labels ? "labels (reports of one time and label are one target)"
                                    : association::toString(p.options().association.mode))
-     << "; status " << toString(e.status) << ".\n\n";
+     << "; status " << toString(e.status) << ".\n";
+  if (e.status == SolveStatus::kDiverged)
+    os << "The estimate is not applied: " << p.estimator().divergenceReason()
+       << " (docs/model.md sec. 21).\n";
+  os << "\n";
   for (std::size_t r = 0; r < sites.size(); ++r) {
     os << "  " << std::left << std::setw(22) << sites[r].id << std::right << std::setw(11)
        << "estimate" << std::setw(10) << "sigma"

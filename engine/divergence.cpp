@@ -4,6 +4,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "radreg/engine/bias_model.hpp"
 #include "radreg/engine/error.hpp"
 #include "radreg/engine/geometry.hpp"
 
@@ -31,7 +32,8 @@ void markDiverged(BiasEstimate& estimate) {
   estimate.applied.assign(estimate.applied.size(), false);
 }
 
-bool DivergenceGuard::check(BiasEstimate& e, double chi2, double dof) {
+bool DivergenceGuard::check(BiasEstimate& e, double chi2, double dof,
+                            const std::vector<RadarSite>* sites) {
   const int n = static_cast<int>(e.mean.size());
   state_.reason.clear();
   std::ostringstream why;
@@ -53,8 +55,12 @@ bool DivergenceGuard::check(BiasEstimate& e, double chi2, double dof) {
     if (worst > options_.max_step_sigmas) {
       ++state_.step_alarms;
       state_.hold_sigma = state_.last_sigma;
-      why << "radar " << at / kBiasDim << " component " << at % kBiasDim << " moved " << worst
-          << " of its sigmas in one update";
+      const auto r = static_cast<std::size_t>(at / kBiasDim);
+      if (sites && r < sites->size())
+        why << (*sites)[r].id << "'s " << biasComponentName((*sites)[r], at % kBiasDim);
+      else
+        why << "radar " << r << "'s " << biasComponentName(at % kBiasDim);
+      why << " moved " << worst << " of its sigmas in one update";
     }
   }
   state_.last_mean = e.mean;

@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "radreg/engine/solver.hpp"
 
@@ -50,7 +51,9 @@ class DivergenceGuard {
   /// Checks `estimate` (the next solve) and marks it kDiverged, nothing applied, when it
   /// fails. `chi2` / `dof`: the data's cost at the estimate and its degrees of freedom
   /// (dof <= 0: no residual test). Returns true when the estimate is diverged.
-  bool check(BiasEstimate& estimate, double chi2 = 0.0, double dof = 0.0);
+  /// `sites` (optional) name the radars and components in the reason.
+  bool check(BiasEstimate& estimate, double chi2 = 0.0, double dof = 0.0,
+             const std::vector<RadarSite>* sites = nullptr);
 
   const DivergenceState& state() const { return state_; }
   /// Throws InputError naming the field when `state` does not fit a network of `dim`

@@ -798,7 +798,7 @@ void DynamicEstimator::checkDivergence() {
   // Once per scan, after the last re-linearisation: the step from the last scan's estimate
   // and the data's cost at this one (eqs. 22, 33).
   const MotionConsistency c = consistency();
-  guard_.check(estimate_, c.chi2, c.dof);
+  guard_.check(estimate_, c.chi2, c.dof, &sites_);
 }
 
 DynamicEstimator::State DynamicEstimator::state() const {

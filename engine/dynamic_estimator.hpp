@@ -202,6 +202,7 @@ class DynamicEstimator final : public RegistrationEstimator {
   std::int64_t replays() const { return replays_; }
   /// The divergence guard's alarms and, when the estimate is diverged, why.
   const DivergenceState& divergence() const { return guard_.state(); }
+  std::string divergenceReason() const override { return guard_.state().reason; }
 
   /// A target still open (not retired): its filter, and the reports kept to linearise it again.
   struct TargetState {

@@ -91,6 +91,9 @@ class RegistrationEstimator {
   /// Current estimate with covariance and observability.
   virtual BiasEstimate estimate() const = 0;
   virtual const IntakeCounts& intake() const = 0;
+  /// Why the estimate is SolveStatus::kDiverged (docs/model.md sec. 21), or empty: an
+  /// estimator with a divergence guard says.
+  virtual std::string divergenceReason() const { return {}; }
 };
 
 }  // namespace radreg

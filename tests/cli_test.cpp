@@ -94,6 +94,27 @@ TEST(Cli, JsonHasTheDocumentedFieldsAndIsIdenticalForOneAndTwoThreads) {
   EXPECT_EQ(j["nees"]["interval95"].size(), 2u);
 }
 
+// A motion model ten times too quiet for manoeuvring targets: the residuals say the estimate
+// cannot be right. `register` reports it diverged, with the reason, and applies nothing.
+TEST(Cli, ADivergedEstimateIsReportedWithItsReasonAndNotApplied) {
+  const std::string sc = paper("paper-4.2-L1km-manoeuvring.yaml");
+  const std::string csv = (tempDir() / "manoeuvring.csv").string();
+  ASSERT_EQ(runTool("simulate " + sc + " --labels --reports " + csv).status, 0);
+  const std::string base = "register --sites " + sc + " " + csv + " --estimator dynamic";
+  const Result bad = runTool(base + " --process-noise 0.01 --json", false);
+  ASSERT_EQ(bad.status, 0) << bad.out;
+  const auto j = nlohmann::json::parse(bad.out);
+  EXPECT_EQ(j["status"], "diverged");
+  EXPECT_NE(j["diverged"].get<std::string>().find("residual chi-square"), std::string::npos);
+  for (const auto& r : j["radars"])
+    for (const auto& [k, v] : r["applied"].items()) EXPECT_FALSE(v.get<bool>()) << k;
+  const Result text = runTool(base + " --process-noise 0.01", false);
+  EXPECT_NE(text.out.find("The estimate is not applied: "), std::string::npos) << text.out;
+  // With the targets' true agility the same reports are fine.
+  const Result good = runTool(base + " --process-noise 3 --json", false);
+  EXPECT_EQ(nlohmann::json::parse(good.out)["status"], "observable") << good.out;
+}
+
 TEST(Cli, MeasuredJacobianIsSelectable) {
   const Result r = runTool(
       "run " + paper("paper-4.2-L5km.yaml") + " --runs 5 --json --jacobian measured", false);

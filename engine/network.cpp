@@ -278,6 +278,9 @@ Mat3 jacobianCommonPolarAt(const RadarSite& site, const Vec3& p) {
 
 void validateSites(const std::vector<RadarSite>& sites) {
   if (sites.empty()) throw InputError("radars", "the radar list is empty");
+  if (sites.size() > static_cast<std::size_t>(kMaxRadars))
+    throw InputError("radars", "has " + std::to_string(sites.size()) + " radars, more than the " +
+                                   std::to_string(kMaxRadars) + " a network may have");
   std::set<std::string> ids;
   for (std::size_t i = 0; i < sites.size(); ++i) {
     const std::string field = "radars[" + std::to_string(i) + "]";

@@ -35,6 +35,9 @@ struct HeightDatum {
 /// The farthest range any radar a registration network holds reports (m): 5,000 km, beyond
 /// the horizon of any surveillance radar at any altitude an aircraft flies.
 inline constexpr double kMaxRangeM = 5.0e6;
+/// The most radars a network may have. Its dense information and covariance are (5 M)^2
+/// doubles each, 52 MB at 512 radars, and each solve's eigendecomposition is O((5 M)^3).
+inline constexpr int kMaxRadars = 512;
 /// The largest height a height-reporting radar may give (m): 100 km.
 inline constexpr double kMaxHeightM = 1.0e5;
 

@@ -489,6 +489,8 @@ std::vector<Case> cases() {
        "--reports: '/dev/null' exists and is not a regular file (a character device)"},
       {"generate onto /dev/null", "", {"generate", "grid", "--out", "/dev/null"},
        "--out: '/dev/null' exists and is not a regular file"},
+      {"generate: 3000 radars", "", {"generate", "grid", "--radars", "3000", "--out", "g.yaml"},
+       "--radars: must be at most 512"},
       {"sweep: a value given twice", b,
        {"generate", "sweep", "@", "--param", "seed=1,1", "--out", "g.yaml"},
        "--param: two scenarios of the sweep would both be named"},

@@ -14,6 +14,7 @@ void Geodetic::validate(const std::string& field) const {
   auto check = [&](const char* key, double v, double lo, double hi, const char* range) {
     if (!(std::isfinite(v) && v >= lo && v < hi)) {
       std::ostringstream os;
+      os.precision(17);  // -90.0000001 is not shown as -90
       os << "must be " << range << ", got " << v;
       throw InputError(field + "." + key, os.str());
     }

@@ -273,11 +273,48 @@ Vec3 TargetPath::velocityAt(double t_s) const {
 namespace {
 
 // Text shown to a terminal and written into reports: no control characters (escape sequences).
+// Names reach terminals, CSV files and plots: no control characters, C0 or C1 (U+0085 is a
+// line break to some readers), no line or paragraph separators and no bidirectional controls
+// (U+202E turns the text after it around on a terminal), and valid UTF-8.
 void checkPrintable(const std::string& field, const std::string& text) {
-  for (unsigned char c : text)
-    if (c < 0x20 || c == 0x7f)
-      throw InputError(field, "must not contain control characters (code " + std::to_string(c) +
-                                  " in the text)");
+  const auto refuse = [&](std::uint32_t code) {
+    std::ostringstream os;
+    os << "must not contain control or direction characters (U+" << std::hex << std::uppercase
+       << code << " in the text)";
+    throw InputError(field, os.str());
+  };
+  for (std::size_t i = 0; i < text.size();) {
+    const auto c = static_cast<unsigned char>(text[i]);
+    std::uint32_t code = c;
+    int n = 0;
+    if (c >= 0x80) {
+      if ((c & 0xE0) == 0xC0) {
+        n = 1;
+        code = c & 0x1F;
+      } else if ((c & 0xF0) == 0xE0) {
+        n = 2;
+        code = c & 0x0F;
+      } else if ((c & 0xF8) == 0xF0) {
+        n = 3;
+        code = c & 0x07;
+      } else {
+        throw InputError(field, "is not valid UTF-8 (byte " + std::to_string(i) + ")");
+      }
+      if (i + static_cast<std::size_t>(n) >= text.size())
+        throw InputError(field, "is not valid UTF-8 (cut at byte " + std::to_string(i) + ")");
+    }
+    for (int k = 1; k <= n; ++k) {
+      const auto d = static_cast<unsigned char>(text[i + static_cast<std::size_t>(k)]);
+      if ((d & 0xC0) != 0x80)
+        throw InputError(field, "is not valid UTF-8 (byte " + std::to_string(i + k) + ")");
+      code = (code << 6) | (d & 0x3F);
+    }
+    i += static_cast<std::size_t>(n) + 1;
+    if (code < 0x20 || code == 0x7F || (code >= 0x80 && code <= 0x9F) || code == 0x2028 ||
+        code == 0x2029 || code == 0x200E || code == 0x200F || (code >= 0x202A && code <= 0x202E) ||
+        (code >= 0x2066 && code <= 0x2069))
+      refuse(code);
+  }
 }
 
 }  // namespace

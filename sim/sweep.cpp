@@ -172,7 +172,13 @@ std::vector<SweepPoint> sweepScenarios(const Scenario& base, const std::vector<S
     try {
       p.scenario.validate();
     } catch (const InputError& e) {
-      throw InputError(e.field(), p.name + ": " + e.what(), InputError::Verbatim{});
+      // The field that fails may be one the sweep did not set (duration_s against a swept
+      // period_s): name what the sweep set as well.
+      std::string set;
+      for (const SweepAxis& a : axes) set += (set.empty() ? "" : ", ") + a.parameter;
+      throw InputError(e.field(),
+                       p.name + ": " + e.what() + " (with the swept " + set + " of this point)",
+                       InputError::Verbatim{});
     }
     out.push_back(std::move(p));
   }

@@ -139,6 +139,8 @@ class Reader {
 
   double number(const YAML::Node& node, const std::string& field) const {
     if (!node.IsScalar()) error(node, field, "must be a number, got " + show(node));
+    // A quoted scalar ("50") is text in YAML and JSON alike, whatever it spells.
+    if (node.Tag() == "!") error(node, field, "must be a number, not text in quotes, got " + show(node));
     double v = 0.0;
     if (!YAML::convert<double>::decode(node, v))
       error(node, field, "must be a number, got " + show(node));
@@ -721,11 +723,48 @@ Scenario parseDocument(const std::string& text, const std::string& source, bool 
 
 }  // namespace
 
+namespace {
+
+// A JSON document (its first character a brace) is held to JSON: a comma before a closing
+// bracket, which YAML's flow style lets pass, is refused with its line.
+void checkJsonCommas(const std::string& text, const std::string& source) {
+  const auto first = text.find_first_not_of(" \t\r\n");
+  if (first == std::string::npos || text[first] != '{') return;
+  bool in_string = false, escaped = false;
+  std::size_t line = 1, comma_line = 0;
+  bool comma = false;
+  for (const char c : text) {
+    if (c == '\n') ++line;
+    if (in_string) {
+      if (escaped)
+        escaped = false;
+      else if (c == '\\')
+        escaped = true;
+      else if (c == '"')
+        in_string = false;
+      continue;
+    }
+    if (c == ' ' || c == '\t' || c == '\r' || c == '\n') continue;
+    if ((c == '}' || c == ']') && comma)
+      throw InputError("(file)",
+                       source + ":" + std::to_string(comma_line) +
+                           ": a comma before a closing bracket is not JSON",
+                       InputError::Verbatim{});
+    comma = c == ',';
+    if (comma) comma_line = line;
+    if (c == '"') in_string = true;
+  }
+}
+
+}  // namespace
+
 Scenario parseScenario(const std::string& text, const std::string& source) {
+  checkJsonCommas(text, source);
   return parseDocument(text, source, false);
 }
 
 Scenario parseSites(const std::string& text, const std::string& source) {
+  checkJsonCommas(text, source);
   return parseDocument(text, source, true);
 }
 

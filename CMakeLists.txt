@@ -37,7 +37,9 @@ if(RADREG_FUZZ)
                              -fno-sanitize-recover=all)
 endif()
 if(RADREG_SANITIZER_FLAGS)
-  add_compile_options(${RADREG_SANITIZER_FLAGS} -fno-omit-frame-pointer -g)
+  # Line tables (-g1): what the sanitizers' stack traces need, at a fraction of the build time
+  # of full debug information.
+  add_compile_options(${RADREG_SANITIZER_FLAGS} -fno-omit-frame-pointer -g1)
   add_link_options(${RADREG_SANITIZER_FLAGS})
 endif()
 

@@ -13,7 +13,17 @@ set -euo pipefail
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 what=${1:-}
 jobs=$(nproc)
-common=(-DCMAKE_BUILD_TYPE=RelWithDebInfo -DRADREG_WERROR=OFF -DRADREG_BUILD_BENCH=OFF)
+# Line tables only (-g1): enough for the sanitizers' symbolised stacks, and a fraction of the
+# full debug information's build time.
+common=(-DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O2 -g1 -DNDEBUG"
+        -DRADREG_WERROR=OFF -DRADREG_BUILD_BENCH=OFF)
+# The executables of the tests labelled unit or cli (what asan runs), the tool and the fuzz
+# targets' regression runners: nothing the stage does not run is built.
+unit_cli_targets() {
+  sed -n 's/^ *radreg_test(\([a-z_]*\) \(unit\|cli\).*/\1/p' "$here/tests/CMakeLists.txt"
+  echo radreg
+  for f in scenario reports state asterix runs; do echo "fuzz_${f}_regressions"; done
+}
 
 configure() {  # folder, extra cmake arguments...
   local dir=$1
@@ -25,7 +35,8 @@ case $what in
   asan)
     dir=$here/build-asan
     configure "$dir" -DRADREG_SANITIZE=address,undefined
-    cmake --build "$dir" -j "$jobs" 2>&1 | grep -E "error|Error" || true
+    mapfile -t targets < <(unit_cli_targets)
+    cmake --build "$dir" -j "$jobs" --target "${targets[@]}" 2>&1 | grep -E "error|Error" || true
     # halt_on_error: a report fails the test instead of scrolling past.
     ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 \
       UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
@@ -44,7 +55,9 @@ case $what in
   fuzz)
     dir=$here/build-fuzz
     CC=clang CXX=clang++ configure "$dir" -DRADREG_FUZZ=ON -DRADREG_BUILD_CLI=OFF
-    cmake --build "$dir" -j "$jobs" 2>&1 | grep -E " error|Error" || true
+    # The fuzz targets only: the unit tests run in the asan stage.
+    cmake --build "$dir" -j "$jobs" --target fuzz_scenario fuzz_reports fuzz_state fuzz_asterix \
+      fuzz_runs 2>&1 | grep -E " error|Error" || true
     status=0
     ctest --test-dir "$dir" -L fuzz --output-on-failure || status=$?
     find "$dir/tests/fuzz" -maxdepth 1 -name 'crash_*' -print | sed 's/^/check: found /'

@@ -21,8 +21,9 @@ namespace radreg::pipeline {
 inline constexpr std::int64_t kMaxStateBytes = std::int64_t{1} << 30;
 inline constexpr int kMaxStateDepth = 16;
 /// The most values (numbers, strings, arrays, objects) a state may hold: parsing costs about
-/// 60 bytes of memory per value beside the text, so this bounds it near 600 MB. A state of 256
-/// radars holds about 2 million (its retired information alone is 1280 x 1280).
+/// 35 bytes of memory per value beside the text (a 24 MB state of short numbers, refused at
+/// this limit, peaked at 373 MB), so this bounds it under 400 MB. A state of 256 radars holds
+/// about 2 million (its retired information alone is 1280 x 1280).
 inline constexpr std::int64_t kMaxStateValues = 10'000'000;
 
 /// The state as the JSON text described above.

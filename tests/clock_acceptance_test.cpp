@@ -2,7 +2,7 @@
 // km apart, range gains on all three, two of them with clocks 0.5 s behind and 0.3 s ahead,
 // scanning at the same instants or at their own phases, labelled reports, straight lines.
 //
-// What a user must be able to rely on (issue 27): over kRuns seeds, every component the
+// What a user must be able to rely on: over kRuns seeds, every component the
 // pipeline applies lies within 4 of its reported sigmas of the truth, and an estimate that is
 // not consistent with its own residuals is reported as such (SolveStatus::kDiverged) and not
 // applied; over the runs, the RMS of error / sigma per component lies within the chi-square

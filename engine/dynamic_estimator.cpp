@@ -703,7 +703,7 @@ void DynamicEstimator::solve() {
     for (std::size_t i = 0; i < anchored.size(); ++i) anchored[i] = anchored[i] || anchors[i];
     const BiasEstimate rel = solveBias(with_prior, sites_, anchored, options_.observability);
     for (std::size_t i = 0; i < relative.size(); ++i)
-      if (relative[i] && !anchors[i]) {
+      if (relative[i] && !anchors[i] && !estimate_.observable[i]) {  // (a prior fixes it)
         const auto k = static_cast<Eigen::Index>(i);
         b_lin_[k] = rel.observable[i] && std::isfinite(rel.mean[k]) ? rel.mean[k] : b_lin_[k];
       }

@@ -165,9 +165,8 @@ std::string campaignCsv(const std::vector<std::string>& folders,
         if (!r.estimated[static_cast<std::size_t>(k)]) continue;
         const sim::ComponentStats& c = r.components[k];
         os << csvField(folders[i]) << "," << csvField(s.scenario) << ","
-           << sim::toString(s.estimator_kind) << ","
-           << s.runs << "," << sim::toString(s.status) << ","
-           << (s.nees_runs > 0 ? num(s.nees_mean) : "") << "," << s.nees_dof << ","
+           << sim::toString(s.estimator_kind) << "," << s.runs << "," << sim::toString(s.status)
+           << "," << (s.nees_runs > 0 ? num(s.nees_mean) : "") << "," << s.nees_dof << ","
            << (s.nees_runs > 0 ? num(s.nees_interval95.lo) : "") << ","
            << (s.nees_runs > 0 ? num(s.nees_interval95.hi) : "") << "," << csvField(r.id) << ","
            << biasComponentName(r.measures, k) << "," << num(c.rms_over_sigma) << ","

@@ -128,7 +128,9 @@ fs::path resolveOutputFile(const fs::path& path, std::string& why) {
         why = "is a symbolic link that cannot be read: " + ec.message();
         return {};
       }
-      at = target.is_absolute() ? target : (at.has_parent_path() ? at.parent_path() : fs::path(".")) / target;
+      at = target.is_absolute()
+               ? target
+               : (at.has_parent_path() ? at.parent_path() : fs::path(".")) / target;
       continue;
     }
     if (S_ISREG(st.st_mode)) return at;
@@ -163,7 +165,8 @@ void checkInputFile(const std::string& path, const std::string& option, const st
   if (stdin_ && (S_ISFIFO(st.st_mode) || S_ISSOCK(st.st_mode) || ::isatty(STDIN_FILENO))) return;
   // /dev/null on standard input is an empty input, not an endless one.
   struct stat null {};
-  if (stdin_ && S_ISCHR(st.st_mode) && ::stat("/dev/null", &null) == 0 && st.st_rdev == null.st_rdev)
+  if (stdin_ && S_ISCHR(st.st_mode) && ::stat("/dev/null", &null) == 0 &&
+      st.st_rdev == null.st_rdev)
     return;
   const char* kind = S_ISDIR(st.st_mode)    ? "a folder"
                      : S_ISCHR(st.st_mode)  ? "a character device"

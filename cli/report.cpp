@@ -162,7 +162,8 @@ ordered_json runJson(const sim::MonteCarloSummary& s) {
                {"runs", s.nees_runs},
                {"interval95", {s.nees_interval95.lo, s.nees_interval95.hi}}};
   ordered_json st;
-  for (int i = 0; i < kSolveStatusCount; ++i) st[toString(static_cast<SolveStatus>(i))] = s.final_status_counts[i];
+  for (int i = 0; i < kSolveStatusCount; ++i)
+    st[toString(static_cast<SolveStatus>(i))] = s.final_status_counts[i];
   j["final_status"] = st;
   ordered_json comps = ordered_json::array();
   for (const sim::ComponentReport& c : s.components) {

@@ -109,10 +109,9 @@ void DivergenceGuard::restore(const DivergenceState& s, int dim) {
   const auto sized = [dim](const VecX& v) { return v.size() == 0 || v.size() == dim; };
   if (!sized(s.hold_sigma) || !sized(s.last_mean) || !sized(s.last_sigma) ||
       s.last_mean.size() != s.last_sigma.size())
-    throw InputError("divergence", "vectors must be empty or have " + std::to_string(dim) +
-                                       " components");
-  if (!s.last_mean.allFinite())
-    throw InputError("divergence.last_mean", "must be finite");
+    throw InputError("divergence",
+                     "vectors must be empty or have " + std::to_string(dim) + " components");
+  if (!s.last_mean.allFinite()) throw InputError("divergence.last_mean", "must be finite");
   for (const VecX* v : {&s.hold_sigma, &s.last_sigma})
     for (int i = 0; i < v->size(); ++i)
       if (!(std::isfinite((*v)[i]) && (*v)[i] >= 0.0))

@@ -640,12 +640,14 @@ std::vector<bool> removeClockGauge(BiasInformation& info, const std::vector<bool
   for (int r = 0; r < m; ++r) parent[static_cast<std::size_t>(r)] = r;
   const auto find = [&](int r) {
     while (parent[static_cast<std::size_t>(r)] != r)
-      r = parent[static_cast<std::size_t>(r)] = parent[static_cast<std::size_t>(parent[static_cast<std::size_t>(r)])];
+      r = parent[static_cast<std::size_t>(r)] =
+          parent[static_cast<std::size_t>(parent[static_cast<std::size_t>(r)])];
     return r;
   };
   for (int i = 0; i < m; ++i)
     for (int j = i + 1; j < m; ++j)
-      if (info.Y.block<kBiasDim, kBiasDim>(biasOffset(i), biasOffset(j)).cwiseAbs().maxCoeff() > 0.0)
+      if (info.Y.block<kBiasDim, kBiasDim>(biasOffset(i), biasOffset(j)).cwiseAbs().maxCoeff() >
+          0.0)
         parent[static_cast<std::size_t>(find(j))] = find(i);
   for (int root = 0; root < m; ++root) {
     bool gauge = false, all_clocks = true;

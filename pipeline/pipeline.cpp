@@ -249,7 +249,8 @@ void Pipeline::addRadarScan(const RadarScan& scan) {
   // track or an estimate (docs/model.md sec. 21).
   const RadarSite& site = network_.sites[static_cast<std::size_t>(scan.radar)];
   bool all_plausible = true;
-  for (const Report& r : scan.reports) all_plausible = all_plausible && plausiblePolar(site, r.polar);
+  for (const Report& r : scan.reports)
+    all_plausible = all_plausible && plausiblePolar(site, r.polar);
   if (!all_plausible) {
     RadarScan kept;
     kept.time_s = scan.time_s;

@@ -73,7 +73,8 @@ bool readBoundedLine(std::istream& in, std::string& out, std::size_t limit, bool
       throw InputError("(file)", source + ": reading the input failed", InputError::Verbatim{});
     }
     if (c == std::char_traits<char>::eof()) {
-      if (in.bad()) throw InputError("(file)", source + ": reading the input failed", InputError::Verbatim{});
+      if (in.bad())
+        throw InputError("(file)", source + ": reading the input failed", InputError::Verbatim{});
       return any;
     }
     any = true;

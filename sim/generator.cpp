@@ -11,8 +11,7 @@ void GridOptions::validate() const {
   if (radars < 2) throw InputError("radars", "must be >= 2, got " + std::to_string(radars));
   if (radars > kMaxRadars)
     throw InputError("radars", "must be at most " + std::to_string(kMaxRadars) +
-                                   " (the most a network may have), got " +
-                                   std::to_string(radars));
+                                   " (the most a network may have), got " + std::to_string(radars));
   if (targets < 1) throw InputError("targets", "must be >= 1, got " + std::to_string(targets));
   if (static_cast<double>(radars) * targets > Limits::kMaxRadarTargetPairs)
     throw InputError("targets", std::to_string(radars) + " radars x " + std::to_string(targets) +

@@ -224,7 +224,8 @@ bool inRange(int v, int n) { return v >= 0 && v < n; }
 void checkShape(const RunResult& r, int index, const RunShape& s) {
   const int dim = kBiasDim * s.radars;
   const BiasEstimate& e = r.final_estimate;
-  check(static_cast<int>(e.status) >= 0 && static_cast<int>(e.status) < kSolveStatusCount, index, "status");
+  check(static_cast<int>(e.status) >= 0 && static_cast<int>(e.status) < kSolveStatusCount, index,
+        "status");
   check(e.mean.size() == dim && e.sigma.size() == dim &&
             static_cast<int>(e.observable.size()) == dim &&
             static_cast<int>(e.applied.size()) == dim,

@@ -140,7 +140,8 @@ class Reader {
   double number(const YAML::Node& node, const std::string& field) const {
     if (!node.IsScalar()) error(node, field, "must be a number, got " + show(node));
     // A quoted scalar ("50") is text in YAML and JSON alike, whatever it spells.
-    if (node.Tag() == "!") error(node, field, "must be a number, not text in quotes, got " + show(node));
+    if (node.Tag() == "!")
+      error(node, field, "must be a number, not text in quotes, got " + show(node));
     double v = 0.0;
     if (!YAML::convert<double>::decode(node, v))
       error(node, field, "must be a number, got " + show(node));

@@ -39,13 +39,24 @@ struct Radar {
 };
 
 // A is the network's clock; B and C are off. Baselines: A-B 15.8 km, A-C 20.6 km, B-C 25 km.
-const std::vector<Radar> kRadars = {
-    {{0.0, 0.0, 0.0}, {30.0, 0.08 * kDeg, 0.08 * kDeg}, {30.0, 0.2 * kDeg, -0.1 * kDeg}, 2e-4,
-     0.0, 0.0},
-    {{15000.0, 5000.0, 30.0}, {40.0, 0.1 * kDeg, 0.1 * kDeg}, {-20.0, -0.15 * kDeg, 0.2 * kDeg},
-     -1e-4, 0.5, 1.3},
-    {{-5000.0, 20000.0, -20.0}, {35.0, 0.09 * kDeg, 0.12 * kDeg}, {10.0, 0.1 * kDeg, 0.05 * kDeg},
-     1.5e-4, -0.3, 2.7}};
+const std::vector<Radar> kRadars = {{{0.0, 0.0, 0.0},
+                                     {30.0, 0.08 * kDeg, 0.08 * kDeg},
+                                     {30.0, 0.2 * kDeg, -0.1 * kDeg},
+                                     2e-4,
+                                     0.0,
+                                     0.0},
+                                    {{15000.0, 5000.0, 30.0},
+                                     {40.0, 0.1 * kDeg, 0.1 * kDeg},
+                                     {-20.0, -0.15 * kDeg, 0.2 * kDeg},
+                                     -1e-4,
+                                     0.5,
+                                     1.3},
+                                    {{-5000.0, 20000.0, -20.0},
+                                     {35.0, 0.09 * kDeg, 0.12 * kDeg},
+                                     {10.0, 0.1 * kDeg, 0.05 * kDeg},
+                                     1.5e-4,
+                                     -0.3,
+                                     2.7}};
 
 struct Target {
   Eigen::Vector3d p0, v;
@@ -129,8 +140,8 @@ std::vector<std::pair<int, double>> truthComponents() {
 Tally study(bool asynchronous, bool all_clocks = false) {
   Network net;
   for (std::size_t r = 0; r < kRadars.size(); ++r)
-    net.sites.push_back({std::string(1, static_cast<char>('A' + r)), kRadars[r].site,
-                         kRadars[r].sigma});
+    net.sites.push_back(
+        {std::string(1, static_cast<char>('A' + r)), kRadars[r].site, kRadars[r].sigma});
   net.priors.resize(kRadars.size());
   for (std::size_t r = 0; r < kRadars.size(); ++r) {
     net.priors[r].estimate[kRangeGain] = true;
@@ -157,14 +168,17 @@ Tally study(bool asynchronous, bool all_clocks = false) {
     if (e.status == SolveStatus::kDiverged) {
       ++t.diverged;
       if (t.diverged <= 3)
-        std::printf("seed %llu diverged: %s\n", static_cast<unsigned long long>(seed),
-                    dynamic_cast<const DynamicEstimator&>(p.estimator()).divergence().reason.c_str());
-      for (bool a : e.applied) EXPECT_FALSE(a) << "seed " << seed << ": a diverged estimate applied";
+        std::printf(
+            "seed %llu diverged: %s\n", static_cast<unsigned long long>(seed),
+            dynamic_cast<const DynamicEstimator&>(p.estimator()).divergence().reason.c_str());
+      for (bool a : e.applied)
+        EXPECT_FALSE(a) << "seed " << seed << ": a diverged estimate applied";
       continue;
     }
     if (all_clocks)
       for (std::size_t r = 0; r < kRadars.size(); ++r) {
-        const auto i = static_cast<std::size_t>(biasOffset(static_cast<RadarIndex>(r)) + kTimeOffset);
+        const auto i =
+            static_cast<std::size_t>(biasOffset(static_cast<RadarIndex>(r)) + kTimeOffset);
         EXPECT_FALSE(e.observable[i]) << "seed " << seed << ": radar " << r << "'s clock";
         EXPECT_FALSE(e.applied[i]) << "seed " << seed << ": radar " << r << "'s clock";
       }
@@ -203,8 +217,8 @@ void expectHonest(const Tally& t, const char* what, bool skip_clocks = false) {
   const int n = static_cast<int>(t.sq_z.size());
   for (int i = 0; i < n; ++i) {
     const int m = t.n_z[static_cast<std::size_t>(i)];
-    if (m == 0 && skip_clocks && truthComponents()[static_cast<std::size_t>(i)].first % kBiasDim ==
-                                     kTimeOffset)
+    if (m == 0 && skip_clocks &&
+        truthComponents()[static_cast<std::size_t>(i)].first % kBiasDim == kTimeOffset)
       continue;
     ASSERT_GT(m, kRuns / 2) << "component " << i;
     const boost::math::chi_squared dist(m);

@@ -446,10 +446,12 @@ std::vector<Case> cases() {
        "--process-noise: only the dynamic",
        kCsvHeader},
       // Values no radar has: refused before they can make every report worthless.
-      {"sigma range 1e300", edit("sigma: {range_m: 50, azimuth_deg: 0.3", "sigma: {range_m: 1e300, azimuth_deg: 0.3"),
+      {"sigma range 1e300",
+       edit("sigma: {range_m: 50, azimuth_deg: 0.3", "sigma: {range_m: 1e300, azimuth_deg: 0.3"),
        run1, "radars[0].sigma.range_m: must be in [1e-6, 1e4] m"},
-      {"sigma azimuth 30 deg", edit("range_m: 50, azimuth_deg: 0.3", "range_m: 50, azimuth_deg: 30"),
-       run1, "radars[0].sigma.azimuth_deg: must be in [5.7e-9, 11.46] deg"},
+      {"sigma azimuth 30 deg",
+       edit("range_m: 50, azimuth_deg: 0.3", "range_m: 50, azimuth_deg: 30"), run1,
+       "radars[0].sigma.azimuth_deg: must be in [5.7e-9, 11.46] deg"},
       {"prior_sigma 1e-300",
        edit(r2, r2 + "    prior_sigma: {range_m: 1e-300, azimuth_deg: 1, elevation_deg: 1}\n"),
        run1, "radars[1].prior_sigma.range: is 1e-300, below 0.001 of the radar's own scale"},
@@ -459,9 +461,12 @@ std::vector<Case> cases() {
        "radars[0].sigma.range_m: must be in",
        kCsvHeader},
       // Inputs that are not files: a FIFO with no writer would wait forever, a device is endless.
-      {"reports: /dev/zero", b, {"register", "--sites", "@", "/dev/zero"},
+      {"reports: /dev/zero",
+       b,
+       {"register", "--sites", "@", "/dev/zero"},
        "'/dev/zero' is a character device, not a reports file"},
-      {"asterix: /dev/urandom", withSacSic(b, "[1, 1]", "[1, 2]"),
+      {"asterix: /dev/urandom",
+       withSacSic(b, "[1, 1]", "[1, 2]"),
        {"register", "--sites", "@", "--asterix", "/dev/urandom"},
        "'/dev/urandom' is a character device, not a recording file"},
       {"state-in: /dev/zero",
@@ -485,21 +490,29 @@ std::vector<Case> cases() {
        {"register", "--sites", "@", "@csv", "--state-out", "/dev/full"},
        "--state-out: '/dev/full' exists and is not a regular file (a character device)",
        kCsvHeader},
-      {"simulate --reports onto /dev/null", b, {"simulate", "@", "--reports", "/dev/null"},
+      {"simulate --reports onto /dev/null",
+       b,
+       {"simulate", "@", "--reports", "/dev/null"},
        "--reports: '/dev/null' exists and is not a regular file (a character device)"},
-      {"generate onto /dev/null", "", {"generate", "grid", "--out", "/dev/null"},
+      {"generate onto /dev/null",
+       "",
+       {"generate", "grid", "--out", "/dev/null"},
        "--out: '/dev/null' exists and is not a regular file"},
       {"radar id with U+202E", edit("id: R1", "id: \"R\u202E1\""), run1,
        "radars[0].id: must not contain control or direction characters (U+202E"},
       {"radar id with U+0085", edit("id: R1", "id: \"R\u00851\""), run1, "(U+85"},
-      {"JSON with a trailing comma", replaced(kBaseJson, "\"velocity_mps\": [-250, 50, 0]}]",
-                                              "\"velocity_mps\": [-250, 50, 0],}]"),
+      {"JSON with a trailing comma",
+       replaced(kBaseJson, "\"velocity_mps\": [-250, 50, 0]}]",
+                "\"velocity_mps\": [-250, 50, 0],}]"),
        run1, "a comma before a closing bracket is not JSON"},
       {"JSON number in quotes", replaced(kBaseJson, "\"period_s\": 4", "\"period_s\": \"4\""), run1,
        "period_s: must be a number, not text in quotes"},
-      {"generate: 3000 radars", "", {"generate", "grid", "--radars", "3000", "--out", "g.yaml"},
+      {"generate: 3000 radars",
+       "",
+       {"generate", "grid", "--radars", "3000", "--out", "g.yaml"},
        "--radars: must be at most 512"},
-      {"sweep: a value given twice", b,
+      {"sweep: a value given twice",
+       b,
        {"generate", "sweep", "@", "--param", "seed=1,1", "--out", "g.yaml"},
        "--param: two scenarios of the sweep would both be named"},
   };
@@ -584,7 +597,8 @@ TEST(HostileOutput, OutputsOntoNodesThatAreNotFilesAreRefusedAndLeftAsTheyWere) 
   // of the run written.
   const fs::path out = dir / "out";
   fs::create_directories(out / "geometry.json");
-  const ToolResult o = runArgv({RADREG_TOOL, "run", sc, "--runs", "2", "--out", out.string()}, 20.0);
+  const ToolResult o =
+      runArgv({RADREG_TOOL, "run", sc, "--runs", "2", "--out", out.string()}, 20.0);
   EXPECT_EQ(o.status, 2) << o.out;
   EXPECT_NE(o.out.find("geometry.json' exists and is not a regular file"), std::string::npos)
       << o.out;
@@ -599,9 +613,9 @@ TEST(HostileOutput, CampaignFoldersAreDistinctAndItsSummaryIsValidCsv) {
   fs::remove_all(dir);
   for (const char* sub : {"x", "y", "z"}) fs::create_directories(dir / sub);
   const std::string named = replaced(kBase, "name: hostile-base", "name: \"odd, name\"");
-  std::vector<std::string> files = {(dir / "x" / "a.yaml").string(), (dir / "y" / "a.yaml").string(),
-                                    (dir / "z" / "a-2.yaml").string(),
-                                    (dir / "z" / "summary.csv.yaml").string()};
+  std::vector<std::string> files = {
+      (dir / "x" / "a.yaml").string(), (dir / "y" / "a.yaml").string(),
+      (dir / "z" / "a-2.yaml").string(), (dir / "z" / "summary.csv.yaml").string()};
   for (const std::string& f : files) std::ofstream(f) << named;
   std::vector<std::string> argv = {RADREG_TOOL, "campaign"};
   argv.insert(argv.end(), files.begin(), files.end());
@@ -641,7 +655,8 @@ TEST(HostileInput, AFifoInputIsRefusedAtOnce) {
 TEST(HostileInput, ImplausibleReportsAreCountedAndDoNotMoveTheEstimate) {
   const std::string scenario = radreg::test::scenarioPath("paper-4.2-L5km.yaml");
   const fs::path clean = workDir() / "clean.csv";
-  ToolResult r = runArgv({RADREG_TOOL, "simulate", scenario, "--labels", "--reports", clean.string()});
+  ToolResult r =
+      runArgv({RADREG_TOOL, "simulate", scenario, "--labels", "--reports", clean.string()});
   ASSERT_EQ(r.status, 0) << r.out;
   std::ifstream in(clean);
   std::string header, first;
@@ -660,7 +675,8 @@ TEST(HostileInput, ImplausibleReportsAreCountedAndDoNotMoveTheEstimate) {
                                  lead + "1e12," + tail + "\n" + lead + "6e6," + tail + "\n" +
                                  rest.str();
   const std::string dirty = writeText("dirty.csv", dirty_text);
-  const ToolResult a = runArgv({RADREG_TOOL, "register", "--sites", scenario, clean.string(), "--json"});
+  const ToolResult a =
+      runArgv({RADREG_TOOL, "register", "--sites", scenario, clean.string(), "--json"});
   const ToolResult b = runArgv({RADREG_TOOL, "register", "--sites", scenario, dirty, "--json"});
   ASSERT_EQ(a.status, 0) << a.out;
   ASSERT_EQ(b.status, 0) << b.out;

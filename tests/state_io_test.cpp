@@ -254,25 +254,40 @@ TEST(StateIo, AnInformationThatIsNotOneOrANegativeCountIsRefused) {
   const Case net{"network", 4, true, true, false, EstimatorKind::kPseudo, 0.0};
   const Case dyn{"dynamic", 3, true, true, false, EstimatorKind::kDynamic, 0.0};
   // R2's range (component 5 of the pair) with a negative information.
-  refusedOn(pair, [](nlohmann::json& j) { j["estimator"]["Y"][5][5] = -1.0; }, "estimator.Y: is not an information");
+  refusedOn(
+      pair, [](nlohmann::json& j) { j["estimator"]["Y"][5][5] = -1.0; },
+      "estimator.Y: is not an information");
   // A symmetric pair of off-diagonal entries far beyond what its diagonal allows: indefinite.
-  refusedOn(pair, [](nlohmann::json& j) {
-    const double v = 100.0 * std::sqrt(j["estimator"]["Y"][5][5].get<double>() *
-                                       j["estimator"]["Y"][6][6].get<double>());
-    j["estimator"]["Y"][5][6] = v;
-    j["estimator"]["Y"][6][5] = v;
-  }, "indefinite");
-  refusedOn(net, [](nlohmann::json& j) {
-    auto& Y = j["estimator"]["units"][0]["Y"];
-    Y[0][0] = -Y[0][0].get<double>();
-  }, "is not an information");
-  refusedOn(dyn, [](nlohmann::json& j) {
-    auto& Y = j["estimator"]["targets"][0]["local"]["Y"];
-    Y[0][0] = -1.0;
-  }, "is not an information");
-  refusedOn(pair, [](nlohmann::json& j) { j["counts"]["received"] = -7; }, "state.counts.received: must be >= 0");
-  refusedOn(pair, [](nlohmann::json& j) { j["counts"]["direct"] = j["counts"]["received"].get<int>() + 1; },
-            "state.counts.received: is less than");
+  refusedOn(
+      pair,
+      [](nlohmann::json& j) {
+        const double v = 100.0 * std::sqrt(j["estimator"]["Y"][5][5].get<double>() *
+                                           j["estimator"]["Y"][6][6].get<double>());
+        j["estimator"]["Y"][5][6] = v;
+        j["estimator"]["Y"][6][5] = v;
+      },
+      "indefinite");
+  refusedOn(
+      net,
+      [](nlohmann::json& j) {
+        auto& Y = j["estimator"]["units"][0]["Y"];
+        Y[0][0] = -Y[0][0].get<double>();
+      },
+      "is not an information");
+  refusedOn(
+      dyn,
+      [](nlohmann::json& j) {
+        auto& Y = j["estimator"]["targets"][0]["local"]["Y"];
+        Y[0][0] = -1.0;
+      },
+      "is not an information");
+  refusedOn(
+      pair, [](nlohmann::json& j) { j["counts"]["received"] = -7; },
+      "state.counts.received: must be >= 0");
+  refusedOn(
+      pair,
+      [](nlohmann::json& j) { j["counts"]["direct"] = j["counts"]["received"].get<int>() + 1; },
+      "state.counts.received: is less than");
 }
 
 TEST(StateIo, AStateOfAnotherNetworkOrSetupIsRefusedAndChangesNothing) {

@@ -2,7 +2,7 @@ radreg_add_library(engine
   SOURCES bias_model.cpp bounds.cpp compensation.cpp estimator.cpp geometry.cpp information.cpp
           network.cpp network_estimator.cpp network_solve.cpp network_schedule.cpp
           scan_fusion.cpp target_grouping.cpp pairwise_estimator.cpp prior.cpp solver.cpp statistics.cpp
-          askf_estimator.cpp dynamic_estimator.cpp divergence.cpp motion.cpp
+          askf_estimator.cpp clock_gauge.cpp dynamic_estimator.cpp divergence.cpp motion.cpp
           target_scan.cpp
   PUBLIC_DEPS Eigen3::Eigen
   PRIVATE_DEPS Boost::headers)

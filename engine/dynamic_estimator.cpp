@@ -8,6 +8,7 @@
 #include <limits>
 #include <sstream>
 
+#include "radreg/engine/detail/clock_gauge.hpp"
 #include "radreg/engine/error.hpp"
 #include "radreg/engine/geometry.hpp"
 #include "radreg/engine/target_scan.hpp"
@@ -619,64 +620,6 @@ std::size_t DynamicEstimator::numTargets() const { return targets_.size(); }
 
 BiasInformation DynamicEstimator::information() const { return total_; }
 
-namespace {
-
-// Eq. 4d: where every radar of a connected group estimates its clock and nothing else tells
-// time (no reference clock, no cooperative target's own report), moving all of their clocks by
-// one delta and every target's path by delta in time changes no report: that direction u is
-// a gauge freedom. Linearising each report at slightly different states leaves round-off and
-// second-order terms along u that the solver would take for information, and the estimate then
-// wanders along u (tens of seconds) dragging the other components with it. The data's
-// information is projected orthogonally to u in the normalised coordinates of eq. 8:
-// Y <- Q' Y Q, y <- Q' y with Q = I - u a', a = S^-2 u / (u' S^-2 u), S the sensor scales.
-// Returns, per component, whether it lies in such a group (its clock is relative only), and
-// in `anchors` the clock of each group's first radar.
-std::vector<bool> removeClockGauge(BiasInformation& info, const std::vector<bool>& fixed,
-                                   const VecX& scale, std::vector<bool>& anchors) {
-  const int m = info.numRadars();
-  std::vector<bool> relative(static_cast<std::size_t>(info.dim()), false);
-  anchors = relative;
-  std::vector<int> parent(static_cast<std::size_t>(m));
-  for (int r = 0; r < m; ++r) parent[static_cast<std::size_t>(r)] = r;
-  const auto find = [&](int r) {
-    while (parent[static_cast<std::size_t>(r)] != r)
-      r = parent[static_cast<std::size_t>(r)] =
-          parent[static_cast<std::size_t>(parent[static_cast<std::size_t>(r)])];
-    return r;
-  };
-  for (int i = 0; i < m; ++i)
-    for (int j = i + 1; j < m; ++j)
-      if (info.Y.block<kBiasDim, kBiasDim>(biasOffset(i), biasOffset(j)).cwiseAbs().maxCoeff() >
-          0.0)
-        parent[static_cast<std::size_t>(find(j))] = find(i);
-  for (int root = 0; root < m; ++root) {
-    bool gauge = false, all_clocks = true;
-    for (int r = 0; r < m; ++r) {
-      if (find(r) != root) continue;
-      gauge = true;
-      all_clocks = all_clocks && !fixed[static_cast<std::size_t>(biasOffset(r) + kTimeOffset)];
-    }
-    if (!gauge || !all_clocks) continue;
-    VecX u = VecX::Zero(info.dim());
-    anchors[static_cast<std::size_t>(biasOffset(root) + kTimeOffset)] = true;
-    for (int r = 0; r < m; ++r)
-      if (find(r) == root) {
-        u[biasOffset(r) + kTimeOffset] = 1.0;
-        relative[static_cast<std::size_t>(biasOffset(r) + kTimeOffset)] = true;
-      }
-    VecX a = u.cwiseQuotient(scale.cwiseAbs2());
-    a /= u.dot(a);
-    const VecX Yu = info.Y * u;
-    const double uYu = u.dot(Yu);
-    info.Y -= a * Yu.transpose() + Yu * a.transpose();
-    info.Y += uYu * a * a.transpose();
-    info.y -= u.dot(info.y) * a;
-  }
-  return relative;
-}
-
-}  // namespace
-
 void DynamicEstimator::solve() {
   // The sum over targets in target order (eq. 20): the same bits for any schedule.
   total_ = retired_;
@@ -685,7 +628,7 @@ void DynamicEstimator::solve() {
   std::vector<bool> anchors;
   const std::vector<bool> relative =
       time_offsets_ && intake_.references_used == 0
-          ? removeClockGauge(total_, fixed_, noise_, anchors)
+          ? detail::removeClockGauge(total_, fixed_, noise_, anchors)
           : std::vector<bool>(static_cast<std::size_t>(total_.dim()), false);
   BiasInformation with_prior = total_;
   with_prior.Y += prior_.Y;

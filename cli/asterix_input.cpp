@@ -33,25 +33,9 @@ pipeline::Recording readAsterix(std::istream& in, const std::string& source,
                                 const sim::Scenario& sites,
                                 std::optional<pipeline::asterix::Framing> framing) {
   const std::vector<pipeline::AsterixSource> sources = asterixSources(sites);
-  std::vector<std::uint8_t> bytes;
-  char buf[1 << 16];
-  while (in.read(buf, sizeof buf) || in.gcount() > 0) {
-    if (bytes.size() + static_cast<std::size_t>(in.gcount()) > kMaxAsterixBytes)
-      throw InputError("(file)", source + ": more than 1 GiB of ASTERIX (the limit of one run)",
-                       InputError::Verbatim{});
-    bytes.insert(bytes.end(), buf, buf + in.gcount());
-  }
-  if (bytes.empty()) throw InputError("(file)", source + ": is empty", InputError::Verbatim{});
-  const pipeline::asterix::Framing f = framing ? *framing : pipeline::asterix::detectFraming(bytes);
-  std::int64_t envelopes = 0;
-  if (f == pipeline::asterix::Framing::kFinal)
-    bytes = pipeline::asterix::unwrapFinal(bytes, source, &envelopes);
   const auto frame = sites.frame();
-  pipeline::Recording rec = pipeline::recordingFromAsterix(
-      pipeline::asterix::decode(bytes, source), sites.sites(), sources, frame ? &*frame : nullptr);
-  rec.counts.framing = f;
-  rec.counts.envelopes = envelopes;
-  return rec;
+  return pipeline::readRecording(in, source, sites.sites(), sources, frame ? &*frame : nullptr,
+                                 framing);
 }
 
 nlohmann::ordered_json asterixCountsJson(const pipeline::RecordingCounts& c) {

@@ -13,9 +13,6 @@
 
 namespace radreg::cli {
 
-/// The most octets a recording may have.
-inline constexpr std::size_t kMaxAsterixBytes = std::size_t{1} << 30;
-
 /// `--asterix-framing`: "auto" (detect), "raw" or "final".
 std::optional<pipeline::asterix::Framing> parseFraming(const std::string& text);
 
@@ -24,7 +21,7 @@ std::vector<pipeline::AsterixSource> asterixSources(const sim::Scenario& sites);
 
 /// Reads and converts the recording `in` for the radars of `sites` (each needs sac_sic), in
 /// `framing` (nullopt: detected). Throws InputError naming the radar without one, the file past
-/// kMaxAsterixBytes, or what the decoder found malformed.
+/// pipeline::kMaxRecordingBytes, or what the decoder found malformed.
 pipeline::Recording readAsterix(std::istream& in, const std::string& source,
                                 const sim::Scenario& sites,
                                 std::optional<pipeline::asterix::Framing> framing = std::nullopt);

@@ -27,6 +27,31 @@ DivergenceGuard::DivergenceGuard(DivergenceOptions options) : options_(options) 
   options_.validate();
 }
 
+namespace {
+
+// Why `chi2` fails eq. 33b's test at (dof, alpha), or empty; dof > 0 and alpha > 0.
+std::string residualReason(double chi2, double dof, double alpha) {
+  std::ostringstream why;
+  if (!std::isfinite(chi2)) {
+    why << "residual chi-square not finite";
+    return why.str();
+  }
+  const boost::math::chi_squared d(dof);
+  const double limit = boost::math::quantile(boost::math::complement(d, alpha));
+  if (chi2 > limit)
+    why << "residual chi-square " << chi2 << " for " << dof << " dof (limit " << limit << ")";
+  return why.str();
+}
+
+}  // namespace
+
+std::string residualTest(BiasEstimate& estimate, double chi2, double dof, double alpha) {
+  if (!(dof > 0.0) || !(alpha > 0.0) || std::isnan(chi2)) return {};
+  std::string why = residualReason(chi2, dof, alpha);
+  if (!why.empty()) markDiverged(estimate);
+  return why;
+}
+
 void markDiverged(BiasEstimate& estimate) {
   estimate.status = SolveStatus::kDiverged;
   estimate.applied.assign(estimate.applied.size(), false);
@@ -84,18 +109,15 @@ bool DivergenceGuard::check(BiasEstimate& e, double chi2, double dof,
           << " times";
     }
   }
-  // Eq. 33b: the residuals at the estimate.
-  if (dof > 0.0 && options_.residual_alpha > 0.0 && std::isfinite(chi2)) {
-    const boost::math::chi_squared d(dof);
-    const double limit = boost::math::quantile(boost::math::complement(d, options_.residual_alpha));
-    if (chi2 > limit) {
+  // Eq. 33b: the residuals at the estimate (a NaN chi-square is an alarm here: the dynamic
+  // estimator's cost is always known).
+  if (dof > 0.0 && options_.residual_alpha > 0.0) {
+    const std::string residuals = residualReason(chi2, dof, options_.residual_alpha);
+    if (!residuals.empty()) {
       ++state_.residual_alarms;
       if (why.tellp() != 0) why << "; ";
-      why << "residual chi-square " << chi2 << " for " << dof << " dof (limit " << limit << ")";
+      why << residuals;
     }
-  } else if (dof > 0.0 && !std::isfinite(chi2)) {
-    ++state_.residual_alarms;
-    why << "residual chi-square not finite";
   }
   state_.reason = why.str();
   if (state_.reason.empty()) return false;

@@ -69,4 +69,10 @@ class DivergenceGuard {
 /// Marks `estimate` diverged: status kDiverged, no component applied.
 void markDiverged(BiasEstimate& estimate);
 
+/// Eq. 33b on its own, for the estimators that solve on demand: when the data's chi-square
+/// `chi2` at the estimate is beyond the 1 - `alpha` quantile of chi-square(`dof`), or is not
+/// finite, marks `estimate` diverged and returns why; else returns empty. No test when
+/// dof <= 0, alpha == 0 or chi2 is NaN (a cost not known, LocalInformation::cost).
+std::string residualTest(BiasEstimate& estimate, double chi2, double dof, double alpha);
+
 }  // namespace radreg

@@ -222,6 +222,8 @@ void DynamicOptions::validate(std::size_t num_radars) const {
   if (!(consistency_alpha > 0.0 && consistency_alpha < 1.0))
     bad("consistency_alpha", consistency_alpha, "must be in (0, 1)");
   if (!(retire_after_s > 0.0)) bad("retire_after_s", retire_after_s, "must be > 0");
+  if (max_open_targets < 1)
+    bad("max_open_targets", static_cast<double>(max_open_targets), "must be >= 1");
   observability.validate();
   divergence.validate();
   validatePriors(priors, num_radars);
@@ -580,13 +582,36 @@ DynamicEstimator::DynamicEstimator(std::vector<RadarSite> sites,
 }
 
 void DynamicEstimator::retire(double now_s) {
+  // Which go: the targets silent for retire_after_s, then, past max_open_targets, those of the
+  // rest silent the longest (ties by label: the same choice on any schedule).
+  std::vector<char> go(targets_.size(), 0);
+  std::vector<std::size_t> open;
+  for (std::size_t k = 0; k < targets_.size(); ++k) {
+    if (now_s - targets_[k]->times.back() > options_.retire_after_s)
+      go[k] = 1;
+    else
+      open.push_back(k);
+  }
+  const auto limit = static_cast<std::size_t>(options_.max_open_targets);
+  if (open.size() > limit) {
+    const std::size_t excess = open.size() - limit;
+    std::nth_element(open.begin(), open.begin() + static_cast<std::ptrdiff_t>(excess - 1),
+                     open.end(), [&](std::size_t a, std::size_t b) {
+                       const Target &ta = *targets_[a], &tb = *targets_[b];
+                       return ta.times.back() != tb.times.back()
+                                  ? ta.times.back() < tb.times.back()
+                                  : ta.label < tb.label;
+                     });
+    for (std::size_t i = 0; i < excess; ++i) go[open[i]] = 1;
+    retired_for_limit_ += static_cast<std::int64_t>(excess);
+  }
   // Targets in index order; each retired one's information joins retired_ in that order, so
   // the sums do not depend on the schedule.
   std::size_t kept = 0;
   bool any = false;
   for (std::size_t k = 0; k < targets_.size(); ++k) {
     Target& t = *targets_[k];
-    if (now_s - t.times.back() > options_.retire_after_s) {
+    if (go[k]) {
       mergeLocal(t.local, retired_);
       int rank = 0;
       const double c = t.info.conditionalCost(t.localBias(b_lin_), &rank);
@@ -657,7 +682,9 @@ void DynamicEstimator::solve() {
 
 void DynamicEstimator::addScan(const Scan& scan) {
   checkScanTime(scan.time_s, last_time_);
-  if (std::isfinite(options_.retire_after_s)) retire(scan.time_s);
+  if (std::isfinite(options_.retire_after_s) ||
+      targets_.size() > static_cast<std::size_t>(options_.max_open_targets))
+    retire(scan.time_s);
   // Intake: every report is used or counted as rejected with its reason. Each target's
   // observations become one new scan of that target.
   const std::vector<TargetObservations> groups = groupByTarget(scan, sites_, intake_);
@@ -766,6 +793,7 @@ DynamicEstimator::State DynamicEstimator::state() const {
   }
   s.retired = retired_;
   s.retired_targets = retired_targets_;
+  s.retired_for_limit = retired_for_limit_;
   s.retired_chi2 = retired_chi2_;
   s.retired_dof = retired_dof_;
   s.retired_tested = retired_tested_;
@@ -786,6 +814,8 @@ void DynamicEstimator::restore(const State& s) {
   if (!(std::isfinite(s.last_time_s) ||
         (s.last_time_s < 0 && std::isinf(s.last_time_s) && s.targets.empty())))
     throw InputError("last_time_s", "must be finite (or -inf before the first scan)");
+  if (s.retired_for_limit < 0 || s.retired_for_limit > s.retired_targets)
+    throw InputError("retired_for_limit", "must be in [0, retired_targets]");
   for (const std::int64_t n : {s.retired_targets, s.replays, std::int64_t{s.retired_tested},
                                std::int64_t{s.retired_flagged}})
     if (n < 0) throw InputError("retired_targets", "counts must be >= 0");
@@ -855,6 +885,7 @@ void DynamicEstimator::restore(const State& s) {
   index_ = std::move(index);
   retired_ = s.retired;
   retired_targets_ = s.retired_targets;
+  retired_for_limit_ = s.retired_for_limit;
   retired_chi2_ = s.retired_chi2;
   retired_dof_ = s.retired_dof;
   retired_tested_ = s.retired_tested;

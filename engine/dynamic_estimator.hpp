@@ -148,6 +148,11 @@ struct DynamicOptions {
   /// numbers). Memory then follows the targets in the air, not all there ever were. Default
   /// 120 s; +inf keeps every target.
   double retire_after_s = 120.0;
+  /// At most this many targets are open at once: past it, the targets silent the longest are
+  /// retired early (as above: their information kept, nothing lost), so that memory stays
+  /// bounded whatever the labels (about 2 kB per open target and stored scan). Counted in
+  /// retiredForLimit(). Default 100,000.
+  std::int64_t max_open_targets = 100'000;
   /// False-alarm probability of the motion-model consistency test (eq. 22). Default 0.01.
   double consistency_alpha = 0.01;
   ObservabilityOptions observability;
@@ -196,6 +201,8 @@ class DynamicEstimator final : public RegistrationEstimator {
   std::size_t numTargets() const;
   /// Targets retired so far (see DynamicOptions::retire_after_s).
   std::int64_t retiredTargets() const { return retired_targets_; }
+  /// Of those, retired early because max_open_targets were open.
+  std::int64_t retiredForLimit() const { return retired_for_limit_; }
   /// The network biases the next scan is linearised at.
   const VecX& linearizationPoint() const { return b_lin_; }
   /// Filter replays done by re-linearisation, summed over targets.
@@ -233,6 +240,7 @@ class DynamicEstimator final : public RegistrationEstimator {
     std::vector<TargetState> targets;
     BiasInformation retired;  ///< The retired targets' information.
     std::int64_t retired_targets = 0;
+    std::int64_t retired_for_limit = 0;
     double retired_chi2 = 0.0, retired_dof = 0.0;
     int retired_tested = 0, retired_flagged = 0;
     VecX linearization_point;
@@ -259,6 +267,7 @@ class DynamicEstimator final : public RegistrationEstimator {
   std::unordered_map<std::uint64_t, std::size_t> index_;
   BiasInformation retired_;  // the retired targets' information, in retirement order
   std::int64_t retired_targets_ = 0;
+  std::int64_t retired_for_limit_ = 0;
   double retired_chi2_ = 0.0, retired_dof_ = 0.0;  // their motion-model fit when retired
   int retired_tested_ = 0, retired_flagged_ = 0;
   VecX noise_;             // sensor sigma per bias component

@@ -91,6 +91,11 @@ void checkLocalInformation(const std::string& field, const LocalInformation& li,
   if (li.measurements < 0)
     throw InputError(field + ".measurements",
                      "must be >= 0, got " + std::to_string(li.measurements));
+  if (std::isinf(li.cost))
+    throw InputError(field + ".cost", "must be finite (or not given), got " + std::to_string(li.cost));
+  if (li.residual_dof < 0)
+    throw InputError(field + ".residual_dof",
+                     "must be >= 0, got " + std::to_string(li.residual_dof));
 }
 
 void checkBiasInformation(const std::string& field, const BiasInformation& info, int num_radars,
@@ -192,6 +197,16 @@ BiasInformation BlockInformation::dense() const {
   out.y = y_;
   out.measurements = measurements_;
   return out;
+}
+
+ResidualSum residualChi2(const LocalInformation& unit, const VecX& b) {
+  const int k = static_cast<int>(unit.radars.size());
+  VecX bu(kBiasDim * k);
+  for (int i = 0; i < k; ++i)
+    bu.segment<kBiasDim>(kBiasDim * i) = b.segment<kBiasDim>(biasOffset(unit.radars[i]));
+  // eq. 33c: cost - 2 b'y + b'Y b, each unit apart so that the terms stay of the unit's size.
+  const double chi2 = unit.cost - 2.0 * bu.dot(unit.y) + bu.dot(unit.Y * bu);
+  return {chi2, unit.residual_dof};
 }
 
 double normalizedTrace(const std::vector<LocalInformation>& units, const VecX& scale) {

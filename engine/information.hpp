@@ -44,7 +44,24 @@ struct LocalInformation {
   MatX Y;
   VecX y;
   std::int64_t measurements = 0;
+  /// The data's cost at zero bias in the absolute form, sum of u' W u after the targets'
+  /// positions are eliminated (docs/model.md eq. 33c): with Y and y it gives the residual
+  /// chi-square at any bias, cost - 2 b'y + b'Y b. NaN when not known (a state saved
+  /// without it): no residual test then.
+  double cost = 0.0;
+  /// The scalar residuals' degrees of freedom that went in (3 per pseudo-measurement, 3k - 3
+  /// per target-scan of k reports, 3 more with a reference position).
+  std::int64_t residual_dof = 0;
 };
+
+/// eq. 33c: the data's residual chi-square of `units` at the biases `b` (all radars),
+/// summed unit by unit, and its degrees of freedom before the estimated parameters are taken
+/// off. The chi-square is NaN when a unit's cost is not known.
+struct ResidualSum {
+  double chi2 = 0.0;
+  std::int64_t dof = 0;
+};
+ResidualSum residualChi2(const LocalInformation& unit, const VecX& b);
 
 /// The same information as BiasInformation, kept as its non-zero kBiasDim x kBiasDim blocks row by
 /// row. A network's radars see few others, so the dense matrix is mostly zeros: adding a scan and

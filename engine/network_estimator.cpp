@@ -12,6 +12,7 @@
 #include <Eigen/LU>
 #include <Eigen/SparseCore>
 
+#include "radreg/engine/divergence.hpp"
 #include "radreg/engine/error.hpp"
 #include "radreg/engine/information.hpp"
 
@@ -30,6 +31,8 @@ void NetworkOptions::validate(std::size_t num_radars) const {
                      "must be >= 0, got " + std::to_string(relinearize_growth));
   if (lookahead < 1)
     throw InputError("lookahead", "must be >= 1, got " + std::to_string(lookahead));
+  if (!(residual_alpha >= 0.0 && residual_alpha < 1.0))
+    throw InputError("residual_alpha", "must be in [0, 1), got " + std::to_string(residual_alpha));
   observability.validate();
   validatePriors(priors, num_radars);
   prior.validate(kBiasDim * static_cast<int>(num_radars));
@@ -66,8 +69,29 @@ BiasInformation NetworkEstimator::information() const {
   return out;
 }
 
-BiasEstimate NetworkEstimator::estimate() const {
-  return solveBias(withPriors(information()), sites_, fixed_, options_.observability);
+BiasEstimate NetworkEstimator::solveChecked(std::string* reason) const {
+  BiasEstimate e = solveBias(withPriors(information()), sites_, fixed_, options_.observability);
+  if (e.status == SolveStatus::kNoData) return e;
+  // eq. 33c, unit by unit in radar-set order (deterministic).
+  double chi2 = 0.0;
+  std::int64_t dof = 0;
+  for (const auto& [radars, li] : units_) {
+    const ResidualSum r = residualChi2(li, e.mean);
+    chi2 += r.chi2;
+    dof += r.dof;
+  }
+  std::string why =
+      residualTest(e, chi2, static_cast<double>(dof - e.rank), options_.residual_alpha);
+  if (reason) *reason = std::move(why);
+  return e;
+}
+
+BiasEstimate NetworkEstimator::estimate() const { return solveChecked(nullptr); }
+
+std::string NetworkEstimator::divergenceReason() const {
+  std::string why;
+  solveChecked(&why);
+  return why;
 }
 
 NetworkEstimator::NetworkEstimator(NetworkEstimator&&) noexcept = default;
@@ -204,6 +228,8 @@ void NetworkEstimator::accumulateUnits(std::vector<LocalInformation>& units) {
       slot[u]->Y += units[u].Y;
       slot[u]->y += units[u].y;
       slot[u]->measurements += units[u].measurements;
+      slot[u]->cost += units[u].cost;
+      slot[u]->residual_dof += units[u].residual_dof;
     }
   });
 }

@@ -39,6 +39,9 @@ struct NetworkOptions {
   /// at a time, as addScan). Default 4.
   int lookahead = 4;
   ObservabilityOptions observability;
+  /// The residual test's false-alarm probability (eq. 33b), as in PairwiseOptions. Default
+  /// 1e-6; 0 turns it off.
+  double residual_alpha = 1e-6;
   /// Per radar, empty for none. Throws InputError if a radar is both a reference and given a
   /// prior, or if a prior sigma is not positive.
   std::vector<RadarPrior> priors;
@@ -92,6 +95,7 @@ class NetworkEstimator final : public RegistrationEstimator {
   /// Solution with the priors added and the reference radars fixed.
   BiasEstimate estimate() const override;
   const IntakeCounts& intake() const override { return intake_; }
+  std::string divergenceReason() const override;
 
   /// Accumulated information of each work unit, keyed by its sorted radar set.
   const std::map<std::vector<RadarIndex>, LocalInformation>& units() const { return units_; }
@@ -126,6 +130,8 @@ class NetworkEstimator final : public RegistrationEstimator {
 
  private:
   struct SolveCache;
+  /// The estimate and, when the residual test fails, why.
+  BiasEstimate solveChecked(std::string* reason) const;
   /// A fast solve for the linearisation point: the noise-normalised information with the
   /// priors, the reference radars removed and a tiny ridge (1e-9 of its largest diagonal, so
   /// that gauge directions stay near zero). It is factored as a sparse Cholesky over its

@@ -6,6 +6,7 @@
 #include <cassert>
 #include <cmath>
 
+#include "radreg/engine/divergence.hpp"
 #include "radreg/engine/error.hpp"
 #include "radreg/engine/geometry.hpp"
 
@@ -26,6 +27,8 @@ void PairwiseOptions::validate() const {
     throw InputError("max_iterations", "must be >= 1, got " + std::to_string(max_iterations));
   if (!(iteration_step > 0.0))
     throw InputError("iteration_step", "must be > 0, got " + std::to_string(iteration_step));
+  if (!(residual_alpha >= 0.0 && residual_alpha < 1.0))
+    throw InputError("residual_alpha", "must be in [0, 1), got " + std::to_string(residual_alpha));
   observability.validate();
 }
 
@@ -81,13 +84,13 @@ PairLinearization linearizePair(const RadarSite& sa, const RadarSite& sb, const 
   return lin;
 }
 
-void PairwiseEstimator::accumulate(const Report& ra, const Report& rb, PairMat& Y,
-                                   PairVec& y) const {
+void PairwiseEstimator::accumulate(const Report& ra, const Report& rb, PairMat& Y, PairVec& y,
+                                   double& cost) const {
   const PairLinearization lin =
       linearizePair(sites_[a_], sites_[b_], *model_, ra.polar, rb.polar, b_lin_, options_.jacobian,
                     options_.unbiased_conversion, ra.extra_sigma_m * ra.extra_sigma_m,
                     rb.extra_sigma_m * rb.extra_sigma_m);
-  addPseudoMeasurement(lin, b_lin_, Y, y);
+  addPseudoMeasurement(lin, b_lin_, Y, y, &cost);
 }
 
 void PairwiseEstimator::addScan(const Scan& scan) {
@@ -133,7 +136,8 @@ void PairwiseEstimator::addScan(const Scan& scan) {
   measurements_ += static_cast<std::int64_t>(pairs_.size());
   if (pairs_.empty()) return;
   if (!options_.relinearize) {
-    for (const auto& [ia, ib] : pairs_) accumulate(scan.reports[ia], scan.reports[ib], Y_, y_);
+    for (const auto& [ia, ib] : pairs_)
+      accumulate(scan.reports[ia], scan.reports[ib], Y_, y_, cost_);
     return;
   }
   // Iterated update: linearise this scan at the estimate that includes it (Pitfall 2).
@@ -142,13 +146,16 @@ void PairwiseEstimator::addScan(const Scan& scan) {
   for (int iter = 1;; ++iter) {
     PairMat Ys = Y_;
     PairVec ys = y_;
-    for (const auto& [ia, ib] : pairs_) accumulate(scan.reports[ia], scan.reports[ib], Ys, ys);
+    double cs = cost_;
+    for (const auto& [ia, ib] : pairs_)
+      accumulate(scan.reports[ia], scan.reports[ib], Ys, ys, cs);
     PairVec b_new;
     const bool solved = solvePair(Ys, ys, b_new);
     const double step = solved ? (b_new - b_lin_).cwiseQuotient(sigma).cwiseAbs().maxCoeff() : 0.0;
     if (!solved || step <= options_.iteration_step || iter >= options_.max_iterations) {
       Y_ = Ys;
       y_ = ys;
+      cost_ = cs;
       if (solved) b_lin_ = b_new;
       return;
     }
@@ -165,10 +172,13 @@ void PairwiseEstimator::restore(const State& state) {
   checkVector("linearization_point", state.linearization_point, d);
   if (state.measurements < 0)
     throw InputError("measurements", "must be >= 0, got " + std::to_string(state.measurements));
+  if (!(std::isnan(state.cost) || (std::isfinite(state.cost) && state.cost >= 0.0)))
+    throw InputError("cost", "must be finite and >= 0, got " + std::to_string(state.cost));
   state.intake.validate("intake");
   Y_ = state.Y;
   y_ = state.y;
   measurements_ = state.measurements;
+  cost_ = state.cost;
   b_lin_ = state.linearization_point;
   intake_ = state.intake;
 }
@@ -197,8 +207,25 @@ BiasInformation PairwiseEstimator::information() const {
   return info;
 }
 
-BiasEstimate PairwiseEstimator::estimate() const {
-  return solveBias(information(), sites_, options_.observability);
+BiasEstimate PairwiseEstimator::solveChecked(std::string* reason) const {
+  BiasEstimate e = solveBias(information(), sites_, options_.observability);
+  if (e.status == SolveStatus::kNoData) return e;
+  PairVec b;
+  b << e.radarBias(a_), e.radarBias(b_);
+  // eq. 33c over the pair: 3 scalar residuals per pseudo-measurement.
+  const double chi2 = cost_ - 2.0 * b.dot(y_) + b.dot(Y_ * b);
+  const double dof = 3.0 * static_cast<double>(measurements_) - e.rank;
+  std::string why = residualTest(e, chi2, dof, options_.residual_alpha);
+  if (reason) *reason = std::move(why);
+  return e;
+}
+
+BiasEstimate PairwiseEstimator::estimate() const { return solveChecked(nullptr); }
+
+std::string PairwiseEstimator::divergenceReason() const {
+  std::string why;
+  solveChecked(&why);
+  return why;
 }
 
 }  // namespace radreg

@@ -38,13 +38,18 @@ PairLinearization linearizePair(const RadarSite& a, const RadarSite& b, const Bi
                                 double extra_var_a = 0.0, double extra_var_b = 0.0);
 
 /// Adds the pseudo-measurement `lin`, linearised at `b_lin`, to (Y, y) in the absolute form of
-/// eq. 6: Y += H' W H, y += H' W (r + H b_lin), W = R^-1.
+/// eq. 6: Y += H' W H, y += H' W u with u = r + H b_lin, W = R^-1; and, if `cost` is given,
+/// u' W u to it (eq. 33c).
 template <typename DerivedY, typename Derivedy>
 void addPseudoMeasurement(const PairLinearization& lin, const PairVec& b_lin,
-                          Eigen::MatrixBase<DerivedY>& Y, Eigen::MatrixBase<Derivedy>& y) {
-  const MatP3 HtW = lin.H.transpose() * lin.R.inverse();
+                          Eigen::MatrixBase<DerivedY>& Y, Eigen::MatrixBase<Derivedy>& y,
+                          double* cost = nullptr) {
+  const Mat3 W = lin.R.inverse();
+  const MatP3 HtW = lin.H.transpose() * W;
+  const Vec3 u = lin.residual + lin.H * b_lin;
   Y.derived().noalias() += HtW * lin.H;
-  y.derived().noalias() += HtW * (lin.residual + lin.H * b_lin);
+  y.derived().noalias() += HtW * u;
+  if (cost) *cost += u.dot(W * u);
 }
 
 struct PairwiseOptions {
@@ -62,6 +67,10 @@ struct PairwiseOptions {
   /// Default true: reports converted without the bias of the nonlinear conversion (eq. 2b).
   bool unbiased_conversion = true;
   ObservabilityOptions observability;
+  /// The residual test's false-alarm probability (eq. 33b): an estimate whose data's
+  /// chi-square is beyond its 1 - alpha quantile is kDiverged, nothing applied. 0 turns the
+  /// test off. Default 1e-6.
+  double residual_alpha = 1e-6;
 
   /// The seed's recipe: Jacobian at the raw report, linearised at zero bias, plain conversion.
   static PairwiseOptions seedLiteral();
@@ -85,7 +94,7 @@ class PairwiseEstimator final : public RegistrationEstimator {
   /// for the same target at the same time, at the current linearisation point (the inner step
   /// of addScan, eqs. 5-7).
   void addPair(const Vec3& polar_a, const Vec3& polar_b) {
-    accumulate(Report{a_, 0, polar_a}, Report{b_, 0, polar_b}, Y_, y_);
+    accumulate(Report{a_, 0, polar_a}, Report{b_, 0, polar_b}, Y_, y_, cost_);
     ++measurements_;
   }
 
@@ -99,14 +108,18 @@ class PairwiseEstimator final : public RegistrationEstimator {
     std::int64_t measurements = 0;
     PairVec linearization_point = PairVec::Zero();
     IntakeCounts intake;
+    double cost = 0.0;  ///< As LocalInformation::cost (NaN: not known).
   };
-  State state() const { return {Y_, y_, measurements_, b_lin_, intake_}; }
+  State state() const { return {Y_, y_, measurements_, b_lin_, intake_, cost_}; }
+  std::string divergenceReason() const override;
   /// Replaces what this estimator has learnt by `state`; throws InputError naming the field
   /// for non-finite values, an asymmetric information or inconsistent counts.
   void restore(const State& state);
 
  private:
-  void accumulate(const Report& ra, const Report& rb, PairMat& Y, PairVec& y) const;
+  void accumulate(const Report& ra, const Report& rb, PairMat& Y, PairVec& y, double& cost) const;
+  /// The estimate and, when the residual test fails, why.
+  BiasEstimate solveChecked(std::string* reason) const;
   /// Solves Y b = y over the pair; false if there is no information yet.
   bool solvePair(const PairMat& Y, const PairVec& y, PairVec& b) const;
 
@@ -117,6 +130,7 @@ class PairwiseEstimator final : public RegistrationEstimator {
   PairMat Y_ = PairMat::Zero();
   PairVec y_ = PairVec::Zero();
   std::int64_t measurements_ = 0;
+  double cost_ = 0.0;
   PairVec b_lin_ = PairVec::Zero();
   IntakeCounts intake_;
   std::vector<std::pair<std::uint64_t, std::int32_t>> order_;  // reused grouping buffer

@@ -60,7 +60,8 @@ std::vector<LocalInformation> NaivePairsFusion::evaluate(const std::vector<Radar
             linearizePair(sites[a.radar], sites[b.radar], model, a.polar, b.polar, bl, point, true,
                           a.extra_sigma_m * a.extra_sigma_m, b.extra_sigma_m * b.extra_sigma_m);
         LocalInformation& u = unitFor(units, {a.radar, b.radar});
-        addPseudoMeasurement(lin, bl, u.Y, u.y);
+        addPseudoMeasurement(lin, bl, u.Y, u.y, &u.cost);
+        u.residual_dof += 3;
         ++u.measurements;
       }
     }

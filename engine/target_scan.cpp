@@ -61,7 +61,12 @@ void addTargetScanInformation(const std::vector<RadarSite>& sites, const BiasMod
   // Eq. 13: u_i = z_i + H_i b_lin_i = p + H_i b_i + v_i with H_i = -dz_i/db_i.
   SmallVec<Eigen::Matrix<double, kBiasDim, 3>> L_bp(k);  // Lambda_bp, block i
   Vec3 eta_p = Vec3::Zero();
-  if (reference) eta_p = reference->position / (reference->sigma_m * reference->sigma_m);
+  double cost = 0.0;  // eq. 33c: u' W u before the position is eliminated
+  if (reference) {
+    const double w = 1.0 / (reference->sigma_m * reference->sigma_m);
+    eta_p = w * reference->position;
+    cost = w * reference->position.squaredNorm();
+  }
   for (int i = 0; i < k; ++i) {
     const BiasVec b = b_lin.segment<kBiasDim>(biasOffset(reports[i]->radar));
     const Mat3B H = -J[i] * Jcb[i];
@@ -71,6 +76,7 @@ void addTargetScanInformation(const std::vector<RadarSite>& sites, const BiasMod
     L_bp[i] = HtW;
     out.y.segment<kBiasDim>(kBiasDim * i) += HtW * u;  // eta_b
     eta_p += W[i] * u;
+    cost += u.dot(W[i] * u);
   }
   // Y -= L_bp Lpp^-1 L_bp', y -= L_bp Lpp^-1 eta_p, block by block. Lpp is a well-conditioned
   // 3x3 (the position information): its closed-form inverse avoids Eigen's general
@@ -83,6 +89,8 @@ void addTargetScanInformation(const std::vector<RadarSite>& sites, const BiasMod
       out.Y.block<kBiasDim, kBiasDim>(kBiasDim * i, kBiasDim * j).noalias() -= L_bp[i] * G;
     out.y.segment<kBiasDim>(kBiasDim * j) -= L_bp[j] * p_hat;
   }
+  out.cost += cost - eta_p.dot(p_hat);
+  out.residual_dof += 3 * k - 3 + (reference ? 3 : 0);
   out.measurements += 1;
 }
 

@@ -50,6 +50,8 @@ LocalInformation evaluateChunk(const std::vector<RadarSite>& sites, const BiasMo
       addTargetScanInformation(sites, model, reports, ts.references[t], b_lin, point, tmp);
       Y += tmp.Y;
       y += tmp.y;
+      li.cost += tmp.cost;
+      li.residual_dof += tmp.residual_dof;
       ++li.measurements;
       continue;
     }
@@ -57,7 +59,8 @@ LocalInformation evaluateChunk(const std::vector<RadarSite>& sites, const BiasMo
         sites[li.radars[0]], sites[li.radars[1]], model, reports[0]->polar, reports[1]->polar, bl,
         point, true, reports[0]->extra_sigma_m * reports[0]->extra_sigma_m,
         reports[1]->extra_sigma_m * reports[1]->extra_sigma_m);
-    addPseudoMeasurement(lin, bl, Y, y);
+    addPseudoMeasurement(lin, bl, Y, y, &li.cost);
+    li.residual_dof += 3;
     ++li.measurements;
   }
   li.Y = Y;
@@ -169,6 +172,8 @@ std::vector<LocalInformation> GraphFusion::evaluateOn(const std::vector<RadarSit
         out[u].Y += chunks[c].Y;
         out[u].y += chunks[c].y;
         out[u].measurements += chunks[c].measurements;
+        out[u].cost += chunks[c].cost;
+        out[u].residual_dof += chunks[c].residual_dof;
       }
     }
   });

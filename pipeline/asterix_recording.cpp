@@ -18,6 +18,29 @@ constexpr double kDay = 86400.0;
 // sigma (the chi-square(2) 0.95 quantile's square root).
 constexpr double kCircle95 = 2.4477;
 
+// `prefix` and then the rest of `rest`: the octets read to detect a framing, served again.
+class PrefixedBuf final : public std::streambuf {
+ public:
+  PrefixedBuf(std::vector<char> prefix, std::streambuf* rest)
+      : prefix_(std::move(prefix)), rest_(rest) {
+    setg(prefix_.data(), prefix_.data(), prefix_.data() + prefix_.size());
+  }
+
+ protected:
+  int_type underflow() override {
+    if (gptr() < egptr()) return traits_type::to_int_type(*gptr());
+    const std::streamsize n = rest_->sgetn(buf_, sizeof buf_);
+    if (n <= 0) return traits_type::eof();
+    setg(buf_, buf_, buf_ + n);
+    return traits_type::to_int_type(*gptr());
+  }
+
+ private:
+  std::vector<char> prefix_;
+  std::streambuf* rest_;
+  char buf_[1 << 16];
+};
+
 // The time of day `tod` as a continuous time: within half a day of `last` (a recording that
 // crosses midnight goes on the next day), which it then becomes; the first is taken as it is.
 double continued(double& last, double tod) {
@@ -178,6 +201,70 @@ void RecordingConverter::add(const asterix::Decoded& decoded, Recording& out) {
   out.counts = counts_;
 }
 
+Recording readRecording(std::istream& in, const std::string& source,
+                        const std::vector<RadarSite>& sites,
+                        const std::vector<AsterixSource>& sources, const GeodeticFrame* frame,
+                        std::optional<asterix::Framing> framing) {
+  // A final envelope is at most 65535 octets: the first 64 KiB tell the framing.
+  std::vector<char> prefix(std::size_t{1} << 16);
+  in.read(prefix.data(), static_cast<std::streamsize>(prefix.size()));
+  prefix.resize(static_cast<std::size_t>(in.gcount()));
+  if (in.bad()) throw InputError("(file)", source + ": cannot be read", InputError::Verbatim{});
+  if (prefix.empty()) throw InputError("(file)", source + ": is empty", InputError::Verbatim{});
+  const asterix::Framing f =
+      framing ? *framing
+              : asterix::detectFraming(std::span<const std::uint8_t>(
+                    reinterpret_cast<const std::uint8_t*>(prefix.data()), prefix.size()));
+  PrefixedBuf buf(std::move(prefix), in.rdbuf());
+  std::istream stream(&buf);
+  AsterixFeed feed(stream, source, sites, sources, frame, f);
+  Recording out, piece;
+  bool labelled = false;
+  while (feed.next(piece)) {
+    labelled = piece.labelled;  // the converter's, over every piece so far
+    if (feed.offset() > kMaxRecordingBytes)
+      throw InputError("(file)", source + ": more than 1 GiB of ASTERIX (the limit of one run)",
+                       InputError::Verbatim{});
+    out.scans.insert(out.scans.end(), std::make_move_iterator(piece.scans.begin()),
+                     std::make_move_iterator(piece.scans.end()));
+    out.references.insert(out.references.end(), piece.references.begin(),
+                          piece.references.end());
+    if (piece.counts.plots_used + piece.counts.references_used > kMaxRecordingReports)
+      throw InputError("(file)",
+                       source + ": uses more than " + std::to_string(kMaxRecordingReports) +
+                           " plots and ADS-B reports, the most read at once; stream it "
+                           "(--follow)",
+                       InputError::Verbatim{});
+  }
+  if (stream.bad()) throw InputError("(file)", source + ": cannot be read", InputError::Verbatim{});
+  out.counts = piece.counts;
+  out.labelled = labelled;
+  // The pieces are each in time order; the recording as a whole is, as recordingFromAsterix
+  // makes it: a stable sort (file order among equal times), then one scan per radar and time.
+  std::stable_sort(out.scans.begin(), out.scans.end(), [](const RadarScan& a, const RadarScan& b) {
+    return a.time_s != b.time_s ? a.time_s < b.time_s : a.radar < b.radar;
+  });
+  std::size_t kept = 0;
+  for (std::size_t i = 0; i < out.scans.size(); ++i) {
+    if (kept > 0 && out.scans[kept - 1].time_s == out.scans[i].time_s &&
+        out.scans[kept - 1].radar == out.scans[i].radar) {
+      RadarScan& into = out.scans[kept - 1];
+      into.reports.insert(into.reports.end(), out.scans[i].reports.begin(),
+                          out.scans[i].reports.end());
+      into.labels.insert(into.labels.end(), out.scans[i].labels.begin(),
+                         out.scans[i].labels.end());
+    } else {
+      if (kept != i) out.scans[kept] = std::move(out.scans[i]);
+      ++kept;
+    }
+  }
+  out.scans.resize(kept);
+  std::stable_sort(
+      out.references.begin(), out.references.end(),
+      [](const TimedReference& a, const TimedReference& b) { return a.time_s < b.time_s; });
+  return out;
+}
+
 Recording recordingFromAsterix(const asterix::Decoded& decoded, const std::vector<RadarSite>& sites,
                                const std::vector<AsterixSource>& sources,
                                const GeodeticFrame* frame) {
@@ -227,6 +314,8 @@ bool AsterixFeed::next(Recording& out) {
   std::vector<std::uint8_t> unit(header);
   if (!readExactly(unit.data(), header, true, 0, 0)) {
     out.counts = convert_.counts();
+    out.counts.framing = framing_;
+    out.counts.envelopes = envelopes_;
     return false;
   }
   const std::size_t len = final_framing ? (static_cast<std::size_t>(unit[0]) << 8) | unit[1]

@@ -9,6 +9,7 @@
 #include <iosfwd>
 #include <limits>
 #include <map>
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
@@ -106,6 +107,8 @@ class AsterixFeed {
   /// the counts so far; false once the stream ends cleanly between units. Throws InputError
   /// naming the source and the byte of a unit that is malformed or cut short.
   bool next(Recording& out);
+  /// Octets read so far.
+  std::size_t offset() const { return offset_; }
 
  private:
   // Reads n octets of the unit at offset_ (`done` of its `whole` already read; 0: its header).
@@ -119,6 +122,21 @@ class AsterixFeed {
   std::size_t offset_ = 0;
   std::int64_t envelopes_ = 0;
 };
+
+/// The most octets readRecording() reads, and the most plots and ADS-B reports it keeps.
+inline constexpr std::size_t kMaxRecordingBytes = std::size_t{1} << 30;
+inline constexpr std::int64_t kMaxRecordingReports = 20'000'000;
+
+/// A whole recording read from `in`, unit by unit (AsterixFeed), in `framing` (nullopt:
+/// detected from its first 64 KiB): only the plots and ADS-B reports used are kept, so that
+/// memory follows what is used, not the file's size (docs/performance.md). The same scans and
+/// references as recordingFromAsterix on the whole file. Throws InputError naming `source` for
+/// an empty or malformed recording, one past kMaxRecordingBytes, or one with more than
+/// kMaxRecordingReports used.
+Recording readRecording(std::istream& in, const std::string& source,
+                        const std::vector<RadarSite>& sites,
+                        const std::vector<AsterixSource>& sources, const GeodeticFrame* frame,
+                        std::optional<asterix::Framing> framing = std::nullopt);
 
 /// `sources[r]` is radar r's SAC/SIC; `frame` the sites' GeodeticFrame, or null for sites in
 /// a flat position_m frame (heights are then z in it, and ADS-B cannot be used). Times of day

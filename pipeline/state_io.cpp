@@ -128,18 +128,26 @@ json intake(const IntakeCounts& c) {
 }
 
 json local(const LocalInformation& li) {
-  return {
+  json j = {
       {"radars", li.radars}, {"Y", mat(li.Y)}, {"y", vec(li.y)}, {"measurements", li.measurements}};
+  if (!std::isnan(li.cost)) {  // a cost not known stays left out (no residual test)
+    j["cost"] = li.cost;
+    j["residual_dof"] = li.residual_dof;
+  }
+  return j;
 }
 
 json estimatorJson(const PipelineState::EstimatorState& s) {
-  if (const auto* p = std::get_if<PairwiseEstimator::State>(&s))
-    return {{"type", "pairwise"},
-            {"Y", mat(p->Y)},
-            {"y", vec(p->y)},
-            {"measurements", p->measurements},
-            {"linearization_point", vec(p->linearization_point)},
-            {"intake", intake(p->intake)}};
+  if (const auto* p = std::get_if<PairwiseEstimator::State>(&s)) {
+    json j = {{"type", "pairwise"},
+              {"Y", mat(p->Y)},
+              {"y", vec(p->y)},
+              {"measurements", p->measurements},
+              {"linearization_point", vec(p->linearization_point)},
+              {"intake", intake(p->intake)}};
+    if (!std::isnan(p->cost)) j["cost"] = p->cost;
+    return j;
+  }
   if (const auto* p = std::get_if<NetworkEstimator::State>(&s)) {
     json units = json::array();
     for (const LocalInformation& li : p->units) units.push_back(local(li));
@@ -187,6 +195,7 @@ json estimatorJson(const PipelineState::EstimatorState& s) {
             {"y", vec(d.retired.y)},
             {"measurements", d.retired.measurements}}},
           {"retired_targets", d.retired_targets},
+          {"retired_for_limit", d.retired_for_limit},
           {"retired_chi2", d.retired_chi2},
           {"retired_dof", d.retired_dof},
           {"retired_tested", d.retired_tested},
@@ -377,12 +386,21 @@ IntakeCounts readIntake(const Reader& r) {
 }
 
 LocalInformation readLocal(const Reader& r) {
-  r.object({"radars", "Y", "y", "measurements"});
+  r.object({"radars", "Y", "y", "measurements"}, {"cost", "residual_dof"});
   LocalInformation li;
   li.radars = r.at("radars").radars();
   li.Y = r.at("Y").matrix();
   li.y = r.at("y").vector();
   li.measurements = r.at("measurements").integer();
+  // States written before the residual test have no cost: it stays not known (NaN).
+  if (r.has("cost") != r.has("residual_dof")) r.fail("cost and residual_dof go together");
+  if (r.has("cost")) {
+    li.cost = r.at("cost").number();
+    li.residual_dof = r.at("residual_dof").integer();
+    if (li.residual_dof < 0) r.at("residual_dof").fail("must be >= 0");
+  } else {
+    li.cost = std::numeric_limits<double>::quiet_NaN();
+  }
   return li;
 }
 
@@ -512,7 +530,7 @@ PipelineState::EstimatorState readEstimator(const Reader& r) {
   if (!r.raw().is_object() || !r.raw().contains("type")) r.fail("must be an object with a type");
   const std::string type = r.at("type").string();
   if (type == "pairwise") {
-    r.object({"type", "Y", "y", "measurements", "linearization_point", "intake"});
+    r.object({"type", "Y", "y", "measurements", "linearization_point", "intake"}, {"cost"});
     PairwiseEstimator::State s;
     constexpr int d = 2 * kBiasDim;
     const MatX Y = r.at("Y").matrix();
@@ -524,6 +542,8 @@ PipelineState::EstimatorState readEstimator(const Reader& r) {
     s.measurements = r.at("measurements").integer();
     s.linearization_point = r.at("linearization_point").fixed<d>();
     s.intake = readIntake(r.at("intake"));
+    // States written before the residual test have no cost: it stays not known (NaN).
+    s.cost = r.has("cost") ? r.at("cost").number() : std::numeric_limits<double>::quiet_NaN();
     return s;
   }
   if (type == "network") {
@@ -549,7 +569,7 @@ PipelineState::EstimatorState readEstimator(const Reader& r) {
   r.object({"type", "targets", "retired", "retired_targets", "retired_chi2", "retired_dof",
             "retired_tested", "retired_flagged", "linearization_point", "intake", "replays",
             "last_time_s"},
-           {"divergence"});
+           {"divergence", "retired_for_limit"});
   DynamicEstimator::State s;
   const Reader targets = r.at("targets");
   for (std::size_t i = 0, n = targets.size(); i < n; ++i) {
@@ -595,6 +615,8 @@ PipelineState::EstimatorState readEstimator(const Reader& r) {
   s.retired.y = ret.at("y").vector();
   s.retired.measurements = ret.at("measurements").integer();
   s.retired_targets = r.at("retired_targets").integer();
+  // States written before the open-target limit have none.
+  if (r.has("retired_for_limit")) s.retired_for_limit = r.at("retired_for_limit").integer();
   s.retired_chi2 = r.at("retired_chi2").number();
   s.retired_dof = r.at("retired_dof").number();
   s.retired_tested = r.at("retired_tested").smallInt(0, std::numeric_limits<int>::max());

@@ -53,6 +53,7 @@ radreg_test(dynamic_acceptance_test montecarlo)
 radreg_test(association_acceptance_test montecarlo)
 radreg_test(pipeline_acceptance_test montecarlo)
 radreg_test(clock_acceptance_test montecarlo)
+radreg_test(pseudo_divergence_test montecarlo)
 radreg_test(geodesy_acceptance_test montecarlo)
 
 if(TARGET radreg)

@@ -223,6 +223,7 @@ struct Study {
   Eigen::VectorXd sq_normalised = Eigen::VectorXd::Zero(kBiases);
   Eigen::VectorXd error_sum = Eigen::VectorXd::Zero(kBiases);  // m, rad, rad
   double worst_error_sigmas = 0.0;
+  int diverged = 0;  ///< Runs reported diverged (docs/model.md sec. 21), nothing applied.
 };
 
 // `flat`: the sites where the frame puts them, but with the origin's axes (one flat frame).
@@ -265,8 +266,13 @@ Study run(bool flat, bool heights = false, double bend = 1.0, double told_k = 1.
     for (const RadarScan& s : generate(aircraft, rng, heights, bend)) p.addRadarScan(s);
     p.finish();
     const BiasEstimate e = p.estimate();
-    EXPECT_EQ(e.status, SolveStatus::kObservable) << "run " << k << " seed " << kSeed + k;
-    if (e.status != SolveStatus::kObservable) continue;
+    if (e.status == SolveStatus::kDiverged) {
+      ++st.diverged;
+      for (bool a : e.applied) EXPECT_FALSE(a) << "run " << k << " seed " << kSeed + k;
+    } else {
+      EXPECT_EQ(e.status, SolveStatus::kObservable) << "run " << k << " seed " << kSeed + k;
+      if (e.status != SolveStatus::kObservable) continue;
+    }
     Eigen::VectorXd err(nb);
     Eigen::MatrixXd P(nb, nb);
     for (int a = 0; a < nb; ++a) {
@@ -291,6 +297,7 @@ Study run(bool flat, bool heights = false, double bend = 1.0, double told_k = 1.
 // nb free biases, each tested at 1e-3 overall.
 void expectAtTheBound(const Study& st, int nb, const char* what) {
   ASSERT_EQ(st.runs, kRuns);
+  EXPECT_EQ(st.diverged, 0) << what;
   const boost::math::chi_squared nees_dist(static_cast<double>(nb * kRuns));
   const double lo = boost::math::quantile(nees_dist, 5e-4);
   const double hi = boost::math::quantile(boost::math::complement(nees_dist, 5e-4));
@@ -346,6 +353,9 @@ TEST(GeodesyAcceptance, RefractionIgnoredBiasesTheElevations) {
         t[1] / kDeg, (e[2] + t[2]) / kDeg, t[2] / kDeg);
   }
   EXPECT_GT(st.nees_sum / st.runs, 10.0 * kBiases);
+  // Such an estimate is inconsistent with its own residuals: reported, never applied.
+  std::printf("%d of %d runs reported diverged\n", st.diverged, st.runs);
+  EXPECT_EQ(st.diverged, st.runs);
 }
 
 TEST(GeodesyAcceptance, OneFlatFrameForTheSameReportsIsFarOff) {
@@ -363,6 +373,8 @@ TEST(GeodesyAcceptance, OneFlatFrameForTheSameReportsIsFarOff) {
         e[2] / kDeg, t[2] / kDeg);
   }
   EXPECT_GT(st.nees_sum / st.runs, 100.0 * kBiases);
+  std::printf("%d of %d runs reported diverged\n", st.diverged, st.runs);
+  EXPECT_EQ(st.diverged, st.runs);
 }
 
 }  // namespace

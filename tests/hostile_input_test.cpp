@@ -324,7 +324,7 @@ std::vector<Case> cases() {
       {"asterix: a block shorter than its header",
        withSacSic(b, "[1, 1]", "[1, 2]"),
        {"register", "--sites", "@", "--asterix", "@csv"},
-       "byte 0: CAT48 data block of length 2",
+       "byte 0: a CAT48 data block of length 2",
        std::string("\x30\x00\x02", 3)},
       {"asterix: a record cut inside an item",
        withSacSic(b, "[1, 1]", "[1, 2]"),

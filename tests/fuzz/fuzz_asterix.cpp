@@ -132,6 +132,31 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       std::fprintf(stderr, "a record was neither used nor counted\n");
       std::abort();
     }
+    // Read unit by unit from a stream, the recording is the same (a data block that spans two
+    // final envelopes is refused there, not here: only what it reads is compared).
+    std::istringstream stream(std::string(reinterpret_cast<const char*>(data), size));
+    Recording streamed;
+    try {
+      streamed = readRecording(stream, "fuzz (streamed)", f ? wgs84 : flat, sources, f);
+    } catch (const radreg::InputError&) {
+      continue;
+    }
+    bool same_scans = streamed.scans.size() == r.scans.size() &&
+                      streamed.references.size() == r.references.size() &&
+                      streamed.labelled == r.labelled &&
+                      streamed.counts.plots_used == c.plots_used;
+    for (std::size_t i = 0; same_scans && i < r.scans.size(); ++i) {
+      const auto& a = streamed.scans[i];
+      const auto& b = r.scans[i];
+      same_scans = a.time_s == b.time_s && a.radar == b.radar && a.labels == b.labels &&
+                   a.reports.size() == b.reports.size();
+      for (std::size_t k = 0; same_scans && k < a.reports.size(); ++k)
+        same_scans = a.reports[k].polar == b.reports[k].polar;
+    }
+    if (!same_scans) {
+      std::fprintf(stderr, "the streamed recording differs from the whole one\n");
+      std::abort();
+    }
   }
   return 0;
 }

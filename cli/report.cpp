@@ -313,6 +313,14 @@ ordered_json registerJson(const pipeline::Pipeline& p, const BiasEstimate& e) {
     radars.push_back(jr);
   }
   j["radars"] = radars;
+  // The goodness of fit (docs/model.md eqs. 22, 33c): null where it is not known.
+  const ResidualFit fit = p.estimator().residualFit();
+  if (fit.dof > 0.0) {
+    const auto num = [](double v) { return std::isfinite(v) ? ordered_json(v) : ordered_json(); };
+    j["fit"] = {{"chi2", num(fit.chi2)},
+                {"dof", fit.dof},
+                {"variance_factor", num(fit.chi2 / fit.dof)}};
+  }
   const pipeline::PipelineCounts& c = p.counts();
   ordered_json intake = {{"received", c.received},
                          {"rejected_out_of_order", c.rejected_out_of_order},
@@ -389,6 +397,11 @@ std::string registerText(const pipeline::Pipeline& p, const BiasEstimate& e) {
          << (obs && e.applied[i] ? "yes" : "no") << "\n";
     }
   }
+  const ResidualFit fit = p.estimator().residualFit();
+  if (fit.dof > 0.0 && std::isfinite(fit.chi2))
+    os << "\nFit: residual chi-square " << fit.chi2 << " for " << fit.dof
+       << " degrees of freedom (variance factor " << fit.chi2 / fit.dof
+       << "; 1 when the reports fit the model and their sigmas).\n";
   const pipeline::PipelineCounts& c = p.counts();
   os << "\nReports: " << c.received << " received";
   if (c.rejected_out_of_order) os << ", " << c.rejected_out_of_order << " out of time order";

@@ -45,9 +45,26 @@ std::string residualReason(double chi2, double dof, double alpha) {
 
 }  // namespace
 
-std::string residualTest(BiasEstimate& estimate, double chi2, double dof, double alpha) {
-  if (!(dof > 0.0) || !(alpha > 0.0) || std::isnan(chi2)) return {};
-  std::string why = residualReason(chi2, dof, alpha);
+void ResidualTestOptions::validate() const {
+  if (!(alpha >= 0.0 && alpha < 1.0))
+    throw InputError("residuals.alpha", "must be in [0, 1), got " + std::to_string(alpha));
+  if (!(max_variance_factor > 1.0))
+    throw InputError("residuals.max_variance_factor",
+                     "must be > 1 (+inf: off), got " + std::to_string(max_variance_factor));
+}
+
+std::string residualTest(BiasEstimate& estimate, double chi2, double dof,
+                         const ResidualTestOptions& options) {
+  if (!(dof > 0.0) || std::isnan(chi2)) return {};
+  std::string why;
+  if (options.alpha > 0.0) why = residualReason(chi2, dof, options.alpha);
+  if (why.empty() && !(chi2 / dof <= options.max_variance_factor)) {
+    // Eq. 33d: the misfit's size, whatever its spread.
+    std::ostringstream os;
+    os << "residual chi-square " << chi2 << " for " << dof << " dof, a variance factor of "
+       << chi2 / dof << " (at most " << options.max_variance_factor << ")";
+    why = os.str();
+  }
   if (!why.empty()) markDiverged(estimate);
   return why;
 }

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstdint>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -69,10 +70,26 @@ class DivergenceGuard {
 /// Marks `estimate` diverged: status kDiverged, no component applied.
 void markDiverged(BiasEstimate& estimate);
 
-/// Eq. 33b on its own, for the estimators that solve on demand: when the data's chi-square
-/// `chi2` at the estimate is beyond the 1 - `alpha` quantile of chi-square(`dof`), or is not
-/// finite, marks `estimate` diverged and returns why; else returns empty. No test when
-/// dof <= 0, alpha == 0 or chi2 is NaN (a cost not known, LocalInformation::cost).
-std::string residualTest(BiasEstimate& estimate, double chi2, double dof, double alpha);
+/// The residual test of the estimators that solve on demand (the pseudo-measurement ones).
+struct ResidualTestOptions {
+  /// For data whose errors are independent (a radar's own reports): the chi-square test's
+  /// false-alarm probability per solve (eq. 33b). 0 turns it off. Default 1e-6.
+  double alpha = 1e-6;
+  /// For data whose errors are correlated in time (the time-aligned reports of local tracks,
+  /// whose chi-square has a spread no one knows): the largest variance factor chi2 / dof
+  /// taken (eq. 33d), the square of the factor by which the reported sigmas may be too small.
+  /// Default +inf (off).
+  double max_variance_factor = std::numeric_limits<double>::infinity();
+  /// Throws InputError naming the bad option.
+  void validate() const;
+};
+
+/// Eqs. 33b and 33d, for the estimators that solve on demand: when the data's chi-square
+/// `chi2` at the estimate is beyond the 1 - alpha quantile of chi-square(`dof`), or chi2 / dof
+/// beyond max_variance_factor, or chi2 is infinite, marks `estimate` diverged and returns why;
+/// else returns empty. No test when dof <= 0 or chi2 is NaN (a cost not known,
+/// LocalInformation::cost).
+std::string residualTest(BiasEstimate& estimate, double chi2, double dof,
+                         const ResidualTestOptions& options);
 
 }  // namespace radreg

@@ -210,6 +210,10 @@ class DynamicEstimator final : public RegistrationEstimator {
   /// The divergence guard's alarms and, when the estimate is diverged, why.
   const DivergenceState& divergence() const { return guard_.state(); }
   std::string divergenceReason() const override { return guard_.state().reason; }
+  ResidualFit residualFit() const override {
+    const MotionConsistency c = consistency();
+    return {c.chi2, c.dof};
+  }
 
   /// A target still open (not retired): its filter, and the reports kept to linearise it again.
   struct TargetState {

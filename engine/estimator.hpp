@@ -75,6 +75,14 @@ struct IntakeCounts {
   }
 };
 
+/// The data's residual chi-square at the current estimate and its degrees of freedom (the
+/// goodness of fit, docs/model.md eqs. 22 and 33c); dof 0 when the estimator has none, and chi2
+/// NaN when it is not known (a state saved without it).
+struct ResidualFit {
+  double chi2 = 0.0;
+  double dof = 0.0;
+};
+
 class RegistrationEstimator {
  public:
   virtual ~RegistrationEstimator() = default;
@@ -94,6 +102,8 @@ class RegistrationEstimator {
   /// Why the estimate is SolveStatus::kDiverged (docs/model.md sec. 21), or empty: an
   /// estimator with a divergence guard says.
   virtual std::string divergenceReason() const { return {}; }
+  /// The goodness of fit of the current estimate.
+  virtual ResidualFit residualFit() const { return {}; }
 };
 
 }  // namespace radreg

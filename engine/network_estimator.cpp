@@ -31,8 +31,7 @@ void NetworkOptions::validate(std::size_t num_radars) const {
                      "must be >= 0, got " + std::to_string(relinearize_growth));
   if (lookahead < 1)
     throw InputError("lookahead", "must be >= 1, got " + std::to_string(lookahead));
-  if (!(residual_alpha >= 0.0 && residual_alpha < 1.0))
-    throw InputError("residual_alpha", "must be in [0, 1), got " + std::to_string(residual_alpha));
+  residuals.validate();
   observability.validate();
   validatePriors(priors, num_radars);
   prior.validate(kBiasDim * static_cast<int>(num_radars));
@@ -69,7 +68,7 @@ BiasInformation NetworkEstimator::information() const {
   return out;
 }
 
-BiasEstimate NetworkEstimator::solveChecked(std::string* reason) const {
+BiasEstimate NetworkEstimator::solveChecked(std::string* reason, ResidualFit* fit) const {
   BiasEstimate e = solveBias(withPriors(information()), sites_, fixed_, options_.observability);
   if (e.status == SolveStatus::kNoData) return e;
   // eq. 33c, unit by unit in radar-set order (deterministic).
@@ -80,13 +79,20 @@ BiasEstimate NetworkEstimator::solveChecked(std::string* reason) const {
     chi2 += r.chi2;
     dof += r.dof;
   }
+  if (fit) *fit = {chi2, static_cast<double>(dof - e.rank)};
   std::string why =
-      residualTest(e, chi2, static_cast<double>(dof - e.rank), options_.residual_alpha);
+      residualTest(e, chi2, static_cast<double>(dof - e.rank), options_.residuals);
   if (reason) *reason = std::move(why);
   return e;
 }
 
 BiasEstimate NetworkEstimator::estimate() const { return solveChecked(nullptr); }
+
+ResidualFit NetworkEstimator::residualFit() const {
+  ResidualFit fit;
+  solveChecked(nullptr, &fit);
+  return fit;
+}
 
 std::string NetworkEstimator::divergenceReason() const {
   std::string why;

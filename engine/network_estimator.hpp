@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "radreg/engine/bias_model.hpp"
+#include "radreg/engine/divergence.hpp"
 #include "radreg/engine/estimator.hpp"
 #include "radreg/engine/information.hpp"
 #include "radreg/engine/pairwise_estimator.hpp"
@@ -39,9 +40,9 @@ struct NetworkOptions {
   /// at a time, as addScan). Default 4.
   int lookahead = 4;
   ObservabilityOptions observability;
-  /// The residual test's false-alarm probability (eq. 33b), as in PairwiseOptions. Default
-  /// 1e-6; 0 turns it off.
-  double residual_alpha = 1e-6;
+  /// The residual test (eqs. 33b-d): an estimate that fails it is kDiverged, nothing applied.
+  /// Default: the chi-square test at 1e-6.
+  ResidualTestOptions residuals;
   /// Per radar, empty for none. Throws InputError if a radar is both a reference and given a
   /// prior, or if a prior sigma is not positive.
   std::vector<RadarPrior> priors;
@@ -96,6 +97,7 @@ class NetworkEstimator final : public RegistrationEstimator {
   BiasEstimate estimate() const override;
   const IntakeCounts& intake() const override { return intake_; }
   std::string divergenceReason() const override;
+  ResidualFit residualFit() const override;
 
   /// Accumulated information of each work unit, keyed by its sorted radar set.
   const std::map<std::vector<RadarIndex>, LocalInformation>& units() const { return units_; }
@@ -130,8 +132,8 @@ class NetworkEstimator final : public RegistrationEstimator {
 
  private:
   struct SolveCache;
-  /// The estimate and, when the residual test fails, why.
-  BiasEstimate solveChecked(std::string* reason) const;
+  /// The estimate and, when the residual test fails, why; `fit` gets the goodness of fit.
+  BiasEstimate solveChecked(std::string* reason, ResidualFit* fit = nullptr) const;
   /// A fast solve for the linearisation point: the noise-normalised information with the
   /// priors, the reference radars removed and a tiny ridge (1e-9 of its largest diagonal, so
   /// that gauge directions stay near zero). It is factored as a sparse Cholesky over its

@@ -27,8 +27,7 @@ void PairwiseOptions::validate() const {
     throw InputError("max_iterations", "must be >= 1, got " + std::to_string(max_iterations));
   if (!(iteration_step > 0.0))
     throw InputError("iteration_step", "must be > 0, got " + std::to_string(iteration_step));
-  if (!(residual_alpha >= 0.0 && residual_alpha < 1.0))
-    throw InputError("residual_alpha", "must be in [0, 1), got " + std::to_string(residual_alpha));
+  residuals.validate();
   observability.validate();
 }
 
@@ -207,7 +206,7 @@ BiasInformation PairwiseEstimator::information() const {
   return info;
 }
 
-BiasEstimate PairwiseEstimator::solveChecked(std::string* reason) const {
+BiasEstimate PairwiseEstimator::solveChecked(std::string* reason, ResidualFit* fit) const {
   BiasEstimate e = solveBias(information(), sites_, options_.observability);
   if (e.status == SolveStatus::kNoData) return e;
   PairVec b;
@@ -215,12 +214,19 @@ BiasEstimate PairwiseEstimator::solveChecked(std::string* reason) const {
   // eq. 33c over the pair: 3 scalar residuals per pseudo-measurement.
   const double chi2 = cost_ - 2.0 * b.dot(y_) + b.dot(Y_ * b);
   const double dof = 3.0 * static_cast<double>(measurements_) - e.rank;
-  std::string why = residualTest(e, chi2, dof, options_.residual_alpha);
+  if (fit) *fit = {chi2, dof};
+  std::string why = residualTest(e, chi2, dof, options_.residuals);
   if (reason) *reason = std::move(why);
   return e;
 }
 
 BiasEstimate PairwiseEstimator::estimate() const { return solveChecked(nullptr); }
+
+ResidualFit PairwiseEstimator::residualFit() const {
+  ResidualFit fit;
+  solveChecked(nullptr, &fit);
+  return fit;
+}
 
 std::string PairwiseEstimator::divergenceReason() const {
   std::string why;

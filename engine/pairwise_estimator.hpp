@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "radreg/engine/bias_model.hpp"
+#include "radreg/engine/divergence.hpp"
 #include "radreg/engine/estimator.hpp"
 
 namespace radreg {
@@ -67,10 +68,9 @@ struct PairwiseOptions {
   /// Default true: reports converted without the bias of the nonlinear conversion (eq. 2b).
   bool unbiased_conversion = true;
   ObservabilityOptions observability;
-  /// The residual test's false-alarm probability (eq. 33b): an estimate whose data's
-  /// chi-square is beyond its 1 - alpha quantile is kDiverged, nothing applied. 0 turns the
-  /// test off. Default 1e-6.
-  double residual_alpha = 1e-6;
+  /// The residual test (eqs. 33b-d): an estimate that fails it is kDiverged, nothing applied.
+  /// Default: the chi-square test at 1e-6.
+  ResidualTestOptions residuals;
 
   /// The seed's recipe: Jacobian at the raw report, linearised at zero bias, plain conversion.
   static PairwiseOptions seedLiteral();
@@ -112,14 +112,15 @@ class PairwiseEstimator final : public RegistrationEstimator {
   };
   State state() const { return {Y_, y_, measurements_, b_lin_, intake_, cost_}; }
   std::string divergenceReason() const override;
+  ResidualFit residualFit() const override;
   /// Replaces what this estimator has learnt by `state`; throws InputError naming the field
   /// for non-finite values, an asymmetric information or inconsistent counts.
   void restore(const State& state);
 
  private:
   void accumulate(const Report& ra, const Report& rb, PairMat& Y, PairVec& y, double& cost) const;
-  /// The estimate and, when the residual test fails, why.
-  BiasEstimate solveChecked(std::string* reason) const;
+  /// The estimate and, when the residual test fails, why; `fit` gets the goodness of fit.
+  BiasEstimate solveChecked(std::string* reason, ResidualFit* fit = nullptr) const;
   /// Solves Y b = y over the pair; false if there is no information yet.
   bool solvePair(const PairMat& Y, const PairVec& y, PairVec& b) const;
 

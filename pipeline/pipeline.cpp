@@ -96,6 +96,7 @@ void PipelineOptions::validate() const {
   }
   association.validate();
   tracker.validate();
+  tracked_residuals.validate();
   if (estimator.kind == EstimatorKind::kAskf && !direct_labels)
     throw InputError("estimator",
                      "askf needs the radars' own reports with labels (--association truth, or "
@@ -174,6 +175,7 @@ std::unique_ptr<RegistrationEstimator> makeEstimator(const Network& network,
   no.max_iterations = po.max_iterations;
   no.iteration_step = po.iteration_step;
   no.observability = po.observability;
+  no.residuals = po.residuals;
   no.priors = network.priors;
   no.prior = network.prior;
   return std::make_unique<NetworkEstimator>(network.sites, model, f, no);
@@ -189,6 +191,8 @@ Pipeline::Pipeline(Network network, std::shared_ptr<const BiasModel> model, Pipe
   track_labels_ = std::make_shared<association::TrackLabels>();
   network_.validate();
   options_.validate();
+  // The tracked path's reports are the local tracks', correlated in time: eq. 33d's test.
+  if (!options_.direct_labels) options_.estimator.pseudo.residuals = options_.tracked_residuals;
   const std::size_t m = network_.sites.size();
   if (!options_.first_track_id.empty() && options_.first_track_id.size() != m)
     throw InputError("first_track_id", "must have one entry per radar (" + std::to_string(m) +

@@ -129,6 +129,13 @@ struct PipelineOptions {
   /// replaced by the younger when its data reach window_s (docs/model.md sec. 13). The
   /// reported sigma is that of the data it holds. 0 (default): everything counts.
   double window_s = 0.0;
+  /// The pseudo-measurement estimators' residual test on the tracked path, in place of
+  /// estimator.pseudo.residuals: the time-aligned reports of local tracks have errors
+  /// correlated in time, so the chi-square test, which takes them as independent, would alarm
+  /// on consistent data (and a few misassociations weigh on it). The variance-factor test
+  /// bounds the misfit instead (docs/model.md eq. 33d). Default: off for the chi-square, and
+  /// the reported sigmas at most 20 % too small (a factor of 1.2^2 = 1.44).
+  ResidualTestOptions tracked_residuals{0.0, 1.44};
   void validate() const;
 };
 

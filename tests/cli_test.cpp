@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iomanip>
 #include <iterator>
 #include <sstream>
 #include <string>
@@ -474,6 +475,50 @@ TEST(Cli, RegisterSavesItsStateAndAResumedRunEqualsTheWholeRun) {
                                  (dir / "no" / "such" / "s.json").string());
   EXPECT_EQ(nowhere.status, 2);
   EXPECT_NE(nowhere.out.find("--state-out"), std::string::npos) << nowhere.out;
+}
+
+// The same labelled recording twice, the copy 604 s later (its targets back at their start 8 s
+// after the end): a live feed (--follow) goes through the local trackers and the labels mode,
+// which must not pair one radar's old, coasting track with another radar's new one by their
+// shared label. It then agrees with the batch's direct path (before, azimuths 2.7 sigma apart).
+TEST(Cli, AReplayedLabelledRecordingFollowedAgreesWithTheBatch) {
+  const auto dir = tempDir();
+  const std::string once = (dir / "once.csv").string(), twice = (dir / "twice.csv").string();
+  const std::string sites = paper("paper-4.2-L5km.yaml");
+  ASSERT_EQ(runTool("simulate " + sites + " --labels --seed 7 --reports " + once).status, 0);
+  {
+    std::ifstream in(once);
+    std::ofstream out(twice);
+    std::string header, line;
+    std::getline(in, header);
+    std::vector<std::string> rows;
+    while (std::getline(in, line)) rows.push_back(line);
+    out << header << "\n";
+    for (int copy = 0; copy < 2; ++copy)
+      for (const std::string& row : rows) {
+        const std::size_t comma = row.find(',');
+        out << std::setprecision(17) << std::stod(row.substr(0, comma)) + 604.0 * copy
+            << row.substr(comma) << "\n";
+      }
+  }
+  const Result batch = runTool("register --sites " + sites + " " + twice + " --json --no-map",
+                               false);
+  const Result live = runTool(
+      "register --sites " + sites + " " + twice + " --json --no-map --follow 1000000", false);
+  ASSERT_EQ(batch.status, 0) << batch.out;
+  ASSERT_EQ(live.status, 0) << live.out;
+  const auto a = nlohmann::json::parse(batch.out);
+  const auto b = nlohmann::json::parse(live.out.substr(live.out.rfind("\n{") + 1));
+  EXPECT_EQ(b["association"], "truth");
+  ASSERT_EQ(b["status"], "observable") << b.dump();
+  for (std::size_t r = 0; r < a["radars"].size(); ++r)
+    for (const auto& [k, v] : a["radars"][r]["estimate"].items()) {
+      if (v.is_null()) continue;
+      const double sigma = a["radars"][r]["sigma"][k].get<double>();
+      EXPECT_LT(std::abs(b["radars"][r]["estimate"][k].get<double>() - v.get<double>()),
+                0.5 * sigma)
+          << "radar " << r << " " << k;
+    }
 }
 
 }  // namespace

@@ -251,13 +251,20 @@ void AssociationFrontEnd::associatePair(RadarIndex a, RadarIndex b, double time_
   std::set<std::pair<std::uint64_t, std::uint64_t>> ambiguous;    // assigned, but not clearly
   std::set<std::pair<std::uint64_t, std::uint64_t>> isolated;     // no other candidate at all
   if (options_.mode == AssociationMode::kTruth) {
-    std::map<std::uint64_t, std::uint64_t> by_label;
-    for (std::size_t i = 0; i < ta.size(); ++i)
-      if (const std::uint64_t l = labelOf(a, ida[i]); l != kNoLabel) by_label.emplace(l, ida[i]);
+    // A label on several of radar a's tracks (a track that broke and started again, a label
+    // reused, a recording replayed): its latest-updated track is the one that is the target
+    // now; an older one, left where the target was, would pair b's track with a stale state.
+    std::map<std::uint64_t, std::size_t> by_label;  // label -> index into ta
+    for (std::size_t i = 0; i < ta.size(); ++i) {
+      const std::uint64_t l = labelOf(a, ida[i]);
+      if (l == kNoLabel) continue;
+      const auto [it, fresh] = by_label.try_emplace(l, i);
+      if (!fresh && ta[i]->latest.time_s >= ta[it->second]->latest.time_s) it->second = i;
+    }
     for (std::size_t j = 0; j < tb.size(); ++j) {
       const std::uint64_t l = labelOf(b, b_ids[j]);
       const auto it = by_label.find(l);
-      if (l != kNoLabel && it != by_label.end()) assigned.emplace_back(it->second, b_ids[j]);
+      if (l != kNoLabel && it != by_label.end()) assigned.emplace_back(ida[it->second], b_ids[j]);
     }
   } else {
     std::vector<Vec3> pa(ta.size()), pb(tb.size());

@@ -14,27 +14,10 @@ void TrackLabels::update(std::span<const LocalTrackReport> batch,
   for (std::size_t i = 0; i < batch.size(); ++i) {
     const Key k{batch[i].radar, batch[i].local_id};
     if (labels[i] == kNoLabel)
-      forget(k);
+      labels_.erase(k);
     else
-      assign(k, labels[i]);
+      labels_[k] = labels[i];
   }
-}
-
-void TrackLabels::forget(const Key& track) {
-  const auto it = labels_.find(track);
-  if (it == labels_.end()) return;
-  owner_.erase({track.first, it->second});
-  labels_.erase(it);
-}
-
-void TrackLabels::assign(const Key& track, std::uint64_t label) {
-  forget(track);
-  const auto [it, fresh] = owner_.try_emplace({track.first, label}, track.second);
-  if (!fresh) {  // the label moves on from the radar's older track
-    labels_.erase({track.first, it->second});
-    it->second = track.second;
-  }
-  labels_[track] = label;
 }
 
 std::uint64_t TrackLabels::labelOf(RadarIndex radar, std::uint64_t local_id) const {
@@ -51,10 +34,7 @@ void TrackLabels::restore(const std::vector<std::pair<Key, std::uint64_t>>& entr
   for (std::size_t i = 0; i < entries.size(); ++i)
     if (entries[i].second != kNoLabel && !labels.emplace(entries[i]).second)
       throw InputError("track_labels[" + std::to_string(i) + "]", "a track labelled twice");
-  labels_.clear();
-  owner_.clear();
-  for (const auto& [track, label] : entries)
-    if (label != kNoLabel) assign(track, label);
+  labels_ = std::move(labels);
 }
 
 }  // namespace radreg::association

@@ -36,10 +36,6 @@ class TrackIdentity {
 };
 
 /// Each local track's label: that of the latest report that updated it (kNoLabel is not kept).
-/// A label belongs to one track per radar, the last one its reports updated: a label that
-/// comes back on another track (a recording replayed, a track number or a callsign reused, a
-/// track that broke and started again) leaves the older track unlabelled, so that the labels
-/// mode never pairs a radar's old track with another radar's new one.
 class TrackLabels final : public TrackIdentity {
  public:
   using Key = std::pair<RadarIndex, std::uint64_t>;  ///< (radar, local id)
@@ -50,28 +46,17 @@ class TrackLabels final : public TrackIdentity {
   /// a long run holds only its live tracks.
   template <class Keep>
   void retain(Keep keep) {
-    for (auto it = labels_.begin(); it != labels_.end();) {
-      if (keep(it->first.first, it->first.second)) {
-        ++it;
-        continue;
-      }
-      owner_.erase({it->first.first, it->second});
-      it = labels_.erase(it);
-    }
+    for (auto it = labels_.begin(); it != labels_.end();)
+      it = keep(it->first.first, it->first.second) ? std::next(it) : labels_.erase(it);
   }
   /// Every track's label, by radar and local id (a saved state), and back.
   std::vector<std::pair<Key, std::uint64_t>> entries() const;
-  /// Throws InputError naming the field for a track given twice. Of two tracks of one radar
-  /// with one label, the later entry keeps it.
+  /// Throws InputError naming the field for a track given twice.
   void restore(const std::vector<std::pair<Key, std::uint64_t>>& entries);
   std::size_t size() const { return labels_.size(); }
 
  private:
-  void assign(const Key& track, std::uint64_t label);
-  void forget(const Key& track);
-
   std::map<Key, std::uint64_t> labels_;
-  std::map<std::pair<RadarIndex, std::uint64_t>, std::uint64_t> owner_;  // (radar, label) -> id
 };
 
 }  // namespace radreg::association

@@ -31,36 +31,6 @@ TEST(TrackLabels, KeepTheLatestLabelOfEachLiveTrack) {
   EXPECT_THROW(labels.update(std::vector<LocalTrackReport>{track(0, 1)}, {}), InputError);
 }
 
-// A recording replayed, or a label reused: the label comes back on a new track of the same
-// radar while the old one still coasts. Left on both, the labels mode would pair one radar's
-// old track with another's new one (a bias of several sigmas on a replayed feed).
-TEST(TrackLabels, ALabelBelongsToTheLatestTrackOfEachRadar) {
-  TrackLabels labels;
-  labels.update(std::vector<LocalTrackReport>{track(0, 5), track(1, 7)},
-                std::vector<std::uint64_t>{10, 10});
-  labels.update(std::vector<LocalTrackReport>{track(0, 9)}, std::vector<std::uint64_t>{10});
-  EXPECT_EQ(labels.labelOf(0, 9), 10u);
-  EXPECT_EQ(labels.labelOf(0, 5), kNoLabel);  // the older track lost it
-  EXPECT_EQ(labels.labelOf(1, 7), 10u);       // another radar's track keeps it
-  EXPECT_EQ(labels.size(), 2u);
-  // A track that changes label frees the old one for the radar's next track.
-  labels.update(std::vector<LocalTrackReport>{track(0, 9)}, std::vector<std::uint64_t>{11});
-  labels.update(std::vector<LocalTrackReport>{track(0, 3)}, std::vector<std::uint64_t>{10});
-  EXPECT_EQ(labels.labelOf(0, 9), 11u);
-  EXPECT_EQ(labels.labelOf(0, 3), 10u);
-  // Tracks that end free their labels too.
-  labels.retain([](RadarIndex r, std::uint64_t id) { return !(r == 0 && id == 3); });
-  labels.update(std::vector<LocalTrackReport>{track(0, 4)}, std::vector<std::uint64_t>{10});
-  EXPECT_EQ(labels.labelOf(0, 4), 10u);
-  EXPECT_EQ(labels.labelOf(0, 9), 11u);
-  // Restored, a state with one label on two tracks of a radar keeps the later entry's.
-  TrackLabels b;
-  b.restore({{{0, 1}, 20}, {{0, 2}, 20}, {{1, 1}, 20}});
-  EXPECT_EQ(b.labelOf(0, 1), kNoLabel);
-  EXPECT_EQ(b.labelOf(0, 2), 20u);
-  EXPECT_EQ(b.labelOf(1, 1), 20u);
-}
-
 TEST(TrackLabels, RestoreGivesBackTheEntriesAndRefusesATrackTwice) {
   TrackLabels a;
   a.update(std::vector<LocalTrackReport>{track(0, 1), track(2, 3)},

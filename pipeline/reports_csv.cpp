@@ -238,9 +238,7 @@ bool ReportsCsvReader::next(ReportRow& row) {
       if (ec == std::errc() && ptr == label.data() + label.size() && v < kTextLabelBase) {
         row.label = v;
       } else {
-        const auto [t, fresh] = text_labels_.emplace(label, kTextLabelBase + text_labels_.size());
-        if (fresh) label_texts_.emplace(t->second, label);
-        row.label = t->second;
+        row.label = textLabel(label);
       }
     }
   }
@@ -249,10 +247,16 @@ bool ReportsCsvReader::next(ReportRow& row) {
   return true;
 }
 
-std::string ReportsCsvReader::labelText(std::uint64_t label) const {
-  if (label == association::kNoLabel) return "";
-  const auto it = label_texts_.find(label);
-  return it != label_texts_.end() ? it->second : std::to_string(label);
+std::uint64_t textLabel(std::string_view text) {
+  std::uint64_t h = 0xcbf29ce484222325ULL;  // FNV-1a
+  for (const char c : text) h = (h ^ static_cast<unsigned char>(c)) * 0x100000001b3ULL;
+  h ^= h >> 33;  // splitmix64's finaliser: every bit of the text reaches the low 63
+  h *= 0xff51afd7ed558ccdULL;
+  h ^= h >> 33;
+  h *= 0xc4ceb9fe1a85ec53ULL;
+  h ^= h >> 33;
+  const std::uint64_t label = kTextLabelBase | h;
+  return label == association::kNoLabel ? label - 1 : label;
 }
 
 std::vector<RadarScan> readReportsCsv(std::istream& in, const std::string& source,

@@ -19,6 +19,7 @@
 #include <iosfwd>
 #include <map>
 #include <string>
+#include <string_view>
 #include <unordered_map>
 #include <vector>
 
@@ -32,13 +33,19 @@ inline constexpr std::size_t kMaxLabelChars = 64;
 /// The most rows readReportsCsv() keeps in memory (a longer feed is streamed row by row).
 inline constexpr std::int64_t kMaxCsvRowsInMemory = 20'000'000;
 
+/// The label number of a label that is not a whole number below 2^63: 2^63 plus a 63-bit hash
+/// of its text (FNV-1a with a final mix), never association::kNoLabel. Two texts share a number
+/// with probability about n^2 / 2^64 among n labels (5e-10 for 10^5 aircraft).
+std::uint64_t textLabel(std::string_view text);
+
 /// One report row.
 struct ReportRow {
   double time_s = 0.0;
   RadarIndex radar = 0;
   Vec3 polar = Vec3::Zero();  ///< range m, azimuth rad in (-pi, pi], elevation rad.
   /// The target label: a label that is a whole number below 2^63 is that number, any other
-  /// text a number from 2^63 up in order of first appearance; association::kNoLabel if empty.
+  /// text a 63-bit hash of it from 2^63 up (textLabel()), so that a reader holds no table of
+  /// the labels it has seen, however many; association::kNoLabel if empty.
   std::uint64_t label = association::kNoLabel;
   std::int64_t line = 0;  ///< 1-based line in the input.
 };
@@ -54,8 +61,6 @@ class ReportsCsvReader {
   /// The input has a `target` column.
   bool labelled() const { return target_column_ >= 0; }
   std::int64_t rows() const { return rows_; }
-  /// The label text behind a label number (for messages and output).
-  std::string labelText(std::uint64_t label) const;
 
  private:
   [[noreturn]] void fail(const std::string& column, const std::string& what,
@@ -73,8 +78,6 @@ class ReportsCsvReader {
   std::int64_t line_ = 0;
   std::int64_t rows_ = 0;
   std::vector<double> last_time_;  // per radar
-  std::unordered_map<std::string, std::uint64_t> text_labels_;
-  std::map<std::uint64_t, std::string> label_texts_;
   std::string buffer_;
   std::vector<std::string> fields_;
 };

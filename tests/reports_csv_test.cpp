@@ -4,6 +4,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cstdio>
+
 #include <sstream>
 
 #include "radreg/engine/error.hpp"
@@ -69,6 +72,25 @@ TEST(ReportsCsv, LabelsAreNumbersOrTextAndEmptyIsUnknown) {
   EXPECT_EQ(scans[0].labels[2], association::kNoLabel);
   EXPECT_EQ(scans[1].labels[0], scans[0].labels[1]);     // the same text, the same label
   EXPECT_NE(scans[1].labels[1], association::kNoLabel);  // a number too large is text
+}
+
+// Text labels are hashed, not kept in a table (a live feed of millions of labels holds no
+// memory for them): the same text is always the same number, from any reader, and 10^6
+// distinct texts give 10^6 distinct numbers, none of them a whole-number label or kNoLabel.
+TEST(ReportsCsv, TextLabelsAreAHashOfTheirText) {
+  const std::string again = "AF123";
+  EXPECT_EQ(textLabel("AF123"), textLabel(again));
+  EXPECT_NE(textLabel("AF123"), textLabel("AF124"));
+  std::vector<std::uint64_t> seen;
+  char text[16];
+  for (int i = 0; i < 1000000; ++i) {
+    std::snprintf(text, sizeof text, "L%d", i);
+    seen.push_back(textLabel(text));
+  }
+  std::sort(seen.begin(), seen.end());
+  EXPECT_EQ(std::adjacent_find(seen.begin(), seen.end()), seen.end());
+  EXPECT_GE(seen.front(), std::uint64_t{1} << 63);
+  EXPECT_LT(seen.back(), association::kNoLabel);
 }
 
 TEST(ReportsCsv, BadInputNamesLineColumnAndValue) {

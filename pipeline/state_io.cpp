@@ -639,8 +639,13 @@ PipelineState::EstimatorState readEstimator(const Reader& r) {
 }
 
 // nlohmann recurses per level: bound the nesting before it parses.
-void checkDepth(const std::string& text, const std::string& source) {
+// The nesting depth and, before any tree is built, the values: each comma and each opening
+// bracket outside strings starts one more (the parser's own count, below, also counts the
+// containers' ends). A hostile file of a hundred million short values is refused at the cost of its
+// text, not of its tree (tens of bytes per value).
+void checkShape(const std::string& text, const std::string& source) {
   int depth = 0;
+  std::int64_t values = 1;
   bool in_string = false, escaped = false;
   for (const char c : text) {
     if (in_string) {
@@ -653,6 +658,7 @@ void checkDepth(const std::string& text, const std::string& source) {
       continue;
     }
     if (c == '"') in_string = true;
+    if (c == ',' || c == '[' || c == '{') ++values;
     if (c == '[' || c == '{') {
       if (++depth > kMaxStateDepth)
         throw InputError("(file)",
@@ -662,6 +668,13 @@ void checkDepth(const std::string& text, const std::string& source) {
     }
     if (c == ']' || c == '}') --depth;
   }
+  // An array or object of n entries has n - 1 commas and its opening bracket (keys follow
+  // colons): this counts each scalar once and each container once, at most the parser's count.
+  if (values > kMaxStateValues)
+    throw InputError("(file)",
+                     source + ": has more than " + std::to_string(kMaxStateValues) +
+                         " values, more than any radreg state of a network within the limits",
+                     InputError::Verbatim{});
 }
 
 }  // namespace
@@ -722,7 +735,7 @@ PipelineState stateFromJson(const std::string& text, const std::string& source) 
         "(file)",
         source + ": larger than the " + std::to_string(kMaxStateBytes) + " bytes a state may have",
         InputError::Verbatim{});
-  checkDepth(text, source);
+  checkShape(text, source);
   // Duplicate keys are an error, not a silent choice of one value.
   std::vector<std::set<std::string>> keys;
   std::int64_t values = 0;

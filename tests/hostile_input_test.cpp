@@ -801,3 +801,93 @@ TEST(HostileOutput, InterruptLeavesNoPartialFile) {
 }
 
 }  // namespace
+
+// Inputs whose size is the attack, each run under a 512 MB address-space limit (prlimit's
+// RLIMIT_AS, so that an allocation the limits should have prevented fails instead of being
+// served): each must be refused with exit 2 and a message, in under 5 s and under 512 MB of
+// resident memory, never an abort, an "out of memory" or an exit 0 on a partial read. The
+// sanitizers reserve terabytes of address space: the test needs an uninstrumented build.
+TEST(HostileInput, SizeAttacksAreRefusedUnderA512MBAddressLimit) {
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+  GTEST_SKIP() << "the sanitizers' shadow memory does not fit an address-space limit";
+#endif
+  const std::string prlimit = "/usr/bin/prlimit";
+  if (!fs::exists(prlimit)) GTEST_SKIP() << prlimit << " (util-linux) is not installed";
+  constexpr long kLimitBytes = 512L << 20;
+  const std::string sites = writeText("size.yaml", kBase);
+  const std::string asterix_sites =
+      writeText("size_ast.yaml", withSacSic(kBase, "[1, 1]", "[1, 2]"));
+  // A reports file and a state to start from, written by the tool itself.
+  const std::string csv = (workDir() / "size.csv").string(),
+                    state = (workDir() / "size_state.json").string();
+  ASSERT_EQ(runArgv({RADREG_TOOL, "simulate", sites, "--labels", "--reports", csv}).status, 0);
+  ASSERT_EQ(
+      runArgv({RADREG_TOOL, "register", "--sites", sites, csv, "--no-map", "--state-out", state})
+          .status,
+      0);
+  std::string text;
+  {
+    std::ifstream in(state);
+    text.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  }
+  // 1. A valid state with 3e7 short values appended (60 MB of text, gigabytes as a tree).
+  const auto close = text.rfind('}');
+  ASSERT_NE(close, std::string::npos);
+  std::string bomb = text.substr(0, close) + ", \"junk\": [0";
+  bomb.reserve(bomb.size() + 60'000'010);
+  for (int i = 1; i < 30'000'000; ++i) bomb += ",0";
+  bomb += "]}\n";
+  const std::string big_state = writeText("size_bomb.json", bomb);
+  bomb.clear();
+  bomb.shrink_to_fit();
+  // 2. One CSV line of 200 MB.
+  const std::string long_line = (workDir() / "size_line.csv").string();
+  {
+    std::ofstream out(long_line, std::ios::binary);
+    const std::string chunk(1 << 20, 'a');
+    for (int i = 0; i < 200; ++i) out << chunk;
+  }
+  // 3. 100 MB of CAT048 plots of a radar not in the sites file (every one counted, none used).
+  const std::string ast = (workDir() / "size_one.ast").string(),
+                    big_ast = (workDir() / "size_big.ast").string();
+  const std::string other_sites =
+      writeText("size_other.yaml", withSacSic(kBase, "[9, 1]", "[9, 2]"));
+  ASSERT_EQ(runArgv({RADREG_TOOL, "simulate", other_sites, "--labels", "--asterix", ast}).status,
+            0);
+  {
+    std::ifstream in(ast, std::ios::binary);
+    const std::string one((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    ASSERT_FALSE(one.empty());
+    std::ofstream out(big_ast, std::ios::binary);
+    for (std::size_t n = 0; n < (std::size_t{100} << 20); n += one.size()) out << one;
+  }
+  struct SizeCase {
+    std::string what;
+    std::vector<std::string> args;
+    std::string fragment;
+  };
+  const std::vector<SizeCase> cases = {
+      {"a state of 3e7 values",
+       {"register", "--sites", sites, csv, "--no-map", "--state-in", big_state},
+       "has more than 10000000 values"},
+      {"a 200 MB line", {"register", "--sites", sites, long_line, "--no-map"}, "longer than"},
+      {"100 MB of plots of unknown radars",
+       {"register", "--sites", asterix_sites, "--asterix", big_ast, "--no-map", "--estimator",
+        "dynamic"},
+       "radreg: error"},
+  };
+  for (const SizeCase& c : cases) {
+    std::vector<std::string> argv = {prlimit, "--as=" + std::to_string(kLimitBytes), RADREG_TOOL};
+    argv.insert(argv.end(), c.args.begin(), c.args.end());
+    const ToolResult r = runArgv(argv, 30.0);
+    std::printf("%s: exit %d in %.2f s, %ld MB resident\n", c.what.c_str(), r.status, r.seconds,
+                r.max_rss_kb / 1024);
+    EXPECT_EQ(r.status, 2) << c.what << "\n" << r.out;
+    EXPECT_EQ(r.signal, 0) << c.what;
+    EXPECT_LT(r.seconds, 5.0) << c.what;
+    EXPECT_LT(r.max_rss_kb, 512L * 1024) << c.what;
+    EXPECT_NE(r.out.find(c.fragment), std::string::npos) << c.what << "\n" << r.out;
+    EXPECT_EQ(r.out.find("memory"), std::string::npos) << c.what << "\n" << r.out;
+  }
+  for (const std::string& p : {big_state, long_line, big_ast}) fs::remove(p);
+}

@@ -6,6 +6,7 @@
 #include <poll.h>
 #include <signal.h>
 #include <spawn.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -22,7 +23,8 @@ struct ToolResult {
   int signal = 0;   ///< The signal that ended it.
   bool timed_out = false;
   double seconds = 0.0;
-  std::string out;  ///< stdout and stderr, interleaved.
+  long max_rss_kb = 0;  ///< Its peak resident memory (getrusage's ru_maxrss).
+  std::string out;      ///< stdout and stderr, interleaved.
 };
 
 /// Runs `argv` (argv[0] a path) and waits at most `limit_s`, then kills it. `stdout_path`
@@ -76,7 +78,9 @@ ToolResult runArgv(
   }
   close(fds[0]);
   int st = 0;
-  waitpid(pid, &st, 0);
+  rusage usage{};
+  wait4(pid, &st, 0, &usage);
+  r.max_rss_kb = usage.ru_maxrss;
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (WIFEXITED(st)) r.status = WEXITSTATUS(st);
   if (WIFSIGNALED(st)) r.signal = WTERMSIG(st);

@@ -31,3 +31,13 @@ radreg_warnings(campaign_bench)
 add_executable(solve_bench solve_bench.cpp)
 target_link_libraries(solve_bench PRIVATE radreg::sim benchmark::benchmark)
 radreg_warnings(solve_bench)
+
+if(TARGET radreg)
+  # Spawns the tool (tests/tool_runner.hpp: an argument vector, no shell).
+  add_executable(memory_bench memory_bench.cpp)
+  target_include_directories(memory_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+  target_compile_definitions(memory_bench PRIVATE RADREG_TOOL="$<TARGET_FILE:radreg>"
+                             RADREG_BENCH_SCENARIO_DIR="${RADREG_SCENARIO_DIR}")
+  add_dependencies(memory_bench radreg)
+  radreg_warnings(memory_bench)
+endif()

@@ -23,6 +23,7 @@ void AskfOptions::validate(std::size_t num_radars) const {
   positive("initial_velocity_sigma_mps", initial_velocity_sigma_mps);
   positive("initial_bias_sigma_over_noise", initial_bias_sigma_over_noise);
   positive("relinearize_step", relinearize_step);
+  residuals.validate();
   if (max_iterations < 0)
     throw InputError("max_iterations", "must be >= 0, got " + std::to_string(max_iterations));
   observability.validate();
@@ -308,8 +309,28 @@ BiasInformation AskfEstimator::information() const {
   return info;
 }
 
+ResidualFit AskfEstimator::residualFit() const {
+  // The augmented information's cost at the joint estimate (eq. 19): c - y'x; the diffuse
+  // starts add as many pseudo-observations as they add unknowns, so the dof are the scalars
+  // of the reports and reference positions.
+  if (options_.form != AskfForm::kInformation || measurements_ == 0) return {};
+  const auto n = static_cast<Eigen::Index>(x_.size());
+  const double chi2 = A_(n, n) - A_.block(0, n, n, 1).col(0).dot(x_);
+  return {chi2, 3.0 * static_cast<double>(measurements_ + intake_.references_used)};
+}
+
+std::string AskfEstimator::divergenceReason() const {
+  BiasEstimate e = solveBias(information(), sites_, fixed_, options_.observability);
+  const ResidualFit fit = residualFit();
+  return residualTest(e, fit.chi2, fit.dof, options_.residuals);
+}
+
 BiasEstimate AskfEstimator::estimate() const {
-  return solveBias(information(), sites_, fixed_, options_.observability);
+  BiasEstimate e = solveBias(information(), sites_, fixed_, options_.observability);
+  if (e.status == SolveStatus::kNoData) return e;
+  const ResidualFit fit = residualFit();
+  residualTest(e, fit.chi2, fit.dof, options_.residuals);
+  return e;
 }
 
 }  // namespace radreg

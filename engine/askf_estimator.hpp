@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "radreg/engine/bias_model.hpp"
+#include "radreg/engine/divergence.hpp"
 #include "radreg/engine/dynamic_estimator.hpp"
 #include "radreg/engine/estimator.hpp"
 #include "radreg/engine/motion.hpp"
@@ -53,6 +54,10 @@ struct AskfOptions {
   int max_iterations = 3;
   ObservabilityOptions observability;
   std::vector<RadarPrior> priors;  ///< Per radar, or empty: none.
+  /// kInformation: the residual test of the joint fit (docs/model.md eq. 33b, the cost of
+  /// eq. 19 at the joint estimate); an estimate that fails it is kDiverged, nothing applied.
+  /// Default: the chi-square test at 1e-6.
+  ResidualTestOptions residuals;
   /// Throws InputError naming the bad option.
   void validate(std::size_t num_radars) const;
 };
@@ -68,6 +73,8 @@ class AskfEstimator final : public RegistrationEstimator {
   BiasInformation information() const override;
   BiasEstimate estimate() const override;
   const IntakeCounts& intake() const override { return intake_; }
+  ResidualFit residualFit() const override;
+  std::string divergenceReason() const override;
 
   /// Joint rebuilds done by re-linearisation.
   std::int64_t rebuilds() const { return rebuilds_; }

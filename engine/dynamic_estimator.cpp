@@ -367,13 +367,14 @@ void checkScanTime(double time_s, double& last_time_s) {
 }
 
 Vec3 fusedPosition(const std::vector<RadarSite>& sites, const BiasModel& model,
-                   const TargetObservations& obs, const VecX& b) {
+                   const TargetObservations& obs, const VecX& b, Mat3* covariance) {
   PositionFusion f;
   for (const Report* r : obs.reports)
     f.addRadar(sites[static_cast<std::size_t>(r->radar)], model, r->polar,
                b.segment<kBiasDim>(biasOffset(r->radar)), r->extra_sigma_m * r->extra_sigma_m);
   if (obs.reference)
     f.addPosition(obs.reference->position, obs.reference->sigma_m * obs.reference->sigma_m);
+  if (covariance) *covariance = f.W_sum.inverse();
   return f.solve();
 }
 
@@ -581,13 +582,33 @@ DynamicEstimator::DynamicEstimator(std::vector<RadarSite> sites,
   solve();
 }
 
-void DynamicEstimator::retire(double now_s) {
+bool DynamicEstimator::jumped(const Target& t, const TargetObservations& obs, double time_s) const {
+  if (!t.has_state || t.times.size() < 2) return false;
+  Mat3 P_fused;
+  const Vec3 fused = fusedPosition(sites_, *model_, obs, b_lin_, &P_fused);
+  const Vec3 last = t.fusedPosition(t.times.size() - 1, b_lin_, sites_, *model_);
+  const double dt = std::max(0.0, time_s - t.times.back());
+  // However it turns, a target covers at most its speed (plus what the hardest acceleration
+  // adds, plus six sigmas of the speed) times the time, between two fused positions known to
+  // six sigmas each. A straight-line fit of a turning target keeps its speed, not its line.
+  const Mat3 P_vv = t.info.stateCovariance().block<3, 3>(kVel, kVel);
+  const auto sd = [](double trace) {
+    return std::isfinite(trace) && trace > 0.0 ? std::sqrt(trace) : 0.0;
+  };
+  const double speed = t.state.segment<3>(kVel).norm() + 6.0 * sd(P_vv.trace());
+  const double reach =
+      (speed + kMaxTargetAccelerationMps2 * dt) * dt + 12.0 * sd(P_fused.trace());
+  const double d = (fused - last).norm();
+  return std::isfinite(d) && std::isfinite(speed) && d > reach;
+}
+
+void DynamicEstimator::retire(double now_s, const std::vector<char>* also) {
   // Which go: the targets silent for retire_after_s, then, past max_open_targets, those of the
   // rest silent the longest (ties by label: the same choice on any schedule).
   std::vector<char> go(targets_.size(), 0);
   std::vector<std::size_t> open;
   for (std::size_t k = 0; k < targets_.size(); ++k) {
-    if (now_s - targets_[k]->times.back() > options_.retire_after_s)
+    if (now_s - targets_[k]->times.back() > options_.retire_after_s || (also && (*also)[k]))
       go[k] = 1;
     else
       open.push_back(k);
@@ -688,6 +709,22 @@ void DynamicEstimator::addScan(const Scan& scan) {
   // Intake: every report is used or counted as rejected with its reason. Each target's
   // observations become one new scan of that target.
   const std::vector<TargetObservations> groups = groupByTarget(scan, sites_, intake_);
+  if (options_.split_jumps) {
+    // A label that jumped is another aircraft: its old target is retired before the scan.
+    std::vector<char> split(targets_.size(), 0);
+    std::int64_t splits = 0;
+    for (const TargetObservations& o : groups) {
+      const auto it = index_.find(o.target);
+      if (it != index_.end() && jumped(*targets_[it->second], o, scan.time_s)) {
+        split[it->second] = 1;
+        ++splits;
+      }
+    }
+    if (splits > 0) {
+      retire(scan.time_s, &split);
+      label_splits_ += splits;
+    }
+  }
   std::vector<std::size_t> touched;
   touched.reserve(groups.size());
   for (const TargetObservations& o : groups) {
@@ -794,6 +831,7 @@ DynamicEstimator::State DynamicEstimator::state() const {
   s.retired = retired_;
   s.retired_targets = retired_targets_;
   s.retired_for_limit = retired_for_limit_;
+  s.label_splits = label_splits_;
   s.retired_chi2 = retired_chi2_;
   s.retired_dof = retired_dof_;
   s.retired_tested = retired_tested_;
@@ -816,6 +854,8 @@ void DynamicEstimator::restore(const State& s) {
     throw InputError("last_time_s", "must be finite (or -inf before the first scan)");
   if (s.retired_for_limit < 0 || s.retired_for_limit > s.retired_targets)
     throw InputError("retired_for_limit", "must be in [0, retired_targets]");
+  if (s.label_splits < 0 || s.label_splits > s.retired_targets)
+    throw InputError("label_splits", "must be in [0, retired_targets]");
   for (const std::int64_t n : {s.retired_targets, s.replays, std::int64_t{s.retired_tested},
                                std::int64_t{s.retired_flagged}})
     if (n < 0) throw InputError("retired_targets", "counts must be >= 0");
@@ -886,6 +926,7 @@ void DynamicEstimator::restore(const State& s) {
   retired_ = s.retired;
   retired_targets_ = s.retired_targets;
   retired_for_limit_ = s.retired_for_limit;
+  label_splits_ = s.label_splits;
   retired_chi2_ = s.retired_chi2;
   retired_dof_ = s.retired_dof;
   retired_tested_ = s.retired_tested;

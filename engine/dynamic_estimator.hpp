@@ -109,9 +109,15 @@ std::vector<TargetObservations> groupByTarget(const Scan& scan, const std::vecto
 void checkScanTime(double time_s, double& last_time_s);
 
 /// The information-weighted fusion of a target's reports corrected by the network biases `b`
-/// (and its own position report): where a target with no state yet is linearised.
+/// (and its own position report): where a target with no state yet is linearised. `covariance`
+/// (optional) gets the fused position's.
 Vec3 fusedPosition(const std::vector<RadarSite>& sites, const BiasModel& model,
-                   const TargetObservations& obs, const VecX& b);
+                   const TargetObservations& obs, const VecX& b, Mat3* covariance = nullptr);
+
+/// The hardest a target is taken to accelerate (about 10 g): a label whose reports moved
+/// farther than its target's speed, so raised, could carry it is another aircraft's
+/// (DynamicOptions::split_jumps).
+inline constexpr double kMaxTargetAccelerationMps2 = 100.0;
 
 /// One radar report linearised at the target state `x0` = [p0; v0] at its stamp and the radar's
 /// biases `b0`, in absolute form: y = J_y_p (p - tau v) + J_y_b b + w, cov(w) = W^-1 (eq. 19),
@@ -153,6 +159,12 @@ struct DynamicOptions {
   /// bounded whatever the labels (about 2 kB per open target and stored scan). Counted in
   /// retiredForLimit(). Default 100,000.
   std::int64_t max_open_targets = 100'000;
+  /// Default true: a label whose new reports lie farther from its last ones than its target
+  /// could have flown since ((speed + 6 sigmas + kMaxTargetAccelerationMps2 x dt) x dt, plus
+  /// six sigmas of each fused position) is another aircraft under the same label (a recording
+  /// replayed, a track number reused): the old target is retired (its information kept) and
+  /// the label starts a new one. Counted in labelSplits().
+  bool split_jumps = true;
   /// False-alarm probability of the motion-model consistency test (eq. 22). Default 0.01.
   double consistency_alpha = 0.01;
   ObservabilityOptions observability;
@@ -203,6 +215,8 @@ class DynamicEstimator final : public RegistrationEstimator {
   std::int64_t retiredTargets() const { return retired_targets_; }
   /// Of those, retired early because max_open_targets were open.
   std::int64_t retiredForLimit() const { return retired_for_limit_; }
+  /// Of those, retired because their label jumped (DynamicOptions::split_jumps).
+  std::int64_t labelSplits() const { return label_splits_; }
   /// The network biases the next scan is linearised at.
   const VecX& linearizationPoint() const { return b_lin_; }
   /// Filter replays done by re-linearisation, summed over targets.
@@ -245,6 +259,7 @@ class DynamicEstimator final : public RegistrationEstimator {
     BiasInformation retired;  ///< The retired targets' information.
     std::int64_t retired_targets = 0;
     std::int64_t retired_for_limit = 0;
+    std::int64_t label_splits = 0;
     double retired_chi2 = 0.0, retired_dof = 0.0;
     int retired_tested = 0, retired_flagged = 0;
     VecX linearization_point;
@@ -266,12 +281,17 @@ class DynamicEstimator final : public RegistrationEstimator {
   std::shared_ptr<const BiasModel> model_;
   DynamicOptions options_;
   const Parallel& parallel_;
-  void retire(double now_s);
+  /// Retires the targets silent for retire_after_s, those past max_open_targets, and those
+  /// marked in `also` (one flag per target, or null).
+  void retire(double now_s, const std::vector<char>* also = nullptr);
+  /// Whether `obs` lies farther from target `t` than any aircraft could have flown.
+  bool jumped(const Target& t, const TargetObservations& obs, double time_s) const;
   std::vector<std::unique_ptr<Target>> targets_;
   std::unordered_map<std::uint64_t, std::size_t> index_;
   BiasInformation retired_;  // the retired targets' information, in retirement order
   std::int64_t retired_targets_ = 0;
   std::int64_t retired_for_limit_ = 0;
+  std::int64_t label_splits_ = 0;
   double retired_chi2_ = 0.0, retired_dof_ = 0.0;  // their motion-model fit when retired
   int retired_tested_ = 0, retired_flagged_ = 0;
   VecX noise_;             // sensor sigma per bias component

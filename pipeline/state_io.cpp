@@ -196,6 +196,7 @@ json estimatorJson(const PipelineState::EstimatorState& s) {
             {"measurements", d.retired.measurements}}},
           {"retired_targets", d.retired_targets},
           {"retired_for_limit", d.retired_for_limit},
+          {"label_splits", d.label_splits},
           {"retired_chi2", d.retired_chi2},
           {"retired_dof", d.retired_dof},
           {"retired_tested", d.retired_tested},
@@ -569,7 +570,7 @@ PipelineState::EstimatorState readEstimator(const Reader& r) {
   r.object({"type", "targets", "retired", "retired_targets", "retired_chi2", "retired_dof",
             "retired_tested", "retired_flagged", "linearization_point", "intake", "replays",
             "last_time_s"},
-           {"divergence", "retired_for_limit"});
+           {"divergence", "retired_for_limit", "label_splits"});
   DynamicEstimator::State s;
   const Reader targets = r.at("targets");
   for (std::size_t i = 0, n = targets.size(); i < n; ++i) {
@@ -617,6 +618,7 @@ PipelineState::EstimatorState readEstimator(const Reader& r) {
   s.retired_targets = r.at("retired_targets").integer();
   // States written before the open-target limit have none.
   if (r.has("retired_for_limit")) s.retired_for_limit = r.at("retired_for_limit").integer();
+  if (r.has("label_splits")) s.label_splits = r.at("label_splits").integer();
   s.retired_chi2 = r.at("retired_chi2").number();
   s.retired_dof = r.at("retired_dof").number();
   s.retired_tested = r.at("retired_tested").smallInt(0, std::numeric_limits<int>::max());

@@ -13,10 +13,13 @@ set -euo pipefail
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 what=${1:-}
 jobs=$(nproc)
-# Line tables only (-g1): enough for the sanitizers' symbolised stacks, and a fraction of the
-# full debug information's build time.
-common=(-DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O2 -g1 -DNDEBUG"
+# -O1 and line tables only (-g1): enough for the sanitizers' symbolised stacks, at a quarter
+# less compile time than -O2 (measured on a test file under ASan: 9.0 s against 11.9 s).
+common=(-DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1 -DNDEBUG"
         -DRADREG_WERROR=OFF -DRADREG_BUILD_BENCH=OFF)
+# What only checks linkage and packaging needs no debug information.
+plain=(-DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g0 -DNDEBUG"
+       -DRADREG_WERROR=OFF -DRADREG_BUILD_BENCH=OFF)
 # The executables of the tests labelled unit or cli (what asan runs), the tool and the fuzz
 # targets' regression runners: nothing the stage does not run is built.
 unit_cli_targets() {
@@ -30,6 +33,15 @@ configure() {  # folder, extra cmake arguments...
   shift
   cmake -S "$here" -B "$dir" "${common[@]}" "$@" >/dev/null
 }
+configurePlain() {  # the same, without debug information
+  local dir=$1
+  shift
+  cmake -S "$here" -B "$dir" "${plain[@]}" "$@" >/dev/null
+}
+
+# The 64-radar CLI run for one and two threads: 89 s under ASan and 173 s under TSan, on code
+# the library tests cover under both; it runs in the default build.
+slow="SixtyFourRadarNetwork"
 
 case $what in
   asan)
@@ -40,7 +52,7 @@ case $what in
     # halt_on_error: a report fails the test instead of scrolling past.
     ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 \
       UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-      ctest --test-dir "$dir" -L "unit|cli" -j "$jobs" --output-on-failure
+      ctest --test-dir "$dir" -L "unit|cli" -j "$jobs" --output-on-failure -E "$slow"
     ;;
   tsan)
     dir=$here/build-tsan
@@ -50,11 +62,12 @@ case $what in
     # oneTBB's library is not instrumented; its suppressions file names what TSan cannot see.
     TSAN_OPTIONS="halt_on_error=1 second_deadlock_stack=1 suppressions=$here/tests/tsan.supp" \
       ctest --test-dir "$dir" -j "$jobs" --output-on-failure \
-      -R "GraphFusion|TbbParallel|OneAndTwoThreads|Campaign\.Chunks"
+      -R "GraphFusion|TbbParallel|OneAndTwoThreads|Campaign\.Chunks" -E "$slow"
     ;;
   fuzz)
     dir=$here/build-fuzz
-    CC=clang CXX=clang++ configure "$dir" -DRADREG_FUZZ=ON -DRADREG_BUILD_CLI=OFF
+    CC=clang CXX=clang++ configurePlain "$dir" -DRADREG_FUZZ=ON -DRADREG_BUILD_CLI=OFF \
+      -DRADREG_FUZZ_SECONDS="${FUZZ_SECONDS:-30}"
     # The fuzz targets only: the unit tests run in the asan stage.
     cmake --build "$dir" -j "$jobs" --target fuzz_scenario fuzz_reports fuzz_state fuzz_asterix \
       fuzz_runs 2>&1 | grep -E " error|Error" || true
@@ -65,7 +78,7 @@ case $what in
     ;;
   shared)
     dir=$here/build-shared
-    configure "$dir" -DBUILD_SHARED_LIBS=ON
+    configurePlain "$dir" -DBUILD_SHARED_LIBS=ON
     # The tool depends on every installed library: what the install step needs, without the
     # tests' build (the unit tests of the same sources run in the default and asan builds).
     cmake --build "$dir" -j "$jobs" --target radreg 2>&1 | grep -E "error|Error" || true

@@ -477,6 +477,35 @@ TEST(Cli, RegisterSavesItsStateAndAResumedRunEqualsTheWholeRun) {
   EXPECT_NE(nowhere.out.find("--state-out"), std::string::npos) << nowhere.out;
 }
 
+// The reports CSV `from` written to `to` `copies` times, each copy `shift_s` later.
+void writeCopies(const std::string& from, const std::string& to, int copies, double shift_s) {
+  std::ifstream in(from);
+  std::ofstream out(to);
+  std::string header, line;
+  std::getline(in, header);
+  std::vector<std::string> rows;
+  while (std::getline(in, line)) rows.push_back(line);
+  out << header << "\n";
+  for (int copy = 0; copy < copies; ++copy)
+    for (const std::string& row : rows) {
+      const std::size_t comma = row.find(',');
+      out << std::setprecision(17) << std::stod(row.substr(0, comma)) + shift_s * copy
+          << row.substr(comma) << "\n";
+    }
+}
+
+// Every estimate of `b` within `tolerance` of `a`'s sigmas of `a`'s estimate.
+void expectSameEstimates(const nlohmann::json& a, const nlohmann::json& b, double tolerance) {
+  for (std::size_t r = 0; r < a["radars"].size(); ++r)
+    for (const auto& [k, v] : a["radars"][r]["estimate"].items()) {
+      if (v.is_null()) continue;
+      const double sigma = a["radars"][r]["sigma"][k].get<double>();
+      EXPECT_LT(std::abs(b["radars"][r]["estimate"][k].get<double>() - v.get<double>()),
+                tolerance * sigma)
+          << "radar " << r << " " << k;
+    }
+}
+
 // The same labelled recording twice, the copy 604 s later (its targets back at their start 8 s
 // after the end): a live feed (--follow) goes through the local trackers and the labels mode,
 // which must not pair one radar's old, coasting track with another radar's new one by their
@@ -486,23 +515,9 @@ TEST(Cli, AReplayedLabelledRecordingFollowedAgreesWithTheBatch) {
   const std::string once = (dir / "once.csv").string(), twice = (dir / "twice.csv").string();
   const std::string sites = paper("paper-4.2-L5km.yaml");
   ASSERT_EQ(runTool("simulate " + sites + " --labels --seed 7 --reports " + once).status, 0);
-  {
-    std::ifstream in(once);
-    std::ofstream out(twice);
-    std::string header, line;
-    std::getline(in, header);
-    std::vector<std::string> rows;
-    while (std::getline(in, line)) rows.push_back(line);
-    out << header << "\n";
-    for (int copy = 0; copy < 2; ++copy)
-      for (const std::string& row : rows) {
-        const std::size_t comma = row.find(',');
-        out << std::setprecision(17) << std::stod(row.substr(0, comma)) + 604.0 * copy
-            << row.substr(comma) << "\n";
-      }
-  }
-  const Result batch = runTool("register --sites " + sites + " " + twice + " --json --no-map",
-                               false);
+  writeCopies(once, twice, 2, 604.0);
+  const Result batch =
+      runTool("register --sites " + sites + " " + twice + " --json --no-map", false);
   const Result live = runTool(
       "register --sites " + sites + " " + twice + " --json --no-map --follow 1000000", false);
   ASSERT_EQ(batch.status, 0) << batch.out;
@@ -511,14 +526,28 @@ TEST(Cli, AReplayedLabelledRecordingFollowedAgreesWithTheBatch) {
   const auto b = nlohmann::json::parse(live.out.substr(live.out.rfind("\n{") + 1));
   EXPECT_EQ(b["association"], "truth");
   ASSERT_EQ(b["status"], "observable") << b.dump();
-  for (std::size_t r = 0; r < a["radars"].size(); ++r)
-    for (const auto& [k, v] : a["radars"][r]["estimate"].items()) {
-      if (v.is_null()) continue;
-      const double sigma = a["radars"][r]["sigma"][k].get<double>();
-      EXPECT_LT(std::abs(b["radars"][r]["estimate"][k].get<double>() - v.get<double>()),
-                0.5 * sigma)
-          << "radar " << r << " " << k;
-    }
+  expectSameEstimates(a, b, 0.5);
+}
+
+// The same with the motion model: each label's targets jump back to their start, faster than
+// any aircraft flies. The label's old target is retired and a new one starts (before, every
+// target's filter took the jump and the estimate was diverged). The recording twice is the same
+// information twice: the estimates equal one copy's.
+TEST(Cli, AReplayedLabelledRecordingGivesTheMotionModelNewTargets) {
+  const auto dir = tempDir();
+  const std::string once = (dir / "once.csv").string(), twice = (dir / "twice.csv").string();
+  const std::string sites = paper("network-4.yaml");
+  ASSERT_EQ(runTool("simulate " + sites + " --labels --seed 5 --reports " + once).status, 0);
+  writeCopies(once, twice, 2, 604.0);
+  const std::string opts = " --json --no-map --estimator dynamic";
+  const Result one = runTool("register --sites " + sites + " " + once + opts, false);
+  const Result two = runTool("register --sites " + sites + " " + twice + opts, false);
+  ASSERT_EQ(one.status, 0) << one.out;
+  ASSERT_EQ(two.status, 0) << two.out;
+  const auto a = nlohmann::json::parse(one.out), b = nlohmann::json::parse(two.out);
+  ASSERT_EQ(a["status"], "observable") << a.dump();
+  ASSERT_EQ(b["status"], "observable") << b.dump();
+  expectSameEstimates(a, b, 0.5);
 }
 
 }  // namespace

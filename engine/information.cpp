@@ -92,7 +92,8 @@ void checkLocalInformation(const std::string& field, const LocalInformation& li,
     throw InputError(field + ".measurements",
                      "must be >= 0, got " + std::to_string(li.measurements));
   if (std::isinf(li.cost))
-    throw InputError(field + ".cost", "must be finite (or not given), got " + std::to_string(li.cost));
+    throw InputError(field + ".cost",
+                     "must be finite (or not given), got " + std::to_string(li.cost));
   if (li.residual_dof < 0)
     throw InputError(field + ".residual_dof",
                      "must be >= 0, got " + std::to_string(li.residual_dof));

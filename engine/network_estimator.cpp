@@ -80,8 +80,7 @@ BiasEstimate NetworkEstimator::solveChecked(std::string* reason, ResidualFit* fi
     dof += r.dof;
   }
   if (fit) *fit = {chi2, static_cast<double>(dof - e.rank)};
-  std::string why =
-      residualTest(e, chi2, static_cast<double>(dof - e.rank), options_.residuals);
+  std::string why = residualTest(e, chi2, static_cast<double>(dof - e.rank), options_.residuals);
   if (reason) *reason = std::move(why);
   return e;
 }

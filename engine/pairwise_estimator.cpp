@@ -146,8 +146,7 @@ void PairwiseEstimator::addScan(const Scan& scan) {
     PairMat Ys = Y_;
     PairVec ys = y_;
     double cs = cost_;
-    for (const auto& [ia, ib] : pairs_)
-      accumulate(scan.reports[ia], scan.reports[ib], Ys, ys, cs);
+    for (const auto& [ia, ib] : pairs_) accumulate(scan.reports[ia], scan.reports[ib], Ys, ys, cs);
     PairVec b_new;
     const bool solved = solvePair(Ys, ys, b_new);
     const double step = solved ? (b_new - b_lin_).cwiseQuotient(sigma).cwiseAbs().maxCoeff() : 0.0;

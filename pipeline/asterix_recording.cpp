@@ -227,8 +227,7 @@ Recording readRecording(std::istream& in, const std::string& source,
                        InputError::Verbatim{});
     out.scans.insert(out.scans.end(), std::make_move_iterator(piece.scans.begin()),
                      std::make_move_iterator(piece.scans.end()));
-    out.references.insert(out.references.end(), piece.references.begin(),
-                          piece.references.end());
+    out.references.insert(out.references.end(), piece.references.begin(), piece.references.end());
     if (piece.counts.plots_used + piece.counts.references_used > kMaxRecordingReports)
       throw InputError("(file)",
                        source + ": uses more than " + std::to_string(kMaxRecordingReports) +
@@ -251,8 +250,7 @@ Recording readRecording(std::istream& in, const std::string& source,
       RadarScan& into = out.scans[kept - 1];
       into.reports.insert(into.reports.end(), out.scans[i].reports.begin(),
                           out.scans[i].reports.end());
-      into.labels.insert(into.labels.end(), out.scans[i].labels.begin(),
-                         out.scans[i].labels.end());
+      into.labels.insert(into.labels.end(), out.scans[i].labels.begin(), out.scans[i].labels.end());
     } else {
       if (kept != i) out.scans[kept] = std::move(out.scans[i]);
       ++kept;

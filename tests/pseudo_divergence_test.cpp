@@ -105,8 +105,8 @@ std::unique_ptr<Pipeline> run(int radars, const Misfit& misfit, std::uint64_t se
   PipelineOptions o;
   o.association.mode = association::AssociationMode::kTruth;
   o.direct_labels = true;
-  auto p = std::make_unique<Pipeline>(network(radars), std::make_shared<const AdditivePolarBias>(),
-                                      o);
+  auto p =
+      std::make_unique<Pipeline>(network(radars), std::make_shared<const AdditivePolarBias>(), o);
   std::mt19937_64 rng(seed);
   for (const RadarScan& s : generate(radars, misfit, rng)) p->addRadarScan(s);
   p->finish();
@@ -168,8 +168,8 @@ void expectEveryRunDiverged(int radars, const Misfit& misfit, const char* what) 
     for (bool a : e.applied) EXPECT_FALSE(a) << what << ", seed " << seed;
     const std::string why = p->estimator().divergenceReason();
     EXPECT_NE(why.find("residual chi-square"), std::string::npos) << why;
-    if (k == 0) std::printf("%s, seed %llu: %s\n", what, static_cast<unsigned long long>(seed),
-                            why.c_str());
+    if (k == 0)
+      std::printf("%s, seed %llu: %s\n", what, static_cast<unsigned long long>(seed), why.c_str());
   }
 }
 

@@ -143,8 +143,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     }
     bool same_scans = streamed.scans.size() == r.scans.size() &&
                       streamed.references.size() == r.references.size() &&
-                      streamed.labelled == r.labelled &&
-                      streamed.counts.plots_used == c.plots_used;
+                      streamed.labelled == r.labelled && streamed.counts.plots_used == c.plots_used;
     for (std::size_t i = 0; same_scans && i < r.scans.size(); ++i) {
       const auto& a = streamed.scans[i];
       const auto& b = r.scans[i];

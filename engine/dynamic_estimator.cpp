@@ -711,15 +711,21 @@ void DynamicEstimator::addScan(const Scan& scan) {
   const std::vector<TargetObservations> groups = groupByTarget(scan, sites_, intake_);
   if (options_.split_jumps) {
     // A label that jumped is another aircraft: its old target is retired before the scan.
+    // One task per group (each reads its own target), flags written by index.
+    std::vector<char> jump(groups.size(), 0);
+    parallel_.forRange(groups.size(), 16, [&](std::size_t b0, std::size_t b1) {
+      for (std::size_t g = b0; g < b1; ++g) {
+        const auto it = index_.find(groups[g].target);
+        jump[g] = it != index_.end() && jumped(*targets_[it->second], groups[g], scan.time_s);
+      }
+    });
     std::vector<char> split(targets_.size(), 0);
     std::int64_t splits = 0;
-    for (const TargetObservations& o : groups) {
-      const auto it = index_.find(o.target);
-      if (it != index_.end() && jumped(*targets_[it->second], o, scan.time_s)) {
-        split[it->second] = 1;
+    for (std::size_t g = 0; g < groups.size(); ++g)
+      if (jump[g]) {
+        split[index_.at(groups[g].target)] = 1;
         ++splits;
       }
-    }
     if (splits > 0) {
       retire(scan.time_s, &split);
       label_splits_ += splits;

@@ -317,9 +317,8 @@ ordered_json registerJson(const pipeline::Pipeline& p, const BiasEstimate& e) {
   const ResidualFit fit = p.estimator().residualFit();
   if (fit.dof > 0.0) {
     const auto num = [](double v) { return std::isfinite(v) ? ordered_json(v) : ordered_json(); };
-    j["fit"] = {{"chi2", num(fit.chi2)},
-                {"dof", fit.dof},
-                {"variance_factor", num(fit.chi2 / fit.dof)}};
+    j["fit"] = {
+        {"chi2", num(fit.chi2)}, {"dof", fit.dof}, {"variance_factor", num(fit.chi2 / fit.dof)}};
   }
   const pipeline::PipelineCounts& c = p.counts();
   ordered_json intake = {{"received", c.received},

@@ -596,8 +596,7 @@ bool DynamicEstimator::jumped(const Target& t, const TargetObservations& obs, do
     return std::isfinite(trace) && trace > 0.0 ? std::sqrt(trace) : 0.0;
   };
   const double speed = t.state.segment<3>(kVel).norm() + 6.0 * sd(P_vv.trace());
-  const double reach =
-      (speed + kMaxTargetAccelerationMps2 * dt) * dt + 12.0 * sd(P_fused.trace());
+  const double reach = (speed + kMaxTargetAccelerationMps2 * dt) * dt + 12.0 * sd(P_fused.trace());
   const double d = (fused - last).norm();
   return std::isfinite(d) && std::isfinite(speed) && d > reach;
 }
@@ -619,9 +618,8 @@ void DynamicEstimator::retire(double now_s, const std::vector<char>* also) {
     std::nth_element(open.begin(), open.begin() + static_cast<std::ptrdiff_t>(excess - 1),
                      open.end(), [&](std::size_t a, std::size_t b) {
                        const Target &ta = *targets_[a], &tb = *targets_[b];
-                       return ta.times.back() != tb.times.back()
-                                  ? ta.times.back() < tb.times.back()
-                                  : ta.label < tb.label;
+                       return ta.times.back() != tb.times.back() ? ta.times.back() < tb.times.back()
+                                                                 : ta.label < tb.label;
                      });
     for (std::size_t i = 0; i < excess; ++i) go[open[i]] = 1;
     retired_for_limit_ += static_cast<std::int64_t>(excess);

@@ -15,7 +15,8 @@ option(RADREG_BUILD_BENCH "Build the benchmarks" ON)
 option(RADREG_WERROR "Warnings are errors on radreg's own code" ON)
 set(RADREG_SANITIZE "" CACHE STRING
     "Build everything with sanitizers: 'address,undefined' or 'thread' (default: none)")
-option(RADREG_FUZZ "Build the libFuzzer targets fuzz_* (needs clang)" OFF)
+option(RADREG_FUZZ "Build the libFuzzer targets fuzz_* beside the tests (needs clang; everything is
+       built with ASan+UBSan and coverage instrumentation)" OFF)
 option(RADREG_MPI "Campaigns over MPI (mpirun -np P radreg campaign), when MPI is found" ON)
 
 # Sanitizers apply to every target, so that the libraries the tests link are checked too.
@@ -91,11 +92,7 @@ if(RADREG_BUILD_CLI)
 endif()
 if(RADREG_BUILD_TESTS)
   enable_testing()
-  if(RADREG_FUZZ)
-    add_subdirectory(tests/fuzz)  # a fuzzing build is for the fuzz targets alone
-  else()
-    add_subdirectory(tests)
-  endif()
+  add_subdirectory(tests)
 endif()
 if(RADREG_BUILD_BENCH)
   add_subdirectory(bench)

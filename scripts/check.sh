@@ -1,9 +1,11 @@
 #!/usr/bin/env bash
 # The checks beyond the default tests, each in a build folder of its own:
-#   scripts/check.sh asan   the unit and CLI tests under AddressSanitizer + UndefinedBehaviorSanitizer
+#   scripts/check.sh asan   the unit and CLI tests under AddressSanitizer + UndefinedBehaviorSanitizer,
+#                           built with clang and libFuzzer's coverage, with the fuzz targets
 #   scripts/check.sh tsan   the tests that run on several threads under ThreadSanitizer (the
 #                           campaign's runs on two threads among them)
-#   scripts/check.sh fuzz   every fuzz target for FUZZ_SECONDS (default 30) with clang's libFuzzer
+#   scripts/check.sh fuzz   every fuzz target for FUZZ_SECONDS (default 30) with clang's libFuzzer,
+#                           two at a time, in the asan stage's build (built there if absent)
 #   scripts/check.sh shared the libraries and the tool built shared (-DBUILD_SHARED_LIBS=ON), installed,
 #                           and the install tests: the consumers and the installed radreg against
 #                           them (the unit tests run in the default and asan builds)
@@ -20,12 +22,22 @@ common=(-DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 
 # What only checks linkage and packaging needs no debug information.
 plain=(-DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g0 -DNDEBUG"
        -DRADREG_WERROR=OFF -DRADREG_BUILD_BENCH=OFF)
-# The executables of the tests labelled unit or cli (what asan runs), the tool and the fuzz
-# targets' regression runners: nothing the stage does not run is built.
-unit_cli_targets() {
+fuzzers=(scenario reports state asterix runs)
+# The executables of the tests labelled unit or cli (what asan runs), the tool, the fuzz
+# targets' regression runners and the fuzz targets: nothing the two stages do not run is built.
+asan_targets() {
   sed -n 's/^ *radreg_test(\([a-z_]*\) \(unit\|cli\).*/\1/p' "$here/tests/CMakeLists.txt"
   echo radreg
-  for f in scenario reports state asterix runs; do echo "fuzz_${f}_regressions"; done
+  for f in "${fuzzers[@]}"; do echo "fuzz_${f}_regressions"; echo "fuzz_$f"; done
+}
+# One clang build serves the sanitized tests and the fuzz targets: its libraries carry ASan,
+# UBSan and libFuzzer's coverage (-DRADREG_FUZZ=ON), so they are compiled once for both.
+buildAsan() {
+  dir=$here/build-asan
+  CC=clang CXX=clang++ configure "$dir" -DRADREG_FUZZ=ON \
+    -DRADREG_FUZZ_SECONDS="${FUZZ_SECONDS:-30}"
+  mapfile -t targets < <(asan_targets)
+  cmake --build "$dir" -j "$jobs" --target "${targets[@]}" 2>&1 | grep -E " error|Error" || true
 }
 
 configure() {  # folder, extra cmake arguments...
@@ -45,10 +57,7 @@ slow="SixtyFourRadarNetwork"
 
 case $what in
   asan)
-    dir=$here/build-asan
-    configure "$dir" -DRADREG_SANITIZE=address,undefined
-    mapfile -t targets < <(unit_cli_targets)
-    cmake --build "$dir" -j "$jobs" --target "${targets[@]}" 2>&1 | grep -E "error|Error" || true
+    buildAsan
     # halt_on_error: a report fails the test instead of scrolling past.
     ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 \
       UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
@@ -65,14 +74,9 @@ case $what in
       -R "GraphFusion|TbbParallel|OneAndTwoThreads|Campaign\.Chunks" -E "$slow"
     ;;
   fuzz)
-    dir=$here/build-fuzz
-    CC=clang CXX=clang++ configurePlain "$dir" -DRADREG_FUZZ=ON -DRADREG_BUILD_CLI=OFF \
-      -DRADREG_FUZZ_SECONDS="${FUZZ_SECONDS:-30}"
-    # The fuzz targets only: the unit tests run in the asan stage.
-    cmake --build "$dir" -j "$jobs" --target fuzz_scenario fuzz_reports fuzz_state fuzz_asterix \
-      fuzz_runs 2>&1 | grep -E " error|Error" || true
+    buildAsan  # a no-op after the asan stage
     status=0
-    ctest --test-dir "$dir" -L fuzz --output-on-failure || status=$?
+    ctest --test-dir "$dir" -L fuzz -j "$jobs" --output-on-failure || status=$?
     find "$dir/tests/fuzz" -maxdepth 1 -name 'crash_*' -print | sed 's/^/check: found /'
     exit $status
     ;;

@@ -1,7 +1,7 @@
 # Fuzz targets of every parser of untrusted input. In every build, each target runs over its
 # seed corpus and the inputs the fuzzers found (label unit). With RADREG_FUZZ (clang) the
 # targets are also built against libFuzzer as fuzz_<name>, with a run of RADREG_FUZZ_SECONDS
-# each (label fuzz).
+# each (label fuzz), in the same build as the sanitized unit tests.
 set(RADREG_FUZZ_SECONDS 30 CACHE STRING "How long each fuzz target runs (s)")
 set(RADREG_FUZZ_TARGETS scenario reports state asterix runs)
 set(fuzz_seeds_scenario ${RADREG_SCENARIO_DIR})
@@ -12,13 +12,12 @@ set(fuzz_seeds_runs ${CMAKE_CURRENT_SOURCE_DIR}/seeds/runs)
 
 foreach(name ${RADREG_FUZZ_TARGETS})
   set(corpus ${CMAKE_CURRENT_SOURCE_DIR}/regressions/${name} ${fuzz_seeds_${name}})
-  if(NOT RADREG_FUZZ)
-    add_executable(fuzz_${name}_regressions fuzz_${name}.cpp regression_main.cpp)
-    target_link_libraries(fuzz_${name}_regressions PRIVATE radreg::sim)
-    radreg_warnings(fuzz_${name}_regressions)
-    add_test(NAME fuzz_${name}_regressions COMMAND fuzz_${name}_regressions ${corpus})
-    set_tests_properties(fuzz_${name}_regressions PROPERTIES LABELS unit TIMEOUT 120)
-  else()
+  add_executable(fuzz_${name}_regressions fuzz_${name}.cpp regression_main.cpp)
+  target_link_libraries(fuzz_${name}_regressions PRIVATE radreg::sim)
+  radreg_warnings(fuzz_${name}_regressions)
+  add_test(NAME fuzz_${name}_regressions COMMAND fuzz_${name}_regressions ${corpus})
+  set_tests_properties(fuzz_${name}_regressions PROPERTIES LABELS unit TIMEOUT 120)
+  if(RADREG_FUZZ)
     add_executable(fuzz_${name} fuzz_${name}.cpp)
     target_link_libraries(fuzz_${name} PRIVATE radreg::sim)
     target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)

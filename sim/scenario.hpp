@@ -20,7 +20,7 @@
 
 namespace radreg::sim {
 
-/// The sizes and values a scenario and a study may ask for (README, "Limits"). Beyond the
+/// The sizes and values a scenario and a study may ask for (docs/formats.md, "Limits"). Beyond the
 /// sizes a run would allocate gigabytes or run for days; beyond the values no aircraft or
 /// radar is meant. Both are refused as bad input.
 struct Limits {

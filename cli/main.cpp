@@ -344,6 +344,11 @@ int main(int argc, char** argv) {
   reg->add_option("--follow", reg_follow,
                   "Print the estimate every this many seconds of report time as the reports "
                   "stream in (a live feed; a line of JSON each with --json)");
+  std::string reg_checks = "auto";
+  reg->add_option("--checks", reg_checks,
+                  "Network checks: components, edges, consistency, bias-change and fit alarms "
+                  "(auto: on for three radars or more; on; off)")
+      ->check(CLI::IsMember({"auto", "on", "off"}));
   double reg_window = 0.0;
   reg->add_option("--window-s", reg_window,
                   "Information older than about this many seconds stops counting (drifting "
@@ -632,6 +637,9 @@ int main(int argc, char** argv) {
       popt.estimator.kind = radreg::pipeline::parseEstimatorKind(reg_estimator);
       popt.estimator.fusion = radreg::pipeline::parseFusion(reg_fusion);
       popt.window_s = reg_window;
+      popt.checks = reg_checks == "on"    ? radreg::pipeline::PipelineOptions::Checks::kOn
+                    : reg_checks == "off" ? radreg::pipeline::PipelineOptions::Checks::kOff
+                                          : radreg::pipeline::PipelineOptions::Checks::kAuto;
       if (*reg_process_noise_opt && popt.estimator.kind == radreg::pipeline::EstimatorKind::kPseudo)
         throw radreg::InputError("--process-noise",
                                  "only the dynamic estimator uses a process "
@@ -783,15 +791,17 @@ int main(int argc, char** argv) {
         record(*pl);
         if (!std::isfinite(next_print)) next_print = pl->time() + reg_follow;
         if (pl->time() < next_print) return;
-        const radreg::BiasEstimate e = pl->estimate();
+        const radreg::pipeline::NetworkDiagnostics diag = pl->diagnostics();
+        const radreg::BiasEstimate e = radreg::pipeline::Pipeline::withheld(pl->estimate(), diag);
         if (reg_json) {
-          auto j = radreg::cli::registerJson(*pl, e);
+          auto j = radreg::cli::registerJson(*pl, e, diag);
           j["time_s"] = pl->time();
           if (asterix_counts)
             j["intake"]["asterix"] = radreg::cli::asterixCountsJson(*asterix_counts);
           std::cout << j.dump() << "\n";
         } else {
-          std::cout << "t = " << pl->time() << " s\n" << radreg::cli::registerText(*pl, e) << "\n";
+          std::cout << "t = " << pl->time() << " s\n"
+                    << radreg::cli::registerText(*pl, e, diag) << "\n";
         }
         std::cout.flush();
         next_print +=
@@ -930,8 +940,9 @@ int main(int argc, char** argv) {
       }
       // Before the report's outputs: a state that cannot be written is an error of this run.
       if (!reg_state_out.empty()) radreg::cli::writeFileAtomic(reg_state_out, state_text);
-      const radreg::BiasEstimate e = pl->estimate();
-      auto doc = radreg::cli::registerJson(*pl, e);
+      const radreg::pipeline::NetworkDiagnostics diag = pl->diagnostics();
+      const radreg::BiasEstimate e = radreg::pipeline::Pipeline::withheld(pl->estimate(), diag);
+      auto doc = radreg::cli::registerJson(*pl, e, diag);
       if (asterix_counts)
         doc["intake"]["asterix"] = radreg::cli::asterixCountsJson(*asterix_counts);
       if (out) {
@@ -956,7 +967,7 @@ int main(int argc, char** argv) {
       else if (reg_json)
         std::cout << doc.dump(2) << "\n";
       else
-        std::cout << radreg::cli::registerText(*pl, e)
+        std::cout << radreg::cli::registerText(*pl, e, diag)
                   << (asterix_counts ? radreg::cli::asterixCountsText(*asterix_counts) : "");
     } else if (*bound) {
       const radreg::sim::Scenario sc = loadWatched(bound_scenario);

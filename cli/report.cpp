@@ -268,7 +268,80 @@ ordered_json runJson(const sim::MonteCarloSummary& s) {
   return j;
 }
 
-ordered_json registerJson(const pipeline::Pipeline& p, const BiasEstimate& e) {
+namespace {
+
+ordered_json radarIds(const std::vector<RadarSite>& sites, const graph::EdgeTest& t) {
+  ordered_json ids = ordered_json::array();
+  if (t.kind == graph::EdgeTest::Kind::kCycle) {
+    for (RadarIndex r : t.cycle) ids.push_back(sites[r].id);
+  } else {
+    ids = {sites[t.a].id, sites[t.b].id};
+  }
+  return ids;
+}
+
+// The network checks: components, edges, every test, the alarms and what they withhold.
+ordered_json networkJson(const std::vector<RadarSite>& sites,
+                         const pipeline::NetworkDiagnostics& d) {
+  ordered_json comps = ordered_json::array();
+  for (int c = 0; c < d.components; ++c) {
+    ordered_json ids = ordered_json::array();
+    for (std::size_t r = 0; r < sites.size(); ++r)
+      if (d.component_of[r] == c) ids.push_back(sites[r].id);
+    comps.push_back({{"radars", ids}, {"observable", bool(d.component_observable[c])}});
+  }
+  ordered_json edges = ordered_json::array();
+  for (const graph::EdgeInfo& e : d.edges)
+    edges.push_back({{"radars", {sites[e.a].id, sites[e.b].id}},
+                     {"common_target_scans", e.common_target_scans},
+                     {"min_eigenvalue", e.min_eigenvalue}});
+  ordered_json tests = ordered_json::array(), alarms = ordered_json::array();
+  for (const graph::EdgeTest& t : d.consistency.tests) {
+    ordered_json jt = {{"kind", graph::toString(t.kind)},
+                       {"radars", radarIds(sites, t)},
+                       {"pairs", t.pairs},
+                       {"chi2", t.chi2},
+                       {"dof", t.dof},
+                       {"threshold", t.threshold},
+                       {"alarm", t.alarm}};
+    if (std::isfinite(t.time_s)) jt["time_s"] = t.time_s;
+    if (t.alarm) alarms.push_back(jt);
+    tests.push_back(jt);
+  }
+  ordered_json suspects = ordered_json::array(), withheld = ordered_json::array();
+  for (RadarIndex r : d.consistency.suspects) suspects.push_back(sites[r].id);
+  for (RadarIndex r : d.withheld) withheld.push_back(sites[r].id);
+  return {{"components", comps},
+          {"edges", edges},
+          {"consistency", {{"tests", tests}, {"suspects", suspects}}},
+          {"alarms", alarms},
+          {"withheld", withheld}};
+}
+
+std::string networkText(const std::vector<RadarSite>& sites, const pipeline::NetworkDiagnostics& d) {
+  std::ostringstream os;
+  os << "\nNetwork: " << d.components << (d.components == 1 ? " component" : " components");
+  for (int c = 0; c < d.components; ++c) {
+    os << (c == 0 ? " (" : "; ");
+    for (std::size_t r = 0, n = 0; r < sites.size(); ++r)
+      if (d.component_of[r] == c) os << (n++ ? " " : "") << sites[r].id;
+    os << (d.component_observable[c] ? ", observable" : ", not fully observable");
+  }
+  os << "), " << d.edges.size() << " radar-pair edges; checks: "
+     << d.consistency.briefReport(sites) << ".\n";
+  for (const std::string& line : d.consistency.alarmLines(sites)) os << "  Alarm: " << line << "\n";
+  if (!d.withheld.empty()) {
+    os << "  Not applied because of the alarms:";
+    for (RadarIndex r : d.withheld) os << " " << sites[r].id;
+    os << " (docs/model.md sec. 10).\n";
+  }
+  return os.str();
+}
+
+}  // namespace
+
+ordered_json registerJson(const pipeline::Pipeline& p, const BiasEstimate& e,
+                          const pipeline::NetworkDiagnostics& diagnostics) {
   ordered_json j;
   j["estimator"] = toString(p.options().estimator.kind);
   if (p.options().estimator.kind == pipeline::EstimatorKind::kPseudo)
@@ -320,6 +393,7 @@ ordered_json registerJson(const pipeline::Pipeline& p, const BiasEstimate& e) {
     j["fit"] = {
         {"chi2", num(fit.chi2)}, {"dof", fit.dof}, {"variance_factor", num(fit.chi2 / fit.dof)}};
   }
+  if (diagnostics.enabled) j["network"] = networkJson(sites, diagnostics);
   const pipeline::PipelineCounts& c = p.counts();
   ordered_json intake = {{"received", c.received},
                          {"rejected_out_of_order", c.rejected_out_of_order},
@@ -353,7 +427,8 @@ ordered_json registerJson(const pipeline::Pipeline& p, const BiasEstimate& e) {
   return j;
 }
 
-std::string registerText(const pipeline::Pipeline& p, const BiasEstimate& e) {
+std::string registerText(const pipeline::Pipeline& p, const BiasEstimate& e,
+                         const pipeline::NetworkDiagnostics& diagnostics) {
   std::ostringstream os;
   const auto& sites = p.network().sites;
   os << "Registered " << sites.size() << " radars: estimator "
@@ -401,6 +476,7 @@ std::string registerText(const pipeline::Pipeline& p, const BiasEstimate& e) {
     os << "\nFit: residual chi-square " << fit.chi2 << " for " << fit.dof
        << " degrees of freedom (variance factor " << fit.chi2 / fit.dof
        << "; 1 when the reports fit the model and their sigmas).\n";
+  if (diagnostics.enabled) os << networkText(sites, diagnostics);
   const pipeline::PipelineCounts& c = p.counts();
   os << "\nReports: " << c.received << " received";
   if (c.rejected_out_of_order) os << ", " << c.rejected_out_of_order << " out of time order";

@@ -20,14 +20,16 @@ nlohmann::ordered_json geometryJson(const sim::Scenario& scenario);
 
 /// The `radreg register --json` document: each radar's estimate, sigma, applied and observable
 /// components (file units), and what became of every report.
-nlohmann::ordered_json registerJson(const pipeline::Pipeline& pipeline, const BiasEstimate& e);
+nlohmann::ordered_json registerJson(const pipeline::Pipeline& pipeline, const BiasEstimate& e,
+                                    const pipeline::NetworkDiagnostics& diagnostics);
 /// register's geometry.json for the map: the sites, and `plots` (a sample of the reports) at
 /// their compensated ENU positions.
 nlohmann::ordered_json registerGeometryJson(const pipeline::Pipeline& pipeline,
                                             const BiasEstimate& e,
                                             const std::vector<Report>& plots);
 /// The same in plain words.
-std::string registerText(const pipeline::Pipeline& pipeline, const BiasEstimate& e);
+std::string registerText(const pipeline::Pipeline& pipeline, const BiasEstimate& e,
+                         const pipeline::NetworkDiagnostics& diagnostics);
 
 /// What was estimated and how good it is, in plain words.
 /// The RMS over runs of each bias component's error / noise sigma after every scan (a row per

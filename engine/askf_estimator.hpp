@@ -74,6 +74,7 @@ class AskfEstimator final : public RegistrationEstimator {
   BiasEstimate estimate() const override;
   const IntakeCounts& intake() const override { return intake_; }
   ResidualFit residualFit() const override;
+  VecX biasLinearization() const override { return b_lin_; }
   std::string divergenceReason() const override;
 
   /// Joint rebuilds done by re-linearisation.

@@ -219,6 +219,7 @@ class DynamicEstimator final : public RegistrationEstimator {
   std::int64_t labelSplits() const { return label_splits_; }
   /// The network biases the next scan is linearised at.
   const VecX& linearizationPoint() const { return b_lin_; }
+  VecX biasLinearization() const override { return b_lin_; }
   /// Filter replays done by re-linearisation, summed over targets.
   std::int64_t replays() const { return replays_; }
   /// The divergence guard's alarms and, when the estimate is diverged, why.

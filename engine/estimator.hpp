@@ -104,6 +104,9 @@ class RegistrationEstimator {
   virtual std::string divergenceReason() const { return {}; }
   /// The goodness of fit of the current estimate.
   virtual ResidualFit residualFit() const { return {}; }
+  /// The biases of every radar (kBiasDim each, radar-major) at which the next scan is
+  /// linearised: where a monitor of the same data linearises too.
+  virtual VecX biasLinearization() const = 0;
 };
 
 }  // namespace radreg

@@ -108,6 +108,7 @@ class NetworkEstimator final : public RegistrationEstimator {
   const std::vector<bool>& fixed() const { return fixed_; }
   /// The biases at which the next scan is linearised.
   const VecX& linearizationPoint() const { return b_lin_; }
+  VecX biasLinearization() const override { return b_lin_; }
 
   /// Everything the estimator has learnt, as plain data: restore() on a new estimator over the
   /// same sites and options continues as this one would, to round-off (the solver's caches

@@ -221,6 +221,13 @@ BiasEstimate PairwiseEstimator::solveChecked(std::string* reason, ResidualFit* f
 
 BiasEstimate PairwiseEstimator::estimate() const { return solveChecked(nullptr); }
 
+VecX PairwiseEstimator::biasLinearization() const {
+  VecX b = VecX::Zero(kBiasDim * static_cast<int>(sites_.size()));
+  b.segment<kBiasDim>(biasOffset(a_)) = b_lin_.head<kBiasDim>();
+  b.segment<kBiasDim>(biasOffset(b_)) = b_lin_.tail<kBiasDim>();
+  return b;
+}
+
 ResidualFit PairwiseEstimator::residualFit() const {
   ResidualFit fit;
   solveChecked(nullptr, &fit);

@@ -100,6 +100,7 @@ class PairwiseEstimator final : public RegistrationEstimator {
 
   /// The bias at which the next scan is linearised (both radars, 6-vector).
   const PairVec& linearizationPoint() const { return b_lin_; }
+  VecX biasLinearization() const override;
 
   /// Everything the estimator has learnt, as plain data (see NetworkEstimator::State).
   struct State {

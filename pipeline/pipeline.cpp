@@ -4,10 +4,12 @@
 #include <cmath>
 #include <limits>
 #include <sstream>
+#include <set>
 #include <utility>
 
 #include "radreg/engine/compensation.hpp"
 #include "radreg/engine/error.hpp"
+#include "radreg/engine/prior.hpp"
 #include "radreg/graph/graph_fusion.hpp"
 
 namespace radreg::pipeline {
@@ -97,6 +99,7 @@ void PipelineOptions::validate() const {
   association.validate();
   tracker.validate();
   tracked_residuals.validate();
+  check_options.validate();
   if (estimator.kind == EstimatorKind::kAskf && !direct_labels)
     throw InputError("estimator",
                      "askf needs the radars' own reports with labels (--association truth, or "
@@ -225,6 +228,70 @@ Pipeline::Pipeline(Network network, std::shared_ptr<const BiasModel> model, Pipe
           network_.sites[r], options_.tracker,
           options_.first_track_id.empty() ? 1000 * (r + 1) : options_.first_track_id[r]);
   }
+  const bool checks = options_.checks == PipelineOptions::Checks::kOn ||
+                      (options_.checks == PipelineOptions::Checks::kAuto && m >= 3 &&
+                       options_.window_s == 0.0);
+  if (checks) {
+    graph::ConsistencyOptions c = options_.check_options;
+    if (!options_.direct_labels) {
+      c.variance_factor = std::max(c.variance_factor,
+                                   std::isfinite(options_.tracked_residuals.max_variance_factor)
+                                       ? options_.tracked_residuals.max_variance_factor
+                                       : 1.0);
+      c.fit = options_.tracked_residuals;
+    }
+    monitor_ = std::make_unique<graph::EdgeMonitor>(network_.sites, model_, c);
+  }
+}
+
+void Pipeline::monitor(const Scan& scan) {
+  if (monitor_) monitor_->addScan(scan, estimator_->biasLinearization());
+}
+
+NetworkDiagnostics Pipeline::diagnostics() const {
+  NetworkDiagnostics d;
+  if (!monitor_) return d;
+  d.enabled = true;
+  const BiasEstimate e = estimator_->estimate();
+  const int dim = kBiasDim * static_cast<int>(network_.sites.size());
+  // Leaving a radar out needs the network estimator's work units.
+  const NetworkEstimator* net =
+      options_.estimator.kind == EstimatorKind::kPseudo && fusion_ != Fusion::kPairwise
+          ? static_cast<const NetworkEstimator*>(estimator_.get())
+          : nullptr;
+  d.consistency = monitor_->check(e, unestimatedMask(network_.priors, dim), net);
+  const graph::RadarGraph g = monitor_->graph();
+  d.component_of = graph::connectedComponents(g, &d.components);
+  for (auto [it, end] = boost::edges(g); it != end; ++it) d.edges.push_back(g[*it]);
+  d.component_observable.assign(static_cast<std::size_t>(d.components), true);
+  const std::vector<bool> unestimated = unestimatedMask(network_.priors, dim);
+  for (std::size_t r = 0; r < network_.sites.size(); ++r)
+    for (int k = 0; k < kBiasDim; ++k) {
+      const auto i = static_cast<std::size_t>(biasOffset(static_cast<RadarIndex>(r)) + k);
+      if (!unestimated[i] && !e.observable[i])
+        d.component_observable[static_cast<std::size_t>(d.component_of[r])] = false;
+    }
+  if (d.consistency.alarm) {
+    std::set<RadarIndex> out(d.consistency.suspects.begin(), d.consistency.suspects.end());
+    if (out.empty())
+      for (const graph::EdgeTest& t : d.consistency.tests) {
+        if (!t.alarm) continue;
+        out.insert(t.a);
+        out.insert(t.b);
+        out.insert(t.cycle.begin(), t.cycle.end());
+      }
+    d.withheld.assign(out.begin(), out.end());
+  }
+  return d;
+}
+
+BiasEstimate Pipeline::withheld(BiasEstimate estimate, const NetworkDiagnostics& diagnostics) {
+  for (RadarIndex r : diagnostics.withheld)
+    for (int k = 0; k < kBiasDim; ++k) {
+      const auto i = static_cast<std::size_t>(biasOffset(r) + k);
+      if (i < estimate.applied.size()) estimate.applied[i] = false;
+    }
+  return estimate;
 }
 
 void Pipeline::addRadarScan(const RadarScan& scan) {
@@ -337,6 +404,7 @@ void Pipeline::process() {
     }
     scan.references = pending_references_;
     feed(scan);
+    monitor(scan);
     return;
   }
   counts_.references_not_used += static_cast<std::int64_t>(pending_references_.size());
@@ -358,6 +426,7 @@ void Pipeline::process() {
   if (any_labels || track_labels_->size() > 0)  // only the live tracks' labels are kept
     track_labels_->retain(
         [&](RadarIndex r, std::uint64_t id) { return front_end_->hasTrack(r, id); });
+  if (!front_end_->restartPending() && !aligned.reports.empty()) monitor(aligned);
   if (front_end_->restartPending()) {
     // The joint loop diverged: the estimators restart with no data, as the front end did.
     intake_replaced_ = intake();

@@ -36,6 +36,7 @@
 #include "radreg/engine/estimator.hpp"
 #include "radreg/engine/network_estimator.hpp"
 #include "radreg/engine/pairwise_estimator.hpp"
+#include "radreg/graph/consistency.hpp"
 
 namespace radreg::pipeline {
 
@@ -136,7 +137,39 @@ struct PipelineOptions {
   /// bounds the misfit instead (docs/model.md eq. 33d). Default: off for the chi-square, and
   /// the reported sigmas at most 20 % too small (a factor of 1.2^2 = 1.44).
   ResidualTestOptions tracked_residuals{0.0, 1.44};
+  /// The network checks (docs/model.md sec. 10): the radar-pair graph of the data the
+  /// estimator takes, each edge against the network solution, cycle closure, each edge's bias
+  /// changes over time and its goodness of fit, and the radar they point at. kAuto (default):
+  /// on for three radars or more without a window (whose estimator is replaced as it goes).
+  enum class Checks { kAuto, kOn, kOff };
+  Checks checks = Checks::kAuto;
+  /// Their settings. Default: alpha 0.01 over all tests of one check; blocks of 60 s for the
+  /// change tests; the fit of the last 600 s at alpha 0.01 over the edges. On the tracked path
+  /// the variance factor and the fit's bound come from tracked_residuals instead (the track
+  /// reports' errors are correlated in time; a chi-square alpha does not hold there).
+  graph::ConsistencyOptions check_options = [] {
+    graph::ConsistencyOptions c;
+    c.block_s = 60.0;
+    c.fit = {0.01, std::numeric_limits<double>::infinity()};
+    c.fit_window_s = 600.0;
+    return c;
+  }();
   void validate() const;
+};
+
+/// What the network checks found (Pipeline::diagnostics()).
+struct NetworkDiagnostics {
+  bool enabled = false;
+  /// The connected components of the radar-pair graph, and the component of each radar.
+  int components = 0;
+  std::vector<int> component_of;
+  /// Per component: every estimated component of its radars observable.
+  std::vector<bool> component_observable;
+  std::vector<graph::EdgeInfo> edges;
+  graph::ConsistencyReport consistency;
+  /// The radars whose estimate the alarms forbid applying: the suspect when one is named,
+  /// else every radar of a failing test.
+  std::vector<RadarIndex> withheld;
 };
 
 /// One radar's reports of one scan. `labels` (empty, or one per report) are target labels: on
@@ -219,6 +252,12 @@ class Pipeline {
 
   /// The current estimate (see the cost note above).
   BiasEstimate estimate() const { return estimator_->estimate(); }
+  /// The network checks at the current estimate (enabled false when they are off). They cover
+  /// the data since the pipeline started or was restored. Cost: a solve of the estimate and,
+  /// per edge, small solves per change boundary (at most check_options.max_blocks).
+  NetworkDiagnostics diagnostics() const;
+  /// `estimate` with nothing applied of the radars `diagnostics` withholds.
+  static BiasEstimate withheld(BiasEstimate estimate, const NetworkDiagnostics& diagnostics);
   /// `report` of `radar` with the applied components of `estimate` removed.
   Vec3 compensate(const Report& report, const BiasEstimate& estimate) const;
 
@@ -256,6 +295,7 @@ class Pipeline {
   void process();
   void feed(const Scan& scan);
   void addPlausible(const RadarScan& scan);
+  void monitor(const Scan& scan);
 
   Network network_;
   std::shared_ptr<const BiasModel> model_;
@@ -277,6 +317,7 @@ class Pipeline {
   double pending_time_;
   double last_time_;
   PipelineCounts counts_;
+  std::unique_ptr<graph::EdgeMonitor> monitor_;  // the network checks, when on
   // Scratch reused between batches.
   std::vector<association::LocalTrackReport> batch_;
   std::vector<std::uint64_t> batch_labels_;

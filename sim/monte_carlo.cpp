@@ -159,6 +159,19 @@ pipeline::PipelineOptions pipelineOptions(const Scenario& sc, const MonteCarloOp
   p.window_s = o.window_s;
   for (std::size_t r = 0; r < sc.radars.size(); ++r)  // local numbers that mean nothing
     p.first_track_id.push_back(1 + runSeed(seed, 77 + r) % 100000 * 1000);
+  // The consistency checks of a labelled synchronous network run: one estimator followed over
+  // the run (not with a window, whose estimator is replaced as it goes), its halves split at
+  // mid-run.
+  p.checks = pipeline::PipelineOptions::Checks::kOff;
+  if (p.direct_labels && o.consistency && o.window_s == 0.0 &&
+      p.estimator.kind == pipeline::EstimatorKind::kPseudo &&
+      pipeline::resolveFusion(p.estimator.fusion, scenarioNetwork(sc, o)) !=
+          pipeline::Fusion::kPairwise) {
+    p.checks = pipeline::PipelineOptions::Checks::kOn;
+    p.check_options = graph::ConsistencyOptions{};
+    p.check_options.alpha = o.consistency_alpha;
+    p.check_options.split_time_s = 0.5 * (sc.scanTime(0) + sc.scanTime(sc.numScans() - 1));
+  }
   return p;
 }
 
@@ -328,21 +341,10 @@ RunResult runOnce(const Scenario& scenario, const MonteCarloOptions& options,
   const int dim = kBiasDim * m;
   if (options.time_series)
     out.series = MatX::Constant(static_cast<int>(data.scans.size()), dim, kNaN);
-  // The consistency checks follow one estimator over the run: not with a window, whose
-  // estimator is replaced as it goes.
-  auto network = [&] { return dynamic_cast<const NetworkEstimator*>(&pl.estimator()); };
-  std::unique_ptr<graph::EdgeMonitor> monitor;
-  if (network() && options.consistency && options.window_s == 0.0) {
-    graph::ConsistencyOptions co;
-    co.alpha = options.consistency_alpha;
-    co.split_time_s = 0.5 * (scenario.scanTime(0) + scenario.scanTime(scenario.numScans() - 1));
-    monitor = std::make_unique<graph::EdgeMonitor>(sites, model, co);
-  }
   for (std::size_t k = 0; k < data.scans.size(); ++k) {
     for (const pipeline::RadarScan& rs : radarScansOf(data.scans[k])) pl.addRadarScan(rs);
     pl.addReferences(data.scans[k].time_s, data.scans[k].references);
     pl.flush();
-    if (monitor) monitor->addScan(data.scans[k], network()->linearizationPoint());
     if (!options.time_series) continue;
     const BiasEstimate e = pl.estimate();
     for (int i = 0; i < dim; ++i)
@@ -352,7 +354,8 @@ RunResult runOnce(const Scenario& scenario, const MonteCarloOptions& options,
   const RegistrationEstimator& est = pl.estimator();
   finishRun(est, sites, truth, out);
   out.intake = pl.intake();
-  if (monitor) out.consistency = monitor->check(*network());
+  if (pl.options().checks == pipeline::PipelineOptions::Checks::kOn)
+    out.consistency = pl.diagnostics().consistency;
   if (const auto* dyn = dynamic_cast<const DynamicEstimator*>(&est))
     out.motion = dyn->consistency();
   // Random accelerations make every run's geometry its own: the bound an efficient estimator

@@ -38,7 +38,7 @@ void fields(Ar& ar, association::FrontEndCounts& c) {
 }
 template <typename Ar>
 void fields(Ar& ar, graph::EdgeTest& t) {
-  ar(t.kind, t.a, t.b, t.pairs, t.chi2, t.dof, t.threshold, t.alarm, t.cycle);
+  ar(t.kind, t.a, t.b, t.pairs, t.chi2, t.dof, t.threshold, t.alarm, t.cycle, t.time_s);
 }
 template <typename Ar>
 void fields(Ar& ar, graph::ConsistencyReport& c) {
@@ -238,7 +238,7 @@ void checkShape(const RunResult& r, int index, const RunShape& s) {
         "component list size");
   for (int c : r.component_of) check(inRange(c, r.components), index, "component index");
   for (const auto& t : r.consistency.tests) {
-    check(static_cast<int>(t.kind) >= 0 && static_cast<int>(t.kind) <= 2, index, "test kind");
+    check(static_cast<int>(t.kind) >= 0 && static_cast<int>(t.kind) <= 4, index, "test kind");
     check(inRange(t.a, s.radars) && inRange(t.b, s.radars), index, "test radar");
     for (RadarIndex c : t.cycle) check(inRange(c, s.radars), index, "cycle radar");
   }

@@ -470,7 +470,7 @@ ConsistencyReport EdgeMonitor::check(const BiasEstimate& network,
   return rep;
 }
 
-// Eq. 10c: per edge, the relative bias from the blocks before each boundary against the one
+// Eq. 34 (docs/model.md sec. 10a): per edge, the relative bias from the blocks before each boundary against the one
 // from the blocks after it (independent data). The boundary of the largest chi-square in
 // p-value is reported; its threshold is at alpha_test over the boundaries tried (Bonferroni
 // within the edge), so the edge's test keeps its false-alarm probability alpha_test.
@@ -532,7 +532,7 @@ void EdgeMonitor::changeTests(const std::vector<bool>& unestimated, double alpha
   }
 }
 
-// Eq. 10d: the residual chi-square of each edge's pseudo-measurements of the last
+// Eq. 35 (sec. 10b): the residual chi-square of each edge's pseudo-measurements of the last
 // fit_window_s at the estimate, cost - 2 b'y + b'Y b, against chi-square(3 n) at alpha_test
 // and against the variance-factor bound.
 void EdgeMonitor::fitTests(const BiasEstimate& est, double alpha_test,

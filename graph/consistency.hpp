@@ -26,13 +26,13 @@ struct ConsistencyOptions {
   double split_time_s = 0.0;
   /// Without a split time: the data are kept in blocks of `block_s` seconds of report time, and
   /// each edge's change test compares the data before and after every boundary between blocks
-  /// (the bias-change alarm, which gives the time of the change; docs/model.md sec. 10c). 0
+  /// (the bias-change alarm, which gives the time of the change; docs/model.md sec. 10a, eq. 34). 0
   /// (default): no blocks, no change test.
   double block_s = 0.0;
   /// At most this many blocks: past it, neighbouring blocks merge and the block length doubles,
   /// so memory stays bounded over any run. Default 64.
   int max_blocks = 64;
-  /// The goodness of fit of each edge's pseudo-measurements at the network estimate (eq. 10d),
+  /// The goodness of fit of each edge's pseudo-measurements at the network estimate (docs/model.md eq. 35),
   /// over the last `fit_window_s` seconds of blocks (0: all the data). Needs blocks. Default
   /// off (alpha 0 and no variance-factor bound).
   ResidualTestOptions fit{0.0, std::numeric_limits<double>::infinity()};

@@ -99,15 +99,39 @@ class EdgeMonitor {
   double firstTime() const { return first_s_; }
   double lastTime() const { return last_s_; }
 
- private:
+  /// One edge's pseudo-measurements over a stretch of the data.
   struct Acc {
     PairMat Y = PairMat::Zero();
     PairVec y = PairVec::Zero();
-    double cost = 0.0;  // at zero bias in the absolute form, as LocalInformation::cost
+    double cost = 0.0;  ///< At zero bias in the absolute form, as LocalInformation::cost.
     std::int64_t n = 0;
     Acc& operator+=(const Acc& o);
   };
+  /// Everything the monitor has accumulated, as plain data (pipeline/state_io.hpp writes it).
+  struct State {
+    enum class Part { kFirstHalf, kSecondHalf, kPairOnly, kBlock };
+    struct Record {
+      Part part = Part::kFirstHalf;
+      RadarIndex a = 0, b = 0;  ///< a < b
+      int block = 0;            ///< kBlock: its index from first_s in blocks of block_s
+      Acc acc;
+    };
+    double block_s = 0.0;
+    double first_s = std::numeric_limits<double>::quiet_NaN();
+    double last_s = std::numeric_limits<double>::quiet_NaN();
+    std::vector<Record> records;
+  };
+  /// The state, its blocks merged (block_s doubled) until it has at most `max_records`
+  /// records, so that a saved state stays bounded in size for any network.
+  State state(std::size_t max_records = 100'000) const;
+  /// Replaces what the monitor holds by `state`. Throws InputError naming the field for a radar
+  /// outside the network, a pair out of order, a block beyond max_blocks, non-finite values or
+  /// a negative count.
+  void restore(const State& state);
+
+ private:
   using Edge = std::pair<RadarIndex, RadarIndex>;
+  void mergeBlocks();
   void addToBlock(const Edge& e, double time_s, const Acc& add);
   void changeTests(const std::vector<bool>& unestimated, double alpha_test,
                    ConsistencyReport& rep) const;

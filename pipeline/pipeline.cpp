@@ -573,6 +573,7 @@ PipelineState Pipeline::state() {
   s.track_labels = track_labels_->entries();
   s.counts = counts_;
   s.last_time_s = last_time_;
+  if (monitor_) s.monitor = monitor_->state();
   return s;
 }
 
@@ -671,8 +672,14 @@ void Pipeline::restore(const PipelineState& s) {
   s.intake_before_younger.validate("state.intake_before_younger");
   s.intake_replaced.validate("state.intake_replaced");
   trackers_ = std::move(trackers);
+  std::unique_ptr<graph::EdgeMonitor> monitor;
+  if (monitor_ && s.monitor) {
+    monitor = std::make_unique<graph::EdgeMonitor>(*monitor_);
+    monitor->restore(*s.monitor);
+  }
   *track_labels_ = std::move(labels);
   if (front_end) front_end_ = std::move(front_end);
+  if (monitor) monitor_ = std::move(monitor);
   estimator_ = std::move(est);
   younger_ = std::move(younger);
   started_ = s.started;

@@ -226,6 +226,9 @@ struct PipelineState {
   std::vector<std::pair<association::TrackLabels::Key, std::uint64_t>> track_labels;
   PipelineCounts counts;
   double last_time_s = -std::numeric_limits<double>::infinity();
+  /// The network checks' data, when they were on (a state without them, or a pipeline with
+  /// them off, starts the checks afresh).
+  std::optional<graph::EdgeMonitor::State> monitor;
 };
 
 /// Throws InputError ("state.sites...") unless `state` was made on `network`'s radars (ids,

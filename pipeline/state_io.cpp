@@ -1,5 +1,6 @@
 #include "radreg/pipeline/state_io.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <istream>
 #include <limits>
@@ -135,6 +136,27 @@ json local(const LocalInformation& li) {
     j["residual_dof"] = li.residual_dof;
   }
   return j;
+}
+
+// The network checks' records, each a flat array: [part, a, b, block, n, cost, y (2 kBiasDim),
+// the upper triangle of Y row by row].
+constexpr const char* kMonitorParts[] = {"first_half", "second_half", "pair_only", "block"};
+constexpr int kPairDim = 2 * kBiasDim;
+constexpr int kMonitorRecordSize = 6 + kPairDim + kPairDim * (kPairDim + 1) / 2;
+
+json monitorJson(const graph::EdgeMonitor::State& m) {
+  json records = json::array();
+  for (const auto& r : m.records) {
+    json a = {kMonitorParts[static_cast<int>(r.part)], r.a, r.b, r.block, r.acc.n, r.acc.cost};
+    for (int i = 0; i < kPairDim; ++i) a.push_back(r.acc.y[i]);
+    for (int i = 0; i < kPairDim; ++i)
+      for (int j = i; j < kPairDim; ++j) a.push_back(r.acc.Y(i, j));
+    records.push_back(std::move(a));
+  }
+  return {{"block_s", m.block_s},
+          {"first_s", time(m.first_s)},
+          {"last_s", time(m.last_s)},
+          {"records", std::move(records)}};
 }
 
 json estimatorJson(const PipelineState::EstimatorState& s) {
@@ -527,6 +549,40 @@ association::AssociationFrontEnd::State readFrontEnd(const Reader& r) {
   return s;
 }
 
+graph::EdgeMonitor::State readMonitor(const Reader& r) {
+  r.object({"block_s", "first_s", "last_s", "records"});
+  graph::EdgeMonitor::State m;
+  m.block_s = r.at("block_s").number();
+  m.first_s = r.at("first_s").time();
+  m.last_s = r.at("last_s").time();
+  const Reader records = r.at("records");
+  for (std::size_t i = 0, n = records.size(); i < n; ++i) {
+    const Reader rec = records.at(i);
+    if (rec.size() != static_cast<std::size_t>(kMonitorRecordSize))
+      rec.fail("must be [part, a, b, block, n, cost, y (" + std::to_string(kPairDim) +
+               "), upper triangle of Y] (" + std::to_string(kMonitorRecordSize) + " values)");
+    graph::EdgeMonitor::State::Record out;
+    const std::string part = rec.at(std::size_t{0}).string();
+    const auto* it = std::find(std::begin(kMonitorParts), std::end(kMonitorParts), part);
+    if (it == std::end(kMonitorParts))
+      rec.at(std::size_t{0}).fail("must be first_half, second_half, pair_only or block, got \"" +
+                                  part + "\"");
+    out.part = static_cast<graph::EdgeMonitor::State::Part>(it - std::begin(kMonitorParts));
+    constexpr int kMaxIndex = std::numeric_limits<RadarIndex>::max();
+    out.a = static_cast<RadarIndex>(rec.at(1).smallInt(0, kMaxIndex));
+    out.b = static_cast<RadarIndex>(rec.at(2).smallInt(0, kMaxIndex));
+    out.block = static_cast<int>(rec.at(3).smallInt(0, kMaxIndex));
+    out.acc.n = rec.at(4).integer();
+    out.acc.cost = rec.at(5).number();
+    std::size_t k = 6;
+    for (int a = 0; a < kPairDim; ++a) out.acc.y[a] = rec.at(k++).number();
+    for (int a = 0; a < kPairDim; ++a)
+      for (int b = a; b < kPairDim; ++b) out.acc.Y(a, b) = out.acc.Y(b, a) = rec.at(k++).number();
+    m.records.push_back(out);
+  }
+  return m;
+}
+
 PipelineState::EstimatorState readEstimator(const Reader& r) {
   if (!r.raw().is_object() || !r.raw().contains("type")) r.fail("must be an object with a type");
   const std::string type = r.at("type").string();
@@ -716,6 +772,7 @@ std::string stateToJson(const PipelineState& s) {
               {"trackers", trackers},
               {"front_end", s.front_end ? frontEndJson(*s.front_end) : json(nullptr)},
               {"track_labels", trackLabels},
+              {"monitor", s.monitor ? monitorJson(*s.monitor) : json(nullptr)},
               {"counts",
                {{"received", s.counts.received},
                 {"rejected_out_of_order", s.counts.rejected_out_of_order},
@@ -776,7 +833,8 @@ PipelineState stateFromJson(const std::string& text, const std::string& source) 
   r.object({"format", "version", "sites", "estimator_kind", "fusion", "window_s", "direct_labels",
             "estimator", "younger", "started", "started_s", "younger_started_s",
             "intake_before_younger", "intake_replaced", "trackers", "front_end", "track_labels",
-            "counts", "last_time_s"});
+            "counts", "last_time_s"},
+           {"monitor"});
   PipelineState s;
   const Reader sites = r.at("sites");
   for (std::size_t i = 0, n = sites.size(); i < n; ++i) {
@@ -845,6 +903,8 @@ PipelineState stateFromJson(const std::string& text, const std::string& source) 
   if (c.has("rejected_implausible"))  // states written before the check have none
     s.counts.rejected_implausible = c.at("rejected_implausible").integer();
   s.last_time_s = r.at("last_time_s").time();
+  // States written before the network checks, or with them off, have none.
+  if (r.has("monitor") && !doc["monitor"].is_null()) s.monitor = readMonitor(r.at("monitor"));
   return s;
 }
 

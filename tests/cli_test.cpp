@@ -494,16 +494,68 @@ void writeCopies(const std::string& from, const std::string& to, int copies, dou
     }
 }
 
-// Every estimate of `b` within `tolerance` of `a`'s sigmas of `a`'s estimate.
+// Every estimate of `b` within `tolerance` of `a`'s sigmas of `a`'s estimate (a reference's,
+// sigma 0, exactly).
 void expectSameEstimates(const nlohmann::json& a, const nlohmann::json& b, double tolerance) {
   for (std::size_t r = 0; r < a["radars"].size(); ++r)
     for (const auto& [k, v] : a["radars"][r]["estimate"].items()) {
       if (v.is_null()) continue;
       const double sigma = a["radars"][r]["sigma"][k].get<double>();
-      EXPECT_LT(std::abs(b["radars"][r]["estimate"][k].get<double>() - v.get<double>()),
+      EXPECT_LE(std::abs(b["radars"][r]["estimate"][k].get<double>() - v.get<double>()),
                 tolerance * sigma)
           << "radar " << r << " " << k;
     }
+}
+
+// The reports CSV `from` with every target label made text ("AC<n>-x"; empty stays empty).
+void writeTextLabels(const std::string& from, const std::string& to) {
+  std::ifstream in(from);
+  std::ofstream out(to);
+  std::string line;
+  std::getline(in, line);
+  out << line << "\n";
+  while (std::getline(in, line)) {
+    const std::size_t comma = line.rfind(',');
+    const std::string label = line.substr(comma + 1);
+    out << line.substr(0, comma + 1);
+    if (!label.empty()) out << "AC" << label << "-x";
+    out << "\n";
+  }
+}
+
+// Reports whose targets are text labels (an aircraft's call sign), registered in two parts
+// with the state between them, give the uninterrupted run: text labels are the same aircraft in
+// both files (a 63-bit hash of the text, not a number given in order of appearance). For the
+// pseudo and the dynamic estimator, with the labels and with estimated association; the
+// network checks resume too.
+TEST(Cli, AResumeWithTextLabelsEqualsTheWholeRun) {
+  const auto dir = tempDir();
+  const std::string sim = (dir / "sim.csv").string(), csv = (dir / "text.csv").string(),
+                    a = (dir / "ta.csv").string(), b = (dir / "tb.csv").string(),
+                    state = (dir / "tstate.json").string();
+  const std::string sites = paper("network-4-short-reference.yaml");
+  ASSERT_EQ(runTool("simulate " + sites + " --labels --reports " + sim).status, 0);
+  writeTextLabels(sim, csv);
+  splitCsv(csv, 60.0, a, b);
+  for (const std::string extra : {"", " --estimator dynamic", " --association estimated",
+                                  " --association estimated --estimator dynamic"}) {
+    SCOPED_TRACE(extra);
+    const std::string reg = "register --sites " + sites + extra + " --json ";
+    const Result whole = runTool(reg + csv, false);
+    ASSERT_EQ(whole.status, 0) << whole.out;
+    ASSERT_EQ(runTool(reg + a + " --state-out " + state, false).status, 0);
+    const Result resumed = runTool(reg + b + " --state-in " + state, false);
+    ASSERT_EQ(resumed.status, 0) << resumed.out;
+    const auto w = nlohmann::json::parse(whole.out), r = nlohmann::json::parse(resumed.out);
+    EXPECT_EQ(w["intake"], r["intake"]);
+    expectSameEstimates(w, r, 1e-9);
+    for (std::size_t i = 0; i < w["radars"].size(); ++i)
+      EXPECT_EQ(w["radars"][i]["applied"], r["radars"][i]["applied"]) << i;
+    ASSERT_TRUE(w.contains("network"));
+    EXPECT_EQ(w["network"]["alarms"], r["network"]["alarms"]);
+    EXPECT_EQ(w["network"]["edges"].size(), r["network"]["edges"].size());
+    EXPECT_EQ(w["network"]["withheld"], r["network"]["withheld"]);
+  }
 }
 
 // The same labelled recording twice, the copy 604 s later (its targets back at their start 8 s

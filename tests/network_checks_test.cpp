@@ -26,6 +26,7 @@
 #include <vector>
 
 #include "radreg/pipeline/pipeline.hpp"
+#include "radreg/pipeline/state_io.hpp"
 #include "tool_runner.hpp"
 
 namespace radreg::pipeline {
@@ -106,15 +107,22 @@ Network network() {
   return n;
 }
 
-NetworkDiagnostics checkRun(std::uint64_t seed, bool jump, bool labels) {
+PipelineOptions options(bool labels) {
   PipelineOptions o;
   if (labels) {
     o.association.mode = association::AssociationMode::kTruth;
     o.direct_labels = true;
   }
-  Pipeline p(network(), std::make_shared<const AdditivePolarBias>(), o);
-  const std::vector<Row> rows = generate(seed, jump);
+  return o;
+}
+
+// Feeds the rows with from_s < time <= to_s.
+void feed(Pipeline& p, const std::vector<Row>& rows, bool labels, double from_s, double to_s) {
   for (std::size_t i = 0; i < rows.size();) {
+    if (!(rows[i].t > from_s && rows[i].t <= to_s)) {
+      ++i;
+      continue;
+    }
     RadarScan s;
     s.time_s = rows[i].t;
     s.radar = rows[i].radar;
@@ -127,6 +135,11 @@ NetworkDiagnostics checkRun(std::uint64_t seed, bool jump, bool labels) {
     }
     p.addRadarScan(s);
   }
+}
+
+NetworkDiagnostics checkRun(std::uint64_t seed, bool jump, bool labels) {
+  Pipeline p(network(), std::make_shared<const AdditivePolarBias>(), options(labels));
+  feed(p, generate(seed, jump), labels, -1.0, 1e9);
   p.finish();
   return p.diagnostics();
 }
@@ -188,6 +201,34 @@ void expectTheJumpNamed(bool labels, int runs, std::uint64_t seed0) {
 TEST(NetworkChecks, AJumpIsNamedWithItsTime) { expectTheJumpNamed(true, 100, 5500); }
 
 TEST(NetworkChecks, AJumpIsNamedOnTheTrackedPath) { expectTheJumpNamed(false, 30, 5700); }
+
+// Saved before the jump and resumed through the state file, the checks find what the
+// uninterrupted run finds (to round-off: the estimator's resume is exact to about 1e-11).
+TEST(NetworkChecks, TheChecksResumeFromTheState) {
+  for (const bool labels : {true, false}) {
+    const std::vector<Row> rows = generate(91, true);
+    const auto model = std::make_shared<const AdditivePolarBias>();
+    Pipeline whole(network(), model, options(labels));
+    feed(whole, rows, labels, -1.0, 1e9);
+    Pipeline first(network(), model, options(labels));
+    feed(first, rows, labels, -1.0, 200.0);
+    const std::string text = stateToJson(first.state());
+    Pipeline second(network(), model, options(labels));
+    second.restore(stateFromJson(text, "state"));
+    feed(second, rows, labels, 200.0, 1e9);
+    whole.finish();
+    second.finish();
+    const NetworkDiagnostics a = whole.diagnostics(), b = second.diagnostics();
+    ASSERT_EQ(a.consistency.tests.size(), b.consistency.tests.size());
+    for (std::size_t i = 0; i < a.consistency.tests.size(); ++i) {
+      const double chi2 = a.consistency.tests[i].chi2;
+      EXPECT_NEAR(chi2, b.consistency.tests[i].chi2, 1e-9 * std::max(1.0, chi2)) << i;
+      EXPECT_EQ(a.consistency.tests[i].alarm, b.consistency.tests[i].alarm) << i;
+    }
+    EXPECT_EQ(a.consistency.suspects, std::vector<RadarIndex>{2}) << labels;
+    EXPECT_EQ(a.withheld, b.withheld);
+  }
+}
 
 // ---- Through the tool ------------------------------------------------------------------------
 

@@ -78,7 +78,11 @@ TEST(GraphFusion, SameBitsForOneAndTwoThreads) {
 }
 
 TEST(GraphFusion, ParallelGroupingEqualsSerialGrouping) {
-  const auto [sc, run] = gridRun(16, 4000, 2, 9);
+  // Named references, not a structured binding: clang 14 (the sanitizer build) cannot capture
+  // those in a lambda.
+  const auto grid = gridRun(16, 4000, 2, 9);
+  const sim::Scenario& sc = grid.first;
+  const sim::SimulatedRun& run = grid.second;
   IntakeCounts cs, cp;
   GroupingBuffer bs, bp;
   TargetScans serial, parallel;
@@ -131,7 +135,9 @@ void expectSameState(const NetworkEstimator& a, const NetworkEstimator& b) {
 }
 
 TEST(GraphFusion, BatchIntakeSameBitsAsOneScanAtATime) {
-  auto [sc, run] = gridRun(16, 600, 40, 12);
+  auto grid = gridRun(16, 600, 40, 12);
+  const sim::Scenario& sc = grid.first;
+  sim::SimulatedRun& run = grid.second;
   // Every third scan keeps a tenth of its reports: after such a scan the re-solves that come
   // are foreseen too late, so some scans of a run must be evaluated again.
   for (std::size_t k = 0; k < run.scans.size(); k += 3)

@@ -26,6 +26,7 @@ struct Relative {
   BiasVec d = BiasVec::Zero();
   MatB P = MatB::Zero();
   bool ok = false;
+  std::int64_t n = 0;  // the pseudo-measurements behind it
 };
 
 // `fixed`: the pair's components that are not estimated (2 kBiasDim flags).
@@ -148,182 +149,7 @@ std::vector<std::string> ConsistencyReport::alarmLines(const std::vector<RadarSi
   return out;
 }
 
-EdgeMonitor::Acc& EdgeMonitor::Acc::operator+=(const Acc& o) {
-  Y += o.Y;
-  y += o.y;
-  cost += o.cost;
-  n += o.n;
-  return *this;
-}
-
-EdgeMonitor::EdgeMonitor(std::vector<RadarSite> sites, std::shared_ptr<const BiasModel> model,
-                         ConsistencyOptions options)
-    : sites_(std::move(sites)),
-      model_(std::move(model)),
-      options_(options),
-      block_s_(options.block_s) {
-  validateSites(sites_);
-  options_.validate();
-  if (!model_) throw InputError("model", "a bias model is required");
-}
-
-void EdgeMonitor::mergeBlocks() {
-  // Neighbours merge: the blocks double in length, and their count halves.
-  for (auto& [edge, blocks] : blocks_) {
-    std::vector<Acc> merged((blocks.size() + 1) / 2);
-    for (std::size_t i = 0; i < blocks.size(); ++i) merged[i / 2] += blocks[i];
-    blocks = std::move(merged);
-  }
-  block_s_ *= 2.0;
-}
-
-void EdgeMonitor::addToBlock(const Edge& e, double time_s, const Acc& add) {
-  auto index = [&] { return static_cast<std::size_t>(std::floor((time_s - first_s_) / block_s_)); };
-  std::size_t k = index();
-  while (k >= static_cast<std::size_t>(options_.max_blocks)) {
-    mergeBlocks();
-    k = index();
-  }
-  std::vector<Acc>& blocks = blocks_[e];
-  if (blocks.size() <= k) blocks.resize(k + 1);
-  blocks[k] += add;
-}
-
-void EdgeMonitor::addScan(const Scan& scan, const VecX& b_lin) {
-  groupTargetScans(scan, sites_, intake_, order_, target_scans_);
-  if (std::isnan(first_s_)) first_s_ = scan.time_s;
-  last_s_ = scan.time_s;
-  const int half = options_.split_time_s > 0.0 && scan.time_s >= options_.split_time_s ? 1 : 0;
-  for (std::size_t t = 0; t < target_scans_.size(); ++t) {
-    const auto reports = target_scans_.reportsOf(t);
-    for (std::size_t i = 0; i < reports.size(); ++i) {
-      for (std::size_t j = i + 1; j < reports.size(); ++j) {
-        const Report& a = *reports[i];
-        const Report& b = *reports[j];
-        const PairVec bl = pairBiases(b_lin, a.radar, b.radar);
-        const PairLinearization lin = linearizePair(
-            sites_[a.radar], sites_[b.radar], *model_, a.polar, b.polar, bl, JacobianPoint::kFused,
-            true, a.extra_sigma_m * a.extra_sigma_m, b.extra_sigma_m * b.extra_sigma_m);
-        Acc add;
-        addPseudoMeasurement(lin, bl, add.Y, add.y, &add.cost);
-        add.n = 1;
-        acc_[{a.radar, b.radar, half}] += add;
-        if (reports.size() == 2 && !target_scans_.references[t]) pair_only_[{a.radar, b.radar}] += add;
-        if (block_s_ > 0.0) addToBlock({a.radar, b.radar}, scan.time_s, add);
-      }
-    }
-  }
-}
-
-EdgeMonitor::State EdgeMonitor::state(std::size_t max_records) const {
-  using Part = State::Part;
-  State st;
-  st.first_s = first_s_;
-  st.last_s = last_s_;
-  auto fixed = [&] {
-    std::vector<State::Record> out;
-    for (const auto& [key, acc] : acc_)
-      out.push_back({std::get<2>(key) == 0 ? Part::kFirstHalf : Part::kSecondHalf,
-                     std::get<0>(key), std::get<1>(key), 0, acc});
-    for (const auto& [ab, acc] : pair_only_) out.push_back({Part::kPairOnly, ab.first, ab.second, 0, acc});
-    return out;
-  };
-  EdgeMonitor coarse = *this;  // merged on a copy when the blocks are too many
-  for (;;) {
-    st.records = fixed();
-    for (const auto& [ab, blocks] : coarse.blocks_)
-      for (std::size_t k = 0; k < blocks.size(); ++k)
-        if (blocks[k].n > 0)
-          st.records.push_back({Part::kBlock, ab.first, ab.second, static_cast<int>(k), blocks[k]});
-    st.block_s = coarse.block_s_;
-    if (st.records.size() <= max_records || coarse.block_s_ <= 0.0) return st;
-    std::size_t most = 0;
-    for (const auto& [ab, blocks] : coarse.blocks_) most = std::max(most, blocks.size());
-    if (most <= 1) return st;  // one block per edge: nothing left to merge
-    coarse.mergeBlocks();
-  }
-}
-
-void EdgeMonitor::restore(const State& st) {
-  using Part = State::Part;
-  const auto m = static_cast<RadarIndex>(sites_.size());
-  if (!st.records.empty() && !(std::isfinite(st.first_s) && std::isfinite(st.last_s) &&
-                               st.first_s <= st.last_s))
-    throw InputError("monitor.first_s", "must be finite and at most last_s when data are held");
-  const bool blocks = options_.block_s > 0.0;
-  if (blocks && !(st.block_s >= options_.block_s && std::isfinite(st.block_s)))
-    throw InputError("monitor.block_s", "must be at least the block length of the options (" +
-                                            std::to_string(options_.block_s) + " s), got " +
-                                            std::to_string(st.block_s));
-  decltype(acc_) acc;
-  decltype(pair_only_) pair_only;
-  decltype(blocks_) block_map;
-  for (std::size_t i = 0; i < st.records.size(); ++i) {
-    const State::Record& r = st.records[i];
-    const std::string field = "monitor.records[" + std::to_string(i) + "]";
-    if (!(r.a >= 0 && r.a < r.b && r.b < m))
-      throw InputError(field, "must join radars a < b of the network's " + std::to_string(m) +
-                                  ", got " + std::to_string(r.a) + " and " + std::to_string(r.b));
-    if (!(r.acc.Y.allFinite() && r.acc.y.allFinite() && std::isfinite(r.acc.cost) && r.acc.n >= 0))
-      throw InputError(field, "must hold finite values and a count >= 0");
-    switch (r.part) {
-      case Part::kFirstHalf:
-      case Part::kSecondHalf:
-        acc[{r.a, r.b, r.part == Part::kFirstHalf ? 0 : 1}] += r.acc;
-        break;
-      case Part::kPairOnly:
-        pair_only[{r.a, r.b}] += r.acc;
-        break;
-      case Part::kBlock: {
-        if (!blocks || r.block < 0 || r.block >= options_.max_blocks)
-          throw InputError(field, "a block must be in [0, " + std::to_string(options_.max_blocks) +
-                                      ") with blocks on, got " + std::to_string(r.block));
-        std::vector<Acc>& v = block_map[{r.a, r.b}];
-        if (v.size() <= static_cast<std::size_t>(r.block)) v.resize(static_cast<std::size_t>(r.block) + 1);
-        v[static_cast<std::size_t>(r.block)] += r.acc;
-        break;
-      }
-    }
-  }
-  acc_ = std::move(acc);
-  pair_only_ = std::move(pair_only);
-  blocks_ = std::move(block_map);
-  block_s_ = blocks ? st.block_s : options_.block_s;
-  first_s_ = st.first_s;
-  last_s_ = st.last_s;
-}
-
-RadarGraph EdgeMonitor::graph() const {
-  std::map<Edge, Acc> whole;
-  for (const auto& [key, acc] : acc_) whole[{std::get<0>(key), std::get<1>(key)}] += acc;
-  RadarGraph g(sites_.size());
-  for (const auto& [ab, acc] : whole) {
-    // Over the offsets (range, azimuth, elevation) of the pair, whatever else is estimated.
-    Mat6 Y;
-    Y << acc.Y.block<3, 3>(0, 0), acc.Y.block<3, 3>(0, kBiasDim), acc.Y.block<3, 3>(kBiasDim, 0),
-        acc.Y.block<3, 3>(kBiasDim, kBiasDim);
-    Vec6 s;
-    s << sites_[ab.first].sigma, sites_[ab.second].sigma;
-    Eigen::SelfAdjointEigenSolver<Mat6> eig(s.asDiagonal() * Y * s.asDiagonal(),
-                                            Eigen::EigenvaluesOnly);
-    EdgeInfo e;
-    e.a = ab.first;
-    e.b = ab.second;
-    e.common_target_scans = acc.n;
-    e.min_eigenvalue = eig.eigenvalues()[0];
-    e.max_eigenvalue = eig.eigenvalues()[5];
-    boost::add_edge(static_cast<std::size_t>(ab.first), static_cast<std::size_t>(ab.second), e, g);
-  }
-  return g;
-}
-
 namespace {
-
-struct EdgeData {
-  PairMat Y = PairMat::Zero();
-  PairVec y = PairVec::Zero();
-  std::int64_t n = 0;
-};
 
 PairMat pairBlock(const MatX& P, RadarIndex a, RadarIndex b) {
   constexpr int d = kBiasDim;
@@ -342,43 +168,28 @@ ConsistencyReport EdgeMonitor::check(const NetworkEstimator& net) const {
                &net);
 }
 
-ConsistencyReport EdgeMonitor::check(const BiasEstimate& network,
-                                     const std::vector<bool>& unestimated,
-                                     const NetworkEstimator* net) const {
-  ConsistencyReport rep;
-  auto fixedOf = [&](RadarIndex a, RadarIndex b) { return fixedMask(unestimated, a, b); };
-  std::map<std::pair<RadarIndex, RadarIndex>, std::pair<EdgeData, EdgeData>> edges;
-  for (const auto& [key, acc] : acc_) {
-    auto& e = edges[{std::get<0>(key), std::get<1>(key)}];
-    EdgeData& h = std::get<2>(key) == 0 ? e.first : e.second;
-    h.Y = acc.Y;
-    h.y = acc.y;
-    h.n = acc.n;
-  }
-  // The cycle basis: a BFS spanning forest of the pair-only edges that give a testable
-  // relative bias; every other such edge closes one fundamental cycle.
-  std::map<std::pair<RadarIndex, RadarIndex>, Relative> pair_rel;
-  for (const auto& [ab, acc] : pair_only_) {
-    const Relative r =
-        relativeOf(acc.Y, acc.y, sites_[ab.first], sites_[ab.second], fixedOf(ab.first, ab.second));
-    if (r.ok) pair_rel[ab] = r;
-  }
-  // The spanning forest by breadth-first search over the radar-pair graph of these edges
-  // (Boost.Graph; out-edges in insertion order, so the forest depends on the data only).
-  const std::size_t m_radars = sites_.size();
-  RadarGraph g(m_radars);
-  for (const auto& [ab, r] : pair_rel) {
+namespace {
+
+using EdgeKey = std::pair<RadarIndex, RadarIndex>;
+using RelativeMap = std::map<EdgeKey, Relative>;
+
+// The fundamental cycles of the edges of `rel` over m radars: a spanning forest by
+// breadth-first search (Boost.Graph; out-edges in insertion order, so the forest depends on the
+// data only), every other edge closing one cycle a -> ... -> lca -> ... -> b, closed by b -> a.
+std::vector<std::vector<RadarIndex>> cycleBasis(const RelativeMap& rel, std::size_t m) {
+  RadarGraph g(m);
+  for (const auto& [ab, r] : rel) {
     EdgeInfo e;
     e.a = ab.first;
     e.b = ab.second;
     boost::add_edge(static_cast<std::size_t>(ab.first), static_cast<std::size_t>(ab.second), e, g);
   }
-  std::vector<RadarIndex> parent(m_radars, -1), depth(m_radars, -1);
-  std::set<std::pair<RadarIndex, RadarIndex>> tree;
+  std::vector<RadarIndex> parent(m, -1), depth(m, -1);
+  std::set<EdgeKey> tree;
   struct Forest : boost::default_bfs_visitor {
     std::vector<RadarIndex>* parent;
     std::vector<RadarIndex>* depth;
-    std::set<std::pair<RadarIndex, RadarIndex>>* tree;
+    std::set<EdgeKey>* tree;
     void tree_edge(RadarGraph::edge_descriptor e, const RadarGraph& gr) const {
       const auto u = static_cast<RadarIndex>(boost::source(e, gr));
       const auto v = static_cast<RadarIndex>(boost::target(e, gr));
@@ -391,16 +202,16 @@ ConsistencyReport EdgeMonitor::check(const BiasEstimate& network,
   visitor.parent = &parent;
   visitor.depth = &depth;
   visitor.tree = &tree;
-  std::vector<boost::default_color_type> color(m_radars, boost::white_color);
+  std::vector<boost::default_color_type> color(m, boost::white_color);
   const auto color_map =
       boost::make_iterator_property_map(color.begin(), boost::get(boost::vertex_index, g));
-  for (std::size_t root = 0; root < m_radars; ++root) {
+  for (std::size_t root = 0; root < m; ++root) {
     if (color[root] != boost::white_color) continue;
     depth[root] = 0;
     boost::breadth_first_visit(g, root, boost::visitor(visitor).color_map(color_map));
   }
   std::vector<std::vector<RadarIndex>> cycles;
-  for (const auto& [ab, r] : pair_rel) {
+  for (const auto& [ab, r] : rel) {
     if (tree.count(ab)) continue;
     // Walk both ends up to their lowest common ancestor.
     std::vector<RadarIndex> up_a = {ab.first}, up_b = {ab.second};
@@ -417,90 +228,33 @@ ConsistencyReport EdgeMonitor::check(const BiasEstimate& network,
     up_b.pop_back();  // the common ancestor is already the last of up_a
     std::vector<RadarIndex> cyc = up_a;
     cyc.insert(cyc.end(), up_b.rbegin(), up_b.rend());
-    cycles.push_back(cyc);  // a -> ... -> lca -> ... -> b, closed by b -> a
+    cycles.push_back(cyc);
   }
+  return cycles;
+}
 
-  // Bonferroni: the number of tests is known before any is run.
-  std::size_t n_tests = cycles.size() + changeTestCount();
-  for (const auto& [ab, halves] : edges)
-    n_tests +=
-        1 + (options_.split_time_s > 0.0 && halves.first.n > 0 && halves.second.n > 0 ? 1 : 0);
-  const double alpha_test = options_.alpha / static_cast<double>(std::max<std::size_t>(1, n_tests));
-  auto threshold = [&](int dof) {
-    return boost::math::quantile(
-        boost::math::complement(boost::math::chi_squared(dof), alpha_test));
-  };
-  MatBP D;
-  D << MatB::Identity(), -MatB::Identity();
-  std::map<std::pair<RadarIndex, RadarIndex>, Relative> whole;
-  for (const auto& [ab, halves] : edges) {
-    const auto [a, b] = ab;
-    const RadarSite& sa = sites_[a];
-    const RadarSite& sb = sites_[b];
-    const Relative edge = relativeOf(halves.first.Y + halves.second.Y,
-                                     halves.first.y + halves.second.y, sa, sb, fixedOf(a, b));
-    whole[ab] = edge;
-    if (edge.ok) {
-      // Hausman: for an efficient network estimate cov(edge - network) = cov(edge) - cov(network).
-      const BiasVec delta = edge.d - D * pairBiases(network.mean, a, b);
-      const MatB C = edge.P - D * pairBlock(network.covariance, a, b) * D.transpose();
-      const auto [chi2, dof] = chi2Of(delta, C, biasScale(sa), options_.variance_factor);
-      if (dof > 0) {
-        EdgeTest t{EdgeTest::Kind::kNetwork, a,     b, halves.first.n + halves.second.n, chi2, dof,
-                   threshold(dof),           false, {}};
-        t.alarm = chi2 > t.threshold;
-        rep.tests.push_back(t);
-      }
-    }
-    if (options_.split_time_s > 0.0 && halves.first.n > 0 && halves.second.n > 0) {
-      const Relative r0 = relativeOf(halves.first.Y, halves.first.y, sa, sb, fixedOf(a, b));
-      const Relative r1 = relativeOf(halves.second.Y, halves.second.y, sa, sb, fixedOf(a, b));
-      if (r0.ok && r1.ok) {
-        const auto [chi2, dof] =  // the halves are independent
-            chi2Of(r1.d - r0.d, r0.P + r1.P, biasScale(sa), options_.variance_factor);
-        if (dof > 0) {
-          EdgeTest t{EdgeTest::Kind::kStationarity,
-                     a,
-                     b,
-                     halves.first.n + halves.second.n,
-                     chi2,
-                     dof,
-                     threshold(dof),
-                     false,
-                     {}};
-          t.alarm = chi2 > t.threshold;
-          rep.tests.push_back(t);
-        }
-      }
-    }
+// The closure of the relative biases around `cyc` (b_u - b_w summed over its edges), with its
+// covariance (the pair-only edges' data are disjoint: independent) and pseudo-measurements.
+struct Closure {
+  BiasVec sum = BiasVec::Zero();
+  MatB cov = MatB::Zero();
+  std::int64_t pairs = 0;
+};
+Closure closureOf(const std::vector<RadarIndex>& cyc, const RelativeMap& rel) {
+  Closure c;
+  for (std::size_t i = 0; i < cyc.size(); ++i) {
+    const RadarIndex u = cyc[i], w = cyc[(i + 1) % cyc.size()];
+    const Relative& r = rel.at({std::min(u, w), std::max(u, w)});
+    c.sum += u < w ? r.d : BiasVec(-r.d);
+    c.cov += r.P;
+    c.pairs += r.n;
   }
-  for (const std::vector<RadarIndex>& cyc : cycles) {
-    BiasVec sum = BiasVec::Zero();
-    MatB cov = MatB::Zero();
-    std::int64_t pairs = 0;
-    for (std::size_t i = 0; i < cyc.size(); ++i) {
-      const RadarIndex u = cyc[i], v = cyc[(i + 1) % cyc.size()];
-      const std::pair<RadarIndex, RadarIndex> key{std::min(u, v), std::max(u, v)};
-      const Relative& r = pair_rel.at(key);
-      sum += u < v ? r.d : BiasVec(-r.d);  // b_u - b_v
-      cov += r.P;                          // disjoint data: independent
-      pairs += pair_only_.at(key).n;
-    }
-    const auto [chi2, dof] = chi2Of(sum, cov, biasScale(sites_[cyc[0]]), options_.variance_factor);
-    if (dof == 0) continue;
-    EdgeTest t{EdgeTest::Kind::kCycle, cyc.front(), cyc.back(), pairs, chi2, dof,
-               threshold(dof),         false,       cyc};
-    t.alarm = chi2 > t.threshold;
-    rep.tests.push_back(t);
-  }
-  changeTests(unestimated, alpha_test, rep);
-  fitTests(network, options_.fit.alpha / static_cast<double>(std::max<std::size_t>(1, edges.size())),
-           rep);
-  for (const EdgeTest& t : rep.tests) rep.alarm = rep.alarm || t.alarm;
-  if (!rep.alarm) return rep;
+  return c;
+}
 
-  // (1) A radar on two or more failing tests of its own edges over time, more than any other.
-  const std::size_t m = sites_.size();
+// Rule (1) of EdgeMonitor::check: the radar on two or more failing stationarity, change or fit
+// tests, more than any other; -1 when there is none.
+RadarIndex radarOfFailingEdges(const ConsistencyReport& rep, std::size_t m) {
   std::vector<std::set<RadarIndex>> partners(m);
   for (const EdgeTest& t : rep.tests) {
     if (!t.alarm || t.kind == EdgeTest::Kind::kNetwork || t.kind == EdgeTest::Kind::kCycle) continue;
@@ -518,20 +272,26 @@ ConsistencyReport EdgeMonitor::check(const BiasEstimate& network,
       ++at_most;
     }
   }
-  if (most >= 2 && at_most == 1) {
-    rep.suspects.push_back(best);
-    return rep;
-  }
-  if (!net) return rep;
-  // (2) Leave one radar out. The edge estimates then hold data the reduced solution lacks, so
-  // the difference is tested with the sum of both covariances (conservative).
+  return most >= 2 && at_most == 1 ? best : -1;
+}
+
+// Rule (2): the radars whose removal (the network solved without every unit that holds them)
+// leaves every other edge of `whole` consistent. The edge estimates then hold data the reduced
+// solution lacks, so the difference is tested with the sum of both covariances (conservative).
+std::vector<RadarIndex> radarsLeftOutCleanly(const NetworkEstimator& net,
+                                             const std::vector<RadarSite>& sites,
+                                             const RelativeMap& whole, double alpha_test,
+                                             double variance_factor) {
+  const std::size_t m = sites.size();
+  MatBP D;
+  D << MatB::Identity(), -MatB::Identity();
   std::vector<RadarIndex> clean;
   for (std::size_t r = 0; r < m; ++r) {
     const auto out = static_cast<RadarIndex>(r);
     BiasInformation reduced(static_cast<int>(m));
-    for (const auto& [radars, li] : net->units())
+    for (const auto& [radars, li] : net.units())
       if (std::find(radars.begin(), radars.end(), out) == radars.end()) mergeLocal(li, reduced);
-    const BiasEstimate e = solveBias(net->withPriors(reduced), sites_, net->fixed());
+    const BiasEstimate e = solveBias(net.withPriors(reduced), sites, net.fixed());
     if (e.status == SolveStatus::kNoData) continue;
     bool consistent = true;
     for (const auto& [ab, edge] : whole) {
@@ -543,12 +303,89 @@ ConsistencyReport EdgeMonitor::check(const BiasEstimate& network,
       if (!seen) continue;
       const BiasVec delta = edge.d - D * pairBiases(e.mean, ab.first, ab.second);
       const MatB C = edge.P + D * pairBlock(e.covariance, ab.first, ab.second) * D.transpose();
-      const auto [chi2, dof] = chi2Of(delta, C, biasScale(sites_[ab.first]), options_.variance_factor);
-      if (dof > 0 && chi2 > threshold(dof)) consistent = false;
+      const auto [chi2, dof] = chi2Of(delta, C, biasScale(sites[ab.first]), variance_factor);
+      if (dof > 0 && chi2 > chi2Quantile(dof, alpha_test)) consistent = false;
     }
     if (consistent) clean.push_back(out);
   }
-  if (clean.size() == 1) rep.suspects = clean;
+  return clean;
+}
+
+}  // namespace
+
+ConsistencyReport EdgeMonitor::check(const BiasEstimate& network,
+                                     const std::vector<bool>& unestimated,
+                                     const NetworkEstimator* net) const {
+  ConsistencyReport rep;
+  const double v = options_.variance_factor;
+  auto fixedOf = [&](RadarIndex a, RadarIndex b) { return fixedMask(unestimated, a, b); };
+  std::map<EdgeKey, std::pair<Acc, Acc>> edges;  // the halves of each edge's data
+  for (const auto& [key, acc] : acc_) {
+    auto& e = edges[{std::get<0>(key), std::get<1>(key)}];
+    (std::get<2>(key) == 0 ? e.first : e.second) = acc;
+  }
+  // The cycle basis of the pair-only edges that give a testable relative bias.
+  RelativeMap pair_rel;
+  for (const auto& [ab, acc] : pair_only_) {
+    Relative r =
+        relativeOf(acc.Y, acc.y, sites_[ab.first], sites_[ab.second], fixedOf(ab.first, ab.second));
+    r.n = acc.n;
+    if (r.ok) pair_rel[ab] = r;
+  }
+  const std::vector<std::vector<RadarIndex>> cycles = cycleBasis(pair_rel, sites_.size());
+  // Bonferroni: the number of tests is known before any is run.
+  const bool halves = options_.split_time_s > 0.0;
+  std::size_t n_tests = cycles.size() + changeTestCount();
+  for (const auto& [ab, h] : edges) n_tests += 1 + (halves && h.first.n > 0 && h.second.n > 0);
+  const double alpha_test = options_.alpha / static_cast<double>(std::max<std::size_t>(1, n_tests));
+  auto test = [&](EdgeTest::Kind kind, RadarIndex a, RadarIndex b, std::int64_t pairs,
+                  std::pair<double, int> chi2_dof, std::vector<RadarIndex> cycle = {}) {
+    const auto [chi2, dof] = chi2_dof;
+    if (dof == 0) return;
+    EdgeTest t{kind, a, b, pairs, chi2, dof, chi2Quantile(dof, alpha_test), false, std::move(cycle)};
+    t.alarm = chi2 > t.threshold;
+    rep.tests.push_back(t);
+  };
+  MatBP D;
+  D << MatB::Identity(), -MatB::Identity();
+  RelativeMap whole;
+  for (const auto& [ab, h] : edges) {
+    const auto [a, b] = ab;
+    const RadarSite& sa = sites_[a];
+    const RadarSite& sb = sites_[b];
+    const Relative edge =
+        relativeOf(h.first.Y + h.second.Y, h.first.y + h.second.y, sa, sb, fixedOf(a, b));
+    whole[ab] = edge;
+    if (edge.ok) {
+      // Hausman: for an efficient network estimate cov(edge - network) = cov(edge) - cov(network).
+      const BiasVec delta = edge.d - D * pairBiases(network.mean, a, b);
+      const MatB C = edge.P - D * pairBlock(network.covariance, a, b) * D.transpose();
+      test(EdgeTest::Kind::kNetwork, a, b, h.first.n + h.second.n, chi2Of(delta, C, biasScale(sa), v));
+    }
+    if (halves && h.first.n > 0 && h.second.n > 0) {
+      const Relative r0 = relativeOf(h.first.Y, h.first.y, sa, sb, fixedOf(a, b));
+      const Relative r1 = relativeOf(h.second.Y, h.second.y, sa, sb, fixedOf(a, b));
+      if (r0.ok && r1.ok)  // the halves are independent
+        test(EdgeTest::Kind::kStationarity, a, b, h.first.n + h.second.n,
+             chi2Of(r1.d - r0.d, r0.P + r1.P, biasScale(sa), v));
+    }
+  }
+  for (const std::vector<RadarIndex>& cyc : cycles) {
+    const Closure c = closureOf(cyc, pair_rel);
+    test(EdgeTest::Kind::kCycle, cyc.front(), cyc.back(), c.pairs,
+         chi2Of(c.sum, c.cov, biasScale(sites_[cyc[0]]), v), cyc);
+  }
+  changeTests(unestimated, alpha_test, rep);
+  fitTests(network, options_.fit.alpha / static_cast<double>(std::max<std::size_t>(1, edges.size())),
+           rep);
+  for (const EdgeTest& t : rep.tests) rep.alarm = rep.alarm || t.alarm;
+  if (!rep.alarm) return rep;
+  if (const RadarIndex r = radarOfFailingEdges(rep, sites_.size()); r >= 0) {
+    rep.suspects.push_back(r);
+  } else if (net) {
+    const std::vector<RadarIndex> clean = radarsLeftOutCleanly(*net, sites_, whole, alpha_test, v);
+    if (clean.size() == 1) rep.suspects = clean;
+  }
   return rep;
 }
 

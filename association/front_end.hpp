@@ -42,10 +42,7 @@ struct AssociationOptions {
   /// ... or this many, if in each of them neither track had any other candidate inside the
   /// gate, and the bias uncertainty added no more to the gate than the tracks' own: an
   /// isolated pair in a tight gate cannot be confused, and waiting only delays it. Default 1:
-  /// a new local track is then linked in its first cycle. With 2, 589 of the 628 missed links
-  /// of one run of association-dense-clutter were new tracks' first cycles, and recall on the
-  /// four dense scenarios (4 runs each) was 98.45-99.74 %; with 1 it is 99.92-100 % at the
-  /// same precision (99.93-100 %).
+  /// a new local track is then linked in its first cycle (docs/results.md, "Association").
   int confirm_isolated_scans = 1;
   /// ... and is released after this many consecutive cycles without agreeing. Default 3.
   int release_scans = 3;

@@ -1,6 +1,6 @@
-// The augmented-state Kalman filter over all targets and all biases at once: the seed's
-// "classical approach", kept as the accuracy reference and the cost baseline of the
-// dynamics-aware estimator (docs/model.md, sec. 12.5). One joint state of size n = 3M + 6T;
+// The augmented-state Kalman filter over all targets and all biases at once, the accuracy
+// reference and the cost baseline of the dynamics-aware estimator (docs/model.md, sec. 12.5).
+// One joint state of size n = 3M + 6T;
 // the information form solves it densely every scan, O(n^3); the covariance form costs
 // O(n^2) per report.
 #pragma once

@@ -40,7 +40,7 @@ struct TruthTrack {
 
 /// Fisher information on all radars' biases when each target-scan's position is a free
 /// parameter: per target-scan, the Schur complement of the position block (eq. 10). For two
-/// radars this equals the pseudo-measurement information, so the seed's method can reach it.
+/// radars this equals the pseudo-measurement information, which PairwiseEstimator can reach.
 /// A time offset is not seen here: the static estimators carry no velocity (eq. 4c).
 BiasInformation staticCrlbInformation(const std::vector<RadarSite>& sites,
                                       const std::vector<TruthTrack>& tracks,

@@ -1,5 +1,5 @@
-// The seed's two-radar pseudo-measurement estimator z1 - z2, in information form, with the
-// Jacobian at the fused position and re-linearisation (docs/model.md, eqs. 5-7).
+// The two-radar pseudo-measurement estimator z1 - z2, in information form, with the Jacobian
+// at the fused position and re-linearisation (docs/model.md, eqs. 5-7).
 #pragma once
 
 #include <Eigen/LU>
@@ -16,7 +16,7 @@ namespace radreg {
 /// Where the conversion Jacobians of a pseudo-measurement are evaluated.
 enum class JacobianPoint {
   kFused,     ///< At the covariance-weighted fusion of both bias-corrected reports (eq. 7).
-  kMeasured,  ///< At each radar's own report: the seed's literal recipe (Pitfall 1).
+  kMeasured,  ///< At each radar's own report: biased on short baselines (docs/model.md sec. 4).
 };
 const char* toString(JacobianPoint p);
 
@@ -57,7 +57,7 @@ struct PairwiseOptions {
   /// Default kFused: the literal kMeasured form is biased on short baselines.
   JacobianPoint jacobian = JacobianPoint::kFused;
   /// Default true: correct each scan's reports by the current estimate before linearising
-  /// (Pitfall 2). false linearises every scan at zero bias, as the seed does.
+  /// (docs/model.md sec. 4). false linearises every scan at zero bias.
   bool relinearize = true;
   /// With relinearize: a scan is re-linearised at the estimate that includes it (an iterated
   /// update) while that moves the estimate by more than `iteration_step` sensor sigmas in
@@ -72,7 +72,8 @@ struct PairwiseOptions {
   /// Default: the chi-square test at 1e-6.
   ResidualTestOptions residuals;
 
-  /// The seed's recipe: Jacobian at the raw report, linearised at zero bias, plain conversion.
+  /// The literal recipe kept as a baseline: Jacobian at the raw report, linearised at zero
+  /// bias, plain conversion (docs/model.md sec. 4).
   static PairwiseOptions seedLiteral();
   /// Throws InputError naming the bad option.
   void validate() const;

@@ -10,7 +10,8 @@
 
 namespace radreg {
 
-/// When a component counts as observable and when its estimate is applied (Pitfall 3).
+/// When a component counts as observable and when its estimate is applied (docs/model.md
+/// sec. 5, eq. 9).
 struct ObservabilityOptions {
   /// Eigenvalues of the noise-normalised information below this fraction of the largest one are
   /// treated as zero (an unobservable direction). Default 1e-9.

@@ -1,10 +1,5 @@
 #include "radreg/graph/graph_fusion.hpp"
 
-#include <oneapi/tbb/blocked_range.h>
-#include <oneapi/tbb/parallel_for.h>
-#include <oneapi/tbb/parallel_pipeline.h>
-#include <oneapi/tbb/parallel_sort.h>
-#include <oneapi/tbb/task_arena.h>
 
 #include <Eigen/LU>
 #include <algorithm>
@@ -116,10 +111,7 @@ std::vector<LocalInformation> GraphFusion::evaluateOn(const std::vector<RadarSit
       keyed[i] = {key, static_cast<std::uint32_t>(i)};
     }
   });
-  if (parallel.concurrency() == 1)
-    std::sort(keyed.begin(), keyed.end());
-  else
-    tbb::parallel_sort(keyed.begin(), keyed.end());
+  parallel.sortKeys(keyed);
   std::vector<std::uint32_t> idx(g);
   for (std::size_t i = 0; i < g; ++i) idx[i] = keyed[i].second;
   // Packed keys are exact: equal keys are equal sets, so only hashed keys need the check, and

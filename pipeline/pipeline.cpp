@@ -87,7 +87,12 @@ void Network::validate() const {
   process_noise.validate();
 }
 
-void EstimatorChoice::validate() const { pseudo.validate(); }
+void EstimatorChoice::validate() const {
+  pseudo.validate();
+  if (threads < 0 || threads > 1024)
+    throw InputError("estimator.threads",
+                     "must be in [0, 1024] (0: the caller's arena), got " + std::to_string(threads));
+}
 
 void PipelineOptions::validate() const {
   estimator.validate();
@@ -170,7 +175,8 @@ std::unique_ptr<RegistrationEstimator> makeEstimator(const Network& network,
   }
   std::shared_ptr<const ScanFusion> f;
   if (fusion == Fusion::kExact) f = std::make_shared<const ExactFusion>();
-  if (fusion == Fusion::kGraph) f = std::make_shared<const graph::GraphFusion>();
+  if (fusion == Fusion::kGraph)
+    f = std::make_shared<const graph::GraphFusion>(graph::makeExecutor(choice.threads));
   if (fusion == Fusion::kNaive) f = std::make_shared<const NaivePairsFusion>();
   NetworkOptions no;
   no.jacobian = po.jacobian;

@@ -55,7 +55,7 @@ Fusion parseFusion(const std::string& name);
 
 /// Which estimator turns the reports into biases.
 enum class EstimatorKind {
-  kPseudo,   ///< The seed's pseudo-measurements, pairwise or network (`fusion`).
+  kPseudo,   ///< Pseudo-measurements z1 - z2, pairwise or network (`fusion`).
   kDynamic,  ///< Per-target information filters with the motion model (DynamicEstimator).
   kAskf,     ///< The augmented-state Kalman filter over all targets (AskfEstimator).
 };
@@ -93,13 +93,16 @@ struct Network {
 
 /// The estimator and its settings.
 struct EstimatorChoice {
-  EstimatorKind kind = EstimatorKind::kPseudo;  ///< Default: the seed's method.
+  EstimatorKind kind = EstimatorKind::kPseudo;  ///< Default: pseudo-measurements.
   Fusion fusion = Fusion::kAuto;                ///< kPseudo only.
   PairwiseOptions pseudo;  ///< Default: Jacobian at the fused position, re-linearised.
   /// kDynamic / kAskf: their options; the process noise and priors come from the Network, the
   /// observability rule from `pseudo`.
   DynamicOptions dynamic;
   AskfOptions askf;
+  /// Where the network fusion's work runs (graph::makeExecutor): 0 (default) the caller's
+  /// oneTBB arena, 1 the serial path, N an arena of N threads. The numbers do not depend on it.
+  int threads = 0;
   void validate() const;
 };
 

@@ -3,7 +3,7 @@ radreg_add_library(sim
           run_record.cpp
           scenario.cpp scenario_io.cpp simulator.cpp sweep.cpp
   PUBLIC_DEPS radreg::engine radreg::association radreg::graph radreg::pipeline
-  PRIVATE_DEPS TBB::tbb yaml-cpp)
+  PRIVATE_DEPS yaml-cpp)
 
 # The campaign runner over MPI: its own library, so that the others (and their consumers) never
 # need MPI.
@@ -12,7 +12,7 @@ if(RADREG_HAVE_MPI)
   add_library(radreg::sim_mpi ALIAS radreg_sim_mpi)
   set_target_properties(radreg_sim_mpi PROPERTIES EXPORT_NAME sim_mpi OUTPUT_NAME radreg_sim_mpi
                                                   POSITION_INDEPENDENT_CODE ON)
-  target_link_libraries(radreg_sim_mpi PUBLIC radreg::sim PRIVATE MPI::MPI_CXX TBB::tbb)
+  target_link_libraries(radreg_sim_mpi PUBLIC radreg::sim PRIVATE MPI::MPI_CXX)
   radreg_warnings(radreg_sim_mpi)
   install(TARGETS radreg_sim_mpi EXPORT radreg-sim_mpi-targets
           ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}

@@ -1,8 +1,5 @@
 #include "radreg/sim/campaign.hpp"
 
-#include <oneapi/tbb/blocked_range.h>
-#include <oneapi/tbb/parallel_for.h>
-#include <oneapi/tbb/task_arena.h>
 
 #include <algorithm>
 #include <atomic>
@@ -11,7 +8,7 @@
 #include <mutex>
 
 #include "radreg/engine/error.hpp"
-#include "radreg/engine/parallel.hpp"
+#include "radreg/graph/executor.hpp"
 
 namespace radreg::sim {
 namespace {
@@ -19,19 +16,12 @@ namespace {
 // Runs f(i) for i in [begin, end) on `threads` threads, the serial path for one.
 template <typename F>
 void forEach(std::int64_t begin, std::int64_t end, int threads, F f) {
-  if (threads == 1) {
-    for (std::int64_t i = begin; i < end; ++i) f(i);
-    return;
-  }
-  tbb::task_arena arena(threads == 0 ? tbb::task_arena::automatic : threads);
-  arena.execute([&] {
-    // Grain 1: a run is milliseconds to seconds of work, and runs differ in cost.
-    tbb::parallel_for(tbb::blocked_range<std::int64_t>(begin, end, 1),
-                      TsanTask([&](const tbb::blocked_range<std::int64_t>& r) {
-                        for (std::int64_t i = r.begin(); i != r.end(); ++i) f(i);
-                      }));
-    tsanAcquire(&kTsanJoin);
-  });
+  if (end <= begin) return;
+  // Grain 1: a run is milliseconds to seconds of work, and runs differ in cost.
+  graph::makeExecutor(threads)->forRange(
+      static_cast<std::size_t>(end - begin), 1, [&](std::size_t b, std::size_t e) {
+        for (std::size_t i = b; i < e; ++i) f(begin + static_cast<std::int64_t>(i));
+      });
 }
 
 void putInt(std::string& out, std::int64_t v) {

@@ -1,9 +1,5 @@
 #include "radreg/sim/monte_carlo.hpp"
 
-#include <oneapi/tbb/blocked_range.h>
-#include <oneapi/tbb/parallel_for.h>
-#include <oneapi/tbb/task_arena.h>
-#include <oneapi/tbb/task_group.h>
 
 #include <algorithm>
 #include <array>
@@ -23,7 +19,7 @@
 #include "radreg/engine/error.hpp"
 #include "radreg/engine/geometry.hpp"
 #include "radreg/engine/network_estimator.hpp"
-#include "radreg/engine/parallel.hpp"
+#include "radreg/graph/executor.hpp"
 #include "radreg/engine/solver.hpp"
 #include "radreg/graph/graph_fusion.hpp"
 #include "radreg/graph/radar_graph.hpp"
@@ -767,23 +763,18 @@ MonteCarloSummary runMonteCarlo(const Scenario& scenario, const MonteCarloOption
     const int n = ++done;
     if (progress) progress(n, options.runs);
   };
-  if (options.threads == 1) {
-    for (int k = 0; k < options.runs; ++k) one(k);  // serial path, no scheduler
-    study.computeBounds();
-  } else {
-    tbb::task_arena arena(options.threads == 0 ? tbb::task_arena::automatic : options.threads);
-    arena.execute([&] {
-      // The bounds depend on the truth only: computed beside the runs, not after them.
-      tbb::task_group group;
-      group.run(TsanTask([&] { study.computeBounds(); }));
-      tbb::parallel_for(tbb::blocked_range<int>(0, options.runs),
-                        TsanTask([&](const tbb::blocked_range<int>& r) {
-                          for (int k = r.begin(); k != r.end(); ++k) one(k);
-                        }));
-      group.wait();
-      tsanAcquire(&kTsanJoin);
-    });
-  }
+  // Item 0 is the bounds, which depend on the truth only: computed beside the runs (items 1 ..
+  // runs), not after them.
+  graph::makeExecutor(options.threads)
+      ->forRange(static_cast<std::size_t>(options.runs) + 1, 1,
+                 [&](std::size_t begin, std::size_t end) {
+                   for (std::size_t i = begin; i < end; ++i) {
+                     if (i == 0)
+                       study.computeBounds();
+                     else
+                       one(static_cast<int>(i - 1));
+                   }
+                 });
   return study.summary();
 }
 

@@ -53,7 +53,7 @@ struct MonteCarloOptions {
   int threads = 0;                    ///< 0: all cores; 1: the serial path; else at most this many.
   PairwiseOptions estimator;          ///< Default: Jacobian at the fused position, re-linearised.
   Fusion fusion = Fusion::kAuto;
-  EstimatorKind estimator_kind = EstimatorKind::kPseudo;  ///< Default: the seed's method.
+  EstimatorKind estimator_kind = EstimatorKind::kPseudo;  ///< Default: pseudo-measurements.
   /// kDynamic / kAskf: their options. The process noise and priors are set from the scenario
   /// and the two fields below; observability from `estimator`.
   DynamicOptions dynamic;

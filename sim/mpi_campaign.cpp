@@ -1,7 +1,6 @@
 #include "radreg/sim/mpi_campaign.hpp"
 
 #include <mpi.h>
-#include <oneapi/tbb/info.h>
 
 #include <atomic>
 #include <chrono>
@@ -16,6 +15,7 @@
 #include <thread>
 
 #include "radreg/engine/error.hpp"
+#include "radreg/graph/executor.hpp"
 
 namespace radreg::sim::mpi {
 namespace {
@@ -42,7 +42,9 @@ void check(int rc, const char* what) {
   if (rc != MPI_SUCCESS) throw Error(std::string("MPI: ") + what + " failed");
 }
 
-int threadsOf(int threads) { return threads == 0 ? tbb::info::default_concurrency() : threads; }
+int threadsOf(int threads) {
+  return threads == 0 ? graph::makeExecutor(0)->concurrency() : threads;
+}
 
 // Test hook: the rank named by RADREG_CAMPAIGN_KILL_RANK dies (SIGKILL) when its first chunk
 // comes, as a process lost with its node would; the job must then end, not hang.

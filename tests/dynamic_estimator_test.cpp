@@ -286,8 +286,8 @@ TEST(DynamicEstimator, SameNumbersOnOneAndTwoThreads) {
   const sim::Scenario sc = paper("paper-4.2-L5km.yaml");
   std::mt19937_64 rng(11);
   const auto run = sim::simulateRun(sc, *kModel, rng);
-  const graph::TbbParallel two(2);
-  DynamicEstimator a(sc.sites(), kModel), b(sc.sites(), kModel, {}, two);
+  const auto two = graph::makeExecutor(2);
+  DynamicEstimator a(sc.sites(), kModel), b(sc.sites(), kModel, {}, *two);
   for (const Scan& s : run.scans) {
     a.addScan(s);
     b.addScan(s);

@@ -87,9 +87,8 @@ TEST(GraphFusion, ParallelGroupingEqualsSerialGrouping) {
   GroupingBuffer bs, bp;
   TargetScans serial, parallel;
   groupTargetScans(run.scans[1], sc.sites(), cs, bs, serial);
-  const TbbParallel tbb2;
-  tbb::task_arena(2).execute(
-      [&] { groupTargetScans(run.scans[1], sc.sites(), cp, bp, parallel, tbb2); });
+  const auto tbb2 = makeExecutor(2);
+  groupTargetScans(run.scans[1], sc.sites(), cp, bp, parallel, *tbb2);
   ASSERT_GT(serial.size(), 1000u);
   EXPECT_EQ(serial.targets, parallel.targets);
   EXPECT_EQ(serial.offsets, parallel.offsets);
@@ -111,8 +110,7 @@ TEST(GraphFusion, BlockMergeSameBitsForOneAndTwoThreads) {
       sites, *kModel, ts, VecX::Zero(kBiasDim * sites.size()), JacobianPoint::kFused);
   BlockInformation one(static_cast<int>(sites.size())), two(static_cast<int>(sites.size()));
   one.add(units, 1.0);
-  const TbbParallel tbb2;
-  tbb::task_arena(2).execute([&] { two.add(units, 1.0, tbb2); });
+  two.add(units, 1.0, *makeExecutor(2));
   EXPECT_TRUE(one.dense().Y == two.dense().Y);
   EXPECT_TRUE(one.dense().y == two.dense().y);
 }
@@ -164,9 +162,9 @@ TEST(TbbParallel, PipelineKeepsOrderAndItsSlots) {
   std::atomic<std::size_t> consumed{0};
   std::atomic<int> order_errors{0}, slot_errors{0};
   std::vector<std::size_t> consume_order;
-  const TbbParallel tbb2;
-  tbb::task_arena(2).execute([&] {
-    tbb2.pipeline(
+  const auto tbb2 = makeExecutor(2);
+  {
+    tbb2->pipeline(
         kItems, kInFlight,
         [&](std::size_t i) {
           if (i >= kInFlight && consumed.load() < i - kInFlight + 1) ++slot_errors;
@@ -179,7 +177,7 @@ TEST(TbbParallel, PipelineKeepsOrderAndItsSlots) {
           consume_order.push_back(i);
           ++consumed;
         });
-  });
+  }
   EXPECT_EQ(consumed.load(), kItems);
   EXPECT_EQ(order_errors.load(), 0);
   EXPECT_EQ(slot_errors.load(), 0);
@@ -187,7 +185,7 @@ TEST(TbbParallel, PipelineKeepsOrderAndItsSlots) {
   for (std::size_t i = 0; i < kItems; ++i) EXPECT_EQ(consume_order[i], i);
   // The serial schedule: produce then consume, item by item.
   std::vector<std::size_t> serial;
-  TbbParallel(1).pipeline(
+  makeExecutor(1)->pipeline(
       5, kInFlight, [&](std::size_t i) { serial.push_back(2 * i); },
       [&](std::size_t i) { serial.push_back(2 * i + 1); });
   EXPECT_EQ(serial, (std::vector<std::size_t>{0, 1, 2, 3, 4, 5, 6, 7, 8, 9}));

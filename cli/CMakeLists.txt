@@ -2,8 +2,8 @@ find_package(CLI11 REQUIRED)
 find_package(spdlog REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 
-add_executable(radreg main.cpp asterix_input.cpp campaign.cpp output.cpp paper.cpp process.cpp
-                      report.cpp)
+add_executable(radreg main.cpp asterix_input.cpp campaign.cpp common.cpp output.cpp paper.cpp
+                      process.cpp register.cpp report.cpp)
 target_link_libraries(radreg PRIVATE radreg::sim CLI11::CLI11 nlohmann_json::nlohmann_json
                                      spdlog::spdlog)
 radreg_warnings(radreg)

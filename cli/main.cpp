@@ -22,9 +22,11 @@
 
 #include "asterix_input.hpp"
 #include "campaign.hpp"
+#include "common.hpp"
 #include "output.hpp"
 #include "paper.hpp"
 #include "process.hpp"
+#include "register.hpp"
 #include "radreg/engine/error.hpp"
 #include "radreg/engine/geometry.hpp"
 #include "radreg/pipeline/asterix.hpp"
@@ -41,10 +43,12 @@
 
 namespace {
 
-constexpr int kExitOk = 0;
-constexpr int kExitInternal = 1;
-constexpr int kExitBadInput = 2;
-constexpr int kExitOutput = 3;
+using radreg::cli::kExitBadInput;
+using radreg::cli::kExitInternal;
+using radreg::cli::kExitOk;
+using radreg::cli::kExitOutput;
+using radreg::cli::optionName;
+using radreg::cli::underOption;
 
 // A one-line progress counter on stderr, only when stderr is a terminal.
 radreg::sim::ProgressFn makeProgress(bool quiet, const std::string& label) {
@@ -104,53 +108,10 @@ std::uint64_t parseSeed(const std::string& text, const std::string& option) {
   return v;
 }
 
-// "process_noise_scale" -> "--process-noise-scale": MonteCarloOptions' fields are the options.
-std::string optionName(const std::string& field) {
-  std::string out = "--" + field;
-  for (char& c : out)
-    if (c == '_') c = '-';
-  return out;
-}
-
-// A scenario is parsed under a watchdog: the YAML library has had inputs it never returns
-// from, and a bad file must end in a clear exit 2, not a hang.
-constexpr unsigned kParseSeconds = 10;
-char g_parse_message[512];
-extern "C" void onParseTimeout(int) {
-  const ssize_t n = static_cast<ssize_t>(std::strlen(g_parse_message));
-  if (::write(STDERR_FILENO, g_parse_message, static_cast<std::size_t>(n)) < 0) {
-  }
-  ::_exit(kExitBadInput);
-}
-
-// Parses `path` with `load` under the watchdog; `what` names the kind of file.
-template <typename Load>
-radreg::sim::Scenario loadWatched(const std::string& path, const char* what, Load load) {
-  std::snprintf(g_parse_message, sizeof g_parse_message,
-                "radreg: error: %.400s: (file): the %s was not parsed within %u s; it is not a "
-                "%s\n",
-                path.c_str(), what, kParseSeconds, what);
-  std::signal(SIGALRM, onParseTimeout);
-  struct Disarm {
-    ~Disarm() { ::alarm(0); }
-  } disarm;
-  ::alarm(kParseSeconds);
-  return load(path);
-}
 radreg::sim::Scenario loadWatched(const std::string& path) {
-  return loadWatched(path, "scenario file", radreg::sim::loadScenario);
-}
-radreg::sim::Scenario loadSitesWatched(const std::string& path) {
-  return loadWatched(path, "sites file", radreg::sim::loadSites);
+  return radreg::cli::loadScenarioWatched(path);
 }
 
-// The same error under the name of the option the user typed.
-radreg::InputError underOption(const radreg::InputError& e, const std::string& option) {
-  const std::string what = e.what(), prefix = e.field() + ": ";
-  return radreg::InputError(option, what.rfind(prefix, 0) == 0 ? what.substr(prefix.size()) : what);
-}
-
-// The options of a Monte Carlo study, shared by `run` and `campaign` (one list, one meaning).
 struct StudyArgs {
   int runs = 100, threads = 0;
   std::string seed_text, jacobian = "fused", fusion = "auto", estimator = "pseudo",
@@ -305,71 +266,8 @@ int main(int argc, char** argv) {
   // register
   auto* reg = app.add_subcommand("register",
                                  "Estimate the radars' biases from a reports file or a live feed");
-  std::string reg_sites, reg_reports, reg_out, reg_estimator = "pseudo", reg_association,
-                                               reg_fusion = "auto";
-  double reg_process_noise = 1.0, reg_follow = 0.0;
-  bool reg_json = false;
-  reg->add_option("--sites", reg_sites,
-                  "Sites file (YAML or JSON): a radars list with a scenario's radar keys; a "
-                  "scenario file is one")
-      ->required();
-  reg->add_option("reports", reg_reports,
-                  "Reports CSV (time_s,radar,range_m,azimuth_deg,elevation_deg[,target]), or - "
-                  "for standard input");
-  std::string reg_asterix, reg_framing = "auto";
-  reg->add_option("--asterix", reg_asterix,
-                  "An ASTERIX recording instead (CAT048 plots matched to the sites' sac_sic, "
-                  "CAT021 ADS-B as reference positions; raw data blocks or final framing)");
-  reg->add_option("--asterix-framing", reg_framing,
-                  "auto (detected from the first octets), raw or final")
-      ->check(CLI::IsMember({"auto", "raw", "final"}))
-      ->capture_default_str();
-  reg->add_option("--estimator", reg_estimator,
-                  "pseudo (pseudo-measurements), dynamic (with the motion model; without labels "
-                  "it takes the radars' plots labelled by the front end)")
-      ->check(CLI::IsMember({"pseudo", "dynamic"}))
-      ->capture_default_str();
-  reg->add_option("--association", reg_association,
-                  "labels (the target column), estimated (local trackers and track-to-track "
-                  "association), nearest (the naive baseline); default labels if the file has a "
-                  "target column, else estimated")
-      ->check(CLI::IsMember({"labels", "estimated", "nearest"}));
-  reg->add_option("--fusion", reg_fusion, "pseudo: auto, pairwise, exact, graph or naive")
-      ->check(CLI::IsMember({"auto", "pairwise", "exact", "graph", "naive"}))
-      ->capture_default_str();
-  auto* reg_process_noise_opt =
-      reg->add_option("--process-noise", reg_process_noise,
-                      "dynamic: assumed horizontal white acceleration std of every target, m/s^2");
-  reg_process_noise_opt->capture_default_str();
-  reg->add_option("--follow", reg_follow,
-                  "Print the estimate every this many seconds of report time as the reports "
-                  "stream in (a live feed; a line of JSON each with --json)");
-  std::string reg_checks = "auto";
-  reg->add_option("--checks", reg_checks,
-                  "Network checks: components, edges, consistency, bias-change and fit alarms "
-                  "(auto: on for three radars or more; on; off)")
-      ->check(CLI::IsMember({"auto", "on", "off"}));
-  double reg_window = 0.0;
-  reg->add_option("--window-s", reg_window,
-                  "Information older than about this many seconds stops counting (drifting "
-                  "biases); 0: all counts")
-      ->capture_default_str();
-  std::string reg_state_in, reg_state_out, reg_prior_from;
-  reg->add_option("--state-in", reg_state_in,
-                  "Resume from a state file written by --state-out (same sites, estimator, "
-                  "fusion, window and association)");
-  reg->add_option("--state-out", reg_state_out,
-                  "Write the estimator's state to this file at the end (JSON), to resume from or "
-                  "to seed another run with --prior-from");
-  reg->add_option("--prior-from", reg_prior_from,
-                  "Start from a saved state's estimate as the prior (its information and mean, "
-                  "which already hold the sites file's prior_sigma: those are not added again)");
-  reg->add_flag("--json", reg_json, "Print the JSON report on stdout");
-  reg->add_option("--out", reg_out,
-                  "Directory to write report.json, timeseries.csv, geometry.json and map.png into");
-  bool reg_no_map = false;
-  reg->add_flag("--no-map", reg_no_map, "With --out: no map.png");
-  reg->add_option("--python", python, "Python interpreter with matplotlib")->capture_default_str();
+  radreg::cli::RegisterArgs reg_args;
+  radreg::cli::addRegisterOptions(*reg, reg_args);
 
   // bound
   auto* bound = app.add_subcommand("bound", "Static and dynamic Cramer-Rao bounds of a scenario");
@@ -456,8 +354,9 @@ int main(int argc, char** argv) {
   };
   try {
     // An interpreter that cannot run is found now, not after the whole run.
-    for (auto* sub : {run, campaign, reg})
+    for (auto* sub : {run, campaign})
       if (*sub && sub->count("--python") > 0) radreg::cli::checkExecutable(python, "--python");
+    if (*reg && reg->count("--python") > 0) radreg::cli::checkExecutable(reg_args.python, "--python");
     if (*paper && paper->count("--python") > 0) radreg::cli::checkExecutable(po.python, "--python");
     if (*run) {
       const radreg::sim::Scenario sc = loadWatched(run_scenario);
@@ -616,359 +515,8 @@ int main(int argc, char** argv) {
                   << " radars (run 0 of seed " << seed << ")\n";
       }
     } else if (*reg) {
-      const radreg::sim::Scenario sites = loadSitesWatched(reg_sites);
-      if (sites.radars.size() < 2)
-        throw radreg::InputError("--sites",
-                                 "registration needs at least 2 radars, the sites "
-                                 "file has " +
-                                     std::to_string(sites.radars.size()));
-      if (!(reg_follow >= 0.0 && std::isfinite(reg_follow)))
-        throw radreg::InputError(
-            "--follow", "must be a number of seconds >= 0, got " + std::to_string(reg_follow));
-      if (reg_reports.empty() == reg_asterix.empty())
-        throw radreg::InputError("reports", "give a reports CSV file (or -) or --asterix FILE");
-      radreg::pipeline::Network net;
-      net.sites = sites.sites();
-      net.priors = sites.priors();
-      if (const auto frame = sites.frame()) net.earth_centre_m = frame->earthCentre();
-      net.process_noise = radreg::ProcessNoiseOptions{};
-      net.process_noise.default_mps2 = reg_process_noise;
-      radreg::pipeline::PipelineOptions popt;
-      popt.estimator.kind = radreg::pipeline::parseEstimatorKind(reg_estimator);
-      popt.estimator.fusion = radreg::pipeline::parseFusion(reg_fusion);
-      popt.window_s = reg_window;
-      popt.checks = reg_checks == "on"    ? radreg::pipeline::PipelineOptions::Checks::kOn
-                    : reg_checks == "off" ? radreg::pipeline::PipelineOptions::Checks::kOff
-                                          : radreg::pipeline::PipelineOptions::Checks::kAuto;
-      if (*reg_process_noise_opt && popt.estimator.kind == radreg::pipeline::EstimatorKind::kPseudo)
-        throw radreg::InputError("--process-noise",
-                                 "only the dynamic estimator uses a process "
-                                 "noise; the pseudo estimator would ignore it");
-      if (!(reg_process_noise >= 0.0 &&
-            reg_process_noise <= radreg::sim::Limits::kMaxAccelerationMps2))
-        throw radreg::InputError(
-            "--process-noise", "must be in [0, " +
-                                   std::to_string(int(radreg::sim::Limits::kMaxAccelerationMps2)) +
-                                   "] m/s^2, got " + std::to_string(reg_process_noise));
-      if (!reg_state_in.empty() && !reg_prior_from.empty())
-        throw radreg::InputError("--prior-from",
-                                 "give --state-in (continue a run) or --prior-from (a new run "
-                                 "seeded by an old estimate), not both");
-      auto loadState = [&](const std::string& path, const char* option) {
-        radreg::cli::checkInputFile(path, option, "state");
-        std::ifstream f(path, std::ios::binary);
-        if (!f) throw radreg::InputError(option, "'" + path + "': cannot open the state file");
-        try {
-          return radreg::pipeline::readState(f, path);
-        } catch (const radreg::InputError& e) {
-          throw radreg::InputError(option, std::string(option) + ": " + e.what(),
-                                   radreg::InputError::Verbatim{});
-        }
-      };
-      const auto model = std::make_shared<const radreg::AdditivePolarBias>();
-      if (!reg_prior_from.empty()) {
-        // The old run's pipeline, restored, says what it knew; the new run starts from that.
-        const radreg::pipeline::PipelineState old = loadState(reg_prior_from, "--prior-from");
-        radreg::pipeline::PipelineOptions o = popt;
-        o.estimator.kind = old.kind;
-        o.estimator.fusion = old.fusion;
-        o.window_s = old.window_s;
-        o.direct_labels = old.direct_labels;
-        o.association.mode = old.direct_labels ? radreg::association::AssociationMode::kTruth
-                                               : radreg::association::AssociationMode::kEstimated;
-        try {
-          radreg::pipeline::Pipeline before(net, model, o);
-          before.restore(old);
-          net.prior = radreg::pipeline::posteriorPrior(before);
-        } catch (const radreg::InputError& e) {
-          throw radreg::InputError("--prior-from", std::string("--prior-from: ") + e.what(),
-                                   radreg::InputError::Verbatim{});
-        }
-        for (radreg::RadarPrior& p : net.priors) {
-          radreg::RadarPrior kept;
-          kept.reference = p.reference;
-          p = kept;
-        }
-      }
-      std::optional<radreg::pipeline::PipelineState> resume;
-      if (!reg_state_in.empty()) {
-        resume = loadState(reg_state_in, "--state-in");
-        try {
-          radreg::pipeline::checkStateNetwork(*resume, net);
-        } catch (const radreg::InputError& e) {
-          throw radreg::InputError("--state-in", std::string("--state-in: ") + e.what(),
-                                   radreg::InputError::Verbatim{});
-        }
-      }
-      if (!reg_state_out.empty()) radreg::cli::checkOutputFile(reg_state_out, "--state-out");
-      std::optional<radreg::cli::OutputDir> out;
-      if (!reg_out.empty())
-        out.emplace(
-            reg_out, "--out",
-            std::vector<std::string>{"report.json", "timeseries.csv", "geometry.json", "map.png"});
-      std::ifstream file;
-      std::istream* in = &std::cin;
-      const std::string input = reg_asterix.empty() ? reg_reports : reg_asterix;
-      radreg::cli::checkInputFile(input, reg_asterix.empty() ? "REPORTS" : "--asterix",
-                                  reg_asterix.empty() ? "reports" : "recording");
-      if (input != "-") {
-        file.open(input, std::ios::binary);
-        if (!file) throw radreg::InputError("(file)", input + ": cannot open the reports file");
-        in = &file;
-      }
-      const std::string source = input == "-" ? std::string("(stdin)") : input;
-      std::optional<radreg::pipeline::RecordingCounts> asterix_counts;
-      std::ostringstream series;
-      series << "time_s";
-      for (const auto& r : net.sites)
-        for (int k = 0; k < radreg::kBiasDim; ++k)
-          series << "," << r.id << "_" << radreg::biasComponentName(r, k);
-      series << "\n";
-      auto record = [&](const radreg::pipeline::Pipeline& p) {
-        if (!out) return;
-        const radreg::BiasEstimate e = p.estimate();
-        series << p.time();
-        for (int i = 0; i < static_cast<int>(e.mean.size()); ++i) {
-          series << ",";
-          if (e.observable[i]) {
-            const int k = i % radreg::kBiasDim;
-            const radreg::ComponentUnits u =
-                radreg::componentUnits(net.sites[i / radreg::kBiasDim].measures, k);
-            series << (u.from_engine == 1.0 ? e.mean[i]
-                                            : radreg::wrapAngle(e.mean[i]) * u.from_engine);
-          }
-        }
-        series << "\n";
-      };
-      std::unique_ptr<radreg::pipeline::Pipeline> pl;
-      std::string state_text;  // taken before finish(), which decides pending reports
-      // The map's plots: every `stride`-th report, the stride doubling whenever the sample
-      // exceeds its size, so that it spans the whole feed.
-      constexpr std::size_t kMapPlots = 4000;
-      std::vector<radreg::Report> sample;
-      std::size_t stride = 1, seen = 0;
-      auto keep = [&](const radreg::Report& r) {
-        if (!out || seen++ % stride != 0) return;
-        sample.push_back(r);
-        if (sample.size() < 2 * kMapPlots) return;
-        std::vector<radreg::Report> half;
-        for (std::size_t i = 0; i < sample.size(); i += 2) half.push_back(sample[i]);
-        sample = std::move(half);
-        stride *= 2;
-      };
-      auto choose = [&](bool labelled, bool together) {
-        const std::string mode = !reg_association.empty() ? reg_association
-                                 : labelled               ? std::string("labels")
-                                                          : std::string("estimated");
-        if (mode == "labels" && !labelled)
-          throw radreg::InputError("--association", "labels needs a target column in the reports");
-        popt.association.mode = radreg::association::associationModeFromString(
-            mode == "labels" ? std::string("truth") : mode, "--association");
-        // Labels reach the motion-model estimator as they are, whatever the scan times; the
-        // pseudo-measurements need the radars' reports at one time.
-        popt.direct_labels =
-            mode == "labels" &&
-            (together || popt.estimator.kind == radreg::pipeline::EstimatorKind::kDynamic);
-        try {
-          pl = std::make_unique<radreg::pipeline::Pipeline>(net, model, popt);
-        } catch (const radreg::InputError& e) {
-          throw underOption(e, optionName(e.field()));
-        }
-        if (resume) {
-          try {
-            pl->restore(*resume);
-          } catch (const radreg::InputError& e) {
-            throw radreg::InputError("--state-in", std::string("--state-in: ") + e.what(),
-                                     radreg::InputError::Verbatim{});
-          }
-        }
-      };
-      // A live feed: the estimate printed every reg_follow seconds of report time, as soon as
-      // a report past that time has come (the pipeline has then decided everything before it).
-      double next_print = -std::numeric_limits<double>::infinity();
-      auto followed = [&](double before) {
-        if (!(pl->time() > before)) return;
-        record(*pl);
-        if (!std::isfinite(next_print)) next_print = pl->time() + reg_follow;
-        if (pl->time() < next_print) return;
-        const radreg::pipeline::NetworkDiagnostics diag = pl->diagnostics();
-        const radreg::BiasEstimate e = radreg::pipeline::Pipeline::withheld(pl->estimate(), diag);
-        if (reg_json) {
-          auto j = radreg::cli::registerJson(*pl, e, diag);
-          j["time_s"] = pl->time();
-          if (asterix_counts)
-            j["intake"]["asterix"] = radreg::cli::asterixCountsJson(*asterix_counts);
-          std::cout << j.dump() << "\n";
-        } else {
-          std::cout << "t = " << pl->time() << " s\n"
-                    << radreg::cli::registerText(*pl, e, diag) << "\n";
-        }
-        std::cout.flush();
-        next_print +=
-            reg_follow * std::max(1.0, std::floor((pl->time() - next_print) / reg_follow) + 1.0);
-      };
-      if (reg_follow > 0.0 && !reg_asterix.empty()) {
-        // A live ASTERIX feed: each data block (or envelope) registered as it arrives. Its
-        // plots are registered by their Mode S addresses with the motion model, which takes
-        // plots each at its own time.
-        const auto framing = radreg::cli::parseFraming(reg_framing);
-        if (!framing)
-          throw radreg::InputError("--asterix-framing",
-                                   "a live feed (--follow) cannot be detected before it has come: "
-                                   "give raw or final");
-        if (popt.estimator.kind != radreg::pipeline::EstimatorKind::kDynamic ||
-            (!reg_association.empty() && reg_association != "labels"))
-          throw radreg::InputError(
-              "--follow",
-              "a live ASTERIX feed is registered by the plots' Mode S addresses with "
-              "--estimator dynamic (and --association labels, the default)");
-        const auto frame = sites.frame();
-        radreg::pipeline::AsterixFeed feed(*in, source, net.sites,
-                                           radreg::cli::asterixSources(sites),
-                                           frame ? &*frame : nullptr, *framing);
-        choose(true, false);
-        radreg::pipeline::Recording rec;
-        while (feed.next(rec)) {
-          asterix_counts = rec.counts;
-          // The unit's references and scans in time order (each list is).
-          std::size_t j = 0;
-          for (const auto& s : rec.scans) {
-            for (; j < rec.references.size() && rec.references[j].time_s <= s.time_s; ++j) {
-              const double before = pl->time();
-              pl->addReferences(rec.references[j].time_s, {rec.references[j].reference});
-              followed(before);
-            }
-            const double before = pl->time();
-            pl->addRadarScan(s);
-            for (radreg::Report r : s.reports) {
-              r.radar = s.radar;
-              keep(r);
-            }
-            followed(before);
-          }
-          for (; j < rec.references.size(); ++j) {
-            const double before = pl->time();
-            pl->addReferences(rec.references[j].time_s, {rec.references[j].reference});
-            followed(before);
-          }
-        }
-        asterix_counts = rec.counts;
-        if (asterix_counts->plots == 0 && asterix_counts->adsb == 0)
-          throw radreg::InputError("(file)", source + ": no ASTERIX record came",
-                                   radreg::InputError::Verbatim{});
-        if (!reg_state_out.empty()) state_text = radreg::pipeline::stateToJson(pl->state());
-        pl->finish();
-        record(*pl);
-      } else if (reg_follow > 0.0) {
-        // A live CSV feed: rows as they come, each radar's scan handed on when a later time
-        // arrives.
-        radreg::pipeline::ReportsCsvReader reader(*in, source, net.sites);
-        choose(reader.labelled(), false);
-        radreg::pipeline::ReportRow row;
-        while (reader.next(row)) {
-          radreg::pipeline::RadarScan s;
-          s.time_s = row.time_s;
-          s.radar = row.radar;
-          radreg::Report rep;
-          rep.radar = row.radar;
-          rep.polar = row.polar;
-          s.reports.push_back(rep);
-          keep(rep);
-          if (reader.labelled()) s.labels.push_back(row.label);
-          const double before = pl->time();
-          pl->addRadarScan(s);
-          followed(before);
-        }
-        if (!reg_state_out.empty()) state_text = radreg::pipeline::stateToJson(pl->state());
-        pl->finish();
-        record(*pl);
-      } else {
-        bool labelled = false;
-        std::vector<radreg::pipeline::RadarScan> scans;
-        std::vector<radreg::pipeline::TimedReference> references;
-        if (!reg_asterix.empty()) {
-          const radreg::pipeline::Recording rec =
-              radreg::cli::readAsterix(*in, source, sites, radreg::cli::parseFraming(reg_framing));
-          asterix_counts = rec.counts;
-          scans = rec.scans;
-          references = rec.references;
-          labelled = rec.labelled;
-        } else {
-          scans = radreg::pipeline::readReportsCsv(*in, source, net.sites, &labelled);
-        }
-        const bool together = radreg::pipeline::scansTogether(scans);
-        choose(labelled, together);
-        if (!reg_asterix.empty() && !popt.direct_labels && !together)
-          throw radreg::InputError(
-              "--asterix",
-              "the plots carry each its own time (not in scans), which the local trackers of "
-              "estimated association cannot take: register them by their Mode S addresses "
-              "with --estimator dynamic");
-        // Scans and reference positions in time order; the pipeline batches each time.
-        double last = -std::numeric_limits<double>::infinity();
-        std::size_t j = 0;
-        auto at = [&](double t) {
-          if (t > last && std::isfinite(last)) {
-            pl->flush();
-            record(*pl);
-          }
-          last = t;
-        };
-        auto referencesUntil = [&](double t) {
-          while (j < references.size() && references[j].time_s <= t) {
-            const double tr = references[j].time_s;
-            std::vector<radreg::ReferenceReport> batch;
-            for (; j < references.size() && references[j].time_s == tr; ++j)
-              batch.push_back(references[j].reference);
-            at(tr);
-            pl->addReferences(tr, std::move(batch));
-          }
-        };
-        for (const auto& s : scans) {
-          referencesUntil(s.time_s);
-          at(s.time_s);
-          pl->addRadarScan(s);
-          for (radreg::Report r : s.reports) {
-            r.radar = s.radar;
-            keep(r);
-          }
-        }
-        referencesUntil(std::numeric_limits<double>::infinity());
-        if (!reg_state_out.empty()) state_text = radreg::pipeline::stateToJson(pl->state());
-        pl->finish();
-        record(*pl);
-      }
-      // Before the report's outputs: a state that cannot be written is an error of this run.
-      if (!reg_state_out.empty()) radreg::cli::writeFileAtomic(reg_state_out, state_text);
-      const radreg::pipeline::NetworkDiagnostics diag = pl->diagnostics();
-      const radreg::BiasEstimate e = radreg::pipeline::Pipeline::withheld(pl->estimate(), diag);
-      auto doc = radreg::cli::registerJson(*pl, e, diag);
-      if (asterix_counts)
-        doc["intake"]["asterix"] = radreg::cli::asterixCountsJson(*asterix_counts);
-      if (out) {
-        out->write("report.json", doc.dump(2) + "\n");
-        out->write("timeseries.csv", series.str());
-        out->write("geometry.json",
-                   radreg::cli::registerGeometryJson(*pl, e, sample).dump(1) + "\n");
-        radreg::cli::ProcessResult plot;
-        if (!reg_no_map)
-          plot = radreg::cli::runProcess({python, map_script, out->staging().string()});
-        out->commit();
-        if (!reg_no_map && !plot.ok())
-          throw std::runtime_error("plotting the map failed (" + plot.describe() + "): " + python +
-                                   " " + map_script +
-                                   " (the JSON and CSV files are written; --no-map skips it)");
-      }
-      if (pl->counts().received == 0)
-        std::cerr << "radreg: warning: " << source
-                  << " holds no report (a header and no rows): nothing was registered\n";
-      if (reg_follow > 0.0 && reg_json)
-        std::cout << doc.dump() << "\n";
-      else if (reg_json)
-        std::cout << doc.dump(2) << "\n";
-      else
-        std::cout << radreg::cli::registerText(*pl, e, diag)
-                  << (asterix_counts ? radreg::cli::asterixCountsText(*asterix_counts) : "");
+      reg_args.map_script = map_script;
+      radreg::cli::runRegister(reg_args);
     } else if (*bound) {
       const radreg::sim::Scenario sc = loadWatched(bound_scenario);
       const auto b = radreg::sim::computeBounds(sc, radreg::AdditivePolarBias{});

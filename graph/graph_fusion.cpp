@@ -69,7 +69,7 @@ std::vector<LocalInformation> GraphFusion::evaluate(const std::vector<RadarSite>
                                                     const BiasModel& model,
                                                     const TargetScans& target_scans,
                                                     const VecX& b_lin, JacobianPoint point) const {
-  return evaluateOn(sites, model, target_scans, b_lin, point, parallel_);
+  return evaluateOn(sites, model, target_scans, b_lin, point, *parallel_);
 }
 
 std::vector<LocalInformation> GraphFusion::evaluateOn(const std::vector<RadarSite>& sites,

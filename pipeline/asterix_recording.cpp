@@ -50,41 +50,6 @@ double continued(double& last, double tod) {
 
 }  // namespace
 
-double heightOfReport(const RadarSite& site, const GeodeticFrame* frame, const Vec3& polar) {
-  if (site.measures == Measures::kRangeAzimuthHeight) return polar[kHeight];
-  const Vec3 p = commonFromPolar(site, polar);
-  return frame ? frame->geodetic(p).height_m : p[kUp];
-}
-
-double elevationForHeight(const RadarSite& site, const GeodeticFrame* frame, double range_m,
-                          double azimuth_rad, double height_m) {
-  if (!(range_m > 0.0) || !std::isfinite(height_m)) return std::nan("");
-  auto height = [&](double el) {
-    return heightOfReport(site, frame, Vec3(range_m, azimuth_rad, el)) - height_m;
-  };
-  // The height grows with elevation from the lowest ray up to the zenith; bisection on
-  // [-pi/2, pi/2] brackets it, Newton steps from a first guess converge in a few.
-  double lo = -kPi / 2 + 1e-9, hi = kPi / 2 - 1e-9;
-  if (height(lo) > 0.0 || height(hi) < 0.0) return std::nan("");
-  const double site_h = frame ? frame->geodetic(site.position).height_m : site.position[kUp];
-  const double s = (height_m - site_h) / range_m - (frame ? range_m / (2.0 * 6371e3) : 0.0);
-  double el = std::asin(std::clamp(s, -1.0, 1.0));
-  for (int it = 0; it < 60; ++it) {
-    const double f = height(el);
-    if (std::abs(f) < 1e-6) return el;  // 1e-6 m: an elevation to 1e-11 rad
-    if (f > 0.0)
-      hi = std::min(hi, el);
-    else
-      lo = std::max(lo, el);
-    const double h = 1e-7;
-    const double d = (height(el + h) - f) / h;
-    double next = d > 0.0 ? el - f / d : 0.5 * (lo + hi);
-    if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
-    el = next;
-  }
-  return el;
-}
-
 RecordingConverter::RecordingConverter(std::vector<RadarSite> sites,
                                        const std::vector<AsterixSource>& sources,
                                        const GeodeticFrame* frame)

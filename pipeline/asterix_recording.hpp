@@ -14,23 +14,13 @@
 #include <string>
 #include <vector>
 
+#include "radreg/pipeline/asterix_source.hpp"
 #include "radreg/engine/network.hpp"
 #include "radreg/pipeline/asterix.hpp"
 #include "radreg/pipeline/geodesy.hpp"
 #include "radreg/pipeline/pipeline.hpp"
 
 namespace radreg::pipeline {
-
-/// A radar's ASTERIX data source identifier (I048/010).
-struct AsterixSource {
-  std::uint8_t sac = 0, sic = 0;
-};
-
-/// A cooperative reference position at its own time.
-struct TimedReference {
-  double time_s = 0.0;
-  ReferenceReport reference;
-};
 
 /// What became of every record: each plot and each ADS-B report is used or counted with its
 /// reason.
@@ -145,14 +135,5 @@ Recording readRecording(std::istream& in, const std::string& source,
 Recording recordingFromAsterix(const asterix::Decoded& decoded, const std::vector<RadarSite>& sites,
                                const std::vector<AsterixSource>& sources,
                                const GeodeticFrame* frame);
-
-/// The elevation at which `site` sees a point at `range_m` and `azimuth_rad` whose height is
-/// `height_m` (above the ellipsoid with `frame`, else z in the flat frame), or NaN if none
-/// does. With straight rays, as radreg's model has them.
-double elevationForHeight(const RadarSite& site, const GeodeticFrame* frame, double range_m,
-                          double azimuth_rad, double height_m);
-/// The height of `site`'s report `polar` (the inverse of elevationForHeight); a radar that
-/// measures height reports it.
-double heightOfReport(const RadarSite& site, const GeodeticFrame* frame, const Vec3& polar);
 
 }  // namespace radreg::pipeline

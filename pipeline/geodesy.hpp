@@ -56,4 +56,13 @@ class GeodeticFrame {
   std::shared_ptr<const Impl> impl_;
 };
 
+/// The elevation at which `site` sees a point at `range_m` and `azimuth_rad` whose height is
+/// `height_m` (above the ellipsoid with `frame`, else z in the flat frame), or NaN if none
+/// does. With straight rays, as radreg's model has them.
+double elevationForHeight(const RadarSite& site, const GeodeticFrame* frame, double range_m,
+                          double azimuth_rad, double height_m);
+/// The height of `site`'s report `polar` (the inverse of elevationForHeight); a radar that
+/// measures height reports it.
+double heightOfReport(const RadarSite& site, const GeodeticFrame* frame, const Vec3& polar);
+
 }  // namespace radreg::pipeline

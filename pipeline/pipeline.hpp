@@ -186,6 +186,12 @@ struct RadarScan {
   std::vector<std::uint64_t> labels;
 };
 
+/// A cooperative target's own position report at its own time.
+struct TimedReference {
+  double time_s = 0.0;
+  ReferenceReport reference;
+};
+
 /// What became of every report the pipeline received.
 struct PipelineCounts {
   std::int64_t received = 0;                          ///< Radar reports given to addRadarScan().

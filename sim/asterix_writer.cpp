@@ -6,7 +6,9 @@
 
 #include "radreg/engine/error.hpp"
 #include "radreg/pipeline/asterix.hpp"
-#include "radreg/pipeline/asterix_recording.hpp"
+#include "radreg/pipeline/asterix.hpp"
+#include "radreg/pipeline/geodesy.hpp"
+#include "radreg/pipeline/pipeline.hpp"
 #include "radreg/sim/simulator.hpp"
 
 namespace radreg::sim {

@@ -15,7 +15,7 @@
 #include "radreg/engine/motion.hpp"
 #include "radreg/engine/network.hpp"
 #include "radreg/engine/prior.hpp"
-#include "radreg/pipeline/asterix_recording.hpp"
+#include "radreg/pipeline/asterix_source.hpp"
 #include "radreg/pipeline/geodesy.hpp"
 
 namespace radreg::sim {

@@ -807,8 +807,15 @@ TEST(HostileOutput, InterruptLeavesNoPartialFile) {
 // served): each must be refused with exit 2 and a message, in under 5 s and under 512 MB of
 // resident memory, never an abort, an "out of memory" or an exit 0 on a partial read. The
 // sanitizers reserve terabytes of address space: the test needs an uninstrumented build.
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)  // GCC
+#define RADREG_TEST_SANITIZED 1
+#elif defined(__has_feature)  // clang
+#if __has_feature(address_sanitizer) || __has_feature(thread_sanitizer)
+#define RADREG_TEST_SANITIZED 1
+#endif
+#endif
 TEST(HostileInput, SizeAttacksAreRefusedUnderA512MBAddressLimit) {
-#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+#ifdef RADREG_TEST_SANITIZED
   GTEST_SKIP() << "the sanitizers' shadow memory does not fit an address-space limit";
 #endif
   const std::string prlimit = "/usr/bin/prlimit";

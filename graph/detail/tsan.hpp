@@ -9,7 +9,14 @@
 
 namespace radreg::graph::detail {
 
-#if defined(__SANITIZE_THREAD__)
+#if defined(__SANITIZE_THREAD__)  // GCC; clang's __has_feature(thread_sanitizer) below
+#define RADREG_TSAN 1
+#elif defined(__has_feature)
+#if __has_feature(thread_sanitizer)
+#define RADREG_TSAN 1
+#endif
+#endif
+#ifdef RADREG_TSAN
 extern "C" void __tsan_acquire(void* addr);
 extern "C" void __tsan_release(void* addr);
 inline void tsanAcquire(const void* token) { __tsan_acquire(const_cast<void*>(token)); }

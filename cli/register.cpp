@@ -1,0 +1,361 @@
+#include "register.hpp"
+
+#include <cmath>
+#include <fstream>
+#include <iostream>
+#include <limits>
+#include <memory>
+#include <optional>
+#include <sstream>
+
+#include "asterix_input.hpp"
+#include "common.hpp"
+#include "output.hpp"
+#include "process.hpp"
+#include "radreg/engine/geometry.hpp"
+#include "radreg/pipeline/feed.hpp"
+#include "radreg/pipeline/registration.hpp"
+#include "radreg/pipeline/state_io.hpp"
+#include "radreg/sim/scenario_io.hpp"
+#include "report.hpp"
+
+namespace radreg::cli {
+
+void addRegisterOptions(CLI::App& reg, RegisterArgs& a) {
+  reg.add_option("--sites", a.sites,
+                 "Sites file (YAML or JSON): a radars list with a scenario's radar keys; a "
+                 "scenario file is one")
+      ->required();
+  reg.add_option("reports", a.reports,
+                 "Reports CSV (time_s,radar,range_m,azimuth_deg,elevation_deg[,target]), or - "
+                 "for standard input");
+  reg.add_option("--asterix", a.asterix,
+                 "An ASTERIX recording instead (CAT048 plots matched to the sites' sac_sic, "
+                 "CAT021 ADS-B as reference positions; raw data blocks or final framing)");
+  reg.add_option("--asterix-framing", a.framing, "auto (detected from the first octets), raw or final")
+      ->check(CLI::IsMember({"auto", "raw", "final"}))
+      ->capture_default_str();
+  reg.add_option("--estimator", a.estimator,
+                 "pseudo (pseudo-measurements), dynamic (with the motion model; without labels "
+                 "it takes the radars' plots labelled by the front end)")
+      ->check(CLI::IsMember({"pseudo", "dynamic"}))
+      ->capture_default_str();
+  reg.add_option("--association", a.association,
+                 "labels (the target column), estimated (local trackers and track-to-track "
+                 "association), nearest (the naive baseline); default labels if the file has a "
+                 "target column, else estimated")
+      ->check(CLI::IsMember({"labels", "estimated", "nearest"}));
+  reg.add_option("--fusion", a.fusion, "pseudo: auto, pairwise, exact, graph or naive")
+      ->check(CLI::IsMember({"auto", "pairwise", "exact", "graph", "naive"}))
+      ->capture_default_str();
+  reg.add_option("--process-noise", a.process_noise,
+                 "dynamic: assumed horizontal white acceleration std of every target, m/s^2")
+      ->capture_default_str()
+      ->each([&a](const std::string&) { a.process_noise_given = true; });
+  reg.add_option("--follow", a.follow,
+                 "Print the estimate every this many seconds of report time as the reports "
+                 "stream in (a live feed; a line of JSON each with --json)");
+  reg.add_option("--checks", a.checks,
+                 "Network checks: components, edges, consistency, bias-change and fit alarms "
+                 "(auto: on for three radars or more; on; off)")
+      ->check(CLI::IsMember({"auto", "on", "off"}));
+  reg.add_option("--window-s", a.window_s,
+                 "Information older than about this many seconds stops counting (drifting "
+                 "biases); 0: all counts")
+      ->capture_default_str();
+  reg.add_option("--state-in", a.state_in,
+                 "Resume from a state file written by --state-out (same sites, estimator, "
+                 "fusion, window and association)");
+  reg.add_option("--state-out", a.state_out,
+                 "Write the estimator's state to this file at the end (JSON), to resume from or "
+                 "to seed another run with --prior-from");
+  reg.add_option("--prior-from", a.prior_from,
+                 "Start from a saved state's estimate as the prior (its information and mean, "
+                 "which already hold the sites file's prior_sigma: those are not added again)");
+  reg.add_flag("--json", a.json, "Print the JSON report on stdout");
+  reg.add_option("--out", a.out,
+                 "Directory to write report.json, timeseries.csv, geometry.json and map.png into");
+  reg.add_flag("--no-map", a.no_map, "With --out: no map.png");
+  reg.add_option("--python", a.python, "Python interpreter with matplotlib")->capture_default_str();
+}
+
+namespace {
+
+// An error of the library's registration under the option the user typed.
+InputError underRegisterOption(const InputError& e) {
+  if (e.field() == "resume")
+    return InputError("--state-in", std::string("--state-in: ") + e.what(), InputError::Verbatim{});
+  if (e.field() == "prior_from")
+    return InputError("--prior-from", std::string("--prior-from: ") + e.what(),
+                      InputError::Verbatim{});
+  return underOption(e, optionName(e.field()));
+}
+
+pipeline::PipelineState loadState(const std::string& path, const char* option) {
+  checkInputFile(path, option, "state");
+  std::ifstream f(path, std::ios::binary);
+  if (!f) throw InputError(option, "'" + path + "': cannot open the state file");
+  try {
+    return pipeline::readState(f, path);
+  } catch (const InputError& e) {
+    throw InputError(option, std::string(option) + ": " + e.what(), InputError::Verbatim{});
+  }
+}
+
+pipeline::Network networkOf(const sim::Scenario& sites, const RegisterArgs& a) {
+  pipeline::Network net;
+  net.sites = sites.sites();
+  net.priors = sites.priors();
+  if (const auto frame = sites.frame()) net.earth_centre_m = frame->earthCentre();
+  net.process_noise = ProcessNoiseOptions{};
+  net.process_noise.default_mps2 = a.process_noise;
+  return net;
+}
+
+pipeline::RegistrationOptions registrationOptions(const RegisterArgs& a) {
+  pipeline::RegistrationOptions o;
+  pipeline::PipelineOptions& p = o.pipeline;
+  p.estimator.kind = pipeline::parseEstimatorKind(a.estimator);
+  p.estimator.fusion = pipeline::parseFusion(a.fusion);
+  p.window_s = a.window_s;
+  using Checks = pipeline::PipelineOptions::Checks;
+  p.checks = a.checks == "on" ? Checks::kOn : a.checks == "off" ? Checks::kOff : Checks::kAuto;
+  if (a.process_noise_given && p.estimator.kind == pipeline::EstimatorKind::kPseudo)
+    throw InputError("--process-noise",
+                     "only the dynamic estimator uses a process noise; the pseudo estimator would "
+                     "ignore it");
+  if (!(a.process_noise >= 0.0 && a.process_noise <= sim::Limits::kMaxAccelerationMps2))
+    throw InputError("--process-noise",
+                     "must be in [0, " + std::to_string(int(sim::Limits::kMaxAccelerationMps2)) +
+                         "] m/s^2, got " + std::to_string(a.process_noise));
+  if (!a.state_in.empty() && !a.prior_from.empty())
+    throw InputError("--prior-from",
+                     "give --state-in (continue a run) or --prior-from (a new run seeded by an "
+                     "old estimate), not both");
+  o.association = pipeline::parseRegistrationAssociation(a.association);
+  if (!a.prior_from.empty()) o.prior_from = loadState(a.prior_from, "--prior-from");
+  if (!a.state_in.empty()) o.resume = loadState(a.state_in, "--state-in");
+  return o;
+}
+
+// What a run writes besides the report: the estimate after every time (timeseries.csv) and a
+// sample of the reports for the map, every `stride`-th, the stride doubling whenever the
+// sample exceeds its size, so that it spans the whole feed.
+struct Outputs {
+  std::optional<OutputDir> dir;
+  std::ostringstream series;
+  std::vector<Report> sample;
+  std::size_t stride = 1, seen = 0;
+  static constexpr std::size_t kMapPlots = 4000;
+
+  explicit Outputs(const RegisterArgs& a, const std::vector<RadarSite>& sites) {
+    if (a.out.empty()) return;
+    dir.emplace(a.out, "--out",
+                std::vector<std::string>{"report.json", "timeseries.csv", "geometry.json",
+                                         "map.png"});
+    series << "time_s";
+    for (const auto& r : sites)
+      for (int k = 0; k < kBiasDim; ++k) series << "," << r.id << "_" << biasComponentName(r, k);
+    series << "\n";
+  }
+  void record(const pipeline::Pipeline& p) {
+    if (!dir) return;
+    const BiasEstimate e = p.estimate();
+    series << p.time();
+    for (int i = 0; i < static_cast<int>(e.mean.size()); ++i) {
+      series << ",";
+      if (!e.observable[i]) continue;
+      const ComponentUnits u = componentUnits(p.network().sites[i / kBiasDim].measures, i % kBiasDim);
+      series << (u.from_engine == 1.0 ? e.mean[i] : wrapAngle(e.mean[i]) * u.from_engine);
+    }
+    series << "\n";
+  }
+  void keep(const Report& r) {
+    if (!dir || seen++ % stride != 0) return;
+    sample.push_back(r);
+    if (sample.size() < 2 * kMapPlots) return;
+    std::vector<Report> half;
+    for (std::size_t i = 0; i < sample.size(); i += 2) half.push_back(sample[i]);
+    sample = std::move(half);
+    stride *= 2;
+  }
+};
+
+// The estimate every `follow` seconds of report time, as soon as a report past that time has
+// come (the pipeline has then decided everything before it).
+struct Follower {
+  const RegisterArgs& args;
+  const std::optional<pipeline::RecordingCounts>* asterix = nullptr;
+  double next_print = -std::numeric_limits<double>::infinity();
+
+  void operator()(const pipeline::Pipeline& p) {
+    if (!(args.follow > 0.0)) return;
+    if (!std::isfinite(next_print)) next_print = p.time() + args.follow;
+    if (p.time() < next_print) return;
+    const pipeline::NetworkDiagnostics diag = p.diagnostics();
+    const BiasEstimate e = pipeline::Pipeline::withheld(p.estimate(), diag);
+    if (args.json) {
+      auto j = registerJson(p, e, diag);
+      j["time_s"] = p.time();
+      if (asterix && *asterix) j["intake"]["asterix"] = asterixCountsJson(**asterix);
+      std::cout << j.dump() << "\n";
+    } else {
+      std::cout << "t = " << p.time() << " s\n" << registerText(p, e, diag) << "\n";
+    }
+    std::cout.flush();
+    next_print += args.follow * std::max(1.0, std::floor((p.time() - next_print) / args.follow) + 1.0);
+  }
+};
+
+// The report, the state file and the output folder once everything is registered.
+void finish(const RegisterArgs& a, const pipeline::Pipeline& pl, const std::string& state_text,
+            const std::optional<pipeline::RecordingCounts>& asterix, Outputs& outs,
+            const std::string& source) {
+  // Before the report's outputs: a state that cannot be written is an error of this run.
+  if (!a.state_out.empty()) writeFileAtomic(a.state_out, state_text);
+  const pipeline::NetworkDiagnostics diag = pl.diagnostics();
+  const BiasEstimate e = pipeline::Pipeline::withheld(pl.estimate(), diag);
+  auto doc = registerJson(pl, e, diag);
+  if (asterix) doc["intake"]["asterix"] = asterixCountsJson(*asterix);
+  if (outs.dir) {
+    outs.dir->write("report.json", doc.dump(2) + "\n");
+    outs.dir->write("timeseries.csv", outs.series.str());
+    outs.dir->write("geometry.json", registerGeometryJson(pl, e, outs.sample).dump(1) + "\n");
+    ProcessResult plot;
+    if (!a.no_map) plot = runProcess({a.python, a.map_script, outs.dir->staging().string()});
+    outs.dir->commit();
+    if (!a.no_map && !plot.ok())
+      throw std::runtime_error("plotting the map failed (" + plot.describe() + "): " + a.python +
+                               " " + a.map_script +
+                               " (the JSON and CSV files are written; --no-map skips it)");
+  }
+  if (pl.counts().received == 0)
+    std::cerr << "radreg: warning: " << source
+              << " holds no report (a header and no rows): nothing was registered\n";
+  if (a.follow > 0.0 && a.json)
+    std::cout << doc.dump() << "\n";
+  else if (a.json)
+    std::cout << doc.dump(2) << "\n";
+  else
+    std::cout << registerText(pl, e, diag) << (asterix ? asterixCountsText(*asterix) : "");
+}
+
+// A live ASTERIX feed is registered by the plots' Mode S addresses with the motion model,
+// which takes plots each at its own time.
+void checkLiveAsterix(const RegisterArgs& a, const pipeline::RegistrationOptions& o,
+                      const std::optional<pipeline::asterix::Framing>& framing) {
+  if (!framing)
+    throw InputError("--asterix-framing",
+                     "a live feed (--follow) cannot be detected before it has come: give raw or "
+                     "final");
+  if (o.pipeline.estimator.kind != pipeline::EstimatorKind::kDynamic ||
+      (!a.association.empty() && a.association != "labels"))
+    throw InputError("--follow",
+                     "a live ASTERIX feed is registered by the plots' Mode S addresses with "
+                     "--estimator dynamic (and --association labels, the default)");
+}
+
+}  // namespace
+
+void runRegister(RegisterArgs a) {
+  const sim::Scenario sites = loadSitesWatched(a.sites);
+  if (sites.radars.size() < 2)
+    throw InputError("--sites", "registration needs at least 2 radars, the sites file has " +
+                                    std::to_string(sites.radars.size()));
+  if (!(a.follow >= 0.0 && std::isfinite(a.follow)))
+    throw InputError("--follow", "must be a number of seconds >= 0, got " + std::to_string(a.follow));
+  if (a.reports.empty() == a.asterix.empty())
+    throw InputError("reports", "give a reports CSV file (or -) or --asterix FILE");
+  const pipeline::Network net = networkOf(sites, a);
+  const pipeline::RegistrationOptions ro = registrationOptions(a);
+  std::optional<pipeline::Registration> reg;
+  try {
+    reg.emplace(net, std::make_shared<const AdditivePolarBias>(), ro);
+  } catch (const InputError& e) {
+    throw underRegisterOption(e);
+  }
+  if (!a.state_out.empty()) checkOutputFile(a.state_out, "--state-out");
+  Outputs outs(a, net.sites);
+  std::ifstream file;
+  std::istream* in = &std::cin;
+  const std::string input = a.asterix.empty() ? a.reports : a.asterix;
+  checkInputFile(input, a.asterix.empty() ? "REPORTS" : "--asterix",
+                 a.asterix.empty() ? "reports" : "recording");
+  if (input != "-") {
+    file.open(input, std::ios::binary);
+    if (!file) throw InputError("(file)", input + ": cannot open the reports file");
+    in = &file;
+  }
+  const std::string source = input == "-" ? std::string("(stdin)") : input;
+  std::optional<pipeline::RecordingCounts> asterix;
+  Follower follower{a, &asterix};
+  auto on_time = [&](const pipeline::Pipeline& p) {
+    outs.record(p);
+    follower(p);
+  };
+  auto on_report = [&](const Report& r) { outs.keep(r); };
+  auto start = [&](bool labelled, bool together) {
+    try {
+      reg->start(labelled, together);
+    } catch (const InputError& e) {
+      throw underRegisterOption(e);
+    }
+  };
+  std::unique_ptr<pipeline::Feed> feed;
+  const std::optional<pipeline::GeodeticFrame> frame = sites.frame();  // outlives the feeds
+  std::optional<pipeline::AsterixStreamFeed>* live = nullptr;
+  std::optional<pipeline::AsterixStreamFeed> live_feed;
+  if (a.follow > 0.0 && !a.asterix.empty()) {
+    const auto framing = parseFraming(a.framing);
+    checkLiveAsterix(a, ro, framing);
+    live_feed.emplace(*in, source, net.sites, asterixSources(sites), frame ? &*frame : nullptr,
+                      *framing);
+    live = &live_feed;
+    start(true, false);
+  } else if (a.follow > 0.0) {
+    feed = std::make_unique<pipeline::CsvFeed>(*in, source, net.sites);
+    start(feed->labelled(), false);
+  } else {
+    bool labelled = false;
+    std::vector<pipeline::RadarScan> scans;
+    std::vector<pipeline::TimedReference> references;
+    if (!a.asterix.empty()) {
+      pipeline::Recording rec = readAsterix(*in, source, sites, parseFraming(a.framing));
+      asterix = rec.counts;
+      scans = std::move(rec.scans);
+      references = std::move(rec.references);
+      labelled = rec.labelled;
+    } else {
+      scans = pipeline::readReportsCsv(*in, source, net.sites, &labelled);
+    }
+    const bool together = pipeline::scansTogether(scans);
+    start(labelled, together);
+    if (!a.asterix.empty() && !reg->pipeline().options().direct_labels && !together)
+      throw InputError("--asterix",
+                       "the plots carry each its own time (not in scans), which the local "
+                       "trackers of estimated association cannot take: register them by their "
+                       "Mode S addresses with --estimator dynamic");
+    feed = std::make_unique<pipeline::RecordedFeed>(std::move(scans), std::move(references),
+                                                    labelled);
+  }
+  if (live) {
+    auto on_live = [&](const pipeline::Pipeline& p) {
+      asterix = (*live)->counts();
+      on_time(p);
+    };
+    reg->feed(**live, on_live, on_report);
+    asterix = (*live)->counts();
+    if (asterix->plots == 0 && asterix->adsb == 0)
+      throw InputError("(file)", source + ": no ASTERIX record came", InputError::Verbatim{});
+  } else {
+    reg->feed(*feed, on_time, on_report);
+  }
+  pipeline::Pipeline& pl = reg->pipeline();
+  std::string state_text;  // taken before finish(), which decides pending reports
+  if (!a.state_out.empty()) state_text = pipeline::stateToJson(pl.state());
+  pl.finish();
+  outs.record(pl);
+  finish(a, pl, state_text, asterix, outs, source);
+}
+
+}  // namespace radreg::cli

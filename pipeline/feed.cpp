@@ -1,0 +1,97 @@
+#include "radreg/pipeline/feed.hpp"
+
+#include <utility>
+
+namespace radreg::pipeline {
+
+RecordedFeed::RecordedFeed(std::vector<RadarScan> scans, std::vector<TimedReference> references,
+                           bool labelled)
+    : scans_(std::move(scans)), references_(std::move(references)), labelled_(labelled) {}
+
+bool RecordedFeed::next(FeedItem& item) {
+  item.scan.reset();
+  item.references.clear();
+  const bool scans_left = scan_ < scans_.size();
+  if (reference_ < references_.size() &&
+      (!scans_left || references_[reference_].time_s <= scans_[scan_].time_s)) {
+    // Every reference of that time, one batch.
+    item.time_s = references_[reference_].time_s;
+    for (; reference_ < references_.size() && references_[reference_].time_s == item.time_s;
+         ++reference_)
+      item.references.push_back(references_[reference_].reference);
+    return true;
+  }
+  if (!scans_left) return false;
+  item.time_s = scans_[scan_].time_s;
+  item.scan = scans_[scan_++];
+  return true;
+}
+
+CsvFeed::CsvFeed(std::istream& in, std::string source, const std::vector<RadarSite>& sites)
+    : reader_(in, std::move(source), sites) {}
+
+bool CsvFeed::next(FeedItem& item) {
+  ReportRow row;
+  if (!reader_.next(row)) return false;
+  item.references.clear();
+  item.time_s = row.time_s;
+  RadarScan s;
+  s.time_s = row.time_s;
+  s.radar = row.radar;
+  Report rep;
+  rep.radar = row.radar;
+  rep.polar = row.polar;
+  s.reports.push_back(rep);
+  if (reader_.labelled()) s.labels.push_back(row.label);
+  item.scan = std::move(s);
+  return true;
+}
+
+AsterixStreamFeed::AsterixStreamFeed(std::istream& in, std::string source,
+                                     std::vector<RadarSite> sites,
+                                     const std::vector<AsterixSource>& sources,
+                                     const GeodeticFrame* frame, asterix::Framing framing)
+    : feed_(in, std::move(source), std::move(sites), sources, frame, framing) {}
+
+bool AsterixStreamFeed::next(FeedItem& item) {
+  while (!items_.next(item)) {
+    // The unit's scans and references, each list in time order, merged.
+    if (!feed_.next(unit_)) return false;
+    items_ = RecordedFeed(std::move(unit_.scans), std::move(unit_.references), true);
+    unit_.scans.clear();
+    unit_.references.clear();
+  }
+  return true;
+}
+
+MergedFeed::MergedFeed(std::vector<std::unique_ptr<Feed>> feeds)
+    : feeds_(std::move(feeds)), heads_(feeds_.size()) {}
+
+bool MergedFeed::next(FeedItem& item) {
+  auto pull = [&](std::size_t i) {
+    FeedItem f;
+    if (feeds_[i]->next(f))
+      heads_[i] = std::move(f);
+    else
+      heads_[i].reset();
+  };
+  if (!started_) {
+    for (std::size_t i = 0; i < feeds_.size(); ++i) pull(i);
+    started_ = true;
+  }
+  std::size_t best = heads_.size();
+  for (std::size_t i = 0; i < heads_.size(); ++i)
+    if (heads_[i] && (best == heads_.size() || heads_[i]->time_s < heads_[best]->time_s)) best = i;
+  if (best == heads_.size()) return false;
+  item = std::move(*heads_[best]);
+  pull(best);
+  return true;
+}
+
+bool MergedFeed::labelled() const {
+  for (const auto& f : feeds_)
+    if (!f->labelled()) return false;
+  return !feeds_.empty();
+}
+
+}  // namespace radreg::pipeline

@@ -1,0 +1,98 @@
+// Feeds: the sources a registration reads (a reports CSV, an ASTERIX recording or stream, a
+// list of scans and cooperative references), each giving time-stamped items in its own time
+// order, and their k-way merge by time (as Stone Soup's MultiDataFeeder merges readers).
+// A Registration (pipeline/registration.hpp) takes one.
+#pragma once
+
+#include <istream>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "radreg/pipeline/asterix_recording.hpp"
+#include "radreg/pipeline/pipeline.hpp"
+#include "radreg/pipeline/reports_csv.hpp"
+
+namespace radreg::pipeline {
+
+/// One item of a feed at `time_s`: a radar's scan, or cooperative targets' own positions.
+struct FeedItem {
+  double time_s = 0.0;
+  std::optional<RadarScan> scan;
+  std::vector<ReferenceReport> references;  ///< When there is no scan.
+};
+
+class Feed {
+ public:
+  virtual ~Feed() = default;
+  /// The next item in this feed's time order; false at its end. Throws InputError naming the
+  /// source and the place of bad input.
+  virtual bool next(FeedItem& item) = 0;
+  /// Whether the reports carry target labels (a CSV's target column, ASTERIX Mode S
+  /// addresses).
+  virtual bool labelled() const = 0;
+};
+
+/// Scans and references held in memory (a file read whole), merged by time: the references
+/// of a time come before the scans of that time.
+class RecordedFeed final : public Feed {
+ public:
+  RecordedFeed(std::vector<RadarScan> scans, std::vector<TimedReference> references,
+               bool labelled);
+  bool next(FeedItem& item) override;
+  bool labelled() const override { return labelled_; }
+  const std::vector<RadarScan>& scans() const { return scans_; }
+
+ private:
+  std::vector<RadarScan> scans_;
+  std::vector<TimedReference> references_;
+  bool labelled_;
+  std::size_t scan_ = 0, reference_ = 0;
+};
+
+/// A reports CSV read row by row as it arrives (a live feed): one scan of one report per row.
+class CsvFeed final : public Feed {
+ public:
+  /// Reads the header (throws InputError naming the source if it is not the format's).
+  CsvFeed(std::istream& in, std::string source, const std::vector<RadarSite>& sites);
+  bool next(FeedItem& item) override;
+  bool labelled() const override { return reader_.labelled(); }
+
+ private:
+  ReportsCsvReader reader_;
+};
+
+/// An ASTERIX stream read one data block (or envelope) at a time as it arrives, its plots
+/// labelled by their Mode S addresses. `in` and `frame` (null for flat sites) must outlive it.
+class AsterixStreamFeed final : public Feed {
+ public:
+  AsterixStreamFeed(std::istream& in, std::string source, std::vector<RadarSite> sites,
+                    const std::vector<AsterixSource>& sources, const GeodeticFrame* frame,
+                    asterix::Framing framing);
+  bool next(FeedItem& item) override;
+  bool labelled() const override { return true; }
+  /// What became of every record so far.
+  const RecordingCounts& counts() const { return unit_.counts; }
+
+ private:
+  AsterixFeed feed_;
+  Recording unit_;  // the unit being handed out, item by item
+  RecordedFeed items_{{}, {}, true};
+};
+
+/// Several feeds merged by time: the next item is the earliest of the feeds' next items, ties
+/// going to the feed given first. Labelled when every feed is.
+class MergedFeed final : public Feed {
+ public:
+  explicit MergedFeed(std::vector<std::unique_ptr<Feed>> feeds);
+  bool next(FeedItem& item) override;
+  bool labelled() const override;
+
+ private:
+  std::vector<std::unique_ptr<Feed>> feeds_;
+  std::vector<std::optional<FeedItem>> heads_;
+  bool started_ = false;
+};
+
+}  // namespace radreg::pipeline

@@ -1,0 +1,131 @@
+#include "radreg/pipeline/registration.hpp"
+
+#include <utility>
+
+#include "radreg/engine/error.hpp"
+#include "radreg/pipeline/state_io.hpp"
+
+namespace radreg::pipeline {
+namespace {
+
+// An error of a saved state, under the option that gave it: `field` is "resume" or
+// "prior_from", the message the state's own.
+InputError underState(const char* field, const InputError& e) {
+  return InputError(field, e.what(), InputError::Verbatim{});
+}
+
+}  // namespace
+
+void RegistrationOptions::validate() const {
+  pipeline.validate();
+  if (resume && prior_from)
+    throw InputError("prior_from",
+                     "give resume (continue a run) or prior_from (a new run seeded by an old "
+                     "estimate), not both");
+}
+
+RegistrationOptions::Association parseRegistrationAssociation(const std::string& text) {
+  using A = RegistrationOptions::Association;
+  if (text.empty()) return A::kAuto;
+  if (text == "labels") return A::kLabels;
+  if (text == "estimated") return A::kEstimated;
+  if (text == "nearest") return A::kNearest;
+  throw InputError("association", "must be labels, estimated or nearest, got '" + text + "'");
+}
+
+PipelineOptions resolveOptions(const RegistrationOptions& options, bool labelled, bool together) {
+  using A = RegistrationOptions::Association;
+  PipelineOptions p = options.pipeline;
+  A mode = options.association;
+  if (mode == A::kAuto) mode = labelled ? A::kLabels : A::kEstimated;
+  if (mode == A::kLabels && !labelled)
+    throw InputError("association", "labels needs a target column in the reports");
+  p.association.mode = mode == A::kLabels     ? association::AssociationMode::kTruth
+                       : mode == A::kNearest ? association::AssociationMode::kNearest
+                                             : association::AssociationMode::kEstimated;
+  // Labels reach the motion-model estimator as they are, whatever the scan times; the
+  // pseudo-measurements need the radars' reports at one time.
+  p.direct_labels =
+      mode == A::kLabels && (together || p.estimator.kind == EstimatorKind::kDynamic);
+  return p;
+}
+
+Registration::Registration(Network network, std::shared_ptr<const BiasModel> model,
+                           RegistrationOptions options)
+    : network_(std::move(network)), model_(std::move(model)), options_(std::move(options)) {
+  options_.validate();
+  if (options_.prior_from) {
+    // The old run's pipeline, restored, says what it knew; the new run starts from that.
+    const PipelineState& old = *options_.prior_from;
+    PipelineOptions o = options_.pipeline;
+    o.estimator.kind = old.kind;
+    o.estimator.fusion = old.fusion;
+    o.window_s = old.window_s;
+    o.direct_labels = old.direct_labels;
+    o.association.mode = old.direct_labels ? association::AssociationMode::kTruth
+                                           : association::AssociationMode::kEstimated;
+    try {
+      Pipeline before(network_, model_, o);
+      before.restore(old);
+      network_.prior = posteriorPrior(before);
+    } catch (const InputError& e) {
+      throw underState("prior_from", e);
+    }
+    // The prior holds the sites' priors already: only the references are kept.
+    for (RadarPrior& p : network_.priors) {
+      RadarPrior kept;
+      kept.reference = p.reference;
+      p = kept;
+    }
+  }
+  if (options_.resume) {
+    try {
+      checkStateNetwork(*options_.resume, network_);
+    } catch (const InputError& e) {
+      throw underState("resume", e);
+    }
+  }
+}
+
+Pipeline& Registration::start(bool labelled, bool together) {
+  pipeline_ = std::make_unique<Pipeline>(network_, model_,
+                                         resolveOptions(options_, labelled, together));
+  if (options_.resume) {
+    try {
+      pipeline_->restore(*options_.resume);
+    } catch (const InputError& e) {
+      throw underState("resume", e);
+    }
+  }
+  return *pipeline_;
+}
+
+void Registration::feed(Feed& feed, const std::function<void(const Pipeline&)>& on_time,
+                        const std::function<void(const Report&)>& on_report) {
+  if (!pipeline_) throw Error("Registration::feed: start() was not called");
+  Pipeline& p = *pipeline_;
+  FeedItem item;
+  while (feed.next(item)) {
+    const double before = p.time();
+    if (item.scan) {
+      p.addRadarScan(*item.scan);
+      if (on_report)
+        for (Report r : item.scan->reports) {
+          r.radar = item.scan->radar;
+          on_report(r);
+        }
+    } else {
+      p.addReferences(item.time_s, std::move(item.references));
+    }
+    if (on_time && p.time() > before) on_time(p);
+  }
+}
+
+void Registration::run(Feed& feed, bool together,
+                       const std::function<void(const Pipeline&)>& on_time,
+                       const std::function<void(const Report&)>& on_report) {
+  start(feed.labelled(), together);
+  this->feed(feed, on_time, on_report);
+}
+
+}  // namespace radreg::pipeline

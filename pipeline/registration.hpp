@@ -1,0 +1,79 @@
+// A registration run over a feed: what `radreg register` does, as a library call. It decides
+// the association from what the reports carry, makes the pipeline (resumed from a saved state,
+// or seeded by a saved estimate), feeds every item in time order and says when the pipeline's
+// time has moved on (for a live display or a time series).
+#pragma once
+
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "radreg/pipeline/feed.hpp"
+#include "radreg/pipeline/pipeline.hpp"
+
+namespace radreg::pipeline {
+
+struct RegistrationOptions {
+  /// The estimator, fusion, window and checks. Its association and direct_labels are decided
+  /// by `association` and the data (RegistrationOptions::resolve).
+  PipelineOptions pipeline;
+  /// Who decides which reports are the same aircraft: kAuto (default) the labels when the
+  /// reports carry them, else estimated association; kLabels the labels (an error without
+  /// them); kEstimated and kNearest the front end's modes, labels or not.
+  enum class Association { kAuto, kLabels, kEstimated, kNearest };
+  Association association = Association::kAuto;
+  /// Continue a run from its saved state (Pipeline::state); checked against the network
+  /// before any report is read (Registration's constructor).
+  std::optional<PipelineState> resume;
+  /// Start a new run from a saved run's knowledge: its information and mean become the
+  /// network's prior (posteriorPrior), in place of the sites' per-radar priors.
+  std::optional<PipelineState> prior_from;
+  /// Throws InputError naming the bad option: resume and prior_from both given, or a bad
+  /// pipeline option.
+  void validate() const;
+};
+/// Parses "labels", "estimated" or "nearest" (empty: kAuto); throws InputError otherwise.
+RegistrationOptions::Association parseRegistrationAssociation(const std::string& text);
+
+/// The pipeline's options for data that are `labelled` (or not) and whose radars scan
+/// `together` (all at the same times, as scansTogether says): labels reach the estimator
+/// directly when the radars scan together, or when the motion model takes them (it takes
+/// reports at any times); otherwise they label the local tracks. Throws InputError
+/// ("association") for kLabels without labels.
+PipelineOptions resolveOptions(const RegistrationOptions& options, bool labelled, bool together);
+
+class Registration {
+ public:
+  /// Checks `options` and, with a resume, that its state was made on `network` (InputError
+  /// "state..." naming the field). With prior_from, `network`'s prior becomes that run's
+  /// knowledge.
+  Registration(Network network, std::shared_ptr<const BiasModel> model,
+               RegistrationOptions options);
+
+  /// Makes the pipeline for data that are `labelled` and scan `together` (resolveOptions),
+  /// and restores the resumed state into it. Throws InputError naming the option or the
+  /// state's field. Called once, before feed(); run() calls it itself.
+  Pipeline& start(bool labelled, bool together);
+  /// Feeds every item of `feed` in its order, calling `on_time(pipeline)` whenever the
+  /// pipeline's time has moved on (it has then decided everything before it) and
+  /// `on_report(report)` for every radar report (report.radar set). Needs start().
+  void feed(Feed& feed, const std::function<void(const Pipeline&)>& on_time = {},
+            const std::function<void(const Report&)>& on_report = {});
+  /// start(feed.labelled(), together), then feed(feed, ...).
+  void run(Feed& feed, bool together, const std::function<void(const Pipeline&)>& on_time = {},
+           const std::function<void(const Report&)>& on_report = {});
+
+  /// The pipeline (after start()).
+  Pipeline& pipeline() { return *pipeline_; }
+  const Pipeline& pipeline() const { return *pipeline_; }
+  const Network& network() const { return network_; }
+
+ private:
+  Network network_;
+  std::shared_ptr<const BiasModel> model_;
+  RegistrationOptions options_;
+  std::unique_ptr<Pipeline> pipeline_;
+};
+
+}  // namespace radreg::pipeline

@@ -26,7 +26,6 @@
 #include "output.hpp"
 #include "paper.hpp"
 #include "process.hpp"
-#include "register.hpp"
 #include "radreg/engine/error.hpp"
 #include "radreg/engine/geometry.hpp"
 #include "radreg/pipeline/asterix.hpp"
@@ -39,6 +38,7 @@
 #include "radreg/sim/monte_carlo.hpp"
 #include "radreg/sim/scenario_io.hpp"
 #include "radreg/sim/sweep.hpp"
+#include "register.hpp"
 #include "report.hpp"
 
 namespace {
@@ -356,7 +356,8 @@ int main(int argc, char** argv) {
     // An interpreter that cannot run is found now, not after the whole run.
     for (auto* sub : {run, campaign})
       if (*sub && sub->count("--python") > 0) radreg::cli::checkExecutable(python, "--python");
-    if (*reg && reg->count("--python") > 0) radreg::cli::checkExecutable(reg_args.python, "--python");
+    if (*reg && reg->count("--python") > 0)
+      radreg::cli::checkExecutable(reg_args.python, "--python");
     if (*paper && paper->count("--python") > 0) radreg::cli::checkExecutable(po.python, "--python");
     if (*run) {
       const radreg::sim::Scenario sc = loadWatched(run_scenario);

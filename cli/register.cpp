@@ -32,7 +32,8 @@ void addRegisterOptions(CLI::App& reg, RegisterArgs& a) {
   reg.add_option("--asterix", a.asterix,
                  "An ASTERIX recording instead (CAT048 plots matched to the sites' sac_sic, "
                  "CAT021 ADS-B as reference positions; raw data blocks or final framing)");
-  reg.add_option("--asterix-framing", a.framing, "auto (detected from the first octets), raw or final")
+  reg.add_option("--asterix-framing", a.framing,
+                 "auto (detected from the first octets), raw or final")
       ->check(CLI::IsMember({"auto", "raw", "final"}))
       ->capture_default_str();
   reg.add_option("--estimator", a.estimator,
@@ -125,9 +126,9 @@ pipeline::RegistrationOptions registrationOptions(const RegisterArgs& a) {
                      "only the dynamic estimator uses a process noise; the pseudo estimator would "
                      "ignore it");
   if (!(a.process_noise >= 0.0 && a.process_noise <= sim::Limits::kMaxAccelerationMps2))
-    throw InputError("--process-noise",
-                     "must be in [0, " + std::to_string(int(sim::Limits::kMaxAccelerationMps2)) +
-                         "] m/s^2, got " + std::to_string(a.process_noise));
+    throw InputError("--process-noise", "must be in [0, " +
+                                            std::to_string(int(sim::Limits::kMaxAccelerationMps2)) +
+                                            "] m/s^2, got " + std::to_string(a.process_noise));
   if (!a.state_in.empty() && !a.prior_from.empty())
     throw InputError("--prior-from",
                      "give --state-in (continue a run) or --prior-from (a new run seeded by an "
@@ -150,9 +151,9 @@ struct Outputs {
 
   explicit Outputs(const RegisterArgs& a, const std::vector<RadarSite>& sites) {
     if (a.out.empty()) return;
-    dir.emplace(a.out, "--out",
-                std::vector<std::string>{"report.json", "timeseries.csv", "geometry.json",
-                                         "map.png"});
+    dir.emplace(
+        a.out, "--out",
+        std::vector<std::string>{"report.json", "timeseries.csv", "geometry.json", "map.png"});
     series << "time_s";
     for (const auto& r : sites)
       for (int k = 0; k < kBiasDim; ++k) series << "," << r.id << "_" << biasComponentName(r, k);
@@ -165,7 +166,8 @@ struct Outputs {
     for (int i = 0; i < static_cast<int>(e.mean.size()); ++i) {
       series << ",";
       if (!e.observable[i]) continue;
-      const ComponentUnits u = componentUnits(p.network().sites[i / kBiasDim].measures, i % kBiasDim);
+      const ComponentUnits u =
+          componentUnits(p.network().sites[i / kBiasDim].measures, i % kBiasDim);
       series << (u.from_engine == 1.0 ? e.mean[i] : wrapAngle(e.mean[i]) * u.from_engine);
     }
     series << "\n";
@@ -203,7 +205,8 @@ struct Follower {
       std::cout << "t = " << p.time() << " s\n" << registerText(p, e, diag) << "\n";
     }
     std::cout.flush();
-    next_print += args.follow * std::max(1.0, std::floor((p.time() - next_print) / args.follow) + 1.0);
+    next_print +=
+        args.follow * std::max(1.0, std::floor((p.time() - next_print) / args.follow) + 1.0);
   }
 };
 
@@ -263,7 +266,8 @@ void runRegister(RegisterArgs a) {
     throw InputError("--sites", "registration needs at least 2 radars, the sites file has " +
                                     std::to_string(sites.radars.size()));
   if (!(a.follow >= 0.0 && std::isfinite(a.follow)))
-    throw InputError("--follow", "must be a number of seconds >= 0, got " + std::to_string(a.follow));
+    throw InputError("--follow",
+                     "must be a number of seconds >= 0, got " + std::to_string(a.follow));
   if (a.reports.empty() == a.asterix.empty())
     throw InputError("reports", "give a reports CSV file (or -) or --asterix FILE");
   const pipeline::Network net = networkOf(sites, a);
@@ -335,8 +339,8 @@ void runRegister(RegisterArgs a) {
                        "the plots carry each its own time (not in scans), which the local "
                        "trackers of estimated association cannot take: register them by their "
                        "Mode S addresses with --estimator dynamic");
-    feed = std::make_unique<pipeline::RecordedFeed>(std::move(scans), std::move(references),
-                                                    labelled);
+    feed =
+        std::make_unique<pipeline::RecordedFeed>(std::move(scans), std::move(references), labelled);
   }
   if (live) {
     auto on_live = [&](const pipeline::Pipeline& p) {

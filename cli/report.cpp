@@ -318,7 +318,8 @@ ordered_json networkJson(const std::vector<RadarSite>& sites,
           {"withheld", withheld}};
 }
 
-std::string networkText(const std::vector<RadarSite>& sites, const pipeline::NetworkDiagnostics& d) {
+std::string networkText(const std::vector<RadarSite>& sites,
+                        const pipeline::NetworkDiagnostics& d) {
   std::ostringstream os;
   os << "\nNetwork: " << d.components << (d.components == 1 ? " component" : " components");
   for (int c = 0; c < d.components; ++c) {
@@ -327,8 +328,8 @@ std::string networkText(const std::vector<RadarSite>& sites, const pipeline::Net
       if (d.component_of[r] == c) os << (n++ ? " " : "") << sites[r].id;
     os << (d.component_observable[c] ? ", observable" : ", not fully observable");
   }
-  os << "), " << d.edges.size() << " radar-pair edges; checks: "
-     << d.consistency.briefReport(sites) << ".\n";
+  os << "), " << d.edges.size() << " radar-pair edges; checks: " << d.consistency.briefReport(sites)
+     << ".\n";
   for (const std::string& line : d.consistency.alarmLines(sites)) os << "  Alarm: " << line << "\n";
   if (!d.withheld.empty()) {
     os << "  Not applied because of the alarms:";

@@ -50,8 +50,7 @@ Relative relativeOf(const PairMat& Y, const PairVec& y, const RadarSite& a, cons
 
 // Chi-square of `delta` with covariance `C` on the directions where C is clearly positive.
 // `v`: the factor the data's covariances are understated by (ConsistencyOptions::variance_factor).
-std::pair<double, int> chi2Of(const BiasVec& delta, const MatB& C, const BiasVec& scale,
-                              double v) {
+std::pair<double, int> chi2Of(const BiasVec& delta, const MatB& C, const BiasVec& scale, double v) {
   const MatB Cn = scale.cwiseInverse().asDiagonal() * C * scale.cwiseInverse().asDiagonal();
   const BiasVec dn = delta.cwiseQuotient(scale);
   Eigen::SelfAdjointEigenSolver<MatB> eig(Cn);
@@ -89,7 +88,8 @@ void ConsistencyOptions::validate() const {
   if (!(alpha > 0.0 && alpha < 1.0))
     throw InputError("consistency.alpha", "must be in (0, 1), got " + std::to_string(alpha));
   if (!(block_s >= 0.0 && block_s < 1e9))
-    throw InputError("consistency.block_s", "must be in [0, 1e9) s, got " + std::to_string(block_s));
+    throw InputError("consistency.block_s",
+                     "must be in [0, 1e9) s, got " + std::to_string(block_s));
   if (max_blocks < 2 || max_blocks > 4096)
     throw InputError("consistency.max_blocks",
                      "must be in [2, 4096], got " + std::to_string(max_blocks));
@@ -134,7 +134,7 @@ std::vector<std::string> ConsistencyReport::alarmLines(const std::vector<RadarSi
   std::vector<std::string> out;
   auto name = [&](RadarIndex r) {
     return r >= 0 && static_cast<std::size_t>(r) < sites.size() ? sites[r].id
-                                                                 : "radar " + std::to_string(r);
+                                                                : "radar " + std::to_string(r);
   };
   for (const EdgeTest& t : tests) {
     if (!t.alarm) continue;
@@ -257,7 +257,8 @@ Closure closureOf(const std::vector<RadarIndex>& cyc, const RelativeMap& rel) {
 RadarIndex radarOfFailingEdges(const ConsistencyReport& rep, std::size_t m) {
   std::vector<std::set<RadarIndex>> partners(m);
   for (const EdgeTest& t : rep.tests) {
-    if (!t.alarm || t.kind == EdgeTest::Kind::kNetwork || t.kind == EdgeTest::Kind::kCycle) continue;
+    if (!t.alarm || t.kind == EdgeTest::Kind::kNetwork || t.kind == EdgeTest::Kind::kCycle)
+      continue;
     partners[t.a].insert(t.b);
     partners[t.b].insert(t.a);
   }
@@ -342,7 +343,8 @@ ConsistencyReport EdgeMonitor::check(const BiasEstimate& network,
                   std::pair<double, int> chi2_dof, std::vector<RadarIndex> cycle = {}) {
     const auto [chi2, dof] = chi2_dof;
     if (dof == 0) return;
-    EdgeTest t{kind, a, b, pairs, chi2, dof, chi2Quantile(dof, alpha_test), false, std::move(cycle)};
+    EdgeTest t{
+        kind, a, b, pairs, chi2, dof, chi2Quantile(dof, alpha_test), false, std::move(cycle)};
     t.alarm = chi2 > t.threshold;
     rep.tests.push_back(t);
   };
@@ -360,7 +362,8 @@ ConsistencyReport EdgeMonitor::check(const BiasEstimate& network,
       // Hausman: for an efficient network estimate cov(edge - network) = cov(edge) - cov(network).
       const BiasVec delta = edge.d - D * pairBiases(network.mean, a, b);
       const MatB C = edge.P - D * pairBlock(network.covariance, a, b) * D.transpose();
-      test(EdgeTest::Kind::kNetwork, a, b, h.first.n + h.second.n, chi2Of(delta, C, biasScale(sa), v));
+      test(EdgeTest::Kind::kNetwork, a, b, h.first.n + h.second.n,
+           chi2Of(delta, C, biasScale(sa), v));
     }
     if (halves && h.first.n > 0 && h.second.n > 0) {
       const Relative r0 = relativeOf(h.first.Y, h.first.y, sa, sb, fixedOf(a, b));
@@ -376,8 +379,8 @@ ConsistencyReport EdgeMonitor::check(const BiasEstimate& network,
          chi2Of(c.sum, c.cov, biasScale(sites_[cyc[0]]), v), cyc);
   }
   changeTests(unestimated, alpha_test, rep);
-  fitTests(network, options_.fit.alpha / static_cast<double>(std::max<std::size_t>(1, edges.size())),
-           rep);
+  fitTests(network,
+           options_.fit.alpha / static_cast<double>(std::max<std::size_t>(1, edges.size())), rep);
   for (const EdgeTest& t : rep.tests) rep.alarm = rep.alarm || t.alarm;
   if (!rep.alarm) return rep;
   if (const RadarIndex r = radarOfFailingEdges(rep, sites_.size()); r >= 0) {
@@ -389,10 +392,10 @@ ConsistencyReport EdgeMonitor::check(const BiasEstimate& network,
   return rep;
 }
 
-// Eq. 34 (docs/model.md sec. 10a): per edge, the relative bias from the blocks before each boundary against the one
-// from the blocks after it (independent data). The boundary of the largest chi-square in
-// p-value is reported; its threshold is at alpha_test over the boundaries tried (Bonferroni
-// within the edge), so the edge's test keeps its false-alarm probability alpha_test.
+// Eq. 34 (docs/model.md sec. 10a): per edge, the relative bias from the blocks before each boundary
+// against the one from the blocks after it (independent data). The boundary of the largest
+// chi-square in p-value is reported; its threshold is at alpha_test over the boundaries tried
+// (Bonferroni within the edge), so the edge's test keeps its false-alarm probability alpha_test.
 std::size_t EdgeMonitor::changeTestCount() const {
   if (options_.split_time_s > 0.0 || block_s_ <= 0.0) return 0;
   std::size_t n = 0;
@@ -436,7 +439,8 @@ void EdgeMonitor::changeTests(const std::vector<bool>& unestimated, double alpha
       const auto [chi2, dof] =
           chi2Of(r1.d - r0.d, r0.P + r1.P, biasScale(sa), options_.variance_factor);
       if (dof == 0) continue;
-      const double p = boost::math::cdf(boost::math::complement(boost::math::chi_squared(dof), chi2));
+      const double p =
+          boost::math::cdf(boost::math::complement(boost::math::chi_squared(dof), chi2));
       if (p < best_p) {
         best_p = p;
         best.chi2 = chi2;
@@ -460,8 +464,8 @@ void EdgeMonitor::fitTests(const BiasEstimate& est, double alpha_test,
   if (block_s_ <= 0.0 || (f.alpha <= 0.0 && std::isinf(f.max_variance_factor))) return;
   if (est.mean.size() != kBiasDim * static_cast<int>(sites_.size())) return;
   const VecX b = est.mean.unaryExpr([](double x) { return std::isfinite(x) ? x : 0.0; });
-  const double from_s =
-      options_.fit_window_s > 0.0 ? last_s_ - options_.fit_window_s : -std::numeric_limits<double>::infinity();
+  const double from_s = options_.fit_window_s > 0.0 ? last_s_ - options_.fit_window_s
+                                                    : -std::numeric_limits<double>::infinity();
   for (const auto& [ab, blocks] : blocks_) {
     Acc sum;
     std::size_t first = blocks.size();
@@ -477,7 +481,7 @@ void EdgeMonitor::fitTests(const BiasEstimate& est, double alpha_test,
     double threshold = f.max_variance_factor * dof;
     if (f.alpha > 0.0) threshold = std::min(threshold, chi2Quantile(dof, alpha_test));
     EdgeTest t{EdgeTest::Kind::kFit, ab.first, ab.second, sum.n, chi2, dof, threshold,
-               chi2 > threshold, {}};
+               chi2 > threshold,     {}};
     t.time_s = first_s_ + static_cast<double>(first) * block_s_;
     rep.tests.push_back(t);
   }

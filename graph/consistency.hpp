@@ -32,9 +32,9 @@ struct ConsistencyOptions {
   /// At most this many blocks: past it, neighbouring blocks merge and the block length doubles,
   /// so memory stays bounded over any run. Default 64.
   int max_blocks = 64;
-  /// The goodness of fit of each edge's pseudo-measurements at the network estimate (docs/model.md eq. 35),
-  /// over the last `fit_window_s` seconds of blocks (0: all the data). Needs blocks. Default
-  /// off (alpha 0 and no variance-factor bound).
+  /// The goodness of fit of each edge's pseudo-measurements at the network estimate (docs/model.md
+  /// eq. 35), over the last `fit_window_s` seconds of blocks (0: all the data). Needs blocks.
+  /// Default off (alpha 0 and no variance-factor bound).
   ResidualTestOptions fit{0.0, std::numeric_limits<double>::infinity()};
   double fit_window_s = 0.0;
   /// The square of the factor by which the reports' sigmas understate their errors' spread

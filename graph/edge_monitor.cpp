@@ -69,7 +69,8 @@ void EdgeMonitor::addScan(const Scan& scan, const VecX& b_lin) {
         addPseudoMeasurement(lin, bl, add.Y, add.y, &add.cost);
         add.n = 1;
         acc_[{a.radar, b.radar, half}] += add;
-        if (reports.size() == 2 && !target_scans_.references[t]) pair_only_[{a.radar, b.radar}] += add;
+        if (reports.size() == 2 && !target_scans_.references[t])
+          pair_only_[{a.radar, b.radar}] += add;
         if (block_s_ > 0.0) addToBlock({a.radar, b.radar}, scan.time_s, add);
       }
     }
@@ -84,9 +85,10 @@ EdgeMonitor::State EdgeMonitor::state(std::size_t max_records) const {
   auto fixed = [&] {
     std::vector<State::Record> out;
     for (const auto& [key, acc] : acc_)
-      out.push_back({std::get<2>(key) == 0 ? Part::kFirstHalf : Part::kSecondHalf,
-                     std::get<0>(key), std::get<1>(key), 0, acc});
-    for (const auto& [ab, acc] : pair_only_) out.push_back({Part::kPairOnly, ab.first, ab.second, 0, acc});
+      out.push_back({std::get<2>(key) == 0 ? Part::kFirstHalf : Part::kSecondHalf, std::get<0>(key),
+                     std::get<1>(key), 0, acc});
+    for (const auto& [ab, acc] : pair_only_)
+      out.push_back({Part::kPairOnly, ab.first, ab.second, 0, acc});
     return out;
   };
   EdgeMonitor coarse = *this;  // merged on a copy when the blocks are too many
@@ -108,8 +110,8 @@ EdgeMonitor::State EdgeMonitor::state(std::size_t max_records) const {
 void EdgeMonitor::restore(const State& st) {
   using Part = State::Part;
   const auto m = static_cast<RadarIndex>(sites_.size());
-  if (!st.records.empty() && !(std::isfinite(st.first_s) && std::isfinite(st.last_s) &&
-                               st.first_s <= st.last_s))
+  if (!st.records.empty() &&
+      !(std::isfinite(st.first_s) && std::isfinite(st.last_s) && st.first_s <= st.last_s))
     throw InputError("monitor.first_s", "must be finite and at most last_s when data are held");
   const bool blocks = options_.block_s > 0.0;
   if (blocks && !(st.block_s >= options_.block_s && std::isfinite(st.block_s)))
@@ -140,7 +142,8 @@ void EdgeMonitor::restore(const State& st) {
           throw InputError(field, "a block must be in [0, " + std::to_string(options_.max_blocks) +
                                       ") with blocks on, got " + std::to_string(r.block));
         std::vector<Acc>& v = block_map[{r.a, r.b}];
-        if (v.size() <= static_cast<std::size_t>(r.block)) v.resize(static_cast<std::size_t>(r.block) + 1);
+        if (v.size() <= static_cast<std::size_t>(r.block))
+          v.resize(static_cast<std::size_t>(r.block) + 1);
         v[static_cast<std::size_t>(r.block)] += r.acc;
         break;
       }

@@ -1,6 +1,5 @@
 #include "radreg/graph/graph_fusion.hpp"
 
-
 #include <Eigen/LU>
 #include <algorithm>
 

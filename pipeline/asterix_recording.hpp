@@ -14,9 +14,9 @@
 #include <string>
 #include <vector>
 
-#include "radreg/pipeline/asterix_source.hpp"
 #include "radreg/engine/network.hpp"
 #include "radreg/pipeline/asterix.hpp"
+#include "radreg/pipeline/asterix_source.hpp"
 #include "radreg/pipeline/geodesy.hpp"
 #include "radreg/pipeline/pipeline.hpp"
 

@@ -38,8 +38,7 @@ class Feed {
 /// of a time come before the scans of that time.
 class RecordedFeed final : public Feed {
  public:
-  RecordedFeed(std::vector<RadarScan> scans, std::vector<TimedReference> references,
-               bool labelled);
+  RecordedFeed(std::vector<RadarScan> scans, std::vector<TimedReference> references, bool labelled);
   bool next(FeedItem& item) override;
   bool labelled() const override { return labelled_; }
   const std::vector<RadarScan>& scans() const { return scans_; }

@@ -3,8 +3,8 @@
 #include <Eigen/QR>
 #include <cmath>
 #include <limits>
-#include <sstream>
 #include <set>
+#include <sstream>
 #include <utility>
 
 #include "radreg/engine/compensation.hpp"
@@ -90,8 +90,8 @@ void Network::validate() const {
 void EstimatorChoice::validate() const {
   pseudo.validate();
   if (threads < 0 || threads > 1024)
-    throw InputError("estimator.threads",
-                     "must be in [0, 1024] (0: the caller's arena), got " + std::to_string(threads));
+    throw InputError("estimator.threads", "must be in [0, 1024] (0: the caller's arena), got " +
+                                              std::to_string(threads));
 }
 
 void PipelineOptions::validate() const {
@@ -234,16 +234,16 @@ Pipeline::Pipeline(Network network, std::shared_ptr<const BiasModel> model, Pipe
           network_.sites[r], options_.tracker,
           options_.first_track_id.empty() ? 1000 * (r + 1) : options_.first_track_id[r]);
   }
-  const bool checks = options_.checks == PipelineOptions::Checks::kOn ||
-                      (options_.checks == PipelineOptions::Checks::kAuto && m >= 3 &&
-                       options_.window_s == 0.0);
+  const bool checks =
+      options_.checks == PipelineOptions::Checks::kOn ||
+      (options_.checks == PipelineOptions::Checks::kAuto && m >= 3 && options_.window_s == 0.0);
   if (checks) {
     graph::ConsistencyOptions c = options_.check_options;
     if (!options_.direct_labels) {
-      c.variance_factor = std::max(c.variance_factor,
-                                   std::isfinite(options_.tracked_residuals.max_variance_factor)
-                                       ? options_.tracked_residuals.max_variance_factor
-                                       : 1.0);
+      c.variance_factor =
+          std::max(c.variance_factor, std::isfinite(options_.tracked_residuals.max_variance_factor)
+                                          ? options_.tracked_residuals.max_variance_factor
+                                          : 1.0);
       c.fit = options_.tracked_residuals;
     }
     monitor_ = std::make_unique<graph::EdgeMonitor>(network_.sites, model_, c);

@@ -40,13 +40,12 @@ PipelineOptions resolveOptions(const RegistrationOptions& options, bool labelled
   if (mode == A::kAuto) mode = labelled ? A::kLabels : A::kEstimated;
   if (mode == A::kLabels && !labelled)
     throw InputError("association", "labels needs a target column in the reports");
-  p.association.mode = mode == A::kLabels     ? association::AssociationMode::kTruth
+  p.association.mode = mode == A::kLabels    ? association::AssociationMode::kTruth
                        : mode == A::kNearest ? association::AssociationMode::kNearest
                                              : association::AssociationMode::kEstimated;
   // Labels reach the motion-model estimator as they are, whatever the scan times; the
   // pseudo-measurements need the radars' reports at one time.
-  p.direct_labels =
-      mode == A::kLabels && (together || p.estimator.kind == EstimatorKind::kDynamic);
+  p.direct_labels = mode == A::kLabels && (together || p.estimator.kind == EstimatorKind::kDynamic);
   return p;
 }
 
@@ -88,8 +87,8 @@ Registration::Registration(Network network, std::shared_ptr<const BiasModel> mod
 }
 
 Pipeline& Registration::start(bool labelled, bool together) {
-  pipeline_ = std::make_unique<Pipeline>(network_, model_,
-                                         resolveOptions(options_, labelled, together));
+  pipeline_ =
+      std::make_unique<Pipeline>(network_, model_, resolveOptions(options_, labelled, together));
   if (options_.resume) {
     try {
       pipeline_->restore(*options_.resume);

@@ -565,8 +565,8 @@ graph::EdgeMonitor::State readMonitor(const Reader& r) {
     const std::string part = rec.at(std::size_t{0}).string();
     const auto* it = std::find(std::begin(kMonitorParts), std::end(kMonitorParts), part);
     if (it == std::end(kMonitorParts))
-      rec.at(std::size_t{0}).fail("must be first_half, second_half, pair_only or block, got \"" +
-                                  part + "\"");
+      rec.at(std::size_t{0})
+          .fail("must be first_half, second_half, pair_only or block, got \"" + part + "\"");
     out.part = static_cast<graph::EdgeMonitor::State::Part>(it - std::begin(kMonitorParts));
     constexpr int kMaxIndex = std::numeric_limits<RadarIndex>::max();
     out.a = static_cast<RadarIndex>(rec.at(1).smallInt(0, kMaxIndex));
@@ -830,11 +830,11 @@ PipelineState stateFromJson(const std::string& text, const std::string& source) 
   if (r.at("version").integer() != kVersion)
     r.fail("version", "must be " + std::to_string(kVersion) + " (this radreg reads version " +
                           std::to_string(kVersion) + "), got " + doc["version"].dump());
-  r.object({"format", "version", "sites", "estimator_kind", "fusion", "window_s", "direct_labels",
-            "estimator", "younger", "started", "started_s", "younger_started_s",
-            "intake_before_younger", "intake_replaced", "trackers", "front_end", "track_labels",
-            "counts", "last_time_s"},
-           {"monitor"});
+  r.object(
+      {"format", "version", "sites", "estimator_kind", "fusion", "window_s", "direct_labels",
+       "estimator", "younger", "started", "started_s", "younger_started_s", "intake_before_younger",
+       "intake_replaced", "trackers", "front_end", "track_labels", "counts", "last_time_s"},
+      {"monitor"});
   PipelineState s;
   const Reader sites = r.at("sites");
   for (std::size_t i = 0, n = sites.size(); i < n; ++i) {

@@ -6,7 +6,6 @@
 
 #include "radreg/engine/error.hpp"
 #include "radreg/pipeline/asterix.hpp"
-#include "radreg/pipeline/asterix.hpp"
 #include "radreg/pipeline/geodesy.hpp"
 #include "radreg/pipeline/pipeline.hpp"
 #include "radreg/sim/simulator.hpp"

@@ -1,6 +1,5 @@
 #include "radreg/sim/campaign.hpp"
 
-
 #include <algorithm>
 #include <atomic>
 #include <cassert>
@@ -18,10 +17,11 @@ template <typename F>
 void forEach(std::int64_t begin, std::int64_t end, int threads, F f) {
   if (end <= begin) return;
   // Grain 1: a run is milliseconds to seconds of work, and runs differ in cost.
-  graph::makeExecutor(threads)->forRange(
-      static_cast<std::size_t>(end - begin), 1, [&](std::size_t b, std::size_t e) {
-        for (std::size_t i = b; i < e; ++i) f(begin + static_cast<std::int64_t>(i));
-      });
+  graph::makeExecutor(threads)->forRange(static_cast<std::size_t>(end - begin), 1,
+                                         [&](std::size_t b, std::size_t e) {
+                                           for (std::size_t i = b; i < e; ++i)
+                                             f(begin + static_cast<std::int64_t>(i));
+                                         });
 }
 
 void putInt(std::string& out, std::int64_t v) {

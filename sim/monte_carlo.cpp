@@ -1,6 +1,5 @@
 #include "radreg/sim/monte_carlo.hpp"
 
-
 #include <algorithm>
 #include <array>
 #include <atomic>
@@ -19,8 +18,8 @@
 #include "radreg/engine/error.hpp"
 #include "radreg/engine/geometry.hpp"
 #include "radreg/engine/network_estimator.hpp"
-#include "radreg/graph/executor.hpp"
 #include "radreg/engine/solver.hpp"
+#include "radreg/graph/executor.hpp"
 #include "radreg/graph/graph_fusion.hpp"
 #include "radreg/graph/radar_graph.hpp"
 #include "radreg/sim/detail/run_result.hpp"

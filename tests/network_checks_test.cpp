@@ -86,8 +86,8 @@ std::vector<Row> generate(std::uint64_t seed, bool jump) {
         const double dx = f.x + f.vx * t - rad.x, dy = f.y + f.vy * t - rad.y, dz = f.z - rad.z;
         const double range = std::sqrt(dx * dx + dy * dy + dz * dz);
         if (range > kMaxRange) continue;
-        double az = std::atan2(dx, dy) + rad.bias_azimuth_deg * kDeg +
-                    kSigmaAzimuthDeg * kDeg * g(rng);
+        double az =
+            std::atan2(dx, dy) + rad.bias_azimuth_deg * kDeg + kSigmaAzimuthDeg * kDeg * g(rng);
         if (jump && r == 2 && t >= kJumpTime) az += kJump;
         const double el = std::atan2(dz, std::hypot(dx, dy)) + rad.bias_elevation_deg * kDeg +
                           kSigmaElevationDeg * kDeg * g(rng);
@@ -263,8 +263,8 @@ std::string writeCase(const std::string& name, std::uint64_t seed, bool jump) {
 nlohmann::json registerJson(const std::string& csv) {
   const std::string sites =
       (std::filesystem::temp_directory_path() / "radreg_checks" / "sites.yaml").string();
-  const test::ToolResult r = test::runArgv({RADREG_TOOL, "register", "--sites", sites, csv, "--json"},
-                                           120.0, "");
+  const test::ToolResult r =
+      test::runArgv({RADREG_TOOL, "register", "--sites", sites, csv, "--json"}, 120.0, "");
   EXPECT_EQ(r.status, 0) << r.out;
   const std::size_t start = r.out.find('{');
   return nlohmann::json::parse(r.out.substr(start == std::string::npos ? 0 : start));

@@ -123,8 +123,10 @@ TEST(Cli, MeasuredJacobianIsSelectable) {
   EXPECT_EQ(nlohmann::json::parse(r.out)["jacobian"], "measured");
 }
 
+// One run each: the fields and the modes are what is checked (the estimators themselves in
+// their own tests).
 TEST(Cli, DynamicAndAskfEstimators) {
-  const std::string base = "run " + paper("paper-4.2-L1km-manoeuvring.yaml") + " --runs 4 --json";
+  const std::string base = "run " + paper("paper-4.2-L1km-manoeuvring.yaml") + " --runs 1 --json";
   for (const char* e : {"dynamic", "askf"}) {
     const Result r = runTool(base + " --association truth --estimator " + e, false);
     ASSERT_EQ(r.status, 0) << e;

@@ -258,6 +258,46 @@ void checkLiveAsterix(const RegisterArgs& a, const pipeline::RegistrationOptions
                      "--estimator dynamic (and --association labels, the default)");
 }
 
+// The reports or the recording: a regular file, or standard input ("-"), which may be a pipe.
+// `source` is set to the name errors give.
+std::istream* openInput(const RegisterArgs& a, std::ifstream& file, std::string& source) {
+  const std::string input = a.asterix.empty() ? a.reports : a.asterix;
+  checkInputFile(input, a.asterix.empty() ? "REPORTS" : "--asterix",
+                 a.asterix.empty() ? "reports" : "recording");
+  source = input == "-" ? std::string("(stdin)") : input;
+  if (input == "-") return &std::cin;
+  file.open(input, std::ios::binary);
+  if (!file) throw InputError("(file)", input + ": cannot open the reports file");
+  return &file;
+}
+
+// The whole input read at once: a reports CSV or an ASTERIX recording.
+struct WholeInput {
+  std::unique_ptr<pipeline::RecordedFeed> feed;
+  bool together = false;  // the radars scan at the same times (scansTogether)
+  std::optional<pipeline::RecordingCounts> asterix;
+};
+WholeInput readWhole(const RegisterArgs& a, std::istream& in, const std::string& source,
+                     const sim::Scenario& sites) {
+  WholeInput w;
+  bool labelled = false;
+  std::vector<pipeline::RadarScan> scans;
+  std::vector<pipeline::TimedReference> references;
+  if (!a.asterix.empty()) {
+    pipeline::Recording rec = readAsterix(in, source, sites, parseFraming(a.framing));
+    w.asterix = rec.counts;
+    scans = std::move(rec.scans);
+    references = std::move(rec.references);
+    labelled = rec.labelled;
+  } else {
+    scans = pipeline::readReportsCsv(in, source, sites.sites(), &labelled);
+  }
+  w.together = pipeline::scansTogether(scans);
+  w.feed =
+      std::make_unique<pipeline::RecordedFeed>(std::move(scans), std::move(references), labelled);
+  return w;
+}
+
 }  // namespace
 
 void runRegister(RegisterArgs a) {
@@ -281,16 +321,8 @@ void runRegister(RegisterArgs a) {
   if (!a.state_out.empty()) checkOutputFile(a.state_out, "--state-out");
   Outputs outs(a, net.sites);
   std::ifstream file;
-  std::istream* in = &std::cin;
-  const std::string input = a.asterix.empty() ? a.reports : a.asterix;
-  checkInputFile(input, a.asterix.empty() ? "REPORTS" : "--asterix",
-                 a.asterix.empty() ? "reports" : "recording");
-  if (input != "-") {
-    file.open(input, std::ios::binary);
-    if (!file) throw InputError("(file)", input + ": cannot open the reports file");
-    in = &file;
-  }
-  const std::string source = input == "-" ? std::string("(stdin)") : input;
+  std::string source;
+  std::istream* in = openInput(a, file, source);
   std::optional<pipeline::RecordingCounts> asterix;
   Follower follower{a, &asterix};
   auto on_time = [&](const pipeline::Pipeline& p) {
@@ -320,27 +352,15 @@ void runRegister(RegisterArgs a) {
     feed = std::make_unique<pipeline::CsvFeed>(*in, source, net.sites);
     start(feed->labelled(), false);
   } else {
-    bool labelled = false;
-    std::vector<pipeline::RadarScan> scans;
-    std::vector<pipeline::TimedReference> references;
-    if (!a.asterix.empty()) {
-      pipeline::Recording rec = readAsterix(*in, source, sites, parseFraming(a.framing));
-      asterix = rec.counts;
-      scans = std::move(rec.scans);
-      references = std::move(rec.references);
-      labelled = rec.labelled;
-    } else {
-      scans = pipeline::readReportsCsv(*in, source, net.sites, &labelled);
-    }
-    const bool together = pipeline::scansTogether(scans);
-    start(labelled, together);
-    if (!a.asterix.empty() && !reg->pipeline().options().direct_labels && !together)
+    WholeInput whole = readWhole(a, *in, source, sites);
+    asterix = whole.asterix;
+    start(whole.feed->labelled(), whole.together);
+    if (!a.asterix.empty() && !reg->pipeline().options().direct_labels && !whole.together)
       throw InputError("--asterix",
                        "the plots carry each its own time (not in scans), which the local "
                        "trackers of estimated association cannot take: register them by their "
                        "Mode S addresses with --estimator dynamic");
-    feed =
-        std::make_unique<pipeline::RecordedFeed>(std::move(scans), std::move(references), labelled);
+    feed = std::move(whole.feed);
   }
   if (live) {
     auto on_live = [&](const pipeline::Pipeline& p) {

@@ -34,8 +34,11 @@ if(RADREG_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
     message(FATAL_ERROR "RADREG_FUZZ needs clang (libFuzzer): configure with CXX=clang++")
   endif()
-  set(RADREG_SANITIZER_FLAGS -fsanitize=fuzzer-no-link,address,undefined,float-cast-overflow
+  set(RADREG_SANITIZER_FLAGS -fsanitize=address,undefined,float-cast-overflow
                              -fno-sanitize-recover=all)
+  # libFuzzer's coverage on the code the fuzz targets explore: the libraries and the targets
+  # (radreg_add_library, tests/fuzz), not the unit tests and the tool, which it would only slow.
+  set(RADREG_FUZZ_COVERAGE -fsanitize=fuzzer-no-link)
 endif()
 if(RADREG_SANITIZER_FLAGS)
   # Line tables (-g1): what the sanitizers' stack traces need, at a fraction of the build time

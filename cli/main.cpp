@@ -479,7 +479,7 @@ int main(int argc, char** argv) {
           for (auto& rs : radreg::sim::radarScansOf(s)) scans.push_back(std::move(rs));
       } else {  // each radar at its own times, with clutter: what the trackers of `run` read
         for (const auto& s : radreg::sim::simulateRadarScans(sc, model, run_seed))
-          scans.push_back(radreg::sim::radarScanOf(s));
+          scans.push_back(s);  // the pipeline's scan, without the truth beside it
       }
       bool cooperative = false;
       for (const auto& t : sc.targets) cooperative = cooperative || t.reference_sigma_m > 0.0;

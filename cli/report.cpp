@@ -88,20 +88,10 @@ std::string fmt(double v, int precision = 3) {
 namespace {
 
 ordered_json intakeJson(const IntakeCounts& c) {
-  return {{"received", c.received},
-          {"used", c.used},
-          {"rejected_invalid", c.rejected_invalid},
-          {"rejected_geometry", c.rejected_geometry},
-          {"rejected_unknown_radar", c.rejected_unknown_radar},
-          {"rejected_unpaired", c.rejected_unpaired},
-          {"rejected_duplicate", c.rejected_duplicate},
-          {"rejected_not_in_unit", c.rejected_not_in_unit},
-          {"references",
-           {{"received", c.references_received},
-            {"used", c.references_used},
-            {"rejected_invalid", c.references_rejected_invalid},
-            {"rejected_duplicate", c.references_rejected_duplicate},
-            {"rejected_unpaired", c.references_rejected_unpaired}}}};
+  ordered_json j = ordered_json::object(), refs = ordered_json::object();
+  for (const IntakeCountField& f : kIntakeCounts) (f.reference ? refs : j)[f.name] = c.*f.member;
+  j["references"] = std::move(refs);
+  return j;
 }
 
 // A bias component as reported: angles wrapped to (-180, 180] deg.

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <iterator>
 #include <span>
 #include <string>
 
@@ -57,23 +58,40 @@ struct IntakeCounts {
         break;
     }
   }
-  IntakeCounts& operator+=(const IntakeCounts& o) {
-    received += o.received;
-    used += o.used;
-    rejected_invalid += o.rejected_invalid;
-    rejected_geometry += o.rejected_geometry;
-    rejected_unknown_radar += o.rejected_unknown_radar;
-    rejected_unpaired += o.rejected_unpaired;
-    rejected_duplicate += o.rejected_duplicate;
-    rejected_not_in_unit += o.rejected_not_in_unit;
-    references_received += o.references_received;
-    references_used += o.references_used;
-    references_rejected_invalid += o.references_rejected_invalid;
-    references_rejected_duplicate += o.references_rejected_duplicate;
-    references_rejected_unpaired += o.references_rejected_unpaired;
-    return *this;
-  }
+  IntakeCounts& operator+=(const IntakeCounts& o);
 };
+
+/// One count of IntakeCounts: its name (under "references" for the cooperative targets' own)
+/// and its member. kIntakeCounts lists every count once, in the order the reports and the
+/// state file give them: the sum, the state file, the JSON reports and the campaign's
+/// messages all read this list, so that a count added here reaches all of them.
+struct IntakeCountField {
+  const char* name;
+  std::int64_t IntakeCounts::*member;
+  bool reference;  ///< A cooperative target's report, not a radar's.
+};
+inline constexpr IntakeCountField kIntakeCounts[] = {
+    {"received", &IntakeCounts::received, false},
+    {"used", &IntakeCounts::used, false},
+    {"rejected_invalid", &IntakeCounts::rejected_invalid, false},
+    {"rejected_geometry", &IntakeCounts::rejected_geometry, false},
+    {"rejected_unknown_radar", &IntakeCounts::rejected_unknown_radar, false},
+    {"rejected_unpaired", &IntakeCounts::rejected_unpaired, false},
+    {"rejected_duplicate", &IntakeCounts::rejected_duplicate, false},
+    {"rejected_not_in_unit", &IntakeCounts::rejected_not_in_unit, false},
+    {"received", &IntakeCounts::references_received, true},
+    {"used", &IntakeCounts::references_used, true},
+    {"rejected_invalid", &IntakeCounts::references_rejected_invalid, true},
+    {"rejected_duplicate", &IntakeCounts::references_rejected_duplicate, true},
+    {"rejected_unpaired", &IntakeCounts::references_rejected_unpaired, true},
+};
+static_assert(sizeof(IntakeCounts) == std::size(kIntakeCounts) * sizeof(std::int64_t),
+              "every count of IntakeCounts is in kIntakeCounts");
+
+inline IntakeCounts& IntakeCounts::operator+=(const IntakeCounts& o) {
+  for (const IntakeCountField& f : kIntakeCounts) this->*f.member += o.*f.member;
+  return *this;
+}
 
 /// The data's residual chi-square at the current estimate and its degrees of freedom (the
 /// goodness of fit, docs/model.md eqs. 22 and 33c); dof 0 when the estimator has none, and chi2

@@ -142,6 +142,15 @@ std::unique_ptr<RegistrationEstimator> makeEstimator(const Network& network,
                          std::string("lists time_offset_s, which needs the targets' velocity: "
                                      "use the dynamic estimator (--estimator dynamic), got ") +
                              toString(choice.kind));
+  if (choice.kind == EstimatorKind::kDynamic && !network.earth_centre_m)
+    for (std::size_t r = 0; r < network.sites.size(); ++r)
+      if (!network.sites[r].datum.flat())
+        // Without the centre the targets would fly straight lines in the tangent frame, not
+        // level over the earth: elevation biases come out about 0.1 deg off at 200 km.
+        throw InputError("earth_centre_m",
+                         "radar " + network.sites[r].id +
+                             " stands on the WGS-84 ellipsoid (its height datum): the motion "
+                             "model needs the frame's earth centre (GeodeticFrame::earthCentre())");
   if (choice.kind == EstimatorKind::kDynamic) {
     DynamicOptions d = choice.dynamic;
     d.process_noise = network.process_noise;

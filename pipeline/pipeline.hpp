@@ -83,7 +83,8 @@ struct Network {
   bool has_references = false;
   /// The earth's centre in the common frame for a network on WGS-84 sites
   /// (GeodeticFrame::earthCentre): the dynamic estimator's targets then fly level over it.
-  /// Default none: a flat frame.
+  /// Default none: a flat frame; the dynamic estimator refuses sites with a WGS-84 height
+  /// datum without it (InputError "earth_centre_m").
   std::optional<Vec3> earth_centre_m;
   /// Any prior, reference radar or cooperative target: something fixes the absolute frame.
   bool hasGauge() const;

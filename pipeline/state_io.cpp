@@ -114,18 +114,12 @@ json frontEndJson(const association::AssociationFrontEnd::State& f) {
           {"next_label", f.next_label}};
 }
 
+// As the reports give them (kIntakeCounts): the cooperative targets' under "references".
 json intake(const IntakeCounts& c) {
-  return {{"received", c.received},
-          {"used", c.used},
-          {"rejected_invalid", c.rejected_invalid},
-          {"rejected_geometry", c.rejected_geometry},
-          {"rejected_unknown_radar", c.rejected_unknown_radar},
-          {"rejected_unpaired", c.rejected_unpaired},
-          {"rejected_duplicate", c.rejected_duplicate},
-          {"rejected_not_in_unit", c.rejected_not_in_unit},
-          {"references",
-           {c.references_received, c.references_used, c.references_rejected_invalid,
-            c.references_rejected_duplicate, c.references_rejected_unpaired}}};
+  json j = json::object(), refs = json::object();
+  for (const IntakeCountField& f : kIntakeCounts) (f.reference ? refs : j)[f.name] = c.*f.member;
+  j["references"] = std::move(refs);
+  return j;
 }
 
 json local(const LocalInformation& li) {
@@ -252,6 +246,9 @@ class Reader {
 
   /// This value is an object with exactly `keys`.
   void object(std::initializer_list<const char*> keys) const {
+    object(std::vector<std::string>(keys.begin(), keys.end()));
+  }
+  void object(const std::vector<std::string>& keys) const {
     if (!j_.is_object()) fail("must be an object, got " + brief(j_));
     std::set<std::string> want(keys.begin(), keys.end());
     for (const auto& [k, v] : j_.items())
@@ -386,25 +383,26 @@ class Reader {
 };
 
 IntakeCounts readIntake(const Reader& r) {
-  r.object({"received", "used", "rejected_invalid", "rejected_geometry", "rejected_unknown_radar",
-            "rejected_unpaired", "rejected_duplicate", "rejected_not_in_unit", "references"});
+  std::vector<std::string> radar_keys, reference_keys;
+  for (const IntakeCountField& f : kIntakeCounts)
+    (f.reference ? reference_keys : radar_keys).push_back(f.name);
+  radar_keys.push_back("references");
+  r.object(radar_keys);
   IntakeCounts c;
-  c.received = r.at("received").integer();
-  c.used = r.at("used").integer();
-  c.rejected_invalid = r.at("rejected_invalid").integer();
-  c.rejected_geometry = r.at("rejected_geometry").integer();
-  c.rejected_unknown_radar = r.at("rejected_unknown_radar").integer();
-  c.rejected_unpaired = r.at("rejected_unpaired").integer();
-  c.rejected_duplicate = r.at("rejected_duplicate").integer();
-  c.rejected_not_in_unit = r.at("rejected_not_in_unit").integer();
   const Reader refs = r.at("references");
-  if (refs.size() != 5)
+  // States written before the counts had one list give the references as an array in
+  // kIntakeCounts' order.
+  const bool listed = refs.raw().is_array();
+  if (listed && refs.size() != reference_keys.size())
     refs.fail("must be [received, used, rejected_invalid, rejected_duplicate, rejected_unpaired]");
-  c.references_received = refs.at(std::size_t{0}).integer();
-  c.references_used = refs.at(1).integer();
-  c.references_rejected_invalid = refs.at(2).integer();
-  c.references_rejected_duplicate = refs.at(3).integer();
-  c.references_rejected_unpaired = refs.at(4).integer();
+  if (!listed) refs.object(reference_keys);
+  std::size_t k = 0;
+  for (const IntakeCountField& f : kIntakeCounts) {
+    if (!f.reference)
+      c.*f.member = r.at(f.name).integer();
+    else
+      c.*f.member = listed ? refs.at(k++).integer() : refs.at(f.name).integer();
+  }
   return c;
 }
 

@@ -184,15 +184,6 @@ std::vector<pipeline::RadarScan> radarScansOf(const Scan& scan) {
   return out;
 }
 
-pipeline::RadarScan radarScanOf(const RadarScan& s) {
-  pipeline::RadarScan out;
-  out.time_s = s.time_s;
-  out.radar = s.radar;
-  out.reports = s.reports;
-  out.labels = s.truth;
-  return out;
-}
-
 namespace {
 
 // The full chain a real network runs: each radar's own tracker, the track-to-track front end,
@@ -201,7 +192,7 @@ namespace {
 RunResult runAssociated(const Scenario& scenario, const MonteCarloOptions& options,
                         const std::shared_ptr<const BiasModel>& model, const VecX& truth,
                         const VecX& noise_sigma, std::uint64_t seed, bool keep_picture) {
-  const std::vector<RadarScan> scans = simulateRadarScans(scenario, *model, seed);
+  const std::vector<SimulatedScan> scans = simulateRadarScans(scenario, *model, seed);
   const std::vector<TargetPath> paths = radarScanPaths(scenario, seed);
   const auto sites = scenario.sites();
   const int m = static_cast<int>(sites.size());
@@ -262,10 +253,10 @@ RunResult runAssociated(const Scenario& scenario, const MonteCarloOptions& optio
     const double t = scans[k].time_s;
     pictures_until(t - 1e-9);
     for (; k < scans.size() && scans[k].time_s == t; ++k) {
-      const RadarScan& s = scans[k];
-      pl.addRadarScan(radarScanOf(s));
+      const SimulatedScan& s = scans[k];
+      pl.addRadarScan(s);
       for (std::size_t i = 0; i < s.reports.size(); ++i) {
-        if (s.truth[i] == association::kNoLabel) continue;
+        if (s.labels[i] == association::kNoLabel) continue;
         const RadarSite& site = sites[static_cast<std::size_t>(s.radar)];
         out.raw_sq[s.radar] +=
             (commonFromPolar(site, s.reports[i].polar) - s.positions[i]).squaredNorm();
@@ -311,9 +302,9 @@ RunResult runAssociated(const Scenario& scenario, const MonteCarloOptions& optio
     if (first < nw) out.convergence_scans = 5.0 * first;
   }
   // Compensated position error of the detections with the final estimate.
-  for (const RadarScan& s : scans)
+  for (const SimulatedScan& s : scans)
     for (std::size_t i = 0; i < s.reports.size(); ++i) {
-      if (s.truth[i] == association::kNoLabel) continue;
+      if (s.labels[i] == association::kNoLabel) continue;
       const RadarSite& site = sites[static_cast<std::size_t>(s.radar)];
       const Vec3 comp = compensateReport(*model, out.final_estimate, s.reports[i]);
       out.comp_sq[s.radar] += (commonFromPolar(site, comp) - s.positions[i]).squaredNorm();

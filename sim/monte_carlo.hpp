@@ -225,10 +225,8 @@ pipeline::PipelineOptions pipelineOptions(const Scenario& scenario,
                                           const MonteCarloOptions& options, std::uint64_t seed);
 /// True when the run goes through the local trackers and the front end (not the direct path).
 bool usesAssociation(const Scenario& scenario, const MonteCarloOptions& options);
-/// The pipeline's input from the simulator's data: one per radar of a synchronous scan
-/// (labels the reports' targets), or one radar's own scan (labels its truth).
+/// The pipeline's input from a synchronous scan: one per radar (labels the reports' targets).
 std::vector<pipeline::RadarScan> radarScansOf(const Scan& scan);
-pipeline::RadarScan radarScanOf(const RadarScan& scan);
 
 using ProgressFn = std::function<void(int done, int total)>;
 

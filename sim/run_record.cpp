@@ -12,7 +12,6 @@ namespace radreg::sim::detail {
 namespace {
 
 // A field added to one of these structs must be added to its list below as well.
-static_assert(sizeof(IntakeCounts) == 13 * sizeof(std::int64_t));
 static_assert(sizeof(association::FrontEndCounts) == 11 * sizeof(std::int64_t));
 
 constexpr std::uint32_t kMagic = 0x52524d43;  // "RRMC"
@@ -25,10 +24,7 @@ void fields(Ar& ar, BiasEstimate& e) {
 }
 template <typename Ar>
 void fields(Ar& ar, IntakeCounts& c) {
-  ar(c.received, c.used, c.rejected_invalid, c.rejected_geometry, c.rejected_unknown_radar,
-     c.rejected_unpaired, c.rejected_duplicate, c.rejected_not_in_unit, c.references_received,
-     c.references_used, c.references_rejected_invalid, c.references_rejected_duplicate,
-     c.references_rejected_unpaired);
+  for (const IntakeCountField& f : kIntakeCounts) ar(c.*f.member);
 }
 template <typename Ar>
 void fields(Ar& ar, association::FrontEndCounts& c) {

@@ -80,9 +80,9 @@ std::vector<TargetPath> radarScanPaths(const Scenario& scenario, std::uint64_t s
   return scenario.drawPaths(motion);
 }
 
-std::vector<RadarScan> simulateRadarScans(const Scenario& scenario, const BiasModel& model,
-                                          std::uint64_t seed) {
-  std::vector<RadarScan> out;
+std::vector<SimulatedScan> simulateRadarScans(const Scenario& scenario, const BiasModel& model,
+                                              std::uint64_t seed) {
+  std::vector<SimulatedScan> out;
   const double nan = std::numeric_limits<double>::quiet_NaN();
   const std::vector<TargetPath> paths = radarScanPaths(scenario, seed);
   const std::optional<pipeline::GeodeticFrame> frame = scenario.frame();
@@ -95,7 +95,7 @@ std::vector<RadarScan> simulateRadarScans(const Scenario& scenario, const BiasMo
     std::poisson_distribution<int> clutter(radar.clutter_per_scan > 0.0 ? radar.clutter_per_scan
                                                                         : 1.0);
     for (double t : scenario.radarScanTimes(r)) {
-      RadarScan scan;
+      SimulatedScan scan;
       scan.time_s = t;
       scan.radar = static_cast<RadarIndex>(r);
       const BiasVec bias = radar.biasAt(t);
@@ -109,7 +109,7 @@ std::vector<RadarScan> simulateRadarScans(const Scenario& scenario, const BiasMo
         y[kAzimuth] = wrapAngle(y[kAzimuth]);
         if (y[kRange] > radar.max_range_m) continue;  // beyond its instrumented range
         scan.reports.push_back({static_cast<RadarIndex>(r), 0, y});
-        scan.truth.push_back(k);
+        scan.labels.push_back(k);
         scan.positions.push_back(p);
       }
       // Clutter: uniform over the coverage disc in ground range and azimuth, elevation
@@ -124,14 +124,14 @@ std::vector<RadarScan> simulateRadarScans(const Scenario& scenario, const BiasMo
         if (radar.measures == Measures::kRangeAzimuthHeight)
           m = polarFromLocal(sites[r], enuFromPolar(m));
         scan.reports.push_back({static_cast<RadarIndex>(r), 0, m});
-        scan.truth.push_back(association::kNoLabel);
+        scan.labels.push_back(association::kNoLabel);
         scan.positions.push_back(Vec3::Constant(nan));
       }
       if (radar.silentAt(t)) continue;  // drawn anyway: the stream does not depend on outages
       out.push_back(std::move(scan));
     }
   }
-  std::stable_sort(out.begin(), out.end(), [](const RadarScan& a, const RadarScan& b) {
+  std::stable_sort(out.begin(), out.end(), [](const SimulatedScan& a, const SimulatedScan& b) {
     return a.time_s != b.time_s ? a.time_s < b.time_s : a.radar < b.radar;
   });
   return out;

@@ -8,6 +8,7 @@
 
 #include "radreg/engine/bias_model.hpp"
 #include "radreg/engine/network.hpp"
+#include "radreg/pipeline/pipeline.hpp"
 #include "radreg/sim/scenario.hpp"
 
 namespace radreg::sim {
@@ -34,13 +35,10 @@ struct SimulatedRun {
 SimulatedRun simulateRun(const Scenario& scenario, const BiasModel& model, std::mt19937_64& rng);
 
 /// One scan of one radar at its own time: detections (Pd) and Poisson clutter uniform in its
-/// coverage. `truth[i]` is report i's target index, or association::kNoLabel for clutter;
-/// `positions[i]` its true position (NaN for clutter). Kept aside, for scoring only.
-struct RadarScan {
-  double time_s = 0.0;
-  RadarIndex radar = 0;
-  std::vector<Report> reports;
-  std::vector<std::uint64_t> truth;
+/// coverage, as the pipeline takes them. Its `labels[i]` are the truth: report i's target
+/// index, or association::kNoLabel for clutter. Beside it, for scoring only, `positions[i]`
+/// is each report's true position (NaN for clutter).
+struct SimulatedScan : pipeline::RadarScan {
   std::vector<Vec3> positions;
 };
 
@@ -50,7 +48,7 @@ struct RadarScan {
 /// must find which reports are the same aircraft.
 /// The targets' true paths behind simulateRadarScans(scenario, model, seed).
 std::vector<TargetPath> radarScanPaths(const Scenario& scenario, std::uint64_t seed);
-std::vector<RadarScan> simulateRadarScans(const Scenario& scenario, const BiasModel& model,
-                                          std::uint64_t seed);
+std::vector<SimulatedScan> simulateRadarScans(const Scenario& scenario, const BiasModel& model,
+                                              std::uint64_t seed);
 
 }  // namespace radreg::sim

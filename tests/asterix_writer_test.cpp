@@ -21,7 +21,7 @@ TEST(AsterixWriter, ARunReadsBackAtTheFormatsResolution) {
   const Scenario sc = loadScenario(test::scenarioPath("network-wgs84.yaml"));
   const AdditivePolarBias model;
   std::vector<pipeline::RadarScan> scans;
-  for (const auto& s : simulateRadarScans(sc, model, 5)) scans.push_back(radarScanOf(s));
+  for (const auto& s : simulateRadarScans(sc, model, 5)) scans.push_back(s);
   const auto refs = simulatedReferences(sc, model, 5);
   ASSERT_FALSE(refs.empty());
   const AsterixRun rec = asterixRecording(sc, scans, refs);

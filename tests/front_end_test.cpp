@@ -64,7 +64,7 @@ struct Pipeline {
             trackers[static_cast<std::size_t>(scans[k].radar)].scan(t, scans[k].reports, &idx);
         for (std::size_t i = 0; i < tr.size(); ++i) {
           batch.push_back(tr[i]);
-          labels.push_back(scans[k].truth[idx[i]]);
+          labels.push_back(scans[k].labels[idx[i]]);
         }
       }
       truth->update(batch, labels);

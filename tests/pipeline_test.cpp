@@ -141,6 +141,23 @@ TEST(Pipeline, RefusesWhatCannotWork) {
   one.sites[1].id = "R1";
   EXPECT_THROW(Pipeline(one, model, direct()), InputError);
   EXPECT_THROW(Pipeline(twoRadars(), nullptr, direct()), InputError);
+  // Sites on the WGS-84 ellipsoid (a curved height datum) without the frame's earth centre:
+  // the motion model would fit straight lines to level flight.
+  Network curved = twoRadars();
+  for (RadarSite& s : curved.sites) {
+    s.datum.meridian_radius_m = 6373293.0;
+    s.datum.normal_radius_m = 6390702.0;
+  }
+  PipelineOptions dynamic = direct();
+  dynamic.estimator.kind = EstimatorKind::kDynamic;
+  try {
+    Pipeline(curved, model, dynamic);
+    ADD_FAILURE() << "WGS-84 sites without an earth centre were taken";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.field(), "earth_centre_m");
+  }
+  curved.earth_centre_m = Vec3(0.0, 0.0, -6381990.0);
+  EXPECT_NO_THROW(Pipeline(curved, model, dynamic));
   Pipeline p(twoRadars(), model, direct());
   EXPECT_THROW(p.addRadarScan({1.0, 2, {}, {}}), InputError);
   EXPECT_THROW(p.addRadarScan({1.0, 0, {Report{}}, {1, 2}}), InputError);

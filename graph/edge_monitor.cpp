@@ -1,6 +1,5 @@
 // The edge monitor's accumulation: every radar pair's pseudo-measurements, by half, pair-only
 // and time block, its saved state and its radar-pair graph (docs/model.md sec. 10).
-#include <Eigen/Eigenvalues>
 #include <cmath>
 #include <string>
 
@@ -166,17 +165,8 @@ RadarGraph EdgeMonitor::graph() const {
     Mat6 Y;
     Y << acc.Y.block<3, 3>(0, 0), acc.Y.block<3, 3>(0, kBiasDim), acc.Y.block<3, 3>(kBiasDim, 0),
         acc.Y.block<3, 3>(kBiasDim, kBiasDim);
-    Vec6 s;
-    s << sites_[ab.first].sigma, sites_[ab.second].sigma;
-    Eigen::SelfAdjointEigenSolver<Mat6> eig(s.asDiagonal() * Y * s.asDiagonal(),
-                                            Eigen::EigenvaluesOnly);
-    EdgeInfo e;
-    e.a = ab.first;
-    e.b = ab.second;
-    e.common_target_scans = acc.n;
-    e.min_eigenvalue = eig.eigenvalues()[0];
-    e.max_eigenvalue = eig.eigenvalues()[5];
-    boost::add_edge(static_cast<std::size_t>(ab.first), static_cast<std::size_t>(ab.second), e, g);
+    boost::add_edge(static_cast<std::size_t>(ab.first), static_cast<std::size_t>(ab.second),
+                    pairEdge(sites_, ab.first, ab.second, acc.n, Y), g);
   }
   return g;
 }

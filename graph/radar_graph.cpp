@@ -24,20 +24,25 @@ RadarGraph buildRadarGraph(const std::vector<RadarSite>& sites,
     }
   }
   RadarGraph g(sites.size());
-  for (const auto& [ab, cy] : pairs) {
-    Vec6 s;
-    s << sites[ab.first].sigma, sites[ab.second].sigma;
-    const Mat6 Yn = s.asDiagonal() * cy.second * s.asDiagonal();
-    Eigen::SelfAdjointEigenSolver<Mat6> eig(Yn, Eigen::EigenvaluesOnly);
-    EdgeInfo e;
-    e.a = ab.first;
-    e.b = ab.second;
-    e.common_target_scans = cy.first;
-    e.min_eigenvalue = eig.eigenvalues()[0];
-    e.max_eigenvalue = eig.eigenvalues()[5];
-    boost::add_edge(static_cast<std::size_t>(ab.first), static_cast<std::size_t>(ab.second), e, g);
-  }
+  for (const auto& [ab, cy] : pairs)
+    boost::add_edge(static_cast<std::size_t>(ab.first), static_cast<std::size_t>(ab.second),
+                    pairEdge(sites, ab.first, ab.second, cy.first, cy.second), g);
   return g;
+}
+
+EdgeInfo pairEdge(const std::vector<RadarSite>& sites, RadarIndex a, RadarIndex b,
+                  std::int64_t common_target_scans, const Mat6& Y) {
+  Vec6 s;
+  s << sites[a].sigma, sites[b].sigma;
+  const Mat6 Yn = s.asDiagonal() * Y * s.asDiagonal();
+  Eigen::SelfAdjointEigenSolver<Mat6> eig(Yn, Eigen::EigenvaluesOnly);
+  EdgeInfo e;
+  e.a = a;
+  e.b = b;
+  e.common_target_scans = common_target_scans;
+  e.min_eigenvalue = eig.eigenvalues()[0];
+  e.max_eigenvalue = eig.eigenvalues()[5];
+  return e;
 }
 
 std::vector<int> connectedComponents(const RadarGraph& g, int* count) {

@@ -25,6 +25,12 @@ struct EdgeInfo {
 using RadarGraph = boost::adjacency_list<boost::vecS, boost::vecS, boost::undirectedS,
                                          boost::no_property, EdgeInfo>;
 
+/// The edge of radars a and b with `common_target_scans` shared and `Y` the information of
+/// their offsets (range, azimuth, elevation of a, then of b), whose noise-normalised
+/// eigenvalues it gives.
+EdgeInfo pairEdge(const std::vector<RadarSite>& sites, RadarIndex a, RadarIndex b,
+                  std::int64_t common_target_scans, const Mat6& Y);
+
 /// Builds the graph over `sites.size()` radars from the work units' accumulated information.
 RadarGraph buildRadarGraph(const std::vector<RadarSite>& sites,
                            const std::map<std::vector<RadarIndex>, LocalInformation>& units);

@@ -274,12 +274,12 @@ NetworkDiagnostics Pipeline::diagnostics() const {
       options_.estimator.kind == EstimatorKind::kPseudo && fusion_ != Fusion::kPairwise
           ? static_cast<const NetworkEstimator*>(estimator_.get())
           : nullptr;
-  d.consistency = monitor_->check(e, unestimatedMask(network_.priors, dim), net);
+  const std::vector<bool> unestimated = unestimatedMask(network_.priors, dim);
+  d.consistency = monitor_->check(e, unestimated, net);
   const graph::RadarGraph g = monitor_->graph();
   d.component_of = graph::connectedComponents(g, &d.components);
   for (auto [it, end] = boost::edges(g); it != end; ++it) d.edges.push_back(g[*it]);
   d.component_observable.assign(static_cast<std::size_t>(d.components), true);
-  const std::vector<bool> unestimated = unestimatedMask(network_.priors, dim);
   for (std::size_t r = 0; r < network_.sites.size(); ++r)
     for (int k = 0; k < kBiasDim; ++k) {
       const auto i = static_cast<std::size_t>(biasOffset(static_cast<RadarIndex>(r)) + k);

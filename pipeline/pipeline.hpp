@@ -266,8 +266,9 @@ class Pipeline {
   /// The current estimate (see the cost note above).
   BiasEstimate estimate() const { return estimator_->estimate(); }
   /// The network checks at the current estimate (enabled false when they are off). They cover
-  /// every report the run has taken, across a restore from a state that holds them. Cost: a solve of the estimate and,
-  /// per edge, small solves per change boundary (at most check_options.max_blocks).
+  /// every report the run has taken, across a restore from a state that holds them. Cost: a solve
+  /// of the estimate and, per edge, small solves per change boundary (at most
+  /// check_options.max_blocks).
   NetworkDiagnostics diagnostics() const;
   /// `estimate` with nothing applied of the radars `diagnostics` withholds.
   static BiasEstimate withheld(BiasEstimate estimate, const NetworkDiagnostics& diagnostics);

@@ -68,20 +68,9 @@ if(RADREG_MPI AND NOT RADREG_FUZZ)
   endif()
 endif()
 
-# Headers are included as "radreg/<folder>/x.hpp" both in the tree and once installed: the
-# build tree gets an include/radreg/<folder> link to each source folder.
-set(RADREG_BUILD_INCLUDE_DIR ${PROJECT_BINARY_DIR}/include)
-file(MAKE_DIRECTORY ${RADREG_BUILD_INCLUDE_DIR}/radreg)
-foreach(folder engine association graph pipeline sim)
-  if(NOT EXISTS ${RADREG_BUILD_INCLUDE_DIR}/radreg/${folder})
-    file(CREATE_LINK ${PROJECT_SOURCE_DIR}/${folder} ${RADREG_BUILD_INCLUDE_DIR}/radreg/${folder}
-         SYMBOLIC)
-  endif()
-endforeach()
-if(NOT EXISTS ${RADREG_BUILD_INCLUDE_DIR}/radreg/radreg.hpp)  # the umbrella header
-  file(CREATE_LINK ${PROJECT_SOURCE_DIR}/include/radreg/radreg.hpp
-       ${RADREG_BUILD_INCLUDE_DIR}/radreg/radreg.hpp SYMBOLIC)
-endif()
+# Public headers live in include/radreg/<folder>/ and are included as "radreg/<folder>/x.hpp",
+# in the tree and once installed; private headers stay beside their sources (<folder>/detail/).
+set(RADREG_BUILD_INCLUDE_DIR ${PROJECT_SOURCE_DIR}/include)
 
 set(RADREG_SCENARIO_DIR ${PROJECT_SOURCE_DIR}/scenarios)
 

@@ -30,6 +30,7 @@ radreg_warnings(campaign_bench)
 
 add_executable(solve_bench solve_bench.cpp)
 target_link_libraries(solve_bench PRIVATE radreg::sim benchmark::benchmark)
+target_include_directories(solve_bench PRIVATE ${PROJECT_SOURCE_DIR})  # engine/detail
 radreg_warnings(solve_bench)
 
 if(TARGET radreg)

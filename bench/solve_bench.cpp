@@ -12,7 +12,7 @@
 #include <utility>
 #include <vector>
 
-#include "radreg/engine/detail/block_cholesky.hpp"
+#include "engine/detail/block_cholesky.hpp"
 #include "radreg/engine/network_estimator.hpp"
 #include "radreg/engine/solver.hpp"
 #include "radreg/graph/graph_fusion.hpp"

@@ -25,7 +25,7 @@ function(radreg_add_library folder)
   if(RADREG_FUZZ_COVERAGE)
     target_compile_options(${target} PRIVATE ${RADREG_FUZZ_COVERAGE})
   endif()
-  file(GLOB headers ${CMAKE_CURRENT_SOURCE_DIR}/*.hpp)
+  file(GLOB headers ${PROJECT_SOURCE_DIR}/include/radreg/${folder}/*.hpp)
   install(FILES ${headers} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/radreg/${folder})
   # One export set per library: the package's components (radregConfig.cmake loads those asked
   # for, with their own dependencies only).

@@ -1,4 +1,4 @@
-#include "radreg/engine/detail/clock_gauge.hpp"
+#include "detail/clock_gauge.hpp"
 
 namespace radreg::detail {
 

@@ -8,7 +8,7 @@
 #include <limits>
 #include <sstream>
 
-#include "radreg/engine/detail/clock_gauge.hpp"
+#include "detail/clock_gauge.hpp"
 #include "radreg/engine/error.hpp"
 #include "radreg/engine/geometry.hpp"
 #include "radreg/engine/target_scan.hpp"

@@ -16,7 +16,7 @@
 #include "radreg/engine/error.hpp"
 #include "radreg/engine/information.hpp"
 
-#include "radreg/engine/detail/network_solve.hpp"
+#include "detail/network_solve.hpp"
 #include "radreg/engine/prior.hpp"
 
 namespace radreg {

@@ -7,7 +7,7 @@
 #include <thread>
 #include <utility>
 
-#include "radreg/engine/detail/network_solve.hpp"
+#include "detail/network_solve.hpp"
 
 namespace radreg {
 

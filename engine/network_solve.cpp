@@ -5,7 +5,7 @@
 #include <cmath>
 #include <map>
 
-#include "radreg/engine/detail/network_solve.hpp"
+#include "detail/network_solve.hpp"
 #include "radreg/engine/prior.hpp"
 #include "radreg/engine/solver.hpp"
 

@@ -9,8 +9,8 @@
 #include <string>
 
 #include "radreg/engine/error.hpp"
-#include "radreg/graph/detail/tbb_parallel.hpp"
-#include "radreg/graph/detail/tsan.hpp"
+#include "detail/tbb_parallel.hpp"
+#include "detail/tsan.hpp"
 #include "radreg/graph/executor.hpp"
 
 namespace radreg::graph {

@@ -22,7 +22,7 @@
 #include "radreg/graph/executor.hpp"
 #include "radreg/graph/graph_fusion.hpp"
 #include "radreg/graph/radar_graph.hpp"
-#include "radreg/sim/detail/run_result.hpp"
+#include "detail/run_result.hpp"
 #include "radreg/sim/simulator.hpp"
 
 namespace radreg::sim {

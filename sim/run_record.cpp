@@ -6,7 +6,7 @@
 #include <type_traits>
 
 #include "radreg/engine/error.hpp"
-#include "radreg/sim/detail/run_result.hpp"
+#include "detail/run_result.hpp"
 
 namespace radreg::sim::detail {
 namespace {

@@ -13,6 +13,7 @@ radreg_test(geometry_test unit)
 radreg_test(bias_model_test unit)
 radreg_test(solver_test unit)
 radreg_test(block_cholesky_test unit)
+target_include_directories(block_cholesky_test PRIVATE ${PROJECT_SOURCE_DIR})  # engine/detail
 radreg_test(statistics_test unit)
 radreg_test(compensation_test unit)
 radreg_test(bounds_test unit)

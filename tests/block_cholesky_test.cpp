@@ -1,4 +1,4 @@
-#include "radreg/engine/detail/block_cholesky.hpp"
+#include "engine/detail/block_cholesky.hpp"
 
 #include <gtest/gtest.h>
 

@@ -9,7 +9,7 @@
 #include <variant>
 #include <vector>
 
-#include "radreg/engine/detail/block_cholesky.hpp"
+#include "block_cholesky.hpp"
 #include "radreg/engine/network_estimator.hpp"
 
 namespace radreg {

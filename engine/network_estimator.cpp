@@ -50,6 +50,7 @@ NetworkEstimator::NetworkEstimator(std::vector<RadarSite> sites,
   if (!fusion_) throw InputError("fusion", "a fusion strategy is required");
   const int m = static_cast<int>(sites_.size());
   info_ = BlockInformation(m);
+  graph_ = RadarPairGraph(sites_.size());
   b_lin_ = VecX::Zero(info_.dim());
   fixed_ = referenceMask(options_.priors, info_.dim());
 }
@@ -64,7 +65,7 @@ BiasInformation NetworkEstimator::withPriors(const BiasInformation& info) const 
 
 BiasInformation NetworkEstimator::information() const {
   BiasInformation out(static_cast<int>(sites_.size()));
-  for (const auto& [radars, li] : units_) mergeLocal(li, out);
+  for (const LocalInformation* li : graph_.ordered()) mergeLocal(*li, out);
   return out;
 }
 
@@ -74,8 +75,8 @@ BiasEstimate NetworkEstimator::solveChecked(std::string* reason, ResidualFit* fi
   // eq. 33c, unit by unit in radar-set order (deterministic).
   double chi2 = 0.0;
   std::int64_t dof = 0;
-  for (const auto& [radars, li] : units_) {
-    const ResidualSum r = residualChi2(li, e.mean);
+  for (const LocalInformation* li : graph_.ordered()) {
+    const ResidualSum r = residualChi2(*li, e.mean);
     chi2 += r.chi2;
     dof += r.dof;
   }
@@ -110,7 +111,7 @@ void NetworkEstimator::addScan(const Scan& scan) {
 
 void NetworkEstimator::ensureBlockInformation() {
   if (info_current_) return;
-  info_.assign(unit_list_, fusion_->parallel());  // each row in radar-set order: deterministic
+  info_.assign(graph_.ordered(), fusion_->parallel());  // each row in radar-set order: deterministic
   info_current_ = true;
 }
 
@@ -142,25 +143,18 @@ void NetworkEstimator::update(const TargetScans& target_scans,
     const double step = (b_new - b_lin_).cwiseQuotient(scale).cwiseAbs().maxCoeff();
     b_lin_ = b_new;
     if (step <= options_.iteration_step || iter >= options_.max_iterations) break;
-    info_.add(units, -1.0, par);  // info_ the sum of units_ again, for the next iteration
+    info_.add(units, -1.0, par);  // info_ the sum of the units again, for the next iteration
   }
   last_trace_ = units_trace;
   trace_ += last_trace_;
-  info_current_ = false;  // units_ changes below (and info_ may still hold this scan's units)
+  info_current_ = false;  // the graph's units change below (and info_ may still hold this scan's units)
   accumulateUnits(units);
   if (evaluated) *evaluated = std::move(units);  // spent: the caller frees them
 }
 
-std::size_t NetworkEstimator::RadarSetHash::operator()(
-    const std::vector<RadarIndex>& radars) const {
-  std::uint64_t h = 0xcbf29ce484222325ULL;  // FNV-1a
-  for (RadarIndex r : radars) h = (h ^ static_cast<std::uint32_t>(r)) * 0x100000001b3ULL;
-  return static_cast<std::size_t>(h ^ (h >> 32));
-}
-
 NetworkEstimator::State NetworkEstimator::state() const {
   State s;
-  for (const auto& [radars, li] : units_) s.units.push_back(li);
+  for (const LocalInformation* li : graph_.ordered()) s.units.push_back(*li);
   s.linearization_point = b_lin_;
   s.trace = trace_;
   s.last_trace = last_trace_;
@@ -185,13 +179,8 @@ void NetworkEstimator::restore(const State& state) {
     if (!(std::isfinite(t) && t >= 0.0))
       throw InputError("trace", "must be finite and >= 0, got " + std::to_string(t));
   state.intake.validate("intake");
-  units_ = std::move(units);
-  unit_index_.clear();
-  unit_list_.clear();
-  for (auto& [radars, li] : units_) {
-    unit_index_.emplace(radars, &li);
-    unit_list_.push_back(&li);
-  }
+  graph_ = RadarPairGraph(sites_.size());
+  for (auto& [radars, li] : units) graph_.attach(std::move(li));
   info_ = BlockInformation(m);
   info_current_ = false;
   ensureBlockInformation();
@@ -211,22 +200,12 @@ void NetworkEstimator::accumulateUnits(std::vector<LocalInformation>& units) {
   std::vector<LocalInformation*> slot(units.size(), nullptr);
   par.forRange(units.size(), 64, [&](std::size_t begin, std::size_t end) {
     for (std::size_t u = begin; u < end; ++u) {
-      const auto it = unit_index_.find(units[u].radars);
-      if (it != unit_index_.end()) slot[u] = it->second;
+      const UnitIndex at = graph_.find(units[u].radars);
+      if (at >= 0) slot[u] = &graph_.unit(at);
     }
   });
-  bool inserted = false;
   for (std::size_t u = 0; u < units.size(); ++u)
-    if (!slot[u]) {
-      std::vector<RadarIndex> key = units[u].radars;
-      const auto it = units_.emplace(std::move(key), std::move(units[u])).first;
-      unit_index_.emplace(it->first, &it->second);
-      inserted = true;
-    }
-  if (inserted) {
-    unit_list_.clear();
-    for (const auto& [radars, li] : units_) unit_list_.push_back(&li);
-  }
+    if (!slot[u]) graph_.attach(std::move(units[u]));
   par.forRange(units.size(), 64, [&](std::size_t begin, std::size_t end) {
     for (std::size_t u = begin; u < end; ++u) {
       if (!slot[u]) continue;

@@ -290,8 +290,8 @@ std::vector<RadarIndex> radarsLeftOutCleanly(const NetworkEstimator& net,
   for (std::size_t r = 0; r < m; ++r) {
     const auto out = static_cast<RadarIndex>(r);
     BiasInformation reduced(static_cast<int>(m));
-    for (const auto& [radars, li] : net.units())
-      if (std::find(radars.begin(), radars.end(), out) == radars.end()) mergeLocal(li, reduced);
+    for (const LocalInformation* li : net.graph().ordered())
+      if (std::ranges::find(li->radars, out) == li->radars.end()) mergeLocal(*li, reduced);
     const BiasEstimate e = solveBias(net.withPriors(reduced), sites, net.fixed());
     if (e.status == SolveStatus::kNoData) continue;
     bool consistent = true;

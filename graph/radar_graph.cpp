@@ -3,31 +3,39 @@
 #include <boost/graph/connected_components.hpp>
 
 #include <Eigen/Eigenvalues>
+#include <algorithm>
 
 namespace radreg::graph {
 
-RadarGraph buildRadarGraph(const std::vector<RadarSite>& sites,
-                           const std::map<std::vector<RadarIndex>, LocalInformation>& units) {
+EdgeInfo edgeInfo(const std::vector<RadarSite>& sites, const RadarPairGraph& g,
+                  RadarPairAdjacency::edge_descriptor e) {
   // Over the offsets (range, azimuth, elevation) of each pair, whatever else is estimated.
-  std::map<std::pair<RadarIndex, RadarIndex>, std::pair<std::int64_t, Mat6>> pairs;
-  for (const auto& [radars, li] : units) {
-    for (std::size_t i = 0; i < radars.size(); ++i) {
-      for (std::size_t j = i + 1; j < radars.size(); ++j) {
-        auto& [count, Y] = pairs.try_emplace({radars[i], radars[j]}, 0, Mat6::Zero()).first->second;
-        count += li.measurements;
-        const int oi = kBiasDim * static_cast<int>(i), oj = kBiasDim * static_cast<int>(j);
-        Y.topLeftCorner<3, 3>() += li.Y.block<3, 3>(oi, oi);
-        Y.topRightCorner<3, 3>() += li.Y.block<3, 3>(oi, oj);
-        Y.bottomLeftCorner<3, 3>() += li.Y.block<3, 3>(oj, oi);
-        Y.bottomRightCorner<3, 3>() += li.Y.block<3, 3>(oj, oj);
-      }
-    }
+  const RadarIndex a = g.adjacency()[e].a, b = g.adjacency()[e].b;
+  std::int64_t count = 0;
+  Mat6 Y = Mat6::Zero();
+  for (const UnitIndex u : g.unitsOn(e)) {
+    const LocalInformation& li = g.unit(u);
+    const auto at = [&](RadarIndex r) {
+      return kBiasDim * static_cast<int>(std::ranges::find(li.radars, r) - li.radars.begin());
+    };
+    const int oi = at(a), oj = at(b);
+    count += li.measurements;
+    Y.topLeftCorner<3, 3>() += li.Y.block<3, 3>(oi, oi);
+    Y.topRightCorner<3, 3>() += li.Y.block<3, 3>(oi, oj);
+    Y.bottomLeftCorner<3, 3>() += li.Y.block<3, 3>(oj, oi);
+    Y.bottomRightCorner<3, 3>() += li.Y.block<3, 3>(oj, oj);
   }
-  RadarGraph g(sites.size());
-  for (const auto& [ab, cy] : pairs)
-    boost::add_edge(static_cast<std::size_t>(ab.first), static_cast<std::size_t>(ab.second),
-                    pairEdge(sites, ab.first, ab.second, cy.first, cy.second), g);
-  return g;
+  return pairEdge(sites, a, b, count, Y);
+}
+
+std::vector<EdgeInfo> edgeReports(const std::vector<RadarSite>& sites, const RadarPairGraph& g) {
+  std::vector<EdgeInfo> out;
+  for (auto [it, end] = boost::edges(g.adjacency()); it != end; ++it)
+    out.push_back(edgeInfo(sites, g, *it));
+  std::ranges::sort(out, [](const EdgeInfo& x, const EdgeInfo& y) {
+    return std::pair(x.a, x.b) < std::pair(y.a, y.b);
+  });
+  return out;
 }
 
 EdgeInfo pairEdge(const std::vector<RadarSite>& sites, RadarIndex a, RadarIndex b,

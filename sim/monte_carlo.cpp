@@ -89,12 +89,9 @@ void finishRun(const RegistrationEstimator& est, const std::vector<RadarSite>& s
     out.nees = nees(e, P);
   }
   if (const auto* net = dynamic_cast<const NetworkEstimator*>(&est)) {
-    const graph::RadarGraph g = graph::buildRadarGraph(sites, net->units());
-    out.component_of = graph::connectedComponents(g, &out.components);
-    for (auto [it, end] = boost::edges(g); it != end; ++it) {
-      const graph::EdgeInfo& ei = g[*it];
+    out.component_of = net->graph().components(&out.components);
+    for (const graph::EdgeInfo& ei : graph::edgeReports(sites, net->graph()))
       out.edges.push_back({ei.a, ei.b, ei.common_target_scans, ei.min_eigenvalue});
-    }
   } else if (sites.size() == 2) {
     const bool linked = est.information().measurements > 0;
     out.component_of = {0, linked ? 0 : 1};

@@ -125,10 +125,12 @@ void expectSameState(const NetworkEstimator& a, const NetworkEstimator& b) {
   EXPECT_EQ(a.intake().received, b.intake().received);
   EXPECT_EQ(a.intake().used, b.intake().used);
   EXPECT_EQ(a.intake().rejected(), b.intake().rejected());
-  ASSERT_EQ(a.units().size(), b.units().size());
-  for (auto i = a.units().begin(), j = b.units().begin(); i != a.units().end(); ++i, ++j) {
-    EXPECT_EQ(i->first, j->first);
-    EXPECT_TRUE(i->second.Y == j->second.Y);
+  const auto& ua = a.graph().ordered();
+  const auto& ub = b.graph().ordered();
+  ASSERT_EQ(ua.size(), ub.size());
+  for (std::size_t i = 0; i < ua.size(); ++i) {
+    EXPECT_EQ(ua[i]->radars, ub[i]->radars);
+    EXPECT_TRUE(ua[i]->Y == ub[i]->Y);
   }
 }
 

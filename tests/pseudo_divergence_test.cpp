@@ -124,8 +124,8 @@ Fit fitOf(const Pipeline& p) {
   Fit f;
   if (!net) return f;
   const BiasEstimate e = p.estimate();
-  for (const auto& [radars, li] : net->units()) {
-    const ResidualSum r = residualChi2(li, e.mean);
+  for (const LocalInformation* li : net->graph().ordered()) {
+    const ResidualSum r = residualChi2(*li, e.mean);
     f.chi2 += r.chi2;
     f.dof += static_cast<double>(r.dof);
   }

@@ -20,6 +20,7 @@
 #include "radreg/engine/pairwise_estimator.hpp"
 #include "radreg/engine/parallel.hpp"
 #include "radreg/engine/prior.hpp"
+#include "radreg/engine/radar_pair_graph.hpp"
 #include "radreg/engine/scan_fusion.hpp"
 #include "radreg/engine/target_grouping.hpp"
 #include "radreg/engine/target_scan.hpp"
@@ -99,8 +100,9 @@ class NetworkEstimator final : public RegistrationEstimator {
   std::string divergenceReason() const override;
   ResidualFit residualFit() const override;
 
-  /// Accumulated information of each work unit, keyed by its sorted radar set.
-  const std::map<std::vector<RadarIndex>, LocalInformation>& units() const { return units_; }
+  /// The radar-pair graph with each work unit's accumulated information attached (one unit per
+  /// radar set seen so far).
+  const RadarPairGraph& graph() const { return graph_; }
   const std::vector<RadarSite>& sites() const { return sites_; }
   const NetworkOptions& options() const { return options_; }
   /// `info` with the priors added, and the reference mask.
@@ -153,7 +155,7 @@ class NetworkEstimator final : public RegistrationEstimator {
   /// Whether the scan `ahead` scans from now (1: the next) will likely re-solve, each scan's
   /// information trace taken as the last one's.
   bool solveExpected(int ahead = 1) const;
-  /// Makes info_ the sum of units_, if it is not (the block sums a re-solve starts from).
+  /// Makes info_ the sum of the graph's units, if it is not (the block sums a re-solve starts from).
   void ensureBlockInformation();
 
   std::vector<RadarSite> sites_;
@@ -161,26 +163,19 @@ class NetworkEstimator final : public RegistrationEstimator {
   std::shared_ptr<const ScanFusion> fusion_;
   NetworkOptions options_;
   std::vector<bool> fixed_;
-  // The per-radar-set totals (units_) are the state; info_, their sum as 3x3 blocks, is what
-  // the linearisation solve reads. A scan that needs no solve only adds to units_ (and to
-  // trace_), and info_ is brought up to date from units_ at the next solve.
+  // The per-radar-set totals (the units on graph_) are the state; info_, their sum as 3x3
+  // blocks, is what the linearisation solve reads. A scan that needs no solve only adds to the
+  // units (and to trace_), and info_ is brought up to date from them at the next solve.
   BlockInformation info_;
-  bool info_current_ = true;  // info_ == the sum of units_
-  double trace_ = 0.0;        // normalised trace of the sum of units_
+  bool info_current_ = true;  // info_ == the sum of the units
+  double trace_ = 0.0;        // normalised trace of the sum of the units
   double last_trace_ = 0.0;   // normalised trace of the last scan's units
   BatchCounts batch_;
   SolveCounts solve_counts_;
   VecX b_lin_;
   double trace_at_solve_ = 0.0;  // normalised information trace at the last solve
   IntakeCounts intake_;
-  std::map<std::vector<RadarIndex>, LocalInformation> units_;
-  struct RadarSetHash {
-    std::size_t operator()(const std::vector<RadarIndex>& radars) const;
-  };
-  // units_ by hash (a scan's lookups are its work, and the map's are vector comparisons down a
-  // tree), and in map order (the order info_ sums them in), both pointing into units_.
-  std::unordered_map<std::vector<RadarIndex>, LocalInformation*, RadarSetHash> unit_index_;
-  std::vector<const LocalInformation*> unit_list_;
+  RadarPairGraph graph_;
   GroupingBuffer order_;
   TargetScans scan_targets_;
   struct BatchSlot {  // one scan in flight in addScans

@@ -1,5 +1,6 @@
-// The radar-pair graph (Boost.Graph): radars are vertices, an edge joins two radars that
-// observed common targets. Its connected components are separate registration problems.
+// Reports on the radar-pair graph (Boost.Graph): an edge's shared target-scans and how well it
+// fixes the pair's relative offsets. The network estimator's graph (engine/radar_pair_graph.hpp)
+// is read as it is; RadarGraph carries the same reports for a graph the edge monitor keeps.
 #pragma once
 
 #include <boost/graph/adjacency_list.hpp>
@@ -10,6 +11,7 @@
 #include <vector>
 
 #include "radreg/engine/network_estimator.hpp"
+#include "radreg/engine/radar_pair_graph.hpp"
 
 namespace radreg::graph {
 
@@ -31,11 +33,16 @@ using RadarGraph = boost::adjacency_list<boost::vecS, boost::vecS, boost::undire
 EdgeInfo pairEdge(const std::vector<RadarSite>& sites, RadarIndex a, RadarIndex b,
                   std::int64_t common_target_scans, const Mat6& Y);
 
-/// Builds the graph over `sites.size()` radars from the work units' accumulated information.
-RadarGraph buildRadarGraph(const std::vector<RadarSite>& sites,
-                           const std::map<std::vector<RadarIndex>, LocalInformation>& units);
+/// The report of edge `e` of the estimator's graph: the target-scans of every unit holding both
+/// radars, and the information of their offsets summed over those units in radar-set order.
+EdgeInfo edgeInfo(const std::vector<RadarSite>& sites, const RadarPairGraph& g,
+                  RadarPairAdjacency::edge_descriptor e);
 
-/// Component index of every radar, and the number of components.
+/// The reports of every edge of `g`, ordered by (a, b).
+std::vector<EdgeInfo> edgeReports(const std::vector<RadarSite>& sites, const RadarPairGraph& g);
+
+/// Component index of every radar, and the number of components (Boost.Graph
+/// connected_components).
 std::vector<int> connectedComponents(const RadarGraph& g, int* count = nullptr);
 
 }  // namespace radreg::graph

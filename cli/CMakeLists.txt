@@ -2,8 +2,9 @@ find_package(CLI11 REQUIRED)
 find_package(spdlog REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 
-add_executable(radreg main.cpp asterix_input.cpp campaign.cpp common.cpp output.cpp paper.cpp
-                      process.cpp register.cpp report.cpp)
+add_executable(radreg main.cpp asterix_input.cpp bound.cpp campaign.cpp common.cpp generate.cpp
+                      output.cpp paper.cpp process.cpp register.cpp report.cpp run.cpp
+                      simulate.cpp study.cpp)
 target_link_libraries(radreg PRIVATE radreg::sim CLI11::CLI11 nlohmann_json::nlohmann_json
                                      spdlog::spdlog)
 radreg_warnings(radreg)

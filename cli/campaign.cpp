@@ -11,7 +11,10 @@
 #include <set>
 #include <sstream>
 
+#include "output.hpp"
+#include "process.hpp"
 #include "radreg/engine/error.hpp"
+#include "report.hpp"
 #if RADREG_HAVE_MPI
 #include "radreg/sim/mpi_campaign.hpp"
 #endif
@@ -223,6 +226,80 @@ std::string campaignText(const std::vector<std::string>& folders,
   os << "(RMS error over the runs against the Cramer-Rao bound: the static one for the "
         "pseudo-measurements, the dynamic one for the estimators with a motion model.)\n";
   return os.str();
+}
+
+void addCampaignOptions(CLI::App& cmd, CampaignArgs& a) {
+  cmd.add_option("scenarios", a.scenarios, "Scenario files (.yaml or .json)")->required();
+  addStudyOptions(&cmd, a.study);
+  cmd.add_flag("--json", a.json,
+               "Print {\"scenarios\": [report, ...]} on stdout, in the order given");
+  cmd.add_option("--out", a.out,
+                 "Directory to write a folder per scenario (report.json, timeseries.csv, "
+                 "geometry.json), summary.csv and summary.png into");
+  cmd.add_flag("--no-plot", a.no_plot, "With --out: no summary.png");
+  a.python_opt = cmd.add_option("--python", a.python, "Python interpreter with matplotlib")
+                     ->capture_default_str();
+}
+
+void runCampaign(const CampaignArgs& a, const GlobalArgs& global, int* argc, char*** argv,
+                 std::unique_ptr<CampaignRunner>& runner) {
+  if (*a.python_opt) checkExecutable(a.python, "--python");
+  runner = std::make_unique<CampaignRunner>(argc, argv);
+  const std::vector<std::string> folders = campaignFolders(a.scenarios);
+  std::vector<sim::Scenario> scenarios;
+  std::vector<sim::MonteCarloStudy> studies;
+  std::optional<OutputDir> summary_out;
+  std::vector<std::unique_ptr<OutputDir>> outs;
+  // Every file and option is checked on every process before any run starts; one failure
+  // anywhere ends the job on all of them.
+  runner->setUp([&] {
+    const sim::MonteCarloOptions mc = studyOptions(a.study, !a.out.empty());
+    for (const std::string& file : a.scenarios) {
+      sim::Scenario sc = loadScenarioWatched(file);
+      try {
+        studies.emplace_back(sc, mc);
+      } catch (const InputError& e) {
+        throw InputError(e.field(), file + ": " + e.what(), InputError::Verbatim{});
+      }
+      scenarios.push_back(std::move(sc));
+    }
+    if (runner->root() && !a.out.empty()) {
+      summary_out.emplace(a.out, "--out", std::vector<std::string>{"summary.csv", "summary.png"});
+      for (const std::string& f : folders)
+        outs.push_back(std::make_unique<OutputDir>(
+            std::filesystem::path(a.out) / f, "--out",
+            std::vector<std::string>{"report.json", "timeseries.csv", "geometry.json"}));
+    }
+  });
+  sim::Campaign c(std::move(studies));
+  const auto summaries =
+      runner->run(c, a.study.threads, makeCampaignProgress(global.quiet, "campaign"));
+  if (!summaries) return;  // another rank reports
+  nlohmann::ordered_json doc;
+  doc["scenarios"] = nlohmann::ordered_json::array();
+  for (std::size_t i = 0; i < summaries->size(); ++i) {
+    doc["scenarios"].push_back(runJson((*summaries)[i]));
+    if (outs.empty()) continue;
+    outs[i]->write("report.json", doc["scenarios"].back().dump(2) + "\n");
+    outs[i]->write("timeseries.csv", timeSeriesCsv((*summaries)[i]));
+    outs[i]->write("geometry.json", geometryJson(scenarios[i]).dump(1) + "\n");
+    outs[i]->commit();
+  }
+  if (summary_out) {
+    summary_out->write("summary.csv", campaignCsv(folders, *summaries));
+    const std::string& script = global.data.campaign_plot;
+    ProcessResult plot;
+    if (!a.no_plot) plot = runProcess({a.python, script, summary_out->staging().string()});
+    summary_out->commit();
+    if (!a.no_plot && !plot.ok())
+      throw std::runtime_error("plotting the summary failed (" + plot.describe() +
+                               "): " + a.python + " " + script +
+                               " (the JSON and CSV files are written; --no-plot skips it)");
+  }
+  if (a.json)
+    std::cout << doc.dump(2) << "\n";
+  else
+    std::cout << campaignText(folders, *summaries);
 }
 
 }  // namespace radreg::cli

@@ -9,7 +9,11 @@
 #include <string>
 #include <vector>
 
+#include <CLI/CLI.hpp>
+
+#include "common.hpp"
 #include "radreg/sim/campaign.hpp"
+#include "study.hpp"
 
 namespace radreg::cli {
 
@@ -58,5 +62,21 @@ std::string campaignCsv(const std::vector<std::string>& folders,
 /// bound.
 std::string campaignText(const std::vector<std::string>& folders,
                          const std::vector<sim::MonteCarloSummary>& summaries);
+
+struct CampaignArgs {
+  std::vector<std::string> scenarios;
+  std::string out;
+  StudyArgs study;
+  bool json = false, no_plot = false;
+  std::string python = "/usr/bin/python3";
+  CLI::Option* python_opt = nullptr;  ///< Given: checked before the runs.
+};
+
+void addCampaignOptions(CLI::App& cmd, CampaignArgs& args);
+/// Runs the campaign, on this process alone or as one rank of an MPI job; `runner` is set
+/// to this process's part in it (the caller ends the job through it on a failure). Throws
+/// InputError (exit 2) naming the file, field or option of bad input, OutputError (exit 3).
+void runCampaign(const CampaignArgs& args, const GlobalArgs& global, int* argc, char*** argv,
+                 std::unique_ptr<CampaignRunner>& runner);
 
 }  // namespace radreg::cli

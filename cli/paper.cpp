@@ -7,6 +7,8 @@
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
+#include <iostream>
+#include <optional>
 #include <sstream>
 
 #include "output.hpp"
@@ -126,6 +128,38 @@ std::string writePaper(const PaperOptions& o, OutputDir& out, const sim::Campaig
     throw Error("plotting failed (" + plot.describe() + "): " + o.python + " " + o.plot_script +
                 "; the CSV files are written; use --no-plots to skip the figures");
   return text.str();
+}
+
+void addPaperOptions(CLI::App& cmd, PaperOptions& po, const DataFiles& data) {
+  po.scenario_dir = data.scenario_dir;
+  po.plot_script = data.paper_plot;
+  cmd.add_option("--runs", po.runs, "Monte Carlo runs per scenario")->capture_default_str();
+  cmd.add_option("--threads", po.threads, "Worker threads (0: all cores)")->capture_default_str();
+  cmd.add_option("--out", po.out_dir, "Output directory")->capture_default_str();
+  cmd.add_option("--scenarios", po.scenario_dir, "Directory of the paper scenarios")
+      ->capture_default_str();
+  po.python_opt = cmd.add_option("--python", po.python, "Python interpreter with matplotlib")
+                      ->capture_default_str();
+  cmd.add_flag_function(
+      "--no-plots", [&po](std::int64_t) { po.plots = false; }, "Write the CSV files only");
+}
+
+void runPaper(PaperOptions po, const GlobalArgs& global, int* argc, char*** argv,
+              std::unique_ptr<CampaignRunner>& runner) {
+  if (*po.python_opt) checkExecutable(po.python, "--python");
+  po.quiet = global.quiet;
+  runner = std::make_unique<CampaignRunner>(argc, argv);
+  std::vector<sim::MonteCarloStudy> studies;
+  std::optional<OutputDir> out;
+  runner->setUp([&] {
+    if (po.runs < 1) throw InputError("--runs", "must be >= 1, got " + std::to_string(po.runs));
+    studies = paperStudies(po);
+    if (runner->root()) out.emplace(po.out_dir, "--out", paperOutputNames());
+  });
+  sim::Campaign c(std::move(studies));
+  const auto summaries = runner->run(c, po.threads, makeCampaignProgress(global.quiet, "paper"));
+  if (!summaries) return;  // another rank reports
+  std::cout << writePaper(po, *out, c, *summaries);
 }
 
 }  // namespace radreg::cli

@@ -6,6 +6,12 @@
 #include <string>
 #include <vector>
 
+#include <CLI/CLI.hpp>
+
+#include <memory>
+
+#include "campaign.hpp"
+#include "common.hpp"
 #include "output.hpp"
 #include "radreg/sim/campaign.hpp"
 #include "radreg/sim/monte_carlo.hpp"
@@ -21,6 +27,7 @@ struct PaperOptions {
   std::string plot_script;
   bool plots = true;
   bool quiet = false;
+  CLI::Option* python_opt = nullptr;  ///< Given: checked before the runs.
 };
 
 /// Every file `runPaper` may write into its output folder.
@@ -34,5 +41,12 @@ std::vector<sim::MonteCarloStudy> paperStudies(const PaperOptions& options);
 /// into `out` and commits it; returns the table as plain text.
 std::string writePaper(const PaperOptions& options, OutputDir& out, const sim::Campaign& campaign,
                        const std::vector<sim::MonteCarloSummary>& summaries);
+
+/// Adds the options to `cmd`, their defaults from `data`.
+void addPaperOptions(CLI::App& cmd, PaperOptions& options, const DataFiles& data);
+/// Runs the study as a campaign (alone or as one rank of an MPI job, `runner` set as in
+/// runCampaign) and prints its table. Throws as runCampaign.
+void runPaper(PaperOptions options, const GlobalArgs& global, int* argc, char*** argv,
+              std::unique_ptr<CampaignRunner>& runner);
 
 }  // namespace radreg::cli

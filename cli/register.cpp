@@ -77,7 +77,8 @@ void addRegisterOptions(CLI::App& reg, RegisterArgs& a) {
   reg.add_option("--out", a.out,
                  "Directory to write report.json, timeseries.csv, geometry.json and map.png into");
   reg.add_flag("--no-map", a.no_map, "With --out: no map.png");
-  reg.add_option("--python", a.python, "Python interpreter with matplotlib")->capture_default_str();
+  a.python_opt = reg.add_option("--python", a.python, "Python interpreter with matplotlib")
+                     ->capture_default_str();
 }
 
 namespace {
@@ -301,6 +302,7 @@ WholeInput readWhole(const RegisterArgs& a, std::istream& in, const std::string&
 }  // namespace
 
 void runRegister(RegisterArgs a) {
+  if (a.python_opt && *a.python_opt) checkExecutable(a.python, "--python");
   const sim::Scenario sites = loadSitesWatched(a.sites);
   if (sites.radars.size() < 2)
     throw InputError("--sites", "registration needs at least 2 radars, the sites file has " +

@@ -16,7 +16,8 @@ struct RegisterArgs {
   std::string state_in, state_out, prior_from, out;
   bool json = false, no_map = false;
   std::string python = "/usr/bin/python3";
-  std::string map_script;  ///< The map's plot script (set by the caller).
+  CLI::Option* python_opt = nullptr;  ///< Given: checked before the work.
+  std::string map_script;             ///< The map's plot script (set by the caller).
 };
 
 /// Adds the subcommand's options to `reg`, stored in `args`.

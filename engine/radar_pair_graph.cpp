@@ -33,8 +33,8 @@ RadarPairGraph& RadarPairGraph::operator=(const RadarPairGraph& o) {
 UnitIndex RadarPairGraph::find(std::span<const RadarIndex> radars) const {
   if (radars.empty()) return -1;
   if (radars.size() == 1) return g_[static_cast<std::size_t>(radars[0])].single_unit;
-  const auto [e, found] = boost::edge(static_cast<std::size_t>(radars[0]),
-                                      static_cast<std::size_t>(radars[1]), g_);
+  const auto [e, found] =
+      boost::edge(static_cast<std::size_t>(radars[0]), static_cast<std::size_t>(radars[1]), g_);
   if (!found) return -1;
   const RadarPairEdge& pe = g_[e];
   if (radars.size() == 2) return pe.pair_unit;
@@ -97,9 +97,8 @@ void RadarPairGraph::rebuildOrder() {
   for (const LocalInformation& li : units_) ordered_.push_back(&li);
   std::vector<std::size_t> by_rank(units_.size());
   for (std::size_t u = 0; u < by_rank.size(); ++u) by_rank[u] = u;
-  std::ranges::sort(by_rank, [&](std::size_t x, std::size_t y) {
-    return radarSetLess(&units_[x], &units_[y]);
-  });
+  std::ranges::sort(
+      by_rank, [&](std::size_t x, std::size_t y) { return radarSetLess(&units_[x], &units_[y]); });
   rank_.assign(units_.size(), 0);
   for (std::size_t r = 0; r < by_rank.size(); ++r) {
     ordered_[r] = &units_[by_rank[r]];

@@ -26,15 +26,15 @@ struct RadarVertex {
 };
 
 struct RadarPairEdge {
-  RadarIndex a = 0, b = 0;                 ///< a < b.
-  UnitIndex pair_unit = -1;                ///< The unit of a and b alone, or -1.
-  std::vector<UnitIndex> cliques;          ///< Units of three radars or more holding a and b.
+  RadarIndex a = 0, b = 0;         ///< a < b.
+  UnitIndex pair_unit = -1;        ///< The unit of a and b alone, or -1.
+  std::vector<UnitIndex> cliques;  ///< Units of three radars or more holding a and b.
 };
 
 /// Out-edges in a std::set by target vertex: an edge is found in O(log degree), and traversals
 /// visit neighbours in radar order (they depend on the radars only, not on the data's order).
-using RadarPairAdjacency = boost::adjacency_list<boost::setS, boost::vecS, boost::undirectedS,
-                                                 RadarVertex, RadarPairEdge>;
+using RadarPairAdjacency =
+    boost::adjacency_list<boost::setS, boost::vecS, boost::undirectedS, RadarVertex, RadarPairEdge>;
 
 class RadarPairGraph {
  public:

@@ -102,6 +102,56 @@ double reported(Measures m, int k, double v) {
 
 }  // namespace
 
+namespace {
+
+// The association's scores and counts, and the fused picture, into `j`.
+void addAssociationJson(const sim::MonteCarloSummary& s, ordered_json& j) {
+  const auto& a = s.association;
+  ordered_json pairs = ordered_json::array();
+  for (const auto& p : a.pairs)
+    pairs.push_back({{"radars", {s.radars[p.a].id, s.radars[p.b].id}},
+                     {"precision", p.precision()},
+                     {"recall", p.recall()},
+                     {"true_links", p.true_links},
+                     {"false_links", p.false_links},
+                     {"missed_links", p.missed_links}});
+  ordered_json conv = nullptr;
+  if (a.enabled && std::isfinite(a.convergence_scans)) conv = a.convergence_scans;
+  j["association"] = {
+      {"mode", association::toString(a.enabled ? a.mode : association::AssociationMode::kTruth)},
+      {"front_end", a.enabled},
+      {"scored_from_s", a.score_from_s},
+      {"pairs", pairs},
+      {"convergence_scans", conv}};
+  if (a.enabled) {
+    const auto& c = a.counts;
+    j["association"]["track_reports"] = {{"received", c.received},
+                                         {"used", c.used},
+                                         {"unassociated", c.unassociated},
+                                         {"not_aligned", c.not_aligned},
+                                         {"rejected_invalid", c.rejected_invalid},
+                                         {"rejected_geometry", c.rejected_geometry},
+                                         {"rejected_unknown_radar", c.rejected_unknown_radar},
+                                         {"rejected_out_of_order", c.rejected_out_of_order},
+                                         {"rejected_duplicate", c.rejected_duplicate},
+                                         {"rejected_inconsistent", c.rejected_inconsistent}};
+    ordered_json div0 = ordered_json::array();
+    for (const auto& d : a.divergences_run0)
+      div0.push_back({{"time_s", d.time_s},
+                      {"radar", s.radars[static_cast<std::size_t>(d.radar)].id},
+                      {"statistic", d.statistic},
+                      {"threshold", d.threshold}});
+    j["association"]["divergences"] = {
+        {"mean_per_run", a.divergences}, {"runs_diverged", a.runs_diverged}, {"run0", div0}};
+    j["fused_picture"] = {{"gospa_before", a.gospa_before},
+                          {"gospa_after", a.gospa_after},
+                          {"duplicates_before", a.duplicates_before},
+                          {"duplicates_after", a.duplicates_after}};
+  }
+}
+
+}  // namespace
+
 ordered_json runJson(const sim::MonteCarloSummary& s) {
   ordered_json j;
   j["scenario"] = s.scenario;
@@ -197,50 +247,7 @@ ordered_json runJson(const sim::MonteCarloSummary& s) {
                         {"suspect_rate", rates},
                         {"run0", {{"tests", tests}, {"suspects", suspects}}}};
   }
-  {
-    const auto& a = s.association;
-    ordered_json pairs = ordered_json::array();
-    for (const auto& p : a.pairs)
-      pairs.push_back({{"radars", {s.radars[p.a].id, s.radars[p.b].id}},
-                       {"precision", p.precision()},
-                       {"recall", p.recall()},
-                       {"true_links", p.true_links},
-                       {"false_links", p.false_links},
-                       {"missed_links", p.missed_links}});
-    ordered_json conv = nullptr;
-    if (a.enabled && std::isfinite(a.convergence_scans)) conv = a.convergence_scans;
-    j["association"] = {
-        {"mode", association::toString(a.enabled ? a.mode : association::AssociationMode::kTruth)},
-        {"front_end", a.enabled},
-        {"scored_from_s", a.score_from_s},
-        {"pairs", pairs},
-        {"convergence_scans", conv}};
-    if (a.enabled) {
-      const auto& c = a.counts;
-      j["association"]["track_reports"] = {{"received", c.received},
-                                           {"used", c.used},
-                                           {"unassociated", c.unassociated},
-                                           {"not_aligned", c.not_aligned},
-                                           {"rejected_invalid", c.rejected_invalid},
-                                           {"rejected_geometry", c.rejected_geometry},
-                                           {"rejected_unknown_radar", c.rejected_unknown_radar},
-                                           {"rejected_out_of_order", c.rejected_out_of_order},
-                                           {"rejected_duplicate", c.rejected_duplicate},
-                                           {"rejected_inconsistent", c.rejected_inconsistent}};
-      ordered_json div0 = ordered_json::array();
-      for (const auto& d : a.divergences_run0)
-        div0.push_back({{"time_s", d.time_s},
-                        {"radar", s.radars[static_cast<std::size_t>(d.radar)].id},
-                        {"statistic", d.statistic},
-                        {"threshold", d.threshold}});
-      j["association"]["divergences"] = {
-          {"mean_per_run", a.divergences}, {"runs_diverged", a.runs_diverged}, {"run0", div0}};
-      j["fused_picture"] = {{"gospa_before", a.gospa_before},
-                            {"gospa_after", a.gospa_after},
-                            {"duplicates_before", a.duplicates_before},
-                            {"duplicates_after", a.duplicates_after}};
-    }
-  }
+  addAssociationJson(s, j);
   if (s.motion.enabled) {
     const sim::MotionConsistencySummary& m = s.motion;
     j["motion_consistency"] = {{"false_alarm_probability", m.alpha},

@@ -334,3 +334,95 @@ BiasEstimate AskfEstimator::estimate() const {
 }
 
 }  // namespace radreg
+
+namespace radreg {
+
+AskfEstimator::State AskfEstimator::state() const {
+  State s;
+  for (const std::uint64_t label : order_) {
+    const TargetState& t = targets_.at(label);
+    s.targets.push_back({label, t.offset, t.time_s, t.x0, t.scans});
+  }
+  s.x = x_;
+  s.P = P_;
+  s.A = A_;
+  s.linearization_point = b_lin_;
+  s.measurements = measurements_;
+  s.rebuilds = rebuilds_;
+  s.intake = intake_;
+  s.last_time_s = last_time_;
+  return s;
+}
+
+void AskfEstimator::restore(const State& s) {
+  const int m = static_cast<int>(sites_.size());
+  const int nb = kBiasDim * m;
+  const int n = nb + kStateDim * static_cast<int>(s.targets.size());
+  checkVector("x", s.x, n);
+  checkVector("linearization_point", s.linearization_point, nb);
+  if (options_.form == AskfForm::kCovariance) {
+    checkMatrix("P", s.P, n, n);
+    checkSymmetric("P", s.P);
+    if (s.A.size() != 0) throw InputError("A", "must be empty for the covariance form");
+  } else {
+    checkMatrix("A", s.A, n + 1, n + 1);
+    checkSymmetric("A", s.A);
+    if (s.P.size() != 0) throw InputError("P", "must be empty for the information form");
+  }
+  s.intake.validate("intake");
+  if (s.measurements < 0) throw InputError("measurements", "must be >= 0");
+  if (s.rebuilds < 0) throw InputError("rebuilds", "must be >= 0");
+  if (!(std::isfinite(s.last_time_s) ||
+        (s.last_time_s < 0 && std::isinf(s.last_time_s) && s.targets.empty())))
+    throw InputError("last_time_s", "must be finite (or -inf before the first scan)");
+  std::unordered_map<std::uint64_t, TargetState> targets;
+  std::vector<std::uint64_t> order;
+  for (std::size_t i = 0; i < s.targets.size(); ++i) {
+    const State::Target& st = s.targets[i];
+    const std::string f = "targets[" + std::to_string(i) + "]";
+    if (st.offset != nb + kStateDim * static_cast<int>(i))
+      throw InputError(f + ".offset", "must be " +
+                                          std::to_string(nb + kStateDim * static_cast<int>(i)) +
+                                          " (targets in the order of their offsets), got " +
+                                          std::to_string(st.offset));
+    if (!std::isfinite(st.time_s) || st.time_s > s.last_time_s)
+      throw InputError(f + ".time_s", "must be finite and not after last_time_s");
+    if (!st.x0.allFinite()) throw InputError(f + ".x0", "must be finite");
+    if (options_.form == AskfForm::kCovariance && !st.scans.empty())
+      throw InputError(f + ".scans", "must be empty for the covariance form");
+    for (std::size_t k = 0; k < st.scans.size(); ++k) {
+      const ScanRecord& rec = st.scans[k];
+      const std::string fk = f + ".scans[" + std::to_string(k) + "]";
+      if (!std::isfinite(rec.time_s) || !rec.p0.allFinite())
+        throw InputError(fk, "must have a finite time and position");
+      for (const Report& r : rec.reports)
+        if (r.radar < 0 || r.radar >= m || !r.polar.allFinite() ||
+            !(std::isfinite(r.extra_sigma_m) && r.extra_sigma_m >= 0.0))
+          throw InputError(fk + ".reports", "a report of no radar of the network, or not finite");
+      if (rec.reference && !(rec.reference->position.allFinite() && rec.reference->sigma_m > 0.0 &&
+                             std::isfinite(rec.reference->sigma_m)))
+        throw InputError(fk + ".reference", "must have a finite position and a sigma > 0");
+    }
+    TargetState t;
+    t.offset = st.offset;
+    t.time_s = st.time_s;
+    t.profile = options_.process_noise.of(st.label);
+    t.x0 = st.x0;
+    t.scans = st.scans;
+    if (!targets.emplace(st.label, std::move(t)).second)
+      throw InputError(f + ".label", "a target given twice");
+    order.push_back(st.label);
+  }
+  targets_ = std::move(targets);
+  order_ = std::move(order);
+  x_ = s.x;
+  P_ = s.P;
+  A_ = s.A;
+  b_lin_ = s.linearization_point;
+  measurements_ = s.measurements;
+  rebuilds_ = s.rebuilds;
+  intake_ = s.intake;
+  last_time_ = s.last_time_s;
+}
+
+}  // namespace radreg

@@ -111,7 +111,8 @@ void NetworkEstimator::addScan(const Scan& scan) {
 
 void NetworkEstimator::ensureBlockInformation() {
   if (info_current_) return;
-  info_.assign(graph_.ordered(), fusion_->parallel());  // each row in radar-set order: deterministic
+  info_.assign(graph_.ordered(),
+               fusion_->parallel());  // each row in radar-set order: deterministic
   info_current_ = true;
 }
 
@@ -147,7 +148,8 @@ void NetworkEstimator::update(const TargetScans& target_scans,
   }
   last_trace_ = units_trace;
   trace_ += last_trace_;
-  info_current_ = false;  // the graph's units change below (and info_ may still hold this scan's units)
+  info_current_ =
+      false;  // the graph's units change below (and info_ may still hold this scan's units)
   accumulateUnits(units);
   if (evaluated) *evaluated = std::move(units);  // spent: the caller frees them
 }

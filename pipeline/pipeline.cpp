@@ -500,46 +500,17 @@ IntakeCounts Pipeline::intake() const {
 
 namespace {
 
-PipelineState::EstimatorState estimatorState(const RegistrationEstimator& e) {
-  if (const auto* p = dynamic_cast<const PairwiseEstimator*>(&e)) return p->state();
-  if (const auto* p = dynamic_cast<const NetworkEstimator*>(&e)) return p->state();
-  if (const auto* p = dynamic_cast<const DynamicEstimator*>(&e)) return p->state();
-  throw InputError("estimator", "the ASKF's state cannot be saved; use pseudo or dynamic");
-}
-
-// The alternative of PipelineState::EstimatorState that `e` saves and restores.
-std::size_t stateIndex(const RegistrationEstimator& e) {
-  if (dynamic_cast<const PairwiseEstimator*>(&e)) return 0;
-  if (dynamic_cast<const NetworkEstimator*>(&e)) return 1;
-  if (dynamic_cast<const DynamicEstimator*>(&e)) return 2;
-  throw InputError("estimator", "the ASKF's state cannot be restored; use pseudo or dynamic");
-}
-
-const char* stateKind(std::size_t index) {
-  switch (index) {
-    case 0:
-      return "pairwise";
-    case 1:
-      return "network";
-    default:
-      return "dynamic";
-  }
-}
-
-void restoreEstimator(RegistrationEstimator& e, const PipelineState::EstimatorState& s,
-                      const std::string& field) {
-  const std::size_t kind = stateIndex(e);
-  if (kind != s.index())
-    throw InputError(field, std::string("holds a ") + stateKind(s.index()) +
-                                " estimator's state, this pipeline runs a " + stateKind(kind));
+// `s` into `e`, every refusal named under `field` ("state.estimator.units[0].radars").
+void restoreEstimator(RegistrationEstimator& e, const StateNode& s, const std::string& field) {
+  const StateNode* type = s.find("type");
+  if (type && type->isString() && type->stringValue() != e.stateKind())
+    throw InputError(field + ".type", "holds a " + type->stringValue() +
+                                          " estimator's state, this pipeline runs a " +
+                                          e.stateKind());
   try {
-    if (auto* p = std::get_if<PairwiseEstimator::State>(&s))
-      dynamic_cast<PairwiseEstimator&>(e).restore(*p);
-    if (auto* p = std::get_if<NetworkEstimator::State>(&s))
-      dynamic_cast<NetworkEstimator&>(e).restore(*p);
-    if (auto* p = std::get_if<DynamicEstimator::State>(&s))
-      dynamic_cast<DynamicEstimator&>(e).restore(*p);
+    e.restoreState(StateReader(s, ""));
   } catch (const InputError& err) {
+    if (err.field().empty()) throw InputError(field, err.what());
     throw InputError(field + "." + err.field(), field + "." + err.what(), InputError::Verbatim{});
   }
 }
@@ -576,8 +547,8 @@ PipelineState Pipeline::state() {
   s.fusion = fusion_;
   s.window_s = options_.window_s;
   s.direct_labels = options_.direct_labels;
-  s.estimator = estimatorState(*estimator_);
-  if (younger_) s.younger = estimatorState(*younger_);
+  s.estimator = estimator_->saveState();
+  if (younger_) s.younger = younger_->saveState();
   s.started = started_;
   s.started_s = started_s_;
   s.younger_started_s = younger_started_s_;

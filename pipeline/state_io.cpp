@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "radreg/engine/error.hpp"
+#include "radreg/engine/state_node.hpp"
 
 namespace radreg::pipeline {
 namespace {
@@ -114,23 +115,55 @@ json frontEndJson(const association::AssociationFrontEnd::State& f) {
           {"next_label", f.next_label}};
 }
 
-// As the reports give them (kIntakeCounts): the cooperative targets' under "references".
-json intake(const IntakeCounts& c) {
-  json j = json::object(), refs = json::object();
-  for (const IntakeCountField& f : kIntakeCounts) (f.reference ? refs : j)[f.name] = c.*f.member;
-  j["references"] = std::move(refs);
-  return j;
+// A state tree (engine/state_node.hpp) as JSON, and JSON as a state tree: the estimators' part
+// of the file is theirs (RegistrationEstimator::saveState), written as they give it.
+json toJson(const StateNode& n) {
+  if (n.isNull()) return nullptr;
+  if (n.isBool()) return n.boolValue();
+  if (n.isInteger()) return n.integerValue();
+  if (n.isUnsigned()) return n.unsignedValue();
+  if (n.isNumber()) return n.numberValue();  // NaN and infinities are written as null
+  if (n.isString()) return n.stringValue();
+  if (n.isArray()) {
+    json a = json::array();
+    for (const StateNode& e : n.elements()) a.push_back(toJson(e));
+    return a;
+  }
+  json o = json::object();
+  for (const auto& [k, v] : n.members()) o[k] = toJson(v);
+  return o;
 }
 
-json local(const LocalInformation& li) {
-  json j = {
-      {"radars", li.radars}, {"Y", mat(li.Y)}, {"y", vec(li.y)}, {"measurements", li.measurements}};
-  if (!std::isnan(li.cost)) {  // a cost not known stays left out (no residual test)
-    j["cost"] = li.cost;
-    j["residual_dof"] = li.residual_dof;
+StateNode fromJson(const json& j) {
+  switch (j.type()) {
+    case json::value_t::boolean:
+      return j.get<bool>();
+    case json::value_t::number_integer:
+      return j.get<std::int64_t>();
+    case json::value_t::number_unsigned:
+      return j.get<std::uint64_t>();
+    case json::value_t::number_float:
+      return j.get<double>();
+    case json::value_t::string:
+      return j.get<std::string>();
+    case json::value_t::array: {
+      StateNode::Array a;
+      a.reserve(j.size());
+      for (const json& e : j) a.push_back(fromJson(e));
+      return a;
+    }
+    case json::value_t::object: {
+      StateNode::Members m;
+      m.reserve(j.size());
+      for (const auto& [k, v] : j.items()) m.emplace_back(k, fromJson(v));
+      return m;
+    }
+    default:
+      return {};
   }
-  return j;
 }
+
+json intake(const IntakeCounts& c) { return toJson(intakeNode(c)); }
 
 // The network checks' records, each a flat array: [part, a, b, block, n, cost, y (2 kBiasDim),
 // the upper triangle of Y row by row].
@@ -153,285 +186,11 @@ json monitorJson(const graph::EdgeMonitor::State& m) {
           {"records", std::move(records)}};
 }
 
-json estimatorJson(const PipelineState::EstimatorState& s) {
-  if (const auto* p = std::get_if<PairwiseEstimator::State>(&s)) {
-    json j = {{"type", "pairwise"},
-              {"Y", mat(p->Y)},
-              {"y", vec(p->y)},
-              {"measurements", p->measurements},
-              {"linearization_point", vec(p->linearization_point)},
-              {"intake", intake(p->intake)}};
-    if (!std::isnan(p->cost)) j["cost"] = p->cost;
-    return j;
-  }
-  if (const auto* p = std::get_if<NetworkEstimator::State>(&s)) {
-    json units = json::array();
-    for (const LocalInformation& li : p->units) units.push_back(local(li));
-    return {{"type", "network"},
-            {"units", std::move(units)},
-            {"linearization_point", vec(p->linearization_point)},
-            {"trace", p->trace},
-            {"last_trace", p->last_trace},
-            {"trace_at_solve", p->trace_at_solve},
-            {"intake", intake(p->intake)},
-            {"batch",
-             {{"pipelined", p->batch.pipelined},
-              {"re_evaluated", p->batch.re_evaluated},
-              {"grouped_ahead", p->batch.grouped_ahead}}}};
-  }
-  const auto& d = std::get<DynamicEstimator::State>(s);
-  json targets = json::array();
-  for (const auto& t : d.targets) {
-    json obs = json::array();
-    for (const auto& o : t.observations)
-      obs.push_back({o.radar, o.value[0], o.value[1], o.value[2], o.var});
-    // A smoothed state not yet determined is NaN (JSON null), as is the state then.
-    json smooth = json::array();
-    for (const Vec6& p : t.smooth) smooth.push_back(p.allFinite() ? vec(p) : json(nullptr));
-    targets.push_back({{"label", t.label},
-                       {"observations", std::move(obs)},
-                       {"times", t.times},
-                       {"starts", t.starts},
-                       {"filter",
-                        {{"A", mat(t.filter.A)},
-                         {"radars", t.filter.radars},
-                         {"time_s", t.filter.time_s},
-                         {"observations", t.filter.observations}}},
-                       {"local", local(t.local)},
-                       {"lin_radars", t.lin_radars},
-                       {"lin_b", vec(t.lin_b)},
-                       {"state", t.state.allFinite() ? vec(t.state) : json(nullptr)},
-                       {"has_state", t.has_state},
-                       {"smooth", std::move(smooth)}});
-  }
-  return {{"type", "dynamic"},
-          {"targets", std::move(targets)},
-          {"retired",
-           {{"Y", mat(d.retired.Y)},
-            {"y", vec(d.retired.y)},
-            {"measurements", d.retired.measurements}}},
-          {"retired_targets", d.retired_targets},
-          {"retired_for_limit", d.retired_for_limit},
-          {"label_splits", d.label_splits},
-          {"retired_chi2", d.retired_chi2},
-          {"retired_dof", d.retired_dof},
-          {"retired_tested", d.retired_tested},
-          {"retired_flagged", d.retired_flagged},
-          {"linearization_point", vec(d.linearization_point)},
-          {"intake", intake(d.intake)},
-          {"replays", d.replays},
-          {"last_time_s", time(d.last_time_s)},
-          {"divergence",
-           {{"step_alarms", d.divergence.step_alarms},
-            {"residual_alarms", d.divergence.residual_alarms},
-            {"hold_sigma", vec(d.divergence.hold_sigma)},
-            {"last_mean", vec(d.divergence.last_mean)},
-            {"last_sigma", vec(d.divergence.last_sigma)},
-            {"reason", d.divergence.reason}}}};
-}
-
 // ---------------------------------------------------------------------------------------------
-// Reading: every access names its field path, every object's keys are checked.
+// Reading: the document as a state tree, read by StateReader (every access names its field
+// path, every object's keys are checked).
 
-class Reader {
- public:
-  Reader(const json& j, std::string path, const std::string& source)
-      : j_(j), path_(std::move(path)), source_(source) {}
-
-  [[noreturn]] void fail(const std::string& field, const std::string& what) const {
-    const std::string f = field.empty() ? path_ : (path_.empty() ? field : path_ + "." + field);
-    throw InputError(f, source_ + ": " + f + ": " + what, InputError::Verbatim{});
-  }
-  [[noreturn]] void fail(const std::string& what) const { fail("", what); }
-
-  /// This value is an object with exactly `keys`.
-  void object(std::initializer_list<const char*> keys) const {
-    object(std::vector<std::string>(keys.begin(), keys.end()));
-  }
-  void object(const std::vector<std::string>& keys) const {
-    if (!j_.is_object()) fail("must be an object, got " + brief(j_));
-    std::set<std::string> want(keys.begin(), keys.end());
-    for (const auto& [k, v] : j_.items())
-      if (!want.count(k)) fail(k, "is not a field here");
-    for (const std::string& k : want)
-      if (!j_.contains(k)) fail(k, "is missing");
-  }
-  /// ... with `optional` keys that may be left out.
-  void object(std::initializer_list<const char*> keys,
-              std::initializer_list<const char*> optional) const {
-    if (!j_.is_object()) fail("must be an object, got " + brief(j_));
-    std::set<std::string> want(keys.begin(), keys.end()), may(optional.begin(), optional.end());
-    for (const auto& [k, v] : j_.items())
-      if (!want.count(k) && !may.count(k)) fail(k, "is not a field here");
-    for (const std::string& k : want)
-      if (!j_.contains(k)) fail(k, "is missing");
-  }
-  bool has(const std::string& key) const { return j_.is_object() && j_.contains(key); }
-  Reader at(const std::string& key) const {
-    if (!j_.is_object()) fail("must be an object, got " + brief(j_));
-    if (!j_.contains(key)) fail(key, "is missing");
-    return Reader(j_[key], path_.empty() ? key : path_ + "." + key, source_);
-  }
-  Reader at(std::size_t i) const {
-    if (i >= size()) fail("has no entry " + std::to_string(i));
-    return Reader(j_[i], path_ + "[" + std::to_string(i) + "]", source_);
-  }
-  const json& raw() const { return j_; }
-  std::size_t size() const {
-    if (!j_.is_array()) fail("must be an array, got " + brief(j_));
-    return j_.size();
-  }
-
-  double number() const {
-    if (!j_.is_number()) fail("must be a number, got " + brief(j_));
-    const double v = j_.get<double>();
-    if (!std::isfinite(v)) fail("must be finite");
-    return v;
-  }
-  /// A number, or "inf", "-inf" for one not known yet.
-  double extendedNumber() const {
-    if (j_.is_string()) {
-      const std::string v = j_.get<std::string>();
-      if (v == "inf") return std::numeric_limits<double>::infinity();
-      if (v == "-inf") return -std::numeric_limits<double>::infinity();
-      fail("must be a number, \"inf\" or \"-inf\", got '" + v + "'");
-    }
-    return number();
-  }
-  /// A time that is null before the first one.
-  double time() const {
-    if (j_.is_null()) return -std::numeric_limits<double>::infinity();
-    return number();
-  }
-  std::int64_t integer() const {
-    if (!j_.is_number_integer() ||
-        (j_.is_number_unsigned() &&
-         j_.get<std::uint64_t>() >
-             static_cast<std::uint64_t>(std::numeric_limits<std::int64_t>::max())))
-      fail("must be an integer, got " + brief(j_));
-    return j_.get<std::int64_t>();
-  }
-  std::uint64_t unsignedInteger() const {
-    if (!j_.is_number_unsigned()) fail("must be a whole number >= 0, got " + brief(j_));
-    return j_.get<std::uint64_t>();
-  }
-  int smallInt(std::int64_t lo, std::int64_t hi) const {
-    const std::int64_t v = integer();
-    if (v < lo || v > hi)
-      fail("must be in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], got " +
-           std::to_string(v));
-    return static_cast<int>(v);
-  }
-  bool boolean() const {
-    if (!j_.is_boolean()) fail("must be true or false, got " + brief(j_));
-    return j_.get<bool>();
-  }
-  std::string string() const {
-    if (!j_.is_string()) fail("must be a string, got " + brief(j_));
-    return j_.get<std::string>();
-  }
-  VecX vector() const {
-    VecX v(static_cast<Eigen::Index>(size()));
-    for (std::size_t i = 0; i < j_.size(); ++i) v[static_cast<Eigen::Index>(i)] = at(i).number();
-    return v;
-  }
-  template <int N>
-  Eigen::Matrix<double, N, 1> fixed() const {
-    const VecX v = vector();
-    if (v.size() != N)
-      fail("must have " + std::to_string(N) + " values, got " + std::to_string(v.size()));
-    return v;
-  }
-  MatX matrix() const {
-    const std::size_t rows = size();
-    MatX m;
-    for (std::size_t i = 0; i < rows; ++i) {
-      const VecX r = at(i).vector();
-      if (i == 0) m.resize(static_cast<Eigen::Index>(rows), r.size());
-      if (r.size() != m.cols())
-        at(i).fail("must have " + std::to_string(m.cols()) + " values like the first row, got " +
-                   std::to_string(r.size()));
-      m.row(static_cast<Eigen::Index>(i)) = r.transpose();
-    }
-    return m;
-  }
-  template <class T>
-  std::vector<T> list(T (Reader::*get)() const) const {
-    std::vector<T> out;
-    const std::size_t n = size();
-    out.reserve(n);
-    for (std::size_t i = 0; i < n; ++i) out.push_back((at(i).*get)());
-    return out;
-  }
-  std::vector<RadarIndex> radars() const {
-    std::vector<RadarIndex> out;
-    for (std::size_t i = 0, n = size(); i < n; ++i)
-      out.push_back(
-          static_cast<RadarIndex>(at(i).smallInt(-1, std::numeric_limits<RadarIndex>::max())));
-    return out;
-  }
-
- private:
-  static std::string brief(const json& j) {
-    std::string s = j.dump();
-    if (s.size() > 40) s = s.substr(0, 37) + "...";
-    return "'" + s + "'";
-  }
-  const json& j_;
-  std::string path_;
-  const std::string& source_;
-};
-
-IntakeCounts readIntake(const Reader& r) {
-  std::vector<std::string> radar_keys, reference_keys;
-  for (const IntakeCountField& f : kIntakeCounts)
-    (f.reference ? reference_keys : radar_keys).push_back(f.name);
-  radar_keys.push_back("references");
-  r.object(radar_keys);
-  IntakeCounts c;
-  const Reader refs = r.at("references");
-  // States written before the counts had one list give the references as an array in
-  // kIntakeCounts' order.
-  const bool listed = refs.raw().is_array();
-  if (listed && refs.size() != reference_keys.size())
-    refs.fail("must be [received, used, rejected_invalid, rejected_duplicate, rejected_unpaired]");
-  if (!listed) refs.object(reference_keys);
-  std::size_t k = 0;
-  for (const IntakeCountField& f : kIntakeCounts) {
-    if (!f.reference)
-      c.*f.member = r.at(f.name).integer();
-    else
-      c.*f.member = listed ? refs.at(k++).integer() : refs.at(f.name).integer();
-  }
-  return c;
-}
-
-LocalInformation readLocal(const Reader& r) {
-  r.object({"radars", "Y", "y", "measurements"}, {"cost", "residual_dof"});
-  LocalInformation li;
-  li.radars = r.at("radars").radars();
-  li.Y = r.at("Y").matrix();
-  li.y = r.at("y").vector();
-  li.measurements = r.at("measurements").integer();
-  // States written before the residual test have no cost: it stays not known (NaN).
-  if (r.has("cost") != r.has("residual_dof")) r.fail("cost and residual_dof go together");
-  if (r.has("cost")) {
-    li.cost = r.at("cost").number();
-    li.residual_dof = r.at("residual_dof").integer();
-    if (li.residual_dof < 0) r.at("residual_dof").fail("must be >= 0");
-  } else {
-    li.cost = std::numeric_limits<double>::quiet_NaN();
-  }
-  return li;
-}
-
-std::vector<std::uint32_t> readStarts(const Reader& r) {
-  std::vector<std::uint32_t> out;
-  for (std::size_t i = 0, n = r.size(); i < n; ++i)
-    out.push_back(
-        static_cast<std::uint32_t>(r.at(i).smallInt(0, std::numeric_limits<std::int32_t>::max())));
-  return out;
-}
+using Reader = StateReader;
 
 template <int R, int C>
 Eigen::Matrix<double, R, C> fixedMatrix(const Reader& r) {
@@ -581,119 +340,6 @@ graph::EdgeMonitor::State readMonitor(const Reader& r) {
   return m;
 }
 
-PipelineState::EstimatorState readEstimator(const Reader& r) {
-  if (!r.raw().is_object() || !r.raw().contains("type")) r.fail("must be an object with a type");
-  const std::string type = r.at("type").string();
-  if (type == "pairwise") {
-    r.object({"type", "Y", "y", "measurements", "linearization_point", "intake"}, {"cost"});
-    PairwiseEstimator::State s;
-    constexpr int d = 2 * kBiasDim;
-    const MatX Y = r.at("Y").matrix();
-    if (Y.rows() != d || Y.cols() != d)
-      r.at("Y").fail("must be " + std::to_string(d) + " x " + std::to_string(d) + ", got " +
-                     std::to_string(Y.rows()) + " x " + std::to_string(Y.cols()));
-    s.Y = Y;
-    s.y = r.at("y").fixed<d>();
-    s.measurements = r.at("measurements").integer();
-    s.linearization_point = r.at("linearization_point").fixed<d>();
-    s.intake = readIntake(r.at("intake"));
-    // States written before the residual test have no cost: it stays not known (NaN).
-    s.cost = r.has("cost") ? r.at("cost").number() : std::numeric_limits<double>::quiet_NaN();
-    return s;
-  }
-  if (type == "network") {
-    r.object({"type", "units", "linearization_point", "trace", "last_trace", "trace_at_solve",
-              "intake", "batch"});
-    NetworkEstimator::State s;
-    const Reader units = r.at("units");
-    for (std::size_t i = 0, n = units.size(); i < n; ++i) s.units.push_back(readLocal(units.at(i)));
-    s.linearization_point = r.at("linearization_point").vector();
-    s.trace = r.at("trace").number();
-    s.last_trace = r.at("last_trace").number();
-    s.trace_at_solve = r.at("trace_at_solve").number();
-    s.intake = readIntake(r.at("intake"));
-    const Reader b = r.at("batch");
-    b.object({"pipelined", "re_evaluated", "grouped_ahead"});
-    s.batch.pipelined = b.at("pipelined").integer();
-    s.batch.re_evaluated = b.at("re_evaluated").integer();
-    s.batch.grouped_ahead = b.at("grouped_ahead").integer();
-    return s;
-  }
-  if (type != "dynamic")
-    r.at("type").fail("must be pairwise, network or dynamic, got '" + type + "'");
-  r.object({"type", "targets", "retired", "retired_targets", "retired_chi2", "retired_dof",
-            "retired_tested", "retired_flagged", "linearization_point", "intake", "replays",
-            "last_time_s"},
-           {"divergence", "retired_for_limit", "label_splits"});
-  DynamicEstimator::State s;
-  const Reader targets = r.at("targets");
-  for (std::size_t i = 0, n = targets.size(); i < n; ++i) {
-    const Reader t = targets.at(i);
-    t.object({"label", "observations", "times", "starts", "filter", "local", "lin_radars", "lin_b",
-              "state", "has_state", "smooth"});
-    DynamicEstimator::TargetState ts;
-    ts.label = t.at("label").unsignedInteger();
-    const Reader obs = t.at("observations");
-    for (std::size_t k = 0, m = obs.size(); k < m; ++k) {
-      const Reader o = obs.at(k);
-      if (o.size() != 5) o.fail("must be [radar, value0, value1, value2, variance]");
-      DynamicEstimator::TargetState::Observation ob;
-      ob.radar = static_cast<RadarIndex>(
-          o.at(std::size_t{0}).smallInt(-1, std::numeric_limits<RadarIndex>::max()));
-      ob.value = Vec3(o.at(1).number(), o.at(2).number(), o.at(3).number());
-      ob.var = o.at(4).number();
-      ts.observations.push_back(ob);
-    }
-    ts.times = t.at("times").list<double>(&Reader::number);
-    ts.starts = readStarts(t.at("starts"));
-    const Reader f = t.at("filter");
-    f.object({"A", "radars", "time_s", "observations"});
-    ts.filter.A = f.at("A").matrix();
-    ts.filter.radars = f.at("radars").radars();
-    ts.filter.time_s = f.at("time_s").number();
-    ts.filter.observations = f.at("observations").integer();
-    ts.local = readLocal(t.at("local"));
-    ts.lin_radars = t.at("lin_radars").radars();
-    ts.lin_b = t.at("lin_b").vector();
-    ts.has_state = t.at("has_state").boolean();
-    constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-    ts.state = t.at("state").raw().is_null() && !ts.has_state ? Vec6::Constant(kNaN)
-                                                              : t.at("state").fixed<6>();
-    const Reader sm = t.at("smooth");
-    for (std::size_t k = 0, m = sm.size(); k < m; ++k)
-      ts.smooth.push_back(sm.at(k).raw().is_null() ? Vec6::Constant(kNaN) : sm.at(k).fixed<6>());
-    s.targets.push_back(std::move(ts));
-  }
-  const Reader ret = r.at("retired");
-  ret.object({"Y", "y", "measurements"});
-  s.retired.Y = ret.at("Y").matrix();
-  s.retired.y = ret.at("y").vector();
-  s.retired.measurements = ret.at("measurements").integer();
-  s.retired_targets = r.at("retired_targets").integer();
-  // States written before the open-target limit have none.
-  if (r.has("retired_for_limit")) s.retired_for_limit = r.at("retired_for_limit").integer();
-  if (r.has("label_splits")) s.label_splits = r.at("label_splits").integer();
-  s.retired_chi2 = r.at("retired_chi2").number();
-  s.retired_dof = r.at("retired_dof").number();
-  s.retired_tested = r.at("retired_tested").smallInt(0, std::numeric_limits<int>::max());
-  s.retired_flagged = r.at("retired_flagged").smallInt(0, std::numeric_limits<int>::max());
-  s.linearization_point = r.at("linearization_point").vector();
-  s.intake = readIntake(r.at("intake"));
-  s.replays = r.at("replays").integer();
-  s.last_time_s = r.at("last_time_s").time();
-  if (r.has("divergence")) {  // states written before the guard have none
-    const Reader g = r.at("divergence");
-    g.object({"step_alarms", "residual_alarms", "hold_sigma", "last_mean", "last_sigma", "reason"});
-    s.divergence.step_alarms = g.at("step_alarms").integer();
-    s.divergence.residual_alarms = g.at("residual_alarms").integer();
-    s.divergence.hold_sigma = g.at("hold_sigma").vector();
-    s.divergence.last_mean = g.at("last_mean").vector();
-    s.divergence.last_sigma = g.at("last_sigma").vector();
-    s.divergence.reason = g.at("reason").string();
-  }
-  return s;
-}
-
 // nlohmann recurses per level: bound the nesting before it parses.
 // The nesting depth and, before any tree is built, the values: each comma and each opening
 // bracket outside strings starts one more (the parser's own count, below, also counts the
@@ -733,6 +379,93 @@ void checkShape(const std::string& text, const std::string& source) {
                      InputError::Verbatim{});
 }
 
+PipelineState readDocument(const json& doc) {
+  const StateNode tree = fromJson(doc);
+  const Reader r(tree, "");
+  if (!doc.is_object() || !doc.contains("format") || !doc["format"].is_string() ||
+      doc["format"] != kFormat)
+    r.fail("format", std::string("must be \"") + kFormat + "\": not a radreg state file");
+  if (r.at("version").integer() != kVersion)
+    r.fail("version", "must be " + std::to_string(kVersion) + " (this radreg reads version " +
+                          std::to_string(kVersion) + "), got " + doc["version"].dump());
+  r.object(
+      {"format", "version", "sites", "estimator_kind", "fusion", "window_s", "direct_labels",
+       "estimator", "younger", "started", "started_s", "younger_started_s", "intake_before_younger",
+       "intake_replaced", "trackers", "front_end", "track_labels", "counts", "last_time_s"},
+      {"monitor"});
+  PipelineState s;
+  const Reader sites = r.at("sites");
+  for (std::size_t i = 0, n = sites.size(); i < n; ++i) {
+    const Reader site = sites.at(i);
+    site.object({"id", "position_m", "axes", "sigma"}, {"measures", "datum", "refraction_k"});
+    RadarSite rs;
+    rs.id = site.at("id").string();
+    rs.position = site.at("position_m").fixed<3>();
+    rs.sigma = site.at("sigma").fixed<3>();
+    rs.axes = fixedMatrix<3, 3>(site.at("axes"));
+    if (site.has("measures")) {
+      const std::string m = site.at("measures").string();
+      if (m != "height")
+        site.at("measures").fail("must be \"height\" (or left out), got \"" + m + "\"");
+      rs.measures = Measures::kRangeAzimuthHeight;
+    }
+    if (site.has("refraction_k")) rs.refraction_k = site.at("refraction_k").number();
+    if (site.has("datum")) {
+      const Vec3 d = site.at("datum").fixed<3>();
+      rs.datum = {d[0], d[1], d[2]};
+    }
+    s.sites.push_back(rs);
+  }
+  try {
+    s.kind = parseEstimatorKind(r.at("estimator_kind").string());
+    s.fusion = parseFusion(r.at("fusion").string());
+  } catch (const InputError& e) {
+    r.fail(e.what());
+  }
+  s.window_s = r.at("window_s").number();
+  s.direct_labels = r.at("direct_labels").boolean();
+  s.estimator = r.at("estimator").node();
+  if (!doc["younger"].is_null()) s.younger = r.at("younger").node();
+  s.started = r.at("started").boolean();
+  s.started_s = r.at("started_s").number();
+  s.younger_started_s = r.at("younger_started_s").number();
+  s.intake_before_younger = readIntake(r.at("intake_before_younger"));
+  s.intake_replaced = readIntake(r.at("intake_replaced"));
+  const Reader trackers = r.at("trackers");
+  for (std::size_t i = 0, n = trackers.size(); i < n; ++i)
+    s.trackers.push_back(readTracker(trackers.at(i)));
+  if (!doc["front_end"].is_null()) s.front_end = readFrontEnd(r.at("front_end"));
+  const Reader labels = r.at("track_labels");
+  for (std::size_t i = 0, n = labels.size(); i < n; ++i) {
+    const Reader l = labels.at(i);
+    if (l.size() != 3) l.fail("must be [radar, local_id, label]");
+    s.track_labels.push_back(
+        {{static_cast<RadarIndex>(
+              l.at(std::size_t{0}).smallInt(0, std::numeric_limits<RadarIndex>::max())),
+          l.at(1).unsignedInteger()},
+         l.at(2).unsignedInteger()});
+  }
+  const Reader c = r.at("counts");
+  c.object({"received", "rejected_out_of_order", "rejected_out_of_order_references", "untracked",
+            "tracked", "direct", "restarts", "window_replacements", "references_not_used"},
+           {"rejected_implausible"});
+  s.counts.received = c.at("received").integer();
+  s.counts.rejected_out_of_order = c.at("rejected_out_of_order").integer();
+  s.counts.rejected_out_of_order_references = c.at("rejected_out_of_order_references").integer();
+  s.counts.untracked = c.at("untracked").integer();
+  s.counts.tracked = c.at("tracked").integer();
+  s.counts.direct = c.at("direct").integer();
+  s.counts.restarts = c.at("restarts").integer();
+  s.counts.window_replacements = c.at("window_replacements").integer();
+  s.counts.references_not_used = c.at("references_not_used").integer();
+  if (c.has("rejected_implausible"))  // states written before the check have none
+    s.counts.rejected_implausible = c.at("rejected_implausible").integer();
+  s.last_time_s = r.at("last_time_s").time();
+  // States written before the network checks, or with them off, have none.
+  if (r.has("monitor") && !doc["monitor"].is_null()) s.monitor = readMonitor(r.at("monitor"));
+  return s;
+}
+
 }  // namespace
 
 std::string stateToJson(const PipelineState& s) {
@@ -760,8 +493,8 @@ std::string stateToJson(const PipelineState& s) {
               {"fusion", toString(s.fusion)},
               {"window_s", s.window_s},
               {"direct_labels", s.direct_labels},
-              {"estimator", estimatorJson(s.estimator)},
-              {"younger", s.younger ? estimatorJson(*s.younger) : json(nullptr)},
+              {"estimator", toJson(s.estimator)},
+              {"younger", s.younger ? toJson(*s.younger) : json(nullptr)},
               {"started", s.started},
               {"started_s", s.started_s},
               {"younger_started_s", s.younger_started_s},
@@ -821,89 +554,12 @@ PipelineState stateFromJson(const std::string& text, const std::string& source) 
     throw InputError("(file)", source + ": not a radreg state (JSON): " + e.what(),
                      InputError::Verbatim{});
   }
-  const Reader r(doc, "", source);
-  if (!doc.is_object() || !doc.contains("format") || !doc["format"].is_string() ||
-      doc["format"] != kFormat)
-    r.fail("format", std::string("must be \"") + kFormat + "\": not a radreg state file");
-  if (r.at("version").integer() != kVersion)
-    r.fail("version", "must be " + std::to_string(kVersion) + " (this radreg reads version " +
-                          std::to_string(kVersion) + "), got " + doc["version"].dump());
-  r.object(
-      {"format", "version", "sites", "estimator_kind", "fusion", "window_s", "direct_labels",
-       "estimator", "younger", "started", "started_s", "younger_started_s", "intake_before_younger",
-       "intake_replaced", "trackers", "front_end", "track_labels", "counts", "last_time_s"},
-      {"monitor"});
-  PipelineState s;
-  const Reader sites = r.at("sites");
-  for (std::size_t i = 0, n = sites.size(); i < n; ++i) {
-    const Reader site = sites.at(i);
-    site.object({"id", "position_m", "axes", "sigma"}, {"measures", "datum", "refraction_k"});
-    RadarSite rs;
-    rs.id = site.at("id").string();
-    rs.position = site.at("position_m").fixed<3>();
-    rs.sigma = site.at("sigma").fixed<3>();
-    rs.axes = fixedMatrix<3, 3>(site.at("axes"));
-    if (site.has("measures")) {
-      const std::string m = site.at("measures").string();
-      if (m != "height")
-        site.at("measures").fail("must be \"height\" (or left out), got \"" + m + "\"");
-      rs.measures = Measures::kRangeAzimuthHeight;
-    }
-    if (site.has("refraction_k")) rs.refraction_k = site.at("refraction_k").number();
-    if (site.has("datum")) {
-      const Vec3 d = site.at("datum").fixed<3>();
-      rs.datum = {d[0], d[1], d[2]};
-    }
-    s.sites.push_back(rs);
-  }
+  // Every refusal below names its field; the file is named here.
   try {
-    s.kind = parseEstimatorKind(r.at("estimator_kind").string());
-    s.fusion = parseFusion(r.at("fusion").string());
+    return readDocument(doc);
   } catch (const InputError& e) {
-    r.fail(e.what());
+    throw InputError(e.field(), source + ": " + e.what(), InputError::Verbatim{});
   }
-  s.window_s = r.at("window_s").number();
-  s.direct_labels = r.at("direct_labels").boolean();
-  s.estimator = readEstimator(r.at("estimator"));
-  if (!doc["younger"].is_null()) s.younger = readEstimator(r.at("younger"));
-  s.started = r.at("started").boolean();
-  s.started_s = r.at("started_s").number();
-  s.younger_started_s = r.at("younger_started_s").number();
-  s.intake_before_younger = readIntake(r.at("intake_before_younger"));
-  s.intake_replaced = readIntake(r.at("intake_replaced"));
-  const Reader trackers = r.at("trackers");
-  for (std::size_t i = 0, n = trackers.size(); i < n; ++i)
-    s.trackers.push_back(readTracker(trackers.at(i)));
-  if (!doc["front_end"].is_null()) s.front_end = readFrontEnd(r.at("front_end"));
-  const Reader labels = r.at("track_labels");
-  for (std::size_t i = 0, n = labels.size(); i < n; ++i) {
-    const Reader l = labels.at(i);
-    if (l.size() != 3) l.fail("must be [radar, local_id, label]");
-    s.track_labels.push_back(
-        {{static_cast<RadarIndex>(
-              l.at(std::size_t{0}).smallInt(0, std::numeric_limits<RadarIndex>::max())),
-          l.at(1).unsignedInteger()},
-         l.at(2).unsignedInteger()});
-  }
-  const Reader c = r.at("counts");
-  c.object({"received", "rejected_out_of_order", "rejected_out_of_order_references", "untracked",
-            "tracked", "direct", "restarts", "window_replacements", "references_not_used"},
-           {"rejected_implausible"});
-  s.counts.received = c.at("received").integer();
-  s.counts.rejected_out_of_order = c.at("rejected_out_of_order").integer();
-  s.counts.rejected_out_of_order_references = c.at("rejected_out_of_order_references").integer();
-  s.counts.untracked = c.at("untracked").integer();
-  s.counts.tracked = c.at("tracked").integer();
-  s.counts.direct = c.at("direct").integer();
-  s.counts.restarts = c.at("restarts").integer();
-  s.counts.window_replacements = c.at("window_replacements").integer();
-  s.counts.references_not_used = c.at("references_not_used").integer();
-  if (c.has("rejected_implausible"))  // states written before the check have none
-    s.counts.rejected_implausible = c.at("rejected_implausible").integer();
-  s.last_time_s = r.at("last_time_s").time();
-  // States written before the network checks, or with them off, have none.
-  if (r.has("monitor") && !doc["monitor"].is_null()) s.monitor = readMonitor(r.at("monitor"));
-  return s;
 }
 
 PipelineState readState(std::istream& in, const std::string& source) {

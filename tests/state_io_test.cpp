@@ -142,6 +142,7 @@ INSTANTIATE_TEST_SUITE_P(
                     Case{"network", 4, true, true, false, EstimatorKind::kPseudo, 0.0},
                     Case{"dynamic", 3, true, true, false, EstimatorKind::kDynamic, 0.0},
                     Case{"dynamic_async", 3, true, true, true, EstimatorKind::kDynamic, 0.0},
+                    Case{"askf", 3, true, true, false, EstimatorKind::kAskf, 0.0},
                     Case{"window", 2, false, true, false, EstimatorKind::kPseudo, 100.0},
                     Case{"tracked", 2, false, false, false, EstimatorKind::kPseudo, 0.0},
                     Case{"tracked_network", 4, true, false, true, EstimatorKind::kPseudo, 0.0},
@@ -217,13 +218,32 @@ TEST(StateIo, WhatIsNotAStateIsRefusedNamingTheField) {
   expectRefused(with([](auto& j) { j["version"] = 1; }), {"version", "1"});
   expectRefused(with([](auto& j) { j["extra"] = 1; }), {"extra", "not a field"});
   expectRefused(with([](auto& j) { j.erase("counts"); }), {"counts", "missing"});
-  expectRefused(with([](auto& j) { j["estimator"]["type"] = "kalman"; }),
-                {"estimator.type", "kalman"});
-  expectRefused(with([](auto& j) { j["estimator"]["Y"][0][0] = "x"; }),
-                {"estimator.Y[0][0]", "must be a number"});
-  expectRefused(with([](auto& j) { j["estimator"]["Y"][1] = {1, 2}; }), {"estimator.Y[1]"});
-  expectRefused(with([](auto& j) { j["estimator"]["measurements"] = 1.5; }),
-                {"estimator.measurements", "integer"});
+  // The estimator's part is the estimator's own (RegistrationEstimator::saveState): read by it
+  // when the state is restored.
+  auto refusedOnRestore = [&](const std::string& text, std::initializer_list<const char*> parts) {
+    Pipeline p(network(c.radars, c.reference), std::make_shared<const AdditivePolarBias>(),
+               optionsOf(c));
+    try {
+      p.restore(stateFromJson(text, "s.json"));
+      ADD_FAILURE() << "accepted: " << text.substr(0, 200);
+    } catch (const InputError& e) {
+      const std::string what = e.what();
+      for (const char* part : parts)
+        EXPECT_NE(what.find(part), std::string::npos) << what << " / " << part;
+    }
+  };
+  refusedOnRestore(with([](auto& j) { j["estimator"]["type"] = "kalman"; }),
+                   {"state.estimator.type", "kalman"});
+  refusedOnRestore(with([](auto& j) { j["estimator"]["Y"][0][0] = "x"; }),
+                   {"state.estimator.Y[0][0]", "must be a number"});
+  refusedOnRestore(with([](auto& j) {
+                     j["estimator"]["Y"][1] = {1, 2};
+                   }),
+                   {"state.estimator.Y[1]"});
+  refusedOnRestore(with([](auto& j) { j["estimator"]["measurements"] = 1.5; }),
+                   {"state.estimator.measurements", "integer"});
+  refusedOnRestore(with([](auto& j) { j["estimator"].erase("y"); }),
+                   {"state.estimator.y", "missing"});
   expectRefused(with([](auto& j) {
                   j["sites"][0]["position_m"] = {1, 2};
                 }),

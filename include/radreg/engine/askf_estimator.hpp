@@ -6,6 +6,7 @@
 #pragma once
 
 #include <cstdint>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <unordered_map>
@@ -84,13 +85,43 @@ class AskfEstimator final : public RegistrationEstimator {
   /// The joint estimate [biases; target states] after the last scan.
   const VecX& jointEstimate() const { return x_; }
 
- private:
-  struct ScanRecord {
-    double time_s = 0.0;
-    std::vector<Report> reports;
-    std::optional<ReferenceReport> reference;
-    Vec3 p0 = Vec3::Zero();  // where it was last linearised
+  /// Everything the filter has learnt, as plain data: restore() on a new filter over the same
+  /// sites and options continues as this one would (each target's process noise comes from
+  /// the options, by its label).
+  struct State {
+    struct ScanRecord {
+      double time_s = 0.0;
+      std::vector<Report> reports;
+      std::optional<ReferenceReport> reference;
+      Vec3 p0 = Vec3::Zero();  ///< Where it was last linearised.
+    };
+    struct Target {
+      std::uint64_t label = 0;
+      int offset = 0;  ///< Of its six states in the joint state.
+      double time_s = 0.0;
+      Vec6 x0 = Vec6::Zero();         ///< Its diffuse prior's mean.
+      std::vector<ScanRecord> scans;  ///< The information form's stored reports.
+    };
+    std::vector<Target> targets;  ///< In the order of their offsets.
+    VecX x;                       ///< The joint estimate.
+    MatX P;                       ///< kCovariance: its covariance (else empty).
+    MatX A;                       ///< kInformation: the augmented joint information.
+    VecX linearization_point;
+    std::int64_t measurements = 0;
+    std::int64_t rebuilds = 0;
+    IntakeCounts intake;
+    double last_time_s = -std::numeric_limits<double>::infinity();
   };
+  State state() const;
+  /// Replaces what this filter has learnt by `state`. Throws InputError naming the field when
+  /// it does not fit the network and form (sizes, offsets, radar indices, non-finite values).
+  void restore(const State& state);
+  const char* stateKind() const override { return "askf"; }
+  StateNode saveState() const override;
+  void restoreState(const StateReader& state) override;
+
+ private:
+  using ScanRecord = State::ScanRecord;
   struct TargetState {
     int offset = 0;
     double time_s = 0.0;

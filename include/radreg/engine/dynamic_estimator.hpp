@@ -273,6 +273,9 @@ class DynamicEstimator final : public RegistrationEstimator {
   /// Replaces what this estimator has learnt by `state`. Throws InputError naming the field
   /// when it does not fit the network (sizes, radar indices, order, non-finite values).
   void restore(const State& state);
+  const char* stateKind() const override { return "dynamic"; }
+  StateNode saveState() const override;
+  void restoreState(const StateReader& state) override;
 
  private:
   struct Target;

@@ -101,6 +101,9 @@ struct ResidualFit {
   double dof = 0.0;
 };
 
+class StateNode;
+class StateReader;
+
 class RegistrationEstimator {
  public:
   virtual ~RegistrationEstimator() = default;
@@ -125,6 +128,16 @@ class RegistrationEstimator {
   /// The biases of every radar (kBiasDim each, radar-major) at which the next scan is
   /// linearised: where a monitor of the same data linearises too.
   virtual VecX biasLinearization() const = 0;
+
+  /// The kind its state is saved as: "pairwise", "network", "dynamic" or "askf".
+  virtual const char* stateKind() const = 0;
+  /// Everything it has learnt, as a tree (state_node.hpp): restoreState() of it on a new
+  /// estimator of the same kind, sites and options continues as this one would.
+  virtual StateNode saveState() const = 0;
+  /// Replaces what it has learnt by a saved state. Throws InputError naming the field (under
+  /// `state`'s path) of a value that is missing, of the wrong type or that does not fit the
+  /// network.
+  virtual void restoreState(const StateReader& state) = 0;
 };
 
 }  // namespace radreg

@@ -128,6 +128,9 @@ class NetworkEstimator final : public RegistrationEstimator {
   /// Replaces what this estimator has learnt by `state`. Throws InputError naming the field
   /// when it does not fit the network (sizes, radar indices, non-finite values).
   void restore(const State& state);
+  const char* stateKind() const override { return "network"; }
+  StateNode saveState() const override;
+  void restoreState(const StateReader& state) override;
 
   NetworkEstimator(NetworkEstimator&&) noexcept;
   NetworkEstimator& operator=(NetworkEstimator&&) noexcept;
@@ -155,7 +158,8 @@ class NetworkEstimator final : public RegistrationEstimator {
   /// Whether the scan `ahead` scans from now (1: the next) will likely re-solve, each scan's
   /// information trace taken as the last one's.
   bool solveExpected(int ahead = 1) const;
-  /// Makes info_ the sum of the graph's units, if it is not (the block sums a re-solve starts from).
+  /// Makes info_ the sum of the graph's units, if it is not (the block sums a re-solve starts
+  /// from).
   void ensureBlockInformation();
 
   std::vector<RadarSite> sites_;

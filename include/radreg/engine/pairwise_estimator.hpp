@@ -118,6 +118,9 @@ class PairwiseEstimator final : public RegistrationEstimator {
   /// Replaces what this estimator has learnt by `state`; throws InputError naming the field
   /// for non-finite values, an asymmetric information or inconsistent counts.
   void restore(const State& state);
+  const char* stateKind() const override { return "pairwise"; }
+  StateNode saveState() const override;
+  void restoreState(const StateReader& state) override;
 
  private:
   void accumulate(const Report& ra, const Report& rb, PairMat& Y, PairVec& y, double& cost) const;

@@ -36,6 +36,7 @@
 #include "radreg/engine/estimator.hpp"
 #include "radreg/engine/network_estimator.hpp"
 #include "radreg/engine/pairwise_estimator.hpp"
+#include "radreg/engine/state_node.hpp"
 #include "radreg/graph/consistency.hpp"
 
 namespace radreg::pipeline {
@@ -215,8 +216,8 @@ struct PipelineCounts {
 
 /// Everything a Pipeline has learnt, as plain data (written and read by pipeline/state_io.hpp).
 struct PipelineState {
-  using EstimatorState =
-      std::variant<PairwiseEstimator::State, NetworkEstimator::State, DynamicEstimator::State>;
+  /// An estimator's own saved state (RegistrationEstimator::saveState), with its "type".
+  using EstimatorState = StateNode;
   /// What it was made with, checked on restore.
   std::vector<RadarSite> sites;
   EstimatorKind kind = EstimatorKind::kPseudo;

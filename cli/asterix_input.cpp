@@ -16,23 +16,10 @@ std::optional<pipeline::asterix::Framing> parseFraming(const std::string& text) 
   throw InputError("--asterix-framing", "must be auto, raw or final, got '" + text + "'");
 }
 
-std::vector<pipeline::AsterixSource> asterixSources(const sim::Scenario& sites) {
-  std::vector<pipeline::AsterixSource> sources;
-  for (std::size_t r = 0; r < sites.radars.size(); ++r) {
-    if (!sites.radars[r].sac_sic)
-      throw InputError("radars[" + std::to_string(r) + "].sac_sic",
-                       "--asterix needs every radar's sac_sic: [SAC, SIC] in the sites file "
-                       "(radar '" +
-                           sites.radars[r].id + "' has none)");
-    sources.push_back(*sites.radars[r].sac_sic);
-  }
-  return sources;
-}
-
 pipeline::Recording readAsterix(std::istream& in, const std::string& source,
-                                const sim::Scenario& sites,
+                                const pipeline::Sites& sites,
                                 std::optional<pipeline::asterix::Framing> framing) {
-  const std::vector<pipeline::AsterixSource> sources = asterixSources(sites);
+  const std::vector<pipeline::AsterixSource> sources = sites.asterixSources();
   const auto frame = sites.frame();
   return pipeline::readRecording(in, source, sites.sites(), sources, frame ? &*frame : nullptr,
                                  framing);

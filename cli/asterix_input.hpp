@@ -9,21 +9,18 @@
 
 #include "radreg/pipeline/asterix.hpp"
 #include "radreg/pipeline/asterix_recording.hpp"
-#include "radreg/sim/scenario.hpp"
+#include "radreg/pipeline/sites.hpp"
 
 namespace radreg::cli {
 
 /// `--asterix-framing`: "auto" (detect), "raw" or "final".
 std::optional<pipeline::asterix::Framing> parseFraming(const std::string& text);
 
-/// Every radar's SAC/SIC; throws InputError naming the radar without one.
-std::vector<pipeline::AsterixSource> asterixSources(const sim::Scenario& sites);
-
 /// Reads and converts the recording `in` for the radars of `sites` (each needs sac_sic), in
 /// `framing` (nullopt: detected). Throws InputError naming the radar without one, the file past
 /// pipeline::kMaxRecordingBytes, or what the decoder found malformed.
 pipeline::Recording readAsterix(std::istream& in, const std::string& source,
-                                const sim::Scenario& sites,
+                                const pipeline::Sites& sites,
                                 std::optional<pipeline::asterix::Framing> framing = std::nullopt);
 
 nlohmann::ordered_json asterixCountsJson(const pipeline::RecordingCounts& c);

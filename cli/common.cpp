@@ -27,7 +27,7 @@ extern "C" void onParseTimeout(int) {
 
 // Parses `path` with `load` under the watchdog; `what` names the kind of file.
 template <typename Load>
-sim::Scenario loadWatched(const std::string& path, const char* what, Load load) {
+auto loadWatched(const std::string& path, const char* what, Load load) {
   std::snprintf(g_parse_message, sizeof g_parse_message,
                 "radreg: error: %.400s: (file): the %s was not parsed within %u s; it is not a "
                 "%s\n",
@@ -58,8 +58,8 @@ sim::Scenario loadScenarioWatched(const std::string& path) {
   return loadWatched(path, "scenario file", sim::loadScenario);
 }
 
-sim::Scenario loadSitesWatched(const std::string& path) {
-  return loadWatched(path, "sites file", sim::loadSites);
+pipeline::Sites loadSitesWatched(const std::string& path) {
+  return loadWatched(path, "sites file", pipeline::loadSites);
 }
 
 sim::ProgressFn makeProgress(bool quiet, const std::string& label) {

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "radreg/engine/error.hpp"
+#include "radreg/pipeline/sites.hpp"
 #include "radreg/sim/campaign.hpp"
 #include "radreg/sim/monte_carlo.hpp"
 #include "radreg/sim/scenario.hpp"
@@ -25,7 +26,7 @@ InputError underOption(const InputError& e, const std::string& option);
 /// A scenario or sites file parsed under a watchdog: the YAML library has had inputs it never
 /// returns from, and a bad file must end in a clear exit 2 (naming the file), not a hang.
 sim::Scenario loadScenarioWatched(const std::string& path);
-sim::Scenario loadSitesWatched(const std::string& path);
+pipeline::Sites loadSitesWatched(const std::string& path);
 
 /// A seed as typed: digits only, 0 .. 2^64 - 1; InputError under `option` otherwise.
 std::uint64_t parseSeed(const std::string& text, const std::string& option);

@@ -104,11 +104,8 @@ pipeline::PipelineState loadState(const std::string& path, const char* option) {
   }
 }
 
-pipeline::Network networkOf(const sim::Scenario& sites, const RegisterArgs& a) {
-  pipeline::Network net;
-  net.sites = sites.sites();
-  net.priors = sites.priors();
-  if (const auto frame = sites.frame()) net.earth_centre_m = frame->earthCentre();
+pipeline::Network networkOf(const pipeline::Sites& sites, const RegisterArgs& a) {
+  pipeline::Network net = sites.network();
   net.process_noise = ProcessNoiseOptions{};
   net.process_noise.default_mps2 = a.process_noise;
   return net;
@@ -279,7 +276,7 @@ struct WholeInput {
   std::optional<pipeline::RecordingCounts> asterix;
 };
 WholeInput readWhole(const RegisterArgs& a, std::istream& in, const std::string& source,
-                     const sim::Scenario& sites) {
+                     const pipeline::Sites& sites) {
   WholeInput w;
   bool labelled = false;
   std::vector<pipeline::RadarScan> scans;
@@ -303,7 +300,7 @@ WholeInput readWhole(const RegisterArgs& a, std::istream& in, const std::string&
 
 void runRegister(RegisterArgs a) {
   if (a.python_opt && *a.python_opt) checkExecutable(a.python, "--python");
-  const sim::Scenario sites = loadSitesWatched(a.sites);
+  const pipeline::Sites sites = loadSitesWatched(a.sites);
   if (sites.radars.size() < 2)
     throw InputError("--sites", "registration needs at least 2 radars, the sites file has " +
                                     std::to_string(sites.radars.size()));
@@ -346,7 +343,7 @@ void runRegister(RegisterArgs a) {
   if (a.follow > 0.0 && !a.asterix.empty()) {
     const auto framing = parseFraming(a.framing);
     checkLiveAsterix(a, ro, framing);
-    live_feed.emplace(*in, source, net.sites, asterixSources(sites), frame ? &*frame : nullptr,
+    live_feed.emplace(*in, source, net.sites, sites.asterixSources(), frame ? &*frame : nullptr,
                       *framing);
     live = &live_feed;
     start(true, false);

@@ -135,7 +135,8 @@ void NetworkEstimator::update(const TargetScans& target_scans,
         trace <= (1.0 + options_.relinearize_growth) * trace_at_solve_)
       break;
     trace_at_solve_ = trace;
-    // Iterated update: re-linearise this scan at the estimate that includes it (Pitfall 2).
+    // Iterated update: re-linearise this scan at the estimate that includes it (docs/model.md sec.
+    // 4, "nonlinearity").
     ensureBlockInformation();
     info_.add(units, 1.0, par);  // each row in unit order: deterministic
     VecX b_new;

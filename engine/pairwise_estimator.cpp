@@ -67,7 +67,8 @@ PairLinearization linearizePair(const RadarSite& sa, const RadarSite& sb, const 
   Mat3 Rb = convertedCovariance(Jb, sb.sigma) + Eb;
   if (point == JacobianPoint::kFused) {
     // Eq. 7: the fused position's error is uncorrelated with z_a - z_b, so Jacobians taken
-    // there do not correlate H with the pseudo-measurement noise (Pitfall 1).
+    // there do not correlate H with the pseudo-measurement noise (docs/model.md sec. 4, "the
+    // evaluation point").
     const Vec3 pf = pa + Ra * ((Ra + Rb).inverse() * (pb - pa));
     Ja = jacobianCommonPolarAt(sa, pf);
     Jb = jacobianCommonPolarAt(sb, pf);
@@ -139,7 +140,8 @@ void PairwiseEstimator::addScan(const Scan& scan) {
       accumulate(scan.reports[ia], scan.reports[ib], Y_, y_, cost_);
     return;
   }
-  // Iterated update: linearise this scan at the estimate that includes it (Pitfall 2).
+  // Iterated update: linearise this scan at the estimate that includes it (docs/model.md sec. 4,
+  // "nonlinearity").
   PairVec sigma;
   sigma << biasScale(sites_[a_]), biasScale(sites_[b_]);
   for (int iter = 1;; ++iter) {

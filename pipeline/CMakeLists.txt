@@ -1,4 +1,5 @@
 find_package(nlohmann_json 3 REQUIRED)
+find_package(yaml-cpp REQUIRED)  # sites files (sites.hpp, yaml_document.hpp)
 # GeographicLib (Debian ships a pkg-config file, no CMake package) for geodesy.cpp alone.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(GeographicLib REQUIRED IMPORTED_TARGET geographiclib)
@@ -6,6 +7,6 @@ pkg_check_modules(GeographicLib REQUIRED IMPORTED_TARGET geographiclib)
 # installed package does not carry.
 radreg_add_library(pipeline
   SOURCES asterix.cpp asterix_recording.cpp feed.cpp geodesy.cpp pipeline.cpp registration.cpp
-          reports_csv.cpp state_io.cpp
-  PUBLIC_DEPS radreg::engine radreg::association radreg::graph
+          reports_csv.cpp sites.cpp state_io.cpp yaml_document.cpp
+  PUBLIC_DEPS radreg::engine radreg::association radreg::graph yaml-cpp
   PRIVATE_DEPS $<BUILD_INTERFACE:nlohmann_json::nlohmann_json> PkgConfig::GeographicLib)

@@ -2,8 +2,7 @@ radreg_add_library(sim
   SOURCES asterix_writer.cpp association_score.cpp campaign.cpp generator.cpp monte_carlo.cpp
           run_record.cpp
           scenario.cpp scenario_io.cpp simulator.cpp sweep.cpp
-  PUBLIC_DEPS radreg::engine radreg::association radreg::graph radreg::pipeline
-  PRIVATE_DEPS yaml-cpp)
+  PUBLIC_DEPS radreg::engine radreg::association radreg::graph radreg::pipeline)
 
 # The campaign runner over MPI: its own library, so that the others (and their consumers) never
 # need MPI.

@@ -19,9 +19,7 @@ int Scenario::numScans() const {
 std::vector<RadarSite> Scenario::sites() const {
   std::vector<RadarSite> out;
   out.reserve(radars.size());
-  for (const RadarSpec& r : radars)
-    out.push_back({r.id, r.position, r.sigma, r.axes, r.measures, r.datum, r.refraction_k,
-                   std::min(r.max_range_m, kMaxRangeM)});
+  for (const RadarSpec& r : radars) out.push_back(r.site());
   return out;
 }
 
@@ -61,13 +59,9 @@ VecX Scenario::trueBias() const {
 }
 
 std::vector<RadarPrior> Scenario::priors() const {
-  std::vector<RadarPrior> out(radars.size());
-  for (std::size_t i = 0; i < radars.size(); ++i) {
-    out[i].reference = radars[i].reference;
-    out[i].estimate = radars[i].estimate;
-    out[i].sigma = radars[i].prior_sigma;
-    out[i].mean = radars[i].prior_mean;
-  }
+  std::vector<RadarPrior> out;
+  out.reserve(radars.size());
+  for (const RadarSpec& r : radars) out.push_back(r.prior());
   return out;
 }
 
@@ -270,54 +264,7 @@ Vec3 TargetPath::velocityAt(double t_s) const {
   return nominal + dv_[k] + a_[k] * tau;
 }
 
-namespace {
-
-// Text shown to a terminal and written into reports: no control characters (escape sequences).
-// Names reach terminals, CSV files and plots: no control characters, C0 or C1 (U+0085 is a
-// line break to some readers), no line or paragraph separators and no bidirectional controls
-// (U+202E turns the text after it around on a terminal), and valid UTF-8.
-void checkPrintable(const std::string& field, const std::string& text) {
-  const auto refuse = [&](std::uint32_t code) {
-    std::ostringstream os;
-    os << "must not contain control or direction characters (U+" << std::hex << std::uppercase
-       << code << " in the text)";
-    throw InputError(field, os.str());
-  };
-  for (std::size_t i = 0; i < text.size();) {
-    const auto c = static_cast<unsigned char>(text[i]);
-    std::uint32_t code = c;
-    int n = 0;
-    if (c >= 0x80) {
-      if ((c & 0xE0) == 0xC0) {
-        n = 1;
-        code = c & 0x1F;
-      } else if ((c & 0xF0) == 0xE0) {
-        n = 2;
-        code = c & 0x0F;
-      } else if ((c & 0xF8) == 0xF0) {
-        n = 3;
-        code = c & 0x07;
-      } else {
-        throw InputError(field, "is not valid UTF-8 (byte " + std::to_string(i) + ")");
-      }
-      if (i + static_cast<std::size_t>(n) >= text.size())
-        throw InputError(field, "is not valid UTF-8 (cut at byte " + std::to_string(i) + ")");
-    }
-    for (int k = 1; k <= n; ++k) {
-      const auto d = static_cast<unsigned char>(text[i + static_cast<std::size_t>(k)]);
-      if ((d & 0xC0) != 0x80)
-        throw InputError(field, "is not valid UTF-8 (byte " + std::to_string(i + k) + ")");
-      code = (code << 6) | (d & 0x3F);
-    }
-    i += static_cast<std::size_t>(n) + 1;
-    if (code < 0x20 || code == 0x7F || (code >= 0x80 && code <= 0x9F) || code == 0x2028 ||
-        code == 0x2029 || code == 0x200E || code == 0x200F || (code >= 0x202A && code <= 0x202E) ||
-        (code >= 0x2066 && code <= 0x2069))
-      refuse(code);
-  }
-}
-
-}  // namespace
+namespace {}  // namespace
 
 double Scenario::maxScansPerRadar() const {
   double most = duration_s / period_s;
@@ -333,7 +280,7 @@ void Scenario::validate(bool require_targets) const {
     throw InputError(field, os.str());
   };
   if (name.empty()) throw InputError("name", "must not be empty");
-  checkPrintable("name", name);
+  pipeline::checkPrintable("name", name);
   if (!(std::isfinite(period_s) && period_s > 0.0)) fail("period_s", "must be > 0", period_s);
   if (!(std::isfinite(duration_s) && duration_s >= period_s))
     fail("duration_s", "must be finite and >= period_s", duration_s);
@@ -360,62 +307,16 @@ void Scenario::validate(bool require_targets) const {
              "must be finite and within +-" + std::to_string(int(Limits::kMaxCoordinateM)) + " m",
              p[k]);
   };
-  // Angles as a file gives them, in degrees, so that the message shows the value written.
-  // The third component is a height (m) for a radar that measures height.
-  bool height = false;
-  auto biasAngles = [&](const std::string& field, const BiasVec& b) {
-    if (!std::isfinite(b[kRange])) fail(field + ".range_m", "must be finite", b[kRange]);
-    const double az = b[kAzimuth] * kRadToDeg, el = b[kElevation] * kRadToDeg;
-    if (!(az > -180.0 && az <= 180.0))
-      fail(field + ".azimuth_deg", "must be in (-180, 180] deg", az);
-    if (height) {
-      if (!(std::abs(b[kHeight]) <= Limits::kMaxCoordinateM))
-        fail(field + ".height_m", "must be finite and within the coordinate limit", b[kHeight]);
-    } else if (!(std::abs(el) < 90.0)) {
-      fail(field + ".elevation_deg", "must be in (-90, 90) deg", el);
-    }
-    if (!(std::abs(b[kRangeGain]) < kMaxRangeGain))
-      fail(field + ".range_gain", "must be inside (-0.1, 0.1)", b[kRangeGain]);
-    if (!(std::abs(b[kTimeOffset]) < kMaxTimeOffsetS))
-      fail(field + ".time_offset_s", "must be inside (-10, 10) s", b[kTimeOffset]);
-  };
-  auto angleSigmas = [&](const std::string& field, const Vec3& sg) {
-    const double az = sg[kAzimuth] * kRadToDeg, el = sg[kElevation] * kRadToDeg;
-    if (!(az > 0.0 && az < 180.0)) fail(field + ".azimuth_deg", "must be in (0, 180) deg", az);
-    if (height) {
-      if (!(sg[kHeight] > 0.0 && sg[kHeight] <= Limits::kMaxCoordinateM))
-        fail(field + ".height_m", "must be positive and within the coordinate limit", sg[kHeight]);
-    } else if (!(el > 0.0 && el < 90.0)) {
-      fail(field + ".elevation_deg", "must be in (0, 90) deg", el);
-    }
-  };
-  // The sigmas in the file's own units first (validateSites would name them in radians).
-  for (std::size_t i = 0; i < radars.size(); ++i) {
-    const std::string f = "radars[" + std::to_string(i) + "].sigma";
-    height = radars[i].measures == Measures::kRangeAzimuthHeight;
-    angleSigmas(f, radars[i].sigma);
-    const Vec3& sg = radars[i].sigma;
-    if (!(sg[kRange] >= kMinSigmaM && sg[kRange] <= kMaxSigmaM))
-      fail(f + ".range_m", "must be in [1e-6, 1e4] m", sg[kRange]);
-    if (!(sg[kAzimuth] >= kMinSigmaRad && sg[kAzimuth] <= kMaxSigmaRad))
-      fail(f + ".azimuth_deg", "must be in [5.7e-9, 11.46] deg", sg[kAzimuth] * kRadToDeg);
-    if (height ? !(sg[kHeight] >= kMinSigmaM && sg[kHeight] <= kMaxSigmaM)
-               : !(sg[kElevation] >= kMinSigmaRad && sg[kElevation] <= kMaxSigmaRad))
-      fail(f + (height ? ".height_m" : ".elevation_deg"),
-           height ? "must be in [1e-6, 1e4] m" : "must be in [5.7e-9, 11.46] deg",
-           height ? sg[kHeight] : sg[kElevation] * kRadToDeg);
+  // The sites' own rules (sigmas, positions, ids, priors, something left to estimate).
+  {
+    std::vector<const pipeline::SiteSpec*> specs;
+    for (const RadarSpec& r : radars) specs.push_back(&r);
+    pipeline::validateSiteSpecs(specs);
   }
-  validateSites(sites());
-  bool all_reference = true;
   for (std::size_t i = 0; i < radars.size(); ++i) {
     const std::string f = "radars[" + std::to_string(i) + "]";
     const RadarSpec& r = radars[i];
-    height = r.measures == Measures::kRangeAzimuthHeight;
-    checkPrintable(f + ".id", r.id);
-    coordinate(f + ".position_m", r.position);
-    angleSigmas(f + ".sigma", r.sigma);
-    biasAngles(f + ".bias", r.bias);
-    if (!(r.max_range_m > 0.0)) fail(f + ".max_range_m", "must be > 0", r.max_range_m);
+    pipeline::checkBiasValues(f + ".bias", r.bias, r.measures);
     if (!(r.min_elevation >= -kPi / 2 && r.min_elevation < kPi / 2))
       fail(f + ".min_elevation_deg", "must be in [-90, 90)", r.min_elevation * kRadToDeg);
     if (r.period_s && !(std::isfinite(*r.period_s) && *r.period_s > 0.0))
@@ -453,38 +354,14 @@ void Scenario::validate(bool require_targets) const {
       fail(f + ".detection_probability", "must be in (0, 1]", r.detection_probability);
     if (!r.survey_error.allFinite()) throw InputError(f + ".survey_error_m", "must be finite");
     coordinate(f + ".survey_error_m", r.survey_error);
-    if (r.prior_sigma) {
-      if (!(std::isfinite((*r.prior_sigma)[kRange]) && (*r.prior_sigma)[kRange] > 0.0))
-        fail(f + ".prior_sigma.range_m", "must be > 0", (*r.prior_sigma)[kRange]);
-      angleSigmas(f + ".prior_sigma", r.prior_sigma->head<kPolarDim>());
-      if (!((*r.prior_sigma)[kRangeGain] > 0.0))  // infinite: nothing known beforehand
-        fail(f + ".prior_sigma.range_gain", "must be > 0", (*r.prior_sigma)[kRangeGain]);
-      if (!((*r.prior_sigma)[kTimeOffset] > 0.0))
-        fail(f + ".prior_sigma.time_offset_s", "must be > 0", (*r.prior_sigma)[kTimeOffset]);
-    }
-    if (r.prior_mean != BiasVec::Zero()) {
-      if (!r.prior_sigma) throw InputError(f + ".prior_mean", "needs prior_sigma");
-      biasAngles(f + ".prior_mean", r.prior_mean);
-    }
     if (!r.bias_drift.allFinite()) throw InputError(f + ".bias_drift", "must be finite");
     if (r.bias_drift != BiasVec::Zero())
-      biasAngles(f + ".bias_drift (at the end)", r.biasAt(duration_s));
+      pipeline::checkBiasValues(f + ".bias_drift (at the end)", r.biasAt(duration_s), r.measures);
     if (r.bias_change) {
       if (!std::isfinite(r.bias_change->time_s))
         fail(f + ".bias_change.time_s", "must be finite", r.bias_change->time_s);
-      biasAngles(f + ".bias_change", r.bias_change->bias);
+      pipeline::checkBiasValues(f + ".bias_change", r.bias_change->bias, r.measures);
     }
-    bool any_estimated = false;
-    for (int k = 0; k < kBiasDim; ++k) any_estimated = any_estimated || r.estimated(k);
-    all_reference = all_reference && !any_estimated;
-  }
-  if (all_reference)
-    throw InputError("radars",
-                     "every radar is declared a reference (known to be bias-free) or estimates "
-                     "nothing: nothing is left to estimate; leave `reference` off at least one");
-  {
-    const std::vector<RadarSite> s = sites();
-    validatePriors(priors(), radars.size(), &s);
   }
   std::unordered_set<std::string> ids;
   ids.reserve(targets.size());
@@ -492,7 +369,7 @@ void Scenario::validate(bool require_targets) const {
     const std::string field = "targets[" + std::to_string(i) + "]";
     const TargetSpec& t = targets[i];
     if (t.id.empty()) throw InputError(field + ".id", "must not be empty");
-    checkPrintable(field + ".id", t.id);
+    pipeline::checkPrintable(field + ".id", t.id);
     if (!ids.insert(t.id).second) throw InputError(field + ".id", "duplicate id '" + t.id + "'");
     coordinate(field + ".position_m", t.position);
     if (!t.velocity.allFinite()) throw InputError(field + ".velocity_mps", "must be finite");

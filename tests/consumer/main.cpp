@@ -16,9 +16,17 @@ int main() {
   sc.period_s = 4.0;
   sc.duration_s = 200.0;
   const Vec3 sigma(0.5, 0.003 * kDegToRad, 0.003 * kDegToRad);
-  sc.radars = {{"A", Vec3(-5000, 0, 0), sigma, BiasVec::Zero()},
-               {"B", Vec3(5000, 0, 0), sigma,
-                (BiasVec() << 40.0, -0.2 * kDegToRad, 0.1 * kDegToRad, 0.0, 0.0).finished()}};
+  auto radar = [&](const char* id, const Vec3& position, const BiasVec& bias) {
+    sim::RadarSpec r;  // a site (pipeline::SiteSpec) and its simulated truth
+    r.id = id;
+    r.position = position;
+    r.sigma = sigma;
+    r.bias = bias;
+    return r;
+  };
+  sc.radars = {radar("A", Vec3(-5000, 0, 0), BiasVec::Zero()),
+               radar("B", Vec3(5000, 0, 0),
+                     (BiasVec() << 40.0, -0.2 * kDegToRad, 0.1 * kDegToRad, 0.0, 0.0).finished())};
   sc.targets = {{"T1", Vec3(60000, 40000, 9000), Vec3(-200, 30, 0)},
                 {"T2", Vec3(-50000, 70000, 4000), Vec3(150, -100, 0)},
                 {"T3", Vec3(20000, -80000, 7000), Vec3(0, 220, 0)}};

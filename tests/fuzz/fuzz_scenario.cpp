@@ -8,12 +8,13 @@
 #include <string>
 
 #include "radreg/engine/error.hpp"
+#include "radreg/pipeline/sites.hpp"
 #include "radreg/sim/scenario_io.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);
   try {  // the same text as a sites file (name, times and targets optional)
-    (void)radreg::sim::parseSites(text, "fuzz");
+    (void)radreg::pipeline::parseSites(text, "fuzz");
   } catch (const radreg::InputError&) {
   }
   radreg::sim::Scenario sc;

@@ -17,6 +17,7 @@
 #include "radreg/engine/prior.hpp"
 #include "radreg/pipeline/asterix_source.hpp"
 #include "radreg/pipeline/geodesy.hpp"
+#include "radreg/pipeline/sites.hpp"
 
 namespace radreg::sim {
 
@@ -24,7 +25,7 @@ namespace radreg::sim {
 /// sizes a run would allocate gigabytes or run for days; beyond the values no aircraft or
 /// radar is meant. Both are refused as bad input.
 struct Limits {
-  static constexpr std::size_t kMaxScenarioBytes = 64u << 20;  ///< A scenario file.
+  static constexpr std::size_t kMaxScenarioBytes = pipeline::kMaxDocumentBytes;  ///< A file.
   static constexpr double kMaxScansPerRadar = 1e5;       ///< duration_s / period_s, every radar.
   static constexpr double kMaxClutterPerScan = 1e5;      ///< A radar's Poisson mean.
   static constexpr double kMaxReportsPerScan = 1e6;      ///< Targets + clutter, one radar's scan.
@@ -33,7 +34,7 @@ struct Limits {
   static constexpr double kMaxRunScans = 1e7;            ///< runs x scans of the busiest radar.
   static constexpr double kMaxSpeedMps = 3400.0;         ///< About Mach 10 (12,240 km/h).
   static constexpr double kMaxAccelerationMps2 = 100.0;  ///< About 10 g, random or in a turn.
-  static constexpr double kMaxCoordinateM = 1e7;         ///< |x|, |y|, |z| of a position.
+  static constexpr double kMaxCoordinateM = pipeline::kMaxCoordinateM;  ///< |x|, |y|, |z|.
   static constexpr int kMaxThreads = 1024;
 };
 inline constexpr std::size_t kMaxScenarioBytes = Limits::kMaxScenarioBytes;
@@ -44,30 +45,13 @@ struct BiasChange {
   BiasVec bias = BiasVec::Zero();  ///< The bias from time_s on.
 };
 
-struct RadarSpec {
-  std::string id;
-  Vec3 position = Vec3::Zero();  ///< Surveyed ENU position, m: what the engine is told.
-  /// range m, azimuth rad, elevation rad (height m for a radar that measures height).
-  Vec3 sigma = Vec3::Ones();
-  BiasVec bias = BiasVec::Zero();  ///< The same components and units.
-  /// What it measures: elevation (a 3-D radar) or the target's height (RadarSite::measures).
-  Measures measures = Measures::kRangeAzimuthElevation;
-  /// Which bias components are estimated (RadarPrior::estimate); default defaultEstimate().
-  BiasMask estimate = defaultEstimate(Measures::kRangeAzimuthElevation);
-  /// Whether bias component k is estimated: listed in `estimate`, and not a reference's.
-  bool estimated(int k) const { return !reference && estimate[static_cast<std::size_t>(k)]; }
-  /// Where its heights are measured from: the ellipsoid at its site (WGS-84), or flat.
-  HeightDatum datum;
-  /// Effective earth radius factor of its rays (RadarSite::refraction_k): 1 for straight rays.
-  double refraction_k = 1.0;
-  double max_range_m = std::numeric_limits<double>::infinity();
+/// A simulated radar: the site a registration is told of, and the truth the simulator draws
+/// its reports from.
+struct RadarSpec : pipeline::SiteSpec {
+  BiasVec bias = BiasVec::Zero();   ///< The same components and units as the sigma.
   double min_elevation = -kPi / 2;  ///< rad
   double detection_probability = 1.0;
-  /// Gaussian prior on the bias (m, rad, rad, gain; an infinite one: nothing known).
-  std::optional<BiasVec> prior_sigma;
-  BiasVec prior_mean = BiasVec::Zero();  ///< ... and its mean (with prior_sigma only).
-  bool reference = false;                ///< Declared bias-free.
-  Vec3 survey_error = Vec3::Zero();      ///< True position = position + survey_error (a fault).
+  Vec3 survey_error = Vec3::Zero();  ///< True position = position + survey_error (a fault).
   std::optional<BiasChange> bias_change;
   /// A bias that drifts: added at this rate (m/s, rad/s, rad/s) from t = 0 on.
   BiasVec bias_drift = BiasVec::Zero();
@@ -82,15 +66,6 @@ struct RadarSpec {
       if (t_s >= a && t_s < b) return true;
     return false;
   }
-
-  /// Its own east, north, up axes in the common frame (RadarSite::axes). Identity in a flat
-  /// (position_m) network.
-  Mat3 axes = Mat3::Identity();
-  /// Where it stands on the WGS-84 ellipsoid, when it was given so (position_wgs84); then
-  /// `position` and `axes` are its site in the scenario's GeodeticFrame.
-  std::optional<pipeline::Geodetic> wgs84;
-  /// Its ASTERIX data source identifier (I048/010), for recordings in and out.
-  std::optional<pipeline::AsterixSource> sac_sic;
 
   Vec3 truePosition() const { return position + survey_error; }
   /// Where the radar truly sees the common-frame point `p` (range, azimuth, elevation).

@@ -1,5 +1,5 @@
 radreg_add_library(sim
-  SOURCES asterix_writer.cpp association_score.cpp campaign.cpp generator.cpp monte_carlo.cpp
+  SOURCES asterix_writer.cpp association_score.cpp campaign.cpp generator.cpp monte_carlo.cpp monte_carlo_run.cpp monte_carlo_reduce.cpp
           run_record.cpp
           scenario.cpp scenario_io.cpp simulator.cpp sweep.cpp
   PUBLIC_DEPS radreg::engine radreg::association radreg::graph radreg::pipeline)

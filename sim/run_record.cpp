@@ -5,8 +5,8 @@
 #include <string>
 #include <type_traits>
 
-#include "radreg/engine/error.hpp"
 #include "detail/run_result.hpp"
+#include "radreg/engine/error.hpp"
 
 namespace radreg::sim::detail {
 namespace {

@@ -3,7 +3,9 @@
 #pragma once
 
 #include <array>
+#include <atomic>
 #include <limits>
+#include <memory>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -55,4 +57,28 @@ struct RunShape {
 /// program, and are still checked as any input is).
 std::vector<std::pair<int, RunResult>> readRuns(std::string_view bytes, const RunShape& shape);
 
+/// Run `seed` of `scenario` (its first run keeps the fused picture), for MonteCarloStudy::run.
+RunResult runOnce(const Scenario& scenario, const MonteCarloOptions& options,
+                  const std::shared_ptr<const BiasModel>& model, const VecX& truth,
+                  const VecX& noise_sigma, std::uint64_t seed, bool first_run);
+
 }  // namespace radreg::sim::detail
+
+namespace radreg::sim {
+
+struct MonteCarloStudy::Impl {
+  Scenario scenario;
+  MonteCarloOptions options;
+  std::shared_ptr<const AdditivePolarBias> model = std::make_shared<const AdditivePolarBias>();
+  VecX truth, noise_sigma;
+  std::uint64_t seed = 0;
+  std::vector<detail::RunResult> results;
+  std::vector<std::uint8_t> done;  // not vector<bool>: runs in parallel write their own flags
+  // Runs done: each counted once, after its result and flag are written (release), so that a
+  // thread that reads it (acquire) sees them.
+  std::atomic<int> completed{0};
+  bool released = false;
+  std::optional<Bounds> bounds;
+};
+
+}  // namespace radreg::sim

@@ -17,6 +17,9 @@
 
 namespace radreg::pipeline::asterix {
 
+/// The units of the items: a nautical mile and a foot in metres.
+inline constexpr double kNmToM = 1852.0, kFtToM = 0.3048;
+
 /// One CAT048 target report (SI units; optional items are empty when absent).
 struct Cat048Plot {
   std::uint8_t sac = 0, sic = 0;                  ///< I048/010

@@ -27,24 +27,76 @@ using Reader = pipeline::YamlReader;
 
 namespace {
 
-// A scenario: its radars are sites (pipeline/sites.hpp) with the simulator's keys.
-Scenario parseDocument(const std::string& text, const std::string& source) {
-  Reader rd(source);
-  const YAML::Node root = pipeline::loadDocument(text, source, rd);
-  rd.checkKeys(root, "",
-               {"name", "period_s", "duration_s", "seed", "origin_wgs84", "radars", "targets"});
+// A radar's keys that only the simulator reads (pipeline::kSimulatorRadarKeys).
+void readSimulatorKeys(const Reader& rd, const YAML::Node& r, const std::string& f,
+                       RadarSpec& spec) {
+  const Measures ms = spec.measures;
+  if (r["bias"].IsDefined()) spec.bias = rd.biasComponents(r["bias"], f + ".bias", ms, {}, false);
+  if (r["min_elevation_deg"].IsDefined()) {
+    const double v = rd.number(r["min_elevation_deg"], f + ".min_elevation_deg");
+    if (v < -90.0 || v >= 90.0)
+      rd.error(r["min_elevation_deg"], f + ".min_elevation_deg",
+               "must be in [-90, 90), got " + rd.show(r["min_elevation_deg"]));
+    spec.min_elevation = v * kDegToRad;
+  }
+  if (r["detection_probability"].IsDefined()) {
+    const double v = rd.number(r["detection_probability"], f + ".detection_probability");
+    if (!(v > 0.0 && v <= 1.0))
+      rd.error(r["detection_probability"], f + ".detection_probability",
+               "must be in (0, 1], got " + rd.show(r["detection_probability"]));
+    spec.detection_probability = v;
+  }
+  if (r["period_s"].IsDefined()) spec.period_s = rd.positive(r["period_s"], f + ".period_s");
+  if (r["phase_s"].IsDefined()) {
+    const double v = rd.number(r["phase_s"], f + ".phase_s");
+    if (v < 0.0)
+      rd.error(r["phase_s"], f + ".phase_s", "must be >= 0, got " + rd.show(r["phase_s"]));
+    spec.phase_s = v;
+  }
+  if (r["clutter_per_scan"].IsDefined()) {
+    const double v = rd.number(r["clutter_per_scan"], f + ".clutter_per_scan");
+    if (v < 0.0)
+      rd.error(r["clutter_per_scan"], f + ".clutter_per_scan",
+               "must be >= 0, got " + rd.show(r["clutter_per_scan"]));
+    spec.clutter_per_scan = v;
+  }
+  if (r["silent"].IsDefined()) {
+    const YAML::Node w = r["silent"];
+    if (!w.IsSequence())
+      rd.error(w, f + ".silent", "must be a list of {from_s, to_s}, got " + rd.show(w));
+    for (std::size_t k = 0; k < w.size(); ++k) {
+      const std::string fw = f + ".silent[" + std::to_string(k) + "]";
+      rd.checkKeys(w[k], fw, {"from_s", "to_s"});
+      const double a = rd.number(rd.required(w[k], fw, "from_s"), fw + ".from_s");
+      const double b = rd.number(rd.required(w[k], fw, "to_s"), fw + ".to_s");
+      if (!(b > a))
+        rd.error(w[k], fw + ".to_s", "must be after from_s, got " + rd.show(w[k]["to_s"]));
+      spec.silent.emplace_back(a, b);
+    }
+  }
+  if (r["survey_error_m"].IsDefined())
+    spec.survey_error = rd.vec3(r["survey_error_m"], f + ".survey_error_m");
+  if (r["bias_drift"].IsDefined()) {  // per hour in the file, per second inside
+    const YAML::Node d = r["bias_drift"];
+    const std::string fd = f + ".bias_drift";
+    spec.bias_drift = rd.biasComponents(d, fd, ms, {}, false, BiasVec::Zero(), "_per_h", 3600.0);
+  }
+  if (r["bias_change"].IsDefined()) {
+    const YAML::Node c = r["bias_change"];
+    const std::string fc = f + ".bias_change";
+    if (!c.IsMap()) rd.error(c, fc, "must be a mapping, got " + rd.show(c));
+    BiasChange bc;
+    bc.time_s = rd.number(rd.required(c, fc, "time_s"), fc + ".time_s");
+    YAML::Node bias_keys(YAML::NodeType::Map);  // the components, without time_s
+    for (const auto& kv : c)
+      if (kv.first.Scalar() != "time_s") bias_keys[kv.first] = kv.second;
+    bc.bias = rd.biasComponents(bias_keys, fc, ms, {}, false, spec.bias);
+    spec.bias_change = bc;
+  }
+}
 
-  Scenario sc;
-  sc.name = rd.text(rd.required(root, "", "name"), "name");
-  sc.period_s = rd.positive(rd.required(root, "", "period_s"), "period_s");
-  sc.duration_s = rd.positive(rd.required(root, "", "duration_s"), "duration_s");
-  if (sc.duration_s < sc.period_s)
-    rd.error(root["duration_s"], "duration_s",
-             "must be >= period_s (" + rd.show(root["period_s"]) + "), got " +
-                 rd.show(root["duration_s"]));
-  if (root["seed"].IsDefined()) sc.seed = rd.seed(root["seed"], "seed");
-
-  std::unordered_set<std::string> target_ids;
+// The radars of `root`: the site keys (pipeline::readSite), then the simulator's.
+void readRadars(const Reader& rd, const YAML::Node& root, Scenario& sc) {
   const YAML::Node radars = rd.required(root, "", "radars");
   if (!radars.IsSequence() || radars.size() == 0)
     rd.error(radars, "radars", "must be a non-empty list, got " + rd.show(radars));
@@ -59,77 +111,15 @@ Scenario parseDocument(const std::string& text, const std::string& source) {
     std::vector<const pipeline::SiteSpec*> before;
     for (const RadarSpec& o : sc.radars) before.push_back(&o);
     pipeline::readSite(rd, r, f, before, spec);
-    // The simulator's keys.
-    const Measures ms = spec.measures;
-    if (r["bias"].IsDefined()) spec.bias = rd.biasComponents(r["bias"], f + ".bias", ms, {}, false);
-    if (r["min_elevation_deg"].IsDefined()) {
-      const double v = rd.number(r["min_elevation_deg"], f + ".min_elevation_deg");
-      if (v < -90.0 || v >= 90.0)
-        rd.error(r["min_elevation_deg"], f + ".min_elevation_deg",
-                 "must be in [-90, 90), got " + rd.show(r["min_elevation_deg"]));
-      spec.min_elevation = v * kDegToRad;
-    }
-    if (r["detection_probability"].IsDefined()) {
-      const double v = rd.number(r["detection_probability"], f + ".detection_probability");
-      if (!(v > 0.0 && v <= 1.0))
-        rd.error(r["detection_probability"], f + ".detection_probability",
-                 "must be in (0, 1], got " + rd.show(r["detection_probability"]));
-      spec.detection_probability = v;
-    }
-    if (r["period_s"].IsDefined()) spec.period_s = rd.positive(r["period_s"], f + ".period_s");
-    if (r["phase_s"].IsDefined()) {
-      const double v = rd.number(r["phase_s"], f + ".phase_s");
-      if (v < 0.0)
-        rd.error(r["phase_s"], f + ".phase_s", "must be >= 0, got " + rd.show(r["phase_s"]));
-      spec.phase_s = v;
-    }
-    if (r["clutter_per_scan"].IsDefined()) {
-      const double v = rd.number(r["clutter_per_scan"], f + ".clutter_per_scan");
-      if (v < 0.0)
-        rd.error(r["clutter_per_scan"], f + ".clutter_per_scan",
-                 "must be >= 0, got " + rd.show(r["clutter_per_scan"]));
-      spec.clutter_per_scan = v;
-    }
-    if (r["silent"].IsDefined()) {
-      const YAML::Node w = r["silent"];
-      if (!w.IsSequence())
-        rd.error(w, f + ".silent", "must be a list of {from_s, to_s}, got " + rd.show(w));
-      for (std::size_t k = 0; k < w.size(); ++k) {
-        const std::string fw = f + ".silent[" + std::to_string(k) + "]";
-        rd.checkKeys(w[k], fw, {"from_s", "to_s"});
-        const double a = rd.number(rd.required(w[k], fw, "from_s"), fw + ".from_s");
-        const double b = rd.number(rd.required(w[k], fw, "to_s"), fw + ".to_s");
-        if (!(b > a))
-          rd.error(w[k], fw + ".to_s", "must be after from_s, got " + rd.show(w[k]["to_s"]));
-        spec.silent.emplace_back(a, b);
-      }
-    }
-    if (r["survey_error_m"].IsDefined())
-      spec.survey_error = rd.vec3(r["survey_error_m"], f + ".survey_error_m");
-    if (r["bias_drift"].IsDefined()) {  // per hour in the file, per second inside
-      const YAML::Node d = r["bias_drift"];
-      const std::string fd = f + ".bias_drift";
-      spec.bias_drift = rd.biasComponents(d, fd, ms, {}, false, BiasVec::Zero(), "_per_h", 3600.0);
-    }
-    if (r["bias_change"].IsDefined()) {
-      const YAML::Node c = r["bias_change"];
-      const std::string fc = f + ".bias_change";
-      if (!c.IsMap()) rd.error(c, fc, "must be a mapping, got " + rd.show(c));
-      BiasChange bc;
-      bc.time_s = rd.number(rd.required(c, fc, "time_s"), fc + ".time_s");
-      YAML::Node bias_keys(YAML::NodeType::Map);  // the components, without time_s
-      for (const auto& kv : c)
-        if (kv.first.Scalar() != "time_s") bias_keys[kv.first] = kv.second;
-      bc.bias = rd.biasComponents(bias_keys, fc, ms, {}, false, spec.bias);
-      spec.bias_change = bc;
-    }
+    readSimulatorKeys(rd, r, f, spec);
     sc.radars.push_back(spec);
   }
-  std::vector<pipeline::SiteSpec*> placed;
-  for (RadarSpec& r : sc.radars) placed.push_back(&r);
-  const std::shared_ptr<const pipeline::GeodeticFrame> frame =
-      pipeline::placeSites(rd, root, placed, sc.origin_wgs84);
+}
 
+// The targets of `root`; `frame` is the radars' common WGS-84 frame, or null.
+void readTargets(const Reader& rd, const YAML::Node& root,
+                 const std::shared_ptr<const pipeline::GeodeticFrame>& frame, Scenario& sc) {
+  std::unordered_set<std::string> target_ids;
   const YAML::Node targets = rd.required(root, "", "targets");
   if (!targets.IsSequence() || targets.size() == 0)
     rd.error(targets, "targets", "must be a non-empty list, got " + rd.show(targets));
@@ -206,6 +196,32 @@ Scenario parseDocument(const std::string& text, const std::string& source) {
     }
     sc.targets.push_back(spec);
   }
+}
+
+// A scenario: its radars are sites (pipeline/sites.hpp) with the simulator's keys.
+Scenario parseDocument(const std::string& text, const std::string& source) {
+  Reader rd(source);
+  const YAML::Node root = pipeline::loadDocument(text, source, rd);
+  rd.checkKeys(root, "",
+               {"name", "period_s", "duration_s", "seed", "origin_wgs84", "radars", "targets"});
+
+  Scenario sc;
+  sc.name = rd.text(rd.required(root, "", "name"), "name");
+  sc.period_s = rd.positive(rd.required(root, "", "period_s"), "period_s");
+  sc.duration_s = rd.positive(rd.required(root, "", "duration_s"), "duration_s");
+  if (sc.duration_s < sc.period_s)
+    rd.error(root["duration_s"], "duration_s",
+             "must be >= period_s (" + rd.show(root["period_s"]) + "), got " +
+                 rd.show(root["duration_s"]));
+  if (root["seed"].IsDefined()) sc.seed = rd.seed(root["seed"], "seed");
+
+  readRadars(rd, root, sc);
+  std::vector<pipeline::SiteSpec*> placed;
+  for (RadarSpec& r : sc.radars) placed.push_back(&r);
+  const std::shared_ptr<const pipeline::GeodeticFrame> frame =
+      pipeline::placeSites(rd, root, placed, sc.origin_wgs84);
+
+  readTargets(rd, root, frame, sc);
   try {
     sc.validate();  // the value rules, shared with programmatic ones
   } catch (const InputError& e) {

@@ -17,6 +17,7 @@ set(RADREG_SANITIZE "" CACHE STRING
     "Build everything with sanitizers: 'address,undefined' or 'thread' (default: none)")
 option(RADREG_FUZZ "Build the libFuzzer targets fuzz_* beside the tests (needs clang; everything is
        built with ASan+UBSan and coverage instrumentation)" OFF)
+option(RADREG_PCH "Precompiled headers (Eigen, the standard library, GoogleTest) per target" ON)
 option(RADREG_MPI "Campaigns over MPI (mpirun -np P radreg campaign), when MPI is found" ON)
 
 # Sanitizers apply to every target, so that the libraries the tests link are checked too.

@@ -8,6 +8,7 @@ add_executable(radreg main.cpp asterix_input.cpp bound.cpp campaign.cpp common.c
 target_link_libraries(radreg PRIVATE radreg::sim CLI11::CLI11 nlohmann_json::nlohmann_json
                                      spdlog::spdlog)
 radreg_warnings(radreg)
+radreg_precompile(radreg)
 if(RADREG_HAVE_MPI)
   target_link_libraries(radreg PRIVATE radreg::sim_mpi)
   target_compile_definitions(radreg PRIVATE RADREG_HAVE_MPI=1)

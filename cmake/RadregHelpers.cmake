@@ -10,6 +10,15 @@ function(radreg_warnings target)
   endif()
 endfunction()
 
+# Eigen and the standard library parsed once per target, not once per source file (2 s of each
+# file's compile; docs/performance.md, 2026-12-24). -DRADREG_PCH=OFF compiles without.
+function(radreg_precompile target)
+  if(RADREG_PCH)
+    target_precompile_headers(${target} PRIVATE <algorithm> <cmath> <map> <memory> <string>
+                                                <vector> <Eigen/Dense>)
+  endif()
+endfunction()
+
 function(radreg_add_library folder)
   cmake_parse_arguments(ARG "" "" "SOURCES;PUBLIC_DEPS;PRIVATE_DEPS" ${ARGN})
   set(target radreg_${folder})
@@ -25,6 +34,7 @@ function(radreg_add_library folder)
   if(RADREG_FUZZ_COVERAGE)
     target_compile_options(${target} PRIVATE ${RADREG_FUZZ_COVERAGE})
   endif()
+  radreg_precompile(${target})
   file(GLOB headers ${PROJECT_SOURCE_DIR}/include/radreg/${folder}/*.hpp)
   install(FILES ${headers} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/radreg/${folder})
   # One export set per library: the package's components (radregConfig.cmake loads those asked

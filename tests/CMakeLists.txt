@@ -1,11 +1,29 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+# Every test is one source file compiled with the same settings, and they share one precompiled
+# header (GoogleTest, Eigen, the standard library): a header of each test's own would save
+# nothing. ${PROJECT_SOURCE_DIR} is on every test's include path for the private headers some of
+# them test (engine/detail), so that the settings stay the same.
+function(radreg_test_settings target)
+  target_link_libraries(${target} PRIVATE radreg::sim TBB::tbb GTest::gtest_main)
+  target_compile_definitions(${target} PRIVATE RADREG_TEST_SCENARIO_DIR="${RADREG_SCENARIO_DIR}")
+  target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR})
+  radreg_warnings(${target})
+endfunction()
+if(RADREG_PCH)
+  add_library(radreg_test_pch OBJECT pch.cpp)
+  radreg_test_settings(radreg_test_pch)
+  target_precompile_headers(radreg_test_pch PRIVATE <gtest/gtest.h> <algorithm> <cmath>
+                            <functional> <map> <memory> <string> <vector> <Eigen/Dense>)
+endif()
+
 function(radreg_test name)
   add_executable(${name} ${name}.cpp)
-  target_link_libraries(${name} PRIVATE radreg::sim TBB::tbb GTest::gtest_main)
-  target_compile_definitions(${name} PRIVATE RADREG_TEST_SCENARIO_DIR="${RADREG_SCENARIO_DIR}")
-  radreg_warnings(${name})
+  radreg_test_settings(${name})
+  if(RADREG_PCH)
+    target_precompile_headers(${name} REUSE_FROM radreg_test_pch)
+  endif()
   gtest_discover_tests(${name} PROPERTIES LABELS "${ARGN}" DISCOVERY_TIMEOUT 60)
 endfunction()
 
@@ -13,7 +31,6 @@ radreg_test(geometry_test unit)
 radreg_test(bias_model_test unit)
 radreg_test(solver_test unit)
 radreg_test(block_cholesky_test unit)
-target_include_directories(block_cholesky_test PRIVATE ${PROJECT_SOURCE_DIR})  # engine/detail
 radreg_test(statistics_test unit)
 radreg_test(compensation_test unit)
 radreg_test(bounds_test unit)

@@ -8,9 +8,9 @@
 #include <algorithm>
 #include <string>
 
-#include "radreg/engine/error.hpp"
 #include "detail/tbb_parallel.hpp"
 #include "detail/tsan.hpp"
+#include "radreg/engine/error.hpp"
 #include "radreg/graph/executor.hpp"
 
 namespace radreg::graph {

@@ -14,43 +14,13 @@
 
 namespace radreg::association {
 
-Assignment solveAssignment(const MatX& cost, double miss_cost) {
-  if (!(std::isfinite(miss_cost) && miss_cost >= 0.0))
-    throw InputError("miss_cost", "must be finite and >= 0, got " + std::to_string(miss_cost));
-  const int n = static_cast<int>(cost.rows()), m = static_cast<int>(cost.cols());
-  Assignment out;
-  out.row_to_col.assign(static_cast<std::size_t>(n), -1);
-  out.col_to_row.assign(static_cast<std::size_t>(m), -1);
-  if (n == 0 || m == 0) {
-    out.cost = miss_cost * (n + m);
-    return out;
-  }
-  // Augmented square problem of size N = n + m: row i may take column j (cost) or its own
-  // dummy column m + i (miss); column j may be taken by its dummy row n + j (miss); dummy
-  // rows take dummy columns for free. Forbidden entries get a cost no optimum would pay.
-  const int N = n + m;
-  double largest = miss_cost;
-  for (int i = 0; i < n; ++i)
-    for (int j = 0; j < m; ++j) {
-      const double v = cost(i, j);
-      if (v == kForbidden) continue;
-      if (!std::isfinite(v))
-        throw InputError("cost", "entries must be finite or kForbidden, got " + std::to_string(v) +
-                                     " at (" + std::to_string(i) + ", " + std::to_string(j) + ")");
-      largest = std::max(largest, std::abs(v));
-    }
-  const double big = (largest + 1.0) * 4.0 * N;  // more than any assignment of finite entries
-  auto c = [&](int i, int j) -> double {
-    if (i < n && j < m) {
-      const double v = cost(i, j);
-      return v == kForbidden ? big : v;
-    }
-    if (i < n) return j - m == i ? miss_cost : big;
-    if (j < m) return i - n == j ? miss_cost : big;
-    return 0.0;
-  };
-  // Shortest augmenting paths with potentials u (rows), v (columns); 1-based with a virtual
-  // column 0, as in the classical O(N^3) formulation.
+namespace {
+
+// The optimal assignment of an N x N problem of costs c(i, j) (0-based): p[j] is the 1-based
+// row of column j - 1 (p[0] unused). Shortest augmenting paths with potentials u (rows), v
+// (columns); 1-based with a virtual column 0, as in the classical O(N^3) formulation.
+template <class Cost>
+std::vector<int> hungarian(int N, const Cost& c) {
   std::vector<double> u(N + 1, 0.0), v(N + 1, 0.0), minv(N + 1);
   std::vector<int> p(N + 1, 0), way(N + 1, 0);
   std::vector<char> used(N + 1);
@@ -92,6 +62,47 @@ Assignment solveAssignment(const MatX& cost, double miss_cost) {
       j0 = j1;
     } while (j0);
   }
+  return p;
+}
+
+}  // namespace
+
+Assignment solveAssignment(const MatX& cost, double miss_cost) {
+  if (!(std::isfinite(miss_cost) && miss_cost >= 0.0))
+    throw InputError("miss_cost", "must be finite and >= 0, got " + std::to_string(miss_cost));
+  const int n = static_cast<int>(cost.rows()), m = static_cast<int>(cost.cols());
+  Assignment out;
+  out.row_to_col.assign(static_cast<std::size_t>(n), -1);
+  out.col_to_row.assign(static_cast<std::size_t>(m), -1);
+  if (n == 0 || m == 0) {
+    out.cost = miss_cost * (n + m);
+    return out;
+  }
+  // Augmented square problem of size N = n + m: row i may take column j (cost) or its own
+  // dummy column m + i (miss); column j may be taken by its dummy row n + j (miss); dummy
+  // rows take dummy columns for free. Forbidden entries get a cost no optimum would pay.
+  const int N = n + m;
+  double largest = miss_cost;
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < m; ++j) {
+      const double v = cost(i, j);
+      if (v == kForbidden) continue;
+      if (!std::isfinite(v))
+        throw InputError("cost", "entries must be finite or kForbidden, got " + std::to_string(v) +
+                                     " at (" + std::to_string(i) + ", " + std::to_string(j) + ")");
+      largest = std::max(largest, std::abs(v));
+    }
+  const double big = (largest + 1.0) * 4.0 * N;  // more than any assignment of finite entries
+  auto c = [&](int i, int j) -> double {
+    if (i < n && j < m) {
+      const double v = cost(i, j);
+      return v == kForbidden ? big : v;
+    }
+    if (i < n) return j - m == i ? miss_cost : big;
+    if (j < m) return i - n == j ? miss_cost : big;
+    return 0.0;
+  };
+  const std::vector<int> p = hungarian(N, c);
   for (int j = 1; j <= N; ++j) {
     const int i = p[j] - 1, col = j - 1;
     if (i < n && col < m && cost(i, col) != kForbidden) {
@@ -110,105 +121,136 @@ Assignment solveAssignment(const MatX& cost, double miss_cost) {
 namespace {
 
 // Successive shortest paths on one connected problem (see solveSparseAssignment).
-Assignment shortestPaths(int rows, int cols, const std::vector<GatedPair>& pairs,
-                         double miss_cost) {
-  Assignment out;
-  out.row_to_col.assign(static_cast<std::size_t>(rows), -1);
-  out.col_to_row.assign(static_cast<std::size_t>(cols), -1);
-  // Total = miss * (rows + cols) + sum over matched pairs of (c - 2 miss): a minimum-cost
-  // matching of any size on the edges with c < 2 miss (no other edge can be in an optimum).
-  // Successive shortest paths on the residual graph source -> rows -> columns -> sink, with
-  // Dijkstra on reduced costs, stopped once the sink is settled, while the shortest path
-  // still lowers the cost: an augmentation explores only the part of the component nearer
-  // than its path, so large sparse components stay near linear.
+// Total = miss * (rows + cols) + sum over matched pairs of (c - 2 miss): a minimum-cost
+// matching of any size on the edges with c < 2 miss (no other edge can be in an optimum).
+// Successive shortest paths on the residual graph source -> rows -> columns -> sink, with
+// Dijkstra on reduced costs, stopped once the sink is settled, while the shortest path still
+// lowers the cost: an augmentation explores only the part of the component nearer than its
+// path, so large sparse components stay near linear.
+class ShortestPaths {
+ public:
+  ShortestPaths(int rows, int cols, const std::vector<GatedPair>& pairs, double miss_cost)
+      : rows_(rows), cols_(cols), miss_(miss_cost), T_(rows + cols + 1), V_(rows + cols + 2) {
+    g_.resize(at(V_));
+    for (int i = 0; i < rows; ++i) add(kSource, 1 + i, 0.0);
+    for (const GatedPair& p : pairs)
+      if (p.cost < 2.0 * miss_cost) add(1 + p.i, 1 + rows + p.j, p.cost - 2.0 * miss_cost);
+    for (int j = 0; j < cols; ++j) add(1 + rows + j, T_, 0.0);
+    initialPotentials();
+  }
+
+  Assignment solve() {
+    dist_.resize(at(V_));
+    prev_node_.resize(at(V_));
+    prev_arc_.resize(at(V_));
+    while (searchSink() && augmentIfCheaper()) {
+    }
+    return matching();
+  }
+
+ private:
   struct Arc {
     int to, rev;
     int cap;
     double cost;
   };
-  const int S = 0, T = rows + cols + 1, V = rows + cols + 2;
-  std::vector<std::vector<Arc>> g(static_cast<std::size_t>(V));
-  auto add = [&](int u, int v, double c) {
-    g[static_cast<std::size_t>(u)].push_back(
-        {v, static_cast<int>(g[static_cast<std::size_t>(v)].size()), 1, c});
-    g[static_cast<std::size_t>(v)].push_back(
-        {u, static_cast<int>(g[static_cast<std::size_t>(u)].size()) - 1, 0, -c});
-  };
-  for (int i = 0; i < rows; ++i) add(S, 1 + i, 0.0);
-  for (const GatedPair& p : pairs)
-    if (p.cost < 2.0 * miss_cost) add(1 + p.i, 1 + rows + p.j, p.cost - 2.0 * miss_cost);
-  for (int j = 0; j < cols; ++j) add(1 + rows + j, T, 0.0);
-  // Initial potentials: shortest distances in the initial DAG (arc costs may be negative).
-  const double inf = std::numeric_limits<double>::infinity();
-  std::vector<double> pot(static_cast<std::size_t>(V), 0.0);
-  for (int j = 0; j < cols; ++j) pot[static_cast<std::size_t>(1 + rows + j)] = 0.0;
-  for (int i = 0; i < rows; ++i)
-    for (const Arc& e : g[static_cast<std::size_t>(1 + i)])
-      if (e.cap > 0 && e.to > rows)
-        pot[static_cast<std::size_t>(e.to)] = std::min(pot[static_cast<std::size_t>(e.to)], e.cost);
-  for (int j = 0; j < cols; ++j)
-    pot[static_cast<std::size_t>(T)] =
-        std::min(pot[static_cast<std::size_t>(T)], pot[static_cast<std::size_t>(1 + rows + j)]);
-  std::vector<double> dist(static_cast<std::size_t>(V));
-  std::vector<int> prev_node(static_cast<std::size_t>(V)), prev_arc(static_cast<std::size_t>(V));
-  using Item = std::pair<double, int>;
-  for (;;) {
-    std::fill(dist.begin(), dist.end(), inf);
-    dist[S] = 0.0;
+  static constexpr int kSource = 0;
+  static std::size_t at(int v) { return static_cast<std::size_t>(v); }
+
+  void add(int u, int v, double c) {
+    g_[at(u)].push_back({v, static_cast<int>(g_[at(v)].size()), 1, c});
+    g_[at(v)].push_back({u, static_cast<int>(g_[at(u)].size()) - 1, 0, -c});
+  }
+
+  // Shortest distances in the initial DAG (arc costs may be negative).
+  void initialPotentials() {
+    pot_.assign(at(V_), 0.0);
+    for (int i = 0; i < rows_; ++i)
+      for (const Arc& e : g_[at(1 + i)])
+        if (e.cap > 0 && e.to > rows_) pot_[at(e.to)] = std::min(pot_[at(e.to)], e.cost);
+    for (int j = 0; j < cols_; ++j) pot_[at(T_)] = std::min(pot_[at(T_)], pot_[at(1 + rows_ + j)]);
+  }
+
+  // Dijkstra on reduced costs from the source until the sink is settled; false when the sink
+  // is unreachable. Then the potentials move: the nodes not settled by dT, every node with a
+  // distance below dT was settled before T, so reduced costs stay >= 0 on every residual arc.
+  bool searchSink() {
+    const double inf = std::numeric_limits<double>::infinity();
+    using Item = std::pair<double, int>;
+    std::fill(dist_.begin(), dist_.end(), inf);
+    dist_[kSource] = 0.0;
     std::priority_queue<Item, std::vector<Item>, std::greater<Item>> pq;
-    pq.push({0.0, S});
+    pq.push({0.0, kSource});
     while (!pq.empty()) {
       const auto [d, u] = pq.top();
       pq.pop();
-      if (d > dist[static_cast<std::size_t>(u)]) continue;
-      if (u == T) break;  // settled: the rest of the component is not needed for this path
-      const auto& arcs = g[static_cast<std::size_t>(u)];
+      if (d > dist_[at(u)]) continue;
+      if (u == T_) break;  // settled: the rest of the component is not needed for this path
+      const auto& arcs = g_[at(u)];
       for (std::size_t k = 0; k < arcs.size(); ++k) {
         const Arc& e = arcs[k];
         if (e.cap <= 0) continue;
         // Reduced costs are >= 0 up to rounding; clamp so that Dijkstra stays valid.
-        const double rc = std::max(
-            0.0, e.cost + pot[static_cast<std::size_t>(u)] - pot[static_cast<std::size_t>(e.to)]);
-        if (d + rc < dist[static_cast<std::size_t>(e.to)]) {
-          dist[static_cast<std::size_t>(e.to)] = d + rc;
-          prev_node[static_cast<std::size_t>(e.to)] = u;
-          prev_arc[static_cast<std::size_t>(e.to)] = static_cast<int>(k);
+        const double rc = std::max(0.0, e.cost + pot_[at(u)] - pot_[at(e.to)]);
+        if (d + rc < dist_[at(e.to)]) {
+          dist_[at(e.to)] = d + rc;
+          prev_node_[at(e.to)] = u;
+          prev_arc_[at(e.to)] = static_cast<int>(k);
           pq.push({d + rc, e.to});
         }
       }
     }
-    const double dT = dist[static_cast<std::size_t>(T)];
-    if (!std::isfinite(dT)) break;
-    // With the search stopped at T, nodes not settled move by dT: every node with a distance
-    // below dT was settled before T, so reduced costs stay >= 0 on every residual arc.
-    for (int v = 0; v < V; ++v)
-      pot[static_cast<std::size_t>(v)] += std::min(dist[static_cast<std::size_t>(v)], dT);
-    // The path's true cost: it must lower the total, or matching more does not pay.
-    double path = 0.0;
-    for (int v = T; v != S; v = prev_node[static_cast<std::size_t>(v)])
-      path += g[static_cast<std::size_t>(prev_node[static_cast<std::size_t>(v)])]
-               [static_cast<std::size_t>(prev_arc[static_cast<std::size_t>(v)])]
-                   .cost;
-    if (!(path < 0.0)) break;
-    for (int v = T; v != S; v = prev_node[static_cast<std::size_t>(v)]) {
-      Arc& e = g[static_cast<std::size_t>(prev_node[static_cast<std::size_t>(v)])]
-                [static_cast<std::size_t>(prev_arc[static_cast<std::size_t>(v)])];
-      e.cap -= 1;
-      g[static_cast<std::size_t>(v)][static_cast<std::size_t>(e.rev)].cap += 1;
-    }
+    const double dT = dist_[at(T_)];
+    if (!std::isfinite(dT)) return false;
+    for (int v = 0; v < V_; ++v) pot_[at(v)] += std::min(dist_[at(v)], dT);
+    return true;
   }
-  int matched = 0;
-  for (int i = 0; i < rows; ++i)
-    for (const Arc& e : g[static_cast<std::size_t>(1 + i)])
-      if (e.to > rows && e.to < T && e.cap == 0) {
-        const int j = e.to - 1 - rows;
-        out.row_to_col[static_cast<std::size_t>(i)] = j;
-        out.col_to_row[static_cast<std::size_t>(j)] = i;
-        out.cost += e.cost + 2.0 * miss_cost;
-        ++matched;
-      }
-  out.cost += miss_cost * (rows + cols - 2 * matched);
-  return out;
+
+  Arc& pathArc(int v) { return g_[at(prev_node_[at(v)])][at(prev_arc_[at(v)])]; }
+
+  // The path's true cost must lower the total, or matching more does not pay; then it is
+  // augmented.
+  bool augmentIfCheaper() {
+    double path = 0.0;
+    for (int v = T_; v != kSource; v = prev_node_[at(v)]) path += pathArc(v).cost;
+    if (!(path < 0.0)) return false;
+    for (int v = T_; v != kSource; v = prev_node_[at(v)]) {
+      Arc& e = pathArc(v);
+      e.cap -= 1;
+      g_[at(v)][at(e.rev)].cap += 1;
+    }
+    return true;
+  }
+
+  Assignment matching() const {
+    Assignment out;
+    out.row_to_col.assign(at(rows_), -1);
+    out.col_to_row.assign(at(cols_), -1);
+    int matched = 0;
+    for (int i = 0; i < rows_; ++i)
+      for (const Arc& e : g_[at(1 + i)])
+        if (e.to > rows_ && e.to < T_ && e.cap == 0) {
+          const int j = e.to - 1 - rows_;
+          out.row_to_col[at(i)] = j;
+          out.col_to_row[at(j)] = i;
+          out.cost += e.cost + 2.0 * miss_;
+          ++matched;
+        }
+    out.cost += miss_ * (rows_ + cols_ - 2 * matched);
+    return out;
+  }
+
+  int rows_, cols_;
+  double miss_;
+  int T_, V_;
+  std::vector<std::vector<Arc>> g_;
+  std::vector<double> pot_, dist_;
+  std::vector<int> prev_node_, prev_arc_;
+};
+
+Assignment shortestPaths(int rows, int cols, const std::vector<GatedPair>& pairs,
+                         double miss_cost) {
+  return ShortestPaths(rows, cols, pairs, miss_cost).solve();
 }
 
 }  // namespace
@@ -281,6 +323,71 @@ std::vector<std::pair<int, int>> nearbyPairs(const std::vector<Vec3>& a, const s
                      std::vector<double>(b.size(), 0.0));
 }
 
+namespace {
+
+// The pairs of a and the `normal_b` points of b within their reaches (a's plus b's, at most
+// rb_max), found on a grid of cells of side `cell` (finite), into `out`.
+void gridPairs(const std::vector<Vec3>& a, const std::vector<double>& ra,
+               const std::vector<Vec3>& b, const std::vector<double>& rb,
+               const std::vector<int>& normal_b, double rb_max, double cell,
+               std::vector<std::pair<int, int>>& out) {
+  auto near = [&](int i, int j) {
+    return (a[static_cast<std::size_t>(i)] - b[static_cast<std::size_t>(j)]).head<2>().norm() <=
+           ra[static_cast<std::size_t>(i)] + rb[static_cast<std::size_t>(j)];
+  };
+  auto coord = [&](double x) { return static_cast<std::int64_t>(std::floor(x / cell)); };
+  // Only cells that an int64 holds with room for the search offsets; a point beyond
+  // (non-finite, or absurdly far) is compared with every point instead.
+  constexpr double kMaxCell = 4.5e15;  // 2^52
+  auto gridable = [&](const Vec3& p) {
+    return std::abs(p.x() / cell) < kMaxCell && std::abs(p.y() / cell) < kMaxCell;
+  };
+  struct Hash {
+    std::size_t operator()(const std::pair<std::int64_t, std::int64_t>& c) const {
+      // Unsigned: the mixing may wrap, which signed arithmetic may not.
+      const auto x = static_cast<std::uint64_t>(c.first), y = static_cast<std::uint64_t>(c.second);
+      return std::hash<std::uint64_t>()(x * 73856093ULL ^ y * 19349663ULL);
+    }
+  };
+  std::unordered_map<std::pair<std::int64_t, std::int64_t>, std::vector<int>, Hash> grid;
+  std::vector<int> off_grid_b;
+  for (int j : normal_b) {
+    const Vec3& p = b[static_cast<std::size_t>(j)];
+    if (gridable(p))
+      grid[{coord(p.x()), coord(p.y())}].push_back(j);
+    else
+      off_grid_b.push_back(j);
+  }
+  for (int j : off_grid_b)
+    for (int i = 0; i < static_cast<int>(a.size()); ++i)
+      if (near(i, j)) out.emplace_back(i, j);
+  for (int i = 0; i < static_cast<int>(a.size()); ++i) {
+    const double reach = ra[static_cast<std::size_t>(i)] + rb_max;
+    const double span = std::ceil(reach / cell);
+    // A reach wider than the occupied grid, or a point off the grid: every gridded b point
+    // is a candidate.
+    if (!(span * span * 4.0 <= static_cast<double>(grid.size())) ||
+        !gridable(a[static_cast<std::size_t>(i)])) {
+      for (const auto& [key, cell_points] : grid)
+        for (int j : cell_points)
+          if (near(i, j)) out.emplace_back(i, j);
+      continue;
+    }
+    const auto k = static_cast<std::int64_t>(span);
+    const std::int64_t cx = coord(a[static_cast<std::size_t>(i)].x()),
+                       cy = coord(a[static_cast<std::size_t>(i)].y());
+    for (std::int64_t dx = -k; dx <= k; ++dx)
+      for (std::int64_t dy = -k; dy <= k; ++dy) {
+        const auto it = grid.find({cx + dx, cy + dy});
+        if (it == grid.end()) continue;
+        for (int j : it->second)
+          if (near(i, j)) out.emplace_back(i, j);
+      }
+  }
+}
+
+}  // namespace
+
 std::vector<std::pair<int, int>> nearbyPairs(const std::vector<Vec3>& a,
                                              const std::vector<double>& ra,
                                              const std::vector<Vec3>& b,
@@ -320,56 +427,7 @@ std::vector<std::pair<int, int>> nearbyPairs(const std::vector<Vec3>& a,
         for (int j : normal_b)
           if (near(i, j)) out.emplace_back(i, j);
     } else {
-      auto coord = [&](double x) { return static_cast<std::int64_t>(std::floor(x / cell)); };
-      // Only cells that an int64 holds with room for the search offsets; a point beyond
-      // (non-finite, or absurdly far) is compared with every point instead.
-      constexpr double kMaxCell = 4.5e15;  // 2^52
-      auto gridable = [&](const Vec3& p) {
-        return std::abs(p.x() / cell) < kMaxCell && std::abs(p.y() / cell) < kMaxCell;
-      };
-      struct Hash {
-        std::size_t operator()(const std::pair<std::int64_t, std::int64_t>& c) const {
-          // Unsigned: the mixing may wrap, which signed arithmetic may not.
-          const auto x = static_cast<std::uint64_t>(c.first),
-                     y = static_cast<std::uint64_t>(c.second);
-          return std::hash<std::uint64_t>()(x * 73856093ULL ^ y * 19349663ULL);
-        }
-      };
-      std::unordered_map<std::pair<std::int64_t, std::int64_t>, std::vector<int>, Hash> grid;
-      std::vector<int> off_grid_b;
-      for (int j : normal_b) {
-        const Vec3& p = b[static_cast<std::size_t>(j)];
-        if (gridable(p))
-          grid[{coord(p.x()), coord(p.y())}].push_back(j);
-        else
-          off_grid_b.push_back(j);
-      }
-      for (int j : off_grid_b)
-        for (int i = 0; i < static_cast<int>(a.size()); ++i)
-          if (near(i, j)) out.emplace_back(i, j);
-      for (int i = 0; i < static_cast<int>(a.size()); ++i) {
-        const double reach = ra[static_cast<std::size_t>(i)] + rb_max;
-        const double span = std::ceil(reach / cell);
-        // A reach wider than the occupied grid, or a point off the grid: every gridded b point
-        // is a candidate.
-        if (!(span * span * 4.0 <= static_cast<double>(grid.size())) ||
-            !gridable(a[static_cast<std::size_t>(i)])) {
-          for (const auto& [key, cell_points] : grid)
-            for (int j : cell_points)
-              if (near(i, j)) out.emplace_back(i, j);
-          continue;
-        }
-        const auto k = static_cast<std::int64_t>(span);
-        const std::int64_t cx = coord(a[static_cast<std::size_t>(i)].x()),
-                           cy = coord(a[static_cast<std::size_t>(i)].y());
-        for (std::int64_t dx = -k; dx <= k; ++dx)
-          for (std::int64_t dy = -k; dy <= k; ++dy) {
-            const auto it = grid.find({cx + dx, cy + dy});
-            if (it == grid.end()) continue;
-            for (int j : it->second)
-              if (near(i, j)) out.emplace_back(i, j);
-          }
-      }
+      gridPairs(a, ra, b, rb, normal_b, rb_max, cell, out);
     }
   }
   std::sort(out.begin(), out.end());  // deterministic, whatever the hashing

@@ -158,210 +158,14 @@ void AssociationFrontEnd::retire(Track& t) {
   t.used = true;  // decided
 }
 
-void AssociationFrontEnd::associatePair(RadarIndex a, RadarIndex b, double time_s,
-                                        const std::vector<std::uint64_t>& b_ids) {
-  // A side: every live track of radar a, predicted to time_s; B side: b's tracks of this batch.
-  std::vector<const Track*> ta, tb;
-  std::vector<std::uint64_t> ida;
-  for (const auto& [id, t] : tracks_[a]) {
-    ta.push_back(&t);
-    ida.push_back(id);
-  }
-  for (std::uint64_t id : b_ids) tb.push_back(&tracks_[b].at(id));
-  const bool registered = options_.mode == AssociationMode::kEstimated;
-  std::vector<std::pair<std::uint64_t, std::uint64_t>> assigned;  // (id in a, id in b)
-  std::set<std::pair<std::uint64_t, std::uint64_t>> ambiguous;    // assigned, but not clearly
-  std::set<std::pair<std::uint64_t, std::uint64_t>> isolated;     // no other candidate at all
-  if (options_.mode == AssociationMode::kTruth) {
-    // A label on several of radar a's tracks (a track that broke and started again, a label
-    // reused, a recording replayed): its latest-updated track is the one that is the target
-    // now; an older one, left where the target was, would pair b's track with a stale state.
-    std::map<std::uint64_t, std::size_t> by_label;  // label -> index into ta
-    for (std::size_t i = 0; i < ta.size(); ++i) {
-      const std::uint64_t l = labelOf(a, ida[i]);
-      if (l == kNoLabel) continue;
-      const auto [it, fresh] = by_label.try_emplace(l, i);
-      if (!fresh && ta[i]->latest.time_s >= ta[it->second]->latest.time_s) it->second = i;
-    }
-    for (std::size_t j = 0; j < tb.size(); ++j) {
-      const std::uint64_t l = labelOf(b, b_ids[j]);
-      const auto it = by_label.find(l);
-      if (l != kNoLabel && it != by_label.end()) assigned.emplace_back(ida[it->second], b_ids[j]);
-    }
-  } else {
-    std::vector<Vec3> pa(ta.size()), pb(tb.size());
-    std::vector<Mat3> Pa(ta.size()), Pb(tb.size());
-    std::vector<Mat3B> Da(ta.size()), Db(tb.size());
-    const MatB Paa = P_b_.block<kBiasDim, kBiasDim>(biasOffset(a), biasOffset(a)),
-               Pbb = P_b_.block<kBiasDim, kBiasDim>(biasOffset(b), biasOffset(b)),
-               Pab = P_b_.block<kBiasDim, kBiasDim>(biasOffset(a), biasOffset(b));
-    // Each track's reach: |d_xy|^2 <= gate * lambda_max(S_xy), and sqrt(lambda_max(S_xy)) is
-    // at most the sum of the two sides' sqrt(lambda_max); each side's bound is its own reach.
-    std::vector<double> reach_a(ta.size()), reach_b(tb.size());
-    const double g = std::sqrt(options_.gate);
-    for (std::size_t i = 0; i < ta.size(); ++i) {
-      predict(*ta[i], time_s, registered, pa[i], Pa[i], Da[i]);
-      reach_a[i] = g * std::sqrt(largestEigenvalueBound(Pa[i] + Da[i] * Paa * Da[i].transpose()));
-    }
-    for (std::size_t j = 0; j < tb.size(); ++j) {
-      predict(*tb[j], time_s, registered, pb[j], Pb[j], Db[j]);
-      reach_b[j] = g * std::sqrt(largestEigenvalueBound(Pb[j] + Db[j] * Pbb * Db[j].transpose()));
-    }
-    std::vector<std::pair<int, int>> candidates = nearbyPairs(pa, reach_a, pb, reach_b);
-    struct Edge {
-      int i, j;
-      double d2;
-      bool tight;  // the bias uncertainty adds no more to S than the tracks themselves
-    };
-    std::vector<Edge> edges;
-    for (const auto& [i, j] : candidates) {
-      const Vec3 d = pa[i] - pb[j];
-      const Mat3 S_tracks = Pa[i] + Pb[j];
-      Mat3 S = S_tracks;
-      if (registered)  // the bias uncertainty mapped through both compensations
-        S += Da[i] * Paa * Da[i].transpose() + Db[j] * Pbb * Db[j].transpose() -
-             Da[i] * Pab * Db[j].transpose() - Db[j] * Pab.transpose() * Da[i].transpose();
-      const double d2 = d.dot(S.ldlt().solve(d));
-      if (d2 <= options_.gate) edges.push_back({i, j, d2, S.trace() <= 2.0 * S_tracks.trace()});
-    }
-    if (options_.mode == AssociationMode::kNearest) {
-      std::stable_sort(edges.begin(), edges.end(),
-                       [](const Edge& x, const Edge& y) { return x.d2 < y.d2; });
-      std::vector<char> used_a(ta.size(), 0), used_b(tb.size(), 0);
-      for (const Edge& e : edges)
-        if (!used_a[e.i] && !used_b[e.j]) {
-          used_a[e.i] = used_b[e.j] = 1;
-          assigned.emplace_back(ida[e.i], b_ids[e.j]);
-        }
-    } else {
-      // A 2-D assignment with a no-match option (two misses cost one full gate: a pair is
-      // taken only inside it), solved per component of the gating graph.
-      std::vector<GatedPair> gp;
-      for (const Edge& e : edges) gp.push_back({e.i, e.j, e.d2});
-      const Assignment sol = solveSparseAssignment(
-          static_cast<int>(ta.size()), static_cast<int>(tb.size()), gp, 0.5 * options_.gate);
-      // The runner-up of either track within the gate decides whether the pair is clear.
-      std::vector<double> alt_a(ta.size(), kForbidden), alt_b(tb.size(), kForbidden);
-      for (const Edge& e : edges) {
-        if (sol.row_to_col[static_cast<std::size_t>(e.i)] != e.j)
-          alt_a[static_cast<std::size_t>(e.i)] =
-              std::min(alt_a[static_cast<std::size_t>(e.i)], e.d2);
-        if (sol.col_to_row[static_cast<std::size_t>(e.j)] != e.i)
-          alt_b[static_cast<std::size_t>(e.j)] =
-              std::min(alt_b[static_cast<std::size_t>(e.j)], e.d2);
-      }
-      for (const Edge& e : edges) {
-        if (sol.row_to_col[static_cast<std::size_t>(e.i)] != e.j) continue;
-        assigned.emplace_back(ida[e.i], b_ids[e.j]);
-        const double alt =
-            std::min(alt_a[static_cast<std::size_t>(e.i)], alt_b[static_cast<std::size_t>(e.j)]);
-        if (alt - e.d2 < options_.ambiguity_margin) ambiguous.insert({ida[e.i], b_ids[e.j]});
-        // Isolation means something only once the gate is no longer inflated by the unknown
-        // biases: early on, a wrong pair is often alone in a wide gate because its true
-        // partner's local track is not confirmed yet.
-        if (alt == kForbidden && e.tight) isolated.insert({ida[e.i], b_ids[e.j]});
-      }
-    }
-  }
-  // Multi-scan confirmation: a link counts consecutive agreeing cycles, and is released after
-  // release_scans cycles in which its B-side track reported but was not assigned to it.
-  auto key = [&](std::uint64_t ia, std::uint64_t ib) {
-    return a < b ? LinkKey{a, b, ia, ib} : LinkKey{b, a, ib, ia};
-  };
-  std::map<LinkKey, bool> agreed;  // true: clearly agreed; false: assigned but ambiguous
-  for (const auto& [ia, ib] : assigned) agreed[key(ia, ib)] = !ambiguous.count({ia, ib});
-  for (const auto& [k, clear] : agreed) {
-    if (!clear) continue;  // holds the link as it is
-    Link& l = links_[k];
-    ++l.hits;
-    l.misses = 0;
-    const bool alone = isolated.count(k.ra == a ? std::pair{k.ia, k.ib} : std::pair{k.ib, k.ia});
-    l.isolated_hits = alone ? l.isolated_hits + 1 : 0;
-    if (options_.mode == AssociationMode::kTruth || options_.mode == AssociationMode::kNearest ||
-        l.hits >= options_.confirm_scans || l.isolated_hits >= options_.confirm_isolated_scans)
-      l.confirmed = true;
-  }
-  const std::vector<std::uint64_t> sorted_b = [&] {
-    auto v = b_ids;
-    std::sort(v.begin(), v.end());
-    return v;
-  }();
-  const RadarIndex lo = std::min(a, b), hi = std::max(a, b);
-  for (auto it = links_.lower_bound(LinkKey{lo, hi, 0, 0});
-       it != links_.end() && it->first.ra == lo && it->first.rb == hi;) {
-    const std::uint64_t b_side = b == lo ? it->first.ia : it->first.ib;
-    if (!std::binary_search(sorted_b.begin(), sorted_b.end(), b_side) || agreed.count(it->first)) {
-      ++it;
-      continue;
-    }
-    Link& l = it->second;
-    l.hits = 0;
-    l.isolated_hits = 0;
-    // The baselines hold a link only while it is assigned.
-    if (++l.misses >= options_.release_scans || options_.mode != AssociationMode::kEstimated)
-      it = links_.erase(it);
-    else
-      ++it;
-  }
-}
-
-std::map<AssociationFrontEnd::TrackKey, std::uint64_t> AssociationFrontEnd::clusters() const {
-  // Confirmed links merged into clusters, strongest first; a link that would put two tracks of
-  // one radar into one cluster is left out (the conflict goes to the better-established link).
-  std::vector<std::pair<const LinkKey*, int>> order;
-  for (const auto& [k, l] : links_)
-    if (l.confirmed) order.emplace_back(&k, l.hits);
-  std::stable_sort(order.begin(), order.end(),
-                   [](const auto& x, const auto& y) { return x.second > y.second; });
-  std::map<TrackKey, int> index;
-  std::vector<int> parent;
-  std::vector<std::vector<RadarIndex>> radars;
-  auto node = [&](RadarIndex r, std::uint64_t id) {
-    const auto [it, fresh] = index.emplace(TrackKey{r, id}, static_cast<int>(parent.size()));
-    if (fresh) {
-      parent.push_back(it->second);
-      radars.push_back({r});
-    }
-    return it->second;
-  };
-  for (const auto& [k, hits] : order) {
-    const int x = node(k->ra, k->ia), y = node(k->rb, k->ib);
-    joinWithoutConflict(parent, radars, x, y);
-  }
-  std::map<TrackKey, std::uint64_t> out;
-  for (const auto& [k, i] : index) out[k] = static_cast<std::uint64_t>(findRoot(parent, i));
-  return out;
-}
-
 std::uint64_t AssociationFrontEnd::labelOf(RadarIndex r, std::uint64_t id) const {
   return identity_->labelOf(r, id);
 }
 
-Scan AssociationFrontEnd::process(std::span<const LocalTrackReport> batch,
-                                  const BiasInformation& info) {
-  Scan out;
-  batch_labels_.assign(batch.size(), kNoLabel);
-  if (batch.empty()) return out;
-  const double t = batch[0].time_s;
-  for (const LocalTrackReport& r : batch)
-    if (r.time_s != t)
-      throw InputError("batch", "reports of one batch must share one time: " + std::to_string(t) +
-                                    " and " + std::to_string(r.time_s));
-  out.time_s = t;
-  counts_.received += static_cast<std::int64_t>(batch.size());
-  if (!std::isfinite(t) || t < last_time_) {
-    if (std::isfinite(t))
-      counts_.rejected_out_of_order += static_cast<std::int64_t>(batch.size());
-    else
-      counts_.rejected_invalid += static_cast<std::int64_t>(batch.size());
-    return out;
-  }
-  last_time_ = t;
-  updateBias(info);
+AssociationFrontEnd::Accepted AssociationFrontEnd::accept(std::span<const LocalTrackReport> batch,
+                                                          double t) {
   // Accept, then store as each track's latest report.
-  std::vector<TrackKey> accepted;
-  std::vector<std::size_t> accepted_index;  // into batch
-  std::map<RadarIndex, std::vector<std::uint64_t>> by_radar;
+  Accepted acc;
   std::set<TrackKey> seen;
   for (std::size_t k = 0; k < batch.size(); ++k) {
     const LocalTrackReport& r = batch[k];
@@ -392,16 +196,20 @@ Scan AssociationFrontEnd::process(std::span<const LocalTrackReport> batch,
     tr.latest = r;
     tr.used = false;
     tr.partner = false;
-    accepted.push_back({r.radar, r.local_id});
-    accepted_index.push_back(k);
-    by_radar[r.radar].push_back(r.local_id);
+    acc.keys.push_back({r.radar, r.local_id});
+    acc.index.push_back(k);
+    acc.by_radar[r.radar].push_back(r.local_id);
   }
   // Each reporting radar's scan period: the shortest interval between its batches.
-  for (const auto& [r, ids] : by_radar) {
+  for (const auto& [r, ids] : acc.by_radar) {
     const auto ri = static_cast<std::size_t>(r);
     if (t > last_batch_s_[ri]) period_s_[ri] = std::min(period_s_[ri], t - last_batch_s_[ri]);
     last_batch_s_[ri] = t;
   }
+  return acc;
+}
+
+void AssociationFrontEnd::dropStaleTracks(double t) {
   // Tracks that stopped reporting are dropped, then their links in one pass (a pass per
   // dropped track would grow with tracks times links).
   std::set<TrackKey> dropped;
@@ -422,21 +230,43 @@ Scan AssociationFrontEnd::process(std::span<const LocalTrackReport> batch,
           dropped.count({l->first.ra, l->first.ia}) || dropped.count({l->first.rb, l->first.ib});
       l = gone ? links_.erase(l) : std::next(l);
     }
-  // One association cycle per radar pair with a reporting radar (pairs of two reporting
-  // radars once, with the higher index as the B side).
-  for (const auto& [b, ids] : by_radar)
-    for (RadarIndex a = 0; a < static_cast<RadarIndex>(tracks_.size()); ++a) {
-      if (a == b || tracks_[a].empty()) continue;
-      if (by_radar.count(a) && a > b) continue;
-      associatePair(a, b, t, ids);
-    }
-  // Time-aligned target-scans: each reporting track with a confirmed cluster takes, from every
-  // other member, its latest report if unused and recent, moved to this time along the
-  // member's velocity; every report goes into at most one target-scan.
-  const auto cl = clusters();
-  relabel(cl);
-  for (std::size_t i = 0; i < accepted.size(); ++i)
-    batch_labels_[accepted_index[i]] = label_.at(accepted[i]);
+}
+
+void AssociationFrontEnd::compensatedPoint(const Report& rep, Vec3& p, Mat3& P, Mat3B& D) const {
+  const RadarSite& s = sites_[rep.radar];
+  Mat3B J_c_b;
+  const Vec3 corrected =
+      model_->correct(rep.polar, b_hat_.segment<kBiasDim>(biasOffset(rep.radar)), &J_c_b);
+  Mat3 J;
+  p = commonFromPolar(s, corrected, &J);
+  P = convertedCovariance(J, s.sigma) + rep.extra_sigma_m * rep.extra_sigma_m * Mat3::Identity();
+  D = J * J_c_b;
+}
+
+bool AssociationFrontEnd::agrees(const Report& mine, const Report& partner) const {
+  Vec3 p0, p1;
+  Mat3 P0, P1;
+  Mat3B D0, D1;
+  compensatedPoint(mine, p0, P0, D0);
+  compensatedPoint(partner, p1, P1, D1);
+  const RadarIndex a = mine.radar, b = partner.radar;
+  const MatB Paa = P_b_.block<kBiasDim, kBiasDim>(biasOffset(a), biasOffset(a)),
+             Pbb = P_b_.block<kBiasDim, kBiasDim>(biasOffset(b), biasOffset(b)),
+             Pab = P_b_.block<kBiasDim, kBiasDim>(biasOffset(a), biasOffset(b));
+  Mat3 S = P0 + P1;
+  if (options_.mode == AssociationMode::kEstimated)
+    S += D0 * Paa * D0.transpose() + D1 * Pbb * D1.transpose() - D0 * Pab * D1.transpose() -
+         D1 * Pab.transpose() * D0.transpose();
+  const Vec3 d = p0 - p1;
+  return d.dot(S.ldlt().solve(d)) <= options_.gate;
+}
+
+void AssociationFrontEnd::alignTargetScans(const std::vector<TrackKey>& accepted,
+                                           const std::map<TrackKey, std::uint64_t>& cl, double t,
+                                           Scan& out) {
+  // Each reporting track with a confirmed cluster takes, from every other member, its latest
+  // report if unused and recent, moved to this time along the member's velocity; every report
+  // goes into at most one target-scan.
   std::map<std::uint64_t, std::vector<TrackKey>> members;
   for (const auto& [k, c] : cl) members[c].push_back(k);
   for (const TrackKey& k : accepted) {
@@ -446,25 +276,7 @@ Scan AssociationFrontEnd::process(std::span<const LocalTrackReport> batch,
     me.partner = true;
     if (me.used) continue;
     std::vector<Report> reps;
-    // A report's compensated position, its covariance and d(position)/d(bias), to test each
-    // partner against this report before it reaches the estimator: least squares has no
-    // defence against a misassociated pair, so a gross disagreement is rejected here.
-    auto point = [&](const Report& rep, Vec3& p, Mat3& P, Mat3B& D) {
-      const RadarSite& s = sites_[rep.radar];
-      Mat3B J_c_b;
-      const Vec3 corrected =
-          model_->correct(rep.polar, b_hat_.segment<kBiasDim>(biasOffset(rep.radar)), &J_c_b);
-      Mat3 J;
-      p = commonFromPolar(s, corrected, &J);
-      P = convertedCovariance(J, s.sigma) +
-          rep.extra_sigma_m * rep.extra_sigma_m * Mat3::Identity();
-      D = J * J_c_b;
-    };
     const Report mine{k.first, c->second, me.latest.polar};
-    Vec3 p0;
-    Mat3 P0;
-    Mat3B D0;
-    point(mine, p0, P0, D0);
     for (const TrackKey& m : members[c->second]) {
       if (m == k) continue;
       Track& other = tracks_[m.first].at(m.second);
@@ -478,35 +290,61 @@ Scan AssociationFrontEnd::process(std::span<const LocalTrackReport> batch,
       rep.extra_sigma_m =
           std::sqrt(dt * dt * other.latest.covariance.bottomRightCorner<3, 3>().trace() +
                     options_.process_noise * std::abs(dt * dt * dt) / 3.0);
-      if (options_.mode != AssociationMode::kTruth) {
-        Vec3 p1;
-        Mat3 P1;
-        Mat3B D1;
-        point(rep, p1, P1, D1);
-        const MatB Paa = P_b_.block<kBiasDim, kBiasDim>(biasOffset(k.first), biasOffset(k.first)),
-                   Pbb = P_b_.block<kBiasDim, kBiasDim>(biasOffset(m.first), biasOffset(m.first)),
-                   Pab = P_b_.block<kBiasDim, kBiasDim>(biasOffset(k.first), biasOffset(m.first));
-        Mat3 S = P0 + P1;
-        if (options_.mode == AssociationMode::kEstimated)
-          S += D0 * Paa * D0.transpose() + D1 * Pbb * D1.transpose() - D0 * Pab * D1.transpose() -
-               D1 * Pab.transpose() * D0.transpose();
-        const Vec3 d = p0 - p1;
-        if (d.dot(S.ldlt().solve(d)) > options_.gate) {
-          other.used = true;  // decided: this report is not the same aircraft's
-          ++counts_.rejected_inconsistent;
-          continue;
-        }
+      // Least squares has no defence against a misassociated pair, so a partner in gross
+      // disagreement with this report is rejected before it reaches the estimator.
+      if (options_.mode != AssociationMode::kTruth && !agrees(mine, rep)) {
+        other.used = true;  // decided: this report is not the same aircraft's
+        ++counts_.rejected_inconsistent;
+        continue;
       }
       reps.push_back(rep);
       other.used = true;
       ++counts_.used;
     }
     if (reps.empty()) continue;
-    reps.push_back(Report{k.first, c->second, me.latest.polar});
+    reps.push_back(mine);
     me.used = true;
     ++counts_.used;
     for (const Report& r : reps) out.reports.push_back(r);
   }
+}
+
+Scan AssociationFrontEnd::process(std::span<const LocalTrackReport> batch,
+                                  const BiasInformation& info) {
+  Scan out;
+  batch_labels_.assign(batch.size(), kNoLabel);
+  if (batch.empty()) return out;
+  const double t = batch[0].time_s;
+  for (const LocalTrackReport& r : batch)
+    if (r.time_s != t)
+      throw InputError("batch", "reports of one batch must share one time: " + std::to_string(t) +
+                                    " and " + std::to_string(r.time_s));
+  out.time_s = t;
+  counts_.received += static_cast<std::int64_t>(batch.size());
+  if (!std::isfinite(t) || t < last_time_) {
+    if (std::isfinite(t))
+      counts_.rejected_out_of_order += static_cast<std::int64_t>(batch.size());
+    else
+      counts_.rejected_invalid += static_cast<std::int64_t>(batch.size());
+    return out;
+  }
+  last_time_ = t;
+  updateBias(info);
+  const Accepted acc = accept(batch, t);
+  dropStaleTracks(t);
+  // One association cycle per radar pair with a reporting radar (pairs of two reporting
+  // radars once, with the higher index as the B side).
+  for (const auto& [b, ids] : acc.by_radar)
+    for (RadarIndex a = 0; a < static_cast<RadarIndex>(tracks_.size()); ++a) {
+      if (a == b || tracks_[a].empty()) continue;
+      if (acc.by_radar.count(a) && a > b) continue;
+      associatePair(a, b, t, ids);
+    }
+  const auto cl = clusters();
+  relabel(cl);
+  for (std::size_t i = 0; i < acc.keys.size(); ++i)
+    batch_labels_[acc.index[i]] = label_.at(acc.keys[i]);
+  alignTargetScans(acc.keys, cl, t, out);
   counts_.pending = counts_.received - counts_.used - counts_.unassociated - counts_.not_aligned -
                     counts_.rejected();
   return out;

@@ -62,10 +62,61 @@ void LocalTracker::swapIds(std::uint64_t a, std::uint64_t b) {
   }
 }
 
+namespace {
+
+// Predictor: constant velocity with white acceleration q.
+void predictTrack(LocalTrack& t, double time_s, double q) {
+  const double dt = time_s - t.time_s;
+  Mat6 F = Mat6::Identity();
+  F.topRightCorner<3, 3>() = dt * Mat3::Identity();
+  Mat6 Q = Mat6::Zero();
+  Q.topLeftCorner<3, 3>() = q * dt * dt * dt / 3.0 * Mat3::Identity();
+  Q.topRightCorner<3, 3>() = Q.bottomLeftCorner<3, 3>() = q * dt * dt / 2.0 * Mat3::Identity();
+  Q.bottomRightCorner<3, 3>() = q * dt * Mat3::Identity();
+  t.x = F * t.x;
+  t.P = F * t.P * F.transpose() + Q;
+  t.time_s = time_s;
+}
+
+// Updater: the Kalman update with position z of covariance R, in Joseph form.
+void updateTrack(LocalTrack& t, const Vec3& z, const Mat3& R) {
+  Eigen::Matrix<double, 3, 6> H = Eigen::Matrix<double, 3, 6>::Zero();
+  H.leftCols<3>().setIdentity();
+  const Mat3 S = H * t.P * H.transpose() + R;
+  const Eigen::Matrix<double, 6, 3> K = t.P * H.transpose() * S.inverse();
+  t.x += K * (z - H * t.x);
+  const Mat6 IKH = Mat6::Identity() - K * H;
+  t.P = IKH * t.P * IKH.transpose() + K * R * K.transpose();
+}
+
+// Gater and associator: chi-square on the position innovation, candidates from a horizontal
+// grid; then a 2-D assignment per component of the gating graph.
+Assignment assignReports(const std::vector<LocalTrack>& tracks, const std::vector<Vec3>& z,
+                         const std::vector<Mat3>& R, double gate) {
+  double rmax = 0.0, rz = 0.0;
+  std::vector<Vec3> predicted;
+  for (const LocalTrack& t : tracks) {
+    rmax = std::max(rmax, t.P.topLeftCorner<3, 3>().trace());
+    predicted.push_back(t.x.head<3>());
+  }
+  for (const Mat3& r : R) rz = std::max(rz, r.trace());
+  const double radius = std::sqrt(gate) * (std::sqrt(rmax) + std::sqrt(rz));
+  std::vector<GatedPair> gated;
+  for (const auto& [i, j] : nearbyPairs(predicted, z, radius)) {
+    const Vec3 d = z[static_cast<std::size_t>(j)] - predicted[static_cast<std::size_t>(i)];
+    const Mat3 S = tracks[static_cast<std::size_t>(i)].P.topLeftCorner<3, 3>() +
+                   R[static_cast<std::size_t>(j)];
+    const double d2 = d.dot(S.ldlt().solve(d));
+    if (d2 <= gate) gated.push_back({i, j, d2});
+  }
+  return solveSparseAssignment(static_cast<int>(tracks.size()), static_cast<int>(z.size()), gated,
+                               0.5 * gate);
+}
+
+}  // namespace
+
 std::vector<LocalTrackReport> LocalTracker::scan(double time_s, const std::vector<Report>& reports,
                                                  std::vector<std::size_t>* report_index) {
-  // Predictor: constant velocity with white acceleration q.
-  const double q = options_.process_noise;
   std::vector<Vec3> z(reports.size());
   std::vector<Mat3> R(reports.size());
   for (std::size_t j = 0; j < reports.size(); ++j) {
@@ -73,41 +124,8 @@ std::vector<LocalTrackReport> LocalTracker::scan(double time_s, const std::vecto
     z[j] = commonFromPolar(site_, reports[j].polar, &J);
     R[j] = convertedCovariance(J, site_.sigma);
   }
-  for (LocalTrack& t : tracks_) {
-    const double dt = time_s - t.time_s;
-    Mat6 F = Mat6::Identity();
-    F.topRightCorner<3, 3>() = dt * Mat3::Identity();
-    Mat6 Q = Mat6::Zero();
-    Q.topLeftCorner<3, 3>() = q * dt * dt * dt / 3.0 * Mat3::Identity();
-    Q.topRightCorner<3, 3>() = Q.bottomLeftCorner<3, 3>() = q * dt * dt / 2.0 * Mat3::Identity();
-    Q.bottomRightCorner<3, 3>() = q * dt * Mat3::Identity();
-    t.x = F * t.x;
-    t.P = F * t.P * F.transpose() + Q;
-    t.time_s = time_s;
-  }
-  // Gater: chi-square on the position innovation, candidates from a horizontal grid; then
-  // the associator: a 2-D assignment per component of the gating graph.
-  double rmax = 0.0, rz = 0.0;
-  std::vector<Vec3> predicted;
-  for (const LocalTrack& t : tracks_) {
-    rmax = std::max(rmax, t.P.topLeftCorner<3, 3>().trace());
-    predicted.push_back(t.x.head<3>());
-  }
-  for (const Mat3& r : R) rz = std::max(rz, r.trace());
-  const double radius = std::sqrt(options_.gate) * (std::sqrt(rmax) + std::sqrt(rz));
-  std::vector<GatedPair> gated;
-  for (const auto& [i, j] : nearbyPairs(predicted, z, radius)) {
-    const Vec3 d = z[static_cast<std::size_t>(j)] - predicted[static_cast<std::size_t>(i)];
-    const Mat3 S = tracks_[static_cast<std::size_t>(i)].P.topLeftCorner<3, 3>() +
-                   R[static_cast<std::size_t>(j)];
-    const double d2 = d.dot(S.ldlt().solve(d));
-    if (d2 <= options_.gate) gated.push_back({i, j, d2});
-  }
-  const Assignment sol = solveSparseAssignment(
-      static_cast<int>(tracks_.size()), static_cast<int>(z.size()), gated, 0.5 * options_.gate);
-  const std::vector<int>& track_to_report = sol.row_to_col;
-  std::vector<char> report_used(z.size(), 0);
-  for (std::size_t j = 0; j < z.size(); ++j) report_used[j] = sol.col_to_row[j] >= 0;
+  for (LocalTrack& t : tracks_) predictTrack(t, time_s, options_.process_noise);
+  const Assignment sol = assignReports(tracks_, z, R, options_.gate);
   // Updater, initiator, deleter.
   std::vector<LocalTrackReport> out;
   if (report_index) report_index->clear();
@@ -115,16 +133,9 @@ std::vector<LocalTrackReport> LocalTracker::scan(double time_s, const std::vecto
   for (std::size_t i = 0; i < tracks_.size(); ++i) {
     LocalTrack& t = tracks_[i];
     ++t.age;
-    const int j = track_to_report[i];
+    const int j = sol.row_to_col[i];
     if (j >= 0) {
-      Eigen::Matrix<double, 3, 6> H = Eigen::Matrix<double, 3, 6>::Zero();
-      H.leftCols<3>().setIdentity();
-      const Mat3 S = H * t.P * H.transpose() + R[static_cast<std::size_t>(j)];
-      const Eigen::Matrix<double, 6, 3> K = t.P * H.transpose() * S.inverse();
-      t.x += K * (z[static_cast<std::size_t>(j)] - H * t.x);
-      const Mat6 IKH = Mat6::Identity() - K * H;
-      t.P = IKH * t.P * IKH.transpose() +
-            K * R[static_cast<std::size_t>(j)] * K.transpose();  // Joseph form
+      updateTrack(t, z[static_cast<std::size_t>(j)], R[static_cast<std::size_t>(j)]);
       ++t.hits;
       t.misses = 0;
       if (!t.confirmed && t.hits >= options_.confirm_hits) t.confirmed = true;
@@ -141,7 +152,7 @@ std::vector<LocalTrackReport> LocalTracker::scan(double time_s, const std::vecto
     kept.push_back(t);
   }
   for (std::size_t j = 0; j < z.size(); ++j) {
-    if (report_used[j]) continue;
+    if (sol.col_to_row[j] >= 0) continue;
     LocalTrack t;
     t.id = next_id_++;
     t.time_s = time_s;

@@ -296,11 +296,8 @@ WholeInput readWhole(const RegisterArgs& a, std::istream& in, const std::string&
   return w;
 }
 
-}  // namespace
-
-void runRegister(RegisterArgs a) {
-  if (a.python_opt && *a.python_opt) checkExecutable(a.python, "--python");
-  const pipeline::Sites sites = loadSitesWatched(a.sites);
+// The arguments' own rules, before anything is read.
+void checkRegisterArgs(const RegisterArgs& a, const pipeline::Sites& sites) {
   if (sites.radars.size() < 2)
     throw InputError("--sites", "registration needs at least 2 radars, the sites file has " +
                                     std::to_string(sites.radars.size()));
@@ -309,6 +306,14 @@ void runRegister(RegisterArgs a) {
                      "must be a number of seconds >= 0, got " + std::to_string(a.follow));
   if (a.reports.empty() == a.asterix.empty())
     throw InputError("reports", "give a reports CSV file (or -) or --asterix FILE");
+}
+
+}  // namespace
+
+void runRegister(RegisterArgs a) {
+  if (a.python_opt && *a.python_opt) checkExecutable(a.python, "--python");
+  const pipeline::Sites sites = loadSitesWatched(a.sites);
+  checkRegisterArgs(a, sites);
   const pipeline::Network net = networkOf(sites, a);
   const pipeline::RegistrationOptions ro = registrationOptions(a);
   std::optional<pipeline::Registration> reg;

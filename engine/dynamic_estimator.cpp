@@ -157,36 +157,31 @@ void DynamicEstimator::solve() {
   }
 }
 
-void DynamicEstimator::addScan(const Scan& scan) {
-  checkScanTime(scan.time_s, last_time_);
-  if (std::isfinite(options_.retire_after_s) ||
-      targets_.size() > static_cast<std::size_t>(options_.max_open_targets))
-    retire(scan.time_s);
-  // Intake: every report is used or counted as rejected with its reason. Each target's
-  // observations become one new scan of that target.
-  const std::vector<TargetObservations> groups = groupByTarget(scan, sites_, intake_);
-  if (options_.split_jumps) {
-    // A label that jumped is another aircraft: its old target is retired before the scan.
-    // One task per group (each reads its own target), flags written by index.
-    std::vector<char> jump(groups.size(), 0);
-    parallel_.forRange(groups.size(), 16, [&](std::size_t b0, std::size_t b1) {
-      for (std::size_t g = b0; g < b1; ++g) {
-        const auto it = index_.find(groups[g].target);
-        jump[g] = it != index_.end() && jumped(*targets_[it->second], groups[g], scan.time_s);
-      }
-    });
-    std::vector<char> split(targets_.size(), 0);
-    std::int64_t splits = 0;
-    for (std::size_t g = 0; g < groups.size(); ++g)
-      if (jump[g]) {
-        split[index_.at(groups[g].target)] = 1;
-        ++splits;
-      }
-    if (splits > 0) {
-      retire(scan.time_s, &split);
-      label_splits_ += splits;
+void DynamicEstimator::splitJumps(const std::vector<TargetObservations>& groups, double time_s) {
+  // A label that jumped is another aircraft: its old target is retired before the scan.
+  // One task per group (each reads its own target), flags written by index.
+  std::vector<char> jump(groups.size(), 0);
+  parallel_.forRange(groups.size(), 16, [&](std::size_t b0, std::size_t b1) {
+    for (std::size_t g = b0; g < b1; ++g) {
+      const auto it = index_.find(groups[g].target);
+      jump[g] = it != index_.end() && jumped(*targets_[it->second], groups[g], time_s);
     }
+  });
+  std::vector<char> split(targets_.size(), 0);
+  std::int64_t splits = 0;
+  for (std::size_t g = 0; g < groups.size(); ++g)
+    if (jump[g]) {
+      split[index_.at(groups[g].target)] = 1;
+      ++splits;
+    }
+  if (splits > 0) {
+    retire(time_s, &split);
+    label_splits_ += splits;
   }
+}
+
+std::vector<std::size_t> DynamicEstimator::appendObservations(
+    const std::vector<TargetObservations>& groups, double time_s) {
   std::vector<std::size_t> touched;
   touched.reserve(groups.size());
   for (const TargetObservations& o : groups) {
@@ -197,7 +192,7 @@ void DynamicEstimator::addScan(const Scan& scan) {
       t->profile = options_.process_noise.of(o.target);
       t->centre = options_.earth_centre_m;
       t->gate = time_offsets_;
-      t->info = TargetInformation(scan.time_s);
+      t->info = TargetInformation(time_s);
       t->starts.push_back(0);
       targets_.push_back(std::move(t));
     }
@@ -207,14 +202,18 @@ void DynamicEstimator::addScan(const Scan& scan) {
     if (o.reference)
       t.entries.push_back({detail::kOwnPosition, o.reference->position,
                            o.reference->sigma_m * o.reference->sigma_m});
-    if (!t.times.empty() && t.times.back() == scan.time_s) {
+    if (!t.times.empty() && t.times.back() == time_s) {
       t.starts.back() = static_cast<std::uint32_t>(t.entries.size());  // same time: one scan
     } else {
-      t.times.push_back(scan.time_s);
+      t.times.push_back(time_s);
       t.starts.push_back(static_cast<std::uint32_t>(t.entries.size()));
     }
     touched.push_back(it->second);
   }
+  return touched;
+}
+
+void DynamicEstimator::filterStep(const std::vector<std::size_t>& touched) {
   // Each target's filter step is independent of the others: one task per target, each writing
   // only its own filter (eqs. 17-20).
   const VecX b = b_lin_;
@@ -235,11 +234,9 @@ void DynamicEstimator::addScan(const Scan& scan) {
       t.refresh(b);
     }
   });
-  solve();
-  if (!options_.relinearize) {
-    checkDivergence();
-    return;
-  }
+}
+
+void DynamicEstimator::relinearize() {
   // Re-linearisation: replay the targets whose biases have moved since they were linearised.
   for (int it = 0; it < options_.max_iterations; ++it) {
     std::vector<std::size_t> moved;
@@ -262,6 +259,20 @@ void DynamicEstimator::addScan(const Scan& scan) {
     replays_ += static_cast<std::int64_t>(moved.size());
     solve();
   }
+}
+
+void DynamicEstimator::addScan(const Scan& scan) {
+  checkScanTime(scan.time_s, last_time_);
+  if (std::isfinite(options_.retire_after_s) ||
+      targets_.size() > static_cast<std::size_t>(options_.max_open_targets))
+    retire(scan.time_s);
+  // Intake: every report is used or counted as rejected with its reason. Each target's
+  // observations become one new scan of that target.
+  const std::vector<TargetObservations> groups = groupByTarget(scan, sites_, intake_);
+  if (options_.split_jumps) splitJumps(groups, scan.time_s);
+  filterStep(appendObservations(groups, scan.time_s));
+  solve();
+  if (options_.relinearize) relinearize();
   checkDivergence();
 }
 

@@ -52,11 +52,10 @@ DynamicEstimator::State DynamicEstimator::state() const {
   return s;
 }
 
-void DynamicEstimator::restore(const State& s) {
-  const int m = static_cast<int>(sites_.size());
-  checkBiasInformation("retired", s.retired, m, noise_);
-  checkVector("linearization_point", s.linearization_point, kBiasDim * m);
-  s.intake.validate("intake");
+namespace {
+
+// The state's scalars: last time, retirement counts and the retired targets' chi-square.
+void checkCounts(const DynamicEstimator::State& s) {
   if (!(std::isfinite(s.last_time_s) ||
         (s.last_time_s < 0 && std::isinf(s.last_time_s) && s.targets.empty())))
     throw InputError("last_time_s", "must be finite (or -inf before the first scan)");
@@ -70,6 +69,72 @@ void DynamicEstimator::restore(const State& s) {
   if (!(std::isfinite(s.retired_chi2) && s.retired_chi2 >= 0.0 && std::isfinite(s.retired_dof) &&
         s.retired_dof >= 0.0))
     throw InputError("retired_chi2", "must be finite and >= 0");
+}
+
+}  // namespace
+
+std::unique_ptr<DynamicEstimator::Target> DynamicEstimator::restoreTarget(
+    const TargetState& ts, const std::string& f, double last_time_s) const {
+  const int m = static_cast<int>(sites_.size());
+  auto t = std::make_unique<Target>();
+  t->label = ts.label;
+  t->profile = options_.process_noise.of(ts.label);
+  t->centre = options_.earth_centre_m;
+  t->gate = time_offsets_;
+  for (const auto& o : ts.observations) {
+    if (o.radar < detail::kOwnPosition || o.radar >= m)
+      throw InputError(f + ".observations.radar",
+                       "radar index " + std::to_string(o.radar) + " is outside the network");
+    if (!(o.value.allFinite() && std::isfinite(o.var) && o.var >= 0.0))
+      throw InputError(f + ".observations", "values must be finite, variances >= 0");
+    t->entries.push_back({o.radar, o.value, o.var});
+  }
+  if (ts.times.empty()) throw InputError(f + ".times", "a target has at least one scan");
+  for (std::size_t g = 0; g < ts.times.size(); ++g)
+    if (!std::isfinite(ts.times[g]) || (g > 0 && ts.times[g] <= ts.times[g - 1]) ||
+        ts.times[g] > last_time_s)
+      throw InputError(f + ".times", "must be finite, increasing and not after last_time_s");
+  if (ts.starts.size() != ts.times.size() + 1 || ts.starts.front() != 0 ||
+      ts.starts.back() != ts.observations.size() ||
+      !std::is_sorted(ts.starts.begin(), ts.starts.end()))
+    throw InputError(f + ".starts",
+                     "must rise from 0 to the number of observations, one per scan and the end");
+  t->times = ts.times;
+  t->starts = ts.starts;
+  t->info = TargetInformation::fromParts(ts.filter, m, f + ".filter");
+  checkLocalInformation(f + ".local", ts.local, m, noise_);
+  if (ts.local.radars != t->info.radars())
+    throw InputError(f + ".local.radars", "must be the filter's radars");
+  for (const auto& o : ts.observations)
+    if (o.radar != detail::kOwnPosition &&
+        !std::binary_search(t->info.radars().begin(), t->info.radars().end(), o.radar))
+      throw InputError(f + ".observations.radar",
+                       "radar " + std::to_string(o.radar) + " has no block in the filter");
+  checkRadarList(f + ".lin_radars", ts.lin_radars, m);
+  checkVector(f + ".lin_b", ts.lin_b, kBiasDim * static_cast<int>(ts.lin_radars.size()));
+  if (ts.has_state && !ts.state.allFinite())
+    throw InputError(f + ".state", "must be finite when has_state");
+  if (ts.smooth.size() > ts.times.size())  // of the scans at the last replay
+    throw InputError(f + ".smooth", "must have at most one position per scan");
+  for (const Vec6& p : ts.smooth)  // NaN: not determined yet (all six)
+    if (!p.allFinite() && !p.array().isNaN().all())
+      throw InputError(f + ".smooth", "a state is finite, or not determined (all NaN)");
+  t->local = ts.local;
+  t->lin_radars = ts.lin_radars;
+  t->lin_b = ts.lin_b;
+  t->state = ts.state;
+  t->has_state = ts.has_state;
+  t->smooth = ts.smooth;
+  t->noteMotion(t->state, t->has_state);
+  return t;
+}
+
+void DynamicEstimator::restore(const State& s) {
+  const int m = static_cast<int>(sites_.size());
+  checkBiasInformation("retired", s.retired, m, noise_);
+  checkVector("linearization_point", s.linearization_point, kBiasDim * m);
+  s.intake.validate("intake");
+  checkCounts(s);
   std::vector<std::unique_ptr<Target>> targets;
   std::unordered_map<std::uint64_t, std::size_t> index;
   for (std::size_t k = 0; k < s.targets.size(); ++k) {
@@ -77,57 +142,7 @@ void DynamicEstimator::restore(const State& s) {
     const std::string f = "targets[" + std::to_string(k) + "]";
     if (!index.emplace(ts.label, k).second)
       throw InputError(f + ".label", "label " + std::to_string(ts.label) + " given twice");
-    auto t = std::make_unique<Target>();
-    t->label = ts.label;
-    t->profile = options_.process_noise.of(ts.label);
-    t->centre = options_.earth_centre_m;
-    t->gate = time_offsets_;
-    for (const auto& o : ts.observations) {
-      if (o.radar < detail::kOwnPosition || o.radar >= m)
-        throw InputError(f + ".observations.radar",
-                         "radar index " + std::to_string(o.radar) + " is outside the network");
-      if (!(o.value.allFinite() && std::isfinite(o.var) && o.var >= 0.0))
-        throw InputError(f + ".observations", "values must be finite, variances >= 0");
-      t->entries.push_back({o.radar, o.value, o.var});
-    }
-    if (ts.times.empty()) throw InputError(f + ".times", "a target has at least one scan");
-    for (std::size_t g = 0; g < ts.times.size(); ++g)
-      if (!std::isfinite(ts.times[g]) || (g > 0 && ts.times[g] <= ts.times[g - 1]) ||
-          ts.times[g] > s.last_time_s)
-        throw InputError(f + ".times", "must be finite, increasing and not after last_time_s");
-    if (ts.starts.size() != ts.times.size() + 1 || ts.starts.front() != 0 ||
-        ts.starts.back() != ts.observations.size() ||
-        !std::is_sorted(ts.starts.begin(), ts.starts.end()))
-      throw InputError(f + ".starts",
-                       "must rise from 0 to the number of observations, one per scan and the end");
-    t->times = ts.times;
-    t->starts = ts.starts;
-    t->info = TargetInformation::fromParts(ts.filter, m, f + ".filter");
-    checkLocalInformation(f + ".local", ts.local, m, noise_);
-    if (ts.local.radars != t->info.radars())
-      throw InputError(f + ".local.radars", "must be the filter's radars");
-    for (const auto& o : ts.observations)
-      if (o.radar != detail::kOwnPosition &&
-          !std::binary_search(t->info.radars().begin(), t->info.radars().end(), o.radar))
-        throw InputError(f + ".observations.radar",
-                         "radar " + std::to_string(o.radar) + " has no block in the filter");
-    checkRadarList(f + ".lin_radars", ts.lin_radars, m);
-    checkVector(f + ".lin_b", ts.lin_b, kBiasDim * static_cast<int>(ts.lin_radars.size()));
-    if (ts.has_state && !ts.state.allFinite())
-      throw InputError(f + ".state", "must be finite when has_state");
-    if (ts.smooth.size() > ts.times.size())  // of the scans at the last replay
-      throw InputError(f + ".smooth", "must have at most one position per scan");
-    for (const Vec6& p : ts.smooth)  // NaN: not determined yet (all six)
-      if (!p.allFinite() && !p.array().isNaN().all())
-        throw InputError(f + ".smooth", "a state is finite, or not determined (all NaN)");
-    t->local = ts.local;
-    t->lin_radars = ts.lin_radars;
-    t->lin_b = ts.lin_b;
-    t->state = ts.state;
-    t->has_state = ts.has_state;
-    t->smooth = ts.smooth;
-    t->noteMotion(t->state, t->has_state);
-    targets.push_back(std::move(t));
+    targets.push_back(restoreTarget(ts, f, s.last_time_s));
   }
   targets_ = std::move(targets);
   index_ = std::move(index);

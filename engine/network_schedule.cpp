@@ -17,29 +17,61 @@ bool NetworkEstimator::solveExpected(int ahead) const {
          trace_ + ahead * last_trace_ > (1.0 + options_.relinearize_growth) * trace_at_solve_;
 }
 
+namespace {
+
+// Spent units go back to the thread that allocated them, to be freed there. Freed by the
+// thread that ran the update, each block would take the allocating thread's malloc arena
+// lock while that thread allocates the next scan's units under it: the two contend for as
+// long as an evaluation (docs/model.md sec. 9).
+class SpentUnits {
+ public:
+  void give(std::thread::id owner, std::vector<LocalInformation> units) {
+    const std::lock_guard lock(mutex_);
+    spent_.emplace_back(owner, std::move(units));
+  }
+  // Frees the units the calling thread allocated.
+  void freeOwn() {
+    std::vector<std::vector<LocalInformation>> own;
+    {
+      const std::lock_guard lock(mutex_);
+      std::erase_if(spent_, [&](auto& entry) {
+        if (entry.first != std::this_thread::get_id()) return false;
+        own.push_back(std::move(entry.second));
+        return true;
+      });
+    }
+  }  // `own` freed here, outside the lock
+
+ private:
+  std::mutex mutex_;
+  std::vector<std::pair<std::thread::id, std::vector<LocalInformation>>> spent_;
+};
+
+}  // namespace
+
+void NetworkEstimator::evaluateScan(BatchSlot& s, const Scan& scan, bool grouped_ahead,
+                                    const VecX& b_spec, const Parallel& inner) {
+  s.counts = IntakeCounts{};
+  s.units.clear();
+  s.owner = std::this_thread::get_id();
+  if (grouped_ahead) {
+    std::swap(s.counts, next_.counts);
+    std::swap(s.order, next_.order);
+    std::swap(s.target_scans, next_.target_scans);
+  } else {
+    groupTargetScans(scan, sites_, s.counts, s.order, s.target_scans, inner);
+  }
+  if (!s.target_scans.empty())
+    s.units =
+        fusion_->evaluateOn(sites_, *model_, s.target_scans, b_spec, options_.jacobian, inner);
+}
+
 void NetworkEstimator::addScans(std::span<const Scan> scans) {
   const Parallel& par = fusion_->parallel();
   const auto depth = static_cast<std::size_t>(options_.lookahead);
   const bool pipelined = par.concurrency() >= 2 && depth >= 2;
   if (pipelined && slots_.size() < depth) slots_.resize(depth);
-  // Spent units go back to the thread that allocated them, to be freed there. Freed by the
-  // thread that ran the update, each block would take the allocating thread's malloc arena
-  // lock while that thread allocates the next scan's units under it: the two contend for
-  // as long as an evaluation (docs/model.md sec. 9).
-  std::mutex spent_mutex;
-  std::vector<std::pair<std::thread::id, std::vector<LocalInformation>>> spent;
-  auto freeOwnSpent = [&] {
-    std::vector<std::vector<LocalInformation>> own;
-    const std::thread::id me = std::this_thread::get_id();
-    {
-      const std::lock_guard lock(spent_mutex);
-      std::erase_if(spent, [&](auto& entry) {
-        if (entry.first != me) return false;
-        own.push_back(std::move(entry.second));
-        return true;
-      });
-    }
-  };  // `own` freed here, outside the lock
+  SpentUnits spent;
   // Scan `grouped` (if < scans.size()) is already grouped in next_: during the re-solve that
   // ends a run, which its evaluation has to wait for, the other thread groups it.
   std::size_t grouped = scans.size();
@@ -58,24 +90,11 @@ void NetworkEstimator::addScans(std::span<const Scan> scans) {
     par.pipeline(
         r, depth,
         [&](std::size_t i) {
-          freeOwnSpent();
-          BatchSlot& s = slots_[i % depth];
-          s.counts = IntakeCounts{};
-          s.units.clear();
-          s.owner = std::this_thread::get_id();
+          spent.freeOwn();
           // The last scan of a run is split across the threads: nothing follows it for
           // the other thread to take up, so alone it would leave that thread waiting.
-          const Parallel& inner = i + 1 == r ? par : serialParallel();
-          if (k + i == grouped) {
-            std::swap(s.counts, next_.counts);
-            std::swap(s.order, next_.order);
-            std::swap(s.target_scans, next_.target_scans);
-          } else {
-            groupTargetScans(run[i], sites_, s.counts, s.order, s.target_scans, inner);
-          }
-          if (!s.target_scans.empty())
-            s.units = fusion_->evaluateOn(sites_, *model_, s.target_scans, b_spec,
-                                          options_.jacobian, inner);
+          evaluateScan(slots_[i % depth], run[i], k + i == grouped, b_spec,
+                       i + 1 == r ? par : serialParallel());
         },
         [&](std::size_t i) {
           BatchSlot& s = slots_[i % depth];
@@ -104,10 +123,7 @@ void NetworkEstimator::addScans(std::span<const Scan> scans) {
             });
             grouped = after;
           }
-          {
-            const std::lock_guard lock(spent_mutex);
-            spent.emplace_back(s.owner, std::move(s.units));
-          }
+          spent.give(s.owner, std::move(s.units));
           // The block sums the run's last scan will re-solve on, built while the other
           // thread still evaluates that scan rather than after it, when nothing is left to
           // overlap them (the same sums either way).

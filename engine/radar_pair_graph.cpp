@@ -53,13 +53,7 @@ UnitIndex RadarPairGraph::attach(LocalInformation li) {
   } else {
     for (std::size_t i = 0; i < radars.size(); ++i)
       for (std::size_t j = i + 1; j < radars.size(); ++j) {
-        const auto a = static_cast<std::size_t>(radars[i]), b = static_cast<std::size_t>(radars[j]);
-        auto [e, found] = boost::edge(a, b, g_);
-        if (!found) {
-          e = boost::add_edge(a, b, g_).first;
-          g_[e].a = radars[i];
-          g_[e].b = radars[j];
-        }
+        const auto e = addPair(g_, radars[i], radars[j]);
         if (radars.size() == 2)
           g_[e].pair_unit = u;
         else
@@ -85,11 +79,25 @@ std::vector<UnitIndex> RadarPairGraph::unitsOn(RadarPairAdjacency::edge_descript
   return out;
 }
 
-std::vector<int> RadarPairGraph::components(int* count) const {
-  std::vector<int> comp(radars());
-  const int n = comp.empty() ? 0 : boost::connected_components(g_, comp.data());
+std::vector<int> connectedComponents(const RadarPairAdjacency& g, int* count) {
+  std::vector<int> comp(boost::num_vertices(g));
+  const int n = comp.empty() ? 0 : boost::connected_components(g, comp.data());
   if (count) *count = n;
   return comp;
+}
+
+RadarPairAdjacency::edge_descriptor addPair(RadarPairAdjacency& g, RadarIndex a, RadarIndex b) {
+  assert(0 <= a && a < b && static_cast<std::size_t>(b) < boost::num_vertices(g));
+  const auto u = static_cast<std::size_t>(a), v = static_cast<std::size_t>(b);
+  if (const auto [e, found] = boost::edge(u, v, g); found) return e;
+  RadarPairEdge prop;
+  prop.a = a;
+  prop.b = b;
+  return boost::add_edge(u, v, prop, g).first;
+}
+
+std::vector<int> RadarPairGraph::components(int* count) const {
+  return connectedComponents(g_, count);
 }
 
 void RadarPairGraph::rebuildOrder() {

@@ -1,6 +1,7 @@
 #include "radreg/graph/consistency.hpp"
 
 #include <boost/graph/breadth_first_search.hpp>
+#include <boost/graph/filtered_graph.hpp>
 #include <boost/property_map/property_map.hpp>
 
 #include <boost/math/distributions/chi_squared.hpp>
@@ -173,24 +174,29 @@ namespace {
 using EdgeKey = std::pair<RadarIndex, RadarIndex>;
 using RelativeMap = std::map<EdgeKey, Relative>;
 
-// The fundamental cycles of the edges of `rel` over m radars: a spanning forest by
-// breadth-first search (Boost.Graph; out-edges in insertion order, so the forest depends on the
-// data only), every other edge closing one cycle a -> ... -> lca -> ... -> b, closed by b -> a.
-std::vector<std::vector<RadarIndex>> cycleBasis(const RelativeMap& rel, std::size_t m) {
-  RadarGraph g(m);
-  for (const auto& [ab, r] : rel) {
-    EdgeInfo e;
-    e.a = ab.first;
-    e.b = ab.second;
-    boost::add_edge(static_cast<std::size_t>(ab.first), static_cast<std::size_t>(ab.second), e, g);
-  }
+// The fundamental cycles of the edges of `rel`, a subgraph of `g`: a spanning forest by
+// breadth-first search (Boost.Graph, over `g` filtered to those edges; neighbours in radar order,
+// so the forest depends on the radars only), every other edge closing one cycle
+// a -> ... -> lca -> ... -> b, closed by b -> a.
+std::vector<std::vector<RadarIndex>> cycleBasis(const RadarPairAdjacency& g,
+                                                const RelativeMap& rel) {
+  struct InRel {
+    const RadarPairAdjacency* g = nullptr;
+    const RelativeMap* rel = nullptr;
+    bool operator()(RadarPairAdjacency::edge_descriptor e) const {
+      return rel->count({(*g)[e].a, (*g)[e].b}) > 0;
+    }
+  };
+  const boost::filtered_graph<RadarPairAdjacency, InRel> sub(g, InRel{&g, &rel});
+  using Sub = decltype(sub);
+  const std::size_t m = boost::num_vertices(g);
   std::vector<RadarIndex> parent(m, -1), depth(m, -1);
   std::set<EdgeKey> tree;
   struct Forest : boost::default_bfs_visitor {
     std::vector<RadarIndex>* parent;
     std::vector<RadarIndex>* depth;
     std::set<EdgeKey>* tree;
-    void tree_edge(RadarGraph::edge_descriptor e, const RadarGraph& gr) const {
+    void tree_edge(Sub::edge_descriptor e, const Sub& gr) const {
       const auto u = static_cast<RadarIndex>(boost::source(e, gr));
       const auto v = static_cast<RadarIndex>(boost::target(e, gr));
       (*depth)[v] = (*depth)[u] + 1;
@@ -208,7 +214,7 @@ std::vector<std::vector<RadarIndex>> cycleBasis(const RelativeMap& rel, std::siz
   for (std::size_t root = 0; root < m; ++root) {
     if (color[root] != boost::white_color) continue;
     depth[root] = 0;
-    boost::breadth_first_visit(g, root, boost::visitor(visitor).color_map(color_map));
+    boost::breadth_first_visit(sub, root, boost::visitor(visitor).color_map(color_map));
   }
   std::vector<std::vector<RadarIndex>> cycles;
   for (const auto& [ab, r] : rel) {
@@ -333,7 +339,7 @@ ConsistencyReport EdgeMonitor::check(const BiasEstimate& network,
     r.n = acc.n;
     if (r.ok) pair_rel[ab] = r;
   }
-  const std::vector<std::vector<RadarIndex>> cycles = cycleBasis(pair_rel, sites_.size());
+  const std::vector<std::vector<RadarIndex>> cycles = cycleBasis(graph_, pair_rel);
   // Bonferroni: the number of tests is known before any is run.
   const bool halves = options_.split_time_s > 0.0;
   std::size_t n_tests = cycles.size() + changeTestCount();

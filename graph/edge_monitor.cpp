@@ -21,6 +21,7 @@ EdgeMonitor::EdgeMonitor(std::vector<RadarSite> sites, std::shared_ptr<const Bia
     : sites_(std::move(sites)),
       model_(std::move(model)),
       options_(options),
+      graph_(sites_.size()),
       block_s_(options.block_s) {
   validateSites(sites_);
   options_.validate();
@@ -68,6 +69,7 @@ void EdgeMonitor::addScan(const Scan& scan, const VecX& b_lin) {
         addPseudoMeasurement(lin, bl, add.Y, add.y, &add.cost);
         add.n = 1;
         acc_[{a.radar, b.radar, half}] += add;
+        addPair(graph_, a.radar, b.radar);
         if (reports.size() == 2 && !target_scans_.references[t])
           pair_only_[{a.radar, b.radar}] += add;
         if (block_s_ > 0.0) addToBlock({a.radar, b.radar}, scan.time_s, add);
@@ -148,6 +150,9 @@ void EdgeMonitor::restore(const State& st) {
       }
     }
   }
+  RadarPairAdjacency g(sites_.size());
+  for (const State::Record& r : st.records) addPair(g, r.a, r.b);
+  graph_ = std::move(g);
   acc_ = std::move(acc);
   pair_only_ = std::move(pair_only);
   blocks_ = std::move(block_map);
@@ -156,19 +161,18 @@ void EdgeMonitor::restore(const State& st) {
   last_s_ = st.last_s;
 }
 
-RadarGraph EdgeMonitor::graph() const {
+std::vector<EdgeInfo> EdgeMonitor::edges() const {
   std::map<Edge, Acc> whole;
   for (const auto& [key, acc] : acc_) whole[{std::get<0>(key), std::get<1>(key)}] += acc;
-  RadarGraph g(sites_.size());
+  std::vector<EdgeInfo> out;
   for (const auto& [ab, acc] : whole) {
     // Over the offsets (range, azimuth, elevation) of the pair, whatever else is estimated.
     Mat6 Y;
     Y << acc.Y.block<3, 3>(0, 0), acc.Y.block<3, 3>(0, kBiasDim), acc.Y.block<3, 3>(kBiasDim, 0),
         acc.Y.block<3, 3>(kBiasDim, kBiasDim);
-    boost::add_edge(static_cast<std::size_t>(ab.first), static_cast<std::size_t>(ab.second),
-                    pairEdge(sites_, ab.first, ab.second, acc.n, Y), g);
+    out.push_back(pairEdge(sites_, ab.first, ab.second, acc.n, Y));
   }
-  return g;
+  return out;
 }
 
 }  // namespace radreg::graph

@@ -71,19 +71,40 @@ std::vector<LocalInformation> GraphFusion::evaluate(const std::vector<RadarSite>
   return evaluateOn(sites, model, target_scans, b_lin, point, *parallel_);
 }
 
-std::vector<LocalInformation> GraphFusion::evaluateOn(const std::vector<RadarSite>& sites,
-                                                      const BiasModel& model,
-                                                      const TargetScans& target_scans,
-                                                      const VecX& b_lin, JacobianPoint point,
-                                                      const Parallel& parallel) const {
-  // The schedule: target-scans grouped by radar set, units in the order of their keys,
-  // target-scans within a unit in target-scan order (a sort on a total order that depends on
-  // the data only: deterministic).
+namespace {
+
+// The schedule of one evaluation: target-scans grouped by radar set, units in the order of
+// their sets, target-scans within a unit in target-scan order (a sort on a total order that
+// depends on the data only: deterministic). Unit u holds idx[start[u] .. start[u + 1]), in
+// chunks of at most kChunk, chunk c from chunk_begin[c] and of unit chunk_unit[c].
+struct Schedule {
+  std::vector<std::uint32_t> idx, start, chunk_begin, chunk_unit;
+};
+
+// One integer key per radar set. Sets of up to four radars, each below 65535, pack exactly
+// (radar + 1 per 16 bits, 0 past the end: the key order is the sets' lexicographic order);
+// larger sets are hashed (FNV-1a over the radar indices, then a final mix).
+std::uint64_t radarSetKey(std::span<const RadarIndex> radars, bool packable) {
+  std::uint64_t key = 0;
+  if (packable) {
+    int shift = 48;
+    for (RadarIndex r : radars) {
+      key |= static_cast<std::uint64_t>(r + 1) << shift;
+      shift -= 16;
+    }
+    return key;
+  }
+  key = 0xcbf29ce484222325ULL;
+  for (RadarIndex r : radars) key = (key ^ static_cast<std::uint32_t>(r)) * 0x100000001b3ULL;
+  key ^= key >> 33;
+  key *= 0xff51afd7ed558ccdULL;
+  key ^= key >> 33;
+  return key;
+}
+
+Schedule scheduleByRadarSet(const TargetScans& target_scans, const Parallel& parallel,
+                            std::size_t chunk) {
   const std::size_t g = target_scans.size();
-  // One integer key per radar set. Sets of up to four radars, each below 65535, pack exactly
-  // (radar + 1 per 16 bits, 0 past the end: the key order is the sets' lexicographic order);
-  // larger sets are hashed, and a collision of two sets, caught below, falls back to
-  // comparing the sets themselves.
   bool packable = true;
   for (std::size_t i = 0; i < g && packable; ++i) {
     const auto r = target_scans.radarsOf(i);
@@ -91,35 +112,23 @@ std::vector<LocalInformation> GraphFusion::evaluateOn(const std::vector<RadarSit
   }
   std::vector<std::pair<std::uint64_t, std::uint32_t>> keyed(g);
   parallel.forRange(g, 1024, [&](std::size_t begin, std::size_t end) {
-    for (std::size_t i = begin; i < end; ++i) {
-      std::uint64_t key = 0;
-      if (packable) {
-        int shift = 48;
-        for (RadarIndex r : target_scans.radarsOf(i)) {
-          key |= static_cast<std::uint64_t>(r + 1) << shift;
-          shift -= 16;
-        }
-      } else {
-        key = 0xcbf29ce484222325ULL;  // FNV-1a over the radar indices, then a final mix
-        for (RadarIndex r : target_scans.radarsOf(i))
-          key = (key ^ static_cast<std::uint32_t>(r)) * 0x100000001b3ULL;
-        key ^= key >> 33;
-        key *= 0xff51afd7ed558ccdULL;
-        key ^= key >> 33;
-      }
-      keyed[i] = {key, static_cast<std::uint32_t>(i)};
-    }
+    for (std::size_t i = begin; i < end; ++i)
+      keyed[i] = {radarSetKey(target_scans.radarsOf(i), packable), static_cast<std::uint32_t>(i)};
   });
   parallel.sortKeys(keyed);
-  std::vector<std::uint32_t> idx(g);
+  Schedule sch;
+  std::vector<std::uint32_t>& idx = sch.idx;
+  idx.resize(g);
   for (std::size_t i = 0; i < g; ++i) idx[i] = keyed[i].second;
-  // Packed keys are exact: equal keys are equal sets, so only hashed keys need the check, and
-  // unit boundaries are key changes.
+  auto same_set = [&](std::size_t i, std::size_t j) {
+    return std::ranges::equal(target_scans.radarsOf(i), target_scans.radarsOf(j));
+  };
+  // Packed keys are exact: equal keys are equal sets, so only hashed keys need the check
+  // (a collision of two sets falls back to comparing the sets themselves), and unit
+  // boundaries are key changes.
   bool collision = false;
   for (std::size_t i = 1; i < g && !collision && !packable; ++i)
-    collision =
-        keyed[i].first == keyed[i - 1].first &&
-        !std::ranges::equal(target_scans.radarsOf(idx[i - 1]), target_scans.radarsOf(idx[i]));
+    collision = keyed[i].first == keyed[i - 1].first && !same_set(idx[i - 1], idx[i]);
   if (collision) {
     auto less = [&](std::uint32_t i, std::uint32_t j) {
       const auto a = target_scans.radarsOf(i), b = target_scans.radarsOf(j);
@@ -129,32 +138,39 @@ std::vector<LocalInformation> GraphFusion::evaluateOn(const std::vector<RadarSit
     };
     std::sort(idx.begin(), idx.end(), less);
   }
-  // Unit u holds idx[start[u] .. start[u + 1]); its chunks are chunk_unit[c] == u.
-  std::vector<std::uint32_t> start, chunk_begin, chunk_unit;
   for (std::size_t i = 0; i < g; ++i) {
     const bool new_unit =
-        i == 0 || (packable ? keyed[i].first != keyed[i - 1].first
-                            : !std::ranges::equal(target_scans.radarsOf(idx[i - 1]),
-                                                  target_scans.radarsOf(idx[i])));
-    if (new_unit) start.push_back(static_cast<std::uint32_t>(i));
-    if (new_unit || i - chunk_begin.back() == kChunk) {
-      chunk_begin.push_back(static_cast<std::uint32_t>(i));
-      chunk_unit.push_back(static_cast<std::uint32_t>(start.size() - 1));
+        i == 0 || (packable ? keyed[i].first != keyed[i - 1].first : !same_set(idx[i - 1], idx[i]));
+    if (new_unit) sch.start.push_back(static_cast<std::uint32_t>(i));
+    if (new_unit || i - sch.chunk_begin.back() == chunk) {
+      sch.chunk_begin.push_back(static_cast<std::uint32_t>(i));
+      sch.chunk_unit.push_back(static_cast<std::uint32_t>(sch.start.size() - 1));
     }
   }
-  start.push_back(static_cast<std::uint32_t>(g));
-  chunk_begin.push_back(static_cast<std::uint32_t>(g));
-  const std::size_t num_units = start.size() - 1, num_chunks = chunk_unit.size();
+  sch.start.push_back(static_cast<std::uint32_t>(g));
+  sch.chunk_begin.push_back(static_cast<std::uint32_t>(g));
+  return sch;
+}
+
+}  // namespace
+
+std::vector<LocalInformation> GraphFusion::evaluateOn(const std::vector<RadarSite>& sites,
+                                                      const BiasModel& model,
+                                                      const TargetScans& target_scans,
+                                                      const VecX& b_lin, JacobianPoint point,
+                                                      const Parallel& parallel) const {
+  const Schedule sch = scheduleByRadarSet(target_scans, parallel, kChunk);
+  const std::size_t num_units = sch.start.size() - 1, num_chunks = sch.chunk_unit.size();
   std::vector<LocalInformation> chunks(num_chunks);  // pre-sized, written by index
   parallel.forRange(num_chunks, 1, [&](std::size_t begin, std::size_t end) {
     for (std::size_t c = begin; c < end; ++c)
-      chunks[c] = evaluateChunk(sites, model, target_scans, idx.data() + chunk_begin[c],
-                                chunk_begin[c + 1] - chunk_begin[c], b_lin, point);
+      chunks[c] = evaluateChunk(sites, model, target_scans, sch.idx.data() + sch.chunk_begin[c],
+                                sch.chunk_begin[c + 1] - sch.chunk_begin[c], b_lin, point);
   });
   // Each unit sums its chunks in order. first_chunk[u]: the unit's first chunk.
   std::vector<std::uint32_t> first_chunk(num_units + 1, static_cast<std::uint32_t>(num_chunks));
   for (std::size_t c = num_chunks; c-- > 0;)
-    first_chunk[chunk_unit[c]] = static_cast<std::uint32_t>(c);
+    first_chunk[sch.chunk_unit[c]] = static_cast<std::uint32_t>(c);
   std::vector<LocalInformation> out(num_units);
   parallel.forRange(num_units, 16, [&](std::size_t begin, std::size_t end) {
     for (std::size_t u = begin; u < end; ++u) {

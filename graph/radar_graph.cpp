@@ -1,7 +1,5 @@
 #include "radreg/graph/radar_graph.hpp"
 
-#include <boost/graph/connected_components.hpp>
-
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 
@@ -51,13 +49,6 @@ EdgeInfo pairEdge(const std::vector<RadarSite>& sites, RadarIndex a, RadarIndex 
   e.min_eigenvalue = eig.eigenvalues()[0];
   e.max_eigenvalue = eig.eigenvalues()[5];
   return e;
-}
-
-std::vector<int> connectedComponents(const RadarGraph& g, int* count) {
-  std::vector<int> comp(boost::num_vertices(g));
-  const int n = comp.empty() ? 0 : boost::connected_components(g, comp.data());
-  if (count) *count = n;
-  return comp;
 }
 
 }  // namespace radreg::graph

@@ -325,6 +325,67 @@ Cat048Plot plotOf(Cursor& c) {
   return p;
 }
 
+// A CAT021 record at the cursor: its source, time, position, address, accuracy and height.
+Cat021Report adsbOf(Cursor& c) {
+  Cat021Report r;
+  bool source_id = false;
+  std::optional<double> t071, t073, lat130, lon130;
+  readRecord(c, kUap021, [&](int frn, std::span<const std::uint8_t> b) {
+    switch (frn) {
+      case 1:
+        r.sac = b[0];
+        r.sic = b[1];
+        source_id = true;
+        break;
+      case 5:
+        t071 = timeOfDayOf(c, b, "I021/071");
+        break;
+      case 12:
+        t073 = timeOfDayOf(c, b, "I021/073");
+        break;
+      case 6:
+        lat130 = static_cast<double>(signedField(u(b, 0, 3), 24)) * 180.0 / 8388608.0;
+        lon130 = static_cast<double>(signedField(u(b, 3, 3), 24)) * 180.0 / 8388608.0;
+        break;
+      case 7:
+        r.lat_deg = static_cast<double>(signedField(u(b, 0, 4), 32)) * 180.0 / 1073741824.0;
+        r.lon_deg = static_cast<double>(signedField(u(b, 4, 4), 32)) * 180.0 / 1073741824.0;
+        break;
+      case 11:
+        r.target_address = u(b, 0, 3);
+        break;
+      case 17:  // NACp: the second octet's bits 5..2, if the first extends
+        if (b.size() >= 2) r.nacp = (b[1] >> 1) & 0x0F;
+        break;
+      case 16:
+        r.geometric_height_m = static_cast<double>(signedField(u(b, 0, 2), 16)) * 6.25 * kFtToM;
+        break;
+      default:
+        break;
+    }
+  });
+  if (!source_id) c.fail("no I021/010 (data source)");
+  auto latitude = [&](const std::optional<double>& lat, const char* item) {
+    if (!lat || std::abs(*lat) <= 90.0) return;
+    std::ostringstream os;
+    os << item << ": latitude must be in [-90, 90], got " << *lat;
+    c.fail(os.str());
+  };
+  latitude(r.lat_deg, "I021/131");
+  latitude(lat130, "I021/130");
+  if (r.lon_deg && std::abs(*r.lon_deg) > 180.0) {
+    std::ostringstream os;
+    os << "I021/131: longitude must be in [-180, 180], got " << *r.lon_deg;
+    c.fail(os.str());
+  }
+  r.time_of_day_s = t071 ? t071 : t073;
+  if (!r.lat_deg && lat130) {
+    r.lat_deg = lat130;
+    r.lon_deg = lon130;
+  }
+  return r;
+}
+
 }  // namespace
 
 Decoded decode(std::span<const std::uint8_t> bytes, const std::string& source) {
@@ -357,68 +418,10 @@ Decoded decode(std::span<const std::uint8_t> bytes, const std::string& source) {
     while (!c.done()) {
       c.nextRecord();
       ++out.records;
-      if (cat == 48) {
+      if (cat == 48)
         out.plots.push_back(plotOf(c));
-      } else {
-        Cat021Report r;
-        bool source_id = false;
-        std::optional<double> t071, t073, lat130, lon130;
-        readRecord(c, kUap021, [&](int frn, std::span<const std::uint8_t> b) {
-          switch (frn) {
-            case 1:
-              r.sac = b[0];
-              r.sic = b[1];
-              source_id = true;
-              break;
-            case 5:
-              t071 = timeOfDayOf(c, b, "I021/071");
-              break;
-            case 12:
-              t073 = timeOfDayOf(c, b, "I021/073");
-              break;
-            case 6:
-              lat130 = static_cast<double>(signedField(u(b, 0, 3), 24)) * 180.0 / 8388608.0;
-              lon130 = static_cast<double>(signedField(u(b, 3, 3), 24)) * 180.0 / 8388608.0;
-              break;
-            case 7:
-              r.lat_deg = static_cast<double>(signedField(u(b, 0, 4), 32)) * 180.0 / 1073741824.0;
-              r.lon_deg = static_cast<double>(signedField(u(b, 4, 4), 32)) * 180.0 / 1073741824.0;
-              break;
-            case 11:
-              r.target_address = u(b, 0, 3);
-              break;
-            case 17:  // NACp: the second octet's bits 5..2, if the first extends
-              if (b.size() >= 2) r.nacp = (b[1] >> 1) & 0x0F;
-              break;
-            case 16:
-              r.geometric_height_m =
-                  static_cast<double>(signedField(u(b, 0, 2), 16)) * 6.25 * kFtToM;
-              break;
-            default:
-              break;
-          }
-        });
-        if (!source_id) c.fail("no I021/010 (data source)");
-        auto latitude = [&](const std::optional<double>& lat, const char* item) {
-          if (!lat || std::abs(*lat) <= 90.0) return;
-          std::ostringstream os;
-          os << item << ": latitude must be in [-90, 90], got " << *lat;
-          c.fail(os.str());
-        };
-        latitude(r.lat_deg, "I021/131");
-        latitude(lat130, "I021/130");
-        if (r.lon_deg && std::abs(*r.lon_deg) > 180.0) {
-          std::ostringstream os;
-          os << "I021/131: longitude must be in [-180, 180], got " << *r.lon_deg;
-          c.fail(os.str());
-        }
-        r.time_of_day_s = t071 ? t071 : t073;
-        if (!r.lat_deg && lat130) {
-          r.lat_deg = lat130;
-          r.lon_deg = lon130;
-        }
-        out.adsb.push_back(r);
-      }
+      else
+        out.adsb.push_back(adsbOf(c));
     }
     pos += len;
   }

@@ -67,9 +67,37 @@ RecordingConverter::RecordingConverter(std::vector<RadarSite> sites,
                            std::to_string(sources[r].sic) + " is another radar's too");
 }
 
-void RecordingConverter::add(const asterix::Decoded& decoded, Recording& out) {
+std::optional<Report> RecordingConverter::plotReport(const asterix::Cat048Plot& p,
+                                                     RadarIndex radar) {
   RecordingCounts& c = counts_;
-  c.other_blocks += decoded.other_blocks;
+  if (!p.range_m || !p.azimuth_rad) {
+    ++c.plots_no_position;
+    return std::nullopt;
+  }
+  if (!p.height_m) {
+    ++c.plots_no_height;
+    return std::nullopt;
+  }
+  const RadarSite& site = sites_[static_cast<std::size_t>(radar)];
+  const double az = wrapAngle(*p.azimuth_rad);
+  Report rep;
+  rep.radar = radar;
+  if (site.measures == Measures::kRangeAzimuthHeight) {
+    // The height is the measurement itself, with the radar's own height sigma.
+    rep.polar = Vec3(*p.range_m, az, *p.height_m);
+  } else {
+    const double el = elevationForHeight(site, frame_, *p.range_m, az, *p.height_m);
+    if (!std::isfinite(el)) {
+      ++c.plots_height_unreachable;
+      return std::nullopt;
+    }
+    rep.polar = Vec3(*p.range_m, az, el);
+  }
+  return rep;
+}
+
+void RecordingConverter::addPlots(const std::vector<asterix::Cat048Plot>& decoded, Recording& out) {
+  RecordingCounts& c = counts_;
   struct Plot {
     double time_s;
     RadarIndex radar;
@@ -77,7 +105,7 @@ void RecordingConverter::add(const asterix::Decoded& decoded, Recording& out) {
     std::uint64_t label;
   };
   std::vector<Plot> plots;
-  for (const asterix::Cat048Plot& p : decoded.plots) {
+  for (const asterix::Cat048Plot& p : decoded) {
     ++c.plots;
     if (!std::isfinite(last_adsb_) && !std::isfinite(last_plot_))
       last_adsb_ = p.time_of_day_s;  // the ADS-B clock starts with the plots
@@ -87,34 +115,13 @@ void RecordingConverter::add(const asterix::Decoded& decoded, Recording& out) {
       ++c.plots_unknown_source;
       continue;
     }
-    if (!p.range_m || !p.azimuth_rad) {
-      ++c.plots_no_position;
-      continue;
-    }
-    if (!p.height_m) {
-      ++c.plots_no_height;
-      continue;
-    }
-    const RadarSite& site = sites_[static_cast<std::size_t>(it->second)];
-    const double az = wrapAngle(*p.azimuth_rad);
-    Report rep;
-    rep.radar = it->second;
-    if (site.measures == Measures::kRangeAzimuthHeight) {
-      // The height is the measurement itself, with the radar's own height sigma.
-      rep.polar = Vec3(*p.range_m, az, *p.height_m);
-    } else {
-      const double el = elevationForHeight(site, frame_, *p.range_m, az, *p.height_m);
-      if (!std::isfinite(el)) {
-        ++c.plots_height_unreachable;
-        continue;
-      }
-      rep.polar = Vec3(*p.range_m, az, el);
-    }
+    std::optional<Report> rep = plotReport(p, it->second);
+    if (!rep) continue;
     const std::uint64_t label =
         p.aircraft_address ? std::uint64_t{*p.aircraft_address} : association::kNoLabel;
     all_addressed_ = all_addressed_ && p.aircraft_address.has_value();
-    rep.target = label;
-    plots.push_back({t, it->second, rep, label});
+    rep->target = label;
+    plots.push_back({t, it->second, *rep, label});
     ++c.plots_used;
   }
   std::stable_sort(plots.begin(), plots.end(), [](const Plot& a, const Plot& b) {
@@ -131,8 +138,13 @@ void RecordingConverter::add(const asterix::Decoded& decoded, Recording& out) {
     out.scans.back().reports.push_back(p.report);
     out.scans.back().labels.push_back(p.label);
   }
+}
+
+void RecordingConverter::addReferences(const std::vector<asterix::Cat021Report>& decoded,
+                                       Recording& out) {
+  RecordingCounts& c = counts_;
   const std::size_t first_reference = out.references.size();
-  for (const asterix::Cat021Report& a : decoded.adsb) {
+  for (const asterix::Cat021Report& a : decoded) {
     ++c.adsb;
     if (!a.target_address) {
       ++c.adsb_no_address;
@@ -162,7 +174,13 @@ void RecordingConverter::add(const asterix::Decoded& decoded, Recording& out) {
   std::stable_sort(
       out.references.begin() + static_cast<std::ptrdiff_t>(first_reference), out.references.end(),
       [](const TimedReference& a, const TimedReference& b) { return a.time_s < b.time_s; });
-  out.labelled = all_addressed_ && c.plots_used > 0;
+}
+
+void RecordingConverter::add(const asterix::Decoded& decoded, Recording& out) {
+  counts_.other_blocks += decoded.other_blocks;
+  addPlots(decoded.plots, out);
+  addReferences(decoded.adsb, out);
+  out.labelled = all_addressed_ && counts_.plots_used > 0;
   out.counts = counts_;
 }
 

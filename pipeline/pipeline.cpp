@@ -276,9 +276,8 @@ NetworkDiagnostics Pipeline::diagnostics() const {
           : nullptr;
   const std::vector<bool> unestimated = unestimatedMask(network_.priors, dim);
   d.consistency = monitor_->check(e, unestimated, net);
-  const graph::RadarGraph g = monitor_->graph();
-  d.component_of = graph::connectedComponents(g, &d.components);
-  for (auto [it, end] = boost::edges(g); it != end; ++it) d.edges.push_back(g[*it]);
+  d.component_of = connectedComponents(monitor_->graph(), &d.components);
+  d.edges = monitor_->edges();
   d.component_observable.assign(static_cast<std::size_t>(d.components), true);
   for (std::size_t r = 0; r < network_.sites.size(); ++r)
     for (int k = 0; k < kBiasDim; ++k) {

@@ -81,77 +81,42 @@ PipelineState Pipeline::state() {
   return s;
 }
 
-void Pipeline::restore(const PipelineState& s) {
-  if (pending_batch_ || std::isfinite(last_time_))
-    throw InputError("state", "can only be restored into a pipeline that has processed nothing");
-  checkStateNetwork(s, network_);
-  if (s.kind != options_.estimator.kind)
+namespace {
+
+// The state's options against the pipeline's: the same estimator, fusion, window and path.
+void checkStateOptions(const PipelineState& s, const PipelineOptions& options, Fusion fusion) {
+  if (s.kind != options.estimator.kind)
     throw InputError("state.estimator", std::string("the state is of the ") + toString(s.kind) +
                                             " estimator, the options ask for " +
-                                            toString(options_.estimator.kind));
-  if (s.fusion != fusion_)
+                                            toString(options.estimator.kind));
+  if (s.fusion != fusion)
     throw InputError("state.fusion", std::string("the state was made with fusion ") +
                                          toString(s.fusion) + ", this pipeline uses " +
-                                         toString(fusion_));
-  if (s.window_s != options_.window_s) {
+                                         toString(fusion));
+  if (s.window_s != options.window_s) {
     std::ostringstream os;
     os << "the state was made with a window of " << s.window_s << " s, the options give "
-       << options_.window_s << " s";
+       << options.window_s << " s";
     throw InputError("state.window_s", os.str());
   }
-  if (s.direct_labels != options_.direct_labels)
+  if (s.direct_labels != options.direct_labels)
     throw InputError("state.direct_labels", std::string("the state was made on the ") +
                                                 (s.direct_labels ? "direct" : "tracked") +
                                                 " path, this pipeline runs the " +
-                                                (options_.direct_labels ? "direct" : "tracked") +
+                                                (options.direct_labels ? "direct" : "tracked") +
                                                 " path");
-  if (s.younger && !(options_.window_s > 0.0))
+  if (s.younger && !(options.window_s > 0.0))
     throw InputError("state.younger", "a younger estimator needs a window");
+}
+
+// The state's own numbers: times finite, counts >= 0 and consistent.
+void checkStateCounts(const PipelineState& s) {
   if (!std::isfinite(s.last_time_s) && !(s.last_time_s < 0.0))
     throw InputError("state.last_time_s", "must be finite (or -inf before the first batch)");
-  auto est = makeEstimator(network_, model_, options_.estimator);
-  restoreEstimator(*est, s.estimator, "state.estimator");
-  std::unique_ptr<RegistrationEstimator> younger;
-  if (s.younger) {
-    younger = makeEstimator(network_, model_, options_.estimator);
-    restoreEstimator(*younger, *s.younger, "state.younger");
-  }
   for (const double t : {s.started_s, s.younger_started_s})
     if (!std::isfinite(t)) throw InputError("state.started_s", "must be finite");
   s.intake_before_younger.validate("state.intake_before_younger");
   s.intake_replaced.validate("state.intake_replaced");
-  // Everything is restored into new objects first, so that a bad state changes nothing.
-  std::vector<association::LocalTracker> trackers = trackers_;
-  std::unique_ptr<association::AssociationFrontEnd> front_end;
-  association::TrackLabels labels;
-  if (front_end_) {
-    if (!s.front_end || s.trackers.size() != trackers.size())
-      throw InputError("state.trackers",
-                       "the tracked path needs one tracker per radar and the "
-                       "front end's state");
-    std::string field = "front_end";
-    try {
-      for (std::size_t r = 0; r < trackers.size(); ++r) {
-        field = "trackers[" + std::to_string(r) + "]";
-        trackers[r].restore(s.trackers[r]);
-      }
-      field = "front_end";
-      front_end = std::make_unique<association::AssociationFrontEnd>(
-          network_.sites, model_, options_.association, track_labels_);
-      front_end->restore(*s.front_end);
-      field = "track_labels";
-      labels.restore(s.track_labels);
-      for (const auto& [k, l] : s.track_labels)
-        if (!front_end->hasTrack(k.first, k.second))
-          throw InputError("track_labels", "radar " + std::to_string(k.first) + "'s track " +
-                                               std::to_string(k.second) + " is not a live track");
-    } catch (const InputError& e) {
-      throw InputError("state." + field + "." + e.field(), "state." + field + "." + e.what(),
-                       InputError::Verbatim{});
-    }
-  } else if (s.front_end || !s.trackers.empty() || !s.track_labels.empty()) {
-    throw InputError("state.front_end", "the direct path has no trackers or front end");
-  }
   const PipelineCounts& c = s.counts;
   const std::pair<const char*, std::int64_t> counts[] = {
       {"received", c.received},
@@ -173,14 +138,69 @@ void Pipeline::restore(const PipelineState& s) {
     throw InputError("state.counts.received",
                      "is less than the reports it counts as used or rejected (" +
                          std::to_string(c.received) + ")");
-  s.intake_before_younger.validate("state.intake_before_younger");
-  s.intake_replaced.validate("state.intake_replaced");
-  trackers_ = std::move(trackers);
+}
+
+}  // namespace
+
+void Pipeline::restoreTrackedPath(const PipelineState& s,
+                                  std::vector<association::LocalTracker>& trackers,
+                                  std::unique_ptr<association::AssociationFrontEnd>& front_end,
+                                  association::TrackLabels& labels) const {
+  if (!front_end_) {
+    if (s.front_end || !s.trackers.empty() || !s.track_labels.empty())
+      throw InputError("state.front_end", "the direct path has no trackers or front end");
+    return;
+  }
+  if (!s.front_end || s.trackers.size() != trackers.size())
+    throw InputError("state.trackers",
+                     "the tracked path needs one tracker per radar and the "
+                     "front end's state");
+  std::string field = "front_end";
+  try {
+    for (std::size_t r = 0; r < trackers.size(); ++r) {
+      field = "trackers[" + std::to_string(r) + "]";
+      trackers[r].restore(s.trackers[r]);
+    }
+    field = "front_end";
+    front_end = std::make_unique<association::AssociationFrontEnd>(
+        network_.sites, model_, options_.association, track_labels_);
+    front_end->restore(*s.front_end);
+    field = "track_labels";
+    labels.restore(s.track_labels);
+    for (const auto& [k, l] : s.track_labels)
+      if (!front_end->hasTrack(k.first, k.second))
+        throw InputError("track_labels", "radar " + std::to_string(k.first) + "'s track " +
+                                             std::to_string(k.second) + " is not a live track");
+  } catch (const InputError& e) {
+    throw InputError("state." + field + "." + e.field(), "state." + field + "." + e.what(),
+                     InputError::Verbatim{});
+  }
+}
+
+void Pipeline::restore(const PipelineState& s) {
+  if (pending_batch_ || std::isfinite(last_time_))
+    throw InputError("state", "can only be restored into a pipeline that has processed nothing");
+  checkStateNetwork(s, network_);
+  checkStateOptions(s, options_, fusion_);
+  checkStateCounts(s);
+  // Everything is restored into new objects first, so that a bad state changes nothing.
+  auto est = makeEstimator(network_, model_, options_.estimator);
+  restoreEstimator(*est, s.estimator, "state.estimator");
+  std::unique_ptr<RegistrationEstimator> younger;
+  if (s.younger) {
+    younger = makeEstimator(network_, model_, options_.estimator);
+    restoreEstimator(*younger, *s.younger, "state.younger");
+  }
+  std::vector<association::LocalTracker> trackers = trackers_;
+  std::unique_ptr<association::AssociationFrontEnd> front_end;
+  association::TrackLabels labels;
+  restoreTrackedPath(s, trackers, front_end, labels);
   std::unique_ptr<graph::EdgeMonitor> monitor;
   if (monitor_ && s.monitor) {
     monitor = std::make_unique<graph::EdgeMonitor>(*monitor_);
     monitor->restore(*s.monitor);
   }
+  trackers_ = std::move(trackers);
   *track_labels_ = std::move(labels);
   if (front_end) front_end_ = std::move(front_end);
   if (monitor) monitor_ = std::move(monitor);

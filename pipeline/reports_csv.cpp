@@ -158,7 +158,7 @@ double ReportsCsvReader::number(const std::string& column, const std::string& te
   return v;
 }
 
-bool ReportsCsvReader::next(ReportRow& row) {
+bool ReportsCsvReader::readFields() {
   for (;;) {
     bool too_long = false;
     if (!readBoundedLine(in_, buffer_, kMaxCsvLineChars + 1, too_long, source_)) return false;
@@ -176,7 +176,15 @@ bool ReportsCsvReader::next(ReportRow& row) {
         buffer_);
   for (const std::string& f : fields_)
     if (f.find('"') != std::string::npos) fail("(row)", "quoted fields are not supported", f);
-  const std::string& radar = fields_[static_cast<std::size_t>(column_of_[1])];
+  return true;
+}
+
+const std::string& ReportsCsvReader::field(std::size_t column) const {
+  return fields_[static_cast<std::size_t>(column_of_[column])];
+}
+
+RadarIndex ReportsCsvReader::readRadar() const {
+  const std::string& radar = field(1);
   const auto it = radar_index_.find(radar);
   if (it == radar_index_.end()) {
     std::string ids;
@@ -185,23 +193,16 @@ bool ReportsCsvReader::next(ReportRow& row) {
     if (radar_ids_.size() > 8) ids += ", ...";
     fail("radar", "is not a radar of the sites file (" + ids + ")", radar.empty() ? "''" : radar);
   }
-  row.radar = it->second;
-  row.time_s = number("time_s", fields_[static_cast<std::size_t>(column_of_[0])]);
-  double& last = last_time_[static_cast<std::size_t>(row.radar)];
-  if (row.time_s < last) {
-    std::ostringstream os;
-    os << "is before radar " << radar << "'s previous report (" << last
-       << "); rows must be in time order per radar";
-    fail("time_s", os.str(), fields_[static_cast<std::size_t>(column_of_[0])]);
-  }
-  last = row.time_s;
-  const double range = number("range_m", fields_[static_cast<std::size_t>(column_of_[2])]);
-  const double az = number("azimuth_deg", fields_[static_cast<std::size_t>(column_of_[3])]);
-  if (!(std::abs(az) <= 360.0))
-    fail("azimuth_deg", "must be within +-360 deg",
-         fields_[static_cast<std::size_t>(column_of_[3])]);
+  return it->second;
+}
+
+Vec3 ReportsCsvReader::readPolar(RadarIndex r) const {
+  const std::string& radar = radar_ids_[static_cast<std::size_t>(r)];
+  const double range = number("range_m", field(2));
+  const double az = number("azimuth_deg", field(3));
+  if (!(std::abs(az) <= 360.0)) fail("azimuth_deg", "must be within +-360 deg", field(3));
   // The radar's own third value; the other column, if the file has it, must be empty.
-  const bool height = heights_[static_cast<std::size_t>(row.radar)];
+  const bool height = heights_[static_cast<std::size_t>(r)];
   const std::size_t mine = height ? kHeightColumn : kElevationColumn;
   const std::size_t other = height ? kElevationColumn : kHeightColumn;
   if (column_of_[mine] < 0)
@@ -209,39 +210,51 @@ bool ReportsCsvReader::next(ReportRow& row) {
          "radar " + radar + " measures " + (height ? "height" : "elevation") +
              " but the file has no " + kColumns[mine] + " column",
          buffer_);
-  if (column_of_[other] >= 0 && !fields_[static_cast<std::size_t>(column_of_[other])].empty())
+  if (column_of_[other] >= 0 && !field(other).empty())
     fail(kColumns[other],
          "must be empty: radar " + radar + " measures " + (height ? "height" : "elevation"),
-         fields_[static_cast<std::size_t>(column_of_[other])]);
-  const std::string& third = fields_[static_cast<std::size_t>(column_of_[mine])];
+         field(other));
+  const std::string& third = field(mine);
   const double value = number(kColumns[mine], third);
   if (height) {
     if (!(std::abs(value) <= 1e6)) fail("height_m", "must be within +-1000 km", third);
-    row.polar = Vec3(range, wrapAngle(az * kDegToRad), value);
-  } else {
-    // Noise takes a report of a target near the zenith past 90 deg; such a report is valid
-    // input that the engine counts as outside its geometry (docs/model.md eq. 3b), not a bad row.
-    if (!(std::abs(value) <= 180.0)) fail("elevation_deg", "must be within +-180 deg", third);
-    row.polar = Vec3(range, wrapAngle(az * kDegToRad), value * kDegToRad);
+    return Vec3(range, wrapAngle(az * kDegToRad), value);
   }
-  row.label = association::kNoLabel;
-  if (target_column_ >= 0) {
-    const std::string& label = fields_[static_cast<std::size_t>(target_column_)];
-    if (label.size() > kMaxLabelChars)
-      fail("target", "is longer than " + std::to_string(kMaxLabelChars) + " characters", label);
-    for (char c : label)
-      if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f)
-        fail("target", "holds a control character", label);
-    if (!label.empty()) {
-      std::uint64_t v = 0;
-      const auto [ptr, ec] = std::from_chars(label.data(), label.data() + label.size(), v);
-      if (ec == std::errc() && ptr == label.data() + label.size() && v < kTextLabelBase) {
-        row.label = v;
-      } else {
-        row.label = textLabel(label);
-      }
-    }
+  // Noise takes a report of a target near the zenith past 90 deg; such a report is valid input
+  // that the engine counts as outside its geometry (docs/model.md eq. 3b), not a bad row.
+  if (!(std::abs(value) <= 180.0)) fail("elevation_deg", "must be within +-180 deg", third);
+  return Vec3(range, wrapAngle(az * kDegToRad), value * kDegToRad);
+}
+
+std::uint64_t ReportsCsvReader::readLabel() const {
+  if (target_column_ < 0) return association::kNoLabel;
+  const std::string& label = fields_[static_cast<std::size_t>(target_column_)];
+  if (label.size() > kMaxLabelChars)
+    fail("target", "is longer than " + std::to_string(kMaxLabelChars) + " characters", label);
+  for (char c : label)
+    if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f)
+      fail("target", "holds a control character", label);
+  if (label.empty()) return association::kNoLabel;
+  std::uint64_t v = 0;
+  const auto [ptr, ec] = std::from_chars(label.data(), label.data() + label.size(), v);
+  if (ec == std::errc() && ptr == label.data() + label.size() && v < kTextLabelBase) return v;
+  return textLabel(label);
+}
+
+bool ReportsCsvReader::next(ReportRow& row) {
+  if (!readFields()) return false;
+  row.radar = readRadar();
+  row.time_s = number("time_s", field(0));
+  double& last = last_time_[static_cast<std::size_t>(row.radar)];
+  if (row.time_s < last) {
+    std::ostringstream os;
+    os << "is before radar " << radar_ids_[static_cast<std::size_t>(row.radar)]
+       << "'s previous report (" << last << "); rows must be in time order per radar";
+    fail("time_s", os.str(), field(0));
   }
+  last = row.time_s;
+  row.polar = readPolar(row.radar);
+  row.label = readLabel();
   row.line = line_;
   ++rows_;
   return true;

@@ -77,70 +77,44 @@ const std::vector<std::string>& siteKeys() {
   return keys;
 }
 
-void readSite(const YamlReader& rd, const YAML::Node& r, const std::string& f,
-              const std::vector<const SiteSpec*>& before, SiteSpec& spec) {
-  spec.id = rd.text(rd.required(r, f, "id"), f + ".id");
-  for (const SiteSpec* o : before)
-    if (o->id == spec.id) rd.error(r["id"], f + ".id", "duplicate id '" + spec.id + "'");
-  if (r["position_m"].IsDefined() == r["position_wgs84"].IsDefined())
-    rd.error(r, f, "needs one of position_m and position_wgs84");
-  if (r["position_m"].IsDefined())
-    spec.position = rd.vec3(r["position_m"], f + ".position_m");
-  else
-    spec.wgs84 = rd.geodetic(r["position_wgs84"], f + ".position_wgs84");
-  if (!before.empty() && spec.wgs84.has_value() != before[0]->wgs84.has_value())
-    rd.error(r, f,
-             "every radar is given by position_wgs84, or every one by position_m (radars[0] "
-             "is given by " +
-                 std::string(before[0]->wgs84 ? "position_wgs84" : "position_m") + ")");
-  if (r["measures"].IsDefined()) {
-    const YAML::Node n = r["measures"];
-    const std::string fm = f + ".measures";
-    auto is = [&](const char* a, const char* b, const char* c) {
-      return n.IsSequence() && n.size() == 3 && n[0].IsScalar() && n[0].Scalar() == a &&
-             n[1].IsScalar() && n[1].Scalar() == b && n[2].IsScalar() && n[2].Scalar() == c;
-    };
-    if (is("range", "azimuth", "height"))
-      spec.measures = Measures::kRangeAzimuthHeight;
-    else if (!is("range", "azimuth", "elevation"))
-      rd.error(
-          n, fm,
-          "must be [range, azimuth, elevation] or [range, azimuth, height], got " + rd.show(n));
-  }
-  if (r["refraction_k"].IsDefined()) {
-    spec.refraction_k = rd.positive(r["refraction_k"], f + ".refraction_k");
-    if (!spec.wgs84)
-      rd.error(r["refraction_k"], f + ".refraction_k",
-               "needs a curved earth: a radar given by position_wgs84");
-  }
-  const Measures ms = spec.measures;
-  spec.sigma = rd.components(rd.required(r, f, "sigma"), f + ".sigma", ms, true, true);
-  // A radar that measures height estimates no height bias unless asked: without references
-  // only the differences of heights are seen (docs/model.md sec. 17).
-  spec.estimate = defaultEstimate(ms);
-  if (r["estimate"].IsDefined()) {
-    const YAML::Node n = r["estimate"];
-    const std::string fe = f + ".estimate";
-    if (!n.IsSequence()) rd.error(n, fe, "must be a list of bias components, got " + rd.show(n));
-    spec.estimate = {};
-    for (std::size_t k = 0; k < n.size(); ++k) {
-      const std::string fk = fe + "[" + std::to_string(k) + "]";
-      const std::string key = rd.text(n[k], fk);
-      int c = -1;
-      for (int j = 0; j < kBiasDim; ++j)
-        if (key == componentUnits(ms, j).key) c = j;
-      if (c < 0) {
-        rd.error(n[k], fk,
-                 "must be one of range_m, azimuth_deg, " + componentUnits(ms, kElevation).key +
-                     ", range_gain, time_offset_s, got '" + key + "'");
-      }
-      if (spec.estimate[static_cast<std::size_t>(c)])
-        rd.error(n[k], fk, "lists '" + key + "' twice");
-      spec.estimate[static_cast<std::size_t>(c)] = true;
+namespace {
+
+Measures readMeasures(const YamlReader& rd, const YAML::Node& n, const std::string& fm) {
+  auto is = [&](const char* a, const char* b, const char* c) {
+    return n.IsSequence() && n.size() == 3 && n[0].IsScalar() && n[0].Scalar() == a &&
+           n[1].IsScalar() && n[1].Scalar() == b && n[2].IsScalar() && n[2].Scalar() == c;
+  };
+  if (is("range", "azimuth", "height")) return Measures::kRangeAzimuthHeight;
+  if (!is("range", "azimuth", "elevation"))
+    rd.error(n, fm,
+             "must be [range, azimuth, elevation] or [range, azimuth, height], got " + rd.show(n));
+  return Measures::kRangeAzimuthElevation;
+}
+
+BiasMask readEstimate(const YamlReader& rd, const YAML::Node& n, const std::string& fe,
+                      Measures ms) {
+  if (!n.IsSequence()) rd.error(n, fe, "must be a list of bias components, got " + rd.show(n));
+  BiasMask estimate = {};
+  for (std::size_t k = 0; k < n.size(); ++k) {
+    const std::string fk = fe + "[" + std::to_string(k) + "]";
+    const std::string key = rd.text(n[k], fk);
+    int c = -1;
+    for (int j = 0; j < kBiasDim; ++j)
+      if (key == componentUnits(ms, j).key) c = j;
+    if (c < 0) {
+      rd.error(n[k], fk,
+               "must be one of range_m, azimuth_deg, " + componentUnits(ms, kElevation).key +
+                   ", range_gain, time_offset_s, got '" + key + "'");
     }
+    if (estimate[static_cast<std::size_t>(c)]) rd.error(n[k], fk, "lists '" + key + "' twice");
+    estimate[static_cast<std::size_t>(c)] = true;
   }
-  if (r["max_range_m"].IsDefined())
-    spec.max_range_m = rd.positive(r["max_range_m"], f + ".max_range_m");
+  return estimate;
+}
+
+// The prior keys of a site: reference, prior_sigma and prior_mean.
+void readPrior(const YamlReader& rd, const YAML::Node& r, const std::string& f, SiteSpec& spec) {
+  const Measures ms = spec.measures;
   if (r["reference"].IsDefined()) {
     const YAML::Node n = r["reference"];
     bool v = false;
@@ -169,23 +143,69 @@ void readSite(const YamlReader& rd, const YAML::Node& r, const std::string& f,
     if (!spec.prior_sigma) rd.error(m, fm, "needs prior_sigma (how well the mean is known)");
     spec.prior_mean = rd.biasComponents(m, fm, ms, {}, false);
   }
-  if (r["sac_sic"].IsDefined()) {
-    const YAML::Node n = r["sac_sic"];
-    if (!n.IsSequence() || n.size() != 2)
-      rd.error(n, f + ".sac_sic", "must be [SAC, SIC], got " + rd.show(n));
-    int v[2];
-    for (int k = 0; k < 2; ++k) {
-      const std::string fk = f + ".sac_sic[" + std::to_string(k) + "]";
-      const double x = rd.number(n[k], fk);
-      if (!(x >= 0.0 && x <= 255.0 && x == std::floor(x)))
-        rd.error(n[k], fk, "must be a whole number 0 .. 255, got " + rd.show(n[k]));
-      v[k] = static_cast<int>(x);
-    }
-    for (std::size_t j = 0; j < before.size(); ++j)
-      if (before[j]->sac_sic && before[j]->sac_sic->sac == v[0] && before[j]->sac_sic->sic == v[1])
-        rd.error(n, f + ".sac_sic", "radars[" + std::to_string(j) + "] has it too");
-    spec.sac_sic = AsterixSource{static_cast<std::uint8_t>(v[0]), static_cast<std::uint8_t>(v[1])};
+}
+
+AsterixSource readSacSic(const YamlReader& rd, const YAML::Node& n, const std::string& f,
+                         const std::vector<const SiteSpec*>& before) {
+  if (!n.IsSequence() || n.size() != 2)
+    rd.error(n, f + ".sac_sic", "must be [SAC, SIC], got " + rd.show(n));
+  int v[2];
+  for (int k = 0; k < 2; ++k) {
+    const std::string fk = f + ".sac_sic[" + std::to_string(k) + "]";
+    const double x = rd.number(n[k], fk);
+    if (!(x >= 0.0 && x <= 255.0 && x == std::floor(x)))
+      rd.error(n[k], fk, "must be a whole number 0 .. 255, got " + rd.show(n[k]));
+    v[k] = static_cast<int>(x);
   }
+  for (std::size_t j = 0; j < before.size(); ++j)
+    if (before[j]->sac_sic && before[j]->sac_sic->sac == v[0] && before[j]->sac_sic->sic == v[1])
+      rd.error(n, f + ".sac_sic", "radars[" + std::to_string(j) + "] has it too");
+  return AsterixSource{static_cast<std::uint8_t>(v[0]), static_cast<std::uint8_t>(v[1])};
+}
+
+// A site's id and position: one of position_m and position_wgs84, the same kind as the first
+// site's.
+void readPosition(const YamlReader& rd, const YAML::Node& r, const std::string& f,
+                  const std::vector<const SiteSpec*>& before, SiteSpec& spec) {
+  spec.id = rd.text(rd.required(r, f, "id"), f + ".id");
+  for (const SiteSpec* o : before)
+    if (o->id == spec.id) rd.error(r["id"], f + ".id", "duplicate id '" + spec.id + "'");
+  if (r["position_m"].IsDefined() == r["position_wgs84"].IsDefined())
+    rd.error(r, f, "needs one of position_m and position_wgs84");
+  if (r["position_m"].IsDefined())
+    spec.position = rd.vec3(r["position_m"], f + ".position_m");
+  else
+    spec.wgs84 = rd.geodetic(r["position_wgs84"], f + ".position_wgs84");
+  if (!before.empty() && spec.wgs84.has_value() != before[0]->wgs84.has_value())
+    rd.error(r, f,
+             "every radar is given by position_wgs84, or every one by position_m (radars[0] "
+             "is given by " +
+                 std::string(before[0]->wgs84 ? "position_wgs84" : "position_m") + ")");
+}
+
+}  // namespace
+
+void readSite(const YamlReader& rd, const YAML::Node& r, const std::string& f,
+              const std::vector<const SiteSpec*>& before, SiteSpec& spec) {
+  readPosition(rd, r, f, before, spec);
+  if (r["measures"].IsDefined()) spec.measures = readMeasures(rd, r["measures"], f + ".measures");
+  if (r["refraction_k"].IsDefined()) {
+    spec.refraction_k = rd.positive(r["refraction_k"], f + ".refraction_k");
+    if (!spec.wgs84)
+      rd.error(r["refraction_k"], f + ".refraction_k",
+               "needs a curved earth: a radar given by position_wgs84");
+  }
+  const Measures ms = spec.measures;
+  spec.sigma = rd.components(rd.required(r, f, "sigma"), f + ".sigma", ms, true, true);
+  // A radar that measures height estimates no height bias unless asked: without references
+  // only the differences of heights are seen (docs/model.md sec. 17).
+  spec.estimate = defaultEstimate(ms);
+  if (r["estimate"].IsDefined())
+    spec.estimate = readEstimate(rd, r["estimate"], f + ".estimate", ms);
+  if (r["max_range_m"].IsDefined())
+    spec.max_range_m = rd.positive(r["max_range_m"], f + ".max_range_m");
+  readPrior(rd, r, f, spec);
+  if (r["sac_sic"].IsDefined()) spec.sac_sic = readSacSic(rd, r["sac_sic"], f, before);
 }
 
 std::shared_ptr<const GeodeticFrame> placeSites(const YamlReader& rd, const YAML::Node& root,

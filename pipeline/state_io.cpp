@@ -9,13 +9,24 @@
 #include <sstream>
 #include <vector>
 
+#include "detail/state_io_tracks.hpp"
 #include "radreg/engine/error.hpp"
 #include "radreg/engine/state_node.hpp"
 
 namespace radreg::pipeline {
 namespace {
 
-using json = nlohmann::json;
+using detail::extended;
+using detail::fixedMatrix;
+using detail::frontEndJson;
+using detail::json;
+using detail::mat;
+using detail::readFrontEnd;
+using detail::readRadarIndex;
+using detail::readTracker;
+using detail::readTrackLabels;
+using detail::trackerJson;
+using detail::vec;
 
 constexpr const char* kFormat = "radreg-state";
 // Version 4: five bias components per radar (range gain and time offset), smoothed states of
@@ -25,95 +36,7 @@ constexpr int kVersion = 4;
 // ---------------------------------------------------------------------------------------------
 // Writing
 
-json vec(const VecX& v) {
-  json a = json::array();
-  for (int i = 0; i < v.size(); ++i) a.push_back(v[i]);
-  return a;
-}
-
-json mat(const MatX& m) {
-  json a = json::array();
-  for (int i = 0; i < m.rows(); ++i) {
-    json row = json::array();
-    for (int j = 0; j < m.cols(); ++j) row.push_back(m(i, j));
-    a.push_back(std::move(row));
-  }
-  return a;
-}
-
 json time(double t) { return std::isfinite(t) ? json(t) : json(nullptr); }
-
-// A number that may be infinite (a time or period not known yet): "inf" and "-inf" as text.
-json extended(double v) {
-  if (std::isfinite(v)) return v;
-  return std::isnan(v) ? "nan" : (v > 0 ? "inf" : "-inf");
-}
-
-json trackReport(const association::LocalTrackReport& r) {
-  return {{"time_s", r.time_s},
-          {"radar", r.radar},
-          {"local_id", r.local_id},
-          {"state", vec(r.state)},
-          {"covariance", mat(r.covariance)},
-          {"polar", vec(r.polar)}};
-}
-
-json trackerJson(const association::LocalTracker::State& t) {
-  json tracks = json::array();
-  for (const auto& k : t.tracks)
-    tracks.push_back({{"id", k.id},
-                      {"time_s", k.time_s},
-                      {"x", vec(k.x)},
-                      {"P", mat(k.P)},
-                      {"hits", k.hits},
-                      {"misses", k.misses},
-                      {"age", k.age},
-                      {"confirmed", k.confirmed}});
-  return {{"next_id", t.next_id}, {"tracks", std::move(tracks)}};
-}
-
-json frontEndJson(const association::AssociationFrontEnd::State& f) {
-  json tracks = json::array(), links = json::array(), divs = json::array(), last = json::array(),
-       period = json::array();
-  for (const auto& t : f.tracks)
-    tracks.push_back({{"latest", trackReport(t.latest)}, {"used", t.used}, {"partner", t.partner}});
-  for (const auto& l : f.links)
-    links.push_back({l.ra, l.rb, l.ia, l.ib, l.hits, l.misses, l.isolated_hits, l.confirmed});
-  for (const auto& d : f.divergences)
-    divs.push_back({{"time_s", d.time_s},
-                    {"radar", d.radar},
-                    {"statistic", d.statistic},
-                    {"threshold", d.threshold}});
-  json labels = json::array();
-  for (const auto& [k, l] : f.labels) labels.push_back({k.first, k.second, l});
-  for (const double t : f.last_batch_s) last.push_back(extended(t));
-  for (const double t : f.period_s) period.push_back(extended(t));
-  const auto& c = f.counts;
-  return {{"tracks", std::move(tracks)},
-          {"last_batch_s", std::move(last)},
-          {"period_s", std::move(period)},
-          {"links", std::move(links)},
-          {"b_hat", vec(f.b_hat)},
-          {"b0", vec(f.b0)},
-          {"P_b", mat(f.P_b)},
-          {"divergences", std::move(divs)},
-          {"restart_pending", f.restart_pending},
-          {"last_time_s", extended(f.last_time_s)},
-          {"counts",
-           {{"received", c.received},
-            {"used", c.used},
-            {"unassociated", c.unassociated},
-            {"not_aligned", c.not_aligned},
-            {"rejected_inconsistent", c.rejected_inconsistent},
-            {"rejected_invalid", c.rejected_invalid},
-            {"rejected_geometry", c.rejected_geometry},
-            {"rejected_unknown_radar", c.rejected_unknown_radar},
-            {"rejected_out_of_order", c.rejected_out_of_order},
-            {"rejected_duplicate", c.rejected_duplicate},
-            {"pending", c.pending}}},
-          {"labels", std::move(labels)},
-          {"next_label", f.next_label}};
-}
 
 // A state tree (engine/state_node.hpp) as JSON, and JSON as a state tree: the estimators' part
 // of the file is theirs (RegistrationEstimator::saveState), written as they give it.
@@ -192,120 +115,6 @@ json monitorJson(const graph::EdgeMonitor::State& m) {
 
 using Reader = StateReader;
 
-template <int R, int C>
-Eigen::Matrix<double, R, C> fixedMatrix(const Reader& r) {
-  const MatX m = r.matrix();
-  if (m.rows() != R || m.cols() != C)
-    r.fail("must be " + std::to_string(R) + " x " + std::to_string(C) + ", got " +
-           std::to_string(m.rows()) + " x " + std::to_string(m.cols()));
-  return m;
-}
-
-association::LocalTracker::State readTracker(const Reader& r) {
-  r.object({"next_id", "tracks"});
-  association::LocalTracker::State s;
-  s.next_id = r.at("next_id").unsignedInteger();
-  const Reader tracks = r.at("tracks");
-  for (std::size_t i = 0, n = tracks.size(); i < n; ++i) {
-    const Reader t = tracks.at(i);
-    t.object({"id", "time_s", "x", "P", "hits", "misses", "age", "confirmed"});
-    association::LocalTrack k;
-    k.id = t.at("id").unsignedInteger();
-    k.time_s = t.at("time_s").number();
-    k.x = t.at("x").fixed<6>();
-    k.P = fixedMatrix<6, 6>(t.at("P"));
-    k.hits = t.at("hits").smallInt(0, std::numeric_limits<int>::max());
-    k.misses = t.at("misses").smallInt(0, std::numeric_limits<int>::max());
-    k.age = t.at("age").smallInt(0, std::numeric_limits<int>::max());
-    k.confirmed = t.at("confirmed").boolean();
-    s.tracks.push_back(k);
-  }
-  return s;
-}
-
-association::AssociationFrontEnd::State readFrontEnd(const Reader& r) {
-  r.object({"tracks", "last_batch_s", "period_s", "links", "b_hat", "b0", "P_b", "divergences",
-            "restart_pending", "last_time_s", "counts", "labels", "next_label"});
-  association::AssociationFrontEnd::State s;
-  constexpr std::int64_t kIntMax = std::numeric_limits<int>::max();
-  constexpr std::int64_t kRadarMax = std::numeric_limits<RadarIndex>::max();
-  const Reader tracks = r.at("tracks");
-  for (std::size_t i = 0, n = tracks.size(); i < n; ++i) {
-    const Reader t = tracks.at(i);
-    t.object({"latest", "used", "partner"});
-    association::AssociationFrontEnd::State::TrackEntry e;
-    const Reader l = t.at("latest");
-    l.object({"time_s", "radar", "local_id", "state", "covariance", "polar"});
-    e.latest.time_s = l.at("time_s").number();
-    e.latest.radar = static_cast<RadarIndex>(l.at("radar").smallInt(0, kRadarMax));
-    e.latest.local_id = l.at("local_id").unsignedInteger();
-    e.latest.state = l.at("state").fixed<6>();
-    e.latest.covariance = fixedMatrix<6, 6>(l.at("covariance"));
-    e.latest.polar = l.at("polar").fixed<3>();
-    e.used = t.at("used").boolean();
-    e.partner = t.at("partner").boolean();
-    s.tracks.push_back(e);
-  }
-  s.last_batch_s = r.at("last_batch_s").list<double>(&Reader::extendedNumber);
-  s.period_s = r.at("period_s").list<double>(&Reader::extendedNumber);
-  const Reader links = r.at("links");
-  for (std::size_t i = 0, n = links.size(); i < n; ++i) {
-    const Reader l = links.at(i);
-    if (l.size() != 8) l.fail("must be [ra, rb, ia, ib, hits, misses, isolated_hits, confirmed]");
-    association::AssociationFrontEnd::State::LinkEntry e;
-    e.ra = static_cast<RadarIndex>(l.at(std::size_t{0}).smallInt(0, kRadarMax));
-    e.rb = static_cast<RadarIndex>(l.at(1).smallInt(0, kRadarMax));
-    e.ia = l.at(2).unsignedInteger();
-    e.ib = l.at(3).unsignedInteger();
-    e.hits = l.at(4).smallInt(0, kIntMax);
-    e.misses = l.at(5).smallInt(0, kIntMax);
-    e.isolated_hits = l.at(6).smallInt(0, kIntMax);
-    e.confirmed = l.at(7).boolean();
-    s.links.push_back(e);
-  }
-  s.b_hat = r.at("b_hat").vector();
-  s.b0 = r.at("b0").vector();
-  s.P_b = r.at("P_b").matrix();
-  const Reader divs = r.at("divergences");
-  for (std::size_t i = 0, n = divs.size(); i < n; ++i) {
-    const Reader d = divs.at(i);
-    d.object({"time_s", "radar", "statistic", "threshold"});
-    association::Divergence v;
-    v.time_s = d.at("time_s").number();
-    v.radar = static_cast<RadarIndex>(d.at("radar").smallInt(0, kRadarMax));
-    v.statistic = d.at("statistic").number();
-    v.threshold = d.at("threshold").number();
-    s.divergences.push_back(v);
-  }
-  s.restart_pending = r.at("restart_pending").boolean();
-  s.last_time_s = r.at("last_time_s").extendedNumber();
-  const Reader c = r.at("counts");
-  c.object({"received", "used", "unassociated", "not_aligned", "rejected_inconsistent",
-            "rejected_invalid", "rejected_geometry", "rejected_unknown_radar",
-            "rejected_out_of_order", "rejected_duplicate", "pending"});
-  s.counts.received = c.at("received").integer();
-  s.counts.used = c.at("used").integer();
-  s.counts.unassociated = c.at("unassociated").integer();
-  s.counts.not_aligned = c.at("not_aligned").integer();
-  s.counts.rejected_inconsistent = c.at("rejected_inconsistent").integer();
-  s.counts.rejected_invalid = c.at("rejected_invalid").integer();
-  s.counts.rejected_geometry = c.at("rejected_geometry").integer();
-  s.counts.rejected_unknown_radar = c.at("rejected_unknown_radar").integer();
-  s.counts.rejected_out_of_order = c.at("rejected_out_of_order").integer();
-  s.counts.rejected_duplicate = c.at("rejected_duplicate").integer();
-  s.counts.pending = c.at("pending").integer();
-  const Reader labels = r.at("labels");
-  for (std::size_t i = 0, n = labels.size(); i < n; ++i) {
-    const Reader l = labels.at(i);
-    if (l.size() != 3) l.fail("must be [radar, local_id, label]");
-    s.labels.push_back({{static_cast<RadarIndex>(l.at(std::size_t{0}).smallInt(0, kRadarMax)),
-                         l.at(1).unsignedInteger()},
-                        l.at(2).unsignedInteger()});
-  }
-  s.next_label = r.at("next_label").unsignedInteger();
-  return s;
-}
-
 graph::EdgeMonitor::State readMonitor(const Reader& r) {
   r.object({"block_s", "first_s", "last_s", "records"});
   graph::EdgeMonitor::State m;
@@ -379,6 +188,46 @@ void checkShape(const std::string& text, const std::string& source) {
                      InputError::Verbatim{});
 }
 
+RadarSite readSiteOf(const Reader& site) {
+  site.object({"id", "position_m", "axes", "sigma"}, {"measures", "datum", "refraction_k"});
+  RadarSite rs;
+  rs.id = site.at("id").string();
+  rs.position = site.at("position_m").fixed<3>();
+  rs.sigma = site.at("sigma").fixed<3>();
+  rs.axes = fixedMatrix<3, 3>(site.at("axes"));
+  if (site.has("measures")) {
+    const std::string m = site.at("measures").string();
+    if (m != "height")
+      site.at("measures").fail("must be \"height\" (or left out), got \"" + m + "\"");
+    rs.measures = Measures::kRangeAzimuthHeight;
+  }
+  if (site.has("refraction_k")) rs.refraction_k = site.at("refraction_k").number();
+  if (site.has("datum")) {
+    const Vec3 d = site.at("datum").fixed<3>();
+    rs.datum = {d[0], d[1], d[2]};
+  }
+  return rs;
+}
+
+PipelineCounts readPipelineCounts(const Reader& c) {
+  PipelineCounts n;
+  c.object({"received", "rejected_out_of_order", "rejected_out_of_order_references", "untracked",
+            "tracked", "direct", "restarts", "window_replacements", "references_not_used"},
+           {"rejected_implausible"});
+  n.received = c.at("received").integer();
+  n.rejected_out_of_order = c.at("rejected_out_of_order").integer();
+  n.rejected_out_of_order_references = c.at("rejected_out_of_order_references").integer();
+  n.untracked = c.at("untracked").integer();
+  n.tracked = c.at("tracked").integer();
+  n.direct = c.at("direct").integer();
+  n.restarts = c.at("restarts").integer();
+  n.window_replacements = c.at("window_replacements").integer();
+  n.references_not_used = c.at("references_not_used").integer();
+  if (c.has("rejected_implausible"))  // states written before the check have none
+    n.rejected_implausible = c.at("rejected_implausible").integer();
+  return n;
+}
+
 PipelineState readDocument(const json& doc) {
   const StateNode tree = fromJson(doc);
   const Reader r(tree, "");
@@ -395,27 +244,7 @@ PipelineState readDocument(const json& doc) {
       {"monitor"});
   PipelineState s;
   const Reader sites = r.at("sites");
-  for (std::size_t i = 0, n = sites.size(); i < n; ++i) {
-    const Reader site = sites.at(i);
-    site.object({"id", "position_m", "axes", "sigma"}, {"measures", "datum", "refraction_k"});
-    RadarSite rs;
-    rs.id = site.at("id").string();
-    rs.position = site.at("position_m").fixed<3>();
-    rs.sigma = site.at("sigma").fixed<3>();
-    rs.axes = fixedMatrix<3, 3>(site.at("axes"));
-    if (site.has("measures")) {
-      const std::string m = site.at("measures").string();
-      if (m != "height")
-        site.at("measures").fail("must be \"height\" (or left out), got \"" + m + "\"");
-      rs.measures = Measures::kRangeAzimuthHeight;
-    }
-    if (site.has("refraction_k")) rs.refraction_k = site.at("refraction_k").number();
-    if (site.has("datum")) {
-      const Vec3 d = site.at("datum").fixed<3>();
-      rs.datum = {d[0], d[1], d[2]};
-    }
-    s.sites.push_back(rs);
-  }
+  for (std::size_t i = 0, n = sites.size(); i < n; ++i) s.sites.push_back(readSiteOf(sites.at(i)));
   try {
     s.kind = parseEstimatorKind(r.at("estimator_kind").string());
     s.fusion = parseFusion(r.at("fusion").string());
@@ -435,31 +264,8 @@ PipelineState readDocument(const json& doc) {
   for (std::size_t i = 0, n = trackers.size(); i < n; ++i)
     s.trackers.push_back(readTracker(trackers.at(i)));
   if (!doc["front_end"].is_null()) s.front_end = readFrontEnd(r.at("front_end"));
-  const Reader labels = r.at("track_labels");
-  for (std::size_t i = 0, n = labels.size(); i < n; ++i) {
-    const Reader l = labels.at(i);
-    if (l.size() != 3) l.fail("must be [radar, local_id, label]");
-    s.track_labels.push_back(
-        {{static_cast<RadarIndex>(
-              l.at(std::size_t{0}).smallInt(0, std::numeric_limits<RadarIndex>::max())),
-          l.at(1).unsignedInteger()},
-         l.at(2).unsignedInteger()});
-  }
-  const Reader c = r.at("counts");
-  c.object({"received", "rejected_out_of_order", "rejected_out_of_order_references", "untracked",
-            "tracked", "direct", "restarts", "window_replacements", "references_not_used"},
-           {"rejected_implausible"});
-  s.counts.received = c.at("received").integer();
-  s.counts.rejected_out_of_order = c.at("rejected_out_of_order").integer();
-  s.counts.rejected_out_of_order_references = c.at("rejected_out_of_order_references").integer();
-  s.counts.untracked = c.at("untracked").integer();
-  s.counts.tracked = c.at("tracked").integer();
-  s.counts.direct = c.at("direct").integer();
-  s.counts.restarts = c.at("restarts").integer();
-  s.counts.window_replacements = c.at("window_replacements").integer();
-  s.counts.references_not_used = c.at("references_not_used").integer();
-  if (c.has("rejected_implausible"))  // states written before the check have none
-    s.counts.rejected_implausible = c.at("rejected_implausible").integer();
+  for (const auto& entry : readTrackLabels(r.at("track_labels"))) s.track_labels.push_back(entry);
+  s.counts = readPipelineCounts(r.at("counts"));
   s.last_time_s = r.at("last_time_s").time();
   // States written before the network checks, or with them off, have none.
   if (r.has("monitor") && !doc["monitor"].is_null()) s.monitor = readMonitor(r.at("monitor"));

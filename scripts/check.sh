@@ -40,15 +40,21 @@ buildAsan() {
   cmake --build "$dir" -j "$jobs" --target "${targets[@]}" 2>&1 | grep -E " error|Error" || true
 }
 
+# Ninja, so that the targets named on one command line build side by side (make builds them one
+# after the other, leaving a core idle for every single-file test); a folder configured before
+# keeps its generator.
+generatorFor() {  # folder
+  [ -f "$1/CMakeCache.txt" ] || echo "-GNinja"
+}
 configure() {  # folder, extra cmake arguments...
   local dir=$1
   shift
-  cmake -S "$here" -B "$dir" "${common[@]}" "$@" >/dev/null
+  cmake -S "$here" -B "$dir" $(generatorFor "$dir") "${common[@]}" "$@" >/dev/null
 }
 configurePlain() {  # the same, without debug information
   local dir=$1
   shift
-  cmake -S "$here" -B "$dir" "${plain[@]}" "$@" >/dev/null
+  cmake -S "$here" -B "$dir" $(generatorFor "$dir") "${plain[@]}" "$@" >/dev/null
 }
 
 # The 64-radar CLI run for one and two threads: 89 s under ASan and 173 s under TSan, on code

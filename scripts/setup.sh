@@ -16,7 +16,7 @@ for arg in "$@"; do
 done
 
 packages=(
-  cmake g++ make pkg-config
+  cmake g++ make ninja-build pkg-config
   libeigen3-dev libtbb-dev libboost-dev libboost-graph-dev libspdlog-dev libfmt-dev
   libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libgeographiclib-dev
   libgtest-dev libgmock-dev libbenchmark-dev
@@ -37,7 +37,11 @@ if [ ${#missing[@]} -gt 0 ]; then
 fi
 
 echo "setup: building in $build"
-cmake -S "$here" -B "$build" -DCMAKE_BUILD_TYPE=Release >/dev/null
+# Ninja builds independent targets side by side (make builds the targets of one command line
+# one after the other); a folder configured before keeps its generator.
+generator=()
+[ -f "$build/CMakeCache.txt" ] || generator=(-G Ninja)
+cmake -S "$here" -B "$build" "${generator[@]}" -DCMAKE_BUILD_TYPE=Release >/dev/null
 cmake --build "$build" -j "$(nproc)" 2>&1 | grep -E "error|warning|Error" || true
 test -x "$build/cli/radreg" || { echo "setup: the build failed; rerun: cmake --build $build" >&2; exit 1; }
 

@@ -218,6 +218,133 @@ void reduceTimeSeries(const std::vector<RunResult>& results, const Scenario& sce
   }
 }
 
+// Sums over the runs, per bias component and per radar.
+struct RunSums {
+  VecX est, sq, sig;  // estimate, squared error and sigma, over the observable runs
+  Eigen::VectorXi observed, applied;
+  VecX raw_sq, comp_sq;  // per radar: squared position errors, raw and compensated
+  Eigen::VectorXi reports;
+  double nees = 0.0;
+  std::vector<double> conditions;
+};
+
+// Adds every run's final estimate into a RunSums and the summary's counts; `fixed` is the
+// number of components not estimated.
+RunSums sumRuns(const std::vector<RunResult>& results, const VecX& truth, int m, int fixed,
+                MonteCarloSummary& sum) {
+  const int dim = kBiasDim * m;
+  RunSums t{VecX::Zero(dim),
+            VecX::Zero(dim),
+            VecX::Zero(dim),
+            Eigen::VectorXi::Zero(dim),
+            Eigen::VectorXi::Zero(dim),
+            VecX::Zero(m),
+            VecX::Zero(m),
+            Eigen::VectorXi::Zero(m),
+            0.0,
+            {}};
+  t.conditions.reserve(results.size());
+  for (const RunResult& r : results) {
+    t.conditions.push_back(r.final_estimate.condition);
+    sum.rank_min = std::min(sum.rank_min, std::max(0, r.final_estimate.rank - fixed));
+    const BiasEstimate& e = r.final_estimate;
+    ++sum.final_status_counts[static_cast<std::size_t>(e.status)];
+    for (int i = 0; i < dim; ++i) {
+      if (!e.observable[i]) continue;
+      ++t.observed[i];
+      t.est[i] += e.mean[i];
+      t.sq[i] += (e.mean[i] - truth[i]) * (e.mean[i] - truth[i]);
+      t.sig[i] += e.sigma[i];
+      t.applied[i] += e.applied[i] ? 1 : 0;
+    }
+    if (std::isfinite(r.nees)) {
+      t.nees += r.nees;
+      ++sum.nees_runs;
+    }
+    t.raw_sq += r.raw_sq;
+    t.comp_sq += r.comp_sq;
+    t.reports += r.reports;
+    sum.intake += r.intake;
+  }
+  return t;
+}
+
+// Radar r's statistics over the runs.
+RadarStats radarStats(const Scenario& scenario, const RadarSite& site, int r, const RunSums& t,
+                      const Bounds& bounds, const VecX& truth, const VecX& noise_sigma, int runs) {
+  RadarStats rs;
+  rs.id = site.id;
+  rs.measures = site.measures;
+  for (int k = 0; k < kBiasDim; ++k)
+    rs.estimated[static_cast<std::size_t>(k)] = scenario.radars[r].estimated(k);
+  for (int k = 0; k < kBiasDim; ++k) {
+    const int i = biasOffset(r) + k;
+    ComponentStats& c = rs.components[k];
+    c.truth = truth[i];
+    c.observable_runs = t.observed[i];
+    c.crlb_over_sigma = bounds.static_sigma[i] / noise_sigma[i];
+    c.crlb_dynamic_over_sigma = bounds.dynamic_sigma[i] / noise_sigma[i];
+    c.applied_fraction = static_cast<double>(t.applied[i]) / runs;
+    if (t.observed[i] > 0) {
+      c.mean_estimate = t.est[i] / t.observed[i];
+      c.rms_error = std::sqrt(t.sq[i] / t.observed[i]);
+      c.rms_over_sigma = c.rms_error / noise_sigma[i];
+      c.mean_sigma_over_sigma = t.sig[i] / t.observed[i] / noise_sigma[i];
+    } else {
+      c.mean_estimate = c.rms_error = c.rms_over_sigma = c.mean_sigma_over_sigma = kNaN;
+    }
+  }
+  rs.position_rms_raw_m = std::sqrt(t.raw_sq[r] / std::max(1, t.reports[r]));
+  rs.position_rms_compensated_m = std::sqrt(t.comp_sq[r] / std::max(1, t.reports[r]));
+  return rs;
+}
+
+// The graph of run 0: components (observable when every run saw every component of theirs)
+// and edges, and a warning per radar alone.
+void reduceGraph(const RunResult& first, const std::vector<RadarSite>& sites,
+                 const Eigen::VectorXi& observed, int runs, MonteCarloSummary& sum) {
+  const int m = static_cast<int>(sites.size());
+  sum.components.resize(static_cast<std::size_t>(first.components));
+  for (int r = 0; r < m; ++r) sum.components[first.component_of[r]].radars.push_back(r);
+  for (ComponentReport& c : sum.components) {
+    c.observable = true;
+    for (RadarIndex r : c.radars)
+      for (int k = 0; k < kBiasDim; ++k)
+        c.observable = c.observable && observed[biasOffset(r) + k] == runs;
+  }
+  sum.edges = first.edges;
+  sum.warnings = siteWarnings(sites);
+  for (const ComponentReport& c : sum.components)
+    if (c.radars.size() == 1)
+      sum.warnings.push_back(sites[c.radars[0]].id +
+                             " shares no target with any other radar: its biases cannot be "
+                             "estimated and are not applied");
+}
+
+MonteCarloStatus overallStatus(const Scenario& scenario, const MonteCarloSummary& sum,
+                               const Eigen::VectorXi& observed, int runs) {
+  const int full = sum.final_status_counts[static_cast<std::size_t>(SolveStatus::kObservable)];
+  // Partly observable if some estimated component was seen in some run (a fixed one is known).
+  bool any_seen = false;
+  for (int i = 0; i < static_cast<int>(observed.size()); ++i)
+    any_seen =
+        any_seen || (observed[i] > 0 && scenario.radars[i / kBiasDim].estimated(i % kBiasDim));
+  const int diverged = sum.final_status_counts[static_cast<std::size_t>(SolveStatus::kDiverged)];
+  return diverged > 0   ? MonteCarloStatus::kDiverged
+         : full == runs ? MonteCarloStatus::kOk
+         : any_seen     ? MonteCarloStatus::kPartiallyObservable
+                        : MonteCarloStatus::kUnobservable;
+}
+
+std::string processNoiseText(const MonteCarloOptions& options) {
+  std::ostringstream pn;
+  if (options.process_noise_mps2)
+    pn << *options.process_noise_mps2 << " m/s^2 for every target";
+  else
+    pn << "matched to the scenario's motion x " << options.process_noise_scale;
+  return pn.str();
+}
+
 }  // namespace
 
 MonteCarloSummary MonteCarloStudy::summary() const {
@@ -232,129 +359,40 @@ MonteCarloSummary MonteCarloStudy::summary() const {
   const auto sites = scenario.sites();
   const int m = static_cast<int>(sites.size());
   const int dim = kBiasDim * m;
-  const VecX& truth = st.truth;
-  const VecX& noise_sigma = st.noise_sigma;
-  const std::uint64_t seed = st.seed;
 
   MonteCarloSummary sum;
   sum.scenario = scenario.name;
   sum.runs = options.runs;
-  sum.seed = seed;
+  sum.seed = st.seed;
   sum.estimator = options.estimator;
   sum.estimator_kind = options.estimator_kind;
-  if (options.estimator_kind != EstimatorKind::kPseudo) {
-    std::ostringstream pn;
-    if (options.process_noise_mps2)
-      pn << *options.process_noise_mps2 << " m/s^2 for every target";
-    else
-      pn << "matched to the scenario's motion x " << options.process_noise_scale;
-    sum.process_noise = pn.str();
-  }
+  if (options.estimator_kind != EstimatorKind::kPseudo)
+    sum.process_noise = processNoiseText(options);
   sum.motion = reduceMotion(results);
-  VecX sum_est = VecX::Zero(dim), sum_sq = VecX::Zero(dim), sum_sig = VecX::Zero(dim);
-  Eigen::VectorXi n_obs = Eigen::VectorXi::Zero(dim), n_app = Eigen::VectorXi::Zero(dim);
-  VecX raw_sq = VecX::Zero(m), comp_sq = VecX::Zero(m);
-  Eigen::VectorXi reports = Eigen::VectorXi::Zero(m);
-  double nees_sum = 0.0;
-  std::vector<double> conditions;
-  conditions.reserve(results.size());
   // The rank over the estimated components: the solver counts the fixed ones as known.
   int fixed = 0;
   for (const RadarSpec& r : scenario.radars)
     for (int k = 0; k < kBiasDim; ++k) fixed += r.estimated(k) ? 0 : 1;
   sum.rank_min = dim - fixed;
-  for (const RunResult& r : results) {
-    conditions.push_back(r.final_estimate.condition);
-    sum.rank_min = std::min(sum.rank_min, std::max(0, r.final_estimate.rank - fixed));
-    const BiasEstimate& e = r.final_estimate;
-    ++sum.final_status_counts[static_cast<std::size_t>(e.status)];
-    for (int i = 0; i < dim; ++i) {
-      if (!e.observable[i]) continue;
-      ++n_obs[i];
-      sum_est[i] += e.mean[i];
-      sum_sq[i] += (e.mean[i] - truth[i]) * (e.mean[i] - truth[i]);
-      sum_sig[i] += e.sigma[i];
-      n_app[i] += e.applied[i] ? 1 : 0;
-    }
-    if (std::isfinite(r.nees)) {
-      nees_sum += r.nees;
-      ++sum.nees_runs;
-    }
-    raw_sq += r.raw_sq;
-    comp_sq += r.comp_sq;
-    reports += r.reports;
-    sum.intake += r.intake;
-  }
+  RunSums t = sumRuns(results, st.truth, m, fixed, sum);
   if (usesAssociation(scenario, options))
     sum.association = reduceAssociation(results, scenario, options);
-  std::sort(conditions.begin(), conditions.end());
-  sum.condition_median = conditions[conditions.size() / 2];
+  std::sort(t.conditions.begin(), t.conditions.end());
+  sum.condition_median = t.conditions[t.conditions.size() / 2];
   sum.fusion = pipeline::resolveFusion(options.fusion, scenarioNetwork(scenario, options));
-  sum.nees_dof = 0;
-  for (const RadarSpec& r : scenario.radars)
-    for (int k = 0; k < kBiasDim; ++k) sum.nees_dof += r.estimated(k) ? 1 : 0;
+  sum.nees_dof = dim - fixed;
   if (sum.nees_runs > 0) {
-    sum.nees_mean = nees_sum / sum.nees_runs;
+    sum.nees_mean = t.nees / sum.nees_runs;
     sum.nees_interval95 = meanNeesInterval(sum.nees_dof, sum.nees_runs);
   }
   if (results.front().run_bounds) reduceRunBounds(results, bounds);
-  for (int r = 0; r < m; ++r) {
-    RadarStats rs;
-    rs.id = sites[r].id;
-    rs.measures = sites[r].measures;
-    for (int k = 0; k < kBiasDim; ++k)
-      rs.estimated[static_cast<std::size_t>(k)] = scenario.radars[r].estimated(k);
-    for (int k = 0; k < kBiasDim; ++k) {
-      const int i = biasOffset(r) + k;
-      ComponentStats& c = rs.components[k];
-      c.truth = truth[i];
-      c.observable_runs = n_obs[i];
-      c.crlb_over_sigma = bounds.static_sigma[i] / noise_sigma[i];
-      c.crlb_dynamic_over_sigma = bounds.dynamic_sigma[i] / noise_sigma[i];
-      c.applied_fraction = static_cast<double>(n_app[i]) / options.runs;
-      if (n_obs[i] > 0) {
-        c.mean_estimate = sum_est[i] / n_obs[i];
-        c.rms_error = std::sqrt(sum_sq[i] / n_obs[i]);
-        c.rms_over_sigma = c.rms_error / noise_sigma[i];
-        c.mean_sigma_over_sigma = sum_sig[i] / n_obs[i] / noise_sigma[i];
-      } else {
-        c.mean_estimate = c.rms_error = c.rms_over_sigma = c.mean_sigma_over_sigma = kNaN;
-      }
-    }
-    rs.position_rms_raw_m = std::sqrt(raw_sq[r] / std::max(1, reports[r]));
-    rs.position_rms_compensated_m = std::sqrt(comp_sq[r] / std::max(1, reports[r]));
-    sum.radars.push_back(rs);
-  }
-  // The graph of run 0: components and edges.
-  const RunResult& first = results.front();
-  sum.components.resize(static_cast<std::size_t>(first.components));
-  for (int r = 0; r < m; ++r) sum.components[first.component_of[r]].radars.push_back(r);
-  for (ComponentReport& c : sum.components) {
-    c.observable = true;
-    for (RadarIndex r : c.radars)
-      for (int k = 0; k < kBiasDim; ++k)
-        c.observable = c.observable && n_obs[biasOffset(r) + k] == options.runs;
-  }
-  sum.edges = first.edges;
-  sum.warnings = siteWarnings(sites);
-  for (const ComponentReport& c : sum.components)
-    if (c.radars.size() == 1)
-      sum.warnings.push_back(sites[c.radars[0]].id +
-                             " shares no target with any other radar: its biases cannot be "
-                             "estimated and are not applied");
+  for (int r = 0; r < m; ++r)
+    sum.radars.push_back(
+        radarStats(scenario, sites[r], r, t, bounds, st.truth, st.noise_sigma, options.runs));
+  reduceGraph(results.front(), sites, t.observed, options.runs, sum);
   if (options.consistency && sum.fusion != Fusion::kPairwise && options.window_s == 0.0)
     sum.consistency = reduceConsistency(results, options.consistency_alpha, m);
-  const int full = sum.final_status_counts[static_cast<std::size_t>(SolveStatus::kObservable)];
-  // Partly observable if some estimated component was seen in some run (a fixed one is known).
-  bool any_seen = false;
-  for (int i = 0; i < dim; ++i)
-    any_seen = any_seen || (n_obs[i] > 0 && scenario.radars[i / kBiasDim].estimated(i % kBiasDim));
-  const int diverged = sum.final_status_counts[static_cast<std::size_t>(SolveStatus::kDiverged)];
-  sum.status = diverged > 0           ? MonteCarloStatus::kDiverged
-               : full == options.runs ? MonteCarloStatus::kOk
-               : any_seen             ? MonteCarloStatus::kPartiallyObservable
-                                      : MonteCarloStatus::kUnobservable;
-
+  sum.status = overallStatus(scenario, sum, t.observed, options.runs);
   if (options.time_series) reduceTimeSeries(results, scenario, dim, sum);
   return sum;
 }

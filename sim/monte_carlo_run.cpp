@@ -94,15 +94,92 @@ void finishRun(const RegistrationEstimator& est, const std::vector<RadarSite>& s
     // them (targets they share); it does not count the shared target-scans.
     const BiasInformation info = est.information();
     const int m = static_cast<int>(sites.size());
-    graph::RadarGraph g(static_cast<std::size_t>(m));
+    RadarPairAdjacency g(static_cast<std::size_t>(m));
     for (int a = 0; a < m; ++a)
       for (int b = a + 1; b < m; ++b)
         if (info.Y.block<kBiasDim, kBiasDim>(biasOffset(a), biasOffset(b)).cwiseAbs().maxCoeff() >
             0.0) {
-          boost::add_edge(static_cast<std::size_t>(a), static_cast<std::size_t>(b), g);
+          addPair(g, a, b);
           out.edges.push_back({a, b, 0, 0.0});
         }
-    out.component_of = graph::connectedComponents(g, &out.components);
+    out.component_of = connectedComponents(g, &out.components);
+  }
+}
+
+// The fused pictures at time `tp` with and without the bias estimate against the targets some
+// radar covers: GOSPA, duplicated aircraft and, with `keep`, the picture itself.
+void scorePicture(const Scenario& scenario, const std::vector<TargetPath>& paths,
+                  const pipeline::Pipeline& pl, double tp, double cutoff_m, bool keep,
+                  RunResult& out) {
+  const association::AssociationFrontEnd& fe = *pl.frontEnd();
+  std::vector<Vec3> truths;
+  for (const TargetPath& path : paths) {
+    const Vec3 p = path.positionAt(tp);
+    for (const RadarSpec& r : scenario.radars)
+      if (r.covers(p)) {
+        truths.push_back(p);
+        break;
+      }
+  }
+  const auto after = fe.picture(tp, true), before = fe.picture(tp, false);
+  std::vector<Vec3> pa, pb;
+  for (const auto& f : after) pa.push_back(f.position);
+  for (const auto& f : before) pb.push_back(f.position);
+  out.gospa_after += gospa(pa, truths, cutoff_m);
+  out.gospa_before += gospa(pb, truths, cutoff_m);
+  out.dup_after += duplicates(after, pl.trackLabels());
+  out.dup_before += duplicates(before, pl.trackLabels());
+  ++out.pictures;
+  if (!keep) return;
+  for (const auto& f : after)
+    out.picture.push_back({tp, f.position.x(), f.position.y(), f.position.z(),
+                           static_cast<double>(f.members.size())});
+  for (const auto& f : before)
+    out.picture_before.push_back({tp, f.position.x(), f.position.y(), f.position.z(),
+                                  static_cast<double>(f.members.size())});
+}
+
+// Convergence: windows of 5 scan periods; the scans from which every window has precision
+// >= 99 % and recall within 1 point of the steady state's (the second half's), or NaN.
+double convergenceScans(const AssociationScorer& scorer, const Scenario& scenario) {
+  const double half = 0.5 * scenario.duration_s;
+  const double w = 5.0 * scenario.period_s;
+  const int nw = static_cast<int>(std::ceil(scenario.duration_s / w)) + 1;
+  std::vector<std::array<std::int64_t, 3>> win(static_cast<std::size_t>(nw), {0, 0, 0});
+  std::array<std::int64_t, 3> steady{0, 0, 0};
+  for (const auto& c : scorer.cycles()) {
+    auto& x = win[static_cast<std::size_t>(std::min(nw - 1, static_cast<int>(c.time_s / w)))];
+    x[0] += c.true_links;
+    x[1] += c.false_links;
+    x[2] += c.missed_links;
+    if (c.time_s >= half) {
+      steady[0] += c.true_links;
+      steady[2] += c.missed_links;
+    }
+  }
+  auto ratio = [](std::int64_t a, std::int64_t b, double none) {
+    return a + b > 0 ? static_cast<double>(a) / static_cast<double>(a + b) : none;
+  };
+  const double recall_steady = ratio(steady[0], steady[2], 1.0);
+  auto good = [&](const std::array<std::int64_t, 3>& x) {
+    return ratio(x[0], x[1], 1.0) >= 0.99 && ratio(x[0], x[2], 1.0) >= recall_steady - 0.01;
+  };
+  int first = nw;
+  for (int i = nw - 1; i >= 0 && good(win[static_cast<std::size_t>(i)]); --i) first = i;
+  return first < nw ? 5.0 * first : kNaN;
+}
+
+// The squared position errors of the detections (raw, or compensated with `estimate`) per radar.
+void addPositionErrors(const std::vector<RadarSite>& sites, const SimulatedScan& s,
+                       const BiasModel* model, const BiasEstimate* estimate, VecX& sq,
+                       Eigen::VectorXi* count) {
+  for (std::size_t i = 0; i < s.reports.size(); ++i) {
+    if (s.labels[i] == association::kNoLabel) continue;
+    const RadarSite& site = sites[static_cast<std::size_t>(s.radar)];
+    const Vec3 polar =
+        estimate ? compensateReport(*model, *estimate, s.reports[i]) : s.reports[i].polar;
+    sq[s.radar] += (commonFromPolar(site, polar) - s.positions[i]).squaredNorm();
+    if (count) ++(*count)[s.radar];
   }
 }
 
@@ -138,34 +215,8 @@ RunResult runAssociated(const Scenario& scenario, const MonteCarloOptions& optio
           if (e.observable[i])
             out.series(next_picture, i) = (e.mean[i] - truth[i]) / noise_sigma[i];
       }
-      if (tp >= half) {
-        std::vector<Vec3> truths;
-        for (const TargetPath& path : paths) {
-          const Vec3 p = path.positionAt(tp);
-          for (const RadarSpec& r : scenario.radars)
-            if (r.covers(p)) {
-              truths.push_back(p);
-              break;
-            }
-        }
-        const auto after = fe.picture(tp, true), before = fe.picture(tp, false);
-        std::vector<Vec3> pa, pb;
-        for (const auto& f : after) pa.push_back(f.position);
-        for (const auto& f : before) pb.push_back(f.position);
-        out.gospa_after += gospa(pa, truths, options.gospa_cutoff_m);
-        out.gospa_before += gospa(pb, truths, options.gospa_cutoff_m);
-        out.dup_after += duplicates(after, pl.trackLabels());
-        out.dup_before += duplicates(before, pl.trackLabels());
-        ++out.pictures;
-        if (keep_picture) {
-          for (const auto& f : after)
-            out.picture.push_back({tp, f.position.x(), f.position.y(), f.position.z(),
-                                   static_cast<double>(f.members.size())});
-          for (const auto& f : before)
-            out.picture_before.push_back({tp, f.position.x(), f.position.y(), f.position.z(),
-                                          static_cast<double>(f.members.size())});
-        }
-      }
+      if (tp >= half)
+        scorePicture(scenario, paths, pl, tp, options.gospa_cutoff_m, keep_picture, out);
       ++next_picture;
     }
   };
@@ -173,15 +224,8 @@ RunResult runAssociated(const Scenario& scenario, const MonteCarloOptions& optio
     const double t = scans[k].time_s;
     pictures_until(t - 1e-9);
     for (; k < scans.size() && scans[k].time_s == t; ++k) {
-      const SimulatedScan& s = scans[k];
-      pl.addRadarScan(s);
-      for (std::size_t i = 0; i < s.reports.size(); ++i) {
-        if (s.labels[i] == association::kNoLabel) continue;
-        const RadarSite& site = sites[static_cast<std::size_t>(s.radar)];
-        out.raw_sq[s.radar] +=
-            (commonFromPolar(site, s.reports[i].polar) - s.positions[i]).squaredNorm();
-        ++out.reports[s.radar];
-      }
+      pl.addRadarScan(scans[k]);
+      addPositionErrors(sites, scans[k], nullptr, nullptr, out.raw_sq, &out.reports);
     }
     pl.flush();
     scorer.observe(fe, pl.lastTrackBatch(), pl.trackLabels());
@@ -193,42 +237,10 @@ RunResult runAssociated(const Scenario& scenario, const MonteCarloOptions& optio
   out.fe_counts = fe.counts();
   out.divergences = fe.divergences();
   out.pairs = scorer.pairScores();
-  // Convergence: windows of 5 scan periods; the first from which every window has precision
-  // >= 99 % and recall within 1 point of the steady state's (the second half's).
-  {
-    const double w = 5.0 * scenario.period_s;
-    const int nw = static_cast<int>(std::ceil(scenario.duration_s / w)) + 1;
-    std::vector<std::array<std::int64_t, 3>> win(static_cast<std::size_t>(nw), {0, 0, 0});
-    std::array<std::int64_t, 3> steady{0, 0, 0};
-    for (const auto& c : scorer.cycles()) {
-      auto& x = win[static_cast<std::size_t>(std::min(nw - 1, static_cast<int>(c.time_s / w)))];
-      x[0] += c.true_links;
-      x[1] += c.false_links;
-      x[2] += c.missed_links;
-      if (c.time_s >= half) {
-        steady[0] += c.true_links;
-        steady[2] += c.missed_links;
-      }
-    }
-    auto ratio = [](std::int64_t a, std::int64_t b, double none) {
-      return a + b > 0 ? static_cast<double>(a) / static_cast<double>(a + b) : none;
-    };
-    const double recall_steady = ratio(steady[0], steady[2], 1.0);
-    auto good = [&](const std::array<std::int64_t, 3>& x) {
-      return ratio(x[0], x[1], 1.0) >= 0.99 && ratio(x[0], x[2], 1.0) >= recall_steady - 0.01;
-    };
-    int first = nw;
-    for (int i = nw - 1; i >= 0 && good(win[static_cast<std::size_t>(i)]); --i) first = i;
-    if (first < nw) out.convergence_scans = 5.0 * first;
-  }
+  out.convergence_scans = convergenceScans(scorer, scenario);
   // Compensated position error of the detections with the final estimate.
   for (const SimulatedScan& s : scans)
-    for (std::size_t i = 0; i < s.reports.size(); ++i) {
-      if (s.labels[i] == association::kNoLabel) continue;
-      const RadarSite& site = sites[static_cast<std::size_t>(s.radar)];
-      const Vec3 comp = compensateReport(*model, out.final_estimate, s.reports[i]);
-      out.comp_sq[s.radar] += (commonFromPolar(site, comp) - s.positions[i]).squaredNorm();
-    }
+    addPositionErrors(sites, s, model.get(), &out.final_estimate, out.comp_sq, nullptr);
   return out;
 }
 

@@ -87,30 +87,36 @@ void Job::abort(int code) const {
   std::_Exit(code);  // MPI_Abort does not return; if it did, this process still ends
 }
 
+void Job::work(Campaign& campaign, int threads, int own) const {
+  // A worker asks rank 0 for a chunk, sending the last chunk's results with the request, until
+  // it is given an empty one.
+  Ask ask;
+  ask.threads = own;
+  std::string msg = askBytes(ask);
+  for (;;) {
+    if (msg.size() > static_cast<std::size_t>(INT_MAX))
+      throw Error("MPI: a chunk's results are over 2 GiB; make the runs fewer per scenario");
+    check(MPI_Send(msg.data(), static_cast<int>(msg.size()), MPI_BYTE, 0, kTagAsk, MPI_COMM_WORLD),
+          "MPI_Send");
+    std::int64_t chunk[2] = {0, 0};
+    check(MPI_Recv(chunk, 2, MPI_INT64_T, 0, kTagWork, MPI_COMM_WORLD, MPI_STATUS_IGNORE),
+          "MPI_Recv");
+    if (chunk[0] == chunk[1]) return;
+    maybeDie(rank_);
+    campaign.run(chunk[0], chunk[1], threads);
+    ask.begin = chunk[0];
+    ask.end = chunk[1];
+    msg = askBytes(ask) + campaign.pack(chunk[0], chunk[1]);
+  }
+}
+
 std::optional<std::vector<MonteCarloSummary>> Job::run(Campaign& campaign, int threads,
                                                        const CampaignProgressFn& progress) const {
   const std::int64_t total = campaign.tasks();
   const int own = threadsOf(threads);
   if (rank_ != 0) {
-    Ask ask;
-    ask.threads = own;
-    std::string msg = askBytes(ask);
-    for (;;) {
-      if (msg.size() > static_cast<std::size_t>(INT_MAX))
-        throw Error("MPI: a chunk's results are over 2 GiB; make the runs fewer per scenario");
-      check(
-          MPI_Send(msg.data(), static_cast<int>(msg.size()), MPI_BYTE, 0, kTagAsk, MPI_COMM_WORLD),
-          "MPI_Send");
-      std::int64_t work[2] = {0, 0};
-      check(MPI_Recv(work, 2, MPI_INT64_T, 0, kTagWork, MPI_COMM_WORLD, MPI_STATUS_IGNORE),
-            "MPI_Recv");
-      if (work[0] == work[1]) return std::nullopt;
-      maybeDie(rank_);
-      campaign.run(work[0], work[1], threads);
-      ask.begin = work[0];
-      ask.end = work[1];
-      msg = askBytes(ask) + campaign.pack(work[0], work[1]);
-    }
+    work(campaign, threads, own);
+    return std::nullopt;
   }
 
   // Rank 0: the task cursor is shared by its own runner thread and the requests it serves.

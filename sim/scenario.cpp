@@ -264,7 +264,152 @@ Vec3 TargetPath::velocityAt(double t_s) const {
   return nominal + dv_[k] + a_[k] * tau;
 }
 
-namespace {}  // namespace
+namespace {
+
+[[noreturn]] void fail(const std::string& field, const std::string& what, double v) {
+  std::ostringstream os;
+  os << what << ", got " << v;
+  throw InputError(field, os.str());
+}
+
+void checkCoordinate(const std::string& field, const Vec3& p) {
+  for (int k = 0; k < 3; ++k)
+    if (!(std::abs(p[k]) <= Limits::kMaxCoordinateM))
+      fail(field + "[" + std::to_string(k) + "]",
+           "must be finite and within +-" + std::to_string(int(Limits::kMaxCoordinateM)) + " m",
+           p[k]);
+}
+
+void checkScanCount(const std::string& field, double duration_s, double period_s) {
+  // Before anything counts scans: duration / period must fit (and a cast of it is defined).
+  if (duration_s / period_s > Limits::kMaxScansPerRadar) {
+    std::ostringstream os;
+    os << "asks for " << duration_s / period_s << " scans (duration_s / period_s); at most "
+       << Limits::kMaxScansPerRadar << " are allowed";
+    fail(field, os.str(), field == "duration_s" ? duration_s : period_s);
+  }
+}
+
+// The scenario's size: its name, timing and how many radars and targets it has.
+void checkSize(const Scenario& sc, bool require_targets) {
+  if (sc.name.empty()) throw InputError("name", "must not be empty");
+  pipeline::checkPrintable("name", sc.name);
+  if (!(std::isfinite(sc.period_s) && sc.period_s > 0.0))
+    fail("period_s", "must be > 0", sc.period_s);
+  if (!(std::isfinite(sc.duration_s) && sc.duration_s >= sc.period_s))
+    fail("duration_s", "must be finite and >= period_s", sc.duration_s);
+  checkScanCount("duration_s", sc.duration_s, sc.period_s);
+  if (sc.radars.empty()) throw InputError("radars", "the radar list is empty");
+  if (require_targets && sc.targets.empty())
+    throw InputError("targets", "the target list is empty");
+  if (static_cast<double>(sc.radars.size()) * static_cast<double>(sc.targets.size()) >
+      Limits::kMaxRadarTargetPairs) {
+    std::ostringstream os;
+    os << sc.radars.size() << " radars x " << sc.targets.size() << " targets is over the limit of "
+       << Limits::kMaxRadarTargetPairs << " radar-target pairs";
+    throw InputError("targets", os.str());
+  }
+}
+
+// A radar's clutter: a rate the coverage bounds and the report limit allows.
+void checkClutter(const std::string& f, const RadarSpec& r, std::size_t targets) {
+  if (!(std::isfinite(r.clutter_per_scan) && r.clutter_per_scan >= 0.0))
+    fail(f + ".clutter_per_scan", "must be >= 0", r.clutter_per_scan);
+  if (r.clutter_per_scan > Limits::kMaxClutterPerScan)
+    fail(f + ".clutter_per_scan",
+         "must be at most " + std::to_string(int(Limits::kMaxClutterPerScan)), r.clutter_per_scan);
+  if (static_cast<double>(targets) + r.clutter_per_scan > Limits::kMaxReportsPerScan)
+    fail(f + ".clutter_per_scan",
+         "with " + std::to_string(targets) + " targets is over the limit of " +
+             std::to_string(int(Limits::kMaxReportsPerScan)) + " reports per scan",
+         r.clutter_per_scan);
+  if (!(r.clutter_per_scan == 0.0 || std::isfinite(r.max_range_m)))
+    fail(f + ".clutter_per_scan", "needs a finite max_range_m (the coverage)", r.clutter_per_scan);
+}
+
+// The simulator's rules for radar `f` (the site's own rules are validateSiteSpecs').
+void checkRadar(const Scenario& sc, const std::string& f, const RadarSpec& r) {
+  pipeline::checkBiasValues(f + ".bias", r.bias, r.measures);
+  if (!(r.min_elevation >= -kPi / 2 && r.min_elevation < kPi / 2))
+    fail(f + ".min_elevation_deg", "must be in [-90, 90)", r.min_elevation * kRadToDeg);
+  if (r.period_s && !(std::isfinite(*r.period_s) && *r.period_s > 0.0))
+    fail(f + ".period_s", "must be positive", *r.period_s);
+  if (r.period_s) checkScanCount(f + ".period_s", sc.duration_s, *r.period_s);
+  if (r.phase_s && !(std::isfinite(*r.phase_s) && *r.phase_s >= 0.0))
+    fail(f + ".phase_s", "must be >= 0", *r.phase_s);
+  checkClutter(f, r, sc.targets.size());
+  for (std::size_t w = 0; w < r.silent.size(); ++w) {
+    const std::string fw = f + ".silent[" + std::to_string(w) + "]";
+    if (!std::isfinite(r.silent[w].first))
+      fail(fw + ".from_s", "must be finite", r.silent[w].first);
+    if (!(std::isfinite(r.silent[w].second) && r.silent[w].second > r.silent[w].first))
+      fail(fw + ".to_s", "must be finite and > from_s", r.silent[w].second);
+  }
+  if (!(r.detection_probability > 0.0 && r.detection_probability <= 1.0))
+    fail(f + ".detection_probability", "must be in (0, 1]", r.detection_probability);
+  if (!r.survey_error.allFinite()) throw InputError(f + ".survey_error_m", "must be finite");
+  checkCoordinate(f + ".survey_error_m", r.survey_error);
+  if (!r.bias_drift.allFinite()) throw InputError(f + ".bias_drift", "must be finite");
+  if (r.bias_drift != BiasVec::Zero())
+    pipeline::checkBiasValues(f + ".bias_drift (at the end)", r.biasAt(sc.duration_s), r.measures);
+  if (r.bias_change) {
+    if (!std::isfinite(r.bias_change->time_s))
+      fail(f + ".bias_change.time_s", "must be finite", r.bias_change->time_s);
+    pipeline::checkBiasValues(f + ".bias_change", r.bias_change->bias, r.measures);
+  }
+}
+
+// A target's turns: finite, in order, and within what an aircraft can pull at its speed.
+void checkTurns(const std::string& field, const TargetSpec& t) {
+  const double horizontal = std::hypot(t.velocity[kEast], t.velocity[kNorth]);
+  double last_end = 0.0;
+  for (std::size_t j = 0; j < t.turns.size(); ++j) {
+    const Turn& tr = t.turns[j];
+    const std::string tf = field + ".turns[" + std::to_string(j) + "]";
+    if (!std::isfinite(tr.rate)) fail(tf + ".rate_deg_s", "must be finite", tr.rate * kRadToDeg);
+    // A turn keeps the speed, so its centripetal acceleration is rate x horizontal speed.
+    if (std::abs(tr.rate) * horizontal > Limits::kMaxAccelerationMps2) {
+      std::ostringstream os;
+      os << "a turn of " << tr.rate * kRadToDeg << " deg/s at " << horizontal << " m/s pulls "
+         << std::abs(tr.rate) * horizontal << " m/s^2, more than an aircraft can: at most "
+         << Limits::kMaxAccelerationMps2 << " m/s^2 (about 10 g)";
+      throw InputError(tf + ".rate_deg_s", os.str());
+    }
+    if (!(std::isfinite(tr.from_s) && tr.from_s >= last_end))
+      fail(tf + ".from_s", "must be >= 0 and after the previous turn's end", tr.from_s);
+    if (!(std::isfinite(tr.to_s) && tr.to_s > tr.from_s))
+      fail(tf + ".to_s", "must be after from_s", tr.to_s);
+    last_end = tr.to_s;
+  }
+}
+
+void checkTarget(const std::string& field, const TargetSpec& t,
+                 std::unordered_set<std::string>& ids) {
+  if (t.id.empty()) throw InputError(field + ".id", "must not be empty");
+  pipeline::checkPrintable(field + ".id", t.id);
+  if (!ids.insert(t.id).second) throw InputError(field + ".id", "duplicate id '" + t.id + "'");
+  checkCoordinate(field + ".position_m", t.position);
+  if (!t.velocity.allFinite()) throw InputError(field + ".velocity_mps", "must be finite");
+  const double speed = t.velocity.norm();
+  if (!(speed <= Limits::kMaxSpeedMps)) {
+    std::ostringstream os;
+    os << "a speed of " << speed << " m/s (" << speed * 3.6
+       << " km/h) is more than any aircraft flies: at most " << Limits::kMaxSpeedMps << " m/s ("
+       << Limits::kMaxSpeedMps * 3.6 << " km/h)";
+    throw InputError(field + ".velocity_mps", os.str());
+  }
+  const double ra = t.random_acceleration_mps2;
+  if (!(std::isfinite(ra) && ra >= 0.0))
+    fail(field + ".random_acceleration_mps2", "must be finite and >= 0", ra);
+  if (ra > Limits::kMaxAccelerationMps2)
+    fail(field + ".random_acceleration_mps2",
+         "is more than an aircraft can pull (at most " +
+             std::to_string(int(Limits::kMaxAccelerationMps2)) + " m/s^2, about 10 g)",
+         ra);
+  checkTurns(field, t);
+}
+
+}  // namespace
 
 double Scenario::maxScansPerRadar() const {
   double most = duration_s / period_s;
@@ -274,142 +419,17 @@ double Scenario::maxScansPerRadar() const {
 }
 
 void Scenario::validate(bool require_targets) const {
-  auto fail = [](const std::string& field, const std::string& what, double v) {
-    std::ostringstream os;
-    os << what << ", got " << v;
-    throw InputError(field, os.str());
-  };
-  if (name.empty()) throw InputError("name", "must not be empty");
-  pipeline::checkPrintable("name", name);
-  if (!(std::isfinite(period_s) && period_s > 0.0)) fail("period_s", "must be > 0", period_s);
-  if (!(std::isfinite(duration_s) && duration_s >= period_s))
-    fail("duration_s", "must be finite and >= period_s", duration_s);
-  // Before anything counts scans: duration / period must fit (and a cast of it is defined).
-  if (duration_s / period_s > Limits::kMaxScansPerRadar) {
-    std::ostringstream os;
-    os << "asks for " << duration_s / period_s << " scans (duration_s / period_s); at most "
-       << Limits::kMaxScansPerRadar << " are allowed";
-    fail("duration_s", os.str(), duration_s);
-  }
-  if (radars.empty()) throw InputError("radars", "the radar list is empty");
-  if (require_targets && targets.empty()) throw InputError("targets", "the target list is empty");
-  if (static_cast<double>(radars.size()) * static_cast<double>(targets.size()) >
-      Limits::kMaxRadarTargetPairs) {
-    std::ostringstream os;
-    os << radars.size() << " radars x " << targets.size() << " targets is over the limit of "
-       << Limits::kMaxRadarTargetPairs << " radar-target pairs";
-    throw InputError("targets", os.str());
-  }
-  auto coordinate = [&](const std::string& field, const Vec3& p) {
-    for (int k = 0; k < 3; ++k)
-      if (!(std::abs(p[k]) <= Limits::kMaxCoordinateM))
-        fail(field + "[" + std::to_string(k) + "]",
-             "must be finite and within +-" + std::to_string(int(Limits::kMaxCoordinateM)) + " m",
-             p[k]);
-  };
+  checkSize(*this, require_targets);
   // The sites' own rules (sigmas, positions, ids, priors, something left to estimate).
-  {
-    std::vector<const pipeline::SiteSpec*> specs;
-    for (const RadarSpec& r : radars) specs.push_back(&r);
-    pipeline::validateSiteSpecs(specs);
-  }
-  for (std::size_t i = 0; i < radars.size(); ++i) {
-    const std::string f = "radars[" + std::to_string(i) + "]";
-    const RadarSpec& r = radars[i];
-    pipeline::checkBiasValues(f + ".bias", r.bias, r.measures);
-    if (!(r.min_elevation >= -kPi / 2 && r.min_elevation < kPi / 2))
-      fail(f + ".min_elevation_deg", "must be in [-90, 90)", r.min_elevation * kRadToDeg);
-    if (r.period_s && !(std::isfinite(*r.period_s) && *r.period_s > 0.0))
-      fail(f + ".period_s", "must be positive", *r.period_s);
-    if (r.period_s && duration_s / *r.period_s > Limits::kMaxScansPerRadar) {
-      std::ostringstream os;
-      os << "asks for " << duration_s / *r.period_s << " scans (duration_s / period_s); at most "
-         << Limits::kMaxScansPerRadar << " are allowed";
-      fail(f + ".period_s", os.str(), *r.period_s);
-    }
-    if (r.phase_s && !(std::isfinite(*r.phase_s) && *r.phase_s >= 0.0))
-      fail(f + ".phase_s", "must be >= 0", *r.phase_s);
-    if (!(std::isfinite(r.clutter_per_scan) && r.clutter_per_scan >= 0.0))
-      fail(f + ".clutter_per_scan", "must be >= 0", r.clutter_per_scan);
-    if (r.clutter_per_scan > Limits::kMaxClutterPerScan)
-      fail(f + ".clutter_per_scan",
-           "must be at most " + std::to_string(int(Limits::kMaxClutterPerScan)),
-           r.clutter_per_scan);
-    if (static_cast<double>(targets.size()) + r.clutter_per_scan > Limits::kMaxReportsPerScan)
-      fail(f + ".clutter_per_scan",
-           "with " + std::to_string(targets.size()) + " targets is over the limit of " +
-               std::to_string(int(Limits::kMaxReportsPerScan)) + " reports per scan",
-           r.clutter_per_scan);
-    if (!(r.clutter_per_scan == 0.0 || std::isfinite(r.max_range_m)))
-      fail(f + ".clutter_per_scan", "needs a finite max_range_m (the coverage)",
-           r.clutter_per_scan);
-    for (std::size_t w = 0; w < r.silent.size(); ++w) {
-      const std::string fw = f + ".silent[" + std::to_string(w) + "]";
-      if (!std::isfinite(r.silent[w].first))
-        fail(fw + ".from_s", "must be finite", r.silent[w].first);
-      if (!(std::isfinite(r.silent[w].second) && r.silent[w].second > r.silent[w].first))
-        fail(fw + ".to_s", "must be finite and > from_s", r.silent[w].second);
-    }
-    if (!(r.detection_probability > 0.0 && r.detection_probability <= 1.0))
-      fail(f + ".detection_probability", "must be in (0, 1]", r.detection_probability);
-    if (!r.survey_error.allFinite()) throw InputError(f + ".survey_error_m", "must be finite");
-    coordinate(f + ".survey_error_m", r.survey_error);
-    if (!r.bias_drift.allFinite()) throw InputError(f + ".bias_drift", "must be finite");
-    if (r.bias_drift != BiasVec::Zero())
-      pipeline::checkBiasValues(f + ".bias_drift (at the end)", r.biasAt(duration_s), r.measures);
-    if (r.bias_change) {
-      if (!std::isfinite(r.bias_change->time_s))
-        fail(f + ".bias_change.time_s", "must be finite", r.bias_change->time_s);
-      pipeline::checkBiasValues(f + ".bias_change", r.bias_change->bias, r.measures);
-    }
-  }
+  std::vector<const pipeline::SiteSpec*> specs;
+  for (const RadarSpec& r : radars) specs.push_back(&r);
+  pipeline::validateSiteSpecs(specs);
+  for (std::size_t i = 0; i < radars.size(); ++i)
+    checkRadar(*this, "radars[" + std::to_string(i) + "]", radars[i]);
   std::unordered_set<std::string> ids;
   ids.reserve(targets.size());
-  for (std::size_t i = 0; i < targets.size(); ++i) {
-    const std::string field = "targets[" + std::to_string(i) + "]";
-    const TargetSpec& t = targets[i];
-    if (t.id.empty()) throw InputError(field + ".id", "must not be empty");
-    pipeline::checkPrintable(field + ".id", t.id);
-    if (!ids.insert(t.id).second) throw InputError(field + ".id", "duplicate id '" + t.id + "'");
-    coordinate(field + ".position_m", t.position);
-    if (!t.velocity.allFinite()) throw InputError(field + ".velocity_mps", "must be finite");
-    const double speed = t.velocity.norm();
-    if (!(speed <= Limits::kMaxSpeedMps)) {
-      std::ostringstream os;
-      os << "a speed of " << speed << " m/s (" << speed * 3.6
-         << " km/h) is more than any aircraft flies: at most " << Limits::kMaxSpeedMps << " m/s ("
-         << Limits::kMaxSpeedMps * 3.6 << " km/h)";
-      throw InputError(field + ".velocity_mps", os.str());
-    }
-    const double ra = t.random_acceleration_mps2;
-    if (!(std::isfinite(ra) && ra >= 0.0))
-      fail(field + ".random_acceleration_mps2", "must be finite and >= 0", ra);
-    if (ra > Limits::kMaxAccelerationMps2)
-      fail(field + ".random_acceleration_mps2",
-           "is more than an aircraft can pull (at most " +
-               std::to_string(int(Limits::kMaxAccelerationMps2)) + " m/s^2, about 10 g)",
-           ra);
-    const double horizontal = std::hypot(t.velocity[kEast], t.velocity[kNorth]);
-    double last_end = 0.0;
-    for (std::size_t j = 0; j < t.turns.size(); ++j) {
-      const Turn& tr = t.turns[j];
-      const std::string tf = field + ".turns[" + std::to_string(j) + "]";
-      if (!std::isfinite(tr.rate)) fail(tf + ".rate_deg_s", "must be finite", tr.rate * kRadToDeg);
-      // A turn keeps the speed, so its centripetal acceleration is rate x horizontal speed.
-      if (std::abs(tr.rate) * horizontal > Limits::kMaxAccelerationMps2) {
-        std::ostringstream os;
-        os << "a turn of " << tr.rate * kRadToDeg << " deg/s at " << horizontal << " m/s pulls "
-           << std::abs(tr.rate) * horizontal << " m/s^2, more than an aircraft can: at most "
-           << Limits::kMaxAccelerationMps2 << " m/s^2 (about 10 g)";
-        throw InputError(tf + ".rate_deg_s", os.str());
-      }
-      if (!(std::isfinite(tr.from_s) && tr.from_s >= last_end))
-        fail(tf + ".from_s", "must be >= 0 and after the previous turn's end", tr.from_s);
-      if (!(std::isfinite(tr.to_s) && tr.to_s > tr.from_s))
-        fail(tf + ".to_s", "must be after from_s", tr.to_s);
-      last_end = tr.to_s;
-    }
-  }
+  for (std::size_t i = 0; i < targets.size(); ++i)
+    checkTarget("targets[" + std::to_string(i) + "]", targets[i], ids);
 }
 
 std::vector<double> Scenario::radarScanTimes(std::size_t r) const {

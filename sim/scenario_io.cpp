@@ -240,154 +240,182 @@ Scenario loadScenario(const std::string& path) {
   return parseScenario(pipeline::readDocumentFile(path, "scenario"), path);
 }
 
-std::string toYaml(const Scenario& sc) {
-  YAML::Emitter out;
-  out.SetDoublePrecision(std::numeric_limits<double>::max_digits10);
-  out << YAML::BeginMap;
-  out << YAML::Key << "name" << YAML::Value << sc.name;
-  out << YAML::Key << "period_s" << YAML::Value << sc.period_s;
-  out << YAML::Key << "duration_s" << YAML::Value << sc.duration_s;
-  out << YAML::Key << "seed" << YAML::Value << sc.seed;
-  auto vec = [&](const Vec3& v) {
-    out << YAML::Flow << YAML::BeginSeq << v[0] << v[1] << v[2] << YAML::EndSeq;
-  };
-  Measures ms = Measures::kRangeAzimuthElevation;  // of the radar being written
-  auto polar = [&](const Vec3& v, const std::string& suffix = "", double per = 1.0) {
-    out << YAML::Flow << YAML::BeginMap;
-    for (int k = 0; k < kPolarDim; ++k) {
-      const ComponentUnits u = componentUnits(ms, k);
-      out << YAML::Key << u.key + suffix << YAML::Value << v[k] * u.from_engine * per;
+namespace {
+
+// Writes a scenario in the form parseScenario reads back to the same scenario.
+class YamlWriter {
+ public:
+  YamlWriter() { out_.SetDoublePrecision(std::numeric_limits<double>::max_digits10); }
+
+  std::string write(const Scenario& sc) {
+    out_ << YAML::BeginMap;
+    out_ << YAML::Key << "name" << YAML::Value << sc.name;
+    out_ << YAML::Key << "period_s" << YAML::Value << sc.period_s;
+    out_ << YAML::Key << "duration_s" << YAML::Value << sc.duration_s;
+    out_ << YAML::Key << "seed" << YAML::Value << sc.seed;
+    if (sc.origin_wgs84) {
+      out_ << YAML::Key << "origin_wgs84" << YAML::Value;
+      geodetic(*sc.origin_wgs84);
     }
-    out << YAML::EndMap;
-  };
+    out_ << YAML::Key << "radars" << YAML::Value << YAML::BeginSeq;
+    for (const RadarSpec& r : sc.radars) {
+      out_ << YAML::BeginMap;
+      sensor(r);
+      extras(r);
+      out_ << YAML::EndMap;
+    }
+    out_ << YAML::EndSeq;
+    out_ << YAML::Key << "targets" << YAML::Value << YAML::BeginSeq;
+    for (const TargetSpec& t : sc.targets) target(t);
+    out_ << YAML::EndSeq << YAML::EndMap;
+    return std::string(out_.c_str()) + "\n";
+  }
+
+ private:
+  void vec(const Vec3& v) {
+    out_ << YAML::Flow << YAML::BeginSeq << v[0] << v[1] << v[2] << YAML::EndSeq;
+  }
+  void polar(const Vec3& v) {
+    out_ << YAML::Flow << YAML::BeginMap;
+    for (int k = 0; k < kPolarDim; ++k) {
+      const ComponentUnits u = componentUnits(ms_, k);
+      out_ << YAML::Key << u.key << YAML::Value << v[k] * u.from_engine;
+    }
+    out_ << YAML::EndMap;
+  }
   // A bias: its three components, and its range gain and time offset unless `unset` (what
   // reading the file back gives without the key).
-  auto bias = [&](const BiasVec& v, double unset = 0.0, const std::string& suffix = "",
-                  double per = 1.0) {
-    out << YAML::Flow << YAML::BeginMap;
+  void bias(const BiasVec& v, double unset = 0.0, const std::string& suffix = "",
+            double per = 1.0) {
+    out_ << YAML::Flow << YAML::BeginMap;
     for (int k = 0; k < kBiasDim; ++k) {
       if (isOptionalComponent(k) && v[k] == unset) continue;
-      const ComponentUnits u = componentUnits(ms, k);
-      out << YAML::Key << u.key + suffix << YAML::Value << v[k] * u.from_engine * per;
+      const ComponentUnits u = componentUnits(ms_, k);
+      out_ << YAML::Key << u.key + suffix << YAML::Value << v[k] * u.from_engine * per;
     }
-    out << YAML::EndMap;
-  };
-  auto geodetic = [&](const pipeline::Geodetic& g) {
-    out << YAML::Flow << YAML::BeginMap << YAML::Key << "lat_deg" << YAML::Value << g.lat_deg
-        << YAML::Key << "lon_deg" << YAML::Value << g.lon_deg << YAML::Key << "height_m"
-        << YAML::Value << g.height_m << YAML::EndMap;
-  };
-  if (sc.origin_wgs84) {
-    out << YAML::Key << "origin_wgs84" << YAML::Value;
-    geodetic(*sc.origin_wgs84);
+    out_ << YAML::EndMap;
   }
-  out << YAML::Key << "radars" << YAML::Value << YAML::BeginSeq;
-  for (const RadarSpec& r : sc.radars) {
-    out << YAML::BeginMap << YAML::Key << "id" << YAML::Value << r.id;
+  void geodetic(const pipeline::Geodetic& g) {
+    out_ << YAML::Flow << YAML::BeginMap << YAML::Key << "lat_deg" << YAML::Value << g.lat_deg
+         << YAML::Key << "lon_deg" << YAML::Value << g.lon_deg << YAML::Key << "height_m"
+         << YAML::Value << g.height_m << YAML::EndMap;
+  }
+
+  // A radar's position, measures, accuracy, bias and coverage.
+  void sensor(const RadarSpec& r) {
+    out_ << YAML::Key << "id" << YAML::Value << r.id;
     if (r.wgs84) {
-      out << YAML::Key << "position_wgs84" << YAML::Value;
+      out_ << YAML::Key << "position_wgs84" << YAML::Value;
       geodetic(*r.wgs84);
     } else {
-      out << YAML::Key << "position_m" << YAML::Value;
+      out_ << YAML::Key << "position_m" << YAML::Value;
       vec(r.position);
     }
-    ms = r.measures;
-    if (ms == Measures::kRangeAzimuthHeight)
-      out << YAML::Key << "measures" << YAML::Value << YAML::Flow << YAML::BeginSeq << "range"
-          << "azimuth"
-          << "height" << YAML::EndSeq;
-    if (r.estimate != defaultEstimate(ms)) {
-      out << YAML::Key << "estimate" << YAML::Value << YAML::Flow << YAML::BeginSeq;
+    ms_ = r.measures;
+    if (ms_ == Measures::kRangeAzimuthHeight)
+      out_ << YAML::Key << "measures" << YAML::Value << YAML::Flow << YAML::BeginSeq << "range"
+           << "azimuth"
+           << "height" << YAML::EndSeq;
+    if (r.estimate != defaultEstimate(ms_)) {
+      out_ << YAML::Key << "estimate" << YAML::Value << YAML::Flow << YAML::BeginSeq;
       for (int k = 0; k < kBiasDim; ++k)
-        if (r.estimate[static_cast<std::size_t>(k)]) out << componentUnits(ms, k).key;
-      out << YAML::EndSeq;
+        if (r.estimate[static_cast<std::size_t>(k)]) out_ << componentUnits(ms_, k).key;
+      out_ << YAML::EndSeq;
     }
-    if (r.refraction_k != 1.0) out << YAML::Key << "refraction_k" << YAML::Value << r.refraction_k;
-    out << YAML::Key << "sigma" << YAML::Value;
+    if (r.refraction_k != 1.0) out_ << YAML::Key << "refraction_k" << YAML::Value << r.refraction_k;
+    out_ << YAML::Key << "sigma" << YAML::Value;
     polar(r.sigma);
-    out << YAML::Key << "bias" << YAML::Value;
+    out_ << YAML::Key << "bias" << YAML::Value;
     bias(r.bias);
     if (std::isfinite(r.max_range_m))
-      out << YAML::Key << "max_range_m" << YAML::Value << r.max_range_m;
+      out_ << YAML::Key << "max_range_m" << YAML::Value << r.max_range_m;
     if (r.min_elevation > -kPi / 2)
-      out << YAML::Key << "min_elevation_deg" << YAML::Value << r.min_elevation * kRadToDeg;
+      out_ << YAML::Key << "min_elevation_deg" << YAML::Value << r.min_elevation * kRadToDeg;
     if (r.detection_probability < 1.0)
-      out << YAML::Key << "detection_probability" << YAML::Value << r.detection_probability;
-    if (r.period_s) out << YAML::Key << "period_s" << YAML::Value << *r.period_s;
-    if (r.phase_s) out << YAML::Key << "phase_s" << YAML::Value << *r.phase_s;
+      out_ << YAML::Key << "detection_probability" << YAML::Value << r.detection_probability;
+    if (r.period_s) out_ << YAML::Key << "period_s" << YAML::Value << *r.period_s;
+    if (r.phase_s) out_ << YAML::Key << "phase_s" << YAML::Value << *r.phase_s;
     if (r.clutter_per_scan > 0.0)
-      out << YAML::Key << "clutter_per_scan" << YAML::Value << r.clutter_per_scan;
+      out_ << YAML::Key << "clutter_per_scan" << YAML::Value << r.clutter_per_scan;
     if (!r.silent.empty()) {
-      out << YAML::Key << "silent" << YAML::Value << YAML::BeginSeq;
+      out_ << YAML::Key << "silent" << YAML::Value << YAML::BeginSeq;
       for (const auto& [a, b] : r.silent)
-        out << YAML::BeginMap << YAML::Key << "from_s" << YAML::Value << a << YAML::Key << "to_s"
-            << YAML::Value << b << YAML::EndMap;
-      out << YAML::EndSeq;
+        out_ << YAML::BeginMap << YAML::Key << "from_s" << YAML::Value << a << YAML::Key << "to_s"
+             << YAML::Value << b << YAML::EndMap;
+      out_ << YAML::EndSeq;
     }
+  }
+
+  // The rest of a radar: its prior, reference flag and SAC/SIC, then the simulator's survey
+  // error, drift and change.
+  void extras(const RadarSpec& r) {
     if (r.prior_sigma) {
-      out << YAML::Key << "prior_sigma" << YAML::Value;
+      out_ << YAML::Key << "prior_sigma" << YAML::Value;
       bias(*r.prior_sigma, std::numeric_limits<double>::infinity());
     }
     if (r.prior_mean != BiasVec::Zero()) {
-      out << YAML::Key << "prior_mean" << YAML::Value;
+      out_ << YAML::Key << "prior_mean" << YAML::Value;
       bias(r.prior_mean);
     }
-    if (r.reference) out << YAML::Key << "reference" << YAML::Value << true;
+    if (r.reference) out_ << YAML::Key << "reference" << YAML::Value << true;
     if (r.sac_sic)
-      out << YAML::Key << "sac_sic" << YAML::Value << YAML::Flow << YAML::BeginSeq
-          << static_cast<int>(r.sac_sic->sac) << static_cast<int>(r.sac_sic->sic) << YAML::EndSeq;
+      out_ << YAML::Key << "sac_sic" << YAML::Value << YAML::Flow << YAML::BeginSeq
+           << static_cast<int>(r.sac_sic->sac) << static_cast<int>(r.sac_sic->sic) << YAML::EndSeq;
     if (r.survey_error != Vec3::Zero()) {
-      out << YAML::Key << "survey_error_m" << YAML::Value;
+      out_ << YAML::Key << "survey_error_m" << YAML::Value;
       vec(r.survey_error);
     }
     if (r.bias_drift != BiasVec::Zero()) {
-      out << YAML::Key << "bias_drift" << YAML::Value;
+      out_ << YAML::Key << "bias_drift" << YAML::Value;
       bias(r.bias_drift, 0.0, "_per_h", 3600.0);
     }
     if (r.bias_change) {
-      out << YAML::Key << "bias_change" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key
-          << "time_s" << YAML::Value << r.bias_change->time_s;
+      out_ << YAML::Key << "bias_change" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key
+           << "time_s" << YAML::Value << r.bias_change->time_s;
       for (int k = 0; k < kBiasDim; ++k) {
         if (isOptionalComponent(k) && r.bias_change->bias[k] == 0.0) continue;
-        const ComponentUnits u = componentUnits(ms, k);
-        out << YAML::Key << u.key << YAML::Value << r.bias_change->bias[k] * u.from_engine;
+        const ComponentUnits u = componentUnits(ms_, k);
+        out_ << YAML::Key << u.key << YAML::Value << r.bias_change->bias[k] * u.from_engine;
       }
-      out << YAML::EndMap;
+      out_ << YAML::EndMap;
     }
-    out << YAML::EndMap;
   }
-  out << YAML::EndSeq;
-  out << YAML::Key << "targets" << YAML::Value << YAML::BeginSeq;
-  for (const TargetSpec& t : sc.targets) {
-    out << YAML::BeginMap << YAML::Key << "id" << YAML::Value << t.id;
+
+  void target(const TargetSpec& t) {
+    out_ << YAML::BeginMap << YAML::Key << "id" << YAML::Value << t.id;
     if (t.great_circle) {
-      out << YAML::Key << "position_wgs84" << YAML::Value;
+      out_ << YAML::Key << "position_wgs84" << YAML::Value;
       geodetic(t.great_circle->start);
-      out << YAML::Key << "speed_kmh" << YAML::Value << t.great_circle->speed_mps * 3.6;
-      out << YAML::Key << "course_deg" << YAML::Value << t.great_circle->course_deg;
+      out_ << YAML::Key << "speed_kmh" << YAML::Value << t.great_circle->speed_mps * 3.6;
+      out_ << YAML::Key << "course_deg" << YAML::Value << t.great_circle->course_deg;
     } else {
-      out << YAML::Key << "position_m" << YAML::Value;
+      out_ << YAML::Key << "position_m" << YAML::Value;
       vec(t.position);
-      out << YAML::Key << "velocity_mps" << YAML::Value;
+      out_ << YAML::Key << "velocity_mps" << YAML::Value;
       vec(t.velocity);
     }
     if (t.reference_sigma_m > 0.0)
-      out << YAML::Key << "reference" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key
-          << "sigma_m" << YAML::Value << t.reference_sigma_m << YAML::EndMap;
+      out_ << YAML::Key << "reference" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key
+           << "sigma_m" << YAML::Value << t.reference_sigma_m << YAML::EndMap;
     if (!t.turns.empty()) {
-      out << YAML::Key << "turns" << YAML::Value << YAML::BeginSeq;
+      out_ << YAML::Key << "turns" << YAML::Value << YAML::BeginSeq;
       for (const Turn& tr : t.turns)
-        out << YAML::Flow << YAML::BeginMap << YAML::Key << "from_s" << YAML::Value << tr.from_s
-            << YAML::Key << "to_s" << YAML::Value << tr.to_s << YAML::Key << "rate_deg_s"
-            << YAML::Value << tr.rate * kRadToDeg << YAML::EndMap;
-      out << YAML::EndSeq;
+        out_ << YAML::Flow << YAML::BeginMap << YAML::Key << "from_s" << YAML::Value << tr.from_s
+             << YAML::Key << "to_s" << YAML::Value << tr.to_s << YAML::Key << "rate_deg_s"
+             << YAML::Value << tr.rate * kRadToDeg << YAML::EndMap;
+      out_ << YAML::EndSeq;
     }
     if (t.random_acceleration_mps2 > 0.0)
-      out << YAML::Key << "random_acceleration_mps2" << YAML::Value << t.random_acceleration_mps2;
-    out << YAML::EndMap;
+      out_ << YAML::Key << "random_acceleration_mps2" << YAML::Value << t.random_acceleration_mps2;
+    out_ << YAML::EndMap;
   }
-  out << YAML::EndSeq << YAML::EndMap;
-  return std::string(out.c_str()) + "\n";
-}
+
+  YAML::Emitter out_;
+  Measures ms_ = Measures::kRangeAzimuthElevation;  // of the radar being written
+};
+
+}  // namespace
+
+std::string toYaml(const Scenario& sc) { return YamlWriter().write(sc); }
 
 }  // namespace radreg::sim

@@ -7,6 +7,7 @@
 #include <limits>
 #include <map>
 #include <memory>
+#include <set>
 #include <span>
 #include <string>
 #include <vector>
@@ -219,8 +220,46 @@ class AssociationFrontEnd {
   using TrackKey = std::pair<RadarIndex, std::uint64_t>;
 
   void updateBias(const BiasInformation& info);
+  /// A batch's valid reports, stored as their tracks' latest: their tracks, their indices in
+  /// the batch, and the tracks by radar.
+  struct Accepted {
+    std::vector<TrackKey> keys;
+    std::vector<std::size_t> index;
+    std::map<RadarIndex, std::vector<std::uint64_t>> by_radar;
+  };
+  Accepted accept(std::span<const LocalTrackReport> batch, double t);
+  void dropStaleTracks(double t);
+  /// The target-scans of this batch's clustered tracks, into `out`.
+  void alignTargetScans(const std::vector<TrackKey>& accepted,
+                        const std::map<TrackKey, std::uint64_t>& clusters, double t, Scan& out);
+  /// A report's compensated position, its covariance and d(position)/d(bias).
+  void compensatedPoint(const Report& rep, Vec3& p, Mat3& P, Mat3B& D) const;
+  /// Whether two reports of one target-scan are within the gate of each other.
+  bool agrees(const Report& mine, const Report& partner) const;
   void associatePair(RadarIndex a, RadarIndex b, double time_s,
                      const std::vector<std::uint64_t>& b_ids);
+  /// The pairs of one cycle of radars a and b, (id in a, id in b); ambiguous and isolated
+  /// pairs are among the assigned ones.
+  struct PairAssignment {
+    std::vector<std::pair<std::uint64_t, std::uint64_t>> assigned;
+    std::set<std::pair<std::uint64_t, std::uint64_t>> ambiguous;  // assigned, but not clearly
+    std::set<std::pair<std::uint64_t, std::uint64_t>> isolated;   // no other candidate at all
+  };
+  /// A pair of tracks (indices into the A and B sides) inside the gate.
+  struct GateCandidate {
+    int i, j;
+    double d2;
+    bool tight;  // the bias uncertainty adds no more to S than the tracks themselves
+  };
+  PairAssignment assignByLabel(RadarIndex a, RadarIndex b,
+                               const std::vector<std::uint64_t>& b_ids) const;
+  PairAssignment assignByGate(RadarIndex a, RadarIndex b, double time_s,
+                              const std::vector<std::uint64_t>& b_ids) const;
+  std::vector<GateCandidate> gatedCandidates(RadarIndex a, RadarIndex b, double time_s,
+                                             const std::vector<const Track*>& ta,
+                                             const std::vector<const Track*>& tb) const;
+  void confirmLinks(RadarIndex a, RadarIndex b, const std::vector<std::uint64_t>& b_ids,
+                    const PairAssignment& pa);
   std::uint64_t labelOf(RadarIndex r, std::uint64_t id) const;  // kTruth mode
   /// Position (compensated if `registered`) and position covariance of a track at `time_s`,
   /// and d(compensated position)/d(radar bias).

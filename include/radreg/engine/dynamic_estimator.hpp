@@ -280,6 +280,17 @@ class DynamicEstimator final : public RegistrationEstimator {
  private:
   struct Target;
   void solve();
+  // The steps of addScan: targets whose label jumped retired, the groups' observations
+  // appended to their targets (returns the targets touched), their filter steps, and the
+  // replays of the targets whose biases moved.
+  void splitJumps(const std::vector<TargetObservations>& groups, double time_s);
+  std::vector<std::size_t> appendObservations(const std::vector<TargetObservations>& groups,
+                                              double time_s);
+  void filterStep(const std::vector<std::size_t>& touched);
+  void relinearize();
+  /// A target from its saved state; throws InputError under `field`.
+  std::unique_ptr<Target> restoreTarget(const TargetState& ts, const std::string& field,
+                                        double last_time_s) const;
   void checkDivergence();
   std::vector<RadarSite> sites_;
   std::shared_ptr<const BiasModel> model_;

@@ -191,6 +191,10 @@ class NetworkEstimator final : public RegistrationEstimator {
   };
   std::vector<BatchSlot> slots_;
   BatchSlot next_;  // the next run's first scan, grouped during a re-solve
+  /// Groups `scan` (or takes next_, where it was grouped ahead) into `s` and evaluates its
+  /// target-scans at `b_spec`.
+  void evaluateScan(BatchSlot& s, const Scan& scan, bool grouped_ahead, const VecX& b_spec,
+                    const Parallel& inner);
   std::unique_ptr<SolveCache> solve_;
 };
 

@@ -36,6 +36,12 @@ struct RadarPairEdge {
 using RadarPairAdjacency =
     boost::adjacency_list<boost::setS, boost::vecS, boost::undirectedS, RadarVertex, RadarPairEdge>;
 
+/// The component of every radar of `g` (Boost.Graph connected_components), and their number.
+std::vector<int> connectedComponents(const RadarPairAdjacency& g, int* count = nullptr);
+
+/// Adds the edge of radars a < b to `g` unless it is there; returns it.
+RadarPairAdjacency::edge_descriptor addPair(RadarPairAdjacency& g, RadarIndex a, RadarIndex b);
+
 class RadarPairGraph {
  public:
   explicit RadarPairGraph(std::size_t radars = 0);

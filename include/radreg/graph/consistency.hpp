@@ -92,9 +92,12 @@ class EdgeMonitor {
   /// names a suspect.
   ConsistencyReport check(const BiasEstimate& estimate, const std::vector<bool>& unestimated,
                           const NetworkEstimator* net = nullptr) const;
-  /// The radar-pair graph of the pairs seen so far: edges with their shared target-scans and
-  /// the eigenvalues of the noise-normalised information of the pair's offsets.
-  RadarGraph graph() const;
+  /// The radar-pair graph of the pairs seen so far (its edges carry no units: the monitor's
+  /// data are its own accumulators), kept up to date as scans are added.
+  const RadarPairAdjacency& graph() const { return graph_; }
+  /// The report of every edge of graph(), ordered by (a, b): its shared target-scans and the
+  /// eigenvalues of the noise-normalised information of the pair's offsets.
+  std::vector<EdgeInfo> edges() const;
   /// Report times of the first and the last scan added (NaN before the first).
   double firstTime() const { return first_s_; }
   double lastTime() const { return last_s_; }
@@ -141,6 +144,7 @@ class EdgeMonitor {
   std::vector<RadarSite> sites_;
   std::shared_ptr<const BiasModel> model_;
   ConsistencyOptions options_;
+  RadarPairAdjacency graph_;                                    // an edge per pair in acc_
   std::map<std::tuple<RadarIndex, RadarIndex, int>, Acc> acc_;  // (a, b, half)
   // Target-scans seen by exactly the two radars of the edge: disjoint between edges, so the
   // edges' estimates from them are independent and their cycle sums have a known covariance.

@@ -1,9 +1,7 @@
 // Reports on the radar-pair graph (Boost.Graph): an edge's shared target-scans and how well it
-// fixes the pair's relative offsets. The network estimator's graph (engine/radar_pair_graph.hpp)
-// is read as it is; RadarGraph carries the same reports for a graph the edge monitor keeps.
+// fixes the pair's relative offsets, read from the network estimator's graph
+// (engine/radar_pair_graph.hpp) as it is.
 #pragma once
-
-#include <boost/graph/adjacency_list.hpp>
 
 #include <cstdint>
 #include <map>
@@ -24,9 +22,6 @@ struct EdgeInfo {
   double max_eigenvalue = 0.0;
 };
 
-using RadarGraph = boost::adjacency_list<boost::vecS, boost::vecS, boost::undirectedS,
-                                         boost::no_property, EdgeInfo>;
-
 /// The edge of radars a and b with `common_target_scans` shared and `Y` the information of
 /// their offsets (range, azimuth, elevation of a, then of b), whose noise-normalised
 /// eigenvalues it gives.
@@ -40,9 +35,5 @@ EdgeInfo edgeInfo(const std::vector<RadarSite>& sites, const RadarPairGraph& g,
 
 /// The reports of every edge of `g`, ordered by (a, b).
 std::vector<EdgeInfo> edgeReports(const std::vector<RadarSite>& sites, const RadarPairGraph& g);
-
-/// Component index of every radar, and the number of components (Boost.Graph
-/// connected_components).
-std::vector<int> connectedComponents(const RadarGraph& g, int* count = nullptr);
 
 }  // namespace radreg::graph

@@ -75,6 +75,12 @@ class RecordingConverter {
   const RecordingCounts& counts() const { return counts_; }
 
  private:
+  // A plot's report in the radar's measurement (none, counted, when it has no position or
+  // height, or a height its radar cannot see).
+  std::optional<Report> plotReport(const asterix::Cat048Plot& plot, RadarIndex radar);
+  // The plots in scans of one radar and time, and the ADS-B reports as references, into `out`.
+  void addPlots(const std::vector<asterix::Cat048Plot>& plots, Recording& out);
+  void addReferences(const std::vector<asterix::Cat021Report>& adsb, Recording& out);
   std::vector<RadarSite> sites_;
   const GeodeticFrame* frame_;
   std::map<std::pair<int, int>, RadarIndex> radar_of_;

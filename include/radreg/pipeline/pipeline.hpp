@@ -309,6 +309,10 @@ class Pipeline {
  private:
   void process();
   void feed(const Scan& scan);
+  // The state's trackers, front end and labels, restored into the given new objects.
+  void restoreTrackedPath(const PipelineState& s, std::vector<association::LocalTracker>& trackers,
+                          std::unique_ptr<association::AssociationFrontEnd>& front_end,
+                          association::TrackLabels& labels) const;
   void addPlausible(const RadarScan& scan);
   void monitor(const Scan& scan);
 

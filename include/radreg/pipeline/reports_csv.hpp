@@ -66,6 +66,13 @@ class ReportsCsvReader {
   [[noreturn]] void fail(const std::string& column, const std::string& what,
                          const std::string& value) const;
   double number(const std::string& column, const std::string& text) const;
+  // The parts of next(): the next non-blank row split into fields_ (false at the end), a
+  // column's field, the row's radar, polar measurement and label.
+  bool readFields();
+  const std::string& field(std::size_t column) const;
+  RadarIndex readRadar() const;
+  Vec3 readPolar(RadarIndex radar) const;
+  std::uint64_t readLabel() const;
 
   std::istream& in_;
   std::string source_;

@@ -40,6 +40,8 @@ class Job {
                                                     const CampaignProgressFn& progress) const;
 
  private:
+  /// A rank other than 0: runs the chunks rank 0 hands out on `own` threads.
+  void work(Campaign& campaign, int threads, int own) const;
   int rank_ = 0, size_ = 1;
 };
 

@@ -1,0 +1,275 @@
+// The CLI's reports of a registration: `register --json` and its text, with the network
+// checks, and the map's geometry of the compensated plots.
+#include <cmath>
+#include <iomanip>
+#include <sstream>
+
+#include "report.hpp"
+#include "report_units.hpp"
+
+namespace radreg::cli {
+
+using namespace report;
+
+namespace {
+
+ordered_json radarIds(const std::vector<RadarSite>& sites, const graph::EdgeTest& t) {
+  ordered_json ids = ordered_json::array();
+  if (t.kind == graph::EdgeTest::Kind::kCycle) {
+    for (RadarIndex r : t.cycle) ids.push_back(sites[r].id);
+  } else {
+    ids = {sites[t.a].id, sites[t.b].id};
+  }
+  return ids;
+}
+
+// The network checks: components, edges, every test, the alarms and what they withhold.
+ordered_json networkJson(const std::vector<RadarSite>& sites,
+                         const pipeline::NetworkDiagnostics& d) {
+  ordered_json comps = ordered_json::array();
+  for (int c = 0; c < d.components; ++c) {
+    ordered_json ids = ordered_json::array();
+    for (std::size_t r = 0; r < sites.size(); ++r)
+      if (d.component_of[r] == c) ids.push_back(sites[r].id);
+    comps.push_back({{"radars", ids}, {"observable", bool(d.component_observable[c])}});
+  }
+  ordered_json edges = ordered_json::array();
+  for (const graph::EdgeInfo& e : d.edges)
+    edges.push_back({{"radars", {sites[e.a].id, sites[e.b].id}},
+                     {"common_target_scans", e.common_target_scans},
+                     {"min_eigenvalue", e.min_eigenvalue}});
+  ordered_json tests = ordered_json::array(), alarms = ordered_json::array();
+  for (const graph::EdgeTest& t : d.consistency.tests) {
+    ordered_json jt = {{"kind", graph::toString(t.kind)},
+                       {"radars", radarIds(sites, t)},
+                       {"pairs", t.pairs},
+                       {"chi2", t.chi2},
+                       {"dof", t.dof},
+                       {"threshold", t.threshold},
+                       {"alarm", t.alarm}};
+    if (std::isfinite(t.time_s)) jt["time_s"] = t.time_s;
+    if (t.alarm) alarms.push_back(jt);
+    tests.push_back(jt);
+  }
+  ordered_json suspects = ordered_json::array(), withheld = ordered_json::array();
+  for (RadarIndex r : d.consistency.suspects) suspects.push_back(sites[r].id);
+  for (RadarIndex r : d.withheld) withheld.push_back(sites[r].id);
+  return {{"components", comps},
+          {"edges", edges},
+          {"consistency", {{"tests", tests}, {"suspects", suspects}}},
+          {"alarms", alarms},
+          {"withheld", withheld}};
+}
+
+std::string networkText(const std::vector<RadarSite>& sites,
+                        const pipeline::NetworkDiagnostics& d) {
+  std::ostringstream os;
+  os << "\nNetwork: " << d.components << (d.components == 1 ? " component" : " components");
+  for (int c = 0; c < d.components; ++c) {
+    os << (c == 0 ? " (" : "; ");
+    for (std::size_t r = 0, n = 0; r < sites.size(); ++r)
+      if (d.component_of[r] == c) os << (n++ ? " " : "") << sites[r].id;
+    os << (d.component_observable[c] ? ", observable" : ", not fully observable");
+  }
+  os << "), " << d.edges.size() << " radar-pair edges; checks: " << d.consistency.briefReport(sites)
+     << ".\n";
+  for (const std::string& line : d.consistency.alarmLines(sites)) os << "  Alarm: " << line << "\n";
+  if (!d.withheld.empty()) {
+    os << "  Not applied because of the alarms:";
+    for (RadarIndex r : d.withheld) os << " " << sites[r].id;
+    os << " (docs/model.md sec. 10).\n";
+  }
+  return os.str();
+}
+
+// Radar r's estimate, sigma, applied and observable components (file units; null where not
+// observable).
+ordered_json registerRadarJson(const std::vector<RadarSite>& sites,
+                               const std::vector<RadarPrior>& priors, std::size_t r,
+                               const BiasEstimate& e) {
+  ordered_json est, sig, applied, observable;
+  const BiasMask estimates = estimatesOf(priors, r);
+  for (int k = 0; k < kBiasDim; ++k) {
+    if (!shown(estimates, k)) continue;
+    const int i = kBiasDim * static_cast<int>(r) + k;
+    const bool obs = e.observable.size() > static_cast<std::size_t>(i) && e.observable[i];
+    const Measures m = sites[r].measures;
+    const std::string key = componentUnits(m, k).key;
+    const std::string name(biasComponentName(sites[r], k));
+    // A component that is not observable has no estimate to report (null).
+    est[key] = obs ? ordered_json(reported(m, k, e.mean[i])) : ordered_json(nullptr);
+    sig[key] = obs && std::isfinite(e.sigma[i]) ? ordered_json(toFileUnits(m, k, e.sigma[i]))
+                                                : ordered_json(nullptr);
+    applied[name] = obs && e.applied[i];
+    observable[name] = obs;
+  }
+  ordered_json jr = {{"id", sites[r].id}};
+  if (sites[r].measures != Measures::kRangeAzimuthElevation)
+    jr["measures"] = toString(sites[r].measures);
+  if (r < priors.size() && (priors[r].reference || priors[r].estimate != RadarPrior{}.estimate)) {
+    BiasMask estimated = priors[r].estimate;
+    if (priors[r].reference) estimated = {};
+    jr["estimated"] = estimatedKeys(sites[r].measures, estimated);
+  }
+  jr["estimate"] = est;
+  jr["sigma"] = sig;
+  jr["applied"] = applied;
+  jr["observable"] = observable;
+  return jr;
+}
+
+// What became of every report: the pipeline's, the front end's and the estimator's counts.
+ordered_json registerIntakeJson(const pipeline::Pipeline& p) {
+  const pipeline::PipelineCounts& c = p.counts();
+  ordered_json intake = {{"received", c.received},
+                         {"rejected_out_of_order", c.rejected_out_of_order},
+                         {"rejected_implausible", c.rejected_implausible}};
+  if (p.frontEnd()) {
+    const association::FrontEndCounts& f = p.frontEnd()->counts();
+    intake["untracked"] = c.untracked;
+    intake["tracked"] = c.tracked;
+    intake["track_reports"] = {{"received", f.received},
+                               {"used", f.used},
+                               {"unassociated", f.unassociated},
+                               {"not_aligned", f.not_aligned},
+                               {"rejected_inconsistent", f.rejected_inconsistent},
+                               {"rejected_invalid", f.rejected_invalid},
+                               {"rejected_geometry", f.rejected_geometry},
+                               {"rejected_unknown_radar", f.rejected_unknown_radar},
+                               {"rejected_out_of_order", f.rejected_out_of_order},
+                               {"rejected_duplicate", f.rejected_duplicate},
+                               {"pending", f.pending}};
+    intake["divergences"] = p.frontEnd()->divergences().size();
+  }
+  intake["estimator"] = intakeJson(p.intake());
+  if (c.references_not_used > 0) intake["references_not_used"] = c.references_not_used;
+  if (c.rejected_out_of_order_references > 0)
+    intake["rejected_out_of_order_references"] = c.rejected_out_of_order_references;
+  if (p.options().window_s > 0.0) intake["window_replacements"] = c.window_replacements;
+  return intake;
+}
+
+}  // namespace
+
+ordered_json registerJson(const pipeline::Pipeline& p, const BiasEstimate& e,
+                          const pipeline::NetworkDiagnostics& diagnostics) {
+  ordered_json j;
+  j["estimator"] = toString(p.options().estimator.kind);
+  if (p.options().estimator.kind == pipeline::EstimatorKind::kPseudo)
+    j["fusion"] = toString(p.fusion());
+  j["association"] = p.options().direct_labels
+                         ? std::string("labels (direct)")
+                         : std::string(association::toString(p.options().association.mode));
+  j["status"] = toString(e.status);
+  if (e.status == SolveStatus::kDiverged) j["diverged"] = p.estimator().divergenceReason();
+  ordered_json radars = ordered_json::array();
+  const auto& sites = p.network().sites;
+  const auto& priors = p.network().priors;
+  for (std::size_t r = 0; r < sites.size(); ++r)
+    radars.push_back(registerRadarJson(sites, priors, r, e));
+  j["radars"] = radars;
+  // The goodness of fit (docs/model.md eqs. 22, 33c): null where it is not known.
+  const ResidualFit fit = p.estimator().residualFit();
+  if (fit.dof > 0.0) {
+    const auto num = [](double v) { return std::isfinite(v) ? ordered_json(v) : ordered_json(); };
+    j["fit"] = {
+        {"chi2", num(fit.chi2)}, {"dof", fit.dof}, {"variance_factor", num(fit.chi2 / fit.dof)}};
+  }
+  if (diagnostics.enabled) j["network"] = networkJson(sites, diagnostics);
+  if (p.options().window_s > 0.0) j["window_s"] = p.options().window_s;
+  j["intake"] = registerIntakeJson(p);
+  return j;
+}
+
+std::string registerText(const pipeline::Pipeline& p, const BiasEstimate& e,
+                         const pipeline::NetworkDiagnostics& diagnostics) {
+  std::ostringstream os;
+  const auto& sites = p.network().sites;
+  os << "Registered " << sites.size() << " radars: estimator "
+     << toString(p.options().estimator.kind);
+  if (p.options().estimator.kind == pipeline::EstimatorKind::kPseudo)
+    os << " (" << toString(p.fusion()) << ")";
+  os << ", association "
+     << (p.options().direct_labels ? "labels (reports of one time and label are one target)"
+                                   : association::toString(p.options().association.mode))
+     << "; status " << toString(e.status) << ".\n";
+  if (e.status == SolveStatus::kDiverged)
+    os << "The estimate is not applied: " << p.estimator().divergenceReason()
+       << " (docs/model.md sec. 21).\n";
+  os << "\n";
+  for (std::size_t r = 0; r < sites.size(); ++r) {
+    os << "  " << std::left << std::setw(22) << sites[r].id << std::right << std::setw(11)
+       << "estimate" << std::setw(10) << "sigma"
+       << "  applied\n";
+    const auto& priors = p.network().priors;
+    const BiasMask estimates = estimatesOf(priors, r);
+    for (int k = 0; k < kBiasDim; ++k) {
+      if (!shown(estimates, k)) continue;
+      const int i = kBiasDim * static_cast<int>(r) + k;
+      const bool obs = e.observable.size() > static_cast<std::size_t>(i) && e.observable[i];
+      const Measures m = sites[r].measures;
+      const int prec = textPrecision(m, k, 4);
+      if (r < priors.size() &&
+          (priors[r].reference || !priors[r].estimate[static_cast<std::size_t>(k)])) {
+        os << "    " << std::left << std::setw(18) << componentLabel(m, k) << std::right
+           << (priors[r].reference ? "  reference (bias-free)\n" : "  not estimated (zero)\n");
+        continue;
+      }
+      os << "    " << std::left << std::setw(18) << componentLabel(m, k) << std::right
+         << std::setw(11)
+         << (obs ? fmt(isOptionalComponent(k) ? textUnits(m, k, e.mean[i])
+                                              : reported(m, k, e.mean[i]),
+                       prec)
+                 : "unobservable")
+         << std::setw(10) << (obs ? fmt(textUnits(m, k, e.sigma[i]), prec) : "-") << std::setw(9)
+         << (obs && e.applied[i] ? "yes" : "no") << "\n";
+    }
+  }
+  const ResidualFit fit = p.estimator().residualFit();
+  if (fit.dof > 0.0 && std::isfinite(fit.chi2))
+    os << "\nFit: residual chi-square " << fit.chi2 << " for " << fit.dof
+       << " degrees of freedom (variance factor " << fit.chi2 / fit.dof
+       << "; 1 when the reports fit the model and their sigmas).\n";
+  if (diagnostics.enabled) os << networkText(sites, diagnostics);
+  const pipeline::PipelineCounts& c = p.counts();
+  os << "\nReports: " << c.received << " received";
+  if (c.rejected_out_of_order) os << ", " << c.rejected_out_of_order << " out of time order";
+  if (c.rejected_implausible)
+    os << ", " << c.rejected_implausible
+       << " rejected as no measurement (beyond the radar's max_range_m, or an azimuth or height no "
+          "radar reports)";
+  if (c.rejected_out_of_order_references)
+    os << ", " << c.rejected_out_of_order_references << " reference positions out of time order";
+  if (p.frontEnd()) {
+    const association::FrontEndCounts& f = p.frontEnd()->counts();
+    os << "; " << c.tracked << " in confirmed local tracks, " << c.untracked
+       << " not (clutter, or tracks still forming).\nTrack reports: " << f.received << " received, "
+       << f.used << " used, " << f.unassociated << " unassociated, " << f.not_aligned
+       << " not aligned, " << f.rejected() << " rejected";
+    if (!p.frontEnd()->divergences().empty())
+      os << "; the joint loop diverged " << p.frontEnd()->divergences().size()
+         << " times and restarted from the prior";
+  }
+  os << ".\nEstimator: " << p.intake().summary() << ".\n";
+  return os.str();
+}
+
+ordered_json registerGeometryJson(const pipeline::Pipeline& p, const BiasEstimate& e,
+                                  const std::vector<Report>& plots) {
+  ordered_json radars = ordered_json::array();
+  const auto& sites = p.network().sites;
+  for (std::size_t r = 0; r < sites.size(); ++r)
+    radars.push_back(
+        {{"id", sites[r].id},
+         {"position_m", {sites[r].position[0], sites[r].position[1], sites[r].position[2]}},
+         {"reference", r < p.network().priors.size() && p.network().priors[r].reference}});
+  ordered_json points = ordered_json::array();
+  for (const Report& rep : plots) {
+    const Vec3 q =
+        commonFromPolar(sites[static_cast<std::size_t>(rep.radar)], p.compensate(rep, e));
+    if (q.allFinite()) points.push_back({q[0], q[1]});
+  }
+  return {{"radars", radars}, {"plots_m", points}};
+}
+
+}  // namespace radreg::cli

@@ -70,7 +70,11 @@ BiasInformation NetworkEstimator::information() const {
 }
 
 BiasEstimate NetworkEstimator::solveChecked(std::string* reason, ResidualFit* fit) const {
-  BiasEstimate e = solveBias(withPriors(information()), sites_, fixed_, options_.observability);
+  // The graph's connected components (joined where a prior couples them) are separate
+  // problems, solved side by side.
+  const BiasInformation info = withPriors(information());
+  BiasEstimate e = solveBias(info, sites_, fixed_, coupledGroups(info, graph_.components()),
+                             options_.observability, fusion_->parallel());
   if (e.status == SolveStatus::kNoData) return e;
   // eq. 33c, unit by unit in radar-set order (deterministic).
   double chi2 = 0.0;

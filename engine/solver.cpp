@@ -2,8 +2,10 @@
 
 #include <Eigen/Eigenvalues>
 #include <algorithm>
+#include <cassert>
 #include <cmath>
 #include <limits>
+#include <numeric>
 #include <sstream>
 
 #include "radreg/engine/error.hpp"
@@ -155,6 +157,44 @@ BiasEstimate solveBias(const BiasInformation& info, const std::vector<RadarSite>
 
 BiasEstimate solveBias(const BiasInformation& info, const std::vector<RadarSite>& sites,
                        const std::vector<bool>& fixed, const ObservabilityOptions& options) {
+  return solveBias(info, sites, fixed, std::vector<int>(sites.size(), 0), options,
+                   serialParallel());
+}
+
+std::vector<int> coupledGroups(const BiasInformation& info, std::vector<int> group_of) {
+  const int m = info.numRadars();
+  assert(static_cast<int>(group_of.size()) == m);
+  // Union-find over the groups, joined wherever a block between two of them is not zero.
+  int groups = 0;
+  for (const int g : group_of) groups = std::max(groups, g + 1);
+  std::vector<int> parent(static_cast<std::size_t>(groups));
+  std::iota(parent.begin(), parent.end(), 0);
+  const auto root = [&](int g) {
+    while (parent[g] != g) g = parent[g] = parent[parent[g]];
+    return g;
+  };
+  for (int a = 0; a < m; ++a)
+    for (int b = a + 1; b < m; ++b) {
+      const int ga = root(group_of[a]), gb = root(group_of[b]);
+      if (ga != gb &&
+          info.Y.block<kBiasDim, kBiasDim>(biasOffset(a), biasOffset(b)).cwiseAbs().maxCoeff() >
+              0.0)
+        parent[std::max(ga, gb)] = std::min(ga, gb);
+    }
+  // Renumbered in the order of their first radar.
+  std::vector<int> number(static_cast<std::size_t>(groups), -1);
+  int next = 0;
+  for (int& g : group_of) {
+    int& k = number[root(g)];
+    if (k < 0) k = next++;
+    g = k;
+  }
+  return group_of;
+}
+
+BiasEstimate solveBias(const BiasInformation& info, const std::vector<RadarSite>& sites,
+                       const std::vector<bool>& fixed, const std::vector<int>& group_of,
+                       const ObservabilityOptions& options, const Parallel& parallel) {
   const int n = info.dim();
   if (static_cast<int>(fixed.size()) != n)
     throw InputError("fixed", "must have one flag per bias component (" + std::to_string(n) +
@@ -162,46 +202,70 @@ BiasEstimate solveBias(const BiasInformation& info, const std::vector<RadarSite>
   if (static_cast<int>(sites.size()) != info.numRadars())
     throw InputError("sites", "the information covers " + std::to_string(info.numRadars()) +
                                   " radars, got " + std::to_string(sites.size()) + " sites");
-  std::vector<int> free;
-  for (int i = 0; i < n; ++i)
-    if (!fixed[i]) free.push_back(i);
-  const auto m = static_cast<int>(free.size());
-  const VecX scale = noiseScale(sites);
-  MatX Y(m, m);
-  VecX y(m), s(m);
-  for (int a = 0; a < m; ++a) {
-    y[a] = info.y[free[a]];  // fixed components are zero: no Y_fk * b_k term
-    s[a] = scale[free[a]];
-    for (int b = 0; b < m; ++b) Y(a, b) = info.Y(free[a], free[b]);
+  if (group_of.size() != sites.size())
+    throw InputError("groups", "must have one group per radar (" + std::to_string(sites.size()) +
+                                   "), got " + std::to_string(group_of.size()));
+  int groups = 0;
+  for (const int g : group_of) {
+    if (g < 0) throw InputError("groups", "must be >= 0, got " + std::to_string(g));
+    groups = std::max(groups, g + 1);
   }
-  const BiasEstimate sub = solveScaled(Y, y, s, options);
+  // Each group's free components, in component order.
+  std::vector<std::vector<int>> free(static_cast<std::size_t>(groups));
+  for (int i = 0; i < n; ++i)
+    if (!fixed[i]) free[static_cast<std::size_t>(group_of[i / kBiasDim])].push_back(i);
+  const VecX scale = noiseScale(sites);
+  std::vector<BiasEstimate> subs(free.size());  // pre-sized, written by index
+  parallel.forRange(free.size(), 1, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t g = begin; g < end; ++g) {
+      const std::vector<int>& f = free[g];
+      const auto m = static_cast<int>(f.size());
+      MatX Y(m, m);
+      VecX y(m), s(m);
+      for (int a = 0; a < m; ++a) {
+        y[a] = info.y[f[a]];  // fixed components are zero: no Y_fk * b_k term
+        s[a] = scale[f[a]];
+        for (int b = 0; b < m; ++b) Y(a, b) = info.Y(f[a], f[b]);
+      }
+      subs[g] = solveScaled(Y, y, s, options);
+    }
+  });
   BiasEstimate est;
   est.mean = VecX::Zero(n);
   est.covariance = MatX::Zero(n, n);
   est.sigma = VecX::Zero(n);
   est.observable.assign(n, true);
   est.applied.assign(n, false);
-  est.rank = sub.rank + (n - m);
-  est.condition = sub.condition;
-  for (int a = 0; a < m; ++a) {
-    est.mean[free[a]] = sub.mean[a];
-    est.sigma[free[a]] = sub.sigma[a];
-    est.observable[free[a]] = sub.observable[a];
-    est.applied[free[a]] = sub.applied[a];
-    for (int b = 0; b < m; ++b) est.covariance(free[a], free[b]) = sub.covariance(a, b);
+  // Rank and observability over the free components (a fixed one is known, not observed); the
+  // condition is the worst group's.
+  int m = 0, sub_rank = 0, n_obs = 0;
+  double condition = -1.0;
+  for (std::size_t g = 0; g < free.size(); ++g) {
+    const std::vector<int>& f = free[g];
+    const BiasEstimate& sub = subs[g];
+    m += static_cast<int>(f.size());
+    sub_rank += sub.rank;
+    if (!f.empty()) condition = std::max(condition, sub.condition);
+    for (std::size_t a = 0; a < f.size(); ++a) {
+      est.mean[f[a]] = sub.mean[static_cast<Eigen::Index>(a)];
+      est.sigma[f[a]] = sub.sigma[static_cast<Eigen::Index>(a)];
+      est.observable[f[a]] = sub.observable[a];
+      est.applied[f[a]] = sub.applied[a];
+      n_obs += sub.observable[a] ? 1 : 0;
+      for (std::size_t b = 0; b < f.size(); ++b)
+        est.covariance(f[a], f[b]) =
+            sub.covariance(static_cast<Eigen::Index>(a), static_cast<Eigen::Index>(b));
+    }
   }
+  est.rank = sub_rank + (n - m);
+  est.condition = condition < 0.0 ? 1.0 : condition;
   wrapAzimuths(est.mean);
-  if (m > 0 && sub.rank == 0) {
+  if (m > 0 && sub_rank == 0)
     est.status = SolveStatus::kNoData;
-  } else {
-    // Over the free components: a fixed one is known, not observed.
-    const int n_obs =
-        m > 0 ? static_cast<int>(std::count(sub.observable.begin(), sub.observable.end(), true))
-              : 0;
+  else
     est.status = n_obs == m   ? SolveStatus::kObservable
                  : n_obs == 0 ? SolveStatus::kUnobservable
                               : SolveStatus::kPartiallyObservable;
-  }
   return est;
 }
 

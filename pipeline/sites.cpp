@@ -282,13 +282,6 @@ namespace {
   throw InputError(field, os.str());
 }
 
-void checkCoordinate(const std::string& field, const Vec3& p) {
-  for (int k = 0; k < 3; ++k)
-    if (!(std::abs(p[k]) <= kMaxCoordinateM))
-      fail(field + "[" + std::to_string(k) + "]",
-           "must be finite and within +-" + std::to_string(int(kMaxCoordinateM)) + " m", p[k]);
-}
-
 // Angles as a file gives them, in degrees, so that the message shows the value written. The
 // third component is a height (m) for a radar that measures height.
 void checkSigmaAngles(const std::string& field, const Vec3& sg, bool height) {
@@ -303,6 +296,13 @@ void checkSigmaAngles(const std::string& field, const Vec3& sg, bool height) {
 }
 
 }  // namespace
+
+void checkCoordinate(const std::string& field, const Vec3& p) {
+  for (int k = 0; k < 3; ++k)
+    if (!(std::abs(p[k]) <= kMaxCoordinateM))
+      fail(field + "[" + std::to_string(k) + "]",
+           "must be finite and within +-" + std::to_string(int(kMaxCoordinateM)) + " m", p[k]);
+}
 
 void checkBiasValues(const std::string& field, const BiasVec& b, Measures m) {
   const bool height = m == Measures::kRangeAzimuthHeight;

@@ -272,14 +272,6 @@ namespace {
   throw InputError(field, os.str());
 }
 
-void checkCoordinate(const std::string& field, const Vec3& p) {
-  for (int k = 0; k < 3; ++k)
-    if (!(std::abs(p[k]) <= Limits::kMaxCoordinateM))
-      fail(field + "[" + std::to_string(k) + "]",
-           "must be finite and within +-" + std::to_string(int(Limits::kMaxCoordinateM)) + " m",
-           p[k]);
-}
-
 void checkScanCount(const std::string& field, double duration_s, double period_s) {
   // Before anything counts scans: duration / period must fit (and a cast of it is defined).
   if (duration_s / period_s > Limits::kMaxScansPerRadar) {
@@ -348,7 +340,7 @@ void checkRadar(const Scenario& sc, const std::string& f, const RadarSpec& r) {
   if (!(r.detection_probability > 0.0 && r.detection_probability <= 1.0))
     fail(f + ".detection_probability", "must be in (0, 1]", r.detection_probability);
   if (!r.survey_error.allFinite()) throw InputError(f + ".survey_error_m", "must be finite");
-  checkCoordinate(f + ".survey_error_m", r.survey_error);
+  pipeline::checkCoordinate(f + ".survey_error_m", r.survey_error);
   if (!r.bias_drift.allFinite()) throw InputError(f + ".bias_drift", "must be finite");
   if (r.bias_drift != BiasVec::Zero())
     pipeline::checkBiasValues(f + ".bias_drift (at the end)", r.biasAt(sc.duration_s), r.measures);
@@ -388,7 +380,7 @@ void checkTarget(const std::string& field, const TargetSpec& t,
   if (t.id.empty()) throw InputError(field + ".id", "must not be empty");
   pipeline::checkPrintable(field + ".id", t.id);
   if (!ids.insert(t.id).second) throw InputError(field + ".id", "duplicate id '" + t.id + "'");
-  checkCoordinate(field + ".position_m", t.position);
+  pipeline::checkCoordinate(field + ".position_m", t.position);
   if (!t.velocity.allFinite()) throw InputError(field + ".velocity_mps", "must be finite");
   const double speed = t.velocity.norm();
   if (!(speed <= Limits::kMaxSpeedMps)) {

@@ -191,6 +191,105 @@ TEST(Solver, DecisionRuleNeedsPrecisionAndSignificance) {
   EXPECT_TRUE(solveBias(info, sites, lenient).applied[kRange]);
 }
 
+// Runs the ranges of a loop last first: a schedule unlike the serial one.
+class ReversedParallel : public Parallel {
+ public:
+  void forRange(std::size_t n, std::size_t, const RangeBody& body) const override {
+    for (std::size_t i = n; i-- > 0;) body(i, i + 1);
+  }
+  int concurrency() const override { return 2; }
+};
+
+// Two pairs of radars that share nothing: each pair's information is a random SPD block (in
+// noise units).
+BiasInformation twoPairs(const std::vector<RadarSite>& sites) {
+  BiasInformation info(4);
+  const VecX s = noiseScale(sites);
+  for (int p = 0; p < 2; ++p) {
+    std::srand(11 + p);
+    const MatX A = MatX::Random(kN, kN);
+    const MatX Yn = A * A.transpose() + kN * MatX::Identity(kN, kN);
+    const VecX sp = s.segment(p * kN, kN);
+    info.Y.block(p * kN, p * kN, kN, kN) =
+        sp.cwiseInverse().asDiagonal() * Yn * sp.cwiseInverse().asDiagonal();
+  }
+  info.y = info.Y * (s.cwiseProduct(VecX::Random(2 * kN)) * 10.0);
+  return info;
+}
+
+std::vector<RadarSite> fourSites() {
+  std::vector<RadarSite> sites = twoSites();
+  const Vec3 sigma(50.0, 0.3 * kDegToRad, 0.3 * kDegToRad);
+  sites.push_back({"C", Vec3(90000, 0, 0), sigma});
+  sites.push_back({"D", Vec3(95000, 0, 0), sigma});
+  return sites;
+}
+
+TEST(Solver, OneGroupIsTheWholeSolve) {
+  const auto sites = fourSites();
+  const BiasInformation info = twoPairs(sites);
+  const std::vector<bool> fixed(static_cast<std::size_t>(info.dim()), false);
+  const BiasEstimate whole = solveBias(info, sites, fixed);
+  const BiasEstimate grouped =
+      solveBias(info, sites, fixed, {0, 0, 0, 0}, ObservabilityOptions{}, ReversedParallel());
+  EXPECT_EQ(grouped.mean, whole.mean);  // bit for bit
+  EXPECT_EQ(grouped.covariance, whole.covariance);
+  EXPECT_EQ(grouped.rank, whole.rank);
+  EXPECT_EQ(grouped.condition, whole.condition);
+}
+
+TEST(Solver, ComponentsAreSolvedApartAndJudgedByTheirOwnInformation) {
+  // The first pair's information scaled by 1e12: the second's eigenvalues are then below the
+  // rank tolerance of a joint solve (1e-9 of its largest eigenvalue), and well above the
+  // absolute floor on their own.
+  const auto sites = fourSites();
+  BiasInformation lopsided = twoPairs(sites);
+  lopsided.Y.topLeftCorner(kN, kN) *= 1e12;
+  lopsided.y.head(kN) *= 1e12;
+  const std::vector<bool> fixed(static_cast<std::size_t>(lopsided.dim()), false);
+  const std::vector<int> groups = coupledGroups(lopsided, {0, 0, 1, 1});
+  EXPECT_EQ(groups, (std::vector<int>{0, 0, 1, 1}));
+  const BiasEstimate joint = solveBias(lopsided, sites, fixed);
+  const BiasEstimate apart =
+      solveBias(lopsided, sites, fixed, groups, ObservabilityOptions{}, ReversedParallel());
+  EXPECT_FALSE(joint.observable[kN]);  // the weak pair lost in the joint solve
+  ASSERT_EQ(apart.status, SolveStatus::kObservable);
+  EXPECT_EQ(apart.rank, 2 * kN);
+  // Each pair's solution is its own block's inverse.
+  for (int p = 0; p < 2; ++p) {
+    const MatX Y = lopsided.Y.block(p * kN, p * kN, kN, kN);
+    const VecX b = Y.inverse() * lopsided.y.segment(p * kN, kN);
+    for (int i = 0; i < kN; ++i) {
+      const int k = p * kN + i;
+      if (k % kBiasDim == kAzimuth) continue;  // wrapped
+      EXPECT_NEAR(apart.mean[k], b[i], 1e-8 * std::abs(b[i]) + 1e-12) << k;
+    }
+  }
+  EXPECT_EQ(apart.covariance.block(0, kN, kN, kN).cwiseAbs().maxCoeff(), 0.0);
+  // The same on the serial schedule.
+  const BiasEstimate serial =
+      solveBias(lopsided, sites, fixed, groups, ObservabilityOptions{}, serialParallel());
+  EXPECT_EQ(serial.mean, apart.mean);
+  EXPECT_EQ(serial.covariance, apart.covariance);
+}
+
+TEST(Solver, AGroupCoupledByAPriorIsJoined) {
+  const auto sites = fourSites();
+  BiasInformation info = twoPairs(sites);
+  // Groups that split a pair are joined by the pair's information; renumbered from radar 0.
+  EXPECT_EQ(coupledGroups(info, {0, 0, 1, 1}), (std::vector<int>{0, 0, 1, 1}));
+  EXPECT_EQ(coupledGroups(info, {2, 3, 1, 0}), (std::vector<int>{0, 0, 1, 1}));
+  info.Y(kBiasDim, kN) = info.Y(kN, kBiasDim) = 1e-6;  // radar B with radar C
+  EXPECT_EQ(coupledGroups(info, {0, 0, 1, 1}), (std::vector<int>{0, 0, 0, 0}));
+  EXPECT_EQ(coupledGroups(info, {3, 3, 1, 1}), (std::vector<int>{0, 0, 0, 0}));
+  const std::vector<bool> fixed(static_cast<std::size_t>(info.dim()), false);
+  EXPECT_THROW(solveBias(info, sites, fixed, {0, 0, 1}, ObservabilityOptions{}, serialParallel()),
+               InputError);
+  EXPECT_THROW(
+      solveBias(info, sites, fixed, {0, 0, -1, 1}, ObservabilityOptions{}, serialParallel()),
+      InputError);
+}
+
 TEST(Solver, OptionsValidationNamesTheField) {
   ObservabilityOptions o;
   o.rank_tolerance = 0.0;

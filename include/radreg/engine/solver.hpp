@@ -7,6 +7,7 @@
 
 #include "radreg/engine/information.hpp"
 #include "radreg/engine/network.hpp"
+#include "radreg/engine/parallel.hpp"
 
 namespace radreg {
 
@@ -90,5 +91,19 @@ BiasEstimate solveBias(const BiasInformation& info, const std::vector<RadarSite>
 /// they are removed from the system (estimate 0, sigma 0, observable, never applied).
 BiasEstimate solveBias(const BiasInformation& info, const std::vector<RadarSite>& sites,
                        const std::vector<bool>& fixed, const ObservabilityOptions& options = {});
+
+/// As above, solved as separate problems, side by side on `parallel`: one per group of radars
+/// (`group_of`: a group index >= 0 per radar), whose information must not couple radars of
+/// different groups (coupledGroups). Rank and status are over all groups; the condition is the
+/// worst group's, each group's rank judged against its own largest eigenvalue. With one group
+/// it is the overload above. Throws InputError for sizes that do not fit.
+BiasEstimate solveBias(const BiasInformation& info, const std::vector<RadarSite>& sites,
+                       const std::vector<bool>& fixed, const std::vector<int>& group_of,
+                       const ObservabilityOptions& options, const Parallel& parallel);
+
+/// `group_of` (a group per radar, such as the radar-pair graph's connected components) with the
+/// groups joined wherever `info` couples them (a prior across radars), renumbered in the order
+/// of their first radar.
+std::vector<int> coupledGroups(const BiasInformation& info, std::vector<int> group_of);
 
 }  // namespace radreg

@@ -94,6 +94,9 @@ void validateSiteSpecs(const std::vector<const SiteSpec*>& radars);
 /// ranges, a height within the coordinate limit, range gain and time offset inside their
 /// limits; throws InputError naming `field`.<component> and the value.
 void checkBiasValues(const std::string& field, const BiasVec& b, Measures m);
+/// Throws InputError naming `field[k]` for a coordinate of `p` not finite or beyond
+/// +-kMaxCoordinateM.
+void checkCoordinate(const std::string& field, const Vec3& p);
 
 /// |x|, |y|, |z| of a position in a file.
 inline constexpr double kMaxCoordinateM = 1e7;

@@ -1,5 +1,6 @@
 #include "asterix_input.hpp"
 
+#include <iomanip>
 #include <istream>
 #include <sstream>
 #include <vector>
@@ -25,6 +26,34 @@ pipeline::Recording readAsterix(std::istream& in, const std::string& source,
                                  framing);
 }
 
+namespace {
+
+// The categories skipped whole, by category ("34": {"blocks", "octets", "reason"}).
+nlohmann::ordered_json skippedJson(const pipeline::RecordingCounts& c) {
+  nlohmann::ordered_json j = nlohmann::ordered_json::object();
+  for (const auto& [cat, k] : c.skipped) {
+    std::string key = std::to_string(cat);
+    if (key.size() < 3) key.insert(0, 3 - key.size(), '0');
+    j[key] = {{"blocks", k.blocks}, {"octets", k.octets}, {"reason", "category not read"}};
+  }
+  return j;
+}
+
+}  // namespace
+
+std::string skippedText(const pipeline::RecordingCounts& c) {
+  std::ostringstream os;
+  os << c.other_blocks << " blocks of other categories skipped";
+  const char* sep = " (";
+  for (const auto& [cat, k] : c.skipped) {
+    os << sep << "CAT" << std::setw(3) << std::setfill('0') << cat << std::setfill(' ') << " "
+       << k.blocks;
+    sep = ", ";
+  }
+  if (!c.skipped.empty()) os << ")";
+  return os.str();
+}
+
 nlohmann::ordered_json asterixCountsJson(const pipeline::RecordingCounts& c) {
   return {{"framing", pipeline::asterix::toString(c.framing)},
           {"envelopes", c.envelopes},
@@ -42,7 +71,8 @@ nlohmann::ordered_json asterixCountsJson(const pipeline::RecordingCounts& c) {
             {"no_position", c.adsb_no_position},
             {"no_accuracy", c.adsb_no_accuracy},
             {"flat_sites", c.adsb_flat_sites}}},
-          {"other_blocks", c.other_blocks}};
+          {"other_blocks", c.other_blocks},
+          {"categories", skippedJson(c)}};
 }
 
 std::string asterixCountsText(const pipeline::RecordingCounts& c) {
@@ -61,7 +91,7 @@ std::string asterixCountsText(const pipeline::RecordingCounts& c) {
     os << ", " << c.adsbRejected() << " rejected (" << c.adsb_no_address << " without an address, "
        << c.adsb_no_position << " without time, position or height, " << c.adsb_no_accuracy
        << " without NACp, " << c.adsb_flat_sites << " for sites in a flat frame)";
-  if (c.other_blocks > 0) os << "; " << c.other_blocks << " blocks of other categories skipped";
+  if (c.other_blocks > 0) os << "; " << skippedText(c);
   os << ".\n";
   return os.str();
 }

@@ -25,5 +25,7 @@ pipeline::Recording readAsterix(std::istream& in, const std::string& source,
 
 nlohmann::ordered_json asterixCountsJson(const pipeline::RecordingCounts& c);
 std::string asterixCountsText(const pipeline::RecordingCounts& c);
+/// "N blocks of other categories skipped (CAT034 n, ...)".
+std::string skippedText(const pipeline::RecordingCounts& c);
 
 }  // namespace radreg::cli

@@ -230,7 +230,12 @@ void finish(const RegisterArgs& a, const pipeline::Pipeline& pl, const std::stri
                                " " + a.map_script +
                                " (the JSON and CSV files are written; --no-map skips it)");
   }
-  if (pl.counts().received == 0)
+  if (asterix && asterix->plots_used == 0 && asterix->references_used == 0)
+    std::cerr << "radreg: warning: " << source
+              << ": no CAT048 plot or CAT021 report could be used (" << asterix->plots << " plots, "
+              << asterix->adsb << " ADS-B reports; " << skippedText(*asterix)
+              << "): nothing was registered\n";
+  else if (pl.counts().received == 0)
     std::cerr << "radreg: warning: " << source
               << " holds no report (a header and no rows): nothing was registered\n";
   if (a.follow > 0.0 && a.json)
@@ -359,7 +364,9 @@ void runRegister(RegisterArgs a) {
     WholeInput whole = readWhole(a, *in, source, sites);
     asterix = whole.asterix;
     start(whole.feed->labelled(), whole.together);
-    if (!a.asterix.empty() && !reg->pipeline().options().direct_labels && !whole.together)
+    // A recording with no plot to use has nothing to register either way: it is reported.
+    if (!a.asterix.empty() && !reg->pipeline().options().direct_labels && !whole.together &&
+        asterix && asterix->plots_used > 0)
       throw InputError("--asterix",
                        "the plots carry each its own time (not in scans), which the local "
                        "trackers of estimated association cannot take: register them by their "
@@ -373,8 +380,6 @@ void runRegister(RegisterArgs a) {
     };
     reg->feed(**live, on_live, on_report);
     asterix = (*live)->counts();
-    if (asterix->plots == 0 && asterix->adsb == 0)
-      throw InputError("(file)", source + ": no ASTERIX record came", InputError::Verbatim{});
   } else {
     reg->feed(*feed, on_time, on_report);
   }

@@ -1,7 +1,10 @@
 #include "radreg/pipeline/asterix.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
+#include <initializer_list>
+#include <optional>
 #include <sstream>
 
 #include "radreg/engine/error.hpp"
@@ -282,9 +285,56 @@ void readRecord(Cursor& c, const std::array<Item, N>& uap, Use use) {
   if (!any) c.fail("an FSPEC with no item");
 }
 
+// The Extended Range Report of an I048/RE (Reserved Expansion Field, `re` with its length
+// octet first), in metres, or none. The field's items indicator announces, in order, MD5, M5N,
+// M4E, RPC, ERR, RTC and CPC; the items before ERR are skipped by their own structure (compound
+// items of fixed subfields with an FX-extended primary subfield, M4E an extended item).
+std::optional<double> extendedRange(const Cursor& c, std::span<const std::uint8_t> re) {
+  std::size_t at = 1;
+  auto need = [&](std::size_t n, const char* what) {
+    if (re.size() < at + n)
+      c.fail(std::string("I048/RE: ") + what + " runs past the field's length of " +
+             std::to_string(re.size()));
+  };
+  need(1, "the items indicator");
+  const std::uint8_t indicator = re[at++];
+  if (!(indicator & 0x08)) return std::nullopt;  // no ERR
+  if (indicator & 0x01) c.fail("I048/RE: an items indicator longer than one octet");
+  // Skips a compound item whose subfields have the given sizes.
+  auto compound = [&](std::initializer_list<std::size_t> sizes, const char* name) {
+    std::vector<bool> present;
+    for (std::uint8_t o = 0x01; o & 0x01;) {
+      need(1, name);
+      o = re[at++];
+      for (int b = 7; b >= 1; --b) present.push_back((o >> b) & 0x01);
+    }
+    std::size_t k = 0;
+    for (const std::size_t size : sizes) {
+      if (k < present.size() && present[k]) {
+        need(size, name);
+        at += size;
+      }
+      ++k;
+    }
+    for (; k < present.size(); ++k)
+      if (present[k]) c.fail(std::string("I048/RE: ") + name + ": an unknown subfield");
+  };
+  if (indicator & 0x80) compound({1, 4, 6, 2, 2, 1, 1}, "MD5");
+  if (indicator & 0x40) compound({1, 4, 6, 2, 2, 1, 1, 1}, "M5N");
+  if (indicator & 0x20)
+    for (std::uint8_t o = 0x01; o & 0x01;) {
+      need(1, "M4E");
+      o = re[at++];
+    }
+  if (indicator & 0x10) compound({1, 2, 2, 2}, "RPC");
+  need(3, "ERR");
+  return u(re, at, 3) / 256.0 * kNmToM;
+}
+
 Cat048Plot plotOf(Cursor& c) {
   Cat048Plot p;
   bool source = false, time = false;
+  std::optional<double> extended_range;
   readRecord(c, kUap048, [&](int frn, std::span<const std::uint8_t> b) {
     switch (frn) {
       case 1:
@@ -316,10 +366,15 @@ Cat048Plot plotOf(Cursor& c) {
       case 19:
         p.height_m = static_cast<double>(signedField(u(b, 0, 2), 14)) * 25.0 * kFtToM;
         break;
+      case 28:
+        extended_range = extendedRange(c, b);
+        break;
       default:
         break;
     }
   });
+  // Past 256 NM the range is the ERR's (I048/040 then carries its largest value).
+  if (extended_range && p.range_m) p.range_m = extended_range;
   if (!source) c.fail("no I048/010 (data source)");
   if (!time) c.fail("no I048/140 (time of day)");
   return p;
@@ -411,6 +466,9 @@ Decoded decode(std::span<const std::uint8_t> bytes, const std::string& source) {
     ++out.blocks;
     if (cat != 48 && cat != 21) {
       ++out.other_blocks;
+      SkippedCategory& skipped = out.skipped[cat];
+      ++skipped.blocks;
+      skipped.octets += static_cast<std::int64_t>(len);
       pos += len;
       continue;
     }

@@ -2,8 +2,10 @@
 // the codec's round-trip tests.
 #include "radreg/pipeline/asterix.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
+#include <optional>
 #include <sstream>
 
 #include "radreg/engine/error.hpp"
@@ -118,10 +120,15 @@ std::vector<std::uint8_t> encodeCat048(std::span<const Cat048Plot> plots) {
     items.push_back({2, timeOfDay("time_of_day_s", p.time_of_day_s)});
     if (p.type > 7) throw InputError("type", "must be 0 .. 7, got " + std::to_string(p.type));
     items.push_back({3, {static_cast<std::uint8_t>((p.type << 5) | (p.simulated ? 0x10 : 0))}});
+    std::optional<Octets> extended;  // I048/RE with the ERR, for a range of 256 NM or more
     if (p.range_m && p.azimuth_rad) {
       Octets o;
-      put(o, static_cast<std::uint64_t>(quantise("range_m", *p.range_m, kNmToM / 256.0, 0, 65535)),
-          2);
+      const std::int64_t rho = quantise("range_m", *p.range_m, kNmToM / 256.0, 0, 0xFFFFFF);
+      put(o, static_cast<std::uint64_t>(std::min<std::int64_t>(rho, 0xFFFF)), 2);
+      if (rho > 0xFFFF) {
+        extended = Octets{5, 0x08};  // its length, the items indicator: ERR alone
+        put(*extended, static_cast<std::uint64_t>(rho), 3);
+      }
       const double turn = *p.azimuth_rad / (2.0 * kPi);
       const double a = (turn - std::floor(turn)) * 65536.0;
       if (!std::isfinite(a)) throw InputError("azimuth_rad", "must be finite");
@@ -135,6 +142,7 @@ std::vector<std::uint8_t> encodeCat048(std::span<const Cat048Plot> plots) {
     if (p.track_number) items.push_back({11, unsignedItem("track_number", *p.track_number, 12, 2)});
     if (p.height_m)
       items.push_back({19, signedItem("height_m", *p.height_m, 25.0 * kFtToM, 14, 2)});
+    if (extended) items.push_back({28, *extended});
     records.push_back(record(items));
   }
   return blocks(48, records);

@@ -178,6 +178,11 @@ void RecordingConverter::addReferences(const std::vector<asterix::Cat021Report>&
 
 void RecordingConverter::add(const asterix::Decoded& decoded, Recording& out) {
   counts_.other_blocks += decoded.other_blocks;
+  for (const auto& [cat, k] : decoded.skipped) {
+    asterix::SkippedCategory& mine = counts_.skipped[cat];
+    mine.blocks += k.blocks;
+    mine.octets += k.octets;
+  }
   addPlots(decoded.plots, out);
   addReferences(decoded.adsb, out);
   out.labelled = all_addressed_ && counts_.plots_used > 0;

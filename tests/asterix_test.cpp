@@ -189,10 +189,18 @@ TEST(Asterix, OtherCategoriesAreSkippedWholeAndCounted) {
   Bytes file = block(34, {0x80, 0x19, 0xC9});  // a CAT034 service message
   const Bytes plot = block(48, kPlotRecord);
   file.insert(file.end(), plot.begin(), plot.end());
+  for (const Bytes& other : {block(62, {0x80, 0x19, 0xC9, 0x00}), block(34, {0x80, 0x19, 0xC9})})
+    file.insert(file.end(), other.begin(), other.end());
   const Decoded d = decode(file, "f");
-  EXPECT_EQ(d.blocks, 2);
-  EXPECT_EQ(d.other_blocks, 1);
+  EXPECT_EQ(d.blocks, 4);
+  EXPECT_EQ(d.other_blocks, 3);
   ASSERT_EQ(d.plots.size(), 1u);
+  // By category: its blocks and their octets, headers included.
+  ASSERT_EQ(d.skipped.size(), 2u);
+  EXPECT_EQ(d.skipped.at(34).blocks, 2);
+  EXPECT_EQ(d.skipped.at(34).octets, 12);
+  EXPECT_EQ(d.skipped.at(62).blocks, 1);
+  EXPECT_EQ(d.skipped.at(62).octets, 7);
 }
 
 TEST(Asterix, MalformedDataIsAnErrorNamingWhereAndWhat) {
@@ -259,12 +267,47 @@ TEST(Asterix, RoundTripsToTheFormatsResolution) {
     EXPECT_EQ(*b.aircraft_address, *a.aircraft_address);
   }
   Cat048Plot far = plots[0];
-  far.range_m = 300.0 * 1852.0;  // past the 16-bit field's 256 NM
+  far.range_m = 300.0 * 1852.0;  // past the 16-bit field's 256 NM: the ERR of I048/RE
+  const Decoded back = decode(encodeCat048(std::vector<Cat048Plot>{far}), "far");
+  ASSERT_EQ(back.plots.size(), 1u);
+  EXPECT_NEAR(*back.plots[0].range_m, *far.range_m, 0.5 * 1852.0 / 256 + 1e-6);
+  far.range_m = 70000.0 * 1852.0;  // past the ERR's 65536 NM
   try {
     (void)encodeCat048(std::vector<Cat048Plot>{far});
-    ADD_FAILURE() << "a range past 256 NM was written";
+    ADD_FAILURE() << "a range past 65536 NM was written";
   } catch (const InputError& e) {
     EXPECT_EQ(e.field(), "range_m");
+  }
+}
+
+// A plot at 257 NM, worked out by hand (CAT048 ed. 1.21 and its Reserved Expansion Field,
+// ed. 1.11): FSPEC FRN 1, 2, 4 (D0) + FX -> D1, 01, 01, FRN 28 (02); I048/010 19 C9; I048/140
+// 41 6F 60; I048/040 RHO at its largest FF FF, THETA 90 deg 40 00; I048/RE: its length, the
+// items indicator, then the ERR 257 x 256 = 0x010100. Once with ERR alone (length 5, indicator
+// 08) and once after an RPC with its score alone (length 7, indicator 18, RPC 80 0A).
+TEST(Asterix, TheExtendedRangeReportGivesRangesPast256Nm) {
+  const Bytes head = {0xD1, 0x01, 0x01, 0x02, 0x19, 0xC9, 0x41, 0x6F, 0x60, 0xFF, 0xFF, 0x40, 0x00};
+  for (const Bytes& re :
+       {Bytes{0x05, 0x08, 0x01, 0x01, 0x00}, Bytes{0x07, 0x18, 0x80, 0x0A, 0x01, 0x01, 0x00}}) {
+    Bytes record = head;
+    record.insert(record.end(), re.begin(), re.end());
+    const Decoded d = decode(block(48, record), "err");
+    ASSERT_EQ(d.plots.size(), 1u);
+    EXPECT_DOUBLE_EQ(*d.plots[0].range_m, 257.0 * 1852.0);
+    EXPECT_DOUBLE_EQ(*d.plots[0].azimuth_rad, kPi / 2);
+  }
+  // Without ERR the field changes nothing; an ERR cut short is an error naming the item.
+  Bytes no_err = head;
+  for (const std::uint8_t o : Bytes{0x03, 0x10, 0x00}) no_err.push_back(o);  // RPC, no ERR
+  const Decoded d = decode(block(48, no_err), "no-err");
+  EXPECT_DOUBLE_EQ(*d.plots[0].range_m, 65535.0 / 256.0 * 1852.0);
+  Bytes short_err = head;
+  for (const std::uint8_t o : Bytes{0x04, 0x08, 0x01, 0x01}) short_err.push_back(o);
+  try {
+    (void)decode(block(48, short_err), "short");
+    ADD_FAILURE() << "a cut ERR was read";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("I048/RE"), std::string::npos) << e.what();
   }
 }
 

@@ -784,6 +784,41 @@ TEST(Cli, AFinalFramedRecordingReadsLikeTheRawOne) {
   EXPECT_NE(c.out.find("final envelope 0"), std::string::npos) << c.out;
 }
 
+// A well-formed recording with nothing radreg reads (here one CAT034 block) is not an error:
+// the run ends with status no-data, the skipped blocks counted by category and a warning that
+// names them, in a batch and on a live feed. Before, the batch run stopped naming the plots'
+// own times, and the live one with "no ASTERIX record came".
+TEST(Cli, ARecordingWithNothingToUseIsReportedWithItsCategories) {
+  const auto dir = tempDir();
+  const std::string rec = (dir / "cat034.ast").string();
+  {
+    std::ofstream out(rec, std::ios::binary);
+    const char block[] = {0x22, 0x00, 0x08, static_cast<char>(0x80), 0x19, static_cast<char>(0xC9),
+                          0x01, 0x02};
+    out.write(block, sizeof block);
+  }
+  const std::string sites = paper("network-wgs84.yaml");
+  for (const std::string& how : {" --asterix " + rec,
+                                 " --asterix - --asterix-framing raw --follow 100 --estimator "
+                                 "dynamic < " +
+                                     rec}) {
+    SCOPED_TRACE(how);
+    const Result r = runTool("register --sites " + sites + how + " --json --no-map", false);
+    ASSERT_EQ(r.status, 0) << r.out;
+    const auto j = nlohmann::json::parse(
+        r.out.substr(r.out.rfind("\n{") == std::string::npos ? 0 : r.out.rfind("\n{") + 1));
+    EXPECT_EQ(j["status"], "no-data");
+    const auto& a = j["intake"]["asterix"];
+    EXPECT_EQ(a["plots"], 0);
+    EXPECT_EQ(a["other_blocks"], 1);
+    EXPECT_EQ(a["categories"]["034"]["blocks"], 1);
+    EXPECT_EQ(a["categories"]["034"]["octets"], 8);
+    const Result text = runTool("register --sites " + sites + how + " --no-map");
+    EXPECT_NE(text.out.find("warning"), std::string::npos) << text.out;
+    EXPECT_NE(text.out.find("CAT034 1"), std::string::npos) << text.out;
+  }
+}
+
 TEST(Cli, RegisterFollowsALiveFeed) {
   const auto dir = tempDir();
   const std::string csv = (dir / "feed.csv").string();

@@ -872,16 +872,19 @@ TEST(HostileInput, SizeAttacksAreRefusedUnderA512MBAddressLimit) {
     std::string what;
     std::vector<std::string> args;
     std::string fragment;
+    int status = 2;
   };
   const std::vector<SizeCase> cases = {
       {"a state of 3e7 values",
        {"register", "--sites", sites, csv, "--no-map", "--state-in", big_state},
        "has more than 10000000 values"},
       {"a 200 MB line", {"register", "--sites", sites, long_line, "--no-map"}, "longer than"},
+      // Well-formed: read through, every plot counted, nothing to register (exit 0).
       {"100 MB of plots of unknown radars",
        {"register", "--sites", asterix_sites, "--asterix", big_ast, "--no-map", "--estimator",
         "dynamic"},
-       "radreg: error"},
+       "of no radar of the sites",
+       0},
   };
   for (const SizeCase& c : cases) {
     std::vector<std::string> argv = {prlimit, "--as=" + std::to_string(kLimitBytes), RADREG_TOOL};
@@ -889,7 +892,7 @@ TEST(HostileInput, SizeAttacksAreRefusedUnderA512MBAddressLimit) {
     const ToolResult r = runArgv(argv, 30.0);
     std::printf("%s: exit %d in %.2f s, %ld MB resident\n", c.what.c_str(), r.status, r.seconds,
                 r.max_rss_kb / 1024);
-    EXPECT_EQ(r.status, 2) << c.what << "\n" << r.out;
+    EXPECT_EQ(r.status, c.status) << c.what << "\n" << r.out;
     EXPECT_EQ(r.signal, 0) << c.what;
     EXPECT_LT(r.seconds, 5.0) << c.what;
     EXPECT_LT(r.max_rss_kb, 512L * 1024) << c.what;

@@ -10,6 +10,7 @@
 #pragma once
 
 #include <cstdint>
+#include <map>
 #include <optional>
 #include <span>
 #include <string>
@@ -22,11 +23,13 @@ inline constexpr double kNmToM = 1852.0, kFtToM = 0.3048;
 
 /// One CAT048 target report (SI units; optional items are empty when absent).
 struct Cat048Plot {
-  std::uint8_t sac = 0, sic = 0;                  ///< I048/010
-  double time_of_day_s = 0.0;                     ///< I048/140, since midnight UTC, 1/128 s
-  std::uint8_t type = 0;                          ///< I048/020 TYP (0 .. 7)
-  bool simulated = false;                         ///< I048/020 SIM
-  std::optional<double> range_m, azimuth_rad;     ///< I048/040 RHO (1/256 NM), THETA (2^-16 turn)
+  std::uint8_t sac = 0, sic = 0;  ///< I048/010
+  double time_of_day_s = 0.0;     ///< I048/140, since midnight UTC, 1/128 s
+  std::uint8_t type = 0;          ///< I048/020 TYP (0 .. 7)
+  bool simulated = false;         ///< I048/020 SIM
+  /// I048/040 RHO (1/256 NM; past 256 NM the Extended Range Report of I048/RE), THETA
+  /// (2^-16 turn).
+  std::optional<double> range_m, azimuth_rad;
   std::optional<double> flight_level;             ///< I048/090, in flight levels (1/4 FL)
   std::optional<double> height_m;                 ///< I048/110, 3-D radar height, 25 ft
   std::optional<std::uint16_t> track_number;      ///< I048/161 (12 bits)
@@ -43,14 +46,22 @@ struct Cat021Report {
   std::optional<int> nacp;                      ///< I021/090 NACp (0 .. 15)
 };
 
+/// The data blocks of a category the decoder does not read, skipped whole.
+struct SkippedCategory {
+  std::int64_t blocks = 0;
+  std::int64_t octets = 0;  ///< including the blocks' headers
+};
+
 /// What a recording held.
 struct Decoded {
   std::vector<Cat048Plot> plots;
   std::vector<Cat021Report> adsb;
   std::int64_t blocks = 0;
   std::int64_t records = 0;
-  /// Blocks of other categories, skipped whole (their records are not counted as reports).
+  /// Blocks of other categories, skipped whole (their records are not counted as reports),
+  /// and the same by category.
   std::int64_t other_blocks = 0;
+  std::map<int, SkippedCategory> skipped;
 };
 
 /// Decodes a raw concatenation of data blocks. Throws InputError naming `source`, the byte
@@ -59,9 +70,10 @@ struct Decoded {
 Decoded decode(std::span<const std::uint8_t> bytes, const std::string& source);
 
 /// Data blocks holding `plots` (and `reports`): each block at most 65523 octets (so that it
-/// fits a final envelope). The values are
-/// rounded to the format's resolution; a value outside what the format can carry (range past
-/// 256 NM, a height past the 14-bit field) throws InputError naming the field and the value.
+/// fits a final envelope). The values are rounded to the format's resolution; a range of 256 NM
+/// or more is written as I048/040's largest value with the Extended Range Report in I048/RE.
+/// A value outside what the format can carry (a range past 65536 NM, a height past the 14-bit
+/// field) throws InputError naming the field and the value.
 std::vector<std::uint8_t> encodeCat048(std::span<const Cat048Plot> plots);
 std::vector<std::uint8_t> encodeCat021(std::span<const Cat021Report> reports);
 

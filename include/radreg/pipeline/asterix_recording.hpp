@@ -42,6 +42,7 @@ struct RecordingCounts {
   std::int64_t adsb_no_accuracy = 0;  ///< no I021/090 NACp, or NACp 0 (unknown)
   std::int64_t adsb_flat_sites = 0;   ///< the sites are not on WGS-84: no frame for lat/lon
   std::int64_t other_blocks = 0;      ///< data blocks of other categories
+  std::map<int, asterix::SkippedCategory> skipped;  ///< the same by category
   std::int64_t plotsRejected() const {
     return plots_unknown_source + plots_no_position + plots_no_height + plots_height_unreachable;
   }

@@ -90,7 +90,7 @@ std::string asterixCountsText(const pipeline::RecordingCounts& c) {
   if (c.adsbRejected() > 0)
     os << ", " << c.adsbRejected() << " rejected (" << c.adsb_no_address << " without an address, "
        << c.adsb_no_position << " without time, position or height, " << c.adsb_no_accuracy
-       << " without NACp, " << c.adsb_flat_sites << " for sites in a flat frame)";
+       << " without NACp or NUCp, " << c.adsb_flat_sites << " for sites in a flat frame)";
   if (c.other_blocks > 0) os << "; " << skippedText(c);
   os << ".\n";
   return os.str();

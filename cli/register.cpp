@@ -56,6 +56,11 @@ void addRegisterOptions(CLI::App& reg, RegisterArgs& a) {
   reg.add_option("--follow", a.follow,
                  "Print the estimate every this many seconds of report time as the reports "
                  "stream in (a live feed; a line of JSON each with --json)");
+  reg.add_option("--max-latency-s", a.max_latency_s,
+                 "With --follow: reports are held this many seconds of report time and released "
+                 "in time order (radars whose feeds lag or interleave); one later than that is "
+                 "counted late and not used")
+      ->capture_default_str();
   reg.add_option("--checks", a.checks,
                  "Network checks: components, edges, consistency, bias-change and fit alarms "
                  "(auto: on for three radars or more; on; off)")
@@ -181,11 +186,32 @@ struct Outputs {
   }
 };
 
+// The reorder window of a live feed and what it did.
+nlohmann::ordered_json reorderJson(const pipeline::ReorderFeed& r) {
+  const pipeline::ReorderFeed::Counts& c = r.counts();
+  return {{"max_latency_s", r.maxLatency()},
+          {"items", c.items},
+          {"reordered", c.reordered},
+          {"late", c.late},
+          {"forced", c.forced}};
+}
+
+std::string reorderText(const pipeline::ReorderFeed& r) {
+  const pipeline::ReorderFeed::Counts& c = r.counts();
+  std::ostringstream os;
+  os << "Reorder window " << r.maxLatency() << " s: " << c.items << " items, " << c.reordered
+     << " put back in time order, " << c.late << " late (not used)";
+  if (c.forced > 0) os << ", " << c.forced << " released early (the window was full)";
+  os << ".\n";
+  return os.str();
+}
+
 // The estimate every `follow` seconds of report time, as soon as a report past that time has
 // come (the pipeline has then decided everything before it).
 struct Follower {
   const RegisterArgs& args;
   const std::optional<pipeline::RecordingCounts>* asterix = nullptr;
+  const std::optional<pipeline::ReorderFeed>* reorder = nullptr;
   double next_print = -std::numeric_limits<double>::infinity();
 
   void operator()(const pipeline::Pipeline& p) {
@@ -198,6 +224,7 @@ struct Follower {
       auto j = registerJson(p, e, diag);
       j["time_s"] = p.time();
       if (asterix && *asterix) j["intake"]["asterix"] = asterixCountsJson(**asterix);
+      if (reorder && *reorder) j["intake"]["reorder"] = reorderJson(**reorder);
       std::cout << j.dump() << "\n";
     } else {
       std::cout << "t = " << p.time() << " s\n" << registerText(p, e, diag) << "\n";
@@ -210,7 +237,8 @@ struct Follower {
 
 // The report, the state file and the output folder once everything is registered.
 void finish(const RegisterArgs& a, const pipeline::Pipeline& pl, const std::string& state_text,
-            const std::optional<pipeline::RecordingCounts>& asterix, Outputs& outs,
+            const std::optional<pipeline::RecordingCounts>& asterix,
+            const std::optional<pipeline::ReorderFeed>& reorder, Outputs& outs,
             const std::string& source) {
   // Before the report's outputs: a state that cannot be written is an error of this run.
   if (!a.state_out.empty()) writeFileAtomic(a.state_out, state_text);
@@ -218,6 +246,7 @@ void finish(const RegisterArgs& a, const pipeline::Pipeline& pl, const std::stri
   const BiasEstimate e = pipeline::Pipeline::withheld(pl.estimate(), diag);
   auto doc = registerJson(pl, e, diag);
   if (asterix) doc["intake"]["asterix"] = asterixCountsJson(*asterix);
+  if (reorder) doc["intake"]["reorder"] = reorderJson(*reorder);
   if (outs.dir) {
     outs.dir->write("report.json", doc.dump(2) + "\n");
     outs.dir->write("timeseries.csv", outs.series.str());
@@ -243,7 +272,8 @@ void finish(const RegisterArgs& a, const pipeline::Pipeline& pl, const std::stri
   else if (a.json)
     std::cout << doc.dump(2) << "\n";
   else
-    std::cout << registerText(pl, e, diag) << (asterix ? asterixCountsText(*asterix) : "");
+    std::cout << registerText(pl, e, diag) << (asterix ? asterixCountsText(*asterix) : "")
+              << (reorder ? reorderText(*reorder) : "");
 }
 
 // A live ASTERIX feed is registered by the plots' Mode S addresses with the motion model,
@@ -309,6 +339,9 @@ void checkRegisterArgs(const RegisterArgs& a, const pipeline::Sites& sites) {
   if (!(a.follow >= 0.0 && std::isfinite(a.follow)))
     throw InputError("--follow",
                      "must be a number of seconds >= 0, got " + std::to_string(a.follow));
+  if (!(a.max_latency_s >= 0.0 && std::isfinite(a.max_latency_s)))
+    throw InputError("--max-latency-s",
+                     "must be a number of seconds >= 0, got " + std::to_string(a.max_latency_s));
   if (a.reports.empty() == a.asterix.empty())
     throw InputError("reports", "give a reports CSV file (or -) or --asterix FILE");
 }
@@ -333,7 +366,8 @@ void runRegister(RegisterArgs a) {
   std::string source;
   std::istream* in = openInput(a, file, source);
   std::optional<pipeline::RecordingCounts> asterix;
-  Follower follower{a, &asterix};
+  std::optional<pipeline::ReorderFeed> reorder;
+  Follower follower{a, &asterix, &reorder};
   auto on_time = [&](const pipeline::Pipeline& p) {
     outs.record(p);
     follower(p);
@@ -373,22 +407,26 @@ void runRegister(RegisterArgs a) {
                        "Mode S addresses with --estimator dynamic");
     feed = std::move(whole.feed);
   }
+  // A live feed goes through the reorder window.
+  if (a.follow > 0.0)
+    reorder.emplace(live ? static_cast<pipeline::Feed&>(**live) : *feed, a.max_latency_s);
+  pipeline::Feed& input = reorder ? static_cast<pipeline::Feed&>(*reorder) : *feed;
   if (live) {
     auto on_live = [&](const pipeline::Pipeline& p) {
       asterix = (*live)->counts();
       on_time(p);
     };
-    reg->feed(**live, on_live, on_report);
+    reg->feed(input, on_live, on_report);
     asterix = (*live)->counts();
   } else {
-    reg->feed(*feed, on_time, on_report);
+    reg->feed(input, on_time, on_report);
   }
   pipeline::Pipeline& pl = reg->pipeline();
   std::string state_text;  // taken before finish(), which decides pending reports
   if (!a.state_out.empty()) state_text = pipeline::stateToJson(pl.state());
   pl.finish();
   outs.record(pl);
-  finish(a, pl, state_text, asterix, outs, source);
+  finish(a, pl, state_text, asterix, reorder, outs, source);
 }
 
 }  // namespace radreg::cli

@@ -384,6 +384,7 @@ Cat048Plot plotOf(Cursor& c) {
 Cat021Report adsbOf(Cursor& c) {
   Cat021Report r;
   bool source_id = false;
+  std::optional<int> nucp_or_nic, mops_version;
   std::optional<double> t071, t073, lat130, lon130;
   readRecord(c, kUap021, [&](int frn, std::span<const std::uint8_t> b) {
     switch (frn) {
@@ -411,6 +412,10 @@ Cat021Report adsbOf(Cursor& c) {
         break;
       case 17:  // NACp: the second octet's bits 5..2, if the first extends
         if (b.size() >= 2) r.nacp = (b[1] >> 1) & 0x0F;
+        nucp_or_nic = (b[0] >> 1) & 0x0F;
+        break;
+      case 18:  // I021/210 MOPS version: VN, bits 6..4
+        mops_version = (b[0] >> 3) & 0x07;
         break;
       case 16:
         r.geometric_height_m = static_cast<double>(signedField(u(b, 0, 2), 16)) * 6.25 * kFtToM;
@@ -434,6 +439,9 @@ Cat021Report adsbOf(Cursor& c) {
     c.fail(os.str());
   }
   r.time_of_day_s = t071 ? t071 : t073;
+  // The first part of I021/090 is NUCp for MOPS version 0 and NIC (an integrity bound, not an
+  // accuracy) from version 1 on: it is read only where I021/210 says version 0.
+  if (mops_version == 0) r.nucp = nucp_or_nic;
   if (!r.lat_deg && lat130) {
     r.lat_deg = lat130;
     r.lon_deg = lon130;
@@ -491,6 +499,14 @@ double nacpBound95(int nacp) {
       0.0,          10 * kNmToM,  4 * kNmToM,    2 * kNmToM, 1 * kNmToM, 0.5 * kNmToM,
       0.3 * kNmToM, 0.1 * kNmToM, 0.05 * kNmToM, 30.0,       10.0,       3.0};
   return nacp >= 1 && nacp <= 11 ? kBound[static_cast<std::size_t>(nacp)] : 0.0;
+}
+
+double nucpBound95(int nucp) {
+  // DO-260 (DO-242): the 95 % accuracy bound of each NUCp, 9 .. 1.
+  static constexpr std::array<double, 10> kBound = {
+      0.0,           10 * kNmToM,  5 * kNmToM,    1 * kNmToM, 0.5 * kNmToM,
+      0.25 * kNmToM, 0.1 * kNmToM, 0.05 * kNmToM, 10.0,       3.0};
+  return nucp >= 1 && nucp <= 9 ? kBound[static_cast<std::size_t>(nucp)] : 0.0;
 }
 
 int nacpOf(double bound95_m) {

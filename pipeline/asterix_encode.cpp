@@ -175,11 +175,20 @@ std::vector<std::uint8_t> encodeCat021(std::span<const Cat021Report> reports) {
     if (r.geometric_height_m)
       items.push_back(
           {16, signedItem("geometric_height_m", *r.geometric_height_m, 6.25 * kFtToM, 16, 2)});
-    if (r.nacp) {
-      if (*r.nacp < 0 || *r.nacp > 15)
-        throw InputError("nacp", "must be 0 .. 15, got " + std::to_string(*r.nacp));
-      items.push_back({17, {0x01, static_cast<std::uint8_t>(*r.nacp << 1)}});
+    if (r.nucp && (*r.nucp < 0 || *r.nucp > 15))
+      throw InputError("nucp", "must be 0 .. 15, got " + std::to_string(*r.nucp));
+    if (r.nacp && (*r.nacp < 0 || *r.nacp > 15))
+      throw InputError("nacp", "must be 0 .. 15, got " + std::to_string(*r.nacp));
+    if (r.nacp || r.nucp) {
+      // The first part: NUCp (MOPS version 0) or 0; the extension with NACp if there is one.
+      Octets q = {static_cast<std::uint8_t>((r.nucp ? *r.nucp : 0) << 1)};
+      if (r.nacp) {
+        q[0] |= 0x01;
+        q.push_back(static_cast<std::uint8_t>(*r.nacp << 1));
+      }
+      items.push_back({17, q});
     }
+    if (r.nucp) items.push_back({18, {0x02}});  // I021/210: MOPS version 0, 1090 ES
     records.push_back(record(items));
   }
   return blocks(21, records);

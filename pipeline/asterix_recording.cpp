@@ -154,7 +154,9 @@ void RecordingConverter::addReferences(const std::vector<asterix::Cat021Report>&
       ++c.adsb_no_position;
       continue;
     }
-    const double bound = a.nacp ? asterix::nacpBound95(*a.nacp) : 0.0;
+    // NACp, or NUCp where the aircraft gives that instead (MOPS version 0).
+    double bound = a.nacp ? asterix::nacpBound95(*a.nacp) : 0.0;
+    if (!(bound > 0.0) && a.nucp) bound = asterix::nucpBound95(*a.nucp);
     if (!(bound > 0.0)) {
       ++c.adsb_no_accuracy;
       continue;

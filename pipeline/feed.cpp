@@ -1,6 +1,10 @@
 #include "radreg/pipeline/feed.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <utility>
+
+#include "radreg/engine/error.hpp"
 
 namespace radreg::pipeline {
 
@@ -61,6 +65,47 @@ bool AsterixStreamFeed::next(FeedItem& item) {
     unit_.scans.clear();
     unit_.references.clear();
   }
+  return true;
+}
+
+ReorderFeed::ReorderFeed(Feed& source, double max_latency_s, std::size_t max_held)
+    : source_(source), max_latency_s_(max_latency_s), max_held_(max_held) {
+  if (!(std::isfinite(max_latency_s) && max_latency_s >= 0.0))
+    throw InputError("max_latency_s",
+                     "must be a number of seconds >= 0, got " + std::to_string(max_latency_s));
+  if (max_held < 1) throw InputError("max_held", "must be at least 1, got 0");
+}
+
+bool ReorderFeed::next(FeedItem& item) {
+  while (!ended_ &&
+         (held_.empty() || newest_s_ - std::get<0>(held_.begin()->first) < max_latency_s_)) {
+    if (held_.size() >= max_held_) {
+      ++counts_.forced;
+      break;
+    }
+    FeedItem in;
+    if (!source_.next(in)) {
+      ended_ = true;
+      break;
+    }
+    ++counts_.items;
+    // Too late to be put in its place; or a time that orders nothing (the pipeline refuses it).
+    if (in.time_s < released_s_ || !std::isfinite(in.time_s)) {
+      if (std::isfinite(in.time_s)) ++counts_.late;
+      item = std::move(in);
+      return true;
+    }
+    if (in.time_s < newest_s_) ++counts_.reordered;
+    newest_s_ = std::max(newest_s_, in.time_s);
+    const Key key{in.time_s, in.scan ? 1 : 0, in.scan ? in.scan->radar : RadarIndex{-1},
+                  counts_.items};
+    held_.emplace(key, std::move(in));
+  }
+  if (held_.empty()) return false;
+  auto first = held_.begin();
+  item = std::move(first->second);
+  released_s_ = std::max(released_s_, std::get<0>(first->first));
+  held_.erase(first);
   return true;
 }
 

@@ -75,7 +75,10 @@ case $what in
     cmake --build "$dir" -j "$jobs" --target graph_fusion_test monte_carlo_test campaign_test radreg \
       cli_test 2>&1 | grep -E "error|Error" || true
     # oneTBB's library is not instrumented; its suppressions file names what TSan cannot see.
-    TSAN_OPTIONS="halt_on_error=1 second_deadlock_stack=1 suppressions=$here/tests/tsan.supp" \
+    # The longest history (history_size=7): a report whose earlier access's stack cannot be
+    # restored matches no suppression (seen once: TBB header code on a worker reading a task
+    # context on the stack of the thread that waited for it).
+    TSAN_OPTIONS="halt_on_error=1 second_deadlock_stack=1 history_size=7 suppressions=$here/tests/tsan.supp" \
       ctest --test-dir "$dir" -j "$jobs" --output-on-failure \
       -R "GraphFusion|TbbParallel|OneAndTwoThreads|Campaign\.Chunks" -E "$slow"
     ;;

@@ -185,6 +185,35 @@ TEST(Asterix, DecodesAndEncodesACat021RecordWorkedOutByHand) {
   EXPECT_NEAR(*l.adsb[0].lon_deg, (0xFBCF36 - (1 << 24)) * 180.0 / (1 << 23), 1e-12);
 }
 
+// An aircraft of MOPS version 0 gives its accuracy as NUCp, worked out by hand: FSPEC FRN 1, 2
+// (C0) + FX, FRN 11 (10) + FX, FRN 17 and 18 (30) -> C1 11 30; I021/010 19 CA; I021/040 00;
+// I021/080 3C 65 86; I021/090 NUCp 7, no extension -> 0E; I021/210 VN 0, LTT 2 -> 02. With
+// VN 2 (DO-260B, 22) the same bits are NIC, an integrity bound: not read as NUCp.
+TEST(Asterix, NucpOfMopsVersionZeroStandsForItsBound) {
+  const Bytes v0 = {0xC1, 0x11, 0x30, 0x19, 0xCA, 0x00, 0x3C, 0x65, 0x86, 0x0E, 0x02};
+  const Decoded d = decode(block(21, v0), "v0");
+  ASSERT_EQ(d.adsb.size(), 1u);
+  ASSERT_TRUE(d.adsb[0].nucp);
+  EXPECT_EQ(*d.adsb[0].nucp, 7);
+  EXPECT_FALSE(d.adsb[0].nacp);
+  Bytes v2 = v0;
+  v2.back() = 0x22;
+  const Decoded e = decode(block(21, v2), "v2");
+  EXPECT_FALSE(e.adsb[0].nucp);
+  // Written and read back; the bounds of DO-260's table.
+  Cat021Report w;
+  w.sac = 25;
+  w.sic = 202;
+  w.target_address = 0x3C6586;
+  w.nucp = 7;
+  EXPECT_EQ(encodeCat021(std::vector<Cat021Report>{w}), block(21, v0));
+  EXPECT_DOUBLE_EQ(nucpBound95(7), 0.05 * 1852.0);
+  EXPECT_DOUBLE_EQ(nucpBound95(9), 3.0);
+  EXPECT_DOUBLE_EQ(nucpBound95(1), 10 * 1852.0);
+  EXPECT_DOUBLE_EQ(nucpBound95(0), 0.0);
+  EXPECT_DOUBLE_EQ(nucpBound95(10), 0.0);
+}
+
 TEST(Asterix, OtherCategoriesAreSkippedWholeAndCounted) {
   Bytes file = block(34, {0x80, 0x19, 0xC9});  // a CAT034 service message
   const Bytes plot = block(48, kPlotRecord);

@@ -3,6 +3,7 @@
 #include <sys/wait.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -817,6 +818,82 @@ TEST(Cli, ARecordingWithNothingToUseIsReportedWithItsCategories) {
     EXPECT_NE(text.out.find("warning"), std::string::npos) << text.out;
     EXPECT_NE(text.out.find("CAT034 1"), std::string::npos) << text.out;
   }
+}
+
+// The rows of the reports CSV `from`, reordered as a live feed may deliver them: each row at its
+// time plus `delay_s` if it is radar `late`'s (a feed that lags), or, with `by_radar`, every
+// row of one radar before the next radar's (a file sorted radar by radar).
+void writeReordered(const std::string& from, const std::string& to, const std::string& late,
+                    double delay_s, bool by_radar) {
+  std::ifstream in(from);
+  std::ofstream out(to);
+  std::string header, line;
+  std::getline(in, header);
+  struct Row {
+    double key;
+    std::string radar, text;
+  };
+  std::vector<Row> rows;
+  while (std::getline(in, line)) {
+    const std::size_t a = line.find(','), b = line.find(',', a + 1);
+    const std::string radar = line.substr(a + 1, b - a - 1);
+    rows.push_back({std::stod(line) + (radar == late ? delay_s : 0.0), radar, line});
+  }
+  std::stable_sort(rows.begin(), rows.end(), [&](const Row& x, const Row& y) {
+    return by_radar ? x.radar < y.radar : x.key < y.key;
+  });
+  out << header << "\n";
+  for (const Row& r : rows) out << r.text << "\n";
+}
+
+nlohmann::json lastJsonLine(const std::string& out) {
+  const std::size_t at = out.rfind("\n{");
+  return nlohmann::json::parse(at == std::string::npos ? out : out.substr(at + 1));
+}
+
+// A live feed (--follow) whose radar R2 lags 1.5 s gives, through the default 2 s reorder
+// window, the estimate of the feed in time order, with nothing late; so does one where R2 lags
+// 5 s, past the other radars' next scans, with a 6 s window, and a file sorted radar by radar
+// with a window as long as the file. With the default window the latter's rows
+// come too late, and are counted, not used.
+TEST(Cli, TheReorderWindowPutsALaggingFeedBackInTimeOrder) {
+  const auto dir = tempDir();
+  const std::string sorted = (dir / "sorted.csv").string(), lag = (dir / "lag.csv").string(),
+                    by_radar = (dir / "by_radar.csv").string();
+  const std::string sites = paper("network-4-short-reference.yaml");
+  ASSERT_EQ(runTool("simulate " + sites + " --labels --reports " + sorted).status, 0);
+  const std::string lag5 = (dir / "lag5.csv").string();
+  writeReordered(sorted, lag, "R2", 1.5, false);   // within its scan period (4 s)
+  writeReordered(sorted, lag5, "R2", 5.0, false);  // past the next scans of the others
+  writeReordered(sorted, by_radar, "", 0.0, true);
+  const std::string reg = "register --sites " + sites + " --json --no-map --follow 1000000 ";
+  const Result base = runTool(reg + sorted, false);
+  ASSERT_EQ(base.status, 0) << base.out;
+  const nlohmann::json b = lastJsonLine(base.out);
+  EXPECT_EQ(b["intake"]["reorder"]["late"], 0);
+  EXPECT_EQ(b["intake"]["reorder"]["reordered"], 0);
+  for (const auto& [file, window] : std::vector<std::pair<std::string, std::string>>{
+           {lag, ""}, {lag5, "6"}, {by_radar, "1e9"}}) {
+    SCOPED_TRACE(file + " " + window);
+    const Result r =
+        runTool(reg + file + (window.empty() ? "" : " --max-latency-s " + window), false);
+    ASSERT_EQ(r.status, 0) << r.out;
+    const nlohmann::json j = lastJsonLine(r.out);
+    EXPECT_EQ(j["intake"]["reorder"]["late"], 0);
+    if (file != lag) {
+      EXPECT_GT(j["intake"]["reorder"]["reordered"].get<long>(), 0);
+    }
+    EXPECT_EQ(j["intake"]["rejected_out_of_order"], 0);
+    EXPECT_EQ(j["radars"], b["radars"]);  // bit for bit
+    EXPECT_EQ(j["intake"]["estimator"], b["intake"]["estimator"]);
+  }
+  const Result short_window = runTool(reg + by_radar, false);
+  ASSERT_EQ(short_window.status, 0) << short_window.out;
+  const nlohmann::json s = lastJsonLine(short_window.out);
+  EXPECT_GT(s["intake"]["reorder"]["late"].get<long>(), 0);
+  EXPECT_EQ(s["intake"]["rejected_out_of_order"], s["intake"]["reorder"]["late"]);
+  EXPECT_NE(runTool(reg + sorted + " --max-latency-s -1").out.find("--max-latency-s"),
+            std::string::npos);
 }
 
 TEST(Cli, RegisterFollowsALiveFeed) {

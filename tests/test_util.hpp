@@ -28,7 +28,11 @@ inline BiasVec bias(double range, double azimuth, double elevation, double gain 
 }
 
 inline std::string scenarioPath(const std::string& name) {
-  return std::string(RADREG_TEST_SCENARIO_DIR) + "/" + name;
+  // Appended, not concatenated: GCC 12 warns falsely (-Warray-bounds) on the inlined `+`.
+  std::string path = RADREG_TEST_SCENARIO_DIR;
+  path += '/';
+  path += name;
+  return path;
 }
 
 }  // namespace radreg::test

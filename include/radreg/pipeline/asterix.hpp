@@ -44,6 +44,9 @@ struct Cat021Report {
   std::optional<double> geometric_height_m;     ///< I021/140, 6.25 ft
   std::optional<std::uint32_t> target_address;  ///< I021/080
   std::optional<int> nacp;                      ///< I021/090 NACp (0 .. 15)
+  /// I021/090 NUCp (0 .. 9), of an aircraft of MOPS version 0 (I021/210 VN 0, DO-260), whose
+  /// reports give the position's accuracy by it rather than by NACp.
+  std::optional<int> nucp;
 };
 
 /// The data blocks of a category the decoder does not read, skipped whole.
@@ -103,5 +106,8 @@ std::vector<std::uint8_t> wrapFinal(std::span<const std::uint8_t> raw);
 /// still contains it).
 double nacpBound95(int nacp);
 int nacpOf(double bound95_m);
+/// The 95 % bound on the horizontal position error NUCp stands for (DO-260: its accuracy
+/// figure of merit), 0 for NUCp 0 (unknown) or a value past 9.
+double nucpBound95(int nucp);
 
 }  // namespace radreg::pipeline::asterix

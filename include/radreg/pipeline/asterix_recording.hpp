@@ -39,7 +39,7 @@ struct RecordingCounts {
   std::int64_t references_used = 0;
   std::int64_t adsb_no_address = 0;   ///< no I021/080: cannot be linked to radar plots
   std::int64_t adsb_no_position = 0;  ///< no time, position or geometric height
-  std::int64_t adsb_no_accuracy = 0;  ///< no I021/090 NACp, or NACp 0 (unknown)
+  std::int64_t adsb_no_accuracy = 0;  ///< no NACp (I021/090) nor NUCp of MOPS version 0, or 0
   std::int64_t adsb_flat_sites = 0;   ///< the sites are not on WGS-84: no frame for lat/lon
   std::int64_t other_blocks = 0;      ///< data blocks of other categories
   std::map<int, asterix::SkippedCategory> skipped;  ///< the same by category

@@ -5,9 +5,12 @@
 #pragma once
 
 #include <istream>
+#include <limits>
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "radreg/pipeline/asterix_recording.hpp"
@@ -78,6 +81,42 @@ class AsterixStreamFeed final : public Feed {
   AsterixFeed feed_;
   Recording unit_;  // the unit being handed out, item by item
   RecordedFeed items_{{}, {}, true};
+};
+
+/// A live feed's items held for up to `max_latency_s` of feed time and released in time order
+/// (then references before scans, then radar, then arrival): an item comes out once the newest
+/// item seen is `max_latency_s` past it, or when the source ends. An item older than one already
+/// released is late: it is passed on at once, counted, and the pipeline refuses it as out of
+/// time order. At most `max_held` items are held (bounded memory under any traffic); past that
+/// the earliest is released early, counted as `forced`. `source` must outlive it.
+class ReorderFeed final : public Feed {
+ public:
+  static constexpr std::size_t kMaxHeld = 1'000'000;
+  struct Counts {
+    std::int64_t items = 0;      ///< taken from the source
+    std::int64_t reordered = 0;  ///< came after a later item and were put back in order
+    std::int64_t late = 0;       ///< came after a later item had been released
+    std::int64_t forced = 0;     ///< released before their time by the kMaxHeld bound
+  };
+  /// Throws InputError naming "max_latency_s" unless it is finite and >= 0, "max_held" unless
+  /// it is at least 1.
+  ReorderFeed(Feed& source, double max_latency_s, std::size_t max_held = kMaxHeld);
+  bool next(FeedItem& item) override;
+  bool labelled() const override { return source_.labelled(); }
+  const Counts& counts() const { return counts_; }
+  double maxLatency() const { return max_latency_s_; }
+
+ private:
+  // (time, 0 for references and 1 for a scan, radar, arrival)
+  using Key = std::tuple<double, int, RadarIndex, std::int64_t>;
+  Feed& source_;
+  double max_latency_s_;
+  std::size_t max_held_;
+  std::map<Key, FeedItem> held_;
+  double newest_s_ = -std::numeric_limits<double>::infinity();
+  double released_s_ = -std::numeric_limits<double>::infinity();
+  bool ended_ = false;
+  Counts counts_;
 };
 
 /// Several feeds merged by time: the next item is the earliest of the feeds' next items, ties

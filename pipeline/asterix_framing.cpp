@@ -1,0 +1,103 @@
+// ASTERIX framings: the "final" envelopes of recorders and replay tools around data blocks,
+// detected, unwrapped and written (docs/asterix.md).
+#include <cstddef>
+#include <cstdint>
+#include <span>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "radreg/engine/error.hpp"
+#include "radreg/pipeline/asterix.hpp"
+
+namespace radreg::pipeline::asterix {
+
+const char* toString(Framing f) { return f == Framing::kFinal ? "final" : "raw"; }
+
+namespace {
+
+constexpr std::size_t kFinalHeader = 8, kFinalFooter = 4;
+constexpr std::uint8_t kFinalPad = 0xA5;
+
+std::size_t finalLength(std::span<const std::uint8_t> b, std::size_t pos) {
+  return (static_cast<std::size_t>(b[pos]) << 8) | b[pos + 1];
+}
+
+bool finalFooterAt(std::span<const std::uint8_t> b, std::size_t end) {
+  for (std::size_t i = end - kFinalFooter; i < end; ++i)
+    if (b[i] != kFinalPad) return false;
+  return true;
+}
+
+}  // namespace
+
+Framing detectFraming(std::span<const std::uint8_t> bytes) {
+  if (bytes.size() < kFinalHeader + kFinalFooter) return Framing::kRaw;
+  const std::size_t len = finalLength(bytes, 0);
+  if (len < kFinalHeader + kFinalFooter || len > bytes.size()) return Framing::kRaw;
+  return finalFooterAt(bytes, len) ? Framing::kFinal : Framing::kRaw;
+}
+
+std::vector<std::uint8_t> unwrapFinal(std::span<const std::uint8_t> bytes,
+                                      const std::string& source, std::int64_t* envelopes) {
+  std::vector<std::uint8_t> out;
+  out.reserve(bytes.size());
+  std::size_t pos = 0;
+  std::int64_t n = 0;
+  auto fail = [&](const std::string& what) {
+    std::ostringstream os;
+    os << source << ": byte " << pos << ": final envelope " << n << ": " << what;
+    throw InputError("asterix", os.str(), InputError::Verbatim{});
+  };
+  while (pos < bytes.size()) {
+    if (bytes.size() - pos < kFinalHeader + kFinalFooter)
+      fail("needs a 12-octet header and footer, the file has " +
+           std::to_string(bytes.size() - pos) + " left");
+    const std::size_t len = finalLength(bytes, pos);
+    if (len < kFinalHeader + kFinalFooter)
+      fail("length " + std::to_string(len) + " is under the 12 octets of header and footer");
+    if (len > bytes.size() - pos)
+      fail("length " + std::to_string(len) + " runs past the end of the file (" +
+           std::to_string(bytes.size() - pos) + " octets left)");
+    if (!finalFooterAt(bytes, pos + len))
+      fail("does not end in the footer A5 A5 A5 A5 (is this a raw recording?)");
+    out.insert(out.end(), bytes.begin() + static_cast<std::ptrdiff_t>(pos + kFinalHeader),
+               bytes.begin() + static_cast<std::ptrdiff_t>(pos + len - kFinalFooter));
+    pos += len;
+    ++n;
+  }
+  if (envelopes) *envelopes = n;
+  return out;
+}
+
+std::vector<std::uint8_t> wrapFinal(std::span<const std::uint8_t> raw) {
+  std::vector<std::uint8_t> out;
+  out.reserve(raw.size() + raw.size() / 16);
+  std::size_t pos = 0;
+  while (pos < raw.size()) {
+    // Our own blocks: a malformed one is a broken invariant of the encoder, reported by decode.
+    const std::size_t len = (static_cast<std::size_t>(raw[pos + 1]) << 8) | raw[pos + 2];
+    const std::span<const std::uint8_t> blk = raw.subspan(pos, len);
+    const Decoded d = decode(blk, "(block)");
+    double t = 0.0;
+    if (!d.plots.empty()) t = d.plots.front().time_of_day_s;
+    if (!d.adsb.empty()) t = d.adsb.front().time_of_day_s.value_or(0.0);
+    const auto hundredths = static_cast<std::uint32_t>(std::lround(t * 100.0)) % 8640000u;
+    const std::size_t total = len + kFinalHeader + kFinalFooter;
+    if (total > 0xFFFF)  // a block of another encoder than ours
+      throw InputError("asterix", "a data block of " + std::to_string(len) +
+                                      " octets does not fit a final envelope (at most 65523)");
+    out.push_back(static_cast<std::uint8_t>(total >> 8));
+    out.push_back(static_cast<std::uint8_t>(total & 0xFF));
+    out.insert(out.end(), {0, 0, 0});  // board, line, recording day: unused
+    out.push_back(static_cast<std::uint8_t>(hundredths >> 16));
+    out.push_back(static_cast<std::uint8_t>((hundredths >> 8) & 0xFF));
+    out.push_back(static_cast<std::uint8_t>(hundredths & 0xFF));
+    out.insert(out.end(), blk.begin(), blk.end());
+    out.insert(out.end(), kFinalFooter, kFinalPad);
+    pos += len;
+  }
+  return out;
+}
+
+}  // namespace radreg::pipeline::asterix

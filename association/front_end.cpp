@@ -163,7 +163,7 @@ std::uint64_t AssociationFrontEnd::labelOf(RadarIndex r, std::uint64_t id) const
 }
 
 AssociationFrontEnd::Accepted AssociationFrontEnd::accept(std::span<const LocalTrackReport> batch,
-                                                          double t) {
+                                                          double t, bool own_times) {
   // Accept, then store as each track's latest report.
   Accepted acc;
   std::set<TrackKey> seen;
@@ -187,11 +187,19 @@ AssociationFrontEnd::Accepted AssociationFrontEnd::accept(std::span<const LocalT
     auto& table = tracks_[r.radar];
     const auto it = table.find(r.local_id);
     if (!seen.insert({r.radar, r.local_id}).second ||
-        (it != table.end() && it->second.latest.time_s == t)) {
+        (it != table.end() && it->second.latest.time_s == r.time_s)) {
       ++counts_.rejected_duplicate;
       continue;
     }
-    if (it != table.end()) retire(it->second);
+    if (it != table.end() && r.time_s < it->second.latest.time_s) {
+      ++counts_.rejected_out_of_order;  // older than the track's latest report
+      continue;
+    }
+    if (it != table.end()) {
+      retire(it->second);
+      if (own_times)
+        period_s_[r.radar] = std::min(period_s_[r.radar], r.time_s - it->second.latest.time_s);
+    }
     Track& tr = table[r.local_id];
     tr.latest = r;
     tr.used = false;
@@ -200,8 +208,14 @@ AssociationFrontEnd::Accepted AssociationFrontEnd::accept(std::span<const LocalT
     acc.index.push_back(k);
     acc.by_radar[r.radar].push_back(r.local_id);
   }
-  // Each reporting radar's scan period: the shortest interval between its batches.
+  // Each reporting radar's scan period: the shortest interval between its batches or, when
+  // each report has its own time, between two reports of one track (a revolution that ended
+  // early would otherwise make it short).
   for (const auto& [r, ids] : acc.by_radar) {
+    if (own_times) {
+      last_batch_s_[static_cast<std::size_t>(r)] = t;
+      continue;
+    }
     const auto ri = static_cast<std::size_t>(r);
     if (t > last_batch_s_[ri]) period_s_[ri] = std::min(period_s_[ri], t - last_batch_s_[ri]);
     last_batch_s_[ri] = t;
@@ -209,13 +223,17 @@ AssociationFrontEnd::Accepted AssociationFrontEnd::accept(std::span<const LocalT
   return acc;
 }
 
-void AssociationFrontEnd::dropStaleTracks(double t) {
+void AssociationFrontEnd::dropStaleTracks(double t, const std::vector<TrackKey>* accepted) {
   // Tracks that stopped reporting are dropped, then their links in one pass (a pass per
   // dropped track would grow with tracks times links).
   std::set<TrackKey> dropped;
+  // Never a track of this batch (whose reports at their own times may be older than t).
+  std::set<TrackKey> reported;
+  if (accepted) reported.insert(accepted->begin(), accepted->end());
   for (RadarIndex r = 0; r < static_cast<RadarIndex>(tracks_.size()); ++r)
     for (auto it = tracks_[r].begin(); it != tracks_[r].end();) {
-      if (t - it->second.latest.time_s <= ageLimit(r, options_.max_missed_scans)) {
+      if (t - it->second.latest.time_s <= ageLimit(r, options_.max_missed_scans) ||
+          reported.count({r, it->first})) {
         ++it;
         continue;
       }
@@ -262,11 +280,11 @@ bool AssociationFrontEnd::agrees(const Report& mine, const Report& partner) cons
 }
 
 void AssociationFrontEnd::alignTargetScans(const std::vector<TrackKey>& accepted,
-                                           const std::map<TrackKey, std::uint64_t>& cl, double t,
+                                           const std::map<TrackKey, std::uint64_t>& cl,
                                            Scan& out) {
   // Each reporting track with a confirmed cluster takes, from every other member, its latest
-  // report if unused and recent, moved to this time along the member's velocity; every report
-  // goes into at most one target-scan.
+  // report if unused and recent, moved to the time of its own report along the member's
+  // velocity (forwards or backwards); every report goes into at most one target-scan.
   std::map<std::uint64_t, std::vector<TrackKey>> members;
   for (const auto& [k, c] : cl) members[c].push_back(k);
   for (const TrackKey& k : accepted) {
@@ -280,8 +298,8 @@ void AssociationFrontEnd::alignTargetScans(const std::vector<TrackKey>& accepted
     for (const TrackKey& m : members[c->second]) {
       if (m == k) continue;
       Track& other = tracks_[m.first].at(m.second);
-      const double dt = t - other.latest.time_s;
-      if (other.used || dt > options_.max_align_s) continue;
+      const double dt = me.latest.time_s - other.latest.time_s;
+      if (other.used || std::abs(dt) > options_.max_align_s) continue;
       // Moved in the partner radar's own axes, in which its report is polar.
       const RadarSite& partner = sites_[m.first];
       const Vec3 local = localFromPolar(partner, other.latest.polar) +
@@ -310,15 +328,21 @@ void AssociationFrontEnd::alignTargetScans(const std::vector<TrackKey>& accepted
 }
 
 Scan AssociationFrontEnd::process(std::span<const LocalTrackReport> batch,
-                                  const BiasInformation& info) {
+                                  const BiasInformation& info, double time_s) {
   Scan out;
   batch_labels_.assign(batch.size(), kNoLabel);
   if (batch.empty()) return out;
-  const double t = batch[0].time_s;
-  for (const LocalTrackReport& r : batch)
-    if (r.time_s != t)
+  const bool own_times = !std::isnan(time_s);
+  const double t = own_times ? time_s : batch[0].time_s;
+  for (const LocalTrackReport& r : batch) {
+    if (!own_times && r.time_s != t)
       throw InputError("batch", "reports of one batch must share one time: " + std::to_string(t) +
                                     " and " + std::to_string(r.time_s));
+    if (own_times && !(r.time_s <= t))
+      throw InputError("batch", "a report at " + std::to_string(r.time_s) +
+                                    " s is not at or before the batch's time " +
+                                    std::to_string(t) + " s");
+  }
   out.time_s = t;
   counts_.received += static_cast<std::int64_t>(batch.size());
   if (!std::isfinite(t) || t < last_time_) {
@@ -330,8 +354,8 @@ Scan AssociationFrontEnd::process(std::span<const LocalTrackReport> batch,
   }
   last_time_ = t;
   updateBias(info);
-  const Accepted acc = accept(batch, t);
-  dropStaleTracks(t);
+  const Accepted acc = accept(batch, t, own_times);
+  dropStaleTracks(t, own_times ? &acc.keys : nullptr);
   // One association cycle per radar pair with a reporting radar (pairs of two reporting
   // radars once, with the higher index as the B side).
   for (const auto& [b, ids] : acc.by_radar)
@@ -344,7 +368,7 @@ Scan AssociationFrontEnd::process(std::span<const LocalTrackReport> batch,
   relabel(cl);
   for (std::size_t i = 0; i < acc.keys.size(); ++i)
     batch_labels_[acc.index[i]] = label_.at(acc.keys[i]);
-  alignTargetScans(acc.keys, cl, t, out);
+  alignTargetScans(acc.keys, cl, out);
   counts_.pending = counts_.received - counts_.used - counts_.unassociated - counts_.not_aligned -
                     counts_.rejected();
   return out;

@@ -67,6 +67,7 @@ namespace {
 // Predictor: constant velocity with white acceleration q.
 void predictTrack(LocalTrack& t, double time_s, double q) {
   const double dt = time_s - t.time_s;
+  if (dt <= 0.0) return;  // never backwards (a plot of a revolution before the track's time)
   Mat6 F = Mat6::Identity();
   F.topRightCorner<3, 3>() = dt * Mat3::Identity();
   Mat6 Q = Mat6::Zero();
@@ -113,20 +114,92 @@ Assignment assignReports(const std::vector<LocalTrack>& tracks, const std::vecto
                                0.5 * gate);
 }
 
+// Gater and associator of a revolution: each candidate pair is gated with the track predicted
+// to that plot's time. The candidates come from the tracks at the middle of the revolution,
+// within a reach widened by how far a track can move in half its span.
+Assignment assignPlots(const std::vector<LocalTrack>& tracks, const std::vector<Vec3>& z,
+                       const std::vector<Mat3>& R, std::span<const double> times, double gate,
+                       double q) {
+  const auto [lo, hi] = std::minmax_element(times.begin(), times.end());
+  const double mid = 0.5 * (*lo + *hi), half = 0.5 * (*hi - *lo);
+  double reach = 0.0, rz = 0.0;
+  std::vector<Vec3> at_mid;
+  for (const LocalTrack& t : tracks) {
+    LocalTrack p = t;
+    predictTrack(p, std::max(mid, t.time_s) + half, q);  // the widest the position gets
+    const double speed =
+        t.x.tail<3>().norm() + std::sqrt(gate * t.P.bottomRightCorner<3, 3>().trace());
+    reach = std::max(reach, std::sqrt(gate * p.P.topLeftCorner<3, 3>().trace()) + speed * half);
+    at_mid.push_back(t.x.head<3>() + (mid - t.time_s) * t.x.tail<3>());
+  }
+  for (const Mat3& r : R) rz = std::max(rz, r.trace());
+  const double radius = reach + std::sqrt(gate * rz);
+  std::vector<GatedPair> gated;
+  for (const auto& [i, j] : nearbyPairs(at_mid, z, radius)) {
+    LocalTrack p = tracks[static_cast<std::size_t>(i)];
+    predictTrack(p, times[static_cast<std::size_t>(j)], q);
+    const Vec3 d = z[static_cast<std::size_t>(j)] - p.x.head<3>();
+    const Mat3 S = p.P.topLeftCorner<3, 3>() + R[static_cast<std::size_t>(j)];
+    const double d2 = d.dot(S.ldlt().solve(d));
+    if (d2 <= gate) gated.push_back({i, j, d2});
+  }
+  return solveSparseAssignment(static_cast<int>(tracks.size()), static_cast<int>(z.size()), gated,
+                               0.5 * gate);
+}
+
+// Each report's position in the common frame and its converted covariance.
+void convertReports(const RadarSite& site, const std::vector<Report>& reports, std::vector<Vec3>& z,
+                    std::vector<Mat3>& R) {
+  z.resize(reports.size());
+  R.resize(reports.size());
+  for (std::size_t j = 0; j < reports.size(); ++j) {
+    Mat3 J;
+    z[j] = commonFromPolar(site, reports[j].polar, &J);
+    R[j] = convertedCovariance(J, site.sigma);
+  }
+}
+
 }  // namespace
 
 std::vector<LocalTrackReport> LocalTracker::scan(double time_s, const std::vector<Report>& reports,
                                                  std::vector<std::size_t>* report_index) {
-  std::vector<Vec3> z(reports.size());
-  std::vector<Mat3> R(reports.size());
-  for (std::size_t j = 0; j < reports.size(); ++j) {
-    Mat3 J;
-    z[j] = commonFromPolar(site_, reports[j].polar, &J);
-    R[j] = convertedCovariance(J, site_.sigma);
-  }
+  std::vector<Vec3> z;
+  std::vector<Mat3> R;
+  convertReports(site_, reports, z, R);
   for (LocalTrack& t : tracks_) predictTrack(t, time_s, options_.process_noise);
   const Assignment sol = assignReports(tracks_, z, R, options_.gate);
-  // Updater, initiator, deleter.
+  return update(sol, z, R, reports, time_s, {}, report_index);
+}
+
+std::vector<LocalTrackReport> LocalTracker::revolution(const std::vector<Report>& reports,
+                                                       std::span<const double> times,
+                                                       std::vector<std::size_t>* report_index) {
+  if (times.size() != reports.size())
+    throw InputError("times", "a revolution of " + std::to_string(reports.size()) +
+                                  " reports has " + std::to_string(times.size()) + " times");
+  for (double t : times)
+    if (!std::isfinite(t)) throw InputError("times", "must be finite, got " + std::to_string(t));
+  std::vector<Vec3> z;
+  std::vector<Mat3> R;
+  convertReports(site_, reports, z, R);
+  if (reports.empty() || tracks_.empty()) {
+    Assignment none;
+    none.row_to_col.assign(tracks_.size(), -1);
+    none.col_to_row.assign(reports.size(), -1);
+    return update(none, z, R, reports, 0.0, times, report_index);
+  }
+  const Assignment sol = assignPlots(tracks_, z, R, times, options_.gate, options_.process_noise);
+  return update(sol, z, R, reports, 0.0, times, report_index);
+}
+
+std::vector<LocalTrackReport> LocalTracker::update(const Assignment& sol,
+                                                   const std::vector<Vec3>& z,
+                                                   const std::vector<Mat3>& R,
+                                                   const std::vector<Report>& reports,
+                                                   double time_s, std::span<const double> times,
+                                                   std::vector<std::size_t>* report_index) {
+  const bool own_times = !times.empty() || reports.empty();
+  auto timeOf = [&](std::size_t j) { return own_times ? times[j] : time_s; };
   std::vector<LocalTrackReport> out;
   if (report_index) report_index->clear();
   std::vector<LocalTrack> kept;
@@ -134,8 +207,10 @@ std::vector<LocalTrackReport> LocalTracker::scan(double time_s, const std::vecto
     LocalTrack& t = tracks_[i];
     ++t.age;
     const int j = sol.row_to_col[i];
+    const auto ju = static_cast<std::size_t>(j);
     if (j >= 0) {
-      updateTrack(t, z[static_cast<std::size_t>(j)], R[static_cast<std::size_t>(j)]);
+      if (own_times) predictTrack(t, times[ju], options_.process_noise);
+      updateTrack(t, z[ju], R[ju]);
       ++t.hits;
       t.misses = 0;
       if (!t.confirmed && t.hits >= options_.confirm_hits) t.confirmed = true;
@@ -145,9 +220,8 @@ std::vector<LocalTrackReport> LocalTracker::scan(double time_s, const std::vecto
     const bool failed_initiation = !t.confirmed && t.age >= options_.confirm_window;
     if (t.misses >= options_.delete_misses || failed_initiation) continue;
     if (t.confirmed && j >= 0) {
-      out.push_back({time_s, reports[static_cast<std::size_t>(j)].radar, t.id, t.x, t.P,
-                     reports[static_cast<std::size_t>(j)].polar});
-      if (report_index) report_index->push_back(static_cast<std::size_t>(j));
+      out.push_back({timeOf(ju), reports[ju].radar, t.id, t.x, t.P, reports[ju].polar});
+      if (report_index) report_index->push_back(ju);
     }
     kept.push_back(t);
   }
@@ -155,7 +229,7 @@ std::vector<LocalTrackReport> LocalTracker::scan(double time_s, const std::vecto
     if (sol.col_to_row[j] >= 0) continue;
     LocalTrack t;
     t.id = next_id_++;
-    t.time_s = time_s;
+    t.time_s = timeOf(j);
     t.x.head<3>() = z[j];
     t.P.setZero();
     t.P.topLeftCorner<3, 3>() = R[j];

@@ -398,13 +398,6 @@ void runRegister(RegisterArgs a) {
     WholeInput whole = readWhole(a, *in, source, sites);
     asterix = whole.asterix;
     start(whole.feed->labelled(), whole.together);
-    // A recording with no plot to use has nothing to register either way: it is reported.
-    if (!a.asterix.empty() && !reg->pipeline().options().direct_labels && !whole.together &&
-        asterix && asterix->plots_used > 0)
-      throw InputError("--asterix",
-                       "the plots carry each its own time (not in scans), which the local "
-                       "trackers of estimated association cannot take: register them by their "
-                       "Mode S addresses with --estimator dynamic");
     feed = std::move(whole.feed);
   }
   // A live feed goes through the reorder window.

@@ -103,6 +103,7 @@ void PipelineOptions::validate() const {
   }
   association.validate();
   tracker.validate();
+  revolution.validate();
   tracked_residuals.validate();
   check_options.validate();
   if (estimator.kind == EstimatorKind::kAskf && !direct_labels)
@@ -238,10 +239,12 @@ Pipeline::Pipeline(Network network, std::shared_ptr<const BiasModel> model, Pipe
       options_.association.prior_mean = priorMean(network_);
     front_end_ = std::make_unique<association::AssociationFrontEnd>(
         network_.sites, model_, options_.association, track_labels_);
-    for (std::size_t r = 0; r < m; ++r)
+    for (std::size_t r = 0; r < m; ++r) {
       trackers_.emplace_back(
           network_.sites[r], options_.tracker,
           options_.first_track_id.empty() ? 1000 * (r + 1) : options_.first_track_id[r]);
+      splitters_.emplace_back(options_.revolution, options_.time_stamps);
+    }
   }
   const bool checks =
       options_.checks == PipelineOptions::Checks::kOn ||
@@ -387,18 +390,56 @@ void Pipeline::addReferences(double time_s, std::vector<ReferenceReport> referen
   for (ReferenceReport& r : references) pending_references_.push_back(std::move(r));
 }
 
+void Pipeline::addNorthMarker(RadarIndex radar, double time_s) {
+  ++counts_.north_markers;
+  if (radar < 0 || static_cast<std::size_t>(radar) >= network_.sites.size())
+    throw InputError("radar", "radar index " + std::to_string(radar) +
+                                  " is outside the network (" +
+                                  std::to_string(network_.sites.size()) + " radars)");
+  if (!std::isfinite(time_s)) {
+    std::ostringstream os;
+    os << "must be finite, got " << time_s;
+    throw InputError("time_s", os.str());
+  }
+  if (time_s <= last_time_ || time_s < pending_time_) {
+    ++counts_.rejected_out_of_order_markers;
+    return;
+  }
+  if (time_s > pending_time_) flush();
+  pending_time_ = time_s;
+  pending_batch_ = true;
+  pending_north_.push_back(radar);
+}
+
 void Pipeline::flush() {
   if (!pending_batch_) return;
   process();
   pending_.clear();
   pending_references_.clear();
+  pending_north_.clear();
   pending_batch_ = false;
   last_time_ = pending_time_;
 }
 
 void Pipeline::finish() {
   flush();
-  if (front_end_) front_end_->finish();
+  if (front_end_) {
+    // The revolutions still open are complete: the data end.
+    batch_.clear();
+    batch_labels_.clear();
+    bool any_labels = false;
+    std::vector<association::Revolution> done;
+    for (std::size_t r = 0; r < splitters_.size(); ++r) {
+      done.clear();
+      splitters_[r].close(done);
+      for (const association::Revolution& rev : done)
+        trackRevolution(static_cast<RadarIndex>(r), rev, any_labels);
+    }
+    if (!batch_.empty()) associate(last_time_, any_labels);
+    releasePlots(last_time_, true);
+    counts_.in_open_revolutions = 0;
+    front_end_->finish();
+  }
 }
 
 void Pipeline::process() {
@@ -421,48 +462,7 @@ void Pipeline::process() {
     monitor(scan);
     return;
   }
-  counts_.references_not_used += static_cast<std::int64_t>(pending_references_.size());
-  batch_.clear();
-  batch_labels_.clear();
-  bool any_labels = false;
-  for (const RadarScan& s : pending_) {
-    any_labels = any_labels || !s.labels.empty();
-    const auto tracks = trackers_[static_cast<std::size_t>(s.radar)].scan(t, s.reports, &index_);
-    for (std::size_t i = 0; i < tracks.size(); ++i) {
-      batch_.push_back(tracks[i]);
-      batch_labels_.push_back(s.labels.empty() ? association::kNoLabel : s.labels[index_[i]]);
-    }
-    counts_.tracked += static_cast<std::int64_t>(tracks.size());
-    counts_.untracked += static_cast<std::int64_t>(s.reports.size() - tracks.size());
-  }
-  if (any_labels) track_labels_->update(batch_, batch_labels_);
-  const Scan aligned = front_end_->process(batch_, estimator_->information());
-  if (any_labels || track_labels_->size() > 0)  // only the live tracks' labels are kept
-    track_labels_->retain(
-        [&](RadarIndex r, std::uint64_t id) { return front_end_->hasTrack(r, id); });
-  if (!front_end_->restartPending() && !aligned.reports.empty()) monitor(aligned);
-  if (front_end_->restartPending()) {
-    // The joint loop diverged: the estimators restart with no data, as the front end did.
-    intake_replaced_ = intake();
-    intake_before_younger_ = IntakeCounts{};
-    estimator_ = makeEstimator(network_, model_, options_.estimator);
-    younger_.reset();
-    started_ = false;
-    front_end_->restarted();
-    ++counts_.restarts;
-  } else if (options_.estimator.kind == EstimatorKind::kDynamic) {
-    // The motion model takes the radars' own plots (their errors are independent in time,
-    // unlike the time-aligned track reports), labelled by the front end's aircraft labels.
-    Scan plots;
-    plots.time_s = t;
-    const std::vector<std::uint64_t>& labels = front_end_->batchLabels();
-    for (std::size_t k = 0; k < batch_.size(); ++k)
-      if (labels[k] != association::kNoLabel)
-        plots.reports.push_back({batch_[k].radar, labels[k], batch_[k].polar});
-    if (!plots.reports.empty()) feed(plots);
-  } else if (!aligned.reports.empty()) {
-    feed(aligned);
-  }
+  processTracked(t);
 }
 
 void Pipeline::feed(const Scan& scan) {

@@ -75,6 +75,8 @@ PipelineState Pipeline::state() {
   for (const auto& t : trackers_) s.trackers.push_back(t.state());
   if (front_end_) s.front_end = front_end_->state();
   s.track_labels = track_labels_->entries();
+  for (const auto& sp : splitters_) s.revolutions.push_back(sp.state());
+  s.held_plots = held_plots_;
   s.counts = counts_;
   s.last_time_s = last_time_;
   if (monitor_) s.monitor = monitor_->state();
@@ -144,10 +146,12 @@ void checkStateCounts(const PipelineState& s) {
 
 void Pipeline::restoreTrackedPath(const PipelineState& s,
                                   std::vector<association::LocalTracker>& trackers,
+                                  std::vector<association::RevolutionSplitter>& splitters,
                                   std::unique_ptr<association::AssociationFrontEnd>& front_end,
                                   association::TrackLabels& labels) const {
   if (!front_end_) {
-    if (s.front_end || !s.trackers.empty() || !s.track_labels.empty())
+    if (s.front_end || !s.trackers.empty() || !s.track_labels.empty() ||
+        !s.revolutions.empty() || !s.held_plots.empty())
       throw InputError("state.front_end", "the direct path has no trackers or front end");
     return;
   }
@@ -165,6 +169,21 @@ void Pipeline::restoreTrackedPath(const PipelineState& s,
     front_end = std::make_unique<association::AssociationFrontEnd>(
         network_.sites, model_, options_.association, track_labels_);
     front_end->restore(*s.front_end);
+    field = "revolutions";
+    // States written before revolutions were kept have none: every revolution starts afresh.
+    if (!s.revolutions.empty() && s.revolutions.size() != splitters.size())
+      throw InputError("size", "must have one entry per radar (" +
+                                   std::to_string(splitters.size()) + "), got " +
+                                   std::to_string(s.revolutions.size()));
+    for (std::size_t r = 0; r < s.revolutions.size(); ++r) {
+      field = "revolutions[" + std::to_string(r) + "]";
+      splitters[r].restore(s.revolutions[r]);
+    }
+    field = "held_plots";
+    for (const auto& [t, p] : s.held_plots)
+      if (!std::isfinite(t) || p.radar < 0 ||
+          static_cast<std::size_t>(p.radar) >= network_.sites.size())
+        throw InputError("time_s", "a held plot needs a finite time and a radar of the network");
     field = "track_labels";
     labels.restore(s.track_labels);
     for (const auto& [k, l] : s.track_labels)
@@ -192,15 +211,18 @@ void Pipeline::restore(const PipelineState& s) {
     restoreEstimator(*younger, *s.younger, "state.younger");
   }
   std::vector<association::LocalTracker> trackers = trackers_;
+  std::vector<association::RevolutionSplitter> splitters = splitters_;
   std::unique_ptr<association::AssociationFrontEnd> front_end;
   association::TrackLabels labels;
-  restoreTrackedPath(s, trackers, front_end, labels);
+  restoreTrackedPath(s, trackers, splitters, front_end, labels);
   std::unique_ptr<graph::EdgeMonitor> monitor;
   if (monitor_ && s.monitor) {
     monitor = std::make_unique<graph::EdgeMonitor>(*monitor_);
     monitor->restore(*s.monitor);
   }
   trackers_ = std::move(trackers);
+  splitters_ = std::move(splitters);
+  held_plots_ = s.held_plots;
   *track_labels_ = std::move(labels);
   if (front_end) front_end_ = std::move(front_end);
   if (monitor) monitor_ = std::move(monitor);

@@ -26,6 +26,10 @@ using detail::readRadarIndex;
 using detail::readTracker;
 using detail::readTrackLabels;
 using detail::trackerJson;
+using detail::heldPlotsJson;
+using detail::readHeldPlots;
+using detail::readRevolution;
+using detail::revolutionJson;
 using detail::vec;
 
 constexpr const char* kFormat = "radreg-state";
@@ -213,7 +217,8 @@ PipelineCounts readPipelineCounts(const Reader& c) {
   PipelineCounts n;
   c.object({"received", "rejected_out_of_order", "rejected_out_of_order_references", "untracked",
             "tracked", "direct", "restarts", "window_replacements", "references_not_used"},
-           {"rejected_implausible"});
+           {"rejected_implausible", "north_markers", "rejected_out_of_order_markers",
+            "in_open_revolutions"});
   n.received = c.at("received").integer();
   n.rejected_out_of_order = c.at("rejected_out_of_order").integer();
   n.rejected_out_of_order_references = c.at("rejected_out_of_order_references").integer();
@@ -225,6 +230,11 @@ PipelineCounts readPipelineCounts(const Reader& c) {
   n.references_not_used = c.at("references_not_used").integer();
   if (c.has("rejected_implausible"))  // states written before the check have none
     n.rejected_implausible = c.at("rejected_implausible").integer();
+  // States written before revolutions were kept have none of these.
+  if (c.has("north_markers")) n.north_markers = c.at("north_markers").integer();
+  if (c.has("rejected_out_of_order_markers"))
+    n.rejected_out_of_order_markers = c.at("rejected_out_of_order_markers").integer();
+  if (c.has("in_open_revolutions")) n.in_open_revolutions = c.at("in_open_revolutions").integer();
   return n;
 }
 
@@ -241,7 +251,7 @@ PipelineState readDocument(const json& doc) {
       {"format", "version", "sites", "estimator_kind", "fusion", "window_s", "direct_labels",
        "estimator", "younger", "started", "started_s", "younger_started_s", "intake_before_younger",
        "intake_replaced", "trackers", "front_end", "track_labels", "counts", "last_time_s"},
-      {"monitor"});
+      {"monitor", "revolutions", "held_plots"});
   PipelineState s;
   const Reader sites = r.at("sites");
   for (std::size_t i = 0, n = sites.size(); i < n; ++i) s.sites.push_back(readSiteOf(sites.at(i)));
@@ -265,6 +275,12 @@ PipelineState readDocument(const json& doc) {
     s.trackers.push_back(readTracker(trackers.at(i)));
   if (!doc["front_end"].is_null()) s.front_end = readFrontEnd(r.at("front_end"));
   for (const auto& entry : readTrackLabels(r.at("track_labels"))) s.track_labels.push_back(entry);
+  if (r.has("revolutions")) {  // states written before revolutions were kept have none
+    const Reader revs = r.at("revolutions");
+    for (std::size_t i = 0, n = revs.size(); i < n; ++i)
+      s.revolutions.push_back(readRevolution(revs.at(i)));
+  }
+  if (r.has("held_plots")) s.held_plots = readHeldPlots(r.at("held_plots"));
   s.counts = readPipelineCounts(r.at("counts"));
   s.last_time_s = r.at("last_time_s").time();
   // States written before the network checks, or with them off, have none.
@@ -292,6 +308,8 @@ std::string stateToJson(const PipelineState& s) {
   for (const auto& t : s.trackers) trackers.push_back(trackerJson(t));
   json trackLabels = json::array();
   for (const auto& [k, l] : s.track_labels) trackLabels.push_back({k.first, k.second, l});
+  json revolutions = json::array();
+  for (const auto& v : s.revolutions) revolutions.push_back(revolutionJson(v));
   json doc = {{"format", kFormat},
               {"version", kVersion},
               {"sites", std::move(sites)},
@@ -309,6 +327,8 @@ std::string stateToJson(const PipelineState& s) {
               {"trackers", trackers},
               {"front_end", s.front_end ? frontEndJson(*s.front_end) : json(nullptr)},
               {"track_labels", trackLabels},
+              {"revolutions", revolutions},
+              {"held_plots", heldPlotsJson(s.held_plots)},
               {"monitor", s.monitor ? monitorJson(*s.monitor) : json(nullptr)},
               {"counts",
                {{"received", s.counts.received},
@@ -320,7 +340,10 @@ std::string stateToJson(const PipelineState& s) {
                 {"direct", s.counts.direct},
                 {"restarts", s.counts.restarts},
                 {"window_replacements", s.counts.window_replacements},
-                {"references_not_used", s.counts.references_not_used}}},
+                {"references_not_used", s.counts.references_not_used},
+                {"north_markers", s.counts.north_markers},
+                {"rejected_out_of_order_markers", s.counts.rejected_out_of_order_markers},
+                {"in_open_revolutions", s.counts.in_open_revolutions}}},
               {"last_time_s", time(s.last_time_s)}};
   return doc.dump(1) + "\n";
 }

@@ -4,6 +4,8 @@
 
 #include "detail/state_io_tracks.hpp"
 
+#include "radreg/engine/error.hpp"
+
 namespace radreg::pipeline::detail {
 
 namespace {
@@ -201,6 +203,71 @@ association::AssociationFrontEnd::State readFrontEnd(const Reader& r) {
   for (const auto& entry : readTrackLabels(r.at("labels"))) s.labels.push_back(entry);
   s.next_label = r.at("next_label").unsignedInteger();
   return s;
+}
+
+}  // namespace radreg::pipeline::detail
+
+namespace radreg::pipeline::detail {
+
+namespace {
+
+json plotRow(double time_s, const Report& r) {
+  return {time_s,       r.radar,       r.target, r.polar[0], r.polar[1], r.polar[2],
+          r.extra_sigma_m};
+}
+
+std::pair<double, Report> readPlotRow(const Reader& row) {
+  if (row.size() != 7) row.fail("must be [time_s, radar, target, range, azimuth, elevation, extra]");
+  Report r;
+  r.radar = readRadarIndex(row.at(1));
+  r.target = row.at(2).unsignedInteger();
+  for (std::size_t k = 0; k < 3; ++k) r.polar[static_cast<int>(k)] = row.at(3 + k).number();
+  r.extra_sigma_m = row.at(6).number();
+  return {row.at(std::size_t{0}).number(), r};
+}
+
+}  // namespace
+
+json revolutionJson(const association::RevolutionSplitter::State& s) {
+  json plots = json::array();
+  const association::Revolution& o = s.open;
+  for (std::size_t i = 0; i < o.reports.size(); ++i) {
+    json row = plotRow(o.times[i], o.reports[i]);
+    row[2] = o.labels[i];  // the report's label, as the feed gave it
+    plots.push_back(std::move(row));
+  }
+  return {{"stamps", association::toString(s.stamps)}, {"open", std::move(plots)}};
+}
+
+association::RevolutionSplitter::State readRevolution(const Reader& r) {
+  r.object({"stamps", "open"});
+  association::RevolutionSplitter::State s;
+  try {
+    s.stamps = association::timeStampsFromString(r.at("stamps").string(), "stamps");
+  } catch (const InputError& e) {
+    r.at("stamps").fail(e.what());
+  }
+  const Reader open = r.at("open");
+  for (std::size_t i = 0, n = open.size(); i < n; ++i) {
+    auto [t, rep] = readPlotRow(open.at(i));
+    s.open.times.push_back(t);
+    s.open.labels.push_back(rep.target);
+    rep.target = 0;
+    s.open.reports.push_back(rep);
+  }
+  return s;
+}
+
+json heldPlotsJson(const std::vector<std::pair<double, Report>>& plots) {
+  json out = json::array();
+  for (const auto& [t, r] : plots) out.push_back(plotRow(t, r));
+  return out;
+}
+
+std::vector<std::pair<double, Report>> readHeldPlots(const Reader& r) {
+  std::vector<std::pair<double, Report>> out;
+  for (std::size_t i = 0, n = r.size(); i < n; ++i) out.push_back(readPlotRow(r.at(i)));
+  return out;
 }
 
 }  // namespace radreg::pipeline::detail

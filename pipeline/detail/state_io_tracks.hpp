@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "radreg/association/front_end.hpp"
+#include "radreg/association/revolution.hpp"
 #include "radreg/association/tracker.hpp"
 #include "radreg/engine/state_node.hpp"
 
@@ -55,6 +56,11 @@ json trackerJson(const association::LocalTracker::State& t);
 json frontEndJson(const association::AssociationFrontEnd::State& f);
 association::LocalTracker::State readTracker(const Reader& r);
 association::AssociationFrontEnd::State readFrontEnd(const Reader& r);
+json revolutionJson(const association::RevolutionSplitter::State& s);
+association::RevolutionSplitter::State readRevolution(const Reader& r);
+/// Plots as [time_s, radar, target, range, azimuth, elevation] rows.
+json heldPlotsJson(const std::vector<std::pair<double, Report>>& plots);
+std::vector<std::pair<double, Report>> readHeldPlots(const Reader& r);
 /// A list of [radar, local_id, label]: the front end's and the pipeline's track labels.
 std::vector<std::pair<std::pair<RadarIndex, std::uint64_t>, std::uint64_t>> readTrackLabels(
     const Reader& labels);

@@ -127,10 +127,15 @@ class AssociationFrontEnd {
                       AssociationOptions options = {},
                       std::shared_ptr<const TrackIdentity> identity = nullptr);
 
-  /// Processes all local track reports that share one time (one or several radars). `info` is
-  /// the registration's data information so far. Returns the time-aligned target-scans this
-  /// batch completes, labelled by cluster, for the estimator.
-  Scan process(std::span<const LocalTrackReport> batch, const BiasInformation& info);
+  /// Processes a batch of local track reports (one or several radars). `info` is the
+  /// registration's data information so far. Returns the time-aligned target-scans this batch
+  /// completes, labelled by cluster, for the estimator.
+  /// Without `time_s` the reports share one time, the batch's. With it, each report is at its
+  /// own time, at most `time_s` (a radar's revolution of plots stamped as the beam passed them):
+  /// the association cycle predicts every track to `time_s`, and a report's partners are moved
+  /// to the report's own time (docs/model.md sec. 11c). Batch times must not decrease.
+  Scan process(std::span<const LocalTrackReport> batch, const BiasInformation& info,
+               double time_s = std::numeric_limits<double>::quiet_NaN());
   /// Decides the reports still pending (counts them unassociated or not aligned).
   void finish();
 
@@ -227,11 +232,11 @@ class AssociationFrontEnd {
     std::vector<std::size_t> index;
     std::map<RadarIndex, std::vector<std::uint64_t>> by_radar;
   };
-  Accepted accept(std::span<const LocalTrackReport> batch, double t);
-  void dropStaleTracks(double t);
+  Accepted accept(std::span<const LocalTrackReport> batch, double t, bool own_times);
+  void dropStaleTracks(double t, const std::vector<TrackKey>* accepted);
   /// The target-scans of this batch's clustered tracks, into `out`.
   void alignTargetScans(const std::vector<TrackKey>& accepted,
-                        const std::map<TrackKey, std::uint64_t>& clusters, double t, Scan& out);
+                        const std::map<TrackKey, std::uint64_t>& clusters, Scan& out);
   /// A report's compensated position, its covariance and d(position)/d(bias).
   void compensatedPoint(const Report& rep, Vec3& p, Mat3& P, Mat3B& D) const;
   /// Whether two reports of one target-scan are within the gate of each other.

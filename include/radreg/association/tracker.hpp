@@ -6,12 +6,15 @@
 
 #include <cstdint>
 #include <random>
+#include <span>
 #include <vector>
 
 #include "radreg/association/local_track.hpp"
 #include "radreg/engine/network.hpp"
 
 namespace radreg::association {
+
+struct Assignment;
 
 struct TrackerOptions {
   double process_noise = 1.0;  ///< White acceleration, m/s^2. Default 1.
@@ -42,6 +45,14 @@ class LocalTracker {
   /// output i (for scoring against the simulator's truth).
   std::vector<LocalTrackReport> scan(double time_s, const std::vector<Report>& reports,
                                      std::vector<std::size_t>* report_index = nullptr);
+  /// One antenna revolution of this radar's plots, each stamped when the beam passed it
+  /// (`times[j]` for `reports[j]`, any order). Each track is predicted to the time of every
+  /// plot it is gated against (docs/model.md sec. 11c), so one revolution is one scan for the
+  /// initiator and the deleter however long the antenna took. The reports come out at their
+  /// plots' times. Throws InputError unless there is one finite time per report.
+  std::vector<LocalTrackReport> revolution(const std::vector<Report>& reports,
+                                           std::span<const double> times,
+                                           std::vector<std::size_t>* report_index = nullptr);
   const std::vector<LocalTrack>& tracks() const { return tracks_; }
   /// Exchanges the numbers of two tracks (a tracker fault, for robustness tests).
   void swapIds(std::uint64_t a, std::uint64_t b);
@@ -57,6 +68,14 @@ class LocalTracker {
   void restore(const State& state);
 
  private:
+  // The updater, initiator and deleter after an assignment; `times` empty: every report and
+  // track at `time_s` (the tracks already predicted to it), else each report at its own time.
+  std::vector<LocalTrackReport> update(const Assignment& sol, const std::vector<Vec3>& z,
+                                       const std::vector<Mat3>& R,
+                                       const std::vector<Report>& reports, double time_s,
+                                       std::span<const double> times,
+                                       std::vector<std::size_t>* report_index);
+
   RadarSite site_;
   TrackerOptions options_;
   std::uint64_t next_id_;

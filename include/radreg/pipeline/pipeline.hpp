@@ -29,6 +29,7 @@
 #include <vector>
 
 #include "radreg/association/front_end.hpp"
+#include "radreg/association/revolution.hpp"
 #include "radreg/association/tracker.hpp"
 #include "radreg/engine/askf_estimator.hpp"
 #include "radreg/engine/bias_model.hpp"
@@ -126,6 +127,14 @@ struct PipelineOptions {
   /// false: labelled reports go through the trackers and the front end's truth mode.
   bool direct_labels = false;
   association::TrackerOptions tracker;
+  /// How the radars stamp their reports, on the tracked path (docs/model.md sec. 11c):
+  /// kUnknown (default) tells it per radar from the data (a time whose reports spread in
+  /// azimuth is a scan); kPerScan, every report of one radar and time is one antenna
+  /// revolution; kPerPlot, each report carries the time the beam passed it, and the local
+  /// trackers take them a revolution at a time (`revolution` says where one ends). The direct
+  /// path's estimators take reports at any times.
+  association::TimeStamps time_stamps = association::TimeStamps::kUnknown;
+  association::RevolutionOptions revolution;
   /// Where each radar's local track numbers start (one per radar); empty (default): radar r
   /// numbers from 1000 * (r + 1). Numbers mean nothing beyond their radar.
   std::vector<std::uint64_t> first_track_id;
@@ -212,6 +221,12 @@ struct PipelineCounts {
   /// Reference reports given on the tracked path, which does not use them (the front end
   /// associates radar tracks only): counted here, not lost.
   std::int64_t references_not_used = 0;
+  /// North markers received (addNorthMarker), and those older than a time already processed.
+  std::int64_t north_markers = 0;
+  std::int64_t rejected_out_of_order_markers = 0;
+  /// Plots held on the tracked path in an antenna revolution not yet complete (per-plot time
+  /// stamps): a snapshot, given to the trackers when the revolution ends or at finish().
+  std::int64_t in_open_revolutions = 0;
 };
 
 /// Everything a Pipeline has learnt, as plain data (written and read by pipeline/state_io.hpp).
@@ -233,6 +248,11 @@ struct PipelineState {
   /// The tracked path's local trackers (one per radar) and front end.
   std::vector<association::LocalTracker::State> trackers;
   std::optional<association::AssociationFrontEnd::State> front_end;
+  /// The tracked path's antenna revolutions in progress (one per radar), and the radars' own
+  /// plots labelled by the front end but not yet given to the dynamic estimator (held until no
+  /// revolution still open can hold an earlier plot).
+  std::vector<association::RevolutionSplitter::State> revolutions;
+  std::vector<std::pair<double, Report>> held_plots;
   /// The tracked path's labelled tracks (TrackLabels::entries()).
   std::vector<std::pair<association::TrackLabels::Key, std::uint64_t>> track_labels;
   PipelineCounts counts;
@@ -259,6 +279,10 @@ class Pipeline {
   /// batch at `time_s`: on the direct path the estimator then sees a scan at that time even if
   /// no radar reported.
   void addReferences(double time_s, std::vector<ReferenceReport> references);
+  /// `radar`'s antenna passed north at `time_s` (an ASTERIX CAT034 north marker): on the
+  /// tracked path its open revolution is complete. Times as for addRadarScan; a marker goes
+  /// before the reports of its own time.
+  void addNorthMarker(RadarIndex radar, double time_s);
   /// Processes the buffered reports.
   void flush();
   /// Processes the buffered reports and decides the front end's pending ones.
@@ -308,9 +332,18 @@ class Pipeline {
 
  private:
   void process();
+  // The tracked path (pipeline_tracked.cpp): this batch's scans split into revolutions, the
+  // complete ones tracked, the track reports associated, and the estimator fed.
+  void processTracked(double t);
+  void trackRevolution(RadarIndex radar, const association::Revolution& rev, bool& any_labels);
+  void associate(double t, bool any_labels);
+  // The held plots no open revolution can precede, to the dynamic estimator in time order
+  // (all of them with `all`).
+  void releasePlots(double t, bool all);
   void feed(const Scan& scan);
   // The state's trackers, front end and labels, restored into the given new objects.
   void restoreTrackedPath(const PipelineState& s, std::vector<association::LocalTracker>& trackers,
+                          std::vector<association::RevolutionSplitter>& splitters,
                           std::unique_ptr<association::AssociationFrontEnd>& front_end,
                           association::TrackLabels& labels) const;
   void addPlausible(const RadarScan& scan);
@@ -332,6 +365,9 @@ class Pipeline {
   std::shared_ptr<association::TrackLabels> track_labels_;  // shared with the front end
   std::vector<RadarScan> pending_;
   std::vector<ReferenceReport> pending_references_;
+  std::vector<RadarIndex> pending_north_;
+  std::vector<association::RevolutionSplitter> splitters_;  // tracked path, one per radar
+  std::vector<std::pair<double, Report>> held_plots_;       // tracked path, dynamic estimator
   bool pending_batch_ = false;
   double pending_time_;
   double last_time_;

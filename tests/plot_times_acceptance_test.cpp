@@ -1,0 +1,277 @@
+// Reports each stamped at its own time (when the antenna's beam passed the target, as real
+// surveillance radars stamp their plots), from a generator written apart from sim/: three
+// radars turning at their own periods and phases, twelve aircraft on straight lines, positions
+// taken at each plot's own time. Through the same data path as `radreg register` (a recorded
+// feed, the options resolved from what the data carry), for pseudo-measurements and the dynamic
+// estimator, with the aircraft labelled and with the association estimated.
+//
+// Over kRuns runs with fixed seeds (printed on failure), per bias component:
+// - honest sigmas: the RMS of (estimate - truth) / sigma lies in 0.7-1.4. Its square is
+//   chi-square with kRuns dof over kRuns when the sigma is right; with 60 runs, each end of that
+//   window is beyond the 1e-4 tail;
+// - near the bound: the RMS of (estimate - truth) / bound is at most 1.3, the bound being
+//   radreg's Cramer-Rao bound of the run's own plots (engine/bounds.hpp): the dynamic bound
+//   for the dynamic estimator, and for pseudo-measurements the static bound of the target-scans
+//   the plots make when each radar's latest plot of an aircraft is paired with the next plot of
+//   another radar (the information the time-aligned reports would hold if alignment were
+//   free). 1.3^2 = 1.69 lies beyond the 1e-4 tail of chi-square(60) / 60.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <memory>
+#include <optional>
+#include <random>
+#include <string>
+#include <vector>
+
+#include <Eigen/Cholesky>
+#include <Eigen/LU>
+
+#include "radreg/engine/bounds.hpp"
+#include "radreg/pipeline/feed.hpp"
+#include "radreg/pipeline/registration.hpp"
+
+namespace radreg::pipeline {
+namespace {
+
+constexpr int kRuns = 60;
+constexpr std::uint64_t kSeed = 20261224;
+constexpr double kPiHere = 3.14159265358979323846;
+constexpr double kDeg = kPiHere / 180.0;
+constexpr double kDuration = 400.0;
+constexpr double kDetection = 0.9;
+
+// ---- The independent generator -----------------------------------------------------------
+
+struct Radar {
+  const char* id;
+  Eigen::Vector3d site, sigma, bias;  // m; m, rad, rad
+  double period_s, phase_s;           // one turn; the first pass through north
+};
+
+const std::vector<Radar> kRadars = {
+    {"A", {-30000.0, 0.0, 0.0}, {50.0, 0.1 * kDeg, 0.1 * kDeg}, {-30.0, 0.1 * kDeg, -0.05 * kDeg},
+     4.0, 0.3},
+    {"B", {30000.0, 0.0, 0.0}, {40.0, 0.12 * kDeg, 0.08 * kDeg}, {50.0, -0.3 * kDeg, 0.3 * kDeg},
+     5.0, 1.7},
+    {"C", {0.0, 40000.0, 0.0}, {60.0, 0.1 * kDeg, 0.1 * kDeg}, {20.0, 0.2 * kDeg, -0.1 * kDeg},
+     4.8, 2.9}};
+
+struct Aircraft {
+  Eigen::Vector3d p0, v;
+  Eigen::Vector3d at(double t) const { return p0 + t * v; }
+};
+
+struct Plot {
+  double time_s;
+  int radar, aircraft;
+  Eigen::Vector3d truth;     // the aircraft's position at time_s
+  Eigen::Vector3d measured;  // range m, azimuth rad, elevation rad
+};
+
+// Range, azimuth from North clockwise in [0, 2 pi), elevation: written out here.
+Eigen::Vector3d polarOf(const Eigen::Vector3d& d) {
+  double az = std::atan2(d.x(), d.y());
+  if (az < 0.0) az += 2.0 * kPiHere;
+  return {d.norm(), az, std::atan2(d.z(), std::hypot(d.x(), d.y()))};
+}
+
+std::vector<Aircraft> drawAircraft(std::mt19937_64& rng) {
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  std::vector<Aircraft> out(12);
+  for (Aircraft& a : out) {
+    const double r = 20000.0 + 60000.0 * u(rng), b = 2.0 * kPiHere * u(rng);
+    a.p0 = {r * std::sin(b), r * std::cos(b), 2000.0 + 9000.0 * u(rng)};
+    const double speed = 100.0 + 150.0 * u(rng), course = 2.0 * kPiHere * u(rng);
+    a.v = {speed * std::sin(course), speed * std::cos(course), 0.0};
+  }
+  return out;
+}
+
+// The time in [t0, t0 + period) at which the beam, at north at t0, points at the aircraft: the
+// fixed point of t = t0 + azimuth(t) / 2 pi x period. None when it does not settle (an aircraft
+// crossing north as the beam does, seen in one turn or the next): that plot is left out.
+std::optional<double> beamTime(const Radar& radar, const Aircraft& a, double t0) {
+  double t = t0;
+  for (int i = 0; i < 30; ++i) {
+    const double next =
+        t0 + polarOf(a.at(t) - radar.site)[1] / (2.0 * kPiHere) * radar.period_s;
+    if (std::abs(next - t) < 1e-9) return next;
+    t = next;
+  }
+  return std::nullopt;
+}
+
+std::vector<Plot> generate(const std::vector<Aircraft>& aircraft, std::mt19937_64& rng) {
+  std::normal_distribution<double> n;
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  std::vector<Plot> plots;
+  for (int r = 0; r < static_cast<int>(kRadars.size()); ++r) {
+    const Radar& radar = kRadars[static_cast<std::size_t>(r)];
+    for (double t0 = radar.phase_s; t0 < kDuration; t0 += radar.period_s)
+      for (int k = 0; k < static_cast<int>(aircraft.size()); ++k) {
+        const std::optional<double> t = beamTime(radar, aircraft[static_cast<std::size_t>(k)], t0);
+        const bool detected = u(rng) < kDetection;
+        if (!t || !detected) continue;
+        Plot p{*t, r, k, aircraft[static_cast<std::size_t>(k)].at(*t), {}};
+        p.measured = polarOf(p.truth - radar.site) + radar.bias;
+        for (int c = 0; c < 3; ++c) p.measured[c] += radar.sigma[c] * n(rng);
+        plots.push_back(p);
+      }
+  }
+  std::sort(plots.begin(), plots.end(),
+            [](const Plot& a, const Plot& b) { return a.time_s < b.time_s; });
+  return plots;
+}
+
+// ---- Bounds: radreg's, on this run's plots -----------------------------------------------
+
+std::vector<RadarSite> sites() {
+  std::vector<RadarSite> s;
+  for (const Radar& r : kRadars) s.push_back({r.id, r.site, r.sigma});
+  return s;
+}
+
+// The range, azimuth and elevation of every radar in the generator's order, from radreg's
+// bias vector layout.
+std::vector<int> offsetIndices() {
+  std::vector<int> idx;
+  for (int r = 0; r < static_cast<int>(kRadars.size()); ++r)
+    for (int c = 0; c < 3; ++c) idx.push_back(biasOffset(r) + c);
+  return idx;
+}
+
+Eigen::VectorXd boundOf(const BiasInformation& info) {
+  const std::vector<int> idx = offsetIndices();
+  const int n = static_cast<int>(idx.size());
+  Eigen::MatrixXd Y(n, n);
+  for (int a = 0; a < n; ++a)
+    for (int b = 0; b < n; ++b) Y(a, b) = info.Y(idx[a], idx[b]);
+  return Y.inverse().diagonal().cwiseSqrt();
+}
+
+Eigen::VectorXd dynamicBound(const std::vector<Plot>& plots, int aircraft) {
+  std::vector<TruthTrack> tracks(static_cast<std::size_t>(aircraft));
+  for (const Plot& p : plots)
+    tracks[static_cast<std::size_t>(p.aircraft)].samples.push_back(
+        {p.radar, p.time_s, p.truth, 1.0, 0.0, Eigen::Vector3d::Zero(), 0.0});
+  return boundOf(dynamicCrlbInformation(sites(), tracks, AdditivePolarBias()));
+}
+
+// Target-scans as a front end pairs them: per aircraft, each radar's latest unused plot waits
+// for a plot of another radar; that plot and every waiting one are one target-scan.
+Eigen::VectorXd staticBound(const std::vector<Plot>& plots, int aircraft) {
+  std::vector<TruthTrack> tracks(static_cast<std::size_t>(aircraft));
+  std::vector<std::vector<const Plot*>> waiting(
+      static_cast<std::size_t>(aircraft), std::vector<const Plot*>(kRadars.size(), nullptr));
+  int scan = 0;
+  for (const Plot& p : plots) {
+    auto& w = waiting[static_cast<std::size_t>(p.aircraft)];
+    std::vector<const Plot*> partners;
+    for (std::size_t r = 0; r < w.size(); ++r)
+      if (w[r] && static_cast<int>(r) != p.radar && p.time_s - w[r]->time_s <= 15.0)
+        partners.push_back(w[r]);
+    if (partners.empty()) {
+      w[static_cast<std::size_t>(p.radar)] = &p;
+      continue;
+    }
+    partners.push_back(&p);
+    const double key = ++scan;  // samples sharing a time are one target-scan
+    for (const Plot* q : partners)
+      tracks[static_cast<std::size_t>(p.aircraft)].samples.push_back({q->radar, key, q->truth});
+    for (auto& slot : w) slot = nullptr;
+  }
+  return boundOf(staticCrlbInformation(sites(), tracks, AdditivePolarBias()));
+}
+
+// ---- The study ---------------------------------------------------------------------------
+
+struct Study {
+  Eigen::VectorXd sq_z, sq_bound;  // sums over runs of (error / sigma)^2 and (error / bound)^2
+  int runs = 0;
+};
+
+Study study(EstimatorKind kind, bool labelled) {
+  Network net;
+  net.sites = sites();
+  RegistrationOptions ro;
+  ro.pipeline.estimator.kind = kind;
+  const auto model = std::make_shared<const AdditivePolarBias>();
+  const std::vector<int> idx = offsetIndices();
+  const int n = static_cast<int>(idx.size());
+  Eigen::VectorXd truth(n);
+  for (int r = 0; r < static_cast<int>(kRadars.size()); ++r)
+    truth.segment<3>(3 * r) = kRadars[static_cast<std::size_t>(r)].bias;
+  Study st;
+  st.sq_z = st.sq_bound = Eigen::VectorXd::Zero(n);
+  for (int k = 0; k < kRuns; ++k) {
+    const std::uint64_t seed = kSeed + static_cast<std::uint64_t>(k);
+    std::mt19937_64 rng(seed);
+    const std::vector<Aircraft> aircraft = drawAircraft(rng);
+    const std::vector<Plot> plots = generate(aircraft, rng);
+    std::vector<RadarScan> scans;
+    for (const Plot& p : plots) {
+      RadarScan s;
+      s.time_s = p.time_s;
+      s.radar = p.radar;
+      s.reports.push_back({p.radar, 0, p.measured});
+      if (labelled) s.labels.push_back(static_cast<std::uint64_t>(p.aircraft));
+      scans.push_back(std::move(s));
+    }
+    const bool together = scansTogether(scans);
+    RecordedFeed feed(std::move(scans), {}, labelled);
+    Registration reg(net, model, ro);
+    reg.run(feed, together);
+    reg.pipeline().finish();
+    const BiasEstimate e = reg.pipeline().estimate();
+    EXPECT_EQ(e.status, SolveStatus::kObservable) << "run " << k << " seed " << seed;
+    if (e.status != SolveStatus::kObservable) continue;
+    const Eigen::VectorXd bound = kind == EstimatorKind::kDynamic
+                                      ? dynamicBound(plots, static_cast<int>(aircraft.size()))
+                                      : staticBound(plots, static_cast<int>(aircraft.size()));
+    for (int a = 0; a < n; ++a) {
+      const double err = e.mean[idx[a]] - truth[a];
+      st.sq_z[a] += err * err / (e.sigma[idx[a]] * e.sigma[idx[a]]);
+      st.sq_bound[a] += err * err / (bound[a] * bound[a]);
+    }
+    ++st.runs;
+  }
+  return st;
+}
+
+void expectHonestAndNearTheBound(const Study& st, const char* what) {
+  ASSERT_EQ(st.runs, kRuns) << what;
+  const char* names[] = {"range", "azimuth", "elevation"};
+  for (int a = 0; a < st.sq_z.size(); ++a) {
+    const double rms_z = std::sqrt(st.sq_z[a] / st.runs);
+    const double rms_b = std::sqrt(st.sq_bound[a] / st.runs);
+    const std::string c = std::string(what) + ": radar " + kRadars[a / 3].id + " " + names[a % 3] +
+                          " (seeds " + std::to_string(kSeed) + " + 0.." +
+                          std::to_string(kRuns - 1) + ")";
+    std::printf("%s rms_z %.3f rms_b %.3f\n", c.c_str(), rms_z, rms_b);
+    EXPECT_GE(rms_z, 0.7) << c;
+    EXPECT_LE(rms_z, 1.4) << c;
+    EXPECT_LE(rms_b, 1.3) << c << ": RMS error / bound " << rms_b;
+  }
+}
+
+TEST(PlotTimesAcceptance, PseudoMeasurementsOnLabelledPlots) {
+  expectHonestAndNearTheBound(study(EstimatorKind::kPseudo, true), "pseudo, labels");
+}
+
+TEST(PlotTimesAcceptance, PseudoMeasurementsWithEstimatedAssociation) {
+  expectHonestAndNearTheBound(study(EstimatorKind::kPseudo, false), "pseudo, estimated");
+}
+
+TEST(PlotTimesAcceptance, DynamicEstimatorOnLabelledPlots) {
+  expectHonestAndNearTheBound(study(EstimatorKind::kDynamic, true), "dynamic, labels");
+}
+
+TEST(PlotTimesAcceptance, DynamicEstimatorWithEstimatedAssociation) {
+  expectHonestAndNearTheBound(study(EstimatorKind::kDynamic, false), "dynamic, estimated");
+}
+
+}  // namespace
+}  // namespace radreg::pipeline

@@ -61,6 +61,13 @@ void addRegisterOptions(CLI::App& reg, RegisterArgs& a) {
                  "in time order (radars whose feeds lag or interleave); one later than that is "
                  "counted late and not used")
       ->capture_default_str();
+  reg.add_option("--time-stamps", a.time_stamps,
+                 "How the radars stamp their reports: auto (told per radar: reports of one time "
+                 "spread in azimuth are a scan), scan (every report of a scan at its time) or "
+                 "plot (each at the time the beam passed it; the trackers take antenna "
+                 "revolutions)")
+      ->check(CLI::IsMember({"auto", "scan", "plot"}))
+      ->capture_default_str();
   reg.add_option("--checks", a.checks,
                  "Network checks: components, edges, consistency, bias-change and fit alarms "
                  "(auto: on for three radars or more; on; off)")
@@ -122,6 +129,7 @@ pipeline::RegistrationOptions registrationOptions(const RegisterArgs& a) {
   p.estimator.kind = pipeline::parseEstimatorKind(a.estimator);
   p.estimator.fusion = pipeline::parseFusion(a.fusion);
   p.window_s = a.window_s;
+  p.time_stamps = association::timeStampsFromString(a.time_stamps, "--time-stamps");
   using Checks = pipeline::PipelineOptions::Checks;
   p.checks = a.checks == "on" ? Checks::kOn : a.checks == "off" ? Checks::kOff : Checks::kAuto;
   if (a.process_noise_given && p.estimator.kind == pipeline::EstimatorKind::kPseudo)

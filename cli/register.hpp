@@ -11,6 +11,7 @@ namespace radreg::cli {
 struct RegisterArgs {
   std::string sites, reports, asterix, framing = "auto";
   std::string estimator = "pseudo", association, fusion = "auto", checks = "auto";
+  std::string time_stamps = "auto";
   double process_noise = 1.0, follow = 0.0, window_s = 0.0, max_latency_s = 2.0;
   bool process_noise_given = false;
   std::string state_in, state_out, prior_from, out;

@@ -140,7 +140,12 @@ ordered_json registerIntakeJson(const pipeline::Pipeline& p) {
                                {"rejected_duplicate", f.rejected_duplicate},
                                {"pending", f.pending}};
     intake["divergences"] = p.frontEnd()->divergences().size();
+    // Plots stamped at their own times wait for their antenna revolution to end.
+    if (c.in_open_revolutions > 0) intake["in_open_revolutions"] = c.in_open_revolutions;
   }
+  if (c.north_markers > 0) intake["north_markers"] = c.north_markers;
+  if (c.rejected_out_of_order_markers > 0)
+    intake["rejected_out_of_order_markers"] = c.rejected_out_of_order_markers;
   intake["estimator"] = intakeJson(p.intake());
   if (c.references_not_used > 0) intake["references_not_used"] = c.references_not_used;
   if (c.rejected_out_of_order_references > 0)

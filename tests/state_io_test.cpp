@@ -32,8 +32,10 @@ Network network(int radars, bool reference) {
 }
 
 // Each radar's scans of straight-flying targets, every radar but the first biased; `stagger`
-// gives each radar its own scan times (the asynchronous case).
-std::vector<RadarScan> radarScans(const Network& n, int scans, bool stagger, std::uint64_t seed) {
+// gives each radar its own scan times (the asynchronous case); `per_plot` stamps each report
+// when a beam turning in 4 s from north at the scan time passes it, one scan per report.
+std::vector<RadarScan> radarScans(const Network& n, int scans, bool stagger, std::uint64_t seed,
+                                  bool per_plot = false) {
   std::mt19937_64 rng(seed);
   std::normal_distribution<double> g(0.0, 1.0);
   std::vector<RadarScan> out;
@@ -44,16 +46,28 @@ std::vector<RadarScan> radarScans(const Network& n, int scans, bool stagger, std
       s.radar = r;
       const Vec3 bias =
           r == 0 ? Vec3::Zero() : Vec3(30.0 + 10 * r, -0.2 * kDegToRad, 0.2 * kDegToRad);
+      std::vector<RadarScan> plots;
       for (int t = 0; t < 6; ++t) {
-        const Vec3 p(-40000.0 + 15000.0 * t + 200.0 * s.time_s, 30000.0 + 8000.0 * t,
-                     3000.0 + 1500.0 * t);
-        Vec3 z = polarFromEnu(p - n.sites[r].position) + bias;
+        auto at = [&](double time_s) {
+          return Vec3(-40000.0 + 15000.0 * t + 200.0 * time_s, 30000.0 + 8000.0 * t,
+                      3000.0 + 1500.0 * t);
+        };
+        const double north = polarFromEnu(at(s.time_s) - n.sites[r].position)[kAzimuth];
+        const double time_s =
+            per_plot ? s.time_s + 4.0 * (north < 0 ? north + 2 * kPi : north) / (2 * kPi)
+                     : s.time_s;
+        Vec3 z = polarFromEnu(at(time_s) - n.sites[r].position) + bias;
         for (int c = 0; c < 3; ++c) z[c] += n.sites[r].sigma[c] * g(rng);
         s.reports.push_back({r, static_cast<std::uint64_t>(t), z});
         s.labels.push_back(static_cast<std::uint64_t>(t));
+        if (per_plot) plots.push_back({time_s, r, {s.reports.back()}, {s.labels.back()}});
       }
-      out.push_back(s);
+      if (!per_plot) out.push_back(s);
+      out.insert(out.end(), plots.begin(), plots.end());
     }
+  if (per_plot)
+    std::stable_sort(out.begin(), out.end(),
+                     [](const RadarScan& a, const RadarScan& b) { return a.time_s < b.time_s; });
   return out;
 }
 
@@ -64,6 +78,7 @@ struct Case {
   EstimatorKind kind;
   double window_s;
   bool labelled_tracks = false;  ///< The tracked path given labels, associating by them.
+  bool per_plot = false;         ///< Each report at its own time (radarScans).
 };
 
 PipelineOptions optionsOf(const Case& c) {
@@ -91,7 +106,7 @@ TEST_P(Resume, AResumedRunGivesTheUninterruptedRunsEstimate) {
   const Case& c = GetParam();
   const auto model = std::make_shared<const AdditivePolarBias>();
   const Network n = network(c.radars, c.reference);
-  const auto scans = radarScans(n, 80, c.stagger, 11);
+  const auto scans = radarScans(n, 80, c.stagger, 11, c.per_plot);
   const std::size_t half = scans.size() / 2;
 
   Pipeline whole(n, model, optionsOf(c));
@@ -103,6 +118,11 @@ TEST_P(Resume, AResumedRunGivesTheUninterruptedRunsEstimate) {
   feed(first, scans, 0, half, labels);
   const std::string text = stateToJson(first.state());
   const PipelineState read = stateFromJson(text, "state.json");
+  if (c.per_plot) {  // the state holds a revolution in progress
+    ASSERT_EQ(read.revolutions.size(), n.sites.size());
+    EXPECT_GT(first.counts().in_open_revolutions, 0);
+    EXPECT_EQ(read.revolutions[0].stamps, association::TimeStamps::kUnknown);
+  }
   EXPECT_EQ(read.track_labels.empty(), !c.labelled_tracks);
   EXPECT_EQ(stateToJson(read), text) << "the file must read back bit for bit";
   Pipeline second(n, model, optionsOf(c));
@@ -148,7 +168,11 @@ INSTANTIATE_TEST_SUITE_P(
                     Case{"tracked_network", 4, true, false, true, EstimatorKind::kPseudo, 0.0},
                     Case{"tracked_dynamic", 3, true, false, true, EstimatorKind::kDynamic, 0.0},
                     Case{"tracked_labels", 3, false, false, true, EstimatorKind::kPseudo, 0.0,
-                         true}),
+                         true},
+                    Case{"tracked_plots", 3, true, false, true, EstimatorKind::kPseudo, 0.0,
+                         false, true},
+                    Case{"tracked_dynamic_plots", 3, true, false, true, EstimatorKind::kDynamic,
+                         0.0, false, true}),
     [](const testing::TestParamInfo<Case>& i) { return std::string(i.param.name); });
 
 // A state of the two-radar direct run after 20 scans, as JSON.

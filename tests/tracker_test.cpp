@@ -84,3 +84,51 @@ TEST(LocalTracker, ClutterRarelyMakesConfirmedTracks) {
 
 }  // namespace
 }  // namespace radreg::association
+
+namespace radreg::association {
+namespace {
+
+// Plots stamped as a beam turning in 4 s passes each of three aircraft far apart in azimuth:
+// a revolution spans most of the period, and the tracks must follow with the reports at their
+// own times.
+TEST(LocalTracker, ARevolutionOfPlotsEachAtItsOwnTimeIsOneScan) {
+  const RadarSite s{"R1", Vec3::Zero(), Vec3(50.0, 0.1 * kPi / 180, 0.1 * kPi / 180)};
+  LocalTracker trk(s, TrackerOptions{}, 1);
+  std::mt19937_64 rng(3);
+  const std::vector<Vec3> p0 = {{50000, 50000, 8000}, {-60000, 20000, 9000}, {10000, -70000, 7000}};
+  const Vec3 v(-220, 90, 0);
+  double err2 = 0.0;
+  int n = 0;
+  for (int k = 0; k < 30; ++k) {
+    std::vector<Report> plots;
+    std::vector<double> times;
+    for (const Vec3& p : p0) {
+      double az = std::atan2(p.x(), p.y());
+      if (az < 0) az += 2 * kPi;
+      times.push_back(4.0 * k + 4.0 * az / (2 * kPi));
+      plots.push_back(reportOf(p + v * times.back(), s, rng));
+    }
+    std::vector<std::size_t> index;
+    const auto out = trk.revolution(plots, times, &index);
+    if (k == 0) {
+      EXPECT_TRUE(out.empty());
+    }
+    if (k < 1) continue;
+    ASSERT_EQ(out.size(), 3u) << "revolution " << k;
+    for (std::size_t i = 0; i < out.size(); ++i) {
+      EXPECT_EQ(out[i].time_s, times[index[i]]);  // at the plot's own time
+      if (k >= 10) {
+        err2 += (out[i].state.head<3>() - (p0[index[i]] + v * out[i].time_s)).squaredNorm();
+        ++n;
+      }
+    }
+  }
+  EXPECT_EQ(trk.tracks().size(), 3u);  // three tracks, none lost or doubled
+  EXPECT_LT(std::sqrt(err2 / n), 150.0);
+  EXPECT_THROW(trk.revolution({reportOf(p0[0], s, rng)}, {}), InputError);
+  const std::vector<double> bad = {std::nan("")};
+  EXPECT_THROW(trk.revolution({reportOf(p0[0], s, rng)}, bad), InputError);
+}
+
+}  // namespace
+}  // namespace radreg::association

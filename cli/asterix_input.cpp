@@ -71,6 +71,12 @@ nlohmann::ordered_json asterixCountsJson(const pipeline::RecordingCounts& c) {
             {"no_position", c.adsb_no_position},
             {"no_accuracy", c.adsb_no_accuracy},
             {"flat_sites", c.adsb_flat_sites}}},
+          {"services", c.services},
+          {"north_markers", c.north_markers},
+          {"services_rejected",
+           {{"unknown_source", c.services_unknown_source},
+            {"no_time", c.services_no_time},
+            {"not_needed", c.services_other}}},
           {"other_blocks", c.other_blocks},
           {"categories", skippedJson(c)}};
 }
@@ -91,6 +97,14 @@ std::string asterixCountsText(const pipeline::RecordingCounts& c) {
     os << ", " << c.adsbRejected() << " rejected (" << c.adsb_no_address << " without an address, "
        << c.adsb_no_position << " without time, position or height, " << c.adsb_no_accuracy
        << " without NACp or NUCp, " << c.adsb_flat_sites << " for sites in a flat frame)";
+  if (c.services > 0) {
+    os << "; " << c.services << " CAT034 service messages: " << c.north_markers
+       << " north markers used";
+    if (c.services_unknown_source + c.services_no_time + c.services_other > 0)
+      os << " (" << c.services_unknown_source << " of no radar of the sites, "
+         << c.services_no_time << " without a time, " << c.services_other
+         << " of other kinds, not needed)";
+  }
   if (c.other_blocks > 0) os << "; " << skippedText(c);
   os << ".\n";
   return os.str();

@@ -324,18 +324,21 @@ WholeInput readWhole(const RegisterArgs& a, std::istream& in, const std::string&
   bool labelled = false;
   std::vector<pipeline::RadarScan> scans;
   std::vector<pipeline::TimedReference> references;
+  std::vector<pipeline::NorthMarker> north;
   if (!a.asterix.empty()) {
     pipeline::Recording rec = readAsterix(in, source, sites, parseFraming(a.framing));
     w.asterix = rec.counts;
     scans = std::move(rec.scans);
     references = std::move(rec.references);
+    north = std::move(rec.north);
     labelled = rec.labelled;
   } else {
     scans = pipeline::readReportsCsv(in, source, sites.sites(), &labelled);
   }
   w.together = pipeline::scansTogether(scans);
   w.feed =
-      std::make_unique<pipeline::RecordedFeed>(std::move(scans), std::move(references), labelled);
+      std::make_unique<pipeline::RecordedFeed>(std::move(scans), std::move(references), labelled,
+                                               std::move(north));
   return w;
 }
 

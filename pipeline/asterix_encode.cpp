@@ -1,4 +1,4 @@
-// ASTERIX CAT048 and CAT021 records written (docs/asterix.md): the simulator's recordings and
+// ASTERIX CAT048, CAT021 and CAT034 records written (docs/asterix.md): the simulator's recordings and
 // the codec's round-trip tests.
 #include "radreg/pipeline/asterix.hpp"
 
@@ -192,6 +192,29 @@ std::vector<std::uint8_t> encodeCat021(std::span<const Cat021Report> reports) {
     records.push_back(record(items));
   }
   return blocks(21, records);
+}
+
+std::vector<std::uint8_t> encodeCat034(std::span<const Cat034Message> messages) {
+  std::vector<Octets> records;
+  for (const Cat034Message& m : messages) {
+    std::vector<std::pair<int, Octets>> items;
+    items.push_back({1, {m.sac, m.sic}});
+    items.push_back({2, {m.type}});
+    if (m.time_of_day_s) items.push_back({3, timeOfDay("time_of_day_s", *m.time_of_day_s)});
+    if (m.sector_deg)
+      items.push_back({4, {static_cast<std::uint8_t>(
+                              quantise("sector_deg", *m.sector_deg, 360.0 / 256.0, 0, 255))}});
+    if (m.rotation_period_s) {
+      Octets o;
+      put(o,
+          static_cast<std::uint64_t>(
+              quantise("rotation_period_s", *m.rotation_period_s, 1.0 / 128.0, 0, 65535)),
+          2);
+      items.push_back({5, o});
+    }
+    records.push_back(record(items));
+  }
+  return blocks(34, records);
 }
 
 // DO-260B / ED-102A: NACp's estimated position uncertainty, a 95 % horizontal bound.

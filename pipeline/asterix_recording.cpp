@@ -178,6 +178,32 @@ void RecordingConverter::addReferences(const std::vector<asterix::Cat021Report>&
       [](const TimedReference& a, const TimedReference& b) { return a.time_s < b.time_s; });
 }
 
+void RecordingConverter::addServices(const std::vector<asterix::Cat034Message>& decoded,
+                                     Recording& out) {
+  RecordingCounts& c = counts_;
+  const std::size_t first = out.north.size();
+  for (const asterix::Cat034Message& m : decoded) {
+    ++c.services;
+    if (!m.north()) {
+      ++c.services_other;
+      continue;
+    }
+    const auto it = radar_of_.find({m.sac, m.sic});
+    if (it == radar_of_.end()) {
+      ++c.services_unknown_source;
+      continue;
+    }
+    if (!m.time_of_day_s) {
+      ++c.services_no_time;
+      continue;
+    }
+    out.north.push_back({continued(last_plot_, *m.time_of_day_s), it->second});  // radar time
+    ++c.north_markers;
+  }
+  std::stable_sort(out.north.begin() + static_cast<std::ptrdiff_t>(first), out.north.end(),
+                   [](const NorthMarker& a, const NorthMarker& b) { return a.time_s < b.time_s; });
+}
+
 void RecordingConverter::add(const asterix::Decoded& decoded, Recording& out) {
   counts_.other_blocks += decoded.other_blocks;
   for (const auto& [cat, k] : decoded.skipped) {
@@ -187,6 +213,7 @@ void RecordingConverter::add(const asterix::Decoded& decoded, Recording& out) {
   }
   addPlots(decoded.plots, out);
   addReferences(decoded.adsb, out);
+  addServices(decoded.services, out);
   out.labelled = all_addressed_ && counts_.plots_used > 0;
   out.counts = counts_;
 }
@@ -218,6 +245,7 @@ Recording readRecording(std::istream& in, const std::string& source,
     out.scans.insert(out.scans.end(), std::make_move_iterator(piece.scans.begin()),
                      std::make_move_iterator(piece.scans.end()));
     out.references.insert(out.references.end(), piece.references.begin(), piece.references.end());
+    out.north.insert(out.north.end(), piece.north.begin(), piece.north.end());
     if (piece.counts.plots_used + piece.counts.references_used > kMaxRecordingReports)
       throw InputError("(file)",
                        source + ": uses more than " + std::to_string(kMaxRecordingReports) +
@@ -250,6 +278,8 @@ Recording readRecording(std::istream& in, const std::string& source,
   std::stable_sort(
       out.references.begin(), out.references.end(),
       [](const TimedReference& a, const TimedReference& b) { return a.time_s < b.time_s; });
+  std::stable_sort(out.north.begin(), out.north.end(),
+                   [](const NorthMarker& a, const NorthMarker& b) { return a.time_s < b.time_s; });
   return out;
 }
 
@@ -295,6 +325,7 @@ bool AsterixFeed::readExactly(std::uint8_t* into, std::size_t n, bool may_end, s
 bool AsterixFeed::next(Recording& out) {
   out.scans.clear();
   out.references.clear();
+  out.north.clear();
   const bool final_framing = framing_ == asterix::Framing::kFinal;
   // A data block's header (CAT, LEN) or an envelope's (LEN, board, line, day, time): the
   // length is in octets 1-2 of a block and 0-1 of an envelope, and counts the header.

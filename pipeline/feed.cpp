@@ -9,13 +9,25 @@
 namespace radreg::pipeline {
 
 RecordedFeed::RecordedFeed(std::vector<RadarScan> scans, std::vector<TimedReference> references,
-                           bool labelled)
-    : scans_(std::move(scans)), references_(std::move(references)), labelled_(labelled) {}
+                           bool labelled, std::vector<NorthMarker> north)
+    : scans_(std::move(scans)),
+      references_(std::move(references)),
+      labelled_(labelled),
+      north_(std::move(north)) {}
 
 bool RecordedFeed::next(FeedItem& item) {
   item.scan.reset();
   item.references.clear();
+  item.north.reset();
   const bool scans_left = scan_ < scans_.size();
+  if (north_next_ < north_.size() &&
+      (reference_ >= references_.size() ||
+       north_[north_next_].time_s < references_[reference_].time_s) &&
+      (!scans_left || north_[north_next_].time_s <= scans_[scan_].time_s)) {
+    item.time_s = north_[north_next_].time_s;
+    item.north = north_[north_next_++].radar;
+    return true;
+  }
   if (reference_ < references_.size() &&
       (!scans_left || references_[reference_].time_s <= scans_[scan_].time_s)) {
     // Every reference of that time, one batch.
@@ -61,9 +73,11 @@ bool AsterixStreamFeed::next(FeedItem& item) {
   while (!items_.next(item)) {
     // The unit's scans and references, each list in time order, merged.
     if (!feed_.next(unit_)) return false;
-    items_ = RecordedFeed(std::move(unit_.scans), std::move(unit_.references), true);
+    items_ = RecordedFeed(std::move(unit_.scans), std::move(unit_.references), true,
+                          std::move(unit_.north));
     unit_.scans.clear();
     unit_.references.clear();
+    unit_.north.clear();
   }
   return true;
 }
@@ -97,7 +111,8 @@ bool ReorderFeed::next(FeedItem& item) {
     }
     if (in.time_s < newest_s_) ++counts_.reordered;
     newest_s_ = std::max(newest_s_, in.time_s);
-    const Key key{in.time_s, in.scan ? 1 : 0, in.scan ? in.scan->radar : RadarIndex{-1},
+    const Key key{in.time_s, in.scan ? 2 : (in.north ? 1 : 0),
+                  in.scan ? in.scan->radar : (in.north ? *in.north : RadarIndex{-1}),
                   counts_.items};
     held_.emplace(key, std::move(in));
   }

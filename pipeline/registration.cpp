@@ -113,6 +113,8 @@ void Registration::feed(Feed& feed, const std::function<void(const Pipeline&)>& 
           r.radar = item.scan->radar;
           on_report(r);
         }
+    } else if (item.north) {
+      p.addNorthMarker(*item.north, item.time_s);
     } else {
       p.addReferences(item.time_s, std::move(item.references));
     }

@@ -215,10 +215,10 @@ TEST(Asterix, NucpOfMopsVersionZeroStandsForItsBound) {
 }
 
 TEST(Asterix, OtherCategoriesAreSkippedWholeAndCounted) {
-  Bytes file = block(34, {0x80, 0x19, 0xC9});  // a CAT034 service message
+  Bytes file = block(65, {0x80, 0x19, 0xC9});  // a CAT065 SDPS service message
   const Bytes plot = block(48, kPlotRecord);
   file.insert(file.end(), plot.begin(), plot.end());
-  for (const Bytes& other : {block(62, {0x80, 0x19, 0xC9, 0x00}), block(34, {0x80, 0x19, 0xC9})})
+  for (const Bytes& other : {block(62, {0x80, 0x19, 0xC9, 0x00}), block(65, {0x80, 0x19, 0xC9})})
     file.insert(file.end(), other.begin(), other.end());
   const Decoded d = decode(file, "f");
   EXPECT_EQ(d.blocks, 4);
@@ -226,10 +226,48 @@ TEST(Asterix, OtherCategoriesAreSkippedWholeAndCounted) {
   ASSERT_EQ(d.plots.size(), 1u);
   // By category: its blocks and their octets, headers included.
   ASSERT_EQ(d.skipped.size(), 2u);
-  EXPECT_EQ(d.skipped.at(34).blocks, 2);
-  EXPECT_EQ(d.skipped.at(34).octets, 12);
+  EXPECT_EQ(d.skipped.at(65).blocks, 2);
+  EXPECT_EQ(d.skipped.at(65).octets, 12);
   EXPECT_EQ(d.skipped.at(62).blocks, 1);
   EXPECT_EQ(d.skipped.at(62).octets, 7);
+}
+
+// A CAT034 north marker and a sector crossing, octet by octet (ed. 1.29): FSPEC F8 (I034/010,
+// /000, /030, /020, /041), SAC 25 SIC 201, type, time of day 36000.5 s (0x465040), sector,
+// rotation period 4 s (0x0200). Every other item of the UAP is walked.
+TEST(Asterix, Cat034NorthMarkersAndSectorCrossingsAreRead) {
+  const Bytes north = {0xF8, 0x19, 0xC9, 0x01, 0x46, 0x50, 0x40, 0x00, 0x02, 0x00};
+  const Bytes sector = {0xF8, 0x19, 0xC9, 0x02, 0x46, 0x50, 0x50, 0x40, 0x02, 0x00};
+  // I034/010, I034/000, I034/050 (COM and MDS: 1 + 1 + 2 octets), I034/070 (two counters),
+  // I034/090 and an RE of 3 octets.
+  const Bytes status = {0xC5, 0x8C, 0x19, 0xC9, 0x01, 0x84, 0x00, 0x00, 0x00, 0x02,
+                        0x00, 0x05, 0x00, 0x07, 0x00, 0x00, 0x03, 0xAA, 0xBB};
+  Bytes file = block(34, north);
+  for (const Bytes& b : {block(34, sector), block(34, status)}) file.insert(file.end(), b.begin(), b.end());
+  const Decoded d = decode(file, "f");
+  ASSERT_EQ(d.services.size(), 3u);
+  EXPECT_EQ(d.other_blocks, 0);
+  const Cat034Message& m = d.services[0];
+  EXPECT_EQ(m.sac, 25);
+  EXPECT_EQ(m.sic, 201);
+  EXPECT_EQ(m.type, 1);
+  EXPECT_DOUBLE_EQ(*m.time_of_day_s, 36000.5);
+  EXPECT_DOUBLE_EQ(*m.rotation_period_s, 4.0);
+  EXPECT_TRUE(m.north());
+  EXPECT_DOUBLE_EQ(*d.services[1].sector_deg, 90.0);
+  EXPECT_FALSE(d.services[1].north());  // a crossing of sector 90 deg
+  EXPECT_TRUE(d.services[2].north());
+  EXPECT_FALSE(d.services[2].time_of_day_s);
+  // Written back octet for octet.
+  EXPECT_EQ(encodeCat034(std::vector<Cat034Message>{d.services[0], d.services[1]}),
+            [&] {
+              Bytes b = block(34, north);
+              b.insert(b.end(), sector.begin(), sector.end());
+              b[2] = static_cast<std::uint8_t>(b.size());
+              return b;
+            }());
+  // The data source and the type are mandatory.
+  EXPECT_THROW((void)decode(block(34, {0x80, 0x19, 0xC9}), "f"), InputError);
 }
 
 TEST(Asterix, MalformedDataIsAnErrorNamingWhereAndWhat) {

@@ -791,10 +791,10 @@ TEST(Cli, AFinalFramedRecordingReadsLikeTheRawOne) {
 // own times, and the live one with "no ASTERIX record came".
 TEST(Cli, ARecordingWithNothingToUseIsReportedWithItsCategories) {
   const auto dir = tempDir();
-  const std::string rec = (dir / "cat034.ast").string();
+  const std::string rec = (dir / "cat062.ast").string();
   {
     std::ofstream out(rec, std::ios::binary);
-    const char block[] = {0x22, 0x00, 0x08, static_cast<char>(0x80), 0x19, static_cast<char>(0xC9),
+    const char block[] = {0x3E, 0x00, 0x08, static_cast<char>(0x80), 0x19, static_cast<char>(0xC9),
                           0x01, 0x02};
     out.write(block, sizeof block);
   }
@@ -812,11 +812,11 @@ TEST(Cli, ARecordingWithNothingToUseIsReportedWithItsCategories) {
     const auto& a = j["intake"]["asterix"];
     EXPECT_EQ(a["plots"], 0);
     EXPECT_EQ(a["other_blocks"], 1);
-    EXPECT_EQ(a["categories"]["034"]["blocks"], 1);
-    EXPECT_EQ(a["categories"]["034"]["octets"], 8);
+    EXPECT_EQ(a["categories"]["062"]["blocks"], 1);
+    EXPECT_EQ(a["categories"]["062"]["octets"], 8);
     const Result text = runTool("register --sites " + sites + how + " --no-map");
     EXPECT_NE(text.out.find("warning"), std::string::npos) << text.out;
-    EXPECT_NE(text.out.find("CAT034 1"), std::string::npos) << text.out;
+    EXPECT_NE(text.out.find("CAT062 1"), std::string::npos) << text.out;
   }
 }
 

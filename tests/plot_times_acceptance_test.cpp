@@ -23,6 +23,7 @@
 #include <memory>
 #include <optional>
 #include <random>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -30,6 +31,8 @@
 #include <Eigen/LU>
 
 #include "radreg/engine/bounds.hpp"
+#include "radreg/pipeline/asterix.hpp"
+#include "radreg/pipeline/asterix_recording.hpp"
 #include "radreg/pipeline/feed.hpp"
 #include "radreg/pipeline/registration.hpp"
 
@@ -271,6 +274,75 @@ TEST(PlotTimesAcceptance, DynamicEstimatorOnLabelledPlots) {
 
 TEST(PlotTimesAcceptance, DynamicEstimatorWithEstimatedAssociation) {
   expectHonestAndNearTheBound(study(EstimatorKind::kDynamic, false), "dynamic, estimated");
+}
+
+// The same plots as an ASTERIX recording, as a radar sends them: CAT048 plots with their own
+// times of day and no Mode S address, and CAT034 north markers at every pass through north.
+// `register --asterix` takes it through the local trackers and the estimated association: every
+// plot and marker is used, and the estimate is observable and near the truth.
+TEST(PlotTimesAcceptance, AnAsterixRecordingOfUnaddressedPlotsAndNorthMarkersRegisters) {
+  std::mt19937_64 rng(kSeed);
+  const std::vector<Aircraft> aircraft = drawAircraft(rng);
+  const std::vector<Plot> plots = generate(aircraft, rng);
+  const double midnight = 36000.0;  // the recording starts at 10:00 UTC
+  std::vector<asterix::Cat048Plot> cat048;
+  for (const Plot& p : plots) {
+    asterix::Cat048Plot a;
+    a.sac = 1;
+    a.sic = static_cast<std::uint8_t>(10 + p.radar);
+    a.time_of_day_s = midnight + p.time_s;
+    a.type = 2;  // single SSR detection
+    a.range_m = p.measured[0];
+    a.azimuth_rad = std::fmod(p.measured[1] + 2.0 * kPiHere, 2.0 * kPiHere);
+    // The 3-D height the radar derives from its (biased) elevation, flat frame.
+    a.height_m = kRadars[static_cast<std::size_t>(p.radar)].site.z() +
+                 p.measured[0] * std::sin(p.measured[2]);
+    cat048.push_back(a);
+  }
+  std::vector<asterix::Cat034Message> cat034;
+  int markers = 0;
+  for (int r = 0; r < static_cast<int>(kRadars.size()); ++r)
+    for (double t0 = kRadars[static_cast<std::size_t>(r)].phase_s; t0 < kDuration;
+         t0 += kRadars[static_cast<std::size_t>(r)].period_s) {
+      asterix::Cat034Message m;
+      m.sac = 1;
+      m.sic = static_cast<std::uint8_t>(10 + r);
+      m.type = 1;
+      m.time_of_day_s = midnight + t0;
+      m.rotation_period_s = kRadars[static_cast<std::size_t>(r)].period_s;
+      cat034.push_back(m);
+      ++markers;
+    }
+  // The service messages, then the plots: a recording read whole is put in time order.
+  std::vector<std::uint8_t> bytes;
+  auto append = [&](const std::vector<std::uint8_t>& b) { bytes.insert(bytes.end(), b.begin(), b.end()); };
+  append(asterix::encodeCat034(cat034));
+  append(asterix::encodeCat048(cat048));
+  std::vector<AsterixSource> sources;
+  for (int r = 0; r < static_cast<int>(kRadars.size()); ++r)
+    sources.push_back({1, static_cast<std::uint8_t>(10 + r)});
+  std::istringstream in(std::string(bytes.begin(), bytes.end()));
+  Recording rec = readRecording(in, "plots.ast", sites(), sources, nullptr);
+  EXPECT_EQ(rec.counts.plots_used, static_cast<std::int64_t>(plots.size()));
+  EXPECT_EQ(rec.counts.north_markers, markers);
+  EXPECT_FALSE(rec.labelled);
+  Network net;
+  net.sites = sites();
+  Registration reg(net, std::make_shared<const AdditivePolarBias>(), RegistrationOptions{});
+  RecordedFeed feed(std::move(rec.scans), {}, false, std::move(rec.north));
+  reg.run(feed, false);
+  reg.pipeline().finish();
+  EXPECT_EQ(reg.pipeline().counts().north_markers, markers);
+  EXPECT_EQ(reg.pipeline().counts().rejected_out_of_order_markers, 0);
+  EXPECT_EQ(reg.pipeline().counts().received, static_cast<std::int64_t>(plots.size()));
+  EXPECT_GT(reg.pipeline().frontEnd()->counts().used, static_cast<std::int64_t>(plots.size()) / 2);
+  const BiasEstimate e = reg.pipeline().estimate();
+  ASSERT_EQ(e.status, SolveStatus::kObservable);
+  const std::vector<int> idx = offsetIndices();
+  for (std::size_t a = 0; a < idx.size(); ++a) {
+    const double truth = kRadars[a / 3].bias[static_cast<int>(a % 3)];
+    EXPECT_LT(std::abs(e.mean[idx[a]] - truth), 5.0 * e.sigma[idx[a]]) << "component " << a;
+  }
 }
 
 }  // namespace

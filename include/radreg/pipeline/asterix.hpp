@@ -49,6 +49,19 @@ struct Cat021Report {
   std::optional<int> nucp;
 };
 
+/// One CAT034 service message (ed. 1.27+): a radar's north marker, sector crossing and the
+/// like. Only what registration uses is kept; every item is walked.
+struct Cat034Message {
+  std::uint8_t sac = 0, sic = 0;  ///< I034/010
+  /// I034/000: 1 north marker, 2 sector crossing, 3 geographical filtering, 4 jamming strobe.
+  std::uint8_t type = 0;
+  std::optional<double> time_of_day_s;      ///< I034/030, 1/128 s
+  std::optional<double> sector_deg;         ///< I034/020, 360 / 2^8 deg
+  std::optional<double> rotation_period_s;  ///< I034/041, 1/128 s
+  /// The antenna passed north: a north marker, or the crossing of the sector starting at 0.
+  bool north() const { return type == 1 || (type == 2 && sector_deg && *sector_deg == 0.0); }
+};
+
 /// The data blocks of a category the decoder does not read, skipped whole.
 struct SkippedCategory {
   std::int64_t blocks = 0;
@@ -59,6 +72,7 @@ struct SkippedCategory {
 struct Decoded {
   std::vector<Cat048Plot> plots;
   std::vector<Cat021Report> adsb;
+  std::vector<Cat034Message> services;
   std::int64_t blocks = 0;
   std::int64_t records = 0;
   /// Blocks of other categories, skipped whole (their records are not counted as reports),
@@ -79,6 +93,7 @@ Decoded decode(std::span<const std::uint8_t> bytes, const std::string& source);
 /// field) throws InputError naming the field and the value.
 std::vector<std::uint8_t> encodeCat048(std::span<const Cat048Plot> plots);
 std::vector<std::uint8_t> encodeCat021(std::span<const Cat021Report> reports);
+std::vector<std::uint8_t> encodeCat034(std::span<const Cat034Message> messages);
 
 /// How a recording's data blocks are stored: a raw concatenation, or the common "final"
 /// framing of recorders and replay tools (docs/asterix.md): envelopes of an 8-octet header

@@ -41,6 +41,14 @@ struct RecordingCounts {
   std::int64_t adsb_no_position = 0;  ///< no time, position or geometric height
   std::int64_t adsb_no_accuracy = 0;  ///< no NACp (I021/090) nor NUCp of MOPS version 0, or 0
   std::int64_t adsb_flat_sites = 0;   ///< the sites are not on WGS-84: no frame for lat/lon
+  /// CAT034 service messages: north markers (and crossings of sector 0) of the sites' radars
+  /// used; of another radar; without a time of day; of another kind (sector crossings,
+  /// filters, jamming strobes), read and not needed.
+  std::int64_t services = 0;
+  std::int64_t north_markers = 0;
+  std::int64_t services_unknown_source = 0;
+  std::int64_t services_no_time = 0;
+  std::int64_t services_other = 0;
   std::int64_t other_blocks = 0;      ///< data blocks of other categories
   std::map<int, asterix::SkippedCategory> skipped;  ///< the same by category
   std::int64_t plotsRejected() const {
@@ -56,6 +64,7 @@ struct Recording {
   /// address (association::kNoLabel without one).
   std::vector<RadarScan> scans;
   std::vector<TimedReference> references;  ///< In time order.
+  std::vector<NorthMarker> north;          ///< In time order.
   bool labelled = false;                   ///< Every plot used has an aircraft address.
   RecordingCounts counts;
 };
@@ -82,6 +91,7 @@ class RecordingConverter {
   // The plots in scans of one radar and time, and the ADS-B reports as references, into `out`.
   void addPlots(const std::vector<asterix::Cat048Plot>& plots, Recording& out);
   void addReferences(const std::vector<asterix::Cat021Report>& adsb, Recording& out);
+  void addServices(const std::vector<asterix::Cat034Message>& services, Recording& out);
   std::vector<RadarSite> sites_;
   const GeodeticFrame* frame_;
   std::map<std::pair<int, int>, RadarIndex> radar_of_;

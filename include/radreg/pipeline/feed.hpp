@@ -19,11 +19,13 @@
 
 namespace radreg::pipeline {
 
-/// One item of a feed at `time_s`: a radar's scan, or cooperative targets' own positions.
+/// One item of a feed at `time_s`: a radar's scan, cooperative targets' own positions, or a
+/// radar's north marker.
 struct FeedItem {
   double time_s = 0.0;
   std::optional<RadarScan> scan;
   std::vector<ReferenceReport> references;  ///< When there is no scan.
+  std::optional<RadarIndex> north;          ///< When there is neither: this radar passed north.
 };
 
 class Feed {
@@ -37,11 +39,13 @@ class Feed {
   virtual bool labelled() const = 0;
 };
 
-/// Scans and references held in memory (a file read whole), merged by time: the references
-/// of a time come before the scans of that time.
+/// Scans, references and north markers held in memory (a file read whole), each list in time
+/// order, merged by time: of one time, the references come first, then the north markers, then
+/// the scans.
 class RecordedFeed final : public Feed {
  public:
-  RecordedFeed(std::vector<RadarScan> scans, std::vector<TimedReference> references, bool labelled);
+  RecordedFeed(std::vector<RadarScan> scans, std::vector<TimedReference> references, bool labelled,
+               std::vector<NorthMarker> north = {});
   bool next(FeedItem& item) override;
   bool labelled() const override { return labelled_; }
   const std::vector<RadarScan>& scans() const { return scans_; }
@@ -50,7 +54,8 @@ class RecordedFeed final : public Feed {
   std::vector<RadarScan> scans_;
   std::vector<TimedReference> references_;
   bool labelled_;
-  std::size_t scan_ = 0, reference_ = 0;
+  std::vector<NorthMarker> north_;
+  std::size_t scan_ = 0, reference_ = 0, north_next_ = 0;
 };
 
 /// A reports CSV read row by row as it arrives (a live feed): one scan of one report per row.
@@ -107,7 +112,7 @@ class ReorderFeed final : public Feed {
   double maxLatency() const { return max_latency_s_; }
 
  private:
-  // (time, 0 for references and 1 for a scan, radar, arrival)
+  // (time, 0 for references, 1 for a north marker and 2 for a scan, radar, arrival)
   using Key = std::tuple<double, int, RadarIndex, std::int64_t>;
   Feed& source_;
   double max_latency_s_;

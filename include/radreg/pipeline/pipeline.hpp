@@ -203,6 +203,12 @@ struct TimedReference {
   ReferenceReport reference;
 };
 
+/// A radar's antenna passing north at its own time (an ASTERIX CAT034 north marker).
+struct NorthMarker {
+  double time_s = 0.0;
+  RadarIndex radar = 0;
+};
+
 /// What became of every report the pipeline received.
 struct PipelineCounts {
   std::int64_t received = 0;                          ///< Radar reports given to addRadarScan().

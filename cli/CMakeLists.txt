@@ -2,7 +2,7 @@ find_package(CLI11 REQUIRED)
 find_package(spdlog REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 
-add_executable(radreg main.cpp asterix_input.cpp bound.cpp campaign.cpp common.cpp generate.cpp
+add_executable(radreg main.cpp asterix_dump.cpp asterix_input.cpp bound.cpp campaign.cpp common.cpp generate.cpp
                       output.cpp paper.cpp process.cpp register.cpp report_register.cpp report_run.cpp run.cpp
                       simulate.cpp study.cpp)
 target_link_libraries(radreg PRIVATE radreg::sim CLI11::CLI11 nlohmann_json::nlohmann_json

@@ -9,6 +9,7 @@
 #include <memory>
 #include <stdexcept>
 
+#include "asterix_dump.hpp"
 #include "bound.hpp"
 #include "campaign.hpp"
 #include "common.hpp"
@@ -24,7 +25,7 @@ namespace {
 using namespace radreg::cli;
 
 struct Commands {
-  CLI::App *run, *campaign, *simulate, *reg, *bound, *paper, *gen, *grid, *sweep;
+  CLI::App *run, *campaign, *simulate, *reg, *bound, *paper, *gen, *grid, *sweep, *dump;
   RunArgs run_args;
   CampaignArgs campaign_args;
   SimulateArgs simulate_args;
@@ -33,6 +34,7 @@ struct Commands {
   PaperOptions paper_args;
   GridArgs grid_args;
   SweepArgs sweep_args;
+  AsterixDumpArgs dump_args;
 };
 
 void addCommands(CLI::App& app, Commands& c, const GlobalArgs& global) {
@@ -57,6 +59,7 @@ void addCommands(CLI::App& app, Commands& c, const GlobalArgs& global) {
   addPaperOptions(*c.paper, c.paper_args, global.data);
   c.gen = app.add_subcommand("generate", "Write a synthetic network scenario");
   std::tie(c.grid, c.sweep) = addGenerateCommands(*c.gen, c.grid_args, c.sweep_args);
+  c.dump = addAsterixCommands(app, c.dump_args);
 }
 
 }  // namespace
@@ -107,6 +110,8 @@ int main(int argc, char** argv) {
       runSweep(c.sweep_args);
     } else if (*c.grid) {
       runGrid(c.grid_args);
+    } else if (*c.dump) {
+      runAsterixDump(c.dump_args);
     } else if (*c.paper) {
       runPaper(c.paper_args, global, &argc, &argv, runner);
     }

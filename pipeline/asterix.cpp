@@ -232,6 +232,9 @@ Cat021Report adsbOf(Cursor& c) {
       case 18:  // I021/210 MOPS version: VN, bits 6..4
         mops_version = (b[0] >> 3) & 0x07;
         break;
+      case 21:  // I021/145, 1/4 FL
+        r.flight_level = static_cast<double>(signedField(u(b, 0, 2), 16)) / 4.0;
+        break;
       case 16:
         r.geometric_height_m = static_cast<double>(signedField(u(b, 0, 2), 16)) * 6.25 * kFtToM;
         break;
@@ -288,6 +291,7 @@ Decoded decode(std::span<const std::uint8_t> bytes, const std::string& source) {
     }
     ++out.blocks;
     if (cat != 48 && cat != 21 && cat != 34) {
+      out.order.push_back({pos, cat, -1});
       ++out.other_blocks;
       SkippedCategory& skipped = out.skipped[cat];
       ++skipped.blocks;
@@ -299,6 +303,9 @@ Decoded decode(std::span<const std::uint8_t> bytes, const std::string& source) {
     while (!c.done()) {
       c.nextRecord();
       ++out.records;
+      const std::int64_t index = static_cast<std::int64_t>(
+          cat == 48 ? out.plots.size() : cat == 34 ? out.services.size() : out.adsb.size());
+      out.order.push_back({c.pos(), cat, index});
       if (cat == 48)
         out.plots.push_back(plotOf(c));
       else if (cat == 34)

@@ -39,7 +39,10 @@ PipelineOptions resolveOptions(const RegistrationOptions& options, bool labelled
   A mode = options.association;
   if (mode == A::kAuto) mode = labelled ? A::kLabels : A::kEstimated;
   if (mode == A::kLabels && !labelled)
-    throw InputError("association", "labels needs a target column in the reports");
+    throw InputError("association",
+                     "labels needs every report labelled: a target column in a reports CSV, a "
+                     "Mode S address (I048/220) on every plot used of an ASTERIX recording; "
+                     "use estimated association");
   p.association.mode = mode == A::kLabels    ? association::AssociationMode::kTruth
                        : mode == A::kNearest ? association::AssociationMode::kNearest
                                              : association::AssociationMode::kEstimated;

@@ -785,6 +785,69 @@ TEST(Cli, AFinalFramedRecordingReadsLikeTheRawOne) {
   EXPECT_NE(c.out.find("final envelope 0"), std::string::npos) << c.out;
 }
 
+// `asterix dump`: every record at its byte offset with the values worked out by hand from the
+// specifications (the CAT048 plot of asterix_test.cpp: SAC 25 SIC 201, 33502.75 s, 50 NM,
+// 90 deg, 30000 ft, address 3C6586, track 0x123; a CAT034 north marker at 36000.5 s), absent
+// items absent, and a block of another category named as skipped; the same records inside
+// final envelopes, offset by the envelopes' headers.
+TEST(Cli, AsterixDumpGivesEveryRecordAtItsOffset) {
+  const auto dir = tempDir();
+  const std::string raw = (dir / "dump.ast").string(), fin = (dir / "dump_final.ast").string();
+  const std::vector<unsigned char> plot = {0x30, 0x00, 0x17, 0xF1, 0x91, 0x08, 0x19, 0xC9,
+                                           0x41, 0x6F, 0x60, 0xA0, 0x32, 0x00, 0x40, 0x00,
+                                           0x3C, 0x65, 0x86, 0x01, 0x23, 0x04, 0xB0};
+  const std::vector<unsigned char> north = {0x22, 0x00, 0x0A, 0xE0, 0x19, 0xC9,
+                                            0x01, 0x46, 0x50, 0x40};
+  const std::vector<unsigned char> other = {0x3E, 0x00, 0x06, 0x80, 0x19, 0xC9};
+  {
+    std::ofstream out(raw, std::ios::binary);
+    for (const auto* b : {&plot, &north, &other})
+      out.write(reinterpret_cast<const char*>(b->data()), static_cast<std::streamsize>(b->size()));
+  }
+  {
+    std::ofstream out(fin, std::ios::binary);
+    for (const auto* b : {&plot, &north, &other}) {
+      const std::size_t len = b->size() + 12;
+      const unsigned char head[8] = {static_cast<unsigned char>(len >> 8),
+                                     static_cast<unsigned char>(len & 0xFF), 0, 0, 0, 0, 0, 0};
+      const unsigned char foot[4] = {0xA5, 0xA5, 0xA5, 0xA5};
+      out.write(reinterpret_cast<const char*>(head), 8);
+      out.write(reinterpret_cast<const char*>(b->data()), static_cast<std::streamsize>(b->size()));
+      out.write(reinterpret_cast<const char*>(foot), 4);
+    }
+  }
+  for (const auto& [file, shift] : {std::pair{raw, 0}, std::pair{fin, 8}}) {
+    SCOPED_TRACE(file);
+    const Result r = runTool("asterix dump " + file + " --json", false);
+    ASSERT_EQ(r.status, 0) << r.out;
+    std::istringstream lines(r.out);
+    std::vector<nlohmann::json> j;
+    for (std::string line; std::getline(lines, line);) j.push_back(nlohmann::json::parse(line));
+    ASSERT_EQ(j.size(), 3u);
+    EXPECT_EQ(j[0]["offset"], 3 + shift);
+    EXPECT_EQ(j[0]["category"], 48);
+    EXPECT_EQ(j[0]["sac"], 25);
+    EXPECT_EQ(j[0]["sic"], 201);
+    EXPECT_EQ(j[0]["time_of_day_s"], 33502.75);
+    EXPECT_EQ(j[0]["range_m"], 50.0 * 1852.0);
+    EXPECT_EQ(j[0]["azimuth_deg"], 90.0);
+    EXPECT_EQ(j[0]["height_m"], 30000.0 * 0.3048);
+    EXPECT_EQ(j[0]["mode_s_address"], "3C6586");
+    EXPECT_EQ(j[0]["track_number"], 0x123);
+    EXPECT_FALSE(j[0].contains("flight_level"));  // no I048/090 in the record
+    EXPECT_EQ(j[1]["offset"], 23 + 3 + 2 * shift + (shift ? 4 : 0));
+    EXPECT_EQ(j[1]["category"], 34);
+    EXPECT_EQ(j[1]["message_type"], 1);
+    EXPECT_EQ(j[1]["time_of_day_s"], 36000.5);
+    EXPECT_EQ(j[2]["category"], 62);
+    EXPECT_EQ(j[2]["skipped"], "category not read");
+  }
+  const Result text = runTool("asterix dump " + raw, false);
+  EXPECT_NE(text.out.find("mode_s_address=3C6586"), std::string::npos) << text.out;
+  const Result bad = runTool("asterix dump " + (dir / "none.ast").string());
+  EXPECT_EQ(bad.status, 2) << bad.out;
+}
+
 // A well-formed recording with nothing radreg reads (here one CAT034 block) is not an error:
 // the run ends with status no-data, the skipped blocks counted by category and a warning that
 // names them, in a batch and on a live feed. Before, the batch run stopped naming the plots'

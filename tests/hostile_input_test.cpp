@@ -428,7 +428,7 @@ std::vector<Case> cases() {
       {"register: labels without a target column",
        b,
        {"register", "--sites", "@", "@csv", "--association", "labels"},
-       "needs a target column",
+       "a target column in a reports CSV",
        kCsvHeader + "4,R1,9000,10,1\n"},
       {"register: askf is not offered",
        b,

@@ -42,6 +42,7 @@ struct Cat021Report {
   std::optional<double> time_of_day_s;          ///< I021/071, or I021/073 without it
   std::optional<double> lat_deg, lon_deg;       ///< I021/131 (180 / 2^30 deg), or I021/130
   std::optional<double> geometric_height_m;     ///< I021/140, 6.25 ft
+  std::optional<double> flight_level;           ///< I021/145, 1/4 FL (read, not used)
   std::optional<std::uint32_t> target_address;  ///< I021/080
   std::optional<int> nacp;                      ///< I021/090 NACp (0 .. 15)
   /// I021/090 NUCp (0 .. 9), of an aircraft of MOPS version 0 (I021/210 VN 0, DO-260), whose
@@ -79,6 +80,15 @@ struct Decoded {
   /// and the same by category.
   std::int64_t other_blocks = 0;
   std::map<int, SkippedCategory> skipped;
+  /// Every record, and every block of a category not read, in the buffer's order: its byte
+  /// offset in the buffer, its category and its index in plots, adsb or services (-1 for a
+  /// block skipped whole).
+  struct Entry {
+    std::size_t offset = 0;
+    int category = 0;
+    std::int64_t index = -1;
+  };
+  std::vector<Entry> order;
 };
 
 /// Decodes a raw concatenation of data blocks. Throws InputError naming `source`, the byte

@@ -14,6 +14,7 @@
 #include "radreg/engine/error.hpp"
 #include "radreg/pipeline/asterix.hpp"
 #include "radreg/pipeline/asterix_recording.hpp"
+#include "radreg/pipeline/capture.hpp"
 
 namespace radreg::cli {
 namespace {
@@ -86,12 +87,14 @@ void printLine(const ordered_json& j, bool json) {
   std::cout << '\n';
 }
 
-// The records of one unit of data blocks at `base` in the file.
+// The records of one unit of data blocks at `base` in the file (or in its datagram: `packet`,
+// the capture's packet number, is then given first).
 void dumpBlocks(std::span<const std::uint8_t> blocks, std::size_t base, const std::string& source,
-                bool json) {
+                bool json, std::int64_t packet = 0) {
   const ax::Decoded d = ax::decode(blocks, source);
   for (const ax::Decoded::Entry& e : d.order) {
     ordered_json j;
+    if (packet > 0) j["packet"] = packet;
     j["offset"] = base + e.offset;
     j["category"] = e.category;
     ordered_json body;
@@ -139,6 +142,21 @@ void runAsterixDump(const AsterixDumpArgs& a) {
       throw InputError("(file)", a.file + ": more than 1 GiB of ASTERIX", InputError::Verbatim{});
   }
   if (bytes.empty()) throw InputError("(file)", a.file + ": is empty", InputError::Verbatim{});
+  if (pipeline::isCapture(bytes)) {
+    // Each UDP datagram's payload: data blocks, offsets within the datagram.
+    pipeline::CaptureCounts counts;
+    std::int64_t n = 0;
+    for (const pipeline::Datagram& d :
+         pipeline::readCapture(a.file, counts, pipeline::kMaxRecordingBytes)) {
+      ++n;
+      const std::string where = a.file + " (datagram " + std::to_string(n) + ")";
+      if (ax::isOradis(d.payload))  // offsets are then those of the blocks without the headers
+        dumpBlocks(ax::unwrapOradis(d.payload, where), 0, where, a.json, n);
+      else
+        dumpBlocks(d.payload, 0, where, a.json, n);
+    }
+    return;
+  }
   const ax::Framing framing = a.framing == "raw"     ? ax::Framing::kRaw
                               : a.framing == "final" ? ax::Framing::kFinal
                                                      : ax::detectFraming(bytes);

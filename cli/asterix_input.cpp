@@ -1,5 +1,6 @@
 #include "asterix_input.hpp"
 
+#include <fstream>
 #include <iomanip>
 #include <istream>
 #include <sstream>
@@ -22,6 +23,42 @@ pipeline::Recording readAsterix(std::istream& in, const std::string& source,
                                 std::optional<pipeline::asterix::Framing> framing) {
   const std::vector<pipeline::AsterixSource> sources = sites.asterixSources();
   const auto frame = sites.frame();
+  // A capture file (told by its magic number) holds the ASTERIX in its UDP payloads.
+  std::uint8_t head[4] = {};
+  if (source != "(stdin)") {
+    std::ifstream peek(source, std::ios::binary);
+    peek.read(reinterpret_cast<char*>(head), sizeof head);
+  }
+  if (pipeline::isCapture(head)) {
+    pipeline::CaptureCounts counts;
+    std::string raw;
+    std::int64_t n = 0;
+    for (const pipeline::Datagram& d :
+         pipeline::readCapture(source, counts, pipeline::kMaxRecordingBytes)) {
+      ++n;
+      if (pipeline::asterix::isOradis(d.payload)) {  // a recorder's headers in the datagrams
+        const auto blocks = pipeline::asterix::unwrapOradis(
+            d.payload, source + " (datagram " + std::to_string(n) + ")");
+        raw.append(blocks.begin(), blocks.end());
+      } else {
+        raw.append(d.payload.begin(), d.payload.end());
+      }
+    }
+    if (raw.empty())
+      throw InputError("(file)",
+                       source + ": a capture of " + std::to_string(counts.packets) +
+                           " packets with no UDP payload (" + std::to_string(counts.not_udp) +
+                           " not UDP, " + std::to_string(counts.fragments) + " fragments, " +
+                           std::to_string(counts.truncated) + " truncated, " +
+                           std::to_string(counts.other_link) + " of an unknown link type)",
+                       InputError::Verbatim{});
+    std::istringstream payloads(raw);
+    pipeline::Recording rec =
+        pipeline::readRecording(payloads, source + " (UDP payloads)", sites.sites(), sources,
+                                frame ? &*frame : nullptr, pipeline::asterix::Framing::kRaw);
+    rec.counts.capture = counts;
+    return rec;
+  }
   return pipeline::readRecording(in, source, sites.sites(), sources, frame ? &*frame : nullptr,
                                  framing);
 }
@@ -55,7 +92,7 @@ std::string skippedText(const pipeline::RecordingCounts& c) {
 }
 
 nlohmann::ordered_json asterixCountsJson(const pipeline::RecordingCounts& c) {
-  return {{"framing", pipeline::asterix::toString(c.framing)},
+  nlohmann::ordered_json j = {{"framing", pipeline::asterix::toString(c.framing)},
           {"envelopes", c.envelopes},
           {"plots", c.plots},
           {"plots_used", c.plots_used},
@@ -79,11 +116,25 @@ nlohmann::ordered_json asterixCountsJson(const pipeline::RecordingCounts& c) {
             {"not_needed", c.services_other}}},
           {"other_blocks", c.other_blocks},
           {"categories", skippedJson(c)}};
+  if (c.capture)
+    j["capture"] = {{"packets", c.capture->packets},
+                    {"udp", c.capture->udp},
+                    {"payload_octets", c.capture->payload_octets},
+                    {"not_udp", c.capture->not_udp},
+                    {"fragments", c.capture->fragments},
+                    {"truncated", c.capture->truncated},
+                    {"other_link", c.capture->other_link}};
+  return j;
 }
 
 std::string asterixCountsText(const pipeline::RecordingCounts& c) {
   std::ostringstream os;
   os << "ASTERIX";
+  if (c.capture)
+    os << " (a capture: " << c.capture->packets << " packets, " << c.capture->udp
+       << " UDP datagrams read; " << c.capture->not_udp << " not UDP, " << c.capture->fragments
+       << " fragments, " << c.capture->truncated << " truncated, " << c.capture->other_link
+       << " of an unknown link type)";
   if (c.framing == pipeline::asterix::Framing::kFinal)
     os << " (final framing, " << c.envelopes << " envelopes)";
   os << ": " << c.plots << " CAT048 plots: " << c.plots_used << " used";

@@ -38,6 +38,32 @@ Framing detectFraming(std::span<const std::uint8_t> bytes) {
   return finalFooterAt(bytes, len) ? Framing::kFinal : Framing::kRaw;
 }
 
+bool isOradis(std::span<const std::uint8_t> b) {
+  if (b.size() < 9 || b[0] != 0) return false;
+  const std::size_t count = std::size_t{b[0]} << 8 | b[1];
+  const std::size_t block = std::size_t{b[7]} << 8 | b[8];
+  return count == block + 6 && count <= b.size();
+}
+
+std::vector<std::uint8_t> unwrapOradis(std::span<const std::uint8_t> b, const std::string& source) {
+  std::vector<std::uint8_t> out;
+  std::size_t pos = 0;
+  while (pos < b.size()) {
+    const std::size_t count = b.size() - pos >= 2 ? (std::size_t{b[pos]} << 8 | b[pos + 1]) : 0;
+    if (count < 9 || count > b.size() - pos) {
+      std::ostringstream os;
+      os << source << ": byte " << pos << ": an ORADIS packet of length " << count
+         << (count < 9 ? " (a 6-octet header and a data block need at least 9)"
+                       : " runs past the datagram");
+      throw InputError("asterix", os.str(), InputError::Verbatim{});
+    }
+    out.insert(out.end(), b.begin() + static_cast<std::ptrdiff_t>(pos + 6),
+               b.begin() + static_cast<std::ptrdiff_t>(pos + count));
+    pos += count;
+  }
+  return out;
+}
+
 std::vector<std::uint8_t> unwrapFinal(std::span<const std::uint8_t> bytes,
                                       const std::string& source, std::int64_t* envelopes) {
   std::vector<std::uint8_t> out;

@@ -18,7 +18,7 @@ done
 packages=(
   cmake g++ make ninja-build pkg-config
   libeigen3-dev libtbb-dev libboost-dev libboost-graph-dev libspdlog-dev libfmt-dev
-  libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libgeographiclib-dev
+  libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libgeographiclib-dev libpcap-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libopenmpi-dev openmpi-bin  # radreg campaign over MPI (mpirun -np P); built without it otherwise
   python3 python3-matplotlib

@@ -122,6 +122,16 @@ Framing detectFraming(std::span<const std::uint8_t> bytes);
 std::vector<std::uint8_t> unwrapFinal(std::span<const std::uint8_t> bytes,
                                       const std::string& source, std::int64_t* envelopes = nullptr);
 
+/// Whether a UDP datagram's payload is in the ORADIS framing of some recorders: packets of a
+/// 6-octet header (the packet's length with its header, 2 octets MSB first; a time, 4 octets,
+/// unused) and a data block. Told by a first octet of 0 (no category 0 exists) and a first
+/// packet whose length is its data block's plus 6.
+bool isOradis(std::span<const std::uint8_t> payload);
+/// The data blocks of an ORADIS payload, concatenated. Throws InputError naming `source` and
+/// the byte of a packet whose length is under 9 octets or runs past the payload.
+std::vector<std::uint8_t> unwrapOradis(std::span<const std::uint8_t> payload,
+                                       const std::string& source);
+
 /// Each data block of the raw recording `raw` in its own final envelope, stamped with the time
 /// of day of the block's first record (0 for a block of another category).
 std::vector<std::uint8_t> wrapFinal(std::span<const std::uint8_t> raw);

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "radreg/engine/network.hpp"
+#include "radreg/pipeline/capture.hpp"
 #include "radreg/pipeline/asterix.hpp"
 #include "radreg/pipeline/asterix_source.hpp"
 #include "radreg/pipeline/geodesy.hpp"
@@ -51,6 +52,8 @@ struct RecordingCounts {
   std::int64_t services_other = 0;
   std::int64_t other_blocks = 0;      ///< data blocks of other categories
   std::map<int, asterix::SkippedCategory> skipped;  ///< the same by category
+  /// A capture file's packets (pcap, pcapng), when the recording came in one.
+  std::optional<CaptureCounts> capture;
   std::int64_t plotsRejected() const {
     return plots_unknown_source + plots_no_position + plots_no_height + plots_height_unreachable;
   }

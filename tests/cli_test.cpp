@@ -785,6 +785,63 @@ TEST(Cli, AFinalFramedRecordingReadsLikeTheRawOne) {
   EXPECT_NE(c.out.find("final envelope 0"), std::string::npos) << c.out;
 }
 
+// A recording as ATC recordings often come: its data blocks in UDP datagrams of a pcap capture
+// (Ethernet, IPv4, one block per datagram, written here octet by octet). `register --asterix`
+// on the capture gives the estimates of the recording itself, to the bit, and counts the
+// capture's packets.
+TEST(Cli, ACaptureOfTheRecordingRegistersLikeTheRecording) {
+  const auto dir = tempDir();
+  const std::string sc = paper("network-wgs84.yaml");
+  const std::string raw = (dir / "rec.ast").string(), cap = (dir / "rec.pcap").string();
+  ASSERT_EQ(runTool("simulate " + sc + " --asterix " + raw).status, 0);
+  std::ifstream in(raw, std::ios::binary);
+  const std::vector<unsigned char> ast((std::istreambuf_iterator<char>(in)),
+                                       std::istreambuf_iterator<char>());
+  std::vector<unsigned char> pcap;
+  auto le = [&](std::uint32_t v, int n) {
+    for (int i = 0; i < n; ++i) pcap.push_back(static_cast<unsigned char>(v >> (8 * i)));
+  };
+  auto be = [](std::vector<unsigned char>& b, unsigned v) {
+    b.push_back(static_cast<unsigned char>(v >> 8));
+    b.push_back(static_cast<unsigned char>(v));
+  };
+  le(0xA1B2C3D4u, 4), le(2, 2), le(4, 2), le(0, 4), le(0, 4), le(65535, 4), le(1, 4);
+  int packets = 0;
+  for (std::size_t pos = 0; pos < ast.size(); ++packets) {
+    const std::size_t len = std::size_t{ast[pos + 1]} << 8 | ast[pos + 2];
+    std::vector<unsigned char> f(12, 0x02);
+    be(f, 0x0800);
+    const std::size_t ip_len = 20 + 8 + len;
+    f.insert(f.end(), {0x45, 0x00});
+    be(f, static_cast<unsigned>(ip_len));
+    f.insert(f.end(), {0x00, 0x01, 0x40, 0x00, 64, 17, 0x00, 0x00, 10, 0, 0, 1, 239, 0, 0, 1});
+    be(f, 40000);
+    be(f, 8600);
+    be(f, static_cast<unsigned>(8 + len));
+    be(f, 0);
+    f.insert(f.end(), ast.begin() + static_cast<std::ptrdiff_t>(pos),
+             ast.begin() + static_cast<std::ptrdiff_t>(pos + len));
+    le(1766570400u + static_cast<std::uint32_t>(packets), 4), le(0, 4);
+    le(static_cast<std::uint32_t>(f.size()), 4), le(static_cast<std::uint32_t>(f.size()), 4);
+    pcap.insert(pcap.end(), f.begin(), f.end());
+    pos += len;
+  }
+  std::ofstream(cap, std::ios::binary)
+      .write(reinterpret_cast<const char*>(pcap.data()), static_cast<std::streamsize>(pcap.size()));
+  const Result a = runTool("register --sites " + sc + " --asterix " + raw + " --json", false);
+  const Result b = runTool("register --sites " + sc + " --asterix " + cap + " --json", false);
+  ASSERT_EQ(a.status, 0) << a.out;
+  ASSERT_EQ(b.status, 0) << b.out;
+  const auto ja = nlohmann::json::parse(a.out), jb = nlohmann::json::parse(b.out);
+  EXPECT_EQ(ja["radars"], jb["radars"]);
+  EXPECT_EQ(jb["intake"]["asterix"]["capture"]["packets"], packets);
+  EXPECT_EQ(jb["intake"]["asterix"]["capture"]["udp"], packets);
+  EXPECT_FALSE(ja["intake"]["asterix"].contains("capture"));
+  const Result dump = runTool("asterix dump " + cap + " --json", false);
+  ASSERT_EQ(dump.status, 0);
+  EXPECT_NE(dump.out.find("\"packet\":" + std::to_string(packets) + ","), std::string::npos);
+}
+
 // `asterix dump`: every record at its byte offset with the values worked out by hand from the
 // specifications (the CAT048 plot of asterix_test.cpp: SAC 25 SIC 201, 33502.75 s, 50 NM,
 // 90 deg, 30000 ft, address 3C6586, track 0x123; a CAT034 north marker at 36000.5 s), absent

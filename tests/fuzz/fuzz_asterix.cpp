@@ -22,7 +22,15 @@ namespace {
 
 bool same(const radreg::pipeline::asterix::Decoded& a,
           const radreg::pipeline::asterix::Decoded& b) {
-  if (a.plots.size() != b.plots.size() || a.adsb.size() != b.adsb.size()) return false;
+  if (a.plots.size() != b.plots.size() || a.adsb.size() != b.adsb.size() ||
+      a.services.size() != b.services.size())
+    return false;
+  for (std::size_t i = 0; i < a.services.size(); ++i) {
+    const auto &p = a.services[i], &q = b.services[i];
+    if (p.sac != q.sac || p.sic != q.sic || p.type != q.type || p.time_of_day_s != q.time_of_day_s ||
+        p.sector_deg != q.sector_deg || p.rotation_period_s != q.rotation_period_s)
+      return false;
+  }
   for (std::size_t i = 0; i < a.plots.size(); ++i) {
     const auto &p = a.plots[i], &q = b.plots[i];
     if (p.sac != q.sac || p.sic != q.sic || p.time_of_day_s != q.time_of_day_s ||
@@ -101,6 +109,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     std::vector<std::uint8_t> bytes = asterix::encodeCat048(d.plots);
     const std::vector<std::uint8_t> adsb = asterix::encodeCat021(d.adsb);
     bytes.insert(bytes.end(), adsb.begin(), adsb.end());
+    const std::vector<std::uint8_t> services = asterix::encodeCat034(d.services);
+    bytes.insert(bytes.end(), services.begin(), services.end());
     if (!same(d, asterix::decode(bytes, "fuzz (written back)"))) {
       std::fprintf(stderr, "a recording does not read back to what was written\n");
       std::abort();
@@ -128,7 +138,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const Recording r = recordingFromAsterix(d, f ? wgs84 : flat, sources, f);
     const RecordingCounts& c = r.counts;
     if (c.plots != c.plots_used + c.plotsRejected() ||
-        c.adsb != c.references_used + c.adsbRejected()) {
+        c.adsb != c.references_used + c.adsbRejected() ||
+        c.services != c.north_markers + c.services_unknown_source + c.services_no_time +
+                          c.services_other) {
       std::fprintf(stderr, "a record was neither used nor counted\n");
       std::abort();
     }

@@ -42,3 +42,10 @@ if(TARGET radreg)
   add_dependencies(memory_bench radreg)
   radreg_warnings(memory_bench)
 endif()
+
+add_executable(intake_bench intake_bench.cpp)
+target_link_libraries(intake_bench PRIVATE radreg::sim benchmark::benchmark)
+target_include_directories(intake_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests)  # the generator
+target_compile_definitions(intake_bench PRIVATE
+  RADREG_BENCH_SCENARIO="${RADREG_SCENARIO_DIR}/network-wgs84.yaml")
+radreg_warnings(intake_bench)

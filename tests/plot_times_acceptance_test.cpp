@@ -35,99 +35,17 @@
 #include "radreg/pipeline/asterix_recording.hpp"
 #include "radreg/pipeline/feed.hpp"
 #include "radreg/pipeline/registration.hpp"
+#include "plot_times_generator.hpp"
 
 namespace radreg::pipeline {
 namespace {
 
+using namespace plot_times;
+
 constexpr int kRuns = 60;
 constexpr std::uint64_t kSeed = 20261224;
-constexpr double kPiHere = 3.14159265358979323846;
-constexpr double kDeg = kPiHere / 180.0;
 constexpr double kDuration = 400.0;
 constexpr double kDetection = 0.9;
-
-// ---- The independent generator -----------------------------------------------------------
-
-struct Radar {
-  const char* id;
-  Eigen::Vector3d site, sigma, bias;  // m; m, rad, rad
-  double period_s, phase_s;           // one turn; the first pass through north
-};
-
-const std::vector<Radar> kRadars = {
-    {"A", {-30000.0, 0.0, 0.0}, {50.0, 0.1 * kDeg, 0.1 * kDeg}, {-30.0, 0.1 * kDeg, -0.05 * kDeg},
-     4.0, 0.3},
-    {"B", {30000.0, 0.0, 0.0}, {40.0, 0.12 * kDeg, 0.08 * kDeg}, {50.0, -0.3 * kDeg, 0.3 * kDeg},
-     5.0, 1.7},
-    {"C", {0.0, 40000.0, 0.0}, {60.0, 0.1 * kDeg, 0.1 * kDeg}, {20.0, 0.2 * kDeg, -0.1 * kDeg},
-     4.8, 2.9}};
-
-struct Aircraft {
-  Eigen::Vector3d p0, v;
-  Eigen::Vector3d at(double t) const { return p0 + t * v; }
-};
-
-struct Plot {
-  double time_s;
-  int radar, aircraft;
-  Eigen::Vector3d truth;     // the aircraft's position at time_s
-  Eigen::Vector3d measured;  // range m, azimuth rad, elevation rad
-};
-
-// Range, azimuth from North clockwise in [0, 2 pi), elevation: written out here.
-Eigen::Vector3d polarOf(const Eigen::Vector3d& d) {
-  double az = std::atan2(d.x(), d.y());
-  if (az < 0.0) az += 2.0 * kPiHere;
-  return {d.norm(), az, std::atan2(d.z(), std::hypot(d.x(), d.y()))};
-}
-
-std::vector<Aircraft> drawAircraft(std::mt19937_64& rng) {
-  std::uniform_real_distribution<double> u(0.0, 1.0);
-  std::vector<Aircraft> out(12);
-  for (Aircraft& a : out) {
-    const double r = 20000.0 + 60000.0 * u(rng), b = 2.0 * kPiHere * u(rng);
-    a.p0 = {r * std::sin(b), r * std::cos(b), 2000.0 + 9000.0 * u(rng)};
-    const double speed = 100.0 + 150.0 * u(rng), course = 2.0 * kPiHere * u(rng);
-    a.v = {speed * std::sin(course), speed * std::cos(course), 0.0};
-  }
-  return out;
-}
-
-// The time in [t0, t0 + period) at which the beam, at north at t0, points at the aircraft: the
-// fixed point of t = t0 + azimuth(t) / 2 pi x period. None when it does not settle (an aircraft
-// crossing north as the beam does, seen in one turn or the next): that plot is left out.
-std::optional<double> beamTime(const Radar& radar, const Aircraft& a, double t0) {
-  double t = t0;
-  for (int i = 0; i < 30; ++i) {
-    const double next =
-        t0 + polarOf(a.at(t) - radar.site)[1] / (2.0 * kPiHere) * radar.period_s;
-    if (std::abs(next - t) < 1e-9) return next;
-    t = next;
-  }
-  return std::nullopt;
-}
-
-std::vector<Plot> generate(const std::vector<Aircraft>& aircraft, std::mt19937_64& rng) {
-  std::normal_distribution<double> n;
-  std::uniform_real_distribution<double> u(0.0, 1.0);
-  std::vector<Plot> plots;
-  for (int r = 0; r < static_cast<int>(kRadars.size()); ++r) {
-    const Radar& radar = kRadars[static_cast<std::size_t>(r)];
-    for (double t0 = radar.phase_s; t0 < kDuration; t0 += radar.period_s)
-      for (int k = 0; k < static_cast<int>(aircraft.size()); ++k) {
-        const std::optional<double> t = beamTime(radar, aircraft[static_cast<std::size_t>(k)], t0);
-        const bool detected = u(rng) < kDetection;
-        if (!t || !detected) continue;
-        Plot p{*t, r, k, aircraft[static_cast<std::size_t>(k)].at(*t), {}};
-        p.measured = polarOf(p.truth - radar.site) + radar.bias;
-        for (int c = 0; c < 3; ++c) p.measured[c] += radar.sigma[c] * n(rng);
-        plots.push_back(p);
-      }
-  }
-  std::sort(plots.begin(), plots.end(),
-            [](const Plot& a, const Plot& b) { return a.time_s < b.time_s; });
-  return plots;
-}
 
 // ---- Bounds: radreg's, on this run's plots -----------------------------------------------
 
@@ -213,7 +131,7 @@ Study study(EstimatorKind kind, bool labelled) {
     const std::uint64_t seed = kSeed + static_cast<std::uint64_t>(k);
     std::mt19937_64 rng(seed);
     const std::vector<Aircraft> aircraft = drawAircraft(rng);
-    const std::vector<Plot> plots = generate(aircraft, rng);
+    const std::vector<Plot> plots = generate(aircraft, rng, kDuration, kDetection);
     std::vector<RadarScan> scans;
     for (const Plot& p : plots) {
       RadarScan s;
@@ -283,7 +201,7 @@ TEST(PlotTimesAcceptance, DynamicEstimatorWithEstimatedAssociation) {
 TEST(PlotTimesAcceptance, AnAsterixRecordingOfUnaddressedPlotsAndNorthMarkersRegisters) {
   std::mt19937_64 rng(kSeed);
   const std::vector<Aircraft> aircraft = drawAircraft(rng);
-  const std::vector<Plot> plots = generate(aircraft, rng);
+  const std::vector<Plot> plots = generate(aircraft, rng, kDuration, kDetection);
   const double midnight = 36000.0;  // the recording starts at 10:00 UTC
   std::vector<asterix::Cat048Plot> cat048;
   for (const Plot& p : plots) {

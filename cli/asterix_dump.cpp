@@ -37,7 +37,8 @@ ordered_json plotJson(const ax::Cat048Plot& p) {
   ordered_json j;
   j["sac"] = p.sac;
   j["sic"] = p.sic;
-  j["time_of_day_s"] = p.time_of_day_s;
+  if (p.category != 1) j["time_of_day_s"] = p.time_of_day_s;
+  put(j, "truncated_time_of_day_s", p.truncated_time_s);
   put(j, "range_m", p.range_m);
   if (p.azimuth_rad) j["azimuth_deg"] = *p.azimuth_rad * 180.0 / 3.14159265358979323846;
   put(j, "flight_level", p.flight_level);
@@ -62,7 +63,7 @@ ordered_json adsbJson(const ax::Cat021Report& a) {
   return j;
 }
 
-ordered_json serviceJson(const ax::Cat034Message& m) {
+ordered_json serviceJson(const ax::ServiceMessage& m) {
   ordered_json j;
   j["sac"] = m.sac;
   j["sic"] = m.sic;
@@ -98,6 +99,11 @@ void dumpBlocks(std::span<const std::uint8_t> blocks, std::size_t base, const st
     j["offset"] = base + e.offset;
     j["category"] = e.category;
     ordered_json body;
+    if (e.index == -2) {
+      j["skipped"] = "a track report (radreg reads plots)";
+      printLine(j, json);
+      continue;
+    }
     if (e.index < 0) {
       j["skipped"] = "category not read";
       printLine(j, json);

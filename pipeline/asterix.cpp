@@ -267,6 +267,20 @@ Cat021Report adsbOf(Cursor& c) {
   return r;
 }
 
+// A CAT021 record read with the table of editions 2.1-2.5, whose errors say so: the earlier
+// editions (0.23, 0.26, 1.x) lay their items out otherwise, and are refused, not misread.
+Cat021Report adsbOfEdition2(Cursor& c) {
+  try {
+    return adsbOf(c);
+  } catch (const InputError& e) {
+    throw InputError("asterix",
+                     std::string(e.what()) +
+                         " (read as CAT021 edition 2.1-2.5; a recording of edition 0.23, 0.26 "
+                         "or 1.x has other item tables and is not read)",
+                     InputError::Verbatim{});
+  }
+}
+
 }  // namespace
 
 Decoded decode(std::span<const std::uint8_t> bytes, const std::string& source) {
@@ -290,7 +304,7 @@ Decoded decode(std::span<const std::uint8_t> bytes, const std::string& source) {
       throw InputError("asterix", os.str(), InputError::Verbatim{});
     }
     ++out.blocks;
-    if (cat != 48 && cat != 21 && cat != 34) {
+    if (cat != 48 && cat != 21 && cat != 34 && cat != 1 && cat != 2) {
       out.order.push_back({pos, cat, -1});
       ++out.other_blocks;
       SkippedCategory& skipped = out.skipped[cat];
@@ -303,15 +317,29 @@ Decoded decode(std::span<const std::uint8_t> bytes, const std::string& source) {
     while (!c.done()) {
       c.nextRecord();
       ++out.records;
-      const std::int64_t index = static_cast<std::int64_t>(
-          cat == 48 ? out.plots.size() : cat == 34 ? out.services.size() : out.adsb.size());
-      out.order.push_back({c.pos(), cat, index});
-      if (cat == 48)
+      const std::size_t at = c.pos();
+      std::int64_t index = static_cast<std::int64_t>(
+          cat == 48 || cat == 1 ? out.plots.size()
+          : cat == 34 || cat == 2 ? out.services.size()
+                                  : out.adsb.size());
+      if (cat == 48) {
         out.plots.push_back(plotOf(c));
-      else if (cat == 34)
+      } else if (cat == 1) {
+        std::optional<Cat048Plot> plot = cat001Of(c);
+        if (plot) {
+          out.plots.push_back(*plot);
+        } else {
+          ++out.tracks_not_read;
+          index = -2;  // a track
+        }
+      } else if (cat == 34) {
         out.services.push_back(cat034Of(c));
-      else
-        out.adsb.push_back(adsbOf(c));
+      } else if (cat == 2) {
+        out.services.push_back(cat002Of(c));
+      } else {
+        out.adsb.push_back(adsbOfEdition2(c));
+      }
+      out.order.push_back({at, cat, index});
     }
     pos += len;
   }

@@ -194,9 +194,9 @@ std::vector<std::uint8_t> encodeCat021(std::span<const Cat021Report> reports) {
   return blocks(21, records);
 }
 
-std::vector<std::uint8_t> encodeCat034(std::span<const Cat034Message> messages) {
+std::vector<std::uint8_t> encodeCat034(std::span<const ServiceMessage> messages) {
   std::vector<Octets> records;
-  for (const Cat034Message& m : messages) {
+  for (const ServiceMessage& m : messages) {
     std::vector<std::pair<int, Octets>> items;
     items.push_back({1, {m.sac, m.sic}});
     items.push_back({2, {m.type}});

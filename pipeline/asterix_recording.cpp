@@ -107,6 +107,17 @@ void RecordingConverter::addPlots(const std::vector<asterix::Cat048Plot>& decode
   std::vector<Plot> plots;
   for (const asterix::Cat048Plot& p : decoded) {
     ++c.plots;
+    if (p.category == 1) {
+      // A legacy radar's plot: a Mode C flight level at most, no 3-D height (and a time of day
+      // truncated to 512 s).
+      if (!radar_of_.count({p.sac, p.sic}))
+        ++c.plots_unknown_source;
+      else if (!p.range_m || !p.azimuth_rad)
+        ++c.plots_no_position;
+      else
+        ++c.plots_no_height;
+      continue;
+    }
     if (!std::isfinite(last_adsb_) && !std::isfinite(last_plot_))
       last_adsb_ = p.time_of_day_s;  // the ADS-B clock starts with the plots
     const double t = continued(last_plot_, p.time_of_day_s);
@@ -178,11 +189,11 @@ void RecordingConverter::addReferences(const std::vector<asterix::Cat021Report>&
       [](const TimedReference& a, const TimedReference& b) { return a.time_s < b.time_s; });
 }
 
-void RecordingConverter::addServices(const std::vector<asterix::Cat034Message>& decoded,
+void RecordingConverter::addServices(const std::vector<asterix::ServiceMessage>& decoded,
                                      Recording& out) {
   RecordingCounts& c = counts_;
   const std::size_t first = out.north.size();
-  for (const asterix::Cat034Message& m : decoded) {
+  for (const asterix::ServiceMessage& m : decoded) {
     ++c.services;
     if (!m.north()) {
       ++c.services_other;

@@ -1,4 +1,5 @@
 #include "radreg/pipeline/asterix.hpp"
+#include "radreg/pipeline/asterix_recording.hpp"
 
 #include <gtest/gtest.h>
 
@@ -247,7 +248,7 @@ TEST(Asterix, Cat034NorthMarkersAndSectorCrossingsAreRead) {
   const Decoded d = decode(file, "f");
   ASSERT_EQ(d.services.size(), 3u);
   EXPECT_EQ(d.other_blocks, 0);
-  const Cat034Message& m = d.services[0];
+  const ServiceMessage& m = d.services[0];
   EXPECT_EQ(m.sac, 25);
   EXPECT_EQ(m.sic, 201);
   EXPECT_EQ(m.type, 1);
@@ -259,7 +260,7 @@ TEST(Asterix, Cat034NorthMarkersAndSectorCrossingsAreRead) {
   EXPECT_TRUE(d.services[2].north());
   EXPECT_FALSE(d.services[2].time_of_day_s);
   // Written back octet for octet.
-  EXPECT_EQ(encodeCat034(std::vector<Cat034Message>{d.services[0], d.services[1]}),
+  EXPECT_EQ(encodeCat034(std::vector<ServiceMessage>{d.services[0], d.services[1]}),
             [&] {
               Bytes b = block(34, north);
               b.insert(b.end(), sector.begin(), sector.end());
@@ -268,6 +269,42 @@ TEST(Asterix, Cat034NorthMarkersAndSectorCrossingsAreRead) {
             }());
   // The data source and the type are mandatory.
   EXPECT_THROW((void)decode(block(34, {0x80, 0x19, 0xC9}), "f"), InputError);
+}
+
+// Legacy radars (CAT001 ed. 1.2 and CAT002 ed. 1.1), octet by octet: a plot (FSPEC EA: I001/010,
+// /020 TYP 0, /040 RHO 50 NM = 6400 / 128 and THETA 90 deg, /090 FL 330, /141 truncated time
+// 100.5 s), a track (TYP 1: walked, not read) and a CAT002 north marker at 36000.5 s.
+TEST(Asterix, Cat001PlotsAndCat002NorthMarkersAreRead) {
+  Bytes file = block(1, {0xEA, 0x19, 0xC9, 0x20, 0x19, 0x00, 0x40, 0x00, 0x05, 0x28, 0x32, 0x40,
+                         0xC0, 0x19, 0xC9, 0x80});
+  const Bytes north = block(2, {0xF0, 0x19, 0xC9, 0x01, 0x00, 0x46, 0x50, 0x40});
+  file.insert(file.end(), north.begin(), north.end());
+  const Decoded d = decode(file, "legacy");
+  ASSERT_EQ(d.plots.size(), 1u);
+  const Cat048Plot& p = d.plots[0];
+  EXPECT_EQ(p.category, 1);
+  EXPECT_EQ(p.sac, 25);
+  EXPECT_EQ(p.sic, 201);
+  EXPECT_DOUBLE_EQ(*p.range_m, 50.0 * 1852.0);
+  EXPECT_DOUBLE_EQ(*p.azimuth_rad, kPi / 2);
+  EXPECT_DOUBLE_EQ(*p.flight_level, 330.0);
+  EXPECT_DOUBLE_EQ(*p.truncated_time_s, 100.5);
+  EXPECT_FALSE(p.height_m);
+  EXPECT_EQ(d.tracks_not_read, 1);
+  ASSERT_EQ(d.services.size(), 1u);
+  EXPECT_EQ(d.services[0].category, 2);
+  EXPECT_TRUE(d.services[0].north());
+  EXPECT_DOUBLE_EQ(*d.services[0].time_of_day_s, 36000.5);
+  ASSERT_EQ(d.order.size(), 3u);
+  EXPECT_EQ(d.order[1].index, -2);  // the track
+  // Converted: the north marker is a radar's; the plot, without a 3-D height, is counted.
+  const std::vector<RadarSite> sites = {{"A", Vec3::Zero(), Vec3(50, 1e-3, 1e-3)},
+                                        {"B", Vec3(1e4, 0, 0), Vec3(50, 1e-3, 1e-3)}};
+  const Recording r = recordingFromAsterix(d, sites, {{25, 201}, {25, 202}}, nullptr);
+  EXPECT_EQ(r.counts.north_markers, 1);
+  EXPECT_EQ(r.counts.plots, 1);
+  EXPECT_EQ(r.counts.plots_no_height, 1);
+  EXPECT_THROW((void)decode(block(1, {0x80, 0x19, 0xC9}), "f"), InputError);  // no I001/020
 }
 
 TEST(Asterix, MalformedDataIsAnErrorNamingWhereAndWhat) {
@@ -301,7 +338,14 @@ TEST(Asterix, MalformedDataIsAnErrorNamingWhereAndWhat) {
       {"I048/140: a time of day must be below 86400 s, got 100000"});
   // A latitude of 138.6 deg in I021/131 (31 4A 00 00 x 180 / 2^30).
   has(error(block(21, {0x82, 0x19, 0xCA, 0x31, 0x4A, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00})),
-      {"I021/131: latitude must be in [-90, 90], got 138.6"});
+      {"I021/131: latitude must be in [-90, 90], got 138.6", "read as CAT021 edition 2.1-2.5",
+       "0.23, 0.26 or 1.x"});
+  // An edition 0.26 record (FRN 1-4: I021/010, I021/040 of 2 octets, I021/030, I021/130 of 8
+  // octets with a latitude of 45 deg) read with the 2.x table runs out of step: refused, naming
+  // the edition it was read as.
+  has(error(block(21, {0xF0, 0x19, 0xCA, 0x01, 0x00, 0x41, 0x6F, 0x60, 0x00, 0x80, 0x00, 0x00,
+                       0x00, 0x20, 0x00, 0x00})),
+      {"CAT021", "edition 2.1-2.5"});
   has(error(block(48, {0x40, 0x41, 0x6F, 0x60})), {"no I048/010"});
 }
 

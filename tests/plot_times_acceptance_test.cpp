@@ -217,12 +217,12 @@ TEST(PlotTimesAcceptance, AnAsterixRecordingOfUnaddressedPlotsAndNorthMarkersReg
                  p.measured[0] * std::sin(p.measured[2]);
     cat048.push_back(a);
   }
-  std::vector<asterix::Cat034Message> cat034;
+  std::vector<asterix::ServiceMessage> cat034;
   int markers = 0;
   for (int r = 0; r < static_cast<int>(kRadars.size()); ++r)
     for (double t0 = kRadars[static_cast<std::size_t>(r)].phase_s; t0 < kDuration;
          t0 += kRadars[static_cast<std::size_t>(r)].period_s) {
-      asterix::Cat034Message m;
+      asterix::ServiceMessage m;
       m.sac = 1;
       m.sic = static_cast<std::uint8_t>(10 + r);
       m.type = 1;

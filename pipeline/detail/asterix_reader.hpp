@@ -204,7 +204,10 @@ void readRecord(Cursor& c, const std::array<Item, N>& uap, Use use) {
   if (!any) c.fail("an FSPEC with no item");
 }
 
-/// CAT034 (service messages) and CAT001 / CAT002 records, decoded in asterix_service.cpp.
-Cat034Message cat034Of(Cursor& c);
+/// CAT034 and CAT002 (service messages) and CAT001 (legacy plots) records, decoded in
+/// asterix_service.cpp. A CAT001 track (I001/020 TYP 1) is walked and returned as none.
+ServiceMessage cat034Of(Cursor& c);
+ServiceMessage cat002Of(Cursor& c);
+std::optional<Cat048Plot> cat001Of(Cursor& c);
 
 }  // namespace radreg::pipeline::asterix::detail

@@ -21,10 +21,15 @@ namespace radreg::pipeline::asterix {
 /// The units of the items: a nautical mile and a foot in metres.
 inline constexpr double kNmToM = 1852.0, kFtToM = 0.3048;
 
-/// One CAT048 target report (SI units; optional items are empty when absent).
+/// One CAT048 target report (SI units; optional items are empty when absent), or a CAT001 plot
+/// of a legacy radar (`category` 1: ed. 1.1-1.4, I001/040 RHO in 1/128 NM, no 3-D height nor
+/// aircraft address; its I001/141 time of day is truncated to 512 s and completed from the
+/// radar's CAT002 messages, `time_of_day_s` unset until then).
 struct Cat048Plot {
+  std::uint8_t category = 48;
   std::uint8_t sac = 0, sic = 0;  ///< I048/010
   double time_of_day_s = 0.0;     ///< I048/140, since midnight UTC, 1/128 s
+  std::optional<double> truncated_time_s;  ///< I001/141: the time of day modulo 512 s
   std::uint8_t type = 0;          ///< I048/020 TYP (0 .. 7)
   bool simulated = false;         ///< I048/020 SIM
   /// I048/040 RHO (1/256 NM; past 256 NM the Extended Range Report of I048/RE), THETA
@@ -50,15 +55,18 @@ struct Cat021Report {
   std::optional<int> nucp;
 };
 
-/// One CAT034 service message (ed. 1.27+): a radar's north marker, sector crossing and the
-/// like. Only what registration uses is kept; every item is walked.
-struct Cat034Message {
-  std::uint8_t sac = 0, sic = 0;  ///< I034/010
-  /// I034/000: 1 north marker, 2 sector crossing, 3 geographical filtering, 4 jamming strobe.
+/// One radar service message: CAT034 (ed. 1.27+) or its predecessor CAT002 (ed. 1.0-1.1), a
+/// radar's north marker, sector crossing and the like. Only what registration uses is kept;
+/// every item is walked.
+struct ServiceMessage {
+  std::uint8_t category = 34;     ///< 34, or 2
+  std::uint8_t sac = 0, sic = 0;  ///< I034/010, I002/010
+  /// I034/000: 1 north marker, 2 sector crossing, 3 geographical filtering, 4 jamming strobe;
+  /// I002/000: 1 north marker, 2 sector crossing, 3 south marker, 8 and 9 blind zone filtering.
   std::uint8_t type = 0;
-  std::optional<double> time_of_day_s;      ///< I034/030, 1/128 s
-  std::optional<double> sector_deg;         ///< I034/020, 360 / 2^8 deg
-  std::optional<double> rotation_period_s;  ///< I034/041, 1/128 s
+  std::optional<double> time_of_day_s;      ///< I034/030, I002/030, 1/128 s
+  std::optional<double> sector_deg;         ///< I034/020, I002/020, 360 / 2^8 deg
+  std::optional<double> rotation_period_s;  ///< I034/041, I002/041, 1/128 s
   /// The antenna passed north: a north marker, or the crossing of the sector starting at 0.
   bool north() const { return type == 1 || (type == 2 && sector_deg && *sector_deg == 0.0); }
 };
@@ -73,16 +81,18 @@ struct SkippedCategory {
 struct Decoded {
   std::vector<Cat048Plot> plots;
   std::vector<Cat021Report> adsb;
-  std::vector<Cat034Message> services;
+  std::vector<ServiceMessage> services;
   std::int64_t blocks = 0;
   std::int64_t records = 0;
   /// Blocks of other categories, skipped whole (their records are not counted as reports),
   /// and the same by category.
   std::int64_t other_blocks = 0;
   std::map<int, SkippedCategory> skipped;
+  /// CAT001 track reports: walked, not read (radreg takes the radars' plots).
+  std::int64_t tracks_not_read = 0;
   /// Every record, and every block of a category not read, in the buffer's order: its byte
   /// offset in the buffer, its category and its index in plots, adsb or services (-1 for a
-  /// block skipped whole).
+  /// block skipped whole, -2 for a CAT001 track).
   struct Entry {
     std::size_t offset = 0;
     int category = 0;
@@ -103,7 +113,7 @@ Decoded decode(std::span<const std::uint8_t> bytes, const std::string& source);
 /// field) throws InputError naming the field and the value.
 std::vector<std::uint8_t> encodeCat048(std::span<const Cat048Plot> plots);
 std::vector<std::uint8_t> encodeCat021(std::span<const Cat021Report> reports);
-std::vector<std::uint8_t> encodeCat034(std::span<const Cat034Message> messages);
+std::vector<std::uint8_t> encodeCat034(std::span<const ServiceMessage> messages);
 
 /// How a recording's data blocks are stored: a raw concatenation, or the common "final"
 /// framing of recorders and replay tools (docs/asterix.md): envelopes of an 8-octet header

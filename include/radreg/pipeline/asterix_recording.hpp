@@ -94,7 +94,7 @@ class RecordingConverter {
   // The plots in scans of one radar and time, and the ADS-B reports as references, into `out`.
   void addPlots(const std::vector<asterix::Cat048Plot>& plots, Recording& out);
   void addReferences(const std::vector<asterix::Cat021Report>& adsb, Recording& out);
-  void addServices(const std::vector<asterix::Cat034Message>& services, Recording& out);
+  void addServices(const std::vector<asterix::ServiceMessage>& services, Recording& out);
   std::vector<RadarSite> sites_;
   const GeodeticFrame* frame_;
   std::map<std::pair<int, int>, RadarIndex> radar_of_;

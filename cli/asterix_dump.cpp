@@ -129,8 +129,9 @@ CLI::App* addAsterixCommands(CLI::App& app, AsterixDumpArgs& a) {
       "messages; blocks of other categories named as skipped)");
   dump->add_option("file", a.file, "ASTERIX recording (raw data blocks or final framing)")
       ->required();
-  dump->add_option("--asterix-framing", a.framing, "auto (detected from the first octets), raw or final")
-      ->check(CLI::IsMember({"auto", "raw", "final"}))
+  dump->add_option("--asterix-framing", a.framing,
+                   "auto (detected from the first octets), raw, final or gps")
+      ->check(CLI::IsMember({"auto", "raw", "final", "gps"}))
       ->capture_default_str();
   dump->add_flag("--json", a.json, "One JSON object per line (absent items are absent keys)");
   return dump;
@@ -165,9 +166,13 @@ void runAsterixDump(const AsterixDumpArgs& a) {
   }
   const ax::Framing framing = a.framing == "raw"     ? ax::Framing::kRaw
                               : a.framing == "final" ? ax::Framing::kFinal
+                              : a.framing == "gps"   ? ax::Framing::kGps
                                                      : ax::detectFraming(bytes);
   const std::span<const std::uint8_t> all(bytes);
-  std::size_t pos = 0;
+  const bool gps = framing == ax::Framing::kGps;
+  if (gps && all.size() < ax::kGpsHeader)
+    (void)ax::unwrapGps(all, a.file);  // refused, naming the header
+  std::size_t pos = gps ? ax::kGpsHeader : 0;
   while (pos < all.size()) {
     // One unit at a time: a data block, or a final envelope (validated whole by unwrapFinal).
     const bool final_framing = framing == ax::Framing::kFinal;
@@ -178,12 +183,14 @@ void runAsterixDump(const AsterixDumpArgs& a) {
                           : (std::size_t{all[pos + 1]} << 8 | all[pos + 2]);
     len = std::min(std::max<std::size_t>(len, 1), all.size() - pos);
     const auto unit = all.subspan(pos, len);
+    if (gps && all.size() - pos < len + ax::kGpsPost)
+      (void)ax::unwrapGps(all.subspan(pos - ax::kGpsHeader), a.file);  // refused, naming it
     if (final_framing)
       dumpBlocks(ax::unwrapFinal(unit, a.file + " (byte " + std::to_string(pos) + ")"), pos + 8,
                  a.file, a.json);
     else
       dumpBlocks(unit, pos, a.file, a.json);
-    pos += len;
+    pos += len + (gps ? ax::kGpsPost : 0);
   }
 }
 

@@ -15,7 +15,8 @@ std::optional<pipeline::asterix::Framing> parseFraming(const std::string& text) 
   if (text == "auto") return std::nullopt;
   if (text == "raw") return pipeline::asterix::Framing::kRaw;
   if (text == "final") return pipeline::asterix::Framing::kFinal;
-  throw InputError("--asterix-framing", "must be auto, raw or final, got '" + text + "'");
+  if (text == "gps") return pipeline::asterix::Framing::kGps;
+  throw InputError("--asterix-framing", "must be auto, raw, final or gps, got '" + text + "'");
 }
 
 pipeline::Recording readAsterix(std::istream& in, const std::string& source,
@@ -135,6 +136,7 @@ std::string asterixCountsText(const pipeline::RecordingCounts& c) {
        << " UDP datagrams read; " << c.capture->not_udp << " not UDP, " << c.capture->fragments
        << " fragments, " << c.capture->truncated << " truncated, " << c.capture->other_link
        << " of an unknown link type)";
+  if (c.framing == pipeline::asterix::Framing::kGps) os << " (a GPS recording)";
   if (c.framing == pipeline::asterix::Framing::kFinal)
     os << " (final framing, " << c.envelopes << " envelopes)";
   os << ": " << c.plots << " CAT048 plots: " << c.plots_used << " used";

@@ -33,8 +33,9 @@ void addRegisterOptions(CLI::App& reg, RegisterArgs& a) {
                  "An ASTERIX recording instead (CAT048 plots matched to the sites' sac_sic, "
                  "CAT021 ADS-B as reference positions; raw data blocks or final framing)");
   reg.add_option("--asterix-framing", a.framing,
-                 "auto (detected from the first octets), raw or final")
-      ->check(CLI::IsMember({"auto", "raw", "final"}))
+                 "auto (detected from the first octets), raw, final or gps (a recorder's "
+                 "2200-octet header, 10 octets after each block)")
+      ->check(CLI::IsMember({"auto", "raw", "final", "gps"}))
       ->capture_default_str();
   reg.add_option("--estimator", a.estimator,
                  "pseudo (pseudo-measurements), dynamic (with the motion model; without labels "

@@ -12,7 +12,9 @@
 
 namespace radreg::pipeline::asterix {
 
-const char* toString(Framing f) { return f == Framing::kFinal ? "final" : "raw"; }
+const char* toString(Framing f) {
+  return f == Framing::kFinal ? "final" : f == Framing::kGps ? "gps" : "raw";
+}
 
 namespace {
 
@@ -31,11 +33,61 @@ bool finalFooterAt(std::span<const std::uint8_t> b, std::size_t end) {
 
 }  // namespace
 
+namespace {
+
+// A data block's length at `pos`, if a plausible one fits in `b` (a category, at least one
+// octet of records).
+std::size_t blockAt(std::span<const std::uint8_t> b, std::size_t pos) {
+  if (b.size() < pos + 3) return 0;
+  const std::size_t len = std::size_t{b[pos + 1]} << 8 | b[pos + 2];
+  return b[pos] != 0 && len >= 4 && len <= b.size() - pos ? len : 0;
+}
+
+// Whether a chain of data blocks, each followed by 10 octets, runs from octet 2200 to the end
+// (or for 8 blocks).
+bool gpsChain(std::span<const std::uint8_t> b) {
+  std::size_t pos = kGpsHeader;
+  for (int n = 0; n < 8 && pos < b.size(); ++n) {
+    const std::size_t len = blockAt(b, pos);
+    if (len == 0 || b.size() - pos < len + kGpsPost) return false;
+    pos += len + kGpsPost;
+  }
+  return pos > kGpsHeader;
+}
+
+}  // namespace
+
 Framing detectFraming(std::span<const std::uint8_t> bytes) {
-  if (bytes.size() < kFinalHeader + kFinalFooter) return Framing::kRaw;
-  const std::size_t len = finalLength(bytes, 0);
-  if (len < kFinalHeader + kFinalFooter || len > bytes.size()) return Framing::kRaw;
-  return finalFooterAt(bytes, len) ? Framing::kFinal : Framing::kRaw;
+  if (bytes.size() >= kFinalHeader + kFinalFooter) {
+    const std::size_t len = finalLength(bytes, 0);
+    if (len >= kFinalHeader + kFinalFooter && len <= bytes.size() && finalFooterAt(bytes, len))
+      return Framing::kFinal;
+  }
+  if (blockAt(bytes, 0) == 0 && gpsChain(bytes)) return Framing::kGps;
+  return Framing::kRaw;
+}
+
+std::vector<std::uint8_t> unwrapGps(std::span<const std::uint8_t> b, const std::string& source) {
+  std::vector<std::uint8_t> out;
+  if (b.size() < kGpsHeader) {
+    std::ostringstream os;
+    os << source << ": a GPS recording has a header of " << kGpsHeader << " octets, the file has "
+       << b.size();
+    throw InputError("asterix", os.str(), InputError::Verbatim{});
+  }
+  for (std::size_t pos = kGpsHeader; pos < b.size();) {
+    const std::size_t len = b.size() - pos >= 3 ? (std::size_t{b[pos + 1]} << 8 | b[pos + 2]) : 0;
+    if (len < 4 || b.size() - pos < len + kGpsPost) {
+      std::ostringstream os;
+      os << source << ": byte " << pos << ": a data block of length " << len
+         << " and its 10 GPS octets do not fit the " << b.size() - pos << " octets left";
+      throw InputError("asterix", os.str(), InputError::Verbatim{});
+    }
+    out.insert(out.end(), b.begin() + static_cast<std::ptrdiff_t>(pos),
+               b.begin() + static_cast<std::ptrdiff_t>(pos + len));
+    pos += len + kGpsPost;
+  }
+  return out;
 }
 
 bool isOradis(std::span<const std::uint8_t> b) {

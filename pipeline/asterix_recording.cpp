@@ -338,6 +338,15 @@ bool AsterixFeed::next(Recording& out) {
   out.references.clear();
   out.north.clear();
   const bool final_framing = framing_ == asterix::Framing::kFinal;
+  if (framing_ == asterix::Framing::kGps && offset_ == 0) {  // the file's header, once
+    std::vector<std::uint8_t> header(asterix::kGpsHeader);
+    if (!readExactly(header.data(), header.size(), true, 0, header.size())) {
+      out.counts = convert_.counts();
+      out.counts.framing = framing_;
+      return false;
+    }
+    offset_ += header.size();
+  }
   // A data block's header (CAT, LEN) or an envelope's (LEN, board, line, day, time): the
   // length is in octets 1-2 of a block and 0-1 of an envelope, and counts the header.
   const std::size_t header = final_framing ? 8 : 3;
@@ -371,6 +380,11 @@ bool AsterixFeed::next(Recording& out) {
     blocks = std::move(unit);
   }
   offset_ += len;
+  if (framing_ == asterix::Framing::kGps) {  // the block's 10 GPS octets, unused
+    std::uint8_t post[asterix::kGpsPost];
+    readExactly(post, sizeof post, false, len, len + sizeof post);
+    offset_ += sizeof post;
+  }
   convert_.add(asterix::decode(blocks, where), out);
   out.counts.framing = framing_;
   out.counts.envelopes = envelopes_;

@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <random>
+#include <sstream>
 
 #include "radreg/engine/error.hpp"
 
@@ -305,6 +306,36 @@ TEST(Asterix, Cat001PlotsAndCat002NorthMarkersAreRead) {
   EXPECT_EQ(r.counts.plots, 1);
   EXPECT_EQ(r.counts.plots_no_height, 1);
   EXPECT_THROW((void)decode(block(1, {0x80, 0x19, 0xC9}), "f"), InputError);  // no I001/020
+}
+
+// The GPS recording format of some recorders: a 2200-octet header, then each data block and 10
+// octets of a GPS time stamp. Told apart from raw and final framing, and read like the raw
+// recording of the same blocks, in a whole and as a stream.
+TEST(Asterix, AGpsRecordingIsToldApartAndReadLikeItsBlocks) {
+  const Bytes plot = block(48, kPlotRecord), other = block(62, {0x80, 0x19, 0xC9, 0x00});
+  Bytes gps(kGpsHeader, 0xCD), raw;
+  for (const Bytes* b : {&plot, &other, &plot}) {
+    gps.insert(gps.end(), b->begin(), b->end());
+    for (int i = 0; i < 10; ++i) gps.push_back(static_cast<std::uint8_t>(i));
+    raw.insert(raw.end(), b->begin(), b->end());
+  }
+  EXPECT_EQ(detectFraming(gps), Framing::kGps);
+  EXPECT_EQ(detectFraming(raw), Framing::kRaw);
+  EXPECT_EQ(unwrapGps(gps, "g"), raw);
+  const std::vector<RadarSite> sites = {{"A", Vec3::Zero(), Vec3(50, 1e-3, 1e-3)},
+                                        {"B", Vec3(1e4, 0, 0), Vec3(50, 1e-3, 1e-3)}};
+  std::istringstream in(std::string(gps.begin(), gps.end()));
+  const Recording r = readRecording(in, "g.gps", sites, {{25, 201}, {25, 202}}, nullptr);
+  EXPECT_EQ(r.counts.framing, Framing::kGps);
+  EXPECT_EQ(r.counts.plots, 2);
+  EXPECT_EQ(r.counts.other_blocks, 1);
+  Bytes cut = gps;
+  cut.resize(cut.size() - 4);  // the last block's GPS octets cut short
+  EXPECT_THROW((void)unwrapGps(cut, "g"), InputError);
+  std::istringstream cut_in(std::string(cut.begin(), cut.end()));
+  EXPECT_THROW((void)readRecording(cut_in, "g.gps", sites, {{25, 201}, {25, 202}}, nullptr,
+                                   Framing::kGps),
+               InputError);
 }
 
 TEST(Asterix, MalformedDataIsAnErrorNamingWhereAndWhat) {

@@ -57,7 +57,8 @@ void feed(const std::uint8_t* data, std::size_t size) {
       {"A", radreg::Vec3(0, 0, 100), radreg::Vec3(50, 1e-3, 1e-3)},
       {"B", radreg::Vec3(30000, 0, 0), radreg::Vec3(50, 1e-3, 1e-3)}};
   const std::vector<AsterixSource> sources = {{0, 1}, {25, 201}};
-  for (asterix::Framing framing : {asterix::Framing::kRaw, asterix::Framing::kFinal}) {
+  for (asterix::Framing framing :
+       {asterix::Framing::kRaw, asterix::Framing::kFinal, asterix::Framing::kGps}) {
     std::istringstream in(std::string(reinterpret_cast<const char*>(data), size));
     std::int64_t plots = 0;
     try {
@@ -73,6 +74,9 @@ void feed(const std::uint8_t* data, std::size_t size) {
       std::vector<std::uint8_t> unwrapped;
       if (framing == asterix::Framing::kFinal) {
         unwrapped = asterix::unwrapFinal(bytes, "fuzz");
+        bytes = unwrapped;
+      } else if (framing == asterix::Framing::kGps) {
+        unwrapped = asterix::unwrapGps(bytes, "fuzz");
         bytes = unwrapped;
       }
       if (static_cast<std::int64_t>(asterix::decode(bytes, "fuzz").plots.size()) != plots) {
@@ -95,8 +99,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   std::span<const std::uint8_t> in(data, size);
   std::vector<std::uint8_t> unwrapped;
   try {
-    if (asterix::detectFraming(in) == asterix::Framing::kFinal) {
-      unwrapped = asterix::unwrapFinal(in, "fuzz");
+    const asterix::Framing framing = asterix::detectFraming(in);
+    if (framing != asterix::Framing::kRaw) {
+      unwrapped = framing == asterix::Framing::kFinal ? asterix::unwrapFinal(in, "fuzz")
+                                                      : asterix::unwrapGps(in, "fuzz");
       in = unwrapped;
     }
     d = asterix::decode(in, "fuzz");

@@ -119,11 +119,15 @@ std::vector<std::uint8_t> encodeCat034(std::span<const ServiceMessage> messages)
 /// framing of recorders and replay tools (docs/asterix.md): envelopes of an 8-octet header
 /// (length of the whole envelope, MSB first; board, line and recording day, unused; time of
 /// day in hundredths of a second, 3 octets) with data blocks inside and the footer A5 A5 A5 A5.
-enum class Framing { kRaw, kFinal };
+/// kGps: the GPS recording format of some recorders: a 2200-octet file header, then each data
+/// block followed by 10 octets of its own (a GPS time stamp, unused).
+enum class Framing { kRaw, kFinal, kGps };
+inline constexpr std::size_t kGpsHeader = 2200, kGpsPost = 10;
 const char* toString(Framing f);
 
 /// kFinal when `bytes` open with a final envelope (a length of at least 12 octets within the
-/// file, ending in the footer), else kRaw.
+/// file, ending in the footer); kGps when they do not open with a data block but hold a chain
+/// of data blocks and their 10 octets from octet 2200 (to the end, or for 8 blocks); else kRaw.
 Framing detectFraming(std::span<const std::uint8_t> bytes);
 
 /// The data blocks inside the final envelopes of `bytes`, concatenated; `envelopes` gets their
@@ -141,6 +145,10 @@ bool isOradis(std::span<const std::uint8_t> payload);
 /// the byte of a packet whose length is under 9 octets or runs past the payload.
 std::vector<std::uint8_t> unwrapOradis(std::span<const std::uint8_t> payload,
                                        const std::string& source);
+
+/// The data blocks of a GPS recording (kGps), concatenated. Throws InputError naming `source`
+/// and the byte of a block that runs past the file or is not followed by its 10 octets.
+std::vector<std::uint8_t> unwrapGps(std::span<const std::uint8_t> bytes, const std::string& source);
 
 /// Each data block of the raw recording `raw` in its own final envelope, stamped with the time
 /// of day of the block's first record (0 for a block of another category).

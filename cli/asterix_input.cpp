@@ -115,6 +115,7 @@ nlohmann::ordered_json asterixCountsJson(const pipeline::RecordingCounts& c) {
            {{"unknown_source", c.services_unknown_source},
             {"no_time", c.services_no_time},
             {"not_needed", c.services_other}}},
+          {"tracks_not_read", c.tracks_not_read},
           {"other_blocks", c.other_blocks},
           {"categories", skippedJson(c)}};
   if (c.capture)
@@ -158,6 +159,7 @@ std::string asterixCountsText(const pipeline::RecordingCounts& c) {
          << c.services_no_time << " without a time, " << c.services_other
          << " of other kinds, not needed)";
   }
+  if (c.tracks_not_read > 0) os << "; " << c.tracks_not_read << " CAT001 track reports not read";
   if (c.other_blocks > 0) os << "; " << skippedText(c);
   os << ".\n";
   return os.str();

@@ -217,6 +217,7 @@ void RecordingConverter::addServices(const std::vector<asterix::ServiceMessage>&
 
 void RecordingConverter::add(const asterix::Decoded& decoded, Recording& out) {
   counts_.other_blocks += decoded.other_blocks;
+  counts_.tracks_not_read += decoded.tracks_not_read;
   for (const auto& [cat, k] : decoded.skipped) {
     asterix::SkippedCategory& mine = counts_.skipped[cat];
     mine.blocks += k.blocks;

@@ -305,6 +305,7 @@ TEST(Asterix, Cat001PlotsAndCat002NorthMarkersAreRead) {
   EXPECT_EQ(r.counts.north_markers, 1);
   EXPECT_EQ(r.counts.plots, 1);
   EXPECT_EQ(r.counts.plots_no_height, 1);
+  EXPECT_EQ(r.counts.tracks_not_read, 1);
   EXPECT_THROW((void)decode(block(1, {0x80, 0x19, 0xC9}), "f"), InputError);  // no I001/020
 }
 

@@ -280,8 +280,7 @@ bool AssociationFrontEnd::agrees(const Report& mine, const Report& partner) cons
 }
 
 void AssociationFrontEnd::alignTargetScans(const std::vector<TrackKey>& accepted,
-                                           const std::map<TrackKey, std::uint64_t>& cl,
-                                           Scan& out) {
+                                           const std::map<TrackKey, std::uint64_t>& cl, Scan& out) {
   // Each reporting track with a confirmed cluster takes, from every other member, its latest
   // report if unused and recent, moved to the time of its own report along the member's
   // velocity (forwards or backwards); every report goes into at most one target-scan.
@@ -340,8 +339,8 @@ Scan AssociationFrontEnd::process(std::span<const LocalTrackReport> batch,
                                     " and " + std::to_string(r.time_s));
     if (own_times && !(r.time_s <= t))
       throw InputError("batch", "a report at " + std::to_string(r.time_s) +
-                                    " s is not at or before the batch's time " +
-                                    std::to_string(t) + " s");
+                                    " s is not at or before the batch's time " + std::to_string(t) +
+                                    " s");
   }
   out.time_s = t;
   counts_.received += static_cast<std::int64_t>(batch.size());

@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "plot_times_generator.hpp"
 #include "radreg/pipeline/asterix_recording.hpp"
 #include "radreg/pipeline/feed.hpp"
 #include "radreg/pipeline/registration.hpp"
@@ -24,7 +25,6 @@
 #include "radreg/sim/asterix_writer.hpp"
 #include "radreg/sim/scenario_io.hpp"
 #include "radreg/sim/simulator.hpp"
-#include "plot_times_generator.hpp"
 
 namespace {
 

@@ -110,7 +110,7 @@ void dumpBlocks(std::span<const std::uint8_t> blocks, std::size_t base, const st
       continue;
     }
     const auto i = static_cast<std::size_t>(e.index);
-    body = e.category == 48 ? plotJson(d.plots[i])
+    body = e.category == 48   ? plotJson(d.plots[i])
            : e.category == 21 ? adsbJson(d.adsb[i])
                               : serviceJson(d.services[i]);
     for (const auto& [k, v] : body.items()) j[k] = v;

@@ -94,30 +94,30 @@ std::string skippedText(const pipeline::RecordingCounts& c) {
 
 nlohmann::ordered_json asterixCountsJson(const pipeline::RecordingCounts& c) {
   nlohmann::ordered_json j = {{"framing", pipeline::asterix::toString(c.framing)},
-          {"envelopes", c.envelopes},
-          {"plots", c.plots},
-          {"plots_used", c.plots_used},
-          {"plots_rejected",
-           {{"unknown_source", c.plots_unknown_source},
-            {"no_position", c.plots_no_position},
-            {"no_height", c.plots_no_height},
-            {"height_unreachable", c.plots_height_unreachable}}},
-          {"adsb", c.adsb},
-          {"references_used", c.references_used},
-          {"adsb_rejected",
-           {{"no_address", c.adsb_no_address},
-            {"no_position", c.adsb_no_position},
-            {"no_accuracy", c.adsb_no_accuracy},
-            {"flat_sites", c.adsb_flat_sites}}},
-          {"services", c.services},
-          {"north_markers", c.north_markers},
-          {"services_rejected",
-           {{"unknown_source", c.services_unknown_source},
-            {"no_time", c.services_no_time},
-            {"not_needed", c.services_other}}},
-          {"tracks_not_read", c.tracks_not_read},
-          {"other_blocks", c.other_blocks},
-          {"categories", skippedJson(c)}};
+                              {"envelopes", c.envelopes},
+                              {"plots", c.plots},
+                              {"plots_used", c.plots_used},
+                              {"plots_rejected",
+                               {{"unknown_source", c.plots_unknown_source},
+                                {"no_position", c.plots_no_position},
+                                {"no_height", c.plots_no_height},
+                                {"height_unreachable", c.plots_height_unreachable}}},
+                              {"adsb", c.adsb},
+                              {"references_used", c.references_used},
+                              {"adsb_rejected",
+                               {{"no_address", c.adsb_no_address},
+                                {"no_position", c.adsb_no_position},
+                                {"no_accuracy", c.adsb_no_accuracy},
+                                {"flat_sites", c.adsb_flat_sites}}},
+                              {"services", c.services},
+                              {"north_markers", c.north_markers},
+                              {"services_rejected",
+                               {{"unknown_source", c.services_unknown_source},
+                                {"no_time", c.services_no_time},
+                                {"not_needed", c.services_other}}},
+                              {"tracks_not_read", c.tracks_not_read},
+                              {"other_blocks", c.other_blocks},
+                              {"categories", skippedJson(c)}};
   if (c.capture)
     j["capture"] = {{"packets", c.capture->packets},
                     {"udp", c.capture->udp},
@@ -155,9 +155,8 @@ std::string asterixCountsText(const pipeline::RecordingCounts& c) {
     os << "; " << c.services << " CAT034 service messages: " << c.north_markers
        << " north markers used";
     if (c.services_unknown_source + c.services_no_time + c.services_other > 0)
-      os << " (" << c.services_unknown_source << " of no radar of the sites, "
-         << c.services_no_time << " without a time, " << c.services_other
-         << " of other kinds, not needed)";
+      os << " (" << c.services_unknown_source << " of no radar of the sites, " << c.services_no_time
+         << " without a time, " << c.services_other << " of other kinds, not needed)";
   }
   if (c.tracks_not_read > 0) os << "; " << c.tracks_not_read << " CAT001 track reports not read";
   if (c.other_blocks > 0) os << "; " << skippedText(c);

@@ -337,9 +337,8 @@ WholeInput readWhole(const RegisterArgs& a, std::istream& in, const std::string&
     scans = pipeline::readReportsCsv(in, source, sites.sites(), &labelled);
   }
   w.together = pipeline::scansTogether(scans);
-  w.feed =
-      std::make_unique<pipeline::RecordedFeed>(std::move(scans), std::move(references), labelled,
-                                               std::move(north));
+  w.feed = std::make_unique<pipeline::RecordedFeed>(std::move(scans), std::move(references),
+                                                    labelled, std::move(north));
   return w;
 }
 

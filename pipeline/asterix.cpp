@@ -318,10 +318,9 @@ Decoded decode(std::span<const std::uint8_t> bytes, const std::string& source) {
       c.nextRecord();
       ++out.records;
       const std::size_t at = c.pos();
-      std::int64_t index = static_cast<std::int64_t>(
-          cat == 48 || cat == 1 ? out.plots.size()
-          : cat == 34 || cat == 2 ? out.services.size()
-                                  : out.adsb.size());
+      std::int64_t index = static_cast<std::int64_t>(cat == 48 || cat == 1   ? out.plots.size()
+                                                     : cat == 34 || cat == 2 ? out.services.size()
+                                                                             : out.adsb.size());
       if (cat == 48) {
         out.plots.push_back(plotOf(c));
       } else if (cat == 1) {

@@ -1,5 +1,5 @@
-// ASTERIX CAT048, CAT021 and CAT034 records written (docs/asterix.md): the simulator's recordings and
-// the codec's round-trip tests.
+// ASTERIX CAT048, CAT021 and CAT034 records written (docs/asterix.md): the simulator's recordings
+// and the codec's round-trip tests.
 #include "radreg/pipeline/asterix.hpp"
 
 #include <algorithm>
@@ -202,8 +202,9 @@ std::vector<std::uint8_t> encodeCat034(std::span<const ServiceMessage> messages)
     items.push_back({2, {m.type}});
     if (m.time_of_day_s) items.push_back({3, timeOfDay("time_of_day_s", *m.time_of_day_s)});
     if (m.sector_deg)
-      items.push_back({4, {static_cast<std::uint8_t>(
-                              quantise("sector_deg", *m.sector_deg, 360.0 / 256.0, 0, 255))}});
+      items.push_back({4,
+                       {static_cast<std::uint8_t>(
+                           quantise("sector_deg", *m.sector_deg, 360.0 / 256.0, 0, 255))}});
     if (m.rotation_period_s) {
       Octets o;
       put(o,

@@ -99,8 +99,8 @@ std::optional<std::span<const std::uint8_t>> etherPayload(std::span<const std::u
 
 bool isCapture(std::span<const std::uint8_t> h) {
   if (h.size() < 4) return false;
-  const std::uint32_t m = std::uint32_t{h[0]} << 24 | std::uint32_t{h[1]} << 16 |
-                          std::uint32_t{h[2]} << 8 | h[3];
+  const std::uint32_t m =
+      std::uint32_t{h[0]} << 24 | std::uint32_t{h[1]} << 16 | std::uint32_t{h[2]} << 8 | h[3];
   return m == 0xA1B2C3D4u || m == 0xD4C3B2A1u || m == 0xA1B23C4Du || m == 0x4D3CB2A1u ||
          m == 0x0A0D0D0Au;
 }
@@ -138,8 +138,9 @@ std::vector<Datagram> readCapture(const std::string& path, CaptureCounts& counts
   std::unique_ptr<pcap_t, void (*)(pcap_t*)> p(
       pcap_open_offline_with_tstamp_precision(path.c_str(), PCAP_TSTAMP_PRECISION_NANO, err),
       pcap_close);
-  if (!p) throw InputError("(file)", path + ": not a capture libpcap reads: " + err,
-                           InputError::Verbatim{});
+  if (!p)
+    throw InputError("(file)", path + ": not a capture libpcap reads: " + err,
+                     InputError::Verbatim{});
   std::vector<Datagram> out;
   std::size_t octets = 0;
   for (;;) {
@@ -159,8 +160,9 @@ std::vector<Datagram> readCapture(const std::string& path, CaptureCounts& counts
     if (!payload) continue;
     octets += payload->size();
     if (octets > max_octets)
-      throw InputError("(file)", path + ": more than " + std::to_string(max_octets) +
-                                     " octets of UDP payload (the limit of one run)",
+      throw InputError("(file)",
+                       path + ": more than " + std::to_string(max_octets) +
+                           " octets of UDP payload (the limit of one run)",
                        InputError::Verbatim{});
     out.push_back({static_cast<double>(h->ts.tv_sec) + 1e-9 * static_cast<double>(h->ts.tv_usec),
                    std::vector<std::uint8_t>(payload->begin(), payload->end())});

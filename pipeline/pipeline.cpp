@@ -393,8 +393,7 @@ void Pipeline::addReferences(double time_s, std::vector<ReferenceReport> referen
 void Pipeline::addNorthMarker(RadarIndex radar, double time_s) {
   ++counts_.north_markers;
   if (radar < 0 || static_cast<std::size_t>(radar) >= network_.sites.size())
-    throw InputError("radar", "radar index " + std::to_string(radar) +
-                                  " is outside the network (" +
+    throw InputError("radar", "radar index " + std::to_string(radar) + " is outside the network (" +
                                   std::to_string(network_.sites.size()) + " radars)");
   if (!std::isfinite(time_s)) {
     std::ostringstream os;

@@ -150,8 +150,8 @@ void Pipeline::restoreTrackedPath(const PipelineState& s,
                                   std::unique_ptr<association::AssociationFrontEnd>& front_end,
                                   association::TrackLabels& labels) const {
   if (!front_end_) {
-    if (s.front_end || !s.trackers.empty() || !s.track_labels.empty() ||
-        !s.revolutions.empty() || !s.held_plots.empty())
+    if (s.front_end || !s.trackers.empty() || !s.track_labels.empty() || !s.revolutions.empty() ||
+        !s.held_plots.empty())
       throw InputError("state.front_end", "the direct path has no trackers or front end");
     return;
   }

@@ -51,11 +51,10 @@ void Pipeline::trackRevolution(RadarIndex radar, const association::Revolution& 
 void Pipeline::associate(double t, bool any_labels) {
   if (any_labels) track_labels_->update(batch_, batch_labels_);
   // Reports all of the batch's time (scans) go as one time; others each at its own.
-  const bool one_time = std::all_of(batch_.begin(), batch_.end(),
-                                    [t](const auto& r) { return r.time_s == t; });
-  const Scan aligned =
-      one_time ? front_end_->process(batch_, estimator_->information())
-               : front_end_->process(batch_, estimator_->information(), t);
+  const bool one_time =
+      std::all_of(batch_.begin(), batch_.end(), [t](const auto& r) { return r.time_s == t; });
+  const Scan aligned = one_time ? front_end_->process(batch_, estimator_->information())
+                                : front_end_->process(batch_, estimator_->information(), t);
   if (any_labels || track_labels_->size() > 0)  // only the live tracks' labels are kept
     track_labels_->retain(
         [&](RadarIndex r, std::uint64_t id) { return front_end_->hasTrack(r, id); });

@@ -19,17 +19,17 @@ namespace {
 using detail::extended;
 using detail::fixedMatrix;
 using detail::frontEndJson;
+using detail::heldPlotsJson;
 using detail::json;
 using detail::mat;
 using detail::readFrontEnd;
+using detail::readHeldPlots;
 using detail::readRadarIndex;
+using detail::readRevolution;
 using detail::readTracker;
 using detail::readTrackLabels;
-using detail::trackerJson;
-using detail::heldPlotsJson;
-using detail::readHeldPlots;
-using detail::readRevolution;
 using detail::revolutionJson;
+using detail::trackerJson;
 using detail::vec;
 
 constexpr const char* kFormat = "radreg-state";

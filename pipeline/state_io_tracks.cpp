@@ -212,12 +212,12 @@ namespace radreg::pipeline::detail {
 namespace {
 
 json plotRow(double time_s, const Report& r) {
-  return {time_s,       r.radar,       r.target, r.polar[0], r.polar[1], r.polar[2],
-          r.extra_sigma_m};
+  return {time_s, r.radar, r.target, r.polar[0], r.polar[1], r.polar[2], r.extra_sigma_m};
 }
 
 std::pair<double, Report> readPlotRow(const Reader& row) {
-  if (row.size() != 7) row.fail("must be [time_s, radar, target, range, azimuth, elevation, extra]");
+  if (row.size() != 7)
+    row.fail("must be [time_s, radar, target, range, azimuth, elevation, extra]");
   Report r;
   r.radar = readRadarIndex(row.at(1));
   r.target = row.at(2).unsignedInteger();

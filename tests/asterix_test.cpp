@@ -245,7 +245,8 @@ TEST(Asterix, Cat034NorthMarkersAndSectorCrossingsAreRead) {
   const Bytes status = {0xC5, 0x8C, 0x19, 0xC9, 0x01, 0x84, 0x00, 0x00, 0x00, 0x02,
                         0x00, 0x05, 0x00, 0x07, 0x00, 0x00, 0x03, 0xAA, 0xBB};
   Bytes file = block(34, north);
-  for (const Bytes& b : {block(34, sector), block(34, status)}) file.insert(file.end(), b.begin(), b.end());
+  for (const Bytes& b : {block(34, sector), block(34, status)})
+    file.insert(file.end(), b.begin(), b.end());
   const Decoded d = decode(file, "f");
   ASSERT_EQ(d.services.size(), 3u);
   EXPECT_EQ(d.other_blocks, 0);
@@ -261,13 +262,12 @@ TEST(Asterix, Cat034NorthMarkersAndSectorCrossingsAreRead) {
   EXPECT_TRUE(d.services[2].north());
   EXPECT_FALSE(d.services[2].time_of_day_s);
   // Written back octet for octet.
-  EXPECT_EQ(encodeCat034(std::vector<ServiceMessage>{d.services[0], d.services[1]}),
-            [&] {
-              Bytes b = block(34, north);
-              b.insert(b.end(), sector.begin(), sector.end());
-              b[2] = static_cast<std::uint8_t>(b.size());
-              return b;
-            }());
+  EXPECT_EQ(encodeCat034(std::vector<ServiceMessage>{d.services[0], d.services[1]}), [&] {
+    Bytes b = block(34, north);
+    b.insert(b.end(), sector.begin(), sector.end());
+    b[2] = static_cast<std::uint8_t>(b.size());
+    return b;
+  }());
   // The data source and the type are mandatory.
   EXPECT_THROW((void)decode(block(34, {0x80, 0x19, 0xC9}), "f"), InputError);
 }
@@ -334,9 +334,9 @@ TEST(Asterix, AGpsRecordingIsToldApartAndReadLikeItsBlocks) {
   cut.resize(cut.size() - 4);  // the last block's GPS octets cut short
   EXPECT_THROW((void)unwrapGps(cut, "g"), InputError);
   std::istringstream cut_in(std::string(cut.begin(), cut.end()));
-  EXPECT_THROW((void)readRecording(cut_in, "g.gps", sites, {{25, 201}, {25, 202}}, nullptr,
-                                   Framing::kGps),
-               InputError);
+  EXPECT_THROW(
+      (void)readRecording(cut_in, "g.gps", sites, {{25, 201}, {25, 202}}, nullptr, Framing::kGps),
+      InputError);
 }
 
 TEST(Asterix, MalformedDataIsAnErrorNamingWhereAndWhat) {
@@ -375,8 +375,8 @@ TEST(Asterix, MalformedDataIsAnErrorNamingWhereAndWhat) {
   // An edition 0.26 record (FRN 1-4: I021/010, I021/040 of 2 octets, I021/030, I021/130 of 8
   // octets with a latitude of 45 deg) read with the 2.x table runs out of step: refused, naming
   // the edition it was read as.
-  has(error(block(21, {0xF0, 0x19, 0xCA, 0x01, 0x00, 0x41, 0x6F, 0x60, 0x00, 0x80, 0x00, 0x00,
-                       0x00, 0x20, 0x00, 0x00})),
+  has(error(block(21, {0xF0, 0x19, 0xCA, 0x01, 0x00, 0x41, 0x6F, 0x60, 0x00, 0x80, 0x00, 0x00, 0x00,
+                       0x20, 0x00, 0x00})),
       {"CAT021", "edition 2.1-2.5"});
   has(error(block(48, {0x40, 0x41, 0x6F, 0x60})), {"no I048/010"});
 }

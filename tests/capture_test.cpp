@@ -104,7 +104,7 @@ TEST(Capture, TheUdpPayloadOfEveryLinkTypeAndWhatIsNotOneIsCounted) {
   EXPECT_EQ(c.udp, 7);
   EXPECT_EQ(c.payload_octets, 7 * 6);
   // Not a payload, each for its reason.
-  EXPECT_TRUE(payloadOf(1, ethernet(ipv4(udp(kPayload), 6))).empty());          // TCP
+  EXPECT_TRUE(payloadOf(1, ethernet(ipv4(udp(kPayload), 6))).empty());              // TCP
   EXPECT_TRUE(payloadOf(1, ethernet(ipv4(udp(kPayload)), false, 0x0806)).empty());  // ARP
   EXPECT_EQ(c.not_udp, 2);
   EXPECT_TRUE(payloadOf(1, ethernet(ipv4(udp(kPayload), 17, 0x2000))).empty());  // more fragments

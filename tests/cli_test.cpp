@@ -853,8 +853,8 @@ TEST(Cli, AsterixDumpGivesEveryRecordAtItsOffset) {
   const std::vector<unsigned char> plot = {0x30, 0x00, 0x17, 0xF1, 0x91, 0x08, 0x19, 0xC9,
                                            0x41, 0x6F, 0x60, 0xA0, 0x32, 0x00, 0x40, 0x00,
                                            0x3C, 0x65, 0x86, 0x01, 0x23, 0x04, 0xB0};
-  const std::vector<unsigned char> north = {0x22, 0x00, 0x0A, 0xE0, 0x19, 0xC9,
-                                            0x01, 0x46, 0x50, 0x40};
+  const std::vector<unsigned char> north = {0x22, 0x00, 0x0A, 0xE0, 0x19,
+                                            0xC9, 0x01, 0x46, 0x50, 0x40};
   const std::vector<unsigned char> other = {0x3E, 0x00, 0x06, 0x80, 0x19, 0xC9};
   {
     std::ofstream out(raw, std::ios::binary);
@@ -866,7 +866,13 @@ TEST(Cli, AsterixDumpGivesEveryRecordAtItsOffset) {
     for (const auto* b : {&plot, &north, &other}) {
       const std::size_t len = b->size() + 12;
       const unsigned char head[8] = {static_cast<unsigned char>(len >> 8),
-                                     static_cast<unsigned char>(len & 0xFF), 0, 0, 0, 0, 0, 0};
+                                     static_cast<unsigned char>(len & 0xFF),
+                                     0,
+                                     0,
+                                     0,
+                                     0,
+                                     0,
+                                     0};
       const unsigned char foot[4] = {0xA5, 0xA5, 0xA5, 0xA5};
       out.write(reinterpret_cast<const char*>(head), 8);
       out.write(reinterpret_cast<const char*>(b->data()), static_cast<std::streamsize>(b->size()));

@@ -30,12 +30,12 @@
 #include <Eigen/Cholesky>
 #include <Eigen/LU>
 
+#include "plot_times_generator.hpp"
 #include "radreg/engine/bounds.hpp"
 #include "radreg/pipeline/asterix.hpp"
 #include "radreg/pipeline/asterix_recording.hpp"
 #include "radreg/pipeline/feed.hpp"
 #include "radreg/pipeline/registration.hpp"
-#include "plot_times_generator.hpp"
 
 namespace radreg::pipeline {
 namespace {
@@ -85,8 +85,8 @@ Eigen::VectorXd dynamicBound(const std::vector<Plot>& plots, int aircraft) {
 // for a plot of another radar; that plot and every waiting one are one target-scan.
 Eigen::VectorXd staticBound(const std::vector<Plot>& plots, int aircraft) {
   std::vector<TruthTrack> tracks(static_cast<std::size_t>(aircraft));
-  std::vector<std::vector<const Plot*>> waiting(
-      static_cast<std::size_t>(aircraft), std::vector<const Plot*>(kRadars.size(), nullptr));
+  std::vector<std::vector<const Plot*>> waiting(static_cast<std::size_t>(aircraft),
+                                                std::vector<const Plot*>(kRadars.size(), nullptr));
   int scan = 0;
   for (const Plot& p : plots) {
     auto& w = waiting[static_cast<std::size_t>(p.aircraft)];
@@ -233,7 +233,9 @@ TEST(PlotTimesAcceptance, AnAsterixRecordingOfUnaddressedPlotsAndNorthMarkersReg
     }
   // The service messages, then the plots: a recording read whole is put in time order.
   std::vector<std::uint8_t> bytes;
-  auto append = [&](const std::vector<std::uint8_t>& b) { bytes.insert(bytes.end(), b.begin(), b.end()); };
+  auto append = [&](const std::vector<std::uint8_t>& b) {
+    bytes.insert(bytes.end(), b.begin(), b.end());
+  };
   append(asterix::encodeCat034(cat034));
   append(asterix::encodeCat048(cat048));
   std::vector<AsterixSource> sources;

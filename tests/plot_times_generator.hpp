@@ -23,13 +23,24 @@ struct Radar {
   double period_s, phase_s;           // one turn; the first pass through north
 };
 
-inline const std::vector<Radar> kRadars = {
-    {"A", {-30000.0, 0.0, 0.0}, {50.0, 0.1 * kDeg, 0.1 * kDeg}, {-30.0, 0.1 * kDeg, -0.05 * kDeg},
-     4.0, 0.3},
-    {"B", {30000.0, 0.0, 0.0}, {40.0, 0.12 * kDeg, 0.08 * kDeg}, {50.0, -0.3 * kDeg, 0.3 * kDeg},
-     5.0, 1.7},
-    {"C", {0.0, 40000.0, 0.0}, {60.0, 0.1 * kDeg, 0.1 * kDeg}, {20.0, 0.2 * kDeg, -0.1 * kDeg},
-     4.8, 2.9}};
+inline const std::vector<Radar> kRadars = {{"A",
+                                            {-30000.0, 0.0, 0.0},
+                                            {50.0, 0.1 * kDeg, 0.1 * kDeg},
+                                            {-30.0, 0.1 * kDeg, -0.05 * kDeg},
+                                            4.0,
+                                            0.3},
+                                           {"B",
+                                            {30000.0, 0.0, 0.0},
+                                            {40.0, 0.12 * kDeg, 0.08 * kDeg},
+                                            {50.0, -0.3 * kDeg, 0.3 * kDeg},
+                                            5.0,
+                                            1.7},
+                                           {"C",
+                                            {0.0, 40000.0, 0.0},
+                                            {60.0, 0.1 * kDeg, 0.1 * kDeg},
+                                            {20.0, 0.2 * kDeg, -0.1 * kDeg},
+                                            4.8,
+                                            2.9}};
 
 struct Aircraft {
   Eigen::Vector3d p0, v;
@@ -68,8 +79,7 @@ inline std::vector<Aircraft> drawAircraft(std::mt19937_64& rng, int count = 12) 
 inline std::optional<double> beamTime(const Radar& radar, const Aircraft& a, double t0) {
   double t = t0;
   for (int i = 0; i < 30; ++i) {
-    const double next =
-        t0 + polarOf(a.at(t) - radar.site)[1] / (2.0 * kPiHere) * radar.period_s;
+    const double next = t0 + polarOf(a.at(t) - radar.site)[1] / (2.0 * kPiHere) * radar.period_s;
     if (std::abs(next - t) < 1e-9) return next;
     t = next;
   }

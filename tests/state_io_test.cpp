@@ -158,21 +158,20 @@ TEST_P(Resume, AResumedRunGivesTheUninterruptedRunsEstimate) {
 
 INSTANTIATE_TEST_SUITE_P(
     EveryPath, Resume,
-    testing::Values(Case{"pairwise", 2, false, true, false, EstimatorKind::kPseudo, 0.0},
-                    Case{"network", 4, true, true, false, EstimatorKind::kPseudo, 0.0},
-                    Case{"dynamic", 3, true, true, false, EstimatorKind::kDynamic, 0.0},
-                    Case{"dynamic_async", 3, true, true, true, EstimatorKind::kDynamic, 0.0},
-                    Case{"askf", 3, true, true, false, EstimatorKind::kAskf, 0.0},
-                    Case{"window", 2, false, true, false, EstimatorKind::kPseudo, 100.0},
-                    Case{"tracked", 2, false, false, false, EstimatorKind::kPseudo, 0.0},
-                    Case{"tracked_network", 4, true, false, true, EstimatorKind::kPseudo, 0.0},
-                    Case{"tracked_dynamic", 3, true, false, true, EstimatorKind::kDynamic, 0.0},
-                    Case{"tracked_labels", 3, false, false, true, EstimatorKind::kPseudo, 0.0,
-                         true},
-                    Case{"tracked_plots", 3, true, false, true, EstimatorKind::kPseudo, 0.0,
-                         false, true},
-                    Case{"tracked_dynamic_plots", 3, true, false, true, EstimatorKind::kDynamic,
-                         0.0, false, true}),
+    testing::Values(
+        Case{"pairwise", 2, false, true, false, EstimatorKind::kPseudo, 0.0},
+        Case{"network", 4, true, true, false, EstimatorKind::kPseudo, 0.0},
+        Case{"dynamic", 3, true, true, false, EstimatorKind::kDynamic, 0.0},
+        Case{"dynamic_async", 3, true, true, true, EstimatorKind::kDynamic, 0.0},
+        Case{"askf", 3, true, true, false, EstimatorKind::kAskf, 0.0},
+        Case{"window", 2, false, true, false, EstimatorKind::kPseudo, 100.0},
+        Case{"tracked", 2, false, false, false, EstimatorKind::kPseudo, 0.0},
+        Case{"tracked_network", 4, true, false, true, EstimatorKind::kPseudo, 0.0},
+        Case{"tracked_dynamic", 3, true, false, true, EstimatorKind::kDynamic, 0.0},
+        Case{"tracked_labels", 3, false, false, true, EstimatorKind::kPseudo, 0.0, true},
+        Case{"tracked_plots", 3, true, false, true, EstimatorKind::kPseudo, 0.0, false, true},
+        Case{"tracked_dynamic_plots", 3, true, false, true, EstimatorKind::kDynamic, 0.0, false,
+             true}),
     [](const testing::TestParamInfo<Case>& i) { return std::string(i.param.name); });
 
 // A state of the two-radar direct run after 20 scans, as JSON.

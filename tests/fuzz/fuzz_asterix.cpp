@@ -27,8 +27,9 @@ bool same(const radreg::pipeline::asterix::Decoded& a,
     return false;
   for (std::size_t i = 0; i < a.services.size(); ++i) {
     const auto &p = a.services[i], &q = b.services[i];
-    if (p.sac != q.sac || p.sic != q.sic || p.type != q.type || p.time_of_day_s != q.time_of_day_s ||
-        p.sector_deg != q.sector_deg || p.rotation_period_s != q.rotation_period_s)
+    if (p.sac != q.sac || p.sic != q.sic || p.type != q.type ||
+        p.time_of_day_s != q.time_of_day_s || p.sector_deg != q.sector_deg ||
+        p.rotation_period_s != q.rotation_period_s)
       return false;
   }
   for (std::size_t i = 0; i < a.plots.size(); ++i) {
@@ -145,8 +146,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const RecordingCounts& c = r.counts;
     if (c.plots != c.plots_used + c.plotsRejected() ||
         c.adsb != c.references_used + c.adsbRejected() ||
-        c.services != c.north_markers + c.services_unknown_source + c.services_no_time +
-                          c.services_other) {
+        c.services !=
+            c.north_markers + c.services_unknown_source + c.services_no_time + c.services_other) {
       std::fprintf(stderr, "a record was neither used nor counted\n");
       std::abort();
     }

@@ -27,11 +27,11 @@ inline constexpr double kNmToM = 1852.0, kFtToM = 0.3048;
 /// radar's CAT002 messages, `time_of_day_s` unset until then).
 struct Cat048Plot {
   std::uint8_t category = 48;
-  std::uint8_t sac = 0, sic = 0;  ///< I048/010
-  double time_of_day_s = 0.0;     ///< I048/140, since midnight UTC, 1/128 s
+  std::uint8_t sac = 0, sic = 0;           ///< I048/010
+  double time_of_day_s = 0.0;              ///< I048/140, since midnight UTC, 1/128 s
   std::optional<double> truncated_time_s;  ///< I001/141: the time of day modulo 512 s
-  std::uint8_t type = 0;          ///< I048/020 TYP (0 .. 7)
-  bool simulated = false;         ///< I048/020 SIM
+  std::uint8_t type = 0;                   ///< I048/020 TYP (0 .. 7)
+  bool simulated = false;                  ///< I048/020 SIM
   /// I048/040 RHO (1/256 NM; past 256 NM the Extended Range Report of I048/RE), THETA
   /// (2^-16 turn).
   std::optional<double> range_m, azimuth_rad;

@@ -15,9 +15,9 @@
 #include <vector>
 
 #include "radreg/engine/network.hpp"
-#include "radreg/pipeline/capture.hpp"
 #include "radreg/pipeline/asterix.hpp"
 #include "radreg/pipeline/asterix_source.hpp"
+#include "radreg/pipeline/capture.hpp"
 #include "radreg/pipeline/geodesy.hpp"
 #include "radreg/pipeline/pipeline.hpp"
 
@@ -50,8 +50,8 @@ struct RecordingCounts {
   std::int64_t services_unknown_source = 0;
   std::int64_t services_no_time = 0;
   std::int64_t services_other = 0;
-  std::int64_t tracks_not_read = 0;   ///< CAT001 track reports (radreg takes plots)
-  std::int64_t other_blocks = 0;      ///< data blocks of other categories
+  std::int64_t tracks_not_read = 0;                 ///< CAT001 track reports (radreg takes plots)
+  std::int64_t other_blocks = 0;                    ///< data blocks of other categories
   std::map<int, asterix::SkippedCategory> skipped;  ///< the same by category
   /// A capture file's packets (pcap, pcapng), when the recording came in one.
   std::optional<CaptureCounts> capture;

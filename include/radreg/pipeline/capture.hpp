@@ -20,12 +20,12 @@ bool isCapture(std::span<const std::uint8_t> head);
 /// What became of every packet of a capture.
 struct CaptureCounts {
   std::int64_t packets = 0;
-  std::int64_t udp = 0;            ///< UDP datagrams whose payload was taken
-  std::int64_t not_udp = 0;        ///< other protocols (TCP, ICMP, ARP, ...)
-  std::int64_t fragments = 0;      ///< IPv4 fragments (not reassembled)
-  std::int64_t truncated = 0;      ///< captured shorter than its headers say (snap length)
-  std::int64_t other_link = 0;     ///< a link type this reader does not know
-  std::int64_t payload_octets = 0; ///< octets of the payloads taken
+  std::int64_t udp = 0;             ///< UDP datagrams whose payload was taken
+  std::int64_t not_udp = 0;         ///< other protocols (TCP, ICMP, ARP, ...)
+  std::int64_t fragments = 0;       ///< IPv4 fragments (not reassembled)
+  std::int64_t truncated = 0;       ///< captured shorter than its headers say (snap length)
+  std::int64_t other_link = 0;      ///< a link type this reader does not know
+  std::int64_t payload_octets = 0;  ///< octets of the payloads taken
 };
 
 /// The link types udpPayload() reads (libpcap's LINKTYPE_ values).
@@ -41,7 +41,8 @@ enum class LinkType : int {
 
 /// The UDP payload of one captured frame of link type `link`, or none (counted in `counts`:
 /// not UDP, a fragment, truncated or an unknown link type).
-std::optional<std::span<const std::uint8_t>> udpPayload(int link, std::span<const std::uint8_t> frame,
+std::optional<std::span<const std::uint8_t>> udpPayload(int link,
+                                                        std::span<const std::uint8_t> frame,
                                                         CaptureCounts& counts);
 
 struct Datagram {

@@ -94,37 +94,50 @@ const std::array<Item, 28> kUap001Track = {F("I001/010", 2),
 
 }  // namespace
 
-ServiceMessage cat002Of(Cursor& c) {
+namespace {
+
+// Where the two service categories keep what registration reads: the FRNs of the time of day,
+// the sector number and the antenna rotation period (I0xx/010 and I0xx/000 are FRN 1 and 2).
+struct ServiceLayout {
+  std::uint8_t category;
+  const std::array<Item, 14>& uap;
+  int time_frn, sector_frn, period_frn;
+  const char *time_item, *source_item, *type_item;
+};
+
+ServiceMessage serviceOf(Cursor& c, const ServiceLayout& l) {
   ServiceMessage m;
-  m.category = 2;
+  m.category = l.category;
   bool source = false, type = false;
-  readRecord(c, kUap002, [&](int frn, std::span<const std::uint8_t> b) {
-    switch (frn) {
-      case 1:
-        m.sac = b[0];
-        m.sic = b[1];
-        source = true;
-        break;
-      case 2:
-        m.type = b[0];
-        type = true;
-        break;
-      case 3:
-        m.sector_deg = b[0] * (360.0 / 256.0);
-        break;
-      case 4:
-        m.time_of_day_s = timeOfDayOf(c, b, "I002/030");
-        break;
-      case 5:
-        m.rotation_period_s = u(b, 0, 2) / 128.0;
-        break;
-      default:
-        break;
+  readRecord(c, l.uap, [&](int frn, std::span<const std::uint8_t> b) {
+    if (frn == 1) {
+      m.sac = b[0];
+      m.sic = b[1];
+      source = true;
+    } else if (frn == 2) {
+      m.type = b[0];
+      type = true;
+    } else if (frn == l.time_frn) {
+      m.time_of_day_s = timeOfDayOf(c, b, l.time_item);
+    } else if (frn == l.sector_frn) {
+      m.sector_deg = b[0] * (360.0 / 256.0);
+    } else if (frn == l.period_frn) {
+      m.rotation_period_s = u(b, 0, 2) / 128.0;
     }
   });
-  if (!source) c.fail("I002/010 (data source) is mandatory");
-  if (!type) c.fail("I002/000 (message type) is mandatory");
+  if (!source) c.fail(std::string(l.source_item) + " (data source) is mandatory");
+  if (!type) c.fail(std::string(l.type_item) + " (message type) is mandatory");
   return m;
+}
+
+}  // namespace
+
+ServiceMessage cat002Of(Cursor& c) {
+  return serviceOf(c, {2, kUap002, 4, 3, 5, "I002/030", "I002/010", "I002/000"});
+}
+
+ServiceMessage cat034Of(Cursor& c) {
+  return serviceOf(c, {34, kUap034, 3, 4, 5, "I034/030", "I034/010", "I034/000"});
 }
 
 std::optional<Cat048Plot> cat001Of(Cursor& c) {
@@ -177,38 +190,6 @@ std::optional<Cat048Plot> cat001Of(Cursor& c) {
   }
   if (track) return std::nullopt;
   return p;
-}
-
-ServiceMessage cat034Of(Cursor& c) {
-  ServiceMessage m;
-  bool source = false, type = false;
-  readRecord(c, kUap034, [&](int frn, std::span<const std::uint8_t> b) {
-    switch (frn) {
-      case 1:
-        m.sac = b[0];
-        m.sic = b[1];
-        source = true;
-        break;
-      case 2:
-        m.type = b[0];
-        type = true;
-        break;
-      case 3:
-        m.time_of_day_s = timeOfDayOf(c, b, "I034/030");
-        break;
-      case 4:
-        m.sector_deg = b[0] * (360.0 / 256.0);
-        break;
-      case 5:
-        m.rotation_period_s = u(b, 0, 2) / 128.0;
-        break;
-      default:
-        break;
-    }
-  });
-  if (!source) c.fail("I034/010 (data source) is mandatory");
-  if (!type) c.fail("I034/000 (message type) is mandatory");
-  return m;
 }
 
 }  // namespace radreg::pipeline::asterix::detail

@@ -129,6 +129,10 @@ void RevolutionSplitter::add(double time_s, std::span<const Report> reports,
   append(open_);
 }
 
+void RevolutionSplitter::expire(double time_s, std::vector<Revolution>& done) {
+  if (openSince() + options_.max_period_s < time_s) north(done);
+}
+
 void RevolutionSplitter::north(std::vector<Revolution>& done) {
   if (open_.reports.empty()) return;
   open_.one_time = open_.times.front() == open_.times.back();

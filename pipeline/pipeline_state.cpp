@@ -2,6 +2,8 @@
 // against the network and options before it is restored.
 #include "radreg/pipeline/pipeline.hpp"
 
+#include <algorithm>
+
 #include <Eigen/QR>
 #include <cmath>
 #include <limits>
@@ -222,7 +224,9 @@ void Pipeline::restore(const PipelineState& s) {
   }
   trackers_ = std::move(trackers);
   splitters_ = std::move(splitters);
-  held_plots_ = s.held_plots;
+  held_plots_ = s.held_plots;  // in time order, as the pipeline keeps them
+  std::stable_sort(held_plots_.begin(), held_plots_.end(),
+                   [](const auto& a, const auto& b) { return a.first < b.first; });
   *track_labels_ = std::move(labels);
   if (front_end) front_end_ = std::move(front_end);
   if (monitor) monitor_ = std::move(monitor);

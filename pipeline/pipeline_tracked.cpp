@@ -26,9 +26,17 @@ void Pipeline::processTracked(double t) {
     splitters_[static_cast<std::size_t>(s.radar)].add(t, s.reports, s.labels, done);
     for (const association::Revolution& rev : done) trackRevolution(s.radar, rev, any_labels);
   }
+  // A revolution open for longer than the slowest antenna's turn is complete: its radar fell
+  // silent, and nothing of it, nor the other radars' plots held for the motion model behind it,
+  // waits any longer.
   counts_.in_open_revolutions = 0;
-  for (const association::RevolutionSplitter& sp : splitters_)
-    counts_.in_open_revolutions += static_cast<std::int64_t>(sp.state().open.reports.size());
+  for (std::size_t r = 0; r < splitters_.size(); ++r) {
+    done.clear();
+    splitters_[r].expire(t, done);
+    for (const association::Revolution& rev : done)
+      trackRevolution(static_cast<RadarIndex>(r), rev, any_labels);
+    counts_.in_open_revolutions += static_cast<std::int64_t>(splitters_[r].openSize());
+  }
   associate(t, any_labels);
 }
 
@@ -73,10 +81,15 @@ void Pipeline::associate(double t, bool any_labels) {
     // unlike the time-aligned track reports), labelled by the front end's aircraft labels, at
     // their own times.
     const std::vector<std::uint64_t>& labels = front_end_->batchLabels();
+    const auto held = static_cast<std::ptrdiff_t>(held_plots_.size());
     for (std::size_t k = 0; k < batch_.size(); ++k)
       if (labels[k] != association::kNoLabel)
         held_plots_.push_back(
             {batch_[k].time_s, Report{batch_[k].radar, labels[k], batch_[k].polar}});
+    // Kept in time order (then arrival): this batch's plots sorted, then merged in.
+    auto earlier = [](const auto& a, const auto& b) { return a.first < b.first; };
+    std::stable_sort(held_plots_.begin() + held, held_plots_.end(), earlier);
+    std::inplace_merge(held_plots_.begin(), held_plots_.begin() + held, held_plots_.end(), earlier);
     releasePlots(t, false);
   } else if (!aligned.reports.empty()) {
     feed(aligned);
@@ -90,9 +103,7 @@ void Pipeline::releasePlots(double t, bool all) {
   double before = std::numeric_limits<double>::infinity();
   for (const association::RevolutionSplitter& sp : splitters_)
     before = std::min(before, sp.openSince());
-  std::stable_sort(held_plots_.begin(), held_plots_.end(),
-                   [](const auto& a, const auto& b) { return a.first < b.first; });
-  std::size_t n = 0;
+  std::size_t n = 0;  // held_plots_ is in time order
   while (n < held_plots_.size() &&
          (all || (held_plots_[n].first < before && held_plots_[n].first <= t))) {
     Scan plots;

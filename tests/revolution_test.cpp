@@ -104,6 +104,22 @@ TEST(RevolutionSplitter, ANorthMarkerEndsTheRevolution) {
   EXPECT_EQ(s.stamps(), TimeStamps::kPerPlot);
 }
 
+TEST(RevolutionSplitter, ARevolutionOpenLongerThanTheSlowestTurnEnds) {
+  RevolutionSplitter s;  // max_period_s 15
+  std::vector<Revolution> done;
+  add(s, 100.0, 10.0);
+  add(s, 101.0, 100.0);
+  EXPECT_EQ(s.openSize(), 2u);
+  s.expire(114.9, done);  // within the slowest turn of its first plot: still open
+  EXPECT_TRUE(done.empty());
+  s.expire(115.1, done);  // the radar fell silent
+  ASSERT_EQ(done.size(), 1u);
+  EXPECT_EQ(done[0].reports.size(), 2u);
+  EXPECT_EQ(s.openSize(), 0u);
+  s.expire(1000.0, done);  // nothing open
+  EXPECT_EQ(done.size(), 1u);
+}
+
 TEST(RevolutionSplitter, ItsStateRestoresAndBadOptionsAreRefusedByName) {
   RevolutionSplitter s;
   add(s, 1.0, 100.0);

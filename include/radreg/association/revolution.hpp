@@ -72,6 +72,12 @@ class RevolutionSplitter {
   /// The time of the open revolution's first plot (+inf if none): no later revolution of this
   /// radar holds an earlier plot.
   double openSince() const;
+  /// The plots of the open revolution.
+  std::size_t openSize() const { return open_.reports.size(); }
+  /// Ends the open revolution if its first plot is more than max_period_s before `time_s` (a
+  /// radar that fell silent, or lost its north markers, holds nothing for longer than its
+  /// slowest turn).
+  void expire(double time_s, std::vector<Revolution>& done);
   TimeStamps stamps() const { return stamps_; }
 
   /// The splitter's data, as plain data (a saved state).

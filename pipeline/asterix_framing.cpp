@@ -69,6 +69,7 @@ Framing detectFraming(std::span<const std::uint8_t> bytes) {
 
 std::vector<std::uint8_t> unwrapGps(std::span<const std::uint8_t> b, const std::string& source) {
   std::vector<std::uint8_t> out;
+  if (b.empty()) return out;  // no data, as a stream that ends before its header
   if (b.size() < kGpsHeader) {
     std::ostringstream os;
     os << source << ": a GPS recording has a header of " << kGpsHeader << " octets, the file has "

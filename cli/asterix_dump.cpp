@@ -157,10 +157,8 @@ void runAsterixDump(const AsterixDumpArgs& a) {
          pipeline::readCapture(a.file, counts, pipeline::kMaxRecordingBytes)) {
       ++n;
       const std::string where = a.file + " (datagram " + std::to_string(n) + ")";
-      if (ax::isOradis(d.payload))  // offsets are then those of the blocks without the headers
-        dumpBlocks(ax::unwrapOradis(d.payload, where), 0, where, a.json, n);
-      else
-        dumpBlocks(d.payload, 0, where, a.json, n);
+      // Offsets are those of the blocks, without any ORADIS headers.
+      dumpBlocks(ax::datagramBlocks(d.payload, where), 0, where, a.json, n);
     }
     return;
   }

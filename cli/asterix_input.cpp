@@ -37,13 +37,10 @@ pipeline::Recording readAsterix(std::istream& in, const std::string& source,
     for (const pipeline::Datagram& d :
          pipeline::readCapture(source, counts, pipeline::kMaxRecordingBytes)) {
       ++n;
-      if (pipeline::asterix::isOradis(d.payload)) {  // a recorder's headers in the datagrams
-        const auto blocks = pipeline::asterix::unwrapOradis(
-            d.payload, source + " (datagram " + std::to_string(n) + ")");
-        raw.append(blocks.begin(), blocks.end());
-      } else {
-        raw.append(d.payload.begin(), d.payload.end());
-      }
+      // A recorder's headers in the datagrams are taken off.
+      const auto blocks = pipeline::asterix::datagramBlocks(
+          d.payload, source + " (datagram " + std::to_string(n) + ")");
+      raw.append(blocks.begin(), blocks.end());
     }
     if (raw.empty())
       throw InputError("(file)",

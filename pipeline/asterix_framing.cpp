@@ -117,6 +117,12 @@ std::vector<std::uint8_t> unwrapOradis(std::span<const std::uint8_t> b, const st
   return out;
 }
 
+std::vector<std::uint8_t> datagramBlocks(std::span<const std::uint8_t> payload,
+                                         const std::string& source) {
+  if (isOradis(payload)) return unwrapOradis(payload, source);
+  return {payload.begin(), payload.end()};
+}
+
 std::vector<std::uint8_t> unwrapFinal(std::span<const std::uint8_t> bytes,
                                       const std::string& source, std::int64_t* envelopes) {
   std::vector<std::uint8_t> out;

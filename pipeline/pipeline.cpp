@@ -422,23 +422,7 @@ void Pipeline::flush() {
 
 void Pipeline::finish() {
   flush();
-  if (front_end_) {
-    // The revolutions still open are complete: the data end.
-    batch_.clear();
-    batch_labels_.clear();
-    bool any_labels = false;
-    std::vector<association::Revolution> done;
-    for (std::size_t r = 0; r < splitters_.size(); ++r) {
-      done.clear();
-      splitters_[r].close(done);
-      for (const association::Revolution& rev : done)
-        trackRevolution(static_cast<RadarIndex>(r), rev, any_labels);
-    }
-    if (!batch_.empty()) associate(last_time_, any_labels);
-    releasePlots(last_time_, true);
-    counts_.in_open_revolutions = 0;
-    front_end_->finish();
-  }
+  if (front_end_) finishTracked();
 }
 
 void Pipeline::process() {

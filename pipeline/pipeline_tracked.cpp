@@ -29,15 +29,34 @@ void Pipeline::processTracked(double t) {
   // A revolution open for longer than the slowest antenna's turn is complete: its radar fell
   // silent, and nothing of it, nor the other radars' plots held for the motion model behind it,
   // waits any longer.
+  endRevolutions(t, false, any_labels);
+  associate(t, any_labels);
+}
+
+void Pipeline::endRevolutions(double t, bool all, bool& any_labels) {
+  std::vector<association::Revolution> done;
   counts_.in_open_revolutions = 0;
   for (std::size_t r = 0; r < splitters_.size(); ++r) {
     done.clear();
-    splitters_[r].expire(t, done);
+    if (all)
+      splitters_[r].close(done);
+    else
+      splitters_[r].expire(t, done);
     for (const association::Revolution& rev : done)
       trackRevolution(static_cast<RadarIndex>(r), rev, any_labels);
     counts_.in_open_revolutions += static_cast<std::int64_t>(splitters_[r].openSize());
   }
-  associate(t, any_labels);
+}
+
+void Pipeline::finishTracked() {
+  // The revolutions still open are complete: the data end.
+  batch_.clear();
+  batch_labels_.clear();
+  bool any_labels = false;
+  endRevolutions(last_time_, true, any_labels);
+  if (!batch_.empty()) associate(last_time_, any_labels);
+  releasePlots(last_time_, true);
+  front_end_->finish();
 }
 
 void Pipeline::trackRevolution(RadarIndex radar, const association::Revolution& rev,

@@ -145,6 +145,9 @@ bool isOradis(std::span<const std::uint8_t> payload);
 /// the byte of a packet whose length is under 9 octets or runs past the payload.
 std::vector<std::uint8_t> unwrapOradis(std::span<const std::uint8_t> payload,
                                        const std::string& source);
+/// A UDP datagram's data blocks: unwrapOradis when isOradis, else the payload as it is.
+std::vector<std::uint8_t> datagramBlocks(std::span<const std::uint8_t> payload,
+                                         const std::string& source);
 
 /// The data blocks of a GPS recording (kGps), concatenated. Throws InputError naming `source`
 /// and the byte of a block that runs past the file or is not followed by its 10 octets.

@@ -342,6 +342,10 @@ class Pipeline {
   // complete ones tracked, the track reports associated, and the estimator fed.
   void processTracked(double t);
   void trackRevolution(RadarIndex radar, const association::Revolution& rev, bool& any_labels);
+  // Ends every radar's open revolution (all of them at the data's end, else those open past
+  // the slowest turn before t) and tracks it.
+  void endRevolutions(double t, bool all, bool& any_labels);
+  void finishTracked();
   void associate(double t, bool any_labels);
   // The held plots no open revolution can precede, to the dynamic estimator in time order
   // (all of them with `all`).

@@ -41,6 +41,7 @@ AskfEstimator::AskfEstimator(std::vector<RadarSite> sites, std::shared_ptr<const
                              AskfOptions options)
     : sites_(std::move(sites)), model_(std::move(model)), options_(std::move(options)) {
   validateSites(sites_);
+  refuseAtmosphereBlock(sites_, "ASKF");
   options_.validate(sites_.size());
   const int nb = kBiasDim * static_cast<int>(sites_.size());
   x_ = VecX::Zero(nb);

@@ -40,6 +40,11 @@ Vec3 AdditivePolarBias::correct(const Vec3& polar_measured, const BiasVec& b,
 }
 
 ComponentUnits componentUnits(Measures m, int k) {
+  if (m == Measures::kAtmosphere) {
+    if (k == kQnhSlot) return {"qnh_hpa", "hPa", 1.0, 1.0};
+    if (k == kTemperatureSlot) return {"temperature_offset_k", "K", 1.0, 1.0};
+    return {"unused_" + std::to_string(k), "", 1.0, 1.0};
+  }
   if (k == kRange) return {"range_m", "m", 1.0, 1.0};
   if (k == kRangeGain) return {"range_gain", "", 1.0, 1.0};
   if (k == kTimeOffset) return {"time_offset_s", "s", 1.0, 1.0};
@@ -65,6 +70,8 @@ std::string_view biasComponentName(int k) {
 }
 
 std::string_view biasComponentName(Measures m, int k) {
+  if (m == Measures::kAtmosphere)
+    return k == kQnhSlot ? "qnh" : k == kTemperatureSlot ? "temperature_offset" : "unused";
   if (k == kElevation && m == Measures::kRangeAzimuthHeight) return "height";
   return biasComponentName(k);
 }

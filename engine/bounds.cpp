@@ -17,6 +17,10 @@ struct ObsJacobians {
   Mat3 J_y_p;
   Mat3B J_y_b;
   Mat3 Sinv;
+  /// d(y)/d(the atmosphere block) for a 2-D radar's report when the network estimates its
+  /// atmosphere (zero otherwise): its pressure altitude moves by -(dh/datm) / (dh/dthird)
+  /// (eq. 41).
+  Mat3B J_y_a = Mat3B::Zero();
 };
 
 // `moving`: the target's velocity is a parameter (the dynamic bound), so a time offset is seen.
@@ -33,6 +37,13 @@ ObsJacobians observationJacobians(const RadarSite& site, const TruthSample& s,
   if (moving) o.J_y_b.col(kTimeOffset) = -J_polar_p * s.velocity;
   o.J_y_p = J_polar_p;
   o.Sinv = site.sigma.cwiseProduct(site.sigma).cwiseInverse().asDiagonal();
+  if (site.flight_level) {
+    double dh = 1.0;
+    AtmosphereRow dh_da;
+    (void)reportHeight(site, polar[kHeight], AtmosphereVec::Zero(), &dh, &dh_da);
+    o.J_y_a(kHeight, kQnhSlot) = -dh_da[kQnh] / dh;
+    o.J_y_a(kHeight, kTemperatureSlot) = -dh_da[kTemperatureDeviation] / dh;
+  }
   return o;
 }
 
@@ -48,6 +59,7 @@ void addSchurComplement(const std::vector<RadarSite>& sites, const std::vector<T
   MatP F_tt = MatP::Zero();
   MatX F_tb = MatX::Zero(P, n);
   MatX F_bb = MatX::Zero(n, n);
+  const RadarIndex atm = atmosphereIndex(sites);
   for (const TruthSample& s : group) {
     if (s.radar == kReferenceSample) {  // position observed directly: no bias part
       Mat3P G_t;
@@ -67,6 +79,14 @@ void addSchurComplement(const std::vector<RadarSite>& sites, const std::vector<T
     F_tt += G_t.transpose() * o.Sinv * G_t;
     F_tb.middleCols<kBiasDim>(off) += G_t.transpose() * o.Sinv * o.J_y_b;
     F_bb.block<kBiasDim, kBiasDim>(off, off) += o.J_y_b.transpose() * o.Sinv * o.J_y_b;
+    if (atm >= 0 && sites[s.radar].flight_level) {  // the atmosphere block beside it
+      const int oa = biasOffset(atm);
+      F_tb.middleCols<kBiasDim>(oa) += G_t.transpose() * o.Sinv * o.J_y_a;
+      const MatB cross = o.J_y_b.transpose() * o.Sinv * o.J_y_a;
+      F_bb.block<kBiasDim, kBiasDim>(off, oa) += cross;
+      F_bb.block<kBiasDim, kBiasDim>(oa, off) += cross.transpose();
+      F_bb.block<kBiasDim, kBiasDim>(oa, oa) += o.J_y_a.transpose() * o.Sinv * o.J_y_a;
+    }
   }
   Eigen::LDLT<MatP> ldlt(F_tt);
   info.Y += F_bb - F_tb.transpose() * ldlt.solve(F_tb);
@@ -82,6 +102,7 @@ void addPosteriorInformation(const std::vector<RadarSite>& sites, const TruthTra
   std::stable_sort(samples.begin(), samples.end(),
                    [](const TruthSample& x, const TruthSample& y) { return x.time_s < y.time_s; });
   TargetInformation f(samples.front().time_s);
+  const RadarIndex atm = atmosphereIndex(sites);
   for (const TruthSample& s : samples) {
     f.predictTo(s.time_s, track.process_noise.over(f.time(), s.time_s));
     if (s.radar == kReferenceSample) {
@@ -90,7 +111,14 @@ void addPosteriorInformation(const std::vector<RadarSite>& sites, const TruthTra
     }
     ObsJacobians o = observationJacobians(sites[s.radar], s, model, true);
     o.Sinv *= s.weight;
-    f.addRadarObservation(f.slot(s.radar), o.J_y_p, o.J_y_b, o.Sinv, Vec3::Zero(), s.time_offset_s);
+    const int slot = f.slot(s.radar);
+    if (atm >= 0 && sites[s.radar].flight_level) {
+      const int atm_slot = f.slot(atm);  // the last: adding it moves no other slot
+      f.addRadarObservation(slot, atm_slot, o.J_y_p, o.J_y_b, o.J_y_a, o.Sinv, Vec3::Zero(),
+                            s.time_offset_s);
+      continue;
+    }
+    f.addRadarObservation(slot, o.J_y_p, o.J_y_b, o.Sinv, Vec3::Zero(), s.time_offset_s);
   }
   mergeLocal(f.marginal(), info);
 }

@@ -28,6 +28,7 @@ DynamicEstimator::DynamicEstimator(std::vector<RadarSite> sites,
       parallel_(parallel),
       guard_(options_.divergence) {
   validateSites(sites_);
+  refuseAtmosphereBlock(sites_, "dynamic estimator");
   options_.validate(sites_.size());
   const int dim = kBiasDim * static_cast<int>(sites_.size());
   noise_ = noiseScale(sites_);

@@ -40,6 +40,17 @@ double sinElevationForHeight(const RadarSite& site, double d, double a, double h
   return s;
 }
 
+// The same for a report's third component (a height, or a 2-D radar's pressure altitude).
+double sinElevationForThird(const RadarSite& site, double d, double a, double third,
+                            Vec3* ds = nullptr) {
+  if (!site.flight_level) return sinElevationForHeight(site, d, a, third, ds);
+  double dh = 1.0;
+  const double h = reportHeight(site, third, AtmosphereVec::Zero(), &dh);
+  const double s = sinElevationForHeight(site, d, a, h, ds);
+  if (ds) (*ds)[kHeight] *= dh;
+  return s;
+}
+
 // Eq. 29: the point at horizontal distance `rho` and height `z` (in the azimuth plane, from
 // the site) over a sphere of radius a R, moved to the same height over a sphere of radius b R
 // and the same arc length from the site's foot; both spheres touch the datum's surface below
@@ -109,7 +120,7 @@ Vec3 rayFromPolar(const RadarSite& site, const Vec3& polar, Mat3* J_ray_polar, b
     return unbiased ? unbiasedEnuFromPolar(polar, site.sigma, J_ray_polar)
                     : enuFromPolar(polar, J_ray_polar);
   Vec3 ds;
-  const double s = sinElevationForHeight(site, polar[kRange], polar[kAzimuth], polar[kHeight], &ds);
+  const double s = sinElevationForThird(site, polar[kRange], polar[kAzimuth], polar[kHeight], &ds);
   const double el = std::asin(s);
   Vec3 r = enuFromPolar(Vec3(polar[kRange], polar[kAzimuth], el), J_ray_polar);
   if (J_ray_polar) {
@@ -131,7 +142,40 @@ Vec3 rayFromPolar(const RadarSite& site, const Vec3& polar, Mat3* J_ray_polar, b
 }  // namespace
 
 const char* toString(Measures m) {
-  return m == Measures::kRangeAzimuthHeight ? "height" : "elevation";
+  switch (m) {
+    case Measures::kRangeAzimuthHeight:
+      return "height";
+    case Measures::kAtmosphere:
+      return "atmosphere";
+    default:
+      return "elevation";
+  }
+}
+
+RadarIndex atmosphereIndex(const std::vector<RadarSite>& sites) {
+  if (!sites.empty() && sites.back().measures == Measures::kAtmosphere)
+    return static_cast<RadarIndex>(sites.size() - 1);
+  return -1;
+}
+
+void refuseAtmosphereBlock(const std::vector<RadarSite>& sites, const char* estimator) {
+  if (atmosphereIndex(sites) < 0) return;
+  throw InputError(std::string("radars[") + std::to_string(sites.size() - 1) + "]",
+                   std::string("the ") + estimator +
+                       " cannot estimate the atmosphere of radars that report flight levels: "
+                       "give it (atmosphere: {qnh_hpa, temperature_offset_k} in the sites file) "
+                       "or use the pseudo-measurement network estimator");
+}
+
+double reportHeight(const RadarSite& site, double third, const AtmosphereVec& atm,
+                    double* J_height_third, AtmosphereRow* J_height_atm) {
+  if (!site.flight_level) {
+    if (J_height_third) *J_height_third = 1.0;
+    if (J_height_atm) J_height_atm->setZero();
+    return third;
+  }
+  return heightOfPressureAltitude(site.atmosphere.shifted(atm), third, J_height_third,
+                                  J_height_atm);
 }
 
 double HeightDatum::radiusAt(double azimuth_rad, double* d_radius_d_azimuth) const {
@@ -188,6 +232,12 @@ Vec3 polarFromLocal(const RadarSite& site, const Vec3& r, Mat3* J_polar_local) {
   if (site.measures == Measures::kRangeAzimuthHeight) {
     Eigen::Matrix<double, 1, 3> J_h;
     polar[kHeight] = heightOfLocal(site, r, J_polar_local ? &J_h : nullptr);
+    if (site.flight_level) {  // the pressure altitude of that height (eq. 41)
+      polar[kHeight] = pressureAltitudeOfHeight(site.atmosphere, polar[kHeight]);
+      double dh = 1.0;
+      (void)reportHeight(site, polar[kHeight], AtmosphereVec::Zero(), &dh);
+      J_h /= dh;
+    }
     if (J_polar_local) J_polar_local->row(kHeight) = J_h;
   }
   return polar;
@@ -198,6 +248,8 @@ bool plausiblePolar(const RadarSite& site, const Vec3& polar) {
   // past the zenith its geometry fault: noise takes a report of a target overhead there.
   if (polar[kRange] > site.max_range_m) return false;
   if (std::abs(polar[kAzimuth]) > 4.0 * kPi) return false;
+  if (site.flight_level)  // where eq. 41 holds
+    return polar[kHeight] >= kMinPressureAltitudeM && polar[kHeight] <= kMaxPressureAltitudeM;
   return site.measures == Measures::kRangeAzimuthElevation ||
          !(std::abs(polar[kHeight]) > kMaxHeightM);
 }
@@ -207,6 +259,7 @@ ReportFault checkPolar(RadarIndex radar, const Vec3& polar, const std::vector<Ra
     return ReportFault::kUnknownRadar;
   if (!polar.allFinite() || !(polar[kRange] > 0.0)) return ReportFault::kInvalid;
   const RadarSite& site = sites[static_cast<std::size_t>(radar)];
+  if (site.measures == Measures::kAtmosphere) return ReportFault::kUnknownRadar;
   const Vec3& sigma = site.sigma;
   if (polar[kRange] < kMinRangeSigmas * sigma[kRange]) return ReportFault::kGeometry;
   // eq. 3b: the conversion is linear in range and its angle terms scale with D cos(el); below
@@ -216,7 +269,7 @@ ReportFault checkPolar(RadarIndex radar, const Vec3& polar, const std::vector<Ra
       return ReportFault::kGeometry;
     return ReportFault::kNone;
   }
-  const double s = sinElevationForHeight(site, polar[kRange], polar[kAzimuth], polar[kHeight]);
+  const double s = sinElevationForThird(site, polar[kRange], polar[kAzimuth], polar[kHeight]);
   if (!(std::abs(s) < 1.0)) return ReportFault::kGeometry;
   // The implied elevation's sigma is sigma_h / (D cos(el)) (eq. 28).
   const double c2 = 1.0 - s * s;
@@ -267,8 +320,14 @@ Mat3 jacobianCommonPolarAt(const RadarSite& site, const Vec3& p) {
     // Chain the elevation that range and height imply (eq. 28), at the point's own polar.
     const double d = r.norm();
     Vec3 ds;
-    const double s = sinElevationForHeight(site, d, std::atan2(r[kEast], r[kNorth]),
-                                           heightOfLocal(site, r), &ds);
+    const double h = heightOfLocal(site, r);
+    const double s = sinElevationForHeight(site, d, std::atan2(r[kEast], r[kNorth]), h, &ds);
+    if (site.flight_level) {  // d(height)/d(pressure altitude) at the point's own (eq. 41)
+      double dh = 1.0;
+      (void)reportHeight(site, pressureAltitudeOfHeight(site.atmosphere, h), AtmosphereVec::Zero(),
+                         &dh);
+      ds[kHeight] *= dh;
+    }
     Mat3 J_rae_rah = Mat3::Identity();
     J_rae_rah.row(kElevation) = ds.transpose() / std::sqrt(1.0 - s * s);
     J = J * J_rae_rah;
@@ -287,6 +346,20 @@ void validateSites(const std::vector<RadarSite>& sites) {
     const RadarSite& s = sites[i];
     if (s.id.empty()) throw InputError(field + ".id", "must not be empty");
     if (!ids.insert(s.id).second) throw InputError(field + ".id", "duplicate id '" + s.id + "'");
+    if (s.measures == Measures::kAtmosphere) {
+      if (i + 1 != sites.size())
+        throw InputError(field + ".measures", "the atmosphere block must come after every radar");
+      if (!(s.sigma.allFinite() && s.sigma.minCoeff() > 0.0))
+        throw InputError(field + ".sigma", "the atmosphere's scales must be positive and finite");
+      continue;
+    }
+    if (s.flight_level) {
+      if (s.measures != Measures::kRangeAzimuthHeight)
+        throw InputError(field + ".measures",
+                         "a radar that reports flight levels has its heights from them "
+                         "(kRangeAzimuthHeight)");
+      s.atmosphere.validate((field + ".atmosphere").c_str());
+    }
     if (!s.position.allFinite()) throw InputError(field + ".position", "must be finite");
     // A rotation: orthonormal columns, right-handed (to round-off of a geodetic conversion).
     if (!s.axes.allFinite() ||

@@ -6,6 +6,7 @@
 #include <limits>
 #include <mutex>
 #include <sstream>
+#include <string_view>
 #include <thread>
 #include <utility>
 
@@ -48,6 +49,10 @@ NetworkEstimator::NetworkEstimator(std::vector<RadarSite> sites,
   options_.validate(sites_.size());
   if (!model_) throw InputError("model", "a bias model is required");
   if (!fusion_) throw InputError("fusion", "a fusion strategy is required");
+  if (atmosphereIndex(sites_) >= 0 && std::string_view(fusion_->name()) == "naive")
+    throw InputError("fusion",
+                     "naive pairs cannot estimate the atmosphere of radars that report flight "
+                     "levels (the exact or graph fusion can; or give the atmosphere)");
   const int m = static_cast<int>(sites_.size());
   info_ = BlockInformation(m);
   graph_ = RadarPairGraph(sites_.size());

@@ -41,6 +41,7 @@ PairwiseEstimator::PairwiseEstimator(std::vector<RadarSite> sites,
       model_(std::move(model)),
       options_(options) {
   validateSites(sites_);
+  refuseAtmosphereBlock(sites_, "pairwise estimator");
   options_.validate();
   const auto n = static_cast<RadarIndex>(sites_.size());
   if (a_ < 0 || a_ >= n || b_ < 0 || b_ >= n || a_ == b_)

@@ -35,10 +35,11 @@ std::vector<LocalInformation> ExactFusion::evaluate(const std::vector<RadarSite>
                                                     const TargetScans& target_scans,
                                                     const VecX& b_lin, JacobianPoint point) const {
   std::map<std::vector<RadarIndex>, LocalInformation> units;
+  std::vector<RadarIndex> unit;
   for (std::size_t t = 0; t < target_scans.size(); ++t) {
-    const auto radars = target_scans.radarsOf(t);
+    appendAtmosphere(sites, target_scans.radarsOf(t), unit);
     addTargetScanInformation(sites, model, target_scans.reportsOf(t), target_scans.references[t],
-                             b_lin, point, unitFor(units, {radars.begin(), radars.end()}));
+                             b_lin, point, unitFor(units, unit));
   }
   return values(units);
 }

@@ -116,6 +116,20 @@ void TargetInformation::addRadarObservation(int slot, const Mat3& J_y_p, const M
   scalars_ += 3;
 }
 
+void TargetInformation::addRadarObservation(int slot, int atm_slot, const Mat3& J_y_p,
+                                            const Mat3B& J_y_b, const Mat3B& J_y_a, const Mat3& W,
+                                            const Vec3& y, double tau) {
+  // A += G' W G, G = [J_y_p, -tau J_y_p at the state, J_y_b and J_y_a at their slots, y].
+  MatX G = MatX::Zero(3, A_.cols());
+  G.block<3, 3>(0, kPos) = J_y_p;
+  G.block<3, 3>(0, kVel) = -tau * J_y_p;
+  G.block<3, kBiasDim>(0, biasRow(slot)) = J_y_b;
+  G.block<3, kBiasDim>(0, biasRow(atm_slot)) += J_y_a;
+  G.col(residualRow()) = y;
+  A_.noalias() += G.transpose() * W * G;
+  scalars_ += 3;
+}
+
 void TargetInformation::addPositionObservation(const Vec3& position, double sigma_m) {
   addPositionBlocks(A_, kPos, residualRow(), Mat3::Identity() / (sigma_m * sigma_m), position);
   scalars_ += 3;

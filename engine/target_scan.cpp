@@ -15,12 +15,130 @@ template <class T>
 using SmallVec = boost::container::small_vector<T, 12>;
 }  // namespace
 
+namespace {
+
+using MatB3 = Eigen::Matrix<double, kBiasDim, 3>;
+
+// Eq. 13 with the network's atmosphere block (the unit's last) beside the radars' blocks:
+// every 2-D radar's report also depends on it through its height (docs/model.md sec. 22).
+void addWithAtmosphere(const std::vector<RadarSite>& sites, const BiasModel& model,
+                       std::span<const Report* const> reports,
+                       const std::optional<ReferencePosition>& reference, const VecX& b_lin,
+                       JacobianPoint point, LocalInformation& out) {
+  const int k = static_cast<int>(reports.size());
+  const int ka = k;  // the atmosphere's block
+  const AtmosphereVec da = atmosphereOf(b_lin.segment<kBiasDim>(biasOffset(out.radars.back())));
+  SmallVec<Vec3> z(k);
+  SmallVec<Mat3> J(k, Mat3::Zero()), W(k, Mat3::Zero());
+  SmallVec<Mat3B> Jcb(k, Mat3B::Zero()), H(k, Mat3B::Zero()), HA(k, Mat3B::Zero());
+  SmallVec<Vec3> c(k);
+  SmallVec<const RadarSite*> site(k);
+  // A 2-D radar's report is read in its site's atmosphere shifted by the block's value.
+  SmallVec<RadarSite> shifted(k);
+  Mat3 info_p = Mat3::Zero();
+  Vec3 info_pz = Vec3::Zero();
+  auto weight = [&](int i) {
+    const double e = reports[i]->extra_sigma_m;
+    return (convertedCovariance(J[i], site[i]->sigma) + e * e * Mat3::Identity()).inverse().eval();
+  };
+  for (int i = 0; i < k; ++i) {
+    site[i] = &sites[reports[i]->radar];
+    if (site[i]->flight_level) {
+      shifted[i] = *site[i];
+      shifted[i].atmosphere = site[i]->atmosphere.shifted(da);
+      site[i] = &shifted[i];
+    }
+    const BiasVec b = b_lin.segment<kBiasDim>(biasOffset(reports[i]->radar));
+    c[i] = model.correct(reports[i]->polar, b, &Jcb[i]);
+    z[i] = unbiasedCommonFromPolar(*site[i], c[i], &J[i]);
+    W[i] = weight(i);
+    info_p += W[i];
+    info_pz += W[i] * z[i];
+  }
+  const double w_ref = reference ? 1.0 / (reference->sigma_m * reference->sigma_m) : 0.0;
+  if (reference) {
+    info_p += w_ref * Mat3::Identity();
+    info_pz += w_ref * reference->position;
+  }
+  if (point == JacobianPoint::kFused) {
+    const Vec3 pf = info_p.ldlt().solve(info_pz);
+    info_p = w_ref * Mat3::Identity();
+    for (int i = 0; i < k; ++i) {
+      J[i] = jacobianCommonPolarAt(*site[i], pf);
+      W[i] = weight(i);
+      info_p += W[i];
+    }
+  }
+  // H of eq. 13 for the atmosphere: d(converted)/d(atmosphere) = J_c_third / (dh/dthird)
+  // dh/datm (eq. 41), negated, in the block's kQnhSlot and kTemperatureSlot columns.
+  for (int i = 0; i < k; ++i) {
+    H[i] = -J[i] * Jcb[i];
+    if (!sites[reports[i]->radar].flight_level) continue;
+    double dh = 1.0;
+    AtmosphereRow dh_da;
+    (void)reportHeight(sites[reports[i]->radar], c[i][kHeight], da, &dh, &dh_da);
+    const Vec3 J_c_h = -J[i].col(kHeight) / dh;
+    HA[i].col(kQnhSlot) = J_c_h * dh_da[kQnh];
+    HA[i].col(kTemperatureSlot) = J_c_h * dh_da[kTemperatureDeviation];
+  }
+  SmallVec<MatB3> L_bp(k + 1, MatB3::Zero());
+  Vec3 eta_p = w_ref * (reference ? reference->position : Vec3::Zero());
+  double cost = reference ? w_ref * reference->position.squaredNorm() : 0.0;
+  const BiasVec ba = b_lin.segment<kBiasDim>(biasOffset(out.radars.back()));
+  for (int i = 0; i < k; ++i) {
+    const BiasVec b = b_lin.segment<kBiasDim>(biasOffset(reports[i]->radar));
+    const Vec3 u = z[i] + H[i] * b + HA[i] * ba;
+    const MatB3 HtW = H[i].transpose() * W[i], AtW = HA[i].transpose() * W[i];
+    out.Y.block<kBiasDim, kBiasDim>(kBiasDim * i, kBiasDim * i) += HtW * H[i];
+    const MatB cross = HtW * HA[i];
+    out.Y.block<kBiasDim, kBiasDim>(kBiasDim * i, kBiasDim * ka) += cross;
+    out.Y.block<kBiasDim, kBiasDim>(kBiasDim * ka, kBiasDim * i) += cross.transpose();
+    out.Y.block<kBiasDim, kBiasDim>(kBiasDim * ka, kBiasDim * ka) += AtW * HA[i];
+    L_bp[i] = HtW;
+    L_bp[ka] += AtW;
+    out.y.segment<kBiasDim>(kBiasDim * i) += HtW * u;
+    out.y.segment<kBiasDim>(kBiasDim * ka) += AtW * u;
+    eta_p += W[i] * u;
+    cost += u.dot(W[i] * u);
+  }
+  const Mat3 P = info_p.inverse();
+  const Vec3 p_hat = P * eta_p;
+  for (int j = 0; j <= k; ++j) {
+    const Eigen::Matrix<double, 3, kBiasDim> G = P * L_bp[j].transpose();
+    for (int i = 0; i <= k; ++i)
+      out.Y.block<kBiasDim, kBiasDim>(kBiasDim * i, kBiasDim * j).noalias() -= L_bp[i] * G;
+    out.y.segment<kBiasDim>(kBiasDim * j) -= L_bp[j] * p_hat;
+  }
+  out.cost += cost - eta_p.dot(p_hat);
+  out.residual_dof += 3 * k - 3 + (reference ? 3 : 0);
+  out.measurements += 1;
+}
+
+}  // namespace
+
+void appendAtmosphere(const std::vector<RadarSite>& sites, std::span<const RadarIndex> radars,
+                      std::vector<RadarIndex>& unit) {
+  unit.assign(radars.begin(), radars.end());
+  const RadarIndex atm = atmosphereIndex(sites);
+  if (atm < 0) return;
+  for (const RadarIndex r : radars)
+    if (sites[static_cast<std::size_t>(r)].flight_level) {
+      unit.push_back(atm);
+      return;
+    }
+}
+
 void addTargetScanInformation(const std::vector<RadarSite>& sites, const BiasModel& model,
                               std::span<const Report* const> reports,
                               const std::optional<ReferencePosition>& reference, const VecX& b_lin,
                               JacobianPoint point, LocalInformation& out) {
   const int k = static_cast<int>(reports.size());
   assert(k >= 2 || (k >= 1 && reference));
+  if (static_cast<int>(out.radars.size()) == k + 1) {
+    assert(out.radars.back() == atmosphereIndex(sites));
+    addWithAtmosphere(sites, model, reports, reference, b_lin, point, out);
+    return;
+  }
   assert(static_cast<int>(out.radars.size()) == k);
   // Converted, bias-corrected reports z_i and their covariances at the raw point (eqs. 3-4).
   // Small per-radar arrays on the stack: this runs once per target-scan.

@@ -18,8 +18,7 @@ LocalInformation evaluateChunk(const std::vector<RadarSite>& sites, const BiasMo
                                const TargetScans& ts, const std::uint32_t* idx, std::size_t count,
                                const VecX& b_lin, JacobianPoint point) {
   LocalInformation li;
-  const auto radars = ts.radarsOf(idx[0]);
-  li.radars.assign(radars.begin(), radars.end());
+  appendAtmosphere(sites, ts.radarsOf(idx[0]), li.radars);
   const auto n = static_cast<Eigen::Index>(kBiasDim * li.radars.size());
   li.Y = MatX::Zero(n, n);
   li.y = VecX::Zero(n);

@@ -51,6 +51,10 @@ class TargetInformation {
   /// with eq. 4c's time offset `tau`).
   void addRadarObservation(int slot, const Mat3& J_y_p, const Mat3B& J_y_b, const Mat3& W,
                            const Vec3& y, double tau = 0.0);
+  /// The same for a 2-D radar's report that also depends on the network's atmosphere block
+  /// (slot `atm_slot`) through J_y_a (docs/model.md sec. 22).
+  void addRadarObservation(int slot, int atm_slot, const Mat3& J_y_p, const Mat3B& J_y_b,
+                           const Mat3B& J_y_a, const Mat3& W, const Vec3& y, double tau = 0.0);
   /// Adds a direct position report (a cooperative target's own), per-axis std `sigma_m`.
   void addPositionObservation(const Vec3& position, double sigma_m);
   /// This target's information on its radars' biases: the Schur complement of the state

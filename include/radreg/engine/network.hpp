@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "radreg/engine/atmosphere.hpp"
 #include "radreg/engine/types.hpp"
 
 namespace radreg {
@@ -14,6 +15,11 @@ namespace radreg {
 enum class Measures : std::uint8_t {
   kRangeAzimuthElevation,  ///< A 3-D radar's own elevation angle.
   kRangeAzimuthHeight,     ///< The target's height above the frame's zero (datum).
+  /// Not a radar: the network's atmosphere, estimated as a nuisance block beside the radars'
+  /// biases when radars report flight levels and no atmosphere is given (docs/model.md sec.
+  /// 22). Its components are a QNH offset (hPa) and a temperature deviation (K), in the
+  /// slots kQnhSlot and kTemperatureSlot; it has no reports. At most one, after every radar.
+  kAtmosphere,
 };
 const char* toString(Measures m);
 
@@ -67,7 +73,35 @@ struct RadarSite {
   /// The radar's instrumented range (m): it reports nothing beyond, so a report there is not a
   /// measurement (a corrupt value, another unit). Default kMaxRangeM.
   double max_range_m = kMaxRangeM;
+  /// A 2-D radar (Measures::kRangeAzimuthHeight only): its third component is not its own
+  /// measurement but the aircraft's pressure altitude (m, flight level x kFlightLevelM), and
+  /// the height is the one `atmosphere` gives it (eq. 41). sigma's third is the pressure
+  /// altitude's (flight-level quantisation and altimetry).
+  bool flight_level = false;
+  /// The atmosphere a flight level is read in: the known one, or the ISA about which an
+  /// atmosphere block (Measures::kAtmosphere) is estimated.
+  Atmosphere atmosphere = {};
 };
+
+/// Where an atmosphere block keeps its components among a BiasVec's slots: the QNH offset (hPa)
+/// in the range's, the temperature deviation (K) in the elevation's, slots never wrapped as
+/// angles. The others are unused (never estimated).
+inline constexpr int kQnhSlot = kRange;
+inline constexpr int kTemperatureSlot = kElevation;
+inline AtmosphereVec atmosphereOf(const BiasVec& b) {
+  return AtmosphereVec(b[kQnhSlot], b[kTemperatureSlot]);
+}
+
+/// The index of the network's atmosphere block (Measures::kAtmosphere), or -1.
+RadarIndex atmosphereIndex(const std::vector<RadarSite>& sites);
+/// Throws InputError when `sites` hold an atmosphere block: `estimator` does not estimate one
+/// (only the network estimator with exact or graph fusion does, docs/model.md sec. 22).
+void refuseAtmosphereBlock(const std::vector<RadarSite>& sites, const char* estimator);
+/// The geometric height of a report's third component: the height itself, or for a 2-D radar
+/// (RadarSite::flight_level) the height of its pressure altitude, in `site.atmosphere`
+/// shifted by `atm` (eq. 41); with d(height)/d(third) and d(height)/d(atm).
+double reportHeight(const RadarSite& site, double third, const AtmosphereVec& atm,
+                    double* J_height_third = nullptr, AtmosphereRow* J_height_atm = nullptr);
 
 /// The vector from `site` to the common-frame point `p`, in the radar's own ENU axes.
 inline Vec3 localFromCommon(const RadarSite& site, const Vec3& p) {

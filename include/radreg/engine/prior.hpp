@@ -22,6 +22,8 @@ using BiasMask = std::array<bool, kBiasDim>;
 /// sec. 17). The range gain and the time offset only when asked: most radars have none worth
 /// the extra unknown.
 inline BiasMask defaultEstimate(Measures m) {
+  if (m == Measures::kAtmosphere)  // QNH and temperature (kQnhSlot, kTemperatureSlot)
+    return BiasMask{true, false, true, false, false};
   return m == Measures::kRangeAzimuthHeight ? BiasMask{true, true, false, false, false}
                                             : BiasMask{true, true, true, false, false};
 }

@@ -30,6 +30,12 @@ void addTargetScanInformation(const std::vector<RadarSite>& sites, const BiasMod
                               const std::optional<ReferencePosition>& reference, const VecX& b_lin,
                               JacobianPoint point, LocalInformation& out);
 
+/// A unit's radar list for a target-scan seen by `radars`: them, and the network's atmosphere
+/// block (atmosphereIndex) after them when one of them reports flight levels (docs/model.md
+/// sec. 22). addTargetScanInformation takes such a list (`out.radars`) with k + 1 entries.
+void appendAtmosphere(const std::vector<RadarSite>& sites, std::span<const RadarIndex> radars,
+                      std::vector<RadarIndex>& unit);
+
 /// Adds `sign` times `local` into the network-wide `info` (-1 takes it out again).
 void mergeLocal(const LocalInformation& local, BiasInformation& info, double sign = 1.0);
 

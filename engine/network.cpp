@@ -271,9 +271,14 @@ ReportFault checkPolar(RadarIndex radar, const Vec3& polar, const std::vector<Ra
   }
   const double s = sinElevationForThird(site, polar[kRange], polar[kAzimuth], polar[kHeight]);
   if (!(std::abs(s) < 1.0)) return ReportFault::kGeometry;
-  // The implied elevation's sigma is sigma_h / (D cos(el)) (eq. 28).
+  // The implied elevation's sigma is sigma_h / (D cos(el)) (eq. 28). A flight level's height
+  // is also as uncertain as the day's weather makes it (eq. 41b).
   const double c2 = 1.0 - s * s;
-  if (polar[kRange] * c2 < kMinCosElevationSigmas * sigma[kHeight]) return ReportFault::kGeometry;
+  double sigma_h = sigma[kHeight];
+  if (site.flight_level)
+    sigma_h =
+        std::hypot(sigma_h, kWeatherHeightFraction * std::abs(polar[kHeight]) + kWeatherHeightM);
+  if (polar[kRange] * c2 < kMinCosElevationSigmas * sigma_h) return ReportFault::kGeometry;
   return ReportFault::kNone;
 }
 

@@ -79,6 +79,7 @@ radreg_test(plot_times_acceptance_test montecarlo)
 radreg_test(clock_acceptance_test montecarlo)
 radreg_test(pseudo_divergence_test montecarlo)
 radreg_test(geodesy_acceptance_test montecarlo)
+radreg_test(flight_level_acceptance_test montecarlo)
 
 if(TARGET radreg)
   radreg_test(cli_test cli)

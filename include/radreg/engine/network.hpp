@@ -185,6 +185,12 @@ enum class ReportFault {
 /// eq. 3b): at 20 sigma the second-order term of the conversion is 5 % of the first.
 inline constexpr double kMinRangeSigmas = 20.0;
 inline constexpr double kMinCosElevationSigmas = 20.0;
+/// How far the weather can move a flight level's height (eq. 41b): 6 % of the pressure
+/// altitude and 150 m, about what +-15 K and +-17 hPa do. A 2-D radar's report is in the
+/// geometry only where this much height moves its implied elevation by at most
+/// 1 / kMinCosElevationSigmas of cos(elevation), as a sigma does for a height.
+inline constexpr double kWeatherHeightFraction = 0.06;
+inline constexpr double kWeatherHeightM = 150.0;
 
 /// Whether `polar` is a value `site` can have measured (docs/model.md sec. 21): a range up to
 /// max_range_m, an azimuth within +-720 deg, a height within +-kMaxHeightM. A report that is

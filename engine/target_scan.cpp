@@ -41,15 +41,27 @@ void addWithAtmosphere(const std::vector<RadarSite>& sites, const BiasModel& mod
     const double e = reports[i]->extra_sigma_m;
     return (convertedCovariance(J[i], site[i]->sigma) + e * e * Mat3::Identity()).inverse().eval();
   };
+  // One aircraft has one pressure altitude: every 2-D radar of the target-scan reads its flight
+  // level, and their mean is the aircraft's (eq. 41c). Each radar's own reading would tie its
+  // height noise to the atmosphere's columns, which are the height's own.
+  double fl_sum = 0.0;
+  int fl_count = 0;
+  for (int i = 0; i < k; ++i) {
+    const BiasVec b = b_lin.segment<kBiasDim>(biasOffset(reports[i]->radar));
+    c[i] = model.correct(reports[i]->polar, b, &Jcb[i]);
+    if (sites[reports[i]->radar].flight_level) {
+      fl_sum += c[i][kHeight];
+      ++fl_count;
+    }
+  }
   for (int i = 0; i < k; ++i) {
     site[i] = &sites[reports[i]->radar];
     if (site[i]->flight_level) {
+      c[i][kHeight] = fl_sum / fl_count;
       shifted[i] = *site[i];
       shifted[i].atmosphere = site[i]->atmosphere.shifted(da);
       site[i] = &shifted[i];
     }
-    const BiasVec b = b_lin.segment<kBiasDim>(biasOffset(reports[i]->radar));
-    c[i] = model.correct(reports[i]->polar, b, &Jcb[i]);
     z[i] = unbiasedCommonFromPolar(*site[i], c[i], &J[i]);
     W[i] = weight(i);
     info_p += W[i];

@@ -54,9 +54,11 @@ RecordingConverter::RecordingConverter(std::vector<RadarSite> sites,
                                        const std::vector<AsterixSource>& sources,
                                        const GeodeticFrame* frame)
     : sites_(std::move(sites)), frame_(frame) {
-  if (sources.size() != sites_.size())
-    throw InputError("sac_sic", "one SAC/SIC per radar (" + std::to_string(sites_.size()) +
-                                    "), got " + std::to_string(sources.size()));
+  // An atmosphere block (the last site) is no radar and has no SAC/SIC.
+  const std::size_t radars = sites_.size() - (atmosphereIndex(sites_) >= 0 ? 1 : 0);
+  if (sources.size() != radars)
+    throw InputError("sac_sic", "one SAC/SIC per radar (" + std::to_string(radars) + "), got " +
+                                    std::to_string(sources.size()));
   for (std::size_t r = 0; r < sources.size(); ++r)
     if (!radar_of_
              .emplace(std::pair{int{sources[r].sac}, int{sources[r].sic}},
@@ -74,11 +76,21 @@ std::optional<Report> RecordingConverter::plotReport(const asterix::Cat048Plot& 
     ++c.plots_no_position;
     return std::nullopt;
   }
+  const RadarSite& site = sites_[static_cast<std::size_t>(radar)];
+  if (site.flight_level) {  // a 2-D radar: the Mode C / Mode S flight level (sec. 22)
+    if (!p.flight_level) {
+      ++c.plots_no_height;
+      return std::nullopt;
+    }
+    Report rep;
+    rep.radar = radar;
+    rep.polar = Vec3(*p.range_m, wrapAngle(*p.azimuth_rad), *p.flight_level * kFlightLevelM);
+    return rep;
+  }
   if (!p.height_m) {
     ++c.plots_no_height;
     return std::nullopt;
   }
-  const RadarSite& site = sites_[static_cast<std::size_t>(radar)];
   const double az = wrapAngle(*p.azimuth_rad);
   Report rep;
   rep.radar = radar;

@@ -213,6 +213,11 @@ Pipeline::Pipeline(Network network, std::shared_ptr<const BiasModel> model, Pipe
   // The tracked path's reports are the local tracks', correlated in time: eq. 33d's test.
   if (!options_.direct_labels) options_.estimator.pseudo.residuals = options_.tracked_residuals;
   const std::size_t m = network_.sites.size();
+  // An atmosphere block has no reports: its tracker never starts a track (its entry may be
+  // left out).
+  if (!options_.first_track_id.empty() && atmosphereIndex(network_.sites) >= 0 &&
+      options_.first_track_id.size() + 1 == m)
+    options_.first_track_id.push_back(1000 * m);
   if (!options_.first_track_id.empty() && options_.first_track_id.size() != m)
     throw InputError("first_track_id", "must have one entry per radar (" + std::to_string(m) +
                                            "), got " +

@@ -16,10 +16,23 @@
 namespace radreg::pipeline {
 namespace {
 
-// The last two are alternatives: a radar's third value is its elevation or its height.
-constexpr const char* kColumns[] = {"time_s",      "radar",         "range_m",
-                                    "azimuth_deg", "elevation_deg", "height_m"};
-constexpr std::size_t kElevationColumn = 4, kHeightColumn = 5;
+// The last three are alternatives: a radar's third value is its elevation, its height or, for
+// a 2-D radar, the aircraft's flight level (hundreds of feet of pressure altitude).
+constexpr const char* kColumns[] = {"time_s",        "radar",    "range_m",     "azimuth_deg",
+                                    "elevation_deg", "height_m", "flight_level"};
+constexpr std::size_t kElevationColumn = 4, kHeightColumn = 5, kFlightLevelColumn = 6;
+constexpr std::size_t kThirdColumns[] = {kElevationColumn, kHeightColumn, kFlightLevelColumn};
+
+// The column of a radar's third value.
+std::size_t thirdColumn(const RadarSite& site) {
+  if (site.flight_level) return kFlightLevelColumn;
+  return site.measures == Measures::kRangeAzimuthHeight ? kHeightColumn : kElevationColumn;
+}
+const char* thirdName(std::size_t column) {
+  return column == kFlightLevelColumn ? "flight level"
+         : column == kHeightColumn    ? "height"
+                                      : "elevation";
+}
 constexpr std::uint64_t kTextLabelBase = std::uint64_t{1} << 63;
 
 // A value as it can be shown in a message: printable ASCII, cut short.
@@ -95,9 +108,10 @@ ReportsCsvReader::ReportsCsvReader(std::istream& in, std::string source,
       source_(std::move(source)),
       last_time_(sites.size(), -std::numeric_limits<double>::infinity()) {
   for (std::size_t r = 0; r < sites.size(); ++r) {
+    if (sites[r].measures == Measures::kAtmosphere) continue;  // not a radar: no reports
     radar_index_.emplace(sites[r].id, static_cast<RadarIndex>(r));
     radar_ids_.push_back(sites[r].id);
-    heights_.push_back(sites[r].measures == Measures::kRangeAzimuthHeight);
+    third_.push_back(thirdColumn(sites[r]));
   }
   // The header: the five columns and an optional `target`, in any order.
   for (;;) {
@@ -132,13 +146,14 @@ ReportsCsvReader::ReportsCsvReader(std::istream& in, std::string source,
     if (!known)
       fail("(header)",
            "unknown column (the columns are time_s, radar, range_m, azimuth_deg, "
-           "elevation_deg or height_m or both, and an optional target)",
+           "elevation_deg, height_m or flight_level (one or more), and an optional target)",
            fields_[c]);
   }
   for (std::size_t k = 0; k < kElevationColumn; ++k)
     if (column_of_[k] < 0) fail("(header)", std::string("has no ") + kColumns[k] + " column", "");
-  if (column_of_[kElevationColumn] < 0 && column_of_[kHeightColumn] < 0)
-    fail("(header)", "has no elevation_deg column (nor height_m)", "");
+  if (column_of_[kElevationColumn] < 0 && column_of_[kHeightColumn] < 0 &&
+      column_of_[kFlightLevelColumn] < 0)
+    fail("(header)", "has no elevation_deg column (nor height_m, nor flight_level)", "");
 }
 
 void ReportsCsvReader::fail(const std::string& column, const std::string& what,
@@ -201,22 +216,25 @@ Vec3 ReportsCsvReader::readPolar(RadarIndex r) const {
   const double range = number("range_m", field(2));
   const double az = number("azimuth_deg", field(3));
   if (!(std::abs(az) <= 360.0)) fail("azimuth_deg", "must be within +-360 deg", field(3));
-  // The radar's own third value; the other column, if the file has it, must be empty.
-  const bool height = heights_[static_cast<std::size_t>(r)];
-  const std::size_t mine = height ? kHeightColumn : kElevationColumn;
-  const std::size_t other = height ? kElevationColumn : kHeightColumn;
+  // The radar's own third value; the others, if the file has them, must be empty.
+  const std::size_t mine = third_[static_cast<std::size_t>(r)];
   if (column_of_[mine] < 0)
     fail("(row)",
-         "radar " + radar + " measures " + (height ? "height" : "elevation") +
-             " but the file has no " + kColumns[mine] + " column",
+         "radar " + radar + " measures " + thirdName(mine) + " but the file has no " +
+             kColumns[mine] + " column",
          buffer_);
-  if (column_of_[other] >= 0 && !field(other).empty())
-    fail(kColumns[other],
-         "must be empty: radar " + radar + " measures " + (height ? "height" : "elevation"),
-         field(other));
+  for (const std::size_t other : kThirdColumns)
+    if (other != mine && column_of_[other] >= 0 && !field(other).empty())
+      fail(kColumns[other], std::string("must be empty: radar ") + radar + " measures " +
+                                thirdName(mine),
+           field(other));
   const std::string& third = field(mine);
   const double value = number(kColumns[mine], third);
-  if (height) {
+  if (mine == kFlightLevelColumn) {  // hundreds of feet, to metres of pressure altitude
+    if (!(value >= -10.0 && value <= 700.0)) fail("flight_level", "must be in [-10, 700]", third);
+    return Vec3(range, wrapAngle(az * kDegToRad), value * kFlightLevelM);
+  }
+  if (mine == kHeightColumn) {
     if (!(std::abs(value) <= 1e6)) fail("height_m", "must be within +-1000 km", third);
     return Vec3(range, wrapAngle(az * kDegToRad), value);
   }
@@ -307,11 +325,13 @@ std::vector<RadarScan> readReportsCsv(std::istream& in, const std::string& sourc
 
 void writeReportsCsv(std::ostream& out, const std::vector<RadarScan>& scans,
                      const std::vector<RadarSite>& sites, bool labels) {
-  bool elevations = false, heights = false;
+  bool has[std::size(kColumns)] = {};
   for (const RadarSite& site : sites)
-    (site.measures == Measures::kRangeAzimuthHeight ? heights : elevations) = true;
-  out << "time_s,radar,range_m,azimuth_deg" << (elevations ? ",elevation_deg" : "")
-      << (heights ? ",height_m" : "") << (labels ? ",target" : "") << "\n";
+    if (site.measures != Measures::kAtmosphere) has[thirdColumn(site)] = true;
+  out << "time_s,radar,range_m,azimuth_deg";
+  for (const std::size_t c : kThirdColumns)
+    if (has[c]) out << "," << kColumns[c];
+  out << (labels ? ",target" : "") << "\n";
   char buf[64];
   auto num = [&](double v) {
     std::snprintf(buf, sizeof buf, "%.17g", v);
@@ -321,11 +341,14 @@ void writeReportsCsv(std::ostream& out, const std::vector<RadarScan>& scans,
     for (std::size_t i = 0; i < s.reports.size(); ++i) {
       const Vec3& p = s.reports[i].polar;
       const RadarSite& site = sites[static_cast<std::size_t>(s.radar)];
-      const bool height = site.measures == Measures::kRangeAzimuthHeight;
+      const std::size_t mine = thirdColumn(site);
       out << num(s.time_s) << "," << site.id << "," << num(p[kRange]) << ","
           << num(p[kAzimuth] * kRadToDeg);
-      if (elevations) out << "," << (height ? std::string() : num(p[kElevation] * kRadToDeg));
-      if (heights) out << "," << (height ? num(p[kHeight]) : std::string());
+      const double third = mine == kElevationColumn     ? p[kElevation] * kRadToDeg
+                           : mine == kFlightLevelColumn ? p[kHeight] / kFlightLevelM
+                                                        : p[kHeight];
+      for (const std::size_t c : kThirdColumns)
+        if (has[c]) out << "," << (c == mine ? num(third) : std::string());
       if (labels) {
         out << ",";
         if (!s.labels.empty() && s.labels[i] != association::kNoLabel) out << s.labels[i];

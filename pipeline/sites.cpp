@@ -10,8 +10,41 @@
 namespace radreg::pipeline {
 
 RadarSite SiteSpec::site() const {
-  return {id,       position, sigma,        axes,
-          measures, datum,    refraction_k, std::min(max_range_m, kMaxRangeM)};
+  RadarSite s{id,       position, sigma,        axes,
+              measures, datum,    refraction_k, std::min(max_range_m, kMaxRangeM)};
+  s.flight_level = flight_level;
+  return s;
+}
+
+double defaultFlightLevelSigmaM() {
+  const double quantum = 25.0 * 0.3048;
+  return std::sqrt(quantum * quantum / 12.0 + 15.0 * 15.0);
+}
+
+bool Sites::estimatesAtmosphere() const {
+  if (atmosphere) return false;
+  for (const SiteSpec& r : radars)
+    if (r.flight_level) return true;
+  return false;
+}
+
+void completeAtmosphere(std::vector<RadarSite>& sites, std::vector<RadarPrior>* priors,
+                        const std::optional<Atmosphere>& known) {
+  bool flight_levels = false;
+  for (RadarSite& s : sites)
+    if (s.flight_level) {
+      s.atmosphere = known ? *known : Atmosphere{};
+      flight_levels = true;
+    }
+  if (!flight_levels || known) return;
+  RadarSite block{"atmosphere", Vec3::Zero(), Vec3::Ones()};  // scales 1 hPa and 1 K (eq. 8)
+  block.measures = Measures::kAtmosphere;
+  sites.push_back(block);
+  if (priors && !priors->empty()) {
+    RadarPrior p;
+    p.estimate = defaultEstimate(Measures::kAtmosphere);
+    priors->push_back(p);
+  }
 }
 
 RadarPrior SiteSpec::prior() const {
@@ -27,6 +60,7 @@ std::vector<RadarSite> Sites::sites() const {
   std::vector<RadarSite> out;
   out.reserve(radars.size());
   for (const SiteSpec& r : radars) out.push_back(r.site());
+  completeAtmosphere(out, nullptr, atmosphere);
   return out;
 }
 
@@ -34,6 +68,9 @@ std::vector<RadarPrior> Sites::priors() const {
   std::vector<RadarPrior> out;
   out.reserve(radars.size());
   for (const SiteSpec& r : radars) out.push_back(r.prior());
+  std::vector<RadarSite> sites;
+  for (const SiteSpec& r : radars) sites.push_back(r.site());
+  completeAtmosphere(sites, &out, atmosphere);
   return out;
 }
 
@@ -79,15 +116,23 @@ const std::vector<std::string>& siteKeys() {
 
 namespace {
 
-Measures readMeasures(const YamlReader& rd, const YAML::Node& n, const std::string& fm) {
+Measures readMeasures(const YamlReader& rd, const YAML::Node& n, const std::string& fm,
+                      bool& flight_level) {
   auto is = [&](const char* a, const char* b, const char* c) {
     return n.IsSequence() && n.size() == 3 && n[0].IsScalar() && n[0].Scalar() == a &&
            n[1].IsScalar() && n[1].Scalar() == b && n[2].IsScalar() && n[2].Scalar() == c;
   };
   if (is("range", "azimuth", "height")) return Measures::kRangeAzimuthHeight;
+  if (n.IsSequence() && n.size() == 2 && n[0].IsScalar() && n[0].Scalar() == "range" &&
+      n[1].IsScalar() && n[1].Scalar() == "azimuth") {
+    flight_level = true;  // a 2-D radar: its heights are the flight levels (sec. 22)
+    return Measures::kRangeAzimuthHeight;
+  }
   if (!is("range", "azimuth", "elevation"))
     rd.error(n, fm,
-             "must be [range, azimuth, elevation] or [range, azimuth, height], got " + rd.show(n));
+             "must be [range, azimuth, elevation], [range, azimuth, height] or [range, azimuth] "
+             "(a 2-D radar, heights from flight levels), got " +
+                 rd.show(n));
   return Measures::kRangeAzimuthElevation;
 }
 
@@ -188,7 +233,8 @@ void readPosition(const YamlReader& rd, const YAML::Node& r, const std::string& 
 void readSite(const YamlReader& rd, const YAML::Node& r, const std::string& f,
               const std::vector<const SiteSpec*>& before, SiteSpec& spec) {
   readPosition(rd, r, f, before, spec);
-  if (r["measures"].IsDefined()) spec.measures = readMeasures(rd, r["measures"], f + ".measures");
+  if (r["measures"].IsDefined())
+    spec.measures = readMeasures(rd, r["measures"], f + ".measures", spec.flight_level);
   if (r["refraction_k"].IsDefined()) {
     spec.refraction_k = rd.positive(r["refraction_k"], f + ".refraction_k");
     if (!spec.wgs84)
@@ -196,7 +242,12 @@ void readSite(const YamlReader& rd, const YAML::Node& r, const std::string& f,
                "needs a curved earth: a radar given by position_wgs84");
   }
   const Measures ms = spec.measures;
-  spec.sigma = rd.components(rd.required(r, f, "sigma"), f + ".sigma", ms, true, true);
+  if (spec.flight_level)  // the pressure altitude's sigma has a default
+    spec.sigma = rd.componentsOf<kPolarDim>(rd.required(r, f, "sigma"), f + ".sigma", ms,
+                                            {true, true, false}, true,
+                                            Vec3(0.0, 0.0, defaultFlightLevelSigmaM()), "", 1.0);
+  else
+    spec.sigma = rd.components(rd.required(r, f, "sigma"), f + ".sigma", ms, true, true);
   // A radar that measures height estimates no height bias unless asked: without references
   // only the differences of heights are seen (docs/model.md sec. 17).
   spec.estimate = defaultEstimate(ms);
@@ -377,15 +428,39 @@ void validateSiteSpecs(const std::vector<const SiteSpec*>& radars) {
   validatePriors(priors, radars.size(), &sites);
 }
 
+AtmosphereSpec readAtmosphere(const YamlReader& rd, const YAML::Node& n) {
+  if (!n.IsMap()) rd.error(n, "atmosphere", "must be {qnh_hpa, temperature_offset_k}");
+  rd.checkKeys(n, "atmosphere", {"qnh_hpa", "temperature_offset_k", "known"});
+  AtmosphereSpec a;
+  a.value.qnh_hpa = rd.number(rd.required(n, "atmosphere", "qnh_hpa"), "atmosphere.qnh_hpa");
+  a.value.temperature_offset_k = rd.number(rd.required(n, "atmosphere", "temperature_offset_k"),
+                                           "atmosphere.temperature_offset_k");
+  if (n["known"].IsDefined()) {
+    const YAML::Node k = n["known"];
+    if (!YAML::convert<bool>::decode(k, a.known))
+      rd.error(k, "atmosphere.known", "must be true or false, got " + rd.show(k));
+  }
+  try {
+    a.value.validate("atmosphere");
+  } catch (const InputError& e) {
+    rd.error(n, e.field(), e.what() + e.field().size() + 2);  // the message after "field: "
+  }
+  return a;
+}
+
 Sites parseSites(const std::string& text, const std::string& source) {
   YamlReader rd(source);
   const YAML::Node root = loadDocument(text, source, rd);
   if (!root.IsMap()) rd.error(root, "(file)", "must be a mapping with a radars list");
   // A scenario file is a sites file: its other keys are the simulator's.
   rd.checkKeys(root, "",
-               {"name", "period_s", "duration_s", "seed", "origin_wgs84", "radars", "targets"});
+               {"name", "period_s", "duration_s", "seed", "origin_wgs84", "radars", "targets",
+                "atmosphere"});
   Sites out;
   if (root["name"].IsDefined()) out.name = rd.text(root["name"], "name");
+  if (root["atmosphere"].IsDefined())
+    if (const AtmosphereSpec a = readAtmosphere(rd, root["atmosphere"]); a.known)
+      out.atmosphere = a.value;
   const YAML::Node radars = rd.required(root, "", "radars");
   if (!radars.IsSequence() || radars.size() == 0)
     rd.error(radars, "radars", "must be a non-empty list, got " + rd.show(radars));

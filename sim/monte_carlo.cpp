@@ -116,7 +116,7 @@ Bounds computeBounds(const Scenario& scenario, const BiasModel& model) {
 
 Bounds computeBounds(const Scenario& scenario, const std::vector<TruthTrack>& tracks,
                      const BiasModel& model) {
-  const auto sites = scenario.sites();
+  const auto sites = scenario.trueSites();  // 2-D radars in the true atmosphere
   Bounds b;
   // The bounds see the same gauge as the estimator: priors added, references fixed.
   const std::vector<RadarPrior> priors = scenario.priors();

@@ -269,6 +269,13 @@ RunSums sumRuns(const std::vector<RunResult>& results, const VecX& truth, int m,
   return t;
 }
 
+// Whether component k of site r is estimated: a radar's own choice, or the atmosphere block's
+// (after the radars) QNH and temperature.
+bool componentEstimated(const Scenario& scenario, std::size_t r, int k) {
+  if (r < scenario.radars.size()) return scenario.radars[r].estimated(k);
+  return defaultEstimate(Measures::kAtmosphere)[static_cast<std::size_t>(k)];
+}
+
 // Radar r's statistics over the runs.
 RadarStats radarStats(const Scenario& scenario, const RadarSite& site, int r, const RunSums& t,
                       const Bounds& bounds, const VecX& truth, const VecX& noise_sigma, int runs) {
@@ -276,7 +283,8 @@ RadarStats radarStats(const Scenario& scenario, const RadarSite& site, int r, co
   rs.id = site.id;
   rs.measures = site.measures;
   for (int k = 0; k < kBiasDim; ++k)
-    rs.estimated[static_cast<std::size_t>(k)] = scenario.radars[r].estimated(k);
+    rs.estimated[static_cast<std::size_t>(k)] =
+        componentEstimated(scenario, static_cast<std::size_t>(r), k);
   for (int k = 0; k < kBiasDim; ++k) {
     const int i = biasOffset(r) + k;
     ComponentStats& c = rs.components[k];
@@ -328,7 +336,9 @@ MonteCarloStatus overallStatus(const Scenario& scenario, const MonteCarloSummary
   bool any_seen = false;
   for (int i = 0; i < static_cast<int>(observed.size()); ++i)
     any_seen =
-        any_seen || (observed[i] > 0 && scenario.radars[i / kBiasDim].estimated(i % kBiasDim));
+        any_seen || (observed[i] > 0 && componentEstimated(scenario, static_cast<std::size_t>(
+                                                                         i / kBiasDim),
+                                                             i % kBiasDim));
   const int diverged = sum.final_status_counts[static_cast<std::size_t>(SolveStatus::kDiverged)];
   return diverged > 0   ? MonteCarloStatus::kDiverged
          : full == runs ? MonteCarloStatus::kOk
@@ -373,6 +383,8 @@ MonteCarloSummary MonteCarloStudy::summary() const {
   int fixed = 0;
   for (const RadarSpec& r : scenario.radars)
     for (int k = 0; k < kBiasDim; ++k) fixed += r.estimated(k) ? 0 : 1;
+  if (m > static_cast<int>(scenario.radars.size()))  // the atmosphere block: QNH, temperature
+    for (const bool e : defaultEstimate(Measures::kAtmosphere)) fixed += e ? 0 : 1;
   sum.rank_min = dim - fixed;
   RunSums t = sumRuns(results, st.truth, m, fixed, sum);
   if (usesAssociation(scenario, options))

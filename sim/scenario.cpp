@@ -20,6 +20,15 @@ std::vector<RadarSite> Scenario::sites() const {
   std::vector<RadarSite> out;
   out.reserve(radars.size());
   for (const RadarSpec& r : radars) out.push_back(r.site());
+  pipeline::completeAtmosphere(out, nullptr,
+                               atmosphere_known ? std::optional(atmosphere) : std::nullopt);
+  return out;
+}
+
+std::vector<RadarSite> Scenario::trueSites() const {
+  std::vector<RadarSite> out = sites();
+  for (RadarSite& s : out)
+    if (s.flight_level) s.atmosphere = atmosphere;
   return out;
 }
 
@@ -32,10 +41,12 @@ Vec3 RadarSpec::truePolar(const Vec3& p) const {
   return polarFromLocal(bent, local);
 }
 
-Vec3 RadarSpec::trueMeasurement(const Vec3& p, const pipeline::GeodeticFrame* frame) const {
+Vec3 RadarSpec::trueMeasurement(const Vec3& p, const pipeline::GeodeticFrame* frame,
+                                 const Atmosphere& atmosphere) const {
   Vec3 m = truePolar(p);
   if (measures == Measures::kRangeAzimuthHeight)
     m[kHeight] = frame ? frame->geodetic(p).height_m : p[kUp];
+  if (flight_level) m[kHeight] = pressureAltitudeOfHeight(atmosphere, m[kHeight]);
   return m;
 }
 
@@ -50,7 +61,14 @@ bool RadarSpec::covers(const Vec3& p) const {
 }
 
 VecX Scenario::trueBias() const {
-  VecX b(kBiasDim * static_cast<int>(radars.size()));
+  // The atmosphere block's truth is the atmosphere's departure from the ISA.
+  const bool block = atmosphereIndex(sites()) >= 0;
+  VecX b = VecX::Zero(kBiasDim * static_cast<int>(radars.size() + (block ? 1 : 0)));
+  if (block) {
+    const int o = biasOffset(static_cast<RadarIndex>(radars.size()));
+    b[o + kQnhSlot] = atmosphere.qnh_hpa - kIsaPressureHpa;
+    b[o + kTemperatureSlot] = atmosphere.temperature_offset_k;
+  }
   for (std::size_t i = 0; i < radars.size(); ++i)
     b.segment<kBiasDim>(biasOffset(static_cast<RadarIndex>(i))) =
         (radars[i].bias_change ? radars[i].bias_change->bias : radars[i].bias) +
@@ -62,6 +80,10 @@ std::vector<RadarPrior> Scenario::priors() const {
   std::vector<RadarPrior> out;
   out.reserve(radars.size());
   for (const RadarSpec& r : radars) out.push_back(r.prior());
+  std::vector<RadarSite> radar_sites;
+  for (const RadarSpec& r : radars) radar_sites.push_back(r.site());
+  pipeline::completeAtmosphere(radar_sites, &out,
+                               atmosphere_known ? std::optional(atmosphere) : std::nullopt);
   return out;
 }
 
@@ -85,7 +107,7 @@ std::vector<TruthTrack> Scenario::truthTracks() const {
 
 std::vector<TruthTrack> Scenario::truthTracks(const std::vector<TargetPath>& paths) const {
   std::vector<TruthTrack> tracks(targets.size());
-  const std::vector<RadarSite> site_list = sites();
+  const std::vector<RadarSite> site_list = trueSites();
   const int scans = numScans();
   for (std::size_t t = 0; t < targets.size(); ++t) {
     tracks[t].samples.reserve(static_cast<std::size_t>(scans) * radars.size());

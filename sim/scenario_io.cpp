@@ -203,9 +203,15 @@ Scenario parseDocument(const std::string& text, const std::string& source) {
   Reader rd(source);
   const YAML::Node root = pipeline::loadDocument(text, source, rd);
   rd.checkKeys(root, "",
-               {"name", "period_s", "duration_s", "seed", "origin_wgs84", "radars", "targets"});
+               {"name", "period_s", "duration_s", "seed", "origin_wgs84", "radars", "targets",
+                "atmosphere"});
 
   Scenario sc;
+  if (root["atmosphere"].IsDefined()) {
+    const pipeline::AtmosphereSpec a = pipeline::readAtmosphere(rd, root["atmosphere"]);
+    sc.atmosphere = a.value;
+    sc.atmosphere_known = a.known;
+  }
   sc.name = rd.text(rd.required(root, "", "name"), "name");
   sc.period_s = rd.positive(rd.required(root, "", "period_s"), "period_s");
   sc.duration_s = rd.positive(rd.required(root, "", "duration_s"), "duration_s");

@@ -78,7 +78,7 @@ class ReportsCsvReader {
   std::string source_;
   std::unordered_map<std::string, RadarIndex> radar_index_;
   std::vector<std::string> radar_ids_;
-  std::vector<bool> heights_;   // per radar: measures height
+  std::vector<std::size_t> third_;  // per radar: the column of its third value
   std::vector<int> column_of_;  // time_s, radar, range_m, azimuth_deg, elevation_deg, height_m
   int target_column_ = -1;
   std::size_t columns_ = 0;

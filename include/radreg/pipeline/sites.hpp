@@ -33,6 +33,9 @@ struct SiteSpec {
   BiasMask estimate = defaultEstimate(Measures::kRangeAzimuthElevation);
   /// Whether bias component k is estimated: listed in `estimate`, and not a reference's.
   bool estimated(int k) const { return !reference && estimate[static_cast<std::size_t>(k)]; }
+  /// A 2-D radar (`measures: [range, azimuth]`): its heights are the aircraft's flight levels
+  /// (RadarSite::flight_level), and sigma's third is their pressure altitude's.
+  bool flight_level = false;
   /// Where its heights are measured from: the ellipsoid at its site (WGS-84), or flat.
   HeightDatum datum;
   /// Effective earth radius factor of its rays (RadarSite::refraction_k): 1 for straight rays.
@@ -57,9 +60,25 @@ struct SiteSpec {
 };
 
 /// A network as a sites file gives it.
+/// The default sigma of a flight level's pressure altitude (m): Mode S's 25 ft steps
+/// (7.62 m / sqrt(12) = 2.2 m) and 15 m of altimetry error, root-sum-squared.
+double defaultFlightLevelSigmaM();
+
+/// Gives the 2-D radars of `sites` (RadarSite::flight_level) the atmosphere `known`, or when
+/// there is none, the ISA and an atmosphere block after the radars (docs/model.md sec. 22),
+/// with its prior entry in `priors` (if given and not empty) estimating QNH and temperature.
+void completeAtmosphere(std::vector<RadarSite>& sites, std::vector<RadarPrior>* priors,
+                        const std::optional<Atmosphere>& known);
+
 struct Sites {
   std::string name = "sites";
   std::vector<SiteSpec> radars;
+  /// The atmosphere the 2-D radars' flight levels are read in (`atmosphere: {qnh_hpa,
+  /// temperature_offset_k}`). Without it, a network with 2-D radars estimates one beside the
+  /// biases: sites() and priors() then end with the atmosphere block (Measures::kAtmosphere).
+  std::optional<Atmosphere> atmosphere;
+  /// Whether sites() ends with an atmosphere block.
+  bool estimatesAtmosphere() const;
   /// With radars on WGS-84 sites: the origin of the common frame (the tangent frame there;
   /// default the first radar's site).
   std::optional<Geodetic> origin_wgs84;

@@ -323,6 +323,14 @@ inline constexpr const char* kSimulatorRadarKeys[] = {"bias",
                                                       "clutter_per_scan",
                                                       "silent"};
 
+/// A sites or scenario file's `atmosphere: {qnh_hpa, temperature_offset_k, known}`: `known`
+/// (default true) false makes it the simulator's truth only, for the registration to estimate.
+struct AtmosphereSpec {
+  Atmosphere value;
+  bool known = true;
+};
+AtmosphereSpec readAtmosphere(const YamlReader& rd, const YAML::Node& n);
+
 /// Reads the site keys of radar entry `node` (field `field`, e.g. "radars[2]") into `spec`;
 /// `before` are the radars read before it (their ids, SAC/SICs and kind of position must
 /// differ or agree). Throws InputError naming the file, line and field.

@@ -73,7 +73,9 @@ struct RadarSpec : pipeline::SiteSpec {
   /// What it measures of `p` without bias or noise: truePolar, with the height in place of the
   /// elevation for a radar that measures height (the point's ellipsoidal height in `frame`,
   /// exactly; its z without a frame).
-  Vec3 trueMeasurement(const Vec3& p, const pipeline::GeodeticFrame* frame) const;
+  /// A 2-D radar's is the pressure altitude of that height in `atmosphere` (eq. 41).
+  Vec3 trueMeasurement(const Vec3& p, const pipeline::GeodeticFrame* frame,
+                       const Atmosphere& atmosphere = {}) const;
   BiasVec biasAt(double t_s) const {
     const BiasVec base = bias_change && t_s >= bias_change->time_s ? bias_change->bias : bias;
     return bias_drift == BiasVec::Zero() ? base : BiasVec(base + t_s * bias_drift);
@@ -162,6 +164,11 @@ struct Scenario {
   /// With radars on WGS-84 sites: the origin of the common frame (the tangent frame there;
   /// default the first radar's site). Targets' position_m are in that frame.
   std::optional<pipeline::Geodetic> origin_wgs84;
+  /// The atmosphere the 2-D radars' flight levels are measured in (the truth; default the
+  /// ISA), and whether the registration is told it (`atmosphere: {..., known}`); untold, it is
+  /// estimated beside the biases (docs/model.md sec. 22).
+  Atmosphere atmosphere;
+  bool atmosphere_known = true;
 
   int numScans() const;
   /// Radar r's scan times inside the run.
@@ -170,7 +177,11 @@ struct Scenario {
   /// scans carry truth association directly.
   bool synchronous() const;
   double scanTime(int k) const { return (k + 1) * period_s; }  ///< k = 0 .. numScans() - 1
+  /// What the registration is told: the radars, and the atmosphere block when the atmosphere
+  /// is not known.
   std::vector<RadarSite> sites() const;
+  /// sites() with the 2-D radars in the true atmosphere: what they really measure in (bounds).
+  std::vector<RadarSite> trueSites() const;
   /// The common frame when the radars are on WGS-84 (origin_wgs84, or the first radar's
   /// site), else empty (one flat frame).
   std::optional<pipeline::GeodeticFrame> frame() const;

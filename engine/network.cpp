@@ -340,6 +340,30 @@ Mat3 jacobianCommonPolarAt(const RadarSite& site, const Vec3& p) {
   return site.axes * J;
 }
 
+namespace {
+
+// The atmosphere block's rules, and a 2-D radar's atmosphere; true for the block itself (no
+// radar rules then).
+bool validateAtmosphere(const std::string& field, const RadarSite& s, bool last) {
+  if (s.measures == Measures::kAtmosphere) {
+    if (!last)
+      throw InputError(field + ".measures", "the atmosphere block must come after every radar");
+    if (!(s.sigma.allFinite() && s.sigma.minCoeff() > 0.0))
+      throw InputError(field + ".sigma", "the atmosphere's scales must be positive and finite");
+    return true;
+  }
+  if (s.flight_level) {
+    if (s.measures != Measures::kRangeAzimuthHeight)
+      throw InputError(field + ".measures",
+                       "a radar that reports flight levels has its heights from them "
+                       "(kRangeAzimuthHeight)");
+    s.atmosphere.validate((field + ".atmosphere").c_str());
+  }
+  return false;
+}
+
+}  // namespace
+
 void validateSites(const std::vector<RadarSite>& sites) {
   if (sites.empty()) throw InputError("radars", "the radar list is empty");
   if (sites.size() > static_cast<std::size_t>(kMaxRadars))
@@ -351,20 +375,7 @@ void validateSites(const std::vector<RadarSite>& sites) {
     const RadarSite& s = sites[i];
     if (s.id.empty()) throw InputError(field + ".id", "must not be empty");
     if (!ids.insert(s.id).second) throw InputError(field + ".id", "duplicate id '" + s.id + "'");
-    if (s.measures == Measures::kAtmosphere) {
-      if (i + 1 != sites.size())
-        throw InputError(field + ".measures", "the atmosphere block must come after every radar");
-      if (!(s.sigma.allFinite() && s.sigma.minCoeff() > 0.0))
-        throw InputError(field + ".sigma", "the atmosphere's scales must be positive and finite");
-      continue;
-    }
-    if (s.flight_level) {
-      if (s.measures != Measures::kRangeAzimuthHeight)
-        throw InputError(field + ".measures",
-                         "a radar that reports flight levels has its heights from them "
-                         "(kRangeAzimuthHeight)");
-      s.atmosphere.validate((field + ".atmosphere").c_str());
-    }
+    if (validateAtmosphere(field, s, i + 1 == sites.size())) continue;
     if (!s.position.allFinite()) throw InputError(field + ".position", "must be finite");
     // A rotation: orthonormal columns, right-handed (to round-off of a geodetic conversion).
     if (!s.axes.allFinite() ||

@@ -19,23 +19,35 @@ namespace {
 
 using MatB3 = Eigen::Matrix<double, kBiasDim, 3>;
 
-// Eq. 13 with the network's atmosphere block (the unit's last) beside the radars' blocks:
-// every 2-D radar's report also depends on it through its height (docs/model.md sec. 22).
-void addWithAtmosphere(const std::vector<RadarSite>& sites, const BiasModel& model,
-                       std::span<const Report* const> reports,
-                       const std::optional<ReferencePosition>& reference, const VecX& b_lin,
-                       JacobianPoint point, LocalInformation& out) {
+// A target-scan's reports linearised with the network's atmosphere block: converted (eqs. 3-4,
+// each 2-D report read in its site's atmosphere shifted by the block's value), with their
+// weights and their H of eq. 13 for their own radar (H) and for the atmosphere (HA, eq. 41a).
+struct AtmosphereLinearization {
+  SmallVec<Vec3> z;
+  SmallVec<Mat3> W;
+  SmallVec<Mat3B> H, HA;
+  Mat3 info_p = Mat3::Zero();  // the position's information
+  double w_ref = 0.0;          // a cooperative reference's weight
+};
+
+AtmosphereLinearization linearizeWithAtmosphere(const std::vector<RadarSite>& sites,
+                                                const BiasModel& model,
+                                                std::span<const Report* const> reports,
+                                                const std::optional<ReferencePosition>& reference,
+                                                const VecX& b_lin, JacobianPoint point,
+                                                RadarIndex atm) {
   const int k = static_cast<int>(reports.size());
-  const int ka = k;  // the atmosphere's block
-  const AtmosphereVec da = atmosphereOf(b_lin.segment<kBiasDim>(biasOffset(out.radars.back())));
-  SmallVec<Vec3> z(k);
-  SmallVec<Mat3> J(k, Mat3::Zero()), W(k, Mat3::Zero());
-  SmallVec<Mat3B> Jcb(k, Mat3B::Zero()), H(k, Mat3B::Zero()), HA(k, Mat3B::Zero());
+  const AtmosphereVec da = atmosphereOf(b_lin.segment<kBiasDim>(biasOffset(atm)));
+  AtmosphereLinearization lin;
+  lin.z.resize(k);
+  lin.W.assign(k, Mat3::Zero());
+  lin.H.assign(k, Mat3B::Zero());
+  lin.HA.assign(k, Mat3B::Zero());
+  SmallVec<Mat3> J(k, Mat3::Zero());
+  SmallVec<Mat3B> Jcb(k, Mat3B::Zero());
   SmallVec<Vec3> c(k);
   SmallVec<const RadarSite*> site(k);
-  // A 2-D radar's report is read in its site's atmosphere shifted by the block's value.
   SmallVec<RadarSite> shifted(k);
-  Mat3 info_p = Mat3::Zero();
   Vec3 info_pz = Vec3::Zero();
   auto weight = [&](int i) {
     const double e = reports[i]->extra_sigma_m;
@@ -62,37 +74,54 @@ void addWithAtmosphere(const std::vector<RadarSite>& sites, const BiasModel& mod
       shifted[i].atmosphere = site[i]->atmosphere.shifted(da);
       site[i] = &shifted[i];
     }
-    z[i] = unbiasedCommonFromPolar(*site[i], c[i], &J[i]);
-    W[i] = weight(i);
-    info_p += W[i];
-    info_pz += W[i] * z[i];
+    lin.z[i] = unbiasedCommonFromPolar(*site[i], c[i], &J[i]);
+    lin.W[i] = weight(i);
+    lin.info_p += lin.W[i];
+    info_pz += lin.W[i] * lin.z[i];
   }
-  const double w_ref = reference ? 1.0 / (reference->sigma_m * reference->sigma_m) : 0.0;
+  lin.w_ref = reference ? 1.0 / (reference->sigma_m * reference->sigma_m) : 0.0;
   if (reference) {
-    info_p += w_ref * Mat3::Identity();
-    info_pz += w_ref * reference->position;
+    lin.info_p += lin.w_ref * Mat3::Identity();
+    info_pz += lin.w_ref * reference->position;
   }
   if (point == JacobianPoint::kFused) {
-    const Vec3 pf = info_p.ldlt().solve(info_pz);
-    info_p = w_ref * Mat3::Identity();
+    const Vec3 pf = lin.info_p.ldlt().solve(info_pz);
+    lin.info_p = lin.w_ref * Mat3::Identity();
     for (int i = 0; i < k; ++i) {
       J[i] = jacobianCommonPolarAt(*site[i], pf);
-      W[i] = weight(i);
-      info_p += W[i];
+      lin.W[i] = weight(i);
+      lin.info_p += lin.W[i];
     }
   }
   // H of eq. 13 for the atmosphere: d(converted)/d(atmosphere) = J_c_third / (dh/dthird)
-  // dh/datm (eq. 41), negated, in the block's kQnhSlot and kTemperatureSlot columns.
+  // dh/datm (eq. 41a), negated, in the block's kQnhSlot and kTemperatureSlot columns.
   for (int i = 0; i < k; ++i) {
-    H[i] = -J[i] * Jcb[i];
+    lin.H[i] = -J[i] * Jcb[i];
     if (!sites[reports[i]->radar].flight_level) continue;
     double dh = 1.0;
     AtmosphereRow dh_da;
     (void)reportHeight(sites[reports[i]->radar], c[i][kHeight], da, &dh, &dh_da);
     const Vec3 J_c_h = -J[i].col(kHeight) / dh;
-    HA[i].col(kQnhSlot) = J_c_h * dh_da[kQnh];
-    HA[i].col(kTemperatureSlot) = J_c_h * dh_da[kTemperatureDeviation];
+    lin.HA[i].col(kQnhSlot) = J_c_h * dh_da[kQnh];
+    lin.HA[i].col(kTemperatureSlot) = J_c_h * dh_da[kTemperatureDeviation];
   }
+  return lin;
+}
+
+// Eq. 13 with the network's atmosphere block (the unit's last) beside the radars' blocks:
+// every 2-D radar's report also depends on it through its height (docs/model.md sec. 22).
+void addWithAtmosphere(const std::vector<RadarSite>& sites, const BiasModel& model,
+                       std::span<const Report* const> reports,
+                       const std::optional<ReferencePosition>& reference, const VecX& b_lin,
+                       JacobianPoint point, LocalInformation& out) {
+  const int k = static_cast<int>(reports.size());
+  const int ka = k;  // the atmosphere's block
+  const AtmosphereLinearization lin =
+      linearizeWithAtmosphere(sites, model, reports, reference, b_lin, point, out.radars.back());
+  const SmallVec<Vec3>& z = lin.z;
+  const SmallVec<Mat3>& W = lin.W;
+  const SmallVec<Mat3B>&H = lin.H, &HA = lin.HA;
+  const double w_ref = lin.w_ref;
   SmallVec<MatB3> L_bp(k + 1, MatB3::Zero());
   Vec3 eta_p = w_ref * (reference ? reference->position : Vec3::Zero());
   double cost = reference ? w_ref * reference->position.squaredNorm() : 0.0;
@@ -113,7 +142,7 @@ void addWithAtmosphere(const std::vector<RadarSite>& sites, const BiasModel& mod
     eta_p += W[i] * u;
     cost += u.dot(W[i] * u);
   }
-  const Mat3 P = info_p.inverse();
+  const Mat3 P = lin.info_p.inverse();
   const Vec3 p_hat = P * eta_p;
   for (int j = 0; j <= k; ++j) {
     const Eigen::Matrix<double, 3, kBiasDim> G = P * L_bp[j].transpose();
@@ -140,17 +169,14 @@ void appendAtmosphere(const std::vector<RadarSite>& sites, std::span<const Radar
     }
 }
 
-void addTargetScanInformation(const std::vector<RadarSite>& sites, const BiasModel& model,
-                              std::span<const Report* const> reports,
-                              const std::optional<ReferencePosition>& reference, const VecX& b_lin,
-                              JacobianPoint point, LocalInformation& out) {
+namespace {
+
+// Eq. 13 over the radars' blocks alone.
+void addRadarsOnly(const std::vector<RadarSite>& sites, const BiasModel& model,
+                   std::span<const Report* const> reports,
+                   const std::optional<ReferencePosition>& reference, const VecX& b_lin,
+                   JacobianPoint point, LocalInformation& out) {
   const int k = static_cast<int>(reports.size());
-  assert(k >= 2 || (k >= 1 && reference));
-  if (static_cast<int>(out.radars.size()) == k + 1) {
-    assert(out.radars.back() == atmosphereIndex(sites));
-    addWithAtmosphere(sites, model, reports, reference, b_lin, point, out);
-    return;
-  }
   assert(static_cast<int>(out.radars.size()) == k);
   // Converted, bias-corrected reports z_i and their covariances at the raw point (eqs. 3-4).
   // Small per-radar arrays on the stack: this runs once per target-scan.
@@ -222,6 +248,21 @@ void addTargetScanInformation(const std::vector<RadarSite>& sites, const BiasMod
   out.cost += cost - eta_p.dot(p_hat);
   out.residual_dof += 3 * k - 3 + (reference ? 3 : 0);
   out.measurements += 1;
+}
+
+}  // namespace
+
+void addTargetScanInformation(const std::vector<RadarSite>& sites, const BiasModel& model,
+                              std::span<const Report* const> reports,
+                              const std::optional<ReferencePosition>& reference, const VecX& b_lin,
+                              JacobianPoint point, LocalInformation& out) {
+  assert(reports.size() >= 2 || (!reports.empty() && reference));
+  if (out.radars.size() == reports.size() + 1) {
+    assert(out.radars.back() == atmosphereIndex(sites));
+    addWithAtmosphere(sites, model, reports, reference, b_lin, point, out);
+    return;
+  }
+  addRadarsOnly(sites, model, reports, reference, b_lin, point, out);
 }
 
 void mergeLocal(const LocalInformation& local, BiasInformation& info, double sign) {

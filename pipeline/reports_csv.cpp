@@ -225,8 +225,8 @@ Vec3 ReportsCsvReader::readPolar(RadarIndex r) const {
          buffer_);
   for (const std::size_t other : kThirdColumns)
     if (other != mine && column_of_[other] >= 0 && !field(other).empty())
-      fail(kColumns[other], std::string("must be empty: radar ") + radar + " measures " +
-                                thirdName(mine),
+      fail(kColumns[other],
+           std::string("must be empty: radar ") + radar + " measures " + thirdName(mine),
            field(other));
   const std::string& third = field(mine);
   const double value = number(kColumns[mine], third);

@@ -251,8 +251,13 @@ void readSite(const YamlReader& rd, const YAML::Node& r, const std::string& f,
   // A radar that measures height estimates no height bias unless asked: without references
   // only the differences of heights are seen (docs/model.md sec. 17).
   spec.estimate = defaultEstimate(ms);
-  if (r["estimate"].IsDefined())
+  if (r["estimate"].IsDefined()) {
     spec.estimate = readEstimate(rd, r["estimate"], f + ".estimate", ms);
+    if (spec.flight_level && spec.estimate[kHeight])
+      rd.error(r["estimate"], f + ".estimate",
+               "a 2-D radar has no height bias of its own: its heights are the aircraft's "
+               "flight levels (the atmosphere is estimated when not given)");
+  }
   if (r["max_range_m"].IsDefined())
     spec.max_range_m = rd.positive(r["max_range_m"], f + ".max_range_m");
   readPrior(rd, r, f, spec);

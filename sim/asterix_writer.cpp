@@ -37,8 +37,10 @@ AsterixRun asterixRecording(const Scenario& sc, const std::vector<pipeline::Rada
       p.simulated = true;
       p.range_m = z[kRange];
       p.azimuth_rad = z[kAzimuth];
-      // What the 3-D radar computes from its (biased) range and elevation, at its surveyed site.
-      p.height_m = pipeline::heightOfReport(sites[r], frame ? &*frame : nullptr, z);
+      if (sites[r].flight_level)  // a 2-D radar: the aircraft's flight level (I048/090 only)
+        p.flight_level = z[kHeight] / kFlightLevelM;
+      else  // what the 3-D radar computes from its (biased) range and elevation, at its site
+        p.height_m = pipeline::heightOfReport(sites[r], frame ? &*frame : nullptr, z);
       const bool target = !s.labels.empty() && s.labels[i] != association::kNoLabel;
       p.type = target ? 7 : 1;  // Mode S roll-call + PSR, or a primary plot (clutter)
       if (target) p.aircraft_address = kFirstAddress + static_cast<std::uint32_t>(s.labels[i]);

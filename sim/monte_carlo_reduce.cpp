@@ -335,10 +335,9 @@ MonteCarloStatus overallStatus(const Scenario& scenario, const MonteCarloSummary
   // Partly observable if some estimated component was seen in some run (a fixed one is known).
   bool any_seen = false;
   for (int i = 0; i < static_cast<int>(observed.size()); ++i)
-    any_seen =
-        any_seen || (observed[i] > 0 && componentEstimated(scenario, static_cast<std::size_t>(
-                                                                         i / kBiasDim),
-                                                             i % kBiasDim));
+    any_seen = any_seen ||
+               (observed[i] > 0 &&
+                componentEstimated(scenario, static_cast<std::size_t>(i / kBiasDim), i % kBiasDim));
   const int diverged = sum.final_status_counts[static_cast<std::size_t>(SolveStatus::kDiverged)];
   return diverged > 0   ? MonteCarloStatus::kDiverged
          : full == runs ? MonteCarloStatus::kOk

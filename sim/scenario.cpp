@@ -42,7 +42,7 @@ Vec3 RadarSpec::truePolar(const Vec3& p) const {
 }
 
 Vec3 RadarSpec::trueMeasurement(const Vec3& p, const pipeline::GeodeticFrame* frame,
-                                 const Atmosphere& atmosphere) const {
+                                const Atmosphere& atmosphere) const {
   Vec3 m = truePolar(p);
   if (measures == Measures::kRangeAzimuthHeight)
     m[kHeight] = frame ? frame->geodetic(p).height_m : p[kUp];

@@ -53,10 +53,10 @@ SimulatedRun simulateRun(const Scenario& scenario, const BiasModel& model, std::
         const bool covered = polar_true[kRange] <= radar.max_range_m &&
                              polar_true[kElevation] >= radar.min_elevation;  // as covers()
         if (!covered || u >= radar.detection_probability) continue;
-        const Vec3 m = radar.measures == Measures::kRangeAzimuthElevation
-                           ? polar_true
-                           : radar.trueMeasurement(p, frame ? &*frame : nullptr,
-                                                   scenario.atmosphere);
+        const Vec3 m =
+            radar.measures == Measures::kRangeAzimuthElevation
+                ? polar_true
+                : radar.trueMeasurement(p, frame ? &*frame : nullptr, scenario.atmosphere);
         Vec3 y = model.distort(m, bias) + noise;
         y[kAzimuth] = wrapAngle(y[kAzimuth]);
         // A radar reports nothing beyond its instrumented range (RadarSite::max_range_m).
@@ -106,10 +106,10 @@ std::vector<SimulatedScan> simulateRadarScans(const Scenario& scenario, const Bi
         Vec3 noise;
         for (int c = 0; c < kPolarDim; ++c) noise[c] = radar.sigma[c] * normal(rng);
         if (!radar.covers(p) || u >= radar.detection_probability) continue;
-        Vec3 y = model.distort(radar.trueMeasurement(p, frame ? &*frame : nullptr,
-                                                     scenario.atmosphere),
-                               bias) +
-                 noise;
+        Vec3 y =
+            model.distort(radar.trueMeasurement(p, frame ? &*frame : nullptr, scenario.atmosphere),
+                          bias) +
+            noise;
         y[kAzimuth] = wrapAngle(y[kAzimuth]);
         if (y[kRange] > radar.max_range_m) continue;  // beyond its instrumented range
         scan.reports.push_back({static_cast<RadarIndex>(r), 0, y});

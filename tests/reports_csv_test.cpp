@@ -170,7 +170,49 @@ TEST(ReportsCsv, ARadarThatMeasuresHeightGivesHeightM) {
                 .find("height_m: must be within +-1000 km, got '2e6'"),
             std::string::npos);
   EXPECT_NE(mixedError("time_s,radar,range_m,azimuth_deg\n")
-                .find("has no elevation_deg column (nor height_m)"),
+                .find("has no elevation_deg column (nor height_m, nor flight_level)"),
+            std::string::npos);
+}
+
+// A 2-D radar's flight level (hundreds of feet) is its pressure altitude in metres; an
+// atmosphere block after the radars is no radar of the file.
+TEST(ReportsCsv, ATwoDRadarGivesFlightLevel) {
+  std::vector<RadarSite> sites = mixedSites();
+  sites[1].flight_level = true;
+  RadarSite atm{"atmosphere", Vec3::Zero(), Vec3::Ones()};
+  atm.measures = Measures::kAtmosphere;
+  sites.push_back(atm);
+  std::istringstream in(
+      "time_s,radar,range_m,azimuth_deg,elevation_deg,flight_level\n"
+      "4,R1,40000,10,2,\n"
+      "4,R2,40100,12,,350.25\n");
+  const auto scans = readReportsCsv(in, "r.csv", sites, nullptr);
+  ASSERT_EQ(scans.size(), 2u);
+  EXPECT_DOUBLE_EQ(scans[1].reports[0].polar[kHeight], 350.25 * 30.48);
+  std::ostringstream out;
+  writeReportsCsv(out, scans, sites, false);
+  EXPECT_EQ(out.str().substr(0, out.str().find('\n')),
+            "time_s,radar,range_m,azimuth_deg,elevation_deg,flight_level");
+  std::istringstream back(out.str());
+  const auto again = readReportsCsv(back, "r.csv", sites, nullptr);
+  EXPECT_NEAR(again[1].reports[0].polar[kHeight], 350.25 * 30.48, 1e-9);
+  auto error = [&](const std::string& text) {
+    try {
+      std::istringstream is(text);
+      (void)readReportsCsv(is, "r.csv", sites, nullptr);
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("(no error)");
+  };
+  EXPECT_NE(error("time_s,radar,range_m,azimuth_deg,height_m\n4,R2,40100,12,5000\n")
+                .find("radar R2 measures flight level but the file has no flight_level column"),
+            std::string::npos);
+  EXPECT_NE(error("time_s,radar,range_m,azimuth_deg,flight_level\n4,R2,40100,12,900\n")
+                .find("r.csv:2: flight_level: must be in [-10, 700], got '900'"),
+            std::string::npos);
+  EXPECT_NE(error("time_s,radar,range_m,azimuth_deg,flight_level\n4,atmosphere,40100,12,90\n")
+                .find("radar: is not a radar of the sites file"),
             std::string::npos);
 }
 

@@ -87,6 +87,51 @@ TEST(Sites, Wgs84SitesGiveTheNetworkItsEarthCentre) {
   }
 }
 
+// measures: [range, azimuth] is a 2-D radar; without `atmosphere` the network ends with the
+// atmosphere block, with its own prior entry; with it, none.
+TEST(Sites, TwoDRadarsAndTheAtmosphere) {
+  const std::string radars =
+      "radars:\n"
+      "  - {id: A, position_m: [0, 0, 0], measures: [range, azimuth],\n"
+      "     sigma: {range_m: 40, azimuth_deg: 0.06}}\n"
+      "  - {id: B, position_m: [90000, 0, 0], measures: [range, azimuth],\n"
+      "     sigma: {range_m: 40, azimuth_deg: 0.06, height_m: 30}}\n";
+  const Sites unknown = parseSites(radars, "s.yaml");
+  ASSERT_EQ(unknown.sites().size(), 3u);
+  EXPECT_TRUE(unknown.sites()[0].flight_level);
+  EXPECT_EQ(unknown.sites()[0].measures, Measures::kRangeAzimuthHeight);
+  EXPECT_NEAR(unknown.sites()[0].sigma[kHeight], defaultFlightLevelSigmaM(), 1e-12);
+  EXPECT_DOUBLE_EQ(unknown.sites()[1].sigma[kHeight], 30.0);
+  EXPECT_EQ(unknown.sites()[2].measures, Measures::kAtmosphere);
+  EXPECT_EQ(atmosphereIndex(unknown.sites()), 2);
+  ASSERT_EQ(unknown.priors().size(), 3u);
+  EXPECT_EQ(unknown.priors()[2].estimate, defaultEstimate(Measures::kAtmosphere));
+  const Sites known =
+      parseSites("atmosphere: {qnh_hpa: 1030, temperature_offset_k: 15}\n" + radars, "s.yaml");
+  ASSERT_EQ(known.sites().size(), 2u);
+  EXPECT_DOUBLE_EQ(known.sites()[1].atmosphere.qnh_hpa, 1030.0);
+  // `known: false` is a scenario's truth only: the registration estimates it.
+  EXPECT_EQ(parseSites("atmosphere: {qnh_hpa: 1030, temperature_offset_k: 15, known: false}\n" +
+                           radars,
+                       "s.yaml")
+                .sites()
+                .size(),
+            3u);
+  EXPECT_NE(refusal("atmosphere: {qnh_hpa: 1300, temperature_offset_k: 15}\n" + radars)
+                .find("atmosphere.qnh_hpa: must be in [850, 1100] hPa, got 1300"),
+            std::string::npos);
+  EXPECT_NE(refusal("atmosphere: {qnh_hpa: 1013}\n" + radars).find("temperature_offset_k"),
+            std::string::npos);
+  EXPECT_NE(refusal("radars:\n  - {id: A, position_m: [0, 0, 0], measures: [range, azimuth],\n"
+                    "     estimate: [range_m, height_m], sigma: {range_m: 40, azimuth_deg: 1}}\n")
+                .find("a 2-D radar has no height bias of its own"),
+            std::string::npos);
+  EXPECT_NE(refusal("radars:\n  - {id: A, position_m: [0, 0, 0], measures: [range],\n"
+                    "     sigma: {range_m: 40, azimuth_deg: 0.06}}\n")
+                .find("or [range, azimuth] (a 2-D radar"),
+            std::string::npos);
+}
+
 TEST(Sites, BadInputNamesTheFileTheLineAndTheField) {
   const std::string good_b =
       "  - id: B\n    position_m: [5000, 0, 0]\n"

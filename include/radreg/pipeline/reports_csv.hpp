@@ -79,7 +79,7 @@ class ReportsCsvReader {
   std::unordered_map<std::string, RadarIndex> radar_index_;
   std::vector<std::string> radar_ids_;
   std::vector<std::size_t> third_;  // per radar: the column of its third value
-  std::vector<int> column_of_;  // time_s, radar, range_m, azimuth_deg, elevation_deg, height_m
+  std::vector<int> column_of_;      // time_s, radar, range_m, azimuth_deg, elevation_deg, height_m
   int target_column_ = -1;
   std::size_t columns_ = 0;
   std::int64_t line_ = 0;

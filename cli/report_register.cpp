@@ -90,7 +90,7 @@ ordered_json registerRadarJson(const std::vector<RadarSite>& sites,
   ordered_json est, sig, applied, observable;
   const BiasMask estimates = estimatesOf(priors, r);
   for (int k = 0; k < kBiasDim; ++k) {
-    if (!shown(estimates, k)) continue;
+    if (!shown(sites[r].measures, estimates, k)) continue;
     const int i = kBiasDim * static_cast<int>(r) + k;
     const bool obs = e.observable.size() > static_cast<std::size_t>(i) && e.observable[i];
     const Measures m = sites[r].measures;
@@ -209,7 +209,7 @@ std::string registerText(const pipeline::Pipeline& p, const BiasEstimate& e,
     const auto& priors = p.network().priors;
     const BiasMask estimates = estimatesOf(priors, r);
     for (int k = 0; k < kBiasDim; ++k) {
-      if (!shown(estimates, k)) continue;
+      if (!shown(sites[r].measures, estimates, k)) continue;
       const int i = kBiasDim * static_cast<int>(r) + k;
       const bool obs = e.observable.size() > static_cast<std::size_t>(i) && e.observable[i];
       const Measures m = sites[r].measures;

@@ -69,7 +69,7 @@ ordered_json runRadarJson(const sim::RadarStats& r) {
     jr["estimated"] = estimatedKeys(m, r.estimated);
   BiasMask show{};
   for (int k = 0; k < kBiasDim; ++k)
-    show[static_cast<std::size_t>(k)] = shown(r.estimated, k, r.components[k].truth);
+    show[static_cast<std::size_t>(k)] = shown(m, r.estimated, k, r.components[k].truth);
   jr["truth"] = polarUnits(m, pick(r, [](const auto& c) { return c.truth; }), show);
   jr["mean_estimate"] = polarUnits(m, pick(r, [](const auto& c) { return c.mean_estimate; }), show);
   jr["rms_error"] = polarUnits(m, pick(r, [](const auto& c) { return c.rms_error; }), show);
@@ -290,7 +290,7 @@ void radarTableText(const sim::RadarStats& r, bool reference, std::ostream& os) 
      << std::setw(10) << "dynamic" << std::setw(10) << "applied\n";
   for (int k = 0; k < kBiasDim; ++k) {
     const sim::ComponentStats& c = r.components[k];
-    if (!shown(r.estimated, k, c.truth)) continue;
+    if (!shown(r.measures, r.estimated, k, c.truth)) continue;
     const double f = textUnits(r.measures, k, 1.0);
     const int prec = textPrecision(r.measures, k, 3);
     const std::string label = componentLabel(r.measures, k);

@@ -30,6 +30,11 @@ inline double toFileUnits(Measures m, int k, double v) {
 inline bool shown(const BiasMask& estimated, int k, double truth = 0.0) {
   return !isOptionalComponent(k) || estimated[static_cast<std::size_t>(k)] || truth != 0.0;
 }
+// ... of a site that measures `m`: an atmosphere block shows its QNH and temperature only.
+inline bool shown(Measures m, const BiasMask& estimated, int k, double truth = 0.0) {
+  if (m == Measures::kAtmosphere) return estimated[static_cast<std::size_t>(k)] || truth != 0.0;
+  return shown(estimated, k, truth);
+}
 
 inline ordered_json polarUnits(Measures m, const std::array<double, kBiasDim>& v,
                                const BiasMask& show) {

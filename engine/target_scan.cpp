@@ -28,6 +28,7 @@ struct AtmosphereLinearization {
   SmallVec<Mat3B> H, HA;
   Mat3 info_p = Mat3::Zero();  // the position's information
   double w_ref = 0.0;          // a cooperative reference's weight
+  int flight_levels = 0;       // 2-D reports, whose heights are one (their mean, eq. 41c)
 };
 
 AtmosphereLinearization linearizeWithAtmosphere(const std::vector<RadarSite>& sites,
@@ -66,6 +67,7 @@ AtmosphereLinearization linearizeWithAtmosphere(const std::vector<RadarSite>& si
       ++fl_count;
     }
   }
+  lin.flight_levels = fl_count;
   for (int i = 0; i < k; ++i) {
     site[i] = &sites[reports[i]->radar];
     if (site[i]->flight_level) {
@@ -151,7 +153,8 @@ void addWithAtmosphere(const std::vector<RadarSite>& sites, const BiasModel& mod
     out.y.segment<kBiasDim>(kBiasDim * j) -= L_bp[j] * p_hat;
   }
   out.cost += cost - eta_p.dot(p_hat);
-  out.residual_dof += 3 * k - 3 + (reference ? 3 : 0);
+  // The shared heights are one measurement: their k - 1 differences are no residuals.
+  out.residual_dof += 3 * k - 3 + (reference ? 3 : 0) - std::max(lin.flight_levels - 1, 0);
   out.measurements += 1;
 }
 

@@ -212,6 +212,15 @@ Pipeline::Pipeline(Network network, std::shared_ptr<const BiasModel> model, Pipe
   options_.validate();
   // The tracked path's reports are the local tracks', correlated in time: eq. 33d's test.
   if (!options_.direct_labels) options_.estimator.pseudo.residuals = options_.tracked_residuals;
+  // The local trackers and the front end read flight levels in the sites' atmosphere; with one
+  // to estimate, their tracks' heights (smoothed, correlated over time) bias it: measured on
+  // ssr-3-flight-levels.yaml, a mean NEES of 50 for 8 dof. Refused until they follow it.
+  if (!options_.direct_labels && atmosphereIndex(network_.sites) >= 0)
+    throw InputError("association",
+                     "the atmosphere of the 2-D radars is estimated only from labelled reports "
+                     "(a target column, Mode S addresses, or --association truth in a "
+                     "simulation): give it in the sites file (atmosphere: {qnh_hpa, "
+                     "temperature_offset_k}) to associate the reports by estimation");
   const std::size_t m = network_.sites.size();
   // An atmosphere block has no reports: its tracker never starts a track (its entry may be
   // left out).
@@ -251,9 +260,12 @@ Pipeline::Pipeline(Network network, std::shared_ptr<const BiasModel> model, Pipe
       splitters_.emplace_back(options_.revolution, options_.time_stamps);
     }
   }
+  // The network checks compare pairwise estimates, which have no atmosphere block: with one,
+  // every edge of 2-D radars fails them (their pair sees the atmosphere's error). Not run then.
   const bool checks =
-      options_.checks == PipelineOptions::Checks::kOn ||
-      (options_.checks == PipelineOptions::Checks::kAuto && m >= 3 && options_.window_s == 0.0);
+      atmosphereIndex(network_.sites) < 0 &&
+      (options_.checks == PipelineOptions::Checks::kOn ||
+       (options_.checks == PipelineOptions::Checks::kAuto && m >= 3 && options_.window_s == 0.0));
   if (checks) {
     graph::ConsistencyOptions c = options_.check_options;
     if (!options_.direct_labels) {

@@ -1,6 +1,7 @@
 # Three 2-D SSR radars (range, azimuth and the aircraft's Mode S flight level) on a hot,
 # high-pressure day: +15 K and QNH 1030 hPa. The registration is not told the atmosphere
-# (known: false) and estimates it beside the range and azimuth biases (docs/model.md sec. 22).
+# (known: false) and estimates it beside the range and azimuth biases (docs/model.md sec. 22),
+# from labelled reports: run it with --association truth.
 name: ssr-3-flight-levels
 period_s: 5.0
 duration_s: 450
@@ -8,18 +9,21 @@ seed: 29
 atmosphere: {qnh_hpa: 1030, temperature_offset_k: 15, known: false}
 radars:
   - id: S1
+    sac_sic: [25, 1]
     position_m: [0, 0, 60]
     measures: [range, azimuth]
     sigma: {range_m: 40, azimuth_deg: 0.06}
     bias:  {range_m: 120, azimuth_deg: 0.15}
     max_range_m: 250000
   - id: S2
+    sac_sic: [25, 2]
     position_m: [140000, 30000, 250]
     measures: [range, azimuth]
     sigma: {range_m: 50, azimuth_deg: 0.05}
     bias:  {range_m: -80, azimuth_deg: -0.12}
     max_range_m: 250000
   - id: S3
+    sac_sic: [25, 3]
     position_m: [60000, 130000, 20]
     measures: [range, azimuth]
     sigma: {range_m: 40, azimuth_deg: 0.07}

@@ -9,10 +9,13 @@
 #include <cmath>
 
 #include "radreg/engine/bias_model.hpp"
+#include "radreg/engine/dynamic_estimator.hpp"
 #include "radreg/engine/error.hpp"
 #include "radreg/engine/geometry.hpp"
 #include "radreg/engine/information.hpp"
 #include "radreg/engine/network.hpp"
+#include "radreg/engine/network_estimator.hpp"
+#include "radreg/engine/pairwise_estimator.hpp"
 #include "radreg/engine/target_scan.hpp"
 #include "test_util.hpp"
 
@@ -202,6 +205,31 @@ TEST(FlightLevelRadar, TargetScanInformationWithTheAtmosphereBlock) {
       EXPECT_NEAR(li.Y(r, c), Y(r, c), 1e-5 * std::sqrt(Y(r, r) * Y(c, c)) + 1e-12)
           << r << ", " << c;
   EXPECT_GT(li.Y(biasOffset(3) + kTemperatureSlot, biasOffset(3) + kTemperatureSlot), 0.0);
+}
+
+// Only the network estimator with exact or graph fusion estimates the atmosphere; the others
+// refuse the block, naming it.
+TEST(FlightLevelRadar, EstimatorsWithoutTheAtmosphereBlockRefuseIt) {
+  std::vector<RadarSite> sites = {flightLevelSite("A", Vec3::Zero()),
+                                  flightLevelSite("B", Vec3(50000, 0, 0))};
+  RadarSite atm{"atmosphere", Vec3::Zero(), Vec3::Ones()};
+  atm.measures = Measures::kAtmosphere;
+  sites.push_back(atm);
+  const auto model = std::make_shared<AdditivePolarBias>();
+  try {
+    DynamicEstimator d(sites, model);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.field(), "radars[2]");
+    EXPECT_NE(std::string(e.what()).find("dynamic estimator cannot estimate the atmosphere"),
+              std::string::npos);
+  }
+  EXPECT_THROW(PairwiseEstimator(sites, {0, 1}, model), InputError);
+  EXPECT_THROW(NetworkEstimator(sites, model, std::make_shared<NaivePairsFusion>()), InputError);
+  EXPECT_NO_THROW(NetworkEstimator(sites, model, std::make_shared<ExactFusion>()));
+  // The block comes last.
+  std::swap(sites[1], sites[2]);
+  EXPECT_THROW(validateSites(sites), InputError);
 }
 
 }  // namespace

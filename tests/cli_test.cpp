@@ -683,6 +683,45 @@ void expectAsterixRoundTrip(const char* scenario, std::initializer_list<const ch
     }
 }
 
+// Three 2-D radars with the atmosphere estimated (docs/model.md sec. 22): the CSV's flight
+// levels give run 0's estimates exactly, and a CAT048 recording (I048/090 only, 1/4 FL steps)
+// within half a sigma; the atmosphere is an entry after the radars. Estimated association with
+// an atmosphere to estimate is refused, naming what to give.
+TEST(Cli, TwoDRadarsRegisterWithTheAtmosphereEstimated) {
+  const auto dir = tempDir();
+  const std::string sc = paper("ssr-3-flight-levels.yaml");
+  const std::string csv = (dir / "r.csv").string(), ast = (dir / "r.ast").string();
+  ASSERT_EQ(runTool("simulate " + sc + " --reports " + csv + " --labels").status, 0);
+  ASSERT_EQ(runTool("simulate " + sc + " --asterix " + ast + " --labels").status, 0);
+  const Result reg = runTool("register --sites " + sc + " " + csv + " --json", false);
+  ASSERT_EQ(reg.status, 0) << reg.out;
+  const Result rec = runTool("register --sites " + sc + " --asterix " + ast + " --json", false);
+  ASSERT_EQ(rec.status, 0) << rec.out;
+  const Result run = runTool("run " + sc + " --runs 1 -q --json --association truth", false);
+  ASSERT_EQ(run.status, 0) << run.out;
+  const auto r = nlohmann::json::parse(reg.out), a = nlohmann::json::parse(rec.out),
+             m = nlohmann::json::parse(run.out);
+  ASSERT_EQ(r["radars"].size(), 4u);
+  EXPECT_EQ(r["radars"][3]["id"], "atmosphere");
+  EXPECT_EQ(r["radars"][0]["measures"], "height");
+  for (std::size_t i = 0; i < 4; ++i)
+    for (const char* k : {"range_m", "azimuth_deg", "qnh_hpa", "temperature_offset_k"}) {
+      if (!r["radars"][i]["estimate"].contains(k)) continue;
+      const double e = r["radars"][i]["estimate"][k].get<double>();
+      const double sigma = r["radars"][i]["sigma"][k].get<double>();
+      EXPECT_LE(std::abs(e - m["radars"][i]["mean_estimate"][k].get<double>()), 1e-8 * sigma)
+          << i << " " << k;
+      EXPECT_LE(std::abs(e - a["radars"][i]["estimate"][k].get<double>()), 0.5 * sigma)
+          << i << " " << k;
+    }
+  EXPECT_EQ(a["intake"]["asterix"]["plots_used"], a["intake"]["asterix"]["plots"]);
+  const Result refused = runTool("run " + sc + " --runs 1 -q");
+  EXPECT_EQ(refused.status, 2);
+  EXPECT_NE(refused.out.find("association: the atmosphere of the 2-D radars is estimated only"),
+            std::string::npos)
+      << refused.out;
+}
+
 TEST(Cli, SimulateThenRegisterAnAsterixRecordingGivesTheEstimatesOfOneRun) {
   expectAsterixRoundTrip("network-wgs84.yaml", {"range_m", "azimuth_deg", "elevation_deg"});
 }

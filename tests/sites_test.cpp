@@ -111,12 +111,12 @@ TEST(Sites, TwoDRadarsAndTheAtmosphere) {
   ASSERT_EQ(known.sites().size(), 2u);
   EXPECT_DOUBLE_EQ(known.sites()[1].atmosphere.qnh_hpa, 1030.0);
   // `known: false` is a scenario's truth only: the registration estimates it.
-  EXPECT_EQ(parseSites("atmosphere: {qnh_hpa: 1030, temperature_offset_k: 15, known: false}\n" +
-                           radars,
-                       "s.yaml")
-                .sites()
-                .size(),
-            3u);
+  EXPECT_EQ(
+      parseSites("atmosphere: {qnh_hpa: 1030, temperature_offset_k: 15, known: false}\n" + radars,
+                 "s.yaml")
+          .sites()
+          .size(),
+      3u);
   EXPECT_NE(refusal("atmosphere: {qnh_hpa: 1300, temperature_offset_k: 15}\n" + radars)
                 .find("atmosphere.qnh_hpa: must be in [850, 1100] hPa, got 1300"),
             std::string::npos);

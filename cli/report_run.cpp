@@ -213,9 +213,14 @@ ordered_json boundJson(const sim::Scenario& sc, const sim::Bounds& b) {
   j["static_status"] = toString(b.static_status);
   j["dynamic_status"] = toString(b.dynamic_status);
   ordered_json radars = ordered_json::array();
-  for (std::size_t r = 0; r < sc.radars.size(); ++r) {
+  // Every site the registration is told of: the radars and an atmosphere block.
+  const std::vector<RadarSite> sites = sc.sites();
+  const std::vector<RadarPrior> priors = sc.priors();
+  const VecX truth = sc.trueBias();
+  for (std::size_t r = 0; r < sites.size(); ++r) {
     std::array<double, kBiasDim> st{}, dy{}, st_s{}, dy_s{};
-    const BiasVec scale = biasScale(sc.radars[r].sigma);
+    const BiasVec scale = biasScale(sites[r]);
+    const Measures m = sites[r].measures;
     BiasMask show{};
     for (int k = 0; k < kBiasDim; ++k) {
       const int i = kBiasDim * static_cast<int>(r) + k;
@@ -223,10 +228,9 @@ ordered_json boundJson(const sim::Scenario& sc, const sim::Bounds& b) {
       dy[k] = b.dynamic_sigma[i];
       st_s[k] = st[k] / scale[k];
       dy_s[k] = dy[k] / scale[k];
-      show[static_cast<std::size_t>(k)] = shown(sc.radars[r].estimate, k, sc.radars[r].bias[k]);
+      show[static_cast<std::size_t>(k)] = shown(m, priors[r].estimate, k, truth[i]);
     }
-    const Measures m = sc.radars[r].measures;
-    radars.push_back({{"id", sc.radars[r].id},
+    radars.push_back({{"id", sites[r].id},
                       {"crlb_sigma", polarUnits(m, st, show)},
                       {"crlb_dynamic_sigma", polarUnits(m, dy, show)},
                       {"crlb_over_sigma", ratios(m, st_s, show)},
@@ -426,13 +430,16 @@ std::string boundText(const sim::Scenario& sc, const sim::Bounds& b) {
                            "nominal paths (a posterior bound; "
                          : "constant-velocity targets (")
      << toString(b.dynamic_status) << ")\n";
-  for (std::size_t r = 0; r < sc.radars.size(); ++r) {
-    os << "  " << sc.radars[r].id << "\n";
-    const BiasVec scale = biasScale(sc.radars[r].sigma);
+  const std::vector<RadarSite> sites = sc.sites();
+  const std::vector<RadarPrior> priors = sc.priors();
+  const VecX truth = sc.trueBias();
+  for (std::size_t r = 0; r < sites.size(); ++r) {
+    os << "  " << sites[r].id << "\n";
+    const BiasVec scale = biasScale(sites[r]);
+    const Measures m = sites[r].measures;
     for (int k = 0; k < kBiasDim; ++k) {
-      if (!shown(sc.radars[r].estimate, k, sc.radars[r].bias[k])) continue;
       const int i = kBiasDim * static_cast<int>(r) + k;
-      const Measures m = sc.radars[r].measures;
+      if (!shown(m, priors[r].estimate, k, truth[i])) continue;
       const std::string unit = textUnit(m, k);
       os << "    " << std::left << std::setw(10) << biasComponentName(m, k) << std::right
          << " static " << fmt(b.static_sigma[i] / scale[k]) << " ("

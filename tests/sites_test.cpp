@@ -33,6 +33,7 @@ TEST(Sites, EveryScenarioIsASitesFileOfTheSameNetwork) {
     ASSERT_EQ(s.radars.size(), sc.radars.size()) << path;
     const std::vector<RadarSite> a = s.sites(), b = sc.sites();
     const std::vector<RadarPrior> pa = s.priors(), pb = sc.priors();
+    ASSERT_EQ(a.size(), b.size()) << path;  // the radars, and an atmosphere block alike
     for (std::size_t r = 0; r < a.size(); ++r) {
       EXPECT_EQ(a[r].id, b[r].id) << path;
       EXPECT_EQ(a[r].position, b[r].position) << path << " " << a[r].id;
@@ -43,7 +44,8 @@ TEST(Sites, EveryScenarioIsASitesFileOfTheSameNetwork) {
       EXPECT_EQ(pa[r].reference, pb[r].reference) << path;
       EXPECT_EQ(pa[r].estimate, pb[r].estimate) << path;
       EXPECT_EQ(pa[r].sigma.has_value(), pb[r].sigma.has_value()) << path;
-      EXPECT_EQ(s.radars[r].sac_sic.has_value(), sc.radars[r].sac_sic.has_value()) << path;
+      if (r < s.radars.size())
+        EXPECT_EQ(s.radars[r].sac_sic.has_value(), sc.radars[r].sac_sic.has_value()) << path;
     }
     EXPECT_EQ(s.frame().has_value(), sc.frame().has_value()) << path;
   }

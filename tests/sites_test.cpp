@@ -44,8 +44,9 @@ TEST(Sites, EveryScenarioIsASitesFileOfTheSameNetwork) {
       EXPECT_EQ(pa[r].reference, pb[r].reference) << path;
       EXPECT_EQ(pa[r].estimate, pb[r].estimate) << path;
       EXPECT_EQ(pa[r].sigma.has_value(), pb[r].sigma.has_value()) << path;
-      if (r < s.radars.size())
+      if (r < s.radars.size()) {
         EXPECT_EQ(s.radars[r].sac_sic.has_value(), sc.radars[r].sac_sic.has_value()) << path;
+      }
     }
     EXPECT_EQ(s.frame().has_value(), sc.frame().has_value()) << path;
   }

@@ -222,11 +222,6 @@ Pipeline::Pipeline(Network network, std::shared_ptr<const BiasModel> model, Pipe
                      "simulation): give it in the sites file (atmosphere: {qnh_hpa, "
                      "temperature_offset_k}) to associate the reports by estimation");
   const std::size_t m = network_.sites.size();
-  // An atmosphere block has no reports: its tracker never starts a track (its entry may be
-  // left out).
-  if (!options_.first_track_id.empty() && atmosphereIndex(network_.sites) >= 0 &&
-      options_.first_track_id.size() + 1 == m)
-    options_.first_track_id.push_back(1000 * m);
   if (!options_.first_track_id.empty() && options_.first_track_id.size() != m)
     throw InputError("first_track_id", "must have one entry per radar (" + std::to_string(m) +
                                            "), got " +

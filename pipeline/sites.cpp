@@ -21,15 +21,7 @@ double defaultFlightLevelSigmaM() {
   return std::sqrt(quantum * quantum / 12.0 + 15.0 * 15.0);
 }
 
-bool Sites::estimatesAtmosphere() const {
-  if (atmosphere) return false;
-  for (const SiteSpec& r : radars)
-    if (r.flight_level) return true;
-  return false;
-}
-
-void completeAtmosphere(std::vector<RadarSite>& sites, std::vector<RadarPrior>* priors,
-                        const std::optional<Atmosphere>& known) {
+void completeAtmosphere(std::vector<RadarSite>& sites, const std::optional<Atmosphere>& known) {
   bool flight_levels = false;
   for (RadarSite& s : sites)
     if (s.flight_level) {
@@ -40,11 +32,12 @@ void completeAtmosphere(std::vector<RadarSite>& sites, std::vector<RadarPrior>* 
   RadarSite block{"atmosphere", Vec3::Zero(), Vec3::Ones()};  // scales 1 hPa and 1 K (eq. 8)
   block.measures = Measures::kAtmosphere;
   sites.push_back(block);
-  if (priors && !priors->empty()) {
-    RadarPrior p;
-    p.estimate = defaultEstimate(Measures::kAtmosphere);
-    priors->push_back(p);
-  }
+}
+
+RadarPrior atmospherePrior() {
+  RadarPrior p;
+  p.estimate = defaultEstimate(Measures::kAtmosphere);
+  return p;
 }
 
 RadarPrior SiteSpec::prior() const {
@@ -60,7 +53,7 @@ std::vector<RadarSite> Sites::sites() const {
   std::vector<RadarSite> out;
   out.reserve(radars.size());
   for (const SiteSpec& r : radars) out.push_back(r.site());
-  completeAtmosphere(out, nullptr, atmosphere);
+  completeAtmosphere(out, atmosphere);
   return out;
 }
 
@@ -68,9 +61,7 @@ std::vector<RadarPrior> Sites::priors() const {
   std::vector<RadarPrior> out;
   out.reserve(radars.size());
   for (const SiteSpec& r : radars) out.push_back(r.prior());
-  std::vector<RadarSite> sites;
-  for (const SiteSpec& r : radars) sites.push_back(r.site());
-  completeAtmosphere(sites, &out, atmosphere);
+  if (atmosphereIndex(sites()) >= 0) out.push_back(atmospherePrior());
   return out;
 }
 

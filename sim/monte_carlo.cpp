@@ -78,7 +78,10 @@ pipeline::PipelineOptions pipelineOptions(const Scenario& sc, const MonteCarloOp
   p.direct_labels = !usesAssociation(sc, o);
   p.tracker = o.tracker;
   p.window_s = o.window_s;
-  for (std::size_t r = 0; r < sc.radars.size(); ++r)  // local numbers that mean nothing
+  // Local numbers that mean nothing, one per site (an atmosphere block's tracker has no
+  // reports).
+  const std::size_t sites = sc.sites().size();
+  for (std::size_t r = 0; r < sites; ++r)
     p.first_track_id.push_back(1 + runSeed(seed, 77 + r) % 100000 * 1000);
   // The consistency checks of a labelled synchronous network run: one estimator followed over
   // the run (not with a window, whose estimator is replaced as it goes), its halves split at

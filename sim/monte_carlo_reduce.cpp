@@ -380,10 +380,8 @@ MonteCarloSummary MonteCarloStudy::summary() const {
   sum.motion = reduceMotion(results);
   // The rank over the estimated components: the solver counts the fixed ones as known.
   int fixed = 0;
-  for (const RadarSpec& r : scenario.radars)
-    for (int k = 0; k < kBiasDim; ++k) fixed += r.estimated(k) ? 0 : 1;
-  if (m > static_cast<int>(scenario.radars.size()))  // the atmosphere block: QNH, temperature
-    for (const bool e : defaultEstimate(Measures::kAtmosphere)) fixed += e ? 0 : 1;
+  for (std::size_t r = 0; r < sites.size(); ++r)
+    for (int k = 0; k < kBiasDim; ++k) fixed += componentEstimated(scenario, r, k) ? 0 : 1;
   sum.rank_min = dim - fixed;
   RunSums t = sumRuns(results, st.truth, m, fixed, sum);
   if (usesAssociation(scenario, options))

@@ -20,8 +20,7 @@ std::vector<RadarSite> Scenario::sites() const {
   std::vector<RadarSite> out;
   out.reserve(radars.size());
   for (const RadarSpec& r : radars) out.push_back(r.site());
-  pipeline::completeAtmosphere(out, nullptr,
-                               atmosphere_known ? std::optional(atmosphere) : std::nullopt);
+  pipeline::completeAtmosphere(out, atmosphere_known ? std::optional(atmosphere) : std::nullopt);
   return out;
 }
 
@@ -80,10 +79,7 @@ std::vector<RadarPrior> Scenario::priors() const {
   std::vector<RadarPrior> out;
   out.reserve(radars.size());
   for (const RadarSpec& r : radars) out.push_back(r.prior());
-  std::vector<RadarSite> radar_sites;
-  for (const RadarSpec& r : radars) radar_sites.push_back(r.site());
-  pipeline::completeAtmosphere(radar_sites, &out,
-                               atmosphere_known ? std::optional(atmosphere) : std::nullopt);
+  if (atmosphereIndex(sites()) >= 0) out.push_back(pipeline::atmospherePrior());
   return out;
 }
 

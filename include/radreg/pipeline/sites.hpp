@@ -65,10 +65,10 @@ struct SiteSpec {
 double defaultFlightLevelSigmaM();
 
 /// Gives the 2-D radars of `sites` (RadarSite::flight_level) the atmosphere `known`, or when
-/// there is none, the ISA and an atmosphere block after the radars (docs/model.md sec. 22),
-/// with its prior entry in `priors` (if given and not empty) estimating QNH and temperature.
-void completeAtmosphere(std::vector<RadarSite>& sites, std::vector<RadarPrior>* priors,
-                        const std::optional<Atmosphere>& known);
+/// there is none, the ISA and an atmosphere block after the radars (docs/model.md sec. 22).
+void completeAtmosphere(std::vector<RadarSite>& sites, const std::optional<Atmosphere>& known);
+/// The atmosphere block's prior entry: it estimates QNH and temperature, nothing known of them.
+RadarPrior atmospherePrior();
 
 struct Sites {
   std::string name = "sites";
@@ -77,8 +77,6 @@ struct Sites {
   /// temperature_offset_k}`). Without it, a network with 2-D radars estimates one beside the
   /// biases: sites() and priors() then end with the atmosphere block (Measures::kAtmosphere).
   std::optional<Atmosphere> atmosphere;
-  /// Whether sites() ends with an atmosphere block.
-  bool estimatesAtmosphere() const;
   /// With radars on WGS-84 sites: the origin of the common frame (the tangent frame there;
   /// default the first radar's site).
   std::optional<Geodetic> origin_wgs84;

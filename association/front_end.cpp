@@ -5,6 +5,7 @@
 #include <Eigen/Cholesky>
 #include <Eigen/LU>
 #include <algorithm>
+#include <array>
 #include <boost/math/distributions/chi_squared.hpp>
 #include <cmath>
 #include <limits>
@@ -50,7 +51,22 @@ AssociationFrontEnd::AssociationFrontEnd(std::vector<RadarSite> sites,
                                        std::to_string(options_.prior_mean.size()));
   if (!options_.prior_mean.allFinite()) throw InputError("prior_mean", "must be finite");
   b0_ = options_.prior_mean.size() == n ? options_.prior_mean : VecX::Zero(n);
-  if (options_.fixed.empty()) options_.fixed = unestimatedMask({}, n);
+  atm_ = atmosphereIndex(sites_);
+  sigma0_.resize(n);
+  std::vector<bool> by_site;
+  for (RadarIndex r = 0; r < static_cast<RadarIndex>(sites_.size()); ++r) {
+    const BiasMask e = defaultEstimate(sites_[r].measures);
+    for (int k = 0; k < kBiasDim; ++k) {
+      by_site.push_back(!e[static_cast<std::size_t>(k)] || k == kTimeOffset);
+      sigma0_[biasOffset(r) + k] = options_.initial_bias_sigma[k];
+    }
+  }
+  if (atm_ >= 0) {
+    sigma0_[biasOffset(atm_) + kQnhSlot] = options_.initial_atmosphere_sigma[kQnh];
+    sigma0_[biasOffset(atm_) + kTemperatureSlot] =
+        options_.initial_atmosphere_sigma[kTemperatureDeviation];
+  }
+  if (options_.fixed.empty()) options_.fixed = by_site;
   if (static_cast<int>(options_.fixed.size()) != n)
     throw InputError("fixed", "must have one flag per bias component (" + std::to_string(n) +
                                   "), got " + std::to_string(options_.fixed.size()));
@@ -59,14 +75,27 @@ AssociationFrontEnd::AssociationFrontEnd(std::vector<RadarSite> sites,
   restartFromPrior();
 }
 
+void AssociationFrontEnd::followAtmosphere() {
+  current_ = sites_;
+  if (atm_ < 0) return;
+  const AtmosphereVec a = atmosphereOf(b_hat_.segment<kBiasDim>(biasOffset(atm_)));
+  for (RadarSite& s : current_) {
+    if (!s.flight_level) continue;
+    // Clamped to the weather's extremes: an early, poorly determined estimate must not make
+    // the model invalid (Atmosphere::validate).
+    const Atmosphere moved = s.atmosphere.shifted(a);
+    s.atmosphere.qnh_hpa = std::clamp(moved.qnh_hpa, 850.0, 1100.0);
+    s.atmosphere.temperature_offset_k = std::clamp(moved.temperature_offset_k, -60.0, 60.0);
+  }
+}
+
 void AssociationFrontEnd::restartFromPrior() {
   const int n = static_cast<int>(b0_.size());
   b_hat_ = b0_;
   P_b_ = MatX::Zero(n, n);
   for (int i = 0; i < n; ++i)
-    if (!options_.fixed[static_cast<std::size_t>(i)])
-      P_b_(i, i) =
-          options_.initial_bias_sigma[i % kBiasDim] * options_.initial_bias_sigma[i % kBiasDim];
+    if (!options_.fixed[static_cast<std::size_t>(i)]) P_b_(i, i) = sigma0_[i] * sigma0_[i];
+  followAtmosphere();
 }
 
 void AssociationFrontEnd::updateBias(const BiasInformation& info) {
@@ -88,8 +117,7 @@ void AssociationFrontEnd::updateBias(const BiasInformation& info) {
       y[i] = 0.0;
       continue;
     }
-    const double w = 1.0 / (options_.initial_bias_sigma[i % kBiasDim] *
-                            options_.initial_bias_sigma[i % kBiasDim]);
+    const double w = 1.0 / (sigma0_[i] * sigma0_[i]);
     Y(i, i) += w;
     y[i] += w * b0_[i];
   }
@@ -99,6 +127,7 @@ void AssociationFrontEnd::updateBias(const BiasInformation& info) {
   for (int i = 0; i < n; ++i)
     if (options_.fixed[static_cast<std::size_t>(i)]) P_b_(i, i) = 0.0;
   b_hat_ = P_b_ * y;
+  followAtmosphere();
   if (!(options_.divergence_alpha > 0.0)) return;
   // docs/model.md eq. 21b: with a right prior and right associations the solution's departure from
   // the prior has a covariance below the prior's, so this statistic stays below chi-square.
@@ -113,7 +142,7 @@ void AssociationFrontEnd::updateBias(const BiasInformation& info) {
     const double threshold = boost::math::quantile(
         boost::math::complement(boost::math::chi_squared(dof), options_.divergence_alpha));
     const BiasVec d = b_hat_.segment<kBiasDim>(o) - b0_.segment<kBiasDim>(o);
-    const double q = d.cwiseQuotient(options_.initial_bias_sigma).squaredNorm();
+    const double q = d.cwiseQuotient(sigma0_.segment<kBiasDim>(o)).squaredNorm();
     // The worst radar relative to its own threshold.
     if (!(q / threshold <= worst.statistic / worst.threshold))
       worst = {last_time_, static_cast<RadarIndex>(r), q, threshold};
@@ -126,23 +155,66 @@ void AssociationFrontEnd::updateBias(const BiasInformation& info) {
 }
 
 void AssociationFrontEnd::predict(const Track& t, double time_s, bool registered, Vec3& p, Mat3& P,
-                                  Mat3B& D) const {
+                                  Sensitivity& D) const {
   const double dt = time_s - t.latest.time_s;
   const Mat6& C = t.latest.covariance;
   p = t.latest.state.head<3>() + dt * t.latest.state.tail<3>();
   P = C.topLeftCorner<3, 3>() + dt * (C.topRightCorner<3, 3>() + C.bottomLeftCorner<3, 3>()) +
       dt * dt * C.bottomRightCorner<3, 3>() +
       options_.process_noise * std::abs(dt * dt * dt) / 3.0 * Mat3::Identity();
-  D.setZero();
+  D = Sensitivity{t.latest.radar};
   if (!registered) return;
-  const RadarSite& s = sites_[t.latest.radar];
-  const Vec3 polar = polarFromCommon(s, p);
+  // The local tracker read flight levels in the site's atmosphere: its report is recovered
+  // there, then compensated.
+  p = compensate(t.latest.radar, polarFromCommon(sites_[t.latest.radar], p), nullptr, D);
+}
+
+Vec3 AssociationFrontEnd::compensate(RadarIndex r, const Vec3& polar, Mat3* J_p_polar,
+                                     Sensitivity& D) const {
+  const RadarSite& s = current_[r];
   Mat3B J_c_b;
-  const Vec3 c =
-      model_->correct(polar, b_hat_.segment<kBiasDim>(biasOffset(t.latest.radar)), &J_c_b);
-  Mat3 J_p_polar;
-  p = commonFromPolar(s, c, &J_p_polar);
-  D = J_p_polar * J_c_b;
+  const Vec3 c = model_->correct(polar, b_hat_.segment<kBiasDim>(biasOffset(r)), &J_c_b);
+  Mat3 J;
+  const Vec3 p = commonFromPolar(s, c, &J);
+  if (J_p_polar) *J_p_polar = J;
+  D.radar = r;
+  D.D = J * J_c_b;
+  D.atm = atm_ >= 0 && s.flight_level;
+  if (D.atm) {
+    // eq. 41a: the atmosphere moves the height at a fixed pressure altitude, so the point
+    // moves as it would for a third component of dh/da / (dh/dx).
+    double J_h_x = 0.0;
+    AtmosphereRow J_h_a;
+    reportHeight(s, c[kElevation], AtmosphereVec::Zero(), &J_h_x, &J_h_a);
+    D.D_atm.setZero();
+    D.D_atm.col(kQnhSlot) = J.col(kElevation) * (J_h_a[kQnh] / J_h_x);
+    D.D_atm.col(kTemperatureSlot) = J.col(kElevation) * (J_h_a[kTemperatureDeviation] / J_h_x);
+  }
+  return p;
+}
+
+Mat3 AssociationFrontEnd::biasSpread(const Sensitivity& a, const Sensitivity* b) const {
+  // The compensation error of a (minus b's): a sum of blocks' errors, each mapped by its D.
+  struct Term {
+    int offset;
+    const Mat3B* D;
+    double sign;
+  };
+  std::array<Term, 4> terms;
+  int n = 0;
+  terms[n++] = {biasOffset(a.radar), &a.D, 1.0};
+  if (a.atm) terms[n++] = {biasOffset(atm_), &a.D_atm, 1.0};
+  if (b) {
+    terms[n++] = {biasOffset(b->radar), &b->D, -1.0};
+    if (b->atm) terms[n++] = {biasOffset(atm_), &b->D_atm, -1.0};
+  }
+  Mat3 S = Mat3::Zero();
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j)
+      S += terms[i].sign * terms[j].sign * *terms[i].D *
+           P_b_.block<kBiasDim, kBiasDim>(terms[i].offset, terms[j].offset) *
+           terms[j].D->transpose();
+  return S;
 }
 
 double AssociationFrontEnd::ageLimit(RadarIndex r, int missed_scans) const {
@@ -250,31 +322,22 @@ void AssociationFrontEnd::dropStaleTracks(double t, const std::vector<TrackKey>*
     }
 }
 
-void AssociationFrontEnd::compensatedPoint(const Report& rep, Vec3& p, Mat3& P, Mat3B& D) const {
-  const RadarSite& s = sites_[rep.radar];
-  Mat3B J_c_b;
-  const Vec3 corrected =
-      model_->correct(rep.polar, b_hat_.segment<kBiasDim>(biasOffset(rep.radar)), &J_c_b);
+void AssociationFrontEnd::compensatedPoint(const Report& rep, Vec3& p, Mat3& P,
+                                           Sensitivity& D) const {
   Mat3 J;
-  p = commonFromPolar(s, corrected, &J);
-  P = convertedCovariance(J, s.sigma) + rep.extra_sigma_m * rep.extra_sigma_m * Mat3::Identity();
-  D = J * J_c_b;
+  p = compensate(rep.radar, rep.polar, &J, D);
+  P = convertedCovariance(J, current_[rep.radar].sigma) +
+      rep.extra_sigma_m * rep.extra_sigma_m * Mat3::Identity();
 }
 
 bool AssociationFrontEnd::agrees(const Report& mine, const Report& partner) const {
   Vec3 p0, p1;
   Mat3 P0, P1;
-  Mat3B D0, D1;
+  Sensitivity D0, D1;
   compensatedPoint(mine, p0, P0, D0);
   compensatedPoint(partner, p1, P1, D1);
-  const RadarIndex a = mine.radar, b = partner.radar;
-  const MatB Paa = P_b_.block<kBiasDim, kBiasDim>(biasOffset(a), biasOffset(a)),
-             Pbb = P_b_.block<kBiasDim, kBiasDim>(biasOffset(b), biasOffset(b)),
-             Pab = P_b_.block<kBiasDim, kBiasDim>(biasOffset(a), biasOffset(b));
   Mat3 S = P0 + P1;
-  if (options_.mode == AssociationMode::kEstimated)
-    S += D0 * Paa * D0.transpose() + D1 * Pbb * D1.transpose() - D0 * Pab * D1.transpose() -
-         D1 * Pab.transpose() * D0.transpose();
+  if (options_.mode == AssociationMode::kEstimated) S += biasSpread(D0, &D1);
   const Vec3 d = p0 - p1;
   return d.dot(S.ldlt().solve(d)) <= options_.gate;
 }

@@ -46,35 +46,29 @@ AssociationFrontEnd::PairAssignment AssociationFrontEnd::assignByLabel(
 }
 
 std::vector<AssociationFrontEnd::GateCandidate> AssociationFrontEnd::gatedCandidates(
-    RadarIndex a, RadarIndex b, double time_s, const std::vector<const Track*>& ta,
-    const std::vector<const Track*>& tb) const {
+    double time_s, const std::vector<const Track*>& ta, const std::vector<const Track*>& tb) const {
   const bool registered = options_.mode == AssociationMode::kEstimated;
   std::vector<Vec3> pa(ta.size()), pb(tb.size());
   std::vector<Mat3> Pa(ta.size()), Pb(tb.size());
-  std::vector<Mat3B> Da(ta.size()), Db(tb.size());
-  const MatB Paa = P_b_.block<kBiasDim, kBiasDim>(biasOffset(a), biasOffset(a)),
-             Pbb = P_b_.block<kBiasDim, kBiasDim>(biasOffset(b), biasOffset(b)),
-             Pab = P_b_.block<kBiasDim, kBiasDim>(biasOffset(a), biasOffset(b));
+  std::vector<Sensitivity> Da(ta.size()), Db(tb.size());
   // Each track's reach: |d_xy|^2 <= gate * lambda_max(S_xy), and sqrt(lambda_max(S_xy)) is
   // at most the sum of the two sides' sqrt(lambda_max); each side's bound is its own reach.
   std::vector<double> reach_a(ta.size()), reach_b(tb.size());
   const double g = std::sqrt(options_.gate);
   for (std::size_t i = 0; i < ta.size(); ++i) {
     predict(*ta[i], time_s, registered, pa[i], Pa[i], Da[i]);
-    reach_a[i] = g * std::sqrt(largestEigenvalueBound(Pa[i] + Da[i] * Paa * Da[i].transpose()));
+    reach_a[i] = g * std::sqrt(largestEigenvalueBound(Pa[i] + biasSpread(Da[i])));
   }
   for (std::size_t j = 0; j < tb.size(); ++j) {
     predict(*tb[j], time_s, registered, pb[j], Pb[j], Db[j]);
-    reach_b[j] = g * std::sqrt(largestEigenvalueBound(Pb[j] + Db[j] * Pbb * Db[j].transpose()));
+    reach_b[j] = g * std::sqrt(largestEigenvalueBound(Pb[j] + biasSpread(Db[j])));
   }
   std::vector<GateCandidate> edges;
   for (const auto& [i, j] : nearbyPairs(pa, reach_a, pb, reach_b)) {
     const Vec3 d = pa[i] - pb[j];
     const Mat3 S_tracks = Pa[i] + Pb[j];
     Mat3 S = S_tracks;
-    if (registered)  // the bias uncertainty mapped through both compensations
-      S += Da[i] * Paa * Da[i].transpose() + Db[j] * Pbb * Db[j].transpose() -
-           Da[i] * Pab * Db[j].transpose() - Db[j] * Pab.transpose() * Da[i].transpose();
+    if (registered) S += biasSpread(Da[i], &Db[j]);  // through both compensations
     const double d2 = d.dot(S.ldlt().solve(d));
     if (d2 <= options_.gate) edges.push_back({i, j, d2, S.trace() <= 2.0 * S_tracks.trace()});
   }
@@ -91,7 +85,7 @@ AssociationFrontEnd::PairAssignment AssociationFrontEnd::assignByGate(
     ida.push_back(id);
   }
   for (std::uint64_t id : b_ids) tb.push_back(&tracks_[b].at(id));
-  const std::vector<GateCandidate> edges = gatedCandidates(a, b, time_s, ta, tb);
+  const std::vector<GateCandidate> edges = gatedCandidates(time_s, ta, tb);
   PairAssignment out;
   if (options_.mode == AssociationMode::kNearest) {
     std::vector<GateCandidate> by_distance = edges;

@@ -112,6 +112,7 @@ void AssociationFrontEnd::restore(const State& s) {
   b_hat_ = s.b_hat;
   b0_ = s.b0;
   P_b_ = s.P_b;
+  followAtmosphere();
   divergences_ = s.divergences;
   restart_pending_ = s.restart_pending;
   last_time_ = s.last_time_s;
@@ -160,7 +161,7 @@ std::vector<FusedTrack> AssociationFrontEnd::picture(double time_s, bool registe
       const double age = time_s - t.latest.time_s;
       if (age > ageLimit(r, options_.picture_missed_scans) || age < 0.0) continue;
       Item it{{r, id}, Vec3::Zero(), Mat3::Identity()};
-      Mat3B D;
+      Sensitivity D;
       predict(t, time_s, registered, it.p, it.P, D);
       items.push_back(it);
     }

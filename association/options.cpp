@@ -70,6 +70,8 @@ void AssociationOptions::validate() const {
   if (release_scans < 1)
     throw InputError("release_scans", "must be >= 1, got " + std::to_string(release_scans));
   for (int k = 0; k < kBiasDim; ++k) positive("initial_bias_sigma", initial_bias_sigma[k]);
+  for (int k = 0; k < kAtmosphereDim; ++k)
+    positive("initial_atmosphere_sigma", initial_atmosphere_sigma[k]);
 }
 
 }  // namespace radreg::association

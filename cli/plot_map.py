@@ -52,19 +52,21 @@ def main(out_dir):
     ax.set_title(f"{rep.get('scenario', 'register')}: radars (red: reference), {what}")
     ax.grid(True, alpha=0.3)
 
-    radars = rep["radars"]
+    # The radars only (the atmosphere entry has no polar biases); a component a radar does not
+    # have (the elevation of one that reports height) is an empty slot.
+    radars = [r for r in rep["radars"] if r.get("measures") != "atmosphere"]
     for i, (comp, key, unit) in enumerate(COMPONENTS):
         axb = fig.add_subplot(3, 2, 2 * (i + 1))
         xs = range(len(radars))
         if "truth" in radars[0]:  # run: the mean over the runs beside the truth
-            truth = [r["truth"][key] for r in radars]
-            est = [r["mean_estimate"][key] for r in radars]
-            err = [r["rms_error"][key] for r in radars]
+            truth = [r["truth"].get(key, 0) for r in radars]
+            est = [r["mean_estimate"].get(key) for r in radars]
+            err = [r["rms_error"].get(key) for r in radars]
             axb.bar([x - 0.2 for x in xs], truth, width=0.4, label="truth", color="0.7")
             label = "mean estimate +- RMS error"
         else:  # register: the estimate and its sigma (null: not observable)
-            est = [r["estimate"][key] for r in radars]
-            err = [r["sigma"][key] for r in radars]
+            est = [r["estimate"].get(key) for r in radars]
+            err = [r["sigma"].get(key) for r in radars]
             label = "estimate +- sigma"
         axb.bar([x + 0.2 for x in xs], [e if e is not None else 0 for e in est], width=0.4,
                 yerr=[e if e is not None else 0 for e in err], capsize=2, label=label,

@@ -4,6 +4,7 @@
 #include <iomanip>
 #include <sstream>
 
+#include "radreg/engine/compensation.hpp"
 #include "report.hpp"
 #include "report_units.hpp"
 
@@ -190,7 +191,9 @@ std::string registerText(const pipeline::Pipeline& p, const BiasEstimate& e,
                          const pipeline::NetworkDiagnostics& diagnostics) {
   std::ostringstream os;
   const auto& sites = p.network().sites;
-  os << "Registered " << sites.size() << " radars: estimator "
+  const bool atmosphere = atmosphereIndex(sites) >= 0;
+  os << "Registered " << sites.size() - (atmosphere ? 1 : 0) << " radars"
+     << (atmosphere ? " and the atmosphere" : "") << ": estimator "
      << toString(p.options().estimator.kind);
   if (p.options().estimator.kind == pipeline::EstimatorKind::kPseudo)
     os << " (" << toString(p.fusion()) << ")";
@@ -227,7 +230,10 @@ std::string registerText(const pipeline::Pipeline& p, const BiasEstimate& e,
                        prec)
                  : "unobservable")
          << std::setw(10) << (obs ? fmt(textUnits(m, k, e.sigma[i]), prec) : "-") << std::setw(9)
-         << (obs && e.applied[i] ? "yes" : "no") << "\n";
+         << (m == Measures::kAtmosphere ? "-"  // reported, never applied (model.md sec. 22)
+             : obs && e.applied[i]      ? "yes"
+                                        : "no")
+         << "\n";
     }
   }
   const ResidualFit fit = p.estimator().residualFit();
@@ -262,12 +268,14 @@ std::string registerText(const pipeline::Pipeline& p, const BiasEstimate& e,
 ordered_json registerGeometryJson(const pipeline::Pipeline& p, const BiasEstimate& e,
                                   const std::vector<Report>& plots) {
   ordered_json radars = ordered_json::array();
-  const auto& sites = p.network().sites;
+  // The flight levels read in the atmosphere the estimate found.
+  const auto sites = sitesInEstimatedAtmosphere(p.network().sites, e);
   for (std::size_t r = 0; r < sites.size(); ++r)
-    radars.push_back(
-        {{"id", sites[r].id},
-         {"position_m", {sites[r].position[0], sites[r].position[1], sites[r].position[2]}},
-         {"reference", r < p.network().priors.size() && p.network().priors[r].reference}});
+    if (sites[r].measures != Measures::kAtmosphere)  // not a radar: nothing to draw
+      radars.push_back(
+          {{"id", sites[r].id},
+           {"position_m", {sites[r].position[0], sites[r].position[1], sites[r].position[2]}},
+           {"reference", r < p.network().priors.size() && p.network().priors[r].reference}});
   ordered_json points = ordered_json::array();
   for (const Report& rep : plots) {
     const Vec3 q =

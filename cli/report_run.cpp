@@ -265,9 +265,10 @@ std::string methodText(const sim::MonteCarloSummary& s) {
 void runIntroText(const sim::Scenario& sc, const sim::MonteCarloSummary& s, std::ostream& os) {
   os << "Scenario " << s.scenario << ": " << sc.radars.size() << " radars, " << sc.targets.size()
      << " targets, " << sc.numScans() << " scans of " << sc.period_s << " s.\n";
-  bool heights = false, gains = false, offsets = false;
+  bool heights = false, gains = false, offsets = false, flight_levels = false;
   for (const sim::RadarSpec& r : sc.radars) {
     heights = heights || r.measures == Measures::kRangeAzimuthHeight;
+    flight_levels = flight_levels || r.flight_level;
     gains = gains || r.estimated(kRangeGain);
     offsets = offsets || r.estimated(kTimeOffset);
   }
@@ -276,11 +277,10 @@ void runIntroText(const sim::Scenario& sc, const sim::MonteCarloSummary& s, std:
                       : offsets        ? " (and time offsets where listed)"
                                        : "";
   os << "Estimated the range, azimuth and " << (heights ? "elevation or height" : "elevation")
-     << " biases" << extra
-     << " of every radar from the targets they "
-        "share\n("
-     << methodText(s) << "), over " << s.runs << " Monte Carlo runs with seed " << s.seed
-     << ".\n\n";
+     << " biases" << extra << " of every radar"
+     << (flight_levels && !sc.atmosphere_known ? ", and the atmosphere of the 2-D radars," : "")
+     << " from the targets they share\n(" << methodText(s) << "), over " << s.runs
+     << " Monte Carlo runs with seed " << s.seed << ".\n\n";
   os << "How good: RMS error of the final estimate over the runs, in units of the radar's noise\n"
         "sigma, beside the Cramer-Rao bound (the smallest error any unbiased estimator can reach\n"
         "from the same reports; 'dynamic' if the targets' motion is also used, which\n"
@@ -307,9 +307,14 @@ void radarTableText(const sim::RadarStats& r, bool reference, std::ostream& os) 
     os << "    " << std::left << std::setw(16) << label << std::right << std::setw(10)
        << fmt(c.truth * f, prec) << std::setw(11) << fmt(c.mean_estimate * f, prec) << std::setw(11)
        << fmt(c.rms_over_sigma, 2) << std::setw(9) << fmt(c.crlb_over_sigma, 2) << std::setw(10)
-       << fmt(c.crlb_dynamic_over_sigma, 2) << std::setw(8) << fmt(100.0 * c.applied_fraction, 0)
-       << "%\n";
+       << fmt(c.crlb_dynamic_over_sigma, 2);
+    // The atmosphere is reported, never applied (docs/model.md sec. 22).
+    if (r.measures == Measures::kAtmosphere)
+      os << std::setw(10) << "-\n";
+    else
+      os << std::setw(8) << fmt(100.0 * c.applied_fraction, 0) << "%\n";
   }
+  if (r.measures == Measures::kAtmosphere) return;  // no reports of its own
   os << "    position error of its reports against truth: " << fmt(r.position_rms_raw_m, 1)
      << " m raw, " << fmt(r.position_rms_compensated_m, 1) << " m after compensation\n";
 }

@@ -75,6 +75,7 @@ inline const char* textUnit(Measures m, int k) {
 inline std::string componentLabel(Measures m, int k) {
   if (k == kRangeGain) return "range gain (ppm)";
   if (k == kTimeOffset) return "time offset (ms)";
+  if (m == Measures::kAtmosphere) return k == kQnhSlot ? "QNH - ISA (hPa)" : "T - ISA (K)";
   return std::string(biasComponentName(m, k)) + " (" + componentUnits(m, k).unit + ")";
 }
 inline double textUnits(Measures m, int k, double v) {

@@ -21,4 +21,18 @@ Scan compensateScan(const BiasModel& model, const BiasEstimate& estimate, const 
   return out;
 }
 
+std::vector<RadarSite> sitesInEstimatedAtmosphere(std::vector<RadarSite> sites,
+                                                  const BiasEstimate& estimate) {
+  const RadarIndex a = atmosphereIndex(sites);
+  if (a < 0 || biasOffset(a) + kBiasDim > estimate.mean.size()) return sites;
+  const int o = biasOffset(a);
+  if (!estimate.observable[static_cast<std::size_t>(o + kQnhSlot)] ||
+      !estimate.observable[static_cast<std::size_t>(o + kTemperatureSlot)])
+    return sites;
+  const AtmosphereVec d = atmosphereOf(estimate.mean.segment<kBiasDim>(o));
+  for (RadarSite& s : sites)
+    if (s.flight_level) s.atmosphere = s.atmosphere.shifted(d);
+  return sites;
+}
+
 }  // namespace radreg

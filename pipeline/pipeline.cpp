@@ -212,15 +212,6 @@ Pipeline::Pipeline(Network network, std::shared_ptr<const BiasModel> model, Pipe
   options_.validate();
   // The tracked path's reports are the local tracks', correlated in time: eq. 33d's test.
   if (!options_.direct_labels) options_.estimator.pseudo.residuals = options_.tracked_residuals;
-  // The local trackers and the front end read flight levels in the sites' atmosphere; with one
-  // to estimate, their tracks' heights (smoothed, correlated over time) bias it: measured on
-  // ssr-3-flight-levels.yaml, a mean NEES of 50 for 8 dof. Refused until they follow it.
-  if (!options_.direct_labels && atmosphereIndex(network_.sites) >= 0)
-    throw InputError("association",
-                     "the atmosphere of the 2-D radars is estimated only from labelled reports "
-                     "(a target column, Mode S addresses, or --association truth in a "
-                     "simulation): give it in the sites file (atmosphere: {qnh_hpa, "
-                     "temperature_offset_k}) to associate the reports by estimation");
   const std::size_t m = network_.sites.size();
   if (!options_.first_track_id.empty() && options_.first_track_id.size() != m)
     throw InputError("first_track_id", "must have one entry per radar (" + std::to_string(m) +

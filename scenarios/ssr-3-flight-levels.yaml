@@ -1,7 +1,6 @@
 # Three 2-D SSR radars (range, azimuth and the aircraft's Mode S flight level) on a hot,
 # high-pressure day: +15 K and QNH 1030 hPa. The registration is not told the atmosphere
-# (known: false) and estimates it beside the range and azimuth biases (docs/model.md sec. 22),
-# from labelled reports: run it with --association truth.
+# (known: false) and estimates it beside the range and azimuth biases (docs/model.md sec. 22).
 name: ssr-3-flight-levels
 period_s: 5.0
 duration_s: 450

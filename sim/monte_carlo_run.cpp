@@ -238,9 +238,11 @@ RunResult runAssociated(const Scenario& scenario, const MonteCarloOptions& optio
   out.divergences = fe.divergences();
   out.pairs = scorer.pairScores();
   out.convergence_scans = convergenceScans(scorer, scenario);
-  // Compensated position error of the detections with the final estimate.
+  // Compensated position error of the detections with the final estimate (the flight levels
+  // read in the atmosphere it found).
+  const auto found = sitesInEstimatedAtmosphere(sites, out.final_estimate);
   for (const SimulatedScan& s : scans)
-    addPositionErrors(sites, s, model.get(), &out.final_estimate, out.comp_sq, nullptr);
+    addPositionErrors(found, s, model.get(), &out.final_estimate, out.comp_sq, nullptr);
   return out;
 }
 
@@ -284,7 +286,9 @@ RunResult runOnce(const Scenario& scenario, const MonteCarloOptions& options,
   // reaches over the runs is the mean of the runs' own bounds (as variances).
   if (scenario.randomPaths())
     out.run_bounds = computeBounds(scenario, scenario.truthTracks(data.paths), *model);
-  // Position error of raw and compensated reports against truth, per radar.
+  // Position error of raw and compensated reports against truth, per radar (compensated: the
+  // flight levels read in the atmosphere the estimate found).
+  const auto found = sitesInEstimatedAtmosphere(sites, out.final_estimate);
   out.raw_sq = VecX::Zero(m);
   out.comp_sq = VecX::Zero(m);
   out.reports = Eigen::VectorXi::Zero(m);
@@ -293,10 +297,9 @@ RunResult runOnce(const Scenario& scenario, const MonteCarloOptions& options,
     for (std::size_t i = 0; i < scan.reports.size(); ++i) {
       const Report& rep = scan.reports[i];
       const Vec3& p = data.truth[k].positions[i];
-      const RadarSite& s = sites[rep.radar];
       const Vec3 comp = compensateReport(*model, out.final_estimate, rep);
-      out.raw_sq[rep.radar] += (commonFromPolar(s, rep.polar) - p).squaredNorm();
-      out.comp_sq[rep.radar] += (commonFromPolar(s, comp) - p).squaredNorm();
+      out.raw_sq[rep.radar] += (commonFromPolar(sites[rep.radar], rep.polar) - p).squaredNorm();
+      out.comp_sq[rep.radar] += (commonFromPolar(found[rep.radar], comp) - p).squaredNorm();
       ++out.reports[rep.radar];
     }
   }

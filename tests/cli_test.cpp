@@ -685,8 +685,9 @@ void expectAsterixRoundTrip(const char* scenario, std::initializer_list<const ch
 
 // Three 2-D radars with the atmosphere estimated (docs/model.md sec. 22): the CSV's flight
 // levels give run 0's estimates exactly, and a CAT048 recording (I048/090 only, 1/4 FL steps)
-// within half a sigma; the atmosphere is an entry after the radars. Estimated association with
-// an atmosphere to estimate is refused, naming what to give.
+// within half a sigma; the atmosphere is an entry after the radars. With the association
+// estimated, the atmosphere of one run comes out within 5 of its reported sigmas (scale 1 hPa
+// and 1 K).
 TEST(Cli, TwoDRadarsRegisterWithTheAtmosphereEstimated) {
   const auto dir = tempDir();
   const std::string sc = paper("ssr-3-flight-levels.yaml");
@@ -715,11 +716,14 @@ TEST(Cli, TwoDRadarsRegisterWithTheAtmosphereEstimated) {
           << i << " " << k;
     }
   EXPECT_EQ(a["intake"]["asterix"]["plots_used"], a["intake"]["asterix"]["plots"]);
-  const Result refused = runTool("run " + sc + " --runs 1 -q");
-  EXPECT_EQ(refused.status, 2);
-  EXPECT_NE(refused.out.find("association: the atmosphere of the 2-D radars is estimated only"),
-            std::string::npos)
-      << refused.out;
+  const Result est = runTool("run " + sc + " --runs 1 -q --json", false);
+  ASSERT_EQ(est.status, 0) << est.out;
+  const auto atm = nlohmann::json::parse(est.out)["radars"][3];
+  for (const auto& [k, ratio] :
+       {std::pair{"qnh_hpa", "qnh"}, std::pair{"temperature_offset_k", "temperature_offset"}})
+    EXPECT_LE(std::abs(atm["mean_estimate"][k].get<double>() - atm["truth"][k].get<double>()),
+              5.0 * atm["reported_sigma_over_sigma"][ratio].get<double>())
+        << k << ": " << atm.dump();
 }
 
 TEST(Cli, SimulateThenRegisterAnAsterixRecordingGivesTheEstimatesOfOneRun) {

@@ -15,12 +15,18 @@
 //   bound within 2 % of this file's;
 // - the atmosphere ignored (the ISA assumed): the error it makes, in sigmas, printed and
 //   required far outside the sigmas.
+// And the same runs' reports unlabelled, through the data path `radreg register` takes (local
+// trackers, the association front end reading the flight levels in the current atmosphere
+// estimate, pseudo-measurements): the same honesty and efficiency, and the atmosphere's RMS z
+// in [0.7, 1.4] as well.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstdio>
 #include <memory>
 #include <random>
+#include <sstream>
+#include <string>
 #include <vector>
 
 #include <Eigen/LU>
@@ -29,6 +35,10 @@
 #include "radreg/engine/bounds.hpp"
 #include "radreg/engine/network_estimator.hpp"
 #include "radreg/graph/graph_fusion.hpp"
+#include "radreg/pipeline/asterix.hpp"
+#include "radreg/pipeline/asterix_recording.hpp"
+#include "radreg/pipeline/feed.hpp"
+#include "radreg/pipeline/registration.hpp"
 
 namespace radreg {
 namespace {
@@ -147,8 +157,9 @@ std::vector<Scan> generate(const std::vector<Aircraft>& aircraft, const Pressure
 }
 
 // The static bound over [range, azimuth of S1..S3, QNH, dT]: per scan and aircraft the
-// position is free; Jacobians by central differences of measure(), the atmosphere's through
-// tables of the shifted atmospheres.
+// position is free, and the aircraft's one transponder reading is one measurement, however
+// many radars receive it; Jacobians by central differences of measure(), the atmosphere's
+// through tables of the shifted atmospheres.
 Eigen::VectorXd bound(const std::vector<Aircraft>& aircraft) {
   constexpr int nb = 8;
   const PressureAltitude pa(kQnh, kDeltaT), pq_p(kQnh + 0.5, kDeltaT), pq_m(kQnh - 0.5, kDeltaT),
@@ -159,6 +170,12 @@ Eigen::VectorXd bound(const std::vector<Aircraft>& aircraft) {
       const Eigen::Vector3d x = a.at(kPeriod * (k + 1));
       Eigen::MatrixXd G = Eigen::MatrixXd::Zero(0, 3 + nb);
       Eigen::VectorXd w(0);
+      auto append = [&](const Eigen::RowVectorXd& row, double weight) {
+        G.conservativeResize(G.rows() + 1, Eigen::NoChange);
+        G.bottomRows<1>() = row;
+        w.conservativeResize(w.size() + 1);
+        w[w.size() - 1] = weight;
+      };
       for (std::size_t r = 0; r < kRadars.size(); ++r) {
         const Radar& rad = kRadars[r];
         if (!sees(rad, x)) continue;
@@ -169,21 +186,20 @@ Eigen::VectorXd bound(const std::vector<Aircraft>& aircraft) {
           m[i] -= 1.0;
           J.col(i) = (measure(rad, p, pa) - measure(rad, m, pa)) / 2.0;
         }
-        Eigen::MatrixXd rows = Eigen::MatrixXd::Zero(3, 3 + nb);
-        rows.leftCols<3>() = J;
-        rows(0, 3 + 2 * r) = 1.0;
-        rows(1, 4 + 2 * r) = 1.0;
-        rows(2, 9) = (pq_p(x.z()) - pq_m(x.z()));
-        rows(2, 10) = (pt_p(x.z()) - pt_m(x.z()));
-        const Eigen::Vector3d wr(1.0 / (rad.sigma_range * rad.sigma_range),
-                                 1.0 / (rad.sigma_azimuth * rad.sigma_azimuth),
-                                 1.0 / (kSigmaPa * kSigmaPa));
-        G.conservativeResize(G.rows() + 3, Eigen::NoChange);
-        G.bottomRows<3>() = rows;
-        w.conservativeResize(w.size() + 3);
-        w.tail<3>() = wr;
+        Eigen::RowVectorXd range = Eigen::RowVectorXd::Zero(3 + nb), az = range;
+        range.head<3>() = J.row(0);
+        range[3 + 2 * r] = 1.0;
+        az.head<3>() = J.row(1);
+        az[4 + 2 * r] = 1.0;
+        append(range, 1.0 / (rad.sigma_range * rad.sigma_range));
+        append(az, 1.0 / (rad.sigma_azimuth * rad.sigma_azimuth));
       }
-      if (G.rows() < 6) continue;
+      if (G.rows() < 4) continue;  // seen by fewer than two radars
+      Eigen::RowVectorXd fl = Eigen::RowVectorXd::Zero(3 + nb);
+      fl[2] = (pa(x.z() + 1.0) - pa(x.z() - 1.0)) / 2.0;
+      fl[9] = pq_p(x.z()) - pq_m(x.z());
+      fl[10] = pt_p(x.z()) - pt_m(x.z());
+      append(fl, 1.0 / (kSigmaPa * kSigmaPa));
       const Eigen::MatrixXd A = G.transpose() * w.asDiagonal() * G;
       info += A.bottomRightCorner(nb, nb) -
               A.bottomLeftCorner(nb, 3) * A.topLeftCorner(3, 3).inverse() * A.topRightCorner(3, nb);
@@ -337,6 +353,119 @@ TEST(FlightLevelAcceptance, AtmosphereEstimatedWithTheBiases) {
     // Ignored, the atmosphere's +15 K and 16.75 hPa are absorbed by the range biases.
     EXPECT_GT(std::sqrt(isa.sq.maxCoeff() / n), 5.0);
   }
+}
+
+// The same reports, unlabelled, each radar's plots of a scan one batch: the local trackers and
+// the association front end find which are one aircraft while the biases and the atmosphere
+// are still unknown (docs/model.md sec. 22, "Estimated association").
+TEST(FlightLevelAcceptance, AtmosphereEstimatedWithTheAssociationEstimated) {
+  const PressureAltitude pa(kQnh, kDeltaT);
+  const Eigen::VectorXd t = truth();
+  pipeline::Network net;
+  net.sites = sitesFor(std::nullopt);
+  net.priors = optionsFor(net.sites).priors;
+  Tally tally;
+  double qnh_z2 = 0.0, temp_z2 = 0.0;
+  for (int run = 0; run < kRuns; ++run) {
+    const std::uint64_t seed = kSeed + static_cast<std::uint64_t>(run);
+    std::mt19937_64 rng(seed);
+    const std::vector<Aircraft> aircraft = drawAircraft(rng);
+    std::vector<pipeline::RadarScan> batches;
+    for (const Scan& s : generate(aircraft, pa, rng))
+      for (std::size_t r = 0; r < kRadars.size(); ++r) {
+        pipeline::RadarScan b{s.time_s, static_cast<RadarIndex>(r), {}, {}};
+        for (const Report& rep : s.reports)
+          if (rep.radar == b.radar) b.reports.push_back({rep.radar, 0, rep.polar});
+        batches.push_back(std::move(b));
+      }
+    pipeline::RecordedFeed feed(std::move(batches), {}, false);
+    pipeline::Registration reg(net, std::make_shared<const AdditivePolarBias>(),
+                               pipeline::RegistrationOptions{});
+    reg.run(feed, true);
+    reg.pipeline().finish();
+    const BiasEstimate e = reg.pipeline().estimate();
+    ASSERT_EQ(e.status, SolveStatus::kObservable) << toString(e.status) << ", seed " << seed;
+    const Eigen::VectorXd err = components(e.mean) - t;
+    const Eigen::VectorXd z = err.cwiseQuotient(components(e.sigma));
+    tally.sum += z;
+    tally.sq += z.cwiseAbs2();
+    tally.err2 += err.cwiseAbs2();
+    tally.bound2 += bound(aircraft).head<6>().cwiseAbs2();
+    const int oa = biasOffset(3);
+    qnh_z2 +=
+        std::pow((e.mean[oa + kQnhSlot] - (kQnh - kIsaPressureHpa)) / e.sigma[oa + kQnhSlot], 2);
+    temp_z2 +=
+        std::pow((e.mean[oa + kTemperatureSlot] - kDeltaT) / e.sigma[oa + kTemperatureSlot], 2);
+  }
+  const double n = kRuns;
+  for (int c = 0; c < 6; ++c) {
+    const double rms = std::sqrt(tally.sq[c] / n), mean = tally.sum[c] / n;
+    const double eff = std::sqrt(tally.err2[c] / tally.bound2[c]);
+    std::printf("tracked %s %s: RMS z %.3f, mean z %+.3f, RMS error / bound %.3f\n",
+                kRadars[c / 2].id, c % 2 ? "azimuth" : "range", rms, mean, eff);
+    const std::string where = "component " + std::to_string(c) + ", seeds " +
+                              std::to_string(kSeed) + " + 0.." + std::to_string(kRuns - 1);
+    EXPECT_GT(rms, 0.7) << where;
+    EXPECT_LT(rms, 1.4) << where;
+    EXPECT_LT(std::abs(mean), 0.3) << where;
+    EXPECT_LT(eff, 1.3) << where;
+  }
+  const double rms_qnh = std::sqrt(qnh_z2 / n), rms_temp = std::sqrt(temp_z2 / n);
+  std::printf("tracked atmosphere: RMS z QNH %.3f, temperature %.3f\n", rms_qnh, rms_temp);
+  EXPECT_GT(rms_qnh, 0.7);
+  EXPECT_LT(rms_qnh, 1.4);
+  EXPECT_GT(rms_temp, 0.7);
+  EXPECT_LT(rms_temp, 1.4);
+}
+
+// One run's reports as the radars send them: CAT048 plots with a flight level (I048/090, 1/4 FL)
+// and no Mode S address, so that nothing labels them. `register --asterix` on a network of 2-D
+// radars with no atmosphere given takes them through the estimated association: every plot is
+// used, and the estimate (atmosphere included) is observable and near the truth.
+TEST(FlightLevelAcceptance, AnAsterixRecordingOfUnaddressedFlightLevelsRegisters) {
+  const PressureAltitude pa(kQnh, kDeltaT);
+  std::mt19937_64 rng(kSeed);
+  const std::vector<Aircraft> aircraft = drawAircraft(rng);
+  std::vector<pipeline::asterix::Cat048Plot> plots;
+  for (const Scan& s : generate(aircraft, pa, rng))
+    for (const Report& rep : s.reports) {
+      pipeline::asterix::Cat048Plot a;
+      a.sac = 25;
+      a.sic = static_cast<std::uint8_t>(1 + rep.radar);
+      a.time_of_day_s = 36000.0 + s.time_s;
+      a.type = 2;  // single SSR detection
+      a.range_m = rep.polar[kRange];
+      a.azimuth_rad = std::fmod(rep.polar[kAzimuth] + 4.0 * kPi, 2.0 * kPi);
+      a.flight_level = rep.polar[kElevation] / kFlightLevelM;
+      plots.push_back(a);
+    }
+  const std::vector<std::uint8_t> bytes = pipeline::asterix::encodeCat048(plots);
+  std::vector<pipeline::AsterixSource> sources;
+  for (int r = 0; r < 3; ++r) sources.push_back({25, static_cast<std::uint8_t>(1 + r)});
+  std::istringstream in(std::string(bytes.begin(), bytes.end()));
+  pipeline::Network net;
+  net.sites = sitesFor(std::nullopt);
+  net.priors = optionsFor(net.sites).priors;
+  pipeline::Recording rec = pipeline::readRecording(in, "ssr.ast", net.sites, sources, nullptr);
+  EXPECT_EQ(rec.counts.plots_used, static_cast<std::int64_t>(plots.size()));
+  EXPECT_FALSE(rec.labelled);
+  pipeline::Registration reg(net, std::make_shared<const AdditivePolarBias>(),
+                             pipeline::RegistrationOptions{});
+  pipeline::RecordedFeed feed(std::move(rec.scans), {}, false, std::move(rec.north));
+  reg.run(feed, false);
+  reg.pipeline().finish();
+  EXPECT_EQ(reg.pipeline().counts().received, static_cast<std::int64_t>(plots.size()));
+  EXPECT_GT(reg.pipeline().frontEnd()->counts().used, static_cast<std::int64_t>(plots.size()) / 2);
+  const BiasEstimate e = reg.pipeline().estimate();
+  ASSERT_EQ(e.status, SolveStatus::kObservable) << "seed " << kSeed;
+  const Eigen::VectorXd err = components(e.mean) - truth();
+  for (int c = 0; c < 6; ++c)
+    EXPECT_LT(std::abs(err[c]), 5.0 * components(e.sigma)[c]) << "component " << c;
+  const int oa = biasOffset(3);
+  EXPECT_LT(std::abs(e.mean[oa + kQnhSlot] - (kQnh - kIsaPressureHpa)),
+            5.0 * e.sigma[oa + kQnhSlot]);
+  EXPECT_LT(std::abs(e.mean[oa + kTemperatureSlot] - kDeltaT),
+            5.0 * e.sigma[oa + kTemperatureSlot]);
 }
 
 }  // namespace

@@ -363,5 +363,54 @@ TEST(FrontEnd, AForcedLockIsCaughtAndTheLoopRestarts) {
   EXPECT_EQ(sim::runMonteCarlo(sc, o).association.runs_diverged, 0);
 }
 
+// A network of 2-D radars with the atmosphere to estimate (docs/model.md sec. 22): the front
+// end's prior on the atmosphere block is initial_atmosphere_sigma, the components no site
+// estimates are fixed, and a track's registered position reads its flight level in the
+// atmosphere the information gives, not in the sites' ISA.
+TEST(FrontEnd, ReadsFlightLevelsInTheAtmosphereTheInformationGives) {
+  std::vector<RadarSite> sites;
+  for (int r = 0; r < 2; ++r) {
+    RadarSite s{"S" + std::to_string(r), Vec3(50e3 * r, 0.0, 30.0), Vec3(40.0, 1e-3, 15.2)};
+    s.measures = Measures::kRangeAzimuthHeight;
+    s.flight_level = true;
+    sites.push_back(s);
+  }
+  RadarSite atm{"atmosphere", Vec3::Zero(), Vec3::Ones()};
+  atm.measures = Measures::kAtmosphere;
+  sites.push_back(atm);
+  const AssociationOptions o;
+  const int oa = biasOffset(2);
+  AssociationFrontEnd fe(sites, kModel, o);
+  const MatX P0 = fe.state().P_b;
+  EXPECT_DOUBLE_EQ(P0(oa + kQnhSlot, oa + kQnhSlot), 20.0 * 20.0);
+  EXPECT_DOUBLE_EQ(P0(oa + kTemperatureSlot, oa + kTemperatureSlot), 15.0 * 15.0);
+  EXPECT_EQ(P0(oa + kAzimuth, oa + kAzimuth), 0.0);
+  EXPECT_EQ(P0(biasOffset(0) + kElevation, biasOffset(0) + kElevation), 0.0);  // the height
+  EXPECT_GT(P0(biasOffset(0) + kRange, biasOffset(0) + kRange), 0.0);
+
+  // Information that pins the atmosphere at QNH +10 hPa and +15 K, and nothing else.
+  BiasInformation info(3);
+  const double w = 1e6;
+  info.Y(oa + kQnhSlot, oa + kQnhSlot) = info.Y(oa + kTemperatureSlot, oa + kTemperatureSlot) = w;
+  info.y[oa + kQnhSlot] = w * 10.0;
+  info.y[oa + kTemperatureSlot] = w * 15.0;
+  LocalTrackReport r;
+  r.time_s = 10.0;
+  r.polar = Vec3(80e3, 0.7, 10000.0);  // pressure altitude 10 km (FL 328)
+  r.state.head<3>() = commonFromPolar(sites[0], r.polar);
+  fe.process(std::vector<LocalTrackReport>{r}, info);
+  RadarSite warm = sites[0];
+  warm.atmosphere = warm.atmosphere.shifted(AtmosphereVec(10.0, 15.0));
+  const Vec3 expected = commonFromPolar(warm, r.polar);
+  ASSERT_GT(expected.z() - r.state.z(), 500.0);  // what the ISA would miss
+  const std::vector<FusedTrack> registered = fe.picture(10.0, true), raw = fe.picture(10.0, false);
+  ASSERT_EQ(registered.size(), 1u);
+  ASSERT_EQ(raw.size(), 1u);
+  EXPECT_LT((registered[0].position - expected).norm(), 1e-3);
+  EXPECT_LT((raw[0].position - r.state.head<3>()).norm(), 1e-6);
+  const MatX P = fe.state().P_b;
+  EXPECT_NEAR(P(oa + kTemperatureSlot, oa + kTemperatureSlot), 1.0 / (w + 1.0 / 225.0), 1e-12);
+}
+
 }  // namespace
 }  // namespace radreg::association

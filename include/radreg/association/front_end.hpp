@@ -52,13 +52,17 @@ struct AssociationOptions {
   /// 1 s.
   BiasVec initial_bias_sigma =
       (BiasVec() << 1000.0, 2.0 * kPi / 180.0, 1.0 * kPi / 180.0, 1e-3, 1.0).finished();
+  /// The atmosphere's uncertainty before any data, when the network estimates it (an
+  /// atmosphere block, docs/model.md sec. 22): QNH hPa and temperature deviation K. Default
+  /// 20 hPa and 15 K, about the spread of the weather at mid latitudes about the ISA.
+  AtmosphereVec initial_atmosphere_sigma = AtmosphereVec(20.0, 15.0);
   /// Prior mean of the biases, radar-major (range m, azimuth rad, elevation rad, gain, s per
   /// radar); empty (default): zero. With initial_bias_sigma it is the prior the loop starts from.
   VecX prior_mean;
   /// The bias components that are not estimated (unestimatedMask), radar-major: kept at zero
-  /// with no uncertainty. Empty (default): unestimatedMask({}, ...), the range gains and the
-  /// time offsets (the front end predicts tracks, but its registration has no velocity term:
-  /// the time offsets are the dynamic estimator's).
+  /// with no uncertainty. Empty (default): what each site does not estimate by default
+  /// (defaultEstimate of its Measures), and the time offsets always (the front end predicts
+  /// tracks, but its registration has no velocity term: they are the dynamic estimator's).
   std::vector<bool> fixed;
   /// Divergence test of the joint loop (docs/model.md sec. 11b): a radar whose bias solution
   /// lies farther from the prior than the chi-square quantile (3 dof) at 1 - divergence_alpha,
@@ -237,8 +241,22 @@ class AssociationFrontEnd {
   /// The target-scans of this batch's clustered tracks, into `out`.
   void alignTargetScans(const std::vector<TrackKey>& accepted,
                         const std::map<TrackKey, std::uint64_t>& clusters, Scan& out);
+  /// d(compensated position)/d(biases) of one report or track: its radar's block and, for a
+  /// 2-D radar's flight level, the atmosphere block's (`atm`; zero otherwise).
+  struct Sensitivity {
+    RadarIndex radar = 0;
+    Mat3B D = Mat3B::Zero();
+    Mat3B D_atm = Mat3B::Zero();
+    bool atm = false;
+  };
+  /// The covariance that the bias uncertainty (P_b_) gives one compensated position (`b`
+  /// null) or the difference of two.
+  Mat3 biasSpread(const Sensitivity& a, const Sensitivity* b = nullptr) const;
+  /// The compensated point of `polar` of radar `r` and its Sensitivity; the sites' (ISA)
+  /// reading of a flight level becomes the current atmosphere estimate's.
+  Vec3 compensate(RadarIndex r, const Vec3& polar, Mat3* J_p_polar, Sensitivity& D) const;
   /// A report's compensated position, its covariance and d(position)/d(bias).
-  void compensatedPoint(const Report& rep, Vec3& p, Mat3& P, Mat3B& D) const;
+  void compensatedPoint(const Report& rep, Vec3& p, Mat3& P, Sensitivity& D) const;
   /// Whether two reports of one target-scan are within the gate of each other.
   bool agrees(const Report& mine, const Report& partner) const;
   void associatePair(RadarIndex a, RadarIndex b, double time_s,
@@ -260,15 +278,15 @@ class AssociationFrontEnd {
                                const std::vector<std::uint64_t>& b_ids) const;
   PairAssignment assignByGate(RadarIndex a, RadarIndex b, double time_s,
                               const std::vector<std::uint64_t>& b_ids) const;
-  std::vector<GateCandidate> gatedCandidates(RadarIndex a, RadarIndex b, double time_s,
-                                             const std::vector<const Track*>& ta,
+  std::vector<GateCandidate> gatedCandidates(double time_s, const std::vector<const Track*>& ta,
                                              const std::vector<const Track*>& tb) const;
   void confirmLinks(RadarIndex a, RadarIndex b, const std::vector<std::uint64_t>& b_ids,
                     const PairAssignment& pa);
   std::uint64_t labelOf(RadarIndex r, std::uint64_t id) const;  // kTruth mode
   /// Position (compensated if `registered`) and position covariance of a track at `time_s`,
   /// and d(compensated position)/d(radar bias).
-  void predict(const Track& t, double time_s, bool registered, Vec3& p, Mat3& P, Mat3B& D) const;
+  void predict(const Track& t, double time_s, bool registered, Vec3& p, Mat3& P,
+               Sensitivity& D) const;
   std::map<TrackKey, std::uint64_t> clusters() const;  // track -> cluster label
   void retire(Track& t);  // count the latest report of t before it is replaced or dropped
 
@@ -282,9 +300,14 @@ class AssociationFrontEnd {
   /// The age of a track of radar r after `missed_scans` of its scan periods plus a half.
   double ageLimit(RadarIndex r, int missed_scans) const;
   std::map<LinkKey, Link> links_;
-  VecX b_hat_;  // bias estimate with the initial uncertainty as prior
-  MatX P_b_;    // its covariance
-  VecX b0_;     // the prior mean
+  VecX b_hat_;           // bias estimate with the initial uncertainty as prior
+  MatX P_b_;             // its covariance
+  VecX b0_;              // the prior mean
+  VecX sigma0_;          // the initial uncertainty, per component
+  RadarIndex atm_ = -1;  // the atmosphere block (atmosphereIndex), or -1
+  // sites_ with the flight levels read in the current atmosphere estimate (followAtmosphere).
+  std::vector<RadarSite> current_;
+  void followAtmosphere();
   std::vector<Divergence> divergences_;
   bool restart_pending_ = false;
   void restartFromPrior();

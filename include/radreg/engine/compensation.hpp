@@ -18,4 +18,12 @@ double compensatedTime(const BiasEstimate& estimate, RadarIndex radar, double st
 /// Every report of `scan` compensated; reports of radars outside the estimate are copied.
 Scan compensateScan(const BiasModel& model, const BiasEstimate& estimate, const Scan& scan);
 
+/// `sites` with the 2-D radars' flight levels read in the atmosphere `estimate` gives: its
+/// atmosphere block's mean (docs/model.md sec. 22) added to their atmosphere when both of the
+/// block's components are observable. A compensated report keeps its flight level (what the
+/// aircraft reports); these sites give it the height the registration found. Sites as given
+/// when there is no block or it is not observable.
+std::vector<RadarSite> sitesInEstimatedAtmosphere(std::vector<RadarSite> sites,
+                                                  const BiasEstimate& estimate);
+
 }  // namespace radreg

@@ -698,6 +698,13 @@ TEST(Cli, TwoDRadarsRegisterWithTheAtmosphereEstimated) {
   ASSERT_EQ(reg.status, 0) << reg.out;
   const Result rec = runTool("register --sites " + sc + " --asterix " + ast + " --json", false);
   ASSERT_EQ(rec.status, 0) << rec.out;
+  // The map draws the radars only (not the atmosphere entry), with no elevation of theirs.
+  const std::string out = (dir / "out").string();
+  const Result mapped = runTool("register --sites " + sc + " --asterix " + ast + " --out " + out);
+  ASSERT_EQ(mapped.status, 0) << mapped.out;
+  EXPECT_TRUE(std::filesystem::exists(out + "/map.png"));
+  std::ifstream geometry(out + "/geometry.json");
+  EXPECT_EQ(nlohmann::json::parse(geometry)["radars"].size(), 3u);
   const Result run = runTool("run " + sc + " --runs 1 -q --json --association truth", false);
   ASSERT_EQ(run.status, 0) << run.out;
   const auto r = nlohmann::json::parse(reg.out), a = nlohmann::json::parse(rec.out),

@@ -16,6 +16,7 @@
 #include "radreg/pipeline/feed.hpp"
 #include "radreg/pipeline/registration.hpp"
 #include "radreg/pipeline/state_io.hpp"
+#include "radreg/pipeline/unit_check.hpp"
 #include "radreg/sim/scenario_io.hpp"
 #include "report.hpp"
 
@@ -168,7 +169,8 @@ struct Outputs {
         std::vector<std::string>{"report.json", "timeseries.csv", "geometry.json", "map.png"});
     series << "time_s";
     for (const auto& r : sites)
-      for (int k = 0; k < kBiasDim; ++k) series << "," << r.id << "_" << biasComponentName(r, k);
+      for (int k = 0; k < kBiasDim; ++k)
+        series << "," << r.id << "_" << componentUnits(r.measures, k).key;  // with its unit
     series << "\n";
   }
   void record(const pipeline::Pipeline& p) {
@@ -215,12 +217,19 @@ std::string reorderText(const pipeline::ReorderFeed& r) {
   return os.str();
 }
 
+// Columns that look like another unit (pipeline/unit_check.hpp), as the document's `warnings`.
+void addUnitWarnings(const pipeline::UnitCheck& units, nlohmann::ordered_json& doc) {
+  const std::vector<std::string> w = units.warnings();
+  if (!w.empty()) doc["warnings"] = w;
+}
+
 // The estimate every `follow` seconds of report time, as soon as a report past that time has
 // come (the pipeline has then decided everything before it).
 struct Follower {
   const RegisterArgs& args;
   const std::optional<pipeline::RecordingCounts>* asterix = nullptr;
   const std::optional<pipeline::ReorderFeed>* reorder = nullptr;
+  const std::optional<pipeline::UnitCheck>* units = nullptr;
   double next_print = -std::numeric_limits<double>::infinity();
 
   void operator()(const pipeline::Pipeline& p) {
@@ -234,6 +243,7 @@ struct Follower {
       j["time_s"] = p.time();
       if (asterix && *asterix) j["intake"]["asterix"] = asterixCountsJson(**asterix);
       if (reorder && *reorder) j["intake"]["reorder"] = reorderJson(**reorder);
+      if (units && *units) addUnitWarnings(**units, j);
       std::cout << j.dump() << "\n";
     } else {
       std::cout << "t = " << p.time() << " s\n" << registerText(p, e, diag) << "\n";
@@ -247,7 +257,8 @@ struct Follower {
 // The report, the state file and the output folder once everything is registered.
 void finish(const RegisterArgs& a, const pipeline::Pipeline& pl, const std::string& state_text,
             const std::optional<pipeline::RecordingCounts>& asterix,
-            const std::optional<pipeline::ReorderFeed>& reorder, Outputs& outs,
+            const std::optional<pipeline::ReorderFeed>& reorder,
+            const std::optional<pipeline::UnitCheck>& units, Outputs& outs,
             const std::string& source) {
   // Before the report's outputs: a state that cannot be written is an error of this run.
   if (!a.state_out.empty()) writeFileAtomic(a.state_out, state_text);
@@ -256,6 +267,7 @@ void finish(const RegisterArgs& a, const pipeline::Pipeline& pl, const std::stri
   auto doc = registerJson(pl, e, diag);
   if (asterix) doc["intake"]["asterix"] = asterixCountsJson(*asterix);
   if (reorder) doc["intake"]["reorder"] = reorderJson(*reorder);
+  if (units) addUnitWarnings(*units, doc);
   if (outs.dir) {
     outs.dir->write("report.json", doc.dump(2) + "\n");
     outs.dir->write("timeseries.csv", outs.series.str());
@@ -276,6 +288,9 @@ void finish(const RegisterArgs& a, const pipeline::Pipeline& pl, const std::stri
   else if (pl.counts().received == 0)
     std::cerr << "radreg: warning: " << source
               << " holds no report (a header and no rows): nothing was registered\n";
+  if (units)
+    for (const std::string& w : units->warnings())
+      std::cerr << "radreg: warning: " << source << ": " << w << "\n";
   if (a.follow > 0.0 && a.json)
     std::cout << doc.dump() << "\n";
   else if (a.json)
@@ -378,12 +393,18 @@ void runRegister(RegisterArgs a) {
   std::istream* in = openInput(a, file, source);
   std::optional<pipeline::RecordingCounts> asterix;
   std::optional<pipeline::ReorderFeed> reorder;
-  Follower follower{a, &asterix, &reorder};
+  // A reports CSV carries units in its column names: values in another unit are told.
+  std::optional<pipeline::UnitCheck> units;
+  if (a.asterix.empty()) units.emplace(net.sites);
+  Follower follower{a, &asterix, &reorder, &units};
   auto on_time = [&](const pipeline::Pipeline& p) {
     outs.record(p);
     follower(p);
   };
-  auto on_report = [&](const Report& r) { outs.keep(r); };
+  auto on_report = [&](const Report& r) {
+    outs.keep(r);
+    if (units) units->observe(r);
+  };
   auto start = [&](bool labelled, bool together) {
     try {
       reg->start(labelled, together);
@@ -430,7 +451,7 @@ void runRegister(RegisterArgs a) {
   if (!a.state_out.empty()) state_text = pipeline::stateToJson(pl.state());
   pl.finish();
   outs.record(pl);
-  finish(a, pl, state_text, asterix, reorder, outs, source);
+  finish(a, pl, state_text, asterix, reorder, units, outs, source);
 }
 
 }  // namespace radreg::cli

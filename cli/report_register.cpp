@@ -187,6 +187,29 @@ ordered_json registerJson(const pipeline::Pipeline& p, const BiasEstimate& e,
   return j;
 }
 
+namespace {
+
+// Why the front end rejected track reports, e.g. " (12 near a radar's site, zenith or nadir)".
+std::string frontEndRejections(const association::FrontEndCounts& f) {
+  std::ostringstream os;
+  const char* sep = " (";
+  auto part = [&](std::int64_t n, const char* what) {
+    if (n <= 0) return;
+    os << sep << n << " " << what;
+    sep = ", ";
+  };
+  part(f.rejected_inconsistent, "inconsistent with their partners under the bias estimate");
+  part(f.rejected_invalid, "invalid");
+  part(f.rejected_geometry, "near a radar's site, zenith or nadir");
+  part(f.rejected_unknown_radar, "of an unknown radar");
+  part(f.rejected_out_of_order, "out of time order");
+  part(f.rejected_duplicate, "duplicate");
+  if (f.rejected() > 0) os << ")";
+  return os.str();
+}
+
+}  // namespace
+
 std::string registerText(const pipeline::Pipeline& p, const BiasEstimate& e,
                          const pipeline::NetworkDiagnostics& diagnostics) {
   std::ostringstream os;
@@ -256,7 +279,7 @@ std::string registerText(const pipeline::Pipeline& p, const BiasEstimate& e,
     os << "; " << c.tracked << " in confirmed local tracks, " << c.untracked
        << " not (clutter, or tracks still forming).\nTrack reports: " << f.received << " received, "
        << f.used << " used, " << f.unassociated << " unassociated, " << f.not_aligned
-       << " not aligned, " << f.rejected() << " rejected";
+       << " not aligned, " << f.rejected() << " rejected" << frontEndRejections(f);
     if (!p.frontEnd()->divergences().empty())
       os << "; the joint loop diverged " << p.frontEnd()->divergences().size()
          << " times and restarted from the prior";

@@ -1158,6 +1158,37 @@ TEST(Cli, RegisterFollowsALiveAsterixFeed) {
       std::string::npos);
 }
 
+// Ranges written in kilometres in the range_m column: every radar is named in a warning (on
+// stderr and in the JSON's `warnings`), and the text says why the track reports were rejected.
+TEST(Cli, RegisterWarnsOfValuesThatLookLikeAnotherUnit) {
+  const auto dir = tempDir();
+  const std::string sc = paper("network-4-short.yaml");
+  const std::string csv = (dir / "m.csv").string(), km = (dir / "km.csv").string();
+  ASSERT_EQ(runTool("simulate " + sc + " --reports " + csv).status, 0);
+  std::ifstream in(csv);
+  std::ofstream outf(km);
+  std::string line;
+  std::getline(in, line);
+  ASSERT_EQ(line.rfind("time_s,radar,range_m,", 0), 0u) << line;
+  outf << line << "\n";
+  while (std::getline(in, line)) {
+    const auto a = line.find(',', line.find(',') + 1), b = line.find(',', a + 1);
+    outf << line.substr(0, a + 1) << std::stod(line.substr(a + 1, b - a - 1)) / 1000.0
+         << line.substr(b) << "\n";
+  }
+  outf.close();
+  const Result j = runTool("register --sites " + sc + " " + km + " --json", false);
+  ASSERT_EQ(j.status, 0) << j.out;
+  const auto w = nlohmann::json::parse(j.out)["warnings"];
+  ASSERT_EQ(w.size(), 4u) << j.out;
+  for (const auto& x : w) EXPECT_NE(x.get<std::string>().find("range_m under"), std::string::npos);
+  const Result t = runTool("register --sites " + sc + " " + km);
+  EXPECT_NE(t.out.find("radreg: warning: " + km + ": radar R1: all "), std::string::npos) << t.out;
+  EXPECT_NE(t.out.find("near a radar's site, zenith or nadir"), std::string::npos) << t.out;
+  const Result good = runTool("register --sites " + sc + " " + csv + " --json", false);
+  EXPECT_FALSE(nlohmann::json::parse(good.out).contains("warnings"));
+}
+
 TEST(Cli, RegisterWritesItsReportAndTimeSeries) {
   const auto dir = tempDir();
   const std::string csv = (dir / "reg.csv").string(), out = (dir / "reg-out").string();
@@ -1168,7 +1199,14 @@ TEST(Cli, RegisterWritesItsReportAndTimeSeries) {
   std::ifstream series(out + "/timeseries.csv");
   std::string line;
   int rows = 0;
-  while (std::getline(series, line)) ++rows;
+  while (std::getline(series, line)) {
+    if (rows == 0) {  // every column with its unit
+      EXPECT_EQ(line.rfind("time_s,R1_range_m,R1_azimuth_deg,R1_elevation_deg,R1_range_gain,", 0),
+                0u)
+          << line;
+    }
+    ++rows;
+  }
   EXPECT_EQ(rows, 1 + 150);  // the header, then one row per scan time
   std::ifstream report(out + "/report.json");
   const auto j = nlohmann::json::parse(report);

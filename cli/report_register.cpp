@@ -157,6 +157,61 @@ ordered_json registerIntakeJson(const pipeline::Pipeline& p) {
 
 }  // namespace
 
+// The estimate's covariance in file units, one block per group of radars whose estimates are
+// correlated (a connected component of the network; radars that share no information are
+// independent): the observable components it holds, named "<radar>.<key>", and the matrix
+// over them, row by row. A range offset and a range gain, or a range bias and the atmosphere,
+// are strongly correlated: their sigmas alone misstate what is known of their sum.
+ordered_json covarianceJson(const std::vector<RadarSite>& sites,
+                            const std::vector<RadarPrior>& priors, const BiasEstimate& e) {
+  std::vector<int> index;  // the observable, estimated components
+  for (std::size_t r = 0; r < sites.size(); ++r) {
+    const BiasMask estimates = estimatesOf(priors, r);
+    if (r < priors.size() && priors[r].reference) continue;  // bias-free: no uncertainty
+    for (int k = 0; k < kBiasDim; ++k) {
+      const int i = kBiasDim * static_cast<int>(r) + k;
+      if (estimates[static_cast<std::size_t>(k)] &&
+          static_cast<std::size_t>(i) < e.observable.size() && e.observable[i])
+        index.push_back(i);
+    }
+  }
+  // Radars joined by a non-zero covariance between any of their components.
+  std::vector<std::size_t> root(sites.size());
+  for (std::size_t r = 0; r < root.size(); ++r) root[r] = r;
+  const auto find = [&](std::size_t r) {
+    while (root[r] != r) r = root[r] = root[root[r]];
+    return r;
+  };
+  for (const int a : index)
+    for (const int b : index)
+      if (a < b && e.covariance(a, b) != 0.0)
+        root[find(static_cast<std::size_t>(a / kBiasDim))] = find(static_cast<std::size_t>(b / kBiasDim));
+  ordered_json blocks = ordered_json::array();
+  std::vector<bool> done(sites.size(), false);
+  for (const int first : index) {
+    const std::size_t g = find(static_cast<std::size_t>(first / kBiasDim));
+    if (done[g]) continue;
+    done[g] = true;
+    std::vector<int> members;
+    for (const int i : index)
+      if (find(static_cast<std::size_t>(i / kBiasDim)) == g) members.push_back(i);
+    const auto unit = [&](int i) {
+      return componentUnits(sites[static_cast<std::size_t>(i / kBiasDim)].measures, i % kBiasDim)
+          .from_engine;
+    };
+    ordered_json names = ordered_json::array(), rows = ordered_json::array();
+    for (const int a : members) {
+      const RadarSite& s = sites[static_cast<std::size_t>(a / kBiasDim)];
+      names.push_back(s.id + "." + componentUnits(s.measures, a % kBiasDim).key);
+      ordered_json row = ordered_json::array();
+      for (const int b : members) row.push_back(e.covariance(a, b) * unit(a) * unit(b));
+      rows.push_back(std::move(row));
+    }
+    blocks.push_back({{"components", std::move(names)}, {"matrix", std::move(rows)}});
+  }
+  return blocks;
+}
+
 ordered_json registerJson(const pipeline::Pipeline& p, const BiasEstimate& e,
                           const pipeline::NetworkDiagnostics& diagnostics) {
   ordered_json j;
@@ -174,6 +229,7 @@ ordered_json registerJson(const pipeline::Pipeline& p, const BiasEstimate& e,
   for (std::size_t r = 0; r < sites.size(); ++r)
     radars.push_back(registerRadarJson(sites, priors, r, e));
   j["radars"] = radars;
+  j["covariance"] = covarianceJson(sites, priors, e);
   // The goodness of fit (docs/model.md eqs. 22, 33c): null where it is not known.
   const ResidualFit fit = p.estimator().residualFit();
   if (fit.dof > 0.0) {

@@ -723,6 +723,26 @@ TEST(Cli, TwoDRadarsRegisterWithTheAtmosphereEstimated) {
           << i << " " << k;
     }
   EXPECT_EQ(a["intake"]["asterix"]["plots_used"], a["intake"]["asterix"]["plots"]);
+  // The covariance: one block over the 3 x 2 biases and the atmosphere, its diagonal the
+  // sigmas; QNH and temperature are nearly one direction (-0.95 in this run).
+  ASSERT_EQ(r["covariance"].size(), 1u);
+  const auto& block = r["covariance"][0];
+  ASSERT_EQ(block["components"].size(), 8u);
+  EXPECT_EQ(block["components"][0], "S1.range_m");
+  EXPECT_EQ(block["components"][7], "atmosphere.temperature_offset_k");
+  for (std::size_t c = 0; c < 8; ++c) {
+    const std::string name = block["components"][c].get<std::string>();
+    const auto dot = name.find('.');
+    const auto& radar = r["radars"][c / 2];
+    EXPECT_EQ(radar["id"], name.substr(0, dot));
+    EXPECT_NEAR(std::sqrt(block["matrix"][c][c].get<double>()),
+                radar["sigma"][name.substr(dot + 1)].get<double>(), 1e-9)
+        << name;
+  }
+  const double corr = block["matrix"][6][7].get<double>() /
+                      std::sqrt(block["matrix"][6][6].get<double>() *
+                                block["matrix"][7][7].get<double>());
+  EXPECT_LT(corr, -0.8);
   const Result est = runTool("run " + sc + " --runs 1 -q --json", false);
   ASSERT_EQ(est.status, 0) << est.out;
   const auto atm = nlohmann::json::parse(est.out)["radars"][3];

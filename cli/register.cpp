@@ -12,9 +12,11 @@
 #include "common.hpp"
 #include "output.hpp"
 #include "process.hpp"
+#include "radreg/engine/compensation.hpp"
 #include "radreg/engine/geometry.hpp"
 #include "radreg/pipeline/feed.hpp"
 #include "radreg/pipeline/registration.hpp"
+#include "radreg/pipeline/reports_csv.hpp"
 #include "radreg/pipeline/state_io.hpp"
 #include "radreg/pipeline/unit_check.hpp"
 #include "radreg/sim/scenario_io.hpp"
@@ -91,6 +93,9 @@ void addRegisterOptions(CLI::App& reg, RegisterArgs& a) {
   reg.add_option("--out", a.out,
                  "Directory to write report.json, timeseries.csv, geometry.json and map.png into");
   reg.add_flag("--no-map", a.no_map, "With --out: no map.png");
+  reg.add_option("--compensated", a.compensated,
+                 "Write every report with the final estimate removed to this CSV file (the "
+                 "reports format; times less an applied time offset; not with --follow)");
   a.python_opt = reg.add_option("--python", a.python, "Python interpreter with matplotlib")
                      ->capture_default_str();
 }
@@ -370,6 +375,30 @@ void checkRegisterArgs(const RegisterArgs& a, const pipeline::Sites& sites) {
                      "must be a number of seconds >= 0, got " + std::to_string(a.max_latency_s));
   if (a.reports.empty() == a.asterix.empty())
     throw InputError("reports", "give a reports CSV file (or -) or --asterix FILE");
+  if (!a.compensated.empty() && a.follow > 0.0)
+    throw InputError("--compensated",
+                     "needs the whole input: the final estimate is removed from every report "
+                     "(not with --follow)");
+}
+
+// The reports with the final estimate's applied components removed (the estimate withheld
+// when the checks or the divergence guard say so), in the reports format: what a tracker
+// downstream would take. A 2-D radar's report keeps its flight level.
+void writeCompensated(const std::string& path, const pipeline::Pipeline& p,
+                      std::vector<pipeline::RadarScan> scans) {
+  const BiasEstimate e = pipeline::Pipeline::withheld(p.estimate(), p.diagnostics());
+  bool labels = false;
+  for (pipeline::RadarScan& s : scans) {
+    labels = labels || !s.labels.empty();
+    for (Report& r : s.reports) {
+      r.radar = s.radar;
+      r.polar = p.compensate(r, e);
+    }
+    s.time_s = compensatedTime(e, s.radar, s.time_s);
+  }
+  std::ostringstream csv;
+  pipeline::writeReportsCsv(csv, scans, p.network().sites, labels);
+  writeFileAtomic(path, csv.str());
 }
 
 }  // namespace
@@ -387,6 +416,7 @@ void runRegister(RegisterArgs a) {
     throw underRegisterOption(e);
   }
   if (!a.state_out.empty()) checkOutputFile(a.state_out, "--state-out");
+  if (!a.compensated.empty()) checkOutputFile(a.compensated, "--compensated");
   Outputs outs(a, net.sites);
   std::ifstream file;
   std::string source;
@@ -401,9 +431,15 @@ void runRegister(RegisterArgs a) {
     outs.record(p);
     follower(p);
   };
-  auto on_report = [&](const Report& r) {
-    outs.keep(r);
-    if (units) units->observe(r);
+  // Every scan, as the pipeline took it: kept whole for --compensated.
+  std::vector<pipeline::RadarScan> kept;
+  auto on_scan = [&](const pipeline::RadarScan& s) {
+    for (Report r : s.reports) {
+      r.radar = s.radar;
+      outs.keep(r);
+      if (units) units->observe(r);
+    }
+    if (!a.compensated.empty()) kept.push_back(s);
   };
   auto start = [&](bool labelled, bool together) {
     try {
@@ -441,10 +477,10 @@ void runRegister(RegisterArgs a) {
       asterix = (*live)->counts();
       on_time(p);
     };
-    reg->feed(input, on_live, on_report);
+    reg->feed(input, on_live, on_scan);
     asterix = (*live)->counts();
   } else {
-    reg->feed(input, on_time, on_report);
+    reg->feed(input, on_time, on_scan);
   }
   pipeline::Pipeline& pl = reg->pipeline();
   std::string state_text;  // taken before finish(), which decides pending reports
@@ -452,6 +488,7 @@ void runRegister(RegisterArgs a) {
   pl.finish();
   outs.record(pl);
   finish(a, pl, state_text, asterix, reorder, units, outs, source);
+  if (!a.compensated.empty()) writeCompensated(a.compensated, pl, kept);
 }
 
 }  // namespace radreg::cli

@@ -14,7 +14,7 @@ struct RegisterArgs {
   std::string time_stamps = "auto";
   double process_noise = 1.0, follow = 0.0, window_s = 0.0, max_latency_s = 2.0;
   bool process_noise_given = false;
-  std::string state_in, state_out, prior_from, out;
+  std::string state_in, state_out, prior_from, out, compensated;
   bool json = false, no_map = false;
   std::string python = "/usr/bin/python3";
   CLI::Option* python_opt = nullptr;  ///< Given: checked before the work.

@@ -185,7 +185,8 @@ ordered_json covarianceJson(const std::vector<RadarSite>& sites,
   for (const int a : index)
     for (const int b : index)
       if (a < b && e.covariance(a, b) != 0.0)
-        root[find(static_cast<std::size_t>(a / kBiasDim))] = find(static_cast<std::size_t>(b / kBiasDim));
+        root[find(static_cast<std::size_t>(a / kBiasDim))] =
+            find(static_cast<std::size_t>(b / kBiasDim));
   ordered_json blocks = ordered_json::array();
   std::vector<bool> done(sites.size(), false);
   for (const int first : index) {

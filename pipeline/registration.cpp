@@ -103,7 +103,7 @@ Pipeline& Registration::start(bool labelled, bool together) {
 }
 
 void Registration::feed(Feed& feed, const std::function<void(const Pipeline&)>& on_time,
-                        const std::function<void(const Report&)>& on_report) {
+                        const std::function<void(const RadarScan&)>& on_scan) {
   if (!pipeline_) throw Error("Registration::feed: start() was not called");
   Pipeline& p = *pipeline_;
   FeedItem item;
@@ -111,11 +111,7 @@ void Registration::feed(Feed& feed, const std::function<void(const Pipeline&)>& 
     const double before = p.time();
     if (item.scan) {
       p.addRadarScan(*item.scan);
-      if (on_report)
-        for (Report r : item.scan->reports) {
-          r.radar = item.scan->radar;
-          on_report(r);
-        }
+      if (on_scan) on_scan(*item.scan);
     } else if (item.north) {
       p.addNorthMarker(*item.north, item.time_s);
     } else {
@@ -127,9 +123,9 @@ void Registration::feed(Feed& feed, const std::function<void(const Pipeline&)>& 
 
 void Registration::run(Feed& feed, bool together,
                        const std::function<void(const Pipeline&)>& on_time,
-                       const std::function<void(const Report&)>& on_report) {
+                       const std::function<void(const RadarScan&)>& on_scan) {
   start(feed.labelled(), together);
-  this->feed(feed, on_time, on_report);
+  this->feed(feed, on_time, on_scan);
 }
 
 }  // namespace radreg::pipeline

@@ -739,9 +739,9 @@ TEST(Cli, TwoDRadarsRegisterWithTheAtmosphereEstimated) {
                 radar["sigma"][name.substr(dot + 1)].get<double>(), 1e-9)
         << name;
   }
-  const double corr = block["matrix"][6][7].get<double>() /
-                      std::sqrt(block["matrix"][6][6].get<double>() *
-                                block["matrix"][7][7].get<double>());
+  const double corr =
+      block["matrix"][6][7].get<double>() /
+      std::sqrt(block["matrix"][6][6].get<double>() * block["matrix"][7][7].get<double>());
   EXPECT_LT(corr, -0.8);
   const Result est = runTool("run " + sc + " --runs 1 -q --json", false);
   ASSERT_EQ(est.status, 0) << est.out;
@@ -1207,6 +1207,37 @@ TEST(Cli, RegisterWarnsOfValuesThatLookLikeAnotherUnit) {
   EXPECT_NE(t.out.find("near a radar's site, zenith or nadir"), std::string::npos) << t.out;
   const Result good = runTool("register --sites " + sc + " " + csv + " --json", false);
   EXPECT_FALSE(nlohmann::json::parse(good.out).contains("warnings"));
+}
+
+// --compensated writes the reports with the final estimate removed: registered again, they
+// show no bias left (the additive model is linear in the reports); the 2-D radars keep their
+// flight levels. A live feed cannot have it.
+TEST(Cli, RegisterWritesTheCompensatedReports) {
+  const auto dir = tempDir();
+  const std::string sc = paper("ssr-3-flight-levels.yaml");
+  const std::string csv = (dir / "c.csv").string(), comp = (dir / "comp.csv").string();
+  ASSERT_EQ(runTool("simulate " + sc + " --reports " + csv + " --labels").status, 0);
+  const Result first =
+      runTool("register --sites " + sc + " " + csv + " --json --compensated " + comp, false);
+  ASSERT_EQ(first.status, 0) << first.out;
+  const Result again = runTool("register --sites " + sc + " " + comp + " --json", false);
+  ASSERT_EQ(again.status, 0) << again.out;
+  const auto f = nlohmann::json::parse(first.out), g = nlohmann::json::parse(again.out);
+  for (std::size_t i = 0; i < 3; ++i)
+    for (const char* k : {"range_m", "azimuth_deg"}) {
+      EXPECT_TRUE(f["radars"][i]["applied"][k == std::string("range_m") ? "range" : "azimuth"]);
+      EXPECT_LT(std::abs(g["radars"][i]["estimate"][k].get<double>()),
+                0.01 * g["radars"][i]["sigma"][k].get<double>())
+          << i << " " << k;
+    }
+  std::ifstream in(comp);
+  std::string header;
+  std::getline(in, header);
+  EXPECT_EQ(header, "time_s,radar,range_m,azimuth_deg,flight_level,target");
+  const Result live = runTool("register --sites " + sc + " " + csv + " --follow 10 --compensated " +
+                              (dir / "x.csv").string());
+  EXPECT_EQ(live.status, 2);
+  EXPECT_NE(live.out.find("--compensated"), std::string::npos) << live.out;
 }
 
 TEST(Cli, RegisterWritesItsReportAndTimeSeries) {

@@ -57,12 +57,12 @@ class Registration {
   Pipeline& start(bool labelled, bool together);
   /// Feeds every item of `feed` in its order, calling `on_time(pipeline)` whenever the
   /// pipeline's time has moved on (it has then decided everything before it) and
-  /// `on_report(report)` for every radar report (report.radar set). Needs start().
+  /// `on_scan(scan)` for every radar scan, as given to the pipeline. Needs start().
   void feed(Feed& feed, const std::function<void(const Pipeline&)>& on_time = {},
-            const std::function<void(const Report&)>& on_report = {});
+            const std::function<void(const RadarScan&)>& on_scan = {});
   /// start(feed.labelled(), together), then feed(feed, ...).
   void run(Feed& feed, bool together, const std::function<void(const Pipeline&)>& on_time = {},
-           const std::function<void(const Report&)>& on_report = {});
+           const std::function<void(const RadarScan&)>& on_scan = {});
 
   /// The pipeline (after start()).
   Pipeline& pipeline() { return *pipeline_; }

@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """Map figure of a `radreg run ... --out DIR`: radars, coverage circles and target tracks, and
 each radar's estimated bias beside its truth; of a `radreg register ... --out DIR`: radars, the
-reports at their compensated positions, and each radar's estimated bias with its sigma.
+reports as reported and at their compensated positions, coloured by radar, and each radar's
+estimated bias with its sigma.
 
 With an association front end it also draws picture.png: the fused air picture of run 0 over
 its last minute, before registration (raw positions, bias-unaware grouping: offset duplicates)
@@ -23,40 +24,63 @@ COMPONENTS = [("range", "range_m", "m"), ("azimuth", "azimuth_deg", "deg"),
               ("elevation", "elevation_deg", "deg")]
 
 
+def colour(i):
+    """The colour of radar i, the same for its site and its reports."""
+    return plt.get_cmap("tab10" if i < 10 else "tab20")(i % 20)
+
+
+def draw_sites(ax, geo):
+    for i, r in enumerate(geo["radars"]):
+        x, y = r["position_m"][0] / 1000, r["position_m"][1] / 1000
+        ax.plot(x, y, "^", ms=8, color=colour(i),
+                markeredgecolor="tab:red" if r.get("reference") else "k")
+        ax.annotate(r["id"] + (" (reference)" if r.get("reference") else ""), (x, y),
+                    textcoords="offset points", xytext=(4, 4), fontsize=8)
+        if r.get("max_range_m") and math.isfinite(r["max_range_m"]):
+            ax.add_patch(plt.Circle((x, y), r["max_range_m"] / 1000, fill=False, lw=0.6,
+                                    color=colour(i), alpha=0.4))
+    ax.set_aspect("equal")
+    ax.set_xlabel("East (km)")
+    ax.set_ylabel("North (km)")
+    ax.grid(True, alpha=0.3)
+
+
 def main(out_dir):
     out = pathlib.Path(out_dir)
     geo = json.loads((out / "geometry.json").read_text())
     rep = json.loads((out / "report.json").read_text())
-    fig = plt.figure(figsize=(13, 6.5))
-    ax = fig.add_subplot(1, 2, 1)
     plots = geo.get("plots_m", [])
-    if plots:
-        ax.scatter([p[0] / 1000 for p in plots], [p[1] / 1000 for p in plots], s=1, c="0.6",
-                   label="reports, compensated")
-    for t in geo.get("targets", []):
-        xs = [p[0] / 1000 for p in t["track_m"]]
-        ys = [p[1] / 1000 for p in t["track_m"]]
-        ax.plot(xs, ys, color="0.6", lw=0.8)
-        ax.plot(xs[-1], ys[-1], marker=">", color="0.6", ms=3)
-    for r in geo["radars"]:
-        x, y = r["position_m"][0] / 1000, r["position_m"][1] / 1000
-        ax.plot(x, y, "^", ms=8, color="tab:red" if r.get("reference") else "tab:blue")
-        ax.annotate(r["id"], (x, y), textcoords="offset points", xytext=(4, 4), fontsize=8)
-        if r.get("max_range_m") and math.isfinite(r["max_range_m"]):
-            ax.add_patch(plt.Circle((x, y), r["max_range_m"] / 1000, fill=False, lw=0.6,
-                                    color="tab:blue", alpha=0.4))
-    ax.set_aspect("equal")
-    ax.set_xlabel("East (km)")
-    ax.set_ylabel("North (km)")
-    what = "target tracks" if geo.get("targets") else "reports (compensated)"
-    ax.set_title(f"{rep.get('scenario', 'register')}: radars (red: reference), {what}")
-    ax.grid(True, alpha=0.3)
+    name = rep.get("scenario", "register")
+    if plots:  # register: the reports before and after, coloured by radar
+        fig = plt.figure(figsize=(19, 6.5))
+        maps = [fig.add_subplot(1, 3, 1), fig.add_subplot(1, 3, 2)]
+        radar = geo.get("plots_radar", [0] * len(plots))
+        for ax, points, title in ((maps[0], geo.get("plots_raw_m", []), "as reported"),
+                                  (maps[1], plots, "compensated")):
+            ax.scatter([p[0] / 1000 for p in points], [p[1] / 1000 for p in points], s=1,
+                       c=[colour(i) for i in radar[:len(points)]])
+            draw_sites(ax, geo)
+            ax.set_title(f"{name}: reports {title} (colour: radar)")
+        maps[1].sharex(maps[0])
+        maps[1].sharey(maps[0])
+        columns, first_bar = 3, 3
+    else:  # run: the sites and the targets' tracks
+        fig = plt.figure(figsize=(13, 6.5))
+        ax = fig.add_subplot(1, 2, 1)
+        for t in geo.get("targets", []):
+            xs = [p[0] / 1000 for p in t["track_m"]]
+            ys = [p[1] / 1000 for p in t["track_m"]]
+            ax.plot(xs, ys, color="0.6", lw=0.8)
+            ax.plot(xs[-1], ys[-1], marker=">", color="0.6", ms=3)
+        draw_sites(ax, geo)
+        ax.set_title(f"{name}: radars (colour: radar; red edge: reference), target tracks")
+        columns, first_bar = 2, 2
 
     # The radars only (the atmosphere entry has no polar biases); a component a radar does not
     # have (the elevation of one that reports height) is an empty slot.
     radars = [r for r in rep["radars"] if r.get("measures") != "atmosphere"]
     for i, (comp, key, unit) in enumerate(COMPONENTS):
-        axb = fig.add_subplot(3, 2, 2 * (i + 1))
+        axb = fig.add_subplot(3, columns, first_bar + columns * i)
         xs = range(len(radars))
         if "truth" in radars[0]:  # run: the mean over the runs beside the truth
             truth = [r["truth"].get(key, 0) for r in radars]

@@ -356,13 +356,19 @@ ordered_json registerGeometryJson(const pipeline::Pipeline& p, const BiasEstimat
           {{"id", sites[r].id},
            {"position_m", {sites[r].position[0], sites[r].position[1], sites[r].position[2]}},
            {"reference", r < p.network().priors.size() && p.network().priors[r].reference}});
-  ordered_json points = ordered_json::array();
+  // Each sampled plot as it came (raw, in the sites' atmosphere) and compensated, and its radar.
+  ordered_json points = ordered_json::array(), raw = ordered_json::array(),
+               radar = ordered_json::array();
   for (const Report& rep : plots) {
-    const Vec3 q =
-        commonFromPolar(sites[static_cast<std::size_t>(rep.radar)], p.compensate(rep, e));
-    if (q.allFinite()) points.push_back({q[0], q[1]});
+    const auto r = static_cast<std::size_t>(rep.radar);
+    const Vec3 q = commonFromPolar(sites[r], p.compensate(rep, e));
+    const Vec3 q0 = commonFromPolar(p.network().sites[r], rep.polar);
+    if (!q.allFinite() || !q0.allFinite()) continue;
+    points.push_back({q[0], q[1]});
+    raw.push_back({q0[0], q0[1]});
+    radar.push_back(rep.radar);
   }
-  return {{"radars", radars}, {"plots_m", points}};
+  return {{"radars", radars}, {"plots_m", points}, {"plots_raw_m", raw}, {"plots_radar", radar}};
 }
 
 }  // namespace radreg::cli

@@ -181,8 +181,8 @@ Vec3 AssociationFrontEnd::compensate(RadarIndex r, const Vec3& polar, Mat3* J_p_
   D.D = J * J_c_b;
   D.atm = atm_ >= 0 && s.flight_level;
   if (D.atm) {
-    // eq. 41a: the atmosphere moves the height at a fixed pressure altitude, so the point
-    // moves as it would for a third component of dh/da / (dh/dx).
+    // docs/model.md eq. 41d: the atmosphere moves the height at a fixed pressure altitude, so
+    // the point moves as it would for a third component of dh/da / (dh/dx).
     double J_h_x = 0.0;
     AtmosphereRow J_h_a;
     reportHeight(s, c[kElevation], AtmosphereVec::Zero(), &J_h_x, &J_h_a);

@@ -60,6 +60,11 @@ configurePlain() {  # the same, without debug information
 # The 64-radar CLI run for one and two threads: 89 s under ASan and 173 s under TSan, on code
 # the library tests cover under both; it runs in the default build.
 slow="SixtyFourRadarNetwork"
+# Under ASan also the slowest CLI test (69 s on 2 cores): Monte Carlo studies with the dynamic
+# estimator and the ASKF, whose engines the unit tests (DynamicEstimator.*, AskfEstimator.*)
+# and whose CLI path Cli.TimeOffsetsAreEstimatedByTheDynamicEstimator... run under ASan; it
+# runs in the default build. It keeps the CI under its 40-minute budget (docs/performance.md).
+asan_slow="$slow|Cli.DynamicAndAskfEstimators"
 
 case $what in
   asan)
@@ -67,7 +72,7 @@ case $what in
     # halt_on_error: a report fails the test instead of scrolling past.
     ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 \
       UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-      ctest --test-dir "$dir" -L "unit|cli" -j "$jobs" --output-on-failure -E "$slow"
+      ctest --test-dir "$dir" -L "unit|cli" -j "$jobs" --output-on-failure -E "$asan_slow"
     ;;
   tsan)
     dir=$here/build-tsan

@@ -230,8 +230,12 @@ void checkShape(const RunResult& r, int index, const RunShape& s) {
         "time series size");
   check(r.raw_sq.size() == s.radars && r.comp_sq.size() == s.radars && r.reports.size() == s.radars,
         index, "per-radar sizes");
-  check(r.component_of.empty() || static_cast<int>(r.component_of.size()) == s.radars, index,
-        "component list size");
+  // One component index per radar; run 0's are the graph the summary reports, so it must
+  // have them. At most one component per radar.
+  check(
+      (index != 0 && r.component_of.empty()) || static_cast<int>(r.component_of.size()) == s.radars,
+      index, "component list size");
+  check(r.components >= 0 && r.components <= s.radars, index, "component count");
   for (int c : r.component_of) check(inRange(c, r.components), index, "component index");
   for (const auto& t : r.consistency.tests) {
     check(static_cast<int>(t.kind) >= 0 && static_cast<int>(t.kind) <= 4, index, "test kind");

@@ -166,8 +166,15 @@ struct Outputs {
   std::vector<Report> sample;
   std::size_t stride = 1, seen = 0;
   static constexpr std::size_t kMapPlots = 4000;
+  // A reports CSV carries units in its column names: values in another unit are told.
+  std::optional<pipeline::UnitCheck> units;
+  // Every scan as the pipeline took it, for --compensated.
+  bool keep_scans = false;
+  std::vector<pipeline::RadarScan> kept;
 
   explicit Outputs(const RegisterArgs& a, const std::vector<RadarSite>& sites) {
+    if (a.asterix.empty()) units.emplace(sites);
+    keep_scans = !a.compensated.empty();
     if (a.out.empty()) return;
     dir.emplace(
         a.out, "--out",
@@ -190,6 +197,14 @@ struct Outputs {
       series << (u.from_engine == 1.0 ? e.mean[i] : wrapAngle(e.mean[i]) * u.from_engine);
     }
     series << "\n";
+  }
+  void scan(const pipeline::RadarScan& s) {
+    for (Report r : s.reports) {
+      r.radar = s.radar;
+      keep(r);
+      if (units) units->observe(r);
+    }
+    if (keep_scans) kept.push_back(s);
   }
   void keep(const Report& r) {
     if (!dir || seen++ % stride != 0) return;
@@ -262,9 +277,9 @@ struct Follower {
 // The report, the state file and the output folder once everything is registered.
 void finish(const RegisterArgs& a, const pipeline::Pipeline& pl, const std::string& state_text,
             const std::optional<pipeline::RecordingCounts>& asterix,
-            const std::optional<pipeline::ReorderFeed>& reorder,
-            const std::optional<pipeline::UnitCheck>& units, Outputs& outs,
+            const std::optional<pipeline::ReorderFeed>& reorder, Outputs& outs,
             const std::string& source) {
+  const std::optional<pipeline::UnitCheck>& units = outs.units;
   // Before the report's outputs: a state that cannot be written is an error of this run.
   if (!a.state_out.empty()) writeFileAtomic(a.state_out, state_text);
   const pipeline::NetworkDiagnostics diag = pl.diagnostics();
@@ -423,24 +438,12 @@ void runRegister(RegisterArgs a) {
   std::istream* in = openInput(a, file, source);
   std::optional<pipeline::RecordingCounts> asterix;
   std::optional<pipeline::ReorderFeed> reorder;
-  // A reports CSV carries units in its column names: values in another unit are told.
-  std::optional<pipeline::UnitCheck> units;
-  if (a.asterix.empty()) units.emplace(net.sites);
-  Follower follower{a, &asterix, &reorder, &units};
+  Follower follower{a, &asterix, &reorder, &outs.units};
   auto on_time = [&](const pipeline::Pipeline& p) {
     outs.record(p);
     follower(p);
   };
-  // Every scan, as the pipeline took it: kept whole for --compensated.
-  std::vector<pipeline::RadarScan> kept;
-  auto on_scan = [&](const pipeline::RadarScan& s) {
-    for (Report r : s.reports) {
-      r.radar = s.radar;
-      outs.keep(r);
-      if (units) units->observe(r);
-    }
-    if (!a.compensated.empty()) kept.push_back(s);
-  };
+  auto on_scan = [&](const pipeline::RadarScan& s) { outs.scan(s); };
   auto start = [&](bool labelled, bool together) {
     try {
       reg->start(labelled, together);
@@ -487,8 +490,8 @@ void runRegister(RegisterArgs a) {
   if (!a.state_out.empty()) state_text = pipeline::stateToJson(pl.state());
   pl.finish();
   outs.record(pl);
-  finish(a, pl, state_text, asterix, reorder, units, outs, source);
-  if (!a.compensated.empty()) writeCompensated(a.compensated, pl, kept);
+  finish(a, pl, state_text, asterix, reorder, outs, source);
+  if (!a.compensated.empty()) writeCompensated(a.compensated, pl, std::move(outs.kept));
 }
 
 }  // namespace radreg::cli

@@ -76,16 +76,18 @@ AssociationFrontEnd::AssociationFrontEnd(std::vector<RadarSite> sites,
 }
 
 void AssociationFrontEnd::followAtmosphere() {
-  current_ = sites_;
+  if (current_.empty()) current_ = sites_;
   if (atm_ < 0) return;
   const AtmosphereVec a = atmosphereOf(b_hat_.segment<kBiasDim>(biasOffset(atm_)));
-  for (RadarSite& s : current_) {
-    if (!s.flight_level) continue;
+  for (std::size_t i = 0; i < sites_.size(); ++i) {
+    if (!sites_[i].flight_level) continue;
     // Clamped to the weather's extremes: an early, poorly determined estimate must not make
     // the model invalid (Atmosphere::validate).
-    const Atmosphere moved = s.atmosphere.shifted(a);
-    s.atmosphere.qnh_hpa = std::clamp(moved.qnh_hpa, 850.0, 1100.0);
-    s.atmosphere.temperature_offset_k = std::clamp(moved.temperature_offset_k, -60.0, 60.0);
+    const Atmosphere moved = sites_[i].atmosphere.shifted(a);
+    Atmosphere& now = current_[i].atmosphere;
+    now.qnh_hpa = std::clamp(moved.qnh_hpa, kMinQnhHpa, kMaxQnhHpa);
+    now.temperature_offset_k =
+        std::clamp(moved.temperature_offset_k, -kMaxTemperatureOffsetK, kMaxTemperatureOffsetK);
   }
 }
 

@@ -41,8 +41,9 @@ void Atmosphere::validate(const char* field) const {
     os << "must be in " << range << ", got " << v;
     throw InputError(std::string(field) + "." + key, os.str());
   };
-  if (!(qnh_hpa >= 850.0 && qnh_hpa <= 1100.0)) fail("qnh_hpa", qnh_hpa, "[850, 1100] hPa");
-  if (!(temperature_offset_k >= -60.0 && temperature_offset_k <= 60.0))
+  if (!(qnh_hpa >= kMinQnhHpa && qnh_hpa <= kMaxQnhHpa))
+    fail("qnh_hpa", qnh_hpa, "[850, 1100] hPa");
+  if (!(std::abs(temperature_offset_k) <= kMaxTemperatureOffsetK))
     fail("temperature_offset_k", temperature_offset_k, "[-60, 60] K");
 }
 

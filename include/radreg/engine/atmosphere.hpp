@@ -23,6 +23,11 @@ inline constexpr double kFlightLevelM = 30.48;
 /// ICAO's table of the lower stratosphere (20 km).
 inline constexpr double kMinPressureAltitudeM = -1000.0, kMaxPressureAltitudeM = 20000.0;
 
+/// The extremes of the earth's weather that an Atmosphere may hold (Atmosphere::validate): QNH
+/// in hPa, and the temperature deviation in K either way.
+inline constexpr double kMinQnhHpa = 850.0, kMaxQnhHpa = 1100.0;
+inline constexpr double kMaxTemperatureOffsetK = 60.0;
+
 /// Named components of an atmosphere's deviation from the ISA.
 inline constexpr int kQnh = 0;                   ///< Sea-level pressure, hPa.
 inline constexpr int kTemperatureDeviation = 1;  ///< K, at every pressure level.

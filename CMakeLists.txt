@@ -79,6 +79,7 @@ add_subdirectory(engine)
 add_subdirectory(association)
 add_subdirectory(graph)
 add_subdirectory(pipeline)
+add_subdirectory(service)
 add_subdirectory(sim)
 if(RADREG_BUILD_CLI)
   add_subdirectory(cli)
@@ -91,7 +92,7 @@ if(RADREG_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
 
-# Package: components engine, association, graph, pipeline, sim and, built with MPI, sim_mpi
+# Package: components engine, association, graph, pipeline, service, sim and, built with MPI, sim_mpi
 # (radreg::<component>), with a
 # config file that loads the components asked for and finds only their dependencies.
 include(CMakePackageConfigHelpers)

@@ -108,9 +108,10 @@ DataFiles dataFiles() {
   const auto data = installedDataDir();
   if (data.empty())
     return {RADREG_SOURCE_SCENARIO_DIR, RADREG_SOURCE_PLOT_SCRIPT, RADREG_SOURCE_MAP_SCRIPT,
-            RADREG_SOURCE_CAMPAIGN_SCRIPT};
+            RADREG_SOURCE_CAMPAIGN_SCRIPT, RADREG_SOURCE_WEB_DIR};
   return {(data / "scenarios").string(), (data / "plot_paper.py").string(),
-          (data / "plot_map.py").string(), (data / "plot_campaign.py").string()};
+          (data / "plot_map.py").string(), (data / "plot_campaign.py").string(),
+          (data / "web").string()};
 }
 
 // CLI11 would wrap "-5" to 2^64 - 5: digits only.

@@ -40,6 +40,7 @@ sim::CampaignProgressFn makeCampaignProgress(bool quiet, const std::string& labe
 /// <prefix>/bin/radreg, in the source tree when it runs from the build tree.
 struct DataFiles {
   std::string scenario_dir, paper_plot, map_plot, campaign_plot;
+  std::string web_dir;  ///< The dashboard of `serve`.
 };
 DataFiles dataFiles();
 

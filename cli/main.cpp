@@ -18,6 +18,7 @@
 #include "paper.hpp"
 #include "register.hpp"
 #include "run.hpp"
+#include "serve.hpp"
 #include "simulate.hpp"
 
 namespace {
@@ -25,11 +26,12 @@ namespace {
 using namespace radreg::cli;
 
 struct Commands {
-  CLI::App *run, *campaign, *simulate, *reg, *bound, *paper, *gen, *grid, *sweep, *dump;
+  CLI::App *run, *campaign, *simulate, *reg, *serve, *bound, *paper, *gen, *grid, *sweep, *dump;
   RunArgs run_args;
   CampaignArgs campaign_args;
   SimulateArgs simulate_args;
   RegisterArgs register_args;
+  ServeArgs serve_args;
   BoundArgs bound_args;
   PaperOptions paper_args;
   GridArgs grid_args;
@@ -53,6 +55,11 @@ void addCommands(CLI::App& app, Commands& c, const GlobalArgs& global) {
                              "Estimate the radars' biases from a reports file or a live feed");
   addRegisterOptions(*c.reg, c.register_args);
   c.register_args.map_script = global.data.map_plot;
+  c.serve = app.add_subcommand(
+      "serve",
+      "Registration as a service: ASTERIX over UDP in, the estimate out as CAT063 and over HTTP "
+      "(a dashboard, JSON, Prometheus metrics), until SIGTERM");
+  addServeOptions(*c.serve, c.serve_args);
   c.bound = app.add_subcommand("bound", "Static and dynamic Cramer-Rao bounds of a scenario");
   addBoundOptions(*c.bound, c.bound_args);
   c.paper = app.add_subcommand("paper", "Reproduce the seed paper's sections 4.2 and 4.3");
@@ -104,6 +111,8 @@ int main(int argc, char** argv) {
       runSimulate(c.simulate_args);
     } else if (*c.reg) {
       runRegister(c.register_args);
+    } else if (*c.serve) {
+      runServe(c.serve_args);
     } else if (*c.bound) {
       runBound(c.bound_args);
     } else if (*c.sweep) {

@@ -100,8 +100,6 @@ void addRegisterOptions(CLI::App& reg, RegisterArgs& a) {
                      ->capture_default_str();
 }
 
-namespace {
-
 // An error of the library's registration under the option the user typed.
 InputError underRegisterOption(const InputError& e) {
   if (e.field() == "resume")
@@ -110,6 +108,16 @@ InputError underRegisterOption(const InputError& e) {
     return InputError("--prior-from", std::string("--prior-from: ") + e.what(),
                       InputError::Verbatim{});
   return underOption(e, optionName(e.field()));
+}
+
+// The reorder window of a live feed and what it did.
+nlohmann::ordered_json reorderJson(const pipeline::ReorderFeed& r) {
+  const pipeline::ReorderFeed::Counts& c = r.counts();
+  return {{"max_latency_s", r.maxLatency()},
+          {"items", c.items},
+          {"reordered", c.reordered},
+          {"late", c.late},
+          {"forced", c.forced}};
 }
 
 pipeline::PipelineState loadState(const std::string& path, const char* option) {
@@ -156,6 +164,8 @@ pipeline::RegistrationOptions registrationOptions(const RegisterArgs& a) {
   if (!a.state_in.empty()) o.resume = loadState(a.state_in, "--state-in");
   return o;
 }
+
+namespace {
 
 // What a run writes besides the report: the estimate after every time (timeseries.csv) and a
 // sample of the reports for the map, every `stride`-th, the stride doubling whenever the
@@ -216,16 +226,6 @@ struct Outputs {
     stride *= 2;
   }
 };
-
-// The reorder window of a live feed and what it did.
-nlohmann::ordered_json reorderJson(const pipeline::ReorderFeed& r) {
-  const pipeline::ReorderFeed::Counts& c = r.counts();
-  return {{"max_latency_s", r.maxLatency()},
-          {"items", c.items},
-          {"reordered", c.reordered},
-          {"late", c.late},
-          {"forced", c.forced}};
-}
 
 std::string reorderText(const pipeline::ReorderFeed& r) {
   const pipeline::ReorderFeed::Counts& c = r.counts();

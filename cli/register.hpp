@@ -4,7 +4,13 @@
 
 #include <CLI/CLI.hpp>
 
+#include <nlohmann/json.hpp>
 #include <string>
+
+#include "radreg/engine/error.hpp"
+#include "radreg/pipeline/feed.hpp"
+#include "radreg/pipeline/registration.hpp"
+#include "radreg/pipeline/sites.hpp"
 
 namespace radreg::cli {
 
@@ -23,6 +29,18 @@ struct RegisterArgs {
 
 /// Adds the subcommand's options to `reg`, stored in `args`.
 void addRegisterOptions(CLI::App& reg, RegisterArgs& args);
+// Shared with `serve`, which takes the same registration options.
+/// An error of the library's registration under the option the user typed.
+InputError underRegisterOption(const InputError& e);
+/// A state file read for `option` (--state-in, --prior-from, --state).
+pipeline::PipelineState loadState(const std::string& path, const char* option);
+/// The sites' network with the process noise of `args`.
+pipeline::Network networkOf(const pipeline::Sites& sites, const RegisterArgs& args);
+/// The registration's options (estimator, fusion, window, checks, association, states).
+pipeline::RegistrationOptions registrationOptions(const RegisterArgs& args);
+/// The reorder window of a live feed and what it did.
+nlohmann::ordered_json reorderJson(const pipeline::ReorderFeed& r);
+
 /// Runs it. Throws InputError (exit 2) naming the option, file, line or field of bad input,
 /// OutputError (exit 3) for an output that cannot be written.
 void runRegister(RegisterArgs args);

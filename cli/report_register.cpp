@@ -355,6 +355,7 @@ ordered_json registerGeometryJson(const pipeline::Pipeline& p, const BiasEstimat
       radars.push_back(
           {{"id", sites[r].id},
            {"position_m", {sites[r].position[0], sites[r].position[1], sites[r].position[2]}},
+           {"max_range_m", sites[r].max_range_m},
            {"reference", r < p.network().priors.size() && p.network().priors[r].reference}});
   // Each sampled plot as it came (raw, in the sites' atmosphere) and compensated, and its radar.
   ordered_json points = ordered_json::array(), raw = ordered_json::array(),

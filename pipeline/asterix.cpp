@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <functional>
 #include <initializer_list>
 #include <optional>
 #include <sstream>
@@ -283,8 +284,8 @@ Cat021Report adsbOfEdition2(Cursor& c) {
 
 }  // namespace
 
-Decoded decode(std::span<const std::uint8_t> bytes, const std::string& source) {
-  Decoded out;
+void detail::forEachBlock(std::span<const std::uint8_t> bytes, const std::string& source,
+                          const std::function<void(int, std::size_t, std::size_t)>& use) {
   std::size_t pos = 0;
   while (pos < bytes.size()) {
     if (bytes.size() - pos < 3) {
@@ -303,6 +304,23 @@ Decoded decode(std::span<const std::uint8_t> bytes, const std::string& source) {
                            " octets left)");
       throw InputError("asterix", os.str(), InputError::Verbatim{});
     }
+    use(cat, pos, len);
+    pos += len;
+  }
+}
+
+std::vector<std::span<const std::uint8_t>> dataBlocks(std::span<const std::uint8_t> bytes,
+                                                      const std::string& source) {
+  std::vector<std::span<const std::uint8_t>> out;
+  forEachBlock(bytes, source, [&](int, std::size_t pos, std::size_t len) {
+    out.push_back(bytes.subspan(pos, len));
+  });
+  return out;
+}
+
+Decoded decode(std::span<const std::uint8_t> bytes, const std::string& source) {
+  Decoded out;
+  forEachBlock(bytes, source, [&](int cat, std::size_t pos, std::size_t len) {
     ++out.blocks;
     if (cat != 48 && cat != 21 && cat != 34 && cat != 1 && cat != 2) {
       out.order.push_back({pos, cat, -1});
@@ -310,8 +328,7 @@ Decoded decode(std::span<const std::uint8_t> bytes, const std::string& source) {
       SkippedCategory& skipped = out.skipped[cat];
       ++skipped.blocks;
       skipped.octets += static_cast<std::int64_t>(len);
-      pos += len;
-      continue;
+      return;
     }
     Cursor c(bytes, pos + 3, pos + len, source, cat);
     while (!c.done()) {
@@ -340,8 +357,7 @@ Decoded decode(std::span<const std::uint8_t> bytes, const std::string& source) {
       }
       out.order.push_back({at, cat, index});
     }
-    pos += len;
-  }
+  });
   return out;
 }
 

@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "radreg/engine/error.hpp"
+#include "radreg/pipeline/cat063.hpp"
 
 namespace radreg::pipeline::asterix {
 
@@ -110,7 +111,47 @@ Octets timeOfDay(const char* field, double t) {
   return o;
 }
 
+// I063/080 and I063/090: the gain (16 bits, 1e-5) then the bias (16 bits, 1/128 NM).
+Octets rangeGainBias(const char* gain_field, const char* bias_field, const RangeGainBias& v) {
+  Octets o = signedItem(gain_field, v.gain, 1e-5, 16, 2);
+  const Octets b = signedItem(bias_field, v.bias_m / 1852.0, 1.0 / 128.0, 16, 2);
+  o.insert(o.end(), b.begin(), b.end());
+  return o;
+}
+constexpr double kCat063AngleLsbRad = 2.0 * kPi / 65536.0;
+
 }  // namespace
+
+std::vector<std::uint8_t> encodeCat063(std::span<const Cat063Record> records) {
+  std::vector<Octets> out;
+  for (const Cat063Record& r : records) {
+    std::vector<std::pair<int, Octets>> items;
+    items.push_back({1, {r.data_source.sac, r.data_source.sic}});
+    if (r.service) items.push_back({2, {*r.service}});
+    items.push_back({3, timeOfDay("I063/030", r.time_of_day_s)});
+    items.push_back({4, {r.sensor.sac, r.sensor.sic}});
+    // I063/060: CON (2 bits), PSR, SSR, then MDS, ADS, MLT GO, and no extension.
+    items.push_back(
+        {5,
+         {static_cast<std::uint8_t>((static_cast<unsigned>(r.connection) << 6) |
+                                    (r.psr_nogo ? 0x20 : 0) | (r.ssr_nogo ? 0x10 : 0))}});
+    if (r.time_bias_s)
+      items.push_back({6, signedItem("I063/070", *r.time_bias_s * 1e3, 1.0, 16, 2)});
+    if (r.ssr_range)
+      items.push_back({7, rangeGainBias("I063/080 gain", "I063/080 bias_m", *r.ssr_range)});
+    if (r.ssr_azimuth_rad)
+      items.push_back({8, signedItem("I063/081", *r.ssr_azimuth_rad, kCat063AngleLsbRad, 16, 2)});
+    if (r.psr_range)
+      items.push_back({9, rangeGainBias("I063/090 gain", "I063/090 bias_m", *r.psr_range)});
+    if (r.psr_azimuth_rad)
+      items.push_back({10, signedItem("I063/091", *r.psr_azimuth_rad, kCat063AngleLsbRad, 16, 2)});
+    if (r.psr_elevation_rad)
+      items.push_back(
+          {11, signedItem("I063/092", *r.psr_elevation_rad, kCat063AngleLsbRad, 16, 2)});
+    out.push_back(record(items));
+  }
+  return blocks(63, out);
+}
 
 std::vector<std::uint8_t> encodeCat048(std::span<const Cat048Plot> plots) {
   std::vector<Octets> records;

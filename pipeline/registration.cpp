@@ -103,11 +103,14 @@ Pipeline& Registration::start(bool labelled, bool together) {
 }
 
 void Registration::feed(Feed& feed, const std::function<void(const Pipeline&)>& on_time,
-                        const std::function<void(const RadarScan&)>& on_scan) {
+                        const std::function<void(const RadarScan&)>& on_scan,
+                        const std::function<void(Pipeline&)>& on_batch_complete) {
   if (!pipeline_) throw Error("Registration::feed: start() was not called");
   Pipeline& p = *pipeline_;
   FeedItem item;
   while (feed.next(item)) {
+    if (on_batch_complete && p.pendingTime() && item.time_s > *p.pendingTime())
+      on_batch_complete(p);
     const double before = p.time();
     if (item.scan) {
       p.addRadarScan(*item.scan);

@@ -1,14 +1,18 @@
 #!/usr/bin/env bash
 # The checks beyond the default tests, each in a build folder of its own:
 #   scripts/check.sh asan   the unit and CLI tests under AddressSanitizer + UndefinedBehaviorSanitizer,
-#                           built with clang and libFuzzer's coverage, with the fuzz targets
+#                           built with clang and libFuzzer's coverage, with the fuzz targets, and
+#                           with shared libraries (-DBUILD_SHARED_LIBS=ON): every library must
+#                           link what it uses itself
 #   scripts/check.sh tsan   the tests that run on several threads under ThreadSanitizer (the
 #                           campaign's runs on two threads among them)
 #   scripts/check.sh fuzz   every fuzz target for FUZZ_SECONDS (default 30) with clang's libFuzzer,
 #                           two at a time, in the asan stage's build (built there if absent)
 #   scripts/check.sh shared the libraries and the tool built shared (-DBUILD_SHARED_LIBS=ON), installed,
 #                           and the install tests: the consumers and the installed radreg against
-#                           them (the unit tests run in the default and asan builds)
+#                           them. Not in the CI: the asan stage checks the shared libraries'
+#                           linkage and the default build's tests install the static package; this
+#                           one adds the shared package's install, for a release
 # Run scripts/setup.sh first (it installs the compilers and libraries). Exit status: 0 when clean.
 set -euo pipefail
 
@@ -31,10 +35,12 @@ asan_targets() {
   for f in "${fuzzers[@]}"; do echo "fuzz_${f}_regressions"; echo "fuzz_$f"; done
 }
 # One clang build serves the sanitized tests and the fuzz targets: its libraries carry ASan,
-# UBSan and libFuzzer's coverage (-DRADREG_FUZZ=ON), so they are compiled once for both.
+# UBSan and libFuzzer's coverage (-DRADREG_FUZZ=ON), so they are compiled once for both. They
+# are shared libraries, so that the same build checks what a shared build needs (a library
+# that uses another's symbols without linking it fails here) at no extra compile.
 buildAsan() {
   dir=$here/build-asan
-  CC=clang CXX=clang++ configure "$dir" -DRADREG_FUZZ=ON \
+  CC=clang CXX=clang++ configure "$dir" -DRADREG_FUZZ=ON -DBUILD_SHARED_LIBS=ON \
     -DRADREG_FUZZ_SECONDS="${FUZZ_SECONDS:-30}"
   mapfile -t targets < <(asan_targets)
   cmake --build "$dir" -j "$jobs" --target "${targets[@]}" 2>&1 | grep -E " error|Error" || true

@@ -6,6 +6,7 @@
 
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <span>
 #include <sstream>
 #include <string>
@@ -203,6 +204,12 @@ void readRecord(Cursor& c, const std::array<Item, N>& uap, Use use) {
   }
   if (!any) c.fail("an FSPEC with no item");
 }
+
+/// Calls `use(category, offset, length)` for every data block of `bytes` in order. Throws
+/// InputError naming `source` and the byte of a block header cut short or a length under 4 or
+/// past the end.
+void forEachBlock(std::span<const std::uint8_t> bytes, const std::string& source,
+                  const std::function<void(int, std::size_t, std::size_t)>& use);
 
 /// CAT034 and CAT002 (service messages) and CAT001 (legacy plots) records, decoded in
 /// asterix_service.cpp. A CAT001 track (I001/020 TYP 1) is walked and returned as none.

@@ -106,6 +106,12 @@ struct Decoded {
 /// runs past the block, an FSPEC bit for an item the UAP does not have, a truncated file).
 Decoded decode(std::span<const std::uint8_t> bytes, const std::string& source);
 
+/// The data blocks of a raw concatenation, each as its octets (header included). Throws
+/// InputError naming `source` and the byte of a header cut short or a length under 4 or past
+/// the end.
+std::vector<std::span<const std::uint8_t>> dataBlocks(std::span<const std::uint8_t> bytes,
+                                                      const std::string& source);
+
 /// Data blocks holding `plots` (and `reports`): each block at most 65523 octets (so that it
 /// fits a final envelope). The values are rounded to the format's resolution; a range of 256 NM
 /// or more is written as I048/040's largest value with the Extended Range Report in I048/RE.

@@ -324,6 +324,11 @@ class Pipeline {
   const PipelineCounts& counts() const { return counts_; }
   /// Time of the last batch processed (-inf before the first).
   double time() const { return last_time_; }
+  /// The time of the batch being collected (reports of one time wait for the rest of their
+  /// time), or none.
+  std::optional<double> pendingTime() const {
+    return pending_batch_ ? std::optional<double>(pending_time_) : std::nullopt;
+  }
 
   /// Processes what is buffered (flush()) and returns the state: the estimators', and on the
   /// tracked path the local trackers' and the front end's. Take it before finish(), which

@@ -57,9 +57,14 @@ class Registration {
   Pipeline& start(bool labelled, bool together);
   /// Feeds every item of `feed` in its order, calling `on_time(pipeline)` whenever the
   /// pipeline's time has moved on (it has then decided everything before it) and
-  /// `on_scan(scan)` for every radar scan, as given to the pipeline. Needs start().
+  /// `on_scan(scan)` for every radar scan, as given to the pipeline. `on_batch_complete`, if
+  /// given, is called before an item later than the batch being collected is added: that
+  /// batch is then complete, so a Pipeline::state() taken there (which processes it) changes
+  /// nothing of the run, as one taken in on_time, on a batch still collecting, would. Needs
+  /// start().
   void feed(Feed& feed, const std::function<void(const Pipeline&)>& on_time = {},
-            const std::function<void(const RadarScan&)>& on_scan = {});
+            const std::function<void(const RadarScan&)>& on_scan = {},
+            const std::function<void(Pipeline&)>& on_batch_complete = {});
   /// start(feed.labelled(), together), then feed(feed, ...).
   void run(Feed& feed, bool together, const std::function<void(const Pipeline&)>& on_time = {},
            const std::function<void(const RadarScan&)>& on_scan = {});

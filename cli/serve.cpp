@@ -152,8 +152,9 @@ struct Publisher {
     return doc;
   }
 
-  // ok, or degraded naming each radar and why: a diverged estimator, the network checks'
-  // alarms (the radars they withhold), components not observable yet.
+  // ok; starting while no estimated component is observable; else degraded, naming each radar
+  // and why: a diverged estimator, the network checks' alarms (the radars they withhold), a
+  // component the data do not determine.
   std::pair<ordered_json, bool> health(const pipeline::Pipeline& p, const BiasEstimate& e,
                                        const pipeline::NetworkDiagnostics& diag,
                                        const ordered_json& doc) const {
@@ -166,18 +167,21 @@ struct Publisher {
     for (RadarIndex r : diag.withheld)
       problems.push_back({{"radar", sites[static_cast<std::size_t>(r)].id},
                           {"reason", "withheld by the network checks' alarms"}});
-    bool any_observable = false;
+    // Of the estimated components (a reference radar has none): observable or not.
+    int observable = 0, unobservable = 0;
     for (const ordered_json& jr : doc["radars"]) {
+      if (jr.contains("estimated") && jr["estimated"].empty()) continue;
       for (const auto& [k, v] : jr["observable"].items()) {
-        any_observable = any_observable || v.get<bool>();
+        ++(v.get<bool>() ? observable : unobservable);
         if (!v.get<bool>())
-          problems.push_back({{"radar", jr["id"]}, {"reason", k + " not observable yet"}});
+          problems.push_back({{"radar", jr["id"]}, {"reason", k + " not observable"}});
       }
     }
     const bool diverged = e.status == SolveStatus::kDiverged;
-    const std::string status = !any_observable                        ? "starting"
-                               : (diverged || !diag.withheld.empty()) ? "degraded"
-                                                                      : "ok";
+    const std::string status = observable == 0 ? "starting"
+                               : (diverged || !diag.withheld.empty() || unobservable > 0)
+                                   ? "degraded"
+                                   : "ok";
     ordered_json h = {{"status", status},
                       {"time_s", p.time()},
                       {"publications", publications},
@@ -268,7 +272,8 @@ struct Publisher {
                         {"estimate", jr["estimate"]},
                         {"sigma", jr["sigma"]},
                         {"applied", jr["applied"]}});
-    return {{"time_s", doc["time_s"]},
+    return {{"seq", health["publications"]},
+            {"time_s", doc["time_s"]},
             {"unix_s", unix_s},
             {"status", health["status"]},
             {"radars", radars}};
@@ -283,9 +288,10 @@ struct Publisher {
     const double unix_s =
         std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
     doc["published_unix_s"] = unix_s;
-    auto [h, healthy] = health(p, e, diag, doc);
     ++publications;
+    auto [h, healthy] = health(p, e, diag, doc);
     service::Publication pub;
+    pub.sequence = publications;
     pub.history_entry = historyEntry(doc, h, unix_s).dump();
     pub.estimate_json = doc.dump();
     pub.health_json = h.dump();
@@ -341,6 +347,10 @@ void runServe(ServeArgs a) {
   auto writeState = [&] {  // Pipeline::state() is not const: the registration's own
     if (!a.state.empty()) writeFileAtomic(a.state, pipeline::stateToJson(reg->pipeline().state()));
   };
+  if (!r.state_in.empty())
+    std::cerr << "radreg serve: resumed from " << a.state << " (report time "
+              << reg->pipeline().time() << " s, " << reg->pipeline().counts().received
+              << " reports)\n";
   publish(reg->pipeline());  // what is known before any datagram (a resumed state's estimate)
   svc.start([](int sig) { g_signal = sig; });
   std::cerr << "radreg serve: http://" << a.http.substr(0, a.http.rfind(':')) << ":"

@@ -100,8 +100,9 @@ def main():
             s.sendto(block, (host, port))
             sent += 1
     took = time.monotonic() - start
-    print(f"sent {sent} datagrams in {took:.2f} s ({sent / max(took, 1e-9):.0f} per second)",
-          file=sys.stderr)
+    span = chosen[-1][0] - chosen[0][0] if chosen else 0.0
+    print(f"sent {sent} datagrams in {took:.2f} s ({sent / max(took, 1e-9):.0f} per second), "
+          f"{span:.2f} s of the recording", file=sys.stderr)
 
 
 def sent_in_lap(sent, n):

@@ -22,6 +22,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libopenmpi-dev openmpi-bin  # radreg campaign over MPI (mpirun -np P); built without it otherwise
   python3 python3-matplotlib
+  chromium  # the dashboard's browser test (headless)
   clang libclang-rt-14-dev  # scripts/check.sh: libFuzzer targets and clang's sanitizer runtimes
 )
 missing=()

@@ -27,6 +27,21 @@ const std::array<std::pair<const char*, const char*>, 3> kWebFiles = {
      {"dashboard.js", "text/javascript; charset=utf-8"},
      {"dashboard.css", "text/css; charset=utf-8"}}};
 
+// The whole number of `key` in the target's query ("/api/history?after=12"), or -1.
+std::int64_t queryNumber(const std::string& target, const std::string& key) {
+  const std::size_t q = target.find('?');
+  if (q == std::string::npos) return -1;
+  const std::string query = "&" + target.substr(q + 1);
+  const std::size_t at = query.find("&" + key + "=");
+  if (at == std::string::npos) return -1;
+  std::int64_t v = 0;
+  for (std::size_t i = at + key.size() + 2; i < query.size() && query[i] != '&'; ++i) {
+    if (query[i] < '0' || query[i] > '9' || v > 1'000'000'000'000) return -1;
+    v = 10 * v + (query[i] - '0');
+  }
+  return v;
+}
+
 class Session : public std::enable_shared_from_this<Session> {
  public:
   Session(Service::Impl& s, tcp::socket socket) : s_(s), stream_(std::move(socket)) {}
@@ -68,8 +83,10 @@ class Session : public std::enable_shared_from_this<Session> {
                   "application/json", p->health_json);
     }
     if (path == "/api/history") {
+      const std::int64_t after = queryNumber(std::string(req.target()), "after");
       std::string body = "[";
-      for (std::size_t i = 0; i < s_.history.size(); ++i) (body += i ? "," : "") += s_.history[i];
+      for (const auto& [seq, entry] : s_.history)
+        if (seq > after) (body += body.size() > 1 ? "," : "") += entry;
       return send(req, http::status::ok, "application/json", body + "]");
     }
     if (path == "/metrics")
@@ -107,7 +124,7 @@ class Session : public std::enable_shared_from_this<Session> {
     client->pending.push_back(std::make_shared<const std::string>(kHeader));
     if (!s_.history.empty())
       client->pending.push_back(std::make_shared<const std::string>(
-          "event: estimate\ndata: " + s_.history.back() + "\n\n"));
+          "event: estimate\ndata: " + s_.history.back().second + "\n\n"));
     s_.events.push_back(client);
     s_.writeEvents(client);
   }

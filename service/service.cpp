@@ -124,7 +124,7 @@ void Service::Impl::onPublish(std::shared_ptr<const Publication> p) {
   current = p;
   published_at = std::chrono::steady_clock::now();
   if (!p->history_entry.empty()) {
-    history.push_back(p->history_entry);
+    history.emplace_back(p->sequence, p->history_entry);
     while (history.size() > options.max_history) {
       history.pop_front();
       ++history_dropped;

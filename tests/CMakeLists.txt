@@ -91,6 +91,13 @@ if(TARGET radreg)
   target_link_libraries(network_checks_test PRIVATE nlohmann_json::nlohmann_json)
   target_compile_definitions(network_checks_test PRIVATE RADREG_TOOL="$<TARGET_FILE:radreg>")
   add_dependencies(network_checks_test radreg)
+  # radreg serve on loopback, and its dashboard in Chromium: screenshots in serve_test_output/.
+  radreg_test(serve_test cli)
+  target_link_libraries(serve_test PRIVATE nlohmann_json::nlohmann_json)
+  target_compile_definitions(serve_test PRIVATE RADREG_TOOL="$<TARGET_FILE:radreg>"
+                             RADREG_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                             RADREG_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/serve_test_output")
+  add_dependencies(serve_test radreg)
   radreg_test(hostile_input_test cli)
   target_compile_definitions(hostile_input_test PRIVATE RADREG_TOOL="$<TARGET_FILE:radreg>")
   add_dependencies(hostile_input_test radreg)

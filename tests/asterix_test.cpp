@@ -1,5 +1,6 @@
 #include "radreg/pipeline/asterix.hpp"
 #include "radreg/pipeline/asterix_recording.hpp"
+#include "radreg/pipeline/cat063.hpp"
 
 #include <gtest/gtest.h>
 
@@ -464,6 +465,156 @@ TEST(Asterix, NacpStandsForItsBound) {
   EXPECT_EQ(nacpOf(31.0), 8);
   EXPECT_EQ(nacpOf(2.0), 11);
   EXPECT_EQ(nacpOf(1e6), 0);
+}
+
+// ---- CAT063 ---------------------------------------------------------------------------------
+
+// Worked out by hand from the CAT063 specification (ed. 1.6, UAP and item layouts): service
+// SAC 0 SIC 1; time of day 3600.5 s = 460864 / 128 -> 07 08 40; sensor SAC 25 SIC 201; I063/060
+// CON 1 (degraded) -> 40; I063/070 -12 ms -> FF F4; I063/090 gain 2e-4 = 20 x 1e-5 -> 00 14 and
+// bias 0.0234375 NM = 3 / 128 NM (43.406 m) -> 00 03; I063/091 0.098876953125 deg = 18 x 360 / 2^16
+// -> 00 12; I063/092 -9 LSB -> FF F7.
+// FSPEC: FRN 1, 3, 4, 5, 6 (BC) + FX -> BD; FRN 9, 10, 11 -> 70.
+const Bytes kCat063Record = {0xBD, 0x70, 0x00, 0x01, 0x07, 0x08, 0x40, 0x19, 0xC9, 0x40,
+                             0xFF, 0xF4, 0x00, 0x14, 0x00, 0x03, 0x00, 0x12, 0xFF, 0xF7};
+constexpr double kLsbRad = 2.0 * kPi / 65536.0;
+
+Cat063Record handRecord() {
+  Cat063Record r;
+  r.data_source = {0, 1};
+  r.time_of_day_s = 3600.5;
+  r.sensor = {25, 201};
+  r.connection = Connection::kDegraded;
+  r.time_bias_s = -0.012;
+  r.psr_range = RangeGainBias{2e-4, 3.0 / 128.0 * 1852.0};
+  r.psr_azimuth_rad = 18 * kLsbRad;
+  r.psr_elevation_rad = -9 * kLsbRad;
+  return r;
+}
+
+TEST(Cat063, EncodesARecordAsTheSpecificationLaysItOut) {
+  const Cat063Record r = handRecord();
+  EXPECT_EQ(encodeCat063(std::span<const Cat063Record>(&r, 1)), block(63, kCat063Record));
+}
+
+TEST(Cat063, DecodesTheHandWorkedRecord) {
+  const std::vector<Cat063Record> got = decodeCat063(block(63, kCat063Record), "t");
+  ASSERT_EQ(got.size(), 1u);
+  const Cat063Record& r = got[0];
+  EXPECT_EQ(r.data_source.sac, 0);
+  EXPECT_EQ(r.data_source.sic, 1);
+  EXPECT_DOUBLE_EQ(r.time_of_day_s, 3600.5);
+  EXPECT_EQ(r.sensor.sac, 25);
+  EXPECT_EQ(r.sensor.sic, 201);
+  EXPECT_EQ(r.connection, Connection::kDegraded);
+  EXPECT_FALSE(r.psr_nogo);
+  ASSERT_TRUE(r.time_bias_s && r.psr_range && r.psr_azimuth_rad && r.psr_elevation_rad);
+  EXPECT_NEAR(*r.time_bias_s, -0.012, 1e-12);
+  EXPECT_NEAR(r.psr_range->gain, 2e-4, 1e-12);
+  EXPECT_NEAR(r.psr_range->bias_m, 3.0 / 128.0 * 1852.0, 1e-9);
+  EXPECT_NEAR(*r.psr_azimuth_rad, 18 * kLsbRad, 1e-15);
+  EXPECT_NEAR(*r.psr_elevation_rad, -9 * kLsbRad, 1e-15);
+  EXPECT_FALSE(r.ssr_range || r.ssr_azimuth_rad);
+}
+
+// Random values in the format's range come back within half a least significant bit.
+TEST(Cat063, RoundTripsWithinHalfALeastSignificantBit) {
+  const std::uint32_t seed = 63;
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  std::vector<Cat063Record> in;
+  for (int i = 0; i < 200; ++i) {
+    Cat063Record r;
+    r.sensor = {static_cast<std::uint8_t>(i % 256), static_cast<std::uint8_t>(i / 3)};
+    r.time_of_day_s = 43200.0 + 40000.0 * u(rng);
+    r.connection = static_cast<Connection>(i % 4);
+    r.ssr_nogo = i % 2 == 0;
+    RangeGainBias rg{3e-1 * u(rng), 400e3 * u(rng)};
+    if (i % 2 == 0) {
+      r.ssr_range = rg;
+      r.ssr_azimuth_rad = 3.1 * u(rng);
+    } else {
+      r.psr_range = rg;
+      r.psr_azimuth_rad = 3.1 * u(rng);
+      r.psr_elevation_rad = 0.5 * u(rng);
+      r.time_bias_s = 30.0 * u(rng);
+    }
+    in.push_back(r);
+  }
+  const std::vector<Cat063Record> out = decodeCat063(encodeCat063(in), "t");
+  ASSERT_EQ(out.size(), in.size()) << "seed " << seed;
+  const double range_lsb = 1852.0 / 128.0;
+  for (std::size_t i = 0; i < in.size(); ++i) {
+    SCOPED_TRACE("record " + std::to_string(i) + ", seed " + std::to_string(seed));
+    const Cat063Record &a = in[i], &b = out[i];
+    EXPECT_EQ(b.sensor.sac, a.sensor.sac);
+    EXPECT_EQ(b.sensor.sic, a.sensor.sic);
+    EXPECT_EQ(b.connection, a.connection);
+    EXPECT_EQ(b.ssr_nogo, a.ssr_nogo);
+    EXPECT_NEAR(b.time_of_day_s, a.time_of_day_s, 0.5 / 128.0 + 1e-9);
+    const auto& ra = a.ssr_range ? a.ssr_range : a.psr_range;
+    const auto& rb = a.ssr_range ? b.ssr_range : b.psr_range;
+    ASSERT_TRUE(rb.has_value());
+    EXPECT_NEAR(rb->gain, ra->gain, 0.5e-5 + 1e-12);
+    EXPECT_NEAR(rb->bias_m, ra->bias_m, 0.5 * range_lsb + 1e-9);
+    const auto& aa = a.ssr_range ? a.ssr_azimuth_rad : a.psr_azimuth_rad;
+    const auto& ab = a.ssr_range ? b.ssr_azimuth_rad : b.psr_azimuth_rad;
+    ASSERT_TRUE(ab.has_value());
+    EXPECT_NEAR(*ab, *aa, 0.5 * kLsbRad + 1e-12);
+    if (a.psr_elevation_rad) {
+      ASSERT_TRUE(b.psr_elevation_rad && b.time_bias_s);
+      EXPECT_NEAR(*b.psr_elevation_rad, *a.psr_elevation_rad, 0.5 * kLsbRad + 1e-12);
+      EXPECT_NEAR(*b.time_bias_s, *a.time_bias_s, 0.5e-3 + 1e-12);
+    }
+  }
+}
+
+TEST(Cat063, AValueTheFormatCannotCarryIsRefusedNamingTheItem) {
+  Cat063Record r = handRecord();
+  r.psr_range->bias_m = 300.0 * 1852.0;  // past 256 NM
+  try {
+    encodeCat063(std::span<const Cat063Record>(&r, 1));
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.field(), "I063/090 bias_m");
+  }
+  r = handRecord();
+  r.psr_azimuth_rad = 3.2;  // past 180 deg
+  EXPECT_THROW(encodeCat063(std::span<const Cat063Record>(&r, 1)), InputError);
+}
+
+TEST(Cat063, AMalformedRecordIsNamedByItsByteAndItem) {
+  Bytes cut = block(63, kCat063Record);
+  cut.resize(cut.size() - 1);
+  cut[2] = static_cast<std::uint8_t>(cut.size());  // a block that ends inside I063/092
+  try {
+    decodeCat063(cut, "feed");
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("I063/092"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("feed: byte"), std::string::npos) << e.what();
+  }
+  // FRN 12 is spare: its FSPEC bit is an error.
+  Bytes spare = kCat063Record;
+  spare[1] |= 0x02;
+  EXPECT_THROW(decodeCat063(block(63, spare), "feed"), InputError);
+  // Without I063/050 a record tells of no sensor.
+  const Bytes no_sensor = {0xA0, 0x00, 0x01, 0x07, 0x08, 0x40};
+  try {
+    decodeCat063(block(63, no_sensor), "feed");
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("I063/050"), std::string::npos) << e.what();
+  }
+}
+
+TEST(Cat063, BlocksOfOtherCategoriesAreSkippedAndCounted) {
+  Bytes bytes = block(48, kPlotRecord);
+  const Bytes c63 = block(63, kCat063Record);
+  bytes.insert(bytes.end(), c63.begin(), c63.end());
+  std::int64_t others = -1;
+  EXPECT_EQ(decodeCat063(bytes, "t", &others).size(), 1u);
+  EXPECT_EQ(others, 1);
 }
 
 }  // namespace

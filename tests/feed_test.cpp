@@ -1,7 +1,9 @@
 #include "radreg/pipeline/feed.hpp"
+#include "radreg/pipeline/datagram_feed.hpp"
 
 #include <gtest/gtest.h>
 
+#include <sstream>
 #include <utility>
 #include <vector>
 
@@ -116,6 +118,98 @@ TEST(ReorderFeed, RefusesAWindowThatIsNotASpanOfTime) {
     }
   }
   EXPECT_THROW(ReorderFeed(source, 1.0, 0), InputError);
+}
+
+// ---- DatagramFeed ---------------------------------------------------------------------------
+
+// Datagrams given in order (a socket's queue as it fills).
+class ListSource final : public DatagramSource {
+ public:
+  explicit ListSource(std::vector<std::vector<std::uint8_t>> d) : d_(std::move(d)) {}
+  bool pop(Datagram& out) override {
+    if (at_ == d_.size()) return false;
+    out = {static_cast<double>(at_), d_[at_++]};
+    return true;
+  }
+
+ private:
+  std::vector<std::vector<std::uint8_t>> d_;
+  std::size_t at_ = 0;
+};
+
+// Two flat radars (SAC/SIC 1/1 and 1/2) and their plots over three scans, each radar's scan in
+// a data block of its own.
+std::vector<RadarSite> twoSites() {
+  const Vec3 sigma(50.0, 1e-3, 1e-3);
+  return {RadarSite{"A", Vec3(0.0, 0.0, 0.0), sigma}, RadarSite{"B", Vec3(30e3, 0.0, 0.0), sigma}};
+}
+const std::vector<AsterixSource> kTwoSources = {{1, 1}, {1, 2}};
+
+std::vector<std::vector<std::uint8_t>> scanBlocks() {
+  std::vector<std::vector<std::uint8_t>> out;
+  for (int scan = 0; scan < 3; ++scan)
+    for (std::uint8_t sic = 1; sic <= 2; ++sic) {
+      std::vector<asterix::Cat048Plot> plots;
+      for (std::uint32_t a = 1; a <= 3; ++a) {
+        asterix::Cat048Plot p;
+        p.sac = 1;
+        p.sic = sic;
+        p.time_of_day_s = 100.0 + 4.0 * scan + 0.5 * sic;
+        p.type = 5;
+        p.range_m = 20e3 + 5e3 * a;
+        p.azimuth_rad = 0.3 * a;
+        p.height_m = 3000.0 + 500.0 * a;
+        p.aircraft_address = 0xABC000 + a;
+        plots.push_back(p);
+      }
+      out.push_back(asterix::encodeCat048(plots));
+    }
+  return out;
+}
+
+// The same blocks give the same items whether they come as datagrams or in a stream.
+TEST(DatagramFeed, GivesTheItemsOfTheStreamFeedOnTheSameBlocks) {
+  const auto blocks = scanBlocks();
+  std::string stream;
+  for (const auto& b : blocks) stream.append(b.begin(), b.end());
+  std::istringstream in(stream);
+  AsterixStreamFeed reference(in, "s", twoSites(), kTwoSources, nullptr, asterix::Framing::kRaw);
+  ListSource source(blocks);
+  DatagramFeed feed(source, "udp", twoSites(), kTwoSources, nullptr);
+  const std::vector<FeedItem> want = drain(reference), got = drain(feed);
+  ASSERT_EQ(got.size(), want.size());
+  ASSERT_EQ(got.size(), 6u);
+  for (std::size_t i = 0; i < got.size(); ++i) {
+    ASSERT_TRUE(got[i].scan && want[i].scan);
+    EXPECT_EQ(got[i].time_s, want[i].time_s);
+    EXPECT_EQ(got[i].scan->radar, want[i].scan->radar);
+    EXPECT_EQ(got[i].scan->labels, want[i].scan->labels);
+    ASSERT_EQ(got[i].scan->reports.size(), want[i].scan->reports.size());
+    for (std::size_t k = 0; k < got[i].scan->reports.size(); ++k)
+      EXPECT_EQ(got[i].scan->reports[k].polar, want[i].scan->reports[k].polar);
+  }
+  EXPECT_EQ(feed.datagramCounts().datagrams, 6);
+  EXPECT_EQ(feed.datagramCounts().blocks, 6);
+  EXPECT_EQ(feed.counts().plots_used, 18);
+}
+
+// A datagram of two blocks is read block by block; a malformed one is counted with its reason
+// and the feed goes on with the next.
+TEST(DatagramFeed, AMalformedDatagramIsCountedAndTheFeedGoesOn) {
+  auto blocks = scanBlocks();
+  std::vector<std::uint8_t> two = blocks[0];
+  two.insert(two.end(), blocks[1].begin(), blocks[1].end());
+  std::vector<std::uint8_t> cut = blocks[2];
+  cut.resize(cut.size() - 4);  // its length says 4 octets more than came
+  ListSource source({two, cut, {0x30}, blocks[3]});
+  DatagramFeed feed(source, "udp", twoSites(), kTwoSources, nullptr);
+  const std::vector<FeedItem> got = drain(feed);
+  EXPECT_EQ(got.size(), 3u);
+  const DatagramCounts& c = feed.datagramCounts();
+  EXPECT_EQ(c.datagrams, 4);
+  EXPECT_EQ(c.malformed, 2);
+  EXPECT_NE(c.last_malformed.find("udp (datagram 3)"), std::string::npos) << c.last_malformed;
+  EXPECT_EQ(feed.counts().plots_used, 9);
 }
 
 }  // namespace

@@ -77,7 +77,7 @@ class Service::Impl {
   // The publication served, and the history of the dashboard's charts.
   std::shared_ptr<const Publication> current;
   std::chrono::steady_clock::time_point published_at;
-  std::deque<std::string> history;
+  std::deque<std::pair<std::int64_t, std::string>> history;  // sequence, entry
   std::int64_t history_dropped = 0;
   std::list<std::shared_ptr<EventClient>> events;
   void onPublish(std::shared_ptr<const Publication> p);

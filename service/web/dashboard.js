@@ -1,5 +1,8 @@
-// The radreg dashboard: the service's own JSON (/api/estimate, /api/health, /api/history) and
-// its event stream (/api/events), drawn by hand in SVG. It asks nothing of any other host.
+// The radreg dashboard: the service's own JSON (/api/estimate, /api/health, /api/history),
+// drawn by hand in SVG. It asks for what is new every second (/api/history?after=N) and holds no
+// request open, so that a browser's idle detection (and a headless test) sees the page settle;
+// programs that want a push use the event stream, /api/events. It asks nothing of any other
+// host.
 "use strict";
 
 const COLOURS = ["#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e", "#8c564b", "#e377c2", "#17becf"];
@@ -53,17 +56,19 @@ function drawEstimate(doc) {
   for (const r of doc.radars) {
     const row = el("tr", { "data-radar": r.id });
     row.append(el("td", {}, r.id));
+    // A reference radar is declared bias-free: nothing of it is estimated.
+    const reference = Array.isArray(r.estimated) && r.estimated.length === 0;
     let applied = [];
     for (const k of keys) {
       if (!(k in r.estimate)) { row.append(el("td", {}, "")); continue; }
       const v = r.estimate[k], s = r.sigma[k];
       const cell = el("td", { "data-key": k }, v === null ? "not observable" : format(k, v) + " ± " + format(k, s));
       const name = nameOf(k, r.applied);
-      cell.className = r.applied[name] ? "yes" : "no";
+      cell.className = reference ? "" : r.applied[name] ? "yes" : "no";
       if (r.applied[name]) applied.push(name);
       row.append(cell);
     }
-    row.append(el("td", {}, applied.length ? applied.join(", ") : "none"));
+    row.append(el("td", {}, reference ? "reference" : applied.length ? applied.join(", ") : "none"));
     body.append(row);
   }
   document.getElementById("clock").textContent =
@@ -171,14 +176,26 @@ async function refresh() {
   document.body.dataset.ready = "1";
 }
 
+const POLL_MS = 1000;
+
+async function poll() {
+  try {
+    const after = history.length ? history[history.length - 1].seq : -1;
+    const entries = await fetch("api/history?after=" + after).then(r => r.json());
+    if (entries.length) {
+      history.push(...entries);
+      await refresh();
+    }
+  } catch (e) {
+    document.getElementById("status").textContent = "service unreachable";
+    document.getElementById("status").className = "badge degraded";
+  }
+  setTimeout(poll, POLL_MS);
+}
+
 async function start() {
   history = await fetch("api/history").then(r => r.json());
   await refresh();
-  const events = new EventSource("api/events");
-  events.addEventListener("estimate", e => {
-    const entry = JSON.parse(e.data);
-    if (!history.length || history[history.length - 1].unix_s !== entry.unix_s) history.push(entry);
-    refresh();
-  });
+  setTimeout(poll, POLL_MS);
 }
 start();

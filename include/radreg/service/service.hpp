@@ -68,9 +68,10 @@ struct Publication {
   std::string health_json;    ///< GET /api/health (200 when healthy, else 503)
   bool healthy = true;
   std::string metrics;  ///< GET /metrics, Prometheus text; the service adds its own lines
-  /// One JSON object, appended to GET /api/history (a JSON array) and sent on the event
-  /// stream (GET /api/events) as an `estimate` event.
+  /// One JSON object, appended to GET /api/history (a JSON array; ?after=N: the entries of
+  /// sequence past N) and sent on the event stream (GET /api/events) as an `estimate` event.
   std::string history_entry;
+  std::int64_t sequence = 0;  ///< This publication's number, 1, 2, ...
   /// Data blocks of CAT063, sent to ServiceOptions::cat063 one block per datagram.
   std::vector<std::uint8_t> cat063;
 };

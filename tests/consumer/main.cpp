@@ -2,6 +2,7 @@
 // of a nearly noise-free simulation are recovered.
 #include <radreg/engine/pairwise_estimator.hpp>
 #include <radreg/pipeline/pipeline.hpp>
+#include <radreg/service/service.hpp>
 #include <radreg/sim/scenario.hpp>
 #include <radreg/sim/simulator.hpp>
 
@@ -64,5 +65,15 @@ int main() {
   const BiasEstimate pe = p.estimate();
   for (int i = 0; i < err.size(); ++i) ok = ok && pe.mean[i] == e.mean[i];
   std::printf("through the pipeline: %s\n", pe.briefReport().c_str());
+  // The service's sockets on free loopback ports, opened and closed.
+  service::ServiceOptions so;
+  so.udp = {service::parseEndpoint("127.0.0.1:0", "udp")};
+  so.http = service::parseEndpoint("127.0.0.1:0", "http");
+  service::Service svc(so);
+  svc.start();
+  const std::uint16_t udp = svc.udpPorts().at(0), http = svc.httpPort();
+  ok = ok && udp != 0 && http != 0;
+  svc.stop();
+  std::printf("service: udp port %u, http port %u\n", unsigned{udp}, unsigned{http});
   return ok ? 0 : 1;
 }

@@ -5,14 +5,17 @@
 #include <csignal>
 #include <deque>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <sstream>
 
 #include "asterix_input.hpp"
 #include "common.hpp"
 #include "output.hpp"
+#include "radreg/engine/compensation.hpp"
 #include "radreg/pipeline/cat063.hpp"
 #include "radreg/pipeline/datagram_feed.hpp"
+#include "radreg/pipeline/reports_csv.hpp"
 #include "radreg/pipeline/state_io.hpp"
 #include "radreg/service/service.hpp"
 #include "report.hpp"
@@ -56,6 +59,9 @@ void addServeOptions(CLI::App& cmd, ServeArgs& a) {
                  "Assumed horizontal white acceleration std of every target, m/s^2")
       ->capture_default_str();
   cmd.add_option("--web", a.web, "The dashboard's folder (default: the installed one)");
+  cmd.add_option("--compensated", a.compensated,
+                 "Append every report, with the estimate published when it came removed, to "
+                 "this CSV file (the reports format); whole rows, flushed at every publication");
   cmd.add_option("--max-queued", a.max_queued,
                  "Datagrams waiting for the registration at most; past it they are dropped "
                  "and counted")
@@ -123,6 +129,11 @@ struct Publisher {
   // The latest reports, for the dashboard's map.
   std::deque<Report> recent;
   std::int64_t publications = 0;
+  // --compensated: the reports with the estimate last published removed, as a tracker that
+  // applies each CAT063 as it comes would have them.
+  std::optional<std::ofstream> compensated;
+  std::optional<BiasEstimate> last_applied;
+  const pipeline::Pipeline* pipeline = nullptr;
 
   void scan(const pipeline::RadarScan& s) {
     for (Report r : s.reports) {
@@ -130,6 +141,20 @@ struct Publisher {
       recent.push_back(r);
       if (recent.size() > args.map_plots) recent.pop_front();
     }
+    if (!compensated || !pipeline) return;
+    pipeline::RadarScan c = s;
+    if (last_applied) {
+      for (Report& r : c.reports) {
+        r.radar = s.radar;
+        r.polar = pipeline->compensate(r, *last_applied);
+      }
+      c.time_s = compensatedTime(*last_applied, s.radar, s.time_s);
+    }
+    // Rows only: the header was written when the file was made.
+    std::ostringstream rows;
+    pipeline::writeReportsCsv(rows, {c}, pipeline->network().sites, true);
+    const std::string text = rows.str();
+    *compensated << text.substr(text.find('\n') + 1);
   }
 
   ordered_json document(const pipeline::Pipeline& p, const BiasEstimate& e,
@@ -303,8 +328,29 @@ struct Publisher {
       pub.cat063 = pipeline::asterix::encodeCat063(records);
     }
     service.publish(std::move(pub));
+    last_applied = e;
+    if (compensated) {
+      compensated->flush();
+      if (!*compensated)
+        throw OutputError("--compensated: writing " + args.compensated + " failed");
+    }
   }
 };
+
+// The --compensated file: appended to when it exists (a restart goes on), else made with the
+// reports format's header.
+void openCompensated(Publisher& p, const std::string& path, const pipeline::Pipeline& pl) {
+  if (path.empty()) return;
+  checkOutputFile(path, "--compensated");
+  const bool exists = std::filesystem::exists(path);
+  p.compensated.emplace(path, std::ios::app | std::ios::binary);
+  if (!*p.compensated) throw OutputError("--compensated: cannot open " + path);
+  if (!exists) {
+    std::ostringstream header;
+    pipeline::writeReportsCsv(header, {}, pl.network().sites, true);
+    *p.compensated << header.str();
+  }
+}
 
 volatile std::sig_atomic_t g_signal = 0;
 
@@ -343,7 +389,9 @@ void runServe(ServeArgs a) {
   const std::optional<pipeline::GeodeticFrame> frame = sites.frame();
   pipeline::DatagramFeed feed(svc, "udp", net.sites, sources, frame ? &*frame : nullptr);
   pipeline::ReorderFeed reorder(feed, r.max_latency_s, a.max_held);
-  Publisher publish{a, svc, feed, reorder, sources, self, {}, 0};
+  Publisher publish{a, svc, feed, reorder, sources, self, {}, 0, std::nullopt, std::nullopt};
+  publish.pipeline = &reg->pipeline();
+  openCompensated(publish, a.compensated, reg->pipeline());
   auto writeState = [&] {  // Pipeline::state() is not const: the registration's own
     if (!a.state.empty()) writeFileAtomic(a.state, pipeline::stateToJson(reg->pipeline().state()));
   };

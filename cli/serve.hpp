@@ -16,7 +16,7 @@ struct ServeArgs {
   /// The registration's options, as register takes them (the dynamic estimator, labels).
   RegisterArgs reg;
   std::vector<std::string> udp;
-  std::string http = "127.0.0.1:8063", cat063, state, web, sac_sic = "0/1";
+  std::string http = "127.0.0.1:8063", cat063, state, web, sac_sic = "0/1", compensated;
   double publish_s = 10.0;
   std::size_t max_queued = 65536, max_history = 2880, max_clients = 64, max_held = 100'000;
   std::size_t map_plots = 2000;

@@ -257,8 +257,10 @@ TEST(Serve, ALoopbackReplayAt100xGivesRegistersEstimateCountsEveryDatagramAndSen
   const Recording rec = recording(dir);
   const json want = registerOn(rec.file);
   UdpListener cat063;
-  Serve serve(dir, {"--publish-s", "0.5", "--cat063", "127.0.0.1:" + std::to_string(cat063.port()),
-                    "--state", (dir / "state.json").string()});
+  const fs::path compensated = dir / "compensated.csv";
+  Serve serve(dir,
+              {"--publish-s", "0.5", "--cat063", "127.0.0.1:" + std::to_string(cat063.port()),
+               "--state", (dir / "state.json").string(), "--compensated", compensated.string()});
   ASSERT_TRUE(serve.up()) << serve.err();
   const ToolResult sent = replay(rec.file, serve.udp(), {"--speed", "100"});
   ASSERT_EQ(sent.status, 0) << sent.out;
@@ -300,6 +302,14 @@ TEST(Serve, ALoopbackReplayAt100xGivesRegistersEstimateCountsEveryDatagramAndSen
   EXPECT_EQ(got["intake"]["received"], want["intake"]["received"]);
   EXPECT_EQ(got["intake"]["udp"]["decoded"].get<double>(), datagrams);
   expectSameEstimate(got, want, 0.1);
+  // Every report in the compensated stream, under the reports format's header.
+  std::ifstream rows(compensated);
+  std::string line;
+  std::getline(rows, line);
+  EXPECT_EQ(line, "time_s,radar,range_m,azimuth_deg,elevation_deg,target");
+  std::int64_t n = 0;
+  while (std::getline(rows, line)) ++n;
+  EXPECT_EQ(n, got["intake"]["received"].get<std::int64_t>());
 
   // The last CAT063 of each radar decodes to the final estimate, to the format's resolution.
   std::map<int, pipeline::asterix::Cat063Record> last;

@@ -11,8 +11,9 @@
    reached the socket, none was dropped, and the queue drained within 5 % of the sending time
    (plus 0.5 s) after the last one: the registration kept up rather than buffered the excess. Printed: plots per second at the highest sustained rate.
 3. Latency: at half that rate, with --max-latency-s 0 and --publish-s 0.05, the time from
-   sending a datagram to the first publication whose report time has reached it (/api/health
-   polled every 10 ms): median and 95th percentile.
+   sending a datagram to the first publication whose report time has reached it (the
+   publication's own wall-clock stamp; /api/health polled every 5 ms so that none is missed):
+   median and 95th percentile.
 4. Soak: the whole recording at the highest sustained rate, the service's resident memory
    (VmRSS) sampled every 0.5 s: at the start, the largest, and the last.
 
@@ -112,10 +113,10 @@ def send(blocks, port, rate, on_tick=None):
         if due > now:
             time.sleep(due - now)
         s.sendto(block, ("127.0.0.1", port))
-        times.append(time.monotonic())
-        if on_tick and times[-1] >= next_tick:
+        times.append(time.time())  # the wall clock, as the service stamps its publications
+        if on_tick and now >= next_tick:
             on_tick()
-            next_tick = times[-1] + 0.5
+            next_tick = now + 0.5
     return times
 
 
@@ -152,7 +153,7 @@ def sustained(tool, sites, work, blocks, rate):
 
 def latency(tool, sites, work, blocks, rate):
     serve = Serve(tool, sites, work, ["--publish-s", "0.05", "--max-latency-s", "0"])
-    samples = []  # (wall time, report time of the pipeline)
+    samples = []  # (the service's wall clock at publication, report time of the pipeline)
     try:
         import threading
         done = threading.Event()
@@ -160,9 +161,9 @@ def latency(tool, sites, work, blocks, rate):
         def poll():
             while not done.is_set():
                 h = json.loads(serve.get("/api/health"))
-                if h.get("time_s") is not None:
-                    samples.append((time.monotonic(), h["time_s"]))
-                time.sleep(0.01)
+                if h.get("time_s") is not None and (not samples or samples[-1][0] != h["published_unix_s"]):
+                    samples.append((h["published_unix_s"], h["time_s"]))
+                time.sleep(0.005)
         poller = threading.Thread(target=poll)
         poller.start()
         times = send(blocks, serve.udp, rate)
@@ -209,7 +210,7 @@ def main():
     p.add_argument("--radars", type=int, default=16)
     p.add_argument("--targets", type=int, default=800)
     p.add_argument("--duration-s", type=float, default=3600)
-    p.add_argument("--rates", default="500,1000,2000,4000,8000")
+    p.add_argument("--rates", default="250,500,750,1000,1500,2000,3000")
     p.add_argument("--out", default=None, help="keep the recording and logs here")
     a = p.parse_args()
     tool = os.path.join(a.build, "cli", "radreg")

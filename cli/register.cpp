@@ -24,6 +24,28 @@
 
 namespace radreg::cli {
 
+void addRegistrationTuning(CLI::App& cmd, RegisterArgs& a) {
+  cmd.add_option("--process-noise", a.process_noise,
+                 "dynamic: assumed horizontal white acceleration std of every target, m/s^2")
+      ->capture_default_str()
+      ->each([&a](const std::string&) { a.process_noise_given = true; });
+  cmd.add_option("--time-stamps", a.time_stamps,
+                 "How the radars stamp their reports: auto (told per radar: reports of one time "
+                 "spread in azimuth are a scan), scan (every report of a scan at its time) or "
+                 "plot (each at the time the beam passed it; the trackers take antenna "
+                 "revolutions)")
+      ->check(CLI::IsMember({"auto", "scan", "plot"}))
+      ->capture_default_str();
+  cmd.add_option("--checks", a.checks,
+                 "Network checks: components, edges, consistency, bias-change and fit alarms "
+                 "(auto: on for three radars or more; on; off)")
+      ->check(CLI::IsMember({"auto", "on", "off"}));
+  cmd.add_option("--window-s", a.window_s,
+                 "Information older than about this many seconds stops counting (drifting "
+                 "biases); 0: all counts")
+      ->capture_default_str();
+}
+
 void addRegisterOptions(CLI::App& reg, RegisterArgs& a) {
   reg.add_option("--sites", a.sites,
                  "Sites file (YAML or JSON): a radars list with a scenario's radar keys; a "
@@ -53,10 +75,6 @@ void addRegisterOptions(CLI::App& reg, RegisterArgs& a) {
   reg.add_option("--fusion", a.fusion, "pseudo: auto, pairwise, exact, graph or naive")
       ->check(CLI::IsMember({"auto", "pairwise", "exact", "graph", "naive"}))
       ->capture_default_str();
-  reg.add_option("--process-noise", a.process_noise,
-                 "dynamic: assumed horizontal white acceleration std of every target, m/s^2")
-      ->capture_default_str()
-      ->each([&a](const std::string&) { a.process_noise_given = true; });
   reg.add_option("--follow", a.follow,
                  "Print the estimate every this many seconds of report time as the reports "
                  "stream in (a live feed; a line of JSON each with --json)");
@@ -65,21 +83,7 @@ void addRegisterOptions(CLI::App& reg, RegisterArgs& a) {
                  "in time order (radars whose feeds lag or interleave); one later than that is "
                  "counted late and not used")
       ->capture_default_str();
-  reg.add_option("--time-stamps", a.time_stamps,
-                 "How the radars stamp their reports: auto (told per radar: reports of one time "
-                 "spread in azimuth are a scan), scan (every report of a scan at its time) or "
-                 "plot (each at the time the beam passed it; the trackers take antenna "
-                 "revolutions)")
-      ->check(CLI::IsMember({"auto", "scan", "plot"}))
-      ->capture_default_str();
-  reg.add_option("--checks", a.checks,
-                 "Network checks: components, edges, consistency, bias-change and fit alarms "
-                 "(auto: on for three radars or more; on; off)")
-      ->check(CLI::IsMember({"auto", "on", "off"}));
-  reg.add_option("--window-s", a.window_s,
-                 "Information older than about this many seconds stops counting (drifting "
-                 "biases); 0: all counts")
-      ->capture_default_str();
+  addRegistrationTuning(reg, a);
   reg.add_option("--state-in", a.state_in,
                  "Resume from a state file written by --state-out (same sites, estimator, "
                  "fusion, window and association)");

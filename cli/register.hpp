@@ -27,6 +27,8 @@ struct RegisterArgs {
   std::string map_script;             ///< The map's plot script (set by the caller).
 };
 
+/// The options register and serve share: --process-noise, --time-stamps, --checks, --window-s.
+void addRegistrationTuning(CLI::App& cmd, RegisterArgs& args);
 /// Adds the subcommand's options to `reg`, stored in `args`.
 void addRegisterOptions(CLI::App& reg, RegisterArgs& args);
 // Shared with `serve`, which takes the same registration options.

@@ -43,21 +43,11 @@ void addServeOptions(CLI::App& cmd, ServeArgs& a) {
   cmd.add_option("--state", a.state,
                  "State file: read at start when it exists (a restart resumes), written "
                  "atomically at every publication and at SIGTERM/SIGINT");
-  cmd.add_option("--window-s", r.window_s,
-                 "Information older than about this many seconds stops counting; 0: all counts")
-      ->capture_default_str();
   cmd.add_option("--max-latency-s", r.max_latency_s,
                  "Reports are held this many seconds of report time and released in time "
                  "order; one later than that is counted late and not used")
       ->capture_default_str();
-  cmd.add_option("--time-stamps", r.time_stamps, "auto, scan or plot (as register)")
-      ->check(CLI::IsMember({"auto", "scan", "plot"}))
-      ->capture_default_str();
-  cmd.add_option("--checks", r.checks, "Network checks: auto, on or off (as register)")
-      ->check(CLI::IsMember({"auto", "on", "off"}));
-  cmd.add_option("--process-noise", r.process_noise,
-                 "Assumed horizontal white acceleration std of every target, m/s^2")
-      ->capture_default_str();
+  addRegistrationTuning(cmd, r);
   cmd.add_option("--web", a.web, "The dashboard's folder (default: the installed one)");
   cmd.add_option("--compensated", a.compensated,
                  "Append every report, with the estimate published when it came removed, to "
@@ -129,6 +119,7 @@ struct Publisher {
   // The latest reports, for the dashboard's map.
   std::deque<Report> recent;
   std::int64_t publications = 0;
+  double render_s = 0.0;  // the last publication's cost (and its state write's)
   // --compensated: the reports with the estimate last published removed, as a tracker that
   // applies each CAT063 as it comes would have them.
   std::optional<std::ofstream> compensated;
@@ -209,6 +200,7 @@ struct Publisher {
                                    : "ok";
     ordered_json h = {{"status", status},
                       {"time_s", p.time()},
+                      {"published_unix_s", doc["published_unix_s"]},
                       {"publications", publications},
                       {"problems", problems},
                       {"intake", doc["intake"]["udp"]}};
@@ -284,7 +276,11 @@ struct Publisher {
       << udp["malformed"].get<std::int64_t>() << "\n"
       << "# HELP radreg_report_time_seconds The registration's report time.\n"
          "# TYPE radreg_report_time_seconds gauge\nradreg_report_time_seconds "
-      << p.time() << "\n";
+      << p.time() << "\n"
+      << "# HELP radreg_publication_render_seconds What the publication before took: the "
+         "estimate, the network checks, the documents and the state.\n"
+         "# TYPE radreg_publication_render_seconds gauge\nradreg_publication_render_seconds "
+      << render_s << "\n";
     return m.str();
   }
 
@@ -389,7 +385,7 @@ void runServe(ServeArgs a) {
   const std::optional<pipeline::GeodeticFrame> frame = sites.frame();
   pipeline::DatagramFeed feed(svc, "udp", net.sites, sources, frame ? &*frame : nullptr);
   pipeline::ReorderFeed reorder(feed, r.max_latency_s, a.max_held);
-  Publisher publish{a, svc, feed, reorder, sources, self, {}, 0, std::nullopt, std::nullopt};
+  Publisher publish{a, svc, feed, reorder, sources, self, {}, 0, 0.0, std::nullopt, std::nullopt};
   publish.pipeline = &reg->pipeline();
   openCompensated(publish, a.compensated, reg->pipeline());
   auto writeState = [&] {  // Pipeline::state() is not const: the registration's own
@@ -411,9 +407,12 @@ void runServe(ServeArgs a) {
   Clock::time_point next = Clock::now() + period;
   // Published between two batches, where the state is the one the run passes through anyway.
   auto on_batch = [&](pipeline::Pipeline& p) {
-    if (Clock::now() < next) return;
-    writeState();  // processes the complete batch, as the next item would
+    const Clock::time_point now = Clock::now();
+    if (now < next) return;
+    p.flush();  // the complete batch, processed now rather than at the next item's add
+    writeState();
     publish(p);
+    publish.render_s = std::chrono::duration<double>(Clock::now() - now).count();
     next = Clock::now() + period;
   };
   reg->feed(

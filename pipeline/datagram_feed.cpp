@@ -25,11 +25,7 @@ bool DatagramFeed::nextBlock() {
     blocks_.clear();
     return true;
   }
-  items_ = RecordedFeed(std::move(unit_.scans), std::move(unit_.references), true,
-                        std::move(unit_.north));
-  unit_.scans.clear();
-  unit_.references.clear();
-  unit_.north.clear();
+  items_ = unitFeed(unit_);
   return true;
 }
 

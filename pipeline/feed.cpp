@@ -69,15 +69,19 @@ AsterixStreamFeed::AsterixStreamFeed(std::istream& in, std::string source,
                                      const GeodeticFrame* frame, asterix::Framing framing)
     : feed_(in, std::move(source), std::move(sites), sources, frame, framing) {}
 
+RecordedFeed unitFeed(Recording& unit) {
+  RecordedFeed f(std::move(unit.scans), std::move(unit.references), true, std::move(unit.north));
+  unit.scans.clear();
+  unit.references.clear();
+  unit.north.clear();
+  return f;
+}
+
 bool AsterixStreamFeed::next(FeedItem& item) {
   while (!items_.next(item)) {
     // The unit's scans and references, each list in time order, merged.
     if (!feed_.next(unit_)) return false;
-    items_ = RecordedFeed(std::move(unit_.scans), std::move(unit_.references), true,
-                          std::move(unit_.north));
-    unit_.scans.clear();
-    unit_.references.clear();
-    unit_.north.clear();
+    items_ = unitFeed(unit_);
   }
   return true;
 }

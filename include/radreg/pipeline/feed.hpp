@@ -58,6 +58,10 @@ class RecordedFeed final : public Feed {
   std::size_t scan_ = 0, reference_ = 0, north_next_ = 0;
 };
 
+/// A unit of a recording (its scans, references and north markers) as a feed, leaving `unit`
+/// empty for the next.
+RecordedFeed unitFeed(Recording& unit);
+
 /// A reports CSV read row by row as it arrives (a live feed): one scan of one report per row.
 class CsvFeed final : public Feed {
  public:

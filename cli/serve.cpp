@@ -207,6 +207,18 @@ struct Publisher {
     return {h, status == "ok"};
   }
 
+  // Every whole number of `j`, nested objects' under their path ("plots_rejected.no_height").
+  static void counts(std::ostream& m, const char* name, const std::string& path,
+                     const ordered_json& j) {
+    for (const auto& [k, v] : j.items()) {
+      const std::string key = path.empty() ? k : path + "." + k;
+      if (v.is_object())
+        counts(m, name, key, v);
+      else if (v.is_number_integer())
+        m << name << "{outcome=\"" << label(key) << "\"} " << v.get<std::int64_t>() << "\n";
+    }
+  }
+
   std::string metrics(const pipeline::Pipeline& p, const ordered_json& doc) const {
     std::ostringstream m;
     m << "# HELP radreg_bias The applied-or-not estimate of each bias component (m, deg, ...).\n"
@@ -255,16 +267,12 @@ struct Publisher {
     // Every record and report: used, or rejected with its reason.
     m << "# HELP radreg_records_total ASTERIX records by category and outcome.\n"
          "# TYPE radreg_records_total counter\n";
-    for (const auto& [k, v] : doc["intake"]["asterix"].items())
-      if (v.is_number_integer())
-        m << "radreg_records_total{outcome=\"" << label(k) << "\"} " << v.get<std::int64_t>()
-          << "\n";
+    counts(m, "radreg_records_total", "", doc["intake"]["asterix"]);
     m << "# HELP radreg_reports_total Reports by outcome in the registration.\n"
          "# TYPE radreg_reports_total counter\n";
-    for (const auto& [k, v] : doc["intake"].items())
-      if (v.is_number_integer())
-        m << "radreg_reports_total{outcome=\"" << label(k) << "\"} " << v.get<std::int64_t>()
-          << "\n";
+    ordered_json reports = doc["intake"];
+    for (const char* k : {"asterix", "reorder", "udp"}) reports.erase(k);  // their own metrics
+    counts(m, "radreg_reports_total", "", reports);
     m << "# HELP radreg_reorder_total Items of the reorder window by outcome.\n"
          "# TYPE radreg_reorder_total counter\n";
     for (const char* k : {"items", "reordered", "late", "forced"})
@@ -415,6 +423,17 @@ void runServe(ServeArgs a) {
     publish.render_s = std::chrono::duration<double>(Clock::now() - now).count();
     next = Clock::now() + period;
   };
+  // While no datagram comes: the counts of what came (plots of no radar of the sites, a
+  // malformed datagram) are published all the same; the batch being collected waits for the
+  // rest of its time, so neither it nor the state is touched.
+  svc.setIdle(
+      [&] {
+        if (Clock::now() < next) return;
+        publish(reg->pipeline());
+        next = Clock::now() + period;
+      },
+      std::max(std::chrono::milliseconds(10),
+               std::chrono::duration_cast<std::chrono::milliseconds>(period / 4)));
   reg->feed(
       reorder, {}, [&](const pipeline::RadarScan& s) { publish.scan(s); }, on_batch);
   // Closed by a signal: the state as it stands (before finish() decides what is pending),

@@ -201,11 +201,23 @@ void Service::start(std::function<void(int)> on_signal) {
 bool Service::pop(pipeline::Datagram& datagram) {
   Impl& s = *impl_;
   std::unique_lock<std::mutex> lock(s.mutex);
-  s.ready.wait(lock, [&] { return !s.queue.empty() || s.closed; });
+  const auto ready = [&] { return !s.queue.empty() || s.closed; };
+  while (!s.ready.wait_for(lock, s.idle_every, ready)) {
+    if (!s.on_idle) continue;
+    lock.unlock();  // the callback takes its time without holding the intake
+    s.on_idle();
+    lock.lock();
+  }
   if (s.queue.empty()) return false;
   datagram = std::move(s.queue.front());
   s.queue.pop_front();
   return true;
+}
+
+void Service::setIdle(std::function<void()> on_idle, std::chrono::milliseconds every) {
+  std::lock_guard<std::mutex> lock(impl_->mutex);
+  impl_->on_idle = std::move(on_idle);
+  impl_->idle_every = every;
 }
 
 void Service::close() {

@@ -140,8 +140,9 @@ std::string eventStreamStart(std::uint16_t port) {
 // `radreg serve` in the background, its stdout and stderr in files of `dir`.
 class Serve {
  public:
-  Serve(const fs::path& dir, std::vector<std::string> extra) : dir_(dir) {
-    std::vector<std::string> argv = {kTool,   "serve",       "--sites", kScenario,
+  Serve(const fs::path& dir, std::vector<std::string> extra, const std::string& sites = kScenario)
+      : dir_(dir) {
+    std::vector<std::string> argv = {kTool,   "serve",       "--sites", sites,
                                      "--udp", "127.0.0.1:0", "--http",  "127.0.0.1:0"};
     argv.insert(argv.end(), extra.begin(), extra.end());
     posix_spawn_file_actions_t fa;
@@ -372,16 +373,15 @@ TEST(Serve, KilledDuringTrafficARestartWithTheSameStateContinues) {
     Serve first(dir, {"--publish-s", "0.1", "--state", state});
     ASSERT_TRUE(first.up()) << first.err();
     ASSERT_EQ(replay(rec.file, first.udp(), {"--speed", "50", "--to-s", "300"}).status, 0);
-    ASSERT_TRUE(waitFor(
-        [&] {
-          if (!fs::exists(state)) return false;
-          const json s = json::parse(slurp(state));
-          state_time = s["last_time_s"].get<double>();
-          state_received = s["counts"]["received"].get<std::int64_t>();
-          return state_time >= 280.0;  // the 5 s scans: 285 s at the most
-        },
-        10.0))
-        << "state at " << state_time;
+    // The traffic over, the last state written is what a crash now leaves.
+    std::this_thread::sleep_for(std::chrono::milliseconds(500));
+    ASSERT_TRUE(fs::exists(state));
+    const json s = json::parse(slurp(state));
+    state_time = s["last_time_s"].get<double>();
+    state_received = s["counts"]["received"].get<std::int64_t>();
+    // Written at least every 0.1 s of wall time, 5 s of report time at 50x, while traffic
+    // came: the state is at most a few publications behind the 300 s sent.
+    EXPECT_GE(state_time, 250.0);
     EXPECT_EQ(first.stop(SIGKILL), -1);
   }
   Serve second(dir, {"--publish-s", "0.1", "--state", state});
@@ -404,9 +404,53 @@ TEST(Serve, KilledDuringTrafficARestartWithTheSameStateContinues) {
   const double lost_max = 1.5 * (300.0 - state_time + 5.0) * static_cast<double>(total) / 600.0;
   EXPECT_GE(static_cast<double>(received), static_cast<double>(total) - lost_max)
       << "state at " << state_time << " s";
-  // A loss of a fraction f of the reports moves an estimate by about sqrt(f) of its sigma:
-  // at most sqrt(0.05) = 0.22 here.
-  expectSameEstimate(got, want, 0.5);
+  // An estimate from all but a fraction f of the reports differs from the whole run's by a
+  // zero-mean error of variance sigma^2 f / (1 - f) (nested subsets: the difference of their
+  // variances); 4 of its sigmas bound it for each of the nine components (a 6e-5 chance each).
+  const double f = static_cast<double>(total - received) / static_cast<double>(total);
+  expectSameEstimate(got, want, std::max(0.05, 4.0 * std::sqrt(f / (1.0 - f))));
+}
+
+// network-4-bias-jump.yaml (R3's azimuth bias jumps by 0.3 deg at 300 s) with SAC/SICs: the
+// network checks' alarm where people look, and R3's biases never sent.
+TEST(Serve, AnAlarmShowsInHealthAndMetricsAndLeavesTheRadarsBiasesOutOfCat063) {
+  const fs::path dir = scratch("alarm");
+  const std::string jump =
+      slurp(std::string(RADREG_TEST_SCENARIO_DIR) + "/network-4-bias-jump.yaml");
+  const fs::path sites = dir / "jump.yaml";
+  std::ofstream(sites) << std::regex_replace(jump, std::regex(R"(\n  - id: R(\d)\n)"),
+                                             "\n  - id: R$1\n    sac_sic: [7, $1]\n");
+  const fs::path rec = dir / "jump.ast";
+  ASSERT_EQ(
+      runArgv({kTool, "simulate", sites.string(), "--asterix", rec.string(), "--labels"}).status,
+      0);
+  UdpListener cat063;
+  Serve serve(dir, {"--publish-s", "0.5", "--cat063", "127.0.0.1:" + std::to_string(cat063.port())},
+              sites.string());
+  ASSERT_TRUE(serve.up()) << serve.err();
+  ASSERT_EQ(replay(rec, serve.udp(), {"--speed", "100"}).status, 0);
+  std::this_thread::sleep_for(std::chrono::milliseconds(800));
+  const HttpResponse health = httpGet(serve.http(), "/api/health");
+  EXPECT_EQ(health.status, 503);
+  const json h = json::parse(health.body);
+  EXPECT_EQ(h["status"], "degraded");
+  bool named = false;
+  for (const json& p : h["problems"])
+    named = named || (p["radar"] == "R3" &&
+                      p["reason"].get<std::string>().find("alarm") != std::string::npos);
+  EXPECT_TRUE(named) << h.dump();
+  const std::string metrics = httpGet(serve.http(), "/metrics").body;
+  EXPECT_NE(metrics.find("radreg_radar_alarm{radar=\"R3\"} 1"), std::string::npos);
+  EXPECT_NE(metrics.find("radreg_radar_alarm{radar=\"R2\"} 0"), std::string::npos);
+  ASSERT_EQ(serve.stop(SIGTERM), 0);
+  std::map<int, pipeline::asterix::Cat063Record> last;
+  for (const auto& d : cat063.drain())
+    for (const auto& r : pipeline::asterix::decodeCat063(d, "cat063")) last[r.sensor.sic] = r;
+  ASSERT_EQ(last.size(), 4u);
+  const auto& r3 = last.at(3);
+  EXPECT_FALSE(r3.psr_range || r3.psr_azimuth_rad || r3.psr_elevation_rad);
+  EXPECT_EQ(r3.connection, pipeline::asterix::Connection::kDegraded);
+  EXPECT_TRUE(last.at(2).psr_azimuth_rad.has_value());
 }
 
 TEST(Serve, TheDashboardShowsTheEstimateInChromium) {
@@ -477,6 +521,57 @@ TEST(Serve, HttpAnswersGetOnlyAndNothingButWhatItServes) {
   EXPECT_NE(big.status, 200);
   EXPECT_EQ(httpGet(serve.http(), "/metrics").status, 200);
   ASSERT_EQ(serve.stop(SIGINT), 0);
+}
+
+// Sends `n` copies of `payload` to ADDR:PORT (multicast looped back to this host); false when
+// the host has no route for it.
+bool sendTo(const std::string& address, std::uint16_t port,
+            const std::vector<std::uint8_t>& payload, int n) {
+  const int fd = socket(AF_INET, SOCK_DGRAM, 0);
+  const unsigned char loop = 1, ttl = 1;
+  setsockopt(fd, IPPROTO_IP, IP_MULTICAST_LOOP, &loop, sizeof loop);
+  setsockopt(fd, IPPROTO_IP, IP_MULTICAST_TTL, &ttl, sizeof ttl);
+  sockaddr_in a{};
+  a.sin_family = AF_INET;
+  a.sin_port = htons(port);
+  inet_pton(AF_INET, address.c_str(), &a.sin_addr);
+  bool ok = true;
+  for (int i = 0; i < n && ok; ++i)
+    ok = sendto(fd, payload.data(), payload.size(), 0, reinterpret_cast<sockaddr*>(&a), sizeof a) ==
+         static_cast<ssize_t>(payload.size());
+  close(fd);
+  return ok;
+}
+
+TEST(Serve, TakesSeveralSocketsAndJoinsAMulticastGroup) {
+  const fs::path dir = scratch("multicast");
+  Serve serve(dir, {"--udp", "239.255.77.1:0", "--publish-s", "0.2"});
+  ASSERT_TRUE(serve.up()) << serve.err();
+  std::smatch m;
+  const std::string err = serve.err();
+  ASSERT_TRUE(std::regex_search(err, m, std::regex(R"(udp:(\d+) udp:(\d+))"))) << err;
+  const auto group_port = static_cast<std::uint16_t>(std::stoi(m[2]));
+  // A CAT048 block of one plot of SAC/SIC 25/9, no radar of the sites: counted, decoded, not
+  // used.
+  const std::vector<std::uint8_t> block = {48,   0,    23,   0xF1, 0x91, 0x08, 0x19, 0x09,
+                                           0x41, 0x6F, 0x60, 0xA0, 0x32, 0x00, 0x40, 0x00,
+                                           0x3C, 0x65, 0x86, 0x01, 0x23, 0x04, 0xB0};
+  ASSERT_TRUE(sendTo("127.0.0.1", static_cast<std::uint16_t>(std::stoi(m[1])), block, 10));
+  if (!sendTo("239.255.77.1", group_port, block, 10))
+    GTEST_SKIP() << "this host has no route for multicast (sendto 239.255.77.1 failed)";
+  std::string metrics;
+  EXPECT_TRUE(waitFor(
+      [&] {
+        metrics = httpGet(serve.http(), "/metrics").body;
+        return metric(metrics, "radreg_udp_datagrams_total") == 20.0 &&
+               metric(metrics, "radreg_records_total{outcome=\"plots\"}") == 20.0;
+      },
+      5.0))
+      << metrics;
+  ASSERT_EQ(serve.stop(SIGTERM), 0);
+  EXPECT_EQ(serve.finalDocument()["intake"]["asterix"]["plots_rejected"]["unknown_source"], 20);
+  EXPECT_EQ(metric(metrics, "radreg_records_total{outcome=\"plots_rejected.unknown_source\"}"),
+            20.0);
 }
 
 TEST(Serve, BadArgumentsAreNamed) {

@@ -59,6 +59,8 @@ class Service::Impl {
   std::deque<pipeline::Datagram> queue;
   bool closed = false;
   IntakeCounts counts;
+  std::function<void()> on_idle;  // called by pop() while it waits (the caller's thread)
+  std::chrono::milliseconds idle_every{1000};
 
   // CAT063 out.
   std::optional<udp::socket> cat063;

@@ -149,14 +149,24 @@ function drawMap(geometry) {
   });
 }
 
+// Every count of the intake, nested ones under their path ("asterix plots_rejected.no_height").
+function flatCounts(prefix, obj, rows) {
+  for (const [k, v] of Object.entries(obj || {})) {
+    if (typeof v === "number") rows.push([prefix + k, v]);
+    else if (v && typeof v === "object" && !Array.isArray(v)) flatCounts(prefix + k + ".", v, rows);
+  }
+}
+
 function drawIntake(doc) {
   const body = document.getElementById("intake").tBodies[0];
   body.replaceChildren();
   const rows = [];
-  for (const [k, v] of Object.entries(doc.intake.udp || {})) if (typeof v === "number") rows.push(["udp " + k, v]);
-  for (const [k, v] of Object.entries(doc.intake.asterix || {})) if (typeof v === "number") rows.push(["asterix " + k, v]);
-  for (const [k, v] of Object.entries(doc.intake.reorder || {})) if (typeof v === "number") rows.push(["reorder " + k, v]);
-  for (const [k, v] of Object.entries(doc.intake)) if (typeof v === "number") rows.push(["reports " + k, v]);
+  flatCounts("udp ", doc.intake.udp, rows);
+  flatCounts("asterix ", doc.intake.asterix, rows);
+  flatCounts("reorder ", doc.intake.reorder, rows);
+  const reports = Object.assign({}, doc.intake);
+  for (const k of ["udp", "asterix", "reorder"]) delete reports[k];
+  flatCounts("reports ", reports, rows);
   for (const [k, v] of rows) {
     const row = el("tr");
     row.append(el("td", {}, k), el("td", { "data-count": k }, String(v)));

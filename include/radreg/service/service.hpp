@@ -88,8 +88,11 @@ class Service final : public pipeline::DatagramSource {
   /// Starts the network thread. `on_signal`, if given, is called on it at SIGTERM or SIGINT
   /// (after which pop() returns false once the queue is drained).
   void start(std::function<void(int)> on_signal = {});
-  /// The next datagram, waiting for it; false once closed and drained.
+  /// The next datagram, waiting for it; false once closed and drained. While it waits,
+  /// `on_idle` (setIdle) is called every `every`, on the caller's thread.
   bool pop(pipeline::Datagram& datagram) override;
+  /// What pop() does while no datagram comes (a publication when the feed has gone quiet).
+  void setIdle(std::function<void()> on_idle, std::chrono::milliseconds every);
   /// Stops taking datagrams: pop() returns what is queued, then false.
   void close();
   /// Serves `p` from now on, sends its CAT063 and its event.

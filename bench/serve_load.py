@@ -14,8 +14,9 @@
    sending a datagram to the first publication whose report time has reached it (the
    publication's own wall-clock stamp; /api/health polled every 5 ms so that none is missed):
    median and 95th percentile.
-4. Soak: the whole recording at the highest sustained rate, the service's resident memory
-   (VmRSS) sampled every 0.5 s: at the start, the largest, and the last.
+4. Soak: the whole recording at the highest sustained rate, publishing every second, without
+   and with --state; the service's resident memory (VmRSS) sampled every 0.5 s: at the start,
+   the largest, and the last.
 
 Every figure is measured in this run on this machine; nothing is assumed.
 """
@@ -186,11 +187,12 @@ def latency(tool, sites, work, blocks, rate):
     return lat
 
 
-def soak(tool, sites, work, blocks, rate):
+def soak(tool, sites, work, blocks, rate, with_state):
     state = os.path.join(work, "state.json")
     if os.path.exists(state):
         os.remove(state)  # a fresh start, not a resume
-    serve = Serve(tool, sites, work, ["--publish-s", "1", "--state", os.path.join(work, "state.json")])
+    extra = ["--publish-s", "1"] + (["--state", state] if with_state else [])
+    serve = Serve(tool, sites, work, extra)
     rss = [serve.rss_kb()]
     try:
         t0 = time.monotonic()
@@ -201,7 +203,7 @@ def soak(tool, sites, work, blocks, rate):
         m = serve.metrics()
     finally:
         serve.stop()
-    return rss, took, m, os.path.getsize(os.path.join(work, "state.json"))
+    return rss, took, m, (os.path.getsize(state) if with_state else 0)
 
 
 def main():
@@ -242,12 +244,15 @@ def main():
         print(f"latency at {best / 2:.0f} datagrams/s (publish 0.05 s, max latency 0): median "
               f"{1e3 * statistics.median(lat):.0f} ms, 95th percentile {1e3 * p95:.0f} ms "
               f"over {len(lat)} datagrams")
-    rss, took, m, state_size = soak(tool, sites, work, blocks, best)
-    print(f"soak: {a.duration_s:.0f} s of traffic in {took:.0f} s at {best:.0f} datagrams/s: "
-          f"RSS {rss[0] / 1024:.0f} MiB at start, largest {max(rss) / 1024:.0f} MiB, last "
-          f"{rss[-1] / 1024:.0f} MiB ({len(rss)} samples); dropped "
-          f"{m['radreg_udp_dropped_total']:.0f}; state file {state_size / 1e6:.1f} MB")
-    print("RSS samples (MiB): " + " ".join(f"{r / 1024:.0f}" for r in rss))
+    for with_state in (False, True):
+        rss, took, m, state_size = soak(tool, sites, work, blocks, best, with_state)
+        what = f"with --state (a {state_size / 1e6:.1f} MB file at the end)" if with_state else "without --state"
+        print(f"soak {what}, publishing every 1 s: {a.duration_s:.0f} s of traffic in {took:.0f} s at "
+              f"{best:.0f} datagrams/s: RSS {rss[0] / 1024:.0f} MiB at start, largest "
+              f"{max(rss) / 1024:.0f} MiB, last {rss[-1] / 1024:.0f} MiB; dropped "
+              f"{m['radreg_udp_dropped_total']:.0f}; last publication took "
+              f"{1e3 * m.get('radreg_publication_render_seconds', float('nan')):.0f} ms")
+        print("  RSS samples every 0.5 s (MiB): " + " ".join(f"{r / 1024:.0f}" for r in rss))
     return 0
 
 

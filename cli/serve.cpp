@@ -120,6 +120,9 @@ struct Publisher {
   std::deque<Report> recent;
   std::int64_t publications = 0;
   double render_s = 0.0;  // the last publication's cost (and its state write's)
+  // Why the last state write failed (empty: it did not), and how many failed.
+  std::string state_error;
+  std::int64_t state_failures = 0;
   // --compensated: the reports with the estimate last published removed, as a tracker that
   // applies each CAT063 as it comes would have them.
   std::optional<std::ofstream> compensated;
@@ -193,11 +196,15 @@ struct Publisher {
           problems.push_back({{"radar", jr["id"]}, {"reason", k + " not observable"}});
       }
     }
+    // A state that could not be written: a restart would lose what came since the last one.
+    if (!state_error.empty())
+      problems.push_back({{"radar", nullptr}, {"reason", "--state not written: " + state_error}});
     const bool diverged = e.status == SolveStatus::kDiverged;
-    const std::string status = observable == 0 ? "starting"
-                               : (diverged || !diag.withheld.empty() || unobservable > 0)
-                                   ? "degraded"
-                                   : "ok";
+    const std::string status =
+        observable == 0 ? "starting"
+        : (diverged || !diag.withheld.empty() || unobservable > 0 || !state_error.empty())
+            ? "degraded"
+            : "ok";
     ordered_json h = {{"status", status},
                       {"time_s", p.time()},
                       {"published_unix_s", doc["published_unix_s"]},
@@ -285,6 +292,9 @@ struct Publisher {
       << "# HELP radreg_report_time_seconds The registration's report time.\n"
          "# TYPE radreg_report_time_seconds gauge\nradreg_report_time_seconds "
       << p.time() << "\n"
+      << "# HELP radreg_state_write_failures_total --state writes that failed.\n"
+         "# TYPE radreg_state_write_failures_total counter\nradreg_state_write_failures_total "
+      << state_failures << "\n"
       << "# HELP radreg_publication_render_seconds What the publication before took: the "
          "estimate, the network checks, the documents and the state.\n"
          "# TYPE radreg_publication_render_seconds gauge\nradreg_publication_render_seconds "
@@ -393,11 +403,22 @@ void runServe(ServeArgs a) {
   const std::optional<pipeline::GeodeticFrame> frame = sites.frame();
   pipeline::DatagramFeed feed(svc, "udp", net.sites, sources, frame ? &*frame : nullptr);
   pipeline::ReorderFeed reorder(feed, r.max_latency_s, a.max_held);
-  Publisher publish{a, svc, feed, reorder, sources, self, {}, 0, 0.0, std::nullopt, std::nullopt};
+  Publisher publish{a, svc, feed,          reorder, sources,      self,        {},
+                    0, 0.0, std::string(), 0,       std::nullopt, std::nullopt};
   publish.pipeline = &reg->pipeline();
   openCompensated(publish, a.compensated, reg->pipeline());
+  // A state that cannot be written (a full disk) does not stop the service: it is told on
+  // stderr, in /api/health (degraded) and /metrics, and tried again at the next publication.
   auto writeState = [&] {  // Pipeline::state() is not const: the registration's own
-    if (!a.state.empty()) writeFileAtomic(a.state, pipeline::stateToJson(reg->pipeline().state()));
+    if (a.state.empty()) return;
+    try {
+      writeFileAtomic(a.state, pipeline::stateToJson(reg->pipeline().state()));
+      publish.state_error.clear();
+    } catch (const OutputError& e) {
+      if (publish.state_error.empty()) std::cerr << "radreg serve: warning: " << e.what() << "\n";
+      publish.state_error = e.what();
+      ++publish.state_failures;
+    }
   };
   if (!r.state_in.empty())
     std::cerr << "radreg serve: resumed from " << a.state << " (report time "
@@ -439,7 +460,8 @@ void runServe(ServeArgs a) {
   // Closed by a signal: the state as it stands (before finish() decides what is pending),
   // the last publication, and the final estimate on stdout.
   pipeline::Pipeline& pl = reg->pipeline();
-  writeState();
+  // The last state: one that cannot be written now is this run's error (exit 3).
+  if (!a.state.empty()) writeFileAtomic(a.state, pipeline::stateToJson(pl.state()));
   pl.finish();
   publish(pl);
   svc.stop();

@@ -70,7 +70,15 @@ slow="SixtyFourRadarNetwork"
 # estimator and the ASKF, whose engines the unit tests (DynamicEstimator.*, AskfEstimator.*)
 # and whose CLI path Cli.TimeOffsetsAreEstimatedByTheDynamicEstimator... run under ASan; it
 # runs in the default build. It keeps the CI under its 40-minute budget (docs/performance.md).
-asan_slow="$slow|Cli.DynamicAndAskfEstimators"
+# Also, for the same budget, CLI tests whose paths other CLI tests take under ASan: the paper's
+# tables (57 s; the campaign it runs: Cli.ACampaignsReportsAreThoseOfRunInTheOrderGiven), run's
+# JSON on one and two threads (50 s; run's path: Cli.PlainWordsSayWhatWasEstimatedAndHowGood,
+# the threads under TSan), simulate-then-register (43 s; Cli.AResumeWithTextLabelsEqualsTheWholeRun
+# and Cli.RegisterSavesItsStateAndAResumedRunEqualsTheWholeRun), and serve at the recording's own
+# rate (26 s, mostly waiting; its data path at 100x: Serve.ALoopbackReplayAt100x...).
+asan_slow="$slow|Cli.DynamicAndAskfEstimators|Cli.PaperWritesTablesAndSeries"
+asan_slow="$asan_slow|Cli.JsonHasTheDocumentedFields|Cli.SimulateThenRegisterGivesTheEstimatesOfOneRun"
+asan_slow="$asan_slow|Serve.AtTheRecordingsOwnRate"
 
 case $what in
   asan)

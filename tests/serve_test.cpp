@@ -373,7 +373,15 @@ TEST(Serve, KilledDuringTrafficARestartWithTheSameStateContinues) {
     Serve first(dir, {"--publish-s", "0.1", "--state", state});
     ASSERT_TRUE(first.up()) << first.err();
     ASSERT_EQ(replay(rec.file, first.udp(), {"--speed", "50", "--to-s", "300"}).status, 0);
-    // The traffic over, the last state written is what a crash now leaves.
+    // The traffic over and every datagram taken from the queue (a slow build, under a
+    // sanitizer, takes a while), the last state written is what a crash now leaves.
+    EXPECT_TRUE(waitFor(
+        [&] {
+          const std::string m = httpGet(first.http(), "/metrics").body;
+          return metric(m, "radreg_udp_queued") == 0.0 &&
+                 metric(m, "radreg_udp_datagrams_total") > 0.0;
+        },
+        60.0));
     std::this_thread::sleep_for(std::chrono::milliseconds(500));
     ASSERT_TRUE(fs::exists(state));
     const json s = json::parse(slurp(state));
@@ -504,6 +512,27 @@ TEST(Serve, TheDashboardShowsTheEstimateInChromium) {
   ASSERT_TRUE(fs::exists(png));
   EXPECT_GT(fs::file_size(png), 20000u);
   ASSERT_EQ(serve.stop(SIGTERM), 0);
+}
+
+// The state's folder gone (as a full disk would fail it): told in health and metrics, the
+// service goes on, and the last write at SIGTERM fails the run (exit 3).
+TEST(Serve, AStateThatCannotBeWrittenIsToldAndTheServiceGoesOn) {
+  const fs::path dir = scratch("state_fails");
+  const Recording rec = recording(dir);
+  const fs::path gone = dir / "gone";
+  fs::create_directories(gone);
+  Serve serve(dir, {"--publish-s", "0.2", "--state", (gone / "state.json").string()});
+  ASSERT_TRUE(serve.up()) << serve.err();
+  fs::remove_all(gone);
+  ASSERT_EQ(replay(rec.file, serve.udp(), {"--speed", "100", "--to-s", "200"}).status, 0);
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  const json h = json::parse(httpGet(serve.http(), "/api/health").body);
+  EXPECT_EQ(h["status"], "degraded");
+  EXPECT_NE(h.dump().find("--state not written"), std::string::npos) << h.dump();
+  EXPECT_GE(metric(httpGet(serve.http(), "/metrics").body, "radreg_state_write_failures_total"),
+            1.0);
+  EXPECT_EQ(serve.stop(SIGTERM), 3) << serve.err();
+  EXPECT_NE(serve.err().find("radreg serve: warning: "), std::string::npos) << serve.err();
 }
 
 TEST(Serve, HttpAnswersGetOnlyAndNothingButWhatItServes) {

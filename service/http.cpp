@@ -180,12 +180,7 @@ void Service::Impl::accept() {
 }
 
 std::string Service::Impl::serviceMetrics() const {
-  const IntakeCounts c = [this] {
-    std::lock_guard<std::mutex> lock(mutex);
-    IntakeCounts k = counts;
-    k.queued = static_cast<std::int64_t>(queue.size());
-    return k;
-  }();
+  const IntakeCounts c = intake();
   std::ostringstream m;
   auto counter = [&](const char* name, const char* help, std::int64_t v,
                      const char* type = "counter") {

@@ -5,6 +5,7 @@
 
 #include "detail/service_impl.hpp"
 #include "radreg/engine/error.hpp"
+#include "radreg/pipeline/asterix.hpp"
 
 namespace radreg::service {
 
@@ -133,15 +134,12 @@ void Service::Impl::onPublish(std::shared_ptr<const Publication> p) {
         std::make_shared<const std::string>("event: estimate\ndata: " + p->history_entry + "\n\n"));
   }
   if (cat063 && !p->cat063.empty()) {
-    // One datagram per data block.
-    std::size_t pos = 0;
-    while (pos + 3 <= p->cat063.size()) {
-      const std::size_t len = (std::size_t{p->cat063[pos + 1]} << 8) | p->cat063[pos + 2];
-      if (len < 3 || pos + len > p->cat063.size()) break;
+    // One datagram per data block (the blocks are the encoder's own: well formed).
+    for (const std::span<const std::uint8_t> block :
+         pipeline::asterix::dataBlocks(p->cat063, "cat063")) {
       boost::system::error_code ec;
-      cat063->send_to(asio::buffer(p->cat063.data() + pos, len), cat063_to, 0, ec);
+      cat063->send_to(asio::buffer(block.data(), block.size()), cat063_to, 0, ec);
       ++(ec ? cat063_errors : cat063_sent);
-      pos += len;
     }
   }
 }
@@ -250,12 +248,14 @@ void Service::stop() {
   s.thread.join();
 }
 
-IntakeCounts Service::intake() const {
-  std::lock_guard<std::mutex> lock(impl_->mutex);
-  IntakeCounts c = impl_->counts;
-  c.queued = static_cast<std::int64_t>(impl_->queue.size());
+IntakeCounts Service::Impl::intake() const {
+  std::lock_guard<std::mutex> lock(mutex);
+  IntakeCounts c = counts;
+  c.queued = static_cast<std::int64_t>(queue.size());
   return c;
 }
+
+IntakeCounts Service::intake() const { return impl_->intake(); }
 
 std::vector<std::uint16_t> Service::udpPorts() const {
   std::vector<std::uint16_t> ports;

@@ -59,6 +59,7 @@ class Service::Impl {
   std::deque<pipeline::Datagram> queue;
   bool closed = false;
   IntakeCounts counts;
+  IntakeCounts intake() const;    // the counts and the queue's length, under the lock
   std::function<void()> on_idle;  // called by pop() while it waits (the caller's thread)
   std::chrono::milliseconds idle_every{1000};
 

@@ -3,9 +3,9 @@ find_package(spdlog REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 
 add_executable(radreg main.cpp asterix_dump.cpp asterix_input.cpp bound.cpp campaign.cpp common.cpp generate.cpp
-                      output.cpp paper.cpp process.cpp register.cpp report_register.cpp report_run.cpp run.cpp
+                      output.cpp paper.cpp process.cpp register.cpp run.cpp
                       serve.cpp simulate.cpp study.cpp)
-target_link_libraries(radreg PRIVATE radreg::sim radreg::service CLI11::CLI11 nlohmann_json::nlohmann_json
+target_link_libraries(radreg PRIVATE radreg::sim radreg::report radreg::service CLI11::CLI11 nlohmann_json::nlohmann_json
                                      spdlog::spdlog)
 radreg_warnings(radreg)
 radreg_precompile(radreg)

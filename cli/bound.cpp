@@ -3,7 +3,7 @@
 #include <iostream>
 
 #include "common.hpp"
-#include "report.hpp"
+#include "radreg/report/report.hpp"
 
 namespace radreg::cli {
 
@@ -16,9 +16,9 @@ void runBound(const BoundArgs& a) {
   const sim::Scenario sc = loadScenarioWatched(a.scenario);
   const auto b = sim::computeBounds(sc, AdditivePolarBias{});
   if (a.json)
-    std::cout << boundJson(sc, b).dump(2) << "\n";
+    std::cout << report::boundJson(sc, b).dump(2) << "\n";
   else
-    std::cout << boundText(sc, b);
+    std::cout << report::boundText(sc, b);
 }
 
 }  // namespace radreg::cli

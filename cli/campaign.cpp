@@ -14,7 +14,7 @@
 #include "output.hpp"
 #include "process.hpp"
 #include "radreg/engine/error.hpp"
-#include "report.hpp"
+#include "radreg/report/report.hpp"
 #if RADREG_HAVE_MPI
 #include "radreg/sim/mpi_campaign.hpp"
 #endif
@@ -278,11 +278,11 @@ void runCampaign(const CampaignArgs& a, const GlobalArgs& global, int* argc, cha
   nlohmann::ordered_json doc;
   doc["scenarios"] = nlohmann::ordered_json::array();
   for (std::size_t i = 0; i < summaries->size(); ++i) {
-    doc["scenarios"].push_back(runJson((*summaries)[i]));
+    doc["scenarios"].push_back(report::runJson((*summaries)[i]));
     if (outs.empty()) continue;
     outs[i]->write("report.json", doc["scenarios"].back().dump(2) + "\n");
-    outs[i]->write("timeseries.csv", timeSeriesCsv((*summaries)[i]));
-    outs[i]->write("geometry.json", geometryJson(scenarios[i]).dump(1) + "\n");
+    outs[i]->write("timeseries.csv", report::timeSeriesCsv((*summaries)[i]));
+    outs[i]->write("geometry.json", report::geometryJson(scenarios[i]).dump(1) + "\n");
     outs[i]->commit();
   }
   if (summary_out) {

@@ -19,8 +19,8 @@
 #include "radreg/pipeline/reports_csv.hpp"
 #include "radreg/pipeline/state_io.hpp"
 #include "radreg/pipeline/unit_check.hpp"
+#include "radreg/report/report.hpp"
 #include "radreg/sim/scenario_io.hpp"
-#include "report.hpp"
 
 namespace radreg::cli {
 
@@ -263,14 +263,14 @@ struct Follower {
     const pipeline::NetworkDiagnostics diag = p.diagnostics();
     const BiasEstimate e = pipeline::Pipeline::withheld(p.estimate(), diag);
     if (args.json) {
-      auto j = registerJson(p, e, diag);
+      auto j = report::registerJson(p, e, diag);
       j["time_s"] = p.time();
       if (asterix && *asterix) j["intake"]["asterix"] = asterixCountsJson(**asterix);
       if (reorder && *reorder) j["intake"]["reorder"] = reorderJson(**reorder);
       if (units && *units) addUnitWarnings(**units, j);
       std::cout << j.dump() << "\n";
     } else {
-      std::cout << "t = " << p.time() << " s\n" << registerText(p, e, diag) << "\n";
+      std::cout << "t = " << p.time() << " s\n" << report::registerText(p, e, diag) << "\n";
     }
     std::cout.flush();
     next_print +=
@@ -288,14 +288,15 @@ void finish(const RegisterArgs& a, const pipeline::Pipeline& pl, const std::stri
   if (!a.state_out.empty()) writeFileAtomic(a.state_out, state_text);
   const pipeline::NetworkDiagnostics diag = pl.diagnostics();
   const BiasEstimate e = pipeline::Pipeline::withheld(pl.estimate(), diag);
-  auto doc = registerJson(pl, e, diag);
+  auto doc = report::registerJson(pl, e, diag);
   if (asterix) doc["intake"]["asterix"] = asterixCountsJson(*asterix);
   if (reorder) doc["intake"]["reorder"] = reorderJson(*reorder);
   if (units) addUnitWarnings(*units, doc);
   if (outs.dir) {
     outs.dir->write("report.json", doc.dump(2) + "\n");
     outs.dir->write("timeseries.csv", outs.series.str());
-    outs.dir->write("geometry.json", registerGeometryJson(pl, e, outs.sample).dump(1) + "\n");
+    outs.dir->write("geometry.json",
+                    report::registerGeometryJson(pl, e, outs.sample).dump(1) + "\n");
     ProcessResult plot;
     if (!a.no_map) plot = runProcess({a.python, a.map_script, outs.dir->staging().string()});
     outs.dir->commit();
@@ -320,7 +321,7 @@ void finish(const RegisterArgs& a, const pipeline::Pipeline& pl, const std::stri
   else if (a.json)
     std::cout << doc.dump(2) << "\n";
   else
-    std::cout << registerText(pl, e, diag) << (asterix ? asterixCountsText(*asterix) : "")
+    std::cout << report::registerText(pl, e, diag) << (asterix ? asterixCountsText(*asterix) : "")
               << (reorder ? reorderText(*reorder) : "");
 }
 

@@ -10,7 +10,7 @@
 
 #include "output.hpp"
 #include "process.hpp"
-#include "report.hpp"
+#include "radreg/report/report.hpp"
 
 namespace radreg::cli {
 
@@ -53,15 +53,15 @@ void runRun(const RunArgs& a, const GlobalArgs& global) {
   spdlog::debug("running {} runs of {}", mc.runs, sc.name);
   const auto summary = sim::runMonteCarlo(sc, mc, makeProgress(global.quiet, sc.name));
   spdlog::debug("{}", summary.briefReport());
-  const auto doc = runJson(summary);
+  const auto doc = report::runJson(summary);
   if (out) {
     out->write("report.json", doc.dump(2) + "\n");
-    out->write("timeseries.csv", timeSeriesCsv(summary));
+    out->write("timeseries.csv", report::timeSeriesCsv(summary));
     if (summary.association.enabled) {
       out->write("fused_picture.csv", pictureCsv(summary.association.picture_run0));
       out->write("fused_picture_before.csv", pictureCsv(summary.association.picture_before_run0));
     }
-    out->write("geometry.json", geometryJson(sc).dump(1) + "\n");
+    out->write("geometry.json", report::geometryJson(sc).dump(1) + "\n");
     const std::string& script = global.data.map_plot;
     ProcessResult plot;
     if (!a.no_map) plot = runProcess({a.python, script, out->staging().string()});
@@ -74,7 +74,7 @@ void runRun(const RunArgs& a, const GlobalArgs& global) {
   if (a.json)
     std::cout << doc.dump(2) << "\n";
   else
-    std::cout << runText(sc, summary);
+    std::cout << report::runText(sc, summary);
 }
 
 }  // namespace radreg::cli

@@ -17,9 +17,8 @@
 #include "radreg/pipeline/datagram_feed.hpp"
 #include "radreg/pipeline/reports_csv.hpp"
 #include "radreg/pipeline/state_io.hpp"
+#include "radreg/report/report.hpp"
 #include "radreg/service/service.hpp"
-#include "report.hpp"
-#include "report_units.hpp"
 
 namespace radreg::cli {
 
@@ -153,7 +152,7 @@ struct Publisher {
 
   ordered_json document(const pipeline::Pipeline& p, const BiasEstimate& e,
                         const pipeline::NetworkDiagnostics& diag) const {
-    ordered_json doc = registerJson(p, e, diag);
+    ordered_json doc = report::registerJson(p, e, diag);
     doc["time_s"] = p.time();
     doc["intake"]["asterix"] = asterixCountsJson(feed.counts());
     doc["intake"]["reorder"] = reorderJson(reorder);
@@ -323,7 +322,7 @@ struct Publisher {
     const BiasEstimate e = pipeline::Pipeline::withheld(p.estimate(), diag);
     ordered_json doc = document(p, e, diag);
     std::vector<Report> plots(recent.begin(), recent.end());
-    doc["geometry"] = registerGeometryJson(p, e, plots);
+    doc["geometry"] = report::registerGeometryJson(p, e, plots);
     const double unix_s =
         std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
     doc["published_unix_s"] = unix_s;

@@ -3,7 +3,6 @@
 #include <spdlog/spdlog.h>
 
 #include <iostream>
-#include <random>
 #include <sstream>
 
 #include "common.hpp"
@@ -45,15 +44,8 @@ void runSimulate(const SimulateArgs& a) {
   const std::uint64_t seed = *a.seed ? parseSeed(a.seed_text, "--seed") : sc.seed;
   const std::uint64_t run_seed = sim::runSeed(seed, 0);
   const AdditivePolarBias model;
-  std::vector<pipeline::RadarScan> scans;
-  if (a.labels && sc.synchronous()) {  // what the direct path of `run` reads
-    std::mt19937_64 rng(run_seed);
-    for (const Scan& s : sim::simulateRun(sc, model, rng).scans)
-      for (auto& rs : sim::radarScansOf(s)) scans.push_back(std::move(rs));
-  } else {  // each radar at its own times, with clutter: what the trackers of `run` read
-    for (const auto& s : sim::simulateRadarScans(sc, model, run_seed))
-      scans.push_back(s);  // the pipeline's scan, without the truth beside it
-  }
+  const std::vector<pipeline::RadarScan> scans =
+      sim::simulatedReports(sc, model, run_seed, a.labels);
   bool cooperative = false;
   for (const auto& t : sc.targets) cooperative = cooperative || t.reference_sigma_m > 0.0;
   if (!a.asterix.empty()) {

@@ -113,6 +113,20 @@ std::vector<pipeline::RadarScan> radarScansOf(const Scan& scan) {
   return out;
 }
 
+std::vector<pipeline::RadarScan> simulatedReports(const Scenario& scenario, const BiasModel& model,
+                                                  std::uint64_t run_seed, bool labels) {
+  std::vector<pipeline::RadarScan> scans;
+  if (labels && scenario.synchronous()) {  // what the direct path of a run reads
+    std::mt19937_64 rng(run_seed);
+    for (const Scan& s : simulateRun(scenario, model, rng).scans)
+      for (pipeline::RadarScan& rs : radarScansOf(s)) scans.push_back(std::move(rs));
+  } else {  // each radar at its own times, with clutter: what the trackers of a run read
+    for (SimulatedScan& s : simulateRadarScans(scenario, model, run_seed))
+      scans.push_back(std::move(static_cast<pipeline::RadarScan&>(s)));  // without the truth
+  }
+  return scans;
+}
+
 Bounds computeBounds(const Scenario& scenario, const BiasModel& model) {
   return computeBounds(scenario, scenario.truthTracks(), model);
 }

@@ -2,6 +2,7 @@
 // of a nearly noise-free simulation are recovered.
 #include <radreg/engine/pairwise_estimator.hpp>
 #include <radreg/pipeline/pipeline.hpp>
+#include <radreg/report/report.hpp>
 #include <radreg/service/service.hpp>
 #include <radreg/sim/scenario.hpp>
 #include <radreg/sim/simulator.hpp>
@@ -65,6 +66,10 @@ int main() {
   const BiasEstimate pe = p.estimate();
   for (int i = 0; i < err.size(); ++i) ok = ok && pe.mean[i] == e.mean[i];
   std::printf("through the pipeline: %s\n", pe.briefReport().c_str());
+  // The same document `radreg register --json` prints.
+  const auto doc = report::registerJson(p, pe, p.diagnostics());
+  ok = ok && doc.at("radars").size() == 2;
+  std::printf("register document: %zu radars\n", doc.at("radars").size());
   // The service's sockets on free loopback ports, opened and closed.
   service::ServiceOptions so;
   so.udp = {service::parseEndpoint("127.0.0.1:0", "udp")};

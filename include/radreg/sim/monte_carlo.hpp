@@ -227,6 +227,12 @@ pipeline::PipelineOptions pipelineOptions(const Scenario& scenario,
 bool usesAssociation(const Scenario& scenario, const MonteCarloOptions& options);
 /// The pipeline's input from a synchronous scan: one per radar (labels the reports' targets).
 std::vector<pipeline::RadarScan> radarScansOf(const Scan& scan);
+/// The reports of one run seeded `run_seed` as a feed would carry them (`radreg simulate`,
+/// the Python module's simulate): with `labels` on a synchronous scenario, the direct path's
+/// scans; otherwise every radar at its own times, with clutter (simulateRadarScans). Labels
+/// hold the truth either way (the scenario's target index, kNoLabel for clutter).
+std::vector<pipeline::RadarScan> simulatedReports(const Scenario& scenario, const BiasModel& model,
+                                                  std::uint64_t run_seed, bool labels);
 
 using ProgressFn = std::function<void(int done, int total)>;
 

@@ -4,12 +4,12 @@
 #include <iomanip>
 #include <sstream>
 
-#include "report.hpp"
-#include "report_units.hpp"
+#include "detail/units.hpp"
+#include "radreg/report/report.hpp"
 
-namespace radreg::cli {
+namespace radreg::report {
 
-using namespace report;
+using namespace units;
 
 namespace {
 
@@ -475,4 +475,4 @@ std::string timeSeriesCsv(const sim::MonteCarloSummary& summary) {
   return csv.str();
 }
 
-}  // namespace radreg::cli
+}  // namespace radreg::report

@@ -4,13 +4,13 @@
 #include <iomanip>
 #include <sstream>
 
+#include "detail/units.hpp"
 #include "radreg/engine/compensation.hpp"
-#include "report.hpp"
-#include "report_units.hpp"
+#include "radreg/report/report.hpp"
 
-namespace radreg::cli {
+namespace radreg::report {
 
-using namespace report;
+using namespace units;
 
 namespace {
 
@@ -372,4 +372,4 @@ ordered_json registerGeometryJson(const pipeline::Pipeline& p, const BiasEstimat
   return {{"radars", radars}, {"plots_m", points}, {"plots_raw_m", raw}, {"plots_radar", radar}};
 }
 
-}  // namespace radreg::cli
+}  // namespace radreg::report

@@ -1,4 +1,5 @@
-// Rendering of library results for the radreg CLI: JSON documents and plain-words summaries.
+// The documents of radreg's results, as the CLI prints them and the Python module returns them:
+// JSON documents and plain-words summaries.
 #pragma once
 
 #include <nlohmann/json.hpp>
@@ -8,7 +9,7 @@
 #include "radreg/pipeline/pipeline.hpp"
 #include "radreg/sim/monte_carlo.hpp"
 
-namespace radreg::cli {
+namespace radreg::report {
 
 /// The `radreg run --json` document.
 nlohmann::ordered_json runJson(const sim::MonteCarloSummary& summary);
@@ -38,4 +39,4 @@ std::string timeSeriesCsv(const sim::MonteCarloSummary& summary);
 std::string runText(const sim::Scenario& scenario, const sim::MonteCarloSummary& summary);
 std::string boundText(const sim::Scenario& scenario, const sim::Bounds& bounds);
 
-}  // namespace radreg::cli
+}  // namespace radreg::report

@@ -1,5 +1,5 @@
 // The units and formats the CLI's reports share: bias components in file units (metres,
-// degrees) and in text units (ppm, ms), which components a report shows. Private to cli/.
+// degrees) and in text units (ppm, ms), which components a report shows. Private to report/.
 #pragma once
 
 #include <nlohmann/json.hpp>
@@ -16,7 +16,7 @@
 #include "radreg/engine/prior.hpp"
 #include "radreg/sim/monte_carlo.hpp"
 
-namespace radreg::cli::report {
+namespace radreg::report::units {
 
 using nlohmann::ordered_json;
 
@@ -115,4 +115,4 @@ inline double reported(Measures m, int k, double v) {
   return u.from_engine == 1.0 ? v : wrapAngle(v) * u.from_engine;
 }
 
-}  // namespace radreg::cli::report
+}  // namespace radreg::report::units

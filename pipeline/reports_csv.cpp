@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <istream>
 #include <limits>
+#include <optional>
 #include <ostream>
 #include <set>
 #include <sstream>
@@ -34,6 +35,50 @@ const char* thirdName(std::size_t column) {
                                       : "elevation";
 }
 constexpr std::uint64_t kTextLabelBase = std::uint64_t{1} << 63;
+
+// The format's limits on a row's values (both readers): an error text, or null when `value`
+// is within them.
+const char* azimuthError(double az_deg) {
+  return std::abs(az_deg) <= 360.0 ? nullptr : "must be within +-360 deg";
+}
+const char* thirdError(std::size_t column, double value) {
+  if (column == kFlightLevelColumn)
+    return value >= -10.0 && value <= 700.0 ? nullptr : "must be in [-10, 700]";
+  if (column == kHeightColumn) return std::abs(value) <= 1e6 ? nullptr : "must be within +-1000 km";
+  // Noise takes a report of a target near the zenith past 90 deg; such a report is valid input
+  // that the engine counts as outside its geometry (docs/model.md eq. 3b), not a bad row.
+  return std::abs(value) <= 180.0 ? nullptr : "must be within +-180 deg";
+}
+// The engine's polar measurement of a row: range m, azimuth rad in (-pi, pi], and the third
+// value in the engine's units (elevation rad; height or flight level as metres).
+Vec3 polarOf(std::size_t column, double range, double az_deg, double third) {
+  const double az = wrapAngle(az_deg * kDegToRad);
+  if (column == kFlightLevelColumn) return Vec3(range, az, third * kFlightLevelM);
+  if (column == kHeightColumn) return Vec3(range, az, third);
+  return Vec3(range, az, third * kDegToRad);
+}
+
+// The rows of a whole input ordered by time, then radar (stable: each radar's rows in order),
+// one RadarScan per radar and time.
+std::vector<RadarScan> scansOfRows(std::vector<ReportRow>& rows, bool labelled) {
+  std::stable_sort(rows.begin(), rows.end(), [](const ReportRow& a, const ReportRow& b) {
+    return a.time_s < b.time_s || (a.time_s == b.time_s && a.radar < b.radar);
+  });
+  std::vector<RadarScan> scans;
+  for (const ReportRow& r : rows) {
+    if (scans.empty() || scans.back().time_s != r.time_s || scans.back().radar != r.radar) {
+      scans.emplace_back();
+      scans.back().time_s = r.time_s;
+      scans.back().radar = r.radar;
+    }
+    Report rep;
+    rep.radar = r.radar;
+    rep.polar = r.polar;
+    scans.back().reports.push_back(rep);
+    if (labelled) scans.back().labels.push_back(r.label);
+  }
+  return scans;
+}
 
 // A value as it can be shown in a message: printable ASCII, cut short.
 std::string shown(const std::string& text) {
@@ -215,7 +260,7 @@ Vec3 ReportsCsvReader::readPolar(RadarIndex r) const {
   const std::string& radar = radar_ids_[static_cast<std::size_t>(r)];
   const double range = number("range_m", field(2));
   const double az = number("azimuth_deg", field(3));
-  if (!(std::abs(az) <= 360.0)) fail("azimuth_deg", "must be within +-360 deg", field(3));
+  if (const char* e = azimuthError(az)) fail("azimuth_deg", e, field(3));
   // The radar's own third value; the others, if the file has them, must be empty.
   const std::size_t mine = third_[static_cast<std::size_t>(r)];
   if (column_of_[mine] < 0)
@@ -230,33 +275,14 @@ Vec3 ReportsCsvReader::readPolar(RadarIndex r) const {
            field(other));
   const std::string& third = field(mine);
   const double value = number(kColumns[mine], third);
-  if (mine == kFlightLevelColumn) {  // hundreds of feet, to metres of pressure altitude
-    if (!(value >= -10.0 && value <= 700.0)) fail("flight_level", "must be in [-10, 700]", third);
-    return Vec3(range, wrapAngle(az * kDegToRad), value * kFlightLevelM);
-  }
-  if (mine == kHeightColumn) {
-    if (!(std::abs(value) <= 1e6)) fail("height_m", "must be within +-1000 km", third);
-    return Vec3(range, wrapAngle(az * kDegToRad), value);
-  }
-  // Noise takes a report of a target near the zenith past 90 deg; such a report is valid input
-  // that the engine counts as outside its geometry (docs/model.md eq. 3b), not a bad row.
-  if (!(std::abs(value) <= 180.0)) fail("elevation_deg", "must be within +-180 deg", third);
-  return Vec3(range, wrapAngle(az * kDegToRad), value * kDegToRad);
+  if (const char* e = thirdError(mine, value)) fail(kColumns[mine], e, third);
+  return polarOf(mine, range, az, value);
 }
 
 std::uint64_t ReportsCsvReader::readLabel() const {
   if (target_column_ < 0) return association::kNoLabel;
-  const std::string& label = fields_[static_cast<std::size_t>(target_column_)];
-  if (label.size() > kMaxLabelChars)
-    fail("target", "is longer than " + std::to_string(kMaxLabelChars) + " characters", label);
-  for (char c : label)
-    if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f)
-      fail("target", "holds a control character", label);
-  if (label.empty()) return association::kNoLabel;
-  std::uint64_t v = 0;
-  const auto [ptr, ec] = std::from_chars(label.data(), label.data() + label.size(), v);
-  if (ec == std::errc() && ptr == label.data() + label.size() && v < kTextLabelBase) return v;
-  return textLabel(label);
+  return parseTargetLabel(fields_[static_cast<std::size_t>(target_column_)],
+                          source_ + ":" + std::to_string(line_));
 }
 
 bool ReportsCsvReader::next(ReportRow& row) {
@@ -290,6 +316,165 @@ std::uint64_t textLabel(std::string_view text) {
   return label == association::kNoLabel ? label - 1 : label;
 }
 
+std::uint64_t parseTargetLabel(std::string_view label, const std::string& where) {
+  auto fail = [&](const std::string& what) {
+    throw InputError("target",
+                     where + ": target: " + what + ", got '" + shown(std::string(label)) + "'",
+                     InputError::Verbatim{});
+  };
+  if (label.size() > kMaxLabelChars)
+    fail("is longer than " + std::to_string(kMaxLabelChars) + " characters");
+  for (char c : label)
+    if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) fail("holds a control character");
+  if (label.empty()) return association::kNoLabel;
+  std::uint64_t v = 0;
+  const auto [ptr, ec] = std::from_chars(label.data(), label.data() + label.size(), v);
+  if (ec == std::errc() && ptr == label.data() + label.size() && v < kTextLabelBase) return v;
+  return textLabel(label);
+}
+
+namespace {
+
+// Reads a ReportColumns table row by row, with the CSV reader's rules.
+class ColumnsReader {
+ public:
+  ColumnsReader(const ReportColumns& c, const std::vector<RadarSite>& sites)
+      : c_(c), sites_(sites) {
+    const ReportColumns::Column<double>* required[] = {&c.time_s, &c.range_m, &c.azimuth_deg};
+    const char* names[] = {"time_s", "range_m", "azimuth_deg"};
+    for (std::size_t k = 0; k < 3; ++k)
+      if (!*required[k])
+        failTable(names[k], "the reports have no " + std::string(names[k]) + " column");
+    if (!c.radar) failTable("radar", "the reports have no radar column");
+    if (!c.elevation_deg && !c.height_m && !c.flight_level)
+      failTable("elevation_deg",
+                "the reports have no elevation_deg column (nor height_m, nor flight_level)");
+    if (c.target_numbers && c.target_codes)
+      failTable("target", "give target numbers or target texts, not both");
+    third_[kElevationColumn] = &c.elevation_deg;
+    third_[kHeightColumn] = &c.height_m;
+    third_[kFlightLevelColumn] = &c.flight_level;
+    for (const std::string& id : c.radar_ids) {
+      RadarIndex index = -1;
+      for (std::size_t r = 0; r < sites.size(); ++r)
+        if (sites[r].id == id && sites[r].measures != Measures::kAtmosphere)
+          index = static_cast<RadarIndex>(r);
+      site_of_.push_back(index);
+    }
+    for (const std::string& text : c.target_texts) {
+      labels_.push_back(parseTargetLabel(text, "reports (target '" + shown(text) + "')"));
+    }
+    last_time_.assign(sites.size(), -std::numeric_limits<double>::infinity());
+  }
+  bool labelled() const { return bool(c_.target_numbers) || bool(c_.target_codes); }
+
+  ReportRow row(std::size_t i) {
+    ReportRow row;
+    row.line = static_cast<std::int64_t>(i);
+    row.radar = radar(i);
+    row.time_s = finite(i, "time_s", c_.time_s[i]);
+    double& last = last_time_[static_cast<std::size_t>(row.radar)];
+    if (row.time_s < last) {
+      std::ostringstream os;
+      os << "is before radar " << sites_[static_cast<std::size_t>(row.radar)].id
+         << "'s previous report (" << last << "); rows must be in time order per radar";
+      fail(i, "time_s", os.str(), c_.time_s[i]);
+    }
+    last = row.time_s;
+    const double range = finite(i, "range_m", c_.range_m[i]);
+    const double az = finite(i, "azimuth_deg", c_.azimuth_deg[i]);
+    if (const char* e = azimuthError(az)) fail(i, "azimuth_deg", e, az);
+    const std::size_t mine = thirdColumn(sites_[static_cast<std::size_t>(row.radar)]);
+    for (const std::size_t other : kThirdColumns)
+      if (other != mine && *third_[other] && !std::isnan((*third_[other])[i]))
+        fail(i, kColumns[other],
+             "must be empty (NaN): radar " + sites_[static_cast<std::size_t>(row.radar)].id +
+                 " measures " + thirdName(mine),
+             (*third_[other])[i]);
+    if (!*third_[mine])
+      fail(i, kColumns[mine],
+           "radar " + sites_[static_cast<std::size_t>(row.radar)].id + " measures " +
+               thirdName(mine) + " but the reports have no " + kColumns[mine] + " column",
+           std::nullopt);
+    const double third = (*third_[mine])[i];
+    if (std::isnan(third)) fail(i, kColumns[mine], "is empty; a number is required", std::nullopt);
+    finite(i, kColumns[mine], third);
+    if (const char* e = thirdError(mine, third)) fail(i, kColumns[mine], e, third);
+    row.polar = polarOf(mine, range, az, third);
+    row.label = label(i);
+    return row;
+  }
+
+ private:
+  [[noreturn]] static void failTable(const std::string& column, const std::string& what) {
+    throw InputError(column, "reports: " + column + ": " + what, InputError::Verbatim{});
+  }
+  [[noreturn]] static void fail(std::size_t i, const std::string& column, const std::string& what,
+                                std::optional<double> value) {
+    std::string msg = "reports[" + std::to_string(i) + "]: " + column + ": " + what;
+    if (value) {
+      char buf[40];
+      std::snprintf(buf, sizeof buf, "%.17g", *value);
+      msg += std::string(", got ") + buf;
+    }
+    throw InputError(column, msg, InputError::Verbatim{});
+  }
+  static double finite(std::size_t i, const char* column, double v) {
+    if (!std::isfinite(v)) fail(i, column, "must be finite", v);
+    return v;
+  }
+  RadarIndex radar(std::size_t i) const {
+    const std::int32_t code = c_.radar[i];
+    if (code < 0 || static_cast<std::size_t>(code) >= site_of_.size())
+      fail(i, "radar", "is not an index of the radar ids", code);
+    const RadarIndex r = site_of_[static_cast<std::size_t>(code)];
+    if (r < 0) {
+      std::string ids;
+      for (const RadarSite& s : sites_)
+        if (s.measures != Measures::kAtmosphere) ids += (ids.empty() ? "" : ", ") + s.id;
+      throw InputError("radar",
+                       "reports[" + std::to_string(i) +
+                           "]: radar: is not a radar of the sites file (" + ids + "), got '" +
+                           shown(c_.radar_ids[static_cast<std::size_t>(code)]) + "'",
+                       InputError::Verbatim{});
+    }
+    return r;
+  }
+  std::uint64_t label(std::size_t i) const {
+    if (c_.target_numbers) return static_cast<std::uint64_t>(c_.target_numbers[i]);
+    if (!c_.target_codes) return association::kNoLabel;
+    const std::int32_t code = c_.target_codes[i];
+    if (code == -1) return association::kNoLabel;
+    if (code < 0 || static_cast<std::size_t>(code) >= labels_.size())
+      fail(i, "target", "is not an index of the target texts", code);
+    return labels_[static_cast<std::size_t>(code)];
+  }
+
+  const ReportColumns& c_;
+  const std::vector<RadarSite>& sites_;
+  const ReportColumns::Column<double>* third_[std::size(kColumns)] = {};
+  std::vector<RadarIndex> site_of_;
+  std::vector<std::uint64_t> labels_;
+  std::vector<double> last_time_;
+};
+
+}  // namespace
+
+std::vector<RadarScan> readReportColumns(const ReportColumns& columns,
+                                         const std::vector<RadarSite>& sites, bool* labelled) {
+  ColumnsReader reader(columns, sites);
+  if (static_cast<std::int64_t>(columns.size) > kMaxCsvRowsInMemory)
+    throw InputError("reports",
+                     "reports: has " + std::to_string(columns.size) + " rows, more than the " +
+                         std::to_string(kMaxCsvRowsInMemory) + " read at once",
+                     InputError::Verbatim{});
+  std::vector<ReportRow> rows;
+  rows.reserve(columns.size);
+  for (std::size_t i = 0; i < columns.size; ++i) rows.push_back(reader.row(i));
+  if (labelled) *labelled = reader.labelled();
+  return scansOfRows(rows, reader.labelled());
+}
+
 std::vector<RadarScan> readReportsCsv(std::istream& in, const std::string& source,
                                       const std::vector<RadarSite>& sites, bool* labelled) {
   ReportsCsvReader reader(in, source, sites);
@@ -304,23 +489,7 @@ std::vector<RadarScan> readReportsCsv(std::istream& in, const std::string& sourc
     rows.push_back(row);
   }
   if (labelled) *labelled = reader.labelled();
-  std::stable_sort(rows.begin(), rows.end(), [](const ReportRow& a, const ReportRow& b) {
-    return a.time_s < b.time_s || (a.time_s == b.time_s && a.radar < b.radar);
-  });
-  std::vector<RadarScan> scans;
-  for (const ReportRow& r : rows) {
-    if (scans.empty() || scans.back().time_s != r.time_s || scans.back().radar != r.radar) {
-      scans.emplace_back();
-      scans.back().time_s = r.time_s;
-      scans.back().radar = r.radar;
-    }
-    Report rep;
-    rep.radar = r.radar;
-    rep.polar = r.polar;
-    scans.back().reports.push_back(rep);
-    if (reader.labelled()) scans.back().labels.push_back(r.label);
-  }
-  return scans;
+  return scansOfRows(rows, reader.labelled());
 }
 
 void writeReportsCsv(std::ostream& out, const std::vector<RadarScan>& scans,

@@ -5,7 +5,9 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
+#include <limits>
 
 #include <sstream>
 
@@ -241,6 +243,97 @@ TEST(ReportsCsv, WritesWhatItReadsBack) {
     EXPECT_NEAR(back[1].reports[0].polar[k], scans[1].reports[0].polar[k],
                 4e-16 * std::abs(scans[1].reports[0].polar[k]));
   }
+}
+
+// The same table as columns (the Python module's arrays), strided as a structured array's
+// fields: the same scans as the file, and the same rules.
+struct Table {
+  struct Row {
+    double t, range, az, el;
+    std::int32_t radar;
+    std::int64_t target;
+  };
+  std::vector<Row> rows;
+  ReportColumns columns() const {
+    ReportColumns c;
+    c.size = rows.size();
+    const std::ptrdiff_t stride = sizeof(Row) / sizeof(double);
+    c.time_s = {&rows[0].t, stride};
+    c.range_m = {&rows[0].range, stride};
+    c.azimuth_deg = {&rows[0].az, stride};
+    c.elevation_deg = {&rows[0].el, stride};
+    c.radar = {&rows[0].radar, sizeof(Row) / sizeof(std::int32_t)};
+    c.radar_ids = {"R2", "R1"};
+    c.target_numbers = {&rows[0].target, sizeof(Row) / sizeof(std::int64_t)};
+    return c;
+  }
+};
+
+std::string columnsError(const ReportColumns& c) {
+  try {
+    (void)readReportColumns(c, twoSites(), nullptr);
+  } catch (const InputError& e) {
+    return std::string(e.field()) + " | " + e.what();
+  }
+  return "(no error)";
+}
+
+TEST(ReportColumns, GivesTheScansOfTheSameFile) {
+  const Table t{{{4, 40100, 190, 2.5, 0, 7},
+                 {4, 40000, -170, 2, 1, -1},
+                 {8, 50000, 10, 1, 0, 7},
+                 {8, 51000, 11, 1, 1, 8},
+                 {8, 52000, 12, 1, 1, 9}}};
+  bool labelled = false;
+  const auto from_columns = readReportColumns(t.columns(), twoSites(), &labelled);
+  EXPECT_TRUE(labelled);
+  const auto from_file =
+      read(std::string("time_s,radar,range_m,azimuth_deg,elevation_deg,target\n") +
+           "4,R2,40100,190,2.5,7\n4,R1,40000,-170,2,\n8,R2,50000,10,1,7\n"
+           "8,R1,51000,11,1,8\n8,R1,52000,12,1,9\n");
+  ASSERT_EQ(from_columns.size(), from_file.size());
+  for (std::size_t s = 0; s < from_file.size(); ++s) {
+    EXPECT_EQ(from_columns[s].time_s, from_file[s].time_s);
+    EXPECT_EQ(from_columns[s].radar, from_file[s].radar);
+    EXPECT_EQ(from_columns[s].labels, from_file[s].labels);
+    ASSERT_EQ(from_columns[s].reports.size(), from_file[s].reports.size());
+    for (std::size_t i = 0; i < from_file[s].reports.size(); ++i)
+      EXPECT_EQ(from_columns[s].reports[i].polar, from_file[s].reports[i].polar);
+  }
+}
+
+TEST(ReportColumns, BadValuesNameTheRowAndTheColumn) {
+  Table t{{{4, 40100, 190, 2.5, 0, 7}, {4, 40000, -170, 2, 1, -1}}};
+  t.rows[1].az = 400;
+  EXPECT_EQ(columnsError(t.columns()),
+            "azimuth_deg | reports[1]: azimuth_deg: must be within +-360 deg, got 400");
+  t.rows[1].az = 10;
+  t.rows[0].el = std::nan("");
+  EXPECT_EQ(columnsError(t.columns()),
+            "elevation_deg | reports[0]: elevation_deg: is empty; a number is required");
+  t.rows[0].el = 1;
+  t.rows[1].t = std::numeric_limits<double>::infinity();
+  EXPECT_EQ(columnsError(t.columns()), "time_s | reports[1]: time_s: must be finite, got inf");
+  t.rows[1].t = 4;
+  ReportColumns c = t.columns();
+  c.radar_ids = {"R2", "R9"};
+  EXPECT_EQ(columnsError(c),
+            "radar | reports[1]: radar: is not a radar of the sites file (R1, R2), got 'R9'");
+  c = t.columns();
+  c.range_m = {};
+  EXPECT_EQ(columnsError(c), "range_m | reports: range_m: the reports have no range_m column");
+  c = t.columns();
+  c.target_numbers = {};
+  const std::int32_t codes[] = {0, 0};
+  c.target_codes = {codes, 1};
+  c.target_texts = {std::string("a\x01")};
+  EXPECT_EQ(columnsError(c),
+            "target | reports (target 'a\\x01'): target: holds a control character, got 'a\\x01'");
+  Table late{{{8, 40100, 190, 2.5, 0, 7}, {4, 40000, -170, 2, 0, -1}}};
+  EXPECT_EQ(
+      columnsError(late.columns()),
+      "time_s | reports[1]: time_s: is before radar R2's previous report (8); rows must be in "
+      "time order per radar, got 4");
 }
 
 }  // namespace

@@ -95,6 +95,45 @@ class ReportsCsvReader {
 std::vector<RadarScan> readReportsCsv(std::istream& in, const std::string& source,
                                       const std::vector<RadarSite>& sites, bool* labelled);
 
+/// A reports table given column by column (the Python module's numpy arrays): the CSV's
+/// columns, read with the CSV's rules (each bad value an InputError "reports[<row>]: <column>:
+/// <what>, got <value>", field() the column). Nothing is copied: each column is `size` values,
+/// `stride` elements apart (a field of a structured array is strided).
+struct ReportColumns {
+  template <typename T>
+  struct Column {
+    const T* data = nullptr;  ///< Null: the table has no such column.
+    std::ptrdiff_t stride = 1;
+    T operator[](std::size_t i) const { return data[static_cast<std::ptrdiff_t>(i) * stride]; }
+    explicit operator bool() const { return data != nullptr; }
+  };
+  std::size_t size = 0;
+  /// A NaN in one of the third-value columns is an empty cell (a network of radars of both
+  /// kinds fills each row's own); elevation and azimuth in degrees, as in the CSV.
+  Column<double> time_s, range_m, azimuth_deg, elevation_deg, height_m, flight_level;
+  /// Each row's radar: an index into radar_ids, which are radar ids of the sites.
+  Column<std::int32_t> radar;
+  std::vector<std::string> radar_ids;
+  /// The target column, one of two forms (neither: no target column). `target_numbers`: the
+  /// label numbers as int64 (as a uint64 label read as int64: -1 unknown, other negative
+  /// values the labels of texts, textLabel()). `target_codes`: indices into `target_texts`,
+  /// each read as a CSV's target cell (empty: unknown); -1 unknown.
+  Column<std::int64_t> target_numbers;
+  Column<std::int32_t> target_codes;
+  std::vector<std::string> target_texts;
+};
+
+/// The rows of `columns` grouped as readReportsCsv groups a file's (ordered by time, then
+/// radar, each radar's rows in order, one RadarScan per radar and time); rows must be in time
+/// order per radar, as in a file. Throws InputError naming the row and the column.
+std::vector<RadarScan> readReportColumns(const ReportColumns& columns,
+                                         const std::vector<RadarSite>& sites, bool* labelled);
+
+/// The label of a target cell's text: a whole number below 2^63 is that number, any other
+/// text textLabel(text), the empty text association::kNoLabel. Throws InputError ("target")
+/// for a text longer than kMaxLabelChars or holding a control character, naming `where`.
+std::uint64_t parseTargetLabel(std::string_view text, const std::string& where);
+
 /// Writes `scans` in the format, with a `target` column if `labels` (empty for
 /// association::kNoLabel). Numbers are written with 17 significant digits.
 void writeReportsCsv(std::ostream& out, const std::vector<RadarScan>& scans,

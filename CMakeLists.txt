@@ -19,6 +19,8 @@ option(RADREG_FUZZ "Build the libFuzzer targets fuzz_* beside the tests (needs c
        built with ASan+UBSan and coverage instrumentation)" OFF)
 option(RADREG_PCH "Precompiled headers (Eigen, the standard library, GoogleTest) per target" ON)
 option(RADREG_MPI "Campaigns over MPI (mpirun -np P radreg campaign), when MPI is found" ON)
+option(RADREG_PYTHON "The Python module radreg (pybind11), when pybind11, Python's headers and
+       numpy are found" ON)
 
 # Sanitizers apply to every target, so that the libraries the tests link are checked too.
 # GCC's -fsanitize=undefined leaves out float-cast-overflow (a double too large for an int),
@@ -82,6 +84,9 @@ add_subdirectory(pipeline)
 add_subdirectory(service)
 add_subdirectory(sim)
 add_subdirectory(report)
+if(RADREG_PYTHON AND NOT RADREG_FUZZ)
+  add_subdirectory(python)
+endif()
 if(RADREG_BUILD_CLI)
   add_subdirectory(cli)
 endif()

@@ -256,7 +256,7 @@ RadarIndex ReportsCsvReader::readRadar() const {
   return it->second;
 }
 
-Vec3 ReportsCsvReader::readPolar(RadarIndex r) const {
+Vec3 ReportsCsvReader::readPolar(RadarIndex r, Vec3& file) const {
   const std::string& radar = radar_ids_[static_cast<std::size_t>(r)];
   const double range = number("range_m", field(2));
   const double az = number("azimuth_deg", field(3));
@@ -276,6 +276,7 @@ Vec3 ReportsCsvReader::readPolar(RadarIndex r) const {
   const std::string& third = field(mine);
   const double value = number(kColumns[mine], third);
   if (const char* e = thirdError(mine, value)) fail(kColumns[mine], e, third);
+  file = Vec3(range, az, value);
   return polarOf(mine, range, az, value);
 }
 
@@ -297,7 +298,7 @@ bool ReportsCsvReader::next(ReportRow& row) {
     fail("time_s", os.str(), field(0));
   }
   last = row.time_s;
-  row.polar = readPolar(row.radar);
+  row.polar = readPolar(row.radar, row.file);
   row.label = readLabel();
   row.line = line_;
   ++rows_;
@@ -401,6 +402,7 @@ class ColumnsReader {
     finite(i, kColumns[mine], third);
     if (const char* e = thirdError(mine, third)) fail(i, kColumns[mine], e, third);
     row.polar = polarOf(mine, range, az, third);
+    row.file = Vec3(range, az, third);
     row.label = label(i);
     return row;
   }

@@ -240,6 +240,24 @@ ordered_json boundJson(const sim::Scenario& sc, const sim::Bounds& b) {
   return j;
 }
 
+ordered_json truthJson(const sim::Scenario& sc) {
+  ordered_json radars = ordered_json::array();
+  const std::vector<RadarSite> sites = sc.sites();
+  const std::vector<RadarPrior> priors = sc.priors();
+  const VecX truth = sc.trueBias();
+  for (std::size_t r = 0; r < sites.size(); ++r) {
+    std::array<double, kBiasDim> bias{};
+    BiasMask show{};
+    for (int k = 0; k < kBiasDim; ++k) {
+      const int i = kBiasDim * static_cast<int>(r) + k;
+      bias[static_cast<std::size_t>(k)] = truth[i];
+      show[static_cast<std::size_t>(k)] = shown(sites[r].measures, priors[r].estimate, k, truth[i]);
+    }
+    radars.push_back({{"id", sites[r].id}, {"bias", polarUnits(sites[r].measures, bias, show)}});
+  }
+  return {{"scenario", sc.name}, {"radars", radars}};
+}
+
 namespace {
 
 std::string methodText(const sim::MonteCarloSummary& s) {

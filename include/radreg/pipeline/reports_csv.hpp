@@ -48,6 +48,9 @@ struct ReportRow {
   /// the labels it has seen, however many; association::kNoLabel if empty.
   std::uint64_t label = association::kNoLabel;
   std::int64_t line = 0;  ///< 1-based line in the input.
+  /// The values as the file gives them: range m, azimuth deg, and the radar's third value
+  /// (elevation deg, height m or flight level).
+  Vec3 file = Vec3::Zero();
 };
 
 /// Reads rows one at a time (a file or a live feed).
@@ -71,7 +74,7 @@ class ReportsCsvReader {
   bool readFields();
   const std::string& field(std::size_t column) const;
   RadarIndex readRadar() const;
-  Vec3 readPolar(RadarIndex radar) const;
+  Vec3 readPolar(RadarIndex radar, Vec3& file) const;
   std::uint64_t readLabel() const;
 
   std::istream& in_;

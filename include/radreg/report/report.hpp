@@ -16,6 +16,9 @@ nlohmann::ordered_json runJson(const sim::MonteCarloSummary& summary);
 /// The `radreg bound --json` document.
 nlohmann::ordered_json boundJson(const sim::Scenario& scenario, const sim::Bounds& bounds);
 
+/// The scenario's true biases at t = 0, per radar in file units, with the components a
+/// register document shows: {"scenario", "radars": [{"id", "bias": {"range_m", ...}}]}.
+nlohmann::ordered_json truthJson(const sim::Scenario& scenario);
 /// The scenario's geometry for the map figure: radars, coverage, sampled target tracks.
 nlohmann::ordered_json geometryJson(const sim::Scenario& scenario);
 

@@ -110,6 +110,25 @@ if(TARGET radreg)
   endif()
 endif()
 
+# The Python module's tests (pytest, label python): one ctest test per file, against the
+# module in the build tree and the radreg tool beside it.
+if(RADREG_HAVE_PYTHON AND RADREG_BUILD_CLI)
+  execute_process(COMMAND ${RADREG_PYTHON_EXECUTABLE} -c "import pytest" RESULT_VARIABLE _pytest_rc
+                  OUTPUT_QUIET ERROR_QUIET)
+  if(_pytest_rc EQUAL 0)
+    foreach(_subject module register pipeline errors simulate)
+      add_test(NAME python.${_subject}
+               COMMAND ${RADREG_PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider
+                       ${CMAKE_CURRENT_SOURCE_DIR}/python/test_${_subject}.py)
+      set_tests_properties(python.${_subject} PROPERTIES
+        LABELS python TIMEOUT 300
+        ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python:${CMAKE_CURRENT_SOURCE_DIR}/python;RADREG_CLI=$<TARGET_FILE:radreg>;RADREG_SCENARIOS=${PROJECT_SOURCE_DIR}/scenarios;PYTHONDONTWRITEBYTECODE=1")
+    endforeach()
+  else()
+    message(STATUS "radreg: no Python tests (they need python3-pytest)")
+  endif()
+endif()
+
 add_subdirectory(fuzz)
 
 # Embedding: the installed package must be usable by another CMake project.

@@ -373,7 +373,7 @@ def simulate(scenario: Union[Scenario, PathLike, Mapping], *, seed: Optional[int
       seed: the study's seed, 0 .. 2^64-1 (default the scenario's).
       labels: give the reports a target column (the truth), as ``--labels``.
     """
-    arrays, truth = _radreg.simulate(_scenario(scenario), seed, True)
+    arrays, truth = _radreg.simulate(_scenario(scenario), seed, bool(labels))
     truth = json.loads(truth)
     target = arrays.pop("target")
     truth["target"] = target

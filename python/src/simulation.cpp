@@ -76,7 +76,8 @@ void bindSimulation(py::module_& m) {
           py::gil_scoped_release release;
           scans = sim::simulatedReports(sc, AdditivePolarBias{}, run_seed, labels);
         }
-        return py::make_tuple(arraysOf(scans, sc.sites(), labels), report::truthJson(sc).dump());
+        // The truth labels always (the Python layer keeps them apart without `labels`).
+        return py::make_tuple(arraysOf(scans, sc.sites(), true), report::truthJson(sc).dump());
       },
       py::arg("scenario"), py::arg("seed"), py::arg("labels"));
   m.def(

@@ -94,6 +94,8 @@ void textCodes(py::array a, const std::string& name, std::vector<std::int32_t>& 
         text.clear();
       } else if (py::isinstance<py::str>(v)) {
         text = v.cast<std::string>();
+      } else if (none_code && PyLong_Check(v.ptr()) && !PyBool_Check(v.ptr())) {
+        text = py::str(v).cast<std::string>();  // a whole number's text, as in a file
       } else {
         bad(name, "must be strings, got " + std::string(py::repr(v)) + " at reports[" +
                       std::to_string(i) + "]");

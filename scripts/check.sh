@@ -26,7 +26,7 @@ common=(-DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 
 # What only checks linkage and packaging needs no debug information.
 plain=(-DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g0 -DNDEBUG"
        -DRADREG_WERROR=OFF -DRADREG_BUILD_BENCH=OFF)
-fuzzers=(scenario reports state asterix runs capture udp)
+fuzzers=(scenario reports state asterix runs capture udp columns)
 # The executables of the tests labelled unit or cli (what asan runs), the tool, the fuzz
 # targets' regression runners and the fuzz targets: nothing the two stages do not run is built.
 asan_targets() {

@@ -3,7 +3,7 @@
 # targets are also built against libFuzzer as fuzz_<name>, with a run of RADREG_FUZZ_SECONDS
 # each (label fuzz), in the same build as the sanitized unit tests.
 set(RADREG_FUZZ_SECONDS 30 CACHE STRING "How long each fuzz target runs (s)")
-set(RADREG_FUZZ_TARGETS scenario reports state asterix runs capture udp)
+set(RADREG_FUZZ_TARGETS scenario reports state asterix runs capture udp columns)
 set(fuzz_seeds_scenario ${RADREG_SCENARIO_DIR})
 set(fuzz_seeds_reports ${CMAKE_CURRENT_SOURCE_DIR}/seeds/reports)
 set(fuzz_seeds_state ${CMAKE_CURRENT_SOURCE_DIR}/seeds/state)
@@ -11,6 +11,7 @@ set(fuzz_seeds_asterix ${CMAKE_CURRENT_SOURCE_DIR}/seeds/asterix)
 set(fuzz_seeds_runs ${CMAKE_CURRENT_SOURCE_DIR}/seeds/runs)
 set(fuzz_seeds_capture ${CMAKE_CURRENT_SOURCE_DIR}/seeds/capture)
 set(fuzz_seeds_udp ${CMAKE_CURRENT_SOURCE_DIR}/seeds/udp)
+set(fuzz_seeds_columns ${CMAKE_CURRENT_SOURCE_DIR}/seeds/columns)
 
 foreach(name ${RADREG_FUZZ_TARGETS})
   set(corpus ${CMAKE_CURRENT_SOURCE_DIR}/regressions/${name} ${fuzz_seeds_${name}})

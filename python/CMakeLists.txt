@@ -56,6 +56,11 @@ radreg_warnings(radreg_python)
 foreach(_f __init__.py __init__.pyi py.typed)
   configure_file(radreg/${_f} ${_pkg}/${_f} COPYONLY)
 endforeach()
+# A shared build's module finds radreg's libraries in the prefix's library folder.
+if(BUILD_SHARED_LIBS)
+  file(RELATIVE_PATH _to_lib /${RADREG_PYTHON_INSTALL_DIR}/radreg /${CMAKE_INSTALL_LIBDIR})
+  set_target_properties(radreg_python PROPERTIES INSTALL_RPATH "$ORIGIN/${_to_lib}")
+endif()
 install(TARGETS radreg_python LIBRARY DESTINATION ${RADREG_PYTHON_INSTALL_DIR}/radreg)
 install(FILES radreg/__init__.py radreg/__init__.pyi radreg/py.typed
         DESTINATION ${RADREG_PYTHON_INSTALL_DIR}/radreg)

@@ -110,7 +110,8 @@ case $what in
     ;;
   shared)
     dir=$here/build-shared
-    configurePlain "$dir" -DBUILD_SHARED_LIBS=ON
+    # Without the Python module, which links the static libraries in the default build.
+    configurePlain "$dir" -DBUILD_SHARED_LIBS=ON -DRADREG_PYTHON=OFF
     # The tool depends on every installed library: what the install step needs, without the
     # tests' build (the unit tests of the same sources run in the default and asan builds).
     cmake --build "$dir" -j "$jobs" --target radreg 2>&1 | grep -E "error|Error" || true

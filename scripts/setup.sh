@@ -1,18 +1,27 @@
 #!/usr/bin/env bash
 # Sets radreg up on a fresh Debian machine: installs the Debian packages it needs, builds it
-# with its tests and benchmarks, and (unless --no-run) runs the main job on the shipped
-# default scenario. Used by the README's first command and by .ci/run.
+# with its tests and benchmarks, installs it into a prefix (default /usr/local, or --prefix DIR:
+# the radreg tool, the C++ package and the Python module `radreg`), and (unless --no-run) runs
+# the main job on the shipped default scenario. Used by the README's first command and by
+# .ci/run.
 set -euo pipefail
 
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 build=${RADREG_BUILD_DIR:-$here/build}
 run=1
-for arg in "$@"; do
-  case $arg in
+prefix=/usr/local
+while [ $# -gt 0 ]; do
+  case $1 in
     --no-run) run=0 ;;
-    -h|--help) echo "usage: scripts/setup.sh [--no-run]"; exit 0 ;;
-    *) echo "setup.sh: unknown argument '$arg'" >&2; exit 2 ;;
+    --prefix)
+      [ $# -ge 2 ] || { echo "setup.sh: --prefix needs a folder" >&2; exit 2; }
+      prefix=$2
+      shift
+      ;;
+    -h|--help) echo "usage: scripts/setup.sh [--no-run] [--prefix DIR]"; exit 0 ;;
+    *) echo "setup.sh: unknown argument '$1'" >&2; exit 2 ;;
   esac
+  shift
 done
 
 packages=(
@@ -22,6 +31,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libopenmpi-dev openmpi-bin  # radreg campaign over MPI (mpirun -np P); built without it otherwise
   python3 python3-matplotlib
+  pybind11-dev python3-dev python3-numpy python3-pytest  # the Python module and its tests
   chromium  # the dashboard's browser test (headless)
   clang libclang-rt-14-dev  # scripts/check.sh: libFuzzer targets and clang's sanitizer runtimes
 )
@@ -45,6 +55,15 @@ generator=()
 cmake -S "$here" -B "$build" "${generator[@]}" -DCMAKE_BUILD_TYPE=Release >/dev/null
 cmake --build "$build" -j "$(nproc)" 2>&1 | grep -E "error|warning|Error" || true
 test -x "$build/cli/radreg" || { echo "setup: the build failed; rerun: cmake --build $build" >&2; exit 1; }
+
+# The install: root's where the prefix is not the user's to write.
+sudo_install=""
+if [ "$(id -u)" -ne 0 ] && ! { mkdir -p "$prefix" 2>/dev/null && [ -w "$prefix" ]; }; then
+  sudo_install="sudo"
+fi
+$sudo_install cmake --install "$build" --prefix "$prefix" >/dev/null
+python=$(sed -n 's/^Python3_EXECUTABLE:[A-Z]*=//p' "$build/CMakeCache.txt")
+echo "setup: installed into $prefix: $prefix/bin/radreg${python:+, and the Python module for $python (import radreg)}"
 
 if [ $run -eq 1 ]; then
   scenario=$here/scenarios/paper-4.2-L5km.yaml

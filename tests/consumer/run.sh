@@ -2,7 +2,7 @@
 # Installs the build tree into a scratch prefix, then builds and runs against it: tests/consumer
 # (every component), tests/consumer_engine (the engine component alone, configured with
 # oneTBB and yaml-cpp unfindable) and the embedding example, examples/embed; then the installed
-# radreg on an installed scenario.
+# Python module and the installed radreg on an installed scenario.
 set -euo pipefail
 build=$1
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
@@ -19,6 +19,16 @@ cmake --build "$build/_consumer_engine" -j 2 >/dev/null
 cmake -S "$here/../examples/embed" -B "$build/_embed" -DCMAKE_PREFIX_PATH="$prefix" >/dev/null
 cmake --build "$build/_embed" -j 2 >/dev/null
 "$build/_embed/embed"
+# The installed Python module, from another folder, found by its install folder alone.
+site=$(sed -n 's/^RADREG_PYTHON_INSTALL_DIR:[A-Z]*=//p' "$build/CMakeCache.txt")
+python=$(sed -n 's/^Python3_EXECUTABLE:[A-Z]*=//p' "$build/CMakeCache.txt")
+if [[ -n $site && -n $python && -d $prefix/$site/radreg ]]; then
+  (cd / && PYTHONPATH="$prefix/$site" "$python" -c "
+import radreg, sys
+assert radreg.__file__.startswith('$prefix/'), radreg.__file__
+doc = radreg.bound('$prefix/share/radreg/scenarios/paper-4.2-L1km.yaml')
+print('installed Python module', radreg.__version__, ':', len(doc['radars']), 'radars bound')")
+fi
 if [[ -x $prefix/bin/radreg ]]; then
   "$prefix/bin/radreg" run "$prefix/share/radreg/scenarios/paper-4.2-L1km.yaml" --runs 2 >/dev/null
   echo "installed radreg: ran paper-4.2-L1km"

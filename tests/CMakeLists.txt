@@ -116,7 +116,7 @@ if(RADREG_HAVE_PYTHON AND RADREG_BUILD_CLI)
   execute_process(COMMAND ${RADREG_PYTHON_EXECUTABLE} -c "import pytest" RESULT_VARIABLE _pytest_rc
                   OUTPUT_QUIET ERROR_QUIET)
   if(_pytest_rc EQUAL 0)
-    foreach(_subject module register pipeline errors simulate)
+    foreach(_subject module register pipeline errors simulate example)
       add_test(NAME python.${_subject}
                COMMAND ${RADREG_PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider
                        ${CMAKE_CURRENT_SOURCE_DIR}/python/test_${_subject}.py)

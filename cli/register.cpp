@@ -135,35 +135,35 @@ pipeline::PipelineState loadState(const std::string& path, const char* option) {
   }
 }
 
+pipeline::RegistrationSettings registrationSettings(const RegisterArgs& a) {
+  pipeline::RegistrationSettings s;
+  s.estimator = a.estimator;
+  s.association = a.association;
+  s.fusion = a.fusion;
+  s.time_stamps = a.time_stamps;
+  s.checks = a.checks;
+  s.window_s = a.window_s;
+  s.process_noise = a.process_noise;
+  return s;
+}
+
 pipeline::Network networkOf(const pipeline::Sites& sites, const RegisterArgs& a) {
-  pipeline::Network net = sites.network();
-  net.process_noise = ProcessNoiseOptions{};
-  net.process_noise.default_mps2 = a.process_noise;
-  return net;
+  return pipeline::registrationNetwork(sites, registrationSettings(a));
 }
 
 pipeline::RegistrationOptions registrationOptions(const RegisterArgs& a) {
+  pipeline::RegistrationSettings settings = registrationSettings(a);
+  if (!a.process_noise_given) settings.process_noise.reset();  // the default, never refused
   pipeline::RegistrationOptions o;
-  pipeline::PipelineOptions& p = o.pipeline;
-  p.estimator.kind = pipeline::parseEstimatorKind(a.estimator);
-  p.estimator.fusion = pipeline::parseFusion(a.fusion);
-  p.window_s = a.window_s;
-  p.time_stamps = association::timeStampsFromString(a.time_stamps, "--time-stamps");
-  using Checks = pipeline::PipelineOptions::Checks;
-  p.checks = a.checks == "on" ? Checks::kOn : a.checks == "off" ? Checks::kOff : Checks::kAuto;
-  if (a.process_noise_given && p.estimator.kind == pipeline::EstimatorKind::kPseudo)
-    throw InputError("--process-noise",
-                     "only the dynamic estimator uses a process noise; the pseudo estimator would "
-                     "ignore it");
-  if (!(a.process_noise >= 0.0 && a.process_noise <= sim::Limits::kMaxAccelerationMps2))
-    throw InputError("--process-noise", "must be in [0, " +
-                                            std::to_string(int(sim::Limits::kMaxAccelerationMps2)) +
-                                            "] m/s^2, got " + std::to_string(a.process_noise));
+  try {
+    o = pipeline::registrationOptions(settings);
+  } catch (const InputError& e) {
+    throw underOption(e, optionName(e.field()));
+  }
   if (!a.state_in.empty() && !a.prior_from.empty())
     throw InputError("--prior-from",
                      "give --state-in (continue a run) or --prior-from (a new run seeded by an "
                      "old estimate), not both");
-  o.association = pipeline::parseRegistrationAssociation(a.association);
   if (!a.prior_from.empty()) o.prior_from = loadState(a.prior_from, "--prior-from");
   if (!a.state_in.empty()) o.resume = loadState(a.state_in, "--state-in");
   return o;

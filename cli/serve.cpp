@@ -367,21 +367,60 @@ void openCompensated(Publisher& p, const std::string& path, const pipeline::Pipe
 
 volatile std::sig_atomic_t g_signal = 0;
 
-}  // namespace
-
-void runServe(ServeArgs a) {
-  RegisterArgs& r = a.reg;
-  r.estimator = "dynamic";  // the live feed's: plots each at its own time, by Mode S address
-  const pipeline::Sites sites = loadSitesWatched(r.sites);
+// The arguments' own rules, before any socket is opened.
+void checkServeArgs(const ServeArgs& a, const pipeline::Sites& sites) {
   if (sites.radars.size() < 2)
     throw InputError("--sites", "registration needs at least 2 radars, the sites file has " +
                                     std::to_string(sites.radars.size()));
   if (!(a.publish_s > 0.0 && std::isfinite(a.publish_s)))
     throw InputError("--publish-s",
                      "must be a number of seconds > 0, got " + std::to_string(a.publish_s));
-  if (!(r.max_latency_s >= 0.0 && std::isfinite(r.max_latency_s)))
-    throw InputError("--max-latency-s",
-                     "must be a number of seconds >= 0, got " + std::to_string(r.max_latency_s));
+  if (!(a.reg.max_latency_s >= 0.0 && std::isfinite(a.reg.max_latency_s)))
+    throw InputError("--max-latency-s", "must be a number of seconds >= 0, got " +
+                                            std::to_string(a.reg.max_latency_s));
+}
+
+// The live registration (dynamic estimator, Mode S labels), resumed from --state if given.
+void startRegistration(std::optional<pipeline::Registration>& reg, const pipeline::Network& net,
+                       const RegisterArgs& r) {
+  try {
+    reg.emplace(net, std::make_shared<const AdditivePolarBias>(), registrationOptions(r));
+    reg->start(true, false);
+  } catch (const InputError& e) {
+    throw underRegisterOption(e);
+  }
+}
+
+// The ports bound, on stderr (a port 0 asked for is the one the system chose).
+void announce(const ServeArgs& a, const service::Service& svc) {
+  std::cerr << "radreg serve: http://" << a.http.substr(0, a.http.rfind(':')) << ":"
+            << svc.httpPort() << "/ ; ASTERIX on";
+  for (std::uint16_t port : svc.udpPorts()) std::cerr << " udp:" << port;
+  std::cerr << std::endl;
+}
+
+// Closed by a signal: the state as it stands (before finish() decides what is pending), the
+// last publication, and the final estimate on stdout.
+void finishServe(const ServeArgs& a, pipeline::Pipeline& pl, Publisher& publish,
+                 service::Service& svc) {
+  // The last state: one that cannot be written now is this run's error (exit 3).
+  if (!a.state.empty()) writeFileAtomic(a.state, pipeline::stateToJson(pl.state()));
+  pl.finish();
+  publish(pl);
+  svc.stop();
+  const pipeline::NetworkDiagnostics diag = pl.diagnostics();
+  const BiasEstimate e = pipeline::Pipeline::withheld(pl.estimate(), diag);
+  std::cout << publish.document(pl, e, diag).dump() << "\n";
+  std::cerr << "radreg serve: stopped by signal " << g_signal << "\n";
+}
+
+}  // namespace
+
+void runServe(ServeArgs a) {
+  RegisterArgs& r = a.reg;
+  r.estimator = "dynamic";  // the live feed's: plots each at its own time, by Mode S address
+  const pipeline::Sites sites = loadSitesWatched(r.sites);
+  checkServeArgs(a, sites);
   const std::vector<pipeline::AsterixSource> sources = sites.asterixSources();
   const pipeline::AsterixSource self = parseSacSic(a.sac_sic);
   if (a.web.empty()) a.web = dataFiles().web_dir;
@@ -392,12 +431,7 @@ void runServe(ServeArgs a) {
   }
   const pipeline::Network net = networkOf(sites, r);
   std::optional<pipeline::Registration> reg;
-  try {
-    reg.emplace(net, std::make_shared<const AdditivePolarBias>(), registrationOptions(r));
-    reg->start(true, false);
-  } catch (const InputError& e) {
-    throw underRegisterOption(e);
-  }
+  startRegistration(reg, net, r);
   service::Service svc(so);
   const std::optional<pipeline::GeodeticFrame> frame = sites.frame();
   pipeline::DatagramFeed feed(svc, "udp", net.sites, sources, frame ? &*frame : nullptr);
@@ -425,10 +459,7 @@ void runServe(ServeArgs a) {
               << " reports)\n";
   publish(reg->pipeline());  // what is known before any datagram (a resumed state's estimate)
   svc.start([](int sig) { g_signal = sig; });
-  std::cerr << "radreg serve: http://" << a.http.substr(0, a.http.rfind(':')) << ":"
-            << svc.httpPort() << "/ ; ASTERIX on";
-  for (std::uint16_t port : svc.udpPorts()) std::cerr << " udp:" << port;
-  std::cerr << std::endl;
+  announce(a, svc);
   using Clock = std::chrono::steady_clock;
   const auto period =
       std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(a.publish_s));
@@ -456,18 +487,7 @@ void runServe(ServeArgs a) {
                std::chrono::duration_cast<std::chrono::milliseconds>(period / 4)));
   reg->feed(
       reorder, {}, [&](const pipeline::RadarScan& s) { publish.scan(s); }, on_batch);
-  // Closed by a signal: the state as it stands (before finish() decides what is pending),
-  // the last publication, and the final estimate on stdout.
-  pipeline::Pipeline& pl = reg->pipeline();
-  // The last state: one that cannot be written now is this run's error (exit 3).
-  if (!a.state.empty()) writeFileAtomic(a.state, pipeline::stateToJson(pl.state()));
-  pl.finish();
-  publish(pl);
-  svc.stop();
-  const pipeline::NetworkDiagnostics diag = pl.diagnostics();
-  const BiasEstimate e = pipeline::Pipeline::withheld(pl.estimate(), diag);
-  std::cout << publish.document(pl, e, diag).dump() << "\n";
-  std::cerr << "radreg serve: stopped by signal " << g_signal << "\n";
+  finishServe(a, reg->pipeline(), publish, svc);
 }
 
 }  // namespace radreg::cli

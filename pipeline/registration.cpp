@@ -2,6 +2,7 @@
 
 #include <utility>
 
+#include "radreg/association/revolution.hpp"
 #include "radreg/engine/error.hpp"
 #include "radreg/pipeline/state_io.hpp"
 
@@ -31,6 +32,41 @@ RegistrationOptions::Association parseRegistrationAssociation(const std::string&
   if (text == "estimated") return A::kEstimated;
   if (text == "nearest") return A::kNearest;
   throw InputError("association", "must be labels, estimated or nearest, got '" + text + "'");
+}
+
+RegistrationOptions registrationOptions(const RegistrationSettings& s) {
+  RegistrationOptions o;
+  PipelineOptions& p = o.pipeline;
+  p.estimator.kind = parseEstimatorKind(s.estimator);
+  p.estimator.fusion = parseFusion(s.fusion);
+  p.window_s = s.window_s;
+  p.time_stamps = association::timeStampsFromString(s.time_stamps, "time_stamps");
+  using Checks = PipelineOptions::Checks;
+  if (s.checks != "auto" && s.checks != "on" && s.checks != "off")
+    throw InputError("checks", "must be auto, on or off, got '" + s.checks + "'");
+  p.checks = s.checks == "on" ? Checks::kOn : s.checks == "off" ? Checks::kOff : Checks::kAuto;
+  if (s.process_noise) {
+    if (p.estimator.kind == EstimatorKind::kPseudo)
+      throw InputError("process_noise",
+                       "only the dynamic estimator uses a process noise; the pseudo estimator "
+                       "would ignore it");
+    if (!(*s.process_noise >= 0.0 && *s.process_noise <= kMaxProcessNoiseMps2))
+      throw InputError("process_noise", "must be in [0, " +
+                                            std::to_string(int(kMaxProcessNoiseMps2)) +
+                                            "] m/s^2, got " + std::to_string(*s.process_noise));
+  }
+  o.association = parseRegistrationAssociation(s.association);
+  return o;
+}
+
+Network registrationNetwork(const Sites& sites, const RegistrationSettings& s) {
+  if (sites.radars.size() < 2)
+    throw InputError("sites", "registration needs at least 2 radars, the sites have " +
+                                  std::to_string(sites.radars.size()));
+  Network net = sites.network();
+  net.process_noise = ProcessNoiseOptions{};
+  net.process_noise.default_mps2 = s.process_noise.value_or(1.0);
+  return net;
 }
 
 PipelineOptions resolveOptions(const RegistrationOptions& options, bool labelled, bool together) {

@@ -3,7 +3,8 @@
 
 usage: scripts/size_report.py [--list] [--file-limit N] [--function-limit N] [FOLDER...]
 
-The folders default to the libraries (engine association graph pipeline service sim) and the tool
+The folders default to the libraries (engine association graph pipeline service sim report
+python) and the tool
 (cli). A function is a brace block opened on (or after) a line holding its parameter list,
 outside any other function: its length runs from the first line of its signature to its
 closing brace. Comments and string literals are stripped before braces are counted. Prints a
@@ -15,7 +16,7 @@ import re
 import sys
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
-DEFAULT = ["engine", "association", "graph", "pipeline", "service", "sim", "cli"]
+DEFAULT = ["engine", "association", "graph", "pipeline", "service", "sim", "report", "python", "cli"]
 NOT_FUNCTIONS = re.compile(
     r"^\s*(namespace|class|struct|enum|union|extern|if|for|while|switch|do|else|try|catch)\b")
 

@@ -23,6 +23,7 @@
 #include "radreg/graph/executor.hpp"
 #include "radreg/graph/graph_fusion.hpp"
 #include "radreg/graph/radar_graph.hpp"
+#include "radreg/pipeline/registration.hpp"
 #include "radreg/sim/simulator.hpp"
 
 namespace radreg::sim {
@@ -112,6 +113,9 @@ std::vector<pipeline::RadarScan> radarScansOf(const Scan& scan) {
   }
   return out;
 }
+
+// A registration takes the process noise a scenario's targets can have.
+static_assert(Limits::kMaxAccelerationMps2 == pipeline::kMaxProcessNoiseMps2);
 
 std::vector<pipeline::RadarScan> simulatedReports(const Scenario& scenario, const BiasModel& model,
                                                   std::uint64_t run_seed, bool labels) {

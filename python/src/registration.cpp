@@ -14,17 +14,13 @@
 #include "radreg/pipeline/state_io.hpp"
 #include "radreg/pipeline/unit_check.hpp"
 #include "radreg/report/report.hpp"
-#include "radreg/sim/scenario.hpp"
 
 namespace radreg::python {
 namespace {
 
 // The keyword arguments of register() and Pipeline(), as `radreg register` takes its options.
 struct Settings {
-  std::string estimator = "pseudo", association, fusion = "auto", time_stamps = "auto",
-              checks = "auto";
-  double window_s = 0.0;
-  std::optional<double> process_noise;
+  pipeline::RegistrationSettings registration;
   std::optional<std::string> prior;  ///< A saved state's JSON text (register --prior-from).
 };
 
@@ -37,37 +33,11 @@ pipeline::PipelineState stateOf(const std::string& text, const char* field) {
 }
 
 pipeline::Network networkOf(const pipeline::Sites& sites, const Settings& s) {
-  if (sites.radars.size() < 2)
-    throw InputError("sites", "registration needs at least 2 radars, the sites have " +
-                                  std::to_string(sites.radars.size()));
-  pipeline::Network net = sites.network();
-  net.process_noise = ProcessNoiseOptions{};
-  net.process_noise.default_mps2 = s.process_noise.value_or(1.0);
-  return net;
+  return pipeline::registrationNetwork(sites, s.registration);
 }
 
 pipeline::RegistrationOptions optionsOf(const Settings& s) {
-  pipeline::RegistrationOptions o;
-  pipeline::PipelineOptions& p = o.pipeline;
-  p.estimator.kind = pipeline::parseEstimatorKind(s.estimator);
-  p.estimator.fusion = pipeline::parseFusion(s.fusion);
-  p.window_s = s.window_s;
-  p.time_stamps = association::timeStampsFromString(s.time_stamps, "time_stamps");
-  using Checks = pipeline::PipelineOptions::Checks;
-  if (s.checks != "auto" && s.checks != "on" && s.checks != "off")
-    throw InputError("checks", "must be auto, on or off, got '" + s.checks + "'");
-  p.checks = s.checks == "on" ? Checks::kOn : s.checks == "off" ? Checks::kOff : Checks::kAuto;
-  if (s.process_noise) {
-    if (p.estimator.kind == pipeline::EstimatorKind::kPseudo)
-      throw InputError("process_noise",
-                       "only the dynamic estimator uses a process noise; the pseudo estimator "
-                       "would ignore it");
-    if (!(*s.process_noise >= 0.0 && *s.process_noise <= sim::Limits::kMaxAccelerationMps2))
-      throw InputError("process_noise", "must be in [0, " +
-                                            std::to_string(int(sim::Limits::kMaxAccelerationMps2)) +
-                                            "] m/s^2, got " + std::to_string(*s.process_noise));
-  }
-  o.association = pipeline::parseRegistrationAssociation(s.association);
+  pipeline::RegistrationOptions o = pipeline::registrationOptions(s.registration);
   if (s.prior) o.prior_from = stateOf(*s.prior, "prior");
   return o;
 }
@@ -205,13 +175,14 @@ Settings settingsOf(std::string estimator, std::string association, std::string 
                     double window_s, std::string time_stamps, std::string checks,
                     std::optional<double> process_noise, std::optional<std::string> prior) {
   Settings s;
-  s.estimator = std::move(estimator);
-  s.association = std::move(association);
-  s.fusion = std::move(fusion);
-  s.window_s = window_s;
-  s.time_stamps = std::move(time_stamps);
-  s.checks = std::move(checks);
-  s.process_noise = process_noise;
+  pipeline::RegistrationSettings& r = s.registration;
+  r.estimator = std::move(estimator);
+  r.association = std::move(association);
+  r.fusion = std::move(fusion);
+  r.window_s = window_s;
+  r.time_stamps = std::move(time_stamps);
+  r.checks = std::move(checks);
+  r.process_noise = process_noise;
   s.prior = std::move(prior);
   return s;
 }

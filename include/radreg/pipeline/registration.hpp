@@ -11,6 +11,7 @@
 
 #include "radreg/pipeline/feed.hpp"
 #include "radreg/pipeline/pipeline.hpp"
+#include "radreg/pipeline/sites.hpp"
 
 namespace radreg::pipeline {
 
@@ -42,6 +43,29 @@ RegistrationOptions::Association parseRegistrationAssociation(const std::string&
 /// reports at any times); otherwise they label the local tracks. Throws InputError
 /// ("association") for kLabels without labels.
 PipelineOptions resolveOptions(const RegistrationOptions& options, bool labelled, bool together);
+
+/// The largest process noise a registration takes: about 10 g (sim::Limits caps a simulated
+/// target's acceleration at the same).
+inline constexpr double kMaxProcessNoiseMps2 = 100.0;
+
+/// A registration's options as text, as `radreg register` and the Python module take them; each
+/// field's name is the one its errors give ("estimator", "time_stamps", "process_noise"...).
+struct RegistrationSettings {
+  std::string estimator = "pseudo";  ///< pseudo or dynamic
+  std::string association;           ///< labels, estimated, nearest; empty: kAuto
+  std::string fusion = "auto";       ///< auto, pairwise, exact, graph or naive
+  std::string time_stamps = "auto";  ///< auto, scan or plot
+  std::string checks = "auto";       ///< auto, on or off
+  double window_s = 0.0;             ///< 0: all information counts
+  /// Every target's horizontal white acceleration std, m/s^2, in [0, kMaxProcessNoiseMps2];
+  /// the dynamic estimator's only (an error with the pseudo estimator). Default 1.
+  std::optional<double> process_noise;
+};
+/// The options `s` says (resume and prior_from left empty). Throws InputError naming the field.
+RegistrationOptions registrationOptions(const RegistrationSettings& s);
+/// The network `sites` describe, with the settings' process noise. Throws InputError ("sites")
+/// for fewer than 2 radars.
+Network registrationNetwork(const Sites& sites, const RegistrationSettings& s);
 
 class Registration {
  public:

@@ -24,6 +24,7 @@ PYBIND11_MODULE(_radreg, m) {
     try {
       if (p) std::rethrow_exception(p);
     } catch (const InputError& e) {
+      if (PyErr_Occurred()) return;  // Python's own error came first: it is the one raised
       py::object cls = py::module_::import("radreg").attr("InputError");
       py::object exc = cls(e.what(), e.field());
       PyErr_SetObject(cls.ptr(), exc.ptr());

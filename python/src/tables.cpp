@@ -42,6 +42,30 @@ pipeline::ReportColumns::Column<double> doubles(Table& t, py::handle obj, const 
   return {static_cast<const double*>(a.data()), a.strides(0) / py::ssize_t(sizeof(double))};
 }
 
+// Appends code point `c` as UTF-8; false for a surrogate or past U+10FFFF (numpy's UCS-4 may
+// hold any 32-bit value when a buffer is viewed as text).
+bool appendUtf8(std::string& out, std::uint32_t c) {
+  if (c < 0x80) {
+    out += static_cast<char>(c);
+  } else if (c < 0x800) {
+    out += static_cast<char>(0xc0 | (c >> 6));
+    out += static_cast<char>(0x80 | (c & 0x3f));
+  } else if (c < 0x10000) {
+    if (c >= 0xd800 && c <= 0xdfff) return false;
+    out += static_cast<char>(0xe0 | (c >> 12));
+    out += static_cast<char>(0x80 | ((c >> 6) & 0x3f));
+    out += static_cast<char>(0x80 | (c & 0x3f));
+  } else if (c <= 0x10ffff) {
+    out += static_cast<char>(0xf0 | (c >> 18));
+    out += static_cast<char>(0x80 | ((c >> 12) & 0x3f));
+    out += static_cast<char>(0x80 | ((c >> 6) & 0x3f));
+    out += static_cast<char>(0x80 | (c & 0x3f));
+  } else {
+    return false;
+  }
+  return true;
+}
+
 // The texts of a column of strings ('U', 'S' or objects) as codes into its distinct texts;
 // None and an empty text are code -1 when `none_code`.
 void textCodes(py::array a, const std::string& name, std::vector<std::int32_t>& codes,
@@ -70,12 +94,9 @@ void textCodes(py::array a, const std::string& name, std::vector<std::int32_t>& 
         std::uint32_t c = 0;
         std::memcpy(&c, item + k, 4);
         if (c == 0) break;
-        if (c < 0x80) {
-          text += static_cast<char>(c);
-        } else {
-          text += std::string(py::str(
-              py::reinterpret_steal<py::object>(PyUnicode_FromOrdinal(static_cast<int>(c)))));
-        }
+        if (!appendUtf8(text, c))
+          bad(name, "holds an invalid character (code point " + std::to_string(c) +
+                        ") at reports[" + std::to_string(i) + "]");
       }
       code(i);
     }

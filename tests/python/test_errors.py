@@ -117,3 +117,30 @@ def test_bad_run_options_name_the_option(scenarios):
     assert error_of(lambda: radreg.run(sc, jacobian="exactish")).field == "jacobian"
     assert error_of(lambda: radreg.run(sc, association="oracle")).field == "association"
     assert error_of(lambda: radreg.simulate(sc, seed=-3)).field == "seed"
+
+
+def test_random_tables_end_in_input_errors_or_results():
+    # Arrays of random bytes viewed as every kind a column may be given as (text with any code
+    # point, bytes, float64 with any bits, integers): radreg either registers them or raises
+    # InputError, never anything else. Seeded; the seed and the case are printed on failure.
+    seed = 31337
+    rng = np.random.default_rng(seed)
+    kinds = ["<U3", "S3", "<f8", "<i8", "<i4", "<f4", "?", "O"]
+    for case in range(2000):
+        n = int(rng.integers(0, 6))
+        t = table(4) if n == 4 else {k: v[:0] for k, v in table(4).items()} if n == 0 else {}
+        for name in rng.choice(["time_s", "radar", "range_m", "azimuth_deg", "elevation_deg",
+                                "height_m", "flight_level", "target"], size=3, replace=False):
+            kind = kinds[int(rng.integers(len(kinds)))]
+            if kind == "O":
+                t[name] = np.array([None, 1, "R1", 2.5][:max(n, 1)], dtype=object)
+            else:
+                itemsize = np.dtype(kind).itemsize
+                raw = rng.integers(0, 256, size=max(n, 1) * itemsize, dtype=np.uint8)
+                t[name] = raw.view(kind)
+        try:
+            radreg.register(SITES, t)
+        except radreg.InputError:
+            pass
+        except Exception as e:  # noqa: BLE001
+            raise AssertionError(f"seed {seed} case {case}: {type(e).__name__}: {e}") from e

@@ -79,6 +79,11 @@ slow="SixtyFourRadarNetwork"
 asan_slow="$slow|Cli.DynamicAndAskfEstimators|Cli.PaperWritesTablesAndSeries"
 asan_slow="$asan_slow|Cli.JsonHasTheDocumentedFields|Cli.SimulateThenRegisterGivesTheEstimatesOfOneRun"
 asan_slow="$asan_slow|Serve.AtTheRecordingsOwnRate"
+# And the diverged register run (73 s under ASan: three dynamic registrations of a manoeuvring
+# scenario): the divergence guard runs under ASan in PseudoDivergence.* and
+# DynamicEstimator.ConsistencyTestFlagsATurnTheModelDoesNotKnow, register's document in every
+# other Cli register test; the test itself runs in the default build.
+asan_slow="$asan_slow|Cli.ADivergedEstimateIsReportedWithItsReasonAndNotApplied"
 
 case $what in
   asan)

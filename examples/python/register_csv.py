@@ -12,6 +12,8 @@ and component with its one-sigma band (matplotlib). The final estimate is printe
   examples/python/register_csv.py scenarios/paper-4.2-L5km.yaml /tmp/r.csv --out /tmp/b.png
 """
 import argparse
+import os
+import tempfile
 
 import matplotlib
 
@@ -75,7 +77,11 @@ def main():
     axes[-1, 0].set_xlabel("report time, s")
     fig.suptitle(f"radreg: bias estimates over time ({a.estimator}; band: one sigma)")
     fig.tight_layout()
-    fig.savefig(a.out, dpi=110)
+    # Written beside the target and renamed onto it: an interrupted run leaves no partial file.
+    out_dir = os.path.dirname(os.path.abspath(a.out))
+    with tempfile.NamedTemporaryFile(dir=out_dir, suffix=".png", delete=False) as tmp:
+        fig.savefig(tmp, format="png", dpi=110)
+    os.replace(tmp.name, a.out)
     for rid in radars:
         parts = [f"{k} {final.estimate[rid][k]:+.4g} +- {final.sigma[rid][k]:.2g}"
                  for k in final.estimate[rid] if final.sigma[rid][k] > 0]

@@ -13,23 +13,11 @@
 #include <string>
 #include <vector>
 
+#include "fuzz_sites.hpp"
 #include "radreg/engine/error.hpp"
 #include "radreg/pipeline/reports_csv.hpp"
 
 namespace {
-
-std::vector<radreg::RadarSite> sites() {
-  std::vector<radreg::RadarSite> s(3);
-  const double deg = radreg::kDegToRad;
-  s[0] = {"R1", radreg::Vec3(-2500, 0, 0), radreg::Vec3(50, 0.1 * deg, 0.1 * deg)};
-  s[1] = {"R2", radreg::Vec3(0, 40000, 0), radreg::Vec3(80, 0.2 * deg, 150.0)};
-  s[1].measures = radreg::Measures::kRangeAzimuthHeight;
-  s[2] = {"R3", radreg::Vec3(30000, 30000, 0), radreg::Vec3(40, 0.06 * deg, 15.0)};
-  s[2].measures = radreg::Measures::kRangeAzimuthHeight;
-  s[2].flight_level = true;
-  s[2].atmosphere = {1030.0, 15.0};
-  return s;
-}
 
 struct Row {
   double v[6];
@@ -48,7 +36,7 @@ std::size_t rows(const std::vector<radreg::pipeline::RadarScan>& scans) {
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace radreg::pipeline;
-  static const std::vector<radreg::RadarSite> kSites = sites();
+  static const std::vector<radreg::RadarSite> kSites = fuzz::sites();
   if (size < 1) return 0;
   const std::uint8_t flags = data[0];
   std::vector<Row> table((size - 1) / sizeof(Row));
@@ -62,7 +50,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   for (int k = 0; k < 6; ++k)
     if (!(flags & (1u << k)) && !table.empty()) *doubles[k] = {&table[0].v[k], stride};
   if (!table.empty()) c.radar = {&table[0].radar, sizeof(Row) / sizeof(std::int32_t)};
-  c.radar_ids = {"R2", "R1", "R3", "R9", ""};
+  c.radar_ids = {"R2", "R1", "R3", "R4", "R9", ""};
   if ((flags & 0xc0) == 0x40 && !table.empty()) {
     c.target_numbers = {&table[0].number, sizeof(Row) / sizeof(std::int64_t)};
   } else if ((flags & 0xc0) == 0x80 && !table.empty()) {

@@ -9,27 +9,12 @@
 #include <sstream>
 #include <string>
 
+#include "fuzz_sites.hpp"
 #include "radreg/engine/bias_model.hpp"
 #include "radreg/engine/error.hpp"
 #include "radreg/pipeline/reports_csv.hpp"
 
 namespace {
-
-std::vector<radreg::RadarSite> sites() {
-  std::vector<radreg::RadarSite> s(4);
-  const double deg = radreg::kDegToRad;
-  s[0] = {"R1", radreg::Vec3(-2500, 0, 0), radreg::Vec3(50, 0.1 * deg, 0.1 * deg)};
-  s[1] = {"R2", radreg::Vec3(2500, 0, 0), radreg::Vec3(50, 0.1 * deg, 0.1 * deg)};
-  // R3 reports height (a height_m column), so that path is fuzzed too.
-  s[2] = {"R3", radreg::Vec3(0, 40000, 0), radreg::Vec3(80, 0.2 * deg, 150.0)};
-  s[2].measures = radreg::Measures::kRangeAzimuthHeight;
-  // R4 is a 2-D radar (a flight_level column) in a known atmosphere.
-  s[3] = {"R4", radreg::Vec3(30000, 30000, 0), radreg::Vec3(40, 0.06 * deg, 15.0)};
-  s[3].measures = radreg::Measures::kRangeAzimuthHeight;
-  s[3].flight_level = true;
-  s[3].atmosphere = {1030.0, 15.0};
-  return s;
-}
 
 std::size_t rows(const std::vector<radreg::pipeline::RadarScan>& scans) {
   std::size_t n = 0;
@@ -41,7 +26,7 @@ std::size_t rows(const std::vector<radreg::pipeline::RadarScan>& scans) {
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace radreg::pipeline;
-  static const std::vector<radreg::RadarSite> kSites = sites();
+  static const std::vector<radreg::RadarSite> kSites = fuzz::sites();
   const std::string text(reinterpret_cast<const char*>(data), size);
   std::vector<RadarScan> scans;
   bool labelled = false;

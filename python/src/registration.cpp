@@ -117,7 +117,9 @@ class IncrementalRegistration {
       throw InputError("target",
                        "reports: target: this pipeline registers labelled reports (labelled=True) "
                        "and the reports have no target column");
-    pipeline::RecordedFeed feed(std::move(scans), {}, labelled);
+    if (!labelled_)  // an unlabelled pipeline associates the reports itself
+      for (pipeline::RadarScan& scan : scans) scan.labels.clear();
+    pipeline::RecordedFeed feed(std::move(scans), {}, labelled_);
     reg_->feed(feed, {}, [&](const pipeline::RadarScan& scan) { observe(units_, scan); });
   }
   std::string estimate() {

@@ -91,3 +91,16 @@ def test_a_state_of_other_sites_is_refused(data):
     with pytest.raises(radreg.InputError) as e:
         radreg.Pipeline(other, state=p.state())
     assert e.value.field == "state"
+
+
+def test_an_unlabelled_pipeline_ignores_a_target_column(data):
+    sites, cols = data
+    with_labels = radreg.Pipeline(sites, labelled=False)
+    with_labels.add(cols)
+    without = radreg.Pipeline(sites, labelled=False)
+    without.add({k: v for k, v in cols.items() if k != "target"})
+    assert with_labels.finish().to_dict() == without.finish().to_dict()
+    labelled = radreg.Pipeline(sites)
+    with pytest.raises(radreg.InputError) as e:
+        labelled.add({k: v for k, v in cols.items() if k != "target"})
+    assert e.value.field == "target"

@@ -494,6 +494,14 @@ std::vector<RadarScan> readReportsCsv(std::istream& in, const std::string& sourc
   return scansOfRows(rows, reader.labelled());
 }
 
+Vec3 fileValues(const RadarSite& site, const Vec3& polar) {
+  const std::size_t mine = thirdColumn(site);
+  const double third = mine == kElevationColumn     ? polar[kElevation] * kRadToDeg
+                       : mine == kFlightLevelColumn ? polar[kHeight] / kFlightLevelM
+                                                    : polar[kHeight];
+  return Vec3(polar[kRange], polar[kAzimuth] * kRadToDeg, third);
+}
+
 void writeReportsCsv(std::ostream& out, const std::vector<RadarScan>& scans,
                      const std::vector<RadarSite>& sites, bool labels) {
   bool has[std::size(kColumns)] = {};
@@ -513,13 +521,10 @@ void writeReportsCsv(std::ostream& out, const std::vector<RadarScan>& scans,
       const Vec3& p = s.reports[i].polar;
       const RadarSite& site = sites[static_cast<std::size_t>(s.radar)];
       const std::size_t mine = thirdColumn(site);
-      out << num(s.time_s) << "," << site.id << "," << num(p[kRange]) << ","
-          << num(p[kAzimuth] * kRadToDeg);
-      const double third = mine == kElevationColumn     ? p[kElevation] * kRadToDeg
-                           : mine == kFlightLevelColumn ? p[kHeight] / kFlightLevelM
-                                                        : p[kHeight];
+      const Vec3 v = fileValues(site, p);
+      out << num(s.time_s) << "," << site.id << "," << num(v[0]) << "," << num(v[1]);
       for (const std::size_t c : kThirdColumns)
-        if (has[c]) out << "," << (c == mine ? num(third) : std::string());
+        if (has[c]) out << "," << (c == mine ? num(v[2]) : std::string());
       if (labels) {
         out << ",";
         if (!s.labels.empty() && s.labels[i] != association::kNoLabel) out << s.labels[i];

@@ -284,13 +284,7 @@ py::dict arraysOf(const std::vector<pipeline::RadarScan>& scans,
   for (const pipeline::RadarScan& s : scans) {
     const RadarSite& site = sites[static_cast<std::size_t>(s.radar)];
     for (std::size_t k = 0; k < s.reports.size(); ++k) {
-      const Vec3& p = s.reports[k].polar;
-      // As writeReportsCsv writes them.
-      const double third = site.flight_level ? p[kHeight] / kFlightLevelM
-                           : site.measures == Measures::kRangeAzimuthHeight
-                               ? p[kHeight]
-                               : p[kElevation] * kRadToDeg;
-      b.add(s.time_s, s.radar, Vec3(p[kRange], p[kAzimuth] * kRadToDeg, third),
+      b.add(s.time_s, s.radar, pipeline::fileValues(site, s.reports[k].polar),
             s.labels.empty() ? association::kNoLabel : s.labels[k]);
     }
   }

@@ -26,16 +26,11 @@ struct Row {
   std::int64_t number;
 };
 
-std::size_t rows(const std::vector<radreg::pipeline::RadarScan>& scans) {
-  std::size_t n = 0;
-  for (const auto& s : scans) n += s.reports.size();
-  return n;
-}
-
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace radreg::pipeline;
+  using fuzz::rows;
   static const std::vector<radreg::RadarSite> kSites = fuzz::sites();
   if (size < 1) return 0;
   const std::uint8_t flags = data[0];

@@ -14,18 +14,9 @@
 #include "radreg/engine/error.hpp"
 #include "radreg/pipeline/reports_csv.hpp"
 
-namespace {
-
-std::size_t rows(const std::vector<radreg::pipeline::RadarScan>& scans) {
-  std::size_t n = 0;
-  for (const auto& s : scans) n += s.reports.size();
-  return n;
-}
-
-}  // namespace
-
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace radreg::pipeline;
+  using fuzz::rows;
   static const std::vector<radreg::RadarSite> kSites = fuzz::sites();
   const std::string text(reinterpret_cast<const char*>(data), size);
   std::vector<RadarScan> scans;

@@ -1,12 +1,13 @@
 // The sites the reports fuzz targets read against: two 3-D radars (R1, R2), one that reports
 // height (R3, a height_m column) and a 2-D radar in a known atmosphere (R4, flight_level), so
-// that every third-value column is fuzzed.
+// that every third-value column is fuzzed; and the count of reports in scans.
 #pragma once
 
 #include <vector>
 
 #include "radreg/engine/geometry.hpp"
 #include "radreg/engine/network.hpp"
+#include "radreg/pipeline/pipeline.hpp"
 
 namespace fuzz {
 
@@ -22,6 +23,12 @@ inline std::vector<radreg::RadarSite> sites() {
   s[3].flight_level = true;
   s[3].atmosphere = {1030.0, 15.0};
   return s;
+}
+
+inline std::size_t rows(const std::vector<radreg::pipeline::RadarScan>& scans) {
+  std::size_t n = 0;
+  for (const auto& s : scans) n += s.reports.size();
+  return n;
 }
 
 }  // namespace fuzz

@@ -137,6 +137,10 @@ std::vector<RadarScan> readReportColumns(const ReportColumns& columns,
 /// for a text longer than kMaxLabelChars or holding a control character, naming `where`.
 std::uint64_t parseTargetLabel(std::string_view text, const std::string& where);
 
+/// A report's values as the format gives them (the inverse of the readers' conversion): range
+/// m, azimuth deg, and the radar's third value (elevation deg, height m or flight level).
+Vec3 fileValues(const RadarSite& site, const Vec3& polar);
+
 /// Writes `scans` in the format, with a `target` column if `labels` (empty for
 /// association::kNoLabel). Numbers are written with 17 significant digits.
 void writeReportsCsv(std::ostream& out, const std::vector<RadarScan>& scans,

@@ -74,8 +74,10 @@ int main(int argc, char** argv) {
     } else if (!std::strcmp(argv[i], "--quick")) {
       Ts = {11, 25, 50};
       reps = 3;
+    } else if (!std::strcmp(argv[i], "--askf-max") && i + 1 < argc) {  // 0: the dynamic only
+      askf_max = std::atoi(argv[++i]);
     } else {
-      std::fprintf(stderr, "usage: dynamic_bench [--reps N] [--quick]\n");
+      std::fprintf(stderr, "usage: dynamic_bench [--reps N] [--quick] [--askf-max T]\n");
       return 2;
     }
   }

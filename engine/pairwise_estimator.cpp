@@ -85,13 +85,26 @@ PairLinearization linearizePair(const RadarSite& sa, const RadarSite& sb, const 
   return lin;
 }
 
-void PairwiseEstimator::accumulate(const Report& ra, const Report& rb, PairMat& Y, PairVec& y,
+void PairwiseEstimator::accumulate(const Report& ra, const Report& rb, Block& Y, BlockVec& y,
                                    double& cost) const {
   const PairLinearization lin =
       linearizePair(sites_[a_], sites_[b_], *model_, ra.polar, rb.polar, b_lin_, options_.jacobian,
                     options_.unbiased_conversion, ra.extra_sigma_m * ra.extra_sigma_m,
                     rb.extra_sigma_m * rb.extra_sigma_m);
-  addPseudoMeasurement(lin, b_lin_, Y, y, &cost);
+  addPseudoMeasurement<kNarrowBiasWidth>(lin, b_lin_, Y, y, &cost);
+}
+
+void PairwiseEstimator::accumulatePairs(const Scan& scan, Block& Y, BlockVec& y,
+                                        double& cost) const {
+  const RadarSite &sa = sites_[a_], &sb = sites_[b_];
+  for (const auto& [ia, ib] : pairs_) {
+    const Report &ra = scan.reports[ia], &rb = scan.reports[ib];
+    const PairLinearization lin =
+        linearizePair(sa, sb, *model_, ra.polar, rb.polar, b_lin_, options_.jacobian,
+                      options_.unbiased_conversion, ra.extra_sigma_m * ra.extra_sigma_m,
+                      rb.extra_sigma_m * rb.extra_sigma_m);
+    addPseudoMeasurement<kNarrowBiasWidth>(lin, b_lin_, Y, y, &cost);
+  }
 }
 
 void PairwiseEstimator::addScan(const Scan& scan) {
@@ -137,8 +150,7 @@ void PairwiseEstimator::addScan(const Scan& scan) {
   measurements_ += static_cast<std::int64_t>(pairs_.size());
   if (pairs_.empty()) return;
   if (!options_.relinearize) {
-    for (const auto& [ia, ib] : pairs_)
-      accumulate(scan.reports[ia], scan.reports[ib], Y_, y_, cost_);
+    accumulatePairs(scan, Y_, y_, cost_);
     return;
   }
   // Iterated update: linearise this scan at the estimate that includes it (docs/model.md sec. 4,
@@ -146,10 +158,10 @@ void PairwiseEstimator::addScan(const Scan& scan) {
   PairVec sigma;
   sigma << biasScale(sites_[a_]), biasScale(sites_[b_]);
   for (int iter = 1;; ++iter) {
-    PairMat Ys = Y_;
-    PairVec ys = y_;
+    Block Ys = Y_;
+    BlockVec ys = y_;
     double cs = cost_;
-    for (const auto& [ia, ib] : pairs_) accumulate(scan.reports[ia], scan.reports[ib], Ys, ys, cs);
+    accumulatePairs(scan, Ys, ys, cs);
     PairVec b_new;
     const bool solved = solvePair(Ys, ys, b_new);
     const double step = solved ? (b_new - b_lin_).cwiseQuotient(sigma).cwiseAbs().maxCoeff() : 0.0;
@@ -176,18 +188,19 @@ void PairwiseEstimator::restore(const State& state) {
   if (!(std::isnan(state.cost) || (std::isfinite(state.cost) && state.cost >= 0.0)))
     throw InputError("cost", "must be finite and >= 0, got " + std::to_string(state.cost));
   state.intake.validate("intake");
-  Y_ = state.Y;
-  y_ = state.y;
+  // The time offsets' rows are not kept: this estimator never estimates them (and saves zeros).
+  Y_ = compactPair<kNarrowBiasWidth>(state.Y);
+  y_ = compactPair<kNarrowBiasWidth>(state.y);
   measurements_ = state.measurements;
   cost_ = state.cost;
   b_lin_ = state.linearization_point;
   intake_ = state.intake;
 }
 
-bool PairwiseEstimator::solvePair(const PairMat& Y, const PairVec& y, PairVec& b) const {
+bool PairwiseEstimator::solvePair(const Block& Y, const BlockVec& y, PairVec& b) const {
   BiasInformation pair_info(2);
-  pair_info.Y = Y;
-  pair_info.y = y;
+  pair_info.Y = expandPair<kNarrowBiasWidth>(Y);
+  pair_info.y = expandPair<kNarrowBiasWidth>(y);
   const BiasEstimate est = solveBias(pair_info, {sites_[a_], sites_[b_]}, options_.observability);
   if (est.status == SolveStatus::kNoData) return false;
   b = est.mean;  // minimum-norm where a direction is unobservable
@@ -197,13 +210,13 @@ bool PairwiseEstimator::solvePair(const PairMat& Y, const PairVec& y, PairVec& b
 BiasInformation PairwiseEstimator::information() const {
   BiasInformation info(static_cast<int>(sites_.size()));
   const int oa = biasOffset(a_), ob = biasOffset(b_);
-  constexpr int d = kBiasDim;
-  info.Y.block<d, d>(oa, oa) = Y_.topLeftCorner<d, d>();
-  info.Y.block<d, d>(oa, ob) = Y_.topRightCorner<d, d>();
-  info.Y.block<d, d>(ob, oa) = Y_.bottomLeftCorner<d, d>();
-  info.Y.block<d, d>(ob, ob) = Y_.bottomRightCorner<d, d>();
-  info.y.segment<d>(oa) = y_.head<d>();
-  info.y.segment<d>(ob) = y_.tail<d>();
+  constexpr int w = kNarrowBiasWidth;
+  info.Y.block<w, w>(oa, oa) = Y_.topLeftCorner<w, w>();
+  info.Y.block<w, w>(oa, ob) = Y_.topRightCorner<w, w>();
+  info.Y.block<w, w>(ob, oa) = Y_.bottomLeftCorner<w, w>();
+  info.Y.block<w, w>(ob, ob) = Y_.bottomRightCorner<w, w>();
+  info.y.segment<w>(oa) = y_.head<w>();
+  info.y.segment<w>(ob) = y_.tail<w>();
   info.measurements = measurements_;
   return info;
 }
@@ -214,7 +227,8 @@ BiasEstimate PairwiseEstimator::solveChecked(std::string* reason, ResidualFit* f
   PairVec b;
   b << e.radarBias(a_), e.radarBias(b_);
   // eq. 33c over the pair: 3 scalar residuals per pseudo-measurement.
-  const double chi2 = cost_ - 2.0 * b.dot(y_) + b.dot(Y_ * b);
+  const double chi2 = cost_ - 2.0 * b.dot(expandPair<kNarrowBiasWidth>(y_)) +
+                      b.dot(expandPair<kNarrowBiasWidth>(Y_) * b);
   const double dof = 3.0 * static_cast<double>(measurements_) - e.rank;
   if (fit) *fit = {chi2, dof};
   std::string why = residualTest(e, chi2, dof, options_.residuals);

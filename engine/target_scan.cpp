@@ -8,6 +8,7 @@
 
 #include "radreg/engine/geometry.hpp"
 #include "radreg/engine/information.hpp"
+#include "radreg/engine/target_grouping.hpp"
 
 namespace radreg {
 namespace {
@@ -174,7 +175,9 @@ void appendAtmosphere(const std::vector<RadarSite>& sites, std::span<const Radar
 
 namespace {
 
-// Eq. 13 over the radars' blocks alone.
+// Eq. 13 over the radars' blocks alone, on their first `Width` components (the model's
+// jacobianWidth: the rest of H is zero, and so is their information).
+template <int Width>
 void addRadarsOnly(const std::vector<RadarSite>& sites, const BiasModel& model,
                    std::span<const Report* const> reports,
                    const std::optional<ReferencePosition>& reference, const VecX& b_lin,
@@ -218,7 +221,8 @@ void addRadarsOnly(const std::vector<RadarSite>& sites, const BiasModel& model,
     }
   }
   // Eq. 13: u_i = z_i + H_i b_lin_i = p + H_i b_i + v_i with H_i = -dz_i/db_i.
-  SmallVec<Eigen::Matrix<double, kBiasDim, 3>> L_bp(k);  // Lambda_bp, block i
+  using MatW3 = Eigen::Matrix<double, Width, 3>;
+  SmallVec<MatW3> L_bp(k);  // Lambda_bp, block i
   Vec3 eta_p = Vec3::Zero();
   double cost = 0.0;  // eq. 33c: u' W u before the position is eliminated
   if (reference) {
@@ -230,10 +234,11 @@ void addRadarsOnly(const std::vector<RadarSite>& sites, const BiasModel& model,
     const BiasVec b = b_lin.segment<kBiasDim>(biasOffset(reports[i]->radar));
     const Mat3B H = -J[i] * Jcb[i];
     const Vec3 u = z[i] + H * b;
-    const Eigen::Matrix<double, kBiasDim, 3> HtW = H.transpose() * W[i];
-    out.Y.block<kBiasDim, kBiasDim>(kBiasDim * i, kBiasDim * i) += HtW * H;
+    const auto Hw = H.template leftCols<Width>();
+    const MatW3 HtW = Hw.transpose() * W[i];
+    out.Y.template block<Width, Width>(kBiasDim * i, kBiasDim * i) += HtW * Hw;
     L_bp[i] = HtW;
-    out.y.segment<kBiasDim>(kBiasDim * i) += HtW * u;  // eta_b
+    out.y.template segment<Width>(kBiasDim * i) += HtW * u;  // eta_b
     eta_p += W[i] * u;
     cost += u.dot(W[i] * u);
   }
@@ -243,14 +248,23 @@ void addRadarsOnly(const std::vector<RadarSite>& sites, const BiasModel& model,
   const Mat3 P = info_p.inverse();
   const Vec3 p_hat = P * eta_p;
   for (int j = 0; j < k; ++j) {
-    const Eigen::Matrix<double, 3, kBiasDim> G = P * L_bp[j].transpose();
+    const Eigen::Matrix<double, 3, Width> G = P * L_bp[j].transpose();
     for (int i = 0; i < k; ++i)
-      out.Y.block<kBiasDim, kBiasDim>(kBiasDim * i, kBiasDim * j).noalias() -= L_bp[i] * G;
-    out.y.segment<kBiasDim>(kBiasDim * j) -= L_bp[j] * p_hat;
+      out.Y.template block<Width, Width>(kBiasDim * i, kBiasDim * j).noalias() -= L_bp[i] * G;
+    out.y.template segment<Width>(kBiasDim * j) -= L_bp[j] * p_hat;
   }
   out.cost += cost - eta_p.dot(p_hat);
   out.residual_dof += 3 * k - 3 + (reference ? 3 : 0);
   out.measurements += 1;
+}
+
+template <int Width>
+void addTargetScans(const std::vector<RadarSite>& sites, const BiasModel& model,
+                    const TargetScans& target_scans, std::span<const std::uint32_t> idx,
+                    const VecX& b_lin, JacobianPoint point, LocalInformation& out) {
+  for (const std::uint32_t t : idx)
+    addRadarsOnly<Width>(sites, model, target_scans.reportsOf(t), target_scans.references[t], b_lin,
+                         point, out);
 }
 
 }  // namespace
@@ -265,7 +279,27 @@ void addTargetScanInformation(const std::vector<RadarSite>& sites, const BiasMod
     addWithAtmosphere(sites, model, reports, reference, b_lin, point, out);
     return;
   }
-  addRadarsOnly(sites, model, reports, reference, b_lin, point, out);
+  if (model.jacobianWidth() == kNarrowBiasWidth)
+    addRadarsOnly<kNarrowBiasWidth>(sites, model, reports, reference, b_lin, point, out);
+  else
+    addRadarsOnly<kBiasDim>(sites, model, reports, reference, b_lin, point, out);
+}
+
+void addTargetScanInformation(const std::vector<RadarSite>& sites, const BiasModel& model,
+                              const TargetScans& target_scans, std::span<const std::uint32_t> idx,
+                              const VecX& b_lin, JacobianPoint point, LocalInformation& out) {
+  if (idx.empty()) return;
+  if (out.radars.size() == target_scans.reportsOf(idx[0]).size() + 1) {
+    for (const std::uint32_t t : idx)
+      addTargetScanInformation(sites, model, target_scans.reportsOf(t), target_scans.references[t],
+                               b_lin, point, out);
+    return;
+  }
+  // The width once for the unit.
+  if (model.jacobianWidth() == kNarrowBiasWidth)
+    addTargetScans<kNarrowBiasWidth>(sites, model, target_scans, idx, b_lin, point, out);
+  else
+    addTargetScans<kBiasDim>(sites, model, target_scans, idx, b_lin, point, out);
 }
 
 void mergeLocal(const LocalInformation& local, BiasInformation& info, double sign) {

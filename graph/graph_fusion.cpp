@@ -13,24 +13,15 @@ namespace {
 // set does not hold up the schedule; the chunks depend on the data only, not on the threads.
 constexpr std::size_t kChunk = 128;
 
-// Information of target-scans idx[begin, end) of one radar set, summed in that order.
-LocalInformation evaluateChunk(const std::vector<RadarSite>& sites, const BiasModel& model,
-                               const TargetScans& ts, const std::uint32_t* idx, std::size_t count,
-                               const VecX& b_lin, JacobianPoint point) {
-  LocalInformation li;
-  appendAtmosphere(sites, ts.radarsOf(idx[0]), li.radars);
+// A pair unit's target-scans: the pseudo-measurement (eq. 6) on fixed-size blocks of `Width`
+// components per radar (BiasModel::jacobianWidth), summed in idx order.
+template <int Width>
+void addPairs(const std::vector<RadarSite>& sites, const BiasModel& model, const TargetScans& ts,
+              const std::uint32_t* idx, std::size_t count, const VecX& b_lin, JacobianPoint point,
+              LocalInformation& li) {
   const auto n = static_cast<Eigen::Index>(kBiasDim * li.radars.size());
-  li.Y = MatX::Zero(n, n);
-  li.y = VecX::Zero(n);
-  if (li.radars.size() != 2) {
-    for (std::size_t m = 0; m < count; ++m)
-      addTargetScanInformation(sites, model, ts.reportsOf(idx[m]), ts.references[idx[m]], b_lin,
-                               point, li);
-    return li;
-  }
-  // Pairs: the pseudo-measurement (eq. 6) on fixed-size blocks.
-  PairMat Y = PairMat::Zero();
-  PairVec y = PairVec::Zero();
+  PairBlockMat<Width> Y = PairBlockMat<Width>::Zero();
+  PairBlockVec<Width> y = PairBlockVec<Width>::Zero();
   const PairVec bl = pairBiases(b_lin, li.radars[0], li.radars[1]);
   for (std::size_t m = 0; m < count; ++m) {
     const std::size_t t = idx[m];
@@ -41,8 +32,8 @@ LocalInformation evaluateChunk(const std::vector<RadarSite>& sites, const BiasMo
       tmp.Y = MatX::Zero(n, n);
       tmp.y = VecX::Zero(n);
       addTargetScanInformation(sites, model, reports, ts.references[t], b_lin, point, tmp);
-      Y += tmp.Y;
-      y += tmp.y;
+      Y += compactPair<Width>(tmp.Y);
+      y += compactPair<Width>(tmp.y);
       li.cost += tmp.cost;
       li.residual_dof += tmp.residual_dof;
       ++li.measurements;
@@ -52,12 +43,30 @@ LocalInformation evaluateChunk(const std::vector<RadarSite>& sites, const BiasMo
         sites[li.radars[0]], sites[li.radars[1]], model, reports[0]->polar, reports[1]->polar, bl,
         point, true, reports[0]->extra_sigma_m * reports[0]->extra_sigma_m,
         reports[1]->extra_sigma_m * reports[1]->extra_sigma_m);
-    addPseudoMeasurement(lin, bl, Y, y, &li.cost);
+    addPseudoMeasurement<Width>(lin, bl, Y, y, &li.cost);
     li.residual_dof += 3;
     ++li.measurements;
   }
-  li.Y = Y;
-  li.y = y;
+  li.Y = expandPair<Width>(Y);
+  li.y = expandPair<Width>(y);
+}
+
+LocalInformation evaluateChunk(const std::vector<RadarSite>& sites, const BiasModel& model,
+                               const TargetScans& ts, const std::uint32_t* idx, std::size_t count,
+                               const VecX& b_lin, JacobianPoint point) {
+  LocalInformation li;
+  appendAtmosphere(sites, ts.radarsOf(idx[0]), li.radars);
+  const auto n = static_cast<Eigen::Index>(kBiasDim * li.radars.size());
+  li.Y = MatX::Zero(n, n);
+  li.y = VecX::Zero(n);
+  if (li.radars.size() != 2) {
+    addTargetScanInformation(sites, model, ts, {idx, count}, b_lin, point, li);
+    return li;
+  }
+  if (model.jacobianWidth() == kNarrowBiasWidth)
+    addPairs<kNarrowBiasWidth>(sites, model, ts, idx, count, b_lin, point, li);
+  else
+    addPairs<kBiasDim>(sites, model, ts, idx, count, b_lin, point, li);
   return li;
 }
 

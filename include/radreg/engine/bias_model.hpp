@@ -25,6 +25,11 @@ class BiasModel {
   /// The noise of the corrected report is taken as the noise of the measured one.
   virtual Vec3 correct(const Vec3& polar_measured, const BiasVec& b,
                        Mat3B* J_corrected_bias = nullptr) const = 0;
+
+  /// How many leading columns of J_measured_bias and J_corrected_bias can be non-zero:
+  /// kNarrowBiasWidth when the time offset's column is always zero (then the information
+  /// kernels compute the narrow blocks), else kBiasDim.
+  virtual int jacobianWidth() const { return kBiasDim; }
 };
 
 /// Constant offsets in range (m), azimuth (rad) and elevation (rad or height m), and a range
@@ -37,6 +42,7 @@ class AdditivePolarBias final : public BiasModel {
                Mat3* J_measured_true = nullptr) const override;
   Vec3 correct(const Vec3& polar_measured, const BiasVec& b,
                Mat3B* J_corrected_bias = nullptr) const override;
+  int jacobianWidth() const override { return kNarrowBiasWidth; }
 };
 
 /// Eq. 4c: where a target that is at `position`, moving at `velocity`, at a report's stamp was

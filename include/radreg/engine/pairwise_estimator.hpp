@@ -53,6 +53,66 @@ void addPseudoMeasurement(const PairLinearization& lin, const PairVec& b_lin,
   if (cost) *cost += u.dot(W * u);
 }
 
+/// A pair's information over the first `Width` components of each radar (biasWidth): radar
+/// a's, then radar b's.
+template <int Width>
+using PairBlockMat = Eigen::Matrix<double, 2 * Width, 2 * Width>;
+template <int Width>
+using PairBlockVec = Eigen::Matrix<double, 2 * Width, 1>;
+
+/// addPseudoMeasurement on the compact blocks of `Width` components per radar; `b_lin` is zero
+/// past them. Each entry is the same sum, to the bit, as the full-width one (kNarrowBiasWidth),
+/// and a 4-component pair's 8 x 8 product stays below Eigen's threshold for a general matrix
+/// product, which the 10-column H passes.
+template <int Width>
+void addPseudoMeasurement(const PairLinearization& lin, const PairVec& b_lin,
+                          PairBlockMat<Width>& Y, PairBlockVec<Width>& y, double* cost = nullptr) {
+  static_assert(Width == kNarrowBiasWidth || Width == kBiasDim);
+  const Mat3 W = lin.R.inverse();
+  const Vec3 u = lin.residual + lin.H * b_lin;
+  Eigen::Matrix<double, 3, 2 * Width> H;
+  H << lin.H.template leftCols<Width>(), lin.H.template middleCols<Width>(kBiasDim);
+  const Eigen::Matrix<double, 2 * Width, 3> HtW = H.transpose() * W;
+  Y.noalias() += HtW * H;
+  y.noalias() += HtW * u;
+  if (cost) *cost += u.dot(W * u);
+}
+
+/// The compact blocks of a full pair information (10 x 10) or vector (10).
+template <int Width, typename Derived>
+auto compactPair(const Eigen::MatrixBase<Derived>& full) {
+  constexpr int w = Width, d = kBiasDim;
+  if constexpr (Derived::ColsAtCompileTime == 1) {
+    PairBlockVec<Width> c;
+    c << full.template head<w>(), full.template segment<w>(d);
+    return c;
+  } else {
+    PairBlockMat<Width> c;
+    c << full.template topLeftCorner<w, w>(), full.template block<w, w>(0, d),
+        full.template block<w, w>(d, 0), full.template block<w, w>(d, d);
+    return c;
+  }
+}
+
+/// The full pair information (time offsets zero) of compact blocks.
+template <int Width>
+PairMat expandPair(const PairBlockMat<Width>& Yc) {
+  constexpr int w = Width, d = kBiasDim;
+  PairMat Y = PairMat::Zero();
+  Y.template block<w, w>(0, 0) = Yc.template topLeftCorner<w, w>();
+  Y.template block<w, w>(0, d) = Yc.template topRightCorner<w, w>();
+  Y.template block<w, w>(d, 0) = Yc.template bottomLeftCorner<w, w>();
+  Y.template block<w, w>(d, d) = Yc.template bottomRightCorner<w, w>();
+  return Y;
+}
+template <int Width>
+PairVec expandPair(const PairBlockVec<Width>& yc) {
+  PairVec y = PairVec::Zero();
+  y.template head<Width>() = yc.template head<Width>();
+  y.template segment<Width>(kBiasDim) = yc.template tail<Width>();
+  return y;
+}
+
 struct PairwiseOptions {
   /// Default kFused: the literal kMeasured form is biased on short baselines.
   JacobianPoint jacobian = JacobianPoint::kFused;
@@ -112,7 +172,14 @@ class PairwiseEstimator final : public RegistrationEstimator {
     IntakeCounts intake;
     double cost = 0.0;  ///< As LocalInformation::cost (NaN: not known).
   };
-  State state() const { return {Y_, y_, measurements_, b_lin_, intake_, cost_}; }
+  State state() const {
+    return {expandPair<kNarrowBiasWidth>(Y_),
+            expandPair<kNarrowBiasWidth>(y_),
+            measurements_,
+            b_lin_,
+            intake_,
+            cost_};
+  }
   std::string divergenceReason() const override;
   ResidualFit residualFit() const override;
   /// Replaces what this estimator has learnt by `state`; throws InputError naming the field
@@ -123,18 +190,24 @@ class PairwiseEstimator final : public RegistrationEstimator {
   void restoreState(const StateReader& state) override;
 
  private:
-  void accumulate(const Report& ra, const Report& rb, PairMat& Y, PairVec& y, double& cost) const;
+  /// The pair's information, compact: the four components of each radar it can estimate
+  /// (kNarrowBiasWidth: the time offset needs the targets' velocities).
+  using Block = PairBlockMat<kNarrowBiasWidth>;
+  using BlockVec = PairBlockVec<kNarrowBiasWidth>;
+  void accumulate(const Report& ra, const Report& rb, Block& Y, BlockVec& y, double& cost) const;
+  /// accumulate() over this scan's pairs (pairs_).
+  void accumulatePairs(const Scan& scan, Block& Y, BlockVec& y, double& cost) const;
   /// The estimate and, when the residual test fails, why; `fit` gets the goodness of fit.
   BiasEstimate solveChecked(std::string* reason, ResidualFit* fit = nullptr) const;
   /// Solves Y b = y over the pair; false if there is no information yet.
-  bool solvePair(const PairMat& Y, const PairVec& y, PairVec& b) const;
+  bool solvePair(const Block& Y, const BlockVec& y, PairVec& b) const;
 
   std::vector<RadarSite> sites_;
   RadarIndex a_, b_;
   std::shared_ptr<const BiasModel> model_;
   PairwiseOptions options_;
-  PairMat Y_ = PairMat::Zero();
-  PairVec y_ = PairVec::Zero();
+  Block Y_ = Block::Zero();
+  BlockVec y_ = BlockVec::Zero();
   std::int64_t measurements_ = 0;
   double cost_ = 0.0;
   PairVec b_lin_ = PairVec::Zero();

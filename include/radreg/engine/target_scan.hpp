@@ -13,6 +13,8 @@
 
 namespace radreg {
 
+struct TargetScans;  // target_grouping.hpp
+
 /// A cooperative target's own report of its position (ADS-B-like), with its own noise.
 struct ReferencePosition {
   Vec3 position = Vec3::Zero();  ///< ENU, m.
@@ -29,6 +31,13 @@ void addTargetScanInformation(const std::vector<RadarSite>& sites, const BiasMod
                               std::span<const Report* const> reports,
                               const std::optional<ReferencePosition>& reference, const VecX& b_lin,
                               JacobianPoint point, LocalInformation& out);
+
+/// addTargetScanInformation for the target-scans idx[0 .. n) of `target_scans`, in that order,
+/// all of the radar set `out.radars` (with its atmosphere block, as appendAtmosphere gives):
+/// the same sums, with the kernel chosen once (BiasModel::jacobianWidth).
+void addTargetScanInformation(const std::vector<RadarSite>& sites, const BiasModel& model,
+                              const TargetScans& target_scans, std::span<const std::uint32_t> idx,
+                              const VecX& b_lin, JacobianPoint point, LocalInformation& out);
 
 /// A unit's radar list for a target-scan seen by `radars`: them, and the network's atmosphere
 /// block (atmosphereIndex) after them when one of them reports flight levels (docs/model.md

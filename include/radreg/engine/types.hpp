@@ -44,6 +44,15 @@ inline constexpr int kTimeOffset = 4;
 /// default) are known to be zero and removed from every solve (RadarPrior::estimate,
 /// referenceMask).
 inline constexpr int kBiasDim = 5;
+/// The narrow block: the leading components of a radar's block that a report's Jacobian can
+/// involve (BiasModel::jacobianWidth), all but the time offset, which moves the target rather
+/// than the report. The kernels that see no velocity compute the information over these only:
+/// its time-offset rows are zero (docs/model.md sec. 9, "block widths"). Four, also for a
+/// radar without a range gain: a kernel over an even number of rows runs on whole SSE2 packets,
+/// so the fourth row costs little, and it adds every entry in the order of the full-width
+/// products, so the information is the same to the bit (three rows would take the last one's
+/// sums in another order).
+inline constexpr int kNarrowBiasWidth = 4;
 using BiasVec = Eigen::Matrix<double, kBiasDim, 1>;
 using Mat3B = Eigen::Matrix<double, 3, kBiasDim>;
 using MatB = Eigen::Matrix<double, kBiasDim, kBiasDim>;

@@ -19,6 +19,20 @@ namespace radreg {
 // ---------------------------------------------------------------------------------------------
 // DynamicEstimator
 
+namespace {
+
+// Whether the chi-square `c` with `dof` > 0 degrees of freedom has an upper-tail probability
+// below `alpha`. A value at or below its mean has a tail of at least 0.317 (dof 1; more for
+// more), so for the usual alphas it is not, without the incomplete gamma function: most
+// targets' costs are near their dof.
+bool tailBelow(double c, double dof, double alpha) {
+  if (c <= dof && alpha <= 0.3) return false;
+  const boost::math::chi_squared d(dof);
+  return boost::math::cdf(boost::math::complement(d, c)) < alpha;
+}
+
+}  // namespace
+
 DynamicEstimator::DynamicEstimator(std::vector<RadarSite> sites,
                                    std::shared_ptr<const BiasModel> model, DynamicOptions options,
                                    const Parallel& parallel)
@@ -50,7 +64,7 @@ bool DynamicEstimator::jumped(const Target& t, const TargetObservations& obs, do
   // However it turns, a target covers at most its speed (plus what the hardest acceleration
   // adds, plus six sigmas of the speed) times the time, between two fused positions known to
   // six sigmas each. A straight-line fit of a turning target keeps its speed, not its line.
-  const Mat3 P_vv = t.info.stateCovariance().block<3, 3>(kVel, kVel);
+  const Mat3 P_vv = t.inverse.inverse.block<3, 3>(kVel, kVel);
   const auto sd = [](double trace) {
     return std::isfinite(trace) && trace > 0.0 ? std::sqrt(trace) : 0.0;
   };
@@ -92,15 +106,13 @@ void DynamicEstimator::retire(double now_s, const std::vector<char>* also) {
     if (go[k]) {
       mergeLocal(t.local, retired_);
       int rank = 0;
-      const double c = t.info.conditionalCost(t.localBias(b_lin_), &rank);
+      const double c = t.info.conditionalCost(t.inverse, t.localBias(b_lin_), &rank);
       const double dof = static_cast<double>(t.info.observations() - rank);
       if (dof > 0.0) {
         retired_chi2_ += c;
         retired_dof_ += dof;
         ++retired_tested_;
-        const boost::math::chi_squared d(dof);
-        if (boost::math::cdf(boost::math::complement(d, c)) < options_.consistency_alpha)
-          ++retired_flagged_;
+        if (tailBelow(c, dof, options_.consistency_alpha)) ++retired_flagged_;
       }
       index_.erase(t.label);
       ++retired_targets_;
@@ -295,14 +307,13 @@ MotionConsistency DynamicEstimator::consistency() const {
   for (const auto& tp : targets_) {
     const Target& t = *tp;
     int rank = 0;
-    const double c = t.info.conditionalCost(t.localBias(b), &rank);
+    const double c = t.info.conditionalCost(t.inverse, t.localBias(b), &rank);
     const double dof = static_cast<double>(t.info.observations() - rank);
     if (dof <= 0.0) continue;
     ++out.targets;
     out.chi2 += c;
     out.dof += dof;
-    const boost::math::chi_squared d(dof);
-    if (boost::math::cdf(boost::math::complement(d, c)) < out.alpha) ++out.targets_flagged;
+    if (tailBelow(c, dof, out.alpha)) ++out.targets_flagged;
   }
   // The biases are fitted to the same data: their observable components use up degrees of
   // freedom too.

@@ -120,6 +120,7 @@ std::unique_ptr<DynamicEstimator::Target> DynamicEstimator::restoreTarget(
     if (!p.allFinite() && !p.array().isNaN().all())
       throw InputError(f + ".smooth", "a state is finite, or not determined (all NaN)");
   t->local = ts.local;
+  t->inverse = t->info.stateInverse();
   t->lin_radars = ts.lin_radars;
   t->lin_b = ts.lin_b;
   t->state = ts.state;

@@ -178,13 +178,22 @@ LocalInformation TargetInformation::marginal() const {
   return marginal(VecX::Zero(kBiasDim * static_cast<int>(radars_.size())), x, determined);
 }
 
+TargetInformation::StateInverse TargetInformation::stateInverse() const {
+  StateInverse s;
+  s.inverse = stateBlockInverse(A_.topLeftCorner<kStateDim, kStateDim>(), &s.rank);
+  return s;
+}
+
 LocalInformation TargetInformation::marginal(const VecX& b_local, Vec6& x, bool& determined) const {
+  return marginal(stateInverse(), b_local, x, determined);
+}
+
+LocalInformation TargetInformation::marginal(const StateInverse& si, const VecX& b_local, Vec6& x,
+                                             bool& determined) const {
   const int nb = kBiasDim * static_cast<int>(radars_.size());
   const int r = residualRow();
-  const Mat6 Yxx = A_.topLeftCorner<kStateDim, kStateDim>();
-  int rank = 0;
-  const Mat6 inv = stateBlockInverse(Yxx, &rank);
-  determined = rank == kStateDim;
+  const Mat6& inv = si.inverse;
+  determined = si.rank == kStateDim;
   if (determined)
     x = inv * (A_.block<kStateDim, 1>(0, r) - A_.block(0, kStateDim, kStateDim, nb) * b_local);
   const MatX Ybx = A_.block(kStateDim, 0, nb, kStateDim);
@@ -214,11 +223,17 @@ Mat6 TargetInformation::stateCovariance() const {
 }
 
 double TargetInformation::conditionalCost(const VecX& b_local, int* state_rank) const {
+  return conditionalCost(stateInverse(), b_local, state_rank);
+}
+
+double TargetInformation::conditionalCost(const StateInverse& si, const VecX& b_local,
+                                          int* state_rank) const {
   const int nb = kBiasDim * static_cast<int>(radars_.size());
   VecX u(nb + 1);
   u << b_local, -1.0;
   const Vec6 a = A_.block(0, kStateDim, kStateDim, nb + 1) * u;
-  const Mat6 inv = stateBlockInverse(A_.topLeftCorner<kStateDim, kStateDim>(), state_rank);
+  const Mat6& inv = si.inverse;
+  if (state_rank) *state_rank = si.rank;
   const double c = u.dot(A_.block(kStateDim, kStateDim, nb + 1, nb + 1) * u) - a.dot(inv * a);
   return std::max(c, 0.0);
 }

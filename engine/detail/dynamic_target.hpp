@@ -32,6 +32,7 @@ struct DynamicEstimator::Target {
   std::vector<std::uint32_t> starts;  // first entry of each scan; one past the end at back
   TargetInformation info;
   LocalInformation local;              // info.marginal(), refreshed after every change
+  TargetInformation::StateInverse inverse;  // info.stateInverse(), refreshed with `local`
   std::vector<RadarIndex> lin_radars;  // biases at the last (re)linearisation
   VecX lin_b;
   Vec6 state = Vec6::Zero();  // the state at info.time() given the biases then
@@ -51,7 +52,7 @@ struct DynamicEstimator::Target {
     if (!gate) return;
     moving = false;
     if (!determined) return;
-    const Mat3 P = info.stateCovariance().block<3, 3>(kVel, kVel);
+    const Mat3 P = inverse.inverse.block<3, 3>(kVel, kVel);
     const Eigen::LDLT<Mat3> ldlt(P);
     const Vec3 v = x.segment<3>(kVel);
     moving = ldlt.info() == Eigen::Success && v.dot(ldlt.solve(v)) > kMovingChi2;
@@ -65,7 +66,8 @@ struct DynamicEstimator::Target {
   }
 
   void refresh(const VecX& b) {
-    local = info.marginal(localBias(b), state, has_state);
+    inverse = info.stateInverse();
+    local = info.marginal(inverse, localBias(b), state, has_state);
     noteMotion(state, has_state);
   }
 

@@ -57,6 +57,15 @@ class TargetInformation {
                            const Mat3B& J_y_a, const Mat3& W, const Vec3& y, double tau = 0.0);
   /// Adds a direct position report (a cooperative target's own), per-axis std `sigma_m`.
   void addPositionObservation(const Vec3& position, double sigma_m);
+  /// The generalised inverse of the state's information block and its rank (the state's
+  /// covariance given the biases); what marginal(), conditionalCost() and stateCovariance()
+  /// compute first. Valid until the filter changes: the overloads that take one spare the
+  /// factorisation for a filter read several times between changes.
+  struct StateInverse {
+    Mat6 inverse = Mat6::Zero();
+    int rank = 0;
+  };
+  StateInverse stateInverse() const;
   /// This target's information on its radars' biases: the Schur complement of the state
   /// (eq. 20), over a generalised inverse of the state block, so a target seen once gives
   /// exactly the static information of that scan.
@@ -64,6 +73,9 @@ class TargetInformation {
   /// marginal(), and with the same inverse the state given `b_local` (as conditionalState;
   /// `determined` false while the data do not fix it).
   LocalInformation marginal(const VecX& b_local, Vec6& x, bool& determined) const;
+  /// The same with `inv` = stateInverse() of this filter as it is.
+  LocalInformation marginal(const StateInverse& inv, const VecX& b_local, Vec6& x,
+                            bool& determined) const;
   /// The state at time() given the biases `b_local` (stacked as radars()); false while the
   /// data do not determine all six state components.
   bool conditionalState(const VecX& b_local, Vec6& x) const;
@@ -72,6 +84,9 @@ class TargetInformation {
   /// The data's cost at `b_local` with the state minimised (a chi-square, eq. 22), and the
   /// rank of the state block (the degrees of freedom used by the state).
   double conditionalCost(const VecX& b_local, int* state_rank = nullptr) const;
+  /// The same with `inv` = stateInverse() of this filter as it is.
+  double conditionalCost(const StateInverse& inv, const VecX& b_local,
+                         int* state_rank = nullptr) const;
   /// Scalar observations added.
   std::int64_t observations() const { return scalars_; }
 

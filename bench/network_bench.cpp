@@ -12,6 +12,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <map>
 #include <random>
 #include <span>
 #include <vector>
@@ -21,6 +22,7 @@
 #include "radreg/graph/graph_fusion.hpp"
 #include "radreg/sim/generator.hpp"
 #include "radreg/sim/simulator.hpp"
+#include "roofline_kernel.hpp"
 
 namespace {
 
@@ -110,6 +112,23 @@ double forkJoinMicros(double gap_us, double half_us = 20.0) {
   return median(us);
 }
 
+// The run's target-scans as pairs of reports (the first two radars of each), for the kernel.
+std::vector<bench::ReportPair> reportPairs(const std::vector<RadarSite>& sites,
+                                           const sim::SimulatedRun& run) {
+  std::vector<bench::ReportPair> out;
+  for (const Scan& s : run.scans) {
+    std::map<std::uint64_t, const Report*> first;
+    for (const Report& r : s.reports) {
+      const auto [it, fresh] = first.try_emplace(r.target, &r);
+      if (!fresh && it->second)
+        out.push_back({&sites[static_cast<std::size_t>(it->second->radar)],
+                       &sites[static_cast<std::size_t>(r.radar)], it->second->polar, r.polar});
+      if (!fresh) it->second = nullptr;
+    }
+  }
+  return out;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -140,11 +159,12 @@ int main(int argc, char** argv) {
     }
   }
   const double ceiling_before = bench::twoCoreEfficiency();
-  std::printf("%6s %6s %10s %10s %10s %10s %9s %9s %9s %9s %9s %7s %9s %8s %9s\n", "M", "T",
-              "obs/scan", "ms 1thr", "ms 2thr", "ms batch", "speed-up", "batch", "ms core0",
-              "ms core1", "ceiling", "solve", "fact/sol", "ms/fact", "solve/run");
+  std::printf("%6s %6s %10s %10s %10s %10s %9s %9s %9s %9s %9s %7s %9s %8s %9s %8s %9s %9s\n", "M",
+              "T", "obs/scan", "ms 1thr", "ms 2thr", "ms batch", "speed-up", "batch", "ms core0",
+              "ms core1", "ceiling", "solve", "fact/sol", "ms/fact", "solve/run", "kern ns",
+              "1thr/kern", "batch/kern");
   std::vector<double> log_obs, log_cost, speedups, batch_speedups, ceilings, efficiencies,
-      core_ratios;
+      core_ratios, per_kernel_one, per_kernel_batch;
   for (int M : Ms) {
     for (int T : Ts) {
       sim::GridOptions g;
@@ -185,18 +205,23 @@ int main(int argc, char** argv) {
       const double t1 = median(one), t2 = median(two), tb = median(batch), up = median(ratio),
                    up_batch = median(batch_ratio);
       const auto [c0, c1] = coreSeconds(sc, run, ceiling_reps);
+      // Cost per observation against the kernel, measured now on this row's reports.
+      const auto sites = sc.sites();
+      const double kernel_ns = bench::rooflineNanos(reportPairs(sites, run));
+      per_kernel_one.push_back(1e9 * t1 / obs / kernel_ns);
+      per_kernel_batch.push_back(1e9 * tb / obs / kernel_ns);
       ceilings.push_back(t1 * (1.0 / c0 + 1.0 / c1));
       core_ratios.push_back(std::max(c0, c1) / std::min(c0, c1));
       std::printf(
           "%6d %6d %10.0f %10.2f %10.2f %10.2f %8.2fx %8.2fx %9.2f %9.2f %8.2fx %6.1f%% "
-          "%4lld/%-4lld %8.2f %8.1f%%\n",
+          "%4lld/%-4lld %8.2f %8.1f%% %8.1f %8.2fx %8.2fx\n",
           M, T, obs, 1e3 * t1, 1e3 * t2, 1e3 * tb, up, up_batch, 1e3 * c0, 1e3 * c1,
           ceilings.back(), 100.0 * median(solve_share),
           static_cast<long long>(solves.factorizations), static_cast<long long>(solves.solves),
           solves.factorizations > 0
               ? 1e3 * solves.factorization_seconds / static_cast<double>(solves.factorizations)
               : 0.0,
-          100.0 * median(run_share));
+          100.0 * median(run_share), kernel_ns, per_kernel_one.back(), per_kernel_batch.back());
       std::fflush(stdout);
       log_obs.push_back(std::log(obs));
       log_cost.push_back(std::log(t1));
@@ -208,6 +233,10 @@ int main(int argc, char** argv) {
   std::printf(
       "\nlog-log slope of cost per scan against observations per scan: %.3f (target <= 1.15)\n",
       bench::slope(log_obs, log_cost));
+  std::printf(
+      "cost per observation over the kernel (roofline_kernel.hpp, on each row's reports): "
+      "one thread at most %.2fx (target <= 2), batch on two for the last row %.2fx (target <= 1)\n",
+      *std::max_element(per_kernel_one.begin(), per_kernel_one.end()), per_kernel_batch.back());
   std::printf(
       "median speed-up 1 -> 2 threads: %.2fx one scan at a time (addScan), %.2fx batch\n"
       "         (addScans) (target >= 1.8)\n",

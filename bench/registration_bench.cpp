@@ -14,6 +14,7 @@
 #include "radreg/sim/monte_carlo.hpp"
 #include "radreg/sim/scenario_io.hpp"
 #include "radreg/sim/simulator.hpp"
+#include "roofline_kernel.hpp"
 
 namespace {
 
@@ -42,25 +43,14 @@ const std::vector<std::pair<Vec3, Vec3>>& reportPairs() {
 void BM_RooflineKernel(benchmark::State& state) {
   const auto& pairs = reportPairs();
   const auto sites = scenario().sites();
-  Mat6 Y = Mat6::Zero();
-  Vec6 y = Vec6::Zero();
+  bench::RooflineKernel kernel;
   std::size_t i = 0;
   for (auto _ : state) {
     const auto& [ya, yb] = pairs[i];
     i = i + 1 == pairs.size() ? 0 : i + 1;
-    Mat3 Ja, Jb;
-    const Vec3 pa = sites[0].position + enuFromPolar(ya, &Ja);
-    const Vec3 pb = sites[1].position + enuFromPolar(yb, &Jb);
-    const Mat3 W =
-        (convertedCovariance(Ja, sites[0].sigma) + convertedCovariance(Jb, sites[1].sigma))
-            .inverse();
-    Mat36 H;
-    H << Ja, -Jb;
-    const Mat63 HtW = H.transpose() * W;
-    Y.noalias() += HtW * H;
-    y.noalias() += HtW * (pa - pb);
-    benchmark::DoNotOptimize(Y.data());
-    benchmark::DoNotOptimize(y.data());
+    kernel.add({&sites[0], &sites[1], ya, yb});
+    benchmark::DoNotOptimize(kernel.Y().data());
+    benchmark::DoNotOptimize(kernel.y().data());
   }
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()));
 }
@@ -158,7 +148,7 @@ int main(int argc, char** argv) {
   const double mc2 = reporter.time("BM_MonteCarlo/2");
   std::printf("\nRatios of medians (this run):\n");
   if (roof > 0 && fused > 0)
-    std::printf("  fused pseudo-measurement update / roofline kernel: %.2fx (target <= 2)\n",
+    std::printf("  fused pseudo-measurement update / roofline kernel: %.2fx (target <= 1.5)\n",
                 fused / roof);
   if (roof > 0 && measured > 0)
     std::printf("  measured (seed) update / roofline kernel:          %.2fx\n", measured / roof);

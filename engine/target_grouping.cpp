@@ -247,7 +247,10 @@ void groupTargetScans(const Scan& scan, const std::vector<RadarSite>& sites, Int
     intake.references_rejected_unpaired += unique_refs;  // no radar report beside them
     return;
   }
-  const std::size_t nb = std::clamp<std::size_t>(nk / 512, 1, 4096);
+  // Buckets of about 32 keys, each sorted on its own (a sort of a few dozen keys is a few
+  // compares per key); at most 2^20 (block, bucket) counters.
+  const std::size_t nb =
+      std::clamp<std::size_t>(nk / 32, 1, std::max<std::size_t>(1, (1u << 20) / blocksOf(nk)));
   bucketReports(scan, range, nk, nb, buf, parallel);
   BucketWalk walk(scan, refs, buf, out);
   buf.counts.assign(nb, {});

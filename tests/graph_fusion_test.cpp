@@ -30,6 +30,66 @@ std::pair<sim::Scenario, sim::SimulatedRun> gridRun(int radars, int targets, int
   return {std::move(sc), std::move(run)};
 }
 
+// The additive model, with the full-width kernels: as if its time offset's column could be
+// non-zero.
+class FullWidthModel final : public BiasModel {
+ public:
+  std::string_view name() const override { return "additive-polar-full-width"; }
+  Vec3 distort(const Vec3& polar_true, const BiasVec& b, Mat3B* J_measured_bias,
+               Mat3* J_measured_true) const override {
+    return inner_.distort(polar_true, b, J_measured_bias, J_measured_true);
+  }
+  Vec3 correct(const Vec3& polar_measured, const BiasVec& b,
+               Mat3B* J_corrected_bias) const override {
+    return inner_.correct(polar_measured, b, J_corrected_bias);
+  }
+
+ private:
+  AdditivePolarBias inner_;
+};
+
+void expectSameBits(const std::vector<LocalInformation>& a,
+                    const std::vector<LocalInformation>& b) {
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t u = 0; u < a.size(); ++u) {
+    EXPECT_EQ(a[u].radars, b[u].radars);
+    EXPECT_TRUE(a[u].Y == b[u].Y) << "unit " << u;
+    EXPECT_TRUE(a[u].y == b[u].y) << "unit " << u;
+    EXPECT_EQ(a[u].cost, b[u].cost) << "unit " << u;
+    EXPECT_EQ(a[u].measurements, b[u].measurements) << "unit " << u;
+  }
+}
+
+TEST(GraphFusion, NarrowBlocksGiveTheFullWidthBits) {
+  // The kernels compute the four components the additive model's Jacobian involves
+  // (BiasModel::jacobianWidth); the information must be the full-width one to the bit, for
+  // pair units, cliques and cooperative targets alike, with range gains in the biases.
+  const FullWidthModel full;
+  ASSERT_EQ(kModel->jacobianWidth(), kNarrowBiasWidth);
+  ASSERT_EQ(full.jacobianWidth(), kBiasDim);
+  const sim::Scenario coop = sim::loadScenario(test::scenarioPath("network-4-cooperative.yaml"));
+  std::mt19937_64 rng(3);
+  const sim::SimulatedRun coop_run = sim::simulateRun(coop, *kModel, rng);
+  const auto [grid, grid_run] = gridRun(16, 300, 3, 21);
+  for (const auto* c : {&coop, &grid}) {
+    const sim::Scenario& sc = *c;
+    const sim::SimulatedRun& run = c == &coop ? coop_run : grid_run;
+    const auto sites = sc.sites();
+    VecX b_lin = sc.trueBias() * 0.9;
+    for (int r = 0; r < static_cast<int>(sites.size()); ++r)
+      b_lin[biasOffset(r) + kRangeGain] = 1e-4 * (r % 3 - 1);
+    IntakeCounts counts;
+    GroupingBuffer order;
+    const auto ts = groupTargetScans(run.scans[1], sites, counts, order);
+    for (JacobianPoint point : {JacobianPoint::kFused, JacobianPoint::kMeasured}) {
+      expectSameBits(GraphFusion(1).evaluate(sites, *kModel, ts, b_lin, point),
+                     GraphFusion(1).evaluate(sites, full, ts, b_lin, point));
+      expectSameBits(ExactFusion{}.evaluate(sites, *kModel, ts, b_lin, point),
+                     ExactFusion{}.evaluate(sites, full, ts, b_lin, point));
+    }
+  }
+}
+
 TEST(GraphFusion, EqualsTheExactReferenceUnitByUnit) {
   const sim::Scenario sc = sim::loadScenario(test::scenarioPath("network-4-cooperative.yaml"));
   std::mt19937_64 rng(3);

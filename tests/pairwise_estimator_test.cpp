@@ -59,6 +59,39 @@ TEST(LinearizePair, HIsMinusTheJacobianOfTheResidual) {
   }
 }
 
+TEST(PairwiseEstimator, CompactBlocksGiveTheFullWidthBits) {
+  // The estimator keeps the four components per radar that the model's Jacobian involves
+  // (BiasModel::jacobianWidth): each entry must be the full-width product's own sum, to the
+  // bit, on top of any information already there.
+  const sim::Scenario sc = paper5km();
+  const auto sites = sc.sites();
+  ASSERT_EQ(kModel->jacobianWidth(), kNarrowBiasWidth);
+  std::mt19937_64 rng(5);
+  std::normal_distribution<double> n;
+  PairMat Y_full = PairMat::Zero();
+  PairVec y_full = PairVec::Zero();
+  PairBlockMat<kNarrowBiasWidth> Y = PairBlockMat<kNarrowBiasWidth>::Zero();
+  PairBlockVec<kNarrowBiasWidth> y = PairBlockVec<kNarrowBiasWidth>::Zero();
+  double cost_full = 0.0, cost = 0.0;
+  for (int m = 0; m < 2000; ++m) {
+    const Vec3 p(60000.0 * n(rng), 100000.0 + 30000.0 * n(rng), 6000.0 + 2000.0 * n(rng));
+    PairVec b_lin;  // gains too; the time offsets zero, as never estimated here
+    b_lin << test::bias(30.0 * n(rng), 0.002 * n(rng), 0.002 * n(rng), 1e-4 * n(rng)),
+        test::bias(30.0 * n(rng), 0.002 * n(rng), 0.002 * n(rng), 1e-4 * n(rng));
+    const Vec3 ya = polarFromEnu(p - sites[0].position) + Vec3(50.0 * n(rng), 0.005 * n(rng), 0.0);
+    const Vec3 yb = polarFromEnu(p - sites[1].position) + Vec3(50.0 * n(rng), 0.0, 0.005 * n(rng));
+    const JacobianPoint point = m % 2 ? JacobianPoint::kFused : JacobianPoint::kMeasured;
+    const PairLinearization lin = linearizePair(sites[0], sites[1], *kModel, ya, yb, b_lin, point);
+    addPseudoMeasurement(lin, b_lin, Y_full, y_full, &cost_full);
+    addPseudoMeasurement<kNarrowBiasWidth>(lin, b_lin, Y, y, &cost);
+    ASSERT_TRUE(expandPair<kNarrowBiasWidth>(Y) == Y_full) << "after " << m + 1;
+    ASSERT_TRUE(expandPair<kNarrowBiasWidth>(y) == y_full) << "after " << m + 1;
+    ASSERT_EQ(cost, cost_full);
+  }
+  EXPECT_TRUE(compactPair<kNarrowBiasWidth>(Y_full) == Y);
+  EXPECT_TRUE(compactPair<kNarrowBiasWidth>(y_full) == y);
+}
+
 TEST(PairwiseEstimator, RecursiveEqualsBatchLeastSquares) {
   // The seed's literal recipe is linear in b (Jacobians at the raw reports, linearised at
   // zero), so streaming information, batch least squares on the stacked whitened system and the

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Eigenvalues>
+#include <boost/math/distributions/chi_squared.hpp>
 #include <random>
 
 #include "radreg/engine/bounds.hpp"
@@ -368,6 +369,20 @@ TEST(DynamicEstimator, ConsistencyTestFlagsATurnTheModelDoesNotKnow) {
   const VecX truth = sc.trueBias();
   const BiasEstimate e = told.estimate();
   for (int i = 0; i < 2 * kBiasDim; ++i) EXPECT_NEAR(e.mean[i], truth[i], 1e-2 * e.sigma[i]) << i;
+}
+
+TEST(DynamicEstimator, AChiSquareAtItsMeanIsNeverInTheUpperTail) {
+  // The consistency test counts a target's cost beyond its upper alpha-tail; it skips the
+  // incomplete gamma function for a cost at or below its dof, whose tail is at least the one
+  // of dof 1 (erfc(sqrt(1/2)) = 0.3173), taken as 0.3 there.
+  double last = 0.0;
+  for (int dof = 1; dof <= 20000; dof += dof < 100 ? 1 : 37) {
+    const boost::math::chi_squared d(dof);
+    const double tail = boost::math::cdf(boost::math::complement(d, static_cast<double>(dof)));
+    EXPECT_GE(tail, 0.3173) << "dof " << dof;
+    EXPECT_GE(tail, last) << "dof " << dof;  // and it grows with the dof, towards 1/2
+    last = tail;
+  }
 }
 
 }  // namespace

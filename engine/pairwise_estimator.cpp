@@ -91,7 +91,7 @@ void PairwiseEstimator::accumulate(const Report& ra, const Report& rb, Block& Y,
       linearizePair(sites_[a_], sites_[b_], *model_, ra.polar, rb.polar, b_lin_, options_.jacobian,
                     options_.unbiased_conversion, ra.extra_sigma_m * ra.extra_sigma_m,
                     rb.extra_sigma_m * rb.extra_sigma_m);
-  addPseudoMeasurement<kNarrowBiasWidth>(lin, b_lin_, Y, y, &cost);
+  addPseudoMeasurement<kWidth>(lin, b_lin_, Y, y, &cost);
 }
 
 void PairwiseEstimator::accumulatePairs(const Scan& scan, Block& Y, BlockVec& y,
@@ -103,7 +103,7 @@ void PairwiseEstimator::accumulatePairs(const Scan& scan, Block& Y, BlockVec& y,
         linearizePair(sa, sb, *model_, ra.polar, rb.polar, b_lin_, options_.jacobian,
                       options_.unbiased_conversion, ra.extra_sigma_m * ra.extra_sigma_m,
                       rb.extra_sigma_m * rb.extra_sigma_m);
-    addPseudoMeasurement<kNarrowBiasWidth>(lin, b_lin_, Y, y, &cost);
+    addPseudoMeasurement<kWidth>(lin, b_lin_, Y, y, &cost);
   }
 }
 
@@ -188,9 +188,10 @@ void PairwiseEstimator::restore(const State& state) {
   if (!(std::isnan(state.cost) || (std::isfinite(state.cost) && state.cost >= 0.0)))
     throw InputError("cost", "must be finite and >= 0, got " + std::to_string(state.cost));
   state.intake.validate("intake");
-  // The time offsets' rows are not kept: this estimator never estimates them (and saves zeros).
-  Y_ = compactPair<kNarrowBiasWidth>(state.Y);
-  y_ = compactPair<kNarrowBiasWidth>(state.y);
+  // The range gains' and time offsets' rows are not kept: this estimator never estimates them
+  // (and saves zeros).
+  Y_ = compactPair<kWidth>(state.Y);
+  y_ = compactPair<kWidth>(state.y);
   measurements_ = state.measurements;
   cost_ = state.cost;
   b_lin_ = state.linearization_point;
@@ -199,8 +200,8 @@ void PairwiseEstimator::restore(const State& state) {
 
 bool PairwiseEstimator::solvePair(const Block& Y, const BlockVec& y, PairVec& b) const {
   BiasInformation pair_info(2);
-  pair_info.Y = expandPair<kNarrowBiasWidth>(Y);
-  pair_info.y = expandPair<kNarrowBiasWidth>(y);
+  pair_info.Y = expandPair<kWidth>(Y);
+  pair_info.y = expandPair<kWidth>(y);
   const BiasEstimate est = solveBias(pair_info, {sites_[a_], sites_[b_]}, options_.observability);
   if (est.status == SolveStatus::kNoData) return false;
   b = est.mean;  // minimum-norm where a direction is unobservable
@@ -210,7 +211,7 @@ bool PairwiseEstimator::solvePair(const Block& Y, const BlockVec& y, PairVec& b)
 BiasInformation PairwiseEstimator::information() const {
   BiasInformation info(static_cast<int>(sites_.size()));
   const int oa = biasOffset(a_), ob = biasOffset(b_);
-  constexpr int w = kNarrowBiasWidth;
+  constexpr int w = kWidth;
   info.Y.block<w, w>(oa, oa) = Y_.topLeftCorner<w, w>();
   info.Y.block<w, w>(oa, ob) = Y_.topRightCorner<w, w>();
   info.Y.block<w, w>(ob, oa) = Y_.bottomLeftCorner<w, w>();
@@ -227,8 +228,8 @@ BiasEstimate PairwiseEstimator::solveChecked(std::string* reason, ResidualFit* f
   PairVec b;
   b << e.radarBias(a_), e.radarBias(b_);
   // eq. 33c over the pair: 3 scalar residuals per pseudo-measurement.
-  const double chi2 = cost_ - 2.0 * b.dot(expandPair<kNarrowBiasWidth>(y_)) +
-                      b.dot(expandPair<kNarrowBiasWidth>(Y_) * b);
+  const double chi2 =
+      cost_ - 2.0 * b.dot(expandPair<kWidth>(y_)) + b.dot(expandPair<kWidth>(Y_) * b);
   const double dof = 3.0 * static_cast<double>(measurements_) - e.rank;
   if (fit) *fit = {chi2, dof};
   std::string why = residualTest(e, chi2, dof, options_.residuals);

@@ -59,10 +59,12 @@ TEST(LinearizePair, HIsMinusTheJacobianOfTheResidual) {
   }
 }
 
-TEST(PairwiseEstimator, CompactBlocksGiveTheFullWidthBits) {
-  // The estimator keeps the four components per radar that the model's Jacobian involves
-  // (BiasModel::jacobianWidth): each entry must be the full-width product's own sum, to the
-  // bit, on top of any information already there.
+template <int Width>
+void expectCompactBlocksGiveTheFullWidthBits() {
+  // The pair units keep the four components per radar that the model's Jacobian involves
+  // (BiasModel::jacobianWidth), the pairwise estimator the three it estimates: each entry
+  // must be the full-width product's own sum, to the bit, on top of the information there.
+  SCOPED_TRACE(Width);
   const sim::Scenario sc = paper5km();
   const auto sites = sc.sites();
   ASSERT_EQ(kModel->jacobianWidth(), kNarrowBiasWidth);
@@ -70,8 +72,8 @@ TEST(PairwiseEstimator, CompactBlocksGiveTheFullWidthBits) {
   std::normal_distribution<double> n;
   PairMat Y_full = PairMat::Zero();
   PairVec y_full = PairVec::Zero();
-  PairBlockMat<kNarrowBiasWidth> Y = PairBlockMat<kNarrowBiasWidth>::Zero();
-  PairBlockVec<kNarrowBiasWidth> y = PairBlockVec<kNarrowBiasWidth>::Zero();
+  PairBlockMat<Width> Y = PairBlockMat<Width>::Zero();
+  PairBlockVec<Width> y = PairBlockVec<Width>::Zero();
   double cost_full = 0.0, cost = 0.0;
   for (int m = 0; m < 2000; ++m) {
     const Vec3 p(60000.0 * n(rng), 100000.0 + 30000.0 * n(rng), 6000.0 + 2000.0 * n(rng));
@@ -83,13 +85,21 @@ TEST(PairwiseEstimator, CompactBlocksGiveTheFullWidthBits) {
     const JacobianPoint point = m % 2 ? JacobianPoint::kFused : JacobianPoint::kMeasured;
     const PairLinearization lin = linearizePair(sites[0], sites[1], *kModel, ya, yb, b_lin, point);
     addPseudoMeasurement(lin, b_lin, Y_full, y_full, &cost_full);
-    addPseudoMeasurement<kNarrowBiasWidth>(lin, b_lin, Y, y, &cost);
-    ASSERT_TRUE(expandPair<kNarrowBiasWidth>(Y) == Y_full) << "after " << m + 1;
-    ASSERT_TRUE(expandPair<kNarrowBiasWidth>(y) == y_full) << "after " << m + 1;
+    addPseudoMeasurement<Width>(lin, b_lin, Y, y, &cost);
+    ASSERT_TRUE(compactPair<Width>(Y_full) == Y) << "after " << m + 1;
+    ASSERT_TRUE(compactPair<Width>(y_full) == y) << "after " << m + 1;
     ASSERT_EQ(cost, cost_full);
   }
-  EXPECT_TRUE(compactPair<kNarrowBiasWidth>(Y_full) == Y);
-  EXPECT_TRUE(compactPair<kNarrowBiasWidth>(y_full) == y);
+  // Past the width: zero in the full product (the time offsets' column is zero), or left out.
+  if (Width == kNarrowBiasWidth) {
+    EXPECT_TRUE(expandPair<Width>(Y) == Y_full);
+    EXPECT_TRUE(expandPair<Width>(y) == y_full);
+  }
+}
+
+TEST(PairwiseEstimator, CompactBlocksGiveTheFullWidthBits) {
+  expectCompactBlocksGiveTheFullWidthBits<kPolarDim>();
+  expectCompactBlocksGiveTheFullWidthBits<kNarrowBiasWidth>();
 }
 
 TEST(PairwiseEstimator, RecursiveEqualsBatchLeastSquares) {

@@ -60,14 +60,16 @@ using PairBlockMat = Eigen::Matrix<double, 2 * Width, 2 * Width>;
 template <int Width>
 using PairBlockVec = Eigen::Matrix<double, 2 * Width, 1>;
 
-/// addPseudoMeasurement on the compact blocks of `Width` components per radar; `b_lin` is zero
-/// past them. Each entry is the same sum, to the bit, as the full-width one (kNarrowBiasWidth),
-/// and a 4-component pair's 8 x 8 product stays below Eigen's threshold for a general matrix
-/// product, which the 10-column H passes.
+/// addPseudoMeasurement on the compact blocks of the first `Width` components of each radar:
+/// (Y, y) over those, the rest left out (they are zero in `b_lin`, or never estimated by the
+/// caller: their information is not kept). Each entry is the same sum, to the bit, as the
+/// full-width one: a pair block has 2 Width rows, whole SSE2 packets, on which Eigen sums in
+/// its general product's order; and below kBiasDim its product stays under Eigen's threshold
+/// for a general matrix product, which the 10-column H passes.
 template <int Width>
 void addPseudoMeasurement(const PairLinearization& lin, const PairVec& b_lin,
                           PairBlockMat<Width>& Y, PairBlockVec<Width>& y, double* cost = nullptr) {
-  static_assert(Width == kNarrowBiasWidth || Width == kBiasDim);
+  static_assert(Width >= kPolarDim && Width <= kBiasDim);
   const Mat3 W = lin.R.inverse();
   const Vec3 u = lin.residual + lin.H * b_lin;
   Eigen::Matrix<double, 3, 2 * Width> H;
@@ -173,12 +175,7 @@ class PairwiseEstimator final : public RegistrationEstimator {
     double cost = 0.0;  ///< As LocalInformation::cost (NaN: not known).
   };
   State state() const {
-    return {expandPair<kNarrowBiasWidth>(Y_),
-            expandPair<kNarrowBiasWidth>(y_),
-            measurements_,
-            b_lin_,
-            intake_,
-            cost_};
+    return {expandPair<kWidth>(Y_), expandPair<kWidth>(y_), measurements_, b_lin_, intake_, cost_};
   }
   std::string divergenceReason() const override;
   ResidualFit residualFit() const override;
@@ -190,10 +187,11 @@ class PairwiseEstimator final : public RegistrationEstimator {
   void restoreState(const StateReader& state) override;
 
  private:
-  /// The pair's information, compact: the four components of each radar it can estimate
-  /// (kNarrowBiasWidth: the time offset needs the targets' velocities).
-  using Block = PairBlockMat<kNarrowBiasWidth>;
-  using BlockVec = PairBlockVec<kNarrowBiasWidth>;
+  /// The pair's information, compact: the three components of each radar its solve estimates
+  /// (RadarPrior's defaults; the pipeline takes this estimator only for those).
+  static constexpr int kWidth = kPolarDim;
+  using Block = PairBlockMat<kWidth>;
+  using BlockVec = PairBlockVec<kWidth>;
   void accumulate(const Report& ra, const Report& rb, Block& Y, BlockVec& y, double& cost) const;
   /// accumulate() over this scan's pairs (pairs_).
   void accumulatePairs(const Scan& scan, Block& Y, BlockVec& y, double& cost) const;

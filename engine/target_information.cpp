@@ -196,13 +196,15 @@ LocalInformation TargetInformation::marginal(const StateInverse& si, const VecX&
   determined = si.rank == kStateDim;
   if (determined)
     x = inv * (A_.block<kStateDim, 1>(0, r) - A_.block(0, kStateDim, kStateDim, nb) * b_local);
-  const MatX Ybx = A_.block(kStateDim, 0, nb, kStateDim);
+  const auto Ybx = A_.block(kStateDim, 0, nb, kStateDim);
   const MatX G = Ybx * inv;  // nb x 6
   LocalInformation out;
   out.radars = radars_;
-  // Eq. 17: the Schur complement of the state.
-  out.Y = A_.block(kStateDim, kStateDim, nb, nb) - G * Ybx.transpose();
-  out.Y = 0.5 * (out.Y + out.Y.transpose()).eval();
+  // Eq. 17: the Schur complement of the state, made exactly symmetric in place.
+  out.Y = A_.block(kStateDim, kStateDim, nb, nb);
+  out.Y.noalias() -= G * Ybx.transpose();
+  for (int j = 0; j < nb; ++j)
+    for (int i = 0; i < j; ++i) out.Y(i, j) = out.Y(j, i) = 0.5 * (out.Y(i, j) + out.Y(j, i));
   out.y = A_.block(kStateDim, r, nb, 1) - G * A_.block<kStateDim, 1>(0, r);
   out.measurements = scalars_ / 3;
   return out;

@@ -269,8 +269,8 @@ void addTargetScans(const std::vector<RadarSite>& sites, const BiasModel& model,
     if (m + kAhead < idx.size())
       for (const Report* r : target_scans.reportsOf(idx[m + kAhead])) __builtin_prefetch(r);
     const std::uint32_t t = idx[m];
-    addRadarsOnly<Width>(sites, model, target_scans.reportsOf(t), target_scans.references[t],
-                         b_lin, point, out);
+    addRadarsOnly<Width>(sites, model, target_scans.reportsOf(t), target_scans.references[t], b_lin,
+                         point, out);
   }
 }
 

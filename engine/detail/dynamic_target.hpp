@@ -31,9 +31,9 @@ struct DynamicEstimator::Target {
   std::vector<double> times;          // per scan of this target
   std::vector<std::uint32_t> starts;  // first entry of each scan; one past the end at back
   TargetInformation info;
-  LocalInformation local;              // info.marginal(), refreshed after every change
+  LocalInformation local;                   // info.marginal(), refreshed after every change
   TargetInformation::StateInverse inverse;  // info.stateInverse(), refreshed with `local`
-  std::vector<RadarIndex> lin_radars;  // biases at the last (re)linearisation
+  std::vector<RadarIndex> lin_radars;       // biases at the last (re)linearisation
   VecX lin_b;
   Vec6 state = Vec6::Zero();  // the state at info.time() given the biases then
   bool has_state = false;

@@ -233,6 +233,7 @@ void addRadarsOnly(const std::vector<RadarSite>& sites, const BiasModel& model,
   for (int i = 0; i < k; ++i) {
     const BiasVec b = b_lin.segment<kBiasDim>(biasOffset(reports[i]->radar));
     const Mat3B H = -J[i] * Jcb[i];
+    assert(Width == kBiasDim || H.template rightCols<kBiasDim - Width>().isZero(0.0));
     const Vec3 u = z[i] + H * b;
     const auto Hw = H.template leftCols<Width>();
     const MatW3 HtW = Hw.transpose() * W[i];

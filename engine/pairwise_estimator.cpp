@@ -96,15 +96,7 @@ void PairwiseEstimator::accumulate(const Report& ra, const Report& rb, Block& Y,
 
 void PairwiseEstimator::accumulatePairs(const Scan& scan, Block& Y, BlockVec& y,
                                         double& cost) const {
-  const RadarSite &sa = sites_[a_], &sb = sites_[b_];
-  for (const auto& [ia, ib] : pairs_) {
-    const Report &ra = scan.reports[ia], &rb = scan.reports[ib];
-    const PairLinearization lin =
-        linearizePair(sa, sb, *model_, ra.polar, rb.polar, b_lin_, options_.jacobian,
-                      options_.unbiased_conversion, ra.extra_sigma_m * ra.extra_sigma_m,
-                      rb.extra_sigma_m * rb.extra_sigma_m);
-    addPseudoMeasurement<kWidth>(lin, b_lin_, Y, y, &cost);
-  }
+  for (const auto& [ia, ib] : pairs_) accumulate(scan.reports[ia], scan.reports[ib], Y, y, cost);
 }
 
 void PairwiseEstimator::addScan(const Scan& scan) {

@@ -56,10 +56,10 @@ LocalInformation evaluateChunk(const std::vector<RadarSite>& sites, const BiasMo
                                const VecX& b_lin, JacobianPoint point) {
   LocalInformation li;
   appendAtmosphere(sites, ts.radarsOf(idx[0]), li.radars);
-  const auto n = static_cast<Eigen::Index>(kBiasDim * li.radars.size());
-  li.Y = MatX::Zero(n, n);
-  li.y = VecX::Zero(n);
   if (li.radars.size() != 2) {
+    const auto n = static_cast<Eigen::Index>(kBiasDim * li.radars.size());
+    li.Y = MatX::Zero(n, n);
+    li.y = VecX::Zero(n);
     addTargetScanInformation(sites, model, ts, {idx, count}, b_lin, point, li);
     return li;
   }

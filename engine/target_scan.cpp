@@ -263,16 +263,9 @@ template <int Width>
 void addTargetScans(const std::vector<RadarSite>& sites, const BiasModel& model,
                     const TargetScans& target_scans, std::span<const std::uint32_t> idx,
                     const VecX& b_lin, JacobianPoint point, LocalInformation& out) {
-  // A unit's target-scans are scattered over the scan's reports: each one's reports are
-  // fetched two target-scans ahead, so that their loads overlap the arithmetic.
-  constexpr std::size_t kAhead = 2;
-  for (std::size_t m = 0; m < idx.size(); ++m) {
-    if (m + kAhead < idx.size())
-      for (const Report* r : target_scans.reportsOf(idx[m + kAhead])) __builtin_prefetch(r);
-    const std::uint32_t t = idx[m];
+  for (const std::uint32_t t : idx)
     addRadarsOnly<Width>(sites, model, target_scans.reportsOf(t), target_scans.references[t], b_lin,
                          point, out);
-  }
 }
 
 }  // namespace

@@ -4,8 +4,8 @@
 #                           built with clang and libFuzzer's coverage, with the fuzz targets, and
 #                           with shared libraries (-DBUILD_SHARED_LIBS=ON): every library must
 #                           link what it uses itself
-#   scripts/check.sh tsan   the tests that run on several threads under ThreadSanitizer (the
-#                           campaign's runs on two threads among them)
+#   scripts/check.sh tsan   the library tests that run on several threads under ThreadSanitizer
+#                           (the graph fusion, the Monte Carlo runner, the campaign's chunks)
 #   scripts/check.sh fuzz   every fuzz target for FUZZ_SECONDS (default 30) with clang's libFuzzer,
 #                           two at a time, in the asan stage's build (built there if absent)
 #   scripts/check.sh shared the libraries and the tool built shared (-DBUILD_SHARED_LIBS=ON), installed,
@@ -96,8 +96,12 @@ case $what in
   tsan)
     dir=$here/build-tsan
     configure "$dir" -DRADREG_SANITIZE=thread
-    cmake --build "$dir" -j "$jobs" --target graph_fusion_test monte_carlo_test campaign_test radreg \
-      cli_test 2>&1 | grep -E "error|Error" || true
+    # The library tests that run on two threads. Not the tool and its CLI tests: they add the
+    # tool's, the service's and the report's builds (about 2.5 of this stage's 7 minutes) for
+    # one test whose threads are those of the Monte Carlo runner and the graph fusion, which
+    # MonteCarlo.SameNumbersForOneAndTwoThreads and GraphFusion.* run here (docs/performance.md).
+    cmake --build "$dir" -j "$jobs" --target graph_fusion_test monte_carlo_test campaign_test \
+      2>&1 | grep -E "error|Error" || true
     # oneTBB's library is not instrumented; its suppressions file names what TSan cannot see.
     # The longest history (history_size=7): a report whose earlier access's stack cannot be
     # restored matches no suppression (seen once: TBB header code on a worker reading a task

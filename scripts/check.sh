@@ -73,7 +73,8 @@ slow="SixtyFourRadarNetwork"
 # Also, for the same budget, CLI tests whose paths other CLI tests take under ASan: the paper's
 # tables (57 s; the campaign it runs: Cli.ACampaignsReportsAreThoseOfRunInTheOrderGiven), run's
 # JSON on one and two threads (50 s; run's path: Cli.PlainWordsSayWhatWasEstimatedAndHowGood,
-# the threads under TSan), simulate-then-register (43 s; Cli.AResumeWithTextLabelsEqualsTheWholeRun
+# its threads, the Monte Carlo runner's: MonteCarlo.SameNumbersForOneAndTwoThreads under TSan),
+# simulate-then-register (43 s; Cli.AResumeWithTextLabelsEqualsTheWholeRun
 # and Cli.RegisterSavesItsStateAndAResumedRunEqualsTheWholeRun), and serve at the recording's own
 # rate (26 s, mostly waiting; its data path at 100x: Serve.ALoopbackReplayAt100x...).
 asan_slow="$slow|Cli.DynamicAndAskfEstimators|Cli.PaperWritesTablesAndSeries"

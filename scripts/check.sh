@@ -98,7 +98,7 @@ case $what in
     dir=$here/build-tsan
     configure "$dir" -DRADREG_SANITIZE=thread
     # The library tests that run on two threads. Not the tool and its CLI tests: they add the
-    # tool's, the service's and the report's builds (about 2.5 of this stage's 7 minutes) for
+    # tool's, the service's and the report's builds (2 of this stage's 7 minutes, measured) for
     # one test whose threads are those of the Monte Carlo runner and the graph fusion, which
     # MonteCarlo.SameNumbersForOneAndTwoThreads and GraphFusion.* run here (docs/performance.md).
     cmake --build "$dir" -j "$jobs" --target graph_fusion_test monte_carlo_test campaign_test \

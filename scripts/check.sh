@@ -99,8 +99,8 @@ case $what in
     configure "$dir" -DRADREG_SANITIZE=thread
     # The library tests that run on two threads. Not the tool and its CLI tests: they add the
     # tool's, the service's and the report's builds (2 of this stage's 7 minutes, measured) for
-    # one test whose threads are those of the Monte Carlo runner and the graph fusion, which
-    # MonteCarlo.SameNumbersForOneAndTwoThreads and GraphFusion.* run here (docs/performance.md).
+    # one test (the paper scenario on one and two threads) whose threads are the Monte Carlo
+    # runner's, which MonteCarlo.SameNumbersForOneAndTwoThreads runs here (docs/performance.md).
     cmake --build "$dir" -j "$jobs" --target graph_fusion_test monte_carlo_test campaign_test \
       2>&1 | grep -E "error|Error" || true
     # oneTBB's library is not instrumented; its suppressions file names what TSan cannot see.
